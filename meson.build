@@ -1,0 +1,34 @@
+project('vibreport', 'c',
+  version: '0.1.0',
+  license: 'MIT',
+  meson_version: '>= 0.63',
+  default_options: ['c_std=c11', 'warning_level=3', 'werror=true', 'buildtype=debugoptimized'])
+
+cc = meson.get_compiler('c')
+add_project_arguments('-D_DEFAULT_SOURCE', language: 'c')
+add_project_arguments(cc.get_supported_arguments([
+  '-Wshadow', '-Wstrict-prototypes', '-Wmissing-prototypes', '-Wformat=2',
+  '-Wnull-dereference', '-Wdouble-promotion', '-Wno-unused-parameter',
+]), language: 'c')
+
+m_dep = cc.find_library('m')
+lapacke_dep = dependency('lapacke')
+blas_dep = dependency('blas')       # cblas_dgemm for the residual checks, same BLAS as LAPACK
+yaml_dep = dependency('yaml-0.1')
+
+conf = configuration_data()
+conf.set_quoted('VR_VERSION', meson.project_version())
+configure_file(output: 'config.h', configuration: conf)
+
+core_src = files(
+  'src/diag.c', 'src/case.c', 'src/model.c', 'src/modal.c', 'src/response.c',
+  'src/output.c', 'src/export.c',
+)
+core_deps = [m_dep, lapacke_dep, blas_dep, yaml_dep]
+core = static_library('vrcore', core_src, dependencies: core_deps)
+core_dep = declare_dependency(link_with: core, dependencies: core_deps,
+  include_directories: include_directories('src', '.'))
+
+vibreport = executable('vibreport', 'src/main.c', dependencies: core_dep, install: true)
+
+subdir('tests')

@@ -1,0 +1,942 @@
+/* case — YAML case file to struct vr_case.
+ *
+ * libyaml builds the node tree (its marks give every node's line and column);
+ * this file walks the tree against a fixed schema.  Each mapping is checked
+ * against a const table of its keys, so unknown keys (with a "did you mean"),
+ * duplicates and missing required keys are found in one place.  Values are
+ * converted with strict parsers; nothing here interprets the physics beyond
+ * ranges that are wrong for every model (negative mass, NaN, ...).
+ */
+#include "case.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <yaml.h>
+
+struct ctx {
+	yaml_document_t *doc;
+	const char *file;
+	struct vr_diag *d;
+	struct vr_case *c;
+};
+
+/* A key allowed in a mapping. */
+struct field {
+	const char *key; /* YAML key */
+	bool required;   /* missing is an error */
+};
+
+static enum vr_status at(struct ctx *x, const yaml_node_t *n, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
+static enum vr_status at(struct ctx *x, const yaml_node_t *n, const char *fmt, ...)
+{
+	char msg[700];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	return vr_fail(x->d, VR_E_DATA, x->file, n ? n->start_mark.line + 1 : 0,
+		       n ? n->start_mark.column + 1 : 0, "%s", msg);
+}
+
+static struct vr_loc loc_of(const yaml_node_t *n)
+{
+	return (struct vr_loc){n->start_mark.line + 1, n->start_mark.column + 1};
+}
+
+static yaml_node_t *node(struct ctx *x, int id)
+{
+	return yaml_document_get_node(x->doc, id);
+}
+
+static const char *kind_name(const yaml_node_t *n)
+{
+	switch (n->type) {
+	case YAML_SCALAR_NODE:
+		return n->data.scalar.length ? "a scalar" : "an empty value";
+	case YAML_SEQUENCE_NODE:
+		return "a list";
+	case YAML_MAPPING_NODE:
+		return "a mapping";
+	default:
+		return "nothing";
+	}
+}
+
+static const char *scalar(const yaml_node_t *n)
+{
+	return (const char *)n->data.scalar.value;
+}
+
+/* Plain-scalar null ("", "~", "null") counts as absent for optional keys. */
+static bool is_null(const yaml_node_t *n)
+{
+	if (n->type != YAML_SCALAR_NODE || n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
+		return false;
+	const char *s = scalar(n);
+	return !*s || !strcmp(s, "~") || !strcmp(s, "null") || !strcmp(s, "Null") ||
+	       !strcmp(s, "NULL");
+}
+
+static size_t min3(size_t a, size_t b, size_t c)
+{
+	return a < b ? (a < c ? a : c) : (b < c ? b : c);
+}
+
+/* Levenshtein distance, capped: only short keys and names are compared. */
+static size_t edit_distance(const char *a, const char *b)
+{
+	size_t la = strlen(a), lb = strlen(b);
+	if (la > 63 || lb > 63)
+		return SIZE_MAX;
+	size_t row[64];
+	for (size_t j = 0; j <= lb; j++)
+		row[j] = j;
+	for (size_t i = 1; i <= la; i++) {
+		size_t diag = row[0];
+		row[0] = i;
+		for (size_t j = 1; j <= lb; j++) {
+			size_t up = row[j];
+			row[j] = min3(row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1]));
+			diag = up;
+		}
+	}
+	return row[lb];
+}
+
+/* The candidate closest to s if it is close enough to be a likely typo. */
+static const char *nearest(const char *s, const char *const *cand, size_t n)
+{
+	const char *best = NULL;
+	size_t bestd = SIZE_MAX;
+	size_t limit = strlen(s) <= 4 ? 1 : 2;
+	for (size_t i = 0; i < n; i++) {
+		size_t dd = edit_distance(s, cand[i]);
+		if (dd < bestd) {
+			bestd = dd;
+			best = cand[i];
+		}
+	}
+	return bestd <= limit ? best : NULL;
+}
+
+/* Check a mapping against its key table; out[i] gets the value node of
+ * table[i].key or NULL.  where names the mapping in messages. */
+static enum vr_status fields(struct ctx *x, yaml_node_t *map, const char *where,
+			     const struct field *table, size_t ntable, yaml_node_t **out)
+{
+	if (map->type != YAML_MAPPING_NODE)
+		return at(x, map, "%s is %s (expected a mapping)", where, kind_name(map));
+	for (size_t i = 0; i < ntable; i++)
+		out[i] = NULL;
+	for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
+	     p++) {
+		yaml_node_t *k = node(x, p->key), *v = node(x, p->value);
+		if (k->type != YAML_SCALAR_NODE)
+			return at(x, k, "key in %s is %s (expected a plain name)", where,
+				  kind_name(k));
+		size_t i = 0;
+		while (i < ntable && strcmp(table[i].key, scalar(k)))
+			i++;
+		if (i == ntable) {
+			const char *cand[24];
+			size_t nc = 0;
+			char list[400] = "";
+			for (size_t j = 0; j < ntable && j < 24; j++) {
+				cand[nc++] = table[j].key;
+				size_t len = strlen(list);
+				snprintf(list + len, sizeof list - len, "%s%s", j ? ", " : "",
+					 table[j].key);
+			}
+			const char *near = nearest(scalar(k), cand, nc);
+			if (near)
+				return at(x, k, "unknown key '%s' in %s (did you mean '%s'?)",
+					  scalar(k), where, near);
+			return at(x, k, "unknown key '%s' in %s (expected one of: %s)", scalar(k),
+				  where, list);
+		}
+		if (out[i])
+			return at(x, k, "duplicate key '%s' in %s (expected each key once)",
+				  scalar(k), where);
+		out[i] = v;
+	}
+	for (size_t i = 0; i < ntable; i++) {
+		if (out[i] && !table[i].required && is_null(out[i]))
+			out[i] = NULL;
+		if (table[i].required && !out[i])
+			return at(x, map, "missing key '%s' in %s (it is required)", table[i].key,
+				  where);
+	}
+	return VR_OK;
+}
+
+bool vr_parse_number(const char *s, double *out, const char **why)
+{
+	const char *p = s;
+	if (*p == '+' || *p == '-')
+		p++;
+	/* strtod would also take hex, "inf", "nan" and leading blanks: the case
+	 * format is decimal only, so look at the first character first. */
+	if (!(*p >= '0' && *p <= '9') && !(*p == '.' && p[1] >= '0' && p[1] <= '9')) {
+		const char *q = p;
+		if (!strncasecmp(q, ".inf", 4) || !strncasecmp(q, "inf", 3))
+			*why = "infinity is not a finite number";
+		else if (!strncasecmp(q, ".nan", 4) || !strncasecmp(q, "nan", 3))
+			*why = "NaN is not a number";
+		else
+			*why = "not a number";
+		return false;
+	}
+	if (p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
+		*why = "hexadecimal is not accepted";
+		return false;
+	}
+	char *end;
+	errno = 0;
+	double v = strtod(s, &end);
+	if (*end) {
+		*why = "trailing characters after the number";
+		return false;
+	}
+	if (errno == ERANGE && (v == HUGE_VAL || v == -HUGE_VAL)) {
+		*why = "number overflows a double";
+		return false;
+	}
+	if (!isfinite(v)) {
+		*why = "not a finite number";
+		return false;
+	}
+	if (errno == ERANGE && v != 0 && fabs(v) < 2.2250738585072014e-308) {
+		/* subnormal results are representable: accept them as written */
+		errno = 0;
+	}
+	if (errno == ERANGE) {
+		*why = "number underflows to zero";
+		return false;
+	}
+	*out = v;
+	return true;
+}
+
+static enum vr_status number(struct ctx *x, yaml_node_t *n, const char *what, double *out)
+{
+	if (n->type != YAML_SCALAR_NODE)
+		return at(x, n, "%s is %s (expected a number)", what, kind_name(n));
+	if (n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
+		return at(x, n, "%s is a quoted string \"%.40s\" (expected an unquoted number)", what,
+			  scalar(n));
+	const char *why = NULL;
+	if (!*scalar(n))
+		return at(x, n, "%s is empty (expected a number)", what);
+	if (!vr_parse_number(scalar(n), out, &why))
+		return at(x, n, "%s '%.40s': %s (expected a finite decimal number)", what, scalar(n),
+			  why);
+	return VR_OK;
+}
+
+/* lo/hi bounds with strictness; say what was expected on failure. */
+static enum vr_status number_range(struct ctx *x, yaml_node_t *n, const char *what,
+				   double *out, bool positive)
+{
+	enum vr_status s = number(x, n, what, out);
+	if (s)
+		return s;
+	if (positive && !(*out > 0))
+		return at(x, n, "%s is %s (expected a number > 0)", what, scalar(n));
+	if (!positive && *out < 0)
+		return at(x, n, "%s is %s (expected a number >= 0)", what, scalar(n));
+	return VR_OK;
+}
+
+static enum vr_status count(struct ctx *x, yaml_node_t *n, const char *what, size_t lo,
+			    size_t hi, size_t *out)
+{
+	double v;
+	enum vr_status s = number(x, n, what, &v);
+	if (s)
+		return s;
+	if (v != floor(v) || v < (double)lo || v > (double)hi)
+		return at(x, n, "%s is %s (expected a whole number from %zu to %zu)", what,
+			  scalar(n), lo, hi);
+	*out = (size_t)v;
+	return VR_OK;
+}
+
+static char *dup(struct ctx *x, const char *s)
+{
+	char *r = strdup(s);
+	if (!r)
+		vr_fail(x->d, VR_E_NOMEM, x->file, 0, 0, "out of memory");
+	return r;
+}
+
+static enum vr_status text(struct ctx *x, yaml_node_t *n, const char *what, char **out)
+{
+	if (n->type != YAML_SCALAR_NODE)
+		return at(x, n, "%s is %s (expected text)", what, kind_name(n));
+	if (strlen(scalar(n)) != n->data.scalar.length)
+		return at(x, n, "%s contains a NUL character (expected text)", what);
+	if (!*scalar(n))
+		return at(x, n, "%s is empty (expected text)", what);
+	*out = dup(x, scalar(n));
+	return *out ? VR_OK : x->d->status;
+}
+
+static bool valid_name(const char *s)
+{
+	if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || *s == '_'))
+		return false;
+	for (s++; *s; s++)
+		if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || *s == '_' ||
+		      *s == '-' || (*s >= '0' && *s <= '9')))
+			return false;
+	return true;
+}
+
+static enum vr_status name(struct ctx *x, yaml_node_t *n, const char *what, char **out)
+{
+	if (n->type != YAML_SCALAR_NODE || !*scalar(n))
+		return at(x, n, "%s is %s (expected a name like headstock)", what, kind_name(n));
+	if (strlen(scalar(n)) > 64 || !valid_name(scalar(n)))
+		return at(x, n,
+			  "%s '%.40s' is not a valid name (expected up to 64 of A-Z a-z 0-9 _ -, "
+			  "not starting with a digit or -)",
+			  what, scalar(n));
+	if (!strcmp(scalar(n), "ground"))
+		return at(x, n, "%s 'ground' is reserved for the floor (expected another name)",
+			  what);
+	return text(x, n, what, out);
+}
+
+static size_t seq_len(const yaml_node_t *n)
+{
+	return (size_t)(n->data.sequence.items.top - n->data.sequence.items.start);
+}
+
+static yaml_node_t *seq_at(struct ctx *x, const yaml_node_t *n, size_t i)
+{
+	return node(x, n->data.sequence.items.start[i]);
+}
+
+static enum vr_status list(struct ctx *x, yaml_node_t *n, const char *what)
+{
+	if (n->type != YAML_SEQUENCE_NODE)
+		return at(x, n, "%s is %s (expected a list)", what, kind_name(n));
+	return VR_OK;
+}
+
+
+static void *vr_case_alloc(struct ctx *x, size_t count, size_t size)
+{
+	void *p = calloc(count ? count : 1, size);
+	if (!p)
+		vr_fail(x->d, VR_E_NOMEM, x->file, 0, 0, "out of memory");
+	return p;
+}
+#define ALLOC(x, p, cnt) ((p) = vr_case_alloc((x), (cnt), sizeof *(p)))
+
+/* The DOF a reference (mass name or label) points at, or an error that
+ * suggests the nearest name. */
+static enum vr_status dof_ref(struct ctx *x, yaml_node_t *n, const char *what, bool ground_ok,
+			      size_t *out)
+{
+	struct vr_case *c = x->c;
+	if (n->type != YAML_SCALAR_NODE || !*scalar(n))
+		return at(x, n, "%s is %s (expected a mass name)", what, kind_name(n));
+	if (ground_ok && !strcmp(scalar(n), "ground")) {
+		*out = VR_GROUND;
+		return VR_OK;
+	}
+	size_t i = vr_case_find_dof(c, scalar(n));
+	if (i != SIZE_MAX) {
+		*out = i;
+		return VR_OK;
+	}
+	const char *near = nearest(scalar(n), (const char *const *)c->names, c->n);
+	if (near)
+		return at(x, n, "%s '%.40s' is not a mass (did you mean '%s'?)", what, scalar(n),
+			  near);
+	return at(x, n, "%s '%.40s' is not a mass (expected one of the names under masses%s)",
+		  what, scalar(n), ground_ok ? " or ground" : "");
+}
+
+size_t vr_case_find_dof(const struct vr_case *c, const char *s)
+{
+	for (size_t i = 0; i < c->n; i++)
+		if (!strcmp(c->names[i], s))
+			return i;
+	for (size_t i = 0; i < c->n; i++)
+		if (c->labels[i] && !strcmp(c->labels[i], s))
+			return i;
+	return SIZE_MAX;
+}
+
+static enum vr_status check_unique_names(struct ctx *x, yaml_node_t *const *nodes)
+{
+	struct vr_case *c = x->c;
+	/* n <= VR_MAX_DOF, and the quadratic scan only runs on names, which is
+	 * cheap next to the O(n^3) solve that follows. */
+	for (size_t i = 1; i < c->n; i++)
+		for (size_t j = 0; j < i; j++)
+			if (!strcmp(c->names[i], c->names[j]))
+				return at(x, nodes[i],
+					  "duplicate mass name '%s' (first defined at line %zu; "
+					  "expected unique names)",
+					  c->names[i], c->dof_loc[j].line);
+	return VR_OK;
+}
+
+static enum vr_status parse_masses(struct ctx *x, yaml_node_t *seq)
+{
+	static const struct field tab[] = {{"name", true}, {"label", false}, {"mass", true}};
+	struct vr_case *c = x->c;
+	enum vr_status s;
+	if ((s = list(x, seq, "masses")))
+		return s;
+	c->n = seq_len(seq);
+	if (c->n == 0)
+		return at(x, seq, "masses is an empty list (expected at least one mass)");
+	if (c->n > VR_MAX_DOF)
+		return at(x, seq,
+			  "%zu masses exceed the limit of %d degrees of freedom (expected a smaller "
+			  "model: the dense solve is O(n^3))",
+			  c->n, VR_MAX_DOF);
+	yaml_node_t **nodes;
+	if (!ALLOC(x, c->names, c->n) || !ALLOC(x, c->labels, c->n) ||
+	    !ALLOC(x, c->dof_loc, c->n) || !ALLOC(x, c->mass, c->n) || !ALLOC(x, nodes, c->n))
+		return x->d->status;
+	for (size_t i = 0; i < c->n; i++) {
+		yaml_node_t *v[3], *m = seq_at(x, seq, i);
+		nodes[i] = m;
+		c->dof_loc[i] = loc_of(m);
+		if ((s = fields(x, m, "a mass", tab, 3, v)) || (s = name(x, v[0], "mass name", &c->names[i])) ||
+		    (s = v[1] ? text(x, v[1], "label", &c->labels[i]) : VR_OK) ||
+		    (s = number_range(x, v[2], "mass", &c->mass[i], true)))
+			break;
+		nodes[i] = v[0];
+		if (!c->labels[i] && !(c->labels[i] = dup(x, c->names[i]))) {
+			s = x->d->status;
+			break;
+		}
+	}
+	if (!s)
+		s = check_unique_names(x, nodes);
+	free(nodes);
+	return s;
+}
+
+static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
+{
+	static const struct field tab[] = {
+		{"name", false}, {"between", true}, {"stiffness", true}, {"damping", false}};
+	struct vr_case *c = x->c;
+	enum vr_status s;
+	if ((s = list(x, seq, "springs")))
+		return s;
+	c->nsprings = seq_len(seq);
+	if (!ALLOC(x, c->springs, c->nsprings))
+		return x->d->status;
+	for (size_t i = 0; i < c->nsprings; i++) {
+		struct vr_spring *sp = &c->springs[i];
+		yaml_node_t *v[4], *m = seq_at(x, seq, i);
+		sp->loc = loc_of(m);
+		if ((s = fields(x, m, "a spring", tab, 4, v)))
+			return s;
+		if (v[0] && (s = name(x, v[0], "spring name", &sp->name)))
+			return s;
+		if ((s = list(x, v[1], "between")))
+			return s;
+		if (seq_len(v[1]) != 2)
+			return at(x, v[1],
+				  "between lists %zu ends (expected exactly two: two masses, or a "
+				  "mass and ground)",
+				  seq_len(v[1]));
+		if ((s = dof_ref(x, seq_at(x, v[1], 0), "spring end", true, &sp->a)) ||
+		    (s = dof_ref(x, seq_at(x, v[1], 1), "spring end", true, &sp->b)))
+			return s;
+		if (sp->a == sp->b)
+			return at(x, v[1],
+				  sp->a == VR_GROUND
+					  ? "spring connects ground to ground (expected at least one mass)"
+					  : "spring connects a mass to itself (expected two different "
+					    "masses)");
+		if ((s = number_range(x, v[2], "stiffness", &sp->stiffness, false)))
+			return s;
+		if (v[3] && (s = number_range(x, v[3], "damping", &sp->damping, false)))
+			return s;
+	}
+	return VR_OK;
+}
+
+/* n rows of n numbers (or, when diag_ok, one row of n = a diagonal) into a
+ * row-major n*n array.  n = 0 means "this matrix defines n". */
+static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bool diag_ok,
+			     double scale, double **out)
+{
+	struct vr_case *c = x->c;
+	enum vr_status s;
+	if ((s = list(x, m, what)))
+		return s;
+	size_t rows = seq_len(m);
+	if (rows == 0)
+		return at(x, m, "%s is an empty list (expected %s)", what,
+			  diag_ok ? "n numbers or n rows of n numbers" : "n rows of n numbers");
+	bool diagonal = diag_ok && seq_at(x, m, 0)->type == YAML_SCALAR_NODE;
+	if (c->n == 0) {
+		if (rows > VR_MAX_DOF)
+			return at(x, m,
+				  "%s has %zu rows, above the limit of %d degrees of freedom "
+				  "(expected a smaller model)",
+				  what, rows, VR_MAX_DOF);
+		c->n = rows;
+	}
+	size_t n = c->n;
+	if (rows != n)
+		return at(x, m, "%s has %zu %s (expected %zu, the size of stiffness)", what, rows,
+			  diagonal ? "entries" : "rows", n);
+	if (!ALLOC(x, *out, n * n))
+		return x->d->status;
+	for (size_t i = 0; i < n; i++) {
+		yaml_node_t *row = seq_at(x, m, i);
+		if (diagonal) {
+			char w[64];
+			snprintf(w, sizeof w, "%s entry %zu", what, i + 1);
+			if ((s = number(x, row, w, &(*out)[i * n + i])))
+				return s;
+			(*out)[i * n + i] *= scale;
+			continue;
+		}
+		if (row->type != YAML_SEQUENCE_NODE)
+			return at(x, row, "row %zu of %s is %s (expected a list of %zu numbers)", i + 1,
+				  what, kind_name(row), n);
+		if (seq_len(row) != n)
+			return at(x, row, "row %zu of %s has %zu entries (expected %zu)", i + 1, what,
+				  seq_len(row), n);
+		for (size_t j = 0; j < n; j++) {
+			char w[64];
+			snprintf(w, sizeof w, "%s[%zu][%zu]", what, i + 1, j + 1);
+			if ((s = number(x, seq_at(x, row, j), w, &(*out)[i * n + j])))
+				return s;
+			(*out)[i * n + j] *= scale;
+			if (!isfinite((*out)[i * n + j]))
+				return at(x, seq_at(x, row, j),
+					  "%s overflows after scaling (expected a finite product)", w);
+		}
+	}
+	return VR_OK;
+}
+
+static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
+{
+	static const struct field tab[] = {{"labels", false},   {"mass", true}, {"stiffness", true},
+					   {"damping", false}, {"scale", false}};
+	static const struct field stab[] = {{"mass", false}, {"stiffness", false}, {"damping", false}};
+	struct vr_case *c = x->c;
+	yaml_node_t *v[5], *sv[3];
+	double scale[3] = {1, 1, 1};
+	enum vr_status s;
+	if ((s = fields(x, map, "matrices", tab, 5, v)))
+		return s;
+	if (v[4]) {
+		if ((s = fields(x, v[4], "matrices.scale", stab, 3, sv)))
+			return s;
+		for (int i = 0; i < 3; i++)
+			if (sv[i] && (s = number_range(x, sv[i], "scale factor", &scale[i], true)))
+				return s;
+	}
+	c->loc_M = loc_of(v[1]);
+	c->loc_K = loc_of(v[2]);
+	if ((s = matrix(x, v[2], "stiffness", false, scale[1], &c->K)) ||
+	    (s = matrix(x, v[1], "mass", true, scale[0], &c->M)))
+		return s;
+	if (v[3]) {
+		c->loc_C = loc_of(v[3]);
+		if ((s = matrix(x, v[3], "damping", false, scale[2], &c->C)))
+			return s;
+	}
+	size_t n = c->n;
+	if (!ALLOC(x, c->names, n) || !ALLOC(x, c->labels, n) || !ALLOC(x, c->dof_loc, n))
+		return x->d->status;
+	yaml_node_t **nodes = NULL;
+	if (v[0]) {
+		if ((s = list(x, v[0], "labels")))
+			return s;
+		if (seq_len(v[0]) != n)
+			return at(x, v[0], "labels has %zu entries (expected %zu, the size of stiffness)",
+				  seq_len(v[0]), n);
+		if (!ALLOC(x, nodes, n))
+			return x->d->status;
+	}
+	for (size_t i = 0; i < n; i++) {
+		if (v[0]) {
+			nodes[i] = seq_at(x, v[0], i);
+			c->dof_loc[i] = loc_of(nodes[i]);
+			if ((s = name(x, nodes[i], "label", &c->names[i])))
+				break;
+		} else {
+			char buf[32];
+			snprintf(buf, sizeof buf, "x%zu", i + 1);
+			c->dof_loc[i] = c->loc_K;
+			if (!(c->names[i] = dup(x, buf))) {
+				s = x->d->status;
+				break;
+			}
+		}
+		if (!(c->labels[i] = dup(x, c->names[i]))) {
+			s = x->d->status;
+			break;
+		}
+	}
+	if (!s && nodes)
+		s = check_unique_names(x, nodes);
+	free(nodes);
+	return s;
+}
+
+static enum vr_status parse_damping(struct ctx *x, yaml_node_t *map)
+{
+	static const struct field tab[] = {{"ratio", false}};
+	struct vr_case *c = x->c;
+	yaml_node_t *v[1];
+	enum vr_status s;
+	if ((s = fields(x, map, "damping", tab, 1, v)) || !v[0])
+		return s;
+	c->loc_zeta = loc_of(v[0]);
+	if (v[0]->type == YAML_SEQUENCE_NODE) {
+		if (seq_len(v[0]) != c->n)
+			return at(x, v[0],
+				  "damping ratio lists %zu values (expected one number, or %zu: one "
+				  "per mode)",
+				  seq_len(v[0]), c->n);
+		for (size_t i = 0; i < c->n; i++)
+			if ((s = number_range(x, seq_at(x, v[0], i), "damping ratio", &c->zeta[i], false)))
+				return s;
+		return VR_OK;
+	}
+	double z;
+	if ((s = number_range(x, v[0], "damping ratio", &z, false)))
+		return s;
+	for (size_t i = 0; i < c->n; i++)
+		c->zeta[i] = z;
+	return VR_OK;
+}
+
+static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
+{
+	static const struct field tab[] = {
+		{"speed_rpm", false}, {"omega", false}, {"frequency_hz", false}, {"forces", true}};
+	static const struct field ftab[] = {{"at", true}, {"amplitude", true}, {"phase", false}};
+	struct vr_case *c = x->c;
+	yaml_node_t *v[4];
+	enum vr_status s;
+	if ((s = fields(x, map, "excitation", tab, 4, v)))
+		return s;
+	int given = -1;
+	for (int i = 0; i < 3; i++) {
+		if (!v[i])
+			continue;
+		if (given >= 0)
+			return at(x, v[i],
+				  "both %s and %s are given (expected exactly one of speed_rpm, omega, "
+				  "frequency_hz)",
+				  tab[given].key, tab[i].key);
+		given = i;
+	}
+	if (given < 0)
+		return at(x, map,
+			  "no forcing speed (expected exactly one of speed_rpm, omega, frequency_hz)");
+	c->speed_kind = (enum vr_speed_kind)given;
+	c->loc_speed = loc_of(v[given]);
+	if ((s = number_range(x, v[given], tab[given].key, &c->speed_value, true)))
+		return s;
+	static const double to_omega[] = {[VR_SPEED_RPM] = 2 * M_PI / 60, [VR_SPEED_OMEGA] = 1,
+					  [VR_SPEED_HZ] = 2 * M_PI};
+	c->omega = c->speed_value * to_omega[given];
+	if (!isfinite(c->omega))
+		return at(x, v[given], "%s overflows (expected a finite speed)", tab[given].key);
+	if ((s = list(x, v[3], "forces")))
+		return s;
+	if (seq_len(v[3]) == 0)
+		return at(x, v[3], "forces is an empty list (expected at least one force)");
+	for (size_t i = 0; i < seq_len(v[3]); i++) {
+		yaml_node_t *f[3], *m = seq_at(x, v[3], i);
+		size_t j;
+		double amp, ph = 0;
+		if ((s = fields(x, m, "a force", ftab, 3, f)) ||
+		    (s = dof_ref(x, f[0], "force location", false, &j)) ||
+		    (s = number_range(x, f[1], "force amplitude", &amp, false)) ||
+		    (s = f[2] ? number(x, f[2], "force phase", &ph) : VR_OK))
+			return s;
+		/* several forces on one mass add as phasors */
+		c->force_re[j] += amp * cos(ph);
+		c->force_im[j] += amp * sin(ph);
+	}
+	for (size_t j = 0; j < c->n; j++) {
+		c->force_amp[j] = hypot(c->force_re[j], c->force_im[j]);
+		c->force_phase[j] = c->force_amp[j] > 0 ? atan2(c->force_im[j], c->force_re[j]) : 0;
+	}
+	return VR_OK;
+}
+
+static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
+{
+	static const struct field tab[] = {{"time", false}, {"exploded", false}};
+	static const struct field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
+	struct vr_case *c = x->c;
+	yaml_node_t *v[2], *t[3];
+	enum vr_status s;
+	if ((s = fields(x, map, "analysis", tab, 2, v)))
+		return s;
+	if (v[0]) {
+		if ((s = fields(x, v[0], "analysis.time", ttab, 3, t)))
+			return s;
+		if (t[0] && (s = number_range(x, t[0], "time start", &c->t_start, false)))
+			return s;
+		if (t[1]) {
+			if ((s = number_range(x, t[1], "time end", &c->t_end, true)))
+				return s;
+			if (!(c->t_end > c->t_start))
+				return at(x, t[1], "time end %s is not after start %g (expected end > start)",
+					  scalar(t[1]), c->t_start);
+		} else {
+			c->t_end = c->t_start + 20 * M_PI / c->omega;
+		}
+		if (t[2] && (s = count(x, t[2], "samples", 2, VR_MAX_SAMPLES, &c->samples)))
+			return s;
+	}
+	if (v[1]) {
+		if ((s = list(x, v[1], "exploded")))
+			return s;
+		if (seq_len(v[1]) != 2)
+			return at(x, v[1], "exploded lists %zu mass%s (expected exactly two)",
+				  seq_len(v[1]), seq_len(v[1]) == 1 ? "" : "es");
+		for (size_t i = 0; i < 2; i++)
+			if ((s = dof_ref(x, seq_at(x, v[1], i), "exploded mass", false, &c->exploded[i])))
+				return s;
+		if (c->exploded[0] == c->exploded[1])
+			return at(x, seq_at(x, v[1], 1),
+				  "exploded lists the same mass twice (expected two different masses)");
+		c->exploded_given = true;
+	}
+	return VR_OK;
+}
+
+static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
+{
+	static const struct field tab[] = {
+		{"title", true},    {"description", false}, {"source", false},
+		{"masses", false},  {"springs", false},     {"matrices", false},
+		{"damping", false}, {"excitation", true},   {"analysis", false},
+	};
+	enum { TITLE, DESC, SOURCE, MASSES, SPRINGS, MATRICES, DAMPING, EXCITATION, ANALYSIS, NF };
+	struct vr_case *c = x->c;
+	yaml_node_t *v[NF];
+	enum vr_status s;
+	if (root->type != YAML_MAPPING_NODE)
+		return at(x, root, "the case file is %s (expected a mapping with title, masses, ...)",
+			  kind_name(root));
+	if ((s = fields(x, root, "the case", tab, NF, v)))
+		return s;
+	if ((s = text(x, v[TITLE], "title", &c->title)) ||
+	    (v[DESC] && (s = text(x, v[DESC], "description", &c->description))) ||
+	    (v[SOURCE] && (s = text(x, v[SOURCE], "source", &c->source))))
+		return s;
+	if (v[MATRICES] && (v[MASSES] || v[SPRINGS]))
+		return at(x, v[MATRICES],
+			  "matrices given together with %s (expected either masses/springs or "
+			  "matrices, not both)",
+			  v[MASSES] ? "masses" : "springs");
+	if (v[MATRICES]) {
+		c->form = VR_FORM_MATRICES;
+		s = parse_matrices(x, v[MATRICES]);
+	} else if (v[MASSES]) {
+		c->form = VR_FORM_TOPOLOGY;
+		s = parse_masses(x, v[MASSES]);
+		if (!s && v[SPRINGS])
+			s = parse_springs(x, v[SPRINGS]);
+		if (!s && !v[SPRINGS])
+			return at(x, root, "missing key 'springs' (masses need springs to the ground "
+					   "or each other)");
+	} else if (v[SPRINGS]) {
+		return at(x, v[SPRINGS], "springs given without masses (expected a masses list)");
+	} else {
+		return at(x, root, "no model (expected masses and springs, or matrices)");
+	}
+	if (s)
+		return s;
+	size_t n = c->n;
+	if (!ALLOC(x, c->zeta, n) || !ALLOC(x, c->force_re, n) || !ALLOC(x, c->force_im, n) ||
+	    !ALLOC(x, c->force_amp, n) || !ALLOC(x, c->force_phase, n))
+		return x->d->status;
+	if (v[DAMPING] && (s = parse_damping(x, v[DAMPING])))
+		return s;
+	if ((s = parse_excitation(x, v[EXCITATION])))
+		return s;
+	c->t_start = 0;
+	c->t_end = 20 * M_PI / c->omega; /* ten forcing periods */
+	c->samples = 2000;
+	if (v[ANALYSIS] && (s = parse_analysis(x, v[ANALYSIS])))
+		return s;
+	return VR_OK;
+}
+
+static const char *yaml_problem_hint(const yaml_parser_t *p)
+{
+	if (p->error == YAML_READER_ERROR)
+		return "expected UTF-8 text";
+	return "expected well-formed YAML";
+}
+
+static void offset_to_line_col(const unsigned char *b, size_t len, size_t off, size_t *line,
+			       size_t *col)
+{
+	*line = 1;
+	*col = 1;
+	for (size_t i = 0; i < off && i < len; i++) {
+		if (b[i] == '\n') {
+			++*line;
+			*col = 1;
+		} else if ((b[i] & 0xC0) != 0x80) {
+			++*col; /* count characters, not UTF-8 continuation bytes */
+		}
+	}
+}
+
+enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_t len,
+			     struct vr_case **out, struct vr_diag *d)
+{
+	yaml_parser_t parser;
+	yaml_document_t doc, extra;
+	bool have_doc = false, have_extra = false;
+	struct vr_case *c = NULL;
+	enum vr_status s = VR_OK;
+	*out = NULL;
+	if (!yaml_parser_initialize(&parser))
+		return vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
+	yaml_parser_set_input_string(&parser, bytes, len);
+	if (!(c = calloc(1, sizeof *c)) || !(c->path = strdup(path))) {
+		s = vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
+		goto fail;
+	}
+	if (!yaml_parser_load(&parser, &doc))
+		goto yaml_error;
+	have_doc = true;
+	yaml_node_t *root = yaml_document_get_root_node(&doc);
+	if (!root) {
+		s = vr_fail(d, VR_E_DATA, path, 1, 1,
+			    "the case file is empty (expected a mapping with title, masses, ...)");
+		goto fail;
+	}
+	if (!yaml_parser_load(&parser, &extra))
+		goto yaml_error;
+	have_extra = true;
+	if (yaml_document_get_root_node(&extra)) {
+		s = vr_fail(d, VR_E_DATA, path, extra.start_mark.line + 1, extra.start_mark.column + 1,
+			    "a second YAML document (expected exactly one document per case file)");
+		goto fail;
+	}
+	struct ctx x = {&doc, path, d, c};
+	if ((s = parse_root(&x, root)))
+		goto fail;
+	yaml_document_delete(&doc);
+	yaml_document_delete(&extra);
+	yaml_parser_delete(&parser);
+	*out = c;
+	return VR_OK;
+
+yaml_error:;
+	/* Reader errors (encoding, control characters) carry only a byte offset. */
+	size_t line = parser.problem_mark.line + 1, col = parser.problem_mark.column + 1;
+	if (parser.error == YAML_READER_ERROR)
+		offset_to_line_col(bytes, len, parser.problem_offset, &line, &col);
+	size_t off = parser.error == YAML_READER_ERROR ? parser.problem_offset : parser.problem_mark.index;
+	if (off < len && bytes[off] == '\t')
+		s = vr_fail(d, VR_E_DATA, path, line, col,
+			    "YAML: a tab character here (expected spaces: YAML forbids tabs for indentation)");
+	else if (off < len && bytes[off] == 0)
+		s = vr_fail(d, VR_E_DATA, path, line, col, "YAML: a NUL byte (expected UTF-8 text)");
+	else
+		s = vr_fail(d, VR_E_DATA, path, line, col, "YAML: %s%s%s (%s)",
+			    parser.problem ? parser.problem : "unreadable input",
+			    parser.context ? " " : "", parser.context ? parser.context : "",
+			    yaml_problem_hint(&parser));
+fail:
+	if (have_doc)
+		yaml_document_delete(&doc);
+	if (have_extra)
+		yaml_document_delete(&extra);
+	yaml_parser_delete(&parser);
+	vr_case_free(c);
+	return s;
+}
+
+enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_diag *d)
+{
+	*out = NULL;
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return vr_fail(d, VR_E_NOINPUT, path, 0, 0, "cannot open: %s (expected a readable case file)",
+			       strerror(errno));
+	unsigned char *buf = malloc(VR_CASE_MAX_BYTES + 1);
+	if (!buf) {
+		fclose(f);
+		return vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
+	}
+	/* read one byte past the limit to tell "exactly at" from "above" */
+	size_t len = fread(buf, 1, VR_CASE_MAX_BYTES + 1, f);
+	enum vr_status s = VR_OK;
+	if (ferror(f))
+		s = vr_fail(d, VR_E_IO, path, 0, 0, "read failed: %s (expected a readable file)",
+			    strerror(errno));
+	else if (len > VR_CASE_MAX_BYTES)
+		s = vr_fail(d, VR_E_DATA, path, 0, 0,
+			    "file is larger than %zu MiB (expected a case file within the limit)",
+			    VR_CASE_MAX_BYTES >> 20);
+	fclose(f);
+	if (!s)
+		s = vr_case_parse(path, buf, len, out, d);
+	free(buf);
+	return s;
+}
+
+static void free_strings(char **v, size_t n)
+{
+	if (!v)
+		return;
+	for (size_t i = 0; i < n; i++)
+		free(v[i]);
+	free(v);
+}
+
+void vr_case_free(struct vr_case *c)
+{
+	if (!c)
+		return;
+	free(c->path);
+	free(c->title);
+	free(c->description);
+	free(c->source);
+	free_strings(c->names, c->n);
+	free_strings(c->labels, c->n);
+	free(c->dof_loc);
+	free(c->mass);
+	for (size_t i = 0; i < c->nsprings && c->springs; i++)
+		free(c->springs[i].name);
+	free(c->springs);
+	free(c->M);
+	free(c->K);
+	free(c->C);
+	free(c->zeta);
+	free(c->force_re);
+	free(c->force_im);
+	free(c->force_amp);
+	free(c->force_phase);
+	free(c);
+}

@@ -1,0 +1,108 @@
+/* case — read a YAML case file into a validated, location-annotated description.
+ *
+ * Input: the bytes of one case file (read here, with a size limit) and its path
+ * as given, used only for diagnostics.  Output: a struct vr_case that names
+ * every degree of freedom, holds the raw masses/springs or matrices exactly as
+ * written (scaled), the damping ratios, the excitation as complex force phasors
+ * and the analysis settings; every value that a later stage may reject keeps
+ * its source location.  The case stage checks types, keys, names and ranges;
+ * it never assembles or solves (that is model's and modal's job), so it cannot
+ * know about, say, positive definiteness.  Errors are VR_E_DATA with
+ * FILE:LINE:COL pointing at the offending YAML node.
+ */
+#ifndef VR_CASE_H
+#define VR_CASE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "diag.h"
+
+#define VR_CASE_MAX_BYTES ((size_t)16 << 20) /* larger case files are refused */
+#define VR_MAX_DOF 5000                      /* dense O(n^3) solve: refused above */
+#define VR_MAX_SAMPLES 1000000               /* time-history samples */
+#define VR_GROUND ((size_t)-1)               /* spring end fixed to the floor */
+
+struct vr_loc {
+	size_t line; /* 1-based */
+	size_t col;  /* 1-based */
+};
+
+struct vr_spring {
+	char *name;          /* may be NULL (the key is optional) */
+	size_t a, b;         /* DOF indices, b (or a) may be VR_GROUND */
+	double stiffness;    /* N/m, >= 0 */
+	double damping;      /* N s/m, >= 0 */
+	struct vr_loc loc;   /* the spring's mapping */
+};
+
+enum vr_form {
+	VR_FORM_TOPOLOGY, /* masses: + springs: */
+	VR_FORM_MATRICES, /* matrices: */
+};
+
+enum vr_speed_kind {
+	VR_SPEED_RPM,   /* speed_rpm: omega = 2 pi N / 60 */
+	VR_SPEED_OMEGA, /* omega: rad/s */
+	VR_SPEED_HZ,    /* frequency_hz: omega = 2 pi f */
+};
+
+struct vr_case {
+	char *path;           /* as given on the command line */
+	char *title;          /* required, non-empty */
+	char *description;    /* optional, NULL when absent */
+	char *source;         /* optional citation, NULL when absent */
+	enum vr_form form;
+	size_t n;             /* degrees of freedom, 1..VR_MAX_DOF */
+	char **names;         /* n identifiers, DOF order */
+	char **labels;        /* n display texts (= names unless given) */
+	struct vr_loc *dof_loc; /* n locations of each mass (or label) */
+
+	/* topology form */
+	double *mass;              /* n masses, kg (topology form; NULL otherwise) */
+	struct vr_spring *springs; /* nsprings, in file order */
+	size_t nsprings;
+
+	/* matrix form: row-major n*n, already multiplied by the scale factors */
+	double *M, *K, *C;         /* C may be NULL */
+	struct vr_loc loc_M, loc_K, loc_C;
+
+	double *zeta;          /* n modal damping ratios in mode order, >= 0 */
+	struct vr_loc loc_zeta;
+
+	enum vr_speed_kind speed_kind;
+	double speed_value;    /* as written, in its own unit */
+	double omega;          /* forcing frequency, rad/s, > 0 */
+	struct vr_loc loc_speed;
+	double *force_re;      /* n: F_j(t) = Im((re + i im) e^{i w t}), N */
+	double *force_im;
+	double *force_amp;     /* n: the net amplitude at each DOF, N */
+	double *force_phase;   /* n: the net phase at each DOF, rad */
+
+	double t_start, t_end; /* time-history window, s */
+	size_t samples;        /* >= 2, both ends included */
+	bool exploded_given;   /* analysis.exploded was set */
+	size_t exploded[2];    /* DOF indices */
+};
+
+/* Read and validate the case file at path.  On success *out owns a new case
+ * (free with vr_case_free).  On failure *out is NULL and d holds the first
+ * error: VR_E_NOINPUT (cannot open), VR_E_IO, VR_E_DATA or VR_E_NOMEM. */
+enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_diag *d);
+
+/* The same from bytes already in memory (used by tests and the fuzzer);
+ * path is only used in diagnostics. */
+enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_t len,
+			     struct vr_case **out, struct vr_diag *d);
+
+void vr_case_free(struct vr_case *c);
+
+/* Index of the DOF whose name (or, failing that, label) is s; SIZE_MAX if none. */
+size_t vr_case_find_dof(const struct vr_case *c, const char *s);
+
+/* Parse a number the way case files must write it: C locale, decimal, finite,
+ * nothing after it.  Returns false (and leaves *out alone) otherwise; *why
+ * then says what was wrong. */
+bool vr_parse_number(const char *s, double *out, const char **why);
+
+#endif

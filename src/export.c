@@ -1,0 +1,258 @@
+/* export — a tiny JSON writer that refuses non-finite numbers, and the CSV. */
+#include "export.h"
+
+#include <math.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "case.h"
+#include "modal.h"
+#include "model.h"
+
+#define VR_VERSION_JSON 1
+
+struct jw {
+	FILE *f;
+	int depth;
+	bool first[16];      /* no comma needed before the next member at depth */
+	const char *bad;     /* key of the first non-finite number */
+};
+
+static void indent(struct jw *w)
+{
+	fputc('\n', w->f);
+	for (int i = 0; i < w->depth; i++)
+		fputs("  ", w->f);
+}
+
+static void str(FILE *f, const char *s)
+{
+	fputc('"', f);
+	for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+		if (*p == '"' || *p == '\\')
+			fprintf(f, "\\%c", *p);
+		else if (*p < 0x20)
+			fprintf(f, "\\u%04x", *p);
+		else
+			fputc(*p, f);
+	}
+	fputc('"', f);
+}
+
+/* Start a member (key may be NULL inside arrays). */
+static void member(struct jw *w, const char *key, bool newline)
+{
+	if (!w->first[w->depth])
+		fputc(',', w->f);
+	w->first[w->depth] = false;
+	if (newline)
+		indent(w);
+	else if (!w->first[w->depth])
+		fputc(' ', w->f);
+	if (key) {
+		str(w->f, key);
+		fputs(": ", w->f);
+	}
+}
+
+static void open_(struct jw *w, const char *key, char c)
+{
+	if (w->depth > 0)
+		member(w, key, true);
+	fputc(c, w->f);
+	w->depth++;
+	w->first[w->depth] = true;
+}
+
+static void close_(struct jw *w, char c, bool newline)
+{
+	w->depth--;
+	if (newline)
+		indent(w);
+	fputc(c, w->f);
+}
+
+static void num_raw(struct jw *w, const char *key, double v)
+{
+	if (!isfinite(v)) {
+		if (!w->bad)
+			w->bad = key ? key : "(array entry)";
+		fputs("null", w->f);
+		return;
+	}
+	if (v == 0)
+		v = 0; /* no "-0" */
+	fprintf(w->f, "%.17g", v);
+}
+
+static void num(struct jw *w, const char *key, double v)
+{
+	member(w, key, true);
+	num_raw(w, key, v);
+}
+
+static void integer(struct jw *w, const char *key, size_t v)
+{
+	member(w, key, true);
+	fprintf(w->f, "%zu", v);
+}
+
+static void text(struct jw *w, const char *key, const char *s)
+{
+	member(w, key, true);
+	if (s)
+		str(w->f, s);
+	else
+		fputs("null", w->f);
+}
+
+/* A flat array on one line (x[i*stride]). */
+static void nums(struct jw *w, const char *key, const double *x, size_t n, size_t stride)
+{
+	member(w, key, true);
+	fputc('[', w->f);
+	for (size_t i = 0; i < n; i++) {
+		if (i)
+			fputs(", ", w->f);
+		num_raw(w, key, x[i * stride]);
+	}
+	fputc(']', w->f);
+}
+
+static void strs(struct jw *w, const char *key, char *const *s, size_t n)
+{
+	member(w, key, true);
+	fputc('[', w->f);
+	for (size_t i = 0; i < n; i++) {
+		if (i)
+			fputs(", ", w->f);
+		str(w->f, s[i]);
+	}
+	fputc(']', w->f);
+}
+
+enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_modal *m = r->modes;
+	const struct vr_harmonic *h = r->h;
+	size_t n = c->n;
+	FILE *f;
+	enum vr_status s = vr_out_open(o, "results.json", &f, d);
+	if (s)
+		return s;
+	struct jw w = {.f = f};
+	open_(&w, NULL, '{');
+	text(&w, "format", "vibreport-results");
+	integer(&w, "version", VR_VERSION_JSON);
+	text(&w, "title", c->title);
+	text(&w, "case", c->path);
+	integer(&w, "dof", n);
+	strs(&w, "names", c->names, n);
+	strs(&w, "labels", c->labels, n);
+
+	open_(&w, "natural_frequencies", '{');
+	nums(&w, "rad_s", m->omega, n, 1);
+	member(&w, "hz", true);
+	fputc('[', f);
+	for (size_t k = 0; k < n; k++) {
+		if (k)
+			fputs(", ", f);
+		num_raw(&w, "hz", m->omega[k] / (2 * M_PI));
+	}
+	fputc(']', f);
+	close_(&w, '}', true);
+	integer(&w, "rigid_body_modes", m->rigid);
+	member(&w, "degenerate_groups", true);
+	fputc('[', f);
+	bool firstg = true;
+	for (size_t k = 0; k < n; k++) {
+		size_t g = vr_modal_group_size(m, k);
+		if (g < 2)
+			continue;
+		fputs(firstg ? "[" : ", [", f);
+		firstg = false;
+		for (size_t j = 0; j < g; j++)
+			fprintf(f, "%s%zu", j ? ", " : "", k + j + 1);
+		fputc(']', f);
+	}
+	fputc(']', f);
+	open_(&w, "mode_shapes", '[');
+	for (size_t k = 0; k < n; k++)
+		nums(&w, NULL, m->phi + k * n, n, 1);
+	close_(&w, ']', true);
+
+	open_(&w, "excitation", '{');
+	num(&w, "omega_rad_s", h->omega);
+	num(&w, "frequency_hz", h->omega / (2 * M_PI));
+	num(&w, "speed_rpm", h->omega * 60 / (2 * M_PI));
+	nums(&w, "force_amplitude", c->force_amp, n, 1);
+	nums(&w, "force_phase_rad", c->force_phase, n, 1);
+	close_(&w, '}', true);
+
+	open_(&w, "modal", '{');
+	nums(&w, "damping_ratio", c->zeta, n, 1);
+	nums(&w, "force", h->modal_force, n, 1);
+	nums(&w, "force_phase_rad", h->modal_force_phase, n, 1);
+	nums(&w, "amplitude", h->modal_amp, n, 1);
+	nums(&w, "phase_rad", h->modal_phase, n, 1);
+	close_(&w, '}', true);
+
+	open_(&w, "response", '{');
+	text(&w, "method", "direct");
+	nums(&w, "amplitude", h->amp, n, 1);
+	nums(&w, "phase_rad", h->phase, n, 1);
+	text(&w, "largest", c->names[h->largest]);
+	num(&w, "modal_superposition_difference", h->modal_difference);
+	member(&w, "physical_damping", true);
+	fputs(r->model->physical_damping ? "true" : "false", f);
+	close_(&w, '}', true);
+
+	open_(&w, "checks", '{');
+	num(&w, "orthonormality", m->orthonormality);
+	num(&w, "eigen_residual", m->residual);
+	num(&w, "symmetry", r->model->symmetry);
+	close_(&w, '}', true);
+	close_(&w, '}', true);
+	fputc('\n', f);
+	s = vr_out_close(o, f, d);
+	if (!s && w.bad)
+		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
+			    "results.json: non-finite value in '%s' (expected finite results; "
+			    "this is a bug)",
+			    w.bad);
+	return s;
+}
+
+enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
+{
+	const struct vr_case *c = r->c;
+	size_t n = c->n;
+	double x[VR_MAX_DOF];
+	FILE *f;
+	enum vr_status s = vr_out_open(o, "time-response.csv", &f, d);
+	if (s)
+		return s;
+	fputs("t", f);
+	for (size_t j = 0; j < n; j++)
+		fprintf(f, ",%s", c->names[j]);
+	fputc('\n', f);
+	bool bad = false;
+	for (size_t k = 0; k < c->samples; k++) {
+		double t = c->t_start + (c->t_end - c->t_start) * (double)k / (double)(c->samples - 1);
+		vr_harmonic_at(r->h, t, x);
+		fprintf(f, "%.15g", t);
+		for (size_t j = 0; j < n; j++) {
+			bad |= !isfinite(x[j]);
+			fprintf(f, ",%.15g", x[j]);
+		}
+		fputc('\n', f);
+	}
+	s = vr_out_close(o, f, d);
+	if (!s && bad)
+		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
+			    "time-response.csv: non-finite sample (expected finite results; this is "
+			    "a bug)");
+	return s;
+}

@@ -1,0 +1,258 @@
+/* main — the command line: wires the stages, prints diagnostics, picks the exit code.
+ *
+ * For each case file: case -> model -> modal -> response -> (figures, report)
+ * -> export, all output into one struct vr_out committed only when every
+ * file succeeded.  This is the only file that prints or exits.
+ */
+#include <getopt.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <yaml.h>
+
+#include "case.h"
+#include "config.h"
+#include "diag.h"
+#include "export.h"
+#include "modal.h"
+#include "model.h"
+#include "output.h"
+#include "response.h"
+
+/* Output formats, in the order --help lists them. */
+enum { F_PDF = 1, F_SVG = 2, F_PNG = 4, F_JSON = 8, F_CSV = 16 };
+static const struct {
+	const char *name; /* as given to --format */
+	unsigned bit;     /* F_* */
+	bool available;   /* this build can make it */
+} formats[] = {
+	{"pdf", F_PDF, false}, {"svg", F_SVG, false}, {"png", F_PNG, false},
+	{"json", F_JSON, true}, {"csv", F_CSV, true},
+};
+#define NFORMATS (sizeof formats / sizeof formats[0])
+
+struct options {
+	const char *output; /* -o, NULL = out/<stem> */
+	unsigned formats;   /* F_* bits */
+	bool check;         /* --check: solve, write nothing */
+	bool quiet;         /* -q */
+};
+
+static void usage(FILE *f)
+{
+	fputs("usage: vibreport [OPTIONS] CASE.yaml...\n"
+	      "Vibration analysis of a lumped-mass model: modes, steady-state response, report.\n"
+	      "\n"
+	      "  -o, --output DIR    output folder (default out/<case file stem>/; with several\n"
+	      "                      cases, DIR/<case file stem>/ for each)\n"
+	      "  -f, --format LIST   comma list of: ",
+	      f);
+	bool first = true;
+	for (size_t i = 0; i < NFORMATS; i++)
+		if (formats[i].available) {
+			fprintf(f, "%s%s", first ? "" : ",", formats[i].name);
+			first = false;
+		}
+	fputs(" (default: all of them)\n"
+	      "      --check         validate and solve, write nothing\n"
+	      "  -q, --quiet         print only errors and warnings\n"
+	      "  -h, --help          show this help and exit\n"
+	      "  -V, --version       show the version and library versions and exit\n"
+	      "\n"
+	      "Exit status: 0 ok, 64 usage, 65 invalid case data, 66 cannot open input,\n"
+	      "70 internal error, 73 cannot create output, 74 I/O error (the worst case wins).\n",
+	      f);
+}
+
+static void print_diag(const struct vr_diag *d)
+{
+	if (d->file[0] && d->line)
+		fprintf(stderr, "%s:%zu:%zu: error: %s\n", d->file, d->line, d->col, d->msg);
+	else if (d->file[0])
+		fprintf(stderr, "%s: error: %s\n", d->file, d->msg);
+	else
+		fprintf(stderr, "vibreport: error: %s\n", d->msg);
+}
+
+static void print_warning(const char *file, size_t line, size_t col, const char *msg)
+{
+	if (file && line)
+		fprintf(stderr, "%s:%zu:%zu: warning: %s\n", file, line, col, msg);
+	else if (file)
+		fprintf(stderr, "%s: warning: %s\n", file, msg);
+	else
+		fprintf(stderr, "vibreport: warning: %s\n", msg);
+}
+
+static bool parse_formats(const char *list, unsigned *out)
+{
+	*out = 0;
+	const char *p = list;
+	while (*p) {
+		size_t len = strcspn(p, ",");
+		size_t i = 0;
+		while (i < NFORMATS && !(strlen(formats[i].name) == len && !strncmp(formats[i].name, p, len)))
+			i++;
+		if (i == NFORMATS || !formats[i].available) {
+			fprintf(stderr, "vibreport: error: unknown or unavailable format '%.*s' (expected a comma list of",
+				(int)len, p);
+			for (size_t j = 0; j < NFORMATS; j++)
+				if (formats[j].available)
+					fprintf(stderr, " %s", formats[j].name);
+			fputs(")\n", stderr);
+			return false;
+		}
+		*out |= formats[i].bit;
+		p += len;
+		if (*p == ',')
+			p++;
+	}
+	if (!*out) {
+		fputs("vibreport: error: empty format list (expected e.g. json,csv)\n", stderr);
+		return false;
+	}
+	return true;
+}
+
+/* out/<stem> or DIR or DIR/<stem>: the stem is the file name without .yaml/.yml. */
+static void output_dir(const struct options *opt, const char *path, bool several, char *buf,
+		       size_t size)
+{
+	const char *base = strrchr(path, '/');
+	base = base ? base + 1 : path;
+	size_t len = strlen(base);
+	if (len > 5 && !strcmp(base + len - 5, ".yaml"))
+		len -= 5;
+	else if (len > 4 && !strcmp(base + len - 4, ".yml"))
+		len -= 4;
+	if (opt->output && !several)
+		snprintf(buf, size, "%s", opt->output);
+	else
+		snprintf(buf, size, "%s/%.*s", opt->output ? opt->output : "out", (int)len, base);
+}
+
+/* Locate a numerical error the solver could not: it only saw matrices. */
+static void locate(struct vr_diag *d, const char *file, struct vr_loc loc)
+{
+	if (d->status == VR_E_DATA && !d->line) {
+		snprintf(d->file, sizeof d->file, "%s", file);
+		d->line = loc.line;
+		d->col = loc.col;
+	}
+}
+
+static enum vr_status run_case(const struct options *opt, const char *path, bool several)
+{
+	struct vr_diag d = {0};
+	struct vr_case *c = NULL;
+	struct vr_model *model = NULL;
+	struct vr_modal *modes = NULL;
+	struct vr_harmonic *h = NULL;
+	struct vr_out *out = NULL;
+	char dir[4096];
+	enum vr_status s;
+
+	if ((s = vr_case_load(path, &c, &d)) || (s = vr_model_assemble(c, &model, &d)))
+		goto fail;
+	if ((s = vr_modal_solve(c->n, model->M, model->K, &modes, &d))) {
+		locate(&d, path, c->form == VR_FORM_MATRICES ? c->loc_K : c->dof_loc[0]);
+		goto fail;
+	}
+	if ((s = vr_response_harmonic(c->n, model->M, model->K,
+				      model->physical_damping ? model->C : NULL, modes, c->zeta,
+				      c->force_re, c->force_im, c->omega, &h, &d))) {
+		locate(&d, path, c->loc_speed);
+		goto fail;
+	}
+	struct vr_results r = {c, model, modes, h};
+	if (opt->check) {
+		if (!opt->quiet)
+			printf("%s: ok (%zu DOF, lowest natural frequency %.6g rad/s)\n", path, c->n,
+			       modes->omega[modes->rigid < c->n ? modes->rigid : 0]);
+		goto done;
+	}
+	output_dir(opt, path, several, dir, sizeof dir);
+	if ((s = vr_out_new(dir, &out, &d)))
+		goto fail;
+	if ((opt->formats & F_JSON) && (s = vr_export_json(out, &r, &d)))
+		goto fail;
+	if ((opt->formats & F_CSV) && (s = vr_export_csv(out, &r, &d)))
+		goto fail;
+	if ((s = vr_out_commit(out, &d)))
+		goto fail;
+	if (!opt->quiet)
+		printf("%s: wrote %s/\n", path, dir);
+	goto done;
+fail:
+	print_diag(&d);
+done:
+	vr_out_free(out);
+	vr_harmonic_free(h);
+	vr_modal_free(modes);
+	vr_model_free(model);
+	vr_case_free(c);
+	return s;
+}
+
+int main(int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{"output", required_argument, NULL, 'o'}, {"format", required_argument, NULL, 'f'},
+		{"check", no_argument, NULL, 'c'},        {"quiet", no_argument, NULL, 'q'},
+		{"help", no_argument, NULL, 'h'},         {"version", no_argument, NULL, 'V'},
+		{NULL, 0, NULL, 0},
+	};
+	struct options opt = {0};
+	for (size_t i = 0; i < NFORMATS; i++)
+		if (formats[i].available)
+			opt.formats |= formats[i].bit;
+	int ch;
+	opterr = 0;
+	while ((ch = getopt_long(argc, argv, ":o:f:qhV", longopts, NULL)) != -1) {
+		switch (ch) {
+		case 'o':
+			opt.output = optarg;
+			break;
+		case 'f':
+			if (!parse_formats(optarg, &opt.formats))
+				return vr_exit_code(VR_E_USAGE);
+			break;
+		case 'c':
+			opt.check = true;
+			break;
+		case 'q':
+			opt.quiet = true;
+			break;
+		case 'h':
+			usage(stdout);
+			return 0;
+		case 'V':
+			printf("vibreport %s\nlibyaml %s\n", VR_VERSION, yaml_get_version_string());
+			return 0;
+		case ':':
+			fprintf(stderr, "vibreport: error: option '%s' needs a value (see vibreport --help)\n",
+				argv[optind - 1]);
+			return vr_exit_code(VR_E_USAGE);
+		default:
+			fprintf(stderr, "vibreport: error: unknown option '%s' (see vibreport --help)\n",
+				argv[optind - 1]);
+			return vr_exit_code(VR_E_USAGE);
+		}
+	}
+	if (optind == argc) {
+		fputs("vibreport: error: no case file given (expected vibreport [OPTIONS] CASE.yaml...)\n",
+		      stderr);
+		usage(stderr);
+		return vr_exit_code(VR_E_USAGE);
+	}
+	vr_warn_set_handler(print_warning);
+	int worst = 0;
+	bool several = argc - optind > 1;
+	for (int i = optind; i < argc; i++) {
+		int code = vr_exit_code(run_case(&opt, argv[i], several));
+		if (code > worst)
+			worst = code;
+	}
+	return worst;
+}

@@ -1,0 +1,176 @@
+/* modal — dsygvd, then sign, rigid-body and degeneracy bookkeeping, then checks. */
+#include "modal.h"
+
+#include <cblas.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+
+void vr_modal_free(struct vr_modal *m)
+{
+	if (!m)
+		return;
+	free(m->lambda);
+	free(m->omega);
+	free(m->phi);
+	free(m->group);
+	free(m);
+}
+
+size_t vr_modal_group_size(const struct vr_modal *m, size_t k)
+{
+	if (m->group[k] != k)
+		return 1;
+	size_t e = k + 1;
+	while (e < m->n && m->group[e] == k)
+		e++;
+	return e - k;
+}
+
+/* The largest-magnitude component positive; the first wins near-ties so the
+ * choice does not flip with the last bit of round-off. */
+static void fix_sign(double *v, size_t n)
+{
+	size_t best = 0;
+	for (size_t i = 1; i < n; i++)
+		if (fabs(v[i]) > fabs(v[best]) * (1 + 1e-9))
+			best = i;
+	if (v[best] < 0)
+		for (size_t i = 0; i < n; i++)
+			v[i] = -v[i];
+}
+
+static double frob(size_t n, const double *A)
+{
+	double s = 0;
+	for (size_t i = 0; i < n * n; i++)
+		s += A[i] * A[i];
+	return sqrt(s);
+}
+
+/* Orthonormality and residual: three matrix products, done once. */
+static enum vr_status checks(struct vr_modal *m, const double *M, const double *K,
+			     struct vr_diag *d)
+{
+	size_t n = m->n;
+	int ni = (int)n;
+	double *KP = malloc(n * n * sizeof *KP), *MP = malloc(n * n * sizeof *MP),
+	       *G = malloc(n * n * sizeof *G);
+	if (!KP || !MP || !G) {
+		free(KP);
+		free(MP);
+		free(G);
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	}
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, ni, ni, 1, K, ni, m->phi, ni, 0,
+		    KP, ni);
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, ni, ni, 1, M, ni, m->phi, ni, 0,
+		    MP, ni);
+	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, ni, ni, ni, 1, m->phi, ni, MP, ni, 0, G,
+		    ni);
+	double orth = 0, res = 0, nk = frob(n, K), nm = frob(n, M);
+	for (size_t k = 0; k < n; k++)
+		for (size_t i = 0; i < n; i++)
+			orth = fmax(orth, fabs(G[k * n + i] - (i == k)));
+	for (size_t k = 0; k < n; k++) {
+		double r = 0, p = 0;
+		for (size_t i = 0; i < n; i++) {
+			double e = KP[k * n + i] - m->lambda[k] * MP[k * n + i];
+			r += e * e;
+			p += m->phi[k * n + i] * m->phi[k * n + i];
+		}
+		double scale = (nk + fabs(m->lambda[k]) * nm) * sqrt(p);
+		res = fmax(res, scale > 0 ? sqrt(r) / scale : 0);
+	}
+	m->orthonormality = orth;
+	m->residual = res;
+	free(KP);
+	free(MP);
+	free(G);
+	return VR_OK;
+}
+
+enum vr_status vr_modal_solve(size_t n, const double *M, const double *K, struct vr_modal **out,
+			      struct vr_diag *d)
+{
+	enum vr_status s = VR_OK;
+	double *B = NULL;
+	struct vr_modal *m = calloc(1, sizeof *m);
+	*out = NULL;
+	if (!m || !(m->lambda = calloc(n, sizeof *m->lambda)) ||
+	    !(m->omega = calloc(n, sizeof *m->omega)) || !(m->phi = calloc(n * n, sizeof *m->phi)) ||
+	    !(m->group = calloc(n, sizeof *m->group)) || !(B = malloc(n * n * sizeof *B))) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto fail;
+	}
+	m->n = n;
+	memcpy(m->phi, K, n * n * sizeof *K);
+	memcpy(B, M, n * n * sizeof *M);
+	lapack_int info = LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'L', (lapack_int)n, m->phi,
+					 (lapack_int)n, B, (lapack_int)n, m->lambda);
+	if (info > (lapack_int)n) {
+		s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
+			    "mass matrix is not positive definite: leading minor of order %d "
+			    "(expected a positive-definite M)",
+			    (int)(info - (lapack_int)n));
+		goto fail;
+	}
+	if (info != 0) {
+		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
+			    "the eigensolver did not converge (dsygvd info %d)", (int)info);
+		goto fail;
+	}
+	double top = fmax(fabs(m->lambda[0]), fabs(m->lambda[n - 1]));
+	for (size_t k = 0; k < n; k++) {
+		if (fabs(m->lambda[k]) <= VR_RIGID_TOL * top || top == 0) {
+			m->lambda[k] = 0;
+			m->rigid++;
+		} else if (m->lambda[k] < 0) {
+			s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
+				    "stiffness matrix is not positive semidefinite: eigenvalue "
+				    "omega^2 = %g (expected K >= 0)",
+				    m->lambda[k]);
+			goto fail;
+		}
+		m->omega[k] = sqrt(m->lambda[k]);
+		fix_sign(m->phi + k * n, n);
+	}
+	for (size_t k = 0; k < n; k++) {
+		bool same = k > 0 && fabs(m->omega[k] - m->omega[k - 1]) <=
+					     VR_DEGENERATE_TOL * m->omega[k];
+		m->group[k] = same ? m->group[k - 1] : k;
+	}
+	if ((s = checks(m, M, K, d)))
+		goto fail;
+	free(B);
+	*out = m;
+	return VR_OK;
+fail:
+	free(B);
+	vr_modal_free(m);
+	return s;
+}
+
+enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const double *zeta,
+				double *C, struct vr_diag *d)
+{
+	size_t n = m->n;
+	int ni = (int)n;
+	double *MP = malloc(n * n * sizeof *MP), *W = malloc(n * n * sizeof *W);
+	if (!MP || !W) {
+		free(MP);
+		free(W);
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	}
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, ni, ni, 1, M, ni, m->phi, ni, 0,
+		    MP, ni);
+	for (size_t k = 0; k < n; k++)
+		for (size_t i = 0; i < n; i++)
+			W[k * n + i] = MP[k * n + i] * 2 * zeta[k] * m->omega[k];
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, ni, ni, ni, 1, W, ni, MP, ni, 0, C, ni);
+	free(MP);
+	free(W);
+	return VR_OK;
+}

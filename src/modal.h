@@ -1,0 +1,48 @@
+/* modal — natural frequencies and mass-normalised mode shapes.
+ *
+ * Solves K phi = lambda M phi (LAPACKE dsygvd) for dense symmetric K >= 0 and
+ * M > 0 given as plain n*n arrays, and returns the modes in ascending order
+ * with a deterministic sign, the rigid-body count, the degenerate groups and
+ * the residual checks.  The solver reports its residuals; it does not judge
+ * them.  It never reads files and owns nothing but its result.
+ */
+#ifndef VR_MODAL_H
+#define VR_MODAL_H
+
+#include <stddef.h>
+
+#include "diag.h"
+
+#define VR_RIGID_TOL 1e-10     /* |lambda| <= tol * max lambda is a rigid-body mode */
+#define VR_DEGENERATE_TOL 1e-8 /* relative gap in omega below which modes group */
+
+struct vr_modal {
+	size_t n;              /* degrees of freedom = number of modes */
+	double *lambda;        /* n eigenvalues omega^2, ascending, rad^2/s^2; rigid = 0 */
+	double *omega;         /* n natural frequencies, rad/s */
+	double *phi;           /* n*n, phi[k*n + i] = DOF i of mode k, 1/sqrt(kg) */
+	size_t rigid;          /* number of rigid-body modes (they come first) */
+	size_t *group;         /* n: first mode of the degenerate group mode k belongs to */
+	double orthonormality; /* max |Phi^T M Phi - I|, dimensionless */
+	double residual;       /* max_k |K phi - lambda M phi| / ((|K| + |lambda| |M|) |phi|) */
+};
+
+/* Solve for all modes.  M and K are read only.  Errors: VR_E_DATA when M is
+ * not positive definite or K is not positive semidefinite (message without a
+ * location: the caller knows where the matrices came from), VR_E_INTERNAL when
+ * LAPACK fails, VR_E_NOMEM.  *out owns a new result (vr_modal_free). */
+enum vr_status vr_modal_solve(size_t n, const double *M, const double *K, struct vr_modal **out,
+			      struct vr_diag *d);
+
+void vr_modal_free(struct vr_modal *m);
+
+/* Number of modes in the degenerate group that starts at mode k (1 when k is
+ * alone or not the first of its group). */
+size_t vr_modal_group_size(const struct vr_modal *m, size_t k);
+
+/* Modal damping matrix C_m = M Phi diag(2 zeta_k omega_k) Phi^T M (n*n, into C,
+ * which is overwritten).  Returns VR_E_NOMEM only. */
+enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const double *zeta,
+				double *C, struct vr_diag *d);
+
+#endif

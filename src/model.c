@@ -1,0 +1,155 @@
+/* model — matrices from springs or from the case's own matrices. */
+#include "model.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+double vr_model_asymmetry(size_t n, const double *A)
+{
+	double big = 0, defect = 0;
+	for (size_t i = 0; i < n; i++)
+		for (size_t j = 0; j < n; j++) {
+			big = fmax(big, fabs(A[i * n + j]));
+			defect = fmax(defect, fabs(A[i * n + j] - A[j * n + i]));
+		}
+	return big > 0 ? defect / big : 0;
+}
+
+/* Adds a two-node element of value v between a and b (either may be ground). */
+static void stamp(double *A, size_t n, size_t a, size_t b, double v)
+{
+	if (a != VR_GROUND)
+		A[a * n + a] += v;
+	if (b != VR_GROUND)
+		A[b * n + b] += v;
+	if (a != VR_GROUND && b != VR_GROUND) {
+		A[a * n + b] -= v;
+		A[b * n + a] -= v;
+	}
+}
+
+/* Symmetric matrix from the case: reject visible asymmetry, remove round-off. */
+static enum vr_status symmetric(const struct vr_case *c, double *A, const char *what,
+				struct vr_loc loc, double *defect, struct vr_diag *d)
+{
+	size_t n = c->n;
+	double s = vr_model_asymmetry(n, A);
+	*defect = fmax(*defect, s);
+	if (s > VR_SYMMETRY_TOL) {
+		for (size_t i = 0; i < n; i++)
+			for (size_t j = i + 1; j < n; j++)
+				if (fabs(A[i * n + j] - A[j * n + i]) >
+				    VR_SYMMETRY_TOL * fmax(fabs(A[i * n + j]), fabs(A[j * n + i])))
+					return vr_fail(d, VR_E_DATA, c->path, loc.line, loc.col,
+						       "%s matrix is not symmetric: entry (%zu,%zu) = %g "
+						       "but (%zu,%zu) = %g (expected a symmetric matrix)",
+						       what, i + 1, j + 1, A[i * n + j], j + 1, i + 1,
+						       A[j * n + i]);
+	}
+	for (size_t i = 0; i < n; i++)
+		for (size_t j = i + 1; j < n; j++)
+			A[i * n + j] = A[j * n + i] = 0.5 * (A[i * n + j] + A[j * n + i]);
+	return VR_OK;
+}
+
+static enum vr_status check_mass(const struct vr_case *c, const double *M, struct vr_diag *d)
+{
+	size_t n = c->n;
+	double *L = malloc(n * n * sizeof *L);
+	if (!L)
+		return vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
+	memcpy(L, M, n * n * sizeof *L);
+	lapack_int info = LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, L, (lapack_int)n);
+	free(L);
+	if (info > 0)
+		return vr_fail(d, VR_E_DATA, c->path, c->loc_M.line, c->loc_M.col,
+			       "mass matrix is not positive definite: the leading minor of order %d "
+			       "(up to DOF '%s') is not positive (expected a positive-definite M)",
+			       (int)info, c->names[info - 1]);
+	if (info < 0)
+		return vr_fail(d, VR_E_INTERNAL, c->path, 0, 0, "dpotrf argument %d invalid", (int)-info);
+	return VR_OK;
+}
+
+static enum vr_status check_damping(const struct vr_case *c, const double *C, struct vr_diag *d)
+{
+	size_t n = c->n;
+	double *A = malloc(n * n * sizeof *A), *w = malloc(n * sizeof *w);
+	enum vr_status s = VR_OK;
+	if (!A || !w) {
+		s = vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
+		goto done;
+	}
+	memcpy(A, C, n * n * sizeof *A);
+	lapack_int info = LAPACKE_dsyevd(LAPACK_ROW_MAJOR, 'N', 'L', (lapack_int)n, A, (lapack_int)n, w);
+	if (info) {
+		s = vr_fail(d, VR_E_INTERNAL, c->path, 0, 0,
+			    "eigenvalues of the damping matrix did not converge (dsyevd info %d)",
+			    (int)info);
+		goto done;
+	}
+	double big = fmax(fabs(w[0]), fabs(w[n - 1]));
+	if (w[0] < -1e-10 * big)
+		s = vr_fail(d, VR_E_DATA, c->path, c->loc_C.line, c->loc_C.col,
+			    "damping matrix is not positive semidefinite: eigenvalue %g (expected "
+			    "C >= 0: negative damping feeds energy in)",
+			    w[0]);
+done:
+	free(A);
+	free(w);
+	return s;
+}
+
+enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,
+				 struct vr_diag *d)
+{
+	size_t n = c->n;
+	enum vr_status s = VR_OK;
+	struct vr_model *m = calloc(1, sizeof *m);
+	*out = NULL;
+	if (!m || !(m->M = calloc(n * n, sizeof *m->M)) || !(m->K = calloc(n * n, sizeof *m->K)) ||
+	    !(m->C = calloc(n * n, sizeof *m->C))) {
+		s = vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
+		goto fail;
+	}
+	m->n = n;
+	if (c->form == VR_FORM_TOPOLOGY) {
+		for (size_t i = 0; i < n; i++)
+			m->M[i * n + i] = c->mass[i];
+		for (size_t k = 0; k < c->nsprings; k++) {
+			const struct vr_spring *sp = &c->springs[k];
+			stamp(m->K, n, sp->a, sp->b, sp->stiffness);
+			stamp(m->C, n, sp->a, sp->b, sp->damping);
+		}
+	} else {
+		memcpy(m->M, c->M, n * n * sizeof *m->M);
+		memcpy(m->K, c->K, n * n * sizeof *m->K);
+		if (c->C)
+			memcpy(m->C, c->C, n * n * sizeof *m->C);
+		if ((s = symmetric(c, m->M, "mass", c->loc_M, &m->symmetry, d)) ||
+		    (s = symmetric(c, m->K, "stiffness", c->loc_K, &m->symmetry, d)) ||
+		    (c->C && (s = symmetric(c, m->C, "damping", c->loc_C, &m->symmetry, d))) ||
+		    (s = check_mass(c, m->M, d)) || (c->C && (s = check_damping(c, m->C, d))))
+			goto fail;
+	}
+	for (size_t i = 0; i < n * n; i++)
+		if (m->C[i] != 0)
+			m->physical_damping = true;
+	*out = m;
+	return VR_OK;
+fail:
+	vr_model_free(m);
+	return s;
+}
+
+void vr_model_free(struct vr_model *m)
+{
+	if (!m)
+		return;
+	free(m->M);
+	free(m->K);
+	free(m->C);
+	free(m);
+}

@@ -1,0 +1,40 @@
+/* model — assemble the mass, stiffness and damping matrices of a case.
+ *
+ * Input: a validated struct vr_case.  Output: struct vr_model with dense,
+ * symmetric n*n matrices (row- and column-major coincide).  Topology cases are
+ * assembled spring by spring (parallel springs add); matrix cases are copied,
+ * checked for symmetry (then symmetrised exactly), and M is checked to be
+ * positive definite and C positive semidefinite.  Errors point at the case
+ * node that caused them.  The model holds only physical dampers: modal
+ * damping needs the modes and is added by the response stage.
+ */
+#ifndef VR_MODEL_H
+#define VR_MODEL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "case.h"
+#include "diag.h"
+
+#define VR_SYMMETRY_TOL 1e-9 /* relative asymmetry accepted (and removed) */
+
+struct vr_model {
+	size_t n;              /* degrees of freedom */
+	double *M;             /* n*n mass matrix, kg */
+	double *K;             /* n*n stiffness matrix, N/m */
+	double *C;             /* n*n physical damping matrix, N s/m (zeros when none) */
+	bool physical_damping; /* C has a non-zero entry */
+	double symmetry;       /* largest relative asymmetry of M, K, C as given */
+};
+
+/* Build the matrices of c.  *out owns a new model (vr_model_free). */
+enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,
+				 struct vr_diag *d);
+
+void vr_model_free(struct vr_model *m);
+
+/* Largest |A_ij - A_ji| relative to the largest |A_ij| (0 for a zero matrix). */
+double vr_model_asymmetry(size_t n, const double *A);
+
+#endif

@@ -1,0 +1,41 @@
+/* output — an output folder written all-or-nothing.
+ *
+ * Every file is first written under a temporary name in its final folder
+ * (".NAME.tmp-PID"), so a rename is atomic on the same file system.  Only
+ * vr_out_commit renames them, after everything succeeded; vr_out_abort (or
+ * vr_out_free without a commit) removes every temporary, leaving the
+ * previous report untouched.  Stages that write files (report, export) take
+ * a struct vr_out and never call fopen themselves.
+ */
+#ifndef VR_OUTPUT_H
+#define VR_OUTPUT_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include "diag.h"
+
+struct vr_out;
+
+/* Prepare dir (created with its parents if missing).  VR_E_CANTCREAT with
+ * the path when it cannot be created or is not a writable folder. */
+enum vr_status vr_out_new(const char *dir, struct vr_out **out, struct vr_diag *d);
+
+/* Open a temporary for relpath (e.g. "figures/modes.svg"; subfolders are
+ * created).  The FILE belongs to the vr_out: finish it with vr_out_close. */
+enum vr_status vr_out_open(struct vr_out *o, const char *relpath, FILE **f, struct vr_diag *d);
+
+/* Flush and close f; VR_E_IO (with the path) if any write failed, e.g. on a
+ * full disk. */
+enum vr_status vr_out_close(struct vr_out *o, FILE *f, struct vr_diag *d);
+
+/* Rename every temporary to its final name. */
+enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d);
+
+/* Remove every temporary not yet committed and free o.  NULL is a no-op. */
+void vr_out_free(struct vr_out *o);
+
+/* The folder given to vr_out_new. */
+const char *vr_out_dir(const struct vr_out *o);
+
+#endif

@@ -1,0 +1,158 @@
+/* response — modal superposition and the direct complex solve. */
+#include "response.h"
+
+#include <complex.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+double vr_wrap_pi(double a)
+{
+	a = fmod(a, 2 * M_PI);
+	if (a <= -M_PI)
+		a += 2 * M_PI;
+	else if (a > M_PI)
+		a -= 2 * M_PI;
+	return a;
+}
+
+void vr_harmonic_free(struct vr_harmonic *h)
+{
+	if (!h)
+		return;
+	free(h->modal_force);
+	free(h->modal_force_phase);
+	free(h->modal_amp);
+	free(h->modal_phase);
+	free(h->modal_c);
+	free(h->re);
+	free(h->im);
+	free(h->amp);
+	free(h->phase);
+	free(h);
+}
+
+void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x)
+{
+	double wt = h->omega * t;
+	for (size_t j = 0; j < h->n; j++)
+		x[j] = h->amp[j] * sin(wt - h->phase[j]);
+}
+
+/* Modal superposition; fills the paper's quantities and X_modal (xm). */
+static enum vr_status modal(struct vr_harmonic *h, const double *C, const struct vr_modal *m,
+			    const double *zeta, const double *f_re, const double *f_im,
+			    double complex *xm, struct vr_diag *d)
+{
+	size_t n = h->n;
+	double w = h->omega;
+	for (size_t k = 0; k < n; k++) {
+		const double *p = m->phi + k * n;
+		double complex Q = 0;
+		for (size_t i = 0; i < n; i++)
+			Q += p[i] * CMPLX(f_re[i], f_im[i]);
+		double c = 2 * zeta[k] * m->omega[k];
+		if (C)
+			for (size_t i = 0; i < n; i++)
+				for (size_t j = 0; j < n; j++)
+					c += p[i] * C[i * n + j] * p[j];
+		double complex den = CMPLX(m->lambda[k] - w * w, w * c);
+		if (cabs(den) <= 1e-12 * fmax(m->lambda[k], w * w))
+			return vr_fail(d, VR_E_DATA, NULL, 0, 0,
+				       "forcing at %.6g rad/s meets the undamped natural frequency "
+				       "of mode %zu (%.6g rad/s): the response is unbounded (expected "
+				       "damping or another speed)",
+				       w, k + 1, m->omega[k]);
+		/* Signed amplitude with a phase in (-pi/2, pi/2], as the paper prints
+		 * Q_i0: for in-phase forces the phase is 0 and the sign carries it. */
+		double th = cabs(Q) > 0 ? carg(Q) : 0, q0 = cabs(Q);
+		if (th > M_PI / 2) {
+			th -= M_PI;
+			q0 = -q0;
+		} else if (th <= -M_PI / 2) {
+			th += M_PI;
+			q0 = -q0;
+		}
+		h->modal_force[k] = q0;
+		h->modal_force_phase[k] = th;
+		h->modal_c[k] = c;
+		h->modal_amp[k] = q0 / cabs(den);
+		h->modal_phase[k] = atan2(cimag(den), creal(den));
+		double complex q = Q / den;
+		for (size_t i = 0; i < n; i++)
+			xm[i] += p[i] * q;
+	}
+	return VR_OK;
+}
+
+enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, const double *C,
+				    const struct vr_modal *modes, const double *zeta,
+				    const double *f_re, const double *f_im, double omega,
+				    struct vr_harmonic **out, struct vr_diag *d)
+{
+	enum vr_status s = VR_OK;
+	double complex *A = NULL, *X = NULL, *xm = NULL;
+	double *Cm = NULL;
+	lapack_int *ipiv = NULL;
+	struct vr_harmonic *h = calloc(1, sizeof *h);
+	*out = NULL;
+	if (!h || !(h->modal_force = calloc(n, sizeof(double))) ||
+	    !(h->modal_force_phase = calloc(n, sizeof(double))) ||
+	    !(h->modal_amp = calloc(n, sizeof(double))) || !(h->modal_phase = calloc(n, sizeof(double))) ||
+	    !(h->modal_c = calloc(n, sizeof(double))) || !(h->re = calloc(n, sizeof(double))) ||
+	    !(h->im = calloc(n, sizeof(double))) || !(h->amp = calloc(n, sizeof(double))) ||
+	    !(h->phase = calloc(n, sizeof(double))) || !(A = calloc(n * n, sizeof *A)) ||
+	    !(X = calloc(n, sizeof *X)) || !(xm = calloc(n, sizeof *xm)) ||
+	    !(Cm = calloc(n * n, sizeof *Cm)) || !(ipiv = calloc(n, sizeof *ipiv))) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto fail;
+	}
+	h->n = n;
+	h->omega = omega;
+	if ((s = modal(h, C, modes, zeta, f_re, f_im, xm, d)) ||
+	    (s = vr_modal_damping(modes, M, zeta, Cm, d)))
+		goto fail;
+	/* The matrices are symmetric, so the storage order does not matter. */
+	for (size_t i = 0; i < n * n; i++)
+		A[i] = CMPLX(K[i] - omega * omega * M[i], omega * (Cm[i] + (C ? C[i] : 0)));
+	for (size_t i = 0; i < n; i++)
+		X[i] = CMPLX(f_re[i], f_im[i]);
+	lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1,
+					(lapack_complex_double *)A, (lapack_int)n, ipiv,
+					(lapack_complex_double *)X, (lapack_int)n);
+	if (info > 0) {
+		s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
+			    "the dynamic stiffness K - w^2 M + i w C is singular at %.6g rad/s "
+			    "(expected damping or a speed away from the natural frequencies)",
+			    omega);
+		goto fail;
+	}
+	if (info < 0) {
+		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "zgesv argument %d invalid", (int)-info);
+		goto fail;
+	}
+	double big = 0, diff = 0;
+	for (size_t j = 0; j < n; j++) {
+		h->re[j] = creal(X[j]);
+		h->im[j] = cimag(X[j]);
+		h->amp[j] = cabs(X[j]);
+		h->phase[j] = h->amp[j] > 0 ? vr_wrap_pi(-carg(X[j])) : 0;
+		if (h->amp[j] > h->amp[h->largest])
+			h->largest = j;
+		big = fmax(big, h->amp[j]);
+		diff = fmax(diff, cabs(X[j] - xm[j]));
+	}
+	h->modal_difference = big > 0 ? diff / big : diff;
+	*out = h;
+	goto done;
+fail:
+	vr_harmonic_free(h);
+done:
+	free(A);
+	free(X);
+	free(xm);
+	free(Cm);
+	free(ipiv);
+	return s;
+}

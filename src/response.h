@@ -1,0 +1,66 @@
+/* response — steady-state harmonic response and its time histories.
+ *
+ * Input: plain matrices (M, K, physical C), the modes, modal damping ratios
+ * and force phasors at one forcing frequency.  Two independent paths: the
+ * paper's modal superposition (Q = Phi^T F, q_i = Q_i / (w_i^2 - w^2 + i w c_i))
+ * and the exact complex solve (K - w^2 M + i w C) X = F with C = physical +
+ * modal damping.  The exact one is the reported response; their difference is
+ * reported too (round-off for proportional damping, the non-proportional
+ * error otherwise).  Conventions: F_j(t) = Im(F_j e^{iwt}); the response is
+ * x_j(t) = A_j sin(w t - phi_j), A_j >= 0, phi_j in (-pi, pi] a lag.
+ */
+#ifndef VR_RESPONSE_H
+#define VR_RESPONSE_H
+
+#include <stddef.h>
+
+#include "case.h"
+#include "diag.h"
+#include "modal.h"
+#include "model.h"
+
+struct vr_harmonic {
+	size_t n;
+	double omega;          /* forcing frequency, rad/s */
+	/* modal superposition, the paper's quantities */
+	double *modal_force;   /* n signed Q_i0, N/sqrt(kg): Q_i = Q_i0 e^{i theta_i} */
+	double *modal_force_phase; /* n theta_i in (-pi/2, pi/2], rad (0 for in-phase forces) */
+	double *modal_amp;     /* n signed q_i0 = Q_i0 / |w_i^2 - w^2 + i w c_i|, m sqrt(kg) */
+	double *modal_phase;   /* n lag phi_i in [0, pi], rad */
+	double *modal_c;       /* n modal damping 2 zeta_i w_i + phi_i^T C phi_i, 1/s */
+	/* exact complex solve */
+	double *re, *im;       /* n response phasors X_j, m */
+	double *amp;           /* n amplitudes A_j = |X_j|, m, 0-to-peak */
+	double *phase;         /* n lags phi_j = -arg X_j in (-pi, pi], rad */
+	double modal_difference; /* max_j |X_direct - X_modal| / max_j |X_direct| */
+	size_t largest;        /* DOF with the largest amplitude (first on ties) */
+};
+
+/* Compute the steady state.  C may be NULL (no physical dampers); zeta has n
+ * ratios in mode order.  VR_E_DATA when the forcing meets an undamped natural
+ * frequency (message names the mode; no location), VR_E_INTERNAL, VR_E_NOMEM. */
+enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, const double *C,
+				    const struct vr_modal *modes, const double *zeta,
+				    const double *f_re, const double *f_im, double omega,
+				    struct vr_harmonic **out, struct vr_diag *d);
+
+void vr_harmonic_free(struct vr_harmonic *h);
+
+/* x[j] = A_j sin(w t - phi_j) for every DOF. */
+void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x);
+
+/* Wrap an angle into (-pi, pi]. */
+double vr_wrap_pi(double a);
+
+
+/* Everything computed for one case, as the drawing and writing stages read
+ * it.  Borrowed pointers: main owns each piece. */
+struct vr_results {
+	const struct vr_case *c;
+	const struct vr_model *model;
+	const struct vr_modal *modes;
+	const struct vr_harmonic *h;
+};
+
+#endif
+

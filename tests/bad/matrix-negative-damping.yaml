@@ -1,0 +1,6 @@
+title: negative damping matrix
+matrices:
+  mass: [1, 1]
+  stiffness: [[2, -1], [-1, 2]]
+  damping: [[-1, 0], [0, 1]]
+excitation: {omega: 1, forces: [{at: x1, amplitude: 1}]}

@@ -1,0 +1,8 @@
+title: bad case
+masses:
+  - {name: a, mass: 10}
+  - {name: b, mass: 20}
+excitation:
+  omega: 10
+  forces:
+    - {at: a, amplitude: 1}

@@ -1,0 +1,13 @@
+test_numerics = executable('test-numerics', 'test-numerics.c', dependencies: core_dep)
+test('numerics', test_numerics, suite: 'unit')
+
+test_case = executable('test-case', 'test-case.c', dependencies: core_dep)
+test('case-parser', test_case, suite: 'unit', args: [meson.project_source_root()])
+
+sh = find_program('sh')
+test('bad-cases', sh, suite: 'cli',
+  args: [files('run-bad-cases.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad'],
+  depends: vibreport)
+test('shipped-cases', sh, suite: 'cli',
+  args: [files('run-shipped-cases.sh'), vibreport.full_path(), meson.project_source_root()],
+  depends: vibreport)

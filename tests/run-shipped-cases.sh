@@ -1,0 +1,39 @@
+#!/bin/sh
+# Every shipped case file must run cleanly and produce every output file.
+# usage: run-shipped-cases.sh VIBREPORT SOURCE_ROOT
+set -u
+prog=$1
+root=$2
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL $*"; }
+for f in "$root"/cases/*.yaml; do
+	n=$(basename "$f" .yaml)
+	if "$prog" -q -o "$tmp/$n" "$f"; then ok; else bad "$n: exit $?"; fi
+	for out in results.json time-response.csv; do
+		[ -s "$tmp/$n/$out" ] && ok || bad "$n: no $out"
+	done
+	# no temporaries left next to the results
+	[ -z "$(find "$tmp/$n" -name '.*.tmp-*')" ] && ok || bad "$n: temporary files left"
+	# the CSV has one header and one row per sample
+	rows=$(wc -l <"$tmp/$n/time-response.csv")
+	[ "$rows" -ge 3 ] && ok || bad "$n: CSV has $rows lines"
+done
+# several cases at once: one folder each, the worst exit code wins
+"$prog" -q -o "$tmp/batch" "$root"/cases/lathe.yaml "$root"/tests/bad/negative-mass.yaml 2>/dev/null
+code=$?
+[ "$code" = 65 ] && [ -s "$tmp/batch/lathe/results.json" ] && ok || bad "batch: exit $code"
+# usage errors
+"$prog" >/dev/null 2>&1; [ $? = 64 ] && ok || bad "no arguments is not exit 64"
+"$prog" --frobnicate x.yaml >/dev/null 2>&1; [ $? = 64 ] && ok || bad "unknown option is not exit 64"
+"$prog" -f json,gif x.yaml >/dev/null 2>&1; [ $? = 64 ] && ok || bad "unknown format is not exit 64"
+"$prog" --help >/dev/null; [ $? = 0 ] && ok || bad "--help is not exit 0"
+"$prog" "$tmp/does-not-exist.yaml" 2>/dev/null; [ $? = 66 ] && ok || bad "missing input is not exit 66"
+msg=$("$prog" "$tmp/does-not-exist.yaml" 2>&1)
+case "$msg" in "$tmp/does-not-exist.yaml: error: cannot open: No such file or directory"*) ok ;; *) bad "message: $msg" ;; esac
+touch "$tmp/file"
+"$prog" -q -o "$tmp/file/sub" "$root/cases/lathe.yaml" 2>/dev/null; [ $? = 73 ] && ok || bad "output under a file is not exit 73"
+echo "shipped-cases: $pass passed, $fail failed"
+[ "$fail" = 0 ]

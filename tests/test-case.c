@@ -1,0 +1,194 @@
+/* The case parser, the assembly, and results.json read back with libyaml. */
+#include <dirent.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <yaml.h>
+
+#include "case.h"
+#include "check.h"
+#include "export.h"
+#include "modal.h"
+#include "model.h"
+#include "output.h"
+#include "response.h"
+
+static void test_numbers(void)
+{
+	static const struct {
+		const char *s; /* input */
+		int ok;        /* accepted */
+		double v;      /* value when accepted */
+	} t[] = {
+		{"0", 1, 0}, {"50", 1, 50}, {"-2", 1, -2}, {"+3.5", 1, 3.5}, {"2.0e5", 1, 2e5},
+		{".5", 1, 0.5}, {"1E-3", 1, 1e-3}, {"4.9e-324", 1, 4.9e-324},
+		{"", 0, 0}, {"abc", 0, 0}, {"0x10", 0, 0}, {"nan", 0, 0}, {".nan", 0, 0},
+		{"inf", 0, 0}, {"-.inf", 0, 0}, {"1e999", 0, 0}, {"-1e999", 0, 0}, {"1e-999", 0, 0},
+		{"5kg", 0, 0}, {"1,5", 0, 0}, {" 5", 0, 0}, {"5 ", 0, 0}, {"1_000", 0, 0},
+		{"--1", 0, 0}, {".", 0, 0}, {"e5", 0, 0}, {"0x1p3", 0, 0},
+	};
+	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+		double v = -12345;
+		const char *why = NULL;
+		bool ok = vr_parse_number(t[i].s, &v, &why);
+		CHECK(ok == (bool)t[i].ok, "parse_number(\"%s\") %s", t[i].s, ok ? "accepted" : why);
+		if (ok && t[i].ok)
+			CHECK(v == t[i].v, "parse_number(\"%s\") = %g", t[i].s, v);
+		if (!ok)
+			CHECK(why && *why, "a reason for \"%s\"", t[i].s);
+	}
+}
+
+static struct vr_case *load(const char *root, const char *name)
+{
+	char path[1024];
+	snprintf(path, sizeof path, "%s/cases/%s", root, name);
+	struct vr_diag d = {0};
+	struct vr_case *c = NULL;
+	CHECK(vr_case_load(path, &c, &d) == VR_OK, "%s: %s", name, d.msg);
+	return c;
+}
+
+static void test_assembly(const char *root)
+{
+	struct vr_case *paper = load(root, "lathe-paper.yaml"), *lathe = load(root, "lathe.yaml");
+	if (!paper || !lathe)
+		return;
+	struct vr_diag d = {0};
+	struct vr_model *mp, *ml;
+	CHECK(vr_model_assemble(paper, &mp, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_model_assemble(lathe, &ml, &d) == VR_OK, "%s", d.msg);
+	size_t n = 6;
+	CHECK(paper->n == 6 && lathe->n == 6, "six DOF");
+	CHECK(mp->K[3 * n + 3] == 20e5, "printed K44 = 20e5");
+	CHECK(ml->K[3 * n + 3] == 14e5, "assembled K44 = k1+..+k5 = 14e5");
+	int differ = 0;
+	for (size_t i = 0; i < n * n; i++) {
+		differ += mp->K[i] != ml->K[i];
+		CHECK(mp->M[i] == ml->M[i], "same mass matrix");
+	}
+	CHECK(differ == 1, "the printed K differs from the springs in one entry only (%d)", differ);
+	CHECK(paper->omega == 2 * M_PI * 1750 / 60, "1750 rpm = 183.26 rad/s");
+	CHECK(fabs(paper->omega - 183.26) < 5e-3, "omega as printed");
+	CHECK(paper->force_amp[0] == 50 && paper->force_amp[4] == 20 && paper->force_amp[5] == 20 &&
+	      paper->force_amp[1] == 0, "forces 50/0/0/0/20/20");
+	CHECK(vr_case_find_dof(lathe, "Bed") == 3 && vr_case_find_dof(lathe, "bed") == 3,
+	      "DOF found by name or label");
+	vr_model_free(mp);
+	vr_model_free(ml);
+	vr_case_free(paper);
+	vr_case_free(lathe);
+}
+
+/* Find a mapping value by key in a libyaml document. */
+static yaml_node_t *get(yaml_document_t *doc, yaml_node_t *map, const char *key)
+{
+	if (!map || map->type != YAML_MAPPING_NODE)
+		return NULL;
+	for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+		yaml_node_t *k = yaml_document_get_node(doc, p->key);
+		if (k->type == YAML_SCALAR_NODE && !strcmp((char *)k->data.scalar.value, key))
+			return yaml_document_get_node(doc, p->value);
+	}
+	return NULL;
+}
+
+static double item(yaml_document_t *doc, yaml_node_t *seq, size_t i)
+{
+	if (!seq || seq->type != YAML_SEQUENCE_NODE ||
+	    (size_t)(seq->data.sequence.items.top - seq->data.sequence.items.start) <= i)
+		return NAN;
+	yaml_node_t *v = yaml_document_get_node(doc, seq->data.sequence.items.start[i]);
+	return v->type == YAML_SCALAR_NODE ? strtod((char *)v->data.scalar.value, NULL) : (double)NAN;
+}
+
+static void test_results_json(const char *root)
+{
+	struct vr_case *c = load(root, "lathe-paper.yaml");
+	if (!c)
+		return;
+	struct vr_diag d = {0};
+	struct vr_model *model = NULL;
+	struct vr_modal *m = NULL;
+	struct vr_harmonic *h = NULL;
+	struct vr_out *o = NULL;
+	char dir[] = "/tmp/vr-test-XXXXXX";
+	CHECK(mkdtemp(dir) != NULL, "mkdtemp");
+	CHECK(vr_model_assemble(c, &model, &d) == VR_OK && vr_modal_solve(6, model->M, model->K, &m, &d) == VR_OK &&
+	      vr_response_harmonic(6, model->M, model->K, NULL, m, c->zeta, c->force_re, c->force_im, c->omega,
+				   &h, &d) == VR_OK,
+	      "pipeline: %s", d.msg);
+	struct vr_results r = {c, model, m, h};
+	CHECK(vr_out_new(dir, &o, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_export_json(o, &r, &d) == VR_OK && vr_export_csv(o, &r, &d) == VR_OK, "%s", d.msg);
+	char path[1400];
+	snprintf(path, sizeof path, "%s/results.json", dir);
+	CHECK(access(path, F_OK) != 0, "nothing under the final name before commit");
+	CHECK(vr_out_commit(o, &d) == VR_OK, "%s", d.msg);
+	vr_out_free(o);
+
+	FILE *f = fopen(path, "rb");
+	CHECK(f != NULL, "results.json exists after commit");
+	yaml_parser_t p;
+	yaml_document_t doc;
+	yaml_parser_initialize(&p);
+	yaml_parser_set_input_file(&p, f);
+	CHECK(yaml_parser_load(&p, &doc), "results.json parses");
+	yaml_node_t *rootn = yaml_document_get_root_node(&doc);
+	yaml_node_t *fmt = get(&doc, rootn, "format"), *dof = get(&doc, rootn, "dof");
+	CHECK(fmt && !strcmp((char *)fmt->data.scalar.value, "vibreport-results"), "format");
+	CHECK(dof && !strcmp((char *)dof->data.scalar.value, "6"), "dof");
+	yaml_node_t *w = get(&doc, get(&doc, rootn, "natural_frequencies"), "rad_s");
+	for (size_t k = 0; k < 6; k++)
+		CHECK(item(&doc, w, k) == m->omega[k], "omega %zu round-trips exactly", k + 1);
+	yaml_node_t *amp = get(&doc, get(&doc, rootn, "response"), "amplitude");
+	for (size_t k = 0; k < 6; k++)
+		CHECK(item(&doc, amp, k) == h->amp[k], "amplitude %zu round-trips exactly", k + 1);
+	yaml_node_t *g = get(&doc, rootn, "degenerate_groups");
+	CHECK(g && g->type == YAML_SEQUENCE_NODE &&
+	      g->data.sequence.items.top - g->data.sequence.items.start == 1,
+	      "one degenerate group");
+	if (g && g->type == YAML_SEQUENCE_NODE && g->data.sequence.items.top > g->data.sequence.items.start) {
+		yaml_node_t *g0 = yaml_document_get_node(&doc, g->data.sequence.items.start[0]);
+		CHECK(item(&doc, g0, 0) == 2 && item(&doc, g0, 3) == 5, "group is modes 2..5");
+	}
+	yaml_node_t *largest = get(&doc, get(&doc, rootn, "response"), "largest");
+	CHECK(largest && !strcmp((char *)largest->data.scalar.value, "headstock"), "largest");
+	yaml_document_delete(&doc);
+	yaml_parser_delete(&p);
+	fclose(f);
+
+	/* an output abandoned before commit leaves nothing behind */
+	char dir2[1200];
+	snprintf(dir2, sizeof dir2, "%s/abandoned", dir);
+	CHECK(vr_out_new(dir2, &o, &d) == VR_OK, "%s", d.msg);
+	FILE *t;
+	CHECK(vr_out_open(o, "figures/x.svg", &t, &d) == VR_OK, "%s", d.msg);
+	fputs("partial", t);
+	vr_out_free(o);
+	snprintf(path, sizeof path, "%s/figures", dir2);
+	DIR *dd = opendir(path);
+	int files = 0;
+	for (struct dirent *e; dd && (e = readdir(dd));)
+		files += e->d_name[0] != '.' || strlen(e->d_name) > 2;
+	if (dd)
+		closedir(dd);
+	CHECK(files == 0, "abandoned output left %d files", files);
+
+	char cmd[1500];
+	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+	CHECK(system(cmd) == 0, "cleanup");
+	vr_harmonic_free(h);
+	vr_modal_free(m);
+	vr_model_free(model);
+	vr_case_free(c);
+}
+
+int main(int argc, char **argv)
+{
+	const char *root = argc > 1 ? argv[1] : ".";
+	test_numbers();
+	test_assembly(root);
+	test_results_json(root);
+	return check_summary("case");
+}

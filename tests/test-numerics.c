@@ -1,0 +1,358 @@
+/* Physics checks of model/modal/response against closed forms and invariants,
+ * without files: plain arrays in, results out. */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "modal.h"
+#include "response.h"
+
+static double *zeros(size_t n)
+{
+	double *p = calloc(n ? n : 1, sizeof *p);
+	if (!p)
+		abort();
+	return p;
+}
+
+/* Chain of n masses m joined by springs k; the ends are grounded when fixed. */
+static void chain(size_t n, double m, double k, int fixed, double *M, double *K)
+{
+	for (size_t i = 0; i < n; i++) {
+		M[i * n + i] = m;
+		if (i + 1 < n) {
+			K[i * n + i] += k;
+			K[(i + 1) * n + i + 1] += k;
+			K[i * n + i + 1] -= k;
+			K[(i + 1) * n + i] -= k;
+		}
+	}
+	if (fixed) {
+		K[0] += k;
+		K[n * n - 1] += k;
+	}
+}
+
+static void test_one_dof(void)
+{
+	double M[1] = {2}, K[1] = {800}, zeta[1] = {0.1}, fr[1] = {3}, fi[1] = {0};
+	struct vr_diag d = {0};
+	struct vr_modal *m;
+	struct vr_harmonic *h;
+	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK, "1-DOF solve: %s", d.msg);
+	CHECK_CLOSE(m->omega[0], 20, 1e-14, 0, "1-DOF omega = sqrt(k/m)");
+	CHECK_CLOSE(m->phi[0], 1 / sqrt(2.0), 1e-14, 0, "1-DOF phi = 1/sqrt(m)");
+	double w = 30, r = w / 20;
+	CHECK(vr_response_harmonic(1, M, K, NULL, m, zeta, fr, fi, w, &h, &d) == VR_OK, "%s", d.msg);
+	double amp = 3 / 800.0 / sqrt((1 - r * r) * (1 - r * r) + (2 * 0.1 * r) * (2 * 0.1 * r));
+	double lag = atan2(2 * 0.1 * r, 1 - r * r);
+	CHECK_CLOSE(h->amp[0], amp, 1e-13, 0, "1-DOF amplitude X = F/k / sqrt((1-r^2)^2+(2 zeta r)^2)");
+	CHECK_CLOSE(h->phase[0], lag, 1e-13, 0, "1-DOF lag atan2(2 zeta r, 1-r^2)");
+	CHECK_CLOSE(h->modal_phase[0], lag, 1e-13, 0, "1-DOF modal lag");
+	/* x(t) = Im(X e^{iwt}) at a few times */
+	for (double t = 0; t < 0.5; t += 0.07) {
+		double x;
+		vr_harmonic_at(h, t, &x);
+		double complex X = CMPLX(h->re[0], h->im[0]) * cexp(CMPLX(0, w * t));
+		CHECK_CLOSE(x, cimag(X), 1e-12, 1e-18, "x(t) = Im(X e^{iwt})");
+	}
+	vr_harmonic_free(h);
+	vr_modal_free(m);
+}
+
+static void test_two_dof(void)
+{
+	/* m1 grounded by k1, m2 hung from m1 by k2: det(K - l M) = 0 is a quadratic */
+	double m1 = 3, m2 = 1.5, k1 = 2000, k2 = 700;
+	double M[4] = {m1, 0, 0, m2}, K[4] = {k1 + k2, -k2, -k2, k2};
+	double a = m1 * m2, b = -(m1 * k2 + m2 * (k1 + k2)), c = k1 * k2;
+	double l1 = (-b - sqrt(b * b - 4 * a * c)) / (2 * a), l2 = c / (a * l1);
+	struct vr_diag d = {0};
+	struct vr_modal *m;
+	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK, "%s", d.msg);
+	CHECK_CLOSE(m->lambda[0], l1, 1e-13, 0, "2-DOF lambda1");
+	CHECK_CLOSE(m->lambda[1], l2, 1e-13, 0, "2-DOF lambda2");
+	/* mode ratio x2/x1 = (k1 + k2 - l m1) / k2 */
+	for (int k = 0; k < 2; k++) {
+		double ratio = (k1 + k2 - m->lambda[k] * m1) / k2;
+		CHECK_CLOSE(m->phi[k * 2 + 1] / m->phi[k * 2], ratio, 1e-12, 0, "2-DOF mode ratio");
+	}
+	vr_modal_free(m);
+}
+
+static void test_chains(void)
+{
+	static const size_t sizes[] = {1, 2, 5, 10, 50, 200};
+	for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
+		for (int fixed = 0; fixed <= 1; fixed++) {
+			size_t n = sizes[s];
+			if (!fixed && n == 1)
+				continue; /* a lone free mass has no spring at all */
+			double mm = 2.5, kk = 4e4, *M = zeros(n * n), *K = zeros(n * n);
+			chain(n, mm, kk, fixed, M, K);
+			struct vr_diag d = {0};
+			struct vr_modal *m;
+			CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK, "chain %zu: %s", n, d.msg);
+			for (size_t k = 0; k < n; k++) {
+				double w = fixed ? 2 * sqrt(kk / mm) * sin((double)(k + 1) * M_PI / (2.0 * (double)(n + 1)))
+						 : 2 * sqrt(kk / mm) * sin((double)k * M_PI / (2.0 * (double)n));
+				CHECK_CLOSE(m->omega[k], w, 1e-10, 1e-9 * sqrt(kk / mm),
+					    fixed ? "fixed-fixed chain omega_k" : "free-free chain omega_k");
+			}
+			CHECK(m->rigid == (fixed ? 0u : 1u), "chain n=%zu fixed=%d: %zu rigid modes", n, fixed,
+			      m->rigid);
+			CHECK(m->orthonormality < 1e-12, "chain orthonormality %g", m->orthonormality);
+			CHECK(m->residual < 1e-13, "chain residual %g", m->residual);
+			vr_modal_free(m);
+			free(M);
+			free(K);
+		}
+	}
+}
+
+static unsigned long long rng = 88172645463325252ull;
+static double uniform(void)
+{
+	rng ^= rng << 13;
+	rng ^= rng >> 7;
+	rng ^= rng << 17;
+	return (double)(rng >> 11) / 9007199254740992.0;
+}
+
+/* A = B B^T + shift I: symmetric positive definite with spread eigenvalues */
+static void random_spd(size_t n, double shift, double *A)
+{
+	double *B = zeros(n * n);
+	for (size_t i = 0; i < n * n; i++)
+		B[i] = uniform() - 0.5;
+	for (size_t i = 0; i < n; i++)
+		for (size_t j = 0; j < n; j++) {
+			double s = 0;
+			for (size_t k = 0; k < n; k++)
+				s += B[i * n + k] * B[j * n + k];
+			A[i * n + j] = s + (i == j ? shift : 0);
+		}
+	free(B);
+}
+
+static void test_random_spd(void)
+{
+	static const size_t sizes[] = {3, 8, 30, 90};
+	for (size_t s = 0; s < 4; s++) {
+		size_t n = sizes[s];
+		double *M = zeros(n * n), *K = zeros(n * n);
+		random_spd(n, 1.0, M);
+		random_spd(n, 0.1, K);
+		struct vr_diag d = {0};
+		struct vr_modal *m;
+		CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK, "random %zu: %s", n, d.msg);
+		double orth = 0, res = 0, kn = 0;
+		for (size_t i = 0; i < n * n; i++)
+			kn = fmax(kn, fabs(K[i]));
+		for (size_t a = 0; a < n; a++) {
+			const double *pa = m->phi + a * n;
+			CHECK(a == 0 || m->lambda[a] >= m->lambda[a - 1], "ascending");
+			/* largest component positive */
+			size_t big = 0;
+			for (size_t i = 1; i < n; i++)
+				if (fabs(pa[i]) > fabs(pa[big]))
+					big = i;
+			CHECK(pa[big] > 0, "sign convention: largest component positive");
+			for (size_t b = 0; b < n; b++) {
+				const double *pb = m->phi + b * n;
+				double g = 0;
+				for (size_t i = 0; i < n; i++)
+					for (size_t j = 0; j < n; j++)
+						g += pa[i] * M[i * n + j] * pb[j];
+				orth = fmax(orth, fabs(g - (a == b)));
+			}
+			for (size_t i = 0; i < n; i++) {
+				double kp = 0, mp = 0;
+				for (size_t j = 0; j < n; j++) {
+					kp += K[i * n + j] * pa[j];
+					mp += M[i * n + j] * pa[j];
+				}
+				res = fmax(res, fabs(kp - m->lambda[a] * mp) / (kn * (1 + m->lambda[a])));
+			}
+		}
+		CHECK(orth < 1e-11, "random SPD n=%zu: Phi^T M Phi = I to %g", n, orth);
+		CHECK(res < 1e-11, "random SPD n=%zu: K phi = w^2 M phi to %g", n, res);
+		CHECK(m->orthonormality < 1e-11 && fabs(m->orthonormality - orth) < 1e-11,
+		      "reported orthonormality %g agrees with %g", m->orthonormality, orth);
+		vr_modal_free(m);
+		free(M);
+		free(K);
+	}
+}
+
+/* Proportional damping (modal ratios, or Rayleigh physical C = aM + bK): the
+ * modal superposition equals the direct solve.  Non-proportional: it differs. */
+static void test_superposition(void)
+{
+	size_t n = 7;
+	double *M = zeros(n * n), *K = zeros(n * n), *C = zeros(n * n), *zeta = zeros(n),
+	       *fr = zeros(n), *fi = zeros(n);
+	chain(n, 1, 1, 1, M, K);
+	for (size_t i = 0; i < n; i++) {
+		M[i * n + i] = 1 + 0.3 * (double)i;
+		K[i * n + i] *= 1e4;
+		for (size_t j = 0; j < n; j++)
+			if (i != j)
+				K[i * n + j] *= 1e4;
+		zeta[i] = 0.02 + 0.01 * (double)i;
+		fr[i] = (double)i - 2;
+		fi[i] = 0.5 * (double)(i % 3);
+	}
+	struct vr_diag d = {0};
+	struct vr_modal *m;
+	struct vr_harmonic *h;
+	CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK, "%s", d.msg);
+	for (double w = 5; w < 300; w *= 1.7) {
+		CHECK(vr_response_harmonic(n, M, K, NULL, m, zeta, fr, fi, w, &h, &d) == VR_OK, "%s", d.msg);
+		CHECK(h->modal_difference < 1e-11, "modal ratios: superposition = direct at w=%g (%g)", w,
+		      h->modal_difference);
+		vr_harmonic_free(h);
+	}
+	double *none = zeros(n);
+	for (size_t i = 0; i < n * n; i++)
+		C[i] = 0.01 * M[i] + 2e-4 * K[i];
+	CHECK(vr_response_harmonic(n, M, K, C, m, none, fr, fi, 80, &h, &d) == VR_OK, "%s", d.msg);
+	CHECK(h->modal_difference < 1e-11, "Rayleigh damping: superposition = direct (%g)",
+	      h->modal_difference);
+	/* the direct solve agrees with an independent complex Gaussian elimination */
+	{
+		double complex A[49], b[7];
+		for (size_t i = 0; i < n; i++) {
+			b[i] = CMPLX(fr[i], fi[i]);
+			for (size_t j = 0; j < n; j++)
+				A[i * n + j] = CMPLX(K[i * n + j] - 6400 * M[i * n + j], 80 * C[i * n + j]);
+		}
+		for (size_t p = 0; p < n; p++)
+			for (size_t i = p + 1; i < n; i++) {
+				double complex f = A[i * n + p] / A[p * n + p];
+				for (size_t j = p; j < n; j++)
+					A[i * n + j] -= f * A[p * n + j];
+				b[i] -= f * b[p];
+			}
+		for (size_t i = n; i-- > 0;) {
+			for (size_t j = i + 1; j < n; j++)
+				b[i] -= A[i * n + j] * b[j];
+			b[i] /= A[i * n + i];
+		}
+		for (size_t i = 0; i < n; i++) {
+			CHECK_CLOSE(h->re[i], creal(b[i]), 1e-9, 1e-15, "direct solve re vs elimination");
+			CHECK_CLOSE(h->im[i], cimag(b[i]), 1e-9, 1e-15, "direct solve im vs elimination");
+		}
+	}
+	vr_harmonic_free(h);
+	memset(C, 0, n * n * sizeof *C);
+	C[0] = 40; /* one dashpot at mass 1 to ground: not proportional */
+	CHECK(vr_response_harmonic(n, M, K, C, m, none, fr, fi, 80, &h, &d) == VR_OK, "%s", d.msg);
+	CHECK(h->modal_difference > 1e-3, "non-proportional damping: difference reported (%g)",
+	      h->modal_difference);
+	vr_harmonic_free(h);
+	vr_modal_free(m);
+	free(none);
+	free(M);
+	free(K);
+	free(C);
+	free(zeta);
+	free(fr);
+	free(fi);
+}
+
+static void test_paper(void)
+{
+	/* The paper's printed M and K (K x 1e5) */
+	static const double k[36] = {2, 0, 0, -2, 0, 0, 0, 1, 0, -1, 0, 0, 0, 0, 1, -1, 0, 0,
+				     -2, -1, -1, 20, -5, -5, 0, 0, 0, -5, 8, 0, 0, 0, 0, -5, 0, 8};
+	static const double mass[6] = {50, 25, 25, 100, 200, 200};
+	static const double printed[6] = {41.8694, 63.2456, 63.2456, 63.2456, 63.2456, 149.1541};
+	double M[36] = {0}, K[36], zeta[6], fr[6] = {50, 0, 0, 0, 20, 20}, fi[6] = {0};
+	for (int i = 0; i < 36; i++)
+		K[i] = k[i] * 1e5;
+	for (int i = 0; i < 6; i++) {
+		M[i * 7] = mass[i];
+		zeta[i] = 0.05;
+	}
+	struct vr_diag d = {0};
+	struct vr_modal *m;
+	struct vr_harmonic *h;
+	CHECK(vr_modal_solve(6, M, K, &m, &d) == VR_OK, "%s", d.msg);
+	for (int i = 0; i < 6; i++)
+		CHECK_CLOSE(m->omega[i], printed[i], 1e-6, 0, "paper natural frequency (4 decimals)");
+	CHECK(m->group[1] == 1 && m->group[4] == 1 && m->group[5] == 5 && m->group[0] == 0,
+	      "paper: modes 2-5 form one degenerate group");
+	CHECK(vr_modal_group_size(m, 1) == 4, "group of 4");
+	/* 63.2456 = sqrt(k1/m1) = sqrt(k2/m2) = sqrt((k4+k6)/m5): four decoupled oscillators */
+	CHECK_CLOSE(m->omega[1], sqrt(4000.0), 1e-13, 0, "degenerate omega = sqrt(4000)");
+	double w = 2 * M_PI * 1750 / 60;
+	CHECK(vr_response_harmonic(6, M, K, NULL, m, zeta, fr, fi, w, &h, &d) == VR_OK, "%s", d.msg);
+	CHECK_CLOSE(fabs(h->modal_force[0]), 4.4209, 5e-5, 0, "paper Q1");
+	CHECK_CLOSE(fabs(h->modal_force[5]), 1.5514, 5e-5, 0, "paper Q6");
+	double g = 0;
+	for (int i = 1; i < 5; i++)
+		g += h->modal_force[i] * h->modal_force[i];
+	double pg = sqrt(5.2983 * 5.2983 + 0.04784 * 0.04784 + 1.8270 * 1.8270 + 0.6403 * 0.6403);
+	/* the paper computed Q from mode shapes printed to 2-3 digits: 0.5 % */
+	CHECK_CLOSE(sqrt(g), pg, 5e-3, 0, "paper: |Q2..Q5| group invariant");
+	CHECK_CLOSE(fabs(h->modal_amp[5]), 1.3302e-4, 1e-4, 0, "paper q6 (printed truncated)");
+	CHECK(h->modal_difference < 1e-12, "paper: superposition = direct (%g)", h->modal_difference);
+	CHECK(h->largest == 0, "paper: head stock vibrates most");
+	vr_harmonic_free(h);
+	vr_modal_free(m);
+}
+
+static void test_errors(void)
+{
+	struct vr_diag d = {0};
+	struct vr_modal *m = NULL;
+	struct vr_harmonic *h = NULL;
+	double M[4] = {1, 0, 0, 1}, K[4] = {1, 2, 2, 1}; /* eigenvalues 3 and -1 */
+	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_E_DATA && !m, "indefinite K refused");
+	CHECK(strstr(d.msg, "not positive semidefinite") != NULL, "message: %s", d.msg);
+	struct vr_diag d2 = {0};
+	double Mb[4] = {1, 0, 0, -1}, Kb[4] = {1, 0, 0, 1};
+	CHECK(vr_modal_solve(2, Mb, Kb, &m, &d2) == VR_E_DATA && !m, "indefinite M refused");
+	CHECK(strstr(d2.msg, "mass matrix is not positive definite") != NULL, "message: %s", d2.msg);
+	struct vr_diag d3 = {0};
+	double M1[1] = {1}, K1[1] = {1e4}, z[1] = {0}, f[1] = {1}, f0[1] = {0};
+	CHECK(vr_modal_solve(1, M1, K1, &m, &d3) == VR_OK, "%s", d3.msg);
+	CHECK(vr_response_harmonic(1, M1, K1, NULL, m, z, f, f0, 100, &h, &d3) == VR_E_DATA && !h,
+	      "undamped resonance refused");
+	CHECK(strstr(d3.msg, "unbounded") != NULL, "message: %s", d3.msg);
+	vr_modal_free(m);
+	/* the first error is kept */
+	struct vr_diag d4 = {0};
+	vr_fail(&d4, VR_E_DATA, "a", 1, 2, "first");
+	vr_fail(&d4, VR_E_IO, "b", 3, 4, "second");
+	CHECK(d4.status == VR_E_DATA && !strcmp(d4.msg, "first") && d4.line == 1, "first error kept");
+	CHECK(vr_exit_code(VR_E_DATA) == 65 && vr_exit_code(VR_E_CANTCREAT) == 73 &&
+	      vr_exit_code(VR_E_NOINPUT) == 66 && vr_exit_code(VR_E_USAGE) == 64 &&
+	      vr_exit_code(VR_E_IO) == 74 && vr_exit_code(VR_E_INTERNAL) == 70,
+	      "sysexits codes");
+}
+
+static void test_wrap(void)
+{
+	static const struct {
+		double in, out;
+	} t[] = {{0, 0}, {M_PI, M_PI}, {-M_PI, M_PI}, {3 * M_PI, M_PI}, {-0.5, -0.5}, {7, 7 - 2 * M_PI}};
+	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
+		CHECK_CLOSE(vr_wrap_pi(t[i].in), t[i].out, 1e-12, 1e-15, "wrap into (-pi, pi]");
+}
+
+int main(void)
+{
+	test_one_dof();
+	test_two_dof();
+	test_chains();
+	test_random_spd();
+	test_superposition();
+	test_paper();
+	test_errors();
+	test_wrap();
+	return check_summary("numerics");
+}
