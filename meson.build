@@ -9,22 +9,28 @@ add_project_arguments('-D_DEFAULT_SOURCE', language: 'c')
 add_project_arguments(cc.get_supported_arguments([
   '-Wshadow', '-Wstrict-prototypes', '-Wmissing-prototypes', '-Wformat=2',
   '-Wnull-dereference', '-Wdouble-promotion', '-Wno-unused-parameter',
+  '-Wno-format-truncation',  # bounded snprintf into display buffers truncates by design
 ]), language: 'c')
 
 m_dep = cc.find_library('m')
 lapacke_dep = dependency('lapacke')
 blas_dep = dependency('blas')       # cblas_dgemm for the residual checks, same BLAS as LAPACK
 yaml_dep = dependency('yaml-0.1')
+cairo_dep = dependency('cairo')
+pangocairo_dep = dependency('pangocairo')
+glib_dep = dependency('glib-2.0')   # SHA-256 of the case file; already required by Pango
 
 conf = configuration_data()
 conf.set_quoted('VR_VERSION', meson.project_version())
+conf.set_quoted('VR_TEMPLATE_DIR', meson.project_source_root() / 'templates')
+conf.set_quoted('VR_BLAS', blas_dep.name() + ' ' + blas_dep.version())
 configure_file(output: 'config.h', configuration: conf)
 
 core_src = files(
   'src/diag.c', 'src/case.c', 'src/model.c', 'src/modal.c', 'src/response.c',
-  'src/output.c', 'src/export.c',
+  'src/output.c', 'src/export.c', 'src/plot.c', 'src/figures.c', 'src/report.c',
 )
-core_deps = [m_dep, lapacke_dep, blas_dep, yaml_dep]
+core_deps = [m_dep, lapacke_dep, blas_dep, yaml_dep, cairo_dep, pangocairo_dep, glib_dep]
 core = static_library('vrcore', core_src, dependencies: core_deps)
 core_dep = declare_dependency(link_with: core, dependencies: core_deps,
   include_directories: include_directories('src', '.'))

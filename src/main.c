@@ -9,12 +9,16 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <cairo.h>
+#include <pango/pango.h>
 #include <yaml.h>
 
 #include "case.h"
 #include "config.h"
 #include "diag.h"
 #include "export.h"
+#include "figures.h"
+#include "report.h"
 #include "modal.h"
 #include "model.h"
 #include "output.h"
@@ -25,9 +29,9 @@ enum { F_PDF = 1, F_SVG = 2, F_PNG = 4, F_JSON = 8, F_CSV = 16 };
 static const struct {
 	const char *name; /* as given to --format */
 	unsigned bit;     /* F_* */
-	bool available;   /* this build can make it */
+	bool available;   /* in the default set (png only on request) */
 } formats[] = {
-	{"pdf", F_PDF, false}, {"svg", F_SVG, false}, {"png", F_PNG, false},
+	{"pdf", F_PDF, true}, {"svg", F_SVG, true}, {"png", F_PNG, false},
 	{"json", F_JSON, true}, {"csv", F_CSV, true},
 };
 #define NFORMATS (sizeof formats / sizeof formats[0])
@@ -37,6 +41,9 @@ struct options {
 	unsigned formats;   /* F_* bits */
 	bool check;         /* --check: solve, write nothing */
 	bool quiet;         /* -q */
+	const char *template_name; /* -t, default "report" */
+	double dpi;         /* --dpi for PNG figures */
+	const struct vr_template *tpl; /* loaded once for all cases */
 };
 
 static void usage(FILE *f)
@@ -48,13 +55,12 @@ static void usage(FILE *f)
 	      "                      cases, DIR/<case file stem>/ for each)\n"
 	      "  -f, --format LIST   comma list of: ",
 	      f);
-	bool first = true;
 	for (size_t i = 0; i < NFORMATS; i++)
-		if (formats[i].available) {
-			fprintf(f, "%s%s", first ? "" : ",", formats[i].name);
-			first = false;
-		}
-	fputs(" (default: all of them)\n"
+		fprintf(f, "%s%s", i ? "," : "", formats[i].name);
+	fputs("\n                      (default pdf,svg,json,csv)\n"
+	      "  -t, --template NAME report template: a name in the templates folder\n"
+	      "                      (report, paper) or a path (default report)\n"
+	      "      --dpi N         resolution of PNG figures (default 150)\n"
 	      "      --check         validate and solve, write nothing\n"
 	      "  -q, --quiet         print only errors and warnings\n"
 	      "  -h, --help          show this help and exit\n"
@@ -94,12 +100,11 @@ static bool parse_formats(const char *list, unsigned *out)
 		size_t i = 0;
 		while (i < NFORMATS && !(strlen(formats[i].name) == len && !strncmp(formats[i].name, p, len)))
 			i++;
-		if (i == NFORMATS || !formats[i].available) {
-			fprintf(stderr, "vibreport: error: unknown or unavailable format '%.*s' (expected a comma list of",
+		if (i == NFORMATS) {
+			fprintf(stderr, "vibreport: error: unknown format '%.*s' (expected a comma list of",
 				(int)len, p);
 			for (size_t j = 0; j < NFORMATS; j++)
-				if (formats[j].available)
-					fprintf(stderr, " %s", formats[j].name);
+				fprintf(stderr, " %s", formats[j].name);
 			fputs(")\n", stderr);
 			return false;
 		}
@@ -179,6 +184,18 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		goto fail;
 	if ((opt->formats & F_CSV) && (s = vr_export_csv(out, &r, &d)))
 		goto fail;
+	if (opt->formats & (F_PDF | F_SVG | F_PNG)) {
+		struct vr_figure_opts fo = {0};
+		struct vr_report_opts ro = {.pdf = opt->formats & F_PDF,
+					    .svg = opt->formats & F_SVG,
+					    .png = opt->formats & F_PNG,
+					    .dpi = opt->dpi,
+					    .version = VR_VERSION,
+					    .blas = VR_BLAS,
+					    .figure = &fo};
+		if ((s = vr_report_write(out, opt->tpl, &r, &ro, &d)))
+			goto fail;
+	}
 	if ((s = vr_out_commit(out, &d)))
 		goto fail;
 	if (!opt->quiet)
@@ -201,15 +218,16 @@ int main(int argc, char **argv)
 		{"output", required_argument, NULL, 'o'}, {"format", required_argument, NULL, 'f'},
 		{"check", no_argument, NULL, 'c'},        {"quiet", no_argument, NULL, 'q'},
 		{"help", no_argument, NULL, 'h'},         {"version", no_argument, NULL, 'V'},
+		{"template", required_argument, NULL, 't'}, {"dpi", required_argument, NULL, 'd'},
 		{NULL, 0, NULL, 0},
 	};
-	struct options opt = {0};
+	struct options opt = {.template_name = "report", .dpi = 150};
 	for (size_t i = 0; i < NFORMATS; i++)
 		if (formats[i].available)
 			opt.formats |= formats[i].bit;
 	int ch;
 	opterr = 0;
-	while ((ch = getopt_long(argc, argv, ":o:f:qhV", longopts, NULL)) != -1) {
+	while ((ch = getopt_long(argc, argv, ":o:f:t:qhV", longopts, NULL)) != -1) {
 		switch (ch) {
 		case 'o':
 			opt.output = optarg;
@@ -221,6 +239,18 @@ int main(int argc, char **argv)
 		case 'c':
 			opt.check = true;
 			break;
+		case 't':
+			opt.template_name = optarg;
+			break;
+		case 'd': {
+			const char *why;
+			if (!vr_parse_number(optarg, &opt.dpi, &why) || opt.dpi < 36 || opt.dpi > 1200) {
+				fprintf(stderr, "vibreport: error: --dpi '%s' (expected a number from 36 to 1200)\n",
+					optarg);
+				return vr_exit_code(VR_E_USAGE);
+			}
+			break;
+		}
 		case 'q':
 			opt.quiet = true;
 			break;
@@ -228,7 +258,8 @@ int main(int argc, char **argv)
 			usage(stdout);
 			return 0;
 		case 'V':
-			printf("vibreport %s\nlibyaml %s\n", VR_VERSION, yaml_get_version_string());
+			printf("vibreport %s\nlibyaml %s, cairo %s, pango %s, %s\n", VR_VERSION,
+			       yaml_get_version_string(), cairo_version_string(), pango_version_string(), VR_BLAS);
 			return 0;
 		case ':':
 			fprintf(stderr, "vibreport: error: option '%s' needs a value (see vibreport --help)\n",
@@ -247,6 +278,17 @@ int main(int argc, char **argv)
 		return vr_exit_code(VR_E_USAGE);
 	}
 	vr_warn_set_handler(print_warning);
+	/* the template gives the page and fonts for figures too: load it once */
+	struct vr_template *tpl = NULL;
+	if (!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG))) {
+		struct vr_diag d = {0};
+		const char *dir = getenv("VIBREPORT_TEMPLATES");
+		if (vr_template_load(opt.template_name, dir && *dir ? dir : VR_TEMPLATE_DIR, &tpl, &d)) {
+			print_diag(&d);
+			return vr_exit_code(d.status);
+		}
+	}
+	opt.tpl = tpl;
 	int worst = 0;
 	bool several = argc - optind > 1;
 	for (int i = optind; i < argc; i++) {
@@ -254,5 +296,6 @@ int main(int argc, char **argv)
 		if (code > worst)
 			worst = code;
 	}
+	vr_template_free(tpl);
 	return worst;
 }

@@ -1,0 +1,46 @@
+/* figures — the named figures of a report, drawn from finished results.
+ *
+ * Each figure has a natural height for a given width and draws onto any
+ * cairo_t in points, from (0, 0) to (width, height); it never knows whether a
+ * PDF page, an SVG file or a PNG is behind it, and it computes nothing that
+ * the earlier stages should have (only the samples it plots).  The report
+ * places figures on pages; standalone files use the same draw function.
+ */
+#ifndef VR_FIGURES_H
+#define VR_FIGURES_H
+
+#include <cairo.h>
+#include <stdbool.h>
+
+#include "plot.h"
+#include "response.h"
+
+/* What a figure may show besides the results themselves. */
+struct vr_figure_opts {
+	const struct vr_fonts *fonts;
+	const double *overlay_modal_amp;   /* n printed q_i0 to overlay, or NULL */
+	const double *overlay_modal_phase; /* n printed phi_i (as printed), or NULL */
+	const char *overlay_label;         /* legend text of the overlay */
+};
+
+struct vr_figure {
+	const char *name;  /* file stem (figures/<name>.svg) and template name */
+	const char *title; /* default caption */
+	double (*height)(const struct vr_results *r, double width);
+	void (*draw)(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o,
+		     double width, double height);
+};
+
+extern const struct vr_figure vr_figures[];
+extern const size_t vr_nfigures;
+
+/* The figure called name, or NULL. */
+const struct vr_figure *vr_figure_find(const char *name);
+
+/* Default exploded pair: the case's, else the two largest amplitudes in DOF order. */
+void vr_figure_exploded_pair(const struct vr_results *r, size_t pair[2]);
+
+/* The readable name of DOF j: "Head stock (x₁)". */
+void vr_figure_dof_name(const struct vr_results *r, size_t j, char *buf, size_t size);
+
+#endif

@@ -1,0 +1,463 @@
+/* plot — Pango text, ticks, number formatting, axes and bounded series. */
+#include "plot.h"
+
+#include <math.h>
+#include <pango/pangocairo.h>
+#include <stdio.h>
+#include <string.h>
+
+const struct vr_fonts vr_fonts_default = {"DejaVu Sans", 9, 10, 11, 16};
+
+static const double palette[][3] = {
+	{0.000, 0.447, 0.698}, /* blue */
+	{0.835, 0.369, 0.000}, /* vermillion */
+	{0.000, 0.620, 0.451}, /* bluish green */
+	{0.800, 0.475, 0.655}, /* reddish purple */
+	{0.902, 0.624, 0.000}, /* orange */
+	{0.337, 0.706, 0.914}, /* sky blue */
+	{0.000, 0.000, 0.000}, /* black */
+};
+#define NPALETTE (sizeof palette / sizeof palette[0])
+
+static const double dashes[][4] = {
+	{0, 0, 0, 0},   /* solid */
+	{5, 2.5, 0, 0}, /* dashed */
+	{1.2, 1.8, 0, 0}, /* dotted */
+	{6, 2, 1.2, 2}, /* dash-dot */
+};
+static const int ndash[] = {0, 2, 2, 4};
+
+void vr_plot_rgb(cairo_t *cr, size_t i)
+{
+	if (i == VR_GREY)
+		cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+	else
+		cairo_set_source_rgb(cr, palette[i % NPALETTE][0], palette[i % NPALETTE][1],
+				     palette[i % NPALETTE][2]);
+}
+
+void vr_plot_style(cairo_t *cr, size_t i, double width)
+{
+	vr_plot_rgb(cr, i);
+	cairo_set_line_width(cr, width);
+	size_t d = (i / NPALETTE + i) % 4;
+	cairo_set_dash(cr, dashes[d], ndash[d], 0);
+}
+
+void vr_plot_prepare(cairo_t *cr)
+{
+	cairo_font_options_t *fo = cairo_font_options_create();
+	cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+	cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+	cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
+	cairo_set_font_options(cr, fo);
+	cairo_font_options_destroy(fo);
+	cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+	cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+}
+
+static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
+			   double width, const char *markup)
+{
+	PangoLayout *l = pango_cairo_create_layout(cr);
+	PangoContext *ctx = pango_layout_get_context(l);
+	/* 72 dpi: one Pango point is one user unit on every surface */
+	pango_cairo_context_set_resolution(ctx, 72);
+	cairo_font_options_t *fo = cairo_font_options_create();
+	cairo_get_font_options(cr, fo);
+	pango_cairo_context_set_font_options(ctx, fo);
+	cairo_font_options_destroy(fo);
+	pango_layout_context_changed(l);
+	PangoFontDescription *fd = pango_font_description_from_string(f->family);
+	pango_font_description_set_size(fd, (gint)lround(size * PANGO_SCALE));
+	pango_font_description_set_weight(fd, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
+	pango_layout_set_font_description(l, fd);
+	pango_font_description_free(fd);
+	if (width > 0) {
+		pango_layout_set_width(l, (int)(width * PANGO_SCALE));
+		pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+	}
+	pango_layout_set_markup(l, markup, -1);
+	return l;
+}
+
+static void extent(PangoLayout *l, double *w, double *h)
+{
+	PangoRectangle ink, logical;
+	pango_layout_get_extents(l, &ink, &logical);
+	if (w)
+		*w = (double)logical.width / PANGO_SCALE;
+	if (h)
+		*h = (double)logical.height / PANGO_SCALE;
+}
+
+void vr_plot_text_size(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
+		       double width, const char *markup, double *w, double *h)
+{
+	PangoLayout *l = layout(cr, f, size, bold, width, markup);
+	extent(l, w, h);
+	g_object_unref(l);
+}
+
+void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x,
+		  double y, enum vr_align ha, enum vr_valign va, double width, const char *markup)
+{
+	PangoLayout *l = layout(cr, f, size, bold, width, markup);
+	double w, h;
+	extent(l, &w, &h);
+	if (width > 0)
+		pango_layout_set_alignment(l, ha == VR_LEFT     ? PANGO_ALIGN_LEFT
+					      : ha == VR_RIGHT ? PANGO_ALIGN_RIGHT
+							       : PANGO_ALIGN_CENTER);
+	double bw = width > 0 ? width : w;
+	double dx = ha == VR_LEFT ? 0 : ha == VR_CENTER ? -bw / 2 : -bw;
+	double dy = va == VR_TOP ? 0 : va == VR_MIDDLE ? -h / 2 : -h;
+	cairo_move_to(cr, x + dx, y + dy);
+	pango_cairo_show_layout(cr, l);
+	cairo_new_path(cr);
+	g_object_unref(l);
+}
+
+void vr_plot_escape(char *buf, size_t size, const char *s)
+{
+	size_t o = 0;
+	for (; *s && o + 7 < size; s++) {
+		const char *rep = *s == '&' ? "&amp;" : *s == '<' ? "&lt;" : *s == '>' ? "&gt;" : NULL;
+		if (rep) {
+			memcpy(buf + o, rep, strlen(rep));
+			o += strlen(rep);
+		} else {
+			buf[o++] = *s;
+		}
+	}
+	buf[o] = 0;
+}
+
+static const char *const subs[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+static const char *const sups[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+
+void vr_plot_subscript(char *buf, size_t size, const char *base, size_t k)
+{
+	char digits[32];
+	snprintf(digits, sizeof digits, "%zu", k);
+	int o = snprintf(buf, size, "%s", base);
+	for (const char *p = digits; *p && o >= 0 && (size_t)o < size; p++)
+		o += snprintf(buf + o, size - (size_t)o, "%s", subs[*p - '0']);
+}
+
+static double nice_step(double raw)
+{
+	double mag = pow(10, floor(log10(raw)));
+	static const double m[] = {1, 2, 5, 10};
+	for (int i = 0; i < 4; i++)
+		if (m[i] * mag >= raw * (1 - 1e-9))
+			return m[i] * mag;
+	return 10 * mag;
+}
+
+static double smaller_step(double step)
+{
+	double mag = pow(10, floor(log10(step) + 1e-9));
+	double m = step / mag;
+	return m > 4.5 ? 2 * mag : m > 1.5 ? mag : 0.5 * mag;
+}
+
+void vr_plot_ticks(double lo, double hi, size_t max, bool expand, struct vr_ticks *t)
+{
+	if (!(hi > lo)) {
+		double pad = lo != 0 ? fabs(lo) * 0.1 : 1;
+		lo -= pad;
+		hi += pad;
+	}
+	if (max < 2)
+		max = 2;
+	if (max > VR_TICKS_MAX)
+		max = VR_TICKS_MAX;
+	double step = nice_step((hi - lo) / (double)(max - 1));
+	for (;;) {
+		double a = expand ? floor(lo / step + 1e-9) : ceil(lo / step - 1e-9);
+		double b = expand ? ceil(hi / step - 1e-9) : floor(hi / step + 1e-9);
+		size_t n = (size_t)(b - a) + 1;
+		if (n > max) {
+			step = nice_step(step * 1.0001);
+			if (step == step * 1.0001)
+				break;
+			continue;
+		}
+		if (n < 2 && !expand) {
+			step = smaller_step(step);
+			continue;
+		}
+		t->lo = expand ? a * step : lo;
+		t->hi = expand ? b * step : hi;
+		t->step = step;
+		t->n = n;
+		for (size_t i = 0; i < n; i++) {
+			double v = (a + (double)i) * step;
+			t->v[i] = fabs(v) < step * 1e-9 ? 0 : v;
+		}
+		return;
+	}
+}
+
+static void minus(char *buf, size_t size)
+{
+	if (buf[0] != '-')
+		return;
+	size_t len = strlen(buf);
+	if (len + 3 >= size)
+		return;
+	memmove(buf + 3, buf + 1, len);
+	memcpy(buf, "\xe2\x88\x92", 3); /* U+2212 MINUS SIGN */
+}
+
+void vr_plot_format(char *buf, size_t size, double v, double step, int sig)
+{
+	if (v == 0 || !isfinite(v)) {
+		snprintf(buf, size, isfinite(v) ? "0" : "n/a");
+		return;
+	}
+	if (step > 0) {
+		int dec = (int)ceil(-log10(step) - 1e-9);
+		if (dec < 0)
+			dec = 0;
+		snprintf(buf, size, "%.*f", dec, v);
+		if (!strcmp(buf, "-0") || strspn(buf, "-0.") == strlen(buf))
+			snprintf(buf, size, "0");
+		minus(buf, size);
+		return;
+	}
+	double a = fabs(v);
+	int e = (int)floor(log10(a));
+	bool trim = sig < 0; /* negative sig: drop trailing zeros (labels, not tables) */
+	if (trim)
+		sig = -sig;
+	if (a >= 1e-3 && a < 1e5) {
+		int dec = sig - 1 - e;
+		snprintf(buf, size, "%.*f", dec < 0 ? 0 : dec, v);
+		if (trim && strchr(buf, '.')) {
+			char *z = buf + strlen(buf) - 1;
+			while (*z == '0')
+				*z-- = 0;
+			if (*z == '.')
+				*z = 0;
+		}
+		minus(buf, size);
+		return;
+	}
+	double mant = v / pow(10, e);
+	if (fabs(mant) >= 10 - 0.5 * pow(10, 1 - sig)) { /* 9.9996 rounds up to 10.00 */
+		mant /= 10;
+		e++;
+	}
+	int o = snprintf(buf, size, "%.*f", sig - 1, mant);
+	if (trim && strchr(buf, '.')) {
+		char *z = buf + strlen(buf) - 1;
+		while (*z == '0')
+			*z-- = 0;
+		if (*z == '.')
+			*z = 0;
+	}
+	snprintf(buf + strlen(buf), size - strlen(buf), "×10");
+	minus(buf, size);
+	o = (int)strlen(buf);
+	char ed[16];
+	snprintf(ed, sizeof ed, "%d", e);
+	for (const char *p = ed; *p && (size_t)o + 4 < size; p++)
+		o += snprintf(buf + o, size - (size_t)o, "%s", *p == '-' ? "⁻" : sups[*p - '0']);
+}
+
+double vr_plot_si(double maxabs, const char **prefix)
+{
+	static const char *const names[] = {"n", "µ", "m", "", "k", "M"};
+	if (!(maxabs > 0) || !isfinite(maxabs)) {
+		*prefix = "";
+		return 1;
+	}
+	int k = (int)floor(log10(maxabs) / 3 + 1e-9);
+	if (k < -3)
+		k = -3;
+	if (k > 2)
+		k = 2;
+	*prefix = names[k + 3];
+	return pow(10, -3 * k);
+}
+
+static void label_width(cairo_t *cr, const struct vr_fonts *f, const struct vr_ticks *t,
+			double scale, double *wmax, double *hmax, double *wsum)
+{
+	*wmax = *hmax = *wsum = 0;
+	for (size_t i = 0; i < t->n; i++) {
+		char buf[64];
+		double w, h;
+		vr_plot_format(buf, sizeof buf, t->v[i] * scale, t->step * scale, 0);
+		vr_plot_text_size(cr, f, f->small, false, 0, buf, &w, &h);
+		*wmax = fmax(*wmax, w);
+		*hmax = fmax(*hmax, h);
+		*wsum += w;
+	}
+}
+
+void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, double bw,
+		  double bh, double xlo, double xhi, double ylo, double yhi, bool yexpand,
+		  double xscale, double yscale, bool xlabels, bool ylabels, const char *xtitle,
+		  const char *ytitle, struct vr_axes *a)
+{
+	double th = 0, lh, wmax, hmax, wsum;
+	vr_plot_text_size(cr, f, f->small, false, 0, "0", NULL, &lh);
+	if (xtitle || ytitle)
+		vr_plot_text_size(cr, f, f->small, false, 0, "Ag", NULL, &th);
+	double bottom = (xlabels ? lh + 3 : 0) + (xtitle ? th + 2 : 0) + 3;
+	double top = lh / 2 + 1;
+	double h = bh - bottom - top;
+	size_t ymax = (size_t)fmax(3, fmin(9, floor(h / (2.2 * lh)) + 1));
+	vr_plot_ticks(ylo, yhi, ymax, yexpand, &a->yt);
+	label_width(cr, f, &a->yt, yscale, &wmax, &hmax, &wsum);
+	double left = (ylabels ? wmax + 5 : 2) + (ytitle ? th + 3 : 0);
+	double right = 4;
+	double w = bw - left - right;
+	/* fewest overlaps first: drop ticks until the labels have room */
+	for (size_t xmax = (size_t)fmax(3, fmin(12, floor(w / 45) + 1)); xmax >= 2; xmax--) {
+		vr_plot_ticks(xlo, xhi, xmax, false, &a->xt);
+		label_width(cr, f, &a->xt, xscale, &wmax, &hmax, &wsum);
+		double spacing = w * a->xt.step / (a->xt.hi - a->xt.lo);
+		if (!xlabels || wmax + 8 <= spacing)
+			break;
+	}
+	if (xlabels)
+		right = fmax(right, wmax / 2 + 1);
+	a->x = bx + left;
+	a->y = by + top;
+	a->w = bw - left - right;
+	a->h = h;
+	a->xscale = xscale;
+	a->yscale = yscale;
+}
+
+void vr_plot_map(const struct vr_axes *a, double x, double y, double *px, double *py)
+{
+	*px = a->x + (x - a->xt.lo) / (a->xt.hi - a->xt.lo) * a->w;
+	*py = a->y + a->h - (y - a->yt.lo) / (a->yt.hi - a->yt.lo) * a->h;
+}
+
+void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, bool xlabels,
+		   bool ylabels, const char *xtitle, const char *ytitle)
+{
+	char buf[64];
+	double px, py, lh;
+	cairo_save(cr);
+	cairo_set_dash(cr, NULL, 0, 0);
+	cairo_set_line_width(cr, 0.4);
+	cairo_set_source_rgb(cr, 0.86, 0.86, 0.86);
+	for (size_t i = 0; i < a->xt.n; i++) {
+		vr_plot_map(a, a->xt.v[i], a->yt.lo, &px, &py);
+		cairo_move_to(cr, px, a->y);
+		cairo_line_to(cr, px, a->y + a->h);
+	}
+	for (size_t i = 0; i < a->yt.n; i++) {
+		vr_plot_map(a, a->xt.lo, a->yt.v[i], &px, &py);
+		cairo_move_to(cr, a->x, py);
+		cairo_line_to(cr, a->x + a->w, py);
+	}
+	cairo_stroke(cr);
+	if (a->yt.lo < 0 && a->yt.hi > 0) {
+		vr_plot_map(a, a->xt.lo, 0, &px, &py);
+		cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+		cairo_set_line_width(cr, 0.6);
+		cairo_move_to(cr, a->x, py);
+		cairo_line_to(cr, a->x + a->w, py);
+		cairo_stroke(cr);
+	}
+	vr_plot_rgb(cr, VR_GREY);
+	cairo_set_line_width(cr, 0.6);
+	cairo_rectangle(cr, a->x, a->y, a->w, a->h);
+	cairo_stroke(cr);
+	cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+	vr_plot_text_size(cr, f, f->small, false, 0, "0", NULL, &lh);
+	if (xlabels)
+		for (size_t i = 0; i < a->xt.n; i++) {
+			vr_plot_map(a, a->xt.v[i], a->yt.lo, &px, &py);
+			vr_plot_format(buf, sizeof buf, a->xt.v[i] * a->xscale, a->xt.step * a->xscale, 0);
+			vr_plot_text(cr, f, f->small, false, px, a->y + a->h + 2.5, VR_CENTER, VR_TOP, 0, buf);
+		}
+	double wmax = 0;
+	if (ylabels)
+		for (size_t i = 0; i < a->yt.n; i++) {
+			double w;
+			vr_plot_map(a, a->xt.lo, a->yt.v[i], &px, &py);
+			vr_plot_format(buf, sizeof buf, a->yt.v[i] * a->yscale, a->yt.step * a->yscale, 0);
+			vr_plot_text_size(cr, f, f->small, false, 0, buf, &w, NULL);
+			wmax = fmax(wmax, w);
+			vr_plot_text(cr, f, f->small, false, a->x - 4, py, VR_RIGHT, VR_MIDDLE, 0, buf);
+		}
+	if (xtitle)
+		vr_plot_text(cr, f, f->small, false, a->x + a->w / 2,
+			     a->y + a->h + (xlabels ? lh + 4 : 3), VR_CENTER, VR_TOP, 0, xtitle);
+	if (ytitle) {
+		double tw, th;
+		vr_plot_text_size(cr, f, f->small, false, 0, ytitle, &tw, &th);
+		cairo_save(cr);
+		cairo_translate(cr, a->x - (ylabels ? wmax + 5 : 2) - th - 2, a->y + a->h / 2);
+		cairo_rotate(cr, -M_PI / 2);
+		vr_plot_text(cr, f, f->small, false, 0, 0, VR_CENTER, VR_TOP, 0, ytitle);
+		cairo_restore(cr);
+	}
+	cairo_restore(cr);
+}
+
+size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, const double *y,
+		      size_t n, size_t style, double width)
+{
+	size_t emitted = 0;
+	if (n == 0)
+		return 0;
+	cairo_save(cr);
+	cairo_rectangle(cr, a->x, a->y, a->w, a->h);
+	cairo_clip(cr);
+	vr_plot_style(cr, style, width);
+	double per = 2.0; /* columns per point: 0.5 pt, finer than any print */
+	size_t columns = (size_t)ceil(a->w * per);
+	double px, py;
+	if (n <= 2 * columns) {
+		for (size_t i = 0; i < n; i++) {
+			vr_plot_map(a, x[i], y[i], &px, &py);
+			if (i)
+				cairo_line_to(cr, px, py);
+			else
+				cairo_move_to(cr, px, py);
+		}
+		emitted = n;
+	} else {
+		/* per column: first, min and max in the order they occur, last */
+		size_t i = 0;
+		while (i < n) {
+			vr_plot_map(a, x[i], y[i], &px, &py);
+			long col = lround(floor((px - a->x) * per));
+			size_t first = i, lo = i, hi = i, last = i;
+			for (i++; i < n; i++) {
+				double qx, qy;
+				vr_plot_map(a, x[i], y[i], &qx, &qy);
+				if (lround(floor((qx - a->x) * per)) != col)
+					break;
+				if (y[i] < y[lo])
+					lo = i;
+				if (y[i] > y[hi])
+					hi = i;
+				last = i;
+			}
+			size_t pick[4] = {first, lo < hi ? lo : hi, lo < hi ? hi : lo, last};
+			for (int k = 0; k < 4; k++) {
+				if (k && pick[k] == pick[k - 1])
+					continue;
+				vr_plot_map(a, x[pick[k]], y[pick[k]], &px, &py);
+				if (emitted++)
+					cairo_line_to(cr, px, py);
+				else
+					cairo_move_to(cr, px, py);
+			}
+		}
+	}
+	cairo_stroke(cr);
+	cairo_restore(cr);
+	return emitted;
+}

@@ -1,0 +1,63 @@
+# The full engineering report (the default template).
+# page: size A4 or Letter; margins in pt.  fonts: one family, four sizes in pt.
+# sections, in order; type is one of title, heading, paragraph, figure, table,
+# conclusions, provenance, pagebreak.  Paragraphs and headings may use
+# ${placeholders}: title, description, source, case, dof, springs, omega,
+# speed_rpm, frequency_hz, zeta, largest, largest_amplitude, lowest_frequency,
+# highest_frequency, nearest_mode, nearest_frequency, margin, rigid_modes.
+name: Engineering report
+page:
+  size: A4
+  margins: {top: 56, right: 56, bottom: 62, left: 56}
+fonts: {family: DejaVu Sans, small: 9, body: 10, heading: 11, title: 16}
+sections:
+  - type: title
+  - type: heading
+    text: 1  Model
+  - type: paragraph
+    text: >-
+      The machine is idealised as ${dof} lumped masses joined by springs. Each mass
+      moves along one axis; damping is modal with ratio ζ = ${zeta} unless the case
+      adds dashpots. It is driven harmonically at ${speed_rpm} rpm (ω = ${omega} rad/s,
+      ${frequency_hz} Hz).
+  - type: figure
+    name: schematic
+    caption: The lumped-mass model drawn from the case file.
+  - type: table
+    name: model
+  - type: table
+    name: matrices
+  - type: heading
+    text: 2  Natural frequencies and modes
+  - type: paragraph
+    text: >-
+      The generalized eigenproblem Kφ = ω²Mφ gives natural frequencies from
+      ${lowest_frequency} to ${highest_frequency} rad/s. Modes are normalised so that
+      ΦᵀMΦ = I.
+  - type: table
+    name: frequencies
+  - type: figure
+    name: modes
+  - type: heading
+    text: 3  Steady-state response
+  - type: paragraph
+    text: >-
+      Modal superposition gives the generalized forces Q = ΦᵀF and the modal
+      amplitudes below; the reported response is the exact solution of
+      (K − ω²M + iωC)X = F. The largest amplitude is ${largest_amplitude} at ${largest}.
+  - type: table
+    name: modal
+  - type: table
+    name: amplitudes
+  - type: figure
+    name: responses
+  - type: figure
+    name: exploded
+  - type: heading
+    text: 4  Conclusions
+  - type: conclusions
+  - type: heading
+    text: 5  Numerical checks and provenance
+  - type: table
+    name: checks
+  - type: provenance
