@@ -719,7 +719,7 @@ static double exploded_height(const struct vr_results *r, double width)
 {
 	(void)r;
 	(void)width;
-	return 420;
+	return 470;
 }
 
 static void peaks(cairo_t *cr, const struct vr_axes *a, const struct vr_harmonic *h, size_t j,
@@ -780,7 +780,7 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	legend(cr, f, 0, 5, names, styles, 2);
 	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 	vr_plot_text(cr, f, f->small, true, W, 0, VR_RIGHT, VR_TOP, 0, head);
-	double hover = (H - 40) * 0.5;
+	double hover = (H - 40) * 0.44;
 	struct vr_axes a;
 	vr_plot_axes(cr, f, 0, 16, W, hover, t0, t1, -big * 1.15, big * 1.15, true, ts, ysc, true, true,
 		     ttitle, ytitle, &a);

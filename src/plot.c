@@ -162,6 +162,13 @@ static double smaller_step(double step)
 	return m > 4.5 ? 2 * mag : m > 1.5 ? mag : 0.5 * mag;
 }
 
+static size_t tick_count(double lo, double hi, double step, bool expand)
+{
+	double a = expand ? floor(lo / step + 1e-9) : ceil(lo / step - 1e-9);
+	double b = expand ? ceil(hi / step - 1e-9) : floor(hi / step + 1e-9);
+	return b >= a ? (size_t)(b - a) + 1 : 0;
+}
+
 void vr_plot_ticks(double lo, double hi, size_t max, bool expand, struct vr_ticks *t)
 {
 	if (!(hi > lo)) {
@@ -173,30 +180,23 @@ void vr_plot_ticks(double lo, double hi, size_t max, bool expand, struct vr_tick
 		max = 2;
 	if (max > VR_TICKS_MAX)
 		max = VR_TICKS_MAX;
+	/* the finest 1-2-5 step whose ticks still number at most max */
 	double step = nice_step((hi - lo) / (double)(max - 1));
-	for (;;) {
-		double a = expand ? floor(lo / step + 1e-9) : ceil(lo / step - 1e-9);
-		double b = expand ? ceil(hi / step - 1e-9) : floor(hi / step + 1e-9);
-		size_t n = (size_t)(b - a) + 1;
-		if (n > max) {
-			step = nice_step(step * 1.0001);
-			if (step == step * 1.0001)
-				break;
-			continue;
-		}
-		if (n < 2 && !expand) {
-			step = smaller_step(step);
-			continue;
-		}
-		t->lo = expand ? a * step : lo;
-		t->hi = expand ? b * step : hi;
-		t->step = step;
-		t->n = n;
-		for (size_t i = 0; i < n; i++) {
-			double v = (a + (double)i) * step;
-			t->v[i] = fabs(v) < step * 1e-9 ? 0 : v;
-		}
-		return;
+	while (tick_count(lo, hi, step, expand) > max)
+		step = nice_step(step * 1.0001);
+	for (double s = smaller_step(step); tick_count(lo, hi, s, expand) <= max; s = smaller_step(s))
+		step = s;
+	while (tick_count(lo, hi, step, expand) < 2)
+		step = smaller_step(step);
+	double a = expand ? floor(lo / step + 1e-9) : ceil(lo / step - 1e-9);
+	size_t n = tick_count(lo, hi, step, expand);
+	t->lo = expand ? a * step : lo;
+	t->hi = expand ? (a + (double)(n - 1)) * step : hi;
+	t->step = step;
+	t->n = n;
+	for (size_t i = 0; i < n; i++) {
+		double v = (a + (double)i) * step;
+		t->v[i] = fabs(v) < step * 1e-9 ? 0 : v;
 	}
 }
 

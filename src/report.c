@@ -595,6 +595,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 	const struct vr_harmonic *h = r->h;
 	size_t n = c->n;
 	struct table *t = NULL;
+	char deg[32];
 	if (!strcmp(name, "model") && which == 0) {
 		t = table_new(a, n + 1, 5);
 		if (!t)
@@ -675,7 +676,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 			CELL(t, k + 1, 2) = num(a, h->modal_force[k], 5);
 			CELL(t, k + 1, 3) = num(a, h->modal_amp[k], 5);
 			CELL(t, k + 1, 4) = num(a, h->modal_phase[k], 4);
-			CELL(t, k + 1, 5) = num(a, h->modal_phase[k] * 180 / M_PI, 4);
+			CELL(t, k + 1, 5) = astr(a, "%s", (vr_plot_format(deg, sizeof deg, h->modal_phase[k] * 180 / M_PI, 0.1, 0), deg));
 		}
 		t->title = "Modal quantities";
 		t->note = "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
@@ -707,7 +708,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 			CELL(t, i + 1, 0) = astr(a, "%zu", i + 1);
 			CELL(t, i + 1, 1) = astr(a, "%s", nm);
 			CELL(t, i + 1, 2) = astr(a, "%s", len);
-			CELL(t, i + 1, 3) = num(a, h->phase[j] * 180 / M_PI, 4);
+			CELL(t, i + 1, 3) = astr(a, "%s", (vr_plot_format(deg, sizeof deg, h->phase[j] * 180 / M_PI, 0.1, 0), deg));
 			CELL(t, i + 1, 4) = astr(a, "%s %%", num(a, h->amp[j] / fmax(h->amp[h->largest], 1e-300) * 100, 3));
 		}
 		t->title = "Response amplitudes, largest first";
@@ -1131,7 +1132,8 @@ static void paginate(struct doc *d, cairo_t *cr, const struct vr_template *t)
 			need += d->b[i + 1].before +
 				(d->b[i + 1].kind == B_TABLE ? table_title_h(cr, &t->fonts) + 4 * d->b[i + 1].tab->rowh
 							      : fmin(d->b[i + 1].h, 120));
-		if (b->kind == B_TABLE && y + before + b->h > bottom) {
+		/* short tables move whole; long ones split at rows */
+		if (b->kind == B_TABLE && b->tab->rows > 10 && y + before + b->h > bottom) {
 			/* split at rows, repeating the header on the next page */
 			const struct table *tb = b->tab;
 			double head = table_title_h(cr, &t->fonts);

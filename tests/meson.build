@@ -11,3 +11,12 @@ test('bad-cases', sh, suite: 'cli',
 test('shipped-cases', sh, suite: 'cli',
   args: [files('run-shipped-cases.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
+
+test_plot = executable('test-plot', 'test-plot.c', dependencies: core_dep)
+test('plot', test_plot, suite: 'unit', args: [meson.project_source_root()])
+test('report', sh, suite: 'cli', timeout: 120,
+  args: [files('run-report.sh'), vibreport.full_path(), meson.project_source_root()],
+  depends: vibreport)
+
+test_golden = executable('test-golden', 'test-golden.c', dependencies: core_dep)
+test('golden-images', test_golden, suite: 'unit', args: [meson.project_source_root()])

@@ -1,0 +1,3 @@
+page: {size: A3}
+sections:
+  - type: title

@@ -1,0 +1,5 @@
+page: {size: A4}
+sections:
+  - type: title
+  - type: figure
+    name: modeshapes

@@ -1,0 +1,3 @@
+sections:
+  - type: paragraph
+    text: The model has ${masses} masses.

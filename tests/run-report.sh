@@ -1,0 +1,74 @@
+#!/bin/sh
+# The report: every template renders every shipped case; page counts, text,
+# metadata, SVG validity, PNG output, determinism, and template errors.
+# usage: run-report.sh VIBREPORT SOURCE_ROOT
+set -u
+prog=$1
+root=$2
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL $*"; }
+check() { if "$@"; then ok; else bad "$*"; fi; }
+unset SOURCE_DATE_EPOCH
+
+for t in "$root"/templates/*.yaml; do
+	tn=$(basename "$t" .yaml)
+	for c in "$root"/cases/*.yaml; do
+		cn=$(basename "$c" .yaml)
+		out="$tmp/$tn-$cn"
+		if ! "$prog" -q -t "$t" -o "$out" "$c"; then bad "$tn/$cn: exit $?"; continue; fi
+		ok
+		pages=$(pdfinfo "$out/report.pdf" | sed -n 's/^Pages: *//p')
+		[ "${pages:-0}" -ge 3 ] && [ "${pages:-0}" -le 12 ] && ok || bad "$tn/$cn: $pages pages"
+		pdftotext -layout "$out/report.pdf" "$out/report.txt" && ok || bad "$tn/$cn: pdftotext"
+		for want in "Natural frequencies" "vibreport" "page 1 of $pages" "lies" "steady state"; do
+			grep -qi "$want" "$out/report.txt" && ok || bad "$tn/$cn: no '$want' in the text"
+		done
+		title=$(sed -n 's/^title: //p' "$c")
+		pdfinfo "$out/report.pdf" | grep -q "^Title: *$title" && ok || bad "$tn/$cn: PDF title"
+		for s in "$out"/figures/*.svg; do
+			rsvg-convert -f png -o "$out/check.png" "$s" 2>"$out/rsvg.err" && [ -s "$out/check.png" ] && ok ||
+				bad "$tn/$cn: $(basename "$s") does not render: $(cat "$out/rsvg.err")"
+		done
+		n=$(ls "$out"/figures/*.svg | wc -l)
+		[ "$n" = 4 ] && ok || bad "$tn/$cn: $n SVG figures"
+	done
+done
+
+# numbers in the report agree with the paper (independent of our own output)
+txt="$tmp/report-lathe-paper/report.txt"
+for want in 41.8694 63.2456 149.154 4.4209 "34.77 µm" "1750 rpm"; do
+	grep -q "$want" "$txt" && ok || bad "paper report lacks $want"
+done
+grep -q "29.5966" "$tmp/report-lathe/report.txt" && ok || bad "lathe report lacks 29.5966"
+
+# determinism: same inputs, same bytes; SOURCE_DATE_EPOCH is honoured
+"$prog" -q -f pdf,svg,png -o "$tmp/d1" "$root/cases/lathe-paper.yaml"
+"$prog" -q -f pdf,svg,png -o "$tmp/d2" "$root/cases/lathe-paper.yaml"
+for f in report.pdf figures/modes.svg figures/responses.svg figures/schematic.svg figures/exploded.png; do
+	cmp -s "$tmp/d1/$f" "$tmp/d2/$f" && ok || bad "not deterministic: $f"
+done
+SOURCE_DATE_EPOCH=1700000000 "$prog" -q -f pdf -o "$tmp/d3" "$root/cases/lathe-paper.yaml"
+pdfinfo "$tmp/d3/report.pdf" | grep -q "CreationDate:.*2023" && ok || bad "SOURCE_DATE_EPOCH not used"
+pdftotext "$tmp/d3/report.pdf" - | grep -q "2023-11-14" && ok || bad "provenance date missing"
+
+# PNG figures at a chosen resolution
+"$prog" -q -f png --dpi 100 -o "$tmp/png" "$root/cases/lathe.yaml"
+for f in schematic modes responses exploded; do
+	head -c 8 "$tmp/png/figures/$f.png" | od -An -tx1 | grep -q "89 50 4e 47" && ok || bad "no PNG for $f"
+done
+[ ! -e "$tmp/png/report.pdf" ] && [ ! -e "$tmp/png/results.json" ] && ok || bad "-f png wrote other formats"
+
+# template errors
+"$prog" -q -t nosuch -o "$tmp/x" "$root/cases/lathe.yaml" 2>"$tmp/err"
+[ $? = 66 ] && grep -q "cannot open template" "$tmp/err" && ok || bad "missing template: $(cat "$tmp/err")"
+for t in "$root"/tests/bad-templates/*.yaml; do
+	"$prog" -q -t "$t" -o "$tmp/x" "$root/cases/lathe.yaml" 2>"$tmp/err"
+	code=$?
+	[ $code = 65 ] && grep -Eq "^$t:[0-9]+:[0-9]+: error: " "$tmp/err" && ok || bad "$(basename "$t"): exit $code: $(cat "$tmp/err")"
+	[ ! -e "$tmp/x/report.pdf" ] && ok || bad "$(basename "$t") left a report"
+done
+echo "report: $pass passed, $fail failed"
+[ "$fail" = 0 ]

@@ -1,0 +1,189 @@
+/* The plot engine: ticks, number formatting, SI prefixes, the bounded
+ * envelope, and every figure drawing cleanly on every surface type. */
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "check.h"
+#include "figures.h"
+#include "pipeline.h"
+#include "plot.h"
+
+static void test_ticks(void)
+{
+	static const struct {
+		double lo, hi;   /* data range */
+		size_t max;      /* at most this many ticks */
+		bool expand;
+		double step;     /* expected step */
+		double first;    /* expected first tick */
+		size_t n;        /* expected count */
+	} t[] = {
+		{0, 1, 6, false, 0.2, 0, 6},
+		{0, 0.2, 5, false, 0.05, 0, 5},
+		{0, 0.2, 6, false, 0.05, 0, 5},
+		{-34.8, 34.8, 5, true, 20, -40, 5},
+		{-34.8, 34.8, 9, true, 10, -40, 9},
+		{0, 103, 6, false, 20, 0, 6},
+		{3, 97, 11, false, 10, 10, 9},
+		{-1.1e-6, 1.1e-6, 5, true, 1e-6, -2e-6, 5},
+		{0.013, 0.047, 4, false, 0.01, 0.02, 3},
+		{5, 5, 5, true, 0.5, 4.5, 3},
+		{-5, 5, 3, true, 5, -5, 3},
+		{1e5, 1e6, 10, false, 1e5, 1e5, 10},
+	};
+	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+		struct vr_ticks k;
+		vr_plot_ticks(t[i].lo, t[i].hi, t[i].max, t[i].expand, &k);
+		CHECK(fabs(k.step - t[i].step) < 1e-12 * t[i].step, "ticks %zu: step %g (expected %g)", i, k.step,
+		      t[i].step);
+		CHECK(k.n == t[i].n, "ticks %zu: %zu ticks (expected %zu)", i, k.n, t[i].n);
+		CHECK(fabs(k.v[0] - t[i].first) < 1e-9 * t[i].step, "ticks %zu: first %g (expected %g)", i, k.v[0],
+		      t[i].first);
+		CHECK(k.n <= t[i].max && k.n >= 2, "ticks %zu within bounds", i);
+		for (size_t j = 0; j < k.n; j++) {
+			double m = k.v[j] / k.step;
+			CHECK(fabs(m - round(m)) < 1e-9, "ticks %zu: tick %g is a multiple of the step", i, k.v[j]);
+			CHECK(k.v[j] >= k.lo - 1e-12 && k.v[j] <= k.hi + 1e-12, "ticks %zu: inside the axis", i);
+			double mant = k.step / pow(10, floor(log10(k.step) + 1e-12));
+			CHECK(fabs(mant - 1) < 1e-9 || fabs(mant - 2) < 1e-9 || fabs(mant - 5) < 1e-9,
+			      "ticks %zu: 1-2-5 step (%g)", i, mant);
+		}
+		if (t[i].expand)
+			CHECK(k.lo <= t[i].lo && k.hi >= t[i].hi, "ticks %zu: expanded range covers the data", i);
+	}
+}
+
+static void test_format(void)
+{
+	static const struct {
+		double v, step;
+		int sig;
+		const char *out;
+	} t[] = {
+		{0, 0.05, 0, "0"},
+		{0.05, 0.05, 0, "0.05"},
+		{0.1, 0.05, 0, "0.10"},
+		{-20, 10, 0, "\xe2\x88\x92" "20"},
+		{-1e-17, 0.5, 0, "0"},
+		{41.869430782378721, 0, 6, "41.8694"},
+		{149.15411749582913, 0, 6, "149.154"},
+		{3.4774545999092573e-05, 0, 4, "3.477×10⁻⁵"},
+		{-1.5183963726171562e-05, 0, 5, "\xe2\x88\x92" "1.5184×10⁻⁵"},
+		{2e5, 0, -3, "2×10⁵"},
+		{1750, 0, -5, "1750"},
+		{183.25957145940458, 0, -5, "183.26"},
+		{9.99996e-5, 0, 4, "1.000×10⁻⁴"},
+		{0.05, 0, -3, "0.05"},
+		{12345.6, 0, 3, "12346"},
+	};
+	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+		char buf[64];
+		vr_plot_format(buf, sizeof buf, t[i].v, t[i].step, t[i].sig);
+		CHECK(!strcmp(buf, t[i].out), "format(%g, %g, %d) = '%s' (expected '%s')", t[i].v, t[i].step,
+		      t[i].sig, buf, t[i].out);
+	}
+	const char *p;
+	CHECK(vr_plot_si(3.4e-5, &p) == 1e6 && !strcmp(p, "µ"), "SI: 34 µm");
+	CHECK(vr_plot_si(0.034, &p) == 1e3 && !strcmp(p, "m"), "SI: 34 ms");
+	CHECK(vr_plot_si(0.2, &p) == 1e3 && !strcmp(p, "m"), "SI: 200 ms");
+	CHECK(vr_plot_si(2.5, &p) == 1 && !strcmp(p, ""), "SI: unity");
+	char sub[32];
+	vr_plot_subscript(sub, sizeof sub, "x", 12);
+	CHECK(!strcmp(sub, "x₁₂"), "subscript %s", sub);
+}
+
+static cairo_status_t count_bytes(void *closure, const unsigned char *data, unsigned int len)
+{
+	(void)data;
+	*(size_t *)closure += len;
+	return CAIRO_STATUS_SUCCESS;
+}
+
+/* 10^6 samples draw in vertices bounded by the plot width, and the SVG stays small. */
+static void test_envelope(void)
+{
+	size_t n = 1000000;
+	double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y);
+	if (!x || !y)
+		abort();
+	for (size_t i = 0; i < n; i++) {
+		x[i] = (double)i / (double)n;
+		y[i] = sin(2 * M_PI * 40 * x[i]) + 0.3 * sin(2 * M_PI * 1234 * x[i]);
+	}
+	size_t bytes = 0;
+	cairo_surface_t *s = cairo_svg_surface_create_for_stream(count_bytes, &bytes, 500, 300);
+	cairo_t *cr = cairo_create(s);
+	struct vr_axes a;
+	vr_plot_axes(cr, &vr_fonts_default, 0, 0, 500, 300, 0, 1, -1.5, 1.5, true, 1, 1, true, true, "t", "y", &a);
+	vr_plot_frame(cr, &vr_fonts_default, &a, true, true, "t", "y");
+	size_t v = vr_plot_series(cr, &a, x, y, n, 0, 1);
+	CHECK(v <= (size_t)ceil(a.w * 2 + 1) * 4, "envelope: %zu vertices for %g pt", v, a.w);
+	CHECK(v > 2 * (size_t)a.w, "envelope keeps every column (%zu)", v);
+	CHECK(cairo_status(cr) == CAIRO_STATUS_SUCCESS, "drawing ok");
+	cairo_destroy(cr);
+	cairo_surface_finish(s);
+	cairo_surface_destroy(s);
+	CHECK(bytes < 200000, "10^6-sample SVG is %zu bytes (bound 200 kB)", bytes);
+	/* sparse data are drawn exactly: every point becomes a vertex */
+	s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 100, 100);
+	cr = cairo_create(s);
+	v = vr_plot_series(cr, &a, x, y, 500, 0, 1);
+	CHECK(v == 500, "sparse series exact (%zu)", v);
+	cairo_destroy(cr);
+	cairo_surface_destroy(s);
+	free(x);
+	free(y);
+}
+
+/* Every figure draws on PDF, SVG and image surfaces without a cairo error. */
+static void test_figures(const char *root)
+{
+	static const char *const cases[] = {"lathe-paper.yaml", "lathe.yaml"};
+	for (size_t c = 0; c < 2; c++) {
+		char path[1024];
+		snprintf(path, sizeof path, "%s/cases/%s", root, cases[c]);
+		struct pipeline p;
+		struct vr_diag d = {0};
+		CHECK(pipeline_run(path, &p, &d) == VR_OK, "%s: %s", cases[c], d.msg);
+		struct vr_figure_opts fo = {.fonts = &vr_fonts_default};
+		for (size_t i = 0; i < vr_nfigures && !d.status; i++) {
+			double w = 483, h = vr_figures[i].height(&p.r, w);
+			CHECK(h > 100 && h < 760, "%s height %g fits a page", vr_figures[i].name, h);
+			size_t bytes = 0;
+			cairo_surface_t *surf[3] = {
+				cairo_pdf_surface_create_for_stream(count_bytes, &bytes, w, h),
+				cairo_svg_surface_create_for_stream(count_bytes, &bytes, w, h),
+				cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)w, (int)h),
+			};
+			for (int k = 0; k < 3; k++) {
+				cairo_t *cr = cairo_create(surf[k]);
+				vr_plot_prepare(cr);
+				vr_figures[i].draw(cr, &p.r, &fo, w, h);
+				CHECK(cairo_status(cr) == CAIRO_STATUS_SUCCESS, "%s on surface %d: %s", vr_figures[i].name,
+				      k, cairo_status_to_string(cairo_status(cr)));
+				cairo_destroy(cr);
+				cairo_surface_finish(surf[k]);
+				CHECK(cairo_surface_status(surf[k]) == CAIRO_STATUS_SUCCESS, "surface ok");
+				cairo_surface_destroy(surf[k]);
+			}
+		}
+		size_t pair[2];
+		vr_figure_exploded_pair(&p.r, pair);
+		CHECK(pair[0] == 0 && pair[1] == 3, "%s: exploded pair is x1/x4 as in the paper (%zu, %zu)", cases[c],
+		      pair[0] + 1, pair[1] + 1);
+		pipeline_free(&p);
+	}
+}
+
+int main(int argc, char **argv)
+{
+	test_ticks();
+	test_format();
+	test_envelope();
+	test_figures(argc > 1 ? argv[1] : ".");
+	return check_summary("plot");
+}
