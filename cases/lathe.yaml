@@ -35,3 +35,51 @@ excitation:
     - {at: leg_right, amplitude: 20}
 analysis:
   time: {start: 0, end: 0.2, samples: 2000}
+reference:
+  source: Munde et al., Vibration Analysis of Lathe Machine Tool (printed stiffness matrix)
+  tolerance: 1.0e-3
+  values:
+    # the printed stiffness matrix, N/m (printed as K x 10^5)
+    - {quantity: stiffness, row: 1, col: 1, value: 2.0e5}
+    - {quantity: stiffness, row: 1, col: 2, value: 0}
+    - {quantity: stiffness, row: 1, col: 3, value: 0}
+    - {quantity: stiffness, row: 1, col: 4, value: -2.0e5}
+    - {quantity: stiffness, row: 1, col: 5, value: 0}
+    - {quantity: stiffness, row: 1, col: 6, value: 0}
+    - {quantity: stiffness, row: 2, col: 1, value: 0}
+    - {quantity: stiffness, row: 2, col: 2, value: 1.0e5}
+    - {quantity: stiffness, row: 2, col: 3, value: 0}
+    - {quantity: stiffness, row: 2, col: 4, value: -1.0e5}
+    - {quantity: stiffness, row: 2, col: 5, value: 0}
+    - {quantity: stiffness, row: 2, col: 6, value: 0}
+    - {quantity: stiffness, row: 3, col: 1, value: 0}
+    - {quantity: stiffness, row: 3, col: 2, value: 0}
+    - {quantity: stiffness, row: 3, col: 3, value: 1.0e5}
+    - {quantity: stiffness, row: 3, col: 4, value: -1.0e5}
+    - {quantity: stiffness, row: 3, col: 5, value: 0}
+    - {quantity: stiffness, row: 3, col: 6, value: 0}
+    - {quantity: stiffness, row: 4, col: 1, value: -2.0e5}
+    - {quantity: stiffness, row: 4, col: 2, value: -1.0e5}
+    - {quantity: stiffness, row: 4, col: 3, value: -1.0e5}
+    - {quantity: stiffness, row: 4, col: 4, value: 20.0e5, note: "printed 20 x 10^5"}
+    - {quantity: stiffness, row: 4, col: 5, value: -5.0e5}
+    - {quantity: stiffness, row: 4, col: 6, value: -5.0e5}
+    - {quantity: stiffness, row: 5, col: 1, value: 0}
+    - {quantity: stiffness, row: 5, col: 2, value: 0}
+    - {quantity: stiffness, row: 5, col: 3, value: 0}
+    - {quantity: stiffness, row: 5, col: 4, value: -5.0e5}
+    - {quantity: stiffness, row: 5, col: 5, value: 8.0e5}
+    - {quantity: stiffness, row: 5, col: 6, value: 0}
+    - {quantity: stiffness, row: 6, col: 1, value: 0}
+    - {quantity: stiffness, row: 6, col: 2, value: 0}
+    - {quantity: stiffness, row: 6, col: 3, value: 0}
+    - {quantity: stiffness, row: 6, col: 4, value: -5.0e5}
+    - {quantity: stiffness, row: 6, col: 5, value: 0}
+    - {quantity: stiffness, row: 6, col: 6, value: 8.0e5}
+    # the printed frequencies follow from the printed K, not from these springs
+    - {quantity: natural_frequency, mode: 1, value: 41.8694, tolerance: 1.0e-5, note: "follows from the printed K44 = 20e5, not from the springs"}
+    - {quantity: natural_frequency, mode: 2, value: 63.2456, tolerance: 1.0e-5}
+    - {quantity: natural_frequency, mode: 3, value: 63.2456, tolerance: 1.0e-5}
+    - {quantity: natural_frequency, mode: 4, value: 63.2456, tolerance: 1.0e-5}
+    - {quantity: natural_frequency, mode: 5, value: 63.2456, tolerance: 1.0e-5}
+    - {quantity: natural_frequency, mode: 6, value: 149.1541, tolerance: 1.0e-5, note: "follows from the printed K44 = 20e5, not from the springs"}

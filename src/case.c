@@ -728,14 +728,127 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 	return VR_OK;
 }
 
+static const char *const quantity_names[VR_Q_COUNT] = {
+	[VR_Q_NATURAL_FREQUENCY] = "natural_frequency", [VR_Q_FREQUENCY_HZ] = "frequency_hz",
+	[VR_Q_MODE_SHAPE] = "mode_shape",               [VR_Q_MODAL_FORCE] = "modal_force",
+	[VR_Q_MODAL_AMPLITUDE] = "modal_amplitude",     [VR_Q_MODAL_PHASE] = "modal_phase",
+	[VR_Q_AMPLITUDE] = "amplitude",                 [VR_Q_PHASE] = "phase",
+	[VR_Q_MASS] = "mass",                           [VR_Q_STIFFNESS] = "stiffness",
+	[VR_Q_DAMPING] = "damping",
+};
+
+const char *vr_quantity_name(enum vr_quantity q)
+{
+	return (size_t)q < VR_Q_COUNT ? quantity_names[q] : "?";
+}
+
+/* Which locating keys each quantity takes: mode, dof, row+col. */
+static void quantity_keys(enum vr_quantity q, bool *mode, bool *dof, bool *rc)
+{
+	*mode = q <= VR_Q_MODAL_PHASE;
+	*dof = q == VR_Q_MODE_SHAPE || q == VR_Q_AMPLITUDE || q == VR_Q_PHASE;
+	*rc = q >= VR_Q_MASS;
+}
+
+static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
+{
+	static const struct field tab[] = {
+		{"source", false}, {"tolerance", false}, {"overlay", false}, {"values", false}};
+	static const struct field vtab[] = {{"quantity", true}, {"mode", false}, {"dof", false},
+					    {"row", false},     {"col", false},  {"value", true},
+					    {"tolerance", false}, {"note", false}};
+	struct vr_case *c = x->c;
+	struct vr_reference *r = &c->ref;
+	yaml_node_t *v[4];
+	enum vr_status s;
+	if ((s = fields(x, map, "reference", tab, 4, v)))
+		return s;
+	r->tolerance = 1e-3;
+	if (v[0] && (s = text(x, v[0], "reference source", &r->source)))
+		return s;
+	if (v[1] && (s = number_range(x, v[1], "reference tolerance", &r->tolerance, true)))
+		return s;
+	if (v[2]) {
+		if (v[2]->type != YAML_SCALAR_NODE || (strcmp(scalar(v[2]), "true") && strcmp(scalar(v[2]), "false")))
+			return at(x, v[2], "overlay is %s (expected true or false)",
+				  v[2]->type == YAML_SCALAR_NODE ? scalar(v[2]) : kind_name(v[2]));
+		r->overlay = !strcmp(scalar(v[2]), "true");
+	}
+	if (!v[3])
+		return VR_OK;
+	if ((s = list(x, v[3], "reference values")))
+		return s;
+	r->nvalues = seq_len(v[3]);
+	if (!ALLOC(x, r->values, r->nvalues))
+		return x->d->status;
+	for (size_t i = 0; i < r->nvalues; i++) {
+		struct vr_refvalue *rv = &r->values[i];
+		yaml_node_t *f[8], *m = seq_at(x, v[3], i);
+		rv->loc = loc_of(m);
+		rv->tolerance = r->tolerance;
+		if ((s = fields(x, m, "a reference value", vtab, 8, f)))
+			return s;
+		if (f[0]->type != YAML_SCALAR_NODE)
+			return at(x, f[0], "quantity is %s (expected a quantity name)", kind_name(f[0]));
+		size_t q = 0;
+		while (q < VR_Q_COUNT && strcmp(quantity_names[q], scalar(f[0])))
+			q++;
+		if (q == VR_Q_COUNT) {
+			const char *near = nearest(scalar(f[0]), quantity_names, VR_Q_COUNT);
+			if (near)
+				return at(x, f[0], "unknown quantity '%.40s' (did you mean '%s'?)", scalar(f[0]), near);
+			return at(x, f[0],
+				  "unknown quantity '%.40s' (expected natural_frequency, frequency_hz, mode_shape, "
+				  "modal_force, modal_amplitude, modal_phase, amplitude, phase, mass, stiffness or "
+				  "damping)",
+				  scalar(f[0]));
+		}
+		rv->quantity = (enum vr_quantity)q;
+		bool need_mode, need_dof, need_rc;
+		quantity_keys(rv->quantity, &need_mode, &need_dof, &need_rc);
+		static const char *const keyname[] = {"mode", "dof", "row", "col"};
+		bool need[4] = {need_mode, need_dof, need_rc, need_rc};
+		for (int k = 0; k < 4; k++) {
+			if (need[k] && !f[k + 1])
+				return at(x, m, "%s needs '%s' (expected %s: ...)", quantity_names[q], keyname[k],
+					  keyname[k]);
+			if (!need[k] && f[k + 1])
+				return at(x, f[k + 1], "'%s' does not apply to %s (expected %s)", keyname[k],
+					  quantity_names[q],
+					  need_rc ? "row and col" : need_dof && need_mode ? "mode and dof" : need_mode ? "mode" : "dof");
+		}
+		if (need_mode && (s = count(x, f[1], "mode", 1, c->n, &rv->mode)))
+			return s;
+		if (need_mode)
+			rv->mode--;
+		if (need_dof && (s = dof_ref(x, f[2], "reference dof", false, &rv->dof)))
+			return s;
+		if (need_rc && ((s = count(x, f[3], "row", 1, c->n, &rv->row)) ||
+				(s = count(x, f[4], "col", 1, c->n, &rv->col))))
+			return s;
+		if (need_rc) {
+			rv->row--;
+			rv->col--;
+		}
+		if ((s = number(x, f[5], "reference value", &rv->value)))
+			return s;
+		if (f[6] && (s = number_range(x, f[6], "tolerance", &rv->tolerance, true)))
+			return s;
+		if (f[7] && (s = text(x, f[7], "note", &rv->note)))
+			return s;
+	}
+	return VR_OK;
+}
+
 static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 {
 	static const struct field tab[] = {
 		{"title", true},    {"description", false}, {"source", false},
 		{"masses", false},  {"springs", false},     {"matrices", false},
 		{"damping", false}, {"excitation", true},   {"analysis", false},
+		{"reference", false},
 	};
-	enum { TITLE, DESC, SOURCE, MASSES, SPRINGS, MATRICES, DAMPING, EXCITATION, ANALYSIS, NF };
+	enum { TITLE, DESC, SOURCE, MASSES, SPRINGS, MATRICES, DAMPING, EXCITATION, ANALYSIS, REFERENCE, NF };
 	struct vr_case *c = x->c;
 	yaml_node_t *v[NF];
 	enum vr_status s;
@@ -783,6 +896,8 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 	c->t_end = 20 * M_PI / c->omega; /* ten forcing periods */
 	c->samples = 2000;
 	if (v[ANALYSIS] && (s = parse_analysis(x, v[ANALYSIS])))
+		return s;
+	if (v[REFERENCE] && (s = parse_reference(x, v[REFERENCE])))
 		return s;
 	return VR_OK;
 }
@@ -938,5 +1053,9 @@ void vr_case_free(struct vr_case *c)
 	free(c->force_im);
 	free(c->force_amp);
 	free(c->force_phase);
+	free(c->ref.source);
+	for (size_t i = 0; i < c->ref.nvalues && c->ref.values; i++)
+		free(c->ref.values[i].note);
+	free(c->ref.values);
 	free(c);
 }

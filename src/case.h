@@ -47,6 +47,44 @@ enum vr_speed_kind {
 	VR_SPEED_HZ,    /* frequency_hz: omega = 2 pi f */
 };
 
+/* Quantities a reference value may name (reference.values[].quantity). */
+enum vr_quantity {
+	VR_Q_NATURAL_FREQUENCY, /* rad/s; mode */
+	VR_Q_FREQUENCY_HZ,      /* Hz; mode */
+	VR_Q_MODE_SHAPE,        /* 1/sqrt(kg); mode, dof */
+	VR_Q_MODAL_FORCE,       /* Q_i0, N/sqrt(kg); mode */
+	VR_Q_MODAL_AMPLITUDE,   /* q_i0, m sqrt(kg); mode */
+	VR_Q_MODAL_PHASE,       /* phi_i, rad; mode */
+	VR_Q_AMPLITUDE,         /* A_j, m; dof */
+	VR_Q_PHASE,             /* phi_j, rad; dof */
+	VR_Q_MASS,              /* M entry, kg; row, col */
+	VR_Q_STIFFNESS,         /* K entry, N/m; row, col */
+	VR_Q_DAMPING,           /* C entry, N s/m; row, col */
+	VR_Q_COUNT
+};
+
+/* Name of a quantity as written in case files. */
+const char *vr_quantity_name(enum vr_quantity q);
+
+struct vr_refvalue {
+	enum vr_quantity quantity;
+	size_t mode;         /* 0-based, for mode quantities */
+	size_t dof;          /* 0-based, for mode_shape, amplitude, phase */
+	size_t row, col;     /* 0-based, for matrix entries */
+	double value;        /* as printed, in the quantity's unit */
+	double tolerance;    /* relative */
+	char *note;          /* the case's own note, or NULL */
+	struct vr_loc loc;   /* the value's mapping */
+};
+
+struct vr_reference {
+	char *source;              /* citation, or NULL */
+	double tolerance;          /* default relative tolerance */
+	bool overlay;              /* draw the printed response over ours */
+	struct vr_refvalue *values;
+	size_t nvalues;
+};
+
 struct vr_case {
 	char *path;           /* as given on the command line */
 	char *title;          /* required, non-empty */
@@ -82,6 +120,7 @@ struct vr_case {
 	double t_start, t_end; /* time-history window, s */
 	size_t samples;        /* >= 2, both ends included */
 	bool exploded_given;   /* analysis.exploded was set */
+	struct vr_reference ref; /* reference values (nvalues = 0 when none) */
 	size_t exploded[2];    /* DOF indices */
 };
 

@@ -18,6 +18,7 @@ static const struct {
 	[VR_E_CANTCREAT] = {"cannot create output", 73},
 	[VR_E_IO] = {"input/output error", 74},
 	[VR_E_NOMEM] = {"out of memory", 70},
+	[VR_E_STRICT] = {"reference mismatch", 1},
 };
 
 const char *vr_strerror(enum vr_status s)

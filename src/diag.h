@@ -20,6 +20,7 @@ enum vr_status {
 	VR_E_CANTCREAT, /* cannot create an output file or folder (EX_CANTCREAT 73) */
 	VR_E_IO,        /* read or write failed midway (EX_IOERR 74) */
 	VR_E_NOMEM,     /* out of memory (EX_SOFTWARE 70) */
+	VR_E_STRICT,    /* outputs written, but a reference value mismatched (exit 1) */
 };
 
 struct vr_diag {

@@ -9,6 +9,7 @@
 #include "case.h"
 #include "modal.h"
 #include "model.h"
+#include "reference.h"
 
 #define VR_VERSION_JSON 1
 
@@ -208,6 +209,47 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	member(&w, "physical_damping", true);
 	fputs(r->model->physical_damping ? "true" : "false", f);
 	close_(&w, '}', true);
+
+	if (r->ref) {
+		const struct vr_ref_result *rr = r->ref;
+		open_(&w, "reference", '[');
+		for (size_t i = 0; i < rr->nrows; i++) {
+			const struct vr_ref_row *v = &rr->rows[i];
+			open_(&w, NULL, '{');
+			text(&w, "quantity", vr_quantity_name(v->quantity));
+			if (v->group) {
+				member(&w, "modes", true);
+				fprintf(f, "[%zu, %zu]", v->first + 1, v->last + 1);
+				text(&w, "invariant", v->quantity == VR_Q_MODE_SHAPE ? "sqrt(sum phi^2) over the group"
+										     : "sqrt(sum of squares) over the group");
+			}
+			if (v->has_mode)
+				integer(&w, "mode", v->mode + 1);
+			if (v->has_dof)
+				text(&w, "dof", c->names[v->dof]);
+			if (v->has_rc) {
+				integer(&w, "row", v->row + 1);
+				integer(&w, "col", v->col + 1);
+			}
+			num(&w, "expected", v->expected);
+			num(&w, "computed", v->computed);
+			if (v->status == VR_REF_NOT_COMPARABLE)
+				text(&w, "relative_error", NULL);
+			else
+				num(&w, "relative_error", v->rel_error);
+			num(&w, "tolerance", v->tolerance);
+			text(&w, "status", v->status == VR_REF_NOT_COMPARABLE ? "not_comparable" : vr_ref_status_name(v->status));
+			text(&w, "note", v->note);
+			close_(&w, '}', true);
+		}
+		close_(&w, ']', true);
+		open_(&w, "reference_summary", '{');
+		text(&w, "source", c->ref.source);
+		integer(&w, "ok", rr->count[VR_REF_OK]);
+		integer(&w, "mismatch", rr->count[VR_REF_MISMATCH]);
+		integer(&w, "not_comparable", rr->count[VR_REF_NOT_COMPARABLE]);
+		close_(&w, '}', true);
+	}
 
 	open_(&w, "checks", '{');
 	num(&w, "orthonormality", m->orthonormality);

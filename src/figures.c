@@ -617,7 +617,7 @@ static void overlay_at(const struct vr_results *r, const struct vr_figure_opts *
 	size_t n = r->c->n;
 	double s = 0;
 	for (size_t k = 0; k < n; k++)
-		s += r->modes->phi[k * n + j] * o->overlay_modal_amp[k] *
+		s += o->overlay_phi[k * n + j] * o->overlay_modal_amp[k] *
 		     cos(r->h->omega * t - o->overlay_modal_phase[k]);
 	*x = s;
 }

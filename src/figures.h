@@ -20,6 +20,7 @@ struct vr_figure_opts {
 	const struct vr_fonts *fonts;
 	const double *overlay_modal_amp;   /* n printed q_i0 to overlay, or NULL */
 	const double *overlay_modal_phase; /* n printed phi_i (as printed), or NULL */
+	const double *overlay_phi;         /* n*n printed modal matrix (as modal.h's phi) */
 	const char *overlay_label;         /* legend text of the overlay */
 };
 

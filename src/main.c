@@ -22,6 +22,7 @@
 #include "modal.h"
 #include "model.h"
 #include "output.h"
+#include "reference.h"
 #include "response.h"
 
 /* Output formats, in the order --help lists them. */
@@ -41,6 +42,7 @@ struct options {
 	unsigned formats;   /* F_* bits */
 	bool check;         /* --check: solve, write nothing */
 	bool quiet;         /* -q */
+	bool strict;        /* --strict: a reference mismatch exits 1 */
 	const char *template_name; /* -t, default "report" */
 	double dpi;         /* --dpi for PNG figures */
 	const struct vr_template *tpl; /* loaded once for all cases */
@@ -61,12 +63,13 @@ static void usage(FILE *f)
 	      "  -t, --template NAME report template: a name in the templates folder\n"
 	      "                      (report, paper) or a path (default report)\n"
 	      "      --dpi N         resolution of PNG figures (default 150)\n"
+	      "      --strict        exit 1 when a reference value mismatches (after writing)\n"
 	      "      --check         validate and solve, write nothing\n"
 	      "  -q, --quiet         print only errors and warnings\n"
 	      "  -h, --help          show this help and exit\n"
 	      "  -V, --version       show the version and library versions and exit\n"
 	      "\n"
-	      "Exit status: 0 ok, 64 usage, 65 invalid case data, 66 cannot open input,\n"
+	      "Exit status: 0 ok, 1 reference mismatch with --strict, 64 usage, 65 invalid case data, 66 cannot open input,\n"
 	      "70 internal error, 73 cannot create output, 74 I/O error (the worst case wins).\n",
 	      f);
 }
@@ -155,6 +158,8 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	struct vr_modal *modes = NULL;
 	struct vr_harmonic *h = NULL;
 	struct vr_out *out = NULL;
+	struct vr_ref_result *ref = NULL;
+	double *ov = NULL;
 	char dir[4096];
 	enum vr_status s;
 
@@ -170,7 +175,9 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		locate(&d, path, c->loc_speed);
 		goto fail;
 	}
-	struct vr_results r = {c, model, modes, h};
+	if ((s = vr_reference_compare(&(struct vr_results){c, model, modes, h, NULL}, &ref, &d)))
+		goto fail;
+	struct vr_results r = {c, model, modes, h, ref};
 	if (opt->check) {
 		if (!opt->quiet)
 			printf("%s: ok (%zu DOF, lowest natural frequency %.6g rad/s)\n", path, c->n,
@@ -186,6 +193,24 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		goto fail;
 	if (opt->formats & (F_PDF | F_SVG | F_PNG)) {
 		struct vr_figure_opts fo = {0};
+		size_t n = c->n;
+		/* the response as the source printed it, drawn over ours when asked */
+		if (c->ref.overlay) {
+			if (!(ov = calloc(n * n + 2 * n, sizeof *ov))) {
+				s = vr_fail(&d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+				goto fail;
+			}
+			if (vr_reference_overlay(c, modes->phi, ov, ov + n, ov + 2 * n)) {
+				fo.overlay_modal_amp = ov;
+				fo.overlay_modal_phase = ov + n;
+				fo.overlay_phi = ov + 2 * n;
+				fo.overlay_label = "as printed in the source (q = q₀ cos(ωt − φ), φ in rad)";
+			} else {
+				vr_warn(&d, path, 0, 0,
+					"reference overlay needs a modal_amplitude and a modal_phase for every mode; "
+					"drawing without it");
+			}
+		}
 		struct vr_report_opts ro = {.pdf = opt->formats & F_PDF,
 					    .svg = opt->formats & F_SVG,
 					    .png = opt->formats & F_PNG,
@@ -198,12 +223,23 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	}
 	if ((s = vr_out_commit(out, &d)))
 		goto fail;
-	if (!opt->quiet)
+	if (!opt->quiet) {
 		printf("%s: wrote %s/\n", path, dir);
+		if (ref)
+			printf("%s: reference: %zu ok, %zu mismatch, %zu not comparable\n", path,
+			       ref->count[VR_REF_OK], ref->count[VR_REF_MISMATCH], ref->count[VR_REF_NOT_COMPARABLE]);
+	}
+	if (opt->strict && ref && ref->count[VR_REF_MISMATCH]) {
+		fprintf(stderr, "%s: error: %zu reference value%s mismatched (--strict)\n", path,
+			ref->count[VR_REF_MISMATCH], ref->count[VR_REF_MISMATCH] == 1 ? "" : "s");
+		s = VR_E_STRICT;
+	}
 	goto done;
 fail:
 	print_diag(&d);
 done:
+	free(ov);
+	vr_ref_result_free(ref);
 	vr_out_free(out);
 	vr_harmonic_free(h);
 	vr_modal_free(modes);
@@ -219,6 +255,7 @@ int main(int argc, char **argv)
 		{"check", no_argument, NULL, 'c'},        {"quiet", no_argument, NULL, 'q'},
 		{"help", no_argument, NULL, 'h'},         {"version", no_argument, NULL, 'V'},
 		{"template", required_argument, NULL, 't'}, {"dpi", required_argument, NULL, 'd'},
+		{"strict", no_argument, NULL, 's'},
 		{NULL, 0, NULL, 0},
 	};
 	struct options opt = {.template_name = "report", .dpi = 150};
@@ -253,6 +290,9 @@ int main(int argc, char **argv)
 		}
 		case 'q':
 			opt.quiet = true;
+			break;
+		case 's':
+			opt.strict = true;
 			break;
 		case 'h':
 			usage(stdout);

@@ -20,6 +20,7 @@
 #include "modal.h"
 #include "model.h"
 #include "plot.h"
+#include "reference.h"
 
 /* ---- a bump allocator: the report's strings and tables live and die together */
 
@@ -81,7 +82,7 @@ static void arena_free(struct arena *a)
 
 /* ---- templates ----------------------------------------------------- */
 
-enum section_kind { S_TITLE, S_HEADING, S_PARAGRAPH, S_FIGURE, S_TABLE, S_CONCLUSIONS, S_PROVENANCE, S_PAGEBREAK };
+enum section_kind { S_TITLE, S_HEADING, S_PARAGRAPH, S_FIGURE, S_TABLE, S_CONCLUSIONS, S_PROVENANCE, S_PAGEBREAK, S_VALIDATION };
 
 static const struct {
 	const char *name;       /* type: in the template */
@@ -92,6 +93,7 @@ static const struct {
 	[S_PARAGRAPH] = {"paragraph", true, false},    [S_FIGURE] = {"figure", false, true},
 	[S_TABLE] = {"table", false, true},            [S_CONCLUSIONS] = {"conclusions", false, false},
 	[S_PROVENANCE] = {"provenance", false, false}, [S_PAGEBREAK] = {"pagebreak", false, false},
+	[S_VALIDATION] = {"validation", true, false},
 };
 #define NKINDS (sizeof kinds / sizeof kinds[0])
 
@@ -269,7 +271,7 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 		if (k == NKINDS)
 			return terr(x, e[0],
 				    "unknown section type '%s' (expected title, heading, paragraph, figure, table, "
-				    "conclusions, provenance or pagebreak)",
+				    "conclusions, validation, provenance or pagebreak)",
 				    sval(e[0]) ? sval(e[0]) : "?");
 		se->kind = (enum section_kind)k;
 		if (kinds[k].needs_text && !e[1])
@@ -986,6 +988,147 @@ static void provenance(struct doc *d, const struct vr_results *r, const struct v
 	add_text(d, p, f->small, false, 4);
 }
 
+/* "Validation against the source": the comparison table, its notes, and the
+ * errata in plain words.  Nothing when the case gives no reference. */
+static void validation(struct doc *d, const struct vr_results *r, const struct section *se,
+		       const struct vr_fonts *f, double cw, cairo_t *cr)
+{
+	const struct vr_ref_result *rr = r->ref;
+	if (!rr)
+		return;
+	add_text(d, esc(&d->a, se->text), f->heading, true, 14);
+	d->b[d->nb - 1].keep_next = true;
+	d->b[d->nb - 1].outline = astr(&d->a, "%s", se->text);
+	const struct vr_reference *ref = &r->c->ref;
+	add_text(d,
+		 astr(&d->a,
+		      "Every value the case file quotes from %s is compared with the computed one (relative "
+		      "tolerance %s unless a value carries its own). Mode shapes and modal quantities are "
+		      "compared up to each mode's sign; inside a degenerate group single values are not "
+		      "comparable, and basis-independent invariants are compared instead. Result: "
+		      "<b>%zu ok, %zu mismatch, %zu not comparable</b>.",
+		      ref->source ? esc(&d->a, ref->source) : "the source", num(&d->a, ref->tolerance, -3),
+		      rr->count[VR_REF_OK], rr->count[VR_REF_MISMATCH], rr->count[VR_REF_NOT_COMPARABLE]),
+		 f->body, false, 5);
+	struct table *t = table_new(&d->a, rr->nrows + 1, 6);
+	if (!t)
+		return;
+	const char *hd[] = {"quantity", "item", "printed", "computed", "rel. error", "status"};
+	for (int j = 0; j < 6; j++)
+		CELL(t, 0, j) = (char *)hd[j];
+	t->align[1] = t->align[5] = VR_LEFT;
+	/* notes numbered in order of first use; a repeated note keeps its number */
+	size_t *num_of = aalloc(&d->a, rr->nrows * sizeof *num_of), nnote = 0;
+	if (!num_of)
+		return;
+	for (size_t i = 0; i < rr->nrows; i++) {
+		if (!rr->rows[i].note[0])
+			continue;
+		for (size_t j = 0; j < i && !num_of[i]; j++)
+			if (num_of[j] && !strcmp(rr->rows[j].note, rr->rows[i].note))
+				num_of[i] = num_of[j];
+		if (!num_of[i])
+			num_of[i] = ++nnote;
+	}
+	for (size_t i = 0; i < rr->nrows; i++) {
+		const struct vr_ref_row *v = &rr->rows[i];
+		CELL(t, i + 1, 0) = astr(&d->a, "%s", vr_quantity_name(v->quantity));
+		CELL(t, i + 1, 1) = esc(&d->a, v->item);
+		CELL(t, i + 1, 2) = num(&d->a, v->expected, v->src ? -6 : 5); /* printed digits, as printed */
+		CELL(t, i + 1, 3) = num(&d->a, v->computed, 5);
+		CELL(t, i + 1, 4) = v->status == VR_REF_NOT_COMPARABLE ? "—" : num(&d->a, v->rel_error, 2);
+		const char *st = v->status == VR_REF_OK ? "ok" : v->status == VR_REF_MISMATCH ? "<b>mismatch</b>" : "not comparable";
+		CELL(t, i + 1, 5) = num_of[i] ? astr(&d->a, "%s [%zu]", st, num_of[i]) : (char *)st;
+	}
+	t->title = "Comparison with the source";
+	struct block *b = add(d);
+	if (!b)
+		return;
+	b->kind = B_TABLE;
+	b->tab = t;
+	b->caption = astr(&d->a, "Table %d. Comparison with the source", ++d->ntab);
+	b->before = 8;
+	measure_table(cr, f, t, cw);
+	for (size_t k = 1, i = 0; k <= nnote; k++) {
+		while (num_of[i] != k)
+			i++;
+		add_text(d, astr(&d->a, "[%zu] %s", k, esc(&d->a, rr->rows[i].note)), f->small, false, 1.5);
+	}
+	/* errata, in plain words */
+	add_text(d, "<b>Errata found in the source</b>", f->body, false, 10);
+	d->b[d->nb - 1].keep_next = true;
+	size_t found = 0;
+	bool phase_said = false;
+	for (size_t i = 0; i < rr->nrows; i++) {
+		const struct vr_ref_row *v = &rr->rows[i];
+		char e[48], c[48];
+		vr_plot_format(e, sizeof e, v->expected, 0, -5);
+		vr_plot_format(c, sizeof c, v->computed, 0, 5);
+		if (v->why == VR_WHY_PHASE_UNITS) {
+			if (phase_said)
+				continue;
+			phase_said = true;
+			/* "modes 1–6" when the affected modes run consecutively */
+			char modes[400] = "";
+			size_t first = SIZE_MAX, last = 0, count = 0;
+			bool run = true;
+			for (size_t j = i; j < rr->nrows; j++) {
+				const struct vr_ref_row *u = &rr->rows[j];
+				if (u->why != VR_WHY_PHASE_UNITS || u->quantity != v->quantity)
+					continue;
+				snprintf(modes + strlen(modes), sizeof modes - strlen(modes), "%s%s", modes[0] ? ", " : "",
+					 u->item);
+				if (!u->has_mode || (count && u->mode != last + 1))
+					run = false;
+				if (!count)
+					first = u->mode;
+				last = u->mode;
+				count++;
+			}
+			if (run && count > 1)
+				snprintf(modes, sizeof modes, "modes %zu–%zu", first + 1, last + 1);
+			const char *how = strstr(v->note, ", in degrees on the principal branch") ? "in degrees on the principal branch (atan instead of atan2)"
+					  : strstr(v->note, ", in degrees") ? "in degrees"
+									       : "on another branch or sign";
+			add_text(d,
+				 astr(&d->a,
+				      "• The printed %s values (%s) are the lags %s, not radians in [0, π] as the formula "
+				      "φ = atan2(2ζr, 1 − r²) gives; taken literally as radians they put the response "
+				      "out of phase. See notes.",
+				      v->quantity == VR_Q_MODAL_PHASE ? "modal phase" : "phase", esc(&d->a, modes), how),
+				 f->body, false, 3);
+			found++;
+		} else if (v->why == VR_WHY_MISPRINT || v->why == VR_WHY_SPRING_SUM) {
+			add_text(d,
+				 astr(&d->a, "• %s, %s: %s.", vr_quantity_name(v->quantity), esc(&d->a, v->item),
+				      esc(&d->a, v->note)),
+				 f->body, false, 3);
+			found++;
+		} else if (v->status == VR_REF_MISMATCH) {
+			add_text(d,
+				 astr(&d->a, "• %s, %s: printed %s, computed %s (relative error %s)%s%s.",
+				      vr_quantity_name(v->quantity), esc(&d->a, v->item), e, c, num(&d->a, v->rel_error, 2),
+				      v->note[0] ? "; " : "", esc(&d->a, v->note)),
+				 f->body, false, 3);
+			found++;
+		} else if (strstr(v->note, "misprint")) {
+			add_text(d,
+				 astr(&d->a, "• %s, %s: within tolerance, but %s.", vr_quantity_name(v->quantity),
+				      esc(&d->a, v->item), esc(&d->a, strstr(v->note, "reading") ? strstr(v->note, "reading") : v->note)),
+				 f->body, false, 3);
+			found++;
+		} else if (strstr(v->note, "contradicts")) {
+			add_text(d,
+				 astr(&d->a, "• %s, %s: the printed sign contradicts the printed mode shape (value ok up to sign).",
+				      vr_quantity_name(v->quantity), esc(&d->a, v->item)),
+				 f->body, false, 3);
+			found++;
+		}
+	}
+	if (!found)
+		add_text(d, "None: every comparable value agrees within its tolerance.", f->body, false, 3);
+}
+
 static bool sha256_file(const char *path, char out[65])
 {
 	FILE *f = fopen(path, "rb");
@@ -1070,6 +1213,9 @@ static enum vr_status build(struct doc *d, cairo_t *cr, const struct vr_template
 			break;
 		case S_PROVENANCE:
 			provenance(d, r, o, f);
+			break;
+		case S_VALIDATION:
+			validation(d, r, se, f, cw, cr);
 			break;
 		case S_PAGEBREAK:
 			if ((b = add(d)))

@@ -53,6 +53,8 @@ void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x);
 double vr_wrap_pi(double a);
 
 
+struct vr_ref_result;
+
 /* Everything computed for one case, as the drawing and writing stages read
  * it.  Borrowed pointers: main owns each piece. */
 struct vr_results {
@@ -60,6 +62,7 @@ struct vr_results {
 	const struct vr_model *model;
 	const struct vr_modal *modes;
 	const struct vr_harmonic *h;
+	const struct vr_ref_result *ref; /* comparison with the case's reference, or NULL */
 };
 
 #endif

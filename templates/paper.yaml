@@ -37,4 +37,6 @@ sections:
   - type: heading
     text: Results and conclusions
   - type: conclusions
+  - type: validation
+    text: Validation against the paper
   - type: provenance

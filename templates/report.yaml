@@ -1,7 +1,8 @@
 # The full engineering report (the default template).
 # page: size A4 or Letter; margins in pt.  fonts: one family, four sizes in pt.
 # sections, in order; type is one of title, heading, paragraph, figure, table,
-# conclusions, provenance, pagebreak.  Paragraphs and headings may use
+# conclusions, validation (the comparison with the case's reference values,
+# with its text as heading; nothing when the case has none), provenance, pagebreak.  Paragraphs and headings may use
 # ${placeholders}: title, description, source, case, dof, springs, omega,
 # speed_rpm, frequency_hz, zeta, largest, largest_amplitude, lowest_frequency,
 # highest_frequency, nearest_mode, nearest_frequency, margin, rigid_modes.
@@ -56,8 +57,10 @@ sections:
   - type: heading
     text: 4  Conclusions
   - type: conclusions
+  - type: validation
+    text: 5  Validation against the source
   - type: heading
-    text: 5  Numerical checks and provenance
+    text: 6  Numerical checks and provenance
   - type: table
     name: checks
   - type: provenance

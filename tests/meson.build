@@ -20,3 +20,6 @@ test('report', sh, suite: 'cli', timeout: 120,
 
 test_golden = executable('test-golden', 'test-golden.c', dependencies: core_dep)
 test('golden-images', test_golden, suite: 'unit', args: [meson.project_source_root()])
+
+test_reference = executable('test-reference', 'test-reference.c', dependencies: core_dep)
+test('reference', test_reference, suite: 'unit', args: [meson.project_source_root()])

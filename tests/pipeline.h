@@ -26,7 +26,7 @@ static inline enum vr_status pipeline_run(const char *path, struct pipeline *p, 
 				      p->model->physical_damping ? p->model->C : NULL, p->modes, p->c->zeta,
 				      p->c->force_re, p->c->force_im, p->c->omega, &p->h, d)))
 		return s;
-	p->r = (struct vr_results){p->c, p->model, p->modes, p->h};
+	p->r = (struct vr_results){p->c, p->model, p->modes, p->h, NULL};
 	return VR_OK;
 }
 

@@ -35,5 +35,13 @@ msg=$("$prog" "$tmp/does-not-exist.yaml" 2>&1)
 case "$msg" in "$tmp/does-not-exist.yaml: error: cannot open: No such file or directory"*) ok ;; *) bad "message: $msg" ;; esac
 touch "$tmp/file"
 "$prog" -q -o "$tmp/file/sub" "$root/cases/lathe.yaml" 2>/dev/null; [ $? = 73 ] && ok || bad "output under a file is not exit 73"
+# --strict: a mismatch exits 1 after writing everything; agreement exits 0
+"$prog" -q --strict -f json -o "$tmp/strict" "$root/cases/lathe-paper.yaml" 2>"$tmp/err"
+code=$?
+[ "$code" = 1 ] && [ -s "$tmp/strict/results.json" ] && grep -q "mismatched (--strict)" "$tmp/err" && ok ||
+	bad "--strict on the paper: exit $code, $(cat "$tmp/err")"
+"$prog" -q --strict -f json -o "$tmp/strict-ok" "$root/tests/data/one-mass-reference.yaml"
+[ $? = 0 ] && ok || bad "--strict with agreeing references is not exit 0"
+grep -q '"mismatch": 0' "$tmp/strict-ok/results.json" && ok || bad "summary of agreeing references"
 echo "shipped-cases: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -1,0 +1,495 @@
+/* reference — the comparison rules; see reference.h for the contract. */
+#include "reference.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "modal.h"
+#include "model.h"
+#include "plot.h"
+
+const char *vr_ref_status_name(enum vr_ref_status s)
+{
+	static const char *const names[] = {"ok", "mismatch", "not comparable"};
+	return (size_t)s < 3 ? names[s] : "?";
+}
+
+void vr_ref_result_free(struct vr_ref_result *res)
+{
+	if (!res)
+		return;
+	free(res->rows);
+	free(res);
+}
+
+static double rel(double e, double c)
+{
+	double scale = fabs(c) > 0 ? fabs(c) : fabs(e);
+	return scale > 0 ? fabs(e - c) / scale : 0;
+}
+
+/* A mismatch that is a power of ten off reads as a misprint. */
+static void misprint(struct vr_ref_row *w)
+{
+	if (w->computed == 0 || w->expected == 0 || w->expected * w->computed < 0)
+		return;
+	double k = round(log10(w->expected / w->computed));
+	if (k == 0 || fabs(k) > 3)
+		return;
+	double fixed = w->expected / pow(10, k);
+	if (rel(fixed, w->computed) <= fmax(w->tolerance, 5e-3)) {
+		char a[48], b[48];
+		vr_plot_format(a, sizeof a, w->expected, 0, -4);
+		vr_plot_format(b, sizeof b, fixed, 0, -4);
+		snprintf(w->note, sizeof w->note,
+			 "printed %s is 10%s× the computed value: a decimal misprint of %s", a,
+			 k > 0 ? (k == 1 ? "" : k == 2 ? "²" : "³") : (k == -1 ? "⁻¹" : k == -2 ? "⁻²" : "⁻³"), b);
+		w->why = VR_WHY_MISPRINT;
+	}
+}
+
+static double principal(double a) /* the branch atan gives: (-pi/2, pi/2] */
+{
+	a = vr_wrap_pi(a);
+	if (a > M_PI / 2)
+		a -= M_PI;
+	else if (a <= -M_PI / 2)
+		a += M_PI;
+	return a;
+}
+
+static double angle_error(double e, double c)
+{
+	double d = fabs(vr_wrap_pi(e - c));
+	return fabs(c) > 1e-3 ? d / fabs(c) : d;
+}
+
+/* Phases: wrap-around first, then the usual ways a printed lag goes wrong. */
+static void phase(struct vr_ref_row *w, double c)
+{
+	static const struct {
+		double scale;    /* printed value times this = radians */
+		bool branch;     /* compare with the principal-branch lag */
+		double sign;     /* lead instead of lag */
+		const char *how; /* said in the note */
+	} ways[] = {
+		{M_PI / 180, false, 1, "in degrees"},
+		{1, true, 1, "on the principal branch (atan instead of atan2)"},
+		{M_PI / 180, true, 1, "in degrees on the principal branch (atan instead of atan2)"},
+		{1, false, -1, "with the sign of a lead instead of a lag"},
+		{M_PI / 180, false, -1, "in degrees, with the sign of a lead"},
+		{M_PI / 180, true, -1, "in degrees on the principal branch, with the sign of a lead"},
+	};
+	w->computed = c;
+	w->rel_error = angle_error(w->expected, c);
+	w->status = w->rel_error <= w->tolerance ? VR_REF_OK : VR_REF_MISMATCH;
+	if (w->status == VR_REF_OK)
+		return;
+	size_t best = 0;
+	double be = INFINITY;
+	for (size_t i = 0; i < sizeof ways / sizeof ways[0]; i++) {
+		double cc = ways[i].branch ? principal(c) : c;
+		double e = ways[i].sign * w->expected * ways[i].scale;
+		double er = angle_error(e, cc);
+		if (er < be) {
+			be = er;
+			best = i;
+		}
+	}
+	if (be <= fmax(w->tolerance, 0.05)) {
+		double cc = ways[best].branch ? principal(c) : c;
+		char shown[48], cv[48], pct[48];
+		vr_plot_format(cv, sizeof cv, ways[best].scale == 1 ? cc : cc * 180 / M_PI * ways[best].sign, 0, 4);
+		vr_plot_format(shown, sizeof shown, w->expected, 0, -5);
+		vr_plot_format(pct, sizeof pct, be * 100, 0, 2);
+		snprintf(w->note, sizeof w->note, "printed %s is the computed lag, %s%s, %s (%s %% off)", shown, cv,
+			 ways[best].scale == 1 ? " rad" : "°", ways[best].how, pct);
+		w->why = VR_WHY_PHASE_UNITS;
+	}
+}
+
+struct rows {
+	struct vr_ref_row *v;
+	size_t n, cap;
+};
+
+static struct vr_ref_row *push(struct rows *rs)
+{
+	if (rs->n == rs->cap) {
+		size_t cap = rs->cap ? 2 * rs->cap : 32;
+		struct vr_ref_row *nv = realloc(rs->v, cap * sizeof *nv);
+		if (!nv)
+			return NULL;
+		rs->v = nv;
+		rs->cap = cap;
+	}
+	struct vr_ref_row *w = &rs->v[rs->n++];
+	memset(w, 0, sizeof *w);
+	return w;
+}
+
+/* The sign that maps our mode k onto the source's: the sign of the
+ * correlation of the printed and computed shapes (0 when none printed). */
+static double mode_sign(const struct vr_results *r, size_t k)
+{
+	const struct vr_reference *ref = &r->c->ref;
+	size_t n = r->c->n;
+	double s = 0;
+	for (size_t i = 0; i < ref->nvalues; i++) {
+		const struct vr_refvalue *v = &ref->values[i];
+		if (v->quantity == VR_Q_MODE_SHAPE && v->mode == k)
+			s += v->value * r->modes->phi[k * n + v->dof];
+	}
+	return s > 0 ? 1 : s < 0 ? -1 : 0;
+}
+
+static const double *matrix_of(const struct vr_results *r, enum vr_quantity q)
+{
+	return q == VR_Q_MASS ? r->model->M : q == VR_Q_STIFFNESS ? r->model->K : r->model->C;
+}
+
+static void finish(struct vr_ref_row *w)
+{
+	if (w->status == VR_REF_NOT_COMPARABLE)
+		return;
+	w->rel_error = fabs(w->computed) >= w->floor || w->floor == 0
+			       ? rel(w->expected, w->computed)
+			       : fabs(w->expected - w->computed) / w->floor;
+	w->status = w->rel_error <= w->tolerance ? VR_REF_OK : VR_REF_MISMATCH;
+	if (w->status == VR_REF_MISMATCH)
+		misprint(w);
+}
+
+static void one(const struct vr_results *r, const struct vr_refvalue *v, struct vr_ref_row *w)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_modal *m = r->modes;
+	const struct vr_harmonic *h = r->h;
+	size_t n = c->n, k = v->mode, gs = vr_modal_group_size(m, m->group[k]);
+	bool degenerate = gs > 1;
+	w->quantity = v->quantity;
+	w->src = v;
+	w->expected = v->value;
+	w->tolerance = v->tolerance;
+	w->mode = v->mode;
+	w->dof = v->dof;
+	w->row = v->row;
+	w->col = v->col;
+	switch (v->quantity) {
+	case VR_Q_NATURAL_FREQUENCY:
+	case VR_Q_FREQUENCY_HZ:
+		w->has_mode = true;
+		w->computed = m->omega[k] / (v->quantity == VR_Q_FREQUENCY_HZ ? 2 * M_PI : 1);
+		snprintf(w->item, sizeof w->item, "mode %zu", k + 1);
+		break;
+	case VR_Q_MODE_SHAPE:
+	case VR_Q_MODAL_FORCE:
+	case VR_Q_MODAL_AMPLITUDE: {
+		w->has_mode = true;
+		w->has_dof = v->quantity == VR_Q_MODE_SHAPE;
+		if (w->has_dof)
+			snprintf(w->item, sizeof w->item, "mode %zu, %s", k + 1, c->names[v->dof]);
+		else
+			snprintf(w->item, sizeof w->item, "mode %zu", k + 1);
+		double our = v->quantity == VR_Q_MODE_SHAPE ? m->phi[k * n + v->dof]
+			     : v->quantity == VR_Q_MODAL_FORCE ? h->modal_force[k]
+							       : h->modal_amp[k];
+		if (degenerate) {
+			w->computed = our;
+			w->status = VR_REF_NOT_COMPARABLE;
+			w->rel_error = -1;
+			snprintf(w->note, sizeof w->note,
+				 "not comparable (degenerate modes %zu–%zu): single values depend on the basis; "
+				 "the group invariant is compared instead",
+				 m->group[k] + 1, m->group[k] + gs);
+			return;
+		}
+		double sm = mode_sign(r, k);
+		if (v->quantity == VR_Q_MODE_SHAPE) {
+			/* one sign for the whole printed mode: a single entry of the
+			 * wrong sign is then a real mismatch */
+			double big = 0;
+			for (size_t i = 0; i < n; i++)
+				big = fmax(big, fabs(m->phi[k * n + i]));
+			w->floor = 1e-3 * big;
+			w->computed = (sm < 0 ? -1 : 1) * our;
+			if (sm < 0)
+				snprintf(w->note, sizeof w->note,
+					 "compared up to the sign of mode %zu (the source's mode is −1 × ours)", k + 1);
+			break;
+		}
+		/* Q and q: up to sign, value by value; say when the printed sign
+		 * contradicts the printed mode shape */
+		double s = v->value * our < 0 ? -1 : 1;
+		w->computed = s * our;
+		int len = 0;
+		if (s < 0)
+			len = snprintf(w->note, sizeof w->note, "compared up to the sign of mode %zu", k + 1);
+		if (sm != 0 && sm != s)
+			snprintf(w->note + len, sizeof w->note - (size_t)len,
+				 "%sits printed sign contradicts the printed mode shape (XᵀF with the printed X has "
+				 "the opposite sign)",
+				 len ? "; " : "");
+		break;
+	}
+	case VR_Q_MODAL_PHASE:
+		w->has_mode = true;
+		snprintf(w->item, sizeof w->item, "mode %zu", k + 1);
+		phase(w, h->modal_phase[k]);
+		return;
+	case VR_Q_AMPLITUDE:
+		w->has_dof = true;
+		snprintf(w->item, sizeof w->item, "%s", c->names[v->dof]);
+		w->computed = h->amp[v->dof];
+		break;
+	case VR_Q_PHASE:
+		w->has_dof = true;
+		snprintf(w->item, sizeof w->item, "%s", c->names[v->dof]);
+		phase(w, h->phase[v->dof]);
+		return;
+	case VR_Q_MASS:
+	case VR_Q_STIFFNESS:
+	case VR_Q_DAMPING: {
+		static const char sym[] = {[VR_Q_MASS] = 'M', [VR_Q_STIFFNESS] = 'K', [VR_Q_DAMPING] = 'C'};
+		w->has_rc = true;
+		snprintf(w->item, sizeof w->item, "%c(%zu,%zu)", sym[v->quantity], v->row + 1, v->col + 1);
+		const double *A = matrix_of(r, v->quantity);
+		w->computed = A[v->row * n + v->col];
+		if (w->computed == 0 && w->expected == 0)
+			break;
+		if (w->computed == 0) { /* an entry that should be zero: judge against the matrix */
+			double big = 0;
+			for (size_t i = 0; i < n * n; i++)
+				big = fmax(big, fabs(A[i]));
+			w->rel_error = big > 0 ? fabs(w->expected) / big : 0;
+			w->status = w->rel_error <= w->tolerance ? VR_REF_OK : VR_REF_MISMATCH;
+			return;
+		}
+		break;
+	}
+	case VR_Q_COUNT:
+		break;
+	}
+	finish(w);
+	if (w->status == VR_REF_MISMATCH && w->quantity == VR_Q_STIFFNESS && w->row == w->col &&
+	    c->form == VR_FORM_TOPOLOGY && !w->note[0]) {
+		double all = 0, own = 0;
+		for (size_t i = 0; i < c->nsprings; i++) {
+			all += c->springs[i].stiffness;
+			if (c->springs[i].a == w->row || c->springs[i].b == w->row)
+				own += c->springs[i].stiffness;
+		}
+		char a[48], b[48];
+		vr_plot_format(a, sizeof a, all, 0, -4);
+		vr_plot_format(b, sizeof b, own, 0, -4);
+		if (rel(w->expected, all) <= w->tolerance) {
+			snprintf(w->note, sizeof w->note,
+				 "the printed value %s N/m is the sum of all %zu springs; the springs attached to %s "
+				 "sum to %s N/m",
+				 a, c->nsprings, c->names[w->row], b);
+			w->why = VR_WHY_SPRING_SUM;
+		}
+	}
+}
+
+/* A group invariant that one printed entry, read 10x larger or smaller,
+ * would make agree: name that entry (a likely misprint).  e is the printed
+ * sum of squares; dof is SIZE_MAX for modal forces and amplitudes. */
+static void group_misprint(const struct vr_results *r, struct vr_ref_row *w, enum vr_quantity q,
+			   size_t dof, double e)
+{
+	const struct vr_reference *ref = &r->c->ref;
+	double base = rel(w->expected, w->computed);
+	for (size_t i = 0; i < ref->nvalues; i++) {
+		const struct vr_refvalue *v = &ref->values[i];
+		if (v->quantity != q || v->mode < w->first || v->mode > w->last || (dof != SIZE_MAX && v->dof != dof))
+			continue;
+		for (int up = 0; up < 2; up++) {
+			double fixed = up ? v->value * 10 : v->value / 10;
+			double err = rel(sqrt(e - v->value * v->value + fixed * fixed), w->computed);
+			if (!(err < base / 10 && err <= w->tolerance))
+				continue;
+			char a[48], b[48], ev[48];
+			vr_plot_format(a, sizeof a, v->value, 0, -4);
+			vr_plot_format(b, sizeof b, fixed, 0, -4);
+			vr_plot_format(ev, sizeof ev, err, 0, 2);
+			snprintf(w->note, sizeof w->note,
+				 "group invariant%s; reading the printed %s (mode %zu) as %s makes it agree to %s: a "
+				 "likely decimal misprint",
+				 w->status == VR_REF_OK ? " agrees" : " does not agree", a, v->mode + 1, b, ev);
+			if (w->status == VR_REF_MISMATCH)
+				w->why = VR_WHY_MISPRINT;
+			return;
+		}
+	}
+}
+
+/* Invariants of a degenerate group that the source gave in full. */
+static enum vr_status groups(const struct vr_results *r, struct rows *rs, struct vr_diag *d)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_modal *m = r->modes;
+	const struct vr_reference *ref = &c->ref;
+	size_t n = c->n;
+	for (size_t g = 0; g < n; g++) {
+		size_t gs = vr_modal_group_size(m, g);
+		if (m->group[g] != g || gs < 2)
+			continue;
+		/* modal force and amplitude: sqrt(sum over the group) */
+		for (int q = VR_Q_MODAL_FORCE; q <= VR_Q_MODAL_AMPLITUDE; q++) {
+			double e = 0, cc = 0, tol = 0;
+			size_t have = 0;
+			for (size_t k = g; k < g + gs; k++)
+				for (size_t i = 0; i < ref->nvalues; i++)
+					if (ref->values[i].quantity == (enum vr_quantity)q && ref->values[i].mode == k) {
+						e += ref->values[i].value * ref->values[i].value;
+						tol = fmax(tol, ref->values[i].tolerance);
+						have++;
+						break;
+					}
+			if (have != gs)
+				continue;
+			for (size_t k = g; k < g + gs; k++) {
+				double v = q == VR_Q_MODAL_FORCE ? r->h->modal_force[k] : r->h->modal_amp[k];
+				cc += v * v;
+			}
+			struct vr_ref_row *w = push(rs);
+			if (!w)
+				return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+			w->quantity = (enum vr_quantity)q;
+			w->group = true;
+			w->first = g;
+			w->last = g + gs - 1;
+			w->expected = sqrt(e);
+			w->computed = sqrt(cc);
+			w->tolerance = tol;
+			snprintf(w->item, sizeof w->item, "modes %zu–%zu, √Σ%s²", g + 1, g + gs,
+				 q == VR_Q_MODAL_FORCE ? "Q" : "q");
+			finish(w);
+			snprintf(w->note, sizeof w->note, "group invariant: independent of the basis chosen inside the degenerate group");
+			group_misprint(r, w, (enum vr_quantity)q, SIZE_MAX, e);
+		}
+		/* mode shapes: each DOF's participation sqrt(sum_k phi_jk^2) over the group */
+		double gmax = 0;
+		for (size_t j = 0; j < n; j++) {
+			double sq = 0;
+			for (size_t k = g; k < g + gs; k++)
+				sq += m->phi[k * n + j] * m->phi[k * n + j];
+			gmax = fmax(gmax, sqrt(sq));
+		}
+		for (size_t j = 0; j < n; j++) {
+			double e = 0, cc = 0, tol = 0;
+			size_t have = 0;
+			for (size_t k = g; k < g + gs; k++)
+				for (size_t i = 0; i < ref->nvalues; i++) {
+					const struct vr_refvalue *v = &ref->values[i];
+					if (v->quantity == VR_Q_MODE_SHAPE && v->mode == k && v->dof == j) {
+						e += v->value * v->value;
+						tol = fmax(tol, v->tolerance);
+						have++;
+						break;
+					}
+				}
+			if (have != gs)
+				continue;
+			for (size_t k = g; k < g + gs; k++)
+				cc += m->phi[k * n + j] * m->phi[k * n + j];
+			struct vr_ref_row *w = push(rs);
+			if (!w)
+				return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+			w->quantity = VR_Q_MODE_SHAPE;
+			w->group = true;
+			w->has_dof = true;
+			w->dof = j;
+			w->first = g;
+			w->last = g + gs - 1;
+			w->expected = sqrt(e);
+			w->computed = sqrt(cc);
+			w->tolerance = tol;
+			snprintf(w->item, sizeof w->item, "modes %zu–%zu, %s, √Σφ²", g + 1, g + gs, c->names[j]);
+			w->floor = 1e-3 * gmax;
+			finish(w);
+			snprintf(w->note, sizeof w->note, "group invariant: independent of the basis");
+			group_misprint(r, w, VR_Q_MODE_SHAPE, j, e);
+		}
+	}
+	return VR_OK;
+}
+
+enum vr_status vr_reference_compare(const struct vr_results *r, struct vr_ref_result **out,
+				    struct vr_diag *d)
+{
+	const struct vr_reference *ref = &r->c->ref;
+	*out = NULL;
+	if (!ref->nvalues)
+		return VR_OK;
+	struct rows rs = {0};
+	enum vr_status s = VR_OK;
+	for (size_t i = 0; i < ref->nvalues; i++) {
+		struct vr_ref_row *w = push(&rs);
+		if (!w) {
+			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+			goto fail;
+		}
+		one(r, &ref->values[i], w);
+	}
+	if ((s = groups(r, &rs, d)))
+		goto fail;
+	struct vr_ref_result *res = calloc(1, sizeof *res);
+	if (!res) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto fail;
+	}
+	res->rows = rs.v;
+	res->nrows = rs.n;
+	for (size_t i = 0; i < rs.n; i++) {
+		/* the case's own note comes first, ours after it */
+		struct vr_ref_row *w = &rs.v[i];
+		if (w->src && w->src->note) {
+			char mine[400];
+			snprintf(mine, sizeof mine, "%s", w->note);
+			snprintf(w->note, sizeof w->note, "%s%s%s", w->src->note, mine[0] ? "; " : "", mine);
+		}
+		res->count[w->status]++;
+	}
+	*out = res;
+	return VR_OK;
+fail:
+	free(rs.v);
+	return s;
+}
+
+bool vr_reference_overlay(const struct vr_case *c, const double *phi_ours, double *amp,
+			  double *phase_, double *phi)
+{
+	size_t n = c->n, have_a = 0, have_p = 0, have_s = 0;
+	const struct vr_reference *ref = &c->ref;
+	memcpy(phi, phi_ours, n * n * sizeof *phi);
+	bool *seen = calloc(n * n + 2 * n, sizeof *seen);
+	if (!seen)
+		return false;
+	for (size_t i = 0; i < ref->nvalues; i++) {
+		const struct vr_refvalue *v = &ref->values[i];
+		if (v->quantity == VR_Q_MODAL_AMPLITUDE && !seen[n * n + v->mode]) {
+			amp[v->mode] = v->value;
+			seen[n * n + v->mode] = true;
+			have_a++;
+		} else if (v->quantity == VR_Q_MODAL_PHASE && !seen[n * n + n + v->mode]) {
+			phase_[v->mode] = v->value;
+			seen[n * n + n + v->mode] = true;
+			have_p++;
+		} else if (v->quantity == VR_Q_MODE_SHAPE && !seen[v->mode * n + v->dof]) {
+			seen[v->mode * n + v->dof] = true;
+			have_s++;
+		}
+	}
+	if (have_s == n * n) /* the source's whole modal matrix, misprints and all */
+		for (size_t i = 0; i < ref->nvalues; i++)
+			if (ref->values[i].quantity == VR_Q_MODE_SHAPE)
+				phi[ref->values[i].mode * n + ref->values[i].dof] = ref->values[i].value;
+	free(seen);
+	return have_a == n && have_p == n;
+}

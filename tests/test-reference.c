@@ -1,0 +1,177 @@
+/* The comparison rules, pinned on the paper's cases (the outcome the paper's
+ * printed values must give) and on small synthetic cases with known answers. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "pipeline.h"
+#include "reference.h"
+
+static const struct vr_ref_row *find(const struct vr_ref_result *rr, enum vr_quantity q, bool group,
+				     size_t mode, const char *dof, const struct vr_case *c)
+{
+	for (size_t i = 0; i < rr->nrows; i++) {
+		const struct vr_ref_row *v = &rr->rows[i];
+		if (v->quantity != q || v->group != group)
+			continue;
+		if (group ? v->first != mode : (v->has_mode && v->mode != mode))
+			continue;
+		if (dof && (!v->has_dof || strcmp(c->names[v->dof], dof)))
+			continue;
+		return v;
+	}
+	return NULL;
+}
+
+static void test_paper(const char *root)
+{
+	char path[1024];
+	snprintf(path, sizeof path, "%s/cases/lathe-paper.yaml", root);
+	struct pipeline p;
+	struct vr_diag d = {0};
+	struct vr_ref_result *rr = NULL;
+	CHECK(pipeline_run(path, &p, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_reference_compare(&p.r, &rr, &d) == VR_OK && rr, "%s", d.msg);
+	if (!rr)
+		return;
+	const struct vr_case *c = p.c;
+	/* frequencies: all six as printed */
+	for (size_t k = 0; k < 6; k++) {
+		const struct vr_ref_row *v = find(rr, VR_Q_NATURAL_FREQUENCY, false, k, NULL, c);
+		CHECK(v && v->status == VR_REF_OK, "frequency %zu ok", k + 1);
+	}
+	/* modes 1 and 6: ok up to sign, but the -0.589 misprint */
+	static const char *const dofs[] = {"headstock", "toolpost", "tailstock", "bed", "leg_left", "leg_right"};
+	for (size_t j = 0; j < 6; j++) {
+		const struct vr_ref_row *v1 = find(rr, VR_Q_MODE_SHAPE, false, 0, dofs[j], c);
+		const struct vr_ref_row *v6 = find(rr, VR_Q_MODE_SHAPE, false, 5, dofs[j], c);
+		CHECK(v6 && v6->status == VR_REF_OK && strstr(v6->note, "sign"), "mode 6 %s ok up to sign", dofs[j]);
+		if (j == 0) {
+			CHECK(v1 && v1->status == VR_REF_MISMATCH && v1->why == VR_WHY_MISPRINT &&
+				      strstr(v1->note, "misprint of −0.0589"),
+			      "-0.589 flagged as a misprint of -0.0589: %s", v1 ? v1->note : "?");
+		} else {
+			CHECK(v1 && v1->status == VR_REF_OK, "mode 1 %s ok up to sign", dofs[j]);
+		}
+		for (size_t k = 1; k < 5; k++) {
+			const struct vr_ref_row *v = find(rr, VR_Q_MODE_SHAPE, false, k, dofs[j], c);
+			CHECK(v && v->status == VR_REF_NOT_COMPARABLE && strstr(v->note, "degenerate modes 2–5"),
+			      "mode %zu %s not comparable", k + 1, dofs[j]);
+		}
+	}
+	for (int q = VR_Q_MODAL_FORCE; q <= VR_Q_MODAL_AMPLITUDE; q++) {
+		const struct vr_ref_row *a = find(rr, (enum vr_quantity)q, false, 0, NULL, c);
+		const struct vr_ref_row *b = find(rr, (enum vr_quantity)q, false, 5, NULL, c);
+		CHECK(a && a->status == VR_REF_OK && b && b->status == VR_REF_OK, "%s modes 1 and 6 ok",
+		      vr_quantity_name((enum vr_quantity)q));
+		for (size_t k = 1; k < 5; k++) {
+			const struct vr_ref_row *v = find(rr, (enum vr_quantity)q, false, k, NULL, c);
+			CHECK(v && v->status == VR_REF_NOT_COMPARABLE, "%s mode %zu not comparable singly",
+			      vr_quantity_name((enum vr_quantity)q), k + 1);
+		}
+		const struct vr_ref_row *g = find(rr, (enum vr_quantity)q, true, 1, NULL, c);
+		CHECK(g && g->status == VR_REF_OK && g->last == 4, "%s group invariant over modes 2-5 ok",
+		      vr_quantity_name((enum vr_quantity)q));
+	}
+	/* Q3 = -0.04784 is -0.4784 misprinted: the invariant then agrees exactly */
+	const struct vr_ref_row *gq = find(rr, VR_Q_MODAL_FORCE, true, 1, NULL, c);
+	CHECK(gq && strstr(gq->note, "−0.4784"), "Q3 misprint named: %s", gq ? gq->note : "?");
+	/* the printed phases: mismatched, explained as degrees on the principal branch */
+	for (size_t k = 0; k < 6; k++) {
+		const struct vr_ref_row *v = find(rr, VR_Q_MODAL_PHASE, false, k, NULL, c);
+		CHECK(v && v->status == VR_REF_MISMATCH && v->why == VR_WHY_PHASE_UNITS &&
+			      strstr(v->note, "in degrees on the principal branch"),
+		      "phase %zu: %s", k + 1, v ? v->note : "?");
+	}
+	/* the other modal-matrix misprints, found through the group invariants */
+	const struct vr_ref_row *g5 = find(rr, VR_Q_MODE_SHAPE, true, 1, "leg_left", c);
+	CHECK(g5 && g5->status == VR_REF_MISMATCH && g5->why == VR_WHY_MISPRINT && strstr(g5->note, "0.0586"),
+	      "0.586 -> 0.0586: %s", g5 ? g5->note : "?");
+	const struct vr_ref_row *g1 = find(rr, VR_Q_MODE_SHAPE, true, 1, "headstock", c);
+	CHECK(g1 && g1->status == VR_REF_OK, "headstock group invariant ok");
+	CHECK(rr->count[VR_REF_OK] + rr->count[VR_REF_MISMATCH] + rr->count[VR_REF_NOT_COMPARABLE] == rr->nrows,
+	      "counts add up");
+	vr_ref_result_free(rr);
+	pipeline_free(&p);
+
+	snprintf(path, sizeof path, "%s/cases/lathe.yaml", root);
+	CHECK(pipeline_run(path, &p, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_reference_compare(&p.r, &rr, &d) == VR_OK && rr, "%s", d.msg);
+	if (!rr)
+		return;
+	size_t mism = 0;
+	for (size_t i = 0; i < rr->nrows; i++) {
+		const struct vr_ref_row *v = &rr->rows[i];
+		if (v->quantity == VR_Q_STIFFNESS) {
+			bool k44 = v->row == 3 && v->col == 3;
+			CHECK(k44 ? v->status == VR_REF_MISMATCH && v->why == VR_WHY_SPRING_SUM && v->computed == 14e5
+				  : v->status == VR_REF_OK,
+			      "K(%zu,%zu): %s %s", v->row + 1, v->col + 1, vr_ref_status_name(v->status), v->note);
+			mism += v->status == VR_REF_MISMATCH;
+		}
+	}
+	CHECK(mism == 1, "exactly one stiffness entry differs (%zu)", mism);
+	vr_ref_result_free(rr);
+	pipeline_free(&p);
+}
+
+/* A 1-DOF case with references that are exact, in degrees, signed, or ×10. */
+static void test_synthetic(void)
+{
+	const char *yaml = "title: one mass\n"
+			   "masses: [{name: m, mass: 2}]\n"
+			   "springs: [{between: [m, ground], stiffness: 800}]\n"
+			   "damping: {ratio: 0.1}\n"
+			   "excitation: {omega: 30, forces: [{at: m, amplitude: 3}]}\n"
+			   "reference:\n"
+			   "  values:\n"
+			   "    - {quantity: natural_frequency, mode: 1, value: 20}\n"
+			   "    - {quantity: frequency_hz, mode: 1, value: 3.183099}\n"
+			   "    - {quantity: mode_shape, mode: 1, dof: m, value: -0.7071068}\n"
+			   "    - {quantity: amplitude, dof: m, value: 2.9172e-3}\n"
+			   "    - {quantity: phase, dof: m, value: 2.9061}\n"
+			   "    - {quantity: phase, dof: m, value: 166.5}\n"
+			   "    - {quantity: mass, row: 1, col: 1, value: 2}\n"
+			   "    - {quantity: stiffness, row: 1, col: 1, value: 8000}\n";
+	struct vr_diag d = {0};
+	struct vr_case *c = NULL;
+	CHECK(vr_case_parse("synthetic.yaml", (const unsigned char *)yaml, strlen(yaml), &c, &d) == VR_OK, "%s", d.msg);
+	if (!c)
+		return;
+	struct vr_model *model = NULL;
+	struct vr_modal *m = NULL;
+	struct vr_harmonic *h = NULL;
+	struct vr_ref_result *rr = NULL;
+	CHECK(vr_model_assemble(c, &model, &d) == VR_OK && vr_modal_solve(1, model->M, model->K, &m, &d) == VR_OK &&
+		      vr_response_harmonic(1, model->M, model->K, NULL, m, c->zeta, c->force_re, c->force_im, c->omega,
+					   &h, &d) == VR_OK,
+	      "%s", d.msg);
+	struct vr_results r = {c, model, m, h, NULL};
+	CHECK(vr_reference_compare(&r, &rr, &d) == VR_OK && rr && rr->nrows == 8, "%s", d.msg);
+	if (rr) {
+		/* r = 1.5: A = F/k / sqrt((1-r^2)^2 + (2 zeta r)^2) = 3/800/1.28550 = 2.9172e-3,
+		 * lag atan2(0.3, -1.25) = 2.9061 rad = 166.50 degrees */
+		static const enum vr_ref_status want[8] = {VR_REF_OK, VR_REF_OK, VR_REF_OK, VR_REF_OK,
+							   VR_REF_OK, VR_REF_MISMATCH, VR_REF_OK, VR_REF_MISMATCH};
+		for (size_t i = 0; i < 8; i++)
+			CHECK(rr->rows[i].status == want[i], "synthetic row %zu (%s %s): %s, %s", i,
+			      vr_quantity_name(rr->rows[i].quantity), rr->rows[i].item, vr_ref_status_name(rr->rows[i].status),
+			      rr->rows[i].note);
+		CHECK(strstr(rr->rows[2].note, "sign") != NULL, "negative mode shape ok up to sign");
+		CHECK(rr->rows[5].why == VR_WHY_PHASE_UNITS && strstr(rr->rows[5].note, "in degrees"),
+		      "phase in degrees explained: %s", rr->rows[5].note);
+		CHECK(rr->rows[7].why == VR_WHY_MISPRINT, "×10 stiffness is a misprint: %s", rr->rows[7].note);
+	}
+	vr_ref_result_free(rr);
+	vr_harmonic_free(h);
+	vr_modal_free(m);
+	vr_model_free(model);
+	vr_case_free(c);
+}
+
+int main(int argc, char **argv)
+{
+	test_paper(argc > 1 ? argv[1] : ".");
+	test_synthetic();
+	return check_summary("reference");
+}
