@@ -1,6 +1,7 @@
 /* plot — Pango text, ticks, number formatting, axes and bounded series. */
 #include "plot.h"
 
+#include <glib.h>
 #include <math.h>
 #include <pango/pangocairo.h>
 #include <stdio.h>
@@ -56,18 +57,37 @@ void vr_plot_prepare(cairo_t *cr)
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
 }
 
+/* One Pango context per cairo_t, kept as the cairo_t's user data: fonts are
+ * then looked up once per figure or page, not once per string, and the
+ * context dies with the cairo_t (no state outside it). */
+static const cairo_user_data_key_t context_key;
+
+static PangoContext *context_for(cairo_t *cr)
+{
+	PangoContext *ctx = cairo_get_user_data(cr, &context_key);
+	if (!ctx) {
+		ctx = pango_cairo_create_context(cr);
+		/* 72 dpi: one Pango point is one user unit on every surface */
+		pango_cairo_context_set_resolution(ctx, 72);
+		cairo_font_options_t *fo = cairo_font_options_create();
+		cairo_get_font_options(cr, fo);
+		pango_cairo_context_set_font_options(ctx, fo);
+		cairo_font_options_destroy(fo);
+		if (cairo_set_user_data(cr, &context_key, ctx, g_object_unref) != CAIRO_STATUS_SUCCESS) {
+			g_object_unref(ctx);
+			return NULL;
+		}
+	} else {
+		pango_cairo_update_context(cr, ctx);
+	}
+	return ctx;
+}
+
 static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
 			   double width, const char *markup)
 {
-	PangoLayout *l = pango_cairo_create_layout(cr);
-	PangoContext *ctx = pango_layout_get_context(l);
-	/* 72 dpi: one Pango point is one user unit on every surface */
-	pango_cairo_context_set_resolution(ctx, 72);
-	cairo_font_options_t *fo = cairo_font_options_create();
-	cairo_get_font_options(cr, fo);
-	pango_cairo_context_set_font_options(ctx, fo);
-	cairo_font_options_destroy(fo);
-	pango_layout_context_changed(l);
+	PangoContext *ctx = context_for(cr);
+	PangoLayout *l = ctx ? pango_layout_new(ctx) : pango_cairo_create_layout(cr);
 	PangoFontDescription *fd = pango_font_description_from_string(f->family);
 	pango_font_description_set_size(fd, (gint)lround(size * PANGO_SCALE));
 	pango_font_description_set_weight(fd, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
@@ -283,19 +303,23 @@ double vr_plot_si(double maxabs, const char **prefix)
 	return pow(10, -3 * k);
 }
 
+/* Widest tick label.  Digits are tabular in the fonts we use, so the label
+ * with the most characters is the widest: measure only that one. */
 static void label_width(cairo_t *cr, const struct vr_fonts *f, const struct vr_ticks *t,
-			double scale, double *wmax, double *hmax, double *wsum)
+			double scale, double *wmax, double *hmax)
 {
-	*wmax = *hmax = *wsum = 0;
+	char best[64] = "0";
+	long bestlen = 0;
 	for (size_t i = 0; i < t->n; i++) {
 		char buf[64];
-		double w, h;
 		vr_plot_format(buf, sizeof buf, t->v[i] * scale, t->step * scale, 0);
-		vr_plot_text_size(cr, f, f->small, false, 0, buf, &w, &h);
-		*wmax = fmax(*wmax, w);
-		*hmax = fmax(*hmax, h);
-		*wsum += w;
+		long len = g_utf8_strlen(buf, -1);
+		if (len > bestlen) {
+			bestlen = len;
+			memcpy(best, buf, sizeof best);
+		}
 	}
+	vr_plot_text_size(cr, f, f->small, false, 0, best, wmax, hmax);
 }
 
 void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, double bw,
@@ -303,7 +327,7 @@ void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, d
 		  double xscale, double yscale, bool xlabels, bool ylabels, const char *xtitle,
 		  const char *ytitle, struct vr_axes *a)
 {
-	double th = 0, lh, wmax, hmax, wsum;
+	double th = 0, lh, wmax, hmax;
 	vr_plot_text_size(cr, f, f->small, false, 0, "0", NULL, &lh);
 	if (xtitle || ytitle)
 		vr_plot_text_size(cr, f, f->small, false, 0, "Ag", NULL, &th);
@@ -312,14 +336,14 @@ void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, d
 	double h = bh - bottom - top;
 	size_t ymax = (size_t)fmax(3, fmin(9, floor(h / (2.2 * lh)) + 1));
 	vr_plot_ticks(ylo, yhi, ymax, yexpand, &a->yt);
-	label_width(cr, f, &a->yt, yscale, &wmax, &hmax, &wsum);
+	label_width(cr, f, &a->yt, yscale, &wmax, &hmax);
 	double left = (ylabels ? wmax + 5 : 2) + (ytitle ? th + 3 : 0);
 	double right = 4;
 	double w = bw - left - right;
 	/* fewest overlaps first: drop ticks until the labels have room */
 	for (size_t xmax = (size_t)fmax(3, fmin(12, floor(w / 45) + 1)); xmax >= 2; xmax--) {
 		vr_plot_ticks(xlo, xhi, xmax, false, &a->xt);
-		label_width(cr, f, &a->xt, xscale, &wmax, &hmax, &wsum);
+		label_width(cr, f, &a->xt, xscale, &wmax, &hmax);
 		double spacing = w * a->xt.step / (a->xt.hi - a->xt.lo);
 		if (!xlabels || wmax + 8 <= spacing)
 			break;
@@ -380,16 +404,15 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 			vr_plot_format(buf, sizeof buf, a->xt.v[i] * a->xscale, a->xt.step * a->xscale, 0);
 			vr_plot_text(cr, f, f->small, false, px, a->y + a->h + 2.5, VR_CENTER, VR_TOP, 0, buf);
 		}
-	double wmax = 0;
-	if (ylabels)
+	double wmax = 0, hmax;
+	if (ylabels) {
+		label_width(cr, f, &a->yt, a->yscale, &wmax, &hmax);
 		for (size_t i = 0; i < a->yt.n; i++) {
-			double w;
 			vr_plot_map(a, a->xt.lo, a->yt.v[i], &px, &py);
 			vr_plot_format(buf, sizeof buf, a->yt.v[i] * a->yscale, a->yt.step * a->yscale, 0);
-			vr_plot_text_size(cr, f, f->small, false, 0, buf, &w, NULL);
-			wmax = fmax(wmax, w);
 			vr_plot_text(cr, f, f->small, false, a->x - 4, py, VR_RIGHT, VR_MIDDLE, 0, buf);
 		}
+	}
 	if (xtitle)
 		vr_plot_text(cr, f, f->small, false, a->x + a->w / 2,
 			     a->y + a->h + (xlabels ? lh + 4 : 3), VR_CENTER, VR_TOP, 0, xtitle);
@@ -405,12 +428,64 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 	cairo_restore(cr);
 }
 
+/* Polyline output with collinear points dropped: a vertex is kept only when
+ * leaving it out would move the line by more than SIMPLIFY_TOL points, far
+ * below what print or screen shows.  This bounds the output of smooth curves
+ * by their shape, not their sample count. */
+#define SIMPLIFY_TOL 0.03
+
+struct poly {
+	cairo_t *cr;
+	size_t emitted;
+	bool have_last, have_cand;
+	double lx, ly; /* last emitted */
+	double cx, cy; /* pending candidate */
+};
+
+static void poly_emit(struct poly *p, double x, double y)
+{
+	if (p->emitted++)
+		cairo_line_to(p->cr, x, y);
+	else
+		cairo_move_to(p->cr, x, y);
+	p->lx = x;
+	p->ly = y;
+	p->have_last = true;
+}
+
+static void poly_add(struct poly *p, double x, double y)
+{
+	if (!p->have_last) {
+		poly_emit(p, x, y);
+		return;
+	}
+	if (p->have_cand) {
+		/* distance of the candidate from the chord last -> (x, y) */
+		double dx = x - p->lx, dy = y - p->ly, len = hypot(dx, dy);
+		double dist = len > 0 ? fabs((p->cx - p->lx) * dy - (p->cy - p->ly) * dx) / len
+				      : hypot(p->cx - p->lx, p->cy - p->ly);
+		/* also keep it when it is not between the ends (a turning point) */
+		double along = len > 0 ? ((p->cx - p->lx) * dx + (p->cy - p->ly) * dy) / (len * len) : 0;
+		if (dist > SIMPLIFY_TOL || along < 0 || along > 1)
+			poly_emit(p, p->cx, p->cy);
+	}
+	p->cx = x;
+	p->cy = y;
+	p->have_cand = true;
+}
+
+static void poly_end(struct poly *p)
+{
+	if (p->have_cand)
+		poly_emit(p, p->cx, p->cy);
+}
+
 size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, const double *y,
 		      size_t n, size_t style, double width)
 {
-	size_t emitted = 0;
 	if (n == 0)
 		return 0;
+	struct poly p = {.cr = cr};
 	cairo_save(cr);
 	cairo_rectangle(cr, a->x, a->y, a->w, a->h);
 	cairo_clip(cr);
@@ -421,12 +496,8 @@ size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, con
 	if (n <= 2 * columns) {
 		for (size_t i = 0; i < n; i++) {
 			vr_plot_map(a, x[i], y[i], &px, &py);
-			if (i)
-				cairo_line_to(cr, px, py);
-			else
-				cairo_move_to(cr, px, py);
+			poly_add(&p, px, py);
 		}
-		emitted = n;
 	} else {
 		/* per column: first, min and max in the order they occur, last */
 		size_t i = 0;
@@ -450,14 +521,12 @@ size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, con
 				if (k && pick[k] == pick[k - 1])
 					continue;
 				vr_plot_map(a, x[pick[k]], y[pick[k]], &px, &py);
-				if (emitted++)
-					cairo_line_to(cr, px, py);
-				else
-					cairo_move_to(cr, px, py);
+				poly_add(&p, px, py);
 			}
 		}
 	}
+	poly_end(&p);
 	cairo_stroke(cr);
 	cairo_restore(cr);
-	return emitted;
+	return p.emitted;
 }

@@ -8,6 +8,7 @@
 #include <lapacke.h>
 #include <math.h>
 #include <pango/pango.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -813,16 +814,29 @@ static void measure_table(cairo_t *cr, const struct vr_fonts *f, struct table *t
 	vr_plot_text_size(cr, f, f->small, false, 0, "Ag", NULL, &lh);
 	t->rowh = lh + 4;
 	t->width = 0;
+	/* tables repeat their cells ("ok", "not comparable [2]", "—"): measure each
+	 * distinct text once */
+	GHashTable *seen = g_hash_table_new_full(g_str_hash, g_str_equal, g_free, g_free);
 	for (size_t j = 0; j < t->cols; j++) {
 		t->w[j] = 0;
 		for (size_t i = 0; i < t->rows; i++) {
-			double w;
-			vr_plot_text_size(cr, f, f->small, i == 0, 0, CELL(t, i, j), &w, NULL);
+			char *key = g_strconcat(i == 0 ? "b" : "r", CELL(t, i, j), NULL);
+			double *hit = g_hash_table_lookup(seen, key), w;
+			if (hit) {
+				w = *hit;
+				g_free(key);
+			} else {
+				vr_plot_text_size(cr, f, f->small, i == 0, 0, CELL(t, i, j), &w, NULL);
+				double *v = g_new(double, 1);
+				*v = w;
+				g_hash_table_insert(seen, key, v);
+			}
 			t->w[j] = fmax(t->w[j], w);
 		}
 		t->w[j] += 12;
 		t->width += t->w[j];
 	}
+	g_hash_table_destroy(seen);
 	if (t->width > maxw) { /* tighten the padding first */
 		double pad = fmax(3, 12 - (t->width - maxw) / (double)t->cols);
 		t->width = 0;
@@ -1423,48 +1437,82 @@ static enum vr_status write_pdf(struct vr_out *out, struct doc *d, const struct 
 	return s ? s : s2;
 }
 
-static enum vr_status write_figure(struct vr_out *out, const struct vr_figure *fig, const struct vr_template *t,
-				   const struct vr_results *r, const struct vr_report_opts *o, bool png,
-				   struct vr_diag *dg)
-{
-	double w = t->pw - t->ml - t->mr, h = fig->height(r, w) + 8, m = 8;
-	char rel[128];
-	snprintf(rel, sizeof rel, "figures/%s.%s", fig->name, png ? "png" : "svg");
+/* A standalone figure file.  The main thread opens the file and creates the
+ * surface (cairo numbers surfaces from a global counter that SVG output
+ * shows, so creation order must not depend on thread timing); the worker
+ * draws and finishes it. */
+struct figjob {
+	const struct vr_figure *fig;
+	bool png;
 	FILE *f;
-	enum vr_status s = vr_out_open(out, rel, &f, dg);
-	if (s)
-		return s;
+	char rel[128];
 	cairo_surface_t *surf;
-	double sc = png ? o->dpi / 72 : 1;
-	if (png)
-		surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil((w + 2 * m) * sc),
-						  (int)ceil((h + 2 * m) * sc));
-	else
-		surf = cairo_svg_surface_create_for_stream(write_fn, f, w + 2 * m, h + 2 * m);
-	cairo_t *cr = cairo_create(surf);
-	cairo_scale(cr, sc, sc);
+	double w, h, m, sc;
+	struct vr_diag d;
+	enum vr_status s;
+};
+
+struct figwork {
+	struct figjob *jobs;
+	size_t n;
+	const struct vr_template *t;
+	const struct vr_results *r;
+	const struct vr_report_opts *o;
+};
+
+static void figure_render(struct figjob *j, const struct vr_template *t, const struct vr_results *r,
+			  const struct vr_report_opts *o)
+{
+	cairo_t *cr = cairo_create(j->surf);
+	cairo_scale(cr, j->sc, j->sc);
 	vr_plot_prepare(cr);
 	cairo_set_source_rgb(cr, 1, 1, 1);
 	cairo_paint(cr);
-	cairo_translate(cr, m, m);
+	cairo_translate(cr, j->m, j->m);
 	struct vr_figure_opts fo = *o->figure;
 	fo.fonts = &t->fonts;
-	fig->draw(cr, r, &fo, w, h);
+	j->fig->draw(cr, r, &fo, j->w, j->h);
 	cairo_status_t st = cairo_status(cr);
-	if (png && st == CAIRO_STATUS_SUCCESS) {
-		cairo_surface_flush(surf);
-		st = cairo_surface_write_to_png_stream(surf, write_fn, f);
+	if (j->png && st == CAIRO_STATUS_SUCCESS) {
+		cairo_surface_flush(j->surf);
+		st = cairo_surface_write_to_png_stream(j->surf, write_fn, j->f);
 	}
 	if (st != CAIRO_STATUS_SUCCESS) {
 		cairo_destroy(cr);
-		cairo_surface_destroy(surf);
-		vr_out_close(out, f, dg);
-		return vr_fail(dg, st == CAIRO_STATUS_WRITE_ERROR ? VR_E_IO : VR_E_INTERNAL, rel, 0, 0,
+		cairo_surface_destroy(j->surf);
+		j->s = vr_fail(&j->d, st == CAIRO_STATUS_WRITE_ERROR ? VR_E_IO : VR_E_INTERNAL, j->rel, 0, 0,
 			       "cairo: %s", cairo_status_to_string(st));
+	} else {
+		j->s = surface_done(j->surf, cr, j->rel, &j->d);
 	}
-	s = surface_done(surf, cr, rel, dg);
-	enum vr_status s2 = vr_out_close(out, f, dg);
-	return s ? s : s2;
+	j->surf = NULL;
+}
+
+static void *figure_worker(void *arg)
+{
+	struct figwork *w = arg;
+	for (size_t i = 0; i < w->n; i++)
+		figure_render(&w->jobs[i], w->t, w->r, w->o);
+	return NULL;
+}
+
+static enum vr_status figure_open(struct vr_out *out, struct figjob *j, const struct vr_template *t,
+				  const struct vr_results *r, const struct vr_report_opts *o, struct vr_diag *dg)
+{
+	j->w = t->pw - t->ml - t->mr;
+	j->h = j->fig->height(r, j->w) + 8;
+	j->m = 8;
+	j->sc = j->png ? o->dpi / 72 : 1;
+	snprintf(j->rel, sizeof j->rel, "figures/%s.%s", j->fig->name, j->png ? "png" : "svg");
+	enum vr_status s = vr_out_open(out, j->rel, &j->f, dg);
+	if (s)
+		return s;
+	if (j->png)
+		j->surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil((j->w + 2 * j->m) * j->sc),
+						     (int)ceil((j->h + 2 * j->m) * j->sc));
+	else
+		j->surf = cairo_svg_surface_create_for_stream(write_fn, j->f, j->w + 2 * j->m, j->h + 2 * j->m);
+	return VR_OK;
 }
 
 enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t,
@@ -1479,6 +1527,24 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t,
 	cairo_surface_t *scratch = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
 	cairo_t *cr = cairo_create(scratch);
 	vr_plot_prepare(cr);
+	/* standalone figures on the second core while the PDF is laid out */
+	struct figjob jobs[2 * 16];
+	struct figwork work = {jobs, 0, t, r, opts};
+	pthread_t worker;
+	bool threaded = false;
+	memset(jobs, 0, sizeof jobs);
+	for (size_t i = 0; i < vr_nfigures && i < 16; i++)
+		for (int png = 0; png < 2; png++)
+			if (png ? opts->png : opts->svg) {
+				struct figjob *j = &jobs[work.n++];
+				j->fig = &vr_figures[i];
+				j->png = png;
+				if ((s = figure_open(o, j, t, r, opts, dg)))
+					goto done;
+			}
+	threaded = pthread_create(&worker, NULL, figure_worker, &work) == 0;
+	if (!threaded)
+		figure_worker(&work);
 	if (opts->pdf) {
 		if ((s = build(&d, cr, t, r, opts, dg)))
 			goto done;
@@ -1490,13 +1556,20 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t,
 		if ((s = write_pdf(o, &d, t, r, opts, dg)))
 			goto done;
 	}
-	for (size_t i = 0; i < vr_nfigures; i++) {
-		if (opts->svg && (s = write_figure(o, &vr_figures[i], t, r, opts, false, dg)))
-			goto done;
-		if (opts->png && (s = write_figure(o, &vr_figures[i], t, r, opts, true, dg)))
-			goto done;
-	}
 done:
+	if (threaded)
+		pthread_join(worker, NULL);
+	for (size_t i = 0; i < work.n; i++) {
+		struct figjob *j = &jobs[i];
+		if (j->surf) /* never drawn: an earlier step failed */
+			cairo_surface_destroy(j->surf);
+		if (!s && j->s)
+			s = vr_fail(dg, j->s, j->d.file, j->d.line, j->d.col, "%s", j->d.msg);
+		if (j->f) {
+			enum vr_status s2 = vr_out_close(o, j->f, dg);
+			s = s ? s : s2;
+		}
+	}
 	cairo_destroy(cr);
 	cairo_surface_destroy(scratch);
 	arena_free(&d.a);

@@ -128,11 +128,22 @@ static void test_envelope(void)
 	cairo_surface_finish(s);
 	cairo_surface_destroy(s);
 	CHECK(bytes < 200000, "10^6-sample SVG is %zu bytes (bound 200 kB)", bytes);
-	/* sparse data are drawn exactly: every point becomes a vertex */
+	/* sparse data are drawn exactly: every turning point is a vertex ... */
 	s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 100, 100);
 	cr = cairo_create(s);
+	for (size_t i = 0; i < 300; i++) {
+		x[i] = (double)i / 299;
+		y[i] = i % 2 ? 1 : -1;
+	}
+	v = vr_plot_series(cr, &a, x, y, 300, 0, 1);
+	CHECK(v == 300, "sparse zig-zag exact (%zu of 300 vertices)", v);
+	/* ... and collinear points add nothing */
+	for (size_t i = 0; i < 500; i++) {
+		x[i] = (double)i / 499;
+		y[i] = -1 + 2 * x[i];
+	}
 	v = vr_plot_series(cr, &a, x, y, 500, 0, 1);
-	CHECK(v == 500, "sparse series exact (%zu)", v);
+	CHECK(v == 2, "a straight line of 500 samples is 2 vertices (%zu)", v);
 	cairo_destroy(cr);
 	cairo_surface_destroy(s);
 	free(x);
