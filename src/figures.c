@@ -74,9 +74,9 @@ static void footnote(cairo_t *cr, const struct vr_fonts *f, double w, double y, 
 static void conventions(const struct vr_results *r, char *buf, size_t size)
 {
 	char w[32], hz[32], rpm[32];
-	vr_plot_format(w, sizeof w, r->h->omega, 0, 5);
-	vr_plot_format(hz, sizeof hz, r->h->omega / (2 * M_PI), 0, 4);
-	vr_plot_format(rpm, sizeof rpm, r->h->omega * 60 / (2 * M_PI), 0, 4);
+	vr_plot_format(w, sizeof w, r->h->omega, 0, -5);
+	vr_plot_format(hz, sizeof hz, r->h->omega / (2 * M_PI), 0, -4);
+	vr_plot_format(rpm, sizeof rpm, r->h->omega * 60 / (2 * M_PI), 0, -4);
 	snprintf(buf, size,
 		 "Steady state at ω = %s rad/s (%s Hz, %s rpm). Amplitudes A are 0-to-peak; "
 		 "x(t) = A sin(ωt − φ), φ is the lag behind sin ωt.",
@@ -235,16 +235,41 @@ static void levels(struct net *nt)
 	nt->levels = lv;
 }
 
-#define LEVEL_H 66.0 /* vertical distance between levels, layout units */
-#define BLOCK_H 30.0
+#define LEVEL_H 66.0   /* vertical layout: distance between levels */
+#define BLOCK_H 30.0   /* a block's height on the page */
+#define MAX_TALL 6     /* more levels than this: lay the model out left to right */
 
-static double block_y(const struct net *nt, size_t i, double top)
+/* The layout is computed in a canonical frame where the ground is at the
+ * bottom and levels rise upwards (u across, v along, v downwards as on a
+ * page).  A tall model (a long chain) is drawn turned by 90 degrees, ground on
+ * the left; pt() maps canonical points to the page, and every primitive goes
+ * through it, so springs, dashpots and hatching turn while text stays upright. */
+struct orient {
+	bool horiz;  /* ground on the left, levels to the right */
+	double vmax; /* canonical v of the ground line */
+};
+
+static void pt(const struct orient *o, double u, double v, double *x, double *y)
 {
-	return top + (double)(nt->levels - nt->level[i]) * LEVEL_H;
+	*x = o->horiz ? o->vmax - v + 14 : u;
+	*y = o->horiz ? u : v;
 }
 
-static void zigzag(cairo_t *cr, double x0, double y0, double x1, double y1, bool dashed)
+static void line(cairo_t *cr, const struct orient *o, double u0, double v0, double u1, double v1)
 {
+	double x, y;
+	pt(o, u0, v0, &x, &y);
+	cairo_move_to(cr, x, y);
+	pt(o, u1, v1, &x, &y);
+	cairo_line_to(cr, x, y);
+}
+
+static void zigzag(cairo_t *cr, const struct orient *o, double u0, double v0, double u1, double v1,
+		   bool dashed)
+{
+	double x0, y0, x1, y1;
+	pt(o, u0, v0, &x0, &y0);
+	pt(o, u1, v1, &x1, &y1);
 	double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
 	if (len < 1)
 		return;
@@ -255,8 +280,8 @@ static void zigzag(cairo_t *cr, double x0, double y0, double x1, double y1, bool
 	cairo_move_to(cr, x0, y0);
 	cairo_line_to(cr, x0 + ux * lead, y0 + uy * lead);
 	for (int t = 0; t < 2 * teeth; t++) {
-		double s = lead + body * ((double)t + 0.5) / (2 * teeth), side = t % 2 ? -amp : amp;
-		cairo_line_to(cr, x0 + ux * s + nx * side, y0 + uy * s + ny * side);
+		double sp = lead + body * ((double)t + 0.5) / (2 * teeth), side = t % 2 ? -amp : amp;
+		cairo_line_to(cr, x0 + ux * sp + nx * side, y0 + uy * sp + ny * side);
 	}
 	cairo_line_to(cr, x0 + ux * (len - lead), y0 + uy * (len - lead));
 	cairo_line_to(cr, x1, y1);
@@ -264,76 +289,85 @@ static void zigzag(cairo_t *cr, double x0, double y0, double x1, double y1, bool
 	cairo_set_dash(cr, NULL, 0, 0);
 }
 
-/* A dashpot: a cylinder (open box) and a piston, along a vertical segment. */
-static void dashpot(cairo_t *cr, double x, double y0, double y1)
+/* A dashpot along canonical v at u: a cylinder (open box) and a piston. */
+static void dashpot(cairo_t *cr, const struct orient *o, double u, double v0, double v1)
 {
-	double mid = (y0 + y1) / 2, w = 5.5, hh = fmin(9, fabs(y1 - y0) * 0.3);
-	cairo_move_to(cr, x, y0);
-	cairo_line_to(cr, x, mid - hh * 0.2);
-	cairo_move_to(cr, x - w * 0.75, mid - hh * 0.2);
-	cairo_line_to(cr, x + w * 0.75, mid - hh * 0.2);
-	cairo_move_to(cr, x - w, mid - hh);
-	cairo_line_to(cr, x - w, mid + hh);
-	cairo_line_to(cr, x + w, mid + hh);
-	cairo_line_to(cr, x + w, mid - hh);
-	cairo_move_to(cr, x, mid + hh);
-	cairo_line_to(cr, x, y1);
+	double mid = (v0 + v1) / 2, w = 5.5, hh = fmin(9, fabs(v1 - v0) * 0.3);
+	line(cr, o, u, v0, u, mid - hh * 0.2);
+	line(cr, o, u - w * 0.75, mid - hh * 0.2, u + w * 0.75, mid - hh * 0.2);
+	line(cr, o, u - w, mid - hh, u - w, mid + hh);
+	line(cr, o, u - w, mid + hh, u + w, mid + hh);
+	line(cr, o, u + w, mid + hh, u + w, mid - hh);
+	line(cr, o, u, mid + hh, u, v1);
 	cairo_stroke(cr);
 }
 
-static void hatch(cairo_t *cr, double x, double y, double w)
+static void hatch(cairo_t *cr, const struct orient *o, double u, double v, double w)
 {
 	cairo_set_line_width(cr, 1.1);
-	cairo_move_to(cr, x - w / 2, y);
-	cairo_line_to(cr, x + w / 2, y);
+	line(cr, o, u - w / 2, v, u + w / 2, v);
 	cairo_stroke(cr);
 	cairo_set_line_width(cr, 0.6);
-	for (double s = x - w / 2 + 2; s < x + w / 2; s += 4.5) {
-		cairo_move_to(cr, s, y);
-		cairo_line_to(cr, s - 4, y + 5);
-	}
+	for (double sp = u - w / 2 + 2; sp < u + w / 2; sp += 4.5)
+		line(cr, o, sp, v, sp - 4, v + 5);
 	cairo_stroke(cr);
 }
 
-static void arrow(cairo_t *cr, double x, double y0, double y1)
+/* An arrow from v0 to v1 at u (the head at v1). */
+static void arrow(cairo_t *cr, const struct orient *o, double u, double v0, double v1)
 {
-	double d = y1 > y0 ? 1 : -1;
-	cairo_move_to(cr, x, y0);
-	cairo_line_to(cr, x, y1 - d * 5);
+	double d = v1 > v0 ? 1 : -1, x, y;
+	line(cr, o, u, v0, u, v1 - d * 5);
 	cairo_stroke(cr);
-	cairo_move_to(cr, x, y1);
-	cairo_line_to(cr, x - 3.2, y1 - d * 7);
-	cairo_line_to(cr, x + 3.2, y1 - d * 7);
+	pt(o, u, v1, &x, &y);
+	cairo_move_to(cr, x, y);
+	pt(o, u - 3.2, v1 - d * 7, &x, &y);
+	cairo_line_to(cr, x, y);
+	pt(o, u + 3.2, v1 - d * 7, &x, &y);
+	cairo_line_to(cr, x, y);
 	cairo_close_path(cr);
 	cairo_fill(cr);
 }
 
+static void block_texts(const struct vr_results *r, size_t i, char *name, size_t nsize, char *sub,
+			size_t ssize)
+{
+	char m[48], xs[32];
+	vr_plot_escape(name, nsize, r->c->labels[i]);
+	vr_plot_format(m, sizeof m, r->model->M[i * r->c->n + i], 0, -4);
+	vr_plot_subscript(xs, sizeof xs, "x", i + 1);
+	snprintf(sub, ssize, "%s · %s kg", xs, m);
+}
+
+/* Block sizes and canonical positions.  along[i] is a block's extent along
+ * the levels, nt->bw[i] across them; pitch is the distance between levels. */
 static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r,
-		       struct net *nt, double *width)
+		       struct net *nt, const struct orient *o, double *along, double *pitch,
+		       double *span)
 {
 	size_t n = nt->n;
-	/* block widths from the labels */
+	double widest = 0;
 	for (size_t i = 0; i < n; i++) {
 		char name[300], sub[320];
 		double w1, w2;
-		vr_plot_escape(name, sizeof name, r->c->labels[i]);
+		block_texts(r, i, name, sizeof name, sub, sizeof sub);
 		vr_plot_text_size(cr, f, f->small, true, 0, name, &w1, NULL);
-		char m[48];
-		vr_plot_format(m, sizeof m, r->model->M[i * n + i], 0, -4);
-		char xs[32];
-		vr_plot_subscript(xs, sizeof xs, "x", i + 1);
-		snprintf(sub, sizeof sub, "%s · %s kg", xs, m);
 		vr_plot_text_size(cr, f, f->small, false, 0, sub, &w2, NULL);
-		nt->bw[i] = fmax(w1, w2) + 12;
+		double w = fmax(w1, w2) + 12;
+		widest = fmax(widest, w);
+		nt->bw[i] = o->horiz ? BLOCK_H : w;
+		along[i] = o->horiz ? w : BLOCK_H;
 	}
-	/* x positions: each level evenly over the widest level's span */
-	double span = 0;
+	*pitch = o->horiz ? widest + 62 : LEVEL_H;
+	double gap = o->horiz ? 46 : 70;
+	/* positions across: each level evenly over the widest level's span */
+	*span = 0;
 	for (int L = 1; L <= nt->levels; L++) {
-		double s = 0;
+		double sp = 0;
 		for (size_t i = 0; i < n; i++)
 			if (nt->level[i] == L)
-				s += nt->bw[i] + 70;
-		span = fmax(span, s);
+				sp += nt->bw[i] + gap;
+		*span = fmax(*span, sp);
 	}
 	for (int L = 1; L <= nt->levels; L++) {
 		size_t cnt = 0, k = 0;
@@ -341,61 +375,269 @@ static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 			cnt += nt->level[i] == L;
 		for (size_t i = 0; i < n; i++)
 			if (nt->level[i] == L)
-				nt->x[i] = span * ((double)k++ + 0.5) / (double)cnt;
+				nt->x[i] = *span * ((double)k++ + 0.5) / (double)cnt;
 	}
+	if (o->horiz)
+		return;
 	/* a block carrying several others is as wide as what it carries (a bed) */
 	for (size_t i = 0; i < n; i++) {
 		double lo = nt->x[i] - nt->bw[i] / 2, hi = nt->x[i] + nt->bw[i] / 2;
 		size_t above = 0;
 		for (size_t e = 0; e < nt->nlinks; e++) {
 			const struct link *l = &nt->links[e];
-			size_t o = l->a == i ? l->b : l->b == i ? l->a : VR_GROUND;
-			above += o != VR_GROUND && nt->level[o] > nt->level[i];
+			size_t oth = l->a == i ? l->b : l->b == i ? l->a : VR_GROUND;
+			above += oth != VR_GROUND && nt->level[oth] > nt->level[i];
 		}
 		for (size_t e = 0; e < nt->nlinks && above > 1; e++) {
 			const struct link *l = &nt->links[e];
-			size_t o = l->a == i ? l->b : l->b == i ? l->a : VR_GROUND;
-			if (o == VR_GROUND || nt->level[o] <= nt->level[i])
+			size_t oth = l->a == i ? l->b : l->b == i ? l->a : VR_GROUND;
+			if (oth == VR_GROUND || nt->level[oth] <= nt->level[i])
 				continue;
-			lo = fmin(lo, nt->x[o] - 14);
-			hi = fmax(hi, nt->x[o] + 14);
+			lo = fmin(lo, nt->x[oth] - 14);
+			hi = fmax(hi, nt->x[oth] + 14);
 		}
 		nt->x[i] = (lo + hi) / 2;
 		nt->bw[i] = hi - lo;
 	}
-	*width = span;
+}
+
+/* Natural size of the schematic on the page. */
+static void schematic_size(const struct net *nt, double span, double pitch, bool horiz, double *w,
+			   double *h)
+{
+	double length = (double)nt->levels * pitch + 20;
+	*w = horiz ? length + 60 : span + 150;
+	*h = horiz ? span + 50 : length + 50;
+}
+
+/* A long chain (one mass per level) turned and folded into rows, like text:
+ * left to right, then right to left, the rows joined by a vertical spring. */
+struct snake {
+	size_t per_row;  /* levels per row */
+	double pitch;    /* distance between block centres along a row */
+	double row_h;    /* distance between rows */
+	double blockw;   /* block width */
+};
+
+static bool is_chain(const struct net *nt)
+{
+	for (int L = 1; L <= nt->levels; L++) {
+		size_t cnt = 0;
+		for (size_t i = 0; i < nt->n; i++)
+			cnt += nt->level[i] == L;
+		if (cnt != 1)
+			return false;
+	}
+	return true;
+}
+
+static void snake_pos(const struct snake *sn, int level, double *x, double *y)
+{
+	size_t k = (size_t)level - 1, row = k / sn->per_row, col = k % sn->per_row;
+	if (row % 2)
+		col = sn->per_row - 1 - col;
+	*x = 40 + sn->blockw / 2 + (double)col * sn->pitch;
+	*y = 20 + (double)row * sn->row_h;
+}
+
+#define SNAKE_SLOT 84.0 /* block width the rows are planned for (wider labels scale down) */
+
+static void snake_geometry(double W, double blockw, size_t levels_, struct snake *sn)
+{
+	sn->blockw = fmax(blockw, SNAKE_SLOT);
+	sn->pitch = sn->blockw + 64;
+	sn->per_row = (size_t)fmax(1, floor((W - 40 - SNAKE_SLOT - 10) / (SNAKE_SLOT + 64)) + 1);
+	if (sn->per_row > levels_)
+		sn->per_row = levels_;
+	sn->row_h = BLOCK_H + 78;
+}
+
+static void spring_label(cairo_t *cr, const struct vr_fonts *f, const struct link *l, double x, double y,
+			 enum vr_align ha, enum vr_valign va)
+{
+	char kbuf[48], cbuf[48], text[200];
+	vr_plot_format(kbuf, sizeof kbuf, l->k, 0, -3);
+	vr_plot_format(cbuf, sizeof cbuf, l->c, 0, -3);
+	int len = snprintf(text, sizeof text, "%s%s%s N/m", l->name, l->name[0] ? " " : "", kbuf);
+	if (l->c > 0)
+		snprintf(text + len, sizeof text - (size_t)len, "\n%s N s/m", cbuf);
+	cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+	vr_plot_text(cr, f, f->small, false, x, y, ha, va, 0, text);
+}
+
+/* A spring (and dashpot beside it) between two page points, horizontal or vertical. */
+static void element(cairo_t *cr, const struct link *l, double x0, double y0, double x1, double y1)
+{
+	bool horiz = fabs(y1 - y0) < 1e-9;
+	/* an orient in which the segment runs along canonical v */
+	struct orient o = {.horiz = horiz, .vmax = horiz ? fmax(x0, x1) - 14 : 0};
+	double u = horiz ? y0 : x0, v0 = horiz ? o.vmax + 14 - fmin(x0, x1) : fmin(y0, y1),
+	       v1 = horiz ? o.vmax + 14 - fmax(x0, x1) : fmax(y0, y1);
+	if (horiz) { /* v runs right to left when turned: swap so v0 < v1 */
+		double t = v0;
+		v0 = v1;
+		v1 = t;
+	}
+	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+	cairo_set_line_width(cr, 0.9);
+	if (l->k > 0 && l->c > 0) {
+		double off = 7;
+		line(cr, &o, u - off, v0 + 4, u + off, v0 + 4);
+		line(cr, &o, u - off, v1 - 4, u + off, v1 - 4);
+		line(cr, &o, u, v0, u, v0 + 4);
+		line(cr, &o, u, v1 - 4, u, v1);
+		cairo_stroke(cr);
+		zigzag(cr, &o, u - off, v0 + 4, u - off, v1 - 4, l->coupling);
+		dashpot(cr, &o, u + off, v0 + 4, v1 - 4);
+	} else if (l->k != 0 || l->c == 0) {
+		zigzag(cr, &o, u, v0, u, v1, l->coupling);
+	} else {
+		dashpot(cr, &o, u, v0, v1);
+	}
+}
+
+static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_fonts *f, struct net *nt,
+		       double W, double H)
+{
+	size_t n = nt->n;
+	double blockw = 0;
+	for (size_t i = 0; i < n; i++) {
+		char name[300], sub[320];
+		double w1, w2;
+		block_texts(r, i, name, sizeof name, sub, sizeof sub);
+		vr_plot_text_size(cr, f, f->small, true, 0, name, &w1, NULL);
+		vr_plot_text_size(cr, f, f->small, false, 0, sub, &w2, NULL);
+		blockw = fmax(blockw, fmax(w1, w2) + 12);
+	}
+	struct snake sn;
+	snake_geometry(W, blockw, (size_t)nt->levels, &sn);
+	blockw = sn.blockw;
+	size_t rows = ((size_t)nt->levels + sn.per_row - 1) / sn.per_row;
+	double nh = 20 + (double)rows * sn.row_h, nw = 50 + sn.blockw + (double)(sn.per_row - 1) * sn.pitch;
+	double scale = fmin(1, fmin((H - 24) / nh, W / nw));
+	cairo_save(cr);
+	cairo_scale(cr, scale, scale);
+	for (size_t e = 0; e < nt->nlinks; e++) {
+		const struct link *l = &nt->links[e];
+		size_t a = l->a == VR_GROUND ? l->b : l->a, b = l->a == VR_GROUND ? VR_GROUND : l->b;
+		double xa, ya, xb, yb;
+		snake_pos(&sn, nt->level[a], &xa, &ya);
+		if (b == VR_GROUND) { /* to a wall on the left of the first block */
+			double xw = 12;
+			element(cr, l, xw, ya + BLOCK_H / 2, xa - blockw / 2, ya + BLOCK_H / 2);
+			struct orient wall = {.horiz = true, .vmax = xw - 14};
+			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+			hatch(cr, &wall, ya + BLOCK_H / 2, 0, 30);
+			spring_label(cr, f, l, xw, ya + BLOCK_H + 4, VR_LEFT, VR_TOP);
+			continue;
+		}
+		snake_pos(&sn, nt->level[b], &xb, &yb);
+		if (fabs(ya - yb) < 1e-9) {
+			double x0 = fmin(xa, xb) + blockw / 2, x1 = fmax(xa, xb) - blockw / 2, y = ya + BLOCK_H / 2;
+			element(cr, l, x0, y, x1, y);
+			spring_label(cr, f, l, (x0 + x1) / 2, ya + BLOCK_H + 4, VR_CENTER, VR_TOP);
+		} else if (fabs(xa - xb) < 1e-9) {
+			double y0 = fmin(ya, yb) + BLOCK_H, y1 = fmax(ya, yb);
+			element(cr, l, xa, y0, xa, y1);
+			/* on the inner side of the fold, so it never leaves the figure */
+			bool right_edge = xa > 40 + sn.blockw;
+			spring_label(cr, f, l, xa + (right_edge ? -16 : 16), (y0 + y1) / 2, right_edge ? VR_RIGHT : VR_LEFT,
+				     VR_MIDDLE);
+		} else { /* a spring across the fold: straight between the blocks */
+			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+			struct orient id = {0};
+			zigzag(cr, &id, xa, ya + BLOCK_H / 2, xb, yb + BLOCK_H / 2, l->coupling);
+			spring_label(cr, f, l, (xa + xb) / 2, (ya + yb) / 2 + BLOCK_H / 2, VR_LEFT, VR_BOTTOM);
+		}
+	}
+	for (size_t i = 0; i < n; i++) {
+		double x, y;
+		snake_pos(&sn, nt->level[i], &x, &y);
+		cairo_rectangle(cr, x - blockw / 2, y, blockw, BLOCK_H);
+		cairo_set_source_rgb(cr, 0.93, 0.95, 0.98);
+		cairo_fill_preserve(cr);
+		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+		cairo_set_line_width(cr, 1);
+		cairo_stroke(cr);
+		char name[300], sub[200];
+		block_texts(r, i, name, sizeof name, sub, sizeof sub);
+		vr_plot_text(cr, f, f->small, true, x, y + BLOCK_H / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0, name);
+		vr_plot_text(cr, f, f->small, false, x, y + BLOCK_H / 2, VR_CENTER, VR_TOP, 0, sub);
+		if (r->c->force_amp[i] > 0) { /* above the block, pointing along +x (right) */
+			struct orient turned = {.horiz = true, .vmax = x + blockw / 2 - 14};
+			vr_plot_rgb(cr, 1);
+			cairo_set_line_width(cr, 1.4);
+			arrow(cr, &turned, y - 6, blockw, 0);
+			char fa[48], t[96];
+			vr_plot_format(fa, sizeof fa, r->c->force_amp[i], 0, -4);
+			snprintf(t, sizeof t, "%s N", fa);
+			vr_plot_text(cr, f, f->small, true, x - blockw / 2 - 3, y - 6, VR_RIGHT, VR_MIDDLE, 0, t);
+		}
+	}
+	cairo_restore(cr);
 }
 
 static double schematic_height(const struct vr_results *r, double width)
 {
-	(void)width;
 	struct net nt = {0};
 	double h = 200;
 	if (network(r, &nt)) {
 		levels(&nt);
-		h = (double)nt.levels * LEVEL_H + 70;
+		if (nt.levels > MAX_TALL && is_chain(&nt)) {
+			struct snake sn;
+			snake_geometry(width, SNAKE_SLOT, (size_t)nt.levels, &sn);
+			size_t rows = ((size_t)nt.levels + sn.per_row - 1) / sn.per_row;
+			h = 20 + (double)rows * sn.row_h + 16;
+		} else if (nt.levels > MAX_TALL) {
+			/* across span does not depend on text when turned */
+			size_t most = 0;
+			for (int L = 1; L <= nt.levels; L++) {
+				size_t cnt = 0;
+				for (size_t i = 0; i < nt.n; i++)
+					cnt += nt.level[i] == L;
+				most = cnt > most ? cnt : most;
+			}
+			double w, hh, span = (double)most * (BLOCK_H + 46);
+			/* the length needs the label widths: estimate 90 pt a block */
+			schematic_size(&nt, span, 90 + 62, true, &w, &hh);
+			h = hh * fmin(1, width / w) + 40;
+		} else {
+			h = (double)nt.levels * LEVEL_H + 90;
+		}
 	}
 	net_free(&nt);
-	return fmin(h, 600);
+	return fmin(fmax(h, 140), 600);
 }
 
-static void draw_schematic(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o,
+static void draw_schematic(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *fo,
 			   double W, double H)
 {
-	const struct vr_fonts *f = o->fonts;
+	const struct vr_fonts *f = fo->fonts;
 	struct net nt = {0};
 	size_t n = r->c->n;
-	if (!network(r, &nt))
+	double *along = calloc(n, sizeof *along);
+	if (!along || !network(r, &nt))
 		goto done;
 	levels(&nt);
-	double span;
-	layout_net(cr, f, r, &nt, &span);
-	double natural_w = span + 150, natural_h = (double)nt.levels * LEVEL_H + 70;
-	double scale = fmin(1, fmin(W / natural_w, H / natural_h));
+	struct orient o = {.horiz = nt.levels > MAX_TALL};
+	double pitch, span, nw, nh;
+	if (o.horiz && is_chain(&nt)) {
+		draw_snake(cr, r, f, &nt, W, H);
+		goto note;
+	}
+	layout_net(cr, f, r, &nt, &o, along, &pitch, &span);
+	schematic_size(&nt, span, pitch, o.horiz, &nw, &nh);
+	double top = 22; /* canonical v of the top level's upper edge */
+	double ground_v = top + (double)(nt.levels - 1) * pitch + (o.horiz ? 0 : 0);
+	for (size_t i = 0; i < n; i++) /* the ground sits below the lowest block's foot */
+		if (nt.level[i] == 1)
+			ground_v = fmax(ground_v, top + (double)(nt.levels - 1) * pitch + along[i] + (o.horiz ? 40 : 36));
+	o.vmax = ground_v;
+	double scale = fmin(1, fmin(W / nw, (H - 24) / nh));
 	cairo_save(cr);
-	cairo_translate(cr, (W - natural_w * scale) / 2 + 40 * scale, 8 * scale);
+	cairo_translate(cr, (W - nw * scale) / 2 + (o.horiz ? 0 : 40 * scale), (o.horiz ? 14 : 8) * scale);
 	cairo_scale(cr, scale, scale);
-	double top = 22, ground_y = top + (double)nt.levels * LEVEL_H + 10;
+#define VTOP(i) (top + (double)(nt.levels - nt.level[i]) * pitch)
 	cairo_set_line_width(cr, 0.9);
 	for (size_t e = 0; e < nt.nlinks; e++) {
 		struct link *l = &nt.links[e];
@@ -404,51 +646,45 @@ static void draw_schematic(cairo_t *cr, const struct vr_results *r, const struct
 			up = l->b;
 			lo = l->a;
 		}
-		double x0 = nt.x[up], y0 = block_y(&nt, up, top) + BLOCK_H, x1, y1;
-		bool horizontal = lo != VR_GROUND && nt.level[lo] == nt.level[up];
+		double u0 = nt.x[up], v0 = VTOP(up) + along[up], u1, v1;
+		bool across = lo != VR_GROUND && nt.level[lo] == nt.level[up];
 		if (lo == VR_GROUND) {
-			x1 = x0;
-			y1 = ground_y;
-		} else if (horizontal) {
+			u1 = u0;
+			v1 = ground_v;
+		} else if (across) {
 			bool right = nt.x[lo] > nt.x[up];
-			x0 = nt.x[up] + (right ? 1 : -1) * nt.bw[up] / 2;
-			y0 = block_y(&nt, up, top) + BLOCK_H / 2;
-			x1 = nt.x[lo] - (right ? 1 : -1) * nt.bw[lo] / 2;
-			y1 = y0;
+			u0 = nt.x[up] + (right ? 1 : -1) * nt.bw[up] / 2;
+			v0 = VTOP(up) + along[up] / 2;
+			u1 = nt.x[lo] - (right ? 1 : -1) * nt.bw[lo] / 2;
+			v1 = v0;
 		} else {
-			/* vertical where the blocks overlap, at the narrower one's centre */
-			double xl = nt.x[lo] - nt.bw[lo] / 2 + 6, xh = nt.x[lo] + nt.bw[lo] / 2 - 6;
-			x0 = fmin(fmax(nt.x[up], xl), xh);
-			x1 = x0;
-			y1 = block_y(&nt, lo, top);
-			if (nt.bw[up] > nt.bw[lo]) {
-				x0 = nt.x[lo];
-				x1 = x0;
-			}
+			/* straight where the blocks overlap, at the narrower one's centre */
+			double ul = nt.x[lo] - nt.bw[lo] / 2 + 6, uh = nt.x[lo] + nt.bw[lo] / 2 - 6;
+			u0 = fmin(fmax(nt.x[up], ul), uh);
+			if (nt.bw[up] > nt.bw[lo])
+				u0 = nt.x[lo];
+			u1 = u0;
+			v1 = VTOP(lo);
 		}
 		bool both = l->k > 0 && l->c > 0;
-		double off = both && !horizontal ? 7 : 0;
+		double off = both && !across ? 7 : 0;
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-		if (both && !horizontal) {
-			cairo_move_to(cr, x0 - off, y0 + 4);
-			cairo_line_to(cr, x0 + off, y0 + 4);
-			cairo_move_to(cr, x1 - off, y1 - 4);
-			cairo_line_to(cr, x1 + off, y1 - 4);
-			cairo_move_to(cr, x0, y0);
-			cairo_line_to(cr, x0, y0 + 4);
-			cairo_move_to(cr, x1, y1 - 4);
-			cairo_line_to(cr, x1, y1);
+		if (both && !across) {
+			line(cr, &o, u0 - off, v0 + 4, u0 + off, v0 + 4);
+			line(cr, &o, u1 - off, v1 - 4, u1 + off, v1 - 4);
+			line(cr, &o, u0, v0, u0, v0 + 4);
+			line(cr, &o, u1, v1 - 4, u1, v1);
 			cairo_stroke(cr);
-			zigzag(cr, x0 - off, y0 + 4, x1 - off, y1 - 4, l->coupling);
-			dashpot(cr, x1 + off, y0 + 4, y1 - 4);
+			zigzag(cr, &o, u0 - off, v0 + 4, u1 - off, v1 - 4, l->coupling);
+			dashpot(cr, &o, u1 + off, v0 + 4, v1 - 4);
 		} else if (l->k != 0 || l->c == 0) {
-			zigzag(cr, x0, y0, x1, y1, l->coupling);
+			zigzag(cr, &o, u0, v0, u1, v1, l->coupling);
 		} else {
-			dashpot(cr, x0, y0, y1);
+			dashpot(cr, &o, u0, v0, v1);
 		}
 		if (lo == VR_GROUND)
-			hatch(cr, x1, y1, 30);
-		/* label beside the element */
+			hatch(cr, &o, u1, v1, 30);
+		/* label beside the element: right of it upright, below it turned */
 		char kbuf[48], cbuf[48], text[200];
 		vr_plot_format(kbuf, sizeof kbuf, l->k, 0, -3);
 		vr_plot_format(cbuf, sizeof cbuf, l->c, 0, -3);
@@ -456,50 +692,62 @@ static void draw_schematic(cairo_t *cr, const struct vr_results *r, const struct
 		if (l->c > 0)
 			snprintf(text + len, sizeof text - (size_t)len, "\n%s N s/m", cbuf);
 		cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-		double lx = fmax(x0, x1) + off + 7, ly = (y0 + y1) / 2;
-		if (horizontal)
-			vr_plot_text(cr, f, f->small, false, (x0 + x1) / 2, y0 - 6, VR_CENTER, VR_BOTTOM, 0, text);
-		else
-			vr_plot_text(cr, f, f->small, false, lx, ly, VR_LEFT, VR_MIDDLE, 0, text);
+		double x, y;
+		if (across) {
+			pt(&o, (u0 + u1) / 2, v0 - 6, &x, &y);
+			vr_plot_text(cr, f, f->small, false, x, y, o.horiz ? VR_LEFT : VR_CENTER,
+				     o.horiz ? VR_MIDDLE : VR_BOTTOM, 0, text);
+		} else {
+			pt(&o, fmax(u0, u1) + off + 7, (v0 + v1) / 2, &x, &y);
+			vr_plot_text(cr, f, f->small, false, x, y, o.horiz ? VR_CENTER : VR_LEFT,
+				     o.horiz ? VR_TOP : VR_MIDDLE, 0, text);
+		}
 	}
 	for (size_t i = 0; i < n; i++) {
-		double y = block_y(&nt, i, top), x = nt.x[i] - nt.bw[i] / 2;
-		cairo_rectangle(cr, x, y, nt.bw[i], BLOCK_H);
+		double xa, ya, xb, yb;
+		pt(&o, nt.x[i] - nt.bw[i] / 2, VTOP(i), &xa, &ya);
+		pt(&o, nt.x[i] + nt.bw[i] / 2, VTOP(i) + along[i], &xb, &yb);
+		double bx = fmin(xa, xb), by = fmin(ya, yb), bw = fabs(xb - xa), bh = fabs(yb - ya);
+		cairo_rectangle(cr, bx, by, bw, bh);
 		cairo_set_source_rgb(cr, 0.93, 0.95, 0.98);
 		cairo_fill_preserve(cr);
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		cairo_set_line_width(cr, 1);
 		cairo_stroke(cr);
-		char name[300], sub[200], m[48], xs[32];
-		vr_plot_escape(name, sizeof name, r->c->labels[i]);
-		vr_plot_format(m, sizeof m, r->model->M[i * n + i], 0, -4);
-		vr_plot_subscript(xs, sizeof xs, "x", i + 1);
-		snprintf(sub, sizeof sub, "%s · %s kg", xs, m);
-		vr_plot_text(cr, f, f->small, true, nt.x[i], y + BLOCK_H / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0,
-			     name);
-		vr_plot_text(cr, f, f->small, false, nt.x[i], y + BLOCK_H / 2, VR_CENTER, VR_TOP, 0, sub);
+		char name[300], sub[200];
+		block_texts(r, i, name, sizeof name, sub, sizeof sub);
+		vr_plot_text(cr, f, f->small, true, bx + bw / 2, by + bh / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0, name);
+		vr_plot_text(cr, f, f->small, false, bx + bw / 2, by + bh / 2, VR_CENTER, VR_TOP, 0, sub);
 		if (r->c->force_amp[i] > 0) {
-			/* force arrow beside the block, pointing along +x (up) */
-			double ax = nt.x[i] - nt.bw[i] / 2 - 9;
+			/* force arrow beside the block, pointing along +x */
+			double au = nt.x[i] - nt.bw[i] / 2 - 9;
 			vr_plot_rgb(cr, 1);
 			cairo_set_line_width(cr, 1.4);
-			arrow(cr, ax, y + BLOCK_H + 2, y - 8);
+			arrow(cr, &o, au, VTOP(i) + along[i] + 2, VTOP(i) - 8);
 			char fa[48], t[96];
 			vr_plot_format(fa, sizeof fa, r->c->force_amp[i], 0, -4);
 			snprintf(t, sizeof t, "%s N", fa);
-			vr_plot_text(cr, f, f->small, true, ax - 4, y + BLOCK_H / 2, VR_RIGHT, VR_MIDDLE, 0, t);
+			double x, y;
+			pt(&o, au - 4, VTOP(i) + along[i] / 2, &x, &y);
+			vr_plot_text(cr, f, f->small, true, x, y, o.horiz ? VR_CENTER : VR_RIGHT,
+				     o.horiz ? VR_BOTTOM : VR_MIDDLE, 0, t);
 		}
 	}
+#undef VTOP
 	cairo_restore(cr);
+note:;
 	char note[400];
 	snprintf(note, sizeof note,
-		 "x positive upwards. %s Arrows: harmonic forces F sin(ωt + phase), amplitude in N.%s",
+		 "x positive %s. %s Arrows: harmonic forces F sin(ωt + phase), amplitude in N.%s",
+		 o.horiz ? (is_chain(&nt) ? "to the right (the chain is folded into rows to fit)" : "to the right")
+			 : "upwards",
 		 r->c->form == VR_FORM_MATRICES
 			 ? "Springs read off K: −K<sub>ij</sub> between i and j, the row sum to ground."
 			 : "Springs as given in the case.",
 		 r->model->physical_damping ? " Dashpots: viscous dampers." : "");
 	footnote(cr, f, W, H, note);
 done:
+	free(along);
 	net_free(&nt);
 }
 
@@ -678,7 +926,11 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 			}
 		}
 		const char *yp;
-		double ysc = vr_plot_si(big > 0 ? big : 1e-6, &yp);
+		/* the prefix from where the ticks will end, not from the data: 974 µm
+		 * rounds up to a 2 mm tick */
+		struct vr_ticks probe;
+		vr_plot_ticks(-(big > 0 ? big : 1e-6) * 1.05, (big > 0 ? big : 1e-6) * 1.05, 5, true, &probe);
+		double ysc = vr_plot_si(probe.hi * 0.999, &yp);
 		char name[400], ytitle[64], info[160], a[32], ph_[32], xs[32];
 		vr_figure_dof_name(r, j, name, sizeof name);
 		vr_plot_subscript(xs, sizeof xs, "x", j + 1);
