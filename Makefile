@@ -8,7 +8,7 @@ PKGS   := gcc libc6-dev make meson ninja-build pkg-config \
           fonts-dejavu-core poppler-utils librsvg2-bin
 VIBREPORT := $(BUILD)/vibreport
 
-.PHONY: all deps build test report clean
+.PHONY: all deps build test report clean fuzz
 all: build report
 
 deps:
@@ -34,12 +34,34 @@ build: deps $(BUILD)/build.ninja
 report: build
 	$(VIBREPORT) -o out/lathe-paper cases/lathe-paper.yaml
 
-# The last line is the plain "N passed, N failed" summary that CI reads.
+# The suite runs twice: on the normal build, and on a second build with
+# AddressSanitizer + UndefinedBehaviorSanitizer (leak checking on). The last
+# line is the plain "N passed, N failed" summary that CI reads.
+ASAN := build-asan
 test: build
-	@meson test -C $(BUILD) --print-errorlogs > $(BUILD)/test-output.txt 2>&1; rc=$$?; \
-	cat $(BUILD)/test-output.txt; \
-	awk '/^Ok:/{ok=$$2} /^Fail:/{f=$$2} /^Timeout:/{t=$$2} END{print "meson test: " ok+0 " passed, " f+t " failed"}' $(BUILD)/test-output.txt; \
+	@[ -f $(ASAN)/build.ninja ] || meson setup $(ASAN) -Db_sanitize=address,undefined >/dev/null
+	@ninja -C $(ASAN) >/dev/null
+	@rc=0; for b in $(BUILD) $(ASAN); do \
+	  echo "== meson test -C $$b"; \
+	  meson test -C $$b --print-errorlogs > $$b/test-output.txt 2>&1 || rc=1; \
+	  cat $$b/test-output.txt; \
+	done; \
+	awk '/^Ok:/{ok+=$$2} /^Fail:/{f+=$$2} /^Timeout:/{f+=$$2} END{print "meson test (plain + sanitizers): " ok+0 " passed, " f+0 " failed"}' \
+	  $(BUILD)/test-output.txt $(ASAN)/test-output.txt; \
 	exit $$rc
 
+# Fuzzing: make fuzz SECONDS=N (clang's libFuzzer with ASan+UBSan). The seed
+# corpus is every shipped and every bad case; findings land in build-fuzz/.
+SECONDS ?= 60
+FUZZ := build-fuzz
+fuzz: deps
+	@command -v clang >/dev/null || { echo "fuzzing needs clang: apt-get install clang"; exit 1; }
+	[ -f $(FUZZ)/build.ninja ] || CC=clang meson setup $(FUZZ) -Dfuzz=true -Db_sanitize=address,undefined -Db_lundef=false
+	ninja -C $(FUZZ) fuzz-case
+	mkdir -p $(FUZZ)/corpus $(FUZZ)/seeds && cp cases/*.yaml tests/bad/*.yaml tests/data/*.yaml $(FUZZ)/seeds/
+	cd $(FUZZ) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ./fuzz-case -max_total_time=$(SECONDS) -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+	  -print_final_stats=1 corpus seeds
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(ASAN) $(FUZZ)

@@ -12,6 +12,11 @@ add_project_arguments(cc.get_supported_arguments([
   '-Wno-format-truncation',  # bounded snprintf into display buffers truncates by design
 ]), language: 'c')
 
+if get_option('fuzz')
+  # coverage instrumentation everywhere; the fuzzer's main only in the target
+  add_project_arguments('-fsanitize=fuzzer-no-link', language: 'c')
+endif
+
 m_dep = cc.find_library('m')
 lapacke_dep = dependency('lapacke')
 blas_dep = dependency('blas')       # cblas_dgemm for the residual checks, same BLAS as LAPACK
@@ -39,3 +44,14 @@ core_dep = declare_dependency(link_with: core, dependencies: core_deps,
 vibreport = executable('vibreport', 'src/main.c', dependencies: core_dep, install: true)
 
 subdir('tests')
+
+if get_option('fuzz')
+  executable('fuzz-case', 'tests/fuzz/fuzz-case.c', dependencies: core_dep,
+    link_args: ['-fsanitize=fuzzer'])
+endif
+
+# meson test --setup valgrind: the whole suite under memcheck
+add_test_setup('valgrind',
+  exe_wrapper: ['valgrind', '--error-exitcode=1', '--leak-check=full', '--errors-for-leak-kinds=definite',
+                '--suppressions=' + meson.project_source_root() / 'tests' / 'valgrind.supp'],
+  timeout_multiplier: 20)

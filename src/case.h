@@ -18,7 +18,12 @@
 
 #include "diag.h"
 
+/* Limits on what a case file may ask of us, checked while the file is first
+ * scanned, before any tree is built: each refusal is quick and bounded. */
 #define VR_CASE_MAX_BYTES ((size_t)16 << 20) /* larger case files are refused */
+#define VR_MAX_DEPTH 64                      /* nesting of lists and mappings */
+#define VR_MAX_NODES 4000000                 /* YAML nodes, counting alias expansion */
+#define VR_MAX_SCALAR 65536                  /* bytes in one scalar */
 #define VR_MAX_DOF 5000                      /* dense O(n^3) solve: refused above */
 #define VR_MAX_SAMPLES 1000000               /* time-history samples */
 #define VR_GROUND ((size_t)-1)               /* spring end fixed to the floor */

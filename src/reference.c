@@ -89,7 +89,7 @@ static void phase(struct vr_ref_row *w, double c)
 	if (w->status == VR_REF_OK)
 		return;
 	size_t best = 0;
-	double be = INFINITY;
+	double be = (double)INFINITY;
 	for (size_t i = 0; i < sizeof ways / sizeof ways[0]; i++) {
 		double cc = ways[i].branch ? principal(c) : c;
 		double e = ways[i].sign * w->expected * ways[i].scale;

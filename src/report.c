@@ -547,7 +547,7 @@ static char *esc(struct arena *a, const char *s)
 /* Scale for printing a matrix: one power of ten taken out ("× 10⁵"). */
 static int matrix_exponent(const double *A, size_t n)
 {
-	double small = INFINITY, big = 0;
+	double small = (double)INFINITY, big = 0;
 	for (size_t i = 0; i < n * n; i++)
 		if (A[i] != 0) {
 			small = fmin(small, fabs(A[i]));

@@ -7,6 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifndef CMPLX /* glibc hides C11's CMPLX from clang */
+#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
+#endif
+
 double vr_wrap_pi(double a)
 {
 	a = fmod(a, 2 * M_PI);

@@ -1,25 +1,41 @@
+# Sanitizer settings for the ASan/UBSan build (harmless elsewhere): leaks are
+# errors except the library caches in lsan.supp, UBSan stops at the first report.
+test_env = environment()
+test_env.set('ASAN_OPTIONS', 'detect_leaks=1')
+test_env.set('LSAN_OPTIONS', 'suppressions=' + meson.current_source_dir() / 'lsan.supp')
+test_env.set('UBSAN_OPTIONS', 'halt_on_error=1:print_stacktrace=1')
+sanitized = get_option('b_sanitize') != 'none'
+
 test_numerics = executable('test-numerics', 'test-numerics.c', dependencies: core_dep)
-test('numerics', test_numerics, suite: 'unit')
+test('numerics', test_numerics, suite: 'unit', env: test_env)
 
 test_case = executable('test-case', 'test-case.c', dependencies: core_dep)
-test('case-parser', test_case, suite: 'unit', args: [meson.project_source_root()])
+test('case-parser', test_case, suite: 'unit', env: test_env, args: [meson.project_source_root()])
 
 sh = find_program('sh')
-test('bad-cases', sh, suite: 'cli',
+test('bad-cases', sh, suite: 'cli', env: test_env,
   args: [files('run-bad-cases.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad'],
   depends: vibreport)
-test('shipped-cases', sh, suite: 'cli',
+test('shipped-cases', sh, suite: 'cli', env: test_env,
   args: [files('run-shipped-cases.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
 
 test_plot = executable('test-plot', 'test-plot.c', dependencies: core_dep)
-test('plot', test_plot, suite: 'unit', args: [meson.project_source_root()])
-test('report', sh, suite: 'cli', timeout: 120,
+test('plot', test_plot, suite: 'unit', env: test_env, args: [meson.project_source_root()])
+test('report', sh, suite: 'cli', env: test_env, timeout: 120,
   args: [files('run-report.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
 
 test_golden = executable('test-golden', 'test-golden.c', dependencies: core_dep)
-test('golden-images', test_golden, suite: 'unit', args: [meson.project_source_root()])
+test('golden-images', test_golden, suite: 'unit', env: test_env, args: [meson.project_source_root()])
 
 test_reference = executable('test-reference', 'test-reference.c', dependencies: core_dep)
-test('reference', test_reference, suite: 'unit', args: [meson.project_source_root()])
+test('reference', test_reference, suite: 'unit', env: test_env, args: [meson.project_source_root()])
+
+bash = find_program('bash')
+test('hostile-sizes', bash, suite: 'cli', env: test_env,
+  args: [files('run-hostile.sh'), vibreport.full_path(), sanitized ? 'sanitized' : 'plain'],
+  depends: vibreport)
+test('full-disk', sh, suite: 'cli', env: test_env,
+  args: [files('run-full-disk.sh'), vibreport.full_path(), meson.project_source_root()],
+  depends: vibreport)

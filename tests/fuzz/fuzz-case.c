@@ -1,0 +1,50 @@
+/* libFuzzer target: the whole path from bytes to a validated model and a
+ * solved steady state, with no file output.  Any crash, sanitizer report,
+ * leak or hang is a bug; a rejected input is fine (that is the point).
+ * Models above FUZZ_MAX_DOF are parsed and validated but not solved, so the
+ * O(n^3) solve does not turn every large input into a time-out. */
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "case.h"
+#include "modal.h"
+#include "model.h"
+#include "reference.h"
+#include "response.h"
+
+#define FUZZ_MAX_DOF 64
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+	struct vr_diag d = {0};
+	struct vr_case *c = NULL;
+	struct vr_model *m = NULL;
+	struct vr_modal *modes = NULL;
+	struct vr_harmonic *h = NULL;
+	struct vr_ref_result *ref = NULL;
+	if (vr_case_parse("fuzz.yaml", data, size, &c, &d))
+		goto done;
+	if (vr_model_assemble(c, &m, &d) || c->n > FUZZ_MAX_DOF)
+		goto done;
+	if (vr_modal_solve(c->n, m->M, m->K, &modes, &d))
+		goto done;
+	if (vr_response_harmonic(c->n, m->M, m->K, m->physical_damping ? m->C : NULL, modes, c->zeta,
+				 c->force_re, c->force_im, c->omega, &h, &d))
+		goto done;
+	struct vr_results r = {c, m, modes, h, NULL};
+	vr_reference_compare(&r, &ref, &d);
+	/* every reported number must be finite */
+	for (size_t j = 0; j < c->n; j++)
+		if (!(h->amp[j] >= 0) || h->amp[j] > 1e300)
+			abort();
+done:
+	vr_ref_result_free(ref);
+	vr_harmonic_free(h);
+	vr_modal_free(modes);
+	vr_model_free(m);
+	vr_case_free(c);
+	return 0;
+}
