@@ -388,9 +388,9 @@ static enum vr_status check_unique_names(struct ctx *x, yaml_node_t *const *node
 		for (size_t j = 0; j < i; j++)
 			if (!strcmp(c->names[i], c->names[j]))
 				return at(x, nodes[i],
-					  "duplicate mass name '%s' (first defined at line %zu; "
+					  "duplicate mass name '%s' (first defined at %zu:%zu; "
 					  "expected unique names)",
-					  c->names[i], c->dof_loc[j].line);
+					  c->names[i], c->dof_loc[j].line, c->dof_loc[j].col);
 	return VR_OK;
 }
 

@@ -5,6 +5,7 @@
  * file succeeded.  This is the only file that prints or exits.
  */
 #include <getopt.h>
+#include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -175,6 +176,12 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		locate(&d, path, c->loc_speed);
 		goto fail;
 	}
+	for (size_t k = modes->rigid; k < c->n; k++)
+		if (fabs(c->omega - modes->omega[k]) <= VR_NEAR_RESONANCE * modes->omega[k])
+			vr_warn(&d, path, c->loc_speed.line, c->loc_speed.col,
+				"forcing at %.6g rad/s is within %.2g %% of natural frequency %.6g rad/s (mode %zu): "
+				"the response is limited by damping alone",
+				c->omega, fabs(c->omega - modes->omega[k]) / modes->omega[k] * 100, modes->omega[k], k + 1);
 	if ((s = vr_reference_compare(&(struct vr_results){c, model, modes, h, NULL}, &ref, &d)))
 		goto fail;
 	struct vr_results r = {c, model, modes, h, ref};

@@ -54,14 +54,25 @@ static enum vr_status symmetric(const struct vr_case *c, double *A, const char *
 	return VR_OK;
 }
 
-static enum vr_status check_mass(const struct vr_case *c, const double *M, struct vr_diag *d)
+/* M must be positive definite; how well conditioned it is decides how many
+ * digits the eigenvectors keep, so the estimate is kept and reported. */
+static enum vr_status check_mass(const struct vr_case *c, const double *M, double *cond,
+				 struct vr_diag *d)
 {
 	size_t n = c->n;
-	double *L = malloc(n * n * sizeof *L);
+	double *L = malloc(n * n * sizeof *L), anorm = 0, rcond = 0;
 	if (!L)
 		return vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
 	memcpy(L, M, n * n * sizeof *L);
+	for (size_t j = 0; j < n; j++) { /* 1-norm: largest column sum */
+		double sum = 0;
+		for (size_t i = 0; i < n; i++)
+			sum += fabs(M[i * n + j]);
+		anorm = fmax(anorm, sum);
+	}
 	lapack_int info = LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, L, (lapack_int)n);
+	if (!info)
+		info = LAPACKE_dpocon(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, L, (lapack_int)n, anorm, &rcond);
 	free(L);
 	if (info > 0)
 		return vr_fail(d, VR_E_DATA, c->path, c->loc_M.line, c->loc_M.col,
@@ -69,7 +80,8 @@ static enum vr_status check_mass(const struct vr_case *c, const double *M, struc
 			       "(up to DOF '%s') is not positive (expected a positive-definite M)",
 			       (int)info, c->names[info - 1]);
 	if (info < 0)
-		return vr_fail(d, VR_E_INTERNAL, c->path, 0, 0, "dpotrf argument %d invalid", (int)-info);
+		return vr_fail(d, VR_E_INTERNAL, c->path, 0, 0, "dpotrf/dpocon argument %d invalid", (int)-info);
+	*cond = rcond > 0 ? 1 / rcond : (double)INFINITY;
 	return VR_OK;
 }
 
@@ -131,8 +143,23 @@ enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,
 		if ((s = symmetric(c, m->M, "mass", c->loc_M, &m->symmetry, d)) ||
 		    (s = symmetric(c, m->K, "stiffness", c->loc_K, &m->symmetry, d)) ||
 		    (c->C && (s = symmetric(c, m->C, "damping", c->loc_C, &m->symmetry, d))) ||
-		    (s = check_mass(c, m->M, d)) || (c->C && (s = check_damping(c, m->C, d))))
+		    (s = check_mass(c, m->M, &m->mass_condition, d)) || (c->C && (s = check_damping(c, m->C, d))))
 			goto fail;
+	}
+	if (c->form == VR_FORM_TOPOLOGY) {
+		double lo = (double)INFINITY, hi = 0;
+		for (size_t i = 0; i < n; i++) {
+			lo = fmin(lo, c->mass[i]);
+			hi = fmax(hi, c->mass[i]);
+		}
+		m->mass_condition = hi / lo;
+	}
+	if (m->mass_condition > VR_ILL_CONDITIONED) {
+		struct vr_loc at = c->form == VR_FORM_MATRICES ? c->loc_M : c->dof_loc[0];
+		vr_warn(d, c->path, at.line, at.col,
+			"mass matrix is ill-conditioned (condition number %.3g): mode shapes may lose about "
+			"%.0f of their 16 digits",
+			m->mass_condition, log10(m->mass_condition));
 	}
 	for (size_t i = 0; i < n * n; i++)
 		if (m->C[i] != 0)

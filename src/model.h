@@ -26,7 +26,11 @@ struct vr_model {
 	double *C;             /* n*n physical damping matrix, N s/m (zeros when none) */
 	bool physical_damping; /* C has a non-zero entry */
 	double symmetry;       /* largest relative asymmetry of M, K, C as given */
+	double mass_condition; /* 1-norm condition estimate of M (dpocon) */
 };
+
+#define VR_ILL_CONDITIONED 1e10 /* a mass matrix worse than this is warned about */
+#define VR_NEAR_RESONANCE 0.02  /* forcing this close to a natural frequency is warned about */
 
 /* Build the matrices of c.  *out owns a new model (vr_model_free). */
 enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,

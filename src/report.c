@@ -717,13 +717,16 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		t->title = "Response amplitudes, largest first";
 		t->note = "Exact steady state (K − ω²M + iωC)X = F; A is 0-to-peak, φ the lag behind sin ωt.";
 	} else if (!strcmp(name, "checks") && which == 0) {
-		t = table_new(a, 5, 3);
+		t = table_new(a, 6, 3);
 		if (!t)
 			return NULL;
 		t->align[2] = VR_LEFT;
 		CELL(t, 0, 0) = "check";
 		CELL(t, 0, 1) = "value";
 		CELL(t, 0, 2) = "reading";
+		CELL(t, 5, 0) = "mass matrix condition number";
+		CELL(t, 5, 1) = num(a, r->model->mass_condition, 3);
+		CELL(t, 5, 2) = r->model->mass_condition > VR_ILL_CONDITIONED ? "<b>ill-conditioned: digits are lost</b>" : "well conditioned";
 		double v[4] = {m->orthonormality, m->residual, r->model->symmetry, h->modal_difference};
 		const char *what[4] = {"M-orthonormality max|ΦᵀMΦ − I|", "eigen residual ‖Kφ − ω²Mφ‖ (relative)",
 				       "input symmetry defect (relative)", "modal superposition vs direct solve"};
@@ -964,7 +967,15 @@ static void conclusions(struct doc *d, const struct vr_results *r, const struct 
 				       : astr(&d->a, "%zu of the %zu elastic modes lie below the operating speed.",
 					      below, n - m->rigid));
 	add_text(d, buf, f->body, false, 3);
-	if (fabs(margin) < 20)
+	if (fabs(margin) <= VR_NEAR_RESONANCE * 100)
+		add_text(d,
+			 astr(&d->a,
+			      "• <b>Warning: near resonance.</b> The forcing is within %s %% of mode %zu: the "
+			      "amplitudes are limited by damping alone and react strongly to any change of speed, "
+			      "stiffness or damping.",
+			      num(&d->a, fabs(margin), 2), near + 1),
+			 f->body, false, 3);
+	else if (fabs(margin) < 20)
 		add_text(d,
 			 astr(&d->a,
 			      "• The separation margin is below the customary 20 %%: moving the operating speed or "

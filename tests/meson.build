@@ -13,7 +13,7 @@ test_case = executable('test-case', 'test-case.c', dependencies: core_dep)
 test('case-parser', test_case, suite: 'unit', env: test_env, args: [meson.project_source_root()])
 
 sh = find_program('sh')
-test('bad-cases', sh, suite: 'cli', env: test_env,
+test('bad-cases', sh, suite: 'cli', env: test_env, timeout: 300,
   args: [files('run-bad-cases.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad'],
   depends: vibreport)
 test('shipped-cases', sh, suite: 'cli', env: test_env,

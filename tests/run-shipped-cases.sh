@@ -43,5 +43,14 @@ code=$?
 "$prog" -q --strict -f json -o "$tmp/strict-ok" "$root/tests/data/one-mass-reference.yaml"
 [ $? = 0 ] && ok || bad "--strict with agreeing references is not exit 0"
 grep -q '"mismatch": 0' "$tmp/strict-ok/results.json" && ok || bad "summary of agreeing references"
+# warnings: on stderr with the location, in the report, and the run still succeeds
+"$prog" -q -f pdf,json -o "$tmp/warn" "$root/tests/data/warnings.yaml" 2>"$tmp/err"
+[ $? = 0 ] && ok || bad "a warning changed the exit code"
+grep -q "warnings.yaml:5:9: warning: mass matrix is ill-conditioned (condition number 1e+12)" "$tmp/err" && ok ||
+	bad "no ill-conditioning warning: $(cat "$tmp/err")"
+grep -q "warnings.yaml:8:21: warning: forcing at 1414.5 rad/s is within 0.02 % of natural frequency" "$tmp/err" && ok ||
+	bad "no near-resonance warning: $(cat "$tmp/err")"
+pdftotext "$tmp/warn/report.pdf" - | tr '\n' ' ' | grep -q "Warning: near resonance" && ok || bad "report lacks the near-resonance warning"
+pdftotext "$tmp/warn/report.pdf" - | grep -q "ill-conditioned" && ok || bad "report lacks the conditioning warning"
 echo "shipped-cases: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -1,0 +1,1 @@
+﻿title: bom only

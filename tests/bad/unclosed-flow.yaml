@@ -1,0 +1,2 @@
+title: flow
+masses: [{name: a, mass: 1}

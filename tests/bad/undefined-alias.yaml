@@ -1,0 +1,2 @@
+title: anchors
+masses: *nowhere
