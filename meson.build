@@ -34,7 +34,7 @@ configure_file(output: 'config.h', configuration: conf)
 core_src = files(
   'src/diag.c', 'src/case.c', 'src/model.c', 'src/modal.c', 'src/response.c',
   'src/output.c', 'src/export.c', 'src/plot.c', 'src/figures.c', 'src/report.c',
-  'src/reference.c',
+  'src/reference.c', 'src/sweep.c', 'src/measures.c',
 )
 core_deps = [m_dep, lapacke_dep, blas_dep, yaml_dep, cairo_dep, pangocairo_dep, glib_dep]
 core = static_library('vrcore', core_src, dependencies: core_deps)

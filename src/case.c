@@ -631,14 +631,26 @@ static enum vr_status parse_damping(struct ctx *x, yaml_node_t *map)
 
 static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 {
-	static const struct field tab[] = {
-		{"speed_rpm", false}, {"omega", false}, {"frequency_hz", false}, {"forces", true}};
+	static const struct field tab[] = {{"speed_rpm", false},    {"omega", false},
+					   {"frequency_hz", false}, {"forces", false},
+					   {"base", false}};
+	static const struct field btab[] = {{"amplitude", true}, {"phase", false}};
 	static const struct field ftab[] = {{"at", true}, {"amplitude", true}, {"phase", false}};
 	struct vr_case *c = x->c;
-	yaml_node_t *v[4];
+	yaml_node_t *v[5];
 	enum vr_status s;
-	if ((s = fields(x, map, "excitation", tab, 4, v)))
+	yaml_node_t *bv[2];
+	if ((s = fields(x, map, "excitation", tab, 5, v)))
 		return s;
+	if (!v[3] && !v[4])
+		return at(x, map, "no forces and no base motion (expected forces: [...] or base: {amplitude: ...})");
+	if (v[4]) {
+		if ((s = fields(x, v[4], "excitation.base", btab, 2, bv)) ||
+		    (s = number_range(x, bv[0], "base amplitude (m)", &c->base_amp, false)) ||
+		    (bv[1] && (s = number(x, bv[1], "base phase", &c->base_phase))))
+			return s;
+		c->base_given = true;
+	}
 	int given = -1;
 	for (int i = 0; i < 3; i++) {
 		if (!v[i])
@@ -662,11 +674,11 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 	c->omega = c->speed_value * to_omega[given];
 	if (!isfinite(c->omega))
 		return at(x, v[given], "%s overflows (expected a finite speed)", tab[given].key);
-	if ((s = list(x, v[3], "forces")))
+	if (v[3] && (s = list(x, v[3], "forces")))
 		return s;
-	if (seq_len(v[3]) == 0)
+	if (v[3] && seq_len(v[3]) == 0)
 		return at(x, v[3], "forces is an empty list (expected at least one force)");
-	for (size_t i = 0; i < seq_len(v[3]); i++) {
+	for (size_t i = 0; v[3] && i < seq_len(v[3]); i++) {
 		yaml_node_t *f[3], *m = seq_at(x, v[3], i);
 		size_t j;
 		double amp, ph = 0;
@@ -688,13 +700,75 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 
 static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 {
-	static const struct field tab[] = {{"time", false}, {"exploded", false}};
+	static const struct field tab[] = {{"time", false},       {"exploded", false},
+					   {"frequency_response", false}, {"speed_sweep", false},
+					   {"transient", false},  {"measures", false}};
 	static const struct field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
+	static const struct field ftab[] = {{"from", false}, {"to", false}, {"points", false}, {"scale", false}};
+	static const struct field stab[] = {
+		{"from_rpm", false}, {"to_rpm", false}, {"points", false}, {"margin", false}};
+	static const struct field rtab[] = {{"duration", false}, {"samples", false}};
+	static const struct field mtab[] = {{"target", false}};
 	struct vr_case *c = x->c;
-	yaml_node_t *v[2], *t[3];
+	yaml_node_t *v[6], *t[4];
 	enum vr_status s;
-	if ((s = fields(x, map, "analysis", tab, 2, v)))
+	if ((s = fields(x, map, "analysis", tab, 6, v)))
 		return s;
+	c->frf_points = 2000;
+	c->frf_log = true;
+	c->sweep_points = 1000;
+	c->sweep_margin = 0.2;
+	c->transient_samples = 4000;
+	/* an analysis given as "key: {}" or "key: true"-like empty value is on with defaults */
+	if (v[2]) {
+		c->frf_on = true;
+		if ((s = fields(x, v[2], "analysis.frequency_response", ftab, 4, t)))
+			return s;
+		if ((t[0] && (s = number_range(x, t[0], "from (Hz)", &c->frf_from, true))) ||
+		    (t[1] && (s = number_range(x, t[1], "to (Hz)", &c->frf_to, true))) ||
+		    (t[2] && (s = count(x, t[2], "points", 2, 100000, &c->frf_points))))
+			return s;
+		if (t[0] && t[1] && !(c->frf_to > c->frf_from))
+			return at(x, t[1], "to %s is not above from %s (expected to > from)", scalar(t[1]), scalar(t[0]));
+		if (t[3]) {
+			if (t[3]->type != YAML_SCALAR_NODE || (strcmp(scalar(t[3]), "log") && strcmp(scalar(t[3]), "linear")))
+				return at(x, t[3], "scale is %s (expected log or linear)",
+					  t[3]->type == YAML_SCALAR_NODE ? scalar(t[3]) : kind_name(t[3]));
+			c->frf_log = !strcmp(scalar(t[3]), "log");
+		}
+	}
+	if (v[3]) {
+		c->sweep_on = true;
+		if ((s = fields(x, v[3], "analysis.speed_sweep", stab, 4, t)))
+			return s;
+		if ((t[0] && (s = number_range(x, t[0], "from_rpm", &c->sweep_from, false))) ||
+		    (t[1] && (s = number_range(x, t[1], "to_rpm", &c->sweep_to, true))) ||
+		    (t[2] && (s = count(x, t[2], "points", 2, 100000, &c->sweep_points))) ||
+		    (t[3] && (s = number_range(x, t[3], "margin", &c->sweep_margin, true))))
+			return s;
+		if (t[1] && !(c->sweep_to > c->sweep_from))
+			return at(x, t[1], "to_rpm %s is not above from_rpm (expected to_rpm > from_rpm)", scalar(t[1]));
+		if (c->sweep_margin >= 1)
+			return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)", scalar(t[3]));
+	}
+	if (v[4]) {
+		c->transient_on = true;
+		if ((s = fields(x, v[4], "analysis.transient", rtab, 2, t)))
+			return s;
+		if ((t[0] && (s = number_range(x, t[0], "duration", &c->transient_duration, true))) ||
+		    (t[1] && (s = count(x, t[1], "samples", 2, VR_MAX_SAMPLES, &c->transient_samples))))
+			return s;
+	}
+	if (v[5]) {
+		c->measures_on = true;
+		if ((s = fields(x, v[5], "analysis.measures", mtab, 1, t)))
+			return s;
+		if (t[0]) {
+			if ((s = dof_ref(x, t[0], "measures target", false, &c->measures_target)))
+				return s;
+			c->measures_target_given = true;
+		}
+	}
 	if (v[0]) {
 		if ((s = fields(x, v[0], "analysis.time", ttab, 3, t)))
 			return s;

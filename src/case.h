@@ -126,6 +126,28 @@ struct vr_case {
 	size_t samples;        /* >= 2, both ends included */
 	bool exploded_given;   /* analysis.exploded was set */
 	struct vr_reference ref; /* reference values (nvalues = 0 when none) */
+
+	/* excitation.base: floor motion y(t) = Y sin(w t + phase) under every
+	 * grounded spring and damper; turned into forces (k + i w c) Y */
+	bool base_given;
+	double base_amp;       /* m */
+	double base_phase;     /* rad */
+
+	/* optional analyses (0 in a field means "choose from the modes") */
+	bool frf_on;           /* analysis.frequency_response */
+	double frf_from, frf_to; /* Hz */
+	size_t frf_points;
+	bool frf_log;          /* log-spaced frequencies (default) */
+	bool sweep_on;         /* analysis.speed_sweep */
+	double sweep_from, sweep_to; /* rpm */
+	size_t sweep_points;
+	double sweep_margin;   /* separation band, fraction of each natural frequency */
+	bool transient_on;     /* analysis.transient */
+	double transient_duration; /* s */
+	size_t transient_samples;
+	bool measures_on;      /* analysis.measures */
+	bool measures_target_given;
+	size_t measures_target; /* DOF whose amplitude the measures reduce */
 	size_t exploded[2];    /* DOF indices */
 };
 

@@ -172,7 +172,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	}
 	if ((s = vr_response_harmonic(c->n, model->M, model->K,
 				      model->physical_damping ? model->C : NULL, modes, c->zeta,
-				      c->force_re, c->force_im, c->omega, &h, &d))) {
+				      model->f_re, model->f_im, c->omega, &h, &d))) {
 		locate(&d, path, c->loc_speed);
 		goto fail;
 	}

@@ -122,7 +122,9 @@ enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,
 	struct vr_model *m = calloc(1, sizeof *m);
 	*out = NULL;
 	if (!m || !(m->M = calloc(n * n, sizeof *m->M)) || !(m->K = calloc(n * n, sizeof *m->K)) ||
-	    !(m->C = calloc(n * n, sizeof *m->C))) {
+	    !(m->C = calloc(n * n, sizeof *m->C)) || !(m->f_re = calloc(n, sizeof *m->f_re)) ||
+	    !(m->f_im = calloc(n, sizeof *m->f_im)) || !(m->k_ground = calloc(n, sizeof *m->k_ground)) ||
+	    !(m->c_ground = calloc(n, sizeof *m->c_ground))) {
 		s = vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
 		goto fail;
 	}
@@ -164,6 +166,25 @@ enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,
 	for (size_t i = 0; i < n * n; i++)
 		if (m->C[i] != 0)
 			m->physical_damping = true;
+	/* what ties each DOF to the floor: row sums of K and C (for springs this
+	 * is exactly the grounded springs) */
+	for (size_t i = 0; i < n; i++) {
+		for (size_t j = 0; j < n; j++) {
+			m->k_ground[i] += m->K[i * n + j];
+			m->c_ground[i] += m->C[i * n + j];
+		}
+		double scale = fabs(m->K[i * n + i]) * 1e-12;
+		if (fabs(m->k_ground[i]) <= scale)
+			m->k_ground[i] = 0;
+		if (fabs(m->c_ground[i]) <= fabs(m->C[i * n + i]) * 1e-12)
+			m->c_ground[i] = 0;
+		/* floor motion y = Y e^{i phase}: the grounded spring and damper push with (k + i w c) y */
+		double yr = c->base_given ? c->base_amp * cos(c->base_phase) : 0;
+		double yi = c->base_given ? c->base_amp * sin(c->base_phase) : 0;
+		double kr = m->k_ground[i], ki = c->omega * m->c_ground[i];
+		m->f_re[i] = c->force_re[i] + kr * yr - ki * yi;
+		m->f_im[i] = c->force_im[i] + kr * yi + ki * yr;
+	}
 	*out = m;
 	return VR_OK;
 fail:
@@ -178,5 +199,9 @@ void vr_model_free(struct vr_model *m)
 	free(m->M);
 	free(m->K);
 	free(m->C);
+	free(m->f_re);
+	free(m->f_im);
+	free(m->k_ground);
+	free(m->c_ground);
 	free(m);
 }

@@ -27,6 +27,10 @@ struct vr_model {
 	bool physical_damping; /* C has a non-zero entry */
 	double symmetry;       /* largest relative asymmetry of M, K, C as given */
 	double mass_condition; /* 1-norm condition estimate of M (dpocon) */
+	double *f_re, *f_im;   /* n total force phasors, N: the case's forces plus the
+				* base motion through the grounded springs and dampers */
+	double *k_ground;      /* n stiffness to the floor at each DOF, N/m */
+	double *c_ground;      /* n physical damping to the floor, N s/m */
 };
 
 #define VR_ILL_CONDITIONED 1e10 /* a mass matrix worse than this is warned about */

@@ -65,5 +65,59 @@ struct vr_results {
 	const struct vr_ref_result *ref; /* comparison with the case's reference, or NULL */
 };
 
-#endif
 
+
+/* ---- sweeps and transients (sweep.c) -------------------------------- */
+
+/* What drives the machine at any frequency: applied force phasors plus, for
+ * base excitation, the floor motion y through the grounded springs and
+ * dampers, F_j(w) = f_j + (k_j + i w c_j) y. */
+struct vr_forcing {
+	const double *f_re, *f_im;  /* n applied force phasors, N */
+	const double *k_ground;     /* n, N/m (NULL when no base motion) */
+	const double *c_ground;     /* n, N s/m */
+	double y_re, y_im;          /* floor displacement phasor, m */
+};
+
+/* Steady state over many forcing frequencies, by the exact complex solve
+ * (one workspace for all points) with modal superposition as a cross-check. */
+struct vr_sweep {
+	size_t n, npts;
+	double *omega;            /* npts forcing frequencies, rad/s */
+	double *amp;              /* npts*n: amp[p*n + j], m */
+	double *phase;            /* npts*n lags, rad */
+	double modal_difference;  /* largest relative modal-vs-direct difference */
+};
+
+enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, const double *C,
+				 const struct vr_modal *modes, const double *zeta,
+				 const struct vr_forcing *f, const double *omegas, size_t npts,
+				 struct vr_sweep **out, struct vr_diag *d);
+void vr_sweep_free(struct vr_sweep *s);
+
+/* Start-up from rest: the forcing F sin(w t + ...) switches on at t = 0.
+ * With proportional damping each mode is solved exactly; otherwise the full
+ * system is integrated (Newmark, average acceleration, with a step of at most
+ * 1/40 of the shortest period involved).  x holds samples*n values, x[k*n + j]
+ * at t = k * duration / (samples - 1). */
+struct vr_transient {
+	size_t n, samples;
+	double duration;          /* s */
+	bool exact;               /* modal closed form (else Newmark) */
+	double *x;                /* samples*n, m */
+	double *peak;             /* n largest |x_j| over the run, m */
+	double *settle;           /* n time after which |x_j - steady| stays below 5 % of A_j, s */
+};
+
+enum vr_status vr_response_transient(size_t n, const double *M, const double *K, const double *C,
+				     const struct vr_modal *modes, const double *zeta,
+				     const double *f_re, const double *f_im, const struct vr_harmonic *steady,
+				     double duration, size_t samples,
+				     bool exact, struct vr_transient **out, struct vr_diag *d);
+void vr_transient_free(struct vr_transient *t);
+
+/* Caughey's condition for classical modes: |K M^-1 C - C M^-1 K| relative to
+ * |K M^-1 C|, for the physical dampers C (0 when C is NULL or zero). */
+double vr_response_caughey(size_t n, const double *M, const double *K, const double *C);
+
+#endif

@@ -39,3 +39,6 @@ test('hostile-sizes', bash, suite: 'cli', env: test_env,
 test('full-disk', sh, suite: 'cli', env: test_env,
   args: [files('run-full-disk.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
+
+test_analyses = executable('test-analyses', 'test-analyses.c', dependencies: core_dep)
+test('analyses', test_analyses, suite: 'unit', env: test_env)

@@ -24,7 +24,7 @@ static inline enum vr_status pipeline_run(const char *path, struct pipeline *p, 
 	    (s = vr_modal_solve(p->c->n, p->model->M, p->model->K, &p->modes, d)) ||
 	    (s = vr_response_harmonic(p->c->n, p->model->M, p->model->K,
 				      p->model->physical_damping ? p->model->C : NULL, p->modes, p->c->zeta,
-				      p->c->force_re, p->c->force_im, p->c->omega, &p->h, d)))
+				      p->model->f_re, p->model->f_im, p->c->omega, &p->h, d)))
 		return s;
 	p->r = (struct vr_results){p->c, p->model, p->modes, p->h, NULL};
 	return VR_OK;

@@ -32,7 +32,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (vr_modal_solve(c->n, m->M, m->K, &modes, &d))
 		goto done;
 	if (vr_response_harmonic(c->n, m->M, m->K, m->physical_damping ? m->C : NULL, modes, c->zeta,
-				 c->force_re, c->force_im, c->omega, &h, &d))
+				 m->f_re, m->f_im, c->omega, &h, &d))
 		goto done;
 	struct vr_results r = {c, m, modes, h, NULL};
 	vr_reference_compare(&r, &ref, &d);

@@ -1,0 +1,62 @@
+/* measures — what to change on the machine, and by how much.
+ *
+ * Input: the case, its model, modes and steady state, and a target DOF.
+ * Output: the sensitivity of the target's amplitude to every mass, spring
+ * stiffness and damper (analytic, from the complex solve: dX = -Z^-1 (dZ) X
+ * with the damping matrix held at its nominal value), ranked; and concrete
+ * what-if changes each evaluated exactly by a new modal solve and direct
+ * solve: every spring x0.5 and x2, every damper doubled or added, the speed
+ * +-10 %, and a tuned vibration absorber on the target sized by Den Hartog's
+ * rules (mass ratio 5 %) for the forcing frequency.  Nothing is printed.
+ */
+#ifndef VR_MEASURES_H
+#define VR_MEASURES_H
+
+#include <stddef.h>
+
+#include "case.h"
+#include "diag.h"
+#include "modal.h"
+#include "model.h"
+#include "response.h"
+
+#define VR_TVA_MASS_RATIO 0.05 /* absorber mass / target mass */
+
+struct vr_sensitivity {
+	char name[96];      /* "mass headstock", "spring k1 (headstock–bed)", "damper k1 ..." */
+	char unit[16];      /* of the parameter: kg, N/m, N s/m */
+	double value;       /* the parameter now */
+	double dA_dp;       /* d(target amplitude)/d(parameter), m per unit */
+	double normalized;  /* (p / A) dA/dp: % change of A per % change of p (0 when p = 0) */
+};
+
+struct vr_measure {
+	char what[160];        /* plain words */
+	double *amp;           /* n amplitudes after the change, m */
+	double target_change;  /* relative change of the target's amplitude (-0.4 = -40 %) */
+	double worst_other;    /* largest relative increase at another mass (0 if none) */
+	size_t worst_dof;      /* where that increase is */
+	double absorber_amp;   /* the absorber's own amplitude (absorber only), m */
+};
+
+struct vr_measures {
+	size_t n;
+	size_t target;                 /* DOF */
+	struct vr_sensitivity *sens;   /* nsens, largest |normalized| (then |dA/dp|) first */
+	size_t nsens;
+	struct vr_measure *meas;       /* nmeas, best (most negative target_change) first */
+	size_t nmeas;
+	double tva_mass, tva_k, tva_c; /* the absorber that was tried: kg, N/m, N s/m */
+};
+
+enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_model *m,
+				   const struct vr_modal *modes, const struct vr_harmonic *h,
+				   size_t target, struct vr_measures **out, struct vr_diag *d);
+void vr_measures_free(struct vr_measures *ms);
+
+/* Den Hartog's absorber for a main mass m tuned against frequency w (rad/s)
+ * with mass ratio mu: m_a = mu m, w_a = w / (1 + mu), k_a = m_a w_a^2,
+ * zeta_a = sqrt(3 mu / (8 (1 + mu)^3)), c_a = 2 zeta_a m_a w_a. */
+void vr_measures_den_hartog(double mu, double m, double w, double *ma, double *ka, double *ca);
+
+#endif

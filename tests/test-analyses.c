@@ -1,0 +1,271 @@
+/* Sweeps, transients, the damping check, sensitivities, the absorber and base
+ * excitation, each against an independent path: closed forms, finite
+ * differences, the other algorithm. */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "measures.h"
+#include "modal.h"
+#include "response.h"
+
+static double *vec(size_t n)
+{
+	double *p = calloc(n ? n : 1, sizeof *p);
+	if (!p)
+		abort();
+	return p;
+}
+
+static void test_sweep_one_dof(void)
+{
+	double M[1] = {2}, K[1] = {800}, C[1] = {8}, zeta[1] = {0}, fr[1] = {3}, fi[1] = {0};
+	double w[5] = {5, 15, 20, 26, 60};
+	struct vr_diag d = {0};
+	struct vr_modal *m;
+	struct vr_sweep *sw;
+	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0};
+	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_response_sweep(1, M, K, C, m, zeta, &f, w, 5, &sw, &d) == VR_OK, "%s", d.msg);
+	double z = 8 / (2 * sqrt(800 * 2));
+	for (int i = 0; i < 5; i++) {
+		double r = w[i] / 20, want = 3 / 800.0 / sqrt((1 - r * r) * (1 - r * r) + (2 * z * r) * (2 * z * r));
+		CHECK_CLOSE(sw->amp[i], want, 1e-12, 0, "1-DOF receptance");
+		CHECK_CLOSE(sw->phase[i], atan2(2 * z * r, 1 - r * r), 1e-12, 0, "1-DOF phase");
+	}
+	CHECK(sw->modal_difference < 1e-12, "1-DOF: modal = direct (%g)", sw->modal_difference);
+	vr_sweep_free(sw);
+	/* base excitation: transmissibility |X/Y| = sqrt((1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2)) */
+	double kg[1] = {800}, cg[1] = {8}, zero[1] = {0};
+	struct vr_forcing b = {zero, zero, kg, cg, 1e-3, 0};
+	CHECK(vr_response_sweep(1, M, K, C, m, zeta, &b, w, 5, &sw, &d) == VR_OK, "%s", d.msg);
+	for (int i = 0; i < 5; i++) {
+		double r = w[i] / 20, q = 2 * z * r;
+		CHECK_CLOSE(sw->amp[i] / 1e-3, sqrt((1 + q * q) / ((1 - r * r) * (1 - r * r) + q * q)), 1e-12, 0,
+			    "base excitation transmissibility");
+	}
+	vr_sweep_free(sw);
+	vr_modal_free(m);
+}
+
+/* 1-DOF from rest, underdamped: closed form of the full solution. */
+static void test_transient_one_dof(void)
+{
+	double M[1] = {1}, K[1] = {400}, zeta[1] = {0.05}, fr[1] = {2}, fi[1] = {0}, w = 13;
+	struct vr_diag d = {0};
+	struct vr_modal *m;
+	struct vr_harmonic *h;
+	struct vr_transient *tr, *nm;
+	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK && vr_response_harmonic(1, M, K, NULL, m, zeta, fr, fi, w, &h, &d) == VR_OK,
+	      "%s", d.msg);
+	CHECK(vr_response_transient(1, M, K, NULL, m, zeta, fr, fi, h, 3, 3001, true, &tr, &d) == VR_OK, "%s", d.msg);
+	double wn = 20, z = 0.05, wd = wn * sqrt(1 - z * z), sg = z * wn;
+	double complex P = 2 / CMPLX(wn * wn - w * w, 2 * z * wn * w);
+	double q0 = cimag(P), v0 = cimag(CMPLX(0, w) * P), A = -q0, B = (-v0 + sg * A) / wd;
+	double worst = 0;
+	for (size_t i = 0; i < tr->samples; i++) {
+		double t = 3.0 * (double)i / 3000;
+		double x = cimag(P * cexp(CMPLX(0, w * t))) + exp(-sg * t) * (A * cos(wd * t) + B * sin(wd * t));
+		worst = fmax(worst, fabs(tr->x[i] - x));
+	}
+	CHECK(worst < 1e-12 * cabs(P) + 1e-15, "1-DOF transient = closed form (%g)", worst);
+	CHECK(fabs(tr->x[0]) < 1e-15, "starts from rest");
+	CHECK(vr_response_transient(1, M, K, NULL, m, zeta, fr, fi, h, 3, 3001, false, &nm, &d) == VR_OK, "%s", d.msg);
+	worst = 0;
+	for (size_t i = 0; i < tr->samples; i++)
+		worst = fmax(worst, fabs(tr->x[i] - nm->x[i]));
+	CHECK(worst < 2e-3 * tr->peak[0], "Newmark agrees with the exact transient (%g of %g)", worst, tr->peak[0]);
+	CHECK(tr->settle[0] > 0.5 && tr->settle[0] < 3, "settles after a few time constants (%g s)", tr->settle[0]);
+	vr_transient_free(tr);
+	vr_transient_free(nm);
+	vr_harmonic_free(h);
+	vr_modal_free(m);
+}
+
+static void test_transient_mdof(void)
+{
+	/* 3 masses, modal damping plus Rayleigh dashpots: proportional, so exact and Newmark agree */
+	size_t n = 3;
+	double M[9] = {2, 0, 0, 0, 1, 0, 0, 0, 1.5}, K[9] = {3000, -1000, 0, -1000, 2500, -1500, 0, -1500, 1500};
+	double C[9], zeta[3] = {0.02, 0.03, 0.04}, fr[3] = {1, 0, -0.5}, fi[3] = {0, 0.3, 0}, w = 30;
+	for (int i = 0; i < 9; i++)
+		C[i] = 0.2 * M[i] + 1e-3 * K[i];
+	struct vr_diag d = {0};
+	struct vr_modal *m;
+	struct vr_harmonic *h;
+	struct vr_transient *ex, *nm;
+	CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK && vr_response_harmonic(n, M, K, C, m, zeta, fr, fi, w, &h, &d) == VR_OK,
+	      "%s", d.msg);
+	CHECK(vr_response_caughey(n, M, K, C) < 1e-12, "Rayleigh damping passes Caughey (%g)", vr_response_caughey(n, M, K, C));
+	CHECK(vr_response_transient(n, M, K, C, m, zeta, fr, fi, h, 2, 2001, true, &ex, &d) == VR_OK &&
+		      vr_response_transient(n, M, K, C, m, zeta, fr, fi, h, 2, 2001, false, &nm, &d) == VR_OK,
+	      "%s", d.msg);
+	double worst = 0, big = 0;
+	for (size_t i = 0; i < ex->samples * n; i++) {
+		worst = fmax(worst, fabs(ex->x[i] - nm->x[i]));
+		big = fmax(big, fabs(ex->x[i]));
+	}
+	CHECK(worst < 3e-3 * big, "3-DOF exact vs Newmark (%g of %g)", worst, big);
+	/* late in the run the transient has decayed to the steady state */
+	double late = 0;
+	for (size_t j = 0; j < n; j++) {
+		double t = 2, xs = h->amp[j] * sin(w * t - h->phase[j]);
+		late = fmax(late, fabs(ex->x[(ex->samples - 1) * n + j] - xs));
+	}
+	CHECK(late < 0.2 * h->amp[0], "approaches the steady state (%g)", late);
+	double Cd[9] = {0};
+	Cd[0] = 5;
+	CHECK(vr_response_caughey(n, M, K, Cd) > 1e-2, "a lone dashpot fails Caughey (%g)", vr_response_caughey(n, M, K, Cd));
+	vr_transient_free(ex);
+	vr_transient_free(nm);
+	vr_harmonic_free(h);
+	vr_modal_free(m);
+}
+
+/* Den Hartog's classic problem: main mass on a spring, absorber tuned to the
+ * main resonance; the optimum flattens the response to sqrt(1 + 2/mu). */
+static void test_den_hartog(void)
+{
+	double mu = 0.05, ma, ka, ca;
+	vr_measures_den_hartog(mu, 1, 1, &ma, &ka, &ca);
+	CHECK_CLOSE(ma, 0.05, 1e-15, 0, "absorber mass");
+	CHECK_CLOSE(sqrt(ka / ma), 1 / 1.05, 1e-14, 0, "optimal tuning f = 1/(1+mu)");
+	CHECK_CLOSE(ca / (2 * ma * sqrt(ka / ma)), sqrt(3 * mu / (8 * pow(1.05, 3))), 1e-14, 0, "optimal damping");
+	double M[4] = {1, 0, 0, ma}, K[4] = {1 + ka, -ka, -ka, ka}, C[4] = {ca, -ca, -ca, ca}, zeta[2] = {0, 0};
+	double fr[2] = {1, 0}, fi[2] = {0, 0}, w[4001];
+	for (int i = 0; i <= 4000; i++)
+		w[i] = 0.6 + 0.8 * i / 4000.0;
+	struct vr_diag d = {0};
+	struct vr_modal *m;
+	struct vr_sweep *sw;
+	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0};
+	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK && vr_response_sweep(2, M, K, C, m, zeta, &f, w, 4001, &sw, &d) == VR_OK,
+	      "%s", d.msg);
+	double peak = 0;
+	for (int i = 0; i <= 4000; i++)
+		peak = fmax(peak, sw->amp[i * 2]);
+	CHECK_CLOSE(peak, sqrt(1 + 2 / mu), 0.03, 0, "Den Hartog: peak amplification sqrt(1 + 2/mu)");
+	vr_sweep_free(sw);
+	vr_modal_free(m);
+}
+
+/* Analytic sensitivities against central finite differences of the exact solve. */
+static void test_sensitivity(void)
+{
+	struct vr_case c = {0};
+	char *names[3] = {"a", "b", "c"};
+	double mass[3] = {2, 1, 3}, zeta[3] = {0, 0, 0}, fre[3] = {1, 0, 0.5}, fim[3] = {0, 0, 0};
+	struct vr_spring sp[4] = {
+		{"k1", 0, VR_GROUND, 4000, 3, {0, 0}},
+		{"k2", 0, 1, 2500, 0, {0, 0}},
+		{"k3", 1, 2, 1800, 2, {0, 0}},
+		{"k4", 2, VR_GROUND, 900, 0, {0, 0}},
+	};
+	c.n = 3;
+	c.names = c.labels = names;
+	c.form = VR_FORM_TOPOLOGY;
+	c.mass = mass;
+	c.springs = sp;
+	c.nsprings = 4;
+	c.zeta = zeta;
+	c.force_re = fre;
+	c.force_im = fim;
+	c.omega = 41;
+	struct vr_diag d = {0};
+	double *Mv = vec(9), *Kv = vec(9), *Cv = vec(9);
+	/* the exact amplitude of DOF t for given parameters */
+	for (int pass = 0; pass < 1; pass++) {
+		struct vr_model mod = {0};
+		struct vr_modal *m = NULL;
+		struct vr_harmonic *h = NULL;
+		struct vr_measures *ms = NULL;
+		for (size_t i = 0; i < 3; i++)
+			Mv[i * 4] = mass[i];
+		for (size_t s = 0; s < 4; s++) {
+			size_t a = sp[s].a, b = sp[s].b;
+			double kv = sp[s].stiffness, cv = sp[s].damping;
+			Kv[a * 3 + a] += kv;
+			Cv[a * 3 + a] += cv;
+			if (b != VR_GROUND) {
+				Kv[b * 3 + b] += kv;
+				Kv[a * 3 + b] -= kv;
+				Kv[b * 3 + a] -= kv;
+				Cv[b * 3 + b] += cv;
+				Cv[a * 3 + b] -= cv;
+				Cv[b * 3 + a] -= cv;
+			}
+		}
+		mod.n = 3;
+		mod.M = Mv;
+		mod.K = Kv;
+		mod.C = Cv;
+		mod.physical_damping = true;
+		CHECK(vr_modal_solve(3, Mv, Kv, &m, &d) == VR_OK &&
+			      vr_response_harmonic(3, Mv, Kv, Cv, m, zeta, fre, fim, c.omega, &h, &d) == VR_OK &&
+			      vr_measures_compute(&c, &mod, m, h, 2, &ms, &d) == VR_OK,
+		      "%s", d.msg);
+		if (!ms)
+			break;
+		CHECK(ms->nsens == 3 + 8, "11 parameters (%zu)", ms->nsens);
+		for (size_t i = 0; i < ms->nsens; i++) {
+			const struct vr_sensitivity *sv = &ms->sens[i];
+			/* perturb the named parameter by +-h and re-solve exactly */
+			double amp2[2];
+			for (int sgn = 0; sgn < 2; sgn++) {
+				double *M2 = vec(9), *K2 = vec(9), *C2 = vec(9), hstep = 1e-6 * fmax(fabs(sv->value), 1);
+				memcpy(M2, Mv, 9 * sizeof *M2);
+				memcpy(K2, Kv, 9 * sizeof *K2);
+				memcpy(C2, Cv, 9 * sizeof *C2);
+				double dv = sgn ? hstep : -hstep;
+				if (!strncmp(sv->name, "mass ", 5)) {
+					size_t j = (size_t)(sv->name[5] - 'a');
+					M2[j * 4] += dv;
+				} else {
+					size_t s = (size_t)(strstr(sv->name, " k")[2] - '1');
+					double *A = strncmp(sv->name, "damper", 6) ? K2 : C2;
+					size_t a = sp[s].a, b = sp[s].b;
+					A[a * 3 + a] += dv;
+					if (b != VR_GROUND) {
+						A[b * 3 + b] += dv;
+						A[a * 3 + b] -= dv;
+						A[b * 3 + a] -= dv;
+					}
+				}
+				struct vr_modal *m2 = NULL;
+				struct vr_harmonic *h2 = NULL;
+				vr_modal_solve(3, M2, K2, &m2, &d);
+				vr_response_harmonic(3, M2, K2, C2, m2, zeta, fre, fim, c.omega, &h2, &d);
+				amp2[sgn] = h2 ? h2->amp[2] : (double)NAN;
+				vr_harmonic_free(h2);
+				vr_modal_free(m2);
+				free(M2);
+				free(K2);
+				free(C2);
+				if (sgn)
+					CHECK_CLOSE(sv->dA_dp, (amp2[1] - amp2[0]) / (2 * hstep), 1e-5,
+						    1e-9 * fabs(h->amp[2]) / fmax(fabs(sv->value), 1), sv->name);
+			}
+		}
+		CHECK(ms->nmeas == 3 * 4 + 3, "15 what-if changes (%zu)", ms->nmeas);
+		for (size_t i = 1; i < ms->nmeas; i++)
+			CHECK(ms->meas[i].target_change >= ms->meas[i - 1].target_change, "measures sorted best first");
+		vr_measures_free(ms);
+		vr_harmonic_free(h);
+		vr_modal_free(m);
+	}
+	free(Mv);
+	free(Kv);
+	free(Cv);
+}
+
+int main(void)
+{
+	test_sweep_one_dof();
+	test_transient_one_dof();
+	test_transient_mdof();
+	test_den_hartog();
+	test_sensitivity();
+	return check_summary("analyses");
+}
