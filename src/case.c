@@ -714,11 +714,6 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 	enum vr_status s;
 	if ((s = fields(x, map, "analysis", tab, 6, v)))
 		return s;
-	c->frf_points = 2000;
-	c->frf_log = true;
-	c->sweep_points = 1000;
-	c->sweep_margin = 0.2;
-	c->transient_samples = 4000;
 	/* an analysis given as "key: {}" or "key: true"-like empty value is on with defaults */
 	if (v[2]) {
 		c->frf_on = true;
@@ -970,6 +965,12 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 	c->t_start = 0;
 	c->t_end = 20 * M_PI / c->omega; /* ten forcing periods */
 	c->samples = 2000;
+	/* the optional analyses' defaults, also when only a template asks for them */
+	c->frf_points = 2000;
+	c->frf_log = true;
+	c->sweep_points = 1000;
+	c->sweep_margin = 0.2;
+	c->transient_samples = 4000;
 	if (v[ANALYSIS] && (s = parse_analysis(x, v[ANALYSIS])))
 		return s;
 	if (v[REFERENCE] && (s = parse_reference(x, v[REFERENCE])))

@@ -9,6 +9,7 @@
 #include "case.h"
 #include "modal.h"
 #include "model.h"
+#include "measures.h"
 #include "reference.h"
 
 #define VR_VERSION_JSON 1
@@ -210,6 +211,89 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	fputs(r->model->physical_damping ? "true" : "false", f);
 	close_(&w, '}', true);
 
+	open_(&w, "damping_check", '{');
+	member(&w, "proportional", true);
+	fputs(!r->model->physical_damping || r->caughey < 1e-8 ? "true" : "false", f);
+	num(&w, "caughey_residual", r->caughey);
+	num(&w, "modal_superposition_difference", h->modal_difference);
+	close_(&w, '}', true);
+	const struct vr_sweep *sweeps[2] = {r->frf, r->speed};
+	for (int k = 0; k < 2; k++) {
+		const struct vr_sweep *sw = sweeps[k];
+		if (!sw)
+			continue;
+		open_(&w, k ? "speed_sweep" : "frequency_response", '{');
+		member(&w, k ? "speed_rpm" : "frequency_hz", true);
+		fputc('[', f);
+		for (size_t p = 0; p < sw->npts; p++) {
+			if (p)
+				fputs(", ", f);
+			num_raw(&w, "sweep", sw->omega[p] * (k ? 60 : 1) / (2 * M_PI));
+		}
+		fputc(']', f);
+		open_(&w, "amplitude", '[');
+		for (size_t p = 0; p < sw->npts; p++)
+			nums(&w, NULL, sw->amp + p * n, n, 1);
+		close_(&w, ']', true);
+		open_(&w, "phase_rad", '[');
+		for (size_t p = 0; p < sw->npts; p++)
+			nums(&w, NULL, sw->phase + p * n, n, 1);
+		close_(&w, ']', true);
+		num(&w, "modal_superposition_difference", sw->modal_difference);
+		if (k) {
+			num(&w, "separation_margin", c->sweep_margin);
+			member(&w, "critical_speeds_rpm", true);
+			fputc('[', f);
+			for (size_t kk = m->rigid; kk < n; kk++)
+				fprintf(f, "%s%.17g", kk > m->rigid ? ", " : "", m->omega[kk] * 60 / (2 * M_PI));
+			fputc(']', f);
+		}
+		close_(&w, '}', true);
+	}
+	if (r->transient) {
+		const struct vr_transient *tr = r->transient;
+		open_(&w, "transient", '{');
+		text(&w, "method", tr->exact ? "exact modal" : "newmark");
+		num(&w, "duration_s", tr->duration);
+		integer(&w, "samples", tr->samples);
+		nums(&w, "peak", tr->peak, n, 1);
+		nums(&w, "settling_time_s", tr->settle, n, 1);
+		close_(&w, '}', true);
+	}
+	if (r->measures) {
+		const struct vr_measures *ms = r->measures;
+		open_(&w, "measures", '{');
+		text(&w, "target", c->names[ms->target]);
+		open_(&w, "sensitivity", '[');
+		for (size_t i = 0; i < ms->nsens; i++) {
+			open_(&w, NULL, '{');
+			text(&w, "parameter", ms->sens[i].name);
+			text(&w, "unit", ms->sens[i].unit);
+			num(&w, "value", ms->sens[i].value);
+			num(&w, "d_amplitude_d_parameter", ms->sens[i].dA_dp);
+			num(&w, "normalized", ms->sens[i].normalized);
+			close_(&w, '}', true);
+		}
+		close_(&w, ']', true);
+		open_(&w, "changes", '[');
+		for (size_t i = 0; i < ms->nmeas; i++) {
+			open_(&w, NULL, '{');
+			text(&w, "change", ms->meas[i].what);
+			nums(&w, "amplitude", ms->meas[i].amp, n, 1);
+			num(&w, "target_change", ms->meas[i].target_change);
+			num(&w, "worst_other_change", ms->meas[i].worst_other);
+			if (ms->meas[i].absorber_amp > 0)
+				num(&w, "absorber_amplitude", ms->meas[i].absorber_amp);
+			close_(&w, '}', true);
+		}
+		close_(&w, ']', true);
+		open_(&w, "absorber", '{');
+		num(&w, "mass_kg", ms->tva_mass);
+		num(&w, "stiffness_n_m", ms->tva_k);
+		num(&w, "damping_n_s_m", ms->tva_c);
+		close_(&w, '}', true);
+		close_(&w, '}', true);
+	}
 	if (r->ref) {
 		const struct vr_ref_result *rr = r->ref;
 		open_(&w, "reference", '[');

@@ -9,6 +9,7 @@
 #include "case.h"
 #include "modal.h"
 #include "model.h"
+#include "response.h"
 
 #define MAX_PANELS 24 /* beyond this the figures show the largest responders */
 
@@ -812,7 +813,7 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 			vr_plot_text(cr, f, f->small, false, px, py + 11, VR_LEFT, VR_TOP, 0, sub);
 		}
 		bool bottom = k / cols == rows - 1 || k + cols >= shown;
-		struct vr_axes a;
+		struct vr_axes a = {0};
 		vr_plot_axes(cr, f, px + namew + 4, py + 24, pw - namew - 4, ph - 28, -big * 1.08, big * 1.08,
 			     0, 1, false, 1, 1, true, false, "mass-normalised amplitude (1/√kg)", NULL, &a);
 		a.yt.lo = 0;
@@ -943,7 +944,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 		cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
 		vr_plot_text(cr, f, f->small, false, px + pw, py, VR_RIGHT, VR_TOP, 0, info);
 		bool bottom = p / cols == rows - 1 || p + cols >= shown;
-		struct vr_axes ax;
+		struct vr_axes ax = {0};
 		double lim = big > 0 ? big * 1.05 : 1e-6;
 		vr_plot_axes(cr, f, px, py + 13, pw, ph - 17, c->t_start, c->t_end, -lim, lim, true, ts, ysc,
 			     true, true, ttitle, ytitle, &ax);
@@ -1033,7 +1034,7 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 	vr_plot_text(cr, f, f->small, true, W, 0, VR_RIGHT, VR_TOP, 0, head);
 	double hover = (H - 40) * 0.44;
-	struct vr_axes a;
+	struct vr_axes a = {0};
 	vr_plot_axes(cr, f, 0, 16, W, hover, t0, t1, -big * 1.15, big * 1.15, true, ts, ysc, true, true,
 		     ttitle, ytitle, &a);
 	vr_plot_frame(cr, f, &a, true, true, ttitle, ytitle);
@@ -1053,7 +1054,7 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 		vr_plot_format(av, sizeof av, h->amp[j] * sc, 0, 4);
 		vr_plot_format(pv, sizeof pv, h->phase[j] * 180 / M_PI, 0.1, 0);
 		snprintf(info, sizeof info, "%s: A = %s %sm, φ = %s°", k ? n1 : n0, av, pp, pv);
-		struct vr_axes b;
+		struct vr_axes b = {0};
 		double lim = h->amp[j] > 0 ? h->amp[j] * 1.25 : 1e-6;
 		vr_plot_axes(cr, f, 0, sy + (double)k * sh + 12, W, sh - 12, t0, t1, -lim, lim, true, ts, sc,
 			     true, true, ttitle, yt, &b);
@@ -1074,11 +1075,351 @@ done:
 	free(x);
 }
 
+/* ---- frequency response, speed sweep, transient ------------------------ */
+
+#define MAX_SERIES 6 /* more masses than this: the largest responders only */
+
+/* The DOFs a multi-series plot shows, largest response at the operating point first. */
+static size_t series_dofs(const struct vr_results *r, size_t *idx)
+{
+	size_t n = r->c->n;
+	for (size_t j = 0; j < n; j++)
+		idx[j] = j;
+	for (size_t i = 1; i < n; i++)
+		for (size_t j = i; j > 0 && r->h->amp[idx[j]] > r->h->amp[idx[j - 1]]; j--) {
+			size_t t = idx[j];
+			idx[j] = idx[j - 1];
+			idx[j - 1] = t;
+		}
+	return n < MAX_SERIES ? n : MAX_SERIES;
+}
+
+static void series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const size_t *idx,
+			  size_t k, double y)
+{
+	char names[MAX_SERIES][64];
+	const char *ptr[MAX_SERIES];
+	size_t styles[MAX_SERIES];
+	for (size_t i = 0; i < k; i++) {
+		char esc[64];
+		vr_plot_escape(esc, sizeof esc, r->c->labels[idx[i]]);
+		snprintf(names[i], sizeof names[i], "%s", esc);
+		ptr[i] = names[i];
+		styles[i] = i;
+	}
+	legend(cr, f, 0, y, ptr, styles, k);
+}
+
+/* A vertical marker line across the plot with a label at its top. */
+static void marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x, const char *label,
+		   bool strong)
+{
+	double px, py;
+	vr_plot_map(a, x, a->yt.lo, &px, &py);
+	if (px < a->x || px > a->x + a->w)
+		return;
+	cairo_save(cr);
+	if (strong) {
+		vr_plot_rgb(cr, 1);
+		cairo_set_line_width(cr, 1.1);
+	} else {
+		cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+		cairo_set_line_width(cr, 0.6);
+		cairo_set_dash(cr, (double[]){2, 2}, 2, 0);
+	}
+	cairo_move_to(cr, px, a->y);
+	cairo_line_to(cr, px, a->y + a->h);
+	cairo_stroke(cr);
+	cairo_restore(cr);
+	if (label) {
+		if (strong)
+			vr_plot_rgb(cr, 1);
+		else
+			cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+		vr_plot_text(cr, f, f->small, strong, px + 2, a->y + 1, VR_LEFT, VR_TOP, 0, label);
+	}
+}
+
+static bool has_frf(const struct vr_results *r)
+{
+	return r->frf != NULL;
+}
+
+static double frf_height(const struct vr_results *r, double width)
+{
+	(void)r;
+	(void)width;
+	return 430;
+}
+
+/* What the sweep is normalised by: the largest applied force, or the floor
+ * amplitude for base excitation alone. */
+static double sweep_reference(const struct vr_results *r, bool *base)
+{
+	double fmax_ = 0;
+	for (size_t j = 0; j < r->c->n; j++)
+		fmax_ = fmax(fmax_, r->c->force_amp[j]);
+	*base = fmax_ == 0 && r->c->base_given;
+	return *base ? r->c->base_amp : fmax_ > 0 ? fmax_ : 1;
+}
+
+static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
+{
+	const struct vr_fonts *f = o->fonts;
+	const struct vr_sweep *sw = r->frf;
+	const struct vr_modal *m = r->modes;
+	size_t n = r->c->n, np = sw->npts, idx[VR_MAX_DOF], k = series_dofs(r, idx);
+	bool base, xlog = r->c->frf_log;
+	double ref = sweep_reference(r, &base);
+	double *x = malloc(np * sizeof *x), *y = malloc(np * sizeof *y);
+	if (!x || !y)
+		goto done;
+	double lo = (double)INFINITY, hi = -(double)INFINITY;
+	for (size_t p = 0; p < np; p++) {
+		double hz = sw->omega[p] / (2 * M_PI);
+		x[p] = xlog ? log10(hz) : hz;
+		for (size_t i = 0; i < k; i++) {
+			double v = sw->amp[p * n + idx[i]] / ref;
+			if (v > 0) {
+				lo = fmin(lo, log10(v));
+				hi = fmax(hi, log10(v));
+			}
+		}
+	}
+	if (!(hi > lo)) {
+		lo = -1;
+		hi = 0;
+	}
+	lo = fmax(lo, hi - 8); /* eight decades are plenty; antiresonance dips go deeper */
+	series_legend(cr, f, r, idx, k, 5);
+	double top = 16, hmag = (H - 40 - top) * 0.62;
+	struct vr_axes a = {.xlog = xlog, .ylog = true}, b = {.xlog = xlog};
+	const char *ytitle = base ? "transmissibility |X/Y|" : "receptance |X/F| (m/N)";
+	vr_plot_axes(cr, f, 0, top, W, hmag, x[0], x[np - 1], lo, hi, true, 1, 1, true, true, NULL, ytitle, &a);
+	vr_plot_frame(cr, f, &a, false, true, NULL, ytitle);
+	for (size_t kk = m->rigid; kk < n; kk++) {
+		char lab[32];
+		vr_plot_subscript(lab, sizeof lab, "f", kk + 1);
+		double hz = m->omega[kk] / (2 * M_PI);
+		bool repeat = kk > m->rigid && m->group[kk] == m->group[kk - 1];
+		marker(cr, f, &a, xlog ? log10(hz) : hz, repeat ? NULL : lab, false);
+	}
+	double hz_op = r->h->omega / (2 * M_PI);
+	marker(cr, f, &a, xlog ? log10(hz_op) : hz_op, "operating", true);
+	for (size_t i = 0; i < k; i++) {
+		for (size_t p = 0; p < np; p++) {
+			double v = sw->amp[p * n + idx[i]] / ref;
+			y[p] = v > 0 ? fmax(log10(v), a.yt.lo - 1) : a.yt.lo - 1;
+		}
+		vr_plot_series(cr, &a, x, y, np, i, 1);
+	}
+	/* phase: lag in degrees, the line broken where it wraps */
+	double py0 = top + hmag + 8, hph = H - 34 - py0;
+	vr_plot_axes(cr, f, 0, py0, W, hph, x[0], x[np - 1], -180, 180, true, 1, 1, true, true, "frequency (Hz)",
+		     "lag φ (°)", &b);
+	vr_plot_frame(cr, f, &b, true, true, "frequency (Hz)", "lag φ (°)");
+	marker(cr, f, &b, xlog ? log10(hz_op) : hz_op, NULL, true);
+	for (size_t i = 0; i < k; i++) {
+		size_t start = 0;
+		for (size_t p = 0; p < np; p++) {
+			y[p] = sw->phase[p * n + idx[i]] * 180 / M_PI;
+			if (p > start && fabs(y[p] - y[p - 1]) > 180) {
+				vr_plot_series(cr, &b, x + start, y + start, p - start, i, 1);
+				start = p;
+			}
+		}
+		vr_plot_series(cr, &b, x + start, y + start, np - start, i, 1);
+	}
+	char note[400];
+	snprintf(note, sizeof note,
+		 "Exact complex solve at %zu frequencies (modal superposition agrees to %.1e). %s Dashed: natural "
+		 "frequencies; vermillion: the operating point.%s",
+		 np, sw->modal_difference,
+		 base ? "Response per unit floor displacement." : "Response per newton of the largest applied force.",
+		 n > k ? " The largest responders only; all masses are in results.json." : "");
+	footnote(cr, f, W, H, note);
+done:
+	free(x);
+	free(y);
+}
+
+static bool has_speed(const struct vr_results *r)
+{
+	return r->speed != NULL;
+}
+
+static double speed_height(const struct vr_results *r, double width)
+{
+	(void)r;
+	(void)width;
+	return 330;
+}
+
+static void draw_speed(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
+{
+	const struct vr_fonts *f = o->fonts;
+	const struct vr_sweep *sw = r->speed;
+	const struct vr_modal *m = r->modes;
+	size_t n = r->c->n, np = sw->npts, idx[VR_MAX_DOF], k = series_dofs(r, idx);
+	double margin = r->c->sweep_margin;
+	double *x = malloc(np * sizeof *x), *y = malloc(np * sizeof *y);
+	if (!x || !y)
+		goto done;
+	double lo = (double)INFINITY, hi = -(double)INFINITY;
+	for (size_t p = 0; p < np; p++) {
+		x[p] = sw->omega[p] * 60 / (2 * M_PI);
+		for (size_t i = 0; i < k; i++)
+			if (sw->amp[p * n + idx[i]] > 0) {
+				lo = fmin(lo, log10(sw->amp[p * n + idx[i]]));
+				hi = fmax(hi, log10(sw->amp[p * n + idx[i]]));
+			}
+	}
+	if (!(hi > lo)) {
+		lo = -7;
+		hi = -6;
+	}
+	lo = fmax(lo, hi - 6);
+	series_legend(cr, f, r, idx, k, 5);
+	struct vr_axes a = {.ylog = true};
+	vr_plot_axes(cr, f, 0, 16, W, H - 16 - 30, x[0], x[np - 1], lo, hi, true, 1, 1, true, true, "motor speed (rpm)",
+		     "amplitude (m, 0-to-peak)", &a);
+	/* separation-margin bands first, under everything */
+	cairo_save(cr);
+	cairo_rectangle(cr, a.x, a.y, a.w, a.h);
+	cairo_clip(cr);
+	for (size_t kk = m->rigid; kk < n; kk++) {
+		if (kk > m->rigid && m->group[kk] == m->group[kk - 1])
+			continue;
+		double rpm = m->omega[kk] * 60 / (2 * M_PI), x0, x1, yy;
+		vr_plot_map(&a, rpm * (1 - margin), a.yt.lo, &x0, &yy);
+		vr_plot_map(&a, rpm * (1 + margin), a.yt.lo, &x1, &yy);
+		cairo_rectangle(cr, x0, a.y, x1 - x0, a.h);
+		cairo_set_source_rgb(cr, 0.99, 0.93, 0.85);
+		cairo_fill(cr);
+	}
+	cairo_restore(cr);
+	vr_plot_frame(cr, f, &a, true, true, "motor speed (rpm)", "amplitude (m, 0-to-peak)");
+	for (size_t kk = m->rigid; kk < n; kk++) {
+		if (kk > m->rigid && m->group[kk] == m->group[kk - 1])
+			continue;
+		char lab[48];
+		size_t gs = vr_modal_group_size(m, m->group[kk]);
+		if (gs > 1)
+			snprintf(lab, sizeof lab, "modes %zu–%zu", kk + 1, kk + gs);
+		else
+			snprintf(lab, sizeof lab, "mode %zu", kk + 1);
+		marker(cr, f, &a, m->omega[kk] * 60 / (2 * M_PI), lab, false);
+	}
+	marker(cr, f, &a, r->h->omega * 60 / (2 * M_PI), "operating", true);
+	for (size_t i = 0; i < k; i++) {
+		for (size_t p = 0; p < np; p++) {
+			double v = sw->amp[p * n + idx[i]];
+			y[p] = v > 0 ? fmax(log10(v), a.yt.lo - 1) : a.yt.lo - 1;
+		}
+		vr_plot_series(cr, &a, x, y, np, i, 1.1);
+	}
+	char note[400], pct[16];
+	vr_plot_format(pct, sizeof pct, margin * 100, 0, -3);
+	snprintf(note, sizeof note,
+		 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s %% around each "
+		 "critical speed (the separation margin); dashed: critical speeds; vermillion: the operating speed.",
+		 pct);
+	footnote(cr, f, W, H, note);
+done:
+	free(x);
+	free(y);
+}
+
+static bool has_transient(const struct vr_results *r)
+{
+	return r->transient != NULL;
+}
+
+static double transient_height(const struct vr_results *r, double width)
+{
+	(void)width;
+	size_t k = r->c->n < 4 ? r->c->n : 4;
+	return 40 + (double)k * 105;
+}
+
+static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W,
+			   double H)
+{
+	const struct vr_fonts *f = o->fonts;
+	const struct vr_transient *tr = r->transient;
+	const struct vr_harmonic *h = r->h;
+	size_t n = r->c->n, ns = tr->samples, idx[VR_MAX_DOF], k = series_dofs(r, idx);
+	if (k > 4)
+		k = 4;
+	double *t = malloc(ns * sizeof *t), *y = malloc(ns * sizeof *y), *ys = malloc(ns * sizeof *ys);
+	if (!t || !y || !ys)
+		goto done;
+	for (size_t i = 0; i < ns; i++)
+		t[i] = tr->duration * (double)i / (double)(ns - 1);
+	const char *names[2] = {"start-up from rest", "steady state"};
+	size_t styles[2] = {0, 1};
+	legend(cr, f, 0, 5, names, styles, 2);
+	const char *tp;
+	double ts = vr_plot_si(tr->duration, &tp);
+	char ttitle[32];
+	snprintf(ttitle, sizeof ttitle, "t (%ss)", tp);
+	double ph = (H - 16 - 30) / (double)k;
+	for (size_t p = 0; p < k; p++) {
+		size_t j = idx[p];
+		for (size_t i = 0; i < ns; i++) {
+			y[i] = tr->x[i * n + j];
+			ys[i] = h->amp[j] * sin(h->omega * t[i] - h->phase[j]);
+		}
+		double big = fmax(tr->peak[j], h->amp[j]);
+		struct vr_ticks probe;
+		vr_plot_ticks(-big * 1.05, big * 1.05, 5, true, &probe);
+		const char *yp;
+		double ysc = vr_plot_si(probe.hi * 0.999, &yp);
+		char name[400], info[200], pk[32], st[32], ratio[32], yt[64], xs[32];
+		vr_figure_dof_name(r, j, name, sizeof name);
+		vr_plot_format(pk, sizeof pk, tr->peak[j] * ysc, 0, 4);
+		vr_plot_format(st, sizeof st, tr->settle[j] * ts, 0, 3);
+		vr_plot_format(ratio, sizeof ratio, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 0, 3);
+		if (tr->settle[j] >= tr->duration * 0.999)
+			snprintf(info, sizeof info, "peak %s %sm (%s× steady), not within 5 %% by the end", pk, yp, ratio);
+		else
+			snprintf(info, sizeof info, "peak %s %sm (%s× steady), within 5 %% after %s %ss", pk, yp, ratio, st, tp);
+		vr_plot_subscript(xs, sizeof xs, "x", j + 1);
+		snprintf(yt, sizeof yt, "%s (%sm)", xs, yp);
+		double py = 16 + (double)p * ph;
+		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+		vr_plot_text(cr, f, f->small, true, 0, py, VR_LEFT, VR_TOP, 0, name);
+		cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+		vr_plot_text(cr, f, f->small, false, W, py, VR_RIGHT, VR_TOP, 0, info);
+		bool bottom = p == k - 1;
+		struct vr_axes a = {0};
+		vr_plot_axes(cr, f, 0, py + 13, W, ph - 17, 0, tr->duration, -big * 1.05, big * 1.05, true, ts, ysc, true,
+			     true, ttitle, yt, &a);
+		vr_plot_frame(cr, f, &a, bottom, true, bottom ? ttitle : NULL, yt);
+		vr_plot_series(cr, &a, t, ys, ns, 1, 0.7);
+		vr_plot_series(cr, &a, t, y, ns, 0, 0.8);
+		marker(cr, f, &a, tr->settle[j], NULL, false);
+	}
+	char note[300];
+	snprintf(note, sizeof note,
+		 "The forcing switches on at t = 0 with the machine at rest; %s. Dashed vertical line: from here on "
+		 "the mass stays within 5 %% of its steady amplitude.",
+		 tr->exact ? "exact solution of each damped modal equation" : "Newmark integration (non-proportional damping)");
+	footnote(cr, f, W, H, note);
+done:
+	free(t);
+	free(y);
+	free(ys);
+}
+
 const struct vr_figure vr_figures[] = {
-	{"schematic", "Lumped-mass model", schematic_height, draw_schematic},
-	{"modes", "Natural modes", modes_height, draw_modes},
-	{"responses", "Steady-state response of every mass", responses_height, draw_responses},
-	{"exploded", "Exploded view of the two most excited masses", exploded_height, draw_exploded},
+	{"schematic", "Lumped-mass model", NULL, schematic_height, draw_schematic},
+	{"modes", "Natural modes", NULL, modes_height, draw_modes},
+	{"responses", "Steady-state response of every mass", NULL, responses_height, draw_responses},
+	{"exploded", "Exploded view of the two most excited masses", NULL, exploded_height, draw_exploded},
+	{"frequency_response", "Frequency response", has_frf, frf_height, draw_frf},
+	{"speed_sweep", "Run-up: amplitude versus motor speed", has_speed, speed_height, draw_speed},
+	{"transient", "Start-up transient", has_transient, transient_height, draw_transient},
 };
 const size_t vr_nfigures = sizeof vr_figures / sizeof vr_figures[0];
 

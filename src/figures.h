@@ -27,6 +27,7 @@ struct vr_figure_opts {
 struct vr_figure {
 	const char *name;  /* file stem (figures/<name>.svg) and template name */
 	const char *title; /* default caption */
+	bool (*available)(const struct vr_results *r); /* NULL: always drawable */
 	double (*height)(const struct vr_results *r, double width);
 	void (*draw)(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o,
 		     double width, double height);

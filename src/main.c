@@ -23,6 +23,7 @@
 #include "modal.h"
 #include "model.h"
 #include "output.h"
+#include "measures.h"
 #include "reference.h"
 #include "response.h"
 
@@ -151,6 +152,82 @@ static void locate(struct vr_diag *d, const char *file, struct vr_loc loc)
 	}
 }
 
+/* An analysis the case did not ask for (only the template shows it) that
+ * cannot be done, e.g. a sweep through an undamped resonance, is a warning:
+ * the report leaves it out. */
+static enum vr_status optional(bool asked, enum vr_status s, const struct vr_case *c, const char *what,
+			       struct vr_diag *d)
+{
+	if (!s || asked || s != VR_E_DATA)
+		return s;
+	char msg[sizeof d->msg];
+	snprintf(msg, sizeof msg, "%s", d->msg);
+	*d = (struct vr_diag){.warnings = d->warnings};
+	vr_warn(d, c->path, 0, 0, "%s left out of the report: %s", what, msg);
+	return VR_OK;
+}
+
+/* The optional analyses: what the case asks for, plus what the template
+ * shows.  Ranges left open in the case are chosen from the modes. */
+static enum vr_status analyses(const struct options *opt, const struct vr_case *c, const struct vr_model *m,
+			       const struct vr_modal *modes, const struct vr_harmonic *h, struct vr_sweep **frf,
+			       struct vr_sweep **speed, struct vr_transient **tr, struct vr_measures **meas,
+			       double **grid, struct vr_diag *d)
+{
+	const struct vr_template *t = opt->check ? NULL : opt->tpl;
+	size_t n = c->n, first = modes->rigid < n ? modes->rigid : 0;
+	const double *Cp = m->physical_damping ? m->C : NULL;
+	double wlo = modes->omega[first] > 0 ? modes->omega[first] : h->omega, whi = fmax(modes->omega[n - 1], h->omega);
+	struct vr_forcing f = {c->force_re, c->force_im, c->base_given ? m->k_ground : NULL, m->c_ground,
+			       c->base_amp * cos(c->base_phase), c->base_amp * sin(c->base_phase)};
+	enum vr_status s = VR_OK;
+	size_t pts = c->frf_points > c->sweep_points ? c->frf_points : c->sweep_points;
+	if (!(*grid = calloc(pts, sizeof **grid)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	if (c->frf_on || vr_template_uses(t, "frequency_response")) {
+		double a = c->frf_from > 0 ? c->frf_from : 0.25 * wlo / (2 * M_PI);
+		double b = c->frf_to > 0 ? c->frf_to : 2 * whi / (2 * M_PI);
+		if (!(b > a))
+			b = 4 * a;
+		for (size_t i = 0; i < c->frf_points; i++) {
+			double u = (double)i / (double)(c->frf_points - 1);
+			(*grid)[i] = 2 * M_PI * (c->frf_log ? a * pow(b / a, u) : a + (b - a) * u);
+		}
+		if ((s = optional(c->frf_on, vr_response_sweep(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid,
+								  c->frf_points, frf, d), c, "frequency response", d)))
+			return s;
+	}
+	if (c->sweep_on || vr_template_uses(t, "speed_sweep") || vr_template_uses(t, "critical_speeds")) {
+		double b = c->sweep_to > 0 ? c->sweep_to : 1.5 * whi * 60 / (2 * M_PI);
+		double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
+		for (size_t i = 0; i < c->sweep_points; i++)
+			(*grid)[i] = 2 * M_PI / 60 * (a + (b - a) * (double)i / (double)(c->sweep_points - 1));
+		if ((s = optional(c->sweep_on, vr_response_sweep(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid,
+								    c->sweep_points, speed, d), c, "speed sweep", d)))
+			return s;
+	}
+	if (c->transient_on || vr_template_uses(t, "transient")) {
+		/* long enough for the slowest free vibration to decay by 1000, within 10..200 periods */
+		double slow = (double)INFINITY;
+		for (size_t k = first; k < n; k++)
+			if (h->modal_c[k] > 0)
+				slow = fmin(slow, h->modal_c[k] / 2);
+		double T = 2 * M_PI / h->omega, dur = c->transient_duration > 0 ? c->transient_duration : log(1000) / slow;
+		if (!(c->transient_duration > 0))
+			dur = fmin(fmax(dur, 10 * T), 200 * T);
+		bool exact = !Cp || vr_response_caughey(n, m->M, m->K, Cp) < 1e-8;
+		if ((s = vr_response_transient(n, m->M, m->K, Cp, modes, c->zeta, m->f_re, m->f_im, h, dur,
+					       c->transient_samples, exact, tr, d)))
+			return s;
+	}
+	if (c->measures_on || vr_template_uses(t, "measures") || vr_template_uses(t, "sensitivity")) {
+		size_t target = c->measures_target_given ? c->measures_target : h->largest;
+		if ((s = vr_measures_compute(c, m, modes, h, target, meas, d)))
+			return s;
+	}
+	return VR_OK;
+}
+
 static enum vr_status run_case(const struct options *opt, const char *path, bool several)
 {
 	struct vr_diag d = {0};
@@ -160,7 +237,10 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	struct vr_harmonic *h = NULL;
 	struct vr_out *out = NULL;
 	struct vr_ref_result *ref = NULL;
-	double *ov = NULL;
+	struct vr_sweep *frf = NULL, *speed = NULL;
+	struct vr_transient *tr = NULL;
+	struct vr_measures *meas = NULL;
+	double *ov = NULL, *grid = NULL;
 	char dir[4096];
 	enum vr_status s;
 
@@ -182,9 +262,13 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 				"forcing at %.6g rad/s is within %.2g %% of natural frequency %.6g rad/s (mode %zu): "
 				"the response is limited by damping alone",
 				c->omega, fabs(c->omega - modes->omega[k]) / modes->omega[k] * 100, modes->omega[k], k + 1);
-	if ((s = vr_reference_compare(&(struct vr_results){c, model, modes, h, NULL}, &ref, &d)))
+	if ((s = vr_reference_compare(&(struct vr_results){c, model, modes, h, NULL, NULL, NULL, NULL, NULL, 0}, &ref, &d)))
 		goto fail;
-	struct vr_results r = {c, model, modes, h, ref};
+	if ((s = analyses(opt, c, model, modes, h, &frf, &speed, &tr, &meas, &grid, &d)))
+		goto fail;
+	const double *Cp = model->physical_damping ? model->C : NULL;
+	struct vr_results r = {c, model, modes, h, ref, frf, speed, tr, meas,
+			       vr_response_caughey(c->n, model->M, model->K, Cp)};
 	if (opt->check) {
 		if (!opt->quiet)
 			printf("%s: ok (%zu DOF, lowest natural frequency %.6g rad/s)\n", path, c->n,
@@ -246,6 +330,11 @@ fail:
 	print_diag(&d);
 done:
 	free(ov);
+	free(grid);
+	vr_sweep_free(frf);
+	vr_sweep_free(speed);
+	vr_transient_free(tr);
+	vr_measures_free(meas);
 	vr_ref_result_free(ref);
 	vr_out_free(out);
 	vr_harmonic_free(h);

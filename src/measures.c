@@ -47,7 +47,7 @@ static void stamp(double *A, size_t N, size_t a, size_t b, double v)
 /* The exact steady state of a variant: new modes (the modal damping follows
  * them), base forces from its own ground springs, the direct solve. */
 static enum vr_status variant(const struct vr_case *c, size_t N, const double *M, const double *K,
-			      const double *C, double w, double *amp, struct vr_diag *d)
+			      const double *C, bool modal, double w, double *amp, struct vr_diag *d)
 {
 	size_t n = c->n;
 	enum vr_status s;
@@ -58,8 +58,8 @@ static enum vr_status variant(const struct vr_case *c, size_t N, const double *M
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto done;
 	}
-	for (size_t k = 0; k < N; k++)
-		zeta[k] = c->zeta[k < n ? k : n - 1];
+	for (size_t k = 0; k < N; k++) /* modal: ratios follow the new modes; else C says it all */
+		zeta[k] = modal ? c->zeta[k < n ? k : n - 1] : 0;
 	for (size_t j = 0; j < n; j++) {
 		double kg = 0, cg = 0;
 		for (size_t i = 0; i < N; i++) {
@@ -112,7 +112,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 	enum vr_status s = VR_OK;
 	bool topo = c->form == VR_FORM_TOPOLOGY;
 	size_t nsp = topo ? c->nsprings : 0;
-	size_t maxsens = n + 2 * nsp, maxmeas = 3 * nsp + 3;
+	size_t maxsens = n + 2 * nsp, maxmeas = 3 * nsp + 4;
 	struct vr_measures *ms = calloc(1, sizeof *ms);
 	double *Cm = calloc(n * n, sizeof *Cm), *M2 = calloc(N1 * N1, sizeof *M2), *K2 = calloc(N1 * N1, sizeof *K2),
 	       *C2 = calloc(N1 * N1, sizeof *C2), *amp = calloc(N1, sizeof *amp);
@@ -187,7 +187,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");                        \
 			goto fail;                                                                       \
 		}                                                                                        \
-		if ((s = variant(c, NV, M2, K2, C2, wv, me->amp, d)))                                    \
+		if ((s = variant(c, NV, M2, K2, C2, NV == n, wv, me->amp, d)))                           \
 			goto fail;                                                                       \
 		ms->nmeas++;                                                                             \
 	} while (0)
@@ -205,7 +205,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		for (int f = 0; f < 2; f++) {
 			COPY_NOMINAL();
 			stamp(K2, n, sp->a, sp->b, (factors[f] - 1) * sp->stiffness);
-			TRY("%s spring %s (%s–%s) ×%g", factors[f] < 1 ? "soften" : "stiffen", sp->name ? sp->name : "",
+			TRY("%s %s (%s–%s) ×%g", factors[f] < 1 ? "soften" : "stiffen", sp->name ? sp->name : "spring",
 			    end_name(c, sp->a), end_name(c, sp->b), factors[f]);
 		}
 		/* a damper: doubled if there is one, else added with 10 % of critical
@@ -221,17 +221,17 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		char cbuf[32];
 		snprintf(cbuf, sizeof cbuf, "%.3g", add);
 		if (sp->damping > 0)
-			TRY("double the damper on %s (%s–%s)", sp->name ? sp->name : "spring", end_name(c, sp->a),
+			TRY("double the damper of %s (%s–%s)", sp->name ? sp->name : "spring", end_name(c, sp->a),
 			    end_name(c, sp->b));
 		else
-			TRY("add a %s N s/m damper across %s (%s–%s)", cbuf, sp->name ? sp->name : "spring",
-			    end_name(c, sp->a), end_name(c, sp->b));
+			TRY("add %s N s/m across %s (%s–%s)", cbuf, sp->name ? sp->name : "spring", end_name(c, sp->a),
+			    end_name(c, sp->b));
 	}
 	static const double speeds[2] = {0.9, 1.1};
 	for (int f = 0; f < 2; f++) {
 		COPY_NOMINAL();
 		wv = w * speeds[f];
-		TRY("run %s: %.4g rpm (%+.0f %%)", f ? "faster" : "slower", wv * 60 / (2 * M_PI), (speeds[f] - 1) * 100);
+		TRY("run at %.4g rpm (%+.0f %%)", wv * 60 / (2 * M_PI), (speeds[f] - 1) * 100);
 	}
 	wv = w;
 	/* a tuned absorber on the target: one more DOF */
@@ -245,13 +245,27 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 			K2[i * N1 + j] = m->K[i * n + j];
 			C2[i * N1 + j] = m->C[i * n + j];
 		}
+	/* the structure keeps its own damping (physical plus its modal damping,
+	 * now as a fixed matrix); the absorber brings only its damper */
+	for (size_t i = 0; i < n; i++)
+		for (size_t j = 0; j < n; j++)
+			C2[i * N1 + j] += Cm[i * n + j];
 	M2[n * N1 + n] = ms->tva_mass;
 	stamp(K2, N1, target, n, ms->tva_k);
 	stamp(C2, N1, target, n, ms->tva_c);
 	NV = N1;
-	TRY("fit a tuned absorber of %.3g kg to %s (Den Hartog, mass ratio %g %%)", ms->tva_mass, c->names[target],
-	    VR_TVA_MASS_RATIO * 100);
+	TRY("absorber %.3g kg on %s, Den Hartog (μ = %g %%)", ms->tva_mass, c->names[target], VR_TVA_MASS_RATIO * 100);
 	ms->meas[ms->nmeas - 1].absorber_amp = ms->meas[ms->nmeas - 1].amp[n];
+	/* A machine that runs at one speed is better served by an absorber tuned
+	 * exactly to it (Frahm), lightly damped: it stops the target, and its
+	 * own motion is the price. */
+	double ka = ms->tva_mass * w * w, ca = 2 * 0.01 * ms->tva_mass * w;
+	stamp(K2, N1, target, n, ka - ms->tva_k);
+	stamp(C2, N1, target, n, ca - ms->tva_c);
+	TRY("absorber %.3g kg on %s tuned to %.4g Hz (ζ = 1 %%)", ms->tva_mass, c->names[target], w / (2 * M_PI));
+	ms->meas[ms->nmeas - 1].absorber_amp = ms->meas[ms->nmeas - 1].amp[n];
+	ms->frahm_k = ka;
+	ms->frahm_c = ca;
 #undef TRY
 #undef COPY_NOMINAL
 	for (size_t i = 0; i < ms->nmeas; i++) {

@@ -6,8 +6,10 @@
  * with the damping matrix held at its nominal value), ranked; and concrete
  * what-if changes each evaluated exactly by a new modal solve and direct
  * solve: every spring x0.5 and x2, every damper doubled or added, the speed
- * +-10 %, and a tuned vibration absorber on the target sized by Den Hartog's
- * rules (mass ratio 5 %) for the forcing frequency.  Nothing is printed.
+ * +-10 %, a tuned vibration absorber on the target sized by Den Hartog's
+ * rules (mass ratio 5 %) for the forcing frequency, and the same mass tuned
+ * exactly to the forcing frequency (Frahm), the better choice at one speed.
+ * Nothing is printed.
  */
 #ifndef VR_MEASURES_H
 #define VR_MEASURES_H
@@ -46,7 +48,8 @@ struct vr_measures {
 	size_t nsens;
 	struct vr_measure *meas;       /* nmeas, best (most negative target_change) first */
 	size_t nmeas;
-	double tva_mass, tva_k, tva_c; /* the absorber that was tried: kg, N/m, N s/m */
+	double tva_mass, tva_k, tva_c; /* Den Hartog's absorber: kg, N/m, N s/m */
+	double frahm_k, frahm_c;       /* the same mass tuned exactly to the forcing: N/m, N s/m */
 };
 
 enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_model *m,

@@ -191,6 +191,10 @@ static size_t tick_count(double lo, double hi, double step, bool expand)
 
 void vr_plot_ticks(double lo, double hi, size_t max, bool expand, struct vr_ticks *t)
 {
+	if (!isfinite(lo) || !isfinite(hi)) { /* never loop on NaN: an empty unit axis */
+		lo = 0;
+		hi = 1;
+	}
 	if (!(hi > lo)) {
 		double pad = lo != 0 ? fabs(lo) * 0.1 : 1;
 		lo -= pad;
@@ -303,16 +307,39 @@ double vr_plot_si(double maxabs, const char **prefix)
 	return pow(10, -3 * k);
 }
 
+/* A tick label: a number, or 10ⁿ on a logarithmic axis. */
+static void tick_label(char *buf, size_t size, double v, double step, double scale, bool log10axis)
+{
+	if (!log10axis) {
+		vr_plot_format(buf, size, v * scale, step * scale, 0);
+		return;
+	}
+	long e = lround(v);
+	if (e == 0) {
+		snprintf(buf, size, "1");
+		return;
+	}
+	if (e == 1) {
+		snprintf(buf, size, "10");
+		return;
+	}
+	char ed[16];
+	snprintf(ed, sizeof ed, "%ld", e);
+	int o = snprintf(buf, size, "10");
+	for (const char *p = ed; *p && (size_t)o + 4 < size; p++)
+		o += snprintf(buf + o, size - (size_t)o, "%s", *p == '-' ? "⁻" : sups[*p - '0']);
+}
+
 /* Widest tick label.  Digits are tabular in the fonts we use, so the label
  * with the most characters is the widest: measure only that one. */
 static void label_width(cairo_t *cr, const struct vr_fonts *f, const struct vr_ticks *t,
-			double scale, double *wmax, double *hmax)
+			double scale, bool log10axis, double *wmax, double *hmax)
 {
 	char best[64] = "0";
 	long bestlen = 0;
 	for (size_t i = 0; i < t->n; i++) {
 		char buf[64];
-		vr_plot_format(buf, sizeof buf, t->v[i] * scale, t->step * scale, 0);
+		tick_label(buf, sizeof buf, t->v[i], t->step, scale, log10axis);
 		long len = g_utf8_strlen(buf, -1);
 		if (len > bestlen) {
 			bestlen = len;
@@ -320,6 +347,27 @@ static void label_width(cairo_t *cr, const struct vr_fonts *f, const struct vr_t
 		}
 	}
 	vr_plot_text_size(cr, f, f->small, false, 0, best, wmax, hmax);
+}
+
+/* Ticks on every decade inside [lo, hi] (log10 values), at least two. */
+static void decades(double lo, double hi, struct vr_ticks *t)
+{
+	double a = ceil(lo - 1e-9), b = floor(hi + 1e-9);
+	if (b - a < 1) { /* less than a decade: widen to the enclosing ones */
+		a = floor(lo + 1e-9);
+		b = ceil(hi - 1e-9);
+		if (b <= a)
+			b = a + 1;
+	}
+	size_t n = (size_t)(b - a) + 1;
+	if (n > VR_TICKS_MAX)
+		n = VR_TICKS_MAX;
+	t->step = 1;
+	t->n = n;
+	t->lo = fmin(lo, a);
+	t->hi = fmax(hi, a + (double)(n - 1));
+	for (size_t i = 0; i < n; i++)
+		t->v[i] = a + (double)i;
 }
 
 void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, double bw,
@@ -335,15 +383,19 @@ void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, d
 	double top = lh / 2 + 1;
 	double h = bh - bottom - top;
 	size_t ymax = (size_t)fmax(3, fmin(9, floor(h / (2.2 * lh)) + 1));
-	vr_plot_ticks(ylo, yhi, ymax, yexpand, &a->yt);
-	label_width(cr, f, &a->yt, yscale, &wmax, &hmax);
+	vr_plot_ticks(ylo, yhi, ymax, yexpand || a->ylog, &a->yt);
+	if (a->ylog && a->yt.step < 1) /* decades only */
+		decades(ylo, yhi, &a->yt);
+	label_width(cr, f, &a->yt, yscale, a->ylog, &wmax, &hmax);
 	double left = (ylabels ? wmax + 5 : 2) + (ytitle ? th + 3 : 0);
 	double right = 4;
 	double w = bw - left - right;
 	/* fewest overlaps first: drop ticks until the labels have room */
 	for (size_t xmax = (size_t)fmax(3, fmin(12, floor(w / 45) + 1)); xmax >= 2; xmax--) {
 		vr_plot_ticks(xlo, xhi, xmax, false, &a->xt);
-		label_width(cr, f, &a->xt, xscale, &wmax, &hmax);
+		if (a->xlog && a->xt.step < 1)
+			decades(xlo, xhi, &a->xt);
+		label_width(cr, f, &a->xt, xscale, a->xlog, &wmax, &hmax);
 		double spacing = w * a->xt.step / (a->xt.hi - a->xt.lo);
 		if (!xlabels || wmax + 8 <= spacing)
 			break;
@@ -384,7 +436,30 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 		cairo_line_to(cr, a->x + a->w, py);
 	}
 	cairo_stroke(cr);
-	if (a->yt.lo < 0 && a->yt.hi > 0) {
+	/* minor grid at 2..9 on logarithmic axes */
+	cairo_set_source_rgb(cr, 0.93, 0.93, 0.93);
+	cairo_set_line_width(cr, 0.3);
+	for (int axis = 0; axis < 2; axis++) {
+		const struct vr_ticks *t = axis ? &a->yt : &a->xt;
+		if (!(axis ? a->ylog : a->xlog))
+			continue;
+		for (double e = floor(t->lo); e < t->hi; e++)
+			for (int k = 2; k <= 9; k++) {
+				double v = e + log10(k);
+				if (v <= t->lo || v >= t->hi)
+					continue;
+				vr_plot_map(a, axis ? a->xt.lo : v, axis ? v : a->yt.lo, &px, &py);
+				if (axis) {
+					cairo_move_to(cr, a->x, py);
+					cairo_line_to(cr, a->x + a->w, py);
+				} else {
+					cairo_move_to(cr, px, a->y);
+					cairo_line_to(cr, px, a->y + a->h);
+				}
+			}
+	}
+	cairo_stroke(cr);
+	if (!a->ylog && a->yt.lo < 0 && a->yt.hi > 0) {
 		vr_plot_map(a, a->xt.lo, 0, &px, &py);
 		cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
 		cairo_set_line_width(cr, 0.6);
@@ -401,15 +476,15 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 	if (xlabels)
 		for (size_t i = 0; i < a->xt.n; i++) {
 			vr_plot_map(a, a->xt.v[i], a->yt.lo, &px, &py);
-			vr_plot_format(buf, sizeof buf, a->xt.v[i] * a->xscale, a->xt.step * a->xscale, 0);
+			tick_label(buf, sizeof buf, a->xt.v[i], a->xt.step, a->xscale, a->xlog);
 			vr_plot_text(cr, f, f->small, false, px, a->y + a->h + 2.5, VR_CENTER, VR_TOP, 0, buf);
 		}
 	double wmax = 0, hmax;
 	if (ylabels) {
-		label_width(cr, f, &a->yt, a->yscale, &wmax, &hmax);
+		label_width(cr, f, &a->yt, a->yscale, a->ylog, &wmax, &hmax);
 		for (size_t i = 0; i < a->yt.n; i++) {
 			vr_plot_map(a, a->xt.lo, a->yt.v[i], &px, &py);
-			vr_plot_format(buf, sizeof buf, a->yt.v[i] * a->yscale, a->yt.step * a->yscale, 0);
+			tick_label(buf, sizeof buf, a->yt.v[i], a->yt.step, a->yscale, a->ylog);
 			vr_plot_text(cr, f, f->small, false, a->x - 4, py, VR_RIGHT, VR_MIDDLE, 0, buf);
 		}
 	}

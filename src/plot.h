@@ -72,6 +72,8 @@ struct vr_axes {
 	double x, y, w, h;        /* plot rectangle, pt (y downwards) */
 	struct vr_ticks xt, yt;   /* ticks, in data units */
 	double xscale, yscale;    /* display factor for tick labels (SI prefix) */
+	bool xlog, ylog;          /* set before vr_plot_axes: the data given are log10 of
+				   * the values, ticks fall on decades labelled 10ⁿ */
 };
 
 /* Ask for ticks and room: given the outer box and data ranges, choose ticks

@@ -21,6 +21,7 @@
 #include "modal.h"
 #include "model.h"
 #include "plot.h"
+#include "measures.h"
 #include "reference.h"
 
 /* ---- a bump allocator: the report's strings and tables live and die together */
@@ -83,7 +84,7 @@ static void arena_free(struct arena *a)
 
 /* ---- templates ----------------------------------------------------- */
 
-enum section_kind { S_TITLE, S_HEADING, S_PARAGRAPH, S_FIGURE, S_TABLE, S_CONCLUSIONS, S_PROVENANCE, S_PAGEBREAK, S_VALIDATION };
+enum section_kind { S_TITLE, S_HEADING, S_PARAGRAPH, S_FIGURE, S_TABLE, S_CONCLUSIONS, S_PROVENANCE, S_PAGEBREAK, S_VALIDATION, S_MEASURES };
 
 static const struct {
 	const char *name;       /* type: in the template */
@@ -94,12 +95,14 @@ static const struct {
 	[S_PARAGRAPH] = {"paragraph", true, false},    [S_FIGURE] = {"figure", false, true},
 	[S_TABLE] = {"table", false, true},            [S_CONCLUSIONS] = {"conclusions", false, false},
 	[S_PROVENANCE] = {"provenance", false, false}, [S_PAGEBREAK] = {"pagebreak", false, false},
-	[S_VALIDATION] = {"validation", true, false},
+	[S_VALIDATION] = {"validation", true, false},  [S_MEASURES] = {"measures", true, false},
 };
 #define NKINDS (sizeof kinds / sizeof kinds[0])
 
 /* Tables a template may name. */
-static const char *const table_names[] = {"model", "matrices", "frequencies", "modal", "amplitudes", "checks"};
+static const char *const table_names[] = {"model",	    "matrices",    "frequencies", "modal",
+					  "amplitudes",	    "checks",	   "critical_speeds", "transient",
+					  "damping",	    "sensitivity", "measures"};
 #define NTABLES (sizeof table_names / sizeof table_names[0])
 
 struct section {
@@ -272,7 +275,7 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 		if (k == NKINDS)
 			return terr(x, e[0],
 				    "unknown section type '%s' (expected title, heading, paragraph, figure, table, "
-				    "conclusions, validation, provenance or pagebreak)",
+				    "conclusions, validation, measures, provenance or pagebreak)",
 				    sval(e[0]) ? sval(e[0]) : "?");
 		se->kind = (enum section_kind)k;
 		if (kinds[k].needs_text && !e[1])
@@ -297,7 +300,8 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 			if (j == NTABLES)
 				return terr(x, e[2],
 					    "unknown table '%s' (expected one of: model, matrices, frequencies, "
-					    "modal, amplitudes, checks)",
+					    "modal, amplitudes, checks, critical_speeds, transient, damping, "
+					    "sensitivity, measures)",
 					    se->name);
 		}
 	}
@@ -359,6 +363,14 @@ done:
 	}
 	*out = t;
 	return VR_OK;
+}
+
+bool vr_template_uses(const struct vr_template *t, const char *name)
+{
+	for (size_t i = 0; t && i < t->ns; i++)
+		if ((t->s[i].name && !strcmp(t->s[i].name, name)) || !strcmp(kinds[t->s[i].kind].name, name))
+			return true;
+	return false;
 }
 
 void vr_template_free(struct vr_template *t)
@@ -498,6 +510,12 @@ enum vr_status vr_report_expand(const char *text, const struct vr_results *r, ch
 
 /* ---- tables --------------------------------------------------------- */
 
+static char *placeholder_value(struct arena *a, const char *key, const struct vr_results *r)
+{
+	char buf[256];
+	return placeholder(key, r, buf, sizeof buf) ? astr(a, "%s", buf) : "";
+}
+
 struct table {
 	size_t rows, cols;   /* rows includes the header row */
 	char **cell;         /* rows*cols markup strings */
@@ -505,6 +523,7 @@ struct table {
 	double *w;           /* cols, measured */
 	double rowh;
 	double width;
+	double scale;        /* < 1 when even tight padding leaves it wider than the page */
 	char *title;         /* "Table k. ..." */
 	char *note;          /* optional small print below */
 };
@@ -716,6 +735,109 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		}
 		t->title = "Response amplitudes, largest first";
 		t->note = "Exact steady state (K − ω²M + iωC)X = F; A is 0-to-peak, φ the lag behind sin ωt.";
+	} else if (!strcmp(name, "critical_speeds") && which == 0 && r->speed) {
+		double op = h->omega * 60 / (2 * M_PI), mg = c->sweep_margin;
+		t = table_new(a, n - m->rigid + 1, 5);
+		if (!t)
+			return NULL;
+		const char *hd[] = {"mode", "critical speed (rpm)", "f (Hz)", "operating speed is", "separation"};
+		for (int j = 0; j < 5; j++)
+			CELL(t, 0, j) = (char *)hd[j];
+		t->align[4] = VR_LEFT;
+		size_t row = 1;
+		for (size_t k = m->rigid; k < n; k++, row++) {
+			double rpm = m->omega[k] * 60 / (2 * M_PI), sep = (op - rpm) / rpm;
+			CELL(t, row, 0) = astr(a, "%zu", k + 1);
+			CELL(t, row, 1) = num(a, rpm, 5);
+			CELL(t, row, 2) = num(a, m->omega[k] / (2 * M_PI), 5);
+			CELL(t, row, 3) = astr(a, "%s %% %s", num(a, fabs(sep) * 100, 3), sep >= 0 ? "above" : "below");
+			CELL(t, row, 4) = fabs(sep) < mg ? astr(a, "<b>inside the ±%s %% band</b>", num(a, mg * 100, -3))
+							 : astr(a, "outside ±%s %%", num(a, mg * 100, -3));
+		}
+		t->title = "Critical speeds and the separation margin of the operating speed";
+	} else if (!strcmp(name, "transient") && which == 0 && r->transient) {
+		const struct vr_transient *tr = r->transient;
+		t = table_new(a, n + 1, 5);
+		if (!t)
+			return NULL;
+		const char *hd[] = {"mass", "steady A", "peak from rest", "peak / steady", "within 5 % after"};
+		for (int j = 0; j < 5; j++)
+			CELL(t, 0, j) = (char *)hd[j];
+		t->align[0] = VR_LEFT;
+		for (size_t j = 0; j < n; j++) {
+			char nm[400], l1[64], l2[64];
+			vr_figure_dof_name(r, j, nm, sizeof nm);
+			fmt_len(l1, sizeof l1, h->amp[j]);
+			fmt_len(l2, sizeof l2, tr->peak[j]);
+			CELL(t, j + 1, 0) = astr(a, "%s", nm);
+			CELL(t, j + 1, 1) = astr(a, "%s", l1);
+			CELL(t, j + 1, 2) = astr(a, "%s", l2);
+			CELL(t, j + 1, 3) = num(a, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 3);
+			CELL(t, j + 1, 4) = tr->settle[j] >= tr->duration * 0.999 ? astr(a, "&gt; %s s", num(a, tr->duration, 3))
+									    : astr(a, "%s s", num(a, tr->settle[j], 3));
+		}
+		t->title = tr->exact ? "Start-up transient (exact modal solution)" : "Start-up transient (Newmark integration)";
+	} else if (!strcmp(name, "damping") && which == 0) {
+		t = table_new(a, 4, 3);
+		if (!t)
+			return NULL;
+		t->align[0] = t->align[2] = VR_LEFT;
+		CELL(t, 0, 0) = "damping model";
+		CELL(t, 0, 1) = "value";
+		CELL(t, 0, 2) = "reading";
+		bool prop = !r->model->physical_damping || r->caughey < 1e-8;
+		CELL(t, 1, 0) = "physical dampers";
+		CELL(t, 1, 1) = r->model->physical_damping ? "yes" : "none";
+		CELL(t, 1, 2) = astr(a, "modal ratio ζ = %s on every mode", placeholder_value(a, "zeta", r));
+		CELL(t, 2, 0) = "Caughey ‖KM⁻¹C − CM⁻¹K‖ / ‖KM⁻¹C‖";
+		CELL(t, 2, 1) = num(a, r->caughey, 2);
+		CELL(t, 2, 2) = prop ? "proportional: the real modes decouple the damping" : "<b>not proportional</b>: real modes do not decouple it";
+		CELL(t, 3, 0) = "modal superposition vs exact";
+		CELL(t, 3, 1) = num(a, h->modal_difference, 2);
+		CELL(t, 3, 2) = prop ? "agree (round-off)" : "modal superposition is off by this much; the exact solve is reported";
+		t->title = "Damping model";
+	} else if (!strcmp(name, "sensitivity") && which == 0 && r->measures) {
+		const struct vr_measures *ms = r->measures;
+		size_t rows = ms->nsens < 12 ? ms->nsens : 12;
+		t = table_new(a, rows + 1, 4);
+		if (!t)
+			return NULL;
+		const char *hd[] = {"parameter", "value", "dA/dp", "% of A per % of p"};
+		for (int j = 0; j < 4; j++)
+			CELL(t, 0, j) = (char *)hd[j];
+		t->align[0] = VR_LEFT;
+		for (size_t i = 0; i < rows; i++) {
+			const struct vr_sensitivity *sv = &ms->sens[i];
+			CELL(t, i + 1, 0) = esc(a, sv->name);
+			CELL(t, i + 1, 1) = astr(a, "%s %s", num(a, sv->value, -4), sv->unit);
+			CELL(t, i + 1, 2) = astr(a, "%s m/(%s)", num(a, sv->dA_dp, 3), sv->unit);
+			CELL(t, i + 1, 3) = sv->value != 0 ? num(a, sv->normalized, 3) : "—";
+		}
+		t->title = astr(a, "Sensitivity of the amplitude at %s, largest first", esc(a, c->labels[ms->target]));
+		t->note = "Analytic derivatives of the exact steady state (damping matrix held at its nominal value). "
+			  "A normalised sensitivity of −0.5 means 1 % more of the parameter gives 0.5 % less amplitude.";
+	} else if (!strcmp(name, "measures") && which == 0 && r->measures) {
+		const struct vr_measures *ms = r->measures;
+		size_t rows = ms->nmeas < 14 ? ms->nmeas : 14;
+		t = table_new(a, rows + 1, 4);
+		if (!t)
+			return NULL;
+		const char *hd[] = {"change", "amplitude at target", "change", "worst elsewhere"};
+		for (int j = 0; j < 4; j++)
+			CELL(t, 0, j) = (char *)hd[j];
+		t->align[0] = t->align[3] = VR_LEFT;
+		for (size_t i = 0; i < rows; i++) {
+			const struct vr_measure *me = &ms->meas[i];
+			char len[64];
+			fmt_len(len, sizeof len, me->amp[ms->target]);
+			CELL(t, i + 1, 0) = esc(a, me->what);
+			CELL(t, i + 1, 1) = astr(a, "%s", len);
+			CELL(t, i + 1, 2) = astr(a, "%s%s %%", me->target_change >= 0 ? "+" : "", num(a, me->target_change * 100, 3));
+			CELL(t, i + 1, 3) = me->worst_other > 0.005
+						    ? astr(a, "%s +%s %%", esc(a, c->names[me->worst_dof]), num(a, me->worst_other * 100, 3))
+						    : "no mass worse";
+		}
+		t->title = astr(a, "What-if changes, each solved exactly (target: %s)", esc(a, c->labels[ms->target]));
 	} else if (!strcmp(name, "checks") && which == 0) {
 		t = table_new(a, 6, 3);
 		if (!t)
@@ -840,6 +962,7 @@ static void measure_table(cairo_t *cr, const struct vr_fonts *f, struct table *t
 		t->width += t->w[j];
 	}
 	g_hash_table_destroy(seen);
+	t->scale = 1;
 	if (t->width > maxw) { /* tighten the padding first */
 		double pad = fmax(3, 12 - (t->width - maxw) / (double)t->cols);
 		t->width = 0;
@@ -848,11 +971,13 @@ static void measure_table(cairo_t *cr, const struct vr_fonts *f, struct table *t
 			t->width += t->w[j];
 		}
 	}
+	if (t->width > maxw) /* then shrink it as a whole */
+		t->scale = maxw / t->width;
 }
 
 static double table_rows_h(const struct table *t, size_t rows)
 {
-	return t->rowh * (double)rows + 4;
+	return (t->rowh * (double)rows + 4) * t->scale;
 }
 
 static void draw_table(cairo_t *cr, const struct vr_fonts *f, const struct table *t, double x0, double y0,
@@ -1011,6 +1136,65 @@ static void provenance(struct doc *d, const struct vr_results *r, const struct v
 		 yaml_get_version_string(), maj, min, pat, o->blas, date[0] ? "\nDate (SOURCE_DATE_EPOCH): " : "",
 		 date);
 	add_text(d, p, f->small, false, 4);
+}
+
+/* "Precautionary measures": the best few changes in plain words. */
+static void measures_section(struct doc *d, const struct vr_results *r, const struct section *se,
+			     const struct vr_fonts *f)
+{
+	const struct vr_measures *ms = r->measures;
+	if (!ms)
+		return;
+	const struct vr_case *c = r->c;
+	add_text(d, esc(&d->a, se->text), f->heading, true, 14);
+	d->b[d->nb - 1].keep_next = true;
+	d->b[d->nb - 1].outline = astr(&d->a, "%s", se->text);
+	char base[64];
+	fmt_len(base, sizeof base, r->h->amp[ms->target]);
+	add_text(d,
+		 astr(&d->a,
+		      "The steady-state amplitude at %s is %s. Of the changes tried (every spring halved and "
+		      "doubled, every damper doubled or added, the speed ±10 %%, and a tuned absorber), these "
+		      "lower it most without making another mass worse by more than 20 %%:",
+		      esc(&d->a, c->labels[ms->target]), base),
+		 f->body, false, 5);
+	d->b[d->nb - 1].keep_next = true;
+	size_t said = 0;
+	for (size_t i = 0; i < ms->nmeas && said < 4; i++) {
+		const struct vr_measure *me = &ms->meas[i];
+		if (me->target_change >= -0.01 || me->worst_other > 0.2)
+			continue;
+		char len[64];
+		fmt_len(len, sizeof len, me->amp[ms->target]);
+		char extra[300] = "";
+		if (me->absorber_amp > 0) {
+			char la[64];
+			bool frahm = strstr(me->what, "tuned to") != NULL;
+			fmt_len(la, sizeof la, me->absorber_amp);
+			snprintf(extra, sizeof extra,
+				 " The absorber (k = %s N/m, c = %s N s/m) itself moves %s: its mounting must take that.",
+				 num(&d->a, frahm ? ms->frahm_k : ms->tva_k, 3), num(&d->a, frahm ? ms->frahm_c : ms->tva_c, 3),
+				 la);
+		}
+		add_text(d,
+			 astr(&d->a, "%zu. %s: the amplitude falls to %s (%s %%)%s.%s", ++said, esc(&d->a, me->what), len,
+			      num(&d->a, me->target_change * 100, 3),
+			      me->worst_other > 0.005 ? astr(&d->a, "; %s rises by %s %%", esc(&d->a, c->names[me->worst_dof]),
+							     num(&d->a, me->worst_other * 100, 2))
+						      : "",
+			      extra),
+			 f->body, false, 3);
+	}
+	if (!said)
+		add_text(d, "None of the changes tried lowers it by more than 1 % without harm elsewhere.", f->body, false, 3);
+	if (ms->nsens) {
+		const struct vr_sensitivity *sv = &ms->sens[0];
+		add_text(d,
+			 astr(&d->a,
+			      "The amplitude is most sensitive to the %s: 1 %% more of it changes the amplitude by %s %%.",
+			      esc(&d->a, sv->name), num(&d->a, sv->normalized, 2)),
+			 f->body, false, 3);
+	}
 }
 
 /* "Validation against the source": the comparison table, its notes, and the
@@ -1207,6 +1391,10 @@ static enum vr_status build(struct doc *d, cairo_t *cr, const struct vr_template
 		case S_FIGURE:
 			if (!(b = add(d)))
 				break;
+			if (vr_figure_find(se->name)->available && !vr_figure_find(se->name)->available(r)) {
+				d->nb--; /* that analysis did not run: nothing to show */
+				break;
+			}
 			b->kind = B_FIGURE;
 			b->fig = vr_figure_find(se->name);
 			b->fig_h = fmin(b->fig->height(r, cw), ch - 40);
@@ -1241,6 +1429,9 @@ static enum vr_status build(struct doc *d, cairo_t *cr, const struct vr_template
 			break;
 		case S_VALIDATION:
 			validation(d, r, se, f, cw, cr);
+			break;
+		case S_MEASURES:
+			measures_section(d, r, se, f);
 			break;
 		case S_PAGEBREAK:
 			if ((b = add(d)))
@@ -1301,8 +1492,9 @@ static void paginate(struct doc *d, cairo_t *cr, const struct vr_template *t)
 		double need = b->h;
 		if (b->keep_next && i + 1 < d->nb) /* a heading stays with what follows */
 			need += d->b[i + 1].before +
-				(d->b[i + 1].kind == B_TABLE ? table_title_h(cr, &t->fonts) + 4 * d->b[i + 1].tab->rowh
-							      : fmin(d->b[i + 1].h, 120));
+				(d->b[i + 1].kind == B_TABLE	? table_title_h(cr, &t->fonts) + 4 * d->b[i + 1].tab->rowh
+				 : d->b[i + 1].kind == B_FIGURE ? d->b[i + 1].h /* a figure cannot split */
+								: fmin(d->b[i + 1].h, 120));
 		/* short tables move whole; long ones split at rows */
 		if (b->kind == B_TABLE && b->tab->rows > 10 && y + before + b->h > bottom) {
 			/* split at rows, repeating the header on the next page */
@@ -1377,7 +1569,11 @@ static void draw_page(cairo_t *cr, struct doc *d, const struct vr_template *t, c
 			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 			vr_plot_text(cr, f, f->small, false, t->ml, p->y + b->fig_h + 4, VR_LEFT, VR_TOP, cw, b->caption);
 		} else if (b->kind == B_TABLE) {
-			draw_table(cr, f, b->tab, t->ml, p->y, p->row0, p->row1, b->caption, p->row0 > 1);
+			cairo_save(cr);
+			cairo_translate(cr, t->ml, p->y);
+			cairo_scale(cr, b->tab->scale, b->tab->scale);
+			draw_table(cr, f, b->tab, 0, 0, p->row0, p->row1, b->caption, p->row0 > 1);
+			cairo_restore(cr);
 		}
 	}
 	/* footer: where this came from, and where we are */
@@ -1545,7 +1741,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t,
 	bool threaded = false;
 	memset(jobs, 0, sizeof jobs);
 	for (size_t i = 0; i < vr_nfigures && i < 16; i++)
-		for (int png = 0; png < 2; png++)
+		for (int png = 0; png < 2 && (!vr_figures[i].available || vr_figures[i].available(r)); png++)
 			if (png ? opts->png : opts->svg) {
 				struct figjob *j = &jobs[work.n++];
 				j->fig = &vr_figures[i];

@@ -27,6 +27,10 @@ enum vr_status vr_template_load(const char *name, const char *dir, struct vr_tem
 				struct vr_diag *d);
 void vr_template_free(struct vr_template *t);
 
+/* Whether the template shows a figure, table or section called name (so its
+ * analysis must run even when the case did not ask for it). */
+bool vr_template_uses(const struct vr_template *t, const char *name);
+
 struct vr_report_opts {
 	bool pdf, svg, png;   /* what to write */
 	double dpi;           /* PNG resolution */

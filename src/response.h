@@ -54,6 +54,9 @@ double vr_wrap_pi(double a);
 
 
 struct vr_ref_result;
+struct vr_measures;
+struct vr_sweep;
+struct vr_transient;
 
 /* Everything computed for one case, as the drawing and writing stages read
  * it.  Borrowed pointers: main owns each piece. */
@@ -63,6 +66,11 @@ struct vr_results {
 	const struct vr_modal *modes;
 	const struct vr_harmonic *h;
 	const struct vr_ref_result *ref; /* comparison with the case's reference, or NULL */
+	const struct vr_sweep *frf;      /* frequency response, or NULL */
+	const struct vr_sweep *speed;    /* run-up over motor speed, or NULL */
+	const struct vr_transient *transient; /* start-up from rest, or NULL */
+	const struct vr_measures *measures;   /* sensitivities and what-ifs, or NULL */
+	double caughey;                  /* damping-model check (vr_response_caughey) */
 };
 
 

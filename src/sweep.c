@@ -45,6 +45,10 @@ enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, con
 		       *Q = calloc(n, sizeof *Q);
 	lapack_int *ipiv = calloc(n, sizeof *ipiv);
 	*out = NULL;
+	if (npts < 2) {
+		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "a sweep needs at least two points (got %zu)", npts);
+		goto fail;
+	}
 	if (!sw || !Ct || !cmod || !A || !X || !F || !Q || !ipiv ||
 	    !(sw->omega = calloc(npts, sizeof *sw->omega)) || !(sw->amp = calloc(npts * n, sizeof *sw->amp)) ||
 	    !(sw->phase = calloc(npts * n, sizeof *sw->phase))) {

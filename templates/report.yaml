@@ -1,7 +1,8 @@
 # The full engineering report (the default template).
 # page: size A4 or Letter; margins in pt.  fonts: one family, four sizes in pt.
 # sections, in order; type is one of title, heading, paragraph, figure, table,
-# conclusions, validation (the comparison with the case's reference values,
+# conclusions, measures (the precautionary measures in plain words, with its
+# text as heading), validation (the comparison with the case's reference values,
 # with its text as heading; nothing when the case has none), provenance, pagebreak.  Paragraphs and headings may use
 # ${placeholders}: title, description, source, case, dof, springs, omega,
 # speed_rpm, frequency_hz, zeta, largest, largest_amplitude, lowest_frequency,
@@ -55,12 +56,38 @@ sections:
   - type: figure
     name: exploded
   - type: heading
-    text: 4  Conclusions
+    text: 4  Frequency response and run-up
+  - type: paragraph
+    text: >-
+      How the response changes with the forcing frequency, and what a run-up from
+      standstill to ${speed_rpm} rpm passes through.
+  - type: figure
+    name: frequency_response
+  - type: figure
+    name: speed_sweep
+  - type: table
+    name: critical_speeds
+  - type: table
+    name: damping
+  - type: heading
+    text: 5  Start-up
+  - type: figure
+    name: transient
+  - type: table
+    name: transient
+  - type: measures
+    text: 6  Precautionary measures
+  - type: table
+    name: measures
+  - type: table
+    name: sensitivity
+  - type: heading
+    text: 7  Conclusions
   - type: conclusions
   - type: validation
-    text: 5  Validation against the source
+    text: 8  Validation against the source
   - type: heading
-    text: 6  Numerical checks and provenance
+    text: 9  Numerical checks and provenance
   - type: table
     name: checks
   - type: provenance

@@ -26,7 +26,7 @@ static inline enum vr_status pipeline_run(const char *path, struct pipeline *p, 
 				      p->model->physical_damping ? p->model->C : NULL, p->modes, p->c->zeta,
 				      p->model->f_re, p->model->f_im, p->c->omega, &p->h, d)))
 		return s;
-	p->r = (struct vr_results){p->c, p->model, p->modes, p->h, NULL};
+	p->r = (struct vr_results){p->c, p->model, p->modes, p->h, NULL, NULL, NULL, NULL, NULL, 0};
 	return VR_OK;
 }
 

@@ -32,8 +32,12 @@ for t in "$root"/templates/*.yaml; do
 			rsvg-convert -f png -o "$out/check.png" "$s" 2>"$out/rsvg.err" && [ -s "$out/check.png" ] && ok ||
 				bad "$tn/$cn: $(basename "$s") does not render: $(cat "$out/rsvg.err")"
 		done
+		# the paper's four figures; the engineering report adds frequency
+		# response, run-up and start-up
 		n=$(ls "$out"/figures/*.svg | wc -l)
-		[ "$n" = 4 ] && ok || bad "$tn/$cn: $n SVG figures"
+		want=4
+		[ "$tn" = report ] && want=7
+		[ "$n" = $want ] && ok || bad "$tn/$cn: $n SVG figures (expected $want)"
 	done
 done
 
@@ -43,6 +47,9 @@ for want in 41.8694 63.2456 149.154 4.4209 "34.77 µm" "1750 rpm"; do
 	grep -q "$want" "$txt" && ok || bad "paper report lacks $want"
 done
 grep -q "29.5966" "$tmp/report-lathe/report.txt" && ok || bad "lathe report lacks 29.5966"
+for want in "Precautionary measures" "Critical speeds" "Start-up transient" "Damping model" "absorber"; do
+	grep -q "$want" "$tmp/report-lathe/report.txt" && ok || bad "the engineering report lacks '$want'"
+done
 
 # determinism: same inputs, same bytes; SOURCE_DATE_EPOCH is honoured
 "$prog" -q -f pdf,svg,png -o "$tmp/d1" "$root/cases/lathe-paper.yaml"

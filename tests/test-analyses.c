@@ -248,7 +248,7 @@ static void test_sensitivity(void)
 						    1e-9 * fabs(h->amp[2]) / fmax(fabs(sv->value), 1), sv->name);
 			}
 		}
-		CHECK(ms->nmeas == 3 * 4 + 3, "15 what-if changes (%zu)", ms->nmeas);
+		CHECK(ms->nmeas == 3 * 4 + 4, "16 what-if changes (%zu)", ms->nmeas);
 		for (size_t i = 1; i < ms->nmeas; i++)
 			CHECK(ms->meas[i].target_change >= ms->meas[i - 1].target_change, "measures sorted best first");
 		vr_measures_free(ms);

@@ -73,6 +73,8 @@ int main(int argc, char **argv)
 	struct vr_diag d = {0};
 	CHECK(pipeline_run(path, &p, &d) == VR_OK, "%s", d.msg);
 	for (size_t i = 0; i < vr_nfigures && !d.status; i++) {
+		if (vr_figures[i].available && !vr_figures[i].available(&p.r))
+			continue; /* an optional analysis this run did not do */
 		cairo_surface_t *got = render(&vr_figures[i], &p.r);
 		snprintf(path, sizeof path, "%s/tests/golden/%s.png", root, vr_figures[i].name);
 		if (regen) {

@@ -117,7 +117,7 @@ static void test_envelope(void)
 	size_t bytes = 0;
 	cairo_surface_t *s = cairo_svg_surface_create_for_stream(count_bytes, &bytes, 500, 300);
 	cairo_t *cr = cairo_create(s);
-	struct vr_axes a;
+	struct vr_axes a = {0};
 	vr_plot_axes(cr, &vr_fonts_default, 0, 0, 500, 300, 0, 1, -1.5, 1.5, true, 1, 1, true, true, "t", "y", &a);
 	vr_plot_frame(cr, &vr_fonts_default, &a, true, true, "t", "y");
 	size_t v = vr_plot_series(cr, &a, x, y, n, 0, 1);
@@ -161,7 +161,23 @@ static void test_figures(const char *root)
 		struct vr_diag d = {0};
 		CHECK(pipeline_run(path, &p, &d) == VR_OK, "%s: %s", cases[c], d.msg);
 		struct vr_figure_opts fo = {.fonts = &vr_fonts_default};
+		/* the optional analyses too, so their figures are drawn as well */
+		struct vr_sweep *frf = NULL, *spd = NULL;
+		struct vr_transient *tr = NULL;
+		double grid[300];
+		struct vr_forcing fc = {p.c->force_re, p.c->force_im, NULL, NULL, 0, 0};
+		for (int k = 0; k < 300; k++)
+			grid[k] = 2 * M_PI * (1 + 40.0 * k / 299);
+		CHECK(vr_response_sweep(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, &frf, &d) == VR_OK &&
+			      vr_response_sweep(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, &spd, &d) == VR_OK &&
+			      vr_response_transient(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, p.model->f_re,
+						    p.model->f_im, p.h, 1, 2000, true, &tr, &d) == VR_OK,
+		      "analyses: %s", d.msg);
+		p.r.frf = frf;
+		p.r.speed = spd;
+		p.r.transient = tr;
 		for (size_t i = 0; i < vr_nfigures && !d.status; i++) {
+			CHECK(!vr_figures[i].available || vr_figures[i].available(&p.r), "%s has its data", vr_figures[i].name);
 			double w = 483, h = vr_figures[i].height(&p.r, w);
 			CHECK(h > 100 && h < 760, "%s height %g fits a page", vr_figures[i].name, h);
 			size_t bytes = 0;
@@ -186,6 +202,9 @@ static void test_figures(const char *root)
 		vr_figure_exploded_pair(&p.r, pair);
 		CHECK(pair[0] == 0 && pair[1] == 3, "%s: exploded pair is x1/x4 as in the paper (%zu, %zu)", cases[c],
 		      pair[0] + 1, pair[1] + 1);
+		vr_sweep_free(frf);
+		vr_sweep_free(spd);
+		vr_transient_free(tr);
 		pipeline_free(&p);
 	}
 }

@@ -34,7 +34,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (vr_response_harmonic(c->n, m->M, m->K, m->physical_damping ? m->C : NULL, modes, c->zeta,
 				 m->f_re, m->f_im, c->omega, &h, &d))
 		goto done;
-	struct vr_results r = {c, m, modes, h, NULL};
+	struct vr_results r = {c, m, modes, h, NULL, NULL, NULL, NULL, NULL, 0};
 	vr_reference_compare(&r, &ref, &d);
 	/* every reported number must be finite */
 	for (size_t j = 0; j < c->n; j++)
