@@ -737,15 +737,22 @@ static void draw_schematic(cairo_t *cr, const struct vr_results *r, const struct
 #undef VTOP
 	cairo_restore(cr);
 note:;
-	char note[400];
+	char note[600], floor_[200] = "";
+	if (r->c->base_given) {
+		char y[48];
+		const char *pre;
+		double sc = vr_plot_si(r->c->base_amp, &pre);
+		vr_plot_format(y, sizeof y, r->c->base_amp * sc, 0, -4);
+		snprintf(floor_, sizeof floor_, " The floor moves %s %sm sin(ωt) under every grounded spring.", y, pre);
+	}
 	snprintf(note, sizeof note,
-		 "x positive %s. %s Arrows: harmonic forces F sin(ωt + phase), amplitude in N.%s",
+		 "x positive %s. %s Arrows: harmonic forces F sin(ωt + phase), amplitude in N.%s%s",
 		 o.horiz ? (is_chain(&nt) ? "to the right (the chain is folded into rows to fit)" : "to the right")
 			 : "upwards",
 		 r->c->form == VR_FORM_MATRICES
 			 ? "Springs read off K: −K<sub>ij</sub> between i and j, the row sum to ground."
 			 : "Springs as given in the case.",
-		 r->model->physical_damping ? " Dashpots: viscous dampers." : "");
+		 r->model->physical_damping ? " Dashpots: viscous dampers." : "", floor_);
 	footnote(cr, f, W, H, note);
 done:
 	free(along);

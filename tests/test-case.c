@@ -184,11 +184,35 @@ static void test_results_json(const char *root)
 	vr_case_free(c);
 }
 
+/* Floor motion y under k6, k7 is the same as forces k6 y, k7 y on the legs:
+ * cases/lathe-floor.yaml must reproduce cases/lathe.yaml exactly. */
+static void test_base_excitation(const char *root)
+{
+	struct vr_case *a = load(root, "lathe.yaml"), *b = load(root, "lathe-floor.yaml");
+	struct vr_diag d = {0};
+	struct vr_model *ma = NULL, *mb = NULL;
+	if (!a || !b)
+		goto done;
+	CHECK(b->base_given && b->base_amp > 0, "base motion parsed");
+	CHECK(vr_model_assemble(a, &ma, &d) == VR_OK && vr_model_assemble(b, &mb, &d) == VR_OK, "%s", d.msg);
+	for (size_t j = 0; ma && mb && j < 6; j++) {
+		CHECK_CLOSE(mb->f_re[j], ma->f_re[j], 1e-12, 1e-12, "equivalent force of the floor motion");
+		CHECK(fabs(mb->f_im[j]) < 1e-12, "in phase");
+	}
+	CHECK(mb && mb->k_ground[4] == 3e5 && mb->k_ground[3] == 0, "ground stiffness per DOF");
+done:
+	vr_model_free(ma);
+	vr_model_free(mb);
+	vr_case_free(a);
+	vr_case_free(b);
+}
+
 int main(int argc, char **argv)
 {
 	const char *root = argc > 1 ? argv[1] : ".";
 	test_numbers();
 	test_assembly(root);
 	test_results_json(root);
+	test_base_excitation(root);
 	return check_summary("case");
 }
