@@ -4,7 +4,10 @@
  * -> export, all output into one struct vr_out committed only when every
  * file succeeded.  This is the only file that prints or exits.
  */
+#include <errno.h>
 #include <getopt.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -45,6 +48,7 @@ struct options {
 	bool check;         /* --check: solve, write nothing */
 	bool quiet;         /* -q */
 	bool strict;        /* --strict: a reference mismatch exits 1 */
+	long jobs;          /* -j: cases processed at once (default: the cores) */
 	const char *template_name; /* -t, default "report" */
 	double dpi;         /* --dpi for PNG figures */
 	const struct vr_template *tpl; /* loaded once for all cases */
@@ -66,6 +70,7 @@ static void usage(FILE *f)
 	      "                      (report, paper) or a path (default report)\n"
 	      "      --dpi N         resolution of PNG figures (default 150)\n"
 	      "      --strict        exit 1 when a reference value mismatches (after writing)\n"
+	      "  -j, --jobs N        with several cases, process N at once (default: the cores)\n"
 	      "      --check         validate and solve, write nothing\n"
 	      "  -q, --quiet         print only errors and warnings\n"
 	      "  -h, --help          show this help and exit\n"
@@ -344,6 +349,48 @@ done:
 	return s;
 }
 
+/* Every case, each into its own folder: a pure function from case file to
+ * folder, so cases run in separate processes, -j at a time, and the worst
+ * exit code wins. */
+static int run_all(const struct options *opt, char **cases, size_t ncases)
+{
+	long jobs = opt->jobs > 0 ? opt->jobs : sysconf(_SC_NPROCESSORS_ONLN);
+	bool several = ncases > 1;
+	int worst = 0;
+	if (jobs <= 1 || ncases == 1) {
+		for (size_t i = 0; i < ncases; i++) {
+			int code = vr_exit_code(run_case(opt, cases[i], several));
+			worst = code > worst ? code : worst;
+		}
+		return worst;
+	}
+	long running = 0;
+	for (size_t i = 0; i < ncases || running > 0;) {
+		if (i < ncases && running < jobs) {
+			fflush(stdout);
+			fflush(stderr);
+			pid_t pid = fork();
+			if (pid == 0)
+				_exit(vr_exit_code(run_case(opt, cases[i], several)));
+			if (pid < 0) { /* no process to spare: do it here */
+				int code = vr_exit_code(run_case(opt, cases[i], several));
+				worst = code > worst ? code : worst;
+			} else {
+				running++;
+			}
+			i++;
+			continue;
+		}
+		int status;
+		if (wait(&status) < 0)
+			break;
+		running--;
+		int code = WIFEXITED(status) ? WEXITSTATUS(status) : vr_exit_code(VR_E_INTERNAL);
+		worst = code > worst ? code : worst;
+	}
+	return worst;
+}
+
 int main(int argc, char **argv)
 {
 	static const struct option longopts[] = {
@@ -351,7 +398,7 @@ int main(int argc, char **argv)
 		{"check", no_argument, NULL, 'c'},        {"quiet", no_argument, NULL, 'q'},
 		{"help", no_argument, NULL, 'h'},         {"version", no_argument, NULL, 'V'},
 		{"template", required_argument, NULL, 't'}, {"dpi", required_argument, NULL, 'd'},
-		{"strict", no_argument, NULL, 's'},
+		{"strict", no_argument, NULL, 's'},       {"jobs", required_argument, NULL, 'j'},
 		{NULL, 0, NULL, 0},
 	};
 	struct options opt = {.template_name = "report", .dpi = 150};
@@ -360,7 +407,7 @@ int main(int argc, char **argv)
 			opt.formats |= formats[i].bit;
 	int ch;
 	opterr = 0;
-	while ((ch = getopt_long(argc, argv, ":o:f:t:qhV", longopts, NULL)) != -1) {
+	while ((ch = getopt_long(argc, argv, ":o:f:t:j:qhV", longopts, NULL)) != -1) {
 		switch (ch) {
 		case 'o':
 			opt.output = optarg;
@@ -390,6 +437,16 @@ int main(int argc, char **argv)
 		case 's':
 			opt.strict = true;
 			break;
+		case 'j': {
+			char *end;
+			errno = 0;
+			opt.jobs = strtol(optarg, &end, 10);
+			if (*end || errno || opt.jobs < 1 || opt.jobs > 1024) {
+				fprintf(stderr, "vibreport: error: -j '%s' (expected a whole number from 1 to 1024)\n", optarg);
+				return vr_exit_code(VR_E_USAGE);
+			}
+			break;
+		}
 		case 'h':
 			usage(stdout);
 			return 0;
@@ -425,13 +482,7 @@ int main(int argc, char **argv)
 		}
 	}
 	opt.tpl = tpl;
-	int worst = 0;
-	bool several = argc - optind > 1;
-	for (int i = optind; i < argc; i++) {
-		int code = vr_exit_code(run_case(&opt, argv[i], several));
-		if (code > worst)
-			worst = code;
-	}
+	int worst = run_all(&opt, argv + optind, (size_t)(argc - optind));
 	vr_template_free(tpl);
 	return worst;
 }

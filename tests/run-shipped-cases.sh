@@ -25,6 +25,10 @@ done
 "$prog" -q -o "$tmp/batch" "$root"/cases/lathe.yaml "$root"/tests/bad/negative-mass.yaml 2>/dev/null
 code=$?
 [ "$code" = 65 ] && [ -s "$tmp/batch/lathe/results.json" ] && ok || bad "batch: exit $code"
+# -j: parallel and sequential batches write the same bytes
+"$prog" -q -j 2 -f json,csv -o "$tmp/par" "$root"/cases/*.yaml && "$prog" -q -j 1 -f json,csv -o "$tmp/seq" "$root"/cases/*.yaml
+diff -r "$tmp/par" "$tmp/seq" >/dev/null && ok || bad "-j 2 and -j 1 differ"
+"$prog" -q -j 0 x.yaml >/dev/null 2>&1; [ $? = 64 ] && ok || bad "-j 0 is not exit 64"
 # usage errors
 "$prog" >/dev/null 2>&1; [ $? = 64 ] && ok || bad "no arguments is not exit 64"
 "$prog" --frobnicate x.yaml >/dev/null 2>&1; [ $? = 64 ] && ok || bad "unknown option is not exit 64"
