@@ -476,6 +476,161 @@ static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
 	return VR_OK;
 }
 
+/* ---- Matrix Market files -------------------------------------------- */
+
+#define VR_MTX_MAX_BYTES ((size_t)1 << 30) /* a dense 5000 x 5000 array is ~0.5 GiB of text */
+
+/* Reads the next line of a Matrix Market text (without the newline); false at the end. */
+static bool mtx_line(const char *buf, size_t len, size_t *pos, const char **line, size_t *llen)
+{
+	if (*pos >= len)
+		return false;
+	const char *p = buf + *pos, *e = memchr(p, '\n', len - *pos);
+	*llen = e ? (size_t)(e - p) : len - *pos;
+	*line = p;
+	*pos += *llen + (e ? 1 : 0);
+	if (*llen && p[*llen - 1] == '\r')
+		--*llen;
+	return true;
+}
+
+/* A Matrix Market file (coordinate or array; real or integer; general or
+ * symmetric) named relative to the case file, into a row-major n*n array.
+ * Errors in the file point at FILE:LINE:COL of the .mtx. */
+static enum vr_status mtx_load(struct ctx *x, yaml_node_t *node, const char *what, double scale, double **out)
+{
+	struct vr_case *c = x->c;
+	static const struct field ftab[] = {{"file", true}};
+	yaml_node_t *v[1];
+	enum vr_status s;
+	if ((s = fields(x, node, what, ftab, 1, v)))
+		return s;
+	if (v[0]->type != YAML_SCALAR_NODE || !*scalar(v[0]))
+		return at(x, v[0], "%s file is %s (expected a path to a Matrix Market file)", what, kind_name(v[0]));
+	char path[4096];
+	const char *slash = strrchr(x->file, '/');
+	if (scalar(v[0])[0] == '/' || !slash)
+		snprintf(path, sizeof path, "%s", scalar(v[0]));
+	else
+		snprintf(path, sizeof path, "%.*s/%s", (int)(slash - x->file), x->file, scalar(v[0]));
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return at(x, v[0], "cannot open %s file '%s': %s (expected a readable Matrix Market file)", what, path,
+			  strerror(errno));
+	struct stat st;
+	if (fstat(fileno(f), &st) || !S_ISREG(st.st_mode) || (uintmax_t)st.st_size > VR_MTX_MAX_BYTES) {
+		fclose(f);
+		return at(x, v[0], "%s file '%s' is not a regular file of at most 1 GiB (expected a Matrix Market file)",
+			  what, path);
+	}
+	size_t len = (size_t)st.st_size, pos = 0, lineno = 0, llen;
+	char *buf = malloc(len + 1);
+	if (!buf || fread(buf, 1, len, f) != len) {
+		free(buf);
+		fclose(f);
+		return vr_fail(x->d, buf ? VR_E_IO : VR_E_NOMEM, path, 0, 0, buf ? "read failed" : "out of memory");
+	}
+	fclose(f);
+	buf[len] = 0;
+	const char *line;
+	char fmt[16] = "", field[16] = "", sym[24] = "";
+	bool coordinate = false, symmetric = false;
+	size_t rows = 0, cols = 0, nnz = 0, got = 0;
+	double *A = NULL;
+#define MTX_FAIL(col, ...)                                                                              \
+	do {                                                                                            \
+		s = vr_fail(x->d, VR_E_DATA, path, lineno, (col), __VA_ARGS__);                         \
+		goto done;                                                                              \
+	} while (0)
+	if (!mtx_line(buf, len, &pos, &line, &llen) || (++lineno, sscanf(line, "%%%%MatrixMarket matrix %15s %15s %23s", fmt, field, sym) != 3))
+		MTX_FAIL(1, "not a Matrix Market header (expected %%%%MatrixMarket matrix coordinate|array real general|symmetric)");
+	coordinate = !strcmp(fmt, "coordinate");
+	if (!coordinate && strcmp(fmt, "array"))
+		MTX_FAIL(23, "format '%s' (expected coordinate or array)", fmt);
+	if (strcmp(field, "real") && strcmp(field, "integer") && strcmp(field, "double"))
+		MTX_FAIL(1, "field '%s' (expected real or integer: complex and pattern matrices have no meaning here)", field);
+	symmetric = !strcmp(sym, "symmetric");
+	if (!symmetric && strcmp(sym, "general"))
+		MTX_FAIL(1, "symmetry '%s' (expected general or symmetric)", sym);
+	/* the size line after the comments */
+	line = NULL;
+	while (mtx_line(buf, len, &pos, &line, &llen)) {
+		lineno++;
+		if (llen && line[0] != '%')
+			break;
+		line = NULL;
+	}
+	if (!line)
+		MTX_FAIL(1, "no size line (expected rows, columns%s)", coordinate ? " and entries" : "");
+	char tmp[128];
+	snprintf(tmp, sizeof tmp, "%.*s", (int)(llen < 127 ? llen : 127), line);
+	int k = coordinate ? sscanf(tmp, "%zu %zu %zu", &rows, &cols, &nnz) : sscanf(tmp, "%zu %zu", &rows, &cols);
+	if (k != (coordinate ? 3 : 2) || rows == 0 || rows != cols)
+		MTX_FAIL(1, "size line '%s' (expected a square matrix: n n%s)", tmp, coordinate ? " entries" : "");
+	if (rows > VR_MAX_DOF)
+		MTX_FAIL(1, "%zu rows, above the limit of %d degrees of freedom (expected a smaller model)", rows, VR_MAX_DOF);
+	if (c->n == 0)
+		c->n = rows;
+	if (rows != c->n)
+		MTX_FAIL(1, "%s is %zu x %zu (expected %zu x %zu, the size of stiffness)", what, rows, rows, c->n, c->n);
+	if (coordinate && nnz > rows * rows)
+		MTX_FAIL(1, "%zu entries in a %zu x %zu matrix (expected at most %zu)", nnz, rows, rows, rows * rows);
+	size_t n = rows, want = coordinate ? nnz : (symmetric ? n * (n + 1) / 2 : n * n);
+	if (!(A = calloc(n * n, sizeof *A)))
+		MTX_FAIL(1, "out of memory for a %zu x %zu matrix", n, n);
+	size_t ai = 0, aj = 0; /* array format: column-major, lower triangle when symmetric */
+	while (got < want && mtx_line(buf, len, &pos, &line, &llen)) {
+		lineno++;
+		if (!llen || line[0] == '%')
+			continue;
+		snprintf(tmp, sizeof tmp, "%.*s", (int)(llen < 127 ? llen : 127), line);
+		char *p = tmp, *e;
+		size_t i = ai, j = aj;
+		if (coordinate) {
+			unsigned long long ii = strtoull(p, &e, 10), jj = e > p ? strtoull(e, &p, 10) : 0;
+			if (e == tmp || ii < 1 || ii > n || jj < 1 || jj > n)
+				MTX_FAIL(1, "entry '%s' (expected row and column from 1 to %zu, then a value)", tmp, n);
+			i = (size_t)ii - 1;
+			j = (size_t)jj - 1;
+			if (symmetric && j > i)
+				MTX_FAIL(1, "entry (%zu,%zu) above the diagonal of a symmetric file (expected the lower triangle)",
+					 i + 1, j + 1);
+		}
+		while (*p == ' ' || *p == '\t')
+			p++;
+		char *endv = p + strcspn(p, " \t");
+		char save = *endv;
+		*endv = 0;
+		double val;
+		const char *why;
+		if (!vr_parse_number(p, &val, &why))
+			MTX_FAIL((size_t)(p - tmp) + 1, "value '%s': %s (expected a finite decimal number)", p, why);
+		*endv = save;
+		A[i * n + j] = val * scale;
+		if (symmetric)
+			A[j * n + i] = val * scale;
+		if (!isfinite(A[i * n + j]))
+			MTX_FAIL(1, "value overflows after scaling (expected a finite product)");
+		got++;
+		if (!coordinate) { /* next position, column by column */
+			if (++ai == n) {
+				aj++;
+				ai = symmetric ? aj : 0;
+			}
+		}
+	}
+	if (got < want)
+		MTX_FAIL(1, "%zu of %zu entries (expected the file to hold them all)", got, want);
+	*out = A;
+	A = NULL;
+	s = VR_OK;
+done:
+#undef MTX_FAIL
+	free(A);
+	free(buf);
+	return s;
+}
+
 /* n rows of n numbers (or, when diag_ok, one row of n = a diagonal) into a
  * row-major n*n array.  n = 0 means "this matrix defines n". */
 static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bool diag_ok,
@@ -483,6 +638,8 @@ static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bo
 {
 	struct vr_case *c = x->c;
 	enum vr_status s;
+	if (m->type == YAML_MAPPING_NODE)
+		return mtx_load(x, m, what, scale, out);
 	if ((s = list(x, m, what)))
 		return s;
 	size_t rows = seq_len(m);

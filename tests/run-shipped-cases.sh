@@ -29,6 +29,11 @@ code=$?
 "$prog" -q -j 2 -f json,csv -o "$tmp/par" "$root"/cases/*.yaml && "$prog" -q -j 1 -f json,csv -o "$tmp/seq" "$root"/cases/*.yaml
 diff -r "$tmp/par" "$tmp/seq" >/dev/null && ok || bad "-j 2 and -j 1 differ"
 "$prog" -q -j 0 x.yaml >/dev/null 2>&1; [ $? = 64 ] && ok || bad "-j 0 is not exit 64"
+# Matrix Market files give the same model as the inline matrices
+"$prog" -q -f json -o "$tmp/mtx" "$root/tests/data/mtx/lathe-mtx.yaml" && "$prog" -q -f json -o "$tmp/inl" "$root/cases/lathe-paper.yaml"
+[ "$(grep '"rad_s"' "$tmp/mtx/results.json")" = "$(grep '"rad_s"' "$tmp/inl/results.json")" ] && ok || bad "Matrix Market frequencies differ"
+[ "$(grep -A1 '"amplitude"' "$tmp/mtx/results.json" | sed -n 1p)" = "$(grep -A1 '"amplitude"' "$tmp/inl/results.json" | sed -n 1p)" ] && ok ||
+	bad "Matrix Market responses differ"
 # usage errors
 "$prog" >/dev/null 2>&1; [ $? = 64 ] && ok || bad "no arguments is not exit 64"
 "$prog" --frobnicate x.yaml >/dev/null 2>&1; [ $? = 64 ] && ok || bad "unknown option is not exit 64"
