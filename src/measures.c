@@ -187,9 +187,22 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");                        \
 			goto fail;                                                                       \
 		}                                                                                        \
-		if ((s = variant(c, NV, M2, K2, C2, NV == n, wv, me->amp, d)))                           \
+		s = variant(c, NV, M2, K2, C2, NV == n, wv, me->amp, d);                                 \
+		if (s == VR_E_DATA) { /* this change cannot be solved: leave it out, say so */          \
+			char why_[sizeof d->msg];                                                        \
+			snprintf(why_, sizeof why_, "%s", d->msg);                                       \
+			*d = (struct vr_diag){.warnings = d->warnings};                                  \
+			vr_warn(d, c->path, 0, 0, "what-if '%s' left out: %s", me->what, why_);         \
+			free(me->amp);                                                                   \
+			me->amp = NULL;                                                                  \
+			s = VR_OK;                                                                       \
+		} else if (s) {                                                                          \
+			free(me->amp);                                                                   \
+			me->amp = NULL;                                                                  \
 			goto fail;                                                                       \
-		ms->nmeas++;                                                                             \
+		} else {                                                                                 \
+			ms->nmeas++;                                                                     \
+		}                                                                                        \
 	} while (0)
 #define COPY_NOMINAL()                                                                                   \
 	do {                                                                                             \
@@ -254,16 +267,20 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 	stamp(K2, N1, target, n, ms->tva_k);
 	stamp(C2, N1, target, n, ms->tva_c);
 	NV = N1;
+	size_t before = ms->nmeas;
 	TRY("absorber %.3g kg on %s, Den Hartog (μ = %g %%)", ms->tva_mass, c->names[target], VR_TVA_MASS_RATIO * 100);
-	ms->meas[ms->nmeas - 1].absorber_amp = ms->meas[ms->nmeas - 1].amp[n];
+	if (ms->nmeas > before)
+		ms->meas[ms->nmeas - 1].absorber_amp = ms->meas[ms->nmeas - 1].amp[n];
 	/* A machine that runs at one speed is better served by an absorber tuned
 	 * exactly to it (Frahm), lightly damped: it stops the target, and its
 	 * own motion is the price. */
 	double ka = ms->tva_mass * w * w, ca = 2 * 0.01 * ms->tva_mass * w;
 	stamp(K2, N1, target, n, ka - ms->tva_k);
 	stamp(C2, N1, target, n, ca - ms->tva_c);
+	before = ms->nmeas;
 	TRY("absorber %.3g kg on %s tuned to %.4g Hz (ζ = 1 %%)", ms->tva_mass, c->names[target], w / (2 * M_PI));
-	ms->meas[ms->nmeas - 1].absorber_amp = ms->meas[ms->nmeas - 1].amp[n];
+	if (ms->nmeas > before)
+		ms->meas[ms->nmeas - 1].absorber_amp = ms->meas[ms->nmeas - 1].amp[n];
 	ms->frahm_k = ka;
 	ms->frahm_c = ca;
 #undef TRY

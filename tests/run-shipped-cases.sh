@@ -34,6 +34,13 @@ diff -r "$tmp/par" "$tmp/seq" >/dev/null && ok || bad "-j 2 and -j 1 differ"
 [ "$(grep '"rad_s"' "$tmp/mtx/results.json")" = "$(grep '"rad_s"' "$tmp/inl/results.json")" ] && ok || bad "Matrix Market frequencies differ"
 [ "$(grep -A1 '"amplitude"' "$tmp/mtx/results.json" | sed -n 1p)" = "$(grep -A1 '"amplitude"' "$tmp/inl/results.json" | sed -n 1p)" ] && ok ||
 	bad "Matrix Market responses differ"
+# inputs the fuzzer found: each ends cleanly (0 or 65), no sanitizer report
+for f in "$root"/tests/data/fuzz/*.yaml; do
+	"$prog" -q -o "$tmp/fz" "$f" >/dev/null 2>"$tmp/err"
+	code=$?
+	{ [ $code = 0 ] || [ $code = 65 ]; } && ! grep -q "Sanitizer" "$tmp/err" && ok ||
+		bad "fuzz regression $(basename "$f"): exit $code $(head -3 "$tmp/err")"
+done
 # usage errors
 "$prog" >/dev/null 2>&1; [ $? = 64 ] && ok || bad "no arguments is not exit 64"
 "$prog" --frobnicate x.yaml >/dev/null 2>&1; [ $? = 64 ] && ok || bad "unknown option is not exit 64"
