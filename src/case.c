@@ -1123,7 +1123,7 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 	c->t_end = 20 * M_PI / c->omega; /* ten forcing periods */
 	c->samples = 2000;
 	/* the optional analyses' defaults, also when only a template asks for them */
-	c->frf_points = 2000;
+	c->frf_points = 1000;
 	c->frf_log = true;
 	c->sweep_points = 1000;
 	c->sweep_margin = 0.2;

@@ -1147,6 +1147,43 @@ static void marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 	}
 }
 
+/* The decades a sweep's shown series span (amplitude / ref, log10), at most
+ * `decades` below the top: antiresonance dips would squash everything else. */
+static void log_range(const struct vr_sweep *sw, const size_t *idx, size_t k, double ref, double decades,
+		      double *lo, double *hi)
+{
+	size_t n = sw->n;
+	*lo = (double)INFINITY;
+	*hi = -(double)INFINITY;
+	for (size_t p = 0; p < sw->npts; p++)
+		for (size_t i = 0; i < k; i++) {
+			double v = sw->amp[p * n + idx[i]] / ref;
+			if (v > 0) {
+				*lo = fmin(*lo, log10(v));
+				*hi = fmax(*hi, log10(v));
+			}
+		}
+	if (!(*hi > *lo)) {
+		*lo = -1;
+		*hi = 0;
+	}
+	*lo = fmax(*lo, *hi - decades);
+}
+
+/* Each shown series of a sweep on a log-amplitude axis; zeros sit below it. */
+static void log_series(cairo_t *cr, const struct vr_axes *a, const struct vr_sweep *sw, const size_t *idx, size_t k,
+		       double ref, const double *x, double *y, double width)
+{
+	size_t n = sw->n;
+	for (size_t i = 0; i < k; i++) {
+		for (size_t p = 0; p < sw->npts; p++) {
+			double v = sw->amp[p * n + idx[i]] / ref;
+			y[p] = v > 0 ? fmax(log10(v), a->yt.lo - 1) : a->yt.lo - 1;
+		}
+		vr_plot_series(cr, a, x, y, sw->npts, i, width);
+	}
+}
+
 static bool has_frf(const struct vr_results *r)
 {
 	return r->frf != NULL;
@@ -1181,23 +1218,12 @@ static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 	double *x = malloc(np * sizeof *x), *y = malloc(np * sizeof *y);
 	if (!x || !y)
 		goto done;
-	double lo = (double)INFINITY, hi = -(double)INFINITY;
+	double lo, hi;
 	for (size_t p = 0; p < np; p++) {
 		double hz = sw->omega[p] / (2 * M_PI);
 		x[p] = xlog ? log10(hz) : hz;
-		for (size_t i = 0; i < k; i++) {
-			double v = sw->amp[p * n + idx[i]] / ref;
-			if (v > 0) {
-				lo = fmin(lo, log10(v));
-				hi = fmax(hi, log10(v));
-			}
-		}
 	}
-	if (!(hi > lo)) {
-		lo = -1;
-		hi = 0;
-	}
-	lo = fmax(lo, hi - 8); /* eight decades are plenty; antiresonance dips go deeper */
+	log_range(sw, idx, k, ref, 8, &lo, &hi);
 	series_legend(cr, f, r, idx, k, 5);
 	double top = 16, hmag = (H - 40 - top) * 0.62;
 	struct vr_axes a = {.xlog = xlog, .ylog = true}, b = {.xlog = xlog};
@@ -1213,13 +1239,7 @@ static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 	}
 	double hz_op = r->h->omega / (2 * M_PI);
 	marker(cr, f, &a, xlog ? log10(hz_op) : hz_op, "operating", true);
-	for (size_t i = 0; i < k; i++) {
-		for (size_t p = 0; p < np; p++) {
-			double v = sw->amp[p * n + idx[i]] / ref;
-			y[p] = v > 0 ? fmax(log10(v), a.yt.lo - 1) : a.yt.lo - 1;
-		}
-		vr_plot_series(cr, &a, x, y, np, i, 1);
-	}
+	log_series(cr, &a, sw, idx, k, ref, x, y, 1);
 	/* phase: lag in degrees, the line broken where it wraps */
 	double py0 = top + hmag + 8, hph = H - 34 - py0;
 	vr_plot_axes(cr, f, 0, py0, W, hph, x[0], x[np - 1], -180, 180, true, 1, 1, true, true, "frequency (Hz)",
@@ -1272,20 +1292,10 @@ static void draw_speed(cairo_t *cr, const struct vr_results *r, const struct vr_
 	double *x = malloc(np * sizeof *x), *y = malloc(np * sizeof *y);
 	if (!x || !y)
 		goto done;
-	double lo = (double)INFINITY, hi = -(double)INFINITY;
-	for (size_t p = 0; p < np; p++) {
+	double lo, hi;
+	for (size_t p = 0; p < np; p++)
 		x[p] = sw->omega[p] * 60 / (2 * M_PI);
-		for (size_t i = 0; i < k; i++)
-			if (sw->amp[p * n + idx[i]] > 0) {
-				lo = fmin(lo, log10(sw->amp[p * n + idx[i]]));
-				hi = fmax(hi, log10(sw->amp[p * n + idx[i]]));
-			}
-	}
-	if (!(hi > lo)) {
-		lo = -7;
-		hi = -6;
-	}
-	lo = fmax(lo, hi - 6);
+	log_range(sw, idx, k, 1, 6, &lo, &hi);
 	series_legend(cr, f, r, idx, k, 5);
 	struct vr_axes a = {.ylog = true};
 	vr_plot_axes(cr, f, 0, 16, W, H - 16 - 30, x[0], x[np - 1], lo, hi, true, 1, 1, true, true, "motor speed (rpm)",
@@ -1318,13 +1328,7 @@ static void draw_speed(cairo_t *cr, const struct vr_results *r, const struct vr_
 		marker(cr, f, &a, m->omega[kk] * 60 / (2 * M_PI), lab, false);
 	}
 	marker(cr, f, &a, r->h->omega * 60 / (2 * M_PI), "operating", true);
-	for (size_t i = 0; i < k; i++) {
-		for (size_t p = 0; p < np; p++) {
-			double v = sw->amp[p * n + idx[i]];
-			y[p] = v > 0 ? fmax(log10(v), a.yt.lo - 1) : a.yt.lo - 1;
-		}
-		vr_plot_series(cr, &a, x, y, np, i, 1.1);
-	}
+	log_series(cr, &a, sw, idx, k, 1, x, y, 1.1);
 	char note[400], pct[16];
 	vr_plot_format(pct, sizeof pct, margin * 100, 0, -3);
 	snprintf(note, sizeof note,

@@ -31,19 +31,6 @@ void vr_measures_free(struct vr_measures *ms)
 	free(ms);
 }
 
-/* Adds v between a and b (either may be ground) of an N x N matrix. */
-static void stamp(double *A, size_t N, size_t a, size_t b, double v)
-{
-	if (a != VR_GROUND)
-		A[a * N + a] += v;
-	if (b != VR_GROUND)
-		A[b * N + b] += v;
-	if (a != VR_GROUND && b != VR_GROUND) {
-		A[a * N + b] -= v;
-		A[b * N + a] -= v;
-	}
-}
-
 /* The exact steady state of a variant: new modes (the modal damping follows
  * them), base forces from its own ground springs, the direct solve. */
 static enum vr_status variant(const struct vr_case *c, size_t N, const double *M, const double *K,
@@ -140,7 +127,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "dynamic stiffness singular in the sensitivity solve");
 		goto fail;
 	}
-	/* parameter p enters Z as scale * stamp(a, b): dX = -Z^-1 (scale stamp X) */
+	/* parameter p enters Z as scale * (its stamp between a and b): dX = -Z^-1 (scale stamp X) */
 	for (size_t p = 0; p < n + 2 * nsp; p++) {
 		size_t a, b;
 		double complex scale;
@@ -217,7 +204,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		static const double factors[2] = {0.5, 2};
 		for (int f = 0; f < 2; f++) {
 			COPY_NOMINAL();
-			stamp(K2, n, sp->a, sp->b, (factors[f] - 1) * sp->stiffness);
+			vr_model_stamp(K2, n, sp->a, sp->b, (factors[f] - 1) * sp->stiffness);
 			TRY("%s %s (%s–%s) ×%g", factors[f] < 1 ? "soften" : "stiffen", sp->name ? sp->name : "spring",
 			    end_name(c, sp->a), end_name(c, sp->b), factors[f]);
 		}
@@ -230,7 +217,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 			mref = fmin(mref, m->M[sp->b * n + sp->b]);
 		double add = sp->damping > 0 ? sp->damping : 2 * 0.1 * sqrt(sp->stiffness * mref);
 		COPY_NOMINAL();
-		stamp(C2, n, sp->a, sp->b, add);
+		vr_model_stamp(C2, n, sp->a, sp->b, add);
 		char cbuf[32];
 		snprintf(cbuf, sizeof cbuf, "%.3g", add);
 		if (sp->damping > 0)
@@ -264,8 +251,8 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		for (size_t j = 0; j < n; j++)
 			C2[i * N1 + j] += Cm[i * n + j];
 	M2[n * N1 + n] = ms->tva_mass;
-	stamp(K2, N1, target, n, ms->tva_k);
-	stamp(C2, N1, target, n, ms->tva_c);
+	vr_model_stamp(K2, N1, target, n, ms->tva_k);
+	vr_model_stamp(C2, N1, target, n, ms->tva_c);
 	NV = N1;
 	size_t before = ms->nmeas;
 	TRY("absorber %.3g kg on %s, Den Hartog (μ = %g %%)", ms->tva_mass, c->names[target], VR_TVA_MASS_RATIO * 100);
@@ -275,8 +262,8 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 	 * exactly to it (Frahm), lightly damped: it stops the target, and its
 	 * own motion is the price. */
 	double ka = ms->tva_mass * w * w, ca = 2 * 0.01 * ms->tva_mass * w;
-	stamp(K2, N1, target, n, ka - ms->tva_k);
-	stamp(C2, N1, target, n, ca - ms->tva_c);
+	vr_model_stamp(K2, N1, target, n, ka - ms->tva_k);
+	vr_model_stamp(C2, N1, target, n, ca - ms->tva_c);
 	before = ms->nmeas;
 	TRY("absorber %.3g kg on %s tuned to %.4g Hz (ζ = 1 %%)", ms->tva_mass, c->names[target], w / (2 * M_PI));
 	if (ms->nmeas > before)

@@ -17,8 +17,7 @@ double vr_model_asymmetry(size_t n, const double *A)
 	return big > 0 ? defect / big : 0;
 }
 
-/* Adds a two-node element of value v between a and b (either may be ground). */
-static void stamp(double *A, size_t n, size_t a, size_t b, double v)
+void vr_model_stamp(double *A, size_t n, size_t a, size_t b, double v)
 {
 	if (a != VR_GROUND)
 		A[a * n + a] += v;
@@ -134,8 +133,8 @@ enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,
 			m->M[i * n + i] = c->mass[i];
 		for (size_t k = 0; k < c->nsprings; k++) {
 			const struct vr_spring *sp = &c->springs[k];
-			stamp(m->K, n, sp->a, sp->b, sp->stiffness);
-			stamp(m->C, n, sp->a, sp->b, sp->damping);
+			vr_model_stamp(m->K, n, sp->a, sp->b, sp->stiffness);
+			vr_model_stamp(m->C, n, sp->a, sp->b, sp->damping);
 		}
 	} else {
 		memcpy(m->M, c->M, n * n * sizeof *m->M);

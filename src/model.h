@@ -42,6 +42,10 @@ enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,
 
 void vr_model_free(struct vr_model *m);
 
+/* Adds an element of value v between DOFs a and b (either may be VR_GROUND)
+ * of a row-major N x N matrix: the way springs and dampers enter K and C. */
+void vr_model_stamp(double *A, size_t N, size_t a, size_t b, double v);
+
 /* Largest |A_ij - A_ji| relative to the largest |A_ij| (0 for a zero matrix). */
 double vr_model_asymmetry(size_t n, const double *A);
 
