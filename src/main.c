@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 #include <math.h>
 #include <stdbool.h>
@@ -157,6 +158,31 @@ static void locate(struct vr_diag *d, const char *file, struct vr_loc loc)
 	}
 }
 
+/* Progress on stderr for a sweep that runs longer than a second, and only
+ * when someone is watching (stderr is a terminal). */
+struct progress_state {
+	struct timespec start;
+	bool shown;
+};
+
+static void show_progress(void *ctx, const char *what, size_t done, size_t total)
+{
+	struct progress_state *p = ctx;
+	struct timespec now;
+	clock_gettime(CLOCK_MONOTONIC, &now);
+	if (done == 0 && !p->shown) {
+		p->start = now;
+		return;
+	}
+	double elapsed = (double)(now.tv_sec - p->start.tv_sec) + 1e-9 * (double)(now.tv_nsec - p->start.tv_nsec);
+	if (elapsed < 1 && !p->shown)
+		return;
+	p->shown = done < total;
+	fprintf(stderr, "\r%s: %zu of %zu points (%.0f %%)%s", what, done, total, 100.0 * (double)done / (double)total,
+		done < total ? "" : "\n");
+	fflush(stderr);
+}
+
 /* An analysis the case did not ask for (only the template shows it) that
  * cannot be done, e.g. a sweep through an undamped resonance, is a warning:
  * the report leaves it out. */
@@ -186,6 +212,8 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 	struct vr_forcing f = {c->force_re, c->force_im, c->base_given ? m->k_ground : NULL, m->c_ground,
 			       c->base_amp * cos(c->base_phase), c->base_amp * sin(c->base_phase)};
 	enum vr_status s = VR_OK;
+	struct progress_state ps = {0};
+	struct vr_progress prog = {isatty(2) && !opt->quiet ? show_progress : NULL, &ps};
 	size_t pts = c->frf_points > c->sweep_points ? c->frf_points : c->sweep_points;
 	if (!(*grid = calloc(pts, sizeof **grid)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
@@ -199,7 +227,7 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 			(*grid)[i] = 2 * M_PI * (c->frf_log ? a * pow(b / a, u) : a + (b - a) * u);
 		}
 		if ((s = optional(c->frf_on, vr_response_sweep(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid,
-								  c->frf_points, frf, d), c, "frequency response", d)))
+								  c->frf_points, &prog, frf, d), c, "frequency response", d)))
 			return s;
 	}
 	if (c->sweep_on || vr_template_uses(t, "speed_sweep") || vr_template_uses(t, "critical_speeds")) {
@@ -208,7 +236,7 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 		for (size_t i = 0; i < c->sweep_points; i++)
 			(*grid)[i] = 2 * M_PI / 60 * (a + (b - a) * (double)i / (double)(c->sweep_points - 1));
 		if ((s = optional(c->sweep_on, vr_response_sweep(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid,
-								    c->sweep_points, speed, d), c, "speed sweep", d)))
+								    c->sweep_points, &prog, speed, d), c, "speed sweep", d)))
 			return s;
 	}
 	if (c->transient_on || vr_template_uses(t, "transient")) {

@@ -97,10 +97,16 @@ struct vr_sweep {
 	double modal_difference;  /* largest relative modal-vs-direct difference */
 };
 
+/* Told how far a long computation is; the caller decides whether to show it. */
+struct vr_progress {
+	void (*fn)(void *ctx, const char *what, size_t done, size_t total);
+	void *ctx;
+};
+
 enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, const double *C,
 				 const struct vr_modal *modes, const double *zeta,
 				 const struct vr_forcing *f, const double *omegas, size_t npts,
-				 struct vr_sweep **out, struct vr_diag *d);
+				 const struct vr_progress *progress, struct vr_sweep **out, struct vr_diag *d);
 void vr_sweep_free(struct vr_sweep *s);
 
 /* Start-up from rest: the forcing F sin(w t + ...) switches on at t = 0.

@@ -36,7 +36,7 @@ void vr_sweep_free(struct vr_sweep *s)
 enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, const double *C,
 				 const struct vr_modal *modes, const double *zeta,
 				 const struct vr_forcing *f, const double *omegas, size_t npts,
-				 struct vr_sweep **out, struct vr_diag *d)
+				 const struct vr_progress *progress, struct vr_sweep **out, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
 	struct vr_sweep *sw = calloc(1, sizeof *sw);
@@ -73,6 +73,8 @@ enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, con
 	for (size_t pt = 0; pt < npts; pt++) {
 		double w = omegas[pt];
 		sw->omega[pt] = w;
+		if (progress && progress->fn && pt % 64 == 0)
+			progress->fn(progress->ctx, "sweep", pt, npts);
 		forcing_at(f, n, w, F);
 		for (size_t i = 0; i < n * n; i++)
 			A[i] = CMPLX(K[i] - w * w * M[i], w * Ct[i]);
@@ -107,6 +109,8 @@ enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, con
 		if (big > 0)
 			sw->modal_difference = fmax(sw->modal_difference, diff / big);
 	}
+	if (progress && progress->fn)
+		progress->fn(progress->ctx, "sweep", npts, npts);
 	*out = sw;
 	goto done;
 fail:

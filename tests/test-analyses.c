@@ -28,7 +28,7 @@ static void test_sweep_one_dof(void)
 	struct vr_sweep *sw;
 	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0};
 	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK, "%s", d.msg);
-	CHECK(vr_response_sweep(1, M, K, C, m, zeta, &f, w, 5, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_response_sweep(1, M, K, C, m, zeta, &f, w, 5, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	double z = 8 / (2 * sqrt(800 * 2));
 	for (int i = 0; i < 5; i++) {
 		double r = w[i] / 20, want = 3 / 800.0 / sqrt((1 - r * r) * (1 - r * r) + (2 * z * r) * (2 * z * r));
@@ -40,7 +40,7 @@ static void test_sweep_one_dof(void)
 	/* base excitation: transmissibility |X/Y| = sqrt((1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2)) */
 	double kg[1] = {800}, cg[1] = {8}, zero[1] = {0};
 	struct vr_forcing b = {zero, zero, kg, cg, 1e-3, 0};
-	CHECK(vr_response_sweep(1, M, K, C, m, zeta, &b, w, 5, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_response_sweep(1, M, K, C, m, zeta, &b, w, 5, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	for (int i = 0; i < 5; i++) {
 		double r = w[i] / 20, q = 2 * z * r;
 		CHECK_CLOSE(sw->amp[i] / 1e-3, sqrt((1 + q * q) / ((1 - r * r) * (1 - r * r) + q * q)), 1e-12, 0,
@@ -141,7 +141,7 @@ static void test_den_hartog(void)
 	struct vr_modal *m;
 	struct vr_sweep *sw;
 	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0};
-	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK && vr_response_sweep(2, M, K, C, m, zeta, &f, w, 4001, &sw, &d) == VR_OK,
+	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK && vr_response_sweep(2, M, K, C, m, zeta, &f, w, 4001, NULL, &sw, &d) == VR_OK,
 	      "%s", d.msg);
 	double peak = 0;
 	for (int i = 0; i <= 4000; i++)
