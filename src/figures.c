@@ -843,10 +843,16 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 			vr_plot_text(cr, f, f->small, false, a.x - 4, y, VR_RIGHT, VR_MIDDLE, 0, esc);
 		}
 	}
-	char note[300];
+	bool groups = false;
+	for (size_t k = 0; k < n; k++)
+		groups |= vr_modal_group_size(m, k) > 1;
+	char note[500];
 	snprintf(note, sizeof note,
 		 "Mode shapes normalised so that ΦᵀMΦ = I; the largest component of each mode is positive "
-		 "(blue ≥ 0, vermillion &lt; 0).%s",
+		 "(blue ≥ 0, vermillion &lt; 0).%s%s",
+		 groups ? " In a degenerate group any orthonormal basis is as valid; the one drawn is canonical: each "
+			  "mode is the next mass's projection onto the group, so it is zero at the masses before it."
+			: "",
 		 n > shown ? " Only the first modes are drawn; all are in results.json." : "");
 	footnote(cr, f, W, H, note);
 }

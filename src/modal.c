@@ -50,6 +50,80 @@ static double frob(size_t n, const double *A)
 	return sqrt(s);
 }
 
+/* Inside a degenerate group LAPACK may return any orthonormal basis, and
+ * different LAPACKs (or thread counts) do.  Replace it by one that depends on
+ * the subspace alone: M-orthonormalise the projections of e_1, e_2, ... (DOF
+ * order) onto the group's span, keeping the first g independent ones.  With
+ * Y the group's columns (Y^T M Y = I), the projection of e_i has coefficients
+ * (M Y)[i, :], and M-inner products of combinations of Y are plain dot
+ * products of coefficients, so the work is O(n g^2). */
+static enum vr_status canonical(struct vr_modal *m, const double *M, size_t k0, size_t g,
+				struct vr_diag *d)
+{
+	size_t n = m->n;
+	double *W = calloc(n * g, sizeof *W), *Q = calloc(g * g, sizeof *Q), *Y = malloc(n * g * sizeof *Y);
+	enum vr_status s = VR_OK;
+	if (!W || !Q || !Y) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	memcpy(Y, m->phi + k0 * n, n * g * sizeof *Y);
+	double big = 0;
+	for (size_t i = 0; i < n; i++) {
+		for (size_t j = 0; j < g; j++) { /* W[i][j] = (M Y)[i][j] */
+			double sum = 0;
+			for (size_t l = 0; l < n; l++)
+				sum += M[i * n + l] * Y[j * n + l];
+			W[i * g + j] = sum;
+		}
+		double r = 0;
+		for (size_t j = 0; j < g; j++)
+			r += W[i * g + j] * W[i * g + j];
+		big = fmax(big, sqrt(r));
+	}
+	size_t have = 0;
+	for (size_t i = 0; i < n && have < g; i++) {
+		double *q = Q + have * g;
+		memcpy(q, W + i * g, g * sizeof *q);
+		for (int pass = 0; pass < 2; pass++) /* twice is enough (Kahan) */
+			for (size_t b = 0; b < have; b++) {
+				double dot = 0;
+				for (size_t j = 0; j < g; j++)
+					dot += Q[b * g + j] * q[j];
+				for (size_t j = 0; j < g; j++)
+					q[j] -= dot * Q[b * g + j];
+			}
+		double norm = 0;
+		for (size_t j = 0; j < g; j++)
+			norm += q[j] * q[j];
+		norm = sqrt(norm);
+		if (norm <= 1e-6 * big)
+			continue; /* e_i adds nothing new to the span */
+		for (size_t j = 0; j < g; j++)
+			q[j] /= norm;
+		have++;
+	}
+	if (have < g) { /* cannot happen for an M-orthonormal Y: keep LAPACK's basis */
+		vr_warn(d, NULL, 0, 0, "degenerate modes %zu-%zu: no canonical basis found, LAPACK's kept", k0 + 1, k0 + g);
+		goto done;
+	}
+	for (size_t b = 0; b < g; b++) {
+		double *col = m->phi + (k0 + b) * n;
+		for (size_t i = 0; i < n; i++) {
+			double sum = 0;
+			for (size_t j = 0; j < g; j++)
+				sum += Y[j * n + i] * Q[b * g + j];
+			col[i] = fabs(sum) < 1e-15 * big ? 0 : sum; /* exact zeros stay zeros */
+		}
+		fix_sign(col, n);
+	}
+done:
+	free(W);
+	free(Q);
+	free(Y);
+	return s;
+}
+
 /* Orthonormality and residual: three matrix products, done once. */
 static enum vr_status checks(struct vr_modal *m, const double *M, const double *K,
 			     struct vr_diag *d)
@@ -142,6 +216,10 @@ enum vr_status vr_modal_solve(size_t n, const double *M, const double *K, struct
 					     VR_DEGENERATE_TOL * m->omega[k];
 		m->group[k] = same ? m->group[k - 1] : k;
 	}
+	for (size_t k = 0; k < n; k++)
+		if (m->group[k] == k && vr_modal_group_size(m, k) > 1 &&
+		    (s = canonical(m, M, k, vr_modal_group_size(m, k), d)))
+			goto fail;
 	if ((s = checks(m, M, K, d)))
 		goto fail;
 	free(B);

@@ -2,8 +2,9 @@
  *
  * Solves K phi = lambda M phi (LAPACKE dsygvd) for dense symmetric K >= 0 and
  * M > 0 given as plain n*n arrays, and returns the modes in ascending order
- * with a deterministic sign, the rigid-body count, the degenerate groups and
- * the residual checks.  The solver reports its residuals; it does not judge
+ * with a deterministic sign, the rigid-body count, the degenerate groups (each
+ * given a canonical basis that depends on the subspace alone, so every LAPACK
+ * gives the same shapes) and the residual checks.  The solver reports its residuals; it does not judge
  * them.  It never reads files and owns nothing but its result.
  */
 #ifndef VR_MODAL_H

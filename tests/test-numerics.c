@@ -286,6 +286,15 @@ static void test_paper(void)
 	CHECK(m->group[1] == 1 && m->group[4] == 1 && m->group[5] == 5 && m->group[0] == 0,
 	      "paper: modes 2-5 form one degenerate group");
 	CHECK(vr_modal_group_size(m, 1) == 4, "group of 4");
+	/* the degenerate group gets the canonical basis: each mode is the projection
+	 * of the next DOF, M-orthonormalised, so it is zero at the DOFs before it */
+	for (int md = 1; md < 5; md++)
+		for (int i = 0; i < md - 1; i++)
+			CHECK(m->phi[md * 6 + i] == 0, "canonical mode %d is zero at DOF %d (%g)", md + 1, i + 1, m->phi[md * 6 + i]);
+	CHECK_CLOSE(m->phi[4 * 6 + 4], 0.05, 1e-14, 0, "mode 5: the legs in antiphase, 1/sqrt(400)");
+	CHECK_CLOSE(m->phi[4 * 6 + 5], -0.05, 1e-14, 0, "mode 5: the other leg");
+	CHECK(m->orthonormality < 1e-14, "still M-orthonormal (%g)", m->orthonormality);
+	CHECK(m->residual < 1e-14, "still eigenvectors (%g)", m->residual);
 	/* 63.2456 = sqrt(k1/m1) = sqrt(k2/m2) = sqrt((k4+k6)/m5): four decoupled oscillators */
 	CHECK_CLOSE(m->omega[1], sqrt(4000.0), 1e-13, 0, "degenerate omega = sqrt(4000)");
 	double w = 2 * M_PI * 1750 / 60;
