@@ -19,7 +19,14 @@ endif
 
 m_dep = cc.find_library('m')
 lapacke_dep = dependency('lapacke')
-blas_dep = dependency('blas')       # cblas_dgemm for the residual checks, same BLAS as LAPACK
+# BLAS: 'system' links Debian's alternatives (OpenBLAS when installed, which
+# make installs, else the reference BLAS); 'openblas' links OpenBLAS directly.
+if get_option('blas') == 'openblas'
+  blas_dep = dependency('openblas')
+else
+  blas_dep = dependency('blas')     # cblas_dgemm for the residual checks, same BLAS as LAPACK
+endif
+dl_dep = cc.find_library('dl', required: false)
 yaml_dep = dependency('yaml-0.1')
 cairo_dep = dependency('cairo')
 pangocairo_dep = dependency('pangocairo')
@@ -36,7 +43,7 @@ core_src = files(
   'src/output.c', 'src/export.c', 'src/plot.c', 'src/figures.c', 'src/report.c',
   'src/reference.c', 'src/sweep.c', 'src/measures.c',
 )
-core_deps = [m_dep, lapacke_dep, blas_dep, yaml_dep, cairo_dep, pangocairo_dep, glib_dep]
+core_deps = [m_dep, lapacke_dep, blas_dep, yaml_dep, cairo_dep, pangocairo_dep, glib_dep, dl_dep]
 core = static_library('vrcore', core_src, dependencies: core_deps)
 core_dep = declare_dependency(link_with: core, dependencies: core_deps,
   include_directories: include_directories('src', '.'))

@@ -338,6 +338,7 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	open_(&w, "checks", '{');
 	num(&w, "orthonormality", m->orthonormality);
 	num(&w, "eigen_residual", m->residual);
+	integer(&w, "checked_modes", m->checked);
 	num(&w, "symmetry", r->model->symmetry);
 	close_(&w, '}', true);
 	close_(&w, '}', true);

@@ -279,6 +279,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 
 	if ((s = vr_case_load(path, &c, &d)) || (s = vr_model_assemble(c, &model, &d)))
 		goto fail;
+	vr_modal_threads(c->n);
 	if ((s = vr_modal_solve(c->n, model->M, model->K, &modes, &d))) {
 		locate(&d, path, c->form == VR_FORM_MATRICES ? c->loc_K : c->dof_loc[0]);
 		goto fail;
@@ -340,7 +341,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 					    .png = opt->formats & F_PNG,
 					    .dpi = opt->dpi,
 					    .version = VR_VERSION,
-					    .blas = VR_BLAS,
+					    .blas = vr_modal_blas(),
 					    .figure = &fo};
 		if ((s = vr_report_write(out, opt->tpl, &r, &ro, &d)))
 			goto fail;
@@ -479,8 +480,9 @@ int main(int argc, char **argv)
 			usage(stdout);
 			return 0;
 		case 'V':
-			printf("vibreport %s\nlibyaml %s, cairo %s, pango %s, %s\n", VR_VERSION,
-			       yaml_get_version_string(), cairo_version_string(), pango_version_string(), VR_BLAS);
+			printf("vibreport %s\nlibyaml %s, cairo %s, pango %s\nlinear algebra: %s (built against %s)\n",
+			       VR_VERSION, yaml_get_version_string(), cairo_version_string(), pango_version_string(),
+			       vr_modal_blas(), VR_BLAS);
 			return 0;
 		case ':':
 			fprintf(stderr, "vibreport: error: option '%s' needs a value (see vibreport --help)\n",

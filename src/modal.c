@@ -1,5 +1,9 @@
 /* modal — dsygvd, then sign, rigid-body and degeneracy bookkeeping, then checks. */
+#define _GNU_SOURCE /* RTLD_DEFAULT */
 #include "modal.h"
+
+#include <dlfcn.h>
+#include <stdio.h>
 
 #include <cblas.h>
 #include <lapacke.h>
@@ -7,6 +11,43 @@
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
+
+const char *vr_modal_blas(void)
+{
+	/* Debian picks the BLAS/LAPACK at run time (update-alternatives), so ask
+	 * the loaded library rather than the build */
+	static char name[160];
+	char *(*openblas)(void) = NULL;
+	int (*threads)(void) = NULL;
+	void *p = dlsym(RTLD_DEFAULT, "openblas_get_config"), *q = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
+	/* POSIX guarantees dlsym's object pointer can carry a function */
+	memcpy(&openblas, &p, sizeof p);
+	memcpy(&threads, &q, sizeof q);
+	if (openblas)
+		snprintf(name, sizeof name, "%s, %d threads", openblas(), threads ? threads() : 1);
+	else
+		snprintf(name, sizeof name, "reference BLAS/LAPACK (netlib)");
+	return name;
+}
+
+void vr_modal_threads(size_t n)
+{
+	/* OpenBLAS wakes its threads for every call; on a small model that costs
+	 * more than the arithmetic (55 ms of 220 on the lathe), so small models
+	 * run on one thread and large ones on all. */
+	void (*set)(int) = NULL;
+	void *p = dlsym(RTLD_DEFAULT, "openblas_set_num_threads");
+	memcpy(&set, &p, sizeof p);
+	if (!set)
+		return;
+	static int all;
+	int (*get)(void) = NULL;
+	void *q = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
+	memcpy(&get, &q, sizeof q);
+	if (!all)
+		all = get ? get() : 1;
+	set(n < VR_THREADS_FROM ? 1 : all);
+}
 
 void vr_modal_free(struct vr_modal *m)
 {
@@ -125,44 +166,55 @@ done:
 }
 
 /* Orthonormality and residual: three matrix products, done once. */
+/* Orthonormality and residual.  For all modes these cost three n^3 products,
+ * more than the solve's own back-transformation; above VR_CHECK_MODES modes a
+ * fixed sample is checked (the lowest half of the sample and the rest spread
+ * evenly to the top), which costs O(n^2) per checked mode. */
 static enum vr_status checks(struct vr_modal *m, const double *M, const double *K,
 			     struct vr_diag *d)
 {
-	size_t n = m->n;
-	int ni = (int)n;
-	double *KP = malloc(n * n * sizeof *KP), *MP = malloc(n * n * sizeof *MP),
-	       *G = malloc(n * n * sizeof *G);
-	if (!KP || !MP || !G) {
+	size_t n = m->n, ns = n <= VR_CHECK_MODES ? n : VR_CHECK_MODES;
+	int ni = (int)n, si = (int)ns;
+	double *P = malloc(n * ns * sizeof *P), *KP = malloc(n * ns * sizeof *KP), *MP = malloc(n * ns * sizeof *MP),
+	       *G = malloc(ns * ns * sizeof *G), *lam = malloc(ns * sizeof *lam);
+	if (!P || !KP || !MP || !G || !lam) {
+		free(P);
 		free(KP);
 		free(MP);
 		free(G);
+		free(lam);
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
-	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, ni, ni, 1, K, ni, m->phi, ni, 0,
-		    KP, ni);
-	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, ni, ni, 1, M, ni, m->phi, ni, 0,
-		    MP, ni);
-	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, ni, ni, ni, 1, m->phi, ni, MP, ni, 0, G,
-		    ni);
+	for (size_t c = 0; c < ns; c++) {
+		size_t k = ns == n || c < ns / 2 ? c : ns / 2 + (c - ns / 2) * (n - ns / 2 - 1) / (ns - ns / 2 - 1);
+		memcpy(P + c * n, m->phi + k * n, n * sizeof *P);
+		lam[c] = m->lambda[k];
+	}
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, si, ni, 1, K, ni, P, ni, 0, KP, ni);
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, si, ni, 1, M, ni, P, ni, 0, MP, ni);
+	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, si, si, ni, 1, P, ni, MP, ni, 0, G, si);
 	double orth = 0, res = 0, nk = frob(n, K), nm = frob(n, M);
-	for (size_t k = 0; k < n; k++)
-		for (size_t i = 0; i < n; i++)
-			orth = fmax(orth, fabs(G[k * n + i] - (i == k)));
-	for (size_t k = 0; k < n; k++) {
+	for (size_t k = 0; k < ns; k++)
+		for (size_t i = 0; i < ns; i++)
+			orth = fmax(orth, fabs(G[k * ns + i] - (i == k)));
+	for (size_t k = 0; k < ns; k++) {
 		double r = 0, p = 0;
 		for (size_t i = 0; i < n; i++) {
-			double e = KP[k * n + i] - m->lambda[k] * MP[k * n + i];
+			double e = KP[k * n + i] - lam[k] * MP[k * n + i];
 			r += e * e;
-			p += m->phi[k * n + i] * m->phi[k * n + i];
+			p += P[k * n + i] * P[k * n + i];
 		}
-		double scale = (nk + fabs(m->lambda[k]) * nm) * sqrt(p);
+		double scale = (nk + fabs(lam[k]) * nm) * sqrt(p);
 		res = fmax(res, scale > 0 ? sqrt(r) / scale : 0);
 	}
 	m->orthonormality = orth;
 	m->residual = res;
+	m->checked = ns;
+	free(P);
 	free(KP);
 	free(MP);
 	free(G);
+	free(lam);
 	return VR_OK;
 }
 

@@ -16,6 +16,7 @@
 
 #define VR_RIGID_TOL 1e-10     /* |lambda| <= tol * max lambda is a rigid-body mode */
 #define VR_DEGENERATE_TOL 1e-8 /* relative gap in omega below which modes group */
+#define VR_CHECK_MODES 64      /* above this many modes the checks use a fixed sample */
 
 struct vr_modal {
 	size_t n;              /* degrees of freedom = number of modes */
@@ -26,6 +27,7 @@ struct vr_modal {
 	size_t *group;         /* n: first mode of the degenerate group mode k belongs to */
 	double orthonormality; /* max |Phi^T M Phi - I|, dimensionless */
 	double residual;       /* max_k |K phi - lambda M phi| / ((|K| + |lambda| |M|) |phi|) */
+	size_t checked;        /* modes the two checks covered: all, or VR_CHECK_MODES of them */
 };
 
 /* Solve for all modes.  M and K are read only.  Errors: VR_E_DATA when M is
@@ -36,6 +38,15 @@ enum vr_status vr_modal_solve(size_t n, const double *M, const double *K, struct
 			      struct vr_diag *d);
 
 void vr_modal_free(struct vr_modal *m);
+
+/* The BLAS/LAPACK this process runs on, e.g. "OpenBLAS 0.3.21 ... , 2 threads"
+ * (a static string). */
+const char *vr_modal_blas(void);
+
+/* Use one BLAS thread below VR_THREADS_FROM degrees of freedom and all of them
+ * above (OpenBLAS only; a no-op elsewhere).  Call before solving a model. */
+#define VR_THREADS_FROM 300
+void vr_modal_threads(size_t n);
 
 /* Number of modes in the degenerate group that starts at mode k (1 when k is
  * alone or not the first of its group). */

@@ -1131,7 +1131,7 @@ static void provenance(struct doc *d, const struct vr_results *r, const struct v
 	char p[1200];
 	snprintf(p, sizeof p,
 		 "Case file: %s\nSHA-256: <tt>%s</tt>\nProgram: vibreport %s\nLibraries: cairo %s, Pango %s, "
-		 "libyaml %s, LAPACK %d.%d.%d (%s)%s%s",
+		 "libyaml %s, LAPACK %d.%d.%d\nLinear algebra: %s%s%s",
 		 esc(&d->a, r->c->path), d->sha, o->version, cairo_version_string(), pango_version_string(),
 		 yaml_get_version_string(), maj, min, pat, o->blas, date[0] ? "\nDate (SOURCE_DATE_EPOCH): " : "",
 		 date);

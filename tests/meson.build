@@ -42,3 +42,6 @@ test('full-disk', sh, suite: 'cli', env: test_env,
 
 test_analyses = executable('test-analyses', 'test-analyses.c', dependencies: core_dep)
 test('analyses', test_analyses, suite: 'unit', env: test_env)
+
+# not a test: tests/bench/run.sh runs it
+bench_solve = executable('bench-solve', '../tests/bench/bench-solve.c', dependencies: core_dep)
