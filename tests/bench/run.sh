@@ -3,6 +3,7 @@
 # CSV), median wall time over repeated runs, against the equivalent
 # Python/matplotlib script when python3-matplotlib is installed.
 # usage: tests/bench/run.sh [BUILD_DIR]        (run from the project root)
+# Also: the solve benchmark (BENCH_SOLVE) and a 100-case batch, see the end.
 set -eu
 build=${1:-build}
 tmp=$(mktemp -d)
@@ -31,3 +32,17 @@ if /usr/bin/python3 -c 'import matplotlib, scipy, yaml' 2>/dev/null; then
 else
 	echo "python3-matplotlib, python3-scipy, python3-yaml not installed: no comparison"
 fi
+# The solve against a bare dsygvd, on OpenBLAS (when installed) and on the
+# reference BLAS: BENCH_SOLVE="500 1000 2000" tests/bench/run.sh
+if [ -n "${BENCH_SOLVE:-}" ]; then
+	"$build/tests/bench-solve" $BENCH_SOLVE
+	LD_LIBRARY_PATH=/usr/lib/x86_64-linux-gnu/lapack:/usr/lib/x86_64-linux-gnu/blas RUNS=1 \
+		"$build/tests/bench-solve" $BENCH_SOLVE
+fi
+# a batch of 100 cases, two at a time
+mkdir -p "$tmp/batch"
+for i in $(seq 100); do cp cases/lathe.yaml "$tmp/batch/c$i.yaml"; done
+s=$(date +%s%N)
+"$build/vibreport" -q -j 2 -f json,csv -o "$tmp/batch-out" "$tmp"/batch/*.yaml
+e=$(date +%s%N)
+echo "batch of 100 cases (-j 2, json+csv): $(( (e - s) / 1000000 )) ms"
