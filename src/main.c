@@ -201,7 +201,8 @@ static enum vr_status optional(bool asked, enum vr_status s, const struct vr_cas
 /* The optional analyses: what the case asks for, plus what the template
  * shows.  Ranges left open in the case are chosen from the modes. */
 static enum vr_status analyses(const struct options *opt, const struct vr_case *c, const struct vr_model *m,
-			       const struct vr_modal *modes, const struct vr_harmonic *h, struct vr_sweep **frf,
+			       const struct vr_modal *modes, const struct vr_harmonic *h, double caughey,
+			       struct vr_sweep **frf,
 			       struct vr_sweep **speed, struct vr_transient **tr, struct vr_measures **meas,
 			       double **grid, struct vr_diag *d)
 {
@@ -248,7 +249,7 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 		double T = 2 * M_PI / h->omega, dur = c->transient_duration > 0 ? c->transient_duration : log(1000) / slow;
 		if (!(c->transient_duration > 0))
 			dur = fmin(fmax(dur, 10 * T), 200 * T);
-		bool exact = !Cp || vr_response_caughey(n, m->M, m->K, Cp) < 1e-8;
+		bool exact = !Cp || caughey < 1e-8;
 		if ((s = vr_response_transient(n, m->M, m->K, Cp, modes, c->zeta, m->f_re, m->f_im, h, dur,
 					       c->transient_samples, exact, tr, d)))
 			return s;
@@ -298,11 +299,11 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 				c->omega, fabs(c->omega - modes->omega[k]) / modes->omega[k] * 100, modes->omega[k], k + 1);
 	if ((s = vr_reference_compare(&(struct vr_results){c, model, modes, h, NULL, NULL, NULL, NULL, NULL, 0}, &ref, &d)))
 		goto fail;
-	if ((s = analyses(opt, c, model, modes, h, &frf, &speed, &tr, &meas, &grid, &d)))
-		goto fail;
 	const double *Cp = model->physical_damping ? model->C : NULL;
-	struct vr_results r = {c, model, modes, h, ref, frf, speed, tr, meas,
-			       vr_response_caughey(c->n, model->M, model->K, Cp)};
+	double caughey = vr_response_caughey(c->n, model->M, model->K, Cp);
+	if ((s = analyses(opt, c, model, modes, h, caughey, &frf, &speed, &tr, &meas, &grid, &d)))
+		goto fail;
+	struct vr_results r = {c, model, modes, h, ref, frf, speed, tr, meas, caughey};
 	if (opt->check) {
 		if (!opt->quiet)
 			printf("%s: ok (%zu DOF, lowest natural frequency %.6g rad/s)\n", path, c->n,

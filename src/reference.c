@@ -327,6 +327,44 @@ static void group_misprint(const struct vr_results *r, struct vr_ref_row *w, enu
 	}
 }
 
+/* The sum of squares of the printed values of quantity q over the modes
+ * first..first+gs-1 (at dof, for mode shapes; SIZE_MAX otherwise), and the
+ * largest of their tolerances; false unless the source printed every one. */
+static bool group_printed(const struct vr_reference *ref, enum vr_quantity q, size_t first, size_t gs,
+			  size_t dof, double *sumsq, double *tol)
+{
+	size_t have = 0;
+	*sumsq = *tol = 0;
+	for (size_t k = first; k < first + gs; k++)
+		for (size_t i = 0; i < ref->nvalues; i++) {
+			const struct vr_refvalue *v = &ref->values[i];
+			if (v->quantity == q && v->mode == k && (dof == SIZE_MAX || v->dof == dof)) {
+				*sumsq += v->value * v->value;
+				*tol = fmax(*tol, v->tolerance);
+				have++;
+				break;
+			}
+		}
+	return have == gs;
+}
+
+/* A group-invariant row: printed sqrt(sum e^2) against computed sqrt(cc). */
+static struct vr_ref_row *group_row(struct rows *rs, enum vr_quantity q, size_t first, size_t gs, double e,
+				    double cc, double tol)
+{
+	struct vr_ref_row *w = push(rs);
+	if (!w)
+		return NULL;
+	w->quantity = q;
+	w->group = true;
+	w->first = first;
+	w->last = first + gs - 1;
+	w->expected = sqrt(e);
+	w->computed = sqrt(cc);
+	w->tolerance = tol;
+	return w;
+}
+
 /* Invariants of a degenerate group that the source gave in full. */
 static enum vr_status groups(const struct vr_results *r, struct rows *rs, struct vr_diag *d)
 {
@@ -340,32 +378,16 @@ static enum vr_status groups(const struct vr_results *r, struct rows *rs, struct
 			continue;
 		/* modal force and amplitude: sqrt(sum over the group) */
 		for (int q = VR_Q_MODAL_FORCE; q <= VR_Q_MODAL_AMPLITUDE; q++) {
-			double e = 0, cc = 0, tol = 0;
-			size_t have = 0;
-			for (size_t k = g; k < g + gs; k++)
-				for (size_t i = 0; i < ref->nvalues; i++)
-					if (ref->values[i].quantity == (enum vr_quantity)q && ref->values[i].mode == k) {
-						e += ref->values[i].value * ref->values[i].value;
-						tol = fmax(tol, ref->values[i].tolerance);
-						have++;
-						break;
-					}
-			if (have != gs)
+			double e, cc = 0, tol;
+			if (!group_printed(ref, (enum vr_quantity)q, g, gs, SIZE_MAX, &e, &tol))
 				continue;
 			for (size_t k = g; k < g + gs; k++) {
 				double v = q == VR_Q_MODAL_FORCE ? r->h->modal_force[k] : r->h->modal_amp[k];
 				cc += v * v;
 			}
-			struct vr_ref_row *w = push(rs);
+			struct vr_ref_row *w = group_row(rs, (enum vr_quantity)q, g, gs, e, cc, tol);
 			if (!w)
 				return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-			w->quantity = (enum vr_quantity)q;
-			w->group = true;
-			w->first = g;
-			w->last = g + gs - 1;
-			w->expected = sqrt(e);
-			w->computed = sqrt(cc);
-			w->tolerance = tol;
 			snprintf(w->item, sizeof w->item, "modes %zu–%zu, √Σ%s²", g + 1, g + gs,
 				 q == VR_Q_MODAL_FORCE ? "Q" : "q");
 			finish(w);
@@ -381,34 +403,16 @@ static enum vr_status groups(const struct vr_results *r, struct rows *rs, struct
 			gmax = fmax(gmax, sqrt(sq));
 		}
 		for (size_t j = 0; j < n; j++) {
-			double e = 0, cc = 0, tol = 0;
-			size_t have = 0;
-			for (size_t k = g; k < g + gs; k++)
-				for (size_t i = 0; i < ref->nvalues; i++) {
-					const struct vr_refvalue *v = &ref->values[i];
-					if (v->quantity == VR_Q_MODE_SHAPE && v->mode == k && v->dof == j) {
-						e += v->value * v->value;
-						tol = fmax(tol, v->tolerance);
-						have++;
-						break;
-					}
-				}
-			if (have != gs)
+			double e, cc = 0, tol;
+			if (!group_printed(ref, VR_Q_MODE_SHAPE, g, gs, j, &e, &tol))
 				continue;
 			for (size_t k = g; k < g + gs; k++)
 				cc += m->phi[k * n + j] * m->phi[k * n + j];
-			struct vr_ref_row *w = push(rs);
+			struct vr_ref_row *w = group_row(rs, VR_Q_MODE_SHAPE, g, gs, e, cc, tol);
 			if (!w)
 				return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-			w->quantity = VR_Q_MODE_SHAPE;
-			w->group = true;
 			w->has_dof = true;
 			w->dof = j;
-			w->first = g;
-			w->last = g + gs - 1;
-			w->expected = sqrt(e);
-			w->computed = sqrt(cc);
-			w->tolerance = tol;
 			snprintf(w->item, sizeof w->item, "modes %zu–%zu, %s, √Σφ²", g + 1, g + gs, c->names[j]);
 			w->floor = 1e-3 * gmax;
 			finish(w);

@@ -549,6 +549,13 @@ static struct table *table_new(struct arena *a, size_t rows, size_t cols)
 
 #define CELL(t, i, j) ((t)->cell[(i) * (t)->cols + (j)])
 
+/* The header row from a list of column titles, one per column. */
+static void header(struct table *t, const char *const *titles)
+{
+	for (size_t j = 0; j < t->cols; j++)
+		CELL(t, 0, j) = (char *)titles[j];
+}
+
 static char *num(struct arena *a, double v, int sig)
 {
 	char b[64];
@@ -623,8 +630,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		if (!t)
 			return NULL;
 		const char *hd[] = {"DOF", "name", "label", "mass (kg)", "force (N)"};
-		for (int j = 0; j < 5; j++)
-			CELL(t, 0, j) = (char *)hd[j];
+		header(t, hd);
 		t->align[1] = t->align[2] = VR_LEFT;
 		for (size_t i = 0; i < n; i++) {
 			char xs[32];
@@ -646,8 +652,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		if (!t)
 			return NULL;
 		const char *hd[] = {"spring", "from", "to", "stiffness (N/m)", "damping (N s/m)"};
-		for (int j = 0; j < 5; j++)
-			CELL(t, 0, j) = (char *)hd[j];
+		header(t, hd);
 		t->align[1] = t->align[2] = VR_LEFT;
 		for (size_t i = 0; i < c->nsprings; i++) {
 			const struct vr_spring *s = &c->springs[i];
@@ -671,8 +676,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		if (!t)
 			return NULL;
 		const char *hd[] = {"mode", "ω (rad/s)", "f (Hz)", "speed (rpm)", "note"};
-		for (int j = 0; j < 5; j++)
-			CELL(t, 0, j) = (char *)hd[j];
+		header(t, hd);
 		t->align[4] = VR_LEFT;
 		for (size_t k = 0; k < n; k++) {
 			size_t g = m->group[k], gs = vr_modal_group_size(m, g);
@@ -690,8 +694,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		if (!t)
 			return NULL;
 		const char *hd[] = {"mode", "ζ", "Q<sub>i0</sub> (N/√kg)", "q<sub>i0</sub> (m√kg)", "φ<sub>i</sub> (rad)", "φ<sub>i</sub> (°)"};
-		for (int j = 0; j < 6; j++)
-			CELL(t, 0, j) = (char *)hd[j];
+		header(t, hd);
 		for (size_t k = 0; k < n; k++) {
 			CELL(t, k + 1, 0) = astr(a, "%zu", k + 1);
 			CELL(t, k + 1, 1) = num(a, c->zeta[k], -3);
@@ -719,8 +722,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		if (!t)
 			return NULL;
 		const char *hd[] = {"rank", "mass", "amplitude A", "lag φ (°)", "of largest"};
-		for (int j = 0; j < 5; j++)
-			CELL(t, 0, j) = (char *)hd[j];
+		header(t, hd);
 		t->align[1] = VR_LEFT;
 		for (size_t i = 0; i < n; i++) {
 			size_t j = order[i];
@@ -741,8 +743,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		if (!t)
 			return NULL;
 		const char *hd[] = {"mode", "critical speed (rpm)", "f (Hz)", "operating speed is", "separation"};
-		for (int j = 0; j < 5; j++)
-			CELL(t, 0, j) = (char *)hd[j];
+		header(t, hd);
 		t->align[4] = VR_LEFT;
 		size_t row = 1;
 		for (size_t k = m->rigid; k < n; k++, row++) {
@@ -761,8 +762,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		if (!t)
 			return NULL;
 		const char *hd[] = {"mass", "steady A", "peak from rest", "peak / steady", "within 5 % after"};
-		for (int j = 0; j < 5; j++)
-			CELL(t, 0, j) = (char *)hd[j];
+		header(t, hd);
 		t->align[0] = VR_LEFT;
 		for (size_t j = 0; j < n; j++) {
 			char nm[400], l1[64], l2[64];
@@ -803,8 +803,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		if (!t)
 			return NULL;
 		const char *hd[] = {"parameter", "value", "dA/dp", "% of A per % of p"};
-		for (int j = 0; j < 4; j++)
-			CELL(t, 0, j) = (char *)hd[j];
+		header(t, hd);
 		t->align[0] = VR_LEFT;
 		for (size_t i = 0; i < rows; i++) {
 			const struct vr_sensitivity *sv = &ms->sens[i];
@@ -823,8 +822,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		if (!t)
 			return NULL;
 		const char *hd[] = {"change", "amplitude at target", "change", "worst elsewhere"};
-		for (int j = 0; j < 4; j++)
-			CELL(t, 0, j) = (char *)hd[j];
+		header(t, hd);
 		t->align[0] = t->align[3] = VR_LEFT;
 		for (size_t i = 0; i < rows; i++) {
 			const struct vr_measure *me = &ms->meas[i];
@@ -1223,8 +1221,7 @@ static void validation(struct doc *d, const struct vr_results *r, const struct s
 	if (!t)
 		return;
 	const char *hd[] = {"quantity", "item", "printed", "computed", "rel. error", "status"};
-	for (int j = 0; j < 6; j++)
-		CELL(t, 0, j) = (char *)hd[j];
+		header(t, hd);
 	t->align[1] = t->align[5] = VR_LEFT;
 	/* notes numbered in order of first use; a repeated note keeps its number */
 	size_t *num_of = aalloc(&d->a, rr->nrows * sizeof *num_of), nnote = 0;
