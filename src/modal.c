@@ -1,4 +1,4 @@
-/* modal — dsygvd, then sign, rigid-body and degeneracy bookkeeping, then checks. */
+/* modal — reduction and dsyevr, then sign, rigid-body and degeneracy bookkeeping, then checks. */
 #define _GNU_SOURCE /* RTLD_DEFAULT */
 #include "modal.h"
 
@@ -65,7 +65,7 @@ size_t vr_modal_group_size(const struct vr_modal *m, size_t k)
 	if (m->group[k] != k)
 		return 1;
 	size_t e = k + 1;
-	while (e < m->n && m->group[e] == k)
+	while (e < m->count && m->group[e] == k)
 		e++;
 	return e - k;
 }
@@ -173,7 +173,7 @@ done:
 static enum vr_status checks(struct vr_modal *m, const double *M, const double *K,
 			     struct vr_diag *d)
 {
-	size_t n = m->n, ns = n <= VR_CHECK_MODES ? n : VR_CHECK_MODES;
+	size_t n = m->n, count = m->count, ns = count <= VR_CHECK_MODES ? count : VR_CHECK_MODES;
 	int ni = (int)n, si = (int)ns;
 	double *P = malloc(n * ns * sizeof *P), *KP = malloc(n * ns * sizeof *KP), *MP = malloc(n * ns * sizeof *MP),
 	       *G = malloc(ns * ns * sizeof *G), *lam = malloc(ns * sizeof *lam);
@@ -186,7 +186,7 @@ static enum vr_status checks(struct vr_modal *m, const double *M, const double *
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
 	for (size_t c = 0; c < ns; c++) {
-		size_t k = ns == n || c < ns / 2 ? c : ns / 2 + (c - ns / 2) * (n - ns / 2 - 1) / (ns - ns / 2 - 1);
+		size_t k = ns == count || c < ns / 2 ? c : ns / 2 + (c - ns / 2) * (count - ns / 2 - 1) / (ns - ns / 2 - 1);
 		memcpy(P + c * n, m->phi + k * n, n * sizeof *P);
 		lam[c] = m->lambda[k];
 	}
@@ -218,38 +218,119 @@ static enum vr_status checks(struct vr_modal *m, const double *M, const double *
 	return VR_OK;
 }
 
+/* Reduce K phi = lambda M phi to the standard form A y = lambda y in A (a
+ * copy of K): with a diagonal M (every lumped-mass model) by the scaling
+ * D^-1/2 K D^-1/2, otherwise by the Cholesky factor L of M (left in B) and
+ * dsygst.  On a non-positive-definite M, *minor is the failing leading minor. */
+static enum vr_status reduce(size_t n, const double *M, double *A, double **B, double *scale, int *minor,
+			     struct vr_diag *d)
+{
+	bool diagonal = true;
+	for (size_t i = 0; i < n && diagonal; i++)
+		for (size_t j = 0; j < n; j++)
+			if (i != j && M[i * n + j] != 0) {
+				diagonal = false;
+				break;
+			}
+	*B = NULL;
+	*minor = 0;
+	if (diagonal) {
+		for (size_t i = 0; i < n; i++) {
+			if (!(M[i * n + i] > 0)) {
+				*minor = (int)i + 1;
+				return VR_OK;
+			}
+			scale[i] = 1 / sqrt(M[i * n + i]);
+		}
+		for (size_t j = 0; j < n; j++)
+			for (size_t i = 0; i < n; i++)
+				A[j * n + i] *= scale[i] * scale[j];
+		return VR_OK;
+	}
+	if (!(*B = malloc(n * n * sizeof **B)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	memcpy(*B, M, n * n * sizeof **B);
+	lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, *B, (lapack_int)n);
+	if (info > 0) {
+		*minor = (int)info;
+		return VR_OK;
+	}
+	info = info ? info : LAPACKE_dsygst(LAPACK_COL_MAJOR, 1, 'L', (lapack_int)n, A, (lapack_int)n, *B, (lapack_int)n);
+	if (info)
+		return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the reduction to standard form failed (info %d)", (int)info);
+	return VR_OK;
+}
+
 enum vr_status vr_modal_solve(size_t n, const double *M, const double *K, struct vr_modal **out,
 			      struct vr_diag *d)
 {
+	return vr_modal_solve_lowest(n, M, K, n, out, d);
+}
+
+enum vr_status vr_modal_solve_lowest(size_t n, const double *M, const double *K, size_t count,
+				     struct vr_modal **out, struct vr_diag *d)
+{
 	enum vr_status s = VR_OK;
-	double *B = NULL;
+	double *A = NULL, *B = NULL, *scale = NULL;
+	lapack_int *support = NULL;
 	struct vr_modal *m = calloc(1, sizeof *m);
 	*out = NULL;
-	if (!m || !(m->lambda = calloc(n, sizeof *m->lambda)) ||
-	    !(m->omega = calloc(n, sizeof *m->omega)) || !(m->phi = calloc(n * n, sizeof *m->phi)) ||
-	    !(m->group = calloc(n, sizeof *m->group)) || !(B = malloc(n * n * sizeof *B))) {
+	if (count == 0 || count > n)
+		count = n;
+	/* a few modes beyond the last asked for, so that a degenerate group the
+	 * cut would split is completed rather than given an arbitrary basis */
+	size_t want = count + VR_MODES_EXTRA < n ? count + VR_MODES_EXTRA : n;
+	if (!m || !(m->lambda = calloc(n, sizeof *m->lambda)) || !(m->omega = calloc(want, sizeof *m->omega)) ||
+	    !(m->phi = calloc(n * want, sizeof *m->phi)) || !(m->group = calloc(want, sizeof *m->group)) ||
+	    !(A = malloc(n * n * sizeof *A)) || !(scale = malloc(n * sizeof *scale)) ||
+	    !(support = malloc(2 * want * sizeof *support))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
 	m->n = n;
-	memcpy(m->phi, K, n * n * sizeof *K);
-	memcpy(B, M, n * n * sizeof *M);
-	lapack_int info = LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'L', (lapack_int)n, m->phi,
-					 (lapack_int)n, B, (lapack_int)n, m->lambda);
-	if (info > (lapack_int)n) {
+	memcpy(A, K, n * n * sizeof *K);
+	int minor = 0;
+	if ((s = reduce(n, M, A, &B, scale, &minor, d)))
+		goto fail;
+	if (minor) {
 		s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
 			    "mass matrix is not positive definite: leading minor of order %d "
 			    "(expected a positive-definite M)",
-			    (int)(info - (lapack_int)n));
+			    minor);
 		goto fail;
 	}
-	if (info != 0) {
-		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
-			    "the eigensolver did not converge (dsygvd info %d)", (int)info);
+	/* |A|_inf bounds the largest eigenvalue whether or not it is computed */
+	double top = 0;
+	for (size_t i = 0; i < n; i++) {
+		double r = 0;
+		for (size_t j = 0; j < n; j++)
+			r += fabs(A[j * n + i]);
+		top = fmax(top, r);
+	}
+	/* MRRR (dsyevr) after the reduction: O(n^2) per mode once tridiagonal,
+	 * so the lowest modes cost little more than the reduction, and the
+	 * eigenvectors go to their own array with O(n) workspace */
+	lapack_int found = 0;
+	lapack_int info = LAPACKE_dsyevr(LAPACK_COL_MAJOR, 'V', want == n ? 'A' : 'I', 'L', (lapack_int)n, A,
+					 (lapack_int)n, 0, 0, 1, (lapack_int)want, 0, &found, m->lambda, m->phi,
+					 (lapack_int)n, support);
+	if (info != 0 || (size_t)found != want) {
+		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the eigensolver did not converge (dsyevr info %d, %d of %zu modes)",
+			    (int)info, (int)found, want);
 		goto fail;
 	}
-	double top = fmax(fabs(m->lambda[0]), fabs(m->lambda[n - 1]));
-	for (size_t k = 0; k < n; k++) {
+	free(A);
+	A = NULL;
+	if (B) /* phi = L^-T y */
+		cblas_dtrsm(CblasColMajor, CblasLeft, CblasLower, CblasTrans, CblasNonUnit, (int)n, (int)want, 1, B,
+			    (int)n, m->phi, (int)n);
+	else
+		for (size_t k = 0; k < want; k++)
+			for (size_t i = 0; i < n; i++)
+				m->phi[k * n + i] *= scale[i];
+	free(B);
+	B = NULL;
+	for (size_t k = 0; k < want; k++) {
 		if (fabs(m->lambda[k]) <= VR_RIGID_TOL * top || top == 0) {
 			m->lambda[k] = 0;
 			m->rigid++;
@@ -263,22 +344,32 @@ enum vr_status vr_modal_solve(size_t n, const double *M, const double *K, struct
 		m->omega[k] = sqrt(m->lambda[k]);
 		fix_sign(m->phi + k * n, n);
 	}
-	for (size_t k = 0; k < n; k++) {
-		bool same = k > 0 && fabs(m->omega[k] - m->omega[k - 1]) <=
-					     VR_DEGENERATE_TOL * m->omega[k];
+	for (size_t k = 0; k < want; k++) {
+		bool same = k > 0 && fabs(m->omega[k] - m->omega[k - 1]) <= VR_DEGENERATE_TOL * m->omega[k];
 		m->group[k] = same ? m->group[k - 1] : k;
 	}
-	for (size_t k = 0; k < n; k++)
+	m->count = count;
+	while (m->count < want && m->group[m->count] != m->count)
+		m->count++; /* the group the cut falls into, whole */
+	if (m->count == want && want < n && m->group[want - 1] != want - 1)
+		vr_warn(d, NULL, 0, 0, "a degenerate group of modes extends past mode %zu: its basis is arbitrary", want);
+	if (m->rigid > m->count)
+		m->rigid = m->count;
+	for (size_t k = 0; k < m->count; k++)
 		if (m->group[k] == k && vr_modal_group_size(m, k) > 1 &&
 		    (s = canonical(m, M, k, vr_modal_group_size(m, k), d)))
 			goto fail;
 	if ((s = checks(m, M, K, d)))
 		goto fail;
-	free(B);
+	free(scale);
+	free(support);
 	*out = m;
 	return VR_OK;
 fail:
+	free(A);
 	free(B);
+	free(scale);
+	free(support);
 	vr_modal_free(m);
 	return s;
 }
@@ -286,20 +377,20 @@ fail:
 enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const double *zeta,
 				double *C, struct vr_diag *d)
 {
-	size_t n = m->n;
-	int ni = (int)n;
-	double *MP = malloc(n * n * sizeof *MP), *W = malloc(n * n * sizeof *W);
+	size_t n = m->n, nm = m->count;
+	int ni = (int)n, mi = (int)nm;
+	double *MP = malloc(n * nm * sizeof *MP), *W = malloc(n * nm * sizeof *W);
 	if (!MP || !W) {
 		free(MP);
 		free(W);
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
-	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, ni, ni, 1, M, ni, m->phi, ni, 0,
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, mi, ni, 1, M, ni, m->phi, ni, 0,
 		    MP, ni);
-	for (size_t k = 0; k < n; k++)
+	for (size_t k = 0; k < nm; k++)
 		for (size_t i = 0; i < n; i++)
 			W[k * n + i] = MP[k * n + i] * 2 * zeta[k] * m->omega[k];
-	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, ni, ni, ni, 1, W, ni, MP, ni, 0, C, ni);
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, ni, ni, mi, 1, W, ni, MP, ni, 0, C, ni);
 	free(MP);
 	free(W);
 	return VR_OK;

@@ -1,7 +1,8 @@
 /* modal — natural frequencies and mass-normalised mode shapes.
  *
- * Solves K phi = lambda M phi (LAPACKE dsygvd) for dense symmetric K >= 0 and
- * M > 0 given as plain n*n arrays, and returns the modes in ascending order
+ * Solves K phi = lambda M phi for dense symmetric K >= 0 and
+ * M > 0 given as plain n*n arrays (reduction to standard form, then MRRR,
+ * LAPACKE dsyevr), all modes or the lowest few, and returns them in ascending order
  * with a deterministic sign, the rigid-body count, the degenerate groups (each
  * given a canonical basis that depends on the subspace alone, so every LAPACK
  * gives the same shapes) and the residual checks.  The solver reports its residuals; it does not judge
@@ -18,13 +19,16 @@
 #define VR_DEGENERATE_TOL 1e-8 /* relative gap in omega below which modes group */
 #define VR_CHECK_MODES 64      /* above this many modes the checks use a fixed sample */
 
+#define VR_MODES_EXTRA 4        /* modes solved beyond a cut, to complete a group it splits */
+
 struct vr_modal {
-	size_t n;              /* degrees of freedom = number of modes */
-	double *lambda;        /* n eigenvalues omega^2, ascending, rad^2/s^2; rigid = 0 */
-	double *omega;         /* n natural frequencies, rad/s */
-	double *phi;           /* n*n, phi[k*n + i] = DOF i of mode k, 1/sqrt(kg) */
+	size_t n;              /* degrees of freedom */
+	size_t count;          /* modes computed: n, or the lowest ones asked for */
+	double *lambda;        /* count eigenvalues omega^2, ascending, rad^2/s^2; rigid = 0 */
+	double *omega;         /* count natural frequencies, rad/s */
+	double *phi;           /* count*n, phi[k*n + i] = DOF i of mode k, 1/sqrt(kg) */
 	size_t rigid;          /* number of rigid-body modes (they come first) */
-	size_t *group;         /* n: first mode of the degenerate group mode k belongs to */
+	size_t *group;         /* count: first mode of the degenerate group mode k belongs to */
 	double orthonormality; /* max |Phi^T M Phi - I|, dimensionless */
 	double residual;       /* max_k |K phi - lambda M phi| / ((|K| + |lambda| |M|) |phi|) */
 	size_t checked;        /* modes the two checks covered: all, or VR_CHECK_MODES of them */
@@ -36,6 +40,12 @@ struct vr_modal {
  * LAPACK fails, VR_E_NOMEM.  *out owns a new result (vr_modal_free). */
 enum vr_status vr_modal_solve(size_t n, const double *M, const double *K, struct vr_modal **out,
 			      struct vr_diag *d);
+
+/* Solve for the lowest count modes only (all when count is 0 or >= n); a
+ * degenerate group the cut would split is kept whole, so m->count may be a
+ * little larger.  Same errors as vr_modal_solve. */
+enum vr_status vr_modal_solve_lowest(size_t n, const double *M, const double *K, size_t count,
+				     struct vr_modal **out, struct vr_diag *d);
 
 void vr_modal_free(struct vr_modal *m);
 

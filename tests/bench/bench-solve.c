@@ -1,6 +1,7 @@
 /* Benchmark (not a test): vr_modal_solve against a bare LAPACKE_dsygvd on the
  * same matrices and BLAS, for FE-like models: a chain of n masses with random
  * masses and springs plus random cross-links.  Medians of RUNS runs.
+ * Also the lowest LOWEST modes only (default 20), vr_modal_solve_lowest.
  * usage: bench-solve N... (pick the BLAS with LD_LIBRARY_PATH, see run.sh) */
 #include <lapacke.h>
 #include <stdio.h>
@@ -26,11 +27,12 @@ static int cmp(const void *a, const void *b)
 int main(int argc, char **argv)
 {
 	int runs = getenv("RUNS") ? atoi(getenv("RUNS")) : 3;
-	printf("%s\n%6s %12s %12s %8s\n", vr_modal_blas(), "n", "dsygvd (s)", "solve (s)", "ratio");
+	size_t lowest = getenv("LOWEST") ? (size_t)atol(getenv("LOWEST")) : 20;
+	printf("%s\n%6s %12s %12s %8s %14s\n", vr_modal_blas(), "n", "dsygvd (s)", "solve (s)", "ratio", "lowest (s)");
 	for (int a = 1; a < argc; a++) {
 		size_t n = (size_t)atol(argv[a]);
 		double *M = calloc(n * n, sizeof *M), *K = calloc(n * n, sizeof *K), *A = malloc(n * n * sizeof *A),
-		       *B = malloc(n * n * sizeof *B), *w = malloc(n * sizeof *w), tb[16], ts[16];
+		       *B = malloc(n * n * sizeof *B), *w = malloc(n * sizeof *w), tb[16], ts[16], tl[16];
 		if (!M || !K || !A || !B || !w)
 			return 1;
 		srand(7);
@@ -62,10 +64,16 @@ int main(int argc, char **argv)
 			vr_modal_solve(n, M, K, &m, &d);
 			ts[r] = now() - t0;
 			vr_modal_free(m);
+			t0 = now();
+			vr_modal_solve_lowest(n, M, K, lowest, &m, &d);
+			tl[r] = now() - t0;
+			vr_modal_free(m);
 		}
 		qsort(tb, (size_t)runs, sizeof *tb, cmp);
 		qsort(ts, (size_t)runs, sizeof *ts, cmp);
-		printf("%6zu %12.3f %12.3f %8.2f\n", n, tb[runs / 2], ts[runs / 2], ts[runs / 2] / tb[runs / 2]);
+		qsort(tl, (size_t)runs, sizeof *tl, cmp);
+		printf("%6zu %12.3f %12.3f %8.2f %9.3f (%zu)\n", n, tb[runs / 2], ts[runs / 2], ts[runs / 2] / tb[runs / 2],
+		       tl[runs / 2], lowest);
 		fflush(stdout);
 		free(M);
 		free(K);
