@@ -859,7 +859,8 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 {
 	static const struct field tab[] = {{"time", false},       {"exploded", false},
 					   {"frequency_response", false}, {"speed_sweep", false},
-					   {"transient", false},  {"measures", false}};
+					   {"transient", false},  {"measures", false},
+					   {"modes", false}};
 	static const struct field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
 	static const struct field ftab[] = {{"from", false}, {"to", false}, {"points", false}, {"scale", false}};
 	static const struct field stab[] = {
@@ -867,10 +868,15 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 	static const struct field rtab[] = {{"duration", false}, {"samples", false}};
 	static const struct field mtab[] = {{"target", false}};
 	struct vr_case *c = x->c;
-	yaml_node_t *v[6], *t[4];
+	yaml_node_t *v[7], *t[4];
 	enum vr_status s;
-	if ((s = fields(x, map, "analysis", tab, 6, v)))
+	if ((s = fields(x, map, "analysis", tab, 7, v)))
 		return s;
+	if (v[6]) {
+		if ((s = count(x, v[6], "modes", 1, c->n, &c->modes)))
+			return s;
+		c->loc_modes = loc_of(v[6]);
+	}
 	/* an analysis given as "key: {}" or "key: true"-like empty value is on with defaults */
 	if (v[2]) {
 		c->frf_on = true;
@@ -1132,6 +1138,14 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 		return s;
 	if (v[REFERENCE] && (s = parse_reference(x, v[REFERENCE])))
 		return s;
+	for (size_t i = 0; c->modes && i < c->ref.nvalues; i++) {
+		const struct vr_refvalue *r = &c->ref.values[i];
+		if (r->quantity <= VR_Q_MODAL_PHASE && r->mode >= c->modes)
+			return vr_fail(x->d, VR_E_DATA, x->file, r->loc.line, r->loc.col,
+				       "reference names mode %zu, but analysis.modes solves only the lowest %zu "
+				       "(expected modes: %zu or more)",
+				       r->mode + 1, c->modes, r->mode + 1);
+	}
 	return VR_OK;
 }
 

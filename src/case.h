@@ -133,6 +133,9 @@ struct vr_case {
 	double base_amp;       /* m */
 	double base_phase;     /* rad */
 
+	size_t modes;          /* analysis.modes: solve the lowest this many (0 = all n) */
+	struct vr_loc loc_modes;
+
 	/* optional analyses (0 in a field means "choose from the modes") */
 	bool frf_on;           /* analysis.frequency_response */
 	double frf_from, frf_to; /* Hz */

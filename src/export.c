@@ -1,7 +1,9 @@
 /* export — a tiny JSON writer that refuses non-finite numbers, and the CSV. */
 #include "export.h"
 
+#include <errno.h>
 #include <math.h>
+#include <stdlib.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
@@ -134,6 +136,25 @@ static void strs(struct jw *w, const char *key, char *const *s, size_t n)
 	fputc(']', w->f);
 }
 
+/* The DOFs a sweep's arrays hold (by name); beyond the memory budget only
+ * the largest responders are held, and the CSV has the others. */
+static void held(struct jw *w, const struct vr_case *c, const size_t *keep, size_t nkeep, const char *csv)
+{
+	member(w, "dofs", true);
+	fputc('[', w->f);
+	for (size_t i = 0; i < nkeep; i++) {
+		if (i)
+			fputs(", ", w->f);
+		str(w->f, c->names[keep[i]]);
+	}
+	fputc(']', w->f);
+	member(w, "all_dofs", true);
+	if (nkeep < c->n)
+		str(w->f, csv);
+	else
+		fputs("null", w->f);
+}
+
 enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
 {
 	const struct vr_case *c = r->c;
@@ -154,11 +175,12 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	strs(&w, "names", c->names, n);
 	strs(&w, "labels", c->labels, n);
 
+	integer(&w, "modes", m->count);
 	open_(&w, "natural_frequencies", '{');
-	nums(&w, "rad_s", m->omega, n, 1);
+	nums(&w, "rad_s", m->omega, m->count, 1);
 	member(&w, "hz", true);
 	fputc('[', f);
-	for (size_t k = 0; k < n; k++) {
+	for (size_t k = 0; k < m->count; k++) {
 		if (k)
 			fputs(", ", f);
 		num_raw(&w, "hz", m->omega[k] / (2 * M_PI));
@@ -169,7 +191,7 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	member(&w, "degenerate_groups", true);
 	fputc('[', f);
 	bool firstg = true;
-	for (size_t k = 0; k < n; k++) {
+	for (size_t k = 0; k < m->count; k++) {
 		size_t g = vr_modal_group_size(m, k);
 		if (g < 2)
 			continue;
@@ -181,7 +203,7 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	}
 	fputc(']', f);
 	open_(&w, "mode_shapes", '[');
-	for (size_t k = 0; k < n; k++)
+	for (size_t k = 0; k < m->count; k++)
 		nums(&w, NULL, m->phi + k * n, n, 1);
 	close_(&w, ']', true);
 
@@ -194,19 +216,20 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	close_(&w, '}', true);
 
 	open_(&w, "modal", '{');
-	nums(&w, "damping_ratio", c->zeta, n, 1);
-	nums(&w, "force", h->modal_force, n, 1);
-	nums(&w, "force_phase_rad", h->modal_force_phase, n, 1);
-	nums(&w, "amplitude", h->modal_amp, n, 1);
-	nums(&w, "phase_rad", h->modal_phase, n, 1);
+	nums(&w, "damping_ratio", c->zeta, m->count, 1);
+	nums(&w, "force", h->modal_force, m->count, 1);
+	nums(&w, "force_phase_rad", h->modal_force_phase, m->count, 1);
+	nums(&w, "amplitude", h->modal_amp, m->count, 1);
+	nums(&w, "phase_rad", h->modal_phase, m->count, 1);
 	close_(&w, '}', true);
 
 	open_(&w, "response", '{');
-	text(&w, "method", "direct");
+	text(&w, "method", h->direct ? "direct" : "modal");
 	nums(&w, "amplitude", h->amp, n, 1);
 	nums(&w, "phase_rad", h->phase, n, 1);
 	text(&w, "largest", c->names[h->largest]);
 	num(&w, "modal_superposition_difference", h->modal_difference);
+	num(&w, "residual", h->residual);
 	member(&w, "physical_damping", true);
 	fputs(r->model->physical_damping ? "true" : "false", f);
 	close_(&w, '}', true);
@@ -231,20 +254,23 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 			num_raw(&w, "sweep", sw->omega[p] * (k ? 60 : 1) / (2 * M_PI));
 		}
 		fputc(']', f);
+		text(&w, "method", sw->direct ? "direct" : "modal");
+		held(&w, c, sw->keep, sw->nkeep, k ? "speed-sweep.csv" : "frequency-response.csv");
 		open_(&w, "amplitude", '[');
 		for (size_t p = 0; p < sw->npts; p++)
-			nums(&w, NULL, sw->amp + p * n, n, 1);
+			nums(&w, NULL, sw->amp + p * sw->nkeep, sw->nkeep, 1);
 		close_(&w, ']', true);
 		open_(&w, "phase_rad", '[');
 		for (size_t p = 0; p < sw->npts; p++)
-			nums(&w, NULL, sw->phase + p * n, n, 1);
+			nums(&w, NULL, sw->phase + p * sw->nkeep, sw->nkeep, 1);
 		close_(&w, ']', true);
 		num(&w, "modal_superposition_difference", sw->modal_difference);
+		num(&w, "residual", sw->residual);
 		if (k) {
 			num(&w, "separation_margin", c->sweep_margin);
 			member(&w, "critical_speeds_rpm", true);
 			fputc('[', f);
-			for (size_t kk = m->rigid; kk < n; kk++)
+			for (size_t kk = m->rigid; kk < m->count; kk++)
 				fprintf(f, "%s%.17g", kk > m->rigid ? ", " : "", m->omega[kk] * 60 / (2 * M_PI));
 			fputc(']', f);
 		}
@@ -381,5 +407,76 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
 			    "time-response.csv: non-finite sample (expected finite results; this is "
 			    "a bug)");
+	return s;
+}
+
+struct vr_export_rows {
+	FILE *f;
+	const char *name;
+	char path[4096];
+	size_t n;
+	double xscale;
+	bool lags, bad;
+};
+
+enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const char *xhead, double xscale,
+				   const struct vr_case *c, bool lags, struct vr_export_rows **out, struct vr_diag *d)
+{
+	struct vr_export_rows *r = calloc(1, sizeof *r);
+	*out = NULL;
+	if (!r)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	enum vr_status s = vr_out_open(o, name, &r->f, d);
+	if (s) {
+		free(r);
+		return s;
+	}
+	*r = (struct vr_export_rows){.f = r->f, .name = name, .n = c->n, .xscale = xscale, .lags = lags};
+	snprintf(r->path, sizeof r->path, "%s/%s", vr_out_dir(o), name);
+	fputs(xhead, r->f);
+	for (size_t j = 0; j < c->n; j++)
+		fprintf(r->f, ",%s", c->names[j]);
+	for (size_t j = 0; lags && j < c->n; j++)
+		fprintf(r->f, ",lag_%s", c->names[j]);
+	fputc('\n', r->f);
+	*out = r;
+	return VR_OK;
+}
+
+enum vr_status vr_export_row(void *ctx, double x, const double *v, const double *w, struct vr_diag *d)
+{
+	struct vr_export_rows *r = ctx;
+	fprintf(r->f, "%.15g", x * r->xscale);
+	for (size_t j = 0; j < r->n; j++) {
+		r->bad |= !isfinite(v[j]);
+		fprintf(r->f, ",%.15g", v[j]);
+	}
+	for (size_t j = 0; r->lags && w && j < r->n; j++) {
+		r->bad |= !isfinite(w[j]);
+		fprintf(r->f, ",%.15g", w[j]);
+	}
+	fputc('\n', r->f);
+	/* a full disk shows up here rather than after hours of computing */
+	if (ferror(r->f))
+		return vr_fail(d, VR_E_IO, r->path, 0, 0, "write failed: %s (expected room on the disk)", strerror(errno));
+	return VR_OK;
+}
+
+void vr_export_rows_discard(struct vr_out *o, struct vr_export_rows *r)
+{
+	if (r)
+		vr_out_discard(o, r->f);
+	free(r);
+}
+
+enum vr_status vr_export_rows_close(struct vr_out *o, struct vr_export_rows *r, struct vr_diag *d)
+{
+	if (!r)
+		return VR_OK;
+	enum vr_status s = vr_out_close(o, r->f, d);
+	if (!s && r->bad)
+		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
+			    "%s: non-finite value (expected finite results; this is a bug)", r->name);
+	free(r);
 	return s;
 }

@@ -1,4 +1,5 @@
-/* export — machine-readable results: results.json and time-response.csv.
+/* export — machine-readable results: results.json, time-response.csv, and
+ * the CSVs of sweeps and histories, written row by row while computed.
  *
  * Input: the finished results of one case; output: files in a struct vr_out.
  * Strict JSON (UTF-8, escaped strings, 17 significant digits) and CSV in SI
@@ -17,5 +18,18 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 
 /* t, x_1..x_n over the case's analysis window, one row per sample. */
 enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struct vr_diag *d);
+
+/* A CSV that a sweep or a history writes while it runs: pass
+ * {vr_export_row, rows} as its struct vr_rows.  Columns: the x column (x
+ * times xscale), then every DOF's value, then (lags) every DOF's lag in rad.
+ * vr_export_rows_close finishes the file (VR_E_IO on a failed write,
+ * VR_E_INTERNAL on a non-finite value) and frees rows; NULL is a no-op. */
+struct vr_export_rows;
+enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const char *xhead, double xscale,
+				   const struct vr_case *c, bool lags, struct vr_export_rows **out, struct vr_diag *d);
+enum vr_status vr_export_row(void *ctx, double x, const double *v, const double *w, struct vr_diag *d);
+enum vr_status vr_export_rows_close(struct vr_out *o, struct vr_export_rows *rows, struct vr_diag *d);
+/* Drop the file (the analysis was left out) and free rows; NULL is a no-op. */
+void vr_export_rows_discard(struct vr_out *o, struct vr_export_rows *rows);
 
 #endif

@@ -43,26 +43,13 @@ void vr_figure_exploded_pair(const struct vr_results *r, size_t pair[2])
 /* The DOFs shown when there are too many for one page: the largest responders. */
 static size_t shown_dofs(const struct vr_results *r, size_t *idx, size_t max)
 {
-	size_t n = r->c->n, k = 0;
-	for (size_t j = 0; j < n; j++)
-		idx[j] = j;
-	if (n <= max)
-		return n;
-	for (size_t i = 0; i < max; i++) /* partial selection sort by amplitude */
-		for (size_t j = i + 1; j < n; j++)
-			if (r->h->amp[idx[j]] > r->h->amp[idx[i]]) {
-				size_t t = idx[i];
-				idx[i] = idx[j];
-				idx[j] = t;
-			}
-	k = max;
-	for (size_t i = 0; i < k; i++) /* back to DOF order */
-		for (size_t j = i + 1; j < k; j++)
-			if (idx[j] < idx[i]) {
-				size_t t = idx[i];
-				idx[i] = idx[j];
-				idx[j] = t;
-			}
+	size_t k = vr_response_largest(r->h, max, idx);
+	for (size_t i = 1; i < k; i++) /* back to DOF order */
+		for (size_t j = i; j > 0 && idx[j] < idx[j - 1]; j--) {
+			size_t t = idx[j];
+			idx[j] = idx[j - 1];
+			idx[j - 1] = t;
+		}
 	return k;
 }
 
@@ -578,10 +565,88 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 	cairo_restore(cr);
 }
 
+/* ---- the pattern of a large model ------------------------------------ */
+
+#define MAX_DRAWN 40  /* more masses than this: the stiffness pattern instead of the network */
+#define SPY_CELLS 160 /* at most this many cells a side; a cell holds a block of DOFs */
+
+static double spy_side(double width)
+{
+	return fmin(width - 80, 330);
+}
+
+/* The stiffness matrix's sparsity pattern, the picture an FE analyst reads a
+ * large model by: a cell is dark where K couples the DOFs it covers (shade:
+ * the share of its entries that are non-zero), DOF 1 at the top left, the
+ * forced DOFs marked along the top. */
+static void draw_spy(cairo_t *cr, const struct vr_results *r, const struct vr_fonts *f, double W, double H)
+{
+	size_t n = r->c->n, g = n < SPY_CELLS ? n : SPY_CELLS, nnz = 0, band = 0, grounded = 0;
+	const double *K = r->model->K;
+	unsigned *cnt = calloc(g * g, sizeof *cnt);
+	if (!cnt)
+		return;
+	double big = 0;
+	for (size_t i = 0; i < n * n; i++)
+		big = fmax(big, fabs(K[i]));
+	for (size_t i = 0; i < n; i++) {
+		grounded += r->model->k_ground[i] > 0;
+		for (size_t j = 0; j < n; j++)
+			if (fabs(K[i * n + j]) > 1e-14 * big) {
+				nnz++;
+				band = (i > j ? i - j : j - i) > band ? (i > j ? i - j : j - i) : band;
+				cnt[(i * g / n) * g + j * g / n]++;
+			}
+	}
+	double side = spy_side(W), per = (double)n / (double)g;
+	struct vr_axes a = {0};
+	/* rows run downwards: the y data are -row, labelled back as row */
+	vr_plot_axes(cr, f, (W - side) / 2 - 40, 26, side + 40, side + 30, 0.5, (double)n + 0.5, -((double)n + 0.5), -0.5,
+		     false, 1, -1, true, true, "DOF j", "DOF i", &a);
+	double cw = a.w / (double)g, ch = a.h / (double)g;
+	for (size_t bi = 0; bi < g; bi++)
+		for (size_t bj = 0; bj < g; bj++) {
+			unsigned c = cnt[bi * g + bj];
+			if (!c)
+				continue;
+			double share = fmin(1, (double)c / (per * per)), shade = 0.75 - 0.65 * sqrt(share);
+			cairo_set_source_rgb(cr, shade * 0.9, shade * 0.95, 0.35 + 0.65 * shade);
+			cairo_rectangle(cr, a.x + (double)bj * cw, a.y + (double)bi * ch, fmax(cw, 0.6), fmax(ch, 0.6));
+			cairo_fill(cr);
+		}
+	vr_plot_frame(cr, f, &a, true, true, "DOF j", "DOF i");
+	vr_plot_rgb(cr, 1);
+	size_t forced = 0;
+	for (size_t j = 0; j < n; j++)
+		if (r->c->force_amp[j] > 0) {
+			double x = a.x + ((double)j + 0.5) / (double)n * a.w;
+			cairo_move_to(cr, x, a.y - 2);
+			cairo_line_to(cr, x - 3.5, a.y - 9);
+			cairo_line_to(cr, x + 3.5, a.y - 9);
+			cairo_close_path(cr);
+			cairo_fill(cr);
+			forced++;
+		}
+	char note[600], cells[96] = "";
+	if (g < n)
+		snprintf(cells, sizeof cells, "; a cell covers %.3g × %.3g DOFs", per, per);
+	snprintf(note, sizeof note,
+		 "Stiffness matrix K of the %zu masses: %zu non-zero entries, half-bandwidth %zu, %zu DOF%s grounded "
+		 "(row sum ≠ 0)%s.%s Vermillion: the %zu forced DOF%s. The network is drawn for up to %d masses.",
+		 n, nnz, band, grounded, grounded == 1 ? "" : "s",
+		 cells,
+		 r->model->physical_damping ? " The model has dashpots too (C)." : "", forced, forced == 1 ? "" : "s",
+		 MAX_DRAWN);
+	footnote(cr, f, W, H, note);
+	free(cnt);
+}
+
 static double schematic_height(const struct vr_results *r, double width)
 {
 	struct net nt = {0};
 	double h = 200;
+	if (r->c->n > MAX_DRAWN)
+		return spy_side(width) + 26 + 30 + 44;
 	if (network(r, &nt)) {
 		levels(&nt);
 		if (nt.levels > MAX_TALL && is_chain(&nt)) {
@@ -616,6 +681,10 @@ static void draw_schematic(cairo_t *cr, const struct vr_results *r, const struct
 	const struct vr_fonts *f = fo->fonts;
 	struct net nt = {0};
 	size_t n = r->c->n;
+	if (n > MAX_DRAWN) {
+		draw_spy(cr, r, f, W, H);
+		return;
+	}
 	double *along = calloc(n, sizeof *along);
 	if (!along || !network(r, &nt))
 		goto done;
@@ -763,7 +832,21 @@ done:
 
 static size_t mode_cols(size_t n)
 {
-	return n == 1 ? 1 : n <= 12 ? 2 : 3;
+	return n == 1 ? 1 : n <= 6 ? 2 : 3;
+}
+
+/* Panel title of mode k in the given form: 0 long, 1 without f, 2 shortest. */
+static void mode_title(const struct vr_modal *m, size_t k, int form, char *buf, size_t size)
+{
+	char w1[32], f1[32];
+	vr_plot_format(w1, sizeof w1, m->omega[k], 0, 6);
+	vr_plot_format(f1, sizeof f1, m->omega[k] / (2 * M_PI), 0, 5);
+	if (form == 0)
+		snprintf(buf, size, "Mode %zu — ω = %s rad/s (f = %s Hz)", k + 1, w1, f1);
+	else if (form == 1)
+		snprintf(buf, size, "Mode %zu — ω = %s rad/s", k + 1, w1);
+	else
+		snprintf(buf, size, "Mode %zu: %s rad/s", k + 1, w1);
 }
 
 static double modes_panel_h(size_t ndof)
@@ -771,10 +854,14 @@ static double modes_panel_h(size_t ndof)
 	return 42 + 12.5 * (double)ndof;
 }
 
+#define MODE_PANELS 9 /* modes drawn (3 x 3 fills a page); all are in results.json */
+#define MODE_DOFS 12   /* masses in each panel: the largest responders */
+
 static double modes_height(const struct vr_results *r, double width)
 {
 	(void)width;
-	size_t n = r->c->n, shown = n < MAX_PANELS ? n : MAX_PANELS, dofs = n < 16 ? n : 16;
+	size_t n = r->c->n, nm = r->modes->count, shown = nm < MODE_PANELS ? nm : MODE_PANELS,
+	       dofs = n < MODE_DOFS ? n : MODE_DOFS;
 	size_t rows = (shown + mode_cols(shown) - 1) / mode_cols(shown);
 	return (double)rows * modes_panel_h(dofs) + 30;
 }
@@ -784,9 +871,9 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 {
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_modal *m = r->modes;
-	size_t n = r->c->n, shown = n < MAX_PANELS ? n : MAX_PANELS;
+	size_t n = r->c->n, shown = m->count < MODE_PANELS ? m->count : MODE_PANELS;
 	size_t cols = mode_cols(shown), rows = (shown + cols - 1) / cols;
-	size_t idx[VR_MAX_DOF], nd = shown_dofs(r, idx, 16);
+	size_t idx[VR_MAX_DOF], nd = shown_dofs(r, idx, MODE_DOFS);
 	double big = 0, namew = 0;
 	for (size_t k = 0; k < shown; k++)
 		for (size_t j = 0; j < nd; j++)
@@ -800,12 +887,21 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 		namew = fmax(namew, w);
 	}
 	double gap = 16, pw = (W - gap * (double)(cols - 1)) / (double)cols, ph = modes_panel_h(nd);
+	int form = 0; /* the longest title form every panel's title fits in */
+	for (size_t k = 0; k < shown && form < 2; k++) {
+		char title[256];
+		double tw;
+		mode_title(m, k, form, title, sizeof title);
+		vr_plot_text_size(cr, f, f->small, true, 0, title, &tw, NULL);
+		if (tw > pw) {
+			form++;
+			k = (size_t)-1; /* again from the first, in the shorter form */
+		}
+	}
 	for (size_t k = 0; k < shown; k++) {
 		double px = (double)(k % cols) * (pw + gap), py = (double)(k / cols) * ph;
-		char title[256], w1[32], f1[32], sub[200] = "";
-		vr_plot_format(w1, sizeof w1, m->omega[k], 0, 6);
-		vr_plot_format(f1, sizeof f1, m->omega[k] / (2 * M_PI), 0, 5);
-		snprintf(title, sizeof title, "Mode %zu — ω = %s rad/s (f = %s Hz)", k + 1, w1, f1);
+		char title[256], sub[200] = "";
+		mode_title(m, k, form, title, sizeof title);
 		size_t g0 = m->group[k], gs = vr_modal_group_size(m, g0);
 		if (k < m->rigid)
 			snprintf(sub, sizeof sub, "rigid-body mode (ω = 0)%s",
@@ -820,14 +916,14 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 			vr_plot_text(cr, f, f->small, false, px, py + 11, VR_LEFT, VR_TOP, 0, sub);
 		}
 		bool bottom = k / cols == rows - 1 || k + cols >= shown;
+		const char *xt = cols > 2 ? "φ (1/√kg)" : "mass-normalised amplitude (1/√kg)";
 		struct vr_axes a = {0};
 		vr_plot_axes(cr, f, px + namew + 4, py + 24, pw - namew - 4, ph - 28, -big * 1.08, big * 1.08,
-			     0, 1, false, 1, 1, true, false, "mass-normalised amplitude (1/√kg)", NULL, &a);
+			     0, 1, false, 1, 1, true, false, xt, NULL, &a);
 		a.yt.lo = 0;
 		a.yt.hi = (double)nd;
 		a.yt.n = 0;
-		vr_plot_frame(cr, f, &a, bottom, false, bottom ? "mass-normalised amplitude (1/√kg)" : NULL,
-			      NULL);
+		vr_plot_frame(cr, f, &a, bottom, false, bottom ? xt : NULL, NULL);
 		double bar = fmin(8, a.h / (double)nd * 0.62);
 		for (size_t j = 0; j < nd; j++) {
 			double v = m->phi[k * n + idx[j]], x0, x1, y;
@@ -844,16 +940,17 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 		}
 	}
 	bool groups = false;
-	for (size_t k = 0; k < n; k++)
+	for (size_t k = 0; k < shown; k++)
 		groups |= vr_modal_group_size(m, k) > 1;
 	char note[500];
 	snprintf(note, sizeof note,
 		 "Mode shapes normalised so that ΦᵀMΦ = I; the largest component of each mode is positive "
-		 "(blue ≥ 0, vermillion &lt; 0).%s%s",
+		 "(blue ≥ 0, vermillion &lt; 0).%s%s%s",
 		 groups ? " In a degenerate group any orthonormal basis is as valid; the one drawn is canonical: each "
 			  "mode is the next mass's projection onto the group, so it is zero at the masses before it."
 			: "",
-		 n > shown ? " Only the first modes are drawn; all are in results.json." : "");
+		 m->count > shown ? " Only the first modes are drawn; all are in results.json." : "",
+		 n > nd ? " Each panel shows the masses with the largest steady amplitudes." : "");
 	footnote(cr, f, W, H, note);
 }
 
@@ -864,12 +961,14 @@ static size_t resp_cols(size_t n)
 	return n == 1 ? 1 : n <= 12 ? 2 : 3;
 }
 
+#define RESP_PANELS 12 /* masses drawn: the largest responders */
+
 static double responses_height(const struct vr_results *r, double width)
 {
 	(void)width;
-	size_t n = r->c->n < MAX_PANELS ? r->c->n : MAX_PANELS;
+	size_t n = r->c->n < RESP_PANELS ? r->c->n : RESP_PANELS;
 	size_t rows = (n + resp_cols(n) - 1) / resp_cols(n);
-	return (double)rows * (n <= 6 ? 150 : 118) + 34;
+	return (double)rows * (n <= 6 ? 150 : 130) + 34;
 }
 
 /* The paper's response, taken literally: x = Phi q with q_i = q_i0 cos(w t - phi_i). */
@@ -907,11 +1006,11 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_case *c = r->c;
 	const struct vr_harmonic *h = r->h;
-	size_t idx[VR_MAX_DOF], shown = shown_dofs(r, idx, MAX_PANELS);
+	size_t idx[VR_MAX_DOF], shown = shown_dofs(r, idx, RESP_PANELS);
 	size_t cols = resp_cols(shown), rows = (shown + cols - 1) / cols, ns = c->samples;
-	double *t = malloc(ns * sizeof *t), *y = malloc(ns * sizeof *y), *x = malloc(c->n * sizeof *x);
+	double *t = malloc(ns * sizeof *t), *y = malloc(ns * sizeof *y);
 	double *yo = o->overlay_modal_amp ? malloc(ns * sizeof *yo) : NULL;
-	if (!t || !y || !x || (o->overlay_modal_amp && !yo))
+	if (!t || !y || (o->overlay_modal_amp && !yo))
 		goto done;
 	double top = o->overlay_modal_amp ? 14 : 0;
 	if (o->overlay_modal_amp) {
@@ -932,8 +1031,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 		double px = (double)(p % cols) * (pw + gap), py = top + (double)(p / cols) * ph;
 		double big = h->amp[j];
 		for (size_t i = 0; i < ns; i++) {
-			vr_harmonic_at(h, t[i], x);
-			y[i] = x[j];
+			y[i] = h->amp[j] * sin(h->omega * t[i] - h->phase[j]);
 			if (yo) {
 				overlay_at(r, o, j, t[i], &yo[i]);
 				big = fmax(big, fabs(yo[i]));
@@ -952,14 +1050,20 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 		vr_plot_format(a, sizeof a, h->amp[j] * ysc, 0, 4);
 		vr_plot_format(ph_, sizeof ph_, h->phase[j] * 180 / M_PI, 0.1, 0);
 		snprintf(info, sizeof info, "A = %s %sm, φ = %s°", a, yp, ph_);
+		/* name and amplitude on one line where they fit, else on two */
+		double nw, iw;
+		vr_plot_text_size(cr, f, f->small, true, 0, name, &nw, NULL);
+		vr_plot_text_size(cr, f, f->small, false, 0, info, &iw, NULL);
+		bool two = nw + iw + 8 > pw;
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		vr_plot_text(cr, f, f->small, true, px, py, VR_LEFT, VR_TOP, 0, name);
 		cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-		vr_plot_text(cr, f, f->small, false, px + pw, py, VR_RIGHT, VR_TOP, 0, info);
+		vr_plot_text(cr, f, f->small, false, two ? px : px + pw, two ? py + 12 : py, two ? VR_LEFT : VR_RIGHT, VR_TOP,
+			     0, info);
 		bool bottom = p / cols == rows - 1 || p + cols >= shown;
 		struct vr_axes ax = {0};
-		double lim = big > 0 ? big * 1.05 : 1e-6;
-		vr_plot_axes(cr, f, px, py + 13, pw, ph - 17, c->t_start, c->t_end, -lim, lim, true, ts, ysc,
+		double lim = big > 0 ? big * 1.05 : 1e-6, head = two ? 25 : 13;
+		vr_plot_axes(cr, f, px, py + head, pw, ph - head - 4, c->t_start, c->t_end, -lim, lim, true, ts, ysc,
 			     true, true, ttitle, ytitle, &ax);
 		vr_plot_frame(cr, f, &ax, bottom, true, bottom ? ttitle : NULL, ytitle);
 		if (yo)
@@ -975,7 +1079,6 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 done:
 	free(t);
 	free(y);
-	free(x);
 	free(yo);
 }
 
@@ -1095,16 +1198,7 @@ done:
 /* The DOFs a multi-series plot shows, largest response at the operating point first. */
 static size_t series_dofs(const struct vr_results *r, size_t *idx)
 {
-	size_t n = r->c->n;
-	for (size_t j = 0; j < n; j++)
-		idx[j] = j;
-	for (size_t i = 1; i < n; i++)
-		for (size_t j = i; j > 0 && r->h->amp[idx[j]] > r->h->amp[idx[j - 1]]; j--) {
-			size_t t = idx[j];
-			idx[j] = idx[j - 1];
-			idx[j - 1] = t;
-		}
-	return n < MAX_SERIES ? n : MAX_SERIES;
+	return vr_response_largest(r->h, MAX_SERIES, idx);
 }
 
 static void series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const size_t *idx,
@@ -1153,17 +1247,90 @@ static void marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 	}
 }
 
+#define MAX_MARKERS 24 /* more natural frequencies than this in a plot: a rug of ticks */
+
+/* Elastic mode groups with omega in [lo, hi] rad/s. */
+static size_t modes_in(const struct vr_modal *m, double lo, double hi)
+{
+	size_t c = 0;
+	for (size_t k = m->rigid; k < m->count; k++)
+		c += (k == m->rigid || m->group[k] != m->group[k - 1]) && m->omega[k] >= lo && m->omega[k] <= hi;
+	return c;
+}
+
+/* Height a footnote takes across width w, plus the gap above it. */
+static double footnote_room(cairo_t *cr, const struct vr_fonts *f, double w, const char *text)
+{
+	double h;
+	vr_plot_text_size(cr, f, f->small, false, w, text, NULL, &h);
+	return h + 10;
+}
+
+/* The natural frequencies inside a sweep's x range (scale: rad/s to the
+ * axis unit; xlog: the axis is log10 of it), one group one marker.  Up to
+ * MAX_MARKERS get a dashed line and a label where there is room; a denser
+ * spectrum gets short ticks along the bottom edge instead, which stay readable.
+ * Returns how many were inside the range. */
+static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, const struct vr_modal *m,
+			   double scale, bool xlog, bool speed_labels)
+{
+	size_t inside = 0;
+	double pos[VR_MAX_DOF];
+	for (size_t k = m->rigid; k < m->count; k++) {
+		if (k > m->rigid && m->group[k] == m->group[k - 1])
+			continue;
+		double v = m->omega[k] * scale, px, py;
+		vr_plot_map(a, xlog ? log10(v) : v, a->yt.lo, &px, &py);
+		if (px >= a->x && px <= a->x + a->w)
+			pos[inside++] = px;
+	}
+	if (inside > MAX_MARKERS) { /* along the bottom edge, clear of the labels at the top */
+		cairo_save(cr);
+		cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+		cairo_set_line_width(cr, 0.6);
+		for (size_t i = 0; i < inside; i++) {
+			cairo_move_to(cr, pos[i], a->y + a->h);
+			cairo_line_to(cr, pos[i], a->y + a->h - 5);
+		}
+		cairo_stroke(cr);
+		cairo_restore(cr);
+		return inside;
+	}
+	double last = -1e300;
+	for (size_t k = m->rigid; k < m->count; k++) {
+		if (k > m->rigid && m->group[k] == m->group[k - 1])
+			continue;
+		double v = m->omega[k] * scale, px, py;
+		vr_plot_map(a, xlog ? log10(v) : v, a->yt.lo, &px, &py);
+		char lab[48];
+		size_t gs = vr_modal_group_size(m, m->group[k]);
+		if (speed_labels && gs > 1)
+			snprintf(lab, sizeof lab, "modes %zu–%zu", k + 1, k + gs);
+		else if (speed_labels)
+			snprintf(lab, sizeof lab, "mode %zu", k + 1);
+		else
+			vr_plot_subscript(lab, sizeof lab, "f", k + 1);
+		double w = 0;
+		vr_plot_text_size(cr, f, f->small, false, 0, lab, &w, NULL);
+		bool room = px - last > w + 6;
+		marker(cr, f, a, xlog ? log10(v) : v, room ? lab : NULL, false);
+		if (room && px >= a->x && px <= a->x + a->w)
+			last = px;
+	}
+	return inside;
+}
+
 /* The decades a sweep's shown series span (amplitude / ref, log10), at most
  * `decades` below the top: antiresonance dips would squash everything else. */
 static void log_range(const struct vr_sweep *sw, const size_t *idx, size_t k, double ref, double decades,
 		      double *lo, double *hi)
 {
-	size_t n = sw->n;
+	size_t nk = sw->nkeep;
 	*lo = (double)INFINITY;
 	*hi = -(double)INFINITY;
 	for (size_t p = 0; p < sw->npts; p++)
 		for (size_t i = 0; i < k; i++) {
-			double v = sw->amp[p * n + idx[i]] / ref;
+			double v = sw->amp[p * nk + vr_response_held(sw->keep, nk, idx[i])] / ref;
 			if (v > 0) {
 				*lo = fmin(*lo, log10(v));
 				*hi = fmax(*hi, log10(v));
@@ -1180,10 +1347,11 @@ static void log_range(const struct vr_sweep *sw, const size_t *idx, size_t k, do
 static void log_series(cairo_t *cr, const struct vr_axes *a, const struct vr_sweep *sw, const size_t *idx, size_t k,
 		       double ref, const double *x, double *y, double width)
 {
-	size_t n = sw->n;
+	size_t nk = sw->nkeep;
 	for (size_t i = 0; i < k; i++) {
+		size_t at = vr_response_held(sw->keep, nk, idx[i]);
 		for (size_t p = 0; p < sw->npts; p++) {
-			double v = sw->amp[p * n + idx[i]] / ref;
+			double v = sw->amp[p * nk + at] / ref;
 			y[p] = v > 0 ? fmax(log10(v), a->yt.lo - 1) : a->yt.lo - 1;
 		}
 		vr_plot_series(cr, a, x, y, sw->npts, i, width);
@@ -1229,25 +1397,31 @@ static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 		double hz = sw->omega[p] / (2 * M_PI);
 		x[p] = xlog ? log10(hz) : hz;
 	}
+	size_t dense = modes_in(m, sw->omega[0], sw->omega[np - 1]);
+	char note[600], how[200];
+	if (sw->direct)
+		snprintf(how, sizeof how, "Exact complex solve at %zu frequencies (modal superposition agrees to %.1e).", np,
+			 sw->modal_difference);
+	else
+		snprintf(how, sizeof how, "Modal superposition of %s%zu modes at %zu frequencies (residual |ZX − F|/|F| ≤ %.1e).",
+			 m->count < n ? "the lowest " : "all ", m->count, np, sw->residual);
+	snprintf(note, sizeof note, "%s %s %s; vermillion: the operating point.%s", how,
+		 base ? "Response per unit floor displacement." : "Response per newton of the largest applied force.",
+		 dense > MAX_MARKERS ? "Ticks along the bottom: natural frequencies" : "Dashed: natural frequencies",
+		 n > k ? " The largest responders only; all masses are in results.json and frequency-response.csv." : "");
 	log_range(sw, idx, k, ref, 8, &lo, &hi);
 	series_legend(cr, f, r, idx, k, 5);
-	double top = 16, hmag = (H - 40 - top) * 0.62;
+	double top = 16, foot = footnote_room(cr, f, W, note), hmag = (H - foot - 6 - top) * 0.62;
 	struct vr_axes a = {.xlog = xlog, .ylog = true}, b = {.xlog = xlog};
 	const char *ytitle = base ? "transmissibility |X/Y|" : "receptance |X/F| (m/N)";
 	vr_plot_axes(cr, f, 0, top, W, hmag, x[0], x[np - 1], lo, hi, true, 1, 1, true, true, NULL, ytitle, &a);
 	vr_plot_frame(cr, f, &a, false, true, NULL, ytitle);
-	for (size_t kk = m->rigid; kk < n; kk++) {
-		char lab[32];
-		vr_plot_subscript(lab, sizeof lab, "f", kk + 1);
-		double hz = m->omega[kk] / (2 * M_PI);
-		bool repeat = kk > m->rigid && m->group[kk] == m->group[kk - 1];
-		marker(cr, f, &a, xlog ? log10(hz) : hz, repeat ? NULL : lab, false);
-	}
+	mode_markers(cr, f, &a, m, 1 / (2 * M_PI), xlog, false);
 	double hz_op = r->h->omega / (2 * M_PI);
 	marker(cr, f, &a, xlog ? log10(hz_op) : hz_op, "operating", true);
 	log_series(cr, &a, sw, idx, k, ref, x, y, 1);
 	/* phase: lag in degrees, the line broken where it wraps */
-	double py0 = top + hmag + 8, hph = H - 34 - py0;
+	double py0 = top + hmag + 8, hph = H - foot - py0;
 	vr_plot_axes(cr, f, 0, py0, W, hph, x[0], x[np - 1], -180, 180, true, 1, 1, true, true, "frequency (Hz)",
 		     "lag φ (°)", &b);
 	vr_plot_frame(cr, f, &b, true, true, "frequency (Hz)", "lag φ (°)");
@@ -1255,7 +1429,7 @@ static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 	for (size_t i = 0; i < k; i++) {
 		size_t start = 0;
 		for (size_t p = 0; p < np; p++) {
-			y[p] = sw->phase[p * n + idx[i]] * 180 / M_PI;
+			y[p] = sw->phase[p * sw->nkeep + vr_response_held(sw->keep, sw->nkeep, idx[i])] * 180 / M_PI;
 			if (p > start && fabs(y[p] - y[p - 1]) > 180) {
 				vr_plot_series(cr, &b, x + start, y + start, p - start, i, 1);
 				start = p;
@@ -1263,13 +1437,6 @@ static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 		}
 		vr_plot_series(cr, &b, x + start, y + start, np - start, i, 1);
 	}
-	char note[400];
-	snprintf(note, sizeof note,
-		 "Exact complex solve at %zu frequencies (modal superposition agrees to %.1e). %s Dashed: natural "
-		 "frequencies; vermillion: the operating point.%s",
-		 np, sw->modal_difference,
-		 base ? "Response per unit floor displacement." : "Response per newton of the largest applied force.",
-		 n > k ? " The largest responders only; all masses are in results.json." : "");
 	footnote(cr, f, W, H, note);
 done:
 	free(x);
@@ -1303,14 +1470,29 @@ static void draw_speed(cairo_t *cr, const struct vr_results *r, const struct vr_
 		x[p] = sw->omega[p] * 60 / (2 * M_PI);
 	log_range(sw, idx, k, 1, 6, &lo, &hi);
 	series_legend(cr, f, r, idx, k, 5);
+	size_t bands = modes_in(m, sw->omega[0], sw->omega[np - 1]);
+	char note[500], pct[16];
+	vr_plot_format(pct, sizeof pct, margin * 100, 0, -3);
+	if (bands <= MAX_MARKERS)
+		snprintf(note, sizeof note,
+			 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s %% around "
+			 "each critical speed (the separation margin); dashed: critical speeds; vermillion: the operating "
+			 "speed.%s",
+			 pct, n > k ? " The largest responders only; all masses are in speed-sweep.csv." : "");
+	else
+		snprintf(note, sizeof note,
+			 "Steady-state amplitude at each motor speed for the case's force pattern. Ticks along the bottom: "
+			 "the %zu critical speeds in the range (too dense for ±%s %% bands); vermillion: the operating "
+			 "speed.%s",
+			 bands, pct, n > k ? " The largest responders only; all masses are in speed-sweep.csv." : "");
 	struct vr_axes a = {.ylog = true};
-	vr_plot_axes(cr, f, 0, 16, W, H - 16 - 30, x[0], x[np - 1], lo, hi, true, 1, 1, true, true, "motor speed (rpm)",
-		     "amplitude (m, 0-to-peak)", &a);
+	vr_plot_axes(cr, f, 0, 16, W, H - 16 - footnote_room(cr, f, W, note), x[0], x[np - 1], lo, hi, true, 1, 1, true,
+		     true, "motor speed (rpm)", "amplitude (m, 0-to-peak)", &a);
 	/* separation-margin bands first, under everything */
 	cairo_save(cr);
 	cairo_rectangle(cr, a.x, a.y, a.w, a.h);
 	cairo_clip(cr);
-	for (size_t kk = m->rigid; kk < n; kk++) {
+	for (size_t kk = m->rigid; kk < m->count && bands <= MAX_MARKERS; kk++) {
 		if (kk > m->rigid && m->group[kk] == m->group[kk - 1])
 			continue;
 		double rpm = m->omega[kk] * 60 / (2 * M_PI), x0, x1, yy;
@@ -1322,25 +1504,9 @@ static void draw_speed(cairo_t *cr, const struct vr_results *r, const struct vr_
 	}
 	cairo_restore(cr);
 	vr_plot_frame(cr, f, &a, true, true, "motor speed (rpm)", "amplitude (m, 0-to-peak)");
-	for (size_t kk = m->rigid; kk < n; kk++) {
-		if (kk > m->rigid && m->group[kk] == m->group[kk - 1])
-			continue;
-		char lab[48];
-		size_t gs = vr_modal_group_size(m, m->group[kk]);
-		if (gs > 1)
-			snprintf(lab, sizeof lab, "modes %zu–%zu", kk + 1, kk + gs);
-		else
-			snprintf(lab, sizeof lab, "mode %zu", kk + 1);
-		marker(cr, f, &a, m->omega[kk] * 60 / (2 * M_PI), lab, false);
-	}
+	mode_markers(cr, f, &a, m, 60 / (2 * M_PI), false, true);
 	marker(cr, f, &a, r->h->omega * 60 / (2 * M_PI), "operating", true);
 	log_series(cr, &a, sw, idx, k, 1, x, y, 1.1);
-	char note[400], pct[16];
-	vr_plot_format(pct, sizeof pct, margin * 100, 0, -3);
-	snprintf(note, sizeof note,
-		 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s %% around each "
-		 "critical speed (the separation margin); dashed: critical speeds; vermillion: the operating speed.",
-		 pct);
 	footnote(cr, f, W, H, note);
 done:
 	free(x);
@@ -1365,7 +1531,7 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_transient *tr = r->transient;
 	const struct vr_harmonic *h = r->h;
-	size_t n = r->c->n, ns = tr->samples, idx[VR_MAX_DOF], k = series_dofs(r, idx);
+	size_t ns = tr->samples, idx[VR_MAX_DOF], k = series_dofs(r, idx);
 	if (k > 4)
 		k = 4;
 	double *t = malloc(ns * sizeof *t), *y = malloc(ns * sizeof *y), *ys = malloc(ns * sizeof *ys);
@@ -1382,9 +1548,9 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 	snprintf(ttitle, sizeof ttitle, "t (%ss)", tp);
 	double ph = (H - 16 - 30) / (double)k;
 	for (size_t p = 0; p < k; p++) {
-		size_t j = idx[p];
+		size_t j = idx[p], at = vr_response_held(tr->keep, tr->nkeep, j);
 		for (size_t i = 0; i < ns; i++) {
-			y[i] = tr->x[i * n + j];
+			y[i] = tr->x[i * tr->nkeep + at];
 			ys[i] = h->amp[j] * sin(h->omega * t[i] - h->phase[j]);
 		}
 		double big = fmax(tr->peak[j], h->amp[j]);

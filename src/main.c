@@ -198,23 +198,53 @@ static enum vr_status optional(bool asked, enum vr_status s, const struct vr_cas
 	return VR_OK;
 }
 
+/* One streamed CSV: opened before its analysis runs (when CSV is asked for),
+ * finished after it, dropped when the analysis is left out. */
+struct stream {
+	struct vr_export_rows *er;
+	struct vr_rows rows;
+};
+
+static enum vr_status stream_open(struct vr_out *out, const char *name, const char *xhead, double xscale,
+				  const struct vr_case *c, bool lags, struct stream *st, struct vr_diag *d)
+{
+	*st = (struct stream){0};
+	if (!out)
+		return VR_OK;
+	enum vr_status s = vr_export_rows_open(out, name, xhead, xscale, c, lags, &st->er, d);
+	st->rows = (struct vr_rows){vr_export_row, st->er};
+	return s;
+}
+
+/* Finish the stream of an analysis that returned s (and produced *done). */
+static enum vr_status stream_end(struct vr_out *out, struct stream *st, enum vr_status s, bool done,
+				 struct vr_diag *d)
+{
+	if (s || !done) {
+		vr_export_rows_discard(out, st->er);
+		return s;
+	}
+	return vr_export_rows_close(out, st->er, d);
+}
+
 /* The optional analyses: what the case asks for, plus what the template
- * shows.  Ranges left open in the case are chosen from the modes. */
+ * shows.  Ranges left open in the case are chosen from the modes.  With an
+ * output (CSV asked for), sweeps and histories are written while computed. */
 static enum vr_status analyses(const struct options *opt, const struct vr_case *c, const struct vr_model *m,
 			       const struct vr_modal *modes, const struct vr_harmonic *h, double caughey,
-			       struct vr_sweep **frf,
-			       struct vr_sweep **speed, struct vr_transient **tr, struct vr_measures **meas,
-			       double **grid, struct vr_diag *d)
+			       struct vr_out *out, struct vr_sweep **frf, struct vr_sweep **speed,
+			       struct vr_transient **tr, struct vr_measures **meas, double **grid, struct vr_diag *d)
 {
 	const struct vr_template *t = opt->check ? NULL : opt->tpl;
-	size_t n = c->n, first = modes->rigid < n ? modes->rigid : 0;
+	size_t n = c->n, nm = modes->count, first = modes->rigid < nm ? modes->rigid : 0;
 	const double *Cp = m->physical_damping ? m->C : NULL;
-	double wlo = modes->omega[first] > 0 ? modes->omega[first] : h->omega, whi = fmax(modes->omega[n - 1], h->omega);
+	double wlo = modes->omega[first] > 0 ? modes->omega[first] : h->omega, whi = fmax(modes->omega[nm - 1], h->omega);
 	struct vr_forcing f = {c->force_re, c->force_im, c->base_given ? m->k_ground : NULL, m->c_ground,
 			       c->base_amp * cos(c->base_phase), c->base_amp * sin(c->base_phase)};
 	enum vr_status s = VR_OK;
 	struct progress_state ps = {0};
 	struct vr_progress prog = {isatty(2) && !opt->quiet ? show_progress : NULL, &ps};
+	struct stream st;
 	size_t pts = c->frf_points > c->sweep_points ? c->frf_points : c->sweep_points;
 	if (!(*grid = calloc(pts, sizeof **grid)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
@@ -227,8 +257,10 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 			double u = (double)i / (double)(c->frf_points - 1);
 			(*grid)[i] = 2 * M_PI * (c->frf_log ? a * pow(b / a, u) : a + (b - a) * u);
 		}
-		if ((s = optional(c->frf_on, vr_response_sweep(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid,
-								  c->frf_points, &prog, frf, d), c, "frequency response", d)))
+		if ((s = stream_open(out, "frequency-response.csv", "frequency_hz", 1 / (2 * M_PI), c, true, &st, d)))
+			return s;
+		s = vr_response_sweep(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid, c->frf_points, h, &st.rows, &prog, frf, d);
+		if ((s = stream_end(out, &st, optional(c->frf_on, s, c, "frequency response", d), *frf, d)))
 			return s;
 	}
 	if (c->sweep_on || vr_template_uses(t, "speed_sweep") || vr_template_uses(t, "critical_speeds")) {
@@ -236,22 +268,28 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 		double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
 		for (size_t i = 0; i < c->sweep_points; i++)
 			(*grid)[i] = 2 * M_PI / 60 * (a + (b - a) * (double)i / (double)(c->sweep_points - 1));
-		if ((s = optional(c->sweep_on, vr_response_sweep(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid,
-								    c->sweep_points, &prog, speed, d), c, "speed sweep", d)))
+		if ((s = stream_open(out, "speed-sweep.csv", "speed_rpm", 60 / (2 * M_PI), c, true, &st, d)))
+			return s;
+		s = vr_response_sweep(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid, c->sweep_points, h, &st.rows, &prog,
+				      speed, d);
+		if ((s = stream_end(out, &st, optional(c->sweep_on, s, c, "speed sweep", d), *speed, d)))
 			return s;
 	}
 	if (c->transient_on || vr_template_uses(t, "transient")) {
 		/* long enough for the slowest free vibration to decay by 1000, within 10..200 periods */
 		double slow = (double)INFINITY;
-		for (size_t k = first; k < n; k++)
+		for (size_t k = first; k < nm; k++)
 			if (h->modal_c[k] > 0)
 				slow = fmin(slow, h->modal_c[k] / 2);
 		double T = 2 * M_PI / h->omega, dur = c->transient_duration > 0 ? c->transient_duration : log(1000) / slow;
 		if (!(c->transient_duration > 0))
 			dur = fmin(fmax(dur, 10 * T), 200 * T);
 		bool exact = !Cp || caughey < 1e-8;
-		if ((s = vr_response_transient(n, m->M, m->K, Cp, modes, c->zeta, m->f_re, m->f_im, h, dur,
-					       c->transient_samples, exact, tr, d)))
+		if ((s = stream_open(out, "transient.csv", "t", 1, c, false, &st, d)))
+			return s;
+		s = vr_response_transient(n, m->M, m->K, Cp, modes, c->zeta, m->f_re, m->f_im, h, dur,
+					  c->transient_samples, exact, &st.rows, tr, d);
+		if ((s = stream_end(out, &st, s, *tr, d)))
 			return s;
 	}
 	if (c->measures_on || vr_template_uses(t, "measures") || vr_template_uses(t, "sensitivity")) {
@@ -260,6 +298,33 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 			return s;
 	}
 	return VR_OK;
+}
+
+/* Forcing near natural frequencies: a dense spectrum can put dozens of modes
+ * within 2 %, so the nearest few are named and the rest counted. */
+static void near_resonance(const char *path, const struct vr_case *c, const struct vr_modal *modes,
+			   struct vr_diag *d)
+{
+	size_t near = 0;
+	for (size_t k = modes->rigid; k < modes->count; k++) {
+		double gap = fabs(c->omega - modes->omega[k]) / modes->omega[k];
+		if (gap > VR_NEAR_RESONANCE)
+			continue;
+		if (++near <= 3)
+			vr_warn(d, path, c->loc_speed.line, c->loc_speed.col,
+				"forcing at %.6g rad/s is within %.2g %% of natural frequency %.6g rad/s (mode %zu): "
+				"the response is limited by damping alone",
+				c->omega, gap * 100, modes->omega[k], k + 1);
+	}
+	if (near > 3)
+		vr_warn(d, path, c->loc_speed.line, c->loc_speed.col,
+			"forcing is within %.2g %% of %zu more natural frequencies", VR_NEAR_RESONANCE * 100, near - 3);
+	/* the modes left out must lie well above the forcing for the modal sum to hold */
+	if (modes->count < c->n && modes->omega[modes->count - 1] < 1.5 * c->omega)
+		vr_warn(d, path, c->loc_modes.line, c->loc_modes.col,
+			"the highest of the %zu modes solved, %.6g rad/s, is below 1.5 times the forcing at %.6g rad/s: "
+			"the modal response misses modes that matter (expected more modes)",
+			modes->count, modes->omega[modes->count - 1], c->omega);
 }
 
 static enum vr_status run_case(const struct options *opt, const char *path, bool several)
@@ -281,7 +346,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	if ((s = vr_case_load(path, &c, &d)) || (s = vr_model_assemble(c, &model, &d)))
 		goto fail;
 	vr_modal_threads(c->n);
-	if ((s = vr_modal_solve(c->n, model->M, model->K, &modes, &d))) {
+	if ((s = vr_modal_solve_lowest(c->n, model->M, model->K, c->modes, &modes, &d))) {
 		locate(&d, path, c->form == VR_FORM_MATRICES ? c->loc_K : c->dof_loc[0]);
 		goto fail;
 	}
@@ -291,28 +356,26 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		locate(&d, path, c->loc_speed);
 		goto fail;
 	}
-	for (size_t k = modes->rigid; k < c->n; k++)
-		if (fabs(c->omega - modes->omega[k]) <= VR_NEAR_RESONANCE * modes->omega[k])
-			vr_warn(&d, path, c->loc_speed.line, c->loc_speed.col,
-				"forcing at %.6g rad/s is within %.2g %% of natural frequency %.6g rad/s (mode %zu): "
-				"the response is limited by damping alone",
-				c->omega, fabs(c->omega - modes->omega[k]) / modes->omega[k] * 100, modes->omega[k], k + 1);
+	near_resonance(path, c, modes, &d);
 	if ((s = vr_reference_compare(&(struct vr_results){c, model, modes, h, NULL, NULL, NULL, NULL, NULL, 0}, &ref, &d)))
 		goto fail;
 	const double *Cp = model->physical_damping ? model->C : NULL;
 	double caughey = vr_response_caughey(c->n, model->M, model->K, Cp);
-	if ((s = analyses(opt, c, model, modes, h, caughey, &frf, &speed, &tr, &meas, &grid, &d)))
+	if (!opt->check) {
+		output_dir(opt, path, several, dir, sizeof dir);
+		if ((s = vr_out_new(dir, &out, &d)))
+			goto fail;
+	}
+	if ((s = analyses(opt, c, model, modes, h, caughey, opt->formats & F_CSV ? out : NULL, &frf, &speed, &tr,
+			  &meas, &grid, &d)))
 		goto fail;
 	struct vr_results r = {c, model, modes, h, ref, frf, speed, tr, meas, caughey};
 	if (opt->check) {
 		if (!opt->quiet)
 			printf("%s: ok (%zu DOF, lowest natural frequency %.6g rad/s)\n", path, c->n,
-			       modes->omega[modes->rigid < c->n ? modes->rigid : 0]);
+			       modes->omega[modes->rigid < modes->count ? modes->rigid : 0]);
 		goto done;
 	}
-	output_dir(opt, path, several, dir, sizeof dir);
-	if ((s = vr_out_new(dir, &out, &d)))
-		goto fail;
 	if ((opt->formats & F_JSON) && (s = vr_export_json(out, &r, &d)))
 		goto fail;
 	if ((opt->formats & F_CSV) && (s = vr_export_csv(out, &r, &d)))

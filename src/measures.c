@@ -71,13 +71,45 @@ done:
 	return s;
 }
 
+static void amplitudes(const double complex *X, size_t n, double *amp)
+{
+	for (size_t j = 0; j < n; j++)
+		amp[j] = cabs(X[j]);
+}
+
+/* The nominal model at another speed, on its own modes: the forces follow
+ * the speed only through the floor's push (k + i w c) y. */
+static enum vr_status at_speed(const struct vr_case *c, const struct vr_model *m, const struct vr_modal *modes,
+			       double w, double *fr, double *fi, struct vr_harmonic **hv, double *amp, struct vr_diag *d)
+{
+	size_t n = c->n;
+	double complex y = c->base_given ? c->base_amp * cexp(CMPLX(0, c->base_phase)) : 0;
+	for (size_t j = 0; j < n; j++) {
+		double complex F = CMPLX(c->force_re[j], c->force_im[j]) + CMPLX(m->k_ground[j], w * m->c_ground[j]) * y;
+		fr[j] = creal(F);
+		fi[j] = cimag(F);
+	}
+	vr_harmonic_free(*hv);
+	*hv = NULL;
+	enum vr_status s = vr_response_harmonic(n, m->M, m->K, m->physical_damping ? m->C : NULL, modes, c->zeta, fr,
+						fi, w, hv, d);
+	if (!s)
+		memcpy(amp, (*hv)->amp, n * sizeof *amp);
+	return s;
+}
+
+/* Largest |normalized| first; values equal to round-off (symmetric springs)
+ * keep the parameters' order, so the ranking does not flip with the BLAS. */
 static int by_sensitivity(const void *a, const void *b)
 {
 	const struct vr_sensitivity *x = a, *y = b;
 	double kx = fabs(x->normalized), ky = fabs(y->normalized);
-	if (kx != ky)
+	if (fabs(kx - ky) > 1e-9 * fmax(kx, ky))
 		return kx < ky ? 1 : -1;
-	return fabs(x->dA_dp) < fabs(y->dA_dp) ? 1 : fabs(x->dA_dp) > fabs(y->dA_dp) ? -1 : 0;
+	double dx = fabs(x->dA_dp), dy = fabs(y->dA_dp);
+	if (fabs(dx - dy) > 1e-9 * fmax(dx, dy))
+		return dx < dy ? 1 : -1;
+	return x->index < y->index ? -1 : x->index > y->index;
 }
 
 static int by_gain(const void *a, const void *b)
@@ -91,43 +123,119 @@ static const char *end_name(const struct vr_case *c, size_t j)
 	return j == VR_GROUND ? "ground" : c->names[j];
 }
 
+/* Z^-1 u for u = e_a - e_b (VR_GROUND drops a term): by the LU of Z, or,
+ * when the steady state is a modal sum, as Phi diag(1/den) Phi^T u in
+ * O(n count) with no n x n matrix at all. */
+struct zsolver {
+	size_t n;
+	const double complex *lu; /* n*n LU of Z, or NULL: modal */
+	const lapack_int *ipiv;
+	const struct vr_modal *modes;
+	const double complex *den; /* count: lambda_k - w^2 + i w c_k */
+	double complex *y;         /* count, workspace */
+};
+
+static void zsolve(const struct zsolver *z, size_t a, size_t b, double complex *g)
+{
+	size_t n = z->n;
+	if (z->lu) {
+		memset(g, 0, n * sizeof *g);
+		if (a != VR_GROUND)
+			g[a] += 1;
+		if (b != VR_GROUND)
+			g[b] -= 1;
+		LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, (const lapack_complex_double *)z->lu, (lapack_int)n,
+			       z->ipiv, (lapack_complex_double *)g, (lapack_int)n);
+		return;
+	}
+	const struct vr_modal *m = z->modes;
+	for (size_t k = 0; k < m->count; k++) {
+		const double *p = m->phi + k * n;
+		z->y[k] = ((a != VR_GROUND ? p[a] : 0) - (b != VR_GROUND ? p[b] : 0)) / z->den[k];
+	}
+	for (size_t i = 0; i < n; i++)
+		g[i] = 0;
+	for (size_t k = 0; k < m->count; k++) {
+		const double *p = m->phi + k * n;
+		for (size_t i = 0; i < n; i++)
+			g[i] += p[i] * z->y[k];
+	}
+}
+
+/* A change of one element between a and b, delta (N/m, complex: i w c for a
+ * damper) in the dynamic stiffness, by Sherman-Morrison on the nominal Z:
+ * X' = X0 - g delta (u^T X0) / (1 + delta u^T g) with g = Z^-1 u, where X0
+ * adds the floor's push through a changed element to the ground (floor: b
+ * is the floor, not merely absent as for the absorber's reduced spring).  Exact for the
+ * nominal damping matrix, held as the sensitivities hold it.  On return g
+ * holds X'. */
+static void update(const struct zsolver *z, const struct vr_case *c, const double complex *X, size_t a, size_t b,
+		   bool floor, double complex delta, double complex *g, double complex *Xn)
+{
+	size_t n = z->n;
+	zsolve(z, a, b, g);
+	double complex y = c->base_given && floor ? c->base_amp * cexp(CMPLX(0, c->base_phase)) : 0;
+	for (size_t i = 0; i < n; i++)
+		Xn[i] = X[i] + delta * y * g[i];
+	double complex uX = (a != VR_GROUND ? Xn[a] : 0) - (b != VR_GROUND ? Xn[b] : 0);
+	double complex ug = (a != VR_GROUND ? g[a] : 0) - (b != VR_GROUND ? g[b] : 0);
+	double complex f = delta * uX / (1 + delta * ug);
+	for (size_t i = 0; i < n; i++)
+		Xn[i] -= g[i] * f;
+}
+
 enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_model *m,
 				   const struct vr_modal *modes, const struct vr_harmonic *h,
 				   size_t target, struct vr_measures **out, struct vr_diag *d)
 {
-	size_t n = c->n, N1 = n + 1;
+	size_t n = c->n, N1 = n + 1, nm = modes->count;
+	/* Up to VR_DIRECT_MAX DOF every what-if is a new model solved from
+	 * scratch (new modes, new modal damping); above, each is an exact
+	 * low-rank update of the nominal dynamic stiffness, damping held. */
+	bool large = n > VR_DIRECT_MAX;
 	enum vr_status s = VR_OK;
 	bool topo = c->form == VR_FORM_TOPOLOGY;
 	size_t nsp = topo ? c->nsprings : 0;
 	size_t maxsens = n + 2 * nsp, maxmeas = 3 * nsp + 4;
 	struct vr_measures *ms = calloc(1, sizeof *ms);
-	double *Cm = calloc(n * n, sizeof *Cm), *M2 = calloc(N1 * N1, sizeof *M2), *K2 = calloc(N1 * N1, sizeof *K2),
-	       *C2 = calloc(N1 * N1, sizeof *C2), *amp = calloc(N1, sizeof *amp);
-	double complex *Z = calloc(n * n, sizeof *Z), *X = calloc(n, sizeof *X), *r = calloc(n, sizeof *r);
+	size_t big = large ? 0 : N1 * N1;
+	double *Cm = h->direct || !large ? calloc(n * n, sizeof *Cm) : NULL, *M2 = calloc(big, sizeof *M2),
+	       *K2 = calloc(big, sizeof *K2), *C2 = calloc(big, sizeof *C2), *fr = NULL, *fi = NULL;
+	double complex *Z = h->direct ? calloc(n * n, sizeof *Z) : NULL, *X = calloc(n, sizeof *X),
+		       *lam = calloc(n, sizeof *lam), *g = calloc(n, sizeof *g), *Xn = calloc(n, sizeof *Xn),
+		       *den = calloc(nm, sizeof *den), *ywork = calloc(nm, sizeof *ywork);
 	lapack_int *ipiv = calloc(n, sizeof *ipiv);
+	struct vr_harmonic *hv = NULL;
 	*out = NULL;
-	if (!ms || !Cm || !M2 || !K2 || !C2 || !amp || !Z || !X || !r || !ipiv ||
-	    !(ms->sens = calloc(maxsens, sizeof *ms->sens)) || !(ms->meas = calloc(maxmeas, sizeof *ms->meas))) {
+	if (!ms || (!large && (!M2 || !K2 || !C2)) || ((h->direct || !large) && !Cm) || (h->direct && !Z) || !X ||
+	    !lam || !g || !Xn || !den || !ywork || !ipiv || !(ms->sens = calloc(maxsens, sizeof *ms->sens)) ||
+	    !(ms->meas = calloc(maxmeas, sizeof *ms->meas))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
 	ms->n = n;
 	ms->target = target;
 	double w = h->omega, A = h->amp[target];
-
-	/* sensitivities: one factorisation, one solve per parameter */
-	if ((s = vr_modal_damping(modes, m->M, c->zeta, Cm, d)))
-		goto fail;
-	for (size_t i = 0; i < n * n; i++)
-		Z[i] = CMPLX(m->K[i] - w * w * m->M[i], w * (m->C[i] + Cm[i]));
 	for (size_t j = 0; j < n; j++)
 		X[j] = CMPLX(h->re[j], h->im[j]);
-	if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, (lapack_complex_double *)Z, (lapack_int)n,
-			   ipiv)) {
-		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "dynamic stiffness singular in the sensitivity solve");
+	for (size_t k = 0; k < nm; k++)
+		den[k] = CMPLX(modes->lambda[k] - w * w, w * h->modal_c[k]);
+	if (Cm && (s = vr_modal_damping(modes, m->M, c->zeta, Cm, d)))
 		goto fail;
+	if (h->direct) {
+		for (size_t i = 0; i < n * n; i++)
+			Z[i] = CMPLX(m->K[i] - w * w * m->M[i], w * (m->C[i] + Cm[i]));
+		if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, (lapack_complex_double *)Z,
+				   (lapack_int)n, ipiv)) {
+			s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "dynamic stiffness singular in the sensitivity solve");
+			goto fail;
+		}
 	}
-	/* parameter p enters Z as scale * (its stamp between a and b): dX = -Z^-1 (scale stamp X) */
+	struct zsolver zs = {n, Z, ipiv, modes, den, ywork};
+
+	/* sensitivities by the adjoint: Z is symmetric, so with lam = Z^-1 e_t
+	 * the target's dX = -lam^T (dZ X), one solve for every parameter */
+	zsolve(&zs, target, VR_GROUND, lam);
 	for (size_t p = 0; p < n + 2 * nsp; p++) {
 		size_t a, b;
 		double complex scale;
@@ -150,23 +258,18 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 			snprintf(sv->unit, sizeof sv->unit, damper ? "N s/m" : "N/m");
 			sv->value = damper ? sp->damping : sp->stiffness;
 		}
-		for (size_t j = 0; j < n; j++)
-			r[j] = 0;
-		if (a != VR_GROUND)
-			r[a] += scale * (X[a] - (b != VR_GROUND ? X[b] : 0));
-		if (b != VR_GROUND)
-			r[b] += scale * (X[b] - (a != VR_GROUND ? X[a] : 0));
-		LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, (lapack_complex_double *)Z, (lapack_int)n, ipiv,
-			       (lapack_complex_double *)r, (lapack_int)n);
-		double complex dX = -r[target];
+		double complex ux = (a != VR_GROUND ? X[a] : 0) - (b != VR_GROUND ? X[b] : 0);
+		double complex ul = (a != VR_GROUND ? lam[a] : 0) - (b != VR_GROUND ? lam[b] : 0);
+		double complex dX = -scale * ux * ul;
+		sv->index = p;
 		sv->dA_dp = A > 0 ? creal(conj(X[target]) * dX) / A : 0;
 		sv->normalized = A > 0 ? sv->value / A * sv->dA_dp : 0;
 		ms->nsens++;
 	}
 	qsort(ms->sens, ms->nsens, sizeof *ms->sens, by_sensitivity);
 
-	/* what-if changes, each solved exactly */
-#define TRY(fmt, ...)                                                                                    \
+	/* what-if changes, each exact: EVAL is the solve that fills me->amp */
+#define TRY(EVAL, fmt, ...)                                                                              \
 	do {                                                                                             \
 		struct vr_measure *me = &ms->meas[ms->nmeas];                                            \
 		snprintf(me->what, sizeof me->what, fmt, __VA_ARGS__);                                   \
@@ -174,7 +277,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");                        \
 			goto fail;                                                                       \
 		}                                                                                        \
-		s = variant(c, NV, M2, K2, C2, NV == n, wv, me->amp, d);                                 \
+		s = (EVAL);                                                                              \
 		if (s == VR_E_DATA) { /* this change cannot be solved: leave it out, say so */          \
 			char why_[sizeof d->msg];                                                        \
 			snprintf(why_, sizeof why_, "%s", d->msg);                                       \
@@ -197,15 +300,20 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		memcpy(K2, m->K, n * n * sizeof *K2);                                                    \
 		memcpy(C2, m->C, n * n * sizeof *C2);                                                    \
 	} while (0)
-	size_t NV = n;
-	double wv = w;
+/* the low-rank update of element (a, b) by delta; Xn's amplitudes into the measure */
+#define UPDATED(a_, b_, floor_, delta_)                                                                  \
+	(update(&zs, c, X, a_, b_, floor_, delta_, g, Xn), amplitudes(Xn, n, ms->meas[ms->nmeas].amp), VR_OK)
 	for (size_t i = 0; i < nsp; i++) {
 		const struct vr_spring *sp = &c->springs[i];
 		static const double factors[2] = {0.5, 2};
 		for (int f = 0; f < 2; f++) {
-			COPY_NOMINAL();
-			vr_model_stamp(K2, n, sp->a, sp->b, (factors[f] - 1) * sp->stiffness);
-			TRY("%s %s (%s–%s) ×%g", factors[f] < 1 ? "soften" : "stiffen", sp->name ? sp->name : "spring",
+			double dk = (factors[f] - 1) * sp->stiffness;
+			if (!large) {
+				COPY_NOMINAL();
+				vr_model_stamp(K2, n, sp->a, sp->b, dk);
+			}
+			TRY(large ? UPDATED(sp->a, sp->b, sp->a == VR_GROUND || sp->b == VR_GROUND, dk) : variant(c, n, M2, K2, C2, true, w, ms->meas[ms->nmeas].amp, d),
+			    "%s %s (%s–%s) ×%g", factors[f] < 1 ? "soften" : "stiffen", sp->name ? sp->name : "spring",
 			    end_name(c, sp->a), end_name(c, sp->b), factors[f]);
 		}
 		/* a damper: doubled if there is one, else added with 10 % of critical
@@ -216,62 +324,84 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		if (sp->b != VR_GROUND)
 			mref = fmin(mref, m->M[sp->b * n + sp->b]);
 		double add = sp->damping > 0 ? sp->damping : 2 * 0.1 * sqrt(sp->stiffness * mref);
-		COPY_NOMINAL();
-		vr_model_stamp(C2, n, sp->a, sp->b, add);
-		char cbuf[32];
-		snprintf(cbuf, sizeof cbuf, "%.3g", add);
+		if (!large) {
+			COPY_NOMINAL();
+			vr_model_stamp(C2, n, sp->a, sp->b, add);
+		}
+		char what[200];
 		if (sp->damping > 0)
-			TRY("double the damper of %s (%s–%s)", sp->name ? sp->name : "spring", end_name(c, sp->a),
-			    end_name(c, sp->b));
+			snprintf(what, sizeof what, "double the damper of %s (%s–%s)", sp->name ? sp->name : "spring",
+				 end_name(c, sp->a), end_name(c, sp->b));
 		else
-			TRY("add %s N s/m across %s (%s–%s)", cbuf, sp->name ? sp->name : "spring", end_name(c, sp->a),
-			    end_name(c, sp->b));
+			snprintf(what, sizeof what, "add %.3g N s/m across %s (%s–%s)", add, sp->name ? sp->name : "spring",
+				 end_name(c, sp->a), end_name(c, sp->b));
+		TRY(large ? UPDATED(sp->a, sp->b, sp->a == VR_GROUND || sp->b == VR_GROUND, CMPLX(0, w * add)) : variant(c, n, M2, K2, C2, true, w, ms->meas[ms->nmeas].amp, d),
+		    "%s", what);
 	}
 	static const double speeds[2] = {0.9, 1.1};
-	for (int f = 0; f < 2; f++) {
-		COPY_NOMINAL();
-		wv = w * speeds[f];
-		TRY("run at %.4g rpm (%+.0f %%)", wv * 60 / (2 * M_PI), (speeds[f] - 1) * 100);
+	if (large && (!(fr = calloc(n, sizeof *fr)) || !(fi = calloc(n, sizeof *fi)))) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto fail;
 	}
-	wv = w;
-	/* a tuned absorber on the target: one more DOF */
+	for (int f = 0; f < 2; f++) {
+		double wv = w * speeds[f];
+		if (!large)
+			COPY_NOMINAL();
+		TRY(large ? at_speed(c, m, modes, wv, fr, fi, &hv, ms->meas[ms->nmeas].amp, d)
+			  : variant(c, n, M2, K2, C2, true, wv, ms->meas[ms->nmeas].amp, d),
+		    "run at %.4g rpm (%+.0f %%)", wv * 60 / (2 * M_PI), (speeds[f] - 1) * 100);
+	}
+	/* a tuned absorber on the target: one more DOF.  Its own equation
+	 * eliminated, it is a spring-damper s = k + i w c to a free mass m_a,
+	 * i.e. delta = -w^2 m_a s / (s - w^2 m_a) on the target's diagonal. */
 	vr_measures_den_hartog(VR_TVA_MASS_RATIO, m->M[target * n + target], w, &ms->tva_mass, &ms->tva_k, &ms->tva_c);
-	memset(M2, 0, N1 * N1 * sizeof *M2);
-	memset(K2, 0, N1 * N1 * sizeof *K2);
-	memset(C2, 0, N1 * N1 * sizeof *C2);
-	for (size_t i = 0; i < n; i++)
-		for (size_t j = 0; j < n; j++) {
-			M2[i * N1 + j] = m->M[i * n + j];
-			K2[i * N1 + j] = m->K[i * n + j];
-			C2[i * N1 + j] = m->C[i * n + j];
-		}
-	/* the structure keeps its own damping (physical plus its modal damping,
-	 * now as a fixed matrix); the absorber brings only its damper */
-	for (size_t i = 0; i < n; i++)
-		for (size_t j = 0; j < n; j++)
-			C2[i * N1 + j] += Cm[i * n + j];
-	M2[n * N1 + n] = ms->tva_mass;
-	vr_model_stamp(K2, N1, target, n, ms->tva_k);
-	vr_model_stamp(C2, N1, target, n, ms->tva_c);
-	NV = N1;
-	size_t before = ms->nmeas;
-	TRY("absorber %.3g kg on %s, Den Hartog (μ = %g %%)", ms->tva_mass, c->names[target], VR_TVA_MASS_RATIO * 100);
-	if (ms->nmeas > before)
-		ms->meas[ms->nmeas - 1].absorber_amp = ms->meas[ms->nmeas - 1].amp[n];
-	/* A machine that runs at one speed is better served by an absorber tuned
-	 * exactly to it (Frahm), lightly damped: it stops the target, and its
-	 * own motion is the price. */
 	double ka = ms->tva_mass * w * w, ca = 2 * 0.01 * ms->tva_mass * w;
-	vr_model_stamp(K2, N1, target, n, ka - ms->tva_k);
-	vr_model_stamp(C2, N1, target, n, ca - ms->tva_c);
-	before = ms->nmeas;
-	TRY("absorber %.3g kg on %s tuned to %.4g Hz (ζ = 1 %%)", ms->tva_mass, c->names[target], w / (2 * M_PI));
-	if (ms->nmeas > before)
-		ms->meas[ms->nmeas - 1].absorber_amp = ms->meas[ms->nmeas - 1].amp[n];
+	const double tune[2][2] = {{ms->tva_k, ms->tva_c}, {ka, ca}};
+	for (int which = 0; which < 2; which++) {
+		double complex sa = CMPLX(tune[which][0], w * tune[which][1]), free_ = sa - w * w * ms->tva_mass;
+		if (!large) {
+			memset(M2, 0, N1 * N1 * sizeof *M2);
+			memset(K2, 0, N1 * N1 * sizeof *K2);
+			memset(C2, 0, N1 * N1 * sizeof *C2);
+			for (size_t i = 0; i < n; i++)
+				for (size_t j = 0; j < n; j++) {
+					M2[i * N1 + j] = m->M[i * n + j];
+					K2[i * N1 + j] = m->K[i * n + j];
+					/* the structure keeps its own damping (physical plus its
+					 * modal damping, now as a fixed matrix); the absorber
+					 * brings only its damper */
+					C2[i * N1 + j] = m->C[i * n + j] + Cm[i * n + j];
+				}
+			M2[n * N1 + n] = ms->tva_mass;
+			vr_model_stamp(K2, N1, target, n, tune[which][0]);
+			vr_model_stamp(C2, N1, target, n, tune[which][1]);
+		}
+		size_t before = ms->nmeas;
+		if (which == 0)
+			TRY(large ? UPDATED(target, VR_GROUND, false, -w * w * ms->tva_mass * sa / free_)
+				  : variant(c, N1, M2, K2, C2, false, w, ms->meas[ms->nmeas].amp, d),
+			    "absorber %.3g kg on %s, Den Hartog (μ = %g %%)", ms->tva_mass, c->names[target],
+			    VR_TVA_MASS_RATIO * 100);
+		else
+			/* A machine that runs at one speed is better served by an
+			 * absorber tuned exactly to it (Frahm), lightly damped: it
+			 * stops the target, and its own motion is the price. */
+			TRY(large ? UPDATED(target, VR_GROUND, false, -w * w * ms->tva_mass * sa / free_)
+				  : variant(c, N1, M2, K2, C2, false, w, ms->meas[ms->nmeas].amp, d),
+			    "absorber %.3g kg on %s tuned to %.4g Hz (ζ = 1 %%)", ms->tva_mass, c->names[target],
+			    w / (2 * M_PI));
+		if (ms->nmeas > before) {
+			struct vr_measure *me = &ms->meas[ms->nmeas - 1];
+			if (large) /* the absorber follows the target: x_a = s X_t / (s - w^2 m_a) */
+				me->amp[n] = cabs(sa * Xn[target] / free_);
+			me->absorber_amp = me->amp[n];
+		}
+	}
 	ms->frahm_k = ka;
 	ms->frahm_c = ca;
 #undef TRY
 #undef COPY_NOMINAL
+#undef UPDATED
 	for (size_t i = 0; i < ms->nmeas; i++) {
 		struct vr_measure *me = &ms->meas[i];
 		me->target_change = A > 0 ? me->amp[target] / A - 1 : 0;
@@ -289,14 +419,20 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 fail:
 	vr_measures_free(ms);
 done:
+	vr_harmonic_free(hv);
 	free(Cm);
 	free(M2);
 	free(K2);
 	free(C2);
-	free(amp);
+	free(fr);
+	free(fi);
 	free(Z);
 	free(X);
-	free(r);
+	free(lam);
+	free(g);
+	free(Xn);
+	free(den);
+	free(ywork);
 	free(ipiv);
 	return s;
 }

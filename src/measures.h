@@ -30,6 +30,7 @@ struct vr_sensitivity {
 	double value;       /* the parameter now */
 	double dA_dp;       /* d(target amplitude)/d(parameter), m per unit */
 	double normalized;  /* (p / A) dA/dp: % change of A per % change of p (0 when p = 0) */
+	size_t index;       /* masses, then spring and damper of each spring: the order ties keep */
 };
 
 struct vr_measure {

@@ -14,10 +14,18 @@ struct vr_file {
 	bool done;   /* renamed */
 };
 
+#define VR_OUT_MADE 32 /* folders one output may create */
+
 struct vr_out {
 	char *dir;
 	struct vr_file *files;
 	size_t nfiles, cap;
+	/* the folders this output created, in order: an output that is never
+	 * committed removes them again (when empty), so a run that fails after
+	 * opening its output leaves no trace, not even an empty folder */
+	char *made[VR_OUT_MADE];
+	size_t nmade;
+	bool committed;
 };
 
 const char *vr_out_dir(const struct vr_out *o)
@@ -25,8 +33,8 @@ const char *vr_out_dir(const struct vr_out *o)
 	return o->dir;
 }
 
-/* mkdir -p */
-static bool make_dirs(const char *path)
+/* mkdir -p; the folders it creates are noted in o (when given) */
+static bool make_dirs(const char *path, struct vr_out *o)
 {
 	char buf[4096];
 	if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
@@ -35,12 +43,20 @@ static bool make_dirs(const char *path)
 		if (*p != '/')
 			continue;
 		*p = 0;
-		if (mkdir(buf, 0777) && errno != EEXIST)
-			return false;
+		if (mkdir(buf, 0777)) {
+			if (errno != EEXIST)
+				return false;
+		} else if (o && o->nmade < VR_OUT_MADE) {
+			o->made[o->nmade++] = strdup(buf);
+		}
 		*p = '/';
 	}
-	if (mkdir(buf, 0777) && errno != EEXIST)
-		return false;
+	if (mkdir(buf, 0777)) {
+		if (errno != EEXIST)
+			return false;
+	} else if (o && o->nmade < VR_OUT_MADE) {
+		o->made[o->nmade++] = strdup(buf);
+	}
 	struct stat st;
 	return !stat(buf, &st) && S_ISDIR(st.st_mode);
 }
@@ -48,18 +64,22 @@ static bool make_dirs(const char *path)
 enum vr_status vr_out_new(const char *dir, struct vr_out **out, struct vr_diag *d)
 {
 	*out = NULL;
-	if (!make_dirs(dir))
-		return vr_fail(d, VR_E_CANTCREAT, dir, 0, 0,
-			       "cannot create the output folder: %s (expected a writable path)",
-			       strerror(errno ? errno : ENOTDIR));
-	if (access(dir, W_OK | X_OK))
-		return vr_fail(d, VR_E_CANTCREAT, dir, 0, 0,
-			       "output folder is not writable: %s (expected a writable folder)",
-			       strerror(errno));
 	struct vr_out *o = calloc(1, sizeof *o);
 	if (!o || !(o->dir = strdup(dir))) {
 		free(o);
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	}
+	if (!make_dirs(dir, o)) {
+		int err = errno ? errno : ENOTDIR;
+		vr_out_free(o);
+		return vr_fail(d, VR_E_CANTCREAT, dir, 0, 0,
+			       "cannot create the output folder: %s (expected a writable path)", strerror(err));
+	}
+	if (access(dir, W_OK | X_OK)) {
+		int err = errno;
+		vr_out_free(o);
+		return vr_fail(d, VR_E_CANTCREAT, dir, 0, 0,
+			       "output folder is not writable: %s (expected a writable folder)", strerror(err));
 	}
 	*out = o;
 	return VR_OK;
@@ -88,7 +108,7 @@ enum vr_status vr_out_open(struct vr_out *o, const char *relpath, FILE **f, stru
 	const char *slash = strrchr(relpath, '/');
 	if (slash) {
 		snprintf(e->tmp, len, "%s/%.*s", o->dir, (int)(slash - relpath), relpath);
-		if (!make_dirs(e->tmp)) {
+		if (!make_dirs(e->tmp, o)) {
 			enum vr_status s = vr_fail(d, VR_E_CANTCREAT, e->tmp, 0, 0,
 						   "cannot create folder: %s (expected a writable path)",
 						   strerror(errno));
@@ -134,6 +154,19 @@ enum vr_status vr_out_close(struct vr_out *o, FILE *f, struct vr_diag *d)
 	return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "closing a stream this output did not open");
 }
 
+void vr_out_discard(struct vr_out *o, FILE *f)
+{
+	for (size_t i = 0; i < o->nfiles; i++) {
+		struct vr_file *e = &o->files[i];
+		if (e->f != f || !f)
+			continue;
+		fclose(f);
+		e->f = NULL;
+		unlink(e->tmp);
+		e->done = true; /* nothing left to rename */
+	}
+}
+
 enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d)
 {
 	for (size_t i = 0; i < o->nfiles; i++)
@@ -142,11 +175,14 @@ enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d)
 				       "file still open at commit");
 	for (size_t i = 0; i < o->nfiles; i++) {
 		struct vr_file *e = &o->files[i];
+		if (e->done)
+			continue;
 		if (rename(e->tmp, e->final))
 			return vr_fail(d, VR_E_IO, e->final, 0, 0, "cannot rename into place: %s",
 				       strerror(errno));
 		e->done = true;
 	}
+	o->committed = true;
 	return VR_OK;
 }
 
@@ -162,6 +198,11 @@ void vr_out_free(struct vr_out *o)
 			unlink(e->tmp);
 		free(e->tmp);
 		free(e->final);
+	}
+	for (size_t i = o->nmade; i-- > 0;) {
+		if (!o->committed && o->made[i])
+			rmdir(o->made[i]); /* only when empty: never anything of the user's */
+		free(o->made[i]);
 	}
 	free(o->files);
 	free(o->dir);

@@ -29,6 +29,10 @@ enum vr_status vr_out_open(struct vr_out *o, const char *relpath, FILE **f, stru
  * full disk. */
 enum vr_status vr_out_close(struct vr_out *o, FILE *f, struct vr_diag *d);
 
+/* Close f and remove its temporary: the file will not be part of the output
+ * (an analysis that was left out after it had started writing). */
+void vr_out_discard(struct vr_out *o, FILE *f);
+
 /* Rename every temporary to its final name. */
 enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d);
 

@@ -372,7 +372,7 @@ static enum vr_status groups(const struct vr_results *r, struct rows *rs, struct
 	const struct vr_modal *m = r->modes;
 	const struct vr_reference *ref = &c->ref;
 	size_t n = c->n;
-	for (size_t g = 0; g < n; g++) {
+	for (size_t g = 0; g < m->count; g++) {
 		size_t gs = vr_modal_group_size(m, g);
 		if (m->group[g] != g || gs < 2)
 			continue;

@@ -386,8 +386,8 @@ void vr_template_free(struct vr_template *t)
 static size_t nearest_mode(const struct vr_results *r)
 {
 	const struct vr_modal *m = r->modes;
-	size_t best = m->rigid < m->n ? m->rigid : 0;
-	for (size_t k = m->rigid; k < m->n; k++)
+	size_t best = m->rigid < m->count ? m->rigid : 0;
+	for (size_t k = m->rigid; k < m->count; k++)
 		if (fabs(m->omega[k] - r->h->omega) < fabs(m->omega[best] - r->h->omega))
 			best = k;
 	return best;
@@ -446,9 +446,9 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 	} else if (!strcmp(key, "largest_amplitude")) {
 		fmt_len(buf, size, h->amp[h->largest]);
 	} else if (!strcmp(key, "lowest_frequency")) {
-		fmt_num(buf, size, m->omega[m->rigid < m->n ? m->rigid : 0], 6);
+		fmt_num(buf, size, m->omega[m->rigid < m->count ? m->rigid : 0], 6);
 	} else if (!strcmp(key, "highest_frequency")) {
-		fmt_num(buf, size, m->omega[m->n - 1], 6);
+		fmt_num(buf, size, m->omega[m->count - 1], 6);
 	} else if (!strcmp(key, "nearest_mode")) {
 		snprintf(buf, size, "%zu", near + 1);
 	} else if (!strcmp(key, "nearest_frequency")) {
@@ -616,6 +616,19 @@ static struct table *matrix_table(struct arena *a, const struct vr_results *r, c
 	return t;
 }
 
+#define TABLE_ROWS 24 /* rows of a per-mode or per-mass table; the rest are in results.json */
+
+/* What a modes table leaves out, or NULL when it shows every mode of the model. */
+static char *modes_note(struct arena *a, const struct vr_modal *m, size_t rows)
+{
+	if (rows == m->n)
+		return NULL;
+	if (m->count < m->n)
+		return astr(a, "Modes 1–%zu of the %zu solved (analysis.modes) of %zu DOF%s.", rows, m->count, m->n,
+			    rows < m->count ? "; all solved modes are in results.json" : "");
+	return astr(a, "Modes 1–%zu of %zu; all are in results.json.", rows, m->n);
+}
+
 static struct table *make_table(struct arena *a, const char *name, const struct vr_results *r,
 				size_t which)
 {
@@ -626,13 +639,16 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 	struct table *t = NULL;
 	char deg[32];
 	if (!strcmp(name, "model") && which == 0) {
-		t = table_new(a, n + 1, 5);
+		size_t rows = n < TABLE_ROWS ? n : TABLE_ROWS;
+		t = table_new(a, rows + 1, 5);
 		if (!t)
 			return NULL;
 		const char *hd[] = {"DOF", "name", "label", "mass (kg)", "force (N)"};
 		header(t, hd);
 		t->align[1] = t->align[2] = VR_LEFT;
-		for (size_t i = 0; i < n; i++) {
+		if (rows < n)
+			t->note = astr(a, "The first %zu of %zu masses.", rows, n);
+		for (size_t i = 0; i < rows; i++) {
 			char xs[32];
 			vr_plot_subscript(xs, sizeof xs, "x", i + 1);
 			CELL(t, i + 1, 0) = astr(a, "%s", xs);
@@ -648,13 +664,16 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		}
 		t->title = "Masses and forces";
 	} else if (!strcmp(name, "model") && which == 1 && c->form == VR_FORM_TOPOLOGY) {
-		t = table_new(a, c->nsprings + 1, 5);
+		size_t rows = c->nsprings < TABLE_ROWS ? c->nsprings : TABLE_ROWS;
+		t = table_new(a, rows + 1, 5);
 		if (!t)
 			return NULL;
 		const char *hd[] = {"spring", "from", "to", "stiffness (N/m)", "damping (N s/m)"};
 		header(t, hd);
 		t->align[1] = t->align[2] = VR_LEFT;
-		for (size_t i = 0; i < c->nsprings; i++) {
+		if (rows < c->nsprings)
+			t->note = astr(a, "The first %zu of %zu springs.", rows, c->nsprings);
+		for (size_t i = 0; i < rows; i++) {
 			const struct vr_spring *s = &c->springs[i];
 			CELL(t, i + 1, 0) = s->name ? esc(a, s->name) : astr(a, "%zu", i + 1);
 			CELL(t, i + 1, 1) = s->a == VR_GROUND ? "ground" : esc(a, c->names[s->a]);
@@ -672,13 +691,15 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		if (t)
 			t->title = which == 0 ? "Mass matrix" : which == 1 ? "Stiffness matrix" : "Damping matrix (physical dampers)";
 	} else if (!strcmp(name, "frequencies") && which == 0) {
-		t = table_new(a, n + 1, 5);
+		size_t rows = m->count < TABLE_ROWS ? m->count : TABLE_ROWS;
+		t = table_new(a, rows + 1, 5);
 		if (!t)
 			return NULL;
 		const char *hd[] = {"mode", "ω (rad/s)", "f (Hz)", "speed (rpm)", "note"};
 		header(t, hd);
 		t->align[4] = VR_LEFT;
-		for (size_t k = 0; k < n; k++) {
+		t->note = modes_note(a, m, rows);
+		for (size_t k = 0; k < rows; k++) {
 			size_t g = m->group[k], gs = vr_modal_group_size(m, g);
 			CELL(t, k + 1, 0) = astr(a, "%zu", k + 1);
 			CELL(t, k + 1, 1) = num(a, m->omega[k], 6);
@@ -690,12 +711,13 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		}
 		t->title = "Natural frequencies";
 	} else if (!strcmp(name, "modal") && which == 0) {
-		t = table_new(a, n + 1, 6);
+		size_t rows = m->count < TABLE_ROWS ? m->count : TABLE_ROWS;
+		t = table_new(a, rows + 1, 6);
 		if (!t)
 			return NULL;
 		const char *hd[] = {"mode", "ζ", "Q<sub>i0</sub> (N/√kg)", "q<sub>i0</sub> (m√kg)", "φ<sub>i</sub> (rad)", "φ<sub>i</sub> (°)"};
 		header(t, hd);
-		for (size_t k = 0; k < n; k++) {
+		for (size_t k = 0; k < rows; k++) {
 			CELL(t, k + 1, 0) = astr(a, "%zu", k + 1);
 			CELL(t, k + 1, 1) = num(a, c->zeta[k], -3);
 			CELL(t, k + 1, 2) = num(a, h->modal_force[k], 5);
@@ -704,27 +726,19 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 			CELL(t, k + 1, 5) = astr(a, "%s", (vr_plot_format(deg, sizeof deg, h->modal_phase[k] * 180 / M_PI, 0.1, 0), deg));
 		}
 		t->title = "Modal quantities";
-		t->note = "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
+		t->note = astr(a, "%s%s", modes_note(a, m, rows) ? astr(a, "%s ", modes_note(a, m, rows)) : "", "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
 			  "φ<sub>i</sub> = atan2(2ζ<sub>i</sub>r<sub>i</sub>, 1 − r<sub>i</sub>²) ∈ [0, π], "
 			  "r<sub>i</sub> = ω/ω<sub>i</sub>. Signs follow the mode-shape sign convention; "
-			  "inside a degenerate group single values depend on the chosen basis.";
+			  "inside a degenerate group single values depend on the chosen basis.");
 	} else if (!strcmp(name, "amplitudes") && which == 0) {
-		size_t order[VR_MAX_DOF];
-		for (size_t j = 0; j < n; j++)
-			order[j] = j;
-		for (size_t i = 1; i < n; i++) /* insertion sort, largest first, stable */
-			for (size_t j = i; j > 0 && h->amp[order[j]] > h->amp[order[j - 1]]; j--) {
-				size_t tmp = order[j];
-				order[j] = order[j - 1];
-				order[j - 1] = tmp;
-			}
-		t = table_new(a, n + 1, 5);
+		size_t order[VR_KEEP], rows = vr_response_largest(h, VR_KEEP, order);
+		t = table_new(a, rows + 1, 5);
 		if (!t)
 			return NULL;
 		const char *hd[] = {"rank", "mass", "amplitude A", "lag φ (°)", "of largest"};
 		header(t, hd);
 		t->align[1] = VR_LEFT;
-		for (size_t i = 0; i < n; i++) {
+		for (size_t i = 0; i < rows; i++) {
 			size_t j = order[i];
 			char len[64], nm[400];
 			fmt_len(len, sizeof len, h->amp[j]);
@@ -736,17 +750,30 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 			CELL(t, i + 1, 4) = astr(a, "%s %%", num(a, h->amp[j] / fmax(h->amp[h->largest], 1e-300) * 100, 3));
 		}
 		t->title = "Response amplitudes, largest first";
-		t->note = "Exact steady state (K − ω²M + iωC)X = F; A is 0-to-peak, φ the lag behind sin ωt.";
+		t->note = astr(a, "%s A is 0-to-peak, φ the lag behind sin ωt.%s",
+			       h->direct ? "Exact steady state (K − ω²M + iωC)X = F;"
+			       : m->count < n ? astr(a, "Modal superposition of the lowest %zu modes (residual |ZX − F|/|F| = %s);",
+						     m->count, num(a, h->residual, 2))
+					      : "Modal superposition of all modes, exact for modal damping;",
+			       rows < n ? astr(a, " The %zu largest of %zu masses; all are in results.json.", rows, n) : "");
 	} else if (!strcmp(name, "critical_speeds") && which == 0 && r->speed) {
 		double op = h->omega * 60 / (2 * M_PI), mg = c->sweep_margin;
-		t = table_new(a, n - m->rigid + 1, 5);
+		/* the elastic modes, or the TABLE_ROWS of them around the operating speed */
+		size_t elastic = m->count - m->rigid, rows = elastic < TABLE_ROWS ? elastic : TABLE_ROWS;
+		size_t near = nearest_mode(r), from = near > m->rigid + rows / 2 ? near - rows / 2 : m->rigid;
+		if (from + rows > m->count)
+			from = m->count - rows;
+		t = table_new(a, rows + 1, 5);
 		if (!t)
 			return NULL;
 		const char *hd[] = {"mode", "critical speed (rpm)", "f (Hz)", "operating speed is", "separation"};
 		header(t, hd);
 		t->align[4] = VR_LEFT;
+		if (rows < elastic)
+			t->note = astr(a, "The %zu modes nearest the operating speed, of %zu; all are in results.json.", rows,
+				       elastic);
 		size_t row = 1;
-		for (size_t k = m->rigid; k < n; k++, row++) {
+		for (size_t k = from; k < from + rows; k++, row++) {
 			double rpm = m->omega[k] * 60 / (2 * M_PI), sep = (op - rpm) / rpm;
 			CELL(t, row, 0) = astr(a, "%zu", k + 1);
 			CELL(t, row, 1) = num(a, rpm, 5);
@@ -758,22 +785,30 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 		t->title = "Critical speeds and the separation margin of the operating speed";
 	} else if (!strcmp(name, "transient") && which == 0 && r->transient) {
 		const struct vr_transient *tr = r->transient;
-		t = table_new(a, n + 1, 5);
+		size_t order[VR_MAX_DOF], rows = vr_response_largest(h, n < TABLE_ROWS ? n : VR_KEEP, order);
+		if (rows == n) /* all of them, in DOF order */
+			for (size_t j = 0; j < n; j++)
+				order[j] = j;
+		t = table_new(a, rows + 1, 5);
 		if (!t)
 			return NULL;
 		const char *hd[] = {"mass", "steady A", "peak from rest", "peak / steady", "within 5 % after"};
 		header(t, hd);
 		t->align[0] = VR_LEFT;
-		for (size_t j = 0; j < n; j++) {
+		if (rows < n)
+			t->note = astr(a, "The %zu largest steady responders of %zu masses; all are in results.json "
+					  "(peaks) and transient.csv (histories).", rows, n);
+		for (size_t i = 0; i < rows; i++) {
+			size_t j = order[i];
 			char nm[400], l1[64], l2[64];
 			vr_figure_dof_name(r, j, nm, sizeof nm);
 			fmt_len(l1, sizeof l1, h->amp[j]);
 			fmt_len(l2, sizeof l2, tr->peak[j]);
-			CELL(t, j + 1, 0) = astr(a, "%s", nm);
-			CELL(t, j + 1, 1) = astr(a, "%s", l1);
-			CELL(t, j + 1, 2) = astr(a, "%s", l2);
-			CELL(t, j + 1, 3) = num(a, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 3);
-			CELL(t, j + 1, 4) = tr->settle[j] >= tr->duration * 0.999 ? astr(a, "&gt; %s s", num(a, tr->duration, 3))
+			CELL(t, i + 1, 0) = astr(a, "%s", nm);
+			CELL(t, i + 1, 1) = astr(a, "%s", l1);
+			CELL(t, i + 1, 2) = astr(a, "%s", l2);
+			CELL(t, i + 1, 3) = num(a, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 3);
+			CELL(t, i + 1, 4) = tr->settle[j] >= tr->duration * 0.999 ? astr(a, "&gt; %s s", num(a, tr->duration, 3))
 									    : astr(a, "%s s", num(a, tr->settle[j], 3));
 		}
 		t->title = tr->exact ? "Start-up transient (exact modal solution)" : "Start-up transient (Newmark integration)";
@@ -1051,20 +1086,12 @@ static void conclusions(struct doc *d, const struct vr_results *r, const struct 
 	const struct vr_case *c = r->c;
 	const struct vr_harmonic *h = r->h;
 	const struct vr_modal *m = r->modes;
-	size_t n = c->n, order[VR_MAX_DOF];
-	for (size_t j = 0; j < n; j++)
-		order[j] = j;
-	for (size_t i = 1; i < n; i++)
-		for (size_t j = i; j > 0 && h->amp[order[j]] > h->amp[order[j - 1]]; j--) {
-			size_t tmp = order[j];
-			order[j] = order[j - 1];
-			order[j - 1] = tmp;
-		}
+	size_t order[3], top = vr_response_largest(h, 3, order), nm = m->count;
 	char a0[64], buf[2000], name[400];
 	fmt_len(a0, sizeof a0, h->amp[order[0]]);
 	vr_figure_dof_name(r, order[0], name, sizeof name);
 	int o = snprintf(buf, sizeof buf, "• The largest vibration is at %s: %s (0-to-peak)", name, a0);
-	for (size_t i = 1; i < n && i < 3; i++) {
+	for (size_t i = 1; i < top; i++) {
 		char ai[64], ni[400];
 		fmt_len(ai, sizeof ai, h->amp[order[i]]);
 		vr_figure_dof_name(r, order[i], ni, sizeof ni);
@@ -1076,7 +1103,7 @@ static void conclusions(struct doc *d, const struct vr_results *r, const struct 
 	add_text(d, buf, f->body, false, 4);
 
 	size_t near = nearest_mode(r), below = 0;
-	for (size_t k = m->rigid; k < n; k++)
+	for (size_t k = m->rigid; k < nm; k++)
 		below += m->omega[k] < h->omega;
 	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
 	snprintf(buf, sizeof buf,
@@ -1084,11 +1111,14 @@ static void conclusions(struct doc *d, const struct vr_results *r, const struct 
 		 "%s rad/s of mode %zu. %s",
 		 num(&d->a, h->omega, -5), num(&d->a, h->omega * 60 / (2 * M_PI), -5), num(&d->a, fabs(margin), 3),
 		 margin >= 0 ? "above" : "below", num(&d->a, m->omega[near], 6), near + 1,
-		 below == n - m->rigid ? "The machine runs above all its natural frequencies: every resonance is "
-					 "passed during run-up and coast-down."
-		 : below == 0	       ? "The machine runs below all its natural frequencies."
-				       : astr(&d->a, "%zu of the %zu elastic modes lie below the operating speed.",
-					      below, n - m->rigid));
+		 below == nm - m->rigid && nm < c->n
+			 ? astr(&d->a, "The machine runs above all %zu modes solved (analysis.modes): more are needed to "
+				       "tell which lie above it.", nm)
+		 : below == nm - m->rigid ? "The machine runs above all its natural frequencies: every resonance is "
+					    "passed during run-up and coast-down."
+		 : below == 0		  ? "The machine runs below all its natural frequencies."
+					  : astr(&d->a, "%zu of the %zu elastic modes%s lie below the operating speed.",
+						 below, nm - m->rigid, nm < c->n ? " solved" : ""));
 	add_text(d, buf, f->body, false, 3);
 	if (fabs(margin) <= VR_NEAR_RESONANCE * 100)
 		add_text(d,

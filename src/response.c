@@ -1,6 +1,7 @@
 /* response — modal superposition and the direct complex solve. */
 #include "response.h"
 
+#include <cblas.h>
 #include <complex.h>
 #include <lapacke.h>
 #include <math.h>
@@ -19,6 +20,65 @@ double vr_wrap_pi(double a)
 	else if (a > M_PI)
 		a -= 2 * M_PI;
 	return a;
+}
+
+bool vr_response_direct(size_t n, const struct vr_modal *modes, const double *C)
+{
+	return C || (modes->count == n && n <= VR_DIRECT_MAX);
+}
+
+enum vr_status vr_response_residual(size_t n, const double *M, const double *K, const double *C,
+				    const struct vr_modal *modes, const double *zeta, double w,
+				    const double complex *X, const double complex *F, double *out, struct vr_diag *d)
+{
+	size_t nm = modes->count;
+	int ni = (int)n, mi = (int)nm;
+	double *v = malloc((8 * n + 2 * nm) * sizeof *v);
+	if (!v)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	double *xr = v, *xi = v + n, *kx = v + 2 * n, *mx = v + 4 * n, *cx = v + 6 * n, *y = v + 8 * n;
+	for (size_t i = 0; i < n; i++) {
+		xr[i] = creal(X[i]);
+		xi[i] = cimag(X[i]);
+	}
+	/* K x, M x and the dashpots' C x, for the real and imaginary parts */
+	for (int part = 0; part < 2; part++) {
+		const double *x = part ? xi : xr;
+		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, K, ni, x, 1, 0, kx + part * n, 1);
+		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, M, ni, x, 1, 0, mx + part * n, 1);
+		if (C)
+			cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, C, ni, x, 1, 0, cx + part * n, 1);
+		else
+			memset(cx + part * n, 0, n * sizeof *cx);
+	}
+	/* + the modal damping M Phi diag(2 zeta w) Phi^T M x, as products with Phi */
+	for (int part = 0; part < 2; part++) {
+		cblas_dgemv(CblasColMajor, CblasTrans, ni, mi, 1, modes->phi, ni, mx + part * n, 1, 0, y + part * nm, 1);
+		for (size_t k = 0; k < nm; k++)
+			y[part * nm + k] *= 2 * zeta[k] * modes->omega[k];
+	}
+	double num = 0, den = 0;
+	double *z = malloc(2 * n * sizeof *z);
+	if (!z) {
+		free(v);
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	}
+	for (int part = 0; part < 2; part++) { /* x itself is no longer needed: its storage holds Phi y */
+		double *t = part ? xi : xr;
+		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, mi, 1, modes->phi, ni, y + part * nm, 1, 0, t, 1);
+		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, M, ni, t, 1, 0, z + part * n, 1);
+	}
+	for (size_t i = 0; i < n; i++) {
+		/* Z x = (K - w^2 M) x + i w (C + C_modal) x */
+		double complex zx = CMPLX(kx[i] - w * w * mx[i] - w * (cx[n + i] + z[n + i]),
+					  kx[n + i] - w * w * mx[n + i] + w * (cx[i] + z[i]));
+		num += pow(cabs(zx - F[i]), 2);
+		den += pow(cabs(F[i]), 2);
+	}
+	*out = den > 0 ? sqrt(num / den) : sqrt(num);
+	free(z);
+	free(v);
+	return VR_OK;
 }
 
 void vr_harmonic_free(struct vr_harmonic *h)
@@ -51,7 +111,7 @@ static enum vr_status modal(struct vr_harmonic *h, const double *C, const struct
 {
 	size_t n = h->n;
 	double w = h->omega;
-	for (size_t k = 0; k < n; k++) {
+	for (size_t k = 0; k < m->count; k++) {
 		const double *p = m->phi + k * n;
 		double complex Q = 0;
 		for (size_t i = 0; i < n; i++)
@@ -106,22 +166,33 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 	    !(h->modal_amp = calloc(n, sizeof(double))) || !(h->modal_phase = calloc(n, sizeof(double))) ||
 	    !(h->modal_c = calloc(n, sizeof(double))) || !(h->re = calloc(n, sizeof(double))) ||
 	    !(h->im = calloc(n, sizeof(double))) || !(h->amp = calloc(n, sizeof(double))) ||
-	    !(h->phase = calloc(n, sizeof(double))) || !(A = calloc(n * n, sizeof *A)) ||
-	    !(X = calloc(n, sizeof *X)) || !(xm = calloc(n, sizeof *xm)) ||
-	    !(Cm = calloc(n * n, sizeof *Cm)) || !(ipiv = calloc(n, sizeof *ipiv))) {
+	    !(h->phase = calloc(n, sizeof(double))) ||
+	    !(X = calloc(n, sizeof *X)) || !(xm = calloc(n, sizeof *xm)) || !(ipiv = calloc(n, sizeof *ipiv)) ||
+	    !(A = calloc(vr_response_direct(n, modes, C) ? n * n : n, sizeof *A)) ||
+	    (vr_response_direct(n, modes, C) && !(Cm = calloc(n * n, sizeof *Cm)))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
 	h->n = n;
+	h->count = modes->count;
 	h->omega = omega;
-	if ((s = modal(h, C, modes, zeta, f_re, f_im, xm, d)) ||
-	    (s = vr_modal_damping(modes, M, zeta, Cm, d)))
+	h->direct = vr_response_direct(n, modes, C);
+	for (size_t i = 0; i < n; i++)
+		X[i] = CMPLX(f_re[i], f_im[i]);
+	if ((s = modal(h, C, modes, zeta, f_re, f_im, xm, d)))
+		goto fail;
+	if (!h->direct) {
+		memcpy(A, xm, n * sizeof *A); /* A is not needed: keep F in X */
+		if ((s = vr_response_residual(n, M, K, C, modes, zeta, omega, A, X, &h->residual, d)))
+			goto fail;
+		memcpy(X, xm, n * sizeof *X);
+		goto solved;
+	}
+	if ((s = vr_modal_damping(modes, M, zeta, Cm, d)))
 		goto fail;
 	/* The matrices are symmetric, so the storage order does not matter. */
 	for (size_t i = 0; i < n * n; i++)
 		A[i] = CMPLX(K[i] - omega * omega * M[i], omega * (Cm[i] + (C ? C[i] : 0)));
-	for (size_t i = 0; i < n; i++)
-		X[i] = CMPLX(f_re[i], f_im[i]);
 	lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1,
 					(lapack_complex_double *)A, (lapack_int)n, ipiv,
 					(lapack_complex_double *)X, (lapack_int)n);
@@ -136,6 +207,15 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "zgesv argument %d invalid", (int)-info);
 		goto fail;
 	}
+	{
+		/* the equation itself, with the original A gone: rebuild F */
+		double complex *F = A;
+		for (size_t i = 0; i < n; i++)
+			F[i] = CMPLX(f_re[i], f_im[i]);
+		if ((s = vr_response_residual(n, M, K, C, modes, zeta, omega, X, F, &h->residual, d)))
+			goto fail;
+	}
+solved:;
 	double big = 0, diff = 0;
 	for (size_t j = 0; j < n; j++) {
 		h->re[j] = creal(X[j]);
@@ -147,7 +227,7 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 		big = fmax(big, h->amp[j]);
 		diff = fmax(diff, cabs(X[j] - xm[j]));
 	}
-	h->modal_difference = big > 0 ? diff / big : diff;
+	h->modal_difference = !h->direct ? 0 : big > 0 ? diff / big : diff;
 	*out = h;
 	goto done;
 fail:

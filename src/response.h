@@ -12,6 +12,8 @@
 #ifndef VR_RESPONSE_H
 #define VR_RESPONSE_H
 
+#include <complex.h>
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "case.h"
@@ -32,9 +34,27 @@ struct vr_harmonic {
 	double *re, *im;       /* n response phasors X_j, m */
 	double *amp;           /* n amplitudes A_j = |X_j|, m, 0-to-peak */
 	double *phase;         /* n lags phi_j = -arg X_j in (-pi, pi], rad */
-	double modal_difference; /* max_j |X_direct - X_modal| / max_j |X_direct| */
+	double modal_difference; /* max_j |X_direct - X_modal| / max_j |X_direct| (0 when !direct) */
+	bool direct;           /* solved directly (else modal superposition is the answer) */
+	double residual;       /* |Z X - F| / |F| for the reported X */
+	size_t count;          /* modes in the modal quantities (the modal arrays have n slots) */
 	size_t largest;        /* DOF with the largest amplitude (first on ties) */
 };
+
+/* Modal superposition is exact when every mode is known and the damping is
+ * modal (no dashpots), and costs O(n count) per frequency against the direct
+ * solve's O(n^3); the direct solve stays the answer for dashpots and, as
+ * an independent check of the modes, up to VR_DIRECT_MAX degrees of freedom.
+ * With the lowest modes only, the modal sum leaves the others out: the
+ * residual says by how much. */
+#define VR_DIRECT_MAX 400
+bool vr_response_direct(size_t n, const struct vr_modal *modes, const double *C);
+
+/* |Z(w) X - F| / |F| with Z = K - w^2 M + i w (C + modal damping), by
+ * matrix-vector products only (O(n^2)). */
+enum vr_status vr_response_residual(size_t n, const double *M, const double *K, const double *C,
+				    const struct vr_modal *modes, const double *zeta, double w,
+				    const double complex *X, const double complex *F, double *out, struct vr_diag *d);
 
 /* Compute the steady state.  C may be NULL (no physical dampers); zeta has n
  * ratios in mode order.  VR_E_DATA when the forcing meets an undamped natural
@@ -48,6 +68,10 @@ void vr_harmonic_free(struct vr_harmonic *h);
 
 /* x[j] = A_j sin(w t - phi_j) for every DOF. */
 void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x);
+
+/* The (at most) max DOFs with the largest amplitudes, largest first, ties
+ * in DOF order, into idx; returns how many. */
+size_t vr_response_largest(const struct vr_harmonic *h, size_t max, size_t *idx);
 
 /* Wrap an angle into (-pi, pi]. */
 double vr_wrap_pi(double a);
@@ -87,14 +111,41 @@ struct vr_forcing {
 	double y_re, y_im;          /* floor displacement phasor, m */
 };
 
+/* Where a sweep or a history hands each row as it is computed, so that a
+ * long one is written out without being held: x is the frequency (rad/s) or
+ * the time (s), v and w hold n values each (w: the lags, or NULL). */
+struct vr_rows {
+	enum vr_status (*row)(void *ctx, double x, const double *v, const double *w, struct vr_diag *d);
+	void *ctx;
+};
+
+/* The memory budget for long outputs: a sweep or a history holds every DOF
+ * while rows * n stays within VR_HOLD_VALUES values per array (32 MiB), and
+ * beyond that only the VR_KEEP largest responders at the operating point,
+ * which is what the figures draw; every row still goes to the vr_rows sink. */
+#define VR_HOLD_VALUES (1u << 22)
+#define VR_KEEP 12
+
+/* The DOFs held for `rows` rows (ascending DOF indices into keep, n slots);
+ * returns their count.  h NULL: all. */
+size_t vr_response_keep(const struct vr_harmonic *h, size_t n, size_t rows, size_t *keep);
+
+/* Where DOF j is among the held ones (0 if it is not: callers ask only for
+ * the largest responders, which are always held). */
+size_t vr_response_held(const size_t *keep, size_t nkeep, size_t j);
+
 /* Steady state over many forcing frequencies, by the exact complex solve
- * (one workspace for all points) with modal superposition as a cross-check. */
+ * (one workspace for all points) with modal superposition as a cross-check,
+ * or by modal superposition alone (vr_response_direct). */
 struct vr_sweep {
 	size_t n, npts;
+	size_t nkeep, *keep;      /* the DOFs held: amp[p*nkeep + i] is DOF keep[i] */
 	double *omega;            /* npts forcing frequencies, rad/s */
-	double *amp;              /* npts*n: amp[p*n + j], m */
-	double *phase;            /* npts*n lags, rad */
-	double modal_difference;  /* largest relative modal-vs-direct difference */
+	double *amp;              /* npts*nkeep, m */
+	double *phase;            /* npts*nkeep lags, rad */
+	bool direct;
+	double modal_difference;  /* largest relative modal-vs-direct difference (direct only) */
+	double residual;          /* largest |Z X - F| / |F| over 8 or more sampled points */
 };
 
 /* Told how far a long computation is; the caller decides whether to show it. */
@@ -106,19 +157,21 @@ struct vr_progress {
 enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, const double *C,
 				 const struct vr_modal *modes, const double *zeta,
 				 const struct vr_forcing *f, const double *omegas, size_t npts,
+				 const struct vr_harmonic *h, const struct vr_rows *rows,
 				 const struct vr_progress *progress, struct vr_sweep **out, struct vr_diag *d);
 void vr_sweep_free(struct vr_sweep *s);
 
 /* Start-up from rest: the forcing F sin(w t + ...) switches on at t = 0.
  * With proportional damping each mode is solved exactly; otherwise the full
  * system is integrated (Newmark, average acceleration, with a step of at most
- * 1/40 of the shortest period involved).  x holds samples*n values, x[k*n + j]
- * at t = k * duration / (samples - 1). */
+ * 1/40 of the shortest period involved), at t = k * duration / (samples - 1);
+ * every sample goes to rows, the held DOFs stay in x. */
 struct vr_transient {
 	size_t n, samples;
 	double duration;          /* s */
 	bool exact;               /* modal closed form (else Newmark) */
-	double *x;                /* samples*n, m */
+	size_t nkeep, *keep;      /* the DOFs held (vr_response_keep) */
+	double *x;                /* samples*nkeep: x[k*nkeep + i] is DOF keep[i], m */
 	double *peak;             /* n largest |x_j| over the run, m */
 	double *settle;           /* n time after which |x_j - steady| stays below 5 % of A_j, s */
 };
@@ -126,8 +179,8 @@ struct vr_transient {
 enum vr_status vr_response_transient(size_t n, const double *M, const double *K, const double *C,
 				     const struct vr_modal *modes, const double *zeta,
 				     const double *f_re, const double *f_im, const struct vr_harmonic *steady,
-				     double duration, size_t samples,
-				     bool exact, struct vr_transient **out, struct vr_diag *d);
+				     double duration, size_t samples, bool exact, const struct vr_rows *rows,
+				     struct vr_transient **out, struct vr_diag *d);
 void vr_transient_free(struct vr_transient *t);
 
 /* Caughey's condition for classical modes: |K M^-1 C - C M^-1 K| relative to

@@ -30,36 +30,101 @@ void vr_sweep_free(struct vr_sweep *s)
 	free(s->omega);
 	free(s->amp);
 	free(s->phase);
+	free(s->keep);
 	free(s);
+}
+
+size_t vr_response_largest(const struct vr_harmonic *h, size_t max, size_t *idx)
+{
+	size_t k = 0;
+	for (size_t j = 0; j < h->n; j++) {
+		if (k == max && !(h->amp[j] > h->amp[idx[k - 1]]))
+			continue; /* ties keep the earlier DOF */
+		size_t i = k < max ? k++ : k - 1;
+		for (; i > 0 && h->amp[j] > h->amp[idx[i - 1]]; i--)
+			idx[i] = idx[i - 1];
+		idx[i] = j;
+	}
+	return k;
+}
+
+size_t vr_response_keep(const struct vr_harmonic *h, size_t n, size_t rows, size_t *keep)
+{
+	if (!h || (double)rows * (double)n <= VR_HOLD_VALUES) {
+		for (size_t j = 0; j < n; j++)
+			keep[j] = j;
+		return n;
+	}
+	size_t k = vr_response_largest(h, VR_KEEP, keep);
+	for (size_t i = 1; i < k; i++) /* back to DOF order */
+		for (size_t j = i; j > 0 && keep[j] < keep[j - 1]; j--) {
+			size_t t = keep[j];
+			keep[j] = keep[j - 1];
+			keep[j - 1] = t;
+		}
+	return k;
+}
+
+size_t vr_response_held(const size_t *keep, size_t nkeep, size_t j)
+{
+	size_t lo = 0, hi = nkeep;
+	while (lo < hi) {
+		size_t mid = lo + (hi - lo) / 2;
+		if (keep[mid] < j)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	return lo < nkeep && keep[lo] == j ? lo : 0;
+}
+
+/* Hold the kept DOFs of one row and hand the whole row on. */
+static enum vr_status emit(struct vr_sweep *sw, size_t pt, const double *amp, const double *phase,
+			   const struct vr_rows *rows, double x, struct vr_diag *d)
+{
+	for (size_t i = 0; i < sw->nkeep; i++) {
+		sw->amp[pt * sw->nkeep + i] = amp[sw->keep[i]];
+		sw->phase[pt * sw->nkeep + i] = phase[sw->keep[i]];
+	}
+	return rows && rows->row ? rows->row(rows->ctx, x, amp, phase, d) : VR_OK;
 }
 
 enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, const double *C,
 				 const struct vr_modal *modes, const double *zeta,
 				 const struct vr_forcing *f, const double *omegas, size_t npts,
+				 const struct vr_harmonic *h, const struct vr_rows *rows,
 				 const struct vr_progress *progress, struct vr_sweep **out, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
+	size_t nm = modes->count;
+	bool direct = vr_response_direct(n, modes, C);
+	int ni = (int)n, mi = (int)nm;
 	struct vr_sweep *sw = calloc(1, sizeof *sw);
-	double *Ct = calloc(n * n, sizeof *Ct), *cmod = calloc(n, sizeof *cmod);
-	double complex *A = calloc(n * n, sizeof *A), *X = calloc(n, sizeof *X), *F = calloc(n, sizeof *F),
-		       *Q = calloc(n, sizeof *Q);
+	double *Ct = direct ? calloc(n * n, sizeof *Ct) : NULL, *cmod = calloc(nm, sizeof *cmod),
+	       *amp = calloc(n, sizeof *amp), *phase = calloc(n, sizeof *phase), *pr = calloc(4 * (n + nm), sizeof *pr);
+	double complex *A = direct ? calloc(n * n, sizeof *A) : NULL, *X = calloc(n, sizeof *X),
+		       *F = calloc(n, sizeof *F), *Q = calloc(3 * nm, sizeof *Q);
 	lapack_int *ipiv = calloc(n, sizeof *ipiv);
 	*out = NULL;
 	if (npts < 2) {
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "a sweep needs at least two points (got %zu)", npts);
 		goto fail;
 	}
-	if (!sw || !Ct || !cmod || !A || !X || !F || !Q || !ipiv ||
-	    !(sw->omega = calloc(npts, sizeof *sw->omega)) || !(sw->amp = calloc(npts * n, sizeof *sw->amp)) ||
-	    !(sw->phase = calloc(npts * n, sizeof *sw->phase))) {
+	if (!sw || (direct && (!Ct || !A)) || !cmod || !amp || !phase || !pr || !X || !F || !Q || !ipiv ||
+	    !(sw->keep = calloc(n, sizeof *sw->keep)) || !(sw->omega = calloc(npts, sizeof *sw->omega))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
 	sw->n = n;
 	sw->npts = npts;
-	if ((s = vr_modal_damping(modes, M, zeta, Ct, d)))
+	sw->direct = direct;
+	sw->nkeep = vr_response_keep(h, n, npts, sw->keep);
+	if (!(sw->amp = calloc(npts * sw->nkeep, sizeof *sw->amp)) ||
+	    !(sw->phase = calloc(npts * sw->nkeep, sizeof *sw->phase))) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
-	for (size_t k = 0; k < n; k++) { /* the modal path's damping: diagonal of Phi^T C Phi */
+	}
+	for (size_t k = 0; k < nm; k++) { /* the modal path's damping: diagonal of Phi^T C Phi */
 		const double *p = modes->phi + k * n;
 		cmod[k] = 2 * zeta[k] * modes->omega[k];
 		if (C)
@@ -67,47 +132,90 @@ enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, con
 				for (size_t j = 0; j < n; j++)
 					cmod[k] += p[i] * C[i * n + j] * p[j];
 	}
-	if (C)
-		for (size_t i = 0; i < n * n; i++)
-			Ct[i] += C[i];
+	if (direct) {
+		if ((s = vr_modal_damping(modes, M, zeta, Ct, d)))
+			goto fail;
+		if (C)
+			for (size_t i = 0; i < n * n; i++)
+				Ct[i] += C[i];
+	}
+	/* Phi^T F(w) = Phi^T f + (Phi^T k_g + i w Phi^T c_g) y, the three
+	 * projections once (pr: f_re, f_im, k_g, c_g in, then out) */
+	double *in = pr, *proj = pr + 4 * n;
+	memcpy(in, f->f_re, n * sizeof *in);
+	memcpy(in + n, f->f_im, n * sizeof *in);
+	if (f->k_ground) {
+		memcpy(in + 2 * n, f->k_ground, n * sizeof *in);
+		memcpy(in + 3 * n, f->c_ground, n * sizeof *in);
+	}
+	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, mi, 4, ni, 1, modes->phi, ni, in, ni, 0, proj, mi);
+	size_t every = npts / 8 > 1 ? npts / 8 : 1; /* residual checks of the modal path */
 	for (size_t pt = 0; pt < npts; pt++) {
 		double w = omegas[pt];
 		sw->omega[pt] = w;
 		if (progress && progress->fn && pt % 64 == 0)
 			progress->fn(progress->ctx, "sweep", pt, npts);
 		forcing_at(f, n, w, F);
-		for (size_t i = 0; i < n * n; i++)
-			A[i] = CMPLX(K[i] - w * w * M[i], w * Ct[i]);
-		memcpy(X, F, n * sizeof *X);
-		lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)A,
-						(lapack_int)n, ipiv, (lapack_complex_double *)X, (lapack_int)n);
-		if (info > 0) {
-			s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
-				    "the sweep meets an undamped natural frequency at %.6g rad/s (expected damping, "
-				    "or a sweep that avoids it)",
-				    w);
-			goto fail;
+		double complex y = CMPLX(f->y_re, f->y_im);
+		for (size_t k = 0; k < nm; k++) {
+			double complex qf = CMPLX(proj[k], proj[nm + k]);
+			if (f->k_ground)
+				qf += CMPLX(proj[2 * nm + k], w * proj[3 * nm + k]) * y;
+			double complex den = CMPLX(modes->lambda[k] - w * w, w * cmod[k]);
+			if (!direct && cabs(den) == 0) {
+				s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
+					    "the sweep meets an undamped natural frequency at %.6g rad/s (expected damping, "
+					    "or a sweep that avoids it)",
+					    w);
+				goto fail;
+			}
+			Q[k] = qf / den;
 		}
-		/* the cross-check: modal superposition at the same frequency */
+		/* X_modal = Phi q: real and imaginary parts as two products */
+		double *qr = (double *)(Q + nm), *qi = qr + nm, *xr = amp, *xi = phase;
+		for (size_t k = 0; k < nm; k++) {
+			qr[k] = creal(Q[k]);
+			qi[k] = cimag(Q[k]);
+		}
+		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, mi, 1, modes->phi, ni, qr, 1, 0, xr, 1);
+		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, mi, 1, modes->phi, ni, qi, 1, 0, xi, 1);
+		if (direct) {
+			for (size_t i = 0; i < n * n; i++)
+				A[i] = CMPLX(K[i] - w * w * M[i], w * Ct[i]);
+			memcpy(X, F, n * sizeof *X);
+			lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)A,
+							(lapack_int)n, ipiv, (lapack_complex_double *)X, (lapack_int)n);
+			if (info > 0) {
+				s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
+					    "the sweep meets an undamped natural frequency at %.6g rad/s (expected damping, "
+					    "or a sweep that avoids it)",
+					    w);
+				goto fail;
+			}
+		}
 		double big = 0, diff = 0;
-		for (size_t k = 0; k < n; k++) {
-			const double *p = modes->phi + k * n;
-			double complex qk = 0;
-			for (size_t i = 0; i < n; i++)
-				qk += p[i] * F[i];
-			Q[k] = qk / CMPLX(modes->lambda[k] - w * w, w * cmod[k]);
-		}
 		for (size_t j = 0; j < n; j++) {
-			double complex xm = 0;
-			for (size_t k = 0; k < n; k++)
-				xm += modes->phi[k * n + j] * Q[k];
-			sw->amp[pt * n + j] = cabs(X[j]);
-			sw->phase[pt * n + j] = cabs(X[j]) > 0 ? vr_wrap_pi(-carg(X[j])) : 0;
-			big = fmax(big, cabs(X[j]));
-			diff = fmax(diff, cabs(X[j] - xm));
+			double complex x = CMPLX(xr[j], xi[j]);
+			if (direct) {
+				diff = fmax(diff, cabs(X[j] - x));
+				x = X[j];
+			} else {
+				X[j] = x;
+			}
+			big = fmax(big, cabs(x));
+			amp[j] = cabs(x);
+			phase[j] = amp[j] > 0 ? vr_wrap_pi(-carg(x)) : 0;
 		}
-		if (big > 0)
+		if (direct && big > 0)
 			sw->modal_difference = fmax(sw->modal_difference, diff / big);
+		if (pt % every == 0 || pt == npts - 1) {
+			double r;
+			if ((s = vr_response_residual(n, M, K, C, modes, zeta, w, X, F, &r, d)))
+				goto fail;
+			sw->residual = fmax(sw->residual, r);
+		}
+		if ((s = emit(sw, pt, amp, phase, rows, w, d)))
+			goto fail;
 	}
 	if (progress && progress->fn)
 		progress->fn(progress->ctx, "sweep", npts, npts);
@@ -118,6 +226,9 @@ fail:
 done:
 	free(Ct);
 	free(cmod);
+	free(amp);
+	free(phase);
+	free(pr);
 	free(A);
 	free(X);
 	free(F);
@@ -131,6 +242,7 @@ void vr_transient_free(struct vr_transient *t)
 	if (!t)
 		return;
 	free(t->x);
+	free(t->keep);
 	free(t->peak);
 	free(t->settle);
 	free(t);
@@ -172,11 +284,30 @@ static double mode_free_at(const struct mode_free *m, double t)
 	return creal(m->c1 * cexp(m->r1 * t) + m->c2 * cexp(m->r2 * t));
 }
 
+/* One sample of a history: peaks, settling, the held DOFs, the sink. */
+static enum vr_status sample(struct vr_transient *tr, const struct vr_harmonic *steady, size_t i, const double *x,
+			     const struct vr_rows *rows, struct vr_diag *d)
+{
+	double t = tr->duration * (double)i / (double)(tr->samples - 1), w = steady->omega;
+	for (size_t j = 0; j < tr->n; j++) {
+		double xs = steady->amp[j] * sin(w * t - steady->phase[j]);
+		tr->peak[j] = fmax(tr->peak[j], fabs(x[j]));
+		if (fabs(x[j] - xs) > 0.05 * steady->amp[j])
+			tr->settle[j] = t;
+	}
+	for (size_t k = 0; k < tr->nkeep; k++)
+		tr->x[i * tr->nkeep + k] = x[tr->keep[k]];
+	return rows && rows->row ? rows->row(rows->ctx, t, x, NULL, d) : VR_OK;
+}
+
 static enum vr_status newmark(size_t n, const double *M, const double *K, const double *Ct,
-			      const double *f_re, const double *f_im, double w, double duration, size_t samples,
-			      double dtmax, double *x, struct vr_diag *d)
+			      const double *f_re, const double *f_im, double w, double dtmax,
+			      struct vr_transient *tr, const struct vr_harmonic *steady, const struct vr_rows *rows,
+			      struct vr_diag *d)
 {
 	/* average acceleration: unconditionally stable, second order */
+	double duration = tr->duration;
+	size_t samples = tr->samples;
 	size_t sub = (size_t)ceil(duration / (double)(samples - 1) / dtmax);
 	if (sub < 1)
 		sub = 1;
@@ -212,7 +343,8 @@ static enum vr_status newmark(size_t n, const double *M, const double *K, const 
 		free(Mf);
 		free(ip2);
 	}
-	memset(x, 0, n * sizeof *x);
+	if ((s = sample(tr, steady, 0, u, rows, d)))
+		goto done;
 	int ni = (int)n;
 	for (size_t k = 1; k < samples; k++) {
 		for (size_t st = 0; st < sub; st++) {
@@ -234,7 +366,8 @@ static enum vr_status newmark(size_t n, const double *M, const double *K, const 
 				v[j] = vn;
 			}
 		}
-		memcpy(x + k * n, u, n * sizeof *u);
+		if ((s = sample(tr, steady, k, u, rows, d)))
+			goto done;
 	}
 done:
 	free(Keff);
@@ -247,27 +380,24 @@ done:
 	return s;
 }
 
+#define VR_BLOCK 256 /* samples formed per product Phi q */
+
 enum vr_status vr_response_transient(size_t n, const double *M, const double *K, const double *C,
 				     const struct vr_modal *modes, const double *zeta,
 				     const double *f_re, const double *f_im, const struct vr_harmonic *steady,
-				     double duration, size_t samples, bool exact, struct vr_transient **out,
-				     struct vr_diag *d)
+				     double duration, size_t samples, bool exact, const struct vr_rows *rows,
+				     struct vr_transient **out, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
 	double w = steady->omega;
+	size_t nm = modes->count;
 	struct vr_transient *tr = calloc(1, sizeof *tr);
-	struct mode_free *mf = calloc(n, sizeof *mf);
-	double complex *P = calloc(n, sizeof *P);
-	double *Ct = NULL;
+	struct mode_free *mf = calloc(nm, sizeof *mf);
+	double complex *P = calloc(nm, sizeof *P);
+	double *Ct = NULL, *q = NULL, *xb = NULL;
 	*out = NULL;
-	if ((double)samples * (double)n > 5e7) {
-		s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
-			    "transient of %zu samples x %zu DOF exceeds the 5e7-value budget (expected fewer samples)",
-			    samples, n);
-		goto fail;
-	}
-	if (!tr || !mf || !P || !(tr->x = calloc(samples * n, sizeof *tr->x)) ||
-	    !(tr->peak = calloc(n, sizeof *tr->peak)) || !(tr->settle = calloc(n, sizeof *tr->settle))) {
+	if (!tr || !mf || !P || !(tr->keep = calloc(n, sizeof *tr->keep)) || !(tr->peak = calloc(n, sizeof *tr->peak)) ||
+	    !(tr->settle = calloc(n, sizeof *tr->settle))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
@@ -275,21 +405,36 @@ enum vr_status vr_response_transient(size_t n, const double *M, const double *K,
 	tr->samples = samples;
 	tr->duration = duration;
 	tr->exact = exact;
+	tr->nkeep = vr_response_keep(steady, n, samples, tr->keep);
+	if (!(tr->x = calloc(samples * tr->nkeep, sizeof *tr->x))) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto fail;
+	}
 	if (exact) {
-		/* q_k'' + c_k q_k' + l_k q_k = Im(Q_k e^{iwt}) */
-		for (size_t k = 0; k < n; k++) {
+		/* q_k'' + c_k q_k' + l_k q_k = Im(Q_k e^{iwt}), formed VR_BLOCK
+		 * samples at a time and turned into x by one product with Phi */
+		if (!(q = malloc(nm * VR_BLOCK * sizeof *q)) || !(xb = malloc(n * VR_BLOCK * sizeof *xb))) {
+			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+			goto fail;
+		}
+		for (size_t k = 0; k < nm; k++) {
 			double complex Q = steady->modal_force[k] * cexp(CMPLX(0, steady->modal_force_phase[k]));
 			P[k] = Q / CMPLX(modes->lambda[k] - w * w, w * steady->modal_c[k]);
 			mf[k] = mode_from_rest(modes->lambda[k], steady->modal_c[k], P[k], w);
 		}
-		for (size_t i = 0; i < samples; i++) {
-			double t = duration * (double)i / (double)(samples - 1);
-			double complex e = cexp(CMPLX(0, w * t));
-			for (size_t k = 0; k < n; k++) {
-				double qk = cimag(P[k] * e) + mode_free_at(&mf[k], t);
-				for (size_t j = 0; j < n; j++)
-					tr->x[i * n + j] += modes->phi[k * n + j] * qk;
+		for (size_t i0 = 0; i0 < samples; i0 += VR_BLOCK) {
+			size_t b = samples - i0 < VR_BLOCK ? samples - i0 : VR_BLOCK;
+			for (size_t i = 0; i < b; i++) {
+				double t = duration * (double)(i0 + i) / (double)(samples - 1);
+				double complex e = cexp(CMPLX(0, w * t));
+				for (size_t k = 0; k < nm; k++)
+					q[i * nm + k] = cimag(P[k] * e) + mode_free_at(&mf[k], t);
 			}
+			cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)b, (int)nm, 1, modes->phi,
+				    (int)n, q, (int)nm, 0, xb, (int)n);
+			for (size_t i = 0; i < b; i++)
+				if ((s = sample(tr, steady, i0 + i, xb + i * n, rows, d)))
+					goto fail;
 		}
 	} else {
 		if (!(Ct = calloc(n * n, sizeof *Ct))) {
@@ -301,21 +446,9 @@ enum vr_status vr_response_transient(size_t n, const double *M, const double *K,
 		if (C)
 			for (size_t i = 0; i < n * n; i++)
 				Ct[i] += C[i];
-		double wmax = fmax(w, modes->omega[n - 1]);
-		if ((s = newmark(n, M, K, Ct, f_re, f_im, w, duration, samples, 2 * M_PI / wmax / 40, tr->x, d)))
+		double wmax = fmax(w, modes->omega[nm - 1]);
+		if ((s = newmark(n, M, K, Ct, f_re, f_im, w, 2 * M_PI / wmax / 40, tr, steady, rows, d)))
 			goto fail;
-	}
-	/* peaks, and when each mass stays within 5 % of its steady amplitude */
-	for (size_t j = 0; j < n; j++) {
-		double tol = 0.05 * steady->amp[j], last_bad = 0;
-		for (size_t i = 0; i < samples; i++) {
-			double t = duration * (double)i / (double)(samples - 1);
-			double xs = steady->amp[j] * sin(w * t - steady->phase[j]), x = tr->x[i * n + j];
-			tr->peak[j] = fmax(tr->peak[j], fabs(x));
-			if (fabs(x - xs) > tol)
-				last_bad = t;
-		}
-		tr->settle[j] = last_bad;
 	}
 	*out = tr;
 	goto done;
@@ -325,6 +458,8 @@ done:
 	free(mf);
 	free(P);
 	free(Ct);
+	free(q);
+	free(xb);
 	return s;
 }
 

@@ -43,5 +43,11 @@ test('full-disk', sh, suite: 'cli', env: test_env,
 test_analyses = executable('test-analyses', 'test-analyses.c', dependencies: core_dep)
 test('analyses', test_analyses, suite: 'unit', env: test_env)
 
+test_scale = executable('test-scale', 'test-scale.c', dependencies: core_dep)
+test('scale', test_scale, suite: 'unit', env: test_env, timeout: 120)
+test('scale-cli', sh, suite: 'cli', env: test_env, timeout: 120,
+  args: [files('run-scale.sh'), vibreport.full_path(), meson.project_source_root()],
+  depends: vibreport)
+
 # not a test: tests/bench/run.sh runs it
 bench_solve = executable('bench-solve', '../tests/bench/bench-solve.c', dependencies: core_dep)

@@ -168,10 +168,10 @@ static void test_figures(const char *root)
 		struct vr_forcing fc = {p.c->force_re, p.c->force_im, NULL, NULL, 0, 0};
 		for (int k = 0; k < 300; k++)
 			grid[k] = 2 * M_PI * (1 + 40.0 * k / 299);
-		CHECK(vr_response_sweep(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, &frf, &d) == VR_OK &&
-			      vr_response_sweep(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, &spd, &d) == VR_OK &&
+		CHECK(vr_response_sweep(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL, NULL, &frf, &d) == VR_OK &&
+			      vr_response_sweep(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL, NULL, &spd, &d) == VR_OK &&
 			      vr_response_transient(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, p.model->f_re,
-						    p.model->f_im, p.h, 1, 2000, true, &tr, &d) == VR_OK,
+						    p.model->f_im, p.h, 1, 2000, true, NULL, &tr, &d) == VR_OK,
 		      "analyses: %s", d.msg);
 		p.r.frf = frf;
 		p.r.speed = spd;

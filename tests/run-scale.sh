@@ -1,0 +1,46 @@
+#!/bin/sh
+# The large-model path end to end: analysis.modes, the streamed CSVs of the
+# sweeps and the start-up transient, their agreement with results.json, and
+# the warning when the modes solved stop below the forcing.
+# usage: run-scale.sh VIBREPORT SOURCE_ROOT
+set -u
+prog=$1
+root=$2
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL $*"; }
+case=$(sh "$root/tests/bench/gen-case.sh" chain 60 "$tmp" 8)
+cat >>"$case" <<'YAML'
+  frequency_response: {points: 300}
+  speed_sweep: {points: 200}
+  transient: {duration: 2, samples: 500}
+YAML
+"$prog" -q -f json,csv -o "$tmp/out" "$case" 2>"$tmp/err"
+code=$?
+[ "$code" = 0 ] && ok || bad "exit $code: $(cat "$tmp/err")"
+grep -q "warning: the highest of the 8 modes solved, .* is below 1.5 times the forcing" "$tmp/err" && ok ||
+	bad "no truncation warning: $(cat "$tmp/err")"
+grep -q '^  "modes": 8,' "$tmp/out/results.json" && ok || bad "results.json does not say 8 modes"
+# rows: a header plus one per point; columns: the x, 60 values, 60 lags
+check_csv() { # file rows columns
+	r=$(wc -l <"$1")
+	c=$(head -1 "$1" | awk -F, '{print NF}')
+	[ "$r" = "$2" ] && [ "$c" = "$3" ] && ok || bad "$1: $r rows x $c columns, expected $2 x $3"
+}
+check_csv "$tmp/out/frequency-response.csv" 301 121
+check_csv "$tmp/out/speed-sweep.csv" 201 121
+check_csv "$tmp/out/transient.csv" 501 61
+# the CSV's last row is the sweep's last point in results.json (m1's amplitude)
+csv=$(tail -1 "$tmp/out/frequency-response.csv" | cut -d, -f2)
+json=$(awk '/"frequency_response"/ {s = 1} s && /"amplitude": \[/ {a = 1; next}
+	a && /^ *\],?$/ {print last; exit} a {last = $0}' "$tmp/out/results.json" | tr -d ' [' | cut -d, -f1)
+awk -v a="$csv" -v b="$json" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b != "" && d <= 1e-12 * (a < 0 ? -a : a)) }' && ok ||
+	bad "CSV last row m1 $csv, results.json $json"
+[ -n "${VERBOSE:-}" ] && echo "m1 at the last point: CSV $csv, results.json $json"
+# -f json only: no streamed files
+"$prog" -q -f json -o "$tmp/json" "$case" 2>/dev/null
+[ ! -e "$tmp/json/frequency-response.csv" ] && ok || bad "CSV written without -f csv"
+echo "scale: $pass passed, $fail failed"
+[ "$fail" = 0 ]
