@@ -115,22 +115,23 @@ static bool network(const struct vr_results *r, struct net *nt)
 		}
 		return true;
 	}
+#define CIJ(i, j) (m->C ? m->C[(i) * n + (j)] : 0)
 	for (size_t i = 0; i < n; i++) {
 		double ks = 0, cs = 0;
 		for (size_t j = 0; j < n; j++) {
 			ks += m->K[i * n + j];
-			cs += m->C[i * n + j];
+			cs += CIJ(i, j);
 		}
 		for (size_t j = i + 1; j < n; j++)
-			if (m->K[i * n + j] != 0 || m->C[i * n + j] != 0) {
+			if (m->K[i * n + j] != 0 || CIJ(i, j) != 0) {
 				struct link *l = &nt->links[nt->nlinks++];
 				l->a = i;
 				l->b = j;
 				l->k = -m->K[i * n + j];
-				l->c = -m->C[i * n + j];
+				l->c = -CIJ(i, j);
 				l->coupling = l->k < 0 || l->c < 0;
 			}
-		double kscale = fabs(m->K[i * n + i]) + 1e-300, cscale = fabs(m->C[i * n + i]) + 1e-300;
+		double kscale = fabs(m->K[i * n + i]) + 1e-300, cscale = fabs(CIJ(i, i)) + 1e-300;
 		if (fabs(ks) > 1e-12 * kscale || fabs(cs) > 1e-12 * cscale) {
 			struct link *l = &nt->links[nt->nlinks++];
 			l->a = i;
@@ -140,6 +141,7 @@ static bool network(const struct vr_results *r, struct net *nt)
 			l->coupling = l->k < 0 || l->c < 0;
 		}
 	}
+#undef CIJ
 	return true;
 }
 

@@ -350,6 +350,9 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		locate(&d, path, c->form == VR_FORM_MATRICES ? c->loc_K : c->dof_loc[0]);
 		goto fail;
 	}
+	/* what follows is matrix-vector work, which idle OpenBLAS threads
+	 * spinning for the next call slow down (40 % of the CPU at n = 2000) */
+	vr_modal_threads(0);
 	if ((s = vr_response_harmonic(c->n, model->M, model->K,
 				      model->physical_damping ? model->C : NULL, modes, c->zeta,
 				      model->f_re, model->f_im, c->omega, &h, &d))) {

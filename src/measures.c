@@ -224,7 +224,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		goto fail;
 	if (h->direct) {
 		for (size_t i = 0; i < n * n; i++)
-			Z[i] = CMPLX(m->K[i] - w * w * m->M[i], w * (m->C[i] + Cm[i]));
+			Z[i] = CMPLX(m->K[i] - w * w * m->M[i], w * ((m->C ? m->C[i] : 0) + Cm[i]));
 		if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, (lapack_complex_double *)Z,
 				   (lapack_int)n, ipiv)) {
 			s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "dynamic stiffness singular in the sensitivity solve");
@@ -298,7 +298,10 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 	do {                                                                                             \
 		memcpy(M2, m->M, n * n * sizeof *M2);                                                    \
 		memcpy(K2, m->K, n * n * sizeof *K2);                                                    \
-		memcpy(C2, m->C, n * n * sizeof *C2);                                                    \
+		if (m->C)                                                                                \
+			memcpy(C2, m->C, n * n * sizeof *C2);                                            \
+		else                                                                                     \
+			memset(C2, 0, n * n * sizeof *C2);                                               \
 	} while (0)
 /* the low-rank update of element (a, b) by delta; Xn's amplitudes into the measure */
 #define UPDATED(a_, b_, floor_, delta_)                                                                  \
@@ -370,7 +373,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 					/* the structure keeps its own damping (physical plus its
 					 * modal damping, now as a fixed matrix); the absorber
 					 * brings only its damper */
-					C2[i * N1 + j] = m->C[i * n + j] + Cm[i * n + j];
+					C2[i * N1 + j] = (m->C ? m->C[i * n + j] : 0) + Cm[i * n + j];
 				}
 			M2[n * N1 + n] = ms->tva_mass;
 			vr_model_stamp(K2, N1, target, n, tune[which][0]);

@@ -54,7 +54,8 @@ void vr_modal_free(struct vr_modal *m);
 const char *vr_modal_blas(void);
 
 /* Use one BLAS thread below VR_THREADS_FROM degrees of freedom and all of them
- * above (OpenBLAS only; a no-op elsewhere).  Call before solving a model. */
+ * above (OpenBLAS only; a no-op elsewhere).  Call before solving a model,
+ * and with 0 after it. */
 #define VR_THREADS_FROM 300
 void vr_modal_threads(size_t n);
 

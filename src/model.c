@@ -113,38 +113,46 @@ done:
 	return s;
 }
 
-enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,
+enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out,
 				 struct vr_diag *d)
 {
 	size_t n = c->n;
 	enum vr_status s = VR_OK;
 	struct vr_model *m = calloc(1, sizeof *m);
 	*out = NULL;
-	if (!m || !(m->M = calloc(n * n, sizeof *m->M)) || !(m->K = calloc(n * n, sizeof *m->K)) ||
-	    !(m->C = calloc(n * n, sizeof *m->C)) || !(m->f_re = calloc(n, sizeof *m->f_re)) ||
-	    !(m->f_im = calloc(n, sizeof *m->f_im)) || !(m->k_ground = calloc(n, sizeof *m->k_ground)) ||
-	    !(m->c_ground = calloc(n, sizeof *m->c_ground))) {
+	if (!m || !(m->f_re = calloc(n, sizeof *m->f_re)) || !(m->f_im = calloc(n, sizeof *m->f_im)) ||
+	    !(m->k_ground = calloc(n, sizeof *m->k_ground)) || !(m->c_ground = calloc(n, sizeof *m->c_ground))) {
 		s = vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
 		goto fail;
 	}
 	m->n = n;
 	if (c->form == VR_FORM_TOPOLOGY) {
+		bool dashpots = false;
+		for (size_t k = 0; k < c->nsprings; k++)
+			dashpots |= c->springs[k].damping > 0;
+		if (!(m->M = calloc(n * n, sizeof *m->M)) || !(m->K = calloc(n * n, sizeof *m->K)) ||
+		    (dashpots && !(m->C = calloc(n * n, sizeof *m->C)))) {
+			s = vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
+			goto fail;
+		}
 		for (size_t i = 0; i < n; i++)
 			m->M[i * n + i] = c->mass[i];
 		for (size_t k = 0; k < c->nsprings; k++) {
 			const struct vr_spring *sp = &c->springs[k];
 			vr_model_stamp(m->K, n, sp->a, sp->b, sp->stiffness);
-			vr_model_stamp(m->C, n, sp->a, sp->b, sp->damping);
+			if (m->C)
+				vr_model_stamp(m->C, n, sp->a, sp->b, sp->damping);
 		}
 	} else {
-		memcpy(m->M, c->M, n * n * sizeof *m->M);
-		memcpy(m->K, c->K, n * n * sizeof *m->K);
-		if (c->C)
-			memcpy(m->C, c->C, n * n * sizeof *m->C);
+		/* the case's matrices become the model's: a large model is held once */
+		m->M = c->M;
+		m->K = c->K;
+		m->C = c->C;
+		c->M = c->K = c->C = NULL;
 		if ((s = symmetric(c, m->M, "mass", c->loc_M, &m->symmetry, d)) ||
 		    (s = symmetric(c, m->K, "stiffness", c->loc_K, &m->symmetry, d)) ||
-		    (c->C && (s = symmetric(c, m->C, "damping", c->loc_C, &m->symmetry, d))) ||
-		    (s = check_mass(c, m->M, &m->mass_condition, d)) || (c->C && (s = check_damping(c, m->C, d))))
+		    (m->C && (s = symmetric(c, m->C, "damping", c->loc_C, &m->symmetry, d))) ||
+		    (s = check_mass(c, m->M, &m->mass_condition, d)) || (m->C && (s = check_damping(c, m->C, d))))
 			goto fail;
 	}
 	if (c->form == VR_FORM_TOPOLOGY) {
@@ -162,20 +170,24 @@ enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,
 			"%.0f of their 16 digits",
 			m->mass_condition, log10(m->mass_condition));
 	}
-	for (size_t i = 0; i < n * n; i++)
+	for (size_t i = 0; m->C && i < n * n; i++)
 		if (m->C[i] != 0)
 			m->physical_damping = true;
+	if (!m->physical_damping) { /* an all-zero C is no dashpots at all */
+		free(m->C);
+		m->C = NULL;
+	}
 	/* what ties each DOF to the floor: row sums of K and C (for springs this
 	 * is exactly the grounded springs) */
 	for (size_t i = 0; i < n; i++) {
 		for (size_t j = 0; j < n; j++) {
 			m->k_ground[i] += m->K[i * n + j];
-			m->c_ground[i] += m->C[i * n + j];
+			m->c_ground[i] += m->C ? m->C[i * n + j] : 0;
 		}
 		double scale = fabs(m->K[i * n + i]) * 1e-12;
 		if (fabs(m->k_ground[i]) <= scale)
 			m->k_ground[i] = 0;
-		if (fabs(m->c_ground[i]) <= fabs(m->C[i * n + i]) * 1e-12)
+		if (!m->C || fabs(m->c_ground[i]) <= fabs(m->C[i * n + i]) * 1e-12)
 			m->c_ground[i] = 0;
 		/* floor motion y = Y e^{i phase}: the grounded spring and damper push with (k + i w c) y */
 		double yr = c->base_given ? c->base_amp * cos(c->base_phase) : 0;

@@ -2,8 +2,9 @@
  *
  * Input: a validated struct vr_case.  Output: struct vr_model with dense,
  * symmetric n*n matrices (row- and column-major coincide).  Topology cases are
- * assembled spring by spring (parallel springs add); matrix cases are copied,
- * checked for symmetry (then symmetrised exactly), and M is checked to be
+ * assembled spring by spring (parallel springs add); matrix cases hand their
+ * matrices over (held once, however large), checked for symmetry (then
+ * symmetrised exactly), and M is checked to be
  * positive definite and C positive semidefinite.  Errors point at the case
  * node that caused them.  The model holds only physical dampers: modal
  * damping needs the modes and is added by the response stage.
@@ -23,7 +24,7 @@ struct vr_model {
 	size_t n;              /* degrees of freedom */
 	double *M;             /* n*n mass matrix, kg */
 	double *K;             /* n*n stiffness matrix, N/m */
-	double *C;             /* n*n physical damping matrix, N s/m (zeros when none) */
+	double *C;             /* n*n physical damping matrix, N s/m, or NULL: no dashpots */
 	bool physical_damping; /* C has a non-zero entry */
 	double symmetry;       /* largest relative asymmetry of M, K, C as given */
 	double mass_condition; /* 1-norm condition estimate of M (dpocon) */
@@ -36,8 +37,9 @@ struct vr_model {
 #define VR_ILL_CONDITIONED 1e10 /* a mass matrix worse than this is warned about */
 #define VR_NEAR_RESONANCE 0.02  /* forcing this close to a natural frequency is warned about */
 
-/* Build the matrices of c.  *out owns a new model (vr_model_free). */
-enum vr_status vr_model_assemble(const struct vr_case *c, struct vr_model **out,
+/* Build the matrices of c.  *out owns a new model (vr_model_free); a matrix
+ * case's c->M, c->K and c->C move into it (they are NULL afterwards). */
+enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out,
 				 struct vr_diag *d);
 
 void vr_model_free(struct vr_model *m);

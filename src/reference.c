@@ -256,15 +256,16 @@ static void one(const struct vr_results *r, const struct vr_refvalue *v, struct 
 		static const char sym[] = {[VR_Q_MASS] = 'M', [VR_Q_STIFFNESS] = 'K', [VR_Q_DAMPING] = 'C'};
 		w->has_rc = true;
 		snprintf(w->item, sizeof w->item, "%c(%zu,%zu)", sym[v->quantity], v->row + 1, v->col + 1);
-		const double *A = matrix_of(r, v->quantity);
-		w->computed = A[v->row * n + v->col];
+		const double *A = matrix_of(r, v->quantity); /* NULL: no dashpots, C = 0 */
+		w->computed = A ? A[v->row * n + v->col] : 0;
 		if (w->computed == 0 && w->expected == 0)
 			break;
 		if (w->computed == 0) { /* an entry that should be zero: judge against the matrix */
 			double big = 0;
-			for (size_t i = 0; i < n * n; i++)
+			for (size_t i = 0; A && i < n * n; i++)
 				big = fmax(big, fabs(A[i]));
-			w->rel_error = big > 0 ? fabs(w->expected) / big : 0;
+			/* an all-zero matrix (no dashpots) has no scale: any printed value is off by 100 % */
+			w->rel_error = big > 0 ? fabs(w->expected) / big : 1;
 			w->status = w->rel_error <= w->tolerance ? VR_REF_OK : VR_REF_MISMATCH;
 			return;
 		}

@@ -120,10 +120,11 @@ struct vr_rows {
 };
 
 /* The memory budget for long outputs: a sweep or a history holds every DOF
- * while rows * n stays within VR_HOLD_VALUES values per array (32 MiB), and
+ * while rows * n stays within VR_HOLD_VALUES values per array (2 MiB), and
  * beyond that only the VR_KEEP largest responders at the operating point,
- * which is what the figures draw; every row still goes to the vr_rows sink. */
-#define VR_HOLD_VALUES (1u << 22)
+ * which is what the figures draw and results.json repeats; every row still
+ * goes to the vr_rows sink (the CSV). */
+#define VR_HOLD_VALUES (1u << 18)
 #define VR_KEEP 12
 
 /* The DOFs held for `rows` rows (ascending DOF indices into keep, n slots);

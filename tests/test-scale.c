@@ -305,7 +305,7 @@ static void test_large_measures(bool dashpot)
 			for (size_t b = 0; b < n; b++) {
 				K2[a * N + b] = mo->K[a * n + b];
 				M2[a * N + b] = mo->M[a * n + b];
-				C2[a * N + b] = mo->C[a * n + b] + Cm[a * n + b];
+				C2[a * N + b] = (mo->C ? mo->C[a * n + b] : 0) + Cm[a * n + b];
 			}
 		memset(F, 0, N1 * sizeof *F);
 		double complex *Fc = malloc(N1 * sizeof *Fc), *A = malloc(N1 * N1 * sizeof *A);
