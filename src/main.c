@@ -49,6 +49,7 @@ struct options {
 	bool check;         /* --check: solve, write nothing */
 	bool quiet;         /* -q */
 	bool strict;        /* --strict: a reference mismatch exits 1 */
+	bool timings;       /* --timings: wall time of each stage on stderr */
 	long jobs;          /* -j: cases processed at once (default: the cores) */
 	const char *template_name; /* -t, default "report" */
 	double dpi;         /* --dpi for PNG figures */
@@ -73,6 +74,7 @@ static void usage(FILE *f)
 	      "      --strict        exit 1 when a reference value mismatches (after writing)\n"
 	      "  -j, --jobs N        with several cases, process N at once (default: the cores)\n"
 	      "      --check         validate and solve, write nothing\n"
+	      "      --timings       print the wall time of each stage on stderr\n"
 	      "  -q, --quiet         print only errors and warnings\n"
 	      "  -h, --help          show this help and exit\n"
 	      "  -V, --version       show the version and library versions and exit\n"
@@ -327,8 +329,42 @@ static void near_resonance(const char *path, const struct vr_case *c, const stru
 			modes->count, modes->omega[modes->count - 1], c->omega);
 }
 
+/* Wall time per stage, for --timings: where a large model's run goes. */
+enum { ST_LOAD, ST_SOLVE, ST_RESPONSE, ST_ANALYSES, ST_DATA, ST_REPORT, ST_COUNT };
+struct stages {
+	double t[ST_COUNT], last;
+};
+
+static double wall(void)
+{
+	struct timespec t;
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void lap(struct stages *st, int stage)
+{
+	double now = wall();
+	st->t[stage] += now - st->last;
+	st->last = now;
+}
+
+static void print_stages(const char *path, const struct stages *st)
+{
+	static const char *const names[ST_COUNT] = {"load", "solve", "response", "analyses (with their CSVs)",
+						    "json+csv", "report"};
+	double total = 0;
+	for (int i = 0; i < ST_COUNT; i++)
+		total += st->t[i];
+	fprintf(stderr, "%s: timings:", path);
+	for (int i = 0; i < ST_COUNT; i++)
+		fprintf(stderr, " %s %.3f s%s", names[i], st->t[i], i + 1 < ST_COUNT ? "," : "");
+	fprintf(stderr, "; total %.3f s, solve %.1f %%\n", total, total > 0 ? 100 * st->t[ST_SOLVE] / total : 0);
+}
+
 static enum vr_status run_case(const struct options *opt, const char *path, bool several)
 {
+	struct stages st = {.last = wall()};
 	struct vr_diag d = {0};
 	struct vr_case *c = NULL;
 	struct vr_model *model = NULL;
@@ -346,13 +382,12 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	if ((s = vr_case_load(path, &c, &d)) || (s = vr_model_assemble(c, &model, &d)))
 		goto fail;
 	vr_modal_threads(c->n);
+	lap(&st, ST_LOAD);
 	if ((s = vr_modal_solve_lowest(c->n, model->M, model->K, c->modes, &modes, &d))) {
 		locate(&d, path, c->form == VR_FORM_MATRICES ? c->loc_K : c->dof_loc[0]);
 		goto fail;
 	}
-	/* what follows is matrix-vector work, which idle OpenBLAS threads
-	 * spinning for the next call slow down (40 % of the CPU at n = 2000) */
-	vr_modal_threads(0);
+	lap(&st, ST_SOLVE);
 	if ((s = vr_response_harmonic(c->n, model->M, model->K,
 				      model->physical_damping ? model->C : NULL, modes, c->zeta,
 				      model->f_re, model->f_im, c->omega, &h, &d))) {
@@ -364,6 +399,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		goto fail;
 	const double *Cp = model->physical_damping ? model->C : NULL;
 	double caughey = vr_response_caughey(c->n, model->M, model->K, Cp);
+	lap(&st, ST_RESPONSE);
 	if (!opt->check) {
 		output_dir(opt, path, several, dir, sizeof dir);
 		if ((s = vr_out_new(dir, &out, &d)))
@@ -372,8 +408,14 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	if ((s = analyses(opt, c, model, modes, h, caughey, opt->formats & F_CSV ? out : NULL, &frf, &speed, &tr,
 			  &meas, &grid, &d)))
 		goto fail;
+	lap(&st, ST_ANALYSES);
+	/* what follows draws and writes: OpenBLAS threads left spinning for the
+	 * next call would take the second core from the figure worker */
+	vr_modal_threads(0);
 	struct vr_results r = {c, model, modes, h, ref, frf, speed, tr, meas, caughey};
 	if (opt->check) {
+		if (opt->timings)
+			print_stages(path, &st);
 		if (!opt->quiet)
 			printf("%s: ok (%zu DOF, lowest natural frequency %.6g rad/s)\n", path, c->n,
 			       modes->omega[modes->rigid < modes->count ? modes->rigid : 0]);
@@ -383,6 +425,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		goto fail;
 	if ((opt->formats & F_CSV) && (s = vr_export_csv(out, &r, &d)))
 		goto fail;
+	lap(&st, ST_DATA);
 	if (opt->formats & (F_PDF | F_SVG | F_PNG)) {
 		struct vr_figure_opts fo = {0};
 		size_t n = c->n;
@@ -415,6 +458,9 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	}
 	if ((s = vr_out_commit(out, &d)))
 		goto fail;
+	lap(&st, ST_REPORT);
+	if (opt->timings)
+		print_stages(path, &st);
 	if (!opt->quiet) {
 		printf("%s: wrote %s/\n", path, dir);
 		if (ref)
@@ -495,7 +541,7 @@ int main(int argc, char **argv)
 		{"help", no_argument, NULL, 'h'},         {"version", no_argument, NULL, 'V'},
 		{"template", required_argument, NULL, 't'}, {"dpi", required_argument, NULL, 'd'},
 		{"strict", no_argument, NULL, 's'},       {"jobs", required_argument, NULL, 'j'},
-		{NULL, 0, NULL, 0},
+		{"timings", no_argument, NULL, 'T'},      {NULL, 0, NULL, 0},
 	};
 	struct options opt = {.template_name = "report", .dpi = 150};
 	for (size_t i = 0; i < NFORMATS; i++)
@@ -532,6 +578,9 @@ int main(int argc, char **argv)
 			break;
 		case 's':
 			opt.strict = true;
+			break;
+		case 'T':
+			opt.timings = true;
 			break;
 		case 'j': {
 			char *end;

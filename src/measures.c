@@ -33,7 +33,7 @@ void vr_measures_free(struct vr_measures *ms)
 
 /* The exact steady state of a variant: new modes (the modal damping follows
  * them), base forces from its own ground springs, the direct solve. */
-static enum vr_status variant(const struct vr_case *c, size_t N, const double *M, const double *K,
+static enum vr_status variant(const struct vr_case *c, size_t N, double *M, double *K,
 			      const double *C, bool modal, double w, double *amp, struct vr_diag *d)
 {
 	size_t n = c->n;

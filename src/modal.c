@@ -218,60 +218,130 @@ static enum vr_status checks(struct vr_modal *m, const double *M, const double *
 	return VR_OK;
 }
 
-/* Reduce K phi = lambda M phi to the standard form A y = lambda y in A (a
- * copy of K): with a diagonal M (every lumped-mass model) by the scaling
- * D^-1/2 K D^-1/2, otherwise by the Cholesky factor L of M (left in B) and
- * dsygst.  On a non-positive-definite M, *minor is the failing leading minor. */
-static enum vr_status reduce(size_t n, const double *M, double *A, double **B, double *scale, int *minor,
-			     struct vr_diag *d)
+static bool exactly_symmetric(size_t n, const double *A)
 {
-	bool diagonal = true;
-	for (size_t i = 0; i < n && diagonal; i++)
+	for (size_t j = 0; j < n; j++)
+		for (size_t i = j + 1; i < n; i++)
+			if (A[j * n + i] != A[i * n + j])
+				return false;
+	return true;
+}
+
+/* The lower triangle again from the untouched strict upper one, and the
+ * diagonal from its copy: LAPACK's 'L' routines never read or write above
+ * the diagonal, so an exactly symmetric matrix comes back bit for bit. */
+static void restore_lower(size_t n, double *A, const double *diag)
+{
+	for (size_t j = 0; j < n; j++) {
+		A[j * n + j] = diag[j];
+		for (size_t i = j + 1; i < n; i++)
+			A[j * n + i] = A[i * n + j];
+	}
+}
+
+/* The solve works in the lower triangles: of K (the reduced matrix, then
+ * the tridiagonal reduction) and, for a full M, of M (its Cholesky factor).
+ * With exactly symmetric M and K (every model vibreport assembles) those are
+ * M's and K's own storage, restored afterwards, so no n x n copy is made;
+ * otherwise copies.  work holds what the restore needs. */
+struct inplace {
+	double *A, *B;          /* where the reduced K and L live */
+	bool ownA, ownB;        /* copies (else M's and K's own storage) */
+	double *kdiag, *mdiag;  /* n each: the diagonals to restore */
+	double *scale;          /* n: D^-1/2 for a diagonal M */
+	bool diagonal;          /* M is diagonal: scaled, no factor */
+};
+
+static void inplace_free(struct inplace *w, size_t n, double *M, double *K)
+{
+	if (w->A && !w->ownA)
+		restore_lower(n, K, w->kdiag);
+	if (w->B && !w->ownB)
+		restore_lower(n, M, w->mdiag);
+	if (w->ownA)
+		free(w->A);
+	if (w->ownB)
+		free(w->B);
+	free(w->kdiag);
+	free(w->mdiag);
+	free(w->scale);
+	*w = (struct inplace){0};
+}
+
+/* Reduce K phi = lambda M phi to the standard form A y = lambda y (lower
+ * triangle of w->A): with a diagonal M (every lumped-mass model) by the
+ * scaling D^-1/2 K D^-1/2, otherwise by the Cholesky factor L of M (lower
+ * triangle of w->B) and dsygst.  On a non-positive-definite M, *minor is the
+ * failing leading minor. */
+static enum vr_status reduce(size_t n, double *M, double *K, struct inplace *w, int *minor, struct vr_diag *d)
+{
+	*minor = 0;
+	w->diagonal = true;
+	for (size_t i = 0; i < n && w->diagonal; i++)
 		for (size_t j = 0; j < n; j++)
 			if (i != j && M[i * n + j] != 0) {
-				diagonal = false;
+				w->diagonal = false;
 				break;
 			}
-	*B = NULL;
-	*minor = 0;
-	if (diagonal) {
+	bool sym = exactly_symmetric(n, K) && exactly_symmetric(n, M);
+	if (!(w->kdiag = malloc(n * sizeof *w->kdiag)) || !(w->mdiag = malloc(n * sizeof *w->mdiag)) ||
+	    !(w->scale = malloc(n * sizeof *w->scale)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	for (size_t i = 0; i < n; i++) {
+		w->kdiag[i] = K[i * n + i];
+		w->mdiag[i] = M[i * n + i];
+	}
+	if (sym) {
+		w->A = K;
+	} else {
+		if (!(w->A = malloc(n * n * sizeof *w->A)))
+			return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		w->ownA = true;
+		memcpy(w->A, K, n * n * sizeof *K);
+	}
+	double *A = w->A;
+	if (w->diagonal) {
 		for (size_t i = 0; i < n; i++) {
 			if (!(M[i * n + i] > 0)) {
 				*minor = (int)i + 1;
 				return VR_OK;
 			}
-			scale[i] = 1 / sqrt(M[i * n + i]);
+			w->scale[i] = 1 / sqrt(M[i * n + i]);
 		}
-		for (size_t j = 0; j < n; j++)
-			for (size_t i = 0; i < n; i++)
-				A[j * n + i] *= scale[i] * scale[j];
+		for (size_t j = 0; j < n; j++) /* lower triangle only: the upper one stays K */
+			for (size_t i = j; i < n; i++)
+				A[j * n + i] *= w->scale[i] * w->scale[j];
 		return VR_OK;
 	}
-	if (!(*B = malloc(n * n * sizeof **B)))
-		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	memcpy(*B, M, n * n * sizeof **B);
-	lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, *B, (lapack_int)n);
+	if (sym) {
+		w->B = M;
+	} else {
+		if (!(w->B = malloc(n * n * sizeof *w->B)))
+			return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		w->ownB = true;
+		memcpy(w->B, M, n * n * sizeof *M);
+	}
+	lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, w->B, (lapack_int)n);
 	if (info > 0) {
 		*minor = (int)info;
 		return VR_OK;
 	}
-	info = info ? info : LAPACKE_dsygst(LAPACK_COL_MAJOR, 1, 'L', (lapack_int)n, A, (lapack_int)n, *B, (lapack_int)n);
+	info = info ? info : LAPACKE_dsygst(LAPACK_COL_MAJOR, 1, 'L', (lapack_int)n, A, (lapack_int)n, w->B, (lapack_int)n);
 	if (info)
 		return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the reduction to standard form failed (info %d)", (int)info);
 	return VR_OK;
 }
 
-enum vr_status vr_modal_solve(size_t n, const double *M, const double *K, struct vr_modal **out,
-			      struct vr_diag *d)
+enum vr_status vr_modal_solve(size_t n, double *M, double *K, struct vr_modal **out, struct vr_diag *d)
 {
 	return vr_modal_solve_lowest(n, M, K, n, out, d);
 }
 
-enum vr_status vr_modal_solve_lowest(size_t n, const double *M, const double *K, size_t count,
-				     struct vr_modal **out, struct vr_diag *d)
+enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t count, struct vr_modal **out,
+				     struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
-	double *A = NULL, *B = NULL, *scale = NULL;
+	struct inplace w = {0};
 	lapack_int *support = NULL;
 	struct vr_modal *m = calloc(1, sizeof *m);
 	*out = NULL;
@@ -282,15 +352,13 @@ enum vr_status vr_modal_solve_lowest(size_t n, const double *M, const double *K,
 	size_t want = count + VR_MODES_EXTRA < n ? count + VR_MODES_EXTRA : n;
 	if (!m || !(m->lambda = calloc(n, sizeof *m->lambda)) || !(m->omega = calloc(want, sizeof *m->omega)) ||
 	    !(m->phi = calloc(n * want, sizeof *m->phi)) || !(m->group = calloc(want, sizeof *m->group)) ||
-	    !(A = malloc(n * n * sizeof *A)) || !(scale = malloc(n * sizeof *scale)) ||
 	    !(support = malloc(2 * want * sizeof *support))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
 	m->n = n;
-	memcpy(A, K, n * n * sizeof *K);
 	int minor = 0;
-	if ((s = reduce(n, M, A, &B, scale, &minor, d)))
+	if ((s = reduce(n, M, K, &w, &minor, d)))
 		goto fail;
 	if (minor) {
 		s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
@@ -299,19 +367,31 @@ enum vr_status vr_modal_solve_lowest(size_t n, const double *M, const double *K,
 			    minor);
 		goto fail;
 	}
-	/* |A|_inf bounds the largest eigenvalue whether or not it is computed */
+	/* |A|_inf bounds the largest eigenvalue whether or not it is computed
+	 * (the lower triangle holds A; by symmetry it is all that is needed) */
 	double top = 0;
-	for (size_t i = 0; i < n; i++) {
-		double r = 0;
+	{
+		double *rows = calloc(n, sizeof *rows);
+		if (!rows) {
+			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+			goto fail;
+		}
 		for (size_t j = 0; j < n; j++)
-			r += fabs(A[j * n + i]);
-		top = fmax(top, r);
+			for (size_t i = j; i < n; i++) {
+				double a = fabs(w.A[j * n + i]);
+				rows[i] += a;
+				if (i != j)
+					rows[j] += a;
+			}
+		for (size_t i = 0; i < n; i++)
+			top = fmax(top, rows[i]);
+		free(rows);
 	}
 	/* MRRR (dsyevr) after the reduction: O(n^2) per mode once tridiagonal,
 	 * so the lowest modes cost little more than the reduction, and the
 	 * eigenvectors go to their own array with O(n) workspace */
 	lapack_int found = 0;
-	lapack_int info = LAPACKE_dsyevr(LAPACK_COL_MAJOR, 'V', want == n ? 'A' : 'I', 'L', (lapack_int)n, A,
+	lapack_int info = LAPACKE_dsyevr(LAPACK_COL_MAJOR, 'V', want == n ? 'A' : 'I', 'L', (lapack_int)n, w.A,
 					 (lapack_int)n, 0, 0, 1, (lapack_int)want, 0, &found, m->lambda, m->phi,
 					 (lapack_int)n, support);
 	if (info != 0 || (size_t)found != want) {
@@ -319,17 +399,14 @@ enum vr_status vr_modal_solve_lowest(size_t n, const double *M, const double *K,
 			    (int)info, (int)found, want);
 		goto fail;
 	}
-	free(A);
-	A = NULL;
-	if (B) /* phi = L^-T y */
-		cblas_dtrsm(CblasColMajor, CblasLeft, CblasLower, CblasTrans, CblasNonUnit, (int)n, (int)want, 1, B,
+	if (!w.diagonal) /* phi = L^-T y */
+		cblas_dtrsm(CblasColMajor, CblasLeft, CblasLower, CblasTrans, CblasNonUnit, (int)n, (int)want, 1, w.B,
 			    (int)n, m->phi, (int)n);
 	else
 		for (size_t k = 0; k < want; k++)
 			for (size_t i = 0; i < n; i++)
-				m->phi[k * n + i] *= scale[i];
-	free(B);
-	B = NULL;
+				m->phi[k * n + i] *= w.scale[i];
+	inplace_free(&w, n, M, K); /* M and K are themselves again */
 	for (size_t k = 0; k < want; k++) {
 		if (fabs(m->lambda[k]) <= VR_RIGID_TOL * top || top == 0) {
 			m->lambda[k] = 0;
@@ -361,14 +438,11 @@ enum vr_status vr_modal_solve_lowest(size_t n, const double *M, const double *K,
 			goto fail;
 	if ((s = checks(m, M, K, d)))
 		goto fail;
-	free(scale);
 	free(support);
 	*out = m;
 	return VR_OK;
 fail:
-	free(A);
-	free(B);
-	free(scale);
+	inplace_free(&w, n, M, K);
 	free(support);
 	vr_modal_free(m);
 	return s;

@@ -34,18 +34,21 @@ struct vr_modal {
 	size_t checked;        /* modes the two checks covered: all, or VR_CHECK_MODES of them */
 };
 
-/* Solve for all modes.  M and K are read only.  Errors: VR_E_DATA when M is
+/* Solve for all modes.  M and K are the solver's workspace while it runs
+ * and are returned bit for bit when exactly symmetric (their lower triangles
+ * hold the reduction; the upper ones are untouched), so a large model needs
+ * no copy; others are copied.  Not for matrices another thread reads
+ * meanwhile.  Errors: VR_E_DATA when M is
  * not positive definite or K is not positive semidefinite (message without a
  * location: the caller knows where the matrices came from), VR_E_INTERNAL when
  * LAPACK fails, VR_E_NOMEM.  *out owns a new result (vr_modal_free). */
-enum vr_status vr_modal_solve(size_t n, const double *M, const double *K, struct vr_modal **out,
-			      struct vr_diag *d);
+enum vr_status vr_modal_solve(size_t n, double *M, double *K, struct vr_modal **out, struct vr_diag *d);
 
 /* Solve for the lowest count modes only (all when count is 0 or >= n); a
  * degenerate group the cut would split is kept whole, so m->count may be a
  * little larger.  Same errors as vr_modal_solve. */
-enum vr_status vr_modal_solve_lowest(size_t n, const double *M, const double *K, size_t count,
-				     struct vr_modal **out, struct vr_diag *d);
+enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t count, struct vr_modal **out,
+				     struct vr_diag *d);
 
 void vr_modal_free(struct vr_modal *m);
 

@@ -3,17 +3,24 @@
 
 #include <lapacke.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
+
+#define TILE 64 /* A[i][j] against A[j][i] tile by tile: the transposed reads stay in cache */
 
 double vr_model_asymmetry(size_t n, const double *A)
 {
 	double big = 0, defect = 0;
-	for (size_t i = 0; i < n; i++)
-		for (size_t j = 0; j < n; j++) {
-			big = fmax(big, fabs(A[i * n + j]));
-			defect = fmax(defect, fabs(A[i * n + j] - A[j * n + i]));
-		}
+	for (size_t i0 = 0; i0 < n; i0 += TILE)
+		for (size_t j0 = 0; j0 < n; j0 += TILE)
+			for (size_t i = i0; i < i0 + TILE && i < n; i++)
+				for (size_t j = j0; j < j0 + TILE && j < n; j++) {
+					/* plain compares: the entries are finite, and fmax's NaN rules cost 3x here */
+					double a = fabs(A[i * n + j]), e = fabs(A[i * n + j] - A[j * n + i]);
+					big = a > big ? a : big;
+					defect = e > defect ? e : defect;
+				}
 	return big > 0 ? defect / big : 0;
 }
 
@@ -47,9 +54,11 @@ static enum vr_status symmetric(const struct vr_case *c, double *A, const char *
 						       what, i + 1, j + 1, A[i * n + j], j + 1, i + 1,
 						       A[j * n + i]);
 	}
-	for (size_t i = 0; i < n; i++)
-		for (size_t j = i + 1; j < n; j++)
-			A[i * n + j] = A[j * n + i] = 0.5 * (A[i * n + j] + A[j * n + i]);
+	for (size_t i0 = 0; i0 < n; i0 += TILE)
+		for (size_t j0 = i0; j0 < n; j0 += TILE)
+			for (size_t i = i0; i < i0 + TILE && i < n; i++)
+				for (size_t j = j0 > i + 1 ? j0 : i + 1; j < j0 + TILE && j < n; j++)
+					A[i * n + j] = A[j * n + i] = 0.5 * (A[i * n + j] + A[j * n + i]);
 	return VR_OK;
 }
 
@@ -59,6 +68,18 @@ static enum vr_status check_mass(const struct vr_case *c, const double *M, doubl
 				 struct vr_diag *d)
 {
 	size_t n = c->n;
+	bool diagonal = true;
+	double lo = (double)INFINITY, hi = 0;
+	for (size_t i = 0; i < n && diagonal; i++) {
+		for (size_t j = 0; j < n && diagonal; j++)
+			diagonal = i == j || M[i * n + j] == 0;
+		lo = fmin(lo, M[i * n + i]);
+		hi = fmax(hi, M[i * n + i]);
+	}
+	if (diagonal && lo > 0) { /* lumped masses: the condition number is plain, no O(n^3) factor */
+		*cond = hi / lo;
+		return VR_OK;
+	}
 	double *L = malloc(n * n * sizeof *L), anorm = 0, rcond = 0;
 	if (!L)
 		return vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");

@@ -89,6 +89,8 @@ static enum vr_status emit(struct vr_sweep *sw, size_t pt, const double *amp, co
 	return rows && rows->row ? rows->row(rows->ctx, x, amp, phase, d) : VR_OK;
 }
 
+#define VR_SWEEP_BLOCK 64 /* frequencies per product Phi q */
+
 enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, const double *C,
 				 const struct vr_modal *modes, const double *zeta,
 				 const struct vr_forcing *f, const double *omegas, size_t npts,
@@ -103,14 +105,15 @@ enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, con
 	double *Ct = direct ? calloc(n * n, sizeof *Ct) : NULL, *cmod = calloc(nm, sizeof *cmod),
 	       *amp = calloc(n, sizeof *amp), *phase = calloc(n, sizeof *phase), *pr = calloc(4 * (n + nm), sizeof *pr);
 	double complex *A = direct ? calloc(n * n, sizeof *A) : NULL, *X = calloc(n, sizeof *X),
-		       *F = calloc(n, sizeof *F), *Q = calloc(3 * nm, sizeof *Q);
+		       *F = calloc(n, sizeof *F);
+	double *qb = malloc(2 * VR_SWEEP_BLOCK * nm * sizeof *qb), *xb = malloc(2 * VR_SWEEP_BLOCK * n * sizeof *xb);
 	lapack_int *ipiv = calloc(n, sizeof *ipiv);
 	*out = NULL;
 	if (npts < 2) {
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "a sweep needs at least two points (got %zu)", npts);
 		goto fail;
 	}
-	if (!sw || (direct && (!Ct || !A)) || !cmod || !amp || !phase || !pr || !X || !F || !Q || !ipiv ||
+	if (!sw || (direct && (!Ct || !A)) || !cmod || !amp || !phase || !pr || !X || !F || !qb || !xb || !ipiv ||
 	    !(sw->keep = calloc(n, sizeof *sw->keep)) || !(sw->omega = calloc(npts, sizeof *sw->omega))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
@@ -150,72 +153,79 @@ enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, con
 	}
 	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, mi, 4, ni, 1, modes->phi, ni, in, ni, 0, proj, mi);
 	size_t every = npts / 8 > 1 ? npts / 8 : 1; /* residual checks of the modal path */
-	for (size_t pt = 0; pt < npts; pt++) {
-		double w = omegas[pt];
-		sw->omega[pt] = w;
-		if (progress && progress->fn && pt % 64 == 0)
-			progress->fn(progress->ctx, "sweep", pt, npts);
-		forcing_at(f, n, w, F);
+	for (size_t p0 = 0; p0 < npts; p0 += VR_SWEEP_BLOCK) {
+		/* the modal coordinates of a block of points, then X = Phi q for
+		 * all of them in one matrix product (re and im as columns): the
+		 * sweep streams Phi once per block instead of once per point */
+		size_t b = npts - p0 < VR_SWEEP_BLOCK ? npts - p0 : VR_SWEEP_BLOCK;
 		double complex y = CMPLX(f->y_re, f->y_im);
-		for (size_t k = 0; k < nm; k++) {
-			double complex qf = CMPLX(proj[k], proj[nm + k]);
-			if (f->k_ground)
-				qf += CMPLX(proj[2 * nm + k], w * proj[3 * nm + k]) * y;
-			double complex den = CMPLX(modes->lambda[k] - w * w, w * cmod[k]);
-			if (!direct && cabs(den) == 0) {
-				s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
-					    "the sweep meets an undamped natural frequency at %.6g rad/s (expected damping, "
-					    "or a sweep that avoids it)",
-					    w);
-				goto fail;
-			}
-			Q[k] = qf / den;
-		}
-		/* X_modal = Phi q: real and imaginary parts as two products */
-		double *qr = (double *)(Q + nm), *qi = qr + nm, *xr = amp, *xi = phase;
-		for (size_t k = 0; k < nm; k++) {
-			qr[k] = creal(Q[k]);
-			qi[k] = cimag(Q[k]);
-		}
-		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, mi, 1, modes->phi, ni, qr, 1, 0, xr, 1);
-		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, mi, 1, modes->phi, ni, qi, 1, 0, xi, 1);
-		if (direct) {
-			for (size_t i = 0; i < n * n; i++)
-				A[i] = CMPLX(K[i] - w * w * M[i], w * Ct[i]);
-			memcpy(X, F, n * sizeof *X);
-			lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)A,
-							(lapack_int)n, ipiv, (lapack_complex_double *)X, (lapack_int)n);
-			if (info > 0) {
-				s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
-					    "the sweep meets an undamped natural frequency at %.6g rad/s (expected damping, "
-					    "or a sweep that avoids it)",
-					    w);
-				goto fail;
+		for (size_t i = 0; i < b; i++) {
+			double w = omegas[p0 + i];
+			for (size_t k = 0; k < nm; k++) {
+				double complex qf = CMPLX(proj[k], proj[nm + k]);
+				if (f->k_ground)
+					qf += CMPLX(proj[2 * nm + k], w * proj[3 * nm + k]) * y;
+				double complex den = CMPLX(modes->lambda[k] - w * w, w * cmod[k]);
+				if (!direct && cabs(den) == 0) {
+					s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
+						    "the sweep meets an undamped natural frequency at %.6g rad/s (expected "
+						    "damping, or a sweep that avoids it)",
+						    w);
+					goto fail;
+				}
+				double complex q = qf / den;
+				qb[(2 * i) * nm + k] = creal(q);
+				qb[(2 * i + 1) * nm + k] = cimag(q);
 			}
 		}
-		double big = 0, diff = 0;
-		for (size_t j = 0; j < n; j++) {
-			double complex x = CMPLX(xr[j], xi[j]);
+		cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, (int)(2 * b), mi, 1, modes->phi, ni, qb, mi, 0,
+			    xb, ni);
+		for (size_t i = 0; i < b; i++) {
+			size_t pt = p0 + i;
+			double w = omegas[pt];
+			const double *xr = xb + 2 * i * n, *xi = xr + n;
+			sw->omega[pt] = w;
+			if (progress && progress->fn && pt % 64 == 0)
+				progress->fn(progress->ctx, "sweep", pt, npts);
+			forcing_at(f, n, w, F);
 			if (direct) {
-				diff = fmax(diff, cabs(X[j] - x));
-				x = X[j];
-			} else {
-				X[j] = x;
+				for (size_t j = 0; j < n * n; j++)
+					A[j] = CMPLX(K[j] - w * w * M[j], w * Ct[j]);
+				memcpy(X, F, n * sizeof *X);
+				lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)A,
+								(lapack_int)n, ipiv, (lapack_complex_double *)X, (lapack_int)n);
+				if (info > 0) {
+					s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
+						    "the sweep meets an undamped natural frequency at %.6g rad/s (expected "
+						    "damping, or a sweep that avoids it)",
+						    w);
+					goto fail;
+				}
 			}
-			big = fmax(big, cabs(x));
-			amp[j] = cabs(x);
-			phase[j] = amp[j] > 0 ? vr_wrap_pi(-carg(x)) : 0;
-		}
-		if (direct && big > 0)
-			sw->modal_difference = fmax(sw->modal_difference, diff / big);
-		if (pt % every == 0 || pt == npts - 1) {
-			double r;
-			if ((s = vr_response_residual(n, M, K, C, modes, zeta, w, X, F, &r, d)))
+			double big = 0, diff = 0;
+			for (size_t j = 0; j < n; j++) {
+				double complex x = CMPLX(xr[j], xi[j]);
+				if (direct) {
+					diff = fmax(diff, cabs(X[j] - x));
+					x = X[j];
+				} else {
+					X[j] = x;
+				}
+				big = fmax(big, cabs(x));
+				amp[j] = cabs(x);
+				phase[j] = amp[j] > 0 ? vr_wrap_pi(-carg(x)) : 0;
+			}
+			if (direct && big > 0)
+				sw->modal_difference = fmax(sw->modal_difference, diff / big);
+			if (pt % every == 0 || pt == npts - 1) {
+				double r;
+				if ((s = vr_response_residual(n, M, K, C, modes, zeta, w, X, F, &r, d)))
+					goto fail;
+				sw->residual = fmax(sw->residual, r);
+			}
+			if ((s = emit(sw, pt, amp, phase, rows, w, d)))
 				goto fail;
-			sw->residual = fmax(sw->residual, r);
 		}
-		if ((s = emit(sw, pt, amp, phase, rows, w, d)))
-			goto fail;
 	}
 	if (progress && progress->fn)
 		progress->fn(progress->ctx, "sweep", npts, npts);
@@ -232,7 +242,8 @@ done:
 	free(A);
 	free(X);
 	free(F);
-	free(Q);
+	free(qb);
+	free(xb);
 	free(ipiv);
 	return s;
 }

@@ -43,6 +43,9 @@ test('full-disk', sh, suite: 'cli', env: test_env,
 test_analyses = executable('test-analyses', 'test-analyses.c', dependencies: core_dep)
 test('analyses', test_analyses, suite: 'unit', env: test_env)
 
+test_export = executable('test-export', 'test-export.c', dependencies: core_dep)
+test('export-numbers', test_export, suite: 'unit', env: test_env, timeout: 120)
+
 test_scale = executable('test-scale', 'test-scale.c', dependencies: core_dep)
 test('scale', test_scale, suite: 'unit', env: test_env, timeout: 120)
 test('scale-cli', sh, suite: 'cli', env: test_env, timeout: 120,

@@ -56,10 +56,24 @@ static void test_lowest_modes(void)
 	double *M = vec(n * n), *K = vec(n * n);
 	fe_model(n, M, K, 3);
 	M[1] = M[n] = 0.05; /* a non-diagonal M takes the Cholesky reduction */
+	double *M0 = vec(n * n), *K0 = vec(n * n);
+	memcpy(M0, M, n * n * sizeof *M);
+	memcpy(K0, K, n * n * sizeof *K);
 	struct vr_diag d = {0};
 	struct vr_modal *all = NULL, *low = NULL;
 	CHECK(vr_modal_solve(n, M, K, &all, &d) == VR_OK && vr_modal_solve_lowest(n, M, K, want, &low, &d) == VR_OK,
 	      "%s", d.msg);
+	CHECK(!memcmp(M, M0, n * n * sizeof *M) && !memcmp(K, K0, n * n * sizeof *K),
+	      "the in-place solve gives M and K back bit for bit");
+	/* a K symmetric only to round-off is copied, not touched */
+	K[2 * n + 5] *= 1 + 1e-15;
+	memcpy(K0, K, n * n * sizeof *K);
+	struct vr_modal *again = NULL;
+	CHECK(vr_modal_solve_lowest(n, M, K, want, &again, &d) == VR_OK && !memcmp(K, K0, n * n * sizeof *K),
+	      "a not exactly symmetric K is left alone: %s", d.msg);
+	vr_modal_free(again);
+	free(M0);
+	free(K0);
 	if (all && low) {
 		CHECK(low->count == want && all->count == n, "counts %zu, %zu", low->count, all->count);
 		double wd = 0, sd = 0;
@@ -140,6 +154,15 @@ static void test_modal_path(void)
 	if (!h)
 		return;
 	CHECK(!h->direct, "above %d DOF without dashpots the modal sum is the answer", VR_DIRECT_MAX);
+	{ /* the diagonal-M path gives K back too */
+		double *K0 = vec(n * n);
+		memcpy(K0, K, n * n * sizeof *K);
+		struct vr_modal *again = NULL;
+		CHECK(vr_modal_solve_lowest(n, M, K, 5, &again, &d) == VR_OK && !memcmp(K, K0, n * n * sizeof *K),
+		      "diagonal M: K back bit for bit");
+		vr_modal_free(again);
+		free(K0);
+	}
 	vr_modal_damping(m, M, zeta, Cm, &d);
 	double complex *X = malloc(n * sizeof *X), *F = malloc(n * sizeof *F);
 	double *f2 = vec(2 * n);

@@ -1,0 +1,104 @@
+/* The number formatter of results.json and the CSVs: every double it writes
+ * reads back (strtod) to the same bits, never with more digits than %.17g
+ * needs, for random bit patterns and the edge cases of the format. */
+#include <float.h>
+#include <math.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "export.h"
+
+static uint64_t state = 0x9e3779b97f4a7c15u;
+
+static uint64_t next(void) /* splitmix64 */
+{
+	uint64_t z = (state += 0x9e3779b97f4a7c15u);
+	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+	z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+	return z ^ (z >> 31);
+}
+
+static size_t significant(const char *s) /* digits before the exponent, leading zeros not counted */
+{
+	size_t n = 0;
+	bool lead = true;
+	for (; *s && *s != 'e'; s++) {
+		if (*s < '0' || *s > '9')
+			continue;
+		if (*s == '0' && lead)
+			continue;
+		lead = false;
+		n++;
+	}
+	return n;
+}
+
+static int bad_round_trip, too_long, shortest, tried;
+
+static void one(double v)
+{
+	char buf[32];
+	size_t len = vr_export_number(buf, v);
+	double back = strtod(buf, NULL);
+	if (len != strlen(buf) || memcmp(&back, &v, sizeof v)) {
+		if (bad_round_trip++ < 5)
+			fprintf(stderr, "%.17g written as %s reads back as %.17g\n", v, buf, back);
+		return;
+	}
+	if (significant(buf) > 17 && too_long++ < 5)
+		fprintf(stderr, "%.17g written with %zu digits: %s\n", v, significant(buf), buf);
+	/* the shortest: no %.{p}g with fewer digits reads back (sampled: it is slow) */
+	if (tried++ % 8)
+		return;
+	char g[40];
+	for (int p = 1; p <= 17; p++) {
+		snprintf(g, sizeof g, "%.*g", p, v);
+		if (strtod(g, NULL) == v) {
+			shortest += (size_t)p == significant(buf);
+			break;
+		}
+	}
+}
+
+int main(void)
+{
+	const double edge[] = {0.05, 0.1, 0.3, 1, 2, 10, 100, 1e5, 1e16, 1e17, 1e21, 1e22, 1e23, 123456789012345678.0,
+			       5e-324, 1e-323, DBL_MIN, DBL_MIN * (1 - DBL_EPSILON), DBL_MAX, DBL_EPSILON, 1.0 / 3,
+			       2.0 / 3, M_PI, 9007199254740993.0, 4.35, 0.000123, 0.00001, 41.869393, 63.245553,
+			       6.67e-5, 1750.0 * 2 * M_PI / 60, 1e-310, 2.2250738585072009e-308, 1.7976931348623157e308};
+	for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) {
+		one(edge[i]);
+		one(-edge[i]);
+	}
+	for (int e = -1074; e <= 1023; e++) /* every power of two: the asymmetric boundary */
+		one(ldexp(1, e));
+	int n = 2000000;
+	for (int i = 0; i < n; i++) {
+		uint64_t bits = next();
+		double v;
+		memcpy(&v, &bits, sizeof v);
+		if (!isfinite(v))
+			continue;
+		one(v);
+	}
+	for (int i = 0; i < n / 4; i++) /* engineering magnitudes */
+		one(((double)(next() >> 11) / 9007199254740992.0 - 0.5) * pow(10, (double)(int)(next() % 24) - 12));
+	char z[32];
+	vr_export_number(z, 0);
+	CHECK(!strcmp(z, "0"), "zero is 0 (%s)", z);
+	vr_export_number(z, 0.05);
+	CHECK(!strcmp(z, "0.05"), "0.05 is 0.05 (%s)", z);
+	vr_export_number(z, 1.25e-7);
+	CHECK(!strcmp(z, "1.25e-07"), "1.25e-7 is 1.25e-07 (%s)", z);
+	vr_export_number(z, 20e5);
+	CHECK(!strcmp(z, "2000000"), "20e5 is 2000000 (%s)", z);
+	CHECK(bad_round_trip == 0, "every number reads back to the same double (%d did not)", bad_round_trip);
+	CHECK(too_long == 0, "never more than 17 significant digits (%d had more)", too_long);
+	int sampled = (tried + 7) / 8;
+	CHECK(shortest >= sampled * 99 / 100, "the shortest form in %d of %d sampled cases", shortest, sampled);
+	return check_summary("export-numbers");
+}
