@@ -43,14 +43,7 @@ void vr_figure_exploded_pair(const struct vr_results *r, size_t pair[2])
 /* The DOFs shown when there are too many for one page: the largest responders. */
 static size_t shown_dofs(const struct vr_results *r, size_t *idx, size_t max)
 {
-	size_t k = vr_response_largest(r->h, max, idx);
-	for (size_t i = 1; i < k; i++) /* back to DOF order */
-		for (size_t j = i; j > 0 && idx[j] < idx[j - 1]; j--) {
-			size_t t = idx[j];
-			idx[j] = idx[j - 1];
-			idx[j - 1] = t;
-		}
-	return k;
+	return vr_response_largest_in_order(r->h, max, idx);
 }
 
 static void footnote(cairo_t *cr, const struct vr_fonts *f, double w, double y, const char *text)

@@ -6,6 +6,7 @@
  */
 #include <errno.h>
 #include <getopt.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -349,7 +350,10 @@ static void lap(struct stages *st, int stage)
 	st->last = now;
 }
 
-static void print_stages(const char *path, const struct stages *st)
+/* Peak memory against the dense matrices' own size (M, K, C when there are
+ * dashpots, and the modes Phi): the budget large models are held to. */
+static void print_stages(const char *path, const struct stages *st, const struct vr_model *m,
+			 const struct vr_modal *modes)
 {
 	static const char *const names[ST_COUNT] = {"load", "solve", "response", "analyses (with their CSVs)",
 						    "json+csv", "report"};
@@ -359,7 +363,12 @@ static void print_stages(const char *path, const struct stages *st)
 	fprintf(stderr, "%s: timings:", path);
 	for (int i = 0; i < ST_COUNT; i++)
 		fprintf(stderr, " %s %.3f s%s", names[i], st->t[i], i + 1 < ST_COUNT ? "," : "");
-	fprintf(stderr, "; total %.3f s, solve %.1f %%\n", total, total > 0 ? 100 * st->t[ST_SOLVE] / total : 0);
+	struct rusage ru;
+	getrusage(RUSAGE_SELF, &ru);
+	double n = (double)m->n, dense = 8 * n * (n * (m->C ? 3 : 2) + (double)modes->count) / 1048576,
+	       peak = (double)ru.ru_maxrss / 1024;
+	fprintf(stderr, "; total %.3f s, solve %.1f %%; peak memory %.0f MiB, %.2f x the dense matrices (%.0f MiB)\n",
+		total, total > 0 ? 100 * st->t[ST_SOLVE] / total : 0, peak, dense > 0 ? peak / dense : 0, dense);
 }
 
 static enum vr_status run_case(const struct options *opt, const char *path, bool several)
@@ -415,7 +424,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	struct vr_results r = {c, model, modes, h, ref, frf, speed, tr, meas, caughey};
 	if (opt->check) {
 		if (opt->timings)
-			print_stages(path, &st);
+			print_stages(path, &st, model, modes);
 		if (!opt->quiet)
 			printf("%s: ok (%zu DOF, lowest natural frequency %.6g rad/s)\n", path, c->n,
 			       modes->omega[modes->rigid < modes->count ? modes->rigid : 0]);
@@ -460,7 +469,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		goto fail;
 	lap(&st, ST_REPORT);
 	if (opt->timings)
-		print_stages(path, &st);
+		print_stages(path, &st, model, modes);
 	if (!opt->quiet) {
 		printf("%s: wrote %s/\n", path, dir);
 		if (ref)

@@ -206,6 +206,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		       *den = calloc(nm, sizeof *den), *ywork = calloc(nm, sizeof *ywork);
 	lapack_int *ipiv = calloc(n, sizeof *ipiv);
 	struct vr_harmonic *hv = NULL;
+	size_t *pick = NULL;
 	*out = NULL;
 	if (!ms || (!large && (!M2 || !K2 || !C2)) || ((h->direct || !large) && !Cm) || (h->direct && !Z) || !X ||
 	    !lam || !g || !Xn || !den || !ywork || !ipiv || !(ms->sens = calloc(maxsens, sizeof *ms->sens)) ||
@@ -306,8 +307,27 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 /* the low-rank update of element (a, b) by delta; Xn's amplitudes into the measure */
 #define UPDATED(a_, b_, floor_, delta_)                                                                  \
 	(update(&zs, c, X, a_, b_, floor_, delta_, g, Xn), amplitudes(Xn, n, ms->meas[ms->nmeas].amp), VR_OK)
-	for (size_t i = 0; i < nsp; i++) {
-		const struct vr_spring *sp = &c->springs[i];
+	/* which springs get what-ifs: all of them, or on a large model the
+	 * VR_WHATIF_SPRINGS whose stiffness or damper matters most (the
+	 * sensitivities above rank every one) */
+	size_t npick = 0;
+	if (!(pick = calloc(nsp ? nsp : 1, sizeof *pick))) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto fail;
+	}
+	for (size_t i = 0; i < ms->nsens && npick < nsp; i++) {
+		size_t p = ms->sens[i].index;
+		if (p < n || (large && npick >= VR_WHATIF_SPRINGS))
+			continue;
+		size_t sp = (p - n) / 2;
+		bool seen = false;
+		for (size_t k = 0; k < npick; k++)
+			seen |= pick[k] == sp;
+		if (!seen)
+			pick[npick++] = sp;
+	}
+	for (size_t q = 0; q < npick; q++) {
+		const struct vr_spring *sp = &c->springs[pick[q]];
 		static const double factors[2] = {0.5, 2};
 		for (int f = 0; f < 2; f++) {
 			double dk = (factors[f] - 1) * sp->stiffness;
@@ -402,6 +422,8 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 	}
 	ms->frahm_k = ka;
 	ms->frahm_c = ca;
+	free(pick);
+	pick = NULL;
 #undef TRY
 #undef COPY_NOMINAL
 #undef UPDATED
@@ -422,6 +444,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 fail:
 	vr_measures_free(ms);
 done:
+	free(pick);
 	vr_harmonic_free(hv);
 	free(Cm);
 	free(M2);

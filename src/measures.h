@@ -23,6 +23,7 @@
 #include "response.h"
 
 #define VR_TVA_MASS_RATIO 0.05 /* absorber mass / target mass */
+#define VR_WHATIF_SPRINGS 12   /* springs given what-ifs on a large model: the most sensitive */
 
 struct vr_sensitivity {
 	char name[96];      /* "mass headstock", "spring k1 (headstock–bed)", "damper k1 ..." */

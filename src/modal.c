@@ -268,6 +268,18 @@ static void inplace_free(struct inplace *w, size_t n, double *M, double *K)
 	*w = (struct inplace){0};
 }
 
+/* X itself when it may be worked in, else a copy (*copied; NULL: no memory). */
+static double *workspace(double *X, size_t n, bool in_place, bool *copied)
+{
+	if (in_place)
+		return X;
+	double *c = malloc(n * n * sizeof *c);
+	if (c)
+		memcpy(c, X, n * n * sizeof *c);
+	*copied = c != NULL;
+	return c;
+}
+
 /* Reduce K phi = lambda M phi to the standard form A y = lambda y (lower
  * triangle of w->A): with a diagonal M (every lumped-mass model) by the
  * scaling D^-1/2 K D^-1/2, otherwise by the Cholesky factor L of M (lower
@@ -291,14 +303,8 @@ static enum vr_status reduce(size_t n, double *M, double *K, struct inplace *w, 
 		w->kdiag[i] = K[i * n + i];
 		w->mdiag[i] = M[i * n + i];
 	}
-	if (sym) {
-		w->A = K;
-	} else {
-		if (!(w->A = malloc(n * n * sizeof *w->A)))
-			return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		w->ownA = true;
-		memcpy(w->A, K, n * n * sizeof *K);
-	}
+	if (!(w->A = workspace(K, n, sym, &w->ownA)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	double *A = w->A;
 	if (w->diagonal) {
 		for (size_t i = 0; i < n; i++) {
@@ -313,14 +319,8 @@ static enum vr_status reduce(size_t n, double *M, double *K, struct inplace *w, 
 				A[j * n + i] *= w->scale[i] * w->scale[j];
 		return VR_OK;
 	}
-	if (sym) {
-		w->B = M;
-	} else {
-		if (!(w->B = malloc(n * n * sizeof *w->B)))
-			return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		w->ownB = true;
-		memcpy(w->B, M, n * n * sizeof *M);
-	}
+	if (!(w->B = workspace(M, n, sym, &w->ownB)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, w->B, (lapack_int)n);
 	if (info > 0) {
 		*minor = (int)info;

@@ -73,6 +73,9 @@ void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x);
  * in DOF order, into idx; returns how many. */
 size_t vr_response_largest(const struct vr_harmonic *h, size_t max, size_t *idx);
 
+/* The same DOFs in DOF order. */
+size_t vr_response_largest_in_order(const struct vr_harmonic *h, size_t max, size_t *idx);
+
 /* Wrap an angle into (-pi, pi]. */
 double vr_wrap_pi(double a);
 

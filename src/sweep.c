@@ -48,6 +48,18 @@ size_t vr_response_largest(const struct vr_harmonic *h, size_t max, size_t *idx)
 	return k;
 }
 
+size_t vr_response_largest_in_order(const struct vr_harmonic *h, size_t max, size_t *idx)
+{
+	size_t k = vr_response_largest(h, max, idx);
+	for (size_t i = 1; i < k; i++) /* back to DOF order */
+		for (size_t j = i; j > 0 && idx[j] < idx[j - 1]; j--) {
+			size_t t = idx[j];
+			idx[j] = idx[j - 1];
+			idx[j - 1] = t;
+		}
+	return k;
+}
+
 size_t vr_response_keep(const struct vr_harmonic *h, size_t n, size_t rows, size_t *keep)
 {
 	if (!h || (double)rows * (double)n <= VR_HOLD_VALUES) {
@@ -55,14 +67,7 @@ size_t vr_response_keep(const struct vr_harmonic *h, size_t n, size_t rows, size
 			keep[j] = j;
 		return n;
 	}
-	size_t k = vr_response_largest(h, VR_KEEP, keep);
-	for (size_t i = 1; i < k; i++) /* back to DOF order */
-		for (size_t j = i; j > 0 && keep[j] < keep[j - 1]; j--) {
-			size_t t = keep[j];
-			keep[j] = keep[j - 1];
-			keep[j - 1] = t;
-		}
-	return k;
+	return vr_response_largest_in_order(h, VR_KEEP, keep);
 }
 
 size_t vr_response_held(const size_t *keep, size_t nkeep, size_t j)

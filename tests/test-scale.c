@@ -313,13 +313,18 @@ static void test_large_measures(bool dashpot)
 	double *Cm = vec(n * n), *K2 = vec(N1 * N1), *M2 = vec(N1 * N1), *C2 = vec(N1 * N1), *F = vec(N1);
 	vr_modal_damping(m, mo->M, c->zeta, Cm, &d);
 	double w = c->omega, worst = 0;
-	size_t checked = 0;
+	size_t checked = 0, spring_whatifs = 0;
 	for (size_t i = 0; i < ms->nmeas; i++) {
 		const struct vr_measure *me = &ms->meas[i];
-		bool absorber = me->absorber_amp > 0, stiffen = !strncmp(me->what, "stiffen k1 ", 11),
-		     soften = !strncmp(me->what, "soften k4 ", 10);
-		if (!absorber && !stiffen && !soften)
+		/* which change: a spring (kN) scaled, or an absorber; speed changes are plain re-solves */
+		unsigned kn = 0;
+		bool absorber = me->absorber_amp > 0, stiffen = sscanf(me->what, "stiffen k%u ", &kn) == 1,
+		     soften = !stiffen && sscanf(me->what, "soften k%u ", &kn) == 1,
+		     damper = !stiffen && !soften && (sscanf(me->what, "add %*s N s/m across k%u ", &kn) == 1 ||
+						      sscanf(me->what, "double the damper of k%u ", &kn) == 1);
+		if (!absorber && !stiffen && !soften && !damper)
 			continue;
+		spring_whatifs += !absorber;
 		size_t N = absorber ? N1 : n;
 		memset(K2, 0, N1 * N1 * sizeof *K2);
 		memset(M2, 0, N1 * N1 * sizeof *M2);
@@ -337,11 +342,36 @@ static void test_large_measures(bool dashpot)
 			abort();
 		for (size_t j = 0; j < n; j++)
 			Fc[j] = CMPLX(mo->f_re[j], mo->f_im[j]);
-		if (stiffen) { /* k1 is grounded: the floor pushes harder through it too */
-			vr_model_stamp(K2, N, 0, VR_GROUND, 2e4);
-			Fc[0] += 2e4 * c->base_amp;
-		} else if (soften) {
-			vr_model_stamp(K2, N, 2, 3, -0.5 * c->springs[3].stiffness);
+		if (!absorber) {
+			const struct vr_spring *sp = &c->springs[kn - 1];
+			double mref = (double)INFINITY; /* the lighter mass on the spring */
+			if (sp->a != VR_GROUND)
+				mref = fmin(mref, mo->M[sp->a * n + sp->a]);
+			if (sp->b != VR_GROUND)
+				mref = fmin(mref, mo->M[sp->b * n + sp->b]);
+			double complex dz = stiffen ? sp->stiffness
+					    : soften ? -0.5 * sp->stiffness
+					    : CMPLX(0, w * (sp->damping > 0 ? sp->damping : 0.2 * sqrt(sp->stiffness * mref)));
+			double complex *Zc = malloc(N * N * sizeof *Zc);
+			if (!Zc)
+				abort();
+			for (size_t k = 0; k < N * N; k++)
+				Zc[k] = CMPLX(K2[k] - w * w * M2[k], w * C2[k]);
+			/* the element's change, and the floor pushing through it when it is grounded */
+			size_t a = sp->a, b = sp->b;
+			if (a != VR_GROUND)
+				Zc[a * N + a] += dz;
+			if (b != VR_GROUND)
+				Zc[b * N + b] += dz;
+			if (a != VR_GROUND && b != VR_GROUND) {
+				Zc[a * N + b] -= dz;
+				Zc[b * N + a] -= dz;
+			} else {
+				Fc[a != VR_GROUND ? a : b] += dz * c->base_amp;
+			}
+			LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)N, 1, (lapack_complex_double *)Zc, (lapack_int)N, ip,
+				      (lapack_complex_double *)Fc, (lapack_int)N);
+			free(Zc);
 		} else {
 			bool den_hartog = strstr(me->what, "Den Hartog") != NULL;
 			M2[n * N + n] = ms->tva_mass;
@@ -349,10 +379,12 @@ static void test_large_measures(bool dashpot)
 			vr_model_stamp(C2, N, 1, n, den_hartog ? ms->tva_c : ms->frahm_c);
 			Fc[n] = 0;
 		}
-		for (size_t k = 0; k < N * N; k++)
-			A[k] = CMPLX(K2[k] - w * w * M2[k], w * C2[k]);
-		LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)N, 1, (lapack_complex_double *)A, (lapack_int)N, ip,
-			      (lapack_complex_double *)Fc, (lapack_int)N);
+		if (absorber) {
+			for (size_t k = 0; k < N * N; k++)
+				A[k] = CMPLX(K2[k] - w * w * M2[k], w * C2[k]);
+			LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)N, 1, (lapack_complex_double *)A, (lapack_int)N, ip,
+				      (lapack_complex_double *)Fc, (lapack_int)N);
+		}
 		double e = 0;
 		for (size_t j = 0; j < N; j++)
 			e = fmax(e, fabs(cabs(Fc[j]) - me->amp[j]) / fmax(cabs(Fc[j]), 1e-300));
@@ -362,7 +394,9 @@ static void test_large_measures(bool dashpot)
 		free(A);
 		free(ip);
 	}
-	CHECK(checked == 4, "four what-ifs checked (%zu)", checked);
+	CHECK(spring_whatifs == 3 * VR_WHATIF_SPRINGS && checked == spring_whatifs + 2,
+	      "what-ifs for the %d most sensitive springs of %zu, and two absorbers, checked (%zu, %zu)",
+	      VR_WHATIF_SPRINGS, n, spring_whatifs, checked);
 	CHECK(h->direct == dashpot, "dashpots take the LU path, modal damping the modal one");
 	CHECK(worst < 1e-8, "low-rank what-ifs (%s) = the changed system solved from scratch (%g)",
 	      dashpot ? "LU" : "modal", worst);

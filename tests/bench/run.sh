@@ -1,48 +1,77 @@
 #!/bin/sh
-# Benchmark (not a test): the paper case's full default run (PDF, SVG, JSON,
-# CSV), median wall time over repeated runs, against the equivalent
-# Python/matplotlib script when python3-matplotlib is installed.
+# Benchmark (not a test): medians over repeated runs of
+#   1. the paper case's full default run (PDF, SVG, JSON, CSV), and the
+#      equivalent Python/matplotlib script when python3-matplotlib is there;
+#   2. chains and FE-like models of n = 500, 2000, 5000 DOF: the solve against
+#      a bare LAPACKE_dsygvd on the same matrices and BLAS (bench-solve), and
+#      the full default run with its stage times and peak memory (--timings);
+#   3. a 10^6-sample time history of 50 masses; a 10^4-point frequency
+#      response and run-up; a batch of 100 cases.
 # usage: tests/bench/run.sh [BUILD_DIR]        (run from the project root)
-# Also: the solve benchmark (BENCH_SOLVE) and a 100-case batch, see the end.
+#   SIZES="500 2000"  the model sizes (default 500 2000 5000)
+#   RUNS=N            repetitions of the short runs (default 11; large ones 3)
+#   REFERENCE=1       also the solve on the reference BLAS/LAPACK
 set -eu
 build=${1:-build}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-case=cases/lathe-paper.yaml
+prog=$build/vibreport
 median() { sort -n | awk '{v[NR]=$1} END {print (NR % 2) ? v[(NR+1)/2] : (v[NR/2] + v[NR/2+1]) / 2}'; }
-time_ms() { # command... -> median wall milliseconds over $RUNS runs
-	for i in $(seq "${RUNS:-21}"); do
+time_ms() { # runs command... -> median wall milliseconds
+	n=$1
+	shift
+	for i in $(seq "$n"); do
 		s=$(date +%s%N); "$@" >/dev/null 2>&1; e=$(date +%s%N)
 		echo $(( (e - s) / 1000 ))
 	done | median | awk '{printf "%.1f", $1 / 1000}'
 }
-"$build/vibreport" -q -o "$tmp/warm" "$case" # warm the font cache
-if command -v hyperfine >/dev/null; then
-	hyperfine -N -w 3 -r 30 "$build/vibreport -q -o $tmp/h $case"
-	/usr/bin/python3 -c "import matplotlib, scipy, yaml" 2>/dev/null &&
-		hyperfine -N -w 1 -r 7 "/usr/bin/python3 tests/bench/lathe_matplotlib.py $case $tmp/hp"
-fi
-c=$(time_ms "$build/vibreport" -q -o "$tmp/c" "$case")
+echo "machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GB", $2 / 1048576}' /proc/meminfo), $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
+"$prog" --version | head -2
+
+echo "== 1. the paper case"
+case=cases/lathe-paper.yaml
+"$prog" -q -o "$tmp/warm" "$case" # warm the font cache
+c=$(time_ms "${RUNS:-11}" "$prog" -q -o "$tmp/c" "$case")
 echo "vibreport full default run ($case): median $c ms"
 if /usr/bin/python3 -c 'import matplotlib, scipy, yaml' 2>/dev/null; then
-	RUNS=${PYRUNS:-7}
-	p=$(RUNS=$RUNS time_ms /usr/bin/python3 tests/bench/lathe_matplotlib.py "$case" "$tmp/py")
+	p=$(time_ms 5 /usr/bin/python3 tests/bench/lathe_matplotlib.py "$case" "$tmp/py")
 	echo "python3/matplotlib equivalent: median $p ms"
 	echo "$c $p" | awk '{printf "speed-up: %.1fx\n", $2 / $1}'
-else
-	echo "python3-matplotlib, python3-scipy, python3-yaml not installed: no comparison"
 fi
-# The solve against a bare dsygvd, on OpenBLAS (when installed) and on the
-# reference BLAS: BENCH_SOLVE="500 1000 2000" tests/bench/run.sh
-if [ -n "${BENCH_SOLVE:-}" ]; then
-	"$build/tests/bench-solve" $BENCH_SOLVE
+
+echo "== 2. large models"
+cases=
+for n in ${SIZES:-500 2000 5000}; do
+	for kind in chain fe; do
+		cases="$cases $(sh tests/bench/gen-case.sh "$kind" "$n" "$tmp/models")"
+	done
+done
+RUNS=${SOLVE_RUNS:-3} "$build/tests/bench-solve" $cases
+if [ -n "${REFERENCE:-}" ]; then
+	echo "-- the reference BLAS/LAPACK"
 	LD_LIBRARY_PATH=/usr/lib/x86_64-linux-gnu/lapack:/usr/lib/x86_64-linux-gnu/blas RUNS=1 \
-		"$build/tests/bench-solve" $BENCH_SOLVE
+		"$build/tests/bench-solve" $cases
 fi
-# a batch of 100 cases, two at a time
+echo "-- full default runs (median of ${BIG_RUNS:-3}; the line is the median run's)"
+for f in $cases; do
+	for i in $(seq "${BIG_RUNS:-3}"); do
+		"$prog" -q --timings -o "$tmp/big" "$f" 2>&1 >/dev/null | grep 'timings:' || true
+		rm -rf "$tmp/big"
+	done | awk -F'total ' '{split($2, t, " "); print t[1], $0}' | sort -n | awk '{v[NR] = $0} END {print v[int((NR+1)/2)]}' |
+		cut -d' ' -f2- | sed "s|$tmp/models/||"
+done
+
+echo "== 3. long runs and batches"
+long=$(sh tests/bench/gen-case.sh chain 50 "$tmp/long")
+sed 's/^damping:/analysis:\n  time: {end: 10, samples: 1000000}\ndamping:/' "$long" >"$tmp/long/chain-50-long.yaml"
+s=$(date +%s%N)
+"$prog" -q --timings -f csv,svg -o "$tmp/long-out" "$tmp/long/chain-50-long.yaml" 2>&1 | sed "s|$tmp/long/||"
+e=$(date +%s%N)
+echo "50 masses, 10^6 time samples, -f csv,svg: $(( (e - s) / 1000000 )) ms, time-response.csv $(du -m "$tmp/long-out/time-response.csv" | cut -f1) MB"
+sed 's/^analysis:/analysis:\n  frequency_response: {points: 10000}\n  speed_sweep: {points: 10000}/' cases/lathe.yaml >"$tmp/sweep.yaml"
+w=$(time_ms "${RUNS:-11}" "$prog" -q -f json,csv -o "$tmp/sweep-out" "$tmp/sweep.yaml")
+echo "lathe, 10^4-point frequency response + 10^4-point run-up, -f json,csv: median $w ms"
 mkdir -p "$tmp/batch"
 for i in $(seq 100); do cp cases/lathe.yaml "$tmp/batch/c$i.yaml"; done
-s=$(date +%s%N)
-"$build/vibreport" -q -j 2 -f json,csv -o "$tmp/batch-out" "$tmp"/batch/*.yaml
-e=$(date +%s%N)
-echo "batch of 100 cases (-j 2, json+csv): $(( (e - s) / 1000000 )) ms"
+b=$(time_ms 3 "$prog" -q -j "$(nproc)" -f json,csv -o "$tmp/batch-out" "$tmp"/batch/*.yaml)
+echo "batch of 100 cases (-j $(nproc), json+csv): median $b ms"
