@@ -218,12 +218,16 @@ static enum vr_status checks(struct vr_modal *m, const double *M, const double *
 	return VR_OK;
 }
 
+#define TILE 64 /* A[i][j] against A[j][i] tile by tile: the transposed reads stay in cache */
+
 static bool exactly_symmetric(size_t n, const double *A)
 {
-	for (size_t j = 0; j < n; j++)
-		for (size_t i = j + 1; i < n; i++)
-			if (A[j * n + i] != A[i * n + j])
-				return false;
+	for (size_t j0 = 0; j0 < n; j0 += TILE)
+		for (size_t i0 = j0; i0 < n; i0 += TILE)
+			for (size_t j = j0; j < j0 + TILE && j < n; j++)
+				for (size_t i = i0 > j + 1 ? i0 : j + 1; i < i0 + TILE && i < n; i++)
+					if (A[j * n + i] != A[i * n + j])
+						return false;
 	return true;
 }
 
@@ -232,11 +236,13 @@ static bool exactly_symmetric(size_t n, const double *A)
  * the diagonal, so an exactly symmetric matrix comes back bit for bit. */
 static void restore_lower(size_t n, double *A, const double *diag)
 {
-	for (size_t j = 0; j < n; j++) {
+	for (size_t j0 = 0; j0 < n; j0 += TILE)
+		for (size_t i0 = j0; i0 < n; i0 += TILE)
+			for (size_t j = j0; j < j0 + TILE && j < n; j++)
+				for (size_t i = i0 > j + 1 ? i0 : j + 1; i < i0 + TILE && i < n; i++)
+					A[j * n + i] = A[i * n + j];
+	for (size_t j = 0; j < n; j++)
 		A[j * n + j] = diag[j];
-		for (size_t i = j + 1; i < n; i++)
-			A[j * n + i] = A[i * n + j];
-	}
 }
 
 /* The solve works in the lower triangles: of K (the reduced matrix, then
@@ -295,7 +301,7 @@ static enum vr_status reduce(size_t n, double *M, double *K, struct inplace *w, 
 				w->diagonal = false;
 				break;
 			}
-	bool sym = exactly_symmetric(n, K) && exactly_symmetric(n, M);
+	bool sym = exactly_symmetric(n, K) && (w->diagonal || exactly_symmetric(n, M));
 	if (!(w->kdiag = malloc(n * sizeof *w->kdiag)) || !(w->mdiag = malloc(n * sizeof *w->mdiag)) ||
 	    !(w->scale = malloc(n * sizeof *w->scale)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
@@ -390,12 +396,19 @@ enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t coun
 	/* MRRR (dsyevr) after the reduction: O(n^2) per mode once tridiagonal,
 	 * so the lowest modes cost little more than the reduction, and the
 	 * eigenvectors go to their own array with O(n) workspace */
-	lapack_int found = 0;
-	lapack_int info = LAPACKE_dsyevr(LAPACK_COL_MAJOR, 'V', want == n ? 'A' : 'I', 'L', (lapack_int)n, w.A,
-					 (lapack_int)n, 0, 0, 1, (lapack_int)want, 0, &found, m->lambda, m->phi,
-					 (lapack_int)n, support);
+	lapack_int found = 0, info;
+	if (want == n && n <= VR_DC_MAX) {
+		/* every mode of a mid-sized model: divide and conquer (dsyevd), as
+		 * dsygvd does, is faster there than MRRR; it works in phi's storage */
+		memcpy(m->phi, w.A, n * n * sizeof *m->phi);
+		info = LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', (lapack_int)n, m->phi, (lapack_int)n, m->lambda);
+		found = info ? 0 : (lapack_int)n;
+	} else {
+		info = LAPACKE_dsyevr(LAPACK_COL_MAJOR, 'V', want == n ? 'A' : 'I', 'L', (lapack_int)n, w.A, (lapack_int)n, 0,
+				      0, 1, (lapack_int)want, 0, &found, m->lambda, m->phi, (lapack_int)n, support);
+	}
 	if (info != 0 || (size_t)found != want) {
-		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the eigensolver did not converge (dsyevr info %d, %d of %zu modes)",
+		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the eigensolver did not converge (info %d, %d of %zu modes)",
 			    (int)info, (int)found, want);
 		goto fail;
 	}

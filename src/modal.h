@@ -20,6 +20,7 @@
 #define VR_CHECK_MODES 64      /* above this many modes the checks use a fixed sample */
 
 #define VR_MODES_EXTRA 4        /* modes solved beyond a cut, to complete a group it splits */
+#define VR_DC_MAX 1500          /* all modes up to this n: divide and conquer; above, MRRR (less memory) */
 
 struct vr_modal {
 	size_t n;              /* degrees of freedom */
