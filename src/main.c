@@ -303,6 +303,8 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 	return VR_OK;
 }
 
+#define VR_TRUNCATION_WARN 0.05 /* a truncated modal sum leaving more of F unbalanced is warned about */
+
 /* Forcing near natural frequencies: a dense spectrum can put dozens of modes
  * within 2 %, so the nearest few are named and the rest counted. */
 static void near_resonance(const char *path, const struct vr_case *c, const struct vr_modal *modes,
@@ -322,12 +324,24 @@ static void near_resonance(const char *path, const struct vr_case *c, const stru
 	if (near > 3)
 		vr_warn(d, path, c->loc_speed.line, c->loc_speed.col,
 			"forcing is within %.2g %% of %zu more natural frequencies", VR_NEAR_RESONANCE * 100, near - 3);
-	/* the modes left out must lie well above the forcing for the modal sum to hold */
+	/* the modes left out must lie well above the forcing for the modal sum to
+	 * hold, and together carry little of the response: the residual says so */
 	if (modes->count < c->n && modes->omega[modes->count - 1] < 1.5 * c->omega)
 		vr_warn(d, path, c->loc_modes.line, c->loc_modes.col,
 			"the highest of the %zu modes solved, %.6g rad/s, is below 1.5 times the forcing at %.6g rad/s: "
 			"the modal response misses modes that matter (expected more modes)",
 			modes->count, modes->omega[modes->count - 1], c->omega);
+}
+
+/* The truncated modal sum's residual, when it is too large to ignore. */
+static void truncation(const char *path, const struct vr_case *c, const struct vr_modal *modes,
+		       const struct vr_harmonic *h, struct vr_diag *d)
+{
+	if (modes->count < c->n && h->residual > VR_TRUNCATION_WARN)
+		vr_warn(d, path, c->loc_modes.line, c->loc_modes.col,
+			"the lowest %zu modes leave %.2g %% of the force unbalanced (residual of (K - w^2 M + i w C)X = F): "
+			"the modes left out carry much of the response (expected more modes)",
+			modes->count, 100 * h->residual);
 }
 
 /* Wall time per stage, for --timings: where a large model's run goes. */
@@ -404,6 +418,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		goto fail;
 	}
 	near_resonance(path, c, modes, &d);
+	truncation(path, c, modes, h, &d);
 	if ((s = vr_reference_compare(&(struct vr_results){c, model, modes, h, NULL, NULL, NULL, NULL, NULL, 0}, &ref, &d)))
 		goto fail;
 	const double *Cp = model->physical_damping ? model->C : NULL;

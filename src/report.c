@@ -456,6 +456,21 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 	} else if (!strcmp(key, "margin")) {
 		fmt_num(tmp, sizeof tmp, fabs(h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100, 3);
 		snprintf(buf, size, "%s %%", tmp);
+	} else if (!strcmp(key, "method")) { /* how the reported steady state was found */
+		char res[48];
+		fmt_num(res, sizeof res, h->residual, 2);
+		if (h->direct)
+			snprintf(buf, size, "the exact solution of (K − ω²M + iωC)X = F");
+		else if (m->count == m->n)
+			snprintf(buf, size,
+				 "the modal sum over all %zu modes, exact for modal damping (the residual of "
+				 "(K − ω²M + iωC)X = F is %s)",
+				 m->n, res);
+		else
+			snprintf(buf, size,
+				 "the modal sum over the lowest %zu of %zu modes: the others are left out, and the "
+				 "residual ‖(K − ω²M + iωC)X − F‖/‖F‖ = %s says by how much",
+				 m->count, m->n, res);
 	} else if (!strcmp(key, "rigid_modes")) {
 		snprintf(buf, size, "%zu", m->rigid);
 	} else {
@@ -483,7 +498,7 @@ enum vr_status vr_report_expand(const char *text, const struct vr_results *r, ch
 					       "unknown placeholder '${%s}' (expected one of title, description, "
 					       "source, case, dof, springs, omega, speed_rpm, frequency_hz, zeta, "
 					       "largest, largest_amplitude, lowest_frequency, highest_frequency, "
-					       "nearest_mode, nearest_frequency, margin, rigid_modes)",
+					       "nearest_mode, nearest_frequency, margin, rigid_modes, method)",
 					       key);
 			size_t l = strlen(val);
 			if (o + l + 1 >= size)

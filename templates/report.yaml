@@ -45,8 +45,8 @@ sections:
   - type: paragraph
     text: >-
       Modal superposition gives the generalized forces Q = ΦᵀF and the modal
-      amplitudes below; the reported response is the exact solution of
-      (K − ω²M + iωC)X = F. The largest amplitude is ${largest_amplitude} at ${largest}.
+      amplitudes below; the reported response is ${method}. The largest
+      amplitude is ${largest_amplitude} at ${largest}.
   - type: table
     name: modal
   - type: table

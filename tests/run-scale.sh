@@ -22,7 +22,13 @@ code=$?
 [ "$code" = 0 ] && ok || bad "exit $code: $(cat "$tmp/err")"
 grep -q "warning: the highest of the 8 modes solved, .* is below 1.5 times the forcing" "$tmp/err" && ok ||
 	bad "no truncation warning: $(cat "$tmp/err")"
+grep -q "warning: the lowest 8 modes leave 99 % of the force unbalanced" "$tmp/err" && ok ||
+	bad "no residual warning: $(cat "$tmp/err")"
 grep -q '^  "modes": 8,' "$tmp/out/results.json" && ok || bad "results.json does not say 8 modes"
+# with every mode the residual is round-off and neither warning comes
+sed '/^  modes: 8$/d' "$case" >"$tmp/all.yaml"
+"$prog" -q --check "$tmp/all.yaml" 2>"$tmp/err-all"
+! grep -q "modes solved\|unbalanced" "$tmp/err-all" && ok || bad "warnings with all modes: $(cat "$tmp/err-all")"
 # rows: a header plus one per point; columns: the x, 60 values, 60 lags
 check_csv() { # file rows columns
 	r=$(wc -l <"$1")
