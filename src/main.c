@@ -410,6 +410,24 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		locate(&d, path, c->form == VR_FORM_MATRICES ? c->loc_K : c->dof_loc[0]);
 		goto fail;
 	}
+	if (c->modes) {
+		/* the lowest modes only: add what they miss of each load's static
+		 * deflection (the applied forces, and the floor's push when the
+		 * floor moves) */
+		const double *cand[4] = {c->force_re, c->force_im, c->base_given ? model->k_ground : NULL,
+					 c->base_given ? model->c_ground : NULL},
+			     *loads[4];
+		size_t nl = 0;
+		for (size_t l = 0; l < 4; l++) {
+			bool any = false;
+			for (size_t j = 0; cand[l] && j < c->n; j++)
+				any |= cand[l][j] != 0;
+			if (any)
+				loads[nl++] = cand[l];
+		}
+		if ((s = vr_modal_augment(modes, model->M, model->K, loads, nl, &d)))
+			goto fail;
+	}
 	lap(&st, ST_SOLVE);
 	if ((s = vr_response_harmonic(c->n, model->M, model->K,
 				      model->physical_damping ? model->C : NULL, modes, c->zeta,

@@ -149,13 +149,13 @@ static void zsolve(const struct zsolver *z, size_t a, size_t b, double complex *
 		return;
 	}
 	const struct vr_modal *m = z->modes;
-	for (size_t k = 0; k < m->count; k++) {
+	for (size_t k = 0; k < m->basis; k++) {
 		const double *p = m->phi + k * n;
 		z->y[k] = ((a != VR_GROUND ? p[a] : 0) - (b != VR_GROUND ? p[b] : 0)) / z->den[k];
 	}
 	for (size_t i = 0; i < n; i++)
 		g[i] = 0;
-	for (size_t k = 0; k < m->count; k++) {
+	for (size_t k = 0; k < m->basis; k++) {
 		const double *p = m->phi + k * n;
 		for (size_t i = 0; i < n; i++)
 			g[i] += p[i] * z->y[k];
@@ -188,7 +188,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 				   const struct vr_modal *modes, const struct vr_harmonic *h,
 				   size_t target, struct vr_measures **out, struct vr_diag *d)
 {
-	size_t n = c->n, N1 = n + 1, nm = modes->count;
+	size_t n = c->n, N1 = n + 1, nm = modes->basis;
 	/* Up to VR_DIRECT_MAX DOF every what-if is a new model solved from
 	 * scratch (new modes, new modal damping); above, each is an exact
 	 * low-rank update of the nominal dynamic stiffness, damping held. */

@@ -441,6 +441,7 @@ enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t coun
 	m->count = count;
 	while (m->count < want && m->group[m->count] != m->count)
 		m->count++; /* the group the cut falls into, whole */
+	m->basis = m->count;
 	if (m->count == want && want < n && m->group[want - 1] != want - 1)
 		vr_warn(d, NULL, 0, 0, "a degenerate group of modes extends past mode %zu: its basis is arbitrary", want);
 	if (m->rigid > m->count)
@@ -461,10 +462,136 @@ fail:
 	return s;
 }
 
+enum vr_status vr_modal_augment(struct vr_modal *m, double *M, double *K, const double *const *loads, size_t nloads,
+				struct vr_diag *d)
+{
+	size_t n = m->n, nm = m->count;
+	m->basis = nm;
+	if (nm == n || m->rigid > 0 || nloads == 0)
+		return VR_OK; /* all modes: nothing left out; rigid modes: K has no inverse */
+	if (nloads > n - nm)
+		nloads = n - nm;
+	enum vr_status s = VR_OK;
+	double *U = calloc(n * nloads, sizeof *U), *kdiag = malloc(n * sizeof *kdiag), *y = malloc(nm * sizeof *y),
+	       *MU = malloc(n * sizeof *MU), *KR = NULL, *w = NULL, *R = NULL;
+	double *lambda = realloc(m->lambda, (n > nm + nloads ? n : nm + nloads) * sizeof *lambda);
+	if (lambda)
+		m->lambda = lambda;
+	double *omega = realloc(m->omega, (nm + nloads) * sizeof *omega);
+	if (omega)
+		m->omega = omega;
+	double *phi = realloc(m->phi, n * (nm + nloads) * sizeof *phi);
+	if (phi)
+		m->phi = phi;
+	if (!U || !kdiag || !y || !MU || !lambda || !omega || !phi) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	/* the static responses K^-1 f, by a Cholesky factor in K's own lower
+	 * triangle (given back afterwards, as in the solve) */
+	bool in_place = exactly_symmetric(n, K);
+	double *L = in_place ? K : malloc(n * n * sizeof *L);
+	if (!L) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	if (!in_place)
+		memcpy(L, K, n * n * sizeof *L);
+	for (size_t i = 0; i < n; i++)
+		kdiag[i] = K[i * n + i];
+	for (size_t l = 0; l < nloads; l++)
+		memcpy(U + l * n, loads[l], n * sizeof *U);
+	lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, L, (lapack_int)n);
+	if (!info)
+		info = LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', (lapack_int)n, (lapack_int)nloads, L, (lapack_int)n, U,
+				      (lapack_int)n);
+	if (in_place)
+		restore_lower(n, K, kdiag);
+	else
+		free(L);
+	if (info) /* K singular to working precision: no correction, the residual will show it */
+		goto done;
+	/* each static response less what the solved modes already carry,
+	 * M-orthonormalised (twice, against the modes and the earlier ones) */
+	size_t r = 0;
+	for (size_t l = 0; l < nloads; l++) {
+		double *u = U + l * n;
+		double before = 0;
+		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
+		before = sqrt(fabs(cblas_ddot((int)n, u, 1, MU, 1)));
+		if (!(before > 0))
+			continue;
+		for (int pass = 0; pass < 2; pass++) {
+			size_t nb = nm + r;
+			double *yy = realloc(y, (nb ? nb : 1) * sizeof *yy);
+			if (!yy) {
+				s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+				goto done;
+			}
+			y = yy;
+			cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
+			cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)nb, 1, m->phi, (int)n, MU, 1, 0, y, 1);
+			cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)nb, -1, m->phi, (int)n, y, 1, 1, u, 1);
+		}
+		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
+		double norm = sqrt(fabs(cblas_ddot((int)n, u, 1, MU, 1)));
+		if (norm <= 1e-8 * before)
+			continue; /* the solved modes carry this load already */
+		for (size_t i = 0; i < n; i++)
+			m->phi[(nm + r) * n + i] = u[i] / norm;
+		r++;
+	}
+	if (r) {
+		/* Rayleigh-Ritz among the residual vectors, so the modal sums stay
+		 * diagonal: they are M-orthonormal, and K-orthogonal to the modes
+		 * (K phi = lambda M phi), so only their own block needs turning */
+		R = m->phi + nm * n;
+		if (!(KR = malloc(n * r * sizeof *KR)) || !(w = malloc(r * r * sizeof *w))) {
+			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+			goto done;
+		}
+		cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)r, (int)n, 1, K, (int)n, R, (int)n, 0,
+			    KR, (int)n);
+		double *Kr = malloc(r * r * sizeof *Kr), *ev = malloc(r * sizeof *ev);
+		if (!Kr || !ev) {
+			free(Kr);
+			free(ev);
+			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+			goto done;
+		}
+		cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)r, (int)r, (int)n, 1, R, (int)n, KR, (int)n, 0, Kr,
+			    (int)r);
+		if (LAPACKE_dsyev(LAPACK_COL_MAJOR, 'V', 'L', (lapack_int)r, Kr, (lapack_int)r, ev)) {
+			free(Kr);
+			free(ev);
+			goto done;
+		}
+		/* R <- R Y, through KR as scratch */
+		memcpy(KR, R, n * r * sizeof *KR);
+		cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)r, (int)r, 1, KR, (int)n, Kr, (int)r, 0, R,
+			    (int)n);
+		for (size_t k = 0; k < r; k++) {
+			m->lambda[nm + k] = ev[k] > 0 ? ev[k] : 0;
+			m->omega[nm + k] = sqrt(m->lambda[nm + k]);
+		}
+		free(Kr);
+		free(ev);
+		m->basis = nm + r;
+	}
+done:
+	free(U);
+	free(kdiag);
+	free(y);
+	free(MU);
+	free(KR);
+	free(w);
+	return s;
+}
+
 enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const double *zeta,
 				double *C, struct vr_diag *d)
 {
-	size_t n = m->n, nm = m->count;
+	size_t n = m->n, nm = m->basis;
 	int ni = (int)n, mi = (int)nm;
 	double *MP = malloc(n * nm * sizeof *MP), *W = malloc(n * nm * sizeof *W);
 	if (!MP || !W) {

@@ -25,6 +25,9 @@
 struct vr_modal {
 	size_t n;              /* degrees of freedom */
 	size_t count;          /* modes computed: n, or the lowest ones asked for */
+	size_t basis;          /* vectors the modal sums use: count, plus the residual vectors
+				* of vr_modal_augment (phi, lambda and omega hold them after the
+				* modes; they are not modes and are never reported as such) */
 	double *lambda;        /* count eigenvalues omega^2, ascending, rad^2/s^2; rigid = 0 */
 	double *omega;         /* count natural frequencies, rad/s */
 	double *phi;           /* count*n, phi[k*n + i] = DOF i of mode k, 1/sqrt(kg) */
@@ -50,6 +53,17 @@ enum vr_status vr_modal_solve(size_t n, double *M, double *K, struct vr_modal **
  * little larger.  Same errors as vr_modal_solve. */
 enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t count, struct vr_modal **out,
 				     struct vr_diag *d);
+
+/* With the lowest modes only, the static response to each load that those
+ * modes miss: K^-1 f less its modal part, M-orthonormalised and turned by
+ * Rayleigh-Ritz, appended as residual vectors (m->basis grows).  The modal
+ * sums then reproduce each load's static deflection exactly and the
+ * response below the first omitted mode closely (the mode-acceleration
+ * idea).  Nothing is added with all modes, with rigid-body modes (K has no
+ * inverse), or for a load the modes carry already.  K is worked in and
+ * given back as in the solve.  Errors: VR_E_NOMEM. */
+enum vr_status vr_modal_augment(struct vr_modal *m, double *M, double *K, const double *const *loads, size_t nloads,
+				struct vr_diag *d);
 
 void vr_modal_free(struct vr_modal *m);
 

@@ -31,7 +31,7 @@ enum vr_status vr_response_residual(size_t n, const double *M, const double *K, 
 				    const struct vr_modal *modes, const double *zeta, double w,
 				    const double complex *X, const double complex *F, double *out, struct vr_diag *d)
 {
-	size_t nm = modes->count;
+	size_t nm = modes->basis;
 	int ni = (int)n, mi = (int)nm;
 	double *v = malloc((8 * n + 2 * nm) * sizeof *v);
 	if (!v)
@@ -111,7 +111,7 @@ static enum vr_status modal(struct vr_harmonic *h, const double *C, const struct
 {
 	size_t n = h->n;
 	double w = h->omega;
-	for (size_t k = 0; k < m->count; k++) {
+	for (size_t k = 0; k < m->basis; k++) {
 		const double *p = m->phi + k * n;
 		double complex Q = 0;
 		for (size_t i = 0; i < n; i++)

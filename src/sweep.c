@@ -103,7 +103,7 @@ enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, con
 				 const struct vr_progress *progress, struct vr_sweep **out, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
-	size_t nm = modes->count;
+	size_t nm = modes->basis;
 	bool direct = vr_response_direct(n, modes, C);
 	int ni = (int)n, mi = (int)nm;
 	struct vr_sweep *sw = calloc(1, sizeof *sw);
@@ -406,7 +406,7 @@ enum vr_status vr_response_transient(size_t n, const double *M, const double *K,
 {
 	enum vr_status s = VR_OK;
 	double w = steady->omega;
-	size_t nm = modes->count;
+	size_t nm = modes->basis;
 	struct vr_transient *tr = calloc(1, sizeof *tr);
 	struct mode_free *mf = calloc(nm, sizeof *mf);
 	double complex *P = calloc(nm, sizeof *P);

@@ -259,6 +259,32 @@ static void test_modal_path(void)
 		CHECK(hl->residual > 1e-6 && e2 > 1e-6 * big, "truncation is reported (residual %g, error %g)", hl->residual,
 		      e2 / big);
 	}
+	/* the residual vectors: the static deflection exactly, and a better
+	 * answer below the first omitted mode */
+	const double *loads[2] = {fr, fi};
+	struct vr_harmonic *ha = NULL, *hs = NULL, *hs0 = NULL;
+	double wlow = 0.05 * low->omega[0];
+	CHECK(vr_modal_augment(low, M, K, loads, 2, &d) == VR_OK && low->basis == low->count + 2,
+	      "two residual vectors added (%zu)", low->basis - low->count);
+	CHECK(vr_response_harmonic(n, M, K, NULL, low, zeta, fr, fi, w, &ha, &d) == VR_OK &&
+		      vr_response_harmonic(n, M, K, NULL, low, zeta, fr, fi, wlow, &hs, &d) == VR_OK &&
+		      vr_response_harmonic(n, M, K, NULL, m, zeta, fr, fi, wlow, &hs0, &d) == VR_OK,
+	      "%s", d.msg);
+	if (ha && hs && hs0 && hl) {
+		double ea = 0, es = 0, bs = 0;
+		for (size_t j = 0; j < n; j++) {
+			ea = fmax(ea, cabs(X[j] + CMPLX(0, 1) * Xi[j] - CMPLX(ha->re[j], ha->im[j])));
+			es = fmax(es, cabs(CMPLX(hs0->re[j], hs0->im[j]) - CMPLX(hs->re[j], hs->im[j])));
+			bs = fmax(bs, cabs(CMPLX(hs0->re[j], hs0->im[j])));
+		}
+		CHECK(ha->residual < 0.5 * hl->residual, "residual vectors: residual %g, without %g", ha->residual,
+		      hl->residual);
+		CHECK(es < 1e-3 * bs, "near-static response of 40 modes + residual vectors = all %zu modes (%g)", n,
+		      es / bs);
+	}
+	vr_harmonic_free(ha);
+	vr_harmonic_free(hs);
+	vr_harmonic_free(hs0);
 	vr_harmonic_free(hl);
 	vr_modal_free(low);
 	free(Xi);
