@@ -61,6 +61,14 @@ for f in $cases; do
 		cut -d' ' -f2- | sed "s|$tmp/models/||"
 done
 
+echo "-- the lowest 50 modes only (analysis.modes: 50), one run each"
+for f in $cases; do
+	case $f in *fe-*) ;; *) continue ;; esac
+	printf 'analysis:\n  modes: 50\n' >>"$f"
+	"$prog" -q --timings -o "$tmp/big" "$f" 2>&1 >/dev/null | grep 'timings:' | sed "s|$tmp/models/||; s|timings|modes 50: timings|"
+	rm -rf "$tmp/big"
+done
+
 echo "== 3. long runs and batches"
 long=$(sh tests/bench/gen-case.sh chain 50 "$tmp/long")
 sed 's/^damping:/analysis:\n  time: {end: 10, samples: 1000000}\ndamping:/' "$long" >"$tmp/long/chain-50-long.yaml"

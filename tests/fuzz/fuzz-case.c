@@ -34,7 +34,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		goto done;
 	if (vr_model_assemble(c, &m, &d) || c->n > FUZZ_MAX_DOF)
 		goto done;
-	if (vr_modal_solve(c->n, m->M, m->K, &modes, &d))
+	if (vr_modal_solve_lowest(c->n, m->M, m->K, c->modes, &modes, &d))
+		goto done;
+	const double *loads[2] = {c->force_re, c->force_im};
+	if (c->modes && vr_modal_augment(modes, m->M, m->K, loads, 2, &d))
 		goto done;
 	if (vr_response_harmonic(c->n, m->M, m->K, m->physical_damping ? m->C : NULL, modes, c->zeta,
 				 m->f_re, m->f_im, c->omega, &h, &d))
