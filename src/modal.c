@@ -1,4 +1,4 @@
-/* modal — reduction and dsyevr, then sign, rigid-body and degeneracy bookkeeping, then checks. */
+/* modal — reduction, dsyevd or dsyevr, then sign, rigid-body and degeneracy bookkeeping, checks, residual vectors. */
 #define _GNU_SOURCE /* RTLD_DEFAULT */
 #include "modal.h"
 

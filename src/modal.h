@@ -1,12 +1,15 @@
 /* modal — natural frequencies and mass-normalised mode shapes.
  *
- * Solves K phi = lambda M phi for dense symmetric K >= 0 and
- * M > 0 given as plain n*n arrays (reduction to standard form, then MRRR,
- * LAPACKE dsyevr), all modes or the lowest few, and returns them in ascending order
- * with a deterministic sign, the rigid-body count, the degenerate groups (each
- * given a canonical basis that depends on the subspace alone, so every LAPACK
- * gives the same shapes) and the residual checks.  The solver reports its residuals; it does not judge
- * them.  It never reads files and owns nothing but its result.
+ * Solves K phi = lambda M phi for dense symmetric K >= 0 and M > 0 given as
+ * plain n*n arrays: reduction to standard form in M's and K's own storage,
+ * then divide and conquer (dsyevd) for every mode of a mid-sized model or
+ * MRRR (dsyevr) for large ones and for the lowest few.  Returns the modes in
+ * ascending order with a deterministic sign, the rigid-body count, the
+ * degenerate groups (each given a canonical basis that depends on the
+ * subspace alone, so every LAPACK gives the same shapes) and the residual
+ * checks; with the lowest modes only, optionally the residual vectors that
+ * stand in for the rest.  The solver reports its residuals; it does not
+ * judge them.  It never reads files and owns nothing but its result.
  */
 #ifndef VR_MODAL_H
 #define VR_MODAL_H
