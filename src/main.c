@@ -95,8 +95,20 @@ static void print_diag(const struct vr_diag *d)
 		fprintf(stderr, "vibreport: error: %s\n", d->msg);
 }
 
+/* This case's warnings, kept for the report's provenance (each case runs in
+ * its own process with -j, or one after the other: reset per case). */
+#define MAX_KEPT_WARNINGS 16
+static char kept[MAX_KEPT_WARNINGS][600];
+static const char *kept_ptr[MAX_KEPT_WARNINGS];
+static size_t nkept;
+
 static void print_warning(const char *file, size_t line, size_t col, const char *msg)
 {
+	if (nkept < MAX_KEPT_WARNINGS) {
+		snprintf(kept[nkept], sizeof kept[nkept], "%s", msg);
+		kept_ptr[nkept] = kept[nkept];
+		nkept++;
+	}
 	if (file && line)
 		fprintf(stderr, "%s:%zu:%zu: warning: %s\n", file, line, col, msg);
 	else if (file)
@@ -230,6 +242,23 @@ static enum vr_status stream_end(struct vr_out *out, struct stream *st, enum vr_
 	return vr_export_rows_close(out, st->er, d);
 }
 
+/* An analysis only the template asks for is left out, with a warning, when
+ * its estimated arithmetic exceeds VR_ANALYSIS_FLOPS: a sweep that needs a
+ * complex n x n solve per point (dashpots on a large model), or Newmark on
+ * the full system.  Asked for in the case, it runs whatever it costs. */
+#define VR_ANALYSIS_FLOPS 1e12
+
+static bool affordable(bool asked, double flops, const struct vr_case *c, const char *what, struct vr_diag *d)
+{
+	if (asked || flops <= VR_ANALYSIS_FLOPS)
+		return true;
+	vr_warn(d, c->path, 0, 0,
+		"%s left out of the report: about %.2g floating-point operations with the dashpots of %zu DOF "
+		"(ask for it under analysis: to run it anyway, or give fewer points)",
+		what, flops, c->n);
+	return false;
+}
+
 /* The optional analyses: what the case asks for, plus what the template
  * shows.  Ranges left open in the case are chosen from the modes.  With an
  * output (CSV asked for), sweeps and histories are written while computed. */
@@ -251,7 +280,10 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 	size_t pts = c->frf_points > c->sweep_points ? c->frf_points : c->sweep_points;
 	if (!(*grid = calloc(pts, sizeof **grid)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	if (c->frf_on || vr_template_uses(t, "frequency_response")) {
+	double nd = (double)n, direct = vr_response_direct(n, modes, Cp) ? 8.0 / 3 * nd * nd * nd : 0;
+	if (c->frf_on ||
+	    (vr_template_uses(t, "frequency_response") &&
+	     affordable(false, direct * (double)c->frf_points, c, "frequency response", d))) {
 		double a = c->frf_from > 0 ? c->frf_from : 0.25 * wlo / (2 * M_PI);
 		double b = c->frf_to > 0 ? c->frf_to : 2 * whi / (2 * M_PI);
 		if (!(b > a))
@@ -266,7 +298,8 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 		if ((s = stream_end(out, &st, optional(c->frf_on, s, c, "frequency response", d), *frf, d)))
 			return s;
 	}
-	if (c->sweep_on || vr_template_uses(t, "speed_sweep") || vr_template_uses(t, "critical_speeds")) {
+	if (c->sweep_on || ((vr_template_uses(t, "speed_sweep") || vr_template_uses(t, "critical_speeds")) &&
+			    affordable(false, direct * (double)c->sweep_points, c, "speed sweep", d))) {
 		double b = c->sweep_to > 0 ? c->sweep_to : 1.5 * whi * 60 / (2 * M_PI);
 		double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
 		for (size_t i = 0; i < c->sweep_points; i++)
@@ -288,12 +321,19 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 		if (!(c->transient_duration > 0))
 			dur = fmin(fmax(dur, 10 * T), 200 * T);
 		bool exact = !Cp || caughey < 1e-8;
-		if ((s = stream_open(out, "transient.csv", "t", 1, c, false, &st, d)))
-			return s;
-		s = vr_response_transient(n, m->M, m->K, Cp, modes, c->zeta, m->f_re, m->f_im, h, dur,
-					  c->transient_samples, exact, &st.rows, tr, d);
-		if ((s = stream_end(out, &st, s, *tr, d)))
-			return s;
+		/* Newmark: a step of at most 1/40 of the shortest period, three
+		 * passes over n x n matrices a step (counted 10x: memory-bound) */
+		double dt = dur / (double)(c->transient_samples - 1), wmax = fmax(h->omega, modes->omega[nm - 1]);
+		double steps = (double)c->transient_samples * ceil(dt / (2 * M_PI / wmax / 40));
+		if (exact || affordable(c->transient_on, steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c,
+					"start-up transient", d)) {
+			if ((s = stream_open(out, "transient.csv", "t", 1, c, false, &st, d)))
+				return s;
+			s = vr_response_transient(n, m->M, m->K, Cp, modes, c->zeta, m->f_re, m->f_im, h, dur,
+						  c->transient_samples, exact, &st.rows, tr, d);
+			if ((s = stream_end(out, &st, s, *tr, d)))
+				return s;
+		}
 	}
 	if (c->measures_on || vr_template_uses(t, "measures") || vr_template_uses(t, "sensitivity")) {
 		size_t target = c->measures_target_given ? c->measures_target : h->largest;
@@ -306,20 +346,35 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 #define VR_TRUNCATION_WARN 0.05 /* a truncated modal sum leaving more of F unbalanced is warned about */
 
 /* Forcing near natural frequencies: a dense spectrum can put dozens of modes
- * within 2 %, so the nearest few are named and the rest counted. */
+ * within 2 %, so the three nearest are named (nearest first) and the rest
+ * counted. */
 static void near_resonance(const char *path, const struct vr_case *c, const struct vr_modal *modes,
 			   struct vr_diag *d)
 {
-	size_t near = 0;
+	size_t near = 0, best[3] = {0};
 	for (size_t k = modes->rigid; k < modes->count; k++) {
 		double gap = fabs(c->omega - modes->omega[k]) / modes->omega[k];
 		if (gap > VR_NEAR_RESONANCE)
 			continue;
-		if (++near <= 3)
-			vr_warn(d, path, c->loc_speed.line, c->loc_speed.col,
-				"forcing at %.6g rad/s is within %.2g %% of natural frequency %.6g rad/s (mode %zu): "
-				"the response is limited by damping alone",
-				c->omega, gap * 100, modes->omega[k], k + 1);
+		/* keep the three nearest, nearest first */
+		size_t i = near < 3 ? near : 3;
+		near++;
+		for (; i > 0; i--) {
+			size_t b = best[i - 1];
+			if (gap >= fabs(c->omega - modes->omega[b]) / modes->omega[b])
+				break;
+			if (i < 3)
+				best[i] = b;
+		}
+		if (i < 3)
+			best[i] = k;
+	}
+	for (size_t i = 0; i < near && i < 3; i++) {
+		size_t k = best[i];
+		vr_warn(d, path, c->loc_speed.line, c->loc_speed.col,
+			"forcing at %.6g rad/s is within %.2g %% of natural frequency %.6g rad/s (mode %zu): "
+			"the response is limited by damping alone",
+			c->omega, fabs(c->omega - modes->omega[k]) / modes->omega[k] * 100, modes->omega[k], k + 1);
 	}
 	if (near > 3)
 		vr_warn(d, path, c->loc_speed.line, c->loc_speed.col,
@@ -388,6 +443,7 @@ static void print_stages(const char *path, const struct stages *st, const struct
 static enum vr_status run_case(const struct options *opt, const char *path, bool several)
 {
 	struct stages st = {.last = wall()};
+	nkept = 0;
 	struct vr_diag d = {0};
 	struct vr_case *c = NULL;
 	struct vr_model *model = NULL;
@@ -494,7 +550,9 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 					    .dpi = opt->dpi,
 					    .version = VR_VERSION,
 					    .blas = vr_modal_blas(),
-					    .figure = &fo};
+					    .figure = &fo,
+					    .warnings = kept_ptr,
+					    .nwarnings = nkept};
 		if ((s = vr_report_write(out, opt->tpl, &r, &ro, &d)))
 			goto fail;
 	}

@@ -1179,6 +1179,13 @@ static void provenance(struct doc *d, const struct vr_results *r, const struct v
 		 yaml_get_version_string(), maj, min, pat, o->blas, date[0] ? "\nDate (SOURCE_DATE_EPOCH): " : "",
 		 date);
 	add_text(d, p, f->small, false, 4);
+	if (o->nwarnings) { /* what the run warned about belongs with the report, not only on a terminal */
+		char *w = astr(&d->a, "Warnings of this run:");
+		for (size_t i = 0; i < o->nwarnings && w; i++)
+			w = astr(&d->a, "%s\n• %s", w, esc(&d->a, o->warnings[i]));
+		if (w)
+			add_text(d, w, f->small, false, 4);
+	}
 }
 
 /* "Precautionary measures": the best few changes in plain words. */
@@ -1196,10 +1203,12 @@ static void measures_section(struct doc *d, const struct vr_results *r, const st
 	fmt_len(base, sizeof base, r->h->amp[ms->target]);
 	add_text(d,
 		 astr(&d->a,
-		      "The steady-state amplitude at %s is %s. Of the changes tried (every spring halved and "
-		      "doubled, every damper doubled or added, the speed ±10 %%, and a tuned absorber), these "
+		      "The steady-state amplitude at %s is %s. Of the changes tried (%s spring halved and "
+		      "doubled, %s damper doubled or added, the speed ±10 %%, and a tuned absorber), these "
 		      "lower it most without making another mass worse by more than 20 %%:",
-		      esc(&d->a, c->labels[ms->target]), base),
+		      esc(&d->a, c->labels[ms->target]), base,
+		      c->n > VR_DIRECT_MAX && c->nsprings > VR_WHATIF_SPRINGS ? "each of the 12 most sensitive" : "every",
+		      c->n > VR_DIRECT_MAX && c->nsprings > VR_WHATIF_SPRINGS ? "their" : "every"),
 		 f->body, false, 5);
 	d->b[d->nb - 1].keep_next = true;
 	size_t said = 0;

@@ -37,6 +37,8 @@ struct vr_report_opts {
 	const char *version;  /* program version for the provenance */
 	const char *blas;     /* linear-algebra implementation, for the provenance */
 	const struct vr_figure_opts *figure; /* overlays etc.; fonts come from the template */
+	const char *const *warnings; /* the run's warnings, for the provenance (may be NULL) */
+	size_t nwarnings;
 };
 
 /* Write report.pdf (pdf), figures/NAME.svg (svg) and figures/NAME.png (png). */

@@ -81,6 +81,30 @@ enum vr_status vr_response_residual(size_t n, const double *M, const double *K, 
 	return VR_OK;
 }
 
+enum vr_status vr_response_modal_c(size_t n, const double *C, const struct vr_modal *modes, const double *zeta,
+				   double *c, struct vr_diag *d)
+{
+	size_t nm = modes->basis;
+	for (size_t k = 0; k < nm; k++)
+		c[k] = 2 * zeta[k] * modes->omega[k];
+	if (!C)
+		return VR_OK;
+	/* diag(Phi^T C Phi) through one product C Phi, in blocks of columns */
+	size_t b = 64;
+	double *CP = malloc(n * b * sizeof *CP);
+	if (!CP)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	for (size_t k0 = 0; k0 < nm; k0 += b) {
+		size_t kb = nm - k0 < b ? nm - k0 : b;
+		cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)kb, (int)n, 1, C, (int)n,
+			    modes->phi + k0 * n, (int)n, 0, CP, (int)n);
+		for (size_t k = 0; k < kb; k++)
+			c[k0 + k] += cblas_ddot((int)n, modes->phi + (k0 + k) * n, 1, CP + k * n, 1);
+	}
+	free(CP);
+	return VR_OK;
+}
+
 void vr_harmonic_free(struct vr_harmonic *h)
 {
 	if (!h)
@@ -105,7 +129,7 @@ void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x)
 }
 
 /* Modal superposition; fills the paper's quantities and X_modal (xm). */
-static enum vr_status modal(struct vr_harmonic *h, const double *C, const struct vr_modal *m,
+static enum vr_status modal(struct vr_harmonic *h, const struct vr_modal *m,
 			    const double *zeta, const double *f_re, const double *f_im,
 			    double complex *xm, struct vr_diag *d)
 {
@@ -116,11 +140,7 @@ static enum vr_status modal(struct vr_harmonic *h, const double *C, const struct
 		double complex Q = 0;
 		for (size_t i = 0; i < n; i++)
 			Q += p[i] * CMPLX(f_re[i], f_im[i]);
-		double c = 2 * zeta[k] * m->omega[k];
-		if (C)
-			for (size_t i = 0; i < n; i++)
-				for (size_t j = 0; j < n; j++)
-					c += p[i] * C[i * n + j] * p[j];
+		double c = h->modal_c[k]; /* vr_response_modal_c, filled by the caller */
 		double complex den = CMPLX(m->lambda[k] - w * w, w * c);
 		if (cabs(den) <= 1e-12 * fmax(m->lambda[k], w * w))
 			return vr_fail(d, VR_E_DATA, NULL, 0, 0,
@@ -179,7 +199,8 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 	h->direct = vr_response_direct(n, modes, C);
 	for (size_t i = 0; i < n; i++)
 		X[i] = CMPLX(f_re[i], f_im[i]);
-	if ((s = modal(h, C, modes, zeta, f_re, f_im, xm, d)))
+	if ((s = vr_response_modal_c(n, C, modes, zeta, h->modal_c, d)) ||
+	    (s = modal(h, modes, zeta, f_re, f_im, xm, d)))
 		goto fail;
 	if (!h->direct) {
 		memcpy(A, xm, n * sizeof *A); /* A is not needed: keep F in X */

@@ -50,6 +50,11 @@ struct vr_harmonic {
 #define VR_DIRECT_MAX 400
 bool vr_response_direct(size_t n, const struct vr_modal *modes, const double *C);
 
+/* The modal sums' damping per basis vector: c_k = 2 zeta_k w_k + phi_k^T C phi_k
+ * (C may be NULL), into c (modes->basis values). */
+enum vr_status vr_response_modal_c(size_t n, const double *C, const struct vr_modal *modes, const double *zeta,
+				   double *c, struct vr_diag *d);
+
 /* |Z(w) X - F| / |F| with Z = K - w^2 M + i w (C + modal damping), by
  * matrix-vector products only (O(n^2)). */
 enum vr_status vr_response_residual(size_t n, const double *M, const double *K, const double *C,

@@ -132,14 +132,8 @@ enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, con
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
-	for (size_t k = 0; k < nm; k++) { /* the modal path's damping: diagonal of Phi^T C Phi */
-		const double *p = modes->phi + k * n;
-		cmod[k] = 2 * zeta[k] * modes->omega[k];
-		if (C)
-			for (size_t i = 0; i < n; i++)
-				for (size_t j = 0; j < n; j++)
-					cmod[k] += p[i] * C[i * n + j] * p[j];
-	}
+	if ((s = vr_response_modal_c(n, C, modes, zeta, cmod, d))) /* the modal path's damping */
+		goto fail;
 	if (direct) {
 		if ((s = vr_modal_damping(modes, M, zeta, Ct, d)))
 			goto fail;

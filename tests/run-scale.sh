@@ -48,5 +48,15 @@ awk -v a="$csv" -v b="$json" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b != 
 # -f json only: no streamed files
 "$prog" -q -f json -o "$tmp/json" "$case" 2>/dev/null
 [ ! -e "$tmp/json/frequency-response.csv" ] && ok || bad "CSV written without -f csv"
+# dashpots on 1000 DOF: the template's sweeps and transient would need a
+# complex solve per point (or Newmark on the full system): left out, said
+# on stderr and in the report; asked for in the case, they would run
+dash=$(sh "$root/tests/bench/gen-case.sh" chain 1000 "$tmp/dash")
+sed -i 's/stiffness: \([0-9.]*\)}/stiffness: \1, damping: 3}/' "$dash"
+"$prog" -q -f pdf -o "$tmp/dash-out" "$dash" 2>"$tmp/dash-err"
+n=$(grep -c "left out of the report: about .* floating-point operations with the dashpots of 1000 DOF" "$tmp/dash-err")
+[ "$n" = 3 ] && ok || bad "$n analyses left out: $(cat "$tmp/dash-err")"
+pdftotext "$tmp/dash-out/report.pdf" - 2>/dev/null | grep -q "Warnings of this run" && ok ||
+	bad "the report does not list the run's warnings"
 echo "scale: $pass passed, $fail failed"
 [ "$fail" = 0 ]
