@@ -248,9 +248,9 @@ static enum vr_status stream_end(struct vr_out *out, struct stream *st, enum vr_
  * the full system.  Asked for in the case, it runs whatever it costs. */
 #define VR_ANALYSIS_FLOPS 1e12
 
-static bool affordable(bool asked, double flops, const struct vr_case *c, const char *what, struct vr_diag *d)
+static bool affordable(double flops, const struct vr_case *c, const char *what, struct vr_diag *d)
 {
-	if (asked || flops <= VR_ANALYSIS_FLOPS)
+	if (flops <= VR_ANALYSIS_FLOPS)
 		return true;
 	vr_warn(d, c->path, 0, 0,
 		"%s left out of the report: about %.2g floating-point operations with the dashpots of %zu DOF "
@@ -280,10 +280,10 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 	size_t pts = c->frf_points > c->sweep_points ? c->frf_points : c->sweep_points;
 	if (!(*grid = calloc(pts, sizeof **grid)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	double nd = (double)n, direct = vr_response_direct(n, modes, Cp) ? 8.0 / 3 * nd * nd * nd : 0;
-	if (c->frf_on ||
-	    (vr_template_uses(t, "frequency_response") &&
-	     affordable(false, direct * (double)c->frf_points, c, "frequency response", d))) {
+	/* a sweep point: one complex LU of order n, or almost nothing */
+	double nd = (double)n, point = vr_response_direct(n, modes, Cp) ? 8.0 / 3 * nd * nd * nd : 0;
+	if (c->frf_on || (vr_template_uses(t, "frequency_response") &&
+			  affordable(point * (double)c->frf_points, c, "frequency response", d))) {
 		double a = c->frf_from > 0 ? c->frf_from : 0.25 * wlo / (2 * M_PI);
 		double b = c->frf_to > 0 ? c->frf_to : 2 * whi / (2 * M_PI);
 		if (!(b > a))
@@ -299,7 +299,7 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 			return s;
 	}
 	if (c->sweep_on || ((vr_template_uses(t, "speed_sweep") || vr_template_uses(t, "critical_speeds")) &&
-			    affordable(false, direct * (double)c->sweep_points, c, "speed sweep", d))) {
+			    affordable(point * (double)c->sweep_points, c, "speed sweep", d))) {
 		double b = c->sweep_to > 0 ? c->sweep_to : 1.5 * whi * 60 / (2 * M_PI);
 		double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
 		for (size_t i = 0; i < c->sweep_points; i++)
@@ -325,8 +325,8 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 		 * passes over n x n matrices a step (counted 10x: memory-bound) */
 		double dt = dur / (double)(c->transient_samples - 1), wmax = fmax(h->omega, modes->omega[nm - 1]);
 		double steps = (double)c->transient_samples * ceil(dt / (2 * M_PI / wmax / 40));
-		if (exact || affordable(c->transient_on, steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c,
-					"start-up transient", d)) {
+		if (exact || c->transient_on ||
+		    affordable(steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c, "start-up transient", d)) {
 			if ((s = stream_open(out, "transient.csv", "t", 1, c, false, &st, d)))
 				return s;
 			s = vr_response_transient(n, m->M, m->K, Cp, modes, c->zeta, m->f_re, m->f_im, h, dur,
@@ -345,54 +345,53 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 
 #define VR_TRUNCATION_WARN 0.05 /* a truncated modal sum leaving more of F unbalanced is warned about */
 
+static double gap(const struct vr_case *c, const struct vr_modal *modes, size_t k)
+{
+	return fabs(c->omega - modes->omega[k]) / modes->omega[k];
+}
+
 /* Forcing near natural frequencies: a dense spectrum can put dozens of modes
  * within 2 %, so the three nearest are named (nearest first) and the rest
  * counted. */
 static void near_resonance(const char *path, const struct vr_case *c, const struct vr_modal *modes,
 			   struct vr_diag *d)
 {
-	size_t near = 0, best[3] = {0};
+	size_t near = 0, best[3];
 	for (size_t k = modes->rigid; k < modes->count; k++) {
-		double gap = fabs(c->omega - modes->omega[k]) / modes->omega[k];
-		if (gap > VR_NEAR_RESONANCE)
+		if (gap(c, modes, k) > VR_NEAR_RESONANCE)
 			continue;
-		/* keep the three nearest, nearest first */
+		/* insert into the three nearest; past them, k falls off the end */
 		size_t i = near < 3 ? near : 3;
 		near++;
-		for (; i > 0; i--) {
-			size_t b = best[i - 1];
-			if (gap >= fabs(c->omega - modes->omega[b]) / modes->omega[b])
-				break;
+		for (; i > 0 && gap(c, modes, k) < gap(c, modes, best[i - 1]); i--)
 			if (i < 3)
-				best[i] = b;
-		}
+				best[i] = best[i - 1];
 		if (i < 3)
 			best[i] = k;
 	}
-	for (size_t i = 0; i < near && i < 3; i++) {
-		size_t k = best[i];
+	for (size_t i = 0; i < near && i < 3; i++)
 		vr_warn(d, path, c->loc_speed.line, c->loc_speed.col,
 			"forcing at %.6g rad/s is within %.2g %% of natural frequency %.6g rad/s (mode %zu): "
 			"the response is limited by damping alone",
-			c->omega, fabs(c->omega - modes->omega[k]) / modes->omega[k] * 100, modes->omega[k], k + 1);
-	}
+			c->omega, gap(c, modes, best[i]) * 100, modes->omega[best[i]], best[i] + 1);
 	if (near > 3)
 		vr_warn(d, path, c->loc_speed.line, c->loc_speed.col,
 			"forcing is within %.2g %% of %zu more natural frequencies", VR_NEAR_RESONANCE * 100, near - 3);
-	/* the modes left out must lie well above the forcing for the modal sum to
-	 * hold, and together carry little of the response: the residual says so */
-	if (modes->count < c->n && modes->omega[modes->count - 1] < 1.5 * c->omega)
+}
+
+/* With the lowest modes only: those left out must lie well above the
+ * forcing, and together carry little of the response (the residual). */
+static void truncation(const char *path, const struct vr_case *c, const struct vr_modal *modes,
+		       const struct vr_harmonic *h, struct vr_diag *d)
+{
+	if (modes->count == c->n)
+		return;
+	if (modes->omega[modes->count - 1] < 1.5 * c->omega)
 		vr_warn(d, path, c->loc_modes.line, c->loc_modes.col,
 			"the highest of the %zu modes solved, %.6g rad/s, is below 1.5 times the forcing at %.6g rad/s: "
 			"the modal response misses modes that matter (expected more modes)",
 			modes->count, modes->omega[modes->count - 1], c->omega);
-}
-
-/* The truncated modal sum's residual, when it is too large to ignore. */
-static void truncation(const char *path, const struct vr_case *c, const struct vr_modal *modes,
-		       const struct vr_harmonic *h, struct vr_diag *d)
-{
-	if (modes->count < c->n && h->residual > VR_TRUNCATION_WARN)
+	if (h->residual > VR_TRUNCATION_WARN)
 		vr_warn(d, path, c->loc_modes.line, c->loc_modes.col,
 			"the lowest %zu modes leave %.2g %% of the force unbalanced (residual of (K - w^2 M + i w C)X = F): "
 			"the modes left out carry much of the response (expected more modes)",

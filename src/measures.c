@@ -83,12 +83,7 @@ static enum vr_status at_speed(const struct vr_case *c, const struct vr_model *m
 			       double w, double *fr, double *fi, struct vr_harmonic **hv, double *amp, struct vr_diag *d)
 {
 	size_t n = c->n;
-	double complex y = c->base_given ? c->base_amp * cexp(CMPLX(0, c->base_phase)) : 0;
-	for (size_t j = 0; j < n; j++) {
-		double complex F = CMPLX(c->force_re[j], c->force_im[j]) + CMPLX(m->k_ground[j], w * m->c_ground[j]) * y;
-		fr[j] = creal(F);
-		fi[j] = cimag(F);
-	}
+	vr_model_forces_at(m, c, w, fr, fi);
 	vr_harmonic_free(*hv);
 	*hv = NULL;
 	enum vr_status s = vr_response_harmonic(n, m->M, m->K, m->physical_damping ? m->C : NULL, modes, c->zeta, fr,
@@ -399,20 +394,20 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 			vr_model_stamp(K2, N1, target, n, tune[which][0]);
 			vr_model_stamp(C2, N1, target, n, tune[which][1]);
 		}
-		size_t before = ms->nmeas;
+		/* Den Hartog's, then one tuned exactly to the speed (Frahm), lightly
+		 * damped: a machine that runs at one speed is better served by it,
+		 * it stops the target, and its own motion is the price */
+		char what[200];
 		if (which == 0)
-			TRY(large ? UPDATED(target, VR_GROUND, false, -w * w * ms->tva_mass * sa / free_)
-				  : variant(c, N1, M2, K2, C2, false, w, ms->meas[ms->nmeas].amp, d),
-			    "absorber %.3g kg on %s, Den Hartog (μ = %g %%)", ms->tva_mass, c->names[target],
-			    VR_TVA_MASS_RATIO * 100);
+			snprintf(what, sizeof what, "absorber %.3g kg on %s, Den Hartog (μ = %g %%)", ms->tva_mass,
+				 c->names[target], VR_TVA_MASS_RATIO * 100);
 		else
-			/* A machine that runs at one speed is better served by an
-			 * absorber tuned exactly to it (Frahm), lightly damped: it
-			 * stops the target, and its own motion is the price. */
-			TRY(large ? UPDATED(target, VR_GROUND, false, -w * w * ms->tva_mass * sa / free_)
-				  : variant(c, N1, M2, K2, C2, false, w, ms->meas[ms->nmeas].amp, d),
-			    "absorber %.3g kg on %s tuned to %.4g Hz (ζ = 1 %%)", ms->tva_mass, c->names[target],
-			    w / (2 * M_PI));
+			snprintf(what, sizeof what, "absorber %.3g kg on %s tuned to %.4g Hz (ζ = 1 %%)", ms->tva_mass,
+				 c->names[target], w / (2 * M_PI));
+		size_t before = ms->nmeas;
+		TRY(large ? UPDATED(target, VR_GROUND, false, -w * w * ms->tva_mass * sa / free_)
+			  : variant(c, N1, M2, K2, C2, false, w, ms->meas[ms->nmeas].amp, d),
+		    "%s", what);
 		if (ms->nmeas > before) {
 			struct vr_measure *me = &ms->meas[ms->nmeas - 1];
 			if (large) /* the absorber follows the target: x_a = s X_t / (s - w^2 m_a) */
@@ -422,8 +417,6 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 	}
 	ms->frahm_k = ka;
 	ms->frahm_c = ca;
-	free(pick);
-	pick = NULL;
 #undef TRY
 #undef COPY_NOMINAL
 #undef UPDATED

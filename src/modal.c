@@ -472,31 +472,24 @@ enum vr_status vr_modal_augment(struct vr_modal *m, double *M, double *K, const 
 	if (nloads > n - nm)
 		nloads = n - nm;
 	enum vr_status s = VR_OK;
-	double *U = calloc(n * nloads, sizeof *U), *kdiag = malloc(n * sizeof *kdiag), *y = malloc(nm * sizeof *y),
-	       *MU = malloc(n * sizeof *MU), *KR = NULL, *w = NULL, *R = NULL;
-	double *lambda = realloc(m->lambda, (n > nm + nloads ? n : nm + nloads) * sizeof *lambda);
-	if (lambda)
-		m->lambda = lambda;
+	bool copied = false;
+	double *L = NULL, *U = malloc(n * nloads * sizeof *U), *kdiag = malloc(n * sizeof *kdiag),
+	       *y = malloc((nm + nloads) * sizeof *y), *MU = malloc(n * sizeof *MU), *KR = malloc(n * nloads * sizeof *KR),
+	       *Kr = malloc(nloads * nloads * sizeof *Kr), *ev = malloc(nloads * sizeof *ev);
+	/* lambda already has n slots; omega and phi grow by the residual vectors */
 	double *omega = realloc(m->omega, (nm + nloads) * sizeof *omega);
 	if (omega)
 		m->omega = omega;
 	double *phi = realloc(m->phi, n * (nm + nloads) * sizeof *phi);
 	if (phi)
 		m->phi = phi;
-	if (!U || !kdiag || !y || !MU || !lambda || !omega || !phi) {
+	if (!U || !kdiag || !y || !MU || !KR || !Kr || !ev || !omega || !phi ||
+	    !(L = workspace(K, n, exactly_symmetric(n, K), &copied))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto done;
 	}
 	/* the static responses K^-1 f, by a Cholesky factor in K's own lower
 	 * triangle (given back afterwards, as in the solve) */
-	bool in_place = exactly_symmetric(n, K);
-	double *L = in_place ? K : malloc(n * n * sizeof *L);
-	if (!L) {
-		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		goto done;
-	}
-	if (!in_place)
-		memcpy(L, K, n * n * sizeof *L);
 	for (size_t i = 0; i < n; i++)
 		kdiag[i] = K[i * n + i];
 	for (size_t l = 0; l < nloads; l++)
@@ -505,10 +498,8 @@ enum vr_status vr_modal_augment(struct vr_modal *m, double *M, double *K, const 
 	if (!info)
 		info = LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', (lapack_int)n, (lapack_int)nloads, L, (lapack_int)n, U,
 				      (lapack_int)n);
-	if (in_place)
+	if (!copied)
 		restore_lower(n, K, kdiag);
-	else
-		free(L);
 	if (info) /* K singular to working precision: no correction, the residual will show it */
 		goto done;
 	/* each static response less what the solved modes already carry,
@@ -516,22 +507,15 @@ enum vr_status vr_modal_augment(struct vr_modal *m, double *M, double *K, const 
 	size_t r = 0;
 	for (size_t l = 0; l < nloads; l++) {
 		double *u = U + l * n;
-		double before = 0;
 		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
-		before = sqrt(fabs(cblas_ddot((int)n, u, 1, MU, 1)));
+		double before = sqrt(fabs(cblas_ddot((int)n, u, 1, MU, 1)));
 		if (!(before > 0))
 			continue;
 		for (int pass = 0; pass < 2; pass++) {
-			size_t nb = nm + r;
-			double *yy = realloc(y, (nb ? nb : 1) * sizeof *yy);
-			if (!yy) {
-				s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-				goto done;
-			}
-			y = yy;
+			int nb = (int)(nm + r);
 			cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
-			cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)nb, 1, m->phi, (int)n, MU, 1, 0, y, 1);
-			cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)nb, -1, m->phi, (int)n, y, 1, 1, u, 1);
+			cblas_dgemv(CblasColMajor, CblasTrans, (int)n, nb, 1, m->phi, (int)n, MU, 1, 0, y, 1);
+			cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, nb, -1, m->phi, (int)n, y, 1, 1, u, 1);
 		}
 		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
 		double norm = sqrt(fabs(cblas_ddot((int)n, u, 1, MU, 1)));
@@ -541,50 +525,36 @@ enum vr_status vr_modal_augment(struct vr_modal *m, double *M, double *K, const 
 			m->phi[(nm + r) * n + i] = u[i] / norm;
 		r++;
 	}
-	if (r) {
-		/* Rayleigh-Ritz among the residual vectors, so the modal sums stay
-		 * diagonal: they are M-orthonormal, and K-orthogonal to the modes
-		 * (K phi = lambda M phi), so only their own block needs turning */
-		R = m->phi + nm * n;
-		if (!(KR = malloc(n * r * sizeof *KR)) || !(w = malloc(r * r * sizeof *w))) {
-			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-			goto done;
-		}
-		cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)r, (int)n, 1, K, (int)n, R, (int)n, 0,
-			    KR, (int)n);
-		double *Kr = malloc(r * r * sizeof *Kr), *ev = malloc(r * sizeof *ev);
-		if (!Kr || !ev) {
-			free(Kr);
-			free(ev);
-			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-			goto done;
-		}
-		cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)r, (int)r, (int)n, 1, R, (int)n, KR, (int)n, 0, Kr,
-			    (int)r);
-		if (LAPACKE_dsyev(LAPACK_COL_MAJOR, 'V', 'L', (lapack_int)r, Kr, (lapack_int)r, ev)) {
-			free(Kr);
-			free(ev);
-			goto done;
-		}
-		/* R <- R Y, through KR as scratch */
-		memcpy(KR, R, n * r * sizeof *KR);
-		cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)r, (int)r, 1, KR, (int)n, Kr, (int)r, 0, R,
-			    (int)n);
-		for (size_t k = 0; k < r; k++) {
-			m->lambda[nm + k] = ev[k] > 0 ? ev[k] : 0;
-			m->omega[nm + k] = sqrt(m->lambda[nm + k]);
-		}
-		free(Kr);
-		free(ev);
-		m->basis = nm + r;
+	if (!r)
+		goto done;
+	/* Rayleigh-Ritz among the residual vectors, so the modal sums stay
+	 * diagonal: they are M-orthonormal, and K-orthogonal to the modes
+	 * (K phi = lambda M phi), so only their own block needs turning */
+	double *R = m->phi + nm * n;
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)r, (int)n, 1, K, (int)n, R, (int)n, 0, KR,
+		    (int)n);
+	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)r, (int)r, (int)n, 1, R, (int)n, KR, (int)n, 0, Kr,
+		    (int)r);
+	if (LAPACKE_dsyev(LAPACK_COL_MAJOR, 'V', 'L', (lapack_int)r, Kr, (lapack_int)r, ev))
+		goto done;
+	memcpy(KR, R, n * r * sizeof *KR); /* R <- R Y, through KR as scratch */
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)r, (int)r, 1, KR, (int)n, Kr, (int)r, 0, R,
+		    (int)n);
+	for (size_t k = 0; k < r; k++) {
+		m->lambda[nm + k] = ev[k] > 0 ? ev[k] : 0;
+		m->omega[nm + k] = sqrt(m->lambda[nm + k]);
 	}
+	m->basis = nm + r;
 done:
+	if (copied)
+		free(L);
 	free(U);
 	free(kdiag);
 	free(y);
 	free(MU);
 	free(KR);
-	free(w);
+	free(Kr);
+	free(ev);
 	return s;
 }
 

@@ -210,18 +210,25 @@ enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out,
 			m->k_ground[i] = 0;
 		if (!m->C || fabs(m->c_ground[i]) <= fabs(m->C[i * n + i]) * 1e-12)
 			m->c_ground[i] = 0;
-		/* floor motion y = Y e^{i phase}: the grounded spring and damper push with (k + i w c) y */
-		double yr = c->base_given ? c->base_amp * cos(c->base_phase) : 0;
-		double yi = c->base_given ? c->base_amp * sin(c->base_phase) : 0;
-		double kr = m->k_ground[i], ki = c->omega * m->c_ground[i];
-		m->f_re[i] = c->force_re[i] + kr * yr - ki * yi;
-		m->f_im[i] = c->force_im[i] + kr * yi + ki * yr;
 	}
+	vr_model_forces_at(m, c, c->omega, m->f_re, m->f_im);
 	*out = m;
 	return VR_OK;
 fail:
 	vr_model_free(m);
 	return s;
+}
+
+void vr_model_forces_at(const struct vr_model *m, const struct vr_case *c, double w, double *fr, double *fi)
+{
+	/* floor motion y = Y e^{i phase}: the grounded spring and damper push with (k + i w c) y */
+	double yr = c->base_given ? c->base_amp * cos(c->base_phase) : 0;
+	double yi = c->base_given ? c->base_amp * sin(c->base_phase) : 0;
+	for (size_t i = 0; i < m->n; i++) {
+		double kr = m->k_ground[i], ki = w * m->c_ground[i];
+		fr[i] = c->force_re[i] + kr * yr - ki * yi;
+		fi[i] = c->force_im[i] + kr * yi + ki * yr;
+	}
 }
 
 void vr_model_free(struct vr_model *m)

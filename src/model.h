@@ -42,6 +42,11 @@ struct vr_model {
 enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out,
 				 struct vr_diag *d);
 
+/* The total force phasors at forcing frequency w (rad/s): the applied forces
+ * plus, for floor motion, (k_ground + i w c_ground) y.  f_re/f_im hold them
+ * at the case's own speed. */
+void vr_model_forces_at(const struct vr_model *m, const struct vr_case *c, double w, double *fr, double *fi);
+
 void vr_model_free(struct vr_model *m);
 
 /* Adds an element of value v between DOFs a and b (either may be VR_GROUND)

@@ -176,7 +176,8 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 				    struct vr_harmonic **out, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
-	double complex *A = NULL, *X = NULL, *xm = NULL;
+	bool direct = vr_response_direct(n, modes, C);
+	double complex *A = NULL, *X = NULL, *xm = NULL, *F = NULL;
 	double *Cm = NULL;
 	lapack_int *ipiv = NULL;
 	struct vr_harmonic *h = calloc(1, sizeof *h);
@@ -186,57 +187,47 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 	    !(h->modal_amp = calloc(n, sizeof(double))) || !(h->modal_phase = calloc(n, sizeof(double))) ||
 	    !(h->modal_c = calloc(n, sizeof(double))) || !(h->re = calloc(n, sizeof(double))) ||
 	    !(h->im = calloc(n, sizeof(double))) || !(h->amp = calloc(n, sizeof(double))) ||
-	    !(h->phase = calloc(n, sizeof(double))) ||
-	    !(X = calloc(n, sizeof *X)) || !(xm = calloc(n, sizeof *xm)) || !(ipiv = calloc(n, sizeof *ipiv)) ||
-	    !(A = calloc(vr_response_direct(n, modes, C) ? n * n : n, sizeof *A)) ||
-	    (vr_response_direct(n, modes, C) && !(Cm = calloc(n * n, sizeof *Cm)))) {
+	    !(h->phase = calloc(n, sizeof(double))) || !(X = calloc(n, sizeof *X)) || !(xm = calloc(n, sizeof *xm)) ||
+	    !(F = calloc(n, sizeof *F)) ||
+	    (direct && (!(ipiv = calloc(n, sizeof *ipiv)) || !(A = calloc(n * n, sizeof *A)) ||
+			!(Cm = calloc(n * n, sizeof *Cm))))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
 	h->n = n;
 	h->count = modes->count;
 	h->omega = omega;
-	h->direct = vr_response_direct(n, modes, C);
+	h->direct = direct;
 	for (size_t i = 0; i < n; i++)
-		X[i] = CMPLX(f_re[i], f_im[i]);
+		F[i] = CMPLX(f_re[i], f_im[i]);
 	if ((s = vr_response_modal_c(n, C, modes, zeta, h->modal_c, d)) ||
 	    (s = modal(h, modes, zeta, f_re, f_im, xm, d)))
 		goto fail;
-	if (!h->direct) {
-		memcpy(A, xm, n * sizeof *A); /* A is not needed: keep F in X */
-		if ((s = vr_response_residual(n, M, K, C, modes, zeta, omega, A, X, &h->residual, d)))
+	if (direct) {
+		if ((s = vr_modal_damping(modes, M, zeta, Cm, d)))
 			goto fail;
-		memcpy(X, xm, n * sizeof *X);
-		goto solved;
-	}
-	if ((s = vr_modal_damping(modes, M, zeta, Cm, d)))
-		goto fail;
-	/* The matrices are symmetric, so the storage order does not matter. */
-	for (size_t i = 0; i < n * n; i++)
-		A[i] = CMPLX(K[i] - omega * omega * M[i], omega * (Cm[i] + (C ? C[i] : 0)));
-	lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1,
-					(lapack_complex_double *)A, (lapack_int)n, ipiv,
-					(lapack_complex_double *)X, (lapack_int)n);
-	if (info > 0) {
-		s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
-			    "the dynamic stiffness K - w^2 M + i w C is singular at %.6g rad/s "
-			    "(expected damping or a speed away from the natural frequencies)",
-			    omega);
-		goto fail;
-	}
-	if (info < 0) {
-		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "zgesv argument %d invalid", (int)-info);
-		goto fail;
-	}
-	{
-		/* the equation itself, with the original A gone: rebuild F */
-		double complex *F = A;
-		for (size_t i = 0; i < n; i++)
-			F[i] = CMPLX(f_re[i], f_im[i]);
-		if ((s = vr_response_residual(n, M, K, C, modes, zeta, omega, X, F, &h->residual, d)))
+		/* The matrices are symmetric, so the storage order does not matter. */
+		for (size_t i = 0; i < n * n; i++)
+			A[i] = CMPLX(K[i] - omega * omega * M[i], omega * (Cm[i] + (C ? C[i] : 0)));
+		memcpy(X, F, n * sizeof *X);
+		lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)A,
+						(lapack_int)n, ipiv, (lapack_complex_double *)X, (lapack_int)n);
+		if (info > 0) {
+			s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
+				    "the dynamic stiffness K - w^2 M + i w C is singular at %.6g rad/s "
+				    "(expected damping or a speed away from the natural frequencies)",
+				    omega);
 			goto fail;
+		}
+		if (info < 0) {
+			s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "zgesv argument %d invalid", (int)-info);
+			goto fail;
+		}
+	} else {
+		memcpy(X, xm, n * sizeof *X); /* the modal sum is the answer */
 	}
-solved:;
+	if ((s = vr_response_residual(n, M, K, C, modes, zeta, omega, X, F, &h->residual, d)))
+		goto fail;
 	double big = 0, diff = 0;
 	for (size_t j = 0; j < n; j++) {
 		h->re[j] = creal(X[j]);
@@ -248,7 +239,7 @@ solved:;
 		big = fmax(big, h->amp[j]);
 		diff = fmax(diff, cabs(X[j] - xm[j]));
 	}
-	h->modal_difference = !h->direct ? 0 : big > 0 ? diff / big : diff;
+	h->modal_difference = !direct ? 0 : big > 0 ? diff / big : diff;
 	*out = h;
 	goto done;
 fail:
@@ -257,6 +248,7 @@ done:
 	free(A);
 	free(X);
 	free(xm);
+	free(F);
 	free(Cm);
 	free(ipiv);
 	return s;

@@ -96,6 +96,14 @@ static enum vr_status emit(struct vr_sweep *sw, size_t pt, const double *amp, co
 
 #define VR_SWEEP_BLOCK 64 /* frequencies per product Phi q */
 
+static enum vr_status undamped(double w, struct vr_diag *d)
+{
+	return vr_fail(d, VR_E_DATA, NULL, 0, 0,
+		       "the sweep meets an undamped natural frequency at %.6g rad/s (expected damping, or a sweep "
+		       "that avoids it)",
+		       w);
+}
+
 enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, const double *C,
 				 const struct vr_modal *modes, const double *zeta,
 				 const struct vr_forcing *f, const double *omegas, size_t npts,
@@ -166,10 +174,7 @@ enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, con
 					qf += CMPLX(proj[2 * nm + k], w * proj[3 * nm + k]) * y;
 				double complex den = CMPLX(modes->lambda[k] - w * w, w * cmod[k]);
 				if (!direct && cabs(den) == 0) {
-					s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
-						    "the sweep meets an undamped natural frequency at %.6g rad/s (expected "
-						    "damping, or a sweep that avoids it)",
-						    w);
+					s = undamped(w, d);
 					goto fail;
 				}
 				double complex q = qf / den;
@@ -194,10 +199,7 @@ enum vr_status vr_response_sweep(size_t n, const double *M, const double *K, con
 				lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)A,
 								(lapack_int)n, ipiv, (lapack_complex_double *)X, (lapack_int)n);
 				if (info > 0) {
-					s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
-						    "the sweep meets an undamped natural frequency at %.6g rad/s (expected "
-						    "damping, or a sweep that avoids it)",
-						    w);
+					s = undamped(w, d);
 					goto fail;
 				}
 			}
