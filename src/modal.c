@@ -1,6 +1,7 @@
 /* modal — reduction, dsyevd or dsyevr, then sign, rigid-body and degeneracy bookkeeping, checks, residual vectors. */
 #define _GNU_SOURCE /* RTLD_DEFAULT */
 #include "modal.h"
+#include "model.h"
 
 #include <dlfcn.h>
 #include <stdio.h>
@@ -222,13 +223,7 @@ static enum vr_status checks(struct vr_modal *m, const double *M, const double *
 
 static bool exactly_symmetric(size_t n, const double *A)
 {
-	for (size_t j0 = 0; j0 < n; j0 += TILE)
-		for (size_t i0 = j0; i0 < n; i0 += TILE)
-			for (size_t j = j0; j < j0 + TILE && j < n; j++)
-				for (size_t i = i0 > j + 1 ? i0 : j + 1; i < i0 + TILE && i < n; i++)
-					if (A[j * n + i] != A[i * n + j])
-						return false;
-	return true;
+	return vr_model_asymmetry(n, A) == 0; /* the largest defect is 0 only when every pair is equal */
 }
 
 /* The lower triangle again from the untouched strict upper one, and the

@@ -33,7 +33,17 @@ const char *vr_out_dir(const struct vr_out *o)
 	return o->dir;
 }
 
-/* mkdir -p; the folders it creates are noted in o (when given) */
+/* One folder, noted in o when this call created it. */
+static bool make_one(const char *dir, struct vr_out *o)
+{
+	if (mkdir(dir, 0777))
+		return errno == EEXIST;
+	if (o->nmade < VR_OUT_MADE)
+		o->made[o->nmade++] = strdup(dir);
+	return true;
+}
+
+/* mkdir -p; the folders it creates are noted in o */
 static bool make_dirs(const char *path, struct vr_out *o)
 {
 	char buf[4096];
@@ -43,20 +53,12 @@ static bool make_dirs(const char *path, struct vr_out *o)
 		if (*p != '/')
 			continue;
 		*p = 0;
-		if (mkdir(buf, 0777)) {
-			if (errno != EEXIST)
-				return false;
-		} else if (o && o->nmade < VR_OUT_MADE) {
-			o->made[o->nmade++] = strdup(buf);
-		}
+		if (!make_one(buf, o))
+			return false;
 		*p = '/';
 	}
-	if (mkdir(buf, 0777)) {
-		if (errno != EEXIST)
-			return false;
-	} else if (o && o->nmade < VR_OUT_MADE) {
-		o->made[o->nmade++] = strdup(buf);
-	}
+	if (!make_one(buf, o))
+		return false;
 	struct stat st;
 	return !stat(buf, &st) && S_ISDIR(st.st_mode);
 }
