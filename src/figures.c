@@ -52,6 +52,14 @@ static void footnote(cairo_t *cr, const struct vr_fonts *f, double w, double y, 
 	vr_plot_text(cr, f, f->small, false, 0, y, VR_LEFT, VR_BOTTOM, w, text);
 }
 
+/* Height a footnote takes across width w, plus the gap above it. */
+static double footnote_room(cairo_t *cr, const struct vr_fonts *f, double w, const char *text)
+{
+	double h;
+	vr_plot_text_size(cr, f, f->small, false, w, text, NULL, &h);
+	return h + 10;
+}
+
 static void conventions(const struct vr_results *r, char *buf, size_t size)
 {
 	char w[32], hz[32], rpm[32];
@@ -858,7 +866,7 @@ static double modes_height(const struct vr_results *r, double width)
 	size_t n = r->c->n, nm = r->modes->count, shown = nm < MODE_PANELS ? nm : MODE_PANELS,
 	       dofs = n < MODE_DOFS ? n : MODE_DOFS;
 	size_t rows = (shown + mode_cols(shown) - 1) / mode_cols(shown);
-	return (double)rows * modes_panel_h(dofs) + 30;
+	return (double)rows * modes_panel_h(dofs) + 66; /* and a footnote of up to five lines */
 }
 
 static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o,
@@ -881,7 +889,21 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 		vr_plot_text_size(cr, f, f->small, false, 0, name, &w, NULL);
 		namew = fmax(namew, w);
 	}
-	double gap = 16, pw = (W - gap * (double)(cols - 1)) / (double)cols, ph = modes_panel_h(nd);
+	bool groups = false;
+	for (size_t k = 0; k < shown; k++)
+		groups |= vr_modal_group_size(m, k) > 1;
+	char note[500];
+	snprintf(note, sizeof note,
+		 "Mode shapes normalised so that ΦᵀMΦ = I; the largest component of each mode is positive "
+		 "(blue ≥ 0, vermillion &lt; 0).%s%s%s",
+		 groups ? " In a degenerate group any orthonormal basis is as valid; the one drawn is canonical: each "
+			  "mode is the next mass's projection onto the group, so it is zero at the masses before it."
+			: "",
+		 m->count > shown ? " Only the first modes are drawn; all are in results.json." : "",
+		 n > nd ? " Each panel shows the masses with the largest steady amplitudes." : "");
+	/* the panels share what the footnote leaves */
+	double gap = 16, pw = (W - gap * (double)(cols - 1)) / (double)cols,
+	       ph = fmin(modes_panel_h(nd), (H - footnote_room(cr, f, W, note)) / (double)rows);
 	int form = 0; /* the longest title form every panel's title fits in */
 	for (size_t k = 0; k < shown && form < 2; k++) {
 		char title[256];
@@ -934,18 +956,6 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 			vr_plot_text(cr, f, f->small, false, a.x - 4, y, VR_RIGHT, VR_MIDDLE, 0, esc);
 		}
 	}
-	bool groups = false;
-	for (size_t k = 0; k < shown; k++)
-		groups |= vr_modal_group_size(m, k) > 1;
-	char note[500];
-	snprintf(note, sizeof note,
-		 "Mode shapes normalised so that ΦᵀMΦ = I; the largest component of each mode is positive "
-		 "(blue ≥ 0, vermillion &lt; 0).%s%s%s",
-		 groups ? " In a degenerate group any orthonormal basis is as valid; the one drawn is canonical: each "
-			  "mode is the next mass's projection onto the group, so it is zero at the masses before it."
-			: "",
-		 m->count > shown ? " Only the first modes are drawn; all are in results.json." : "",
-		 n > nd ? " Each panel shows the masses with the largest steady amplitudes." : "");
 	footnote(cr, f, W, H, note);
 }
 
@@ -1213,8 +1223,18 @@ static void series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr
 }
 
 /* A vertical marker line across the plot with a label at its top. */
+static void marker_row(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x, const char *label,
+		       bool strong, int row);
+
 static void marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x, const char *label,
 		   bool strong)
+{
+	marker_row(cr, f, a, x, label, strong, 0);
+}
+
+/* The same with the label in text row `row` below the top edge (0, 1, ...). */
+static void marker_row(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x, const char *label,
+		       bool strong, int row)
 {
 	double px, py;
 	vr_plot_map(a, x, a->yt.lo, &px, &py);
@@ -1238,7 +1258,7 @@ static void marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 			vr_plot_rgb(cr, 1);
 		else
 			cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
-		vr_plot_text(cr, f, f->small, strong, px + 2, a->y + 1, VR_LEFT, VR_TOP, 0, label);
+		vr_plot_text(cr, f, f->small, strong, px + 2, a->y + 1 + 11 * row, VR_LEFT, VR_TOP, 0, label);
 	}
 }
 
@@ -1251,14 +1271,6 @@ static size_t modes_in(const struct vr_modal *m, double lo, double hi)
 	for (size_t k = m->rigid; k < m->count; k++)
 		c += (k == m->rigid || m->group[k] != m->group[k - 1]) && m->omega[k] >= lo && m->omega[k] <= hi;
 	return c;
-}
-
-/* Height a footnote takes across width w, plus the gap above it. */
-static double footnote_room(cairo_t *cr, const struct vr_fonts *f, double w, const char *text)
-{
-	double h;
-	vr_plot_text_size(cr, f, f->small, false, w, text, NULL, &h);
-	return h + 10;
 }
 
 /* The natural frequencies inside a sweep's x range (scale: rad/s to the
@@ -1291,7 +1303,7 @@ static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct v
 		cairo_restore(cr);
 		return inside;
 	}
-	double last = -1e300;
+	double last[2] = {-1e300, -1e300}; /* right end of the last label in each of two rows */
 	for (size_t k = m->rigid; k < m->count; k++) {
 		if (k > m->rigid && m->group[k] == m->group[k - 1])
 			continue;
@@ -1307,10 +1319,11 @@ static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct v
 			vr_plot_subscript(lab, sizeof lab, "f", k + 1);
 		double w = 0;
 		vr_plot_text_size(cr, f, f->small, false, 0, lab, &w, NULL);
-		bool room = px - last > w + 6;
-		marker(cr, f, a, xlog ? log10(v) : v, room ? lab : NULL, false);
-		if (room && px >= a->x && px <= a->x + a->w)
-			last = px;
+		/* the first row with room after the previous label; none: unlabelled */
+		int row = px > last[0] + 4 ? 0 : px > last[1] + 4 ? 1 : -1;
+		marker_row(cr, f, a, xlog ? log10(v) : v, row >= 0 ? lab : NULL, false, row >= 0 ? row : 0);
+		if (row >= 0 && px >= a->x && px <= a->x + a->w)
+			last[row] = px + 2 + w;
 	}
 	return inside;
 }
