@@ -507,7 +507,10 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		goto fail;
 	lap(&st, ST_ANALYSES);
 	/* what follows draws and writes: OpenBLAS threads left spinning for the
-	 * next call would take the second core from the figure worker */
+	 * next call would take the second core from the figure worker (the
+	 * provenance names the BLAS as the solve ran on it) */
+	char blas[200];
+	snprintf(blas, sizeof blas, "%s", vr_modal_blas());
 	vr_modal_threads(0);
 	struct vr_results r = {c, model, modes, h, ref, frf, speed, tr, meas, caughey};
 	if (opt->check) {
@@ -548,7 +551,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 					    .png = opt->formats & F_PNG,
 					    .dpi = opt->dpi,
 					    .version = VR_VERSION,
-					    .blas = vr_modal_blas(),
+					    .blas = blas,
 					    .figure = &fo,
 					    .warnings = kept_ptr,
 					    .nwarnings = nkept};

@@ -24,8 +24,9 @@ const char *vr_modal_blas(void)
 	/* POSIX guarantees dlsym's object pointer can carry a function */
 	memcpy(&openblas, &p, sizeof p);
 	memcpy(&threads, &q, sizeof q);
+	int t = threads ? threads() : 1;
 	if (openblas)
-		snprintf(name, sizeof name, "%s, %d threads", openblas(), threads ? threads() : 1);
+		snprintf(name, sizeof name, "%s, %d thread%s", openblas(), t, t == 1 ? "" : "s");
 	else
 		snprintf(name, sizeof name, "reference BLAS/LAPACK (netlib)");
 	return name;
