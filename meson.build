@@ -38,15 +38,38 @@ conf.set_quoted('VR_TEMPLATE_DIR', meson.project_source_root() / 'templates')
 conf.set_quoted('VR_BLAS', blas_dep.name() + ' ' + blas_dep.version())
 configure_file(output: 'config.h', configuration: conf)
 
-core_src = files(
-  'src/diag.c', 'src/case.c', 'src/model.c', 'src/modal.c', 'src/response.c',
-  'src/output.c', 'src/export.c', 'src/plot.c', 'src/figures.c', 'src/report.c',
-  'src/reference.c', 'src/sweep.c', 'src/measures.c',
-)
-core_deps = [m_dep, lapacke_dep, blas_dep, yaml_dep, cairo_dep, pangocairo_dep, glib_dep, dl_dep]
-core = static_library('vrcore', core_src, dependencies: core_deps)
-core_dep = declare_dependency(link_with: core, dependencies: core_deps,
-  include_directories: include_directories('src', '.'))
+# Layers, each a static library that links only what it needs, so a module
+# cannot call up: the solver builds with no Cairo, Pango or libyaml include
+# path (an #include <cairo.h> there does not compile), and each test links
+# only the layers it tests.  tests/check-layers.sh checks the includes too.
+inc = include_directories('src', '.')
+base_lib = static_library('vrbase', files('src/diag.c', 'src/format.c'),
+  include_directories: inc, dependencies: [m_dep])
+base_dep = declare_dependency(link_with: base_lib, dependencies: [m_dep], include_directories: inc)
+
+input_lib = static_library('vrinput', files('src/case.c'),
+  include_directories: inc, dependencies: [base_dep, yaml_dep])
+input_dep = declare_dependency(link_with: input_lib, dependencies: [base_dep, yaml_dep])
+
+solve_deps = [base_dep, lapacke_dep, blas_dep, dl_dep]
+assert(not cc.has_header('cairo.h', dependencies: [lapacke_dep, blas_dep]), 'the solver layer must not see Cairo')
+solve_lib = static_library('vrsolve', files(
+    'src/model.c', 'src/modal.c', 'src/response.c', 'src/sweep.c', 'src/transient.c',
+    'src/measures.c', 'src/reference.c'),
+  include_directories: inc, dependencies: solve_deps)
+solve_dep = declare_dependency(link_with: solve_lib, dependencies: solve_deps)
+
+export_lib = static_library('vrexport', files('src/output.c', 'src/export.c'),
+  include_directories: inc, dependencies: [solve_dep])
+export_dep = declare_dependency(link_with: export_lib, dependencies: [solve_dep])
+
+render_deps = [solve_dep, input_dep, cairo_dep, pangocairo_dep, glib_dep, export_dep]
+render_lib = static_library('vrrender', files('src/plot.c', 'src/figures.c', 'src/report.c'),
+  include_directories: inc, dependencies: render_deps)
+render_dep = declare_dependency(link_with: render_lib, dependencies: render_deps)
+
+# everything: the program, the fuzzer and the end-to-end tests
+core_dep = declare_dependency(dependencies: [input_dep, solve_dep, export_dep, render_dep])
 
 vibreport = executable('vibreport', 'src/main.c', dependencies: core_dep, install: true)
 

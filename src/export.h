@@ -12,14 +12,9 @@
 
 #include "diag.h"
 #include "output.h"
-#include "response.h"
+#include "results.h"
 
 enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, struct vr_diag *d);
-
-/* A finite double as the shortest decimal that reads back to it, in the
- * plain or the e-notation that JSON and CSV accept ("0.05", "1.25e-07");
- * out needs 32 bytes.  Returns the length. */
-size_t vr_export_number(char *out, double v);
 
 /* t, x_1..x_n over the case's analysis window, one row per sample. */
 enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struct vr_diag *d);

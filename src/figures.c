@@ -1,5 +1,6 @@
 /* figures — schematic, modes, responses and the exploded pair view. */
 #include "figures.h"
+#include "format.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -16,8 +17,8 @@
 void vr_figure_dof_name(const struct vr_results *r, size_t j, char *buf, size_t size)
 {
 	char esc[256], sub[64];
-	vr_plot_escape(esc, sizeof esc, r->c->labels[j]);
-	vr_plot_subscript(sub, sizeof sub, "x", j + 1);
+	vr_format_escape(esc, sizeof esc, r->c->labels[j]);
+	vr_format_subscript(sub, sizeof sub, "x", j + 1);
 	snprintf(buf, size, "%s (%s)", esc, sub);
 }
 
@@ -63,9 +64,9 @@ static double footnote_room(cairo_t *cr, const struct vr_fonts *f, double w, con
 static void conventions(const struct vr_results *r, char *buf, size_t size)
 {
 	char w[32], hz[32], rpm[32];
-	vr_plot_format(w, sizeof w, r->h->omega, 0, -5);
-	vr_plot_format(hz, sizeof hz, r->h->omega / (2 * M_PI), 0, -4);
-	vr_plot_format(rpm, sizeof rpm, r->h->omega * 60 / (2 * M_PI), 0, -4);
+	vr_format_num(w, sizeof w, r->h->omega, 0, -5);
+	vr_format_num(hz, sizeof hz, r->h->omega / (2 * M_PI), 0, -4);
+	vr_format_num(rpm, sizeof rpm, r->h->omega * 60 / (2 * M_PI), 0, -4);
 	snprintf(buf, size,
 		 "Steady state at ω = %s rad/s (%s Hz, %s rpm). Amplitudes A are 0-to-peak; "
 		 "x(t) = A sin(ωt − φ), φ is the lag behind sin ωt.",
@@ -324,9 +325,9 @@ static void block_texts(const struct vr_results *r, size_t i, char *name, size_t
 			size_t ssize)
 {
 	char m[48], xs[32];
-	vr_plot_escape(name, nsize, r->c->labels[i]);
-	vr_plot_format(m, sizeof m, r->model->M[i * r->c->n + i], 0, -4);
-	vr_plot_subscript(xs, sizeof xs, "x", i + 1);
+	vr_format_escape(name, nsize, r->c->labels[i]);
+	vr_format_num(m, sizeof m, r->model->M[i * r->c->n + i], 0, -4);
+	vr_format_subscript(xs, sizeof xs, "x", i + 1);
 	snprintf(sub, ssize, "%s · %s kg", xs, m);
 }
 
@@ -447,8 +448,8 @@ static void spring_label(cairo_t *cr, const struct vr_fonts *f, const struct lin
 			 enum vr_align ha, enum vr_valign va)
 {
 	char kbuf[48], cbuf[48], text[200];
-	vr_plot_format(kbuf, sizeof kbuf, l->k, 0, -3);
-	vr_plot_format(cbuf, sizeof cbuf, l->c, 0, -3);
+	vr_format_num(kbuf, sizeof kbuf, l->k, 0, -3);
+	vr_format_num(cbuf, sizeof cbuf, l->c, 0, -3);
 	int len = snprintf(text, sizeof text, "%s%s%s N/m", l->name, l->name[0] ? " " : "", kbuf);
 	if (l->c > 0)
 		snprintf(text + len, sizeof text - (size_t)len, "\n%s N s/m", cbuf);
@@ -560,7 +561,7 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 			cairo_set_line_width(cr, 1.4);
 			arrow(cr, &turned, y - 6, blockw, 0);
 			char fa[48], t[96];
-			vr_plot_format(fa, sizeof fa, r->c->force_amp[i], 0, -4);
+			vr_format_num(fa, sizeof fa, r->c->force_amp[i], 0, -4);
 			snprintf(t, sizeof t, "%s N", fa);
 			vr_plot_text(cr, f, f->small, true, x - blockw / 2 - 3, y - 6, VR_RIGHT, VR_MIDDLE, 0, t);
 		}
@@ -759,8 +760,8 @@ static void draw_schematic(cairo_t *cr, const struct vr_results *r, const struct
 			hatch(cr, &o, u1, v1, 30);
 		/* label beside the element: right of it upright, below it turned */
 		char kbuf[48], cbuf[48], text[200];
-		vr_plot_format(kbuf, sizeof kbuf, l->k, 0, -3);
-		vr_plot_format(cbuf, sizeof cbuf, l->c, 0, -3);
+		vr_format_num(kbuf, sizeof kbuf, l->k, 0, -3);
+		vr_format_num(cbuf, sizeof cbuf, l->c, 0, -3);
 		int len = snprintf(text, sizeof text, "%s%s%s N/m", l->name, l->name[0] ? " " : "", kbuf);
 		if (l->c > 0)
 			snprintf(text + len, sizeof text - (size_t)len, "\n%s N s/m", cbuf);
@@ -798,7 +799,7 @@ static void draw_schematic(cairo_t *cr, const struct vr_results *r, const struct
 			cairo_set_line_width(cr, 1.4);
 			arrow(cr, &o, au, VTOP(i) + along[i] + 2, VTOP(i) - 8);
 			char fa[48], t[96];
-			vr_plot_format(fa, sizeof fa, r->c->force_amp[i], 0, -4);
+			vr_format_num(fa, sizeof fa, r->c->force_amp[i], 0, -4);
 			snprintf(t, sizeof t, "%s N", fa);
 			double x, y;
 			pt(&o, au - 4, VTOP(i) + along[i] / 2, &x, &y);
@@ -813,8 +814,8 @@ note:;
 	if (r->c->base_given) {
 		char y[48];
 		const char *pre;
-		double sc = vr_plot_si(r->c->base_amp, &pre);
-		vr_plot_format(y, sizeof y, r->c->base_amp * sc, 0, -4);
+		double sc = vr_format_si(r->c->base_amp, &pre);
+		vr_format_num(y, sizeof y, r->c->base_amp * sc, 0, -4);
 		snprintf(floor_, sizeof floor_, " The floor moves %s %sm sin(ωt) under every grounded spring.", y, pre);
 	}
 	snprintf(note, sizeof note,
@@ -842,8 +843,8 @@ static size_t mode_cols(size_t n)
 static void mode_title(const struct vr_modal *m, size_t k, int form, char *buf, size_t size)
 {
 	char w1[32], f1[32];
-	vr_plot_format(w1, sizeof w1, m->omega[k], 0, 6);
-	vr_plot_format(f1, sizeof f1, m->omega[k] / (2 * M_PI), 0, 5);
+	vr_format_num(w1, sizeof w1, m->omega[k], 0, 6);
+	vr_format_num(f1, sizeof f1, m->omega[k] / (2 * M_PI), 0, 5);
 	if (form == 0)
 		snprintf(buf, size, "Mode %zu — ω = %s rad/s (f = %s Hz)", k + 1, w1, f1);
 	else if (form == 1)
@@ -884,7 +885,7 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 	for (size_t j = 0; j < nd; j++) {
 		char name[300], esc[300];
 		double w;
-		vr_plot_escape(esc, sizeof esc, r->c->labels[idx[j]]);
+		vr_format_escape(esc, sizeof esc, r->c->labels[idx[j]]);
 		snprintf(name, sizeof name, "%s", esc);
 		vr_plot_text_size(cr, f, f->small, false, 0, name, &w, NULL);
 		namew = fmax(namew, w);
@@ -951,7 +952,7 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 			vr_plot_rgb(cr, v >= 0 ? 0 : 1);
 			cairo_fill(cr);
 			char esc[300];
-			vr_plot_escape(esc, sizeof esc, r->c->labels[idx[j]]);
+			vr_format_escape(esc, sizeof esc, r->c->labels[idx[j]]);
 			cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
 			vr_plot_text(cr, f, f->small, false, a.x - 4, y, VR_RIGHT, VR_MIDDLE, 0, esc);
 		}
@@ -1028,7 +1029,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	for (size_t i = 0; i < ns; i++)
 		t[i] = c->t_start + (c->t_end - c->t_start) * (double)i / (double)(ns - 1);
 	const char *tp;
-	double ts = vr_plot_si(fmax(fabs(c->t_start), fabs(c->t_end)), &tp);
+	double ts = vr_format_si(fmax(fabs(c->t_start), fabs(c->t_end)), &tp);
 	char ttitle[32];
 	snprintf(ttitle, sizeof ttitle, "t (%ss)", tp);
 	for (size_t p = 0; p < shown; p++) {
@@ -1047,13 +1048,13 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 		 * rounds up to a 2 mm tick */
 		struct vr_ticks probe;
 		vr_plot_ticks(-(big > 0 ? big : 1e-6) * 1.05, (big > 0 ? big : 1e-6) * 1.05, 5, true, &probe);
-		double ysc = vr_plot_si(probe.hi * 0.999, &yp);
+		double ysc = vr_format_si(probe.hi * 0.999, &yp);
 		char name[400], ytitle[64], info[160], a[32], ph_[32], xs[32];
 		vr_figure_dof_name(r, j, name, sizeof name);
-		vr_plot_subscript(xs, sizeof xs, "x", j + 1);
+		vr_format_subscript(xs, sizeof xs, "x", j + 1);
 		snprintf(ytitle, sizeof ytitle, "%s (%sm)", xs, yp);
-		vr_plot_format(a, sizeof a, h->amp[j] * ysc, 0, 4);
-		vr_plot_format(ph_, sizeof ph_, h->phase[j] * 180 / M_PI, 0.1, 0);
+		vr_format_num(a, sizeof a, h->amp[j] * ysc, 0, 4);
+		vr_format_num(ph_, sizeof ph_, h->phase[j] * 180 / M_PI, 0.1, 0);
 		snprintf(info, sizeof info, "A = %s %sm, φ = %s°", a, yp, ph_);
 		/* name and amplitude on one line where they fit, else on two */
 		double nw, iw;
@@ -1134,7 +1135,7 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	}
 	double big = fmax(h->amp[pair[0]], h->amp[pair[1]]);
 	const char *yp, *tp;
-	double ysc = vr_plot_si(big > 0 ? big : 1e-6, &yp), ts = vr_plot_si(t1, &tp);
+	double ysc = vr_format_si(big > 0 ? big : 1e-6, &yp), ts = vr_format_si(t1, &tp);
 	char n0[400], n1[400], ytitle[64], ttitle[32];
 	vr_figure_dof_name(r, pair[0], n0, sizeof n0);
 	vr_figure_dof_name(r, pair[1], n1, sizeof n1);
@@ -1143,10 +1144,10 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	/* the phase lag between them, and the same as a time */
 	double d = vr_wrap_pi(h->phase[pair[0]] - h->phase[pair[1]]);
 	char lag[64], lagt[64], a0[32], a1[32], head[600];
-	vr_plot_format(lag, sizeof lag, fabs(d) * 180 / M_PI, 0.1, 0);
-	vr_plot_format(lagt, sizeof lagt, fabs(d) / h->omega * 1e3, 0.01, 0);
-	vr_plot_format(a0, sizeof a0, h->amp[pair[0]] * ysc, 0, 4);
-	vr_plot_format(a1, sizeof a1, h->amp[pair[1]] * ysc, 0, 4);
+	vr_format_num(lag, sizeof lag, fabs(d) * 180 / M_PI, 0.1, 0);
+	vr_format_num(lagt, sizeof lagt, fabs(d) / h->omega * 1e3, 0.01, 0);
+	vr_format_num(a0, sizeof a0, h->amp[pair[0]] * ysc, 0, 4);
+	vr_format_num(a1, sizeof a1, h->amp[pair[1]] * ysc, 0, 4);
 	snprintf(head, sizeof head, "%s %s %s by %s° (%s ms)", d >= 0 ? n0 : n1, "lags", d >= 0 ? n1 : n0,
 		 lag, lagt);
 	const char *names[2] = {n0, n1};
@@ -1168,12 +1169,12 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	for (int k = 0; k < 2; k++) {
 		size_t j = pair[k];
 		const char *pp;
-		double sc = vr_plot_si(h->amp[j] > 0 ? h->amp[j] : 1e-6, &pp);
+		double sc = vr_format_si(h->amp[j] > 0 ? h->amp[j] : 1e-6, &pp);
 		char yt[64], info[128], xs[32], av[32], pv[32];
-		vr_plot_subscript(xs, sizeof xs, "x", j + 1);
+		vr_format_subscript(xs, sizeof xs, "x", j + 1);
 		snprintf(yt, sizeof yt, "%s (%sm)", xs, pp);
-		vr_plot_format(av, sizeof av, h->amp[j] * sc, 0, 4);
-		vr_plot_format(pv, sizeof pv, h->phase[j] * 180 / M_PI, 0.1, 0);
+		vr_format_num(av, sizeof av, h->amp[j] * sc, 0, 4);
+		vr_format_num(pv, sizeof pv, h->phase[j] * 180 / M_PI, 0.1, 0);
 		snprintf(info, sizeof info, "%s: A = %s %sm, φ = %s°", k ? n1 : n0, av, pp, pv);
 		struct vr_axes b = {0};
 		double lim = h->amp[j] > 0 ? h->amp[j] * 1.25 : 1e-6;
@@ -1199,11 +1200,19 @@ done:
 /* ---- frequency response, speed sweep, transient ------------------------ */
 
 #define MAX_SERIES 6 /* more masses than this: the largest responders only */
+/* A long sweep or history holds only the VR_KEEP largest responders: a
+ * figure that drew more series would ask for DOFs that were not kept. */
+_Static_assert(MAX_SERIES <= VR_KEEP, "a sweep figure may not draw more series than a sweep holds");
 
-/* The DOFs a multi-series plot shows, largest response at the operating point first. */
-static size_t series_dofs(const struct vr_results *r, size_t *idx)
+/* The DOFs a multi-series plot shows, largest response at the operating
+ * point first, and where each is among the analysis's held DOFs (at). */
+static size_t series_dofs(const struct vr_results *r, const size_t *keep, size_t nkeep, size_t *idx, size_t *at)
 {
-	return vr_response_largest(r->h, MAX_SERIES, idx);
+	size_t cand[MAX_SERIES], k = vr_response_largest(r->h, MAX_SERIES, cand), n = 0;
+	for (size_t i = 0; i < k; i++)
+		if (vr_sweep_held(keep, nkeep, cand[i], &at[n]))
+			idx[n++] = cand[i];
+	return n;
 }
 
 static void series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const size_t *idx,
@@ -1214,7 +1223,7 @@ static void series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr
 	size_t styles[MAX_SERIES];
 	for (size_t i = 0; i < k; i++) {
 		char esc[64];
-		vr_plot_escape(esc, sizeof esc, r->c->labels[idx[i]]);
+		vr_format_escape(esc, sizeof esc, r->c->labels[idx[i]]);
 		snprintf(names[i], sizeof names[i], "%s", esc);
 		ptr[i] = names[i];
 		styles[i] = i;
@@ -1316,7 +1325,7 @@ static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct v
 		else if (speed_labels)
 			snprintf(lab, sizeof lab, "mode %zu", k + 1);
 		else
-			vr_plot_subscript(lab, sizeof lab, "f", k + 1);
+			vr_format_subscript(lab, sizeof lab, "f", k + 1);
 		double w = 0;
 		vr_plot_text_size(cr, f, f->small, false, 0, lab, &w, NULL);
 		/* the first row with room after the previous label; none: unlabelled */
@@ -1330,7 +1339,7 @@ static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct v
 
 /* The decades a sweep's shown series span (amplitude / ref, log10), at most
  * `decades` below the top: antiresonance dips would squash everything else. */
-static void log_range(const struct vr_sweep *sw, const size_t *idx, size_t k, double ref, double decades,
+static void log_range(const struct vr_sweep *sw, const size_t *at, size_t k, double ref, double decades,
 		      double *lo, double *hi)
 {
 	size_t nk = sw->nkeep;
@@ -1338,7 +1347,7 @@ static void log_range(const struct vr_sweep *sw, const size_t *idx, size_t k, do
 	*hi = -(double)INFINITY;
 	for (size_t p = 0; p < sw->npts; p++)
 		for (size_t i = 0; i < k; i++) {
-			double v = sw->amp[p * nk + vr_response_held(sw->keep, nk, idx[i])] / ref;
+			double v = sw->amp[p * nk + at[i]] / ref;
 			if (v > 0) {
 				*lo = fmin(*lo, log10(v));
 				*hi = fmax(*hi, log10(v));
@@ -1352,14 +1361,13 @@ static void log_range(const struct vr_sweep *sw, const size_t *idx, size_t k, do
 }
 
 /* Each shown series of a sweep on a log-amplitude axis; zeros sit below it. */
-static void log_series(cairo_t *cr, const struct vr_axes *a, const struct vr_sweep *sw, const size_t *idx, size_t k,
+static void log_series(cairo_t *cr, const struct vr_axes *a, const struct vr_sweep *sw, const size_t *at, size_t k,
 		       double ref, const double *x, double *y, double width)
 {
 	size_t nk = sw->nkeep;
 	for (size_t i = 0; i < k; i++) {
-		size_t at = vr_response_held(sw->keep, nk, idx[i]);
 		for (size_t p = 0; p < sw->npts; p++) {
-			double v = sw->amp[p * nk + at] / ref;
+			double v = sw->amp[p * nk + at[i]] / ref;
 			y[p] = v > 0 ? fmax(log10(v), a->yt.lo - 1) : a->yt.lo - 1;
 		}
 		vr_plot_series(cr, a, x, y, sw->npts, i, width);
@@ -1394,7 +1402,7 @@ static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_sweep *sw = r->frf;
 	const struct vr_modal *m = r->modes;
-	size_t n = r->c->n, np = sw->npts, idx[VR_MAX_DOF], k = series_dofs(r, idx);
+	size_t n = r->c->n, np = sw->npts, idx[MAX_SERIES], at[MAX_SERIES], k = series_dofs(r, sw->keep, sw->nkeep, idx, at);
 	bool base, xlog = r->c->frf_log;
 	double ref = sweep_reference(r, &base);
 	double *x = malloc(np * sizeof *x), *y = malloc(np * sizeof *y);
@@ -1417,7 +1425,7 @@ static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 		 base ? "Response per unit floor displacement." : "Response per newton of the largest applied force.",
 		 dense > MAX_MARKERS ? "Ticks along the bottom: natural frequencies" : "Dashed: natural frequencies",
 		 n > k ? " The largest responders only; all masses are in results.json and frequency-response.csv." : "");
-	log_range(sw, idx, k, ref, 8, &lo, &hi);
+	log_range(sw, at, k, ref, 8, &lo, &hi);
 	series_legend(cr, f, r, idx, k, 5);
 	double top = 16, foot = footnote_room(cr, f, W, note), hmag = (H - foot - 6 - top) * 0.62;
 	struct vr_axes a = {.xlog = xlog, .ylog = true}, b = {.xlog = xlog};
@@ -1427,7 +1435,7 @@ static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 	mode_markers(cr, f, &a, m, 1 / (2 * M_PI), xlog, false);
 	double hz_op = r->h->omega / (2 * M_PI);
 	marker(cr, f, &a, xlog ? log10(hz_op) : hz_op, "operating", true);
-	log_series(cr, &a, sw, idx, k, ref, x, y, 1);
+	log_series(cr, &a, sw, at, k, ref, x, y, 1);
 	/* phase: lag in degrees, the line broken where it wraps */
 	double py0 = top + hmag + 8, hph = H - foot - py0;
 	vr_plot_axes(cr, f, 0, py0, W, hph, x[0], x[np - 1], -180, 180, true, 1, 1, true, true, "frequency (Hz)",
@@ -1437,7 +1445,7 @@ static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 	for (size_t i = 0; i < k; i++) {
 		size_t start = 0;
 		for (size_t p = 0; p < np; p++) {
-			y[p] = sw->phase[p * sw->nkeep + vr_response_held(sw->keep, sw->nkeep, idx[i])] * 180 / M_PI;
+			y[p] = sw->phase[p * sw->nkeep + at[i]] * 180 / M_PI;
 			if (p > start && fabs(y[p] - y[p - 1]) > 180) {
 				vr_plot_series(cr, &b, x + start, y + start, p - start, i, 1);
 				start = p;
@@ -1468,7 +1476,7 @@ static void draw_speed(cairo_t *cr, const struct vr_results *r, const struct vr_
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_sweep *sw = r->speed;
 	const struct vr_modal *m = r->modes;
-	size_t n = r->c->n, np = sw->npts, idx[VR_MAX_DOF], k = series_dofs(r, idx);
+	size_t n = r->c->n, np = sw->npts, idx[MAX_SERIES], at[MAX_SERIES], k = series_dofs(r, sw->keep, sw->nkeep, idx, at);
 	double margin = r->c->sweep_margin;
 	double *x = malloc(np * sizeof *x), *y = malloc(np * sizeof *y);
 	if (!x || !y)
@@ -1476,11 +1484,11 @@ static void draw_speed(cairo_t *cr, const struct vr_results *r, const struct vr_
 	double lo, hi;
 	for (size_t p = 0; p < np; p++)
 		x[p] = sw->omega[p] * 60 / (2 * M_PI);
-	log_range(sw, idx, k, 1, 6, &lo, &hi);
+	log_range(sw, at, k, 1, 6, &lo, &hi);
 	series_legend(cr, f, r, idx, k, 5);
 	size_t bands = modes_in(m, sw->omega[0], sw->omega[np - 1]);
 	char note[500], pct[16];
-	vr_plot_format(pct, sizeof pct, margin * 100, 0, -3);
+	vr_format_num(pct, sizeof pct, margin * 100, 0, -3);
 	if (bands <= MAX_MARKERS)
 		snprintf(note, sizeof note,
 			 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s %% around "
@@ -1514,7 +1522,7 @@ static void draw_speed(cairo_t *cr, const struct vr_results *r, const struct vr_
 	vr_plot_frame(cr, f, &a, true, true, "motor speed (rpm)", "amplitude (m, 0-to-peak)");
 	mode_markers(cr, f, &a, m, 60 / (2 * M_PI), false, true);
 	marker(cr, f, &a, r->h->omega * 60 / (2 * M_PI), "operating", true);
-	log_series(cr, &a, sw, idx, k, 1, x, y, 1.1);
+	log_series(cr, &a, sw, at, k, 1, x, y, 1.1);
 	footnote(cr, f, W, H, note);
 done:
 	free(x);
@@ -1539,7 +1547,7 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_transient *tr = r->transient;
 	const struct vr_harmonic *h = r->h;
-	size_t ns = tr->samples, idx[VR_MAX_DOF], k = series_dofs(r, idx);
+	size_t ns = tr->samples, idx[MAX_SERIES], at[MAX_SERIES], k = series_dofs(r, tr->keep, tr->nkeep, idx, at);
 	if (k > 4)
 		k = 4;
 	double *t = malloc(ns * sizeof *t), *y = malloc(ns * sizeof *y), *ys = malloc(ns * sizeof *ys);
@@ -1551,31 +1559,31 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 	size_t styles[2] = {0, 1};
 	legend(cr, f, 0, 5, names, styles, 2);
 	const char *tp;
-	double ts = vr_plot_si(tr->duration, &tp);
+	double ts = vr_format_si(tr->duration, &tp);
 	char ttitle[32];
 	snprintf(ttitle, sizeof ttitle, "t (%ss)", tp);
 	double ph = (H - 16 - 30) / (double)k;
 	for (size_t p = 0; p < k; p++) {
-		size_t j = idx[p], at = vr_response_held(tr->keep, tr->nkeep, j);
+		size_t j = idx[p];
 		for (size_t i = 0; i < ns; i++) {
-			y[i] = tr->x[i * tr->nkeep + at];
+			y[i] = tr->x[i * tr->nkeep + at[p]];
 			ys[i] = h->amp[j] * sin(h->omega * t[i] - h->phase[j]);
 		}
 		double big = fmax(tr->peak[j], h->amp[j]);
 		struct vr_ticks probe;
 		vr_plot_ticks(-big * 1.05, big * 1.05, 5, true, &probe);
 		const char *yp;
-		double ysc = vr_plot_si(probe.hi * 0.999, &yp);
+		double ysc = vr_format_si(probe.hi * 0.999, &yp);
 		char name[400], info[200], pk[32], st[32], ratio[32], yt[64], xs[32];
 		vr_figure_dof_name(r, j, name, sizeof name);
-		vr_plot_format(pk, sizeof pk, tr->peak[j] * ysc, 0, 4);
-		vr_plot_format(st, sizeof st, tr->settle[j] * ts, 0, 3);
-		vr_plot_format(ratio, sizeof ratio, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 0, 3);
+		vr_format_num(pk, sizeof pk, tr->peak[j] * ysc, 0, 4);
+		vr_format_num(st, sizeof st, tr->settle[j] * ts, 0, 3);
+		vr_format_num(ratio, sizeof ratio, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 0, 3);
 		if (tr->settle[j] >= tr->duration * 0.999)
 			snprintf(info, sizeof info, "peak %s %sm (%s× steady), not within 5 %% by the end", pk, yp, ratio);
 		else
 			snprintf(info, sizeof info, "peak %s %sm (%s× steady), within 5 %% after %s %ss", pk, yp, ratio, st, tp);
-		vr_plot_subscript(xs, sizeof xs, "x", j + 1);
+		vr_format_subscript(xs, sizeof xs, "x", j + 1);
 		snprintf(yt, sizeof yt, "%s (%sm)", xs, yp);
 		double py = 16 + (double)p * ph;
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);

@@ -13,7 +13,7 @@
 #include <stdbool.h>
 
 #include "plot.h"
-#include "response.h"
+#include "results.h"
 
 /* What a figure may show besides the results themselves. */
 struct vr_figure_opts {

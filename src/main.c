@@ -294,7 +294,7 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 		}
 		if ((s = stream_open(out, "frequency-response.csv", "frequency_hz", 1 / (2 * M_PI), c, true, &st, d)))
 			return s;
-		s = vr_response_sweep(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid, c->frf_points, h, &st.rows, &prog, frf, d);
+		s = vr_sweep_run(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid, c->frf_points, h, &st.rows, &prog, frf, d);
 		if ((s = stream_end(out, &st, optional(c->frf_on, s, c, "frequency response", d), *frf, d)))
 			return s;
 	}
@@ -306,7 +306,7 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 			(*grid)[i] = 2 * M_PI / 60 * (a + (b - a) * (double)i / (double)(c->sweep_points - 1));
 		if ((s = stream_open(out, "speed-sweep.csv", "speed_rpm", 60 / (2 * M_PI), c, true, &st, d)))
 			return s;
-		s = vr_response_sweep(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid, c->sweep_points, h, &st.rows, &prog,
+		s = vr_sweep_run(n, m->M, m->K, Cp, modes, c->zeta, &f, *grid, c->sweep_points, h, &st.rows, &prog,
 				      speed, d);
 		if ((s = stream_end(out, &st, optional(c->sweep_on, s, c, "speed sweep", d), *speed, d)))
 			return s;
@@ -329,7 +329,7 @@ static enum vr_status analyses(const struct options *opt, const struct vr_case *
 		    affordable(steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c, "start-up transient", d)) {
 			if ((s = stream_open(out, "transient.csv", "t", 1, c, false, &st, d)))
 				return s;
-			s = vr_response_transient(n, m->M, m->K, Cp, modes, c->zeta, m->f_re, m->f_im, h, dur,
+			s = vr_transient_run(n, m->M, m->K, Cp, modes, c->zeta, m->f_re, m->f_im, h, dur,
 						  c->transient_samples, exact, &st.rows, tr, d);
 			if ((s = stream_end(out, &st, s, *tr, d)))
 				return s;

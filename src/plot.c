@@ -1,5 +1,6 @@
 /* plot — Pango text, ticks, number formatting, axes and bounded series. */
 #include "plot.h"
+#include "format.h"
 
 #include <glib.h>
 #include <math.h>
@@ -138,33 +139,6 @@ void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
 	g_object_unref(l);
 }
 
-void vr_plot_escape(char *buf, size_t size, const char *s)
-{
-	size_t o = 0;
-	for (; *s && o + 7 < size; s++) {
-		const char *rep = *s == '&' ? "&amp;" : *s == '<' ? "&lt;" : *s == '>' ? "&gt;" : NULL;
-		if (rep) {
-			memcpy(buf + o, rep, strlen(rep));
-			o += strlen(rep);
-		} else {
-			buf[o++] = *s;
-		}
-	}
-	buf[o] = 0;
-}
-
-static const char *const subs[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
-static const char *const sups[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-
-void vr_plot_subscript(char *buf, size_t size, const char *base, size_t k)
-{
-	char digits[32];
-	snprintf(digits, sizeof digits, "%zu", k);
-	int o = snprintf(buf, size, "%s", base);
-	for (const char *p = digits; *p && o >= 0 && (size_t)o < size; p++)
-		o += snprintf(buf + o, size - (size_t)o, "%s", subs[*p - '0']);
-}
-
 static double nice_step(double raw)
 {
 	double mag = pow(10, floor(log10(raw)));
@@ -224,94 +198,11 @@ void vr_plot_ticks(double lo, double hi, size_t max, bool expand, struct vr_tick
 	}
 }
 
-static void minus(char *buf, size_t size)
-{
-	if (buf[0] != '-')
-		return;
-	size_t len = strlen(buf);
-	if (len + 3 >= size)
-		return;
-	memmove(buf + 3, buf + 1, len);
-	memcpy(buf, "\xe2\x88\x92", 3); /* U+2212 MINUS SIGN */
-}
-
-void vr_plot_format(char *buf, size_t size, double v, double step, int sig)
-{
-	if (v == 0 || !isfinite(v)) {
-		snprintf(buf, size, isfinite(v) ? "0" : "n/a");
-		return;
-	}
-	if (step > 0) {
-		int dec = (int)ceil(-log10(step) - 1e-9);
-		if (dec < 0)
-			dec = 0;
-		snprintf(buf, size, "%.*f", dec, v);
-		if (!strcmp(buf, "-0") || strspn(buf, "-0.") == strlen(buf))
-			snprintf(buf, size, "0");
-		minus(buf, size);
-		return;
-	}
-	double a = fabs(v);
-	int e = (int)floor(log10(a));
-	bool trim = sig < 0; /* negative sig: drop trailing zeros (labels, not tables) */
-	if (trim)
-		sig = -sig;
-	if (a >= 1e-3 && a < 1e5) {
-		int dec = sig - 1 - e;
-		snprintf(buf, size, "%.*f", dec < 0 ? 0 : dec, v);
-		if (trim && strchr(buf, '.')) {
-			char *z = buf + strlen(buf) - 1;
-			while (*z == '0')
-				*z-- = 0;
-			if (*z == '.')
-				*z = 0;
-		}
-		minus(buf, size);
-		return;
-	}
-	double mant = v / pow(10, e);
-	if (fabs(mant) >= 10 - 0.5 * pow(10, 1 - sig)) { /* 9.9996 rounds up to 10.00 */
-		mant /= 10;
-		e++;
-	}
-	int o = snprintf(buf, size, "%.*f", sig - 1, mant);
-	if (trim && strchr(buf, '.')) {
-		char *z = buf + strlen(buf) - 1;
-		while (*z == '0')
-			*z-- = 0;
-		if (*z == '.')
-			*z = 0;
-	}
-	snprintf(buf + strlen(buf), size - strlen(buf), "×10");
-	minus(buf, size);
-	o = (int)strlen(buf);
-	char ed[16];
-	snprintf(ed, sizeof ed, "%d", e);
-	for (const char *p = ed; *p && (size_t)o + 4 < size; p++)
-		o += snprintf(buf + o, size - (size_t)o, "%s", *p == '-' ? "⁻" : sups[*p - '0']);
-}
-
-double vr_plot_si(double maxabs, const char **prefix)
-{
-	static const char *const names[] = {"n", "µ", "m", "", "k", "M"};
-	if (!(maxabs > 0) || !isfinite(maxabs)) {
-		*prefix = "";
-		return 1;
-	}
-	int k = (int)floor(log10(maxabs) / 3 + 1e-9);
-	if (k < -3)
-		k = -3;
-	if (k > 2)
-		k = 2;
-	*prefix = names[k + 3];
-	return pow(10, -3 * k);
-}
-
 /* A tick label: a number, or 10ⁿ on a logarithmic axis. */
 static void tick_label(char *buf, size_t size, double v, double step, double scale, bool log10axis)
 {
 	if (!log10axis) {
-		vr_plot_format(buf, size, v * scale, step * scale, 0);
+		vr_format_num(buf, size, v * scale, step * scale, 0);
 		return;
 	}
 	long e = lround(v);
@@ -323,11 +214,7 @@ static void tick_label(char *buf, size_t size, double v, double step, double sca
 		snprintf(buf, size, "10");
 		return;
 	}
-	char ed[16];
-	snprintf(ed, sizeof ed, "%ld", e);
-	int o = snprintf(buf, size, "10");
-	for (const char *p = ed; *p && (size_t)o + 4 < size; p++)
-		o += snprintf(buf + o, size - (size_t)o, "%s", *p == '-' ? "⁻" : sups[*p - '0']);
+	vr_format_pow10(buf, size, e);
 }
 
 /* Widest tick label.  Digits are tabular in the fonts we use, so the label

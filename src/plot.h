@@ -14,6 +14,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "format.h"
+
 #define VR_TICKS_MAX 24
 
 struct vr_fonts {
@@ -50,16 +52,6 @@ struct vr_ticks {
 	double v[VR_TICKS_MAX];   /* tick values, ascending */
 };
 void vr_plot_ticks(double lo, double hi, size_t max, bool expand, struct vr_ticks *t);
-
-/* The one number formatter.  With step > 0: as many decimals as the step
- * needs (tick labels).  With step == 0: sig significant digits, switching to
- * "1.23×10⁻⁵" outside [1e-3, 1e5); a negative sig trims trailing zeros.
- * Negative numbers get a real minus sign. */
-void vr_plot_format(char *buf, size_t size, double v, double step, int sig);
-
-/* Scale for an SI prefix so max |v| * scale falls in [1, 1000); *prefix is
- * "", "m", "µ", "n", "k" or "M". */
-double vr_plot_si(double maxabs, const char **prefix);
 
 /* Okabe–Ito palette and line styles: series i gets colour i and dash i, so
  * series stay apart in greyscale too. */
@@ -99,10 +91,5 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, const double *y,
 		      size_t n, size_t style, double width);
 
-/* Escape text for Pango markup into buf. */
-void vr_plot_escape(char *buf, size_t size, const char *s);
-
-/* Digits to Unicode subscripts ("x" + 12 -> "x₁₂"). */
-void vr_plot_subscript(char *buf, size_t size, const char *base, size_t k);
 
 #endif

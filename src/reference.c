@@ -1,5 +1,6 @@
 /* reference — the comparison rules; see reference.h for the contract. */
 #include "reference.h"
+#include "format.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -8,8 +9,8 @@
 #include <string.h>
 
 #include "modal.h"
+#include "results.h"
 #include "model.h"
-#include "plot.h"
 
 const char *vr_ref_status_name(enum vr_ref_status s)
 {
@@ -42,8 +43,8 @@ static void misprint(struct vr_ref_row *w)
 	double fixed = w->expected / pow(10, k);
 	if (rel(fixed, w->computed) <= fmax(w->tolerance, 5e-3)) {
 		char a[48], b[48];
-		vr_plot_format(a, sizeof a, w->expected, 0, -4);
-		vr_plot_format(b, sizeof b, fixed, 0, -4);
+		vr_format_num(a, sizeof a, w->expected, 0, -4);
+		vr_format_num(b, sizeof b, fixed, 0, -4);
 		snprintf(w->note, sizeof w->note,
 			 "printed %s is 10%s× the computed value: a decimal misprint of %s", a,
 			 k > 0 ? (k == 1 ? "" : k == 2 ? "²" : "³") : (k == -1 ? "⁻¹" : k == -2 ? "⁻²" : "⁻³"), b);
@@ -102,9 +103,9 @@ static void phase(struct vr_ref_row *w, double c)
 	if (be <= fmax(w->tolerance, 0.05)) {
 		double cc = ways[best].branch ? principal(c) : c;
 		char shown[48], cv[48], pct[48];
-		vr_plot_format(cv, sizeof cv, ways[best].scale == 1 ? cc : cc * 180 / M_PI * ways[best].sign, 0, 4);
-		vr_plot_format(shown, sizeof shown, w->expected, 0, -5);
-		vr_plot_format(pct, sizeof pct, be * 100, 0, 2);
+		vr_format_num(cv, sizeof cv, ways[best].scale == 1 ? cc : cc * 180 / M_PI * ways[best].sign, 0, 4);
+		vr_format_num(shown, sizeof shown, w->expected, 0, -5);
+		vr_format_num(pct, sizeof pct, be * 100, 0, 2);
 		snprintf(w->note, sizeof w->note, "printed %s is the computed lag, %s%s, %s (%s %% off)", shown, cv,
 			 ways[best].scale == 1 ? " rad" : "°", ways[best].how, pct);
 		w->why = VR_WHY_PHASE_UNITS;
@@ -284,8 +285,8 @@ static void one(const struct vr_results *r, const struct vr_refvalue *v, struct 
 				own += c->springs[i].stiffness;
 		}
 		char a[48], b[48];
-		vr_plot_format(a, sizeof a, all, 0, -4);
-		vr_plot_format(b, sizeof b, own, 0, -4);
+		vr_format_num(a, sizeof a, all, 0, -4);
+		vr_format_num(b, sizeof b, own, 0, -4);
 		if (rel(w->expected, all) <= w->tolerance) {
 			snprintf(w->note, sizeof w->note,
 				 "the printed value %s N/m is the sum of all %zu springs; the springs attached to %s "
@@ -314,9 +315,9 @@ static void group_misprint(const struct vr_results *r, struct vr_ref_row *w, enu
 			if (!(err < base / 10 && err <= w->tolerance))
 				continue;
 			char a[48], b[48], ev[48];
-			vr_plot_format(a, sizeof a, v->value, 0, -4);
-			vr_plot_format(b, sizeof b, fixed, 0, -4);
-			vr_plot_format(ev, sizeof ev, err, 0, 2);
+			vr_format_num(a, sizeof a, v->value, 0, -4);
+			vr_format_num(b, sizeof b, fixed, 0, -4);
+			vr_format_num(ev, sizeof ev, err, 0, 2);
 			snprintf(w->note, sizeof w->note,
 				 "group invariant%s; reading the printed %s (mode %zu) as %s makes it agree to %s: a "
 				 "likely decimal misprint",

@@ -19,6 +19,8 @@
 #include "diag.h"
 #include "response.h"
 
+struct vr_results;
+
 enum vr_ref_status {
 	VR_REF_OK,
 	VR_REF_MISMATCH,

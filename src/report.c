@@ -1,5 +1,6 @@
 /* report — template parsing, placeholders, tables, pagination and surfaces. */
 #include "report.h"
+#include "format.h"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -395,16 +396,16 @@ static size_t nearest_mode(const struct vr_results *r)
 
 static void fmt_num(char *buf, size_t size, double v, int sig)
 {
-	vr_plot_format(buf, size, v, 0, sig);
+	vr_format_num(buf, size, v, 0, sig);
 }
 
 /* Largest amplitude with its SI prefix: "34.77 µm". */
 static void fmt_len(char *buf, size_t size, double v)
 {
 	const char *p;
-	double sc = vr_plot_si(v, &p);
+	double sc = vr_format_si(v, &p);
 	char n[48];
-	vr_plot_format(n, sizeof n, v * sc, 0, 4);
+	vr_format_num(n, sizeof n, v * sc, 0, 4);
 	snprintf(buf, size, "%s %sm", n, p);
 }
 
@@ -416,13 +417,13 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 	char tmp[512];
 	size_t near = nearest_mode(r);
 	if (!strcmp(key, "title"))
-		vr_plot_escape(buf, size, c->title);
+		vr_format_escape(buf, size, c->title);
 	else if (!strcmp(key, "description"))
-		vr_plot_escape(buf, size, c->description ? c->description : "");
+		vr_format_escape(buf, size, c->description ? c->description : "");
 	else if (!strcmp(key, "source"))
-		vr_plot_escape(buf, size, c->source ? c->source : "");
+		vr_format_escape(buf, size, c->source ? c->source : "");
 	else if (!strcmp(key, "case"))
-		vr_plot_escape(buf, size, c->path);
+		vr_format_escape(buf, size, c->path);
 	else if (!strcmp(key, "dof"))
 		snprintf(buf, size, "%zu", c->n);
 	else if (!strcmp(key, "springs"))
@@ -442,7 +443,7 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 		else
 			snprintf(buf, size, "per mode (see the modal table)");
 	} else if (!strcmp(key, "largest")) {
-		vr_plot_escape(buf, size, c->labels[h->largest]);
+		vr_format_escape(buf, size, c->labels[h->largest]);
 	} else if (!strcmp(key, "largest_amplitude")) {
 		fmt_len(buf, size, h->amp[h->largest]);
 	} else if (!strcmp(key, "lowest_frequency")) {
@@ -510,7 +511,7 @@ enum vr_status vr_report_expand(const char *text, const struct vr_results *r, ch
 			/* the template's own text is markup-safe only for & < > */
 			char one[8];
 			char c1[2] = {*p, 0};
-			vr_plot_escape(one, sizeof one, c1);
+			vr_format_escape(one, sizeof one, c1);
 			size_t l = strlen(one);
 			if (o + l + 1 >= size)
 				break;
@@ -574,14 +575,14 @@ static void header(struct table *t, const char *const *titles)
 static char *num(struct arena *a, double v, int sig)
 {
 	char b[64];
-	vr_plot_format(b, sizeof b, v, 0, sig);
+	vr_format_num(b, sizeof b, v, 0, sig);
 	return astr(a, "%s", b);
 }
 
 static char *esc(struct arena *a, const char *s)
 {
 	char b[600];
-	vr_plot_escape(b, sizeof b, s);
+	vr_format_escape(b, sizeof b, s);
 	return astr(a, "%s", b);
 }
 
@@ -616,13 +617,13 @@ static struct table *matrix_table(struct arena *a, const struct vr_results *r, c
 	char sup[80] = "";
 	if (e) {
 		char tmp[64];
-		vr_plot_format(tmp, sizeof tmp, pow(10, e), 0, 1);
+		vr_format_num(tmp, sizeof tmp, pow(10, e), 0, 1);
 		snprintf(sup, sizeof sup, " × %s", strstr(tmp, "10") ? strstr(tmp, "10") : tmp);
 	}
 	CELL(t, 0, 0) = astr(a, "%s (%s%s)", symbol, unit, sup);
 	for (size_t j = 0; j < n; j++) {
 		char xs[32];
-		vr_plot_subscript(xs, sizeof xs, "x", j + 1);
+		vr_format_subscript(xs, sizeof xs, "x", j + 1);
 		CELL(t, 0, j + 1) = astr(a, "%s", xs);
 		CELL(t, j + 1, 0) = astr(a, "%s", xs);
 		for (size_t k = 0; k < n; k++)
@@ -665,7 +666,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 			t->note = astr(a, "The first %zu of %zu masses.", rows, n);
 		for (size_t i = 0; i < rows; i++) {
 			char xs[32];
-			vr_plot_subscript(xs, sizeof xs, "x", i + 1);
+			vr_format_subscript(xs, sizeof xs, "x", i + 1);
 			CELL(t, i + 1, 0) = astr(a, "%s", xs);
 			CELL(t, i + 1, 1) = esc(a, c->names[i]);
 			CELL(t, i + 1, 2) = esc(a, c->labels[i]);
@@ -738,7 +739,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 			CELL(t, k + 1, 2) = num(a, h->modal_force[k], 5);
 			CELL(t, k + 1, 3) = num(a, h->modal_amp[k], 5);
 			CELL(t, k + 1, 4) = num(a, h->modal_phase[k], 4);
-			CELL(t, k + 1, 5) = astr(a, "%s", (vr_plot_format(deg, sizeof deg, h->modal_phase[k] * 180 / M_PI, 0.1, 0), deg));
+			CELL(t, k + 1, 5) = astr(a, "%s", (vr_format_num(deg, sizeof deg, h->modal_phase[k] * 180 / M_PI, 0.1, 0), deg));
 		}
 		t->title = "Modal quantities";
 		t->note = astr(a, "%s%s", modes_note(a, m, rows) ? astr(a, "%s ", modes_note(a, m, rows)) : "", "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
@@ -761,7 +762,7 @@ static struct table *make_table(struct arena *a, const char *name, const struct 
 			CELL(t, i + 1, 0) = astr(a, "%zu", i + 1);
 			CELL(t, i + 1, 1) = astr(a, "%s", nm);
 			CELL(t, i + 1, 2) = astr(a, "%s", len);
-			CELL(t, i + 1, 3) = astr(a, "%s", (vr_plot_format(deg, sizeof deg, h->phase[j] * 180 / M_PI, 0.1, 0), deg));
+			CELL(t, i + 1, 3) = astr(a, "%s", (vr_format_num(deg, sizeof deg, h->phase[j] * 180 / M_PI, 0.1, 0), deg));
 			CELL(t, i + 1, 4) = astr(a, "%s %%", num(a, h->amp[j] / fmax(h->amp[h->largest], 1e-300) * 100, 3));
 		}
 		t->title = "Response amplitudes, largest first";
@@ -1322,8 +1323,8 @@ static void validation(struct doc *d, const struct vr_results *r, const struct s
 	for (size_t i = 0; i < rr->nrows; i++) {
 		const struct vr_ref_row *v = &rr->rows[i];
 		char e[48], c[48];
-		vr_plot_format(e, sizeof e, v->expected, 0, -5);
-		vr_plot_format(c, sizeof c, v->computed, 0, 5);
+		vr_format_num(e, sizeof e, v->expected, 0, -5);
+		vr_format_num(c, sizeof c, v->computed, 0, 5);
 		if (v->why == VR_WHY_PHASE_UNITS) {
 			if (phase_said)
 				continue;
@@ -1630,7 +1631,7 @@ static void draw_page(cairo_t *cr, struct doc *d, const struct vr_template *t, c
 	/* footer: where this came from, and where we are */
 	char left[600], right[64], name[400];
 	const char *base = strrchr(r->c->path, '/');
-	vr_plot_escape(name, sizeof name, base ? base + 1 : r->c->path);
+	vr_format_escape(name, sizeof name, base ? base + 1 : r->c->path);
 	snprintf(left, sizeof left, "%s · SHA-256 %.12s · vibreport %s", name, d->sha, o->version);
 	snprintf(right, sizeof right, "page %zu of %zu", page + 1, d->pages);
 	cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);

@@ -16,7 +16,7 @@
 #include "diag.h"
 #include "figures.h"
 #include "output.h"
-#include "response.h"
+#include "results.h"
 
 struct vr_template;
 

@@ -253,3 +253,66 @@ done:
 	free(ipiv);
 	return s;
 }
+
+size_t vr_response_largest(const struct vr_harmonic *h, size_t max, size_t *idx)
+{
+	size_t k = 0;
+	for (size_t j = 0; j < h->n; j++) {
+		if (k == max && !(h->amp[j] > h->amp[idx[k - 1]]))
+			continue; /* ties keep the earlier DOF */
+		size_t i = k < max ? k++ : k - 1;
+		for (; i > 0 && h->amp[j] > h->amp[idx[i - 1]]; i--)
+			idx[i] = idx[i - 1];
+		idx[i] = j;
+	}
+	return k;
+}
+
+size_t vr_response_largest_in_order(const struct vr_harmonic *h, size_t max, size_t *idx)
+{
+	size_t k = vr_response_largest(h, max, idx);
+	for (size_t i = 1; i < k; i++) /* back to DOF order */
+		for (size_t j = i; j > 0 && idx[j] < idx[j - 1]; j--) {
+			size_t t = idx[j];
+			idx[j] = idx[j - 1];
+			idx[j - 1] = t;
+		}
+	return k;
+}
+
+double vr_response_caughey(size_t n, const double *M, const double *K, const double *C)
+{
+	if (!C)
+		return 0;
+	double big = 0;
+	for (size_t i = 0; i < n * n; i++)
+		big = fmax(big, fabs(C[i]));
+	if (big == 0)
+		return 0;
+	/* K M^-1 C and C M^-1 K = (K M^-1 C)^T for symmetric K, C, M */
+	double *Mf = malloc(n * n * sizeof *Mf), *B = malloc(n * n * sizeof *B), *P = malloc(n * n * sizeof *P);
+	lapack_int *ipiv = calloc(n, sizeof *ipiv);
+	double r = -1;
+	if (Mf && B && P && ipiv) {
+		memcpy(Mf, M, n * n * sizeof *Mf);
+		memcpy(B, C, n * n * sizeof *B);
+		if (!LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, Mf, (lapack_int)n, ipiv, B,
+				   (lapack_int)n)) {
+			int ni = (int)n;
+			cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, ni, ni, 1, K, ni, B, ni, 0, P, ni);
+			double num = 0, den = 0;
+			for (size_t i = 0; i < n; i++)
+				for (size_t j = 0; j < n; j++) {
+					double dd = P[i * n + j] - P[j * n + i];
+					num += dd * dd;
+					den += P[i * n + j] * P[i * n + j];
+				}
+			r = den > 0 ? sqrt(num / den) : 0;
+		}
+	}
+	free(Mf);
+	free(B);
+	free(P);
+	free(ipiv);
+	return r;
+}

@@ -6,13 +6,14 @@ test_env.set('LSAN_OPTIONS', 'suppressions=' + meson.current_source_dir() / 'lsa
 test_env.set('UBSAN_OPTIONS', 'halt_on_error=1:print_stacktrace=1')
 sanitized = get_option('b_sanitize') != 'none'
 
-test_numerics = executable('test-numerics', 'test-numerics.c', dependencies: core_dep)
+test_numerics = executable('test-numerics', 'test-numerics.c', dependencies: solve_dep)
 test('numerics', test_numerics, suite: 'unit', env: test_env)
 
 test_case = executable('test-case', 'test-case.c', dependencies: core_dep)
 test('case-parser', test_case, suite: 'unit', env: test_env, args: [meson.project_source_root()])
 
 sh = find_program('sh')
+test('layers', sh, suite: 'unit', args: [files('check-layers.sh'), meson.project_source_root() / 'src'])
 test('bad-cases', sh, suite: 'cli', env: test_env, timeout: 300,
   args: [files('run-bad-cases.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad'],
   depends: vibreport)
@@ -43,7 +44,7 @@ test('full-disk', sh, suite: 'cli', env: test_env,
 test_analyses = executable('test-analyses', 'test-analyses.c', dependencies: core_dep)
 test('analyses', test_analyses, suite: 'unit', env: test_env)
 
-test_export = executable('test-export', 'test-export.c', dependencies: core_dep)
+test_export = executable('test-export', 'test-export.c', dependencies: base_dep)
 test('export-numbers', test_export, suite: 'unit', env: test_env, timeout: 120)
 
 test_scale = executable('test-scale', 'test-scale.c', dependencies: core_dep)

@@ -6,7 +6,7 @@
 #include "case.h"
 #include "modal.h"
 #include "model.h"
-#include "response.h"
+#include "results.h"
 
 struct pipeline {
 	struct vr_case *c;

@@ -9,7 +9,7 @@
 #include "check.h"
 #include "measures.h"
 #include "modal.h"
-#include "response.h"
+#include "results.h"
 
 static double *vec(size_t n)
 {
@@ -28,7 +28,7 @@ static void test_sweep_one_dof(void)
 	struct vr_sweep *sw;
 	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0};
 	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK, "%s", d.msg);
-	CHECK(vr_response_sweep(1, M, K, C, m, zeta, &f, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_sweep_run(1, M, K, C, m, zeta, &f, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	double z = 8 / (2 * sqrt(800 * 2));
 	for (int i = 0; i < 5; i++) {
 		double r = w[i] / 20, want = 3 / 800.0 / sqrt((1 - r * r) * (1 - r * r) + (2 * z * r) * (2 * z * r));
@@ -40,7 +40,7 @@ static void test_sweep_one_dof(void)
 	/* base excitation: transmissibility |X/Y| = sqrt((1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2)) */
 	double kg[1] = {800}, cg[1] = {8}, zero[1] = {0};
 	struct vr_forcing b = {zero, zero, kg, cg, 1e-3, 0};
-	CHECK(vr_response_sweep(1, M, K, C, m, zeta, &b, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_sweep_run(1, M, K, C, m, zeta, &b, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	for (int i = 0; i < 5; i++) {
 		double r = w[i] / 20, q = 2 * z * r;
 		CHECK_CLOSE(sw->amp[i] / 1e-3, sqrt((1 + q * q) / ((1 - r * r) * (1 - r * r) + q * q)), 1e-12, 0,
@@ -60,7 +60,7 @@ static void test_transient_one_dof(void)
 	struct vr_transient *tr, *nm;
 	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK && vr_response_harmonic(1, M, K, NULL, m, zeta, fr, fi, w, &h, &d) == VR_OK,
 	      "%s", d.msg);
-	CHECK(vr_response_transient(1, M, K, NULL, m, zeta, fr, fi, h, 3, 3001, true, NULL, &tr, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, fr, fi, h, 3, 3001, true, NULL, &tr, &d) == VR_OK, "%s", d.msg);
 	double wn = 20, z = 0.05, wd = wn * sqrt(1 - z * z), sg = z * wn;
 	double complex P = 2 / CMPLX(wn * wn - w * w, 2 * z * wn * w);
 	double q0 = cimag(P), v0 = cimag(CMPLX(0, w) * P), A = -q0, B = (-v0 + sg * A) / wd;
@@ -72,7 +72,7 @@ static void test_transient_one_dof(void)
 	}
 	CHECK(worst < 1e-12 * cabs(P) + 1e-15, "1-DOF transient = closed form (%g)", worst);
 	CHECK(fabs(tr->x[0]) < 1e-15, "starts from rest");
-	CHECK(vr_response_transient(1, M, K, NULL, m, zeta, fr, fi, h, 3, 3001, false, NULL, &nm, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, fr, fi, h, 3, 3001, false, NULL, &nm, &d) == VR_OK, "%s", d.msg);
 	worst = 0;
 	for (size_t i = 0; i < tr->samples; i++)
 		worst = fmax(worst, fabs(tr->x[i] - nm->x[i]));
@@ -99,8 +99,8 @@ static void test_transient_mdof(void)
 	CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK && vr_response_harmonic(n, M, K, C, m, zeta, fr, fi, w, &h, &d) == VR_OK,
 	      "%s", d.msg);
 	CHECK(vr_response_caughey(n, M, K, C) < 1e-12, "Rayleigh damping passes Caughey (%g)", vr_response_caughey(n, M, K, C));
-	CHECK(vr_response_transient(n, M, K, C, m, zeta, fr, fi, h, 2, 2001, true, NULL, &ex, &d) == VR_OK &&
-		      vr_response_transient(n, M, K, C, m, zeta, fr, fi, h, 2, 2001, false, NULL, &nm, &d) == VR_OK,
+	CHECK(vr_transient_run(n, M, K, C, m, zeta, fr, fi, h, 2, 2001, true, NULL, &ex, &d) == VR_OK &&
+		      vr_transient_run(n, M, K, C, m, zeta, fr, fi, h, 2, 2001, false, NULL, &nm, &d) == VR_OK,
 	      "%s", d.msg);
 	double worst = 0, big = 0;
 	for (size_t i = 0; i < ex->samples * n; i++) {
@@ -141,7 +141,7 @@ static void test_den_hartog(void)
 	struct vr_modal *m;
 	struct vr_sweep *sw;
 	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0};
-	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK && vr_response_sweep(2, M, K, C, m, zeta, &f, w, 4001, NULL, NULL, NULL, &sw, &d) == VR_OK,
+	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK && vr_sweep_run(2, M, K, C, m, zeta, &f, w, 4001, NULL, NULL, NULL, &sw, &d) == VR_OK,
 	      "%s", d.msg);
 	double peak = 0;
 	for (int i = 0; i <= 4000; i++)

@@ -11,7 +11,7 @@
 #include "modal.h"
 #include "model.h"
 #include "output.h"
-#include "response.h"
+#include "results.h"
 
 static void test_numbers(void)
 {

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "format.h"
 #include "export.h"
 
 static uint64_t state = 0x9e3779b97f4a7c15u;
@@ -42,7 +43,7 @@ static int bad_round_trip, too_long, shortest, tried;
 static void one(double v)
 {
 	char buf[32];
-	size_t len = vr_export_number(buf, v);
+	size_t len = vr_format_shortest(buf, v);
 	double back = strtod(buf, NULL);
 	if (len != strlen(buf) || memcmp(&back, &v, sizeof v)) {
 		if (bad_round_trip++ < 5)
@@ -88,13 +89,13 @@ int main(void)
 	for (int i = 0; i < n / 4; i++) /* engineering magnitudes */
 		one(((double)(next() >> 11) / 9007199254740992.0 - 0.5) * pow(10, (double)(int)(next() % 24) - 12));
 	char z[32];
-	vr_export_number(z, 0);
+	vr_format_shortest(z, 0);
 	CHECK(!strcmp(z, "0"), "zero is 0 (%s)", z);
-	vr_export_number(z, 0.05);
+	vr_format_shortest(z, 0.05);
 	CHECK(!strcmp(z, "0.05"), "0.05 is 0.05 (%s)", z);
-	vr_export_number(z, 1.25e-7);
+	vr_format_shortest(z, 1.25e-7);
 	CHECK(!strcmp(z, "1.25e-07"), "1.25e-7 is 1.25e-07 (%s)", z);
-	vr_export_number(z, 20e5);
+	vr_format_shortest(z, 20e5);
 	CHECK(!strcmp(z, "2000000"), "20e5 is 2000000 (%s)", z);
 	CHECK(bad_round_trip == 0, "every number reads back to the same double (%d did not)", bad_round_trip);
 	CHECK(too_long == 0, "never more than 17 significant digits (%d had more)", too_long);

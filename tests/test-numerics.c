@@ -7,7 +7,7 @@
 
 #include "check.h"
 #include "modal.h"
-#include "response.h"
+#include "results.h"
 
 static double *zeros(size_t n)
 {

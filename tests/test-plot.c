@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include "check.h"
+#include "format.h"
 #include "figures.h"
 #include "pipeline.h"
 #include "plot.h"
@@ -82,17 +83,17 @@ static void test_format(void)
 	};
 	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
 		char buf[64];
-		vr_plot_format(buf, sizeof buf, t[i].v, t[i].step, t[i].sig);
+		vr_format_num(buf, sizeof buf, t[i].v, t[i].step, t[i].sig);
 		CHECK(!strcmp(buf, t[i].out), "format(%g, %g, %d) = '%s' (expected '%s')", t[i].v, t[i].step,
 		      t[i].sig, buf, t[i].out);
 	}
 	const char *p;
-	CHECK(vr_plot_si(3.4e-5, &p) == 1e6 && !strcmp(p, "µ"), "SI: 34 µm");
-	CHECK(vr_plot_si(0.034, &p) == 1e3 && !strcmp(p, "m"), "SI: 34 ms");
-	CHECK(vr_plot_si(0.2, &p) == 1e3 && !strcmp(p, "m"), "SI: 200 ms");
-	CHECK(vr_plot_si(2.5, &p) == 1 && !strcmp(p, ""), "SI: unity");
+	CHECK(vr_format_si(3.4e-5, &p) == 1e6 && !strcmp(p, "µ"), "SI: 34 µm");
+	CHECK(vr_format_si(0.034, &p) == 1e3 && !strcmp(p, "m"), "SI: 34 ms");
+	CHECK(vr_format_si(0.2, &p) == 1e3 && !strcmp(p, "m"), "SI: 200 ms");
+	CHECK(vr_format_si(2.5, &p) == 1 && !strcmp(p, ""), "SI: unity");
 	char sub[32];
-	vr_plot_subscript(sub, sizeof sub, "x", 12);
+	vr_format_subscript(sub, sizeof sub, "x", 12);
 	CHECK(!strcmp(sub, "x₁₂"), "subscript %s", sub);
 }
 
@@ -168,9 +169,9 @@ static void test_figures(const char *root)
 		struct vr_forcing fc = {p.c->force_re, p.c->force_im, NULL, NULL, 0, 0};
 		for (int k = 0; k < 300; k++)
 			grid[k] = 2 * M_PI * (1 + 40.0 * k / 299);
-		CHECK(vr_response_sweep(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL, NULL, &frf, &d) == VR_OK &&
-			      vr_response_sweep(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL, NULL, &spd, &d) == VR_OK &&
-			      vr_response_transient(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, p.model->f_re,
+		CHECK(vr_sweep_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL, NULL, &frf, &d) == VR_OK &&
+			      vr_sweep_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL, NULL, &spd, &d) == VR_OK &&
+			      vr_transient_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, p.model->f_re,
 						    p.model->f_im, p.h, 1, 2000, true, NULL, &tr, &d) == VR_OK,
 		      "analyses: %s", d.msg);
 		p.r.frf = frf;

@@ -15,7 +15,7 @@
 #include "measures.h"
 #include "modal.h"
 #include "model.h"
-#include "response.h"
+#include "results.h"
 
 #ifndef CMPLX
 #define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
@@ -193,7 +193,7 @@ static void test_modal_path(void)
 	struct rows_seen seen = {n, 0, 0, vec(n)};
 	struct vr_rows rows = {count_row, &seen};
 	struct vr_sweep *sw = NULL;
-	CHECK(vr_response_sweep(n, M, K, NULL, m, zeta, &fc, grid, npts, h, &rows, NULL, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_sweep_run(n, M, K, NULL, m, zeta, &fc, grid, npts, h, &rows, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	if (sw) {
 		CHECK(sw->nkeep == VR_KEEP, "held: %zu DOFs of %zu", sw->nkeep, n);
 		CHECK(seen.rows == npts && seen.last_x == grid[npts - 1], "every row streamed (%zu of %zu)", seen.rows, npts);
@@ -201,12 +201,17 @@ static void test_modal_path(void)
 		vr_response_largest(h, VR_KEEP, top);
 		bool all_held = true, same = true;
 		for (size_t i = 0; i < VR_KEEP; i++) {
-			size_t at = vr_response_held(sw->keep, sw->nkeep, top[i]);
-			all_held &= sw->keep[at] == top[i];
-			same &= sw->amp[(npts - 1) * sw->nkeep + at] == seen.last[top[i]];
+			size_t at = 0;
+			bool held = vr_sweep_held(sw->keep, sw->nkeep, top[i], &at);
+			all_held &= held && sw->keep[at] == top[i];
+			same &= held && sw->amp[(npts - 1) * sw->nkeep + at] == seen.last[top[i]];
 		}
 		CHECK(all_held, "the held DOFs are the largest responders");
 		CHECK(same, "held values = streamed values");
+		size_t small = 0, at = 0;
+		while (small < n && vr_sweep_held(sw->keep, sw->nkeep, small, &at))
+			small++;
+		CHECK(small < n && !vr_sweep_held(sw->keep, sw->nkeep, small, &at), "a DOF that is not held says so");
 		CHECK(sw->residual < 1e-10, "sweep residual (%g)", sw->residual);
 	}
 	vr_sweep_free(sw);
@@ -219,7 +224,7 @@ static void test_modal_path(void)
 	struct vr_rows trows = {count_row, &ts};
 	struct vr_transient *tr = NULL;
 	size_t samples = 1000; /* four blocks, the last one short */
-	CHECK(vr_response_transient(n, M, K, NULL, m, zeta, fr, fi, h, 40, samples, true, &trows, &tr, &d) == VR_OK, "%s",
+	CHECK(vr_transient_run(n, M, K, NULL, m, zeta, fr, fi, h, 40, samples, true, &trows, &tr, &d) == VR_OK, "%s",
 	      d.msg);
 	if (tr) {
 		CHECK(ts.rows == samples && ts.last_x == 40, "transient: every sample streamed (%zu)", ts.rows);
@@ -230,8 +235,8 @@ static void test_modal_path(void)
 	}
 	/* the blocked modal closed form against Newmark on the full system */
 	struct vr_transient *nm = NULL, *ex = NULL;
-	CHECK(vr_response_transient(n, M, K, NULL, m, zeta, fr, fi, h, 0.3, 601, true, NULL, &ex, &d) == VR_OK &&
-		      vr_response_transient(n, M, K, NULL, m, zeta, fr, fi, h, 0.3, 601, false, NULL, &nm, &d) == VR_OK,
+	CHECK(vr_transient_run(n, M, K, NULL, m, zeta, fr, fi, h, 0.3, 601, true, NULL, &ex, &d) == VR_OK &&
+		      vr_transient_run(n, M, K, NULL, m, zeta, fr, fi, h, 0.3, 601, false, NULL, &nm, &d) == VR_OK,
 	      "%s", d.msg);
 	if (ex && nm) {
 		double dev = 0, peak = 0;

@@ -13,7 +13,7 @@
 #include "modal.h"
 #include "model.h"
 #include "reference.h"
-#include "response.h"
+#include "results.h"
 
 #define FUZZ_MAX_DOF 64
 
@@ -50,8 +50,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		grid[i] = c->omega * (0.1 + 0.05 * (double)i);
 	struct vr_forcing f = {c->force_re, c->force_im, c->base_given ? m->k_ground : NULL, m->c_ground,
 			       c->base_amp, 0};
-	vr_response_sweep(c->n, m->M, m->K, m->physical_damping ? m->C : NULL, modes, c->zeta, &f, grid, 64, NULL, NULL, NULL, &sw, &d);
-	vr_response_transient(c->n, m->M, m->K, m->physical_damping ? m->C : NULL, modes, c->zeta, m->f_re, m->f_im, h,
+	vr_sweep_run(c->n, m->M, m->K, m->physical_damping ? m->C : NULL, modes, c->zeta, &f, grid, 64, NULL, NULL, NULL, &sw, &d);
+	vr_transient_run(c->n, m->M, m->K, m->physical_damping ? m->C : NULL, modes, c->zeta, m->f_re, m->f_im, h,
 			      20 * 2 * M_PI / c->omega, 256, !m->physical_damping, NULL, &tr, &d);
 	vr_measures_compute(c, m, modes, h, h->largest, &ms, &d);
 	/* every reported number must be finite */

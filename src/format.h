@@ -1,0 +1,39 @@
+/* format — the one place numbers and texts become characters.
+ *
+ * Display numbers for figures, tables and prose (significant digits or a
+ * tick step, typeset ×10ⁿ, a real minus sign), SI prefixes, Pango-markup
+ * escaping and Unicode subscripts; and the round-trip number writer of
+ * results.json and the CSVs (shortest digits that read back to the same
+ * double).  Plain functions of their arguments into caller buffers: no
+ * allocation, no state, no Cairo, so the solver layer may word numbers too.
+ */
+#ifndef VR_FORMAT_H
+#define VR_FORMAT_H
+
+#include <stddef.h>
+
+/* The display number formatter.  With step > 0: as many decimals as the step
+ * needs (tick labels).  With step == 0: sig significant digits, switching to
+ * "1.23×10⁻⁵" outside [1e-3, 1e5); a negative sig trims trailing zeros.
+ * Negative numbers get a real minus sign. */
+void vr_format_num(char *buf, size_t size, double v, double step, int sig);
+
+/* Scale for an SI prefix so max |v| * scale falls in [1, 1000); *prefix is
+ * "", "m", "µ", "n", "k" or "M". */
+double vr_format_si(double maxabs, const char **prefix);
+
+/* "10" followed by the superscript digits of e ("10⁻³"), into buf. */
+void vr_format_pow10(char *buf, size_t size, long e);
+
+/* Escape text for Pango markup into buf. */
+void vr_format_escape(char *buf, size_t size, const char *s);
+
+/* Digits to Unicode subscripts ("x" + 12 -> "x₁₂"). */
+void vr_format_subscript(char *buf, size_t size, const char *base, size_t k);
+
+/* A finite double as the shortest decimal that reads back to it, in the
+ * plain or the e-notation that JSON and CSV accept ("0.05", "1.25e-07");
+ * out needs 32 bytes.  Returns the length. */
+size_t vr_format_shortest(char *out, double v);
+
+#endif

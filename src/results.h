@@ -1,0 +1,35 @@
+/* results — everything computed for one case, as the drawing and writing
+ * stages read it.
+ *
+ * A bundle of borrowed pointers: the pipeline (analyse.c) owns each piece
+ * and frees it; renderers and exporters only read.  A NULL analysis was not
+ * asked for by the case or the template (or was left out with a warning).
+ */
+#ifndef VR_RESULTS_H
+#define VR_RESULTS_H
+
+#include "case.h"
+#include "measures.h"
+#include "modal.h"
+#include "model.h"
+#include "reference.h"
+#include "response.h"
+#include "sweep.h"
+#include "transient.h"
+
+/* Everything computed for one case, as the drawing and writing stages read
+ * it.  Borrowed pointers. */
+struct vr_results {
+	const struct vr_case *c;
+	const struct vr_model *model;
+	const struct vr_modal *modes;
+	const struct vr_harmonic *h;
+	const struct vr_ref_result *ref; /* comparison with the case's reference, or NULL */
+	const struct vr_sweep *frf;      /* frequency response, or NULL */
+	const struct vr_sweep *speed;    /* run-up over motor speed, or NULL */
+	const struct vr_transient *transient; /* start-up from rest, or NULL */
+	const struct vr_measures *measures;   /* sensitivities and what-ifs, or NULL */
+	double caughey;                  /* damping-model check (vr_response_caughey) */
+};
+
+#endif

@@ -1,0 +1,83 @@
+/* sweep — the steady state over many forcing frequencies.
+ *
+ * Input: plain matrices, the modes and modal damping, what drives the
+ * machine at any frequency (applied forces and floor motion), a frequency
+ * grid.  Output: amplitudes and lags of the held DOFs at every point, every
+ * row handed to a sink (the CSV) as it is computed, and the sweep's own
+ * checks.  By the exact complex solve (one workspace for all points) with
+ * modal superposition as a cross-check, or by modal superposition alone
+ * (vr_response_direct).  Knows nothing of files or drawing.
+ */
+#ifndef VR_SWEEP_H
+#define VR_SWEEP_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "diag.h"
+#include "modal.h"
+#include "response.h"
+
+/* What drives the machine at any frequency: applied force phasors plus, for
+ * base excitation, the floor motion y through the grounded springs and
+ * dampers, F_j(w) = f_j + (k_j + i w c_j) y. */
+struct vr_forcing {
+	const double *f_re, *f_im;  /* n applied force phasors, N */
+	const double *k_ground;     /* n, N/m (NULL when no base motion) */
+	const double *c_ground;     /* n, N s/m */
+	double y_re, y_im;          /* floor displacement phasor, m */
+};
+
+/* Where a sweep or a history hands each row as it is computed, so that a
+ * long one is written out without being held: x is the frequency (rad/s) or
+ * the time (s), v and w hold n values each (w: the lags, or NULL). */
+struct vr_rows {
+	enum vr_status (*row)(void *ctx, double x, const double *v, const double *w, struct vr_diag *d);
+	void *ctx;
+};
+
+/* The memory budget for long outputs: a sweep or a history holds every DOF
+ * while rows * n stays within VR_HOLD_VALUES values per array (2 MiB), and
+ * beyond that only the VR_KEEP largest responders at the operating point,
+ * which is what the figures draw and results.json repeats; every row still
+ * goes to the vr_rows sink (the CSV). */
+#define VR_HOLD_VALUES (1u << 18)
+#define VR_KEEP 12
+
+/* The DOFs held for `rows` rows (ascending DOF indices into keep, n slots);
+ * returns their count.  h NULL: all. */
+size_t vr_sweep_keep(const struct vr_harmonic *h, size_t n, size_t rows, size_t *keep);
+
+/* Whether DOF j is among the held ones, and where (*at).  A figure asks
+ * for the largest responders, which are always held; anything else may not
+ * be, and must be told so rather than given another DOF's values. */
+bool vr_sweep_held(const size_t *keep, size_t nkeep, size_t j, size_t *at);
+
+/* Steady state over many forcing frequencies, by the exact complex solve
+ * (one workspace for all points) with modal superposition as a cross-check,
+ * or by modal superposition alone (vr_response_direct). */
+struct vr_sweep {
+	size_t n, npts;
+	size_t nkeep, *keep;      /* the DOFs held: amp[p*nkeep + i] is DOF keep[i] */
+	double *omega;            /* npts forcing frequencies, rad/s */
+	double *amp;              /* npts*nkeep, m */
+	double *phase;            /* npts*nkeep lags, rad */
+	bool direct;
+	double modal_difference;  /* largest relative modal-vs-direct difference (direct only) */
+	double residual;          /* largest |Z X - F| / |F| over 8 or more sampled points */
+};
+
+/* Told how far a long computation is; the caller decides whether to show it. */
+struct vr_progress {
+	void (*fn)(void *ctx, const char *what, size_t done, size_t total);
+	void *ctx;
+};
+
+enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C,
+			    const struct vr_modal *modes, const double *zeta, const struct vr_forcing *f,
+			    const double *omegas, size_t npts, const struct vr_harmonic *h,
+			    const struct vr_rows *rows, const struct vr_progress *progress, struct vr_sweep **out,
+			    struct vr_diag *d);
+void vr_sweep_free(struct vr_sweep *s);
+
+#endif
