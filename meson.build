@@ -59,17 +59,22 @@ solve_lib = static_library('vrsolve', files(
   include_directories: inc, dependencies: solve_deps)
 solve_dep = declare_dependency(link_with: solve_lib, dependencies: solve_deps)
 
-export_lib = static_library('vrexport', files('src/output.c', 'src/export.c'),
+export_lib = static_library('vrexport', files('src/output.c', 'src/refnote.c', 'src/export.c'),
   include_directories: inc, dependencies: [solve_dep])
 export_dep = declare_dependency(link_with: export_lib, dependencies: [solve_dep])
 
-render_deps = [solve_dep, input_dep, cairo_dep, pangocairo_dep, glib_dep, export_dep]
+# the pipeline: load -> model -> modes -> steady state -> analyses -> results
+pipeline_lib = static_library('vrpipeline', files('src/analyse.c'),
+  include_directories: inc, dependencies: [input_dep, solve_dep, export_dep])
+pipeline_dep = declare_dependency(link_with: pipeline_lib, dependencies: [input_dep, solve_dep, export_dep])
+
+render_deps = [pipeline_dep, cairo_dep, pangocairo_dep, glib_dep]
 render_lib = static_library('vrrender', files('src/plot.c', 'src/figures.c', 'src/report.c'),
   include_directories: inc, dependencies: render_deps)
 render_dep = declare_dependency(link_with: render_lib, dependencies: render_deps)
 
 # everything: the program, the fuzzer and the end-to-end tests
-core_dep = declare_dependency(dependencies: [input_dep, solve_dep, export_dep, render_dep])
+core_dep = declare_dependency(dependencies: [pipeline_dep, render_dep])
 
 vibreport = executable('vibreport', 'src/main.c', dependencies: core_dep, install: true)
 

@@ -4,6 +4,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const struct {
@@ -53,23 +54,53 @@ enum vr_status vr_fail(struct vr_diag *d, enum vr_status s, const char *file,
 	return s;
 }
 
-static vr_warn_fn warn_handler;
-
-void vr_warn_set_handler(vr_warn_fn fn)
-{
-	warn_handler = fn;
-}
-
 void vr_warn(struct vr_diag *d, const char *file, size_t line, size_t col,
 	     const char *fmt, ...)
 {
+	if (!d)
+		return;
 	char msg[768];
 	va_list ap;
 	va_start(ap, fmt);
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
-	if (d)
-		d->warnings++;
-	if (warn_handler)
-		warn_handler(file, line, col, msg);
+	if (d->nwarn == d->capwarn) {
+		size_t cap = d->capwarn ? 2 * d->capwarn : 8;
+		struct vr_warning *w = realloc(d->warn, cap * sizeof *w);
+		if (!w) {
+			d->warn_failed = true;
+			return;
+		}
+		d->warn = w;
+		d->capwarn = cap;
+	}
+	struct vr_warning *w = &d->warn[d->nwarn];
+	*w = (struct vr_warning){file ? strdup(file) : NULL, line, col, strdup(msg)};
+	if (!w->msg || (file && !w->file)) {
+		free(w->file);
+		free(w->msg);
+		d->warn_failed = true;
+		return;
+	}
+	d->nwarn++;
+}
+
+void vr_diag_clear_error(struct vr_diag *d)
+{
+	d->status = VR_OK;
+	d->file[0] = d->msg[0] = 0;
+	d->line = d->col = 0;
+}
+
+void vr_diag_free(struct vr_diag *d)
+{
+	if (!d)
+		return;
+	for (size_t i = 0; i < d->nwarn; i++) {
+		free(d->warn[i].file);
+		free(d->warn[i].msg);
+	}
+	free(d->warn);
+	d->warn = NULL;
+	d->nwarn = d->capwarn = 0;
 }

@@ -3,12 +3,15 @@
  * Every fallible function returns an enum vr_status and, on failure, fills a
  * struct vr_diag with the location (file, 1-based line and column, 0 when not
  * known) and a message "what is wrong (what was expected)".  Only the first
- * error is kept: later ones are usually consequences of it.  Nothing here
- * prints; main.c formats the diagnostic and chooses the exit code.
+ * error is kept: later ones are usually consequences of it.  Warnings are
+ * kept in the same struct, in order, so two cases can run in one process
+ * without sharing anything.  Nothing here prints; main.c formats the
+ * diagnostics and chooses the exit code.
  */
 #ifndef VR_DIAG_H
 #define VR_DIAG_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 enum vr_status {
@@ -23,13 +26,22 @@ enum vr_status {
 	VR_E_STRICT,    /* outputs written, but a reference value mismatched (exit 1) */
 };
 
+/* A warning: the run goes on, the caller shows it (terminal, report). */
+struct vr_warning {
+	char *file;            /* path, or NULL when not about a file */
+	size_t line, col;      /* 1-based, 0 = unknown */
+	char *msg;             /* "what is odd: what it means" */
+};
+
 struct vr_diag {
 	enum vr_status status; /* VR_OK until the first error */
 	char file[512];        /* path as given, "" when not about a file */
 	size_t line;           /* 1-based, 0 = unknown */
 	size_t col;            /* 1-based, 0 = unknown */
 	char msg[768];         /* "what is wrong (what was expected)" */
-	int warnings;          /* count of warnings emitted through vr_warn */
+	struct vr_warning *warn; /* nwarn warnings in the order given, owned (vr_diag_free) */
+	size_t nwarn, capwarn;
+	bool warn_failed;      /* a warning could not be kept (out of memory) */
 };
 
 /* Short name of a status, like strerror. Never NULL. */
@@ -45,11 +57,16 @@ enum vr_status vr_fail(struct vr_diag *d, enum vr_status s, const char *file,
 		       size_t line, size_t col, const char *fmt, ...)
 	__attribute__((format(printf, 6, 7)));
 
-/* Warnings go to a callback so library code never prints; main installs one
- * that writes "FILE:LINE:COL: warning: ..." to stderr.  NULL = silent. */
-typedef void (*vr_warn_fn)(const char *file, size_t line, size_t col, const char *msg);
-void vr_warn_set_handler(vr_warn_fn fn);
+/* Keep a warning in d (d may be NULL: dropped); library code never prints,
+ * main shows d->warn after the run.  file may be NULL. */
 void vr_warn(struct vr_diag *d, const char *file, size_t line, size_t col,
 	     const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+
+/* Forget the recorded error, keeping the warnings: an error that the caller
+ * turns into a warning (an analysis left out). */
+void vr_diag_clear_error(struct vr_diag *d);
+
+/* Free the warnings; d itself belongs to the caller.  NULL is a no-op. */
+void vr_diag_free(struct vr_diag *d);
 
 #endif

@@ -15,6 +15,7 @@
 #include "model.h"
 #include "measures.h"
 #include "reference.h"
+#include "refnote.h"
 
 #define VR_VERSION_JSON 1
 
@@ -356,7 +357,9 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 				num(&w, "relative_error", v->rel_error);
 			num(&w, "tolerance", v->tolerance);
 			text(&w, "status", v->status == VR_REF_NOT_COMPARABLE ? "not_comparable" : vr_ref_status_name(v->status));
-			text(&w, "note", v->note);
+			char note[1024];
+			vr_refnote(c, v, note, sizeof note);
+			text(&w, "note", note);
 			close_(&w, '}', true);
 		}
 		close_(&w, ']', true);

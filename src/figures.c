@@ -1612,13 +1612,13 @@ done:
 }
 
 const struct vr_figure vr_figures[] = {
-	{"schematic", "Lumped-mass model", NULL, schematic_height, draw_schematic},
-	{"modes", "Natural modes", NULL, modes_height, draw_modes},
-	{"responses", "Steady-state response of every mass", NULL, responses_height, draw_responses},
-	{"exploded", "Exploded view of the two most excited masses", NULL, exploded_height, draw_exploded},
-	{"frequency_response", "Frequency response", has_frf, frf_height, draw_frf},
-	{"speed_sweep", "Run-up: amplitude versus motor speed", has_speed, speed_height, draw_speed},
-	{"transient", "Start-up transient", has_transient, transient_height, draw_transient},
+	{"schematic", "Lumped-mass model", 0, NULL, schematic_height, draw_schematic},
+	{"modes", "Natural modes", 0, NULL, modes_height, draw_modes},
+	{"responses", "Steady-state response of every mass", 0, NULL, responses_height, draw_responses},
+	{"exploded", "Exploded view of the two most excited masses", 0, NULL, exploded_height, draw_exploded},
+	{"frequency_response", "Frequency response", VR_NEED_FRF, has_frf, frf_height, draw_frf},
+	{"speed_sweep", "Run-up: amplitude versus motor speed", VR_NEED_SPEED, has_speed, speed_height, draw_speed},
+	{"transient", "Start-up transient", VR_NEED_TRANSIENT, has_transient, transient_height, draw_transient},
 };
 const size_t vr_nfigures = sizeof vr_figures / sizeof vr_figures[0];
 

@@ -12,6 +12,7 @@
 #include <cairo.h>
 #include <stdbool.h>
 
+#include "analyse.h"
 #include "plot.h"
 #include "results.h"
 
@@ -27,6 +28,7 @@ struct vr_figure_opts {
 struct vr_figure {
 	const char *name;  /* file stem (figures/<name>.svg) and template name */
 	const char *title; /* default caption */
+	unsigned needs;    /* VR_NEED_* analyses it draws (beyond the steady state) */
 	bool (*available)(const struct vr_results *r); /* NULL: always drawable */
 	double (*height)(const struct vr_results *r, double width);
 	void (*draw)(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o,

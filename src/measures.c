@@ -277,7 +277,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		if (s == VR_E_DATA) { /* this change cannot be solved: leave it out, say so */          \
 			char why_[sizeof d->msg];                                                        \
 			snprintf(why_, sizeof why_, "%s", d->msg);                                       \
-			*d = (struct vr_diag){.warnings = d->warnings};                                  \
+			vr_diag_clear_error(d);                                                          \
 			vr_warn(d, c->path, 0, 0, "what-if '%s' left out: %s", me->what, why_);         \
 			free(me->amp);                                                                   \
 			me->amp = NULL;                                                                  \

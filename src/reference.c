@@ -42,13 +42,9 @@ static void misprint(struct vr_ref_row *w)
 		return;
 	double fixed = w->expected / pow(10, k);
 	if (rel(fixed, w->computed) <= fmax(w->tolerance, 5e-3)) {
-		char a[48], b[48];
-		vr_format_num(a, sizeof a, w->expected, 0, -4);
-		vr_format_num(b, sizeof b, fixed, 0, -4);
-		snprintf(w->note, sizeof w->note,
-			 "printed %s is 10%s× the computed value: a decimal misprint of %s", a,
-			 k > 0 ? (k == 1 ? "" : k == 2 ? "²" : "³") : (k == -1 ? "⁻¹" : k == -2 ? "⁻²" : "⁻³"), b);
-		w->why = VR_WHY_MISPRINT;
+		w->why |= VR_WHY_MISPRINT;
+		w->exponent = (int)k;
+		w->corrected = fixed;
 	}
 }
 
@@ -72,17 +68,16 @@ static double angle_error(double e, double c)
 static void phase(struct vr_ref_row *w, double c)
 {
 	static const struct {
-		double scale;    /* printed value times this = radians */
-		bool branch;     /* compare with the principal-branch lag */
-		double sign;     /* lead instead of lag */
-		const char *how; /* said in the note */
-	} ways[] = {
-		{M_PI / 180, false, 1, "in degrees"},
-		{1, true, 1, "on the principal branch (atan instead of atan2)"},
-		{M_PI / 180, true, 1, "in degrees on the principal branch (atan instead of atan2)"},
-		{1, false, -1, "with the sign of a lead instead of a lag"},
-		{M_PI / 180, false, -1, "in degrees, with the sign of a lead"},
-		{M_PI / 180, true, -1, "in degrees on the principal branch, with the sign of a lead"},
+		double scale; /* printed value times this = radians */
+		bool branch;  /* compare with the principal-branch lag */
+		double sign;  /* lead instead of lag */
+	} ways[VR_PHASE_WAYS] = {
+		[VR_PHASE_DEGREES] = {M_PI / 180, false, 1},
+		[VR_PHASE_BRANCH] = {1, true, 1},
+		[VR_PHASE_DEGREES_BRANCH] = {M_PI / 180, true, 1},
+		[VR_PHASE_LEAD] = {1, false, -1},
+		[VR_PHASE_DEGREES_LEAD] = {M_PI / 180, false, -1},
+		[VR_PHASE_DEGREES_BRANCH_LEAD] = {M_PI / 180, true, -1},
 	};
 	w->computed = c;
 	w->rel_error = angle_error(w->expected, c);
@@ -91,7 +86,7 @@ static void phase(struct vr_ref_row *w, double c)
 		return;
 	size_t best = 0;
 	double be = (double)INFINITY;
-	for (size_t i = 0; i < sizeof ways / sizeof ways[0]; i++) {
+	for (size_t i = 0; i < VR_PHASE_WAYS; i++) {
 		double cc = ways[i].branch ? principal(c) : c;
 		double e = ways[i].sign * w->expected * ways[i].scale;
 		double er = angle_error(e, cc);
@@ -102,13 +97,10 @@ static void phase(struct vr_ref_row *w, double c)
 	}
 	if (be <= fmax(w->tolerance, 0.05)) {
 		double cc = ways[best].branch ? principal(c) : c;
-		char shown[48], cv[48], pct[48];
-		vr_format_num(cv, sizeof cv, ways[best].scale == 1 ? cc : cc * 180 / M_PI * ways[best].sign, 0, 4);
-		vr_format_num(shown, sizeof shown, w->expected, 0, -5);
-		vr_format_num(pct, sizeof pct, be * 100, 0, 2);
-		snprintf(w->note, sizeof w->note, "printed %s is the computed lag, %s%s, %s (%s %% off)", shown, cv,
-			 ways[best].scale == 1 ? " rad" : "°", ways[best].how, pct);
-		w->why = VR_WHY_PHASE_UNITS;
+		w->why |= VR_WHY_PHASE;
+		w->way = (enum vr_phase_way)best;
+		w->converted = ways[best].scale == 1 ? cc : cc * 180 / M_PI * ways[best].sign;
+		w->off = be;
 	}
 }
 
@@ -202,10 +194,9 @@ static void one(const struct vr_results *r, const struct vr_refvalue *v, struct 
 			w->computed = our;
 			w->status = VR_REF_NOT_COMPARABLE;
 			w->rel_error = -1;
-			snprintf(w->note, sizeof w->note,
-				 "not comparable (degenerate modes %zu–%zu): single values depend on the basis; "
-				 "the group invariant is compared instead",
-				 m->group[k] + 1, m->group[k] + gs);
+			w->why |= VR_WHY_DEGENERATE;
+			w->first = m->group[k];
+			w->last = m->group[k] + gs - 1;
 			return;
 		}
 		double sm = mode_sign(r, k);
@@ -218,22 +209,17 @@ static void one(const struct vr_results *r, const struct vr_refvalue *v, struct 
 			w->floor = 1e-3 * big;
 			w->computed = (sm < 0 ? -1 : 1) * our;
 			if (sm < 0)
-				snprintf(w->note, sizeof w->note,
-					 "compared up to the sign of mode %zu (the source's mode is −1 × ours)", k + 1);
+				w->why |= VR_WHY_SIGN;
 			break;
 		}
 		/* Q and q: up to sign, value by value; say when the printed sign
 		 * contradicts the printed mode shape */
 		double s = v->value * our < 0 ? -1 : 1;
 		w->computed = s * our;
-		int len = 0;
 		if (s < 0)
-			len = snprintf(w->note, sizeof w->note, "compared up to the sign of mode %zu", k + 1);
+			w->why |= VR_WHY_SIGN;
 		if (sm != 0 && sm != s)
-			snprintf(w->note + len, sizeof w->note - (size_t)len,
-				 "%sits printed sign contradicts the printed mode shape (XᵀF with the printed X has "
-				 "the opposite sign)",
-				 len ? "; " : "");
+			w->why |= VR_WHY_CONTRADICTS;
 		break;
 	}
 	case VR_Q_MODAL_PHASE:
@@ -277,22 +263,17 @@ static void one(const struct vr_results *r, const struct vr_refvalue *v, struct 
 	}
 	finish(w);
 	if (w->status == VR_REF_MISMATCH && w->quantity == VR_Q_STIFFNESS && w->row == w->col &&
-	    c->form == VR_FORM_TOPOLOGY && !w->note[0]) {
+	    c->form == VR_FORM_TOPOLOGY && !w->why) {
 		double all = 0, own = 0;
 		for (size_t i = 0; i < c->nsprings; i++) {
 			all += c->springs[i].stiffness;
 			if (c->springs[i].a == w->row || c->springs[i].b == w->row)
 				own += c->springs[i].stiffness;
 		}
-		char a[48], b[48];
-		vr_format_num(a, sizeof a, all, 0, -4);
-		vr_format_num(b, sizeof b, own, 0, -4);
 		if (rel(w->expected, all) <= w->tolerance) {
-			snprintf(w->note, sizeof w->note,
-				 "the printed value %s N/m is the sum of all %zu springs; the springs attached to %s "
-				 "sum to %s N/m",
-				 a, c->nsprings, c->names[w->row], b);
-			w->why = VR_WHY_SPRING_SUM;
+			w->why |= VR_WHY_SPRING_SUM;
+			w->spring_all = all;
+			w->spring_own = own;
 		}
 	}
 }
@@ -314,16 +295,11 @@ static void group_misprint(const struct vr_results *r, struct vr_ref_row *w, enu
 			double err = rel(sqrt(e - v->value * v->value + fixed * fixed), w->computed);
 			if (!(err < base / 10 && err <= w->tolerance))
 				continue;
-			char a[48], b[48], ev[48];
-			vr_format_num(a, sizeof a, v->value, 0, -4);
-			vr_format_num(b, sizeof b, fixed, 0, -4);
-			vr_format_num(ev, sizeof ev, err, 0, 2);
-			snprintf(w->note, sizeof w->note,
-				 "group invariant%s; reading the printed %s (mode %zu) as %s makes it agree to %s: a "
-				 "likely decimal misprint",
-				 w->status == VR_REF_OK ? " agrees" : " does not agree", a, v->mode + 1, b, ev);
-			if (w->status == VR_REF_MISMATCH)
-				w->why = VR_WHY_MISPRINT;
+			w->why |= VR_WHY_ENTRY_MISPRINT;
+			w->entry_mode = v->mode;
+			w->entry_value = v->value;
+			w->corrected = fixed;
+			w->entry_error = err;
 			return;
 		}
 	}
@@ -393,7 +369,7 @@ static enum vr_status groups(const struct vr_results *r, struct rows *rs, struct
 			snprintf(w->item, sizeof w->item, "modes %zu–%zu, √Σ%s²", g + 1, g + gs,
 				 q == VR_Q_MODAL_FORCE ? "Q" : "q");
 			finish(w);
-			snprintf(w->note, sizeof w->note, "group invariant: independent of the basis chosen inside the degenerate group");
+			w->why |= VR_WHY_INVARIANT;
 			group_misprint(r, w, (enum vr_quantity)q, SIZE_MAX, e);
 		}
 		/* mode shapes: each DOF's participation sqrt(sum_k phi_jk^2) over the group */
@@ -418,7 +394,7 @@ static enum vr_status groups(const struct vr_results *r, struct rows *rs, struct
 			snprintf(w->item, sizeof w->item, "modes %zu–%zu, %s, √Σφ²", g + 1, g + gs, c->names[j]);
 			w->floor = 1e-3 * gmax;
 			finish(w);
-			snprintf(w->note, sizeof w->note, "group invariant: independent of the basis");
+			w->why |= VR_WHY_INVARIANT;
 			group_misprint(r, w, VR_Q_MODE_SHAPE, j, e);
 		}
 	}
@@ -451,16 +427,8 @@ enum vr_status vr_reference_compare(const struct vr_results *r, struct vr_ref_re
 	}
 	res->rows = rs.v;
 	res->nrows = rs.n;
-	for (size_t i = 0; i < rs.n; i++) {
-		/* the case's own note comes first, ours after it */
-		struct vr_ref_row *w = &rs.v[i];
-		if (w->src && w->src->note) {
-			char mine[400];
-			snprintf(mine, sizeof mine, "%s", w->note);
-			snprintf(w->note, sizeof w->note, "%s%s%s", w->src->note, mine[0] ? "; " : "", mine);
-		}
-		res->count[w->status]++;
-	}
+	for (size_t i = 0; i < rs.n; i++)
+		res->count[rs.v[i].status]++;
 	*out = res;
 	return VR_OK;
 fail:

@@ -24,6 +24,7 @@
 #include "plot.h"
 #include "measures.h"
 #include "reference.h"
+#include "refnote.h"
 
 /* ---- a bump allocator: the report's strings and tables live and die together */
 
@@ -91,12 +92,13 @@ static const struct {
 	const char *name;       /* type: in the template */
 	bool needs_text;        /* text: required */
 	bool needs_name;        /* name: required */
+	unsigned needs;         /* VR_NEED_* the section shows */
 } kinds[] = {
 	[S_TITLE] = {"title", false, false},           [S_HEADING] = {"heading", true, false},
 	[S_PARAGRAPH] = {"paragraph", true, false},    [S_FIGURE] = {"figure", false, true},
 	[S_TABLE] = {"table", false, true},            [S_CONCLUSIONS] = {"conclusions", false, false},
 	[S_PROVENANCE] = {"provenance", false, false}, [S_PAGEBREAK] = {"pagebreak", false, false},
-	[S_VALIDATION] = {"validation", true, false},  [S_MEASURES] = {"measures", true, false},
+	[S_VALIDATION] = {"validation", true, false},  [S_MEASURES] = {"measures", true, false, VR_NEED_MEASURES},
 };
 #define NKINDS (sizeof kinds / sizeof kinds[0])
 
@@ -105,6 +107,9 @@ static const char *const table_names[] = {"model",	    "matrices",    "frequenci
 					  "amplitudes",	    "checks",	   "critical_speeds", "transient",
 					  "damping",	    "sensitivity", "measures"};
 #define NTABLES (sizeof table_names / sizeof table_names[0])
+/* What each table needs computed, in table_names' order. */
+static const unsigned table_needs[NTABLES] = {[6] = VR_NEED_SPEED, [7] = VR_NEED_TRANSIENT, [9] = VR_NEED_MEASURES,
+					      [10] = VR_NEED_MEASURES};
 
 struct section {
 	enum section_kind kind;
@@ -366,12 +371,19 @@ done:
 	return VR_OK;
 }
 
-bool vr_template_uses(const struct vr_template *t, const char *name)
+unsigned vr_template_plan(const struct vr_template *t)
 {
-	for (size_t i = 0; t && i < t->ns; i++)
-		if ((t->s[i].name && !strcmp(t->s[i].name, name)) || !strcmp(kinds[t->s[i].kind].name, name))
-			return true;
-	return false;
+	unsigned plan = 0;
+	for (size_t i = 0; t && i < t->ns; i++) {
+		const struct section *se = &t->s[i];
+		plan |= kinds[se->kind].needs;
+		if (se->kind == S_FIGURE)
+			plan |= vr_figure_find(se->name)->needs;
+		for (size_t j = 0; se->kind == S_TABLE && j < NTABLES; j++)
+			if (!strcmp(table_names[j], se->name))
+				plan |= table_needs[j];
+	}
+	return plan;
 }
 
 void vr_template_free(struct vr_template *t)
@@ -1183,7 +1195,7 @@ static void provenance(struct doc *d, const struct vr_results *r, const struct v
 	if (o->nwarnings) { /* what the run warned about belongs with the report, not only on a terminal */
 		char *w = astr(&d->a, "Warnings of this run:");
 		for (size_t i = 0; i < o->nwarnings && w; i++)
-			w = astr(&d->a, "%s\n• %s", w, esc(&d->a, o->warnings[i]));
+			w = astr(&d->a, "%s\n• %s", w, esc(&d->a, o->warnings[i].msg));
 		if (w)
 			add_text(d, w, f->small, false, 4);
 	}
@@ -1250,6 +1262,89 @@ static void measures_section(struct doc *d, const struct vr_results *r, const st
 	}
 }
 
+/* The modes of every row from i on that a printed phase of the same
+ * quantity got wrong: "modes 1–6" when they run consecutively, else their
+ * items. */
+static void phase_rows(const struct vr_ref_result *rr, size_t i, char *modes, size_t size)
+{
+	const struct vr_ref_row *v = &rr->rows[i];
+	size_t first = SIZE_MAX, last = 0, count = 0;
+	bool run = true;
+	modes[0] = 0;
+	for (size_t j = i; j < rr->nrows; j++) {
+		const struct vr_ref_row *u = &rr->rows[j];
+		if (!(u->why & VR_WHY_PHASE) || u->quantity != v->quantity)
+			continue;
+		snprintf(modes + strlen(modes), size - strlen(modes), "%s%s", modes[0] ? ", " : "", u->item);
+		if (!u->has_mode || (count && u->mode != last + 1))
+			run = false;
+		if (!count)
+			first = u->mode;
+		last = u->mode;
+		count++;
+	}
+	if (run && count > 1)
+		snprintf(modes, size, "modes %zu–%zu", first + 1, last + 1);
+}
+
+/* How the errata word the reading of a printed phase. */
+static const char *phase_how(enum vr_phase_way w)
+{
+	switch (w) {
+	case VR_PHASE_DEGREES_BRANCH:
+	case VR_PHASE_DEGREES_BRANCH_LEAD:
+		return "in degrees on the principal branch (atan instead of atan2)";
+	case VR_PHASE_DEGREES:
+	case VR_PHASE_DEGREES_LEAD:
+		return "in degrees";
+	default:
+		return "on another branch or sign";
+	}
+}
+
+bool vr_report_erratum(const struct vr_case *c, const struct vr_ref_result *rr, size_t i, char *out, size_t size)
+{
+	const struct vr_ref_row *v = &rr->rows[i];
+	const char *q = vr_quantity_name(v->quantity);
+	char e[48], cv[48], re[48], note[1024], en[1100], item[200], modes[400];
+	vr_format_num(e, sizeof e, v->expected, 0, -5);
+	vr_format_num(cv, sizeof cv, v->computed, 0, 5);
+	vr_format_num(re, sizeof re, v->rel_error, 0, 2);
+	vr_refnote(c, v, note, sizeof note);
+	vr_format_escape(en, sizeof en, note);
+	vr_format_escape(item, sizeof item, v->item);
+	if (v->why & VR_WHY_PHASE) {
+		for (size_t j = 0; j < i; j++) /* said once, for every row of this quantity */
+			if ((rr->rows[j].why & VR_WHY_PHASE) && rr->rows[j].quantity == v->quantity)
+				return false;
+		char m[400];
+		phase_rows(rr, i, m, sizeof m);
+		vr_format_escape(modes, sizeof modes, m);
+		snprintf(out, size,
+			 "• The printed %s values (%s) are the lags %s, not radians in [0, π] as the formula "
+			 "φ = atan2(2ζr, 1 − r²) gives; taken literally as radians they put the response out of phase. "
+			 "See notes.",
+			 v->quantity == VR_Q_MODAL_PHASE ? "modal phase" : "phase", modes, phase_how(v->way));
+	} else if ((v->why & (VR_WHY_MISPRINT | VR_WHY_SPRING_SUM)) ||
+		   ((v->why & VR_WHY_ENTRY_MISPRINT) && v->status == VR_REF_MISMATCH)) {
+		snprintf(out, size, "• %s, %s: %s.", q, item, en);
+	} else if (v->status == VR_REF_MISMATCH) {
+		snprintf(out, size, "• %s, %s: printed %s, computed %s (relative error %s)%s%s.", q, item, e, cv, re,
+			 note[0] ? "; " : "", en);
+	} else if (v->why & VR_WHY_ENTRY_MISPRINT) {
+		const char *reading = strstr(note, "reading");
+		char rd[1100];
+		vr_format_escape(rd, sizeof rd, reading ? reading : note);
+		snprintf(out, size, "• %s, %s: within tolerance, but %s.", q, item, rd);
+	} else if (v->why & VR_WHY_CONTRADICTS) {
+		snprintf(out, size, "• %s, %s: the printed sign contradicts the printed mode shape (value ok up to sign).", q,
+			 item);
+	} else {
+		return false;
+	}
+	return true;
+}
+
 /* "Validation against the source": the comparison table, its notes, and the
  * errata in plain words.  Nothing when the case gives no reference. */
 static void validation(struct doc *d, const struct vr_results *r, const struct section *se,
@@ -1280,13 +1375,19 @@ static void validation(struct doc *d, const struct vr_results *r, const struct s
 	t->align[1] = t->align[5] = VR_LEFT;
 	/* notes numbered in order of first use; a repeated note keeps its number */
 	size_t *num_of = aalloc(&d->a, rr->nrows * sizeof *num_of), nnote = 0;
-	if (!num_of)
+	char **note = aalloc(&d->a, rr->nrows * sizeof *note);
+	if (!num_of || !note)
 		return;
 	for (size_t i = 0; i < rr->nrows; i++) {
-		if (!rr->rows[i].note[0])
+		char buf[1024];
+		vr_refnote(r->c, &rr->rows[i], buf, sizeof buf);
+		note[i] = astr(&d->a, "%s", buf);
+	}
+	for (size_t i = 0; i < rr->nrows; i++) {
+		if (!note[i][0])
 			continue;
 		for (size_t j = 0; j < i && !num_of[i]; j++)
-			if (num_of[j] && !strcmp(rr->rows[j].note, rr->rows[i].note))
+			if (num_of[j] && !strcmp(note[j], note[i]))
 				num_of[i] = num_of[j];
 		if (!num_of[i])
 			num_of[i] = ++nnote;
@@ -1313,76 +1414,16 @@ static void validation(struct doc *d, const struct vr_results *r, const struct s
 	for (size_t k = 1, i = 0; k <= nnote; k++) {
 		while (num_of[i] != k)
 			i++;
-		add_text(d, astr(&d->a, "[%zu] %s", k, esc(&d->a, rr->rows[i].note)), f->small, false, 1.5);
+		add_text(d, astr(&d->a, "[%zu] %s", k, esc(&d->a, note[i])), f->small, false, 1.5);
 	}
 	/* errata, in plain words */
 	add_text(d, "<b>Errata found in the source</b>", f->body, false, 10);
 	d->b[d->nb - 1].keep_next = true;
 	size_t found = 0;
-	bool phase_said = false;
 	for (size_t i = 0; i < rr->nrows; i++) {
-		const struct vr_ref_row *v = &rr->rows[i];
-		char e[48], c[48];
-		vr_format_num(e, sizeof e, v->expected, 0, -5);
-		vr_format_num(c, sizeof c, v->computed, 0, 5);
-		if (v->why == VR_WHY_PHASE_UNITS) {
-			if (phase_said)
-				continue;
-			phase_said = true;
-			/* "modes 1–6" when the affected modes run consecutively */
-			char modes[400] = "";
-			size_t first = SIZE_MAX, last = 0, count = 0;
-			bool run = true;
-			for (size_t j = i; j < rr->nrows; j++) {
-				const struct vr_ref_row *u = &rr->rows[j];
-				if (u->why != VR_WHY_PHASE_UNITS || u->quantity != v->quantity)
-					continue;
-				snprintf(modes + strlen(modes), sizeof modes - strlen(modes), "%s%s", modes[0] ? ", " : "",
-					 u->item);
-				if (!u->has_mode || (count && u->mode != last + 1))
-					run = false;
-				if (!count)
-					first = u->mode;
-				last = u->mode;
-				count++;
-			}
-			if (run && count > 1)
-				snprintf(modes, sizeof modes, "modes %zu–%zu", first + 1, last + 1);
-			const char *how = strstr(v->note, ", in degrees on the principal branch") ? "in degrees on the principal branch (atan instead of atan2)"
-					  : strstr(v->note, ", in degrees") ? "in degrees"
-									       : "on another branch or sign";
-			add_text(d,
-				 astr(&d->a,
-				      "• The printed %s values (%s) are the lags %s, not radians in [0, π] as the formula "
-				      "φ = atan2(2ζr, 1 − r²) gives; taken literally as radians they put the response "
-				      "out of phase. See notes.",
-				      v->quantity == VR_Q_MODAL_PHASE ? "modal phase" : "phase", esc(&d->a, modes), how),
-				 f->body, false, 3);
-			found++;
-		} else if (v->why == VR_WHY_MISPRINT || v->why == VR_WHY_SPRING_SUM) {
-			add_text(d,
-				 astr(&d->a, "• %s, %s: %s.", vr_quantity_name(v->quantity), esc(&d->a, v->item),
-				      esc(&d->a, v->note)),
-				 f->body, false, 3);
-			found++;
-		} else if (v->status == VR_REF_MISMATCH) {
-			add_text(d,
-				 astr(&d->a, "• %s, %s: printed %s, computed %s (relative error %s)%s%s.",
-				      vr_quantity_name(v->quantity), esc(&d->a, v->item), e, c, num(&d->a, v->rel_error, 2),
-				      v->note[0] ? "; " : "", esc(&d->a, v->note)),
-				 f->body, false, 3);
-			found++;
-		} else if (strstr(v->note, "misprint")) {
-			add_text(d,
-				 astr(&d->a, "• %s, %s: within tolerance, but %s.", vr_quantity_name(v->quantity),
-				      esc(&d->a, v->item), esc(&d->a, strstr(v->note, "reading") ? strstr(v->note, "reading") : v->note)),
-				 f->body, false, 3);
-			found++;
-		} else if (strstr(v->note, "contradicts")) {
-			add_text(d,
-				 astr(&d->a, "• %s, %s: the printed sign contradicts the printed mode shape (value ok up to sign).",
-				      vr_quantity_name(v->quantity), esc(&d->a, v->item)),
-				 f->body, false, 3);
+		char buf[2000];
+		if (vr_report_erratum(r->c, rr, i, buf, sizeof buf)) {
+			add_text(d, buf, f->body, false, 3);
 			found++;
 		}
 	}

@@ -27,9 +27,10 @@ enum vr_status vr_template_load(const char *name, const char *dir, struct vr_tem
 				struct vr_diag *d);
 void vr_template_free(struct vr_template *t);
 
-/* Whether the template shows a figure, table or section called name (so its
- * analysis must run even when the case did not ask for it). */
-bool vr_template_uses(const struct vr_template *t, const char *name);
+/* The analyses the template's figures, tables and sections show (VR_NEED_*
+ * bits), which must run even when the case did not ask for them.  0 for
+ * NULL. */
+unsigned vr_template_plan(const struct vr_template *t);
 
 struct vr_report_opts {
 	bool pdf, svg, png;   /* what to write */
@@ -37,7 +38,7 @@ struct vr_report_opts {
 	const char *version;  /* program version for the provenance */
 	const char *blas;     /* linear-algebra implementation, for the provenance */
 	const struct vr_figure_opts *figure; /* overlays etc.; fonts come from the template */
-	const char *const *warnings; /* the run's warnings, for the provenance (may be NULL) */
+	const struct vr_warning *warnings; /* the run's warnings, for the provenance (may be NULL) */
 	size_t nwarnings;
 };
 
@@ -51,5 +52,10 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t,
 enum vr_status vr_report_expand(const char *text, const struct vr_results *r, char *buf,
 				size_t size, const char *file, size_t line, size_t col,
 				struct vr_diag *d);
+
+/* The erratum row i of a comparison gives, as one bullet of Pango markup
+ * into out, worded from its reason codes; false when it gives none (a phase
+ * reading is said once, at its first row, for every row it explains). */
+bool vr_report_erratum(const struct vr_case *c, const struct vr_ref_result *rr, size_t i, char *out, size_t size);
 
 #endif

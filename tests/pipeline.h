@@ -1,41 +1,44 @@
-/* Test helper: the main pipeline (case -> model -> modal -> response) for one
- * case file, as main.c wires it, without output. */
+/* Test helper: one case file through the library's pipeline (vr_analyse),
+ * as main.c runs it, without output and without the template's analyses. */
 #ifndef VR_TEST_PIPELINE_H
 #define VR_TEST_PIPELINE_H
 
-#include "case.h"
-#include "modal.h"
-#include "model.h"
-#include "results.h"
+#include "analyse.h"
 
 struct pipeline {
+	struct vr_run *run;
 	struct vr_case *c;
 	struct vr_model *model;
 	struct vr_modal *modes;
 	struct vr_harmonic *h;
 	struct vr_results r;
+	struct vr_diag d; /* the run's warnings */
 };
+
+/* plan: the VR_NEED_* analyses to run besides the case's own. */
+static inline enum vr_status pipeline_plan(const char *path, unsigned plan, struct pipeline *p, struct vr_diag *d)
+{
+	*p = (struct pipeline){0};
+	struct vr_analyse_opts o = {.plan = plan};
+	enum vr_status s = vr_analyse(path, NULL, 0, &o, &p->run, d);
+	if (s)
+		return s;
+	p->c = p->run->c;
+	p->model = p->run->model;
+	p->modes = p->run->modes;
+	p->h = p->run->h;
+	p->r = p->run->r;
+	return VR_OK;
+}
 
 static inline enum vr_status pipeline_run(const char *path, struct pipeline *p, struct vr_diag *d)
 {
-	enum vr_status s;
-	*p = (struct pipeline){0};
-	if ((s = vr_case_load(path, &p->c, d)) || (s = vr_model_assemble(p->c, &p->model, d)) ||
-	    (s = vr_modal_solve(p->c->n, p->model->M, p->model->K, &p->modes, d)) ||
-	    (s = vr_response_harmonic(p->c->n, p->model->M, p->model->K,
-				      p->model->physical_damping ? p->model->C : NULL, p->modes, p->c->zeta,
-				      p->model->f_re, p->model->f_im, p->c->omega, &p->h, d)))
-		return s;
-	p->r = (struct vr_results){p->c, p->model, p->modes, p->h, NULL, NULL, NULL, NULL, NULL, 0};
-	return VR_OK;
+	return pipeline_plan(path, 0, p, d);
 }
 
 static inline void pipeline_free(struct pipeline *p)
 {
-	vr_harmonic_free(p->h);
-	vr_modal_free(p->modes);
-	vr_model_free(p->model);
-	vr_case_free(p->c);
+	vr_run_free(p->run);
 }
 
 #endif

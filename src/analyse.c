@@ -1,0 +1,415 @@
+/* analyse — the pipeline; see analyse.h for the contract.
+ *
+ * Each stage is a call down into its module; what is decided here is only
+ * which analyses run, over which ranges (chosen from the modes when the case
+ * leaves them open), and which failures of an analysis nobody asked for in
+ * the case become a warning instead of an error.
+ */
+#include "analyse.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "export.h"
+#include "transient.h"
+
+/* An analysis only the template asks for is left out, with a warning, when
+ * its estimated arithmetic exceeds VR_ANALYSIS_FLOPS: a sweep that needs a
+ * complex n x n solve per point (dashpots on a large model), or Newmark on
+ * the full system.  Asked for in the case, it runs whatever it costs. */
+#define VR_ANALYSIS_FLOPS 1e12
+#define VR_TRUNCATION_WARN 0.05 /* a truncated modal sum leaving more of F unbalanced is warned about */
+
+static double wall(void)
+{
+	struct timespec t;
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void lap(struct vr_run *run, enum vr_stage st, double *last)
+{
+	double now = wall();
+	run->stage[st] += now - *last;
+	*last = now;
+}
+
+/* Locate a numerical error the solver could not: it only saw matrices. */
+static void locate(struct vr_diag *d, const char *file, struct vr_loc loc)
+{
+	if (d->status == VR_E_DATA && !d->line) {
+		snprintf(d->file, sizeof d->file, "%s", file);
+		d->line = loc.line;
+		d->col = loc.col;
+	}
+}
+
+/* An analysis the case did not ask for (only the template shows it) that
+ * cannot be done, e.g. a sweep through an undamped resonance, is a warning:
+ * the report leaves it out. */
+static enum vr_status optional(bool asked, enum vr_status s, const struct vr_case *c, const char *what,
+			       struct vr_diag *d)
+{
+	if (!s || asked || s != VR_E_DATA)
+		return s;
+	char msg[sizeof d->msg];
+	snprintf(msg, sizeof msg, "%s", d->msg);
+	vr_diag_clear_error(d);
+	vr_warn(d, c->path, 0, 0, "%s left out of the report: %s", what, msg);
+	return VR_OK;
+}
+
+static bool affordable(double flops, const struct vr_case *c, const char *what, struct vr_diag *d)
+{
+	if (flops <= VR_ANALYSIS_FLOPS)
+		return true;
+	vr_warn(d, c->path, 0, 0,
+		"%s left out of the report: about %.2g floating-point operations with the dashpots of %zu DOF "
+		"(ask for it under analysis: to run it anyway, or give fewer points)",
+		what, flops, c->n);
+	return false;
+}
+
+/* One streamed CSV: opened before its analysis runs (when CSV is asked for),
+ * finished after it, dropped when the analysis is left out. */
+struct stream {
+	struct vr_export_rows *er;
+	struct vr_rows rows;
+};
+
+static enum vr_status stream_open(struct vr_out *out, const char *name, const char *xhead, double xscale,
+				  const struct vr_case *c, bool lags, struct stream *st, struct vr_diag *d)
+{
+	*st = (struct stream){0};
+	if (!out)
+		return VR_OK;
+	enum vr_status s = vr_export_rows_open(out, name, xhead, xscale, c, lags, &st->er, d);
+	st->rows = (struct vr_rows){vr_export_row, st->er};
+	return s;
+}
+
+/* Finish the stream of an analysis that returned s (and produced *done). */
+static enum vr_status stream_end(struct vr_out *out, struct stream *st, enum vr_status s, bool done,
+				 struct vr_diag *d)
+{
+	if (s || !done) {
+		vr_export_rows_discard(out, st->er);
+		return s;
+	}
+	return vr_export_rows_close(out, st->er, d);
+}
+
+/* What every analysis shares: the run, where its CSVs go, the cost of one
+ * sweep point, the sweep grid (one buffer for both sweeps). */
+struct ctx {
+	struct vr_run *run;
+	const struct vr_analyse_opts *o;
+	struct vr_out *csv;
+	const double *Cp;       /* physical dampers, or NULL */
+	struct vr_forcing f;
+	double point;           /* flops of one sweep point */
+	double wlo, whi;        /* lowest elastic and highest natural frequency (with the forcing), rad/s */
+	double *grid;
+	struct vr_diag *d;
+};
+
+static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, const char *csv, const char *xhead,
+			    double xscale, const char *what, struct vr_sweep **out)
+{
+	struct vr_run *run = x->run;
+	const struct vr_case *c = run->c;
+	struct stream st;
+	enum vr_status s;
+	if ((s = stream_open(x->csv, csv, xhead, xscale, c, true, &st, x->d)))
+		return s;
+	s = vr_sweep_run(c->n, run->model->M, run->model->K, x->Cp, run->modes, c->zeta, &x->f, x->grid, npts, run->h,
+			 &st.rows, &x->o->progress, out, x->d);
+	return stream_end(x->csv, &st, optional(asked, s, c, what, x->d), *out, x->d);
+}
+
+static enum vr_status frequency_response(struct ctx *x)
+{
+	const struct vr_case *c = x->run->c;
+	if (!c->frf_on && !((x->o->plan & VR_NEED_FRF) &&
+			    affordable(x->point * (double)c->frf_points, c, "frequency response", x->d)))
+		return VR_OK;
+	double a = c->frf_from > 0 ? c->frf_from : 0.25 * x->wlo / (2 * M_PI);
+	double b = c->frf_to > 0 ? c->frf_to : 2 * x->whi / (2 * M_PI);
+	if (!(b > a))
+		b = 4 * a;
+	for (size_t i = 0; i < c->frf_points; i++) {
+		double u = (double)i / (double)(c->frf_points - 1);
+		x->grid[i] = 2 * M_PI * (c->frf_log ? a * pow(b / a, u) : a + (b - a) * u);
+	}
+	return sweep(x, c->frf_on, c->frf_points, "frequency-response.csv", "frequency_hz", 1 / (2 * M_PI),
+		     "frequency response", &x->run->frf);
+}
+
+static enum vr_status speed_sweep(struct ctx *x)
+{
+	const struct vr_case *c = x->run->c;
+	if (!c->sweep_on && !((x->o->plan & VR_NEED_SPEED) &&
+			      affordable(x->point * (double)c->sweep_points, c, "speed sweep", x->d)))
+		return VR_OK;
+	double b = c->sweep_to > 0 ? c->sweep_to : 1.5 * x->whi * 60 / (2 * M_PI);
+	double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
+	for (size_t i = 0; i < c->sweep_points; i++)
+		x->grid[i] = 2 * M_PI / 60 * (a + (b - a) * (double)i / (double)(c->sweep_points - 1));
+	return sweep(x, c->sweep_on, c->sweep_points, "speed-sweep.csv", "speed_rpm", 60 / (2 * M_PI), "speed sweep",
+		     &x->run->speed);
+}
+
+static enum vr_status start_up(struct ctx *x)
+{
+	struct vr_run *run = x->run;
+	const struct vr_case *c = run->c;
+	const struct vr_modal *modes = run->modes;
+	const struct vr_harmonic *h = run->h;
+	if (!c->transient_on && !(x->o->plan & VR_NEED_TRANSIENT))
+		return VR_OK;
+	size_t nm = modes->count, first = modes->rigid < nm ? modes->rigid : 0;
+	/* long enough for the slowest free vibration to decay by 1000, within 10..200 periods */
+	double slow = (double)INFINITY;
+	for (size_t k = first; k < nm; k++)
+		if (h->modal_c[k] > 0)
+			slow = fmin(slow, h->modal_c[k] / 2);
+	double T = 2 * M_PI / h->omega, dur = c->transient_duration > 0 ? c->transient_duration : log(1000) / slow;
+	if (!(c->transient_duration > 0))
+		dur = fmin(fmax(dur, 10 * T), 200 * T);
+	bool exact = !x->Cp || run->r.caughey < 1e-8;
+	/* Newmark: a step of at most 1/40 of the shortest period, three
+	 * passes over n x n matrices a step (counted 10x: memory-bound) */
+	double nd = (double)c->n, dt = dur / (double)(c->transient_samples - 1), wmax = fmax(h->omega, modes->omega[nm - 1]);
+	double steps = (double)c->transient_samples * ceil(dt / (2 * M_PI / wmax / 40));
+	if (!exact && !c->transient_on &&
+	    !affordable(steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c, "start-up transient", x->d))
+		return VR_OK;
+	struct stream st;
+	enum vr_status s;
+	if ((s = stream_open(x->csv, "transient.csv", "t", 1, c, false, &st, x->d)))
+		return s;
+	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, modes, c->zeta, run->model->f_re, run->model->f_im,
+			     h, dur, c->transient_samples, exact, &st.rows, &run->transient, x->d);
+	return stream_end(x->csv, &st, s, run->transient, x->d);
+}
+
+/* The optional analyses: what the case asks for, plus what the plan shows.
+ * With an output (CSV asked for), sweeps and histories are written while
+ * computed. */
+static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts *o, struct vr_diag *d)
+{
+	const struct vr_case *c = run->c;
+	const struct vr_model *m = run->model;
+	const struct vr_modal *modes = run->modes;
+	const struct vr_harmonic *h = run->h;
+	size_t nm = modes->count, first = modes->rigid < nm ? modes->rigid : 0;
+	const double *Cp = m->physical_damping ? m->C : NULL;
+	struct ctx x = {run, o, o->stream_csv ? run->out : NULL, Cp,
+			{c->force_re, c->force_im, c->base_given ? m->k_ground : NULL, m->c_ground,
+			 c->base_amp * cos(c->base_phase), c->base_amp * sin(c->base_phase)},
+			0, modes->omega[first] > 0 ? modes->omega[first] : h->omega, fmax(modes->omega[nm - 1], h->omega),
+			NULL, d};
+	/* a sweep point: one complex LU of order n, or almost nothing */
+	double nd = (double)c->n;
+	x.point = vr_response_direct(c->n, modes, Cp) ? 8.0 / 3 * nd * nd * nd : 0;
+	size_t pts = c->frf_points > c->sweep_points ? c->frf_points : c->sweep_points;
+	if (!(x.grid = calloc(pts, sizeof *x.grid)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	enum vr_status s;
+	if (!(s = frequency_response(&x)) && !(s = speed_sweep(&x)) && !(s = start_up(&x)) &&
+	    (c->measures_on || (o->plan & VR_NEED_MEASURES))) {
+		size_t target = c->measures_target_given ? c->measures_target : h->largest;
+		s = vr_measures_compute(c, m, modes, h, target, &run->measures, d);
+	}
+	free(x.grid);
+	return s;
+}
+
+static double gap(const struct vr_case *c, const struct vr_modal *modes, size_t k)
+{
+	return fabs(c->omega - modes->omega[k]) / modes->omega[k];
+}
+
+/* Forcing near natural frequencies: a dense spectrum can put dozens of modes
+ * within 2 %, so the three nearest are named (nearest first) and the rest
+ * counted. */
+static void near_resonance(const struct vr_case *c, const struct vr_modal *modes, struct vr_diag *d)
+{
+	size_t near = 0, best[3];
+	for (size_t k = modes->rigid; k < modes->count; k++) {
+		if (gap(c, modes, k) > VR_NEAR_RESONANCE)
+			continue;
+		/* insert into the three nearest; past them, k falls off the end */
+		size_t i = near < 3 ? near : 3;
+		near++;
+		for (; i > 0 && gap(c, modes, k) < gap(c, modes, best[i - 1]); i--)
+			if (i < 3)
+				best[i] = best[i - 1];
+		if (i < 3)
+			best[i] = k;
+	}
+	for (size_t i = 0; i < near && i < 3; i++)
+		vr_warn(d, c->path, c->loc_speed.line, c->loc_speed.col,
+			"forcing at %.6g rad/s is within %.2g %% of natural frequency %.6g rad/s (mode %zu): "
+			"the response is limited by damping alone",
+			c->omega, gap(c, modes, best[i]) * 100, modes->omega[best[i]], best[i] + 1);
+	if (near > 3)
+		vr_warn(d, c->path, c->loc_speed.line, c->loc_speed.col,
+			"forcing is within %.2g %% of %zu more natural frequencies", VR_NEAR_RESONANCE * 100, near - 3);
+}
+
+/* With the lowest modes only: those left out must lie well above the
+ * forcing, and together carry little of the response (the residual). */
+static void truncation(const struct vr_case *c, const struct vr_modal *modes, const struct vr_harmonic *h,
+		       struct vr_diag *d)
+{
+	if (modes->count == c->n)
+		return;
+	if (modes->omega[modes->count - 1] < 1.5 * c->omega)
+		vr_warn(d, c->path, c->loc_modes.line, c->loc_modes.col,
+			"the highest of the %zu modes solved, %.6g rad/s, is below 1.5 times the forcing at %.6g rad/s: "
+			"the modal response misses modes that matter (expected more modes)",
+			modes->count, modes->omega[modes->count - 1], c->omega);
+	if (h->residual > VR_TRUNCATION_WARN)
+		vr_warn(d, c->path, c->loc_modes.line, c->loc_modes.col,
+			"the lowest %zu modes leave %.2g %% of the force unbalanced (residual of (K - w^2 M + i w C)X = F): "
+			"the modes left out carry much of the response (expected more modes)",
+			modes->count, 100 * h->residual);
+}
+
+/* The modes: all, or the lowest ones with what they miss of each load's
+ * static deflection (the applied forces, and the floor's push when the
+ * floor moves). */
+static enum vr_status modes(struct vr_run *run, struct vr_diag *d)
+{
+	struct vr_case *c = run->c;
+	struct vr_model *m = run->model;
+	enum vr_status s = vr_modal_solve_lowest(c->n, m->M, m->K, c->modes, &run->modes, d);
+	if (s) {
+		locate(d, c->path, c->form == VR_FORM_MATRICES ? c->loc_K : c->dof_loc[0]);
+		return s;
+	}
+	if (!c->modes)
+		return VR_OK;
+	const double *cand[4] = {c->force_re, c->force_im, c->base_given ? m->k_ground : NULL,
+				 c->base_given ? m->c_ground : NULL},
+		     *loads[4];
+	size_t nl = 0;
+	for (size_t l = 0; l < 4; l++) {
+		bool any = false;
+		for (size_t j = 0; cand[l] && j < c->n; j++)
+			any |= cand[l][j] != 0;
+		if (any)
+			loads[nl++] = cand[l];
+	}
+	return vr_modal_augment(run->modes, m->M, m->K, loads, nl, d);
+}
+
+/* The response as the source printed it, drawn over ours when the case asks. */
+static enum vr_status overlay(struct vr_run *run, struct vr_diag *d)
+{
+	const struct vr_case *c = run->c;
+	size_t n = c->n;
+	if (!(run->overlay = calloc(n * n + 2 * n, sizeof *run->overlay)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	if (vr_reference_overlay(c, run->modes->phi, run->overlay, run->overlay + n, run->overlay + 2 * n))
+		return VR_OK;
+	free(run->overlay);
+	run->overlay = NULL;
+	vr_warn(d, c->path, 0, 0,
+		"reference overlay needs a modal_amplitude and a modal_phase for every mode; drawing without it");
+	return VR_OK;
+}
+
+/* The steady state at the operating point and what is read from it. */
+static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
+{
+	const struct vr_case *c = run->c;
+	const struct vr_model *m = run->model;
+	const double *Cp = m->physical_damping ? m->C : NULL;
+	enum vr_status s = vr_response_harmonic(c->n, m->M, m->K, Cp, run->modes, c->zeta, m->f_re, m->f_im, c->omega,
+						&run->h, d);
+	if (s) {
+		locate(d, c->path, c->loc_speed);
+		return s;
+	}
+	near_resonance(c, run->modes, d);
+	truncation(c, run->modes, run->h, d);
+	run->r = (struct vr_results){.c = c, .model = m, .modes = run->modes, .h = run->h};
+	if ((s = vr_reference_compare(&run->r, &run->ref, d)))
+		return s;
+	run->r.caughey = vr_response_caughey(c->n, m->M, m->K, Cp);
+	return VR_OK;
+}
+
+static enum vr_status stages(struct vr_run *run, const char *path, const unsigned char *bytes, size_t len,
+			     const struct vr_analyse_opts *o, struct vr_diag *d)
+{
+	double last = wall();
+	enum vr_status s = bytes ? vr_case_parse(path, bytes, len, &run->c, d) : vr_case_load(path, &run->c, d);
+	if (s || (s = vr_model_assemble(run->c, &run->model, d)))
+		return s;
+	vr_modal_threads(run->c->n);
+	lap(run, VR_ST_LOAD, &last);
+	if ((s = modes(run, d)))
+		return s;
+	lap(run, VR_ST_SOLVE, &last);
+	if ((s = steady(run, d)))
+		return s;
+	lap(run, VR_ST_RESPONSE, &last);
+	if (o->outdir && (s = vr_out_new(o->outdir, &run->out, d)))
+		return s;
+	if ((s = analyses(run, o, d)))
+		return s;
+	if (o->draws && run->c->ref.overlay && (s = overlay(run, d)))
+		return s;
+	lap(run, VR_ST_ANALYSES, &last);
+	return VR_OK;
+}
+
+enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t len,
+			  const struct vr_analyse_opts *opts, struct vr_run **out, struct vr_diag *d)
+{
+	*out = NULL;
+	struct vr_run *run = calloc(1, sizeof *run);
+	if (!run)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	enum vr_status s = stages(run, path, bytes, len, opts, d);
+	/* what follows draws and writes: OpenBLAS threads left spinning for the
+	 * next call would take the second core from the figure worker (the
+	 * provenance names the BLAS as the solve ran on it) */
+	snprintf(run->blas, sizeof run->blas, "%s", vr_modal_blas());
+	vr_modal_threads(0);
+	if (s) {
+		vr_run_free(run);
+		return s;
+	}
+	run->r.ref = run->ref;
+	run->r.frf = run->frf;
+	run->r.speed = run->speed;
+	run->r.transient = run->transient;
+	run->r.measures = run->measures;
+	*out = run;
+	return VR_OK;
+}
+
+void vr_run_free(struct vr_run *run)
+{
+	if (!run)
+		return;
+	free(run->overlay);
+	vr_sweep_free(run->frf);
+	vr_sweep_free(run->speed);
+	vr_transient_free(run->transient);
+	vr_measures_free(run->measures);
+	vr_ref_result_free(run->ref);
+	vr_out_free(run->out);
+	vr_harmonic_free(run->h);
+	vr_modal_free(run->modes);
+	vr_model_free(run->model);
+	vr_case_free(run->c);
+	free(run);
+}

@@ -1,0 +1,73 @@
+/* analyse — the compute half of a run: one function from a case file to
+ * everything its report and exports show.
+ *
+ * load -> model -> modes (the lowest N with residual vectors, when asked)
+ * -> steady state -> the reference comparison -> the analyses the plan asks
+ * for (frequency response, run-up, start-up transient, measures), each
+ * added to what the case itself asks for -> struct vr_results.  main.c, the
+ * tests and the fuzzer all call vr_analyse, so their wiring cannot drift.
+ * With an output folder, the streamed CSVs of sweeps and histories are
+ * written into it while they are computed; nothing is committed here.
+ * Warnings go into the diagnostic; nothing is printed.
+ */
+#ifndef VR_ANALYSE_H
+#define VR_ANALYSE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "diag.h"
+#include "output.h"
+#include "results.h"
+#include "sweep.h"
+
+/* What a template shows that needs an analysis beyond the steady state
+ * (registries in the render layer say which entry needs which). */
+enum vr_need {
+	VR_NEED_FRF = 1u << 0,       /* frequency response sweep */
+	VR_NEED_SPEED = 1u << 1,     /* run-up over motor speed */
+	VR_NEED_TRANSIENT = 1u << 2, /* start-up from rest */
+	VR_NEED_MEASURES = 1u << 3,  /* sensitivities and what-ifs */
+	VR_NEED_ALL = (1u << 4) - 1,
+};
+
+struct vr_analyse_opts {
+	unsigned plan;        /* VR_NEED_* bits the template shows; the case's own analyses always run */
+	const char *outdir;   /* output folder to prepare (NULL: write nothing, as --check) */
+	bool stream_csv;      /* write sweeps and histories as CSVs into outdir while computed */
+	bool draws;           /* the results will be drawn: prepare the source's overlay */
+	struct vr_progress progress; /* told how far a long sweep is (fn NULL: nobody asks) */
+};
+
+/* Stages whose wall time a run records, for --timings. */
+enum vr_stage { VR_ST_LOAD, VR_ST_SOLVE, VR_ST_RESPONSE, VR_ST_ANALYSES, VR_ST_COUNT };
+
+/* One analysed case: owns every piece that r points at. */
+struct vr_run {
+	struct vr_case *c;
+	struct vr_model *model;
+	struct vr_modal *modes;
+	struct vr_harmonic *h;
+	struct vr_ref_result *ref;
+	struct vr_sweep *frf, *speed;
+	struct vr_transient *transient;
+	struct vr_measures *measures;
+	struct vr_out *out;        /* the output folder (opts.outdir), uncommitted, or NULL */
+	double *overlay;           /* the source's printed q0, phase and modal matrix (n, n, n*n), or NULL */
+	char blas[200];            /* the BLAS as the solve ran on it, for the provenance */
+	double stage[VR_ST_COUNT]; /* wall time of each stage, s */
+	struct vr_results r;       /* the borrowed view every renderer and exporter reads */
+};
+
+/* Analyse the case file at path, or the bytes given (bytes non-NULL; path
+ * then only names them in diagnostics).  On success *out owns a new run
+ * (vr_run_free); on failure *out is NULL and d holds the first error with
+ * its location.  Warnings accumulate in d either way. */
+enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t len,
+			  const struct vr_analyse_opts *opts, struct vr_run **out, struct vr_diag *d);
+
+/* Free a run; an uncommitted output folder is removed as vr_out_free does.
+ * NULL is a no-op. */
+void vr_run_free(struct vr_run *run);
+
+#endif
