@@ -25,6 +25,7 @@
 #include "export.h"
 #include "figures.h"
 #include "report.h"
+#include "template.h"
 #include "modal.h"
 #include "model.h"
 #include "output.h"

@@ -7,7 +7,7 @@
 #include "pipeline.h"
 #include "reference.h"
 #include "refnote.h"
-#include "report.h"
+#include "text.h"
 
 /* A row's note as results.json and the report word it (four buffers, so
  * one CHECK can show several). */
@@ -219,7 +219,7 @@ static void test_errata(const char *root)
 	size_t k = 0;
 	for (size_t i = 0; i < rr->nrows; i++) {
 		char buf[2000];
-		if (!vr_report_erratum(p.c, rr, i, buf, sizeof buf))
+		if (!vr_text_erratum(p.c, rr, i, buf, sizeof buf))
 			continue;
 		CHECK(k < 8 && !strcmp(buf, want[k]), "erratum %zu: %s", k + 1, buf);
 		k++;
@@ -233,7 +233,7 @@ static void test_errata(const char *root)
 	snprintf(row.item, sizeof row.item, "bed");
 	struct vr_ref_result one = {&row, 1, {0}};
 	char buf[2000];
-	CHECK(vr_report_erratum(p.c, &one, 0, buf, sizeof buf) && strstr(buf, "The printed phase values (bed) are the lags in "
+	CHECK(vr_text_erratum(p.c, &one, 0, buf, sizeof buf) && strstr(buf, "The printed phase values (bed) are the lags in "
 									      "degrees, not radians"),
 	      "a lead in degrees: %s", buf);
 	pipeline_free(&p);

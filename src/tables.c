@@ -1,0 +1,516 @@
+/* tables — the table registry and its builders; see tables.h. */
+#include "tables.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "format.h"
+#include "text.h"
+
+struct vr_table *vr_table_new(struct vr_arena *a, size_t rows, size_t cols)
+{
+	struct vr_table *t = vr_doc_alloc(a, sizeof *t);
+	if (!t)
+		return NULL;
+	t->rows = rows;
+	t->cols = cols;
+	t->cell = vr_doc_alloc(a, rows * cols * sizeof *t->cell);
+	t->align = vr_doc_alloc(a, cols * sizeof *t->align);
+	t->w = vr_doc_alloc(a, cols * sizeof *t->w);
+	if (!t->cell || !t->align || !t->w)
+		return NULL;
+	for (size_t i = 0; i < rows * cols; i++)
+		t->cell[i] = "";
+	for (size_t j = 1; j < cols; j++)
+		t->align[j] = VR_RIGHT;
+	return t;
+}
+
+void vr_table_header(struct vr_table *t, const char *const *titles)
+{
+	for (size_t j = 0; j < t->cols; j++)
+		CELL(t, 0, j) = (char *)titles[j];
+}
+
+/* Scale for printing a matrix: one power of ten taken out ("× 10⁵"). */
+static int matrix_exponent(const double *A, size_t n)
+{
+	double small = (double)INFINITY, big = 0;
+	for (size_t i = 0; i < n * n; i++)
+		if (A[i] != 0) {
+			small = fmin(small, fabs(A[i]));
+			big = fmax(big, fabs(A[i]));
+		}
+	if (big == 0)
+		return 0;
+	/* the smallest entry's power of ten, as the paper prints K x 10^5,
+	 * unless that would make the largest entry unwieldy */
+	int e = (int)floor(log10(small) + 1e-9);
+	return big / pow(10, e) < 1e4 ? e : (int)floor(log10(big));
+}
+
+static struct vr_table *matrix_table(struct vr_arena *a, const struct vr_results *r, const double *A,
+				  const char *symbol, const char *unit)
+{
+	size_t n = r->c->n;
+	struct vr_table *t = vr_table_new(a, n + 1, n + 1);
+	if (!t)
+		return NULL;
+	int e = matrix_exponent(A, n);
+	if (e >= -2 && e <= 3)
+		e = 0;
+	double sc = pow(10, -e);
+	char sup[80] = "";
+	if (e) {
+		char tmp[64];
+		vr_format_num(tmp, sizeof tmp, pow(10, e), 0, 1);
+		snprintf(sup, sizeof sup, " × %s", strstr(tmp, "10") ? strstr(tmp, "10") : tmp);
+	}
+	CELL(t, 0, 0) = vr_doc_str(a, "%s (%s%s)", symbol, unit, sup);
+	for (size_t j = 0; j < n; j++) {
+		char xs[32];
+		vr_format_subscript(xs, sizeof xs, "x", j + 1);
+		CELL(t, 0, j + 1) = vr_doc_str(a, "%s", xs);
+		CELL(t, j + 1, 0) = vr_doc_str(a, "%s", xs);
+		for (size_t k = 0; k < n; k++)
+			CELL(t, j + 1, k + 1) = vr_doc_num(a, A[j * n + k] * sc, -5);
+	}
+	return t;
+}
+
+
+/* What a modes table leaves out, or NULL when it shows every mode of the model. */
+static char *modes_note(struct vr_arena *a, const struct vr_modal *m, size_t rows)
+{
+	if (rows == m->n)
+		return NULL;
+	if (m->count < m->n)
+		return vr_doc_str(a, "Modes 1–%zu of the %zu solved (analysis.modes) of %zu DOF%s.", rows, m->count, m->n,
+			    rows < m->count ? "; all solved modes are in results.json" : "");
+	return vr_doc_str(a, "Modes 1–%zu of %zu; all are in results.json.", rows, m->n);
+}
+
+static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_case *c = r->c;
+	size_t n = r->c->n;
+	struct vr_table *t = NULL;
+	if (!(which == 0))
+		return NULL;
+	size_t rows = n < TABLE_ROWS ? n : TABLE_ROWS;
+	t = vr_table_new(a, rows + 1, 5);
+	if (!t)
+		return NULL;
+	const char *hd[] = {"DOF", "name", "label", "mass (kg)", "force (N)"};
+	vr_table_header(t, hd);
+	t->align[1] = t->align[2] = VR_LEFT;
+	if (rows < n)
+		t->note = vr_doc_str(a, "The first %zu of %zu masses.", rows, n);
+	for (size_t i = 0; i < rows; i++) {
+		char xs[32];
+		vr_format_subscript(xs, sizeof xs, "x", i + 1);
+		CELL(t, i + 1, 0) = vr_doc_str(a, "%s", xs);
+		CELL(t, i + 1, 1) = vr_doc_esc(a, c->names[i]);
+		CELL(t, i + 1, 2) = vr_doc_esc(a, c->labels[i]);
+		CELL(t, i + 1, 3) = vr_doc_num(a, r->model->M[i * n + i], -5);
+		CELL(t, i + 1, 4) = c->force_amp[i] > 0
+					    ? vr_doc_str(a, "%s sin(ωt%s)", vr_doc_num(a, c->force_amp[i], -4),
+						   c->force_phase[i] != 0
+							   ? vr_doc_str(a, " + %s", vr_doc_num(a, c->force_phase[i], 3))
+							   : "")
+					    : "—";
+	}
+	t->title = "Masses and forces";
+	return t;
+}
+
+static struct vr_table *tb_springs(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_case *c = r->c;
+	struct vr_table *t = NULL;
+	if (!(which == 1 && c->form == VR_FORM_TOPOLOGY))
+		return NULL;
+	size_t rows = c->nsprings < TABLE_ROWS ? c->nsprings : TABLE_ROWS;
+	t = vr_table_new(a, rows + 1, 5);
+	if (!t)
+		return NULL;
+	const char *hd[] = {"spring", "from", "to", "stiffness (N/m)", "damping (N s/m)"};
+	vr_table_header(t, hd);
+	t->align[1] = t->align[2] = VR_LEFT;
+	if (rows < c->nsprings)
+		t->note = vr_doc_str(a, "The first %zu of %zu springs.", rows, c->nsprings);
+	for (size_t i = 0; i < rows; i++) {
+		const struct vr_spring *s = &c->springs[i];
+		CELL(t, i + 1, 0) = s->name ? vr_doc_esc(a, s->name) : vr_doc_str(a, "%zu", i + 1);
+		CELL(t, i + 1, 1) = s->a == VR_GROUND ? "ground" : vr_doc_esc(a, c->names[s->a]);
+		CELL(t, i + 1, 2) = s->b == VR_GROUND ? "ground" : vr_doc_esc(a, c->names[s->b]);
+		CELL(t, i + 1, 3) = vr_doc_num(a, s->stiffness, -4);
+		CELL(t, i + 1, 4) = s->damping > 0 ? vr_doc_num(a, s->damping, -4) : "—";
+	}
+	t->title = "Springs and dampers";
+	return t;
+}
+
+static struct vr_table *tb_matrices(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	size_t n = r->c->n;
+	struct vr_table *t = NULL;
+	if (!(n <= 10))
+		return NULL;
+	const double *A[3] = {r->model->M, r->model->K, r->model->C};
+	static const char *const sym[3] = {"M", "K", "C"}, *const unit[3] = {"kg", "N/m", "N s/m"};
+	if (which > 2 || (which == 2 && !r->model->physical_damping))
+		return NULL;
+	t = matrix_table(a, r, A[which], sym[which], unit[which]);
+	if (t)
+		t->title = which == 0 ? "Mass matrix" : which == 1 ? "Stiffness matrix" : "Damping matrix (physical dampers)";
+	return t;
+}
+
+static struct vr_table *tb_frequencies(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_modal *m = r->modes;
+	struct vr_table *t = NULL;
+	if (!(which == 0))
+		return NULL;
+	size_t rows = m->count < TABLE_ROWS ? m->count : TABLE_ROWS;
+	t = vr_table_new(a, rows + 1, 5);
+	if (!t)
+		return NULL;
+	const char *hd[] = {"mode", "ω (rad/s)", "f (Hz)", "speed (rpm)", "note"};
+	vr_table_header(t, hd);
+	t->align[4] = VR_LEFT;
+	t->note = modes_note(a, m, rows);
+	for (size_t k = 0; k < rows; k++) {
+		size_t g = m->group[k], gs = vr_modal_group_size(m, g);
+		CELL(t, k + 1, 0) = vr_doc_str(a, "%zu", k + 1);
+		CELL(t, k + 1, 1) = vr_doc_num(a, m->omega[k], 6);
+		CELL(t, k + 1, 2) = vr_doc_num(a, m->omega[k] / (2 * M_PI), 5);
+		CELL(t, k + 1, 3) = vr_doc_num(a, m->omega[k] * 60 / (2 * M_PI), 5);
+		CELL(t, k + 1, 4) = k < m->rigid ? "rigid-body mode"
+				    : gs > 1     ? vr_doc_str(a, "degenerate group %zu–%zu", g + 1, g + gs)
+						 : "";
+	}
+	t->title = "Natural frequencies";
+	return t;
+}
+
+static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_modal *m = r->modes;
+	const struct vr_harmonic *h = r->h;
+	struct vr_table *t = NULL;
+	char deg[32];
+	if (!(which == 0))
+		return NULL;
+	size_t rows = m->count < TABLE_ROWS ? m->count : TABLE_ROWS;
+	t = vr_table_new(a, rows + 1, 6);
+	if (!t)
+		return NULL;
+	const char *hd[] = {"mode", "ζ", "Q<sub>i0</sub> (N/√kg)", "q<sub>i0</sub> (m√kg)", "φ<sub>i</sub> (rad)", "φ<sub>i</sub> (°)"};
+	vr_table_header(t, hd);
+	for (size_t k = 0; k < rows; k++) {
+		CELL(t, k + 1, 0) = vr_doc_str(a, "%zu", k + 1);
+		CELL(t, k + 1, 1) = vr_doc_num(a, c->zeta[k], -3);
+		CELL(t, k + 1, 2) = vr_doc_num(a, h->modal_force[k], 5);
+		CELL(t, k + 1, 3) = vr_doc_num(a, h->modal_amp[k], 5);
+		CELL(t, k + 1, 4) = vr_doc_num(a, h->modal_phase[k], 4);
+		CELL(t, k + 1, 5) = vr_doc_str(a, "%s", (vr_format_num(deg, sizeof deg, h->modal_phase[k] * 180 / M_PI, 0.1, 0), deg));
+	}
+	t->title = "Modal quantities";
+	t->note = vr_doc_str(a, "%s%s", modes_note(a, m, rows) ? vr_doc_str(a, "%s ", modes_note(a, m, rows)) : "", "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
+		  "φ<sub>i</sub> = atan2(2ζ<sub>i</sub>r<sub>i</sub>, 1 − r<sub>i</sub>²) ∈ [0, π], "
+		  "r<sub>i</sub> = ω/ω<sub>i</sub>. Signs follow the mode-shape sign convention; "
+		  "inside a degenerate group single values depend on the chosen basis.");
+	return t;
+}
+
+static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_modal *m = r->modes;
+	const struct vr_harmonic *h = r->h;
+	size_t n = r->c->n;
+	struct vr_table *t = NULL;
+	char deg[32];
+	if (!(which == 0))
+		return NULL;
+	size_t order[VR_KEEP], rows = vr_response_largest(h, VR_KEEP, order);
+	t = vr_table_new(a, rows + 1, 5);
+	if (!t)
+		return NULL;
+	const char *hd[] = {"rank", "mass", "amplitude A", "lag φ (°)", "of largest"};
+	vr_table_header(t, hd);
+	t->align[1] = VR_LEFT;
+	for (size_t i = 0; i < rows; i++) {
+		size_t j = order[i];
+		char len[64], nm[400];
+		vr_text_length(len, sizeof len, h->amp[j]);
+		vr_figure_dof_name(r, j, nm, sizeof nm);
+		CELL(t, i + 1, 0) = vr_doc_str(a, "%zu", i + 1);
+		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", nm);
+		CELL(t, i + 1, 2) = vr_doc_str(a, "%s", len);
+		CELL(t, i + 1, 3) = vr_doc_str(a, "%s", (vr_format_num(deg, sizeof deg, h->phase[j] * 180 / M_PI, 0.1, 0), deg));
+		CELL(t, i + 1, 4) = vr_doc_str(a, "%s %%", vr_doc_num(a, h->amp[j] / fmax(h->amp[h->largest], 1e-300) * 100, 3));
+	}
+	t->title = "Response amplitudes, largest first";
+	t->note = vr_doc_str(a, "%s A is 0-to-peak, φ the lag behind sin ωt.%s",
+		       h->direct ? "Exact steady state (K − ω²M + iωC)X = F;"
+		       : m->count < n ? vr_doc_str(a, "Modal superposition of the lowest %zu modes (residual |ZX − F|/|F| = %s);",
+					     m->count, vr_doc_num(a, h->residual, 2))
+				      : "Modal superposition of all modes, exact for modal damping;",
+		       rows < n ? vr_doc_str(a, " The %zu largest of %zu masses; all are in results.json.", rows, n) : "");
+	return t;
+}
+
+static struct vr_table *tb_critical_speeds(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_modal *m = r->modes;
+	const struct vr_harmonic *h = r->h;
+	struct vr_table *t = NULL;
+	if (!(which == 0 && r->speed))
+		return NULL;
+	double op = h->omega * 60 / (2 * M_PI), mg = c->sweep_margin;
+	/* the elastic modes, or the TABLE_ROWS of them around the operating speed */
+	size_t elastic = m->count - m->rigid, rows = elastic < TABLE_ROWS ? elastic : TABLE_ROWS;
+	size_t near = vr_text_nearest_mode(r), from = near > m->rigid + rows / 2 ? near - rows / 2 : m->rigid;
+	if (from + rows > m->count)
+		from = m->count - rows;
+	t = vr_table_new(a, rows + 1, 5);
+	if (!t)
+		return NULL;
+	const char *hd[] = {"mode", "critical speed (rpm)", "f (Hz)", "operating speed is", "separation"};
+	vr_table_header(t, hd);
+	t->align[4] = VR_LEFT;
+	if (rows < elastic)
+		t->note = vr_doc_str(a, "The %zu modes nearest the operating speed, of %zu; all are in results.json.", rows,
+			       elastic);
+	size_t row = 1;
+	for (size_t k = from; k < from + rows; k++, row++) {
+		double rpm = m->omega[k] * 60 / (2 * M_PI), sep = (op - rpm) / rpm;
+		CELL(t, row, 0) = vr_doc_str(a, "%zu", k + 1);
+		CELL(t, row, 1) = vr_doc_num(a, rpm, 5);
+		CELL(t, row, 2) = vr_doc_num(a, m->omega[k] / (2 * M_PI), 5);
+		CELL(t, row, 3) = vr_doc_str(a, "%s %% %s", vr_doc_num(a, fabs(sep) * 100, 3), sep >= 0 ? "above" : "below");
+		CELL(t, row, 4) = fabs(sep) < mg ? vr_doc_str(a, "<b>inside the ±%s %% band</b>", vr_doc_num(a, mg * 100, -3))
+						 : vr_doc_str(a, "outside ±%s %%", vr_doc_num(a, mg * 100, -3));
+	}
+	t->title = "Critical speeds and the separation margin of the operating speed";
+	return t;
+}
+
+static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_harmonic *h = r->h;
+	size_t n = r->c->n;
+	struct vr_table *t = NULL;
+	if (!(which == 0 && r->transient))
+		return NULL;
+	const struct vr_transient *tr = r->transient;
+	size_t order[VR_MAX_DOF], rows = vr_response_largest(h, n < TABLE_ROWS ? n : VR_KEEP, order);
+	if (rows == n) /* all of them, in DOF order */
+		for (size_t j = 0; j < n; j++)
+			order[j] = j;
+	t = vr_table_new(a, rows + 1, 5);
+	if (!t)
+		return NULL;
+	const char *hd[] = {"mass", "steady A", "peak from rest", "peak / steady", "within 5 % after"};
+	vr_table_header(t, hd);
+	t->align[0] = VR_LEFT;
+	if (rows < n)
+		t->note = vr_doc_str(a, "The %zu largest steady responders of %zu masses; all are in results.json "
+				  "(peaks) and transient.csv (histories).", rows, n);
+	for (size_t i = 0; i < rows; i++) {
+		size_t j = order[i];
+		char nm[400], l1[64], l2[64];
+		vr_figure_dof_name(r, j, nm, sizeof nm);
+		vr_text_length(l1, sizeof l1, h->amp[j]);
+		vr_text_length(l2, sizeof l2, tr->peak[j]);
+		CELL(t, i + 1, 0) = vr_doc_str(a, "%s", nm);
+		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", l1);
+		CELL(t, i + 1, 2) = vr_doc_str(a, "%s", l2);
+		CELL(t, i + 1, 3) = vr_doc_num(a, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 3);
+		CELL(t, i + 1, 4) = tr->settle[j] >= tr->duration * 0.999 ? vr_doc_str(a, "&gt; %s s", vr_doc_num(a, tr->duration, 3))
+								    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
+	}
+	t->title = tr->exact ? "Start-up transient (exact modal solution)" : "Start-up transient (Newmark integration)";
+	return t;
+}
+
+static struct vr_table *tb_damping(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_harmonic *h = r->h;
+	struct vr_table *t = NULL;
+	if (!(which == 0))
+		return NULL;
+	t = vr_table_new(a, 4, 3);
+	if (!t)
+		return NULL;
+	t->align[0] = t->align[2] = VR_LEFT;
+	CELL(t, 0, 0) = "damping model";
+	CELL(t, 0, 1) = "value";
+	CELL(t, 0, 2) = "reading";
+	bool prop = !r->model->physical_damping || r->caughey < 1e-8;
+	CELL(t, 1, 0) = "physical dampers";
+	CELL(t, 1, 1) = r->model->physical_damping ? "yes" : "none";
+	CELL(t, 1, 2) = vr_doc_str(a, "modal ratio ζ = %s on every mode", vr_text_placeholder(a, "zeta", r));
+	CELL(t, 2, 0) = "Caughey ‖KM⁻¹C − CM⁻¹K‖ / ‖KM⁻¹C‖";
+	CELL(t, 2, 1) = vr_doc_num(a, r->caughey, 2);
+	CELL(t, 2, 2) = prop ? "proportional: the real modes decouple the damping" : "<b>not proportional</b>: real modes do not decouple it";
+	CELL(t, 3, 0) = "modal superposition vs exact";
+	CELL(t, 3, 1) = vr_doc_num(a, h->modal_difference, 2);
+	CELL(t, 3, 2) = prop ? "agree (round-off)" : "modal superposition is off by this much; the exact solve is reported";
+	t->title = "Damping model";
+	return t;
+}
+
+static struct vr_table *tb_sensitivity(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_case *c = r->c;
+	struct vr_table *t = NULL;
+	if (!(which == 0 && r->measures))
+		return NULL;
+	const struct vr_measures *ms = r->measures;
+	size_t rows = ms->nsens < 12 ? ms->nsens : 12;
+	t = vr_table_new(a, rows + 1, 4);
+	if (!t)
+		return NULL;
+	const char *hd[] = {"parameter", "value", "dA/dp", "% of A per % of p"};
+	vr_table_header(t, hd);
+	t->align[0] = VR_LEFT;
+	for (size_t i = 0; i < rows; i++) {
+		const struct vr_sensitivity *sv = &ms->sens[i];
+		CELL(t, i + 1, 0) = vr_doc_esc(a, sv->name);
+		CELL(t, i + 1, 1) = vr_doc_str(a, "%s %s", vr_doc_num(a, sv->value, -4), sv->unit);
+		CELL(t, i + 1, 2) = vr_doc_str(a, "%s m/(%s)", vr_doc_num(a, sv->dA_dp, 3), sv->unit);
+		CELL(t, i + 1, 3) = sv->value != 0 ? vr_doc_num(a, sv->normalized, 3) : "—";
+	}
+	t->title = vr_doc_str(a, "Sensitivity of the amplitude at %s, largest first", vr_doc_esc(a, c->labels[ms->target]));
+	t->note = "Analytic derivatives of the exact steady state (damping matrix held at its nominal value). "
+		  "A normalised sensitivity of −0.5 means 1 % more of the parameter gives 0.5 % less amplitude.";
+	return t;
+}
+
+static struct vr_table *tb_measures(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_case *c = r->c;
+	struct vr_table *t = NULL;
+	if (!(which == 0 && r->measures))
+		return NULL;
+	const struct vr_measures *ms = r->measures;
+	size_t rows = ms->nmeas < 14 ? ms->nmeas : 14;
+	t = vr_table_new(a, rows + 1, 4);
+	if (!t)
+		return NULL;
+	const char *hd[] = {"change", "amplitude at target", "change", "worst elsewhere"};
+	vr_table_header(t, hd);
+	t->align[0] = t->align[3] = VR_LEFT;
+	for (size_t i = 0; i < rows; i++) {
+		const struct vr_measure *me = &ms->meas[i];
+		char len[64];
+		vr_text_length(len, sizeof len, me->amp[ms->target]);
+		CELL(t, i + 1, 0) = vr_doc_esc(a, me->what);
+		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", len);
+		CELL(t, i + 1, 2) = vr_doc_str(a, "%s%s %%", me->target_change >= 0 ? "+" : "", vr_doc_num(a, me->target_change * 100, 3));
+		CELL(t, i + 1, 3) = me->worst_other > 0.005
+					    ? vr_doc_str(a, "%s +%s %%", vr_doc_esc(a, c->names[me->worst_dof]), vr_doc_num(a, me->worst_other * 100, 3))
+					    : "no mass worse";
+	}
+	t->title = vr_doc_str(a, "What-if changes, each solved exactly (target: %s)", vr_doc_esc(a, c->labels[ms->target]));
+	return t;
+}
+
+static struct vr_table *tb_checks(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_modal *m = r->modes;
+	const struct vr_harmonic *h = r->h;
+	struct vr_table *t = NULL;
+	if (!(which == 0))
+		return NULL;
+	t = vr_table_new(a, 6, 3);
+	if (!t)
+		return NULL;
+	t->align[2] = VR_LEFT;
+	CELL(t, 0, 0) = "check";
+	CELL(t, 0, 1) = "value";
+	CELL(t, 0, 2) = "reading";
+	CELL(t, 5, 0) = "mass matrix condition number";
+	CELL(t, 5, 1) = vr_doc_num(a, r->model->mass_condition, 3);
+	CELL(t, 5, 2) = r->model->mass_condition > VR_ILL_CONDITIONED ? "<b>ill-conditioned: digits are lost</b>" : "well conditioned";
+	double v[4] = {m->orthonormality, m->residual, r->model->symmetry, h->modal_difference};
+	const char *what[4] = {"M-orthonormality max|ΦᵀMΦ − I|", "eigen residual ‖Kφ − ω²Mφ‖ (relative)",
+			       "input symmetry defect (relative)", "modal superposition vs direct solve"};
+	for (int i = 0; i < 4; i++) {
+		CELL(t, i + 1, 0) = (char *)what[i];
+		CELL(t, i + 1, 1) = vr_doc_num(a, v[i], 2);
+		CELL(t, i + 1, 2) = v[i] < 1e-10 ? "round-off"
+				    : i == 3 && r->model->physical_damping
+					    ? "non-proportional damping: the direct solve is used"
+					    : "larger than round-off: inspect the model";
+	}
+	t->align[0] = VR_LEFT;
+	t->title = "Numerical checks";
+	return t;
+}
+
+/* The model table is two: masses and forces, then (topology form) springs. */
+static struct vr_table *tb_model(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	return which == 0 ? tb_masses(a, r, 0) : which == 1 ? tb_springs(a, r, 1) : NULL;
+}
+
+/* What a template's table: entry may name, what each needs computed, and
+ * its builder.  A builder returns NULL for a part it does not have (the
+ * damping matrix without dashpots, a run-up that was left out). */
+static const struct {
+	const char *name; /* table: in the template */
+	unsigned needs;   /* VR_NEED_* */
+	struct vr_table *(*build)(struct vr_arena *a, const struct vr_results *r, size_t which);
+} tables[] = {
+	{"model", 0, tb_model},
+	{"matrices", 0, tb_matrices},
+	{"frequencies", 0, tb_frequencies},
+	{"modal", 0, tb_modal},
+	{"amplitudes", 0, tb_amplitudes},
+	{"checks", 0, tb_checks},
+	{"critical_speeds", VR_NEED_SPEED, tb_critical_speeds},
+	{"transient", VR_NEED_TRANSIENT, tb_transient},
+	{"damping", 0, tb_damping},
+	{"sensitivity", VR_NEED_MEASURES, tb_sensitivity},
+	{"measures", VR_NEED_MEASURES, tb_measures},
+};
+#define NTABLES (sizeof tables / sizeof tables[0])
+
+static size_t lookup(const char *name)
+{
+	size_t i = 0;
+	while (i < NTABLES && strcmp(tables[i].name, name))
+		i++;
+	return i;
+}
+
+bool vr_table_known(const char *name)
+{
+	return lookup(name) < NTABLES;
+}
+
+unsigned vr_table_needs(const char *name)
+{
+	size_t i = lookup(name);
+	return i < NTABLES ? tables[i].needs : 0;
+}
+
+void vr_table_names(char *buf, size_t size)
+{
+	buf[0] = 0;
+	for (size_t i = 0; i < NTABLES; i++)
+		snprintf(buf + strlen(buf), size - strlen(buf), "%s%s", i ? ", " : "", tables[i].name);
+}
+
+struct vr_table *vr_table_make(struct vr_arena *a, const char *name, const struct vr_results *r, size_t which)
+{
+	size_t i = lookup(name);
+	return i < NTABLES ? tables[i].build(a, r, which) : NULL;
+}

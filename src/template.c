@@ -1,0 +1,289 @@
+/* template — the template schema and its loader; see template.h. */
+#include "template.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <yaml.h>
+
+#include "analyse.h"
+#include "case.h"
+#include "figures.h"
+#include "tables.h"
+static const struct {
+	const char *name;       /* type: in the template */
+	bool needs_text;        /* text: required */
+	bool needs_name;        /* name: required */
+	unsigned needs;         /* VR_NEED_* the section shows */
+} kinds[] = {
+	[S_TITLE] = {"title", false, false},           [S_HEADING] = {"heading", true, false},
+	[S_PARAGRAPH] = {"paragraph", true, false},    [S_FIGURE] = {"figure", false, true},
+	[S_TABLE] = {"table", false, true},            [S_CONCLUSIONS] = {"conclusions", false, false},
+	[S_PROVENANCE] = {"provenance", false, false}, [S_PAGEBREAK] = {"pagebreak", false, false},
+	[S_VALIDATION] = {"validation", true, false},  [S_MEASURES] = {"measures", true, false, VR_NEED_MEASURES},
+};
+#define NKINDS (sizeof kinds / sizeof kinds[0])
+
+
+
+
+struct tctx {
+	yaml_document_t *doc;
+	const char *file;
+	struct vr_diag *d;
+	struct vr_arena *a;
+};
+
+static enum vr_status terr(struct tctx *x, const yaml_node_t *n, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+static enum vr_status terr(struct tctx *x, const yaml_node_t *n, const char *fmt, ...)
+{
+	char msg[600];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	return vr_fail(x->d, VR_E_DATA, x->file, n->start_mark.line + 1, n->start_mark.column + 1, "%s", msg);
+}
+
+static yaml_node_t *tget(struct tctx *x, int id)
+{
+	return yaml_document_get_node(x->doc, id);
+}
+
+static const char *sval(const yaml_node_t *n)
+{
+	return n->type == YAML_SCALAR_NODE ? (const char *)n->data.scalar.value : NULL;
+}
+
+/* Walk a mapping, accepting only the keys in allowed[]. */
+static enum vr_status tmap(struct tctx *x, yaml_node_t *m, const char *where,
+			   const char *const *allowed, size_t nallowed, yaml_node_t **out)
+{
+	if (m->type != YAML_MAPPING_NODE)
+		return terr(x, m, "%s is not a mapping (expected key: value pairs)", where);
+	for (size_t i = 0; i < nallowed; i++)
+		out[i] = NULL;
+	for (yaml_node_pair_t *p = m->data.mapping.pairs.start; p < m->data.mapping.pairs.top; p++) {
+		yaml_node_t *k = tget(x, p->key);
+		size_t i = 0;
+		while (i < nallowed && !(sval(k) && !strcmp(sval(k), allowed[i])))
+			i++;
+		if (i == nallowed) {
+			char list[300] = "";
+			for (size_t j = 0; j < nallowed; j++)
+				snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", j ? ", " : "", allowed[j]);
+			return terr(x, k, "unknown key '%s' in %s (expected one of: %s)", sval(k) ? sval(k) : "?",
+				    where, list);
+		}
+		if (out[i])
+			return terr(x, k, "duplicate key '%s' in %s (expected each key once)", allowed[i], where);
+		out[i] = tget(x, p->value);
+	}
+	return VR_OK;
+}
+
+static enum vr_status tnum(struct tctx *x, yaml_node_t *n, const char *what, double lo, double hi,
+			   double *out)
+{
+	const char *why = "not a number";
+	if (!sval(n) || !vr_parse_number(sval(n), out, &why))
+		return terr(x, n, "%s: %s (expected a number)", what, why);
+	if (*out < lo || *out > hi)
+		return terr(x, n, "%s is %s (expected %g to %g)", what, sval(n), lo, hi);
+	return VR_OK;
+}
+
+static enum vr_status tstr(struct tctx *x, yaml_node_t *n, const char *what, char **out)
+{
+	if (!sval(n) || !*sval(n))
+		return terr(x, n, "%s is not text (expected a string)", what);
+	*out = vr_doc_str(x->a, "%s", sval(n));
+	return VR_OK;
+}
+
+static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct vr_template *t)
+{
+	static const char *const top[] = {"name", "page", "fonts", "sections"};
+	static const char *const page[] = {"size", "margins"};
+	static const char *const margins[] = {"top", "right", "bottom", "left"};
+	static const char *const fonts[] = {"family", "small", "body", "heading", "title"};
+	static const char *const sec[] = {"type", "text", "name", "caption"};
+	yaml_node_t *v[5], *p[2], *m[4], *f[5];
+	enum vr_status s;
+	if ((s = tmap(x, root, "the template", top, 4, v)))
+		return s;
+	t->pw = 595.2756;
+	t->ph = 841.8898;
+	t->mt = t->mr = t->ml = 56.7;
+	t->mb = 62;
+	t->fonts = vr_fonts_default;
+	if (v[1]) {
+		if ((s = tmap(x, v[1], "page", page, 2, p)))
+			return s;
+		if (p[0]) {
+			const char *sz = sval(p[0]);
+			if (sz && !strcmp(sz, "A4")) {
+				t->pw = 595.2756;
+				t->ph = 841.8898;
+			} else if (sz && !strcmp(sz, "Letter")) {
+				t->pw = 612;
+				t->ph = 792;
+			} else {
+				return terr(x, p[0], "page size '%s' is not known (expected A4 or Letter)",
+					    sz ? sz : "?");
+			}
+		}
+		if (p[1]) {
+			if ((s = tmap(x, p[1], "page.margins", margins, 4, m)))
+				return s;
+			double *dst[4] = {&t->mt, &t->mr, &t->mb, &t->ml};
+			for (int i = 0; i < 4; i++)
+				if (m[i] && (s = tnum(x, m[i], "margin (pt)", 18, 144, dst[i])))
+					return s;
+		}
+	}
+	if (v[2]) {
+		if ((s = tmap(x, v[2], "fonts", fonts, 5, f)))
+			return s;
+		if (f[0]) {
+			if (!sval(f[0]) || strlen(sval(f[0])) >= sizeof t->fonts.family)
+				return terr(x, f[0], "font family is not a short name (expected e.g. DejaVu Sans)");
+			snprintf(t->fonts.family, sizeof t->fonts.family, "%s", sval(f[0]));
+		}
+		double *dst[4] = {&t->fonts.small, &t->fonts.body, &t->fonts.heading, &t->fonts.title};
+		for (int i = 0; i < 4; i++)
+			if (f[i + 1] && (s = tnum(x, f[i + 1], "font size (pt)", 6, 36, dst[i])))
+				return s;
+	}
+	if (!v[3])
+		return terr(x, root, "missing key 'sections' in the template (it is required)");
+	if (v[3]->type != YAML_SEQUENCE_NODE)
+		return terr(x, v[3], "sections is not a list (expected a list of sections)");
+	size_t ns = (size_t)(v[3]->data.sequence.items.top - v[3]->data.sequence.items.start);
+	t->s = vr_doc_alloc(x->a, (ns ? ns : 1) * sizeof *t->s);
+	if (!t->s)
+		return vr_fail(x->d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	for (size_t i = 0; i < ns; i++) {
+		yaml_node_t *n = tget(x, v[3]->data.sequence.items.start[i]), *e[4];
+		struct vr_section *se = &t->s[i];
+		if ((s = tmap(x, n, "a section", sec, 4, e)))
+			return s;
+		se->line = n->start_mark.line + 1;
+		se->col = n->start_mark.column + 1;
+		if (!e[0])
+			return terr(x, n, "a section has no type (expected type: title, heading, paragraph, ...)");
+		size_t k = 0;
+		while (k < NKINDS && !(sval(e[0]) && !strcmp(sval(e[0]), kinds[k].name)))
+			k++;
+		if (k == NKINDS)
+			return terr(x, e[0],
+				    "unknown section type '%s' (expected title, heading, paragraph, figure, table, "
+				    "conclusions, validation, measures, provenance or pagebreak)",
+				    sval(e[0]) ? sval(e[0]) : "?");
+		se->kind = (enum vr_section_kind)k;
+		if (kinds[k].needs_text && !e[1])
+			return terr(x, n, "a %s section needs text (expected text: ...)", kinds[k].name);
+		if (kinds[k].needs_name && !e[2])
+			return terr(x, n, "a %s section needs a name (expected name: ...)", kinds[k].name);
+		if ((e[1] && (s = tstr(x, e[1], "text", &se->text))) ||
+		    (e[2] && (s = tstr(x, e[2], "name", &se->name))) ||
+		    (e[3] && (s = tstr(x, e[3], "caption", &se->caption))))
+			return s;
+		if (se->kind == S_FIGURE && !vr_figure_find(se->name)) {
+			char list[200] = "";
+			for (size_t j = 0; j < vr_nfigures; j++)
+				snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", j ? ", " : "",
+					 vr_figures[j].name);
+			return terr(x, e[2], "unknown figure '%s' (expected one of: %s)", se->name, list);
+		}
+		if (se->kind == S_TABLE && !vr_table_known(se->name)) {
+			char list[300];
+			vr_table_names(list, sizeof list);
+			return terr(x, e[2], "unknown table '%s' (expected one of: %s)", se->name, list);
+		}
+	}
+	t->ns = ns;
+	if (t->ml + t->mr > t->pw - 200 || t->mt + t->mb > t->ph - 200)
+		return terr(x, v[1], "margins leave less than 200 pt for the content (expected smaller margins)");
+	return VR_OK;
+}
+
+enum vr_status vr_template_load(const char *name, const char *dir, struct vr_template **out,
+				struct vr_diag *d)
+{
+	*out = NULL;
+	char path[4096];
+	size_t len = strlen(name);
+	if (strchr(name, '/') || (len > 5 && !strcmp(name + len - 5, ".yaml")))
+		snprintf(path, sizeof path, "%s", name);
+	else
+		snprintf(path, sizeof path, "%s/%s.yaml", dir, name);
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return vr_fail(d, VR_E_NOINPUT, path, 0, 0, "cannot open template: %s (expected a template name "
+			       "such as report or paper, or a path)", strerror(errno));
+	struct vr_template *t = calloc(1, sizeof *t);
+	yaml_parser_t parser;
+	yaml_document_t doc;
+	enum vr_status s = VR_OK;
+	bool have_doc = false;
+	if (!t || !yaml_parser_initialize(&parser)) {
+		fclose(f);
+		free(t);
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	}
+	t->path = vr_doc_str(&t->arena, "%s", path);
+	yaml_parser_set_input_file(&parser, f);
+	if (!yaml_parser_load(&parser, &doc)) {
+		s = vr_fail(d, VR_E_DATA, path, parser.problem_mark.line + 1, parser.problem_mark.column + 1,
+			    "YAML: %s (expected a well-formed template)", parser.problem ? parser.problem : "error");
+		goto done;
+	}
+	have_doc = true;
+	yaml_node_t *root = yaml_document_get_root_node(&doc);
+	if (!root) {
+		s = vr_fail(d, VR_E_DATA, path, 1, 1, "the template is empty (expected page, fonts, sections)");
+		goto done;
+	}
+	struct tctx x = {&doc, t->path, d, &t->arena};
+	s = parse_template(&x, root, t);
+	if (!s && t->arena.failed)
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+done:
+	if (have_doc)
+		yaml_document_delete(&doc);
+	yaml_parser_delete(&parser);
+	fclose(f);
+	if (s) {
+		vr_template_free(t);
+		return s;
+	}
+	*out = t;
+	return VR_OK;
+}
+
+unsigned vr_template_plan(const struct vr_template *t)
+{
+	unsigned plan = 0;
+	for (size_t i = 0; t && i < t->ns; i++) {
+		const struct vr_section *se = &t->s[i];
+		plan |= kinds[se->kind].needs;
+		if (se->kind == S_FIGURE)
+			plan |= vr_figure_find(se->name)->needs;
+		if (se->kind == S_TABLE)
+			plan |= vr_table_needs(se->name);
+	}
+	return plan;
+}
+
+void vr_template_free(struct vr_template *t)
+{
+	if (!t)
+		return;
+	vr_doc_arena_free(&t->arena);
+	free(t);
+}
+

@@ -1,0 +1,52 @@
+/* template — what a report shows and in what order, read from YAML.
+ *
+ * A template (templates/report.yaml) gives the page size and margins, the
+ * fonts, and an ordered list of sections: title block, headings, paragraphs
+ * with ${...} placeholders, figures, tables, conclusions, validation,
+ * measures and a provenance block.  Every figure and table it names is
+ * checked against its registry (figures.c, tables.c) when it is loaded, and
+ * the template yields the plan: the analyses those need computed.
+ */
+#ifndef VR_TEMPLATE_H
+#define VR_TEMPLATE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "diag.h"
+#include "doc.h"
+#include "plot.h"
+
+enum vr_section_kind { S_TITLE, S_HEADING, S_PARAGRAPH, S_FIGURE, S_TABLE, S_CONCLUSIONS, S_PROVENANCE, S_PAGEBREAK, S_VALIDATION, S_MEASURES };
+
+struct vr_section {
+	enum vr_section_kind kind;
+	char *text;         /* heading or paragraph text, with ${...} */
+	char *name;         /* figure or table name */
+	char *caption;      /* optional caption */
+	size_t line, col;   /* where the section is in the template */
+};
+
+struct vr_template {
+	char *path;
+	double pw, ph;                  /* page size, pt */
+	double mt, mr, mb, ml;          /* margins, pt */
+	struct vr_fonts fonts;
+	struct vr_section *s;
+	size_t ns;
+	struct vr_arena arena;
+};
+
+/* Load a template: name is a path (contains '/' or ends in .yaml) or the
+ * name of a file in dir ("report" -> dir/report.yaml).  Errors carry the
+ * template's FILE:LINE:COL (VR_E_DATA) or VR_E_NOINPUT. */
+enum vr_status vr_template_load(const char *name, const char *dir, struct vr_template **out,
+				struct vr_diag *d);
+void vr_template_free(struct vr_template *t);
+
+/* The analyses the template's figures, tables and sections show (VR_NEED_*
+ * bits), which must run even when the case did not ask for them.  0 for
+ * NULL. */
+unsigned vr_template_plan(const struct vr_template *t);
+
+#endif

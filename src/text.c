@@ -1,0 +1,488 @@
+/* text — the report's words: placeholders, conclusions, validation and
+ * errata, measures and provenance; see text.h. */
+#include "text.h"
+
+#include <cairo.h>
+#include <glib.h>
+#include <lapacke.h>
+#include <math.h>
+#include <pango/pango.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <yaml.h>
+
+#include "format.h"
+#include "refnote.h"
+#include "tables.h"
+
+size_t vr_text_nearest_mode(const struct vr_results *r)
+{
+	const struct vr_modal *m = r->modes;
+	size_t best = m->rigid < m->count ? m->rigid : 0;
+	for (size_t k = m->rigid; k < m->count; k++)
+		if (fabs(m->omega[k] - r->h->omega) < fabs(m->omega[best] - r->h->omega))
+			best = k;
+	return best;
+}
+
+static void fmt_num(char *buf, size_t size, double v, int sig)
+{
+	vr_format_num(buf, size, v, 0, sig);
+}
+
+/* Largest amplitude with its SI prefix: "34.77 µm". */
+void vr_text_length(char *buf, size_t size, double v)
+{
+	const char *p;
+	double sc = vr_format_si(v, &p);
+	char n[48];
+	vr_format_num(n, sizeof n, v * sc, 0, 4);
+	snprintf(buf, size, "%s %sm", n, p);
+}
+
+static bool placeholder(const char *key, const struct vr_results *r, char *buf, size_t size)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_harmonic *h = r->h;
+	const struct vr_modal *m = r->modes;
+	char tmp[512];
+	size_t near = vr_text_nearest_mode(r);
+	if (!strcmp(key, "title"))
+		vr_format_escape(buf, size, c->title);
+	else if (!strcmp(key, "description"))
+		vr_format_escape(buf, size, c->description ? c->description : "");
+	else if (!strcmp(key, "source"))
+		vr_format_escape(buf, size, c->source ? c->source : "");
+	else if (!strcmp(key, "case"))
+		vr_format_escape(buf, size, c->path);
+	else if (!strcmp(key, "dof"))
+		snprintf(buf, size, "%zu", c->n);
+	else if (!strcmp(key, "springs"))
+		snprintf(buf, size, "%zu", c->nsprings);
+	else if (!strcmp(key, "omega"))
+		fmt_num(buf, size, h->omega, -5);
+	else if (!strcmp(key, "speed_rpm"))
+		fmt_num(buf, size, h->omega * 60 / (2 * M_PI), -5);
+	else if (!strcmp(key, "frequency_hz"))
+		fmt_num(buf, size, h->omega / (2 * M_PI), -4);
+	else if (!strcmp(key, "zeta")) {
+		bool same = true;
+		for (size_t k = 1; k < c->n; k++)
+			same &= c->zeta[k] == c->zeta[0];
+		if (same)
+			fmt_num(buf, size, c->zeta[0], -3);
+		else
+			snprintf(buf, size, "per mode (see the modal table)");
+	} else if (!strcmp(key, "largest")) {
+		vr_format_escape(buf, size, c->labels[h->largest]);
+	} else if (!strcmp(key, "largest_amplitude")) {
+		vr_text_length(buf, size, h->amp[h->largest]);
+	} else if (!strcmp(key, "lowest_frequency")) {
+		fmt_num(buf, size, m->omega[m->rigid < m->count ? m->rigid : 0], 6);
+	} else if (!strcmp(key, "highest_frequency")) {
+		fmt_num(buf, size, m->omega[m->count - 1], 6);
+	} else if (!strcmp(key, "nearest_mode")) {
+		snprintf(buf, size, "%zu", near + 1);
+	} else if (!strcmp(key, "nearest_frequency")) {
+		fmt_num(buf, size, m->omega[near], 6);
+	} else if (!strcmp(key, "margin")) {
+		fmt_num(tmp, sizeof tmp, fabs(h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100, 3);
+		snprintf(buf, size, "%s %%", tmp);
+	} else if (!strcmp(key, "method")) { /* how the reported steady state was found */
+		char res[48];
+		fmt_num(res, sizeof res, h->residual, 2);
+		if (h->direct)
+			snprintf(buf, size, "the exact solution of (K − ω²M + iωC)X = F");
+		else if (m->count == m->n)
+			snprintf(buf, size,
+				 "the modal sum over all %zu modes, exact for modal damping (the residual of "
+				 "(K − ω²M + iωC)X = F is %s)",
+				 m->n, res);
+		else
+			snprintf(buf, size,
+				 "the modal sum over the lowest %zu of %zu modes: the others are left out, and the "
+				 "residual ‖(K − ω²M + iωC)X − F‖/‖F‖ = %s says by how much",
+				 m->count, m->n, res);
+	} else if (!strcmp(key, "rigid_modes")) {
+		snprintf(buf, size, "%zu", m->rigid);
+	} else {
+		return false;
+	}
+	return true;
+}
+
+enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char *buf,
+				size_t size, const char *file, size_t line, size_t col,
+				struct vr_diag *d)
+{
+	size_t o = 0;
+	for (const char *p = text; *p;) {
+		if (p[0] == '$' && p[1] == '{') {
+			const char *e = strchr(p, '}');
+			char key[64], val[1024];
+			if (!e || (size_t)(e - p - 2) >= sizeof key)
+				return vr_fail(d, VR_E_DATA, file, line, col,
+					       "unterminated placeholder in '%.40s' (expected ${name})", p);
+			memcpy(key, p + 2, (size_t)(e - p - 2));
+			key[e - p - 2] = 0;
+			if (!placeholder(key, r, val, sizeof val))
+				return vr_fail(d, VR_E_DATA, file, line, col,
+					       "unknown placeholder '${%s}' (expected one of title, description, "
+					       "source, case, dof, springs, omega, speed_rpm, frequency_hz, zeta, "
+					       "largest, largest_amplitude, lowest_frequency, highest_frequency, "
+					       "nearest_mode, nearest_frequency, margin, rigid_modes, method)",
+					       key);
+			size_t l = strlen(val);
+			if (o + l + 1 >= size)
+				break;
+			memcpy(buf + o, val, l);
+			o += l;
+			p = e + 1;
+		} else {
+			/* the template's own text is markup-safe only for & < > */
+			char one[8];
+			char c1[2] = {*p, 0};
+			vr_format_escape(one, sizeof one, c1);
+			size_t l = strlen(one);
+			if (o + l + 1 >= size)
+				break;
+			memcpy(buf + o, one, l);
+			o += l;
+			p++;
+		}
+	}
+	buf[o] = 0;
+	return VR_OK;
+}
+
+char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_results *r)
+{
+	char buf[256];
+	return placeholder(key, r, buf, sizeof buf) ? vr_doc_str(a, "%s", buf) : "";
+}
+
+/* Conclusions written from the numbers, as the paper's are. */
+void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_harmonic *h = r->h;
+	const struct vr_modal *m = r->modes;
+	size_t order[3], top = vr_response_largest(h, 3, order), nm = m->count;
+	char a0[64], buf[2000], name[400];
+	vr_text_length(a0, sizeof a0, h->amp[order[0]]);
+	vr_figure_dof_name(r, order[0], name, sizeof name);
+	int o = snprintf(buf, sizeof buf, "• The largest vibration is at %s: %s (0-to-peak)", name, a0);
+	for (size_t i = 1; i < top; i++) {
+		char ai[64], ni[400];
+		vr_text_length(ai, sizeof ai, h->amp[order[i]]);
+		vr_figure_dof_name(r, order[i], ni, sizeof ni);
+		o += snprintf(buf + o, sizeof buf - (size_t)o, "%s %s (%s, %s of the largest)",
+			      i == 1 ? "; next come" : " and", ni, ai,
+			      vr_doc_str(&d->a, "%s %%", vr_doc_num(&d->a, h->amp[order[i]] / h->amp[order[0]] * 100, 2)));
+	}
+	snprintf(buf + o, sizeof buf - (size_t)o, ".");
+	vr_doc_text(d, buf, f->body, false, 4);
+
+	size_t near = vr_text_nearest_mode(r), below = 0;
+	for (size_t k = m->rigid; k < nm; k++)
+		below += m->omega[k] < h->omega;
+	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
+	snprintf(buf, sizeof buf,
+		 "• The forcing frequency %s rad/s (%s rpm) lies %s %% %s the nearest natural frequency, "
+		 "%s rad/s of mode %zu. %s",
+		 vr_doc_num(&d->a, h->omega, -5), vr_doc_num(&d->a, h->omega * 60 / (2 * M_PI), -5), vr_doc_num(&d->a, fabs(margin), 3),
+		 margin >= 0 ? "above" : "below", vr_doc_num(&d->a, m->omega[near], 6), near + 1,
+		 below == nm - m->rigid && nm < c->n
+			 ? vr_doc_str(&d->a, "The machine runs above all %zu modes solved (analysis.modes): more are needed to "
+				       "tell which lie above it.", nm)
+		 : below == nm - m->rigid ? "The machine runs above all its natural frequencies: every resonance is "
+					    "passed during run-up and coast-down."
+		 : below == 0		  ? "The machine runs below all its natural frequencies."
+					  : vr_doc_str(&d->a, "%zu of the %zu elastic modes%s lie below the operating speed.",
+						 below, nm - m->rigid, nm < c->n ? " solved" : ""));
+	vr_doc_text(d, buf, f->body, false, 3);
+	if (fabs(margin) <= VR_NEAR_RESONANCE * 100)
+		vr_doc_text(d,
+			 vr_doc_str(&d->a,
+			      "• <b>Warning: near resonance.</b> The forcing is within %s %% of mode %zu: the "
+			      "amplitudes are limited by damping alone and react strongly to any change of speed, "
+			      "stiffness or damping.",
+			      vr_doc_num(&d->a, fabs(margin), 2), near + 1),
+			 f->body, false, 3);
+	else if (fabs(margin) < 20)
+		vr_doc_text(d,
+			 vr_doc_str(&d->a,
+			      "• The separation margin is below the customary 20 %%: moving the operating speed or "
+			      "retuning mode %zu lowers the risk of resonant amplification.",
+			      near + 1),
+			 f->body, false, 3);
+	snprintf(buf, sizeof buf,
+		 "• The paper's modal superposition and the exact complex solve agree to %s (relative)%s.",
+		 vr_doc_num(&d->a, h->modal_difference, 2),
+		 r->model->physical_damping ? "; the dampers make the damping non-proportional, so the exact solve is reported"
+					    : ", as they must for proportional damping");
+	vr_doc_text(d, buf, f->body, false, 3);
+}
+
+void vr_text_provenance(struct vr_doc *d, const struct vr_results *r, const struct vr_report_opts *o,
+		       const struct vr_fonts *f)
+{
+	int maj = 0, min = 0, pat = 0;
+	LAPACKE_ilaver(&maj, &min, &pat);
+	const char *sde = getenv("SOURCE_DATE_EPOCH");
+	char date[64] = "";
+	if (sde && *sde) {
+		time_t t = (time_t)strtoll(sde, NULL, 10);
+		struct tm tm;
+		if (gmtime_r(&t, &tm))
+			strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", &tm);
+	}
+	char p[1200];
+	snprintf(p, sizeof p,
+		 "Case file: %s\nSHA-256: <tt>%s</tt>\nProgram: vibreport %s\nLibraries: cairo %s, Pango %s, "
+		 "libyaml %s, LAPACK %d.%d.%d\nLinear algebra: %s%s%s",
+		 vr_doc_esc(&d->a, r->c->path), d->sha, o->version, cairo_version_string(), pango_version_string(),
+		 yaml_get_version_string(), maj, min, pat, o->blas, date[0] ? "\nDate (SOURCE_DATE_EPOCH): " : "",
+		 date);
+	vr_doc_text(d, p, f->small, false, 4);
+	if (o->nwarnings) { /* what the run warned about belongs with the report, not only on a terminal */
+		char *w = vr_doc_str(&d->a, "Warnings of this run:");
+		for (size_t i = 0; i < o->nwarnings && w; i++)
+			w = vr_doc_str(&d->a, "%s\n• %s", w, vr_doc_esc(&d->a, o->warnings[i].msg));
+		if (w)
+			vr_doc_text(d, w, f->small, false, 4);
+	}
+}
+
+/* "Precautionary measures": the best few changes in plain words. */
+void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,
+			     const struct vr_fonts *f)
+{
+	const struct vr_measures *ms = r->measures;
+	if (!ms)
+		return;
+	const struct vr_case *c = r->c;
+	vr_doc_text(d, vr_doc_esc(&d->a, se->text), f->heading, true, 14);
+	d->b[d->nb - 1].keep_next = true;
+	d->b[d->nb - 1].outline = vr_doc_str(&d->a, "%s", se->text);
+	char base[64];
+	vr_text_length(base, sizeof base, r->h->amp[ms->target]);
+	vr_doc_text(d,
+		 vr_doc_str(&d->a,
+		      "The steady-state amplitude at %s is %s. Of the changes tried (%s spring halved and "
+		      "doubled, %s damper doubled or added, the speed ±10 %%, and a tuned absorber), these "
+		      "lower it most without making another mass worse by more than 20 %%:",
+		      vr_doc_esc(&d->a, c->labels[ms->target]), base,
+		      c->n > VR_DIRECT_MAX && c->nsprings > VR_WHATIF_SPRINGS ? "each of the 12 most sensitive" : "every",
+		      c->n > VR_DIRECT_MAX && c->nsprings > VR_WHATIF_SPRINGS ? "their" : "every"),
+		 f->body, false, 5);
+	d->b[d->nb - 1].keep_next = true;
+	size_t said = 0;
+	for (size_t i = 0; i < ms->nmeas && said < 4; i++) {
+		const struct vr_measure *me = &ms->meas[i];
+		if (me->target_change >= -0.01 || me->worst_other > 0.2)
+			continue;
+		char len[64];
+		vr_text_length(len, sizeof len, me->amp[ms->target]);
+		char extra[300] = "";
+		if (me->absorber_amp > 0) {
+			char la[64];
+			bool frahm = strstr(me->what, "tuned to") != NULL;
+			vr_text_length(la, sizeof la, me->absorber_amp);
+			snprintf(extra, sizeof extra,
+				 " The absorber (k = %s N/m, c = %s N s/m) itself moves %s: its mounting must take that.",
+				 vr_doc_num(&d->a, frahm ? ms->frahm_k : ms->tva_k, 3), vr_doc_num(&d->a, frahm ? ms->frahm_c : ms->tva_c, 3),
+				 la);
+		}
+		vr_doc_text(d,
+			 vr_doc_str(&d->a, "%zu. %s: the amplitude falls to %s (%s %%)%s.%s", ++said, vr_doc_esc(&d->a, me->what), len,
+			      vr_doc_num(&d->a, me->target_change * 100, 3),
+			      me->worst_other > 0.005 ? vr_doc_str(&d->a, "; %s rises by %s %%", vr_doc_esc(&d->a, c->names[me->worst_dof]),
+							     vr_doc_num(&d->a, me->worst_other * 100, 2))
+						      : "",
+			      extra),
+			 f->body, false, 3);
+	}
+	if (!said)
+		vr_doc_text(d, "None of the changes tried lowers it by more than 1 % without harm elsewhere.", f->body, false, 3);
+	if (ms->nsens) {
+		const struct vr_sensitivity *sv = &ms->sens[0];
+		vr_doc_text(d,
+			 vr_doc_str(&d->a,
+			      "The amplitude is most sensitive to the %s: 1 %% more of it changes the amplitude by %s %%.",
+			      vr_doc_esc(&d->a, sv->name), vr_doc_num(&d->a, sv->normalized, 2)),
+			 f->body, false, 3);
+	}
+}
+
+/* The modes of every row from i on that a printed phase of the same
+ * quantity got wrong: "modes 1–6" when they run consecutively, else their
+ * items. */
+static void phase_rows(const struct vr_ref_result *rr, size_t i, char *modes, size_t size)
+{
+	const struct vr_ref_row *v = &rr->rows[i];
+	size_t first = SIZE_MAX, last = 0, count = 0;
+	bool run = true;
+	modes[0] = 0;
+	for (size_t j = i; j < rr->nrows; j++) {
+		const struct vr_ref_row *u = &rr->rows[j];
+		if (!(u->why & VR_WHY_PHASE) || u->quantity != v->quantity)
+			continue;
+		snprintf(modes + strlen(modes), size - strlen(modes), "%s%s", modes[0] ? ", " : "", u->item);
+		if (!u->has_mode || (count && u->mode != last + 1))
+			run = false;
+		if (!count)
+			first = u->mode;
+		last = u->mode;
+		count++;
+	}
+	if (run && count > 1)
+		snprintf(modes, size, "modes %zu–%zu", first + 1, last + 1);
+}
+
+/* How the errata word the reading of a printed phase. */
+static const char *phase_how(enum vr_phase_way w)
+{
+	switch (w) {
+	case VR_PHASE_DEGREES_BRANCH:
+	case VR_PHASE_DEGREES_BRANCH_LEAD:
+		return "in degrees on the principal branch (atan instead of atan2)";
+	case VR_PHASE_DEGREES:
+	case VR_PHASE_DEGREES_LEAD:
+		return "in degrees";
+	default:
+		return "on another branch or sign";
+	}
+}
+
+bool vr_text_erratum(const struct vr_case *c, const struct vr_ref_result *rr, size_t i, char *out, size_t size)
+{
+	const struct vr_ref_row *v = &rr->rows[i];
+	const char *q = vr_quantity_name(v->quantity);
+	char e[48], cv[48], re[48], note[1024], en[1100], item[200], modes[400];
+	vr_format_num(e, sizeof e, v->expected, 0, -5);
+	vr_format_num(cv, sizeof cv, v->computed, 0, 5);
+	vr_format_num(re, sizeof re, v->rel_error, 0, 2);
+	vr_refnote(c, v, note, sizeof note);
+	vr_format_escape(en, sizeof en, note);
+	vr_format_escape(item, sizeof item, v->item);
+	if (v->why & VR_WHY_PHASE) {
+		for (size_t j = 0; j < i; j++) /* said once, for every row of this quantity */
+			if ((rr->rows[j].why & VR_WHY_PHASE) && rr->rows[j].quantity == v->quantity)
+				return false;
+		char m[400];
+		phase_rows(rr, i, m, sizeof m);
+		vr_format_escape(modes, sizeof modes, m);
+		snprintf(out, size,
+			 "• The printed %s values (%s) are the lags %s, not radians in [0, π] as the formula "
+			 "φ = atan2(2ζr, 1 − r²) gives; taken literally as radians they put the response out of phase. "
+			 "See notes.",
+			 v->quantity == VR_Q_MODAL_PHASE ? "modal phase" : "phase", modes, phase_how(v->way));
+	} else if ((v->why & (VR_WHY_MISPRINT | VR_WHY_SPRING_SUM)) ||
+		   ((v->why & VR_WHY_ENTRY_MISPRINT) && v->status == VR_REF_MISMATCH)) {
+		snprintf(out, size, "• %s, %s: %s.", q, item, en);
+	} else if (v->status == VR_REF_MISMATCH) {
+		snprintf(out, size, "• %s, %s: printed %s, computed %s (relative error %s)%s%s.", q, item, e, cv, re,
+			 note[0] ? "; " : "", en);
+	} else if (v->why & VR_WHY_ENTRY_MISPRINT) {
+		const char *reading = strstr(note, "reading");
+		char rd[1100];
+		vr_format_escape(rd, sizeof rd, reading ? reading : note);
+		snprintf(out, size, "• %s, %s: within tolerance, but %s.", q, item, rd);
+	} else if (v->why & VR_WHY_CONTRADICTS) {
+		snprintf(out, size, "• %s, %s: the printed sign contradicts the printed mode shape (value ok up to sign).", q,
+			 item);
+	} else {
+		return false;
+	}
+	return true;
+}
+
+/* "Validation against the source": the comparison table, its notes, and the
+ * errata in plain words.  Nothing when the case gives no reference. */
+void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,
+		       const struct vr_fonts *f, double cw, cairo_t *cr)
+{
+	const struct vr_ref_result *rr = r->ref;
+	if (!rr)
+		return;
+	vr_doc_text(d, vr_doc_esc(&d->a, se->text), f->heading, true, 14);
+	d->b[d->nb - 1].keep_next = true;
+	d->b[d->nb - 1].outline = vr_doc_str(&d->a, "%s", se->text);
+	const struct vr_reference *ref = &r->c->ref;
+	vr_doc_text(d,
+		 vr_doc_str(&d->a,
+		      "Every value the case file quotes from %s is compared with the computed one (relative "
+		      "tolerance %s unless a value carries its own). Mode shapes and modal quantities are "
+		      "compared up to each mode's sign; inside a degenerate group single values are not "
+		      "comparable, and basis-independent invariants are compared instead. Result: "
+		      "<b>%zu ok, %zu mismatch, %zu not comparable</b>.",
+		      ref->source ? vr_doc_esc(&d->a, ref->source) : "the source", vr_doc_num(&d->a, ref->tolerance, -3),
+		      rr->count[VR_REF_OK], rr->count[VR_REF_MISMATCH], rr->count[VR_REF_NOT_COMPARABLE]),
+		 f->body, false, 5);
+	struct vr_table *t = vr_table_new(&d->a, rr->nrows + 1, 6);
+	if (!t)
+		return;
+	const char *hd[] = {"quantity", "item", "printed", "computed", "rel. error", "status"};
+		vr_table_header(t, hd);
+	t->align[1] = t->align[5] = VR_LEFT;
+	/* notes numbered in order of first use; a repeated note keeps its number */
+	size_t *num_of = vr_doc_alloc(&d->a, rr->nrows * sizeof *num_of), nnote = 0;
+	char **note = vr_doc_alloc(&d->a, rr->nrows * sizeof *note);
+	if (!num_of || !note)
+		return;
+	for (size_t i = 0; i < rr->nrows; i++) {
+		char buf[1024];
+		vr_refnote(r->c, &rr->rows[i], buf, sizeof buf);
+		note[i] = vr_doc_str(&d->a, "%s", buf);
+	}
+	for (size_t i = 0; i < rr->nrows; i++) {
+		if (!note[i][0])
+			continue;
+		for (size_t j = 0; j < i && !num_of[i]; j++)
+			if (num_of[j] && !strcmp(note[j], note[i]))
+				num_of[i] = num_of[j];
+		if (!num_of[i])
+			num_of[i] = ++nnote;
+	}
+	for (size_t i = 0; i < rr->nrows; i++) {
+		const struct vr_ref_row *v = &rr->rows[i];
+		CELL(t, i + 1, 0) = vr_doc_str(&d->a, "%s", vr_quantity_name(v->quantity));
+		CELL(t, i + 1, 1) = vr_doc_esc(&d->a, v->item);
+		CELL(t, i + 1, 2) = vr_doc_num(&d->a, v->expected, v->src ? -6 : 5); /* printed digits, as printed */
+		CELL(t, i + 1, 3) = vr_doc_num(&d->a, v->computed, 5);
+		CELL(t, i + 1, 4) = v->status == VR_REF_NOT_COMPARABLE ? "—" : vr_doc_num(&d->a, v->rel_error, 2);
+		const char *st = v->status == VR_REF_OK ? "ok" : v->status == VR_REF_MISMATCH ? "<b>mismatch</b>" : "not comparable";
+		CELL(t, i + 1, 5) = num_of[i] ? vr_doc_str(&d->a, "%s [%zu]", st, num_of[i]) : (char *)st;
+	}
+	t->title = "Comparison with the source";
+	struct vr_block *b = vr_doc_add(d);
+	if (!b)
+		return;
+	b->kind = B_TABLE;
+	b->tab = t;
+	b->caption = vr_doc_str(&d->a, "Table %d. Comparison with the source", ++d->ntab);
+	b->before = 8;
+	vr_doc_measure_table(cr, f, t, cw);
+	for (size_t k = 1, i = 0; k <= nnote; k++) {
+		while (num_of[i] != k)
+			i++;
+		vr_doc_text(d, vr_doc_str(&d->a, "[%zu] %s", k, vr_doc_esc(&d->a, note[i])), f->small, false, 1.5);
+	}
+	/* errata, in plain words */
+	vr_doc_text(d, "<b>Errata found in the source</b>", f->body, false, 10);
+	d->b[d->nb - 1].keep_next = true;
+	size_t found = 0;
+	for (size_t i = 0; i < rr->nrows; i++) {
+		char buf[2000];
+		if (vr_text_erratum(r->c, rr, i, buf, sizeof buf)) {
+			vr_doc_text(d, buf, f->body, false, 3);
+			found++;
+		}
+	}
+	if (!found)
+		vr_doc_text(d, "None: every comparable value agrees within its tolerance.", f->body, false, 3);
+}
+

@@ -1,0 +1,45 @@
+/* text — the report's words, chosen from what the case has.
+ *
+ * Placeholders ${name} expanded for a template's headings and paragraphs;
+ * the conclusions written from the numbers; the validation section with its
+ * comparison table, notes and errata worded from the reason codes; the
+ * precautionary measures; the provenance block.  Each adds blocks to the
+ * document (doc.h); nothing here draws.
+ */
+#ifndef VR_TEXT_H
+#define VR_TEXT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "doc.h"
+#include "report.h"
+#include "results.h"
+#include "template.h"
+
+/* The elastic mode nearest the forcing frequency. */
+size_t vr_text_nearest_mode(const struct vr_results *r);
+/* A length with its SI prefix: "34.77 µm". */
+void vr_text_length(char *buf, size_t size, double v);
+/* The value of placeholder key in the arena ("" when unknown). */
+char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_results *r);
+
+/* Expand ${name} placeholders of text for results r into buf (Pango markup,
+ * values escaped).  Unknown names are an error at (file, line, col). */
+enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char *buf, size_t size, const char *file,
+			      size_t line, size_t col, struct vr_diag *d);
+
+void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f);
+void vr_text_provenance(struct vr_doc *d, const struct vr_results *r, const struct vr_report_opts *o,
+			const struct vr_fonts *f);
+void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,
+		      const struct vr_fonts *f);
+void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,
+			const struct vr_fonts *f, double cw, cairo_t *cr);
+
+/* The erratum row i of a comparison gives, as one bullet of Pango markup
+ * into out, worded from its reason codes; false when it gives none (a phase
+ * reading is said once, at its first row, for every row it explains). */
+bool vr_text_erratum(const struct vr_case *c, const struct vr_ref_result *rr, size_t i, char *out, size_t size);
+
+#endif
