@@ -8,6 +8,9 @@
  * ranges that are wrong for every model (negative mass, NaN, ...).
  */
 #include "case.h"
+#include "mtx.h"
+#include "prescan.h"
+#include "schema.h"
 
 #include <errno.h>
 #include <math.h>
@@ -21,16 +24,8 @@
 #include <yaml.h>
 
 struct ctx {
-	yaml_document_t *doc;
-	const char *file;
-	struct vr_diag *d;
+	struct vr_schema y; /* the document, its path, the diagnostic */
 	struct vr_case *c;
-};
-
-/* A key allowed in a mapping. */
-struct field {
-	const char *key; /* YAML key */
-	bool required;   /* missing is an error */
 };
 
 static enum vr_status at(struct ctx *x, const yaml_node_t *n, const char *fmt, ...)
@@ -38,13 +33,11 @@ static enum vr_status at(struct ctx *x, const yaml_node_t *n, const char *fmt, .
 
 static enum vr_status at(struct ctx *x, const yaml_node_t *n, const char *fmt, ...)
 {
-	char msg[700];
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(msg, sizeof msg, fmt, ap);
+	enum vr_status s = vr_schema_vfail(&x->y, n, fmt, ap);
 	va_end(ap);
-	return vr_fail(x->d, VR_E_DATA, x->file, n ? n->start_mark.line + 1 : 0,
-		       n ? n->start_mark.column + 1 : 0, "%s", msg);
+	return s;
 }
 
 static struct vr_loc loc_of(const yaml_node_t *n)
@@ -54,240 +47,33 @@ static struct vr_loc loc_of(const yaml_node_t *n)
 
 static yaml_node_t *node(struct ctx *x, int id)
 {
-	return yaml_document_get_node(x->doc, id);
+	return vr_schema_node(&x->y, id);
 }
 
-static const char *kind_name(const yaml_node_t *n)
+static enum vr_status fields(struct ctx *x, yaml_node_t *map, const char *where, const struct vr_field *table,
+			     size_t ntable, yaml_node_t **out)
 {
-	switch (n->type) {
-	case YAML_SCALAR_NODE:
-		return n->data.scalar.length ? "a scalar" : "an empty value";
-	case YAML_SEQUENCE_NODE:
-		return "a list";
-	case YAML_MAPPING_NODE:
-		return "a mapping";
-	default:
-		return "nothing";
-	}
-}
-
-static const char *scalar(const yaml_node_t *n)
-{
-	return (const char *)n->data.scalar.value;
-}
-
-/* Plain-scalar null ("", "~", "null") counts as absent for optional keys. */
-static bool is_null(const yaml_node_t *n)
-{
-	if (n->type != YAML_SCALAR_NODE || n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
-		return false;
-	const char *s = scalar(n);
-	return !*s || !strcmp(s, "~") || !strcmp(s, "null") || !strcmp(s, "Null") ||
-	       !strcmp(s, "NULL");
-}
-
-static size_t min3(size_t a, size_t b, size_t c)
-{
-	return a < b ? (a < c ? a : c) : (b < c ? b : c);
-}
-
-/* Levenshtein distance, capped: only short keys and names are compared. */
-static size_t edit_distance(const char *a, const char *b)
-{
-	size_t la = strlen(a), lb = strlen(b);
-	if (la > 63 || lb > 63)
-		return SIZE_MAX;
-	size_t row[64];
-	for (size_t j = 0; j <= lb; j++)
-		row[j] = j;
-	for (size_t i = 1; i <= la; i++) {
-		size_t diag = row[0];
-		row[0] = i;
-		for (size_t j = 1; j <= lb; j++) {
-			size_t up = row[j];
-			row[j] = min3(row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1]));
-			diag = up;
-		}
-	}
-	return row[lb];
-}
-
-/* The candidate closest to s if it is close enough to be a likely typo. */
-static const char *nearest(const char *s, const char *const *cand, size_t n)
-{
-	const char *best = NULL;
-	size_t bestd = SIZE_MAX;
-	size_t limit = strlen(s) <= 4 ? 1 : 2;
-	for (size_t i = 0; i < n; i++) {
-		size_t dd = edit_distance(s, cand[i]);
-		if (dd < bestd) {
-			bestd = dd;
-			best = cand[i];
-		}
-	}
-	return bestd <= limit ? best : NULL;
-}
-
-/* Check a mapping against its key table; out[i] gets the value node of
- * table[i].key or NULL.  where names the mapping in messages. */
-static enum vr_status fields(struct ctx *x, yaml_node_t *map, const char *where,
-			     const struct field *table, size_t ntable, yaml_node_t **out)
-{
-	if (map->type != YAML_MAPPING_NODE)
-		return at(x, map, "%s is %s (expected a mapping)", where, kind_name(map));
-	for (size_t i = 0; i < ntable; i++)
-		out[i] = NULL;
-	for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
-	     p++) {
-		yaml_node_t *k = node(x, p->key), *v = node(x, p->value);
-		if (k->type != YAML_SCALAR_NODE)
-			return at(x, k, "key in %s is %s (expected a plain name)", where,
-				  kind_name(k));
-		size_t i = 0;
-		while (i < ntable && strcmp(table[i].key, scalar(k)))
-			i++;
-		if (i == ntable) {
-			const char *cand[24];
-			size_t nc = 0;
-			char list[400] = "";
-			for (size_t j = 0; j < ntable && j < 24; j++) {
-				cand[nc++] = table[j].key;
-				size_t len = strlen(list);
-				snprintf(list + len, sizeof list - len, "%s%s", j ? ", " : "",
-					 table[j].key);
-			}
-			const char *near = nearest(scalar(k), cand, nc);
-			if (near)
-				return at(x, k, "unknown key '%s' in %s (did you mean '%s'?)",
-					  scalar(k), where, near);
-			return at(x, k, "unknown key '%s' in %s (expected one of: %s)", scalar(k),
-				  where, list);
-		}
-		if (out[i])
-			return at(x, k, "duplicate key '%s' in %s (expected each key once)",
-				  scalar(k), where);
-		out[i] = v;
-	}
-	for (size_t i = 0; i < ntable; i++) {
-		if (out[i] && !table[i].required && is_null(out[i]))
-			out[i] = NULL;
-		if (table[i].required && !out[i])
-			return at(x, map, "missing key '%s' in %s (it is required)", table[i].key,
-				  where);
-	}
-	return VR_OK;
-}
-
-bool vr_parse_number(const char *s, double *out, const char **why)
-{
-	const char *p = s;
-	if (*p == '+' || *p == '-')
-		p++;
-	/* strtod would also take hex, "inf", "nan" and leading blanks: the case
-	 * format is decimal only, so look at the first character first. */
-	if (!(*p >= '0' && *p <= '9') && !(*p == '.' && p[1] >= '0' && p[1] <= '9')) {
-		const char *q = p;
-		if (!strncasecmp(q, ".inf", 4) || !strncasecmp(q, "inf", 3))
-			*why = "infinity is not a finite number";
-		else if (!strncasecmp(q, ".nan", 4) || !strncasecmp(q, "nan", 3))
-			*why = "NaN is not a number";
-		else
-			*why = "not a number";
-		return false;
-	}
-	if (p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
-		*why = "hexadecimal is not accepted";
-		return false;
-	}
-	char *end;
-	errno = 0;
-	double v = strtod(s, &end);
-	if (*end) {
-		*why = "trailing characters after the number";
-		return false;
-	}
-	if (errno == ERANGE && (v == HUGE_VAL || v == -HUGE_VAL)) {
-		*why = "number overflows a double";
-		return false;
-	}
-	if (!isfinite(v)) {
-		*why = "not a finite number";
-		return false;
-	}
-	if (errno == ERANGE && v != 0 && fabs(v) < 2.2250738585072014e-308) {
-		/* subnormal results are representable: accept them as written */
-		errno = 0;
-	}
-	if (errno == ERANGE) {
-		*why = "number underflows to zero";
-		return false;
-	}
-	*out = v;
-	return true;
-}
-
-static enum vr_status number(struct ctx *x, yaml_node_t *n, const char *what, double *out)
-{
-	if (n->type != YAML_SCALAR_NODE)
-		return at(x, n, "%s is %s (expected a number)", what, kind_name(n));
-	if (n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
-		return at(x, n, "%s is a quoted string \"%.40s\" (expected an unquoted number)", what,
-			  scalar(n));
-	const char *why = NULL;
-	if (!*scalar(n))
-		return at(x, n, "%s is empty (expected a number)", what);
-	if (!vr_parse_number(scalar(n), out, &why))
-		return at(x, n, "%s '%.40s': %s (expected a finite decimal number)", what, scalar(n),
-			  why);
-	return VR_OK;
-}
-
-/* lo/hi bounds with strictness; say what was expected on failure. */
-static enum vr_status number_range(struct ctx *x, yaml_node_t *n, const char *what,
-				   double *out, bool positive)
-{
-	enum vr_status s = number(x, n, what, out);
-	if (s)
-		return s;
-	if (positive && !(*out > 0))
-		return at(x, n, "%s is %s (expected a number > 0)", what, scalar(n));
-	if (!positive && *out < 0)
-		return at(x, n, "%s is %s (expected a number >= 0)", what, scalar(n));
-	return VR_OK;
-}
-
-static enum vr_status count(struct ctx *x, yaml_node_t *n, const char *what, size_t lo,
-			    size_t hi, size_t *out)
-{
-	double v;
-	enum vr_status s = number(x, n, what, &v);
-	if (s)
-		return s;
-	if (v != floor(v) || v < (double)lo || v > (double)hi)
-		return at(x, n, "%s is %s (expected a whole number from %zu to %zu)", what,
-			  scalar(n), lo, hi);
-	*out = (size_t)v;
-	return VR_OK;
+	return vr_schema_fields(&x->y, map, where, table, ntable, out);
 }
 
 static char *dup(struct ctx *x, const char *s)
 {
 	char *r = strdup(s);
 	if (!r)
-		vr_fail(x->d, VR_E_NOMEM, x->file, 0, 0, "out of memory");
+		vr_fail(x->y.d, VR_E_NOMEM, x->y.file, 0, 0, "out of memory");
 	return r;
 }
 
 static enum vr_status text(struct ctx *x, yaml_node_t *n, const char *what, char **out)
 {
 	if (n->type != YAML_SCALAR_NODE)
-		return at(x, n, "%s is %s (expected text)", what, kind_name(n));
-	if (strlen(scalar(n)) != n->data.scalar.length)
+		return at(x, n, "%s is %s (expected text)", what, vr_schema_kind(n));
+	if (strlen(vr_schema_scalar(n)) != n->data.scalar.length)
 		return at(x, n, "%s contains a NUL character (expected text)", what);
-	if (!*scalar(n))
+	if (!*vr_schema_scalar(n))
 		return at(x, n, "%s is empty (expected text)", what);
-	*out = dup(x, scalar(n));
-	return *out ? VR_OK : x->d->status;
+	*out = dup(x, vr_schema_scalar(n));
+	return *out ? VR_OK : x->y.d->status;
 }
 
 static bool valid_name(const char *s)
@@ -303,14 +89,14 @@ static bool valid_name(const char *s)
 
 static enum vr_status name(struct ctx *x, yaml_node_t *n, const char *what, char **out)
 {
-	if (n->type != YAML_SCALAR_NODE || !*scalar(n))
-		return at(x, n, "%s is %s (expected a name like headstock)", what, kind_name(n));
-	if (strlen(scalar(n)) > 64 || !valid_name(scalar(n)))
+	if (n->type != YAML_SCALAR_NODE || !*vr_schema_scalar(n))
+		return at(x, n, "%s is %s (expected a name like headstock)", what, vr_schema_kind(n));
+	if (strlen(vr_schema_scalar(n)) > 64 || !valid_name(vr_schema_scalar(n)))
 		return at(x, n,
 			  "%s '%.40s' is not a valid name (expected up to 64 of A-Z a-z 0-9 _ -, "
 			  "not starting with a digit or -)",
-			  what, scalar(n));
-	if (!strcmp(scalar(n), "ground"))
+			  what, vr_schema_scalar(n));
+	if (!strcmp(vr_schema_scalar(n), "ground"))
 		return at(x, n, "%s 'ground' is reserved for the floor (expected another name)",
 			  what);
 	return text(x, n, what, out);
@@ -329,7 +115,7 @@ static yaml_node_t *seq_at(struct ctx *x, const yaml_node_t *n, size_t i)
 static enum vr_status list(struct ctx *x, yaml_node_t *n, const char *what)
 {
 	if (n->type != YAML_SEQUENCE_NODE)
-		return at(x, n, "%s is %s (expected a list)", what, kind_name(n));
+		return at(x, n, "%s is %s (expected a list)", what, vr_schema_kind(n));
 	return VR_OK;
 }
 
@@ -338,7 +124,7 @@ static void *vr_case_alloc(struct ctx *x, size_t count, size_t size)
 {
 	void *p = calloc(count ? count : 1, size);
 	if (!p)
-		vr_fail(x->d, VR_E_NOMEM, x->file, 0, 0, "out of memory");
+		vr_fail(x->y.d, VR_E_NOMEM, x->y.file, 0, 0, "out of memory");
 	return p;
 }
 #define ALLOC(x, p, cnt) ((p) = vr_case_alloc((x), (cnt), sizeof *(p)))
@@ -349,23 +135,23 @@ static enum vr_status dof_ref(struct ctx *x, yaml_node_t *n, const char *what, b
 			      size_t *out)
 {
 	struct vr_case *c = x->c;
-	if (n->type != YAML_SCALAR_NODE || !*scalar(n))
-		return at(x, n, "%s is %s (expected a mass name)", what, kind_name(n));
-	if (ground_ok && !strcmp(scalar(n), "ground")) {
+	if (n->type != YAML_SCALAR_NODE || !*vr_schema_scalar(n))
+		return at(x, n, "%s is %s (expected a mass name)", what, vr_schema_kind(n));
+	if (ground_ok && !strcmp(vr_schema_scalar(n), "ground")) {
 		*out = VR_GROUND;
 		return VR_OK;
 	}
-	size_t i = vr_case_find_dof(c, scalar(n));
+	size_t i = vr_case_find_dof(c, vr_schema_scalar(n));
 	if (i != SIZE_MAX) {
 		*out = i;
 		return VR_OK;
 	}
-	const char *near = nearest(scalar(n), (const char *const *)c->names, c->n);
+	const char *near = vr_schema_nearest(vr_schema_scalar(n), (const char *const *)c->names, c->n);
 	if (near)
-		return at(x, n, "%s '%.40s' is not a mass (did you mean '%s'?)", what, scalar(n),
+		return at(x, n, "%s '%.40s' is not a mass (did you mean '%s'?)", what, vr_schema_scalar(n),
 			  near);
 	return at(x, n, "%s '%.40s' is not a mass (expected one of the names under masses%s)",
-		  what, scalar(n), ground_ok ? " or ground" : "");
+		  what, vr_schema_scalar(n), ground_ok ? " or ground" : "");
 }
 
 size_t vr_case_find_dof(const struct vr_case *c, const char *s)
@@ -396,7 +182,7 @@ static enum vr_status check_unique_names(struct ctx *x, yaml_node_t *const *node
 
 static enum vr_status parse_masses(struct ctx *x, yaml_node_t *seq)
 {
-	static const struct field tab[] = {{"name", true}, {"label", false}, {"mass", true}};
+	static const struct vr_field tab[] = {{"name", true}, {"label", false}, {"mass", true}};
 	struct vr_case *c = x->c;
 	enum vr_status s;
 	if ((s = list(x, seq, "masses")))
@@ -412,18 +198,18 @@ static enum vr_status parse_masses(struct ctx *x, yaml_node_t *seq)
 	yaml_node_t **nodes;
 	if (!ALLOC(x, c->names, c->n) || !ALLOC(x, c->labels, c->n) ||
 	    !ALLOC(x, c->dof_loc, c->n) || !ALLOC(x, c->mass, c->n) || !ALLOC(x, nodes, c->n))
-		return x->d->status;
+		return x->y.d->status;
 	for (size_t i = 0; i < c->n; i++) {
 		yaml_node_t *v[3], *m = seq_at(x, seq, i);
 		nodes[i] = m;
 		c->dof_loc[i] = loc_of(m);
 		if ((s = fields(x, m, "a mass", tab, 3, v)) || (s = name(x, v[0], "mass name", &c->names[i])) ||
 		    (s = v[1] ? text(x, v[1], "label", &c->labels[i]) : VR_OK) ||
-		    (s = number_range(x, v[2], "mass", &c->mass[i], true)))
+		    (s = vr_schema_number_range(&x->y, v[2], "mass", &c->mass[i], true)))
 			break;
 		nodes[i] = v[0];
 		if (!c->labels[i] && !(c->labels[i] = dup(x, c->names[i]))) {
-			s = x->d->status;
+			s = x->y.d->status;
 			break;
 		}
 	}
@@ -435,7 +221,7 @@ static enum vr_status parse_masses(struct ctx *x, yaml_node_t *seq)
 
 static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
 {
-	static const struct field tab[] = {
+	static const struct vr_field tab[] = {
 		{"name", false}, {"between", true}, {"stiffness", true}, {"damping", false}};
 	struct vr_case *c = x->c;
 	enum vr_status s;
@@ -443,7 +229,7 @@ static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
 		return s;
 	c->nsprings = seq_len(seq);
 	if (!ALLOC(x, c->springs, c->nsprings))
-		return x->d->status;
+		return x->y.d->status;
 	for (size_t i = 0; i < c->nsprings; i++) {
 		struct vr_spring *sp = &c->springs[i];
 		yaml_node_t *v[4], *m = seq_at(x, seq, i);
@@ -468,9 +254,9 @@ static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
 					  ? "spring connects ground to ground (expected at least one mass)"
 					  : "spring connects a mass to itself (expected two different "
 					    "masses)");
-		if ((s = number_range(x, v[2], "stiffness", &sp->stiffness, false)))
+		if ((s = vr_schema_number_range(&x->y, v[2], "stiffness", &sp->stiffness, false)))
 			return s;
-		if (v[3] && (s = number_range(x, v[3], "damping", &sp->damping, false)))
+		if (v[3] && (s = vr_schema_number_range(&x->y, v[3], "damping", &sp->damping, false)))
 			return s;
 	}
 	return VR_OK;
@@ -478,21 +264,6 @@ static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
 
 /* ---- Matrix Market files -------------------------------------------- */
 
-#define VR_MTX_MAX_BYTES ((size_t)1 << 30) /* a dense 5000 x 5000 array is ~0.5 GiB of text */
-
-/* Reads the next line of a Matrix Market text (without the newline); false at the end. */
-static bool mtx_line(const char *buf, size_t len, size_t *pos, const char **line, size_t *llen)
-{
-	if (*pos >= len)
-		return false;
-	const char *p = buf + *pos, *e = memchr(p, '\n', len - *pos);
-	*llen = e ? (size_t)(e - p) : len - *pos;
-	*line = p;
-	*pos += *llen + (e ? 1 : 0);
-	if (*llen && p[*llen - 1] == '\r')
-		--*llen;
-	return true;
-}
 
 /* A Matrix Market file (coordinate or array; real or integer; general or
  * symmetric) named relative to the case file, into a row-major n*n array.
@@ -500,19 +271,19 @@ static bool mtx_line(const char *buf, size_t len, size_t *pos, const char **line
 static enum vr_status mtx_load(struct ctx *x, yaml_node_t *node, const char *what, double scale, double **out)
 {
 	struct vr_case *c = x->c;
-	static const struct field ftab[] = {{"file", true}};
+	static const struct vr_field ftab[] = {{"file", true}};
 	yaml_node_t *v[1];
 	enum vr_status s;
 	if ((s = fields(x, node, what, ftab, 1, v)))
 		return s;
-	if (v[0]->type != YAML_SCALAR_NODE || !*scalar(v[0]))
-		return at(x, v[0], "%s file is %s (expected a path to a Matrix Market file)", what, kind_name(v[0]));
+	if (v[0]->type != YAML_SCALAR_NODE || !*vr_schema_scalar(v[0]))
+		return at(x, v[0], "%s file is %s (expected a path to a Matrix Market file)", what, vr_schema_kind(v[0]));
 	char path[4096];
-	const char *slash = strrchr(x->file, '/');
-	if (scalar(v[0])[0] == '/' || !slash)
-		snprintf(path, sizeof path, "%s", scalar(v[0]));
+	const char *slash = strrchr(x->y.file, '/');
+	if (vr_schema_scalar(v[0])[0] == '/' || !slash)
+		snprintf(path, sizeof path, "%s", vr_schema_scalar(v[0]));
 	else
-		snprintf(path, sizeof path, "%.*s/%s", (int)(slash - x->file), x->file, scalar(v[0]));
+		snprintf(path, sizeof path, "%.*s/%s", (int)(slash - x->y.file), x->y.file, vr_schema_scalar(v[0]));
 	FILE *f = fopen(path, "rb");
 	if (!f)
 		return at(x, v[0], "cannot open %s file '%s': %s (expected a readable Matrix Market file)", what, path,
@@ -523,110 +294,16 @@ static enum vr_status mtx_load(struct ctx *x, yaml_node_t *node, const char *wha
 		return at(x, v[0], "%s file '%s' is not a regular file of at most 1 GiB (expected a Matrix Market file)",
 			  what, path);
 	}
-	size_t len = (size_t)st.st_size, pos = 0, lineno = 0, llen;
+	size_t len = (size_t)st.st_size;
 	char *buf = malloc(len + 1);
 	if (!buf || fread(buf, 1, len, f) != len) {
 		free(buf);
 		fclose(f);
-		return vr_fail(x->d, buf ? VR_E_IO : VR_E_NOMEM, path, 0, 0, buf ? "read failed" : "out of memory");
+		return vr_fail(x->y.d, buf ? VR_E_IO : VR_E_NOMEM, path, 0, 0, buf ? "read failed" : "out of memory");
 	}
 	fclose(f);
 	buf[len] = 0;
-	const char *line;
-	char fmt[16] = "", field[16] = "", sym[24] = "";
-	bool coordinate = false, symmetric = false;
-	size_t rows = 0, cols = 0, nnz = 0, got = 0;
-	double *A = NULL;
-#define MTX_FAIL(col, ...)                                                                              \
-	do {                                                                                            \
-		s = vr_fail(x->d, VR_E_DATA, path, lineno, (col), __VA_ARGS__);                         \
-		goto done;                                                                              \
-	} while (0)
-	if (!mtx_line(buf, len, &pos, &line, &llen) || (++lineno, sscanf(line, "%%%%MatrixMarket matrix %15s %15s %23s", fmt, field, sym) != 3))
-		MTX_FAIL(1, "not a Matrix Market header (expected %%%%MatrixMarket matrix coordinate|array real general|symmetric)");
-	coordinate = !strcmp(fmt, "coordinate");
-	if (!coordinate && strcmp(fmt, "array"))
-		MTX_FAIL(23, "format '%s' (expected coordinate or array)", fmt);
-	if (strcmp(field, "real") && strcmp(field, "integer") && strcmp(field, "double"))
-		MTX_FAIL(1, "field '%s' (expected real or integer: complex and pattern matrices have no meaning here)", field);
-	symmetric = !strcmp(sym, "symmetric");
-	if (!symmetric && strcmp(sym, "general"))
-		MTX_FAIL(1, "symmetry '%s' (expected general or symmetric)", sym);
-	/* the size line after the comments */
-	line = NULL;
-	while (mtx_line(buf, len, &pos, &line, &llen)) {
-		lineno++;
-		if (llen && line[0] != '%')
-			break;
-		line = NULL;
-	}
-	if (!line)
-		MTX_FAIL(1, "no size line (expected rows, columns%s)", coordinate ? " and entries" : "");
-	char tmp[128];
-	snprintf(tmp, sizeof tmp, "%.*s", (int)(llen < 127 ? llen : 127), line);
-	int k = coordinate ? sscanf(tmp, "%zu %zu %zu", &rows, &cols, &nnz) : sscanf(tmp, "%zu %zu", &rows, &cols);
-	if (k != (coordinate ? 3 : 2) || rows == 0 || rows != cols)
-		MTX_FAIL(1, "size line '%s' (expected a square matrix: n n%s)", tmp, coordinate ? " entries" : "");
-	if (rows > VR_MAX_DOF)
-		MTX_FAIL(1, "%zu rows, above the limit of %d degrees of freedom (expected a smaller model)", rows, VR_MAX_DOF);
-	if (c->n == 0)
-		c->n = rows;
-	if (rows != c->n)
-		MTX_FAIL(1, "%s is %zu x %zu (expected %zu x %zu, the size of stiffness)", what, rows, rows, c->n, c->n);
-	if (coordinate && nnz > rows * rows)
-		MTX_FAIL(1, "%zu entries in a %zu x %zu matrix (expected at most %zu)", nnz, rows, rows, rows * rows);
-	size_t n = rows, want = coordinate ? nnz : (symmetric ? n * (n + 1) / 2 : n * n);
-	if (!(A = calloc(n * n, sizeof *A)))
-		MTX_FAIL(1, "out of memory for a %zu x %zu matrix", n, n);
-	size_t ai = 0, aj = 0; /* array format: column-major, lower triangle when symmetric */
-	while (got < want && mtx_line(buf, len, &pos, &line, &llen)) {
-		lineno++;
-		if (!llen || line[0] == '%')
-			continue;
-		snprintf(tmp, sizeof tmp, "%.*s", (int)(llen < 127 ? llen : 127), line);
-		char *p = tmp, *e;
-		size_t i = ai, j = aj;
-		if (coordinate) {
-			unsigned long long ii = strtoull(p, &e, 10), jj = e > p ? strtoull(e, &p, 10) : 0;
-			if (e == tmp || ii < 1 || ii > n || jj < 1 || jj > n)
-				MTX_FAIL(1, "entry '%s' (expected row and column from 1 to %zu, then a value)", tmp, n);
-			i = (size_t)ii - 1;
-			j = (size_t)jj - 1;
-			if (symmetric && j > i)
-				MTX_FAIL(1, "entry (%zu,%zu) above the diagonal of a symmetric file (expected the lower triangle)",
-					 i + 1, j + 1);
-		}
-		while (*p == ' ' || *p == '\t')
-			p++;
-		char *endv = p + strcspn(p, " \t");
-		char save = *endv;
-		*endv = 0;
-		double val;
-		const char *why;
-		if (!vr_parse_number(p, &val, &why))
-			MTX_FAIL((size_t)(p - tmp) + 1, "value '%s': %s (expected a finite decimal number)", p, why);
-		*endv = save;
-		A[i * n + j] = val * scale;
-		if (symmetric)
-			A[j * n + i] = val * scale;
-		if (!isfinite(A[i * n + j]))
-			MTX_FAIL(1, "value overflows after scaling (expected a finite product)");
-		got++;
-		if (!coordinate) { /* next position, column by column */
-			if (++ai == n) {
-				aj++;
-				ai = symmetric ? aj : 0;
-			}
-		}
-	}
-	if (got < want)
-		MTX_FAIL(1, "%zu of %zu entries (expected the file to hold them all)", got, want);
-	*out = A;
-	A = NULL;
-	s = VR_OK;
-done:
-#undef MTX_FAIL
-	free(A);
+	s = vr_mtx_parse(path, buf, len, what, scale, &c->n, out, x->y.d);
 	free(buf);
 	return s;
 }
@@ -660,27 +337,27 @@ static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bo
 		return at(x, m, "%s has %zu %s (expected %zu, the size of stiffness)", what, rows,
 			  diagonal ? "entries" : "rows", n);
 	if (!ALLOC(x, *out, n * n))
-		return x->d->status;
+		return x->y.d->status;
 	for (size_t i = 0; i < n; i++) {
 		yaml_node_t *row = seq_at(x, m, i);
 		if (diagonal) {
 			char w[64];
 			snprintf(w, sizeof w, "%s entry %zu", what, i + 1);
-			if ((s = number(x, row, w, &(*out)[i * n + i])))
+			if ((s = vr_schema_number(&x->y, row, w, &(*out)[i * n + i])))
 				return s;
 			(*out)[i * n + i] *= scale;
 			continue;
 		}
 		if (row->type != YAML_SEQUENCE_NODE)
 			return at(x, row, "row %zu of %s is %s (expected a list of %zu numbers)", i + 1,
-				  what, kind_name(row), n);
+				  what, vr_schema_kind(row), n);
 		if (seq_len(row) != n)
 			return at(x, row, "row %zu of %s has %zu entries (expected %zu)", i + 1, what,
 				  seq_len(row), n);
 		for (size_t j = 0; j < n; j++) {
 			char w[64];
 			snprintf(w, sizeof w, "%s[%zu][%zu]", what, i + 1, j + 1);
-			if ((s = number(x, seq_at(x, row, j), w, &(*out)[i * n + j])))
+			if ((s = vr_schema_number(&x->y, seq_at(x, row, j), w, &(*out)[i * n + j])))
 				return s;
 			(*out)[i * n + j] *= scale;
 			if (!isfinite((*out)[i * n + j]))
@@ -693,9 +370,9 @@ static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bo
 
 static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 {
-	static const struct field tab[] = {{"labels", false},   {"mass", true}, {"stiffness", true},
+	static const struct vr_field tab[] = {{"labels", false},   {"mass", true}, {"stiffness", true},
 					   {"damping", false}, {"scale", false}};
-	static const struct field stab[] = {{"mass", false}, {"stiffness", false}, {"damping", false}};
+	static const struct vr_field stab[] = {{"mass", false}, {"stiffness", false}, {"damping", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[5], *sv[3];
 	double scale[3] = {1, 1, 1};
@@ -706,7 +383,7 @@ static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 		if ((s = fields(x, v[4], "matrices.scale", stab, 3, sv)))
 			return s;
 		for (int i = 0; i < 3; i++)
-			if (sv[i] && (s = number_range(x, sv[i], "scale factor", &scale[i], true)))
+			if (sv[i] && (s = vr_schema_number_range(&x->y, sv[i], "scale factor", &scale[i], true)))
 				return s;
 	}
 	c->loc_M = loc_of(v[1]);
@@ -721,7 +398,7 @@ static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 	}
 	size_t n = c->n;
 	if (!ALLOC(x, c->names, n) || !ALLOC(x, c->labels, n) || !ALLOC(x, c->dof_loc, n))
-		return x->d->status;
+		return x->y.d->status;
 	yaml_node_t **nodes = NULL;
 	if (v[0]) {
 		if ((s = list(x, v[0], "labels")))
@@ -730,7 +407,7 @@ static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 			return at(x, v[0], "labels has %zu entries (expected %zu, the size of stiffness)",
 				  seq_len(v[0]), n);
 		if (!ALLOC(x, nodes, n))
-			return x->d->status;
+			return x->y.d->status;
 	}
 	for (size_t i = 0; i < n; i++) {
 		if (v[0]) {
@@ -743,12 +420,12 @@ static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 			snprintf(buf, sizeof buf, "x%zu", i + 1);
 			c->dof_loc[i] = c->loc_K;
 			if (!(c->names[i] = dup(x, buf))) {
-				s = x->d->status;
+				s = x->y.d->status;
 				break;
 			}
 		}
 		if (!(c->labels[i] = dup(x, c->names[i]))) {
-			s = x->d->status;
+			s = x->y.d->status;
 			break;
 		}
 	}
@@ -760,7 +437,7 @@ static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 
 static enum vr_status parse_damping(struct ctx *x, yaml_node_t *map)
 {
-	static const struct field tab[] = {{"ratio", false}};
+	static const struct vr_field tab[] = {{"ratio", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[1];
 	enum vr_status s;
@@ -774,12 +451,12 @@ static enum vr_status parse_damping(struct ctx *x, yaml_node_t *map)
 				  "per mode)",
 				  seq_len(v[0]), c->n);
 		for (size_t i = 0; i < c->n; i++)
-			if ((s = number_range(x, seq_at(x, v[0], i), "damping ratio", &c->zeta[i], false)))
+			if ((s = vr_schema_number_range(&x->y, seq_at(x, v[0], i), "damping ratio", &c->zeta[i], false)))
 				return s;
 		return VR_OK;
 	}
 	double z;
-	if ((s = number_range(x, v[0], "damping ratio", &z, false)))
+	if ((s = vr_schema_number_range(&x->y, v[0], "damping ratio", &z, false)))
 		return s;
 	for (size_t i = 0; i < c->n; i++)
 		c->zeta[i] = z;
@@ -788,11 +465,11 @@ static enum vr_status parse_damping(struct ctx *x, yaml_node_t *map)
 
 static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 {
-	static const struct field tab[] = {{"speed_rpm", false},    {"omega", false},
+	static const struct vr_field tab[] = {{"speed_rpm", false},    {"omega", false},
 					   {"frequency_hz", false}, {"forces", false},
 					   {"base", false}};
-	static const struct field btab[] = {{"amplitude", true}, {"phase", false}};
-	static const struct field ftab[] = {{"at", true}, {"amplitude", true}, {"phase", false}};
+	static const struct vr_field btab[] = {{"amplitude", true}, {"phase", false}};
+	static const struct vr_field ftab[] = {{"at", true}, {"amplitude", true}, {"phase", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[5];
 	enum vr_status s;
@@ -803,8 +480,8 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 		return at(x, map, "no forces and no base motion (expected forces: [...] or base: {amplitude: ...})");
 	if (v[4]) {
 		if ((s = fields(x, v[4], "excitation.base", btab, 2, bv)) ||
-		    (s = number_range(x, bv[0], "base amplitude (m)", &c->base_amp, false)) ||
-		    (bv[1] && (s = number(x, bv[1], "base phase", &c->base_phase))))
+		    (s = vr_schema_number_range(&x->y, bv[0], "base amplitude (m)", &c->base_amp, false)) ||
+		    (bv[1] && (s = vr_schema_number(&x->y, bv[1], "base phase", &c->base_phase))))
 			return s;
 		c->base_given = true;
 	}
@@ -824,7 +501,7 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 			  "no forcing speed (expected exactly one of speed_rpm, omega, frequency_hz)");
 	c->speed_kind = (enum vr_speed_kind)given;
 	c->loc_speed = loc_of(v[given]);
-	if ((s = number_range(x, v[given], tab[given].key, &c->speed_value, true)))
+	if ((s = vr_schema_number_range(&x->y, v[given], tab[given].key, &c->speed_value, true)))
 		return s;
 	static const double to_omega[] = {[VR_SPEED_RPM] = 2 * M_PI / 60, [VR_SPEED_OMEGA] = 1,
 					  [VR_SPEED_HZ] = 2 * M_PI};
@@ -841,8 +518,8 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 		double amp, ph = 0;
 		if ((s = fields(x, m, "a force", ftab, 3, f)) ||
 		    (s = dof_ref(x, f[0], "force location", false, &j)) ||
-		    (s = number_range(x, f[1], "force amplitude", &amp, false)) ||
-		    (s = f[2] ? number(x, f[2], "force phase", &ph) : VR_OK))
+		    (s = vr_schema_number_range(&x->y, f[1], "force amplitude", &amp, false)) ||
+		    (s = f[2] ? vr_schema_number(&x->y, f[2], "force phase", &ph) : VR_OK))
 			return s;
 		/* several forces on one mass add as phasors */
 		c->force_re[j] += amp * cos(ph);
@@ -857,23 +534,23 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 
 static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 {
-	static const struct field tab[] = {{"time", false},       {"exploded", false},
+	static const struct vr_field tab[] = {{"time", false},       {"exploded", false},
 					   {"frequency_response", false}, {"speed_sweep", false},
 					   {"transient", false},  {"measures", false},
 					   {"modes", false}};
-	static const struct field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
-	static const struct field ftab[] = {{"from", false}, {"to", false}, {"points", false}, {"scale", false}};
-	static const struct field stab[] = {
+	static const struct vr_field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
+	static const struct vr_field ftab[] = {{"from", false}, {"to", false}, {"points", false}, {"scale", false}};
+	static const struct vr_field stab[] = {
 		{"from_rpm", false}, {"to_rpm", false}, {"points", false}, {"margin", false}};
-	static const struct field rtab[] = {{"duration", false}, {"samples", false}};
-	static const struct field mtab[] = {{"target", false}};
+	static const struct vr_field rtab[] = {{"duration", false}, {"samples", false}};
+	static const struct vr_field mtab[] = {{"target", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[7], *t[4];
 	enum vr_status s;
 	if ((s = fields(x, map, "analysis", tab, 7, v)))
 		return s;
 	if (v[6]) {
-		if ((s = count(x, v[6], "modes", 1, c->n, &c->modes)))
+		if ((s = vr_schema_count(&x->y, v[6], "modes", 1, c->n, &c->modes)))
 			return s;
 		c->loc_modes = loc_of(v[6]);
 	}
@@ -882,39 +559,39 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 		c->frf_on = true;
 		if ((s = fields(x, v[2], "analysis.frequency_response", ftab, 4, t)))
 			return s;
-		if ((t[0] && (s = number_range(x, t[0], "from (Hz)", &c->frf_from, true))) ||
-		    (t[1] && (s = number_range(x, t[1], "to (Hz)", &c->frf_to, true))) ||
-		    (t[2] && (s = count(x, t[2], "points", 2, 100000, &c->frf_points))))
+		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "from (Hz)", &c->frf_from, true))) ||
+		    (t[1] && (s = vr_schema_number_range(&x->y, t[1], "to (Hz)", &c->frf_to, true))) ||
+		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->frf_points))))
 			return s;
 		if (t[0] && t[1] && !(c->frf_to > c->frf_from))
-			return at(x, t[1], "to %s is not above from %s (expected to > from)", scalar(t[1]), scalar(t[0]));
+			return at(x, t[1], "to %s is not above from %s (expected to > from)", vr_schema_scalar(t[1]), vr_schema_scalar(t[0]));
 		if (t[3]) {
-			if (t[3]->type != YAML_SCALAR_NODE || (strcmp(scalar(t[3]), "log") && strcmp(scalar(t[3]), "linear")))
+			if (t[3]->type != YAML_SCALAR_NODE || (strcmp(vr_schema_scalar(t[3]), "log") && strcmp(vr_schema_scalar(t[3]), "linear")))
 				return at(x, t[3], "scale is %s (expected log or linear)",
-					  t[3]->type == YAML_SCALAR_NODE ? scalar(t[3]) : kind_name(t[3]));
-			c->frf_log = !strcmp(scalar(t[3]), "log");
+					  t[3]->type == YAML_SCALAR_NODE ? vr_schema_scalar(t[3]) : vr_schema_kind(t[3]));
+			c->frf_log = !strcmp(vr_schema_scalar(t[3]), "log");
 		}
 	}
 	if (v[3]) {
 		c->sweep_on = true;
 		if ((s = fields(x, v[3], "analysis.speed_sweep", stab, 4, t)))
 			return s;
-		if ((t[0] && (s = number_range(x, t[0], "from_rpm", &c->sweep_from, false))) ||
-		    (t[1] && (s = number_range(x, t[1], "to_rpm", &c->sweep_to, true))) ||
-		    (t[2] && (s = count(x, t[2], "points", 2, 100000, &c->sweep_points))) ||
-		    (t[3] && (s = number_range(x, t[3], "margin", &c->sweep_margin, true))))
+		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "from_rpm", &c->sweep_from, false))) ||
+		    (t[1] && (s = vr_schema_number_range(&x->y, t[1], "to_rpm", &c->sweep_to, true))) ||
+		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->sweep_points))) ||
+		    (t[3] && (s = vr_schema_number_range(&x->y, t[3], "margin", &c->sweep_margin, true))))
 			return s;
 		if (t[1] && !(c->sweep_to > c->sweep_from))
-			return at(x, t[1], "to_rpm %s is not above from_rpm (expected to_rpm > from_rpm)", scalar(t[1]));
+			return at(x, t[1], "to_rpm %s is not above from_rpm (expected to_rpm > from_rpm)", vr_schema_scalar(t[1]));
 		if (c->sweep_margin >= 1)
-			return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)", scalar(t[3]));
+			return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)", vr_schema_scalar(t[3]));
 	}
 	if (v[4]) {
 		c->transient_on = true;
 		if ((s = fields(x, v[4], "analysis.transient", rtab, 2, t)))
 			return s;
-		if ((t[0] && (s = number_range(x, t[0], "duration", &c->transient_duration, true))) ||
-		    (t[1] && (s = count(x, t[1], "samples", 2, VR_MAX_SAMPLES, &c->transient_samples))))
+		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "duration", &c->transient_duration, true))) ||
+		    (t[1] && (s = vr_schema_count(&x->y, t[1], "samples", 2, VR_MAX_SAMPLES, &c->transient_samples))))
 			return s;
 	}
 	if (v[5]) {
@@ -930,18 +607,18 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 	if (v[0]) {
 		if ((s = fields(x, v[0], "analysis.time", ttab, 3, t)))
 			return s;
-		if (t[0] && (s = number_range(x, t[0], "time start", &c->t_start, false)))
+		if (t[0] && (s = vr_schema_number_range(&x->y, t[0], "time start", &c->t_start, false)))
 			return s;
 		if (t[1]) {
-			if ((s = number_range(x, t[1], "time end", &c->t_end, true)))
+			if ((s = vr_schema_number_range(&x->y, t[1], "time end", &c->t_end, true)))
 				return s;
 			if (!(c->t_end > c->t_start))
 				return at(x, t[1], "time end %s is not after start %g (expected end > start)",
-					  scalar(t[1]), c->t_start);
+					  vr_schema_scalar(t[1]), c->t_start);
 		} else {
 			c->t_end = c->t_start + 20 * M_PI / c->omega;
 		}
-		if (t[2] && (s = count(x, t[2], "samples", 2, VR_MAX_SAMPLES, &c->samples)))
+		if (t[2] && (s = vr_schema_count(&x->y, t[2], "samples", 2, VR_MAX_SAMPLES, &c->samples)))
 			return s;
 	}
 	if (v[1]) {
@@ -985,9 +662,9 @@ static void quantity_keys(enum vr_quantity q, bool *mode, bool *dof, bool *rc)
 
 static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 {
-	static const struct field tab[] = {
+	static const struct vr_field tab[] = {
 		{"source", false}, {"tolerance", false}, {"overlay", false}, {"values", false}};
-	static const struct field vtab[] = {{"quantity", true}, {"mode", false}, {"dof", false},
+	static const struct vr_field vtab[] = {{"quantity", true}, {"mode", false}, {"dof", false},
 					    {"row", false},     {"col", false},  {"value", true},
 					    {"tolerance", false}, {"note", false}};
 	struct vr_case *c = x->c;
@@ -999,13 +676,13 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 	r->tolerance = 1e-3;
 	if (v[0] && (s = text(x, v[0], "reference source", &r->source)))
 		return s;
-	if (v[1] && (s = number_range(x, v[1], "reference tolerance", &r->tolerance, true)))
+	if (v[1] && (s = vr_schema_number_range(&x->y, v[1], "reference tolerance", &r->tolerance, true)))
 		return s;
 	if (v[2]) {
-		if (v[2]->type != YAML_SCALAR_NODE || (strcmp(scalar(v[2]), "true") && strcmp(scalar(v[2]), "false")))
+		if (v[2]->type != YAML_SCALAR_NODE || (strcmp(vr_schema_scalar(v[2]), "true") && strcmp(vr_schema_scalar(v[2]), "false")))
 			return at(x, v[2], "overlay is %s (expected true or false)",
-				  v[2]->type == YAML_SCALAR_NODE ? scalar(v[2]) : kind_name(v[2]));
-		r->overlay = !strcmp(scalar(v[2]), "true");
+				  v[2]->type == YAML_SCALAR_NODE ? vr_schema_scalar(v[2]) : vr_schema_kind(v[2]));
+		r->overlay = !strcmp(vr_schema_scalar(v[2]), "true");
 	}
 	if (!v[3])
 		return VR_OK;
@@ -1013,7 +690,7 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 		return s;
 	r->nvalues = seq_len(v[3]);
 	if (!ALLOC(x, r->values, r->nvalues))
-		return x->d->status;
+		return x->y.d->status;
 	for (size_t i = 0; i < r->nvalues; i++) {
 		struct vr_refvalue *rv = &r->values[i];
 		yaml_node_t *f[8], *m = seq_at(x, v[3], i);
@@ -1022,19 +699,19 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 		if ((s = fields(x, m, "a reference value", vtab, 8, f)))
 			return s;
 		if (f[0]->type != YAML_SCALAR_NODE)
-			return at(x, f[0], "quantity is %s (expected a quantity name)", kind_name(f[0]));
+			return at(x, f[0], "quantity is %s (expected a quantity name)", vr_schema_kind(f[0]));
 		size_t q = 0;
-		while (q < VR_Q_COUNT && strcmp(quantity_names[q], scalar(f[0])))
+		while (q < VR_Q_COUNT && strcmp(quantity_names[q], vr_schema_scalar(f[0])))
 			q++;
 		if (q == VR_Q_COUNT) {
-			const char *near = nearest(scalar(f[0]), quantity_names, VR_Q_COUNT);
+			const char *near = vr_schema_nearest(vr_schema_scalar(f[0]), quantity_names, VR_Q_COUNT);
 			if (near)
-				return at(x, f[0], "unknown quantity '%.40s' (did you mean '%s'?)", scalar(f[0]), near);
+				return at(x, f[0], "unknown quantity '%.40s' (did you mean '%s'?)", vr_schema_scalar(f[0]), near);
 			return at(x, f[0],
 				  "unknown quantity '%.40s' (expected natural_frequency, frequency_hz, mode_shape, "
 				  "modal_force, modal_amplitude, modal_phase, amplitude, phase, mass, stiffness or "
 				  "damping)",
-				  scalar(f[0]));
+				  vr_schema_scalar(f[0]));
 		}
 		rv->quantity = (enum vr_quantity)q;
 		bool need_mode, need_dof, need_rc;
@@ -1050,22 +727,22 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 					  quantity_names[q],
 					  need_rc ? "row and col" : need_dof && need_mode ? "mode and dof" : need_mode ? "mode" : "dof");
 		}
-		if (need_mode && (s = count(x, f[1], "mode", 1, c->n, &rv->mode)))
+		if (need_mode && (s = vr_schema_count(&x->y, f[1], "mode", 1, c->n, &rv->mode)))
 			return s;
 		if (need_mode)
 			rv->mode--;
 		if (need_dof && (s = dof_ref(x, f[2], "reference dof", false, &rv->dof)))
 			return s;
-		if (need_rc && ((s = count(x, f[3], "row", 1, c->n, &rv->row)) ||
-				(s = count(x, f[4], "col", 1, c->n, &rv->col))))
+		if (need_rc && ((s = vr_schema_count(&x->y, f[3], "row", 1, c->n, &rv->row)) ||
+				(s = vr_schema_count(&x->y, f[4], "col", 1, c->n, &rv->col))))
 			return s;
 		if (need_rc) {
 			rv->row--;
 			rv->col--;
 		}
-		if ((s = number(x, f[5], "reference value", &rv->value)))
+		if ((s = vr_schema_number(&x->y, f[5], "reference value", &rv->value)))
 			return s;
-		if (f[6] && (s = number_range(x, f[6], "tolerance", &rv->tolerance, true)))
+		if (f[6] && (s = vr_schema_number_range(&x->y, f[6], "tolerance", &rv->tolerance, true)))
 			return s;
 		if (f[7] && (s = text(x, f[7], "note", &rv->note)))
 			return s;
@@ -1075,7 +752,7 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 
 static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 {
-	static const struct field tab[] = {
+	static const struct vr_field tab[] = {
 		{"title", true},    {"description", false}, {"source", false},
 		{"masses", false},  {"springs", false},     {"matrices", false},
 		{"damping", false}, {"excitation", true},   {"analysis", false},
@@ -1087,7 +764,7 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 	enum vr_status s;
 	if (root->type != YAML_MAPPING_NODE)
 		return at(x, root, "the case file is %s (expected a mapping with title, masses, ...)",
-			  kind_name(root));
+			  vr_schema_kind(root));
 	if ((s = fields(x, root, "the case", tab, NF, v)))
 		return s;
 	if ((s = text(x, v[TITLE], "title", &c->title)) ||
@@ -1120,7 +797,7 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 	size_t n = c->n;
 	if (!ALLOC(x, c->zeta, n) || !ALLOC(x, c->force_re, n) || !ALLOC(x, c->force_im, n) ||
 	    !ALLOC(x, c->force_amp, n) || !ALLOC(x, c->force_phase, n))
-		return x->d->status;
+		return x->y.d->status;
 	if (v[DAMPING] && (s = parse_damping(x, v[DAMPING])))
 		return s;
 	if ((s = parse_excitation(x, v[EXCITATION])))
@@ -1141,188 +818,12 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 	for (size_t i = 0; c->modes && i < c->ref.nvalues; i++) {
 		const struct vr_refvalue *r = &c->ref.values[i];
 		if (r->quantity <= VR_Q_MODAL_PHASE && r->mode >= c->modes)
-			return vr_fail(x->d, VR_E_DATA, x->file, r->loc.line, r->loc.col,
+			return vr_fail(x->y.d, VR_E_DATA, x->y.file, r->loc.line, r->loc.col,
 				       "reference names mode %zu, but analysis.modes solves only the lowest %zu "
 				       "(expected modes: %zu or more)",
 				       r->mode + 1, c->modes, r->mode + 1);
 	}
 	return VR_OK;
-}
-
-static const char *yaml_problem_hint(const yaml_parser_t *p)
-{
-	if (p->error == YAML_READER_ERROR)
-		return "expected UTF-8 text";
-	return "expected well-formed YAML";
-}
-
-static void offset_to_line_col(const unsigned char *b, size_t len, size_t off, size_t *line,
-			       size_t *col)
-{
-	*line = 1;
-	*col = 1;
-	for (size_t i = 0; i < off && i < len; i++) {
-		if (b[i] == '\n') {
-			++*line;
-			*col = 1;
-		} else if ((b[i] & 0xC0) != 0x80) {
-			++*col; /* count characters, not UTF-8 continuation bytes */
-		}
-	}
-}
-
-/* A frame of the pre-scan: one open list or mapping. */
-struct scan_frame {
-	bool mapping;        /* else a sequence */
-	bool expect_key;     /* mapping: the next node is a key */
-	bool masses;         /* the root's masses: list */
-	size_t items;        /* entries so far */
-	size_t start;        /* node count when it opened */
-	char *anchor;        /* its anchor, to size aliases to it */
-};
-
-struct scan_anchor {
-	char *name;
-	size_t size; /* nodes under it */
-};
-
-/* Limits first, on the event stream: nesting, node count with alias
- * expansion, scalar size, and the number of masses, so hostile files are
- * refused before libyaml builds a tree for them.  Syntax errors are left to
- * the loader, which reports them the same way. */
-static enum vr_status prescan(const char *path, const unsigned char *bytes, size_t len,
-			      struct vr_diag *d)
-{
-	yaml_parser_t p;
-	yaml_event_t ev;
-	struct scan_frame st[VR_MAX_DEPTH + 1];
-	struct scan_anchor *anchors = NULL;
-	size_t depth = 0, nodes = 0, nanchors = 0, cap = 0;
-	bool masses_next = false;
-	enum vr_status s = VR_OK;
-	if (!yaml_parser_initialize(&p))
-		return vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
-	yaml_parser_set_input_string(&p, bytes, len);
-	for (bool done = false; !done && !s;) {
-		if (!yaml_parser_parse(&p, &ev))
-			break; /* the loader reports it */
-		size_t line = ev.start_mark.line + 1, col = ev.start_mark.column + 1;
-		size_t weight = 0;          /* nodes this event stands for */
-		const yaml_char_t *anchor = NULL;
-		bool opens = false, is_key = false;
-		struct scan_frame *top = depth ? &st[depth - 1] : NULL;
-		switch (ev.type) {
-		case YAML_STREAM_END_EVENT:
-			done = true;
-			break;
-		case YAML_SCALAR_EVENT:
-			weight = 1;
-			anchor = ev.data.scalar.anchor;
-			if (ev.data.scalar.length > VR_MAX_SCALAR)
-				s = vr_fail(d, VR_E_DATA, path, line, col,
-					    "a scalar of %zu bytes (expected at most %d bytes)", ev.data.scalar.length,
-					    VR_MAX_SCALAR);
-			is_key = top && top->mapping && top->expect_key;
-			if (is_key && depth == 1)
-				masses_next = !strcmp((const char *)ev.data.scalar.value, "masses");
-			break;
-		case YAML_ALIAS_EVENT:
-			weight = 1;
-			for (size_t i = 0; i < nanchors; i++)
-				if (!strcmp(anchors[i].name, (const char *)ev.data.alias.anchor))
-					weight = anchors[i].size; /* the latest definition wins, as in YAML */
-			break;
-		case YAML_SEQUENCE_START_EVENT:
-		case YAML_MAPPING_START_EVENT:
-			weight = 1;
-			opens = true;
-			anchor = ev.type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.anchor
-								      : ev.data.mapping_start.anchor;
-			if (depth == VR_MAX_DEPTH)
-				s = vr_fail(d, VR_E_DATA, path, line, col,
-					    "nesting deeper than %d levels (expected a case file's few levels)",
-					    VR_MAX_DEPTH);
-			break;
-		case YAML_SEQUENCE_END_EVENT:
-		case YAML_MAPPING_END_EVENT:
-			if (depth) {
-				struct scan_frame *f = &st[--depth];
-				if (f->anchor) {
-					if (nanchors == cap) {
-						size_t nc = cap ? 2 * cap : 16;
-						struct scan_anchor *na = realloc(anchors, nc * sizeof *na);
-						if (!na) {
-							free(f->anchor);
-							s = vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
-							break;
-						}
-						anchors = na;
-						cap = nc;
-					}
-					anchors[nanchors++] = (struct scan_anchor){f->anchor, nodes - f->start + 1};
-				}
-				if (depth && st[depth - 1].mapping)
-					st[depth - 1].expect_key = !st[depth - 1].expect_key;
-			}
-			break;
-		default:
-			break;
-		}
-		if (!s && weight) {
-			nodes += weight;
-			if (nodes > VR_MAX_NODES)
-				s = vr_fail(d, VR_E_DATA, path, line, col,
-					    "more than %d YAML nodes%s (expected a smaller case file)", VR_MAX_NODES,
-					    ev.type == YAML_ALIAS_EVENT ? " once aliases are expanded" : "");
-			if (top && !top->mapping && ++top->items > VR_MAX_DOF && top->masses)
-				s = vr_fail(d, VR_E_DATA, path, line, col,
-					    "more than %d masses (expected at most %d degrees of freedom: the dense "
-					    "solve is O(n^3))",
-					    VR_MAX_DOF, VR_MAX_DOF);
-			if (top && top->mapping && !opens && !is_key)
-				top->expect_key = true;
-			else if (top && top->mapping && is_key)
-				top->expect_key = false;
-			if (anchor && !opens) {
-				/* a scalar anchor: size 1 */
-				if (nanchors == cap) {
-					size_t nc = cap ? 2 * cap : 16;
-					struct scan_anchor *na = realloc(anchors, nc * sizeof *na);
-					if (!na) {
-						s = vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
-						yaml_event_delete(&ev);
-						break;
-					}
-					anchors = na;
-					cap = nc;
-				}
-				anchors[nanchors].name = strdup((const char *)anchor);
-				anchors[nanchors].size = 1;
-				if (anchors[nanchors].name)
-					nanchors++;
-			}
-			if (opens && !s) {
-				bool masses = depth == 1 && masses_next && ev.type == YAML_SEQUENCE_START_EVENT;
-				if (depth == 1)
-					masses_next = false;
-				st[depth++] = (struct scan_frame){
-					.mapping = ev.type == YAML_MAPPING_START_EVENT,
-					.expect_key = true,
-					.masses = masses,
-					.start = nodes,
-					.anchor = anchor ? strdup((const char *)anchor) : NULL,
-				};
-			}
-		}
-		yaml_event_delete(&ev);
-	}
-	while (depth)
-		free(st[--depth].anchor);
-	for (size_t i = 0; i < nanchors; i++)
-		free(anchors[i].name);
-	free(anchors);
-	yaml_parser_delete(&p);
-	return s;
 }
 
 enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_t len,
@@ -1334,7 +835,7 @@ enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_
 	struct vr_case *c = NULL;
 	enum vr_status s = VR_OK;
 	*out = NULL;
-	if ((s = prescan(path, bytes, len, d)))
+	if ((s = vr_prescan(path, bytes, len, d)))
 		return s;
 	if (!yaml_parser_initialize(&parser))
 		return vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
@@ -1360,7 +861,7 @@ enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_
 			    "a second YAML document (expected exactly one document per case file)");
 		goto fail;
 	}
-	struct ctx x = {&doc, path, d, c};
+	struct ctx x = {{&doc, path, d}, c};
 	if ((s = parse_root(&x, root)))
 		goto fail;
 	yaml_document_delete(&doc);
@@ -1373,7 +874,7 @@ yaml_error:;
 	/* Reader errors (encoding, control characters) carry only a byte offset. */
 	size_t line = parser.problem_mark.line + 1, col = parser.problem_mark.column + 1;
 	if (parser.error == YAML_READER_ERROR)
-		offset_to_line_col(bytes, len, parser.problem_offset, &line, &col);
+		vr_prescan_line_col(bytes, len, parser.problem_offset, &line, &col);
 	size_t off = parser.error == YAML_READER_ERROR ? parser.problem_offset : parser.problem_mark.index;
 	if (off < len && bytes[off] == '\t')
 		s = vr_fail(d, VR_E_DATA, path, line, col,
@@ -1384,7 +885,7 @@ yaml_error:;
 		s = vr_fail(d, VR_E_DATA, path, line, col, "YAML: %s%s%s (%s)",
 			    parser.problem ? parser.problem : "unreadable input",
 			    parser.context ? " " : "", parser.context ? parser.context : "",
-			    yaml_problem_hint(&parser));
+			    vr_prescan_hint(&parser));
 fail:
 	if (have_doc)
 		yaml_document_delete(&doc);

@@ -169,9 +169,4 @@ void vr_case_free(struct vr_case *c);
 /* Index of the DOF whose name (or, failing that, label) is s; SIZE_MAX if none. */
 size_t vr_case_find_dof(const struct vr_case *c, const char *s);
 
-/* Parse a number the way case files must write it: C locale, decimal, finite,
- * nothing after it.  Returns false (and leaves *out alone) otherwise; *why
- * then says what was wrong. */
-bool vr_parse_number(const char *s, double *out, const char **why);
-
 #endif

@@ -44,6 +44,9 @@ const struct vr_figure *vr_figure_find(const char *name);
 /* Default exploded pair: the case's, else the two largest amplitudes in DOF order. */
 void vr_figure_exploded_pair(const struct vr_results *r, size_t pair[2]);
 
+/* A figure's footnote: small grey text across width w, its bottom at y. */
+void vr_figure_footnote(cairo_t *cr, const struct vr_fonts *f, double w, double y, const char *text);
+
 /* The readable name of DOF j: "Head stock (x₁)". */
 void vr_figure_dof_name(const struct vr_results *r, size_t j, char *buf, size_t size);
 

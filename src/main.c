@@ -20,6 +20,7 @@
 #include <yaml.h>
 
 #include "case.h"
+#include "schema.h"
 #include "config.h"
 #include "diag.h"
 #include "export.h"
@@ -377,7 +378,7 @@ int main(int argc, char **argv)
 			break;
 		case 'd': {
 			const char *why;
-			if (!vr_parse_number(optarg, &opt.dpi, &why) || opt.dpi < 36 || opt.dpi > 1200) {
+			if (!vr_schema_parse_number(optarg, &opt.dpi, &why) || opt.dpi < 36 || opt.dpi > 1200) {
 				fprintf(stderr, "vibreport: error: --dpi '%s' (expected a number from 36 to 1200)\n",
 					optarg);
 				return vr_exit_code(VR_E_USAGE);

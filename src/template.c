@@ -11,6 +11,7 @@
 #include "analyse.h"
 #include "case.h"
 #include "figures.h"
+#include "schema.h"
 #include "tables.h"
 static const struct {
 	const char *name;       /* type: in the template */
@@ -30,9 +31,7 @@ static const struct {
 
 
 struct tctx {
-	yaml_document_t *doc;
-	const char *file;
-	struct vr_diag *d;
+	struct vr_schema y; /* the document, its path, the diagnostic */
 	struct vr_arena *a;
 };
 
@@ -40,56 +39,39 @@ static enum vr_status terr(struct tctx *x, const yaml_node_t *n, const char *fmt
 	__attribute__((format(printf, 3, 4)));
 static enum vr_status terr(struct tctx *x, const yaml_node_t *n, const char *fmt, ...)
 {
-	char msg[600];
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(msg, sizeof msg, fmt, ap);
+	enum vr_status s = vr_schema_vfail(&x->y, n, fmt, ap);
 	va_end(ap);
-	return vr_fail(x->d, VR_E_DATA, x->file, n->start_mark.line + 1, n->start_mark.column + 1, "%s", msg);
+	return s;
 }
 
 static yaml_node_t *tget(struct tctx *x, int id)
 {
-	return yaml_document_get_node(x->doc, id);
+	return vr_schema_node(&x->y, id);
 }
 
 static const char *sval(const yaml_node_t *n)
 {
-	return n->type == YAML_SCALAR_NODE ? (const char *)n->data.scalar.value : NULL;
+	return n->type == YAML_SCALAR_NODE ? vr_schema_scalar(n) : NULL;
 }
 
-/* Walk a mapping, accepting only the keys in allowed[]. */
-static enum vr_status tmap(struct tctx *x, yaml_node_t *m, const char *where,
-			   const char *const *allowed, size_t nallowed, yaml_node_t **out)
+/* Walk a mapping, accepting only the keys in allowed[] (all optional), with
+ * the case files' diagnostics: a likely typo gets "did you mean". */
+static enum vr_status tmap(struct tctx *x, yaml_node_t *m, const char *where, const char *const *allowed,
+			   size_t nallowed, yaml_node_t **out)
 {
-	if (m->type != YAML_MAPPING_NODE)
-		return terr(x, m, "%s is not a mapping (expected key: value pairs)", where);
-	for (size_t i = 0; i < nallowed; i++)
-		out[i] = NULL;
-	for (yaml_node_pair_t *p = m->data.mapping.pairs.start; p < m->data.mapping.pairs.top; p++) {
-		yaml_node_t *k = tget(x, p->key);
-		size_t i = 0;
-		while (i < nallowed && !(sval(k) && !strcmp(sval(k), allowed[i])))
-			i++;
-		if (i == nallowed) {
-			char list[300] = "";
-			for (size_t j = 0; j < nallowed; j++)
-				snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", j ? ", " : "", allowed[j]);
-			return terr(x, k, "unknown key '%s' in %s (expected one of: %s)", sval(k) ? sval(k) : "?",
-				    where, list);
-		}
-		if (out[i])
-			return terr(x, k, "duplicate key '%s' in %s (expected each key once)", allowed[i], where);
-		out[i] = tget(x, p->value);
-	}
-	return VR_OK;
+	struct vr_field table[8];
+	for (size_t i = 0; i < nallowed && i < 8; i++)
+		table[i] = (struct vr_field){allowed[i], false};
+	return vr_schema_fields(&x->y, m, where, table, nallowed < 8 ? nallowed : 8, out);
 }
 
 static enum vr_status tnum(struct tctx *x, yaml_node_t *n, const char *what, double lo, double hi,
 			   double *out)
 {
 	const char *why = "not a number";
-	if (!sval(n) || !vr_parse_number(sval(n), out, &why))
+	if (!sval(n) || !vr_schema_parse_number(sval(n), out, &why))
 		return terr(x, n, "%s: %s (expected a number)", what, why);
 	if (*out < lo || *out > hi)
 		return terr(x, n, "%s is %s (expected %g to %g)", what, sval(n), lo, hi);
@@ -98,9 +80,10 @@ static enum vr_status tnum(struct tctx *x, yaml_node_t *n, const char *what, dou
 
 static enum vr_status tstr(struct tctx *x, yaml_node_t *n, const char *what, char **out)
 {
-	if (!sval(n) || !*sval(n))
+	const char *v = sval(n);
+	if (!v || !*v)
 		return terr(x, n, "%s is not text (expected a string)", what);
-	*out = vr_doc_str(x->a, "%s", sval(n));
+	*out = vr_doc_str(x->a, "%s", v);
 	return VR_OK;
 }
 
@@ -165,7 +148,7 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 	size_t ns = (size_t)(v[3]->data.sequence.items.top - v[3]->data.sequence.items.start);
 	t->s = vr_doc_alloc(x->a, (ns ? ns : 1) * sizeof *t->s);
 	if (!t->s)
-		return vr_fail(x->d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		return vr_fail(x->y.d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	for (size_t i = 0; i < ns; i++) {
 		yaml_node_t *n = tget(x, v[3]->data.sequence.items.start[i]), *e[4];
 		struct vr_section *se = &t->s[i];
@@ -248,7 +231,7 @@ enum vr_status vr_template_load(const char *name, const char *dir, struct vr_tem
 		s = vr_fail(d, VR_E_DATA, path, 1, 1, "the template is empty (expected page, fonts, sections)");
 		goto done;
 	}
-	struct tctx x = {&doc, t->path, d, &t->arena};
+	struct tctx x = {{&doc, t->path, d}, &t->arena};
 	s = parse_template(&x, root, t);
 	if (!s && t->arena.failed)
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");

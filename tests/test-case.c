@@ -6,6 +6,7 @@
 #include <yaml.h>
 
 #include "case.h"
+#include "schema.h"
 #include "check.h"
 #include "export.h"
 #include "modal.h"
@@ -30,7 +31,7 @@ static void test_numbers(void)
 	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
 		double v = -12345;
 		const char *why = NULL;
-		bool ok = vr_parse_number(t[i].s, &v, &why);
+		bool ok = vr_schema_parse_number(t[i].s, &v, &why);
 		CHECK(ok == (bool)t[i].ok, "parse_number(\"%s\") %s", t[i].s, ok ? "accepted" : why);
 		if (ok && t[i].ok)
 			CHECK(v == t[i].v, "parse_number(\"%s\") = %g", t[i].s, v);

@@ -1,0 +1,245 @@
+/* schema — the YAML schema walker; see schema.h. */
+#include "schema.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <stdio.h>
+#include <string.h>
+#include <strings.h>
+
+enum vr_status vr_schema_vfail(const struct vr_schema *y, const yaml_node_t *n, const char *fmt, va_list ap)
+{
+	char msg[700];
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	return vr_fail(y->d, VR_E_DATA, y->file, n ? n->start_mark.line + 1 : 0, n ? n->start_mark.column + 1 : 0, "%s",
+		       msg);
+}
+
+enum vr_status vr_schema_fail(const struct vr_schema *y, const yaml_node_t *n, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	enum vr_status s = vr_schema_vfail(y, n, fmt, ap);
+	va_end(ap);
+	return s;
+}
+
+
+yaml_node_t *vr_schema_node(const struct vr_schema *y, int id)
+{
+	return yaml_document_get_node(y->doc, id);
+}
+
+const char *vr_schema_kind(const yaml_node_t *n)
+{
+	switch (n->type) {
+	case YAML_SCALAR_NODE:
+		return n->data.scalar.length ? "a scalar" : "an empty value";
+	case YAML_SEQUENCE_NODE:
+		return "a list";
+	case YAML_MAPPING_NODE:
+		return "a mapping";
+	default:
+		return "nothing";
+	}
+}
+
+const char *vr_schema_scalar(const yaml_node_t *n)
+{
+	return (const char *)n->data.scalar.value;
+}
+
+/* Plain-scalar null ("", "~", "null") counts as absent for optional keys. */
+bool vr_schema_is_null(const yaml_node_t *n)
+{
+	if (n->type != YAML_SCALAR_NODE || n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
+		return false;
+	const char *s = vr_schema_scalar(n);
+	return !*s || !strcmp(s, "~") || !strcmp(s, "null") || !strcmp(s, "Null") ||
+	       !strcmp(s, "NULL");
+}
+
+static size_t min3(size_t a, size_t b, size_t c)
+{
+	return a < b ? (a < c ? a : c) : (b < c ? b : c);
+}
+
+/* Levenshtein distance, capped: only short keys and names are compared. */
+static size_t edit_distance(const char *a, const char *b)
+{
+	size_t la = strlen(a), lb = strlen(b);
+	if (la > 63 || lb > 63)
+		return SIZE_MAX;
+	size_t row[64];
+	for (size_t j = 0; j <= lb; j++)
+		row[j] = j;
+	for (size_t i = 1; i <= la; i++) {
+		size_t diag = row[0];
+		row[0] = i;
+		for (size_t j = 1; j <= lb; j++) {
+			size_t up = row[j];
+			row[j] = min3(row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1]));
+			diag = up;
+		}
+	}
+	return row[lb];
+}
+
+/* The candidate closest to s if it is close enough to be a likely typo. */
+const char *vr_schema_nearest(const char *s, const char *const *cand, size_t n)
+{
+	const char *best = NULL;
+	size_t bestd = SIZE_MAX;
+	size_t limit = strlen(s) <= 4 ? 1 : 2;
+	for (size_t i = 0; i < n; i++) {
+		size_t dd = edit_distance(s, cand[i]);
+		if (dd < bestd) {
+			bestd = dd;
+			best = cand[i];
+		}
+	}
+	return bestd <= limit ? best : NULL;
+}
+
+/* Check a mapping against its key table; out[i] gets the value node of
+ * table[i].key or NULL.  where names the mapping in messages. */
+enum vr_status vr_schema_fields(const struct vr_schema *y, yaml_node_t *map, const char *where,
+				const struct vr_field *table, size_t ntable, yaml_node_t **out)
+{
+	if (map->type != YAML_MAPPING_NODE)
+		return vr_schema_fail(y, map, "%s is %s (expected a mapping)", where, vr_schema_kind(map));
+	for (size_t i = 0; i < ntable; i++)
+		out[i] = NULL;
+	for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
+	     p++) {
+		yaml_node_t *k = vr_schema_node(y, p->key), *v = vr_schema_node(y, p->value);
+		if (k->type != YAML_SCALAR_NODE)
+			return vr_schema_fail(y, k, "key in %s is %s (expected a plain name)", where,
+				  vr_schema_kind(k));
+		size_t i = 0;
+		while (i < ntable && strcmp(table[i].key, vr_schema_scalar(k)))
+			i++;
+		if (i == ntable) {
+			const char *cand[24];
+			size_t nc = 0;
+			char list[400] = "";
+			for (size_t j = 0; j < ntable && j < 24; j++) {
+				cand[nc++] = table[j].key;
+				size_t len = strlen(list);
+				snprintf(list + len, sizeof list - len, "%s%s", j ? ", " : "",
+					 table[j].key);
+			}
+			const char *near = vr_schema_nearest(vr_schema_scalar(k), cand, nc);
+			if (near)
+				return vr_schema_fail(y, k, "unknown key '%s' in %s (did you mean '%s'?)",
+					  vr_schema_scalar(k), where, near);
+			return vr_schema_fail(y, k, "unknown key '%s' in %s (expected one of: %s)", vr_schema_scalar(k),
+				  where, list);
+		}
+		if (out[i])
+			return vr_schema_fail(y, k, "duplicate key '%s' in %s (expected each key once)",
+				  vr_schema_scalar(k), where);
+		out[i] = v;
+	}
+	for (size_t i = 0; i < ntable; i++) {
+		if (out[i] && !table[i].required && vr_schema_is_null(out[i]))
+			out[i] = NULL;
+		if (table[i].required && !out[i])
+			return vr_schema_fail(y, map, "missing key '%s' in %s (it is required)", table[i].key,
+				  where);
+	}
+	return VR_OK;
+}
+
+bool vr_schema_parse_number(const char *s, double *out, const char **why)
+{
+	const char *p = s;
+	if (*p == '+' || *p == '-')
+		p++;
+	/* strtod would also take hex, "inf", "nan" and leading blanks: the case
+	 * format is decimal only, so look at the first character first. */
+	if (!(*p >= '0' && *p <= '9') && !(*p == '.' && p[1] >= '0' && p[1] <= '9')) {
+		const char *q = p;
+		if (!strncasecmp(q, ".inf", 4) || !strncasecmp(q, "inf", 3))
+			*why = "infinity is not a finite number";
+		else if (!strncasecmp(q, ".nan", 4) || !strncasecmp(q, "nan", 3))
+			*why = "NaN is not a number";
+		else
+			*why = "not a number";
+		return false;
+	}
+	if (p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
+		*why = "hexadecimal is not accepted";
+		return false;
+	}
+	char *end;
+	errno = 0;
+	double v = strtod(s, &end);
+	if (*end) {
+		*why = "trailing characters after the number";
+		return false;
+	}
+	if (errno == ERANGE && (v == HUGE_VAL || v == -HUGE_VAL)) {
+		*why = "number overflows a double";
+		return false;
+	}
+	if (!isfinite(v)) {
+		*why = "not a finite number";
+		return false;
+	}
+	if (errno == ERANGE && v != 0 && fabs(v) < 2.2250738585072014e-308) {
+		/* subnormal results are representable: accept them as written */
+		errno = 0;
+	}
+	if (errno == ERANGE) {
+		*why = "number underflows to zero";
+		return false;
+	}
+	*out = v;
+	return true;
+}
+
+enum vr_status vr_schema_number(const struct vr_schema *y, yaml_node_t *n, const char *what, double *out)
+{
+	if (n->type != YAML_SCALAR_NODE)
+		return vr_schema_fail(y, n, "%s is %s (expected a number)", what, vr_schema_kind(n));
+	if (n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
+		return vr_schema_fail(y, n, "%s is a quoted string \"%.40s\" (expected an unquoted number)", what,
+			  vr_schema_scalar(n));
+	const char *why = NULL;
+	if (!*vr_schema_scalar(n))
+		return vr_schema_fail(y, n, "%s is empty (expected a number)", what);
+	if (!vr_schema_parse_number(vr_schema_scalar(n), out, &why))
+		return vr_schema_fail(y, n, "%s '%.40s': %s (expected a finite decimal number)", what, vr_schema_scalar(n),
+			  why);
+	return VR_OK;
+}
+
+enum vr_status vr_schema_number_range(const struct vr_schema *y, yaml_node_t *n, const char *what, double *out,
+				      bool positive)
+{
+	enum vr_status s = vr_schema_number(y, n, what, out);
+	if (s)
+		return s;
+	if (positive && !(*out > 0))
+		return vr_schema_fail(y, n, "%s is %s (expected a number > 0)", what, vr_schema_scalar(n));
+	if (!positive && *out < 0)
+		return vr_schema_fail(y, n, "%s is %s (expected a number >= 0)", what, vr_schema_scalar(n));
+	return VR_OK;
+}
+
+enum vr_status vr_schema_count(const struct vr_schema *y, yaml_node_t *n, const char *what, size_t lo, size_t hi,
+			       size_t *out)
+{
+	double v;
+	enum vr_status s = vr_schema_number(y, n, what, &v);
+	if (s)
+		return s;
+	if (v != floor(v) || v < (double)lo || v > (double)hi)
+		return vr_schema_fail(y, n, "%s is %s (expected a whole number from %zu to %zu)", what,
+			  vr_schema_scalar(n), lo, hi);
+	*out = (size_t)v;
+	return VR_OK;
+}

@@ -1,0 +1,66 @@
+/* schema — walking a libyaml document against fixed key tables.
+ *
+ * The one YAML schema walker of case files and templates: each mapping is
+ * checked against a const table of its keys, so unknown keys (with a "did
+ * you mean" for a likely typo), duplicates and missing required keys are
+ * found in one place and reported at FILE:LINE:COL of the offending node
+ * (libyaml's marks).  Nothing here knows what a key means.
+ */
+#ifndef VR_SCHEMA_H
+#define VR_SCHEMA_H
+
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <yaml.h>
+
+#include "diag.h"
+
+/* The document being walked and where its errors go. */
+struct vr_schema {
+	yaml_document_t *doc;
+	const char *file;   /* path, for diagnostics */
+	struct vr_diag *d;
+};
+
+/* A key allowed in a mapping. */
+struct vr_field {
+	const char *key; /* YAML key */
+	bool required;   /* missing is an error */
+};
+
+/* VR_E_DATA at node n (n NULL: no line and column). */
+enum vr_status vr_schema_fail(const struct vr_schema *y, const yaml_node_t *n, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+enum vr_status vr_schema_vfail(const struct vr_schema *y, const yaml_node_t *n, const char *fmt, va_list ap);
+
+yaml_node_t *vr_schema_node(const struct vr_schema *y, int id);
+/* "a scalar", "an empty value", "a list", "a mapping", "nothing". */
+const char *vr_schema_kind(const yaml_node_t *n);
+/* A scalar's text (n must be a scalar). */
+const char *vr_schema_scalar(const yaml_node_t *n);
+/* Plain-scalar null ("", "~", "null") counts as absent for optional keys. */
+bool vr_schema_is_null(const yaml_node_t *n);
+/* The candidate closest to s if it is close enough to be a likely typo. */
+const char *vr_schema_nearest(const char *s, const char *const *cand, size_t n);
+
+/* Check a mapping against its key table; out[i] gets the value node of
+ * table[i].key or NULL (an optional key given as null is NULL too).  where
+ * names the mapping in messages. */
+enum vr_status vr_schema_fields(const struct vr_schema *y, yaml_node_t *map, const char *where,
+				const struct vr_field *table, size_t ntable, yaml_node_t **out);
+
+/* Parse a number the way case files must write it: C locale, decimal, finite,
+ * nothing after it.  Returns false (and leaves *out alone) otherwise; *why
+ * then says what was wrong. */
+bool vr_schema_parse_number(const char *s, double *out, const char **why);
+
+/* A plain (unquoted) scalar number at n; number_range: > 0 (positive) or
+ * >= 0; count: a whole number in [lo, hi].  what names it in messages. */
+enum vr_status vr_schema_number(const struct vr_schema *y, yaml_node_t *n, const char *what, double *out);
+enum vr_status vr_schema_number_range(const struct vr_schema *y, yaml_node_t *n, const char *what, double *out,
+				      bool positive);
+enum vr_status vr_schema_count(const struct vr_schema *y, yaml_node_t *n, const char *what, size_t lo, size_t hi,
+			       size_t *out);
+
+#endif

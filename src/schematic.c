@@ -1,0 +1,777 @@
+/* schematic — the model drawn as an engineer sketches it: masses as
+ * blocks, springs as zigzags, dashpots, the floor hatched, forces as arrows;
+ * a chain snakes across the page, a network is laid out by levels, and a
+ * model too large to draw becomes the sparsity pattern of its stiffness
+ * matrix.  One of the figures of figures.c; draws on any cairo_t.
+ */
+#include "schematic.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "case.h"
+#include "format.h"
+#include "modal.h"
+#include "model.h"
+#include "response.h"
+
+
+struct link {
+	size_t a, b;      /* DOF or VR_GROUND; a is the upper end after layout */
+	double k, c;      /* N/m, N s/m */
+	char name[32];    /* "k1", or "" */
+	bool coupling;    /* off-diagonal of the wrong sign: not a spring */
+};
+
+struct net {
+	size_t n, nlinks;
+	struct link *links;
+	int *level;       /* n, 1 = on the ground */
+	double *x, *bw;   /* n block centre and width, layout units */
+	int levels;
+};
+
+/* Springs as written (topology) or read off K and C (matrix form): an
+ * off-diagonal -K_ij is a spring between i and j, the row sum a spring to
+ * ground. */
+static bool network(const struct vr_results *r, struct net *nt)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_model *m = r->model;
+	size_t n = c->n, cap = c->form == VR_FORM_TOPOLOGY ? c->nsprings : n * (n + 1) / 2;
+	nt->n = n;
+	nt->nlinks = 0;
+	nt->links = calloc(cap ? cap : 1, sizeof *nt->links);
+	nt->level = calloc(n, sizeof *nt->level);
+	nt->x = calloc(n, sizeof *nt->x);
+	nt->bw = calloc(n, sizeof *nt->bw);
+	if (!nt->links || !nt->level || !nt->x || !nt->bw)
+		return false;
+	if (c->form == VR_FORM_TOPOLOGY) {
+		for (size_t i = 0; i < c->nsprings; i++) {
+			struct link *l = &nt->links[nt->nlinks++];
+			l->a = c->springs[i].a;
+			l->b = c->springs[i].b;
+			l->k = c->springs[i].stiffness;
+			l->c = c->springs[i].damping;
+			snprintf(l->name, sizeof l->name, "%s", c->springs[i].name ? c->springs[i].name : "");
+		}
+		return true;
+	}
+#define CIJ(i, j) (m->C ? m->C[(i) * n + (j)] : 0)
+	for (size_t i = 0; i < n; i++) {
+		double ks = 0, cs = 0;
+		for (size_t j = 0; j < n; j++) {
+			ks += m->K[i * n + j];
+			cs += CIJ(i, j);
+		}
+		for (size_t j = i + 1; j < n; j++)
+			if (m->K[i * n + j] != 0 || CIJ(i, j) != 0) {
+				struct link *l = &nt->links[nt->nlinks++];
+				l->a = i;
+				l->b = j;
+				l->k = -m->K[i * n + j];
+				l->c = -CIJ(i, j);
+				l->coupling = l->k < 0 || l->c < 0;
+			}
+		double kscale = fabs(m->K[i * n + i]) + 1e-300, cscale = fabs(CIJ(i, i)) + 1e-300;
+		if (fabs(ks) > 1e-12 * kscale || fabs(cs) > 1e-12 * cscale) {
+			struct link *l = &nt->links[nt->nlinks++];
+			l->a = i;
+			l->b = VR_GROUND;
+			l->k = fabs(ks) > 1e-12 * kscale ? ks : 0;
+			l->c = fabs(cs) > 1e-12 * cscale ? cs : 0;
+			l->coupling = l->k < 0 || l->c < 0;
+		}
+	}
+#undef CIJ
+	return true;
+}
+
+static void net_free(struct net *nt)
+{
+	free(nt->links);
+	free(nt->level);
+	free(nt->x);
+	free(nt->bw);
+}
+
+/* Levels by breadth-first search from the ground (level 0). */
+static void levels(struct net *nt)
+{
+	size_t n = nt->n;
+	for (size_t i = 0; i < n; i++)
+		nt->level[i] = 0;
+	int lv = 0;
+	for (bool changed = true; changed;) {
+		changed = false;
+		for (size_t e = 0; e < nt->nlinks; e++) {
+			struct link *l = &nt->links[e];
+			for (int s = 0; s < 2; s++) {
+				size_t u = s ? l->b : l->a, v = s ? l->a : l->b;
+				if (u == VR_GROUND || nt->level[u])
+					continue;
+				int base = v == VR_GROUND ? 0 : nt->level[v];
+				if (v == VR_GROUND || base) {
+					nt->level[u] = base + 1;
+					changed = true;
+				}
+			}
+		}
+		if (!changed) /* a floating part: start it on level 1 */
+			for (size_t i = 0; i < n; i++)
+				if (!nt->level[i]) {
+					nt->level[i] = 1;
+					changed = true;
+					break;
+				}
+	}
+	/* Two connected masses on one level read badly (the printed lathe K ties
+	 * the bed to the floor, putting it beside its legs): lift the one with
+	 * more neighbours, then keep everything that was above it above it. */
+	int *d = malloc(n * sizeof *d);
+	size_t *deg = calloc(n, sizeof *deg);
+	if (d && deg) {
+		memcpy(d, nt->level, n * sizeof *d);
+		for (size_t e = 0; e < nt->nlinks; e++)
+			if (nt->links[e].a != VR_GROUND && nt->links[e].b != VR_GROUND) {
+				deg[nt->links[e].a]++;
+				deg[nt->links[e].b]++;
+			}
+		for (size_t iter = 0; iter <= n; iter++) {
+			bool changed = false;
+			for (size_t e = 0; e < nt->nlinks; e++) {
+				size_t u = nt->links[e].a, v = nt->links[e].b;
+				if (u == VR_GROUND || v == VR_GROUND)
+					continue;
+				if (nt->level[u] == nt->level[v] && deg[u] != deg[v]) {
+					nt->level[deg[u] > deg[v] ? u : v]++;
+					changed = true;
+				}
+				if (d[u] > d[v] && nt->level[u] <= nt->level[v]) {
+					nt->level[u] = nt->level[v] + 1;
+					changed = true;
+				} else if (d[v] > d[u] && nt->level[v] <= nt->level[u]) {
+					nt->level[v] = nt->level[u] + 1;
+					changed = true;
+				}
+			}
+			if (!changed)
+				break;
+		}
+	}
+	free(d);
+	free(deg);
+	for (size_t i = 0; i < n; i++)
+		if (nt->level[i] > lv)
+			lv = nt->level[i];
+	nt->levels = lv;
+}
+
+#define LEVEL_H 66.0   /* vertical layout: distance between levels */
+#define BLOCK_H 30.0   /* a block's height on the page */
+#define MAX_TALL 6     /* more levels than this: lay the model out left to right */
+
+/* The layout is computed in a canonical frame where the ground is at the
+ * bottom and levels rise upwards (u across, v along, v downwards as on a
+ * page).  A tall model (a long chain) is drawn turned by 90 degrees, ground on
+ * the left; pt() maps canonical points to the page, and every primitive goes
+ * through it, so springs, dashpots and hatching turn while text stays upright. */
+struct orient {
+	bool horiz;  /* ground on the left, levels to the right */
+	double vmax; /* canonical v of the ground line */
+};
+
+static void pt(const struct orient *o, double u, double v, double *x, double *y)
+{
+	*x = o->horiz ? o->vmax - v + 14 : u;
+	*y = o->horiz ? u : v;
+}
+
+static void line(cairo_t *cr, const struct orient *o, double u0, double v0, double u1, double v1)
+{
+	double x, y;
+	pt(o, u0, v0, &x, &y);
+	cairo_move_to(cr, x, y);
+	pt(o, u1, v1, &x, &y);
+	cairo_line_to(cr, x, y);
+}
+
+static void zigzag(cairo_t *cr, const struct orient *o, double u0, double v0, double u1, double v1,
+		   bool dashed)
+{
+	double x0, y0, x1, y1;
+	pt(o, u0, v0, &x0, &y0);
+	pt(o, u1, v1, &x1, &y1);
+	double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
+	if (len < 1)
+		return;
+	double ux = dx / len, uy = dy / len, nx = -uy, ny = ux;
+	double lead = fmin(8, len * 0.2), body = len - 2 * lead, amp = 4.5;
+	int teeth = 6;
+	cairo_set_dash(cr, dashed ? (double[]){3, 2} : NULL, dashed ? 2 : 0, 0);
+	cairo_move_to(cr, x0, y0);
+	cairo_line_to(cr, x0 + ux * lead, y0 + uy * lead);
+	for (int t = 0; t < 2 * teeth; t++) {
+		double sp = lead + body * ((double)t + 0.5) / (2 * teeth), side = t % 2 ? -amp : amp;
+		cairo_line_to(cr, x0 + ux * sp + nx * side, y0 + uy * sp + ny * side);
+	}
+	cairo_line_to(cr, x0 + ux * (len - lead), y0 + uy * (len - lead));
+	cairo_line_to(cr, x1, y1);
+	cairo_stroke(cr);
+	cairo_set_dash(cr, NULL, 0, 0);
+}
+
+/* A dashpot along canonical v at u: a cylinder (open box) and a piston. */
+static void dashpot(cairo_t *cr, const struct orient *o, double u, double v0, double v1)
+{
+	double mid = (v0 + v1) / 2, w = 5.5, hh = fmin(9, fabs(v1 - v0) * 0.3);
+	line(cr, o, u, v0, u, mid - hh * 0.2);
+	line(cr, o, u - w * 0.75, mid - hh * 0.2, u + w * 0.75, mid - hh * 0.2);
+	line(cr, o, u - w, mid - hh, u - w, mid + hh);
+	line(cr, o, u - w, mid + hh, u + w, mid + hh);
+	line(cr, o, u + w, mid + hh, u + w, mid - hh);
+	line(cr, o, u, mid + hh, u, v1);
+	cairo_stroke(cr);
+}
+
+static void hatch(cairo_t *cr, const struct orient *o, double u, double v, double w)
+{
+	cairo_set_line_width(cr, 1.1);
+	line(cr, o, u - w / 2, v, u + w / 2, v);
+	cairo_stroke(cr);
+	cairo_set_line_width(cr, 0.6);
+	for (double sp = u - w / 2 + 2; sp < u + w / 2; sp += 4.5)
+		line(cr, o, sp, v, sp - 4, v + 5);
+	cairo_stroke(cr);
+}
+
+/* An arrow from v0 to v1 at u (the head at v1). */
+static void arrow(cairo_t *cr, const struct orient *o, double u, double v0, double v1)
+{
+	double d = v1 > v0 ? 1 : -1, x, y;
+	line(cr, o, u, v0, u, v1 - d * 5);
+	cairo_stroke(cr);
+	pt(o, u, v1, &x, &y);
+	cairo_move_to(cr, x, y);
+	pt(o, u - 3.2, v1 - d * 7, &x, &y);
+	cairo_line_to(cr, x, y);
+	pt(o, u + 3.2, v1 - d * 7, &x, &y);
+	cairo_line_to(cr, x, y);
+	cairo_close_path(cr);
+	cairo_fill(cr);
+}
+
+static void block_texts(const struct vr_results *r, size_t i, char *name, size_t nsize, char *sub,
+			size_t ssize)
+{
+	char m[48], xs[32];
+	vr_format_escape(name, nsize, r->c->labels[i]);
+	vr_format_num(m, sizeof m, r->model->M[i * r->c->n + i], 0, -4);
+	vr_format_subscript(xs, sizeof xs, "x", i + 1);
+	snprintf(sub, ssize, "%s · %s kg", xs, m);
+}
+
+/* Block sizes and canonical positions.  along[i] is a block's extent along
+ * the levels, nt->bw[i] across them; pitch is the distance between levels. */
+static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r,
+		       struct net *nt, const struct orient *o, double *along, double *pitch,
+		       double *span)
+{
+	size_t n = nt->n;
+	double widest = 0;
+	for (size_t i = 0; i < n; i++) {
+		char name[300], sub[320];
+		double w1, w2;
+		block_texts(r, i, name, sizeof name, sub, sizeof sub);
+		vr_plot_text_size(cr, f, f->small, true, 0, name, &w1, NULL);
+		vr_plot_text_size(cr, f, f->small, false, 0, sub, &w2, NULL);
+		double w = fmax(w1, w2) + 12;
+		widest = fmax(widest, w);
+		nt->bw[i] = o->horiz ? BLOCK_H : w;
+		along[i] = o->horiz ? w : BLOCK_H;
+	}
+	*pitch = o->horiz ? widest + 62 : LEVEL_H;
+	double gap = o->horiz ? 46 : 70;
+	/* positions across: each level evenly over the widest level's span */
+	*span = 0;
+	for (int L = 1; L <= nt->levels; L++) {
+		double sp = 0;
+		for (size_t i = 0; i < n; i++)
+			if (nt->level[i] == L)
+				sp += nt->bw[i] + gap;
+		*span = fmax(*span, sp);
+	}
+	for (int L = 1; L <= nt->levels; L++) {
+		size_t cnt = 0, k = 0;
+		for (size_t i = 0; i < n; i++)
+			cnt += nt->level[i] == L;
+		for (size_t i = 0; i < n; i++)
+			if (nt->level[i] == L)
+				nt->x[i] = *span * ((double)k++ + 0.5) / (double)cnt;
+	}
+	if (o->horiz)
+		return;
+	/* a block carrying several others is as wide as what it carries (a bed) */
+	for (size_t i = 0; i < n; i++) {
+		double lo = nt->x[i] - nt->bw[i] / 2, hi = nt->x[i] + nt->bw[i] / 2;
+		size_t above = 0;
+		for (size_t e = 0; e < nt->nlinks; e++) {
+			const struct link *l = &nt->links[e];
+			size_t oth = l->a == i ? l->b : l->b == i ? l->a : VR_GROUND;
+			above += oth != VR_GROUND && nt->level[oth] > nt->level[i];
+		}
+		for (size_t e = 0; e < nt->nlinks && above > 1; e++) {
+			const struct link *l = &nt->links[e];
+			size_t oth = l->a == i ? l->b : l->b == i ? l->a : VR_GROUND;
+			if (oth == VR_GROUND || nt->level[oth] <= nt->level[i])
+				continue;
+			lo = fmin(lo, nt->x[oth] - 14);
+			hi = fmax(hi, nt->x[oth] + 14);
+		}
+		nt->x[i] = (lo + hi) / 2;
+		nt->bw[i] = hi - lo;
+	}
+}
+
+/* Natural size of the schematic on the page. */
+static void schematic_size(const struct net *nt, double span, double pitch, bool horiz, double *w,
+			   double *h)
+{
+	double length = (double)nt->levels * pitch + 20;
+	*w = horiz ? length + 60 : span + 150;
+	*h = horiz ? span + 50 : length + 50;
+}
+
+/* A long chain (one mass per level) turned and folded into rows, like text:
+ * left to right, then right to left, the rows joined by a vertical spring. */
+struct snake {
+	size_t per_row;  /* levels per row */
+	double pitch;    /* distance between block centres along a row */
+	double row_h;    /* distance between rows */
+	double blockw;   /* block width */
+};
+
+static bool is_chain(const struct net *nt)
+{
+	for (int L = 1; L <= nt->levels; L++) {
+		size_t cnt = 0;
+		for (size_t i = 0; i < nt->n; i++)
+			cnt += nt->level[i] == L;
+		if (cnt != 1)
+			return false;
+	}
+	return true;
+}
+
+static void snake_pos(const struct snake *sn, int level, double *x, double *y)
+{
+	size_t k = (size_t)level - 1, row = k / sn->per_row, col = k % sn->per_row;
+	if (row % 2)
+		col = sn->per_row - 1 - col;
+	*x = 40 + sn->blockw / 2 + (double)col * sn->pitch;
+	*y = 20 + (double)row * sn->row_h;
+}
+
+#define SNAKE_SLOT 84.0 /* block width the rows are planned for (wider labels scale down) */
+
+static void snake_geometry(double W, double blockw, size_t levels_, struct snake *sn)
+{
+	sn->blockw = fmax(blockw, SNAKE_SLOT);
+	sn->pitch = sn->blockw + 64;
+	sn->per_row = (size_t)fmax(1, floor((W - 40 - SNAKE_SLOT - 10) / (SNAKE_SLOT + 64)) + 1);
+	if (sn->per_row > levels_)
+		sn->per_row = levels_;
+	sn->row_h = BLOCK_H + 78;
+}
+
+static void spring_label(cairo_t *cr, const struct vr_fonts *f, const struct link *l, double x, double y,
+			 enum vr_align ha, enum vr_valign va)
+{
+	char kbuf[48], cbuf[48], text[200];
+	vr_format_num(kbuf, sizeof kbuf, l->k, 0, -3);
+	vr_format_num(cbuf, sizeof cbuf, l->c, 0, -3);
+	int len = snprintf(text, sizeof text, "%s%s%s N/m", l->name, l->name[0] ? " " : "", kbuf);
+	if (l->c > 0)
+		snprintf(text + len, sizeof text - (size_t)len, "\n%s N s/m", cbuf);
+	cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+	vr_plot_text(cr, f, f->small, false, x, y, ha, va, 0, text);
+}
+
+/* A spring (and dashpot beside it) between two page points, horizontal or vertical. */
+static void element(cairo_t *cr, const struct link *l, double x0, double y0, double x1, double y1)
+{
+	bool horiz = fabs(y1 - y0) < 1e-9;
+	/* an orient in which the segment runs along canonical v */
+	struct orient o = {.horiz = horiz, .vmax = horiz ? fmax(x0, x1) - 14 : 0};
+	double u = horiz ? y0 : x0, v0 = horiz ? o.vmax + 14 - fmin(x0, x1) : fmin(y0, y1),
+	       v1 = horiz ? o.vmax + 14 - fmax(x0, x1) : fmax(y0, y1);
+	if (horiz) { /* v runs right to left when turned: swap so v0 < v1 */
+		double t = v0;
+		v0 = v1;
+		v1 = t;
+	}
+	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+	cairo_set_line_width(cr, 0.9);
+	if (l->k > 0 && l->c > 0) {
+		double off = 7;
+		line(cr, &o, u - off, v0 + 4, u + off, v0 + 4);
+		line(cr, &o, u - off, v1 - 4, u + off, v1 - 4);
+		line(cr, &o, u, v0, u, v0 + 4);
+		line(cr, &o, u, v1 - 4, u, v1);
+		cairo_stroke(cr);
+		zigzag(cr, &o, u - off, v0 + 4, u - off, v1 - 4, l->coupling);
+		dashpot(cr, &o, u + off, v0 + 4, v1 - 4);
+	} else if (l->k != 0 || l->c == 0) {
+		zigzag(cr, &o, u, v0, u, v1, l->coupling);
+	} else {
+		dashpot(cr, &o, u, v0, v1);
+	}
+}
+
+static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_fonts *f, struct net *nt,
+		       double W, double H)
+{
+	size_t n = nt->n;
+	double blockw = 0;
+	for (size_t i = 0; i < n; i++) {
+		char name[300], sub[320];
+		double w1, w2;
+		block_texts(r, i, name, sizeof name, sub, sizeof sub);
+		vr_plot_text_size(cr, f, f->small, true, 0, name, &w1, NULL);
+		vr_plot_text_size(cr, f, f->small, false, 0, sub, &w2, NULL);
+		blockw = fmax(blockw, fmax(w1, w2) + 12);
+	}
+	struct snake sn;
+	snake_geometry(W, blockw, (size_t)nt->levels, &sn);
+	blockw = sn.blockw;
+	size_t rows = ((size_t)nt->levels + sn.per_row - 1) / sn.per_row;
+	double nh = 20 + (double)rows * sn.row_h, nw = 50 + sn.blockw + (double)(sn.per_row - 1) * sn.pitch;
+	double scale = fmin(1, fmin((H - 24) / nh, W / nw));
+	cairo_save(cr);
+	cairo_scale(cr, scale, scale);
+	for (size_t e = 0; e < nt->nlinks; e++) {
+		const struct link *l = &nt->links[e];
+		size_t a = l->a == VR_GROUND ? l->b : l->a, b = l->a == VR_GROUND ? VR_GROUND : l->b;
+		double xa, ya, xb, yb;
+		snake_pos(&sn, nt->level[a], &xa, &ya);
+		if (b == VR_GROUND) { /* to a wall on the left of the first block */
+			double xw = 12;
+			element(cr, l, xw, ya + BLOCK_H / 2, xa - blockw / 2, ya + BLOCK_H / 2);
+			struct orient wall = {.horiz = true, .vmax = xw - 14};
+			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+			hatch(cr, &wall, ya + BLOCK_H / 2, 0, 30);
+			spring_label(cr, f, l, xw, ya + BLOCK_H + 4, VR_LEFT, VR_TOP);
+			continue;
+		}
+		snake_pos(&sn, nt->level[b], &xb, &yb);
+		if (fabs(ya - yb) < 1e-9) {
+			double x0 = fmin(xa, xb) + blockw / 2, x1 = fmax(xa, xb) - blockw / 2, y = ya + BLOCK_H / 2;
+			element(cr, l, x0, y, x1, y);
+			spring_label(cr, f, l, (x0 + x1) / 2, ya + BLOCK_H + 4, VR_CENTER, VR_TOP);
+		} else if (fabs(xa - xb) < 1e-9) {
+			double y0 = fmin(ya, yb) + BLOCK_H, y1 = fmax(ya, yb);
+			element(cr, l, xa, y0, xa, y1);
+			/* on the inner side of the fold, so it never leaves the figure */
+			bool right_edge = xa > 40 + sn.blockw;
+			spring_label(cr, f, l, xa + (right_edge ? -16 : 16), (y0 + y1) / 2, right_edge ? VR_RIGHT : VR_LEFT,
+				     VR_MIDDLE);
+		} else { /* a spring across the fold: straight between the blocks */
+			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+			struct orient id = {0};
+			zigzag(cr, &id, xa, ya + BLOCK_H / 2, xb, yb + BLOCK_H / 2, l->coupling);
+			spring_label(cr, f, l, (xa + xb) / 2, (ya + yb) / 2 + BLOCK_H / 2, VR_LEFT, VR_BOTTOM);
+		}
+	}
+	for (size_t i = 0; i < n; i++) {
+		double x, y;
+		snake_pos(&sn, nt->level[i], &x, &y);
+		cairo_rectangle(cr, x - blockw / 2, y, blockw, BLOCK_H);
+		cairo_set_source_rgb(cr, 0.93, 0.95, 0.98);
+		cairo_fill_preserve(cr);
+		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+		cairo_set_line_width(cr, 1);
+		cairo_stroke(cr);
+		char name[300], sub[200];
+		block_texts(r, i, name, sizeof name, sub, sizeof sub);
+		vr_plot_text(cr, f, f->small, true, x, y + BLOCK_H / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0, name);
+		vr_plot_text(cr, f, f->small, false, x, y + BLOCK_H / 2, VR_CENTER, VR_TOP, 0, sub);
+		if (r->c->force_amp[i] > 0) { /* above the block, pointing along +x (right) */
+			struct orient turned = {.horiz = true, .vmax = x + blockw / 2 - 14};
+			vr_plot_rgb(cr, 1);
+			cairo_set_line_width(cr, 1.4);
+			arrow(cr, &turned, y - 6, blockw, 0);
+			char fa[48], t[96];
+			vr_format_num(fa, sizeof fa, r->c->force_amp[i], 0, -4);
+			snprintf(t, sizeof t, "%s N", fa);
+			vr_plot_text(cr, f, f->small, true, x - blockw / 2 - 3, y - 6, VR_RIGHT, VR_MIDDLE, 0, t);
+		}
+	}
+	cairo_restore(cr);
+}
+
+/* ---- the pattern of a large model ------------------------------------ */
+
+#define MAX_DRAWN 40  /* more masses than this: the stiffness pattern instead of the network */
+#define SPY_CELLS 160 /* at most this many cells a side; a cell holds a block of DOFs */
+
+static double spy_side(double width)
+{
+	return fmin(width - 80, 330);
+}
+
+/* The stiffness matrix's sparsity pattern, the picture an FE analyst reads a
+ * large model by: a cell is dark where K couples the DOFs it covers (shade:
+ * the share of its entries that are non-zero), DOF 1 at the top left, the
+ * forced DOFs marked along the top. */
+static void draw_spy(cairo_t *cr, const struct vr_results *r, const struct vr_fonts *f, double W, double H)
+{
+	size_t n = r->c->n, g = n < SPY_CELLS ? n : SPY_CELLS, nnz = 0, band = 0, grounded = 0;
+	const double *K = r->model->K;
+	unsigned *cnt = calloc(g * g, sizeof *cnt);
+	if (!cnt)
+		return;
+	double big = 0;
+	for (size_t i = 0; i < n * n; i++)
+		big = fmax(big, fabs(K[i]));
+	for (size_t i = 0; i < n; i++) {
+		grounded += r->model->k_ground[i] > 0;
+		for (size_t j = 0; j < n; j++)
+			if (fabs(K[i * n + j]) > 1e-14 * big) {
+				nnz++;
+				band = (i > j ? i - j : j - i) > band ? (i > j ? i - j : j - i) : band;
+				cnt[(i * g / n) * g + j * g / n]++;
+			}
+	}
+	double side = spy_side(W), per = (double)n / (double)g;
+	struct vr_axes a = {0};
+	/* rows run downwards: the y data are -row, labelled back as row */
+	vr_plot_axes(cr, f, (W - side) / 2 - 40, 26, side + 40, side + 30, 0.5, (double)n + 0.5, -((double)n + 0.5), -0.5,
+		     false, 1, -1, true, true, "DOF j", "DOF i", &a);
+	double cw = a.w / (double)g, ch = a.h / (double)g;
+	for (size_t bi = 0; bi < g; bi++)
+		for (size_t bj = 0; bj < g; bj++) {
+			unsigned c = cnt[bi * g + bj];
+			if (!c)
+				continue;
+			double share = fmin(1, (double)c / (per * per)), shade = 0.75 - 0.65 * sqrt(share);
+			cairo_set_source_rgb(cr, shade * 0.9, shade * 0.95, 0.35 + 0.65 * shade);
+			cairo_rectangle(cr, a.x + (double)bj * cw, a.y + (double)bi * ch, fmax(cw, 0.6), fmax(ch, 0.6));
+			cairo_fill(cr);
+		}
+	vr_plot_frame(cr, f, &a, true, true, "DOF j", "DOF i");
+	vr_plot_rgb(cr, 1);
+	size_t forced = 0;
+	for (size_t j = 0; j < n; j++)
+		if (r->c->force_amp[j] > 0) {
+			double x = a.x + ((double)j + 0.5) / (double)n * a.w;
+			cairo_move_to(cr, x, a.y - 2);
+			cairo_line_to(cr, x - 3.5, a.y - 9);
+			cairo_line_to(cr, x + 3.5, a.y - 9);
+			cairo_close_path(cr);
+			cairo_fill(cr);
+			forced++;
+		}
+	char note[600], cells[96] = "";
+	if (g < n)
+		snprintf(cells, sizeof cells, "; a cell covers %.3g × %.3g DOFs", per, per);
+	snprintf(note, sizeof note,
+		 "Stiffness matrix K of the %zu masses: %zu non-zero entries, half-bandwidth %zu, %zu DOF%s grounded "
+		 "(row sum ≠ 0)%s.%s Vermillion: the %zu forced DOF%s. The network is drawn for up to %d masses.",
+		 n, nnz, band, grounded, grounded == 1 ? "" : "s",
+		 cells,
+		 r->model->physical_damping ? " The model has dashpots too (C)." : "", forced, forced == 1 ? "" : "s",
+		 MAX_DRAWN);
+	vr_figure_footnote(cr, f, W, H, note);
+	free(cnt);
+}
+
+double vr_schematic_height(const struct vr_results *r, double width)
+{
+	struct net nt = {0};
+	double h = 200;
+	if (r->c->n > MAX_DRAWN)
+		return spy_side(width) + 26 + 30 + 44;
+	if (network(r, &nt)) {
+		levels(&nt);
+		if (nt.levels > MAX_TALL && is_chain(&nt)) {
+			struct snake sn;
+			snake_geometry(width, SNAKE_SLOT, (size_t)nt.levels, &sn);
+			size_t rows = ((size_t)nt.levels + sn.per_row - 1) / sn.per_row;
+			h = 20 + (double)rows * sn.row_h + 16;
+		} else if (nt.levels > MAX_TALL) {
+			/* across span does not depend on text when turned */
+			size_t most = 0;
+			for (int L = 1; L <= nt.levels; L++) {
+				size_t cnt = 0;
+				for (size_t i = 0; i < nt.n; i++)
+					cnt += nt.level[i] == L;
+				most = cnt > most ? cnt : most;
+			}
+			double w, hh, span = (double)most * (BLOCK_H + 46);
+			/* the length needs the label widths: estimate 90 pt a block */
+			schematic_size(&nt, span, 90 + 62, true, &w, &hh);
+			h = hh * fmin(1, width / w) + 40;
+		} else {
+			h = (double)nt.levels * LEVEL_H + 90;
+		}
+	}
+	net_free(&nt);
+	return fmin(fmax(h, 140), 600);
+}
+
+void vr_schematic_draw(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *fo,
+			   double W, double H)
+{
+	const struct vr_fonts *f = fo->fonts;
+	struct net nt = {0};
+	size_t n = r->c->n;
+	if (n > MAX_DRAWN) {
+		draw_spy(cr, r, f, W, H);
+		return;
+	}
+	double *along = calloc(n, sizeof *along);
+	if (!along || !network(r, &nt))
+		goto done;
+	levels(&nt);
+	struct orient o = {.horiz = nt.levels > MAX_TALL};
+	double pitch, span, nw, nh;
+	if (o.horiz && is_chain(&nt)) {
+		draw_snake(cr, r, f, &nt, W, H);
+		goto note;
+	}
+	layout_net(cr, f, r, &nt, &o, along, &pitch, &span);
+	schematic_size(&nt, span, pitch, o.horiz, &nw, &nh);
+	double top = 22; /* canonical v of the top level's upper edge */
+	double ground_v = top + (double)(nt.levels - 1) * pitch + (o.horiz ? 0 : 0);
+	for (size_t i = 0; i < n; i++) /* the ground sits below the lowest block's foot */
+		if (nt.level[i] == 1)
+			ground_v = fmax(ground_v, top + (double)(nt.levels - 1) * pitch + along[i] + (o.horiz ? 40 : 36));
+	o.vmax = ground_v;
+	double scale = fmin(1, fmin(W / nw, (H - 24) / nh));
+	cairo_save(cr);
+	cairo_translate(cr, (W - nw * scale) / 2 + (o.horiz ? 0 : 40 * scale), (o.horiz ? 14 : 8) * scale);
+	cairo_scale(cr, scale, scale);
+#define VTOP(i) (top + (double)(nt.levels - nt.level[i]) * pitch)
+	cairo_set_line_width(cr, 0.9);
+	for (size_t e = 0; e < nt.nlinks; e++) {
+		struct link *l = &nt.links[e];
+		size_t up = l->a, lo = l->b;
+		if (up == VR_GROUND || (lo != VR_GROUND && nt.level[lo] > nt.level[up])) {
+			up = l->b;
+			lo = l->a;
+		}
+		double u0 = nt.x[up], v0 = VTOP(up) + along[up], u1, v1;
+		bool across = lo != VR_GROUND && nt.level[lo] == nt.level[up];
+		if (lo == VR_GROUND) {
+			u1 = u0;
+			v1 = ground_v;
+		} else if (across) {
+			bool right = nt.x[lo] > nt.x[up];
+			u0 = nt.x[up] + (right ? 1 : -1) * nt.bw[up] / 2;
+			v0 = VTOP(up) + along[up] / 2;
+			u1 = nt.x[lo] - (right ? 1 : -1) * nt.bw[lo] / 2;
+			v1 = v0;
+		} else {
+			/* straight where the blocks overlap, at the narrower one's centre */
+			double ul = nt.x[lo] - nt.bw[lo] / 2 + 6, uh = nt.x[lo] + nt.bw[lo] / 2 - 6;
+			u0 = fmin(fmax(nt.x[up], ul), uh);
+			if (nt.bw[up] > nt.bw[lo])
+				u0 = nt.x[lo];
+			u1 = u0;
+			v1 = VTOP(lo);
+		}
+		bool both = l->k > 0 && l->c > 0;
+		double off = both && !across ? 7 : 0;
+		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+		if (both && !across) {
+			line(cr, &o, u0 - off, v0 + 4, u0 + off, v0 + 4);
+			line(cr, &o, u1 - off, v1 - 4, u1 + off, v1 - 4);
+			line(cr, &o, u0, v0, u0, v0 + 4);
+			line(cr, &o, u1, v1 - 4, u1, v1);
+			cairo_stroke(cr);
+			zigzag(cr, &o, u0 - off, v0 + 4, u1 - off, v1 - 4, l->coupling);
+			dashpot(cr, &o, u1 + off, v0 + 4, v1 - 4);
+		} else if (l->k != 0 || l->c == 0) {
+			zigzag(cr, &o, u0, v0, u1, v1, l->coupling);
+		} else {
+			dashpot(cr, &o, u0, v0, v1);
+		}
+		if (lo == VR_GROUND)
+			hatch(cr, &o, u1, v1, 30);
+		/* label beside the element: right of it upright, below it turned */
+		char kbuf[48], cbuf[48], text[200];
+		vr_format_num(kbuf, sizeof kbuf, l->k, 0, -3);
+		vr_format_num(cbuf, sizeof cbuf, l->c, 0, -3);
+		int len = snprintf(text, sizeof text, "%s%s%s N/m", l->name, l->name[0] ? " " : "", kbuf);
+		if (l->c > 0)
+			snprintf(text + len, sizeof text - (size_t)len, "\n%s N s/m", cbuf);
+		cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+		double x, y;
+		if (across) {
+			pt(&o, (u0 + u1) / 2, v0 - 6, &x, &y);
+			vr_plot_text(cr, f, f->small, false, x, y, o.horiz ? VR_LEFT : VR_CENTER,
+				     o.horiz ? VR_MIDDLE : VR_BOTTOM, 0, text);
+		} else {
+			pt(&o, fmax(u0, u1) + off + 7, (v0 + v1) / 2, &x, &y);
+			vr_plot_text(cr, f, f->small, false, x, y, o.horiz ? VR_CENTER : VR_LEFT,
+				     o.horiz ? VR_TOP : VR_MIDDLE, 0, text);
+		}
+	}
+	for (size_t i = 0; i < n; i++) {
+		double xa, ya, xb, yb;
+		pt(&o, nt.x[i] - nt.bw[i] / 2, VTOP(i), &xa, &ya);
+		pt(&o, nt.x[i] + nt.bw[i] / 2, VTOP(i) + along[i], &xb, &yb);
+		double bx = fmin(xa, xb), by = fmin(ya, yb), bw = fabs(xb - xa), bh = fabs(yb - ya);
+		cairo_rectangle(cr, bx, by, bw, bh);
+		cairo_set_source_rgb(cr, 0.93, 0.95, 0.98);
+		cairo_fill_preserve(cr);
+		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+		cairo_set_line_width(cr, 1);
+		cairo_stroke(cr);
+		char name[300], sub[200];
+		block_texts(r, i, name, sizeof name, sub, sizeof sub);
+		vr_plot_text(cr, f, f->small, true, bx + bw / 2, by + bh / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0, name);
+		vr_plot_text(cr, f, f->small, false, bx + bw / 2, by + bh / 2, VR_CENTER, VR_TOP, 0, sub);
+		if (r->c->force_amp[i] > 0) {
+			/* force arrow beside the block, pointing along +x */
+			double au = nt.x[i] - nt.bw[i] / 2 - 9;
+			vr_plot_rgb(cr, 1);
+			cairo_set_line_width(cr, 1.4);
+			arrow(cr, &o, au, VTOP(i) + along[i] + 2, VTOP(i) - 8);
+			char fa[48], t[96];
+			vr_format_num(fa, sizeof fa, r->c->force_amp[i], 0, -4);
+			snprintf(t, sizeof t, "%s N", fa);
+			double x, y;
+			pt(&o, au - 4, VTOP(i) + along[i] / 2, &x, &y);
+			vr_plot_text(cr, f, f->small, true, x, y, o.horiz ? VR_CENTER : VR_RIGHT,
+				     o.horiz ? VR_BOTTOM : VR_MIDDLE, 0, t);
+		}
+	}
+#undef VTOP
+	cairo_restore(cr);
+note:;
+	char note[600], floor_[200] = "";
+	if (r->c->base_given) {
+		char y[48];
+		const char *pre;
+		double sc = vr_format_si(r->c->base_amp, &pre);
+		vr_format_num(y, sizeof y, r->c->base_amp * sc, 0, -4);
+		snprintf(floor_, sizeof floor_, " The floor moves %s %sm sin(ωt) under every grounded spring.", y, pre);
+	}
+	snprintf(note, sizeof note,
+		 "x positive %s. %s Arrows: harmonic forces F sin(ωt + phase), amplitude in N.%s%s",
+		 o.horiz ? (is_chain(&nt) ? "to the right (the chain is folded into rows to fit)" : "to the right")
+			 : "upwards",
+		 r->c->form == VR_FORM_MATRICES
+			 ? "Springs read off K: −K<sub>ij</sub> between i and j, the row sum to ground."
+			 : "Springs as given in the case.",
+		 r->model->physical_damping ? " Dashpots: viscous dampers." : "", floor_);
+	vr_figure_footnote(cr, f, W, H, note);
+done:
+	free(along);
+	net_free(&nt);
+}
+
