@@ -864,6 +864,13 @@ enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_
 	struct ctx x = {{&doc, path, d}, c};
 	if ((s = parse_root(&x, root)))
 		goto fail;
+	/* the bytes parsed, for the report's checksum: a pipe cannot be read twice */
+	if (!(c->bytes = malloc(len ? len : 1))) {
+		s = vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
+		goto fail;
+	}
+	memcpy(c->bytes, bytes, len);
+	c->nbytes = len;
 	yaml_document_delete(&doc);
 	yaml_document_delete(&extra);
 	yaml_parser_delete(&parser);
@@ -950,6 +957,7 @@ void vr_case_free(struct vr_case *c)
 {
 	if (!c)
 		return;
+	free(c->bytes);
 	free(c->path);
 	free(c->title);
 	free(c->description);

@@ -92,6 +92,8 @@ struct vr_reference {
 
 struct vr_case {
 	char *path;           /* as given on the command line */
+	unsigned char *bytes; /* the nbytes parsed (its checksum is the report's footer) */
+	size_t nbytes;
 	char *title;          /* required, non-empty */
 	char *description;    /* optional, NULL when absent */
 	char *source;         /* optional citation, NULL when absent */

@@ -19,21 +19,13 @@
 #include "template.h"
 #include "text.h"
 
-static bool sha256_file(const char *path, char out[65])
+/* The SHA-256 of the bytes the case was parsed from, not of the file read
+ * again: a pipe or a file changed since gives no second read. */
+static void sha256_case(const struct vr_case *c, char out[65])
 {
-	FILE *f = fopen(path, "rb");
-	if (!f)
-		return false;
-	GChecksum *cs = g_checksum_new(G_CHECKSUM_SHA256);
-	unsigned char buf[65536];
-	size_t n;
-	while ((n = fread(buf, 1, sizeof buf, f)) > 0)
-		g_checksum_update(cs, buf, (gssize)n);
-	bool ok = !ferror(f);
-	fclose(f);
-	snprintf(out, 65, "%s", g_checksum_get_string(cs));
-	g_checksum_free(cs);
-	return ok;
+	char *hex = g_compute_checksum_for_data(G_CHECKSUM_SHA256, c->bytes, c->nbytes);
+	snprintf(out, 65, "%s", hex ? hex : "");
+	g_free(hex);
 }
 
 static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_template *t,
@@ -409,8 +401,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t,
 {
 	struct vr_doc d = {0};
 	enum vr_status s = VR_OK;
-	if (!sha256_file(r->c->path, d.sha))
-		return vr_fail(dg, VR_E_IO, r->c->path, 0, 0, "cannot read the case file again for its checksum");
+	sha256_case(r->c, d.sha);
 	/* a scratch surface to measure text before anything is drawn */
 	cairo_surface_t *scratch = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
 	cairo_t *cr = cairo_create(scratch);

@@ -77,5 +77,14 @@ for t in "$root"/tests/bad-templates/*.yaml; do
 	[ $code = 65 ] && grep -Eq "^$t:[0-9]+:[0-9]+: error: " "$tmp/err" && ok || bad "$(basename "$t"): exit $code: $(cat "$tmp/err")"
 	[ ! -e "$tmp/x/report.pdf" ] && ok || bad "$(basename "$t") left a report"
 done
+# the footer's checksum is of the bytes parsed, also when they came down a pipe
+want=$(sha256sum "$root/cases/lathe.yaml" | cut -c1-12)
+"$prog" -q -f pdf -o "$tmp/pipe" /dev/stdin <"$root/cases/lathe.yaml"
+pdftotext "$tmp/pipe/report.pdf" - | grep -q "SHA-256 $want" && ok || bad "piped case: footer checksum is not $want"
+# a template's misspelt key gets the case files' 'did you mean'
+printf 'page: {sise: A4}\nsections:\n  - type: title\n' >"$tmp/typo.yaml"
+"$prog" -q -t "$tmp/typo.yaml" -o "$tmp/typo" "$root/cases/lathe.yaml" 2>"$tmp/err"
+grep -q "^$tmp/typo.yaml:1:8: error: unknown key 'sise' in page (did you mean 'size'?)$" "$tmp/err" && ok ||
+	bad "template typo: $(cat "$tmp/err")"
 echo "report: $pass passed, $fail failed"
 [ "$fail" = 0 ]
