@@ -265,10 +265,11 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 	qsort(ms->sens, ms->nsens, sizeof *ms->sens, by_sensitivity);
 
 	/* what-if changes, each exact: EVAL is the solve that fills me->amp */
-#define TRY(EVAL, fmt, ...)                                                                              \
+#define TRY(KIND, EVAL, fmt, ...)                                                                              \
 	do {                                                                                             \
 		struct vr_measure *me = &ms->meas[ms->nmeas];                                            \
 		snprintf(me->what, sizeof me->what, fmt, __VA_ARGS__);                                   \
+		me->kind = (KIND);                                                                       \
 		if (!(me->amp = calloc(N1, sizeof *me->amp))) {                                          \
 			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");                        \
 			goto fail;                                                                       \
@@ -321,6 +322,8 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		if (!seen)
 			pick[npick++] = sp;
 	}
+	ms->springs_tried = npick;
+	ms->springs_total = nsp;
 	for (size_t q = 0; q < npick; q++) {
 		const struct vr_spring *sp = &c->springs[pick[q]];
 		static const double factors[2] = {0.5, 2};
@@ -330,7 +333,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 				COPY_NOMINAL();
 				vr_model_stamp(K2, n, sp->a, sp->b, dk);
 			}
-			TRY(large ? UPDATED(sp->a, sp->b, sp->a == VR_GROUND || sp->b == VR_GROUND, dk) : variant(c, n, M2, K2, C2, true, w, ms->meas[ms->nmeas].amp, d),
+			TRY(VR_MEASURE_SPRING, large ? UPDATED(sp->a, sp->b, sp->a == VR_GROUND || sp->b == VR_GROUND, dk) : variant(c, n, M2, K2, C2, true, w, ms->meas[ms->nmeas].amp, d),
 			    "%s %s (%s–%s) ×%g", factors[f] < 1 ? "soften" : "stiffen", sp->name ? sp->name : "spring",
 			    end_name(c, sp->a), end_name(c, sp->b), factors[f]);
 		}
@@ -353,7 +356,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		else
 			snprintf(what, sizeof what, "add %.3g N s/m across %s (%s–%s)", add, sp->name ? sp->name : "spring",
 				 end_name(c, sp->a), end_name(c, sp->b));
-		TRY(large ? UPDATED(sp->a, sp->b, sp->a == VR_GROUND || sp->b == VR_GROUND, CMPLX(0, w * add)) : variant(c, n, M2, K2, C2, true, w, ms->meas[ms->nmeas].amp, d),
+		TRY(VR_MEASURE_DAMPER, large ? UPDATED(sp->a, sp->b, sp->a == VR_GROUND || sp->b == VR_GROUND, CMPLX(0, w * add)) : variant(c, n, M2, K2, C2, true, w, ms->meas[ms->nmeas].amp, d),
 		    "%s", what);
 	}
 	static const double speeds[2] = {0.9, 1.1};
@@ -365,7 +368,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		double wv = w * speeds[f];
 		if (!large)
 			COPY_NOMINAL();
-		TRY(large ? at_speed(c, m, modes, wv, fr, fi, &hv, ms->meas[ms->nmeas].amp, d)
+		TRY(VR_MEASURE_SPEED, large ? at_speed(c, m, modes, wv, fr, fi, &hv, ms->meas[ms->nmeas].amp, d)
 			  : variant(c, n, M2, K2, C2, true, wv, ms->meas[ms->nmeas].amp, d),
 		    "run at %.4g rpm (%+.0f %%)", wv * 60 / (2 * M_PI), (speeds[f] - 1) * 100);
 	}
@@ -405,7 +408,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 			snprintf(what, sizeof what, "absorber %.3g kg on %s tuned to %.4g Hz (ζ = 1 %%)", ms->tva_mass,
 				 c->names[target], w / (2 * M_PI));
 		size_t before = ms->nmeas;
-		TRY(large ? UPDATED(target, VR_GROUND, false, -w * w * ms->tva_mass * sa / free_)
+		TRY(which ? VR_MEASURE_FRAHM : VR_MEASURE_DEN_HARTOG, large ? UPDATED(target, VR_GROUND, false, -w * w * ms->tva_mass * sa / free_)
 			  : variant(c, N1, M2, K2, C2, false, w, ms->meas[ms->nmeas].amp, d),
 		    "%s", what);
 		if (ms->nmeas > before) {

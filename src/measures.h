@@ -34,8 +34,18 @@ struct vr_sensitivity {
 	size_t index;       /* masses, then spring and damper of each spring: the order ties keep */
 };
 
+/* What a what-if changed (the report words it from this, not from `what`). */
+enum vr_measure_kind {
+	VR_MEASURE_SPRING,      /* a spring halved or doubled */
+	VR_MEASURE_DAMPER,      /* a damper doubled, or added where there was none */
+	VR_MEASURE_SPEED,       /* the running speed -10 % or +10 % */
+	VR_MEASURE_DEN_HARTOG,  /* an absorber on the target by Den Hartog's rules (tva_*) */
+	VR_MEASURE_FRAHM,       /* the same mass tuned exactly to the forcing (frahm_*) */
+};
+
 struct vr_measure {
-	char what[160];        /* plain words */
+	enum vr_measure_kind kind;
+	char what[160];        /* plain words, the label of its table row */
 	double *amp;           /* n amplitudes after the change, m */
 	double target_change;  /* relative change of the target's amplitude (-0.4 = -40 %) */
 	double worst_other;    /* largest relative increase at another mass (0 if none) */
@@ -52,6 +62,8 @@ struct vr_measures {
 	size_t nmeas;
 	double tva_mass, tva_k, tva_c; /* Den Hartog's absorber: kg, N/m, N s/m */
 	double frahm_k, frahm_c;       /* the same mass tuned exactly to the forcing: N/m, N s/m */
+	size_t springs_tried;          /* springs given what-ifs: all, or the most sensitive on a large model */
+	size_t springs_total;          /* springs of the model (topology form; 0 for matrices) */
 };
 
 enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_model *m,

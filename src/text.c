@@ -275,8 +275,10 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct
 		      "doubled, %s damper doubled or added, the speed ±10 %%, and a tuned absorber), these "
 		      "lower it most without making another mass worse by more than 20 %%:",
 		      vr_doc_esc(&d->a, c->labels[ms->target]), base,
-		      c->n > VR_DIRECT_MAX && c->nsprings > VR_WHATIF_SPRINGS ? "each of the 12 most sensitive" : "every",
-		      c->n > VR_DIRECT_MAX && c->nsprings > VR_WHATIF_SPRINGS ? "their" : "every"),
+		      ms->springs_tried < ms->springs_total
+			      ? vr_doc_str(&d->a, "each of the %zu most sensitive", ms->springs_tried)
+			      : "every",
+		      ms->springs_tried < ms->springs_total ? "their" : "every"),
 		 f->body, false, 5);
 	d->b[d->nb - 1].keep_next = true;
 	size_t said = 0;
@@ -289,7 +291,7 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct
 		char extra[300] = "";
 		if (me->absorber_amp > 0) {
 			char la[64];
-			bool frahm = strstr(me->what, "tuned to") != NULL;
+			bool frahm = me->kind == VR_MEASURE_FRAHM;
 			vr_text_length(la, sizeof la, me->absorber_amp);
 			snprintf(extra, sizeof extra,
 				 " The absorber (k = %s N/m, c = %s N s/m) itself moves %s: its mounting must take that.",
