@@ -23,7 +23,7 @@
 #define VR_ANALYSIS_FLOPS 1e12
 #define VR_TRUNCATION_WARN 0.05 /* a truncated modal sum leaving more of F unbalanced is warned about */
 
-static double wall(void)
+double vr_analyse_wall(void)
 {
 	struct timespec t;
 	clock_gettime(CLOCK_MONOTONIC, &t);
@@ -32,7 +32,7 @@ static double wall(void)
 
 static void lap(struct vr_run *run, enum vr_stage st, double *last)
 {
-	double now = wall();
+	double now = vr_analyse_wall();
 	run->stage[st] += now - *last;
 	*last = now;
 }
@@ -348,7 +348,7 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 static enum vr_status stages(struct vr_run *run, const char *path, const unsigned char *bytes, size_t len,
 			     const struct vr_analyse_opts *o, struct vr_diag *d)
 {
-	double last = wall();
+	double last = vr_analyse_wall();
 	enum vr_status s = bytes ? vr_case_parse(path, bytes, len, &run->c, d) : vr_case_load(path, &run->c, d);
 	if (s || (s = vr_model_assemble(run->c, &run->model, d)))
 		return s;

@@ -66,6 +66,10 @@ struct vr_run {
 enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t len,
 			  const struct vr_analyse_opts *opts, struct vr_run **out, struct vr_diag *d);
 
+/* The monotonic clock the stages are timed with, s: for timing what
+ * follows the analysis in the same units. */
+double vr_analyse_wall(void);
+
 /* Free a run; an uncommitted output folder is removed as vr_out_free does.
  * NULL is a no-op. */
 void vr_run_free(struct vr_run *run);

@@ -19,6 +19,7 @@
 #include <pango/pango.h>
 #include <yaml.h>
 
+#include "analyse.h"
 #include "case.h"
 #include "schema.h"
 #include "config.h"
@@ -169,13 +170,6 @@ static void show_progress(void *ctx, const char *what, size_t done, size_t total
 	fflush(stderr);
 }
 
-static double wall(void)
-{
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 /* Wall time per stage, for --timings: where a large model's run went.  Peak
  * memory is set against the dense matrices' own size (M, K, C when there
  * are dashpots, and the modes Phi): the budget large models are held to. */
@@ -204,13 +198,13 @@ static void print_stages(const char *path, const struct vr_run *run, double data
  * figures, then the one commit of the folder. */
 static enum vr_status write_outputs(const struct options *opt, struct vr_run *run, double *data, struct vr_diag *d)
 {
-	double t0 = wall();
+	double t0 = vr_analyse_wall();
 	enum vr_status s;
 	if ((opt->formats & F_JSON) && (s = vr_export_json(run->out, &run->r, d)))
 		return s;
 	if ((opt->formats & F_CSV) && (s = vr_export_csv(run->out, &run->r, d)))
 		return s;
-	*data = wall() - t0;
+	*data = vr_analyse_wall() - t0;
 	if (opt->formats & (F_PDF | F_SVG | F_PNG)) {
 		size_t n = run->c->n;
 		struct vr_figure_opts fo = {0};
@@ -280,9 +274,9 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	double data = 0, report = 0;
 	enum vr_status s = vr_analyse(path, NULL, 0, &ao, &run, &d);
 	if (!s && !opt->check) {
-		double t0 = wall();
+		double t0 = vr_analyse_wall();
 		s = write_outputs(opt, run, &data, &d);
-		report = wall() - t0 - data;
+		report = vr_analyse_wall() - t0 - data;
 	}
 	print_warnings(&d);
 	if (s) {
