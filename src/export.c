@@ -159,40 +159,24 @@ static void held(struct jw *w, const struct vr_case *c, const size_t *keep, size
 		fputs("null", w->f);
 }
 
-enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
+/* Frequencies, rigid-body count, degenerate groups and shapes. */
+static void json_modes(struct jw *w, const struct vr_modal *m, size_t n)
 {
-	const struct vr_case *c = r->c;
-	const struct vr_modal *m = r->modes;
-	const struct vr_harmonic *h = r->h;
-	size_t n = c->n;
-	FILE *f;
-	enum vr_status s = vr_out_open(o, "results.json", &f, d);
-	if (s)
-		return s;
-	struct jw w = {.f = f};
-	open_(&w, NULL, '{');
-	text(&w, "format", "vibreport-results");
-	integer(&w, "version", VR_VERSION_JSON);
-	text(&w, "title", c->title);
-	text(&w, "case", c->path);
-	integer(&w, "dof", n);
-	strs(&w, "names", c->names, n);
-	strs(&w, "labels", c->labels, n);
-
-	integer(&w, "modes", m->count);
-	open_(&w, "natural_frequencies", '{');
-	nums(&w, "rad_s", m->omega, m->count, 1);
-	member(&w, "hz", true);
+	FILE *f = w->f;
+	integer(w, "modes", m->count);
+	open_(w, "natural_frequencies", '{');
+	nums(w, "rad_s", m->omega, m->count, 1);
+	member(w, "hz", true);
 	fputc('[', f);
 	for (size_t k = 0; k < m->count; k++) {
 		if (k)
 			fputs(", ", f);
-		num_raw(&w, "hz", m->omega[k] / (2 * M_PI));
+		num_raw(w, "hz", m->omega[k] / (2 * M_PI));
 	}
 	fputc(']', f);
-	close_(&w, '}', true);
-	integer(&w, "rigid_body_modes", m->rigid);
-	member(&w, "degenerate_groups", true);
+	close_(w, '}', true);
+	integer(w, "rigid_body_modes", m->rigid);
+	member(w, "degenerate_groups", true);
 	fputc('[', f);
 	bool firstg = true;
 	for (size_t k = 0; k < m->count; k++) {
@@ -206,171 +190,220 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 		fputc(']', f);
 	}
 	fputc(']', f);
-	open_(&w, "mode_shapes", '[');
+	open_(w, "mode_shapes", '[');
 	for (size_t k = 0; k < m->count; k++)
-		nums(&w, NULL, m->phi + k * n, n, 1);
-	close_(&w, ']', true);
+		nums(w, NULL, m->phi + k * n, n, 1);
+	close_(w, ']', true);
+}
 
-	open_(&w, "excitation", '{');
-	num(&w, "omega_rad_s", h->omega);
-	num(&w, "frequency_hz", h->omega / (2 * M_PI));
-	num(&w, "speed_rpm", h->omega * 60 / (2 * M_PI));
-	nums(&w, "force_amplitude", c->force_amp, n, 1);
-	nums(&w, "force_phase_rad", c->force_phase, n, 1);
-	close_(&w, '}', true);
+/* The excitation at the operating point and the steady state it drives. */
+static void json_steady(struct jw *w, const struct vr_results *r)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_modal *m = r->modes;
+	const struct vr_harmonic *h = r->h;
+	size_t n = c->n;
+	FILE *f = w->f;
+	open_(w, "excitation", '{');
+	num(w, "omega_rad_s", h->omega);
+	num(w, "frequency_hz", h->omega / (2 * M_PI));
+	num(w, "speed_rpm", h->omega * 60 / (2 * M_PI));
+	nums(w, "force_amplitude", c->force_amp, n, 1);
+	nums(w, "force_phase_rad", c->force_phase, n, 1);
+	close_(w, '}', true);
 
-	open_(&w, "modal", '{');
-	nums(&w, "damping_ratio", c->zeta, m->count, 1);
-	nums(&w, "force", h->modal_force, m->count, 1);
-	nums(&w, "force_phase_rad", h->modal_force_phase, m->count, 1);
-	nums(&w, "amplitude", h->modal_amp, m->count, 1);
-	nums(&w, "phase_rad", h->modal_phase, m->count, 1);
-	close_(&w, '}', true);
+	open_(w, "modal", '{');
+	nums(w, "damping_ratio", c->zeta, m->count, 1);
+	nums(w, "force", h->modal_force, m->count, 1);
+	nums(w, "force_phase_rad", h->modal_force_phase, m->count, 1);
+	nums(w, "amplitude", h->modal_amp, m->count, 1);
+	nums(w, "phase_rad", h->modal_phase, m->count, 1);
+	close_(w, '}', true);
 
-	open_(&w, "response", '{');
-	text(&w, "method", h->direct ? "direct" : "modal");
-	nums(&w, "amplitude", h->amp, n, 1);
-	nums(&w, "phase_rad", h->phase, n, 1);
-	text(&w, "largest", c->names[h->largest]);
-	num(&w, "modal_superposition_difference", h->modal_difference);
-	num(&w, "residual", h->residual);
-	member(&w, "physical_damping", true);
+	open_(w, "response", '{');
+	text(w, "method", h->direct ? "direct" : "modal");
+	nums(w, "amplitude", h->amp, n, 1);
+	nums(w, "phase_rad", h->phase, n, 1);
+	text(w, "largest", c->names[h->largest]);
+	num(w, "modal_superposition_difference", h->modal_difference);
+	num(w, "residual", h->residual);
+	member(w, "physical_damping", true);
 	fputs(r->model->physical_damping ? "true" : "false", f);
-	close_(&w, '}', true);
+	close_(w, '}', true);
 
-	open_(&w, "damping_check", '{');
-	member(&w, "proportional", true);
+	open_(w, "damping_check", '{');
+	member(w, "proportional", true);
 	fputs(!r->model->physical_damping || r->caughey < 1e-8 ? "true" : "false", f);
-	num(&w, "caughey_residual", r->caughey);
-	num(&w, "modal_superposition_difference", h->modal_difference);
-	close_(&w, '}', true);
-	const struct vr_sweep *sweeps[2] = {r->frf, r->speed};
-	for (int k = 0; k < 2; k++) {
-		const struct vr_sweep *sw = sweeps[k];
-		if (!sw)
-			continue;
-		open_(&w, k ? "speed_sweep" : "frequency_response", '{');
-		member(&w, k ? "speed_rpm" : "frequency_hz", true);
+	num(w, "caughey_residual", r->caughey);
+	num(w, "modal_superposition_difference", h->modal_difference);
+	close_(w, '}', true);
+}
+
+/* A frequency or speed sweep: the axis, the held DOFs and their curves. */
+static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr_sweep *sw, bool speed)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_modal *m = r->modes;
+	FILE *f = w->f;
+	open_(w, speed ? "speed_sweep" : "frequency_response", '{');
+	member(w, speed ? "speed_rpm" : "frequency_hz", true);
+	fputc('[', f);
+	for (size_t p = 0; p < sw->npts; p++) {
+		if (p)
+			fputs(", ", f);
+		num_raw(w, "sweep", sw->omega[p] * (speed ? 60 : 1) / (2 * M_PI));
+	}
+	fputc(']', f);
+	text(w, "method", sw->direct ? "direct" : "modal");
+	held(w, c, sw->keep, sw->nkeep, speed ? "speed-sweep.csv" : "frequency-response.csv");
+	open_(w, "amplitude", '[');
+	for (size_t p = 0; p < sw->npts; p++)
+		nums(w, NULL, sw->amp + p * sw->nkeep, sw->nkeep, 1);
+	close_(w, ']', true);
+	open_(w, "phase_rad", '[');
+	for (size_t p = 0; p < sw->npts; p++)
+		nums(w, NULL, sw->phase + p * sw->nkeep, sw->nkeep, 1);
+	close_(w, ']', true);
+	num(w, "modal_superposition_difference", sw->modal_difference);
+	num(w, "residual", sw->residual);
+	if (speed) {
+		num(w, "separation_margin", c->sweep_margin);
+		member(w, "critical_speeds_rpm", true);
 		fputc('[', f);
-		for (size_t p = 0; p < sw->npts; p++) {
-			if (p)
-				fputs(", ", f);
-			num_raw(&w, "sweep", sw->omega[p] * (k ? 60 : 1) / (2 * M_PI));
+		for (size_t kk = m->rigid; kk < m->count; kk++) {
+			char buf[32];
+			vr_format_shortest(buf, m->omega[kk] * 60 / (2 * M_PI));
+			fprintf(f, "%s%s", kk > m->rigid ? ", " : "", buf);
 		}
 		fputc(']', f);
-		text(&w, "method", sw->direct ? "direct" : "modal");
-		held(&w, c, sw->keep, sw->nkeep, k ? "speed-sweep.csv" : "frequency-response.csv");
-		open_(&w, "amplitude", '[');
-		for (size_t p = 0; p < sw->npts; p++)
-			nums(&w, NULL, sw->amp + p * sw->nkeep, sw->nkeep, 1);
-		close_(&w, ']', true);
-		open_(&w, "phase_rad", '[');
-		for (size_t p = 0; p < sw->npts; p++)
-			nums(&w, NULL, sw->phase + p * sw->nkeep, sw->nkeep, 1);
-		close_(&w, ']', true);
-		num(&w, "modal_superposition_difference", sw->modal_difference);
-		num(&w, "residual", sw->residual);
-		if (k) {
-			num(&w, "separation_margin", c->sweep_margin);
-			member(&w, "critical_speeds_rpm", true);
-			fputc('[', f);
-			for (size_t kk = m->rigid; kk < m->count; kk++)
-			{
-				char buf[32];
-				vr_format_shortest(buf, m->omega[kk] * 60 / (2 * M_PI));
-				fprintf(f, "%s%s", kk > m->rigid ? ", " : "", buf);
-			}
-			fputc(']', f);
-		}
-		close_(&w, '}', true);
 	}
-	if (r->transient) {
-		const struct vr_transient *tr = r->transient;
-		open_(&w, "transient", '{');
-		text(&w, "method", tr->exact ? "exact modal" : "newmark");
-		num(&w, "duration_s", tr->duration);
-		integer(&w, "samples", tr->samples);
-		nums(&w, "peak", tr->peak, n, 1);
-		nums(&w, "settling_time_s", tr->settle, n, 1);
-		close_(&w, '}', true);
-	}
-	if (r->measures) {
-		const struct vr_measures *ms = r->measures;
-		open_(&w, "measures", '{');
-		text(&w, "target", c->names[ms->target]);
-		open_(&w, "sensitivity", '[');
-		for (size_t i = 0; i < ms->nsens; i++) {
-			open_(&w, NULL, '{');
-			text(&w, "parameter", ms->sens[i].name);
-			text(&w, "unit", ms->sens[i].unit);
-			num(&w, "value", ms->sens[i].value);
-			num(&w, "d_amplitude_d_parameter", ms->sens[i].dA_dp);
-			num(&w, "normalized", ms->sens[i].normalized);
-			close_(&w, '}', true);
-		}
-		close_(&w, ']', true);
-		open_(&w, "changes", '[');
-		for (size_t i = 0; i < ms->nmeas; i++) {
-			open_(&w, NULL, '{');
-			text(&w, "change", ms->meas[i].what);
-			nums(&w, "amplitude", ms->meas[i].amp, n, 1);
-			num(&w, "target_change", ms->meas[i].target_change);
-			num(&w, "worst_other_change", ms->meas[i].worst_other);
-			if (ms->meas[i].absorber_amp > 0)
-				num(&w, "absorber_amplitude", ms->meas[i].absorber_amp);
-			close_(&w, '}', true);
-		}
-		close_(&w, ']', true);
-		open_(&w, "absorber", '{');
-		num(&w, "mass_kg", ms->tva_mass);
-		num(&w, "stiffness_n_m", ms->tva_k);
-		num(&w, "damping_n_s_m", ms->tva_c);
-		close_(&w, '}', true);
-		close_(&w, '}', true);
-	}
-	if (r->ref) {
-		const struct vr_ref_result *rr = r->ref;
-		open_(&w, "reference", '[');
-		for (size_t i = 0; i < rr->nrows; i++) {
-			const struct vr_ref_row *v = &rr->rows[i];
-			open_(&w, NULL, '{');
-			text(&w, "quantity", vr_quantity_name(v->quantity));
-			if (v->group) {
-				member(&w, "modes", true);
-				fprintf(f, "[%zu, %zu]", v->first + 1, v->last + 1);
-				text(&w, "invariant", v->quantity == VR_Q_MODE_SHAPE ? "sqrt(sum phi^2) over the group"
-										     : "sqrt(sum of squares) over the group");
-			}
-			if (v->has_mode)
-				integer(&w, "mode", v->mode + 1);
-			if (v->has_dof)
-				text(&w, "dof", c->names[v->dof]);
-			if (v->has_rc) {
-				integer(&w, "row", v->row + 1);
-				integer(&w, "col", v->col + 1);
-			}
-			num(&w, "expected", v->expected);
-			num(&w, "computed", v->computed);
-			if (v->status == VR_REF_NOT_COMPARABLE)
-				text(&w, "relative_error", NULL);
-			else
-				num(&w, "relative_error", v->rel_error);
-			num(&w, "tolerance", v->tolerance);
-			text(&w, "status", v->status == VR_REF_NOT_COMPARABLE ? "not_comparable" : vr_ref_status_name(v->status));
-			char note[1024];
-			vr_refnote(c, v, note, sizeof note);
-			text(&w, "note", note);
-			close_(&w, '}', true);
-		}
-		close_(&w, ']', true);
-		open_(&w, "reference_summary", '{');
-		text(&w, "source", c->ref.source);
-		integer(&w, "ok", rr->count[VR_REF_OK]);
-		integer(&w, "mismatch", rr->count[VR_REF_MISMATCH]);
-		integer(&w, "not_comparable", rr->count[VR_REF_NOT_COMPARABLE]);
-		close_(&w, '}', true);
-	}
+	close_(w, '}', true);
+}
 
+static void json_transient(struct jw *w, const struct vr_transient *tr, size_t n)
+{
+	open_(w, "transient", '{');
+	text(w, "method", tr->exact ? "exact modal" : "newmark");
+	num(w, "duration_s", tr->duration);
+	integer(w, "samples", tr->samples);
+	nums(w, "peak", tr->peak, n, 1);
+	nums(w, "settling_time_s", tr->settle, n, 1);
+	close_(w, '}', true);
+}
+
+static void json_measures(struct jw *w, const struct vr_case *c, const struct vr_measures *ms)
+{
+	size_t n = c->n;
+	open_(w, "measures", '{');
+	text(w, "target", c->names[ms->target]);
+	open_(w, "sensitivity", '[');
+	for (size_t i = 0; i < ms->nsens; i++) {
+		open_(w, NULL, '{');
+		text(w, "parameter", ms->sens[i].name);
+		text(w, "unit", ms->sens[i].unit);
+		num(w, "value", ms->sens[i].value);
+		num(w, "d_amplitude_d_parameter", ms->sens[i].dA_dp);
+		num(w, "normalized", ms->sens[i].normalized);
+		close_(w, '}', true);
+	}
+	close_(w, ']', true);
+	open_(w, "changes", '[');
+	for (size_t i = 0; i < ms->nmeas; i++) {
+		open_(w, NULL, '{');
+		text(w, "change", ms->meas[i].what);
+		nums(w, "amplitude", ms->meas[i].amp, n, 1);
+		num(w, "target_change", ms->meas[i].target_change);
+		num(w, "worst_other_change", ms->meas[i].worst_other);
+		if (ms->meas[i].absorber_amp > 0)
+			num(w, "absorber_amplitude", ms->meas[i].absorber_amp);
+		close_(w, '}', true);
+	}
+	close_(w, ']', true);
+	open_(w, "absorber", '{');
+	num(w, "mass_kg", ms->tva_mass);
+	num(w, "stiffness_n_m", ms->tva_k);
+	num(w, "damping_n_s_m", ms->tva_c);
+	close_(w, '}', true);
+	close_(w, '}', true);
+}
+
+/* One compared value, with its reason worded by refnote. */
+static void json_ref_row(struct jw *w, const struct vr_case *c, const struct vr_ref_row *v)
+{
+	FILE *f = w->f;
+	open_(w, NULL, '{');
+	text(w, "quantity", vr_quantity_name(v->quantity));
+	if (v->group) {
+		member(w, "modes", true);
+		fprintf(f, "[%zu, %zu]", v->first + 1, v->last + 1);
+		text(w, "invariant", v->quantity == VR_Q_MODE_SHAPE ? "sqrt(sum phi^2) over the group"
+								     : "sqrt(sum of squares) over the group");
+	}
+	if (v->has_mode)
+		integer(w, "mode", v->mode + 1);
+	if (v->has_dof)
+		text(w, "dof", c->names[v->dof]);
+	if (v->has_rc) {
+		integer(w, "row", v->row + 1);
+		integer(w, "col", v->col + 1);
+	}
+	num(w, "expected", v->expected);
+	num(w, "computed", v->computed);
+	if (v->status == VR_REF_NOT_COMPARABLE)
+		text(w, "relative_error", NULL);
+	else
+		num(w, "relative_error", v->rel_error);
+	num(w, "tolerance", v->tolerance);
+	text(w, "status", v->status == VR_REF_NOT_COMPARABLE ? "not_comparable" : vr_ref_status_name(v->status));
+	char note[1024];
+	vr_refnote(c, v, note, sizeof note);
+	text(w, "note", note);
+	close_(w, '}', true);
+}
+
+static void json_reference(struct jw *w, const struct vr_case *c, const struct vr_ref_result *rr)
+{
+	open_(w, "reference", '[');
+	for (size_t i = 0; i < rr->nrows; i++)
+		json_ref_row(w, c, &rr->rows[i]);
+	close_(w, ']', true);
+	open_(w, "reference_summary", '{');
+	text(w, "source", c->ref.source);
+	integer(w, "ok", rr->count[VR_REF_OK]);
+	integer(w, "mismatch", rr->count[VR_REF_MISMATCH]);
+	integer(w, "not_comparable", rr->count[VR_REF_NOT_COMPARABLE]);
+	close_(w, '}', true);
+}
+
+enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_modal *m = r->modes;
+	FILE *f;
+	enum vr_status s = vr_out_open(o, "results.json", &f, d);
+	if (s)
+		return s;
+	struct jw w = {.f = f};
+	open_(&w, NULL, '{');
+	text(&w, "format", "vibreport-results");
+	integer(&w, "version", VR_VERSION_JSON);
+	text(&w, "title", c->title);
+	text(&w, "case", c->path);
+	integer(&w, "dof", c->n);
+	strs(&w, "names", c->names, c->n);
+	strs(&w, "labels", c->labels, c->n);
+	json_modes(&w, m, c->n);
+	json_steady(&w, r);
+	if (r->frf)
+		json_sweep(&w, r, r->frf, false);
+	if (r->speed)
+		json_sweep(&w, r, r->speed, true);
+	if (r->transient)
+		json_transient(&w, r->transient, c->n);
+	if (r->measures)
+		json_measures(&w, c, r->measures);
+	if (r->ref)
+		json_reference(&w, c, r->ref);
 	open_(&w, "checks", '{');
 	num(&w, "orthonormality", m->orthonormality);
 	num(&w, "eigen_residual", m->residual);

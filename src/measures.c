@@ -179,59 +179,116 @@ static void update(const struct zsolver *z, const struct vr_case *c, const doubl
 		Xn[i] -= g[i] * f;
 }
 
-enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_model *m,
-				   const struct vr_modal *modes, const struct vr_harmonic *h,
-				   size_t target, struct vr_measures **out, struct vr_diag *d)
-{
-	size_t n = c->n, N1 = n + 1, nm = modes->basis;
-	/* Up to VR_DIRECT_MAX DOF every what-if is a new model solved from
-	 * scratch (new modes, new modal damping); above, each is an exact
-	 * low-rank update of the nominal dynamic stiffness, damping held. */
-	bool large = n > VR_DIRECT_MAX;
-	enum vr_status s = VR_OK;
-	bool topo = c->form == VR_FORM_TOPOLOGY;
-	size_t nsp = topo ? c->nsprings : 0;
-	size_t maxsens = n + 2 * nsp, maxmeas = 3 * nsp + 4;
-	struct vr_measures *ms = calloc(1, sizeof *ms);
-	size_t big = large ? 0 : N1 * N1;
-	double *Cm = h->direct || !large ? calloc(n * n, sizeof *Cm) : NULL, *M2 = calloc(big, sizeof *M2),
-	       *K2 = calloc(big, sizeof *K2), *C2 = calloc(big, sizeof *C2), *fr = NULL, *fi = NULL;
-	double complex *Z = h->direct ? calloc(n * n, sizeof *Z) : NULL, *X = calloc(n, sizeof *X),
-		       *lam = calloc(n, sizeof *lam), *g = calloc(n, sizeof *g), *Xn = calloc(n, sizeof *Xn),
-		       *den = calloc(nm, sizeof *den), *ywork = calloc(nm, sizeof *ywork);
-	lapack_int *ipiv = calloc(n, sizeof *ipiv);
-	struct vr_harmonic *hv = NULL;
-	size_t *pick = NULL;
-	*out = NULL;
-	if (!ms || (!large && (!M2 || !K2 || !C2)) || ((h->direct || !large) && !Cm) || (h->direct && !Z) || !X ||
-	    !lam || !g || !Xn || !den || !ywork || !ipiv || !(ms->sens = calloc(maxsens, sizeof *ms->sens)) ||
-	    !(ms->meas = calloc(maxmeas, sizeof *ms->meas))) {
-		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		goto fail;
-	}
-	ms->n = n;
-	ms->target = target;
-	double w = h->omega, A = h->amp[target];
-	for (size_t j = 0; j < n; j++)
-		X[j] = CMPLX(h->re[j], h->im[j]);
-	for (size_t k = 0; k < nm; k++)
-		den[k] = CMPLX(modes->lambda[k] - w * w, w * h->modal_c[k]);
-	if (Cm && (s = vr_modal_damping(modes, m->M, c->zeta, Cm, d)))
-		goto fail;
-	if (h->direct) {
-		for (size_t i = 0; i < n * n; i++)
-			Z[i] = CMPLX(m->K[i] - w * w * m->M[i], w * ((m->C ? m->C[i] : 0) + Cm[i]));
-		if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, (lapack_complex_double *)Z,
-				   (lapack_int)n, ipiv)) {
-			s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "dynamic stiffness singular in the sensitivity solve");
-			goto fail;
-		}
-	}
-	struct zsolver zs = {n, Z, ipiv, modes, den, ywork};
+/* Everything one vr_measures_compute call works with; work_free owns the
+ * buffers.  Up to VR_DIRECT_MAX DOF (small) every what-if is a new model in
+ * M2/K2/C2 solved from scratch (new modes, new modal damping); above
+ * (large), each is an exact low-rank update of the nominal dynamic
+ * stiffness, damping held, and M2/K2/C2 are not allocated. */
+struct work {
+	const struct vr_case *c;
+	const struct vr_model *m;
+	const struct vr_modal *modes;
+	const struct vr_harmonic *h;
+	size_t n, N1, target;
+	bool large;
+	double w, A;
+	double *Cm, *M2, *K2, *C2, *fr, *fi;
+	double complex *Z, *X, *lam, *g, *Xn, *den, *ywork;
+	lapack_int *ipiv;
+	size_t *pick;
+	struct vr_harmonic *hv;
+	struct zsolver zs;
+	struct vr_measures *ms;
+};
 
-	/* sensitivities by the adjoint: Z is symmetric, so with lam = Z^-1 e_t
-	 * the target's dX = -lam^T (dZ X), one solve for every parameter */
-	zsolve(&zs, target, VR_GROUND, lam);
+static void work_free(struct work *k)
+{
+	vr_measures_free(k->ms);
+	free(k->pick);
+	vr_harmonic_free(k->hv);
+	free(k->Cm);
+	free(k->M2);
+	free(k->K2);
+	free(k->C2);
+	free(k->fr);
+	free(k->fi);
+	free(k->Z);
+	free(k->X);
+	free(k->lam);
+	free(k->g);
+	free(k->Xn);
+	free(k->den);
+	free(k->ywork);
+	free(k->ipiv);
+}
+
+static enum vr_status work_alloc(struct work *k, struct vr_diag *d)
+{
+	size_t n = k->n, nm = k->modes->basis, nsp = k->c->form == VR_FORM_TOPOLOGY ? k->c->nsprings : 0;
+	size_t big = k->large ? 0 : k->N1 * k->N1;
+	bool direct = k->h->direct;
+	k->ms = calloc(1, sizeof *k->ms);
+	k->Cm = direct || !k->large ? calloc(n * n, sizeof *k->Cm) : NULL;
+	k->M2 = calloc(big, sizeof *k->M2);
+	k->K2 = calloc(big, sizeof *k->K2);
+	k->C2 = calloc(big, sizeof *k->C2);
+	k->fr = k->large ? calloc(n, sizeof *k->fr) : NULL; /* at_speed's forces */
+	k->fi = k->large ? calloc(n, sizeof *k->fi) : NULL;
+	k->Z = direct ? calloc(n * n, sizeof *k->Z) : NULL;
+	k->X = calloc(n, sizeof *k->X);
+	k->lam = calloc(n, sizeof *k->lam);
+	k->g = calloc(n, sizeof *k->g);
+	k->Xn = calloc(n, sizeof *k->Xn);
+	k->den = calloc(nm, sizeof *k->den);
+	k->ywork = calloc(nm, sizeof *k->ywork);
+	k->ipiv = calloc(n, sizeof *k->ipiv);
+	k->pick = calloc(nsp ? nsp : 1, sizeof *k->pick);
+	if (!k->ms || (!k->large && (!k->M2 || !k->K2 || !k->C2)) || ((direct || !k->large) && !k->Cm) ||
+	    (direct && !k->Z) || (k->large && (!k->fr || !k->fi)) || !k->X || !k->lam || !k->g || !k->Xn ||
+	    !k->den || !k->ywork || !k->ipiv || !k->pick || !(k->ms->sens = calloc(n + 2 * nsp, sizeof *k->ms->sens)) ||
+	    !(k->ms->meas = calloc(3 * nsp + 4, sizeof *k->ms->meas)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	k->ms->n = n;
+	k->ms->target = k->target;
+	k->ms->springs_total = nsp;
+	return VR_OK;
+}
+
+/* The nominal dynamic stiffness, factored when the steady state was a
+ * direct solve, and the modal denominators when it was a modal sum. */
+static enum vr_status work_nominal(struct work *k, struct vr_diag *d)
+{
+	const struct vr_model *m = k->m;
+	size_t n = k->n;
+	double w = k->w;
+	for (size_t j = 0; j < n; j++)
+		k->X[j] = CMPLX(k->h->re[j], k->h->im[j]);
+	for (size_t i = 0; i < k->modes->basis; i++)
+		k->den[i] = CMPLX(k->modes->lambda[i] - w * w, w * k->h->modal_c[i]);
+	enum vr_status s;
+	if (k->Cm && (s = vr_modal_damping(k->modes, m->M, k->c->zeta, k->Cm, d)))
+		return s;
+	if (k->h->direct) {
+		for (size_t i = 0; i < n * n; i++)
+			k->Z[i] = CMPLX(m->K[i] - w * w * m->M[i], w * ((m->C ? m->C[i] : 0) + k->Cm[i]));
+		if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, (lapack_complex_double *)k->Z,
+				   (lapack_int)n, k->ipiv))
+			return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "dynamic stiffness singular in the sensitivity solve");
+	}
+	k->zs = (struct zsolver){n, k->Z, k->ipiv, k->modes, k->den, k->ywork};
+	return VR_OK;
+}
+
+/* Sensitivities by the adjoint: Z is symmetric, so with lam = Z^-1 e_t the
+ * target's dX = -lam^T (dZ X), one solve for every parameter. */
+static void sensitivities(struct work *k)
+{
+	const struct vr_case *c = k->c;
+	struct vr_measures *ms = k->ms;
+	size_t n = k->n, nsp = ms->springs_total;
+	double w = k->w, A = k->A;
+	const double complex *X = k->X, *lam = k->lam;
+	zsolve(&k->zs, k->target, VR_GROUND, k->lam);
 	for (size_t p = 0; p < n + 2 * nsp; p++) {
 		size_t a, b;
 		double complex scale;
@@ -242,7 +299,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 			scale = -w * w;
 			snprintf(sv->name, sizeof sv->name, "mass %s", c->names[p]);
 			snprintf(sv->unit, sizeof sv->unit, "kg");
-			sv->value = m->M[p * n + p];
+			sv->value = k->m->M[p * n + p];
 		} else {
 			const struct vr_spring *sp = &c->springs[(p - n) / 2];
 			bool damper = (p - n) % 2;
@@ -258,203 +315,256 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 		double complex ul = (a != VR_GROUND ? lam[a] : 0) - (b != VR_GROUND ? lam[b] : 0);
 		double complex dX = -scale * ux * ul;
 		sv->index = p;
-		sv->dA_dp = A > 0 ? creal(conj(X[target]) * dX) / A : 0;
+		sv->dA_dp = A > 0 ? creal(conj(X[k->target]) * dX) / A : 0;
 		sv->normalized = A > 0 ? sv->value / A * sv->dA_dp : 0;
 		ms->nsens++;
 	}
 	qsort(ms->sens, ms->nsens, sizeof *ms->sens, by_sensitivity);
+}
 
-	/* what-if changes, each exact: EVAL is the solve that fills me->amp */
-#define TRY(KIND, EVAL, fmt, ...)                                                                              \
-	do {                                                                                             \
-		struct vr_measure *me = &ms->meas[ms->nmeas];                                            \
-		snprintf(me->what, sizeof me->what, fmt, __VA_ARGS__);                                   \
-		me->kind = (KIND);                                                                       \
-		if (!(me->amp = calloc(N1, sizeof *me->amp))) {                                          \
-			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");                        \
-			goto fail;                                                                       \
-		}                                                                                        \
-		s = (EVAL);                                                                              \
-		if (s == VR_E_DATA) { /* this change cannot be solved: leave it out, say so */          \
-			char why_[sizeof d->msg];                                                        \
-			snprintf(why_, sizeof why_, "%s", d->msg);                                       \
-			vr_diag_clear_error(d);                                                          \
-			vr_warn(d, c->path, 0, 0, "what-if '%s' left out: %s", me->what, why_);         \
-			free(me->amp);                                                                   \
-			me->amp = NULL;                                                                  \
-			s = VR_OK;                                                                       \
-		} else if (s) {                                                                          \
-			free(me->amp);                                                                   \
-			me->amp = NULL;                                                                  \
-			goto fail;                                                                       \
-		} else {                                                                                 \
-			ms->nmeas++;                                                                     \
-		}                                                                                        \
-	} while (0)
-#define COPY_NOMINAL()                                                                                   \
-	do {                                                                                             \
-		memcpy(M2, m->M, n * n * sizeof *M2);                                                    \
-		memcpy(K2, m->K, n * n * sizeof *K2);                                                    \
-		if (m->C)                                                                                \
-			memcpy(C2, m->C, n * n * sizeof *C2);                                            \
-		else                                                                                     \
-			memset(C2, 0, n * n * sizeof *C2);                                               \
-	} while (0)
-/* the low-rank update of element (a, b) by delta; Xn's amplitudes into the measure */
-#define UPDATED(a_, b_, floor_, delta_)                                                                  \
-	(update(&zs, c, X, a_, b_, floor_, delta_, g, Xn), amplitudes(Xn, n, ms->meas[ms->nmeas].amp), VR_OK)
-	/* which springs get what-ifs: all of them, or on a large model the
-	 * VR_WHATIF_SPRINGS whose stiffness or damper matters most (the
-	 * sensitivities above rank every one) */
-	size_t npick = 0;
-	if (!(pick = calloc(nsp ? nsp : 1, sizeof *pick))) {
-		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		goto fail;
-	}
-	for (size_t i = 0; i < ms->nsens && npick < nsp; i++) {
+/* Which springs get what-ifs: all of them, or on a large model the
+ * VR_WHATIF_SPRINGS whose stiffness or damper matters most (the
+ * sensitivities rank every one). */
+static size_t pick_springs(struct work *k)
+{
+	const struct vr_measures *ms = k->ms;
+	size_t n = k->n, npick = 0;
+	for (size_t i = 0; i < ms->nsens && npick < ms->springs_total; i++) {
 		size_t p = ms->sens[i].index;
-		if (p < n || (large && npick >= VR_WHATIF_SPRINGS))
+		if (p < n || (k->large && npick >= VR_WHATIF_SPRINGS))
 			continue;
 		size_t sp = (p - n) / 2;
 		bool seen = false;
-		for (size_t k = 0; k < npick; k++)
-			seen |= pick[k] == sp;
+		for (size_t j = 0; j < npick; j++)
+			seen |= k->pick[j] == sp;
 		if (!seen)
-			pick[npick++] = sp;
+			k->pick[npick++] = sp;
 	}
-	ms->springs_tried = npick;
-	ms->springs_total = nsp;
-	for (size_t q = 0; q < npick; q++) {
-		const struct vr_spring *sp = &c->springs[pick[q]];
-		static const double factors[2] = {0.5, 2};
-		for (int f = 0; f < 2; f++) {
-			double dk = (factors[f] - 1) * sp->stiffness;
-			if (!large) {
-				COPY_NOMINAL();
-				vr_model_stamp(K2, n, sp->a, sp->b, dk);
-			}
-			TRY(VR_MEASURE_SPRING, large ? UPDATED(sp->a, sp->b, sp->a == VR_GROUND || sp->b == VR_GROUND, dk) : variant(c, n, M2, K2, C2, true, w, ms->meas[ms->nmeas].amp, d),
-			    "%s %s (%s–%s) ×%g", factors[f] < 1 ? "soften" : "stiffen", sp->name ? sp->name : "spring",
-			    end_name(c, sp->a), end_name(c, sp->b), factors[f]);
-		}
-		/* a damper: doubled if there is one, else added with 10 % of critical
-		 * damping for the lighter mass on that spring */
-		double mref = (double)INFINITY;
-		if (sp->a != VR_GROUND)
-			mref = fmin(mref, m->M[sp->a * n + sp->a]);
-		if (sp->b != VR_GROUND)
-			mref = fmin(mref, m->M[sp->b * n + sp->b]);
-		double add = sp->damping > 0 ? sp->damping : 2 * 0.1 * sqrt(sp->stiffness * mref);
-		if (!large) {
-			COPY_NOMINAL();
-			vr_model_stamp(C2, n, sp->a, sp->b, add);
-		}
-		char what[200];
-		if (sp->damping > 0)
-			snprintf(what, sizeof what, "double the damper of %s (%s–%s)", sp->name ? sp->name : "spring",
-				 end_name(c, sp->a), end_name(c, sp->b));
-		else
-			snprintf(what, sizeof what, "add %.3g N s/m across %s (%s–%s)", add, sp->name ? sp->name : "spring",
-				 end_name(c, sp->a), end_name(c, sp->b));
-		TRY(VR_MEASURE_DAMPER, large ? UPDATED(sp->a, sp->b, sp->a == VR_GROUND || sp->b == VR_GROUND, CMPLX(0, w * add)) : variant(c, n, M2, K2, C2, true, w, ms->meas[ms->nmeas].amp, d),
-		    "%s", what);
+	return npick;
+}
+
+/* One what-if.  Small: the variant model already in M2/K2/C2 (N DOF, modal
+ * damping or not) at speed wv.  Large: element (a, b) changed by delta, or
+ * for a speed change the nominal model at wv. */
+struct change {
+	enum vr_measure_kind kind;
+	size_t N;
+	bool modal;
+	double wv;
+	size_t a, b;
+	bool floor;
+	double complex delta;
+};
+
+static enum vr_status evaluate(struct work *k, const struct change *ch, double *amp, struct vr_diag *d)
+{
+	if (!k->large)
+		return variant(k->c, ch->N, k->M2, k->K2, k->C2, ch->modal, ch->wv, amp, d);
+	if (ch->kind == VR_MEASURE_SPEED)
+		return at_speed(k->c, k->m, k->modes, ch->wv, k->fr, k->fi, &k->hv, amp, d);
+	update(&k->zs, k->c, k->X, ch->a, ch->b, ch->floor, ch->delta, k->g, k->Xn);
+	amplitudes(k->Xn, k->n, amp);
+	return VR_OK;
+}
+
+/* Evaluate a what-if into the next measure; one that cannot be solved
+ * (VR_E_DATA) is left out with a warning that says why. */
+static enum vr_status try_change(struct work *k, const struct change *ch, const char *what, struct vr_diag *d)
+{
+	struct vr_measures *ms = k->ms;
+	struct vr_measure *me = &ms->meas[ms->nmeas];
+	snprintf(me->what, sizeof me->what, "%s", what);
+	me->kind = ch->kind;
+	if (!(me->amp = calloc(k->N1, sizeof *me->amp)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	enum vr_status s = evaluate(k, ch, me->amp, d);
+	if (!s) {
+		ms->nmeas++;
+		return VR_OK;
 	}
-	static const double speeds[2] = {0.9, 1.1};
-	if (large && (!(fr = calloc(n, sizeof *fr)) || !(fi = calloc(n, sizeof *fi)))) {
-		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		goto fail;
-	}
+	free(me->amp);
+	me->amp = NULL;
+	if (s != VR_E_DATA)
+		return s;
+	char why[sizeof d->msg];
+	snprintf(why, sizeof why, "%s", d->msg);
+	vr_diag_clear_error(d);
+	vr_warn(d, k->c->path, 0, 0, "what-if '%s' left out: %s", me->what, why);
+	return VR_OK;
+}
+
+static void copy_nominal(struct work *k)
+{
+	size_t nn = k->n * k->n;
+	memcpy(k->M2, k->m->M, nn * sizeof *k->M2);
+	memcpy(k->K2, k->m->K, nn * sizeof *k->K2);
+	if (k->m->C)
+		memcpy(k->C2, k->m->C, nn * sizeof *k->C2);
+	else
+		memset(k->C2, 0, nn * sizeof *k->C2);
+}
+
+/* A spring halved and doubled, then its damper doubled, or one added with
+ * 10 % of critical damping for the lighter mass on that spring. */
+static enum vr_status spring_changes(struct work *k, const struct vr_spring *sp, struct vr_diag *d)
+{
+	static const double factors[2] = {0.5, 2};
+	const struct vr_case *c = k->c;
+	size_t n = k->n;
+	const char *name = sp->name ? sp->name : "spring", *ea = end_name(c, sp->a), *eb = end_name(c, sp->b);
+	struct change ch = {.N = n, .modal = true, .wv = k->w, .a = sp->a, .b = sp->b,
+			    .floor = sp->a == VR_GROUND || sp->b == VR_GROUND};
+	char what[200];
+	enum vr_status s;
 	for (int f = 0; f < 2; f++) {
-		double wv = w * speeds[f];
-		if (!large)
-			COPY_NOMINAL();
-		TRY(VR_MEASURE_SPEED, large ? at_speed(c, m, modes, wv, fr, fi, &hv, ms->meas[ms->nmeas].amp, d)
-			  : variant(c, n, M2, K2, C2, true, wv, ms->meas[ms->nmeas].amp, d),
-		    "run at %.4g rpm (%+.0f %%)", wv * 60 / (2 * M_PI), (speeds[f] - 1) * 100);
+		double dk = (factors[f] - 1) * sp->stiffness;
+		if (!k->large) {
+			copy_nominal(k);
+			vr_model_stamp(k->K2, n, sp->a, sp->b, dk);
+		}
+		ch.kind = VR_MEASURE_SPRING;
+		ch.delta = dk;
+		snprintf(what, sizeof what, "%s %s (%s–%s) ×%g", factors[f] < 1 ? "soften" : "stiffen", name, ea, eb,
+			 factors[f]);
+		if ((s = try_change(k, &ch, what, d)))
+			return s;
 	}
-	/* a tuned absorber on the target: one more DOF.  Its own equation
-	 * eliminated, it is a spring-damper s = k + i w c to a free mass m_a,
-	 * i.e. delta = -w^2 m_a s / (s - w^2 m_a) on the target's diagonal. */
-	vr_measures_den_hartog(VR_TVA_MASS_RATIO, m->M[target * n + target], w, &ms->tva_mass, &ms->tva_k, &ms->tva_c);
-	double ka = ms->tva_mass * w * w, ca = 2 * 0.01 * ms->tva_mass * w;
-	const double tune[2][2] = {{ms->tva_k, ms->tva_c}, {ka, ca}};
+	double mref = (double)INFINITY;
+	if (sp->a != VR_GROUND)
+		mref = fmin(mref, k->m->M[sp->a * n + sp->a]);
+	if (sp->b != VR_GROUND)
+		mref = fmin(mref, k->m->M[sp->b * n + sp->b]);
+	double add = sp->damping > 0 ? sp->damping : 2 * 0.1 * sqrt(sp->stiffness * mref);
+	if (!k->large) {
+		copy_nominal(k);
+		vr_model_stamp(k->C2, n, sp->a, sp->b, add);
+	}
+	if (sp->damping > 0)
+		snprintf(what, sizeof what, "double the damper of %s (%s–%s)", name, ea, eb);
+	else
+		snprintf(what, sizeof what, "add %.3g N s/m across %s (%s–%s)", add, name, ea, eb);
+	ch.kind = VR_MEASURE_DAMPER;
+	ch.delta = CMPLX(0, k->w * add);
+	return try_change(k, &ch, what, d);
+}
+
+static enum vr_status speed_changes(struct work *k, struct vr_diag *d)
+{
+	static const double speeds[2] = {0.9, 1.1};
+	for (int f = 0; f < 2; f++) {
+		struct change ch = {.kind = VR_MEASURE_SPEED, .N = k->n, .modal = true, .wv = k->w * speeds[f]};
+		char what[200];
+		snprintf(what, sizeof what, "run at %.4g rpm (%+.0f %%)", ch.wv * 60 / (2 * M_PI), (speeds[f] - 1) * 100);
+		if (!k->large)
+			copy_nominal(k);
+		enum vr_status s = try_change(k, &ch, what, d);
+		if (s)
+			return s;
+	}
+	return VR_OK;
+}
+
+/* The model with an absorber (kd N/m, cd N s/m) on the target as DOF n.
+ * The structure keeps its own damping (physical plus its modal damping,
+ * now as a fixed matrix); the absorber brings only its damper. */
+static void absorber_model(struct work *k, double kd, double cd)
+{
+	size_t n = k->n, N1 = k->N1;
+	const struct vr_model *m = k->m;
+	memset(k->M2, 0, N1 * N1 * sizeof *k->M2);
+	memset(k->K2, 0, N1 * N1 * sizeof *k->K2);
+	memset(k->C2, 0, N1 * N1 * sizeof *k->C2);
+	for (size_t i = 0; i < n; i++)
+		for (size_t j = 0; j < n; j++) {
+			k->M2[i * N1 + j] = m->M[i * n + j];
+			k->K2[i * N1 + j] = m->K[i * n + j];
+			k->C2[i * N1 + j] = (m->C ? m->C[i * n + j] : 0) + k->Cm[i * n + j];
+		}
+	k->M2[n * N1 + n] = k->ms->tva_mass;
+	vr_model_stamp(k->K2, N1, k->target, n, kd);
+	vr_model_stamp(k->C2, N1, k->target, n, cd);
+}
+
+/* A tuned absorber on the target: Den Hartog's, then one tuned exactly to
+ * the speed (Frahm), lightly damped: a machine that runs at one speed is
+ * better served by it, it stops the target, and its own motion is the
+ * price.  Its own equation eliminated, the absorber is a spring-damper
+ * s = k + i w c to a free mass m_a, i.e. delta = -w^2 m_a s / (s - w^2 m_a)
+ * on the target's diagonal. */
+static enum vr_status absorber_changes(struct work *k, struct vr_diag *d)
+{
+	struct vr_measures *ms = k->ms;
+	size_t n = k->n, t = k->target;
+	double w = k->w;
+	vr_measures_den_hartog(VR_TVA_MASS_RATIO, k->m->M[t * n + t], w, &ms->tva_mass, &ms->tva_k, &ms->tva_c);
+	ms->frahm_k = ms->tva_mass * w * w;
+	ms->frahm_c = 2 * 0.01 * ms->tva_mass * w;
+	const double tune[2][2] = {{ms->tva_k, ms->tva_c}, {ms->frahm_k, ms->frahm_c}};
 	for (int which = 0; which < 2; which++) {
 		double complex sa = CMPLX(tune[which][0], w * tune[which][1]), free_ = sa - w * w * ms->tva_mass;
-		if (!large) {
-			memset(M2, 0, N1 * N1 * sizeof *M2);
-			memset(K2, 0, N1 * N1 * sizeof *K2);
-			memset(C2, 0, N1 * N1 * sizeof *C2);
-			for (size_t i = 0; i < n; i++)
-				for (size_t j = 0; j < n; j++) {
-					M2[i * N1 + j] = m->M[i * n + j];
-					K2[i * N1 + j] = m->K[i * n + j];
-					/* the structure keeps its own damping (physical plus its
-					 * modal damping, now as a fixed matrix); the absorber
-					 * brings only its damper */
-					C2[i * N1 + j] = (m->C ? m->C[i * n + j] : 0) + Cm[i * n + j];
-				}
-			M2[n * N1 + n] = ms->tva_mass;
-			vr_model_stamp(K2, N1, target, n, tune[which][0]);
-			vr_model_stamp(C2, N1, target, n, tune[which][1]);
-		}
-		/* Den Hartog's, then one tuned exactly to the speed (Frahm), lightly
-		 * damped: a machine that runs at one speed is better served by it,
-		 * it stops the target, and its own motion is the price */
+		struct change ch = {.kind = which ? VR_MEASURE_FRAHM : VR_MEASURE_DEN_HARTOG, .N = k->N1, .wv = w,
+				    .a = t, .b = VR_GROUND, .delta = -w * w * ms->tva_mass * sa / free_};
+		if (!k->large)
+			absorber_model(k, tune[which][0], tune[which][1]);
 		char what[200];
 		if (which == 0)
 			snprintf(what, sizeof what, "absorber %.3g kg on %s, Den Hartog (μ = %g %%)", ms->tva_mass,
-				 c->names[target], VR_TVA_MASS_RATIO * 100);
+				 k->c->names[t], VR_TVA_MASS_RATIO * 100);
 		else
 			snprintf(what, sizeof what, "absorber %.3g kg on %s tuned to %.4g Hz (ζ = 1 %%)", ms->tva_mass,
-				 c->names[target], w / (2 * M_PI));
+				 k->c->names[t], w / (2 * M_PI));
 		size_t before = ms->nmeas;
-		TRY(which ? VR_MEASURE_FRAHM : VR_MEASURE_DEN_HARTOG, large ? UPDATED(target, VR_GROUND, false, -w * w * ms->tva_mass * sa / free_)
-			  : variant(c, N1, M2, K2, C2, false, w, ms->meas[ms->nmeas].amp, d),
-		    "%s", what);
+		enum vr_status s = try_change(k, &ch, what, d);
+		if (s)
+			return s;
 		if (ms->nmeas > before) {
 			struct vr_measure *me = &ms->meas[ms->nmeas - 1];
-			if (large) /* the absorber follows the target: x_a = s X_t / (s - w^2 m_a) */
-				me->amp[n] = cabs(sa * Xn[target] / free_);
+			if (k->large) /* the absorber follows the target: x_a = s X_t / (s - w^2 m_a) */
+				me->amp[n] = cabs(sa * k->Xn[t] / free_);
 			me->absorber_amp = me->amp[n];
 		}
 	}
-	ms->frahm_k = ka;
-	ms->frahm_c = ca;
-#undef TRY
-#undef COPY_NOMINAL
-#undef UPDATED
+	return VR_OK;
+}
+
+/* Each what-if's gain at the target and its worst side effect, best first. */
+static void rank_changes(struct vr_measures *ms, const struct vr_harmonic *h, double A)
+{
 	for (size_t i = 0; i < ms->nmeas; i++) {
 		struct vr_measure *me = &ms->meas[i];
-		me->target_change = A > 0 ? me->amp[target] / A - 1 : 0;
-		for (size_t j = 0; j < n; j++) {
+		me->target_change = A > 0 ? me->amp[ms->target] / A - 1 : 0;
+		for (size_t j = 0; j < ms->n; j++) {
 			double ch = h->amp[j] > 0 ? me->amp[j] / h->amp[j] - 1 : 0;
-			if (j != target && ch > me->worst_other) {
+			if (j != ms->target && ch > me->worst_other) {
 				me->worst_other = ch;
 				me->worst_dof = j;
 			}
 		}
 	}
 	qsort(ms->meas, ms->nmeas, sizeof *ms->meas, by_gain);
-	*out = ms;
-	goto done;
-fail:
-	vr_measures_free(ms);
+}
+
+enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_model *m,
+				   const struct vr_modal *modes, const struct vr_harmonic *h,
+				   size_t target, struct vr_measures **out, struct vr_diag *d)
+{
+	struct work k = {.c = c, .m = m, .modes = modes, .h = h, .n = c->n, .N1 = c->n + 1, .target = target,
+			 .large = c->n > VR_DIRECT_MAX, .w = h->omega, .A = h->amp[target]};
+	*out = NULL;
+	enum vr_status s;
+	if ((s = work_alloc(&k, d)) || (s = work_nominal(&k, d)))
+		goto done;
+	sensitivities(&k);
+	size_t npick = pick_springs(&k);
+	k.ms->springs_tried = npick;
+	for (size_t q = 0; q < npick && !s; q++)
+		s = spring_changes(&k, &c->springs[k.pick[q]], d);
+	if (s || (s = speed_changes(&k, d)) || (s = absorber_changes(&k, d)))
+		goto done;
+	rank_changes(k.ms, h, k.A);
+	*out = k.ms;
+	k.ms = NULL;
 done:
-	free(pick);
-	vr_harmonic_free(hv);
-	free(Cm);
-	free(M2);
-	free(K2);
-	free(C2);
-	free(fr);
-	free(fi);
-	free(Z);
-	free(X);
-	free(lam);
-	free(g);
-	free(Xn);
-	free(den);
-	free(ywork);
-	free(ipiv);
+	work_free(&k);
 	return s;
 }

@@ -46,19 +46,146 @@ struct scan_anchor {
 	size_t size; /* nodes under it */
 };
 
+/* The pre-scan's state: the open frames, the node count so far and the
+ * anchors seen with their sizes (owned here, freed by scan_free). */
+struct scan {
+	const char *path;
+	struct scan_frame st[VR_MAX_DEPTH + 1];
+	size_t depth, nodes;
+	struct scan_anchor *anchors;
+	size_t nanchors, cap;
+	bool masses_next; /* the root's last key was "masses" */
+};
+
+static void scan_free(struct scan *sc)
+{
+	while (sc->depth)
+		free(sc->st[--sc->depth].anchor);
+	for (size_t i = 0; i < sc->nanchors; i++)
+		free(sc->anchors[i].name);
+	free(sc->anchors);
+}
+
+/* Remember an anchor of `size` nodes; takes name (NULL: strdup failed, the
+ * alias then counts as one node, which only makes the limit looser). */
+static enum vr_status add_anchor(struct scan *sc, char *name, size_t size, struct vr_diag *d)
+{
+	if (!name)
+		return VR_OK;
+	if (sc->nanchors == sc->cap) {
+		size_t nc = sc->cap ? 2 * sc->cap : 16;
+		struct scan_anchor *na = realloc(sc->anchors, nc * sizeof *na);
+		if (!na) {
+			free(name);
+			return vr_fail(d, VR_E_NOMEM, sc->path, 0, 0, "out of memory");
+		}
+		sc->anchors = na;
+		sc->cap = nc;
+	}
+	sc->anchors[sc->nanchors++] = (struct scan_anchor){name, size};
+	return VR_OK;
+}
+
+static size_t alias_size(const struct scan *sc, const char *name)
+{
+	size_t weight = 1;
+	for (size_t i = 0; i < sc->nanchors; i++)
+		if (!strcmp(sc->anchors[i].name, name))
+			weight = sc->anchors[i].size; /* the latest definition wins, as in YAML */
+	return weight;
+}
+
+static enum vr_status close_frame(struct scan *sc, struct vr_diag *d)
+{
+	if (!sc->depth)
+		return VR_OK;
+	struct scan_frame *f = &sc->st[--sc->depth];
+	enum vr_status s = f->anchor ? add_anchor(sc, f->anchor, sc->nodes - f->start + 1, d) : VR_OK;
+	if (sc->depth && sc->st[sc->depth - 1].mapping)
+		sc->st[sc->depth - 1].expect_key = !sc->st[sc->depth - 1].expect_key;
+	return s;
+}
+
+/* Count a node event of `weight` nodes against the limits, then open its
+ * frame (opens) or note its scalar anchor. */
+static enum vr_status count(struct scan *sc, const yaml_event_t *ev, size_t weight, const yaml_char_t *anchor,
+			    bool opens, bool is_key, struct vr_diag *d)
+{
+	size_t line = ev->start_mark.line + 1, col = ev->start_mark.column + 1;
+	struct scan_frame *top = sc->depth ? &sc->st[sc->depth - 1] : NULL;
+	sc->nodes += weight;
+	if (sc->nodes > VR_MAX_NODES)
+		return vr_fail(d, VR_E_DATA, sc->path, line, col, "more than %d YAML nodes%s (expected a smaller case file)",
+			       VR_MAX_NODES, ev->type == YAML_ALIAS_EVENT ? " once aliases are expanded" : "");
+	if (top && !top->mapping && ++top->items > VR_MAX_DOF && top->masses)
+		return vr_fail(d, VR_E_DATA, sc->path, line, col,
+			       "more than %d masses (expected at most %d degrees of freedom: the dense solve is O(n^3))",
+			       VR_MAX_DOF, VR_MAX_DOF);
+	if (top && top->mapping && !opens && !is_key)
+		top->expect_key = true;
+	else if (top && top->mapping && is_key)
+		top->expect_key = false;
+	if (anchor && !opens)
+		return add_anchor(sc, strdup((const char *)anchor), 1, d);
+	if (!opens)
+		return VR_OK;
+	bool masses = sc->depth == 1 && sc->masses_next && ev->type == YAML_SEQUENCE_START_EVENT;
+	if (sc->depth == 1)
+		sc->masses_next = false;
+	sc->st[sc->depth++] = (struct scan_frame){
+		.mapping = ev->type == YAML_MAPPING_START_EVENT,
+		.expect_key = true,
+		.masses = masses,
+		.start = sc->nodes,
+		.anchor = anchor ? strdup((const char *)anchor) : NULL,
+	};
+	return VR_OK;
+}
+
+/* One event: its weight in nodes, its anchor, whether it opens a frame. */
+static enum vr_status event(struct scan *sc, const yaml_event_t *ev, struct vr_diag *d)
+{
+	size_t line = ev->start_mark.line + 1, col = ev->start_mark.column + 1;
+	struct scan_frame *top = sc->depth ? &sc->st[sc->depth - 1] : NULL;
+	bool is_key = false, opens = false;
+	const yaml_char_t *anchor = NULL;
+	switch (ev->type) {
+	case YAML_SCALAR_EVENT:
+		if (ev->data.scalar.length > VR_MAX_SCALAR)
+			return vr_fail(d, VR_E_DATA, sc->path, line, col, "a scalar of %zu bytes (expected at most %d bytes)",
+				       ev->data.scalar.length, VR_MAX_SCALAR);
+		is_key = top && top->mapping && top->expect_key;
+		if (is_key && sc->depth == 1)
+			sc->masses_next = !strcmp((const char *)ev->data.scalar.value, "masses");
+		return count(sc, ev, 1, ev->data.scalar.anchor, false, is_key, d);
+	case YAML_ALIAS_EVENT:
+		return count(sc, ev, alias_size(sc, (const char *)ev->data.alias.anchor), NULL, false, false, d);
+	case YAML_SEQUENCE_START_EVENT:
+	case YAML_MAPPING_START_EVENT:
+		opens = true;
+		anchor = ev->type == YAML_SEQUENCE_START_EVENT ? ev->data.sequence_start.anchor
+							       : ev->data.mapping_start.anchor;
+		if (sc->depth == VR_MAX_DEPTH)
+			return vr_fail(d, VR_E_DATA, sc->path, line, col,
+				       "nesting deeper than %d levels (expected a case file's few levels)", VR_MAX_DEPTH);
+		return count(sc, ev, 1, anchor, opens, false, d);
+	case YAML_SEQUENCE_END_EVENT:
+	case YAML_MAPPING_END_EVENT:
+		return close_frame(sc, d);
+	default:
+		return VR_OK;
+	}
+}
+
 /* Limits first, on the event stream: nesting, node count with alias
  * expansion, scalar size, and the number of masses, so hostile files are
  * refused before libyaml builds a tree for them.  Syntax errors are left to
  * the loader, which reports them the same way. */
-enum vr_status vr_prescan(const char *path, const unsigned char *bytes, size_t len,
-			      struct vr_diag *d)
+enum vr_status vr_prescan(const char *path, const unsigned char *bytes, size_t len, struct vr_diag *d)
 {
 	yaml_parser_t p;
 	yaml_event_t ev;
-	struct scan_frame st[VR_MAX_DEPTH + 1];
-	struct scan_anchor *anchors = NULL;
-	size_t depth = 0, nodes = 0, nanchors = 0, cap = 0;
-	bool masses_next = false;
+	struct scan sc = {.path = path};
 	enum vr_status s = VR_OK;
 	if (!yaml_parser_initialize(&p))
 		return vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
@@ -66,122 +193,11 @@ enum vr_status vr_prescan(const char *path, const unsigned char *bytes, size_t l
 	for (bool done = false; !done && !s;) {
 		if (!yaml_parser_parse(&p, &ev))
 			break; /* the loader reports it */
-		size_t line = ev.start_mark.line + 1, col = ev.start_mark.column + 1;
-		size_t weight = 0;          /* nodes this event stands for */
-		const yaml_char_t *anchor = NULL;
-		bool opens = false, is_key = false;
-		struct scan_frame *top = depth ? &st[depth - 1] : NULL;
-		switch (ev.type) {
-		case YAML_STREAM_END_EVENT:
-			done = true;
-			break;
-		case YAML_SCALAR_EVENT:
-			weight = 1;
-			anchor = ev.data.scalar.anchor;
-			if (ev.data.scalar.length > VR_MAX_SCALAR)
-				s = vr_fail(d, VR_E_DATA, path, line, col,
-					    "a scalar of %zu bytes (expected at most %d bytes)", ev.data.scalar.length,
-					    VR_MAX_SCALAR);
-			is_key = top && top->mapping && top->expect_key;
-			if (is_key && depth == 1)
-				masses_next = !strcmp((const char *)ev.data.scalar.value, "masses");
-			break;
-		case YAML_ALIAS_EVENT:
-			weight = 1;
-			for (size_t i = 0; i < nanchors; i++)
-				if (!strcmp(anchors[i].name, (const char *)ev.data.alias.anchor))
-					weight = anchors[i].size; /* the latest definition wins, as in YAML */
-			break;
-		case YAML_SEQUENCE_START_EVENT:
-		case YAML_MAPPING_START_EVENT:
-			weight = 1;
-			opens = true;
-			anchor = ev.type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.anchor
-								      : ev.data.mapping_start.anchor;
-			if (depth == VR_MAX_DEPTH)
-				s = vr_fail(d, VR_E_DATA, path, line, col,
-					    "nesting deeper than %d levels (expected a case file's few levels)",
-					    VR_MAX_DEPTH);
-			break;
-		case YAML_SEQUENCE_END_EVENT:
-		case YAML_MAPPING_END_EVENT:
-			if (depth) {
-				struct scan_frame *f = &st[--depth];
-				if (f->anchor) {
-					if (nanchors == cap) {
-						size_t nc = cap ? 2 * cap : 16;
-						struct scan_anchor *na = realloc(anchors, nc * sizeof *na);
-						if (!na) {
-							free(f->anchor);
-							s = vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
-							break;
-						}
-						anchors = na;
-						cap = nc;
-					}
-					anchors[nanchors++] = (struct scan_anchor){f->anchor, nodes - f->start + 1};
-				}
-				if (depth && st[depth - 1].mapping)
-					st[depth - 1].expect_key = !st[depth - 1].expect_key;
-			}
-			break;
-		default:
-			break;
-		}
-		if (!s && weight) {
-			nodes += weight;
-			if (nodes > VR_MAX_NODES)
-				s = vr_fail(d, VR_E_DATA, path, line, col,
-					    "more than %d YAML nodes%s (expected a smaller case file)", VR_MAX_NODES,
-					    ev.type == YAML_ALIAS_EVENT ? " once aliases are expanded" : "");
-			if (top && !top->mapping && ++top->items > VR_MAX_DOF && top->masses)
-				s = vr_fail(d, VR_E_DATA, path, line, col,
-					    "more than %d masses (expected at most %d degrees of freedom: the dense "
-					    "solve is O(n^3))",
-					    VR_MAX_DOF, VR_MAX_DOF);
-			if (top && top->mapping && !opens && !is_key)
-				top->expect_key = true;
-			else if (top && top->mapping && is_key)
-				top->expect_key = false;
-			if (anchor && !opens) {
-				/* a scalar anchor: size 1 */
-				if (nanchors == cap) {
-					size_t nc = cap ? 2 * cap : 16;
-					struct scan_anchor *na = realloc(anchors, nc * sizeof *na);
-					if (!na) {
-						s = vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory");
-						yaml_event_delete(&ev);
-						break;
-					}
-					anchors = na;
-					cap = nc;
-				}
-				anchors[nanchors].name = strdup((const char *)anchor);
-				anchors[nanchors].size = 1;
-				if (anchors[nanchors].name)
-					nanchors++;
-			}
-			if (opens && !s) {
-				bool masses = depth == 1 && masses_next && ev.type == YAML_SEQUENCE_START_EVENT;
-				if (depth == 1)
-					masses_next = false;
-				st[depth++] = (struct scan_frame){
-					.mapping = ev.type == YAML_MAPPING_START_EVENT,
-					.expect_key = true,
-					.masses = masses,
-					.start = nodes,
-					.anchor = anchor ? strdup((const char *)anchor) : NULL,
-				};
-			}
-		}
+		done = ev.type == YAML_STREAM_END_EVENT;
+		s = event(&sc, &ev, d);
 		yaml_event_delete(&ev);
 	}
-	while (depth)
-		free(st[--depth].anchor);
-	for (size_t i = 0; i < nanchors; i++)
-		free(anchors[i].name);
-	free(anchors);
+	scan_free(&sc);
 	yaml_parser_delete(&p);
 	return s;
 }
-

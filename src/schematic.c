@@ -622,6 +622,172 @@ double vr_schematic_height(const struct vr_results *r, double width)
 	return fmin(fmax(h, 140), 600);
 }
 
+/* Where the laid-out network sits in canonical (u along a level, v down
+ * the levels) coordinates; o turns them onto the page. */
+struct place {
+	const struct net *nt;
+	const double *along; /* each block's length along v */
+	double top, pitch, ground_v;
+	struct orient o;
+};
+
+static double vtop(const struct place *pl, size_t i)
+{
+	return pl->top + (double)(pl->nt->levels - pl->nt->level[i]) * pl->pitch;
+}
+
+/* Spring, dashpot or both side by side for one link, with its label beside
+ * it: right of it upright, below it turned. */
+static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place *pl, const struct link *l)
+{
+	const struct net *nt = pl->nt;
+	const struct orient *o = &pl->o;
+	size_t up = l->a, lo = l->b;
+	if (up == VR_GROUND || (lo != VR_GROUND && nt->level[lo] > nt->level[up])) {
+		up = l->b;
+		lo = l->a;
+	}
+	double u0 = nt->x[up], v0 = vtop(pl, up) + pl->along[up], u1, v1;
+	bool across = lo != VR_GROUND && nt->level[lo] == nt->level[up];
+	if (lo == VR_GROUND) {
+		u1 = u0;
+		v1 = pl->ground_v;
+	} else if (across) {
+		bool right = nt->x[lo] > nt->x[up];
+		u0 = nt->x[up] + (right ? 1 : -1) * nt->bw[up] / 2;
+		v0 = vtop(pl, up) + pl->along[up] / 2;
+		u1 = nt->x[lo] - (right ? 1 : -1) * nt->bw[lo] / 2;
+		v1 = v0;
+	} else {
+		/* straight where the blocks overlap, at the narrower one's centre */
+		double ul = nt->x[lo] - nt->bw[lo] / 2 + 6, uh = nt->x[lo] + nt->bw[lo] / 2 - 6;
+		u0 = fmin(fmax(nt->x[up], ul), uh);
+		if (nt->bw[up] > nt->bw[lo])
+			u0 = nt->x[lo];
+		u1 = u0;
+		v1 = vtop(pl, lo);
+	}
+	bool both = l->k > 0 && l->c > 0;
+	double off = both && !across ? 7 : 0;
+	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+	if (both && !across) {
+		line(cr, o, u0 - off, v0 + 4, u0 + off, v0 + 4);
+		line(cr, o, u1 - off, v1 - 4, u1 + off, v1 - 4);
+		line(cr, o, u0, v0, u0, v0 + 4);
+		line(cr, o, u1, v1 - 4, u1, v1);
+		cairo_stroke(cr);
+		zigzag(cr, o, u0 - off, v0 + 4, u1 - off, v1 - 4, l->coupling);
+		dashpot(cr, o, u1 + off, v0 + 4, v1 - 4);
+	} else if (l->k != 0 || l->c == 0) {
+		zigzag(cr, o, u0, v0, u1, v1, l->coupling);
+	} else {
+		dashpot(cr, o, u0, v0, v1);
+	}
+	if (lo == VR_GROUND)
+		hatch(cr, o, u1, v1, 30);
+	char kbuf[48], cbuf[48], text[200];
+	vr_format_num(kbuf, sizeof kbuf, l->k, 0, -3);
+	vr_format_num(cbuf, sizeof cbuf, l->c, 0, -3);
+	int len = snprintf(text, sizeof text, "%s%s%s N/m", l->name, l->name[0] ? " " : "", kbuf);
+	if (l->c > 0)
+		snprintf(text + len, sizeof text - (size_t)len, "\n%s N s/m", cbuf);
+	cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+	double x, y;
+	if (across) {
+		pt(o, (u0 + u1) / 2, v0 - 6, &x, &y);
+		vr_plot_text(cr, f, f->small, false, x, y, o->horiz ? VR_LEFT : VR_CENTER, o->horiz ? VR_MIDDLE : VR_BOTTOM,
+			     0, text);
+	} else {
+		pt(o, fmax(u0, u1) + off + 7, (v0 + v1) / 2, &x, &y);
+		vr_plot_text(cr, f, f->small, false, x, y, o->horiz ? VR_CENTER : VR_LEFT, o->horiz ? VR_TOP : VR_MIDDLE,
+			     0, text);
+	}
+}
+
+/* A mass block with its name and mass, and the force arrow beside it
+ * (pointing along +x) when it is forced. */
+static void draw_block(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct place *pl,
+		       size_t i)
+{
+	const struct net *nt = pl->nt;
+	const struct orient *o = &pl->o;
+	double xa, ya, xb, yb, v = vtop(pl, i);
+	pt(o, nt->x[i] - nt->bw[i] / 2, v, &xa, &ya);
+	pt(o, nt->x[i] + nt->bw[i] / 2, v + pl->along[i], &xb, &yb);
+	double bx = fmin(xa, xb), by = fmin(ya, yb), bw = fabs(xb - xa), bh = fabs(yb - ya);
+	cairo_rectangle(cr, bx, by, bw, bh);
+	cairo_set_source_rgb(cr, 0.93, 0.95, 0.98);
+	cairo_fill_preserve(cr);
+	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+	cairo_set_line_width(cr, 1);
+	cairo_stroke(cr);
+	char name[300], sub[200];
+	block_texts(r, i, name, sizeof name, sub, sizeof sub);
+	vr_plot_text(cr, f, f->small, true, bx + bw / 2, by + bh / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0, name);
+	vr_plot_text(cr, f, f->small, false, bx + bw / 2, by + bh / 2, VR_CENTER, VR_TOP, 0, sub);
+	if (!(r->c->force_amp[i] > 0))
+		return;
+	double au = nt->x[i] - nt->bw[i] / 2 - 9;
+	vr_plot_rgb(cr, 1);
+	cairo_set_line_width(cr, 1.4);
+	arrow(cr, o, au, v + pl->along[i] + 2, v - 8);
+	char fa[48], t[96];
+	vr_format_num(fa, sizeof fa, r->c->force_amp[i], 0, -4);
+	snprintf(t, sizeof t, "%s N", fa);
+	double x, y;
+	pt(o, au - 4, v + pl->along[i] / 2, &x, &y);
+	vr_plot_text(cr, f, f->small, true, x, y, o->horiz ? VR_CENTER : VR_RIGHT, o->horiz ? VR_BOTTOM : VR_MIDDLE, 0,
+		     t);
+}
+
+static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct net *nt,
+			   bool horiz, double W, double H)
+{
+	char note[600], floor_[200] = "";
+	if (r->c->base_given) {
+		char y[48];
+		const char *pre;
+		double sc = vr_format_si(r->c->base_amp, &pre);
+		vr_format_num(y, sizeof y, r->c->base_amp * sc, 0, -4);
+		snprintf(floor_, sizeof floor_, " The floor moves %s %sm sin(ωt) under every grounded spring.", y, pre);
+	}
+	snprintf(note, sizeof note, "x positive %s. %s Arrows: harmonic forces F sin(ωt + phase), amplitude in N.%s%s",
+		 horiz ? (is_chain(nt) ? "to the right (the chain is folded into rows to fit)" : "to the right")
+		       : "upwards",
+		 r->c->form == VR_FORM_MATRICES ? "Springs read off K: −K<sub>ij</sub> between i and j, the row sum to ground."
+						: "Springs as given in the case.",
+		 r->model->physical_damping ? " Dashpots: viscous dampers." : "", floor_);
+	vr_figure_footnote(cr, f, W, H, note);
+}
+
+/* The laid-out network, scaled to fit W x H. */
+static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, struct net *nt,
+			 double *along, struct orient o, double W, double H)
+{
+	size_t n = r->c->n;
+	double pitch, span, nw, nh;
+	layout_net(cr, f, r, nt, &o, along, &pitch, &span);
+	schematic_size(nt, span, pitch, o.horiz, &nw, &nh);
+	struct place pl = {.nt = nt, .along = along, .top = 22, .pitch = pitch};
+	pl.ground_v = pl.top + (double)(nt->levels - 1) * pitch;
+	for (size_t i = 0; i < n; i++) /* the ground sits below the lowest block's foot */
+		if (nt->level[i] == 1)
+			pl.ground_v = fmax(pl.ground_v, pl.top + (double)(nt->levels - 1) * pitch + along[i] +
+								 (o.horiz ? 40 : 36));
+	o.vmax = pl.ground_v;
+	pl.o = o;
+	double scale = fmin(1, fmin(W / nw, (H - 24) / nh));
+	cairo_save(cr);
+	cairo_translate(cr, (W - nw * scale) / 2 + (o.horiz ? 0 : 40 * scale), (o.horiz ? 14 : 8) * scale);
+	cairo_scale(cr, scale, scale);
+	cairo_set_line_width(cr, 0.9);
+	for (size_t e = 0; e < nt->nlinks; e++)
+		draw_link(cr, f, &pl, &nt->links[e]);
+	for (size_t i = 0; i < n; i++)
+		draw_block(cr, f, r, &pl, i);
+	cairo_restore(cr);
+}
+
 void vr_schematic_draw(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *fo,
 			   double W, double H)
 {
@@ -633,145 +799,15 @@ void vr_schematic_draw(cairo_t *cr, const struct vr_results *r, const struct vr_
 		return;
 	}
 	double *along = calloc(n, sizeof *along);
-	if (!along || !network(r, &nt))
-		goto done;
-	levels(&nt);
-	struct orient o = {.horiz = nt.levels > MAX_TALL};
-	double pitch, span, nw, nh;
-	if (o.horiz && is_chain(&nt)) {
-		draw_snake(cr, r, f, &nt, W, H);
-		goto note;
+	if (along && network(r, &nt)) {
+		levels(&nt);
+		struct orient o = {.horiz = nt.levels > MAX_TALL};
+		if (o.horiz && is_chain(&nt))
+			draw_snake(cr, r, f, &nt, W, H);
+		else
+			draw_network(cr, f, r, &nt, along, o, W, H);
+		schematic_note(cr, f, r, &nt, o.horiz, W, H);
 	}
-	layout_net(cr, f, r, &nt, &o, along, &pitch, &span);
-	schematic_size(&nt, span, pitch, o.horiz, &nw, &nh);
-	double top = 22; /* canonical v of the top level's upper edge */
-	double ground_v = top + (double)(nt.levels - 1) * pitch + (o.horiz ? 0 : 0);
-	for (size_t i = 0; i < n; i++) /* the ground sits below the lowest block's foot */
-		if (nt.level[i] == 1)
-			ground_v = fmax(ground_v, top + (double)(nt.levels - 1) * pitch + along[i] + (o.horiz ? 40 : 36));
-	o.vmax = ground_v;
-	double scale = fmin(1, fmin(W / nw, (H - 24) / nh));
-	cairo_save(cr);
-	cairo_translate(cr, (W - nw * scale) / 2 + (o.horiz ? 0 : 40 * scale), (o.horiz ? 14 : 8) * scale);
-	cairo_scale(cr, scale, scale);
-#define VTOP(i) (top + (double)(nt.levels - nt.level[i]) * pitch)
-	cairo_set_line_width(cr, 0.9);
-	for (size_t e = 0; e < nt.nlinks; e++) {
-		struct link *l = &nt.links[e];
-		size_t up = l->a, lo = l->b;
-		if (up == VR_GROUND || (lo != VR_GROUND && nt.level[lo] > nt.level[up])) {
-			up = l->b;
-			lo = l->a;
-		}
-		double u0 = nt.x[up], v0 = VTOP(up) + along[up], u1, v1;
-		bool across = lo != VR_GROUND && nt.level[lo] == nt.level[up];
-		if (lo == VR_GROUND) {
-			u1 = u0;
-			v1 = ground_v;
-		} else if (across) {
-			bool right = nt.x[lo] > nt.x[up];
-			u0 = nt.x[up] + (right ? 1 : -1) * nt.bw[up] / 2;
-			v0 = VTOP(up) + along[up] / 2;
-			u1 = nt.x[lo] - (right ? 1 : -1) * nt.bw[lo] / 2;
-			v1 = v0;
-		} else {
-			/* straight where the blocks overlap, at the narrower one's centre */
-			double ul = nt.x[lo] - nt.bw[lo] / 2 + 6, uh = nt.x[lo] + nt.bw[lo] / 2 - 6;
-			u0 = fmin(fmax(nt.x[up], ul), uh);
-			if (nt.bw[up] > nt.bw[lo])
-				u0 = nt.x[lo];
-			u1 = u0;
-			v1 = VTOP(lo);
-		}
-		bool both = l->k > 0 && l->c > 0;
-		double off = both && !across ? 7 : 0;
-		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-		if (both && !across) {
-			line(cr, &o, u0 - off, v0 + 4, u0 + off, v0 + 4);
-			line(cr, &o, u1 - off, v1 - 4, u1 + off, v1 - 4);
-			line(cr, &o, u0, v0, u0, v0 + 4);
-			line(cr, &o, u1, v1 - 4, u1, v1);
-			cairo_stroke(cr);
-			zigzag(cr, &o, u0 - off, v0 + 4, u1 - off, v1 - 4, l->coupling);
-			dashpot(cr, &o, u1 + off, v0 + 4, v1 - 4);
-		} else if (l->k != 0 || l->c == 0) {
-			zigzag(cr, &o, u0, v0, u1, v1, l->coupling);
-		} else {
-			dashpot(cr, &o, u0, v0, v1);
-		}
-		if (lo == VR_GROUND)
-			hatch(cr, &o, u1, v1, 30);
-		/* label beside the element: right of it upright, below it turned */
-		char kbuf[48], cbuf[48], text[200];
-		vr_format_num(kbuf, sizeof kbuf, l->k, 0, -3);
-		vr_format_num(cbuf, sizeof cbuf, l->c, 0, -3);
-		int len = snprintf(text, sizeof text, "%s%s%s N/m", l->name, l->name[0] ? " " : "", kbuf);
-		if (l->c > 0)
-			snprintf(text + len, sizeof text - (size_t)len, "\n%s N s/m", cbuf);
-		cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-		double x, y;
-		if (across) {
-			pt(&o, (u0 + u1) / 2, v0 - 6, &x, &y);
-			vr_plot_text(cr, f, f->small, false, x, y, o.horiz ? VR_LEFT : VR_CENTER,
-				     o.horiz ? VR_MIDDLE : VR_BOTTOM, 0, text);
-		} else {
-			pt(&o, fmax(u0, u1) + off + 7, (v0 + v1) / 2, &x, &y);
-			vr_plot_text(cr, f, f->small, false, x, y, o.horiz ? VR_CENTER : VR_LEFT,
-				     o.horiz ? VR_TOP : VR_MIDDLE, 0, text);
-		}
-	}
-	for (size_t i = 0; i < n; i++) {
-		double xa, ya, xb, yb;
-		pt(&o, nt.x[i] - nt.bw[i] / 2, VTOP(i), &xa, &ya);
-		pt(&o, nt.x[i] + nt.bw[i] / 2, VTOP(i) + along[i], &xb, &yb);
-		double bx = fmin(xa, xb), by = fmin(ya, yb), bw = fabs(xb - xa), bh = fabs(yb - ya);
-		cairo_rectangle(cr, bx, by, bw, bh);
-		cairo_set_source_rgb(cr, 0.93, 0.95, 0.98);
-		cairo_fill_preserve(cr);
-		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-		cairo_set_line_width(cr, 1);
-		cairo_stroke(cr);
-		char name[300], sub[200];
-		block_texts(r, i, name, sizeof name, sub, sizeof sub);
-		vr_plot_text(cr, f, f->small, true, bx + bw / 2, by + bh / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0, name);
-		vr_plot_text(cr, f, f->small, false, bx + bw / 2, by + bh / 2, VR_CENTER, VR_TOP, 0, sub);
-		if (r->c->force_amp[i] > 0) {
-			/* force arrow beside the block, pointing along +x */
-			double au = nt.x[i] - nt.bw[i] / 2 - 9;
-			vr_plot_rgb(cr, 1);
-			cairo_set_line_width(cr, 1.4);
-			arrow(cr, &o, au, VTOP(i) + along[i] + 2, VTOP(i) - 8);
-			char fa[48], t[96];
-			vr_format_num(fa, sizeof fa, r->c->force_amp[i], 0, -4);
-			snprintf(t, sizeof t, "%s N", fa);
-			double x, y;
-			pt(&o, au - 4, VTOP(i) + along[i] / 2, &x, &y);
-			vr_plot_text(cr, f, f->small, true, x, y, o.horiz ? VR_CENTER : VR_RIGHT,
-				     o.horiz ? VR_BOTTOM : VR_MIDDLE, 0, t);
-		}
-	}
-#undef VTOP
-	cairo_restore(cr);
-note:;
-	char note[600], floor_[200] = "";
-	if (r->c->base_given) {
-		char y[48];
-		const char *pre;
-		double sc = vr_format_si(r->c->base_amp, &pre);
-		vr_format_num(y, sizeof y, r->c->base_amp * sc, 0, -4);
-		snprintf(floor_, sizeof floor_, " The floor moves %s %sm sin(ωt) under every grounded spring.", y, pre);
-	}
-	snprintf(note, sizeof note,
-		 "x positive %s. %s Arrows: harmonic forces F sin(ωt + phase), amplitude in N.%s%s",
-		 o.horiz ? (is_chain(&nt) ? "to the right (the chain is folded into rows to fit)" : "to the right")
-			 : "upwards",
-		 r->c->form == VR_FORM_MATRICES
-			 ? "Springs read off K: −K<sub>ij</sub> between i and j, the row sum to ground."
-			 : "Springs as given in the case.",
-		 r->model->physical_damping ? " Dashpots: viscous dampers." : "", floor_);
-	vr_figure_footnote(cr, f, W, H, note);
-done:
 	free(along);
 	net_free(&nt);
 }
-

@@ -81,147 +81,206 @@ static enum vr_status undamped(double w, struct vr_diag *d)
 		       w);
 }
 
-enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C,
-				 const struct vr_modal *modes, const double *zeta,
-				 const struct vr_forcing *f, const double *omegas, size_t npts,
-				 const struct vr_harmonic *h, const struct vr_rows *rows,
-				 const struct vr_progress *progress, struct vr_sweep **out, struct vr_diag *d)
+/* One call's inputs and workspaces, all sized from n and the modal basis
+ * once; ws_free owns the buffers, the caller the inputs. */
+struct ws {
+	size_t n, nm;
+	const double *M, *K, *C, *zeta;
+	const struct vr_modal *modes;
+	const struct vr_forcing *f;
+	bool direct;
+	double *Ct;          /* direct: the total damping, modal part as a matrix */
+	double *cmod;        /* nm modal damping coefficients of the modal path */
+	double *amp, *phase; /* n, one point */
+	double *pr;          /* 4(n + nm): f_re, f_im, k_g, c_g, then their projections */
+	double complex *A, *X, *F;
+	double *qb, *xb;     /* a block of modal coordinates and their physical motion */
+	lapack_int *ipiv;
+};
+
+static void ws_free(struct ws *w)
 {
-	enum vr_status s = VR_OK;
-	size_t nm = modes->basis;
-	bool direct = vr_response_direct(n, modes, C);
-	int ni = (int)n, mi = (int)nm;
-	struct vr_sweep *sw = calloc(1, sizeof *sw);
-	double *Ct = direct ? calloc(n * n, sizeof *Ct) : NULL, *cmod = calloc(nm, sizeof *cmod),
-	       *amp = calloc(n, sizeof *amp), *phase = calloc(n, sizeof *phase), *pr = calloc(4 * (n + nm), sizeof *pr);
-	double complex *A = direct ? calloc(n * n, sizeof *A) : NULL, *X = calloc(n, sizeof *X),
-		       *F = calloc(n, sizeof *F);
-	double *qb = malloc(2 * VR_SWEEP_BLOCK * nm * sizeof *qb), *xb = malloc(2 * VR_SWEEP_BLOCK * n * sizeof *xb);
-	lapack_int *ipiv = calloc(n, sizeof *ipiv);
+	free(w->Ct);
+	free(w->cmod);
+	free(w->amp);
+	free(w->phase);
+	free(w->pr);
+	free(w->A);
+	free(w->X);
+	free(w->F);
+	free(w->qb);
+	free(w->xb);
+	free(w->ipiv);
+}
+
+static enum vr_status ws_alloc(struct ws *w, struct vr_diag *d)
+{
+	size_t n = w->n, nm = w->nm;
+	w->Ct = w->direct ? calloc(n * n, sizeof *w->Ct) : NULL;
+	w->cmod = calloc(nm, sizeof *w->cmod);
+	w->amp = calloc(n, sizeof *w->amp);
+	w->phase = calloc(n, sizeof *w->phase);
+	w->pr = calloc(4 * (n + nm), sizeof *w->pr);
+	w->A = w->direct ? calloc(n * n, sizeof *w->A) : NULL;
+	w->X = calloc(n, sizeof *w->X);
+	w->F = calloc(n, sizeof *w->F);
+	w->qb = malloc(2 * VR_SWEEP_BLOCK * nm * sizeof *w->qb);
+	w->xb = malloc(2 * VR_SWEEP_BLOCK * n * sizeof *w->xb);
+	w->ipiv = calloc(n, sizeof *w->ipiv);
+	if ((w->direct && (!w->Ct || !w->A)) || !w->cmod || !w->amp || !w->phase || !w->pr || !w->X || !w->F ||
+	    !w->qb || !w->xb || !w->ipiv)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	return VR_OK;
+}
+
+static enum vr_status sweep_alloc(struct vr_sweep **out, size_t n, size_t npts, const struct vr_harmonic *h,
+				  struct vr_diag *d)
+{
+	struct vr_sweep *sw = *out = calloc(1, sizeof *sw);
+	if (!sw || !(sw->keep = calloc(n, sizeof *sw->keep)) || !(sw->omega = calloc(npts, sizeof *sw->omega)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	sw->n = n;
+	sw->npts = npts;
+	sw->nkeep = vr_sweep_keep(h, n, npts, sw->keep);
+	if (!(sw->amp = calloc(npts * sw->nkeep, sizeof *sw->amp)) ||
+	    !(sw->phase = calloc(npts * sw->nkeep, sizeof *sw->phase)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	return VR_OK;
+}
+
+/* The damping both paths use, and Phi^T F(w) = Phi^T f + (Phi^T k_g +
+ * i w Phi^T c_g) y as three projections done once. */
+static enum vr_status ws_prepare(struct ws *w, struct vr_diag *d)
+{
+	size_t n = w->n;
+	enum vr_status s;
+	if ((s = vr_response_modal_c(n, w->C, w->modes, w->zeta, w->cmod, d)))
+		return s;
+	if (w->direct) {
+		if ((s = vr_modal_damping(w->modes, w->M, w->zeta, w->Ct, d)))
+			return s;
+		if (w->C)
+			for (size_t i = 0; i < n * n; i++)
+				w->Ct[i] += w->C[i];
+	}
+	double *in = w->pr, *proj = w->pr + 4 * n;
+	memcpy(in, w->f->f_re, n * sizeof *in);
+	memcpy(in + n, w->f->f_im, n * sizeof *in);
+	if (w->f->k_ground) {
+		memcpy(in + 2 * n, w->f->k_ground, n * sizeof *in);
+		memcpy(in + 3 * n, w->f->c_ground, n * sizeof *in);
+	}
+	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)w->nm, 4, (int)n, 1, w->modes->phi, (int)n, in,
+		    (int)n, 0, proj, (int)w->nm);
+	return VR_OK;
+}
+
+/* The modal coordinates of b points, then X = Phi q for all of them in one
+ * matrix product (re and im as columns): the sweep streams Phi once per
+ * block instead of once per point. */
+static enum vr_status modal_block(struct ws *w, const double *omegas, size_t b, struct vr_diag *d)
+{
+	size_t nm = w->nm;
+	const double *proj = w->pr + 4 * w->n;
+	double complex y = CMPLX(w->f->y_re, w->f->y_im);
+	for (size_t i = 0; i < b; i++) {
+		double om = omegas[i];
+		for (size_t k = 0; k < nm; k++) {
+			double complex qf = CMPLX(proj[k], proj[nm + k]);
+			if (w->f->k_ground)
+				qf += CMPLX(proj[2 * nm + k], om * proj[3 * nm + k]) * y;
+			double complex den = CMPLX(w->modes->lambda[k] - om * om, om * w->cmod[k]);
+			if (!w->direct && cabs(den) == 0)
+				return undamped(om, d);
+			double complex q = qf / den;
+			w->qb[(2 * i) * nm + k] = creal(q);
+			w->qb[(2 * i + 1) * nm + k] = cimag(q);
+		}
+	}
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)w->n, (int)(2 * b), (int)nm, 1, w->modes->phi,
+		    (int)w->n, w->qb, (int)nm, 0, w->xb, (int)w->n);
+	return VR_OK;
+}
+
+/* One point: the exact solve when direct (its difference from the modal
+ * sum xr + i xi kept), amplitudes and lags into w->amp/phase. */
+static enum vr_status point(struct ws *w, double om, const double *xr, const double *xi, double *diff,
+			    struct vr_diag *d)
+{
+	size_t n = w->n;
+	forcing_at(w->f, n, om, w->F);
+	if (w->direct) {
+		for (size_t j = 0; j < n * n; j++)
+			w->A[j] = CMPLX(w->K[j] - om * om * w->M[j], om * w->Ct[j]);
+		memcpy(w->X, w->F, n * sizeof *w->X);
+		lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)w->A,
+						(lapack_int)n, w->ipiv, (lapack_complex_double *)w->X, (lapack_int)n);
+		if (info > 0)
+			return undamped(om, d);
+	}
+	double big = 0, dmax = 0;
+	for (size_t j = 0; j < n; j++) {
+		double complex x = CMPLX(xr[j], xi[j]);
+		if (w->direct) {
+			dmax = fmax(dmax, cabs(w->X[j] - x));
+			x = w->X[j];
+		} else {
+			w->X[j] = x;
+		}
+		big = fmax(big, cabs(x));
+		w->amp[j] = cabs(x);
+		w->phase[j] = w->amp[j] > 0 ? vr_wrap_pi(-carg(x)) : 0;
+	}
+	*diff = w->direct && big > 0 ? dmax / big : 0;
+	return VR_OK;
+}
+
+enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C,
+			    const struct vr_modal *modes, const double *zeta, const struct vr_forcing *f,
+			    const double *omegas, size_t npts, const struct vr_harmonic *h,
+			    const struct vr_rows *rows, const struct vr_progress *progress, struct vr_sweep **out,
+			    struct vr_diag *d)
+{
+	struct ws w = {.n = n, .nm = modes->basis, .M = M, .K = K, .C = C, .zeta = zeta, .modes = modes, .f = f,
+		       .direct = vr_response_direct(n, modes, C)};
+	struct vr_sweep *sw = NULL;
+	enum vr_status s;
 	*out = NULL;
 	if (npts < 2) {
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "a sweep needs at least two points (got %zu)", npts);
-		goto fail;
+		goto done;
 	}
-	if (!sw || (direct && (!Ct || !A)) || !cmod || !amp || !phase || !pr || !X || !F || !qb || !xb || !ipiv ||
-	    !(sw->keep = calloc(n, sizeof *sw->keep)) || !(sw->omega = calloc(npts, sizeof *sw->omega))) {
-		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		goto fail;
-	}
-	sw->n = n;
-	sw->npts = npts;
-	sw->direct = direct;
-	sw->nkeep = vr_sweep_keep(h, n, npts, sw->keep);
-	if (!(sw->amp = calloc(npts * sw->nkeep, sizeof *sw->amp)) ||
-	    !(sw->phase = calloc(npts * sw->nkeep, sizeof *sw->phase))) {
-		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		goto fail;
-	}
-	if ((s = vr_response_modal_c(n, C, modes, zeta, cmod, d))) /* the modal path's damping */
-		goto fail;
-	if (direct) {
-		if ((s = vr_modal_damping(modes, M, zeta, Ct, d)))
-			goto fail;
-		if (C)
-			for (size_t i = 0; i < n * n; i++)
-				Ct[i] += C[i];
-	}
-	/* Phi^T F(w) = Phi^T f + (Phi^T k_g + i w Phi^T c_g) y, the three
-	 * projections once (pr: f_re, f_im, k_g, c_g in, then out) */
-	double *in = pr, *proj = pr + 4 * n;
-	memcpy(in, f->f_re, n * sizeof *in);
-	memcpy(in + n, f->f_im, n * sizeof *in);
-	if (f->k_ground) {
-		memcpy(in + 2 * n, f->k_ground, n * sizeof *in);
-		memcpy(in + 3 * n, f->c_ground, n * sizeof *in);
-	}
-	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, mi, 4, ni, 1, modes->phi, ni, in, ni, 0, proj, mi);
+	if ((s = ws_alloc(&w, d)) || (s = sweep_alloc(&sw, n, npts, h, d)) || (s = ws_prepare(&w, d)))
+		goto done;
+	sw->direct = w.direct;
 	size_t every = npts / 8 > 1 ? npts / 8 : 1; /* residual checks of the modal path */
-	for (size_t p0 = 0; p0 < npts; p0 += VR_SWEEP_BLOCK) {
-		/* the modal coordinates of a block of points, then X = Phi q for
-		 * all of them in one matrix product (re and im as columns): the
-		 * sweep streams Phi once per block instead of once per point */
+	for (size_t p0 = 0; p0 < npts && !s; p0 += VR_SWEEP_BLOCK) {
 		size_t b = npts - p0 < VR_SWEEP_BLOCK ? npts - p0 : VR_SWEEP_BLOCK;
-		double complex y = CMPLX(f->y_re, f->y_im);
-		for (size_t i = 0; i < b; i++) {
-			double w = omegas[p0 + i];
-			for (size_t k = 0; k < nm; k++) {
-				double complex qf = CMPLX(proj[k], proj[nm + k]);
-				if (f->k_ground)
-					qf += CMPLX(proj[2 * nm + k], w * proj[3 * nm + k]) * y;
-				double complex den = CMPLX(modes->lambda[k] - w * w, w * cmod[k]);
-				if (!direct && cabs(den) == 0) {
-					s = undamped(w, d);
-					goto fail;
-				}
-				double complex q = qf / den;
-				qb[(2 * i) * nm + k] = creal(q);
-				qb[(2 * i + 1) * nm + k] = cimag(q);
-			}
-		}
-		cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, (int)(2 * b), mi, 1, modes->phi, ni, qb, mi, 0,
-			    xb, ni);
-		for (size_t i = 0; i < b; i++) {
+		if ((s = modal_block(&w, omegas + p0, b, d)))
+			break;
+		for (size_t i = 0; i < b && !s; i++) {
 			size_t pt = p0 + i;
-			double w = omegas[pt];
-			const double *xr = xb + 2 * i * n, *xi = xr + n;
-			sw->omega[pt] = w;
+			double om = omegas[pt], diff = 0, r = 0;
+			sw->omega[pt] = om;
 			if (progress && progress->fn && pt % 64 == 0)
 				progress->fn(progress->ctx, "sweep", pt, npts);
-			forcing_at(f, n, w, F);
-			if (direct) {
-				for (size_t j = 0; j < n * n; j++)
-					A[j] = CMPLX(K[j] - w * w * M[j], w * Ct[j]);
-				memcpy(X, F, n * sizeof *X);
-				lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)A,
-								(lapack_int)n, ipiv, (lapack_complex_double *)X, (lapack_int)n);
-				if (info > 0) {
-					s = undamped(w, d);
-					goto fail;
-				}
-			}
-			double big = 0, diff = 0;
-			for (size_t j = 0; j < n; j++) {
-				double complex x = CMPLX(xr[j], xi[j]);
-				if (direct) {
-					diff = fmax(diff, cabs(X[j] - x));
-					x = X[j];
-				} else {
-					X[j] = x;
-				}
-				big = fmax(big, cabs(x));
-				amp[j] = cabs(x);
-				phase[j] = amp[j] > 0 ? vr_wrap_pi(-carg(x)) : 0;
-			}
-			if (direct && big > 0)
-				sw->modal_difference = fmax(sw->modal_difference, diff / big);
-			if (pt % every == 0 || pt == npts - 1) {
-				double r;
-				if ((s = vr_response_residual(n, M, K, C, modes, zeta, w, X, F, &r, d)))
-					goto fail;
+			if ((s = point(&w, om, w.xb + 2 * i * n, w.xb + (2 * i + 1) * n, &diff, d)))
+				break;
+			sw->modal_difference = fmax(sw->modal_difference, diff);
+			if ((pt % every == 0 || pt == npts - 1) &&
+			    !(s = vr_response_residual(n, M, K, C, modes, zeta, om, w.X, w.F, &r, d)))
 				sw->residual = fmax(sw->residual, r);
-			}
-			if ((s = emit(sw, pt, amp, phase, rows, w, d)))
-				goto fail;
+			if (!s)
+				s = emit(sw, pt, w.amp, w.phase, rows, om, d);
 		}
 	}
-	if (progress && progress->fn)
+	if (!s && progress && progress->fn)
 		progress->fn(progress->ctx, "sweep", npts, npts);
-	*out = sw;
-	goto done;
-fail:
-	vr_sweep_free(sw);
 done:
-	free(Ct);
-	free(cmod);
-	free(amp);
-	free(phase);
-	free(pr);
-	free(A);
-	free(X);
-	free(F);
-	free(qb);
-	free(xb);
-	free(ipiv);
+	ws_free(&w);
+	if (s)
+		vr_sweep_free(sw);
+	else
+		*out = sw;
 	return s;
 }
