@@ -103,13 +103,31 @@ static double modes_panel_h(size_t ndof)
 #define MODE_PANELS 9 /* modes drawn (3 x 3 fills a page); all are in results.json */
 #define MODE_DOFS 12   /* masses in each panel: the largest responders */
 
+/* What the modes figure shows and how big it is: read by its height and
+ * its drawing alike, so the two cannot disagree. */
+struct modes_layout {
+	size_t shown, cols, rows;  /* mode panels */
+	size_t nd, idx[MODE_DOFS]; /* the masses in each panel */
+	double panel_h, height;    /* natural sizes */
+};
+
+static void modes_layout(const struct vr_results *r, struct modes_layout *L)
+{
+	size_t nm = r->modes->count;
+	L->shown = nm < MODE_PANELS ? nm : MODE_PANELS;
+	L->cols = mode_cols(L->shown);
+	L->rows = (L->shown + L->cols - 1) / L->cols;
+	L->nd = shown_dofs(r, L->idx, MODE_DOFS);
+	L->panel_h = modes_panel_h(L->nd);
+	L->height = (double)L->rows * L->panel_h + 66; /* and a footnote of up to five lines */
+}
+
 static double modes_height(const struct vr_results *r, double width)
 {
 	(void)width;
-	size_t n = r->c->n, nm = r->modes->count, shown = nm < MODE_PANELS ? nm : MODE_PANELS,
-	       dofs = n < MODE_DOFS ? n : MODE_DOFS;
-	size_t rows = (shown + mode_cols(shown) - 1) / mode_cols(shown);
-	return (double)rows * modes_panel_h(dofs) + 66; /* and a footnote of up to five lines */
+	struct modes_layout L;
+	modes_layout(r, &L);
+	return L.height;
 }
 
 static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o,
@@ -117,9 +135,10 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 {
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_modal *m = r->modes;
-	size_t n = r->c->n, shown = m->count < MODE_PANELS ? m->count : MODE_PANELS;
-	size_t cols = mode_cols(shown), rows = (shown + cols - 1) / cols;
-	size_t idx[VR_MAX_DOF], nd = shown_dofs(r, idx, MODE_DOFS);
+	struct modes_layout L;
+	modes_layout(r, &L);
+	size_t n = r->c->n, shown = L.shown, cols = L.cols, rows = L.rows, nd = L.nd;
+	const size_t *idx = L.idx;
 	double big = 0, namew = 0;
 	for (size_t k = 0; k < shown; k++)
 		for (size_t j = 0; j < nd; j++)
@@ -146,7 +165,7 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 		 n > nd ? " Each panel shows the masses with the largest steady amplitudes." : "");
 	/* the panels share what the footnote leaves */
 	double gap = 16, pw = (W - gap * (double)(cols - 1)) / (double)cols,
-	       ph = fmin(modes_panel_h(nd), (H - footnote_room(cr, f, W, note)) / (double)rows);
+	       ph = fmin(L.panel_h, (H - footnote_room(cr, f, W, note)) / (double)rows);
 	int form = 0; /* the longest title form every panel's title fits in */
 	for (size_t k = 0; k < shown && form < 2; k++) {
 		char title[256];
@@ -211,12 +230,26 @@ static size_t resp_cols(size_t n)
 
 #define RESP_PANELS 12 /* masses drawn: the largest responders */
 
+struct resp_layout {
+	size_t shown, idx[RESP_PANELS]; /* the masses drawn */
+	size_t cols, rows;
+	double height;
+};
+
+static void resp_layout(const struct vr_results *r, struct resp_layout *L)
+{
+	L->shown = shown_dofs(r, L->idx, RESP_PANELS);
+	L->cols = resp_cols(L->shown);
+	L->rows = (L->shown + L->cols - 1) / L->cols;
+	L->height = (double)L->rows * (L->shown <= 6 ? 150 : 130) + 34;
+}
+
 static double responses_height(const struct vr_results *r, double width)
 {
 	(void)width;
-	size_t n = r->c->n < RESP_PANELS ? r->c->n : RESP_PANELS;
-	size_t rows = (n + resp_cols(n) - 1) / resp_cols(n);
-	return (double)rows * (n <= 6 ? 150 : 130) + 34;
+	struct resp_layout L;
+	resp_layout(r, &L);
+	return L.height;
 }
 
 /* The paper's response, taken literally: x = Phi q with q_i = q_i0 cos(w t - phi_i). */
@@ -254,8 +287,10 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_case *c = r->c;
 	const struct vr_harmonic *h = r->h;
-	size_t idx[VR_MAX_DOF], shown = shown_dofs(r, idx, RESP_PANELS);
-	size_t cols = resp_cols(shown), rows = (shown + cols - 1) / cols, ns = c->samples;
+	struct resp_layout L;
+	resp_layout(r, &L);
+	size_t shown = L.shown, cols = L.cols, rows = L.rows, ns = c->samples;
+	const size_t *idx = L.idx;
 	double *t = malloc(ns * sizeof *t), *y = malloc(ns * sizeof *y);
 	double *yo = o->overlay_modal_amp ? malloc(ns * sizeof *yo) : NULL;
 	if (!t || !y || (o->overlay_modal_amp && !yo))
@@ -621,11 +656,9 @@ static bool has_frf(const struct vr_results *r)
 	return r->frf != NULL;
 }
 
-static double frf_height(const struct vr_results *r, double width)
+static bool has_speed(const struct vr_results *r)
 {
-	(void)r;
-	(void)width;
-	return 430;
+	return r->speed != NULL;
 }
 
 /* What the sweep is normalised by: the largest applied force, or the floor
@@ -639,55 +672,122 @@ static double sweep_reference(const struct vr_results *r, bool *base)
 	return *base ? r->c->base_amp : fmax_ > 0 ? fmax_ : 1;
 }
 
-static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
+/* The frequency response and the run-up are one kind of figure: held
+ * series of a sweep on a log-amplitude axis against frequency (Hz, with a
+ * lag panel below) or motor speed (rpm, with separation-margin bands).
+ * This is everything that differs, computed once for height and drawing. */
+struct sweep_fig {
+	const struct vr_sweep *sw;
+	bool speed;             /* the run-up; else the frequency response */
+	bool xlog, base;        /* log frequency axis; normalised by the floor motion */
+	double xscale;          /* rad/s to the axis unit */
+	double ref, decades;    /* amplitude normaliser, decades shown below the top */
+	size_t k, idx[MAX_SERIES], at[MAX_SERIES];
+	size_t dense;           /* elastic mode groups inside the range */
+	const char *xtitle, *ytitle;
+	double line_w, height;
+};
+
+static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fig *L)
 {
-	const struct vr_fonts *f = o->fonts;
-	const struct vr_sweep *sw = r->frf;
+	const struct vr_sweep *sw = speed ? r->speed : r->frf;
+	*L = (struct sweep_fig){.sw = sw, .speed = speed, .xlog = !speed && r->c->frf_log,
+				.xscale = (speed ? 60 : 1) / (2 * M_PI), .ref = 1, .decades = speed ? 6 : 8,
+				.line_w = speed ? 1.1 : 1, .height = speed ? 330 : 430};
+	L->k = series_dofs(r, sw->keep, sw->nkeep, L->idx, L->at);
+	L->dense = modes_in(r->modes, sw->omega[0], sw->omega[sw->npts - 1]);
+	if (!speed)
+		L->ref = sweep_reference(r, &L->base);
+	L->xtitle = speed ? "motor speed (rpm)" : "frequency (Hz)";
+	L->ytitle = speed ? "amplitude (m, 0-to-peak)" : L->base ? "transmissibility |X/Y|" : "receptance |X/F| (m/N)";
+}
+
+static double frf_height(const struct vr_results *r, double width)
+{
+	(void)width;
+	struct sweep_fig L;
+	sweep_layout(r, false, &L);
+	return L.height;
+}
+
+static double speed_height(const struct vr_results *r, double width)
+{
+	(void)width;
+	struct sweep_fig L;
+	sweep_layout(r, true, &L);
+	return L.height;
+}
+
+static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, char *note, size_t size)
+{
+	const struct vr_sweep *sw = L->sw;
 	const struct vr_modal *m = r->modes;
-	size_t n = r->c->n, np = sw->npts, idx[MAX_SERIES], at[MAX_SERIES], k = series_dofs(r, sw->keep, sw->nkeep, idx, at);
-	bool base, xlog = r->c->frf_log;
-	double ref = sweep_reference(r, &base);
-	double *x = malloc(np * sizeof *x), *y = malloc(np * sizeof *y);
-	if (!x || !y)
-		goto done;
-	double lo, hi;
-	for (size_t p = 0; p < np; p++) {
-		double hz = sw->omega[p] / (2 * M_PI);
-		x[p] = xlog ? log10(hz) : hz;
+	size_t n = r->c->n;
+	if (L->speed) {
+		char pct[16];
+		vr_format_num(pct, sizeof pct, r->c->sweep_margin * 100, 0, -3);
+		const char *rest = n > L->k ? " The largest responders only; all masses are in speed-sweep.csv." : "";
+		if (L->dense <= MAX_MARKERS)
+			snprintf(note, size,
+				 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s %% "
+				 "around each critical speed (the separation margin); dashed: critical speeds; vermillion: "
+				 "the operating speed.%s",
+				 pct, rest);
+		else
+			snprintf(note, size,
+				 "Steady-state amplitude at each motor speed for the case's force pattern. Ticks along the "
+				 "bottom: the %zu critical speeds in the range (too dense for ±%s %% bands); vermillion: the "
+				 "operating speed.%s",
+				 L->dense, pct, rest);
+		return;
 	}
-	size_t dense = modes_in(m, sw->omega[0], sw->omega[np - 1]);
-	char note[600], how[200];
+	char how[200];
 	if (sw->direct)
-		snprintf(how, sizeof how, "Exact complex solve at %zu frequencies (modal superposition agrees to %.1e).", np,
-			 sw->modal_difference);
+		snprintf(how, sizeof how, "Exact complex solve at %zu frequencies (modal superposition agrees to %.1e).",
+			 sw->npts, sw->modal_difference);
 	else
-		snprintf(how, sizeof how, "Modal superposition of %s%zu modes at %zu frequencies (residual |ZX − F|/|F| ≤ %.1e).",
-			 m->count < n ? "the lowest " : "all ", m->count, np, sw->residual);
-	snprintf(note, sizeof note, "%s %s %s; vermillion: the operating point.%s", how,
-		 base ? "Response per unit floor displacement." : "Response per newton of the largest applied force.",
-		 dense > MAX_MARKERS ? "Ticks along the bottom: natural frequencies" : "Dashed: natural frequencies",
-		 n > k ? " The largest responders only; all masses are in results.json and frequency-response.csv." : "");
-	log_range(sw, at, k, ref, 8, &lo, &hi);
-	series_legend(cr, f, r, idx, k, 5);
-	double top = 16, foot = footnote_room(cr, f, W, note), hmag = (H - foot - 6 - top) * 0.62;
-	struct vr_axes a = {.xlog = xlog, .ylog = true}, b = {.xlog = xlog};
-	const char *ytitle = base ? "transmissibility |X/Y|" : "receptance |X/F| (m/N)";
-	vr_plot_axes(cr, f, 0, top, W, hmag, x[0], x[np - 1], lo, hi, true, 1, 1, true, true, NULL, ytitle, &a);
-	vr_plot_frame(cr, f, &a, false, true, NULL, ytitle);
-	mode_markers(cr, f, &a, m, 1 / (2 * M_PI), xlog, false);
-	double hz_op = r->h->omega / (2 * M_PI);
-	marker(cr, f, &a, xlog ? log10(hz_op) : hz_op, "operating", true);
-	log_series(cr, &a, sw, at, k, ref, x, y, 1);
-	/* phase: lag in degrees, the line broken where it wraps */
-	double py0 = top + hmag + 8, hph = H - foot - py0;
-	vr_plot_axes(cr, f, 0, py0, W, hph, x[0], x[np - 1], -180, 180, true, 1, 1, true, true, "frequency (Hz)",
-		     "lag φ (°)", &b);
-	vr_plot_frame(cr, f, &b, true, true, "frequency (Hz)", "lag φ (°)");
-	marker(cr, f, &b, xlog ? log10(hz_op) : hz_op, NULL, true);
-	for (size_t i = 0; i < k; i++) {
+		snprintf(how, sizeof how,
+			 "Modal superposition of %s%zu modes at %zu frequencies (residual |ZX − F|/|F| ≤ %.1e).",
+			 m->count < n ? "the lowest " : "all ", m->count, sw->npts, sw->residual);
+	snprintf(note, size, "%s %s %s; vermillion: the operating point.%s", how,
+		 L->base ? "Response per unit floor displacement." : "Response per newton of the largest applied force.",
+		 L->dense > MAX_MARKERS ? "Ticks along the bottom: natural frequencies" : "Dashed: natural frequencies",
+		 n > L->k ? " The largest responders only; all masses are in results.json and frequency-response.csv." : "");
+}
+
+/* Separation-margin bands around each critical speed, under everything. */
+static void margin_bands(cairo_t *cr, const struct vr_axes *a, const struct vr_modal *m, double margin)
+{
+	cairo_save(cr);
+	cairo_rectangle(cr, a->x, a->y, a->w, a->h);
+	cairo_clip(cr);
+	for (size_t kk = m->rigid; kk < m->count; kk++) {
+		if (kk > m->rigid && m->group[kk] == m->group[kk - 1])
+			continue;
+		double rpm = m->omega[kk] * 60 / (2 * M_PI), x0, x1, yy;
+		vr_plot_map(a, rpm * (1 - margin), a->yt.lo, &x0, &yy);
+		vr_plot_map(a, rpm * (1 + margin), a->yt.lo, &x1, &yy);
+		cairo_rectangle(cr, x0, a->y, x1 - x0, a->h);
+		cairo_set_source_rgb(cr, 0.99, 0.93, 0.85);
+		cairo_fill(cr);
+	}
+	cairo_restore(cr);
+}
+
+/* The lag in degrees of each series, the line broken where it wraps. */
+static void phase_panel(cairo_t *cr, const struct vr_fonts *f, const struct sweep_fig *L, const double *x, double *y,
+			double top, double W, double h, double xop)
+{
+	const struct vr_sweep *sw = L->sw;
+	size_t np = sw->npts;
+	struct vr_axes b = {.xlog = L->xlog};
+	vr_plot_axes(cr, f, 0, top, W, h, x[0], x[np - 1], -180, 180, true, 1, 1, true, true, L->xtitle, "lag φ (°)", &b);
+	vr_plot_frame(cr, f, &b, true, true, L->xtitle, "lag φ (°)");
+	marker(cr, f, &b, xop, NULL, true);
+	for (size_t i = 0; i < L->k; i++) {
 		size_t start = 0;
 		for (size_t p = 0; p < np; p++) {
-			y[p] = sw->phase[p * sw->nkeep + at[i]] * 180 / M_PI;
+			y[p] = sw->phase[p * sw->nkeep + L->at[i]] * 180 / M_PI;
 			if (p > start && fabs(y[p] - y[p - 1]) > 180) {
 				vr_plot_series(cr, &b, x + start, y + start, p - start, i, 1);
 				start = p;
@@ -695,80 +795,53 @@ static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 		}
 		vr_plot_series(cr, &b, x + start, y + start, np - start, i, 1);
 	}
+}
+
+static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, bool speed, double W,
+		       double H)
+{
+	const struct vr_fonts *f = o->fonts;
+	const struct vr_modal *m = r->modes;
+	struct sweep_fig L;
+	sweep_layout(r, speed, &L);
+	size_t np = L.sw->npts;
+	double *x = malloc(np * sizeof *x), *y = malloc(np * sizeof *y);
+	if (!x || !y)
+		goto done;
+	for (size_t p = 0; p < np; p++)
+		x[p] = L.xlog ? log10(L.sw->omega[p] * L.xscale) : L.sw->omega[p] * L.xscale;
+	double lo, hi, op = r->h->omega * L.xscale, xop = L.xlog ? log10(op) : op;
+	char note[600];
+	sweep_note(r, &L, note, sizeof note);
+	log_range(L.sw, L.at, L.k, L.ref, L.decades, &lo, &hi);
+	series_legend(cr, f, r, L.idx, L.k, 5);
+	double top = 16, foot = footnote_room(cr, f, W, note);
+	double hmag = speed ? H - top - foot : (H - foot - 6 - top) * 0.62;
+	struct vr_axes a = {.xlog = L.xlog, .ylog = true};
+	vr_plot_axes(cr, f, 0, top, W, hmag, x[0], x[np - 1], lo, hi, true, 1, 1, true, true, speed ? L.xtitle : NULL,
+		     L.ytitle, &a);
+	if (speed && L.dense <= MAX_MARKERS)
+		margin_bands(cr, &a, m, r->c->sweep_margin);
+	vr_plot_frame(cr, f, &a, speed, true, speed ? L.xtitle : NULL, L.ytitle);
+	mode_markers(cr, f, &a, m, L.xscale, L.xlog, speed);
+	marker(cr, f, &a, xop, "operating", true);
+	log_series(cr, &a, L.sw, L.at, L.k, L.ref, x, y, L.line_w);
+	if (!speed)
+		phase_panel(cr, f, &L, x, y, top + hmag + 8, W, H - foot - (top + hmag + 8), xop);
 	vr_figure_footnote(cr, f, W, H, note);
 done:
 	free(x);
 	free(y);
 }
 
-static bool has_speed(const struct vr_results *r)
+static void draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
 {
-	return r->speed != NULL;
-}
-
-static double speed_height(const struct vr_results *r, double width)
-{
-	(void)r;
-	(void)width;
-	return 330;
+	draw_sweep(cr, r, o, false, W, H);
 }
 
 static void draw_speed(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
 {
-	const struct vr_fonts *f = o->fonts;
-	const struct vr_sweep *sw = r->speed;
-	const struct vr_modal *m = r->modes;
-	size_t n = r->c->n, np = sw->npts, idx[MAX_SERIES], at[MAX_SERIES], k = series_dofs(r, sw->keep, sw->nkeep, idx, at);
-	double margin = r->c->sweep_margin;
-	double *x = malloc(np * sizeof *x), *y = malloc(np * sizeof *y);
-	if (!x || !y)
-		goto done;
-	double lo, hi;
-	for (size_t p = 0; p < np; p++)
-		x[p] = sw->omega[p] * 60 / (2 * M_PI);
-	log_range(sw, at, k, 1, 6, &lo, &hi);
-	series_legend(cr, f, r, idx, k, 5);
-	size_t bands = modes_in(m, sw->omega[0], sw->omega[np - 1]);
-	char note[500], pct[16];
-	vr_format_num(pct, sizeof pct, margin * 100, 0, -3);
-	if (bands <= MAX_MARKERS)
-		snprintf(note, sizeof note,
-			 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s %% around "
-			 "each critical speed (the separation margin); dashed: critical speeds; vermillion: the operating "
-			 "speed.%s",
-			 pct, n > k ? " The largest responders only; all masses are in speed-sweep.csv." : "");
-	else
-		snprintf(note, sizeof note,
-			 "Steady-state amplitude at each motor speed for the case's force pattern. Ticks along the bottom: "
-			 "the %zu critical speeds in the range (too dense for ±%s %% bands); vermillion: the operating "
-			 "speed.%s",
-			 bands, pct, n > k ? " The largest responders only; all masses are in speed-sweep.csv." : "");
-	struct vr_axes a = {.ylog = true};
-	vr_plot_axes(cr, f, 0, 16, W, H - 16 - footnote_room(cr, f, W, note), x[0], x[np - 1], lo, hi, true, 1, 1, true,
-		     true, "motor speed (rpm)", "amplitude (m, 0-to-peak)", &a);
-	/* separation-margin bands first, under everything */
-	cairo_save(cr);
-	cairo_rectangle(cr, a.x, a.y, a.w, a.h);
-	cairo_clip(cr);
-	for (size_t kk = m->rigid; kk < m->count && bands <= MAX_MARKERS; kk++) {
-		if (kk > m->rigid && m->group[kk] == m->group[kk - 1])
-			continue;
-		double rpm = m->omega[kk] * 60 / (2 * M_PI), x0, x1, yy;
-		vr_plot_map(&a, rpm * (1 - margin), a.yt.lo, &x0, &yy);
-		vr_plot_map(&a, rpm * (1 + margin), a.yt.lo, &x1, &yy);
-		cairo_rectangle(cr, x0, a.y, x1 - x0, a.h);
-		cairo_set_source_rgb(cr, 0.99, 0.93, 0.85);
-		cairo_fill(cr);
-	}
-	cairo_restore(cr);
-	vr_plot_frame(cr, f, &a, true, true, "motor speed (rpm)", "amplitude (m, 0-to-peak)");
-	mode_markers(cr, f, &a, m, 60 / (2 * M_PI), false, true);
-	marker(cr, f, &a, r->h->omega * 60 / (2 * M_PI), "operating", true);
-	log_series(cr, &a, sw, at, k, 1, x, y, 1.1);
-	vr_figure_footnote(cr, f, W, H, note);
-done:
-	free(x);
-	free(y);
+	draw_sweep(cr, r, o, true, W, H);
 }
 
 static bool has_transient(const struct vr_results *r)
@@ -776,11 +849,28 @@ static bool has_transient(const struct vr_results *r)
 	return r->transient != NULL;
 }
 
+#define TRANSIENT_PANELS 4
+
+struct transient_layout {
+	size_t k, idx[MAX_SERIES], at[MAX_SERIES]; /* the masses drawn, and where the history holds them */
+	double height;
+};
+
+static void transient_layout(const struct vr_results *r, struct transient_layout *L)
+{
+	const struct vr_transient *tr = r->transient;
+	L->k = series_dofs(r, tr->keep, tr->nkeep, L->idx, L->at);
+	if (L->k > TRANSIENT_PANELS)
+		L->k = TRANSIENT_PANELS;
+	L->height = 40 + (double)L->k * 105;
+}
+
 static double transient_height(const struct vr_results *r, double width)
 {
 	(void)width;
-	size_t k = r->c->n < 4 ? r->c->n : 4;
-	return 40 + (double)k * 105;
+	struct transient_layout L;
+	transient_layout(r, &L);
+	return L.height;
 }
 
 static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W,
@@ -789,9 +879,10 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_transient *tr = r->transient;
 	const struct vr_harmonic *h = r->h;
-	size_t ns = tr->samples, idx[MAX_SERIES], at[MAX_SERIES], k = series_dofs(r, tr->keep, tr->nkeep, idx, at);
-	if (k > 4)
-		k = 4;
+	struct transient_layout L;
+	transient_layout(r, &L);
+	size_t ns = tr->samples, k = L.k;
+	const size_t *idx = L.idx, *at = L.at;
 	double *t = malloc(ns * sizeof *t), *y = malloc(ns * sizeof *y), *ys = malloc(ns * sizeof *ys);
 	if (!t || !y || !ys)
 		goto done;

@@ -588,38 +588,72 @@ static void draw_spy(cairo_t *cr, const struct vr_results *r, const struct vr_fo
 	free(cnt);
 }
 
+/* How the model is drawn, decided once for its height and its drawing:
+ * a sparsity picture of K beyond MAX_DRAWN masses, a chain folded into rows
+ * when it is too tall, any other tall network turned on its side, else
+ * upright with the ground at the bottom. */
+enum view { VIEW_SPY, VIEW_SNAKE, VIEW_TURNED, VIEW_UPRIGHT };
+
+struct plan {
+	enum view view;
+	struct net nt; /* the network with its levels (not for VIEW_SPY) */
+	bool ok;       /* false: out of memory, nothing to draw */
+	double height;
+};
+
+/* The widest level's block count. */
+static size_t widest_level(const struct net *nt)
+{
+	size_t most = 0;
+	for (int L = 1; L <= nt->levels; L++) {
+		size_t cnt = 0;
+		for (size_t i = 0; i < nt->n; i++)
+			cnt += nt->level[i] == L;
+		most = cnt > most ? cnt : most;
+	}
+	return most;
+}
+
+static void plan_view(const struct vr_results *r, double width, struct plan *pl)
+{
+	*pl = (struct plan){.view = VIEW_SPY, .ok = true, .height = 200};
+	if (r->c->n > MAX_DRAWN) {
+		pl->height = spy_side(width) + 26 + 30 + 44;
+		return;
+	}
+	if (!(pl->ok = network(r, &pl->nt))) {
+		pl->height = fmin(fmax(pl->height, 140), 600);
+		return;
+	}
+	struct net *nt = &pl->nt;
+	levels(nt);
+	double h;
+	if (nt->levels > MAX_TALL && is_chain(nt)) {
+		struct snake sn;
+		snake_geometry(width, SNAKE_SLOT, (size_t)nt->levels, &sn);
+		size_t rows = ((size_t)nt->levels + sn.per_row - 1) / sn.per_row;
+		pl->view = VIEW_SNAKE;
+		h = 20 + (double)rows * sn.row_h + 16;
+	} else if (nt->levels > MAX_TALL) {
+		/* the across span does not depend on text when turned; the length
+		 * needs the label widths: estimate 90 pt a block */
+		double w, hh, span = (double)widest_level(nt) * (BLOCK_H + 46);
+		schematic_size(nt, span, 90 + 62, true, &w, &hh);
+		pl->view = VIEW_TURNED;
+		h = hh * fmin(1, width / w) + 40;
+	} else {
+		pl->view = VIEW_UPRIGHT;
+		h = (double)nt->levels * LEVEL_H + 90;
+	}
+	pl->height = fmin(fmax(h, 140), 600);
+}
+
 double vr_schematic_height(const struct vr_results *r, double width)
 {
-	struct net nt = {0};
-	double h = 200;
-	if (r->c->n > MAX_DRAWN)
-		return spy_side(width) + 26 + 30 + 44;
-	if (network(r, &nt)) {
-		levels(&nt);
-		if (nt.levels > MAX_TALL && is_chain(&nt)) {
-			struct snake sn;
-			snake_geometry(width, SNAKE_SLOT, (size_t)nt.levels, &sn);
-			size_t rows = ((size_t)nt.levels + sn.per_row - 1) / sn.per_row;
-			h = 20 + (double)rows * sn.row_h + 16;
-		} else if (nt.levels > MAX_TALL) {
-			/* across span does not depend on text when turned */
-			size_t most = 0;
-			for (int L = 1; L <= nt.levels; L++) {
-				size_t cnt = 0;
-				for (size_t i = 0; i < nt.n; i++)
-					cnt += nt.level[i] == L;
-				most = cnt > most ? cnt : most;
-			}
-			double w, hh, span = (double)most * (BLOCK_H + 46);
-			/* the length needs the label widths: estimate 90 pt a block */
-			schematic_size(&nt, span, 90 + 62, true, &w, &hh);
-			h = hh * fmin(1, width / w) + 40;
-		} else {
-			h = (double)nt.levels * LEVEL_H + 90;
-		}
-	}
-	net_free(&nt);
-	return fmin(fmax(h, 140), 600);
+	struct plan pl;
+	plan_view(r, width, &pl);
+	net_free(&pl.nt);
+	return pl.height;
 }
 
 /* Where the laid-out network sits in canonical (u along a level, v down
@@ -792,22 +826,19 @@ void vr_schematic_draw(cairo_t *cr, const struct vr_results *r, const struct vr_
 			   double W, double H)
 {
 	const struct vr_fonts *f = fo->fonts;
-	struct net nt = {0};
-	size_t n = r->c->n;
-	if (n > MAX_DRAWN) {
+	struct plan pl;
+	plan_view(r, W, &pl);
+	double *along = pl.view == VIEW_SPY ? NULL : calloc(r->c->n, sizeof *along);
+	if (pl.view == VIEW_SPY)
 		draw_spy(cr, r, f, W, H);
-		return;
-	}
-	double *along = calloc(n, sizeof *along);
-	if (along && network(r, &nt)) {
-		levels(&nt);
-		struct orient o = {.horiz = nt.levels > MAX_TALL};
-		if (o.horiz && is_chain(&nt))
-			draw_snake(cr, r, f, &nt, W, H);
+	else if (pl.ok && along) {
+		struct orient o = {.horiz = pl.view != VIEW_UPRIGHT};
+		if (pl.view == VIEW_SNAKE)
+			draw_snake(cr, r, f, &pl.nt, W, H);
 		else
-			draw_network(cr, f, r, &nt, along, o, W, H);
-		schematic_note(cr, f, r, &nt, o.horiz, W, H);
+			draw_network(cr, f, r, &pl.nt, along, o, W, H);
+		schematic_note(cr, f, r, &pl.nt, o.horiz, W, H);
 	}
 	free(along);
-	net_free(&nt);
+	net_free(&pl.nt);
 }
