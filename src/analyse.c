@@ -20,7 +20,7 @@
  * its estimated arithmetic exceeds VR_ANALYSIS_FLOPS: a sweep that needs a
  * complex n x n solve per point (dashpots on a large model), or Newmark on
  * the full system.  Asked for in the case, it runs whatever it costs. */
-#define VR_ANALYSIS_FLOPS 1e12
+#define VR_ANALYSIS_FLOPS  1e12
 #define VR_TRUNCATION_WARN 0.05 /* a truncated modal sum leaving more of F unbalanced is warned about */
 
 double vr_analyse_wall(void)
@@ -92,8 +92,7 @@ static enum vr_status stream_open(struct vr_out *out, const char *name, const ch
 }
 
 /* Finish the stream of an analysis that returned s (and produced *done). */
-static enum vr_status stream_end(struct vr_out *out, struct stream *st, enum vr_status s, bool done,
-				 struct vr_diag *d)
+static enum vr_status stream_end(struct vr_out *out, struct stream *st, enum vr_status s, bool done, struct vr_diag *d)
 {
 	if (s || !done) {
 		vr_export_rows_discard(out, st->er);
@@ -108,16 +107,16 @@ struct ctx {
 	struct vr_run *run;
 	const struct vr_analyse_opts *o;
 	struct vr_out *csv;
-	const double *Cp;       /* physical dampers, or NULL */
+	const double *Cp; /* physical dampers, or NULL */
 	struct vr_forcing f;
-	double point;           /* flops of one sweep point */
-	double wlo, whi;        /* lowest elastic and highest natural frequency (with the forcing), rad/s */
+	double point;	 /* flops of one sweep point */
+	double wlo, whi; /* lowest elastic and highest natural frequency (with the forcing), rad/s */
 	double *grid;
 	struct vr_diag *d;
 };
 
-static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, const char *csv, const char *xhead,
-			    double xscale, const char *what, struct vr_sweep **out)
+static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, const char *csv, const char *xhead, double xscale,
+			    const char *what, struct vr_sweep **out)
 {
 	struct vr_run *run = x->run;
 	const struct vr_case *c = run->c;
@@ -151,8 +150,8 @@ static enum vr_status frequency_response(struct ctx *x)
 static enum vr_status speed_sweep(struct ctx *x)
 {
 	const struct vr_case *c = x->run->c;
-	if (!c->sweep_on && !((x->o->plan & VR_NEED_SPEED) &&
-			      affordable(x->point * (double)c->sweep_points, c, "speed sweep", x->d)))
+	if (!c->sweep_on &&
+	    !((x->o->plan & VR_NEED_SPEED) && affordable(x->point * (double)c->sweep_points, c, "speed sweep", x->d)))
 		return VR_OK;
 	double b = c->sweep_to > 0 ? c->sweep_to : 1.5 * x->whi * 60 / (2 * M_PI);
 	double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
@@ -182,7 +181,8 @@ static enum vr_status start_up(struct ctx *x)
 	bool exact = !x->Cp || run->r.caughey < 1e-8;
 	/* Newmark: a step of at most 1/40 of the shortest period, three
 	 * passes over n x n matrices a step (counted 10x: memory-bound) */
-	double nd = (double)c->n, dt = dur / (double)(c->transient_samples - 1), wmax = fmax(h->omega, modes->omega[nm - 1]);
+	double nd = (double)c->n, dt = dur / (double)(c->transient_samples - 1),
+	       wmax = fmax(h->omega, modes->omega[nm - 1]);
 	double steps = (double)c->transient_samples * ceil(dt / (2 * M_PI / wmax / 40));
 	if (!exact && !c->transient_on &&
 	    !affordable(steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c, "start-up transient", x->d))
@@ -191,8 +191,8 @@ static enum vr_status start_up(struct ctx *x)
 	enum vr_status s;
 	if ((s = stream_open(x->csv, "transient.csv", "t", 1, c, false, &st, x->d)))
 		return s;
-	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, modes, c->zeta, run->model->f_re, run->model->f_im,
-			     h, dur, c->transient_samples, exact, &st.rows, &run->transient, x->d);
+	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, modes, c->zeta, run->model->f_re,
+			     run->model->f_im, h, dur, c->transient_samples, exact, &st.rows, &run->transient, x->d);
 	return stream_end(x->csv, &st, s, run->transient, x->d);
 }
 
@@ -207,11 +207,17 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 	const struct vr_harmonic *h = run->h;
 	size_t nm = modes->count, first = modes->rigid < nm ? modes->rigid : 0;
 	const double *Cp = m->physical_damping ? m->C : NULL;
-	struct ctx x = {run, o, o->stream_csv ? run->out : NULL, Cp,
+	struct ctx x = {run,
+			o,
+			o->stream_csv ? run->out : NULL,
+			Cp,
 			{c->force_re, c->force_im, c->base_given ? m->k_ground : NULL, m->c_ground,
 			 c->base_amp * cos(c->base_phase), c->base_amp * sin(c->base_phase)},
-			0, modes->omega[first] > 0 ? modes->omega[first] : h->omega, fmax(modes->omega[nm - 1], h->omega),
-			NULL, d};
+			0,
+			modes->omega[first] > 0 ? modes->omega[first] : h->omega,
+			fmax(modes->omega[nm - 1], h->omega),
+			NULL,
+			d};
 	/* a sweep point: one complex LU of order n, or almost nothing */
 	double nd = (double)c->n;
 	x.point = vr_response_direct(c->n, modes, Cp) ? 8.0 / 3 * nd * nd * nd : 0;
@@ -270,12 +276,14 @@ static void truncation(const struct vr_case *c, const struct vr_modal *modes, co
 		return;
 	if (modes->omega[modes->count - 1] < 1.5 * c->omega)
 		vr_warn(d, c->path, c->loc_modes.line, c->loc_modes.col,
-			"the highest of the %zu modes solved, %.6g rad/s, is below 1.5 times the forcing at %.6g rad/s: "
+			"the highest of the %zu modes solved, %.6g rad/s, is below 1.5 times the forcing at %.6g "
+			"rad/s: "
 			"the modal response misses modes that matter (expected more modes)",
 			modes->count, modes->omega[modes->count - 1], c->omega);
 	if (h->residual > VR_TRUNCATION_WARN)
 		vr_warn(d, c->path, c->loc_modes.line, c->loc_modes.col,
-			"the lowest %zu modes leave %.2g %% of the force unbalanced (residual of (K - w^2 M + i w C)X = F): "
+			"the lowest %zu modes leave %.2g %% of the force unbalanced (residual of (K - w^2 M + i w C)X "
+			"= F): "
 			"the modes left out carry much of the response (expected more modes)",
 			modes->count, 100 * h->residual);
 }
@@ -330,8 +338,8 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 	const struct vr_case *c = run->c;
 	const struct vr_model *m = run->model;
 	const double *Cp = m->physical_damping ? m->C : NULL;
-	enum vr_status s = vr_response_harmonic(c->n, m->M, m->K, Cp, run->modes, c->zeta, m->f_re, m->f_im, c->omega,
-						&run->h, d);
+	enum vr_status s =
+		vr_response_harmonic(c->n, m->M, m->K, Cp, run->modes, c->zeta, m->f_re, m->f_im, c->omega, &run->h, d);
 	if (s) {
 		locate(d, c->path, c->loc_speed);
 		return s;
@@ -370,8 +378,8 @@ static enum vr_status stages(struct vr_run *run, const char *path, const unsigne
 	return VR_OK;
 }
 
-enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t len,
-			  const struct vr_analyse_opts *opts, struct vr_run **out, struct vr_diag *d)
+enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t len, const struct vr_analyse_opts *opts,
+			  struct vr_run **out, struct vr_diag *d)
 {
 	*out = NULL;
 	struct vr_run *run = calloc(1, sizeof *run);

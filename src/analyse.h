@@ -24,7 +24,7 @@
 /* What a template shows that needs an analysis beyond the steady state
  * (registries in the render layer say which entry needs which). */
 enum vr_need {
-	VR_NEED_FRF = 1u << 0,       /* frequency response sweep */
+	VR_NEED_FRF = 1u << 0,	     /* frequency response sweep */
 	VR_NEED_SPEED = 1u << 1,     /* run-up over motor speed */
 	VR_NEED_TRANSIENT = 1u << 2, /* start-up from rest */
 	VR_NEED_MEASURES = 1u << 3,  /* sensitivities and what-ifs */
@@ -32,10 +32,10 @@ enum vr_need {
 };
 
 struct vr_analyse_opts {
-	unsigned plan;        /* VR_NEED_* bits the template shows; the case's own analyses always run */
-	const char *outdir;   /* output folder to prepare (NULL: write nothing, as --check) */
-	bool stream_csv;      /* write sweeps and histories as CSVs into outdir while computed */
-	bool draws;           /* the results will be drawn: prepare the source's overlay */
+	unsigned plan;		     /* VR_NEED_* bits the template shows; the case's own analyses always run */
+	const char *outdir;	     /* output folder to prepare (NULL: write nothing, as --check) */
+	bool stream_csv;	     /* write sweeps and histories as CSVs into outdir while computed */
+	bool draws;		     /* the results will be drawn: prepare the source's overlay */
 	struct vr_progress progress; /* told how far a long sweep is (fn NULL: nobody asks) */
 };
 
@@ -52,19 +52,19 @@ struct vr_run {
 	struct vr_sweep *frf, *speed;
 	struct vr_transient *transient;
 	struct vr_measures *measures;
-	struct vr_out *out;        /* the output folder (opts.outdir), uncommitted, or NULL */
-	double *overlay;           /* the source's printed q0, phase and modal matrix (n, n, n*n), or NULL */
-	char blas[200];            /* the BLAS as the solve ran on it, for the provenance */
+	struct vr_out *out;	   /* the output folder (opts.outdir), uncommitted, or NULL */
+	double *overlay;	   /* the source's printed q0, phase and modal matrix (n, n, n*n), or NULL */
+	char blas[200];		   /* the BLAS as the solve ran on it, for the provenance */
 	double stage[VR_ST_COUNT]; /* wall time of each stage, s */
-	struct vr_results r;       /* the borrowed view every renderer and exporter reads */
+	struct vr_results r;	   /* the borrowed view every renderer and exporter reads */
 };
 
 /* Analyse the case file at path, or the bytes given (bytes non-NULL; path
  * then only names them in diagnostics).  On success *out owns a new run
  * (vr_run_free); on failure *out is NULL and d holds the first error with
  * its location.  Warnings accumulate in d either way. */
-enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t len,
-			  const struct vr_analyse_opts *opts, struct vr_run **out, struct vr_diag *d);
+enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t len, const struct vr_analyse_opts *opts,
+			  struct vr_run **out, struct vr_diag *d);
 
 /* The monotonic clock the stages are timed with, s: for timing what
  * follows the analysis in the same units. */

@@ -81,8 +81,8 @@ static bool valid_name(const char *s)
 	if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || *s == '_'))
 		return false;
 	for (s++; *s; s++)
-		if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || *s == '_' ||
-		      *s == '-' || (*s >= '0' && *s <= '9')))
+		if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || *s == '_' || *s == '-' ||
+		      (*s >= '0' && *s <= '9')))
 			return false;
 	return true;
 }
@@ -97,8 +97,7 @@ static enum vr_status name(struct ctx *x, yaml_node_t *n, const char *what, char
 			  "not starting with a digit or -)",
 			  what, vr_schema_scalar(n));
 	if (!strcmp(vr_schema_scalar(n), "ground"))
-		return at(x, n, "%s 'ground' is reserved for the floor (expected another name)",
-			  what);
+		return at(x, n, "%s 'ground' is reserved for the floor (expected another name)", what);
 	return text(x, n, what, out);
 }
 
@@ -119,7 +118,6 @@ static enum vr_status list(struct ctx *x, yaml_node_t *n, const char *what)
 	return VR_OK;
 }
 
-
 static void *vr_case_alloc(struct ctx *x, size_t count, size_t size)
 {
 	void *p = calloc(count ? count : 1, size);
@@ -131,8 +129,7 @@ static void *vr_case_alloc(struct ctx *x, size_t count, size_t size)
 
 /* The DOF a reference (mass name or label) points at, or an error that
  * suggests the nearest name. */
-static enum vr_status dof_ref(struct ctx *x, yaml_node_t *n, const char *what, bool ground_ok,
-			      size_t *out)
+static enum vr_status dof_ref(struct ctx *x, yaml_node_t *n, const char *what, bool ground_ok, size_t *out)
 {
 	struct vr_case *c = x->c;
 	if (n->type != YAML_SCALAR_NODE || !*vr_schema_scalar(n))
@@ -148,10 +145,9 @@ static enum vr_status dof_ref(struct ctx *x, yaml_node_t *n, const char *what, b
 	}
 	const char *near = vr_schema_nearest(vr_schema_scalar(n), (const char *const *)c->names, c->n);
 	if (near)
-		return at(x, n, "%s '%.40s' is not a mass (did you mean '%s'?)", what, vr_schema_scalar(n),
-			  near);
-	return at(x, n, "%s '%.40s' is not a mass (expected one of the names under masses%s)",
-		  what, vr_schema_scalar(n), ground_ok ? " or ground" : "");
+		return at(x, n, "%s '%.40s' is not a mass (did you mean '%s'?)", what, vr_schema_scalar(n), near);
+	return at(x, n, "%s '%.40s' is not a mass (expected one of the names under masses%s)", what,
+		  vr_schema_scalar(n), ground_ok ? " or ground" : "");
 }
 
 size_t vr_case_find_dof(const struct vr_case *c, const char *s)
@@ -196,8 +192,8 @@ static enum vr_status parse_masses(struct ctx *x, yaml_node_t *seq)
 			  "model: the dense solve is O(n^3))",
 			  c->n, VR_MAX_DOF);
 	yaml_node_t **nodes;
-	if (!ALLOC(x, c->names, c->n) || !ALLOC(x, c->labels, c->n) ||
-	    !ALLOC(x, c->dof_loc, c->n) || !ALLOC(x, c->mass, c->n) || !ALLOC(x, nodes, c->n))
+	if (!ALLOC(x, c->names, c->n) || !ALLOC(x, c->labels, c->n) || !ALLOC(x, c->dof_loc, c->n) ||
+	    !ALLOC(x, c->mass, c->n) || !ALLOC(x, nodes, c->n))
 		return x->y.d->status;
 	for (size_t i = 0; i < c->n; i++) {
 		yaml_node_t *v[3], *m = seq_at(x, seq, i);
@@ -250,10 +246,9 @@ static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
 			return s;
 		if (sp->a == sp->b)
 			return at(x, v[1],
-				  sp->a == VR_GROUND
-					  ? "spring connects ground to ground (expected at least one mass)"
-					  : "spring connects a mass to itself (expected two different "
-					    "masses)");
+				  sp->a == VR_GROUND ? "spring connects ground to ground (expected at least one mass)"
+						     : "spring connects a mass to itself (expected two different "
+						       "masses)");
 		if ((s = vr_schema_number_range(&x->y, v[2], "stiffness", &sp->stiffness, false)))
 			return s;
 		if (v[3] && (s = vr_schema_number_range(&x->y, v[3], "damping", &sp->damping, false)))
@@ -263,7 +258,6 @@ static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
 }
 
 /* ---- Matrix Market files -------------------------------------------- */
-
 
 /* A Matrix Market file (coordinate or array; real or integer; general or
  * symmetric) named relative to the case file, into a row-major n*n array.
@@ -277,7 +271,8 @@ static enum vr_status mtx_load(struct ctx *x, yaml_node_t *node, const char *wha
 	if ((s = fields(x, node, what, ftab, 1, v)))
 		return s;
 	if (v[0]->type != YAML_SCALAR_NODE || !*vr_schema_scalar(v[0]))
-		return at(x, v[0], "%s file is %s (expected a path to a Matrix Market file)", what, vr_schema_kind(v[0]));
+		return at(x, v[0], "%s file is %s (expected a path to a Matrix Market file)", what,
+			  vr_schema_kind(v[0]));
 	char path[4096];
 	const char *slash = strrchr(x->y.file, '/');
 	if (vr_schema_scalar(v[0])[0] == '/' || !slash)
@@ -291,8 +286,9 @@ static enum vr_status mtx_load(struct ctx *x, yaml_node_t *node, const char *wha
 	struct stat st;
 	if (fstat(fileno(f), &st) || !S_ISREG(st.st_mode) || (uintmax_t)st.st_size > VR_MTX_MAX_BYTES) {
 		fclose(f);
-		return at(x, v[0], "%s file '%s' is not a regular file of at most 1 GiB (expected a Matrix Market file)",
-			  what, path);
+		return at(x, v[0],
+			  "%s file '%s' is not a regular file of at most 1 GiB (expected a Matrix Market file)", what,
+			  path);
 	}
 	size_t len = (size_t)st.st_size;
 	char *buf = malloc(len + 1);
@@ -310,8 +306,7 @@ static enum vr_status mtx_load(struct ctx *x, yaml_node_t *node, const char *wha
 
 /* n rows of n numbers (or, when diag_ok, one row of n = a diagonal) into a
  * row-major n*n array.  n = 0 means "this matrix defines n". */
-static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bool diag_ok,
-			     double scale, double **out)
+static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bool diag_ok, double scale, double **out)
 {
 	struct vr_case *c = x->c;
 	enum vr_status s;
@@ -349,11 +344,10 @@ static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bo
 			continue;
 		}
 		if (row->type != YAML_SEQUENCE_NODE)
-			return at(x, row, "row %zu of %s is %s (expected a list of %zu numbers)", i + 1,
-				  what, vr_schema_kind(row), n);
+			return at(x, row, "row %zu of %s is %s (expected a list of %zu numbers)", i + 1, what,
+				  vr_schema_kind(row), n);
 		if (seq_len(row) != n)
-			return at(x, row, "row %zu of %s has %zu entries (expected %zu)", i + 1, what,
-				  seq_len(row), n);
+			return at(x, row, "row %zu of %s has %zu entries (expected %zu)", i + 1, what, seq_len(row), n);
 		for (size_t j = 0; j < n; j++) {
 			char w[64];
 			snprintf(w, sizeof w, "%s[%zu][%zu]", what, i + 1, j + 1);
@@ -370,8 +364,8 @@ static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bo
 
 static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {{"labels", false},   {"mass", true}, {"stiffness", true},
-					   {"damping", false}, {"scale", false}};
+	static const struct vr_field tab[] = {
+		{"labels", false}, {"mass", true}, {"stiffness", true}, {"damping", false}, {"scale", false}};
 	static const struct vr_field stab[] = {{"mass", false}, {"stiffness", false}, {"damping", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[5], *sv[3];
@@ -451,7 +445,8 @@ static enum vr_status parse_damping(struct ctx *x, yaml_node_t *map)
 				  "per mode)",
 				  seq_len(v[0]), c->n);
 		for (size_t i = 0; i < c->n; i++)
-			if ((s = vr_schema_number_range(&x->y, seq_at(x, v[0], i), "damping ratio", &c->zeta[i], false)))
+			if ((s = vr_schema_number_range(&x->y, seq_at(x, v[0], i), "damping ratio", &c->zeta[i],
+							false)))
 				return s;
 		return VR_OK;
 	}
@@ -465,9 +460,8 @@ static enum vr_status parse_damping(struct ctx *x, yaml_node_t *map)
 
 static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {{"speed_rpm", false},    {"omega", false},
-					   {"frequency_hz", false}, {"forces", false},
-					   {"base", false}};
+	static const struct vr_field tab[] = {
+		{"speed_rpm", false}, {"omega", false}, {"frequency_hz", false}, {"forces", false}, {"base", false}};
 	static const struct vr_field btab[] = {{"amplitude", true}, {"phase", false}};
 	static const struct vr_field ftab[] = {{"at", true}, {"amplitude", true}, {"phase", false}};
 	struct vr_case *c = x->c;
@@ -497,14 +491,13 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 		given = i;
 	}
 	if (given < 0)
-		return at(x, map,
-			  "no forcing speed (expected exactly one of speed_rpm, omega, frequency_hz)");
+		return at(x, map, "no forcing speed (expected exactly one of speed_rpm, omega, frequency_hz)");
 	c->speed_kind = (enum vr_speed_kind)given;
 	c->loc_speed = loc_of(v[given]);
 	if ((s = vr_schema_number_range(&x->y, v[given], tab[given].key, &c->speed_value, true)))
 		return s;
-	static const double to_omega[] = {[VR_SPEED_RPM] = 2 * M_PI / 60, [VR_SPEED_OMEGA] = 1,
-					  [VR_SPEED_HZ] = 2 * M_PI};
+	static const double to_omega[] = {
+		[VR_SPEED_RPM] = 2 * M_PI / 60, [VR_SPEED_OMEGA] = 1, [VR_SPEED_HZ] = 2 * M_PI};
 	c->omega = c->speed_value * to_omega[given];
 	if (!isfinite(c->omega))
 		return at(x, v[given], "%s overflows (expected a finite speed)", tab[given].key);
@@ -516,8 +509,7 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 		yaml_node_t *f[3], *m = seq_at(x, v[3], i);
 		size_t j;
 		double amp, ph = 0;
-		if ((s = fields(x, m, "a force", ftab, 3, f)) ||
-		    (s = dof_ref(x, f[0], "force location", false, &j)) ||
+		if ((s = fields(x, m, "a force", ftab, 3, f)) || (s = dof_ref(x, f[0], "force location", false, &j)) ||
 		    (s = vr_schema_number_range(&x->y, f[1], "force amplitude", &amp, false)) ||
 		    (s = f[2] ? vr_schema_number(&x->y, f[2], "force phase", &ph) : VR_OK))
 			return s;
@@ -534,10 +526,10 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 
 static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {{"time", false},       {"exploded", false},
-					   {"frequency_response", false}, {"speed_sweep", false},
-					   {"transient", false},  {"measures", false},
-					   {"modes", false}};
+	static const struct vr_field tab[] = {
+		{"time", false},	{"exploded", false},  {"frequency_response", false},
+		{"speed_sweep", false}, {"transient", false}, {"measures", false},
+		{"modes", false}};
 	static const struct vr_field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
 	static const struct vr_field ftab[] = {{"from", false}, {"to", false}, {"points", false}, {"scale", false}};
 	static const struct vr_field stab[] = {
@@ -564,11 +556,14 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->frf_points))))
 			return s;
 		if (t[0] && t[1] && !(c->frf_to > c->frf_from))
-			return at(x, t[1], "to %s is not above from %s (expected to > from)", vr_schema_scalar(t[1]), vr_schema_scalar(t[0]));
+			return at(x, t[1], "to %s is not above from %s (expected to > from)", vr_schema_scalar(t[1]),
+				  vr_schema_scalar(t[0]));
 		if (t[3]) {
-			if (t[3]->type != YAML_SCALAR_NODE || (strcmp(vr_schema_scalar(t[3]), "log") && strcmp(vr_schema_scalar(t[3]), "linear")))
+			if (t[3]->type != YAML_SCALAR_NODE ||
+			    (strcmp(vr_schema_scalar(t[3]), "log") && strcmp(vr_schema_scalar(t[3]), "linear")))
 				return at(x, t[3], "scale is %s (expected log or linear)",
-					  t[3]->type == YAML_SCALAR_NODE ? vr_schema_scalar(t[3]) : vr_schema_kind(t[3]));
+					  t[3]->type == YAML_SCALAR_NODE ? vr_schema_scalar(t[3])
+									 : vr_schema_kind(t[3]));
 			c->frf_log = !strcmp(vr_schema_scalar(t[3]), "log");
 		}
 	}
@@ -582,9 +577,11 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 		    (t[3] && (s = vr_schema_number_range(&x->y, t[3], "margin", &c->sweep_margin, true))))
 			return s;
 		if (t[1] && !(c->sweep_to > c->sweep_from))
-			return at(x, t[1], "to_rpm %s is not above from_rpm (expected to_rpm > from_rpm)", vr_schema_scalar(t[1]));
+			return at(x, t[1], "to_rpm %s is not above from_rpm (expected to_rpm > from_rpm)",
+				  vr_schema_scalar(t[1]));
 		if (c->sweep_margin >= 1)
-			return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)", vr_schema_scalar(t[3]));
+			return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)",
+				  vr_schema_scalar(t[3]));
 	}
 	if (v[4]) {
 		c->transient_on = true;
@@ -625,8 +622,8 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 		if ((s = list(x, v[1], "exploded")))
 			return s;
 		if (seq_len(v[1]) != 2)
-			return at(x, v[1], "exploded lists %zu mass%s (expected exactly two)",
-				  seq_len(v[1]), seq_len(v[1]) == 1 ? "" : "es");
+			return at(x, v[1], "exploded lists %zu mass%s (expected exactly two)", seq_len(v[1]),
+				  seq_len(v[1]) == 1 ? "" : "es");
 		for (size_t i = 0; i < 2; i++)
 			if ((s = dof_ref(x, seq_at(x, v[1], i), "exploded mass", false, &c->exploded[i])))
 				return s;
@@ -639,11 +636,16 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 }
 
 static const char *const quantity_names[VR_Q_COUNT] = {
-	[VR_Q_NATURAL_FREQUENCY] = "natural_frequency", [VR_Q_FREQUENCY_HZ] = "frequency_hz",
-	[VR_Q_MODE_SHAPE] = "mode_shape",               [VR_Q_MODAL_FORCE] = "modal_force",
-	[VR_Q_MODAL_AMPLITUDE] = "modal_amplitude",     [VR_Q_MODAL_PHASE] = "modal_phase",
-	[VR_Q_AMPLITUDE] = "amplitude",                 [VR_Q_PHASE] = "phase",
-	[VR_Q_MASS] = "mass",                           [VR_Q_STIFFNESS] = "stiffness",
+	[VR_Q_NATURAL_FREQUENCY] = "natural_frequency",
+	[VR_Q_FREQUENCY_HZ] = "frequency_hz",
+	[VR_Q_MODE_SHAPE] = "mode_shape",
+	[VR_Q_MODAL_FORCE] = "modal_force",
+	[VR_Q_MODAL_AMPLITUDE] = "modal_amplitude",
+	[VR_Q_MODAL_PHASE] = "modal_phase",
+	[VR_Q_AMPLITUDE] = "amplitude",
+	[VR_Q_PHASE] = "phase",
+	[VR_Q_MASS] = "mass",
+	[VR_Q_STIFFNESS] = "stiffness",
 	[VR_Q_DAMPING] = "damping",
 };
 
@@ -664,9 +666,9 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 {
 	static const struct vr_field tab[] = {
 		{"source", false}, {"tolerance", false}, {"overlay", false}, {"values", false}};
-	static const struct vr_field vtab[] = {{"quantity", true}, {"mode", false}, {"dof", false},
-					    {"row", false},     {"col", false},  {"value", true},
-					    {"tolerance", false}, {"note", false}};
+	static const struct vr_field vtab[] = {{"quantity", true},   {"mode", false}, {"dof", false},
+					       {"row", false},	     {"col", false},  {"value", true},
+					       {"tolerance", false}, {"note", false}};
 	struct vr_case *c = x->c;
 	struct vr_reference *r = &c->ref;
 	yaml_node_t *v[4];
@@ -679,7 +681,8 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 	if (v[1] && (s = vr_schema_number_range(&x->y, v[1], "reference tolerance", &r->tolerance, true)))
 		return s;
 	if (v[2]) {
-		if (v[2]->type != YAML_SCALAR_NODE || (strcmp(vr_schema_scalar(v[2]), "true") && strcmp(vr_schema_scalar(v[2]), "false")))
+		if (v[2]->type != YAML_SCALAR_NODE ||
+		    (strcmp(vr_schema_scalar(v[2]), "true") && strcmp(vr_schema_scalar(v[2]), "false")))
 			return at(x, v[2], "overlay is %s (expected true or false)",
 				  v[2]->type == YAML_SCALAR_NODE ? vr_schema_scalar(v[2]) : vr_schema_kind(v[2]));
 		r->overlay = !strcmp(vr_schema_scalar(v[2]), "true");
@@ -706,7 +709,8 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 		if (q == VR_Q_COUNT) {
 			const char *near = vr_schema_nearest(vr_schema_scalar(f[0]), quantity_names, VR_Q_COUNT);
 			if (near)
-				return at(x, f[0], "unknown quantity '%.40s' (did you mean '%s'?)", vr_schema_scalar(f[0]), near);
+				return at(x, f[0], "unknown quantity '%.40s' (did you mean '%s'?)",
+					  vr_schema_scalar(f[0]), near);
 			return at(x, f[0],
 				  "unknown quantity '%.40s' (expected natural_frequency, frequency_hz, mode_shape, "
 				  "modal_force, modal_amplitude, modal_phase, amplitude, phase, mass, stiffness or "
@@ -725,7 +729,10 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 			if (!need[k] && f[k + 1])
 				return at(x, f[k + 1], "'%s' does not apply to %s (expected %s)", keyname[k],
 					  quantity_names[q],
-					  need_rc ? "row and col" : need_dof && need_mode ? "mode and dof" : need_mode ? "mode" : "dof");
+					  need_rc		  ? "row and col"
+					  : need_dof && need_mode ? "mode and dof"
+					  : need_mode		  ? "mode"
+								  : "dof");
 		}
 		if (need_mode && (s = vr_schema_count(&x->y, f[1], "mode", 1, c->n, &rv->mode)))
 			return s;
@@ -753,10 +760,9 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 {
 	static const struct vr_field tab[] = {
-		{"title", true},    {"description", false}, {"source", false},
-		{"masses", false},  {"springs", false},     {"matrices", false},
-		{"damping", false}, {"excitation", true},   {"analysis", false},
-		{"reference", false},
+		{"title", true},     {"description", false}, {"source", false},	 {"masses", false},
+		{"springs", false},  {"matrices", false},    {"damping", false}, {"excitation", true},
+		{"analysis", false}, {"reference", false},
 	};
 	enum { TITLE, DESC, SOURCE, MASSES, SPRINGS, MATRICES, DAMPING, EXCITATION, ANALYSIS, REFERENCE, NF };
 	struct vr_case *c = x->c;
@@ -785,8 +791,9 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 		if (!s && v[SPRINGS])
 			s = parse_springs(x, v[SPRINGS]);
 		if (!s && !v[SPRINGS])
-			return at(x, root, "missing key 'springs' (masses need springs to the ground "
-					   "or each other)");
+			return at(x, root,
+				  "missing key 'springs' (masses need springs to the ground "
+				  "or each other)");
 	} else if (v[SPRINGS]) {
 		return at(x, v[SPRINGS], "springs given without masses (expected a masses list)");
 	} else {
@@ -826,8 +833,8 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 	return VR_OK;
 }
 
-enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_t len,
-			     struct vr_case **out, struct vr_diag *d)
+enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_t len, struct vr_case **out,
+			     struct vr_diag *d)
 {
 	yaml_parser_t parser;
 	yaml_document_t doc, extra;
@@ -890,9 +897,8 @@ yaml_error:;
 		s = vr_fail(d, VR_E_DATA, path, line, col, "YAML: a NUL byte (expected UTF-8 text)");
 	else
 		s = vr_fail(d, VR_E_DATA, path, line, col, "YAML: %s%s%s (%s)",
-			    parser.problem ? parser.problem : "unreadable input",
-			    parser.context ? " " : "", parser.context ? parser.context : "",
-			    vr_prescan_hint(&parser));
+			    parser.problem ? parser.problem : "unreadable input", parser.context ? " " : "",
+			    parser.context ? parser.context : "", vr_prescan_hint(&parser));
 fail:
 	if (have_doc)
 		yaml_document_delete(&doc);
@@ -931,8 +937,7 @@ enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_di
 	size_t len = fread(buf, 1, VR_CASE_MAX_BYTES + 1, f);
 	enum vr_status s = VR_OK;
 	if (ferror(f))
-		s = vr_fail(d, VR_E_IO, path, 0, 0, "read failed: %s (expected a readable file)",
-			    strerror(errno));
+		s = vr_fail(d, VR_E_IO, path, 0, 0, "read failed: %s (expected a readable file)", strerror(errno));
 	else if (len > VR_CASE_MAX_BYTES)
 		s = vr_fail(d, VR_E_DATA, path, 0, 0,
 			    "file is larger than %zu MiB (expected a case file within the limit)",

@@ -21,12 +21,12 @@
 /* Limits on what a case file may ask of us, checked while the file is first
  * scanned, before any tree is built: each refusal is quick and bounded. */
 #define VR_CASE_MAX_BYTES ((size_t)16 << 20) /* larger case files are refused */
-#define VR_MAX_DEPTH 64                      /* nesting of lists and mappings */
-#define VR_MAX_NODES 4000000                 /* YAML nodes, counting alias expansion */
-#define VR_MAX_SCALAR 65536                  /* bytes in one scalar */
-#define VR_MAX_DOF 5000                      /* dense O(n^3) solve: refused above */
-#define VR_MAX_SAMPLES 1000000               /* time-history samples */
-#define VR_GROUND ((size_t)-1)               /* spring end fixed to the floor */
+#define VR_MAX_DEPTH	  64		     /* nesting of lists and mappings */
+#define VR_MAX_NODES	  4000000	     /* YAML nodes, counting alias expansion */
+#define VR_MAX_SCALAR	  65536		     /* bytes in one scalar */
+#define VR_MAX_DOF	  5000		     /* dense O(n^3) solve: refused above */
+#define VR_MAX_SAMPLES	  1000000	     /* time-history samples */
+#define VR_GROUND	  ((size_t)-1)	     /* spring end fixed to the floor */
 
 struct vr_loc {
 	size_t line; /* 1-based */
@@ -34,11 +34,11 @@ struct vr_loc {
 };
 
 struct vr_spring {
-	char *name;          /* may be NULL (the key is optional) */
-	size_t a, b;         /* DOF indices, b (or a) may be VR_GROUND */
-	double stiffness;    /* N/m, >= 0 */
-	double damping;      /* N s/m, >= 0 */
-	struct vr_loc loc;   /* the spring's mapping */
+	char *name;	   /* may be NULL (the key is optional) */
+	size_t a, b;	   /* DOF indices, b (or a) may be VR_GROUND */
+	double stiffness;  /* N/m, >= 0 */
+	double damping;	   /* N s/m, >= 0 */
+	struct vr_loc loc; /* the spring's mapping */
 };
 
 enum vr_form {
@@ -47,24 +47,24 @@ enum vr_form {
 };
 
 enum vr_speed_kind {
-	VR_SPEED_RPM,   /* speed_rpm: omega = 2 pi N / 60 */
+	VR_SPEED_RPM,	/* speed_rpm: omega = 2 pi N / 60 */
 	VR_SPEED_OMEGA, /* omega: rad/s */
-	VR_SPEED_HZ,    /* frequency_hz: omega = 2 pi f */
+	VR_SPEED_HZ,	/* frequency_hz: omega = 2 pi f */
 };
 
 /* Quantities a reference value may name (reference.values[].quantity). */
 enum vr_quantity {
 	VR_Q_NATURAL_FREQUENCY, /* rad/s; mode */
-	VR_Q_FREQUENCY_HZ,      /* Hz; mode */
-	VR_Q_MODE_SHAPE,        /* 1/sqrt(kg); mode, dof */
-	VR_Q_MODAL_FORCE,       /* Q_i0, N/sqrt(kg); mode */
-	VR_Q_MODAL_AMPLITUDE,   /* q_i0, m sqrt(kg); mode */
-	VR_Q_MODAL_PHASE,       /* phi_i, rad; mode */
-	VR_Q_AMPLITUDE,         /* A_j, m; dof */
-	VR_Q_PHASE,             /* phi_j, rad; dof */
-	VR_Q_MASS,              /* M entry, kg; row, col */
-	VR_Q_STIFFNESS,         /* K entry, N/m; row, col */
-	VR_Q_DAMPING,           /* C entry, N s/m; row, col */
+	VR_Q_FREQUENCY_HZ,	/* Hz; mode */
+	VR_Q_MODE_SHAPE,	/* 1/sqrt(kg); mode, dof */
+	VR_Q_MODAL_FORCE,	/* Q_i0, N/sqrt(kg); mode */
+	VR_Q_MODAL_AMPLITUDE,	/* q_i0, m sqrt(kg); mode */
+	VR_Q_MODAL_PHASE,	/* phi_i, rad; mode */
+	VR_Q_AMPLITUDE,		/* A_j, m; dof */
+	VR_Q_PHASE,		/* phi_j, rad; dof */
+	VR_Q_MASS,		/* M entry, kg; row, col */
+	VR_Q_STIFFNESS,		/* K entry, N/m; row, col */
+	VR_Q_DAMPING,		/* C entry, N s/m; row, col */
 	VR_Q_COUNT
 };
 
@@ -73,87 +73,87 @@ const char *vr_quantity_name(enum vr_quantity q);
 
 struct vr_refvalue {
 	enum vr_quantity quantity;
-	size_t mode;         /* 0-based, for mode quantities */
-	size_t dof;          /* 0-based, for mode_shape, amplitude, phase */
-	size_t row, col;     /* 0-based, for matrix entries */
-	double value;        /* as printed, in the quantity's unit */
-	double tolerance;    /* relative */
-	char *note;          /* the case's own note, or NULL */
-	struct vr_loc loc;   /* the value's mapping */
+	size_t mode;	   /* 0-based, for mode quantities */
+	size_t dof;	   /* 0-based, for mode_shape, amplitude, phase */
+	size_t row, col;   /* 0-based, for matrix entries */
+	double value;	   /* as printed, in the quantity's unit */
+	double tolerance;  /* relative */
+	char *note;	   /* the case's own note, or NULL */
+	struct vr_loc loc; /* the value's mapping */
 };
 
 struct vr_reference {
-	char *source;              /* citation, or NULL */
-	double tolerance;          /* default relative tolerance */
-	bool overlay;              /* draw the printed response over ours */
+	char *source;	  /* citation, or NULL */
+	double tolerance; /* default relative tolerance */
+	bool overlay;	  /* draw the printed response over ours */
 	struct vr_refvalue *values;
 	size_t nvalues;
 };
 
 struct vr_case {
-	char *path;           /* as given on the command line */
+	char *path;	      /* as given on the command line */
 	unsigned char *bytes; /* the nbytes parsed (its checksum is the report's footer) */
 	size_t nbytes;
-	char *title;          /* required, non-empty */
-	char *description;    /* optional, NULL when absent */
-	char *source;         /* optional citation, NULL when absent */
+	char *title;	   /* required, non-empty */
+	char *description; /* optional, NULL when absent */
+	char *source;	   /* optional citation, NULL when absent */
 	enum vr_form form;
-	size_t n;             /* degrees of freedom, 1..VR_MAX_DOF */
-	char **names;         /* n identifiers, DOF order */
-	char **labels;        /* n display texts (= names unless given) */
+	size_t n;		/* degrees of freedom, 1..VR_MAX_DOF */
+	char **names;		/* n identifiers, DOF order */
+	char **labels;		/* n display texts (= names unless given) */
 	struct vr_loc *dof_loc; /* n locations of each mass (or label) */
 
 	/* topology form */
-	double *mass;              /* n masses, kg (topology form; NULL otherwise) */
+	double *mass;		   /* n masses, kg (topology form; NULL otherwise) */
 	struct vr_spring *springs; /* nsprings, in file order */
 	size_t nsprings;
 
 	/* matrix form: row-major n*n, already multiplied by the scale factors */
-	double *M, *K, *C;         /* C may be NULL */
+	double *M, *K, *C; /* C may be NULL */
 	struct vr_loc loc_M, loc_K, loc_C;
 
-	double *zeta;          /* n modal damping ratios in mode order, >= 0 */
+	double *zeta; /* n modal damping ratios in mode order, >= 0 */
 	struct vr_loc loc_zeta;
 
 	enum vr_speed_kind speed_kind;
-	double speed_value;    /* as written, in its own unit */
-	double omega;          /* forcing frequency, rad/s, > 0 */
+	double speed_value; /* as written, in its own unit */
+	double omega;	    /* forcing frequency, rad/s, > 0 */
 	struct vr_loc loc_speed;
-	double *force_re;      /* n: F_j(t) = Im((re + i im) e^{i w t}), N */
+	double *force_re; /* n: F_j(t) = Im((re + i im) e^{i w t}), N */
 	double *force_im;
-	double *force_amp;     /* n: the net amplitude at each DOF, N */
-	double *force_phase;   /* n: the net phase at each DOF, rad */
+	double *force_amp;   /* n: the net amplitude at each DOF, N */
+	double *force_phase; /* n: the net phase at each DOF, rad */
 
-	double t_start, t_end; /* time-history window, s */
-	size_t samples;        /* >= 2, both ends included */
-	bool exploded_given;   /* analysis.exploded was set */
+	double t_start, t_end;	 /* time-history window, s */
+	size_t samples;		 /* >= 2, both ends included */
+	bool exploded_given;	 /* analysis.exploded was set */
 	struct vr_reference ref; /* reference values (nvalues = 0 when none) */
 
 	/* excitation.base: floor motion y(t) = Y sin(w t + phase) under every
 	 * grounded spring and damper; turned into forces (k + i w c) Y */
 	bool base_given;
-	double base_amp;       /* m */
-	double base_phase;     /* rad */
+	double base_amp;   /* m */
+	double base_phase; /* rad */
 
-	size_t modes;          /* analysis.modes: solve the lowest this many (0 = all n) */
+	size_t modes; /* analysis.modes: solve the lowest this many (0 = all n) */
 	struct vr_loc loc_modes;
 
 	/* optional analyses (0 in a field means "choose from the modes") */
-	bool frf_on;           /* analysis.frequency_response */
+	bool frf_on;		 /* analysis.frequency_response */
 	double frf_from, frf_to; /* Hz */
 	size_t frf_points;
-	bool frf_log;          /* log-spaced frequencies (default) */
-	bool sweep_on;         /* analysis.speed_sweep */
+	bool frf_log;		     /* log-spaced frequencies (default) */
+	bool sweep_on;		     /* analysis.speed_sweep */
 	double sweep_from, sweep_to; /* rpm */
 	size_t sweep_points;
-	double sweep_margin;   /* separation band, fraction of each natural frequency */
-	bool transient_on;     /* analysis.transient */
+	double sweep_margin;	   /* separation band, fraction of each natural frequency */
+	bool transient_on;	   /* analysis.transient */
 	double transient_duration; /* s */
 	size_t transient_samples;
-	bool measures_on;      /* analysis.measures */
+	bool measures_on; /* analysis.measures */
 	bool measures_target_given;
 	size_t measures_target; /* DOF whose amplitude the measures reduce */
-	size_t exploded[2];    /* DOF indices */
+	size_t exploded[2];	/* DOF indices */
 };
 
 /* Read and validate the case file at path.  On success *out owns a new case
@@ -163,8 +163,8 @@ enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_di
 
 /* The same from bytes already in memory (used by tests and the fuzzer);
  * path is only used in diagnostics. */
-enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_t len,
-			     struct vr_case **out, struct vr_diag *d);
+enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_t len, struct vr_case **out,
+			     struct vr_diag *d);
 
 void vr_case_free(struct vr_case *c);
 

@@ -9,7 +9,7 @@
 
 static const struct {
 	const char *name; /* what vr_strerror prints */
-	int exit_code;    /* sysexits.h value */
+	int exit_code;	  /* sysexits.h value */
 } status_table[] = {
 	[VR_OK] = {"ok", 0},
 	[VR_E_USAGE] = {"usage error", 64},
@@ -36,8 +36,8 @@ int vr_exit_code(enum vr_status s)
 	return status_table[s].exit_code;
 }
 
-enum vr_status vr_fail(struct vr_diag *d, enum vr_status s, const char *file,
-		       size_t line, size_t col, const char *fmt, ...)
+enum vr_status vr_fail(struct vr_diag *d, enum vr_status s, const char *file, size_t line, size_t col, const char *fmt,
+		       ...)
 {
 	if (!d)
 		return s;
@@ -54,8 +54,7 @@ enum vr_status vr_fail(struct vr_diag *d, enum vr_status s, const char *file,
 	return s;
 }
 
-void vr_warn(struct vr_diag *d, const char *file, size_t line, size_t col,
-	     const char *fmt, ...)
+void vr_warn(struct vr_diag *d, const char *file, size_t line, size_t col, const char *fmt, ...)
 {
 	if (!d)
 		return;

@@ -16,32 +16,32 @@
 
 enum vr_status {
 	VR_OK = 0,
-	VR_E_USAGE,     /* bad command line (EX_USAGE 64) */
-	VR_E_DATA,      /* invalid case data (EX_DATAERR 65) */
-	VR_E_NOINPUT,   /* cannot open an input file (EX_NOINPUT 66) */
-	VR_E_INTERNAL,  /* a bug or a numerical failure we did not expect (EX_SOFTWARE 70) */
+	VR_E_USAGE,	/* bad command line (EX_USAGE 64) */
+	VR_E_DATA,	/* invalid case data (EX_DATAERR 65) */
+	VR_E_NOINPUT,	/* cannot open an input file (EX_NOINPUT 66) */
+	VR_E_INTERNAL,	/* a bug or a numerical failure we did not expect (EX_SOFTWARE 70) */
 	VR_E_CANTCREAT, /* cannot create an output file or folder (EX_CANTCREAT 73) */
-	VR_E_IO,        /* read or write failed midway (EX_IOERR 74) */
-	VR_E_NOMEM,     /* out of memory (EX_SOFTWARE 70) */
-	VR_E_STRICT,    /* outputs written, but a reference value mismatched (exit 1) */
+	VR_E_IO,	/* read or write failed midway (EX_IOERR 74) */
+	VR_E_NOMEM,	/* out of memory (EX_SOFTWARE 70) */
+	VR_E_STRICT,	/* outputs written, but a reference value mismatched (exit 1) */
 };
 
 /* A warning: the run goes on, the caller shows it (terminal, report). */
 struct vr_warning {
-	char *file;            /* path, or NULL when not about a file */
-	size_t line, col;      /* 1-based, 0 = unknown */
-	char *msg;             /* "what is odd: what it means" */
+	char *file;	  /* path, or NULL when not about a file */
+	size_t line, col; /* 1-based, 0 = unknown */
+	char *msg;	  /* "what is odd: what it means" */
 };
 
 struct vr_diag {
-	enum vr_status status; /* VR_OK until the first error */
-	char file[512];        /* path as given, "" when not about a file */
-	size_t line;           /* 1-based, 0 = unknown */
-	size_t col;            /* 1-based, 0 = unknown */
-	char msg[768];         /* "what is wrong (what was expected)" */
+	enum vr_status status;	 /* VR_OK until the first error */
+	char file[512];		 /* path as given, "" when not about a file */
+	size_t line;		 /* 1-based, 0 = unknown */
+	size_t col;		 /* 1-based, 0 = unknown */
+	char msg[768];		 /* "what is wrong (what was expected)" */
 	struct vr_warning *warn; /* nwarn warnings in the order given, owned (vr_diag_free) */
 	size_t nwarn, capwarn;
-	bool warn_failed;      /* a warning could not be kept (out of memory) */
+	bool warn_failed; /* a warning could not be kept (out of memory) */
 };
 
 /* Short name of a status, like strerror. Never NULL. */
@@ -53,14 +53,13 @@ int vr_exit_code(enum vr_status s);
 /* Record an error unless one is already recorded; returns the status that is
  * now recorded (so `return vr_fail(d, ...)` propagates the first error).
  * d may be NULL (the error is then only returned). file may be NULL. */
-enum vr_status vr_fail(struct vr_diag *d, enum vr_status s, const char *file,
-		       size_t line, size_t col, const char *fmt, ...)
-	__attribute__((format(printf, 6, 7)));
+enum vr_status vr_fail(struct vr_diag *d, enum vr_status s, const char *file, size_t line, size_t col, const char *fmt,
+		       ...) __attribute__((format(printf, 6, 7)));
 
 /* Keep a warning in d (d may be NULL: dropped); library code never prints,
  * main shows d->warn after the run.  file may be NULL. */
-void vr_warn(struct vr_diag *d, const char *file, size_t line, size_t col,
-	     const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+void vr_warn(struct vr_diag *d, const char *file, size_t line, size_t col, const char *fmt, ...)
+	__attribute__((format(printf, 5, 6)));
 
 /* Forget the recorded error, keeping the warnings: an error that the caller
  * turns into a warning (an analysis left out). */

@@ -10,8 +10,6 @@
 
 #include "format.h"
 
-
-
 void *vr_doc_alloc(struct vr_arena *a, size_t size)
 {
 	size = (size + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
@@ -173,8 +171,9 @@ void vr_doc_draw_table(cairo_t *cr, const struct vr_fonts *f, const struct vr_ta
 			}
 			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 			for (size_t j = 0; j < t->cols; j++) {
-				double cx = t->align[j] == VR_LEFT ? x + 6 : t->align[j] == VR_RIGHT ? x + t->w[j] - 6
-													 : x + t->w[j] / 2;
+				double cx = t->align[j] == VR_LEFT    ? x + 6
+					    : t->align[j] == VR_RIGHT ? x + t->w[j] - 6
+								      : x + t->w[j] / 2;
 				vr_plot_text(cr, f, f->small, i == 0, cx, y + t->rowh / 2, t->align[j], VR_MIDDLE, 0,
 					     CELL(t, i, j));
 				x += t->w[j];
@@ -213,4 +212,3 @@ double vr_doc_note_h(cairo_t *cr, const struct vr_fonts *f, const struct vr_tabl
 		vr_plot_text_size(cr, f, f->small, false, fmax(t->width, 400), t->note, NULL, &h);
 	return t->note ? h + 4 : 0;
 }
-

@@ -38,37 +38,35 @@ char *vr_doc_num(struct vr_arena *a, double v, int sig);
 char *vr_doc_esc(struct vr_arena *a, const char *s);
 
 struct vr_table {
-	size_t rows, cols;   /* rows includes the header row */
-	char **cell;         /* rows*cols markup strings */
+	size_t rows, cols;    /* rows includes the header row */
+	char **cell;	      /* rows*cols markup strings */
 	enum vr_align *align; /* cols */
-	double *w;           /* cols, measured */
+	double *w;	      /* cols, measured */
 	double rowh;
 	double width;
-	double scale;        /* < 1 when even tight padding leaves it wider than the page */
-	char *title;         /* "Table k. ..." */
-	char *note;          /* optional small print below */
+	double scale; /* < 1 when even tight padding leaves it wider than the page */
+	char *title;  /* "Table k. ..." */
+	char *note;   /* optional small print below */
 };
 
 #define CELL(t, i, j) ((t)->cell[(i) * (t)->cols + (j)])
-
-
 
 enum vr_block_kind { B_TEXT, B_FIGURE, B_TABLE, B_BREAK };
 
 struct vr_block {
 	enum vr_block_kind kind;
-	char *markup;            /* B_TEXT */
-	double size;             /* B_TEXT font size */
+	char *markup; /* B_TEXT */
+	double size;  /* B_TEXT font size */
 	bool bold;
 	double indent;
 	const struct vr_figure *fig; /* B_FIGURE */
-	char *caption;           /* B_FIGURE: below; B_TABLE: title above */
-	struct vr_table *tab;       /* B_TABLE */
-	double h;                /* measured height (figure: with caption) */
-	double fig_h;            /* figure drawing height */
-	double before;           /* space above */
-	char *outline;           /* bookmark text, NULL = none */
-	bool keep_next;          /* do not end a page after this block */
+	char *caption;		     /* B_FIGURE: below; B_TABLE: title above */
+	struct vr_table *tab;	     /* B_TABLE */
+	double h;		     /* measured height (figure: with caption) */
+	double fig_h;		     /* figure drawing height */
+	double before;		     /* space above */
+	char *outline;		     /* bookmark text, NULL = none */
+	bool keep_next;		     /* do not end a page after this block */
 };
 
 struct vr_placed {

@@ -22,8 +22,8 @@
 struct jw {
 	FILE *f;
 	int depth;
-	bool first[16];      /* no comma needed before the next member at depth */
-	const char *bad;     /* key of the first non-finite number */
+	bool first[16];	 /* no comma needed before the next member at depth */
+	const char *bad; /* key of the first non-finite number */
 };
 
 static void indent(struct jw *w)
@@ -336,8 +336,9 @@ static void json_ref_row(struct jw *w, const struct vr_case *c, const struct vr_
 	if (v->group) {
 		member(w, "modes", true);
 		fprintf(f, "[%zu, %zu]", v->first + 1, v->last + 1);
-		text(w, "invariant", v->quantity == VR_Q_MODE_SHAPE ? "sqrt(sum phi^2) over the group"
-								     : "sqrt(sum of squares) over the group");
+		text(w, "invariant",
+		     v->quantity == VR_Q_MODE_SHAPE ? "sqrt(sum phi^2) over the group"
+						    : "sqrt(sum of squares) over the group");
 	}
 	if (v->has_mode)
 		integer(w, "mode", v->mode + 1);
@@ -511,7 +512,8 @@ enum vr_status vr_export_row(void *ctx, double x, const double *v, const double 
 	r->bad |= !csv_row(r->f, x * r->xscale, v, r->lags ? w : NULL, r->n);
 	/* a full disk shows up here rather than after hours of computing */
 	if (ferror(r->f))
-		return vr_fail(d, VR_E_IO, r->path, 0, 0, "write failed: %s (expected room on the disk)", strerror(errno));
+		return vr_fail(d, VR_E_IO, r->path, 0, 0, "write failed: %s (expected room on the disk)",
+			       strerror(errno));
 	return VR_OK;
 }
 

@@ -100,15 +100,15 @@ static double modes_panel_h(size_t ndof)
 	return 42 + 12.5 * (double)ndof;
 }
 
-#define MODE_PANELS 9 /* modes drawn (3 x 3 fills a page); all are in results.json */
-#define MODE_DOFS 12   /* masses in each panel: the largest responders */
+#define MODE_PANELS 9  /* modes drawn (3 x 3 fills a page); all are in results.json */
+#define MODE_DOFS   12 /* masses in each panel: the largest responders */
 
 /* What the modes figure shows and how big it is: read by its height and
  * its drawing alike, so the two cannot disagree. */
 struct modes_layout {
 	size_t shown, cols, rows;  /* mode panels */
 	size_t nd, idx[MODE_DOFS]; /* the masses in each panel */
-	double panel_h, height;    /* natural sizes */
+	double panel_h, height;	   /* natural sizes */
 };
 
 static void modes_layout(const struct vr_results *r, struct modes_layout *L)
@@ -130,8 +130,7 @@ static double modes_height(const struct vr_results *r, double width)
 	return L.height;
 }
 
-static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o,
-		       double W, double H)
+static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
 {
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_modal *m = r->modes;
@@ -186,8 +185,8 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 			snprintf(sub, sizeof sub, "rigid-body mode (ω = 0)%s",
 				 gs > 1 ? ": any combination of the rigid modes is one too" : "");
 		else if (gs > 1)
-			snprintf(sub, sizeof sub, "degenerate modes %zu–%zu: only their span is unique",
-				 g0 + 1, g0 + gs);
+			snprintf(sub, sizeof sub, "degenerate modes %zu–%zu: only their span is unique", g0 + 1,
+				 g0 + gs);
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		vr_plot_text(cr, f, f->small, true, px, py, VR_LEFT, VR_TOP, 0, title);
 		if (sub[0]) {
@@ -197,8 +196,8 @@ static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_
 		bool bottom = k / cols == rows - 1 || k + cols >= shown;
 		const char *xt = cols > 2 ? "φ (1/√kg)" : "mass-normalised amplitude (1/√kg)";
 		struct vr_axes a = {0};
-		vr_plot_axes(cr, f, px + namew + 4, py + 24, pw - namew - 4, ph - 28, -big * 1.08, big * 1.08,
-			     0, 1, false, 1, 1, true, false, xt, NULL, &a);
+		vr_plot_axes(cr, f, px + namew + 4, py + 24, pw - namew - 4, ph - 28, -big * 1.08, big * 1.08, 0, 1,
+			     false, 1, 1, true, false, xt, NULL, &a);
 		a.yt.lo = 0;
 		a.yt.hi = (double)nd;
 		a.yt.n = 0;
@@ -253,8 +252,7 @@ static double responses_height(const struct vr_results *r, double width)
 }
 
 /* The paper's response, taken literally: x = Phi q with q_i = q_i0 cos(w t - phi_i). */
-static void overlay_at(const struct vr_results *r, const struct vr_figure_opts *o, size_t j,
-		       double t, double *x)
+static void overlay_at(const struct vr_results *r, const struct vr_figure_opts *o, size_t j, double t, double *x)
 {
 	size_t n = r->c->n;
 	double s = 0;
@@ -281,8 +279,7 @@ static void legend(cairo_t *cr, const struct vr_fonts *f, double x, double y, co
 	cairo_set_dash(cr, NULL, 0, 0);
 }
 
-static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o,
-			   double W, double H)
+static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
 {
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_case *c = r->c;
@@ -341,8 +338,8 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		vr_plot_text(cr, f, f->small, true, px, py, VR_LEFT, VR_TOP, 0, name);
 		cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-		vr_plot_text(cr, f, f->small, false, two ? px : px + pw, two ? py + 12 : py, two ? VR_LEFT : VR_RIGHT, VR_TOP,
-			     0, info);
+		vr_plot_text(cr, f, f->small, false, two ? px : px + pw, two ? py + 12 : py, two ? VR_LEFT : VR_RIGHT,
+			     VR_TOP, 0, info);
 		bool bottom = p / cols == rows - 1 || p + cols >= shown;
 		struct vr_axes ax = {0};
 		double lim = big > 0 ? big * 1.05 : 1e-6, head = two ? 25 : 13;
@@ -374,8 +371,8 @@ static double exploded_height(const struct vr_results *r, double width)
 	return 470;
 }
 
-static void peaks(cairo_t *cr, const struct vr_axes *a, const struct vr_harmonic *h, size_t j,
-		  double t0, double t1, size_t style)
+static void peaks(cairo_t *cr, const struct vr_axes *a, const struct vr_harmonic *h, size_t j, double t0, double t1,
+		  size_t style)
 {
 	double T = 2 * M_PI / h->omega;
 	double first = (h->phase[j] + M_PI / 2) / h->omega;
@@ -392,8 +389,7 @@ static void peaks(cairo_t *cr, const struct vr_axes *a, const struct vr_harmonic
 	}
 }
 
-static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o,
-			  double W, double H)
+static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
 {
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_harmonic *h = r->h;
@@ -425,8 +421,7 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	vr_format_num(lagt, sizeof lagt, fabs(d) / h->omega * 1e3, 0.01, 0);
 	vr_format_num(a0, sizeof a0, h->amp[pair[0]] * ysc, 0, 4);
 	vr_format_num(a1, sizeof a1, h->amp[pair[1]] * ysc, 0, 4);
-	snprintf(head, sizeof head, "%s %s %s by %s° (%s ms)", d >= 0 ? n0 : n1, "lags", d >= 0 ? n1 : n0,
-		 lag, lagt);
+	snprintf(head, sizeof head, "%s %s %s by %s° (%s ms)", d >= 0 ? n0 : n1, "lags", d >= 0 ? n1 : n0, lag, lagt);
 	const char *names[2] = {n0, n1};
 	size_t styles[2] = {0, 1};
 	legend(cr, f, 0, 5, names, styles, 2);
@@ -434,8 +429,8 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	vr_plot_text(cr, f, f->small, true, W, 0, VR_RIGHT, VR_TOP, 0, head);
 	double hover = (H - 40) * 0.44;
 	struct vr_axes a = {0};
-	vr_plot_axes(cr, f, 0, 16, W, hover, t0, t1, -big * 1.15, big * 1.15, true, ts, ysc, true, true,
-		     ttitle, ytitle, &a);
+	vr_plot_axes(cr, f, 0, 16, W, hover, t0, t1, -big * 1.15, big * 1.15, true, ts, ysc, true, true, ttitle, ytitle,
+		     &a);
 	vr_plot_frame(cr, f, &a, true, true, ttitle, ytitle);
 	vr_plot_series(cr, &a, t, y0, ns, 0, 1.2);
 	vr_plot_series(cr, &a, t, y1, ns, 1, 1.2);
@@ -455,8 +450,8 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 		snprintf(info, sizeof info, "%s: A = %s %sm, φ = %s°", k ? n1 : n0, av, pp, pv);
 		struct vr_axes b = {0};
 		double lim = h->amp[j] > 0 ? h->amp[j] * 1.25 : 1e-6;
-		vr_plot_axes(cr, f, 0, sy + (double)k * sh + 12, W, sh - 12, t0, t1, -lim, lim, true, ts, sc,
-			     true, true, ttitle, yt, &b);
+		vr_plot_axes(cr, f, 0, sy + (double)k * sh + 12, W, sh - 12, t0, t1, -lim, lim, true, ts, sc, true,
+			     true, ttitle, yt, &b);
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		vr_plot_text(cr, f, f->small, false, b.x, sy + (double)k * sh, VR_LEFT, VR_TOP, 0, info);
 		vr_plot_frame(cr, f, &b, k == 1, true, k == 1 ? ttitle : NULL, yt);
@@ -616,8 +611,8 @@ static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct v
 
 /* The decades a sweep's shown series span (amplitude / ref, log10), at most
  * `decades` below the top: antiresonance dips would squash everything else. */
-static void log_range(const struct vr_sweep *sw, const size_t *at, size_t k, double ref, double decades,
-		      double *lo, double *hi)
+static void log_range(const struct vr_sweep *sw, const size_t *at, size_t k, double ref, double decades, double *lo,
+		      double *hi)
 {
 	size_t nk = sw->nkeep;
 	*lo = (double)INFINITY;
@@ -678,12 +673,12 @@ static double sweep_reference(const struct vr_results *r, bool *base)
  * This is everything that differs, computed once for height and drawing. */
 struct sweep_fig {
 	const struct vr_sweep *sw;
-	bool speed;             /* the run-up; else the frequency response */
-	bool xlog, base;        /* log frequency axis; normalised by the floor motion */
-	double xscale;          /* rad/s to the axis unit */
-	double ref, decades;    /* amplitude normaliser, decades shown below the top */
+	bool speed;	     /* the run-up; else the frequency response */
+	bool xlog, base;     /* log frequency axis; normalised by the floor motion */
+	double xscale;	     /* rad/s to the axis unit */
+	double ref, decades; /* amplitude normaliser, decades shown below the top */
 	size_t k, idx[MAX_SERIES], at[MAX_SERIES];
-	size_t dense;           /* elastic mode groups inside the range */
+	size_t dense; /* elastic mode groups inside the range */
 	const char *xtitle, *ytitle;
 	double line_w, height;
 };
@@ -691,9 +686,14 @@ struct sweep_fig {
 static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fig *L)
 {
 	const struct vr_sweep *sw = speed ? r->speed : r->frf;
-	*L = (struct sweep_fig){.sw = sw, .speed = speed, .xlog = !speed && r->c->frf_log,
-				.xscale = (speed ? 60 : 1) / (2 * M_PI), .ref = 1, .decades = speed ? 6 : 8,
-				.line_w = speed ? 1.1 : 1, .height = speed ? 330 : 430};
+	*L = (struct sweep_fig){.sw = sw,
+				.speed = speed,
+				.xlog = !speed && r->c->frf_log,
+				.xscale = (speed ? 60 : 1) / (2 * M_PI),
+				.ref = 1,
+				.decades = speed ? 6 : 8,
+				.line_w = speed ? 1.1 : 1,
+				.height = speed ? 330 : 430};
 	L->k = series_dofs(r, sw->keep, sw->nkeep, L->idx, L->at);
 	L->dense = modes_in(r->modes, sw->omega[0], sw->omega[sw->npts - 1]);
 	if (!speed)
@@ -729,30 +729,37 @@ static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, ch
 		const char *rest = n > L->k ? " The largest responders only; all masses are in speed-sweep.csv." : "";
 		if (L->dense <= MAX_MARKERS)
 			snprintf(note, size,
-				 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s %% "
-				 "around each critical speed (the separation margin); dashed: critical speeds; vermillion: "
+				 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s "
+				 "%% "
+				 "around each critical speed (the separation margin); dashed: critical speeds; "
+				 "vermillion: "
 				 "the operating speed.%s",
 				 pct, rest);
 		else
 			snprintf(note, size,
-				 "Steady-state amplitude at each motor speed for the case's force pattern. Ticks along the "
-				 "bottom: the %zu critical speeds in the range (too dense for ±%s %% bands); vermillion: the "
+				 "Steady-state amplitude at each motor speed for the case's force pattern. Ticks along "
+				 "the "
+				 "bottom: the %zu critical speeds in the range (too dense for ±%s %% bands); "
+				 "vermillion: the "
 				 "operating speed.%s",
 				 L->dense, pct, rest);
 		return;
 	}
 	char how[200];
 	if (sw->direct)
-		snprintf(how, sizeof how, "Exact complex solve at %zu frequencies (modal superposition agrees to %.1e).",
-			 sw->npts, sw->modal_difference);
+		snprintf(how, sizeof how,
+			 "Exact complex solve at %zu frequencies (modal superposition agrees to %.1e).", sw->npts,
+			 sw->modal_difference);
 	else
 		snprintf(how, sizeof how,
 			 "Modal superposition of %s%zu modes at %zu frequencies (residual |ZX − F|/|F| ≤ %.1e).",
 			 m->count < n ? "the lowest " : "all ", m->count, sw->npts, sw->residual);
 	snprintf(note, size, "%s %s %s; vermillion: the operating point.%s", how,
-		 L->base ? "Response per unit floor displacement." : "Response per newton of the largest applied force.",
+		 L->base ? "Response per unit floor displacement."
+			 : "Response per newton of the largest applied force.",
 		 L->dense > MAX_MARKERS ? "Ticks along the bottom: natural frequencies" : "Dashed: natural frequencies",
-		 n > L->k ? " The largest responders only; all masses are in results.json and frequency-response.csv." : "");
+		 n > L->k ? " The largest responders only; all masses are in results.json and frequency-response.csv."
+			  : "");
 }
 
 /* Separation-margin bands around each critical speed, under everything. */
@@ -781,7 +788,8 @@ static void phase_panel(cairo_t *cr, const struct vr_fonts *f, const struct swee
 	const struct vr_sweep *sw = L->sw;
 	size_t np = sw->npts;
 	struct vr_axes b = {.xlog = L->xlog};
-	vr_plot_axes(cr, f, 0, top, W, h, x[0], x[np - 1], -180, 180, true, 1, 1, true, true, L->xtitle, "lag φ (°)", &b);
+	vr_plot_axes(cr, f, 0, top, W, h, x[0], x[np - 1], -180, 180, true, 1, 1, true, true, L->xtitle, "lag φ (°)",
+		     &b);
 	vr_plot_frame(cr, f, &b, true, true, L->xtitle, "lag φ (°)");
 	marker(cr, f, &b, xop, NULL, true);
 	for (size_t i = 0; i < L->k; i++) {
@@ -873,8 +881,7 @@ static double transient_height(const struct vr_results *r, double width)
 	return L.height;
 }
 
-static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W,
-			   double H)
+static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
 {
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_transient *tr = r->transient;
@@ -913,9 +920,11 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 		vr_format_num(st, sizeof st, tr->settle[j] * ts, 0, 3);
 		vr_format_num(ratio, sizeof ratio, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 0, 3);
 		if (tr->settle[j] >= tr->duration * 0.999)
-			snprintf(info, sizeof info, "peak %s %sm (%s× steady), not within 5 %% by the end", pk, yp, ratio);
+			snprintf(info, sizeof info, "peak %s %sm (%s× steady), not within 5 %% by the end", pk, yp,
+				 ratio);
 		else
-			snprintf(info, sizeof info, "peak %s %sm (%s× steady), within 5 %% after %s %ss", pk, yp, ratio, st, tp);
+			snprintf(info, sizeof info, "peak %s %sm (%s× steady), within 5 %% after %s %ss", pk, yp, ratio,
+				 st, tp);
 		vr_format_subscript(xs, sizeof xs, "x", j + 1);
 		snprintf(yt, sizeof yt, "%s (%sm)", xs, yp);
 		double py = 16 + (double)p * ph;
@@ -925,8 +934,8 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 		vr_plot_text(cr, f, f->small, false, W, py, VR_RIGHT, VR_TOP, 0, info);
 		bool bottom = p == k - 1;
 		struct vr_axes a = {0};
-		vr_plot_axes(cr, f, 0, py + 13, W, ph - 17, 0, tr->duration, -big * 1.05, big * 1.05, true, ts, ysc, true,
-			     true, ttitle, yt, &a);
+		vr_plot_axes(cr, f, 0, py + 13, W, ph - 17, 0, tr->duration, -big * 1.05, big * 1.05, true, ts, ysc,
+			     true, true, ttitle, yt, &a);
 		vr_plot_frame(cr, f, &a, bottom, true, bottom ? ttitle : NULL, yt);
 		vr_plot_series(cr, &a, t, ys, ns, 1, 0.7);
 		vr_plot_series(cr, &a, t, y, ns, 0, 0.8);
@@ -936,7 +945,8 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 	snprintf(note, sizeof note,
 		 "The forcing switches on at t = 0 with the machine at rest; %s. Dashed vertical line: from here on "
 		 "the mass stays within 5 %% of its steady amplitude.",
-		 tr->exact ? "exact solution of each damped modal equation" : "Newmark integration (non-proportional damping)");
+		 tr->exact ? "exact solution of each damped modal equation"
+			   : "Newmark integration (non-proportional damping)");
 	vr_figure_footnote(cr, f, W, H, note);
 done:
 	free(t);

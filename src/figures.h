@@ -21,18 +21,18 @@ struct vr_figure_opts {
 	const struct vr_fonts *fonts;
 	const double *overlay_modal_amp;   /* n printed q_i0 to overlay, or NULL */
 	const double *overlay_modal_phase; /* n printed phi_i (as printed), or NULL */
-	const double *overlay_phi;         /* n*n printed modal matrix (as modal.h's phi) */
-	const char *overlay_label;         /* legend text of the overlay */
+	const double *overlay_phi;	   /* n*n printed modal matrix (as modal.h's phi) */
+	const char *overlay_label;	   /* legend text of the overlay */
 };
 
 struct vr_figure {
-	const char *name;  /* file stem (figures/<name>.svg) and template name */
-	const char *title; /* default caption */
-	unsigned needs;    /* VR_NEED_* analyses it draws (beyond the steady state) */
+	const char *name;			       /* file stem (figures/<name>.svg) and template name */
+	const char *title;			       /* default caption */
+	unsigned needs;				       /* VR_NEED_* analyses it draws (beyond the steady state) */
 	bool (*available)(const struct vr_results *r); /* NULL: always drawable */
 	double (*height)(const struct vr_results *r, double width);
-	void (*draw)(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o,
-		     double width, double height);
+	void (*draw)(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double width,
+		     double height);
 };
 
 extern const struct vr_figure vr_figures[];

@@ -39,26 +39,25 @@
 enum { F_PDF = 1, F_SVG = 2, F_PNG = 4, F_JSON = 8, F_CSV = 16 };
 static const struct {
 	const char *name; /* as given to --format */
-	unsigned bit;     /* F_* */
-	bool available;   /* in the default set (png only on request) */
+	unsigned bit;	  /* F_* */
+	bool available;	  /* in the default set (png only on request) */
 } formats[] = {
-	{"pdf", F_PDF, true}, {"svg", F_SVG, true}, {"png", F_PNG, false},
-	{"json", F_JSON, true}, {"csv", F_CSV, true},
+	{"pdf", F_PDF, true}, {"svg", F_SVG, true}, {"png", F_PNG, false}, {"json", F_JSON, true}, {"csv", F_CSV, true},
 };
 #define NFORMATS (sizeof formats / sizeof formats[0])
 
 struct options {
-	const char *output; /* -o, NULL = out/<stem> */
-	unsigned formats;   /* F_* bits */
-	bool check;         /* --check: solve, write nothing */
-	bool quiet;         /* -q */
-	bool strict;        /* --strict: a reference mismatch exits 1 */
-	bool timings;       /* --timings: wall time of each stage on stderr */
-	long jobs;          /* -j: cases processed at once (default: the cores) */
-	const char *template_name; /* -t, default "report" */
-	double dpi;         /* --dpi for PNG figures */
+	const char *output;	       /* -o, NULL = out/<stem> */
+	unsigned formats;	       /* F_* bits */
+	bool check;		       /* --check: solve, write nothing */
+	bool quiet;		       /* -q */
+	bool strict;		       /* --strict: a reference mismatch exits 1 */
+	bool timings;		       /* --timings: wall time of each stage on stderr */
+	long jobs;		       /* -j: cases processed at once (default: the cores) */
+	const char *template_name;     /* -t, default "report" */
+	double dpi;		       /* --dpi for PNG figures */
 	const struct vr_template *tpl; /* loaded once for all cases */
-	unsigned plan;      /* VR_NEED_* the template shows */
+	unsigned plan;		       /* VR_NEED_* the template shows */
 };
 
 static void usage(FILE *f)
@@ -84,7 +83,8 @@ static void usage(FILE *f)
 	      "  -h, --help          show this help and exit\n"
 	      "  -V, --version       show the version and library versions and exit\n"
 	      "\n"
-	      "Exit status: 0 ok, 1 reference mismatch with --strict, 64 usage, 65 invalid case data, 66 cannot open input,\n"
+	      "Exit status: 0 ok, 1 reference mismatch with --strict, 64 usage, 65 invalid case data, 66 cannot open "
+	      "input,\n"
 	      "70 internal error, 73 cannot create output, 74 I/O error (the worst case wins).\n",
 	      f);
 }
@@ -109,8 +109,8 @@ static bool parse_formats(const char *list, unsigned *out)
 		while (i < NFORMATS && !(strlen(formats[i].name) == len && !strncmp(formats[i].name, p, len)))
 			i++;
 		if (i == NFORMATS) {
-			fprintf(stderr, "vibreport: error: unknown format '%.*s' (expected a comma list of",
-				(int)len, p);
+			fprintf(stderr, "vibreport: error: unknown format '%.*s' (expected a comma list of", (int)len,
+				p);
 			for (size_t j = 0; j < NFORMATS; j++)
 				fprintf(stderr, " %s", formats[j].name);
 			fputs(")\n", stderr);
@@ -129,8 +129,7 @@ static bool parse_formats(const char *list, unsigned *out)
 }
 
 /* out/<stem> or DIR or DIR/<stem>: the stem is the file name without .yaml/.yml. */
-static void output_dir(const struct options *opt, const char *path, bool several, char *buf,
-		       size_t size)
+static void output_dir(const struct options *opt, const char *path, bool several, char *buf, size_t size)
 {
 	const char *base = strrchr(path, '/');
 	base = base ? base + 1 : path;
@@ -175,10 +174,14 @@ static void show_progress(void *ctx, const char *what, size_t done, size_t total
  * are dashpots, and the modes Phi): the budget large models are held to. */
 static void print_stages(const char *path, const struct vr_run *run, double data, double report)
 {
-	static const char *const names[] = {"load", "solve", "response", "analyses (with their CSVs)", "json+csv",
-					    "report"};
-	double t[6] = {run->stage[VR_ST_LOAD], run->stage[VR_ST_SOLVE], run->stage[VR_ST_RESPONSE],
-		       run->stage[VR_ST_ANALYSES], data, report},
+	static const char *const names[] = {"load",	"solve", "response", "analyses (with their CSVs)",
+					    "json+csv", "report"};
+	double t[6] = {run->stage[VR_ST_LOAD],
+		       run->stage[VR_ST_SOLVE],
+		       run->stage[VR_ST_RESPONSE],
+		       run->stage[VR_ST_ANALYSES],
+		       data,
+		       report},
 	       total = 0;
 	for (int i = 0; i < 6; i++)
 		total += t[i];
@@ -342,12 +345,12 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 int main(int argc, char **argv)
 {
 	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'}, {"format", required_argument, NULL, 'f'},
-		{"check", no_argument, NULL, 'c'},        {"quiet", no_argument, NULL, 'q'},
-		{"help", no_argument, NULL, 'h'},         {"version", no_argument, NULL, 'V'},
+		{"output", required_argument, NULL, 'o'},   {"format", required_argument, NULL, 'f'},
+		{"check", no_argument, NULL, 'c'},	    {"quiet", no_argument, NULL, 'q'},
+		{"help", no_argument, NULL, 'h'},	    {"version", no_argument, NULL, 'V'},
 		{"template", required_argument, NULL, 't'}, {"dpi", required_argument, NULL, 'd'},
-		{"strict", no_argument, NULL, 's'},       {"jobs", required_argument, NULL, 'j'},
-		{"timings", no_argument, NULL, 'T'},      {NULL, 0, NULL, 0},
+		{"strict", no_argument, NULL, 's'},	    {"jobs", required_argument, NULL, 'j'},
+		{"timings", no_argument, NULL, 'T'},	    {NULL, 0, NULL, 0},
 	};
 	struct options opt = {.template_name = "report", .dpi = 150};
 	for (size_t i = 0; i < NFORMATS; i++)
@@ -393,7 +396,8 @@ int main(int argc, char **argv)
 			errno = 0;
 			opt.jobs = strtol(optarg, &end, 10);
 			if (*end || errno || opt.jobs < 1 || opt.jobs > 1024) {
-				fprintf(stderr, "vibreport: error: -j '%s' (expected a whole number from 1 to 1024)\n", optarg);
+				fprintf(stderr, "vibreport: error: -j '%s' (expected a whole number from 1 to 1024)\n",
+					optarg);
 				return vr_exit_code(VR_E_USAGE);
 			}
 			break;
@@ -417,8 +421,7 @@ int main(int argc, char **argv)
 		}
 	}
 	if (optind == argc) {
-		fputs("vibreport: error: no case file given (expected vibreport [OPTIONS] CASE.yaml...)\n",
-		      stderr);
+		fputs("vibreport: error: no case file given (expected vibreport [OPTIONS] CASE.yaml...)\n", stderr);
 		usage(stderr);
 		return vr_exit_code(VR_E_USAGE);
 	}

@@ -33,8 +33,8 @@ void vr_measures_free(struct vr_measures *ms)
 
 /* The exact steady state of a variant: new modes (the modal damping follows
  * them), base forces from its own ground springs, the direct solve. */
-static enum vr_status variant(const struct vr_case *c, size_t N, double *M, double *K,
-			      const double *C, bool modal, double w, double *amp, struct vr_diag *d)
+static enum vr_status variant(const struct vr_case *c, size_t N, double *M, double *K, const double *C, bool modal,
+			      double w, double *amp, struct vr_diag *d)
 {
 	size_t n = c->n;
 	enum vr_status s;
@@ -80,7 +80,8 @@ static void amplitudes(const double complex *X, size_t n, double *amp)
 /* The nominal model at another speed, on its own modes: the forces follow
  * the speed only through the floor's push (k + i w c) y. */
 static enum vr_status at_speed(const struct vr_case *c, const struct vr_model *m, const struct vr_modal *modes,
-			       double w, double *fr, double *fi, struct vr_harmonic **hv, double *amp, struct vr_diag *d)
+			       double w, double *fr, double *fi, struct vr_harmonic **hv, double *amp,
+			       struct vr_diag *d)
 {
 	size_t n = c->n;
 	vr_model_forces_at(m, c, w, fr, fi);
@@ -127,7 +128,7 @@ struct zsolver {
 	const lapack_int *ipiv;
 	const struct vr_modal *modes;
 	const double complex *den; /* count: lambda_k - w^2 + i w c_k */
-	double complex *y;         /* count, workspace */
+	double complex *y;	   /* count, workspace */
 };
 
 static void zsolve(const struct zsolver *z, size_t a, size_t b, double complex *g)
@@ -139,8 +140,8 @@ static void zsolve(const struct zsolver *z, size_t a, size_t b, double complex *
 			g[a] += 1;
 		if (b != VR_GROUND)
 			g[b] -= 1;
-		LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, (const lapack_complex_double *)z->lu, (lapack_int)n,
-			       z->ipiv, (lapack_complex_double *)g, (lapack_int)n);
+		LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, (const lapack_complex_double *)z->lu,
+			       (lapack_int)n, z->ipiv, (lapack_complex_double *)g, (lapack_int)n);
 		return;
 	}
 	const struct vr_modal *m = z->modes;
@@ -244,8 +245,8 @@ static enum vr_status work_alloc(struct work *k, struct vr_diag *d)
 	k->ipiv = calloc(n, sizeof *k->ipiv);
 	k->pick = calloc(nsp ? nsp : 1, sizeof *k->pick);
 	if (!k->ms || (!k->large && (!k->M2 || !k->K2 || !k->C2)) || ((direct || !k->large) && !k->Cm) ||
-	    (direct && !k->Z) || (k->large && (!k->fr || !k->fi)) || !k->X || !k->lam || !k->g || !k->Xn ||
-	    !k->den || !k->ywork || !k->ipiv || !k->pick || !(k->ms->sens = calloc(n + 2 * nsp, sizeof *k->ms->sens)) ||
+	    (direct && !k->Z) || (k->large && (!k->fr || !k->fi)) || !k->X || !k->lam || !k->g || !k->Xn || !k->den ||
+	    !k->ywork || !k->ipiv || !k->pick || !(k->ms->sens = calloc(n + 2 * nsp, sizeof *k->ms->sens)) ||
 	    !(k->ms->meas = calloc(3 * nsp + 4, sizeof *k->ms->meas)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	k->ms->n = n;
@@ -273,7 +274,8 @@ static enum vr_status work_nominal(struct work *k, struct vr_diag *d)
 			k->Z[i] = CMPLX(m->K[i] - w * w * m->M[i], w * ((m->C ? m->C[i] : 0) + k->Cm[i]));
 		if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, (lapack_complex_double *)k->Z,
 				   (lapack_int)n, k->ipiv))
-			return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "dynamic stiffness singular in the sensitivity solve");
+			return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
+				       "dynamic stiffness singular in the sensitivity solve");
 	}
 	k->zs = (struct zsolver){n, k->Z, k->ipiv, k->modes, k->den, k->ywork};
 	return VR_OK;
@@ -412,7 +414,11 @@ static enum vr_status spring_changes(struct work *k, const struct vr_spring *sp,
 	const struct vr_case *c = k->c;
 	size_t n = k->n;
 	const char *name = sp->name ? sp->name : "spring", *ea = end_name(c, sp->a), *eb = end_name(c, sp->b);
-	struct change ch = {.N = n, .modal = true, .wv = k->w, .a = sp->a, .b = sp->b,
+	struct change ch = {.N = n,
+			    .modal = true,
+			    .wv = k->w,
+			    .a = sp->a,
+			    .b = sp->b,
 			    .floor = sp->a == VR_GROUND || sp->b == VR_GROUND};
 	char what[200];
 	enum vr_status s;
@@ -454,7 +460,8 @@ static enum vr_status speed_changes(struct work *k, struct vr_diag *d)
 	for (int f = 0; f < 2; f++) {
 		struct change ch = {.kind = VR_MEASURE_SPEED, .N = k->n, .modal = true, .wv = k->w * speeds[f]};
 		char what[200];
-		snprintf(what, sizeof what, "run at %.4g rpm (%+.0f %%)", ch.wv * 60 / (2 * M_PI), (speeds[f] - 1) * 100);
+		snprintf(what, sizeof what, "run at %.4g rpm (%+.0f %%)", ch.wv * 60 / (2 * M_PI),
+			 (speeds[f] - 1) * 100);
 		if (!k->large)
 			copy_nominal(k);
 		enum vr_status s = try_change(k, &ch, what, d);
@@ -502,8 +509,12 @@ static enum vr_status absorber_changes(struct work *k, struct vr_diag *d)
 	const double tune[2][2] = {{ms->tva_k, ms->tva_c}, {ms->frahm_k, ms->frahm_c}};
 	for (int which = 0; which < 2; which++) {
 		double complex sa = CMPLX(tune[which][0], w * tune[which][1]), free_ = sa - w * w * ms->tva_mass;
-		struct change ch = {.kind = which ? VR_MEASURE_FRAHM : VR_MEASURE_DEN_HARTOG, .N = k->N1, .wv = w,
-				    .a = t, .b = VR_GROUND, .delta = -w * w * ms->tva_mass * sa / free_};
+		struct change ch = {.kind = which ? VR_MEASURE_FRAHM : VR_MEASURE_DEN_HARTOG,
+				    .N = k->N1,
+				    .wv = w,
+				    .a = t,
+				    .b = VR_GROUND,
+				    .delta = -w * w * ms->tva_mass * sa / free_};
 		if (!k->large)
 			absorber_model(k, tune[which][0], tune[which][1]);
 		char what[200];
@@ -544,12 +555,20 @@ static void rank_changes(struct vr_measures *ms, const struct vr_harmonic *h, do
 	qsort(ms->meas, ms->nmeas, sizeof *ms->meas, by_gain);
 }
 
-enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_model *m,
-				   const struct vr_modal *modes, const struct vr_harmonic *h,
-				   size_t target, struct vr_measures **out, struct vr_diag *d)
+enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_model *m, const struct vr_modal *modes,
+				   const struct vr_harmonic *h, size_t target, struct vr_measures **out,
+				   struct vr_diag *d)
 {
-	struct work k = {.c = c, .m = m, .modes = modes, .h = h, .n = c->n, .N1 = c->n + 1, .target = target,
-			 .large = c->n > VR_DIRECT_MAX, .w = h->omega, .A = h->amp[target]};
+	struct work k = {.c = c,
+			 .m = m,
+			 .modes = modes,
+			 .h = h,
+			 .n = c->n,
+			 .N1 = c->n + 1,
+			 .target = target,
+			 .large = c->n > VR_DIRECT_MAX,
+			 .w = h->omega,
+			 .A = h->amp[target]};
 	*out = NULL;
 	enum vr_status s;
 	if ((s = work_alloc(&k, d)) || (s = work_nominal(&k, d)))

@@ -26,49 +26,49 @@
 #define VR_WHATIF_SPRINGS 12   /* springs given what-ifs on a large model: the most sensitive */
 
 struct vr_sensitivity {
-	char name[96];      /* "mass headstock", "spring k1 (headstock–bed)", "damper k1 ..." */
-	char unit[16];      /* of the parameter: kg, N/m, N s/m */
-	double value;       /* the parameter now */
-	double dA_dp;       /* d(target amplitude)/d(parameter), m per unit */
-	double normalized;  /* (p / A) dA/dp: % change of A per % change of p (0 when p = 0) */
-	size_t index;       /* masses, then spring and damper of each spring: the order ties keep */
+	char name[96];	   /* "mass headstock", "spring k1 (headstock–bed)", "damper k1 ..." */
+	char unit[16];	   /* of the parameter: kg, N/m, N s/m */
+	double value;	   /* the parameter now */
+	double dA_dp;	   /* d(target amplitude)/d(parameter), m per unit */
+	double normalized; /* (p / A) dA/dp: % change of A per % change of p (0 when p = 0) */
+	size_t index;	   /* masses, then spring and damper of each spring: the order ties keep */
 };
 
 /* What a what-if changed (the report words it from this, not from `what`). */
 enum vr_measure_kind {
-	VR_MEASURE_SPRING,      /* a spring halved or doubled */
-	VR_MEASURE_DAMPER,      /* a damper doubled, or added where there was none */
-	VR_MEASURE_SPEED,       /* the running speed -10 % or +10 % */
-	VR_MEASURE_DEN_HARTOG,  /* an absorber on the target by Den Hartog's rules (tva_*) */
-	VR_MEASURE_FRAHM,       /* the same mass tuned exactly to the forcing (frahm_*) */
+	VR_MEASURE_SPRING,     /* a spring halved or doubled */
+	VR_MEASURE_DAMPER,     /* a damper doubled, or added where there was none */
+	VR_MEASURE_SPEED,      /* the running speed -10 % or +10 % */
+	VR_MEASURE_DEN_HARTOG, /* an absorber on the target by Den Hartog's rules (tva_*) */
+	VR_MEASURE_FRAHM,      /* the same mass tuned exactly to the forcing (frahm_*) */
 };
 
 struct vr_measure {
 	enum vr_measure_kind kind;
-	char what[160];        /* plain words, the label of its table row */
-	double *amp;           /* n amplitudes after the change, m */
-	double target_change;  /* relative change of the target's amplitude (-0.4 = -40 %) */
-	double worst_other;    /* largest relative increase at another mass (0 if none) */
-	size_t worst_dof;      /* where that increase is */
-	double absorber_amp;   /* the absorber's own amplitude (absorber only), m */
+	char what[160];	      /* plain words, the label of its table row */
+	double *amp;	      /* n amplitudes after the change, m */
+	double target_change; /* relative change of the target's amplitude (-0.4 = -40 %) */
+	double worst_other;   /* largest relative increase at another mass (0 if none) */
+	size_t worst_dof;     /* where that increase is */
+	double absorber_amp;  /* the absorber's own amplitude (absorber only), m */
 };
 
 struct vr_measures {
 	size_t n;
-	size_t target;                 /* DOF */
-	struct vr_sensitivity *sens;   /* nsens, largest |normalized| (then |dA/dp|) first */
+	size_t target;		     /* DOF */
+	struct vr_sensitivity *sens; /* nsens, largest |normalized| (then |dA/dp|) first */
 	size_t nsens;
-	struct vr_measure *meas;       /* nmeas, best (most negative target_change) first */
+	struct vr_measure *meas; /* nmeas, best (most negative target_change) first */
 	size_t nmeas;
 	double tva_mass, tva_k, tva_c; /* Den Hartog's absorber: kg, N/m, N s/m */
 	double frahm_k, frahm_c;       /* the same mass tuned exactly to the forcing: N/m, N s/m */
-	size_t springs_tried;          /* springs given what-ifs: all, or the most sensitive on a large model */
-	size_t springs_total;          /* springs of the model (topology form; 0 for matrices) */
+	size_t springs_tried;	       /* springs given what-ifs: all, or the most sensitive on a large model */
+	size_t springs_total;	       /* springs of the model (topology form; 0 for matrices) */
 };
 
-enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_model *m,
-				   const struct vr_modal *modes, const struct vr_harmonic *h,
-				   size_t target, struct vr_measures **out, struct vr_diag *d);
+enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_model *m, const struct vr_modal *modes,
+				   const struct vr_harmonic *h, size_t target, struct vr_measures **out,
+				   struct vr_diag *d);
 void vr_measures_free(struct vr_measures *ms);
 
 /* Den Hartog's absorber for a main mass m tuned against frequency w (rad/s)

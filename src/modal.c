@@ -100,8 +100,7 @@ static double frob(size_t n, const double *A)
  * Y the group's columns (Y^T M Y = I), the projection of e_i has coefficients
  * (M Y)[i, :], and M-inner products of combinations of Y are plain dot
  * products of coefficients, so the work is O(n g^2). */
-static enum vr_status canonical(struct vr_modal *m, const double *M, size_t k0, size_t g,
-				struct vr_diag *d)
+static enum vr_status canonical(struct vr_modal *m, const double *M, size_t k0, size_t g, struct vr_diag *d)
 {
 	size_t n = m->n;
 	double *W = calloc(n * g, sizeof *W), *Q = calloc(g * g, sizeof *Q), *Y = malloc(n * g * sizeof *Y);
@@ -147,7 +146,8 @@ static enum vr_status canonical(struct vr_modal *m, const double *M, size_t k0, 
 		have++;
 	}
 	if (have < g) { /* cannot happen for an M-orthonormal Y: keep LAPACK's basis */
-		vr_warn(d, NULL, 0, 0, "degenerate modes %zu-%zu: no canonical basis found, LAPACK's kept", k0 + 1, k0 + g);
+		vr_warn(d, NULL, 0, 0, "degenerate modes %zu-%zu: no canonical basis found, LAPACK's kept", k0 + 1,
+			k0 + g);
 		goto done;
 	}
 	for (size_t b = 0; b < g; b++) {
@@ -172,8 +172,7 @@ done:
  * more than the solve's own back-transformation; above VR_CHECK_MODES modes a
  * fixed sample is checked (the lowest half of the sample and the rest spread
  * evenly to the top), which costs O(n^2) per checked mode. */
-static enum vr_status checks(struct vr_modal *m, const double *M, const double *K,
-			     struct vr_diag *d)
+static enum vr_status checks(struct vr_modal *m, const double *M, const double *K, struct vr_diag *d)
 {
 	size_t n = m->n, count = m->count, ns = count <= VR_CHECK_MODES ? count : VR_CHECK_MODES;
 	int ni = (int)n, si = (int)ns;
@@ -188,7 +187,8 @@ static enum vr_status checks(struct vr_modal *m, const double *M, const double *
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
 	for (size_t c = 0; c < ns; c++) {
-		size_t k = ns == count || c < ns / 2 ? c : ns / 2 + (c - ns / 2) * (count - ns / 2 - 1) / (ns - ns / 2 - 1);
+		size_t k = ns == count || c < ns / 2 ? c
+						     : ns / 2 + (c - ns / 2) * (count - ns / 2 - 1) / (ns - ns / 2 - 1);
 		memcpy(P + c * n, m->phi + k * n, n * sizeof *P);
 		lam[c] = m->lambda[k];
 	}
@@ -247,11 +247,11 @@ static void restore_lower(size_t n, double *A, const double *diag)
  * M's and K's own storage, restored afterwards, so no n x n copy is made;
  * otherwise copies.  work holds what the restore needs. */
 struct inplace {
-	double *A, *B;          /* where the reduced K and L live */
-	bool ownA, ownB;        /* copies (else M's and K's own storage) */
-	double *kdiag, *mdiag;  /* n each: the diagonals to restore */
-	double *scale;          /* n: D^-1/2 for a diagonal M */
-	bool diagonal;          /* M is diagonal: scaled, no factor */
+	double *A, *B;	       /* where the reduced K and L live */
+	bool ownA, ownB;       /* copies (else M's and K's own storage) */
+	double *kdiag, *mdiag; /* n each: the diagonals to restore */
+	double *scale;	       /* n: D^-1/2 for a diagonal M */
+	bool diagonal;	       /* M is diagonal: scaled, no factor */
 };
 
 static void inplace_free(struct inplace *w, size_t n, double *M, double *K)
@@ -328,9 +328,11 @@ static enum vr_status reduce(size_t n, double *M, double *K, struct inplace *w, 
 		*minor = (int)info;
 		return VR_OK;
 	}
-	info = info ? info : LAPACKE_dsygst(LAPACK_COL_MAJOR, 1, 'L', (lapack_int)n, A, (lapack_int)n, w->B, (lapack_int)n);
+	info = info ? info
+		    : LAPACKE_dsygst(LAPACK_COL_MAJOR, 1, 'L', (lapack_int)n, A, (lapack_int)n, w->B, (lapack_int)n);
 	if (info)
-		return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the reduction to standard form failed (info %d)", (int)info);
+		return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the reduction to standard form failed (info %d)",
+			       (int)info);
 	return VR_OK;
 }
 
@@ -400,8 +402,9 @@ enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t coun
 		info = LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', (lapack_int)n, m->phi, (lapack_int)n, m->lambda);
 		found = info ? 0 : (lapack_int)n;
 	} else {
-		info = LAPACKE_dsyevr(LAPACK_COL_MAJOR, 'V', want == n ? 'A' : 'I', 'L', (lapack_int)n, w.A, (lapack_int)n, 0,
-				      0, 1, (lapack_int)want, 0, &found, m->lambda, m->phi, (lapack_int)n, support);
+		info = LAPACKE_dsyevr(LAPACK_COL_MAJOR, 'V', want == n ? 'A' : 'I', 'L', (lapack_int)n, w.A,
+				      (lapack_int)n, 0, 0, 1, (lapack_int)want, 0, &found, m->lambda, m->phi,
+				      (lapack_int)n, support);
 	}
 	if (info != 0 || (size_t)found != want) {
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the eigensolver did not converge (info %d, %d of %zu modes)",
@@ -439,7 +442,8 @@ enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t coun
 		m->count++; /* the group the cut falls into, whole */
 	m->basis = m->count;
 	if (m->count == want && want < n && m->group[want - 1] != want - 1)
-		vr_warn(d, NULL, 0, 0, "a degenerate group of modes extends past mode %zu: its basis is arbitrary", want);
+		vr_warn(d, NULL, 0, 0, "a degenerate group of modes extends past mode %zu: its basis is arbitrary",
+			want);
 	if (m->rigid > m->count)
 		m->rigid = m->count;
 	for (size_t k = 0; k < m->count; k++)
@@ -470,8 +474,9 @@ enum vr_status vr_modal_augment(struct vr_modal *m, double *M, double *K, const 
 	enum vr_status s = VR_OK;
 	bool copied = false;
 	double *L = NULL, *U = malloc(n * nloads * sizeof *U), *kdiag = malloc(n * sizeof *kdiag),
-	       *y = malloc((nm + nloads) * sizeof *y), *MU = malloc(n * sizeof *MU), *KR = malloc(n * nloads * sizeof *KR),
-	       *Kr = malloc(nloads * nloads * sizeof *Kr), *ev = malloc(nloads * sizeof *ev);
+	       *y = malloc((nm + nloads) * sizeof *y), *MU = malloc(n * sizeof *MU),
+	       *KR = malloc(n * nloads * sizeof *KR), *Kr = malloc(nloads * nloads * sizeof *Kr),
+	       *ev = malloc(nloads * sizeof *ev);
 	/* lambda already has n slots; omega and phi grow by the residual vectors */
 	double *omega = realloc(m->omega, (nm + nloads) * sizeof *omega);
 	if (omega)
@@ -554,8 +559,8 @@ done:
 	return s;
 }
 
-enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const double *zeta,
-				double *C, struct vr_diag *d)
+enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const double *zeta, double *C,
+				struct vr_diag *d)
 {
 	size_t n = m->n, nm = m->basis;
 	int ni = (int)n, mi = (int)nm;
@@ -565,8 +570,7 @@ enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const
 		free(W);
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
-	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, mi, ni, 1, M, ni, m->phi, ni, 0,
-		    MP, ni);
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, mi, ni, 1, M, ni, m->phi, ni, 0, MP, ni);
 	for (size_t k = 0; k < nm; k++)
 		for (size_t i = 0; i < n; i++)
 			W[k * n + i] = MP[k * n + i] * 2 * zeta[k] * m->omega[k];

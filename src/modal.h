@@ -18,27 +18,27 @@
 
 #include "diag.h"
 
-#define VR_RIGID_TOL 1e-10     /* |lambda| <= tol * max lambda is a rigid-body mode */
-#define VR_DEGENERATE_TOL 1e-8 /* relative gap in omega below which modes group */
-#define VR_CHECK_MODES 64      /* above this many modes the checks use a fixed sample */
+#define VR_RIGID_TOL	  1e-10 /* |lambda| <= tol * max lambda is a rigid-body mode */
+#define VR_DEGENERATE_TOL 1e-8	/* relative gap in omega below which modes group */
+#define VR_CHECK_MODES	  64	/* above this many modes the checks use a fixed sample */
 
-#define VR_MODES_EXTRA 4        /* modes solved beyond a cut, to complete a group it splits */
-#define VR_DC_MAX 1500          /* all modes up to this n: divide and conquer; above, MRRR (less memory) */
+#define VR_MODES_EXTRA 4    /* modes solved beyond a cut, to complete a group it splits */
+#define VR_DC_MAX      1500 /* all modes up to this n: divide and conquer; above, MRRR (less memory) */
 
 struct vr_modal {
-	size_t n;              /* degrees of freedom */
-	size_t count;          /* modes computed: n, or the lowest ones asked for */
-	size_t basis;          /* vectors the modal sums use: count, plus the residual vectors
+	size_t n;	       /* degrees of freedom */
+	size_t count;	       /* modes computed: n, or the lowest ones asked for */
+	size_t basis;	       /* vectors the modal sums use: count, plus the residual vectors
 				* of vr_modal_augment (phi, lambda and omega hold them after the
 				* modes; they are not modes and are never reported as such) */
-	double *lambda;        /* count eigenvalues omega^2, ascending, rad^2/s^2; rigid = 0 */
-	double *omega;         /* count natural frequencies, rad/s */
-	double *phi;           /* count*n, phi[k*n + i] = DOF i of mode k, 1/sqrt(kg) */
-	size_t rigid;          /* number of rigid-body modes (they come first) */
-	size_t *group;         /* count: first mode of the degenerate group mode k belongs to */
+	double *lambda;	       /* count eigenvalues omega^2, ascending, rad^2/s^2; rigid = 0 */
+	double *omega;	       /* count natural frequencies, rad/s */
+	double *phi;	       /* count*n, phi[k*n + i] = DOF i of mode k, 1/sqrt(kg) */
+	size_t rigid;	       /* number of rigid-body modes (they come first) */
+	size_t *group;	       /* count: first mode of the degenerate group mode k belongs to */
 	double orthonormality; /* max |Phi^T M Phi - I|, dimensionless */
 	double residual;       /* max_k |K phi - lambda M phi| / ((|K| + |lambda| |M|) |phi|) */
-	size_t checked;        /* modes the two checks covered: all, or VR_CHECK_MODES of them */
+	size_t checked;	       /* modes the two checks covered: all, or VR_CHECK_MODES of them */
 };
 
 /* Solve for all modes.  M and K are the solver's workspace while it runs
@@ -86,7 +86,7 @@ size_t vr_modal_group_size(const struct vr_modal *m, size_t k);
 
 /* Modal damping matrix C_m = M Phi diag(2 zeta_k omega_k) Phi^T M (n*n, into C,
  * which is overwritten).  Returns VR_E_NOMEM only. */
-enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const double *zeta,
-				double *C, struct vr_diag *d);
+enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const double *zeta, double *C,
+				struct vr_diag *d);
 
 #endif

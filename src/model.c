@@ -37,8 +37,8 @@ void vr_model_stamp(double *A, size_t n, size_t a, size_t b, double v)
 }
 
 /* Symmetric matrix from the case: reject visible asymmetry, remove round-off. */
-static enum vr_status symmetric(const struct vr_case *c, double *A, const char *what,
-				struct vr_loc loc, double *defect, struct vr_diag *d)
+static enum vr_status symmetric(const struct vr_case *c, double *A, const char *what, struct vr_loc loc, double *defect,
+				struct vr_diag *d)
 {
 	size_t n = c->n;
 	double s = vr_model_asymmetry(n, A);
@@ -51,8 +51,7 @@ static enum vr_status symmetric(const struct vr_case *c, double *A, const char *
 					return vr_fail(d, VR_E_DATA, c->path, loc.line, loc.col,
 						       "%s matrix is not symmetric: entry (%zu,%zu) = %g "
 						       "but (%zu,%zu) = %g (expected a symmetric matrix)",
-						       what, i + 1, j + 1, A[i * n + j], j + 1, i + 1,
-						       A[j * n + i]);
+						       what, i + 1, j + 1, A[i * n + j], j + 1, i + 1, A[j * n + i]);
 	}
 	for (size_t i0 = 0; i0 < n; i0 += TILE)
 		for (size_t j0 = i0; j0 < n; j0 += TILE)
@@ -64,8 +63,7 @@ static enum vr_status symmetric(const struct vr_case *c, double *A, const char *
 
 /* M must be positive definite; how well conditioned it is decides how many
  * digits the eigenvectors keep, so the estimate is kept and reported. */
-static enum vr_status check_mass(const struct vr_case *c, const double *M, double *cond,
-				 struct vr_diag *d)
+static enum vr_status check_mass(const struct vr_case *c, const double *M, double *cond, struct vr_diag *d)
 {
 	size_t n = c->n;
 	bool diagonal = true;
@@ -118,8 +116,7 @@ static enum vr_status check_damping(const struct vr_case *c, const double *C, st
 	lapack_int info = LAPACKE_dsyevd(LAPACK_ROW_MAJOR, 'N', 'L', (lapack_int)n, A, (lapack_int)n, w);
 	if (info) {
 		s = vr_fail(d, VR_E_INTERNAL, c->path, 0, 0,
-			    "eigenvalues of the damping matrix did not converge (dsyevd info %d)",
-			    (int)info);
+			    "eigenvalues of the damping matrix did not converge (dsyevd info %d)", (int)info);
 		goto done;
 	}
 	double big = fmax(fabs(w[0]), fabs(w[n - 1]));
@@ -134,8 +131,7 @@ done:
 	return s;
 }
 
-enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out,
-				 struct vr_diag *d)
+enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out, struct vr_diag *d)
 {
 	size_t n = c->n;
 	enum vr_status s = VR_OK;

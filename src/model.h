@@ -21,10 +21,10 @@
 #define VR_SYMMETRY_TOL 1e-9 /* relative asymmetry accepted (and removed) */
 
 struct vr_model {
-	size_t n;              /* degrees of freedom */
-	double *M;             /* n*n mass matrix, kg */
-	double *K;             /* n*n stiffness matrix, N/m */
-	double *C;             /* n*n physical damping matrix, N s/m, or NULL: no dashpots */
+	size_t n;	       /* degrees of freedom */
+	double *M;	       /* n*n mass matrix, kg */
+	double *K;	       /* n*n stiffness matrix, N/m */
+	double *C;	       /* n*n physical damping matrix, N s/m, or NULL: no dashpots */
 	bool physical_damping; /* C has a non-zero entry */
 	double symmetry;       /* largest relative asymmetry of M, K, C as given */
 	double mass_condition; /* 1-norm condition estimate of M (dpocon) */
@@ -35,12 +35,11 @@ struct vr_model {
 };
 
 #define VR_ILL_CONDITIONED 1e10 /* a mass matrix worse than this is warned about */
-#define VR_NEAR_RESONANCE 0.02  /* forcing this close to a natural frequency is warned about */
+#define VR_NEAR_RESONANCE  0.02 /* forcing this close to a natural frequency is warned about */
 
 /* Build the matrices of c.  *out owns a new model (vr_model_free); a matrix
  * case's c->M, c->K and c->C move into it (they are NULL afterwards). */
-enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out,
-				 struct vr_diag *d);
+enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out, struct vr_diag *d);
 
 /* The total force phasors at forcing frequency w (rad/s): the applied forces
  * plus, for floor motion, (k_ground + i w c_ground) y.  f_re/f_im hold them

@@ -36,18 +36,21 @@ enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const
 	bool coordinate = false, symmetric = false;
 	size_t rows = 0, cols = 0, nnz = 0, got = 0;
 	double *A = NULL;
-#define MTX_FAIL(col, ...)                                                                              \
-	do {                                                                                            \
-		s = vr_fail(d, VR_E_DATA, path, lineno, (col), __VA_ARGS__);                         \
-		goto done;                                                                              \
+#define MTX_FAIL(col, ...)                                                                                             \
+	do {                                                                                                           \
+		s = vr_fail(d, VR_E_DATA, path, lineno, (col), __VA_ARGS__);                                           \
+		goto done;                                                                                             \
 	} while (0)
-	if (!next_line(buf, len, &pos, &line, &llen) || (++lineno, sscanf(line, "%%%%MatrixMarket matrix %15s %15s %23s", fmt, field, sym) != 3))
-		MTX_FAIL(1, "not a Matrix Market header (expected %%%%MatrixMarket matrix coordinate|array real general|symmetric)");
+	if (!next_line(buf, len, &pos, &line, &llen) ||
+	    (++lineno, sscanf(line, "%%%%MatrixMarket matrix %15s %15s %23s", fmt, field, sym) != 3))
+		MTX_FAIL(1, "not a Matrix Market header (expected %%%%MatrixMarket matrix coordinate|array real "
+			    "general|symmetric)");
 	coordinate = !strcmp(fmt, "coordinate");
 	if (!coordinate && strcmp(fmt, "array"))
 		MTX_FAIL(23, "format '%s' (expected coordinate or array)", fmt);
 	if (strcmp(field, "real") && strcmp(field, "integer") && strcmp(field, "double"))
-		MTX_FAIL(1, "field '%s' (expected real or integer: complex and pattern matrices have no meaning here)", field);
+		MTX_FAIL(1, "field '%s' (expected real or integer: complex and pattern matrices have no meaning here)",
+			 field);
 	symmetric = !strcmp(sym, "symmetric");
 	if (!symmetric && strcmp(sym, "general"))
 		MTX_FAIL(1, "symmetry '%s' (expected general or symmetric)", sym);
@@ -67,7 +70,8 @@ enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const
 	if (k != (coordinate ? 3 : 2) || rows == 0 || rows != cols)
 		MTX_FAIL(1, "size line '%s' (expected a square matrix: n n%s)", tmp, coordinate ? " entries" : "");
 	if (rows > VR_MAX_DOF)
-		MTX_FAIL(1, "%zu rows, above the limit of %d degrees of freedom (expected a smaller model)", rows, VR_MAX_DOF);
+		MTX_FAIL(1, "%zu rows, above the limit of %d degrees of freedom (expected a smaller model)", rows,
+			 VR_MAX_DOF);
 	if (*np == 0)
 		*np = rows;
 	if (rows != *np)
@@ -92,7 +96,9 @@ enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const
 			i = (size_t)ii - 1;
 			j = (size_t)jj - 1;
 			if (symmetric && j > i)
-				MTX_FAIL(1, "entry (%zu,%zu) above the diagonal of a symmetric file (expected the lower triangle)",
+				MTX_FAIL(1,
+					 "entry (%zu,%zu) above the diagonal of a symmetric file (expected the lower "
+					 "triangle)",
 					 i + 1, j + 1);
 		}
 		while (*p == ' ' || *p == '\t')
@@ -128,4 +134,3 @@ done:
 	free(A);
 	return s;
 }
-

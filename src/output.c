@@ -111,15 +111,15 @@ enum vr_status vr_out_open(struct vr_out *o, const char *relpath, FILE **f, stru
 	if (slash) {
 		snprintf(e->tmp, len, "%s/%.*s", o->dir, (int)(slash - relpath), relpath);
 		if (!make_dirs(e->tmp, o)) {
-			enum vr_status s = vr_fail(d, VR_E_CANTCREAT, e->tmp, 0, 0,
-						   "cannot create folder: %s (expected a writable path)",
-						   strerror(errno));
+			enum vr_status s =
+				vr_fail(d, VR_E_CANTCREAT, e->tmp, 0, 0,
+					"cannot create folder: %s (expected a writable path)", strerror(errno));
 			free(e->final);
 			free(e->tmp);
 			return s;
 		}
-		snprintf(e->tmp, len, "%s/%.*s/.%s.tmp-%ld", o->dir, (int)(slash - relpath), relpath,
-			 slash + 1, (long)getpid());
+		snprintf(e->tmp, len, "%s/%.*s/.%s.tmp-%ld", o->dir, (int)(slash - relpath), relpath, slash + 1,
+			 (long)getpid());
 	} else {
 		snprintf(e->tmp, len, "%s/.%s.tmp-%ld", o->dir, relpath, (long)getpid());
 	}
@@ -173,15 +173,13 @@ enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d)
 {
 	for (size_t i = 0; i < o->nfiles; i++)
 		if (o->files[i].f)
-			return vr_fail(d, VR_E_INTERNAL, o->files[i].final, 0, 0,
-				       "file still open at commit");
+			return vr_fail(d, VR_E_INTERNAL, o->files[i].final, 0, 0, "file still open at commit");
 	for (size_t i = 0; i < o->nfiles; i++) {
 		struct vr_file *e = &o->files[i];
 		if (e->done)
 			continue;
 		if (rename(e->tmp, e->final))
-			return vr_fail(d, VR_E_IO, e->final, 0, 0, "cannot rename into place: %s",
-				       strerror(errno));
+			return vr_fail(d, VR_E_IO, e->final, 0, 0, "cannot rename into place: %s", strerror(errno));
 		e->done = true;
 	}
 	o->committed = true;

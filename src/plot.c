@@ -22,10 +22,10 @@ static const double palette[][3] = {
 #define NPALETTE (sizeof palette / sizeof palette[0])
 
 static const double dashes[][4] = {
-	{0, 0, 0, 0},   /* solid */
-	{5, 2.5, 0, 0}, /* dashed */
+	{0, 0, 0, 0},	  /* solid */
+	{5, 2.5, 0, 0},	  /* dashed */
 	{1.2, 1.8, 0, 0}, /* dotted */
-	{6, 2, 1.2, 2}, /* dash-dot */
+	{6, 2, 1.2, 2},	  /* dash-dot */
 };
 static const int ndash[] = {0, 2, 2, 4};
 
@@ -34,8 +34,7 @@ void vr_plot_rgb(cairo_t *cr, size_t i)
 	if (i == VR_GREY)
 		cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
 	else
-		cairo_set_source_rgb(cr, palette[i % NPALETTE][0], palette[i % NPALETTE][1],
-				     palette[i % NPALETTE][2]);
+		cairo_set_source_rgb(cr, palette[i % NPALETTE][0], palette[i % NPALETTE][1], palette[i % NPALETTE][2]);
 }
 
 void vr_plot_style(cairo_t *cr, size_t i, double width)
@@ -84,8 +83,8 @@ static PangoContext *context_for(cairo_t *cr)
 	return ctx;
 }
 
-static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
-			   double width, const char *markup)
+static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double width,
+			   const char *markup)
 {
 	PangoContext *ctx = context_for(cr);
 	PangoLayout *l = ctx ? pango_layout_new(ctx) : pango_cairo_create_layout(cr);
@@ -112,22 +111,22 @@ static void extent(PangoLayout *l, double *w, double *h)
 		*h = (double)logical.height / PANGO_SCALE;
 }
 
-void vr_plot_text_size(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
-		       double width, const char *markup, double *w, double *h)
+void vr_plot_text_size(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double width, const char *markup,
+		       double *w, double *h)
 {
 	PangoLayout *l = layout(cr, f, size, bold, width, markup);
 	extent(l, w, h);
 	g_object_unref(l);
 }
 
-void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x,
-		  double y, enum vr_align ha, enum vr_valign va, double width, const char *markup)
+void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x, double y, enum vr_align ha,
+		  enum vr_valign va, double width, const char *markup)
 {
 	PangoLayout *l = layout(cr, f, size, bold, width, markup);
 	double w, h;
 	extent(l, &w, &h);
 	if (width > 0)
-		pango_layout_set_alignment(l, ha == VR_LEFT     ? PANGO_ALIGN_LEFT
+		pango_layout_set_alignment(l, ha == VR_LEFT    ? PANGO_ALIGN_LEFT
 					      : ha == VR_RIGHT ? PANGO_ALIGN_RIGHT
 							       : PANGO_ALIGN_CENTER);
 	double bw = width > 0 ? width : w;
@@ -219,8 +218,8 @@ static void tick_label(char *buf, size_t size, double v, double step, double sca
 
 /* Widest tick label.  Digits are tabular in the fonts we use, so the label
  * with the most characters is the widest: measure only that one. */
-static void label_width(cairo_t *cr, const struct vr_fonts *f, const struct vr_ticks *t,
-			double scale, bool log10axis, double *wmax, double *hmax)
+static void label_width(cairo_t *cr, const struct vr_fonts *f, const struct vr_ticks *t, double scale, bool log10axis,
+			double *wmax, double *hmax)
 {
 	char best[64] = "0";
 	long bestlen = 0;
@@ -257,10 +256,9 @@ static void decades(double lo, double hi, struct vr_ticks *t)
 		t->v[i] = a + (double)i;
 }
 
-void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, double bw,
-		  double bh, double xlo, double xhi, double ylo, double yhi, bool yexpand,
-		  double xscale, double yscale, bool xlabels, bool ylabels, const char *xtitle,
-		  const char *ytitle, struct vr_axes *a)
+void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, double bw, double bh, double xlo,
+		  double xhi, double ylo, double yhi, bool yexpand, double xscale, double yscale, bool xlabels,
+		  bool ylabels, const char *xtitle, const char *ytitle, struct vr_axes *a)
 {
 	double th = 0, lh, wmax, hmax;
 	vr_plot_text_size(cr, f, f->small, false, 0, "0", NULL, &lh);
@@ -303,8 +301,8 @@ void vr_plot_map(const struct vr_axes *a, double x, double y, double *px, double
 	*py = a->y + a->h - (y - a->yt.lo) / (a->yt.hi - a->yt.lo) * a->h;
 }
 
-void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, bool xlabels,
-		   bool ylabels, const char *xtitle, const char *ytitle)
+void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, bool xlabels, bool ylabels,
+		   const char *xtitle, const char *ytitle)
 {
 	char buf[64];
 	double px, py, lh;
@@ -376,8 +374,8 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 		}
 	}
 	if (xtitle)
-		vr_plot_text(cr, f, f->small, false, a->x + a->w / 2,
-			     a->y + a->h + (xlabels ? lh + 4 : 3), VR_CENTER, VR_TOP, 0, xtitle);
+		vr_plot_text(cr, f, f->small, false, a->x + a->w / 2, a->y + a->h + (xlabels ? lh + 4 : 3), VR_CENTER,
+			     VR_TOP, 0, xtitle);
 	if (ytitle) {
 		double tw, th;
 		vr_plot_text_size(cr, f, f->small, false, 0, ytitle, &tw, &th);
@@ -442,8 +440,8 @@ static void poly_end(struct poly *p)
 		poly_emit(p, p->cx, p->cy);
 }
 
-size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, const double *y,
-		      size_t n, size_t style, double width)
+size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, const double *y, size_t n, size_t style,
+		      double width)
 {
 	if (n == 0)
 		return 0;

@@ -20,10 +20,10 @@
 
 struct vr_fonts {
 	char family[64]; /* Pango family, e.g. "DejaVu Sans" */
-	double small;    /* tick labels, legends, table cells, pt */
-	double body;     /* paragraphs, panel titles, pt */
-	double heading;  /* section headings, figure titles, pt */
-	double title;    /* the report title, pt */
+	double small;	 /* tick labels, legends, table cells, pt */
+	double body;	 /* paragraphs, panel titles, pt */
+	double heading;	 /* section headings, figure titles, pt */
+	double title;	 /* the report title, pt */
 };
 
 /* DejaVu Sans 9/10/11/16: on every Debian machine, good for A4 print. */
@@ -35,10 +35,10 @@ enum vr_valign { VR_TOP, VR_MIDDLE, VR_BOTTOM };
 /* Measure (cr may be any context; nothing is drawn) or draw one line or a
  * wrapped block of text.  markup is Pango markup (escape & < >); width <= 0
  * means no wrapping.  Returns the extent in *w and *h (either may be NULL). */
-void vr_plot_text_size(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
-		       double width, const char *markup, double *w, double *h);
-void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x,
-		  double y, enum vr_align ha, enum vr_valign va, double width, const char *markup);
+void vr_plot_text_size(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double width, const char *markup,
+		       double *w, double *h);
+void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x, double y, enum vr_align ha,
+		  enum vr_valign va, double width, const char *markup);
 
 /* Fixed font options so text measures the same on PDF, SVG and PNG. */
 void vr_plot_prepare(cairo_t *cr);
@@ -46,10 +46,10 @@ void vr_plot_prepare(cairo_t *cr);
 /* Ticks: multiples of a 1-2-5 step inside [lo, hi] (expand: widen lo/hi to
  * the enclosing ticks first), at most max of them, at least two. */
 struct vr_ticks {
-	double lo, hi;            /* axis range after expansion */
-	double step;              /* tick spacing */
-	size_t n;                 /* number of ticks */
-	double v[VR_TICKS_MAX];   /* tick values, ascending */
+	double lo, hi;		/* axis range after expansion */
+	double step;		/* tick spacing */
+	size_t n;		/* number of ticks */
+	double v[VR_TICKS_MAX]; /* tick values, ascending */
 };
 void vr_plot_ticks(double lo, double hi, size_t max, bool expand, struct vr_ticks *t);
 
@@ -61,35 +61,33 @@ void vr_plot_rgb(cairo_t *cr, size_t i);
 
 /* A plot area: data range, ticks and where it sits on the page. */
 struct vr_axes {
-	double x, y, w, h;        /* plot rectangle, pt (y downwards) */
-	struct vr_ticks xt, yt;   /* ticks, in data units */
-	double xscale, yscale;    /* display factor for tick labels (SI prefix) */
-	bool xlog, ylog;          /* set before vr_plot_axes: the data given are log10 of
-				   * the values, ticks fall on decades labelled 10ⁿ */
+	double x, y, w, h;	/* plot rectangle, pt (y downwards) */
+	struct vr_ticks xt, yt; /* ticks, in data units */
+	double xscale, yscale;	/* display factor for tick labels (SI prefix) */
+	bool xlog, ylog;	/* set before vr_plot_axes: the data given are log10 of
+				 * the values, ticks fall on decades labelled 10ⁿ */
 };
 
 /* Ask for ticks and room: given the outer box and data ranges, choose ticks
  * (measured so labels never overlap) and the plot rectangle inside the box.
  * xlabels/ylabels: whether tick labels are drawn; titles may be NULL. */
-void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, double bw,
-		  double bh, double xlo, double xhi, double ylo, double yhi, bool yexpand,
-		  double xscale, double yscale, bool xlabels, bool ylabels, const char *xtitle,
-		  const char *ytitle, struct vr_axes *a);
+void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, double bw, double bh, double xlo,
+		  double xhi, double ylo, double yhi, bool yexpand, double xscale, double yscale, bool xlabels,
+		  bool ylabels, const char *xtitle, const char *ytitle, struct vr_axes *a);
 
 /* The one map from data to page coordinates. */
 void vr_plot_map(const struct vr_axes *a, double x, double y, double *px, double *py);
 
 /* Grid, frame, tick labels and titles for axes laid out by vr_plot_axes. */
-void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, bool xlabels,
-		   bool ylabels, const char *xtitle, const char *ytitle);
+void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, bool xlabels, bool ylabels,
+		   const char *xtitle, const char *ytitle);
 
 /* A polyline of n samples (x ascending), clipped to the plot.  When n exceeds
  * two points per column of 0.5 pt, each column is drawn as its first, min,
  * max and last sample: the picture is the same, the size is bounded by the
  * plot width.  Vertices that move the line by less than 0.03 pt are dropped.
  * Returns the number of vertices emitted. */
-size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, const double *y,
-		      size_t n, size_t style, double width);
-
+size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, const double *y, size_t n, size_t style,
+		      double width);
 
 #endif

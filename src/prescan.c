@@ -16,8 +16,7 @@ const char *vr_prescan_hint(const yaml_parser_t *p)
 	return "expected well-formed YAML";
 }
 
-void vr_prescan_line_col(const unsigned char *b, size_t len, size_t off, size_t *line,
-			       size_t *col)
+void vr_prescan_line_col(const unsigned char *b, size_t len, size_t off, size_t *line, size_t *col)
 {
 	*line = 1;
 	*col = 1;
@@ -33,12 +32,12 @@ void vr_prescan_line_col(const unsigned char *b, size_t len, size_t off, size_t 
 
 /* A frame of the pre-scan: one open list or mapping. */
 struct scan_frame {
-	bool mapping;        /* else a sequence */
-	bool expect_key;     /* mapping: the next node is a key */
-	bool masses;         /* the root's masses: list */
-	size_t items;        /* entries so far */
-	size_t start;        /* node count when it opened */
-	char *anchor;        /* its anchor, to size aliases to it */
+	bool mapping;	 /* else a sequence */
+	bool expect_key; /* mapping: the next node is a key */
+	bool masses;	 /* the root's masses: list */
+	size_t items;	 /* entries so far */
+	size_t start;	 /* node count when it opened */
+	char *anchor;	 /* its anchor, to size aliases to it */
 };
 
 struct scan_anchor {
@@ -115,12 +114,14 @@ static enum vr_status count(struct scan *sc, const yaml_event_t *ev, size_t weig
 	struct scan_frame *top = sc->depth ? &sc->st[sc->depth - 1] : NULL;
 	sc->nodes += weight;
 	if (sc->nodes > VR_MAX_NODES)
-		return vr_fail(d, VR_E_DATA, sc->path, line, col, "more than %d YAML nodes%s (expected a smaller case file)",
-			       VR_MAX_NODES, ev->type == YAML_ALIAS_EVENT ? " once aliases are expanded" : "");
-	if (top && !top->mapping && ++top->items > VR_MAX_DOF && top->masses)
 		return vr_fail(d, VR_E_DATA, sc->path, line, col,
-			       "more than %d masses (expected at most %d degrees of freedom: the dense solve is O(n^3))",
-			       VR_MAX_DOF, VR_MAX_DOF);
+			       "more than %d YAML nodes%s (expected a smaller case file)", VR_MAX_NODES,
+			       ev->type == YAML_ALIAS_EVENT ? " once aliases are expanded" : "");
+	if (top && !top->mapping && ++top->items > VR_MAX_DOF && top->masses)
+		return vr_fail(
+			d, VR_E_DATA, sc->path, line, col,
+			"more than %d masses (expected at most %d degrees of freedom: the dense solve is O(n^3))",
+			VR_MAX_DOF, VR_MAX_DOF);
 	if (top && top->mapping && !opens && !is_key)
 		top->expect_key = true;
 	else if (top && top->mapping && is_key)
@@ -152,8 +153,9 @@ static enum vr_status event(struct scan *sc, const yaml_event_t *ev, struct vr_d
 	switch (ev->type) {
 	case YAML_SCALAR_EVENT:
 		if (ev->data.scalar.length > VR_MAX_SCALAR)
-			return vr_fail(d, VR_E_DATA, sc->path, line, col, "a scalar of %zu bytes (expected at most %d bytes)",
-				       ev->data.scalar.length, VR_MAX_SCALAR);
+			return vr_fail(d, VR_E_DATA, sc->path, line, col,
+				       "a scalar of %zu bytes (expected at most %d bytes)", ev->data.scalar.length,
+				       VR_MAX_SCALAR);
 		is_key = top && top->mapping && top->expect_key;
 		if (is_key && sc->depth == 1)
 			sc->masses_next = !strcmp((const char *)ev->data.scalar.value, "masses");
@@ -167,7 +169,8 @@ static enum vr_status event(struct scan *sc, const yaml_event_t *ev, struct vr_d
 							       : ev->data.mapping_start.anchor;
 		if (sc->depth == VR_MAX_DEPTH)
 			return vr_fail(d, VR_E_DATA, sc->path, line, col,
-				       "nesting deeper than %d levels (expected a case file's few levels)", VR_MAX_DEPTH);
+				       "nesting deeper than %d levels (expected a case file's few levels)",
+				       VR_MAX_DEPTH);
 		return count(sc, ev, 1, anchor, opens, false, d);
 	case YAML_SEQUENCE_END_EVENT:
 	case YAML_MAPPING_END_EVENT:

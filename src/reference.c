@@ -148,9 +148,8 @@ static void finish(struct vr_ref_row *w)
 {
 	if (w->status == VR_REF_NOT_COMPARABLE)
 		return;
-	w->rel_error = fabs(w->computed) >= w->floor || w->floor == 0
-			       ? rel(w->expected, w->computed)
-			       : fabs(w->expected - w->computed) / w->floor;
+	w->rel_error = fabs(w->computed) >= w->floor || w->floor == 0 ? rel(w->expected, w->computed)
+								      : fabs(w->expected - w->computed) / w->floor;
 	w->status = w->rel_error <= w->tolerance ? VR_REF_OK : VR_REF_MISMATCH;
 	if (w->status == VR_REF_MISMATCH)
 		misprint(w);
@@ -187,7 +186,7 @@ static void one(const struct vr_results *r, const struct vr_refvalue *v, struct 
 			snprintf(w->item, sizeof w->item, "mode %zu, %s", k + 1, c->names[v->dof]);
 		else
 			snprintf(w->item, sizeof w->item, "mode %zu", k + 1);
-		double our = v->quantity == VR_Q_MODE_SHAPE ? m->phi[k * n + v->dof]
+		double our = v->quantity == VR_Q_MODE_SHAPE    ? m->phi[k * n + v->dof]
 			     : v->quantity == VR_Q_MODAL_FORCE ? h->modal_force[k]
 							       : h->modal_amp[k];
 		if (degenerate) {
@@ -281,8 +280,7 @@ static void one(const struct vr_results *r, const struct vr_refvalue *v, struct 
 /* A group invariant that one printed entry, read 10x larger or smaller,
  * would make agree: name that entry (a likely misprint).  e is the printed
  * sum of squares; dof is SIZE_MAX for modal forces and amplitudes. */
-static void group_misprint(const struct vr_results *r, struct vr_ref_row *w, enum vr_quantity q,
-			   size_t dof, double e)
+static void group_misprint(const struct vr_results *r, struct vr_ref_row *w, enum vr_quantity q, size_t dof, double e)
 {
 	const struct vr_reference *ref = &r->c->ref;
 	double base = rel(w->expected, w->computed);
@@ -308,8 +306,8 @@ static void group_misprint(const struct vr_results *r, struct vr_ref_row *w, enu
 /* The sum of squares of the printed values of quantity q over the modes
  * first..first+gs-1 (at dof, for mode shapes; SIZE_MAX otherwise), and the
  * largest of their tolerances; false unless the source printed every one. */
-static bool group_printed(const struct vr_reference *ref, enum vr_quantity q, size_t first, size_t gs,
-			  size_t dof, double *sumsq, double *tol)
+static bool group_printed(const struct vr_reference *ref, enum vr_quantity q, size_t first, size_t gs, size_t dof,
+			  double *sumsq, double *tol)
 {
 	size_t have = 0;
 	*sumsq = *tol = 0;
@@ -327,8 +325,8 @@ static bool group_printed(const struct vr_reference *ref, enum vr_quantity q, si
 }
 
 /* A group-invariant row: printed sqrt(sum e^2) against computed sqrt(cc). */
-static struct vr_ref_row *group_row(struct rows *rs, enum vr_quantity q, size_t first, size_t gs, double e,
-				    double cc, double tol)
+static struct vr_ref_row *group_row(struct rows *rs, enum vr_quantity q, size_t first, size_t gs, double e, double cc,
+				    double tol)
 {
 	struct vr_ref_row *w = push(rs);
 	if (!w)
@@ -401,8 +399,7 @@ static enum vr_status groups(const struct vr_results *r, struct rows *rs, struct
 	return VR_OK;
 }
 
-enum vr_status vr_reference_compare(const struct vr_results *r, struct vr_ref_result **out,
-				    struct vr_diag *d)
+enum vr_status vr_reference_compare(const struct vr_results *r, struct vr_ref_result **out, struct vr_diag *d)
 {
 	const struct vr_reference *ref = &r->c->ref;
 	*out = NULL;
@@ -436,8 +433,7 @@ fail:
 	return s;
 }
 
-bool vr_reference_overlay(const struct vr_case *c, const double *phi_ours, double *amp,
-			  double *phase_, double *phi)
+bool vr_reference_overlay(const struct vr_case *c, const double *phi_ours, double *amp, double *phase_, double *phi)
 {
 	size_t n = c->n, have_a = 0, have_p = 0, have_s = 0;
 	const struct vr_reference *ref = &c->ref;

@@ -65,7 +65,8 @@ static void value_note(const struct vr_case *c, const struct vr_ref_row *w, char
 		vr_format_num(a, sizeof a, w->spring_all, 0, -4);
 		vr_format_num(b, sizeof b, w->spring_own, 0, -4);
 		snprintf(buf, size,
-			 "the printed value %s N/m is the sum of all %zu springs; the springs attached to %s sum to %s N/m",
+			 "the printed value %s N/m is the sum of all %zu springs; the springs attached to %s sum to %s "
+			 "N/m",
 			 a, c->nsprings, c->names[w->row], b);
 	} else if (w->why & VR_WHY_DEGENERATE) {
 		snprintf(buf, size,
@@ -73,16 +74,18 @@ static void value_note(const struct vr_case *c, const struct vr_ref_row *w, char
 			 "invariant is compared instead",
 			 w->first + 1, w->last + 1);
 	} else if (w->quantity == VR_Q_MODE_SHAPE && (w->why & VR_WHY_SIGN)) {
-		snprintf(buf, size, "compared up to the sign of mode %zu (the source's mode is −1 × ours)", w->mode + 1);
+		snprintf(buf, size, "compared up to the sign of mode %zu (the source's mode is −1 × ours)",
+			 w->mode + 1);
 	} else if (w->why & (VR_WHY_SIGN | VR_WHY_CONTRADICTS)) {
 		int len = 0;
 		if (w->why & VR_WHY_SIGN)
 			len = snprintf(buf, size, "compared up to the sign of mode %zu", w->mode + 1);
 		if ((w->why & VR_WHY_CONTRADICTS) && len >= 0 && (size_t)len < size)
-			snprintf(buf + len, size - (size_t)len,
-				 "%sits printed sign contradicts the printed mode shape (XᵀF with the printed X has the "
-				 "opposite sign)",
-				 len ? "; " : "");
+			snprintf(
+				buf + len, size - (size_t)len,
+				"%sits printed sign contradicts the printed mode shape (XᵀF with the printed X has the "
+				"opposite sign)",
+				len ? "; " : "");
 	}
 }
 

@@ -28,8 +28,8 @@ static void sha256_case(const struct vr_case *c, char out[65])
 	g_free(hex);
 }
 
-static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_template *t,
-			    const struct vr_results *r, const struct vr_report_opts *o, struct vr_diag *dg)
+static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_template *t, const struct vr_results *r,
+			    const struct vr_report_opts *o, struct vr_diag *dg)
 {
 	const struct vr_fonts *f = &t->fonts;
 	double cw = t->pw - t->ml - t->mr, ch = t->ph - t->mt - t->mb;
@@ -44,10 +44,12 @@ static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_templ
 			if (r->c->description)
 				vr_doc_text(d, vr_doc_esc(&d->a, r->c->description), f->body, false, 6);
 			if (r->c->source)
-				vr_doc_text(d, vr_doc_str(&d->a, "<i>Source:</i> %s", vr_doc_esc(&d->a, r->c->source)), f->small, false, 4);
-			vr_doc_text(d, vr_doc_str(&d->a, "Case file <tt>%s</tt> · %zu degrees of freedom · vibreport %s",
-					 vr_doc_esc(&d->a, r->c->path), r->c->n, o->version),
-				 f->small, false, 4);
+				vr_doc_text(d, vr_doc_str(&d->a, "<i>Source:</i> %s", vr_doc_esc(&d->a, r->c->source)),
+					    f->small, false, 4);
+			vr_doc_text(d,
+				    vr_doc_str(&d->a, "Case file <tt>%s</tt> · %zu degrees of freedom · vibreport %s",
+					       vr_doc_esc(&d->a, r->c->path), r->c->n, o->version),
+				    f->small, false, 4);
 			break;
 		case S_HEADING:
 			if ((s = vr_text_expand(se->text, r, buf, sizeof buf, t->path, se->line, se->col, dg)))
@@ -72,7 +74,7 @@ static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_templ
 			b->fig = vr_figure_find(se->name);
 			b->fig_h = fmin(b->fig->height(r, cw), ch - 40);
 			b->caption = vr_doc_str(&d->a, "<b>Figure %d.</b> %s", ++d->nfig,
-					  se->caption ? vr_doc_esc(&d->a, se->caption) : b->fig->title);
+						se->caption ? vr_doc_esc(&d->a, se->caption) : b->fig->title);
 			b->before = 8;
 			break;
 		case S_TABLE:
@@ -85,14 +87,18 @@ static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_templ
 				b->kind = B_TABLE;
 				b->tab = tb;
 				b->caption = vr_doc_str(&d->a, "Table %d. %s", ++d->ntab,
-						  se->caption && which == 0 ? vr_doc_esc(&d->a, se->caption) : tb->title);
+							se->caption && which == 0 ? vr_doc_esc(&d->a, se->caption)
+										  : tb->title);
 				b->before = 8;
 				vr_doc_measure_table(cr, f, tb, cw);
 			}
 			if (!strcmp(se->name, "matrices") && r->c->n > 10)
-				vr_doc_text(d, vr_doc_str(&d->a, "<i>The %zu×%zu matrices are too large to print; they are "
-							"in the case file.</i>", r->c->n, r->c->n),
-					 f->small, false, 6);
+				vr_doc_text(d,
+					    vr_doc_str(&d->a,
+						       "<i>The %zu×%zu matrices are too large to print; they are "
+						       "in the case file.</i>",
+						       r->c->n, r->c->n),
+					    f->small, false, 6);
 			break;
 		case S_CONCLUSIONS:
 			vr_text_conclusions(d, r, f);
@@ -165,7 +171,7 @@ static void paginate(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 		double need = b->h;
 		if (b->keep_next && i + 1 < d->nb) /* a heading stays with what follows */
 			need += d->b[i + 1].before +
-				(d->b[i + 1].kind == B_TABLE	? vr_doc_title_h(cr, &t->fonts) + 4 * d->b[i + 1].tab->rowh
+				(d->b[i + 1].kind == B_TABLE ? vr_doc_title_h(cr, &t->fonts) + 4 * d->b[i + 1].tab->rowh
 				 : d->b[i + 1].kind == B_FIGURE ? d->b[i + 1].h /* a figure cannot split */
 								: fmin(d->b[i + 1].h, 120));
 		/* short tables move whole; long ones split at rows */
@@ -240,7 +246,8 @@ static void draw_page(cairo_t *cr, struct vr_doc *d, const struct vr_template *t
 			b->fig->draw(cr, r, &fo, cw, b->fig_h);
 			cairo_restore(cr);
 			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-			vr_plot_text(cr, f, f->small, false, t->ml, p->y + b->fig_h + 4, VR_LEFT, VR_TOP, cw, b->caption);
+			vr_plot_text(cr, f, f->small, false, t->ml, p->y + b->fig_h + 4, VR_LEFT, VR_TOP, cw,
+				     b->caption);
 		} else if (b->kind == B_TABLE) {
 			cairo_save(cr);
 			cairo_translate(cr, t->ml, p->y);
@@ -395,9 +402,8 @@ static enum vr_status figure_open(struct vr_out *out, struct figjob *j, const st
 	return VR_OK;
 }
 
-enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t,
-			       const struct vr_results *r, const struct vr_report_opts *opts,
-			       struct vr_diag *dg)
+enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, const struct vr_results *r,
+			       const struct vr_report_opts *opts, struct vr_diag *dg)
 {
 	struct vr_doc d = {0};
 	enum vr_status s = VR_OK;
@@ -454,4 +460,3 @@ done:
 	vr_doc_arena_free(&d.a);
 	return s;
 }
-

@@ -19,18 +19,17 @@
 struct vr_template;
 
 struct vr_report_opts {
-	bool pdf, svg, png;   /* what to write */
-	double dpi;           /* PNG resolution */
-	const char *version;  /* program version for the provenance */
-	const char *blas;     /* linear-algebra implementation, for the provenance */
+	bool pdf, svg, png;		     /* what to write */
+	double dpi;			     /* PNG resolution */
+	const char *version;		     /* program version for the provenance */
+	const char *blas;		     /* linear-algebra implementation, for the provenance */
 	const struct vr_figure_opts *figure; /* overlays etc.; fonts come from the template */
-	const struct vr_warning *warnings; /* the run's warnings, for the provenance (may be NULL) */
+	const struct vr_warning *warnings;   /* the run's warnings, for the provenance (may be NULL) */
 	size_t nwarnings;
 };
 
 /* Write report.pdf (pdf), figures/NAME.svg (svg) and figures/NAME.png (png). */
-enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t,
-			       const struct vr_results *r, const struct vr_report_opts *opts,
-			       struct vr_diag *d);
+enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, const struct vr_results *r,
+			       const struct vr_report_opts *opts, struct vr_diag *d);
 
 #endif

@@ -28,8 +28,8 @@ bool vr_response_direct(size_t n, const struct vr_modal *modes, const double *C)
 }
 
 enum vr_status vr_response_residual(size_t n, const double *M, const double *K, const double *C,
-				    const struct vr_modal *modes, const double *zeta, double w,
-				    const double complex *X, const double complex *F, double *out, struct vr_diag *d)
+				    const struct vr_modal *modes, const double *zeta, double w, const double complex *X,
+				    const double complex *F, double *out, struct vr_diag *d)
 {
 	size_t nm = modes->basis;
 	int ni = (int)n, mi = (int)nm;
@@ -53,7 +53,8 @@ enum vr_status vr_response_residual(size_t n, const double *M, const double *K, 
 	}
 	/* + the modal damping M Phi diag(2 zeta w) Phi^T M x, as products with Phi */
 	for (int part = 0; part < 2; part++) {
-		cblas_dgemv(CblasColMajor, CblasTrans, ni, mi, 1, modes->phi, ni, mx + part * n, 1, 0, y + part * nm, 1);
+		cblas_dgemv(CblasColMajor, CblasTrans, ni, mi, 1, modes->phi, ni, mx + part * n, 1, 0, y + part * nm,
+			    1);
 		for (size_t k = 0; k < nm; k++)
 			y[part * nm + k] *= 2 * zeta[k] * modes->omega[k];
 	}
@@ -129,9 +130,8 @@ void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x)
 }
 
 /* Modal superposition; fills the paper's quantities and X_modal (xm). */
-static enum vr_status modal(struct vr_harmonic *h, const struct vr_modal *m,
-			    const double *zeta, const double *f_re, const double *f_im,
-			    double complex *xm, struct vr_diag *d)
+static enum vr_status modal(struct vr_harmonic *h, const struct vr_modal *m, const double *zeta, const double *f_re,
+			    const double *f_im, double complex *xm, struct vr_diag *d)
 {
 	size_t n = h->n;
 	double w = h->omega;
@@ -171,9 +171,8 @@ static enum vr_status modal(struct vr_harmonic *h, const struct vr_modal *m,
 }
 
 enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, const double *C,
-				    const struct vr_modal *modes, const double *zeta,
-				    const double *f_re, const double *f_im, double omega,
-				    struct vr_harmonic **out, struct vr_diag *d)
+				    const struct vr_modal *modes, const double *zeta, const double *f_re,
+				    const double *f_im, double omega, struct vr_harmonic **out, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
 	bool direct = vr_response_direct(n, modes, C);
@@ -183,12 +182,11 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 	struct vr_harmonic *h = calloc(1, sizeof *h);
 	*out = NULL;
 	if (!h || !(h->modal_force = calloc(n, sizeof(double))) ||
-	    !(h->modal_force_phase = calloc(n, sizeof(double))) ||
-	    !(h->modal_amp = calloc(n, sizeof(double))) || !(h->modal_phase = calloc(n, sizeof(double))) ||
-	    !(h->modal_c = calloc(n, sizeof(double))) || !(h->re = calloc(n, sizeof(double))) ||
-	    !(h->im = calloc(n, sizeof(double))) || !(h->amp = calloc(n, sizeof(double))) ||
-	    !(h->phase = calloc(n, sizeof(double))) || !(X = calloc(n, sizeof *X)) || !(xm = calloc(n, sizeof *xm)) ||
-	    !(F = calloc(n, sizeof *F)) ||
+	    !(h->modal_force_phase = calloc(n, sizeof(double))) || !(h->modal_amp = calloc(n, sizeof(double))) ||
+	    !(h->modal_phase = calloc(n, sizeof(double))) || !(h->modal_c = calloc(n, sizeof(double))) ||
+	    !(h->re = calloc(n, sizeof(double))) || !(h->im = calloc(n, sizeof(double))) ||
+	    !(h->amp = calloc(n, sizeof(double))) || !(h->phase = calloc(n, sizeof(double))) ||
+	    !(X = calloc(n, sizeof *X)) || !(xm = calloc(n, sizeof *xm)) || !(F = calloc(n, sizeof *F)) ||
 	    (direct && (!(ipiv = calloc(n, sizeof *ipiv)) || !(A = calloc(n * n, sizeof *A)) ||
 			!(Cm = calloc(n * n, sizeof *Cm))))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");

@@ -23,22 +23,22 @@
 
 struct vr_harmonic {
 	size_t n;
-	double omega;          /* forcing frequency, rad/s */
+	double omega; /* forcing frequency, rad/s */
 	/* modal superposition, the paper's quantities */
-	double *modal_force;   /* n signed Q_i0, N/sqrt(kg): Q_i = Q_i0 e^{i theta_i} */
+	double *modal_force;	   /* n signed Q_i0, N/sqrt(kg): Q_i = Q_i0 e^{i theta_i} */
 	double *modal_force_phase; /* n theta_i in (-pi/2, pi/2], rad (0 for in-phase forces) */
-	double *modal_amp;     /* n signed q_i0 = Q_i0 / |w_i^2 - w^2 + i w c_i|, m sqrt(kg) */
-	double *modal_phase;   /* n lag phi_i in [0, pi], rad */
-	double *modal_c;       /* n modal damping 2 zeta_i w_i + phi_i^T C phi_i, 1/s */
+	double *modal_amp;	   /* n signed q_i0 = Q_i0 / |w_i^2 - w^2 + i w c_i|, m sqrt(kg) */
+	double *modal_phase;	   /* n lag phi_i in [0, pi], rad */
+	double *modal_c;	   /* n modal damping 2 zeta_i w_i + phi_i^T C phi_i, 1/s */
 	/* exact complex solve */
-	double *re, *im;       /* n response phasors X_j, m */
-	double *amp;           /* n amplitudes A_j = |X_j|, m, 0-to-peak */
-	double *phase;         /* n lags phi_j = -arg X_j in (-pi, pi], rad */
+	double *re, *im;	 /* n response phasors X_j, m */
+	double *amp;		 /* n amplitudes A_j = |X_j|, m, 0-to-peak */
+	double *phase;		 /* n lags phi_j = -arg X_j in (-pi, pi], rad */
 	double modal_difference; /* max_j |X_direct - X_modal| / max_j |X_direct| (0 when !direct) */
-	bool direct;           /* solved directly (else modal superposition is the answer) */
-	double residual;       /* |Z X - F| / |F| for the reported X */
-	size_t count;          /* modes in the modal quantities (the modal arrays have n slots) */
-	size_t largest;        /* DOF with the largest amplitude (first on ties) */
+	bool direct;		 /* solved directly (else modal superposition is the answer) */
+	double residual;	 /* |Z X - F| / |F| for the reported X */
+	size_t count;		 /* modes in the modal quantities (the modal arrays have n slots) */
+	size_t largest;		 /* DOF with the largest amplitude (first on ties) */
 };
 
 /* Modal superposition is exact when every mode is known and the damping is
@@ -58,16 +58,15 @@ enum vr_status vr_response_modal_c(size_t n, const double *C, const struct vr_mo
 /* |Z(w) X - F| / |F| with Z = K - w^2 M + i w (C + modal damping), by
  * matrix-vector products only (O(n^2)). */
 enum vr_status vr_response_residual(size_t n, const double *M, const double *K, const double *C,
-				    const struct vr_modal *modes, const double *zeta, double w,
-				    const double complex *X, const double complex *F, double *out, struct vr_diag *d);
+				    const struct vr_modal *modes, const double *zeta, double w, const double complex *X,
+				    const double complex *F, double *out, struct vr_diag *d);
 
 /* Compute the steady state.  C may be NULL (no physical dampers); zeta has n
  * ratios in mode order.  VR_E_DATA when the forcing meets an undamped natural
  * frequency (message names the mode; no location), VR_E_INTERNAL, VR_E_NOMEM. */
 enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, const double *C,
-				    const struct vr_modal *modes, const double *zeta,
-				    const double *f_re, const double *f_im, double omega,
-				    struct vr_harmonic **out, struct vr_diag *d);
+				    const struct vr_modal *modes, const double *zeta, const double *f_re,
+				    const double *f_im, double omega, struct vr_harmonic **out, struct vr_diag *d);
 
 void vr_harmonic_free(struct vr_harmonic *h);
 

@@ -24,12 +24,12 @@ struct vr_results {
 	const struct vr_model *model;
 	const struct vr_modal *modes;
 	const struct vr_harmonic *h;
-	const struct vr_ref_result *ref; /* comparison with the case's reference, or NULL */
-	const struct vr_sweep *frf;      /* frequency response, or NULL */
-	const struct vr_sweep *speed;    /* run-up over motor speed, or NULL */
+	const struct vr_ref_result *ref;      /* comparison with the case's reference, or NULL */
+	const struct vr_sweep *frf;	      /* frequency response, or NULL */
+	const struct vr_sweep *speed;	      /* run-up over motor speed, or NULL */
 	const struct vr_transient *transient; /* start-up from rest, or NULL */
 	const struct vr_measures *measures;   /* sensitivities and what-ifs, or NULL */
-	double caughey;                  /* damping-model check (vr_response_caughey) */
+	double caughey;			      /* damping-model check (vr_response_caughey) */
 };
 
 #endif

@@ -26,7 +26,6 @@ enum vr_status vr_schema_fail(const struct vr_schema *y, const yaml_node_t *n, c
 	return s;
 }
 
-
 yaml_node_t *vr_schema_node(const struct vr_schema *y, int id)
 {
 	return yaml_document_get_node(y->doc, id);
@@ -57,8 +56,7 @@ bool vr_schema_is_null(const yaml_node_t *n)
 	if (n->type != YAML_SCALAR_NODE || n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
 		return false;
 	const char *s = vr_schema_scalar(n);
-	return !*s || !strcmp(s, "~") || !strcmp(s, "null") || !strcmp(s, "Null") ||
-	       !strcmp(s, "NULL");
+	return !*s || !strcmp(s, "~") || !strcmp(s, "null") || !strcmp(s, "Null") || !strcmp(s, "NULL");
 }
 
 static size_t min3(size_t a, size_t b, size_t c)
@@ -112,12 +110,11 @@ enum vr_status vr_schema_fields(const struct vr_schema *y, yaml_node_t *map, con
 		return vr_schema_fail(y, map, "%s is %s (expected a mapping)", where, vr_schema_kind(map));
 	for (size_t i = 0; i < ntable; i++)
 		out[i] = NULL;
-	for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
-	     p++) {
+	for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
 		yaml_node_t *k = vr_schema_node(y, p->key), *v = vr_schema_node(y, p->value);
 		if (k->type != YAML_SCALAR_NODE)
 			return vr_schema_fail(y, k, "key in %s is %s (expected a plain name)", where,
-				  vr_schema_kind(k));
+					      vr_schema_kind(k));
 		size_t i = 0;
 		while (i < ntable && strcmp(table[i].key, vr_schema_scalar(k)))
 			i++;
@@ -128,27 +125,25 @@ enum vr_status vr_schema_fields(const struct vr_schema *y, yaml_node_t *map, con
 			for (size_t j = 0; j < ntable && j < 24; j++) {
 				cand[nc++] = table[j].key;
 				size_t len = strlen(list);
-				snprintf(list + len, sizeof list - len, "%s%s", j ? ", " : "",
-					 table[j].key);
+				snprintf(list + len, sizeof list - len, "%s%s", j ? ", " : "", table[j].key);
 			}
 			const char *near = vr_schema_nearest(vr_schema_scalar(k), cand, nc);
 			if (near)
 				return vr_schema_fail(y, k, "unknown key '%s' in %s (did you mean '%s'?)",
-					  vr_schema_scalar(k), where, near);
+						      vr_schema_scalar(k), where, near);
 			return vr_schema_fail(y, k, "unknown key '%s' in %s (expected one of: %s)", vr_schema_scalar(k),
-				  where, list);
+					      where, list);
 		}
 		if (out[i])
 			return vr_schema_fail(y, k, "duplicate key '%s' in %s (expected each key once)",
-				  vr_schema_scalar(k), where);
+					      vr_schema_scalar(k), where);
 		out[i] = v;
 	}
 	for (size_t i = 0; i < ntable; i++) {
 		if (out[i] && !table[i].required && vr_schema_is_null(out[i]))
 			out[i] = NULL;
 		if (table[i].required && !out[i])
-			return vr_schema_fail(y, map, "missing key '%s' in %s (it is required)", table[i].key,
-				  where);
+			return vr_schema_fail(y, map, "missing key '%s' in %s (it is required)", table[i].key, where);
 	}
 	return VR_OK;
 }
@@ -207,13 +202,13 @@ enum vr_status vr_schema_number(const struct vr_schema *y, yaml_node_t *n, const
 		return vr_schema_fail(y, n, "%s is %s (expected a number)", what, vr_schema_kind(n));
 	if (n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
 		return vr_schema_fail(y, n, "%s is a quoted string \"%.40s\" (expected an unquoted number)", what,
-			  vr_schema_scalar(n));
+				      vr_schema_scalar(n));
 	const char *why = NULL;
 	if (!*vr_schema_scalar(n))
 		return vr_schema_fail(y, n, "%s is empty (expected a number)", what);
 	if (!vr_schema_parse_number(vr_schema_scalar(n), out, &why))
-		return vr_schema_fail(y, n, "%s '%.40s': %s (expected a finite decimal number)", what, vr_schema_scalar(n),
-			  why);
+		return vr_schema_fail(y, n, "%s '%.40s': %s (expected a finite decimal number)", what,
+				      vr_schema_scalar(n), why);
 	return VR_OK;
 }
 
@@ -239,7 +234,7 @@ enum vr_status vr_schema_count(const struct vr_schema *y, yaml_node_t *n, const 
 		return s;
 	if (v != floor(v) || v < (double)lo || v > (double)hi)
 		return vr_schema_fail(y, n, "%s is %s (expected a whole number from %zu to %zu)", what,
-			  vr_schema_scalar(n), lo, hi);
+				      vr_schema_scalar(n), lo, hi);
 	*out = (size_t)v;
 	return VR_OK;
 }

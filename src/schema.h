@@ -19,14 +19,14 @@
 /* The document being walked and where its errors go. */
 struct vr_schema {
 	yaml_document_t *doc;
-	const char *file;   /* path, for diagnostics */
+	const char *file; /* path, for diagnostics */
 	struct vr_diag *d;
 };
 
 /* A key allowed in a mapping. */
 struct vr_field {
 	const char *key; /* YAML key */
-	bool required;   /* missing is an error */
+	bool required;	 /* missing is an error */
 };
 
 /* VR_E_DATA at node n (n NULL: no line and column). */

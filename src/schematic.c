@@ -17,19 +17,18 @@
 #include "model.h"
 #include "response.h"
 
-
 struct link {
-	size_t a, b;      /* DOF or VR_GROUND; a is the upper end after layout */
-	double k, c;      /* N/m, N s/m */
-	char name[32];    /* "k1", or "" */
-	bool coupling;    /* off-diagonal of the wrong sign: not a spring */
+	size_t a, b;   /* DOF or VR_GROUND; a is the upper end after layout */
+	double k, c;   /* N/m, N s/m */
+	char name[32]; /* "k1", or "" */
+	bool coupling; /* off-diagonal of the wrong sign: not a spring */
 };
 
 struct net {
 	size_t n, nlinks;
 	struct link *links;
-	int *level;       /* n, 1 = on the ground */
-	double *x, *bw;   /* n block centre and width, layout units */
+	int *level;	/* n, 1 = on the ground */
+	double *x, *bw; /* n block centre and width, layout units */
 	int levels;
 };
 
@@ -60,7 +59,7 @@ static bool network(const struct vr_results *r, struct net *nt)
 		}
 		return true;
 	}
-#define CIJ(i, j) (m->C ? m->C[(i) * n + (j)] : 0)
+#define CIJ(i, j) (m->C ? m->C[(i)*n + (j)] : 0)
 	for (size_t i = 0; i < n; i++) {
 		double ks = 0, cs = 0;
 		for (size_t j = 0; j < n; j++) {
@@ -170,9 +169,9 @@ static void levels(struct net *nt)
 	nt->levels = lv;
 }
 
-#define LEVEL_H 66.0   /* vertical layout: distance between levels */
-#define BLOCK_H 30.0   /* a block's height on the page */
-#define MAX_TALL 6     /* more levels than this: lay the model out left to right */
+#define LEVEL_H	 66.0 /* vertical layout: distance between levels */
+#define BLOCK_H	 30.0 /* a block's height on the page */
+#define MAX_TALL 6    /* more levels than this: lay the model out left to right */
 
 /* The layout is computed in a canonical frame where the ground is at the
  * bottom and levels rise upwards (u across, v along, v downwards as on a
@@ -199,8 +198,7 @@ static void line(cairo_t *cr, const struct orient *o, double u0, double v0, doub
 	cairo_line_to(cr, x, y);
 }
 
-static void zigzag(cairo_t *cr, const struct orient *o, double u0, double v0, double u1, double v1,
-		   bool dashed)
+static void zigzag(cairo_t *cr, const struct orient *o, double u0, double v0, double u1, double v1, bool dashed)
 {
 	double x0, y0, x1, y1;
 	pt(o, u0, v0, &x0, &y0);
@@ -264,8 +262,7 @@ static void arrow(cairo_t *cr, const struct orient *o, double u, double v0, doub
 	cairo_fill(cr);
 }
 
-static void block_texts(const struct vr_results *r, size_t i, char *name, size_t nsize, char *sub,
-			size_t ssize)
+static void block_texts(const struct vr_results *r, size_t i, char *name, size_t nsize, char *sub, size_t ssize)
 {
 	char m[48], xs[32];
 	vr_format_escape(name, nsize, r->c->labels[i]);
@@ -276,9 +273,8 @@ static void block_texts(const struct vr_results *r, size_t i, char *name, size_t
 
 /* Block sizes and canonical positions.  along[i] is a block's extent along
  * the levels, nt->bw[i] across them; pitch is the distance between levels. */
-static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r,
-		       struct net *nt, const struct orient *o, double *along, double *pitch,
-		       double *span)
+static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, struct net *nt,
+		       const struct orient *o, double *along, double *pitch, double *span)
 {
 	size_t n = nt->n;
 	double widest = 0;
@@ -337,8 +333,7 @@ static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 }
 
 /* Natural size of the schematic on the page. */
-static void schematic_size(const struct net *nt, double span, double pitch, bool horiz, double *w,
-			   double *h)
+static void schematic_size(const struct net *nt, double span, double pitch, bool horiz, double *w, double *h)
 {
 	double length = (double)nt->levels * pitch + 20;
 	*w = horiz ? length + 60 : span + 150;
@@ -348,10 +343,10 @@ static void schematic_size(const struct net *nt, double span, double pitch, bool
 /* A long chain (one mass per level) turned and folded into rows, like text:
  * left to right, then right to left, the rows joined by a vertical spring. */
 struct snake {
-	size_t per_row;  /* levels per row */
-	double pitch;    /* distance between block centres along a row */
-	double row_h;    /* distance between rows */
-	double blockw;   /* block width */
+	size_t per_row; /* levels per row */
+	double pitch;	/* distance between block centres along a row */
+	double row_h;	/* distance between rows */
+	double blockw;	/* block width */
 };
 
 static bool is_chain(const struct net *nt)
@@ -431,8 +426,8 @@ static void element(cairo_t *cr, const struct link *l, double x0, double y0, dou
 	}
 }
 
-static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_fonts *f, struct net *nt,
-		       double W, double H)
+static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_fonts *f, struct net *nt, double W,
+		       double H)
 {
 	size_t n = nt->n;
 	double blockw = 0;
@@ -476,8 +471,8 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 			element(cr, l, xa, y0, xa, y1);
 			/* on the inner side of the fold, so it never leaves the figure */
 			bool right_edge = xa > 40 + sn.blockw;
-			spring_label(cr, f, l, xa + (right_edge ? -16 : 16), (y0 + y1) / 2, right_edge ? VR_RIGHT : VR_LEFT,
-				     VR_MIDDLE);
+			spring_label(cr, f, l, xa + (right_edge ? -16 : 16), (y0 + y1) / 2,
+				     right_edge ? VR_RIGHT : VR_LEFT, VR_MIDDLE);
 		} else { /* a spring across the fold: straight between the blocks */
 			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 			struct orient id = {0};
@@ -548,8 +543,8 @@ static void draw_spy(cairo_t *cr, const struct vr_results *r, const struct vr_fo
 	double side = spy_side(W), per = (double)n / (double)g;
 	struct vr_axes a = {0};
 	/* rows run downwards: the y data are -row, labelled back as row */
-	vr_plot_axes(cr, f, (W - side) / 2 - 40, 26, side + 40, side + 30, 0.5, (double)n + 0.5, -((double)n + 0.5), -0.5,
-		     false, 1, -1, true, true, "DOF j", "DOF i", &a);
+	vr_plot_axes(cr, f, (W - side) / 2 - 40, 26, side + 40, side + 30, 0.5, (double)n + 0.5, -((double)n + 0.5),
+		     -0.5, false, 1, -1, true, true, "DOF j", "DOF i", &a);
 	double cw = a.w / (double)g, ch = a.h / (double)g;
 	for (size_t bi = 0; bi < g; bi++)
 		for (size_t bj = 0; bj < g; bj++) {
@@ -580,8 +575,7 @@ static void draw_spy(cairo_t *cr, const struct vr_results *r, const struct vr_fo
 	snprintf(note, sizeof note,
 		 "Stiffness matrix K of the %zu masses: %zu non-zero entries, half-bandwidth %zu, %zu DOF%s grounded "
 		 "(row sum ≠ 0)%s.%s Vermillion: the %zu forced DOF%s. The network is drawn for up to %d masses.",
-		 n, nnz, band, grounded, grounded == 1 ? "" : "s",
-		 cells,
+		 n, nnz, band, grounded, grounded == 1 ? "" : "s", cells,
 		 r->model->physical_damping ? " The model has dashpots too (C)." : "", forced, forced == 1 ? "" : "s",
 		 MAX_DRAWN);
 	vr_figure_footnote(cr, f, W, H, note);
@@ -729,12 +723,12 @@ static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place 
 	double x, y;
 	if (across) {
 		pt(o, (u0 + u1) / 2, v0 - 6, &x, &y);
-		vr_plot_text(cr, f, f->small, false, x, y, o->horiz ? VR_LEFT : VR_CENTER, o->horiz ? VR_MIDDLE : VR_BOTTOM,
-			     0, text);
+		vr_plot_text(cr, f, f->small, false, x, y, o->horiz ? VR_LEFT : VR_CENTER,
+			     o->horiz ? VR_MIDDLE : VR_BOTTOM, 0, text);
 	} else {
 		pt(o, fmax(u0, u1) + off + 7, (v0 + v1) / 2, &x, &y);
-		vr_plot_text(cr, f, f->small, false, x, y, o->horiz ? VR_CENTER : VR_LEFT, o->horiz ? VR_TOP : VR_MIDDLE,
-			     0, text);
+		vr_plot_text(cr, f, f->small, false, x, y, o->horiz ? VR_CENTER : VR_LEFT,
+			     o->horiz ? VR_TOP : VR_MIDDLE, 0, text);
 	}
 }
 
@@ -788,8 +782,9 @@ static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct v
 	snprintf(note, sizeof note, "x positive %s. %s Arrows: harmonic forces F sin(ωt + phase), amplitude in N.%s%s",
 		 horiz ? (is_chain(nt) ? "to the right (the chain is folded into rows to fit)" : "to the right")
 		       : "upwards",
-		 r->c->form == VR_FORM_MATRICES ? "Springs read off K: −K<sub>ij</sub> between i and j, the row sum to ground."
-						: "Springs as given in the case.",
+		 r->c->form == VR_FORM_MATRICES
+			 ? "Springs read off K: −K<sub>ij</sub> between i and j, the row sum to ground."
+			 : "Springs as given in the case.",
 		 r->model->physical_damping ? " Dashpots: viscous dampers." : "", floor_);
 	vr_figure_footnote(cr, f, W, H, note);
 }
@@ -806,8 +801,8 @@ static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 	pl.ground_v = pl.top + (double)(nt->levels - 1) * pitch;
 	for (size_t i = 0; i < n; i++) /* the ground sits below the lowest block's foot */
 		if (nt->level[i] == 1)
-			pl.ground_v = fmax(pl.ground_v, pl.top + (double)(nt->levels - 1) * pitch + along[i] +
-								 (o.horiz ? 40 : 36));
+			pl.ground_v = fmax(pl.ground_v,
+					   pl.top + (double)(nt->levels - 1) * pitch + along[i] + (o.horiz ? 40 : 36));
 	o.vmax = pl.ground_v;
 	pl.o = o;
 	double scale = fmin(1, fmin(W / nw, (H - 24) / nh));
@@ -822,8 +817,7 @@ static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 	cairo_restore(cr);
 }
 
-void vr_schematic_draw(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *fo,
-			   double W, double H)
+void vr_schematic_draw(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *fo, double W, double H)
 {
 	const struct vr_fonts *f = fo->fonts;
 	struct plan pl;

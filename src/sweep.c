@@ -89,12 +89,12 @@ struct ws {
 	const struct vr_modal *modes;
 	const struct vr_forcing *f;
 	bool direct;
-	double *Ct;          /* direct: the total damping, modal part as a matrix */
-	double *cmod;        /* nm modal damping coefficients of the modal path */
+	double *Ct;	     /* direct: the total damping, modal part as a matrix */
+	double *cmod;	     /* nm modal damping coefficients of the modal path */
 	double *amp, *phase; /* n, one point */
-	double *pr;          /* 4(n + nm): f_re, f_im, k_g, c_g, then their projections */
+	double *pr;	     /* 4(n + nm): f_re, f_im, k_g, c_g, then their projections */
 	double complex *A, *X, *F;
-	double *qb, *xb;     /* a block of modal coordinates and their physical motion */
+	double *qb, *xb; /* a block of modal coordinates and their physical motion */
 	lapack_int *ipiv;
 };
 
@@ -235,13 +235,19 @@ static enum vr_status point(struct ws *w, double om, const double *xr, const dou
 	return VR_OK;
 }
 
-enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C,
-			    const struct vr_modal *modes, const double *zeta, const struct vr_forcing *f,
-			    const double *omegas, size_t npts, const struct vr_harmonic *h,
-			    const struct vr_rows *rows, const struct vr_progress *progress, struct vr_sweep **out,
-			    struct vr_diag *d)
+enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C, const struct vr_modal *modes,
+			    const double *zeta, const struct vr_forcing *f, const double *omegas, size_t npts,
+			    const struct vr_harmonic *h, const struct vr_rows *rows, const struct vr_progress *progress,
+			    struct vr_sweep **out, struct vr_diag *d)
 {
-	struct ws w = {.n = n, .nm = modes->basis, .M = M, .K = K, .C = C, .zeta = zeta, .modes = modes, .f = f,
+	struct ws w = {.n = n,
+		       .nm = modes->basis,
+		       .M = M,
+		       .K = K,
+		       .C = C,
+		       .zeta = zeta,
+		       .modes = modes,
+		       .f = f,
 		       .direct = vr_response_direct(n, modes, C)};
 	struct vr_sweep *sw = NULL;
 	enum vr_status s;

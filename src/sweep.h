@@ -22,10 +22,10 @@
  * base excitation, the floor motion y through the grounded springs and
  * dampers, F_j(w) = f_j + (k_j + i w c_j) y. */
 struct vr_forcing {
-	const double *f_re, *f_im;  /* n applied force phasors, N */
-	const double *k_ground;     /* n, N/m (NULL when no base motion) */
-	const double *c_ground;     /* n, N s/m */
-	double y_re, y_im;          /* floor displacement phasor, m */
+	const double *f_re, *f_im; /* n applied force phasors, N */
+	const double *k_ground;	   /* n, N/m (NULL when no base motion) */
+	const double *c_ground;	   /* n, N s/m */
+	double y_re, y_im;	   /* floor displacement phasor, m */
 };
 
 /* Where a sweep or a history hands each row as it is computed, so that a
@@ -42,7 +42,7 @@ struct vr_rows {
  * which is what the figures draw and results.json repeats; every row still
  * goes to the vr_rows sink (the CSV). */
 #define VR_HOLD_VALUES (1u << 18)
-#define VR_KEEP 12
+#define VR_KEEP	       12
 
 /* The DOFs held for `rows` rows (ascending DOF indices into keep, n slots);
  * returns their count.  h NULL: all. */
@@ -58,13 +58,13 @@ bool vr_sweep_held(const size_t *keep, size_t nkeep, size_t j, size_t *at);
  * or by modal superposition alone (vr_response_direct). */
 struct vr_sweep {
 	size_t n, npts;
-	size_t nkeep, *keep;      /* the DOFs held: amp[p*nkeep + i] is DOF keep[i] */
-	double *omega;            /* npts forcing frequencies, rad/s */
-	double *amp;              /* npts*nkeep, m */
-	double *phase;            /* npts*nkeep lags, rad */
+	size_t nkeep, *keep; /* the DOFs held: amp[p*nkeep + i] is DOF keep[i] */
+	double *omega;	     /* npts forcing frequencies, rad/s */
+	double *amp;	     /* npts*nkeep, m */
+	double *phase;	     /* npts*nkeep lags, rad */
 	bool direct;
-	double modal_difference;  /* largest relative modal-vs-direct difference (direct only) */
-	double residual;          /* largest |Z X - F| / |F| over 8 or more sampled points */
+	double modal_difference; /* largest relative modal-vs-direct difference (direct only) */
+	double residual;	 /* largest |Z X - F| / |F| over 8 or more sampled points */
 };
 
 /* Told how far a long computation is; the caller decides whether to show it. */
@@ -73,11 +73,10 @@ struct vr_progress {
 	void *ctx;
 };
 
-enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C,
-			    const struct vr_modal *modes, const double *zeta, const struct vr_forcing *f,
-			    const double *omegas, size_t npts, const struct vr_harmonic *h,
-			    const struct vr_rows *rows, const struct vr_progress *progress, struct vr_sweep **out,
-			    struct vr_diag *d);
+enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C, const struct vr_modal *modes,
+			    const double *zeta, const struct vr_forcing *f, const double *omegas, size_t npts,
+			    const struct vr_harmonic *h, const struct vr_rows *rows, const struct vr_progress *progress,
+			    struct vr_sweep **out, struct vr_diag *d);
 void vr_sweep_free(struct vr_sweep *s);
 
 #endif

@@ -51,7 +51,7 @@ static int matrix_exponent(const double *A, size_t n)
 }
 
 static struct vr_table *matrix_table(struct vr_arena *a, const struct vr_results *r, const double *A,
-				  const char *symbol, const char *unit)
+				     const char *symbol, const char *unit)
 {
 	size_t n = r->c->n;
 	struct vr_table *t = vr_table_new(a, n + 1, n + 1);
@@ -79,15 +79,14 @@ static struct vr_table *matrix_table(struct vr_arena *a, const struct vr_results
 	return t;
 }
 
-
 /* What a modes table leaves out, or NULL when it shows every mode of the model. */
 static char *modes_note(struct vr_arena *a, const struct vr_modal *m, size_t rows)
 {
 	if (rows == m->n)
 		return NULL;
 	if (m->count < m->n)
-		return vr_doc_str(a, "Modes 1–%zu of the %zu solved (analysis.modes) of %zu DOF%s.", rows, m->count, m->n,
-			    rows < m->count ? "; all solved modes are in results.json" : "");
+		return vr_doc_str(a, "Modes 1–%zu of the %zu solved (analysis.modes) of %zu DOF%s.", rows, m->count,
+				  m->n, rows < m->count ? "; all solved modes are in results.json" : "");
 	return vr_doc_str(a, "Modes 1–%zu of %zu; all are in results.json.", rows, m->n);
 }
 
@@ -114,12 +113,13 @@ static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r
 		CELL(t, i + 1, 1) = vr_doc_esc(a, c->names[i]);
 		CELL(t, i + 1, 2) = vr_doc_esc(a, c->labels[i]);
 		CELL(t, i + 1, 3) = vr_doc_num(a, r->model->M[i * n + i], -5);
-		CELL(t, i + 1, 4) = c->force_amp[i] > 0
-					    ? vr_doc_str(a, "%s sin(ωt%s)", vr_doc_num(a, c->force_amp[i], -4),
-						   c->force_phase[i] != 0
-							   ? vr_doc_str(a, " + %s", vr_doc_num(a, c->force_phase[i], 3))
-							   : "")
-					    : "—";
+		CELL(t, i + 1, 4) =
+			c->force_amp[i] > 0
+				? vr_doc_str(a, "%s sin(ωt%s)", vr_doc_num(a, c->force_amp[i], -4),
+					     c->force_phase[i] != 0
+						     ? vr_doc_str(a, " + %s", vr_doc_num(a, c->force_phase[i], 3))
+						     : "")
+				: "—";
 	}
 	t->title = "Masses and forces";
 	return t;
@@ -164,7 +164,9 @@ static struct vr_table *tb_matrices(struct vr_arena *a, const struct vr_results 
 		return NULL;
 	t = matrix_table(a, r, A[which], sym[which], unit[which]);
 	if (t)
-		t->title = which == 0 ? "Mass matrix" : which == 1 ? "Stiffness matrix" : "Damping matrix (physical dampers)";
+		t->title = which == 0	? "Mass matrix"
+			   : which == 1 ? "Stiffness matrix"
+					: "Damping matrix (physical dampers)";
 	return t;
 }
 
@@ -189,7 +191,7 @@ static struct vr_table *tb_frequencies(struct vr_arena *a, const struct vr_resul
 		CELL(t, k + 1, 2) = vr_doc_num(a, m->omega[k] / (2 * M_PI), 5);
 		CELL(t, k + 1, 3) = vr_doc_num(a, m->omega[k] * 60 / (2 * M_PI), 5);
 		CELL(t, k + 1, 4) = k < m->rigid ? "rigid-body mode"
-				    : gs > 1     ? vr_doc_str(a, "degenerate group %zu–%zu", g + 1, g + gs)
+				    : gs > 1	 ? vr_doc_str(a, "degenerate group %zu–%zu", g + 1, g + gs)
 						 : "";
 	}
 	t->title = "Natural frequencies";
@@ -209,7 +211,12 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 	t = vr_table_new(a, rows + 1, 6);
 	if (!t)
 		return NULL;
-	const char *hd[] = {"mode", "ζ", "Q<sub>i0</sub> (N/√kg)", "q<sub>i0</sub> (m√kg)", "φ<sub>i</sub> (rad)", "φ<sub>i</sub> (°)"};
+	const char *hd[] = {"mode",
+			    "ζ",
+			    "Q<sub>i0</sub> (N/√kg)",
+			    "q<sub>i0</sub> (m√kg)",
+			    "φ<sub>i</sub> (rad)",
+			    "φ<sub>i</sub> (°)"};
 	vr_table_header(t, hd);
 	for (size_t k = 0; k < rows; k++) {
 		CELL(t, k + 1, 0) = vr_doc_str(a, "%zu", k + 1);
@@ -217,13 +224,15 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 		CELL(t, k + 1, 2) = vr_doc_num(a, h->modal_force[k], 5);
 		CELL(t, k + 1, 3) = vr_doc_num(a, h->modal_amp[k], 5);
 		CELL(t, k + 1, 4) = vr_doc_num(a, h->modal_phase[k], 4);
-		CELL(t, k + 1, 5) = vr_doc_str(a, "%s", (vr_format_num(deg, sizeof deg, h->modal_phase[k] * 180 / M_PI, 0.1, 0), deg));
+		CELL(t, k + 1, 5) = vr_doc_str(
+			a, "%s", (vr_format_num(deg, sizeof deg, h->modal_phase[k] * 180 / M_PI, 0.1, 0), deg));
 	}
 	t->title = "Modal quantities";
-	t->note = vr_doc_str(a, "%s%s", modes_note(a, m, rows) ? vr_doc_str(a, "%s ", modes_note(a, m, rows)) : "", "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
-		  "φ<sub>i</sub> = atan2(2ζ<sub>i</sub>r<sub>i</sub>, 1 − r<sub>i</sub>²) ∈ [0, π], "
-		  "r<sub>i</sub> = ω/ω<sub>i</sub>. Signs follow the mode-shape sign convention; "
-		  "inside a degenerate group single values depend on the chosen basis.");
+	t->note = vr_doc_str(a, "%s%s", modes_note(a, m, rows) ? vr_doc_str(a, "%s ", modes_note(a, m, rows)) : "",
+			     "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
+			     "φ<sub>i</sub> = atan2(2ζ<sub>i</sub>r<sub>i</sub>, 1 − r<sub>i</sub>²) ∈ [0, π], "
+			     "r<sub>i</sub> = ω/ω<sub>i</sub>. Signs follow the mode-shape sign convention; "
+			     "inside a degenerate group single values depend on the chosen basis.");
 	return t;
 }
 
@@ -251,16 +260,20 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 		CELL(t, i + 1, 0) = vr_doc_str(a, "%zu", i + 1);
 		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", nm);
 		CELL(t, i + 1, 2) = vr_doc_str(a, "%s", len);
-		CELL(t, i + 1, 3) = vr_doc_str(a, "%s", (vr_format_num(deg, sizeof deg, h->phase[j] * 180 / M_PI, 0.1, 0), deg));
-		CELL(t, i + 1, 4) = vr_doc_str(a, "%s %%", vr_doc_num(a, h->amp[j] / fmax(h->amp[h->largest], 1e-300) * 100, 3));
+		CELL(t, i + 1, 3) =
+			vr_doc_str(a, "%s", (vr_format_num(deg, sizeof deg, h->phase[j] * 180 / M_PI, 0.1, 0), deg));
+		CELL(t, i + 1, 4) =
+			vr_doc_str(a, "%s %%", vr_doc_num(a, h->amp[j] / fmax(h->amp[h->largest], 1e-300) * 100, 3));
 	}
 	t->title = "Response amplitudes, largest first";
-	t->note = vr_doc_str(a, "%s A is 0-to-peak, φ the lag behind sin ωt.%s",
-		       h->direct ? "Exact steady state (K − ω²M + iωC)X = F;"
-		       : m->count < n ? vr_doc_str(a, "Modal superposition of the lowest %zu modes (residual |ZX − F|/|F| = %s);",
-					     m->count, vr_doc_num(a, h->residual, 2))
-				      : "Modal superposition of all modes, exact for modal damping;",
-		       rows < n ? vr_doc_str(a, " The %zu largest of %zu masses; all are in results.json.", rows, n) : "");
+	t->note = vr_doc_str(
+		a, "%s A is 0-to-peak, φ the lag behind sin ωt.%s",
+		h->direct ? "Exact steady state (K − ω²M + iωC)X = F;"
+		: m->count < n
+			? vr_doc_str(a, "Modal superposition of the lowest %zu modes (residual |ZX − F|/|F| = %s);",
+				     m->count, vr_doc_num(a, h->residual, 2))
+			: "Modal superposition of all modes, exact for modal damping;",
+		rows < n ? vr_doc_str(a, " The %zu largest of %zu masses; all are in results.json.", rows, n) : "");
 	return t;
 }
 
@@ -285,17 +298,19 @@ static struct vr_table *tb_critical_speeds(struct vr_arena *a, const struct vr_r
 	vr_table_header(t, hd);
 	t->align[4] = VR_LEFT;
 	if (rows < elastic)
-		t->note = vr_doc_str(a, "The %zu modes nearest the operating speed, of %zu; all are in results.json.", rows,
-			       elastic);
+		t->note = vr_doc_str(a, "The %zu modes nearest the operating speed, of %zu; all are in results.json.",
+				     rows, elastic);
 	size_t row = 1;
 	for (size_t k = from; k < from + rows; k++, row++) {
 		double rpm = m->omega[k] * 60 / (2 * M_PI), sep = (op - rpm) / rpm;
 		CELL(t, row, 0) = vr_doc_str(a, "%zu", k + 1);
 		CELL(t, row, 1) = vr_doc_num(a, rpm, 5);
 		CELL(t, row, 2) = vr_doc_num(a, m->omega[k] / (2 * M_PI), 5);
-		CELL(t, row, 3) = vr_doc_str(a, "%s %% %s", vr_doc_num(a, fabs(sep) * 100, 3), sep >= 0 ? "above" : "below");
-		CELL(t, row, 4) = fabs(sep) < mg ? vr_doc_str(a, "<b>inside the ±%s %% band</b>", vr_doc_num(a, mg * 100, -3))
-						 : vr_doc_str(a, "outside ±%s %%", vr_doc_num(a, mg * 100, -3));
+		CELL(t, row, 3) =
+			vr_doc_str(a, "%s %% %s", vr_doc_num(a, fabs(sep) * 100, 3), sep >= 0 ? "above" : "below");
+		CELL(t, row, 4) = fabs(sep) < mg
+					  ? vr_doc_str(a, "<b>inside the ±%s %% band</b>", vr_doc_num(a, mg * 100, -3))
+					  : vr_doc_str(a, "outside ±%s %%", vr_doc_num(a, mg * 100, -3));
 	}
 	t->title = "Critical speeds and the separation margin of the operating speed";
 	return t;
@@ -320,8 +335,10 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 	vr_table_header(t, hd);
 	t->align[0] = VR_LEFT;
 	if (rows < n)
-		t->note = vr_doc_str(a, "The %zu largest steady responders of %zu masses; all are in results.json "
-				  "(peaks) and transient.csv (histories).", rows, n);
+		t->note = vr_doc_str(a,
+				     "The %zu largest steady responders of %zu masses; all are in results.json "
+				     "(peaks) and transient.csv (histories).",
+				     rows, n);
 	for (size_t i = 0; i < rows; i++) {
 		size_t j = order[i];
 		char nm[400], l1[64], l2[64];
@@ -332,8 +349,9 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", l1);
 		CELL(t, i + 1, 2) = vr_doc_str(a, "%s", l2);
 		CELL(t, i + 1, 3) = vr_doc_num(a, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 3);
-		CELL(t, i + 1, 4) = tr->settle[j] >= tr->duration * 0.999 ? vr_doc_str(a, "&gt; %s s", vr_doc_num(a, tr->duration, 3))
-								    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
+		CELL(t, i + 1, 4) = tr->settle[j] >= tr->duration * 0.999
+					    ? vr_doc_str(a, "&gt; %s s", vr_doc_num(a, tr->duration, 3))
+					    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
 	}
 	t->title = tr->exact ? "Start-up transient (exact modal solution)" : "Start-up transient (Newmark integration)";
 	return t;
@@ -358,10 +376,12 @@ static struct vr_table *tb_damping(struct vr_arena *a, const struct vr_results *
 	CELL(t, 1, 2) = vr_doc_str(a, "modal ratio ζ = %s on every mode", vr_text_placeholder(a, "zeta", r));
 	CELL(t, 2, 0) = "Caughey ‖KM⁻¹C − CM⁻¹K‖ / ‖KM⁻¹C‖";
 	CELL(t, 2, 1) = vr_doc_num(a, r->caughey, 2);
-	CELL(t, 2, 2) = prop ? "proportional: the real modes decouple the damping" : "<b>not proportional</b>: real modes do not decouple it";
+	CELL(t, 2, 2) = prop ? "proportional: the real modes decouple the damping"
+			     : "<b>not proportional</b>: real modes do not decouple it";
 	CELL(t, 3, 0) = "modal superposition vs exact";
 	CELL(t, 3, 1) = vr_doc_num(a, h->modal_difference, 2);
-	CELL(t, 3, 2) = prop ? "agree (round-off)" : "modal superposition is off by this much; the exact solve is reported";
+	CELL(t, 3, 2) =
+		prop ? "agree (round-off)" : "modal superposition is off by this much; the exact solve is reported";
 	t->title = "Damping model";
 	return t;
 }
@@ -387,7 +407,8 @@ static struct vr_table *tb_sensitivity(struct vr_arena *a, const struct vr_resul
 		CELL(t, i + 1, 2) = vr_doc_str(a, "%s m/(%s)", vr_doc_num(a, sv->dA_dp, 3), sv->unit);
 		CELL(t, i + 1, 3) = sv->value != 0 ? vr_doc_num(a, sv->normalized, 3) : "—";
 	}
-	t->title = vr_doc_str(a, "Sensitivity of the amplitude at %s, largest first", vr_doc_esc(a, c->labels[ms->target]));
+	t->title = vr_doc_str(a, "Sensitivity of the amplitude at %s, largest first",
+			      vr_doc_esc(a, c->labels[ms->target]));
 	t->note = "Analytic derivatives of the exact steady state (damping matrix held at its nominal value). "
 		  "A normalised sensitivity of −0.5 means 1 % more of the parameter gives 0.5 % less amplitude.";
 	return t;
@@ -413,12 +434,15 @@ static struct vr_table *tb_measures(struct vr_arena *a, const struct vr_results 
 		vr_text_length(len, sizeof len, me->amp[ms->target]);
 		CELL(t, i + 1, 0) = vr_doc_esc(a, me->what);
 		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", len);
-		CELL(t, i + 1, 2) = vr_doc_str(a, "%s%s %%", me->target_change >= 0 ? "+" : "", vr_doc_num(a, me->target_change * 100, 3));
+		CELL(t, i + 1, 2) = vr_doc_str(a, "%s%s %%", me->target_change >= 0 ? "+" : "",
+					       vr_doc_num(a, me->target_change * 100, 3));
 		CELL(t, i + 1, 3) = me->worst_other > 0.005
-					    ? vr_doc_str(a, "%s +%s %%", vr_doc_esc(a, c->names[me->worst_dof]), vr_doc_num(a, me->worst_other * 100, 3))
+					    ? vr_doc_str(a, "%s +%s %%", vr_doc_esc(a, c->names[me->worst_dof]),
+							 vr_doc_num(a, me->worst_other * 100, 3))
 					    : "no mass worse";
 	}
-	t->title = vr_doc_str(a, "What-if changes, each solved exactly (target: %s)", vr_doc_esc(a, c->labels[ms->target]));
+	t->title = vr_doc_str(a, "What-if changes, each solved exactly (target: %s)",
+			      vr_doc_esc(a, c->labels[ms->target]));
 	return t;
 }
 
@@ -438,7 +462,8 @@ static struct vr_table *tb_checks(struct vr_arena *a, const struct vr_results *r
 	CELL(t, 0, 2) = "reading";
 	CELL(t, 5, 0) = "mass matrix condition number";
 	CELL(t, 5, 1) = vr_doc_num(a, r->model->mass_condition, 3);
-	CELL(t, 5, 2) = r->model->mass_condition > VR_ILL_CONDITIONED ? "<b>ill-conditioned: digits are lost</b>" : "well conditioned";
+	CELL(t, 5, 2) = r->model->mass_condition > VR_ILL_CONDITIONED ? "<b>ill-conditioned: digits are lost</b>"
+								      : "well conditioned";
 	double v[4] = {m->orthonormality, m->residual, r->model->symmetry, h->modal_difference};
 	const char *what[4] = {"M-orthonormality max|ΦᵀMΦ − I|", "eigen residual ‖Kφ − ω²Mφ‖ (relative)",
 			       "input symmetry defect (relative)", "modal superposition vs direct solve"};
@@ -466,7 +491,7 @@ static struct vr_table *tb_model(struct vr_arena *a, const struct vr_results *r,
  * damping matrix without dashpots, a run-up that was left out). */
 static const struct {
 	const char *name; /* table: in the template */
-	unsigned needs;   /* VR_NEED_* */
+	unsigned needs;	  /* VR_NEED_* */
 	struct vr_table *(*build)(struct vr_arena *a, const struct vr_results *r, size_t which);
 } tables[] = {
 	{"model", 0, tb_model},

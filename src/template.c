@@ -14,21 +14,23 @@
 #include "schema.h"
 #include "tables.h"
 static const struct {
-	const char *name;       /* type: in the template */
-	bool needs_text;        /* text: required */
-	bool needs_name;        /* name: required */
-	unsigned needs;         /* VR_NEED_* the section shows */
+	const char *name; /* type: in the template */
+	bool needs_text;  /* text: required */
+	bool needs_name;  /* name: required */
+	unsigned needs;	  /* VR_NEED_* the section shows */
 } kinds[] = {
-	[S_TITLE] = {"title", false, false},           [S_HEADING] = {"heading", true, false},
-	[S_PARAGRAPH] = {"paragraph", true, false},    [S_FIGURE] = {"figure", false, true},
-	[S_TABLE] = {"table", false, true},            [S_CONCLUSIONS] = {"conclusions", false, false},
-	[S_PROVENANCE] = {"provenance", false, false}, [S_PAGEBREAK] = {"pagebreak", false, false},
-	[S_VALIDATION] = {"validation", true, false},  [S_MEASURES] = {"measures", true, false, VR_NEED_MEASURES},
+	[S_TITLE] = {"title", false, false},
+	[S_HEADING] = {"heading", true, false},
+	[S_PARAGRAPH] = {"paragraph", true, false},
+	[S_FIGURE] = {"figure", false, true},
+	[S_TABLE] = {"table", false, true},
+	[S_CONCLUSIONS] = {"conclusions", false, false},
+	[S_PROVENANCE] = {"provenance", false, false},
+	[S_PAGEBREAK] = {"pagebreak", false, false},
+	[S_VALIDATION] = {"validation", true, false},
+	[S_MEASURES] = {"measures", true, false, VR_NEED_MEASURES},
 };
 #define NKINDS (sizeof kinds / sizeof kinds[0])
-
-
-
 
 struct tctx {
 	struct vr_schema y; /* the document, its path, the diagnostic */
@@ -67,8 +69,7 @@ static enum vr_status tmap(struct tctx *x, yaml_node_t *m, const char *where, co
 	return vr_schema_fields(&x->y, m, where, table, nallowed < 8 ? nallowed : 8, out);
 }
 
-static enum vr_status tnum(struct tctx *x, yaml_node_t *n, const char *what, double lo, double hi,
-			   double *out)
+static enum vr_status tnum(struct tctx *x, yaml_node_t *n, const char *what, double lo, double hi, double *out)
 {
 	const char *why = "not a number";
 	if (!sval(n) || !vr_schema_parse_number(sval(n), out, &why))
@@ -194,8 +195,7 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 	return VR_OK;
 }
 
-enum vr_status vr_template_load(const char *name, const char *dir, struct vr_template **out,
-				struct vr_diag *d)
+enum vr_status vr_template_load(const char *name, const char *dir, struct vr_template **out, struct vr_diag *d)
 {
 	*out = NULL;
 	char path[4096];
@@ -206,8 +206,10 @@ enum vr_status vr_template_load(const char *name, const char *dir, struct vr_tem
 		snprintf(path, sizeof path, "%s/%s.yaml", dir, name);
 	FILE *f = fopen(path, "rb");
 	if (!f)
-		return vr_fail(d, VR_E_NOINPUT, path, 0, 0, "cannot open template: %s (expected a template name "
-			       "such as report or paper, or a path)", strerror(errno));
+		return vr_fail(d, VR_E_NOINPUT, path, 0, 0,
+			       "cannot open template: %s (expected a template name "
+			       "such as report or paper, or a path)",
+			       strerror(errno));
 	struct vr_template *t = calloc(1, sizeof *t);
 	yaml_parser_t parser;
 	yaml_document_t doc;
@@ -269,4 +271,3 @@ void vr_template_free(struct vr_template *t)
 	vr_doc_arena_free(&t->arena);
 	free(t);
 }
-

@@ -17,20 +17,31 @@
 #include "doc.h"
 #include "plot.h"
 
-enum vr_section_kind { S_TITLE, S_HEADING, S_PARAGRAPH, S_FIGURE, S_TABLE, S_CONCLUSIONS, S_PROVENANCE, S_PAGEBREAK, S_VALIDATION, S_MEASURES };
+enum vr_section_kind {
+	S_TITLE,
+	S_HEADING,
+	S_PARAGRAPH,
+	S_FIGURE,
+	S_TABLE,
+	S_CONCLUSIONS,
+	S_PROVENANCE,
+	S_PAGEBREAK,
+	S_VALIDATION,
+	S_MEASURES
+};
 
 struct vr_section {
 	enum vr_section_kind kind;
-	char *text;         /* heading or paragraph text, with ${...} */
-	char *name;         /* figure or table name */
-	char *caption;      /* optional caption */
-	size_t line, col;   /* where the section is in the template */
+	char *text;	  /* heading or paragraph text, with ${...} */
+	char *name;	  /* figure or table name */
+	char *caption;	  /* optional caption */
+	size_t line, col; /* where the section is in the template */
 };
 
 struct vr_template {
 	char *path;
-	double pw, ph;                  /* page size, pt */
-	double mt, mr, mb, ml;          /* margins, pt */
+	double pw, ph;	       /* page size, pt */
+	double mt, mr, mb, ml; /* margins, pt */
 	struct vr_fonts fonts;
 	struct vr_section *s;
 	size_t ns;
@@ -40,8 +51,7 @@ struct vr_template {
 /* Load a template: name is a path (contains '/' or ends in .yaml) or the
  * name of a file in dir ("report" -> dir/report.yaml).  Errors carry the
  * template's FILE:LINE:COL (VR_E_DATA) or VR_E_NOINPUT. */
-enum vr_status vr_template_load(const char *name, const char *dir, struct vr_template **out,
-				struct vr_diag *d);
+enum vr_status vr_template_load(const char *name, const char *dir, struct vr_template **out, struct vr_diag *d);
 void vr_template_free(struct vr_template *t);
 
 /* The analyses the template's figures, tables and sections show (VR_NEED_*

@@ -113,9 +113,8 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 	return true;
 }
 
-enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char *buf,
-				size_t size, const char *file, size_t line, size_t col,
-				struct vr_diag *d)
+enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char *buf, size_t size, const char *file,
+			      size_t line, size_t col, struct vr_diag *d)
 {
 	size_t o = 0;
 	for (const char *p = text; *p;) {
@@ -178,9 +177,10 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 		char ai[64], ni[400];
 		vr_text_length(ai, sizeof ai, h->amp[order[i]]);
 		vr_figure_dof_name(r, order[i], ni, sizeof ni);
-		o += snprintf(buf + o, sizeof buf - (size_t)o, "%s %s (%s, %s of the largest)",
-			      i == 1 ? "; next come" : " and", ni, ai,
-			      vr_doc_str(&d->a, "%s %%", vr_doc_num(&d->a, h->amp[order[i]] / h->amp[order[0]] * 100, 2)));
+		o += snprintf(
+			buf + o, sizeof buf - (size_t)o, "%s %s (%s, %s of the largest)",
+			i == 1 ? "; next come" : " and", ni, ai,
+			vr_doc_str(&d->a, "%s %%", vr_doc_num(&d->a, h->amp[order[i]] / h->amp[order[0]] * 100, 2)));
 	}
 	snprintf(buf + o, sizeof buf - (size_t)o, ".");
 	vr_doc_text(d, buf, f->body, false, 4);
@@ -189,45 +189,53 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 	for (size_t k = m->rigid; k < nm; k++)
 		below += m->omega[k] < h->omega;
 	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
-	snprintf(buf, sizeof buf,
-		 "• The forcing frequency %s rad/s (%s rpm) lies %s %% %s the nearest natural frequency, "
-		 "%s rad/s of mode %zu. %s",
-		 vr_doc_num(&d->a, h->omega, -5), vr_doc_num(&d->a, h->omega * 60 / (2 * M_PI), -5), vr_doc_num(&d->a, fabs(margin), 3),
-		 margin >= 0 ? "above" : "below", vr_doc_num(&d->a, m->omega[near], 6), near + 1,
-		 below == nm - m->rigid && nm < c->n
-			 ? vr_doc_str(&d->a, "The machine runs above all %zu modes solved (analysis.modes): more are needed to "
-				       "tell which lie above it.", nm)
-		 : below == nm - m->rigid ? "The machine runs above all its natural frequencies: every resonance is "
-					    "passed during run-up and coast-down."
-		 : below == 0		  ? "The machine runs below all its natural frequencies."
-					  : vr_doc_str(&d->a, "%zu of the %zu elastic modes%s lie below the operating speed.",
-						 below, nm - m->rigid, nm < c->n ? " solved" : ""));
+	snprintf(
+		buf, sizeof buf,
+		"• The forcing frequency %s rad/s (%s rpm) lies %s %% %s the nearest natural frequency, "
+		"%s rad/s of mode %zu. %s",
+		vr_doc_num(&d->a, h->omega, -5), vr_doc_num(&d->a, h->omega * 60 / (2 * M_PI), -5),
+		vr_doc_num(&d->a, fabs(margin), 3), margin >= 0 ? "above" : "below",
+		vr_doc_num(&d->a, m->omega[near], 6), near + 1,
+		below == nm - m->rigid && nm < c->n
+			? vr_doc_str(&d->a,
+				     "The machine runs above all %zu modes solved (analysis.modes): more are needed to "
+				     "tell which lie above it.",
+				     nm)
+		: below == nm - m->rigid ? "The machine runs above all its natural frequencies: every resonance is "
+					   "passed during run-up and coast-down."
+		: below == 0		 ? "The machine runs below all its natural frequencies."
+			     : vr_doc_str(&d->a, "%zu of the %zu elastic modes%s lie below the operating speed.", below,
+					  nm - m->rigid, nm < c->n ? " solved" : ""));
 	vr_doc_text(d, buf, f->body, false, 3);
 	if (fabs(margin) <= VR_NEAR_RESONANCE * 100)
-		vr_doc_text(d,
-			 vr_doc_str(&d->a,
-			      "• <b>Warning: near resonance.</b> The forcing is within %s %% of mode %zu: the "
-			      "amplitudes are limited by damping alone and react strongly to any change of speed, "
-			      "stiffness or damping.",
-			      vr_doc_num(&d->a, fabs(margin), 2), near + 1),
-			 f->body, false, 3);
+		vr_doc_text(
+			d,
+			vr_doc_str(&d->a,
+				   "• <b>Warning: near resonance.</b> The forcing is within %s %% of mode %zu: the "
+				   "amplitudes are limited by damping alone and react strongly to any change of speed, "
+				   "stiffness or damping.",
+				   vr_doc_num(&d->a, fabs(margin), 2), near + 1),
+			f->body, false, 3);
 	else if (fabs(margin) < 20)
-		vr_doc_text(d,
-			 vr_doc_str(&d->a,
-			      "• The separation margin is below the customary 20 %%: moving the operating speed or "
-			      "retuning mode %zu lowers the risk of resonant amplification.",
-			      near + 1),
-			 f->body, false, 3);
+		vr_doc_text(
+			d,
+			vr_doc_str(
+				&d->a,
+				"• The separation margin is below the customary 20 %%: moving the operating speed or "
+				"retuning mode %zu lowers the risk of resonant amplification.",
+				near + 1),
+			f->body, false, 3);
 	snprintf(buf, sizeof buf,
 		 "• The paper's modal superposition and the exact complex solve agree to %s (relative)%s.",
 		 vr_doc_num(&d->a, h->modal_difference, 2),
-		 r->model->physical_damping ? "; the dampers make the damping non-proportional, so the exact solve is reported"
-					    : ", as they must for proportional damping");
+		 r->model->physical_damping
+			 ? "; the dampers make the damping non-proportional, so the exact solve is reported"
+			 : ", as they must for proportional damping");
 	vr_doc_text(d, buf, f->body, false, 3);
 }
 
 void vr_text_provenance(struct vr_doc *d, const struct vr_results *r, const struct vr_report_opts *o,
-		       const struct vr_fonts *f)
+			const struct vr_fonts *f)
 {
 	int maj = 0, min = 0, pat = 0;
 	LAPACKE_ilaver(&maj, &min, &pat);
@@ -258,7 +266,7 @@ void vr_text_provenance(struct vr_doc *d, const struct vr_results *r, const stru
 
 /* "Precautionary measures": the best few changes in plain words. */
 void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,
-			     const struct vr_fonts *f)
+		      const struct vr_fonts *f)
 {
 	const struct vr_measures *ms = r->measures;
 	if (!ms)
@@ -270,16 +278,16 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct
 	char base[64];
 	vr_text_length(base, sizeof base, r->h->amp[ms->target]);
 	vr_doc_text(d,
-		 vr_doc_str(&d->a,
-		      "The steady-state amplitude at %s is %s. Of the changes tried (%s spring halved and "
-		      "doubled, %s damper doubled or added, the speed ±10 %%, and a tuned absorber), these "
-		      "lower it most without making another mass worse by more than 20 %%:",
-		      vr_doc_esc(&d->a, c->labels[ms->target]), base,
-		      ms->springs_tried < ms->springs_total
-			      ? vr_doc_str(&d->a, "each of the %zu most sensitive", ms->springs_tried)
-			      : "every",
-		      ms->springs_tried < ms->springs_total ? "their" : "every"),
-		 f->body, false, 5);
+		    vr_doc_str(&d->a,
+			       "The steady-state amplitude at %s is %s. Of the changes tried (%s spring halved and "
+			       "doubled, %s damper doubled or added, the speed ±10 %%, and a tuned absorber), these "
+			       "lower it most without making another mass worse by more than 20 %%:",
+			       vr_doc_esc(&d->a, c->labels[ms->target]), base,
+			       ms->springs_tried < ms->springs_total
+				       ? vr_doc_str(&d->a, "each of the %zu most sensitive", ms->springs_tried)
+				       : "every",
+			       ms->springs_tried < ms->springs_total ? "their" : "every"),
+		    f->body, false, 5);
 	d->b[d->nb - 1].keep_next = true;
 	size_t said = 0;
 	for (size_t i = 0; i < ms->nmeas && said < 4; i++) {
@@ -294,28 +302,32 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct
 			bool frahm = me->kind == VR_MEASURE_FRAHM;
 			vr_text_length(la, sizeof la, me->absorber_amp);
 			snprintf(extra, sizeof extra,
-				 " The absorber (k = %s N/m, c = %s N s/m) itself moves %s: its mounting must take that.",
-				 vr_doc_num(&d->a, frahm ? ms->frahm_k : ms->tva_k, 3), vr_doc_num(&d->a, frahm ? ms->frahm_c : ms->tva_c, 3),
-				 la);
+				 " The absorber (k = %s N/m, c = %s N s/m) itself moves %s: its mounting must take "
+				 "that.",
+				 vr_doc_num(&d->a, frahm ? ms->frahm_k : ms->tva_k, 3),
+				 vr_doc_num(&d->a, frahm ? ms->frahm_c : ms->tva_c, 3), la);
 		}
 		vr_doc_text(d,
-			 vr_doc_str(&d->a, "%zu. %s: the amplitude falls to %s (%s %%)%s.%s", ++said, vr_doc_esc(&d->a, me->what), len,
-			      vr_doc_num(&d->a, me->target_change * 100, 3),
-			      me->worst_other > 0.005 ? vr_doc_str(&d->a, "; %s rises by %s %%", vr_doc_esc(&d->a, c->names[me->worst_dof]),
-							     vr_doc_num(&d->a, me->worst_other * 100, 2))
-						      : "",
-			      extra),
-			 f->body, false, 3);
+			    vr_doc_str(&d->a, "%zu. %s: the amplitude falls to %s (%s %%)%s.%s", ++said,
+				       vr_doc_esc(&d->a, me->what), len, vr_doc_num(&d->a, me->target_change * 100, 3),
+				       me->worst_other > 0.005 ? vr_doc_str(&d->a, "; %s rises by %s %%",
+									    vr_doc_esc(&d->a, c->names[me->worst_dof]),
+									    vr_doc_num(&d->a, me->worst_other * 100, 2))
+							       : "",
+				       extra),
+			    f->body, false, 3);
 	}
 	if (!said)
-		vr_doc_text(d, "None of the changes tried lowers it by more than 1 % without harm elsewhere.", f->body, false, 3);
+		vr_doc_text(d, "None of the changes tried lowers it by more than 1 % without harm elsewhere.", f->body,
+			    false, 3);
 	if (ms->nsens) {
 		const struct vr_sensitivity *sv = &ms->sens[0];
 		vr_doc_text(d,
-			 vr_doc_str(&d->a,
-			      "The amplitude is most sensitive to the %s: 1 %% more of it changes the amplitude by %s %%.",
-			      vr_doc_esc(&d->a, sv->name), vr_doc_num(&d->a, sv->normalized, 2)),
-			 f->body, false, 3);
+			    vr_doc_str(&d->a,
+				       "The amplitude is most sensitive to the %s: 1 %% more of it changes the "
+				       "amplitude by %s %%.",
+				       vr_doc_esc(&d->a, sv->name), vr_doc_num(&d->a, sv->normalized, 2)),
+			    f->body, false, 3);
 	}
 }
 
@@ -394,7 +406,8 @@ bool vr_text_erratum(const struct vr_case *c, const struct vr_ref_result *rr, si
 		vr_format_escape(rd, sizeof rd, reading ? reading : note);
 		snprintf(out, size, "• %s, %s: within tolerance, but %s.", q, item, rd);
 	} else if (v->why & VR_WHY_CONTRADICTS) {
-		snprintf(out, size, "• %s, %s: the printed sign contradicts the printed mode shape (value ok up to sign).", q,
+		snprintf(out, size,
+			 "• %s, %s: the printed sign contradicts the printed mode shape (value ok up to sign).", q,
 			 item);
 	} else {
 		return false;
@@ -405,7 +418,7 @@ bool vr_text_erratum(const struct vr_case *c, const struct vr_ref_result *rr, si
 /* "Validation against the source": the comparison table, its notes, and the
  * errata in plain words.  Nothing when the case gives no reference. */
 void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,
-		       const struct vr_fonts *f, double cw, cairo_t *cr)
+			const struct vr_fonts *f, double cw, cairo_t *cr)
 {
 	const struct vr_ref_result *rr = r->ref;
 	if (!rr)
@@ -415,20 +428,21 @@ void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const stru
 	d->b[d->nb - 1].outline = vr_doc_str(&d->a, "%s", se->text);
 	const struct vr_reference *ref = &r->c->ref;
 	vr_doc_text(d,
-		 vr_doc_str(&d->a,
-		      "Every value the case file quotes from %s is compared with the computed one (relative "
-		      "tolerance %s unless a value carries its own). Mode shapes and modal quantities are "
-		      "compared up to each mode's sign; inside a degenerate group single values are not "
-		      "comparable, and basis-independent invariants are compared instead. Result: "
-		      "<b>%zu ok, %zu mismatch, %zu not comparable</b>.",
-		      ref->source ? vr_doc_esc(&d->a, ref->source) : "the source", vr_doc_num(&d->a, ref->tolerance, -3),
-		      rr->count[VR_REF_OK], rr->count[VR_REF_MISMATCH], rr->count[VR_REF_NOT_COMPARABLE]),
-		 f->body, false, 5);
+		    vr_doc_str(&d->a,
+			       "Every value the case file quotes from %s is compared with the computed one (relative "
+			       "tolerance %s unless a value carries its own). Mode shapes and modal quantities are "
+			       "compared up to each mode's sign; inside a degenerate group single values are not "
+			       "comparable, and basis-independent invariants are compared instead. Result: "
+			       "<b>%zu ok, %zu mismatch, %zu not comparable</b>.",
+			       ref->source ? vr_doc_esc(&d->a, ref->source) : "the source",
+			       vr_doc_num(&d->a, ref->tolerance, -3), rr->count[VR_REF_OK], rr->count[VR_REF_MISMATCH],
+			       rr->count[VR_REF_NOT_COMPARABLE]),
+		    f->body, false, 5);
 	struct vr_table *t = vr_table_new(&d->a, rr->nrows + 1, 6);
 	if (!t)
 		return;
 	const char *hd[] = {"quantity", "item", "printed", "computed", "rel. error", "status"};
-		vr_table_header(t, hd);
+	vr_table_header(t, hd);
 	t->align[1] = t->align[5] = VR_LEFT;
 	/* notes numbered in order of first use; a repeated note keeps its number */
 	size_t *num_of = vr_doc_alloc(&d->a, rr->nrows * sizeof *num_of), nnote = 0;
@@ -456,7 +470,9 @@ void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const stru
 		CELL(t, i + 1, 2) = vr_doc_num(&d->a, v->expected, v->src ? -6 : 5); /* printed digits, as printed */
 		CELL(t, i + 1, 3) = vr_doc_num(&d->a, v->computed, 5);
 		CELL(t, i + 1, 4) = v->status == VR_REF_NOT_COMPARABLE ? "—" : vr_doc_num(&d->a, v->rel_error, 2);
-		const char *st = v->status == VR_REF_OK ? "ok" : v->status == VR_REF_MISMATCH ? "<b>mismatch</b>" : "not comparable";
+		const char *st = v->status == VR_REF_OK		? "ok"
+				 : v->status == VR_REF_MISMATCH ? "<b>mismatch</b>"
+								: "not comparable";
 		CELL(t, i + 1, 5) = num_of[i] ? vr_doc_str(&d->a, "%s [%zu]", st, num_of[i]) : (char *)st;
 	}
 	t->title = "Comparison with the source";
@@ -487,4 +503,3 @@ void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const stru
 	if (!found)
 		vr_doc_text(d, "None: every comparable value agrees within its tolerance.", f->body, false, 3);
 }
-

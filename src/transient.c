@@ -77,10 +77,9 @@ static enum vr_status sample(struct vr_transient *tr, const struct vr_harmonic *
 	return rows && rows->row ? rows->row(rows->ctx, t, x, NULL, d) : VR_OK;
 }
 
-static enum vr_status newmark(size_t n, const double *M, const double *K, const double *Ct,
-			      const double *f_re, const double *f_im, double w, double dtmax,
-			      struct vr_transient *tr, const struct vr_harmonic *steady, const struct vr_rows *rows,
-			      struct vr_diag *d)
+static enum vr_status newmark(size_t n, const double *M, const double *K, const double *Ct, const double *f_re,
+			      const double *f_im, double w, double dtmax, struct vr_transient *tr,
+			      const struct vr_harmonic *steady, const struct vr_rows *rows, struct vr_diag *d)
 {
 	/* average acceleration: unconditionally stable, second order */
 	double duration = tr->duration;
@@ -135,7 +134,8 @@ static enum vr_status newmark(size_t n, const double *M, const double *K, const 
 			for (size_t j = 0; j < n; j++)
 				tmp[j] = 2 / h * u[j] + v[j];
 			cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, Ct, ni, tmp, 1, 1, r, 1);
-			LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, Keff, (lapack_int)n, ipiv, r, (lapack_int)n);
+			LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, Keff, (lapack_int)n, ipiv, r,
+				       (lapack_int)n);
 			for (size_t j = 0; j < n; j++) {
 				double un = r[j], vn = 2 / h * (un - u[j]) - v[j];
 				a[j] = 4 / (h * h) * (un - u[j]) - 4 / h * v[j] - a[j];
@@ -160,10 +160,9 @@ done:
 #define VR_BLOCK 256 /* samples formed per product Phi q */
 
 enum vr_status vr_transient_run(size_t n, const double *M, const double *K, const double *C,
-				     const struct vr_modal *modes, const double *zeta,
-				     const double *f_re, const double *f_im, const struct vr_harmonic *steady,
-				     double duration, size_t samples, bool exact, const struct vr_rows *rows,
-				     struct vr_transient **out, struct vr_diag *d)
+				const struct vr_modal *modes, const double *zeta, const double *f_re,
+				const double *f_im, const struct vr_harmonic *steady, double duration, size_t samples,
+				bool exact, const struct vr_rows *rows, struct vr_transient **out, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
 	double w = steady->omega;
@@ -173,8 +172,8 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 	double complex *P = calloc(nm, sizeof *P);
 	double *Ct = NULL, *q = NULL, *xb = NULL;
 	*out = NULL;
-	if (!tr || !mf || !P || !(tr->keep = calloc(n, sizeof *tr->keep)) || !(tr->peak = calloc(n, sizeof *tr->peak)) ||
-	    !(tr->settle = calloc(n, sizeof *tr->settle))) {
+	if (!tr || !mf || !P || !(tr->keep = calloc(n, sizeof *tr->keep)) ||
+	    !(tr->peak = calloc(n, sizeof *tr->peak)) || !(tr->settle = calloc(n, sizeof *tr->settle))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}

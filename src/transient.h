@@ -24,19 +24,18 @@
  * every sample goes to rows, the held DOFs stay in x. */
 struct vr_transient {
 	size_t n, samples;
-	double duration;          /* s */
-	bool exact;               /* modal closed form (else Newmark) */
-	size_t nkeep, *keep;      /* the DOFs held (vr_sweep_keep) */
-	double *x;                /* samples*nkeep: x[k*nkeep + i] is DOF keep[i], m */
-	double *peak;             /* n largest |x_j| over the run, m */
-	double *settle;           /* n time after which |x_j - steady| stays below 5 % of A_j, s */
+	double duration;     /* s */
+	bool exact;	     /* modal closed form (else Newmark) */
+	size_t nkeep, *keep; /* the DOFs held (vr_sweep_keep) */
+	double *x;	     /* samples*nkeep: x[k*nkeep + i] is DOF keep[i], m */
+	double *peak;	     /* n largest |x_j| over the run, m */
+	double *settle;	     /* n time after which |x_j - steady| stays below 5 % of A_j, s */
 };
 
 enum vr_status vr_transient_run(size_t n, const double *M, const double *K, const double *C,
 				const struct vr_modal *modes, const double *zeta, const double *f_re,
-				const double *f_im, const struct vr_harmonic *steady, double duration,
-				size_t samples, bool exact, const struct vr_rows *rows, struct vr_transient **out,
-				struct vr_diag *d);
+				const double *f_im, const struct vr_harmonic *steady, double duration, size_t samples,
+				bool exact, const struct vr_rows *rows, struct vr_transient **out, struct vr_diag *d);
 void vr_transient_free(struct vr_transient *t);
 
 #endif

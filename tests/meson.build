@@ -14,6 +14,7 @@ test('case-parser', test_case, suite: 'unit', env: test_env, args: [meson.projec
 
 sh = find_program('sh')
 test('layers', sh, suite: 'unit', args: [files('check-layers.sh'), meson.project_source_root() / 'src'])
+test('format', sh, suite: 'unit', args: [files('check-format.sh'), meson.project_source_root()])
 test('bad-cases', sh, suite: 'cli', env: test_env, timeout: 300,
   args: [files('run-bad-cases.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad'],
   depends: vibreport)

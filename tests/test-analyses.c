@@ -58,7 +58,8 @@ static void test_transient_one_dof(void)
 	struct vr_modal *m;
 	struct vr_harmonic *h;
 	struct vr_transient *tr, *nm;
-	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK && vr_response_harmonic(1, M, K, NULL, m, zeta, fr, fi, w, &h, &d) == VR_OK,
+	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK &&
+		      vr_response_harmonic(1, M, K, NULL, m, zeta, fr, fi, w, &h, &d) == VR_OK,
 	      "%s", d.msg);
 	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, fr, fi, h, 3, 3001, true, NULL, &tr, &d) == VR_OK, "%s", d.msg);
 	double wn = 20, z = 0.05, wd = wn * sqrt(1 - z * z), sg = z * wn;
@@ -96,9 +97,11 @@ static void test_transient_mdof(void)
 	struct vr_modal *m;
 	struct vr_harmonic *h;
 	struct vr_transient *ex, *nm;
-	CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK && vr_response_harmonic(n, M, K, C, m, zeta, fr, fi, w, &h, &d) == VR_OK,
+	CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK &&
+		      vr_response_harmonic(n, M, K, C, m, zeta, fr, fi, w, &h, &d) == VR_OK,
 	      "%s", d.msg);
-	CHECK(vr_response_caughey(n, M, K, C) < 1e-12, "Rayleigh damping passes Caughey (%g)", vr_response_caughey(n, M, K, C));
+	CHECK(vr_response_caughey(n, M, K, C) < 1e-12, "Rayleigh damping passes Caughey (%g)",
+	      vr_response_caughey(n, M, K, C));
 	CHECK(vr_transient_run(n, M, K, C, m, zeta, fr, fi, h, 2, 2001, true, NULL, &ex, &d) == VR_OK &&
 		      vr_transient_run(n, M, K, C, m, zeta, fr, fi, h, 2, 2001, false, NULL, &nm, &d) == VR_OK,
 	      "%s", d.msg);
@@ -117,7 +120,8 @@ static void test_transient_mdof(void)
 	CHECK(late < 0.2 * h->amp[0], "approaches the steady state (%g)", late);
 	double Cd[9] = {0};
 	Cd[0] = 5;
-	CHECK(vr_response_caughey(n, M, K, Cd) > 1e-2, "a lone dashpot fails Caughey (%g)", vr_response_caughey(n, M, K, Cd));
+	CHECK(vr_response_caughey(n, M, K, Cd) > 1e-2, "a lone dashpot fails Caughey (%g)",
+	      vr_response_caughey(n, M, K, Cd));
 	vr_transient_free(ex);
 	vr_transient_free(nm);
 	vr_harmonic_free(h);
@@ -141,7 +145,8 @@ static void test_den_hartog(void)
 	struct vr_modal *m;
 	struct vr_sweep *sw;
 	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0};
-	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK && vr_sweep_run(2, M, K, C, m, zeta, &f, w, 4001, NULL, NULL, NULL, &sw, &d) == VR_OK,
+	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK &&
+		      vr_sweep_run(2, M, K, C, m, zeta, &f, w, 4001, NULL, NULL, NULL, &sw, &d) == VR_OK,
 	      "%s", d.msg);
 	double peak = 0;
 	for (int i = 0; i <= 4000; i++)
@@ -214,7 +219,8 @@ static void test_sensitivity(void)
 			/* perturb the named parameter by +-h and re-solve exactly */
 			double amp2[2];
 			for (int sgn = 0; sgn < 2; sgn++) {
-				double *M2 = vec(9), *K2 = vec(9), *C2 = vec(9), hstep = 1e-6 * fmax(fabs(sv->value), 1);
+				double *M2 = vec(9), *K2 = vec(9), *C2 = vec(9),
+				       hstep = 1e-6 * fmax(fabs(sv->value), 1);
 				memcpy(M2, Mv, 9 * sizeof *M2);
 				memcpy(K2, Kv, 9 * sizeof *K2);
 				memcpy(C2, Cv, 9 * sizeof *C2);

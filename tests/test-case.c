@@ -18,15 +18,16 @@ static void test_numbers(void)
 {
 	static const struct {
 		const char *s; /* input */
-		int ok;        /* accepted */
+		int ok;	       /* accepted */
 		double v;      /* value when accepted */
 	} t[] = {
-		{"0", 1, 0}, {"50", 1, 50}, {"-2", 1, -2}, {"+3.5", 1, 3.5}, {"2.0e5", 1, 2e5},
-		{".5", 1, 0.5}, {"1E-3", 1, 1e-3}, {"4.9e-324", 1, 4.9e-324},
-		{"", 0, 0}, {"abc", 0, 0}, {"0x10", 0, 0}, {"nan", 0, 0}, {".nan", 0, 0},
-		{"inf", 0, 0}, {"-.inf", 0, 0}, {"1e999", 0, 0}, {"-1e999", 0, 0}, {"1e-999", 0, 0},
-		{"5kg", 0, 0}, {"1,5", 0, 0}, {" 5", 0, 0}, {"5 ", 0, 0}, {"1_000", 0, 0},
-		{"--1", 0, 0}, {".", 0, 0}, {"e5", 0, 0}, {"0x1p3", 0, 0},
+		{"0", 1, 0},	   {"50", 1, 50},    {"-2", 1, -2},	{"+3.5", 1, 3.5},
+		{"2.0e5", 1, 2e5}, {".5", 1, 0.5},   {"1E-3", 1, 1e-3}, {"4.9e-324", 1, 4.9e-324},
+		{"", 0, 0},	   {"abc", 0, 0},    {"0x10", 0, 0},	{"nan", 0, 0},
+		{".nan", 0, 0},	   {"inf", 0, 0},    {"-.inf", 0, 0},	{"1e999", 0, 0},
+		{"-1e999", 0, 0},  {"1e-999", 0, 0}, {"5kg", 0, 0},	{"1,5", 0, 0},
+		{" 5", 0, 0},	   {"5 ", 0, 0},     {"1_000", 0, 0},	{"--1", 0, 0},
+		{".", 0, 0},	   {"e5", 0, 0},     {"0x1p3", 0, 0},
 	};
 	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
 		double v = -12345;
@@ -72,9 +73,9 @@ static void test_assembly(const char *root)
 	CHECK(paper->omega == 2 * M_PI * 1750 / 60, "1750 rpm = 183.26 rad/s");
 	CHECK(fabs(paper->omega - 183.26) < 5e-3, "omega as printed");
 	CHECK(paper->force_amp[0] == 50 && paper->force_amp[4] == 20 && paper->force_amp[5] == 20 &&
-	      paper->force_amp[1] == 0, "forces 50/0/0/0/20/20");
-	CHECK(vr_case_find_dof(lathe, "Bed") == 3 && vr_case_find_dof(lathe, "bed") == 3,
-	      "DOF found by name or label");
+		      paper->force_amp[1] == 0,
+	      "forces 50/0/0/0/20/20");
+	CHECK(vr_case_find_dof(lathe, "Bed") == 3 && vr_case_find_dof(lathe, "bed") == 3, "DOF found by name or label");
 	vr_model_free(mp);
 	vr_model_free(ml);
 	vr_case_free(paper);
@@ -116,8 +117,8 @@ static void test_results_json(const char *root)
 	char dir[] = "/tmp/vr-test-XXXXXX";
 	CHECK(mkdtemp(dir) != NULL, "mkdtemp");
 	CHECK(vr_model_assemble(c, &model, &d) == VR_OK && vr_modal_solve(6, model->M, model->K, &m, &d) == VR_OK &&
-	      vr_response_harmonic(6, model->M, model->K, NULL, m, c->zeta, c->force_re, c->force_im, c->omega,
-				   &h, &d) == VR_OK,
+		      vr_response_harmonic(6, model->M, model->K, NULL, m, c->zeta, c->force_re, c->force_im, c->omega,
+					   &h, &d) == VR_OK,
 	      "pipeline: %s", d.msg);
 	struct vr_results r = {c, model, m, h, NULL, NULL, NULL, NULL, NULL, 0};
 	CHECK(vr_out_new(dir, &o, &d) == VR_OK, "%s", d.msg);
@@ -146,8 +147,7 @@ static void test_results_json(const char *root)
 	for (size_t k = 0; k < 6; k++)
 		CHECK(item(&doc, amp, k) == h->amp[k], "amplitude %zu round-trips exactly", k + 1);
 	yaml_node_t *g = get(&doc, rootn, "degenerate_groups");
-	CHECK(g && g->type == YAML_SEQUENCE_NODE &&
-	      g->data.sequence.items.top - g->data.sequence.items.start == 1,
+	CHECK(g && g->type == YAML_SEQUENCE_NODE && g->data.sequence.items.top - g->data.sequence.items.start == 1,
 	      "one degenerate group");
 	if (g && g->type == YAML_SEQUENCE_NODE && g->data.sequence.items.top > g->data.sequence.items.start) {
 		yaml_node_t *g0 = yaml_document_get_node(&doc, g->data.sequence.items.start[0]);

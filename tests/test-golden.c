@@ -18,8 +18,8 @@
 #include "analyse.h"
 #include "plot.h"
 
-#define DPI 48.0
-#define CHANNEL_TOL 64     /* a pixel differs when a channel moves more than this */
+#define DPI	       48.0
+#define CHANNEL_TOL    64   /* a pixel differs when a channel moves more than this */
 #define PIXEL_FRACTION 0.01 /* at most this share of pixels may differ */
 
 static cairo_surface_t *render(const struct vr_figure *fig, const struct vr_results *r)
@@ -85,9 +85,9 @@ static char *chain_case(size_t n, size_t *len)
 	for (size_t i = 2; i <= n; i++)
 		k += (size_t)snprintf(b + k, cap - k, "  - {name: k%zu, between: [m%zu, m%zu], stiffness: 1e4}\n", i,
 				      i - 1, i);
-	k += (size_t)snprintf(b + k, cap - k,
-			      "damping: {ratio: 0.02}\nexcitation:\n  speed_rpm: 600\n  forces: [{at: m%zu, amplitude: 10}]\n",
-			      n);
+	k += (size_t)snprintf(
+		b + k, cap - k,
+		"damping: {ratio: 0.02}\nexcitation:\n  speed_rpm: 600\n  forces: [{at: m%zu, amplitude: 10}]\n", n);
 	*len = k;
 	return b;
 }
@@ -131,8 +131,8 @@ int main(int argc, char **argv)
 	char *bytes = chain_case(300, &len);
 	CHECK(bytes != NULL, "chain case");
 	CHECK(vr_analyse(path, NULL, 0, &o, &lathe, &d) == VR_OK, "%s", d.msg);
-	CHECK(bytes && vr_analyse("chain-300 (generated)", (unsigned char *)bytes, len, &o, &chain, &d) == VR_OK,
-	      "%s", d.msg);
+	CHECK(bytes && vr_analyse("chain-300 (generated)", (unsigned char *)bytes, len, &o, &chain, &d) == VR_OK, "%s",
+	      d.msg);
 	if (lathe && chain) {
 		CHECK(lathe->c->n == 6 && chain->c->n == 300, "sizes %zu, %zu", lathe->c->n, chain->c->n);
 		figures(root, "lathe", &lathe->r, regen);

@@ -96,7 +96,8 @@ static void test_chains(void)
 			struct vr_modal *m;
 			CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK, "chain %zu: %s", n, d.msg);
 			for (size_t k = 0; k < n; k++) {
-				double w = fixed ? 2 * sqrt(kk / mm) * sin((double)(k + 1) * M_PI / (2.0 * (double)(n + 1)))
+				double w = fixed ? 2 * sqrt(kk / mm) *
+							   sin((double)(k + 1) * M_PI / (2.0 * (double)(n + 1)))
 						 : 2 * sqrt(kk / mm) * sin((double)k * M_PI / (2.0 * (double)n));
 				CHECK_CLOSE(m->omega[k], w, 1e-10, 1e-9 * sqrt(kk / mm),
 					    fixed ? "fixed-fixed chain omega_k" : "free-free chain omega_k");
@@ -192,8 +193,8 @@ static void test_random_spd(void)
 static void test_superposition(void)
 {
 	size_t n = 7;
-	double *M = zeros(n * n), *K = zeros(n * n), *C = zeros(n * n), *zeta = zeros(n),
-	       *fr = zeros(n), *fi = zeros(n);
+	double *M = zeros(n * n), *K = zeros(n * n), *C = zeros(n * n), *zeta = zeros(n), *fr = zeros(n),
+	       *fi = zeros(n);
 	chain(n, 1, 1, 1, M, K);
 	for (size_t i = 0; i < n; i++) {
 		M[i * n + i] = 1 + 0.3 * (double)i;
@@ -219,8 +220,7 @@ static void test_superposition(void)
 	for (size_t i = 0; i < n * n; i++)
 		C[i] = 0.01 * M[i] + 2e-4 * K[i];
 	CHECK(vr_response_harmonic(n, M, K, C, m, none, fr, fi, 80, &h, &d) == VR_OK, "%s", d.msg);
-	CHECK(h->modal_difference < 1e-11, "Rayleigh damping: superposition = direct (%g)",
-	      h->modal_difference);
+	CHECK(h->modal_difference < 1e-11, "Rayleigh damping: superposition = direct (%g)", h->modal_difference);
 	/* the direct solve agrees with an independent complex Gaussian elimination */
 	{
 		double complex A[49], b[7];
@@ -250,8 +250,7 @@ static void test_superposition(void)
 	memset(C, 0, n * n * sizeof *C);
 	C[0] = 40; /* one dashpot at mass 1 to ground: not proportional */
 	CHECK(vr_response_harmonic(n, M, K, C, m, none, fr, fi, 80, &h, &d) == VR_OK, "%s", d.msg);
-	CHECK(h->modal_difference > 1e-3, "non-proportional damping: difference reported (%g)",
-	      h->modal_difference);
+	CHECK(h->modal_difference > 1e-3, "non-proportional damping: difference reported (%g)", h->modal_difference);
 	vr_harmonic_free(h);
 	vr_modal_free(m);
 	free(none);
@@ -266,7 +265,7 @@ static void test_superposition(void)
 static void test_paper(void)
 {
 	/* The paper's printed M and K (K x 1e5) */
-	static const double k[36] = {2, 0, 0, -2, 0, 0, 0, 1, 0, -1, 0, 0, 0, 0, 1, -1, 0, 0,
+	static const double k[36] = {2,	 0,  0,	 -2, 0,	 0,  0, 1, 0, -1, 0, 0, 0, 0, 1, -1, 0, 0,
 				     -2, -1, -1, 20, -5, -5, 0, 0, 0, -5, 8, 0, 0, 0, 0, -5, 0, 8};
 	static const double mass[6] = {50, 25, 25, 100, 200, 200};
 	static const double printed[6] = {41.8694, 63.2456, 63.2456, 63.2456, 63.2456, 149.1541};
@@ -290,7 +289,8 @@ static void test_paper(void)
 	 * of the next DOF, M-orthonormalised, so it is zero at the DOFs before it */
 	for (int md = 1; md < 5; md++)
 		for (int i = 0; i < md - 1; i++)
-			CHECK(m->phi[md * 6 + i] == 0, "canonical mode %d is zero at DOF %d (%g)", md + 1, i + 1, m->phi[md * 6 + i]);
+			CHECK(m->phi[md * 6 + i] == 0, "canonical mode %d is zero at DOF %d (%g)", md + 1, i + 1,
+			      m->phi[md * 6 + i]);
 	CHECK_CLOSE(m->phi[4 * 6 + 4], 0.05, 1e-14, 0, "mode 5: the legs in antiphase, 1/sqrt(400)");
 	CHECK_CLOSE(m->phi[4 * 6 + 5], -0.05, 1e-14, 0, "mode 5: the other leg");
 	CHECK(m->orthonormality < 1e-14, "still M-orthonormal (%g)", m->orthonormality);
@@ -338,9 +338,9 @@ static void test_errors(void)
 	vr_fail(&d4, VR_E_DATA, "a", 1, 2, "first");
 	vr_fail(&d4, VR_E_IO, "b", 3, 4, "second");
 	CHECK(d4.status == VR_E_DATA && !strcmp(d4.msg, "first") && d4.line == 1, "first error kept");
-	CHECK(vr_exit_code(VR_E_DATA) == 65 && vr_exit_code(VR_E_CANTCREAT) == 73 &&
-	      vr_exit_code(VR_E_NOINPUT) == 66 && vr_exit_code(VR_E_USAGE) == 64 &&
-	      vr_exit_code(VR_E_IO) == 74 && vr_exit_code(VR_E_INTERNAL) == 70,
+	CHECK(vr_exit_code(VR_E_DATA) == 65 && vr_exit_code(VR_E_CANTCREAT) == 73 && vr_exit_code(VR_E_NOINPUT) == 66 &&
+		      vr_exit_code(VR_E_USAGE) == 64 && vr_exit_code(VR_E_IO) == 74 &&
+		      vr_exit_code(VR_E_INTERNAL) == 70,
 	      "sysexits codes");
 }
 

@@ -16,12 +16,12 @@
 static void test_ticks(void)
 {
 	static const struct {
-		double lo, hi;   /* data range */
-		size_t max;      /* at most this many ticks */
+		double lo, hi; /* data range */
+		size_t max;    /* at most this many ticks */
 		bool expand;
-		double step;     /* expected step */
-		double first;    /* expected first tick */
-		size_t n;        /* expected count */
+		double step;  /* expected step */
+		double first; /* expected first tick */
+		size_t n;     /* expected count */
 	} t[] = {
 		{0, 1, 6, false, 0.2, 0, 6},
 		{0, 0.2, 5, false, 0.05, 0, 5},
@@ -68,12 +68,16 @@ static void test_format(void)
 		{0, 0.05, 0, "0"},
 		{0.05, 0.05, 0, "0.05"},
 		{0.1, 0.05, 0, "0.10"},
-		{-20, 10, 0, "\xe2\x88\x92" "20"},
+		{-20, 10, 0,
+		 "\xe2\x88\x92"
+		 "20"},
 		{-1e-17, 0.5, 0, "0"},
 		{41.869430782378721, 0, 6, "41.8694"},
 		{149.15411749582913, 0, 6, "149.154"},
 		{3.4774545999092573e-05, 0, 4, "3.477×10⁻⁵"},
-		{-1.5183963726171562e-05, 0, 5, "\xe2\x88\x92" "1.5184×10⁻⁵"},
+		{-1.5183963726171562e-05, 0, 5,
+		 "\xe2\x88\x92"
+		 "1.5184×10⁻⁵"},
 		{2e5, 0, -3, "2×10⁵"},
 		{1750, 0, -5, "1750"},
 		{183.25957145940458, 0, -5, "183.26"},
@@ -84,8 +88,8 @@ static void test_format(void)
 	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
 		char buf[64];
 		vr_format_num(buf, sizeof buf, t[i].v, t[i].step, t[i].sig);
-		CHECK(!strcmp(buf, t[i].out), "format(%g, %g, %d) = '%s' (expected '%s')", t[i].v, t[i].step,
-		      t[i].sig, buf, t[i].out);
+		CHECK(!strcmp(buf, t[i].out), "format(%g, %g, %d) = '%s' (expected '%s')", t[i].v, t[i].step, t[i].sig,
+		      buf, t[i].out);
 	}
 	const char *p;
 	CHECK(vr_format_si(3.4e-5, &p) == 1e6 && !strcmp(p, "µ"), "SI: 34 µm");
@@ -169,16 +173,19 @@ static void test_figures(const char *root)
 		struct vr_forcing fc = {p.c->force_re, p.c->force_im, NULL, NULL, 0, 0};
 		for (int k = 0; k < 300; k++)
 			grid[k] = 2 * M_PI * (1 + 40.0 * k / 299);
-		CHECK(vr_sweep_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL, NULL, &frf, &d) == VR_OK &&
-			      vr_sweep_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL, NULL, &spd, &d) == VR_OK &&
+		CHECK(vr_sweep_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL,
+				   NULL, &frf, &d) == VR_OK &&
+			      vr_sweep_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL,
+					   NULL, NULL, &spd, &d) == VR_OK &&
 			      vr_transient_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, p.model->f_re,
-						    p.model->f_im, p.h, 1, 2000, true, NULL, &tr, &d) == VR_OK,
+					       p.model->f_im, p.h, 1, 2000, true, NULL, &tr, &d) == VR_OK,
 		      "analyses: %s", d.msg);
 		p.r.frf = frf;
 		p.r.speed = spd;
 		p.r.transient = tr;
 		for (size_t i = 0; i < vr_nfigures && !d.status; i++) {
-			CHECK(!vr_figures[i].available || vr_figures[i].available(&p.r), "%s has its data", vr_figures[i].name);
+			CHECK(!vr_figures[i].available || vr_figures[i].available(&p.r), "%s has its data",
+			      vr_figures[i].name);
 			double w = 483, h = vr_figures[i].height(&p.r, w);
 			CHECK(h > 100 && h < 760, "%s height %g fits a page", vr_figures[i].name, h);
 			size_t bytes = 0;
@@ -191,8 +198,8 @@ static void test_figures(const char *root)
 				cairo_t *cr = cairo_create(surf[k]);
 				vr_plot_prepare(cr);
 				vr_figures[i].draw(cr, &p.r, &fo, w, h);
-				CHECK(cairo_status(cr) == CAIRO_STATUS_SUCCESS, "%s on surface %d: %s", vr_figures[i].name,
-				      k, cairo_status_to_string(cairo_status(cr)));
+				CHECK(cairo_status(cr) == CAIRO_STATUS_SUCCESS, "%s on surface %d: %s",
+				      vr_figures[i].name, k, cairo_status_to_string(cairo_status(cr)));
 				cairo_destroy(cr);
 				cairo_surface_finish(surf[k]);
 				CHECK(cairo_surface_status(surf[k]) == CAIRO_STATUS_SUCCESS, "surface ok");

@@ -22,8 +22,8 @@ static const char *note_of(const struct vr_case *c, const struct vr_ref_row *v)
 	return b;
 }
 
-static const struct vr_ref_row *find(const struct vr_ref_result *rr, enum vr_quantity q, bool group,
-				     size_t mode, const char *dof, const struct vr_case *c)
+static const struct vr_ref_row *find(const struct vr_ref_result *rr, enum vr_quantity q, bool group, size_t mode,
+				     const char *dof, const struct vr_case *c)
 {
 	for (size_t i = 0; i < rr->nrows; i++) {
 		const struct vr_ref_row *v = &rr->rows[i];
@@ -60,7 +60,8 @@ static void test_paper(const char *root)
 	for (size_t j = 0; j < 6; j++) {
 		const struct vr_ref_row *v1 = find(rr, VR_Q_MODE_SHAPE, false, 0, dofs[j], c);
 		const struct vr_ref_row *v6 = find(rr, VR_Q_MODE_SHAPE, false, 5, dofs[j], c);
-		CHECK(v6 && v6->status == VR_REF_OK && strstr(note_of(c, v6), "sign"), "mode 6 %s ok up to sign", dofs[j]);
+		CHECK(v6 && v6->status == VR_REF_OK && strstr(note_of(c, v6), "sign"), "mode 6 %s ok up to sign",
+		      dofs[j]);
 		if (j == 0) {
 			CHECK(v1 && v1->status == VR_REF_MISMATCH && (v1->why & VR_WHY_MISPRINT) &&
 				      strstr(note_of(c, v1), "misprint of −0.0589"),
@@ -100,7 +101,8 @@ static void test_paper(const char *root)
 	}
 	/* the other modal-matrix misprints, found through the group invariants */
 	const struct vr_ref_row *g5 = find(rr, VR_Q_MODE_SHAPE, true, 1, "leg_left", c);
-	CHECK(g5 && g5->status == VR_REF_MISMATCH && (g5->why & VR_WHY_ENTRY_MISPRINT) && strstr(note_of(c, g5), "0.0586"),
+	CHECK(g5 && g5->status == VR_REF_MISMATCH && (g5->why & VR_WHY_ENTRY_MISPRINT) &&
+		      strstr(note_of(c, g5), "0.0586"),
 	      "0.586 -> 0.0586: %s", note_of(c, g5));
 	const struct vr_ref_row *g1 = find(rr, VR_Q_MODE_SHAPE, true, 1, "headstock", c);
 	CHECK(g1 && g1->status == VR_REF_OK, "headstock group invariant ok");
@@ -121,7 +123,8 @@ static void test_paper(const char *root)
 			bool k44 = v->row == 3 && v->col == 3;
 			CHECK(k44 ? v->status == VR_REF_MISMATCH && (v->why & VR_WHY_SPRING_SUM) && v->computed == 14e5
 				  : v->status == VR_REF_OK,
-			      "K(%zu,%zu): %s %s", v->row + 1, v->col + 1, vr_ref_status_name(v->status), note_of(c, v));
+			      "K(%zu,%zu): %s %s", v->row + 1, v->col + 1, vr_ref_status_name(v->status),
+			      note_of(c, v));
 			mism += v->status == VR_REF_MISMATCH;
 		}
 	}
@@ -166,20 +169,21 @@ static void test_synthetic(void)
 	if (rr) {
 		/* r = 1.5: A = F/k / sqrt((1-r^2)^2 + (2 zeta r)^2) = 3/800/1.28550 = 2.9172e-3,
 		 * lag atan2(0.3, -1.25) = 2.9061 rad = 166.50 degrees */
-		static const enum vr_ref_status want[8] = {VR_REF_OK, VR_REF_OK, VR_REF_OK, VR_REF_OK,
+		static const enum vr_ref_status want[8] = {VR_REF_OK, VR_REF_OK,       VR_REF_OK, VR_REF_OK,
 							   VR_REF_OK, VR_REF_MISMATCH, VR_REF_OK, VR_REF_MISMATCH};
 		for (size_t i = 0; i < 8; i++)
 			CHECK(rr->rows[i].status == want[i], "synthetic row %zu (%s %s): %s, %s", i,
-			      vr_quantity_name(rr->rows[i].quantity), rr->rows[i].item, vr_ref_status_name(rr->rows[i].status),
-			      note_of(c, &rr->rows[i]));
+			      vr_quantity_name(rr->rows[i].quantity), rr->rows[i].item,
+			      vr_ref_status_name(rr->rows[i].status), note_of(c, &rr->rows[i]));
 		CHECK(strstr(note_of(c, &rr->rows[2]), "sign") != NULL, "negative mode shape ok up to sign");
 		CHECK((rr->rows[5].why & VR_WHY_PHASE) && rr->rows[5].way == VR_PHASE_DEGREES,
 		      "phase in degrees explained: %s", note_of(c, &rr->rows[5]));
 		/* the whole note, as results.json and the report's footnote carry it */
-		CHECK(!strcmp(note_of(c, &rr->rows[5]), "printed 166.5 is the computed lag, 166.5°, in degrees (0.0026 % off)"),
+		CHECK(!strcmp(note_of(c, &rr->rows[5]),
+			      "printed 166.5 is the computed lag, 166.5°, in degrees (0.0026 % off)"),
 		      "phase note: %s", note_of(c, &rr->rows[5]));
-		CHECK((rr->rows[7].why & VR_WHY_MISPRINT) && rr->rows[7].exponent == 1, "×10 stiffness is a misprint: %s",
-		      note_of(c, &rr->rows[7]));
+		CHECK((rr->rows[7].why & VR_WHY_MISPRINT) && rr->rows[7].exponent == 1,
+		      "×10 stiffness is a misprint: %s", note_of(c, &rr->rows[7]));
 	}
 	vr_ref_result_free(rr);
 	vr_harmonic_free(h);
@@ -200,13 +204,15 @@ static void test_errata(const char *root)
 	if (!p.run || !p.run->ref)
 		return;
 	static const char *const want[] = {
-		"• mode_shape, mode 1, headstock: printed −0.589 is 10× the computed value: a decimal misprint of −0.0589.",
+		"• mode_shape, mode 1, headstock: printed −0.589 is 10× the computed value: a decimal misprint of "
+		"−0.0589.",
 		"• modal_force, mode 1: the printed sign contradicts the printed mode shape (value ok up to sign).",
 		"• modal_amplitude, mode 1: the printed sign contradicts the printed mode shape (value ok up to sign).",
 		"• The printed modal phase values (modes 1–6) are the lags in degrees on the principal branch (atan "
 		"instead of atan2), not radians in [0, π] as the formula φ = atan2(2ζr, 1 − r²) gives; taken literally "
 		"as radians they put the response out of phase. See notes.",
-		"• modal_force, modes 2–5, √ΣQ²: within tolerance, but reading the printed −0.04784 (mode 3) as −0.4784 "
+		"• modal_force, modes 2–5, √ΣQ²: within tolerance, but reading the printed −0.04784 (mode 3) as "
+		"−0.4784 "
 		"makes it agree to 2.8×10⁻⁷: a likely decimal misprint.",
 		"• mode_shape, modes 2–5, tailstock, √Σφ²: group invariant does not agree; reading the printed −0.0062 "
 		"(mode 3) as −0.062 makes it agree to 0.0012: a likely decimal misprint.",
@@ -233,8 +239,9 @@ static void test_errata(const char *root)
 	snprintf(row.item, sizeof row.item, "bed");
 	struct vr_ref_result one = {&row, 1, {0}};
 	char buf[2000];
-	CHECK(vr_text_erratum(p.c, &one, 0, buf, sizeof buf) && strstr(buf, "The printed phase values (bed) are the lags in "
-									      "degrees, not radians"),
+	CHECK(vr_text_erratum(p.c, &one, 0, buf, sizeof buf) &&
+		      strstr(buf, "The printed phase values (bed) are the lags in "
+				  "degrees, not radians"),
 	      "a lead in degrees: %s", buf);
 	pipeline_free(&p);
 	vr_diag_free(&d);

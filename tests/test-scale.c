@@ -91,8 +91,8 @@ static void test_lowest_modes(void)
 	vr_modal_free(low);
 	/* a cut inside a degenerate group completes the group: three equal
 	 * oscillators, modes 1-3 at one frequency, ask for 2 */
-	double M3[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, K3[16] = {100, 0, 0, 0, 0, 100, 0, 0,
-										      0, 0, 100, 0, 0, 0, 0, 400};
+	double M3[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1},
+	       K3[16] = {100, 0, 0, 0, 0, 100, 0, 0, 0, 0, 100, 0, 0, 0, 0, 400};
 	CHECK(vr_modal_solve_lowest(4, M3, K3, 2, &low, &d) == VR_OK, "%s", d.msg);
 	if (low)
 		CHECK(low->count == 3 && vr_modal_group_size(low, 0) == 3, "the split group is completed: %zu modes",
@@ -196,7 +196,8 @@ static void test_modal_path(void)
 	CHECK(vr_sweep_run(n, M, K, NULL, m, zeta, &fc, grid, npts, h, &rows, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	if (sw) {
 		CHECK(sw->nkeep == VR_KEEP, "held: %zu DOFs of %zu", sw->nkeep, n);
-		CHECK(seen.rows == npts && seen.last_x == grid[npts - 1], "every row streamed (%zu of %zu)", seen.rows, npts);
+		CHECK(seen.rows == npts && seen.last_x == grid[npts - 1], "every row streamed (%zu of %zu)", seen.rows,
+		      npts);
 		size_t top[VR_KEEP];
 		vr_response_largest(h, VR_KEEP, top);
 		bool all_held = true, same = true;
@@ -261,8 +262,8 @@ static void test_modal_path(void)
 		double e2 = 0;
 		for (size_t j = 0; j < n; j++)
 			e2 = fmax(e2, cabs(X[j] + CMPLX(0, 1) * Xi[j] - CMPLX(hl->re[j], hl->im[j])));
-		CHECK(hl->residual > 1e-6 && e2 > 1e-6 * big, "truncation is reported (residual %g, error %g)", hl->residual,
-		      e2 / big);
+		CHECK(hl->residual > 1e-6 && e2 > 1e-6 * big, "truncation is reported (residual %g, error %g)",
+		      hl->residual, e2 / big);
 	}
 	/* the residual vectors: the static deflection exactly, and a better
 	 * answer below the first omitted mode */
@@ -317,11 +318,13 @@ static void test_large_measures(bool dashpot)
 		abort();
 	o += (size_t)snprintf(y + o, len - o, "title: chain\nmasses:\n");
 	for (size_t i = 0; i < n; i++)
-		o += (size_t)snprintf(y + o, len - o, "  - {name: m%zu, mass: %g}\n", i + 1, 1 + 0.01 * (double)(i % 7));
+		o += (size_t)snprintf(y + o, len - o, "  - {name: m%zu, mass: %g}\n", i + 1,
+				      1 + 0.01 * (double)(i % 7));
 	o += (size_t)snprintf(y + o, len - o, "springs:\n  - {name: k1, between: [m1, ground], stiffness: 2.0e4}\n");
 	for (size_t i = 1; i < n; i++)
-		o += (size_t)snprintf(y + o, len - o, "  - {name: k%zu, between: [m%zu, m%zu], stiffness: %g%s}\n", i + 1, i,
-				      i + 1, 1e4 * (1 + 0.1 * (double)(i % 5)), i == 3 && dashpot ? ", damping: 5" : "");
+		o += (size_t)snprintf(y + o, len - o, "  - {name: k%zu, between: [m%zu, m%zu], stiffness: %g%s}\n",
+				      i + 1, i, i + 1, 1e4 * (1 + 0.1 * (double)(i % 5)),
+				      i == 3 && dashpot ? ", damping: 5" : "");
 	snprintf(y + o, len - o,
 		 "damping: {ratio: 0.03}\nexcitation:\n  speed_rpm: 300\n  forces: [{at: m2, amplitude: 10}]\n"
 		 "  base: {amplitude: 1.0e-5}\n");
@@ -333,8 +336,8 @@ static void test_large_measures(bool dashpot)
 	struct vr_measures *ms = NULL;
 	CHECK(vr_case_parse("chain.yaml", (const unsigned char *)y, strlen(y), &c, &d) == VR_OK &&
 		      vr_model_assemble(c, &mo, &d) == VR_OK && vr_modal_solve(n, mo->M, mo->K, &m, &d) == VR_OK &&
-		      vr_response_harmonic(n, mo->M, mo->K, mo->physical_damping ? mo->C : NULL, m, c->zeta, mo->f_re, mo->f_im, c->omega, &h, &d) ==
-			      VR_OK &&
+		      vr_response_harmonic(n, mo->M, mo->K, mo->physical_damping ? mo->C : NULL, m, c->zeta, mo->f_re,
+					   mo->f_im, c->omega, &h, &d) == VR_OK &&
 		      vr_measures_compute(c, mo, m, h, 1, &ms, &d) == VR_OK,
 	      "%s", d.msg);
 	free(y);
@@ -351,8 +354,9 @@ static void test_large_measures(bool dashpot)
 		unsigned kn = 0;
 		bool absorber = me->absorber_amp > 0, stiffen = sscanf(me->what, "stiffen k%u ", &kn) == 1,
 		     soften = !stiffen && sscanf(me->what, "soften k%u ", &kn) == 1,
-		     damper = !stiffen && !soften && (sscanf(me->what, "add %*s N s/m across k%u ", &kn) == 1 ||
-						      sscanf(me->what, "double the damper of k%u ", &kn) == 1);
+		     damper = !stiffen && !soften &&
+			      (sscanf(me->what, "add %*s N s/m across k%u ", &kn) == 1 ||
+			       sscanf(me->what, "double the damper of k%u ", &kn) == 1);
 		if (!absorber && !stiffen && !soften && !damper)
 			continue;
 		spring_whatifs += !absorber;
@@ -380,9 +384,11 @@ static void test_large_measures(bool dashpot)
 				mref = fmin(mref, mo->M[sp->a * n + sp->a]);
 			if (sp->b != VR_GROUND)
 				mref = fmin(mref, mo->M[sp->b * n + sp->b]);
-			double complex dz = stiffen ? sp->stiffness
-					    : soften ? -0.5 * sp->stiffness
-					    : CMPLX(0, w * (sp->damping > 0 ? sp->damping : 0.2 * sqrt(sp->stiffness * mref)));
+			double complex dz =
+				stiffen	 ? sp->stiffness
+				: soften ? -0.5 * sp->stiffness
+					 : CMPLX(0, w * (sp->damping > 0 ? sp->damping
+									 : 0.2 * sqrt(sp->stiffness * mref)));
 			double complex *Zc = malloc(N * N * sizeof *Zc);
 			if (!Zc)
 				abort();
@@ -400,8 +406,8 @@ static void test_large_measures(bool dashpot)
 			} else {
 				Fc[a != VR_GROUND ? a : b] += dz * c->base_amp;
 			}
-			LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)N, 1, (lapack_complex_double *)Zc, (lapack_int)N, ip,
-				      (lapack_complex_double *)Fc, (lapack_int)N);
+			LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)N, 1, (lapack_complex_double *)Zc, (lapack_int)N,
+				      ip, (lapack_complex_double *)Fc, (lapack_int)N);
 			free(Zc);
 		} else {
 			bool den_hartog = strstr(me->what, "Den Hartog") != NULL;
