@@ -128,11 +128,12 @@ void vr_doc_measure_table(cairo_t *cr, const struct vr_fonts *f, struct vr_table
 	}
 	g_hash_table_destroy(seen);
 	t->scale = 1;
+	t->pad = 12;
 	if (t->width > maxw) { /* tighten the padding first */
-		double pad = fmax(3, 12 - (t->width - maxw) / (double)t->cols);
+		t->pad = fmax(4, 12 - (t->width - maxw) / (double)t->cols);
 		t->width = 0;
 		for (size_t j = 0; j < t->cols; j++) {
-			t->w[j] -= 12 - pad;
+			t->w[j] -= 12 - t->pad;
 			t->width += t->w[j];
 		}
 	}
@@ -171,8 +172,8 @@ void vr_doc_draw_table(cairo_t *cr, const struct vr_fonts *f, const struct vr_ta
 			}
 			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 			for (size_t j = 0; j < t->cols; j++) {
-				double cx = t->align[j] == VR_LEFT    ? x + 6
-					    : t->align[j] == VR_RIGHT ? x + t->w[j] - 6
+				double cx = t->align[j] == VR_LEFT    ? x + t->pad / 2
+					    : t->align[j] == VR_RIGHT ? x + t->w[j] - t->pad / 2
 								      : x + t->w[j] / 2;
 				vr_plot_text(cr, f, f->small, i == 0, cx, y + t->rowh / 2, t->align[j], VR_MIDDLE, 0,
 					     CELL(t, i, j));

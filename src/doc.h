@@ -44,6 +44,7 @@ struct vr_table {
 	double *w;	      /* cols, measured */
 	double rowh;
 	double width;
+	double pad;   /* space around each cell's text, split half on each side */
 	double scale; /* < 1 when even tight padding leaves it wider than the page */
 	char *title;  /* "Table k. ..." */
 	char *note;   /* optional small print below */

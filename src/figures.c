@@ -76,6 +76,12 @@ static void conventions(const struct vr_results *r, char *buf, size_t size)
 
 /* ---- modes ---------------------------------------------------------- */
 
+#define MODE_PANELS   9	 /* modes drawn (3 x 3 fills a page); all are in results.json */
+#define MODE_BARS     8	 /* up to this many masses: a named bar each */
+#define MODE_MARKED   40 /* up to this many: phi against the mass number, a marker at each */
+#define MODE_BAR_SLOT 12 /* pt per bar: a name's height and a little */
+#define MODE_LINE_H   72 /* pt, the plot of a line-style panel */
+
 static size_t mode_cols(size_t n)
 {
 	return n == 1 ? 1 : n <= 6 ? 2 : 3;
@@ -95,129 +101,203 @@ static void mode_title(const struct vr_modal *m, size_t k, int form, char *buf, 
 		snprintf(buf, size, "Mode %zu: %s rad/s", k + 1, w1);
 }
 
-static double modes_panel_h(size_t ndof)
+/* The line under a panel's title (rigid or degenerate), in the longest of
+ * its forms that fits width w; "" when it has none. */
+static void mode_sub(cairo_t *cr, const struct vr_fonts *f, const struct vr_modal *m, size_t k, double w, char *buf,
+		     size_t size)
 {
-	return 42 + 12.5 * (double)ndof;
+	size_t g0 = m->group[k], gs = vr_modal_group_size(m, g0);
+	char forms[3][160];
+	if (k < m->rigid) {
+		snprintf(forms[0], sizeof forms[0], "rigid-body mode (ω = 0)%s",
+			 gs > 1 ? ": any combination of the rigid modes is one too" : "");
+		snprintf(forms[1], sizeof forms[1], "rigid-body mode (ω = 0)");
+		snprintf(forms[2], sizeof forms[2], "rigid-body mode");
+	} else if (gs > 1) {
+		snprintf(forms[0], sizeof forms[0], "degenerate modes %zu–%zu: only their span is unique", g0 + 1,
+			 g0 + gs);
+		snprintf(forms[1], sizeof forms[1], "degenerate modes %zu–%zu", g0 + 1, g0 + gs);
+		snprintf(forms[2], sizeof forms[2], "degenerate %zu–%zu", g0 + 1, g0 + gs);
+	} else {
+		buf[0] = 0;
+		return;
+	}
+	int pick = 2;
+	for (int i = 0; i < 2; i++) {
+		double tw;
+		vr_plot_text_size(cr, f, f->small, false, 0, forms[i], &tw, NULL);
+		if (tw <= w) {
+			pick = i;
+			break;
+		}
+	}
+	snprintf(buf, size, "%s", forms[pick]);
 }
 
-#define MODE_PANELS 9  /* modes drawn (3 x 3 fills a page); all are in results.json */
-#define MODE_DOFS   12 /* masses in each panel: the largest responders */
-
-/* What the modes figure shows and how big it is: read by its height and
- * its drawing alike, so the two cannot disagree. */
+/* What the modes figure shows and where: read by its height and its
+ * drawing alike, so the two cannot disagree.  Every mass is drawn in every
+ * panel: a named bar each for a few, else phi against the mass number (with
+ * a marker at each up to MODE_MARKED). */
 struct modes_layout {
-	size_t shown, cols, rows;  /* mode panels */
-	size_t nd, idx[MODE_DOFS]; /* the masses in each panel */
-	double panel_h, height;	   /* natural sizes */
+	size_t shown, cols, rows; /* mode panels */
+	bool bars;
+	double pw, gap; /* panel width and the gap between panels */
+	double head_h;	/* title, and the sub line when any panel has one */
+	double plot_h;	/* the plot rectangle of every panel */
+	double box_h;	/* plot with its tick labels and axis title */
+	double namew;	/* bars: the widest mass name */
+	double big;	/* largest |phi| over the panels */
+	int form;	/* the title form every panel fits */
+	char note[700];
+	double note_h, height;
 };
 
-static void modes_layout(const struct vr_results *r, struct modes_layout *L)
+static void modes_note(const struct vr_results *r, const struct modes_layout *L, char *note, size_t size)
 {
-	size_t nm = r->modes->count;
-	L->shown = nm < MODE_PANELS ? nm : MODE_PANELS;
-	L->cols = mode_cols(L->shown);
-	L->rows = (L->shown + L->cols - 1) / L->cols;
-	L->nd = shown_dofs(r, L->idx, MODE_DOFS);
-	L->panel_h = modes_panel_h(L->nd);
-	L->height = (double)L->rows * L->panel_h + 66; /* and a footnote of up to five lines */
+	const struct vr_modal *m = r->modes;
+	bool groups = false;
+	for (size_t k = 0; k < L->shown; k++)
+		groups |= vr_modal_group_size(m, k) > 1;
+	snprintf(note, size,
+		 "Mode shapes normalised so that ΦᵀMΦ = I; the largest component of each mode is positive%s.%s%s",
+		 L->bars ? " (blue ≥ 0, vermillion &lt; 0)" : "; the horizontal axis numbers the masses as x₁ … xₙ",
+		 groups ? " In a degenerate group any orthonormal basis is as valid; the one drawn is canonical: each "
+			  "mode is the next mass's projection onto the group, so it is zero at the masses before it."
+			: "",
+		 m->count > L->shown ? " Only the lowest modes are drawn; all are in results.json." : "");
 }
 
-static double modes_height(const struct vr_results *r, double width)
+static void modes_layout(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double W,
+			 struct modes_layout *L)
 {
-	(void)width;
+	const struct vr_modal *m = r->modes;
+	size_t n = r->c->n;
+	*L = (struct modes_layout){.gap = 16};
+	L->shown = m->count < MODE_PANELS ? m->count : MODE_PANELS;
+	L->cols = mode_cols(L->shown);
+	L->rows = (L->shown + L->cols - 1) / L->cols;
+	L->bars = n <= MODE_BARS;
+	L->pw = (W - L->gap * (double)(L->cols - 1)) / (double)L->cols;
+	double lh, th;
+	vr_plot_text_size(cr, f, f->small, true, 0, "Ag", NULL, &th);
+	vr_plot_text_size(cr, f, f->small, false, 0, "Ag", NULL, &lh);
+	bool sub = false;
+	for (size_t k = 0; k < L->shown; k++) {
+		sub |= k < m->rigid || vr_modal_group_size(m, m->group[k]) > 1;
+		for (size_t j = 0; j < n; j++)
+			L->big = fmax(L->big, fabs(m->phi[k * n + j]));
+	}
+	L->head_h = th + 2 + (sub ? lh + 1 : 0);
+	for (size_t j = 0; L->bars && j < n; j++) {
+		char esc[300];
+		double w;
+		vr_format_escape(esc, sizeof esc, r->c->labels[j]);
+		vr_plot_text_size(cr, f, f->small, false, 0, esc, &w, NULL);
+		L->namew = fmax(L->namew, w);
+	}
+	L->namew = fmin(L->namew, L->pw * 0.45);
+	L->plot_h = L->bars ? fmax(30, MODE_BAR_SLOT * (double)n) : MODE_LINE_H;
+	/* vr_plot_axes's own reserve: tick labels and a title below, half a line above */
+	L->box_h = L->plot_h + (lh + 3) + (lh + 2) + 3 + lh / 2 + 1;
+	for (L->form = 0; L->form < 2; L->form++) {
+		bool fits = true;
+		for (size_t k = 0; k < L->shown && fits; k++) {
+			char title[256];
+			double tw;
+			mode_title(m, k, L->form, title, sizeof title);
+			vr_plot_text_size(cr, f, f->small, true, 0, title, &tw, NULL);
+			fits = tw <= L->pw;
+		}
+		if (fits)
+			break;
+	}
+	modes_note(r, L, L->note, sizeof L->note);
+	L->note_h = footnote_room(cr, f, W, L->note);
+	L->height = (double)L->rows * (L->head_h + L->box_h) + (double)(L->rows - 1) * 8 + L->note_h;
+}
+
+static double modes_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
+{
+	cairo_t *mc = cr ? cr : vr_plot_measurer();
 	struct modes_layout L;
-	modes_layout(r, &L);
+	modes_layout(mc, f, r, width, &L);
+	if (!cr)
+		cairo_destroy(mc);
 	return L.height;
+}
+
+/* One mode as bars (named) or as a line against the mass number. */
+static void mode_panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct modes_layout *L,
+		       size_t k, double px, double py, bool bottom)
+{
+	const struct vr_modal *m = r->modes;
+	size_t n = r->c->n;
+	const double *phi = m->phi + k * n;
+	char title[256], sub[200];
+	mode_title(m, k, L->form, title, sizeof title);
+	mode_sub(cr, f, m, k, L->pw, sub, sizeof sub);
+	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+	vr_plot_text(cr, f, f->small, true, px, py, VR_LEFT, VR_TOP, 0, title);
+	if (sub[0]) {
+		cairo_set_source_rgb(cr, 0.6, 0.2, 0.0);
+		vr_plot_text(cr, f, f->small, false, px, py + L->head_h - 1, VR_LEFT, VR_BOTTOM, 0, sub);
+	}
+	double lim = L->big > 0 ? L->big * 1.1 : 1;
+	const char *xt = L->bars ? (L->cols > 2 ? "φ (1/√kg)" : "mass-normalised amplitude (1/√kg)") : "mass number";
+	struct vr_axes a = {0};
+	double bx = px + (L->bars ? L->namew + 4 : 0), by = py + L->head_h;
+	if (L->bars) {
+		vr_plot_axes(cr, f, bx, by, L->pw - (bx - px), L->box_h, -lim, lim, 0, 1, false, 1, 1, true, false, xt,
+			     NULL, &a);
+		a.yt.n = 0;
+	} else {
+		vr_plot_axes(cr, f, bx, by, L->pw, L->box_h, 1, (double)n, -lim, lim, true, 1, 1, true, true, xt, NULL,
+			     &a);
+	}
+	vr_plot_frame(cr, f, &a, true, !L->bars, bottom ? xt : NULL, NULL);
+	double x0, y0, x1, y1;
+	if (L->bars) {
+		double slot = a.h / (double)n, bar = fmin(8, slot * 0.62);
+		for (size_t j = 0; j < n; j++) {
+			double y = a.y + ((double)j + 0.5) * slot;
+			vr_plot_map(&a, 0, 0, &x0, &y0);
+			vr_plot_map(&a, phi[j], 0, &x1, &y1);
+			cairo_rectangle(cr, fmin(x0, x1), y - bar / 2, fabs(x1 - x0), bar);
+			vr_plot_rgb(cr, phi[j] >= 0 ? 0 : 1);
+			cairo_fill(cr);
+			char esc[300];
+			vr_format_escape(esc, sizeof esc, r->c->labels[j]);
+			cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+			vr_plot_text(cr, f, f->small, false, a.x - 4, y, VR_RIGHT, VR_MIDDLE, L->namew, esc);
+		}
+		return;
+	}
+	double *x = malloc(n * sizeof *x);
+	if (!x)
+		return;
+	for (size_t j = 0; j < n; j++)
+		x[j] = (double)(j + 1);
+	vr_plot_series(cr, &a, x, phi, n, 0, 1);
+	for (size_t j = 0; n <= MODE_MARKED && j < n; j++) {
+		vr_plot_map(&a, x[j], phi[j], &x0, &y0);
+		cairo_arc(cr, x0, y0, 1.8, 0, 2 * M_PI);
+		vr_plot_rgb(cr, phi[j] >= 0 ? 0 : 1);
+		cairo_fill(cr);
+	}
+	free(x);
 }
 
 static void draw_modes(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
 {
 	const struct vr_fonts *f = o->fonts;
-	const struct vr_modal *m = r->modes;
 	struct modes_layout L;
-	modes_layout(r, &L);
-	size_t n = r->c->n, shown = L.shown, cols = L.cols, rows = L.rows, nd = L.nd;
-	const size_t *idx = L.idx;
-	double big = 0, namew = 0;
-	for (size_t k = 0; k < shown; k++)
-		for (size_t j = 0; j < nd; j++)
-			big = fmax(big, fabs(m->phi[k * n + idx[j]]));
-	for (size_t j = 0; j < nd; j++) {
-		char name[300], esc[300];
-		double w;
-		vr_format_escape(esc, sizeof esc, r->c->labels[idx[j]]);
-		snprintf(name, sizeof name, "%s", esc);
-		vr_plot_text_size(cr, f, f->small, false, 0, name, &w, NULL);
-		namew = fmax(namew, w);
+	modes_layout(cr, f, r, W, &L);
+	for (size_t k = 0; k < L.shown; k++) {
+		size_t row = k / L.cols;
+		double px = (double)(k % L.cols) * (L.pw + L.gap), py = (double)row * (L.head_h + L.box_h + 8);
+		mode_panel(cr, f, r, &L, k, px, py, row == L.rows - 1 || k + L.cols >= L.shown);
 	}
-	bool groups = false;
-	for (size_t k = 0; k < shown; k++)
-		groups |= vr_modal_group_size(m, k) > 1;
-	char note[500];
-	snprintf(note, sizeof note,
-		 "Mode shapes normalised so that ΦᵀMΦ = I; the largest component of each mode is positive "
-		 "(blue ≥ 0, vermillion &lt; 0).%s%s%s",
-		 groups ? " In a degenerate group any orthonormal basis is as valid; the one drawn is canonical: each "
-			  "mode is the next mass's projection onto the group, so it is zero at the masses before it."
-			: "",
-		 m->count > shown ? " Only the first modes are drawn; all are in results.json." : "",
-		 n > nd ? " Each panel shows the masses with the largest steady amplitudes." : "");
-	/* the panels share what the footnote leaves */
-	double gap = 16, pw = (W - gap * (double)(cols - 1)) / (double)cols,
-	       ph = fmin(L.panel_h, (H - footnote_room(cr, f, W, note)) / (double)rows);
-	int form = 0; /* the longest title form every panel's title fits in */
-	for (size_t k = 0; k < shown && form < 2; k++) {
-		char title[256];
-		double tw;
-		mode_title(m, k, form, title, sizeof title);
-		vr_plot_text_size(cr, f, f->small, true, 0, title, &tw, NULL);
-		if (tw > pw) {
-			form++;
-			k = (size_t)-1; /* again from the first, in the shorter form */
-		}
-	}
-	for (size_t k = 0; k < shown; k++) {
-		double px = (double)(k % cols) * (pw + gap), py = (double)(k / cols) * ph;
-		char title[256], sub[200] = "";
-		mode_title(m, k, form, title, sizeof title);
-		size_t g0 = m->group[k], gs = vr_modal_group_size(m, g0);
-		if (k < m->rigid)
-			snprintf(sub, sizeof sub, "rigid-body mode (ω = 0)%s",
-				 gs > 1 ? ": any combination of the rigid modes is one too" : "");
-		else if (gs > 1)
-			snprintf(sub, sizeof sub, "degenerate modes %zu–%zu: only their span is unique", g0 + 1,
-				 g0 + gs);
-		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-		vr_plot_text(cr, f, f->small, true, px, py, VR_LEFT, VR_TOP, 0, title);
-		if (sub[0]) {
-			cairo_set_source_rgb(cr, 0.6, 0.2, 0.0);
-			vr_plot_text(cr, f, f->small, false, px, py + 11, VR_LEFT, VR_TOP, 0, sub);
-		}
-		bool bottom = k / cols == rows - 1 || k + cols >= shown;
-		const char *xt = cols > 2 ? "φ (1/√kg)" : "mass-normalised amplitude (1/√kg)";
-		struct vr_axes a = {0};
-		vr_plot_axes(cr, f, px + namew + 4, py + 24, pw - namew - 4, ph - 28, -big * 1.08, big * 1.08, 0, 1,
-			     false, 1, 1, true, false, xt, NULL, &a);
-		a.yt.lo = 0;
-		a.yt.hi = (double)nd;
-		a.yt.n = 0;
-		vr_plot_frame(cr, f, &a, bottom, false, bottom ? xt : NULL, NULL);
-		double bar = fmin(8, a.h / (double)nd * 0.62);
-		for (size_t j = 0; j < nd; j++) {
-			double v = m->phi[k * n + idx[j]], x0, x1, y;
-			vr_plot_map(&a, 0, (double)(nd - j) - 0.5, &x0, &y);
-			vr_plot_map(&a, v, 0, &x1, &y);
-			y = a.y + ((double)j + 0.5) * a.h / (double)nd;
-			cairo_rectangle(cr, fmin(x0, x1), y - bar / 2, fabs(x1 - x0), bar);
-			vr_plot_rgb(cr, v >= 0 ? 0 : 1);
-			cairo_fill(cr);
-			char esc[300];
-			vr_format_escape(esc, sizeof esc, r->c->labels[idx[j]]);
-			cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-			vr_plot_text(cr, f, f->small, false, a.x - 4, y, VR_RIGHT, VR_MIDDLE, 0, esc);
-		}
-	}
-	vr_figure_footnote(cr, f, W, H, note);
+	vr_figure_footnote(cr, f, W, H, L.note);
 }
 
 /* ---- responses ------------------------------------------------------ */
@@ -243,7 +323,7 @@ static void resp_layout(const struct vr_results *r, struct resp_layout *L)
 	L->height = (double)L->rows * (L->shown <= 6 ? 150 : 130) + 34;
 }
 
-static double responses_height(const struct vr_results *r, double width)
+static double responses_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
 	(void)width;
 	struct resp_layout L;
@@ -364,7 +444,7 @@ done:
 
 /* ---- exploded pair -------------------------------------------------- */
 
-static double exploded_height(const struct vr_results *r, double width)
+static double exploded_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
 	(void)r;
 	(void)width;
@@ -554,13 +634,57 @@ static size_t modes_in(const struct vr_modal *m, double lo, double hi)
 	return c;
 }
 
+/* Label extents already taken in the text rows along a plot's top edge:
+ * a label goes into the first row where it meets none, or is left out. */
+#define MARKER_ROWS 2
+struct label_rows {
+	size_t n[MARKER_ROWS];
+	double lo[MARKER_ROWS][MAX_MARKERS + 2], hi[MARKER_ROWS][MAX_MARKERS + 2];
+};
+
+static int label_row(struct label_rows *lr, double x0, double x1)
+{
+	for (int row = 0; row < MARKER_ROWS; row++) {
+		bool free_ = lr->n[row] < MAX_MARKERS + 2;
+		for (size_t i = 0; i < lr->n[row] && free_; i++)
+			free_ = x1 + 3 < lr->lo[row][i] || x0 - 3 > lr->hi[row][i];
+		if (free_) {
+			lr->lo[row][lr->n[row]] = x0;
+			lr->hi[row][lr->n[row]++] = x1;
+			return row;
+		}
+	}
+	return -1;
+}
+
+/* The operating point's strong marker and its label, placed first. */
+static void operating_marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x,
+			     struct label_rows *lr)
+{
+	double px, py, w;
+	vr_plot_map(a, x, a->yt.lo, &px, &py);
+	vr_plot_text_size(cr, f, f->small, true, 0, "operating", &w, NULL);
+	/* the label reads to the right of the line, or to its left at the right edge */
+	bool left = px + 2 + w > a->x + a->w;
+	int row = px >= a->x && px <= a->x + a->w
+			  ? label_row(lr, left ? px - 2 - w : px + 2, left ? px - 2 : px + 2 + w)
+			  : -1;
+	marker_row(cr, f, a, x, NULL, true, 0);
+	if (row < 0)
+		return;
+	vr_plot_rgb(cr, 1);
+	vr_plot_text(cr, f, f->small, true, left ? px - 2 : px + 2, a->y + 1 + 11 * row, left ? VR_RIGHT : VR_LEFT,
+		     VR_TOP, 0, "operating");
+}
+
 /* The natural frequencies inside a sweep's x range (scale: rad/s to the
  * axis unit; xlog: the axis is log10 of it), one group one marker.  Up to
- * MAX_MARKERS get a dashed line and a label where there is room; a denser
- * spectrum gets short ticks along the bottom edge instead, which stay readable.
- * Returns how many were inside the range. */
+ * MAX_MARKERS get a dashed line and a label where a text row has room
+ * after the labels in lr; a denser spectrum gets short ticks along the
+ * bottom edge instead, which stay readable.  Returns how many were inside
+ * the range. */
 static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, const struct vr_modal *m,
-			   double scale, bool xlog, bool speed_labels)
+			   double scale, bool xlog, bool speed_labels, struct label_rows *lr)
 {
 	size_t inside = 0;
 	double pos[VR_MAX_DOF];
@@ -584,7 +708,6 @@ static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct v
 		cairo_restore(cr);
 		return inside;
 	}
-	double last[2] = {-1e300, -1e300}; /* right end of the last label in each of two rows */
 	for (size_t k = m->rigid; k < m->count; k++) {
 		if (k > m->rigid && m->group[k] == m->group[k - 1])
 			continue;
@@ -600,11 +723,9 @@ static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct v
 			vr_format_subscript(lab, sizeof lab, "f", k + 1);
 		double w = 0;
 		vr_plot_text_size(cr, f, f->small, false, 0, lab, &w, NULL);
-		/* the first row with room after the previous label; none: unlabelled */
-		int row = px > last[0] + 4 ? 0 : px > last[1] + 4 ? 1 : -1;
+		bool inplot = px >= a->x && px <= a->x + a->w && px + 2 + w <= a->x + a->w;
+		int row = inplot ? label_row(lr, px + 2, px + 2 + w) : -1;
 		marker_row(cr, f, a, xlog ? log10(v) : v, row >= 0 ? lab : NULL, false, row >= 0 ? row : 0);
-		if (row >= 0 && px >= a->x && px <= a->x + a->w)
-			last[row] = px + 2 + w;
 	}
 	return inside;
 }
@@ -630,6 +751,10 @@ static void log_range(const struct vr_sweep *sw, const size_t *at, size_t k, dou
 		*hi = 0;
 	}
 	*lo = fmax(*lo, *hi - decades);
+	/* room above the peaks and a little below the floor */
+	double span = *hi - *lo;
+	*hi += fmax(0.05, 0.08 * span);
+	*lo -= fmax(0.02, 0.02 * span);
 }
 
 /* Each shown series of a sweep on a log-amplitude axis; zeros sit below it. */
@@ -702,7 +827,7 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 	L->ytitle = speed ? "amplitude (m, 0-to-peak)" : L->base ? "transmissibility |X/Y|" : "receptance |X/F| (m/N)";
 }
 
-static double frf_height(const struct vr_results *r, double width)
+static double frf_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
 	(void)width;
 	struct sweep_fig L;
@@ -710,7 +835,7 @@ static double frf_height(const struct vr_results *r, double width)
 	return L.height;
 }
 
-static double speed_height(const struct vr_results *r, double width)
+static double speed_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
 	(void)width;
 	struct sweep_fig L;
@@ -781,27 +906,72 @@ static void margin_bands(cairo_t *cr, const struct vr_axes *a, const struct vr_m
 	cairo_restore(cr);
 }
 
-/* The lag in degrees of each series, the line broken where it wraps. */
+/* The lag of held series i at every point, degrees, unwrapped along the
+ * sweep (a lag that passes 180° goes on to 270°, not back to −90°). */
+static void unwrapped_lag(const struct vr_sweep *sw, size_t at, double *y)
+{
+	double turn = 0;
+	for (size_t p = 0; p < sw->npts; p++) {
+		double v = sw->phase[p * sw->nkeep + at] * 180 / M_PI;
+		if (p && v + turn - y[p - 1] > 180)
+			turn -= 360;
+		else if (p && v + turn - y[p - 1] < -180)
+			turn += 360;
+		y[p] = v + turn;
+	}
+}
+
+/* Lag ticks at multiples of 90° (or of 180°, 360°, ... on a long range)
+ * around the data, which sets the limits. */
+static void lag_ticks(double lo, double hi, size_t intervals, struct vr_ticks *t)
+{
+	double step = 90;
+	intervals = intervals < 2 ? 2 : intervals;
+	lo = floor(lo / 90 - 1e-9) * 90;
+	hi = ceil(hi / 90 + 1e-9) * 90;
+	if (hi - lo < 180)
+		hi = lo + 180;
+	while ((hi - lo) / step > (double)intervals)
+		step *= 2;
+	lo = floor(lo / step + 1e-9) * step;
+	hi = ceil(hi / step - 1e-9) * step;
+	t->lo = lo;
+	t->hi = hi;
+	t->step = step;
+	t->n = 0;
+	for (double v = lo; v <= hi + 1e-9 && t->n < VR_TICKS_MAX; v += step)
+		t->v[t->n++] = v;
+}
+
+/* The lag in degrees of each series, unwrapped; ticks at multiples of 90°. */
 static void phase_panel(cairo_t *cr, const struct vr_fonts *f, const struct sweep_fig *L, const double *x, double *y,
 			double top, double W, double h, double xop)
 {
 	const struct vr_sweep *sw = L->sw;
 	size_t np = sw->npts;
+	double lo = (double)INFINITY, hi = -(double)INFINITY;
+	for (size_t i = 0; i < L->k; i++) {
+		unwrapped_lag(sw, L->at[i], y);
+		for (size_t p = 0; p < np; p++) {
+			lo = fmin(lo, y[p]);
+			hi = fmax(hi, y[p]);
+		}
+	}
+	if (!(hi >= lo))
+		lo = hi = 0;
 	struct vr_axes b = {.xlog = L->xlog};
-	vr_plot_axes(cr, f, 0, top, W, h, x[0], x[np - 1], -180, 180, true, 1, 1, true, true, L->xtitle, "lag φ (°)",
-		     &b);
+	struct vr_ticks lt;
+	double lh;
+	vr_plot_text_size(cr, f, f->small, false, 0, "0", NULL, &lh);
+	lag_ticks(lo, hi, (size_t)fmin(6, floor((h - 3 * lh) / (2.2 * lh))), &lt);
+	vr_plot_axes(cr, f, 0, top, W, h, x[0], x[np - 1], lt.lo, lt.hi, false, 1, 1, true, true, L->xtitle,
+		     "lag φ (°)", &b);
+	b.yt = lt;
 	vr_plot_frame(cr, f, &b, true, true, L->xtitle, "lag φ (°)");
 	marker(cr, f, &b, xop, NULL, true);
 	for (size_t i = 0; i < L->k; i++) {
-		size_t start = 0;
-		for (size_t p = 0; p < np; p++) {
-			y[p] = sw->phase[p * sw->nkeep + L->at[i]] * 180 / M_PI;
-			if (p > start && fabs(y[p] - y[p - 1]) > 180) {
-				vr_plot_series(cr, &b, x + start, y + start, p - start, i, 1);
-				start = p;
-			}
-		}
-		vr_plot_series(cr, &b, x + start, y + start, np - start, i, 1);
+		unwrapped_lag(sw, L->at[i], y);
+		vr_plot_series(cr, &b, x, y, np, i, 1);
 	}
 }
 
@@ -831,8 +1001,10 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	if (speed && L.dense <= MAX_MARKERS)
 		margin_bands(cr, &a, m, r->c->sweep_margin);
 	vr_plot_frame(cr, f, &a, speed, true, speed ? L.xtitle : NULL, L.ytitle);
-	mode_markers(cr, f, &a, m, L.xscale, L.xlog, speed);
-	marker(cr, f, &a, xop, "operating", true);
+	struct label_rows lr;
+	memset(&lr, 0, sizeof lr);
+	operating_marker(cr, f, &a, xop, &lr);
+	mode_markers(cr, f, &a, m, L.xscale, L.xlog, speed, &lr);
 	log_series(cr, &a, L.sw, L.at, L.k, L.ref, x, y, L.line_w);
 	if (!speed)
 		phase_panel(cr, f, &L, x, y, top + hmag + 8, W, H - foot - (top + hmag + 8), xop);
@@ -873,7 +1045,7 @@ static void transient_layout(const struct vr_results *r, struct transient_layout
 	L->height = 40 + (double)L->k * 105;
 }
 
-static double transient_height(const struct vr_results *r, double width)
+static double transient_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
 	(void)width;
 	struct transient_layout L;

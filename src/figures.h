@@ -30,7 +30,8 @@ struct vr_figure {
 	const char *title;			       /* default caption */
 	unsigned needs;				       /* VR_NEED_* analyses it draws (beyond the steady state) */
 	bool (*available)(const struct vr_results *r); /* NULL: always drawable */
-	double (*height)(const struct vr_results *r, double width);
+	/* natural height at this width; cr only measures text (nothing is drawn) */
+	double (*height)(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width);
 	void (*draw)(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double width,
 		     double height);
 };

@@ -57,6 +57,15 @@ void vr_plot_prepare(cairo_t *cr)
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
 }
 
+cairo_t *vr_plot_measurer(void)
+{
+	cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+	cairo_t *cr = cairo_create(s);
+	cairo_surface_destroy(s); /* the context holds its own reference */
+	vr_plot_prepare(cr);
+	return cr;
+}
+
 /* One Pango context per cairo_t, kept as the cairo_t's user data: fonts are
  * then looked up once per figure or page, not once per string, and the
  * context dies with the cairo_t (no state outside it). */
@@ -198,22 +207,35 @@ void vr_plot_ticks(double lo, double hi, size_t max, bool expand, struct vr_tick
 }
 
 /* A tick label: a number, or 10ⁿ on a logarithmic axis. */
-static void tick_label(char *buf, size_t size, double v, double step, double scale, bool log10axis)
+/* plain: a log axis whose ticks all lie within 0.01 .. 1000 reads them as
+ * plain numbers; any other has every label as a power of ten. */
+static void tick_label(char *buf, size_t size, double v, double step, double scale, bool log10axis, bool plain)
 {
 	if (!log10axis) {
 		vr_format_num(buf, size, v * scale, step * scale, 0);
 		return;
 	}
-	long e = lround(v);
-	if (e == 0) {
-		snprintf(buf, size, "1");
+	long e = lround(floor(v + 1e-9));
+	long m = lround(pow(10, v - (double)e)); /* 1, 2, 5 or another integer multiple of the decade */
+	if (m >= 10) {
+		e++;
+		m = 1;
+	}
+	if (plain) { /* 0.02, 0.5, 2, 50, 200 */
+		snprintf(buf, size, "%g", (double)m * pow(10, (double)e));
 		return;
 	}
-	if (e == 1) {
-		snprintf(buf, size, "10");
-		return;
-	}
-	vr_format_pow10(buf, size, e);
+	char p[48];
+	vr_format_pow10(p, sizeof p, e);
+	if (m == 1)
+		snprintf(buf, size, "%s", p);
+	else
+		snprintf(buf, size, "%ld×%s", m, p);
+}
+
+static bool plain_log(const struct vr_ticks *t)
+{
+	return t->n && t->v[0] >= -2 - 1e-9 && t->v[t->n - 1] <= 3 + 1e-9;
 }
 
 /* Widest tick label.  Digits are tabular in the fonts we use, so the label
@@ -225,7 +247,7 @@ static void label_width(cairo_t *cr, const struct vr_fonts *f, const struct vr_t
 	long bestlen = 0;
 	for (size_t i = 0; i < t->n; i++) {
 		char buf[64];
-		tick_label(buf, sizeof buf, t->v[i], t->step, scale, log10axis);
+		tick_label(buf, sizeof buf, t->v[i], t->step, scale, log10axis, plain_log(t));
 		long len = g_utf8_strlen(buf, -1);
 		if (len > bestlen) {
 			bestlen = len;
@@ -235,25 +257,53 @@ static void label_width(cairo_t *cr, const struct vr_fonts *f, const struct vr_t
 	vr_plot_text_size(cr, f, f->small, false, 0, best, wmax, hmax);
 }
 
-/* Ticks on every decade inside [lo, hi] (log10 values), at least two. */
-static void decades(double lo, double hi, struct vr_ticks *t)
+/* Ticks of a log axis over [lo, hi] (log10 values), the limits kept where
+ * the data put them: the decades inside, every k-th when there are more
+ * than max; on a short range, with fewer than three decades inside, also
+ * 2 and 5 times them, then every integer multiple, so that at least three
+ * ticks are labelled. */
+static void log_ticks(double lo, double hi, size_t max, struct vr_ticks *t)
 {
-	double a = ceil(lo - 1e-9), b = floor(hi + 1e-9);
-	if (b - a < 1) { /* less than a decade: widen to the enclosing ones */
-		a = floor(lo + 1e-9);
-		b = ceil(hi - 1e-9);
-		if (b <= a)
-			b = a + 1;
+	static const double sets[3][9] = {{1}, {1, 2, 5}, {1, 2, 3, 4, 5, 6, 7, 8, 9}};
+	static const size_t nset[3] = {1, 3, 9};
+	if (!(hi > lo)) {
+		lo -= 0.5;
+		hi += 0.5;
 	}
-	size_t n = (size_t)(b - a) + 1;
-	if (n > VR_TICKS_MAX)
-		n = VR_TICKS_MAX;
+	t->lo = lo;
+	t->hi = hi;
 	t->step = 1;
-	t->n = n;
-	t->lo = fmin(lo, a);
-	t->hi = fmax(hi, a + (double)(n - 1));
-	for (size_t i = 0; i < n; i++)
-		t->v[i] = a + (double)i;
+	max = max < 2 ? 2 : max > VR_TICKS_MAX ? VR_TICKS_MAX : max;
+	double ndec = floor(hi + 1e-9) - ceil(lo - 1e-9) + 1;
+	if (ndec >= 3) {
+		double every = ceil(ndec / (double)max);
+		t->n = 0;
+		for (double e = ceil(lo - 1e-9); e <= hi + 1e-9 && t->n < VR_TICKS_MAX; e += 1)
+			if (fmod(e, every) == 0)
+				t->v[t->n++] = e;
+		if (t->n >= 2)
+			return;
+	}
+	for (int k = 1; k < 3; k++) {
+		t->n = 0;
+		for (double e = floor(lo) - 1; e <= ceil(hi); e += 1)
+			for (size_t i = 0; i < nset[k]; i++) {
+				double v = e + log10(sets[k][i]);
+				if (v >= lo - 1e-9 && v <= hi + 1e-9 && t->n < VR_TICKS_MAX)
+					t->v[t->n++] = v;
+			}
+		if (t->n >= 3 && t->n <= max)
+			return;
+		if (t->n > max && k == 2) { /* too many for the room: the 1-2-5 set again */
+			k = 0;
+			max = VR_TICKS_MAX;
+		}
+	}
+	if (t->n < 2) {
+		t->n = 2;
+		t->v[0] = lo;
+		t->v[1] = hi;
+	}
 }
 
 void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, double bw, double bh, double xlo,
@@ -268,18 +318,20 @@ void vr_plot_axes(cairo_t *cr, const struct vr_fonts *f, double bx, double by, d
 	double top = lh / 2 + 1;
 	double h = bh - bottom - top;
 	size_t ymax = (size_t)fmax(3, fmin(9, floor(h / (2.2 * lh)) + 1));
-	vr_plot_ticks(ylo, yhi, ymax, yexpand || a->ylog, &a->yt);
-	if (a->ylog && a->yt.step < 1) /* decades only */
-		decades(ylo, yhi, &a->yt);
+	if (a->ylog)
+		log_ticks(ylo, yhi, ymax, &a->yt);
+	else
+		vr_plot_ticks(ylo, yhi, ymax, yexpand, &a->yt);
 	label_width(cr, f, &a->yt, yscale, a->ylog, &wmax, &hmax);
 	double left = (ylabels ? wmax + 5 : 2) + (ytitle ? th + 3 : 0);
 	double right = 4;
 	double w = bw - left - right;
 	/* fewest overlaps first: drop ticks until the labels have room */
 	for (size_t xmax = (size_t)fmax(3, fmin(12, floor(w / 45) + 1)); xmax >= 2; xmax--) {
-		vr_plot_ticks(xlo, xhi, xmax, false, &a->xt);
-		if (a->xlog && a->xt.step < 1)
-			decades(xlo, xhi, &a->xt);
+		if (a->xlog)
+			log_ticks(xlo, xhi, xmax, &a->xt);
+		else
+			vr_plot_ticks(xlo, xhi, xmax, false, &a->xt);
 		label_width(cr, f, &a->xt, xscale, a->xlog, &wmax, &hmax);
 		double spacing = w * a->xt.step / (a->xt.hi - a->xt.lo);
 		if (!xlabels || wmax + 8 <= spacing)
@@ -361,7 +413,7 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 	if (xlabels)
 		for (size_t i = 0; i < a->xt.n; i++) {
 			vr_plot_map(a, a->xt.v[i], a->yt.lo, &px, &py);
-			tick_label(buf, sizeof buf, a->xt.v[i], a->xt.step, a->xscale, a->xlog);
+			tick_label(buf, sizeof buf, a->xt.v[i], a->xt.step, a->xscale, a->xlog, plain_log(&a->xt));
 			vr_plot_text(cr, f, f->small, false, px, a->y + a->h + 2.5, VR_CENTER, VR_TOP, 0, buf);
 		}
 	double wmax = 0, hmax;
@@ -369,8 +421,15 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 		label_width(cr, f, &a->yt, a->yscale, a->ylog, &wmax, &hmax);
 		for (size_t i = 0; i < a->yt.n; i++) {
 			vr_plot_map(a, a->xt.lo, a->yt.v[i], &px, &py);
-			tick_label(buf, sizeof buf, a->yt.v[i], a->yt.step, a->yscale, a->ylog);
-			vr_plot_text(cr, f, f->small, false, a->x - 4, py, VR_RIGHT, VR_MIDDLE, 0, buf);
+			tick_label(buf, sizeof buf, a->yt.v[i], a->yt.step, a->yscale, a->ylog, plain_log(&a->yt));
+			/* a label at the frame's bottom or top edge sits inside it: clear of
+			 * the x labels at the corner and of a panel above or below */
+			enum vr_valign va = py > a->y + a->h - 0.5 ? VR_BOTTOM : py < a->y + 0.5 ? VR_TOP : VR_MIDDLE;
+			vr_plot_text(cr, f, f->small, false, a->x - 4,
+				     va == VR_BOTTOM ? py + 1
+				     : va == VR_TOP  ? py - 1
+						     : py,
+				     VR_RIGHT, va, 0, buf);
 		}
 	}
 	if (xtitle)

@@ -43,6 +43,12 @@ void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
 /* Fixed font options so text measures the same on PDF, SVG and PNG. */
 void vr_plot_prepare(cairo_t *cr);
 
+/* A context for measuring text where no drawing context is at hand (a
+ * figure's height before its file exists): prepared as above; the caller
+ * cairo_destroy()s it.  Never NULL (cairo returns an error object that
+ * measures nothing instead). */
+cairo_t *vr_plot_measurer(void);
+
 /* Ticks: multiples of a 1-2-5 step inside [lo, hi] (expand: widen lo/hi to
  * the enclosing ticks first), at most max of them, at least two. */
 struct vr_ticks {

@@ -72,7 +72,7 @@ static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_templ
 			}
 			b->kind = B_FIGURE;
 			b->fig = vr_figure_find(se->name);
-			b->fig_h = fmin(b->fig->height(r, cw), ch - 40);
+			b->fig_h = fmin(b->fig->height(cr, f, r, cw), ch - 40);
 			b->caption = vr_doc_str(&d->a, "<b>Figure %d.</b> %s", ++d->nfig,
 						se->caption ? vr_doc_esc(&d->a, se->caption) : b->fig->title);
 			b->before = 8;
@@ -387,7 +387,7 @@ static enum vr_status figure_open(struct vr_out *out, struct figjob *j, const st
 				  const struct vr_results *r, const struct vr_report_opts *o, struct vr_diag *dg)
 {
 	j->w = t->pw - t->ml - t->mr;
-	j->h = j->fig->height(r, j->w) + 8;
+	j->h = j->fig->height(NULL, &t->fonts, r, j->w) + 8;
 	j->m = 8;
 	j->sc = j->png ? o->dpi / 72 : 1;
 	snprintf(j->rel, sizeof j->rel, "figures/%s.%s", j->fig->name, j->png ? "png" : "svg");

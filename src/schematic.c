@@ -642,7 +642,7 @@ static void plan_view(const struct vr_results *r, double width, struct plan *pl)
 	pl->height = fmin(fmax(h, 140), 600);
 }
 
-double vr_schematic_height(const struct vr_results *r, double width)
+double vr_schematic_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
 	struct plan pl;
 	plan_view(r, width, &pl);

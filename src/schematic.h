@@ -7,7 +7,7 @@
 
 #include "figures.h"
 
-double vr_schematic_height(const struct vr_results *r, double width);
+double vr_schematic_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width);
 void vr_schematic_draw(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double width,
 		       double height);
 

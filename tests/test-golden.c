@@ -24,7 +24,7 @@
 
 static cairo_surface_t *render(const struct vr_figure *fig, const struct vr_results *r)
 {
-	double w = 483, h = fig->height(r, w), sc = DPI / 72;
+	double w = 483, h = fig->height(NULL, &vr_fonts_default, r, w), sc = DPI / 72;
 	cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)(w * sc), (int)(h * sc));
 	cairo_t *cr = cairo_create(s);
 	cairo_scale(cr, sc, sc);

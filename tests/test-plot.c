@@ -186,7 +186,7 @@ static void test_figures(const char *root)
 		for (size_t i = 0; i < vr_nfigures && !d.status; i++) {
 			CHECK(!vr_figures[i].available || vr_figures[i].available(&p.r), "%s has its data",
 			      vr_figures[i].name);
-			double w = 483, h = vr_figures[i].height(&p.r, w);
+			double w = 483, h = vr_figures[i].height(NULL, &vr_fonts_default, &p.r, w);
 			CHECK(h > 100 && h < 760, "%s height %g fits a page", vr_figures[i].name, h);
 			size_t bytes = 0;
 			cairo_surface_t *surf[3] = {

@@ -1,0 +1,141 @@
+#!/bin/sh
+# Write the family of models the report must lay out cleanly (issue 12):
+# 1, 2, 3, 6, 12, 15, 30, 200 and 2000 DOF; topology and matrix form;
+# modal damping and dashpots; base excitation; a rigid-body mode; a
+# degenerate group; a DOF an absorber cancels.  usage: gen-family.sh DIR
+# Prints the case paths.  Deterministic.
+set -eu
+dir=$1
+mkdir -p "$dir"
+
+# one mass on a spring (Rao, Mechanical Vibrations, ex. 3.1-like)
+cat >"$dir/f01-one-mass.yaml" <<'Y'
+title: One mass on a spring
+masses: [{name: m, label: Machine, mass: 2}]
+springs: [{name: k, between: [m, ground], stiffness: 800}]
+damping: {ratio: 0.1}
+excitation: {omega: 30, forces: [{at: m, amplitude: 3}]}
+Y
+
+# Frahm absorber tuned to the forcing: the main mass stands still
+cat >"$dir/f02-absorber.yaml" <<'Y'
+title: Machine with a tuned vibration absorber
+description: The absorber is tuned to the forcing frequency, so the machine itself barely moves.
+masses:
+  - {name: main, label: Machine, mass: 10}
+  - {name: abs, label: Absorber, mass: 0.5}
+springs:
+  - {name: k1, between: [main, ground], stiffness: 4.0e4}
+  - {name: ka, between: [main, abs], stiffness: 1800}
+damping: {ratio: 0}
+excitation:
+  omega: 60
+  forces: [{at: main, amplitude: 10}]
+Y
+
+# three free-floating masses with dashpots: a rigid-body mode
+cat >"$dir/f03-free-free.yaml" <<'Y'
+title: Three masses floating free, with dashpots
+masses:
+  - {name: a, mass: 1}
+  - {name: b, mass: 2}
+  - {name: c, mass: 1}
+springs:
+  - {name: k1, between: [a, b], stiffness: 1000, damping: 2}
+  - {name: k2, between: [b, c], stiffness: 1000, damping: 2}
+damping: {ratio: 0.02}
+excitation:
+  speed_rpm: 300
+  forces: [{at: a, amplitude: 1}]
+Y
+
+# a kip-inch-like building in matrix form (shear building, 12 storeys), base excitation
+awk 'BEGIN {
+	n = 12
+	print "title: Twelve-storey shear building on a shaking ground (matrix form)"
+	print "matrices:"
+	printf "  labels: ["; for (i = 1; i <= n; i++) printf("%sfloor_%d", (i > 1 ? ", " : ""), i); print "]"
+	printf "  mass: ["; for (i = 1; i <= n; i++) printf("%s%g", (i > 1 ? ", " : ""), 2.0e5); print "]"
+	print "  stiffness:"
+	for (i = 1; i <= n; i++) {
+		printf "    - ["
+		for (j = 1; j <= n; j++) {
+			v = 0
+			if (i == j) v = (i < n) ? 2 : 1
+			if (j == i + 1 || j == i - 1) v = -1
+			printf("%s%g", (j > 1 ? ", " : ""), v)
+		}
+		print "]"
+	}
+	print "  scale: {stiffness: 4.0e8}"
+	print "damping: {ratio: 0.05}"
+	print "excitation:"
+	print "  omega: 10"
+	print "  base: {amplitude: 0.01}"
+}' >"$dir/f12-building.yaml"
+
+# a star: one hub and 14 identical legs -> a 13-fold degenerate group
+awk 'BEGIN {
+	print "title: Hub on fourteen identical legs (a degenerate group)"
+	print "masses:"
+	print "  - {name: hub, label: Hub, mass: 20}"
+	for (i = 1; i <= 14; i++) printf "  - {name: leg%d, mass: 1.5}\n", i
+	print "springs:"
+	for (i = 1; i <= 14; i++) {
+		printf "  - {name: s%d, between: [hub, leg%d], stiffness: 2.0e4}\n", i, i
+		printf "  - {name: g%d, between: [leg%d, ground], stiffness: 5.0e4}\n", i, i
+	}
+	print "damping: {ratio: 0.03}"
+	print "excitation:"
+	print "  speed_rpm: 900"
+	print "  forces: [{at: hub, amplitude: 100}]"
+}' >"$dir/f15-star.yaml"
+
+# chains in topology form: 30 with dashpots, 200 plain
+chain() { # n dashpot file
+	awk -v n="$1" -v c="$2" 'BEGIN {
+		printf "title: Chain of %d masses%s\n", n, c ? " with dashpots" : ""
+		print "masses:"
+		for (i = 1; i <= n; i++) printf "  - {name: m%d, mass: %.3f}\n", i, 1 + 0.5 * sin(i)
+		print "springs:"
+		printf "  - {name: k1, between: [m1, ground], stiffness: 2.0e4%s}\n", c ? ", damping: 4" : ""
+		for (i = 2; i <= n; i++)
+			printf "  - {name: k%d, between: [m%d, m%d], stiffness: %.1f%s}\n", i, i - 1, i, 1.0e4 * (1.5 + 0.5 * cos(i)), c ? ", damping: 4" : ""
+		print "damping: {ratio: 0.02}"
+		print "excitation:"
+		print "  speed_rpm: 600"
+		printf "  forces: [{at: m%d, amplitude: 10}]\n", n
+	}' >"$3"
+}
+chain 30 1 "$dir/f30-chain-dashpots.yaml"
+chain 200 0 "$dir/f200-chain.yaml"
+
+# a 2000-DOF FE-like export in Matrix Market files
+awk -v n=2000 -v M="$dir/f2000-M.mtx" -v K="$dir/f2000-K.mtx" 'BEGIN { srand(7)
+	for (i = 1; i <= n; i++) {
+		m[i] = 1 + rand()
+		split(i + 1 " " i + 1 + int(rand() * 7) " " i + 20 + int(rand() * 50), l, " ")
+		for (t = 1; t <= 3; t++) {
+			j = l[t] + 0; k = 1e4 * (1 + rand()); if (j > n) j = i
+			d[i] += k
+			if (j != i) { d[j] += k; o[j, i] -= k; if (!((j, i) in seen)) { seen[j, i]; nz++; key[nz] = j SUBSEP i } }
+		}
+	}
+	printf "%%%%MatrixMarket matrix coordinate real symmetric\n%d %d %d\n", n, n, n > M
+	for (i = 1; i <= n; i++) printf "%d %d %.6f\n", i, i, m[i] > M
+	printf "%%%%MatrixMarket matrix coordinate real symmetric\n%d %d %d\n", n, n, n + nz > K
+	for (i = 1; i <= n; i++) printf "%d %d %.6f\n", i, i, d[i] > K
+	for (e = 1; e <= nz; e++) { split(key[e], ij, SUBSEP); printf "%d %d %.6f\n", ij[1], ij[2], o[ij[1], ij[2]] > K } }'
+cat >"$dir/f2000-fe.yaml" <<'Y'
+title: FE export of 2000 degrees of freedom
+matrices:
+  mass: {file: f2000-M.mtx}
+  stiffness: {file: f2000-K.mtx}
+damping: {ratio: 0.02}
+excitation:
+  speed_rpm: 600
+  forces: [{at: x1, amplitude: 10}]
+analysis:
+  modes: 30
+Y
+ls "$dir"/f*.yaml
