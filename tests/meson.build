@@ -28,6 +28,10 @@ test('report', sh, suite: 'cli', env: test_env, timeout: 120,
   args: [files('run-report.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
 
+test('layout', sh, suite: 'cli', env: test_env, timeout: 900,
+  args: [files('run-layout.sh'), vibreport.full_path(), meson.project_source_root()],
+  depends: vibreport)
+
 test_golden = executable('test-golden', 'test-golden.c', dependencies: core_dep)
 test('golden-images', test_golden, suite: 'unit', env: test_env, args: [meson.project_source_root()])
 
