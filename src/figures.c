@@ -48,6 +48,30 @@ static size_t shown_dofs(const struct vr_results *r, size_t *idx, size_t max)
 	return vr_response_largest_in_order(r->h, max, idx);
 }
 
+/* The line style (colour and dash) of DOF j in every figure of a report:
+ * its rank by steady amplitude, so the largest responder is always the
+ * first colour and a mass never changes colour between figures. */
+static size_t dof_style(const struct vr_results *r, size_t j)
+{
+	const double *a = r->h->amp;
+	size_t rank = 0;
+	for (size_t i = 0; i < r->c->n; i++)
+		rank += a[i] > a[j] || (a[i] == a[j] && i < j);
+	return rank;
+}
+
+/* The largest amplitude, and whether amplitude v is round-off beside it
+ * (an absorber's cancelled DOF computes to 1e-17 m, not 0). */
+static double largest_amp(const struct vr_results *r)
+{
+	return r->h->amp[r->h->largest];
+}
+
+static bool negligible(const struct vr_results *r, double v)
+{
+	return fabs(v) <= 1e-12 * largest_amp(r);
+}
+
 void vr_figure_footnote(cairo_t *cr, const struct vr_fonts *f, double w, double y, const char *text)
 {
 	cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
@@ -342,8 +366,9 @@ static void overlay_at(const struct vr_results *r, const struct vr_figure_opts *
 	*x = s;
 }
 
-static void legend(cairo_t *cr, const struct vr_fonts *f, double x, double y, const char *const *names,
-		   const size_t *styles, size_t count)
+/* Returns where the legend ends. */
+static double legend(cairo_t *cr, const struct vr_fonts *f, double x, double y, const char *const *names,
+		     const size_t *styles, size_t count)
 {
 	for (size_t i = 0; i < count; i++) {
 		double w;
@@ -357,6 +382,7 @@ static void legend(cairo_t *cr, const struct vr_fonts *f, double x, double y, co
 		x += 22 + w + 14;
 	}
 	cairo_set_dash(cr, NULL, 0, 0);
+	return x - 14;
 }
 
 static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
@@ -375,7 +401,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	double top = o->overlay_modal_amp ? 14 : 0;
 	if (o->overlay_modal_amp) {
 		const char *names[2] = {"exact steady state", o->overlay_label ? o->overlay_label : "as printed"};
-		size_t styles[2] = {0, 1};
+		size_t styles[2] = {dof_style(r, idx[0]) | VR_SOLID, VR_GREY};
 		legend(cr, f, 0, 5, names, styles, 2);
 	}
 	double gap = 18, pw = (W - gap * (double)(cols - 1)) / (double)cols;
@@ -386,30 +412,36 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	double ts = vr_format_si(fmax(fabs(c->t_start), fabs(c->t_end)), &tp);
 	char ttitle[32];
 	snprintf(ttitle, sizeof ttitle, "t (%ss)", tp);
+	/* one unit for the whole figure, from where the largest panel's ticks
+	 * will end (974 µm rounds up to a 2 mm tick), so a larger vibration
+	 * never reads smaller for its prefix */
+	const char *yp;
+	double hmax = fmax(largest_amp(r), 1e-300), over = 0;
+	struct vr_ticks probe;
+	vr_plot_ticks(-hmax * 1.05, hmax * 1.05, 5, true, &probe);
+	double ysc = vr_format_si(probe.hi * 0.999, &yp);
 	for (size_t p = 0; p < shown; p++) {
 		size_t j = idx[p];
 		double px = (double)(p % cols) * (pw + gap), py = top + (double)(p / cols) * ph;
-		double big = h->amp[j];
+		bool zero = negligible(r, h->amp[j]);
+		double big = zero ? hmax : h->amp[j]; /* the exact response sets the scale, never the overlay */
 		for (size_t i = 0; i < ns; i++) {
-			y[i] = h->amp[j] * sin(h->omega * t[i] - h->phase[j]);
+			y[i] = zero ? 0 : h->amp[j] * sin(h->omega * t[i] - h->phase[j]);
 			if (yo) {
 				overlay_at(r, o, j, t[i], &yo[i]);
-				big = fmax(big, fabs(yo[i]));
+				over = fmax(over, fabs(yo[i]) / fmax(h->amp[j], 1e-300 + 1e-12 * hmax));
 			}
 		}
-		const char *yp;
-		/* the prefix from where the ticks will end, not from the data: 974 µm
-		 * rounds up to a 2 mm tick */
-		struct vr_ticks probe;
-		vr_plot_ticks(-(big > 0 ? big : 1e-6) * 1.05, (big > 0 ? big : 1e-6) * 1.05, 5, true, &probe);
-		double ysc = vr_format_si(probe.hi * 0.999, &yp);
 		char name[400], ytitle[64], info[160], a[32], ph_[32], xs[32];
 		vr_figure_dof_name(r, j, name, sizeof name);
 		vr_format_subscript(xs, sizeof xs, "x", j + 1);
 		snprintf(ytitle, sizeof ytitle, "%s (%sm)", xs, yp);
 		vr_format_num(a, sizeof a, h->amp[j] * ysc, 0, 4);
 		vr_format_num(ph_, sizeof ph_, h->phase[j] * 180 / M_PI, 0.1, 0);
-		snprintf(info, sizeof info, "A = %s %sm, φ = %s°", a, yp, ph_);
+		if (zero)
+			snprintf(info, sizeof info, "A = 0 (round-off beside the largest)");
+		else
+			snprintf(info, sizeof info, "A = %s %sm, φ = %s°", a, yp, ph_);
 		/* name and amplitude on one line where they fit, else on two */
 		double nw, iw;
 		vr_plot_text_size(cr, f, f->small, true, 0, name, &nw, NULL);
@@ -427,11 +459,15 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 			     true, true, ttitle, ytitle, &ax);
 		vr_plot_frame(cr, f, &ax, bottom, true, bottom ? ttitle : NULL, ytitle);
 		if (yo)
-			vr_plot_series(cr, &ax, t, yo, ns, 1, 0.9);
-		vr_plot_series(cr, &ax, t, y, ns, 0, 0.9);
+			vr_plot_series(cr, &ax, t, yo, ns, VR_GREY, 0.9);
+		vr_plot_series(cr, &ax, t, y, ns, dof_style(r, j) | VR_SOLID, 0.9);
 	}
-	char note[400];
+	char note[600];
 	conventions(r, note, sizeof note);
+	if (over > 1.5)
+		snprintf(note + strlen(note), sizeof note - strlen(note),
+			 " The printed response reaches %.3g× the exact amplitude; it is clipped at the panel's edge.",
+			 over);
 	if (c->n > shown)
 		strncat(note, " Only the largest responders are drawn; all are in time-response.csv.",
 			sizeof note - strlen(note) - 1);
@@ -503,25 +539,27 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	vr_format_num(a1, sizeof a1, h->amp[pair[1]] * ysc, 0, 4);
 	snprintf(head, sizeof head, "%s %s %s by %s° (%s ms)", d >= 0 ? n0 : n1, "lags", d >= 0 ? n1 : n0, lag, lagt);
 	const char *names[2] = {n0, n1};
-	size_t styles[2] = {0, 1};
-	legend(cr, f, 0, 5, names, styles, 2);
+	size_t styles[2] = {dof_style(r, pair[0]), dof_style(r, pair[1])};
+	double lend = legend(cr, f, 0, 5, names, styles, 2), hw;
+	vr_plot_text_size(cr, f, f->small, true, 0, head, &hw, NULL);
+	double top = lend + 12 + hw > W ? 30 : 16; /* the headline under the legend when both do not fit */
 	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-	vr_plot_text(cr, f, f->small, true, W, 0, VR_RIGHT, VR_TOP, 0, head);
-	double hover = (H - 40) * 0.44;
+	vr_plot_text(cr, f, f->small, true, W, top - 16, VR_RIGHT, VR_TOP, 0, head);
+	double hover = (H - 40 - (top - 16)) * 0.44;
 	struct vr_axes a = {0};
-	vr_plot_axes(cr, f, 0, 16, W, hover, t0, t1, -big * 1.15, big * 1.15, true, ts, ysc, true, true, ttitle, ytitle,
-		     &a);
+	vr_plot_axes(cr, f, 0, top, W, hover, t0, t1, -big * 1.15, big * 1.15, true, ts, ysc, true, true, ttitle,
+		     ytitle, &a);
 	vr_plot_frame(cr, f, &a, true, true, ttitle, ytitle);
-	vr_plot_series(cr, &a, t, y0, ns, 0, 1.2);
-	vr_plot_series(cr, &a, t, y1, ns, 1, 1.2);
-	peaks(cr, &a, h, pair[0], t0, t1, 0);
-	peaks(cr, &a, h, pair[1], t0, t1, 1);
-	/* stacked: each on its own scale */
-	double sy = 16 + hover + 10, sh = (H - 34 - sy) / 2;
+	vr_plot_series(cr, &a, t, y0, ns, styles[0], 1.2);
+	vr_plot_series(cr, &a, t, y1, ns, styles[1], 1.2);
+	peaks(cr, &a, h, pair[0], t0, t1, styles[0]);
+	peaks(cr, &a, h, pair[1], t0, t1, styles[1]);
+	/* stacked: each on its own scale, in the figure's one unit */
+	double sy = top + hover + 10, sh = (H - 34 - sy) / 2;
 	for (int k = 0; k < 2; k++) {
 		size_t j = pair[k];
-		const char *pp;
-		double sc = vr_format_si(h->amp[j] > 0 ? h->amp[j] : 1e-6, &pp);
+		const char *pp = yp;
+		double sc = ysc;
 		char yt[64], info[128], xs[32], av[32], pv[32];
 		vr_format_subscript(xs, sizeof xs, "x", j + 1);
 		snprintf(yt, sizeof yt, "%s (%sm)", xs, pp);
@@ -529,14 +567,14 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 		vr_format_num(pv, sizeof pv, h->phase[j] * 180 / M_PI, 0.1, 0);
 		snprintf(info, sizeof info, "%s: A = %s %sm, φ = %s°", k ? n1 : n0, av, pp, pv);
 		struct vr_axes b = {0};
-		double lim = h->amp[j] > 0 ? h->amp[j] * 1.25 : 1e-6;
+		double lim = negligible(r, h->amp[j]) ? big * 1.25 : h->amp[j] * 1.25;
 		vr_plot_axes(cr, f, 0, sy + (double)k * sh + 12, W, sh - 12, t0, t1, -lim, lim, true, ts, sc, true,
 			     true, ttitle, yt, &b);
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		vr_plot_text(cr, f, f->small, false, b.x, sy + (double)k * sh, VR_LEFT, VR_TOP, 0, info);
 		vr_plot_frame(cr, f, &b, k == 1, true, k == 1 ? ttitle : NULL, yt);
-		vr_plot_series(cr, &b, t, k ? y1 : y0, ns, (size_t)k, 1.2);
-		peaks(cr, &b, h, j, t0, t1, (size_t)k);
+		vr_plot_series(cr, &b, t, k ? y1 : y0, ns, styles[k] | VR_SOLID, 1.2);
+		peaks(cr, &b, h, j, t0, t1, styles[k]);
 	}
 	char note[400];
 	conventions(r, note, sizeof note);
@@ -578,7 +616,7 @@ static void series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr
 		vr_format_escape(esc, sizeof esc, r->c->labels[idx[i]]);
 		snprintf(names[i], sizeof names[i], "%s", esc);
 		ptr[i] = names[i];
-		styles[i] = i;
+		styles[i] = dof_style(r, idx[i]);
 	}
 	legend(cr, f, 0, y, ptr, styles, k);
 }
@@ -602,8 +640,8 @@ static void marker_row(cairo_t *cr, const struct vr_fonts *f, const struct vr_ax
 	if (px < a->x || px > a->x + a->w)
 		return;
 	cairo_save(cr);
-	if (strong) {
-		vr_plot_rgb(cr, 1);
+	if (strong) { /* the operating point: neutral, no series has this colour */
+		cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
 		cairo_set_line_width(cr, 1.1);
 	} else {
 		cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
@@ -616,7 +654,7 @@ static void marker_row(cairo_t *cr, const struct vr_fonts *f, const struct vr_ax
 	cairo_restore(cr);
 	if (label) {
 		if (strong)
-			vr_plot_rgb(cr, 1);
+			cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
 		else
 			cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
 		vr_plot_text(cr, f, f->small, strong, px + 2, a->y + 1 + 11 * row, VR_LEFT, VR_TOP, 0, label);
@@ -672,7 +710,7 @@ static void operating_marker(cairo_t *cr, const struct vr_fonts *f, const struct
 	marker_row(cr, f, a, x, NULL, true, 0);
 	if (row < 0)
 		return;
-	vr_plot_rgb(cr, 1);
+	cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
 	vr_plot_text(cr, f, f->small, true, left ? px - 2 : px + 2, a->y + 1 + 11 * row, left ? VR_RIGHT : VR_LEFT,
 		     VR_TOP, 0, "operating");
 }
@@ -758,8 +796,8 @@ static void log_range(const struct vr_sweep *sw, const size_t *at, size_t k, dou
 }
 
 /* Each shown series of a sweep on a log-amplitude axis; zeros sit below it. */
-static void log_series(cairo_t *cr, const struct vr_axes *a, const struct vr_sweep *sw, const size_t *at, size_t k,
-		       double ref, const double *x, double *y, double width)
+static void log_series(cairo_t *cr, const struct vr_axes *a, const struct vr_sweep *sw, const size_t *at,
+		       const size_t *styles, size_t k, double ref, const double *x, double *y, double width)
 {
 	size_t nk = sw->nkeep;
 	for (size_t i = 0; i < k; i++) {
@@ -767,7 +805,7 @@ static void log_series(cairo_t *cr, const struct vr_axes *a, const struct vr_swe
 			double v = sw->amp[p * nk + at[i]] / ref;
 			y[p] = v > 0 ? fmax(log10(v), a->yt.lo - 1) : a->yt.lo - 1;
 		}
-		vr_plot_series(cr, a, x, y, sw->npts, i, width);
+		vr_plot_series(cr, a, x, y, sw->npts, styles[i], width);
 	}
 }
 
@@ -802,7 +840,7 @@ struct sweep_fig {
 	bool xlog, base;     /* log frequency axis; normalised by the floor motion */
 	double xscale;	     /* rad/s to the axis unit */
 	double ref, decades; /* amplitude normaliser, decades shown below the top */
-	size_t k, idx[MAX_SERIES], at[MAX_SERIES];
+	size_t k, idx[MAX_SERIES], at[MAX_SERIES], style[MAX_SERIES];
 	size_t dense; /* elastic mode groups inside the range */
 	const char *xtitle, *ytitle;
 	double line_w, height;
@@ -820,6 +858,8 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 				.line_w = speed ? 1.1 : 1,
 				.height = speed ? 330 : 430};
 	L->k = series_dofs(r, sw->keep, sw->nkeep, L->idx, L->at);
+	for (size_t i = 0; i < L->k; i++)
+		L->style[i] = dof_style(r, L->idx[i]);
 	L->dense = modes_in(r->modes, sw->omega[0], sw->omega[sw->npts - 1]);
 	if (!speed)
 		L->ref = sweep_reference(r, &L->base);
@@ -856,18 +896,18 @@ static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, ch
 			snprintf(note, size,
 				 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s "
 				 "%% "
-				 "around each critical speed (the separation margin); dashed: critical speeds; "
-				 "vermillion: "
-				 "the operating speed.%s",
+				 "around each critical speed (the separation margin); dashed: critical speeds; solid "
+				 "dark "
+				 "line: the operating speed.%s",
 				 pct, rest);
 		else
-			snprintf(note, size,
-				 "Steady-state amplitude at each motor speed for the case's force pattern. Ticks along "
-				 "the "
-				 "bottom: the %zu critical speeds in the range (too dense for ±%s %% bands); "
-				 "vermillion: the "
-				 "operating speed.%s",
-				 L->dense, pct, rest);
+			snprintf(
+				note, size,
+				"Steady-state amplitude at each motor speed for the case's force pattern. Ticks along "
+				"the "
+				"bottom: the %zu critical speeds in the range (too dense for ±%s %% bands); solid dark "
+				"line: the operating speed.%s",
+				L->dense, pct, rest);
 		return;
 	}
 	char how[200];
@@ -879,7 +919,7 @@ static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, ch
 		snprintf(how, sizeof how,
 			 "Modal superposition of %s%zu modes at %zu frequencies (residual |ZX − F|/|F| ≤ %.1e).",
 			 m->count < n ? "the lowest " : "all ", m->count, sw->npts, sw->residual);
-	snprintf(note, size, "%s %s %s; vermillion: the operating point.%s", how,
+	snprintf(note, size, "%s %s %s; solid dark line: the operating point.%s", how,
 		 L->base ? "Response per unit floor displacement."
 			 : "Response per newton of the largest applied force.",
 		 L->dense > MAX_MARKERS ? "Ticks along the bottom: natural frequencies" : "Dashed: natural frequencies",
@@ -971,7 +1011,7 @@ static void phase_panel(cairo_t *cr, const struct vr_fonts *f, const struct swee
 	marker(cr, f, &b, xop, NULL, true);
 	for (size_t i = 0; i < L->k; i++) {
 		unwrapped_lag(sw, L->at[i], y);
-		vr_plot_series(cr, &b, x, y, np, i, 1);
+		vr_plot_series(cr, &b, x, y, np, L->style[i], 1);
 	}
 }
 
@@ -1005,7 +1045,7 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	memset(&lr, 0, sizeof lr);
 	operating_marker(cr, f, &a, xop, &lr);
 	mode_markers(cr, f, &a, m, L.xscale, L.xlog, speed, &lr);
-	log_series(cr, &a, L.sw, L.at, L.k, L.ref, x, y, L.line_w);
+	log_series(cr, &a, L.sw, L.at, L.style, L.k, L.ref, x, y, L.line_w);
 	if (!speed)
 		phase_panel(cr, f, &L, x, y, top + hmag + 8, W, H - foot - (top + hmag + 8), xop);
 	vr_figure_footnote(cr, f, W, H, note);
@@ -1033,23 +1073,57 @@ static bool has_transient(const struct vr_results *r)
 
 struct transient_layout {
 	size_t k, idx[MAX_SERIES], at[MAX_SERIES]; /* the masses drawn, and where the history holds them */
-	double height;
+	char note[500];
+	double note_h, height;
 };
 
-static void transient_layout(const struct vr_results *r, struct transient_layout *L)
+/* The panels: the held masses with the largest start-up peaks (a start-up
+ * can excite most where the steady state is small), in DOF order. */
+static void transient_layout(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double W,
+			     struct transient_layout *L)
 {
 	const struct vr_transient *tr = r->transient;
-	L->k = series_dofs(r, tr->keep, tr->nkeep, L->idx, L->at);
-	if (L->k > TRANSIENT_PANELS)
-		L->k = TRANSIENT_PANELS;
-	L->height = 40 + (double)L->k * 105;
+	L->k = 0;
+	while (L->k < TRANSIENT_PANELS && L->k < tr->nkeep) { /* the next largest peak not yet taken */
+		size_t best = tr->nkeep;
+		for (size_t i = 0; i < tr->nkeep; i++) {
+			bool have = false;
+			for (size_t q = 0; q < L->k; q++)
+				have |= L->at[q] == i;
+			if (!have && (best == tr->nkeep || tr->peak[tr->keep[i]] > tr->peak[tr->keep[best]]))
+				best = i;
+		}
+		L->at[L->k] = best;
+		L->idx[L->k++] = tr->keep[best];
+	}
+	for (size_t a = 1; a < L->k; a++) /* back into DOF order (keep is ascending) */
+		for (size_t b = a; b > 0 && L->at[b] < L->at[b - 1]; b--) {
+			size_t t = L->at[b];
+			L->at[b] = L->at[b - 1];
+			L->at[b - 1] = t;
+			L->idx[b] = tr->keep[L->at[b]];
+			L->idx[b - 1] = tr->keep[L->at[b - 1]];
+		}
+	snprintf(L->note, sizeof L->note,
+		 "The forcing switches on at t = 0 with the machine at rest; %s. Dashed vertical line: from here on "
+		 "the mass stays within 5 %% of its steady amplitude.%s",
+		 tr->exact ? "exact solution of each damped modal equation"
+			   : "Newmark integration (non-proportional damping)",
+		 r->c->n > L->k ? " Drawn: the masses with the largest start-up peaks; every mass's peak and settling "
+				  "time are in results.json."
+				: "");
+	cairo_t *mc = cr ? cr : vr_plot_measurer();
+	L->note_h = footnote_room(mc, f, W, L->note);
+	if (!cr)
+		cairo_destroy(mc);
+	L->height = 16 + (double)L->k * 105 + L->note_h;
 }
 
 static double transient_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
 	(void)width;
 	struct transient_layout L;
-	transient_layout(r, &L);
+	transient_layout(cr, f, r, width, &L);
 	return L.height;
 }
 
@@ -1059,7 +1133,7 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 	const struct vr_transient *tr = r->transient;
 	const struct vr_harmonic *h = r->h;
 	struct transient_layout L;
-	transient_layout(r, &L);
+	transient_layout(cr, f, r, W, &L);
 	size_t ns = tr->samples, k = L.k;
 	const size_t *idx = L.idx, *at = L.at;
 	double *t = malloc(ns * sizeof *t), *y = malloc(ns * sizeof *y), *ys = malloc(ns * sizeof *ys);
@@ -1068,13 +1142,19 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 	for (size_t i = 0; i < ns; i++)
 		t[i] = tr->duration * (double)i / (double)(ns - 1);
 	const char *names[2] = {"start-up from rest", "steady state"};
-	size_t styles[2] = {0, 1};
+	size_t styles[2] = {dof_style(r, idx[0]) | VR_SOLID, VR_GREY};
 	legend(cr, f, 0, 5, names, styles, 2);
 	const char *tp;
 	double ts = vr_format_si(tr->duration, &tp);
 	char ttitle[32];
 	snprintf(ttitle, sizeof ttitle, "t (%ss)", tp);
-	double ph = (H - 16 - 30) / (double)k;
+	double ph = (H - 16 - L.note_h) / (double)k, most = 0;
+	for (size_t p = 0; p < k; p++)
+		most = fmax(most, fmax(tr->peak[idx[p]], h->amp[idx[p]]));
+	struct vr_ticks probe; /* one unit for every panel */
+	vr_plot_ticks(-most * 1.05, most * 1.05, 5, true, &probe);
+	const char *yp;
+	double ysc = vr_format_si(probe.hi * 0.999, &yp);
 	for (size_t p = 0; p < k; p++) {
 		size_t j = idx[p];
 		for (size_t i = 0; i < ns; i++) {
@@ -1082,10 +1162,8 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 			ys[i] = h->amp[j] * sin(h->omega * t[i] - h->phase[j]);
 		}
 		double big = fmax(tr->peak[j], h->amp[j]);
-		struct vr_ticks probe;
-		vr_plot_ticks(-big * 1.05, big * 1.05, 5, true, &probe);
-		const char *yp;
-		double ysc = vr_format_si(probe.hi * 0.999, &yp);
+		if (!(big > 1e-12 * most))
+			big = most;
 		char name[400], info[200], pk[32], st[32], ratio[32], yt[64], xs[32];
 		vr_figure_dof_name(r, j, name, sizeof name);
 		vr_format_num(pk, sizeof pk, tr->peak[j] * ysc, 0, 4);
@@ -1109,17 +1187,11 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 		vr_plot_axes(cr, f, 0, py + 13, W, ph - 17, 0, tr->duration, -big * 1.05, big * 1.05, true, ts, ysc,
 			     true, true, ttitle, yt, &a);
 		vr_plot_frame(cr, f, &a, bottom, true, bottom ? ttitle : NULL, yt);
-		vr_plot_series(cr, &a, t, ys, ns, 1, 0.7);
-		vr_plot_series(cr, &a, t, y, ns, 0, 0.8);
+		vr_plot_series(cr, &a, t, ys, ns, VR_GREY, 0.7);
+		vr_plot_series(cr, &a, t, y, ns, dof_style(r, j) | VR_SOLID, 0.8);
 		marker(cr, f, &a, tr->settle[j], NULL, false);
 	}
-	char note[300];
-	snprintf(note, sizeof note,
-		 "The forcing switches on at t = 0 with the machine at rest; %s. Dashed vertical line: from here on "
-		 "the mass stays within 5 %% of its steady amplitude.",
-		 tr->exact ? "exact solution of each damped modal equation"
-			   : "Newmark integration (non-proportional damping)");
-	vr_figure_footnote(cr, f, W, H, note);
+	vr_figure_footnote(cr, f, W, H, L.note);
 done:
 	free(t);
 	free(y);

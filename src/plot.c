@@ -39,9 +39,11 @@ void vr_plot_rgb(cairo_t *cr, size_t i)
 
 void vr_plot_style(cairo_t *cr, size_t i, double width)
 {
+	bool solid = i & VR_SOLID;
+	i &= ~(size_t)VR_SOLID;
 	vr_plot_rgb(cr, i);
 	cairo_set_line_width(cr, width);
-	size_t d = (i / NPALETTE + i) % 4;
+	size_t d = solid ? 0 : i == VR_GREY ? 1 : (i / NPALETTE + i) % 4; /* grey: a reference curve, dashed */
 	cairo_set_dash(cr, dashes[d], ndash[d], 0);
 }
 

@@ -63,7 +63,8 @@ void vr_plot_ticks(double lo, double hi, size_t max, bool expand, struct vr_tick
  * series stay apart in greyscale too. */
 void vr_plot_style(cairo_t *cr, size_t i, double width);
 void vr_plot_rgb(cairo_t *cr, size_t i);
-#define VR_GREY 100 /* index of the neutral grey used for grids and frames */
+#define VR_SOLID 0x1000 /* or'ed into a style: its colour, drawn solid (a panel's only series) */
+#define VR_GREY	 100	/* the neutral grey of grids and frames; as a line style, dashed: a reference curve */
 
 /* A plot area: data range, ticks and where it sits on the page. */
 struct vr_axes {
