@@ -757,14 +757,46 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 	return VR_OK;
 }
 
+/* A calendar date as YYYY-MM-DD (the form ISO 8601 and the PDF
+ * metadata share), month and day in range for that month. */
+static bool valid_date(const char *s)
+{
+	int y, m, d, end = 0;
+	if (strlen(s) != 10 || sscanf(s, "%4d-%2d-%2d%n", &y, &m, &d, &end) != 3 || end != 10 || s[4] != '-' ||
+	    s[7] != '-')
+		return false;
+	static const int days[12] = {31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+	bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+	return y >= 1900 && m >= 1 && m <= 12 && d >= 1 && d <= (m == 2 && !leap ? 28 : days[m - 1]);
+}
+
+static enum vr_status parse_front(struct ctx *x, yaml_node_t *map)
+{
+	static const struct vr_field tab[] = {{"project", false}, {"client", false},   {"author", false},
+					      {"checker", false}, {"revision", false}, {"date", false}};
+	struct vr_front *fr = &x->c->front;
+	char **dst[] = {&fr->project, &fr->client, &fr->author, &fr->checker, &fr->revision, &fr->date};
+	yaml_node_t *v[6];
+	enum vr_status s;
+	if ((s = fields(x, map, "report", tab, 6, v)))
+		return s;
+	for (size_t i = 0; i < 6; i++)
+		if (v[i] && (s = text(x, v[i], tab[i].key, dst[i])))
+			return s;
+	if (fr->date && !valid_date(fr->date))
+		return at(x, v[5], "report date '%.40s' is not a date (expected YYYY-MM-DD, e.g. 2026-12-15)",
+			  fr->date);
+	return VR_OK;
+}
+
 static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 {
 	static const struct vr_field tab[] = {
 		{"title", true},     {"description", false}, {"source", false},	 {"masses", false},
 		{"springs", false},  {"matrices", false},    {"damping", false}, {"excitation", true},
-		{"analysis", false}, {"reference", false},
+		{"analysis", false}, {"reference", false},   {"report", false},
 	};
-	enum { TITLE, DESC, SOURCE, MASSES, SPRINGS, MATRICES, DAMPING, EXCITATION, ANALYSIS, REFERENCE, NF };
+	enum { TITLE, DESC, SOURCE, MASSES, SPRINGS, MATRICES, DAMPING, EXCITATION, ANALYSIS, REFERENCE, REPORT, NF };
 	struct vr_case *c = x->c;
 	yaml_node_t *v[NF];
 	enum vr_status s;
@@ -775,7 +807,8 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 		return s;
 	if ((s = text(x, v[TITLE], "title", &c->title)) ||
 	    (v[DESC] && (s = text(x, v[DESC], "description", &c->description))) ||
-	    (v[SOURCE] && (s = text(x, v[SOURCE], "source", &c->source))))
+	    (v[SOURCE] && (s = text(x, v[SOURCE], "source", &c->source))) ||
+	    (v[REPORT] && (s = parse_front(x, v[REPORT]))))
 		return s;
 	if (v[MATRICES] && (v[MASSES] || v[SPRINGS]))
 		return at(x, v[MATRICES],
@@ -967,6 +1000,12 @@ void vr_case_free(struct vr_case *c)
 	free(c->title);
 	free(c->description);
 	free(c->source);
+	free(c->front.project);
+	free(c->front.client);
+	free(c->front.author);
+	free(c->front.checker);
+	free(c->front.revision);
+	free(c->front.date);
 	free_strings(c->names, c->n);
 	free_strings(c->labels, c->n);
 	free(c->dof_loc);

@@ -90,6 +90,13 @@ struct vr_reference {
 	size_t nvalues;
 };
 
+/* The deliverable's front matter (the case's report: block); every field
+ * optional, NULL when absent.  date: YYYY-MM-DD as written; absent, the
+ * report is dated by the run (SOURCE_DATE_EPOCH, else today). */
+struct vr_front {
+	char *project, *client, *author, *checker, *revision, *date;
+};
+
 struct vr_case {
 	char *path;	      /* as given on the command line */
 	unsigned char *bytes; /* the nbytes parsed (its checksum is the report's footer) */
@@ -97,6 +104,7 @@ struct vr_case {
 	char *title;	   /* required, non-empty */
 	char *description; /* optional, NULL when absent */
 	char *source;	   /* optional citation, NULL when absent */
+	struct vr_front front;
 	enum vr_form form;
 	size_t n;		/* degrees of freedom, 1..VR_MAX_DOF */
 	char **names;		/* n identifiers, DOF order */

@@ -98,6 +98,24 @@ void vr_doc_text(struct vr_doc *d, const char *markup, double size, bool bold, d
 	b->before = before;
 }
 
+void vr_doc_heading(struct vr_doc *d, const char *markup, double size)
+{
+	const char *p = markup;
+	while ((*p >= '0' && *p <= '9') || *p == '.')
+		p++;
+	if (p > markup && *p == ' ')
+		while (*p == ' ')
+			p++;
+	else
+		p = markup;
+	char *text = vr_doc_str(&d->a, "%d  %s", ++d->nsec, p);
+	vr_doc_text(d, text, size, true, 14);
+	if (!d->nb || !text)
+		return;
+	d->b[d->nb - 1].keep_next = true;
+	d->b[d->nb - 1].outline = text;
+}
+
 void vr_doc_measure_table(cairo_t *cr, const struct vr_fonts *f, struct vr_table *t, double maxw)
 {
 	double lh;

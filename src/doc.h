@@ -84,7 +84,7 @@ struct vr_doc {
 	struct vr_placed *p;
 	size_t np, capp;
 	size_t pages;
-	int nfig, ntab;
+	int nfig, ntab, nsec; /* figures, tables and sections numbered so far */
 	char sha[65];
 };
 
@@ -92,6 +92,10 @@ struct vr_doc {
 struct vr_block *vr_doc_add(struct vr_doc *d);
 /* A paragraph of markup at size (pt), space `before` above it. */
 void vr_doc_text(struct vr_doc *d, const char *markup, double size, bool bold, double before);
+/* A section heading, numbered as the sections appear (a number the
+ * template typed in front is dropped, so a section left out leaves no
+ * gap); kept with what follows, and bookmarked. */
+void vr_doc_heading(struct vr_doc *d, const char *markup, double size);
 
 /* Column widths of t for the small font, tightened or scaled to maxw. */
 void vr_doc_measure_table(cairo_t *cr, const struct vr_fonts *f, struct vr_table *t, double maxw);

@@ -57,6 +57,8 @@ struct options {
 	const char *template_name;     /* -t, default "report" */
 	double dpi;		       /* --dpi for PNG figures */
 	const struct vr_template *tpl; /* loaded once for all cases */
+	long long when;		       /* the report's date: SOURCE_DATE_EPOCH, else now (s since 1970) */
+	bool reproducible;	       /* when came from SOURCE_DATE_EPOCH */
 	unsigned plan;		       /* VR_NEED_* the template shows */
 };
 
@@ -224,6 +226,8 @@ static enum vr_status write_outputs(const struct options *opt, struct vr_run *ru
 					    .version = VR_VERSION,
 					    .blas = run->blas,
 					    .figure = &fo,
+					    .when = opt->when,
+					    .reproducible = opt->reproducible,
 					    .warnings = d->warn,
 					    .nwarnings = d->nwarn};
 		if ((s = vr_report_write(run->out, opt->tpl, &run->r, &ro, d)))
@@ -424,6 +428,24 @@ int main(int argc, char **argv)
 		fputs("vibreport: error: no case file given (expected vibreport [OPTIONS] CASE.yaml...)\n", stderr);
 		usage(stderr);
 		return vr_exit_code(VR_E_USAGE);
+	}
+	/* the one clock of the run: reproducible builds set SOURCE_DATE_EPOCH */
+	const char *sde = getenv("SOURCE_DATE_EPOCH");
+	opt.when = (long long)time(NULL);
+	if (sde && *sde) {
+		char *end;
+		errno = 0;
+		long long v = strtoll(sde, &end, 10);
+		if (errno || *end || v < 0) {
+			fprintf(stderr,
+				"vibreport: error: SOURCE_DATE_EPOCH '%.40s' is not a time (expected whole seconds "
+				"since "
+				"1970-01-01 UTC)\n",
+				sde);
+			return vr_exit_code(VR_E_USAGE);
+		}
+		opt.when = v;
+		opt.reproducible = true;
 	}
 	/* the template gives the page and fonts for figures too: load it once */
 	struct vr_template *tpl = NULL;

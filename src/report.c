@@ -40,23 +40,12 @@ static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_templ
 		struct vr_block *b;
 		switch (se->kind) {
 		case S_TITLE:
-			vr_doc_text(d, vr_doc_esc(&d->a, r->c->title), f->title, true, 0);
-			if (r->c->description)
-				vr_doc_text(d, vr_doc_esc(&d->a, r->c->description), f->body, false, 6);
-			if (r->c->source)
-				vr_doc_text(d, vr_doc_str(&d->a, "<i>Source:</i> %s", vr_doc_esc(&d->a, r->c->source)),
-					    f->small, false, 4);
-			vr_doc_text(d,
-				    vr_doc_str(&d->a, "Case file <tt>%s</tt> · %zu degrees of freedom · vibreport %s",
-					       vr_doc_esc(&d->a, r->c->path), r->c->n, o->version),
-				    f->small, false, 4);
+			vr_text_front(d, r, o, f);
 			break;
 		case S_HEADING:
 			if ((s = vr_text_expand(se->text, r, buf, sizeof buf, t->path, se->line, se->col, dg)))
 				return s;
-			vr_doc_text(d, buf, f->heading, true, 14);
-			d->b[d->nb - 1].keep_next = true;
-			d->b[d->nb - 1].outline = vr_doc_str(&d->a, "%s", se->text);
+			vr_doc_heading(d, buf, f->heading);
 			break;
 		case S_PARAGRAPH:
 			if ((s = vr_text_expand(se->text, r, buf, sizeof buf, t->path, se->line, se->col, dg)))
@@ -154,12 +143,37 @@ static bool place(struct vr_doc *d, size_t block, size_t page, double y, size_t 
 	return true;
 }
 
+/* Whether block j may go before a figure that does not fit the page: a
+ * paragraph or a short table, not a heading (that would start the next
+ * section above the figure of this one). */
+static bool may_float_up(const struct vr_block *b)
+{
+	return (b->kind == B_TEXT && !b->keep_next && !b->outline) || (b->kind == B_TABLE && b->tab->rows <= 10);
+}
+
 static void paginate(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 {
 	double top = t->mt, bottom = t->ph - t->mb, y = top;
 	size_t page = 0;
+	bool *done = vr_doc_alloc(&d->a, (d->nb ? d->nb : 1) * sizeof *done);
+	if (!done)
+		return;
+	memset(done, 0, (d->nb ? d->nb : 1) * sizeof *done);
 	for (size_t i = 0; i < d->nb; i++) {
 		struct vr_block *b = &d->b[i];
+		if (done[i])
+			continue;
+		if (b->kind == B_FIGURE && y > top && y + (y > top ? b->before : 0) + b->h > bottom)
+			/* the paragraphs and short tables after a figure that does not
+			 * fit go first, rather than leaving the page's foot empty */
+			for (size_t j = i + 1; j < d->nb && may_float_up(&d->b[j]); j++) {
+				const struct vr_block *n = &d->b[j];
+				if (y + n->before + n->h > bottom)
+					break;
+				place(d, j, page, y + n->before, 1, n->kind == B_TABLE ? n->tab->rows : 0);
+				y += n->before + n->h;
+				done[j] = true;
+			}
 		if (b->kind == B_BREAK) {
 			if (y > top) {
 				page++;
@@ -192,6 +206,8 @@ static void paginate(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 				if (fit < 1)
 					fit = 1;
 				size_t end = row + fit < tb->rows ? row + fit : tb->rows;
+				if (end < tb->rows && tb->rows - end < 3 && end - row > 3 + (3 - (tb->rows - end)))
+					end -= 3 - (tb->rows - end); /* never carry fewer than three rows over */
 				place(d, i, page, y + before, row, end);
 				y += before + head + vr_doc_rows_h(tb, end - row + 1);
 				if (end == tb->rows)
@@ -301,17 +317,18 @@ static enum vr_status write_pdf(struct vr_out *out, struct vr_doc *d, const stru
 		return s;
 	cairo_surface_t *surf = cairo_pdf_surface_create_for_stream(write_fn, f, t->pw, t->ph);
 	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_TITLE, r->c->title);
-	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_SUBJECT, "Vibration analysis report");
+	const struct vr_front *fr = &r->c->front;
+	char subject[600], iso[32];
+	snprintf(subject, sizeof subject, "Vibration analysis report%s%s%s%s", fr->project ? ": " : "",
+		 fr->project ? fr->project : "", fr->client ? ", for " : "", fr->client ? fr->client : "");
+	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_SUBJECT, subject);
+	if (fr->author)
+		cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_AUTHOR, fr->author);
 	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATOR, "vibreport");
 	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_KEYWORDS, "modal analysis, steady-state response");
-	/* no wall-clock date: SOURCE_DATE_EPOCH if set, else a fixed one, so
-	 * the same inputs give the same bytes */
-	const char *sde = getenv("SOURCE_DATE_EPOCH");
-	time_t when = sde && *sde ? (time_t)strtoll(sde, NULL, 10) : 0;
-	struct tm tm;
-	char iso[32] = "1970-01-01T00:00:00Z";
-	if (gmtime_r(&when, &tm))
-		strftime(iso, sizeof iso, "%Y-%m-%dT%H:%M:%SZ", &tm);
+	/* SOURCE_DATE_EPOCH to the second; otherwise the report's date at
+	 * midnight UTC, so two runs on one day give the same bytes */
+	vr_text_pdf_date(r, o, iso, sizeof iso);
 	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATE_DATE, iso);
 	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_MOD_DATE, iso);
 	cairo_t *cr = cairo_create(surf);

@@ -39,7 +39,7 @@ void vr_text_length(char *buf, size_t size, double v)
 	double sc = vr_format_si(v, &p);
 	char n[48];
 	vr_format_num(n, sizeof n, v * sc, 0, 4);
-	snprintf(buf, size, "%s %sm", n, p);
+	snprintf(buf, size, "%s %sm", n, p); /* a number never ends a line without its unit */
 }
 
 static bool placeholder(const char *key, const struct vr_results *r, char *buf, size_t size)
@@ -162,6 +162,100 @@ char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_r
 	return placeholder(key, r, buf, sizeof buf) ? vr_doc_str(a, "%s", buf) : "";
 }
 
+/* How the case states its speed, in its own terms: a machine's rpm, or a
+ * frequency for a structure driven at one. */
+static const char *speed_words(struct vr_arena *a, const struct vr_results *r)
+{
+	double w = r->h->omega;
+	if (r->c->speed_kind == VR_SPEED_RPM)
+		return vr_doc_str(a, "%s rpm", vr_doc_num(a, w * 60 / (2 * M_PI), -5));
+	return vr_doc_str(a, "%s Hz", vr_doc_num(a, w / (2 * M_PI), -5));
+}
+
+static bool undamped(const struct vr_results *r)
+{
+	for (size_t k = 0; k < r->modes->count; k++)
+		if (r->c->zeta[k < r->c->n ? k : r->c->n - 1] > 0)
+			return false;
+	return !r->model->physical_damping;
+}
+
+void vr_text_front(struct vr_doc *d, const struct vr_results *r, const struct vr_report_opts *o,
+		   const struct vr_fonts *f)
+{
+	const struct vr_case *c = r->c;
+	const struct vr_front *fr = &c->front;
+	struct vr_arena *a = &d->a;
+	vr_doc_text(d, vr_doc_esc(a, c->title), f->title, true, 0);
+	if (c->description)
+		vr_doc_text(d, vr_doc_esc(a, c->description), f->body, false, 6);
+	if (c->source)
+		vr_doc_text(d, vr_doc_str(a, "<i>Source:</i> %s", vr_doc_esc(a, c->source)), f->small, false, 4);
+	/* what the work is and for whom, then who did it, which issue, when */
+	const char *keys[] = {"Project", "Client", "Prepared by", "Checked by", "Revision", "Date"};
+	char date[16];
+	vr_text_report_date(r, o, date, sizeof date);
+	const char *vals[] = {fr->project, fr->client, fr->author, fr->checker, fr->revision, date};
+	char *lines[2] = {"", ""};
+	for (size_t i = 0; i < 6; i++)
+		if (vals[i]) {
+			char **l = &lines[i >= 2];
+			*l = vr_doc_str(a, "%s%s<b>%s:</b> %s", *l ? *l : "", *l && **l ? "  ·  " : "", keys[i],
+					vr_doc_esc(a, vals[i]));
+		}
+	if (lines[0] && *lines[0])
+		vr_doc_text(d, lines[0], f->small, false, 6);
+	if (lines[1])
+		vr_doc_text(d, lines[1], f->small, false, lines[0] && *lines[0] ? 2 : 6);
+	vr_doc_text(d,
+		    vr_doc_str(a, "Case file <tt>%s</tt> · %zu degrees of freedom · vibreport %s",
+			       vr_doc_esc(a, c->path), c->n, o->version),
+		    f->small, false, 3);
+	vr_text_summary(d, r, f);
+}
+
+/* What a reader who stops after the title must know: the lowest natural
+ * frequency, where the operating point sits, the largest vibration, and
+ * how the source's values compare. */
+void vr_text_summary(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f)
+{
+	const struct vr_modal *m = r->modes;
+	const struct vr_harmonic *h = r->h;
+	struct vr_arena *a = &d->a;
+	size_t near = vr_text_nearest_mode(r);
+	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
+	char amp[64], name[400];
+	vr_text_length(amp, sizeof amp, h->amp[h->largest]);
+	vr_figure_dof_name(r, h->largest, name, sizeof name);
+	char *s = vr_doc_str(
+		a,
+		"<b>Summary.</b> The lowest natural frequency is %s Hz%s. Driven at %s, the model "
+		"runs %s %% %s mode %zu (%s Hz)%s; the largest steady vibration is %s (0-to-peak) at %s.",
+		vr_doc_num(a, m->omega[m->rigid < m->count ? m->rigid : 0] / (2 * M_PI), 5),
+		m->rigid ? vr_doc_str(a, " (besides %zu rigid-body mode%s)", m->rigid, m->rigid > 1 ? "s" : "") : "",
+		speed_words(a, r), vr_doc_num(a, fabs(margin), 3), margin >= 0 ? "above" : "below", near + 1,
+		vr_doc_num(a, m->omega[near] / (2 * M_PI), 5),
+		fabs(margin) <= VR_NEAR_RESONANCE * 100 ? ", <b>near resonance</b>"
+		: fabs(margin) < 20			? ", inside the customary 20 % margin"
+							: "",
+		amp, name);
+	if (r->ref && s) {
+		const struct vr_ref_result *rr = r->ref;
+		s = vr_doc_str(a, "%s Of the %zu values compared with the source, %zu agree%s.", s, rr->nrows,
+			       rr->count[VR_REF_OK],
+			       rr->count[VR_REF_MISMATCH] ? vr_doc_str(a, " and %zu differ (see the validation)",
+								       rr->count[VR_REF_MISMATCH])
+							  : "");
+	}
+	if (r->measures && r->measures->nmeas && s) {
+		const struct vr_measure *best = &r->measures->meas[0];
+		if (best->target_change < 0)
+			s = vr_doc_str(a, "%s The most effective change tried, %s, lowers that vibration by %s %%.", s,
+				       vr_doc_esc(a, best->what), vr_doc_num(a, -best->target_change * 100, 2));
+	}
+	vr_doc_text(d, s, f->body, false, 10);
+}
+
 /* Conclusions written from the numbers, as the paper's are. */
 void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f)
 {
@@ -191,11 +285,10 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
 	snprintf(
 		buf, sizeof buf,
-		"• The forcing frequency %s rad/s (%s rpm) lies %s %% %s the nearest natural frequency, "
+		"• The forcing frequency %s rad/s (%s) lies %s %% %s the nearest natural frequency, "
 		"%s rad/s of mode %zu. %s",
-		vr_doc_num(&d->a, h->omega, -5), vr_doc_num(&d->a, h->omega * 60 / (2 * M_PI), -5),
-		vr_doc_num(&d->a, fabs(margin), 3), margin >= 0 ? "above" : "below",
-		vr_doc_num(&d->a, m->omega[near], 6), near + 1,
+		vr_doc_num(&d->a, h->omega, -5), speed_words(&d->a, r), vr_doc_num(&d->a, fabs(margin), 3),
+		margin >= 0 ? "above" : "below", vr_doc_num(&d->a, m->omega[near], 6), near + 1,
 		below == nm - m->rigid && nm < c->n
 			? vr_doc_str(&d->a,
 				     "The machine runs above all %zu modes solved (analysis.modes): more are needed to "
@@ -208,14 +301,15 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 					  nm - m->rigid, nm < c->n ? " solved" : ""));
 	vr_doc_text(d, buf, f->body, false, 3);
 	if (fabs(margin) <= VR_NEAR_RESONANCE * 100)
-		vr_doc_text(
-			d,
-			vr_doc_str(&d->a,
-				   "• <b>Warning: near resonance.</b> The forcing is within %s %% of mode %zu: the "
-				   "amplitudes are limited by damping alone and react strongly to any change of speed, "
-				   "stiffness or damping.",
-				   vr_doc_num(&d->a, fabs(margin), 2), near + 1),
-			f->body, false, 3);
+		vr_doc_text(d,
+			    vr_doc_str(&d->a,
+				       "• <b>Warning: near resonance.</b> The forcing is within %s %% of mode %zu: the "
+				       "amplitudes are limited %s and react strongly to any change of speed, "
+				       "stiffness or damping.",
+				       vr_doc_num(&d->a, fabs(margin), 2), near + 1,
+				       undamped(r) ? "only by that distance (the model has no damping)"
+						   : "by damping alone"),
+			    f->body, false, 3);
 	else if (fabs(margin) < 20)
 		vr_doc_text(
 			d,
@@ -225,13 +319,39 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 				"retuning mode %zu lowers the risk of resonant amplification.",
 				near + 1),
 			f->body, false, 3);
-	snprintf(buf, sizeof buf,
-		 "• The paper's modal superposition and the exact complex solve agree to %s (relative)%s.",
-		 vr_doc_num(&d->a, h->modal_difference, 2),
+	double md = h->modal_difference;
+	snprintf(buf, sizeof buf, "• %s and the exact complex solve %s%s.",
+		 c->source ? "The source's modal superposition" : "Modal superposition",
+		 md < 1e-6   ? vr_doc_str(&d->a, "agree to round-off (%s relative)", vr_doc_num(&d->a, md, 2))
+		 : md < 0.01 ? vr_doc_str(&d->a, "agree to %s (relative)", vr_doc_num(&d->a, md, 2))
+			     : vr_doc_str(&d->a, "differ by %s %%", vr_doc_num(&d->a, md * 100, 2)),
 		 r->model->physical_damping
 			 ? "; the dampers make the damping non-proportional, so the exact solve is reported"
 			 : ", as they must for proportional damping");
 	vr_doc_text(d, buf, f->body, false, 3);
+}
+
+void vr_text_report_date(const struct vr_results *r, const struct vr_report_opts *o, char *buf, size_t size)
+{
+	if (r->c->front.date) {
+		snprintf(buf, size, "%s", r->c->front.date);
+		return;
+	}
+	time_t t = (time_t)o->when;
+	struct tm tm;
+	if (!gmtime_r(&t, &tm) || !strftime(buf, size, "%Y-%m-%d", &tm))
+		snprintf(buf, size, "1970-01-01");
+}
+
+void vr_text_pdf_date(const struct vr_results *r, const struct vr_report_opts *o, char *buf, size_t size)
+{
+	time_t t = (time_t)o->when;
+	struct tm tm;
+	if (o->reproducible && gmtime_r(&t, &tm) && strftime(buf, size, "%Y-%m-%dT%H:%M:%SZ", &tm))
+		return;
+	char day[16];
+	vr_text_report_date(r, o, day, sizeof day);
+	snprintf(buf, size, "%sT00:00:00Z", day);
 }
 
 void vr_text_provenance(struct vr_doc *d, const struct vr_results *r, const struct vr_report_opts *o,
@@ -239,14 +359,11 @@ void vr_text_provenance(struct vr_doc *d, const struct vr_results *r, const stru
 {
 	int maj = 0, min = 0, pat = 0;
 	LAPACKE_ilaver(&maj, &min, &pat);
-	const char *sde = getenv("SOURCE_DATE_EPOCH");
 	char date[64] = "";
-	if (sde && *sde) {
-		time_t t = (time_t)strtoll(sde, NULL, 10);
-		struct tm tm;
-		if (gmtime_r(&t, &tm))
-			strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", &tm);
-	}
+	time_t t = (time_t)o->when;
+	struct tm tm;
+	if (o->reproducible && gmtime_r(&t, &tm))
+		strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", &tm);
 	char p[1200];
 	snprintf(p, sizeof p,
 		 "Case file: %s\nSHA-256: <tt>%s</tt>\nProgram: vibreport %s\nLibraries: cairo %s, Pango %s, "
@@ -272,9 +389,7 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct
 	if (!ms)
 		return;
 	const struct vr_case *c = r->c;
-	vr_doc_text(d, vr_doc_esc(&d->a, se->text), f->heading, true, 14);
-	d->b[d->nb - 1].keep_next = true;
-	d->b[d->nb - 1].outline = vr_doc_str(&d->a, "%s", se->text);
+	vr_doc_heading(d, vr_doc_esc(&d->a, se->text), f->heading);
 	char base[64];
 	vr_text_length(base, sizeof base, r->h->amp[ms->target]);
 	vr_doc_text(d,
@@ -423,9 +538,7 @@ void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const stru
 	const struct vr_ref_result *rr = r->ref;
 	if (!rr)
 		return;
-	vr_doc_text(d, vr_doc_esc(&d->a, se->text), f->heading, true, 14);
-	d->b[d->nb - 1].keep_next = true;
-	d->b[d->nb - 1].outline = vr_doc_str(&d->a, "%s", se->text);
+	vr_doc_heading(d, vr_doc_esc(&d->a, se->text), f->heading);
 	const struct vr_reference *ref = &r->c->ref;
 	vr_doc_text(d,
 		    vr_doc_str(&d->a,

@@ -30,6 +30,17 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 			      size_t line, size_t col, struct vr_diag *d);
 
 void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f);
+/* The title block: title, description, source, the front matter of the
+ * case's report: block with the report's date, the case file; then a
+ * one-paragraph summary of the findings. */
+void vr_text_front(struct vr_doc *d, const struct vr_results *r, const struct vr_report_opts *o,
+		   const struct vr_fonts *f);
+void vr_text_summary(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f);
+/* The report's date, YYYY-MM-DD: the case's report.date, else the run's. */
+void vr_text_report_date(const struct vr_results *r, const struct vr_report_opts *o, char *buf, size_t size);
+/* The PDF's creation date (ISO 8601): SOURCE_DATE_EPOCH to the second when
+ * the run is reproducible, else the report's date at midnight UTC. */
+void vr_text_pdf_date(const struct vr_results *r, const struct vr_report_opts *o, char *buf, size_t size);
 void vr_text_provenance(struct vr_doc *d, const struct vr_results *r, const struct vr_report_opts *o,
 			const struct vr_fonts *f);
 void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,

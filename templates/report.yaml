@@ -1,6 +1,6 @@
 # The full engineering report (the default template).
 # page: size A4 or Letter; margins in pt.  fonts: one family, four sizes in pt.
-# sections, in order; type is one of title, heading, paragraph, figure, table,
+# sections, in order (headings are numbered as they appear); type is one of title, heading, paragraph, figure, table,
 # conclusions, measures (the precautionary measures in plain words, with its
 # text as heading), validation (the comparison with the case's reference values,
 # with its text as heading; nothing when the case has none), provenance, pagebreak.  Paragraphs and headings may use
@@ -15,7 +15,7 @@ fonts: {family: DejaVu Sans, small: 9, body: 10, heading: 11, title: 16}
 sections:
   - type: title
   - type: heading
-    text: 1  Model
+    text: Model
   - type: paragraph
     text: >-
       The machine is idealised as ${dof} lumped masses joined by springs. Each mass
@@ -30,7 +30,7 @@ sections:
   - type: table
     name: matrices
   - type: heading
-    text: 2  Natural frequencies and modes
+    text: Natural frequencies and modes
   - type: paragraph
     text: >-
       The generalized eigenproblem Kφ = ω²Mφ gives natural frequencies from
@@ -41,7 +41,7 @@ sections:
   - type: figure
     name: modes
   - type: heading
-    text: 3  Steady-state response
+    text: Steady-state response
   - type: paragraph
     text: >-
       Modal superposition gives the generalized forces Q = ΦᵀF and the modal
@@ -56,7 +56,7 @@ sections:
   - type: figure
     name: exploded
   - type: heading
-    text: 4  Frequency response and run-up
+    text: Frequency response and run-up
   - type: paragraph
     text: >-
       How the response changes with the forcing frequency, and what a run-up from
@@ -70,24 +70,24 @@ sections:
   - type: table
     name: damping
   - type: heading
-    text: 5  Start-up
+    text: Start-up
   - type: figure
     name: transient
   - type: table
     name: transient
   - type: measures
-    text: 6  Precautionary measures
+    text: Precautionary measures
   - type: table
     name: measures
   - type: table
     name: sensitivity
   - type: heading
-    text: 7  Conclusions
+    text: Conclusions
   - type: conclusions
   - type: validation
-    text: 8  Validation against the source
+    text: Validation against the source
   - type: heading
-    text: 9  Numerical checks and provenance
+    text: Numerical checks and provenance
   - type: table
     name: checks
   - type: provenance

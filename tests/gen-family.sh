@@ -49,6 +49,37 @@ excitation:
   forces: [{at: a, amplitude: 1}]
 Y
 
+# the lathe's six masses with the deliverable's front matter (report: block)
+cat >"$dir/f06-front-matter.yaml" <<'Y'
+title: Lathe on its legs, with the deliverable's front matter
+report:
+  project: Spindle vibration survey, line 3
+  client: Example Machine Works Ltd.
+  author: A. Engineer
+  checker: B. Reviewer
+  revision: B
+  date: 2026-12-01
+masses:
+  - {name: headstock, label: Head stock, mass: 50}
+  - {name: toolpost, label: Tool post, mass: 25}
+  - {name: tailstock, label: Tail stock, mass: 25}
+  - {name: bed, label: Bed, mass: 100}
+  - {name: leg_left, label: Left leg, mass: 200}
+  - {name: leg_right, label: Right leg, mass: 200}
+springs:
+  - {name: k1, between: [headstock, bed], stiffness: 2.0e5}
+  - {name: k2, between: [toolpost, bed], stiffness: 1.0e5}
+  - {name: k3, between: [tailstock, bed], stiffness: 1.0e5}
+  - {name: k4, between: [bed, leg_left], stiffness: 5.0e5}
+  - {name: k5, between: [bed, leg_right], stiffness: 5.0e5}
+  - {name: k6, between: [leg_left, ground], stiffness: 3.0e5}
+  - {name: k7, between: [leg_right, ground], stiffness: 3.0e5}
+damping: {ratio: 0.05}
+excitation:
+  speed_rpm: 1750
+  forces: [{at: headstock, amplitude: 50}]
+Y
+
 # a kip-inch-like building in matrix form (shear building, 12 storeys), base excitation
 awk 'BEGIN {
 	n = 12
