@@ -232,6 +232,43 @@ static void paginate(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 	d->pages = page + 1;
 }
 
+#define TOC_PAGES 8 /* a report this long gets a table of contents */
+
+/* The contents of a long report, after the summary: inserted once a first
+ * pagination has shown the length, the document paginated again with it,
+ * then each row given the page its heading landed on (the rows were
+ * measured with a two-digit page, so the layout does not move). */
+static void contents(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
+{
+	size_t nh = 0, first = d->nb;
+	for (size_t i = 0; i < d->nb; i++)
+		if (d->b[i].outline && !nh++)
+			first = i;
+	if (d->pages < TOC_PAGES || !nh)
+		return;
+	struct vr_table *tb = vr_table_new(&d->a, nh + 1, 2);
+	if (!tb || !vr_doc_add(d))
+		return;
+	const char *hd[] = {"section", "page"};
+	vr_table_header(tb, hd);
+	tb->align[0] = VR_LEFT;
+	for (size_t i = 0, row = 1; i < d->nb - 1; i++)
+		if (d->b[i].outline) {
+			CELL(tb, row, 0) = d->b[i].outline;
+			CELL(tb, row++, 1) = "88";
+		}
+	vr_doc_measure_table(cr, &t->fonts, tb, t->pw - t->ml - t->mr);
+	memmove(&d->b[first + 1], &d->b[first], (d->nb - 1 - first) * sizeof *d->b);
+	d->b[first] = (struct vr_block){.kind = B_TABLE, .tab = tb, .caption = "Contents", .before = 10};
+	d->b[first].h = vr_doc_title_h(cr, &t->fonts) + vr_doc_rows_h(tb, tb->rows);
+	d->np = 0;
+	paginate(d, cr, t);
+	size_t row = 1;
+	for (size_t i = 0; i < d->np; i++)
+		if (d->b[d->p[i].block].outline && row < tb->rows)
+			CELL(tb, row++, 1) = vr_doc_str(&d->a, "%zu", d->p[i].page + 1);
+}
+
 static void draw_page(cairo_t *cr, struct vr_doc *d, const struct vr_template *t, const struct vr_results *r,
 		      const struct vr_report_opts *o, size_t page)
 {
@@ -451,6 +488,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 		if ((s = build(&d, cr, t, r, opts, dg)))
 			goto done;
 		paginate(&d, cr, t);
+		contents(&d, cr, t);
 		if (d.a.failed) {
 			s = vr_fail(dg, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 			goto done;
