@@ -1,5 +1,6 @@
 /* measures — sensitivities, what-if changes and a tuned absorber. */
 #include "measures.h"
+#include "format.h"
 
 #include <complex.h>
 #include <lapacke.h>
@@ -350,6 +351,8 @@ static size_t pick_springs(struct work *k)
  * for a speed change the nominal model at wv. */
 struct change {
 	enum vr_measure_kind kind;
+	size_t spring; /* VR_MEASURE_SPRING, _DAMPER: which */
+	double factor; /* VR_MEASURE_SPRING: the stiffness multiplier */
 	size_t N;
 	bool modal;
 	double wv;
@@ -377,6 +380,8 @@ static enum vr_status try_change(struct work *k, const struct change *ch, const 
 	struct vr_measure *me = &ms->meas[ms->nmeas];
 	snprintf(me->what, sizeof me->what, "%s", what);
 	me->kind = ch->kind;
+	me->spring = ch->spring;
+	me->factor = ch->factor;
 	if (!(me->amp = calloc(k->N1, sizeof *me->amp)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	enum vr_status s = evaluate(k, ch, me->amp, d);
@@ -414,7 +419,8 @@ static enum vr_status spring_changes(struct work *k, const struct vr_spring *sp,
 	const struct vr_case *c = k->c;
 	size_t n = k->n;
 	const char *name = sp->name ? sp->name : "spring", *ea = end_name(c, sp->a), *eb = end_name(c, sp->b);
-	struct change ch = {.N = n,
+	struct change ch = {.spring = (size_t)(sp - c->springs),
+			    .N = n,
 			    .modal = true,
 			    .wv = k->w,
 			    .a = sp->a,
@@ -429,6 +435,7 @@ static enum vr_status spring_changes(struct work *k, const struct vr_spring *sp,
 			vr_model_stamp(k->K2, n, sp->a, sp->b, dk);
 		}
 		ch.kind = VR_MEASURE_SPRING;
+		ch.factor = factors[f];
 		ch.delta = dk;
 		snprintf(what, sizeof what, "%s %s (%s–%s) ×%g", factors[f] < 1 ? "soften" : "stiffen", name, ea, eb,
 			 factors[f]);
@@ -447,8 +454,11 @@ static enum vr_status spring_changes(struct work *k, const struct vr_spring *sp,
 	}
 	if (sp->damping > 0)
 		snprintf(what, sizeof what, "double the damper of %s (%s–%s)", name, ea, eb);
-	else
-		snprintf(what, sizeof what, "add %.3g N s/m across %s (%s–%s)", add, name, ea, eb);
+	else {
+		char v[48];
+		vr_format_num(v, sizeof v, add, 0, -3);
+		snprintf(what, sizeof what, "add %s N s/m across %s (%s–%s)", v, name, ea, eb);
+	}
 	ch.kind = VR_MEASURE_DAMPER;
 	ch.delta = CMPLX(0, k->w * add);
 	return try_change(k, &ch, what, d);
@@ -517,13 +527,15 @@ static enum vr_status absorber_changes(struct work *k, struct vr_diag *d)
 				    .delta = -w * w * ms->tva_mass * sa / free_};
 		if (!k->large)
 			absorber_model(k, tune[which][0], tune[which][1]);
-		char what[200];
+		char what[200], ma[48], fa[48];
+		vr_format_num(ma, sizeof ma, ms->tva_mass, 0, -3);
+		vr_format_num(fa, sizeof fa, w / (2 * M_PI), 0, -4);
 		if (which == 0)
-			snprintf(what, sizeof what, "absorber %.3g kg on %s, Den Hartog (μ = %g %%)", ms->tva_mass,
-				 k->c->names[t], VR_TVA_MASS_RATIO * 100);
+			snprintf(what, sizeof what, "absorber %s kg on %s, Den Hartog (μ = %g %%)", ma, k->c->names[t],
+				 VR_TVA_MASS_RATIO * 100);
 		else
-			snprintf(what, sizeof what, "absorber %.3g kg on %s tuned to %.4g Hz (ζ = 1 %%)", ms->tva_mass,
-				 k->c->names[t], w / (2 * M_PI));
+			snprintf(what, sizeof what, "absorber %s kg on %s tuned to %s Hz (ζ = 1 %%)", ma,
+				 k->c->names[t], fa);
 		size_t before = ms->nmeas;
 		enum vr_status s = try_change(k, &ch, what, d);
 		if (s)

@@ -574,7 +574,8 @@ static void draw_spy(cairo_t *cr, const struct vr_results *r, const struct vr_fo
 		snprintf(cells, sizeof cells, "; a cell covers %.3g × %.3g DOFs", per, per);
 	snprintf(note, sizeof note,
 		 "Stiffness matrix K of the %zu masses: %zu non-zero entries, half-bandwidth %zu, %zu DOF%s grounded "
-		 "(row sum ≠ 0)%s.%s Vermillion: the %zu forced DOF%s. The network is drawn for up to %d masses.",
+		 "(row sum ≠ 0)%s.%s Vermillion: the %zu forced DOF%s. The network itself is drawn when its labels "
+		 "stay legible (at most %d masses).",
 		 n, nnz, band, grounded, grounded == 1 ? "" : "s", cells,
 		 r->model->physical_damping ? " The model has dashpots too (C)." : "", forced, forced == 1 ? "" : "s",
 		 MAX_DRAWN);
@@ -608,7 +609,26 @@ static size_t widest_level(const struct net *nt)
 	return most;
 }
 
-static void plan_view(const struct vr_results *r, double width, struct plan *pl)
+#define MIN_TEXT 6.5 /* pt: below this a drawn network is not legible; the compact view instead */
+
+/* The scale a network drawing will need to fit width x height, from the
+ * same layout the drawing does. */
+static double network_scale(const struct vr_fonts *f, const struct vr_results *r, struct net *nt, bool horiz,
+			    double width, double height)
+{
+	double *along = calloc(r->c->n, sizeof *along), pitch, span, nw, nh;
+	if (!along)
+		return 1;
+	cairo_t *mc = vr_plot_measurer();
+	struct orient o = {.horiz = horiz};
+	layout_net(mc, f, r, nt, &o, along, &pitch, &span);
+	schematic_size(nt, span, pitch, horiz, &nw, &nh);
+	cairo_destroy(mc);
+	free(along);
+	return fmin(1, fmin(width / nw, (height - 24) / nh));
+}
+
+static void plan_view(const struct vr_fonts *f, const struct vr_results *r, double width, struct plan *pl)
 {
 	*pl = (struct plan){.view = VIEW_SPY, .ok = true, .height = 200};
 	if (r->c->n > MAX_DRAWN) {
@@ -640,12 +660,17 @@ static void plan_view(const struct vr_results *r, double width, struct plan *pl)
 		h = (double)nt->levels * LEVEL_H + 90;
 	}
 	pl->height = fmin(fmax(h, 140), 600);
+	if (pl->view != VIEW_SNAKE &&
+	    network_scale(f, r, nt, pl->view == VIEW_TURNED, width, pl->height) * f->small < MIN_TEXT) {
+		pl->view = VIEW_SPY;
+		pl->height = spy_side(width) + 26 + 30 + 44;
+	}
 }
 
 double vr_schematic_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
 	struct plan pl;
-	plan_view(r, width, &pl);
+	plan_view(f, r, width, &pl);
 	net_free(&pl.nt);
 	return pl.height;
 }
@@ -821,7 +846,7 @@ void vr_schematic_draw(cairo_t *cr, const struct vr_results *r, const struct vr_
 {
 	const struct vr_fonts *f = fo->fonts;
 	struct plan pl;
-	plan_view(r, W, &pl);
+	plan_view(f, r, W, &pl);
 	double *along = pl.view == VIEW_SPY ? NULL : calloc(r->c->n, sizeof *along);
 	if (pl.view == VIEW_SPY)
 		draw_spy(cr, r, f, W, H);

@@ -65,7 +65,11 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 		fmt_num(buf, size, h->omega, -5);
 	else if (!strcmp(key, "speed_rpm"))
 		fmt_num(buf, size, h->omega * 60 / (2 * M_PI), -5);
-	else if (!strcmp(key, "frequency_hz"))
+	else if (!strcmp(key, "speed")) { /* in the case's own terms: rpm for a machine, Hz otherwise */
+		fmt_num(buf, size, c->speed_kind == VR_SPEED_RPM ? h->omega * 60 / (2 * M_PI) : h->omega / (2 * M_PI),
+			-5);
+		snprintf(buf + strlen(buf), size - strlen(buf), " %s", c->speed_kind == VR_SPEED_RPM ? "rpm" : "Hz");
+	} else if (!strcmp(key, "frequency_hz"))
 		fmt_num(buf, size, h->omega / (2 * M_PI), -4);
 	else if (!strcmp(key, "zeta")) {
 		bool same = true;
@@ -127,12 +131,13 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 			memcpy(key, p + 2, (size_t)(e - p - 2));
 			key[e - p - 2] = 0;
 			if (!placeholder(key, r, val, sizeof val))
-				return vr_fail(d, VR_E_DATA, file, line, col,
-					       "unknown placeholder '${%s}' (expected one of title, description, "
-					       "source, case, dof, springs, omega, speed_rpm, frequency_hz, zeta, "
-					       "largest, largest_amplitude, lowest_frequency, highest_frequency, "
-					       "nearest_mode, nearest_frequency, margin, rigid_modes, method)",
-					       key);
+				return vr_fail(
+					d, VR_E_DATA, file, line, col,
+					"unknown placeholder '${%s}' (expected one of title, description, "
+					"source, case, dof, springs, omega, speed, speed_rpm, frequency_hz, zeta, "
+					"largest, largest_amplitude, lowest_frequency, highest_frequency, "
+					"nearest_mode, nearest_frequency, margin, rigid_modes, method)",
+					key);
 			size_t l = strlen(val);
 			if (o + l + 1 >= size)
 				break;

@@ -5,7 +5,7 @@
 # text as heading), validation (the comparison with the case's reference values,
 # with its text as heading; nothing when the case has none), provenance, pagebreak.  Paragraphs and headings may use
 # ${placeholders}: title, description, source, case, dof, springs, omega,
-# speed_rpm, frequency_hz, zeta, largest, largest_amplitude, lowest_frequency,
+# speed (rpm for a speed given in rpm, else Hz), speed_rpm, frequency_hz, zeta, largest, largest_amplitude, lowest_frequency,
 # highest_frequency, nearest_mode, nearest_frequency, margin, rigid_modes.
 name: Engineering report
 page:
@@ -20,8 +20,7 @@ sections:
     text: >-
       The machine is idealised as ${dof} lumped masses joined by springs. Each mass
       moves along one axis; damping is modal with ratio ζ = ${zeta} unless the case
-      adds dashpots. It is driven harmonically at ${speed_rpm} rpm (ω = ${omega} rad/s,
-      ${frequency_hz} Hz).
+      adds dashpots. It is driven harmonically at ${speed} (ω = ${omega} rad/s).
   - type: figure
     name: schematic
     caption: The lumped-mass model drawn from the case file.
@@ -60,7 +59,7 @@ sections:
   - type: paragraph
     text: >-
       How the response changes with the forcing frequency, and what a run-up from
-      standstill to ${speed_rpm} rpm passes through.
+      standstill to the operating speed passes through.
   - type: figure
     name: frequency_response
   - type: figure

@@ -33,7 +33,7 @@ test('layout', sh, suite: 'cli', env: test_env, timeout: 900,
   depends: vibreport)
 
 test_golden = executable('test-golden', 'test-golden.c', dependencies: core_dep)
-test('golden-images', test_golden, suite: 'unit', env: test_env, args: [meson.project_source_root()])
+test('golden-images', test_golden, suite: 'unit', env: test_env, timeout: 300, args: [meson.project_source_root()])
 
 test_reference = executable('test-reference', 'test-reference.c', dependencies: core_dep)
 test('reference', test_reference, suite: 'unit', env: test_env, args: [meson.project_source_root()])

@@ -351,12 +351,10 @@ static void test_large_measures(bool dashpot)
 	for (size_t i = 0; i < ms->nmeas; i++) {
 		const struct vr_measure *me = &ms->meas[i];
 		/* which change: a spring (kN) scaled, or an absorber; speed changes are plain re-solves */
-		unsigned kn = 0;
-		bool absorber = me->absorber_amp > 0, stiffen = sscanf(me->what, "stiffen k%u ", &kn) == 1,
-		     soften = !stiffen && sscanf(me->what, "soften k%u ", &kn) == 1,
-		     damper = !stiffen && !soften &&
-			      (sscanf(me->what, "add %*s N s/m across k%u ", &kn) == 1 ||
-			       sscanf(me->what, "double the damper of k%u ", &kn) == 1);
+		bool absorber = me->kind == VR_MEASURE_DEN_HARTOG || me->kind == VR_MEASURE_FRAHM,
+		     stiffen = me->kind == VR_MEASURE_SPRING && me->factor > 1,
+		     soften = me->kind == VR_MEASURE_SPRING && me->factor < 1, damper = me->kind == VR_MEASURE_DAMPER;
+		size_t kn = me->spring + 1;
 		if (!absorber && !stiffen && !soften && !damper)
 			continue;
 		spring_whatifs += !absorber;
@@ -410,7 +408,7 @@ static void test_large_measures(bool dashpot)
 				      ip, (lapack_complex_double *)Fc, (lapack_int)N);
 			free(Zc);
 		} else {
-			bool den_hartog = strstr(me->what, "Den Hartog") != NULL;
+			bool den_hartog = me->kind == VR_MEASURE_DEN_HARTOG;
 			M2[n * N + n] = ms->tva_mass;
 			vr_model_stamp(K2, N, 1, n, den_hartog ? ms->tva_k : ms->frahm_k);
 			vr_model_stamp(C2, N, 1, n, den_hartog ? ms->tva_c : ms->frahm_c);
