@@ -19,7 +19,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 #include <sys/stat.h>
 #include <yaml.h>
 
@@ -76,22 +75,11 @@ static enum vr_status text(struct ctx *x, yaml_node_t *n, const char *what, char
 	return *out ? VR_OK : x->y.d->status;
 }
 
-static bool valid_name(const char *s)
-{
-	if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || *s == '_'))
-		return false;
-	for (s++; *s; s++)
-		if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || *s == '_' || *s == '-' ||
-		      (*s >= '0' && *s <= '9')))
-			return false;
-	return true;
-}
-
 static enum vr_status name(struct ctx *x, yaml_node_t *n, const char *what, char **out)
 {
 	if (n->type != YAML_SCALAR_NODE || !*vr_schema_scalar(n))
 		return at(x, n, "%s is %s (expected a name like headstock)", what, vr_schema_kind(n));
-	if (strlen(vr_schema_scalar(n)) > 64 || !valid_name(vr_schema_scalar(n)))
+	if (strlen(vr_schema_scalar(n)) > 64 || !vr_schema_identifier(vr_schema_scalar(n)))
 		return at(x, n,
 			  "%s '%.40s' is not a valid name (expected up to 64 of A-Z a-z 0-9 _ -, "
 			  "not starting with a digit or -)",
@@ -113,9 +101,7 @@ static yaml_node_t *seq_at(struct ctx *x, const yaml_node_t *n, size_t i)
 
 static enum vr_status list(struct ctx *x, yaml_node_t *n, const char *what)
 {
-	if (n->type != YAML_SEQUENCE_NODE)
-		return at(x, n, "%s is %s (expected a list)", what, vr_schema_kind(n));
-	return VR_OK;
+	return n->type == YAML_SEQUENCE_NODE ? VR_OK : at(x, n, "%s is %s (expected a list)", what, vr_schema_kind(n));
 }
 
 static void *vr_case_alloc(struct ctx *x, size_t count, size_t size)
@@ -757,19 +743,6 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 	return VR_OK;
 }
 
-/* A calendar date as YYYY-MM-DD (the form ISO 8601 and the PDF
- * metadata share), month and day in range for that month. */
-static bool valid_date(const char *s)
-{
-	int y, m, d, end = 0;
-	if (strlen(s) != 10 || sscanf(s, "%4d-%2d-%2d%n", &y, &m, &d, &end) != 3 || end != 10 || s[4] != '-' ||
-	    s[7] != '-')
-		return false;
-	static const int days[12] = {31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-	bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
-	return y >= 1900 && m >= 1 && m <= 12 && d >= 1 && d <= (m == 2 && !leap ? 28 : days[m - 1]);
-}
-
 static enum vr_status parse_front(struct ctx *x, yaml_node_t *map)
 {
 	static const struct vr_field tab[] = {{"project", false}, {"client", false},   {"author", false},
@@ -777,13 +750,12 @@ static enum vr_status parse_front(struct ctx *x, yaml_node_t *map)
 	struct vr_front *fr = &x->c->front;
 	char **dst[] = {&fr->project, &fr->client, &fr->author, &fr->checker, &fr->revision, &fr->date};
 	yaml_node_t *v[6];
-	enum vr_status s;
-	if ((s = fields(x, map, "report", tab, 6, v)))
+	enum vr_status s = fields(x, map, "report", tab, 6, v);
+	for (size_t i = 0; i < 6 && !s; i++)
+		s = v[i] ? text(x, v[i], tab[i].key, dst[i]) : VR_OK;
+	if (s)
 		return s;
-	for (size_t i = 0; i < 6; i++)
-		if (v[i] && (s = text(x, v[i], tab[i].key, dst[i])))
-			return s;
-	if (fr->date && !valid_date(fr->date))
+	if (fr->date && !vr_schema_date(fr->date))
 		return at(x, v[5], "report date '%.40s' is not a date (expected YYYY-MM-DD, e.g. 2026-12-15)",
 			  fr->date);
 	return VR_OK;
@@ -1000,12 +972,10 @@ void vr_case_free(struct vr_case *c)
 	free(c->title);
 	free(c->description);
 	free(c->source);
-	free(c->front.project);
-	free(c->front.client);
-	free(c->front.author);
-	free(c->front.checker);
-	free(c->front.revision);
-	free(c->front.date);
+	char *front[] = {c->front.project, c->front.client,   c->front.author,
+			 c->front.checker, c->front.revision, c->front.date};
+	for (size_t i = 0; i < 6; i++)
+		free(front[i]);
 	free_strings(c->names, c->n);
 	free_strings(c->labels, c->n);
 	free(c->dof_loc);

@@ -45,6 +45,9 @@ const struct vr_figure *vr_figure_find(const char *name);
 /* Default exploded pair: the case's, else the two largest amplitudes in DOF order. */
 void vr_figure_exploded_pair(const struct vr_results *r, size_t pair[2]);
 
+/* The height a footnote takes across width w, with the gap above it. */
+double vr_figure_footnote_room(cairo_t *cr, const struct vr_fonts *f, double w, const char *text);
+
 /* A figure's footnote: small grey text across width w, its bottom at y. */
 void vr_figure_footnote(cairo_t *cr, const struct vr_fonts *f, double w, double y, const char *text);
 

@@ -238,3 +238,27 @@ enum vr_status vr_schema_count(const struct vr_schema *y, yaml_node_t *n, const 
 	*out = (size_t)v;
 	return VR_OK;
 }
+
+bool vr_schema_identifier(const char *s)
+{
+	if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || *s == '_'))
+		return false;
+	for (s++; *s; s++)
+		if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || *s == '_' || *s == '-' ||
+		      (*s >= '0' && *s <= '9')))
+			return false;
+	return true;
+}
+
+/* A calendar date as YYYY-MM-DD (the form ISO 8601 and the PDF
+ * metadata share), month and day in range for that month. */
+bool vr_schema_date(const char *s)
+{
+	int y, m, d, end = 0;
+	if (strlen(s) != 10 || sscanf(s, "%4d-%2d-%2d%n", &y, &m, &d, &end) != 3 || end != 10 || s[4] != '-' ||
+	    s[7] != '-')
+		return false;
+	static const int days[12] = {31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+	bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+	return y >= 1900 && m >= 1 && m <= 12 && d >= 1 && d <= (m == 2 && !leap ? 28 : days[m - 1]);
+}

@@ -63,4 +63,9 @@ enum vr_status vr_schema_number_range(const struct vr_schema *y, yaml_node_t *n,
 enum vr_status vr_schema_count(const struct vr_schema *y, yaml_node_t *n, const char *what, size_t lo, size_t hi,
 			       size_t *out);
 
+/* An identifier as case files name masses: [A-Za-z_][A-Za-z0-9_-]*. */
+bool vr_schema_identifier(const char *s);
+/* A calendar date written YYYY-MM-DD, the day valid for its month. */
+bool vr_schema_date(const char *s);
+
 #endif

@@ -13,7 +13,7 @@ layer_of() {
 	model | modal | response | sweep | transient | measures | reference | refnote | results) echo 2 ;;
 	output | export) echo 3 ;;
 	analyse) echo 4 ;;
-	plot | figures | schematic | sweepfig | template | doc | tables | text | pages | report) echo 5 ;;
+	plot | figures | modefig | schematic | sweepfig | template | doc | tables | text | pages | report) echo 5 ;;
 	main) echo 6 ;;
 	*) echo "" ;;
 	esac
