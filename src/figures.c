@@ -447,47 +447,38 @@ static size_t modes_in(const struct vr_modal *m, double lo, double hi)
 	return c;
 }
 
-/* Label extents already taken in the text rows along a plot's top edge:
- * a label goes into the first row where it meets none, or is left out. */
-#define MARKER_ROWS 2
-struct label_rows {
-	size_t n[MARKER_ROWS];
-	double lo[MARKER_ROWS][MAX_MARKERS + 2], hi[MARKER_ROWS][MAX_MARKERS + 2];
-};
+#define MARKER_ROWS 2 /* text rows along a plot's top edge that marker labels may take */
 
-static int label_row(struct label_rows *lr, double x0, double x1)
+/* A marker's label in the first text row where it overprints nothing
+ * already on the figure (vr_plot_label knows every text placed), to the
+ * right of its line, or to its left where the right edge is near; none
+ * free: left out. */
+static bool marker_label(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double px, const char *label,
+			 bool strong)
 {
-	for (int row = 0; row < MARKER_ROWS; row++) {
-		bool free_ = lr->n[row] < MAX_MARKERS + 2;
-		for (size_t i = 0; i < lr->n[row] && free_; i++)
-			free_ = x1 + 3 < lr->lo[row][i] || x0 - 3 > lr->hi[row][i];
-		if (free_) {
-			lr->lo[row][lr->n[row]] = x0;
-			lr->hi[row][lr->n[row]++] = x1;
-			return row;
-		}
-	}
-	return -1;
+	double w;
+	vr_plot_text_size(cr, f, f->small, strong, 0, label, &w, NULL);
+	bool left = px + 2 + w > a->x + a->w;
+	if (px < a->x || px > a->x + a->w || (left && px - 2 - w < a->x))
+		return false;
+	if (strong)
+		cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+	else
+		cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+	for (int row = 0; row < MARKER_ROWS; row++)
+		if (vr_plot_label(cr, f, f->small, strong, left ? px - 2 : px + 2, a->y + 1 + 11 * row,
+				  left ? VR_RIGHT : VR_LEFT, VR_TOP, label))
+			return true;
+	return false;
 }
 
 /* The operating point's strong marker and its label, placed first. */
-static void operating_marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x,
-			     struct label_rows *lr)
+static void operating_marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x)
 {
-	double px, py, w;
+	double px, py;
 	vr_plot_map(a, x, a->yt.lo, &px, &py);
-	vr_plot_text_size(cr, f, f->small, true, 0, "operating", &w, NULL);
-	/* the label reads to the right of the line, or to its left at the right edge */
-	bool left = px + 2 + w > a->x + a->w;
-	int row = px >= a->x && px <= a->x + a->w
-			  ? label_row(lr, left ? px - 2 - w : px + 2, left ? px - 2 : px + 2 + w)
-			  : -1;
 	marker_row(cr, f, a, x, NULL, true, 0);
-	if (row < 0)
-		return;
-	cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-	vr_plot_text(cr, f, f->small, true, left ? px - 2 : px + 2, a->y + 1 + 11 * row, left ? VR_RIGHT : VR_LEFT,
-		     VR_TOP, 0, "operating");
+	marker_label(cr, f, a, px, "operating", true);
 }
 
 /* The natural frequencies inside a sweep's x range (scale: rad/s to the
@@ -497,7 +488,7 @@ static void operating_marker(cairo_t *cr, const struct vr_fonts *f, const struct
  * bottom edge instead, which stay readable.  Returns how many were inside
  * the range. */
 static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, const struct vr_modal *m,
-			   double scale, bool xlog, bool speed_labels, struct label_rows *lr)
+			   double scale, bool xlog, bool speed_labels)
 {
 	size_t inside = 0;
 	double pos[VR_MAX_DOF];
@@ -534,11 +525,8 @@ static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct v
 			snprintf(lab, sizeof lab, "mode %zu", k + 1);
 		else
 			vr_format_subscript(lab, sizeof lab, "f", k + 1);
-		double w = 0;
-		vr_plot_text_size(cr, f, f->small, false, 0, lab, &w, NULL);
-		bool inplot = px >= a->x && px <= a->x + a->w && px + 2 + w <= a->x + a->w;
-		int row = inplot ? label_row(lr, px + 2, px + 2 + w) : -1;
-		marker_row(cr, f, a, xlog ? log10(v) : v, row >= 0 ? lab : NULL, false, row >= 0 ? row : 0);
+		marker_row(cr, f, a, xlog ? log10(v) : v, NULL, false, 0);
+		marker_label(cr, f, a, px, lab, false);
 	}
 	return inside;
 }
@@ -816,10 +804,8 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	if (speed && L.dense <= MAX_MARKERS)
 		margin_bands(cr, &a, m, r->c->sweep_margin);
 	vr_plot_frame(cr, f, &a, speed, true, speed ? L.xtitle : NULL, L.ytitle);
-	struct label_rows lr;
-	memset(&lr, 0, sizeof lr);
-	operating_marker(cr, f, &a, xop, &lr);
-	mode_markers(cr, f, &a, m, L.xscale, L.xlog, speed, &lr);
+	operating_marker(cr, f, &a, xop);
+	mode_markers(cr, f, &a, m, L.xscale, L.xlog, speed);
 	log_series(cr, &a, L.sw, L.at, L.style, L.k, L.ref, x, y, L.line_w);
 	if (!speed)
 		phase_panel(cr, f, &L, x, y, top + hmag + 8, W, H - foot - (top + hmag + 8), xop);

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <pango/pangocairo.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 const struct vr_fonts vr_fonts_default = {"DejaVu Sans", 9, 10, 11, 16};
@@ -130,8 +131,95 @@ void vr_plot_text_size(cairo_t *cr, const struct vr_fonts *f, double size, bool 
 	g_object_unref(l);
 }
 
-void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x, double y, enum vr_align ha,
-		  enum vr_valign va, double width, const char *markup)
+/* The boxes of the texts drawn so far on one figure or page, in device
+ * space (so translations and scales between them do not matter), and how
+ * many pairs of them overprint: the layout's own record, which the tests
+ * read, and what vr_plot_label consults. */
+struct vr_place {
+	double (*box)[4]; /* x0, y0, x1, y1 */
+	size_t n, cap, overlaps;
+	char first[160]; /* the first overprinting pair, for a test's message */
+};
+
+static const cairo_user_data_key_t place_key;
+
+static void place_free(void *p)
+{
+	struct vr_place *pl = p;
+	free(pl->box);
+	free(pl);
+}
+
+void vr_plot_place_begin(cairo_t *cr)
+{
+	struct vr_place *pl = calloc(1, sizeof *pl);
+	if (pl && cairo_set_user_data(cr, &place_key, pl, place_free) != CAIRO_STATUS_SUCCESS)
+		place_free(pl);
+}
+
+size_t vr_plot_place_overlaps(cairo_t *cr, char *first, size_t size)
+{
+	const struct vr_place *pl = cairo_get_user_data(cr, &place_key);
+	if (first && size)
+		snprintf(first, size, "%s", pl ? pl->first : "");
+	return pl ? pl->overlaps : 0;
+}
+
+/* Where a laid-out text's ink falls in device space. */
+static void ink_box(cairo_t *cr, PangoLayout *l, double x, double y, double b[4])
+{
+	PangoRectangle ink;
+	pango_layout_get_extents(l, &ink, NULL);
+	double cx[4] = {ink.x, ink.x + ink.width, ink.x, ink.x + ink.width};
+	double cy[4] = {ink.y, ink.y, ink.y + ink.height, ink.y + ink.height};
+	b[0] = b[1] = (double)INFINITY;
+	b[2] = b[3] = -(double)INFINITY;
+	for (int i = 0; i < 4; i++) {
+		double px = x + cx[i] / PANGO_SCALE, py = y + cy[i] / PANGO_SCALE;
+		cairo_user_to_device(cr, &px, &py);
+		b[0] = fmin(b[0], px);
+		b[1] = fmin(b[1], py);
+		b[2] = fmax(b[2], px);
+		b[3] = fmax(b[3], py);
+	}
+}
+
+/* The rule of the layout check: more than 1 pt across and 2 pt down. */
+static bool boxes_meet(const double a[4], const double b[4])
+{
+	return fmin(a[2], b[2]) - fmax(a[0], b[0]) > 1 && fmin(a[3], b[3]) - fmax(a[1], b[1]) > 2;
+}
+
+static size_t place_hits(const struct vr_place *pl, const double b[4])
+{
+	size_t hits = 0;
+	for (size_t i = 0; pl && i < pl->n; i++)
+		hits += boxes_meet(pl->box[i], b);
+	return hits;
+}
+
+static void place_add(struct vr_place *pl, const double b[4], const char *markup)
+{
+	if (!pl)
+		return;
+	size_t hits = place_hits(pl, b);
+	if (hits && !pl->overlaps)
+		snprintf(pl->first, sizeof pl->first, "'%.60s' at (%.0f, %.0f)", markup, b[0], b[1]);
+	pl->overlaps += hits;
+	if (pl->n == pl->cap) {
+		size_t cap = pl->cap ? 2 * pl->cap : 256;
+		double(*nb)[4] = realloc(pl->box, cap * sizeof *nb);
+		if (!nb)
+			return; /* the record is only for checking: drawing goes on */
+		pl->box = nb;
+		pl->cap = cap;
+	}
+	memcpy(pl->box[pl->n++], b, sizeof pl->box[0]);
+}
+
+/* Lay out and position one text; *x, *y become its top-left corner. */
+static PangoLayout *positioned(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double *x, double *y,
+			       enum vr_align ha, enum vr_valign va, double width, const char *markup)
 {
 	PangoLayout *l = layout(cr, f, size, bold, width, markup);
 	double w, h;
@@ -141,12 +229,42 @@ void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
 					      : ha == VR_RIGHT ? PANGO_ALIGN_RIGHT
 							       : PANGO_ALIGN_CENTER);
 	double bw = width > 0 ? width : w;
-	double dx = ha == VR_LEFT ? 0 : ha == VR_CENTER ? -bw / 2 : -bw;
-	double dy = va == VR_TOP ? 0 : va == VR_MIDDLE ? -h / 2 : -h;
-	cairo_move_to(cr, x + dx, y + dy);
+	*x += ha == VR_LEFT ? 0 : ha == VR_CENTER ? -bw / 2 : -bw;
+	*y += va == VR_TOP ? 0 : va == VR_MIDDLE ? -h / 2 : -h;
+	return l;
+}
+
+static void show(cairo_t *cr, PangoLayout *l, double x, double y, const char *markup)
+{
+	double b[4];
+	ink_box(cr, l, x, y, b);
+	place_add(cairo_get_user_data(cr, &place_key), b, markup);
+	cairo_move_to(cr, x, y);
 	pango_cairo_show_layout(cr, l);
 	cairo_new_path(cr);
+}
+
+void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x, double y, enum vr_align ha,
+		  enum vr_valign va, double width, const char *markup)
+{
+	PangoLayout *l = positioned(cr, f, size, bold, &x, &y, ha, va, width, markup);
+	show(cr, l, x, y, markup);
 	g_object_unref(l);
+}
+
+bool vr_plot_label(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x, double y, enum vr_align ha,
+		   enum vr_valign va, const char *markup)
+{
+	PangoLayout *l = positioned(cr, f, size, bold, &x, &y, ha, va, 0, markup);
+	double b[4];
+	ink_box(cr, l, x, y, b);
+	/* a label wants a little air: ink boxes are tighter than glyph boxes */
+	double padded[4] = {b[0] - 2.5, b[1] - 1, b[2] + 2.5, b[3] + 1};
+	bool free_ = !place_hits(cairo_get_user_data(cr, &place_key), padded);
+	if (free_)
+		show(cr, l, x, y, markup);
+	g_object_unref(l);
+	return free_;
 }
 
 static double nice_step(double raw)

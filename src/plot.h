@@ -40,6 +40,17 @@ void vr_plot_text_size(cairo_t *cr, const struct vr_fonts *f, double size, bool 
 void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x, double y, enum vr_align ha,
 		  enum vr_valign va, double width, const char *markup);
 
+/* Placement by construction: between vr_plot_place_begin and the end of
+ * the cairo_t, every text vr_plot_text draws is recorded with its ink box,
+ * and vr_plot_label draws an optional label only where it overprints none
+ * of them (returns whether it did: the caller tries another spot, or
+ * leaves the label out and says so).  vr_plot_place_overlaps counts the
+ * overprinting pairs recorded (first: the first of them, for a message). */
+void vr_plot_place_begin(cairo_t *cr);
+size_t vr_plot_place_overlaps(cairo_t *cr, char *first, size_t size);
+bool vr_plot_label(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x, double y, enum vr_align ha,
+		   enum vr_valign va, const char *markup);
+
 /* Fixed font options so text measures the same on PDF, SVG and PNG. */
 void vr_plot_prepare(cairo_t *cr);
 

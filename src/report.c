@@ -275,6 +275,7 @@ static void draw_page(cairo_t *cr, struct vr_doc *d, const struct vr_template *t
 	const struct vr_fonts *f = &t->fonts;
 	double cw = t->pw - t->ml - t->mr;
 	vr_plot_prepare(cr);
+	vr_plot_place_begin(cr); /* this page's texts, so that labels can keep clear of them */
 	cairo_set_source_rgb(cr, 1, 1, 1);
 	cairo_paint(cr);
 	for (size_t i = 0; i < d->np; i++) {
@@ -407,6 +408,7 @@ static void figure_render(struct figjob *j, const struct vr_template *t, const s
 	cairo_t *cr = cairo_create(j->surf);
 	cairo_scale(cr, j->sc, j->sc);
 	vr_plot_prepare(cr);
+	vr_plot_place_begin(cr);
 	cairo_set_source_rgb(cr, 1, 1, 1);
 	cairo_paint(cr);
 	cairo_translate(cr, j->m, j->m);

@@ -29,10 +29,14 @@ static cairo_surface_t *render(const struct vr_figure *fig, const struct vr_resu
 	cairo_t *cr = cairo_create(s);
 	cairo_scale(cr, sc, sc);
 	vr_plot_prepare(cr);
+	vr_plot_place_begin(cr);
 	cairo_set_source_rgb(cr, 1, 1, 1);
 	cairo_paint(cr);
 	struct vr_figure_opts fo = {.fonts = &vr_fonts_default};
 	fig->draw(cr, r, &fo, w, h);
+	char first[200];
+	size_t over = vr_plot_place_overlaps(cr, first, sizeof first);
+	CHECK(over == 0, "%s: %zu overprinting texts in the layout's own record (first %s)", fig->name, over, first);
 	cairo_destroy(cr);
 	cairo_surface_flush(s);
 	return s;
