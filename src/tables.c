@@ -8,6 +8,55 @@
 #include "format.h"
 #include "text.h"
 
+/* A column of numbers in one format: sig significant digits, all plain
+ * decimals when every non-zero value lies in [1e-3, 1e5), else all as
+ * m×10ⁿ; values below 1e-12 of the column's largest are round-off and
+ * read 0. */
+static void num_column(struct vr_arena *a, struct vr_table *t, size_t col, const double *v, size_t n, int sig)
+{
+	double big = 0;
+	bool sci = false;
+	for (size_t i = 0; i < n; i++)
+		big = fmax(big, fabs(v[i]));
+	for (size_t i = 0; i < n; i++)
+		if (fabs(v[i]) > 1e-12 * big)
+			sci |= fabs(v[i]) < 1e-3 || fabs(v[i]) >= 1e5;
+	for (size_t i = 0; i < n; i++) {
+		double x = fabs(v[i]) > 1e-12 * big ? v[i] : 0;
+		if (!sci || x == 0) {
+			CELL(t, i + 1, col) = x == 0 ? "0" : vr_doc_num(a, x, sig);
+			continue;
+		}
+		long e = lround(floor(log10(fabs(x))));
+		double m = x / pow(10, (double)e);
+		if (fabs(m) >= 10 - 0.5 * pow(10, 1 - sig)) { /* 9.9996 rounds up to 10.000 */
+			m /= 10;
+			e++;
+		}
+		char p10[32];
+		vr_format_pow10(p10, sizeof p10, e);
+		CELL(t, i + 1, col) = vr_doc_str(a, "%s%.*f×%s", m < 0 ? "−" : "", sig - 1, fabs(m), p10);
+	}
+}
+
+/* A column of lengths in one unit, the SI prefix of its largest; the
+ * unit goes into the header. */
+static void length_column(struct vr_arena *a, struct vr_table *t, size_t col, const double *v, size_t n,
+			  const char *head)
+{
+	double big = 0, *scaled = vr_doc_alloc(a, (n ? n : 1) * sizeof *scaled);
+	for (size_t i = 0; i < n; i++)
+		big = fmax(big, fabs(v[i]));
+	const char *pre;
+	double sc = vr_format_si(big > 0 ? big : 1, &pre);
+	CELL(t, 0, col) = vr_doc_str(a, "%s (%sm)", head, pre);
+	if (!scaled)
+		return;
+	for (size_t i = 0; i < n; i++)
+		scaled[i] = v[i] * sc;
+	num_column(a, t, col, scaled, n, 4);
+}
+
 struct vr_table *vr_table_new(struct vr_arena *a, size_t rows, size_t cols)
 {
 	struct vr_table *t = vr_doc_alloc(a, sizeof *t);
@@ -221,12 +270,12 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 	for (size_t k = 0; k < rows; k++) {
 		CELL(t, k + 1, 0) = vr_doc_str(a, "%zu", k + 1);
 		CELL(t, k + 1, 1) = vr_doc_num(a, c->zeta[k], -3);
-		CELL(t, k + 1, 2) = vr_doc_num(a, h->modal_force[k], 5);
-		CELL(t, k + 1, 3) = vr_doc_num(a, h->modal_amp[k], 5);
 		CELL(t, k + 1, 4) = vr_doc_num(a, h->modal_phase[k], 4);
 		CELL(t, k + 1, 5) = vr_doc_str(
 			a, "%s", (vr_format_num(deg, sizeof deg, h->modal_phase[k] * 180 / M_PI, 0.1, 0), deg));
 	}
+	num_column(a, t, 2, h->modal_force, rows, 5);
+	num_column(a, t, 3, h->modal_amp, rows, 5);
 	t->title = "Modal quantities";
 	t->note = vr_doc_str(a, "%s%s", modes_note(a, m, rows) ? vr_doc_str(a, "%s ", modes_note(a, m, rows)) : "",
 			     "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
@@ -252,19 +301,20 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 	const char *hd[] = {"rank", "mass", "amplitude A", "lag φ (°)", "of largest"};
 	vr_table_header(t, hd);
 	t->align[1] = VR_LEFT;
+	double amp[VR_KEEP];
 	for (size_t i = 0; i < rows; i++) {
 		size_t j = order[i];
-		char len[64], nm[400];
-		vr_text_length(len, sizeof len, h->amp[j]);
+		char nm[400];
+		amp[i] = h->amp[j];
 		vr_figure_dof_name(r, j, nm, sizeof nm);
 		CELL(t, i + 1, 0) = vr_doc_str(a, "%zu", i + 1);
 		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", nm);
-		CELL(t, i + 1, 2) = vr_doc_str(a, "%s", len);
 		CELL(t, i + 1, 3) =
 			vr_doc_str(a, "%s", (vr_format_num(deg, sizeof deg, h->phase[j] * 180 / M_PI, 0.1, 0), deg));
 		CELL(t, i + 1, 4) =
 			vr_doc_str(a, "%s %%", vr_doc_num(a, h->amp[j] / fmax(h->amp[h->largest], 1e-300) * 100, 3));
 	}
+	length_column(a, t, 2, amp, rows, "amplitude A");
 	t->title = "Response amplitudes, largest first";
 	t->note = vr_doc_str(
 		a, "%s A is 0-to-peak, φ the lag behind sin ωt.%s",
@@ -339,20 +389,23 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 				     "The %zu largest steady responders of %zu masses; all are in results.json "
 				     "(peaks) and transient.csv (histories).",
 				     rows, n);
+	double *steady = vr_doc_alloc(a, 2 * rows * sizeof *steady), *peak = steady ? steady + rows : NULL;
+	if (!steady)
+		return NULL;
 	for (size_t i = 0; i < rows; i++) {
 		size_t j = order[i];
-		char nm[400], l1[64], l2[64];
+		char nm[400];
 		vr_figure_dof_name(r, j, nm, sizeof nm);
-		vr_text_length(l1, sizeof l1, h->amp[j]);
-		vr_text_length(l2, sizeof l2, tr->peak[j]);
+		steady[i] = h->amp[j];
+		peak[i] = tr->peak[j];
 		CELL(t, i + 1, 0) = vr_doc_str(a, "%s", nm);
-		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", l1);
-		CELL(t, i + 1, 2) = vr_doc_str(a, "%s", l2);
 		CELL(t, i + 1, 3) = vr_doc_num(a, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 3);
 		CELL(t, i + 1, 4) = tr->settle[j] >= tr->duration * 0.999
 					    ? vr_doc_str(a, "&gt; %s s", vr_doc_num(a, tr->duration, 3))
 					    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
 	}
+	length_column(a, t, 1, steady, rows, "steady A");
+	length_column(a, t, 2, peak, rows, "peak from rest");
 	t->title = tr->exact ? "Start-up transient (exact modal solution)" : "Start-up transient (Newmark integration)";
 	return t;
 }

@@ -491,6 +491,30 @@ static const char *phase_how(enum vr_phase_way w)
 	}
 }
 
+/* A quantity as words for a table: natural_frequency -> natural frequency. */
+static char *quantity_words(struct vr_arena *a, enum vr_quantity q)
+{
+	char *s = vr_doc_str(a, "%s", vr_quantity_name(q));
+	for (char *p = s; p && *p; p++)
+		*p = *p == '_' ? ' ' : *p;
+	return s;
+}
+
+/* Significant digits of v as its shortest round-trip form writes it
+ * (41.8694 -> 6): a computed value confirming it shows at least as many. */
+static int sig_digits(double v)
+{
+	char b[40];
+	vr_format_shortest(b, v);
+	int n = 0, lead = 1;
+	for (const char *p = b; *p && *p != 'e' && *p != 'E'; p++)
+		if (*p >= '0' && *p <= '9') {
+			lead &= *p == '0';
+			n += !lead;
+		}
+	return n;
+}
+
 bool vr_text_erratum(const struct vr_case *c, const struct vr_ref_result *rr, size_t i, char *out, size_t size)
 {
 	const struct vr_ref_row *v = &rr->rows[i];
@@ -583,10 +607,12 @@ void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const stru
 	}
 	for (size_t i = 0; i < rr->nrows; i++) {
 		const struct vr_ref_row *v = &rr->rows[i];
-		CELL(t, i + 1, 0) = vr_doc_str(&d->a, "%s", vr_quantity_name(v->quantity));
+		CELL(t, i + 1, 0) = quantity_words(&d->a, v->quantity);
 		CELL(t, i + 1, 1) = vr_doc_esc(&d->a, v->item);
-		CELL(t, i + 1, 2) = vr_doc_num(&d->a, v->expected, v->src ? -6 : 5); /* printed digits, as printed */
-		CELL(t, i + 1, 3) = vr_doc_num(&d->a, v->computed, 5);
+		int dig = sig_digits(v->expected);
+		dig = dig < 9 ? dig : 9;
+		CELL(t, i + 1, 2) = vr_doc_num(&d->a, v->expected, v->src ? -(dig > 1 ? dig : 1) : 5); /* as printed */
+		CELL(t, i + 1, 3) = vr_doc_num(&d->a, v->computed, dig > 5 ? dig : 5);
 		CELL(t, i + 1, 4) = v->status == VR_REF_NOT_COMPARABLE ? "—" : vr_doc_num(&d->a, v->rel_error, 2);
 		const char *st = v->status == VR_REF_OK		? "ok"
 				 : v->status == VR_REF_MISMATCH ? "<b>mismatch</b>"

@@ -12,6 +12,7 @@
 #include "figures.h"
 #include "pipeline.h"
 #include "plot.h"
+#include "tables.h"
 
 static void test_ticks(void)
 {
@@ -217,8 +218,38 @@ static void test_figures(const char *root)
 	}
 }
 
+/* One format and one unit per table column (issue 12): the 20-mass chain's
+ * modal amplitudes are in one form, all plain or all m×10ⁿ; its amplitudes are all in the header's unit, so no cell
+ * carries one. */
+static void test_columns(const char *root)
+{
+	char path[1024];
+	struct vr_diag d = {0};
+	struct pipeline p;
+	snprintf(path, sizeof path, "%s/tests/data/chain-modes.yaml", root);
+	CHECK(pipeline_run(path, &p, &d) == VR_OK, "%s", d.msg);
+	if (d.status)
+		return;
+	struct vr_arena a = {0};
+	struct vr_table *t = vr_table_make(&a, "modal", &p.r, 0);
+	CHECK(t != NULL, "modal table");
+	size_t sci = 0;
+	for (size_t i = 1; t && i < t->rows; i++)
+		sci += strstr(CELL(t, i, 3), "×10") != NULL;
+	CHECK(t && (sci == 0 || sci == t->rows - 1), "q column in one format (%zu of %zu in ×10ⁿ)", sci,
+	      t ? t->rows - 1 : 0);
+	t = vr_table_make(&a, "amplitudes", &p.r, 0);
+	CHECK(t && strstr(CELL(t, 0, 2), "m)") != NULL, "amplitude unit in the header: '%s'", t ? CELL(t, 0, 2) : "");
+	for (size_t i = 1; t && i < t->rows; i++)
+		CHECK(!strchr(CELL(t, i, 2), 'm'), "amplitude cell %zu without a unit: '%s'", i, CELL(t, i, 2));
+	vr_doc_arena_free(&a);
+	pipeline_free(&p);
+	vr_diag_free(&d);
+}
+
 int main(int argc, char **argv)
 {
+	test_columns(argc > 1 ? argv[1] : ".");
 	test_ticks();
 	test_format();
 	test_envelope();
