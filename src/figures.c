@@ -959,16 +959,42 @@ done:
 	free(ys);
 }
 
+static const char *responses_caption(const struct vr_results *r, char *buf, size_t size)
+{
+	if (r->c->n <= RESP_PANELS)
+		return NULL;
+	snprintf(buf, size, "Steady-state response of the %d largest responders of the %zu masses", RESP_PANELS,
+		 r->c->n);
+	return buf;
+}
+
+static const char *transient_caption(const struct vr_results *r, char *buf, size_t size)
+{
+	if (r->c->n <= TRANSIENT_PANELS)
+		return NULL;
+	snprintf(buf, size, "Start-up transient of the %d masses with the largest start-up peaks", TRANSIENT_PANELS);
+	return buf;
+}
+
 const struct vr_figure vr_figures[] = {
-	{"schematic", "Lumped-mass model", 0, NULL, vr_schematic_height, vr_schematic_draw},
-	{"modes", "Natural modes", 0, NULL, vr_modefig_height, vr_modefig_draw},
-	{"responses", "Steady-state response of every mass", 0, NULL, responses_height, draw_responses},
-	{"exploded", "Exploded view of the two most excited masses", 0, NULL, exploded_height, draw_exploded},
-	{"frequency_response", "Frequency response", VR_NEED_FRF, has_frf, frf_height, draw_frf},
-	{"speed_sweep", "Run-up: amplitude versus motor speed", VR_NEED_SPEED, has_speed, speed_height, draw_speed},
-	{"transient", "Start-up transient", VR_NEED_TRANSIENT, has_transient, transient_height, draw_transient},
+	{"schematic", "Lumped-mass model", NULL, 0, NULL, vr_schematic_height, vr_schematic_draw},
+	{"modes", "Natural modes", NULL, 0, NULL, vr_modefig_height, vr_modefig_draw},
+	{"responses", "Steady-state response of every mass", responses_caption, 0, NULL, responses_height,
+	 draw_responses},
+	{"exploded", "Exploded view of the two most excited masses", NULL, 0, NULL, exploded_height, draw_exploded},
+	{"frequency_response", "Frequency response", NULL, VR_NEED_FRF, has_frf, frf_height, draw_frf},
+	{"speed_sweep", "Run-up: amplitude versus motor speed", NULL, VR_NEED_SPEED, has_speed, speed_height,
+	 draw_speed},
+	{"transient", "Start-up transient", transient_caption, VR_NEED_TRANSIENT, has_transient, transient_height,
+	 draw_transient},
 };
 const size_t vr_nfigures = sizeof vr_figures / sizeof vr_figures[0];
+
+const char *vr_figure_title(const struct vr_figure *fig, const struct vr_results *r, char *buf, size_t size)
+{
+	const char *c = fig->caption ? fig->caption(r, buf, size) : NULL;
+	return c ? c : fig->title;
+}
 
 const struct vr_figure *vr_figure_find(const char *name)
 {

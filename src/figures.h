@@ -26,8 +26,10 @@ struct vr_figure_opts {
 };
 
 struct vr_figure {
-	const char *name;			       /* file stem (figures/<name>.svg) and template name */
-	const char *title;			       /* default caption */
+	const char *name;  /* file stem (figures/<name>.svg) and template name */
+	const char *title; /* default caption */
+	/* the caption for these results when it must say what is left out (NULL: title) */
+	const char *(*caption)(const struct vr_results *r, char *buf, size_t size);
 	unsigned needs;				       /* VR_NEED_* analyses it draws (beyond the steady state) */
 	bool (*available)(const struct vr_results *r); /* NULL: always drawable */
 	/* natural height at this width; cr only measures text (nothing is drawn) */
@@ -38,6 +40,10 @@ struct vr_figure {
 
 extern const struct vr_figure vr_figures[];
 extern const size_t vr_nfigures;
+
+/* The default caption of fig for these results: its title, or, where the
+ * figure draws only some masses of a large model, words that say which. */
+const char *vr_figure_title(const struct vr_figure *fig, const struct vr_results *r, char *buf, size_t size);
 
 /* The figure called name, or NULL. */
 const struct vr_figure *vr_figure_find(const char *name);

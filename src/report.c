@@ -33,7 +33,7 @@ static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_templ
 {
 	const struct vr_fonts *f = &t->fonts;
 	double cw = t->pw - t->ml - t->mr, ch = t->ph - t->mt - t->mb;
-	char buf[8192];
+	char buf[8192], title[200];
 	enum vr_status s;
 	for (size_t i = 0; i < t->ns; i++) {
 		const struct vr_section *se = &t->s[i];
@@ -63,7 +63,8 @@ static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_templ
 			b->fig = vr_figure_find(se->name);
 			b->fig_h = fmin(b->fig->height(cr, f, r, cw), ch - 40);
 			b->caption = vr_doc_str(&d->a, "<b>Figure %d.</b> %s", ++d->nfig,
-						se->caption ? vr_doc_esc(&d->a, se->caption) : b->fig->title);
+						se->caption ? vr_doc_esc(&d->a, se->caption)
+							    : vr_figure_title(b->fig, r, title, sizeof title));
 			b->before = 8;
 			break;
 		case S_TABLE:

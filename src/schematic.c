@@ -682,7 +682,64 @@ struct place {
 	const double *along; /* each block's length along v */
 	double top, pitch, ground_v;
 	struct orient o;
+	bool floor_moves; /* base excitation: the hatching moves, y(t) */
 };
+
+/* Off-diagonal mass terms (a consistent or lumped-rigid-body M): pairs
+ * of masses whose inertia couples, as the count. */
+static size_t mass_couplings(const struct vr_results *r)
+{
+	size_t n = r->c->n, k = 0;
+	const double *M = r->model->M;
+	for (size_t i = 0; i < n; i++)
+		for (size_t j = i + 1; j < n; j++)
+			k += M[i * n + j] != 0;
+	return k;
+}
+
+/* A dotted line between the centres of two masses whose inertia couples. */
+static void draw_mass_couplings(cairo_t *cr, const struct vr_results *r, const struct net *nt, const double *along,
+				const struct orient *o, double top, double pitch)
+{
+	size_t n = r->c->n;
+	const double *M = r->model->M;
+	cairo_save(cr);
+	vr_plot_rgb(cr, 2);
+	cairo_set_line_width(cr, 0.9);
+	cairo_set_dash(cr, (double[]){1.2, 2.2}, 2, 0);
+	for (size_t i = 0; i < n; i++)
+		for (size_t j = i + 1; j < n; j++)
+			if (M[i * n + j] != 0) {
+				/* an arc out to the left of both blocks, clear of the springs between them */
+				double vi = top + (double)(nt->levels - nt->level[i]) * pitch + along[i] / 2;
+				double vj = top + (double)(nt->levels - nt->level[j]) * pitch + along[j] / 2;
+				double ui = nt->x[i] - nt->bw[i] / 2, uj = nt->x[j] - nt->bw[j] / 2;
+				double uc = fmin(ui, uj) - 16 - 4 * fabs(vi - vj) / pitch, x0, y0, x1, y1, x2, y2, x3,
+				       y3;
+				pt(o, ui, vi, &x0, &y0);
+				pt(o, uc, vi, &x1, &y1);
+				pt(o, uc, vj, &x2, &y2);
+				pt(o, uj, vj, &x3, &y3);
+				cairo_move_to(cr, x0, y0);
+				cairo_curve_to(cr, x1, y1, x2, y2, x3, y3);
+			}
+	cairo_stroke(cr);
+	cairo_restore(cr);
+}
+
+/* The floor's motion at a grounded element: a double arrow along x beside
+ * the hatching, with y(t) where it has room. */
+static void floor_motion(cairo_t *cr, const struct vr_fonts *f, const struct orient *o, double u, double v)
+{
+	vr_plot_rgb(cr, 1);
+	cairo_set_line_width(cr, 1.1);
+	arrow(cr, o, u + 21, v, v - 11);
+	arrow(cr, o, u + 21, v, v + 11);
+	double x, y;
+	pt(o, u + 25, v, &x, &y);
+	vr_plot_label(cr, f, f->small, false, x, y, o->horiz ? VR_CENTER : VR_LEFT, o->horiz ? VR_TOP : VR_MIDDLE,
+		      "y(t)");
+}
 
 static double vtop(const struct place *pl, size_t i)
 {
@@ -738,6 +795,8 @@ static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place 
 	}
 	if (lo == VR_GROUND)
 		hatch(cr, o, u1, v1, 30);
+	if (lo == VR_GROUND && pl->floor_moves)
+		floor_motion(cr, f, o, u1, v1);
 	char kbuf[48], cbuf[48], text[200];
 	vr_format_num(kbuf, sizeof kbuf, l->k, 0, -3);
 	vr_format_num(cbuf, sizeof cbuf, l->c, 0, -3);
@@ -796,7 +855,7 @@ static void draw_block(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct net *nt,
 			   bool horiz, double W, double H)
 {
-	char note[600], floor_[200] = "";
+	char note[600], floor_[400] = "";
 	if (r->c->base_given) {
 		char y[48];
 		const char *pre;
@@ -804,6 +863,11 @@ static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct v
 		vr_format_num(y, sizeof y, r->c->base_amp * sc, 0, -4);
 		snprintf(floor_, sizeof floor_, " The floor moves %s %sm sin(ωt) under every grounded spring.", y, pre);
 	}
+	size_t mc = mass_couplings(r);
+	if (mc)
+		snprintf(floor_ + strlen(floor_), sizeof floor_ - strlen(floor_),
+			 " Dotted: the %zu pair%s of masses the mass matrix couples (off-diagonal M).", mc,
+			 mc == 1 ? "" : "s");
 	snprintf(note, sizeof note, "x positive %s. %s Arrows: harmonic forces F sin(ωt + phase), amplitude in N.%s%s",
 		 horiz ? (is_chain(nt) ? "to the right (the chain is folded into rows to fit)" : "to the right")
 		       : "upwards",
@@ -822,7 +886,7 @@ static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 	double pitch, span, nw, nh;
 	layout_net(cr, f, r, nt, &o, along, &pitch, &span);
 	schematic_size(nt, span, pitch, o.horiz, &nw, &nh);
-	struct place pl = {.nt = nt, .along = along, .top = 22, .pitch = pitch};
+	struct place pl = {.nt = nt, .along = along, .top = 22, .pitch = pitch, .floor_moves = r->c->base_given};
 	pl.ground_v = pl.top + (double)(nt->levels - 1) * pitch;
 	for (size_t i = 0; i < n; i++) /* the ground sits below the lowest block's foot */
 		if (nt->level[i] == 1)
@@ -835,6 +899,8 @@ static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 	cairo_translate(cr, (W - nw * scale) / 2 + (o.horiz ? 0 : 40 * scale), (o.horiz ? 14 : 8) * scale);
 	cairo_scale(cr, scale, scale);
 	cairo_set_line_width(cr, 0.9);
+	if (mass_couplings(r))
+		draw_mass_couplings(cr, r, nt, along, &pl.o, pl.top, pitch);
 	for (size_t e = 0; e < nt->nlinks; e++)
 		draw_link(cr, f, &pl, &nt->links[e]);
 	for (size_t i = 0; i < n; i++)

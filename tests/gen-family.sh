@@ -2,7 +2,8 @@
 # Write the family of models the report must lay out cleanly (issue 12):
 # 1, 2, 3, 6, 12, 15, 30, 200 and 2000 DOF; topology and matrix form;
 # modal damping and dashpots; base excitation; a rigid-body mode; a
-# degenerate group; a DOF an absorber cancels.  usage: gen-family.sh DIR
+# degenerate group; a DOF an absorber cancels; a coupled mass matrix;
+# the deliverable's front matter.  usage: gen-family.sh DIR
 # Prints the case paths.  Deterministic.
 set -eu
 dir=$1
@@ -47,6 +48,25 @@ damping: {ratio: 0.02}
 excitation:
   speed_rpm: 300
   forces: [{at: a, amplitude: 1}]
+Y
+
+# a consistent (non-diagonal) mass matrix: the schematic marks the coupling
+cat >"$dir/f04-coupled-mass.yaml" <<'Y'
+title: Two-bar link with a consistent mass matrix (coupled inertia)
+matrices:
+  labels: [x_a, x_b, x_c]
+  mass:
+    - [2.0, 0.5, 0]
+    - [0.5, 2.0, 0.5]
+    - [0, 0.5, 1.0]
+  stiffness:
+    - [2000, -1000, 0]
+    - [-1000, 2000, -1000]
+    - [0, -1000, 1000]
+damping: {ratio: 0.03}
+excitation:
+  frequency_hz: 3
+  forces: [{at: x_c, amplitude: 5}]
 Y
 
 # the lathe's six masses with the deliverable's front matter (report: block)
