@@ -160,6 +160,33 @@ static double legend(cairo_t *cr, const struct vr_fonts *f, double x, double y, 
 	return x - 14;
 }
 
+/* A panel's y limit: its own amplitude with a little room, or the
+ * largest's for a round-off amplitude. */
+static double resp_lim(const struct vr_results *r, size_t j, double hmax)
+{
+	double big = negligible(r, r->h->amp[j]) ? hmax : r->h->amp[j];
+	return big > 0 ? big * 1.05 : 1e-6; /* the exact response sets the scale, never the overlay */
+}
+
+/* A response panel's name, amplitude line and y title (any may be NULL). */
+static void resp_texts(const struct vr_results *r, size_t j, double ysc, const char *yp, char *name, char *info,
+		       char *ytitle)
+{
+	const struct vr_harmonic *h = r->h;
+	char a[32], ph_[32], xs[32];
+	if (name)
+		vr_figure_dof_name(r, j, name, 400);
+	vr_format_subscript(xs, sizeof xs, "x", j + 1);
+	if (ytitle)
+		snprintf(ytitle, 64, "%s (%sm)", xs, yp);
+	vr_format_num(a, sizeof a, h->amp[j] * ysc, 0, 4);
+	vr_format_num(ph_, sizeof ph_, h->phase[j] * 180 / M_PI, 0.1, 0);
+	if (info && negligible(r, h->amp[j]))
+		snprintf(info, 160, "A = 0 (round-off beside the largest)");
+	else if (info)
+		snprintf(info, 160, "A = %s %sm, φ = %s°", a, yp, ph_);
+}
+
 static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
 {
 	const struct vr_fonts *f = o->fonts;
@@ -195,11 +222,31 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	struct vr_ticks probe;
 	vr_plot_ticks(-hmax * 1.05, hmax * 1.05, 5, true, &probe);
 	double ysc = vr_format_si(probe.hi * 0.999, &yp);
+	/* frames aligned across the grid: one head height for every panel,
+	 * and in each column the widest tick labels set where the frames start */
+	double head = 13, left[RESP_PANELS], colmax[3] = {0, 0, 0};
+	for (size_t p = 0; p < shown; p++) {
+		char name[400], info[160];
+		double nw, iw;
+		resp_texts(r, idx[p], ysc, yp, name, info, NULL);
+		vr_plot_text_size(cr, f, f->small, true, 0, name, &nw, NULL);
+		vr_plot_text_size(cr, f, f->small, false, 0, info, &iw, NULL);
+		head = nw + iw + 8 > pw ? 25 : head;
+	}
+	for (size_t p = 0; p < shown; p++) {
+		char ytitle[64];
+		struct vr_axes ax = {0};
+		double lim = resp_lim(r, idx[p], hmax);
+		resp_texts(r, idx[p], ysc, yp, NULL, NULL, ytitle);
+		vr_plot_axes(cr, f, 0, head, pw, ph - head - 4, c->t_start, c->t_end, -lim, lim, true, ts, ysc, true,
+			     true, ttitle, ytitle, &ax);
+		left[p] = ax.x;
+		colmax[p % cols] = fmax(colmax[p % cols], ax.x);
+	}
 	for (size_t p = 0; p < shown; p++) {
 		size_t j = idx[p];
 		double px = (double)(p % cols) * (pw + gap), py = top + (double)(p / cols) * ph;
 		bool zero = negligible(r, h->amp[j]);
-		double big = zero ? hmax : h->amp[j]; /* the exact response sets the scale, never the overlay */
 		for (size_t i = 0; i < ns; i++) {
 			y[i] = zero ? 0 : h->amp[j] * sin(h->omega * t[i] - h->phase[j]);
 			if (yo) {
@@ -207,21 +254,9 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 				over = fmax(over, fabs(yo[i]) / fmax(h->amp[j], 1e-300 + 1e-12 * hmax));
 			}
 		}
-		char name[400], ytitle[64], info[160], a[32], ph_[32], xs[32];
-		vr_figure_dof_name(r, j, name, sizeof name);
-		vr_format_subscript(xs, sizeof xs, "x", j + 1);
-		snprintf(ytitle, sizeof ytitle, "%s (%sm)", xs, yp);
-		vr_format_num(a, sizeof a, h->amp[j] * ysc, 0, 4);
-		vr_format_num(ph_, sizeof ph_, h->phase[j] * 180 / M_PI, 0.1, 0);
-		if (zero)
-			snprintf(info, sizeof info, "A = 0 (round-off beside the largest)");
-		else
-			snprintf(info, sizeof info, "A = %s %sm, φ = %s°", a, yp, ph_);
-		/* name and amplitude on one line where they fit, else on two */
-		double nw, iw;
-		vr_plot_text_size(cr, f, f->small, true, 0, name, &nw, NULL);
-		vr_plot_text_size(cr, f, f->small, false, 0, info, &iw, NULL);
-		bool two = nw + iw + 8 > pw;
+		char name[400], ytitle[64], info[160];
+		resp_texts(r, j, ysc, yp, name, info, ytitle);
+		bool two = head > 13; /* name and amplitude on one line where every panel's fit, else on two */
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		vr_plot_text(cr, f, f->small, true, px, py, VR_LEFT, VR_TOP, 0, name);
 		cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
@@ -229,9 +264,9 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 			     VR_TOP, 0, info);
 		bool bottom = p / cols == rows - 1 || p + cols >= shown;
 		struct vr_axes ax = {0};
-		double lim = big > 0 ? big * 1.05 : 1e-6, head = two ? 25 : 13;
-		vr_plot_axes(cr, f, px, py + head, pw, ph - head - 4, c->t_start, c->t_end, -lim, lim, true, ts, ysc,
-			     true, true, ttitle, ytitle, &ax);
+		double lim = resp_lim(r, j, hmax), shift = colmax[p % cols] - left[p];
+		vr_plot_axes(cr, f, px + shift, py + head, pw - shift, ph - head - 4, c->t_start, c->t_end, -lim, lim,
+			     true, ts, ysc, true, true, ttitle, ytitle, &ax);
 		vr_plot_frame(cr, f, &ax, bottom, true, bottom ? ttitle : NULL, ytitle);
 		if (yo)
 			vr_plot_series(cr, &ax, t, yo, ns, VR_GREY, 0.9);
@@ -977,15 +1012,16 @@ static const char *transient_caption(const struct vr_results *r, char *buf, size
 }
 
 const struct vr_figure vr_figures[] = {
-	{"schematic", "Lumped-mass model", NULL, 0, NULL, vr_schematic_height, vr_schematic_draw},
-	{"modes", "Natural modes", NULL, 0, NULL, vr_modefig_height, vr_modefig_draw},
-	{"responses", "Steady-state response of every mass", responses_caption, 0, NULL, responses_height,
+	{"schematic", "Lumped-mass model", NULL, 0, 1, NULL, vr_schematic_height, vr_schematic_draw},
+	{"modes", "Natural modes", NULL, 0, 1, NULL, vr_modefig_height, vr_modefig_draw},
+	{"responses", "Steady-state response of every mass", responses_caption, 0, 0.8, NULL, responses_height,
 	 draw_responses},
-	{"exploded", "Exploded view of the two most excited masses", NULL, 0, NULL, exploded_height, draw_exploded},
-	{"frequency_response", "Frequency response", NULL, VR_NEED_FRF, has_frf, frf_height, draw_frf},
-	{"speed_sweep", "Run-up: amplitude versus motor speed", NULL, VR_NEED_SPEED, has_speed, speed_height,
+	{"exploded", "Exploded view of the two most excited masses", NULL, 0, 0.8, NULL, exploded_height,
+	 draw_exploded},
+	{"frequency_response", "Frequency response", NULL, VR_NEED_FRF, 0.8, has_frf, frf_height, draw_frf},
+	{"speed_sweep", "Run-up: amplitude versus motor speed", NULL, VR_NEED_SPEED, 0.8, has_speed, speed_height,
 	 draw_speed},
-	{"transient", "Start-up transient", transient_caption, VR_NEED_TRANSIENT, has_transient, transient_height,
+	{"transient", "Start-up transient", transient_caption, VR_NEED_TRANSIENT, 0.8, has_transient, transient_height,
 	 draw_transient},
 };
 const size_t vr_nfigures = sizeof vr_figures / sizeof vr_figures[0];

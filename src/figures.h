@@ -30,7 +30,8 @@ struct vr_figure {
 	const char *title; /* default caption */
 	/* the caption for these results when it must say what is left out (NULL: title) */
 	const char *(*caption)(const struct vr_results *r, char *buf, size_t size);
-	unsigned needs;				       /* VR_NEED_* analyses it draws (beyond the steady state) */
+	unsigned needs; /* VR_NEED_* analyses it draws (beyond the steady state) */
+	double squeeze; /* the share of its natural height it may be drawn at to finish a page (1: none) */
 	bool (*available)(const struct vr_results *r); /* NULL: always drawable */
 	/* natural height at this width; cr only measures text (nothing is drawn) */
 	double (*height)(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width);

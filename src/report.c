@@ -164,6 +164,13 @@ static void paginate(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 		struct vr_block *b = &d->b[i];
 		if (done[i])
 			continue;
+		if (b->kind == B_FIGURE && y > top) { /* a figure that may shrink a little finishes the page */
+			double avail = bottom - (y + b->before), over = b->h - avail;
+			if (over > 0 && over <= b->fig_h * (1 - b->fig->squeeze)) {
+				b->fig_h -= over;
+				b->h -= over;
+			}
+		}
 		if (b->kind == B_FIGURE && y > top && y + (y > top ? b->before : 0) + b->h > bottom)
 			/* the paragraphs and short tables after a figure that does not
 			 * fit go first, rather than leaving the page's foot empty */
@@ -184,11 +191,14 @@ static void paginate(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 		}
 		double before = y > top ? b->before : 0;
 		double need = b->h;
-		if (b->keep_next && i + 1 < d->nb) /* a heading stays with what follows */
-			need += d->b[i + 1].before +
-				(d->b[i + 1].kind == B_TABLE ? vr_doc_title_h(cr, &t->fonts) + 4 * d->b[i + 1].tab->rowh
-				 : d->b[i + 1].kind == B_FIGURE ? d->b[i + 1].h /* a figure cannot split */
-								: fmin(d->b[i + 1].h, 120));
+		/* a heading stays with what follows, and so does whatever it keeps
+		 * with in turn (a lead-in paragraph with its list) */
+		for (size_t k = i; d->b[k].keep_next && k + 1 < d->nb && need < bottom - top; k++) {
+			const struct vr_block *nx = &d->b[k + 1];
+			need += nx->before + (nx->kind == B_TABLE ? vr_doc_title_h(cr, &t->fonts) + 4 * nx->tab->rowh
+								  : nx->h); /* figures and paragraphs do not split */
+		}
+		need = fmin(need, bottom - top);
 		/* short tables move whole; long ones split at rows */
 		if (b->kind == B_TABLE && b->tab->rows > 10 && y + before + b->h > bottom) {
 			/* split at rows, repeating the header on the next page */
