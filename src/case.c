@@ -44,35 +44,17 @@ static struct vr_loc loc_of(const yaml_node_t *n)
 	return (struct vr_loc){n->start_mark.line + 1, n->start_mark.column + 1};
 }
 
-static yaml_node_t *node(struct ctx *x, int id)
-{
-	return vr_schema_node(&x->y, id);
-}
-
 static enum vr_status fields(struct ctx *x, yaml_node_t *map, const char *where, const struct vr_field *table,
 			     size_t ntable, yaml_node_t **out)
 {
 	return vr_schema_fields(&x->y, map, where, table, ntable, out);
 }
 
-static char *dup(struct ctx *x, const char *s)
-{
-	char *r = strdup(s);
-	if (!r)
-		vr_fail(x->y.d, VR_E_NOMEM, x->y.file, 0, 0, "out of memory");
-	return r;
-}
+#define dup(x, s) vr_schema_strdup(&(x)->y, (s))
 
 static enum vr_status text(struct ctx *x, yaml_node_t *n, const char *what, char **out)
 {
-	if (n->type != YAML_SCALAR_NODE)
-		return at(x, n, "%s is %s (expected text)", what, vr_schema_kind(n));
-	if (strlen(vr_schema_scalar(n)) != n->data.scalar.length)
-		return at(x, n, "%s contains a NUL character (expected text)", what);
-	if (!*vr_schema_scalar(n))
-		return at(x, n, "%s is empty (expected text)", what);
-	*out = dup(x, vr_schema_scalar(n));
-	return *out ? VR_OK : x->y.d->status;
+	return vr_schema_text(&x->y, n, what, out);
 }
 
 static enum vr_status name(struct ctx *x, yaml_node_t *n, const char *what, char **out)
@@ -96,7 +78,7 @@ static size_t seq_len(const yaml_node_t *n)
 
 static yaml_node_t *seq_at(struct ctx *x, const yaml_node_t *n, size_t i)
 {
-	return node(x, n->data.sequence.items.start[i]);
+	return vr_schema_node(&x->y, n->data.sequence.items.start[i]);
 }
 
 static enum vr_status list(struct ctx *x, yaml_node_t *n, const char *what)
@@ -348,6 +330,22 @@ static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bo
 	return VR_OK;
 }
 
+/* A matrix-form DOF: a name, or {name, label} for a display text of its
+ * own; *n becomes the name's node (for the uniqueness check). */
+static enum vr_status matrix_dof(struct ctx *x, yaml_node_t **n, size_t i)
+{
+	static const struct vr_field tab[] = {{"name", true}, {"label", false}};
+	yaml_node_t *v[2];
+	enum vr_status s;
+	if ((*n)->type != YAML_MAPPING_NODE)
+		return name(x, *n, "label", &x->c->names[i]);
+	if ((s = fields(x, *n, "a label", tab, 2, v)) || (s = name(x, v[0], "label name", &x->c->names[i])) ||
+	    (v[1] && (s = text(x, v[1], "label", &x->c->labels[i]))))
+		return s;
+	*n = v[0];
+	return VR_OK;
+}
+
 static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 {
 	static const struct vr_field tab[] = {
@@ -393,7 +391,7 @@ static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 		if (v[0]) {
 			nodes[i] = seq_at(x, v[0], i);
 			c->dof_loc[i] = loc_of(nodes[i]);
-			if ((s = name(x, nodes[i], "label", &c->names[i])))
+			if ((s = matrix_dof(x, &nodes[i], i)))
 				break;
 		} else {
 			char buf[32];
@@ -404,7 +402,7 @@ static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 				break;
 			}
 		}
-		if (!(c->labels[i] = dup(x, c->names[i]))) {
+		if (!c->labels[i] && !(c->labels[i] = dup(x, c->names[i]))) {
 			s = x->y.d->status;
 			break;
 		}

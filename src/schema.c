@@ -262,3 +262,23 @@ bool vr_schema_date(const char *s)
 	bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
 	return y >= 1900 && m >= 1 && m <= 12 && d >= 1 && d <= (m == 2 && !leap ? 28 : days[m - 1]);
 }
+
+char *vr_schema_strdup(struct vr_schema *y, const char *s)
+{
+	char *r = strdup(s);
+	if (!r)
+		vr_fail(y->d, VR_E_NOMEM, y->file, 0, 0, "out of memory");
+	return r;
+}
+
+enum vr_status vr_schema_text(struct vr_schema *y, yaml_node_t *n, const char *what, char **out)
+{
+	if (n->type != YAML_SCALAR_NODE)
+		return vr_schema_fail(y, n, "%s is %s (expected text)", what, vr_schema_kind(n));
+	if (strlen(vr_schema_scalar(n)) != n->data.scalar.length)
+		return vr_schema_fail(y, n, "%s contains a NUL character (expected text)", what);
+	if (!*vr_schema_scalar(n))
+		return vr_schema_fail(y, n, "%s is empty (expected text)", what);
+	*out = vr_schema_strdup(y, vr_schema_scalar(n));
+	return *out ? VR_OK : y->d->status;
+}

@@ -68,4 +68,9 @@ bool vr_schema_identifier(const char *s);
 /* A calendar date written YYYY-MM-DD, the day valid for its month. */
 bool vr_schema_date(const char *s);
 
+/* strdup that reports running out of memory in the diagnostic. */
+char *vr_schema_strdup(struct vr_schema *y, const char *s);
+/* A non-empty text scalar without NUL, copied into *out (the caller frees). */
+enum vr_status vr_schema_text(struct vr_schema *y, yaml_node_t *n, const char *what, char **out);
+
 #endif

@@ -208,9 +208,35 @@ done:
 	vr_case_free(b);
 }
 
+/* Matrix-form DOFs may be {name, label}: the name for references, the
+ * label for the report; and the report: front matter is kept as written. */
+static void test_matrix_labels(void)
+{
+	static const char y[] = "title: two storeys\n"
+				"report: {project: P-1, date: 2026-02-28}\n"
+				"matrices:\n"
+				"  labels: [{name: s1, label: First floor}, s2]\n"
+				"  mass: [1000, 800]\n"
+				"  stiffness: [[2.0e6, -1.0e6], [-1.0e6, 1.0e6]]\n"
+				"excitation: {frequency_hz: 2, forces: [{at: s2, amplitude: 100}]}\n";
+	struct vr_case *c = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_case_parse("labels.yaml", (const unsigned char *)y, sizeof y - 1, &c, &d) == VR_OK, "%s", d.msg);
+	if (c) {
+		CHECK(!strcmp(c->names[0], "s1") && !strcmp(c->labels[0], "First floor"), "s1 labelled '%s'",
+		      c->labels[0]);
+		CHECK(!strcmp(c->names[1], "s2") && !strcmp(c->labels[1], "s2"), "s2 is its own label");
+		CHECK(c->front.project && !strcmp(c->front.project, "P-1") && !strcmp(c->front.date, "2026-02-28"),
+		      "front matter kept");
+	}
+	vr_case_free(c);
+	vr_diag_free(&d);
+}
+
 int main(int argc, char **argv)
 {
 	const char *root = argc > 1 ? argv[1] : ".";
+	test_matrix_labels();
 	test_numbers();
 	test_assembly(root);
 	test_results_json(root);
