@@ -629,7 +629,7 @@ size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, con
 	cairo_rectangle(cr, a->x, a->y, a->w, a->h);
 	cairo_clip(cr);
 	vr_plot_style(cr, style, width);
-	double per = 2.0; /* columns per point: 0.5 pt, finer than any print */
+	double per = 10.0; /* columns per point: 0.1 pt, so no sample is drawn more than 0.1 pt from where it is */
 	size_t columns = (size_t)ceil(a->w * per);
 	double px, py;
 	if (n <= 2 * columns) {

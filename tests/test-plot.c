@@ -127,7 +127,7 @@ static void test_envelope(void)
 	vr_plot_axes(cr, &vr_fonts_default, 0, 0, 500, 300, 0, 1, -1.5, 1.5, true, 1, 1, true, true, "t", "y", &a);
 	vr_plot_frame(cr, &vr_fonts_default, &a, true, true, "t", "y");
 	size_t v = vr_plot_series(cr, &a, x, y, n, 0, 1);
-	CHECK(v <= (size_t)ceil(a.w * 2 + 1) * 4, "envelope: %zu vertices for %g pt", v, a.w);
+	CHECK(v <= (size_t)ceil(a.w * 10 + 1) * 4, "envelope: %zu vertices for %g pt", v, a.w);
 	CHECK(v > 2 * (size_t)a.w, "envelope keeps every column (%zu)", v);
 	CHECK(cairo_status(cr) == CAIRO_STATUS_SUCCESS, "drawing ok");
 	cairo_destroy(cr);
