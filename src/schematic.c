@@ -271,6 +271,33 @@ static void block_texts(const struct vr_results *r, size_t i, char *name, size_t
 	snprintf(sub, ssize, "%s · %s kg", xs, m);
 }
 
+/* The width a block needs for its name and its mass line. */
+static double block_width(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, size_t i)
+{
+	char name[300], sub[320];
+	double w1, w2;
+	block_texts(r, i, name, sizeof name, sub, sizeof sub);
+	vr_plot_text_size(cr, f, f->small, true, 0, name, &w1, NULL);
+	vr_plot_text_size(cr, f, f->small, false, 0, sub, &w2, NULL);
+	return fmax(w1, w2) + 12;
+}
+
+/* Mass i as a shaded box with its name over its mass line. */
+static void mass_box(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, size_t i, double bx, double by,
+		     double bw, double bh)
+{
+	cairo_rectangle(cr, bx, by, bw, bh);
+	cairo_set_source_rgb(cr, 0.93, 0.95, 0.98);
+	cairo_fill_preserve(cr);
+	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+	cairo_set_line_width(cr, 1);
+	cairo_stroke(cr);
+	char name[300], sub[200];
+	block_texts(r, i, name, sizeof name, sub, sizeof sub);
+	vr_plot_text(cr, f, f->small, true, bx + bw / 2, by + bh / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0, name);
+	vr_plot_text(cr, f, f->small, false, bx + bw / 2, by + bh / 2, VR_CENTER, VR_TOP, 0, sub);
+}
+
 /* Block sizes and canonical positions.  along[i] is a block's extent along
  * the levels, nt->bw[i] across them; pitch is the distance between levels. */
 static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, struct net *nt,
@@ -279,12 +306,7 @@ static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 	size_t n = nt->n;
 	double widest = 0;
 	for (size_t i = 0; i < n; i++) {
-		char name[300], sub[320];
-		double w1, w2;
-		block_texts(r, i, name, sizeof name, sub, sizeof sub);
-		vr_plot_text_size(cr, f, f->small, true, 0, name, &w1, NULL);
-		vr_plot_text_size(cr, f, f->small, false, 0, sub, &w2, NULL);
-		double w = fmax(w1, w2) + 12;
+		double w = block_width(cr, f, r, i);
 		widest = fmax(widest, w);
 		nt->bw[i] = o->horiz ? BLOCK_H : w;
 		along[i] = o->horiz ? w : BLOCK_H;
@@ -431,14 +453,8 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 {
 	size_t n = nt->n;
 	double blockw = 0;
-	for (size_t i = 0; i < n; i++) {
-		char name[300], sub[320];
-		double w1, w2;
-		block_texts(r, i, name, sizeof name, sub, sizeof sub);
-		vr_plot_text_size(cr, f, f->small, true, 0, name, &w1, NULL);
-		vr_plot_text_size(cr, f, f->small, false, 0, sub, &w2, NULL);
-		blockw = fmax(blockw, fmax(w1, w2) + 12);
-	}
+	for (size_t i = 0; i < n; i++)
+		blockw = fmax(blockw, block_width(cr, f, r, i));
 	struct snake sn;
 	snake_geometry(W, blockw, (size_t)nt->levels, &sn);
 	blockw = sn.blockw;
@@ -483,16 +499,7 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 	for (size_t i = 0; i < n; i++) {
 		double x, y;
 		snake_pos(&sn, nt->level[i], &x, &y);
-		cairo_rectangle(cr, x - blockw / 2, y, blockw, BLOCK_H);
-		cairo_set_source_rgb(cr, 0.93, 0.95, 0.98);
-		cairo_fill_preserve(cr);
-		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-		cairo_set_line_width(cr, 1);
-		cairo_stroke(cr);
-		char name[300], sub[200];
-		block_texts(r, i, name, sizeof name, sub, sizeof sub);
-		vr_plot_text(cr, f, f->small, true, x, y + BLOCK_H / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0, name);
-		vr_plot_text(cr, f, f->small, false, x, y + BLOCK_H / 2, VR_CENTER, VR_TOP, 0, sub);
+		mass_box(cr, f, r, i, x - blockw / 2, y, blockw, BLOCK_H);
 		if (r->c->force_amp[i] > 0) { /* above the block, pointing along +x (right) */
 			struct orient turned = {.horiz = true, .vmax = x + blockw / 2 - 14};
 			vr_plot_rgb(cr, 1);
@@ -797,22 +804,13 @@ static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place 
 		hatch(cr, o, u1, v1, 30);
 	if (lo == VR_GROUND && pl->floor_moves)
 		floor_motion(cr, f, o, u1, v1);
-	char kbuf[48], cbuf[48], text[200];
-	vr_format_num(kbuf, sizeof kbuf, l->k, 0, -3);
-	vr_format_num(cbuf, sizeof cbuf, l->c, 0, -3);
-	int len = snprintf(text, sizeof text, "%s%s%s N/m", l->name, l->name[0] ? " " : "", kbuf);
-	if (l->c > 0)
-		snprintf(text + len, sizeof text - (size_t)len, "\n%s N s/m", cbuf);
-	cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
 	double x, y;
 	if (across) {
 		pt(o, (u0 + u1) / 2, v0 - 6, &x, &y);
-		vr_plot_text(cr, f, f->small, false, x, y, o->horiz ? VR_LEFT : VR_CENTER,
-			     o->horiz ? VR_MIDDLE : VR_BOTTOM, 0, text);
+		spring_label(cr, f, l, x, y, o->horiz ? VR_LEFT : VR_CENTER, o->horiz ? VR_MIDDLE : VR_BOTTOM);
 	} else {
 		pt(o, fmax(u0, u1) + off + 7, (v0 + v1) / 2, &x, &y);
-		vr_plot_text(cr, f, f->small, false, x, y, o->horiz ? VR_CENTER : VR_LEFT,
-			     o->horiz ? VR_TOP : VR_MIDDLE, 0, text);
+		spring_label(cr, f, l, x, y, o->horiz ? VR_CENTER : VR_LEFT, o->horiz ? VR_TOP : VR_MIDDLE);
 	}
 }
 
@@ -827,16 +825,7 @@ static void draw_block(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 	pt(o, nt->x[i] - nt->bw[i] / 2, v, &xa, &ya);
 	pt(o, nt->x[i] + nt->bw[i] / 2, v + pl->along[i], &xb, &yb);
 	double bx = fmin(xa, xb), by = fmin(ya, yb), bw = fabs(xb - xa), bh = fabs(yb - ya);
-	cairo_rectangle(cr, bx, by, bw, bh);
-	cairo_set_source_rgb(cr, 0.93, 0.95, 0.98);
-	cairo_fill_preserve(cr);
-	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-	cairo_set_line_width(cr, 1);
-	cairo_stroke(cr);
-	char name[300], sub[200];
-	block_texts(r, i, name, sizeof name, sub, sizeof sub);
-	vr_plot_text(cr, f, f->small, true, bx + bw / 2, by + bh / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0, name);
-	vr_plot_text(cr, f, f->small, false, bx + bw / 2, by + bh / 2, VR_CENTER, VR_TOP, 0, sub);
+	mass_box(cr, f, r, i, bx, by, bw, bh);
 	if (!(r->c->force_amp[i] > 0))
 		return;
 	double au = nt->x[i] - nt->bw[i] / 2 - 9;
