@@ -212,7 +212,7 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 			o->stream_csv ? run->out : NULL,
 			Cp,
 			{c->force_re, c->force_im, c->base_given ? m->k_ground : NULL, m->c_ground,
-			 c->base_amp * cos(c->base_phase), c->base_amp * sin(c->base_phase)},
+			 c->base_amp * cos(c->base_phase), c->base_amp * sin(c->base_phase), c->unb_re, c->unb_im},
 			0,
 			modes->omega[first] > 0 ? modes->omega[first] : h->omega,
 			fmax(modes->omega[nm - 1], h->omega),
@@ -302,11 +302,15 @@ static enum vr_status modes(struct vr_run *run, struct vr_diag *d)
 	}
 	if (!c->modes)
 		return VR_OK;
-	const double *cand[4] = {c->force_re, c->force_im, c->base_given ? m->k_ground : NULL,
-				 c->base_given ? m->c_ground : NULL},
-		     *loads[4];
+	const double *cand[6] = {c->force_re,
+				 c->force_im,
+				 c->base_given ? m->k_ground : NULL,
+				 c->base_given ? m->c_ground : NULL,
+				 c->unb_re,
+				 c->unb_im},
+		     *loads[6];
 	size_t nl = 0;
-	for (size_t l = 0; l < 4; l++) {
+	for (size_t l = 0; l < 6; l++) {
 		bool any = false;
 		for (size_t j = 0; cand[l] && j < c->n; j++)
 			any |= cand[l][j] != 0;

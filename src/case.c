@@ -442,12 +442,40 @@ static enum vr_status parse_damping(struct ctx *x, yaml_node_t *map)
 	return VR_OK;
 }
 
+/* One force: a fixed amplitude (N), or a rotating unbalance m e (kg m)
+ * whose force m e w^2 follows the speed; several on one mass add as
+ * phasors. */
+static enum vr_status parse_force(struct ctx *x, yaml_node_t *m, const struct vr_field *ftab)
+{
+	struct vr_case *c = x->c;
+	yaml_node_t *f[4];
+	size_t j;
+	double amp, ph = 0;
+	enum vr_status s;
+	if ((s = fields(x, m, "a force", ftab, 4, f)) || (s = dof_ref(x, f[0], "force location", false, &j)))
+		return s;
+	if (!f[1] == !f[3])
+		return at(x, m, "%s (expected exactly one of amplitude (N) or unbalance (m e, kg m))",
+			  f[1] ? "a force with both amplitude and unbalance"
+			       : "a force without amplitude or unbalance");
+	if ((s = vr_schema_number_range(&x->y, f[1] ? f[1] : f[3], f[1] ? "force amplitude" : "unbalance", &amp,
+					false)) ||
+	    (s = f[2] ? vr_schema_number(&x->y, f[2], "force phase", &ph) : VR_OK))
+		return s;
+	if (f[3] && !c->unb_re && (!ALLOC(x, c->unb_re, c->n) || !ALLOC(x, c->unb_im, c->n)))
+		return x->y.d->status;
+	(f[1] ? c->force_re : c->unb_re)[j] += amp * cos(ph);
+	(f[1] ? c->force_im : c->unb_im)[j] += amp * sin(ph);
+	return VR_OK;
+}
+
 static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 {
 	static const struct vr_field tab[] = {
 		{"speed_rpm", false}, {"omega", false}, {"frequency_hz", false}, {"forces", false}, {"base", false}};
 	static const struct vr_field btab[] = {{"amplitude", true}, {"phase", false}};
-	static const struct vr_field ftab[] = {{"at", true}, {"amplitude", true}, {"phase", false}};
+	static const struct vr_field ftab[] = {
+		{"at", true}, {"amplitude", false}, {"phase", false}, {"unbalance", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[5];
 	enum vr_status s;
@@ -489,23 +517,15 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 		return s;
 	if (v[3] && seq_len(v[3]) == 0)
 		return at(x, v[3], "forces is an empty list (expected at least one force)");
-	for (size_t i = 0; v[3] && i < seq_len(v[3]); i++) {
-		yaml_node_t *f[3], *m = seq_at(x, v[3], i);
-		size_t j;
-		double amp, ph = 0;
-		if ((s = fields(x, m, "a force", ftab, 3, f)) || (s = dof_ref(x, f[0], "force location", false, &j)) ||
-		    (s = vr_schema_number_range(&x->y, f[1], "force amplitude", &amp, false)) ||
-		    (s = f[2] ? vr_schema_number(&x->y, f[2], "force phase", &ph) : VR_OK))
-			return s;
-		/* several forces on one mass add as phasors */
-		c->force_re[j] += amp * cos(ph);
-		c->force_im[j] += amp * sin(ph);
+	for (size_t i = 0; v[3] && i < seq_len(v[3]) && !s; i++)
+		s = parse_force(x, seq_at(x, v[3], i), ftab);
+	for (size_t j = 0; j < c->n && !s; j++) { /* at the running speed, with m e w^2 */
+		double w2 = c->omega * c->omega, fr = c->force_re[j] + (c->unb_re ? c->unb_re[j] * w2 : 0),
+		       fi = c->force_im[j] + (c->unb_im ? c->unb_im[j] * w2 : 0);
+		c->force_amp[j] = hypot(fr, fi);
+		c->force_phase[j] = c->force_amp[j] > 0 ? atan2(fi, fr) : 0;
 	}
-	for (size_t j = 0; j < c->n; j++) {
-		c->force_amp[j] = hypot(c->force_re[j], c->force_im[j]);
-		c->force_phase[j] = c->force_amp[j] > 0 ? atan2(c->force_im[j], c->force_re[j]) : 0;
-	}
-	return VR_OK;
+	return s;
 }
 
 static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
@@ -986,6 +1006,8 @@ void vr_case_free(struct vr_case *c)
 	free(c->C);
 	free(c->zeta);
 	free(c->force_re);
+	free(c->unb_re);
+	free(c->unb_im);
 	free(c->force_im);
 	free(c->force_amp);
 	free(c->force_phase);

@@ -127,9 +127,11 @@ struct vr_case {
 	double speed_value; /* as written, in its own unit */
 	double omega;	    /* forcing frequency, rad/s, > 0 */
 	struct vr_loc loc_speed;
-	double *force_re; /* n: F_j(t) = Im((re + i im) e^{i w t}), N */
+	double *force_re; /* n: F_j(t) = Im((re + i im) e^{i w t}), N: the forces of fixed amplitude */
 	double *force_im;
-	double *force_amp;   /* n: the net amplitude at each DOF, N */
+	double *unb_re;	     /* n: rotating unbalance m e, kg m, as a phasor: its force is (re + i im) w^2 */
+	double *unb_im;	     /* (both NULL when the case has none) */
+	double *force_amp;   /* n: the net amplitude at each DOF at the running speed (unbalance included), N */
 	double *force_phase; /* n: the net phase at each DOF, rad */
 
 	double t_start, t_end;	 /* time-history window, s */

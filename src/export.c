@@ -210,6 +210,16 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 	num(w, "speed_rpm", h->omega * 60 / (2 * M_PI));
 	nums(w, "force_amplitude", c->force_amp, n, 1);
 	nums(w, "force_phase_rad", c->force_phase, n, 1);
+	if (c->unb_re) { /* m e of each rotating unbalance; the force amplitudes above include m e w^2 */
+		member(w, "unbalance_kg_m", true);
+		fputc('[', w->f);
+		for (size_t j = 0; j < n; j++) {
+			if (j)
+				fputs(", ", w->f);
+			num_raw(w, "unbalance_kg_m", hypot(c->unb_re[j], c->unb_im[j]));
+		}
+		fputc(']', w->f);
+	}
 	close_(w, '}', true);
 
 	open_(w, "modal", '{');

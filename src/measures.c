@@ -56,6 +56,8 @@ static enum vr_status variant(const struct vr_case *c, size_t N, double *M, doub
 		}
 		double complex y = c->base_given ? c->base_amp * cexp(CMPLX(0, c->base_phase)) : 0;
 		double complex F = CMPLX(c->force_re[j], c->force_im[j]) + CMPLX(kg, w * cg) * y;
+		if (c->unb_re) /* a rotating unbalance pushes with m e w^2 at this speed */
+			F += CMPLX(c->unb_re[j], c->unb_im[j]) * (w * w);
 		fr[j] = creal(F);
 		fi[j] = cimag(F);
 	}
@@ -468,7 +470,11 @@ static enum vr_status speed_changes(struct work *k, struct vr_diag *d)
 {
 	static const double speeds[2] = {0.9, 1.1};
 	for (int f = 0; f < 2; f++) {
-		struct change ch = {.kind = VR_MEASURE_SPEED, .N = k->n, .modal = true, .wv = k->w * speeds[f]};
+		struct change ch = {.kind = VR_MEASURE_SPEED,
+				    .factor = speeds[f],
+				    .N = k->n,
+				    .modal = true,
+				    .wv = k->w * speeds[f]};
 		char what[200];
 		snprintf(what, sizeof what, "run at %.4g rpm (%+.0f %%)", ch.wv * 60 / (2 * M_PI),
 			 (speeds[f] - 1) * 100);

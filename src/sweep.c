@@ -20,6 +20,8 @@ static void forcing_at(const struct vr_forcing *f, size_t n, double w, double co
 		F[j] = CMPLX(f->f_re[j], f->f_im[j]);
 		if (f->k_ground)
 			F[j] += CMPLX(f->k_ground[j], w * f->c_ground[j]) * CMPLX(f->y_re, f->y_im);
+		if (f->u_re)
+			F[j] += CMPLX(f->u_re[j], f->u_im[j]) * (w * w);
 	}
 }
 
@@ -120,7 +122,7 @@ static enum vr_status ws_alloc(struct ws *w, struct vr_diag *d)
 	w->cmod = calloc(nm, sizeof *w->cmod);
 	w->amp = calloc(n, sizeof *w->amp);
 	w->phase = calloc(n, sizeof *w->phase);
-	w->pr = calloc(4 * (n + nm), sizeof *w->pr);
+	w->pr = calloc(6 * (n + nm), sizeof *w->pr);
 	w->A = w->direct ? calloc(n * n, sizeof *w->A) : NULL;
 	w->X = calloc(n, sizeof *w->X);
 	w->F = calloc(n, sizeof *w->F);
@@ -163,14 +165,18 @@ static enum vr_status ws_prepare(struct ws *w, struct vr_diag *d)
 			for (size_t i = 0; i < n * n; i++)
 				w->Ct[i] += w->C[i];
 	}
-	double *in = w->pr, *proj = w->pr + 4 * n;
+	double *in = w->pr, *proj = w->pr + 6 * n;
 	memcpy(in, w->f->f_re, n * sizeof *in);
 	memcpy(in + n, w->f->f_im, n * sizeof *in);
 	if (w->f->k_ground) {
 		memcpy(in + 2 * n, w->f->k_ground, n * sizeof *in);
 		memcpy(in + 3 * n, w->f->c_ground, n * sizeof *in);
 	}
-	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)w->nm, 4, (int)n, 1, w->modes->phi, (int)n, in,
+	if (w->f->u_re) {
+		memcpy(in + 4 * n, w->f->u_re, n * sizeof *in);
+		memcpy(in + 5 * n, w->f->u_im, n * sizeof *in);
+	}
+	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)w->nm, 6, (int)n, 1, w->modes->phi, (int)n, in,
 		    (int)n, 0, proj, (int)w->nm);
 	return VR_OK;
 }
@@ -181,7 +187,7 @@ static enum vr_status ws_prepare(struct ws *w, struct vr_diag *d)
 static enum vr_status modal_block(struct ws *w, const double *omegas, size_t b, struct vr_diag *d)
 {
 	size_t nm = w->nm;
-	const double *proj = w->pr + 4 * w->n;
+	const double *proj = w->pr + 6 * w->n;
 	double complex y = CMPLX(w->f->y_re, w->f->y_im);
 	for (size_t i = 0; i < b; i++) {
 		double om = omegas[i];
@@ -189,6 +195,8 @@ static enum vr_status modal_block(struct ws *w, const double *omegas, size_t b, 
 			double complex qf = CMPLX(proj[k], proj[nm + k]);
 			if (w->f->k_ground)
 				qf += CMPLX(proj[2 * nm + k], om * proj[3 * nm + k]) * y;
+			if (w->f->u_re)
+				qf += CMPLX(proj[4 * nm + k], proj[5 * nm + k]) * (om * om);
 			double complex den = CMPLX(w->modes->lambda[k] - om * om, om * w->cmod[k]);
 			if (!w->direct && cabs(den) == 0)
 				return undamped(om, d);

@@ -26,6 +26,7 @@ struct vr_forcing {
 	const double *k_ground;	   /* n, N/m (NULL when no base motion) */
 	const double *c_ground;	   /* n, N s/m */
 	double y_re, y_im;	   /* floor displacement phasor, m */
+	const double *u_re, *u_im; /* n rotating unbalances m e, kg m: force (u_re + i u_im) w^2 (NULL: none) */
 };
 
 /* Where a sweep or a history hands each row as it is computed, so that a

@@ -9,6 +9,7 @@
 #include "check.h"
 #include "measures.h"
 #include "modal.h"
+#include "analyse.h"
 #include "results.h"
 
 static double *vec(size_t n)
@@ -26,7 +27,7 @@ static void test_sweep_one_dof(void)
 	struct vr_diag d = {0};
 	struct vr_modal *m;
 	struct vr_sweep *sw;
-	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0};
+	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0, NULL, NULL};
 	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK, "%s", d.msg);
 	CHECK(vr_sweep_run(1, M, K, C, m, zeta, &f, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	double z = 8 / (2 * sqrt(800 * 2));
@@ -39,7 +40,7 @@ static void test_sweep_one_dof(void)
 	vr_sweep_free(sw);
 	/* base excitation: transmissibility |X/Y| = sqrt((1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2)) */
 	double kg[1] = {800}, cg[1] = {8}, zero[1] = {0};
-	struct vr_forcing b = {zero, zero, kg, cg, 1e-3, 0};
+	struct vr_forcing b = {zero, zero, kg, cg, 1e-3, 0, NULL, NULL};
 	CHECK(vr_sweep_run(1, M, K, C, m, zeta, &b, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	for (int i = 0; i < 5; i++) {
 		double r = w[i] / 20, q = 2 * z * r;
@@ -144,7 +145,7 @@ static void test_den_hartog(void)
 	struct vr_diag d = {0};
 	struct vr_modal *m;
 	struct vr_sweep *sw;
-	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0};
+	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0, NULL, NULL};
 	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK &&
 		      vr_sweep_run(2, M, K, C, m, zeta, &f, w, 4001, NULL, NULL, NULL, &sw, &d) == VR_OK,
 	      "%s", d.msg);
@@ -266,8 +267,63 @@ static void test_sensitivity(void)
 	free(Cv);
 }
 
+/* Rotating unbalance (Thomson, Theory of Vibration, sec. 3.3; Rao, Mechanical
+ * Vibrations, sec. 3.7): a machine of total mass M on a spring k with an
+ * unbalance m e turning at w, X = (m e / M) r^2 / sqrt((1 - r^2)^2 + (2 z r)^2),
+ * r = w / w_n, lag atan2(2 z r, 1 - r^2); far above resonance X -> m e / M.
+ * Checked through the whole pipeline: the case's force at the running speed,
+ * the steady state, and every point of the run-up, whose force grows as w^2
+ * (a constant force there gave 1/158 of the answer at 12 000 rpm). */
+static void test_unbalance(void)
+{
+	static const char y[] = "title: unbalanced machine\n"
+				"masses: [{name: machine, mass: 50}]\n"
+				"springs: [{name: k, between: [machine, ground], stiffness: 2.0e5}]\n"
+				"damping: {ratio: 0.1}\n"
+				"excitation: {speed_rpm: 12000, forces: [{at: machine, unbalance: 0.04}]}\n"
+				"analysis: {speed_sweep: {from_rpm: 100, to_rpm: 12000, points: 240}}\n";
+	struct vr_analyse_opts o = {.plan = VR_NEED_SPEED | VR_NEED_MEASURES};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse("unbalance.yaml", (const unsigned char *)y, sizeof y - 1, &o, &run, &d) == VR_OK, "%s", d.msg);
+	if (!run) {
+		vr_diag_free(&d);
+		return;
+	}
+	double me = 0.04, M = 50, wn = sqrt(2.0e5 / M), z = 0.1, w = 12000 * 2 * M_PI / 60;
+	CHECK_CLOSE(run->c->force_amp[0], me * w * w, 1e-12, 0, "force at the running speed is m e w^2");
+	double worst = 0;
+	for (size_t p = 0; run->speed && p < run->speed->npts; p++) {
+		double r = run->speed->omega[p] / wn;
+		double want = me / M * r * r / sqrt((1 - r * r) * (1 - r * r) + (2 * z * r) * (2 * z * r));
+		worst = fmax(worst, fabs(run->speed->amp[p] - want) / want);
+	}
+	CHECK(run->speed && worst < 1e-10, "run-up against the closed form at %zu speeds (worst %.1e)",
+	      run->speed ? run->speed->npts : 0, worst);
+	double r = w / wn, want = me / M * r * r / sqrt((1 - r * r) * (1 - r * r) + (2 * z * r) * (2 * z * r));
+	CHECK_CLOSE(run->h->amp[0], want, 1e-10, 0, "steady state at 12 000 rpm");
+	CHECK(fabs(run->h->amp[0] / (me / M) - 1) < 3e-3, "far above resonance X -> m e / M = 0.8 mm (%.4g mm)",
+	      run->h->amp[0] * 1e3);
+	CHECK_CLOSE(run->h->phase[0], atan2(2 * z * r, 1 - r * r), 1e-10, 0, "lag of the unbalance response");
+	size_t speeds = 0; /* the what-ifs at another speed push with that speed's m e w^2 */
+	for (size_t i = 0; run->measures && i < run->measures->nmeas; i++) {
+		const struct vr_measure *me_ = &run->measures->meas[i];
+		if (me_->kind != VR_MEASURE_SPEED)
+			continue;
+		double f = me_->factor, rs = r * f;
+		double want_s = me / M * rs * rs / sqrt((1 - rs * rs) * (1 - rs * rs) + (2 * z * rs) * (2 * z * rs));
+		CHECK(fabs(me_->amp[0] / want_s - 1) < 1e-9, "what-if at %g x the speed: %g (closed form %g)", f,
+		      me_->amp[0], want_s);
+		speeds++;
+	}
+	CHECK(speeds == 2, "two speed what-ifs (%zu)", speeds);
+	vr_run_free(run);
+	vr_diag_free(&d);
+}
+
 int main(void)
 {
+	test_unbalance();
 	test_sweep_one_dof();
 	test_transient_one_dof();
 	test_transient_mdof();

@@ -189,7 +189,7 @@ static void test_modal_path(void)
 	double *grid = vec(npts);
 	for (size_t p = 0; p < npts; p++)
 		grid[p] = 5 + 60.0 * (double)p / (double)(npts - 1);
-	struct vr_forcing fc = {fr, fi, NULL, NULL, 0, 0};
+	struct vr_forcing fc = {fr, fi, NULL, NULL, 0, 0, NULL, NULL};
 	struct rows_seen seen = {n, 0, 0, vec(n)};
 	struct vr_rows rows = {count_row, &seen};
 	struct vr_sweep *sw = NULL;
