@@ -350,7 +350,9 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 	}
 	near_resonance(c, run->modes, d);
 	truncation(c, run->modes, run->h, d);
-	run->r = (struct vr_results){.c = c, .model = m, .modes = run->modes, .h = run->h};
+	if ((s = vr_elements_compute(c, run->h, &run->elements, d)))
+		return s;
+	run->r = (struct vr_results){.c = c, .model = m, .modes = run->modes, .h = run->h, .elements = run->elements};
 	if ((s = vr_reference_compare(&run->r, &run->ref, d)))
 		return s;
 	run->r.caughey = vr_response_caughey(c->n, m->M, m->K, Cp);
@@ -417,6 +419,7 @@ void vr_run_free(struct vr_run *run)
 	vr_sweep_free(run->speed);
 	vr_transient_free(run->transient);
 	vr_measures_free(run->measures);
+	vr_elements_free(run->elements);
 	vr_ref_result_free(run->ref);
 	vr_out_free(run->out);
 	vr_harmonic_free(run->h);

@@ -140,6 +140,19 @@ static void strs(struct jw *w, const char *key, char *const *s, size_t n)
 	fputc(']', w->f);
 }
 
+/* A flat array of x[i] * k on one line. */
+static void scaled(struct jw *w, const char *key, const double *x, size_t n, double k)
+{
+	member(w, key, true);
+	fputc('[', w->f);
+	for (size_t i = 0; i < n; i++) {
+		if (i)
+			fputs(", ", w->f);
+		num_raw(w, key, x[i] * k);
+	}
+	fputc(']', w->f);
+}
+
 /* The DOFs a sweep's arrays hold (by name); beyond the memory budget only
  * the largest responders are held, and the CSV has the others. */
 static void held(struct jw *w, const struct vr_case *c, const size_t *keep, size_t nkeep, const char *csv)
@@ -234,6 +247,8 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 	text(w, "method", h->direct ? "direct" : "modal");
 	nums(w, "amplitude", h->amp, n, 1);
 	nums(w, "phase_rad", h->phase, n, 1);
+	scaled(w, "velocity", h->amp, n, h->omega);		   /* m/s: w A */
+	scaled(w, "acceleration", h->amp, n, h->omega * h->omega); /* m/s^2: w^2 A */
 	text(w, "largest", c->names[h->largest]);
 	num(w, "modal_superposition_difference", h->modal_difference);
 	num(w, "residual", h->residual);
@@ -246,6 +261,42 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 	fputs(!r->model->physical_damping || r->caughey < 1e-8 ? "true" : "false", f);
 	num(w, "caughey_residual", r->caughey);
 	num(w, "modal_superposition_difference", h->modal_difference);
+	close_(w, '}', true);
+}
+
+static const char *end_name(const struct vr_case *c, size_t j)
+{
+	return j == VR_GROUND ? "ground" : c->names[j];
+}
+
+/* Every spring and dashpot's relative motion and force, and what goes into
+ * the floor. */
+static void json_elements(struct jw *w, const struct vr_case *c, const struct vr_elements *el)
+{
+	open_(w, "elements", '[');
+	for (size_t i = 0; i < el->n; i++) {
+		const struct vr_spring *sp = &c->springs[i];
+		const struct vr_element *e = &el->e[i];
+		open_(w, NULL, '{');
+		text(w, "name", sp->name);
+		member(w, "between", true);
+		fputc('[', w->f);
+		str(w->f, end_name(c, sp->a));
+		fputs(", ", w->f);
+		str(w->f, end_name(c, sp->b));
+		fputc(']', w->f);
+		num(w, "relative_amplitude", hypot(e->rel_re, e->rel_im));
+		num(w, "relative_phase_rad", atan2(-e->rel_im, e->rel_re)); /* a lag, as response.phase_rad */
+		num(w, "force_amplitude", hypot(e->force_re, e->force_im));
+		num(w, "force_phase_rad", atan2(-e->force_im, e->force_re));
+		close_(w, '}', true);
+	}
+	close_(w, ']', true);
+	open_(w, "transmitted", '{');
+	double tr = hypot(el->tr_re, el->tr_im);
+	num(w, "amplitude", tr);
+	num(w, "phase_rad", atan2(-el->tr_im, el->tr_re));
+	num(w, "transmissibility", el->applied > 0 ? tr / el->applied : 0);
 	close_(w, '}', true);
 }
 
@@ -405,6 +456,8 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	strs(&w, "labels", c->labels, c->n);
 	json_modes(&w, m, c->n);
 	json_steady(&w, r);
+	if (r->elements)
+		json_elements(&w, c, r->elements);
 	if (r->frf)
 		json_sweep(&w, r, r->frf, false);
 	if (r->speed)

@@ -9,6 +9,7 @@
 #define VR_RESULTS_H
 
 #include "case.h"
+#include "elements.h"
 #include "measures.h"
 #include "modal.h"
 #include "model.h"
@@ -29,6 +30,7 @@ struct vr_results {
 	const struct vr_sweep *speed;	      /* run-up over motor speed, or NULL */
 	const struct vr_transient *transient; /* start-up from rest, or NULL */
 	const struct vr_measures *measures;   /* sensitivities and what-ifs, or NULL */
+	const struct vr_elements *elements;   /* each spring's and dashpot's motion and force (topology), or NULL */
 	double caughey;			      /* damping-model check (vr_response_caughey) */
 };
 

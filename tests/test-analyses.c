@@ -321,8 +321,48 @@ static void test_unbalance(void)
 	vr_diag_free(&d);
 }
 
+/* Force transmissibility and relative motion (Rao, Mechanical Vibrations,
+ * sec. 9.10; Thomson sec. 3.5), a mass on a spring and a dashpot:
+ * |F_T|/F0 = sqrt(1 + (2 z r)^2) / sqrt((1 - r^2)^2 + (2 z r)^2), and under
+ * a floor moving Y the spring's stretch |X - Y|/Y = r^2 / sqrt(...). */
+static void test_elements(void)
+{
+	static const char force[] = "title: isolator\n"
+				    "masses: [{name: m, mass: 20}]\n"
+				    "springs: [{name: k, between: [m, ground], stiffness: 8.0e4, damping: 160}]\n"
+				    "damping: {ratio: 0}\n"
+				    "excitation: {omega: 110, forces: [{at: m, amplitude: 50}]}\n";
+	static const char base[] = "title: isolator on a moving floor\n"
+				   "masses: [{name: m, mass: 20}]\n"
+				   "springs: [{name: k, between: [m, ground], stiffness: 8.0e4, damping: 160}]\n"
+				   "damping: {ratio: 0}\n"
+				   "excitation: {omega: 110, base: {amplitude: 0.002}}\n";
+	double wn = sqrt(8.0e4 / 20), z = 160 / (2 * sqrt(8.0e4 * 20)), r = 110 / wn;
+	double den = sqrt((1 - r * r) * (1 - r * r) + (2 * z * r) * (2 * z * r));
+	for (int k = 0; k < 2; k++) {
+		struct vr_analyse_opts o = {0};
+		struct vr_run *run = NULL;
+		struct vr_diag d = {0};
+		const char *y = k ? base : force;
+		CHECK(vr_analyse("isolator.yaml", (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s",
+		      d.msg);
+		const struct vr_elements *el = run ? run->r.elements : NULL;
+		CHECK(el && el->n == 1, "one element");
+		if (el && !k) {
+			double tr = hypot(el->tr_re, el->tr_im) / el->applied;
+			CHECK_CLOSE(tr, sqrt(1 + (2 * z * r) * (2 * z * r)) / den, 1e-12, 0, "force transmissibility");
+		}
+		if (el && k)
+			CHECK_CLOSE(hypot(el->e[0].rel_re, el->e[0].rel_im) / 0.002, r * r / den, 1e-12, 0,
+				    "spring stretch under floor motion");
+		vr_run_free(run);
+		vr_diag_free(&d);
+	}
+}
+
 int main(void)
 {
+	test_elements();
 	test_unbalance();
 	test_sweep_one_dof();
 	test_transient_one_dof();

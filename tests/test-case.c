@@ -120,7 +120,7 @@ static void test_results_json(const char *root)
 		      vr_response_harmonic(6, model->M, model->K, NULL, m, c->zeta, c->force_re, c->force_im, c->omega,
 					   &h, &d) == VR_OK,
 	      "pipeline: %s", d.msg);
-	struct vr_results r = {c, model, m, h, NULL, NULL, NULL, NULL, NULL, 0};
+	struct vr_results r = {.c = c, .model = model, .modes = m, .h = h};
 	CHECK(vr_out_new(dir, &o, &d) == VR_OK, "%s", d.msg);
 	CHECK(vr_export_json(o, &r, &d) == VR_OK && vr_export_csv(o, &r, &d) == VR_OK, "%s", d.msg);
 	char path[1400];

@@ -164,7 +164,7 @@ static void test_synthetic(void)
 		      vr_response_harmonic(1, model->M, model->K, NULL, m, c->zeta, c->force_re, c->force_im, c->omega,
 					   &h, &d) == VR_OK,
 	      "%s", d.msg);
-	struct vr_results r = {c, model, m, h, NULL, NULL, NULL, NULL, NULL, 0};
+	struct vr_results r = {.c = c, .model = model, .modes = m, .h = h};
 	CHECK(vr_reference_compare(&r, &rr, &d) == VR_OK && rr && rr->nrows == 8, "%s", d.msg);
 	if (rr) {
 		/* r = 1.5: A = F/k / sqrt((1-r^2)^2 + (2 zeta r)^2) = 3/800/1.28550 = 2.9172e-3,

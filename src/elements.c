@@ -1,0 +1,54 @@
+/* elements — relative motion and force of every spring and dashpot; see
+ * elements.h. */
+#include "elements.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+
+#ifndef CMPLX /* glibc hides C11's CMPLX from clang */
+#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
+#endif
+
+void vr_elements_free(struct vr_elements *el)
+{
+	if (!el)
+		return;
+	free(el->e);
+	free(el);
+}
+
+enum vr_status vr_elements_compute(const struct vr_case *c, const struct vr_harmonic *h, struct vr_elements **out,
+				   struct vr_diag *d)
+{
+	*out = NULL;
+	if (c->form != VR_FORM_TOPOLOGY)
+		return VR_OK;
+	struct vr_elements *el = calloc(1, sizeof *el);
+	if (!el || !(el->e = calloc(c->nsprings ? c->nsprings : 1, sizeof *el->e))) {
+		vr_elements_free(el);
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	}
+	double w = h->omega;
+	double complex y = c->base_given ? c->base_amp * cexp(CMPLX(0, c->base_phase)) : 0, tr = 0, f = 0;
+	el->n = c->nsprings;
+	for (size_t i = 0; i < c->nsprings; i++) {
+		const struct vr_spring *sp = &c->springs[i];
+		double complex xa = sp->a == VR_GROUND ? y : CMPLX(h->re[sp->a], h->im[sp->a]);
+		double complex xb = sp->b == VR_GROUND ? y : CMPLX(h->re[sp->b], h->im[sp->b]);
+		double complex rel = xa - xb, force = CMPLX(sp->stiffness, w * sp->damping) * rel;
+		el->e[i] = (struct vr_element){creal(rel), cimag(rel), creal(force), cimag(force)};
+		if (sp->b == VR_GROUND) /* the element pushes the floor with its tension */
+			tr += force;
+		else if (sp->a == VR_GROUND)
+			tr -= force;
+	}
+	for (size_t j = 0; j < c->n; j++)
+		f += CMPLX(c->force_re[j], c->force_im[j]) +
+		     (c->unb_re ? CMPLX(c->unb_re[j], c->unb_im[j]) * (w * w) : 0);
+	el->tr_re = creal(tr);
+	el->tr_im = cimag(tr);
+	el->applied = cabs(f);
+	*out = el;
+	return VR_OK;
+}
