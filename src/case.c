@@ -639,33 +639,6 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 	return VR_OK;
 }
 
-static const char *const quantity_names[VR_Q_COUNT] = {
-	[VR_Q_NATURAL_FREQUENCY] = "natural_frequency",
-	[VR_Q_FREQUENCY_HZ] = "frequency_hz",
-	[VR_Q_MODE_SHAPE] = "mode_shape",
-	[VR_Q_MODAL_FORCE] = "modal_force",
-	[VR_Q_MODAL_AMPLITUDE] = "modal_amplitude",
-	[VR_Q_MODAL_PHASE] = "modal_phase",
-	[VR_Q_AMPLITUDE] = "amplitude",
-	[VR_Q_PHASE] = "phase",
-	[VR_Q_MASS] = "mass",
-	[VR_Q_STIFFNESS] = "stiffness",
-	[VR_Q_DAMPING] = "damping",
-};
-
-const char *vr_quantity_name(enum vr_quantity q)
-{
-	return (size_t)q < VR_Q_COUNT ? quantity_names[q] : "?";
-}
-
-/* Which locating keys each quantity takes: mode, dof, row+col. */
-static void quantity_keys(enum vr_quantity q, bool *mode, bool *dof, bool *rc)
-{
-	*mode = q <= VR_Q_MODAL_PHASE;
-	*dof = q == VR_Q_MODE_SHAPE || q == VR_Q_AMPLITUDE || q == VR_Q_PHASE;
-	*rc = q >= VR_Q_MASS;
-}
-
 static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 {
 	static const struct vr_field tab[] = {
@@ -708,10 +681,10 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 		if (f[0]->type != YAML_SCALAR_NODE)
 			return at(x, f[0], "quantity is %s (expected a quantity name)", vr_schema_kind(f[0]));
 		size_t q = 0;
-		while (q < VR_Q_COUNT && strcmp(quantity_names[q], vr_schema_scalar(f[0])))
+		while (q < VR_Q_COUNT && strcmp(vr_quantity_names[q], vr_schema_scalar(f[0])))
 			q++;
 		if (q == VR_Q_COUNT) {
-			const char *near = vr_schema_nearest(vr_schema_scalar(f[0]), quantity_names, VR_Q_COUNT);
+			const char *near = vr_schema_nearest(vr_schema_scalar(f[0]), vr_quantity_names, VR_Q_COUNT);
 			if (near)
 				return at(x, f[0], "unknown quantity '%.40s' (did you mean '%s'?)",
 					  vr_schema_scalar(f[0]), near);
@@ -723,16 +696,16 @@ static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
 		}
 		rv->quantity = (enum vr_quantity)q;
 		bool need_mode, need_dof, need_rc;
-		quantity_keys(rv->quantity, &need_mode, &need_dof, &need_rc);
+		vr_quantity_keys(rv->quantity, &need_mode, &need_dof, &need_rc);
 		static const char *const keyname[] = {"mode", "dof", "row", "col"};
 		bool need[4] = {need_mode, need_dof, need_rc, need_rc};
 		for (int k = 0; k < 4; k++) {
 			if (need[k] && !f[k + 1])
-				return at(x, m, "%s needs '%s' (expected %s: ...)", quantity_names[q], keyname[k],
+				return at(x, m, "%s needs '%s' (expected %s: ...)", vr_quantity_names[q], keyname[k],
 					  keyname[k]);
 			if (!need[k] && f[k + 1])
 				return at(x, f[k + 1], "'%s' does not apply to %s (expected %s)", keyname[k],
-					  quantity_names[q],
+					  vr_quantity_names[q],
 					  need_rc		  ? "row and col"
 					  : need_dof && need_mode ? "mode and dof"
 					  : need_mode		  ? "mode"

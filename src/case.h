@@ -13,6 +13,7 @@
 #ifndef VR_CASE_H
 #define VR_CASE_H
 
+#include "quantity.h"
 #include <stdbool.h>
 #include <stddef.h>
 
@@ -51,25 +52,6 @@ enum vr_speed_kind {
 	VR_SPEED_OMEGA, /* omega: rad/s */
 	VR_SPEED_HZ,	/* frequency_hz: omega = 2 pi f */
 };
-
-/* Quantities a reference value may name (reference.values[].quantity). */
-enum vr_quantity {
-	VR_Q_NATURAL_FREQUENCY, /* rad/s; mode */
-	VR_Q_FREQUENCY_HZ,	/* Hz; mode */
-	VR_Q_MODE_SHAPE,	/* 1/sqrt(kg); mode, dof */
-	VR_Q_MODAL_FORCE,	/* Q_i0, N/sqrt(kg); mode */
-	VR_Q_MODAL_AMPLITUDE,	/* q_i0, m sqrt(kg); mode */
-	VR_Q_MODAL_PHASE,	/* phi_i, rad; mode */
-	VR_Q_AMPLITUDE,		/* A_j, m; dof */
-	VR_Q_PHASE,		/* phi_j, rad; dof */
-	VR_Q_MASS,		/* M entry, kg; row, col */
-	VR_Q_STIFFNESS,		/* K entry, N/m; row, col */
-	VR_Q_DAMPING,		/* C entry, N s/m; row, col */
-	VR_Q_COUNT
-};
-
-/* Name of a quantity as written in case files. */
-const char *vr_quantity_name(enum vr_quantity q);
 
 struct vr_refvalue {
 	enum vr_quantity quantity;
