@@ -61,4 +61,17 @@ void vr_figure_footnote(cairo_t *cr, const struct vr_fonts *f, double w, double 
 /* The readable name of DOF j: "Head stock (x₁)". */
 void vr_figure_dof_name(const struct vr_results *r, size_t j, char *buf, size_t size);
 
+/* Shared by the figure modules (figures.c, modefig.c, sweepfig.c). */
+#define VR_FIGURE_SERIES 6 /* series in a multi-series plot: the largest responders */
+/* A mass's line style in every figure: its rank by steady amplitude. */
+size_t vr_figure_dof_style(const struct vr_results *r, size_t j);
+/* The DOFs a multi-series plot shows (largest first) and where each is among keep (at). */
+size_t vr_figure_series_dofs(const struct vr_results *r, const size_t *keep, size_t nkeep, size_t *idx, size_t *at);
+/* The legend of those series along y. */
+void vr_figure_series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const size_t *idx,
+			     size_t k, double y);
+/* A vertical marker line at x with an optional label in text row `row` below the top edge. */
+void vr_figure_marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x, const char *label,
+		      bool strong, int row);
+
 #endif

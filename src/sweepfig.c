@@ -1,0 +1,404 @@
+/* sweepfig — the frequency response and the run-up, one kind of figure:
+ * the held series of a sweep on a log-amplitude axis against frequency (with
+ * an unwrapped lag panel) or motor speed (with separation-margin bands),
+ * natural frequencies marked, the operating point placed first; see
+ * sweepfig.h. */
+#include "sweepfig.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "case.h"
+#include "format.h"
+#include "modal.h"
+
+#define MAX_MARKERS 24 /* more natural frequencies than this in a plot: a rug of ticks */
+
+/* Elastic mode groups with omega in [lo, hi] rad/s. */
+static size_t modes_in(const struct vr_modal *m, double lo, double hi)
+{
+	size_t c = 0;
+	for (size_t k = m->rigid; k < m->count; k++)
+		c += (k == m->rigid || m->group[k] != m->group[k - 1]) && m->omega[k] >= lo && m->omega[k] <= hi;
+	return c;
+}
+
+#define MARKER_ROWS 2 /* text rows along a plot's top edge that marker labels may take */
+
+/* A marker's label in the first text row where it overprints nothing
+ * already on the figure (vr_plot_label knows every text placed), to the
+ * right of its line, or to its left where the right edge is near; none
+ * free: left out. */
+static bool marker_label(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double px, const char *label,
+			 bool strong)
+{
+	double w;
+	vr_plot_text_size(cr, f, f->small, strong, 0, label, &w, NULL);
+	bool left = px + 2 + w > a->x + a->w;
+	if (px < a->x || px > a->x + a->w || (left && px - 2 - w < a->x))
+		return false;
+	if (strong)
+		cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+	else
+		cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+	for (int row = 0; row < MARKER_ROWS; row++)
+		if (vr_plot_label(cr, f, f->small, strong, left ? px - 2 : px + 2, a->y + 1 + 11 * row,
+				  left ? VR_RIGHT : VR_LEFT, VR_TOP, label))
+			return true;
+	return false;
+}
+
+/* The operating point's strong marker and its label, placed first. */
+static void operating_marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x)
+{
+	double px, py;
+	vr_plot_map(a, x, a->yt.lo, &px, &py);
+	vr_figure_marker(cr, f, a, x, NULL, true, 0);
+	marker_label(cr, f, a, px, "operating", true);
+}
+
+/* The natural frequencies inside a sweep's x range (scale: rad/s to the
+ * axis unit; xlog: the axis is log10 of it), one group one marker.  Up to
+ * MAX_MARKERS get a dashed line and a label where a text row has room
+ * after the labels in lr; a denser spectrum gets short ticks along the
+ * bottom edge instead, which stay readable.  Returns how many were inside
+ * the range. */
+static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, const struct vr_modal *m,
+			   double scale, bool xlog, bool speed_labels)
+{
+	size_t inside = 0;
+	double pos[VR_MAX_DOF];
+	for (size_t k = m->rigid; k < m->count; k++) {
+		if (k > m->rigid && m->group[k] == m->group[k - 1])
+			continue;
+		double v = m->omega[k] * scale, px, py;
+		vr_plot_map(a, xlog ? log10(v) : v, a->yt.lo, &px, &py);
+		if (px >= a->x && px <= a->x + a->w)
+			pos[inside++] = px;
+	}
+	if (inside > MAX_MARKERS) { /* along the bottom edge, clear of the labels at the top */
+		cairo_save(cr);
+		cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+		cairo_set_line_width(cr, 0.6);
+		for (size_t i = 0; i < inside; i++) {
+			cairo_move_to(cr, pos[i], a->y + a->h);
+			cairo_line_to(cr, pos[i], a->y + a->h - 5);
+		}
+		cairo_stroke(cr);
+		cairo_restore(cr);
+		return inside;
+	}
+	for (size_t k = m->rigid; k < m->count; k++) {
+		if (k > m->rigid && m->group[k] == m->group[k - 1])
+			continue;
+		double v = m->omega[k] * scale, px, py;
+		vr_plot_map(a, xlog ? log10(v) : v, a->yt.lo, &px, &py);
+		char lab[48];
+		size_t gs = vr_modal_group_size(m, m->group[k]);
+		if (speed_labels && gs > 1)
+			snprintf(lab, sizeof lab, "modes %zu–%zu", k + 1, k + gs);
+		else if (speed_labels)
+			snprintf(lab, sizeof lab, "mode %zu", k + 1);
+		else
+			vr_format_subscript(lab, sizeof lab, "f", k + 1);
+		vr_figure_marker(cr, f, a, xlog ? log10(v) : v, NULL, false, 0);
+		marker_label(cr, f, a, px, lab, false);
+	}
+	return inside;
+}
+
+/* The decades a sweep's shown series span (amplitude / ref, log10), at most
+ * `decades` below the top: antiresonance dips would squash everything else. */
+static void log_range(const struct vr_sweep *sw, const size_t *at, size_t k, double ref, double decades, double *lo,
+		      double *hi)
+{
+	size_t nk = sw->nkeep;
+	*lo = (double)INFINITY;
+	*hi = -(double)INFINITY;
+	for (size_t p = 0; p < sw->npts; p++)
+		for (size_t i = 0; i < k; i++) {
+			double v = sw->amp[p * nk + at[i]] / ref;
+			if (v > 0) {
+				*lo = fmin(*lo, log10(v));
+				*hi = fmax(*hi, log10(v));
+			}
+		}
+	if (!(*hi > *lo)) {
+		*lo = -1;
+		*hi = 0;
+	}
+	*lo = fmax(*lo, *hi - decades);
+	/* room above the peaks and a little below the floor */
+	double span = *hi - *lo;
+	*hi += fmax(0.05, 0.08 * span);
+	*lo -= fmax(0.02, 0.02 * span);
+}
+
+/* Each shown series of a sweep on a log-amplitude axis; zeros sit below it. */
+static void log_series(cairo_t *cr, const struct vr_axes *a, const struct vr_sweep *sw, const size_t *at,
+		       const size_t *styles, size_t k, double ref, const double *x, double *y, double width)
+{
+	size_t nk = sw->nkeep;
+	for (size_t i = 0; i < k; i++) {
+		for (size_t p = 0; p < sw->npts; p++) {
+			double v = sw->amp[p * nk + at[i]] / ref;
+			y[p] = v > 0 ? fmax(log10(v), a->yt.lo - 1) : a->yt.lo - 1;
+		}
+		vr_plot_series(cr, a, x, y, sw->npts, styles[i], width);
+	}
+}
+
+bool vr_sweepfig_has_frf(const struct vr_results *r)
+{
+	return r->frf != NULL;
+}
+
+bool vr_sweepfig_has_speed(const struct vr_results *r)
+{
+	return r->speed != NULL;
+}
+
+/* What the sweep is normalised by: the largest applied force, or the floor
+ * amplitude for base excitation alone. */
+static double sweep_reference(const struct vr_results *r, bool *base)
+{
+	double fmax_ = 0;
+	for (size_t j = 0; j < r->c->n; j++)
+		fmax_ = fmax(fmax_, r->c->force_amp[j]);
+	*base = fmax_ == 0 && r->c->base_given;
+	return *base ? r->c->base_amp : fmax_ > 0 ? fmax_ : 1;
+}
+
+/* The frequency response and the run-up are one kind of figure: held
+ * series of a sweep on a log-amplitude axis against frequency (Hz, with a
+ * lag panel below) or motor speed (rpm, with separation-margin bands).
+ * This is everything that differs, computed once for height and drawing. */
+struct sweep_fig {
+	const struct vr_sweep *sw;
+	bool speed;	     /* the run-up; else the frequency response */
+	bool xlog, base;     /* log frequency axis; normalised by the floor motion */
+	double xscale;	     /* rad/s to the axis unit */
+	double ref, decades; /* amplitude normaliser, decades shown below the top */
+	size_t k, idx[VR_FIGURE_SERIES], at[VR_FIGURE_SERIES], style[VR_FIGURE_SERIES];
+	size_t dense; /* elastic mode groups inside the range */
+	const char *xtitle, *ytitle;
+	double line_w, height;
+};
+
+static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fig *L)
+{
+	const struct vr_sweep *sw = speed ? r->speed : r->frf;
+	*L = (struct sweep_fig){.sw = sw,
+				.speed = speed,
+				.xlog = !speed && r->c->frf_log,
+				.xscale = (speed ? 60 : 1) / (2 * M_PI),
+				.ref = 1,
+				.decades = speed ? 6 : 8,
+				.line_w = speed ? 1.1 : 1,
+				.height = speed ? 330 : 430};
+	L->k = vr_figure_series_dofs(r, sw->keep, sw->nkeep, L->idx, L->at);
+	for (size_t i = 0; i < L->k; i++)
+		L->style[i] = vr_figure_dof_style(r, L->idx[i]);
+	L->dense = modes_in(r->modes, sw->omega[0], sw->omega[sw->npts - 1]);
+	if (!speed)
+		L->ref = sweep_reference(r, &L->base);
+	L->xtitle = speed ? "motor speed (rpm)" : "frequency (Hz)";
+	L->ytitle = speed ? "amplitude (m, 0-to-peak)" : L->base ? "transmissibility |X/Y|" : "receptance |X/F| (m/N)";
+}
+
+double vr_sweepfig_frf_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
+{
+	(void)width;
+	struct sweep_fig L;
+	sweep_layout(r, false, &L);
+	return L.height;
+}
+
+double vr_sweepfig_speed_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
+{
+	(void)width;
+	struct sweep_fig L;
+	sweep_layout(r, true, &L);
+	return L.height;
+}
+
+static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, char *note, size_t size)
+{
+	const struct vr_sweep *sw = L->sw;
+	const struct vr_modal *m = r->modes;
+	size_t n = r->c->n;
+	if (L->speed) {
+		char pct[16];
+		vr_format_num(pct, sizeof pct, r->c->sweep_margin * 100, 0, -3);
+		const char *rest = n > L->k ? " The largest responders only; all masses are in speed-sweep.csv." : "";
+		if (L->dense <= MAX_MARKERS)
+			snprintf(note, size,
+				 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s "
+				 "%% "
+				 "around each critical speed (the separation margin); dashed: critical speeds; solid "
+				 "dark "
+				 "line: the operating speed.%s",
+				 pct, rest);
+		else
+			snprintf(
+				note, size,
+				"Steady-state amplitude at each motor speed for the case's force pattern. Ticks along "
+				"the "
+				"bottom: the %zu critical speeds in the range (too dense for ±%s %% bands); solid dark "
+				"line: the operating speed.%s",
+				L->dense, pct, rest);
+		return;
+	}
+	char how[200];
+	if (sw->direct)
+		snprintf(how, sizeof how,
+			 "Exact complex solve at %zu frequencies (modal superposition agrees to %.1e).", sw->npts,
+			 sw->modal_difference);
+	else
+		snprintf(how, sizeof how,
+			 "Modal superposition of %s%zu modes at %zu frequencies (residual |ZX − F|/|F| ≤ %.1e).",
+			 m->count < n ? "the lowest " : "all ", m->count, sw->npts, sw->residual);
+	snprintf(note, size, "%s %s %s; solid dark line: the operating point.%s", how,
+		 L->base ? "Response per unit floor displacement."
+			 : "Response per newton of the largest applied force.",
+		 L->dense > MAX_MARKERS ? "Ticks along the bottom: natural frequencies" : "Dashed: natural frequencies",
+		 n > L->k ? " The largest responders only; all masses are in results.json and frequency-response.csv."
+			  : "");
+}
+
+/* Separation-margin bands around each critical speed, under everything. */
+static void margin_bands(cairo_t *cr, const struct vr_axes *a, const struct vr_modal *m, double margin)
+{
+	cairo_save(cr);
+	cairo_rectangle(cr, a->x, a->y, a->w, a->h);
+	cairo_clip(cr);
+	for (size_t kk = m->rigid; kk < m->count; kk++) {
+		if (kk > m->rigid && m->group[kk] == m->group[kk - 1])
+			continue;
+		double rpm = m->omega[kk] * 60 / (2 * M_PI), x0, x1, yy;
+		vr_plot_map(a, rpm * (1 - margin), a->yt.lo, &x0, &yy);
+		vr_plot_map(a, rpm * (1 + margin), a->yt.lo, &x1, &yy);
+		cairo_rectangle(cr, x0, a->y, x1 - x0, a->h);
+		cairo_set_source_rgb(cr, 0.99, 0.93, 0.85);
+		cairo_fill(cr);
+	}
+	cairo_restore(cr);
+}
+
+/* The lag of held series i at every point, degrees, unwrapped along the
+ * sweep (a lag that passes 180° goes on to 270°, not back to −90°). */
+static void unwrapped_lag(const struct vr_sweep *sw, size_t at, double *y)
+{
+	double turn = 0;
+	for (size_t p = 0; p < sw->npts; p++) {
+		double v = sw->phase[p * sw->nkeep + at] * 180 / M_PI;
+		if (p && v + turn - y[p - 1] > 180)
+			turn -= 360;
+		else if (p && v + turn - y[p - 1] < -180)
+			turn += 360;
+		y[p] = v + turn;
+	}
+}
+
+/* Lag ticks at multiples of 90° (or of 180°, 360°, ... on a long range)
+ * around the data, which sets the limits. */
+static void lag_ticks(double lo, double hi, size_t intervals, struct vr_ticks *t)
+{
+	double step = 90;
+	intervals = intervals < 2 ? 2 : intervals;
+	lo = floor(lo / 90 - 1e-9) * 90;
+	hi = ceil(hi / 90 + 1e-9) * 90;
+	if (hi - lo < 180)
+		hi = lo + 180;
+	while ((hi - lo) / step > (double)intervals)
+		step *= 2;
+	lo = floor(lo / step + 1e-9) * step;
+	hi = ceil(hi / step - 1e-9) * step;
+	t->lo = lo;
+	t->hi = hi;
+	t->step = step;
+	t->n = 0;
+	for (double v = lo; v <= hi + 1e-9 && t->n < VR_TICKS_MAX; v += step)
+		t->v[t->n++] = v;
+}
+
+/* The lag in degrees of each series, unwrapped; ticks at multiples of 90°. */
+static void phase_panel(cairo_t *cr, const struct vr_fonts *f, const struct sweep_fig *L, const double *x, double *y,
+			double top, double W, double h, double xop)
+{
+	const struct vr_sweep *sw = L->sw;
+	size_t np = sw->npts;
+	double lo = (double)INFINITY, hi = -(double)INFINITY;
+	for (size_t i = 0; i < L->k; i++) {
+		unwrapped_lag(sw, L->at[i], y);
+		for (size_t p = 0; p < np; p++) {
+			lo = fmin(lo, y[p]);
+			hi = fmax(hi, y[p]);
+		}
+	}
+	if (!(hi >= lo))
+		lo = hi = 0;
+	struct vr_axes b = {.xlog = L->xlog};
+	struct vr_ticks lt;
+	double lh;
+	vr_plot_text_size(cr, f, f->small, false, 0, "0", NULL, &lh);
+	lag_ticks(lo, hi, (size_t)fmin(6, floor((h - 3 * lh) / (2.2 * lh))), &lt);
+	vr_plot_axes(cr, f, 0, top, W, h, x[0], x[np - 1], lt.lo, lt.hi, false, 1, 1, true, true, L->xtitle,
+		     "lag φ (°)", &b);
+	b.yt = lt;
+	vr_plot_frame(cr, f, &b, true, true, L->xtitle, "lag φ (°)");
+	vr_figure_marker(cr, f, &b, xop, NULL, true, 0);
+	for (size_t i = 0; i < L->k; i++) {
+		unwrapped_lag(sw, L->at[i], y);
+		vr_plot_series(cr, &b, x, y, np, L->style[i], 1);
+	}
+}
+
+static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, bool speed, double W,
+		       double H)
+{
+	const struct vr_fonts *f = o->fonts;
+	const struct vr_modal *m = r->modes;
+	struct sweep_fig L;
+	sweep_layout(r, speed, &L);
+	size_t np = L.sw->npts;
+	double *x = malloc(np * sizeof *x), *y = malloc(np * sizeof *y);
+	if (!x || !y)
+		goto done;
+	for (size_t p = 0; p < np; p++)
+		x[p] = L.xlog ? log10(L.sw->omega[p] * L.xscale) : L.sw->omega[p] * L.xscale;
+	double lo, hi, op = r->h->omega * L.xscale, xop = L.xlog ? log10(op) : op;
+	char note[600];
+	sweep_note(r, &L, note, sizeof note);
+	log_range(L.sw, L.at, L.k, L.ref, L.decades, &lo, &hi);
+	vr_figure_series_legend(cr, f, r, L.idx, L.k, 5);
+	double top = 16, foot = vr_figure_footnote_room(cr, f, W, note);
+	double hmag = speed ? H - top - foot : (H - foot - 6 - top) * 0.62;
+	struct vr_axes a = {.xlog = L.xlog, .ylog = true};
+	vr_plot_axes(cr, f, 0, top, W, hmag, x[0], x[np - 1], lo, hi, true, 1, 1, true, true, speed ? L.xtitle : NULL,
+		     L.ytitle, &a);
+	if (speed && L.dense <= MAX_MARKERS)
+		margin_bands(cr, &a, m, r->c->sweep_margin);
+	vr_plot_frame(cr, f, &a, speed, true, speed ? L.xtitle : NULL, L.ytitle);
+	operating_marker(cr, f, &a, xop);
+	mode_markers(cr, f, &a, m, L.xscale, L.xlog, speed);
+	log_series(cr, &a, L.sw, L.at, L.style, L.k, L.ref, x, y, L.line_w);
+	if (!speed)
+		phase_panel(cr, f, &L, x, y, top + hmag + 8, W, H - foot - (top + hmag + 8), xop);
+	vr_figure_footnote(cr, f, W, H, note);
+done:
+	free(x);
+	free(y);
+}
+
+void vr_sweepfig_draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
+{
+	draw_sweep(cr, r, o, false, W, H);
+}
+
+void vr_sweepfig_draw_speed(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
+{
+	draw_sweep(cr, r, o, true, W, H);
+}
