@@ -38,5 +38,12 @@ for f in "$src"/*.c "$src"/*.h; do
 		echo "$f: layer $own includes Cairo/Pango/GLib (only the render layer draws)"; bad=1
 	fi
 done
+# sizes a reader can hold (CODING_STYLE.md): files up to 1000 lines, and
+# functions (their braces alone on a line, as the style writes them) up to 120
+for f in "$src"/*.c; do
+	n=$(wc -l <"$f")
+	[ "$n" -le 1000 ] || { echo "$f: $n lines (at most 1000: split it by job)"; bad=1; }
+	awk -v f="$f" '/^\{$/ { start = NR } /^\}$/ && start { if (NR - start > 120) printf "%s:%d: a function of %d lines (at most 120)\n", f, start, NR - start; start = 0 }' "$f" | grep . && bad=1
+done
 [ $bad = 0 ] && echo "layers: ok"
 exit $bad
