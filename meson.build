@@ -55,7 +55,7 @@ solve_deps = [base_dep, lapacke_dep, blas_dep, dl_dep]
 assert(not cc.has_header('cairo.h', dependencies: [lapacke_dep, blas_dep]), 'the solver layer must not see Cairo')
 solve_lib = static_library('vrsolve', files(
     'src/model.c', 'src/modal.c', 'src/response.c', 'src/sweep.c', 'src/transient.c',
-    'src/measures.c', 'src/reference.c', 'src/elements.c'),
+    'src/measures.c', 'src/reference.c', 'src/elements.c', 'src/cmodes.c'),
   include_directories: inc, dependencies: solve_deps)
 solve_dep = declare_dependency(link_with: solve_lib, dependencies: solve_deps)
 

@@ -336,6 +336,28 @@ static enum vr_status overlay(struct vr_run *run, struct vr_diag *d)
 	return VR_OK;
 }
 
+/* The damped modes when dashpots make the real ones incomplete: of the total
+ * damping (the dashpots and the modal damping as a matrix), while the dense
+ * state-space problem stays affordable. */
+static enum vr_status damped_modes(struct vr_run *run, struct vr_diag *d)
+{
+	const struct vr_case *c = run->c;
+	const struct vr_model *m = run->model;
+	size_t n = c->n;
+	if (!m->physical_damping || run->modes->count < n || n > VR_DIRECT_MAX)
+		return VR_OK;
+	double *Ct = calloc(n * n, sizeof *Ct);
+	if (!Ct)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	enum vr_status s = vr_modal_damping(run->modes, m->M, c->zeta, Ct, d);
+	for (size_t i = 0; !s && i < n * n; i++)
+		Ct[i] += m->C[i];
+	if (!s)
+		s = vr_cmodes_solve(n, m->M, m->K, Ct, &run->cmodes, d);
+	free(Ct);
+	return s;
+}
+
 /* The steady state at the operating point and what is read from it. */
 static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 {
@@ -350,9 +372,10 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 	}
 	near_resonance(c, run->modes, d);
 	truncation(c, run->modes, run->h, d);
-	if ((s = vr_elements_compute(c, run->h, &run->elements, d)))
+	if ((s = vr_elements_compute(c, run->h, &run->elements, d)) || (s = damped_modes(run, d)))
 		return s;
-	run->r = (struct vr_results){.c = c, .model = m, .modes = run->modes, .h = run->h, .elements = run->elements};
+	run->r = (struct vr_results){
+		.c = c, .model = m, .modes = run->modes, .h = run->h, .elements = run->elements, .cmodes = run->cmodes};
 	if ((s = vr_reference_compare(&run->r, &run->ref, d)))
 		return s;
 	run->r.caughey = vr_response_caughey(c->n, m->M, m->K, Cp);
@@ -420,6 +443,7 @@ void vr_run_free(struct vr_run *run)
 	vr_transient_free(run->transient);
 	vr_measures_free(run->measures);
 	vr_elements_free(run->elements);
+	vr_cmodes_free(run->cmodes);
 	vr_ref_result_free(run->ref);
 	vr_out_free(run->out);
 	vr_harmonic_free(run->h);

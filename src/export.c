@@ -300,6 +300,24 @@ static void json_elements(struct jw *w, const struct vr_case *c, const struct vr
 	close_(w, '}', true);
 }
 
+/* The damped modes, and the overdamped roots apart. */
+static void json_cmodes(struct jw *w, const struct vr_cmodes *cm)
+{
+	open_(w, "complex_modes", '[');
+	for (size_t k = 0; k < cm->count; k++) {
+		const struct vr_cmode *m = &cm->m[k];
+		open_(w, NULL, '{');
+		num(w, "omega_n_rad_s", m->omega_n);
+		num(w, "omega_d_rad_s", m->omega_d);
+		num(w, "zeta", m->zeta);
+		nums(w, "shape_re", m->shape_re, cm->n, 1);
+		nums(w, "shape_im", m->shape_im, cm->n, 1);
+		close_(w, '}', true);
+	}
+	close_(w, ']', true);
+	nums(w, "overdamped_roots_1_s", cm->overdamped, cm->noverdamped, 1);
+}
+
 /* A frequency or speed sweep: the axis, the held DOFs and their curves. */
 static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr_sweep *sw, bool speed)
 {
@@ -458,6 +476,8 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	json_steady(&w, r);
 	if (r->elements)
 		json_elements(&w, c, r->elements);
+	if (r->cmodes)
+		json_cmodes(&w, r->cmodes);
 	if (r->frf)
 		json_sweep(&w, r, r->frf, false);
 	if (r->speed)

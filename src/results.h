@@ -9,6 +9,7 @@
 #define VR_RESULTS_H
 
 #include "case.h"
+#include "cmodes.h"
 #include "elements.h"
 #include "measures.h"
 #include "modal.h"
@@ -30,8 +31,9 @@ struct vr_results {
 	const struct vr_sweep *speed;	      /* run-up over motor speed, or NULL */
 	const struct vr_transient *transient; /* start-up from rest, or NULL */
 	const struct vr_measures *measures;   /* sensitivities and what-ifs, or NULL */
-	const struct vr_elements *elements;   /* each spring's and dashpot's motion and force (topology), or NULL */
-	double caughey;			      /* damping-model check (vr_response_caughey) */
+	const struct vr_cmodes *cmodes;	    /* damped modes (dashpots, all modes solved, n <= VR_DIRECT_MAX), or NULL */
+	const struct vr_elements *elements; /* each spring's and dashpot's motion and force (topology), or NULL */
+	double caughey;			    /* damping-model check (vr_response_caughey) */
 };
 
 #endif

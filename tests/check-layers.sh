@@ -10,7 +10,7 @@ layer_of() {
 	case $1 in
 	diag | format) echo 0 ;;
 	case | mtx | schema | prescan | quantity) echo 1 ;;
-	model | modal | response | sweep | transient | measures | reference | elements | refnote | results) echo 2 ;;
+	model | modal | response | sweep | transient | measures | reference | elements | cmodes | refnote | results) echo 2 ;;
 	output | export) echo 3 ;;
 	analyse) echo 4 ;;
 	plot | figures | modefig | schematic | sweepfig | template | doc | tables | text | pages | report) echo 5 ;;

@@ -360,8 +360,51 @@ static void test_elements(void)
 	}
 }
 
+/* Damped modes of proportional dashpots (Meirovitch, Fundamentals of
+ * Vibrations, sec. 7.15): a chain whose every dashpot is beta times its
+ * spring has C = beta K, so each state-space pole pair is the real mode's,
+ * zeta_i = beta w_i / 2 and w_d = w_i sqrt(1 - zeta_i^2), and its shape is
+ * the real mode's, real. */
+static void test_complex_modes(void)
+{
+	static const char y[] = "title: proportional dashpots\n"
+				"masses: [{name: a, mass: 2}, {name: b, mass: 1}, {name: c, mass: 1.5}]\n"
+				"springs:\n"
+				"  - {between: [a, ground], stiffness: 3000, damping: 6}\n"
+				"  - {between: [a, b], stiffness: 2000, damping: 4}\n"
+				"  - {between: [b, c], stiffness: 1000, damping: 2}\n"
+				"damping: {ratio: 0}\n"
+				"excitation: {omega: 10, forces: [{at: c, amplitude: 1}]}\n";
+	struct vr_analyse_opts o = {0};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse("cmodes.yaml", (const unsigned char *)y, sizeof y - 1, &o, &run, &d) == VR_OK, "%s", d.msg);
+	const struct vr_cmodes *cm = run ? run->r.cmodes : NULL;
+	CHECK(cm && cm->count == 3 && cm->noverdamped == 0, "three underdamped pole pairs (%zu)", cm ? cm->count : 0);
+	for (size_t k = 0; cm && k < cm->count && k < 3; k++) { /* beta = 6/3000 = 4/2000 = 2/1000 */
+		double wk = run->modes->omega[k], z = 0.002 * wk / 2;
+		CHECK_CLOSE(cm->m[k].omega_n, wk, 1e-10, 0, "pole: w_n is the real mode's");
+		CHECK_CLOSE(cm->m[k].zeta, z, 1e-9, 0, "pole: zeta = beta w / 2");
+		CHECK_CLOSE(cm->m[k].omega_d, wk * sqrt(1 - z * z), 1e-10, 0, "pole: w_d = w sqrt(1 - zeta^2)");
+		double im = 0, dot = 0, nrm = 0;
+		for (size_t j = 0; j < 3; j++) {
+			im = fmax(im, fabs(cm->m[k].shape_im[j]));
+			dot += cm->m[k].shape_re[j] * run->modes->phi[k * 3 + j];
+			nrm += cm->m[k].shape_re[j] * cm->m[k].shape_re[j];
+		}
+		CHECK(im < 1e-9, "pole %zu: a real shape (|Im| <= %.1e)", k + 1, im);
+		double mm = 0; /* the same direction: |s . phi| = |s| |phi| */
+		for (size_t j = 0; j < 3; j++)
+			mm += run->modes->phi[k * 3 + j] * run->modes->phi[k * 3 + j];
+		CHECK(fabs(fabs(dot) / sqrt(nrm * mm) - 1) < 1e-9, "pole %zu: the real mode's shape", k + 1);
+	}
+	vr_run_free(run);
+	vr_diag_free(&d);
+}
+
 int main(void)
 {
+	test_complex_modes();
 	test_elements();
 	test_unbalance();
 	test_sweep_one_dof();
