@@ -120,8 +120,7 @@ enum vr_status vr_cmodes_solve(size_t n, const double *M, const double *K, const
 			cm->overdamped[cm->noverdamped++] = wr[k];
 		}
 	}
-	/* the shapes point into block in solve order: sort a copy of the modes
-	 * and keep the pointers, which move with them */
+	/* each mode's shape pointers move with it: the block needs no reordering */
 	qsort(cm->m, cm->count, sizeof *cm->m, by_omega);
 	qsort(cm->overdamped, cm->noverdamped, sizeof *cm->overdamped, ascending);
 	*out = cm;

@@ -400,6 +400,24 @@ static void test_complex_modes(void)
 	}
 	vr_run_free(run);
 	vr_diag_free(&d);
+	/* overdamped: zeta = 2 gives the real roots -w_n (zeta -+ sqrt(zeta^2 - 1)) */
+	static const char od[] = "title: overdamped\n"
+				 "masses: [{name: m, mass: 1}]\n"
+				 "springs: [{between: [m, ground], stiffness: 100, damping: 40}]\n"
+				 "damping: {ratio: 0}\n"
+				 "excitation: {omega: 3, forces: [{at: m, amplitude: 1}]}\n";
+	run = NULL;
+	d = (struct vr_diag){0};
+	CHECK(vr_analyse("overdamped.yaml", (const unsigned char *)od, sizeof od - 1, &o, &run, &d) == VR_OK, "%s",
+	      d.msg);
+	cm = run ? run->r.cmodes : NULL;
+	CHECK(cm && cm->count == 0 && cm->noverdamped == 2, "two real roots, no pole pair");
+	if (cm && cm->noverdamped == 2) {
+		CHECK_CLOSE(cm->overdamped[0], -10 * (2 + sqrt(3)), 1e-12, 0, "fast overdamped root");
+		CHECK_CLOSE(cm->overdamped[1], -10 * (2 - sqrt(3)), 1e-12, 0, "slow overdamped root");
+	}
+	vr_run_free(run);
+	vr_diag_free(&d);
 }
 
 int main(void)
