@@ -161,32 +161,8 @@ chain() { # n dashpot file
 chain 30 1 "$dir/f30-chain-dashpots.yaml"
 chain 200 0 "$dir/f200-chain.yaml"
 
-# a 2000-DOF FE-like export in Matrix Market files
-awk -v n=2000 -v M="$dir/f2000-M.mtx" -v K="$dir/f2000-K.mtx" 'BEGIN { srand(7)
-	for (i = 1; i <= n; i++) {
-		m[i] = 1 + rand()
-		split(i + 1 " " i + 1 + int(rand() * 7) " " i + 20 + int(rand() * 50), l, " ")
-		for (t = 1; t <= 3; t++) {
-			j = l[t] + 0; k = 1e4 * (1 + rand()); if (j > n) j = i
-			d[i] += k
-			if (j != i) { d[j] += k; o[j, i] -= k; if (!((j, i) in seen)) { seen[j, i]; nz++; key[nz] = j SUBSEP i } }
-		}
-	}
-	printf "%%%%MatrixMarket matrix coordinate real symmetric\n%d %d %d\n", n, n, n > M
-	for (i = 1; i <= n; i++) printf "%d %d %.6f\n", i, i, m[i] > M
-	printf "%%%%MatrixMarket matrix coordinate real symmetric\n%d %d %d\n", n, n, n + nz > K
-	for (i = 1; i <= n; i++) printf "%d %d %.6f\n", i, i, d[i] > K
-	for (e = 1; e <= nz; e++) { split(key[e], ij, SUBSEP); printf "%d %d %.6f\n", ij[1], ij[2], o[ij[1], ij[2]] > K } }'
-cat >"$dir/f2000-fe.yaml" <<'Y'
-title: FE export of 2000 degrees of freedom
-matrices:
-  mass: {file: f2000-M.mtx}
-  stiffness: {file: f2000-K.mtx}
-damping: {ratio: 0.02}
-excitation:
-  speed_rpm: 600
-  forces: [{at: x1, amplitude: 10}]
-analysis:
-  modes: 30
-Y
+# a 2000-DOF FE-like export in Matrix Market files (the benchmark's
+# generator), its lowest 30 modes
+sh "$(dirname "$0")/bench/gen-case.sh" fe 2000 "$dir" 30 >/dev/null
+mv "$dir/fe-2000.yaml" "$dir/f2000-fe.yaml"
 ls "$dir"/f*.yaml
