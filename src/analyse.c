@@ -78,22 +78,56 @@ static bool affordable(double flops, const struct vr_case *c, const char *what, 
 struct stream {
 	struct vr_export_rows *er;
 	struct vr_rows rows;
+	size_t power, n; /* a sweep shown as velocity (1) or acceleration (2) */
+	double *buf;	 /* 2n: one row so scaled */
 };
 
-static enum vr_status stream_open(struct vr_out *out, const char *name, const char *xhead, double xscale,
-				  const struct vr_case *c, bool lags, struct stream *st, struct vr_diag *d)
+/* A streamed sweep row as velocity or acceleration: each amplitude times
+ * w^p, each lag p quarter periods less (velocity leads displacement). */
+static enum vr_status power_row(void *ctx, double w, const double *v, const double *lag, struct vr_diag *d)
 {
-	*st = (struct stream){0};
+	struct stream *st = ctx;
+	double k = pow(w, (double)st->power);
+	for (size_t j = 0; j < st->n; j++) {
+		st->buf[j] = v[j] * k;
+		st->buf[st->n + j] = lag ? vr_wrap_pi(lag[j] - (double)st->power * M_PI / 2) : 0;
+	}
+	return vr_export_row(st->er, w, st->buf, lag ? st->buf + st->n : NULL, d);
+}
+
+/* The held arrays of a sweep shown as velocity or acceleration, likewise. */
+static void power_sweep(struct vr_sweep *sw, size_t power)
+{
+	sw->power = power;
+	for (size_t p = 0; power && p < sw->npts; p++) {
+		double k = pow(sw->omega[p], (double)power);
+		for (size_t i = 0; i < sw->nkeep; i++) {
+			sw->amp[p * sw->nkeep + i] *= k;
+			sw->phase[p * sw->nkeep + i] =
+				vr_wrap_pi(sw->phase[p * sw->nkeep + i] - (double)power * M_PI / 2);
+		}
+	}
+}
+
+static enum vr_status stream_open(struct vr_out *out, const char *name, const char *xhead, double xscale,
+				  const struct vr_case *c, bool lags, size_t power, struct stream *st,
+				  struct vr_diag *d)
+{
+	*st = (struct stream){.power = power, .n = c->n};
 	if (!out)
 		return VR_OK;
+	if (power && !(st->buf = calloc(2 * c->n, sizeof *st->buf)))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	enum vr_status s = vr_export_rows_open(out, name, xhead, xscale, c, lags, &st->er, d);
-	st->rows = (struct vr_rows){vr_export_row, st->er};
+	st->rows = power ? (struct vr_rows){power_row, st} : (struct vr_rows){vr_export_row, st->er};
 	return s;
 }
 
 /* Finish the stream of an analysis that returned s (and produced *done). */
 static enum vr_status stream_end(struct vr_out *out, struct stream *st, enum vr_status s, bool done, struct vr_diag *d)
 {
+	free(st->buf);
+	st->buf = NULL;
 	if (s || !done) {
 		vr_export_rows_discard(out, st->er);
 		return s;
@@ -116,16 +150,18 @@ struct ctx {
 };
 
 static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, const char *csv, const char *xhead, double xscale,
-			    const char *what, struct vr_sweep **out)
+			    size_t power, const char *what, struct vr_sweep **out)
 {
 	struct vr_run *run = x->run;
 	const struct vr_case *c = run->c;
 	struct stream st;
 	enum vr_status s;
-	if ((s = stream_open(x->csv, csv, xhead, xscale, c, true, &st, x->d)))
+	if ((s = stream_open(x->csv, csv, xhead, xscale, c, true, power, &st, x->d)))
 		return s;
 	s = vr_sweep_run(c->n, run->model->M, run->model->K, x->Cp, run->modes, c->zeta, &x->f, x->grid, npts, run->h,
 			 &st.rows, &x->o->progress, out, x->d);
+	if (!s && *out)
+		power_sweep(*out, power);
 	return stream_end(x->csv, &st, optional(asked, s, c, what, x->d), *out, x->d);
 }
 
@@ -144,7 +180,7 @@ static enum vr_status frequency_response(struct ctx *x)
 		x->grid[i] = 2 * M_PI * (c->frf_log ? a * pow(b / a, u) : a + (b - a) * u);
 	}
 	return sweep(x, c->frf_on, c->frf_points, "frequency-response.csv", "frequency_hz", 1 / (2 * M_PI),
-		     "frequency response", &x->run->frf);
+		     c->frf_power, "frequency response", &x->run->frf);
 }
 
 static enum vr_status speed_sweep(struct ctx *x)
@@ -157,7 +193,7 @@ static enum vr_status speed_sweep(struct ctx *x)
 	double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
 	for (size_t i = 0; i < c->sweep_points; i++)
 		x->grid[i] = 2 * M_PI / 60 * (a + (b - a) * (double)i / (double)(c->sweep_points - 1));
-	return sweep(x, c->sweep_on, c->sweep_points, "speed-sweep.csv", "speed_rpm", 60 / (2 * M_PI), "speed sweep",
+	return sweep(x, c->sweep_on, c->sweep_points, "speed-sweep.csv", "speed_rpm", 60 / (2 * M_PI), 0, "speed sweep",
 		     &x->run->speed);
 }
 
@@ -189,7 +225,7 @@ static enum vr_status start_up(struct ctx *x)
 		return VR_OK;
 	struct stream st;
 	enum vr_status s;
-	if ((s = stream_open(x->csv, "transient.csv", "t", 1, c, false, &st, x->d)))
+	if ((s = stream_open(x->csv, "transient.csv", "t", 1, c, false, 0, &st, x->d)))
 		return s;
 	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, modes, c->zeta, run->model->f_re,
 			     run->model->f_im, h, dur, c->transient_samples, exact, &st.rows, &run->transient, x->d);

@@ -535,13 +535,17 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 		{"speed_sweep", false}, {"transient", false}, {"measures", false},
 		{"modes", false}};
 	static const struct vr_field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
-	static const struct vr_field ftab[] = {{"from", false}, {"to", false}, {"points", false}, {"scale", false}};
+	static const struct vr_field ftab[] = {
+		{"from", false}, {"to", false}, {"points", false}, {"scale", false}, {"quantity", false}};
+	static const char *const scales[] = {"log", "linear"}, *const quantities[] = {"displacement", "velocity",
+										      "acceleration"};
+	size_t pick;
 	static const struct vr_field stab[] = {
 		{"from_rpm", false}, {"to_rpm", false}, {"points", false}, {"margin", false}};
 	static const struct vr_field rtab[] = {{"duration", false}, {"samples", false}};
 	static const struct vr_field mtab[] = {{"target", false}};
 	struct vr_case *c = x->c;
-	yaml_node_t *v[7], *t[4];
+	yaml_node_t *v[7], *t[5];
 	enum vr_status s;
 	if ((s = fields(x, map, "analysis", tab, 7, v)))
 		return s;
@@ -553,7 +557,7 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 	/* an analysis given as "key: {}" or "key: true"-like empty value is on with defaults */
 	if (v[2]) {
 		c->frf_on = true;
-		if ((s = fields(x, v[2], "analysis.frequency_response", ftab, 4, t)))
+		if ((s = fields(x, v[2], "analysis.frequency_response", ftab, 5, t)))
 			return s;
 		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "from (Hz)", &c->frf_from, true))) ||
 		    (t[1] && (s = vr_schema_number_range(&x->y, t[1], "to (Hz)", &c->frf_to, true))) ||
@@ -562,14 +566,11 @@ static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
 		if (t[0] && t[1] && !(c->frf_to > c->frf_from))
 			return at(x, t[1], "to %s is not above from %s (expected to > from)", vr_schema_scalar(t[1]),
 				  vr_schema_scalar(t[0]));
-		if (t[3]) {
-			if (t[3]->type != YAML_SCALAR_NODE ||
-			    (strcmp(vr_schema_scalar(t[3]), "log") && strcmp(vr_schema_scalar(t[3]), "linear")))
-				return at(x, t[3], "scale is %s (expected log or linear)",
-					  t[3]->type == YAML_SCALAR_NODE ? vr_schema_scalar(t[3])
-									 : vr_schema_kind(t[3]));
-			c->frf_log = !strcmp(vr_schema_scalar(t[3]), "log");
-		}
+		if (t[3] && (s = vr_schema_choice(&x->y, t[3], "scale", scales, 2, &pick)))
+			return s;
+		c->frf_log = t[3] ? pick == 0 : c->frf_log;
+		if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", quantities, 3, &c->frf_power)))
+			return s;
 	}
 	if (v[3]) {
 		c->sweep_on = true;

@@ -135,6 +135,7 @@ struct vr_case {
 	double frf_from, frf_to; /* Hz */
 	size_t frf_points;
 	bool frf_log;		     /* log-spaced frequencies (default) */
+	size_t frf_power;	     /* the response it shows: displacement (0), velocity (1), acceleration (2) */
 	bool sweep_on;		     /* analysis.speed_sweep */
 	double sweep_from, sweep_to; /* rpm */
 	size_t sweep_points;

@@ -334,6 +334,8 @@ static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr
 	}
 	fputc(']', f);
 	text(w, "method", sw->direct ? "direct" : "modal");
+	if (!speed) /* what amplitude holds: m, m/s or m/s^2 per unit of forcing */
+		text(w, "quantity", sw->power == 1 ? "velocity" : sw->power == 2 ? "acceleration" : "displacement");
 	held(w, c, sw->keep, sw->nkeep, speed ? "speed-sweep.csv" : "frequency-response.csv");
 	open_(w, "amplitude", '[');
 	for (size_t p = 0; p < sw->npts; p++)

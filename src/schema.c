@@ -282,3 +282,19 @@ enum vr_status vr_schema_text(struct vr_schema *y, yaml_node_t *n, const char *w
 	*out = vr_schema_strdup(y, vr_schema_scalar(n));
 	return *out ? VR_OK : y->d->status;
 }
+
+enum vr_status vr_schema_choice(struct vr_schema *y, yaml_node_t *n, const char *what, const char *const *words,
+				size_t nwords, size_t *out)
+{
+	for (size_t i = 0; n->type == YAML_SCALAR_NODE && i < nwords; i++)
+		if (!strcmp(vr_schema_scalar(n), words[i])) {
+			*out = i;
+			return VR_OK;
+		}
+	char list[200] = "";
+	for (size_t i = 0; i < nwords; i++)
+		snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s",
+			 i ? (i + 1 < nwords ? ", " : " or ") : "", words[i]);
+	return vr_schema_fail(y, n, "%s is %s (expected %s)", what,
+			      n->type == YAML_SCALAR_NODE ? vr_schema_scalar(n) : vr_schema_kind(n), list);
+}

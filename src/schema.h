@@ -73,4 +73,8 @@ char *vr_schema_strdup(struct vr_schema *y, const char *s);
 /* A non-empty text scalar without NUL, copied into *out (the caller frees). */
 enum vr_status vr_schema_text(struct vr_schema *y, yaml_node_t *n, const char *what, char **out);
 
+/* One of nwords words (its index in *out), else "WHAT is X (expected a, b or c)". */
+enum vr_status vr_schema_choice(struct vr_schema *y, yaml_node_t *n, const char *what, const char *const *words,
+				size_t nwords, size_t *out);
+
 #endif

@@ -187,6 +187,19 @@ struct sweep_fig {
 	double line_w, height;
 };
 
+/* What the magnitude axis shows: the run-up's amplitude, or the frequency
+ * response as receptance, mobility or accelerance (per unit floor motion
+ * for base excitation). */
+static const char *sweep_ytitle(bool speed, bool base, size_t power)
+{
+	static const char *const force[3] = {"receptance |X/F| (m/N)", "mobility |V/F| (m/(N s))",
+					     "accelerance |A/F| (m/(N s²))"};
+	static const char *const floor_[3] = {"transmissibility |X/Y|", "|V/Y| (1/s)", "|A/Y| (1/s²)"};
+	if (speed)
+		return "amplitude (m, 0-to-peak)";
+	return (base ? floor_ : force)[power < 3 ? power : 0];
+}
+
 static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fig *L)
 {
 	const struct vr_sweep *sw = speed ? r->speed : r->frf;
@@ -205,7 +218,7 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 	if (!speed)
 		L->ref = sweep_reference(r, &L->base);
 	L->xtitle = speed ? "motor speed (rpm)" : "frequency (Hz)";
-	L->ytitle = speed ? "amplitude (m, 0-to-peak)" : L->base ? "transmissibility |X/Y|" : "receptance |X/F| (m/N)";
+	L->ytitle = sweep_ytitle(speed, L->base, sw->power);
 }
 
 double vr_sweepfig_frf_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)

@@ -3,6 +3,7 @@
  * differences, the other algorithm. */
 #include <complex.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -420,8 +421,44 @@ static void test_complex_modes(void)
 	vr_diag_free(&d);
 }
 
+/* The frequency response as mobility and accelerance (Ewins, Modal Testing,
+ * sec. 2.7): V = i w X and A = -w^2 X, so |V| = w |X| leading X by 90
+ * degrees, |A| = w^2 |X| leading by 180, for the 1-DOF receptance. */
+static void test_frf_quantity(void)
+{
+	static const char *const q[2] = {"velocity", "acceleration"};
+	for (int p = 1; p <= 2; p++) {
+		char y[600];
+		snprintf(y, sizeof y,
+			 "title: mobility\nmasses: [{name: m, mass: 2}]\nsprings: [{between: [m, ground], stiffness: "
+			 "800}]\n"
+			 "damping: {ratio: 0.1}\nexcitation: {omega: 15, forces: [{at: m, amplitude: 3}]}\n"
+			 "analysis: {frequency_response: {from: 0.5, to: 10, points: 50, quantity: %s}}\n",
+			 q[p - 1]);
+		struct vr_analyse_opts o = {0};
+		struct vr_run *run = NULL;
+		struct vr_diag d = {0};
+		CHECK(vr_analyse("frf.yaml", (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s", d.msg);
+		const struct vr_sweep *sw = run ? run->frf : NULL;
+		CHECK(sw && sw->power == (size_t)p && sw->npts == 50, "%s sweep", q[p - 1]);
+		double worst = 0, worst_lag = 0;
+		for (size_t i = 0; sw && i < sw->npts; i++) {
+			double w = sw->omega[i], r = w / 20,
+			       x = 3 / 800.0 / sqrt((1 - r * r) * (1 - r * r) + (0.2 * r) * (0.2 * r));
+			double lag = vr_wrap_pi(atan2(0.2 * r, 1 - r * r) - p * M_PI / 2);
+			worst = fmax(worst, fabs(sw->amp[i] / (pow(w, p) * x) - 1));
+			worst_lag = fmax(worst_lag, fabs(vr_wrap_pi(sw->phase[i] - lag)));
+		}
+		CHECK(worst < 1e-12 && worst_lag < 1e-12, "%s: amplitude and lag against w^p X (%.1e, %.1e)", q[p - 1],
+		      worst, worst_lag);
+		vr_run_free(run);
+		vr_diag_free(&d);
+	}
+}
+
 int main(void)
 {
+	test_frf_quantity();
 	test_complex_modes();
 	test_elements();
 	test_unbalance();
