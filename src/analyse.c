@@ -385,9 +385,7 @@ static enum vr_status damped_modes(struct vr_run *run, struct vr_diag *d)
 	double *Ct = calloc(n * n, sizeof *Ct);
 	if (!Ct)
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	enum vr_status s = vr_modal_damping(run->modes, m->M, c->zeta, Ct, d);
-	for (size_t i = 0; !s && i < n * n; i++)
-		Ct[i] += m->C[i];
+	enum vr_status s = vr_modal_damping_total(run->modes, m->M, c->zeta, m->C, Ct, d);
 	if (!s)
 		s = vr_cmodes_solve(n, m->M, m->K, Ct, &run->cmodes, d);
 	free(Ct);

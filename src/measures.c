@@ -196,7 +196,7 @@ struct work {
 	size_t n, N1, target;
 	bool large;
 	double w, A;
-	double *Cm, *M2, *K2, *C2, *fr, *fi;
+	double *Ct, *M2, *K2, *C2, *fr, *fi; /* Ct: the total damping, dashpots and modal */
 	double complex *Z, *X, *lam, *g, *Xn, *den, *ywork;
 	lapack_int *ipiv;
 	size_t *pick;
@@ -210,7 +210,7 @@ static void work_free(struct work *k)
 	vr_measures_free(k->ms);
 	free(k->pick);
 	vr_harmonic_free(k->hv);
-	free(k->Cm);
+	free(k->Ct);
 	free(k->M2);
 	free(k->K2);
 	free(k->C2);
@@ -232,7 +232,7 @@ static enum vr_status work_alloc(struct work *k, struct vr_diag *d)
 	size_t big = k->large ? 0 : k->N1 * k->N1;
 	bool direct = k->h->direct;
 	k->ms = calloc(1, sizeof *k->ms);
-	k->Cm = direct || !k->large ? calloc(n * n, sizeof *k->Cm) : NULL;
+	k->Ct = direct || !k->large ? calloc(n * n, sizeof *k->Ct) : NULL;
 	k->M2 = calloc(big, sizeof *k->M2);
 	k->K2 = calloc(big, sizeof *k->K2);
 	k->C2 = calloc(big, sizeof *k->C2);
@@ -247,7 +247,7 @@ static enum vr_status work_alloc(struct work *k, struct vr_diag *d)
 	k->ywork = calloc(nm, sizeof *k->ywork);
 	k->ipiv = calloc(n, sizeof *k->ipiv);
 	k->pick = calloc(nsp ? nsp : 1, sizeof *k->pick);
-	if (!k->ms || (!k->large && (!k->M2 || !k->K2 || !k->C2)) || ((direct || !k->large) && !k->Cm) ||
+	if (!k->ms || (!k->large && (!k->M2 || !k->K2 || !k->C2)) || ((direct || !k->large) && !k->Ct) ||
 	    (direct && !k->Z) || (k->large && (!k->fr || !k->fi)) || !k->X || !k->lam || !k->g || !k->Xn || !k->den ||
 	    !k->ywork || !k->ipiv || !k->pick || !(k->ms->sens = calloc(n + 2 * nsp, sizeof *k->ms->sens)) ||
 	    !(k->ms->meas = calloc(3 * nsp + 4, sizeof *k->ms->meas)))
@@ -270,11 +270,11 @@ static enum vr_status work_nominal(struct work *k, struct vr_diag *d)
 	for (size_t i = 0; i < k->modes->basis; i++)
 		k->den[i] = CMPLX(k->modes->lambda[i] - w * w, w * k->h->modal_c[i]);
 	enum vr_status s;
-	if (k->Cm && (s = vr_modal_damping(k->modes, m->M, k->c->zeta, k->Cm, d)))
+	if (k->Ct && (s = vr_modal_damping_total(k->modes, m->M, k->c->zeta, m->C, k->Ct, d)))
 		return s;
 	if (k->h->direct) {
 		for (size_t i = 0; i < n * n; i++)
-			k->Z[i] = CMPLX(m->K[i] - w * w * m->M[i], w * ((m->C ? m->C[i] : 0) + k->Cm[i]));
+			k->Z[i] = CMPLX(m->K[i] - w * w * m->M[i], w * k->Ct[i]);
 		if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, (lapack_complex_double *)k->Z,
 				   (lapack_int)n, k->ipiv))
 			return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
@@ -501,7 +501,7 @@ static void absorber_model(struct work *k, double kd, double cd)
 		for (size_t j = 0; j < n; j++) {
 			k->M2[i * N1 + j] = m->M[i * n + j];
 			k->K2[i * N1 + j] = m->K[i * n + j];
-			k->C2[i * N1 + j] = (m->C ? m->C[i * n + j] : 0) + k->Cm[i * n + j];
+			k->C2[i * N1 + j] = k->Ct[i * n + j];
 		}
 	k->M2[n * N1 + n] = k->ms->tva_mass;
 	vr_model_stamp(k->K2, N1, k->target, n, kd);

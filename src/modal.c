@@ -579,3 +579,12 @@ enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const
 	free(W);
 	return VR_OK;
 }
+
+enum vr_status vr_modal_damping_total(const struct vr_modal *m, const double *M, const double *zeta, const double *Cp,
+				      double *C, struct vr_diag *d)
+{
+	enum vr_status s = vr_modal_damping(m, M, zeta, C, d);
+	for (size_t i = 0; !s && Cp && i < m->n * m->n; i++)
+		C[i] += Cp[i];
+	return s;
+}

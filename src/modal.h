@@ -89,4 +89,10 @@ size_t vr_modal_group_size(const struct vr_modal *m, size_t k);
 enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const double *zeta, double *C,
 				struct vr_diag *d);
 
+/* The total damping of a model with dashpots Cp (n*n, or NULL: none) and
+ * modal damping ratios zeta: C = Cp + C_m, into C.  What a direct solve,
+ * Newmark and the damped modes all work with. */
+enum vr_status vr_modal_damping_total(const struct vr_modal *m, const double *M, const double *zeta, const double *Cp,
+				      double *C, struct vr_diag *d);
+
 #endif

@@ -158,13 +158,8 @@ static enum vr_status ws_prepare(struct ws *w, struct vr_diag *d)
 	enum vr_status s;
 	if ((s = vr_response_modal_c(n, w->C, w->modes, w->zeta, w->cmod, d)))
 		return s;
-	if (w->direct) {
-		if ((s = vr_modal_damping(w->modes, w->M, w->zeta, w->Ct, d)))
-			return s;
-		if (w->C)
-			for (size_t i = 0; i < n * n; i++)
-				w->Ct[i] += w->C[i];
-	}
+	if (w->direct && (s = vr_modal_damping_total(w->modes, w->M, w->zeta, w->C, w->Ct, d)))
+		return s;
 	double *in = w->pr, *proj = w->pr + 6 * n;
 	memcpy(in, w->f->f_re, n * sizeof *in);
 	memcpy(in + n, w->f->f_im, n * sizeof *in);

@@ -217,11 +217,8 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 			goto fail;
 		}
-		if ((s = vr_modal_damping(modes, M, zeta, Ct, d)))
+		if ((s = vr_modal_damping_total(modes, M, zeta, C, Ct, d)))
 			goto fail;
-		if (C)
-			for (size_t i = 0; i < n * n; i++)
-				Ct[i] += C[i];
 		double wmax = fmax(w, modes->omega[nm - 1]);
 		if ((s = newmark(n, M, K, Ct, f_re, f_im, w, 2 * M_PI / wmax / 40, tr, steady, rows, d)))
 			goto fail;
