@@ -520,8 +520,8 @@ static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
 	for (size_t i = 0; v[3] && i < seq_len(v[3]) && !s; i++)
 		s = parse_force(x, seq_at(x, v[3], i), ftab);
 	for (size_t j = 0; j < c->n && !s; j++) { /* at the running speed, with m e w^2 */
-		double w2 = c->omega * c->omega, fr = c->force_re[j] + (c->unb_re ? c->unb_re[j] * w2 : 0),
-		       fi = c->force_im[j] + (c->unb_im ? c->unb_im[j] * w2 : 0);
+		double fr, fi;
+		vr_case_force_at(c, j, c->omega, &fr, &fi);
 		c->force_amp[j] = hypot(fr, fi);
 		c->force_phase[j] = c->force_amp[j] > 0 ? atan2(fi, fr) : 0;
 	}

@@ -152,6 +152,16 @@ struct vr_case {
 /* Read and validate the case file at path.  On success *out owns a new case
  * (free with vr_case_free).  On failure *out is NULL and d holds the first
  * error: VR_E_NOINPUT (cannot open), VR_E_IO, VR_E_DATA or VR_E_NOMEM. */
+/* The applied force phasor on DOF j at forcing frequency w (rad/s): the
+ * fixed forces plus m e w^2 of any rotating unbalance, N.  (Floor motion
+ * pushes through the model's grounded elements, not here.)  Inline: the
+ * solver reads the case's data without linking the parser. */
+static inline void vr_case_force_at(const struct vr_case *c, size_t j, double w, double *re, double *im)
+{
+	*re = c->force_re[j] + (c->unb_re ? c->unb_re[j] * (w * w) : 0);
+	*im = c->force_im[j] + (c->unb_im ? c->unb_im[j] * (w * w) : 0);
+}
+
 enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_diag *d);
 
 /* The same from bytes already in memory (used by tests and the fuzzer);

@@ -43,9 +43,11 @@ enum vr_status vr_elements_compute(const struct vr_case *c, const struct vr_harm
 		else if (sp->a == VR_GROUND)
 			tr -= force;
 	}
-	for (size_t j = 0; j < c->n; j++)
-		f += CMPLX(c->force_re[j], c->force_im[j]) +
-		     (c->unb_re ? CMPLX(c->unb_re[j], c->unb_im[j]) * (w * w) : 0);
+	for (size_t j = 0; j < c->n; j++) {
+		double fr, fi;
+		vr_case_force_at(c, j, w, &fr, &fi);
+		f += CMPLX(fr, fi);
+	}
 	el->tr_re = creal(tr);
 	el->tr_im = cimag(tr);
 	el->applied = cabs(f);

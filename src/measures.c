@@ -55,9 +55,9 @@ static enum vr_status variant(const struct vr_case *c, size_t N, double *M, doub
 			cg += C[j * N + i];
 		}
 		double complex y = c->base_given ? c->base_amp * cexp(CMPLX(0, c->base_phase)) : 0;
-		double complex F = CMPLX(c->force_re[j], c->force_im[j]) + CMPLX(kg, w * cg) * y;
-		if (c->unb_re) /* a rotating unbalance pushes with m e w^2 at this speed */
-			F += CMPLX(c->unb_re[j], c->unb_im[j]) * (w * w);
+		double ar, ai;
+		vr_case_force_at(c, j, w, &ar, &ai); /* an unbalance pushes with m e w^2 at this speed */
+		double complex F = CMPLX(ar, ai) + CMPLX(kg, w * cg) * y;
 		fr[j] = creal(F);
 		fi[j] = cimag(F);
 	}

@@ -222,8 +222,9 @@ void vr_model_forces_at(const struct vr_model *m, const struct vr_case *c, doubl
 	double yi = c->base_given ? c->base_amp * sin(c->base_phase) : 0;
 	for (size_t i = 0; i < m->n; i++) {
 		double kr = m->k_ground[i], ki = w * m->c_ground[i];
-		fr[i] = c->force_re[i] + kr * yr - ki * yi + (c->unb_re ? c->unb_re[i] * w * w : 0);
-		fi[i] = c->force_im[i] + kr * yi + ki * yr + (c->unb_im ? c->unb_im[i] * w * w : 0);
+		vr_case_force_at(c, i, w, &fr[i], &fi[i]);
+		fr[i] += kr * yr - ki * yi;
+		fi[i] += kr * yi + ki * yr;
 	}
 }
 
