@@ -200,8 +200,6 @@ static size_t place_hits(const struct vr_place *pl, const double b[4])
 
 static void place_add(struct vr_place *pl, const double b[4], const char *markup)
 {
-	if (!pl)
-		return;
 	size_t hits = place_hits(pl, b);
 	if (hits && !pl->overlaps)
 		snprintf(pl->first, sizeof pl->first, "'%.60s' at (%.0f, %.0f)", markup, b[0], b[1]);
@@ -234,11 +232,18 @@ static PangoLayout *positioned(cairo_t *cr, const struct vr_fonts *f, double siz
 	return l;
 }
 
-static void show(cairo_t *cr, PangoLayout *l, double x, double y, const char *markup)
+/* Draw a positioned layout, recording its ink box (box, when the caller has
+ * it already) where a placer is attached; without one nothing is measured. */
+static void show(cairo_t *cr, PangoLayout *l, double x, double y, const char *markup, const double *box)
 {
+	struct vr_place *pl = cairo_get_user_data(cr, &place_key);
 	double b[4];
-	ink_box(cr, l, x, y, b);
-	place_add(cairo_get_user_data(cr, &place_key), b, markup);
+	if (pl && !box) {
+		ink_box(cr, l, x, y, b);
+		box = b;
+	}
+	if (pl)
+		place_add(pl, box, markup);
 	cairo_move_to(cr, x, y);
 	pango_cairo_show_layout(cr, l);
 	cairo_new_path(cr);
@@ -248,7 +253,7 @@ void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
 		  enum vr_valign va, double width, const char *markup)
 {
 	PangoLayout *l = positioned(cr, f, size, bold, &x, &y, ha, va, width, markup);
-	show(cr, l, x, y, markup);
+	show(cr, l, x, y, markup, NULL);
 	g_object_unref(l);
 }
 
@@ -262,7 +267,7 @@ bool vr_plot_label(cairo_t *cr, const struct vr_fonts *f, double size, bool bold
 	double padded[4] = {b[0] - 2.5, b[1] - 1, b[2] + 2.5, b[3] + 1};
 	bool free_ = !place_hits(cairo_get_user_data(cr, &place_key), padded);
 	if (free_)
-		show(cr, l, x, y, markup);
+		show(cr, l, x, y, markup, b);
 	g_object_unref(l);
 	return free_;
 }
