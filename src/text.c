@@ -42,6 +42,15 @@ void vr_text_length(char *buf, size_t size, double v)
 	snprintf(buf, size, "%s %sm", n, p); /* a number never ends a line without its unit */
 }
 
+/* The operating speed in the case's own terms: rpm for a machine whose
+ * speed was given in rpm, else Hz (a building, a test rig). */
+static void speed_text(const struct vr_results *r, char *buf, size_t size)
+{
+	bool rpm = r->c->speed_kind == VR_SPEED_RPM;
+	fmt_num(buf, size, r->h->omega * (rpm ? 60 : 1) / (2 * M_PI), -5);
+	snprintf(buf + strlen(buf), size - strlen(buf), " %s", rpm ? "rpm" : "Hz");
+}
+
 static bool placeholder(const char *key, const struct vr_results *r, char *buf, size_t size)
 {
 	const struct vr_case *c = r->c;
@@ -65,11 +74,9 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 		fmt_num(buf, size, h->omega, -5);
 	else if (!strcmp(key, "speed_rpm"))
 		fmt_num(buf, size, h->omega * 60 / (2 * M_PI), -5);
-	else if (!strcmp(key, "speed")) { /* in the case's own terms: rpm for a machine, Hz otherwise */
-		fmt_num(buf, size, c->speed_kind == VR_SPEED_RPM ? h->omega * 60 / (2 * M_PI) : h->omega / (2 * M_PI),
-			-5);
-		snprintf(buf + strlen(buf), size - strlen(buf), " %s", c->speed_kind == VR_SPEED_RPM ? "rpm" : "Hz");
-	} else if (!strcmp(key, "frequency_hz"))
+	else if (!strcmp(key, "speed"))
+		speed_text(r, buf, size);
+	else if (!strcmp(key, "frequency_hz"))
 		fmt_num(buf, size, h->omega / (2 * M_PI), -4);
 	else if (!strcmp(key, "zeta")) {
 		bool same = true;
@@ -171,10 +178,9 @@ char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_r
  * frequency for a structure driven at one. */
 static const char *speed_words(struct vr_arena *a, const struct vr_results *r)
 {
-	double w = r->h->omega;
-	if (r->c->speed_kind == VR_SPEED_RPM)
-		return vr_doc_str(a, "%s rpm", vr_doc_num(a, w * 60 / (2 * M_PI), -5));
-	return vr_doc_str(a, "%s Hz", vr_doc_num(a, w / (2 * M_PI), -5));
+	char b[64];
+	speed_text(r, b, sizeof b);
+	return vr_doc_str(a, "%s", b);
 }
 
 static bool undamped(const struct vr_results *r)
