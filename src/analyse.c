@@ -82,31 +82,37 @@ struct stream {
 	double *buf;	 /* 2n: one row so scaled */
 };
 
-/* A streamed sweep row as velocity or acceleration: each amplitude times
- * w^p, each lag p quarter periods less (velocity leads displacement). */
+/* n amplitudes and lags at w, in place, as velocity (p = 1) or acceleration
+ * (p = 2): each amplitude times w^p, each lag p quarter periods less
+ * (velocity leads displacement). */
+static void to_power(double w, size_t p, double *amp, double *lag, size_t n)
+{
+	double k = pow(w, (double)p);
+	for (size_t j = 0; j < n; j++) {
+		amp[j] *= k;
+		if (lag)
+			lag[j] = vr_wrap_pi(lag[j] - (double)p * M_PI / 2);
+	}
+}
+
+/* A streamed sweep row so converted on its way to the CSV. */
 static enum vr_status power_row(void *ctx, double w, const double *v, const double *lag, struct vr_diag *d)
 {
 	struct stream *st = ctx;
-	double k = pow(w, (double)st->power);
-	for (size_t j = 0; j < st->n; j++) {
-		st->buf[j] = v[j] * k;
-		st->buf[st->n + j] = lag ? vr_wrap_pi(lag[j] - (double)st->power * M_PI / 2) : 0;
-	}
-	return vr_export_row(st->er, w, st->buf, lag ? st->buf + st->n : NULL, d);
+	double *amp = st->buf, *lg = lag ? st->buf + st->n : NULL;
+	memcpy(amp, v, st->n * sizeof *amp);
+	if (lg)
+		memcpy(lg, lag, st->n * sizeof *lg);
+	to_power(w, st->power, amp, lg, st->n);
+	return vr_export_row(st->er, w, amp, lg, d);
 }
 
-/* The held arrays of a sweep shown as velocity or acceleration, likewise. */
+/* The held arrays of a sweep, likewise. */
 static void power_sweep(struct vr_sweep *sw, size_t power)
 {
 	sw->power = power;
-	for (size_t p = 0; power && p < sw->npts; p++) {
-		double k = pow(sw->omega[p], (double)power);
-		for (size_t i = 0; i < sw->nkeep; i++) {
-			sw->amp[p * sw->nkeep + i] *= k;
-			sw->phase[p * sw->nkeep + i] =
-				vr_wrap_pi(sw->phase[p * sw->nkeep + i] - (double)power * M_PI / 2);
-		}
-	}
+	for (size_t p = 0; power && p < sw->npts; p++)
+		to_power(sw->omega[p], power, sw->amp + p * sw->nkeep, sw->phase + p * sw->nkeep, sw->nkeep);
 }
 
 static enum vr_status stream_open(struct vr_out *out, const char *name, const char *xhead, double xscale,

@@ -50,8 +50,6 @@ static enum vr_status fields(struct ctx *x, yaml_node_t *map, const char *where,
 	return vr_schema_fields(&x->y, map, where, table, ntable, out);
 }
 
-#define dup(x, s) vr_schema_strdup(&(x)->y, (s))
-
 static enum vr_status text(struct ctx *x, yaml_node_t *n, const char *what, char **out)
 {
 	return vr_schema_text(&x->y, n, what, out);
@@ -172,7 +170,7 @@ static enum vr_status parse_masses(struct ctx *x, yaml_node_t *seq)
 		    (s = vr_schema_number_range(&x->y, v[2], "mass", &c->mass[i], true)))
 			break;
 		nodes[i] = v[0];
-		if (!c->labels[i] && !(c->labels[i] = dup(x, c->names[i]))) {
+		if (!c->labels[i] && !(c->labels[i] = vr_schema_strdup(&x->y, c->names[i]))) {
 			s = x->y.d->status;
 			break;
 		}
@@ -397,12 +395,12 @@ static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 			char buf[32];
 			snprintf(buf, sizeof buf, "x%zu", i + 1);
 			c->dof_loc[i] = c->loc_K;
-			if (!(c->names[i] = dup(x, buf))) {
+			if (!(c->names[i] = vr_schema_strdup(&x->y, buf))) {
 				s = x->y.d->status;
 				break;
 			}
 		}
-		if (!c->labels[i] && !(c->labels[i] = dup(x, c->names[i]))) {
+		if (!c->labels[i] && !(c->labels[i] = vr_schema_strdup(&x->y, c->names[i]))) {
 			s = x->y.d->status;
 			break;
 		}
