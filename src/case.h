@@ -152,6 +152,12 @@ struct vr_case {
 /* Read and validate the case file at path.  On success *out owns a new case
  * (free with vr_case_free).  On failure *out is NULL and d holds the first
  * error: VR_E_NOINPUT (cannot open), VR_E_IO, VR_E_DATA or VR_E_NOMEM. */
+/* The name of an element's end: a mass, or "ground" (VR_GROUND). */
+static inline const char *vr_case_end_name(const struct vr_case *c, size_t j)
+{
+	return j == VR_GROUND ? "ground" : c->names[j];
+}
+
 /* The applied force phasor on DOF j at forcing frequency w (rad/s): the
  * fixed forces plus m e w^2 of any rotating unbalance, N.  (Floor motion
  * pushes through the model's grounded elements, not here.)  Inline: the

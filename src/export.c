@@ -264,11 +264,6 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 	close_(w, '}', true);
 }
 
-static const char *end_name(const struct vr_case *c, size_t j)
-{
-	return j == VR_GROUND ? "ground" : c->names[j];
-}
-
 /* Every spring and dashpot's relative motion and force, and what goes into
  * the floor. */
 static void json_elements(struct jw *w, const struct vr_case *c, const struct vr_elements *el)
@@ -281,9 +276,9 @@ static void json_elements(struct jw *w, const struct vr_case *c, const struct vr
 		text(w, "name", sp->name);
 		member(w, "between", true);
 		fputc('[', w->f);
-		str(w->f, end_name(c, sp->a));
+		str(w->f, vr_case_end_name(c, sp->a));
 		fputs(", ", w->f);
-		str(w->f, end_name(c, sp->b));
+		str(w->f, vr_case_end_name(c, sp->b));
 		fputc(']', w->f);
 		num(w, "relative_amplitude", hypot(e->rel_re, e->rel_im));
 		num(w, "relative_phase_rad", atan2(-e->rel_im, e->rel_re)); /* a lag, as response.phase_rad */

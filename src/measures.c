@@ -117,11 +117,6 @@ static int by_gain(const void *a, const void *b)
 	return x->target_change > y->target_change ? 1 : x->target_change < y->target_change ? -1 : 0;
 }
 
-static const char *end_name(const struct vr_case *c, size_t j)
-{
-	return j == VR_GROUND ? "ground" : c->names[j];
-}
-
 /* Z^-1 u for u = e_a - e_b (VR_GROUND drops a term): by the LU of Z, or,
  * when the steady state is a modal sum, as Phi diag(1/den) Phi^T u in
  * O(n count) with no n x n matrix at all. */
@@ -312,7 +307,7 @@ static void sensitivities(struct work *k)
 			b = sp->b;
 			scale = damper ? CMPLX(0, w) : 1;
 			snprintf(sv->name, sizeof sv->name, "%s %s (%s–%s)", damper ? "damper" : "spring",
-				 sp->name ? sp->name : "", end_name(c, a), end_name(c, b));
+				 sp->name ? sp->name : "", vr_case_end_name(c, a), vr_case_end_name(c, b));
 			snprintf(sv->unit, sizeof sv->unit, damper ? "N s/m" : "N/m");
 			sv->value = damper ? sp->damping : sp->stiffness;
 		}
@@ -420,7 +415,8 @@ static enum vr_status spring_changes(struct work *k, const struct vr_spring *sp,
 	static const double factors[2] = {0.5, 2};
 	const struct vr_case *c = k->c;
 	size_t n = k->n;
-	const char *name = sp->name ? sp->name : "spring", *ea = end_name(c, sp->a), *eb = end_name(c, sp->b);
+	const char *name = sp->name ? sp->name : "spring", *ea = vr_case_end_name(c, sp->a),
+		   *eb = vr_case_end_name(c, sp->b);
 	struct change ch = {.spring = (size_t)(sp - c->springs),
 			    .N = n,
 			    .modal = true,

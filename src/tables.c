@@ -192,8 +192,8 @@ static struct vr_table *tb_springs(struct vr_arena *a, const struct vr_results *
 	for (size_t i = 0; i < rows; i++) {
 		const struct vr_spring *s = &c->springs[i];
 		CELL(t, i + 1, 0) = s->name ? vr_doc_esc(a, s->name) : vr_doc_str(a, "%zu", i + 1);
-		CELL(t, i + 1, 1) = s->a == VR_GROUND ? "ground" : vr_doc_esc(a, c->names[s->a]);
-		CELL(t, i + 1, 2) = s->b == VR_GROUND ? "ground" : vr_doc_esc(a, c->names[s->b]);
+		CELL(t, i + 1, 1) = vr_doc_esc(a, vr_case_end_name(c, s->a));
+		CELL(t, i + 1, 2) = vr_doc_esc(a, vr_case_end_name(c, s->b));
 		CELL(t, i + 1, 3) = vr_doc_num(a, s->stiffness, -4);
 		CELL(t, i + 1, 4) = s->damping > 0 ? vr_doc_num(a, s->damping, -4) : "—";
 	}
