@@ -601,7 +601,15 @@ struct plan {
 	struct net nt; /* the network with its levels (not for VIEW_SPY) */
 	bool ok;       /* false: out of memory, nothing to draw */
 	double height;
+	/* VIEW_UPRIGHT, VIEW_TURNED: the layout the drawing uses (layout_net) */
+	double *along, pitch, span, nw, nh;
 };
+
+static void plan_free(struct plan *pl)
+{
+	net_free(&pl->nt);
+	free(pl->along);
+}
 
 /* The widest level's block count. */
 static size_t widest_level(const struct net *nt)
@@ -620,22 +628,22 @@ static size_t widest_level(const struct net *nt)
 
 /* The scale a network drawing will need to fit width x height, from the
  * same layout the drawing does. */
-static double network_scale(const struct vr_fonts *f, const struct vr_results *r, struct net *nt, bool horiz,
-			    double width, double height)
+/* Lay the network out once, for the legibility test and the drawing
+ * (cr may be NULL: a measuring context then).  False: out of memory. */
+static bool network_layout(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, struct plan *pl)
 {
-	double *along = calloc(r->c->n, sizeof *along), pitch, span, nw, nh;
-	if (!along)
-		return 1;
-	cairo_t *mc = vr_plot_measurer();
-	struct orient o = {.horiz = horiz};
-	layout_net(mc, f, r, nt, &o, along, &pitch, &span);
-	schematic_size(nt, span, pitch, horiz, &nw, &nh);
-	cairo_destroy(mc);
-	free(along);
-	return fmin(1, fmin(width / nw, (height - 24) / nh));
+	if (!(pl->along = calloc(r->c->n, sizeof *pl->along)))
+		return false;
+	cairo_t *mc = cr ? cr : vr_plot_measurer();
+	struct orient o = {.horiz = pl->view == VIEW_TURNED};
+	layout_net(mc, f, r, &pl->nt, &o, pl->along, &pl->pitch, &pl->span);
+	schematic_size(&pl->nt, pl->span, pl->pitch, o.horiz, &pl->nw, &pl->nh);
+	if (!cr)
+		cairo_destroy(mc);
+	return true;
 }
 
-static void plan_view(const struct vr_fonts *f, const struct vr_results *r, double width, struct plan *pl)
+static void plan_view(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width, struct plan *pl)
 {
 	*pl = (struct plan){.view = VIEW_SPY, .ok = true, .height = 200};
 	if (r->c->n > MAX_DRAWN) {
@@ -667,8 +675,11 @@ static void plan_view(const struct vr_fonts *f, const struct vr_results *r, doub
 		h = (double)nt->levels * LEVEL_H + 90;
 	}
 	pl->height = fmin(fmax(h, 140), 600);
-	if (pl->view != VIEW_SNAKE &&
-	    network_scale(f, r, nt, pl->view == VIEW_TURNED, width, pl->height) * f->small < MIN_TEXT) {
+	if (pl->view == VIEW_SNAKE)
+		return;
+	if (!(pl->ok = network_layout(cr, f, r, pl)))
+		return;
+	if (fmin(1, fmin(width / pl->nw, (pl->height - 24) / pl->nh)) * f->small < MIN_TEXT) {
 		pl->view = VIEW_SPY;
 		pl->height = spy_side(width) + 26 + 30 + 44;
 	}
@@ -677,8 +688,8 @@ static void plan_view(const struct vr_fonts *f, const struct vr_results *r, doub
 double vr_schematic_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
 	struct plan pl;
-	plan_view(f, r, width, &pl);
-	net_free(&pl.nt);
+	plan_view(cr, f, r, width, &pl);
+	plan_free(&pl);
 	return pl.height;
 }
 
@@ -868,13 +879,14 @@ static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct v
 }
 
 /* The laid-out network, scaled to fit W x H. */
-static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, struct net *nt,
-			 double *along, struct orient o, double W, double H)
+static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, struct plan *plan, double W,
+			 double H)
 {
 	size_t n = r->c->n;
-	double pitch, span, nw, nh;
-	layout_net(cr, f, r, nt, &o, along, &pitch, &span);
-	schematic_size(nt, span, pitch, o.horiz, &nw, &nh);
+	struct net *nt = &plan->nt;
+	const double *along = plan->along;
+	double pitch = plan->pitch, nw = plan->nw, nh = plan->nh;
+	struct orient o = {.horiz = plan->view == VIEW_TURNED};
 	struct place pl = {.nt = nt, .along = along, .top = 22, .pitch = pitch, .floor_moves = r->c->base_given};
 	pl.ground_v = pl.top + (double)(nt->levels - 1) * pitch;
 	for (size_t i = 0; i < n; i++) /* the ground sits below the lowest block's foot */
@@ -901,18 +913,15 @@ void vr_schematic_draw(cairo_t *cr, const struct vr_results *r, const struct vr_
 {
 	const struct vr_fonts *f = fo->fonts;
 	struct plan pl;
-	plan_view(f, r, W, &pl);
-	double *along = pl.view == VIEW_SPY ? NULL : calloc(r->c->n, sizeof *along);
+	plan_view(cr, f, r, W, &pl);
 	if (pl.view == VIEW_SPY)
 		draw_spy(cr, r, f, W, H);
-	else if (pl.ok && along) {
-		struct orient o = {.horiz = pl.view != VIEW_UPRIGHT};
+	else if (pl.ok) {
 		if (pl.view == VIEW_SNAKE)
 			draw_snake(cr, r, f, &pl.nt, W, H);
 		else
-			draw_network(cr, f, r, &pl.nt, along, o, W, H);
-		schematic_note(cr, f, r, &pl.nt, o.horiz, W, H);
+			draw_network(cr, f, r, &pl, W, H);
+		schematic_note(cr, f, r, &pl.nt, pl.view != VIEW_UPRIGHT, W, H);
 	}
-	free(along);
-	net_free(&pl.nt);
+	plan_free(&pl);
 }
