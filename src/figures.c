@@ -515,10 +515,7 @@ static void transient_layout(cairo_t *cr, const struct vr_fonts *f, const struct
 		 r->c->n > L->k ? " Drawn: the masses with the largest start-up peaks; every mass's peak and settling "
 				  "time are in results.json."
 				: "");
-	cairo_t *mc = cr ? cr : vr_plot_measurer();
-	L->note_h = vr_figure_footnote_room(mc, f, W, L->note);
-	if (!cr)
-		cairo_destroy(mc);
+	L->note_h = vr_figure_footnote_room(cr, f, W, L->note);
 	L->height = 16 + (double)L->k * 105 + L->note_h;
 }
 

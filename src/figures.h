@@ -33,7 +33,8 @@ struct vr_figure {
 	unsigned needs; /* VR_NEED_* analyses it draws (beyond the steady state) */
 	double squeeze; /* the share of its natural height it may be drawn at to finish a page (1: none) */
 	bool (*available)(const struct vr_results *r); /* NULL: always drawable */
-	/* natural height at this width; cr only measures text (nothing is drawn) */
+	/* natural height at this width; cr (never NULL: vr_plot_measurer when
+	 * there is no drawing context) only measures text, nothing is drawn */
 	double (*height)(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width);
 	void (*draw)(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double width,
 		     double height);

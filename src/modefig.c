@@ -154,11 +154,8 @@ static void modes_layout(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 
 double vr_modefig_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
-	cairo_t *mc = cr ? cr : vr_plot_measurer();
 	struct modes_layout L;
-	modes_layout(mc, f, r, width, &L);
-	if (!cr)
-		cairo_destroy(mc);
+	modes_layout(cr, f, r, width, &L);
 	return L.height;
 }
 

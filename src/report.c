@@ -451,10 +451,11 @@ static void *figure_worker(void *arg)
 }
 
 static enum vr_status figure_open(struct vr_out *out, struct figjob *j, const struct vr_template *t,
-				  const struct vr_results *r, const struct vr_report_opts *o, struct vr_diag *dg)
+				  const struct vr_results *r, const struct vr_report_opts *o, cairo_t *measure,
+				  struct vr_diag *dg)
 {
 	j->w = t->pw - t->ml - t->mr;
-	j->h = j->fig->height(NULL, &t->fonts, r, j->w) + 8;
+	j->h = j->fig->height(measure, &t->fonts, r, j->w) + 8;
 	j->m = 8;
 	j->sc = j->png ? o->dpi / 72 : 1;
 	snprintf(j->rel, sizeof j->rel, "figures/%s.%s", j->fig->name, j->png ? "png" : "svg");
@@ -475,10 +476,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 	struct vr_doc d = {0};
 	enum vr_status s = VR_OK;
 	sha256_case(r->c, d.sha);
-	/* a scratch surface to measure text before anything is drawn */
-	cairo_surface_t *scratch = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
-	cairo_t *cr = cairo_create(scratch);
-	vr_plot_prepare(cr);
+	cairo_t *cr = vr_plot_measurer(); /* to measure text before anything is drawn */
 	/* standalone figures on the second core while the PDF is laid out */
 	struct figjob jobs[2 * 16];
 	struct figwork work = {jobs, 0, t, r, opts};
@@ -491,7 +489,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 				struct figjob *j = &jobs[work.n++];
 				j->fig = &vr_figures[i];
 				j->png = png;
-				if ((s = figure_open(o, j, t, r, opts, dg)))
+				if ((s = figure_open(o, j, t, r, opts, cr, dg)))
 					goto done;
 			}
 	threaded = pthread_create(&worker, NULL, figure_worker, &work) == 0;
@@ -524,7 +522,6 @@ done:
 		}
 	}
 	cairo_destroy(cr);
-	cairo_surface_destroy(scratch);
 	vr_doc_arena_free(&d.a);
 	return s;
 }

@@ -628,18 +628,15 @@ static size_t widest_level(const struct net *nt)
 
 /* The scale a network drawing will need to fit width x height, from the
  * same layout the drawing does. */
-/* Lay the network out once, for the legibility test and the drawing
- * (cr may be NULL: a measuring context then).  False: out of memory. */
+/* Lay the network out once, for the legibility test and the drawing.
+ * False: out of memory. */
 static bool network_layout(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, struct plan *pl)
 {
 	if (!(pl->along = calloc(r->c->n, sizeof *pl->along)))
 		return false;
-	cairo_t *mc = cr ? cr : vr_plot_measurer();
 	struct orient o = {.horiz = pl->view == VIEW_TURNED};
-	layout_net(mc, f, r, &pl->nt, &o, pl->along, &pl->pitch, &pl->span);
+	layout_net(cr, f, r, &pl->nt, &o, pl->along, &pl->pitch, &pl->span);
 	schematic_size(&pl->nt, pl->span, pl->pitch, o.horiz, &pl->nw, &pl->nh);
-	if (!cr)
-		cairo_destroy(mc);
 	return true;
 }
 

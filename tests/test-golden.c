@@ -24,7 +24,9 @@
 
 static cairo_surface_t *render(const struct vr_figure *fig, const struct vr_results *r)
 {
-	double w = 483, h = fig->height(NULL, &vr_fonts_default, r, w), sc = DPI / 72;
+	cairo_t *m = vr_plot_measurer();
+	double w = 483, h = fig->height(m, &vr_fonts_default, r, w), sc = DPI / 72;
+	cairo_destroy(m);
 	cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)(w * sc), (int)(h * sc));
 	cairo_t *cr = cairo_create(s);
 	cairo_scale(cr, sc, sc);

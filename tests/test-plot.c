@@ -187,7 +187,9 @@ static void test_figures(const char *root)
 		for (size_t i = 0; i < vr_nfigures && !d.status; i++) {
 			CHECK(!vr_figures[i].available || vr_figures[i].available(&p.r), "%s has its data",
 			      vr_figures[i].name);
-			double w = 483, h = vr_figures[i].height(NULL, &vr_fonts_default, &p.r, w);
+			cairo_t *m = vr_plot_measurer();
+			double w = 483, h = vr_figures[i].height(m, &vr_fonts_default, &p.r, w);
+			cairo_destroy(m);
 			CHECK(h > 100 && h < 760, "%s height %g fits a page", vr_figures[i].name, h);
 			size_t bytes = 0;
 			cairo_surface_t *surf[3] = {
