@@ -80,12 +80,25 @@ void vr_format_num(char *buf, size_t size, double v, double step, int sig)
 		minus(buf, size);
 		return;
 	}
+	vr_format_sci(buf, size, v, trim ? -sig : sig);
+}
+
+void vr_format_sci(char *buf, size_t size, double v, int sig)
+{
+	if (v == 0 || !isfinite(v)) {
+		snprintf(buf, size, isfinite(v) ? "0" : "n/a");
+		return;
+	}
+	bool trim = sig < 0;
+	if (trim)
+		sig = -sig;
+	int e = (int)floor(log10(fabs(v)));
 	double mant = v / pow(10, e);
 	if (fabs(mant) >= 10 - 0.5 * pow(10, 1 - sig)) { /* 9.9996 rounds up to 10.00 */
 		mant /= 10;
 		e++;
 	}
-	int o = snprintf(buf, size, "%.*f", sig - 1, mant);
+	snprintf(buf, size, "%.*f", sig - 1, mant);
 	if (trim && strchr(buf, '.')) {
 		char *z = buf + strlen(buf) - 1;
 		while (*z == '0')
@@ -95,7 +108,7 @@ void vr_format_num(char *buf, size_t size, double v, double step, int sig)
 	}
 	snprintf(buf + strlen(buf), size - strlen(buf), "×10");
 	minus(buf, size);
-	o = (int)strlen(buf);
+	int o = (int)strlen(buf);
 	char ed[16];
 	snprintf(ed, sizeof ed, "%d", e);
 	for (const char *p = ed; *p && (size_t)o + 4 < size; p++)

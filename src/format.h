@@ -18,6 +18,10 @@
  * Negative numbers get a real minus sign. */
 void vr_format_num(char *buf, size_t size, double v, double step, int sig);
 
+/* v always as m×10ⁿ with sig significant digits (negative sig: trailing
+ * zeros dropped), as vr_format_num writes it outside [1e-3, 1e5). */
+void vr_format_sci(char *buf, size_t size, double v, int sig);
+
 /* Scale for an SI prefix so max |v| * scale falls in [1, 1000); *prefix is
  * "", "m", "µ", "n", "k" or "M". */
 double vr_format_si(double maxabs, const char **prefix);

@@ -27,15 +27,9 @@ static void num_column(struct vr_arena *a, struct vr_table *t, size_t col, const
 			CELL(t, i + 1, col) = x == 0 ? "0" : vr_doc_num(a, x, sig);
 			continue;
 		}
-		long e = lround(floor(log10(fabs(x))));
-		double m = x / pow(10, (double)e);
-		if (fabs(m) >= 10 - 0.5 * pow(10, 1 - sig)) { /* 9.9996 rounds up to 10.000 */
-			m /= 10;
-			e++;
-		}
-		char p10[32];
-		vr_format_pow10(p10, sizeof p10, e);
-		CELL(t, i + 1, col) = vr_doc_str(a, "%s%.*f×%s", m < 0 ? "−" : "", sig - 1, fabs(m), p10);
+		char b[64];
+		vr_format_sci(b, sizeof b, x, sig);
+		CELL(t, i + 1, col) = vr_doc_str(a, "%s", b);
 	}
 }
 
