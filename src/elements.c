@@ -2,13 +2,9 @@
  * elements.h. */
 #include "elements.h"
 
-#include <complex.h>
+#include "cplx.h"
 #include <math.h>
 #include <stdlib.h>
-
-#ifndef CMPLX /* glibc hides C11's CMPLX from clang */
-#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
-#endif
 
 void vr_elements_free(struct vr_elements *el)
 {

@@ -2,16 +2,12 @@
 #include "measures.h"
 #include "format.h"
 
-#include <complex.h>
+#include "cplx.h"
 #include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-#ifndef CMPLX /* glibc hides C11's CMPLX from clang */
-#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
-#endif
 
 void vr_measures_den_hartog(double mu, double m, double w, double *ma, double *ka, double *ca)
 {

@@ -2,15 +2,11 @@
 #include "response.h"
 
 #include <cblas.h>
-#include <complex.h>
+#include "cplx.h"
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-#ifndef CMPLX /* glibc hides C11's CMPLX from clang */
-#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
-#endif
 
 double vr_wrap_pi(double a)
 {

@@ -2,17 +2,13 @@
  * Workspaces are sized from n and allocated once per call, never inside the
  * frequency loop. */
 #include <cblas.h>
-#include <complex.h>
+#include "cplx.h"
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "sweep.h"
-
-#ifndef CMPLX /* glibc hides C11's CMPLX from clang */
-#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
-#endif
 
 static void forcing_at(const struct vr_forcing *f, size_t n, double w, double complex *F)
 {

@@ -4,15 +4,11 @@
 #include "transient.h"
 
 #include <cblas.h>
-#include <complex.h>
+#include "cplx.h"
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-#ifndef CMPLX /* glibc hides C11's CMPLX from clang */
-#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
-#endif
 
 void vr_transient_free(struct vr_transient *t)
 {

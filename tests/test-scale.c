@@ -2,7 +2,7 @@
  * against the full solve, the modal steady state against a complex LU solve
  * written here, the held DOFs and the streamed rows against each other, and
  * the low-rank what-ifs against the changed system solved from scratch. */
-#include <complex.h>
+#include "cplx.h"
 #include <lapacke.h>
 #include <math.h>
 #include <stdbool.h>
@@ -16,10 +16,6 @@
 #include "modal.h"
 #include "model.h"
 #include "results.h"
-
-#ifndef CMPLX
-#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
-#endif
 
 static double *vec(size_t n)
 {
