@@ -15,8 +15,6 @@
 #include "model.h"
 #include "response.h"
 
-#define MAX_PANELS 24 /* beyond this the figures show the largest responders */
-
 void vr_figure_dof_name(const struct vr_results *r, size_t j, char *buf, size_t size)
 {
 	char esc[256], sub[64];
