@@ -494,17 +494,16 @@ static void transient_layout(cairo_t *cr, const struct vr_fonts *f, const struct
 			if (!have && (best == tr->nkeep || tr->peak[tr->keep[i]] > tr->peak[tr->keep[best]]))
 				best = i;
 		}
-		L->at[L->k] = best;
-		L->idx[L->k++] = tr->keep[best];
+		L->at[L->k++] = best;
 	}
 	for (size_t a = 1; a < L->k; a++) /* back into DOF order (keep is ascending) */
 		for (size_t b = a; b > 0 && L->at[b] < L->at[b - 1]; b--) {
 			size_t t = L->at[b];
 			L->at[b] = L->at[b - 1];
 			L->at[b - 1] = t;
-			L->idx[b] = tr->keep[L->at[b]];
-			L->idx[b - 1] = tr->keep[L->at[b - 1]];
 		}
+	for (size_t i = 0; i < L->k; i++)
+		L->idx[i] = tr->keep[L->at[i]];
 	snprintf(L->note, sizeof L->note,
 		 "The forcing switches on at t = 0 with the machine at rest; %s. Dashed vertical line: from here on "
 		 "the mass stays within 5 %% of its steady amplitude.%s",
