@@ -160,15 +160,28 @@ bool vr_sweepfig_has_speed(const struct vr_results *r)
 	return r->speed != NULL;
 }
 
-/* What the sweep is normalised by: the largest applied force, or the floor
- * amplitude for base excitation alone. */
-static double sweep_reference(const struct vr_results *r, bool *base)
+/* What a frequency response is per unit of. */
+enum sweep_norm {
+	NORM_FORCE,	/* the largest fixed applied force: receptance */
+	NORM_FLOOR,	/* the floor displacement, for base excitation alone: transmissibility */
+	NORM_UNBALANCE, /* the largest m e, for unbalance alone (its force grows as w^2) */
+	NORM_NONE,	/* fixed forces and an unbalance together: no single normaliser */
+};
+
+static double sweep_reference(const struct vr_results *r, enum sweep_norm *norm)
 {
-	double fmax_ = 0;
-	for (size_t j = 0; j < r->c->n; j++)
-		fmax_ = fmax(fmax_, r->c->force_amp[j]);
-	*base = fmax_ == 0 && r->c->base_given;
-	return *base ? r->c->base_amp : fmax_ > 0 ? fmax_ : 1;
+	const struct vr_case *c = r->c;
+	double fmax_ = 0, umax = 0;
+	for (size_t j = 0; j < c->n; j++) {
+		fmax_ = fmax(fmax_, hypot(c->force_re[j], c->force_im[j]));
+		umax = c->unb_re ? fmax(umax, hypot(c->unb_re[j], c->unb_im[j])) : umax;
+	}
+	if (umax > 0) {
+		*norm = fmax_ > 0 || c->base_given ? NORM_NONE : NORM_UNBALANCE;
+		return *norm == NORM_UNBALANCE ? umax : 1;
+	}
+	*norm = fmax_ == 0 && c->base_given ? NORM_FLOOR : NORM_FORCE;
+	return *norm == NORM_FLOOR ? c->base_amp : fmax_ > 0 ? fmax_ : 1;
 }
 
 /* The frequency response and the run-up are one kind of figure: held
@@ -177,10 +190,11 @@ static double sweep_reference(const struct vr_results *r, bool *base)
  * This is everything that differs, computed once for height and drawing. */
 struct sweep_fig {
 	const struct vr_sweep *sw;
-	bool speed;	     /* the run-up; else the frequency response */
-	bool xlog, base;     /* log frequency axis; normalised by the floor motion */
-	double xscale;	     /* rad/s to the axis unit */
-	double ref, decades; /* amplitude normaliser, decades shown below the top */
+	bool speed;	      /* the run-up; else the frequency response */
+	bool xlog;	      /* log frequency axis */
+	enum sweep_norm norm; /* what the frequency response is per unit of */
+	double xscale;	      /* rad/s to the axis unit */
+	double ref, decades;  /* amplitude normaliser, decades shown below the top */
 	size_t k, idx[VR_FIGURE_SERIES], at[VR_FIGURE_SERIES], style[VR_FIGURE_SERIES];
 	size_t dense; /* elastic mode groups inside the range */
 	const char *xtitle, *ytitle;
@@ -188,16 +202,20 @@ struct sweep_fig {
 };
 
 /* What the magnitude axis shows: the run-up's amplitude, or the frequency
- * response as receptance, mobility or accelerance (per unit floor motion
- * for base excitation). */
-static const char *sweep_ytitle(bool speed, bool base, size_t power)
+ * response in displacement, velocity or acceleration (power) per unit of
+ * what drives it. */
+static const char *sweep_ytitle(bool speed, enum sweep_norm norm, size_t power)
 {
-	static const char *const force[3] = {"receptance |X/F| (m/N)", "mobility |V/F| (m/(N s))",
-					     "accelerance |A/F| (m/(N s²))"};
-	static const char *const floor_[3] = {"transmissibility |X/Y|", "|V/Y| (1/s)", "|A/Y| (1/s²)"};
+	static const char *const titles[4][3] = {
+		[NORM_FORCE] = {"receptance |X/F| (m/N)", "mobility |V/F| (m/(N s))", "accelerance |A/F| (m/(N s²))"},
+		[NORM_FLOOR] = {"transmissibility |X/Y|", "|V/Y| (1/s)", "|A/Y| (1/s²)"},
+		[NORM_UNBALANCE] = {"|X| per unbalance (1/kg)", "|V| per unbalance (1/(kg s))",
+				    "|A| per unbalance (1/(kg s²))"},
+		[NORM_NONE] = {"amplitude |X| (m)", "velocity |V| (m/s)", "acceleration |A| (m/s²)"},
+	};
 	if (speed)
 		return "amplitude (m, 0-to-peak)";
-	return (base ? floor_ : force)[power < 3 ? power : 0];
+	return titles[norm][power < 3 ? power : 0];
 }
 
 static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fig *L)
@@ -216,9 +234,9 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 		L->style[i] = vr_figure_dof_style(r, L->idx[i]);
 	L->dense = modes_in(r->modes, sw->omega[0], sw->omega[sw->npts - 1]);
 	if (!speed)
-		L->ref = sweep_reference(r, &L->base);
+		L->ref = sweep_reference(r, &L->norm);
 	L->xtitle = speed ? "motor speed (rpm)" : "frequency (Hz)";
-	L->ytitle = sweep_ytitle(speed, L->base, sw->power);
+	L->ytitle = sweep_ytitle(speed, L->norm, sw->power);
 }
 
 double vr_sweepfig_frf_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
@@ -274,7 +292,11 @@ static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, ch
 			 "Modal superposition of %s%zu modes at %zu frequencies (residual |ZX − F|/|F| ≤ %.1e).",
 			 m->count < n ? "the lowest " : "all ", m->count, sw->npts, sw->residual);
 	snprintf(note, size, "%s %s %s; solid dark line: the operating point.%s", how,
-		 L->base ? "Response per unit floor displacement."
+		 L->norm == NORM_FLOOR ? "Response per unit floor displacement."
+		 : L->norm == NORM_UNBALANCE
+			 ? "Response per kg m of unbalance (its force m e ω² grows with the frequency)."
+		 : L->norm == NORM_NONE
+			 ? "Response to the case's forces and unbalance as they are (no single normaliser)."
 			 : "Response per newton of the largest applied force.",
 		 L->dense > MAX_MARKERS ? "Ticks along the bottom: natural frequencies" : "Dashed: natural frequencies",
 		 n > L->k ? " The largest responders only; all masses are in results.json and frequency-response.csv."
