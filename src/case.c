@@ -6,115 +6,26 @@
  * duplicates and missing required keys are found in one place.  Values are
  * converted with strict parsers; nothing here interprets the physics beyond
  * ranges that are wrong for every model (negative mass, NaN, ...).
+ * This file reads the document and the model (masses and springs, or
+ * matrices); caseexcite.c and caseanalysis.c read the other blocks, with the
+ * walk's shared checks in casewalk.h.
  */
 #include "case.h"
+#include "caseanalysis.h"
+#include "caseexcite.h"
+#include "casewalk.h"
 #include "mtx.h"
 #include "prescan.h"
 #include "schema.h"
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <yaml.h>
-
-struct ctx {
-	struct vr_schema y; /* the document, its path, the diagnostic */
-	struct vr_case *c;
-};
-
-static enum vr_status at(struct ctx *x, const yaml_node_t *n, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
-
-static enum vr_status at(struct ctx *x, const yaml_node_t *n, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	enum vr_status s = vr_schema_vfail(&x->y, n, fmt, ap);
-	va_end(ap);
-	return s;
-}
-
-static struct vr_loc loc_of(const yaml_node_t *n)
-{
-	return (struct vr_loc){n->start_mark.line + 1, n->start_mark.column + 1};
-}
-
-static enum vr_status fields(struct ctx *x, yaml_node_t *map, const char *where, const struct vr_field *table,
-			     size_t ntable, yaml_node_t **out)
-{
-	return vr_schema_fields(&x->y, map, where, table, ntable, out);
-}
-
-static enum vr_status text(struct ctx *x, yaml_node_t *n, const char *what, char **out)
-{
-	return vr_schema_text(&x->y, n, what, out);
-}
-
-static enum vr_status name(struct ctx *x, yaml_node_t *n, const char *what, char **out)
-{
-	if (n->type != YAML_SCALAR_NODE || !*vr_schema_scalar(n))
-		return at(x, n, "%s is %s (expected a name like headstock)", what, vr_schema_kind(n));
-	if (strlen(vr_schema_scalar(n)) > 64 || !vr_schema_identifier(vr_schema_scalar(n)))
-		return at(x, n,
-			  "%s '%.40s' is not a valid name (expected up to 64 of A-Z a-z 0-9 _ -, "
-			  "not starting with a digit or -)",
-			  what, vr_schema_scalar(n));
-	if (!strcmp(vr_schema_scalar(n), "ground"))
-		return at(x, n, "%s 'ground' is reserved for the floor (expected another name)", what);
-	return text(x, n, what, out);
-}
-
-static size_t seq_len(const yaml_node_t *n)
-{
-	return (size_t)(n->data.sequence.items.top - n->data.sequence.items.start);
-}
-
-static yaml_node_t *seq_at(struct ctx *x, const yaml_node_t *n, size_t i)
-{
-	return vr_schema_node(&x->y, n->data.sequence.items.start[i]);
-}
-
-static enum vr_status list(struct ctx *x, yaml_node_t *n, const char *what)
-{
-	return n->type == YAML_SEQUENCE_NODE ? VR_OK : at(x, n, "%s is %s (expected a list)", what, vr_schema_kind(n));
-}
-
-static void *vr_case_alloc(struct ctx *x, size_t count, size_t size)
-{
-	void *p = calloc(count ? count : 1, size);
-	if (!p)
-		vr_fail(x->y.d, VR_E_NOMEM, x->y.file, 0, 0, "out of memory");
-	return p;
-}
-#define ALLOC(x, p, cnt) ((p) = vr_case_alloc((x), (cnt), sizeof *(p)))
-
-/* The DOF a reference (mass name or label) points at, or an error that
- * suggests the nearest name. */
-static enum vr_status dof_ref(struct ctx *x, yaml_node_t *n, const char *what, bool ground_ok, size_t *out)
-{
-	struct vr_case *c = x->c;
-	if (n->type != YAML_SCALAR_NODE || !*vr_schema_scalar(n))
-		return at(x, n, "%s is %s (expected a mass name)", what, vr_schema_kind(n));
-	if (ground_ok && !strcmp(vr_schema_scalar(n), "ground")) {
-		*out = VR_GROUND;
-		return VR_OK;
-	}
-	size_t i = vr_case_find_dof(c, vr_schema_scalar(n));
-	if (i != SIZE_MAX) {
-		*out = i;
-		return VR_OK;
-	}
-	const char *near = vr_schema_nearest(vr_schema_scalar(n), (const char *const *)c->names, c->n);
-	if (near)
-		return at(x, n, "%s '%.40s' is not a mass (did you mean '%s'?)", what, vr_schema_scalar(n), near);
-	return at(x, n, "%s '%.40s' is not a mass (expected one of the names under masses%s)", what,
-		  vr_schema_scalar(n), ground_ok ? " or ground" : "");
-}
 
 size_t vr_case_find_dof(const struct vr_case *c, const char *s)
 {
@@ -127,7 +38,7 @@ size_t vr_case_find_dof(const struct vr_case *c, const char *s)
 	return SIZE_MAX;
 }
 
-static enum vr_status check_unique_names(struct ctx *x, yaml_node_t *const *nodes)
+static enum vr_status check_unique_names(struct vr_casewalk *x, yaml_node_t *const *nodes)
 {
 	struct vr_case *c = x->c;
 	/* n <= VR_MAX_DOF, and the quadratic scan only runs on names, which is
@@ -142,7 +53,7 @@ static enum vr_status check_unique_names(struct ctx *x, yaml_node_t *const *node
 	return VR_OK;
 }
 
-static enum vr_status parse_masses(struct ctx *x, yaml_node_t *seq)
+static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq)
 {
 	static const struct vr_field tab[] = {{"name", true}, {"label", false}, {"mass", true}};
 	struct vr_case *c = x->c;
@@ -165,7 +76,8 @@ static enum vr_status parse_masses(struct ctx *x, yaml_node_t *seq)
 		yaml_node_t *v[3], *m = seq_at(x, seq, i);
 		nodes[i] = m;
 		c->dof_loc[i] = loc_of(m);
-		if ((s = fields(x, m, "a mass", tab, 3, v)) || (s = name(x, v[0], "mass name", &c->names[i])) ||
+		if ((s = fields(x, m, "a mass", tab, 3, v)) ||
+		    (s = vr_casewalk_name(x, v[0], "mass name", &c->names[i])) ||
 		    (s = v[1] ? text(x, v[1], "label", &c->labels[i]) : VR_OK) ||
 		    (s = vr_schema_number_range(&x->y, v[2], "mass", &c->mass[i], true)))
 			break;
@@ -181,7 +93,7 @@ static enum vr_status parse_masses(struct ctx *x, yaml_node_t *seq)
 	return s;
 }
 
-static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
+static enum vr_status parse_springs(struct vr_casewalk *x, yaml_node_t *seq)
 {
 	static const struct vr_field tab[] = {
 		{"name", false}, {"between", true}, {"stiffness", true}, {"damping", false}};
@@ -198,7 +110,7 @@ static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
 		sp->loc = loc_of(m);
 		if ((s = fields(x, m, "a spring", tab, 4, v)))
 			return s;
-		if (v[0] && (s = name(x, v[0], "spring name", &sp->name)))
+		if (v[0] && (s = vr_casewalk_name(x, v[0], "spring name", &sp->name)))
 			return s;
 		if ((s = list(x, v[1], "between")))
 			return s;
@@ -207,8 +119,8 @@ static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
 				  "between lists %zu ends (expected exactly two: two masses, or a "
 				  "mass and ground)",
 				  seq_len(v[1]));
-		if ((s = dof_ref(x, seq_at(x, v[1], 0), "spring end", true, &sp->a)) ||
-		    (s = dof_ref(x, seq_at(x, v[1], 1), "spring end", true, &sp->b)))
+		if ((s = vr_casewalk_dof_ref(x, seq_at(x, v[1], 0), "spring end", true, &sp->a)) ||
+		    (s = vr_casewalk_dof_ref(x, seq_at(x, v[1], 1), "spring end", true, &sp->b)))
 			return s;
 		if (sp->a == sp->b)
 			return at(x, v[1],
@@ -228,7 +140,7 @@ static enum vr_status parse_springs(struct ctx *x, yaml_node_t *seq)
 /* A Matrix Market file (coordinate or array; real or integer; general or
  * symmetric) named relative to the case file, into a row-major n*n array.
  * Errors in the file point at FILE:LINE:COL of the .mtx. */
-static enum vr_status mtx_load(struct ctx *x, yaml_node_t *node, const char *what, double scale, double **out)
+static enum vr_status mtx_load(struct vr_casewalk *x, yaml_node_t *node, const char *what, double scale, double **out)
 {
 	struct vr_case *c = x->c;
 	static const struct vr_field ftab[] = {{"file", true}};
@@ -272,7 +184,8 @@ static enum vr_status mtx_load(struct ctx *x, yaml_node_t *node, const char *wha
 
 /* n rows of n numbers (or, when diag_ok, one row of n = a diagonal) into a
  * row-major n*n array.  n = 0 means "this matrix defines n". */
-static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bool diag_ok, double scale, double **out)
+static enum vr_status matrix(struct vr_casewalk *x, yaml_node_t *m, const char *what, bool diag_ok, double scale,
+			     double **out)
 {
 	struct vr_case *c = x->c;
 	enum vr_status s;
@@ -330,21 +243,22 @@ static enum vr_status matrix(struct ctx *x, yaml_node_t *m, const char *what, bo
 
 /* A matrix-form DOF: a name, or {name, label} for a display text of its
  * own; *n becomes the name's node (for the uniqueness check). */
-static enum vr_status matrix_dof(struct ctx *x, yaml_node_t **n, size_t i)
+static enum vr_status matrix_dof(struct vr_casewalk *x, yaml_node_t **n, size_t i)
 {
 	static const struct vr_field tab[] = {{"name", true}, {"label", false}};
 	yaml_node_t *v[2];
 	enum vr_status s;
 	if ((*n)->type != YAML_MAPPING_NODE)
-		return name(x, *n, "label", &x->c->names[i]);
-	if ((s = fields(x, *n, "a label", tab, 2, v)) || (s = name(x, v[0], "label name", &x->c->names[i])) ||
+		return vr_casewalk_name(x, *n, "label", &x->c->names[i]);
+	if ((s = fields(x, *n, "a label", tab, 2, v)) ||
+	    (s = vr_casewalk_name(x, v[0], "label name", &x->c->names[i])) ||
 	    (v[1] && (s = text(x, v[1], "label", &x->c->labels[i]))))
 		return s;
 	*n = v[0];
 	return VR_OK;
 }
 
-static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
+static enum vr_status parse_matrices(struct vr_casewalk *x, yaml_node_t *map)
 {
 	static const struct vr_field tab[] = {
 		{"labels", false}, {"mass", true}, {"stiffness", true}, {"damping", false}, {"scale", false}};
@@ -411,347 +325,7 @@ static enum vr_status parse_matrices(struct ctx *x, yaml_node_t *map)
 	return s;
 }
 
-static enum vr_status parse_damping(struct ctx *x, yaml_node_t *map)
-{
-	static const struct vr_field tab[] = {{"ratio", false}};
-	struct vr_case *c = x->c;
-	yaml_node_t *v[1];
-	enum vr_status s;
-	if ((s = fields(x, map, "damping", tab, 1, v)) || !v[0])
-		return s;
-	c->loc_zeta = loc_of(v[0]);
-	if (v[0]->type == YAML_SEQUENCE_NODE) {
-		if (seq_len(v[0]) != c->n)
-			return at(x, v[0],
-				  "damping ratio lists %zu values (expected one number, or %zu: one "
-				  "per mode)",
-				  seq_len(v[0]), c->n);
-		for (size_t i = 0; i < c->n; i++)
-			if ((s = vr_schema_number_range(&x->y, seq_at(x, v[0], i), "damping ratio", &c->zeta[i],
-							false)))
-				return s;
-		return VR_OK;
-	}
-	double z;
-	if ((s = vr_schema_number_range(&x->y, v[0], "damping ratio", &z, false)))
-		return s;
-	for (size_t i = 0; i < c->n; i++)
-		c->zeta[i] = z;
-	return VR_OK;
-}
-
-/* One force: a fixed amplitude (N), or a rotating unbalance m e (kg m)
- * whose force m e w^2 follows the speed; several on one mass add as
- * phasors. */
-static enum vr_status parse_force(struct ctx *x, yaml_node_t *m, const struct vr_field *ftab)
-{
-	struct vr_case *c = x->c;
-	yaml_node_t *f[4];
-	size_t j;
-	double amp, ph = 0;
-	enum vr_status s;
-	if ((s = fields(x, m, "a force", ftab, 4, f)) || (s = dof_ref(x, f[0], "force location", false, &j)))
-		return s;
-	if (!f[1] == !f[3])
-		return at(x, m, "%s (expected exactly one of amplitude (N) or unbalance (m e, kg m))",
-			  f[1] ? "a force with both amplitude and unbalance"
-			       : "a force without amplitude or unbalance");
-	if ((s = vr_schema_number_range(&x->y, f[1] ? f[1] : f[3], f[1] ? "force amplitude" : "unbalance", &amp,
-					false)) ||
-	    (s = f[2] ? vr_schema_number(&x->y, f[2], "force phase", &ph) : VR_OK))
-		return s;
-	if (f[3] && !c->unb_re && (!ALLOC(x, c->unb_re, c->n) || !ALLOC(x, c->unb_im, c->n)))
-		return x->y.d->status;
-	(f[1] ? c->force_re : c->unb_re)[j] += amp * cos(ph);
-	(f[1] ? c->force_im : c->unb_im)[j] += amp * sin(ph);
-	return VR_OK;
-}
-
-static enum vr_status parse_excitation(struct ctx *x, yaml_node_t *map)
-{
-	static const struct vr_field tab[] = {
-		{"speed_rpm", false}, {"omega", false}, {"frequency_hz", false}, {"forces", false}, {"base", false}};
-	static const struct vr_field btab[] = {{"amplitude", true}, {"phase", false}};
-	static const struct vr_field ftab[] = {
-		{"at", true}, {"amplitude", false}, {"phase", false}, {"unbalance", false}};
-	struct vr_case *c = x->c;
-	yaml_node_t *v[5];
-	enum vr_status s;
-	yaml_node_t *bv[2];
-	if ((s = fields(x, map, "excitation", tab, 5, v)))
-		return s;
-	if (!v[3] && !v[4])
-		return at(x, map, "no forces and no base motion (expected forces: [...] or base: {amplitude: ...})");
-	if (v[4]) {
-		if ((s = fields(x, v[4], "excitation.base", btab, 2, bv)) ||
-		    (s = vr_schema_number_range(&x->y, bv[0], "base amplitude (m)", &c->base_amp, false)) ||
-		    (bv[1] && (s = vr_schema_number(&x->y, bv[1], "base phase", &c->base_phase))))
-			return s;
-		c->base_given = true;
-	}
-	int given = -1;
-	for (int i = 0; i < 3; i++) {
-		if (!v[i])
-			continue;
-		if (given >= 0)
-			return at(x, v[i],
-				  "both %s and %s are given (expected exactly one of speed_rpm, omega, "
-				  "frequency_hz)",
-				  tab[given].key, tab[i].key);
-		given = i;
-	}
-	if (given < 0)
-		return at(x, map, "no forcing speed (expected exactly one of speed_rpm, omega, frequency_hz)");
-	c->speed_kind = (enum vr_speed_kind)given;
-	c->loc_speed = loc_of(v[given]);
-	if ((s = vr_schema_number_range(&x->y, v[given], tab[given].key, &c->speed_value, true)))
-		return s;
-	static const double to_omega[] = {
-		[VR_SPEED_RPM] = 2 * M_PI / 60, [VR_SPEED_OMEGA] = 1, [VR_SPEED_HZ] = 2 * M_PI};
-	c->omega = c->speed_value * to_omega[given];
-	if (!isfinite(c->omega))
-		return at(x, v[given], "%s overflows (expected a finite speed)", tab[given].key);
-	if (v[3] && (s = list(x, v[3], "forces")))
-		return s;
-	if (v[3] && seq_len(v[3]) == 0)
-		return at(x, v[3], "forces is an empty list (expected at least one force)");
-	for (size_t i = 0; v[3] && i < seq_len(v[3]) && !s; i++)
-		s = parse_force(x, seq_at(x, v[3], i), ftab);
-	for (size_t j = 0; j < c->n && !s; j++) { /* at the running speed, with m e w^2 */
-		double fr, fi;
-		vr_case_force_at(c, j, c->omega, &fr, &fi);
-		c->force_amp[j] = hypot(fr, fi);
-		c->force_phase[j] = c->force_amp[j] > 0 ? atan2(fi, fr) : 0;
-	}
-	return s;
-}
-
-static enum vr_status parse_analysis(struct ctx *x, yaml_node_t *map)
-{
-	static const struct vr_field tab[] = {
-		{"time", false},	{"exploded", false},  {"frequency_response", false},
-		{"speed_sweep", false}, {"transient", false}, {"measures", false},
-		{"modes", false}};
-	static const struct vr_field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
-	static const struct vr_field ftab[] = {
-		{"from", false}, {"to", false}, {"points", false}, {"scale", false}, {"quantity", false}};
-	static const char *const scales[] = {"log", "linear"}, *const quantities[] = {"displacement", "velocity",
-										      "acceleration"};
-	size_t pick;
-	static const struct vr_field stab[] = {
-		{"from_rpm", false}, {"to_rpm", false}, {"points", false}, {"margin", false}};
-	static const struct vr_field rtab[] = {{"duration", false}, {"samples", false}};
-	static const struct vr_field mtab[] = {{"target", false}};
-	struct vr_case *c = x->c;
-	yaml_node_t *v[7], *t[5];
-	enum vr_status s;
-	if ((s = fields(x, map, "analysis", tab, 7, v)))
-		return s;
-	if (v[6]) {
-		if ((s = vr_schema_count(&x->y, v[6], "modes", 1, c->n, &c->modes)))
-			return s;
-		c->loc_modes = loc_of(v[6]);
-	}
-	/* an analysis given as "key: {}" or "key: true"-like empty value is on with defaults */
-	if (v[2]) {
-		c->frf_on = true;
-		if ((s = fields(x, v[2], "analysis.frequency_response", ftab, 5, t)))
-			return s;
-		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "from (Hz)", &c->frf_from, true))) ||
-		    (t[1] && (s = vr_schema_number_range(&x->y, t[1], "to (Hz)", &c->frf_to, true))) ||
-		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->frf_points))))
-			return s;
-		if (t[0] && t[1] && !(c->frf_to > c->frf_from))
-			return at(x, t[1], "to %s is not above from %s (expected to > from)", vr_schema_scalar(t[1]),
-				  vr_schema_scalar(t[0]));
-		if (t[3] && (s = vr_schema_choice(&x->y, t[3], "scale", scales, 2, &pick)))
-			return s;
-		c->frf_log = t[3] ? pick == 0 : c->frf_log;
-		if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", quantities, 3, &c->frf_power)))
-			return s;
-	}
-	if (v[3]) {
-		c->sweep_on = true;
-		if ((s = fields(x, v[3], "analysis.speed_sweep", stab, 4, t)))
-			return s;
-		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "from_rpm", &c->sweep_from, false))) ||
-		    (t[1] && (s = vr_schema_number_range(&x->y, t[1], "to_rpm", &c->sweep_to, true))) ||
-		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->sweep_points))) ||
-		    (t[3] && (s = vr_schema_number_range(&x->y, t[3], "margin", &c->sweep_margin, true))))
-			return s;
-		if (t[1] && !(c->sweep_to > c->sweep_from))
-			return at(x, t[1], "to_rpm %s is not above from_rpm (expected to_rpm > from_rpm)",
-				  vr_schema_scalar(t[1]));
-		if (c->sweep_margin >= 1)
-			return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)",
-				  vr_schema_scalar(t[3]));
-	}
-	if (v[4]) {
-		c->transient_on = true;
-		if ((s = fields(x, v[4], "analysis.transient", rtab, 2, t)))
-			return s;
-		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "duration", &c->transient_duration, true))) ||
-		    (t[1] && (s = vr_schema_count(&x->y, t[1], "samples", 2, VR_MAX_SAMPLES, &c->transient_samples))))
-			return s;
-	}
-	if (v[5]) {
-		c->measures_on = true;
-		if ((s = fields(x, v[5], "analysis.measures", mtab, 1, t)))
-			return s;
-		if (t[0]) {
-			if ((s = dof_ref(x, t[0], "measures target", false, &c->measures_target)))
-				return s;
-			c->measures_target_given = true;
-		}
-	}
-	if (v[0]) {
-		if ((s = fields(x, v[0], "analysis.time", ttab, 3, t)))
-			return s;
-		if (t[0] && (s = vr_schema_number_range(&x->y, t[0], "time start", &c->t_start, false)))
-			return s;
-		if (t[1]) {
-			if ((s = vr_schema_number_range(&x->y, t[1], "time end", &c->t_end, true)))
-				return s;
-			if (!(c->t_end > c->t_start))
-				return at(x, t[1], "time end %s is not after start %g (expected end > start)",
-					  vr_schema_scalar(t[1]), c->t_start);
-		} else {
-			c->t_end = c->t_start + 20 * M_PI / c->omega;
-		}
-		if (t[2] && (s = vr_schema_count(&x->y, t[2], "samples", 2, VR_MAX_SAMPLES, &c->samples)))
-			return s;
-	}
-	if (v[1]) {
-		if ((s = list(x, v[1], "exploded")))
-			return s;
-		if (seq_len(v[1]) != 2)
-			return at(x, v[1], "exploded lists %zu mass%s (expected exactly two)", seq_len(v[1]),
-				  seq_len(v[1]) == 1 ? "" : "es");
-		for (size_t i = 0; i < 2; i++)
-			if ((s = dof_ref(x, seq_at(x, v[1], i), "exploded mass", false, &c->exploded[i])))
-				return s;
-		if (c->exploded[0] == c->exploded[1])
-			return at(x, seq_at(x, v[1], 1),
-				  "exploded lists the same mass twice (expected two different masses)");
-		c->exploded_given = true;
-	}
-	return VR_OK;
-}
-
-static enum vr_status parse_reference(struct ctx *x, yaml_node_t *map)
-{
-	static const struct vr_field tab[] = {
-		{"source", false}, {"tolerance", false}, {"overlay", false}, {"values", false}};
-	static const struct vr_field vtab[] = {{"quantity", true},   {"mode", false}, {"dof", false},
-					       {"row", false},	     {"col", false},  {"value", true},
-					       {"tolerance", false}, {"note", false}};
-	struct vr_case *c = x->c;
-	struct vr_reference *r = &c->ref;
-	yaml_node_t *v[4];
-	enum vr_status s;
-	if ((s = fields(x, map, "reference", tab, 4, v)))
-		return s;
-	r->tolerance = 1e-3;
-	if (v[0] && (s = text(x, v[0], "reference source", &r->source)))
-		return s;
-	if (v[1] && (s = vr_schema_number_range(&x->y, v[1], "reference tolerance", &r->tolerance, true)))
-		return s;
-	if (v[2]) {
-		if (v[2]->type != YAML_SCALAR_NODE ||
-		    (strcmp(vr_schema_scalar(v[2]), "true") && strcmp(vr_schema_scalar(v[2]), "false")))
-			return at(x, v[2], "overlay is %s (expected true or false)",
-				  v[2]->type == YAML_SCALAR_NODE ? vr_schema_scalar(v[2]) : vr_schema_kind(v[2]));
-		r->overlay = !strcmp(vr_schema_scalar(v[2]), "true");
-	}
-	if (!v[3])
-		return VR_OK;
-	if ((s = list(x, v[3], "reference values")))
-		return s;
-	r->nvalues = seq_len(v[3]);
-	if (!ALLOC(x, r->values, r->nvalues))
-		return x->y.d->status;
-	for (size_t i = 0; i < r->nvalues; i++) {
-		struct vr_refvalue *rv = &r->values[i];
-		yaml_node_t *f[8], *m = seq_at(x, v[3], i);
-		rv->loc = loc_of(m);
-		rv->tolerance = r->tolerance;
-		if ((s = fields(x, m, "a reference value", vtab, 8, f)))
-			return s;
-		if (f[0]->type != YAML_SCALAR_NODE)
-			return at(x, f[0], "quantity is %s (expected a quantity name)", vr_schema_kind(f[0]));
-		size_t q = 0;
-		while (q < VR_Q_COUNT && strcmp(vr_quantity_names[q], vr_schema_scalar(f[0])))
-			q++;
-		if (q == VR_Q_COUNT) {
-			const char *near = vr_schema_nearest(vr_schema_scalar(f[0]), vr_quantity_names, VR_Q_COUNT);
-			if (near)
-				return at(x, f[0], "unknown quantity '%.40s' (did you mean '%s'?)",
-					  vr_schema_scalar(f[0]), near);
-			return at(x, f[0],
-				  "unknown quantity '%.40s' (expected natural_frequency, frequency_hz, mode_shape, "
-				  "modal_force, modal_amplitude, modal_phase, amplitude, phase, mass, stiffness or "
-				  "damping)",
-				  vr_schema_scalar(f[0]));
-		}
-		rv->quantity = (enum vr_quantity)q;
-		bool need_mode, need_dof, need_rc;
-		vr_quantity_keys(rv->quantity, &need_mode, &need_dof, &need_rc);
-		static const char *const keyname[] = {"mode", "dof", "row", "col"};
-		bool need[4] = {need_mode, need_dof, need_rc, need_rc};
-		for (int k = 0; k < 4; k++) {
-			if (need[k] && !f[k + 1])
-				return at(x, m, "%s needs '%s' (expected %s: ...)", vr_quantity_names[q], keyname[k],
-					  keyname[k]);
-			if (!need[k] && f[k + 1])
-				return at(x, f[k + 1], "'%s' does not apply to %s (expected %s)", keyname[k],
-					  vr_quantity_names[q],
-					  need_rc		  ? "row and col"
-					  : need_dof && need_mode ? "mode and dof"
-					  : need_mode		  ? "mode"
-								  : "dof");
-		}
-		if (need_mode && (s = vr_schema_count(&x->y, f[1], "mode", 1, c->n, &rv->mode)))
-			return s;
-		if (need_mode)
-			rv->mode--;
-		if (need_dof && (s = dof_ref(x, f[2], "reference dof", false, &rv->dof)))
-			return s;
-		if (need_rc && ((s = vr_schema_count(&x->y, f[3], "row", 1, c->n, &rv->row)) ||
-				(s = vr_schema_count(&x->y, f[4], "col", 1, c->n, &rv->col))))
-			return s;
-		if (need_rc) {
-			rv->row--;
-			rv->col--;
-		}
-		if ((s = vr_schema_number(&x->y, f[5], "reference value", &rv->value)))
-			return s;
-		if (f[6] && (s = vr_schema_number_range(&x->y, f[6], "tolerance", &rv->tolerance, true)))
-			return s;
-		if (f[7] && (s = text(x, f[7], "note", &rv->note)))
-			return s;
-	}
-	return VR_OK;
-}
-
-static enum vr_status parse_front(struct ctx *x, yaml_node_t *map)
-{
-	static const struct vr_field tab[] = {{"project", false}, {"client", false},   {"author", false},
-					      {"checker", false}, {"revision", false}, {"date", false}};
-	struct vr_front *fr = &x->c->front;
-	char **dst[] = {&fr->project, &fr->client, &fr->author, &fr->checker, &fr->revision, &fr->date};
-	yaml_node_t *v[6];
-	enum vr_status s = fields(x, map, "report", tab, 6, v);
-	for (size_t i = 0; i < 6 && !s; i++)
-		s = v[i] ? text(x, v[i], tab[i].key, dst[i]) : VR_OK;
-	if (s)
-		return s;
-	if (fr->date && !vr_schema_date(fr->date))
-		return at(x, v[5], "report date '%.40s' is not a date (expected YYYY-MM-DD, e.g. 2026-12-15)",
-			  fr->date);
-	return VR_OK;
-}
-
-static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
+static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 {
 	static const struct vr_field tab[] = {
 		{"title", true},     {"description", false}, {"source", false},	 {"masses", false},
@@ -770,7 +344,7 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 	if ((s = text(x, v[TITLE], "title", &c->title)) ||
 	    (v[DESC] && (s = text(x, v[DESC], "description", &c->description))) ||
 	    (v[SOURCE] && (s = text(x, v[SOURCE], "source", &c->source))) ||
-	    (v[REPORT] && (s = parse_front(x, v[REPORT]))))
+	    (v[REPORT] && (s = vr_caseanalysis_front(x, v[REPORT]))))
 		return s;
 	if (v[MATRICES] && (v[MASSES] || v[SPRINGS]))
 		return at(x, v[MATRICES],
@@ -800,9 +374,9 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 	if (!ALLOC(x, c->zeta, n) || !ALLOC(x, c->force_re, n) || !ALLOC(x, c->force_im, n) ||
 	    !ALLOC(x, c->force_amp, n) || !ALLOC(x, c->force_phase, n))
 		return x->y.d->status;
-	if (v[DAMPING] && (s = parse_damping(x, v[DAMPING])))
+	if (v[DAMPING] && (s = vr_caseexcite_damping(x, v[DAMPING])))
 		return s;
-	if ((s = parse_excitation(x, v[EXCITATION])))
+	if ((s = vr_caseexcite_parse(x, v[EXCITATION])))
 		return s;
 	c->t_start = 0;
 	c->t_end = 20 * M_PI / c->omega; /* ten forcing periods */
@@ -813,9 +387,9 @@ static enum vr_status parse_root(struct ctx *x, yaml_node_t *root)
 	c->sweep_points = 1000;
 	c->sweep_margin = 0.2;
 	c->transient_samples = 4000;
-	if (v[ANALYSIS] && (s = parse_analysis(x, v[ANALYSIS])))
+	if (v[ANALYSIS] && (s = vr_caseanalysis_parse(x, v[ANALYSIS])))
 		return s;
-	if (v[REFERENCE] && (s = parse_reference(x, v[REFERENCE])))
+	if (v[REFERENCE] && (s = vr_caseanalysis_reference(x, v[REFERENCE])))
 		return s;
 	for (size_t i = 0; c->modes && i < c->ref.nvalues; i++) {
 		const struct vr_refvalue *r = &c->ref.values[i];
@@ -863,7 +437,7 @@ enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_
 			    "a second YAML document (expected exactly one document per case file)");
 		goto fail;
 	}
-	struct ctx x = {{&doc, path, d}, c};
+	struct vr_casewalk x = {{&doc, path, d}, c};
 	if ((s = parse_root(&x, root)))
 		goto fail;
 	/* the bytes parsed, for the report's checksum: a pipe cannot be read twice */

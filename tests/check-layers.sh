@@ -9,7 +9,7 @@ src=$1
 layer_of() {
 	case $1 in
 	diag | format | cplx) echo 0 ;;
-	case | mtx | schema | prescan | quantity) echo 1 ;;
+	case | casewalk | caseexcite | caseanalysis | mtx | schema | prescan | quantity) echo 1 ;;
 	model | modal | response | sweep | transient | measures | reference | elements | cmodes | refnote | results) echo 2 ;;
 	output | export) echo 3 ;;
 	analyse) echo 4 ;;

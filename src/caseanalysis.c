@@ -1,0 +1,236 @@
+/* caseanalysis — the case file's analysis:, reference: and report: blocks.
+ *
+ * Part of the case stage (casewalk.h): what to compute (time window, sweeps,
+ * transient, measures, modes), the published values to check against, and
+ * the deliverable's front matter.  Settings the case leaves out keep the
+ * defaults case.c set before the walk.
+ */
+#include "caseanalysis.h"
+
+#include <math.h>
+#include <string.h>
+
+enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
+{
+	static const struct vr_field tab[] = {
+		{"time", false},	{"exploded", false},  {"frequency_response", false},
+		{"speed_sweep", false}, {"transient", false}, {"measures", false},
+		{"modes", false}};
+	static const struct vr_field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
+	static const struct vr_field ftab[] = {
+		{"from", false}, {"to", false}, {"points", false}, {"scale", false}, {"quantity", false}};
+	static const char *const scales[] = {"log", "linear"}, *const quantities[] = {"displacement", "velocity",
+										      "acceleration"};
+	size_t pick;
+	static const struct vr_field stab[] = {
+		{"from_rpm", false}, {"to_rpm", false}, {"points", false}, {"margin", false}};
+	static const struct vr_field rtab[] = {{"duration", false}, {"samples", false}};
+	static const struct vr_field mtab[] = {{"target", false}};
+	struct vr_case *c = x->c;
+	yaml_node_t *v[7], *t[5];
+	enum vr_status s;
+	if ((s = fields(x, map, "analysis", tab, 7, v)))
+		return s;
+	if (v[6]) {
+		if ((s = vr_schema_count(&x->y, v[6], "modes", 1, c->n, &c->modes)))
+			return s;
+		c->loc_modes = loc_of(v[6]);
+	}
+	/* an analysis given as "key: {}" or "key: true"-like empty value is on with defaults */
+	if (v[2]) {
+		c->frf_on = true;
+		if ((s = fields(x, v[2], "analysis.frequency_response", ftab, 5, t)))
+			return s;
+		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "from (Hz)", &c->frf_from, true))) ||
+		    (t[1] && (s = vr_schema_number_range(&x->y, t[1], "to (Hz)", &c->frf_to, true))) ||
+		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->frf_points))))
+			return s;
+		if (t[0] && t[1] && !(c->frf_to > c->frf_from))
+			return at(x, t[1], "to %s is not above from %s (expected to > from)", vr_schema_scalar(t[1]),
+				  vr_schema_scalar(t[0]));
+		if (t[3] && (s = vr_schema_choice(&x->y, t[3], "scale", scales, 2, &pick)))
+			return s;
+		c->frf_log = t[3] ? pick == 0 : c->frf_log;
+		if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", quantities, 3, &c->frf_power)))
+			return s;
+	}
+	if (v[3]) {
+		c->sweep_on = true;
+		if ((s = fields(x, v[3], "analysis.speed_sweep", stab, 4, t)))
+			return s;
+		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "from_rpm", &c->sweep_from, false))) ||
+		    (t[1] && (s = vr_schema_number_range(&x->y, t[1], "to_rpm", &c->sweep_to, true))) ||
+		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->sweep_points))) ||
+		    (t[3] && (s = vr_schema_number_range(&x->y, t[3], "margin", &c->sweep_margin, true))))
+			return s;
+		if (t[1] && !(c->sweep_to > c->sweep_from))
+			return at(x, t[1], "to_rpm %s is not above from_rpm (expected to_rpm > from_rpm)",
+				  vr_schema_scalar(t[1]));
+		if (c->sweep_margin >= 1)
+			return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)",
+				  vr_schema_scalar(t[3]));
+	}
+	if (v[4]) {
+		c->transient_on = true;
+		if ((s = fields(x, v[4], "analysis.transient", rtab, 2, t)))
+			return s;
+		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "duration", &c->transient_duration, true))) ||
+		    (t[1] && (s = vr_schema_count(&x->y, t[1], "samples", 2, VR_MAX_SAMPLES, &c->transient_samples))))
+			return s;
+	}
+	if (v[5]) {
+		c->measures_on = true;
+		if ((s = fields(x, v[5], "analysis.measures", mtab, 1, t)))
+			return s;
+		if (t[0]) {
+			if ((s = vr_casewalk_dof_ref(x, t[0], "measures target", false, &c->measures_target)))
+				return s;
+			c->measures_target_given = true;
+		}
+	}
+	if (v[0]) {
+		if ((s = fields(x, v[0], "analysis.time", ttab, 3, t)))
+			return s;
+		if (t[0] && (s = vr_schema_number_range(&x->y, t[0], "time start", &c->t_start, false)))
+			return s;
+		if (t[1]) {
+			if ((s = vr_schema_number_range(&x->y, t[1], "time end", &c->t_end, true)))
+				return s;
+			if (!(c->t_end > c->t_start))
+				return at(x, t[1], "time end %s is not after start %g (expected end > start)",
+					  vr_schema_scalar(t[1]), c->t_start);
+		} else {
+			c->t_end = c->t_start + 20 * M_PI / c->omega;
+		}
+		if (t[2] && (s = vr_schema_count(&x->y, t[2], "samples", 2, VR_MAX_SAMPLES, &c->samples)))
+			return s;
+	}
+	if (v[1]) {
+		if ((s = list(x, v[1], "exploded")))
+			return s;
+		if (seq_len(v[1]) != 2)
+			return at(x, v[1], "exploded lists %zu mass%s (expected exactly two)", seq_len(v[1]),
+				  seq_len(v[1]) == 1 ? "" : "es");
+		for (size_t i = 0; i < 2; i++)
+			if ((s = vr_casewalk_dof_ref(x, seq_at(x, v[1], i), "exploded mass", false, &c->exploded[i])))
+				return s;
+		if (c->exploded[0] == c->exploded[1])
+			return at(x, seq_at(x, v[1], 1),
+				  "exploded lists the same mass twice (expected two different masses)");
+		c->exploded_given = true;
+	}
+	return VR_OK;
+}
+
+enum vr_status vr_caseanalysis_reference(struct vr_casewalk *x, yaml_node_t *map)
+{
+	static const struct vr_field tab[] = {
+		{"source", false}, {"tolerance", false}, {"overlay", false}, {"values", false}};
+	static const struct vr_field vtab[] = {{"quantity", true},   {"mode", false}, {"dof", false},
+					       {"row", false},	     {"col", false},  {"value", true},
+					       {"tolerance", false}, {"note", false}};
+	struct vr_case *c = x->c;
+	struct vr_reference *r = &c->ref;
+	yaml_node_t *v[4];
+	enum vr_status s;
+	if ((s = fields(x, map, "reference", tab, 4, v)))
+		return s;
+	r->tolerance = 1e-3;
+	if (v[0] && (s = text(x, v[0], "reference source", &r->source)))
+		return s;
+	if (v[1] && (s = vr_schema_number_range(&x->y, v[1], "reference tolerance", &r->tolerance, true)))
+		return s;
+	if (v[2]) {
+		if (v[2]->type != YAML_SCALAR_NODE ||
+		    (strcmp(vr_schema_scalar(v[2]), "true") && strcmp(vr_schema_scalar(v[2]), "false")))
+			return at(x, v[2], "overlay is %s (expected true or false)",
+				  v[2]->type == YAML_SCALAR_NODE ? vr_schema_scalar(v[2]) : vr_schema_kind(v[2]));
+		r->overlay = !strcmp(vr_schema_scalar(v[2]), "true");
+	}
+	if (!v[3])
+		return VR_OK;
+	if ((s = list(x, v[3], "reference values")))
+		return s;
+	r->nvalues = seq_len(v[3]);
+	if (!ALLOC(x, r->values, r->nvalues))
+		return x->y.d->status;
+	for (size_t i = 0; i < r->nvalues; i++) {
+		struct vr_refvalue *rv = &r->values[i];
+		yaml_node_t *f[8], *m = seq_at(x, v[3], i);
+		rv->loc = loc_of(m);
+		rv->tolerance = r->tolerance;
+		if ((s = fields(x, m, "a reference value", vtab, 8, f)))
+			return s;
+		if (f[0]->type != YAML_SCALAR_NODE)
+			return at(x, f[0], "quantity is %s (expected a quantity name)", vr_schema_kind(f[0]));
+		size_t q = 0;
+		while (q < VR_Q_COUNT && strcmp(vr_quantity_names[q], vr_schema_scalar(f[0])))
+			q++;
+		if (q == VR_Q_COUNT) {
+			const char *near = vr_schema_nearest(vr_schema_scalar(f[0]), vr_quantity_names, VR_Q_COUNT);
+			if (near)
+				return at(x, f[0], "unknown quantity '%.40s' (did you mean '%s'?)",
+					  vr_schema_scalar(f[0]), near);
+			return at(x, f[0],
+				  "unknown quantity '%.40s' (expected natural_frequency, frequency_hz, mode_shape, "
+				  "modal_force, modal_amplitude, modal_phase, amplitude, phase, mass, stiffness or "
+				  "damping)",
+				  vr_schema_scalar(f[0]));
+		}
+		rv->quantity = (enum vr_quantity)q;
+		bool need_mode, need_dof, need_rc;
+		vr_quantity_keys(rv->quantity, &need_mode, &need_dof, &need_rc);
+		static const char *const keyname[] = {"mode", "dof", "row", "col"};
+		bool need[4] = {need_mode, need_dof, need_rc, need_rc};
+		for (int k = 0; k < 4; k++) {
+			if (need[k] && !f[k + 1])
+				return at(x, m, "%s needs '%s' (expected %s: ...)", vr_quantity_names[q], keyname[k],
+					  keyname[k]);
+			if (!need[k] && f[k + 1])
+				return at(x, f[k + 1], "'%s' does not apply to %s (expected %s)", keyname[k],
+					  vr_quantity_names[q],
+					  need_rc		  ? "row and col"
+					  : need_dof && need_mode ? "mode and dof"
+					  : need_mode		  ? "mode"
+								  : "dof");
+		}
+		if (need_mode && (s = vr_schema_count(&x->y, f[1], "mode", 1, c->n, &rv->mode)))
+			return s;
+		if (need_mode)
+			rv->mode--;
+		if (need_dof && (s = vr_casewalk_dof_ref(x, f[2], "reference dof", false, &rv->dof)))
+			return s;
+		if (need_rc && ((s = vr_schema_count(&x->y, f[3], "row", 1, c->n, &rv->row)) ||
+				(s = vr_schema_count(&x->y, f[4], "col", 1, c->n, &rv->col))))
+			return s;
+		if (need_rc) {
+			rv->row--;
+			rv->col--;
+		}
+		if ((s = vr_schema_number(&x->y, f[5], "reference value", &rv->value)))
+			return s;
+		if (f[6] && (s = vr_schema_number_range(&x->y, f[6], "tolerance", &rv->tolerance, true)))
+			return s;
+		if (f[7] && (s = text(x, f[7], "note", &rv->note)))
+			return s;
+	}
+	return VR_OK;
+}
+
+enum vr_status vr_caseanalysis_front(struct vr_casewalk *x, yaml_node_t *map)
+{
+	static const struct vr_field tab[] = {{"project", false}, {"client", false},   {"author", false},
+					      {"checker", false}, {"revision", false}, {"date", false}};
+	struct vr_front *fr = &x->c->front;
+	char **dst[] = {&fr->project, &fr->client, &fr->author, &fr->checker, &fr->revision, &fr->date};
+	yaml_node_t *v[6];
+	enum vr_status s = fields(x, map, "report", tab, 6, v);
+	for (size_t i = 0; i < 6 && !s; i++)
+		s = v[i] ? text(x, v[i], tab[i].key, dst[i]) : VR_OK;
+	if (s)
+		return s;
+	if (fr->date && !vr_schema_date(fr->date))
+		return at(x, v[5], "report date '%.40s' is not a date (expected YYYY-MM-DD, e.g. 2026-12-15)",
+			  fr->date);
+	return VR_OK;
+}
