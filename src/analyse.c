@@ -249,6 +249,8 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 	const struct vr_harmonic *h = run->h;
 	size_t nm = modes->count, first = modes->rigid < nm ? modes->rigid : 0;
 	const double *Cp = m->physical_damping ? m->C : NULL;
+	if (!c->excited) /* every one of them answers a forcing */
+		return VR_OK;
 	struct ctx x = {run,
 			o,
 			o->stream_csv ? run->out : NULL,
@@ -399,7 +401,7 @@ static enum vr_status damped_modes(struct vr_run *run, struct vr_diag *d)
 }
 
 /* The steady state at the operating point and what is read from it. */
-static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
+static enum vr_status forced(struct vr_run *run, struct vr_diag *d)
 {
 	const struct vr_case *c = run->c;
 	const struct vr_model *m = run->model;
@@ -412,7 +414,18 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 	}
 	near_resonance(c, run->modes, d);
 	truncation(c, run->modes, run->h, d);
-	if ((s = vr_elements_compute(c, run->h, &run->elements, d)) || (s = damped_modes(run, d)))
+	return vr_elements_compute(c, run->h, &run->elements, d);
+}
+
+/* What the modes and, for an excited case, the steady state give: the
+ * checks and the reference comparison.  A modal analysis has no h. */
+static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
+{
+	const struct vr_case *c = run->c;
+	const struct vr_model *m = run->model;
+	const double *Cp = m->physical_damping ? m->C : NULL;
+	enum vr_status s;
+	if ((c->excited && (s = forced(run, d))) || (s = damped_modes(run, d)))
 		return s;
 	run->r = (struct vr_results){
 		.c = c, .model = m, .modes = run->modes, .h = run->h, .elements = run->elements, .cmodes = run->cmodes};

@@ -329,7 +329,7 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 {
 	static const struct vr_field tab[] = {
 		{"title", true},     {"description", false}, {"source", false},	 {"masses", false},
-		{"springs", false},  {"matrices", false},    {"damping", false}, {"excitation", true},
+		{"springs", false},  {"matrices", false},    {"damping", false}, {"excitation", false},
 		{"analysis", false}, {"reference", false},   {"report", false},
 	};
 	enum { TITLE, DESC, SOURCE, MASSES, SPRINGS, MATRICES, DAMPING, EXCITATION, ANALYSIS, REFERENCE, REPORT, NF };
@@ -376,10 +376,11 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 		return x->y.d->status;
 	if (v[DAMPING] && (s = vr_caseexcite_damping(x, v[DAMPING])))
 		return s;
-	if ((s = vr_caseexcite_parse(x, v[EXCITATION])))
+	c->excited = v[EXCITATION] != NULL; /* without one, the run is a modal analysis */
+	if (c->excited && (s = vr_caseexcite_parse(x, v[EXCITATION])))
 		return s;
 	c->t_start = 0;
-	c->t_end = 20 * M_PI / c->omega; /* ten forcing periods */
+	c->t_end = c->excited ? 20 * M_PI / c->omega : 0; /* ten forcing periods */
 	c->samples = 2000;
 	/* the optional analyses' defaults, also when only a template asks for them */
 	c->frf_points = 1000;

@@ -105,9 +105,10 @@ struct vr_case {
 	double *zeta; /* n modal damping ratios in mode order, >= 0 */
 	struct vr_loc loc_zeta;
 
+	bool excited; /* an excitation: block; false: a modal analysis (omega 0, no forces) */
 	enum vr_speed_kind speed_kind;
 	double speed_value; /* as written, in its own unit */
-	double omega;	    /* forcing frequency, rad/s, > 0 */
+	double omega;	    /* forcing frequency, rad/s, > 0 (0 when not excited) */
 	struct vr_loc loc_speed;
 	double *force_re; /* n: F_j(t) = Im((re + i im) e^{i w t}), N: the forces of fixed amplitude */
 	double *force_im;

@@ -31,6 +31,12 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 	enum vr_status s;
 	if ((s = fields(x, map, "analysis", tab, 7, v)))
 		return s;
+	for (size_t i = 0; i < 6 && !c->excited; i++) /* all but modes respond to a forcing */
+		if (v[i])
+			return at(x, v[i],
+				  "analysis.%s needs an excitation, and the case has none (expected an excitation: "
+				  "block, or no %s)",
+				  tab[i].key, tab[i].key);
 	if (v[6]) {
 		if ((s = vr_schema_count(&x->y, v[6], "modes", 1, c->n, &c->modes)))
 			return s;
@@ -178,6 +184,11 @@ enum vr_status vr_caseanalysis_reference(struct vr_casewalk *x, yaml_node_t *map
 				  vr_schema_scalar(f[0]));
 		}
 		rv->quantity = (enum vr_quantity)q;
+		if (!c->excited && q >= VR_Q_MODAL_FORCE && q <= VR_Q_PHASE)
+			return at(x, f[0],
+				  "%s is a response quantity, and the case has no excitation (expected an "
+				  "excitation: block, or a modal quantity)",
+				  vr_quantity_names[q]);
 		bool need_mode, need_dof, need_rc;
 		vr_quantity_keys(rv->quantity, &need_mode, &need_dof, &need_rc);
 		static const char *const keyname[] = {"mode", "dof", "row", "col"};

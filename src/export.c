@@ -264,6 +264,20 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 	close_(w, '}', true);
 }
 
+/* A modal analysis (no excitation): the damping the modes carry, and no
+ * steady state. */
+static void json_modal_only(struct jw *w, const struct vr_results *r)
+{
+	open_(w, "modal", '{');
+	nums(w, "damping_ratio", r->c->zeta, r->modes->count, 1);
+	close_(w, '}', true);
+	open_(w, "damping_check", '{');
+	member(w, "proportional", true);
+	fputs(!r->model->physical_damping || r->caughey < 1e-8 ? "true" : "false", w->f);
+	num(w, "caughey_residual", r->caughey);
+	close_(w, '}', true);
+}
+
 /* Every spring and dashpot's relative motion and force, and what goes into
  * the floor. */
 static void json_elements(struct jw *w, const struct vr_case *c, const struct vr_elements *el)
@@ -466,11 +480,15 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	integer(&w, "version", VR_VERSION_JSON);
 	text(&w, "title", c->title);
 	text(&w, "case", c->path);
+	text(&w, "analysis", r->h ? "forced" : "modal"); /* modal: no excitation, no response blocks */
 	integer(&w, "dof", c->n);
 	strs(&w, "names", c->names, c->n);
 	strs(&w, "labels", c->labels, c->n);
 	json_modes(&w, m, c->n);
-	json_steady(&w, r);
+	if (r->h)
+		json_steady(&w, r);
+	else
+		json_modal_only(&w, r);
 	if (r->elements)
 		json_elements(&w, c, r->elements);
 	if (r->cmodes)
@@ -532,6 +550,8 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
 	size_t n = c->n;
 	double x[VR_MAX_DOF];
 	FILE *f;
+	if (!r->h) /* a modal analysis has no time response; its modes are in results.json */
+		return VR_OK;
 	enum vr_status s = vr_out_open(o, "time-response.csv", &f, d);
 	if (s)
 		return s;

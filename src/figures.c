@@ -465,6 +465,12 @@ void vr_figure_marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axe
 	}
 }
 
+/* A steady state to draw: the case has an excitation. */
+static bool has_steady(const struct vr_results *r)
+{
+	return r->h != NULL;
+}
+
 static bool has_transient(const struct vr_results *r)
 {
 	return r->transient != NULL;
@@ -615,9 +621,9 @@ static const char *transient_caption(const struct vr_results *r, char *buf, size
 const struct vr_figure vr_figures[] = {
 	{"schematic", "Lumped-mass model", NULL, 0, 1, NULL, vr_schematic_height, vr_schematic_draw},
 	{"modes", "Natural modes", NULL, 0, 1, NULL, vr_modefig_height, vr_modefig_draw},
-	{"responses", "Steady-state response of every mass", responses_caption, 0, 0.8, NULL, responses_height,
+	{"responses", "Steady-state response of every mass", responses_caption, 0, 0.8, has_steady, responses_height,
 	 draw_responses},
-	{"exploded", "Exploded view of the two most excited masses", NULL, 0, 0.8, NULL, exploded_height,
+	{"exploded", "Exploded view of the two most excited masses", NULL, 0, 0.8, has_steady, exploded_height,
 	 draw_exploded},
 	{"frequency_response", "Frequency response", NULL, VR_NEED_FRF, 0.8, vr_sweepfig_has_frf,
 	 vr_sweepfig_frf_height, vr_sweepfig_draw_frf},

@@ -38,6 +38,8 @@ static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_templ
 	for (size_t i = 0; i < t->ns; i++) {
 		const struct vr_section *se = &t->s[i];
 		struct vr_block *b;
+		if (se->when != VR_WHEN_ALWAYS && (se->when == VR_WHEN_EXCITED) != r->c->excited)
+			continue;
 		switch (se->kind) {
 		case S_TITLE:
 			vr_text_front(d, r, o, f);

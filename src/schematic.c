@@ -865,12 +865,16 @@ static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct v
 		snprintf(floor_ + strlen(floor_), sizeof floor_ - strlen(floor_),
 			 " Dotted: the %zu pair%s of masses the mass matrix couples (off-diagonal M).", mc,
 			 mc == 1 ? "" : "s");
-	snprintf(note, sizeof note, "x positive %s. %s Arrows: harmonic forces F sin(ωt + phase), amplitude in N.%s%s",
+	bool forced = false;
+	for (size_t j = 0; j < r->c->n; j++)
+		forced |= r->c->force_amp[j] > 0;
+	snprintf(note, sizeof note, "x positive %s. %s%s%s%s",
 		 horiz ? (is_chain(nt) ? "to the right (the chain is folded into rows to fit)" : "to the right")
 		       : "upwards",
 		 r->c->form == VR_FORM_MATRICES
 			 ? "Springs read off K: −K<sub>ij</sub> between i and j, the row sum to ground."
 			 : "Springs as given in the case.",
+		 forced ? " Arrows: harmonic forces F sin(ωt + phase), amplitude in N." : "",
 		 r->model->physical_damping ? " Dashpots: viscous dampers." : "", floor_);
 	vr_figure_footnote(cr, f, W, H, note);
 }

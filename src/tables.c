@@ -141,7 +141,7 @@ static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r
 	if (!(which == 0))
 		return NULL;
 	size_t rows = n < TABLE_ROWS ? n : TABLE_ROWS;
-	t = vr_table_new(a, rows + 1, 5);
+	t = vr_table_new(a, rows + 1, c->excited ? 5 : 4); /* a modal analysis has no forces */
 	if (!t)
 		return NULL;
 	const char *hd[] = {"DOF", "name", "label", "mass (kg)", "force (N)"};
@@ -156,6 +156,8 @@ static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r
 		CELL(t, i + 1, 1) = vr_doc_esc(a, c->names[i]);
 		CELL(t, i + 1, 2) = vr_doc_esc(a, c->labels[i]);
 		CELL(t, i + 1, 3) = vr_doc_num(a, r->model->M[i * n + i], -5);
+		if (!c->excited)
+			continue;
 		CELL(t, i + 1, 4) =
 			c->force_amp[i] > 0
 				? vr_doc_str(a, "%s sin(ωt%s)", vr_doc_num(a, c->force_amp[i], -4),
@@ -164,7 +166,7 @@ static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r
 						     : "")
 				: "—";
 	}
-	t->title = "Masses and forces";
+	t->title = c->excited ? "Masses and forces" : "Masses";
 	return t;
 }
 
@@ -248,7 +250,7 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 	const struct vr_harmonic *h = r->h;
 	struct vr_table *t = NULL;
 	char deg[32];
-	if (!(which == 0))
+	if (!(which == 0 && h)) /* a modal analysis has no steady state */
 		return NULL;
 	size_t rows = m->count < TABLE_ROWS ? m->count : TABLE_ROWS;
 	t = vr_table_new(a, rows + 1, 6);
@@ -286,7 +288,7 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 	size_t n = r->c->n;
 	struct vr_table *t = NULL;
 	char deg[32];
-	if (!(which == 0))
+	if (!(which == 0 && h)) /* a modal analysis has no steady state */
 		return NULL;
 	size_t order[VR_KEEP], rows = vr_response_largest(h, VR_KEEP, order);
 	t = vr_table_new(a, rows + 1, 5);
@@ -410,7 +412,7 @@ static struct vr_table *tb_damping(struct vr_arena *a, const struct vr_results *
 	struct vr_table *t = NULL;
 	if (!(which == 0))
 		return NULL;
-	t = vr_table_new(a, 4, 3);
+	t = vr_table_new(a, h ? 4 : 3, 3); /* with a steady state, how the modal sum compares */
 	if (!t)
 		return NULL;
 	t->align[0] = t->align[2] = VR_LEFT;
@@ -425,11 +427,13 @@ static struct vr_table *tb_damping(struct vr_arena *a, const struct vr_results *
 	CELL(t, 2, 1) = vr_doc_num(a, r->caughey, 2);
 	CELL(t, 2, 2) = prop ? "proportional: the real modes decouple the damping"
 			     : "<b>not proportional</b>: real modes do not decouple it";
+	t->title = "Damping model";
+	if (!h)
+		return t;
 	CELL(t, 3, 0) = "modal superposition vs exact";
 	CELL(t, 3, 1) = vr_doc_num(a, h->modal_difference, 2);
 	CELL(t, 3, 2) =
 		prop ? "agree (round-off)" : "modal superposition is off by this much; the exact solve is reported";
-	t->title = "Damping model";
 	return t;
 }
 
@@ -500,21 +504,22 @@ static struct vr_table *tb_checks(struct vr_arena *a, const struct vr_results *r
 	struct vr_table *t = NULL;
 	if (!(which == 0))
 		return NULL;
-	t = vr_table_new(a, 6, 3);
+	int nv = h ? 4 : 3; /* the last check compares two ways to a steady state */
+	t = vr_table_new(a, (size_t)nv + 2, 3);
 	if (!t)
 		return NULL;
 	t->align[2] = VR_LEFT;
 	CELL(t, 0, 0) = "check";
 	CELL(t, 0, 1) = "value";
 	CELL(t, 0, 2) = "reading";
-	CELL(t, 5, 0) = "mass matrix condition number";
-	CELL(t, 5, 1) = vr_doc_num(a, r->model->mass_condition, 3);
-	CELL(t, 5, 2) = r->model->mass_condition > VR_ILL_CONDITIONED ? "<b>ill-conditioned: digits are lost</b>"
-								      : "well conditioned";
-	double v[4] = {m->orthonormality, m->residual, r->model->symmetry, h->modal_difference};
+	CELL(t, nv + 1, 0) = "mass matrix condition number";
+	CELL(t, nv + 1, 1) = vr_doc_num(a, r->model->mass_condition, 3);
+	CELL(t, nv + 1, 2) = r->model->mass_condition > VR_ILL_CONDITIONED ? "<b>ill-conditioned: digits are lost</b>"
+									   : "well conditioned";
+	double v[4] = {m->orthonormality, m->residual, r->model->symmetry, h ? h->modal_difference : 0};
 	const char *what[4] = {"M-orthonormality max|ΦᵀMΦ − I|", "eigen residual ‖Kφ − ω²Mφ‖ (relative)",
 			       "input symmetry defect (relative)", "modal superposition vs direct solve"};
-	for (int i = 0; i < 4; i++) {
+	for (int i = 0; i < nv; i++) {
 		CELL(t, i + 1, 0) = (char *)what[i];
 		CELL(t, i + 1, 1) = vr_doc_num(a, v[i], 2);
 		CELL(t, i + 1, 2) = v[i] < 1e-10 ? "round-off"

@@ -88,13 +88,26 @@ static enum vr_status tstr(struct tctx *x, yaml_node_t *n, const char *what, cha
 	return VR_OK;
 }
 
+/* when: the kind of case a section is for (a modal analysis has no
+ * response to show). */
+static enum vr_status section_when(struct tctx *x, yaml_node_t *n, enum vr_section_when *out)
+{
+	static const char *const whens[] = {"always", "excited", "modal"};
+	for (size_t i = 0; i < 3; i++)
+		if (sval(n) && !strcmp(sval(n), whens[i])) {
+			*out = (enum vr_section_when)i;
+			return VR_OK;
+		}
+	return terr(x, n, "when '%s' is not known (expected always, excited or modal)", sval(n) ? sval(n) : "?");
+}
+
 static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct vr_template *t)
 {
 	static const char *const top[] = {"name", "page", "fonts", "sections"};
 	static const char *const page[] = {"size", "margins"};
 	static const char *const margins[] = {"top", "right", "bottom", "left"};
 	static const char *const fonts[] = {"family", "small", "body", "heading", "title"};
-	static const char *const sec[] = {"type", "text", "name", "caption"};
+	static const char *const sec[] = {"type", "text", "name", "caption", "when"};
 	yaml_node_t *v[5], *p[2], *m[4], *f[5];
 	enum vr_status s;
 	if ((s = tmap(x, root, "the template", top, 4, v)))
@@ -151,9 +164,9 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 	if (!t->s)
 		return vr_fail(x->y.d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	for (size_t i = 0; i < ns; i++) {
-		yaml_node_t *n = tget(x, v[3]->data.sequence.items.start[i]), *e[4];
+		yaml_node_t *n = tget(x, v[3]->data.sequence.items.start[i]), *e[5];
 		struct vr_section *se = &t->s[i];
-		if ((s = tmap(x, n, "a section", sec, 4, e)))
+		if ((s = tmap(x, n, "a section", sec, 5, e)))
 			return s;
 		se->line = n->start_mark.line + 1;
 		se->col = n->start_mark.column + 1;
@@ -175,6 +188,8 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 		if ((e[1] && (s = tstr(x, e[1], "text", &se->text))) ||
 		    (e[2] && (s = tstr(x, e[2], "name", &se->name))) ||
 		    (e[3] && (s = tstr(x, e[3], "caption", &se->caption))))
+			return s;
+		if (e[4] && (s = section_when(x, e[4], &se->when)))
 			return s;
 		if (se->kind == S_FIGURE && !vr_figure_find(se->name)) {
 			char list[200] = "";

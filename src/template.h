@@ -30,8 +30,13 @@ enum vr_section_kind {
 	S_MEASURES
 };
 
+/* Which cases a section is for: every case, one with an excitation, or a
+ * modal analysis (no excitation). */
+enum vr_section_when { VR_WHEN_ALWAYS, VR_WHEN_EXCITED, VR_WHEN_MODAL };
+
 struct vr_section {
 	enum vr_section_kind kind;
+	enum vr_section_when when;
 	char *text;	  /* heading or paragraph text, with ${...} */
 	char *name;	  /* figure or table name */
 	char *caption;	  /* optional caption */

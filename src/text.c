@@ -21,7 +21,7 @@ size_t vr_text_nearest_mode(const struct vr_results *r)
 {
 	const struct vr_modal *m = r->modes;
 	size_t best = m->rigid < m->count ? m->rigid : 0;
-	for (size_t k = m->rigid; k < m->count; k++)
+	for (size_t k = m->rigid; r->h && k < m->count; k++)
 		if (fabs(m->omega[k] - r->h->omega) < fabs(m->omega[best] - r->h->omega))
 			best = k;
 	return best;
@@ -49,6 +49,18 @@ static void speed_text(const struct vr_results *r, char *buf, size_t size)
 	bool rpm = r->c->speed_kind == VR_SPEED_RPM;
 	fmt_num(buf, size, r->h->omega * (rpm ? 60 : 1) / (2 * M_PI), -5);
 	snprintf(buf + strlen(buf), size - strlen(buf), " %s", rpm ? "rpm" : "Hz");
+}
+
+/* The placeholders that read the steady state: a modal analysis has none. */
+static bool forced_key(const char *key)
+{
+	static const char *const keys[] = {
+		"omega",	"speed_rpm",	     "speed",  "frequency_hz", "largest", "largest_amplitude",
+		"nearest_mode", "nearest_frequency", "margin", "method"};
+	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+		if (!strcmp(key, keys[i]))
+			return true;
+	return false;
 }
 
 static bool placeholder(const char *key, const struct vr_results *r, char *buf, size_t size)
@@ -137,6 +149,11 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 					       "unterminated placeholder in '%.40s' (expected ${name})", p);
 			memcpy(key, p + 2, (size_t)(e - p - 2));
 			key[e - p - 2] = 0;
+			if (!r->h && forced_key(key))
+				return vr_fail(d, VR_E_DATA, file, line, col,
+					       "placeholder '${%s}' needs an excitation, and the case has none "
+					       "(expected the section to say when: excited)",
+					       key);
 			if (!placeholder(key, r, val, sizeof val))
 				return vr_fail(
 					d, VR_E_DATA, file, line, col,
@@ -171,7 +188,7 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_results *r)
 {
 	char buf[256];
-	return placeholder(key, r, buf, sizeof buf) ? vr_doc_str(a, "%s", buf) : "";
+	return (r->h || !forced_key(key)) && placeholder(key, r, buf, sizeof buf) ? vr_doc_str(a, "%s", buf) : "";
 }
 
 /* How the case states its speed, in its own terms: a machine's rpm, or a
@@ -228,28 +245,49 @@ void vr_text_front(struct vr_doc *d, const struct vr_results *r, const struct vr
 /* What a reader who stops after the title must know: the lowest natural
  * frequency, where the operating point sits, the largest vibration, and
  * how the source's values compare. */
-void vr_text_summary(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f)
+static char *lowest_words(struct vr_arena *a, const struct vr_modal *m)
+{
+	return vr_doc_str(
+		a, "%s Hz%s", vr_doc_num(a, m->omega[m->rigid < m->count ? m->rigid : 0] / (2 * M_PI), 5),
+		m->rigid ? vr_doc_str(a, " (besides %zu rigid-body mode%s)", m->rigid, m->rigid > 1 ? "s" : "") : "");
+}
+
+/* A modal analysis: the modes are the whole answer. */
+static char *modal_summary(struct vr_arena *a, const struct vr_results *r)
+{
+	const struct vr_modal *m = r->modes;
+	return vr_doc_str(a,
+			  "<b>Summary.</b> A modal analysis: the case gives no excitation, so the report shows the "
+			  "natural frequencies and modes only. The lowest natural frequency is %s; the %s%zu "
+			  "modes solved reach %s Hz.",
+			  lowest_words(a, m), m->count < m->n ? "lowest " : "", m->count,
+			  vr_doc_num(a, m->omega[m->count - 1] / (2 * M_PI), 5));
+}
+
+static char *forced_summary(struct vr_arena *a, const struct vr_results *r)
 {
 	const struct vr_modal *m = r->modes;
 	const struct vr_harmonic *h = r->h;
-	struct vr_arena *a = &d->a;
 	size_t near = vr_text_nearest_mode(r);
 	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
 	char amp[64], name[400];
 	vr_text_length(amp, sizeof amp, h->amp[h->largest]);
 	vr_figure_dof_name(r, h->largest, name, sizeof name);
-	char *s = vr_doc_str(
-		a,
-		"<b>Summary.</b> The lowest natural frequency is %s Hz%s. Driven at %s, the model "
-		"runs %s %% %s mode %zu (%s Hz)%s; the largest steady vibration is %s (0-to-peak) at %s.",
-		vr_doc_num(a, m->omega[m->rigid < m->count ? m->rigid : 0] / (2 * M_PI), 5),
-		m->rigid ? vr_doc_str(a, " (besides %zu rigid-body mode%s)", m->rigid, m->rigid > 1 ? "s" : "") : "",
-		speed_words(a, r), vr_doc_num(a, fabs(margin), 3), margin >= 0 ? "above" : "below", near + 1,
-		vr_doc_num(a, m->omega[near] / (2 * M_PI), 5),
-		fabs(margin) <= VR_NEAR_RESONANCE * 100 ? ", <b>near resonance</b>"
-		: fabs(margin) < 20			? ", inside the customary 20 % margin"
-							: "",
-		amp, name);
+	return vr_doc_str(a,
+			  "<b>Summary.</b> The lowest natural frequency is %s. Driven at %s, the model "
+			  "runs %s %% %s mode %zu (%s Hz)%s; the largest steady vibration is %s (0-to-peak) at %s.",
+			  lowest_words(a, m), speed_words(a, r), vr_doc_num(a, fabs(margin), 3),
+			  margin >= 0 ? "above" : "below", near + 1, vr_doc_num(a, m->omega[near] / (2 * M_PI), 5),
+			  fabs(margin) <= VR_NEAR_RESONANCE * 100 ? ", <b>near resonance</b>"
+			  : fabs(margin) < 20			  ? ", inside the customary 20 % margin"
+								  : "",
+			  amp, name);
+}
+
+void vr_text_summary(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f)
+{
+	struct vr_arena *a = &d->a;
+	char *s = r->h ? forced_summary(a, r) : modal_summary(a, r);
 	if (r->ref && s) {
 		const struct vr_ref_result *rr = r->ref;
 		s = vr_doc_str(a, "%s Of the %zu values compared with the source, %zu agree%s.", s, rr->nrows,
@@ -267,9 +305,67 @@ void vr_text_summary(struct vr_doc *d, const struct vr_results *r, const struct 
 	vr_doc_text(d, s, f->body, false, 10);
 }
 
+/* The DOF a mode moves most (its largest |phi|). */
+static size_t dominant(const struct vr_modal *m, size_t k)
+{
+	size_t best = 0;
+	for (size_t j = 1; j < m->n; j++)
+		if (fabs(m->phi[k * m->n + j]) > fabs(m->phi[k * m->n + best]))
+			best = j;
+	return best;
+}
+
+/* A modal analysis concludes on the modes: where the lowest ones sit and
+ * what they move, what is unrestrained, and what an excitation would add. */
+static void modal_conclusions(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f)
+{
+	const struct vr_modal *m = r->modes;
+	struct vr_arena *a = &d->a;
+	char *s = "• ";
+	for (size_t k = m->rigid, said = 0; k < m->count && said < 3; k++, said++) {
+		char name[400];
+		vr_figure_dof_name(r, dominant(m, k), name, sizeof name);
+		s = vr_doc_str(a, "%s%sode %zu at %s Hz moves %s most", s, said ? "; m" : "M", k + 1,
+			       vr_doc_num(a, m->omega[k] / (2 * M_PI), 5), name);
+	}
+	vr_doc_text(d, vr_doc_str(a, "%s.", s), f->body, false, 4);
+	if (m->rigid)
+		vr_doc_text(d,
+			    vr_doc_str(a,
+				       "• %zu rigid-body mode%s: the model is free to move as a whole%s, so a "
+				       "static load has no unique answer.",
+				       m->rigid, m->rigid > 1 ? "s" : "", m->rigid > 1 ? " in that many ways" : ""),
+			    f->body, false, 3);
+	if (r->cmodes && r->cmodes->count) {
+		const struct vr_cmodes *cm = r->cmodes;
+		double lo = cm->m[0].zeta, hi = lo;
+		for (size_t i = 1; i < cm->count; i++) {
+			lo = fmin(lo, cm->m[i].zeta);
+			hi = fmax(hi, cm->m[i].zeta);
+		}
+		vr_doc_text(d,
+			    vr_doc_str(a,
+				       "• With the dashpots the damped modes have ζ from %s to %s%s (complex_modes "
+				       "in results.json).",
+				       vr_doc_num(a, lo, 3), vr_doc_num(a, hi, 3),
+				       cm->noverdamped ? vr_doc_str(a, "; %zu root%s overdamped", cm->noverdamped,
+								    cm->noverdamped > 1 ? "s are" : " is")
+						       : ""),
+			    f->body, false, 3);
+	}
+	vr_doc_text(d,
+		    "• The case gives no excitation: an excitation: block (forces, an unbalance or base motion) "
+		    "adds the steady-state response, the frequency response and the run-up.",
+		    f->body, false, 3);
+}
+
 /* Conclusions written from the numbers, as the paper's are. */
 void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f)
 {
+	if (!r->h) {
+		modal_conclusions(d, r, f);
+		return;
+	}
 	const struct vr_case *c = r->c;
 	const struct vr_harmonic *h = r->h;
 	const struct vr_modal *m = r->modes;

@@ -23,10 +23,12 @@ sections:
     name: modes
     caption: Columns of the modal matrix [X], one panel per mode.
   - type: heading
+    when: excited
     text: Modal forces and principal coordinates
   - type: table
     name: modal
   - type: heading
+    when: excited
     text: Response vs. time
   - type: figure
     name: responses

@@ -7,6 +7,9 @@
 # ${placeholders}: title, description, source, case, dof, springs, omega,
 # speed (rpm for a speed given in rpm, else Hz), speed_rpm, frequency_hz, zeta, largest, largest_amplitude, lowest_frequency,
 # highest_frequency, nearest_mode, nearest_frequency, margin, rigid_modes.
+# when: excited | modal (default always) keeps a section to cases with an
+# excitation, or to modal analyses (no excitation: no response to show, and the
+# placeholders that read it, omega to method, are refused there).
 name: Engineering report
 page:
   size: A4
@@ -17,10 +20,17 @@ sections:
   - type: heading
     text: Model
   - type: paragraph
+    when: excited
     text: >-
       The machine is idealised as ${dof} lumped masses joined by springs. Each mass
       moves along one axis; damping is modal with ratio ζ = ${zeta} unless the case
       adds dashpots. It is driven harmonically at ${speed} (ω = ${omega} rad/s).
+  - type: paragraph
+    when: modal
+    text: >-
+      The machine is idealised as ${dof} lumped masses joined by springs. Each mass
+      moves along one axis; damping is modal with ratio ζ = ${zeta} unless the case
+      adds dashpots. The case gives no excitation: this is a modal analysis.
   - type: figure
     name: schematic
     caption: The lumped-mass model drawn from the case file.
@@ -40,8 +50,10 @@ sections:
   - type: figure
     name: modes
   - type: heading
+    when: excited
     text: Steady-state response
   - type: paragraph
+    when: excited
     text: >-
       Modal superposition gives the generalized forces Q = ΦᵀF and the modal
       amplitudes below; the reported response is ${method}. The largest
@@ -55,8 +67,10 @@ sections:
   - type: figure
     name: exploded
   - type: heading
+    when: excited
     text: Frequency response and run-up
   - type: paragraph
+    when: excited
     text: >-
       How the response changes with the forcing frequency, and what a run-up from
       standstill to the operating speed passes through.
@@ -69,6 +83,7 @@ sections:
   - type: table
     name: damping
   - type: heading
+    when: excited
     text: Start-up
   - type: figure
     name: transient

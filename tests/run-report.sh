@@ -86,5 +86,23 @@ printf 'page: {sise: A4}\nsections:\n  - type: title\n' >"$tmp/typo.yaml"
 "$prog" -q -t "$tmp/typo.yaml" -o "$tmp/typo" "$root/cases/lathe.yaml" 2>"$tmp/err"
 grep -q "^$tmp/typo.yaml:1:8: error: unknown key 'sise' in page (did you mean 'size'?)$" "$tmp/err" && ok ||
 	bad "template typo: $(cat "$tmp/err")"
+# a modal analysis (no excitation): the modes and checks, no response
+# sections, no time response, results.json says so
+printf 'title: frame\nmasses: [{name: m1, mass: 2000}, {name: m2, mass: 1000}]\nsprings: [{between: [m1, ground], stiffness: 4.0e6}, {between: [m1, m2], stiffness: 2.0e6}]\n' >"$tmp/modal.yaml"
+for tpl in report paper; do
+	"$prog" -q -t $tpl -o "$tmp/modal-$tpl" "$tmp/modal.yaml" 2>"$tmp/err" && ! grep -Eq "warning|error" "$tmp/err" && ok ||
+		bad "modal case, $tpl template: $(cat "$tmp/err")"
+	pdftotext "$tmp/modal-$tpl/report.pdf" "$tmp/modal.txt"
+	! grep -Eq "Steady-state|Frequency response|Response vs|Modal forces|operating" "$tmp/modal.txt" && ok ||
+		bad "modal case, $tpl template: a response section in the report"
+done
+grep -q "A modal analysis" "$tmp/modal.txt" && ok || bad "modal case: no modal summary"
+grep -q '"analysis": "modal"' "$tmp/modal-report/results.json" && ! grep -q '"response"' "$tmp/modal-report/results.json" &&
+	[ ! -e "$tmp/modal-report/time-response.csv" ] && [ ! -e "$tmp/modal-report/figures/responses.svg" ] && ok ||
+	bad "modal case: results.json or files describe a response"
+printf 'sections:\n  - type: paragraph\n    text: Driven at ${speed}.\n' >"$tmp/speed.yaml"
+"$prog" -q -t "$tmp/speed.yaml" -o "$tmp/modal-speed" "$tmp/modal.yaml" 2>"$tmp/err"
+[ $? = 65 ] && grep -qx "$tmp/speed.yaml:2:5: error: placeholder '\${speed}' needs an excitation, and the case has none (expected the section to say when: excited)" "$tmp/err" &&
+	[ ! -e "$tmp/modal-speed" ] && ok || bad "modal case, \${speed}: $(cat "$tmp/err")"
 echo "report: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -456,8 +456,37 @@ static void test_frf_quantity(void)
 	}
 }
 
+/* A modal analysis (no excitation): the two-storey shear frame with m1 =
+ * 2m2 = 2000 kg, k1 = 2k2 = 4 MN/m (Chopra, Dynamics of Structures, ex. 10.4
+ * in other numbers): det(K - w^2 M) = 0 gives w^2 = k2/m2 (1, 4) = 1000 and
+ * 4000 rad^2/s^2, and the shapes (1, 2) and (1, -1) relative to m1.  Nothing
+ * forced is computed, even when the plan asks for every analysis. */
+static void test_modal_only(void)
+{
+	static const char y[] = "title: frame\nmasses: [{name: m1, mass: 2000}, {name: m2, mass: 1000}]\n"
+				"springs: [{between: [m1, ground], stiffness: 4.0e6}, {between: [m1, m2], "
+				"stiffness: 2.0e6}]\n";
+	struct vr_analyse_opts o = {.plan = VR_NEED_ALL};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse("frame.yaml", (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s", d.msg);
+	if (!run)
+		return;
+	const struct vr_modal *m = run->modes;
+	CHECK(!run->c->excited && run->c->omega == 0, "no excitation: not excited");
+	CHECK_CLOSE(m->omega[0], sqrt(1000.0), 1e-13, 0, "frame mode 1");
+	CHECK_CLOSE(m->omega[1], sqrt(4000.0), 1e-13, 0, "frame mode 2");
+	CHECK_CLOSE(m->phi[1] / m->phi[0], 2, 1e-12, 0, "mode 1 shape (1, 2)");
+	CHECK_CLOSE(m->phi[3] / m->phi[2], -1, 1e-12, 0, "mode 2 shape (1, -1)");
+	CHECK(!run->h && !run->frf && !run->speed && !run->transient && !run->measures && !run->elements,
+	      "a modal analysis computes nothing forced");
+	vr_run_free(run);
+	vr_diag_free(&d);
+}
+
 int main(void)
 {
+	test_modal_only();
 	test_frf_quantity();
 	test_complex_modes();
 	test_elements();

@@ -1,0 +1,5 @@
+sections:
+  - type: title
+  - type: heading
+    when: forced
+    text: Response
