@@ -255,8 +255,7 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 			o,
 			o->stream_csv ? run->out : NULL,
 			Cp,
-			{c->force_re, c->force_im, c->base_given ? m->k_ground : NULL, m->c_ground,
-			 c->base_amp * cos(c->base_phase), c->base_amp * sin(c->base_phase), c->unb_re, c->unb_im},
+			vr_model_forcing(m, c),
 			0,
 			modes->omega[first] > 0 ? modes->omega[first] : h->omega,
 			fmax(modes->omega[nm - 1], h->omega),
@@ -346,15 +345,11 @@ static enum vr_status modes(struct vr_run *run, struct vr_diag *d)
 	}
 	if (!c->modes)
 		return VR_OK;
-	const double *cand[6] = {c->force_re,
-				 c->force_im,
-				 c->base_given ? m->k_ground : NULL,
-				 c->base_given ? m->c_ground : NULL,
-				 c->unb_re,
-				 c->unb_im},
-		     *loads[6];
+	const double *cand[8] = {c->force_re, c->force_im, m->gk_re,  m->gk_im,
+				 m->gc_re,    m->gc_im,	   c->unb_re, c->unb_im},
+		     *loads[8];
 	size_t nl = 0;
-	for (size_t l = 0; l < 6; l++) {
+	for (size_t l = 0; l < 8; l++) {
 		bool any = false;
 		for (size_t j = 0; cand[l] && j < c->n; j++)
 			any |= cand[l][j] != 0;

@@ -108,6 +108,7 @@ static enum vr_status parse_springs(struct vr_casewalk *x, yaml_node_t *seq)
 		struct vr_spring *sp = &c->springs[i];
 		yaml_node_t *v[4], *m = seq_at(x, seq, i);
 		sp->loc = loc_of(m);
+		sp->support = SIZE_MAX; /* a fixed floor until a base entry moves it */
 		if ((s = fields(x, m, "a spring", tab, 4, v)))
 			return s;
 		if (v[0] && (s = vr_casewalk_name(x, v[0], "spring name", &sp->name)))
@@ -258,17 +259,92 @@ static enum vr_status matrix_dof(struct vr_casewalk *x, yaml_node_t **n, size_t 
 	return VR_OK;
 }
 
+/* n finite numbers (a ground vector) into a new array. */
+static enum vr_status ground_vector(struct vr_casewalk *x, yaml_node_t *n, const char *what, double **out)
+{
+	struct vr_case *c = x->c;
+	enum vr_status s;
+	if ((s = list(x, n, what)))
+		return s;
+	if (seq_len(n) != c->n)
+		return at(x, n, "%s has %zu entr%s (expected %zu, one per DOF)", what, seq_len(n),
+			  seq_len(n) == 1 ? "y" : "ies", c->n);
+	if (!ALLOC(x, *out, c->n))
+		return x->y.d->status;
+	for (size_t i = 0; i < c->n; i++)
+		if ((s = vr_schema_number(&x->y, seq_at(x, n, i), what, &(*out)[i])))
+			return s;
+	return VR_OK;
+}
+
+/* One support of matrices.ground: {stiffness: [n], damping: [n]}, named
+ * when it is one of several. */
+static enum vr_status ground_support(struct vr_casewalk *x, yaml_node_t *n, bool named, struct vr_support *sup)
+{
+	static const struct vr_field tab[] = {{"name", false}, {"stiffness", true}, {"damping", false}};
+	yaml_node_t *v[3];
+	enum vr_status s;
+	sup->loc = loc_of(n);
+	if ((s = fields(x, n, named ? "a ground entry" : "matrices.ground", tab, 3, v)))
+		return s;
+	if (named && !v[0])
+		return at(x, n, "a ground entry has no name (expected name: ..., for base entries to name)");
+	if (!named && v[0])
+		return at(x, v[0], "a single ground needs no name (expected stiffness and damping only)");
+	if ((v[0] && (s = vr_casewalk_name(x, v[0], "ground name", &sup->name))) ||
+	    (s = ground_vector(x, v[1], "ground stiffness", &sup->k)) ||
+	    (v[2] && (s = ground_vector(x, v[2], "ground damping", &sup->c))))
+		return s;
+	return VR_OK;
+}
+
+/* matrices.ground: how floor motion pushes a matrix model: row_sums (K's
+ * and C's, right for a chain of translations tied to one floor), one
+ * support's force vectors, or a list of named supports. */
+static enum vr_status parse_ground(struct vr_casewalk *x, yaml_node_t *g)
+{
+	struct vr_case *c = x->c;
+	enum vr_status s;
+	c->ground_given = true;
+	c->loc_ground = loc_of(g);
+	bool many = g->type == YAML_SEQUENCE_NODE;
+	if (g->type == YAML_SCALAR_NODE && strcmp(vr_schema_scalar(g), "row_sums"))
+		return at(x, g,
+			  "ground '%.40s' is not known (expected row_sums, {stiffness: [...]} or a list of named "
+			  "supports)",
+			  vr_schema_scalar(g));
+	c->nsupports = many ? seq_len(g) : 1;
+	if (!c->nsupports)
+		return at(x, g, "ground is an empty list (expected at least one support)");
+	if (!ALLOC(x, c->supports, c->nsupports))
+		return x->y.d->status;
+	if (g->type == YAML_SCALAR_NODE) {
+		c->supports[0].loc = c->loc_ground;
+		return VR_OK;
+	}
+	for (size_t i = 0; i < c->nsupports; i++) {
+		if ((s = ground_support(x, many ? seq_at(x, g, i) : g, many, &c->supports[i])))
+			return s;
+		for (size_t j = 0; j < i; j++)
+			if (!strcmp(c->supports[i].name, c->supports[j].name))
+				return at(x, seq_at(x, g, i), "duplicate ground name '%s' (expected unique names)",
+					  c->supports[i].name);
+	}
+	return VR_OK;
+}
+
 static enum vr_status parse_matrices(struct vr_casewalk *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {
-		{"labels", false}, {"mass", true}, {"stiffness", true}, {"damping", false}, {"scale", false}};
+	static const struct vr_field tab[] = {{"labels", false},  {"mass", true},   {"stiffness", true},
+					      {"damping", false}, {"scale", false}, {"ground", false}};
 	static const struct vr_field stab[] = {{"mass", false}, {"stiffness", false}, {"damping", false}};
 	struct vr_case *c = x->c;
-	yaml_node_t *v[5], *sv[3];
+	yaml_node_t *v[6], *sv[3];
 	double scale[3] = {1, 1, 1};
 	enum vr_status s;
-	if ((s = fields(x, map, "matrices", tab, 5, v)))
+	if ((s = fields(x, map, "matrices", tab, 6, v)))
 		return s;
+	c->loc_ground = loc_of(map);
 	if (v[4]) {
 		if ((s = fields(x, v[4], "matrices.scale", stab, 3, sv)))
 			return s;
@@ -322,6 +398,8 @@ static enum vr_status parse_matrices(struct vr_casewalk *x, yaml_node_t *map)
 	if (!s && nodes)
 		s = check_unique_names(x, nodes);
 	free(nodes);
+	if (!s && v[5])
+		s = parse_ground(x, v[5]);
 	return s;
 }
 
@@ -519,6 +597,14 @@ enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_di
 	return s;
 }
 
+double vr_case_base_peak(const struct vr_case *c)
+{
+	double p = 0;
+	for (size_t s = 0; s < c->nsupports; s++)
+		p = fmax(p, hypot(c->supports[s].y_re, c->supports[s].y_im));
+	return p;
+}
+
 static void free_strings(char **v, size_t n)
 {
 	if (!v)
@@ -548,6 +634,12 @@ void vr_case_free(struct vr_case *c)
 	for (size_t i = 0; i < c->nsprings && c->springs; i++)
 		free(c->springs[i].name);
 	free(c->springs);
+	for (size_t i = 0; i < c->nsupports && c->supports; i++) {
+		free(c->supports[i].name);
+		free(c->supports[i].k);
+		free(c->supports[i].c);
+	}
+	free(c->supports);
 	free(c->M);
 	free(c->K);
 	free(c->C);

@@ -39,7 +39,20 @@ struct vr_spring {
 	size_t a, b;	   /* DOF indices, b (or a) may be VR_GROUND */
 	double stiffness;  /* N/m, >= 0 */
 	double damping;	   /* N s/m, >= 0 */
+	size_t support;	   /* a grounded spring: the support (index) its floor end moves with, SIZE_MAX: fixed */
 	struct vr_loc loc; /* the spring's mapping */
+};
+
+/* A support: a part of the floor that moves on its own.  Topology cases
+ * have one per base entry (its springs name it); matrix cases one per
+ * matrices.ground entry, with the force it puts on each DOF per metre (per
+ * m/s) of its motion. */
+struct vr_support {
+	char *name;	   /* matrix form, ground: [{name, ...}]: its name; NULL otherwise */
+	double *k, *c;	   /* matrix form: n each, N/m and N s/m (c may be NULL); NULL: K's and C's row sums */
+	double y_re, y_im; /* its motion's phasor in the base quantity (m, m/s or m/s^2); 0 + 0i: fixed */
+	bool moved;	   /* a base entry moves it */
+	struct vr_loc loc; /* the ground (matrix form) or base (topology) entry */
 };
 
 enum vr_form {
@@ -122,11 +135,15 @@ struct vr_case {
 	bool exploded_given;	 /* analysis.exploded was set */
 	struct vr_reference ref; /* reference values (nvalues = 0 when none) */
 
-	/* excitation.base: floor motion y(t) = Y sin(w t + phase) under every
-	 * grounded spring and damper; turned into forces (k + i w c) Y */
+	/* excitation.base: floor motion, one phasor per support in the base
+	 * quantity q(t) = Q sin(w t + phase), held at that amplitude at every
+	 * frequency; the model turns it into forces (k + i w c) y */
 	bool base_given;
-	double base_amp;   /* m */
-	double base_phase; /* rad */
+	size_t base_power; /* what is given: displacement (0), velocity (1) or acceleration (2) */
+	struct vr_support *supports;
+	size_t nsupports;
+	bool ground_given;	  /* matrix form: matrices.ground said how the floor pushes */
+	struct vr_loc loc_ground; /* matrices.ground, or the matrices when absent */
 
 	size_t modes; /* analysis.modes: solve the lowest this many (0 = all n) */
 	struct vr_loc loc_modes;
@@ -168,6 +185,18 @@ static inline void vr_case_force_at(const struct vr_case *c, size_t j, double w,
 	*re = c->force_re[j] + (c->unb_re ? c->unb_re[j] * (w * w) : 0);
 	*im = c->force_im[j] + (c->unb_im ? c->unb_im[j] * (w * w) : 0);
 }
+
+/* The displacement phasor of support s at w (rad/s, > 0), m: its given
+ * motion over (i w)^p for a velocity (p = 1) or acceleration (p = 2). */
+static inline void vr_case_floor_at(const struct vr_case *c, size_t s, double w, double *re, double *im)
+{
+	double yr = c->supports[s].y_re, yi = c->supports[s].y_im;
+	*re = c->base_power == 0 ? yr : c->base_power == 1 ? yi / w : -yr / (w * w);
+	*im = c->base_power == 0 ? yi : c->base_power == 1 ? -yr / w : -yi / (w * w);
+}
+
+/* The largest support motion's amplitude, in the base quantity. */
+double vr_case_base_peak(const struct vr_case *c);
 
 enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_diag *d);
 

@@ -8,6 +8,8 @@
 #include "caseexcite.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 
 enum vr_status vr_caseexcite_damping(struct vr_casewalk *x, yaml_node_t *map)
@@ -67,28 +69,203 @@ static enum vr_status parse_force(struct vr_casewalk *x, yaml_node_t *m, const s
 	return VR_OK;
 }
 
+/* ---- base motion -------------------------------------------------- */
+
+/* The motion of one base entry: exactly one of displacement (or its old
+ * name amplitude), velocity, acceleration, and a phase; *power says which,
+ * and must match the entries before (first: SIZE_MAX). */
+static enum vr_status base_motion(struct vr_casewalk *x, yaml_node_t *entry, yaml_node_t *const *q, yaml_node_t *phase,
+				  size_t *power, double *yr, double *yi)
+{
+	static const char *const names[4] = {"displacement", "amplitude", "velocity", "acceleration"};
+	static const char *const units[3] = {"m", "m/s", "m/s²"};
+	int given = -1;
+	for (int i = 0; i < 4; i++) {
+		if (q[i] && given >= 0)
+			return at(x, q[i],
+				  "base gives both %s and %s (expected exactly one of displacement, velocity or "
+				  "acceleration)",
+				  names[given], names[i]);
+		given = q[i] ? i : given;
+	}
+	if (given < 0)
+		return at(x, entry,
+			  "base gives no motion (expected one of displacement (m), velocity (m/s) or acceleration "
+			  "(m/s²))");
+	size_t p = given < 2 ? 0 : (size_t)given - 1;
+	if (*power != SIZE_MAX && *power != p)
+		return at(x, q[given],
+			  "base gives %s where an entry before gives %s (expected one quantity for every support)",
+			  names[p ? p + 1 : 0], names[*power ? *power + 1 : 0]);
+	*power = p;
+	char what[64];
+	snprintf(what, sizeof what, "base %s (%s)", names[p ? p + 1 : 0], units[p]);
+	double amp, ph = 0;
+	enum vr_status s;
+	if ((s = vr_schema_number_range(&x->y, q[given], what, &amp, false)) ||
+	    (phase && (s = vr_schema_number(&x->y, phase, "base phase", &ph))))
+		return s;
+	*yr = amp * cos(ph);
+	*yi = amp * sin(ph);
+	return VR_OK;
+}
+
+/* The spring a base entry names; it must reach the ground and belong to no
+ * other entry. */
+static enum vr_status base_spring(struct vr_casewalk *x, yaml_node_t *n, size_t support)
+{
+	struct vr_case *c = x->c;
+	const char *names[VR_MAX_DOF];
+	size_t nn = 0;
+	if (n->type != YAML_SCALAR_NODE || !*vr_schema_scalar(n))
+		return at(x, n, "a base spring is %s (expected a spring name)", vr_schema_kind(n));
+	for (size_t i = 0; i < c->nsprings; i++) {
+		struct vr_spring *sp = &c->springs[i];
+		if (!sp->name)
+			continue;
+		if (nn < VR_MAX_DOF)
+			names[nn++] = sp->name;
+		if (strcmp(sp->name, vr_schema_scalar(n)))
+			continue;
+		if (sp->a != VR_GROUND && sp->b != VR_GROUND)
+			return at(x, n,
+				  "spring '%s' does not reach the ground (expected a spring between a mass and ground)",
+				  sp->name);
+		if (sp->support != SIZE_MAX)
+			return at(
+				x, n,
+				"spring '%s' is already in base entry %zu (expected each grounded spring in one entry)",
+				sp->name, sp->support + 1);
+		sp->support = support;
+		return VR_OK;
+	}
+	const char *near = vr_schema_nearest(vr_schema_scalar(n), names, nn);
+	if (near)
+		return at(x, n, "base spring '%.40s' is not a spring (did you mean '%s'?)", vr_schema_scalar(n), near);
+	return at(x, n, "base spring '%.40s' is not a spring (expected the name of a grounded spring)",
+		  vr_schema_scalar(n));
+}
+
+/* One entry of a base list: topology {springs: [...], motion}, matrix form
+ * {support: NAME, motion}. */
+static enum vr_status base_entry(struct vr_casewalk *x, yaml_node_t *e, size_t i, size_t *power)
+{
+	static const struct vr_field ttab[] = {{"springs", true},   {"displacement", false}, {"amplitude", false},
+					       {"velocity", false}, {"acceleration", false}, {"phase", false}};
+	static const struct vr_field mtab[] = {{"support", true},   {"displacement", false}, {"amplitude", false},
+					       {"velocity", false}, {"acceleration", false}, {"phase", false}};
+	struct vr_case *c = x->c;
+	bool topo = c->form == VR_FORM_TOPOLOGY;
+	yaml_node_t *v[6];
+	enum vr_status s;
+	if ((s = fields(x, e, "a base entry", topo ? ttab : mtab, 6, v)))
+		return s;
+	size_t k = i;
+	if (topo) {
+		if ((s = list(x, v[0], "base springs")))
+			return s;
+		if (!seq_len(v[0]))
+			return at(x, v[0], "base springs is an empty list (expected the grounded springs it moves)");
+		for (size_t j = 0; j < seq_len(v[0]); j++)
+			if ((s = base_spring(x, seq_at(x, v[0], j), i)))
+				return s;
+		c->supports[i].loc = loc_of(e);
+	} else {
+		const char *names[VR_MAX_DOF];
+		if (v[0]->type != YAML_SCALAR_NODE)
+			return at(x, v[0], "support is %s (expected the name of a matrices.ground entry)",
+				  vr_schema_kind(v[0]));
+		for (k = 0; k < c->nsupports; k++)
+			names[k] = c->supports[k].name ? c->supports[k].name : "";
+		for (k = 0; k < c->nsupports && strcmp(names[k], vr_schema_scalar(v[0])); k++)
+			;
+		if (k == c->nsupports) {
+			const char *near = vr_schema_nearest(vr_schema_scalar(v[0]), names, c->nsupports);
+			return near ? at(x, v[0], "support '%.40s' is not a matrices.ground entry (did you mean '%s'?)",
+					 vr_schema_scalar(v[0]), near)
+				    : at(x, v[0],
+					 "support '%.40s' is not a matrices.ground entry (expected one of its names)",
+					 vr_schema_scalar(v[0]));
+		}
+		if (c->supports[k].moved)
+			return at(x, v[0], "support '%s' is moved by two base entries (expected one entry per support)",
+				  names[k]);
+	}
+	c->supports[k].moved = true;
+	return base_motion(x, e, v + 1, v[5], power, &c->supports[k].y_re, &c->supports[k].y_im);
+}
+
+/* excitation.base: one motion for the whole floor (a mapping), or one per
+ * support (a list).  Topology cases make their supports here; matrix cases
+ * move those matrices.ground made, and must have said how the floor pushes. */
+static enum vr_status parse_base(struct vr_casewalk *x, yaml_node_t *b)
+{
+	static const struct vr_field tab[] = {{"displacement", false},
+					      {"amplitude", false},
+					      {"velocity", false},
+					      {"acceleration", false},
+					      {"phase", false}};
+	struct vr_case *c = x->c;
+	bool topo = c->form == VR_FORM_TOPOLOGY, many = b->type == YAML_SEQUENCE_NODE;
+	size_t power = SIZE_MAX;
+	enum vr_status s;
+	c->base_given = true;
+	if (!topo && !c->ground_given)
+		return at(
+			x, b,
+			"base motion on a matrix case needs matrices.ground: K's row sums tie every DOF to the floor, "
+			"which is wrong where a DOF rotates or no spring reaches the floor (expected ground: row_sums, "
+			"or the force per metre of floor motion, ground: {stiffness: [...]})");
+	if (many && !seq_len(b))
+		return at(x, b, "base is an empty list (expected one entry per moving support)");
+	if (!topo && many && c->nsupports == 1 && !c->supports[0].name)
+		return at(x, b,
+			  "base lists supports, but matrices.ground is one floor (expected base: {displacement: ...}, "
+			  "or ground: [{name: ..., stiffness: [...]}, ...])");
+	if (topo) {
+		c->nsupports = many ? seq_len(b) : 1;
+		if (!ALLOC(x, c->supports, c->nsupports))
+			return x->y.d->status;
+	}
+	for (size_t i = 0; many && i < seq_len(b); i++)
+		if ((s = base_entry(x, seq_at(x, b, i), i, &power)))
+			return s;
+	if (many) {
+		c->base_power = power;
+		return VR_OK;
+	}
+	yaml_node_t *v[5];
+	double yr, yi;
+	if ((s = fields(x, b, "excitation.base", tab, 5, v)) || (s = base_motion(x, b, v, v[4], &power, &yr, &yi)))
+		return s;
+	for (size_t k = 0; k < c->nsupports; k++) { /* the whole floor moves as one */
+		c->supports[k].moved = true;
+		c->supports[k].y_re = yr;
+		c->supports[k].y_im = yi;
+		c->supports[k].loc = topo ? loc_of(b) : c->supports[k].loc;
+	}
+	for (size_t i = 0; topo && i < c->nsprings; i++)
+		if (c->springs[i].a == VR_GROUND || c->springs[i].b == VR_GROUND)
+			c->springs[i].support = 0;
+	c->base_power = power;
+	return VR_OK;
+}
+
 enum vr_status vr_caseexcite_parse(struct vr_casewalk *x, yaml_node_t *map)
 {
 	static const struct vr_field tab[] = {
 		{"speed_rpm", false}, {"omega", false}, {"frequency_hz", false}, {"forces", false}, {"base", false}};
-	static const struct vr_field btab[] = {{"amplitude", true}, {"phase", false}};
 	static const struct vr_field ftab[] = {
 		{"at", true}, {"amplitude", false}, {"phase", false}, {"unbalance", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[5];
 	enum vr_status s;
-	yaml_node_t *bv[2];
 	if ((s = fields(x, map, "excitation", tab, 5, v)))
 		return s;
 	if (!v[3] && !v[4])
-		return at(x, map, "no forces and no base motion (expected forces: [...] or base: {amplitude: ...})");
-	if (v[4]) {
-		if ((s = fields(x, v[4], "excitation.base", btab, 2, bv)) ||
-		    (s = vr_schema_number_range(&x->y, bv[0], "base amplitude (m)", &c->base_amp, false)) ||
-		    (bv[1] && (s = vr_schema_number(&x->y, bv[1], "base phase", &c->base_phase))))
-			return s;
-		c->base_given = true;
-	}
+		return at(x, map, "no forces and no base motion (expected forces: [...] or base: {displacement: ...})");
+	if (v[4] && (s = parse_base(x, v[4])))
+		return s;
 	int given = -1;
 	for (int i = 0; i < 3; i++) {
 		if (!v[i])

@@ -4,6 +4,7 @@
 
 #include "cplx.h"
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 void vr_elements_free(struct vr_elements *el)
@@ -26,10 +27,14 @@ enum vr_status vr_elements_compute(const struct vr_case *c, const struct vr_harm
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
 	double w = h->omega;
-	double complex y = c->base_given ? c->base_amp * cexp(CMPLX(0, c->base_phase)) : 0, tr = 0, f = 0;
+	double complex tr = 0, f = 0;
 	el->n = c->nsprings;
 	for (size_t i = 0; i < c->nsprings; i++) {
 		const struct vr_spring *sp = &c->springs[i];
+		double yr = 0, yi = 0; /* the floor under it: its support's motion, if it moves */
+		if (sp->support != SIZE_MAX)
+			vr_case_floor_at(c, sp->support, w, &yr, &yi);
+		double complex y = CMPLX(yr, yi);
 		double complex xa = sp->a == VR_GROUND ? y : CMPLX(h->re[sp->a], h->im[sp->a]);
 		double complex xb = sp->b == VR_GROUND ? y : CMPLX(h->re[sp->b], h->im[sp->b]);
 		double complex rel = xa - xb, force = CMPLX(sp->stiffness, w * sp->damping) * rel;

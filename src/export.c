@@ -210,6 +210,30 @@ static void json_modes(struct jw *w, const struct vr_modal *m, size_t n)
 }
 
 /* The excitation at the operating point and the steady state it drives. */
+/* The floor's motion: the quantity given, and each support's motion in it
+ * and as a displacement at the running speed. */
+static void json_base(struct jw *w, const struct vr_case *c, double omega)
+{
+	static const char *const q[3] = {"displacement", "velocity", "acceleration"};
+	open_(w, "base", '{');
+	text(w, "quantity", q[c->base_power]);
+	open_(w, "supports", '[');
+	for (size_t s = 0; s < c->nsupports; s++) {
+		const struct vr_support *sup = &c->supports[s];
+		double yr, yi;
+		vr_case_floor_at(c, s, omega, &yr, &yi);
+		open_(w, NULL, '{');
+		text(w, "name", sup->name);
+		num(w, "amplitude", hypot(sup->y_re, sup->y_im));
+		num(w, "phase_rad", atan2(sup->y_im, sup->y_re));
+		num(w, "displacement_amplitude", hypot(yr, yi));
+		num(w, "displacement_phase_rad", atan2(yi, yr));
+		close_(w, '}', true);
+	}
+	close_(w, ']', true);
+	close_(w, '}', true);
+}
+
 static void json_steady(struct jw *w, const struct vr_results *r)
 {
 	const struct vr_case *c = r->c;
@@ -233,6 +257,8 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 		}
 		fputc(']', w->f);
 	}
+	if (c->base_given)
+		json_base(w, c, h->omega);
 	close_(w, '}', true);
 
 	open_(w, "modal", '{');
@@ -249,6 +275,10 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 	nums(w, "phase_rad", h->phase, n, 1);
 	scaled(w, "velocity", h->amp, n, h->omega);		   /* m/s: w A */
 	scaled(w, "acceleration", h->amp, n, h->omega * h->omega); /* m/s^2: w^2 A */
+	if (c->base_given) { /* |X_j| / |Y|, Y the largest support displacement at the running speed */
+		double y = vr_case_base_peak(c) / pow(h->omega, (double)c->base_power);
+		scaled(w, "transmissibility", h->amp, n, 1 / y);
+	}
 	text(w, "largest", c->names[h->largest]);
 	num(w, "modal_superposition_difference", h->modal_difference);
 	num(w, "residual", h->residual);

@@ -28,48 +28,6 @@ void vr_measures_free(struct vr_measures *ms)
 	free(ms);
 }
 
-/* The exact steady state of a variant: new modes (the modal damping follows
- * them), base forces from its own ground springs, the direct solve. */
-static enum vr_status variant(const struct vr_case *c, size_t N, double *M, double *K, const double *C, bool modal,
-			      double w, double *amp, struct vr_diag *d)
-{
-	size_t n = c->n;
-	enum vr_status s;
-	struct vr_modal *md = NULL;
-	struct vr_harmonic *hv = NULL;
-	double *zeta = calloc(N, sizeof *zeta), *fr = calloc(N, sizeof *fr), *fi = calloc(N, sizeof *fi);
-	if (!zeta || !fr || !fi) {
-		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		goto done;
-	}
-	for (size_t k = 0; k < N; k++) /* modal: ratios follow the new modes; else C says it all */
-		zeta[k] = modal ? c->zeta[k < n ? k : n - 1] : 0;
-	for (size_t j = 0; j < n; j++) {
-		double kg = 0, cg = 0;
-		for (size_t i = 0; i < N; i++) {
-			kg += K[j * N + i];
-			cg += C[j * N + i];
-		}
-		double complex y = c->base_given ? c->base_amp * cexp(CMPLX(0, c->base_phase)) : 0;
-		double ar, ai;
-		vr_case_force_at(c, j, w, &ar, &ai); /* an unbalance pushes with m e w^2 at this speed */
-		double complex F = CMPLX(ar, ai) + CMPLX(kg, w * cg) * y;
-		fr[j] = creal(F);
-		fi[j] = cimag(F);
-	}
-	if ((s = vr_modal_solve(N, M, K, &md, d)) ||
-	    (s = vr_response_harmonic(N, M, K, C, md, zeta, fr, fi, w, &hv, d)))
-		goto done;
-	memcpy(amp, hv->amp, N * sizeof *amp);
-done:
-	vr_harmonic_free(hv);
-	vr_modal_free(md);
-	free(zeta);
-	free(fr);
-	free(fi);
-	return s;
-}
-
 static void amplitudes(const double complex *X, size_t n, double *amp)
 {
 	for (size_t j = 0; j < n; j++)
@@ -155,16 +113,16 @@ static void zsolve(const struct zsolver *z, size_t a, size_t b, double complex *
 /* A change of one element between a and b, delta (N/m, complex: i w c for a
  * damper) in the dynamic stiffness, by Sherman-Morrison on the nominal Z:
  * X' = X0 - g delta (u^T X0) / (1 + delta u^T g) with g = Z^-1 u, where X0
- * adds the floor's push through a changed element to the ground (floor: b
- * is the floor, not merely absent as for the absorber's reduced spring).  Exact for the
+ * adds the floor's push delta y through a changed element to the ground (y:
+ * the floor's motion under it; 0 for the absorber's reduced spring, whose
+ * other end is a free mass, not the floor).  Exact for the
  * nominal damping matrix, held as the sensitivities hold it.  On return g
  * holds X'. */
-static void update(const struct zsolver *z, const struct vr_case *c, const double complex *X, size_t a, size_t b,
-		   bool floor, double complex delta, double complex *g, double complex *Xn)
+static void update(const struct zsolver *z, const double complex *X, size_t a, size_t b, double complex y,
+		   double complex delta, double complex *g, double complex *Xn)
 {
 	size_t n = z->n;
 	zsolve(z, a, b, g);
-	double complex y = c->base_given && floor ? c->base_amp * cexp(CMPLX(0, c->base_phase)) : 0;
 	for (size_t i = 0; i < n; i++)
 		Xn[i] = X[i] + delta * y * g[i];
 	double complex uX = (a != VR_GROUND ? Xn[a] : 0) - (b != VR_GROUND ? Xn[b] : 0);
@@ -354,13 +312,64 @@ struct change {
 	double complex delta;
 };
 
+/* The floor's motion under a changed grounded element at the what-if's
+ * speed (its support's displacement phasor), or 0. */
+static double complex change_floor(const struct vr_case *c, const struct change *ch)
+{
+	const struct vr_spring *sp = ch->floor ? &c->springs[ch->spring] : NULL;
+	if (!sp || sp->support == SIZE_MAX)
+		return 0;
+	double yr, yi;
+	vr_case_floor_at(c, sp->support, ch->wv, &yr, &yi);
+	return CMPLX(yr, yi);
+}
+
+/* The exact steady state of a small what-if: the variant model in M2/K2/C2
+ * (N DOF) on new modes (the modal damping follows them), the direct solve.
+ * Its forces are the nominal model's at the what-if's speed, plus what a
+ * changed grounded element adds of the floor's push; an absorber's DOF has
+ * none. */
+static enum vr_status variant(const struct work *k, const struct change *ch, double *amp, struct vr_diag *d)
+{
+	const struct vr_case *c = k->c;
+	size_t n = c->n, N = ch->N;
+	enum vr_status s;
+	struct vr_modal *md = NULL;
+	struct vr_harmonic *hv = NULL;
+	double *zeta = calloc(N, sizeof *zeta), *fr = calloc(N, sizeof *fr), *fi = calloc(N, sizeof *fi);
+	if (!zeta || !fr || !fi) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	for (size_t i = 0; i < N; i++) /* modal: ratios follow the new modes; else C says it all */
+		zeta[i] = ch->modal ? c->zeta[i < n ? i : n - 1] : 0;
+	vr_model_forces_at(k->m, c, ch->wv, fr, fi);
+	double complex push = ch->delta * change_floor(c, ch);
+	size_t j = ch->a == VR_GROUND ? ch->b : ch->a;
+	if (push != 0) {
+		fr[j] += creal(push);
+		fi[j] += cimag(push);
+	}
+	if ((s = vr_modal_solve(N, k->M2, k->K2, &md, d)) ||
+	    (s = vr_response_harmonic(N, k->M2, k->K2, k->C2, md, zeta, fr, fi, ch->wv, &hv, d)))
+		goto done;
+	memcpy(amp, hv->amp, N * sizeof *amp);
+done:
+	vr_harmonic_free(hv);
+	vr_modal_free(md);
+	free(zeta);
+	free(fr);
+	free(fi);
+	return s;
+}
+
 static enum vr_status evaluate(struct work *k, const struct change *ch, double *amp, struct vr_diag *d)
 {
 	if (!k->large)
-		return variant(k->c, ch->N, k->M2, k->K2, k->C2, ch->modal, ch->wv, amp, d);
+		return variant(k, ch, amp, d);
 	if (ch->kind == VR_MEASURE_SPEED)
 		return at_speed(k->c, k->m, k->modes, ch->wv, k->fr, k->fi, &k->hv, amp, d);
-	update(&k->zs, k->c, k->X, ch->a, ch->b, ch->floor, ch->delta, k->g, k->Xn);
+	update(&k->zs, k->X, ch->a, ch->b, change_floor(k->c, ch), ch->delta, k->g, k->Xn);
 	amplitudes(k->Xn, k->n, amp);
 	return VR_OK;
 }

@@ -131,6 +131,52 @@ done:
 	return s;
 }
 
+/* How support s pushes DOF j per metre (k) and per m/s (c) of its motion:
+ * its grounded springs (topology), its vectors, or K's and C's row sums. */
+static void support_push(const struct vr_model *m, const struct vr_case *c, size_t s, size_t j, double *k, double *cd)
+{
+	const struct vr_support *sup = &c->supports[s];
+	*k = *cd = 0;
+	if (c->form == VR_FORM_MATRICES) {
+		*k = sup->k ? sup->k[j] : m->k_ground[j];
+		*cd = sup->c ? sup->c[j] : sup->k ? 0 : m->c_ground[j];
+		return;
+	}
+	for (size_t i = 0; i < c->nsprings; i++) {
+		const struct vr_spring *sp = &c->springs[i];
+		if (sp->support == s && (sp->a == j || sp->b == j)) {
+			*k += sp->stiffness;
+			*cd += sp->damping;
+		}
+	}
+}
+
+/* The floor load vectors: every moving support's push times its motion. */
+static enum vr_status floor_load(struct vr_model *m, const struct vr_case *c, struct vr_diag *d)
+{
+	size_t n = m->n;
+	m->base_power = c->base_power;
+	if (!c->base_given)
+		return VR_OK;
+	if (!(m->gk_re = calloc(4 * n, sizeof *m->gk_re)))
+		return vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
+	m->gk_im = m->gk_re + n;
+	m->gc_re = m->gk_re + 2 * n;
+	m->gc_im = m->gk_re + 3 * n;
+	for (size_t s = 0; s < c->nsupports; s++) {
+		double yr = c->supports[s].y_re, yi = c->supports[s].y_im;
+		for (size_t j = 0; (yr != 0 || yi != 0) && j < n; j++) {
+			double k, cd;
+			support_push(m, c, s, j, &k, &cd);
+			m->gk_re[j] += k * yr;
+			m->gk_im[j] += k * yi;
+			m->gc_re[j] += cd * yr;
+			m->gc_im[j] += cd * yi;
+		}
+	}
+	return VR_OK;
+}
+
 enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out, struct vr_diag *d)
 {
 	size_t n = c->n;
@@ -207,6 +253,8 @@ enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out, struc
 		if (!m->C || fabs(m->c_ground[i]) <= fabs(m->C[i * n + i]) * 1e-12)
 			m->c_ground[i] = 0;
 	}
+	if ((s = floor_load(m, c, d)))
+		goto fail;
 	vr_model_forces_at(m, c, c->omega, m->f_re, m->f_im);
 	*out = m;
 	return VR_OK;
@@ -215,17 +263,33 @@ fail:
 	return s;
 }
 
+void vr_forcing_at(const struct vr_forcing *f, size_t j, double w, double *re, double *im)
+{
+	*re = f->f_re[j];
+	*im = f->f_im[j];
+	if (f->u_re) {
+		*re += f->u_re[j] * (w * w);
+		*im += f->u_im[j] * (w * w);
+	}
+	if (f->gk_re) {
+		double gr, gi;
+		vr_forcing_floor(f->gk_re[j], f->gk_im[j], f->gc_re[j], f->gc_im[j], f->power, w, &gr, &gi);
+		*re += gr;
+		*im += gi;
+	}
+}
+
+struct vr_forcing vr_model_forcing(const struct vr_model *m, const struct vr_case *c)
+{
+	return (struct vr_forcing){c->force_re, c->force_im,   m->gk_re,  m->gk_im, m->gc_re,
+				   m->gc_im,	m->base_power, c->unb_re, c->unb_im};
+}
+
 void vr_model_forces_at(const struct vr_model *m, const struct vr_case *c, double w, double *fr, double *fi)
 {
-	/* floor motion y = Y e^{i phase}: the grounded spring and damper push with (k + i w c) y */
-	double yr = c->base_given ? c->base_amp * cos(c->base_phase) : 0;
-	double yi = c->base_given ? c->base_amp * sin(c->base_phase) : 0;
-	for (size_t i = 0; i < m->n; i++) {
-		double kr = m->k_ground[i], ki = w * m->c_ground[i];
-		vr_case_force_at(c, i, w, &fr[i], &fi[i]);
-		fr[i] += kr * yr - ki * yi;
-		fi[i] += kr * yi + ki * yr;
-	}
+	struct vr_forcing f = vr_model_forcing(m, c);
+	for (size_t j = 0; j < m->n; j++)
+		vr_forcing_at(&f, j, w, &fr[j], &fi[j]);
 }
 
 void vr_model_free(struct vr_model *m)
@@ -239,5 +303,6 @@ void vr_model_free(struct vr_model *m)
 	free(m->f_im);
 	free(m->k_ground);
 	free(m->c_ground);
+	free(m->gk_re); /* the four floor vectors are one block */
 	free(m);
 }

@@ -7,6 +7,7 @@
 #include "schematic.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,6 +23,7 @@ struct link {
 	double k, c;   /* N/m, N s/m */
 	char name[32]; /* "k1", or "" */
 	bool coupling; /* off-diagonal of the wrong sign: not a spring */
+	bool moves;    /* to a moving part of the floor (base excitation) */
 };
 
 struct net {
@@ -56,6 +58,7 @@ static bool network(const struct vr_results *r, struct net *nt)
 			l->k = c->springs[i].stiffness;
 			l->c = c->springs[i].damping;
 			snprintf(l->name, sizeof l->name, "%s", c->springs[i].name ? c->springs[i].name : "");
+			l->moves = c->springs[i].support != SIZE_MAX && c->supports[c->springs[i].support].moved;
 		}
 		return true;
 	}
@@ -83,6 +86,8 @@ static bool network(const struct vr_results *r, struct net *nt)
 			l->k = fabs(ks) > 1e-12 * kscale ? ks : 0;
 			l->c = fabs(cs) > 1e-12 * cscale ? cs : 0;
 			l->coupling = l->k < 0 || l->c < 0;
+			l->moves = m->gk_re &&
+				   (m->gk_re[i] != 0 || m->gk_im[i] != 0 || m->gc_re[i] != 0 || m->gc_im[i] != 0);
 		}
 	}
 #undef CIJ
@@ -697,7 +702,6 @@ struct place {
 	const double *along; /* each block's length along v */
 	double top, pitch, ground_v;
 	struct orient o;
-	bool floor_moves; /* base excitation: the hatching moves, y(t) */
 };
 
 /* Off-diagonal mass terms (a consistent or lumped-rigid-body M): pairs
@@ -810,7 +814,7 @@ static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place 
 	}
 	if (lo == VR_GROUND)
 		hatch(cr, o, u1, v1, 30);
-	if (lo == VR_GROUND && pl->floor_moves)
+	if (lo == VR_GROUND && l->moves)
 		floor_motion(cr, f, o, u1, v1);
 	double x, y;
 	if (across) {
@@ -849,17 +853,57 @@ static void draw_block(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		     t);
 }
 
+/* How the floor moves, in the note: one motion under every grounded
+ * spring, or each support's. */
+static void floor_words(const struct vr_case *c, char *buf, size_t size)
+{
+	static const char *const what[3] = {"moves", "moves with velocity", "moves with acceleration"};
+	static const char *const unit[3] = {"m", "m/s", "m/s²"};
+	size_t p = c->base_power, o = 0, moving = 0;
+	bool fixed = false; /* a grounded spring or a support that no entry moves */
+	for (size_t s = 0; s < c->nsupports; s++)
+		moving += c->supports[s].moved;
+	for (size_t i = 0; c->form == VR_FORM_TOPOLOGY && i < c->nsprings; i++)
+		fixed |= c->springs[i].support == SIZE_MAX &&
+			 (c->springs[i].a == VR_GROUND || c->springs[i].b == VR_GROUND);
+	fixed |= moving < c->nsupports;
+	bool all = !fixed && c->nsupports == 1;
+	o += (size_t)snprintf(buf, size, " The floor %s", what[p]);
+	for (size_t s = 0; s < c->nsupports && o < size; s++) {
+		const struct vr_support *sup = &c->supports[s];
+		double a = hypot(sup->y_re, sup->y_im), ph = atan2(sup->y_im, sup->y_re), sc = 1;
+		const char *pre = "";
+		char y[48], phs[48] = "";
+		if (!sup->moved || (all && s > 0))
+			continue;
+		if (p == 0)
+			sc = vr_format_si(a, &pre);
+		vr_format_num(y, sizeof y, a * sc, 0, -4);
+		if (fabs(ph) > 1e-12)
+			vr_format_num(phs, sizeof phs, fabs(ph), 0, 3);
+		o += (size_t)snprintf(buf + o, size - o, "%s %s %s%s sin(ωt%s%s)%s", s && !all ? ";" : "", y, pre,
+				      unit[p],
+				      !phs[0]  ? ""
+				      : ph < 0 ? " − "
+					       : " + ",
+				      phs, all ? " under every grounded spring" : "");
+		if (!all && sup->name) /* whose floor this is */
+			o += (size_t)snprintf(buf + o, o < size ? size - o : 0, " under %s", sup->name);
+		for (size_t i = 0, said = 0; !all && !sup->name && i < c->nsprings && o < size; i++)
+			if (c->springs[i].support == s)
+				o += (size_t)snprintf(buf + o, size - o, "%s%s", said++ ? ", " : " under ",
+						      c->springs[i].name);
+	}
+	if (o < size)
+		snprintf(buf + o, size - o, "%s.", fixed ? "; the rest of the floor is fixed" : "");
+}
+
 static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct net *nt,
 			   bool horiz, double W, double H)
 {
 	char note[600], floor_[400] = "";
-	if (r->c->base_given) {
-		char y[48];
-		const char *pre;
-		double sc = vr_format_si(r->c->base_amp, &pre);
-		vr_format_num(y, sizeof y, r->c->base_amp * sc, 0, -4);
-		snprintf(floor_, sizeof floor_, " The floor moves %s %sm sin(ωt) under every grounded spring.", y, pre);
-	}
+	if (r->c->base_given)
+		floor_words(r->c, floor_, sizeof floor_);
 	size_t mc = mass_couplings(r);
 	if (mc)
 		snprintf(floor_ + strlen(floor_), sizeof floor_ - strlen(floor_),
@@ -888,7 +932,7 @@ static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 	const double *along = plan->along;
 	double pitch = plan->pitch, nw = plan->nw, nh = plan->nh;
 	struct orient o = {.horiz = plan->view == VIEW_TURNED};
-	struct place pl = {.nt = nt, .along = along, .top = 22, .pitch = pitch, .floor_moves = r->c->base_given};
+	struct place pl = {.nt = nt, .along = along, .top = 22, .pitch = pitch};
 	pl.ground_v = pl.top + (double)(nt->levels - 1) * pitch;
 	for (size_t i = 0; i < n; i++) /* the ground sits below the lowest block's foot */
 		if (nt->level[i] == 1)

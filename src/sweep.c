@@ -13,11 +13,9 @@
 static void forcing_at(const struct vr_forcing *f, size_t n, double w, double complex *F)
 {
 	for (size_t j = 0; j < n; j++) {
-		F[j] = CMPLX(f->f_re[j], f->f_im[j]);
-		if (f->k_ground)
-			F[j] += CMPLX(f->k_ground[j], w * f->c_ground[j]) * CMPLX(f->y_re, f->y_im);
-		if (f->u_re)
-			F[j] += CMPLX(f->u_re[j], f->u_im[j]) * (w * w);
+		double re, im;
+		vr_forcing_at(f, j, w, &re, &im);
+		F[j] = CMPLX(re, im);
 	}
 }
 
@@ -90,7 +88,7 @@ struct ws {
 	double *Ct;	     /* direct: the total damping, modal part as a matrix */
 	double *cmod;	     /* nm modal damping coefficients of the modal path */
 	double *amp, *phase; /* n, one point */
-	double *pr;	     /* 4(n + nm): f_re, f_im, k_g, c_g, then their projections */
+	double *pr;	     /* 8(n + nm): f_re, f_im, gk_re, gk_im, gc_re, gc_im, u_re, u_im, then their projections */
 	double complex *A, *X, *F;
 	double *qb, *xb; /* a block of modal coordinates and their physical motion */
 	lapack_int *ipiv;
@@ -118,7 +116,7 @@ static enum vr_status ws_alloc(struct ws *w, struct vr_diag *d)
 	w->cmod = calloc(nm, sizeof *w->cmod);
 	w->amp = calloc(n, sizeof *w->amp);
 	w->phase = calloc(n, sizeof *w->phase);
-	w->pr = calloc(6 * (n + nm), sizeof *w->pr);
+	w->pr = calloc(8 * (n + nm), sizeof *w->pr);
 	w->A = w->direct ? calloc(n * n, sizeof *w->A) : NULL;
 	w->X = calloc(n, sizeof *w->X);
 	w->F = calloc(n, sizeof *w->F);
@@ -156,18 +154,13 @@ static enum vr_status ws_prepare(struct ws *w, struct vr_diag *d)
 		return s;
 	if (w->direct && (s = vr_modal_damping_total(w->modes, w->M, w->zeta, w->C, w->Ct, d)))
 		return s;
-	double *in = w->pr, *proj = w->pr + 6 * n;
-	memcpy(in, w->f->f_re, n * sizeof *in);
-	memcpy(in + n, w->f->f_im, n * sizeof *in);
-	if (w->f->k_ground) {
-		memcpy(in + 2 * n, w->f->k_ground, n * sizeof *in);
-		memcpy(in + 3 * n, w->f->c_ground, n * sizeof *in);
-	}
-	if (w->f->u_re) {
-		memcpy(in + 4 * n, w->f->u_re, n * sizeof *in);
-		memcpy(in + 5 * n, w->f->u_im, n * sizeof *in);
-	}
-	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)w->nm, 6, (int)n, 1, w->modes->phi, (int)n, in,
+	double *in = w->pr, *proj = w->pr + 8 * n;
+	const struct vr_forcing *f = w->f;
+	const double *cols[8] = {f->f_re, f->f_im, f->gk_re, f->gk_im, f->gc_re, f->gc_im, f->u_re, f->u_im};
+	for (size_t c = 0; c < 8; c++)
+		if (cols[c])
+			memcpy(in + c * n, cols[c], n * sizeof *in);
+	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)w->nm, 8, (int)n, 1, w->modes->phi, (int)n, in,
 		    (int)n, 0, proj, (int)w->nm);
 	return VR_OK;
 }
@@ -178,16 +171,15 @@ static enum vr_status ws_prepare(struct ws *w, struct vr_diag *d)
 static enum vr_status modal_block(struct ws *w, const double *omegas, size_t b, struct vr_diag *d)
 {
 	size_t nm = w->nm;
-	const double *proj = w->pr + 6 * w->n;
-	double complex y = CMPLX(w->f->y_re, w->f->y_im);
+	const double *proj = w->pr + 8 * w->n;
 	for (size_t i = 0; i < b; i++) {
 		double om = omegas[i];
 		for (size_t k = 0; k < nm; k++) {
 			double complex qf = CMPLX(proj[k], proj[nm + k]);
-			if (w->f->k_ground)
-				qf += CMPLX(proj[2 * nm + k], om * proj[3 * nm + k]) * y;
-			if (w->f->u_re)
-				qf += CMPLX(proj[4 * nm + k], proj[5 * nm + k]) * (om * om);
+			double gr, gi;
+			vr_forcing_floor(proj[2 * nm + k], proj[3 * nm + k], proj[4 * nm + k], proj[5 * nm + k],
+					 w->f->power, om, &gr, &gi);
+			qf += CMPLX(gr, gi) + CMPLX(proj[6 * nm + k], proj[7 * nm + k]) * (om * om);
 			double complex den = CMPLX(w->modes->lambda[k] - om * om, om * w->cmod[k]);
 			if (!w->direct && cabs(den) == 0)
 				return undamped(om, d);

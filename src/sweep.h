@@ -18,17 +18,6 @@
 #include "modal.h"
 #include "response.h"
 
-/* What drives the machine at any frequency: applied force phasors plus, for
- * base excitation, the floor motion y through the grounded springs and
- * dampers, F_j(w) = f_j + (k_j + i w c_j) y. */
-struct vr_forcing {
-	const double *f_re, *f_im; /* n applied force phasors, N */
-	const double *k_ground;	   /* n, N/m (NULL when no base motion) */
-	const double *c_ground;	   /* n, N s/m */
-	double y_re, y_im;	   /* floor displacement phasor, m */
-	const double *u_re, *u_im; /* n rotating unbalances m e, kg m: force (u_re + i u_im) w^2 (NULL: none) */
-};
-
 /* Where a sweep or a history hands each row as it is computed, so that a
  * long one is written out without being held: x is the frequency (rad/s) or
  * the time (s), v and w hold n values each (w: the lags, or NULL). */

@@ -111,15 +111,21 @@ static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct v
 
 /* The decades a sweep's shown series span (amplitude / ref, log10), at most
  * `decades` below the top: antiresonance dips would squash everything else. */
-static void log_range(const struct vr_sweep *sw, const size_t *at, size_t k, double ref, double decades, double *lo,
-		      double *hi)
+/* A held amplitude over the normaliser: ref w^-rp (floor motion given as a
+ * velocity or acceleration is a displacement falling as w^-rp). */
+static double normalised(const struct vr_sweep *sw, size_t p, size_t at, double ref, double rp)
 {
-	size_t nk = sw->nkeep;
+	return sw->amp[p * sw->nkeep + at] * (rp ? pow(sw->omega[p], rp) : 1) / ref;
+}
+
+static void log_range(const struct vr_sweep *sw, const size_t *at, size_t k, double ref, double rp, double decades,
+		      double *lo, double *hi)
+{
 	*lo = (double)INFINITY;
 	*hi = -(double)INFINITY;
 	for (size_t p = 0; p < sw->npts; p++)
 		for (size_t i = 0; i < k; i++) {
-			double v = sw->amp[p * nk + at[i]] / ref;
+			double v = normalised(sw, p, at[i], ref, rp);
 			if (v > 0) {
 				*lo = fmin(*lo, log10(v));
 				*hi = fmax(*hi, log10(v));
@@ -138,12 +144,11 @@ static void log_range(const struct vr_sweep *sw, const size_t *at, size_t k, dou
 
 /* Each shown series of a sweep on a log-amplitude axis; zeros sit below it. */
 static void log_series(cairo_t *cr, const struct vr_axes *a, const struct vr_sweep *sw, const size_t *at,
-		       const size_t *styles, size_t k, double ref, const double *x, double *y, double width)
+		       const size_t *styles, size_t k, double ref, double rp, const double *x, double *y, double width)
 {
-	size_t nk = sw->nkeep;
 	for (size_t i = 0; i < k; i++) {
 		for (size_t p = 0; p < sw->npts; p++) {
-			double v = sw->amp[p * nk + at[i]] / ref;
+			double v = normalised(sw, p, at[i], ref, rp);
 			y[p] = v > 0 ? fmax(log10(v), a->yt.lo - 1) : a->yt.lo - 1;
 		}
 		vr_plot_series(cr, a, x, y, sw->npts, styles[i], width);
@@ -168,7 +173,7 @@ enum sweep_norm {
 	NORM_NONE,	/* fixed forces and an unbalance together: no single normaliser */
 };
 
-static double sweep_reference(const struct vr_results *r, enum sweep_norm *norm)
+static double sweep_reference(const struct vr_results *r, enum sweep_norm *norm, double *rp)
 {
 	const struct vr_case *c = r->c;
 	double fmax_ = 0, umax = 0;
@@ -181,7 +186,8 @@ static double sweep_reference(const struct vr_results *r, enum sweep_norm *norm)
 		return *norm == NORM_UNBALANCE ? umax : 1;
 	}
 	*norm = fmax_ == 0 && c->base_given ? NORM_FLOOR : NORM_FORCE;
-	return *norm == NORM_FLOOR ? c->base_amp : fmax_ > 0 ? fmax_ : 1;
+	*rp = *norm == NORM_FLOOR ? (double)c->base_power : 0;
+	return *norm == NORM_FLOOR ? vr_case_base_peak(c) : fmax_ > 0 ? fmax_ : 1;
 }
 
 /* The frequency response and the run-up are one kind of figure: held
@@ -195,6 +201,7 @@ struct sweep_fig {
 	enum sweep_norm norm; /* what the frequency response is per unit of */
 	double xscale;	      /* rad/s to the axis unit */
 	double ref, decades;  /* amplitude normaliser, decades shown below the top */
+	double ref_pow;	      /* the normaliser falls as w^-ref_pow (floor velocity or acceleration given) */
 	size_t k, idx[VR_FIGURE_SERIES], at[VR_FIGURE_SERIES], style[VR_FIGURE_SERIES];
 	size_t dense; /* elastic mode groups inside the range */
 	const char *xtitle, *ytitle;
@@ -234,7 +241,7 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 		L->style[i] = vr_figure_dof_style(r, L->idx[i]);
 	L->dense = modes_in(r->modes, sw->omega[0], sw->omega[sw->npts - 1]);
 	if (!speed)
-		L->ref = sweep_reference(r, &L->norm);
+		L->ref = sweep_reference(r, &L->norm, &L->ref_pow);
 	L->xtitle = speed ? "motor speed (rpm)" : "frequency (Hz)";
 	L->ytitle = sweep_ytitle(speed, L->norm, sw->power);
 }
@@ -407,7 +414,7 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	double lo, hi, op = r->h->omega * L.xscale, xop = L.xlog ? log10(op) : op;
 	char note[600];
 	sweep_note(r, &L, note, sizeof note);
-	log_range(L.sw, L.at, L.k, L.ref, L.decades, &lo, &hi);
+	log_range(L.sw, L.at, L.k, L.ref, L.ref_pow, L.decades, &lo, &hi);
 	vr_figure_series_legend(cr, f, r, L.idx, L.k, 5);
 	double top = 16, foot = vr_figure_footnote_room(cr, f, W, note);
 	double hmag = speed ? H - top - foot : (H - foot - 6 - top) * 0.62;
@@ -419,7 +426,7 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	vr_plot_frame(cr, f, &a, speed, true, speed ? L.xtitle : NULL, L.ytitle);
 	operating_marker(cr, f, &a, xop);
 	mode_markers(cr, f, &a, m, L.xscale, L.xlog, speed);
-	log_series(cr, &a, L.sw, L.at, L.style, L.k, L.ref, x, y, L.line_w);
+	log_series(cr, &a, L.sw, L.at, L.style, L.k, L.ref, L.ref_pow, x, y, L.line_w);
 	if (!speed)
 		phase_panel(cr, f, &L, x, y, top + hmag + 8, W, H - foot - (top + hmag + 8), xop);
 	vr_figure_footnote(cr, f, W, H, note);

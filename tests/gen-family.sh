@@ -119,6 +119,7 @@ awk 'BEGIN {
 		print "]"
 	}
 	print "  scale: {stiffness: 4.0e8}"
+	print "  ground: row_sums   # a shear building: every storey spring is a translation"
 	print "damping: {ratio: 0.05}"
 	print "excitation:"
 	print "  omega: 10"

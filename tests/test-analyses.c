@@ -3,6 +3,7 @@
  * differences, the other algorithm. */
 #include <complex.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,7 +29,7 @@ static void test_sweep_one_dof(void)
 	struct vr_diag d = {0};
 	struct vr_modal *m;
 	struct vr_sweep *sw;
-	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0, NULL, NULL};
+	struct vr_forcing f = {.f_re = fr, .f_im = fi};
 	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK, "%s", d.msg);
 	CHECK(vr_sweep_run(1, M, K, C, m, zeta, &f, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	double z = 8 / (2 * sqrt(800 * 2));
@@ -40,8 +41,8 @@ static void test_sweep_one_dof(void)
 	CHECK(sw->modal_difference < 1e-12, "1-DOF: modal = direct (%g)", sw->modal_difference);
 	vr_sweep_free(sw);
 	/* base excitation: transmissibility |X/Y| = sqrt((1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2)) */
-	double kg[1] = {800}, cg[1] = {8}, zero[1] = {0};
-	struct vr_forcing b = {zero, zero, kg, cg, 1e-3, 0, NULL, NULL};
+	double gk[1] = {800 * 1e-3}, gc[1] = {8 * 1e-3}, zero[1] = {0}; /* (k, c) times Y = 1 mm */
+	struct vr_forcing b = {.f_re = zero, .f_im = zero, .gk_re = gk, .gk_im = zero, .gc_re = gc, .gc_im = zero};
 	CHECK(vr_sweep_run(1, M, K, C, m, zeta, &b, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	for (int i = 0; i < 5; i++) {
 		double r = w[i] / 20, q = 2 * z * r;
@@ -146,7 +147,7 @@ static void test_den_hartog(void)
 	struct vr_diag d = {0};
 	struct vr_modal *m;
 	struct vr_sweep *sw;
-	struct vr_forcing f = {fr, fi, NULL, NULL, 0, 0, NULL, NULL};
+	struct vr_forcing f = {.f_re = fr, .f_im = fi};
 	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK &&
 		      vr_sweep_run(2, M, K, C, m, zeta, &f, w, 4001, NULL, NULL, NULL, &sw, &d) == VR_OK,
 	      "%s", d.msg);
@@ -165,10 +166,10 @@ static void test_sensitivity(void)
 	char *names[3] = {"a", "b", "c"};
 	double mass[3] = {2, 1, 3}, zeta[3] = {0, 0, 0}, fre[3] = {1, 0, 0.5}, fim[3] = {0, 0, 0};
 	struct vr_spring sp[4] = {
-		{"k1", 0, VR_GROUND, 4000, 3, {0, 0}},
-		{"k2", 0, 1, 2500, 0, {0, 0}},
-		{"k3", 1, 2, 1800, 2, {0, 0}},
-		{"k4", 2, VR_GROUND, 900, 0, {0, 0}},
+		{"k1", 0, VR_GROUND, 4000, 3, SIZE_MAX, {0, 0}},
+		{"k2", 0, 1, 2500, 0, SIZE_MAX, {0, 0}},
+		{"k3", 1, 2, 1800, 2, SIZE_MAX, {0, 0}},
+		{"k4", 2, VR_GROUND, 900, 0, SIZE_MAX, {0, 0}},
 	};
 	c.n = 3;
 	c.names = c.labels = names;
@@ -484,8 +485,113 @@ static void test_modal_only(void)
 	vr_diag_free(&d);
 }
 
+static struct vr_run *analyse_text(const char *name, const char *y, unsigned plan)
+{
+	struct vr_analyse_opts o = {.plan = plan};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse(name, (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s: %s", name, d.msg);
+	vr_diag_free(&d);
+	return run;
+}
+
+/* The quarter car (Gillespie, Fundamentals of Vehicle Dynamics, ch. 5): body
+ * ms on ks, cs over the wheel mu on the tyre kt to the road y.  Body
+ * transmissibility X_s/Y = kt (ks + i w cs) / det Z with
+ * Z = [[ks - w^2 ms + i w cs, -(ks + i w cs)], [-(ks + i w cs), ks + kt - w^2 mu + i w cs]].
+ * The road given as a displacement, a velocity V = w0 Y (y = V/(i w), a
+ * quarter period later) or an acceleration A = w0^2 Y (phase pi: y = A e^{i
+ * pi}/(i w)^2 = Y at w0), under every grounded spring or
+ * named by the tyre's base entry, drives the same body motion; the sweep
+ * holds the given quantity's amplitude, so a velocity-given road is
+ * Y(w) = V / w along the frequency response. */
+static void test_quarter_car(void)
+{
+	const double ms = 250, mu = 40, ks = 16e3, cs = 1000, kt = 160e3, w0 = 2 * M_PI * 1.5, Y = 0.01;
+	static const char *const road[4] = {"{displacement: 0.01}", "[{springs: [tyre], displacement: 0.01}]",
+					    "{velocity: ", "{acceleration: "};
+	for (int form = 0; form < 4; form++) {
+		char base[200], y[1000];
+		snprintf(base, sizeof base, "%s", road[form]);
+		if (form >= 2)
+			snprintf(base, sizeof base, "%s%.17g%s}", road[form], form == 2 ? Y * w0 : Y * w0 * w0,
+				 form == 3 ? ", phase: 3.141592653589793" : "");
+		snprintf(y, sizeof y,
+			 "title: quarter car\nmasses: [{name: body, mass: %g}, {name: wheel, mass: %g}]\n"
+			 "springs:\n  - {name: suspension, between: [body, wheel], stiffness: %g, damping: %g}\n"
+			 "  - {name: tyre, between: [wheel, ground], stiffness: %g}\n"
+			 "excitation: {frequency_hz: 1.5, base: %s}\n"
+			 "analysis: {frequency_response: {from: 0.2, to: 30, points: 40}}\n",
+			 ms, mu, ks, cs, kt, base);
+		struct vr_run *run = analyse_text("quarter-car.yaml", y, 0);
+		if (!run)
+			continue;
+		double worst = 0;
+		for (size_t p = 0; p <= run->frf->npts; p++) { /* p = npts: the operating point */
+			double w = p < run->frf->npts ? run->frf->omega[p] : w0;
+			/* the road's displacement phasor: V / (i w), A e^{i pi} / (i w)^2 */
+			double complex yw = form < 2 ? Y : form == 2 ? Y * w0 / CMPLX(0, w) : Y * w0 * w0 / (w * w);
+			double complex s = CMPLX(ks, w * cs), z11 = ks - w * w * ms + CMPLX(0, w * cs),
+				       z22 = ks + kt - w * w * mu + CMPLX(0, w * cs);
+			double complex want =
+				kt * s * yw / (z11 * z22 - s * s); /* lags are behind sin wt: A e^{-i lag} */
+			const struct vr_sweep *sw = run->frf;
+			double complex got =
+				p < sw->npts ? sw->amp[p * sw->nkeep] * cexp(CMPLX(0, -sw->phase[p * sw->nkeep]))
+					     : CMPLX(run->h->re[0], run->h->im[0]);
+			worst = fmax(worst, cabs(got - want) / cabs(want));
+		}
+		CHECK(worst < 1e-10, "quarter car, road %s: body amplitude against the closed form (%.1e)", road[form],
+		      worst);
+		vr_run_free(run);
+	}
+}
+
+/* A bounce-pitch car in matrix form (Rao, Mechanical Vibrations, ex. 5.9
+ * numbers: m = 1000 kg, J = 810 kg m^2, front axle l1 = 1.0 m ahead of the
+ * centre of mass, rear l2 = 1.5 m behind, k1 = 18 kN/m, k2 = 22 kN/m, plus
+ * dampers) on a road that reaches the rear wheel later (phase -0.8): each
+ * support pushes bounce and pitch with its own vector, and the steady state
+ * equals an independent complex solve of (K - w^2 M + i w C) X = sum_s
+ * (k_s + i w c_s) Y_s. */
+static void test_half_car(void)
+{
+	const double m = 1000, J = 810, l1 = 1.0, l2 = 1.5, k1 = 18e3, k2 = 22e3, c1 = 1200, c2 = 1500,
+		     w = 2 * M_PI * 1.2;
+	char y[1500];
+	snprintf(y, sizeof y,
+		 "title: half car\nmatrices:\n  labels: [bounce, pitch]\n  mass: [%g, %g]\n"
+		 "  stiffness: [[%.17g, %.17g], [%.17g, %.17g]]\n  damping: [[%.17g, %.17g], [%.17g, %.17g]]\n"
+		 "  ground:\n    - {name: front, stiffness: [%.17g, %.17g], damping: [%.17g, %.17g]}\n"
+		 "    - {name: rear, stiffness: [%.17g, %.17g], damping: [%.17g, %.17g]}\n"
+		 "excitation:\n  frequency_hz: 1.2\n  base: [{support: front, displacement: 0.01}, "
+		 "{support: rear, displacement: 0.01, phase: -0.8}]\n",
+		 m, J, k1 + k2, -k1 * l1 + k2 * l2, -k1 * l1 + k2 * l2, k1 * l1 * l1 + k2 * l2 * l2, c1 + c2,
+		 -c1 * l1 + c2 * l2, -c1 * l1 + c2 * l2, c1 * l1 * l1 + c2 * l2 * l2, k1, -k1 * l1, c1, -c1 * l1, k2,
+		 k2 * l2, c2, c2 * l2);
+	struct vr_run *run = analyse_text("half-car.yaml", y, 0);
+	if (!run)
+		return;
+	double complex Z[4] = {k1 + k2 - w * w * m + CMPLX(0, w * (c1 + c2)),
+			       -k1 * l1 + k2 * l2 + CMPLX(0, w * (-c1 * l1 + c2 * l2)), 0,
+			       k1 * l1 * l1 + k2 * l2 * l2 - w * w * J + CMPLX(0, w * (c1 * l1 * l1 + c2 * l2 * l2))};
+	Z[2] = Z[1];
+	double complex yf = 0.01, yr = 0.01 * cexp(CMPLX(0, -0.8));
+	double complex F[2] = {CMPLX(k1, w * c1) * yf + CMPLX(k2, w * c2) * yr,
+			       CMPLX(-k1 * l1, -w * c1 * l1) * yf + CMPLX(k2 * l2, w * c2 * l2) * yr};
+	double complex det = Z[0] * Z[3] - Z[1] * Z[2];
+	double complex X[2] = {(Z[3] * F[0] - Z[1] * F[1]) / det, (Z[0] * F[1] - Z[2] * F[0]) / det};
+	for (int j = 0; j < 2; j++)
+		CHECK(cabs(CMPLX(run->h->re[j], run->h->im[j]) - X[j]) < 1e-12 * cabs(X[j]),
+		      "half car, DOF %d: per-support road against the complex solve (%.3g vs %.3g)", j, run->h->amp[j],
+		      cabs(X[j]));
+	vr_run_free(run);
+}
+
 int main(void)
 {
+	test_quarter_car();
+	test_half_car();
 	test_modal_only();
 	test_frf_quantity();
 	test_complex_modes();

@@ -1,10 +1,12 @@
 /* The case parser, the assembly, and results.json read back with libyaml. */
 #include <dirent.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 #include <yaml.h>
 
+#include "analyse.h"
 #include "case.h"
 #include "schema.h"
 #include "check.h"
@@ -185,6 +187,56 @@ static void test_results_json(const char *root)
 	vr_case_free(c);
 }
 
+/* The floor load is one function of the model: every sweep point and every
+ * what-if of lathe-floor (the floor moving under k6, k7) equals lathe's
+ * (forces k6 y, k7 y on the legs), but for those that change k6 or k7: a
+ * stiffer grounded spring takes more of a moving floor, where the lathe's
+ * leg forces stay as they are.  Before the floor load was one function, the
+ * small what-ifs took it from the row sums of the variant's total damping,
+ * modal part included, and the tuned absorber left the tool post at
+ * 0.942 um against 0.333 um. */
+static void test_floor_what_ifs(const char *root)
+{
+	char pa[1024], pb[1024];
+	snprintf(pa, sizeof pa, "%s/cases/lathe.yaml", root);
+	snprintf(pb, sizeof pb, "%s/cases/lathe-floor.yaml", root);
+	struct vr_analyse_opts o = {.plan = VR_NEED_ALL};
+	struct vr_run *a = NULL, *b = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse(pa, NULL, 0, &o, &a, &d) == VR_OK && vr_analyse(pb, NULL, 0, &o, &b, &d) == VR_OK, "%s",
+	      d.msg);
+	vr_diag_free(&d);
+	if (!a || !b || !a->measures || !b->measures || !a->speed || !b->speed || !a->frf || !b->frf) {
+		CHECK(false, "both lathes have their measures and sweeps");
+		goto done;
+	}
+	double worst = 0;
+	const struct vr_measures *ma = a->measures, *mb = b->measures;
+	size_t same = 0;
+	CHECK(ma->nmeas == mb->nmeas, "as many what-ifs (%zu, %zu)", ma->nmeas, mb->nmeas);
+	for (size_t i = 0; i < ma->nmeas; i++) {
+		const struct vr_measure *x = &ma->meas[i], *y = NULL;
+		for (size_t k = 0; k < mb->nmeas; k++)
+			y = !strcmp(mb->meas[k].what, x->what) ? &mb->meas[k] : y;
+		CHECK(y != NULL, "lathe-floor has the what-if '%s'", x->what);
+		if (!y || strstr(x->what, "ground)"))
+			continue;
+		same++;
+		for (size_t j = 0; j < ma->n + (x->absorber_amp > 0); j++)
+			worst = fmax(worst, fabs(y->amp[j] / x->amp[j] - 1));
+	}
+	CHECK(same >= 16 && worst < 1e-9, "%zu what-ifs of lathe-floor equal lathe's (%.1e)", same, worst);
+	const struct vr_sweep *sa[2] = {a->speed, a->frf}, *sb[2] = {b->speed, b->frf};
+	worst = 0;
+	for (int s = 0; s < 2; s++)
+		for (size_t p = 0; p < sa[s]->npts * sa[s]->nkeep && sa[s]->npts == sb[s]->npts; p++)
+			worst = fmax(worst, fabs(sb[s]->amp[p] / sa[s]->amp[p] - 1));
+	CHECK(worst < 1e-9, "the run-up and frequency response of lathe-floor equal lathe's (%.1e)", worst);
+done:
+	vr_run_free(a);
+	vr_run_free(b);
+}
+
 /* Floor motion y under k6, k7 is the same as forces k6 y, k7 y on the legs:
  * cases/lathe-floor.yaml must reproduce cases/lathe.yaml exactly. */
 static void test_base_excitation(const char *root)
@@ -194,7 +246,7 @@ static void test_base_excitation(const char *root)
 	struct vr_model *ma = NULL, *mb = NULL;
 	if (!a || !b)
 		goto done;
-	CHECK(b->base_given && b->base_amp > 0, "base motion parsed");
+	CHECK(b->base_given && vr_case_base_peak(b) > 0 && b->nsupports == 1, "base motion parsed");
 	CHECK(vr_model_assemble(a, &ma, &d) == VR_OK && vr_model_assemble(b, &mb, &d) == VR_OK, "%s", d.msg);
 	for (size_t j = 0; ma && mb && j < 6; j++) {
 		CHECK_CLOSE(mb->f_re[j], ma->f_re[j], 1e-12, 1e-12, "equivalent force of the floor motion");
@@ -241,5 +293,6 @@ int main(int argc, char **argv)
 	test_assembly(root);
 	test_results_json(root);
 	test_base_excitation(root);
+	test_floor_what_ifs(root);
 	return check_summary("case");
 }

@@ -171,7 +171,7 @@ static void test_figures(const char *root)
 		struct vr_sweep *frf = NULL, *spd = NULL;
 		struct vr_transient *tr = NULL;
 		double grid[300];
-		struct vr_forcing fc = {p.c->force_re, p.c->force_im, NULL, NULL, 0, 0, NULL, NULL};
+		struct vr_forcing fc = {.f_re = p.c->force_re, .f_im = p.c->force_im};
 		for (int k = 0; k < 300; k++)
 			grid[k] = 2 * M_PI * (1 + 40.0 * k / 299);
 		CHECK(vr_sweep_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL,

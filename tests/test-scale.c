@@ -185,7 +185,7 @@ static void test_modal_path(void)
 	double *grid = vec(npts);
 	for (size_t p = 0; p < npts; p++)
 		grid[p] = 5 + 60.0 * (double)p / (double)(npts - 1);
-	struct vr_forcing fc = {fr, fi, NULL, NULL, 0, 0, NULL, NULL};
+	struct vr_forcing fc = {.f_re = fr, .f_im = fi};
 	struct rows_seen seen = {n, 0, 0, vec(n)};
 	struct vr_rows rows = {count_row, &seen};
 	struct vr_sweep *sw = NULL;
@@ -398,7 +398,7 @@ static void test_large_measures(bool dashpot)
 				Zc[a * N + b] -= dz;
 				Zc[b * N + a] -= dz;
 			} else {
-				Fc[a != VR_GROUND ? a : b] += dz * c->base_amp;
+				Fc[a != VR_GROUND ? a : b] += dz * vr_case_base_peak(c); /* one floor, in phase */
 			}
 			LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)N, 1, (lapack_complex_double *)Zc, (lapack_int)N,
 				      ip, (lapack_complex_double *)Fc, (lapack_int)N);
