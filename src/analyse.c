@@ -331,6 +331,45 @@ static void truncation(const struct vr_case *c, const struct vr_modal *modes, co
 			modes->count, 100 * h->residual);
 }
 
+/* Rayleigh damping as the modal ratios of the modes just solved, its
+ * coefficients first fitted to two modes' ratios when the case asks. */
+static enum vr_status rayleigh(struct vr_run *run, struct vr_diag *d)
+{
+	struct vr_case *c = run->c;
+	struct vr_rayleigh *ry = &c->rayleigh;
+	const struct vr_modal *m = run->modes;
+	if (!ry->on)
+		return VR_OK;
+	if (ry->fit && ry->mode[1] >= m->count)
+		return vr_fail(d, VR_E_DATA, c->path, ry->loc.line, ry->loc.col,
+			       "rayleigh fit names mode %zu, but analysis.modes solves only the lowest %zu (expected "
+			       "modes: %zu or more)",
+			       ry->mode[1] + 1, m->count, ry->mode[1] + 1);
+	if (ry->fit && ry->mode[0] < m->rigid)
+		return vr_fail(d, VR_E_DATA, c->path, ry->loc.line, ry->loc.col,
+			       "rayleigh fit names mode %zu, a rigid-body mode (expected elastic modes, from %zu on)",
+			       ry->mode[0] + 1, m->rigid + 1);
+	if (ry->fit) {
+		size_t i = ry->mode[0], j = ry->mode[1];
+		vr_modal_rayleigh_fit(m->omega[i], m->omega[j], ry->ratio[0], ry->ratio[1], &ry->alpha, &ry->beta);
+		if (ry->alpha < 0 || ry->beta < 0 || !(m->omega[j] > m->omega[i]))
+			return vr_fail(
+				d, VR_E_DATA, c->path, ry->loc.line, ry->loc.col,
+				"ratios %g at mode %zu and %g at mode %zu need alpha = %.4g, beta = %.4g (expected "
+				"ratios a Rayleigh damping can meet: the second over the first between %.4g and "
+				"%.4g, at distinct frequencies)",
+				ry->ratio[0], i + 1, ry->ratio[1], j + 1, ry->alpha, ry->beta,
+				m->omega[i] / m->omega[j], m->omega[j] / m->omega[i]);
+	}
+	vr_modal_rayleigh(m->omega, m->basis < c->n ? m->basis : c->n, m->rigid, ry->alpha, ry->beta,
+			  c->zeta); /* the residual vectors too */
+	if (m->rigid && ry->alpha > 0)
+		vr_warn(d, c->path, ry->loc.line, ry->loc.col,
+			"rayleigh alpha would damp the %zu rigid-body mode%s; as modal damping it leaves %s undamped",
+			m->rigid, m->rigid > 1 ? "s" : "", m->rigid > 1 ? "them" : "it");
+	return VR_OK;
+}
+
 /* The modes: all, or the lowest ones with what they miss of each load's
  * static deflection (the applied forces, and the floor's push when the
  * floor moves). */
@@ -439,7 +478,7 @@ static enum vr_status stages(struct vr_run *run, const char *path, const unsigne
 		return s;
 	vr_modal_threads(run->c->n);
 	lap(run, VR_ST_LOAD, &last);
-	if ((s = modes(run, d)))
+	if ((s = modes(run, d)) || (s = rayleigh(run, d)))
 		return s;
 	lap(run, VR_ST_SOLVE, &last);
 	if ((s = steady(run, d)))

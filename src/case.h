@@ -55,6 +55,17 @@ struct vr_support {
 	struct vr_loc loc; /* the ground (matrix form) or base (topology) entry */
 };
 
+/* damping.rayleigh: C = alpha M + beta K as modal ratios
+ * zeta_k = alpha / (2 w_k) + beta w_k / 2, given or fitted to two modes'
+ * ratios (the analysis resolves the fit once it has the modes). */
+struct vr_rayleigh {
+	bool on, fit;
+	double alpha, beta; /* 1/s and s; the fit's once resolved */
+	size_t mode[2];	    /* the fit: 0-based modes, ascending */
+	double ratio[2];    /* and their ratios */
+	struct vr_loc loc;  /* the rayleigh mapping */
+};
+
 enum vr_form {
 	VR_FORM_TOPOLOGY, /* masses: + springs: */
 	VR_FORM_MATRICES, /* matrices: */
@@ -115,8 +126,9 @@ struct vr_case {
 	double *M, *K, *C; /* C may be NULL */
 	struct vr_loc loc_M, loc_K, loc_C;
 
-	double *zeta; /* n modal damping ratios in mode order, >= 0 */
+	double *zeta; /* n modal damping ratios in mode order, >= 0 (Rayleigh's, once the modes are known) */
 	struct vr_loc loc_zeta;
+	struct vr_rayleigh rayleigh;
 
 	bool excited; /* an excitation: block; false: a modal analysis (omega 0, no forces) */
 	enum vr_speed_kind speed_kind;

@@ -12,14 +12,72 @@
 #include <stdio.h>
 #include <string.h>
 
+/* damping.rayleigh: {alpha, beta} (either may be left out: 0), or
+ * {modes: [i, j], ratios: [zi, zj]} to fit them to. */
+static enum vr_status parse_rayleigh(struct vr_casewalk *x, yaml_node_t *m)
+{
+	static const struct vr_field tab[] = {{"alpha", false}, {"beta", false}, {"modes", false}, {"ratios", false}};
+	struct vr_case *c = x->c;
+	struct vr_rayleigh *ry = &c->rayleigh;
+	yaml_node_t *v[4];
+	enum vr_status s;
+	if ((s = fields(x, m, "damping.rayleigh", tab, 4, v)))
+		return s;
+	ry->on = true;
+	ry->loc = loc_of(m);
+	ry->fit = v[2] || v[3];
+	if (ry->fit && (v[0] || v[1]))
+		return at(x, v[0] ? v[0] : v[1],
+			  "rayleigh gives %s and a fit to modes (expected alpha and beta, or modes and ratios)",
+			  v[0] ? "alpha" : "beta");
+	if (!ry->fit) {
+		if (!v[0] && !v[1])
+			return at(x, m, "rayleigh gives no coefficient (expected alpha (1/s), beta (s), or both)");
+		if ((v[0] && (s = vr_schema_number_range(&x->y, v[0], "rayleigh alpha (1/s)", &ry->alpha, false))) ||
+		    (v[1] && (s = vr_schema_number_range(&x->y, v[1], "rayleigh beta (s)", &ry->beta, false))))
+			return s;
+		return VR_OK;
+	}
+	if (!v[2] || !v[3])
+		return at(x, m, "rayleigh fit needs %s (expected modes: [i, j] and ratios: [zi, zj])",
+			  v[2] ? "ratios" : "modes");
+	for (int k = 2; k < 4; k++)
+		if ((s = list(x, v[k], tab[k].key)) ||
+		    (seq_len(v[k]) != 2 &&
+		     (s = at(x, v[k], "rayleigh %s lists %zu (expected exactly two)", tab[k].key, seq_len(v[k])))))
+			return s;
+	for (size_t i = 0; i < 2; i++)
+		if ((s = vr_schema_count(&x->y, seq_at(x, v[2], i), "rayleigh mode", 1, c->n, &ry->mode[i])) ||
+		    (s = vr_schema_number_range(&x->y, seq_at(x, v[3], i), "rayleigh ratio", &ry->ratio[i], false)))
+			return s;
+	if (ry->mode[0] == ry->mode[1])
+		return at(x, seq_at(x, v[2], 1), "rayleigh fit names mode %zu twice (expected two different modes)",
+			  ry->mode[0]);
+	if (ry->mode[0] > ry->mode[1]) { /* ascending, each with its ratio */
+		size_t tm = ry->mode[0];
+		double tr = ry->ratio[0];
+		ry->mode[0] = ry->mode[1], ry->ratio[0] = ry->ratio[1];
+		ry->mode[1] = tm, ry->ratio[1] = tr;
+	}
+	ry->mode[0]--;
+	ry->mode[1]--;
+	return VR_OK;
+}
+
 enum vr_status vr_caseexcite_damping(struct vr_casewalk *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {{"ratio", false}};
+	static const struct vr_field tab[] = {{"ratio", false}, {"rayleigh", false}};
 	struct vr_case *c = x->c;
-	yaml_node_t *v[1];
+	yaml_node_t *v[2];
 	enum vr_status s;
-	if ((s = fields(x, map, "damping", tab, 1, v)) || !v[0])
+	if ((s = fields(x, map, "damping", tab, 2, v)))
 		return s;
+	if (v[0] && v[1])
+		return at(x, v[1], "damping gives both ratio and rayleigh (expected one of them)");
+	if (v[1])
+		return parse_rayleigh(x, v[1]);
+	if (!v[0])
+		return VR_OK;
 	c->loc_zeta = loc_of(v[0]);
 	if (v[0]->type == YAML_SEQUENCE_NODE) {
 		if (seq_len(v[0]) != c->n)

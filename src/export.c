@@ -210,6 +210,19 @@ static void json_modes(struct jw *w, const struct vr_modal *m, size_t n)
 }
 
 /* The excitation at the operating point and the steady state it drives. */
+/* Rayleigh damping's coefficients, fitted or given, when the case has it. */
+static void json_rayleigh(struct jw *w, const struct vr_case *c)
+{
+	if (!c->rayleigh.on)
+		return;
+	open_(w, "rayleigh", '{');
+	num(w, "alpha_1_s", c->rayleigh.alpha);
+	num(w, "beta_s", c->rayleigh.beta);
+	member(w, "fitted", true);
+	fputs(c->rayleigh.fit ? "true" : "false", w->f);
+	close_(w, '}', true);
+}
+
 /* The floor's motion: the quantity given, and each support's motion in it
  * and as a displacement at the running speed. */
 static void json_base(struct jw *w, const struct vr_case *c, double omega)
@@ -263,6 +276,7 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 
 	open_(w, "modal", '{');
 	nums(w, "damping_ratio", c->zeta, m->count, 1);
+	json_rayleigh(w, c);
 	nums(w, "force", h->modal_force, m->count, 1);
 	nums(w, "force_phase_rad", h->modal_force_phase, m->count, 1);
 	nums(w, "amplitude", h->modal_amp, m->count, 1);
@@ -300,6 +314,7 @@ static void json_modal_only(struct jw *w, const struct vr_results *r)
 {
 	open_(w, "modal", '{');
 	nums(w, "damping_ratio", r->c->zeta, r->modes->count, 1);
+	json_rayleigh(w, r->c);
 	close_(w, '}', true);
 	open_(w, "damping_check", '{');
 	member(w, "proportional", true);

@@ -350,8 +350,11 @@ static enum vr_status variant(const struct work *k, const struct change *ch, dou
 		fr[j] += creal(push);
 		fi[j] += cimag(push);
 	}
-	if ((s = vr_modal_solve(N, k->M2, k->K2, &md, d)) ||
-	    (s = vr_response_harmonic(N, k->M2, k->K2, k->C2, md, zeta, fr, fi, ch->wv, &hv, d)))
+	if ((s = vr_modal_solve(N, k->M2, k->K2, &md, d)))
+		goto done;
+	if (ch->modal && c->rayleigh.on) /* Rayleigh's ratios follow the variant's frequencies */
+		vr_modal_rayleigh(md->omega, md->count, md->rigid, c->rayleigh.alpha, c->rayleigh.beta, zeta);
+	if ((s = vr_response_harmonic(N, k->M2, k->K2, k->C2, md, zeta, fr, fi, ch->wv, &hv, d)))
 		goto done;
 	memcpy(amp, hv->amp, N * sizeof *amp);
 done:

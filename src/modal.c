@@ -588,3 +588,16 @@ enum vr_status vr_modal_damping_total(const struct vr_modal *m, const double *M,
 		C[i] += Cp[i];
 	return s;
 }
+
+void vr_modal_rayleigh(const double *omega, size_t count, size_t rigid, double alpha, double beta, double *zeta)
+{
+	for (size_t k = 0; k < count; k++)
+		zeta[k] = k < rigid ? 0 : alpha / (2 * omega[k]) + beta * omega[k] / 2;
+}
+
+void vr_modal_rayleigh_fit(double wi, double wj, double zi, double zj, double *alpha, double *beta)
+{
+	double den = wj * wj - wi * wi;
+	*alpha = 2 * wi * wj * (zi * wj - zj * wi) / den;
+	*beta = 2 * (zj * wj - zi * wi) / den;
+}

@@ -84,6 +84,16 @@ void vr_modal_threads(size_t n);
  * alone or not the first of its group). */
 size_t vr_modal_group_size(const struct vr_modal *m, size_t k);
 
+/* Rayleigh damping C = alpha M + beta K as the modal ratios it gives,
+ * zeta_k = alpha / (2 w_k) + beta w_k / 2 for the count modes of omega; the
+ * rigid modes (the first rigid, w = 0) get 0: modal damping cannot hold
+ * alpha's damping of rigid motion. */
+void vr_modal_rayleigh(const double *omega, size_t count, size_t rigid, double alpha, double beta, double *zeta);
+
+/* The alpha and beta that give ratio zi at wi and zj at wj (0 < wi < wj):
+ * the two equations of vr_modal_rayleigh solved exactly. */
+void vr_modal_rayleigh_fit(double wi, double wj, double zi, double zj, double *alpha, double *beta);
+
 /* Modal damping matrix C_m = M Phi diag(2 zeta_k omega_k) Phi^T M (n*n, into C,
  * which is overwritten).  Returns VR_E_NOMEM only. */
 enum vr_status vr_modal_damping(const struct vr_modal *m, const double *M, const double *zeta, double *C,

@@ -422,7 +422,9 @@ static struct vr_table *tb_damping(struct vr_arena *a, const struct vr_results *
 	bool prop = !r->model->physical_damping || r->caughey < 1e-8;
 	CELL(t, 1, 0) = "physical dampers";
 	CELL(t, 1, 1) = r->model->physical_damping ? "yes" : "none";
-	CELL(t, 1, 2) = vr_doc_str(a, "modal ratio ζ = %s on every mode", vr_text_placeholder(a, "zeta", r));
+	CELL(t, 1, 2) = r->c->rayleigh.on
+				? vr_doc_str(a, "modal ratios ζ = %s", vr_text_placeholder(a, "zeta", r))
+				: vr_doc_str(a, "modal ratio ζ = %s on every mode", vr_text_placeholder(a, "zeta", r));
 	CELL(t, 2, 0) = "Caughey ‖KM⁻¹C − CM⁻¹K‖ / ‖KM⁻¹C‖";
 	CELL(t, 2, 1) = vr_doc_num(a, r->caughey, 2);
 	CELL(t, 2, 2) = prop ? "proportional: the real modes decouple the damping"

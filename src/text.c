@@ -90,7 +90,12 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 		speed_text(r, buf, size);
 	else if (!strcmp(key, "frequency_hz"))
 		fmt_num(buf, size, h->omega / (2 * M_PI), -4);
-	else if (!strcmp(key, "zeta")) {
+	else if (!strcmp(key, "zeta") && c->rayleigh.on) {
+		char al[48], be[48];
+		vr_format_num(al, sizeof al, c->rayleigh.alpha, 0, -4);
+		vr_format_num(be, sizeof be, c->rayleigh.beta, 0, -4);
+		snprintf(buf, size, "α/(2ω) + βω/2 (Rayleigh: α = %s 1/s, β = %s s)", al, be);
+	} else if (!strcmp(key, "zeta")) {
 		bool same = true;
 		for (size_t k = 1; k < c->n; k++)
 			same &= c->zeta[k] == c->zeta[0];

@@ -2,6 +2,7 @@
  * excitation, each against an independent path: closed forms, finite
  * differences, the other algorithm. */
 #include <complex.h>
+#include <lapacke.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -588,8 +589,51 @@ static void test_half_car(void)
 	vr_run_free(run);
 }
 
+/* Rayleigh damping C = aM + bK (Chopra, Dynamics of Structures, sec.
+ * 11.4): the modal ratios are a/(2 w_i) + b w_i/2, and the steady state is
+ * the direct solve with that C; fitted to two modes it meets both ratios. */
+static void test_rayleigh(void)
+{
+	static const char model[] =
+		"title: chain\nmasses: [{name: a, mass: 2}, {name: b, mass: 1}, {name: c, mass: 3}]\n"
+		"springs: [{between: [a, ground], stiffness: 4000}, {between: [a, b], stiffness: "
+		"2500}, {between: [b, c], stiffness: 1800}]\n"
+		"excitation: {omega: 30, forces: [{at: a, amplitude: 1}, {at: c, amplitude: 0.5}]}\n";
+	char y[800];
+	const double al = 0.8, be = 2e-4, M[3] = {2, 1, 3};
+	snprintf(y, sizeof y, "%sdamping: {rayleigh: {alpha: %g, beta: %g}}\n", model, al, be);
+	struct vr_run *run = analyse_text("rayleigh.yaml", y, 0);
+	if (run) {
+		const struct vr_modal *m = run->modes;
+		for (size_t k = 0; k < 3; k++)
+			CHECK(fabs(run->c->zeta[k] / (al / (2 * m->omega[k]) + be * m->omega[k] / 2) - 1) < 1e-14,
+			      "Rayleigh ratio of mode %zu", k + 1);
+		double K[9] = {6500, -2500, 0, -2500, 4300, -1800, 0, -1800, 1800}, w = 30;
+		double complex Z[9], F[3] = {1, 0, 0.5};
+		for (int i = 0; i < 9; i++)
+			Z[i] = K[i] - (i % 4 == 0 ? w * w * M[i / 4] : 0) +
+			       CMPLX(0, w * (be * K[i] + (i % 4 == 0 ? al * M[i / 4] : 0)));
+		lapack_int ip[3];
+		LAPACKE_zgesv(LAPACK_ROW_MAJOR, 3, 1, (lapack_complex_double *)Z, 3, ip, (lapack_complex_double *)F, 1);
+		for (size_t j = 0; j < 3; j++)
+			CHECK(cabs(CMPLX(run->h->re[j], run->h->im[j]) - F[j]) < 1e-12 * cabs(F[j]),
+			      "Rayleigh steady state of DOF %zu against the direct solve with C = aM + bK", j + 1);
+		vr_run_free(run);
+	}
+	snprintf(y, sizeof y, "%sdamping: {rayleigh: {modes: [3, 1], ratios: [0.05, 0.02]}}\n", model);
+	if (!(run = analyse_text("rayleigh-fit.yaml", y, 0)))
+		return;
+	CHECK_CLOSE(run->c->zeta[0], 0.02, 1e-13, 0, "fitted Rayleigh meets mode 1's ratio");
+	CHECK_CLOSE(run->c->zeta[2], 0.05, 1e-13, 0, "fitted Rayleigh meets mode 3's ratio");
+	const struct vr_rayleigh *ry = &run->c->rayleigh;
+	CHECK_CLOSE(run->c->zeta[1], ry->alpha / (2 * run->modes->omega[1]) + ry->beta * run->modes->omega[1] / 2,
+		    1e-14, 0, "mode 2 between them");
+	vr_run_free(run);
+}
+
 int main(void)
 {
+	test_rayleigh();
 	test_quarter_car();
 	test_half_car();
 	test_modal_only();
