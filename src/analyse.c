@@ -203,38 +203,57 @@ static enum vr_status speed_sweep(struct ctx *x)
 		     &x->run->speed);
 }
 
+/* How long a history runs: as asked, else until the slowest free
+ * vibration decays by 1000, within 10..200 periods of the forcing (of the
+ * lowest elastic mode for a free vibration). */
+static enum vr_status history_length(struct ctx *x, double *dur, struct vr_diag *d)
+{
+	const struct vr_run *run = x->run;
+	const struct vr_case *c = run->c;
+	const struct vr_modal *modes = run->modes;
+	size_t nm = modes->count, first = modes->rigid < nm ? modes->rigid : 0;
+	double *mc = calloc(modes->basis, sizeof *mc), slow = (double)INFINITY;
+	if (!mc)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	enum vr_status s = vr_response_modal_c(c->n, x->Cp, modes, c->zeta, mc, d);
+	for (size_t k = first; !s && k < nm; k++)
+		if (mc[k] > 0)
+			slow = fmin(slow, mc[k] / 2);
+	free(mc);
+	double w = run->h ? run->h->omega : modes->omega[first], T = w > 0 ? 2 * M_PI / w : 1;
+	*dur = c->transient_duration > 0 ? c->transient_duration : fmin(fmax(log(1000) / slow, 10 * T), 200 * T);
+	return s;
+}
+
 static enum vr_status start_up(struct ctx *x)
 {
 	struct vr_run *run = x->run;
 	const struct vr_case *c = run->c;
 	const struct vr_modal *modes = run->modes;
 	const struct vr_harmonic *h = run->h;
-	if (!c->transient_on && !(x->o->plan & VR_NEED_TRANSIENT))
+	if (!c->transient_on && !(x->o->plan & VR_NEED_TRANSIENT && h))
 		return VR_OK;
-	size_t nm = modes->count, first = modes->rigid < nm ? modes->rigid : 0;
-	/* long enough for the slowest free vibration to decay by 1000, within 10..200 periods */
-	double slow = (double)INFINITY;
-	for (size_t k = first; k < nm; k++)
-		if (h->modal_c[k] > 0)
-			slow = fmin(slow, h->modal_c[k] / 2);
-	double T = 2 * M_PI / h->omega, dur = c->transient_duration > 0 ? c->transient_duration : log(1000) / slow;
-	if (!(c->transient_duration > 0))
-		dur = fmin(fmax(dur, 10 * T), 200 * T);
+	size_t nm = modes->count;
+	double dur = 0;
+	enum vr_status s;
+	if ((s = history_length(x, &dur, x->d)))
+		return s;
 	bool exact = !x->Cp || run->r.caughey < 1e-8;
 	/* Newmark: a step of at most 1/40 of the shortest period, three
 	 * passes over n x n matrices a step (counted 10x: memory-bound) */
 	double nd = (double)c->n, dt = dur / (double)(c->transient_samples - 1),
-	       wmax = fmax(h->omega, modes->omega[nm - 1]);
+	       wmax = fmax(h ? h->omega : 0, modes->omega[nm - 1]);
 	double steps = (double)c->transient_samples * ceil(dt / (2 * M_PI / wmax / 40));
 	if (!exact && !c->transient_on &&
 	    !affordable(steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c, "start-up transient", x->d))
 		return VR_OK;
 	struct stream st;
-	enum vr_status s;
 	if ((s = stream_open(x->csv, "transient.csv", "t", 1, c, false, 0, &st, x->d)))
 		return s;
+	struct vr_start start = {c->x0, c->v0};
 	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, modes, c->zeta, run->model->f_re,
-			     run->model->f_im, h, dur, c->transient_samples, exact, &st.rows, &run->transient, x->d);
+			     run->model->f_im, h, &start, dur, c->transient_samples, exact, &st.rows, &run->transient,
+			     x->d);
 	return stream_end(x->csv, &st, s, run->transient, x->d);
 }
 
@@ -249,16 +268,14 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 	const struct vr_harmonic *h = run->h;
 	size_t nm = modes->count, first = modes->rigid < nm ? modes->rigid : 0;
 	const double *Cp = m->physical_damping ? m->C : NULL;
-	if (!c->excited) /* every one of them answers a forcing */
-		return VR_OK;
 	struct ctx x = {run,
 			o,
 			o->stream_csv ? run->out : NULL,
 			Cp,
 			vr_model_forcing(m, c),
 			0,
-			modes->omega[first] > 0 ? modes->omega[first] : h->omega,
-			fmax(modes->omega[nm - 1], h->omega),
+			modes->omega[first] > 0 || !h ? modes->omega[first] : h->omega,
+			fmax(modes->omega[nm - 1], h ? h->omega : 0),
 			NULL,
 			d};
 	/* a sweep point: one complex LU of order n, or almost nothing */
@@ -268,6 +285,11 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 	if (!(x.grid = calloc(pts, sizeof *x.grid)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	enum vr_status s;
+	if (!c->excited) { /* a modal analysis: at most a free vibration */
+		s = start_up(&x);
+		free(x.grid);
+		return s;
+	}
 	if (!(s = frequency_response(&x)) && !(s = speed_sweep(&x)) && !(s = start_up(&x)) &&
 	    (c->measures_on || (o->plan & VR_NEED_MEASURES))) {
 		size_t target = c->measures_target_given ? c->measures_target : h->largest;

@@ -644,6 +644,8 @@ void vr_case_free(struct vr_case *c)
 	free(c->K);
 	free(c->C);
 	free(c->zeta);
+	free(c->x0);
+	free(c->v0);
 	free(c->force_re);
 	free(c->unb_re);
 	free(c->unb_im);

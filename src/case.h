@@ -173,6 +173,8 @@ struct vr_case {
 	bool transient_on;	   /* analysis.transient */
 	double transient_duration; /* s */
 	size_t transient_samples;
+	double *x0, *v0; /* analysis.transient.initial: n each, m and m/s (both NULL: from rest) */
+	struct vr_loc loc_initial;
 	bool measures_on; /* analysis.measures */
 	bool measures_target_given;
 	size_t measures_target; /* DOF whose amplitude the measures reduce */

@@ -8,7 +8,80 @@
 #include "caseanalysis.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+/* One part of the initial state: {MASS: value, ...} into a new n-array. */
+static enum vr_status initial_part(struct vr_casewalk *x, yaml_node_t *m, const char *what, double **out)
+{
+	struct vr_case *c = x->c;
+	enum vr_status s;
+	if (m->type != YAML_MAPPING_NODE || m->data.mapping.pairs.top == m->data.mapping.pairs.start)
+		return at(x, m, "initial %s is %s (expected a mapping of mass names to values, e.g. {%s: 0.01})", what,
+			  m->type == YAML_MAPPING_NODE ? "empty" : vr_schema_kind(m), c->names[0]);
+	if (!ALLOC(x, *out, c->n))
+		return x->y.d->status;
+	bool *seen = calloc(c->n, sizeof *seen);
+	if (!seen)
+		return vr_fail(x->y.d, VR_E_NOMEM, x->y.file, 0, 0, "out of memory");
+	char label[64];
+	snprintf(label, sizeof label, "initial %s", what);
+	s = VR_OK;
+	for (yaml_node_pair_t *p = m->data.mapping.pairs.start; !s && p < m->data.mapping.pairs.top; p++) {
+		yaml_node_t *k = vr_schema_node(&x->y, p->key), *v = vr_schema_node(&x->y, p->value);
+		size_t j;
+		if ((s = vr_casewalk_dof_ref(x, k, label, false, &j)))
+			break;
+		if (seen[j])
+			s = at(x, k, "initial %s gives %s twice (expected one value per mass)", what, c->names[j]);
+		else
+			s = vr_schema_number(&x->y, v, label, &(*out)[j]);
+		seen[j] = true;
+	}
+	free(seen);
+	return s;
+}
+
+/* analysis.transient.initial: the state the history starts from. */
+static enum vr_status parse_initial(struct vr_casewalk *x, yaml_node_t *m)
+{
+	static const struct vr_field tab[] = {{"displacement", false}, {"velocity", false}};
+	struct vr_case *c = x->c;
+	yaml_node_t *v[2];
+	enum vr_status s;
+	if ((s = fields(x, m, "analysis.transient.initial", tab, 2, v)))
+		return s;
+	c->loc_initial = loc_of(m);
+	if (!v[0] && !v[1])
+		return at(x, m,
+			  "initial gives no state (expected displacement: {...} (m), velocity: {...} (m/s), or both)");
+	if ((v[0] && (s = initial_part(x, v[0], "displacement", &c->x0))) ||
+	    (v[1] && (s = initial_part(x, v[1], "velocity", &c->v0))))
+		return s;
+	return VR_OK;
+}
+
+/* analysis.transient: its length, samples and initial state. */
+static enum vr_status parse_transient(struct vr_casewalk *x, yaml_node_t *m)
+{
+	static const struct vr_field tab[] = {{"duration", false}, {"samples", false}, {"initial", false}};
+	struct vr_case *c = x->c;
+	yaml_node_t *t[3];
+	enum vr_status s;
+	c->transient_on = true;
+	if ((s = fields(x, m, "analysis.transient", tab, 3, t)))
+		return s;
+	if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "duration", &c->transient_duration, true))) ||
+	    (t[1] && (s = vr_schema_count(&x->y, t[1], "samples", 2, VR_MAX_SAMPLES, &c->transient_samples))) ||
+	    (t[2] && (s = parse_initial(x, t[2]))))
+		return s;
+	if (!c->excited && !t[2])
+		return at(x, m,
+			  "analysis.transient needs an excitation or an initial state, and the case has neither "
+			  "(expected initial: {displacement: {MASS: m}, velocity: {MASS: m/s}})");
+	return VR_OK;
+}
 
 enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 {
@@ -24,15 +97,14 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 	size_t pick;
 	static const struct vr_field stab[] = {
 		{"from_rpm", false}, {"to_rpm", false}, {"points", false}, {"margin", false}};
-	static const struct vr_field rtab[] = {{"duration", false}, {"samples", false}};
 	static const struct vr_field mtab[] = {{"target", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[7], *t[5];
 	enum vr_status s;
 	if ((s = fields(x, map, "analysis", tab, 7, v)))
 		return s;
-	for (size_t i = 0; i < 6 && !c->excited; i++) /* all but modes respond to a forcing */
-		if (v[i])
+	for (size_t i = 0; i < 6 && !c->excited; i++) /* all but modes (and a free vibration) respond to a forcing */
+		if (v[i] && i != 4)
 			return at(x, v[i],
 				  "analysis.%s needs an excitation, and the case has none (expected an excitation: "
 				  "block, or no %s)",
@@ -76,14 +148,8 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 			return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)",
 				  vr_schema_scalar(t[3]));
 	}
-	if (v[4]) {
-		c->transient_on = true;
-		if ((s = fields(x, v[4], "analysis.transient", rtab, 2, t)))
-			return s;
-		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "duration", &c->transient_duration, true))) ||
-		    (t[1] && (s = vr_schema_count(&x->y, t[1], "samples", 2, VR_MAX_SAMPLES, &c->transient_samples))))
-			return s;
-	}
+	if (v[4] && (s = parse_transient(x, v[4])))
+		return s;
 	if (v[5]) {
 		c->measures_on = true;
 		if ((s = fields(x, v[5], "analysis.measures", mtab, 1, t)))

@@ -49,12 +49,15 @@ static size_t shown_dofs(const struct vr_results *r, size_t *idx, size_t max)
 }
 
 /* The line style (colour and dash) of DOF j in every figure of a report:
- * its rank by steady amplitude, so the largest responder is always the
- * first colour and a mass never changes colour between figures. */
+ * its rank by steady amplitude (a free vibration's peak when there is no
+ * steady state), so the largest responder is always the first colour and a
+ * mass never changes colour between figures. */
 size_t vr_figure_dof_style(const struct vr_results *r, size_t j)
 {
-	const double *a = r->h->amp;
+	const double *a = r->h ? r->h->amp : r->transient ? r->transient->peak : NULL;
 	size_t rank = 0;
+	if (!a)
+		return j;
 	for (size_t i = 0; i < r->c->n; i++)
 		rank += a[i] > a[j] || (a[i] == a[j] && i < j);
 	return rank;
@@ -511,10 +514,13 @@ static void transient_layout(cairo_t *cr, const struct vr_fonts *f, const struct
 	for (size_t i = 0; i < L->k; i++)
 		L->idx[i] = tr->keep[L->at[i]];
 	snprintf(L->note, sizeof L->note,
-		 "The forcing switches on at t = 0 with the machine at rest; %s. Dashed vertical line: from here on "
-		 "the mass stays within 5 %% of its steady amplitude.%s",
+		 "%s; %s. Dashed vertical line: from here on the mass stays within 5 %% of %s.%s",
+		 !tr->forced	 ? "Free vibration from the case's initial state (no excitation)"
+		 : tr->from_rest ? "The forcing switches on at t = 0 with the machine at rest"
+				 : "The forcing switches on at t = 0 from the case's initial state",
 		 tr->exact ? "exact solution of each damped modal equation"
 			   : "Newmark integration (non-proportional damping)",
+		 tr->forced ? "its steady amplitude" : "its peak",
 		 r->c->n > L->k ? " Drawn: the masses with the largest start-up peaks; every mass's peak and settling "
 				  "time are in results.json."
 				: "");
@@ -544,40 +550,46 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 		goto done;
 	for (size_t i = 0; i < ns; i++)
 		t[i] = tr->duration * (double)i / (double)(ns - 1);
-	const char *names[2] = {"start-up from rest", "steady state"};
+	const char *names[2] = {!tr->forced	? "free vibration"
+				: tr->from_rest ? "start-up from rest"
+						: "start-up",
+				"steady state"};
 	size_t styles[2] = {vr_figure_dof_style(r, idx[0]) | VR_SOLID, VR_GREY};
-	legend(cr, f, 0, 5, names, styles, 2);
+	legend(cr, f, 0, 5, names, styles, h ? 2 : 1);
 	const char *tp;
 	double ts = vr_format_si(tr->duration, &tp);
 	char ttitle[32];
 	snprintf(ttitle, sizeof ttitle, "t (%ss)", tp);
 	double ph = (H - 16 - L.note_h) / (double)k, most = 0;
 	for (size_t p = 0; p < k; p++)
-		most = fmax(most, fmax(tr->peak[idx[p]], h->amp[idx[p]]));
+		most = fmax(most, fmax(tr->peak[idx[p]], h ? h->amp[idx[p]] : 0));
 	struct vr_ticks probe; /* one unit for every panel */
 	vr_plot_ticks(-most * 1.05, most * 1.05, 5, true, &probe);
 	const char *yp;
 	double ysc = vr_format_si(probe.hi * 0.999, &yp);
 	for (size_t p = 0; p < k; p++) {
 		size_t j = idx[p];
+		double aj = h ? h->amp[j] : 0;
 		for (size_t i = 0; i < ns; i++) {
 			y[i] = tr->x[i * tr->nkeep + at[p]];
-			ys[i] = h->amp[j] * sin(h->omega * t[i] - h->phase[j]);
+			ys[i] = h ? aj * sin(h->omega * t[i] - h->phase[j]) : 0;
 		}
-		double big = fmax(tr->peak[j], h->amp[j]);
+		double big = fmax(tr->peak[j], aj);
 		if (!(big > 1e-12 * most))
 			big = most;
-		char name[400], info[200], pk[32], st[32], ratio[32], yt[64], xs[32];
+		char name[400], info[200], pk[32], st[32], ratio[48] = "", yt[64], xs[32];
 		vr_figure_dof_name(r, j, name, sizeof name);
 		vr_format_num(pk, sizeof pk, tr->peak[j] * ysc, 0, 4);
 		vr_format_num(st, sizeof st, tr->settle[j] * ts, 0, 3);
-		vr_format_num(ratio, sizeof ratio, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 0, 3);
+		if (h) {
+			char q[32];
+			vr_format_num(q, sizeof q, aj > 0 ? tr->peak[j] / aj : 0, 0, 3);
+			snprintf(ratio, sizeof ratio, " (%s× steady)", q);
+		}
 		if (tr->settle[j] >= tr->duration * 0.999)
-			snprintf(info, sizeof info, "peak %s %sm (%s× steady), not within 5 %% by the end", pk, yp,
-				 ratio);
+			snprintf(info, sizeof info, "peak %s %sm%s, not within 5 %% by the end", pk, yp, ratio);
 		else
-			snprintf(info, sizeof info, "peak %s %sm (%s× steady), within 5 %% after %s %ss", pk, yp, ratio,
-				 st, tp);
+			snprintf(info, sizeof info, "peak %s %sm%s, within 5 %% after %s %ss", pk, yp, ratio, st, tp);
 		vr_format_subscript(xs, sizeof xs, "x", j + 1);
 		snprintf(yt, sizeof yt, "%s (%sm)", xs, yp);
 		double py = 16 + (double)p * ph;
@@ -590,7 +602,8 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 		vr_plot_axes(cr, f, 0, py + 13, W, ph - 17, 0, tr->duration, -big * 1.05, big * 1.05, true, ts, ysc,
 			     true, true, ttitle, yt, &a);
 		vr_plot_frame(cr, f, &a, bottom, true, bottom ? ttitle : NULL, yt);
-		vr_plot_series(cr, &a, t, ys, ns, VR_GREY, 0.7);
+		if (h)
+			vr_plot_series(cr, &a, t, ys, ns, VR_GREY, 0.7);
 		vr_plot_series(cr, &a, t, y, ns, vr_figure_dof_style(r, j) | VR_SOLID, 0.8);
 		marker(cr, f, &a, tr->settle[j], NULL, false);
 	}
@@ -612,9 +625,12 @@ static const char *responses_caption(const struct vr_results *r, char *buf, size
 
 static const char *transient_caption(const struct vr_results *r, char *buf, size_t size)
 {
+	const char *what = r->transient->forced ? "Start-up transient" : "Free vibration";
 	if (r->c->n <= TRANSIENT_PANELS)
-		return NULL;
-	snprintf(buf, size, "Start-up transient of the %d masses with the largest start-up peaks", TRANSIENT_PANELS);
+		snprintf(buf, size, "%s", what);
+	else
+		snprintf(buf, size, "%s of the %d masses with the largest %speaks", what, TRANSIENT_PANELS,
+			 r->transient->forced ? "start-up " : "");
 	return buf;
 }
 

@@ -28,86 +28,122 @@ static void sha256_case(const struct vr_case *c, char out[65])
 	g_free(hex);
 }
 
-static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_template *t, const struct vr_results *r,
-			    const struct vr_report_opts *o, struct vr_diag *dg)
+/* What one section adds to the document: nothing at all when what it
+ * shows was not computed (a figure or table of an analysis left out). */
+static enum vr_status section(struct vr_doc *d, cairo_t *cr, const struct vr_template *t, const struct vr_section *se,
+			      const struct vr_results *r, const struct vr_report_opts *o, struct vr_diag *dg)
 {
 	const struct vr_fonts *f = &t->fonts;
 	double cw = t->pw - t->ml - t->mr, ch = t->ph - t->mt - t->mb;
 	char buf[8192], title[200];
 	enum vr_status s;
-	for (size_t i = 0; i < t->ns; i++) {
-		const struct vr_section *se = &t->s[i];
-		struct vr_block *b;
-		if (se->when != VR_WHEN_ALWAYS && (se->when == VR_WHEN_EXCITED) != r->c->excited)
-			continue;
-		switch (se->kind) {
-		case S_TITLE:
-			vr_text_front(d, r, o, f);
+	struct vr_block *b;
+	switch (se->kind) {
+	case S_TITLE:
+		vr_text_front(d, r, o, f);
+		break;
+	case S_HEADING: /* held by build until something follows it */
+		break;
+	case S_PARAGRAPH:
+		if ((s = vr_text_expand(se->text, r, buf, sizeof buf, t->path, se->line, se->col, dg)))
+			return s;
+		vr_doc_text(d, buf, f->body, false, 5);
+		break;
+	case S_FIGURE:
+		if (!(b = vr_doc_add(d)))
 			break;
-		case S_HEADING:
-			if ((s = vr_text_expand(se->text, r, buf, sizeof buf, t->path, se->line, se->col, dg)))
-				return s;
-			vr_doc_heading(d, buf, f->heading);
+		if (vr_figure_find(se->name)->available && !vr_figure_find(se->name)->available(r)) {
+			d->nb--; /* that analysis did not run: nothing to show */
 			break;
-		case S_PARAGRAPH:
-			if ((s = vr_text_expand(se->text, r, buf, sizeof buf, t->path, se->line, se->col, dg)))
-				return s;
-			vr_doc_text(d, buf, f->body, false, 5);
-			break;
-		case S_FIGURE:
+		}
+		b->kind = B_FIGURE;
+		b->fig = vr_figure_find(se->name);
+		b->fig_h = fmin(b->fig->height(cr, f, r, cw), ch - 40);
+		b->caption = vr_doc_str(&d->a, "<b>Figure %d.</b> %s", ++d->nfig,
+					se->caption ? vr_doc_esc(&d->a, se->caption)
+						    : vr_figure_title(b->fig, r, title, sizeof title));
+		b->before = 8;
+		break;
+	case S_TABLE:
+		for (size_t which = 0; which < 3; which++) {
+			struct vr_table *tb = vr_table_make(&d->a, se->name, r, which);
+			if (!tb)
+				continue;
 			if (!(b = vr_doc_add(d)))
 				break;
-			if (vr_figure_find(se->name)->available && !vr_figure_find(se->name)->available(r)) {
-				d->nb--; /* that analysis did not run: nothing to show */
-				break;
-			}
-			b->kind = B_FIGURE;
-			b->fig = vr_figure_find(se->name);
-			b->fig_h = fmin(b->fig->height(cr, f, r, cw), ch - 40);
-			b->caption = vr_doc_str(&d->a, "<b>Figure %d.</b> %s", ++d->nfig,
-						se->caption ? vr_doc_esc(&d->a, se->caption)
-							    : vr_figure_title(b->fig, r, title, sizeof title));
+			b->kind = B_TABLE;
+			b->tab = tb;
+			b->caption = vr_doc_str(&d->a, "Table %d. %s", ++d->ntab,
+						se->caption && which == 0 ? vr_doc_esc(&d->a, se->caption) : tb->title);
 			b->before = 8;
-			break;
-		case S_TABLE:
-			for (size_t which = 0; which < 3; which++) {
-				struct vr_table *tb = vr_table_make(&d->a, se->name, r, which);
-				if (!tb)
-					continue;
-				if (!(b = vr_doc_add(d)))
-					break;
-				b->kind = B_TABLE;
-				b->tab = tb;
-				b->caption = vr_doc_str(&d->a, "Table %d. %s", ++d->ntab,
-							se->caption && which == 0 ? vr_doc_esc(&d->a, se->caption)
-										  : tb->title);
-				b->before = 8;
-				vr_doc_measure_table(cr, f, tb, cw);
-			}
-			if (!strcmp(se->name, "matrices") && r->c->n > 10)
-				vr_doc_text(d,
-					    vr_doc_str(&d->a,
-						       "<i>The %zu×%zu matrices are too large to print; they are "
-						       "in the case file.</i>",
-						       r->c->n, r->c->n),
-					    f->small, false, 6);
-			break;
-		case S_CONCLUSIONS:
-			vr_text_conclusions(d, r, f);
-			break;
-		case S_PROVENANCE:
-			vr_text_provenance(d, r, o, f);
-			break;
-		case S_VALIDATION:
-			vr_text_validation(d, r, se, f, cw, cr);
-			break;
-		case S_MEASURES:
-			vr_text_measures(d, r, se, f);
-			break;
-		case S_PAGEBREAK:
-			if ((b = vr_doc_add(d)))
-				b->kind = B_BREAK;
-			break;
+			vr_doc_measure_table(cr, f, tb, cw);
+		}
+		if (!strcmp(se->name, "matrices") && r->c->n > 10)
+			vr_doc_text(d,
+				    vr_doc_str(&d->a,
+					       "<i>The %zu×%zu matrices are too large to print; they are "
+					       "in the case file.</i>",
+					       r->c->n, r->c->n),
+				    f->small, false, 6);
+		break;
+	case S_CONCLUSIONS:
+		vr_text_conclusions(d, r, f);
+		break;
+	case S_PROVENANCE:
+		vr_text_provenance(d, r, o, f);
+		break;
+	case S_VALIDATION:
+		vr_text_validation(d, r, se, f, cw, cr);
+		break;
+	case S_MEASURES:
+		vr_text_measures(d, r, se, f);
+		break;
+	case S_PAGEBREAK:
+		if ((b = vr_doc_add(d)))
+			b->kind = B_BREAK;
+		break;
+	}
+	return VR_OK;
+}
+
+/* A heading held back until its section shows something, then put before
+ * what it shows (block nb0 on): a heading over nothing is left out, and the
+ * numbers count only the headings printed. */
+static void heading_at(struct vr_doc *d, const char *text, double size, size_t nb0)
+{
+	size_t nb = d->nb;
+	vr_doc_heading(d, text, size);
+	if (d->nb != nb + 1)
+		return;
+	struct vr_block h = d->b[nb];
+	memmove(&d->b[nb0 + 1], &d->b[nb0], (nb - nb0) * sizeof *d->b);
+	d->b[nb0] = h;
+}
+
+static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_template *t, const struct vr_results *r,
+			    const struct vr_report_opts *o, struct vr_diag *dg)
+{
+	const struct vr_fonts *f = &t->fonts;
+	double cw = t->pw - t->ml - t->mr;
+	char pending[8192];
+	bool held = false;
+	enum vr_status s;
+	for (size_t i = 0; i < t->ns; i++) {
+		const struct vr_section *se = &t->s[i];
+		if (se->when != VR_WHEN_ALWAYS && (se->when == VR_WHEN_EXCITED) != r->c->excited)
+			continue;
+		if (se->kind == S_HEADING) {
+			if ((s = vr_text_expand(se->text, r, pending, sizeof pending, t->path, se->line, se->col, dg)))
+				return s;
+			held = true;
+			continue;
+		}
+		size_t nb0 = d->nb;
+		if ((s = section(d, cr, t, se, r, o, dg)))
+			return s;
+		if (held && d->nb > nb0 && se->kind != S_PAGEBREAK) {
+			heading_at(d, pending, f->heading, nb0);
+			held = false;
 		}
 	}
 	if (d->a.failed)

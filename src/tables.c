@@ -362,6 +362,48 @@ static struct vr_table *tb_critical_speeds(struct vr_arena *a, const struct vr_r
 	return t;
 }
 
+/* A free vibration: each mass's start, peak and decay, largest peaks first. */
+static struct vr_table *tb_free_vibration(struct vr_arena *a, const struct vr_results *r)
+{
+	const struct vr_transient *tr = r->transient;
+	const struct vr_case *c = r->c;
+	size_t n = c->n, rows = n < TABLE_ROWS ? n : TABLE_ROWS, *order = vr_doc_alloc(a, n * sizeof *order);
+	double *x0 = vr_doc_alloc(a, 3 * rows * sizeof *x0), *v0 = x0 ? x0 + rows : NULL,
+	       *pk = x0 ? x0 + 2 * rows : NULL;
+	struct vr_table *t = vr_table_new(a, rows + 1, 5);
+	if (!order || !x0 || !t)
+		return NULL;
+	for (size_t j = 0; j < n; j++) /* by peak, descending; ties keep DOF order */
+		for (size_t i = order[j] = j; i > 0 && tr->peak[order[i]] > tr->peak[order[i - 1]]; i--) {
+			size_t s = order[i];
+			order[i] = order[i - 1];
+			order[i - 1] = s;
+		}
+	const char *hd[] = {"mass", "initial x", "initial v (m/s)", "peak", "below 5 % of the peak after"};
+	vr_table_header(t, hd);
+	t->align[0] = VR_LEFT;
+	for (size_t i = 0; i < rows; i++) {
+		size_t j = order[i];
+		char nm[400];
+		vr_figure_dof_name(r, j, nm, sizeof nm);
+		x0[i] = c->x0 ? c->x0[j] : 0;
+		v0[i] = c->v0 ? c->v0[j] : 0;
+		pk[i] = tr->peak[j];
+		CELL(t, i + 1, 0) = vr_doc_str(a, "%s", nm);
+		CELL(t, i + 1, 4) = tr->settle[j] >= tr->duration * 0.999
+					    ? vr_doc_str(a, "&gt; %s s", vr_doc_num(a, tr->duration, 3))
+					    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
+	}
+	length_column(a, t, 1, x0, rows, "initial x");
+	num_column(a, t, 2, v0, rows, 4);
+	length_column(a, t, 3, pk, rows, "peak");
+	if (rows < n)
+		t->note = vr_doc_str(
+			a, "The %zu largest peaks of %zu masses; all are in results.json and transient.csv.", rows, n);
+	t->title = tr->exact ? "Free vibration (exact modal solution)" : "Free vibration (Newmark integration)";
+	return t;
+}
+
 static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results *r, size_t which)
 {
 	const struct vr_harmonic *h = r->h;
@@ -370,6 +412,8 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 	if (!(which == 0 && r->transient))
 		return NULL;
 	const struct vr_transient *tr = r->transient;
+	if (!h)
+		return tb_free_vibration(a, r);
 	size_t order[VR_MAX_DOF], rows = vr_response_largest(h, n < TABLE_ROWS ? n : VR_KEEP, order);
 	if (rows == n) /* all of them, in DOF order */
 		for (size_t j = 0; j < n; j++)
@@ -377,7 +421,8 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 	t = vr_table_new(a, rows + 1, 5);
 	if (!t)
 		return NULL;
-	const char *hd[] = {"mass", "steady A", "peak from rest", "peak / steady", "within 5 % after"};
+	const char *hd[] = {"mass", "steady A", tr->from_rest ? "peak from rest" : "peak from the initial state",
+			    "peak / steady", "within 5 % after"};
 	vr_table_header(t, hd);
 	t->align[0] = VR_LEFT;
 	if (rows < n)
@@ -401,7 +446,7 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 					    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
 	}
 	length_column(a, t, 1, steady, rows, "steady A");
-	length_column(a, t, 2, peak, rows, "peak from rest");
+	length_column(a, t, 2, peak, rows, hd[2]);
 	t->title = tr->exact ? "Start-up transient (exact modal solution)" : "Start-up transient (Newmark integration)";
 	return t;
 }

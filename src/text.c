@@ -263,8 +263,9 @@ static char *modal_summary(struct vr_arena *a, const struct vr_results *r)
 	const struct vr_modal *m = r->modes;
 	return vr_doc_str(a,
 			  "<b>Summary.</b> A modal analysis: the case gives no excitation, so the report shows the "
-			  "natural frequencies and modes only. The lowest natural frequency is %s; the %s%zu "
+			  "natural frequencies and modes%s. The lowest natural frequency is %s; the %s%zu "
 			  "modes solved reach %s Hz.",
+			  r->transient ? " and the free vibration from the case's initial state" : " only",
 			  lowest_words(a, m), m->count < m->n ? "lowest " : "", m->count,
 			  vr_doc_num(a, m->omega[m->count - 1] / (2 * M_PI), 5));
 }
@@ -320,6 +321,30 @@ static size_t dominant(const struct vr_modal *m, size_t k)
 	return best;
 }
 
+/* What the free vibration shows: the largest peak, and when the slowest
+ * mass has decayed below 5 % of its peak. */
+static void free_conclusion(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f)
+{
+	const struct vr_transient *tr = r->transient;
+	size_t big = 0, slow = 0;
+	for (size_t j = 1; j < tr->n; j++) {
+		big = tr->peak[j] > tr->peak[big] ? j : big;
+		slow = tr->settle[j] > tr->settle[slow] ? j : slow;
+	}
+	char pk[64], nb[400], ns[400];
+	vr_text_length(pk, sizeof pk, tr->peak[big]);
+	vr_figure_dof_name(r, big, nb, sizeof nb);
+	vr_figure_dof_name(r, slow, ns, sizeof ns);
+	bool done = tr->settle[slow] < tr->duration * 0.999;
+	vr_doc_text(d,
+		    vr_doc_str(&d->a, "• From the initial state the largest peak is %s at %s; %s.", pk, nb,
+			       done ? vr_doc_str(&d->a, "every mass is below 5 %% of its peak after %s s, %s the last",
+						 vr_doc_num(&d->a, tr->settle[slow], 3), ns)
+				    : vr_doc_str(&d->a, "%s is still above 5 %% of its peak after %s s", ns,
+						 vr_doc_num(&d->a, tr->duration, 3))),
+		    f->body, false, 3);
+}
+
 /* A modal analysis concludes on the modes: where the lowest ones sit and
  * what they move, what is unrestrained, and what an excitation would add. */
 static void modal_conclusions(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f)
@@ -358,6 +383,8 @@ static void modal_conclusions(struct vr_doc *d, const struct vr_results *r, cons
 						       : ""),
 			    f->body, false, 3);
 	}
+	if (r->transient)
+		free_conclusion(d, r, f);
 	vr_doc_text(d,
 		    "• The case gives no excitation: an excitation: block (forces, an unbalance or base motion) "
 		    "adds the steady-state response, the frequency response and the run-up.",

@@ -21,19 +21,21 @@ void vr_transient_free(struct vr_transient *t)
 	free(t);
 }
 
-/* One mode from rest: q'' + c q' + l q = Re(B e^{iwt}) ... written with the
- * steady particular solution qp(t) = Im(P e^{iwt}) and a homogeneous part that
- * cancels qp(0) and qp'(0). */
+/* One mode from q(0) = qs, q'(0) = vs: q'' + c q' + l q = Im(Q e^{iwt}) ...
+ * written with the steady particular solution qp(t) = Im(P e^{iwt}) (P = 0:
+ * a free vibration) and a homogeneous part that makes up the difference at
+ * t = 0. */
 struct mode_free {
 	double complex r1, r2; /* roots of s^2 + c s + l */
 	double complex c1, c2; /* coefficients of e^{r1 t}, e^{r2 t} (or c1 + c2 t when equal) */
 	bool repeated;
 };
 
-static struct mode_free mode_from_rest(double l, double c, double complex P, double w)
+static struct mode_free mode_start(double l, double c, double complex P, double w, double qs, double vs)
 {
 	struct mode_free m = {0};
-	double q0 = cimag(P), v0 = cimag(CMPLX(0, w) * P); /* qp(0), qp'(0) */
+	/* the homogeneous part takes q from qp(0) to qs and q' from qp'(0) to vs */
+	double q0 = cimag(P) - qs, v0 = cimag(CMPLX(0, w) * P) - vs;
 	double complex disc = csqrt(CMPLX(c * c / 4 - l, 0));
 	m.r1 = -c / 2 + disc;
 	m.r2 = -c / 2 - disc;
@@ -61,10 +63,15 @@ static double mode_free_at(const struct mode_free *m, double t)
 static enum vr_status sample(struct vr_transient *tr, const struct vr_harmonic *steady, size_t i, const double *x,
 			     const struct vr_rows *rows, struct vr_diag *d)
 {
-	double t = tr->duration * (double)i / (double)(tr->samples - 1), w = steady->omega;
+	double t = tr->duration * (double)i / (double)(tr->samples - 1);
 	for (size_t j = 0; j < tr->n; j++) {
-		double xs = steady->amp[j] * sin(w * t - steady->phase[j]);
 		tr->peak[j] = fmax(tr->peak[j], fabs(x[j]));
+		if (!steady) { /* a free vibration settles below 5 % of its peak */
+			if (fabs(x[j]) > 0.05 * tr->peak[j])
+				tr->settle[j] = t;
+			continue;
+		}
+		double xs = steady->amp[j] * sin(steady->omega * t - steady->phase[j]);
 		if (fabs(x[j] - xs) > 0.05 * steady->amp[j])
 			tr->settle[j] = t;
 	}
@@ -75,7 +82,8 @@ static enum vr_status sample(struct vr_transient *tr, const struct vr_harmonic *
 
 static enum vr_status newmark(size_t n, const double *M, const double *K, const double *Ct, const double *f_re,
 			      const double *f_im, double w, double dtmax, struct vr_transient *tr,
-			      const struct vr_harmonic *steady, const struct vr_rows *rows, struct vr_diag *d)
+			      const struct vr_harmonic *steady, const struct vr_start *start,
+			      const struct vr_rows *rows, struct vr_diag *d)
 {
 	/* average acceleration: unconditionally stable, second order */
 	double duration = tr->duration;
@@ -98,9 +106,15 @@ static enum vr_status newmark(size_t n, const double *M, const double *K, const 
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the Newmark iteration matrix is singular");
 		goto done;
 	}
-	/* from rest with F(0) = Im(F): a(0) = M^-1 F(0) */
-	for (size_t j = 0; j < n; j++)
-		a[j] = f_im[j];
+	/* a(0) = M^-1 (F(0) - C v(0) - K u(0)), F(0) = Im(F) */
+	for (size_t j = 0; j < n; j++) {
+		u[j] = start->x0 ? start->x0[j] : 0;
+		v[j] = start->v0 ? start->v0[j] : 0;
+		a[j] = steady ? f_im[j] : 0;
+	}
+	int ni = (int)n;
+	cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, -1, K, ni, u, 1, 1, a, 1);
+	cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, -1, Ct, ni, v, 1, 1, a, 1);
 	{
 		double *Mf = malloc(n * n * sizeof *Mf);
 		lapack_int *ip2 = calloc(n, sizeof *ip2);
@@ -117,13 +131,12 @@ static enum vr_status newmark(size_t n, const double *M, const double *K, const 
 	}
 	if ((s = sample(tr, steady, 0, u, rows, d)))
 		goto done;
-	int ni = (int)n;
 	for (size_t k = 1; k < samples; k++) {
 		for (size_t st = 0; st < sub; st++) {
 			double t1 = ((double)(k - 1) * (double)sub + (double)st + 1) * h;
 			/* r = F(t1) + M (4/h^2 u + 4/h v + a) + C (2/h u + v) */
 			for (size_t j = 0; j < n; j++) {
-				r[j] = f_re[j] * sin(w * t1) + f_im[j] * cos(w * t1);
+				r[j] = steady ? f_re[j] * sin(w * t1) + f_im[j] * cos(w * t1) : 0;
 				tmp[j] = 4 / (h * h) * u[j] + 4 / h * v[j] + a[j];
 			}
 			cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, M, ni, tmp, 1, 1, r, 1);
@@ -155,13 +168,57 @@ done:
 
 #define VR_BLOCK 256 /* samples formed per product Phi q */
 
+/* Each mode's steady part P_k and homogeneous part: from the modal force
+ * (none for a free vibration) and the start projected onto the basis,
+ * q_k(0) = phi_k^T M x0, q_k'(0) = phi_k^T M v0 (mass-normalised). */
+static enum vr_status modal_start(size_t n, const double *M, const double *C, const struct vr_modal *modes,
+				  const double *zeta, const struct vr_harmonic *steady, const struct vr_start *start,
+				  double complex *P, struct mode_free *mf, struct vr_diag *d)
+{
+	size_t nm = modes->basis;
+	double w = steady ? steady->omega : 0;
+	double *mx = calloc(2 * n, sizeof *mx), *q0 = calloc(2 * nm, sizeof *q0), *c = calloc(nm, sizeof *c);
+	enum vr_status s = VR_OK;
+	if (!mx || !q0 || !c) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	const double *st[2] = {start->x0, start->v0};
+	for (int part = 0; part < 2; part++)
+		if (st[part]) {
+			cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, st[part], 1, 0,
+				    mx + part * n, 1);
+			cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)nm, 1, modes->phi, (int)n, mx + part * n, 1,
+				    0, q0 + part * nm, 1);
+		}
+	if (!steady && (s = vr_response_modal_c(n, C, modes, zeta, c, d)))
+		goto done;
+	for (size_t k = 0; k < nm; k++) {
+		double ck = steady ? steady->modal_c[k] : c[k];
+		P[k] = 0;
+		if (steady) {
+			double complex Q = steady->modal_force[k] * cexp(CMPLX(0, steady->modal_force_phase[k]));
+			P[k] = Q / CMPLX(modes->lambda[k] - w * w, w * ck);
+		}
+		mf[k] = mode_start(modes->lambda[k], ck, P[k], w, q0[k], q0[nm + k]);
+	}
+done:
+	free(mx);
+	free(q0);
+	free(c);
+	return s;
+}
+
 enum vr_status vr_transient_run(size_t n, const double *M, const double *K, const double *C,
 				const struct vr_modal *modes, const double *zeta, const double *f_re,
-				const double *f_im, const struct vr_harmonic *steady, double duration, size_t samples,
-				bool exact, const struct vr_rows *rows, struct vr_transient **out, struct vr_diag *d)
+				const double *f_im, const struct vr_harmonic *steady, const struct vr_start *start,
+				double duration, size_t samples, bool exact, const struct vr_rows *rows,
+				struct vr_transient **out, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
-	double w = steady->omega;
+	static const struct vr_start rest = {NULL, NULL};
+	start = start ? start : &rest;
+	double w = steady ? steady->omega : 0;
 	size_t nm = modes->basis;
 	struct vr_transient *tr = calloc(1, sizeof *tr);
 	struct mode_free *mf = calloc(nm, sizeof *mf);
@@ -177,6 +234,8 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 	tr->samples = samples;
 	tr->duration = duration;
 	tr->exact = exact;
+	tr->forced = steady != NULL;
+	tr->from_rest = !start->x0 && !start->v0;
 	tr->nkeep = vr_sweep_keep(steady, n, samples, tr->keep);
 	if (!(tr->x = calloc(samples * tr->nkeep, sizeof *tr->x))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
@@ -189,11 +248,8 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 			goto fail;
 		}
-		for (size_t k = 0; k < nm; k++) {
-			double complex Q = steady->modal_force[k] * cexp(CMPLX(0, steady->modal_force_phase[k]));
-			P[k] = Q / CMPLX(modes->lambda[k] - w * w, w * steady->modal_c[k]);
-			mf[k] = mode_from_rest(modes->lambda[k], steady->modal_c[k], P[k], w);
-		}
+		if ((s = modal_start(n, M, C, modes, zeta, steady, start, P, mf, d)))
+			goto fail;
 		for (size_t i0 = 0; i0 < samples; i0 += VR_BLOCK) {
 			size_t b = samples - i0 < VR_BLOCK ? samples - i0 : VR_BLOCK;
 			for (size_t i = 0; i < b; i++) {
@@ -216,7 +272,7 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 		if ((s = vr_modal_damping_total(modes, M, zeta, C, Ct, d)))
 			goto fail;
 		double wmax = fmax(w, modes->omega[nm - 1]);
-		if ((s = newmark(n, M, K, Ct, f_re, f_im, w, 2 * M_PI / wmax / 40, tr, steady, rows, d)))
+		if ((s = newmark(n, M, K, Ct, f_re, f_im, w, 2 * M_PI / wmax / 40, tr, steady, start, rows, d)))
 			goto fail;
 	}
 	*out = tr;

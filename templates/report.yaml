@@ -85,6 +85,9 @@ sections:
   - type: heading
     when: excited
     text: Start-up
+  - type: heading
+    when: modal
+    text: Free vibration
   - type: figure
     name: transient
   - type: table

@@ -65,7 +65,8 @@ static void test_transient_one_dof(void)
 	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK &&
 		      vr_response_harmonic(1, M, K, NULL, m, zeta, fr, fi, w, &h, &d) == VR_OK,
 	      "%s", d.msg);
-	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, fr, fi, h, 3, 3001, true, NULL, &tr, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, fr, fi, h, NULL, 3, 3001, true, NULL, &tr, &d) == VR_OK, "%s",
+	      d.msg);
 	double wn = 20, z = 0.05, wd = wn * sqrt(1 - z * z), sg = z * wn;
 	double complex P = 2 / CMPLX(wn * wn - w * w, 2 * z * wn * w);
 	double q0 = cimag(P), v0 = cimag(CMPLX(0, w) * P), A = -q0, B = (-v0 + sg * A) / wd;
@@ -77,7 +78,8 @@ static void test_transient_one_dof(void)
 	}
 	CHECK(worst < 1e-12 * cabs(P) + 1e-15, "1-DOF transient = closed form (%g)", worst);
 	CHECK(fabs(tr->x[0]) < 1e-15, "starts from rest");
-	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, fr, fi, h, 3, 3001, false, NULL, &nm, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, fr, fi, h, NULL, 3, 3001, false, NULL, &nm, &d) == VR_OK, "%s",
+	      d.msg);
 	worst = 0;
 	for (size_t i = 0; i < tr->samples; i++)
 		worst = fmax(worst, fabs(tr->x[i] - nm->x[i]));
@@ -106,8 +108,8 @@ static void test_transient_mdof(void)
 	      "%s", d.msg);
 	CHECK(vr_response_caughey(n, M, K, C) < 1e-12, "Rayleigh damping passes Caughey (%g)",
 	      vr_response_caughey(n, M, K, C));
-	CHECK(vr_transient_run(n, M, K, C, m, zeta, fr, fi, h, 2, 2001, true, NULL, &ex, &d) == VR_OK &&
-		      vr_transient_run(n, M, K, C, m, zeta, fr, fi, h, 2, 2001, false, NULL, &nm, &d) == VR_OK,
+	CHECK(vr_transient_run(n, M, K, C, m, zeta, fr, fi, h, NULL, 2, 2001, true, NULL, &ex, &d) == VR_OK &&
+		      vr_transient_run(n, M, K, C, m, zeta, fr, fi, h, NULL, 2, 2001, false, NULL, &nm, &d) == VR_OK,
 	      "%s", d.msg);
 	double worst = 0, big = 0;
 	for (size_t i = 0; i < ex->samples * n; i++) {
@@ -631,8 +633,86 @@ static void test_rayleigh(void)
 	vr_run_free(run);
 }
 
+/* Free vibration from an initial state (Rao, Mechanical Vibrations, sec.
+ * 2.6): x(t) = e^{-z wn t} (x0 cos wd t + (v0 + z wn x0)/wd sin wd t) for
+ * one DOF, through the whole pipeline of a case without excitation. */
+static void test_free_one_dof(void)
+{
+	static const char y[] =
+		"title: free\nmasses: [{name: m, mass: 2}]\nsprings: [{between: [m, ground], stiffness: "
+		"800}]\ndamping: {ratio: 0.05}\n"
+		"analysis: {transient: {duration: 2, samples: 2001, initial: {displacement: {m: 0.01}, "
+		"velocity: {m: -0.5}}}}\n";
+	struct vr_run *run = analyse_text("free.yaml", y, 0);
+	if (!run || !run->transient) {
+		CHECK(false, "a free vibration without excitation");
+		vr_run_free(run);
+		return;
+	}
+	const struct vr_transient *tr = run->transient;
+	double wn = 20, z = 0.05, wd = wn * sqrt(1 - z * z), x0 = 0.01, v0 = -0.5, worst = 0;
+	for (size_t i = 0; i < tr->samples; i++) {
+		double t = 2.0 * (double)i / 2000;
+		double x = exp(-z * wn * t) * (x0 * cos(wd * t) + (v0 + z * wn * x0) / wd * sin(wd * t));
+		worst = fmax(worst, fabs(tr->x[i] - x));
+	}
+	CHECK(!tr->forced && !tr->from_rest && worst < 1e-15, "1-DOF free vibration = closed form (%g)", worst);
+	vr_run_free(run);
+}
+
+/* Three masses from an initial state: the exact solution is the sum of the
+ * modes' free vibrations, each from q_k(0) = phi_k^T M x0, q_k'(0) =
+ * phi_k^T M v0, with the modes from an independent dsygv; Newmark on the
+ * same system agrees to its step. */
+static void test_free_three_dof(void)
+{
+	size_t n = 3;
+	double M[9] = {2, 0, 0, 0, 1, 0, 0, 0, 1.5}, K[9] = {3000, -1000, 0, -1000, 2500, -1500, 0, -1500, 1500};
+	double zeta[3] = {0.02, 0.02, 0.02}, zero[3] = {0}, x0[3] = {0.01, 0, -0.02}, v0[3] = {0, 0.3, 0};
+	struct vr_diag d = {0};
+	struct vr_modal *m;
+	struct vr_transient *ex = NULL, *nm = NULL;
+	struct vr_start st = {x0, v0};
+	CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_transient_run(n, M, K, NULL, m, zeta, zero, zero, NULL, &st, 1.5, 1501, true, NULL, &ex, &d) ==
+			      VR_OK &&
+		      vr_transient_run(n, M, K, NULL, m, zeta, zero, zero, NULL, &st, 1.5, 1501, false, NULL, &nm,
+				       &d) == VR_OK,
+	      "%s", d.msg);
+	double A[9], B[9], w2[3];
+	memcpy(A, K, sizeof A);
+	memcpy(B, M, sizeof B);
+	LAPACKE_dsygv(LAPACK_COL_MAJOR, 1, 'V', 'U', 3, A, 3, B, 3, w2); /* columns of A: M-normalised modes */
+	double worst = 0, wnm = 0, big = 0;
+	for (size_t i = 0; ex && nm && i < ex->samples; i++) {
+		double t = 1.5 * (double)i / 1500;
+		for (size_t j = 0; j < n; j++) {
+			double x = 0;
+			for (size_t k = 0; k < n; k++) {
+				double wn = sqrt(w2[k]), wd = wn * sqrt(1 - 0.02 * 0.02), q0 = 0, qd = 0;
+				for (size_t l = 0; l < n; l++) {
+					q0 += A[k * 3 + l] * M[l * 4] * x0[l];
+					qd += A[k * 3 + l] * M[l * 4] * v0[l];
+				}
+				x += A[k * 3 + j] * exp(-0.02 * wn * t) *
+				     (q0 * cos(wd * t) + (qd + 0.02 * wn * q0) / wd * sin(wd * t));
+			}
+			worst = fmax(worst, fabs(ex->x[i * n + j] - x));
+			wnm = fmax(wnm, fabs(nm->x[i * n + j] - x));
+			big = fmax(big, fabs(x));
+		}
+	}
+	CHECK(worst < 1e-12 * big, "3-DOF free vibration = sum of modal free vibrations (%g of %g)", worst, big);
+	CHECK(wnm < 3e-3 * big, "Newmark from the same state (%g of %g)", wnm, big);
+	vr_transient_free(ex);
+	vr_transient_free(nm);
+	vr_modal_free(m);
+}
+
 int main(void)
 {
+	test_free_one_dof();
+	test_free_three_dof();
 	test_rayleigh();
 	test_quarter_car();
 	test_half_car();

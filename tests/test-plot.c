@@ -179,7 +179,7 @@ static void test_figures(const char *root)
 			      vr_sweep_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL,
 					   NULL, NULL, &spd, &d) == VR_OK &&
 			      vr_transient_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, p.model->f_re,
-					       p.model->f_im, p.h, 1, 2000, true, NULL, &tr, &d) == VR_OK,
+					       p.model->f_im, p.h, NULL, 1, 2000, true, NULL, &tr, &d) == VR_OK,
 		      "analyses: %s", d.msg);
 		p.r.frf = frf;
 		p.r.speed = spd;
