@@ -54,7 +54,7 @@ input_dep = declare_dependency(link_with: input_lib, dependencies: [base_dep, ya
 solve_deps = [base_dep, lapacke_dep, blas_dep, dl_dep]
 assert(not cc.has_header('cairo.h', dependencies: [lapacke_dep, blas_dep]), 'the solver layer must not see Cairo')
 solve_lib = static_library('vrsolve', files(
-    'src/model.c', 'src/modal.c', 'src/response.c', 'src/sweep.c', 'src/transient.c',
+    'src/model.c', 'src/modal.c', 'src/response.c', 'src/sweep.c', 'src/critical.c', 'src/transient.c',
     'src/measures.c', 'src/reference.c', 'src/elements.c', 'src/cmodes.c'),
   include_directories: inc, dependencies: solve_deps)
 solve_dep = declare_dependency(link_with: solve_lib, dependencies: solve_deps)
@@ -69,7 +69,7 @@ pipeline_lib = static_library('vrpipeline', files('src/analyse.c'),
 pipeline_dep = declare_dependency(link_with: pipeline_lib, dependencies: [input_dep, solve_dep, export_dep])
 
 render_deps = [pipeline_dep, cairo_dep, pangocairo_dep, glib_dep]
-render_lib = static_library('vrrender', files('src/plot.c', 'src/figures.c', 'src/modefig.c', 'src/sweepfig.c', 'src/schematic.c', 'src/doc.c', 'src/template.c',
+render_lib = static_library('vrrender', files('src/plot.c', 'src/figures.c', 'src/modefig.c', 'src/sweepfig.c', 'src/speedmap.c', 'src/schematic.c', 'src/doc.c', 'src/template.c',
     'src/tables.c', 'src/text.c', 'src/report.c'),
   include_directories: inc, dependencies: render_deps)
 render_dep = declare_dependency(link_with: render_lib, dependencies: render_deps)

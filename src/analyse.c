@@ -199,8 +199,13 @@ static enum vr_status speed_sweep(struct ctx *x)
 	double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
 	for (size_t i = 0; i < c->sweep_points; i++)
 		x->grid[i] = 2 * M_PI / 60 * (a + (b - a) * (double)i / (double)(c->sweep_points - 1));
-	return sweep(x, c->sweep_on, c->sweep_points, "speed-sweep.csv", "speed_rpm", 60 / (2 * M_PI), 0, "speed sweep",
-		     &x->run->speed);
+	enum vr_status s = sweep(x, c->sweep_on, c->sweep_points, "speed-sweep.csv", "speed_rpm", 60 / (2 * M_PI), 0,
+				 "speed sweep", &x->run->speed);
+	if (s || !x->run->speed)
+		return s;
+	static const double first[1] = {1}; /* the orders forced at: 1x for now */
+	return vr_critical_find(x->run->modes, x->run->speed, c->omega, first, 1, c->sweep_margin, &x->run->critical,
+				x->d);
 }
 
 /* How long a history runs: as asked, else until the slowest free
@@ -538,6 +543,7 @@ enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t l
 	run->r.speed = run->speed;
 	run->r.transient = run->transient;
 	run->r.measures = run->measures;
+	run->r.critical = run->critical;
 	*out = run;
 	return VR_OK;
 }
@@ -553,6 +559,7 @@ void vr_run_free(struct vr_run *run)
 	vr_measures_free(run->measures);
 	vr_elements_free(run->elements);
 	vr_cmodes_free(run->cmodes);
+	vr_criticals_free(run->critical);
 	vr_ref_result_free(run->ref);
 	vr_out_free(run->out);
 	vr_harmonic_free(run->h);

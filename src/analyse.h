@@ -54,6 +54,7 @@ struct vr_run {
 	struct vr_measures *measures;
 	struct vr_elements *elements;
 	struct vr_cmodes *cmodes;
+	struct vr_criticals *critical;
 	struct vr_out *out;	   /* the output folder (opts.outdir), uncommitted, or NULL */
 	double *overlay;	   /* the source's printed q0, phase and modal matrix (n, n, n*n), or NULL */
 	char blas[200];		   /* the BLAS as the solve ran on it, for the provenance */

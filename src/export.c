@@ -415,6 +415,39 @@ static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr
 	close_(w, '}', true);
 }
 
+/* The critical speeds with the run-up's resonances (rpm, as the run-up). */
+static void json_critical(struct jw *w, const struct vr_case *c, const struct vr_criticals *cs)
+{
+	double rpm = 60 / (2 * M_PI);
+	open_(w, "critical_speeds", '{');
+	num(w, "margin", cs->margin);
+	num(w, "operating_rpm", cs->operating * rpm);
+	open_(w, "list", '[');
+	for (size_t i = 0; i < cs->count; i++) {
+		const struct vr_critical *k = &cs->c[i];
+		open_(w, NULL, '{');
+		integer(w, "mode", k->mode + 1);
+		integer(w, "modes_in_group", k->group);
+		num(w, "order", k->order);
+		num(w, "critical_speed_rpm", k->speed * rpm);
+		member(w, "in_run_up", true);
+		fputs(k->in_range ? "true" : "false", w->f);
+		if (k->peaked) {
+			text(w, "dof", c->names[k->dof]);
+			num(w, "peak_rpm", k->peak * rpm);
+			num(w, "half_power_low_rpm", k->n1 * rpm);
+			num(w, "half_power_high_rpm", k->n2 * rpm);
+			num(w, "amplification_factor", k->af);
+		}
+		num(w, "separation", k->separation);
+		member(w, "inside_margin", true);
+		fputs(k->inside ? "true" : "false", w->f);
+		close_(w, '}', true);
+	}
+	close_(w, ']', true);
+	close_(w, '}', true);
+}
+
 static void json_transient(struct jw *w, const struct vr_transient *tr, size_t n)
 {
 	open_(w, "transient", '{');
@@ -542,6 +575,8 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 		json_sweep(&w, r, r->frf, false);
 	if (r->speed)
 		json_sweep(&w, r, r->speed, true);
+	if (r->critical)
+		json_critical(&w, c, r->critical);
 	if (r->transient)
 		json_transient(&w, r->transient, c->n);
 	if (r->measures)

@@ -2,6 +2,7 @@
 #include "figures.h"
 #include "modefig.h"
 #include "schematic.h"
+#include "speedmap.h"
 #include "sweepfig.h"
 #include "format.h"
 
@@ -647,6 +648,8 @@ const struct vr_figure vr_figures[] = {
 	 vr_sweepfig_speed_height, vr_sweepfig_draw_speed},
 	{"transient", "Start-up transient", transient_caption, VR_NEED_TRANSIENT, 0.8, has_transient, transient_height,
 	 draw_transient},
+	{"critical_speed_map", "Critical-speed map: natural frequencies and forcing orders against speed", NULL,
+	 VR_NEED_SPEED, 0.8, vr_speedmap_available, vr_speedmap_height, vr_speedmap_draw},
 };
 const size_t vr_nfigures = sizeof vr_figures / sizeof vr_figures[0];
 

@@ -10,6 +10,7 @@
 
 #include "case.h"
 #include "cmodes.h"
+#include "critical.h"
 #include "elements.h"
 #include "measures.h"
 #include "modal.h"
@@ -33,7 +34,8 @@ struct vr_results {
 	const struct vr_measures *measures;   /* sensitivities and what-ifs, or NULL */
 	const struct vr_cmodes *cmodes;	    /* damped modes (dashpots, all modes solved, n <= VR_DIRECT_MAX), or NULL */
 	const struct vr_elements *elements; /* each spring's and dashpot's motion and force (topology), or NULL */
-	double caughey;			    /* damping-model check (vr_response_caughey) */
+	const struct vr_criticals *critical; /* critical speeds and the run-up's resonances (with a run-up), or NULL */
+	double caughey;			     /* damping-model check (vr_response_caughey) */
 };
 
 #endif

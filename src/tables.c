@@ -323,41 +323,51 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 	return t;
 }
 
+/* The critical speeds nearest the operating speed: each with the run-up's
+ * resonance (peak speed and amplification factor, API 684), and the
+ * operating speed's separation from it against the case's margin. */
 static struct vr_table *tb_critical_speeds(struct vr_arena *a, const struct vr_results *r, size_t which)
 {
-	const struct vr_case *c = r->c;
-	const struct vr_modal *m = r->modes;
-	const struct vr_harmonic *h = r->h;
-	struct vr_table *t = NULL;
-	if (!(which == 0 && r->speed))
+	const struct vr_criticals *cs = r->critical;
+	if (!(which == 0 && cs && cs->count))
 		return NULL;
-	double op = h->omega * 60 / (2 * M_PI), mg = c->sweep_margin;
-	/* the elastic modes, or the TABLE_ROWS of them around the operating speed */
-	size_t elastic = m->count - m->rigid, rows = elastic < TABLE_ROWS ? elastic : TABLE_ROWS;
-	size_t near = vr_text_nearest_mode(r), from = near > m->rigid + rows / 2 ? near - rows / 2 : m->rigid;
-	if (from + rows > m->count)
-		from = m->count - rows;
-	t = vr_table_new(a, rows + 1, 5);
+	double rpm = 60 / (2 * M_PI), mg = cs->margin;
+	size_t rows = cs->count < TABLE_ROWS ? cs->count : TABLE_ROWS, near = 0;
+	for (size_t i = 1; i < cs->count; i++) /* the first row: centred on the operating speed */
+		near = fabs(cs->c[i].speed - cs->operating) < fabs(cs->c[near].speed - cs->operating) ? i : near;
+	size_t from = near > rows / 2 ? near - rows / 2 : 0;
+	if (from + rows > cs->count)
+		from = cs->count - rows;
+	struct vr_table *t = vr_table_new(a, rows + 1, 7);
 	if (!t)
 		return NULL;
-	const char *hd[] = {"mode", "critical speed (rpm)", "f (Hz)", "operating speed is", "separation"};
+	const char *hd[] = {"mode", "critical speed (rpm)", "f (Hz)",	 "run-up peak (rpm)",
+			    "AF",   "operating speed is",   "separation"};
 	vr_table_header(t, hd);
-	t->align[4] = VR_LEFT;
-	if (rows < elastic)
-		t->note = vr_doc_str(a, "The %zu modes nearest the operating speed, of %zu; all are in results.json.",
-				     rows, elastic);
-	size_t row = 1;
-	for (size_t k = from; k < from + rows; k++, row++) {
-		double rpm = m->omega[k] * 60 / (2 * M_PI), sep = (op - rpm) / rpm;
-		CELL(t, row, 0) = vr_doc_str(a, "%zu", k + 1);
-		CELL(t, row, 1) = vr_doc_num(a, rpm, 5);
-		CELL(t, row, 2) = vr_doc_num(a, m->omega[k] / (2 * M_PI), 5);
-		CELL(t, row, 3) =
+	t->align[6] = VR_LEFT;
+	for (size_t i = 0; i < rows; i++) {
+		const struct vr_critical *k = &cs->c[from + i];
+		double sep = (cs->operating - (k->peaked ? k->peak : k->speed)) / (k->peaked ? k->peak : k->speed);
+		CELL(t, i + 1, 0) = k->group > 1 ? vr_doc_str(a, "%zu–%zu", k->mode + 1, k->mode + k->group)
+						 : vr_doc_str(a, "%zu", k->mode + 1);
+		CELL(t, i + 1, 1) = vr_doc_num(a, k->speed * rpm, 5);
+		CELL(t, i + 1, 2) = vr_doc_num(a, k->speed * k->order / (2 * M_PI), 5);
+		CELL(t, i + 1, 3) = k->peaked ? vr_doc_num(a, k->peak * rpm, 5) : k->in_range ? "no peak" : "—";
+		CELL(t, i + 1, 4) = k->peaked ? vr_doc_num(a, k->af, 3) : "—";
+		CELL(t, i + 1, 5) =
 			vr_doc_str(a, "%s %% %s", vr_doc_num(a, fabs(sep) * 100, 3), sep >= 0 ? "above" : "below");
-		CELL(t, row, 4) = fabs(sep) < mg
-					  ? vr_doc_str(a, "<b>inside the ±%s %% band</b>", vr_doc_num(a, mg * 100, -3))
-					  : vr_doc_str(a, "outside ±%s %%", vr_doc_num(a, mg * 100, -3));
+		CELL(t, i + 1, 6) =
+			k->inside ? vr_doc_str(a, "<b>inside the ±%s %% band</b>", vr_doc_num(a, mg * 100, -3))
+				  : vr_doc_str(a, "outside ±%s %%", vr_doc_num(a, mg * 100, -3));
 	}
+	t->note = vr_doc_str(a,
+			     "%sAF: the run-up peak's speed over its half-power bandwidth (API 684); the separation is "
+			     "from the peak where the run-up shows one, else from the critical speed.",
+			     rows < cs->count ? vr_doc_str(a,
+							   "The %zu critical speeds nearest the operating speed, of "
+							   "%zu; all are in results.json. ",
+							   rows, cs->count)
+					      : "");
 	t->title = "Critical speeds and the separation margin of the operating speed";
 	return t;
 }

@@ -78,6 +78,8 @@ sections:
     name: frequency_response
   - type: figure
     name: speed_sweep
+  - type: figure
+    name: critical_speed_map
   - type: table
     name: critical_speeds
   - type: table

@@ -33,10 +33,10 @@ for t in "$root"/templates/*.yaml; do
 				bad "$tn/$cn: $(basename "$s") does not render: $(cat "$out/rsvg.err")"
 		done
 		# the paper's four figures; the engineering report adds frequency
-		# response, run-up and start-up
+		# response, run-up, the critical-speed map and start-up
 		n=$(ls "$out"/figures/*.svg | wc -l)
 		want=4
-		[ "$tn" = report ] && want=7
+		[ "$tn" = report ] && want=8
 		[ "$n" = $want ] && ok || bad "$tn/$cn: $n SVG figures (expected $want)"
 	done
 done

@@ -709,8 +709,40 @@ static void test_free_three_dof(void)
 	vr_modal_free(m);
 }
 
+/* The amplification factor of a 1-DOF run-up (API 684: AF = N_peak / (N2 -
+ * N1) at the half-power speeds): with r = N / N_c, |X| ~ 1 / sqrt((1 - r^2)^2
+ * + (2 z r)^2) peaks at r_p^2 = 1 - 2 z^2 and falls to 1/sqrt(2) of it at
+ * r^2 = 1 - 2 z^2 -+ 2 z sqrt(1 - z^2), so AF = r_p / (r_2 - r_1), about
+ * 1 / (2 z). */
+static void test_amplification_factor(void)
+{
+	static const char y[] =
+		"title: rotor on a spring\nmasses: [{name: m, mass: 1}]\nsprings: [{between: [m, ground], "
+		"stiffness: 10000}]\ndamping: {ratio: 0.02}\n"
+		"excitation: {speed_rpm: 1750, forces: [{at: m, amplitude: 1}]}\n"
+		"analysis: {speed_sweep: {from_rpm: 500, to_rpm: 1500, points: 20001, margin: 0.15}}\n";
+	struct vr_run *run = analyse_text("af.yaml", y, 0);
+	if (!run || !run->critical || run->critical->count != 1) {
+		CHECK(false, "one critical speed");
+		vr_run_free(run);
+		return;
+	}
+	const struct vr_critical *k = &run->critical->c[0];
+	double z = 0.02, rp = sqrt(1 - 2 * z * z), r1 = sqrt(1 - 2 * z * z - 2 * z * sqrt(1 - z * z)),
+	       r2 = sqrt(1 - 2 * z * z + 2 * z * sqrt(1 - z * z)), wn = 100;
+	CHECK_CLOSE(k->speed, wn, 1e-12, 0, "critical speed = the natural frequency");
+	CHECK(k->peaked && fabs(k->peak / (wn * rp) - 1) < 1e-5, "peak speed r_p wn (%.8g vs %.8g)", k->peak, wn * rp);
+	CHECK(fabs(k->af / (rp / (r2 - r1)) - 1) < 1e-3,
+	      "AF = r_p / (r2 - r1) to the sweep's resolution (%.6g vs %.6g)", k->af, rp / (r2 - r1));
+	CHECK(fabs(k->af * 2 * z - 1) < 0.01, "AF about 1/(2 zeta) (%.4g)", k->af);
+	double op = 1750 * 2 * M_PI / 60;
+	CHECK(fabs(k->separation - (op - k->peak) / k->peak) < 1e-12 && !k->inside, "separation from the peak");
+	vr_run_free(run);
+}
+
 int main(void)
 {
+	test_amplification_factor();
 	test_free_one_dof();
 	test_free_three_dof();
 	test_rayleigh();

@@ -165,25 +165,9 @@ static void test_figures(const char *root)
 		snprintf(path, sizeof path, "%s/cases/%s", root, cases[c]);
 		struct pipeline p;
 		struct vr_diag d = {0};
-		CHECK(pipeline_run(path, &p, &d) == VR_OK, "%s: %s", cases[c], d.msg);
+		/* with every optional analysis, so that each figure is drawn */
+		CHECK(pipeline_plan(path, VR_NEED_ALL, &p, &d) == VR_OK, "%s: %s", cases[c], d.msg);
 		struct vr_figure_opts fo = {.fonts = &vr_fonts_default};
-		/* the optional analyses too, so their figures are drawn as well */
-		struct vr_sweep *frf = NULL, *spd = NULL;
-		struct vr_transient *tr = NULL;
-		double grid[300];
-		struct vr_forcing fc = {.f_re = p.c->force_re, .f_im = p.c->force_im};
-		for (int k = 0; k < 300; k++)
-			grid[k] = 2 * M_PI * (1 + 40.0 * k / 299);
-		CHECK(vr_sweep_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL, NULL,
-				   NULL, &frf, &d) == VR_OK &&
-			      vr_sweep_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, &fc, grid, 300, NULL,
-					   NULL, NULL, &spd, &d) == VR_OK &&
-			      vr_transient_run(6, p.model->M, p.model->K, NULL, p.modes, p.c->zeta, p.model->f_re,
-					       p.model->f_im, p.h, NULL, 1, 2000, true, NULL, &tr, &d) == VR_OK,
-		      "analyses: %s", d.msg);
-		p.r.frf = frf;
-		p.r.speed = spd;
-		p.r.transient = tr;
 		for (size_t i = 0; i < vr_nfigures && !d.status; i++) {
 			CHECK(!vr_figures[i].available || vr_figures[i].available(&p.r), "%s has its data",
 			      vr_figures[i].name);
@@ -213,9 +197,6 @@ static void test_figures(const char *root)
 		vr_figure_exploded_pair(&p.r, pair);
 		CHECK(pair[0] == 0 && pair[1] == 3, "%s: exploded pair is x1/x4 as in the paper (%zu, %zu)", cases[c],
 		      pair[0] + 1, pair[1] + 1);
-		vr_sweep_free(frf);
-		vr_sweep_free(spd);
-		vr_transient_free(tr);
 		pipeline_free(&p);
 	}
 }
