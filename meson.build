@@ -47,7 +47,7 @@ base_lib = static_library('vrbase', files('src/diag.c', 'src/format.c'),
   include_directories: inc, dependencies: [m_dep])
 base_dep = declare_dependency(link_with: base_lib, dependencies: [m_dep], include_directories: inc)
 
-input_lib = static_library('vrinput', files('src/schema.c', 'src/quantity.c', 'src/prescan.c', 'src/mtx.c', 'src/casewalk.c', 'src/caseexcite.c', 'src/caseanalysis.c', 'src/case.c'),
+input_lib = static_library('vrinput', files('src/schema.c', 'src/quantity.c', 'src/prescan.c', 'src/mtx.c', 'src/casewalk.c', 'src/caseexcite.c', 'src/caseanalysis.c', 'src/caseset.c', 'src/case.c'),
   include_directories: inc, dependencies: [base_dep, yaml_dep])
 input_dep = declare_dependency(link_with: input_lib, dependencies: [base_dep, yaml_dep])
 
@@ -64,12 +64,13 @@ export_lib = static_library('vrexport', files('src/output.c', 'src/refnote.c', '
 export_dep = declare_dependency(link_with: export_lib, dependencies: [solve_dep])
 
 # the pipeline: load -> model -> modes -> steady state -> analyses -> results
+threads_dep = dependency('threads')   # a study's points on two cores
 pipeline_lib = static_library('vrpipeline', files('src/analyse.c'),
-  include_directories: inc, dependencies: [input_dep, solve_dep, export_dep])
-pipeline_dep = declare_dependency(link_with: pipeline_lib, dependencies: [input_dep, solve_dep, export_dep])
+  include_directories: inc, dependencies: [input_dep, solve_dep, export_dep, threads_dep])
+pipeline_dep = declare_dependency(link_with: pipeline_lib, dependencies: [input_dep, solve_dep, export_dep, threads_dep])
 
 render_deps = [pipeline_dep, cairo_dep, pangocairo_dep, glib_dep]
-render_lib = static_library('vrrender', files('src/plot.c', 'src/figures.c', 'src/modefig.c', 'src/sweepfig.c', 'src/speedmap.c', 'src/schematic.c', 'src/doc.c', 'src/template.c',
+render_lib = static_library('vrrender', files('src/plot.c', 'src/figures.c', 'src/modefig.c', 'src/sweepfig.c', 'src/speedmap.c', 'src/studyfig.c', 'src/schematic.c', 'src/doc.c', 'src/template.c',
     'src/tables.c', 'src/text.c', 'src/report.c'),
   include_directories: inc, dependencies: render_deps)
 render_dep = declare_dependency(link_with: render_lib, dependencies: render_deps)

@@ -8,11 +8,13 @@
 #include "analyse.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+#include "caseset.h"
 #include "export.h"
 #include "transient.h"
 
@@ -496,11 +498,128 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 	return VR_OK;
 }
 
+/* ---- parameter study --------------------------------------------- */
+
+/* One study point: the case as the run read it (the same bytes, the same
+ * --set), the parameter at v, then the run's own stages up to the steady
+ * state, so that a point equals a run with one more --set. */
+static enum vr_status study_point(const struct vr_run *main_run, const struct vr_analyse_opts *o,
+				  const struct vr_param *p, size_t i, struct vr_study_result *sr, struct vr_diag *d)
+{
+	const struct vr_case *c0 = main_run->c;
+	struct vr_run *run = calloc(1, sizeof *run);
+	char why[400];
+	if (!run)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	enum vr_status s = vr_case_parse(c0->path, c0->bytes, c0->nbytes, &run->c, d);
+	for (size_t k = 0; !s && k < o->nsets; k++)
+		s = vr_caseset_assign(run->c, o->sets[k], d);
+	if (!s && !vr_caseset_apply(run->c, p, sr->values[i], why, sizeof why))
+		s = vr_fail(d, VR_E_DATA, NULL, 0, 0, "%s", why);
+	if (!s && !(s = vr_case_forcing(run->c, d)) && !(s = vr_model_assemble(run->c, &run->model, d)) &&
+	    !(s = modes(run, d)) && !(s = rayleigh(run, d)) && run->c->excited)
+		s = forced(run, d);
+	for (size_t k = 0; !s && k < sr->nf; k++) {
+		size_t m = run->modes->rigid + k;
+		sr->freq[i * sr->nf + k] = m < run->modes->count ? run->modes->omega[m] / (2 * M_PI) : 0;
+	}
+	for (size_t k = 0; !s && sr->amp && k < sr->ntrack; k++)
+		sr->amp[i * sr->ntrack + k] = run->h->amp[sr->track[k]];
+	vr_run_free(run);
+	return s;
+}
+
+struct study_work {
+	const struct vr_run *run;
+	const struct vr_analyse_opts *o;
+	const struct vr_param *p;
+	struct vr_study_result *sr;
+	size_t first, step; /* the points this worker solves */
+	struct vr_diag d;
+	size_t failed; /* the first point that failed, or n */
+};
+
+static void *study_worker(void *arg)
+{
+	struct study_work *w = arg;
+	w->failed = w->sr->n;
+	for (size_t i = w->first; i < w->sr->n; i += w->step)
+		if (study_point(w->run, w->o, w->p, i, w->sr, &w->d)) {
+			w->failed = i;
+			break;
+		}
+	return NULL;
+}
+
+static enum vr_status study_alloc(const struct vr_run *run, struct vr_study_result **out, struct vr_diag *d)
+{
+	const struct vr_study *st = &run->c->study;
+	struct vr_study_result *sr = calloc(1, sizeof *sr);
+	*out = sr;
+	if (!sr)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	sr->n = st->nvalues;
+	sr->nf = run->modes->count - run->modes->rigid < VR_STUDY_FREQS ? run->modes->count - run->modes->rigid
+									: VR_STUDY_FREQS;
+	sr->ntrack = run->h ? (st->ntrack ? st->ntrack : 1) : 0;
+	for (size_t k = 0; k < sr->ntrack; k++)
+		sr->track[k] = st->ntrack ? st->track[k] : run->h->largest;
+	if (!(sr->values = malloc(sr->n * sizeof *sr->values)) ||
+	    !(sr->freq = calloc(sr->n * sr->nf + 1, sizeof *sr->freq)) ||
+	    (sr->ntrack && !(sr->amp = calloc(sr->n * sr->ntrack, sizeof *sr->amp))))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	memcpy(sr->values, st->values, sr->n * sizeof *sr->values);
+	return VR_OK;
+}
+
+/* The study's points on two threads (small models: the BLAS runs one
+ * thread each), the first failure located at the study's values. */
+static enum vr_status study(struct vr_run *run, const struct vr_analyse_opts *o, struct vr_diag *d)
+{
+	const struct vr_case *c = run->c;
+	struct vr_param p;
+	char why[400];
+	if (!c->study.on)
+		return VR_OK;
+	if (!vr_caseset_resolve(c, c->study.parameter, &p, why, sizeof why))
+		return vr_fail(d, VR_E_DATA, c->path, c->study.loc.line, c->study.loc.col, "study parameter %s", why);
+	enum vr_status s = study_alloc(run, &run->study, d);
+	if (s)
+		return s;
+	snprintf(run->study->parameter, sizeof run->study->parameter, "%s", p.path);
+	snprintf(run->study->unit, sizeof run->study->unit, "%s", p.unit);
+	run->study->nominal = vr_caseset_get(c, &p);
+	size_t nw = c->n <= 200 && run->study->n > 1 ? 2 : 1;
+	struct study_work w[2];
+	pthread_t th[2];
+	bool started[2] = {false, false};
+	for (size_t k = 0; k < nw; k++) {
+		w[k] = (struct study_work){run, o, &p, run->study, k, nw, {0}, 0};
+		started[k] = k > 0 && pthread_create(&th[k], NULL, study_worker, &w[k]) == 0;
+	}
+	study_worker(&w[0]);
+	for (size_t k = 1; k < nw; k++) {
+		if (started[k])
+			pthread_join(th[k], NULL);
+		else /* no thread to spare: its points here */
+			study_worker(&w[k]);
+	}
+	size_t bad = nw > 1 && w[1].failed < w[0].failed ? 1 : 0;
+	if (w[bad].failed < run->study->n)
+		s = vr_fail(d, w[bad].d.status, c->path, c->study.loc_v.line, c->study.loc_v.col,
+			    "study value %.6g: %s", run->study->values[w[bad].failed], w[bad].d.msg);
+	for (size_t k = 0; k < nw; k++)
+		vr_diag_free(&w[k].d);
+	return s;
+}
+
 static enum vr_status stages(struct vr_run *run, const char *path, const unsigned char *bytes, size_t len,
 			     const struct vr_analyse_opts *o, struct vr_diag *d)
 {
 	double last = vr_analyse_wall();
 	enum vr_status s = bytes ? vr_case_parse(path, bytes, len, &run->c, d) : vr_case_load(path, &run->c, d);
+	for (size_t i = 0; !s && i < o->nsets; i++)
+		s = vr_caseset_assign(run->c, o->sets[i], d);
 	if (s || (s = vr_model_assemble(run->c, &run->model, d)))
 		return s;
 	vr_modal_threads(run->c->n);
@@ -513,7 +632,7 @@ static enum vr_status stages(struct vr_run *run, const char *path, const unsigne
 	lap(run, VR_ST_RESPONSE, &last);
 	if (o->outdir && (s = vr_out_new(o->outdir, &run->out, d)))
 		return s;
-	if ((s = analyses(run, o, d)))
+	if ((s = analyses(run, o, d)) || (s = study(run, o, d)))
 		return s;
 	if (o->draws && run->c->ref.overlay && (s = overlay(run, d)))
 		return s;
@@ -544,6 +663,7 @@ enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t l
 	run->r.transient = run->transient;
 	run->r.measures = run->measures;
 	run->r.critical = run->critical;
+	run->r.study = run->study;
 	*out = run;
 	return VR_OK;
 }
@@ -560,6 +680,12 @@ void vr_run_free(struct vr_run *run)
 	vr_elements_free(run->elements);
 	vr_cmodes_free(run->cmodes);
 	vr_criticals_free(run->critical);
+	if (run->study) {
+		free(run->study->values);
+		free(run->study->freq);
+		free(run->study->amp);
+		free(run->study);
+	}
 	vr_ref_result_free(run->ref);
 	vr_out_free(run->out);
 	vr_harmonic_free(run->h);

@@ -37,6 +37,8 @@ struct vr_analyse_opts {
 	bool stream_csv;	     /* write sweeps and histories as CSVs into outdir while computed */
 	bool draws;		     /* the results will be drawn: prepare the source's overlay */
 	struct vr_progress progress; /* told how far a long sweep is (fn NULL: nobody asks) */
+	const char *const *sets;     /* nsets PATH=VALUE changes to the case before the run (vr_caseset_assign) */
+	size_t nsets;
 };
 
 /* Stages whose wall time a run records, for --timings. */
@@ -55,6 +57,7 @@ struct vr_run {
 	struct vr_elements *elements;
 	struct vr_cmodes *cmodes;
 	struct vr_criticals *critical;
+	struct vr_study_result *study;
 	struct vr_out *out;	   /* the output folder (opts.outdir), uncommitted, or NULL */
 	double *overlay;	   /* the source's printed q0, phase and modal matrix (n, n, n*n), or NULL */
 	char blas[200];		   /* the BLAS as the solve ran on it, for the provenance */

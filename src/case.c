@@ -408,9 +408,23 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 	static const struct vr_field tab[] = {
 		{"title", true},     {"description", false}, {"source", false},	 {"masses", false},
 		{"springs", false},  {"matrices", false},    {"damping", false}, {"excitation", false},
-		{"analysis", false}, {"reference", false},   {"report", false},
+		{"analysis", false}, {"reference", false},   {"report", false},	 {"study", false},
 	};
-	enum { TITLE, DESC, SOURCE, MASSES, SPRINGS, MATRICES, DAMPING, EXCITATION, ANALYSIS, REFERENCE, REPORT, NF };
+	enum {
+		TITLE,
+		DESC,
+		SOURCE,
+		MASSES,
+		SPRINGS,
+		MATRICES,
+		DAMPING,
+		EXCITATION,
+		ANALYSIS,
+		REFERENCE,
+		REPORT,
+		STUDY,
+		NF
+	};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[NF];
 	enum vr_status s;
@@ -468,7 +482,8 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 	c->transient_samples = 4000;
 	if (v[ANALYSIS] && (s = vr_caseanalysis_parse(x, v[ANALYSIS])))
 		return s;
-	if (v[REFERENCE] && (s = vr_caseanalysis_reference(x, v[REFERENCE])))
+	if ((v[REFERENCE] && (s = vr_caseanalysis_reference(x, v[REFERENCE]))) ||
+	    (v[STUDY] && (s = vr_caseanalysis_study(x, v[STUDY]))))
 		return s;
 	for (size_t i = 0; c->modes && i < c->ref.nvalues; i++) {
 		const struct vr_refvalue *r = &c->ref.values[i];
@@ -597,6 +612,34 @@ enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_di
 	return s;
 }
 
+enum vr_status vr_case_forcing(struct vr_case *c, struct vr_diag *d)
+{
+	size_t n = c->n;
+	bool unbalance = false;
+	for (size_t i = 0; i < c->nforces; i++)
+		unbalance |= c->forces[i].unbalance;
+	if (unbalance && !c->unb_re &&
+	    (!(c->unb_re = calloc(n, sizeof *c->unb_re)) || !(c->unb_im = calloc(n, sizeof *c->unb_im))))
+		return vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
+	for (size_t j = 0; j < n; j++) {
+		c->force_re[j] = c->force_im[j] = 0;
+		if (c->unb_re)
+			c->unb_re[j] = c->unb_im[j] = 0;
+	}
+	for (size_t i = 0; i < c->nforces; i++) { /* several on one mass add as phasors */
+		const struct vr_force *f = &c->forces[i];
+		(f->unbalance ? c->unb_re : c->force_re)[f->dof] += f->amp * cos(f->phase);
+		(f->unbalance ? c->unb_im : c->force_im)[f->dof] += f->amp * sin(f->phase);
+	}
+	for (size_t j = 0; j < n; j++) { /* at the running speed, with m e w^2 */
+		double fr, fi;
+		vr_case_force_at(c, j, c->omega, &fr, &fi);
+		c->force_amp[j] = hypot(fr, fi);
+		c->force_phase[j] = c->force_amp[j] > 0 ? atan2(fi, fr) : 0;
+	}
+	return VR_OK;
+}
+
 double vr_case_base_peak(const struct vr_case *c)
 {
 	double p = 0;
@@ -652,6 +695,9 @@ void vr_case_free(struct vr_case *c)
 	free(c->force_im);
 	free(c->force_amp);
 	free(c->force_phase);
+	free(c->forces);
+	free(c->study.parameter);
+	free(c->study.values);
 	free(c->ref.source);
 	for (size_t i = 0; i < c->ref.nvalues && c->ref.values; i++)
 		free(c->ref.values[i].note);

@@ -43,6 +43,14 @@ struct vr_spring {
 	struct vr_loc loc; /* the spring's mapping */
 };
 
+/* One entry of excitation.forces. */
+struct vr_force {
+	size_t dof;
+	bool unbalance;	   /* amp is m e, kg m (else a fixed amplitude, N) */
+	double amp, phase; /* as written (phase rad) */
+	struct vr_loc loc;
+};
+
 /* A support: a part of the floor that moves on its own.  Topology cases
  * have one per base entry (its springs name it); matrix cases one per
  * matrices.ground entry, with the force it puts on each DOF per metre (per
@@ -103,6 +111,19 @@ struct vr_front {
 	char *project, *client, *author, *checker, *revision, *date;
 };
 
+/* study: one parameter varied over values, the modes (and the steady
+ * state) solved at each. */
+struct vr_study {
+	bool on;
+	char *parameter; /* its path (caseset.h), resolved by the analysis */
+	double *values;	 /* nvalues, in the parameter's unit */
+	size_t nvalues;
+	size_t track[8];     /* DOFs whose amplitude is followed */
+	size_t ntrack;	     /* 0: the largest responder */
+	struct vr_loc loc;   /* the study mapping */
+	struct vr_loc loc_v; /* its values */
+};
+
 struct vr_case {
 	char *path;	      /* as given on the command line */
 	unsigned char *bytes; /* the nbytes parsed (its checksum is the report's footer) */
@@ -111,6 +132,7 @@ struct vr_case {
 	char *description; /* optional, NULL when absent */
 	char *source;	   /* optional citation, NULL when absent */
 	struct vr_front front;
+	struct vr_study study;
 	enum vr_form form;
 	size_t n;		/* degrees of freedom, 1..VR_MAX_DOF */
 	char **names;		/* n identifiers, DOF order */
@@ -137,12 +159,15 @@ struct vr_case {
 	struct vr_loc loc_speed;
 	double *force_re; /* n: F_j(t) = Im((re + i im) e^{i w t}), N: the forces of fixed amplitude */
 	double *force_im;
-	double *unb_re;	     /* n: rotating unbalance m e, kg m, as a phasor: its force is (re + i im) w^2 */
-	double *unb_im;	     /* (both NULL when the case has none) */
-	double *force_amp;   /* n: the net amplitude at each DOF at the running speed (unbalance included), N */
-	double *force_phase; /* n: the net phase at each DOF, rad */
+	double *unb_re;		 /* n: rotating unbalance m e, kg m, as a phasor: its force is (re + i im) w^2 */
+	double *unb_im;		 /* (both NULL when the case has none) */
+	double *force_amp;	 /* n: the net amplitude at each DOF at the running speed (unbalance included), N */
+	double *force_phase;	 /* n: the net phase at each DOF, rad */
+	struct vr_force *forces; /* nforces, as written: what the phasors above are summed from */
+	size_t nforces;
 
 	double t_start, t_end;	 /* time-history window, s */
+	bool t_end_given;	 /* analysis.time.end (else ten forcing periods) */
 	size_t samples;		 /* >= 2, both ends included */
 	bool exploded_given;	 /* analysis.exploded was set */
 	struct vr_reference ref; /* reference values (nvalues = 0 when none) */
@@ -208,6 +233,11 @@ static inline void vr_case_floor_at(const struct vr_case *c, size_t s, double w,
 	*re = c->base_power == 0 ? yr : c->base_power == 1 ? yi / w : -yr / (w * w);
 	*im = c->base_power == 0 ? yi : c->base_power == 1 ? -yr / w : -yi / (w * w);
 }
+
+/* Sum the force list into the phasors (force_re/_im, unb_re/_im) and the
+ * net amplitude and phase at the running speed; after any change to a
+ * force or the speed.  VR_E_NOMEM only. */
+enum vr_status vr_case_forcing(struct vr_case *c, struct vr_diag *d);
 
 /* The largest support motion's amplitude, in the base quantity. */
 double vr_case_base_peak(const struct vr_case *c);

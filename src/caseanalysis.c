@@ -6,6 +6,7 @@
  * defaults case.c set before the walk.
  */
 #include "caseanalysis.h"
+#include "caseset.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -168,6 +169,7 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 		if (t[1]) {
 			if ((s = vr_schema_number_range(&x->y, t[1], "time end", &c->t_end, true)))
 				return s;
+			c->t_end_given = true;
 			if (!(c->t_end > c->t_start))
 				return at(x, t[1], "time end %s is not after start %g (expected end > start)",
 					  vr_schema_scalar(t[1]), c->t_start);
@@ -309,5 +311,83 @@ enum vr_status vr_caseanalysis_front(struct vr_casewalk *x, yaml_node_t *map)
 	if (fr->date && !vr_schema_date(fr->date))
 		return at(x, v[5], "report date '%.40s' is not a date (expected YYYY-MM-DD, e.g. 2026-12-15)",
 			  fr->date);
+	return VR_OK;
+}
+
+/* study.values: a list, or {from, to, points (default 21), scale: linear | log}. */
+static enum vr_status study_values(struct vr_casewalk *x, yaml_node_t *n, struct vr_study *st)
+{
+	static const struct vr_field tab[] = {{"from", true}, {"to", true}, {"points", false}, {"scale", false}};
+	static const char *const scales[] = {"linear", "log"};
+	enum vr_status s;
+	st->loc_v = loc_of(n);
+	if (n->type == YAML_SEQUENCE_NODE) {
+		if (!(st->nvalues = seq_len(n)) || st->nvalues > 10000)
+			return at(x, n, "study values lists %zu (expected 1 to 10000 values)", st->nvalues);
+		if (!ALLOC(x, st->values, st->nvalues))
+			return x->y.d->status;
+		for (size_t i = 0; i < st->nvalues; i++)
+			if ((s = vr_schema_number(&x->y, seq_at(x, n, i), "study value", &st->values[i])))
+				return s;
+		return VR_OK;
+	}
+	yaml_node_t *v[4];
+	double a, b;
+	size_t pick = 0;
+	st->nvalues = 21;
+	if ((s = fields(x, n, "study.values", tab, 4, v)) || (s = vr_schema_number(&x->y, v[0], "study from", &a)) ||
+	    (s = vr_schema_number(&x->y, v[1], "study to", &b)) ||
+	    (v[2] && (s = vr_schema_count(&x->y, v[2], "study points", 2, 10000, &st->nvalues))) ||
+	    (v[3] && (s = vr_schema_choice(&x->y, v[3], "scale", scales, 2, &pick))))
+		return s;
+	if (!(b > a))
+		return at(x, v[1], "study to %s is not above from %s (expected to > from)", vr_schema_scalar(v[1]),
+			  vr_schema_scalar(v[0]));
+	if (pick == 1 && !(a > 0))
+		return at(x, v[0], "a log scale from %s (expected from > 0)", vr_schema_scalar(v[0]));
+	if (!ALLOC(x, st->values, st->nvalues))
+		return x->y.d->status;
+	for (size_t i = 0; i < st->nvalues; i++) {
+		double u = (double)i / (double)(st->nvalues - 1);
+		st->values[i] = pick ? a * pow(b / a, u) : a + (b - a) * u;
+	}
+	return VR_OK;
+}
+
+enum vr_status vr_caseanalysis_study(struct vr_casewalk *x, yaml_node_t *map)
+{
+	static const struct vr_field tab[] = {{"parameter", true}, {"values", true}, {"track", false}};
+	struct vr_case *c = x->c;
+	struct vr_study *st = &c->study;
+	yaml_node_t *v[3];
+	struct vr_param p;
+	char why[400];
+	enum vr_status s;
+	if ((s = fields(x, map, "study", tab, 3, v)) || (s = text(x, v[0], "study parameter", &st->parameter)))
+		return s;
+	st->on = true;
+	st->loc = loc_of(map);
+	if (!vr_caseset_resolve(c, st->parameter, &p, why, sizeof why))
+		return at(x, v[0], "study parameter %s", why);
+	if ((s = study_values(x, v[1], st)))
+		return s;
+	double nominal = vr_caseset_get(c, &p);
+	for (size_t i = 0; i < st->nvalues; i++) /* each value as --set would take it, then back */
+		if (!vr_caseset_apply(c, &p, st->values[i], why, sizeof why) ||
+		    !vr_caseset_apply(c, &p, nominal, why, sizeof why))
+			return at(x, v[1], "study value %zu: %s", i + 1, why);
+	if (!v[2])
+		return VR_OK;
+	if ((s = list(x, v[2], "study track")))
+		return s;
+	if (!(st->ntrack = seq_len(v[2])) || st->ntrack > 8)
+		return at(x, v[2], "study track lists %zu masses (expected 1 to 8)", st->ntrack);
+	for (size_t i = 0; i < st->ntrack; i++)
+		if ((s = vr_casewalk_dof_ref(x, seq_at(x, v[2], i), "study track", false, &st->track[i])))
+			return s;
+	if (!c->excited)
+		return at(x, v[2],
+			  "study track follows amplitudes, and the case has no excitation (expected an "
+			  "excitation: block, or no track)");
 	return VR_OK;
 }

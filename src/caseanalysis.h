@@ -12,6 +12,11 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map);
 /* reference: the source, tolerance, overlay and values to check. */
 enum vr_status vr_caseanalysis_reference(struct vr_casewalk *x, yaml_node_t *map);
 
+/* study: the parameter (a caseset path, checked against the case), its
+ * values (a list, or {from, to, points, scale}) each checked as --set would
+ * check it, and the DOFs to track. */
+enum vr_status vr_caseanalysis_study(struct vr_casewalk *x, yaml_node_t *map);
+
 /* report: the deliverable's front matter. */
 enum vr_status vr_caseanalysis_front(struct vr_casewalk *x, yaml_node_t *map);
 

@@ -120,10 +120,7 @@ static enum vr_status parse_force(struct vr_casewalk *x, yaml_node_t *m, const s
 					false)) ||
 	    (s = f[2] ? vr_schema_number(&x->y, f[2], "force phase", &ph) : VR_OK))
 		return s;
-	if (f[3] && !c->unb_re && (!ALLOC(x, c->unb_re, c->n) || !ALLOC(x, c->unb_im, c->n)))
-		return x->y.d->status;
-	(f[1] ? c->force_re : c->unb_re)[j] += amp * cos(ph);
-	(f[1] ? c->force_im : c->unb_im)[j] += amp * sin(ph);
+	c->forces[c->nforces++] = (struct vr_force){j, f[3] != NULL, amp, ph, loc_of(m)};
 	return VR_OK;
 }
 
@@ -350,13 +347,9 @@ enum vr_status vr_caseexcite_parse(struct vr_casewalk *x, yaml_node_t *map)
 		return s;
 	if (v[3] && seq_len(v[3]) == 0)
 		return at(x, v[3], "forces is an empty list (expected at least one force)");
+	if (v[3] && !ALLOC(x, c->forces, seq_len(v[3])))
+		return x->y.d->status;
 	for (size_t i = 0; v[3] && i < seq_len(v[3]) && !s; i++)
 		s = parse_force(x, seq_at(x, v[3], i), ftab);
-	for (size_t j = 0; j < c->n && !s; j++) { /* at the running speed, with m e w^2 */
-		double fr, fi;
-		vr_case_force_at(c, j, c->omega, &fr, &fi);
-		c->force_amp[j] = hypot(fr, fi);
-		c->force_phase[j] = c->force_amp[j] > 0 ? atan2(fi, fr) : 0;
-	}
-	return s;
+	return s ? s : vr_case_forcing(c, x->y.d);
 }

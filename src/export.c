@@ -415,6 +415,46 @@ static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr
 	close_(w, '}', true);
 }
 
+/* The parameter study: each value's frequencies and tracked amplitudes. */
+static void json_study(struct jw *w, const struct vr_case *c, const struct vr_study_result *sr)
+{
+	open_(w, "study", '{');
+	text(w, "parameter", sr->parameter);
+	text(w, "unit", sr->unit);
+	nums(w, "values", sr->values, sr->n, 1);
+	open_(w, "natural_frequencies_hz", '[');
+	for (size_t i = 0; i < sr->n; i++) {
+		member(w, NULL, true);
+		fputc('[', w->f);
+		for (size_t k = 0; k < sr->nf; k++) {
+			if (k)
+				fputs(", ", w->f);
+			num_raw(w, "natural_frequencies_hz", sr->freq[i * sr->nf + k]);
+		}
+		fputc(']', w->f);
+	}
+	close_(w, ']', true);
+	if (sr->ntrack) {
+		const char *names[8];
+		for (size_t k = 0; k < sr->ntrack; k++)
+			names[k] = c->names[sr->track[k]];
+		strs(w, "track", (char **)names, sr->ntrack);
+		open_(w, "amplitude", '[');
+		for (size_t i = 0; i < sr->n; i++) {
+			member(w, NULL, true);
+			fputc('[', w->f);
+			for (size_t k = 0; k < sr->ntrack; k++) {
+				if (k)
+					fputs(", ", w->f);
+				num_raw(w, "amplitude", sr->amp[i * sr->ntrack + k]);
+			}
+			fputc(']', w->f);
+		}
+		close_(w, ']', true);
+	}
+	close_(w, '}', true);
+}
+
 /* The critical speeds with the run-up's resonances (rpm, as the run-up). */
 static void json_critical(struct jw *w, const struct vr_case *c, const struct vr_criticals *cs)
 {
@@ -577,6 +617,8 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 		json_sweep(&w, r, r->speed, true);
 	if (r->critical)
 		json_critical(&w, c, r->critical);
+	if (r->study)
+		json_study(&w, c, r->study);
 	if (r->transient)
 		json_transient(&w, r->transient, c->n);
 	if (r->measures)
@@ -624,15 +666,47 @@ static bool csv_row(FILE *f, double x, const double *v, const double *w, size_t 
 	return finite;
 }
 
+/* study.csv: one row per value. */
+static enum vr_status csv_study(struct vr_out *o, const struct vr_case *c, const struct vr_study_result *sr,
+				struct vr_diag *d)
+{
+	FILE *f;
+	enum vr_status s = vr_out_open(o, "study.csv", &f, d);
+	if (s)
+		return s;
+	fprintf(f, "%s", sr->parameter);
+	for (size_t k = 0; k < sr->nf; k++)
+		fprintf(f, ",f%zu_hz", k + 1);
+	for (size_t k = 0; k < sr->ntrack; k++)
+		fprintf(f, ",amplitude_%s", c->names[sr->track[k]]);
+	fputc('\n', f);
+	bool bad = false;
+	for (size_t i = 0; i < sr->n; i++) {
+		double row[VR_STUDY_FREQS + 8];
+		memcpy(row, sr->freq + i * sr->nf, sr->nf * sizeof *row);
+		if (sr->ntrack)
+			memcpy(row + sr->nf, sr->amp + i * sr->ntrack, sr->ntrack * sizeof *row);
+		bad |= !csv_row(f, sr->values[i], row, NULL, sr->nf + sr->ntrack);
+	}
+	s = vr_out_close(o, f, d);
+	if (!s && bad)
+		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
+			    "study.csv: non-finite value (expected finite results; this is a bug)");
+	return s;
+}
+
 enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
 {
 	const struct vr_case *c = r->c;
 	size_t n = c->n;
 	double x[VR_MAX_DOF];
 	FILE *f;
+	enum vr_status s;
+	if (r->study && (s = csv_study(o, c, r->study, d)))
+		return s;
 	if (!r->h) /* a modal analysis has no time response; its modes are in results.json */
 		return VR_OK;
-	enum vr_status s = vr_out_open(o, "time-response.csv", &f, d);
+	s = vr_out_open(o, "time-response.csv", &f, d);
 	if (s)
 		return s;
 	fputs("t", f);

@@ -3,6 +3,7 @@
 #include "modefig.h"
 #include "schematic.h"
 #include "speedmap.h"
+#include "studyfig.h"
 #include "sweepfig.h"
 #include "format.h"
 
@@ -648,6 +649,8 @@ const struct vr_figure vr_figures[] = {
 	 vr_sweepfig_speed_height, vr_sweepfig_draw_speed},
 	{"transient", "Start-up transient", transient_caption, VR_NEED_TRANSIENT, 0.8, has_transient, transient_height,
 	 draw_transient},
+	{"study", "Parameter study: natural frequencies and amplitudes against the parameter", NULL, 0, 0.8,
+	 vr_studyfig_available, vr_studyfig_height, vr_studyfig_draw},
 	{"critical_speed_map", "Critical-speed map: natural frequencies and forcing orders against speed", NULL,
 	 VR_NEED_SPEED, 0.8, vr_speedmap_available, vr_speedmap_height, vr_speedmap_draw},
 };

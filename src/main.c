@@ -60,6 +60,8 @@ struct options {
 	long long when;		       /* the report's date: SOURCE_DATE_EPOCH, else now (s since 1970) */
 	bool reproducible;	       /* when came from SOURCE_DATE_EPOCH */
 	unsigned plan;		       /* VR_NEED_* the template shows */
+	const char *sets[64];	       /* --set PATH=VALUE, in order */
+	size_t nsets;
 };
 
 static void usage(FILE *f)
@@ -78,6 +80,8 @@ static void usage(FILE *f)
 	      "                      (report, paper) or a path (default report)\n"
 	      "      --dpi N         resolution of PNG figures (default 150)\n"
 	      "      --strict        exit 1 when a reference value mismatches (after writing)\n"
+	      "      --set PATH=VALUE  change one value of every case before the run, e.g.\n"
+	      "                      springs.k1.stiffness=2e5 (repeatable; paths as study.parameter)\n"
 	      "  -j, --jobs N        with several cases, process N at once (default: the cores)\n"
 	      "      --check         validate and solve, write nothing\n"
 	      "      --timings       print the wall time of each stage on stderr\n"
@@ -277,7 +281,9 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 				     .outdir = opt->check ? NULL : dir,
 				     .stream_csv = opt->formats & F_CSV,
 				     .draws = opt->formats & (F_PDF | F_SVG | F_PNG),
-				     .progress = {isatty(2) && !opt->quiet ? show_progress : NULL, &ps}};
+				     .progress = {isatty(2) && !opt->quiet ? show_progress : NULL, &ps},
+				     .sets = opt->sets,
+				     .nsets = opt->nsets};
 	double data = 0, report = 0;
 	enum vr_status s = vr_analyse(path, NULL, 0, &ao, &run, &d);
 	if (!s && !opt->check) {
@@ -346,40 +352,49 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 	return worst;
 }
 
-int main(int argc, char **argv)
+/* The command line into opt: -1 to go on, else the exit code (help and
+ * version print and exit 0). */
+static int parse_options(int argc, char **argv, struct options *opt)
 {
 	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},   {"format", required_argument, NULL, 'f'},
-		{"check", no_argument, NULL, 'c'},	    {"quiet", no_argument, NULL, 'q'},
-		{"help", no_argument, NULL, 'h'},	    {"version", no_argument, NULL, 'V'},
-		{"template", required_argument, NULL, 't'}, {"dpi", required_argument, NULL, 'd'},
-		{"strict", no_argument, NULL, 's'},	    {"jobs", required_argument, NULL, 'j'},
-		{"timings", no_argument, NULL, 'T'},	    {NULL, 0, NULL, 0},
+		{"output", required_argument, NULL, 'o'},
+		{"format", required_argument, NULL, 'f'},
+		{"check", no_argument, NULL, 'c'},
+		{"quiet", no_argument, NULL, 'q'},
+		{"help", no_argument, NULL, 'h'},
+		{"version", no_argument, NULL, 'V'},
+		{"template", required_argument, NULL, 't'},
+		{"dpi", required_argument, NULL, 'd'},
+		{"strict", no_argument, NULL, 's'},
+		{"jobs", required_argument, NULL, 'j'},
+		{"timings", no_argument, NULL, 'T'},
+		{"set", required_argument, NULL, 'S'},
+		{NULL, 0, NULL, 0},
 	};
-	struct options opt = {.template_name = "report", .dpi = 150};
+	*opt = (struct options){.template_name = "report", .dpi = 150};
 	for (size_t i = 0; i < NFORMATS; i++)
 		if (formats[i].available)
-			opt.formats |= formats[i].bit;
+			opt->formats |= formats[i].bit;
 	int ch;
 	opterr = 0;
 	while ((ch = getopt_long(argc, argv, ":o:f:t:j:qhV", longopts, NULL)) != -1) {
 		switch (ch) {
 		case 'o':
-			opt.output = optarg;
+			opt->output = optarg;
 			break;
 		case 'f':
-			if (!parse_formats(optarg, &opt.formats))
+			if (!parse_formats(optarg, &opt->formats))
 				return vr_exit_code(VR_E_USAGE);
 			break;
 		case 'c':
-			opt.check = true;
+			opt->check = true;
 			break;
 		case 't':
-			opt.template_name = optarg;
+			opt->template_name = optarg;
 			break;
 		case 'd': {
 			const char *why;
-			if (!vr_schema_parse_number(optarg, &opt.dpi, &why) || opt.dpi < 36 || opt.dpi > 1200) {
+			if (!vr_schema_parse_number(optarg, &opt->dpi, &why) || opt->dpi < 36 || opt->dpi > 1200) {
 				fprintf(stderr, "vibreport: error: --dpi '%s' (expected a number from 36 to 1200)\n",
 					optarg);
 				return vr_exit_code(VR_E_USAGE);
@@ -387,19 +402,26 @@ int main(int argc, char **argv)
 			break;
 		}
 		case 'q':
-			opt.quiet = true;
+			opt->quiet = true;
 			break;
 		case 's':
-			opt.strict = true;
+			opt->strict = true;
 			break;
 		case 'T':
-			opt.timings = true;
+			opt->timings = true;
+			break;
+		case 'S':
+			if (opt->nsets == sizeof opt->sets / sizeof opt->sets[0]) {
+				fprintf(stderr, "vibreport: error: more than 64 --set options (expected fewer)\n");
+				return vr_exit_code(VR_E_USAGE);
+			}
+			opt->sets[opt->nsets++] = optarg;
 			break;
 		case 'j': {
 			char *end;
 			errno = 0;
-			opt.jobs = strtol(optarg, &end, 10);
-			if (*end || errno || opt.jobs < 1 || opt.jobs > 1024) {
+			opt->jobs = strtol(optarg, &end, 10);
+			if (*end || errno || opt->jobs < 1 || opt->jobs > 1024) {
 				fprintf(stderr, "vibreport: error: -j '%s' (expected a whole number from 1 to 1024)\n",
 					optarg);
 				return vr_exit_code(VR_E_USAGE);
@@ -429,6 +451,15 @@ int main(int argc, char **argv)
 		usage(stderr);
 		return vr_exit_code(VR_E_USAGE);
 	}
+	return -1;
+}
+
+int main(int argc, char **argv)
+{
+	struct options opt;
+	int code = parse_options(argc, argv, &opt);
+	if (code >= 0)
+		return code;
 	/* the one clock of the run: reproducible builds set SOURCE_DATE_EPOCH */
 	const char *sde = getenv("SOURCE_DATE_EPOCH");
 	opt.when = (long long)time(NULL);

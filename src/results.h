@@ -22,6 +22,19 @@
 
 /* Everything computed for one case, as the drawing and writing stages read
  * it.  Borrowed pointers. */
+/* A parameter study (the case's study:): at each value, the lowest elastic
+ * natural frequencies and the tracked DOFs' steady amplitudes. */
+#define VR_STUDY_FREQS 6
+struct vr_study_result {
+	char parameter[128], unit[16]; /* its path, and the unit of its values */
+	size_t n, nf, ntrack;	       /* values; frequencies and tracked DOFs at each */
+	size_t track[8];
+	double nominal; /* the case's own value (after any --set) */
+	double *values; /* n */
+	double *freq;	/* n*nf, Hz (0 where a value has fewer elastic modes) */
+	double *amp;	/* n*ntrack, m (NULL without excitation) */
+};
+
 struct vr_results {
 	const struct vr_case *c;
 	const struct vr_model *model;
@@ -35,6 +48,7 @@ struct vr_results {
 	const struct vr_cmodes *cmodes;	    /* damped modes (dashpots, all modes solved, n <= VR_DIRECT_MAX), or NULL */
 	const struct vr_elements *elements; /* each spring's and dashpot's motion and force (topology), or NULL */
 	const struct vr_criticals *critical; /* critical speeds and the run-up's resonances (with a run-up), or NULL */
+	const struct vr_study_result *study; /* the parameter study, or NULL */
 	double caughey;			     /* damping-model check (vr_response_caughey) */
 };
 

@@ -589,6 +589,47 @@ static struct vr_table *tb_checks(struct vr_arena *a, const struct vr_results *r
 	return t;
 }
 
+/* The parameter study: each value's lowest frequencies and tracked
+ * amplitudes (evenly thinned to TABLE_ROWS; all are in study.csv). */
+static struct vr_table *tb_study(struct vr_arena *a, const struct vr_results *r, size_t which)
+{
+	const struct vr_study_result *sr = r->study;
+	if (!(which == 0 && sr))
+		return NULL;
+	size_t rows = sr->n < TABLE_ROWS ? sr->n : TABLE_ROWS, nf = sr->nf < 3 ? sr->nf : 3;
+	struct vr_table *t = vr_table_new(a, rows + 1, 1 + nf + sr->ntrack);
+	double *col = vr_doc_alloc(a, (rows ? rows : 1) * sizeof *col);
+	if (!t || !col)
+		return NULL;
+	CELL(t, 0, 0) = vr_doc_str(a, "%s (%s)", vr_doc_esc(a, sr->parameter), sr->unit[0] ? sr->unit : "–");
+	t->align[0] = VR_LEFT;
+	for (size_t i = 0; i < rows; i++) {
+		size_t v = rows > 1 ? i * (sr->n - 1) / (rows - 1) : 0;
+		CELL(t, i + 1, 0) = vr_doc_num(a, sr->values[v], -4);
+	}
+	for (size_t k = 0; k < nf; k++) {
+		for (size_t i = 0; i < rows; i++)
+			col[i] = sr->freq[(rows > 1 ? i * (sr->n - 1) / (rows - 1) : 0) * sr->nf + k];
+		num_column(a, t, 1 + k, col, rows, 5);
+		char fk[32];
+		vr_format_subscript(fk, sizeof fk, "f", k + 1);
+		CELL(t, 0, 1 + k) = vr_doc_str(a, "%s (Hz)", fk);
+	}
+	for (size_t k = 0; k < sr->ntrack; k++) {
+		for (size_t i = 0; i < rows; i++)
+			col[i] = sr->amp[(rows > 1 ? i * (sr->n - 1) / (rows - 1) : 0) * sr->ntrack + k];
+		length_column(a, t, 1 + nf + k, col, rows, vr_doc_esc(a, r->c->labels[sr->track[k]]));
+	}
+	t->title = vr_doc_str(a, "Parameter study: %s", vr_doc_esc(a, sr->parameter));
+	t->note = vr_doc_str(
+		a, "%sFrequencies of the lowest elastic modes; amplitudes 0-to-peak at the operating point.%s",
+		rows < sr->n
+			? vr_doc_str(a, "%zu of the %zu values, evenly spaced; all are in study.csv. ", rows, sr->n)
+			: "",
+		sr->ntrack ? "" : " The case has no excitation: no amplitudes.");
+	return t;
+}
+
 /* The model table is two: masses and forces, then (topology form) springs. */
 static struct vr_table *tb_model(struct vr_arena *a, const struct vr_results *r, size_t which)
 {
@@ -614,6 +655,7 @@ static const struct {
 	{"damping", 0, tb_damping},
 	{"sensitivity", VR_NEED_MEASURES, tb_sensitivity},
 	{"measures", VR_NEED_MEASURES, tb_measures},
+	{"study", 0, tb_study},
 };
 #define NTABLES (sizeof tables / sizeof tables[0])
 

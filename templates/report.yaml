@@ -94,6 +94,12 @@ sections:
     name: transient
   - type: table
     name: transient
+  - type: heading
+    text: Parameter study
+  - type: figure
+    name: study
+  - type: table
+    name: study
   - type: measures
     text: Precautionary measures
   - type: table

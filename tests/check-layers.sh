@@ -9,11 +9,11 @@ src=$1
 layer_of() {
 	case $1 in
 	diag | format | cplx) echo 0 ;;
-	case | casewalk | caseexcite | caseanalysis | mtx | schema | prescan | quantity) echo 1 ;;
+	case | casewalk | caseexcite | caseanalysis | caseset | mtx | schema | prescan | quantity) echo 1 ;;
 	model | modal | response | sweep | critical | transient | measures | reference | elements | cmodes | refnote | results) echo 2 ;;
 	output | export) echo 3 ;;
 	analyse) echo 4 ;;
-	plot | figures | modefig | schematic | sweepfig | speedmap | template | doc | tables | text | pages | report) echo 5 ;;
+	plot | figures | modefig | schematic | sweepfig | speedmap | studyfig | template | doc | tables | text | pages | report) echo 5 ;;
 	main) echo 6 ;;
 	*) echo "" ;;
 	esac

@@ -104,5 +104,21 @@ printf 'sections:\n  - type: paragraph\n    text: Driven at ${speed}.\n' >"$tmp/
 "$prog" -q -t "$tmp/speed.yaml" -o "$tmp/modal-speed" "$tmp/modal.yaml" 2>"$tmp/err"
 [ $? = 65 ] && grep -qx "$tmp/speed.yaml:2:5: error: placeholder '\${speed}' needs an excitation, and the case has none (expected the section to say when: excited)" "$tmp/err" &&
 	[ ! -e "$tmp/modal-speed" ] && ok || bad "modal case, \${speed}: $(cat "$tmp/err")"
+# --set: a value of the case changed from the command line, with exact
+# diagnostics for a wrong path or value
+sed 's/{name: k1, between: \[headstock, bed\], stiffness: 2.0e5}/{name: k1, between: [headstock, bed], stiffness: 4.0e5}/' \
+	"$root/cases/lathe.yaml" >"$tmp/lathe-k1.yaml"
+"$prog" -q -f json -o "$tmp/set" --set springs.k1.stiffness=4e5 "$root/cases/lathe.yaml" &&
+	"$prog" -q -f json -o "$tmp/edited" "$tmp/lathe-k1.yaml" &&
+	[ "$(grep '"rad_s"' "$tmp/set/results.json")" = "$(grep '"rad_s"' "$tmp/edited/results.json")" ] &&
+	! grep -q '"rad_s": \[29.59' "$tmp/set/results.json" &&
+	ok || bad "--set springs.k1.stiffness=4e5 differs from the case file edited to 4e5"
+
+"$prog" -q --check --set springs.k9.stiffness=1 "$root/cases/lathe.yaml" 2>"$tmp/err"
+[ $? = 64 ] && grep -qx "<command line>:1:1: error: --set 'springs.k9.stiffness' names no spring (did you mean 'springs.k1.stiffness'?)" "$tmp/err" &&
+	ok || bad "--set unknown spring: $(cat "$tmp/err")"
+"$prog" -q --check --set excitation.speed_rpm=fast "$root/cases/lathe.yaml" 2>"$tmp/err"
+[ $? = 64 ] && grep -qx "<command line>:1:22: error: --set excitation.speed_rpm: 'fast': not a number (expected a finite decimal number)" "$tmp/err" &&
+	ok || bad "--set bad number: $(cat "$tmp/err")"
 echo "report: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -740,8 +740,47 @@ static void test_amplification_factor(void)
 	vr_run_free(run);
 }
 
+/* A study is separate runs with --set, value by value: the same
+ * frequencies and amplitudes, bit for bit; a stiffer first storey raises
+ * both frequencies (monotone, as det(K - w^2 M) says). */
+static void test_study(void)
+{
+	static const char y[] =
+		"title: frame\nmasses: [{name: m1, mass: 2000}, {name: m2, mass: 1000}]\n"
+		"springs: [{name: k1, between: [m1, ground], stiffness: 4.0e6}, {name: k2, between: [m1, "
+		"m2], stiffness: 2.0e6}]\ndamping: {ratio: 0.03}\n"
+		"excitation: {frequency_hz: 6, forces: [{at: m2, amplitude: 1000}]}\n"
+		"study: {parameter: springs.k1.stiffness, values: [1.0e6, 2.5e6, 8.0e6], track: [m1, m2]}\n";
+	struct vr_run *run = analyse_text("study.yaml", y, 0);
+	const struct vr_study_result *sr = run ? run->study : NULL;
+	CHECK(sr && sr->n == 3 && sr->nf == 2 && sr->ntrack == 2, "a study of three values, two modes, two masses");
+	for (size_t i = 0; sr && i < sr->n; i++) {
+		char set[64];
+		snprintf(set, sizeof set, "springs.k1.stiffness=%.17g", sr->values[i]);
+		const char *sets[1] = {set};
+		struct vr_analyse_opts o = {.sets = sets, .nsets = 1};
+		struct vr_run *one = NULL;
+		struct vr_diag d = {0};
+		CHECK(vr_analyse("study.yaml", (const unsigned char *)y, strlen(y), &o, &one, &d) == VR_OK, "%s",
+		      d.msg);
+		for (size_t k = 0; one && k < 2; k++) {
+			CHECK(sr->freq[i * 2 + k] == one->modes->omega[k] / (2 * M_PI),
+			      "value %zu, f%zu = the --set run's", i, k + 1);
+			CHECK(sr->amp[i * 2 + k] == one->h->amp[k], "value %zu, amplitude of m%zu = the --set run's", i,
+			      k + 1);
+		}
+		CHECK(i == 0 || (sr->freq[i * 2] > sr->freq[(i - 1) * 2] &&
+				 sr->freq[i * 2 + 1] > sr->freq[(i - 1) * 2 + 1]),
+		      "frequencies rise with k1");
+		vr_run_free(one);
+		vr_diag_free(&d);
+	}
+	vr_run_free(run);
+}
+
 int main(void)
 {
+	test_study();
 	test_amplification_factor();
 	test_free_one_dof();
 	test_free_three_dof();

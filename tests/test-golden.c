@@ -77,10 +77,10 @@ static void compare(const char *name, cairo_surface_t *got, cairo_surface_t *wan
 
 /* A uniform fixed-free chain of n unit masses and 10 kN/m springs, forced
  * at the free end, 2 % modal damping (written here, not in a file, so the
- * size is a parameter). */
+ * size is a parameter), with a study of its first spring.  */
 static char *chain_case(size_t n, size_t *len)
 {
-	size_t cap = 200 + n * 120;
+	size_t cap = 400 + n * 120;
 	char *b = malloc(cap);
 	if (!b)
 		return NULL;
@@ -93,7 +93,10 @@ static char *chain_case(size_t n, size_t *len)
 				      i - 1, i);
 	k += (size_t)snprintf(
 		b + k, cap - k,
-		"damping: {ratio: 0.02}\nexcitation:\n  speed_rpm: 600\n  forces: [{at: m%zu, amplitude: 10}]\n", n);
+		"damping: {ratio: 0.02}\nexcitation:\n  speed_rpm: 600\n  forces: [{at: m%zu, amplitude: 10}]\n"
+		"study: {parameter: springs.k1.stiffness, values: {from: 5.0e3, to: 2.0e4, points: 7}, track: [m1, "
+		"m%zu]}\n",
+		n, n);
 	*len = k;
 	return b;
 }
@@ -103,7 +106,9 @@ static void figures(const char *root, const char *model, const struct vr_results
 {
 	char path[1024];
 	for (size_t i = 0; i < vr_nfigures; i++) {
-		CHECK(!vr_figures[i].available || vr_figures[i].available(r), "%s: %s drawable", model,
+		/* every figure draws here, but the study's, which needs a study: in the case */
+		bool optional = !strcmp(vr_figures[i].name, "study") && !r->study;
+		CHECK(!vr_figures[i].available || vr_figures[i].available(r) || optional, "%s: %s drawable", model,
 		      vr_figures[i].name);
 		if (vr_figures[i].available && !vr_figures[i].available(r))
 			continue;

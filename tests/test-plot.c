@@ -169,6 +169,8 @@ static void test_figures(const char *root)
 		CHECK(pipeline_plan(path, VR_NEED_ALL, &p, &d) == VR_OK, "%s: %s", cases[c], d.msg);
 		struct vr_figure_opts fo = {.fonts = &vr_fonts_default};
 		for (size_t i = 0; i < vr_nfigures && !d.status; i++) {
+			if (!strcmp(vr_figures[i].name, "study") && !p.r.study)
+				continue; /* a study: in the case file only (the golden test draws one) */
 			CHECK(!vr_figures[i].available || vr_figures[i].available(&p.r), "%s has its data",
 			      vr_figures[i].name);
 			cairo_t *m = vr_plot_measurer();
