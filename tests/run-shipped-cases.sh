@@ -12,14 +12,13 @@ bad() { fail=$((fail + 1)); echo "FAIL $*"; }
 for f in "$root"/cases/*.yaml; do
 	n=$(basename "$f" .yaml)
 	if "$prog" -q -o "$tmp/$n" "$f"; then ok; else bad "$n: exit $?"; fi
-	for out in results.json time-response.csv; do
-		[ -s "$tmp/$n/$out" ] && ok || bad "$n: no $out"
-	done
+	[ -s "$tmp/$n/results.json" ] && ok || bad "$n: no results.json"
 	# no temporaries left next to the results
 	[ -z "$(find "$tmp/$n" -name '.*.tmp-*')" ] && ok || bad "$n: temporary files left"
-	# the CSV has one header and one row per sample
-	rows=$(wc -l <"$tmp/$n/time-response.csv")
-	[ "$rows" -ge 3 ] && ok || bad "$n: CSV has $rows lines"
+	# a forced case's time response: one header and one row per sample
+	grep -q '"analysis": "modal"' "$tmp/$n/results.json" && continue
+	rows=$(wc -l <"$tmp/$n/time-response.csv" 2>/dev/null || echo 0)
+	[ "$rows" -ge 3 ] && ok || bad "$n: time-response.csv has $rows lines"
 done
 # several cases at once: one folder each, the worst exit code wins
 "$prog" -q -o "$tmp/batch" "$root"/cases/lathe.yaml "$root"/tests/bad/negative-mass.yaml 2>/dev/null
