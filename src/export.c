@@ -209,7 +209,6 @@ static void json_modes(struct jw *w, const struct vr_modal *m, size_t n)
 	close_(w, ']', true);
 }
 
-/* The excitation at the operating point and the steady state it drives. */
 /* Rayleigh damping's coefficients, fitted or given, when the case has it. */
 static void json_rayleigh(struct jw *w, const struct vr_case *c)
 {
@@ -247,6 +246,7 @@ static void json_base(struct jw *w, const struct vr_case *c, double omega)
 	close_(w, '}', true);
 }
 
+/* The excitation at the operating point and the steady state it drives. */
 static void json_steady(struct jw *w, const struct vr_results *r)
 {
 	const struct vr_case *c = r->c;
@@ -415,6 +415,15 @@ static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr
 	close_(w, '}', true);
 }
 
+/* n rows of m numbers (v[i * m + k]), one row to a line. */
+static void matrix_rows(struct jw *w, const char *key, const double *v, size_t n, size_t m)
+{
+	open_(w, key, '[');
+	for (size_t i = 0; i < n; i++)
+		nums(w, NULL, v + i * m, m, 1);
+	close_(w, ']', true);
+}
+
 /* The parameter study: each value's frequencies and tracked amplitudes. */
 static void json_study(struct jw *w, const struct vr_case *c, const struct vr_study_result *sr)
 {
@@ -422,35 +431,13 @@ static void json_study(struct jw *w, const struct vr_case *c, const struct vr_st
 	text(w, "parameter", sr->parameter);
 	text(w, "unit", sr->unit);
 	nums(w, "values", sr->values, sr->n, 1);
-	open_(w, "natural_frequencies_hz", '[');
-	for (size_t i = 0; i < sr->n; i++) {
-		member(w, NULL, true);
-		fputc('[', w->f);
-		for (size_t k = 0; k < sr->nf; k++) {
-			if (k)
-				fputs(", ", w->f);
-			num_raw(w, "natural_frequencies_hz", sr->freq[i * sr->nf + k]);
-		}
-		fputc(']', w->f);
-	}
-	close_(w, ']', true);
+	matrix_rows(w, "natural_frequencies_hz", sr->freq, sr->n, sr->nf);
 	if (sr->ntrack) {
 		const char *names[8];
 		for (size_t k = 0; k < sr->ntrack; k++)
 			names[k] = c->names[sr->track[k]];
 		strs(w, "track", (char **)names, sr->ntrack);
-		open_(w, "amplitude", '[');
-		for (size_t i = 0; i < sr->n; i++) {
-			member(w, NULL, true);
-			fputc('[', w->f);
-			for (size_t k = 0; k < sr->ntrack; k++) {
-				if (k)
-					fputs(", ", w->f);
-				num_raw(w, "amplitude", sr->amp[i * sr->ntrack + k]);
-			}
-			fputc(']', w->f);
-		}
-		close_(w, ']', true);
+		matrix_rows(w, "amplitude", sr->amp, sr->n, sr->ntrack);
 	}
 	close_(w, '}', true);
 }
