@@ -32,7 +32,8 @@ struct vr_field {
 /* VR_E_DATA at node n (n NULL: no line and column). */
 enum vr_status vr_schema_fail(const struct vr_schema *y, const yaml_node_t *n, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
-enum vr_status vr_schema_vfail(const struct vr_schema *y, const yaml_node_t *n, const char *fmt, va_list ap);
+enum vr_status vr_schema_vfail(const struct vr_schema *y, const yaml_node_t *n, const char *fmt, va_list ap)
+	__attribute__((format(printf, 3, 0)));
 
 yaml_node_t *vr_schema_node(const struct vr_schema *y, int id);
 /* "a scalar", "an empty value", "a list", "a mapping", "nothing". */

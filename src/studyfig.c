@@ -73,8 +73,8 @@ struct series {
 static void layout(cairo_t *cr, const struct vr_fonts *f, const struct vr_study_result *sr, const struct xaxis *xa,
 		   double y, double W, bool bottom, struct series *s, struct vr_axes *a)
 {
-	s->lo = INFINITY;
-	s->hi = -INFINITY;
+	s->lo = (double)INFINITY;
+	s->hi = -(double)INFINITY;
 	for (size_t i = 0; i < sr->n * s->m; i++) {
 		s->lo = fmin(s->lo, s->v[i]);
 		s->hi = fmax(s->hi, s->v[i]);

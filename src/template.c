@@ -19,15 +19,15 @@ static const struct {
 	bool needs_name;  /* name: required */
 	unsigned needs;	  /* VR_NEED_* the section shows */
 } kinds[] = {
-	[S_TITLE] = {"title", false, false},
-	[S_HEADING] = {"heading", true, false},
-	[S_PARAGRAPH] = {"paragraph", true, false},
-	[S_FIGURE] = {"figure", false, true},
-	[S_TABLE] = {"table", false, true},
-	[S_CONCLUSIONS] = {"conclusions", false, false},
-	[S_PROVENANCE] = {"provenance", false, false},
-	[S_PAGEBREAK] = {"pagebreak", false, false},
-	[S_VALIDATION] = {"validation", true, false},
+	[S_TITLE] = {"title", false, false, 0},
+	[S_HEADING] = {"heading", true, false, 0},
+	[S_PARAGRAPH] = {"paragraph", true, false, 0},
+	[S_FIGURE] = {"figure", false, true, 0},
+	[S_TABLE] = {"table", false, true, 0},
+	[S_CONCLUSIONS] = {"conclusions", false, false, 0},
+	[S_PROVENANCE] = {"provenance", false, false, 0},
+	[S_PAGEBREAK] = {"pagebreak", false, false, 0},
+	[S_VALIDATION] = {"validation", true, false, 0},
 	[S_MEASURES] = {"measures", true, false, VR_NEED_MEASURES},
 };
 #define NKINDS (sizeof kinds / sizeof kinds[0])

@@ -1,7 +1,7 @@
 /* Sweeps, transients, the damping check, sensitivities, the absorber and base
  * excitation, each against an independent path: closed forms, finite
  * differences, the other algorithm. */
-#include <complex.h>
+#include "cplx.h"
 #include <lapacke.h>
 #include <math.h>
 #include <stdint.h>

@@ -101,7 +101,7 @@ static double item(yaml_document_t *doc, yaml_node_t *seq, size_t i)
 {
 	if (!seq || seq->type != YAML_SEQUENCE_NODE ||
 	    (size_t)(seq->data.sequence.items.top - seq->data.sequence.items.start) <= i)
-		return NAN;
+		return (double)NAN;
 	yaml_node_t *v = yaml_document_get_node(doc, seq->data.sequence.items.start[i]);
 	return v->type == YAML_SCALAR_NODE ? strtod((char *)v->data.scalar.value, NULL) : (double)NAN;
 }

@@ -1,6 +1,6 @@
 /* Physics checks of model/modal/response against closed forms and invariants,
  * without files: plain arrays in, results out. */
-#include <complex.h>
+#include "cplx.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -6,6 +6,7 @@
  * time-out. */
 #include <stddef.h>
 #include <stdint.h>
+#include <math.h>
 #include <stdlib.h>
 
 #include "analyse.h"
@@ -25,8 +26,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (vr_analyse("fuzz.yaml", data, size, &o, &run, &d))
 		goto done;
 	/* every reported number must be finite */
-	for (size_t j = 0; j < run->c->n; j++)
-		if (!(run->h->amp[j] >= 0) || !(run->h->amp[j] <= 1.8e308))
+	for (size_t j = 0; run->h && j < run->c->n; j++) /* a modal analysis has no steady state */
+		if (!(run->h->amp[j] >= 0) || !isfinite(run->h->amp[j]))
 			abort();
 done:
 	vr_run_free(run);
