@@ -314,8 +314,8 @@ static enum vr_status parse_ground(struct vr_casewalk *x, yaml_node_t *g)
 			  "supports)",
 			  vr_schema_scalar(g));
 	c->nsupports = many ? seq_len(g) : 1;
-	if (!c->nsupports)
-		return at(x, g, "ground is an empty list (expected at least one support)");
+	if (!c->nsupports || c->nsupports > VR_MAX_DOF)
+		return at(x, g, "ground lists %zu supports (expected 1 to %d)", c->nsupports, VR_MAX_DOF);
 	if (!ALLOC(x, c->supports, c->nsupports))
 		return x->y.d->status;
 	if (g->type == YAML_SCALAR_NODE) {
