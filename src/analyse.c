@@ -205,9 +205,11 @@ static enum vr_status speed_sweep(struct ctx *x)
 				 "speed sweep", &x->run->speed);
 	if (s || !x->run->speed)
 		return s;
-	static const double first[1] = {1}; /* the orders forced at: 1x for now */
-	return vr_critical_find(x->run->modes, x->run->speed, c->omega, first, 1, c->sweep_margin, &x->run->critical,
-				x->d);
+	double orders[VR_MAX_ORDERS + 1] = {1}; /* 1x always, then every order the case forces at */
+	for (size_t k = 0; k < c->norders; k++)
+		orders[k + 1] = c->orders[k].order;
+	return vr_critical_find(x->run->modes, x->run->speed, c->omega, orders, c->norders + 1, c->sweep_margin,
+				&x->run->critical, x->d);
 }
 
 /* How long a history runs: as asked, else until the slowest free
@@ -302,6 +304,11 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 		size_t target = c->measures_target_given ? c->measures_target : h->largest;
 		s = vr_measures_compute(c, m, modes, h, target, &run->measures, d);
 	}
+	if (!s && c->norders && (run->frf || run->speed || run->transient || run->measures))
+		vr_warn(d, c->path, 0, 0,
+			"the sweeps, the start-up and the what-ifs take the running speed's (1x) forcing only; the "
+			"other %zu forcing order%s are in the steady state and its time histories",
+			c->norders, c->norders > 1 ? "s" : "");
 	free(x.grid);
 	return s;
 }
@@ -463,6 +470,41 @@ static enum vr_status damped_modes(struct vr_run *run, struct vr_diag *d)
 	return s;
 }
 
+/* The steady state of each other forcing order, each exact at its own
+ * frequency, and the peak of them all together. */
+static enum vr_status other_orders(struct vr_run *run, struct vr_diag *d)
+{
+	const struct vr_case *c = run->c;
+	const struct vr_model *m = run->model;
+	size_t n = c->n;
+	if (!c->norders)
+		return VR_OK;
+	double *fr = calloc(2 * n, sizeof *fr);
+	enum vr_status s = VR_OK;
+	if (!fr || !(run->peak = calloc(n, sizeof *run->peak))) {
+		free(fr);
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	}
+	for (size_t k = 0; !s && k < c->norders; k++) {
+		const struct vr_order *o = &c->orders[k];
+		double w = o->order * c->omega;
+		for (size_t j = 0; j < n; j++) { /* an unbalance pushes with m e w^2 at its own frequency */
+			fr[j] = o->f_re[j] + o->u_re[j] * w * w;
+			fr[n + j] = o->f_im[j] + o->u_im[j] * w * w;
+		}
+		s = vr_response_harmonic(n, m->M, m->K, m->physical_damping ? m->C : NULL, run->modes, c->zeta, fr,
+					 fr + n, w, &run->oh[k], d);
+	}
+	free(fr);
+	if (s) {
+		locate(d, c->path, c->loc_speed);
+		return s;
+	}
+	vr_harmonic_peaks(run->h, (const struct vr_harmonic *const *)run->oh, c->norders, c->t_start, c->t_end,
+			  run->peak);
+	return VR_OK;
+}
+
 /* The steady state at the operating point and what is read from it. */
 static enum vr_status forced(struct vr_run *run, struct vr_diag *d)
 {
@@ -477,6 +519,8 @@ static enum vr_status forced(struct vr_run *run, struct vr_diag *d)
 	}
 	near_resonance(c, run->modes, d);
 	truncation(c, run->modes, run->h, d);
+	if ((s = other_orders(run, d)))
+		return s;
 	return vr_elements_compute(c, run->h, &run->elements, d);
 }
 
@@ -490,8 +534,14 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 	enum vr_status s;
 	if ((c->excited && (s = forced(run, d))) || (s = damped_modes(run, d)))
 		return s;
-	run->r = (struct vr_results){
-		.c = c, .model = m, .modes = run->modes, .h = run->h, .elements = run->elements, .cmodes = run->cmodes};
+	run->r = (struct vr_results){.c = c,
+				     .model = m,
+				     .modes = run->modes,
+				     .h = run->h,
+				     .oh = (const struct vr_harmonic *const *)run->oh,
+				     .peak = run->peak,
+				     .elements = run->elements,
+				     .cmodes = run->cmodes};
 	if ((s = vr_reference_compare(&run->r, &run->ref, d)))
 		return s;
 	run->r.caughey = vr_response_caughey(c->n, m->M, m->K, Cp);
@@ -689,6 +739,9 @@ void vr_run_free(struct vr_run *run)
 	vr_ref_result_free(run->ref);
 	vr_out_free(run->out);
 	vr_harmonic_free(run->h);
+	for (size_t k = 0; k < VR_MAX_ORDERS; k++)
+		vr_harmonic_free(run->oh[k]);
+	free(run->peak);
 	vr_modal_free(run->modes);
 	vr_model_free(run->model);
 	vr_case_free(run->c);

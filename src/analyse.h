@@ -50,6 +50,8 @@ struct vr_run {
 	struct vr_model *model;
 	struct vr_modal *modes;
 	struct vr_harmonic *h;
+	struct vr_harmonic *oh[VR_MAX_ORDERS]; /* the steady state of each other forcing order (c->orders) */
+	double *peak;			       /* n: largest |x(t)| of all orders together (with other orders) */
 	struct vr_ref_result *ref;
 	struct vr_sweep *frf, *speed;
 	struct vr_transient *transient;

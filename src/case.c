@@ -626,10 +626,25 @@ enum vr_status vr_case_forcing(struct vr_case *c, struct vr_diag *d)
 		if (c->unb_re)
 			c->unb_re[j] = c->unb_im[j] = 0;
 	}
+	for (size_t k = 0; k < c->norders; k++) {
+		struct vr_order *o = &c->orders[k];
+		if (!o->f_re && !(o->f_re = calloc(4 * n, sizeof *o->f_re)))
+			return vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
+		memset(o->f_re, 0, 4 * n * sizeof *o->f_re);
+		o->f_im = o->f_re + n;
+		o->u_re = o->f_re + 2 * n;
+		o->u_im = o->f_re + 3 * n;
+	}
 	for (size_t i = 0; i < c->nforces; i++) { /* several on one mass add as phasors */
 		const struct vr_force *f = &c->forces[i];
-		(f->unbalance ? c->unb_re : c->force_re)[f->dof] += f->amp * cos(f->phase);
-		(f->unbalance ? c->unb_im : c->force_im)[f->dof] += f->amp * sin(f->phase);
+		double *re = f->unbalance ? c->unb_re : c->force_re, *im = f->unbalance ? c->unb_im : c->force_im;
+		for (size_t k = 0; f->order != 1 && k < c->norders; k++)
+			if (c->orders[k].order == f->order) {
+				re = f->unbalance ? c->orders[k].u_re : c->orders[k].f_re;
+				im = f->unbalance ? c->orders[k].u_im : c->orders[k].f_im;
+			}
+		re[f->dof] += f->amp * cos(f->phase);
+		im[f->dof] += f->amp * sin(f->phase);
 	}
 	for (size_t j = 0; j < n; j++) { /* at the running speed, with m e w^2 */
 		double fr, fi;
@@ -696,6 +711,8 @@ void vr_case_free(struct vr_case *c)
 	free(c->force_amp);
 	free(c->force_phase);
 	free(c->forces);
+	for (size_t k = 0; k < c->norders; k++)
+		free(c->orders[k].f_re); /* the four arrays are one block */
 	free(c->study.parameter);
 	free(c->study.values);
 	free(c->ref.source);

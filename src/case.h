@@ -48,7 +48,17 @@ struct vr_force {
 	size_t dof;
 	bool unbalance;	   /* amp is m e, kg m (else a fixed amplitude, N) */
 	double amp, phase; /* as written (phase rad) */
+	double order;	   /* multiple of the running speed it acts at (1: the running speed) */
 	struct vr_loc loc;
+};
+
+/* The forces at one order besides the running speed, summed like the
+ * order-1 phasors of struct vr_case. */
+#define VR_MAX_ORDERS 8
+struct vr_order {
+	double order;	     /* > 0, != 1 */
+	double *f_re, *f_im; /* n fixed-amplitude phasors, N */
+	double *u_re, *u_im; /* n unbalance phasors, kg m (force u w^2 at w = order x running speed) */
 };
 
 /* A support: a part of the floor that moves on its own.  Topology cases
@@ -165,6 +175,8 @@ struct vr_case {
 	double *force_phase;	 /* n: the net phase at each DOF, rad */
 	struct vr_force *forces; /* nforces, as written: what the phasors above are summed from */
 	size_t nforces;
+	struct vr_order orders[VR_MAX_ORDERS]; /* the forces at other orders, in first-written order */
+	size_t norders;
 
 	double t_start, t_end;	 /* time-history window, s */
 	bool t_end_given;	 /* analysis.time.end (else ten forcing periods) */

@@ -99,17 +99,30 @@ enum vr_status vr_caseexcite_damping(struct vr_casewalk *x, yaml_node_t *map)
 	return VR_OK;
 }
 
+/* The case's list of orders besides 1 holds order (it is added when new);
+ * false when the list is full. */
+static bool order_slot(struct vr_case *c, double order)
+{
+	for (size_t k = 0; k < c->norders; k++)
+		if (c->orders[k].order == order)
+			return true;
+	if (c->norders == VR_MAX_ORDERS)
+		return false;
+	c->orders[c->norders++].order = order;
+	return true;
+}
+
 /* One force: a fixed amplitude (N), or a rotating unbalance m e (kg m)
  * whose force m e w^2 follows the speed; several on one mass add as
  * phasors. */
 static enum vr_status parse_force(struct vr_casewalk *x, yaml_node_t *m, const struct vr_field *ftab)
 {
 	struct vr_case *c = x->c;
-	yaml_node_t *f[4];
+	yaml_node_t *f[5];
 	size_t j;
-	double amp, ph = 0;
+	double amp, ph = 0, order = 1;
 	enum vr_status s;
-	if ((s = fields(x, m, "a force", ftab, 4, f)) ||
+	if ((s = fields(x, m, "a force", ftab, 5, f)) ||
 	    (s = vr_casewalk_dof_ref(x, f[0], "force location", false, &j)))
 		return s;
 	if (!f[1] == !f[3])
@@ -118,9 +131,16 @@ static enum vr_status parse_force(struct vr_casewalk *x, yaml_node_t *m, const s
 			       : "a force without amplitude or unbalance");
 	if ((s = vr_schema_number_range(&x->y, f[1] ? f[1] : f[3], f[1] ? "force amplitude" : "unbalance", &amp,
 					false)) ||
-	    (s = f[2] ? vr_schema_number(&x->y, f[2], "force phase", &ph) : VR_OK))
+	    (s = f[2] ? vr_schema_number(&x->y, f[2], "force phase", &ph) : VR_OK) ||
+	    (s = f[4] ? vr_schema_number_range(&x->y, f[4], "force order", &order, true) : VR_OK))
 		return s;
-	c->forces[c->nforces++] = (struct vr_force){j, f[3] != NULL, amp, ph, loc_of(m)};
+	if (order > 64)
+		return at(x, f[4], "force order %s is above 64 (expected a multiple of the running speed up to 64)",
+			  vr_schema_scalar(f[4]));
+	if (order != 1 && !order_slot(c, order))
+		return at(x, f[4], "a %zuth forcing order (expected at most %d orders besides the running speed)",
+			  (size_t)VR_MAX_ORDERS + 1, VR_MAX_ORDERS);
+	c->forces[c->nforces++] = (struct vr_force){j, f[3] != NULL, amp, ph, order, loc_of(m)};
 	return VR_OK;
 }
 
@@ -311,7 +331,7 @@ enum vr_status vr_caseexcite_parse(struct vr_casewalk *x, yaml_node_t *map)
 	static const struct vr_field tab[] = {
 		{"speed_rpm", false}, {"omega", false}, {"frequency_hz", false}, {"forces", false}, {"base", false}};
 	static const struct vr_field ftab[] = {
-		{"at", true}, {"amplitude", false}, {"phase", false}, {"unbalance", false}};
+		{"at", true}, {"amplitude", false}, {"phase", false}, {"unbalance", false}, {"order", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[5];
 	enum vr_status s;

@@ -106,7 +106,7 @@ enum vr_status vr_critical_find(const struct vr_modal *m, const struct vr_sweep 
 						  .group = vr_modal_group_size(m, m->group[k]),
 						  .order = orders[o],
 						  .speed = m->omega[k] / orders[o]};
-			if (run_up)
+			if (run_up && orders[o] == 1) /* the run-up drives at the running speed only */
 				read_peak(run_up, c);
 			double ref = c->peaked ? c->peak : c->speed;
 			c->separation = fabs(operating - ref) / ref;

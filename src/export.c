@@ -246,6 +246,28 @@ static void json_base(struct jw *w, const struct vr_case *c, double omega)
 	close_(w, '}', true);
 }
 
+/* With several forcing orders: each order's exact steady state (the
+ * running speed's is amplitude/phase_rad above), and the peak of the sum. */
+static void json_orders(struct jw *w, const struct vr_results *r)
+{
+	const struct vr_case *c = r->c;
+	size_t n = c->n;
+	open_(w, "orders", '[');
+	for (size_t k = 0; k <= c->norders; k++) {
+		const struct vr_harmonic *h = k ? r->oh[k - 1] : r->h;
+		open_(w, NULL, '{');
+		num(w, "order", k ? c->orders[k - 1].order : 1);
+		num(w, "omega_rad_s", h->omega);
+		nums(w, "amplitude", h->amp, n, 1);
+		nums(w, "phase_rad", h->phase, n, 1);
+		scaled(w, "velocity", h->amp, n, h->omega);
+		scaled(w, "acceleration", h->amp, n, h->omega * h->omega);
+		close_(w, '}', true);
+	}
+	close_(w, ']', true);
+	nums(w, "peak", r->peak, n, 1);
+}
+
 /* The excitation at the operating point and the steady state it drives. */
 static void json_steady(struct jw *w, const struct vr_results *r)
 {
@@ -293,6 +315,8 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 		double y = vr_case_base_peak(c) / pow(h->omega, (double)c->base_power);
 		scaled(w, "transmissibility", h->amp, n, 1 / y);
 	}
+	if (c->norders)
+		json_orders(w, r);
 	text(w, "largest", c->names[h->largest]);
 	num(w, "modal_superposition_difference", h->modal_difference);
 	num(w, "residual", h->residual);
@@ -703,7 +727,7 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
 	bool bad = false;
 	for (size_t k = 0; k < c->samples; k++) {
 		double t = c->t_start + (c->t_end - c->t_start) * (double)k / (double)(c->samples - 1);
-		vr_harmonic_at(r->h, t, x);
+		vr_harmonic_sum_at(r->h, r->oh, c->norders, t, x); /* every forcing order together */
 		bad |= !csv_row(f, t, x, NULL, n);
 	}
 	s = vr_out_close(o, f, d);

@@ -101,6 +101,10 @@ static void conventions(const struct vr_results *r, char *buf, size_t size)
 		 "Steady state at ω = %s rad/s (%s Hz, %s rpm). Amplitudes A are 0-to-peak; "
 		 "x(t) = A sin(ωt − φ), φ is the lag behind sin ωt.",
 		 w, hz, rpm);
+	if (r->c->norders) /* each order is exact at its own frequency: the curves are their sum */
+		snprintf(buf + strlen(buf), size - strlen(buf),
+			 " With %zu forcing orders the curves are their sum, x(t) = Σ A_k sin(k ωt − φ_k).",
+			 r->c->norders + 1);
 }
 
 /* ---- responses ------------------------------------------------------ */
@@ -164,11 +168,28 @@ static double legend(cairo_t *cr, const struct vr_fonts *f, double x, double y, 
 	return x - 14;
 }
 
+/* DOF j at time t: the running speed's steady state, with every other
+ * forcing order added. */
+static double dof_at(const struct vr_results *r, size_t j, double t)
+{
+	const struct vr_harmonic *h = r->h;
+	double x = h->amp[j] * sin(h->omega * t - h->phase[j]);
+	for (size_t k = 0; k < r->c->norders; k++)
+		x += r->oh[k]->amp[j] * sin(r->oh[k]->omega * t - r->oh[k]->phase[j]);
+	return x;
+}
+
+/* DOF j's largest |x|: its amplitude, or the peak of several orders. */
+static double dof_peak(const struct vr_results *r, size_t j)
+{
+	return r->peak ? r->peak[j] : r->h->amp[j];
+}
+
 /* A panel's y limit: its own amplitude with a little room, or the
  * largest's for a round-off amplitude. */
 static double resp_lim(const struct vr_results *r, size_t j, double hmax)
 {
-	double big = negligible(r, r->h->amp[j]) ? hmax : r->h->amp[j];
+	double big = negligible(r, dof_peak(r, j)) ? hmax : dof_peak(r, j);
 	return big > 0 ? big * 1.05 : 1e-6; /* the exact response sets the scale, never the overlay */
 }
 
@@ -185,9 +206,12 @@ static void resp_texts(const struct vr_results *r, size_t j, double ysc, const c
 		snprintf(ytitle, 64, "%s (%sm)", xs, yp);
 	vr_format_num(a, sizeof a, h->amp[j] * ysc, 0, 4);
 	vr_format_num(ph_, sizeof ph_, h->phase[j] * 180 / M_PI, 0.1, 0);
-	if (info && negligible(r, h->amp[j]))
+	if (info && negligible(r, dof_peak(r, j)))
 		snprintf(info, 160, "A = 0 (round-off beside the largest)");
-	else if (info)
+	else if (info && r->peak) { /* several orders: no one amplitude and lag */
+		vr_format_num(a, sizeof a, r->peak[j] * ysc, 0, 4);
+		snprintf(info, 160, "peak %s %sm of %zu orders", a, yp, r->c->norders + 1);
+	} else if (info)
 		snprintf(info, 160, "A = %s %sm, φ = %s°", a, yp, ph_);
 }
 
@@ -250,9 +274,9 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	for (size_t p = 0; p < shown; p++) {
 		size_t j = idx[p];
 		double px = (double)(p % cols) * (pw + gap), py = top + (double)(p / cols) * ph;
-		bool zero = negligible(r, h->amp[j]);
+		bool zero = negligible(r, dof_peak(r, j));
 		for (size_t i = 0; i < ns; i++) {
-			y[i] = zero ? 0 : h->amp[j] * sin(h->omega * t[i] - h->phase[j]);
+			y[i] = zero ? 0 : dof_at(r, j, t[i]);
 			if (yo) {
 				overlay_at(r, o, j, t[i], &yo[i]);
 				over = fmax(over, fabs(yo[i]) / fmax(h->amp[j], 1e-300 + 1e-12 * hmax));
@@ -332,11 +356,10 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 		goto done;
 	for (size_t i = 0; i < ns; i++) {
 		t[i] = t0 + (t1 - t0) * (double)i / (double)(ns - 1);
-		vr_harmonic_at(h, t[i], x);
-		y0[i] = x[pair[0]];
-		y1[i] = x[pair[1]];
+		y0[i] = dof_at(r, pair[0], t[i]);
+		y1[i] = dof_at(r, pair[1], t[i]);
 	}
-	double big = fmax(h->amp[pair[0]], h->amp[pair[1]]);
+	double big = fmax(dof_peak(r, pair[0]), dof_peak(r, pair[1]));
 	const char *yp, *tp;
 	double ysc = vr_format_si(big > 0 ? big : 1e-6, &yp), ts = vr_format_si(t1, &tp);
 	char n0[400], n1[400], ytitle[64], ttitle[32];
@@ -352,6 +375,8 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	vr_format_num(a0, sizeof a0, h->amp[pair[0]] * ysc, 0, 4);
 	vr_format_num(a1, sizeof a1, h->amp[pair[1]] * ysc, 0, 4);
 	snprintf(head, sizeof head, "%s %s %s by %s° (%s ms)", d >= 0 ? n0 : n1, "lags", d >= 0 ? n1 : n0, lag, lagt);
+	if (r->peak) /* several orders: no one lag between them */
+		snprintf(head, sizeof head, "%zu forcing orders together", r->c->norders + 1);
 	const char *names[2] = {n0, n1};
 	size_t styles[2] = {vr_figure_dof_style(r, pair[0]), vr_figure_dof_style(r, pair[1])};
 	double lend = legend(cr, f, 0, 5, names, styles, 2), hw;
@@ -366,8 +391,10 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	vr_plot_frame(cr, f, &a, true, true, ttitle, ytitle);
 	vr_plot_series(cr, &a, t, y0, ns, styles[0], 1.2);
 	vr_plot_series(cr, &a, t, y1, ns, styles[1], 1.2);
-	peaks(cr, &a, h, pair[0], t0, t1, styles[0]);
-	peaks(cr, &a, h, pair[1], t0, t1, styles[1]);
+	if (!r->peak) {
+		peaks(cr, &a, h, pair[0], t0, t1, styles[0]);
+		peaks(cr, &a, h, pair[1], t0, t1, styles[1]);
+	}
 	/* stacked: each on its own scale, in the figure's one unit */
 	double sy = top + hover + 10, sh = (H - 34 - sy) / 2;
 	for (int k = 0; k < 2; k++) {
@@ -380,19 +407,27 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 		vr_format_num(av, sizeof av, h->amp[j] * sc, 0, 4);
 		vr_format_num(pv, sizeof pv, h->phase[j] * 180 / M_PI, 0.1, 0);
 		snprintf(info, sizeof info, "%s: A = %s %sm, φ = %s°", k ? n1 : n0, av, pp, pv);
+		if (r->peak) {
+			vr_format_num(av, sizeof av, r->peak[j] * sc, 0, 4);
+			snprintf(info, sizeof info, "%s: peak %s %sm", k ? n1 : n0, av, pp);
+		}
 		struct vr_axes b = {0};
-		double lim = negligible(r, h->amp[j]) ? big * 1.25 : h->amp[j] * 1.25;
+		double lim = negligible(r, dof_peak(r, j)) ? big * 1.25 : dof_peak(r, j) * 1.25;
 		vr_plot_axes(cr, f, 0, sy + (double)k * sh + 12, W, sh - 12, t0, t1, -lim, lim, true, ts, sc, true,
 			     true, ttitle, yt, &b);
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		vr_plot_text(cr, f, f->small, false, b.x, sy + (double)k * sh, VR_LEFT, VR_TOP, 0, info);
 		vr_plot_frame(cr, f, &b, k == 1, true, k == 1 ? ttitle : NULL, yt);
 		vr_plot_series(cr, &b, t, k ? y1 : y0, ns, styles[k] | VR_SOLID, 1.2);
-		peaks(cr, &b, h, j, t0, t1, styles[k]);
+		if (!r->peak)
+			peaks(cr, &b, h, j, t0, t1, styles[k]);
 	}
 	char note[400];
 	conventions(r, note, sizeof note);
-	strncat(note, " Three forcing periods; triangles mark the peaks.", sizeof note - strlen(note) - 1);
+	strncat(note,
+		r->peak ? " Three periods of the running speed, every forcing order summed."
+			: " Three forcing periods; triangles mark the peaks.",
+		sizeof note - strlen(note) - 1);
 	vr_figure_footnote(cr, f, W, H, note);
 done:
 	free(t);

@@ -125,6 +125,57 @@ void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x)
 		x[j] = h->amp[j] * sin(wt - h->phase[j]);
 }
 
+void vr_harmonic_sum_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
+			double *x)
+{
+	vr_harmonic_at(h, t, x);
+	for (size_t k = 0; k < nh; k++) {
+		double wt = hs[k]->omega * t;
+		for (size_t j = 0; j < h->n; j++)
+			x[j] += hs[k]->amp[j] * sin(wt - hs[k]->phase[j]);
+	}
+}
+
+/* One DOF's sum at t. */
+static double sum_one(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j, double t)
+{
+	double x = h->amp[j] * sin(h->omega * t - h->phase[j]);
+	for (size_t k = 0; k < nh; k++)
+		x += hs[k]->amp[j] * sin(hs[k]->omega * t - hs[k]->phase[j]);
+	return x;
+}
+
+void vr_harmonic_peaks(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t0,
+		       double t1, double *peak)
+{
+	double wmax = h->omega;
+	bool whole = true;
+	for (size_t k = 0; k < nh; k++) {
+		double r = hs[k]->omega / h->omega;
+		wmax = fmax(wmax, hs[k]->omega);
+		whole &= fabs(r - round(r)) < 1e-9;
+	}
+	if (whole) {
+		t0 = 0;
+		t1 = 2 * M_PI / h->omega;
+	}
+	double dt = 2 * M_PI / wmax / 64;
+	size_t ns = (size_t)fmin(ceil((t1 - t0) / dt), 1e7) + 1;
+	for (size_t j = 0; j < h->n; j++) {
+		double best = -1, tb = t0;
+		for (size_t i = 0; i < ns; i++) {
+			double t = t0 + (double)i * dt, v = fabs(sum_one(h, hs, nh, j, t));
+			if (v > best) {
+				best = v;
+				tb = t;
+			}
+		}
+		double y0 = fabs(sum_one(h, hs, nh, j, tb - dt)), y2 = fabs(sum_one(h, hs, nh, j, tb + dt));
+		double den = y0 - 2 * best + y2, u = den < 0 ? 0.5 * (y0 - y2) / den : 0;
+		peak[j] = fmax(best, fabs(sum_one(h, hs, nh, j, tb + u * dt)));
+	}
+}
+
 /* Modal superposition; fills the paper's quantities and X_modal (xm). */
 static enum vr_status modal(struct vr_harmonic *h, const struct vr_modal *m, const double *zeta, const double *f_re,
 			    const double *f_im, double complex *xm, struct vr_diag *d)

@@ -73,6 +73,18 @@ void vr_harmonic_free(struct vr_harmonic *h);
 /* x[j] = A_j sin(w t - phi_j) for every DOF. */
 void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x);
 
+/* The same summed over h and the nh steady states of other forcing orders
+ * (hs, each at its own frequency): the time history of several orders. */
+void vr_harmonic_sum_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
+			double *x);
+
+/* Each DOF's largest |x(t)| of that sum, into peak (n): over one period of
+ * the running speed when every order is whole (the sum repeats then), else
+ * over [t0, t1]; sampled at 64 points per period of the fastest order,
+ * refined by a parabola through the largest sample. */
+void vr_harmonic_peaks(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t0,
+		       double t1, double *peak);
+
 /* The (at most) max DOFs with the largest amplitudes, largest first, ties
  * in DOF order, into idx; returns how many. */
 size_t vr_response_largest(const struct vr_harmonic *h, size_t max, size_t *idx);

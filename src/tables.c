@@ -291,13 +291,14 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 	if (!(which == 0 && h)) /* a modal analysis has no steady state */
 		return NULL;
 	size_t order[VR_KEEP], rows = vr_response_largest(h, VR_KEEP, order);
-	t = vr_table_new(a, rows + 1, 5);
+	t = vr_table_new(a, rows + 1, r->peak ? 6 : 5); /* several orders: their peak together as well */
 	if (!t)
 		return NULL;
-	const char *hd[] = {"rank", "mass", "amplitude A", "lag φ (°)", "of largest"};
+	const char *hd[] = {"rank",	 "mass",       r->peak ? "amplitude A at 1×" : "amplitude A",
+			    "lag φ (°)", "of largest", "peak, all orders"};
 	vr_table_header(t, hd);
 	t->align[1] = VR_LEFT;
-	double amp[VR_KEEP];
+	double amp[VR_KEEP] = {0};
 	for (size_t i = 0; i < rows; i++) {
 		size_t j = order[i];
 		char nm[400];
@@ -310,7 +311,12 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 		CELL(t, i + 1, 4) =
 			vr_doc_str(a, "%s %%", vr_doc_num(a, h->amp[j] / fmax(h->amp[h->largest], 1e-300) * 100, 3));
 	}
-	length_column(a, t, 2, amp, rows, "amplitude A");
+	length_column(a, t, 2, amp, rows, hd[2]);
+	double pk[VR_KEEP] = {0};
+	for (size_t i = 0; r->peak && i < rows; i++)
+		pk[i] = r->peak[order[i]];
+	if (r->peak)
+		length_column(a, t, 5, pk, rows, hd[5]);
 	t->title = "Response amplitudes, largest first";
 	t->note = vr_doc_str(
 		a, "%s A is 0-to-peak, φ the lag behind sin ωt.%s",

@@ -277,8 +277,11 @@ static char *forced_summary(struct vr_arena *a, const struct vr_results *r)
 	size_t near = vr_text_nearest_mode(r);
 	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
 	char amp[64], name[400];
-	vr_text_length(amp, sizeof amp, h->amp[h->largest]);
-	vr_figure_dof_name(r, h->largest, name, sizeof name);
+	size_t big = h->largest; /* with several orders: the largest peak of their sum */
+	for (size_t j = 0; r->peak && j < r->c->n; j++)
+		big = r->peak[j] > r->peak[big] ? j : big;
+	vr_text_length(amp, sizeof amp, r->peak ? r->peak[big] : h->amp[big]);
+	vr_figure_dof_name(r, big, name, sizeof name);
 	return vr_doc_str(a,
 			  "<b>Summary.</b> The lowest natural frequency is %s. Driven at %s, the model "
 			  "runs %s %% %s mode %zu (%s Hz)%s; the largest steady vibration is %s (0-to-peak) at %s.",
@@ -304,9 +307,16 @@ void vr_text_summary(struct vr_doc *d, const struct vr_results *r, const struct 
 	}
 	if (r->measures && r->measures->nmeas && s) {
 		const struct vr_measure *best = &r->measures->meas[0];
-		if (best->target_change < 0)
+		if (best->target_change < 0 && !r->peak)
 			s = vr_doc_str(a, "%s The most effective change tried, %s, lowers that vibration by %s %%.", s,
 				       vr_doc_esc(a, best->what), vr_doc_num(a, -best->target_change * 100, 2));
+		else if (best->target_change < 0) /* the what-ifs solve the running speed's forcing */
+			s = vr_doc_str(
+				a,
+				"%s The most effective change tried, %s, lowers the running-speed (1×) vibration "
+				"at %s by %s %%.",
+				s, vr_doc_esc(a, best->what), vr_doc_esc(a, r->c->labels[r->measures->target]),
+				vr_doc_num(a, -best->target_change * 100, 2));
 	}
 	vr_doc_text(d, s, f->body, false, 10);
 }

@@ -778,8 +778,61 @@ static void test_study(void)
 	vr_run_free(run);
 }
 
+/* Forcing orders: a force at order 2 is the same force at twice the speed
+ * on its own (so is an unbalance, whose force m e (2w)^2 follows the
+ * order's frequency), and two orders superpose in time. */
+static void test_orders(void)
+{
+	static const char model[] =
+		"title: rotor\nmasses: [{name: rotor, mass: 50}, {name: frame, mass: 200}]\n"
+		"springs: [{between: [rotor, frame], stiffness: 2.0e6, damping: 300}, {between: [frame, "
+		"ground], stiffness: 4.0e6}]\ndamping: {ratio: 0.03}\n";
+	char y[1200];
+	snprintf(y, sizeof y,
+		 "%sexcitation: {speed_rpm: 1500, forces: [{at: rotor, amplitude: 30}, {at: rotor, amplitude: 80, "
+		 "order: 2, phase: 0.4}, {at: frame, unbalance: 0.001, order: 2}]}\n",
+		 model);
+	struct vr_run *both = analyse_text("orders.yaml", y, 0);
+	snprintf(y, sizeof y,
+		 "%sexcitation: {speed_rpm: 3000, forces: [{at: rotor, amplitude: 80, phase: 0.4}, {at: frame, "
+		 "unbalance: 0.001}]}\n",
+		 model);
+	struct vr_run *twice = analyse_text("twice.yaml", y, 0);
+	snprintf(y, sizeof y, "%sexcitation: {speed_rpm: 1500, forces: [{at: rotor, amplitude: 30}]}\n", model);
+	struct vr_run *once = analyse_text("once.yaml", y, 0);
+	if (!both || !twice || !once || both->c->norders != 1 || !both->oh[0] || !both->peak) {
+		CHECK(false, "three runs, one with a second order");
+		goto done;
+	}
+	const struct vr_harmonic *o2 = both->oh[0];
+	for (size_t j = 0; j < 2; j++)
+		CHECK(cabs(CMPLX(o2->re[j], o2->im[j]) - CMPLX(twice->h->re[j], twice->h->im[j])) <
+			      1e-12 * twice->h->amp[j],
+		      "order 2 at 1500 rpm = the same forces at 3000 rpm (DOF %zu)", j);
+	double worst = 0, peak[2] = {0, 0};
+	for (int i = 0; i <= 4000; i++) { /* one period of 1500 rpm, finely */
+		double t = 0.04 * i / 4000, x[2], a[2], b[2];
+		vr_harmonic_sum_at(both->h, (const struct vr_harmonic *const *)both->oh, 1, t, x);
+		vr_harmonic_at(once->h, t, a);
+		vr_harmonic_at(twice->h, t, b);
+		for (size_t j = 0; j < 2; j++) {
+			worst = fmax(worst, fabs(x[j] - a[j] - b[j]));
+			peak[j] = fmax(peak[j], fabs(a[j] + b[j]));
+		}
+	}
+	CHECK(worst < 1e-15, "two orders superpose in time (%g)", worst);
+	for (size_t j = 0; j < 2; j++)
+		CHECK(fabs(both->peak[j] / peak[j] - 1) < 1e-6, "peak of the sum, DOF %zu (%.9g vs %.9g)", j,
+		      both->peak[j], peak[j]);
+done:
+	vr_run_free(both);
+	vr_run_free(twice);
+	vr_run_free(once);
+}
+
 int main(void)
 {
+	test_orders();
 	test_study();
 	test_amplification_factor();
 	test_free_one_dof();
