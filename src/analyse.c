@@ -307,8 +307,8 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 	if (!s && c->norders && (run->frf || run->speed || run->transient || run->measures))
 		vr_warn(d, c->path, 0, 0,
 			"the sweeps, the start-up and the what-ifs take the running speed's (1x) forcing only; the "
-			"other %zu forcing order%s are in the steady state and its time histories",
-			c->norders, c->norders > 1 ? "s" : "");
+			"other %zu forcing order%s in the steady state and its time histories",
+			c->norders, c->norders > 1 ? "s are" : " is");
 	free(x.grid);
 	return s;
 }

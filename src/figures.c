@@ -172,11 +172,7 @@ static double legend(cairo_t *cr, const struct vr_fonts *f, double x, double y, 
  * forcing order added. */
 static double dof_at(const struct vr_results *r, size_t j, double t)
 {
-	const struct vr_harmonic *h = r->h;
-	double x = h->amp[j] * sin(h->omega * t - h->phase[j]);
-	for (size_t k = 0; k < r->c->norders; k++)
-		x += r->oh[k]->amp[j] * sin(r->oh[k]->omega * t - r->oh[k]->phase[j]);
-	return x;
+	return vr_harmonic_dof_at(r->h, r->oh, r->c->norders, j, t);
 }
 
 /* DOF j's largest |x|: its amplitude, or the peak of several orders. */

@@ -136,8 +136,8 @@ void vr_harmonic_sum_at(const struct vr_harmonic *h, const struct vr_harmonic *c
 	}
 }
 
-/* One DOF's sum at t. */
-static double sum_one(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j, double t)
+double vr_harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
+			  double t)
 {
 	double x = h->amp[j] * sin(h->omega * t - h->phase[j]);
 	for (size_t k = 0; k < nh; k++)
@@ -164,15 +164,16 @@ void vr_harmonic_peaks(const struct vr_harmonic *h, const struct vr_harmonic *co
 	for (size_t j = 0; j < h->n; j++) {
 		double best = -1, tb = t0;
 		for (size_t i = 0; i < ns; i++) {
-			double t = t0 + (double)i * dt, v = fabs(sum_one(h, hs, nh, j, t));
+			double t = t0 + (double)i * dt, v = fabs(vr_harmonic_dof_at(h, hs, nh, j, t));
 			if (v > best) {
 				best = v;
 				tb = t;
 			}
 		}
-		double y0 = fabs(sum_one(h, hs, nh, j, tb - dt)), y2 = fabs(sum_one(h, hs, nh, j, tb + dt));
+		double y0 = fabs(vr_harmonic_dof_at(h, hs, nh, j, tb - dt)),
+		       y2 = fabs(vr_harmonic_dof_at(h, hs, nh, j, tb + dt));
 		double den = y0 - 2 * best + y2, u = den < 0 ? 0.5 * (y0 - y2) / den : 0;
-		peak[j] = fmax(best, fabs(sum_one(h, hs, nh, j, tb + u * dt)));
+		peak[j] = fmax(best, fabs(vr_harmonic_dof_at(h, hs, nh, j, tb + u * dt)));
 	}
 }
 

@@ -78,6 +78,10 @@ void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x);
 void vr_harmonic_sum_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
 			double *x);
 
+/* DOF j of that sum at t. */
+double vr_harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
+			  double t);
+
 /* Each DOF's largest |x(t)| of that sum, into peak (n): over one period of
  * the running speed when every order is whole (the sum repeats then), else
  * over [t0, t1]; sampled at 64 points per period of the fastest order,
