@@ -138,6 +138,8 @@ static enum vr_status build(struct vr_doc *d, cairo_t *cr, const struct vr_templ
 			held = true;
 			continue;
 		}
+		if (se->kind == S_MEASURES || se->kind == S_VALIDATION)
+			held = false; /* these open with a heading of their own: what was held has ended */
 		size_t nb0 = d->nb;
 		if ((s = section(d, cr, t, se, r, o, dg)))
 			return s;

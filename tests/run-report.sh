@@ -28,6 +28,19 @@ for t in "$root"/templates/*.yaml; do
 		for want in "Natural frequencies" "vibreport" "page 1 of $pages" $forced; do
 			grep -qi "$want" "$out/report.txt" && ok || bad "$tn/$cn: no '$want' in the text"
 		done
+		# headings count 1, 2, 3... in page order (the contents, then the
+		# text): a heading over nothing is dropped, not misplaced
+		grep -A2 -E 'type: (heading|measures|validation)' "$t" | sed -n 's/^ *text: //p' >"$out/headings"
+		awk -v list="$out/headings" '
+			BEGIN { while ((getline h < list) > 0) want[h] = 1 }
+			{ l = $0; gsub(/\f/, "", l) } # a page starts with a form feed
+			match(l, /^ *[0-9]+ +/) {
+				k = l; sub(/^ */, "", k); sub(/ .*/, "", k); h = substr(l, RLENGTH + 1); sub(/ +$/, "", h)
+				if (h in want) { if (k == 1) n = 0; n++; if (k != n) bad = 1 }
+			}
+			END { exit bad || !n }' "$out/report.txt" && ok || bad "$tn/$cn: section numbers out of order"
+		grep -q "^study:" "$c" || ! grep -q "Parameter study" "$out/report.txt" && ok ||
+			bad "$tn/$cn: a Parameter study heading without a study"
 		title=$(sed -n 's/^title: //p' "$c")
 		pdfinfo "$out/report.pdf" | grep -q "^Title: *$title" && ok || bad "$tn/$cn: PDF title"
 		for s in "$out"/figures/*.svg; do
