@@ -9,12 +9,14 @@
 
 #include <math.h>
 #include <pthread.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "caseset.h"
+#include "cplx.h"
 #include "export.h"
 #include "transient.h"
 
@@ -157,19 +159,63 @@ struct ctx {
 	struct vr_diag *d;
 };
 
+/* The force into the floor at every sweep point, read off each whole row
+ * (the sweep holds only the largest responders), then the row handed on. */
+struct floor_force {
+	const struct vr_case *c;
+	double *amp, *lag; /* npts */
+	size_t p;
+	struct vr_rows next;
+};
+
+static enum vr_status floor_force_row(void *ctx, double w, const double *amp, const double *lag, struct vr_diag *d)
+{
+	struct floor_force *ff = ctx;
+	const struct vr_case *c = ff->c;
+	double complex tr = 0;
+	for (size_t i = 0; i < c->nsprings; i++) { /* as elements.c: each grounded element's tension */
+		const struct vr_spring *sp = &c->springs[i];
+		if (sp->a != VR_GROUND && sp->b != VR_GROUND)
+			continue;
+		size_t j = sp->a == VR_GROUND ? sp->b : sp->a;
+		double yr = 0, yi = 0;
+		if (sp->support != SIZE_MAX)
+			vr_case_floor_at(c, sp->support, w, &yr, &yi);
+		double complex x = amp[j] * cexp(CMPLX(0, -lag[j])),
+			       f = CMPLX(sp->stiffness, w * sp->damping) * (x - CMPLX(yr, yi));
+		tr += f; /* s (x - y) pushes the floor whichever end is written first */
+	}
+	ff->amp[ff->p] = cabs(tr);
+	ff->lag[ff->p++] = cabs(tr) > 0 ? -carg(tr) : 0;
+	return ff->next.row ? ff->next.row(ff->next.ctx, w, amp, lag, d) : VR_OK;
+}
+
 static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, const char *csv, const char *xhead, double xscale,
 			    size_t power, const char *what, struct vr_sweep **out)
 {
 	struct vr_run *run = x->run;
 	const struct vr_case *c = run->c;
+	bool force = power == VR_FRF_TRANSMITTED;
 	struct stream st;
 	enum vr_status s;
-	if ((s = stream_open(x->csv, csv, xhead, xscale, c, true, power, &st, x->d)))
+	if ((s = stream_open(x->csv, csv, xhead, xscale, c, true, force ? 0 : power, &st, x->d)))
 		return s;
+	struct floor_force ff = {c, force ? calloc(2 * npts, sizeof *ff.amp) : NULL, NULL, 0, st.rows};
+	if (force && !ff.amp)
+		return stream_end(x->csv, &st, vr_fail(x->d, VR_E_NOMEM, NULL, 0, 0, "out of memory"), false, x->d);
+	ff.lag = force ? ff.amp + npts : NULL;
+	struct vr_rows rows = force ? (struct vr_rows){floor_force_row, &ff} : st.rows;
 	s = vr_sweep_run(c->n, run->model->M, run->model->K, x->Cp, run->modes, c->zeta, &x->f, x->grid, npts, run->h,
-			 &st.rows, &x->o->progress, out, x->d);
-	if (!s && *out)
+			 &rows, &x->o->progress, out, x->d);
+	if (!s && *out && force) { /* the held displacements stay; the figure shows the force */
+		(*out)->tf_amp = ff.amp;
+		(*out)->tf_lag = ff.lag;
+		(*out)->power = VR_FRF_TRANSMITTED;
+		ff.amp = NULL;
+	} else if (!s && *out) {
 		power_sweep(*out, power);
+	}
+	free(ff.amp);
 	return stream_end(x->csv, &st, optional(asked, s, c, what, x->d), *out, x->d);
 }
 

@@ -21,13 +21,14 @@
 
 /* Limits on what a case file may ask of us, checked while the file is first
  * scanned, before any tree is built: each refusal is quick and bounded. */
-#define VR_CASE_MAX_BYTES ((size_t)16 << 20) /* larger case files are refused */
-#define VR_MAX_DEPTH	  64		     /* nesting of lists and mappings */
-#define VR_MAX_NODES	  4000000	     /* YAML nodes, counting alias expansion */
-#define VR_MAX_SCALAR	  65536		     /* bytes in one scalar */
-#define VR_MAX_DOF	  5000		     /* dense O(n^3) solve: refused above */
-#define VR_MAX_SAMPLES	  1000000	     /* time-history samples */
-#define VR_GROUND	  ((size_t)-1)	     /* spring end fixed to the floor */
+#define VR_CASE_MAX_BYTES  ((size_t)16 << 20) /* larger case files are refused */
+#define VR_MAX_DEPTH	   64		      /* nesting of lists and mappings */
+#define VR_MAX_NODES	   4000000	      /* YAML nodes, counting alias expansion */
+#define VR_MAX_SCALAR	   65536	      /* bytes in one scalar */
+#define VR_MAX_DOF	   5000		      /* dense O(n^3) solve: refused above */
+#define VR_MAX_SAMPLES	   1000000	      /* time-history samples */
+#define VR_GROUND	   ((size_t)-1)	      /* spring end fixed to the floor */
+#define VR_FRF_TRANSMITTED 3		      /* frequency_response.quantity: transmitted_force */
 
 struct vr_loc {
 	size_t line; /* 1-based */
@@ -202,7 +203,8 @@ struct vr_case {
 	double frf_from, frf_to; /* Hz */
 	size_t frf_points;
 	bool frf_log;		     /* log-spaced frequencies (default) */
-	size_t frf_power;	     /* the response it shows: displacement (0), velocity (1), acceleration (2) */
+	size_t frf_power;	     /* the response it shows: displacement (0), velocity (1), acceleration (2),
+				      * or VR_FRF_TRANSMITTED: the force into the floor */
 	bool sweep_on;		     /* analysis.speed_sweep */
 	double sweep_from, sweep_to; /* rpm */
 	size_t sweep_points;

@@ -94,7 +94,8 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 	static const struct vr_field ftab[] = {
 		{"from", false}, {"to", false}, {"points", false}, {"scale", false}, {"quantity", false}};
 	static const char *const scales[] = {"log", "linear"}, *const quantities[] = {"displacement", "velocity",
-										      "acceleration"};
+										      "acceleration",
+										      "transmitted_force"};
 	size_t pick;
 	static const struct vr_field stab[] = {
 		{"from_rpm", false}, {"to_rpm", false}, {"points", false}, {"margin", false}};
@@ -130,8 +131,12 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 		if (t[3] && (s = vr_schema_choice(&x->y, t[3], "scale", scales, 2, &pick)))
 			return s;
 		c->frf_log = t[3] ? pick == 0 : c->frf_log;
-		if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", quantities, 3, &c->frf_power)))
+		if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", quantities, 4, &c->frf_power)))
 			return s;
+		if (c->frf_power == VR_FRF_TRANSMITTED && c->form != VR_FORM_TOPOLOGY)
+			return at(x, t[4],
+				  "quantity transmitted_force needs springs to the ground (expected a topology case: "
+				  "the force into the floor is its grounded springs' and dampers')");
 	}
 	if (v[3]) {
 		c->sweep_on = true;

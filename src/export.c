@@ -413,7 +413,17 @@ static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr
 	fputc(']', f);
 	text(w, "method", sw->direct ? "direct" : "modal");
 	if (!speed) /* what amplitude holds: m, m/s or m/s^2 per unit of forcing */
-		text(w, "quantity", sw->power == 1 ? "velocity" : sw->power == 2 ? "acceleration" : "displacement");
+		text(w, "quantity",
+		     sw->power == 1   ? "velocity"
+		     : sw->power == 2 ? "acceleration"
+		     : sw->tf_amp     ? "transmitted_force"
+				      : "displacement");
+	if (sw->tf_amp) { /* the force into the floor (amplitude below stays the held displacements) */
+		open_(w, "transmitted", '{');
+		nums(w, "amplitude", sw->tf_amp, sw->npts, 1);
+		nums(w, "phase_rad", sw->tf_lag, sw->npts, 1);
+		close_(w, '}', true);
+	}
 	held(w, c, sw->keep, sw->nkeep, speed ? "speed-sweep.csv" : "frequency-response.csv");
 	open_(w, "amplitude", '[');
 	for (size_t p = 0; p < sw->npts; p++)

@@ -24,6 +24,7 @@ void vr_sweep_free(struct vr_sweep *s)
 	if (!s)
 		return;
 	free(s->omega);
+	free(s->tf_amp); /* with tf_lag, one block */
 	free(s->amp);
 	free(s->phase);
 	free(s->keep);

@@ -53,7 +53,9 @@ struct vr_sweep {
 	double *amp;	     /* npts*nkeep, m */
 	double *phase;	     /* npts*nkeep lags, rad */
 	bool direct;
-	size_t power;		 /* what amp holds: displacement (0), velocity (1, m/s), acceleration (2, m/s^2) */
+	size_t power; /* what amp holds: displacement (0), velocity (1, m/s), acceleration (2, m/s^2) */
+	double *tf_amp,
+		*tf_lag; /* npts: the force into the floor, N, and its lag (quantity transmitted_force), or NULL */
 	double modal_difference; /* largest relative modal-vs-direct difference (direct only) */
 	double residual;	 /* largest |Z X - F| / |F| over 8 or more sampled points */
 };

@@ -202,6 +202,8 @@ struct sweep_fig {
 	double xscale;	      /* rad/s to the axis unit */
 	double ref, decades;  /* amplitude normaliser, decades shown below the top */
 	double ref_pow;	      /* the normaliser falls as w^-ref_pow (floor velocity or acceleration given) */
+	bool force;	      /* the force into the floor (quantity transmitted_force), from view */
+	struct vr_sweep view;
 	size_t k, idx[VR_FIGURE_SERIES], at[VR_FIGURE_SERIES], style[VR_FIGURE_SERIES];
 	size_t dense; /* elastic mode groups inside the range */
 	const char *xtitle, *ytitle;
@@ -213,16 +215,18 @@ struct sweep_fig {
  * what drives it. */
 static const char *sweep_ytitle(bool speed, enum sweep_norm norm, size_t power)
 {
-	static const char *const titles[4][3] = {
-		[NORM_FORCE] = {"receptance |X/F| (m/N)", "mobility |V/F| (m/(N s))", "accelerance |A/F| (m/(N s²))"},
-		[NORM_FLOOR] = {"transmissibility |X/Y|", "|V/Y| (1/s)", "|A/Y| (1/s²)"},
+	static const char *const titles[4][4] = {
+		[NORM_FORCE] = {"receptance |X/F| (m/N)", "mobility |V/F| (m/(N s))", "accelerance |A/F| (m/(N s²))",
+				"force transmissibility |F_T/F|"},
+		[NORM_FLOOR] = {"transmissibility |X/Y|", "|V/Y| (1/s)", "|A/Y| (1/s²)", "|F_T/Y| (N/m)"},
 		[NORM_UNBALANCE] = {"|X| per unbalance (1/kg)", "|V| per unbalance (1/(kg s))",
-				    "|A| per unbalance (1/(kg s²))"},
-		[NORM_NONE] = {"amplitude |X| (m)", "velocity |V| (m/s)", "acceleration |A| (m/s²)"},
+				    "|A| per unbalance (1/(kg s²))", "|F_T| per unbalance (N/(kg m))"},
+		[NORM_NONE] = {"amplitude |X| (m)", "velocity |V| (m/s)", "acceleration |A| (m/s²)",
+			       "force into the floor |F_T| (N)"},
 	};
 	if (speed)
 		return "amplitude (m, 0-to-peak)";
-	return titles[norm][power < 3 ? power : 0];
+	return titles[norm][power < 4 ? power : 0];
 }
 
 static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fig *L)
@@ -239,6 +243,16 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 	L->k = vr_figure_series_dofs(r, sw->keep, sw->nkeep, L->idx, L->at);
 	for (size_t i = 0; i < L->k; i++)
 		L->style[i] = vr_figure_dof_style(r, L->idx[i]);
+	if (!speed && sw->tf_amp) { /* the force into the floor: one series, drawn from a view of it */
+		L->view = *sw;
+		L->view.nkeep = 1;
+		L->view.amp = sw->tf_amp;
+		L->view.phase = sw->tf_lag;
+		L->sw = &L->view;
+		L->k = 1;
+		L->at[0] = L->style[0] = 0;
+		L->force = true;
+	}
 	L->dense = modes_in(r->modes, sw->omega[0], sw->omega[sw->npts - 1]);
 	if (!speed)
 		L->ref = sweep_reference(r, &L->norm, &L->ref_pow);
@@ -299,7 +313,9 @@ static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, ch
 			 "Modal superposition of %s%zu modes at %zu frequencies (residual |ZX − F|/|F| ≤ %.1e).",
 			 m->count < n ? "the lowest " : "all ", m->count, sw->npts, sw->residual);
 	snprintf(note, size, "%s %s %s; solid dark line: the operating point.%s", how,
-		 L->norm == NORM_FLOOR ? "Response per unit floor displacement."
+		 L->force ? "The force into the floor through every grounded spring and damper, per unit of what "
+			    "drives the model (the y axis says which)."
+		 : L->norm == NORM_FLOOR ? "Response per unit floor displacement."
 		 : L->norm == NORM_UNBALANCE
 			 ? "Response per kg m of unbalance (its force m e ω² grows with the frequency)."
 		 : L->norm == NORM_NONE
@@ -398,6 +414,18 @@ static void phase_panel(cairo_t *cr, const struct vr_fonts *f, const struct swee
 	}
 }
 
+/* The one series of the force into the floor. */
+static void force_legend(cairo_t *cr, const struct vr_fonts *f, double y)
+{
+	vr_plot_style(cr, 0 | VR_SOLID, 1.3);
+	cairo_move_to(cr, 0, y);
+	cairo_line_to(cr, 18, y);
+	cairo_stroke(cr);
+	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+	vr_plot_text(cr, f, f->small, false, 22, y, VR_LEFT, VR_MIDDLE, 0,
+		     "force into the floor, through every grounded spring and damper");
+}
+
 static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, bool speed, double W,
 		       double H)
 {
@@ -415,7 +443,10 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	char note[600];
 	sweep_note(r, &L, note, sizeof note);
 	log_range(L.sw, L.at, L.k, L.ref, L.ref_pow, L.decades, &lo, &hi);
-	vr_figure_series_legend(cr, f, r, L.idx, L.k, 5);
+	if (L.force)
+		force_legend(cr, f, 5);
+	else
+		vr_figure_series_legend(cr, f, r, L.idx, L.k, 5);
 	double top = 16, foot = vr_figure_footnote_room(cr, f, W, note);
 	double hmag = speed ? H - top - foot : (H - foot - 6 - top) * 0.62;
 	struct vr_axes a = {.xlog = L.xlog, .ylog = true};

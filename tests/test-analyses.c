@@ -830,8 +830,32 @@ done:
 	vr_run_free(once);
 }
 
+/* The frequency response as the force into the floor: for one mass on an
+ * isolator, F_T/F = sqrt((1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2)) (Rao,
+ * Mechanical Vibrations, sec. 9.10, force transmissibility) at every
+ * frequency. */
+static void test_transmitted_force(void)
+{
+	static const char y[] = "title: isolator\nmasses: [{name: m, mass: 100}]\nsprings: [{between: [m, ground], "
+				"stiffness: 1.0e5, damping: 400}]\nexcitation: {frequency_hz: 10, forces: [{at: m, "
+				"amplitude: 200}]}\nanalysis: {frequency_response: {from: 0.5, to: 50, points: 60, "
+				"quantity: transmitted_force}}\n";
+	struct vr_run *run = analyse_text("isolator.yaml", y, 0);
+	const struct vr_sweep *sw = run ? run->frf : NULL;
+	CHECK(sw && sw->tf_amp && sw->power == VR_FRF_TRANSMITTED, "a frequency response of the floor force");
+	double wn = sqrt(1000.0), z = 400 / (2 * sqrt(1e5 * 100)), worst = 0;
+	for (size_t p = 0; sw && sw->tf_amp && p < sw->npts; p++) {
+		double r = sw->omega[p] / wn, q = 2 * z * r;
+		worst = fmax(worst,
+			     fabs(sw->tf_amp[p] / 200 / sqrt((1 + q * q) / ((1 - r * r) * (1 - r * r) + q * q)) - 1));
+	}
+	CHECK(worst < 1e-12, "force transmissibility against the closed form (%.1e)", worst);
+	vr_run_free(run);
+}
+
 int main(void)
 {
+	test_transmitted_force();
 	test_orders();
 	test_study();
 	test_amplification_factor();
