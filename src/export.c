@@ -307,17 +307,22 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 
 	open_(w, "response", '{');
 	text(w, "method", h->direct ? "direct" : "modal");
-	nums(w, "amplitude", h->amp, n, 1);
-	nums(w, "phase_rad", h->phase, n, 1);
-	scaled(w, "velocity", h->amp, n, h->omega);		   /* m/s: w A */
-	scaled(w, "acceleration", h->amp, n, h->omega * h->omega); /* m/s^2: w^2 A */
+	if (c->norders) { /* several orders: each order's amplitudes, and the peak of their sum */
+		json_orders(w, r);
+	} else {
+		nums(w, "amplitude", h->amp, n, 1);
+		nums(w, "phase_rad", h->phase, n, 1);
+		scaled(w, "velocity", h->amp, n, h->omega);		   /* m/s: w A */
+		scaled(w, "acceleration", h->amp, n, h->omega * h->omega); /* m/s^2: w^2 A */
+	}
 	if (c->base_given) { /* |X_j| / |Y|, Y the largest support displacement at the running speed */
 		double y = vr_case_base_peak(c) / pow(h->omega, (double)c->base_power);
 		scaled(w, "transmissibility", h->amp, n, 1 / y);
 	}
-	if (c->norders)
-		json_orders(w, r);
-	text(w, "largest", c->names[h->largest]);
+	size_t big = h->largest; /* with several orders: the largest peak of their sum */
+	for (size_t j = 0; r->peak && j < n; j++)
+		big = r->peak[j] > r->peak[big] ? j : big;
+	text(w, "largest", c->names[big]);
 	num(w, "modal_superposition_difference", h->modal_difference);
 	num(w, "residual", h->residual);
 	member(w, "physical_damping", true);
