@@ -164,6 +164,7 @@ struct ctx {
 struct floor_force {
 	const struct vr_case *c;
 	double *amp, *lag; /* npts */
+	double *x;	   /* 2n: the row's phasors */
 	size_t p;
 	struct vr_rows next;
 };
@@ -171,22 +172,16 @@ struct floor_force {
 static enum vr_status floor_force_row(void *ctx, double w, const double *amp, const double *lag, struct vr_diag *d)
 {
 	struct floor_force *ff = ctx;
-	const struct vr_case *c = ff->c;
-	double complex tr = 0;
-	for (size_t i = 0; i < c->nsprings; i++) { /* as elements.c: each grounded element's tension */
-		const struct vr_spring *sp = &c->springs[i];
-		if (sp->a != VR_GROUND && sp->b != VR_GROUND)
-			continue;
-		size_t j = sp->a == VR_GROUND ? sp->b : sp->a;
-		double yr = 0, yi = 0;
-		if (sp->support != SIZE_MAX)
-			vr_case_floor_at(c, sp->support, w, &yr, &yi);
-		double complex x = amp[j] * cexp(CMPLX(0, -lag[j])),
-			       f = CMPLX(sp->stiffness, w * sp->damping) * (x - CMPLX(yr, yi));
-		tr += f; /* s (x - y) pushes the floor whichever end is written first */
+	size_t n = ff->c->n;
+	for (size_t j = 0; j < n; j++) { /* A sin(wt - lag): the phasor A e^{-i lag} */
+		ff->x[j] = amp[j] * cos(lag[j]);
+		ff->x[n + j] = -amp[j] * sin(lag[j]);
 	}
-	ff->amp[ff->p] = cabs(tr);
-	ff->lag[ff->p++] = cabs(tr) > 0 ? -carg(tr) : 0;
+	double tr, ti;
+	vr_elements_floor_force(ff->c, w, ff->x, ff->x + n, &tr, &ti);
+	ff->amp[ff->p] = hypot(tr, ti);
+	ff->lag[ff->p] = ff->amp[ff->p] > 0 ? -atan2(ti, tr) : 0;
+	ff->p++;
 	return ff->next.row ? ff->next.row(ff->next.ctx, w, amp, lag, d) : VR_OK;
 }
 
@@ -200,10 +195,11 @@ static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, const char *
 	enum vr_status s;
 	if ((s = stream_open(x->csv, csv, xhead, xscale, c, true, force ? 0 : power, &st, x->d)))
 		return s;
-	struct floor_force ff = {c, force ? calloc(2 * npts, sizeof *ff.amp) : NULL, NULL, 0, st.rows};
+	struct floor_force ff = {c, force ? calloc(2 * npts + 2 * c->n, sizeof *ff.amp) : NULL, NULL, NULL, 0, st.rows};
 	if (force && !ff.amp)
 		return stream_end(x->csv, &st, vr_fail(x->d, VR_E_NOMEM, NULL, 0, 0, "out of memory"), false, x->d);
 	ff.lag = force ? ff.amp + npts : NULL;
+	ff.x = force ? ff.amp + 2 * npts : NULL;
 	struct vr_rows rows = force ? (struct vr_rows){floor_force_row, &ff} : st.rows;
 	s = vr_sweep_run(c->n, run->model->M, run->model->K, x->Cp, run->modes, c->zeta, &x->f, x->grid, npts, run->h,
 			 &rows, &x->o->progress, out, x->d);

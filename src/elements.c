@@ -15,6 +15,39 @@ void vr_elements_free(struct vr_elements *el)
 	free(el);
 }
 
+/* Element i at w: the relative motion X_a - X_b of its ends (its support's
+ * motion at a grounded end, 0 where the floor stands) and the force it
+ * carries, (k + i w c)(X_a - X_b), from the DOF phasors re + i im. */
+static void element_at(const struct vr_case *c, size_t i, double w, const double *re, const double *im,
+		       double complex *rel, double complex *force)
+{
+	const struct vr_spring *sp = &c->springs[i];
+	double yr = 0, yi = 0;
+	if (sp->support != SIZE_MAX)
+		vr_case_floor_at(c, sp->support, w, &yr, &yi);
+	double complex y = CMPLX(yr, yi);
+	double complex xa = sp->a == VR_GROUND ? y : CMPLX(re[sp->a], im[sp->a]);
+	double complex xb = sp->b == VR_GROUND ? y : CMPLX(re[sp->b], im[sp->b]);
+	*rel = xa - xb;
+	*force = CMPLX(sp->stiffness, w * sp->damping) * *rel;
+}
+
+void vr_elements_floor_force(const struct vr_case *c, double w, const double *re, const double *im, double *tr_re,
+			     double *tr_im)
+{
+	double complex tr = 0;
+	for (size_t i = 0; i < c->nsprings; i++) {
+		const struct vr_spring *sp = &c->springs[i];
+		double complex rel, force;
+		if (sp->a != VR_GROUND && sp->b != VR_GROUND)
+			continue;
+		element_at(c, i, w, re, im, &rel, &force);
+		tr += sp->b == VR_GROUND ? force : -force; /* the element pushes the floor with its tension */
+	}
+	*tr_re = creal(tr);
+	*tr_im = cimag(tr);
+}
+
 enum vr_status vr_elements_compute(const struct vr_case *c, const struct vr_harmonic *h, struct vr_elements **out,
 				   struct vr_diag *d)
 {
@@ -27,30 +60,19 @@ enum vr_status vr_elements_compute(const struct vr_case *c, const struct vr_harm
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
 	double w = h->omega;
-	double complex tr = 0, f = 0;
+	double complex f = 0;
 	el->n = c->nsprings;
 	for (size_t i = 0; i < c->nsprings; i++) {
-		const struct vr_spring *sp = &c->springs[i];
-		double yr = 0, yi = 0; /* the floor under it: its support's motion, if it moves */
-		if (sp->support != SIZE_MAX)
-			vr_case_floor_at(c, sp->support, w, &yr, &yi);
-		double complex y = CMPLX(yr, yi);
-		double complex xa = sp->a == VR_GROUND ? y : CMPLX(h->re[sp->a], h->im[sp->a]);
-		double complex xb = sp->b == VR_GROUND ? y : CMPLX(h->re[sp->b], h->im[sp->b]);
-		double complex rel = xa - xb, force = CMPLX(sp->stiffness, w * sp->damping) * rel;
+		double complex rel, force;
+		element_at(c, i, w, h->re, h->im, &rel, &force);
 		el->e[i] = (struct vr_element){creal(rel), cimag(rel), creal(force), cimag(force)};
-		if (sp->b == VR_GROUND) /* the element pushes the floor with its tension */
-			tr += force;
-		else if (sp->a == VR_GROUND)
-			tr -= force;
 	}
+	vr_elements_floor_force(c, w, h->re, h->im, &el->tr_re, &el->tr_im);
 	for (size_t j = 0; j < c->n; j++) {
 		double fr, fi;
 		vr_case_force_at(c, j, w, &fr, &fi);
 		f += CMPLX(fr, fi);
 	}
-	el->tr_re = creal(tr);
-	el->tr_im = cimag(tr);
 	el->applied = cabs(f);
 	*out = el;
 	return VR_OK;

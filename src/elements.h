@@ -35,4 +35,10 @@ enum vr_status vr_elements_compute(const struct vr_case *c, const struct vr_harm
 				   struct vr_diag *d);
 void vr_elements_free(struct vr_elements *el);
 
+/* The force the grounded elements put into the floor at w (tr_re + i
+ * tr_im, N), from the DOF phasors re + i im: transmitted above, and the
+ * frequency response's transmitted_force at each frequency. */
+void vr_elements_floor_force(const struct vr_case *c, double w, const double *re, const double *im, double *tr_re,
+			     double *tr_im);
+
 #endif
