@@ -319,10 +319,7 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 		double y = vr_case_base_peak(c) / pow(h->omega, (double)c->base_power);
 		scaled(w, "transmissibility", h->amp, n, 1 / y);
 	}
-	size_t big = h->largest; /* with several orders: the largest peak of their sum */
-	for (size_t j = 0; r->peak && j < n; j++)
-		big = r->peak[j] > r->peak[big] ? j : big;
-	text(w, "largest", c->names[big]);
+	text(w, "largest", c->names[vr_results_largest(r)]);
 	num(w, "modal_superposition_difference", h->modal_difference);
 	num(w, "residual", h->residual);
 	member(w, "physical_damping", true);

@@ -54,4 +54,14 @@ struct vr_results {
 	double caughey;			     /* damping-model check (vr_response_caughey) */
 };
 
+/* The DOF that vibrates most: the steady state's largest amplitude, or with
+ * several forcing orders the largest peak of their sum. */
+static inline size_t vr_results_largest(const struct vr_results *r)
+{
+	size_t big = r->h->largest;
+	for (size_t j = 0; r->peak && j < r->c->n; j++)
+		big = r->peak[j] > r->peak[big] ? j : big;
+	return big;
+}
+
 #endif

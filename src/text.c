@@ -277,9 +277,7 @@ static char *forced_summary(struct vr_arena *a, const struct vr_results *r)
 	size_t near = vr_text_nearest_mode(r);
 	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
 	char amp[64], name[400];
-	size_t big = h->largest; /* with several orders: the largest peak of their sum */
-	for (size_t j = 0; r->peak && j < r->c->n; j++)
-		big = r->peak[j] > r->peak[big] ? j : big;
+	size_t big = vr_results_largest(r);
 	vr_text_length(amp, sizeof amp, r->peak ? r->peak[big] : h->amp[big]);
 	vr_figure_dof_name(r, big, name, sizeof name);
 	return vr_doc_str(a,
