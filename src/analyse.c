@@ -294,6 +294,8 @@ static enum vr_status start_up(struct ctx *x)
 	 * passes over n x n matrices a step (counted 10x: memory-bound) */
 	double nd = (double)c->n, dt = dur / (double)(c->transient_samples - 1),
 	       wmax = fmax(h ? h->omega : 0, modes->omega[nm - 1]);
+	for (size_t k = 0; h && k < c->norders; k++)
+		wmax = fmax(wmax, run->oh[k]->omega);
 	double steps = (double)c->transient_samples * ceil(dt / (2 * M_PI / wmax / 40));
 	if (!exact && !c->transient_on &&
 	    !affordable(steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c, "start-up transient", x->d))
@@ -302,9 +304,14 @@ static enum vr_status start_up(struct ctx *x)
 	if ((s = stream_open(x->csv, "transient.csv", "t", 1, c, false, 0, &st, x->d)))
 		return s;
 	struct vr_start start = {c->x0, c->v0};
-	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, modes, c->zeta, run->model->f_re,
-			     run->model->f_im, h, &start, dur, c->transient_samples, exact, &st.rows, &run->transient,
-			     x->d);
+	const double *hf[VR_MAX_ORDERS];
+	for (size_t k = 0; k < c->norders; k++)
+		hf[k] = run->order_force + 2 * c->n * k;
+	struct vr_drive drive = {
+		h,  run->model->f_re, run->model->f_im, c->norders, (const struct vr_harmonic *const *)run->oh,
+		hf, run->peak};
+	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, modes, c->zeta, &drive, &start, dur,
+			     c->transient_samples, exact, &st.rows, &run->transient, x->d);
 	return stream_end(x->csv, &st, s, run->transient, x->d);
 }
 
@@ -346,10 +353,10 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 		size_t target = c->measures_target_given ? c->measures_target : h->largest;
 		s = vr_measures_compute(c, m, modes, h, target, &run->measures, d);
 	}
-	if (!s && c->norders && (run->frf || run->speed || run->transient || run->measures))
+	if (!s && c->norders && (run->frf || run->speed || run->measures))
 		vr_warn(d, c->path, 0, 0,
-			"the sweeps, the start-up and the what-ifs take the running speed's (1x) forcing only; the "
-			"other %zu forcing order%s in the steady state and its time histories",
+			"the sweeps and the what-ifs take the running speed's (1x) forcing only; the other %zu "
+			"forcing order%s in the steady state, its time histories and the start-up",
 			c->norders, c->norders > 1 ? "s are" : " is");
 	free(x.grid);
 	return s;
@@ -521,15 +528,13 @@ static enum vr_status other_orders(struct vr_run *run, struct vr_diag *d)
 	size_t n = c->n;
 	if (!c->norders)
 		return VR_OK;
-	double *fr = calloc(2 * n, sizeof *fr);
 	enum vr_status s = VR_OK;
-	if (!fr || !(run->peak = calloc(n, sizeof *run->peak))) {
-		free(fr);
+	if (!(run->order_force = calloc(2 * n * c->norders, sizeof *run->order_force)) ||
+	    !(run->peak = calloc(n, sizeof *run->peak)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	}
 	for (size_t k = 0; !s && k < c->norders; k++) {
 		const struct vr_order *o = &c->orders[k];
-		double w = o->order * c->omega;
+		double w = o->order * c->omega, *fr = run->order_force + 2 * n * k;
 		for (size_t j = 0; j < n; j++) { /* an unbalance pushes with m e w^2 at its own frequency */
 			fr[j] = o->f_re[j] + o->u_re[j] * w * w;
 			fr[n + j] = o->f_im[j] + o->u_im[j] * w * w;
@@ -537,7 +542,6 @@ static enum vr_status other_orders(struct vr_run *run, struct vr_diag *d)
 		s = vr_response_harmonic(n, m->M, m->K, m->physical_damping ? m->C : NULL, run->modes, c->zeta, fr,
 					 fr + n, w, &run->oh[k], d);
 	}
-	free(fr);
 	if (s) {
 		locate(d, c->path, c->loc_speed);
 		return s;
@@ -784,6 +788,7 @@ void vr_run_free(struct vr_run *run)
 	for (size_t k = 0; k < VR_MAX_ORDERS; k++)
 		vr_harmonic_free(run->oh[k]);
 	free(run->peak);
+	free(run->order_force);
 	vr_modal_free(run->modes);
 	vr_model_free(run->model);
 	vr_case_free(run->c);

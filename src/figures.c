@@ -553,7 +553,9 @@ static void transient_layout(cairo_t *cr, const struct vr_fonts *f, const struct
 				 : "The forcing switches on at t = 0 from the case's initial state",
 		 tr->exact ? "exact solution of each damped modal equation"
 			   : "Newmark integration (non-proportional damping)",
-		 tr->forced ? "its steady amplitude" : "its peak",
+		 !tr->forced	 ? "its peak"
+		 : r->c->norders ? "its steady peak (the steady state of every forcing order)"
+				 : "its steady amplitude",
 		 r->c->n > L->k ? " Drawn: the masses with the largest start-up peaks; every mass's peak and settling "
 				  "time are in results.json."
 				: "");
@@ -595,17 +597,17 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 	snprintf(ttitle, sizeof ttitle, "t (%ss)", tp);
 	double ph = (H - 16 - L.note_h) / (double)k, most = 0;
 	for (size_t p = 0; p < k; p++)
-		most = fmax(most, fmax(tr->peak[idx[p]], h ? h->amp[idx[p]] : 0));
+		most = fmax(most, fmax(tr->peak[idx[p]], h ? dof_peak(r, idx[p]) : 0));
 	struct vr_ticks probe; /* one unit for every panel */
 	vr_plot_ticks(-most * 1.05, most * 1.05, 5, true, &probe);
 	const char *yp;
 	double ysc = vr_format_si(probe.hi * 0.999, &yp);
 	for (size_t p = 0; p < k; p++) {
 		size_t j = idx[p];
-		double aj = h ? h->amp[j] : 0;
+		double aj = h ? dof_peak(r, j) : 0;
 		for (size_t i = 0; i < ns; i++) {
 			y[i] = tr->x[i * tr->nkeep + at[p]];
-			ys[i] = h ? aj * sin(h->omega * t[i] - h->phase[j]) : 0;
+			ys[i] = h ? dof_at(r, j, t[i]) : 0;
 		}
 		double big = fmax(tr->peak[j], aj);
 		if (!(big > 1e-12 * most))

@@ -437,8 +437,9 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 	t = vr_table_new(a, rows + 1, 5);
 	if (!t)
 		return NULL;
-	const char *hd[] = {"mass", "steady A", tr->from_rest ? "peak from rest" : "peak from the initial state",
-			    "peak / steady", "within 5 % after"};
+	const char *hd[] = {"mass", r->peak ? "steady peak" : "steady A",
+			    tr->from_rest ? "peak from rest" : "peak from the initial state", "peak / steady",
+			    "within 5 % after"};
 	vr_table_header(t, hd);
 	t->align[0] = VR_LEFT;
 	if (rows < n)
@@ -453,15 +454,15 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 		size_t j = order[i];
 		char nm[400];
 		vr_figure_dof_name(r, j, nm, sizeof nm);
-		steady[i] = h->amp[j];
+		steady[i] = r->peak ? r->peak[j] : h->amp[j];
 		peak[i] = tr->peak[j];
 		CELL(t, i + 1, 0) = vr_doc_str(a, "%s", nm);
-		CELL(t, i + 1, 3) = vr_doc_num(a, h->amp[j] > 0 ? tr->peak[j] / h->amp[j] : 0, 3);
+		CELL(t, i + 1, 3) = vr_doc_num(a, steady[i] > 0 ? tr->peak[j] / steady[i] : 0, 3);
 		CELL(t, i + 1, 4) = tr->settle[j] >= tr->duration * 0.999
 					    ? vr_doc_str(a, "&gt; %s s", vr_doc_num(a, tr->duration, 3))
 					    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
 	}
-	length_column(a, t, 1, steady, rows, "steady A");
+	length_column(a, t, 1, steady, rows, hd[1]);
 	length_column(a, t, 2, peak, rows, hd[2]);
 	t->title = tr->exact ? "Start-up transient (exact modal solution)" : "Start-up transient (Newmark integration)";
 	return t;

@@ -21,21 +21,21 @@ void vr_transient_free(struct vr_transient *t)
 	free(t);
 }
 
-/* One mode from q(0) = qs, q'(0) = vs: q'' + c q' + l q = Im(Q e^{iwt}) ...
- * written with the steady particular solution qp(t) = Im(P e^{iwt}) (P = 0:
- * a free vibration) and a homogeneous part that makes up the difference at
- * t = 0. */
+/* One mode from q(0) = qs, q'(0) = vs: q'' + c q' + l q = sum_o Im(Q_o e^{i w_o t}) ...
+ * written with the steady particular solution qp(t) = sum_o Im(P_o e^{i w_o t})
+ * (none: a free vibration) and a homogeneous part that makes up the
+ * difference at t = 0, where qp = qp0 and qp' = vp0. */
 struct mode_free {
 	double complex r1, r2; /* roots of s^2 + c s + l */
 	double complex c1, c2; /* coefficients of e^{r1 t}, e^{r2 t} (or c1 + c2 t when equal) */
 	bool repeated;
 };
 
-static struct mode_free mode_start(double l, double c, double complex P, double w, double qs, double vs)
+static struct mode_free mode_start(double l, double c, double qp0, double vp0, double qs, double vs)
 {
 	struct mode_free m = {0};
 	/* the homogeneous part takes q from qp(0) to qs and q' from qp'(0) to vs */
-	double q0 = cimag(P) - qs, v0 = cimag(CMPLX(0, w) * P) - vs;
+	double q0 = qp0 - qs, v0 = vp0 - vs;
 	double complex disc = csqrt(CMPLX(c * c / 4 - l, 0));
 	m.r1 = -c / 2 + disc;
 	m.r2 = -c / 2 - disc;
@@ -59,20 +59,42 @@ static double mode_free_at(const struct mode_free *m, double t)
 	return creal(m->c1 * cexp(m->r1 * t) + m->c2 * cexp(m->r2 * t));
 }
 
+/* Forcing order o of a drive (0: the running speed's): its frequency and
+ * force phasors. */
+static double drive_order(const struct vr_drive *dr, size_t n, size_t o, const double **fr, const double **fi)
+{
+	*fr = o ? dr->hf[o - 1] : dr->f_re;
+	*fi = o ? dr->hf[o - 1] + n : dr->f_im;
+	return o ? dr->hs[o - 1]->omega : dr->h->omega;
+}
+
+/* The force of every order together at t, into r (n); none without a drive. */
+static void force_at(const struct vr_drive *dr, size_t n, double t, double *r)
+{
+	for (size_t j = 0; j < n; j++)
+		r[j] = 0;
+	for (size_t o = 0; dr && o <= dr->nh; o++) {
+		const double *fr, *fi;
+		double w = drive_order(dr, n, o, &fr, &fi), sn = sin(w * t), cs = cos(w * t);
+		for (size_t j = 0; j < n; j++)
+			r[j] += fr[j] * sn + fi[j] * cs;
+	}
+}
+
 /* One sample of a history: peaks, settling, the held DOFs, the sink. */
-static enum vr_status sample(struct vr_transient *tr, const struct vr_harmonic *steady, size_t i, const double *x,
+static enum vr_status sample(struct vr_transient *tr, const struct vr_drive *dr, size_t i, const double *x,
 			     const struct vr_rows *rows, struct vr_diag *d)
 {
 	double t = tr->duration * (double)i / (double)(tr->samples - 1);
 	for (size_t j = 0; j < tr->n; j++) {
 		tr->peak[j] = fmax(tr->peak[j], fabs(x[j]));
-		if (!steady) { /* a free vibration settles below 5 % of its peak */
+		if (!dr) { /* a free vibration settles below 5 % of its peak */
 			if (fabs(x[j]) > 0.05 * tr->peak[j])
 				tr->settle[j] = t;
 			continue;
 		}
-		double xs = steady->amp[j] * sin(steady->omega * t - steady->phase[j]);
-		if (fabs(x[j] - xs) > 0.05 * steady->amp[j])
+		double xs = vr_harmonic_dof_at(dr->h, dr->hs, dr->nh, j, t);
+		if (fabs(x[j] - xs) > 0.05 * (dr->nh ? dr->peak[j] : dr->h->amp[j]))
 			tr->settle[j] = t;
 	}
 	for (size_t k = 0; k < tr->nkeep; k++)
@@ -80,9 +102,8 @@ static enum vr_status sample(struct vr_transient *tr, const struct vr_harmonic *
 	return rows && rows->row ? rows->row(rows->ctx, t, x, NULL, d) : VR_OK;
 }
 
-static enum vr_status newmark(size_t n, const double *M, const double *K, const double *Ct, const double *f_re,
-			      const double *f_im, double w, double dtmax, struct vr_transient *tr,
-			      const struct vr_harmonic *steady, const struct vr_start *start,
+static enum vr_status newmark(size_t n, const double *M, const double *K, const double *Ct, const struct vr_drive *dr,
+			      double dtmax, struct vr_transient *tr, const struct vr_start *start,
 			      const struct vr_rows *rows, struct vr_diag *d)
 {
 	/* average acceleration: unconditionally stable, second order */
@@ -106,11 +127,11 @@ static enum vr_status newmark(size_t n, const double *M, const double *K, const 
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the Newmark iteration matrix is singular");
 		goto done;
 	}
-	/* a(0) = M^-1 (F(0) - C v(0) - K u(0)), F(0) = Im(F) */
+	/* a(0) = M^-1 (F(0) - C v(0) - K u(0)), F(0) = sum of Im(F) */
+	force_at(dr, n, 0, a);
 	for (size_t j = 0; j < n; j++) {
 		u[j] = start->x0 ? start->x0[j] : 0;
 		v[j] = start->v0 ? start->v0[j] : 0;
-		a[j] = steady ? f_im[j] : 0;
 	}
 	int ni = (int)n;
 	cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, -1, K, ni, u, 1, 1, a, 1);
@@ -129,16 +150,15 @@ static enum vr_status newmark(size_t n, const double *M, const double *K, const 
 		free(Mf);
 		free(ip2);
 	}
-	if ((s = sample(tr, steady, 0, u, rows, d)))
+	if ((s = sample(tr, dr, 0, u, rows, d)))
 		goto done;
 	for (size_t k = 1; k < samples; k++) {
 		for (size_t st = 0; st < sub; st++) {
 			double t1 = ((double)(k - 1) * (double)sub + (double)st + 1) * h;
 			/* r = F(t1) + M (4/h^2 u + 4/h v + a) + C (2/h u + v) */
-			for (size_t j = 0; j < n; j++) {
-				r[j] = steady ? f_re[j] * sin(w * t1) + f_im[j] * cos(w * t1) : 0;
+			force_at(dr, n, t1, r);
+			for (size_t j = 0; j < n; j++)
 				tmp[j] = 4 / (h * h) * u[j] + 4 / h * v[j] + a[j];
-			}
 			cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, M, ni, tmp, 1, 1, r, 1);
 			for (size_t j = 0; j < n; j++)
 				tmp[j] = 2 / h * u[j] + v[j];
@@ -152,7 +172,7 @@ static enum vr_status newmark(size_t n, const double *M, const double *K, const 
 				v[j] = vn;
 			}
 		}
-		if ((s = sample(tr, steady, k, u, rows, d)))
+		if ((s = sample(tr, dr, k, u, rows, d)))
 			goto done;
 	}
 done:
@@ -168,15 +188,15 @@ done:
 
 #define VR_BLOCK 256 /* samples formed per product Phi q */
 
-/* Each mode's steady part P_k and homogeneous part: from the modal force
- * (none for a free vibration) and the start projected onto the basis,
- * q_k(0) = phi_k^T M x0, q_k'(0) = phi_k^T M v0 (mass-normalised). */
+/* Each mode's steady part per order, P[o*nm + k], and homogeneous part:
+ * from the modal forces (none for a free vibration) and the start projected
+ * onto the basis, q_k(0) = phi_k^T M x0, q_k'(0) = phi_k^T M v0
+ * (mass-normalised).  The modal damping c_k does not depend on the order. */
 static enum vr_status modal_start(size_t n, const double *M, const double *C, const struct vr_modal *modes,
-				  const double *zeta, const struct vr_harmonic *steady, const struct vr_start *start,
+				  const double *zeta, const struct vr_drive *dr, const struct vr_start *start,
 				  double complex *P, struct mode_free *mf, struct vr_diag *d)
 {
-	size_t nm = modes->basis;
-	double w = steady ? steady->omega : 0;
+	size_t nm = modes->basis, no = dr ? dr->nh + 1 : 0;
 	double *mx = calloc(2 * n, sizeof *mx), *q0 = calloc(2 * nm, sizeof *q0), *c = calloc(nm, sizeof *c);
 	enum vr_status s = VR_OK;
 	if (!mx || !q0 || !c) {
@@ -191,16 +211,19 @@ static enum vr_status modal_start(size_t n, const double *M, const double *C, co
 			cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)nm, 1, modes->phi, (int)n, mx + part * n, 1,
 				    0, q0 + part * nm, 1);
 		}
-	if (!steady && (s = vr_response_modal_c(n, C, modes, zeta, c, d)))
+	if (!dr && (s = vr_response_modal_c(n, C, modes, zeta, c, d)))
 		goto done;
 	for (size_t k = 0; k < nm; k++) {
-		double ck = steady ? steady->modal_c[k] : c[k];
-		P[k] = 0;
-		if (steady) {
-			double complex Q = steady->modal_force[k] * cexp(CMPLX(0, steady->modal_force_phase[k]));
-			P[k] = Q / CMPLX(modes->lambda[k] - w * w, w * ck);
+		double ck = dr ? dr->h->modal_c[k] : c[k], qp = 0, vp = 0;
+		for (size_t o = 0; o < no; o++) {
+			const struct vr_harmonic *h = o ? dr->hs[o - 1] : dr->h;
+			double w = h->omega;
+			double complex Q = h->modal_force[k] * cexp(CMPLX(0, h->modal_force_phase[k]));
+			P[o * nm + k] = Q / CMPLX(modes->lambda[k] - w * w, w * ck);
+			qp += cimag(P[o * nm + k]);
+			vp += cimag(CMPLX(0, w) * P[o * nm + k]);
 		}
-		mf[k] = mode_start(modes->lambda[k], ck, P[k], w, q0[k], q0[nm + k]);
+		mf[k] = mode_start(modes->lambda[k], ck, qp, vp, q0[k], q0[nm + k]);
 	}
 done:
 	free(mx);
@@ -209,24 +232,68 @@ done:
 	return s;
 }
 
+/* The modal closed form: q_k(t), VR_BLOCK samples at a time, turned into x
+ * by one product with Phi. */
+static enum vr_status exact_run(size_t n, const double *M, const double *C, const struct vr_modal *modes,
+				const double *zeta, const struct vr_drive *dr, const struct vr_start *start,
+				struct vr_transient *tr, const struct vr_rows *rows, struct vr_diag *d)
+{
+	size_t nm = modes->basis, no = dr ? dr->nh + 1 : 0, samples = tr->samples;
+	enum vr_status s = VR_OK;
+	struct mode_free *mf = calloc(nm, sizeof *mf);
+	double complex *P = calloc((no ? no : 1) * nm, sizeof *P), *e = calloc(no ? no : 1, sizeof *e);
+	double *q = malloc(nm * VR_BLOCK * sizeof *q), *xb = malloc(n * VR_BLOCK * sizeof *xb);
+	if (!mf || !P || !e || !q || !xb) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	if ((s = modal_start(n, M, C, modes, zeta, dr, start, P, mf, d)))
+		goto done;
+	for (size_t i0 = 0; i0 < samples; i0 += VR_BLOCK) {
+		size_t b = samples - i0 < VR_BLOCK ? samples - i0 : VR_BLOCK;
+		for (size_t i = 0; i < b; i++) {
+			double t = tr->duration * (double)(i0 + i) / (double)(samples - 1);
+			for (size_t o = 0; o < no; o++)
+				e[o] = cexp(CMPLX(0, (o ? dr->hs[o - 1]->omega : dr->h->omega) * t));
+			for (size_t k = 0; k < nm; k++) {
+				double qk = no ? cimag(P[k] * e[0]) : 0;
+				for (size_t o = 1; o < no; o++)
+					qk += cimag(P[o * nm + k] * e[o]);
+				q[i * nm + k] = qk + mode_free_at(&mf[k], t);
+			}
+		}
+		cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)b, (int)nm, 1, modes->phi, (int)n,
+			    q, (int)nm, 0, xb, (int)n);
+		for (size_t i = 0; i < b; i++)
+			if ((s = sample(tr, dr, i0 + i, xb + i * n, rows, d)))
+				goto done;
+	}
+done:
+	free(mf);
+	free(P);
+	free(e);
+	free(q);
+	free(xb);
+	return s;
+}
+
 enum vr_status vr_transient_run(size_t n, const double *M, const double *K, const double *C,
-				const struct vr_modal *modes, const double *zeta, const double *f_re,
-				const double *f_im, const struct vr_harmonic *steady, const struct vr_start *start,
-				double duration, size_t samples, bool exact, const struct vr_rows *rows,
-				struct vr_transient **out, struct vr_diag *d)
+				const struct vr_modal *modes, const double *zeta, const struct vr_drive *drive,
+				const struct vr_start *start, double duration, size_t samples, bool exact,
+				const struct vr_rows *rows, struct vr_transient **out, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
 	static const struct vr_start rest = {NULL, NULL};
 	start = start ? start : &rest;
-	double w = steady ? steady->omega : 0;
-	size_t nm = modes->basis;
+	drive = drive && drive->h ? drive : NULL;
+	double wmax = modes->omega[modes->basis - 1];
+	for (size_t o = 0; drive && o <= drive->nh; o++)
+		wmax = fmax(wmax, o ? drive->hs[o - 1]->omega : drive->h->omega);
 	struct vr_transient *tr = calloc(1, sizeof *tr);
-	struct mode_free *mf = calloc(nm, sizeof *mf);
-	double complex *P = calloc(nm, sizeof *P);
-	double *Ct = NULL, *q = NULL, *xb = NULL;
+	double *Ct = NULL;
 	*out = NULL;
-	if (!tr || !mf || !P || !(tr->keep = calloc(n, sizeof *tr->keep)) ||
-	    !(tr->peak = calloc(n, sizeof *tr->peak)) || !(tr->settle = calloc(n, sizeof *tr->settle))) {
+	if (!tr || !(tr->keep = calloc(n, sizeof *tr->keep)) || !(tr->peak = calloc(n, sizeof *tr->peak)) ||
+	    !(tr->settle = calloc(n, sizeof *tr->settle))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
@@ -234,45 +301,23 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 	tr->samples = samples;
 	tr->duration = duration;
 	tr->exact = exact;
-	tr->forced = steady != NULL;
+	tr->forced = drive != NULL;
 	tr->from_rest = !start->x0 && !start->v0;
-	tr->nkeep = vr_sweep_keep(steady, n, samples, tr->keep);
+	tr->nkeep = vr_sweep_keep(drive ? drive->h : NULL, n, samples, tr->keep);
 	if (!(tr->x = calloc(samples * tr->nkeep, sizeof *tr->x))) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
 	if (exact) {
-		/* q_k'' + c_k q_k' + l_k q_k = Im(Q_k e^{iwt}), formed VR_BLOCK
-		 * samples at a time and turned into x by one product with Phi */
-		if (!(q = malloc(nm * VR_BLOCK * sizeof *q)) || !(xb = malloc(n * VR_BLOCK * sizeof *xb))) {
-			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		if ((s = exact_run(n, M, C, modes, zeta, drive, start, tr, rows, d)))
 			goto fail;
-		}
-		if ((s = modal_start(n, M, C, modes, zeta, steady, start, P, mf, d)))
-			goto fail;
-		for (size_t i0 = 0; i0 < samples; i0 += VR_BLOCK) {
-			size_t b = samples - i0 < VR_BLOCK ? samples - i0 : VR_BLOCK;
-			for (size_t i = 0; i < b; i++) {
-				double t = duration * (double)(i0 + i) / (double)(samples - 1);
-				double complex e = cexp(CMPLX(0, w * t));
-				for (size_t k = 0; k < nm; k++)
-					q[i * nm + k] = cimag(P[k] * e) + mode_free_at(&mf[k], t);
-			}
-			cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)b, (int)nm, 1, modes->phi,
-				    (int)n, q, (int)nm, 0, xb, (int)n);
-			for (size_t i = 0; i < b; i++)
-				if ((s = sample(tr, steady, i0 + i, xb + i * n, rows, d)))
-					goto fail;
-		}
 	} else {
 		if (!(Ct = calloc(n * n, sizeof *Ct))) {
 			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 			goto fail;
 		}
-		if ((s = vr_modal_damping_total(modes, M, zeta, C, Ct, d)))
-			goto fail;
-		double wmax = fmax(w, modes->omega[nm - 1]);
-		if ((s = newmark(n, M, K, Ct, f_re, f_im, w, 2 * M_PI / wmax / 40, tr, steady, start, rows, d)))
+		if ((s = vr_modal_damping_total(modes, M, zeta, C, Ct, d)) ||
+		    (s = newmark(n, M, K, Ct, drive, 2 * M_PI / wmax / 40, tr, start, rows, d)))
 			goto fail;
 	}
 	*out = tr;
@@ -280,10 +325,6 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 fail:
 	vr_transient_free(tr);
 done:
-	free(mf);
-	free(P);
 	free(Ct);
-	free(q);
-	free(xb);
 	return s;
 }

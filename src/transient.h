@@ -2,7 +2,8 @@
  * vibration, as a time history.
  *
  * Input: plain matrices, the modes and modal damping, the force phasors and
- * the steady state they lead to (or none), the initial state (or rest).  Output: the held DOFs' histories, every
+ * the steady state they lead to, per forcing order (or none), the initial
+ * state (or rest).  Output: the held DOFs' histories, every
  * DOF's peak and settling time, every sample handed to a sink (the CSV).
  * Exact per mode for proportional damping, Newmark otherwise.  Knows nothing
  * of files or drawing.
@@ -18,7 +19,8 @@
 #include "response.h"
 #include "sweep.h"
 
-/* Start-up from rest: the forcing F sin(w t + ...) switches on at t = 0.
+/* Start-up from rest: the forcing (every order's F sin(w t + ...)) switches
+ * on at t = 0.
  * With proportional damping each mode is solved exactly; otherwise the full
  * system is integrated (Newmark, average acceleration, with a step of at most
  * 1/40 of the shortest period involved), at t = k * duration / (samples - 1);
@@ -32,8 +34,8 @@ struct vr_transient {
 	size_t nkeep, *keep; /* the DOFs held (vr_sweep_keep) */
 	double *x;	     /* samples*nkeep: x[k*nkeep + i] is DOF keep[i], m */
 	double *peak;	     /* n largest |x_j| over the run, m */
-	double *settle;	     /* n time after which |x_j - steady| stays below 5 % of A_j (free: |x_j|
-			      * below 5 % of its peak), s */
+	double *settle;	     /* n time after which |x_j - steady| stays below 5 % of the steady
+			      * peak (free: |x_j| below 5 % of its peak), s */
 };
 
 /* Where a history starts: displacements (m) and velocities (m/s), n each;
@@ -42,13 +44,28 @@ struct vr_start {
 	const double *x0, *v0;
 };
 
-/* steady NULL: no forcing (f_re and f_im are then ignored), a free
- * vibration from start; start NULL: from rest. */
+/* What drives a history: the running speed's steady state h and the force
+ * phasors f_re + i f_im behind it, and nh other forcing orders, each a
+ * steady state hs[k] at its own frequency with its force phasors hf[k]
+ * (2n values: real parts, then imaginary).  The forcing is their sum;
+ * each order's particular solution is its own steady state.  peak: each
+ * DOF's largest |x| of the steady sum (vr_harmonic_peaks), which settling
+ * is judged against when nh > 0; with one order the amplitude is the peak. */
+struct vr_drive {
+	const struct vr_harmonic *h;
+	const double *f_re, *f_im;
+	size_t nh;
+	const struct vr_harmonic *const *hs;
+	const double *const *hf;
+	const double *peak;
+};
+
+/* drive NULL: no forcing, a free vibration from start; start NULL: from
+ * rest. */
 enum vr_status vr_transient_run(size_t n, const double *M, const double *K, const double *C,
-				const struct vr_modal *modes, const double *zeta, const double *f_re,
-				const double *f_im, const struct vr_harmonic *steady, const struct vr_start *start,
-				double duration, size_t samples, bool exact, const struct vr_rows *rows,
-				struct vr_transient **out, struct vr_diag *d);
+				const struct vr_modal *modes, const double *zeta, const struct vr_drive *drive,
+				const struct vr_start *start, double duration, size_t samples, bool exact,
+				const struct vr_rows *rows, struct vr_transient **out, struct vr_diag *d);
 void vr_transient_free(struct vr_transient *t);
 
 #endif

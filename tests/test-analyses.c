@@ -65,8 +65,9 @@ static void test_transient_one_dof(void)
 	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK &&
 		      vr_response_harmonic(1, M, K, NULL, m, zeta, fr, fi, w, &h, &d) == VR_OK,
 	      "%s", d.msg);
-	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, fr, fi, h, NULL, 3, 3001, true, NULL, &tr, &d) == VR_OK, "%s",
-	      d.msg);
+	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 3,
+			       3001, true, NULL, &tr, &d) == VR_OK,
+	      "%s", d.msg);
 	double wn = 20, z = 0.05, wd = wn * sqrt(1 - z * z), sg = z * wn;
 	double complex P = 2 / CMPLX(wn * wn - w * w, 2 * z * wn * w);
 	double q0 = cimag(P), v0 = cimag(CMPLX(0, w) * P), A = -q0, B = (-v0 + sg * A) / wd;
@@ -78,8 +79,9 @@ static void test_transient_one_dof(void)
 	}
 	CHECK(worst < 1e-12 * cabs(P) + 1e-15, "1-DOF transient = closed form (%g)", worst);
 	CHECK(fabs(tr->x[0]) < 1e-15, "starts from rest");
-	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, fr, fi, h, NULL, 3, 3001, false, NULL, &nm, &d) == VR_OK, "%s",
-	      d.msg);
+	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 3,
+			       3001, false, NULL, &nm, &d) == VR_OK,
+	      "%s", d.msg);
 	worst = 0;
 	for (size_t i = 0; i < tr->samples; i++)
 		worst = fmax(worst, fabs(tr->x[i] - nm->x[i]));
@@ -108,8 +110,10 @@ static void test_transient_mdof(void)
 	      "%s", d.msg);
 	CHECK(vr_response_caughey(n, M, K, C) < 1e-12, "Rayleigh damping passes Caughey (%g)",
 	      vr_response_caughey(n, M, K, C));
-	CHECK(vr_transient_run(n, M, K, C, m, zeta, fr, fi, h, NULL, 2, 2001, true, NULL, &ex, &d) == VR_OK &&
-		      vr_transient_run(n, M, K, C, m, zeta, fr, fi, h, NULL, 2, 2001, false, NULL, &nm, &d) == VR_OK,
+	CHECK(vr_transient_run(n, M, K, C, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 2, 2001,
+			       true, NULL, &ex, &d) == VR_OK &&
+		      vr_transient_run(n, M, K, C, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 2,
+				       2001, false, NULL, &nm, &d) == VR_OK,
 	      "%s", d.msg);
 	double worst = 0, big = 0;
 	for (size_t i = 0; i < ex->samples * n; i++) {
@@ -668,16 +672,14 @@ static void test_free_three_dof(void)
 {
 	size_t n = 3;
 	double M[9] = {2, 0, 0, 0, 1, 0, 0, 0, 1.5}, K[9] = {3000, -1000, 0, -1000, 2500, -1500, 0, -1500, 1500};
-	double zeta[3] = {0.02, 0.02, 0.02}, zero[3] = {0}, x0[3] = {0.01, 0, -0.02}, v0[3] = {0, 0.3, 0};
+	double zeta[3] = {0.02, 0.02, 0.02}, x0[3] = {0.01, 0, -0.02}, v0[3] = {0, 0.3, 0};
 	struct vr_diag d = {0};
 	struct vr_modal *m;
 	struct vr_transient *ex = NULL, *nm = NULL;
 	struct vr_start st = {x0, v0};
 	CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK, "%s", d.msg);
-	CHECK(vr_transient_run(n, M, K, NULL, m, zeta, zero, zero, NULL, &st, 1.5, 1501, true, NULL, &ex, &d) ==
-			      VR_OK &&
-		      vr_transient_run(n, M, K, NULL, m, zeta, zero, zero, NULL, &st, 1.5, 1501, false, NULL, &nm,
-				       &d) == VR_OK,
+	CHECK(vr_transient_run(n, M, K, NULL, m, zeta, NULL, &st, 1.5, 1501, true, NULL, &ex, &d) == VR_OK &&
+		      vr_transient_run(n, M, K, NULL, m, zeta, NULL, &st, 1.5, 1501, false, NULL, &nm, &d) == VR_OK,
 	      "%s", d.msg);
 	double A[9], B[9], w2[3];
 	memcpy(A, K, sizeof A);
@@ -830,6 +832,73 @@ done:
 	vr_run_free(once);
 }
 
+/* The start-up of several orders from rest is the sum of each order's
+ * start-up on its own (linearity; the order-2 part is the same forces at
+ * twice the speed), for Newmark (the dashpot makes the damping
+ * non-proportional) and for the exact modal solution (without it), whose
+ * sum is checked once more against Newmark on the same drive.  1001
+ * samples over 0.2 s keep one Newmark step per sample in all three runs,
+ * so they step alike. */
+static void test_orders_start_up(void)
+{
+	for (int dashpot = 1; dashpot >= 0; dashpot--) {
+		char model[400], y[1200];
+		snprintf(model, sizeof model,
+			 "title: rotor\nmasses: [{name: rotor, mass: 50}, {name: frame, mass: 200}]\nsprings: "
+			 "[{between: [rotor, frame], stiffness: 2.0e6%s}, {between: [frame, ground], stiffness: "
+			 "4.0e6}]\ndamping: {ratio: 0.03}\nanalysis: {transient: {duration: 0.2, samples: 1001}}\n",
+			 dashpot ? ", damping: 300" : "");
+		snprintf(y, sizeof y,
+			 "%sexcitation: {speed_rpm: 1500, forces: [{at: rotor, amplitude: 30}, {at: rotor, amplitude: "
+			 "80, order: 2, phase: 0.4}, {at: frame, unbalance: 0.001, order: 2}]}\n",
+			 model);
+		struct vr_run *both = analyse_text("orders.yaml", y, 0);
+		snprintf(y, sizeof y,
+			 "%sexcitation: {speed_rpm: 3000, forces: [{at: rotor, amplitude: 80, phase: 0.4}, {at: frame, "
+			 "unbalance: 0.001}]}\n",
+			 model);
+		struct vr_run *twice = analyse_text("twice.yaml", y, 0);
+		snprintf(y, sizeof y, "%sexcitation: {speed_rpm: 1500, forces: [{at: rotor, amplitude: 30}]}\n", model);
+		struct vr_run *once = analyse_text("once.yaml", y, 0);
+		const struct vr_transient *tb = both ? both->transient : NULL, *t1 = once ? once->transient : NULL,
+					  *t2 = twice ? twice->transient : NULL;
+		if (!tb || !t1 || !t2 || tb->nkeep != 2 || t1->nkeep != 2 || t2->nkeep != 2 || tb->exact != !dashpot) {
+			CHECK(false, "three start-ups of both masses, %s", dashpot ? "Newmark" : "exact");
+			goto next;
+		}
+		double worst = 0, big = 0;
+		for (size_t i = 0; i < tb->samples * 2; i++) {
+			worst = fmax(worst, fabs(tb->x[i] - t1->x[i] - t2->x[i]));
+			big = fmax(big, fabs(tb->x[i]));
+		}
+		CHECK(worst < 1e-12 * big, "%s start-up of two orders = the sum of each alone (%.1e of %.1e)",
+		      dashpot ? "Newmark" : "exact", worst, big);
+		CHECK(fabs(tb->x[0]) + fabs(tb->x[1]) == 0, "from rest");
+		if (!dashpot) { /* the same drive through Newmark */
+			const struct vr_model *m = both->model;
+			const double *hf[1] = {both->order_force};
+			struct vr_drive dr = {
+				both->h, m->f_re,   m->f_im, 1, (const struct vr_harmonic *const *)both->oh,
+				hf,	 both->peak};
+			struct vr_transient *nm = NULL;
+			struct vr_diag d = {0};
+			CHECK(vr_transient_run(2, m->M, m->K, NULL, both->modes, both->c->zeta, &dr, NULL, 0.2, 1001,
+					       false, NULL, &nm, &d) == VR_OK,
+			      "%s", d.msg);
+			worst = 0;
+			for (size_t i = 0; nm && i < tb->samples * 2; i++)
+				worst = fmax(worst, fabs(tb->x[i] - nm->x[i]));
+			CHECK(nm && worst < 3e-3 * big, "two orders: exact vs Newmark (%.1e of %.1e)", worst, big);
+			vr_transient_free(nm);
+			vr_diag_free(&d);
+		}
+	next:
+		vr_run_free(both);
+		vr_run_free(twice);
+		vr_run_free(once);
+	}
+}
+
 /* The frequency response as the force into the floor: for one mass on an
  * isolator, F_T/F = sqrt((1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2)) (Rao,
  * Mechanical Vibrations, sec. 9.10, force transmissibility) at every
@@ -857,6 +926,7 @@ int main(void)
 {
 	test_transmitted_force();
 	test_orders();
+	test_orders_start_up();
 	test_study();
 	test_amplification_factor();
 	test_free_one_dof();
