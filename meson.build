@@ -30,6 +30,8 @@ dl_dep = cc.find_library('dl', required: false)
 yaml_dep = dependency('yaml-0.1')
 cairo_dep = dependency('cairo')
 pangocairo_dep = dependency('pangocairo')
+udunits_dep = dependency('udunits')  # udunits2: values with units in case files, display units
+threads_dep = dependency('threads')   # a study's points on two cores; the lock around udunits2's parser
 glib_dep = dependency('glib-2.0')   # SHA-256 of the case file; already required by Pango
 
 conf = configuration_data()
@@ -43,9 +45,9 @@ configure_file(output: 'config.h', configuration: conf)
 # path (an #include <cairo.h> there does not compile), and each test links
 # only the layers it tests.  tests/check-layers.sh checks the includes too.
 inc = include_directories('src', '.')
-base_lib = static_library('vrbase', files('src/diag.c', 'src/format.c'),
-  include_directories: inc, dependencies: [m_dep])
-base_dep = declare_dependency(link_with: base_lib, dependencies: [m_dep], include_directories: inc)
+base_lib = static_library('vrbase', files('src/diag.c', 'src/format.c', 'src/units.c'),
+  include_directories: inc, dependencies: [m_dep, udunits_dep, threads_dep])
+base_dep = declare_dependency(link_with: base_lib, dependencies: [m_dep, udunits_dep, threads_dep], include_directories: inc)
 
 input_lib = static_library('vrinput', files('src/schema.c', 'src/quantity.c', 'src/prescan.c', 'src/mtx.c', 'src/casewalk.c', 'src/caseexcite.c', 'src/caseanalysis.c', 'src/caseset.c', 'src/case.c'),
   include_directories: inc, dependencies: [base_dep, yaml_dep])
@@ -64,7 +66,6 @@ export_lib = static_library('vrexport', files('src/output.c', 'src/refnote.c', '
 export_dep = declare_dependency(link_with: export_lib, dependencies: [solve_dep])
 
 # the pipeline: load -> model -> modes -> steady state -> analyses -> results
-threads_dep = dependency('threads')   # a study's points on two cores
 pipeline_lib = static_library('vrpipeline', files('src/analyse.c'),
   include_directories: inc, dependencies: [input_dep, solve_dep, export_dep, threads_dep])
 pipeline_dep = declare_dependency(link_with: pipeline_lib, dependencies: [input_dep, solve_dep, export_dep, threads_dep])

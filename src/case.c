@@ -53,14 +53,17 @@ static enum vr_status check_unique_names(struct vr_casewalk *x, yaml_node_t *con
 	return VR_OK;
 }
 
+/* masses[].kind and matrices.kinds, in enum vr_kind order */
+static const char *const kinds[] = {"translation", "rotation"};
+
 static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq)
 {
-	static const struct vr_field tab[] = {{"name", true}, {"label", false}, {"mass", true}};
+	static const struct vr_field tab[] = {{"name", true}, {"label", false}, {"mass", true}, {"kind", false}};
 	struct vr_case *c = x->c;
 	enum vr_status s;
 	if ((s = list(x, seq, "masses")))
 		return s;
-	c->n = seq_len(seq);
+	c->n = c->nkinds = seq_len(seq);
 	if (c->n == 0)
 		return at(x, seq, "masses is an empty list (expected at least one mass)");
 	if (c->n > VR_MAX_DOF)
@@ -70,16 +73,21 @@ static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq)
 			  c->n, VR_MAX_DOF);
 	yaml_node_t **nodes;
 	if (!ALLOC(x, c->names, c->n) || !ALLOC(x, c->labels, c->n) || !ALLOC(x, c->dof_loc, c->n) ||
-	    !ALLOC(x, c->mass, c->n) || !ALLOC(x, nodes, c->n))
+	    !ALLOC(x, c->mass, c->n) || !ALLOC(x, c->kind, c->n) || !ALLOC(x, nodes, c->n))
 		return x->y.d->status;
 	for (size_t i = 0; i < c->n; i++) {
-		yaml_node_t *v[3], *m = seq_at(x, seq, i);
+		yaml_node_t *v[4], *m = seq_at(x, seq, i);
+		size_t kind = VR_TRANSLATION;
 		nodes[i] = m;
 		c->dof_loc[i] = loc_of(m);
-		if ((s = fields(x, m, "a mass", tab, 3, v)) ||
+		if ((s = fields(x, m, "a mass", tab, 4, v)) ||
 		    (s = vr_casewalk_name(x, v[0], "mass name", &c->names[i])) ||
 		    (s = v[1] ? text(x, v[1], "label", &c->labels[i]) : VR_OK) ||
-		    (s = vr_schema_number_range(&x->y, v[2], "mass", &c->mass[i], true)))
+		    (s = v[3] ? vr_schema_choice(&x->y, v[3], "kind", kinds, 2, &kind) : VR_OK))
+			break;
+		c->kind[i] = (enum vr_kind)kind;
+		if ((s = vr_schema_quantity_range(&x->y, v[2], kind ? "inertia" : "mass",
+						  vr_units_of_kind(VR_DIM_MASS, c->kind[i]), &c->mass[i], true)))
 			break;
 		nodes[i] = v[0];
 		if (!c->labels[i] && !(c->labels[i] = vr_schema_strdup(&x->y, c->names[i]))) {
@@ -91,6 +99,21 @@ static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq)
 		s = check_unique_names(x, nodes);
 	free(nodes);
 	return s;
+}
+
+/* A spring joins coordinates of one kind: a translation pulls on a
+ * rotation only through a lever, which a rigid body's offset gives. */
+static enum vr_status spring_kind(struct vr_casewalk *x, const struct vr_spring *sp, yaml_node_t *between,
+				  enum vr_kind *kind)
+{
+	const struct vr_case *c = x->c;
+	*kind = c->kind[sp->a != VR_GROUND ? sp->a : sp->b];
+	if (sp->a != VR_GROUND && sp->b != VR_GROUND && c->kind[sp->a] != c->kind[sp->b])
+		return at(x, between,
+			  "spring between %s, a %s, and %s, a %s (expected two ends of one kind: a translation acts "
+			  "on a rotation through a lever arm, an end {body: NAME, offset: ...} of a rigid body)",
+			  c->names[sp->a], kinds[c->kind[sp->a]], c->names[sp->b], kinds[c->kind[sp->b]]);
+	return VR_OK;
 }
 
 static enum vr_status parse_springs(struct vr_casewalk *x, yaml_node_t *seq)
@@ -106,6 +129,7 @@ static enum vr_status parse_springs(struct vr_casewalk *x, yaml_node_t *seq)
 		return x->y.d->status;
 	for (size_t i = 0; i < c->nsprings; i++) {
 		struct vr_spring *sp = &c->springs[i];
+		enum vr_kind kind;
 		yaml_node_t *v[4], *m = seq_at(x, seq, i);
 		sp->loc = loc_of(m);
 		sp->support = SIZE_MAX; /* a fixed floor until a base entry moves it */
@@ -128,9 +152,12 @@ static enum vr_status parse_springs(struct vr_casewalk *x, yaml_node_t *seq)
 				  sp->a == VR_GROUND ? "spring connects ground to ground (expected at least one mass)"
 						     : "spring connects a mass to itself (expected two different "
 						       "masses)");
-		if ((s = vr_schema_number_range(&x->y, v[2], "stiffness", &sp->stiffness, false)))
+		if ((s = spring_kind(x, sp, v[1], &kind)) ||
+		    (s = vr_schema_quantity_range(&x->y, v[2], "stiffness", vr_units_of_kind(VR_DIM_STIFFNESS, kind),
+						  &sp->stiffness, false)))
 			return s;
-		if (v[3] && (s = vr_schema_number_range(&x->y, v[3], "damping", &sp->damping, false)))
+		if (v[3] && (s = vr_schema_quantity_range(&x->y, v[3], "damping",
+							  vr_units_of_kind(VR_DIM_DAMPING, kind), &sp->damping, false)))
 			return s;
 	}
 	return VR_OK;
@@ -185,8 +212,19 @@ static enum vr_status mtx_load(struct vr_casewalk *x, yaml_node_t *node, const c
 
 /* n rows of n numbers (or, when diag_ok, one row of n = a diagonal) into a
  * row-major n*n array.  n = 0 means "this matrix defines n". */
+/* Entry (i, j)'s quantity: base (mass, stiffness, damping) between the
+ * kinds of DOFs i and j (translations where matrices.kinds is absent or
+ * shorter). */
+static enum vr_dim entry_dim(const struct vr_casewalk *x, enum vr_dim base, size_t i, size_t j)
+{
+	const struct vr_case *c = x->c;
+	enum vr_kind a = c->kind && i < c->nkinds ? c->kind[i] : VR_TRANSLATION,
+		     b = c->kind && j < c->nkinds ? c->kind[j] : VR_TRANSLATION;
+	return vr_units_matrix_dim(base, a, b);
+}
+
 static enum vr_status matrix(struct vr_casewalk *x, yaml_node_t *m, const char *what, bool diag_ok, double scale,
-			     double **out)
+			     enum vr_dim base, double **out)
 {
 	struct vr_case *c = x->c;
 	enum vr_status s;
@@ -218,7 +256,7 @@ static enum vr_status matrix(struct vr_casewalk *x, yaml_node_t *m, const char *
 		if (diagonal) {
 			char w[64];
 			snprintf(w, sizeof w, "%s entry %zu", what, i + 1);
-			if ((s = vr_schema_number(&x->y, row, w, &(*out)[i * n + i])))
+			if ((s = vr_schema_quantity(&x->y, row, w, entry_dim(x, base, i, i), &(*out)[i * n + i])))
 				return s;
 			(*out)[i * n + i] *= scale;
 			continue;
@@ -231,7 +269,8 @@ static enum vr_status matrix(struct vr_casewalk *x, yaml_node_t *m, const char *
 		for (size_t j = 0; j < n; j++) {
 			char w[64];
 			snprintf(w, sizeof w, "%s[%zu][%zu]", what, i + 1, j + 1);
-			if ((s = vr_schema_number(&x->y, seq_at(x, row, j), w, &(*out)[i * n + j])))
+			if ((s = vr_schema_quantity(&x->y, seq_at(x, row, j), w, entry_dim(x, base, i, j),
+						    &(*out)[i * n + j])))
 				return s;
 			(*out)[i * n + j] *= scale;
 			if (!isfinite((*out)[i * n + j]))
@@ -260,7 +299,8 @@ static enum vr_status matrix_dof(struct vr_casewalk *x, yaml_node_t **n, size_t 
 }
 
 /* n finite numbers (a ground vector) into a new array. */
-static enum vr_status ground_vector(struct vr_casewalk *x, yaml_node_t *n, const char *what, double **out)
+static enum vr_status ground_vector(struct vr_casewalk *x, yaml_node_t *n, const char *what, enum vr_dim base,
+				    double **out)
 {
 	struct vr_case *c = x->c;
 	enum vr_status s;
@@ -272,7 +312,8 @@ static enum vr_status ground_vector(struct vr_casewalk *x, yaml_node_t *n, const
 	if (!ALLOC(x, *out, c->n))
 		return x->y.d->status;
 	for (size_t i = 0; i < c->n; i++)
-		if ((s = vr_schema_number(&x->y, seq_at(x, n, i), what, &(*out)[i])))
+		if ((s = vr_schema_quantity(&x->y, seq_at(x, n, i), what,
+					    vr_units_matrix_dim(base, vr_case_kind(c, i), VR_TRANSLATION), &(*out)[i])))
 			return s;
 	return VR_OK;
 }
@@ -292,8 +333,8 @@ static enum vr_status ground_support(struct vr_casewalk *x, yaml_node_t *n, bool
 	if (!named && v[0])
 		return at(x, v[0], "a single ground needs no name (expected stiffness and damping only)");
 	if ((v[0] && (s = vr_casewalk_name(x, v[0], "ground name", &sup->name))) ||
-	    (s = ground_vector(x, v[1], "ground stiffness", &sup->k)) ||
-	    (v[2] && (s = ground_vector(x, v[2], "ground damping", &sup->c))))
+	    (s = ground_vector(x, v[1], "ground stiffness", VR_DIM_STIFFNESS, &sup->k)) ||
+	    (v[2] && (s = ground_vector(x, v[2], "ground damping", VR_DIM_DAMPING, &sup->c))))
 		return s;
 	return VR_OK;
 }
@@ -333,16 +374,39 @@ static enum vr_status parse_ground(struct vr_casewalk *x, yaml_node_t *g)
 	return VR_OK;
 }
 
+/* matrices.kinds: one word per DOF, read before the matrices so that
+ * their entries' units can be checked. */
+static enum vr_status matrix_kinds(struct vr_casewalk *x, yaml_node_t *list_)
+{
+	struct vr_case *c = x->c;
+	enum vr_status s;
+	if ((s = list(x, list_, "kinds")))
+		return s;
+	c->nkinds = seq_len(list_);
+	if (c->nkinds == 0 || c->nkinds > VR_MAX_DOF)
+		return at(x, list_, "kinds has %zu entries (expected one per DOF: translation or rotation)", c->nkinds);
+	if (!ALLOC(x, c->kind, c->nkinds))
+		return x->y.d->status;
+	for (size_t i = 0; i < c->nkinds; i++) {
+		size_t k;
+		if ((s = vr_schema_choice(&x->y, seq_at(x, list_, i), "kind", kinds, 2, &k)))
+			return s;
+		c->kind[i] = (enum vr_kind)k;
+	}
+	return VR_OK;
+}
+
 static enum vr_status parse_matrices(struct vr_casewalk *x, yaml_node_t *map)
 {
 	static const struct vr_field tab[] = {{"labels", false},  {"mass", true},   {"stiffness", true},
-					      {"damping", false}, {"scale", false}, {"ground", false}};
+					      {"damping", false}, {"scale", false}, {"ground", false},
+					      {"kinds", false}};
 	static const struct vr_field stab[] = {{"mass", false}, {"stiffness", false}, {"damping", false}};
 	struct vr_case *c = x->c;
-	yaml_node_t *v[6], *sv[3];
+	yaml_node_t *v[7], *sv[3];
 	double scale[3] = {1, 1, 1};
 	enum vr_status s;
-	if ((s = fields(x, map, "matrices", tab, 6, v)))
+	if ((s = fields(x, map, "matrices", tab, 7, v)) || (v[6] && (s = matrix_kinds(x, v[6]))))
 		return s;
 	c->loc_ground = loc_of(map);
 	if (v[4]) {
@@ -354,15 +418,19 @@ static enum vr_status parse_matrices(struct vr_casewalk *x, yaml_node_t *map)
 	}
 	c->loc_M = loc_of(v[1]);
 	c->loc_K = loc_of(v[2]);
-	if ((s = matrix(x, v[2], "stiffness", false, scale[1], &c->K)) ||
-	    (s = matrix(x, v[1], "mass", true, scale[0], &c->M)))
+	if ((s = matrix(x, v[2], "stiffness", false, scale[1], VR_DIM_STIFFNESS, &c->K)) ||
+	    (s = matrix(x, v[1], "mass", true, scale[0], VR_DIM_MASS, &c->M)))
 		return s;
 	if (v[3]) {
 		c->loc_C = loc_of(v[3]);
-		if ((s = matrix(x, v[3], "damping", false, scale[2], &c->C)))
+		if ((s = matrix(x, v[3], "damping", false, scale[2], VR_DIM_DAMPING, &c->C)))
 			return s;
 	}
 	size_t n = c->n;
+	if (v[6] && c->nkinds != n)
+		return at(x, v[6], "kinds has %zu entries (expected %zu, the size of stiffness)", c->nkinds, n);
+	if (!v[6] && !ALLOC(x, c->kind, n))
+		return x->y.d->status; /* all translations */
 	if (!ALLOC(x, c->names, n) || !ALLOC(x, c->labels, n) || !ALLOC(x, c->dof_loc, n))
 		return x->y.d->status;
 	yaml_node_t **nodes = NULL;
@@ -503,6 +571,7 @@ enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_
 	yaml_document_t doc, extra;
 	bool have_doc = false, have_extra = false;
 	struct vr_case *c = NULL;
+	struct vr_units *units = NULL; /* loaded by the first value with a unit */
 	enum vr_status s = VR_OK;
 	*out = NULL;
 	if ((s = vr_prescan(path, bytes, len, d)))
@@ -531,8 +600,11 @@ enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_
 			    "a second YAML document (expected exactly one document per case file)");
 		goto fail;
 	}
-	struct vr_casewalk x = {{&doc, path, d}, c};
-	if ((s = parse_root(&x, root)))
+	struct vr_casewalk x = {{&doc, path, d, &units}, c};
+	s = parse_root(&x, root);
+	vr_units_free(units);
+	units = NULL;
+	if (s)
 		goto fail;
 	/* the bytes parsed, for the report's checksum: a pipe cannot be read twice */
 	if (!(c->bytes = malloc(len ? len : 1))) {
@@ -689,6 +761,7 @@ void vr_case_free(struct vr_case *c)
 	free_strings(c->labels, c->n);
 	free(c->dof_loc);
 	free(c->mass);
+	free(c->kind);
 	for (size_t i = 0; i < c->nsprings && c->springs; i++)
 		free(c->springs[i].name);
 	free(c->springs);

@@ -18,6 +18,7 @@
 #include <stddef.h>
 
 #include "diag.h"
+#include "units.h"
 
 /* Limits on what a case file may ask of us, checked while the file is first
  * scanned, before any tree is built: each refusal is quick and bounded. */
@@ -149,6 +150,8 @@ struct vr_case {
 	char **names;		/* n identifiers, DOF order */
 	char **labels;		/* n display texts (= names unless given) */
 	struct vr_loc *dof_loc; /* n locations of each mass (or label) */
+	enum vr_kind *kind;	/* n: what each coordinate measures (a translation, m, or a rotation, rad) */
+	size_t nkinds;		/* entries of matrices.kinds as read (n once checked) */
 
 	/* topology form */
 	double *mass;		   /* n masses, kg (topology form; NULL otherwise) */
@@ -267,5 +270,18 @@ void vr_case_free(struct vr_case *c);
 
 /* Index of the DOF whose name (or, failing that, label) is s; SIZE_MAX if none. */
 size_t vr_case_find_dof(const struct vr_case *c, const char *s);
+
+/* DOF j's kind (a hand-built case without kinds is all translations). */
+static inline enum vr_kind vr_case_kind(const struct vr_case *c, size_t j)
+{
+	return c->kind ? c->kind[j] : VR_TRANSLATION;
+}
+
+/* The quantity dim (a translation's) at DOF j: an angle for a rotation's
+ * length, ... */
+static inline enum vr_dim vr_case_dim(const struct vr_case *c, size_t j, enum vr_dim dim)
+{
+	return vr_units_of_kind(dim, vr_case_kind(c, j));
+}
 
 #endif

@@ -14,7 +14,8 @@
 #include <string.h>
 
 /* One part of the initial state: {MASS: value, ...} into a new n-array. */
-static enum vr_status initial_part(struct vr_casewalk *x, yaml_node_t *m, const char *what, double **out)
+static enum vr_status initial_part(struct vr_casewalk *x, yaml_node_t *m, const char *what, enum vr_dim dim,
+				   double **out)
 {
 	struct vr_case *c = x->c;
 	enum vr_status s;
@@ -37,11 +38,24 @@ static enum vr_status initial_part(struct vr_casewalk *x, yaml_node_t *m, const 
 		if (seen[j])
 			s = at(x, k, "initial %s gives %s twice (expected one value per mass)", what, c->names[j]);
 		else
-			s = vr_schema_number(&x->y, v, label, &(*out)[j]);
+			s = vr_schema_quantity(&x->y, v, label, vr_case_dim(c, j, dim), &(*out)[j]);
 		seen[j] = true;
 	}
 	free(seen);
 	return s;
+}
+
+/* A frequency key in its own unit (Hz, rpm): a bare number as written, or
+ * with a unit ("30 rad/s"); > 0 (positive) or >= 0. */
+static enum vr_status frequency_in(struct vr_casewalk *x, yaml_node_t *n, const char *what, double per_si,
+				   bool positive, double *out)
+{
+	enum vr_status s = vr_schema_quantity_in(&x->y, n, what, VR_DIM_FREQUENCY, per_si, out);
+	if (s)
+		return s;
+	if (positive ? !(*out > 0) : *out < 0)
+		return at(x, n, "%s is %s (expected a number %s 0)", what, vr_schema_scalar(n), positive ? ">" : ">=");
+	return VR_OK;
 }
 
 /* analysis.transient.initial: the state the history starts from. */
@@ -57,8 +71,8 @@ static enum vr_status parse_initial(struct vr_casewalk *x, yaml_node_t *m)
 	if (!v[0] && !v[1])
 		return at(x, m,
 			  "initial gives no state (expected displacement: {...} (m), velocity: {...} (m/s), or both)");
-	if ((v[0] && (s = initial_part(x, v[0], "displacement", &c->x0))) ||
-	    (v[1] && (s = initial_part(x, v[1], "velocity", &c->v0))))
+	if ((v[0] && (s = initial_part(x, v[0], "displacement", VR_DIM_LENGTH, &c->x0))) ||
+	    (v[1] && (s = initial_part(x, v[1], "velocity", VR_DIM_VELOCITY, &c->v0))))
 		return s;
 	return VR_OK;
 }
@@ -73,7 +87,8 @@ static enum vr_status parse_transient(struct vr_casewalk *x, yaml_node_t *m)
 	c->transient_on = true;
 	if ((s = fields(x, m, "analysis.transient", tab, 3, t)))
 		return s;
-	if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "duration", &c->transient_duration, true))) ||
+	if ((t[0] &&
+	     (s = vr_schema_quantity_range(&x->y, t[0], "duration", VR_DIM_TIME, &c->transient_duration, true))) ||
 	    (t[1] && (s = vr_schema_count(&x->y, t[1], "samples", 2, VR_MAX_SAMPLES, &c->transient_samples))) ||
 	    (t[2] && (s = parse_initial(x, t[2]))))
 		return s;
@@ -121,8 +136,8 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 		c->frf_on = true;
 		if ((s = fields(x, v[2], "analysis.frequency_response", ftab, 5, t)))
 			return s;
-		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "from (Hz)", &c->frf_from, true))) ||
-		    (t[1] && (s = vr_schema_number_range(&x->y, t[1], "to (Hz)", &c->frf_to, true))) ||
+		if ((t[0] && (s = frequency_in(x, t[0], "from (Hz)", 1 / (2 * M_PI), true, &c->frf_from))) ||
+		    (t[1] && (s = frequency_in(x, t[1], "to (Hz)", 1 / (2 * M_PI), true, &c->frf_to))) ||
 		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->frf_points))))
 			return s;
 		if (t[0] && t[1] && !(c->frf_to > c->frf_from))
@@ -142,8 +157,8 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 		c->sweep_on = true;
 		if ((s = fields(x, v[3], "analysis.speed_sweep", stab, 4, t)))
 			return s;
-		if ((t[0] && (s = vr_schema_number_range(&x->y, t[0], "from_rpm", &c->sweep_from, false))) ||
-		    (t[1] && (s = vr_schema_number_range(&x->y, t[1], "to_rpm", &c->sweep_to, true))) ||
+		if ((t[0] && (s = frequency_in(x, t[0], "from_rpm", 60 / (2 * M_PI), false, &c->sweep_from))) ||
+		    (t[1] && (s = frequency_in(x, t[1], "to_rpm", 60 / (2 * M_PI), true, &c->sweep_to))) ||
 		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->sweep_points))) ||
 		    (t[3] && (s = vr_schema_number_range(&x->y, t[3], "margin", &c->sweep_margin, true))))
 			return s;
@@ -169,10 +184,10 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 	if (v[0]) {
 		if ((s = fields(x, v[0], "analysis.time", ttab, 3, t)))
 			return s;
-		if (t[0] && (s = vr_schema_number_range(&x->y, t[0], "time start", &c->t_start, false)))
+		if (t[0] && (s = vr_schema_quantity_range(&x->y, t[0], "time start", VR_DIM_TIME, &c->t_start, false)))
 			return s;
 		if (t[1]) {
-			if ((s = vr_schema_number_range(&x->y, t[1], "time end", &c->t_end, true)))
+			if ((s = vr_schema_quantity_range(&x->y, t[1], "time end", VR_DIM_TIME, &c->t_end, true)))
 				return s;
 			c->t_end_given = true;
 			if (!(c->t_end > c->t_start))

@@ -129,9 +129,16 @@ static enum vr_status parse_force(struct vr_casewalk *x, yaml_node_t *m, const s
 		return at(x, m, "%s (expected exactly one of amplitude (N) or unbalance (m e, kg m))",
 			  f[1] ? "a force with both amplitude and unbalance"
 			       : "a force without amplitude or unbalance");
-	if ((s = vr_schema_number_range(&x->y, f[1] ? f[1] : f[3], f[1] ? "force amplitude" : "unbalance", &amp,
-					false)) ||
-	    (s = f[2] ? vr_schema_number(&x->y, f[2], "force phase", &ph) : VR_OK) ||
+	if (f[3] && vr_case_kind(c, j) == VR_ROTATION)
+		return at(x, f[3],
+			  "an unbalance at %s, a rotation (expected a translation: an unbalance m e pushes with the "
+			  "force m e w^2; a torque is an amplitude in N m)",
+			  c->names[j]);
+	if ((s = vr_schema_quantity_range(&x->y, f[1] ? f[1] : f[3],
+					  f[1] ? (vr_case_kind(c, j) ? "torque amplitude" : "force amplitude")
+					       : "unbalance",
+					  f[1] ? vr_case_dim(c, j, VR_DIM_FORCE) : VR_DIM_UNBALANCE, &amp, false)) ||
+	    (s = f[2] ? vr_schema_quantity(&x->y, f[2], "force phase", VR_DIM_ANGLE, &ph) : VR_OK) ||
 	    (s = f[4] ? vr_schema_number_range(&x->y, f[4], "force order", &order, true) : VR_OK))
 		return s;
 	if (order > 64)
@@ -177,8 +184,9 @@ static enum vr_status base_motion(struct vr_casewalk *x, yaml_node_t *entry, yam
 	snprintf(what, sizeof what, "base %s (%s)", names[p ? p + 1 : 0], units[p]);
 	double amp, ph = 0;
 	enum vr_status s;
-	if ((s = vr_schema_number_range(&x->y, q[given], what, &amp, false)) ||
-	    (phase && (s = vr_schema_number(&x->y, phase, "base phase", &ph))))
+	static const enum vr_dim dim[3] = {VR_DIM_LENGTH, VR_DIM_VELOCITY, VR_DIM_ACCEL};
+	if ((s = vr_schema_quantity_range(&x->y, q[given], what, dim[p], &amp, false)) ||
+	    (phase && (s = vr_schema_quantity(&x->y, phase, "base phase", VR_DIM_ANGLE, &ph))))
 		return s;
 	*yr = amp * cos(ph);
 	*yi = amp * sin(ph);
@@ -326,50 +334,87 @@ static enum vr_status parse_base(struct vr_casewalk *x, yaml_node_t *b)
 	return VR_OK;
 }
 
-enum vr_status vr_caseexcite_parse(struct vr_casewalk *x, yaml_node_t *map)
+static const double to_omega[] = {[VR_SPEED_RPM] = 2 * M_PI / 60, [VR_SPEED_OMEGA] = 1, [VR_SPEED_HZ] = 2 * M_PI};
+
+/* speed: a speed with its unit ("1750 rpm", "29.2 Hz", "183 rad/s"),
+ * kept in the unit it was written in for the report. */
+static enum vr_status speed_with_unit(struct vr_casewalk *x, yaml_node_t *n)
 {
-	static const struct vr_field tab[] = {
-		{"speed_rpm", false}, {"omega", false}, {"frequency_hz", false}, {"forces", false}, {"base", false}};
-	static const struct vr_field ftab[] = {
-		{"at", true}, {"amplitude", false}, {"phase", false}, {"unbalance", false}, {"order", false}};
 	struct vr_case *c = x->c;
-	yaml_node_t *v[5];
-	enum vr_status s;
-	if ((s = fields(x, map, "excitation", tab, 5, v)))
+	const char *t = n->type == YAML_SCALAR_NODE ? vr_schema_scalar(n) : "";
+	double v;
+	if (n->type == YAML_SCALAR_NODE && vr_schema_parse_number(t, &v, &(const char *){NULL}))
+		return at(x, n,
+			  "speed %s has no unit (expected a speed and its unit, such as '1750 rpm', '29.2 Hz' or "
+			  "'183 rad/s', or speed_rpm: %s)",
+			  t, t);
+	enum vr_status s = vr_schema_quantity_range(&x->y, n, "speed", VR_DIM_FREQUENCY, &c->omega, true);
+	if (s)
 		return s;
-	if (!v[3] && !v[4])
-		return at(x, map, "no forces and no base motion (expected forces: [...] or base: {displacement: ...})");
-	if (v[4] && (s = parse_base(x, v[4])))
-		return s;
+	c->speed_kind = strstr(t, "rpm") || strstr(t, "rev")	? VR_SPEED_RPM
+			: strstr(t, "Hz") || strstr(t, "hertz") ? VR_SPEED_HZ
+								: VR_SPEED_OMEGA;
+	c->speed_value = c->omega / to_omega[c->speed_kind];
+	return VR_OK;
+}
+
+/* Exactly one of speed_rpm, omega, frequency_hz (bare numbers in their
+ * units, or with a unit) or speed (with its unit). */
+static enum vr_status parse_speed(struct vr_casewalk *x, yaml_node_t *map, yaml_node_t *const *v,
+				  const struct vr_field *tab)
+{
+	struct vr_case *c = x->c;
 	int given = -1;
-	for (int i = 0; i < 3; i++) {
+	for (int i = 0; i < 4; i++) {
 		if (!v[i])
 			continue;
 		if (given >= 0)
 			return at(x, v[i],
 				  "both %s and %s are given (expected exactly one of speed_rpm, omega, "
-				  "frequency_hz)",
+				  "frequency_hz, speed)",
 				  tab[given].key, tab[i].key);
 		given = i;
 	}
 	if (given < 0)
-		return at(x, map, "no forcing speed (expected exactly one of speed_rpm, omega, frequency_hz)");
-	c->speed_kind = (enum vr_speed_kind)given;
+		return at(x, map, "no forcing speed (expected exactly one of speed_rpm, omega, frequency_hz, speed)");
 	c->loc_speed = loc_of(v[given]);
-	if ((s = vr_schema_number_range(&x->y, v[given], tab[given].key, &c->speed_value, true)))
+	if (given == 3)
+		return speed_with_unit(x, v[3]);
+	c->speed_kind = (enum vr_speed_kind)given;
+	enum vr_status s = vr_schema_quantity_in(&x->y, v[given], tab[given].key, VR_DIM_FREQUENCY, 1 / to_omega[given],
+						 &c->speed_value);
+	if (s)
 		return s;
-	static const double to_omega[] = {
-		[VR_SPEED_RPM] = 2 * M_PI / 60, [VR_SPEED_OMEGA] = 1, [VR_SPEED_HZ] = 2 * M_PI};
+	if (!(c->speed_value > 0))
+		return at(x, v[given], "%s is %s (expected a number > 0)", tab[given].key, vr_schema_scalar(v[given]));
 	c->omega = c->speed_value * to_omega[given];
 	if (!isfinite(c->omega))
 		return at(x, v[given], "%s overflows (expected a finite speed)", tab[given].key);
-	if (v[3] && (s = list(x, v[3], "forces")))
+	return VR_OK;
+}
+
+enum vr_status vr_caseexcite_parse(struct vr_casewalk *x, yaml_node_t *map)
+{
+	static const struct vr_field tab[] = {{"speed_rpm", false}, {"omega", false},  {"frequency_hz", false},
+					      {"speed", false},	    {"forces", false}, {"base", false}};
+	static const struct vr_field ftab[] = {
+		{"at", true}, {"amplitude", false}, {"phase", false}, {"unbalance", false}, {"order", false}};
+	struct vr_case *c = x->c;
+	yaml_node_t *v[6], **vf = v + 1; /* vf[3]: forces, vf[4]: base (v[3]: speed) */
+	enum vr_status s;
+	if ((s = fields(x, map, "excitation", tab, 6, v)))
 		return s;
-	if (v[3] && seq_len(v[3]) == 0)
-		return at(x, v[3], "forces is an empty list (expected at least one force)");
-	if (v[3] && !ALLOC(x, c->forces, seq_len(v[3])))
+	if (!vf[3] && !vf[4])
+		return at(x, map, "no forces and no base motion (expected forces: [...] or base: {displacement: ...})");
+	if ((vf[4] && (s = parse_base(x, vf[4]))) || (s = parse_speed(x, map, v, tab)))
+		return s;
+	if (vf[3] && (s = list(x, vf[3], "forces")))
+		return s;
+	if (vf[3] && seq_len(vf[3]) == 0)
+		return at(x, vf[3], "forces is an empty list (expected at least one force)");
+	if (vf[3] && !ALLOC(x, c->forces, seq_len(vf[3])))
 		return x->y.d->status;
-	for (size_t i = 0; v[3] && i < seq_len(v[3]) && !s; i++)
-		s = parse_force(x, seq_at(x, v[3], i), ftab);
+	for (size_t i = 0; vf[3] && i < seq_len(vf[3]) && !s; i++)
+		s = parse_force(x, seq_at(x, vf[3], i), ftab);
 	return s ? s : vr_case_forcing(c, x->y.d);
 }

@@ -1,6 +1,7 @@
 /* schema — the YAML schema walker; see schema.h. */
 #include "schema.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdint.h>
@@ -216,6 +217,88 @@ enum vr_status vr_schema_number_range(const struct vr_schema *y, yaml_node_t *n,
 				      bool positive)
 {
 	enum vr_status s = vr_schema_number(y, n, what, out);
+	if (s)
+		return s;
+	if (positive && !(*out > 0))
+		return vr_schema_fail(y, n, "%s is %s (expected a number > 0)", what, vr_schema_scalar(n));
+	if (!positive && *out < 0)
+		return vr_schema_fail(y, n, "%s is %s (expected a number >= 0)", what, vr_schema_scalar(n));
+	return VR_OK;
+}
+
+/* Worth handing to udunits2: a unit symbol or an operator, and not one of
+ * the non-numbers the plain reader words better (inf, nan, hex). */
+static bool unit_text(const char *s)
+{
+	const char *p = s + (*s == '+' || *s == '-');
+	if (!strncasecmp(p, "inf", 3) || !strncasecmp(p, ".inf", 4) || !strncasecmp(p, "nan", 3) ||
+	    !strncasecmp(p, ".nan", 4) || !strncasecmp(p, "0x", 2))
+		return false;
+	char *end;
+	(void)strtod(s, &end);
+	if (!*end)
+		return false; /* a decimal number out of range: the plain reader says so */
+	for (; *p; p++)
+		if (isalpha((unsigned char)*p) || strchr("/*^()", *p) || (unsigned char)*p >= 0x80)
+			return true;
+	return false;
+}
+
+enum vr_status vr_schema_quantity(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
+				  double *out)
+{
+	return vr_schema_quantity_in(y, n, what, dim, 1, out);
+}
+
+enum vr_status vr_schema_quantity_in(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
+				     double per_si, double *out)
+{
+	const char *t = n->type == YAML_SCALAR_NODE ? vr_schema_scalar(n) : "", *why = NULL, *given = NULL;
+	bool bare = true;
+	if (n->type == YAML_SCALAR_NODE && n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
+	    vr_schema_parse_number(t, out, &why))
+		return VR_OK;
+	if (!y->units || !unit_text(t))
+		return vr_schema_number(y, n, what, out);
+	const char *name = vr_units_name(dim), *si = vr_units_si(dim);
+	switch (vr_units_value(y->units, t, dim, out, &given, &bare)) {
+	case VR_UNITS_OK:
+		*out *= bare ? 1 : per_si;
+		if (!isfinite(*out))
+			return vr_schema_fail(y, n, "%s '%.40s' overflows (expected a finite value)", what, t);
+		return VR_OK;
+	case VR_UNITS_NODB:
+		return vr_fail(y->d, VR_E_NOINPUT, y->file, n->start_mark.line + 1, n->start_mark.column + 1,
+			       "%s '%.40s': the udunits2 unit database could not be read (expected libudunits2-data "
+			       "installed, or UDUNITS2_XML_PATH naming its udunits2.xml)",
+			       what, t);
+	case VR_UNITS_NOMEM:
+		return vr_fail(y->d, VR_E_NOMEM, y->file, 0, 0, "out of memory");
+	case VR_UNITS_DIMENSION:
+		if (given)
+			return vr_schema_fail(y, n, "%s '%.40s' is %s (expected %s, in %s or another unit of it)", what,
+					      t, given, name, si);
+		return vr_schema_fail(y, n, "%s '%.40s' is not %s (expected %s, in %s or another unit of it)", what, t,
+				      name, name, si);
+	case VR_UNITS_OFFSET:
+		return vr_schema_fail(y, n,
+				      "%s '%.40s' has a unit with an offset (expected %s, in %s or another unit "
+				      "proportional to it)",
+				      what, t, name, si);
+	case VR_UNITS_NOT_FINITE:
+		return vr_schema_fail(y, n, "%s '%.40s' overflows in SI units (expected a finite value)", what, t);
+	default:
+		return vr_schema_fail(y, n,
+				      "%s '%.40s' is not a number with a unit udunits2 knows (expected %s: a number "
+				      "in %s, or a number and a unit such as '2.5 %s')",
+				      what, t, name, si, si);
+	}
+}
+
+enum vr_status vr_schema_quantity_range(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
+					double *out, bool positive)
+{
+	enum vr_status s = vr_schema_quantity(y, n, what, dim, out);
 	if (s)
 		return s;
 	if (positive && !(*out > 0))

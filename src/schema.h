@@ -15,12 +15,14 @@
 #include <yaml.h>
 
 #include "diag.h"
+#include "units.h"
 
 /* The document being walked and where its errors go. */
 struct vr_schema {
 	yaml_document_t *doc;
 	const char *file; /* path, for diagnostics */
 	struct vr_diag *d;
+	struct vr_units **units; /* where values with units load the unit system; NULL: bare numbers only */
 };
 
 /* A key allowed in a mapping. */
@@ -61,6 +63,18 @@ bool vr_schema_parse_number(const char *s, double *out, const char **why);
 enum vr_status vr_schema_number(const struct vr_schema *y, yaml_node_t *n, const char *what, double *out);
 enum vr_status vr_schema_number_range(const struct vr_schema *y, yaml_node_t *n, const char *what, double *out,
 				      bool positive);
+/* A value of dim: a plain number (SI), or with y->units a number with a
+ * unit, quoted or not ("2e5 N/m", "3000/9.81 kg"), converted to SI by
+ * udunits2; a unit of another quantity is an error that names both. */
+enum vr_status vr_schema_quantity(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
+				  double *out);
+enum vr_status vr_schema_quantity_range(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
+					double *out, bool positive);
+/* The same for a key with a unit of its own (speed_rpm, from (Hz)): a bare
+ * number is in that unit, a value with a unit is converted to SI and then
+ * to the key's unit, per_si of them to one SI unit. */
+enum vr_status vr_schema_quantity_in(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
+				     double per_si, double *out);
 enum vr_status vr_schema_count(const struct vr_schema *y, yaml_node_t *n, const char *what, size_t lo, size_t hi,
 			       size_t *out);
 

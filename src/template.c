@@ -248,7 +248,7 @@ enum vr_status vr_template_load(const char *name, const char *dir, struct vr_tem
 		s = vr_fail(d, VR_E_DATA, path, 1, 1, "the template is empty (expected page, fonts, sections)");
 		goto done;
 	}
-	struct tctx x = {{&doc, t->path, d}, &t->arena};
+	struct tctx x = {{&doc, t->path, d, NULL}, &t->arena};
 	s = parse_template(&x, root, t);
 	if (!s && t->arena.failed)
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");

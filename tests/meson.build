@@ -49,6 +49,9 @@ test('full-disk', sh, suite: 'cli', env: test_env,
 test_analyses = executable('test-analyses', 'test-analyses.c', dependencies: core_dep)
 test('analyses', test_analyses, suite: 'unit', env: test_env)
 
+test_units = executable('test-units', 'test-units.c', dependencies: pipeline_dep)
+test('units', test_units, suite: 'unit', env: test_env)
+
 test_export = executable('test-export', 'test-export.c', dependencies: base_dep)
 test('export-numbers', test_export, suite: 'unit', env: test_env, timeout: 120)
 

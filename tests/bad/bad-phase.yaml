@@ -8,4 +8,4 @@ springs:
 excitation:
   omega: 10
   forces:
-    - {at: a, amplitude: 1, phase: 1 rad}
+    - {at: a, amplitude: 1, phase: 1 kg}

@@ -1,6 +1,6 @@
 title: bad case
 masses:
-  - {name: a, mass: 10kg}
+  - {name: a, mass: 10 kg of steel}
   - {name: b, mass: 20}
 springs:
   - {between: [a, ground], stiffness: 1.0e4}

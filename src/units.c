@@ -1,0 +1,240 @@
+/* units — quantities, their SI units and names, values with units read by
+ * udunits2, and the display units; see units.h. */
+#include "units.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <udunits2.h>
+
+#include "format.h"
+
+/* udunits2's unit parser is a yacc parser with global state, and its error
+ * handler is process-wide: one lock serialises every call into it (the
+ * parameter study reads cases on two threads).  It is the only global
+ * here, and it guards a library's, not ours. */
+static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+
+struct vr_units {
+	ut_system *sys;
+	ut_unit *si[VR_DIM_COUNT]; /* each dim's SI unit, parsed once */
+};
+
+/* name, SI unit as udunits2 reads it, SI unit as printed */
+static const struct {
+	const char *name, *ut, *print;
+} dims[VR_DIM_COUNT] = {
+	[VR_DIM_NONE] = {"a pure number", "1", ""},
+	[VR_DIM_LENGTH] = {"a length", "m", "m"},
+	[VR_DIM_ANGLE] = {"an angle", "rad", "rad"},
+	[VR_DIM_MASS] = {"a mass", "kg", "kg"},
+	[VR_DIM_INERTIA] = {"a moment of inertia", "kg m2", "kg·m²"},
+	[VR_DIM_FORCE] = {"a force", "N", "N"},
+	[VR_DIM_TORQUE] = {"a torque", "N m", "N·m"},
+	[VR_DIM_STIFFNESS] = {"a stiffness", "N/m", "N/m"},
+	[VR_DIM_RSTIFFNESS] = {"a rotational stiffness", "N m/rad", "N·m/rad"},
+	[VR_DIM_DAMPING] = {"a damping coefficient", "N s/m", "N s/m"},
+	[VR_DIM_RDAMPING] = {"a rotational damping coefficient", "N m s/rad", "N·m·s/rad"},
+	[VR_DIM_VELOCITY] = {"a velocity", "m/s", "m/s"},
+	[VR_DIM_AVELOCITY] = {"an angular velocity", "rad/s", "rad/s"},
+	[VR_DIM_ACCEL] = {"an acceleration", "m/s2", "m/s²"},
+	[VR_DIM_AACCEL] = {"an angular acceleration", "rad/s2", "rad/s²"},
+	[VR_DIM_TIME] = {"a time", "s", "s"},
+	[VR_DIM_FREQUENCY] = {"a frequency", "rad/s", "rad/s"},
+	[VR_DIM_UNBALANCE] = {"an unbalance", "kg m", "kg m"},
+	[VR_DIM_MCOUPLE] = {"a mass coupling", "kg m/rad", "kg·m/rad"},
+	[VR_DIM_KCOUPLE] = {"a stiffness coupling", "N/rad", "N/rad"},
+	[VR_DIM_CCOUPLE] = {"a damping coupling", "N s/rad", "N·s/rad"},
+};
+
+/* The order in which a given unit is named: radians are dimensionless in
+ * udunits2, so a torque is also a rotational stiffness; the first is the
+ * usual reading. */
+static const enum vr_dim naming[] = {
+	VR_DIM_LENGTH,	  VR_DIM_MASS,	    VR_DIM_INERTIA,  VR_DIM_FORCE, VR_DIM_TORQUE,
+	VR_DIM_STIFFNESS, VR_DIM_DAMPING,   VR_DIM_VELOCITY, VR_DIM_ACCEL, VR_DIM_TIME,
+	VR_DIM_FREQUENCY, VR_DIM_UNBALANCE, VR_DIM_CCOUPLE,
+};
+
+enum vr_dim vr_units_of_kind(enum vr_dim dim, enum vr_kind k)
+{
+	if (k != VR_ROTATION)
+		return dim;
+	switch (dim) {
+	case VR_DIM_LENGTH:
+		return VR_DIM_ANGLE;
+	case VR_DIM_MASS:
+		return VR_DIM_INERTIA;
+	case VR_DIM_FORCE:
+		return VR_DIM_TORQUE;
+	case VR_DIM_STIFFNESS:
+		return VR_DIM_RSTIFFNESS;
+	case VR_DIM_DAMPING:
+		return VR_DIM_RDAMPING;
+	case VR_DIM_VELOCITY:
+		return VR_DIM_AVELOCITY;
+	case VR_DIM_ACCEL:
+		return VR_DIM_AACCEL;
+	default:
+		return dim;
+	}
+}
+
+enum vr_dim vr_units_matrix_dim(enum vr_dim base, enum vr_kind a, enum vr_kind b)
+{
+	if (a == b)
+		return vr_units_of_kind(base, a);
+	return base == VR_DIM_MASS ? VR_DIM_MCOUPLE : base == VR_DIM_STIFFNESS ? VR_DIM_KCOUPLE : VR_DIM_CCOUPLE;
+}
+
+const char *vr_units_name(enum vr_dim dim)
+{
+	return dims[dim].name;
+}
+
+const char *vr_units_si(enum vr_dim dim)
+{
+	return dims[dim].print;
+}
+
+void vr_units_shown_si(struct vr_units_shown *u)
+{
+	memset(u, 0, sizeof *u);
+	for (int d = 0; d < VR_DIM_COUNT; d++) {
+		u->dim[d].prefixed = d == VR_DIM_LENGTH || d == VR_DIM_ANGLE;
+		u->dim[d].scale = 1;
+		snprintf(u->dim[d].symbol, sizeof u->dim[d].symbol, "%s", dims[d].print);
+	}
+}
+
+double vr_units_pick(const struct vr_units_shown *u, enum vr_dim dim, double maxabs, char *unit, size_t size)
+{
+	const struct vr_show *s = &u->dim[dim];
+	if (!s->prefixed) {
+		snprintf(unit, size, "%s", s->symbol);
+		return s->scale;
+	}
+	const char *p;
+	double k = vr_format_si(maxabs, &p);
+	snprintf(unit, size, "%s%s", p, s->symbol);
+	return k;
+}
+
+void vr_units_free(struct vr_units *u)
+{
+	if (!u)
+		return;
+	pthread_mutex_lock(&lock);
+	for (int d = 0; d < VR_DIM_COUNT; d++)
+		ut_free(u->si[d]);
+	ut_free_system(u->sys);
+	pthread_mutex_unlock(&lock);
+	free(u);
+}
+
+/* Called with the lock held. */
+static enum vr_units_why open_system(struct vr_units **out)
+{
+	if (*out)
+		return VR_UNITS_OK;
+	struct vr_units *u = calloc(1, sizeof *u);
+	if (!u)
+		return VR_UNITS_NOMEM;
+	ut_set_error_message_handler(ut_ignore); /* its messages go to stderr; ours say what went wrong */
+	if (!(u->sys = ut_read_xml(NULL))) {
+		free(u);
+		return VR_UNITS_NODB;
+	}
+	for (int d = 0; d < VR_DIM_COUNT; d++)
+		if (!(u->si[d] = ut_parse(u->sys, dims[d].ut, UT_UTF8))) {
+			for (int e = 0; e < d; e++)
+				ut_free(u->si[e]);
+			ut_free_system(u->sys);
+			free(u);
+			return VR_UNITS_NODB;
+		}
+	*out = u;
+	return VR_UNITS_OK;
+}
+
+/* Does the text name a unit at all (else it is a bare number,
+ * "3000/9.81")?  A bare number's definition is the number and "1". */
+static bool has_unit(const ut_unit *p)
+{
+	char def[256];
+	int len = ut_format(p, def, sizeof def, UT_ASCII | UT_DEFINITION);
+	if (len < 0 || (size_t)len >= sizeof def)
+		return true;
+	const char *sp = strrchr(def, ' ');
+	return strcmp(sp ? sp + 1 : def, "1") != 0;
+}
+
+/* Does its definition count radians (rpm, rad/s) rather than cycles (Hz)? */
+static bool has_radians(const ut_unit *p)
+{
+	char def[256];
+	int len = ut_format(p, def, sizeof def, UT_ASCII | UT_DEFINITION);
+	return len > 0 && (size_t)len < sizeof def && strstr(def, "rad");
+}
+
+/* The SI value of one p, converted to dim; lock held. */
+static enum vr_units_why convert(struct vr_units *u, const ut_unit *p, enum vr_dim dim, double *out, const char **given,
+				 bool *bare)
+{
+	*given = NULL;
+	if ((*bare = !has_unit(p)))
+		dim = VR_DIM_NONE; /* a bare expression: a number, as bare numbers are */
+	if (!ut_are_convertible(p, u->si[dim])) {
+		for (size_t i = 0; i < sizeof naming / sizeof naming[0] && !*given; i++)
+			if (ut_are_convertible(p, u->si[naming[i]]))
+				*given = dims[naming[i]].name;
+		return VR_UNITS_DIMENSION;
+	}
+	cv_converter *cv = ut_get_converter((ut_unit *)p, u->si[dim]);
+	if (!cv)
+		return VR_UNITS_DIMENSION;
+	double v = cv_convert_double(cv, 1.0), zero = cv_convert_double(cv, 0.0);
+	cv_free(cv);
+	if (zero != 0)
+		return VR_UNITS_OFFSET;
+	if (dim == VR_DIM_FREQUENCY && !*bare && !has_radians(p))
+		v *= 2 * M_PI; /* Hz and 1/s count cycles */
+	if (!isfinite(v))
+		return VR_UNITS_NOT_FINITE;
+	*out = v;
+	return VR_UNITS_OK;
+}
+
+enum vr_units_why vr_units_value(struct vr_units **u, const char *text, enum vr_dim dim, double *out,
+				 const char **given, bool *bare)
+{
+	*given = NULL;
+	pthread_mutex_lock(&lock);
+	enum vr_units_why w = open_system(u);
+	ut_unit *p = NULL;
+	if (!w && !(p = ut_parse((*u)->sys, text, UT_UTF8)))
+		w = VR_UNITS_SYNTAX;
+	if (!w)
+		w = convert(*u, p, dim, out, given, bare);
+	ut_free(p);
+	pthread_mutex_unlock(&lock);
+	return w;
+}
+
+enum vr_units_why vr_units_display(struct vr_units **u, const char *name, enum vr_dim dim, struct vr_show *show,
+				   const char **given)
+{
+	double per = 0;
+	bool bare;
+	enum vr_units_why w = vr_units_value(u, name, dim, &per, given, &bare);
+	if (w)
+		return w;
+	if (bare || !(per > 0))
+		return VR_UNITS_SYNTAX;
+	show->prefixed = false;
+	show->scale = 1 / per; /* one display unit is per SI units */
+	snprintf(show->symbol, sizeof show->symbol, "%s", name);
+	return VR_UNITS_OK;
+}

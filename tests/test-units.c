@@ -1,0 +1,133 @@
+/* Values with units (udunits2) and DOF kinds: conversions against the
+ * exact definitions of the US customary units, cases written with units
+ * against the same cases in SI, and a torsional shaft against its closed
+ * form. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "analyse.h"
+#include "check.h"
+#include "units.h"
+
+/* 1 in = 0.0254 m and 1 lbf = 4.4482216152605 N exactly (NIST SP 811,
+ * appendix B); a kip is 1000 lbf. */
+#define IN  0.0254
+#define LBF 4.4482216152605
+
+static void test_conversions(void)
+{
+	static const struct {
+		const char *text;
+		enum vr_dim dim;
+		double si;
+	} t[] = {
+		{"1 kip s2/in", VR_DIM_MASS, 1000 * LBF / IN},
+		{"3000/9.81 kg", VR_DIM_MASS, 3000 / 9.81},
+		{"2e5 N/m", VR_DIM_STIFFNESS, 2e5},
+		{"600 kip/in", VR_DIM_STIFFNESS, 600 * 1000 * LBF / IN},
+		{"1750 rpm", VR_DIM_FREQUENCY, 1750 * 2 * M_PI / 60},
+		{"29.2 Hz", VR_DIM_FREQUENCY, 29.2 * 2 * M_PI},
+		{"183 rad/s", VR_DIM_FREQUENCY, 183},
+		{"0.5 in", VR_DIM_LENGTH, 0.5 * IN},
+		{"12 N m/rad", VR_DIM_RSTIFFNESS, 12},
+		{"5 kg m2", VR_DIM_INERTIA, 5},
+		{"3 lbf", VR_DIM_FORCE, 3 * LBF},
+		{"20 ms", VR_DIM_TIME, 0.02},
+		{"90 arc_degree", VR_DIM_ANGLE, M_PI / 2},
+	};
+	struct vr_units *u = NULL;
+	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+		double v = 0;
+		const char *given = NULL;
+		bool bare = true;
+		enum vr_units_why w = vr_units_value(&u, t[i].text, t[i].dim, &v, &given, &bare);
+		CHECK(w == VR_UNITS_OK && !bare, "'%s' read (%d)", t[i].text, (int)w);
+		CHECK_CLOSE(v, t[i].si, 1e-14, 0, t[i].text);
+	}
+	double v = 0;
+	const char *given = NULL;
+	bool bare = false;
+	CHECK(vr_units_value(&u, "3000/9.81", VR_DIM_MASS, &v, &given, &bare) == VR_UNITS_OK && bare &&
+		      v == 3000 / 9.81,
+	      "a bare expression is a number (%g)", v);
+	CHECK(vr_units_value(&u, "2e5 N", VR_DIM_STIFFNESS, &v, &given, &bare) == VR_UNITS_DIMENSION && given &&
+		      !strcmp(given, "a force"),
+	      "a force is not a stiffness, and is named (%s)", given ? given : "none");
+	CHECK(vr_units_value(&u, "2 kgg", VR_DIM_MASS, &v, &given, &bare) == VR_UNITS_SYNTAX, "an unknown unit");
+	CHECK(vr_units_value(&u, "2 rad", VR_DIM_MASS, &v, &given, &bare) == VR_UNITS_DIMENSION,
+	      "an angle is not a mass though radians are dimensionless");
+	vr_units_free(u);
+}
+
+static struct vr_run *run_text(const char *name, const char *y)
+{
+	struct vr_analyse_opts o = {0};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse(name, (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s: %s", name, d.msg);
+	vr_diag_free(&d);
+	return run;
+}
+
+/* A three-storey shear frame in kip-inch (the proportions of Clough &
+ * Penzien's examples): m = 1.0, 1.5, 2.0 kip s2/in, k = 600, 1200, 1800
+ * kip/in.  Written with units it equals the same frame in SI to 1e-12, and
+ * each omega^2 is a root of the characteristic polynomial worked in
+ * kip-inch: det(K - w^2 M) = 0. */
+static void test_kip_inch(void)
+{
+	static const char kips[] =
+		"title: frame\nmasses: [{name: roof, mass: 1.0 kip s2/in}, {name: f2, mass: 1.5 kip s2/in}, {name: f1, "
+		"mass: 2.0 kip s2/in}]\nsprings: [{between: [roof, f2], stiffness: 600 kip/in}, {between: [f2, f1], "
+		"stiffness: 1200 kip/in}, {between: [f1, ground], stiffness: 1800 kip/in}]\ndamping: {ratio: 0.05}\n"
+		"excitation: {speed: 2 Hz, forces: [{at: roof, amplitude: 10 kip}]}\n";
+	char si[1000];
+	double m = 1000 * LBF / IN, k = 1000 * LBF / IN;
+	snprintf(si, sizeof si,
+		 "title: frame\nmasses: [{name: roof, mass: %.17g}, {name: f2, mass: %.17g}, {name: f1, mass: %.17g}]\n"
+		 "springs: [{between: [roof, f2], stiffness: %.17g}, {between: [f2, f1], stiffness: %.17g}, "
+		 "{between: [f1, ground], stiffness: %.17g}]\ndamping: {ratio: 0.05}\nexcitation: {frequency_hz: 2, "
+		 "forces: [{at: roof, amplitude: %.17g}]}\n",
+		 m, 1.5 * m, 2 * m, 600 * k, 1200 * k, 1800 * k, 1000 * 10 * LBF);
+	struct vr_run *a = run_text("kips.yaml", kips), *b = run_text("si.yaml", si);
+	for (size_t i = 0; a && b && i < 3; i++) {
+		CHECK_CLOSE(a->modes->omega[i], b->modes->omega[i], 1e-12, 0, "a mode: kip-inch = SI");
+		/* tridiagonal determinant, kip and inch: k1 = 600 (roof-f2), k2 = 1200, k3 = 1800 */
+		double l = a->modes->omega[i] * a->modes->omega[i], d1 = 600 - l, d2 = 1800 - 1.5 * l,
+		       d3 = 3000 - 2 * l, det = d1 * (d2 * d3 - 1200.0 * 1200) - 600.0 * 600 * d3;
+		CHECK(fabs(det) < 1e-9 * 600 * 1800 * 3000, "mode %zu: det(K - w^2 M) = %g (kip/in)^3", i + 1, det);
+		CHECK_CLOSE(a->h->amp[i], b->h->amp[i], 1e-12, 0, "a storey's amplitude: kip-inch = SI");
+	}
+	CHECK(a && fabs(a->c->omega - 4 * M_PI) < 1e-12, "speed '2 Hz' is 4 pi rad/s");
+	vr_run_free(a);
+	vr_run_free(b);
+}
+
+/* A free-free shaft of discs J, 2J, J on two shafts kt: omega = 0,
+ * sqrt(kt/J), sqrt(2 kt/J) (the antisymmetric and symmetric modes). */
+static void test_torsional_shaft(void)
+{
+	static const char y[] =
+		"title: shaft\nmasses: [{name: d1, kind: rotation, mass: 0.2 kg m2}, {name: d2, kind: rotation, mass: "
+		"0.4 kg m2}, {name: d3, kind: rotation, mass: 0.2 kg m2}]\nsprings: [{between: [d1, d2], stiffness: "
+		"5000 N m/rad}, {between: [d2, d3], stiffness: 5000 N m/rad}]\n";
+	struct vr_run *r = run_text("shaft.yaml", y);
+	if (!r)
+		return;
+	double J = 0.2, kt = 5000;
+	CHECK(fabs(r->modes->omega[0]) < 1e-6, "a rigid-body rotation (%g)", r->modes->omega[0]);
+	CHECK_CLOSE(r->modes->omega[1], sqrt(kt / J), 1e-12, 0, "sqrt(kt/J)");
+	CHECK_CLOSE(r->modes->omega[2], sqrt(2 * kt / J), 1e-12, 0, "sqrt(2 kt/J)");
+	for (size_t j = 0; j < 3; j++)
+		CHECK(r->c->kind[j] == VR_ROTATION, "disc %zu is a rotation", j + 1);
+	vr_run_free(r);
+}
+
+int main(void)
+{
+	test_conversions();
+	test_kip_inch();
+	test_torsional_shaft();
+	return check_summary("units");
+}
