@@ -71,7 +71,7 @@ pipeline_lib = static_library('vrpipeline', files('src/analyse.c'),
 pipeline_dep = declare_dependency(link_with: pipeline_lib, dependencies: [input_dep, solve_dep, export_dep, threads_dep])
 
 render_deps = [pipeline_dep, cairo_dep, pangocairo_dep, glib_dep]
-render_lib = static_library('vrrender', files('src/plot.c', 'src/figures.c', 'src/modefig.c', 'src/sweepfig.c', 'src/speedmap.c', 'src/studyfig.c', 'src/schematic.c', 'src/doc.c', 'src/template.c',
+render_lib = static_library('vrrender', files('src/plot.c', 'src/figures.c', 'src/modefig.c', 'src/sweepfig.c', 'src/speedmap.c', 'src/studyfig.c', 'src/schematic.c', 'src/schemnet.c', 'src/doc.c', 'src/template.c',
     'src/tables.c', 'src/text.c', 'src/report.c'),
   include_directories: inc, dependencies: render_deps)
 render_dep = declare_dependency(link_with: render_lib, dependencies: render_deps)

@@ -146,12 +146,13 @@ struct vr_case {
 	struct vr_front front;
 	struct vr_study study;
 	enum vr_form form;
-	size_t n;		/* degrees of freedom, 1..VR_MAX_DOF */
-	char **names;		/* n identifiers, DOF order */
-	char **labels;		/* n display texts (= names unless given) */
-	struct vr_loc *dof_loc; /* n locations of each mass (or label) */
-	enum vr_kind *kind;	/* n: what each coordinate measures (a translation, m, or a rotation, rad) */
-	size_t nkinds;		/* entries of matrices.kinds as read (n once checked) */
+	size_t n;		      /* degrees of freedom, 1..VR_MAX_DOF */
+	char **names;		      /* n identifiers, DOF order */
+	char **labels;		      /* n display texts (= names unless given) */
+	struct vr_loc *dof_loc;	      /* n locations of each mass (or label) */
+	enum vr_kind *kind;	      /* n: what each coordinate measures (a translation, m, or a rotation, rad) */
+	size_t nkinds;		      /* entries of matrices.kinds as read (n once checked) */
+	struct vr_units_shown *shown; /* the units the report prints in (the case's units:), NULL: SI */
 
 	/* topology form */
 	double *mass;		   /* n masses, kg (topology form; NULL otherwise) */

@@ -21,7 +21,7 @@ void vr_figure_dof_name(const struct vr_results *r, size_t j, char *buf, size_t 
 {
 	char esc[256], sub[64];
 	vr_format_escape(esc, sizeof esc, r->c->labels[j]);
-	vr_format_subscript(sub, sizeof sub, "x", j + 1);
+	vr_format_subscript(sub, sizeof sub, vr_results_coord(r, j), j + 1);
 	snprintf(buf, size, "%s (%s)", esc, sub);
 }
 
@@ -189,26 +189,48 @@ static double resp_lim(const struct vr_results *r, size_t j, double hmax)
 	return big > 0 ? big * 1.05 : 1e-6; /* the exact response sets the scale, never the overlay */
 }
 
+/* One figure's scale for displacements: the DOFs drawn (their kinds set
+ * the units), the multiplier and the largest value it was chosen for. */
+struct yscale {
+	const size_t *idx;
+	size_t k;
+	double scale, top;
+};
+
+static struct yscale yscale_of(const struct vr_results *r, const size_t *idx, size_t k, double top)
+{
+	char unit[64];
+	return (struct yscale){idx, k, vr_results_units(r, idx, k, VR_DIM_LENGTH, top, unit, sizeof unit), top};
+}
+
+/* DOF j's unit on that scale ("µm", "mrad"). */
+static void yunit(const struct vr_results *r, const struct yscale *S, size_t j, char *unit, size_t size)
+{
+	vr_results_unit_of(r, S->idx, S->k, j, VR_DIM_LENGTH, S->top, unit, size);
+}
+
 /* A response panel's name, amplitude line and y title (any may be NULL). */
-static void resp_texts(const struct vr_results *r, size_t j, double ysc, const char *yp, char *name, char *info,
+static void resp_texts(const struct vr_results *r, size_t j, const struct yscale *S, char *name, char *info,
 		       char *ytitle)
 {
 	const struct vr_harmonic *h = r->h;
-	char a[32], ph_[32], xs[32];
+	char a[32], ph_[32], xs[32], yp[64];
+	double ysc = S->scale;
+	yunit(r, S, j, yp, sizeof yp);
 	if (name)
 		vr_figure_dof_name(r, j, name, 400);
-	vr_format_subscript(xs, sizeof xs, "x", j + 1);
+	vr_format_subscript(xs, sizeof xs, vr_results_coord(r, j), j + 1);
 	if (ytitle)
-		snprintf(ytitle, 64, "%s (%sm)", xs, yp);
+		snprintf(ytitle, 64, "%s (%s)", xs, yp);
 	vr_format_num(a, sizeof a, h->amp[j] * ysc, 0, 4);
 	vr_format_num(ph_, sizeof ph_, h->phase[j] * 180 / M_PI, 0.1, 0);
 	if (info && negligible(r, dof_peak(r, j)))
 		snprintf(info, 160, "A = 0 (round-off beside the largest)");
 	else if (info && r->peak) { /* several orders: no one amplitude and lag */
 		vr_format_num(a, sizeof a, r->peak[j] * ysc, 0, 4);
-		snprintf(info, 160, "peak %s %sm of %zu orders", a, yp, r->c->norders + 1);
+		snprintf(info, 160, "peak %s %s of %zu orders", a, yp, r->c->norders + 1);
 	} else if (info)
-		snprintf(info, 160, "A = %s %sm, φ = %s°", a, yp, ph_);
+		snprintf(info, 160, "A = %s %s, φ = %s°", a, yp, ph_);
 }
 
 static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
@@ -241,18 +263,18 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	/* one unit for the whole figure, from where the largest panel's ticks
 	 * will end (974 µm rounds up to a 2 mm tick), so a larger vibration
 	 * never reads smaller for its prefix */
-	const char *yp;
 	double hmax = fmax(largest_amp(r), 1e-300), over = 0;
 	struct vr_ticks probe;
 	vr_plot_ticks(-hmax * 1.05, hmax * 1.05, 5, true, &probe);
-	double ysc = vr_format_si(probe.hi * 0.999, &yp);
+	struct yscale S = yscale_of(r, idx, shown, probe.hi * 0.999);
+	double ysc = S.scale;
 	/* frames aligned across the grid: one head height for every panel,
 	 * and in each column the widest tick labels set where the frames start */
 	double head = 13, left[RESP_PANELS], colmax[3] = {0, 0, 0};
 	for (size_t p = 0; p < shown; p++) {
 		char name[400], info[160];
 		double nw, iw;
-		resp_texts(r, idx[p], ysc, yp, name, info, NULL);
+		resp_texts(r, idx[p], &S, name, info, NULL);
 		vr_plot_text_size(cr, f, f->small, true, 0, name, &nw, NULL);
 		vr_plot_text_size(cr, f, f->small, false, 0, info, &iw, NULL);
 		head = nw + iw + 8 > pw ? 25 : head;
@@ -261,7 +283,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 		char ytitle[64];
 		struct vr_axes ax = {0};
 		double lim = resp_lim(r, idx[p], hmax);
-		resp_texts(r, idx[p], ysc, yp, NULL, NULL, ytitle);
+		resp_texts(r, idx[p], &S, NULL, NULL, ytitle);
 		vr_plot_axes(cr, f, 0, head, pw, ph - head - 4, c->t_start, c->t_end, -lim, lim, true, ts, ysc, true,
 			     true, ttitle, ytitle, &ax);
 		left[p] = ax.x;
@@ -279,7 +301,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 			}
 		}
 		char name[400], ytitle[64], info[160];
-		resp_texts(r, j, ysc, yp, name, info, ytitle);
+		resp_texts(r, j, &S, name, info, ytitle);
 		bool two = head > 13; /* name and amplitude on one line where every panel's fit, else on two */
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		vr_plot_text(cr, f, f->small, true, px, py, VR_LEFT, VR_TOP, 0, name);
@@ -356,12 +378,15 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 		y1[i] = dof_at(r, pair[1], t[i]);
 	}
 	double big = fmax(dof_peak(r, pair[0]), dof_peak(r, pair[1]));
-	const char *yp, *tp;
-	double ysc = vr_format_si(big > 0 ? big : 1e-6, &yp), ts = vr_format_si(t1, &tp);
-	char n0[400], n1[400], ytitle[64], ttitle[32];
+	const char *tp;
+	struct yscale S = yscale_of(r, pair, 2, big > 0 ? big : 1e-6);
+	double ysc = S.scale, ts = vr_format_si(t1, &tp);
+	char n0[400], n1[400], ytitle[64], ttitle[32], yall[64];
 	vr_figure_dof_name(r, pair[0], n0, sizeof n0);
 	vr_figure_dof_name(r, pair[1], n1, sizeof n1);
-	snprintf(ytitle, sizeof ytitle, "x (%sm)", yp);
+	vr_results_units(r, pair, 2, VR_DIM_LENGTH, S.top, yall, sizeof yall);
+	const char *c0 = vr_results_coord(r, pair[0]), *c1 = vr_results_coord(r, pair[1]);
+	snprintf(ytitle, sizeof ytitle, "%s%s%s (%s)", c0, strcmp(c0, c1) ? ", " : "", strcmp(c0, c1) ? c1 : "", yall);
 	snprintf(ttitle, sizeof ttitle, "t (%ss)", tp);
 	/* the phase lag between them, and the same as a time */
 	double d = vr_wrap_pi(h->phase[pair[0]] - h->phase[pair[1]]);
@@ -395,17 +420,17 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	double sy = top + hover + 10, sh = (H - 34 - sy) / 2;
 	for (int k = 0; k < 2; k++) {
 		size_t j = pair[k];
-		const char *pp = yp;
 		double sc = ysc;
-		char yt[64], info[128], xs[32], av[32], pv[32];
-		vr_format_subscript(xs, sizeof xs, "x", j + 1);
-		snprintf(yt, sizeof yt, "%s (%sm)", xs, pp);
+		char yt[64], info[128], xs[32], av[32], pv[32], pp[64];
+		yunit(r, &S, j, pp, sizeof pp);
+		vr_format_subscript(xs, sizeof xs, vr_results_coord(r, j), j + 1);
+		snprintf(yt, sizeof yt, "%s (%s)", xs, pp);
 		vr_format_num(av, sizeof av, h->amp[j] * sc, 0, 4);
 		vr_format_num(pv, sizeof pv, h->phase[j] * 180 / M_PI, 0.1, 0);
-		snprintf(info, sizeof info, "%s: A = %s %sm, φ = %s°", k ? n1 : n0, av, pp, pv);
+		snprintf(info, sizeof info, "%s: A = %s %s, φ = %s°", k ? n1 : n0, av, pp, pv);
 		if (r->peak) {
 			vr_format_num(av, sizeof av, r->peak[j] * sc, 0, 4);
-			snprintf(info, sizeof info, "%s: peak %s %sm", k ? n1 : n0, av, pp);
+			snprintf(info, sizeof info, "%s: peak %s %s", k ? n1 : n0, av, pp);
 		}
 		struct vr_axes b = {0};
 		double lim = negligible(r, dof_peak(r, j)) ? big * 1.25 : dof_peak(r, j) * 1.25;
@@ -600,11 +625,13 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 		most = fmax(most, fmax(tr->peak[idx[p]], h ? dof_peak(r, idx[p]) : 0));
 	struct vr_ticks probe; /* one unit for every panel */
 	vr_plot_ticks(-most * 1.05, most * 1.05, 5, true, &probe);
-	const char *yp;
-	double ysc = vr_format_si(probe.hi * 0.999, &yp);
+	struct yscale S = yscale_of(r, idx, k, probe.hi * 0.999);
+	double ysc = S.scale;
 	for (size_t p = 0; p < k; p++) {
 		size_t j = idx[p];
 		double aj = h ? dof_peak(r, j) : 0;
+		char yp[64];
+		yunit(r, &S, j, yp, sizeof yp);
 		for (size_t i = 0; i < ns; i++) {
 			y[i] = tr->x[i * tr->nkeep + at[p]];
 			ys[i] = h ? dof_at(r, j, t[i]) : 0;
@@ -622,11 +649,11 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 			snprintf(ratio, sizeof ratio, " (%s× steady)", q);
 		}
 		if (tr->settle[j] >= tr->duration * 0.999)
-			snprintf(info, sizeof info, "peak %s %sm%s, not within 5 %% by the end", pk, yp, ratio);
+			snprintf(info, sizeof info, "peak %s %s%s, not within 5 %% by the end", pk, yp, ratio);
 		else
-			snprintf(info, sizeof info, "peak %s %sm%s, within 5 %% after %s %ss", pk, yp, ratio, st, tp);
-		vr_format_subscript(xs, sizeof xs, "x", j + 1);
-		snprintf(yt, sizeof yt, "%s (%sm)", xs, yp);
+			snprintf(info, sizeof info, "peak %s %s%s, within 5 %% after %s %ss", pk, yp, ratio, st, tp);
+		vr_format_subscript(xs, sizeof xs, vr_results_coord(r, j), j + 1);
+		snprintf(yt, sizeof yt, "%s (%s)", xs, yp);
 		double py = 16 + (double)p * ph;
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		vr_plot_text(cr, f, f->small, true, 0, py, VR_LEFT, VR_TOP, 0, name);

@@ -252,7 +252,7 @@ static void sensitivities(struct work *k)
 			b = VR_GROUND;
 			scale = -w * w;
 			snprintf(sv->name, sizeof sv->name, "mass %s", c->names[p]);
-			snprintf(sv->unit, sizeof sv->unit, "kg");
+			snprintf(sv->unit, sizeof sv->unit, "%s", vr_units_si(vr_case_dim(c, p, VR_DIM_MASS)));
 			sv->value = k->m->M[p * n + p];
 		} else {
 			const struct vr_spring *sp = &c->springs[(p - n) / 2];
@@ -262,7 +262,9 @@ static void sensitivities(struct work *k)
 			scale = damper ? CMPLX(0, w) : 1;
 			snprintf(sv->name, sizeof sv->name, "%s %s (%s–%s)", damper ? "damper" : "spring",
 				 sp->name ? sp->name : "", vr_case_end_name(c, a), vr_case_end_name(c, b));
-			snprintf(sv->unit, sizeof sv->unit, damper ? "N s/m" : "N/m");
+			snprintf(sv->unit, sizeof sv->unit, "%s",
+				 vr_units_si(vr_case_dim(c, a != VR_GROUND ? a : b,
+							 damper ? VR_DIM_DAMPING : VR_DIM_STIFFNESS)));
 			sv->value = damper ? sp->damping : sp->stiffness;
 		}
 		double complex ux = (a != VR_GROUND ? X[a] : 0) - (b != VR_GROUND ? X[b] : 0);
@@ -540,11 +542,12 @@ static enum vr_status absorber_changes(struct work *k, struct vr_diag *d)
 		char what[200], ma[48], fa[48];
 		vr_format_num(ma, sizeof ma, ms->tva_mass, 0, -3);
 		vr_format_num(fa, sizeof fa, w / (2 * M_PI), 0, -4);
+		const char *mu = vr_units_si(vr_case_dim(k->c, t, VR_DIM_MASS));
 		if (which == 0)
-			snprintf(what, sizeof what, "absorber %s kg on %s, Den Hartog (μ = %g %%)", ma, k->c->names[t],
-				 VR_TVA_MASS_RATIO * 100);
+			snprintf(what, sizeof what, "absorber %s %s on %s, Den Hartog (μ = %g %%)", ma, mu,
+				 k->c->names[t], VR_TVA_MASS_RATIO * 100);
 		else
-			snprintf(what, sizeof what, "absorber %s kg on %s tuned to %s Hz (ζ = 1 %%)", ma,
+			snprintf(what, sizeof what, "absorber %s %s on %s tuned to %s Hz (ζ = 1 %%)", ma, mu,
 				 k->c->names[t], fa);
 		size_t before = ms->nmeas;
 		enum vr_status s = try_change(k, &ch, what, d);

@@ -176,7 +176,13 @@ static void mode_panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		vr_plot_text(cr, f, f->small, false, px, py + L->head_h - 1, VR_LEFT, VR_BOTTOM, 0, sub);
 	}
 	double lim = L->big > 0 ? L->big * 1.1 : 1;
-	const char *xt = L->bars ? (L->cols > 2 ? "φ (1/√kg)" : "mass-normalised amplitude (1/√kg)") : "mass number";
+	size_t rot = 0;
+	for (size_t j = 0; j < r->c->n; j++)
+		rot += vr_case_kind(r->c, j) == VR_ROTATION;
+	const char *unit = rot == 0 ? "1/√kg" : rot == r->c->n ? "1/√(kg·m²)" : "1/√kg; 1/√(kg·m²) at rotations";
+	char xt_[96];
+	snprintf(xt_, sizeof xt_, "%s (%s)", L->cols > 2 || rot ? "φ" : "mass-normalised amplitude", unit);
+	const char *xt = L->bars ? xt_ : "mass number";
 	struct vr_axes a = {0};
 	double bx = px + (L->bars ? L->namew + 4 : 0), by = py + L->head_h;
 	if (L->bars) {

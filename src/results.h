@@ -64,4 +64,39 @@ static inline size_t vr_results_largest(const struct vr_results *r)
 	return big;
 }
 
+/* DOF j's quantity dim (a translation's: VR_DIM_LENGTH, ...) as printed
+ * for values up to maxabs: the scale, and the unit into unit. */
+static inline double vr_results_unit(const struct vr_results *r, size_t j, enum vr_dim dim, double maxabs, char *unit,
+				     size_t size)
+{
+	return vr_units_pick(r->c->shown, vr_case_dim(r->c, j, dim), maxabs, unit, size);
+}
+
+/* The same for the k DOFs idx (NULL: 0 .. k-1) on one scale; DOF j's own
+ * unit on it comes from vr_results_unit_of. */
+static inline double vr_results_units(const struct vr_results *r, const size_t *idx, size_t k, enum vr_dim dim,
+				      double maxabs, char *unit, size_t size)
+{
+	enum vr_dim dims[VR_MAX_DOF];
+	for (size_t i = 0; i < k && i < VR_MAX_DOF; i++)
+		dims[i] = vr_case_dim(r->c, idx ? idx[i] : i, dim);
+	return vr_units_pick_mixed(r->c->shown, dims, k < VR_MAX_DOF ? k : VR_MAX_DOF, maxabs, unit, size);
+}
+
+static inline void vr_results_unit_of(const struct vr_results *r, const size_t *idx, size_t k, size_t j,
+				      enum vr_dim dim, double maxabs, char *unit, size_t size)
+{
+	enum vr_dim dims[VR_MAX_DOF];
+	for (size_t i = 0; i < k && i < VR_MAX_DOF; i++)
+		dims[i] = vr_case_dim(r->c, idx ? idx[i] : i, dim);
+	vr_units_member(r->c->shown, dims, k < VR_MAX_DOF ? k : VR_MAX_DOF, vr_case_dim(r->c, j, dim), maxabs, unit,
+			size);
+}
+
+/* A DOF's coordinate symbol: x for a translation, θ for a rotation. */
+static inline const char *vr_results_coord(const struct vr_results *r, size_t j)
+{
+	return vr_case_kind(r->c, j) == VR_ROTATION ? "θ" : "x";
+}
+
 #endif

@@ -17,162 +17,7 @@
 #include "modal.h"
 #include "model.h"
 #include "response.h"
-
-struct link {
-	size_t a, b;   /* DOF or VR_GROUND; a is the upper end after layout */
-	double k, c;   /* N/m, N s/m */
-	char name[32]; /* "k1", or "" */
-	bool coupling; /* off-diagonal of the wrong sign: not a spring */
-	bool moves;    /* to a moving part of the floor (base excitation) */
-};
-
-struct net {
-	size_t n, nlinks;
-	struct link *links;
-	int *level;	/* n, 1 = on the ground */
-	double *x, *bw; /* n block centre and width, layout units */
-	int levels;
-};
-
-/* Springs as written (topology) or read off K and C (matrix form): an
- * off-diagonal -K_ij is a spring between i and j, the row sum a spring to
- * ground. */
-static bool network(const struct vr_results *r, struct net *nt)
-{
-	const struct vr_case *c = r->c;
-	const struct vr_model *m = r->model;
-	size_t n = c->n, cap = c->form == VR_FORM_TOPOLOGY ? c->nsprings : n * (n + 1) / 2;
-	nt->n = n;
-	nt->nlinks = 0;
-	nt->links = calloc(cap ? cap : 1, sizeof *nt->links);
-	nt->level = calloc(n, sizeof *nt->level);
-	nt->x = calloc(n, sizeof *nt->x);
-	nt->bw = calloc(n, sizeof *nt->bw);
-	if (!nt->links || !nt->level || !nt->x || !nt->bw)
-		return false;
-	if (c->form == VR_FORM_TOPOLOGY) {
-		for (size_t i = 0; i < c->nsprings; i++) {
-			struct link *l = &nt->links[nt->nlinks++];
-			l->a = c->springs[i].a;
-			l->b = c->springs[i].b;
-			l->k = c->springs[i].stiffness;
-			l->c = c->springs[i].damping;
-			snprintf(l->name, sizeof l->name, "%s", c->springs[i].name ? c->springs[i].name : "");
-			l->moves = c->springs[i].support != SIZE_MAX && c->supports[c->springs[i].support].moved;
-		}
-		return true;
-	}
-#define CIJ(i, j) (m->C ? m->C[(i)*n + (j)] : 0)
-	for (size_t i = 0; i < n; i++) {
-		double ks = 0, cs = 0;
-		for (size_t j = 0; j < n; j++) {
-			ks += m->K[i * n + j];
-			cs += CIJ(i, j);
-		}
-		for (size_t j = i + 1; j < n; j++)
-			if (m->K[i * n + j] != 0 || CIJ(i, j) != 0) {
-				struct link *l = &nt->links[nt->nlinks++];
-				l->a = i;
-				l->b = j;
-				l->k = -m->K[i * n + j];
-				l->c = -CIJ(i, j);
-				l->coupling = l->k < 0 || l->c < 0;
-			}
-		double kscale = fabs(m->K[i * n + i]) + 1e-300, cscale = fabs(CIJ(i, i)) + 1e-300;
-		if (fabs(ks) > 1e-12 * kscale || fabs(cs) > 1e-12 * cscale) {
-			struct link *l = &nt->links[nt->nlinks++];
-			l->a = i;
-			l->b = VR_GROUND;
-			l->k = fabs(ks) > 1e-12 * kscale ? ks : 0;
-			l->c = fabs(cs) > 1e-12 * cscale ? cs : 0;
-			l->coupling = l->k < 0 || l->c < 0;
-			l->moves = m->gk_re &&
-				   (m->gk_re[i] != 0 || m->gk_im[i] != 0 || m->gc_re[i] != 0 || m->gc_im[i] != 0);
-		}
-	}
-#undef CIJ
-	return true;
-}
-
-static void net_free(struct net *nt)
-{
-	free(nt->links);
-	free(nt->level);
-	free(nt->x);
-	free(nt->bw);
-}
-
-/* Levels by breadth-first search from the ground (level 0). */
-static void levels(struct net *nt)
-{
-	size_t n = nt->n;
-	for (size_t i = 0; i < n; i++)
-		nt->level[i] = 0;
-	int lv = 0;
-	for (bool changed = true; changed;) {
-		changed = false;
-		for (size_t e = 0; e < nt->nlinks; e++) {
-			struct link *l = &nt->links[e];
-			for (int s = 0; s < 2; s++) {
-				size_t u = s ? l->b : l->a, v = s ? l->a : l->b;
-				if (u == VR_GROUND || nt->level[u])
-					continue;
-				int base = v == VR_GROUND ? 0 : nt->level[v];
-				if (v == VR_GROUND || base) {
-					nt->level[u] = base + 1;
-					changed = true;
-				}
-			}
-		}
-		if (!changed) /* a floating part: start it on level 1 */
-			for (size_t i = 0; i < n; i++)
-				if (!nt->level[i]) {
-					nt->level[i] = 1;
-					changed = true;
-					break;
-				}
-	}
-	/* Two connected masses on one level read badly (the printed lathe K ties
-	 * the bed to the floor, putting it beside its legs): lift the one with
-	 * more neighbours, then keep everything that was above it above it. */
-	int *d = malloc(n * sizeof *d);
-	size_t *deg = calloc(n, sizeof *deg);
-	if (d && deg) {
-		memcpy(d, nt->level, n * sizeof *d);
-		for (size_t e = 0; e < nt->nlinks; e++)
-			if (nt->links[e].a != VR_GROUND && nt->links[e].b != VR_GROUND) {
-				deg[nt->links[e].a]++;
-				deg[nt->links[e].b]++;
-			}
-		for (size_t iter = 0; iter <= n; iter++) {
-			bool changed = false;
-			for (size_t e = 0; e < nt->nlinks; e++) {
-				size_t u = nt->links[e].a, v = nt->links[e].b;
-				if (u == VR_GROUND || v == VR_GROUND)
-					continue;
-				if (nt->level[u] == nt->level[v] && deg[u] != deg[v]) {
-					nt->level[deg[u] > deg[v] ? u : v]++;
-					changed = true;
-				}
-				if (d[u] > d[v] && nt->level[u] <= nt->level[v]) {
-					nt->level[u] = nt->level[v] + 1;
-					changed = true;
-				} else if (d[v] > d[u] && nt->level[v] <= nt->level[u]) {
-					nt->level[v] = nt->level[u] + 1;
-					changed = true;
-				}
-			}
-			if (!changed)
-				break;
-		}
-	}
-	free(d);
-	free(deg);
-	for (size_t i = 0; i < n; i++)
-		if (nt->level[i] > lv)
-			lv = nt->level[i];
-	nt->levels = lv;
-}
+#include "schemnet.h"
 
 #define LEVEL_H	 66.0 /* vertical layout: distance between levels */
 #define BLOCK_H	 30.0 /* a block's height on the page */
@@ -267,13 +112,23 @@ static void arrow(cairo_t *cr, const struct orient *o, double u, double v0, doub
 	cairo_fill(cr);
 }
 
+/* A force arrow's label: "50 N", a torque "5 N·m", in the display units. */
+static void force_text(const struct vr_results *r, size_t i, char *t, size_t size)
+{
+	char fa[48], fu[40];
+	double v = r->c->force_amp[i], sc = vr_results_unit(r, i, VR_DIM_FORCE, v, fu, sizeof fu);
+	vr_format_num(fa, sizeof fa, v * sc, 0, -4);
+	snprintf(t, size, "%s %s", fa, fu);
+}
+
 static void block_texts(const struct vr_results *r, size_t i, char *name, size_t nsize, char *sub, size_t ssize)
 {
-	char m[48], xs[32];
+	char m[48], xs[32], mu[40];
+	double v = r->model->M[i * r->c->n + i], sc = vr_results_unit(r, i, VR_DIM_MASS, v, mu, sizeof mu);
 	vr_format_escape(name, nsize, r->c->labels[i]);
-	vr_format_num(m, sizeof m, r->model->M[i * r->c->n + i], 0, -4);
-	vr_format_subscript(xs, sizeof xs, "x", i + 1);
-	snprintf(sub, ssize, "%s · %s kg", xs, m);
+	vr_format_num(m, sizeof m, v * sc, 0, -4);
+	vr_format_subscript(xs, sizeof xs, vr_results_coord(r, i), i + 1);
+	snprintf(sub, ssize, "%s · %s %s", xs, m, mu);
 }
 
 /* The width a block needs for its name and its mass line. */
@@ -305,7 +160,7 @@ static void mass_box(cairo_t *cr, const struct vr_fonts *f, const struct vr_resu
 
 /* Block sizes and canonical positions.  along[i] is a block's extent along
  * the levels, nt->bw[i] across them; pitch is the distance between levels. */
-static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, struct net *nt,
+static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, struct vr_net *nt,
 		       const struct orient *o, double *along, double *pitch, double *span)
 {
 	size_t n = nt->n;
@@ -342,12 +197,12 @@ static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		double lo = nt->x[i] - nt->bw[i] / 2, hi = nt->x[i] + nt->bw[i] / 2;
 		size_t above = 0;
 		for (size_t e = 0; e < nt->nlinks; e++) {
-			const struct link *l = &nt->links[e];
+			const struct vr_link *l = &nt->links[e];
 			size_t oth = l->a == i ? l->b : l->b == i ? l->a : VR_GROUND;
 			above += oth != VR_GROUND && nt->level[oth] > nt->level[i];
 		}
 		for (size_t e = 0; e < nt->nlinks && above > 1; e++) {
-			const struct link *l = &nt->links[e];
+			const struct vr_link *l = &nt->links[e];
 			size_t oth = l->a == i ? l->b : l->b == i ? l->a : VR_GROUND;
 			if (oth == VR_GROUND || nt->level[oth] <= nt->level[i])
 				continue;
@@ -360,7 +215,7 @@ static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 }
 
 /* Natural size of the schematic on the page. */
-static void schematic_size(const struct net *nt, double span, double pitch, bool horiz, double *w, double *h)
+static void schematic_size(const struct vr_net *nt, double span, double pitch, bool horiz, double *w, double *h)
 {
 	double length = (double)nt->levels * pitch + 20;
 	*w = horiz ? length + 60 : span + 150;
@@ -376,7 +231,7 @@ struct snake {
 	double blockw;	/* block width */
 };
 
-static bool is_chain(const struct net *nt)
+static bool is_chain(const struct vr_net *nt)
 {
 	for (int L = 1; L <= nt->levels; L++) {
 		size_t cnt = 0;
@@ -409,21 +264,23 @@ static void snake_geometry(double W, double blockw, size_t levels_, struct snake
 	sn->row_h = BLOCK_H + 78;
 }
 
-static void spring_label(cairo_t *cr, const struct vr_fonts *f, const struct link *l, double x, double y,
+static void spring_label(cairo_t *cr, const struct vr_fonts *f, const struct vr_link *l, double x, double y,
 			 enum vr_align ha, enum vr_valign va)
 {
-	char kbuf[48], cbuf[48], text[200];
-	vr_format_num(kbuf, sizeof kbuf, l->k, 0, -3);
-	vr_format_num(cbuf, sizeof cbuf, l->c, 0, -3);
-	int len = snprintf(text, sizeof text, "%s%s%s N/m", l->name, l->name[0] ? " " : "", kbuf);
+	char kbuf[48], cbuf[48], text[200], ku[40], cu[40];
+	double ks = vr_units_pick(l->shown, l->kd, fabs(l->k), ku, sizeof ku),
+	       cs = vr_units_pick(l->shown, l->cd, fabs(l->c), cu, sizeof cu);
+	vr_format_num(kbuf, sizeof kbuf, l->k * ks, 0, -3);
+	vr_format_num(cbuf, sizeof cbuf, l->c * cs, 0, -3);
+	int len = snprintf(text, sizeof text, "%s%s%s %s", l->name, l->name[0] ? " " : "", kbuf, ku);
 	if (l->c > 0)
-		snprintf(text + len, sizeof text - (size_t)len, "\n%s N s/m", cbuf);
+		snprintf(text + len, sizeof text - (size_t)len, "\n%s %s", cbuf, cu);
 	cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
 	vr_plot_text(cr, f, f->small, false, x, y, ha, va, 0, text);
 }
 
 /* A spring (and dashpot beside it) between two page points, horizontal or vertical. */
-static void element(cairo_t *cr, const struct link *l, double x0, double y0, double x1, double y1)
+static void element(cairo_t *cr, const struct vr_link *l, double x0, double y0, double x1, double y1)
 {
 	bool horiz = fabs(y1 - y0) < 1e-9;
 	/* an orient in which the segment runs along canonical v */
@@ -453,7 +310,7 @@ static void element(cairo_t *cr, const struct link *l, double x0, double y0, dou
 	}
 }
 
-static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_fonts *f, struct net *nt, double W,
+static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_fonts *f, struct vr_net *nt, double W,
 		       double H)
 {
 	size_t n = nt->n;
@@ -469,7 +326,7 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 	cairo_save(cr);
 	cairo_scale(cr, scale, scale);
 	for (size_t e = 0; e < nt->nlinks; e++) {
-		const struct link *l = &nt->links[e];
+		const struct vr_link *l = &nt->links[e];
 		size_t a = l->a == VR_GROUND ? l->b : l->a, b = l->a == VR_GROUND ? VR_GROUND : l->b;
 		double xa, ya, xb, yb;
 		snake_pos(&sn, nt->level[a], &xa, &ya);
@@ -510,9 +367,8 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 			vr_plot_rgb(cr, 1);
 			cairo_set_line_width(cr, 1.4);
 			arrow(cr, &turned, y - 6, blockw, 0);
-			char fa[48], t[96];
-			vr_format_num(fa, sizeof fa, r->c->force_amp[i], 0, -4);
-			snprintf(t, sizeof t, "%s N", fa);
+			char t[96];
+			force_text(r, i, t, sizeof t);
 			vr_plot_text(cr, f, f->small, true, x - blockw / 2 - 3, y - 6, VR_RIGHT, VR_MIDDLE, 0, t);
 		}
 	}
@@ -603,8 +459,8 @@ enum view { VIEW_SPY, VIEW_SNAKE, VIEW_TURNED, VIEW_UPRIGHT };
 
 struct plan {
 	enum view view;
-	struct net nt; /* the network with its levels (not for VIEW_SPY) */
-	bool ok;       /* false: out of memory, nothing to draw */
+	struct vr_net nt; /* the network with its levels (not for VIEW_SPY) */
+	bool ok;	  /* false: out of memory, nothing to draw */
 	double height;
 	/* VIEW_UPRIGHT, VIEW_TURNED: the layout the drawing uses (layout_net) */
 	double *along, pitch, span, nw, nh;
@@ -612,12 +468,12 @@ struct plan {
 
 static void plan_free(struct plan *pl)
 {
-	net_free(&pl->nt);
+	vr_schemnet_free(&pl->nt);
 	free(pl->along);
 }
 
 /* The widest level's block count. */
-static size_t widest_level(const struct net *nt)
+static size_t widest_level(const struct vr_net *nt)
 {
 	size_t most = 0;
 	for (int L = 1; L <= nt->levels; L++) {
@@ -652,12 +508,12 @@ static void plan_view(cairo_t *cr, const struct vr_fonts *f, const struct vr_res
 		pl->height = spy_side(width) + 26 + 30 + 44;
 		return;
 	}
-	if (!(pl->ok = network(r, &pl->nt))) {
+	if (!(pl->ok = vr_schemnet_build(r, &pl->nt))) {
 		pl->height = fmin(fmax(pl->height, 140), 600);
 		return;
 	}
-	struct net *nt = &pl->nt;
-	levels(nt);
+	struct vr_net *nt = &pl->nt;
+	vr_schemnet_levels(nt);
 	double h;
 	if (nt->levels > MAX_TALL && is_chain(nt)) {
 		struct snake sn;
@@ -698,7 +554,7 @@ double vr_schematic_height(cairo_t *cr, const struct vr_fonts *f, const struct v
 /* Where the laid-out network sits in canonical (u along a level, v down
  * the levels) coordinates; o turns them onto the page. */
 struct place {
-	const struct net *nt;
+	const struct vr_net *nt;
 	const double *along; /* each block's length along v */
 	double top, pitch, ground_v;
 	struct orient o;
@@ -717,7 +573,7 @@ static size_t mass_couplings(const struct vr_results *r)
 }
 
 /* A dotted line between the centres of two masses whose inertia couples. */
-static void draw_mass_couplings(cairo_t *cr, const struct vr_results *r, const struct net *nt, const double *along,
+static void draw_mass_couplings(cairo_t *cr, const struct vr_results *r, const struct vr_net *nt, const double *along,
 				const struct orient *o, double top, double pitch)
 {
 	size_t n = r->c->n;
@@ -767,9 +623,9 @@ static double vtop(const struct place *pl, size_t i)
 
 /* Spring, dashpot or both side by side for one link, with its label beside
  * it: right of it upright, below it turned. */
-static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place *pl, const struct link *l)
+static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place *pl, const struct vr_link *l)
 {
-	const struct net *nt = pl->nt;
+	const struct vr_net *nt = pl->nt;
 	const struct orient *o = &pl->o;
 	size_t up = l->a, lo = l->b;
 	if (up == VR_GROUND || (lo != VR_GROUND && nt->level[lo] > nt->level[up])) {
@@ -831,7 +687,7 @@ static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place 
 static void draw_block(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct place *pl,
 		       size_t i)
 {
-	const struct net *nt = pl->nt;
+	const struct vr_net *nt = pl->nt;
 	const struct orient *o = &pl->o;
 	double xa, ya, xb, yb, v = vtop(pl, i);
 	pt(o, nt->x[i] - nt->bw[i] / 2, v, &xa, &ya);
@@ -844,9 +700,8 @@ static void draw_block(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 	vr_plot_rgb(cr, 1);
 	cairo_set_line_width(cr, 1.4);
 	arrow(cr, o, au, v + pl->along[i] + 2, v - 8);
-	char fa[48], t[96];
-	vr_format_num(fa, sizeof fa, r->c->force_amp[i], 0, -4);
-	snprintf(t, sizeof t, "%s N", fa);
+	char t[96];
+	force_text(r, i, t, sizeof t);
 	double x, y;
 	pt(o, au - 4, v + pl->along[i] / 2, &x, &y);
 	vr_plot_text(cr, f, f->small, true, x, y, o->horiz ? VR_CENTER : VR_RIGHT, o->horiz ? VR_BOTTOM : VR_MIDDLE, 0,
@@ -898,7 +753,7 @@ static void floor_words(const struct vr_case *c, char *buf, size_t size)
 		snprintf(buf + o, size - o, "%s.", fixed ? "; the rest of the floor is fixed" : "");
 }
 
-static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct net *nt,
+static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct vr_net *nt,
 			   bool horiz, double W, double H)
 {
 	char note[600], floor_[400] = "";
@@ -912,13 +767,25 @@ static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct v
 	bool forced = false;
 	for (size_t j = 0; j < r->c->n; j++)
 		forced |= r->c->force_amp[j] > 0;
-	snprintf(note, sizeof note, "x positive %s. %s%s%s%s",
-		 horiz ? (is_chain(nt) ? "to the right (the chain is folded into rows to fit)" : "to the right")
-		       : "upwards",
+	size_t rot = 0;
+	for (size_t j = 0; j < r->c->n; j++)
+		rot += vr_case_kind(r->c, j) == VR_ROTATION;
+	const char *dir =
+		horiz ? (is_chain(nt) ? "to the right (the chain is folded into rows to fit)" : "to the right")
+		      : "upwards";
+	char sense[200];
+	if (rot == r->c->n)
+		snprintf(sense, sizeof sense, "θ: rotations, positive counter-clockwise");
+	else
+		snprintf(sense, sizeof sense, "x positive %s%s", dir, rot ? "; θ: rotations, counter-clockwise" : "");
+	snprintf(note, sizeof note, "%s. %s%s%s%s", sense,
 		 r->c->form == VR_FORM_MATRICES
 			 ? "Springs read off K: −K<sub>ij</sub> between i and j, the row sum to ground."
 			 : "Springs as given in the case.",
-		 forced ? " Arrows: harmonic forces F sin(ωt + phase), amplitude in N." : "",
+		 !forced	 ? ""
+		 : rot == 0	 ? " Arrows: harmonic forces F sin(ωt + phase)."
+		 : rot < r->c->n ? " Arrows: harmonic forces and torques F sin(ωt + phase)."
+				 : " Arrows: harmonic torques T sin(ωt + phase).",
 		 r->model->physical_damping ? " Dashpots: viscous dampers." : "", floor_);
 	vr_figure_footnote(cr, f, W, H, note);
 }
@@ -928,7 +795,7 @@ static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 			 double H)
 {
 	size_t n = r->c->n;
-	struct net *nt = &plan->nt;
+	struct vr_net *nt = &plan->nt;
 	const double *along = plan->along;
 	double pitch = plan->pitch, nw = plan->nw, nh = plan->nh;
 	struct orient o = {.horiz = plan->view == VIEW_TURNED};

@@ -153,10 +153,9 @@ void vr_studyfig_draw(cairo_t *cr, const struct vr_results *r, const struct vr_f
 	x_axis(sr, &xa);
 	struct series s[2] = {{sr->freq, sr->nf, 0, 0, 1, "natural frequency (Hz)", fp, false},
 			      {sr->amp, sr->ntrack, 0, 0, 1, NULL, dp, true}};
-	const char *pre;
-	char yt[48];
-	s[1].yscale = vr_format_si(big > 0 ? big : 1, &pre);
-	snprintf(yt, sizeof yt, "amplitude (%sm)", pre);
+	char yt[96], unit[64];
+	s[1].yscale = vr_results_units(r, sr->track, sr->ntrack, VR_DIM_LENGTH, big > 0 ? big : 1, unit, sizeof unit);
+	snprintf(yt, sizeof yt, "amplitude (%s)", unit);
 	s[1].ytitle = yt;
 	size_t np = sr->ntrack ? 2 : 1;
 	struct vr_axes a[2];

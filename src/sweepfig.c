@@ -207,6 +207,7 @@ struct sweep_fig {
 	size_t k, idx[VR_FIGURE_SERIES], at[VR_FIGURE_SERIES], style[VR_FIGURE_SERIES];
 	size_t dense; /* elastic mode groups inside the range */
 	const char *xtitle, *ytitle;
+	char ybuf[160]; /* ytitle with the rotations' units */
 	double line_w, height;
 };
 
@@ -258,6 +259,20 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 		L->ref = sweep_reference(r, &L->norm, &L->ref_pow);
 	L->xtitle = speed ? "motor speed (rpm)" : "frequency (Hz)";
 	L->ytitle = sweep_ytitle(speed, L->norm, sw->power);
+	size_t rot = 0;
+	for (size_t i = 0; !L->force && i < L->k; i++)
+		rot += vr_case_kind(r->c, L->idx[i]) == VR_ROTATION;
+	static const char *const turning[2][3] = {
+		/* every series a rotation: angles per torque, or as they are */
+		{"receptance |θ/T| (rad/(N·m))", "mobility |θ̇/T| (rad/(N·m·s))", "accelerance |θ̈/T| (rad/(N·m·s²))"},
+		{"amplitude |θ| (rad)", "angular velocity |θ̇| (rad/s)", "angular acceleration |θ̈| (rad/s²)"}};
+	bool per_torque = L->norm == NORM_FORCE, as_is = L->norm == NORM_NONE;
+	if (rot && rot == L->k && (speed || ((per_torque || as_is) && sw->power < 3)))
+		L->ytitle = speed ? "amplitude (rad, 0-to-peak)" : turning[as_is][sw->power];
+	else if (rot) { /* the SI title is a translation's; say what a rotation's series is in */
+		snprintf(L->ybuf, sizeof L->ybuf, "%s; θ in rad, torques in N·m", L->ytitle);
+		L->ytitle = L->ybuf;
+	}
 }
 
 double vr_sweepfig_frf_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)

@@ -33,22 +33,68 @@ static void num_column(struct vr_arena *a, struct vr_table *t, size_t col, const
 	}
 }
 
-/* A column of lengths in one unit, the SI prefix of its largest; the
- * unit goes into the header. */
-static void length_column(struct vr_arena *a, struct vr_table *t, size_t col, const double *v, size_t n,
-			  const char *head)
+/* A column of quantity dim (a translation's) whose row i belongs to DOF
+ * dof[i] (dof NULL: every row to DOF one): in one unit in the header when
+ * the rows' kinds agree (the SI prefix of the largest for lengths), else
+ * each cell with its own unit, "0.4 mrad" under "12 µm". */
+static void unit_column(struct vr_arena *a, struct vr_table *t, size_t col, const double *v, size_t n, const char *head,
+			const struct vr_results *r, enum vr_dim dim, const size_t *dof, size_t one)
 {
 	double big = 0, *scaled = vr_doc_alloc(a, (n ? n : 1) * sizeof *scaled);
-	for (size_t i = 0; i < n; i++)
+	bool mixed = false;
+	for (size_t i = 0; i < n; i++) {
 		big = fmax(big, fabs(v[i]));
-	const char *pre;
-	double sc = vr_format_si(big > 0 ? big : 1, &pre);
-	CELL(t, 0, col) = vr_doc_str(a, "%s (%sm)", head, pre);
+		mixed |= vr_case_kind(r->c, dof ? dof[i] : one) != vr_case_kind(r->c, dof ? dof[0] : one);
+	}
 	if (!scaled)
 		return;
+	if (mixed) {
+		CELL(t, 0, col) = (char *)head;
+		for (size_t i = 0; i < n; i++) {
+			char b[64];
+			vr_units_text(r->c->shown, vr_case_dim(r->c, dof[i], dim), v[i], 4, b, sizeof b);
+			CELL(t, i + 1, col) = v[i] == 0 ? "0" : vr_doc_str(a, "%s", b);
+		}
+		return;
+	}
+	char unit[64];
+	double sc = vr_results_unit(r, dof ? dof[0] : one, dim, big > 0 ? big : 1, unit, sizeof unit);
+	CELL(t, 0, col) = vr_doc_str(a, "%s (%s)", head, unit);
 	for (size_t i = 0; i < n; i++)
 		scaled[i] = v[i] * sc;
 	num_column(a, t, col, scaled, n, 4);
+}
+
+/* An input value of DOF j's kind (mass, stiffness, force): plain in the
+ * column's unit, or with its own unit in a mixed column. */
+static char *input_cell(struct vr_arena *a, const struct vr_results *r, size_t j, enum vr_dim dim, double v, bool mixed)
+{
+	char unit[64];
+	double sc = vr_results_unit(r, j, dim, fabs(v), unit, sizeof unit);
+	return mixed ? vr_doc_str(a, "%s %s", vr_doc_num(a, v * sc, -5), unit) : vr_doc_num(a, v * sc, -5);
+}
+
+/* Its column's header: "mass (kg)", "inertia (kg·m²)" or, mixed, "mass or
+ * inertia"; *mixed says which. */
+static char *input_head(struct vr_arena *a, const struct vr_results *r, const size_t *dof, size_t n, enum vr_dim dim,
+			const char *tr, const char *rot, bool *mixed)
+{
+	size_t rotations = 0;
+	for (size_t i = 0; i < n; i++)
+		rotations += vr_case_kind(r->c, dof ? dof[i] : i) == VR_ROTATION;
+	*mixed = rotations && rotations < n;
+	if (*mixed)
+		return vr_doc_str(a, "%s or %s", tr, rot);
+	char unit[64];
+	vr_results_unit(r, dof ? dof[0] : 0, dim, 1, unit, sizeof unit);
+	return vr_doc_str(a, "%s (%s)", rotations ? rot : tr, unit);
+}
+
+/* A column of displacements (lengths, or angles at rotations). */
+static void length_column(struct vr_arena *a, struct vr_table *t, size_t col, const double *v, size_t n,
+			  const char *head, const struct vr_results *r, const size_t *dof)
+{
+	unit_column(a, t, col, v, n, head, r, VR_DIM_LENGTH, dof, 0);
 }
 
 struct vr_table *vr_table_new(struct vr_arena *a, size_t rows, size_t cols)
@@ -113,7 +159,7 @@ static struct vr_table *matrix_table(struct vr_arena *a, const struct vr_results
 	CELL(t, 0, 0) = vr_doc_str(a, "%s (%s%s)", symbol, unit, sup);
 	for (size_t j = 0; j < n; j++) {
 		char xs[32];
-		vr_format_subscript(xs, sizeof xs, "x", j + 1);
+		vr_format_subscript(xs, sizeof xs, vr_results_coord(r, j), j + 1);
 		CELL(t, 0, j + 1) = vr_doc_str(a, "%s", xs);
 		CELL(t, j + 1, 0) = vr_doc_str(a, "%s", xs);
 		for (size_t k = 0; k < n; k++)
@@ -144,23 +190,28 @@ static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r
 	t = vr_table_new(a, rows + 1, c->excited ? 5 : 4); /* a modal analysis has no forces */
 	if (!t)
 		return NULL;
-	const char *hd[] = {"DOF", "name", "label", "mass (kg)", "force (N)"};
+	bool mm, fm;
+	const char *hd[] = {"DOF", "name", "label", input_head(a, r, NULL, rows, VR_DIM_MASS, "mass", "inertia", &mm),
+			    input_head(a, r, NULL, rows, VR_DIM_FORCE, "force", "torque", &fm)};
 	vr_table_header(t, hd);
 	t->align[1] = t->align[2] = VR_LEFT;
 	if (rows < n)
 		t->note = vr_doc_str(a, "The first %zu of %zu masses.", rows, n);
 	for (size_t i = 0; i < rows; i++) {
 		char xs[32];
-		vr_format_subscript(xs, sizeof xs, "x", i + 1);
+		vr_format_subscript(xs, sizeof xs, vr_results_coord(r, i), i + 1);
 		CELL(t, i + 1, 0) = vr_doc_str(a, "%s", xs);
 		CELL(t, i + 1, 1) = vr_doc_esc(a, c->names[i]);
 		CELL(t, i + 1, 2) = vr_doc_esc(a, c->labels[i]);
-		CELL(t, i + 1, 3) = vr_doc_num(a, r->model->M[i * n + i], -5);
+		CELL(t, i + 1, 3) = input_cell(a, r, i, VR_DIM_MASS, r->model->M[i * n + i], mm);
 		if (!c->excited)
 			continue;
+		char fu[64] = "";
+		double fs = vr_results_unit(r, i, VR_DIM_FORCE, c->force_amp[i], fu, sizeof fu);
 		CELL(t, i + 1, 4) =
 			c->force_amp[i] > 0
-				? vr_doc_str(a, "%s sin(ωt%s)", vr_doc_num(a, c->force_amp[i], -4),
+				? vr_doc_str(a, "%s%s%s sin(ωt%s)", vr_doc_num(a, c->force_amp[i] * fs, -4),
+					     fm ? " " : "", fm ? fu : "",
 					     c->force_phase[i] != 0
 						     ? vr_doc_str(a, " + %s", vr_doc_num(a, c->force_phase[i], 3))
 						     : "")
@@ -180,7 +231,13 @@ static struct vr_table *tb_springs(struct vr_arena *a, const struct vr_results *
 	t = vr_table_new(a, rows + 1, 5);
 	if (!t)
 		return NULL;
-	const char *hd[] = {"spring", "from", "to", "stiffness (N/m)", "damping (N s/m)"};
+	size_t dof[TABLE_ROWS] = {0};
+	for (size_t i = 0; i < rows; i++)
+		dof[i] = c->springs[i].a != VR_GROUND ? c->springs[i].a : c->springs[i].b;
+	bool km, cm;
+	const char *hd[] = {"spring", "from", "to",
+			    input_head(a, r, dof, rows, VR_DIM_STIFFNESS, "stiffness", "rotational stiffness", &km),
+			    input_head(a, r, dof, rows, VR_DIM_DAMPING, "damping", "rotational damping", &cm)};
 	vr_table_header(t, hd);
 	t->align[1] = t->align[2] = VR_LEFT;
 	if (rows < c->nsprings)
@@ -190,8 +247,8 @@ static struct vr_table *tb_springs(struct vr_arena *a, const struct vr_results *
 		CELL(t, i + 1, 0) = s->name ? vr_doc_esc(a, s->name) : vr_doc_str(a, "%zu", i + 1);
 		CELL(t, i + 1, 1) = vr_doc_esc(a, vr_case_end_name(c, s->a));
 		CELL(t, i + 1, 2) = vr_doc_esc(a, vr_case_end_name(c, s->b));
-		CELL(t, i + 1, 3) = vr_doc_num(a, s->stiffness, -4);
-		CELL(t, i + 1, 4) = s->damping > 0 ? vr_doc_num(a, s->damping, -4) : "—";
+		CELL(t, i + 1, 3) = input_cell(a, r, dof[i], VR_DIM_STIFFNESS, s->stiffness, km);
+		CELL(t, i + 1, 4) = s->damping > 0 ? input_cell(a, r, dof[i], VR_DIM_DAMPING, s->damping, cm) : "—";
 	}
 	t->title = "Springs and dampers";
 	return t;
@@ -204,10 +261,21 @@ static struct vr_table *tb_matrices(struct vr_arena *a, const struct vr_results 
 	if (!(n <= 10))
 		return NULL;
 	const double *A[3] = {r->model->M, r->model->K, r->model->C};
-	static const char *const sym[3] = {"M", "K", "C"}, *const unit[3] = {"kg", "N/m", "N s/m"};
+	static const char *const sym[3] = {"M", "K", "C"};
+	static const enum vr_dim base[3] = {VR_DIM_MASS, VR_DIM_STIFFNESS, VR_DIM_DAMPING};
 	if (which > 2 || (which == 2 && !r->model->physical_damping))
 		return NULL;
-	t = matrix_table(a, r, A[which], sym[which], unit[which]);
+	/* the units its entries take: one, or (rotations among translations) each kind pair's */
+	size_t rot = 0;
+	for (size_t j = 0; j < n; j++)
+		rot += vr_case_kind(r->c, j) == VR_ROTATION;
+	enum vr_kind k0 = rot == n ? VR_ROTATION : VR_TRANSLATION;
+	const char *unit = vr_units_si(vr_units_matrix_dim(base[which], k0, k0));
+	if (rot && rot < n)
+		unit = vr_doc_str(a, "%s; %s; %s", unit,
+				  vr_units_si(vr_units_matrix_dim(base[which], VR_TRANSLATION, VR_ROTATION)),
+				  vr_units_si(vr_units_matrix_dim(base[which], VR_ROTATION, VR_ROTATION)));
+	t = matrix_table(a, r, A[which], sym[which], unit);
 	if (t)
 		t->title = which == 0	? "Mass matrix"
 			   : which == 1 ? "Stiffness matrix"
@@ -256,10 +324,13 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 	t = vr_table_new(a, rows + 1, 6);
 	if (!t)
 		return NULL;
+	bool turning = true; /* every DOF a rotation: the modal units in torques and inertias */
+	for (size_t j = 0; j < c->n; j++)
+		turning &= vr_case_kind(c, j) == VR_ROTATION;
 	const char *hd[] = {"mode",
 			    "ζ",
-			    "Q<sub>i0</sub> (N/√kg)",
-			    "q<sub>i0</sub> (m√kg)",
+			    turning ? "Q<sub>i0</sub> (N·m/√(kg·m²))" : "Q<sub>i0</sub> (N/√kg)",
+			    turning ? "q<sub>i0</sub> (rad·√(kg·m²))" : "q<sub>i0</sub> (m√kg)",
 			    "φ<sub>i</sub> (rad)",
 			    "φ<sub>i</sub> (°)"};
 	vr_table_header(t, hd);
@@ -311,12 +382,12 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 		CELL(t, i + 1, 4) =
 			vr_doc_str(a, "%s %%", vr_doc_num(a, h->amp[j] / fmax(h->amp[h->largest], 1e-300) * 100, 3));
 	}
-	length_column(a, t, 2, amp, rows, hd[2]);
+	length_column(a, t, 2, amp, rows, hd[2], r, order);
 	double pk[VR_KEEP] = {0};
 	for (size_t i = 0; r->peak && i < rows; i++)
 		pk[i] = r->peak[order[i]];
 	if (r->peak)
-		length_column(a, t, 5, pk, rows, hd[5]);
+		length_column(a, t, 5, pk, rows, hd[5], r, order);
 	t->title = "Response amplitudes, largest first";
 	t->note = vr_doc_str(
 		a, "%s A is 0-to-peak, φ the lag behind sin ωt.%s",
@@ -395,7 +466,7 @@ static struct vr_table *tb_free_vibration(struct vr_arena *a, const struct vr_re
 			order[i] = order[i - 1];
 			order[i - 1] = s;
 		}
-	const char *hd[] = {"mass", "initial x", "initial v (m/s)", "peak", "below 5 % of the peak after"};
+	const char *hd[] = {"mass", "initial x", "initial v", "peak", "below 5 % of the peak after"};
 	vr_table_header(t, hd);
 	t->align[0] = VR_LEFT;
 	for (size_t i = 0; i < rows; i++) {
@@ -410,9 +481,9 @@ static struct vr_table *tb_free_vibration(struct vr_arena *a, const struct vr_re
 					    ? vr_doc_str(a, "&gt; %s s", vr_doc_num(a, tr->duration, 3))
 					    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
 	}
-	length_column(a, t, 1, x0, rows, "initial x");
-	num_column(a, t, 2, v0, rows, 4);
-	length_column(a, t, 3, pk, rows, "peak");
+	length_column(a, t, 1, x0, rows, "initial x", r, order);
+	unit_column(a, t, 2, v0, rows, "initial v", r, VR_DIM_VELOCITY, order, 0);
+	length_column(a, t, 3, pk, rows, "peak", r, order);
 	if (rows < n)
 		t->note = vr_doc_str(
 			a, "The %zu largest peaks of %zu masses; all are in results.json and transient.csv.", rows, n);
@@ -462,8 +533,8 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 					    ? vr_doc_str(a, "&gt; %s s", vr_doc_num(a, tr->duration, 3))
 					    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
 	}
-	length_column(a, t, 1, steady, rows, hd[1]);
-	length_column(a, t, 2, peak, rows, hd[2]);
+	length_column(a, t, 1, steady, rows, hd[1], r, order);
+	length_column(a, t, 2, peak, rows, hd[2], r, order);
 	t->title = tr->exact ? "Start-up transient (exact modal solution)" : "Start-up transient (Newmark integration)";
 	return t;
 }
@@ -519,7 +590,8 @@ static struct vr_table *tb_sensitivity(struct vr_arena *a, const struct vr_resul
 		const struct vr_sensitivity *sv = &ms->sens[i];
 		CELL(t, i + 1, 0) = vr_doc_esc(a, sv->name);
 		CELL(t, i + 1, 1) = vr_doc_str(a, "%s %s", vr_doc_num(a, sv->value, -4), sv->unit);
-		CELL(t, i + 1, 2) = vr_doc_str(a, "%s m/(%s)", vr_doc_num(a, sv->dA_dp, 3), sv->unit);
+		CELL(t, i + 1, 2) = vr_doc_str(a, "%s %s/(%s)", vr_doc_num(a, sv->dA_dp, 3),
+					       vr_units_si(vr_case_dim(r->c, ms->target, VR_DIM_LENGTH)), sv->unit);
 		CELL(t, i + 1, 3) = sv->value != 0 ? vr_doc_num(a, sv->normalized, 3) : "—";
 	}
 	t->title = vr_doc_str(a, "Sensitivity of the amplitude at %s, largest first",
@@ -546,7 +618,7 @@ static struct vr_table *tb_measures(struct vr_arena *a, const struct vr_results 
 	for (size_t i = 0; i < rows; i++) {
 		const struct vr_measure *me = &ms->meas[i];
 		char len[64];
-		vr_text_length(len, sizeof len, me->amp[ms->target]);
+		vr_text_length(r, ms->target, len, sizeof len, me->amp[ms->target]);
 		CELL(t, i + 1, 0) = vr_doc_esc(a, me->what);
 		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", len);
 		CELL(t, i + 1, 2) = vr_doc_str(a, "%s%s %%", me->target_change >= 0 ? "+" : "",
@@ -625,7 +697,8 @@ static struct vr_table *tb_study(struct vr_arena *a, const struct vr_results *r,
 	for (size_t k = 0; k < sr->ntrack; k++) {
 		for (size_t i = 0; i < rows; i++)
 			col[i] = sr->amp[(rows > 1 ? i * (sr->n - 1) / (rows - 1) : 0) * sr->ntrack + k];
-		length_column(a, t, 1 + nf + k, col, rows, vr_doc_esc(a, r->c->labels[sr->track[k]]));
+		unit_column(a, t, 1 + nf + k, col, rows, vr_doc_esc(a, r->c->labels[sr->track[k]]), r, VR_DIM_LENGTH,
+			    NULL, sr->track[k]);
 	}
 	t->title = vr_doc_str(a, "Parameter study: %s", vr_doc_esc(a, sr->parameter));
 	t->note = vr_doc_str(

@@ -32,14 +32,10 @@ static void fmt_num(char *buf, size_t size, double v, int sig)
 	vr_format_num(buf, size, v, 0, sig);
 }
 
-/* Largest amplitude with its SI prefix: "34.77 µm". */
-void vr_text_length(char *buf, size_t size, double v)
+/* A displacement of DOF j with its unit: "34.77 µm", "1.2 mrad", "0.0235 in". */
+void vr_text_length(const struct vr_results *r, size_t j, char *buf, size_t size, double v)
 {
-	const char *p;
-	double sc = vr_format_si(v, &p);
-	char n[48];
-	vr_format_num(n, sizeof n, v * sc, 0, 4);
-	snprintf(buf, size, "%s %sm", n, p); /* a number never ends a line without its unit */
+	vr_units_text(r->c->shown, vr_case_dim(r->c, j, VR_DIM_LENGTH), v, 4, buf, size);
 }
 
 /* The operating speed in the case's own terms: rpm for a machine whose
@@ -106,7 +102,7 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 	} else if (!strcmp(key, "largest")) {
 		vr_format_escape(buf, size, c->labels[h->largest]);
 	} else if (!strcmp(key, "largest_amplitude")) {
-		vr_text_length(buf, size, h->amp[h->largest]);
+		vr_text_length(r, h->largest, buf, size, h->amp[h->largest]);
 	} else if (!strcmp(key, "lowest_frequency")) {
 		fmt_num(buf, size, m->omega[m->rigid < m->count ? m->rigid : 0], 6);
 	} else if (!strcmp(key, "highest_frequency")) {
@@ -278,7 +274,7 @@ static char *forced_summary(struct vr_arena *a, const struct vr_results *r)
 	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
 	char amp[64], name[400];
 	size_t big = vr_results_largest(r);
-	vr_text_length(amp, sizeof amp, r->peak ? r->peak[big] : h->amp[big]);
+	vr_text_length(r, big, amp, sizeof amp, r->peak ? r->peak[big] : h->amp[big]);
 	vr_figure_dof_name(r, big, name, sizeof name);
 	return vr_doc_str(a,
 			  "<b>Summary.</b> The lowest natural frequency is %s. Driven at %s, the model "
@@ -340,7 +336,7 @@ static void free_conclusion(struct vr_doc *d, const struct vr_results *r, const 
 		slow = tr->settle[j] > tr->settle[slow] ? j : slow;
 	}
 	char pk[64], nb[400], ns[400];
-	vr_text_length(pk, sizeof pk, tr->peak[big]);
+	vr_text_length(r, big, pk, sizeof pk, tr->peak[big]);
 	vr_figure_dof_name(r, big, nb, sizeof nb);
 	vr_figure_dof_name(r, slow, ns, sizeof ns);
 	bool done = tr->settle[slow] < tr->duration * 0.999;
@@ -411,12 +407,12 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 	const struct vr_modal *m = r->modes;
 	size_t order[3], top = vr_response_largest(h, 3, order), nm = m->count;
 	char a0[64], buf[2000], name[400];
-	vr_text_length(a0, sizeof a0, h->amp[order[0]]);
+	vr_text_length(r, order[0], a0, sizeof a0, h->amp[order[0]]);
 	vr_figure_dof_name(r, order[0], name, sizeof name);
 	int o = snprintf(buf, sizeof buf, "• The largest vibration is at %s: %s (0-to-peak)", name, a0);
 	for (size_t i = 1; i < top; i++) {
 		char ai[64], ni[400];
-		vr_text_length(ai, sizeof ai, h->amp[order[i]]);
+		vr_text_length(r, order[i], ai, sizeof ai, h->amp[order[i]]);
 		vr_figure_dof_name(r, order[i], ni, sizeof ni);
 		o += snprintf(
 			buf + o, sizeof buf - (size_t)o, "%s %s (%s, %s of the largest)",
@@ -538,7 +534,7 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct
 	const struct vr_case *c = r->c;
 	vr_doc_heading(d, vr_doc_esc(&d->a, se->text), f->heading);
 	char base[64];
-	vr_text_length(base, sizeof base, r->h->amp[ms->target]);
+	vr_text_length(r, ms->target, base, sizeof base, r->h->amp[ms->target]);
 	vr_doc_text(d,
 		    vr_doc_str(&d->a,
 			       "The steady-state amplitude at %s is %s. Of the changes tried (%s spring halved and "
@@ -557,17 +553,18 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct
 		if (me->target_change >= -0.01 || me->worst_other > 0.2)
 			continue;
 		char len[64];
-		vr_text_length(len, sizeof len, me->amp[ms->target]);
+		vr_text_length(r, ms->target, len, sizeof len, me->amp[ms->target]);
 		char extra[300] = "";
 		if (me->absorber_amp > 0) {
 			char la[64];
 			bool frahm = me->kind == VR_MEASURE_FRAHM;
-			vr_text_length(la, sizeof la, me->absorber_amp);
+			vr_text_length(r, ms->target, la, sizeof la, me->absorber_amp);
 			snprintf(extra, sizeof extra,
-				 " The absorber (k = %s N/m, c = %s N s/m) itself moves %s: its mounting must take "
-				 "that.",
+				 " The absorber (k = %s %s, c = %s %s) itself moves %s: its mounting must take that.",
 				 vr_doc_num(&d->a, frahm ? ms->frahm_k : ms->tva_k, 3),
-				 vr_doc_num(&d->a, frahm ? ms->frahm_c : ms->tva_c, 3), la);
+				 vr_units_si(vr_case_dim(c, ms->target, VR_DIM_STIFFNESS)),
+				 vr_doc_num(&d->a, frahm ? ms->frahm_c : ms->tva_c, 3),
+				 vr_units_si(vr_case_dim(c, ms->target, VR_DIM_DAMPING)), la);
 		}
 		vr_doc_text(d,
 			    vr_doc_str(&d->a, "%zu. %s: the amplitude falls to %s (%s %%)%s.%s", ++said,

@@ -19,8 +19,8 @@
 
 /* The elastic mode nearest the forcing frequency. */
 size_t vr_text_nearest_mode(const struct vr_results *r);
-/* A length with its SI prefix: "34.77 µm". */
-void vr_text_length(char *buf, size_t size, double v);
+/* A displacement of DOF j with its unit: "34.77 µm", "1.2 mrad". */
+void vr_text_length(const struct vr_results *r, size_t j, char *buf, size_t size, double v);
 /* The value of placeholder key in the arena ("" when unknown). */
 char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_results *r);
 

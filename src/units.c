@@ -111,15 +111,64 @@ void vr_units_shown_si(struct vr_units_shown *u)
 
 double vr_units_pick(const struct vr_units_shown *u, enum vr_dim dim, double maxabs, char *unit, size_t size)
 {
-	const struct vr_show *s = &u->dim[dim];
-	if (!s->prefixed) {
-		snprintf(unit, size, "%s", s->symbol);
-		return s->scale;
+	bool prefixed = u ? u->dim[dim].prefixed : dim == VR_DIM_LENGTH || dim == VR_DIM_ANGLE;
+	const char *symbol = u ? u->dim[dim].symbol : dims[dim].print;
+	if (!prefixed) {
+		snprintf(unit, size, "%s", symbol);
+		return u ? u->dim[dim].scale : 1;
 	}
 	const char *p;
 	double k = vr_format_si(maxabs, &p);
-	snprintf(unit, size, "%s%s", p, s->symbol);
+	snprintf(unit, size, "%s%s", p, symbol);
 	return k;
+}
+
+static bool one_dim(const enum vr_dim *d, size_t k)
+{
+	for (size_t i = 1; i < k; i++)
+		if (d[i] != d[0])
+			return false;
+	return true;
+}
+
+double vr_units_pick_mixed(const struct vr_units_shown *u, const enum vr_dim *dims_, size_t k, double maxabs,
+			   char *unit, size_t size)
+{
+	if (one_dim(dims_, k))
+		return vr_units_pick(u, k ? dims_[0] : VR_DIM_LENGTH, maxabs, unit, size);
+	const char *p;
+	double sc = vr_format_si(maxabs, &p);
+	size_t len = 0;
+	unit[0] = 0;
+	for (size_t i = 0; i < k; i++) {
+		bool seen = false;
+		for (size_t q = 0; q < i; q++)
+			seen |= dims_[q] == dims_[i];
+		if (!seen && len < size)
+			len += (size_t)snprintf(unit + len, size - len, "%s%s%s", len ? ", " : "", p,
+						dims[dims_[i]].print);
+	}
+	return sc;
+}
+
+void vr_units_member(const struct vr_units_shown *u, const enum vr_dim *dims_, size_t k, enum vr_dim d, double maxabs,
+		     char *unit, size_t size)
+{
+	if (one_dim(dims_, k)) {
+		vr_units_pick(u, d, maxabs, unit, size);
+		return;
+	}
+	const char *p;
+	vr_format_si(maxabs, &p);
+	snprintf(unit, size, "%s%s", p, dims[d].print);
+}
+
+void vr_units_text(const struct vr_units_shown *u, enum vr_dim dim, double v, int sig, char *buf, size_t size)
+{
+	char unit[40], n[48];
+	double sc = vr_units_pick(u, dim, fabs(v), unit, sizeof unit);
+	vr_format_num(n, sizeof n, v * sc, 0, sig);
+	snprintf(buf, size, "%s %s", n, unit); /* a no-break space: a number never ends a line without its unit */
 }
 
 void vr_units_free(struct vr_units *u)

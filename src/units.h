@@ -77,8 +77,23 @@ struct vr_units_shown {
 void vr_units_shown_si(struct vr_units_shown *u);
 
 /* The multiplier and unit text for values of dim up to maxabs (SI):
- * "µm" and 1e6, or "in" and 39.37; unit gets at most size bytes. */
+ * "µm" and 1e6, or "in" and 39.37; unit gets at most size bytes.  u NULL:
+ * SI. */
 double vr_units_pick(const struct vr_units_shown *u, enum vr_dim dim, double maxabs, char *unit, size_t size);
+
+/* The same for k values of different dims sharing one scale (an axis, a
+ * column): one dim as above; mixed ones (lengths and angles) in SI with
+ * one prefix, every symbol named: "mm, mrad". */
+double vr_units_pick_mixed(const struct vr_units_shown *u, const enum vr_dim *dims, size_t k, double maxabs, char *unit,
+			   size_t size);
+
+/* The unit of values of dim d among them, on that shared scale: "mm" or
+ * "mrad". */
+void vr_units_member(const struct vr_units_shown *u, const enum vr_dim *dims, size_t k, enum vr_dim d, double maxabs,
+		     char *unit, size_t size);
+
+/* One value with its unit, sig significant digits: "12.35 µm", "0.02354 in". */
+void vr_units_text(const struct vr_units_shown *u, enum vr_dim dim, double v, int sig, char *buf, size_t size);
 
 /* The unit system: created on first use, freed by its owner. */
 struct vr_units;

@@ -13,7 +13,7 @@ layer_of() {
 	model | modal | response | sweep | critical | transient | measures | reference | elements | cmodes | refnote | results) echo 2 ;;
 	output | export) echo 3 ;;
 	analyse) echo 4 ;;
-	plot | figures | modefig | schematic | sweepfig | speedmap | studyfig | template | doc | tables | text | pages | report) echo 5 ;;
+	plot | figures | modefig | schematic | schemnet | sweepfig | speedmap | studyfig | template | doc | tables | text | pages | report) echo 5 ;;
 	main) echo 6 ;;
 	*) echo "" ;;
 	esac

@@ -131,6 +131,14 @@ sed 's/{name: k1, between: \[headstock, bed\], stiffness: 2.0e5}/{name: k1, betw
 	! grep -q '"rad_s": \[29.59' "$tmp/set/results.json" &&
 	ok || bad "--set springs.k1.stiffness=4e5 differs from the case file edited to 4e5"
 
+# a shaft of rotations prints rotational units only: no kg (but kg·m²), N/m,
+# N s/m, mm, µm or "x positive" in any template's report (issue 14)
+for t in "$root"/templates/*.yaml; do
+	txt="$tmp/$(basename "$t" .yaml)-torsional-shaft/report.txt"
+	left=$(sed 's/kg·m//g; s/N·m//g' "$txt" | grep -E '\bkg\b|N/m\b|N s/m|\bmm\b|µm|x positive|\(m\)|\bm/N' | head -3)
+	[ -s "$txt" ] && [ -z "$left" ] && ok || bad "$(basename "$t"): translational units in the shaft's report: $left"
+done
+
 "$prog" -q --check --set springs.k9.stiffness=1 "$root/cases/lathe.yaml" 2>"$tmp/err"
 [ $? = 64 ] && grep -qx "<command line>:1:1: error: --set 'springs.k9.stiffness' names no spring (did you mean 'springs.k1.stiffness'?)" "$tmp/err" &&
 	ok || bad "--set unknown spring: $(cat "$tmp/err")"
