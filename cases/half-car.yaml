@@ -4,12 +4,13 @@
 # Mechanical Vibrations, example 5.9 (m = 1000 kg, J = 810 kg m^2, front axle
 # l1 = 1.0 m ahead of the centre of mass, rear l2 = 1.5 m behind,
 # k1 = 18 kN/m, k2 = 22 kN/m), with dampers c1 = 1200, c2 = 1500 N s/m.
-# The pitch DOF is an angle: until DOF kinds exist (issue 14) the report
-# prints it in length units.
+# The pitch DOF is a rotation (matrices.kinds): the report prints it in
+# mrad.  cases/half-car-body.yaml is the same car as a rigid body.
 title: Bounce–pitch car on a road reaching the rear axle later
 source: S. S. Rao, Mechanical Vibrations, example 5.9 (numbers), with dampers added
 matrices:
   labels: [{name: bounce, label: Body bounce}, {name: pitch, label: Body pitch}]
+  kinds: [translation, rotation]
   mass: [1000, 810]
   # K = [[k1 + k2, -k1 l1 + k2 l2], [-k1 l1 + k2 l2, k1 l1^2 + k2 l2^2]], C likewise
   stiffness: [[40000, 15000], [15000, 67500]]

@@ -12,6 +12,7 @@
  */
 #include "case.h"
 #include "caseanalysis.h"
+#include "casebody.h"
 #include "caseexcite.h"
 #include "casewalk.h"
 #include "mtx.h"
@@ -56,18 +57,20 @@ static enum vr_status check_unique_names(struct vr_casewalk *x, yaml_node_t *con
 /* masses[].kind and matrices.kinds, in enum vr_kind order */
 static const char *const kinds[] = {"translation", "rotation"};
 
-static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq)
+static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq, yaml_node_t *bodies)
 {
 	static const struct vr_field tab[] = {{"name", true}, {"label", false}, {"mass", true}, {"kind", false}};
 	struct vr_case *c = x->c;
 	enum vr_status s;
-	if ((s = list(x, seq, "masses")))
+	if ((seq && (s = list(x, seq, "masses"))) || (bodies && (s = list(x, bodies, "bodies"))))
 		return s;
-	c->n = c->nkinds = seq_len(seq);
+	size_t nm = seq ? seq_len(seq) : 0, nb = bodies ? seq_len(bodies) : 0;
+	c->n = c->nkinds = nm + 2 * nb; /* a body is two DOFs */
 	if (c->n == 0)
-		return at(x, seq, "masses is an empty list (expected at least one mass)");
+		return at(x, seq ? seq : bodies, "%s is an empty list (expected at least one %s)",
+			  seq ? "masses" : "bodies", seq ? "mass" : "body");
 	if (c->n > VR_MAX_DOF)
-		return at(x, seq,
+		return at(x, seq ? seq : bodies,
 			  "%zu masses exceed the limit of %d degrees of freedom (expected a smaller "
 			  "model: the dense solve is O(n^3))",
 			  c->n, VR_MAX_DOF);
@@ -75,7 +78,8 @@ static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq)
 	if (!ALLOC(x, c->names, c->n) || !ALLOC(x, c->labels, c->n) || !ALLOC(x, c->dof_loc, c->n) ||
 	    !ALLOC(x, c->mass, c->n) || !ALLOC(x, c->kind, c->n) || !ALLOC(x, nodes, c->n))
 		return x->y.d->status;
-	for (size_t i = 0; i < c->n; i++) {
+	s = VR_OK;
+	for (size_t i = 0; i < nm; i++) {
 		yaml_node_t *v[4], *m = seq_at(x, seq, i);
 		size_t kind = VR_TRANSLATION;
 		nodes[i] = m;
@@ -95,6 +99,10 @@ static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq)
 			break;
 		}
 	}
+	for (size_t i = 0; !s && i < nb; i++)
+		nodes[nm + 2 * i] = nodes[nm + 2 * i + 1] = seq_at(x, bodies, i);
+	if (!s && bodies)
+		s = vr_casebody_parse(x, bodies, nm);
 	if (!s)
 		s = check_unique_names(x, nodes);
 	free(nodes);
@@ -144,8 +152,8 @@ static enum vr_status parse_springs(struct vr_casewalk *x, yaml_node_t *seq)
 				  "between lists %zu ends (expected exactly two: two masses, or a "
 				  "mass and ground)",
 				  seq_len(v[1]));
-		if ((s = vr_casewalk_dof_ref(x, seq_at(x, v[1], 0), "spring end", true, &sp->a)) ||
-		    (s = vr_casewalk_dof_ref(x, seq_at(x, v[1], 1), "spring end", true, &sp->b)))
+		if ((s = vr_casebody_end(x, seq_at(x, v[1], 0), &sp->a, &sp->ra, &sp->arm_a)) ||
+		    (s = vr_casebody_end(x, seq_at(x, v[1], 1), &sp->b, &sp->rb, &sp->arm_b)))
 			return s;
 		if (sp->a == sp->b)
 			return at(x, v[1],
@@ -477,6 +485,7 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 		{"title", true},     {"description", false}, {"source", false},	 {"masses", false},
 		{"springs", false},  {"matrices", false},    {"damping", false}, {"excitation", false},
 		{"analysis", false}, {"reference", false},   {"report", false},	 {"study", false},
+		{"bodies", false},
 	};
 	enum {
 		TITLE,
@@ -491,6 +500,7 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 		REFERENCE,
 		REPORT,
 		STUDY,
+		BODIES,
 		NF
 	};
 	struct vr_case *c = x->c;
@@ -506,17 +516,19 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 	    (v[SOURCE] && (s = text(x, v[SOURCE], "source", &c->source))) ||
 	    (v[REPORT] && (s = vr_caseanalysis_front(x, v[REPORT]))))
 		return s;
-	if (v[MATRICES] && (v[MASSES] || v[SPRINGS]))
+	if (v[MATRICES] && (v[MASSES] || v[SPRINGS] || v[BODIES]))
 		return at(x, v[MATRICES],
 			  "matrices given together with %s (expected either masses/springs or "
 			  "matrices, not both)",
-			  v[MASSES] ? "masses" : "springs");
+			  v[MASSES]   ? "masses"
+			  : v[BODIES] ? "bodies"
+				      : "springs");
 	if (v[MATRICES]) {
 		c->form = VR_FORM_MATRICES;
 		s = parse_matrices(x, v[MATRICES]);
-	} else if (v[MASSES]) {
+	} else if (v[MASSES] || v[BODIES]) {
 		c->form = VR_FORM_TOPOLOGY;
-		s = parse_masses(x, v[MASSES]);
+		s = parse_masses(x, v[MASSES], v[BODIES]);
 		if (!s && v[SPRINGS])
 			s = parse_springs(x, v[SPRINGS]);
 		if (!s && !v[SPRINGS])
@@ -717,6 +729,10 @@ enum vr_status vr_case_forcing(struct vr_case *c, struct vr_diag *d)
 			}
 		re[f->dof] += f->amp * cos(f->phase);
 		im[f->dof] += f->amp * sin(f->phase);
+		if (f->rot != VR_GROUND) { /* off a body's centre: its moment about the centre as well */
+			re[f->rot] += f->arm * f->amp * cos(f->phase);
+			im[f->rot] += f->arm * f->amp * sin(f->phase);
+		}
 	}
 	for (size_t j = 0; j < n; j++) { /* at the running speed, with m e w^2 */
 		double fr, fi;

@@ -43,6 +43,18 @@ struct vr_spring {
 	double damping;	   /* N s/m, >= 0 */
 	size_t support;	   /* a grounded spring: the support (index) its floor end moves with, SIZE_MAX: fixed */
 	struct vr_loc loc; /* the spring's mapping */
+	/* an end on a rigid body off its centre ({body, offset}): the point
+	 * moves x + arm theta, with theta the body's rotation DOF ra (rb);
+	 * VR_GROUND where the end has no lever */
+	size_t ra, rb;
+	double arm_a, arm_b; /* m */
+};
+
+/* A rigid body of bodies: two DOFs, its centre's translation (dof) and its
+ * rotation (dof + 1, named NAME_pitch). */
+struct vr_body {
+	size_t dof;
+	struct vr_loc loc;
 };
 
 /* One entry of excitation.forces. */
@@ -52,6 +64,8 @@ struct vr_force {
 	double amp, phase; /* as written (phase rad) */
 	double order;	   /* multiple of the running speed it acts at (1: the running speed) */
 	struct vr_loc loc;
+	size_t rot; /* a force on a body off its centre: the rotation DOF its moment arm * F acts on, else VR_GROUND */
+	double arm; /* m */
 };
 
 /* The forces at one order besides the running speed, summed like the
@@ -158,6 +172,8 @@ struct vr_case {
 	double *mass;		   /* n masses, kg (topology form; NULL otherwise) */
 	struct vr_spring *springs; /* nsprings, in file order */
 	size_t nsprings;
+	struct vr_body *bodies; /* nbodies rigid bodies, after the masses in DOF order */
+	size_t nbodies;
 
 	/* matrix form: row-major n*n, already multiplied by the scale factors */
 	double *M, *K, *C; /* C may be NULL */
@@ -271,6 +287,22 @@ void vr_case_free(struct vr_case *c);
 
 /* Index of the DOF whose name (or, failing that, label) is s; SIZE_MAX if none. */
 size_t vr_case_find_dof(const struct vr_case *c, const char *s);
+
+/* A spring's stretch as a weighted sum of DOFs, sum w[i] x[dof[i]]: end a
+ * counts +1, end b -1, and a body end's lever adds arm x its rotation;
+ * the floor has no term.  Returns how many terms (at most 4). */
+static inline size_t vr_case_spring_terms(const struct vr_spring *sp, size_t dof[4], double w[4])
+{
+	size_t k = 0;
+	const size_t e[4] = {sp->a, sp->ra, sp->b, sp->rb};
+	const double v[4] = {1, sp->arm_a, -1, -sp->arm_b};
+	for (int i = 0; i < 4; i++)
+		if (e[i] != VR_GROUND && (i % 2 == 0 || v[i] != 0)) {
+			dof[k] = e[i];
+			w[k++] = v[i];
+		}
+	return k;
+}
 
 /* DOF j's kind (a hand-built case without kinds is all translations). */
 static inline enum vr_kind vr_case_kind(const struct vr_case *c, size_t j)

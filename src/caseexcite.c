@@ -6,6 +6,7 @@
  * model is model's and response's job.
  */
 #include "caseexcite.h"
+#include "casebody.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -118,12 +119,11 @@ static bool order_slot(struct vr_case *c, double order)
 static enum vr_status parse_force(struct vr_casewalk *x, yaml_node_t *m, const struct vr_field *ftab)
 {
 	struct vr_case *c = x->c;
-	yaml_node_t *f[5];
-	size_t j;
-	double amp, ph = 0, order = 1;
+	yaml_node_t *f[6];
+	size_t j, rot;
+	double amp, ph = 0, order = 1, arm;
 	enum vr_status s;
-	if ((s = fields(x, m, "a force", ftab, 5, f)) ||
-	    (s = vr_casewalk_dof_ref(x, f[0], "force location", false, &j)))
+	if ((s = fields(x, m, "a force", ftab, 6, f)) || (s = vr_casebody_force_point(x, f[0], f[5], &j, &rot, &arm)))
 		return s;
 	if (!f[1] == !f[3])
 		return at(x, m, "%s (expected exactly one of amplitude (N) or unbalance (m e, kg m))",
@@ -147,7 +147,7 @@ static enum vr_status parse_force(struct vr_casewalk *x, yaml_node_t *m, const s
 	if (order != 1 && !order_slot(c, order))
 		return at(x, f[4], "a %zuth forcing order (expected at most %d orders besides the running speed)",
 			  (size_t)VR_MAX_ORDERS + 1, VR_MAX_ORDERS);
-	c->forces[c->nforces++] = (struct vr_force){j, f[3] != NULL, amp, ph, order, loc_of(m)};
+	c->forces[c->nforces++] = (struct vr_force){j, f[3] != NULL, amp, ph, order, loc_of(m), rot, arm};
 	return VR_OK;
 }
 
@@ -397,8 +397,8 @@ enum vr_status vr_caseexcite_parse(struct vr_casewalk *x, yaml_node_t *map)
 {
 	static const struct vr_field tab[] = {{"speed_rpm", false}, {"omega", false},  {"frequency_hz", false},
 					      {"speed", false},	    {"forces", false}, {"base", false}};
-	static const struct vr_field ftab[] = {
-		{"at", true}, {"amplitude", false}, {"phase", false}, {"unbalance", false}, {"order", false}};
+	static const struct vr_field ftab[] = {{"at", true},	     {"amplitude", false}, {"phase", false},
+					       {"unbalance", false}, {"order", false},	   {"offset", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[6], **vf = v + 1; /* vf[3]: forces, vf[4]: base (v[3]: speed) */
 	enum vr_status s;

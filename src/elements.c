@@ -25,10 +25,12 @@ static void element_at(const struct vr_case *c, size_t i, double w, const double
 	double yr = 0, yi = 0;
 	if (sp->support != SIZE_MAX)
 		vr_case_floor_at(c, sp->support, w, &yr, &yi);
-	double complex y = CMPLX(yr, yi);
-	double complex xa = sp->a == VR_GROUND ? y : CMPLX(re[sp->a], im[sp->a]);
-	double complex xb = sp->b == VR_GROUND ? y : CMPLX(re[sp->b], im[sp->b]);
-	*rel = xa - xb;
+	double complex y = CMPLX(yr, yi), st = 0;
+	size_t dof[4];
+	double wt[4];
+	for (size_t t = 0, nt = vr_case_spring_terms(sp, dof, wt); t < nt; t++) /* a body end's lever included */
+		st += wt[t] * CMPLX(re[dof[t]], im[dof[t]]);
+	*rel = st + (sp->a == VR_GROUND ? y : 0) - (sp->b == VR_GROUND ? y : 0);
 	*force = CMPLX(sp->stiffness, w * sp->damping) * *rel;
 }
 

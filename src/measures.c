@@ -233,6 +233,21 @@ static enum vr_status work_nominal(struct work *k, struct vr_diag *d)
 	return VR_OK;
 }
 
+/* A spring's stretch in X and in lam (the adjoint) along its terms. */
+static void stretch(const struct vr_spring *sp, const double complex *X, const double complex *lam, double complex *ux,
+		    double complex *ul)
+{
+	size_t dof[4];
+	double w[4];
+	if (sp->ra == VR_GROUND && sp->rb == VR_GROUND)
+		return; /* the two ends' difference already */
+	*ux = *ul = 0;
+	for (size_t t = 0, nt = vr_case_spring_terms(sp, dof, w); t < nt; t++) {
+		*ux += w[t] * X[dof[t]];
+		*ul += w[t] * lam[dof[t]];
+	}
+}
+
 /* Sensitivities by the adjoint: Z is symmetric, so with lam = Z^-1 e_t the
  * target's dX = -lam^T (dZ X), one solve for every parameter. */
 static void sensitivities(struct work *k)
@@ -269,6 +284,8 @@ static void sensitivities(struct work *k)
 		}
 		double complex ux = (a != VR_GROUND ? X[a] : 0) - (b != VR_GROUND ? X[b] : 0);
 		double complex ul = (a != VR_GROUND ? lam[a] : 0) - (b != VR_GROUND ? lam[b] : 0);
+		if (p >= n) /* a spring's stretch, a body end's lever included */
+			stretch(&c->springs[(p - n) / 2], X, lam, &ux, &ul);
 		double complex dX = -scale * ux * ul;
 		sv->index = p;
 		sv->dA_dp = A > 0 ? creal(conj(X[k->target]) * dX) / A : 0;
@@ -347,10 +364,15 @@ static enum vr_status variant(const struct work *k, const struct change *ch, dou
 		zeta[i] = ch->modal ? c->zeta[i < n ? i : n - 1] : 0;
 	vr_model_forces_at(k->m, c, ch->wv, fr, fi);
 	double complex push = ch->delta * change_floor(c, ch);
-	size_t j = ch->a == VR_GROUND ? ch->b : ch->a;
-	if (push != 0) {
-		fr[j] += creal(push);
-		fi[j] += cimag(push);
+	if (push != 0) { /* along the changed spring's terms: a body end's lever takes its moment */
+		const struct vr_spring *sp = &c->springs[ch->spring];
+		size_t dof[4];
+		double w[4];
+		for (size_t t = 0, nt = vr_case_spring_terms(sp, dof, w); t < nt; t++) {
+			double sign = sp->b == VR_GROUND ? w[t] : -w[t];
+			fr[dof[t]] += sign * creal(push);
+			fi[dof[t]] += sign * cimag(push);
+		}
 	}
 	if ((s = vr_modal_solve(N, k->M2, k->K2, &md, d)))
 		goto done;
@@ -440,7 +462,7 @@ static enum vr_status spring_changes(struct work *k, const struct vr_spring *sp,
 		double dk = (factors[f] - 1) * sp->stiffness;
 		if (!k->large) {
 			copy_nominal(k);
-			vr_model_stamp(k->K2, n, sp->a, sp->b, dk);
+			vr_model_stamp_spring(k->K2, n, sp, dk);
 		}
 		ch.kind = VR_MEASURE_SPRING;
 		ch.factor = factors[f];
@@ -458,7 +480,7 @@ static enum vr_status spring_changes(struct work *k, const struct vr_spring *sp,
 	double add = sp->damping > 0 ? sp->damping : 2 * 0.1 * sqrt(sp->stiffness * mref);
 	if (!k->large) {
 		copy_nominal(k);
-		vr_model_stamp(k->C2, n, sp->a, sp->b, add);
+		vr_model_stamp_spring(k->C2, n, sp, add);
 	}
 	if (sp->damping > 0)
 		snprintf(what, sizeof what, "double the damper of %s (%s–%s)", name, ea, eb);
@@ -601,8 +623,13 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 	sensitivities(&k);
 	size_t npick = pick_springs(&k);
 	k.ms->springs_tried = npick;
-	for (size_t q = 0; q < npick && !s; q++)
-		s = spring_changes(&k, &c->springs[k.pick[q]], d);
+	for (size_t q = 0; q < npick && !s; q++) {
+		const struct vr_spring *sp = &c->springs[k.pick[q]];
+		/* the low-rank update of a large model changes two ends; a lever's
+		 * spring is tried on models solved whole only */
+		if (!k.large || (sp->ra == VR_GROUND && sp->rb == VR_GROUND))
+			s = spring_changes(&k, sp, d);
+	}
 	if (s || (s = speed_changes(&k, d)) || (s = absorber_changes(&k, d)))
 		goto done;
 	rank_changes(k.ms, h, k.A);

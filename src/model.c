@@ -36,6 +36,20 @@ void vr_model_stamp(double *A, size_t n, size_t a, size_t b, double v)
 	}
 }
 
+void vr_model_stamp_spring(double *A, size_t n, const struct vr_spring *sp, double v)
+{
+	size_t dof[4];
+	double w[4];
+	size_t nt = vr_case_spring_terms(sp, dof, w);
+	if (sp->ra == VR_GROUND && sp->rb == VR_GROUND) {
+		vr_model_stamp(A, n, sp->a, sp->b, v); /* no lever: the plain two-end stamp */
+		return;
+	}
+	for (size_t i = 0; i < nt; i++)
+		for (size_t j = 0; j < nt; j++)
+			A[dof[i] * n + dof[j]] += v * w[i] * w[j];
+}
+
 /* Symmetric matrix from the case: reject visible asymmetry, remove round-off. */
 static enum vr_status symmetric(const struct vr_case *c, double *A, const char *what, struct vr_loc loc, double *defect,
 				struct vr_diag *d)
@@ -142,12 +156,17 @@ static void support_push(const struct vr_model *m, const struct vr_case *c, size
 		*cd = sup->c ? sup->c[j] : sup->k ? 0 : m->c_ground[j];
 		return;
 	}
-	for (size_t i = 0; i < c->nsprings; i++) {
+	for (size_t i = 0; i < c->nsprings; i++) { /* the floor end pulls along the spring's terms */
 		const struct vr_spring *sp = &c->springs[i];
-		if (sp->support == s && (sp->a == j || sp->b == j)) {
-			*k += sp->stiffness;
-			*cd += sp->damping;
-		}
+		size_t dof[4];
+		double w[4];
+		size_t nt = sp->support == s ? vr_case_spring_terms(sp, dof, w) : 0;
+		for (size_t t = 0; t < nt; t++)
+			if (dof[t] == j) {
+				double sign = sp->b == VR_GROUND ? 1 : -1; /* the floor is end b, or end a */
+				*k += sign * w[t] * sp->stiffness;
+				*cd += sign * w[t] * sp->damping;
+			}
 	}
 }
 
@@ -202,9 +221,9 @@ enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out, struc
 			m->M[i * n + i] = c->mass[i];
 		for (size_t k = 0; k < c->nsprings; k++) {
 			const struct vr_spring *sp = &c->springs[k];
-			vr_model_stamp(m->K, n, sp->a, sp->b, sp->stiffness);
+			vr_model_stamp_spring(m->K, n, sp, sp->stiffness);
 			if (m->C)
-				vr_model_stamp(m->C, n, sp->a, sp->b, sp->damping);
+				vr_model_stamp_spring(m->C, n, sp, sp->damping);
 		}
 	} else {
 		/* the case's matrices become the model's: a large model is held once */

@@ -82,6 +82,9 @@ void vr_model_free(struct vr_model *m);
 /* Adds an element of value v between DOFs a and b (either may be VR_GROUND)
  * of a row-major N x N matrix: the way springs and dampers enter K and C. */
 void vr_model_stamp(double *A, size_t N, size_t a, size_t b, double v);
+/* A spring's v (its stiffness or damping) into A along its stretch
+ * (vr_case_spring_terms): v w w^T, the lever of a body end included. */
+void vr_model_stamp_spring(double *A, size_t N, const struct vr_spring *sp, double v);
 
 /* Largest |A_ij - A_ji| relative to the largest |A_ij| (0 for a zero matrix). */
 double vr_model_asymmetry(size_t n, const double *A);

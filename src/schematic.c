@@ -121,14 +121,34 @@ static void force_text(const struct vr_results *r, size_t i, char *t, size_t siz
 	snprintf(t, size, "%s %s", fa, fu);
 }
 
-static void block_texts(const struct vr_results *r, size_t i, char *name, size_t nsize, char *sub, size_t ssize)
+/* DOF i's "x₁ · 50 kg". */
+static void dof_mass(const struct vr_results *r, size_t i, char *buf, size_t size)
 {
 	char m[48], xs[32], mu[40];
 	double v = r->model->M[i * r->c->n + i], sc = vr_results_unit(r, i, VR_DIM_MASS, v, mu, sizeof mu);
-	vr_format_escape(name, nsize, r->c->labels[i]);
 	vr_format_num(m, sizeof m, v * sc, 0, -4);
 	vr_format_subscript(xs, sizeof xs, vr_results_coord(r, i), i + 1);
-	snprintf(sub, ssize, "%s · %s %s", xs, m, mu);
+	snprintf(buf, size, "%s · %s %s", xs, m, mu);
+}
+
+/* Is DOF i a rigid body's centre (drawn as a bar, with its rotation)? */
+static bool is_bar(const struct vr_results *r, size_t i)
+{
+	for (size_t b = 0; b < r->c->nbodies; b++)
+		if (r->c->bodies[b].dof == i)
+			return true;
+	return false;
+}
+
+static void block_texts(const struct vr_results *r, size_t i, char *name, size_t nsize, char *sub, size_t ssize)
+{
+	char a[100], b[100] = "";
+	bool bar = is_bar(r, i);
+	vr_format_escape(name, nsize, r->c->labels[i]);
+	dof_mass(r, i, a, sizeof a);
+	if (bar)
+		dof_mass(r, i + 1, b, sizeof b);
+	snprintf(sub, ssize, "%s%s%s", a, bar ? ", " : "", b);
 }
 
 /* The width a block needs for its name and its mass line. */
@@ -165,8 +185,14 @@ static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 {
 	size_t n = nt->n;
 	double widest = 0;
+	nt->bar_px = 60; /* a bar to scale, at most 170 units from its centre to its farthest point */
+	for (size_t i = 0; i < n; i++)
+		if (nt->role[i] == VR_ROLE_BAR && nt->reach[i] > 0)
+			nt->bar_px = fmin(nt->bar_px, 170 / nt->reach[i]);
 	for (size_t i = 0; i < n; i++) {
-		double w = block_width(cr, f, r, i);
+		double w = nt->role[i] == VR_ROLE_HIDDEN ? 0 : block_width(cr, f, r, i);
+		if (nt->role[i] == VR_ROLE_BAR)
+			w = fmax(w, 2 * nt->reach[i] * nt->bar_px + 36);
 		widest = fmax(widest, w);
 		nt->bw[i] = o->horiz ? BLOCK_H : w;
 		along[i] = o->horiz ? w : BLOCK_H;
@@ -233,6 +259,9 @@ struct snake {
 
 static bool is_chain(const struct vr_net *nt)
 {
+	for (size_t i = 0; i < nt->n; i++)
+		if (nt->role[i] != VR_ROLE_BLOCK)
+			return false; /* a rigid body's bar needs the network's room */
 	for (int L = 1; L <= nt->levels; L++) {
 		size_t cnt = 0;
 		for (size_t i = 0; i < nt->n; i++)
@@ -623,11 +652,25 @@ static double vtop(const struct place *pl, size_t i)
 
 /* Spring, dashpot or both side by side for one link, with its label beside
  * it: right of it upright, below it turned. */
+/* Where a link meets the bar at one of its ends: the bar's centre plus
+ * the end's offset to scale (the upper end first); u elsewhere. */
+static double lever_u(const struct vr_net *nt, const struct vr_link *l, size_t up, size_t lo, double u)
+{
+	for (int e = 0; e < 2; e++) {
+		size_t end = e ? lo : up;
+		if (end != VR_GROUND && nt->role[end] == VR_ROLE_BAR)
+			return nt->x[end] + (end == l->a ? l->arm_a : l->arm_b) * nt->bar_px;
+	}
+	return u;
+}
+
 static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place *pl, const struct vr_link *l)
 {
 	const struct vr_net *nt = pl->nt;
 	const struct orient *o = &pl->o;
 	size_t up = l->a, lo = l->b;
+	if ((l->a != VR_GROUND && !nt->level[l->a]) || (l->b != VR_GROUND && !nt->level[l->b]))
+		return; /* at a body's rotation, which its bar stands for */
 	if (up == VR_GROUND || (lo != VR_GROUND && nt->level[lo] > nt->level[up])) {
 		up = l->b;
 		lo = l->a;
@@ -652,6 +695,8 @@ static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place 
 		u1 = u0;
 		v1 = vtop(pl, lo);
 	}
+	if (!across) /* on a bar: at its point, to scale along the body (the spring stays upright) */
+		u0 = u1 = lever_u(nt, l, up, lo, u0);
 	bool both = l->k > 0 && l->c > 0;
 	double off = both && !across ? 7 : 0;
 	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
@@ -667,6 +712,15 @@ static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place 
 		zigzag(cr, o, u0, v0, u1, v1, l->coupling);
 	} else {
 		dashpot(cr, o, u0, v0, v1);
+	}
+	for (int e = 0; e < 2 && !across; e++) { /* the point it meets a bar at */
+		size_t end = e ? lo : up;
+		if (end == VR_GROUND || nt->role[end] != VR_ROLE_BAR)
+			continue;
+		double px, py;
+		pt(o, e ? u1 : u0, e ? v1 : v0, &px, &py);
+		cairo_arc(cr, px, py, 2.2, 0, 2 * M_PI);
+		cairo_fill(cr);
 	}
 	if (lo == VR_GROUND)
 		hatch(cr, o, u1, v1, 30);
@@ -684,16 +738,55 @@ static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place 
 
 /* A mass block with its name and mass, and the force arrow beside it
  * (pointing along +x) when it is forced. */
+/* A rigid body's bar: its centre of mass marked, each force on it an
+ * arrow at its point along the bar. */
+static void bar_marks(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct place *pl,
+		      size_t i, double v)
+{
+	const struct vr_net *nt = pl->nt;
+	const struct orient *o = &pl->o;
+	double cx, cy; /* the centre of mass, an open circle on the bar's lower edge: offsets count from here */
+	pt(o, nt->x[i], v + pl->along[i], &cx, &cy);
+	cairo_set_source_rgb(cr, 1, 1, 1);
+	cairo_arc(cr, cx, cy, 3, 0, 2 * M_PI);
+	cairo_fill_preserve(cr);
+	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+	cairo_set_line_width(cr, 0.9);
+	cairo_stroke(cr);
+	for (size_t k = 0; k < r->c->nforces; k++) {
+		const struct vr_force *fo = &r->c->forces[k];
+		if (fo->dof != i)
+			continue;
+		double u = nt->x[i] + fo->arm * nt->bar_px, x, y;
+		vr_plot_rgb(cr, 1);
+		cairo_set_line_width(cr, 1.4);
+		arrow(cr, o, u, v - 2, v - 26);
+		char t[96], fa[48], fu[40];
+		double sc = vr_results_unit(r, i, VR_DIM_FORCE, fo->amp, fu, sizeof fu);
+		vr_format_num(fa, sizeof fa, fo->amp * sc, 0, -4);
+		snprintf(t, sizeof t, fo->unbalance ? "m e %s" : "%s %s", fa, fo->unbalance ? "" : fu);
+		pt(o, u + 4, v - 18, &x, &y);
+		vr_plot_text(cr, f, f->small, true, x, y, VR_LEFT, VR_MIDDLE, 0, t);
+		cairo_set_line_width(cr, 0.9);
+	}
+}
+
 static void draw_block(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct place *pl,
 		       size_t i)
 {
 	const struct vr_net *nt = pl->nt;
 	const struct orient *o = &pl->o;
+	if (nt->role[i] == VR_ROLE_HIDDEN)
+		return;
 	double xa, ya, xb, yb, v = vtop(pl, i);
 	pt(o, nt->x[i] - nt->bw[i] / 2, v, &xa, &ya);
 	pt(o, nt->x[i] + nt->bw[i] / 2, v + pl->along[i], &xb, &yb);
 	double bx = fmin(xa, xb), by = fmin(ya, yb), bw = fabs(xb - xa), bh = fabs(yb - ya);
 	mass_box(cr, f, r, i, bx, by, bw, bh);
+	if (nt->role[i] == VR_ROLE_BAR) {
+		bar_marks(cr, f, r, pl, i, v);
+		return;
+	}
 	if (!(r->c->force_amp[i] > 0))
 		return;
 	double au = nt->x[i] - nt->bw[i] / 2 - 9;
@@ -787,6 +880,10 @@ static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct v
 		 : rot < r->c->n ? " Arrows: harmonic forces and torques F sin(ωt + phase)."
 				 : " Arrows: harmonic torques T sin(ωt + phase).",
 		 r->model->physical_damping ? " Dashpots: viscous dampers." : "", floor_);
+	if (r->c->nbodies && strlen(note) + 120 < sizeof note)
+		snprintf(note + strlen(note), sizeof note - strlen(note),
+			 " Bars: rigid bodies, with their springs and forces at their offsets to scale and the centre "
+			 "of mass circled.");
 	vr_figure_footnote(cr, f, W, H, note);
 }
 

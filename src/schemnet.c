@@ -35,6 +35,17 @@ bool vr_schemnet_build(const struct vr_results *r, struct vr_net *nt)
 	nt->level = calloc(n, sizeof *nt->level);
 	nt->x = calloc(n, sizeof *nt->x);
 	nt->bw = calloc(n, sizeof *nt->bw);
+	nt->role = calloc(n, sizeof *nt->role);
+	nt->reach = calloc(n, sizeof *nt->reach);
+	if (!nt->role || !nt->reach)
+		return false;
+	for (size_t i = 0; i < c->nbodies; i++) {
+		nt->role[c->bodies[i].dof] = VR_ROLE_BAR;
+		nt->role[c->bodies[i].dof + 1] = VR_ROLE_HIDDEN;
+	}
+	for (size_t i = 0; i < c->nforces; i++) /* a force off a body's centre acts along its bar */
+		if (c->forces[i].rot != VR_GROUND)
+			nt->reach[c->forces[i].dof] = fmax(nt->reach[c->forces[i].dof], fabs(c->forces[i].arm));
 	if (!nt->links || !nt->level || !nt->x || !nt->bw)
 		return false;
 	if (c->form == VR_FORM_TOPOLOGY) {
@@ -46,6 +57,12 @@ bool vr_schemnet_build(const struct vr_results *r, struct vr_net *nt)
 			l->c = c->springs[i].damping;
 			snprintf(l->name, sizeof l->name, "%s", c->springs[i].name ? c->springs[i].name : "");
 			l->moves = c->springs[i].support != SIZE_MAX && c->supports[c->springs[i].support].moved;
+			l->arm_a = c->springs[i].arm_a;
+			l->arm_b = c->springs[i].arm_b;
+			if (l->a != VR_GROUND)
+				nt->reach[l->a] = fmax(nt->reach[l->a], fabs(l->arm_a));
+			if (l->b != VR_GROUND)
+				nt->reach[l->b] = fmax(nt->reach[l->b], fabs(l->arm_b));
 		}
 		link_units(r, nt);
 		return true;
@@ -85,6 +102,8 @@ bool vr_schemnet_build(const struct vr_results *r, struct vr_net *nt)
 
 void vr_schemnet_free(struct vr_net *nt)
 {
+	free(nt->role);
+	free(nt->reach);
 	free(nt->links);
 	free(nt->level);
 	free(nt->x);
@@ -104,7 +123,8 @@ void vr_schemnet_levels(struct vr_net *nt)
 			struct vr_link *l = &nt->links[e];
 			for (int s = 0; s < 2; s++) {
 				size_t u = s ? l->b : l->a, v = s ? l->a : l->b;
-				if (u == VR_GROUND || nt->level[u])
+				if (u == VR_GROUND || nt->level[u] || nt->role[u] == VR_ROLE_HIDDEN ||
+				    (v != VR_GROUND && nt->role[v] == VR_ROLE_HIDDEN))
 					continue;
 				int base = v == VR_GROUND ? 0 : nt->level[v];
 				if (v == VR_GROUND || base) {
@@ -115,7 +135,7 @@ void vr_schemnet_levels(struct vr_net *nt)
 		}
 		if (!changed) /* a floating part: start it on level 1 */
 			for (size_t i = 0; i < n; i++)
-				if (!nt->level[i]) {
+				if (!nt->level[i] && nt->role[i] != VR_ROLE_HIDDEN) {
 					nt->level[i] = 1;
 					changed = true;
 					break;
@@ -137,7 +157,7 @@ void vr_schemnet_levels(struct vr_net *nt)
 			bool changed = false;
 			for (size_t e = 0; e < nt->nlinks; e++) {
 				size_t u = nt->links[e].a, v = nt->links[e].b;
-				if (u == VR_GROUND || v == VR_GROUND)
+				if (u == VR_GROUND || v == VR_GROUND || !nt->level[u] || !nt->level[v])
 					continue;
 				if (nt->level[u] == nt->level[v] && deg[u] != deg[v]) {
 					nt->level[deg[u] > deg[v] ? u : v]++;

@@ -19,14 +19,22 @@ struct vr_link {
 	bool moves;			    /* to a moving part of the floor (base excitation) */
 	enum vr_dim kd, cd;		    /* what k and c measure, by the kinds of the ends */
 	const struct vr_units_shown *shown; /* the case's display units (NULL: SI) */
+	double arm_a, arm_b;		    /* where it meets a rigid body's bar, m from its centre (0: the centre) */
 };
+
+/* How a DOF is drawn: a block, a rigid body's bar (its translation), or
+ * not at all (a body's rotation, which its bar shows). */
+enum vr_role { VR_ROLE_BLOCK, VR_ROLE_BAR, VR_ROLE_HIDDEN };
 
 struct vr_net {
 	size_t n, nlinks;
 	struct vr_link *links;
-	int *level;	/* n, 1 = on the ground */
+	int *level;	/* n, 1 = on the ground (0: hidden) */
 	double *x, *bw; /* n block centre and width, layout units */
 	int levels;
+	enum vr_role *role; /* n */
+	double *reach;	    /* n: a bar's largest |offset| of what attaches to it, m */
+	double bar_px;	    /* layout units per metre along every bar (the layout sets it) */
 };
 
 /* Springs as written (topology) or read off K and C (matrix form): an

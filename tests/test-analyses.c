@@ -173,10 +173,10 @@ static void test_sensitivity(void)
 	char *names[3] = {"a", "b", "c"};
 	double mass[3] = {2, 1, 3}, zeta[3] = {0, 0, 0}, fre[3] = {1, 0, 0.5}, fim[3] = {0, 0, 0};
 	struct vr_spring sp[4] = {
-		{"k1", 0, VR_GROUND, 4000, 3, SIZE_MAX, {0, 0}},
-		{"k2", 0, 1, 2500, 0, SIZE_MAX, {0, 0}},
-		{"k3", 1, 2, 1800, 2, SIZE_MAX, {0, 0}},
-		{"k4", 2, VR_GROUND, 900, 0, SIZE_MAX, {0, 0}},
+		{"k1", 0, VR_GROUND, 4000, 3, SIZE_MAX, {0, 0}, VR_GROUND, VR_GROUND, 0, 0},
+		{"k2", 0, 1, 2500, 0, SIZE_MAX, {0, 0}, VR_GROUND, VR_GROUND, 0, 0},
+		{"k3", 1, 2, 1800, 2, SIZE_MAX, {0, 0}, VR_GROUND, VR_GROUND, 0, 0},
+		{"k4", 2, VR_GROUND, 900, 0, SIZE_MAX, {0, 0}, VR_GROUND, VR_GROUND, 0, 0},
 	};
 	c.n = 3;
 	c.names = c.labels = names;

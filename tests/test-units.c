@@ -124,10 +124,54 @@ static void test_torsional_shaft(void)
 	vr_run_free(r);
 }
 
+/* The bounce-pitch car of Rao, Mechanical Vibrations, example 5.9 (m =
+ * 1000 kg, J = 810 kg m2, front axle 1.0 m ahead of the centre, rear 1.5 m
+ * behind, k1 = 18 kN/m, k2 = 22 kN/m, with dampers) written as a rigid body
+ * on two levered springs equals the same car written as matrices, road
+ * inputs per axle included, to 1e-12: frequencies, modes, steady state. */
+static void test_half_car_body(void)
+{
+	static const char body[] =
+		"title: car\nbodies: [{name: car, mass: 1000, inertia: 810}]\nsprings: [{name: front, between: [{body: "
+		"car, offset: -1.0}, ground], stiffness: 18000, damping: 1200}, {name: rear, between: [ground, {body: "
+		"car, offset: 1.5}], stiffness: 22000, damping: 1500}]\nexcitation: {frequency_hz: 1.2, base: "
+		"[{springs: [front], displacement: 0.01}, {springs: [rear], displacement: 0.01, phase: -0.8}], "
+		"forces: [{at: car, offset: 2.0, amplitude: 300}]}\n";
+	static const char matrices[] =
+		"title: car\nmatrices:\n  kinds: [translation, rotation]\n  mass: [1000, 810]\n  stiffness: [[40000, "
+		"15000], [15000, 67500]]\n  damping: [[2700, 1050], [1050, 4575]]\n  ground: [{name: front, stiffness: "
+		"[18000, -18000], damping: [1200, -1200]}, {name: rear, stiffness: [22000, 33000], damping: [1500, "
+		"2250]}]\nexcitation: {frequency_hz: 1.2, base: [{support: front, displacement: 0.01}, {support: "
+		"rear, displacement: 0.01, phase: -0.8}], forces: [{at: x1, amplitude: 300}, {at: x2, amplitude: "
+		"600}]}\n";
+	struct vr_run *a = run_text("body.yaml", body), *b = run_text("matrices.yaml", matrices);
+	if (!a || !b)
+		goto done;
+	CHECK(a->c->n == 2 && a->c->kind[0] == VR_TRANSLATION && a->c->kind[1] == VR_ROTATION &&
+		      !strcmp(a->c->names[1], "car_pitch"),
+	      "a body is a translation and its pitch");
+	for (size_t i = 0; i < 4; i++)
+		CHECK_CLOSE(a->model->K[i], b->model->K[i], 1e-12, 0, "K: body = matrices");
+	for (size_t k = 0; k < 2; k++) {
+		CHECK_CLOSE(a->modes->omega[k], b->modes->omega[k], 1e-12, 0, "omega: body = matrices");
+		for (size_t j = 0; j < 2; j++)
+			CHECK_CLOSE(a->modes->phi[k * 2 + j], b->modes->phi[k * 2 + j], 1e-12, 1e-15,
+				    "mode shape: body = matrices");
+	}
+	for (size_t j = 0; j < 2; j++) {
+		CHECK_CLOSE(a->h->re[j], b->h->re[j], 1e-12, 0, "response (re): body = matrices");
+		CHECK_CLOSE(a->h->im[j], b->h->im[j], 1e-12, 0, "response (im): body = matrices");
+	}
+done:
+	vr_run_free(a);
+	vr_run_free(b);
+}
+
 int main(void)
 {
 	test_conversions();
 	test_kip_inch();
 	test_torsional_shaft();
+	test_half_car_body();
 	return check_summary("units");
 }
