@@ -14,6 +14,7 @@
 #include "caseanalysis.h"
 #include "casebody.h"
 #include "caseexcite.h"
+#include "caseunits.h"
 #include "casewalk.h"
 #include "mtx.h"
 #include "prescan.h"
@@ -485,7 +486,7 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 		{"title", true},     {"description", false}, {"source", false},	 {"masses", false},
 		{"springs", false},  {"matrices", false},    {"damping", false}, {"excitation", false},
 		{"analysis", false}, {"reference", false},   {"report", false},	 {"study", false},
-		{"bodies", false},
+		{"bodies", false},   {"units", false},
 	};
 	enum {
 		TITLE,
@@ -501,6 +502,7 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 		REPORT,
 		STUDY,
 		BODIES,
+		UNITS,
 		NF
 	};
 	struct vr_case *c = x->c;
@@ -514,7 +516,8 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 	if ((s = text(x, v[TITLE], "title", &c->title)) ||
 	    (v[DESC] && (s = text(x, v[DESC], "description", &c->description))) ||
 	    (v[SOURCE] && (s = text(x, v[SOURCE], "source", &c->source))) ||
-	    (v[REPORT] && (s = vr_caseanalysis_front(x, v[REPORT]))))
+	    (v[REPORT] && (s = vr_caseanalysis_front(x, v[REPORT]))) ||
+	    (v[UNITS] && (s = vr_caseunits_parse(x, v[UNITS]))))
 		return s;
 	if (v[MATRICES] && (v[MASSES] || v[SPRINGS] || v[BODIES]))
 		return at(x, v[MATRICES],
@@ -778,6 +781,8 @@ void vr_case_free(struct vr_case *c)
 	free(c->dof_loc);
 	free(c->mass);
 	free(c->kind);
+	free(c->bodies);
+	free(c->shown);
 	for (size_t i = 0; i < c->nsprings && c->springs; i++)
 		free(c->springs[i].name);
 	free(c->springs);

@@ -607,6 +607,39 @@ static void json_reference(struct jw *w, const struct vr_case *c, const struct v
 	close_(w, '}', true);
 }
 
+/* Each DOF's kind, and the unit of every field: SI always, whatever the
+ * case's units: block makes the report print. */
+static void json_units(struct jw *w, const struct vr_case *c)
+{
+	static const char *const kind[2] = {"translation", "rotation"};
+	member(w, "kinds", true);
+	fputc('[', w->f);
+	for (size_t j = 0; j < c->n; j++) {
+		if (j)
+			fputs(", ", w->f);
+		str(w->f, kind[vr_case_kind(c, j)]);
+	}
+	fputc(']', w->f);
+	static const char *const units[][2] = {
+		{"system", "SI; a rotation's displacement in rad, its force a torque"},
+		{"displacement", "m (rad at a rotation)"},
+		{"velocity", "m/s (rad/s)"},
+		{"acceleration", "m/s^2 (rad/s^2)"},
+		{"force", "N (N m at a rotation)"},
+		{"mass", "kg (kg m^2 at a rotation)"},
+		{"stiffness", "N/m (N m/rad)"},
+		{"damping", "N s/m (N m s/rad)"},
+		{"mode_shape", "1/sqrt(kg) (1/sqrt(kg m^2))"},
+		{"frequency", "rad/s in *_rad_s and rad_s, Hz in *_hz and hz, rpm in *_rpm"},
+		{"time", "s"},
+		{"phase", "rad"},
+	};
+	open_(w, "units", '{');
+	for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
+		text(w, units[i][0], units[i][1]);
+	close_(w, '}', true);
+}
+
 enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
 {
 	const struct vr_case *c = r->c;
@@ -625,6 +658,7 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	integer(&w, "dof", c->n);
 	strs(&w, "names", c->names, c->n);
 	strs(&w, "labels", c->labels, c->n);
+	json_units(&w, c);
 	json_modes(&w, m, c->n);
 	if (r->h)
 		json_steady(&w, r);

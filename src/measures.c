@@ -267,7 +267,8 @@ static void sensitivities(struct work *k)
 			b = VR_GROUND;
 			scale = -w * w;
 			snprintf(sv->name, sizeof sv->name, "mass %s", c->names[p]);
-			snprintf(sv->unit, sizeof sv->unit, "%s", vr_units_si(vr_case_dim(c, p, VR_DIM_MASS)));
+			sv->dim = vr_case_dim(c, p, VR_DIM_MASS);
+			snprintf(sv->unit, sizeof sv->unit, "%s", vr_units_si(sv->dim));
 			sv->value = k->m->M[p * n + p];
 		} else {
 			const struct vr_spring *sp = &c->springs[(p - n) / 2];
@@ -277,9 +278,8 @@ static void sensitivities(struct work *k)
 			scale = damper ? CMPLX(0, w) : 1;
 			snprintf(sv->name, sizeof sv->name, "%s %s (%s–%s)", damper ? "damper" : "spring",
 				 sp->name ? sp->name : "", vr_case_end_name(c, a), vr_case_end_name(c, b));
-			snprintf(sv->unit, sizeof sv->unit, "%s",
-				 vr_units_si(vr_case_dim(c, a != VR_GROUND ? a : b,
-							 damper ? VR_DIM_DAMPING : VR_DIM_STIFFNESS)));
+			sv->dim = vr_case_dim(c, a != VR_GROUND ? a : b, damper ? VR_DIM_DAMPING : VR_DIM_STIFFNESS);
+			snprintf(sv->unit, sizeof sv->unit, "%s", vr_units_si(sv->dim));
 			sv->value = damper ? sp->damping : sp->stiffness;
 		}
 		double complex ux = (a != VR_GROUND ? X[a] : 0) - (b != VR_GROUND ? X[b] : 0);
@@ -485,9 +485,11 @@ static enum vr_status spring_changes(struct work *k, const struct vr_spring *sp,
 	if (sp->damping > 0)
 		snprintf(what, sizeof what, "double the damper of %s (%s–%s)", name, ea, eb);
 	else {
-		char v[48];
-		vr_format_num(v, sizeof v, add, 0, -3);
-		snprintf(what, sizeof what, "add %s N s/m across %s (%s–%s)", v, name, ea, eb);
+		char v[48], cu[40];
+		enum vr_dim cd = vr_case_dim(c, sp->a != VR_GROUND ? sp->a : sp->b, VR_DIM_DAMPING);
+		double sc = vr_units_pick(c->shown, cd, add, cu, sizeof cu);
+		vr_format_num(v, sizeof v, add * sc, 0, -3);
+		snprintf(what, sizeof what, "add %s %s across %s (%s–%s)", v, cu, name, ea, eb);
 	}
 	ch.kind = VR_MEASURE_DAMPER;
 	ch.delta = CMPLX(0, k->w * add);
@@ -562,9 +564,10 @@ static enum vr_status absorber_changes(struct work *k, struct vr_diag *d)
 		if (!k->large)
 			absorber_model(k, tune[which][0], tune[which][1]);
 		char what[200], ma[48], fa[48];
-		vr_format_num(ma, sizeof ma, ms->tva_mass, 0, -3);
+		char mu[40];
+		double msc = vr_units_pick(k->c->shown, vr_case_dim(k->c, t, VR_DIM_MASS), ms->tva_mass, mu, sizeof mu);
+		vr_format_num(ma, sizeof ma, ms->tva_mass * msc, 0, -3);
 		vr_format_num(fa, sizeof fa, w / (2 * M_PI), 0, -4);
-		const char *mu = vr_units_si(vr_case_dim(k->c, t, VR_DIM_MASS));
 		if (which == 0)
 			snprintf(what, sizeof what, "absorber %s %s on %s, Den Hartog (μ = %g %%)", ma, mu,
 				 k->c->names[t], VR_TVA_MASS_RATIO * 100);

@@ -28,6 +28,7 @@
 struct vr_sensitivity {
 	char name[96];	   /* "mass headstock", "spring k1 (headstock–bed)", "damper k1 ..." */
 	char unit[16];	   /* of the parameter: kg, N/m, N s/m */
+	enum vr_dim dim;   /* what the parameter measures (its unit's quantity) */
 	double value;	   /* the parameter now */
 	double dA_dp;	   /* d(target amplitude)/d(parameter), m per unit */
 	double normalized; /* (p / A) dA/dp: % change of A per % change of p (0 when p = 0) */

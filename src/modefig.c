@@ -175,13 +175,21 @@ static void mode_panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		cairo_set_source_rgb(cr, 0.6, 0.2, 0.0);
 		vr_plot_text(cr, f, f->small, false, px, py + L->head_h - 1, VR_LEFT, VR_BOTTOM, 0, sub);
 	}
-	double lim = L->big > 0 ? L->big * 1.1 : 1;
 	size_t rot = 0;
 	for (size_t j = 0; j < r->c->n; j++)
 		rot += vr_case_kind(r->c, j) == VR_ROTATION;
 	const char *unit = rot == 0 ? "1/√kg" : rot == r->c->n ? "1/√(kg·m²)" : "1/√kg; 1/√(kg·m²) at rotations";
+	/* in the case's mass unit: phi^T M phi = 1 holds for phi / sqrt(s) when M is s times larger */
+	const struct vr_show *ms = r->c->shown && rot == 0 ? &r->c->shown->dim[VR_DIM_MASS] : NULL;
+	double phs = ms && !ms->prefixed && r->c->shown->custom ? 1 / sqrt(ms->scale) : 1;
+	char munit[64];
+	if (phs != 1) {
+		snprintf(munit, sizeof munit, "1/√(%s)", ms->symbol);
+		unit = munit;
+	}
+	double lim = (L->big > 0 ? L->big * 1.1 : 1) * phs;
 	char xt_[96];
-	snprintf(xt_, sizeof xt_, "%s (%s)", L->cols > 2 || rot ? "φ" : "mass-normalised amplitude", unit);
+	snprintf(xt_, sizeof xt_, "%s (%s)", L->cols > 2 || rot || phs != 1 ? "φ" : "mass-normalised amplitude", unit);
 	const char *xt = L->bars ? xt_ : "mass number";
 	struct vr_axes a = {0};
 	double bx = px + (L->bars ? L->namew + 4 : 0), by = py + L->head_h;
@@ -200,7 +208,7 @@ static void mode_panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		for (size_t j = 0; j < n; j++) {
 			double y = a.y + ((double)j + 0.5) * slot;
 			vr_plot_map(&a, 0, 0, &x0, &y0);
-			vr_plot_map(&a, phi[j], 0, &x1, &y1);
+			vr_plot_map(&a, phi[j] * phs, 0, &x1, &y1);
 			cairo_rectangle(cr, fmin(x0, x1), y - bar / 2, fabs(x1 - x0), bar);
 			vr_plot_rgb(cr, phi[j] >= 0 ? 0 : 1);
 			cairo_fill(cr);
@@ -218,7 +226,7 @@ static void mode_panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		x[j] = (double)(j + 1);
 	vr_plot_series(cr, &a, x, phi, n, 0, 1);
 	for (size_t j = 0; n <= MODE_MARKED && j < n; j++) {
-		vr_plot_map(&a, x[j], phi[j], &x0, &y0);
+		vr_plot_map(&a, x[j], phi[j] * phs, &x0, &y0);
 		cairo_arc(cr, x0, y0, 1.8, 0, 2 * M_PI);
 		vr_plot_rgb(cr, phi[j] >= 0 ? 0 : 1);
 		cairo_fill(cr);

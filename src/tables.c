@@ -271,11 +271,23 @@ static struct vr_table *tb_matrices(struct vr_arena *a, const struct vr_results 
 		rot += vr_case_kind(r->c, j) == VR_ROTATION;
 	enum vr_kind k0 = rot == n ? VR_ROTATION : VR_TRANSLATION;
 	const char *unit = vr_units_si(vr_units_matrix_dim(base[which], k0, k0));
+	const double *shown = A[which];
 	if (rot && rot < n)
 		unit = vr_doc_str(a, "%s; %s; %s", unit,
 				  vr_units_si(vr_units_matrix_dim(base[which], VR_TRANSLATION, VR_ROTATION)),
 				  vr_units_si(vr_units_matrix_dim(base[which], VR_ROTATION, VR_ROTATION)));
-	t = matrix_table(a, r, A[which], sym[which], unit);
+	else if (r->c->shown && r->c->shown->custom) { /* one kind: in the case's units */
+		char u[64];
+		double sc = vr_units_pick(r->c->shown, vr_units_matrix_dim(base[which], k0, k0), 1, u, sizeof u);
+		double *B = vr_doc_alloc(a, n * n * sizeof *B);
+		if (!B)
+			return NULL;
+		for (size_t i = 0; i < n * n; i++)
+			B[i] = A[which][i] * sc;
+		shown = B;
+		unit = vr_doc_str(a, "%s", u);
+	}
+	t = matrix_table(a, r, shown, sym[which], unit);
 	if (t)
 		t->title = which == 0	? "Mass matrix"
 			   : which == 1 ? "Stiffness matrix"
@@ -334,6 +346,27 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 			    "φ<sub>i</sub> (rad)",
 			    "φ<sub>i</sub> (°)"};
 	vr_table_header(t, hd);
+	const double *Q = h->modal_force, *q = h->modal_amp;
+	const struct vr_units_shown *u = c->shown;
+	if (u && u->custom && !turning && !u->dim[VR_DIM_LENGTH].prefixed) {
+		/* in the case's units: Q = Phi^T F in force/sqrt(mass), q in length sqrt(mass) */
+		double fs = u->dim[VR_DIM_FORCE].prefixed ? 1 : u->dim[VR_DIM_FORCE].scale,
+		       ms = u->dim[VR_DIM_MASS].prefixed ? 1 : u->dim[VR_DIM_MASS].scale,
+		       ls = u->dim[VR_DIM_LENGTH].scale;
+		double *Qs = vr_doc_alloc(a, 2 * (rows ? rows : 1) * sizeof *Qs), *qs = Qs ? Qs + rows : NULL;
+		if (!Qs)
+			return NULL;
+		for (size_t k = 0; k < rows; k++) {
+			Qs[k] = Q[k] * fs / sqrt(ms);
+			qs[k] = q[k] * ls * sqrt(ms);
+		}
+		Q = Qs;
+		q = qs;
+		CELL(t, 0, 2) = vr_doc_str(a, "Q<sub>i0</sub> (%s/√(%s))", u->dim[VR_DIM_FORCE].symbol,
+					   u->dim[VR_DIM_MASS].symbol);
+		CELL(t, 0, 3) = vr_doc_str(a, "q<sub>i0</sub> (%s·√(%s))", u->dim[VR_DIM_LENGTH].symbol,
+					   u->dim[VR_DIM_MASS].symbol);
+	}
 	for (size_t k = 0; k < rows; k++) {
 		CELL(t, k + 1, 0) = vr_doc_str(a, "%zu", k + 1);
 		CELL(t, k + 1, 1) = vr_doc_num(a, c->zeta[k], -3);
@@ -341,8 +374,8 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 		CELL(t, k + 1, 5) = vr_doc_str(
 			a, "%s", (vr_format_num(deg, sizeof deg, h->modal_phase[k] * 180 / M_PI, 0.1, 0), deg));
 	}
-	num_column(a, t, 2, h->modal_force, rows, 5);
-	num_column(a, t, 3, h->modal_amp, rows, 5);
+	num_column(a, t, 2, Q, rows, 5);
+	num_column(a, t, 3, q, rows, 5);
 	t->title = "Modal quantities";
 	t->note = vr_doc_str(a, "%s%s", modes_note(a, m, rows) ? vr_doc_str(a, "%s ", modes_note(a, m, rows)) : "",
 			     "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
@@ -589,9 +622,14 @@ static struct vr_table *tb_sensitivity(struct vr_arena *a, const struct vr_resul
 	for (size_t i = 0; i < rows; i++) {
 		const struct vr_sensitivity *sv = &ms->sens[i];
 		CELL(t, i + 1, 0) = vr_doc_esc(a, sv->name);
-		CELL(t, i + 1, 1) = vr_doc_str(a, "%s %s", vr_doc_num(a, sv->value, -4), sv->unit);
-		CELL(t, i + 1, 2) = vr_doc_str(a, "%s %s/(%s)", vr_doc_num(a, sv->dA_dp, 3),
-					       vr_units_si(vr_case_dim(r->c, ms->target, VR_DIM_LENGTH)), sv->unit);
+		char pu[64], lu[64];
+		double ps = vr_units_pick(r->c->shown, sv->dim, 1, pu, sizeof pu);
+		enum vr_dim ld = vr_case_dim(r->c, ms->target, VR_DIM_LENGTH);
+		const struct vr_show *ls = r->c->shown ? &r->c->shown->dim[ld] : NULL;
+		double lsc = ls && !ls->prefixed ? ls->scale : 1; /* a derivative: SI unprefixed, or the case's */
+		snprintf(lu, sizeof lu, "%s", ls && !ls->prefixed ? ls->symbol : vr_units_si(ld));
+		CELL(t, i + 1, 1) = vr_doc_str(a, "%s %s", vr_doc_num(a, sv->value * ps, -4), pu);
+		CELL(t, i + 1, 2) = vr_doc_str(a, "%s %s/(%s)", vr_doc_num(a, sv->dA_dp * lsc / ps, 3), lu, pu);
 		CELL(t, i + 1, 3) = sv->value != 0 ? vr_doc_num(a, sv->normalized, 3) : "—";
 	}
 	t->title = vr_doc_str(a, "Sensitivity of the amplitude at %s, largest first",

@@ -559,12 +559,15 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct
 			char la[64];
 			bool frahm = me->kind == VR_MEASURE_FRAHM;
 			vr_text_length(r, ms->target, la, sizeof la, me->absorber_amp);
+			double kv = frahm ? ms->frahm_k : ms->tva_k, cv = frahm ? ms->frahm_c : ms->tva_c;
+			char ku[40], cu[40];
+			double ks = vr_units_pick(c->shown, vr_case_dim(c, ms->target, VR_DIM_STIFFNESS), kv, ku,
+						  sizeof ku),
+			       cs = vr_units_pick(c->shown, vr_case_dim(c, ms->target, VR_DIM_DAMPING), cv, cu,
+						  sizeof cu);
 			snprintf(extra, sizeof extra,
 				 " The absorber (k = %s %s, c = %s %s) itself moves %s: its mounting must take that.",
-				 vr_doc_num(&d->a, frahm ? ms->frahm_k : ms->tva_k, 3),
-				 vr_units_si(vr_case_dim(c, ms->target, VR_DIM_STIFFNESS)),
-				 vr_doc_num(&d->a, frahm ? ms->frahm_c : ms->tva_c, 3),
-				 vr_units_si(vr_case_dim(c, ms->target, VR_DIM_DAMPING)), la);
+				 vr_doc_num(&d->a, kv * ks, 3), ku, vr_doc_num(&d->a, cv * cs, 3), cu, la);
 		}
 		vr_doc_text(d,
 			    vr_doc_str(&d->a, "%zu. %s: the amplitude falls to %s (%s %%)%s.%s", ++said,

@@ -139,6 +139,15 @@ for t in "$root"/templates/*.yaml; do
 	[ -s "$txt" ] && [ -z "$left" ] && ok || bad "$(basename "$t"): translational units in the shaft's report: $left"
 done
 
+# units: {length: in, force: kip, mass: kip s2/in} prints the building in
+# inches and kips, with no SI unit left in its report (issue 14)
+for t in "$root"/templates/*.yaml; do
+	txt="$tmp/$(basename "$t" .yaml)-building-kip-inch/report.txt"
+	left=$(grep -E '\bkg\b|N/m\b|N s/m|\bmm\b|µm|√kg|\(m\)|\bm/N|\bN\b' "$txt" | head -3)
+	[ -s "$txt" ] && [ -z "$left" ] && grep -q 'M (kip s2/in)' "$txt" && grep -q 'K (kip/in)' "$txt" &&
+		grep -q 'x₁ (in)' "$txt" && ok || bad "$(basename "$t"): SI units in the kip-inch report: $left"
+done
+
 "$prog" -q --check --set springs.k9.stiffness=1 "$root/cases/lathe.yaml" 2>"$tmp/err"
 [ $? = 64 ] && grep -qx "<command line>:1:1: error: --set 'springs.k9.stiffness' names no spring (did you mean 'springs.k1.stiffness'?)" "$tmp/err" &&
 	ok || bad "--set unknown spring: $(cat "$tmp/err")"

@@ -1,0 +1,129 @@
+/* caseunits — the case's units: block, the units its report prints in.
+ *
+ * units: {length: in, force: kip, mass: kip s2/in} names a unit (any
+ * udunits2 name of the right dimension) for some base quantities; the
+ * others follow from them (a stiffness in force per length, an inertia in
+ * mass times length squared, ...) unless named too.  Everything is
+ * resolved here, once, into a scale and a symbol per quantity
+ * (struct vr_units_shown): the renderers never call udunits2, and
+ * results.json stays SI.
+ */
+#include "caseunits.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* The keys, their quantity, and how an unnamed one is made of the others:
+ * a udunits2 expression with {L}, {F}, {M}, {A} for the length, force,
+ * mass and angle units (blank: SI). */
+static const struct {
+	const char *key;
+	enum vr_dim dim;
+	const char *of;
+} keys[] = {
+	{"length", VR_DIM_LENGTH, ""},
+	{"angle", VR_DIM_ANGLE, ""},
+	{"mass", VR_DIM_MASS, ""},
+	{"force", VR_DIM_FORCE, ""},
+	{"stiffness", VR_DIM_STIFFNESS, "{F}/{L}"},
+	{"damping", VR_DIM_DAMPING, "{F} s/{L}"},
+	{"velocity", VR_DIM_VELOCITY, "{L}/s"},
+	{"acceleration", VR_DIM_ACCEL, "{L}/s2"},
+	{"torque", VR_DIM_TORQUE, "{F} {L}"},
+	{"inertia", VR_DIM_INERTIA, "{M} {L}2"},
+	{"rotational_stiffness", VR_DIM_RSTIFFNESS, "{F} {L}/{A}"},
+	{"rotational_damping", VR_DIM_RDAMPING, "{F} {L} s/{A}"},
+	{"angular_velocity", VR_DIM_AVELOCITY, "{A}/s"},
+	{"angular_acceleration", VR_DIM_AACCEL, "{A}/s2"},
+	{"unbalance", VR_DIM_UNBALANCE, "{M} {L}"},
+};
+#define NKEYS (sizeof keys / sizeof keys[0])
+
+/* of with each {X} replaced by the base unit named (or its SI symbol). */
+static void compose(const char *of, const char *const base[4], char *out, size_t size)
+{
+	static const char tags[4] = {'L', 'F', 'M', 'A'};
+	size_t o = 0;
+	for (const char *p = of; *p && o + 1 < size; p++) {
+		if (p[0] == '{' && p[1] && p[2] == '}') {
+			for (int t = 0; t < 4; t++)
+				if (p[1] == tags[t])
+					o += (size_t)snprintf(out + o, size - o, "(%s)", base[t]);
+			p += 2;
+			continue;
+		}
+		out[o++] = *p;
+	}
+	out[o < size ? o : size - 1] = 0;
+}
+
+/* One key's unit into u->dim[dim]: given (node), or composed of the bases
+ * when one of them is given. */
+static enum vr_status one_unit(struct vr_casewalk *x, yaml_node_t *node, size_t k, const char *const base[4],
+			       bool any_base, struct vr_units_shown *u)
+{
+	char text[200];
+	const char *given = NULL;
+	if (node) {
+		if (node->type != YAML_SCALAR_NODE || !*vr_schema_scalar(node))
+			return at(x, node, "units.%s is %s (expected a unit name such as 'in')", keys[k].key,
+				  vr_schema_kind(node));
+		snprintf(text, sizeof text, "%s", vr_schema_scalar(node));
+	} else if (any_base && keys[k].of[0]) {
+		compose(keys[k].of, base, text, sizeof text);
+	} else {
+		return VR_OK; /* SI, as vr_units_shown_si left it */
+	}
+	struct vr_show show;
+	enum vr_units_why w = vr_units_display(x->y.units, text, keys[k].dim, &show, &given);
+	if (w == VR_UNITS_NODB)
+		return vr_fail(x->y.d, VR_E_NOINPUT, x->y.file, 0, 0,
+			       "the udunits2 unit database could not be read (expected libudunits2-data installed)");
+	if (w && node)
+		return at(x, node, "units.%s '%.40s' is %s (expected a unit of %s such as %s)", keys[k].key, text,
+			  w == VR_UNITS_DIMENSION && given ? given : "not a unit udunits2 knows",
+			  vr_units_name(keys[k].dim), vr_units_si(keys[k].dim));
+	if (w)
+		return VR_OK; /* a composed unit udunits2 cannot read stays SI */
+	if (!node)	      /* a composed unit, printed plainly: "kip/in", "lbf·s/in" */
+		compose(keys[k].of, base, text, sizeof text);
+	u->dim[keys[k].dim] = show;
+	snprintf(u->dim[keys[k].dim].symbol, sizeof u->dim[keys[k].dim].symbol, "%s", node ? text : "");
+	if (!node) { /* the composition without its parentheses */
+		size_t o = 0;
+		for (const char *p = text; *p && o + 1 < sizeof show.symbol; p++)
+			if (*p != '(' && *p != ')')
+				u->dim[keys[k].dim].symbol[o++] = *p;
+		u->dim[keys[k].dim].symbol[o] = 0;
+	}
+	u->custom = true;
+	return VR_OK;
+}
+
+enum vr_status vr_caseunits_parse(struct vr_casewalk *x, yaml_node_t *map)
+{
+	struct vr_field tab[NKEYS];
+	yaml_node_t *v[NKEYS];
+	for (size_t k = 0; k < NKEYS; k++)
+		tab[k] = (struct vr_field){keys[k].key, false};
+	enum vr_status s;
+	if ((s = fields(x, map, "units", tab, NKEYS, v)))
+		return s;
+	struct vr_units_shown *u = calloc(1, sizeof *u);
+	if (!u)
+		return vr_fail(x->y.d, VR_E_NOMEM, x->y.file, 0, 0, "out of memory");
+	vr_units_shown_si(u);
+	x->c->shown = u;
+	const char *base[4] = {"m", "N", "kg", "rad"};
+	bool any = false;
+	for (size_t k = 0; k < 4; k++)
+		if (v[k] && v[k]->type == YAML_SCALAR_NODE) {
+			base[k == 0 ? 0 : k == 1 ? 3 : k == 2 ? 2 : 1] = vr_schema_scalar(v[k]);
+			any = true;
+		}
+	for (size_t k = 0; k < NKEYS; k++)
+		if ((s = one_unit(x, v[k], k, base, any, u)))
+			return s;
+	return VR_OK;
+}
