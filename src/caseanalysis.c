@@ -51,11 +51,7 @@ static enum vr_status frequency_in(struct vr_casewalk *x, yaml_node_t *n, const 
 				   bool positive, double *out)
 {
 	enum vr_status s = vr_schema_quantity_in(&x->y, n, what, VR_DIM_FREQUENCY, per_si, out);
-	if (s)
-		return s;
-	if (positive ? !(*out > 0) : *out < 0)
-		return at(x, n, "%s is %s (expected a number %s 0)", what, vr_schema_scalar(n), positive ? ">" : ">=");
-	return VR_OK;
+	return s ? s : vr_schema_sign(&x->y, n, what, *out, positive);
 }
 
 /* analysis.transient.initial: the state the history starts from. */

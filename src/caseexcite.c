@@ -383,10 +383,8 @@ static enum vr_status parse_speed(struct vr_casewalk *x, yaml_node_t *map, yaml_
 	c->speed_kind = (enum vr_speed_kind)given;
 	enum vr_status s = vr_schema_quantity_in(&x->y, v[given], tab[given].key, VR_DIM_FREQUENCY, 1 / to_omega[given],
 						 &c->speed_value);
-	if (s)
+	if (s || (s = vr_schema_sign(&x->y, v[given], tab[given].key, c->speed_value, true)))
 		return s;
-	if (!(c->speed_value > 0))
-		return at(x, v[given], "%s is %s (expected a number > 0)", tab[given].key, vr_schema_scalar(v[given]));
 	c->omega = c->speed_value * to_omega[given];
 	if (!isfinite(c->omega))
 		return at(x, v[given], "%s overflows (expected a finite speed)", tab[given].key);

@@ -213,17 +213,20 @@ enum vr_status vr_schema_number(const struct vr_schema *y, yaml_node_t *n, const
 	return VR_OK;
 }
 
+enum vr_status vr_schema_sign(const struct vr_schema *y, yaml_node_t *n, const char *what, double v, bool positive)
+{
+	if (positive && !(v > 0))
+		return vr_schema_fail(y, n, "%s is %s (expected a number > 0)", what, vr_schema_scalar(n));
+	if (!positive && v < 0)
+		return vr_schema_fail(y, n, "%s is %s (expected a number >= 0)", what, vr_schema_scalar(n));
+	return VR_OK;
+}
+
 enum vr_status vr_schema_number_range(const struct vr_schema *y, yaml_node_t *n, const char *what, double *out,
 				      bool positive)
 {
 	enum vr_status s = vr_schema_number(y, n, what, out);
-	if (s)
-		return s;
-	if (positive && !(*out > 0))
-		return vr_schema_fail(y, n, "%s is %s (expected a number > 0)", what, vr_schema_scalar(n));
-	if (!positive && *out < 0)
-		return vr_schema_fail(y, n, "%s is %s (expected a number >= 0)", what, vr_schema_scalar(n));
-	return VR_OK;
+	return s ? s : vr_schema_sign(y, n, what, *out, positive);
 }
 
 /* Worth handing to udunits2: a unit symbol or an operator, and not one of
@@ -299,13 +302,7 @@ enum vr_status vr_schema_quantity_range(const struct vr_schema *y, yaml_node_t *
 					double *out, bool positive)
 {
 	enum vr_status s = vr_schema_quantity(y, n, what, dim, out);
-	if (s)
-		return s;
-	if (positive && !(*out > 0))
-		return vr_schema_fail(y, n, "%s is %s (expected a number > 0)", what, vr_schema_scalar(n));
-	if (!positive && *out < 0)
-		return vr_schema_fail(y, n, "%s is %s (expected a number >= 0)", what, vr_schema_scalar(n));
-	return VR_OK;
+	return s ? s : vr_schema_sign(y, n, what, *out, positive);
 }
 
 enum vr_status vr_schema_count(const struct vr_schema *y, yaml_node_t *n, const char *what, size_t lo, size_t hi,

@@ -75,6 +75,8 @@ enum vr_status vr_schema_quantity_range(const struct vr_schema *y, yaml_node_t *
  * to the key's unit, per_si of them to one SI unit. */
 enum vr_status vr_schema_quantity_in(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
 				     double per_si, double *out);
+/* v > 0 (positive) or >= 0, else "WHAT is X (expected a number > 0)". */
+enum vr_status vr_schema_sign(const struct vr_schema *y, yaml_node_t *n, const char *what, double v, bool positive);
 enum vr_status vr_schema_count(const struct vr_schema *y, yaml_node_t *n, const char *what, size_t lo, size_t hi,
 			       size_t *out);
 

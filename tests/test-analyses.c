@@ -780,6 +780,23 @@ static void test_study(void)
 	vr_run_free(run);
 }
 
+/* The rotor model with three forcings: orders 1 and 2 together at 1500
+ * rpm, the order-2 forces alone at 3000 rpm, the order-1 force alone. */
+static void three_runs(const char *model, struct vr_run *run[3])
+{
+	static const char *const exc[3] = {
+		"{speed_rpm: 1500, forces: [{at: rotor, amplitude: 30}, {at: rotor, amplitude: 80, order: 2, phase: "
+		"0.4}, {at: frame, unbalance: 0.001, order: 2}]}",
+		"{speed_rpm: 3000, forces: [{at: rotor, amplitude: 80, phase: 0.4}, {at: frame, unbalance: 0.001}]}",
+		"{speed_rpm: 1500, forces: [{at: rotor, amplitude: 30}]}"};
+	static const char *const name[3] = {"orders.yaml", "twice.yaml", "once.yaml"};
+	for (int i = 0; i < 3; i++) {
+		char y[1200];
+		snprintf(y, sizeof y, "%sexcitation: %s\n", model, exc[i]);
+		run[i] = analyse_text(name[i], y, 0);
+	}
+}
+
 /* Forcing orders: a force at order 2 is the same force at twice the speed
  * on its own (so is an unbalance, whose force m e (2w)^2 follows the
  * order's frequency), and two orders superpose in time. */
@@ -789,19 +806,9 @@ static void test_orders(void)
 		"title: rotor\nmasses: [{name: rotor, mass: 50}, {name: frame, mass: 200}]\n"
 		"springs: [{between: [rotor, frame], stiffness: 2.0e6, damping: 300}, {between: [frame, "
 		"ground], stiffness: 4.0e6}]\ndamping: {ratio: 0.03}\n";
-	char y[1200];
-	snprintf(y, sizeof y,
-		 "%sexcitation: {speed_rpm: 1500, forces: [{at: rotor, amplitude: 30}, {at: rotor, amplitude: 80, "
-		 "order: 2, phase: 0.4}, {at: frame, unbalance: 0.001, order: 2}]}\n",
-		 model);
-	struct vr_run *both = analyse_text("orders.yaml", y, 0);
-	snprintf(y, sizeof y,
-		 "%sexcitation: {speed_rpm: 3000, forces: [{at: rotor, amplitude: 80, phase: 0.4}, {at: frame, "
-		 "unbalance: 0.001}]}\n",
-		 model);
-	struct vr_run *twice = analyse_text("twice.yaml", y, 0);
-	snprintf(y, sizeof y, "%sexcitation: {speed_rpm: 1500, forces: [{at: rotor, amplitude: 30}]}\n", model);
-	struct vr_run *once = analyse_text("once.yaml", y, 0);
+	struct vr_run *run[3];
+	three_runs(model, run);
+	struct vr_run *both = run[0], *twice = run[1], *once = run[2];
 	if (!both || !twice || !once || both->c->norders != 1 || !both->oh[0] || !both->peak) {
 		CHECK(false, "three runs, one with a second order");
 		goto done;
@@ -842,24 +849,15 @@ done:
 static void test_orders_start_up(void)
 {
 	for (int dashpot = 1; dashpot >= 0; dashpot--) {
-		char model[400], y[1200];
+		char model[400];
 		snprintf(model, sizeof model,
 			 "title: rotor\nmasses: [{name: rotor, mass: 50}, {name: frame, mass: 200}]\nsprings: "
 			 "[{between: [rotor, frame], stiffness: 2.0e6%s}, {between: [frame, ground], stiffness: "
 			 "4.0e6}]\ndamping: {ratio: 0.03}\nanalysis: {transient: {duration: 0.2, samples: 1001}}\n",
 			 dashpot ? ", damping: 300" : "");
-		snprintf(y, sizeof y,
-			 "%sexcitation: {speed_rpm: 1500, forces: [{at: rotor, amplitude: 30}, {at: rotor, amplitude: "
-			 "80, order: 2, phase: 0.4}, {at: frame, unbalance: 0.001, order: 2}]}\n",
-			 model);
-		struct vr_run *both = analyse_text("orders.yaml", y, 0);
-		snprintf(y, sizeof y,
-			 "%sexcitation: {speed_rpm: 3000, forces: [{at: rotor, amplitude: 80, phase: 0.4}, {at: frame, "
-			 "unbalance: 0.001}]}\n",
-			 model);
-		struct vr_run *twice = analyse_text("twice.yaml", y, 0);
-		snprintf(y, sizeof y, "%sexcitation: {speed_rpm: 1500, forces: [{at: rotor, amplitude: 30}]}\n", model);
-		struct vr_run *once = analyse_text("once.yaml", y, 0);
+		struct vr_run *run[3];
+		three_runs(model, run);
+		struct vr_run *both = run[0], *twice = run[1], *once = run[2];
 		const struct vr_transient *tb = both ? both->transient : NULL, *t1 = once ? once->transient : NULL,
 					  *t2 = twice ? twice->transient : NULL;
 		if (!tb || !t1 || !t2 || tb->nkeep != 2 || t1->nkeep != 2 || t2->nkeep != 2 || tb->exact != !dashpot) {
