@@ -26,6 +26,63 @@ static bool next_line(const char *buf, size_t len, size_t *pos, const char **lin
 	return true;
 }
 
+/* A coordinate entry's row and column, 0-based into *i, *j; false with
+ * the error in d (and *s) otherwise. */
+static bool entry_position(const char *text, size_t n, bool symmetric, size_t *i, size_t *j, enum vr_status *s,
+			   const char *path, size_t lineno, struct vr_diag *d)
+{
+	char *e, *p;
+	unsigned long long ii = strtoull(text, &e, 10), jj = e > text ? strtoull(e, &p, 10) : 0;
+	if (e == text || ii < 1 || ii > n || jj < 1 || jj > n) {
+		*s = vr_fail(d, VR_E_DATA, path, lineno, 1,
+			     "entry '%.60s' (expected row and column from 1 to %zu, then a value)", text, n);
+		return false;
+	}
+	*i = (size_t)ii - 1;
+	*j = (size_t)jj - 1;
+	if (symmetric && *j > *i) {
+		*s = vr_fail(d, VR_E_DATA, path, lineno, 1,
+			     "entry (%zu,%zu) above the diagonal of a symmetric file (expected the lower triangle)",
+			     *i + 1, *j + 1);
+		return false;
+	}
+	return true;
+}
+
+/* The value of an entry line (after its row and column in a coordinate
+ * file): one number and nothing after it; a whole number in an integer
+ * file.  *at is its column. */
+static bool entry_value(char *text, bool coordinate, bool integer, double *val, size_t *at, enum vr_status *s,
+			const char *path, size_t lineno, struct vr_diag *d)
+{
+	char *p = text;
+	for (int skip = coordinate ? 2 : 0; skip > 0; skip--) { /* past the row and the column */
+		p += strspn(p, " \t");
+		p += strcspn(p, " \t");
+	}
+	p += strspn(p, " \t");
+	char *endv = p + strcspn(p, " \t"), *rest = endv + strspn(endv, " \t");
+	*at = (size_t)(p - text) + 1;
+	const char *why = NULL;
+	if (*rest) {
+		*s = vr_fail(d, VR_E_DATA, path, lineno, (size_t)(rest - text) + 1,
+			     "'%.40s' after the value (expected one value per entry line)", rest);
+		return false;
+	}
+	*endv = 0;
+	if (!vr_schema_parse_number(p, val, &why)) {
+		*s = vr_fail(d, VR_E_DATA, path, lineno, *at, "value '%.60s': %s (expected a finite decimal number)", p,
+			     why);
+		return false;
+	}
+	if (integer && (strspn(p + (*p == '-' || *p == '+'), "0123456789") != strlen(p + (*p == '-' || *p == '+')))) {
+		*s = vr_fail(d, VR_E_DATA, path, lineno, *at,
+			     "value '%.60s' in an integer file (expected a whole number, or a real file)", p);
+		return false;
+	}
+	return true;
+}
+
 enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const char *what, double scale, size_t *np,
 			    double **out, struct vr_diag *d)
 {
@@ -36,6 +93,8 @@ enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const
 	bool coordinate = false, symmetric = false;
 	size_t rows = 0, cols = 0, nnz = 0, got = 0;
 	double *A = NULL;
+	unsigned char *seen = NULL; /* coordinate: entries given, for duplicates */
+	char *text = NULL;	    /* the current line, whole */
 #define MTX_FAIL(col, ...)                                                                                             \
 	do {                                                                                                           \
 		s = vr_fail(d, VR_E_DATA, path, lineno, (col), __VA_ARGS__);                                           \
@@ -81,56 +140,59 @@ enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const
 	size_t n = rows, want = coordinate ? nnz : (symmetric ? n * (n + 1) / 2 : n * n);
 	if (!(A = calloc(n * n, sizeof *A)))
 		MTX_FAIL(1, "out of memory for a %zu x %zu matrix", n, n);
-	size_t ai = 0, aj = 0; /* array format: column-major, lower triangle when symmetric */
-	while (got < want && next_line(buf, len, &pos, &line, &llen)) {
+	size_t ai = 0, aj = 0, dup = 0, dup_line = 0; /* array format: column-major, lower triangle when symmetric */
+	bool integer = !strcmp(field, "integer");
+	if (coordinate && !(seen = calloc(n * n, 1)))
+		MTX_FAIL(1, "out of memory for a %zu x %zu matrix", n, n);
+	while (next_line(buf, len, &pos, &line, &llen)) {
 		lineno++;
 		if (!llen || line[0] == '%')
 			continue;
-		snprintf(tmp, sizeof tmp, "%.*s", (int)(llen < 127 ? llen : 127), line);
-		char *p = tmp, *e;
+		if (got == want) /* the size line's count is the file's: more is an error, not ignored */
+			MTX_FAIL(1, "more entries than the %zu the size line gives (expected exactly %zu)", want, want);
+		free(text);
+		if (!(text = malloc(llen + 1)))
+			MTX_FAIL(1, "out of memory for a line of %zu bytes", llen);
+		memcpy(text, line, llen); /* the whole line: a long value is read whole */
+		text[llen] = 0;
 		size_t i = ai, j = aj;
-		if (coordinate) {
-			unsigned long long ii = strtoull(p, &e, 10), jj = e > p ? strtoull(e, &p, 10) : 0;
-			if (e == tmp || ii < 1 || ii > n || jj < 1 || jj > n)
-				MTX_FAIL(1, "entry '%s' (expected row and column from 1 to %zu, then a value)", tmp, n);
-			i = (size_t)ii - 1;
-			j = (size_t)jj - 1;
-			if (symmetric && j > i)
-				MTX_FAIL(1,
-					 "entry (%zu,%zu) above the diagonal of a symmetric file (expected the lower "
-					 "triangle)",
-					 i + 1, j + 1);
-		}
-		while (*p == ' ' || *p == '\t')
-			p++;
-		char *endv = p + strcspn(p, " \t");
-		char save = *endv;
-		*endv = 0;
+		if (coordinate && !entry_position(text, n, symmetric, &i, &j, &s, path, lineno, d))
+			goto done;
 		double val;
-		const char *why;
-		if (!vr_schema_parse_number(p, &val, &why))
-			MTX_FAIL((size_t)(p - tmp) + 1, "value '%s': %s (expected a finite decimal number)", p, why);
-		*endv = save;
-		A[i * n + j] = val * scale;
-		if (symmetric)
-			A[j * n + i] = val * scale;
+		size_t at;
+		if (!entry_value(text, coordinate, integer, &val, &at, &s, path, lineno, d))
+			goto done;
+		if (coordinate && seen[i * n + j]) { /* COO exports repeat entries to be summed, as readers do */
+			dup++;
+			dup_line = dup_line ? dup_line : lineno;
+		}
+		if (coordinate)
+			seen[i * n + j] = 1;
+		A[i * n + j] += val * scale;
+		if (symmetric && i != j)
+			A[j * n + i] += val * scale;
 		if (!isfinite(A[i * n + j]))
-			MTX_FAIL(1, "value overflows after scaling (expected a finite product)");
+			MTX_FAIL(at, "value overflows after scaling (expected a finite product)");
 		got++;
-		if (!coordinate) { /* next position, column by column */
-			if (++ai == n) {
-				aj++;
-				ai = symmetric ? aj : 0;
-			}
+		if (!coordinate && ++ai == n) { /* next position, column by column */
+			aj++;
+			ai = symmetric ? aj : 0;
 		}
 	}
 	if (got < want)
 		MTX_FAIL(1, "%zu of %zu entries (expected the file to hold them all)", got, want);
+	if (dup)
+		vr_warn(d, path, dup_line, 1,
+			"%zu duplicate entr%s summed, the first repeat here (as the Matrix Market readers of SciPy and "
+			"MATLAB do)",
+			dup, dup == 1 ? "y" : "ies");
 	*out = A;
 	A = NULL;
 	s = VR_OK;
 done:
 #undef MTX_FAIL
 	free(A);
+	free(seen);
+	free(text);
 	return s;
 }

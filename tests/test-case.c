@@ -12,6 +12,7 @@
 #include "check.h"
 #include "export.h"
 #include "modal.h"
+#include "mtx.h"
 #include "model.h"
 #include "output.h"
 #include "results.h"
@@ -285,10 +286,38 @@ static void test_matrix_labels(void)
 	vr_diag_free(&d);
 }
 
+/* Matrix Market as SciPy's and MATLAB's readers take it: repeated
+ * coordinate entries are summed (with a warning that says so), a value is
+ * read whole however long its line. */
+static void test_mtx_reading(void)
+{
+	char long_value[200];
+	snprintf(long_value, sizeof long_value, "4.%0130de2", 0); /* 4.000...0e2 = 400, 134 characters */
+	char text[600];
+	snprintf(text, sizeof text,
+		 "%%%%MatrixMarket matrix coordinate real symmetric\n%% a comment\n3 3 5\n1 1 200\n1 1 100\n2 1 "
+		 "-100\n2 2 %s\n3 3 50\n",
+		 long_value);
+	struct vr_diag d = {0};
+	size_t n = 0;
+	double *A = NULL;
+	CHECK(vr_mtx_parse("K.mtx", text, strlen(text), "stiffness", 1, &n, &A, &d) == VR_OK && n == 3, "%s", d.msg);
+	if (A) {
+		CHECK(A[0] == 300, "(1,1) = 200 + 100 summed (%g)", A[0]);
+		CHECK(A[4] == 400, "(2,2) read whole from a %zu-character value (%g)", strlen(long_value), A[4]);
+		CHECK(A[1] == -100 && A[3] == -100 && A[8] == 50, "the rest as written, mirrored");
+	}
+	CHECK(d.nwarn == 1 && strstr(d.warn[0].msg, "1 duplicate entry summed"), "the sum is said (%s)",
+	      d.nwarn ? d.warn[0].msg : "no warning");
+	free(A);
+	vr_diag_free(&d);
+}
+
 int main(int argc, char **argv)
 {
 	const char *root = argc > 1 ? argv[1] : ".";
 	test_matrix_labels();
+	test_mtx_reading();
 	test_numbers();
 	test_assembly(root);
 	test_results_json(root);
