@@ -265,9 +265,12 @@ static enum vr_status matrix(struct vr_casewalk *x, yaml_node_t *m, const char *
 		if (diagonal) {
 			char w[64];
 			snprintf(w, sizeof w, "%s entry %zu", what, i + 1);
-			if ((s = vr_schema_quantity(&x->y, row, w, entry_dim(x, base, i, i), &(*out)[i * n + i])))
+			if ((s = vr_schema_quantity_unscaled(&x->y, row, w, entry_dim(x, base, i, i), 1,
+							     &(*out)[i * n + i])))
 				return s;
 			(*out)[i * n + i] *= scale;
+			if ((s = vr_schema_physical(&x->y, row, w, entry_dim(x, base, i, i), (*out)[i * n + i])))
+				return s;
 			continue;
 		}
 		if (row->type != YAML_SEQUENCE_NODE)
@@ -278,13 +281,16 @@ static enum vr_status matrix(struct vr_casewalk *x, yaml_node_t *m, const char *
 		for (size_t j = 0; j < n; j++) {
 			char w[64];
 			snprintf(w, sizeof w, "%s[%zu][%zu]", what, i + 1, j + 1);
-			if ((s = vr_schema_quantity(&x->y, seq_at(x, row, j), w, entry_dim(x, base, i, j),
-						    &(*out)[i * n + j])))
+			if ((s = vr_schema_quantity_unscaled(&x->y, seq_at(x, row, j), w, entry_dim(x, base, i, j), 1,
+							     &(*out)[i * n + j])))
 				return s;
 			(*out)[i * n + j] *= scale;
 			if (!isfinite((*out)[i * n + j]))
 				return at(x, seq_at(x, row, j),
 					  "%s overflows after scaling (expected a finite product)", w);
+			if ((s = vr_schema_physical(&x->y, seq_at(x, row, j), w, entry_dim(x, base, i, j),
+						    (*out)[i * n + j])))
+				return s;
 		}
 	}
 	return VR_OK;

@@ -13,6 +13,17 @@
 #include <stdio.h>
 #include <string.h>
 
+/* A modal damping ratio: >= 0 and at most 1000 (critical is 1; beyond,
+ * the modal equations' products overflow long before it means anything). */
+static enum vr_status damping_ratio(struct vr_casewalk *x, yaml_node_t *n, double *z)
+{
+	enum vr_status s = vr_schema_number_range(&x->y, n, "damping ratio", z, false);
+	if (!s && *z > 1000)
+		return at(x, n, "damping ratio %s is above 1000 (expected a ratio of critical damping, 0.05 for 5 %%)",
+			  vr_schema_scalar(n));
+	return s;
+}
+
 /* damping.rayleigh: {alpha, beta} (either may be left out: 0), or
  * {modes: [i, j], ratios: [zi, zj]} to fit them to. */
 static enum vr_status parse_rayleigh(struct vr_casewalk *x, yaml_node_t *m)
@@ -87,13 +98,12 @@ enum vr_status vr_caseexcite_damping(struct vr_casewalk *x, yaml_node_t *map)
 				  "per mode)",
 				  seq_len(v[0]), c->n);
 		for (size_t i = 0; i < c->n; i++)
-			if ((s = vr_schema_number_range(&x->y, seq_at(x, v[0], i), "damping ratio", &c->zeta[i],
-							false)))
+			if ((s = damping_ratio(x, seq_at(x, v[0], i), &c->zeta[i])))
 				return s;
 		return VR_OK;
 	}
 	double z;
-	if ((s = vr_schema_number_range(&x->y, v[0], "damping ratio", &z, false)))
+	if ((s = damping_ratio(x, v[0], &z)))
 		return s;
 	for (size_t i = 0; i < c->n; i++)
 		c->zeta[i] = z;

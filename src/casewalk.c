@@ -37,6 +37,12 @@ enum vr_status vr_casewalk_dof_ref(struct vr_casewalk *x, yaml_node_t *n, const 
 		return VR_OK;
 	}
 	size_t i = vr_case_find_dof(c, vr_schema_scalar(n));
+	for (size_t j = i + 1; i != SIZE_MAX && j < c->n && strcmp(c->names[i], vr_schema_scalar(n)); j++)
+		if (c->labels[j] && !strcmp(c->labels[j], vr_schema_scalar(n))) /* a label, and not only i's */
+			return at(x, n,
+				  "%s '%.40s' is the label of both %s and %s (expected a mass name, or a label "
+				  "one mass alone has)",
+				  what, vr_schema_scalar(n), c->names[i], c->names[j]);
 	if (i != SIZE_MAX) {
 		*out = i;
 		return VR_OK;

@@ -173,6 +173,11 @@ enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const
 			A[j * n + i] += val * scale;
 		if (!isfinite(A[i * n + j]))
 			MTX_FAIL(at, "value overflows after scaling (expected a finite product)");
+		double v = fabs(val * scale);
+		if (v != 0 && (v < VR_PHYSICAL_MIN || v > VR_PHYSICAL_MAX))
+			MTX_FAIL(at,
+				 "value %.3g in SI after scaling, outside 1e-30 to 1e30 (expected a physical value)",
+				 val * scale);
 		got++;
 		if (!coordinate && ++ai == n) { /* next position, column by column */
 			aj++;

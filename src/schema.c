@@ -247,6 +247,17 @@ static bool unit_text(const char *s)
 	return false;
 }
 
+enum vr_status vr_schema_physical(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
+				  double si)
+{
+	if (dim == VR_DIM_NONE || si == 0 || (fabs(si) >= VR_PHYSICAL_MIN && fabs(si) <= VR_PHYSICAL_MAX))
+		return VR_OK;
+	return vr_schema_fail(y, n,
+			      "%s %s is %.3g %s in SI, outside 1e-30 to 1e30 (expected a physical value: beyond, the "
+			      "solve's squares and products overflow or vanish)",
+			      what, vr_schema_scalar(n), si, vr_units_si(dim));
+}
+
 enum vr_status vr_schema_quantity(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
 				  double *out)
 {
@@ -255,6 +266,13 @@ enum vr_status vr_schema_quantity(const struct vr_schema *y, yaml_node_t *n, con
 
 enum vr_status vr_schema_quantity_in(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
 				     double per_si, double *out)
+{
+	enum vr_status s = vr_schema_quantity_unscaled(y, n, what, dim, per_si, out);
+	return s ? s : vr_schema_physical(y, n, what, dim, *out / per_si);
+}
+
+enum vr_status vr_schema_quantity_unscaled(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
+					   double per_si, double *out)
 {
 	const char *t = n->type == YAML_SCALAR_NODE ? vr_schema_scalar(n) : "", *why = NULL, *given = NULL;
 	bool bare = true;

@@ -68,6 +68,19 @@ enum vr_status vr_schema_number_range(const struct vr_schema *y, yaml_node_t *n,
  * udunits2; a unit of another quantity is an error that names both. */
 enum vr_status vr_schema_quantity(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
 				  double *out);
+
+/* A physical value's magnitude in SI (0 aside) lies within these: masses
+ * from a MEMS proof mass to a dam, and room for the squares and products
+ * the solve forms (omega^2, F/k, x omega^2) in a double. */
+#define VR_PHYSICAL_MIN 1e-30
+#define VR_PHYSICAL_MAX 1e30
+/* vr_schema_quantity_in without that check, for a value a scale factor
+ * multiplies (a matrix entry): its caller checks the product. */
+enum vr_status vr_schema_quantity_unscaled(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
+					   double per_si, double *out);
+/* The check of it at n (what and its text name the value). */
+enum vr_status vr_schema_physical(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
+				  double si);
 enum vr_status vr_schema_quantity_range(const struct vr_schema *y, yaml_node_t *n, const char *what, enum vr_dim dim,
 					double *out, bool positive);
 /* The same for a key with a unit of its own (speed_rpm, from (Hz)): a bare
