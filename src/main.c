@@ -6,6 +6,7 @@
  */
 #include <errno.h>
 #include <getopt.h>
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -310,6 +311,73 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	return s;
 }
 
+/* A batch's children, for the signal handler: a SIGTERM to the batch is
+ * forwarded to each and waited for, so none commits after the batch
+ * ended.  Process-wide because a handler has nothing else to reach; the
+ * child clears its copy. */
+#define MAX_KIDS 1024
+static volatile pid_t kids[MAX_KIDS];
+
+/* INT, TERM, HUP: pass it on to the batch's children and wait for them,
+ * remove this process's uncommitted output, then die of the signal as the
+ * caller expects (async-signal-safe calls only). */
+static void on_signal(int sig)
+{
+	for (int i = 0; i < MAX_KIDS; i++)
+		if (kids[i] > 0)
+			kill(kids[i], sig);
+	for (int i = 0; i < MAX_KIDS; i++)
+		if (kids[i] > 0)
+			waitpid(kids[i], NULL, 0);
+	vr_out_on_signal();
+	signal(sig, SIG_DFL);
+	raise(sig);
+}
+
+static void handle_signals(void)
+{
+	struct sigaction sa = {0};
+	sa.sa_handler = on_signal;
+	sigemptyset(&sa.sa_mask);
+	const int sigs[3] = {SIGINT, SIGTERM, SIGHUP};
+	for (int i = 0; i < 3; i++)
+		sigaddset(&sa.sa_mask, sigs[i]);
+	for (int i = 0; i < 3; i++)
+		sigaction(sigs[i], &sa, NULL);
+	signal(SIGXFSZ, SIG_IGN); /* past ulimit -f a write fails with EFBIG: reported, exit 74 */
+}
+
+/* Two cases of one stem would share a folder and one would be lost. */
+static bool distinct_folders(const struct options *opt, char **cases, size_t ncases)
+{
+	for (size_t i = 1; i < ncases; i++)
+		for (size_t j = 0; j < i; j++) {
+			char a[4096], b[4096];
+			output_dir(opt, cases[i], true, a, sizeof a);
+			output_dir(opt, cases[j], true, b, sizeof b);
+			if (!strcmp(a, b)) {
+				fprintf(stderr,
+					"vibreport: error: %s and %s would both write %s/ (expected case files of "
+					"different names, or one run each with its own -o)\n",
+					cases[j], cases[i], a);
+				return false;
+			}
+		}
+	return true;
+}
+
+/* A child's end: its exit code, or a signal that killed it, named with
+ * its case. */
+static int child_code(int status, const char *path)
+{
+	if (WIFEXITED(status))
+		return WEXITSTATUS(status);
+	if (WIFSIGNALED(status))
+		fprintf(stderr, "%s: error: killed by signal %d (%s) (expected the run to finish)\n", path,
+			WTERMSIG(status), strsignal(WTERMSIG(status)));
+	return vr_exit_code(VR_E_INTERNAL);
+}
+
 /* Every case, each into its own folder: a pure function from case file to
  * folder, so cases run in separate processes, -j at a time, and the worst
  * exit code wins. */
@@ -318,6 +386,10 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 	long jobs = opt->jobs > 0 ? opt->jobs : sysconf(_SC_NPROCESSORS_ONLN);
 	bool several = ncases > 1;
 	int worst = 0;
+	handle_signals();
+	if (several && !opt->check && !distinct_folders(opt, cases, ncases))
+		return vr_exit_code(VR_E_USAGE);
+	jobs = jobs > MAX_KIDS ? MAX_KIDS : jobs;
 	if (jobs <= 1 || ncases == 1) {
 		for (size_t i = 0; i < ncases; i++) {
 			int code = vr_exit_code(run_case(opt, cases[i], several));
@@ -326,27 +398,47 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 		return worst;
 	}
 	long running = 0;
+	size_t owner[MAX_KIDS] = {0}; /* which case each child runs */
 	for (size_t i = 0; i < ncases || running > 0;) {
 		if (i < ncases && running < jobs) {
 			fflush(stdout);
 			fflush(stderr);
 			pid_t pid = fork();
-			if (pid == 0)
-				_exit(vr_exit_code(run_case(opt, cases[i], several)));
+			if (pid == 0) {
+				for (int k = 0; k < MAX_KIDS; k++)
+					kids[k] = 0; /* the siblings are not this child's */
+				int code = vr_exit_code(run_case(opt, cases[i], several));
+				fflush(stdout); /* _exit flushes nothing: "wrote ..." would be lost in a pipe */
+				fflush(stderr);
+				_exit(code);
+			}
 			if (pid < 0) { /* no process to spare: do it here */
 				int code = vr_exit_code(run_case(opt, cases[i], several));
 				worst = code > worst ? code : worst;
 			} else {
+				for (int k = 0; k < MAX_KIDS; k++)
+					if (!kids[k]) {
+						kids[k] = pid;
+						owner[k] = i;
+						break;
+					}
 				running++;
 			}
 			i++;
 			continue;
 		}
 		int status;
-		if (wait(&status) < 0)
+		pid_t done = wait(&status);
+		if (done < 0)
 			break;
 		running--;
-		int code = WIFEXITED(status) ? WEXITSTATUS(status) : vr_exit_code(VR_E_INTERNAL);
+		const char *path = "vibreport";
+		for (int k = 0; k < MAX_KIDS; k++)
+			if (kids[k] == done) {
+				kids[k] = 0;
+				path = cases[owner[k]];
+			}
+		int code = child_code(status, path);
 		worst = code > worst ? code : worst;
 	}
 	return worst;
@@ -467,11 +559,10 @@ int main(int argc, char **argv)
 		char *end;
 		errno = 0;
 		long long v = strtoll(sde, &end, 10);
-		if (errno || *end || v < 0) {
+		if (errno || *end || v < 0 || v > 253402300799LL) { /* a PDF date has four digits of year */
 			fprintf(stderr,
 				"vibreport: error: SOURCE_DATE_EPOCH '%.40s' is not a time (expected whole seconds "
-				"since "
-				"1970-01-01 UTC)\n",
+				"since 1970-01-01 UTC, up to the end of 9999)\n",
 				sde);
 			return vr_exit_code(VR_E_USAGE);
 		}

@@ -1,7 +1,11 @@
 /* output — temporary files, renamed together at the end. */
 #include "output.h"
 
+#include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -26,11 +30,69 @@ struct vr_out {
 	char *made[VR_OUT_MADE];
 	size_t nmade;
 	bool committed;
+	int lock; /* the folder, open and flock'ed while this run writes it (-1: none) */
 };
 
 const char *vr_out_dir(const struct vr_out *o)
 {
 	return o->dir;
+}
+
+/* The outputs open in this process, for vr_out_on_signal: a signal
+ * handler has nothing else to find them by.  The only process-wide state
+ * here, and it exists for the handler alone. */
+#define VR_LIVE 8
+static struct vr_out *volatile live[VR_LIVE];
+
+static void live_add(struct vr_out *o)
+{
+	for (int i = 0; i < VR_LIVE; i++)
+		if (!live[i]) {
+			live[i] = o;
+			return;
+		}
+}
+
+static void live_remove(struct vr_out *o)
+{
+	for (int i = 0; i < VR_LIVE; i++)
+		if (live[i] == o)
+			live[i] = NULL;
+}
+
+void vr_out_on_signal(void)
+{
+	for (int k = 0; k < VR_LIVE; k++) { /* unlink and rmdir only: async-signal-safe */
+		struct vr_out *o = live[k];
+		if (!o || o->committed)
+			continue;
+		for (size_t i = 0; i < o->nfiles; i++)
+			if (!o->files[i].done && o->files[i].tmp)
+				unlink(o->files[i].tmp);
+		for (size_t i = o->nmade; i-- > 0;)
+			if (o->made[i])
+				rmdir(o->made[i]);
+	}
+}
+
+/* Temporaries a killed run left behind (".NAME.tmp-PID-XXXXXX" of a PID
+ * that no longer runs) in dir: removed, as the run would have. */
+static void remove_stale(const char *dir)
+{
+	DIR *dp = opendir(dir);
+	if (!dp)
+		return;
+	for (struct dirent *de; (de = readdir(dp));) {
+		const char *t = de->d_name[0] == '.' ? strstr(de->d_name, ".tmp-") : NULL;
+		char *end;
+		long pid = t ? strtol(t + 5, &end, 10) : 0;
+		if (pid <= 0 || *end != '-' || pid == (long)getpid() || kill((pid_t)pid, 0) == 0 || errno != ESRCH)
+			continue;
+		char path[4096];
+		if (snprintf(path, sizeof path, "%s/%s", dir, de->d_name) < (int)sizeof path)
+			unlink(path);
+	}
+	closedir(dp);
 }
 
 /* One folder, noted in o when this call created it. */
@@ -71,6 +133,7 @@ enum vr_status vr_out_new(const char *dir, struct vr_out **out, struct vr_diag *
 		free(o);
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
+	o->lock = -1;
 	if (!make_dirs(dir, o)) {
 		int err = errno ? errno : ENOTDIR;
 		vr_out_free(o);
@@ -83,6 +146,21 @@ enum vr_status vr_out_new(const char *dir, struct vr_out **out, struct vr_diag *
 		return vr_fail(d, VR_E_CANTCREAT, dir, 0, 0,
 			       "output folder is not writable: %s (expected a writable folder)", strerror(err));
 	}
+	/* one run per folder: a second one waits for nothing and says so */
+	if ((o->lock = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC)) >= 0 && flock(o->lock, LOCK_EX | LOCK_NB)) {
+		int err = errno;
+		vr_out_free(o);
+		return vr_fail(d, VR_E_CANTCREAT, dir, 0, 0,
+			       err == EWOULDBLOCK ? "another vibreport is writing this folder (expected one run per "
+						    "output folder at a time)"
+						  : "cannot lock the output folder: %s",
+			       strerror(err));
+	}
+	char figs[4096];
+	remove_stale(dir);
+	if (snprintf(figs, sizeof figs, "%s/figures", dir) < (int)sizeof figs)
+		remove_stale(figs);
+	live_add(o);
 	*out = o;
 	return VR_OK;
 }
@@ -118,15 +196,33 @@ enum vr_status vr_out_open(struct vr_out *o, const char *relpath, FILE **f, stru
 			free(e->tmp);
 			return s;
 		}
-		snprintf(e->tmp, len, "%s/%.*s/.%s.tmp-%ld", o->dir, (int)(slash - relpath), relpath, slash + 1,
+		struct stat st; /* a link planted for a subfolder would take our files elsewhere */
+		if (!lstat(e->tmp, &st) && !S_ISDIR(st.st_mode)) {
+			enum vr_status s = vr_fail(d, VR_E_CANTCREAT, e->tmp, 0, 0,
+						   "is a symbolic link or not a folder (expected a folder: "
+						   "vibreport never writes through links in its output)");
+			free(e->final);
+			free(e->tmp);
+			return s;
+		}
+		snprintf(e->tmp, len, "%s/%.*s/.%s.tmp-%ld-XXXXXX", o->dir, (int)(slash - relpath), relpath, slash + 1,
 			 (long)getpid());
 	} else {
-		snprintf(e->tmp, len, "%s/.%s.tmp-%ld", o->dir, relpath, (long)getpid());
+		snprintf(e->tmp, len, "%s/.%s.tmp-%ld-XXXXXX", o->dir, relpath, (long)getpid());
 	}
 	o->nfiles++;
-	if (!(e->f = fopen(e->tmp, "wb")))
+	/* a new file of a name no one could guess: O_CREAT|O_EXCL, so a planted
+	 * link is never followed */
+	int fd = mkstemp(e->tmp);
+	if (fd < 0 || fchmod(fd, 0644) || !(e->f = fdopen(fd, "wb"))) {
+		int err = errno;
+		if (fd >= 0)
+			close(fd);
+		if (fd < 0)
+			e->done = true; /* nothing was created */
 		return vr_fail(d, VR_E_CANTCREAT, e->tmp, 0, 0, "cannot create: %s (expected a writable folder)",
-			       strerror(errno));
+			       strerror(err));
+	}
 	*f = e->f;
 	return VR_OK;
 }
@@ -169,11 +265,58 @@ void vr_out_discard(struct vr_out *o, FILE *f)
 	}
 }
 
+/* Is name (in sub, "" or "figures") one of the files a run writes? */
+static bool run_file(const char *sub, const char *name)
+{
+	static const char *const top[] = {
+		"report.pdf",	   "results.json",  "time-response.csv", "frequency-response.csv",
+		"speed-sweep.csv", "transient.csv", "study.csv"};
+	size_t len = strlen(name);
+	if (*sub) /* figures/: every figure is an svg or a png */
+		return len > 4 && (!strcmp(name + len - 4, ".svg") || !strcmp(name + len - 4, ".png"));
+	for (size_t i = 0; i < sizeof top / sizeof top[0]; i++)
+		if (!strcmp(name, top[i]))
+			return true;
+	return false;
+}
+
+/* After a commit, what an earlier run (of another case, or with more
+ * formats) left in the folder under a run's names goes: the folder then
+ * holds this run's results only.  Anything else is the user's and stays. */
+static void remove_not_ours(const struct vr_out *o, const char *sub)
+{
+	char path[4096];
+	if (snprintf(path, sizeof path, "%s%s%s", o->dir, *sub ? "/" : "", sub) >= (int)sizeof path)
+		return;
+	DIR *dp = opendir(path);
+	if (!dp)
+		return;
+	for (struct dirent *de; (de = readdir(dp));) {
+		if (!run_file(sub, de->d_name))
+			continue;
+		char full[4096];
+		bool ours = false;
+		snprintf(full, sizeof full, "%s/%s", path, de->d_name);
+		for (size_t i = 0; i < o->nfiles && !ours; i++)
+			ours = !strcmp(o->files[i].final, full);
+		struct stat st;
+		if (!ours && !lstat(full, &st) && S_ISREG(st.st_mode))
+			unlink(full);
+	}
+	closedir(dp);
+}
+
 enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d)
 {
 	for (size_t i = 0; i < o->nfiles; i++)
 		if (o->files[i].f)
 			return vr_fail(d, VR_E_INTERNAL, o->files[i].final, 0, 0, "file still open at commit");
+	for (size_t i = 0; i < o->nfiles; i++) { /* every final name first: a rename that would fail fails here */
+		struct stat st;
+		if (!o->files[i].done && !lstat(o->files[i].final, &st) && S_ISDIR(st.st_mode))
+			return vr_fail(d, VR_E_CANTCREAT, o->files[i].final, 0, 0,
+				       "is a folder (expected a file or nothing there; nothing was replaced)");
+	}
 	for (size_t i = 0; i < o->nfiles; i++) {
 		struct vr_file *e = &o->files[i];
 		if (e->done)
@@ -183,6 +326,8 @@ enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d)
 		e->done = true;
 	}
 	o->committed = true;
+	remove_not_ours(o, "");
+	remove_not_ours(o, "figures");
 	return VR_OK;
 }
 
@@ -190,6 +335,9 @@ void vr_out_free(struct vr_out *o)
 {
 	if (!o)
 		return;
+	live_remove(o);
+	if (o->lock >= 0)
+		close(o->lock); /* and with it the lock */
 	for (size_t i = 0; i < o->nfiles; i++) {
 		struct vr_file *e = &o->files[i];
 		if (e->f)

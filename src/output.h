@@ -39,6 +39,11 @@ enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d);
 /* Remove every temporary not yet committed and free o.  NULL is a no-op. */
 void vr_out_free(struct vr_out *o);
 
+/* For a signal handler: remove the temporaries and created folders of
+ * every output of this process not yet committed (unlink and rmdir only,
+ * async-signal-safe).  The handler then re-raises the signal. */
+void vr_out_on_signal(void);
+
 /* The folder given to vr_out_new. */
 const char *vr_out_dir(const struct vr_out *o);
 

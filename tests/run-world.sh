@@ -1,0 +1,123 @@
+#!/bin/bash
+# The world around the case file (issue 15): links in the output folder,
+# a commit that cannot finish, signals, ulimit -f, dead runs' temporaries,
+# batches (one folder per stem, output through a pipe, a killed batch),
+# two runs on one folder, files an earlier run left, SOURCE_DATE_EPOCH.
+# Each check failed on the code before it.
+# usage: run-world.sh VIBREPORT SOURCE_ROOT
+set -u
+prog=$1
+root=$2
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL $*"; }
+case=$root/cases/lathe.yaml
+leftovers() { find "$1" -name '.*.tmp-*' 2>/dev/null | head -3; }
+
+# a case that streams for a few seconds: a 300-mass chain, a long transient
+long=$tmp/long.yaml
+{
+	echo "title: long"
+	echo "masses:"
+	for i in $(seq 300); do echo "  - {name: m$i, mass: 1}"; done
+	echo "springs:"
+	echo "  - {between: [m1, ground], stiffness: 1.0e4}"
+	for i in $(seq 2 300); do echo "  - {between: [m$((i - 1)), m$i], stiffness: 1.0e4}"; done
+	echo "excitation: {omega: 3, forces: [{at: m300, amplitude: 1}]}"
+	echo "analysis: {transient: {duration: 200, samples: 400000}}"
+} >"$long"
+
+# a subfolder planted as a link: refused, nothing written through it
+mkdir -p "$tmp/elsewhere" "$tmp/o1"
+ln -s "$tmp/elsewhere" "$tmp/o1/figures"
+"$prog" -q -o "$tmp/o1" "$case" 2>"$tmp/err"
+code=$?
+[ $code = 73 ] && grep -q "never writes through links" "$tmp/err" && [ -z "$(ls -A "$tmp/elsewhere")" ] &&
+	[ -z "$(leftovers "$tmp/o1")" ] && ok || bad "figures/ a link: exit $code, $(cat "$tmp/err"), $(ls -A "$tmp/elsewhere")"
+
+# a final name that is a link is replaced, its target untouched
+mkdir -p "$tmp/o2" && echo precious >"$tmp/target"
+ln -s "$tmp/target" "$tmp/o2/results.json"
+"$prog" -q -f json -o "$tmp/o2" "$case" && [ ! -L "$tmp/o2/results.json" ] && [ "$(cat "$tmp/target")" = precious ] &&
+	ok || bad "results.json a link: the link's target was written"
+
+# a commit that cannot finish replaces nothing
+mkdir -p "$tmp/o3" && "$prog" -q -f json,csv -o "$tmp/o3" "$case" && cp "$tmp/o3/time-response.csv" "$tmp/before.csv"
+rm "$tmp/o3/results.json" && mkdir "$tmp/o3/results.json"
+"$prog" -q -f json,csv --set springs.k1.stiffness=4e5 -o "$tmp/o3" "$case" 2>"$tmp/err"
+code=$?
+[ $code = 73 ] && grep -q "is a folder" "$tmp/err" && cmp -s "$tmp/before.csv" "$tmp/o3/time-response.csv" &&
+	[ -z "$(leftovers "$tmp/o3")" ] && ok || bad "commit onto a folder: exit $code, $(cat "$tmp/err"), csv replaced?"
+
+# SIGTERM mid-run: no temporaries left, no folder created, killed by the signal
+"$prog" -q -o "$tmp/o4" "$long" 2>/dev/null &
+pid=$!
+sleep 1
+kill -TERM $pid
+wait $pid
+code=$?
+[ $code = 143 ] && [ ! -e "$tmp/o4" ] && ok || bad "SIGTERM: exit $code, left $(ls -A "$tmp/o4" 2>/dev/null)"
+
+# past ulimit -f: exit 74 with a message, nothing left
+(
+	ulimit -f 200
+	exec "$prog" -q -o "$tmp/o5" "$long"
+) 2>"$tmp/err"
+code=$?
+[ $code = 74 ] && grep -q "File too large" "$tmp/err" && [ ! -e "$tmp/o5" ] && ok ||
+	bad "ulimit -f: exit $code, $(cat "$tmp/err"), left $(ls -A "$tmp/o5" 2>/dev/null)"
+
+# a dead run's temporaries are removed by the next run into the folder
+mkdir -p "$tmp/o6/figures"
+: >"$tmp/o6/.results.json.tmp-999999999-abcdef"
+: >"$tmp/o6/figures/.modes.svg.tmp-999999999-abcdef"
+"$prog" -q -o "$tmp/o6" "$case" && [ -z "$(leftovers "$tmp/o6")" ] && ok || bad "dead run's temporaries left"
+
+# a batch: two cases of one stem are refused; output through a pipe is kept
+mkdir -p "$tmp/a" "$tmp/b" && cp "$case" "$tmp/a/case.yaml" && cp "$case" "$tmp/b/case.yaml"
+"$prog" -q -j 2 -o "$tmp/o7" "$tmp/a/case.yaml" "$tmp/b/case.yaml" 2>"$tmp/err"
+code=$?
+[ $code = 64 ] && grep -q "would both write" "$tmp/err" && [ ! -e "$tmp/o7" ] && ok || bad "same stem: exit $code, $(cat "$tmp/err")"
+lines=$("$prog" -j 2 --check "$case" "$root/cases/quarter-car.yaml" 2>/dev/null | grep -c ": ok")
+[ "$lines" = 2 ] && ok || bad "-j 2 into a pipe: $lines of 2 lines"
+
+# SIGTERM to a batch reaches its children: nothing commits afterwards
+cp "$long" "$tmp/long2.yaml"
+"$prog" -q -j 2 -o "$tmp/o8" "$long" "$tmp/long2.yaml" 2>/dev/null &
+pid=$!
+sleep 1
+kill -TERM $pid
+wait $pid
+sleep 2
+[ -z "$(ls -A "$tmp/o8" 2>/dev/null)" ] && [ -z "$(pgrep -f "$tmp/long2.yaml")" ] && ok ||
+	bad "batch SIGTERM: $(ls -AR "$tmp/o8" 2>/dev/null | head -5)"
+
+# two runs on one folder: the second is refused while the first writes
+"$prog" -q -o "$tmp/o9" "$long" 2>/dev/null &
+pid=$!
+sleep 1
+"$prog" -q -o "$tmp/o9" "$case" 2>"$tmp/err"
+code=$?
+kill -TERM $pid 2>/dev/null
+wait $pid 2>/dev/null
+[ $code = 73 ] && grep -q "another vibreport is writing this folder" "$tmp/err" && ok ||
+	bad "second run on a busy folder: exit $code, $(cat "$tmp/err")"
+
+# files an earlier run left under a run's names go; the user's stay
+"$prog" -q -o "$tmp/o10" "$root/cases/lathe.yaml" && echo mine >"$tmp/o10/notes.txt"
+"$prog" -q -f json,svg -o "$tmp/o10" "$root/cases/frame-free.yaml"
+[ ! -e "$tmp/o10/time-response.csv" ] && [ ! -e "$tmp/o10/report.pdf" ] && [ ! -e "$tmp/o10/figures/exploded.svg" ] &&
+	[ -e "$tmp/o10/figures/modes.svg" ] && [ -e "$tmp/o10/notes.txt" ] && ok ||
+	bad "stale files: $(ls "$tmp/o10" "$tmp/o10/figures" | tr '\n' ' ')"
+
+# SOURCE_DATE_EPOCH that is not a time, or past year 9999
+for sde in abc 1e9 1700000000abc 253402300800; do
+	SOURCE_DATE_EPOCH=$sde "$prog" -q -f json -o "$tmp/o11" "$case" 2>"$tmp/err"
+	code=$?
+	[ $code = 64 ] && grep -q "SOURCE_DATE_EPOCH" "$tmp/err" && ok || bad "SOURCE_DATE_EPOCH=$sde: exit $code"
+done
+
+echo "world: $pass passed, $fail failed"
+[ "$fail" = 0 ]
