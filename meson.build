@@ -79,7 +79,9 @@ render_dep = declare_dependency(link_with: render_lib, dependencies: render_deps
 # everything: the program, the fuzzer and the end-to-end tests
 core_dep = declare_dependency(dependencies: [pipeline_dep, render_dep])
 
-vibreport = executable('vibreport', 'src/main.c', dependencies: core_dep, install: true)
+# fontconfig (already under Cairo and Pango): main asks it for a font before drawing
+fontconfig_dep = dependency('fontconfig')
+vibreport = executable('vibreport', 'src/main.c', dependencies: [core_dep, fontconfig_dep], install: true)
 
 subdir('tests')
 

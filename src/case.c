@@ -194,26 +194,14 @@ static enum vr_status mtx_load(struct vr_casewalk *x, yaml_node_t *node, const c
 		snprintf(path, sizeof path, "%s", vr_schema_scalar(v[0]));
 	else
 		snprintf(path, sizeof path, "%.*s/%s", (int)(slash - x->y.file), x->y.file, vr_schema_scalar(v[0]));
-	FILE *f = fopen(path, "rb");
-	if (!f)
-		return at(x, v[0], "cannot open %s file '%s': %s (expected a readable Matrix Market file)", what, path,
-			  strerror(errno));
-	struct stat st;
-	if (fstat(fileno(f), &st) || !S_ISREG(st.st_mode) || (uintmax_t)st.st_size > VR_MTX_MAX_BYTES) {
-		fclose(f);
-		return at(x, v[0],
-			  "%s file '%s' is not a regular file of at most 1 GiB (expected a Matrix Market file)", what,
-			  path);
+	char *buf;
+	size_t len;
+	struct vr_diag fd = {0}; /* the file's own complaint, told at the case's key */
+	if ((s = vr_prescan_read_file(path, VR_MTX_MAX_BYTES, "Matrix Market file", &buf, &len, &fd))) {
+		s = at(x, v[0], "%s file '%s': %s", what, path, fd.msg);
+		vr_diag_free(&fd);
+		return s;
 	}
-	size_t len = (size_t)st.st_size;
-	char *buf = malloc(len + 1);
-	if (!buf || fread(buf, 1, len, f) != len) {
-		free(buf);
-		fclose(f);
-		return vr_fail(x->y.d, buf ? VR_E_IO : VR_E_NOMEM, path, 0, 0, buf ? "read failed" : "out of memory");
-	}
-	fclose(f);
-	buf[len] = 0;
 	s = vr_mtx_parse(path, buf, len, what, scale, &c->n, out, x->y.d);
 	free(buf);
 	return s;

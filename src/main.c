@@ -18,6 +18,7 @@
 #include <string.h>
 #include <cairo.h>
 #include <pango/pango.h>
+#include <fontconfig/fontconfig.h>
 #include <yaml.h>
 
 #include "analyse.h"
@@ -96,14 +97,40 @@ static void usage(FILE *f)
 	      f);
 }
 
+/* s on stderr with what a terminal would act on escaped: C0 controls and
+ * DEL as \xNN, the bidi overrides and isolates (U+202A-202E, U+2066-2069)
+ * as \u{NNNN}, so a case file's text cannot recolour or reorder the line. */
+static void put_safe(const char *s)
+{
+	for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+		if (*p < 0x20 || *p == 0x7f) {
+			fprintf(stderr, "\\x%02x", *p);
+		} else if (p[0] == 0xe2 && p[1] == 0x80 && p[2] >= 0xaa && p[2] <= 0xae) {
+			fprintf(stderr, "\\u{%04x}", 0x2000 + (p[2] - 0x80));
+			p += 2;
+		} else if (p[0] == 0xe2 && p[1] == 0x81 && p[2] >= 0xa6 && p[2] <= 0xa9) {
+			fprintf(stderr, "\\u{%04x}", 0x2040 + (p[2] - 0x80));
+			p += 2;
+		} else {
+			fputc(*p, stderr);
+		}
+	}
+}
+
+/* One diagnostic line: FILE:LINE:COL: KIND: message, every part escaped. */
+static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg)
+{
+	put_safe(file && *file ? file : "vibreport");
+	if (file && *file && line)
+		fprintf(stderr, ":%zu:%zu", line, col);
+	fprintf(stderr, ": %s: ", kind);
+	put_safe(msg);
+	fputc('\n', stderr);
+}
+
 static void print_diag(const struct vr_diag *d)
 {
-	if (d->file[0] && d->line)
-		fprintf(stderr, "%s:%zu:%zu: error: %s\n", d->file, d->line, d->col, d->msg);
-	else if (d->file[0])
-		fprintf(stderr, "%s: error: %s\n", d->file, d->msg);
-	else
-		fprintf(stderr, "vibreport: error: %s\n", d->msg);
+	put_line(d->file, d->line, d->col, "error", d->msg);
 }
 
 static bool parse_formats(const char *list, unsigned *out)
@@ -245,12 +272,7 @@ static void print_warnings(const struct vr_diag *d)
 {
 	for (size_t i = 0; i < d->nwarn; i++) {
 		const struct vr_warning *w = &d->warn[i];
-		if (w->file && w->line)
-			fprintf(stderr, "%s:%zu:%zu: warning: %s\n", w->file, w->line, w->col, w->msg);
-		else if (w->file)
-			fprintf(stderr, "%s: warning: %s\n", w->file, w->msg);
-		else
-			fprintf(stderr, "vibreport: warning: %s\n", w->msg);
+		put_line(w->file, w->line, w->col, "warning", w->msg);
 	}
 }
 
@@ -472,6 +494,10 @@ static int parse_options(int argc, char **argv, struct options *opt)
 	while ((ch = getopt_long(argc, argv, ":o:f:t:j:qhV", longopts, NULL)) != -1) {
 		switch (ch) {
 		case 'o':
+			if (!*optarg) {
+				fprintf(stderr, "vibreport: error: -o '' names no folder (expected a folder path)\n");
+				return vr_exit_code(VR_E_USAGE);
+			}
 			opt->output = optarg;
 			break;
 		case 'f':
@@ -546,6 +572,29 @@ static int parse_options(int argc, char **argv, struct options *opt)
 	return -1;
 }
 
+/* Drawing needs a font: fontconfig without one (a FONTCONFIG_FILE
+ * pointing at a config without fonts) crashes HarfBuzz mid-report.  Asked
+ * before anything is drawn; json and csv need none. */
+static bool fonts_usable(void)
+{
+	FcPattern *p = FcPatternCreate();
+	FcObjectSet *os = FcObjectSetBuild(FC_FAMILY, (char *)NULL);
+	FcFontSet *fs = p && os ? FcFontList(NULL, p, os) : NULL;
+	int n = fs ? fs->nfont : 0;
+	if (fs)
+		FcFontSetDestroy(fs);
+	if (os)
+		FcObjectSetDestroy(os);
+	if (p)
+		FcPatternDestroy(p);
+	if (n > 0)
+		return true;
+	fprintf(stderr, "vibreport: error: no font to draw with: fontconfig finds none (expected fonts-dejavu-core "
+			"installed and FONTCONFIG_FILE, if set, naming a config with fonts; -f json,csv needs no "
+			"font)\n");
+	return false;
+}
+
 int main(int argc, char **argv)
 {
 	struct options opt;
@@ -569,6 +618,11 @@ int main(int argc, char **argv)
 		opt.when = v;
 		opt.reproducible = true;
 	}
+	/* fontconfig picks fonts by the environment's language (LANG=he_IL
+	 * drops DejaVu Sans Mono): one language, one PDF */
+	setenv("FC_LANG", "en", 1);
+	if (!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG)) && !fonts_usable())
+		return vr_exit_code(VR_E_NOINPUT);
 	/* the template gives the page and fonts for figures too: load it once */
 	struct vr_template *tpl = NULL;
 	if (!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG))) {

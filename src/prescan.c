@@ -6,6 +6,11 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "case.h"
 
@@ -203,4 +208,52 @@ enum vr_status vr_prescan(const char *path, const unsigned char *bytes, size_t l
 	scan_free(&sc);
 	yaml_parser_delete(&p);
 	return s;
+}
+
+enum vr_status vr_prescan_read_file(const char *path, size_t max, const char *what, char **buf, size_t *len,
+				    struct vr_diag *d)
+{
+	*buf = NULL;
+	*len = 0;
+	/* O_NONBLOCK: opening a FIFO for reading would wait for a writer forever */
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+	if (fd < 0)
+		return vr_fail(d, VR_E_NOINPUT, path, 0, 0, "cannot open %s: %s (expected a readable file)", what,
+			       strerror(errno));
+	struct stat st;
+	if (fstat(fd, &st) || !S_ISREG(st.st_mode)) {
+		close(fd);
+		return vr_fail(d, VR_E_NOINPUT, path, 0, 0,
+			       "%s is not a regular file (expected a file: a pipe, device or folder is not read)",
+			       what);
+	}
+	if ((unsigned long long)st.st_size > max) {
+		close(fd);
+		return vr_fail(d, VR_E_DATA, path, 0, 0, "%s is %lld bytes, larger than %zu (expected a smaller file)",
+			       what, (long long)st.st_size, max);
+	}
+	size_t n = (size_t)st.st_size, got = 0;
+	char *b = malloc(n + 1);
+	if (!b) {
+		close(fd);
+		return vr_fail(d, VR_E_NOMEM, path, 0, 0, "out of memory for a %s of %zu bytes", what, n);
+	}
+	fcntl(fd, F_SETFL, 0); /* a regular file: plain blocking reads */
+	while (got < n) {
+		ssize_t r = read(fd, b + got, n - got);
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r <= 0)
+			break;
+		got += (size_t)r;
+	}
+	close(fd);
+	if (got != n) {
+		free(b);
+		return vr_fail(d, VR_E_IO, path, 0, 0, "read failed: the %s changed or could not be read", what);
+	}
+	b[n] = 0;
+	*buf = b;
+	*len = n;
+	return VR_OK;
 }

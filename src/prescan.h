@@ -17,6 +17,13 @@
 
 enum vr_status vr_prescan(const char *path, const unsigned char *bytes, size_t len, struct vr_diag *d);
 
+/* The whole of a regular file of at most max bytes into *buf (malloc'd,
+ * NUL-terminated, *len bytes), what naming it in messages ("template").
+ * Anything else (a FIFO, a device, a folder) is refused without blocking on
+ * it: VR_E_NOINPUT, VR_E_DATA when too large, with the path. */
+enum vr_status vr_prescan_read_file(const char *path, size_t max, const char *what, char **buf, size_t *len,
+				    struct vr_diag *d);
+
 /* The 1-based line and column of byte offset off. */
 void vr_prescan_line_col(const unsigned char *b, size_t len, size_t off, size_t *line, size_t *col);
 

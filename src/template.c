@@ -9,6 +9,8 @@
 #include <yaml.h>
 
 #include "analyse.h"
+#include "prescan.h"
+#include <unistd.h>
 #include "case.h"
 #include "figures.h"
 #include "schema.h"
@@ -30,7 +32,8 @@ static const struct {
 	[S_VALIDATION] = {"validation", true, false, 0},
 	[S_MEASURES] = {"measures", true, false, VR_NEED_MEASURES},
 };
-#define NKINDS (sizeof kinds / sizeof kinds[0])
+#define NKINDS		     (sizeof kinds / sizeof kinds[0])
+#define VR_TEMPLATE_SECTIONS 200 /* a template with more sections is refused */
 
 struct tctx {
 	struct vr_schema y; /* the document, its path, the diagnostic */
@@ -160,6 +163,9 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 	if (v[3]->type != YAML_SEQUENCE_NODE)
 		return terr(x, v[3], "sections is not a list (expected a list of sections)");
 	size_t ns = (size_t)(v[3]->data.sequence.items.top - v[3]->data.sequence.items.start);
+	if (ns > VR_TEMPLATE_SECTIONS)
+		return terr(x, v[3], "%zu sections (expected at most %d: a report, not a book)", ns,
+			    VR_TEMPLATE_SECTIONS);
 	t->s = vr_doc_alloc(x->a, (ns ? ns : 1) * sizeof *t->s);
 	if (!t->s)
 		return vr_fail(x->y.d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
@@ -219,24 +225,30 @@ enum vr_status vr_template_load(const char *name, const char *dir, struct vr_tem
 		snprintf(path, sizeof path, "%s", name);
 	else
 		snprintf(path, sizeof path, "%s/%s.yaml", dir, name);
-	FILE *f = fopen(path, "rb");
-	if (!f)
-		return vr_fail(d, VR_E_NOINPUT, path, 0, 0,
-			       "cannot open template: %s (expected a template name "
-			       "such as report or paper, or a path)",
-			       strerror(errno));
+	char *bytes;
+	size_t nbytes;
+	/* a regular file under the case file's limits: a template is as
+	 * untrusted as a case (an alias bomb made thousands of pages) */
+	enum vr_status s = vr_prescan_read_file(path, VR_CASE_MAX_BYTES, "template", &bytes, &nbytes, d);
+	if (s == VR_E_NOINPUT && access(path, F_OK))
+		snprintf(d->msg, sizeof d->msg,
+			 "cannot open template: %s (expected a template name such as report or paper, or a path)",
+			 strerror(ENOENT));
+	if (s || (s = vr_prescan(path, (const unsigned char *)bytes, nbytes, d))) {
+		free(bytes);
+		return s;
+	}
 	struct vr_template *t = calloc(1, sizeof *t);
 	yaml_parser_t parser;
 	yaml_document_t doc;
-	enum vr_status s = VR_OK;
 	bool have_doc = false;
 	if (!t || !yaml_parser_initialize(&parser)) {
-		fclose(f);
+		free(bytes);
 		free(t);
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
 	t->path = vr_doc_str(&t->arena, "%s", path);
-	yaml_parser_set_input_file(&parser, f);
+	yaml_parser_set_input_string(&parser, (const unsigned char *)bytes, nbytes);
 	if (!yaml_parser_load(&parser, &doc)) {
 		s = vr_fail(d, VR_E_DATA, path, parser.problem_mark.line + 1, parser.problem_mark.column + 1,
 			    "YAML: %s (expected a well-formed template)", parser.problem ? parser.problem : "error");
@@ -256,7 +268,7 @@ done:
 	if (have_doc)
 		yaml_document_delete(&doc);
 	yaml_parser_delete(&parser);
-	fclose(f);
+	free(bytes);
 	if (s) {
 		vr_template_free(t);
 		return s;

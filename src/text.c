@@ -237,8 +237,8 @@ void vr_text_front(struct vr_doc *d, const struct vr_results *r, const struct vr
 	if (lines[1])
 		vr_doc_text(d, lines[1], f->small, false, lines[0] && *lines[0] ? 2 : 6);
 	vr_doc_text(d,
-		    vr_doc_str(a, "Case file <tt>%s</tt> · %zu degrees of freedom · vibreport %s",
-			       vr_doc_esc(a, c->path), c->n, o->version),
+		    vr_doc_str(a, "Case file <tt>%s</tt> · %zu degree%s of freedom · vibreport %s",
+			       vr_doc_esc(a, c->path), c->n, c->n == 1 ? "" : "s", o->version),
 		    f->small, false, 3);
 	vr_text_summary(d, r, f);
 }

@@ -119,5 +119,45 @@ for sde in abc 1e9 1700000000abc 253402300800; do
 	[ $code = 64 ] && grep -q "SOURCE_DATE_EPOCH" "$tmp/err" && ok || bad "SOURCE_DATE_EPOCH=$sde: exit $code"
 done
 
+# a FIFO named as a matrix file or a template is refused, not waited on
+mkfifo "$tmp/K.mtx" "$tmp/tpl.yaml"
+printf 'title: fifo\nmatrices:\n  mass: [1, 1]\n  stiffness: {file: K.mtx}\n' >"$tmp/fifo.yaml"
+timeout 10 "$prog" --check "$tmp/fifo.yaml" 2>"$tmp/err"
+code=$?
+[ $code = 65 ] && grep -q "not a regular file" "$tmp/err" && ok || bad "FIFO matrix file: exit $code"
+timeout 10 "$prog" -q -t "$tmp/tpl.yaml" -o "$tmp/o12" "$case" 2>"$tmp/err"
+code=$?
+[ $code = 66 ] && grep -q "not a regular file" "$tmp/err" && ok || bad "FIFO template: exit $code"
+
+# a template under the case file's limits: an alias bomb is refused
+{
+	echo "name: bomb"
+	echo "a: &a [x, x, x, x, x, x, x, x, x, x]"
+	for i in b c d e f g h; do echo "$i: &$i [*${prev:-a}, *${prev:-a}, *${prev:-a}, *${prev:-a}, *${prev:-a}, *${prev:-a}, *${prev:-a}, *${prev:-a}, *${prev:-a}, *${prev:-a}]"; prev=$i; done
+	echo "sections: [{type: title}]"
+} >"$tmp/bomb.yaml"
+timeout 10 "$prog" -q -t "$tmp/bomb.yaml" -o "$tmp/o13" "$case" 2>"$tmp/err"
+code=$?
+[ $code = 65 ] && [ ! -e "$tmp/o13" ] && ok || bad "template alias bomb: exit $code, $(cat "$tmp/err")"
+
+# no font at all: a clear error before anything is drawn; json needs none
+printf '<?xml version="1.0"?>\n<fontconfig><dir>/nonexistent</dir><cachedir>%s/fc</cachedir></fontconfig>\n' "$tmp" >"$tmp/fonts.conf"
+FONTCONFIG_FILE=$tmp/fonts.conf "$prog" -q -o "$tmp/o14" "$case" 2>"$tmp/err"
+code=$?
+[ $code = 66 ] && grep -q "no font to draw with" "$tmp/err" && [ ! -e "$tmp/o14" ] && ok || bad "no font: exit $code"
+FONTCONFIG_FILE=$tmp/fonts.conf "$prog" -q -f json -o "$tmp/o15" "$case" && ok || bad "no font, json: exit $?"
+
+# the PDF does not depend on the language of the environment
+SOURCE_DATE_EPOCH=1700000000 LANG=he_IL.UTF-8 "$prog" -q -f pdf -o "$tmp/he" "$case" &&
+	SOURCE_DATE_EPOCH=1700000000 LANG=C "$prog" -q -f pdf -o "$tmp/c" "$case" &&
+	cmp -s "$tmp/he/report.pdf" "$tmp/c/report.pdf" && ok || bad "the PDF differs with LANG"
+
+# -o '' is a usage error; a terminal control in a reference reaches stderr escaped
+"$prog" -q -o '' "$case" 2>"$tmp/err"
+[ $? = 64 ] && grep -q "names no folder" "$tmp/err" && ok || bad "-o '': $(cat "$tmp/err")"
+printf 'title: t\nmasses: [{name: a, mass: 5}]\nsprings: [{between: [a, "g\\e[31m"], stiffness: 100}]\n' >"$tmp/esc.yaml"
+"$prog" --check "$tmp/esc.yaml" 2>"$tmp/err"
+! grep -q "$(printf '\033')" "$tmp/err" && grep -qF 'g\x1b[31m' "$tmp/err" && ok || bad "ESC reached stderr: $(cat -v "$tmp/err")"
+
 echo "world: $pass passed, $fail failed"
 [ "$fail" = 0 ]
