@@ -64,9 +64,11 @@ char *vr_doc_num(struct vr_arena *a, double v, int sig)
 
 char *vr_doc_esc(struct vr_arena *a, const char *s)
 {
-	char b[600];
-	vr_format_escape(b, sizeof b, s);
-	return vr_doc_str(a, "%s", b);
+	size_t size = 5 * strlen(s) + 1; /* the longest escape, "&amp;", per byte */
+	char *b = vr_doc_alloc(a, size);
+	if (b)
+		vr_format_escape(b, size, s);
+	return b ? b : "";
 }
 
 struct vr_block *vr_doc_add(struct vr_doc *d)

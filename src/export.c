@@ -41,8 +41,15 @@ static void str(FILE *f, const char *s)
 			fprintf(f, "\\%c", *p);
 		else if (*p < 0x20)
 			fprintf(f, "\\u%04x", *p);
-		else
+		else if (*p < 0x80)
 			fputc(*p, f);
+		else if (vr_format_utf8_len((const char *)p)) { /* JSON is UTF-8: a character whole */
+			size_t n = vr_format_utf8_len((const char *)p);
+			fwrite(p, 1, n, f);
+			p += n - 1;
+		} else {
+			fputs("\\ufffd", f); /* a byte that is not UTF-8 (a path): the replacement character */
+		}
 	}
 	fputc('"', f);
 }

@@ -11,17 +11,43 @@
 static const char *const subs[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
 static const char *const sups[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
 
+size_t vr_format_utf8_len(const char *s)
+{
+	const unsigned char *p = (const unsigned char *)s;
+	size_t n = p[0] < 0x80		   ? 1
+		   : (p[0] & 0xe0) == 0xc0 ? 2
+		   : (p[0] & 0xf0) == 0xe0 ? 3
+		   : (p[0] & 0xf8) == 0xf0 ? 4
+					   : 0;
+	if (!n || (n == 2 && p[0] < 0xc2) || (n == 4 && p[0] > 0xf4))
+		return 0; /* a continuation byte, an overlong lead, or beyond U+10FFFF */
+	for (size_t i = 1; i < n; i++)
+		if ((p[i] & 0xc0) != 0x80)
+			return 0;
+	unsigned cp = n == 1 ? p[0] : n == 2 ? 0 : n == 3 ? ((p[0] & 0x0fu) << 12 | (p[1] & 0x3fu) << 6) : 0;
+	if (n == 3 && (cp < 0x800 || (cp >= 0xd800 && cp <= 0xdfff)))
+		return 0; /* overlong, or a surrogate */
+	if (n == 4 && ((p[0] == 0xf0 && p[1] < 0x90) || (p[0] == 0xf4 && p[1] > 0x8f)))
+		return 0;
+	return n;
+}
+
 void vr_format_escape(char *buf, size_t size, const char *s)
 {
 	size_t o = 0;
-	for (; *s && o + 7 < size; s++) {
+	while (*s) {
 		const char *rep = *s == '&' ? "&amp;" : *s == '<' ? "&lt;" : *s == '>' ? "&gt;" : NULL;
-		if (rep) {
-			memcpy(buf + o, rep, strlen(rep));
-			o += strlen(rep);
-		} else {
-			buf[o++] = *s;
-		}
+		size_t n = vr_format_utf8_len(s), w = rep ? strlen(rep) : n ? n : 3;
+		if (o + w + 1 > size)
+			break; /* whole characters only: a cut one would void the whole text in Pango */
+		if (rep)
+			memcpy(buf + o, rep, w);
+		else if (n)
+			memcpy(buf + o, s, n);
+		else
+			memcpy(buf + o, "\xef\xbf\xbd", 3); /* U+FFFD for a byte that is not UTF-8 (a path) */
+		o += w;
+		s += n ? n : 1;
 	}
 	buf[o] = 0;
 }

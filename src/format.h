@@ -32,6 +32,10 @@ void vr_format_pow10(char *buf, size_t size, long e);
 /* Escape text for Pango markup into buf. */
 void vr_format_escape(char *buf, size_t size, const char *s);
 
+/* The bytes of the UTF-8 character at s (1 to 4), or 0 where s is not
+ * valid UTF-8. */
+size_t vr_format_utf8_len(const char *s);
+
 /* Digits to Unicode subscripts ("x" + 12 -> "x₁₂"). */
 void vr_format_subscript(char *buf, size_t size, const char *base, size_t k);
 

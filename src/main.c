@@ -572,6 +572,23 @@ static int parse_options(int argc, char **argv, struct options *opt)
 	return -1;
 }
 
+/* Under ulimit -v below what the libraries reserve up front, OpenBLAS
+ * spins for minutes retrying its buffers and GLib aborts mid-report, both
+ * after temporaries exist: measured floors (384 MiB to compute, 560 MiB to
+ * draw as well) are checked before anything starts. */
+static bool address_space_enough(bool draws)
+{
+	struct rlimit rl;
+	unsigned long long need = (draws ? 560ULL : 384ULL) << 20;
+	if (getrlimit(RLIMIT_AS, &rl) || rl.rlim_cur == RLIM_INFINITY || (unsigned long long)rl.rlim_cur >= need)
+		return true;
+	fprintf(stderr,
+		"vibreport: error: address space is limited to %llu MiB (ulimit -v), below the %llu MiB a run "
+		"needs (expected a larger limit: the BLAS and the renderer reserve their buffers up front)\n",
+		(unsigned long long)rl.rlim_cur >> 20, need >> 20);
+	return false;
+}
+
 /* Drawing needs a font: fontconfig without one (a FONTCONFIG_FILE
  * pointing at a config without fonts) crashes HarfBuzz mid-report.  Asked
  * before anything is drawn; json and csv need none. */
@@ -618,6 +635,8 @@ int main(int argc, char **argv)
 		opt.when = v;
 		opt.reproducible = true;
 	}
+	if (!address_space_enough(!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG))))
+		return vr_exit_code(VR_E_NOMEM);
 	/* fontconfig picks fonts by the environment's language (LANG=he_IL
 	 * drops DejaVu Sans Mono): one language, one PDF */
 	setenv("FC_LANG", "en", 1);

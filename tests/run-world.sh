@@ -4,10 +4,12 @@
 # batches (one folder per stem, output through a pipe, a killed batch),
 # two runs on one folder, files an earlier run left, SOURCE_DATE_EPOCH.
 # Each check failed on the code before it.
-# usage: run-world.sh VIBREPORT SOURCE_ROOT
+# usage: run-world.sh VIBREPORT SOURCE_ROOT [sanitized]   (ASan reserves
+# terabytes of address space: the ulimit -v check runs on plain builds)
 set -u
 prog=$1
 root=$2
+sanitized=${3:-}
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 pass=0 fail=0
@@ -158,6 +160,36 @@ SOURCE_DATE_EPOCH=1700000000 LANG=he_IL.UTF-8 "$prog" -q -f pdf -o "$tmp/he" "$c
 printf 'title: t\nmasses: [{name: a, mass: 5}]\nsprings: [{between: [a, "g\\e[31m"], stiffness: 100}]\n' >"$tmp/esc.yaml"
 "$prog" --check "$tmp/esc.yaml" 2>"$tmp/err"
 ! grep -q "$(printf '\033')" "$tmp/err" && grep -qF 'g\x1b[31m' "$tmp/err" && ok || bad "ESC reached stderr: $(cat -v "$tmp/err")"
+
+# text sized to itself: a 400-character title of 3-byte characters is printed
+# whole, and a path that is not UTF-8 still gives valid JSON and a footer
+{
+	printf 'title: '
+	for i in $(seq 400); do printf '€'; done
+	printf '\nmasses: [{name: a, mass: 5}]\nsprings: [{between: [a, ground], stiffness: 100}]\n'
+	printf 'excitation: {omega: 3, forces: [{at: a, amplitude: 1}]}\n'
+} >"$tmp/euro.yaml"
+"$prog" -q -f pdf -o "$tmp/o17" "$tmp/euro.yaml" 2>"$tmp/err" &&
+	[ "$(pdftotext "$tmp/o17/report.pdf" - | head -20 | tr -cd '€' | wc -c)" -ge 1200 ] && ! grep -q Pango "$tmp/err" &&
+	ok || bad "a 400 x € title: $(head -c 200 "$tmp/err")"
+odd=$tmp/$(printf 'bad\377name.yaml')
+cp "$case" "$odd"
+"$prog" -q -f json,pdf -o "$tmp/o18" "$odd" 2>"$tmp/err" &&
+	python3 -c 'import json,sys; json.load(open(sys.argv[1], encoding="utf-8"))' "$tmp/o18/results.json" &&
+	pdftotext "$tmp/o18/report.pdf" - | grep -q "SHA-256" && ! grep -q Pango "$tmp/err" && ok ||
+	bad "a path that is not UTF-8: $(head -c 200 "$tmp/err")"
+
+# under ulimit -v below what the libraries reserve: a prompt error, nothing left
+if [ "$sanitized" != sanitized ]; then
+	start=$(date +%s)
+	(
+		ulimit -v 300000
+		exec timeout 60 "$prog" -q -o "$tmp/o16" "$case"
+	) 2>"$tmp/err"
+	code=$?
+	[ $code = 70 ] && grep -q "address space is limited" "$tmp/err" && [ ! -e "$tmp/o16" ] &&
+		[ $(($(date +%s) - start)) -lt 5 ] && ok || bad "ulimit -v 300000: exit $code, $(cat "$tmp/err")"
+fi
 
 echo "world: $pass passed, $fail failed"
 [ "$fail" = 0 ]
