@@ -171,15 +171,16 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 			p = e + 1;
 		} else {
 			/* the template's own text is markup-safe only for & < > */
-			char one[8];
-			char c1[2] = {*p, 0};
+			char one[8], c1[5] = {0};
+			size_t n = vr_format_utf8_len(p); /* a whole character: its bytes alone are not UTF-8 */
+			memcpy(c1, p, n ? n : 1);
 			vr_format_escape(one, sizeof one, c1);
 			size_t l = strlen(one);
 			if (o + l + 1 >= size)
 				break;
 			memcpy(buf + o, one, l);
 			o += l;
-			p++;
+			p += n ? n : 1;
 		}
 	}
 	buf[o] = 0;

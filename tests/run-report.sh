@@ -25,6 +25,7 @@ for t in "$root"/templates/*.yaml; do
 		pdftotext -layout "$out/report.pdf" "$out/report.txt" && ok || bad "$tn/$cn: pdftotext"
 		forced="lies steady"
 		grep -q '"analysis": "modal"' "$out/results.json" && forced="modal"
+		! grep -q "$(printf '\357\277\275')" "$out/report.txt" && ok || bad "$tn/$cn: a U+FFFD in the text"
 		for want in "Natural frequencies" "vibreport" "page 1 of $pages" $forced; do
 			grep -qi "$want" "$out/report.txt" && ok || bad "$tn/$cn: no '$want' in the text"
 		done
