@@ -193,7 +193,8 @@ static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, const char *
 	bool force = power == VR_FRF_TRANSMITTED;
 	struct stream st;
 	enum vr_status s;
-	if ((s = stream_open(x->csv, csv, xhead, xscale, c, true, force ? 0 : power, &st, x->d)))
+	if ((x->csv && (s = vr_export_csv_fits(c->path, csv, npts, 1 + 2 * c->n, x->d))) ||
+	    (s = stream_open(x->csv, csv, xhead, xscale, c, true, force ? 0 : power, &st, x->d)))
 		return s;
 	struct floor_force ff = {c, force ? calloc(2 * npts + 2 * c->n, sizeof *ff.amp) : NULL, NULL, NULL, 0, st.rows};
 	if (force && !ff.amp)
@@ -301,7 +302,8 @@ static enum vr_status start_up(struct ctx *x)
 	    !affordable(steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c, "start-up transient", x->d))
 		return VR_OK;
 	struct stream st;
-	if ((s = stream_open(x->csv, "transient.csv", "t", 1, c, false, 0, &st, x->d)))
+	if ((x->csv && (s = vr_export_csv_fits(c->path, "transient.csv", c->transient_samples, 1 + c->n, x->d))) ||
+	    (s = stream_open(x->csv, "transient.csv", "t", 1, c, false, 0, &st, x->d)))
 		return s;
 	struct vr_start start = {c->x0, c->v0};
 	const double *hf[VR_MAX_ORDERS];

@@ -25,6 +25,13 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
  * vr_export_rows_close finishes the file (VR_E_IO on a failed write,
  * VR_E_INTERNAL on a non-finite value) and frees rows; NULL is a no-op. */
 struct vr_export_rows;
+/* A CSV of rows x cols numbers is estimated before it is written (25
+ * bytes a number, the shortest round trip and a separator): above
+ * VR_CSV_MAX_BYTES it is refused (VR_E_DATA at the case file, naming the
+ * size and what makes it), not written to fill the disk. */
+#define VR_CSV_MAX_BYTES ((double)(4ULL << 30))
+enum vr_status vr_export_csv_fits(const char *path, const char *name, size_t rows, size_t cols, struct vr_diag *d);
+
 enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const char *xhead, double xscale,
 				   const struct vr_case *c, bool lags, struct vr_export_rows **out, struct vr_diag *d);
 enum vr_status vr_export_row(void *ctx, double x, const double *v, const double *w, struct vr_diag *d);

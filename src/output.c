@@ -18,8 +18,6 @@ struct vr_file {
 	bool done;   /* renamed */
 };
 
-#define VR_OUT_MADE 32 /* folders one output may create */
-
 struct vr_out {
 	char *dir;
 	struct vr_file *files;
@@ -27,8 +25,8 @@ struct vr_out {
 	/* the folders this output created, in order: an output that is never
 	 * committed removes them again (when empty), so a run that fails after
 	 * opening its output leaves no trace, not even an empty folder */
-	char *made[VR_OUT_MADE];
-	size_t nmade;
+	char **made;
+	size_t nmade, capmade;
 	bool committed;
 	int lock; /* the folder, open and flock'ed while this run writes it (-1: none) */
 };
@@ -100,8 +98,21 @@ static bool make_one(const char *dir, struct vr_out *o)
 {
 	if (mkdir(dir, 0777))
 		return errno == EEXIST;
-	if (o->nmade < VR_OUT_MADE)
-		o->made[o->nmade++] = strdup(dir);
+	if (o->nmade == o->capmade) { /* every one is noted, however deep the path: each is removed on failure */
+		size_t cap = o->capmade ? 2 * o->capmade : 8;
+		char **m = realloc(o->made, cap * sizeof *m);
+		if (!m) {
+			rmdir(dir);
+			return false;
+		}
+		o->made = m;
+		o->capmade = cap;
+	}
+	if (!(o->made[o->nmade] = strdup(dir))) {
+		rmdir(dir);
+		return false;
+	}
+	o->nmade++;
 	return true;
 }
 
@@ -352,6 +363,7 @@ void vr_out_free(struct vr_out *o)
 			rmdir(o->made[i]); /* only when empty: never anything of the user's */
 		free(o->made[i]);
 	}
+	free(o->made);
 	free(o->files);
 	free(o->dir);
 	free(o);

@@ -179,6 +179,19 @@ cp "$case" "$odd"
 	pdftotext "$tmp/o18/report.pdf" - | grep -q "SHA-256" && ! grep -q Pango "$tmp/err" && ok ||
 	bad "a path that is not UTF-8: $(head -c 200 "$tmp/err")"
 
+# a CSV that would fill the disk is refused before a byte is written
+sed 's/samples: 400000/samples: 1000000/' "$long" >"$tmp/huge.yaml"
+start=$(date +%s)
+"$prog" -q -f csv -o "$tmp/o19" "$tmp/huge.yaml" 2>"$tmp/err"
+code=$?
+[ $code = 65 ] && grep -q "transient.csv would take about 7.5 GB" "$tmp/err" && [ ! -e "$tmp/o19" ] &&
+	[ $(($(date +%s) - start)) -lt 20 ] && ok || bad "a 7.5 GB CSV: exit $code, $(cat "$tmp/err")"
+
+# a failing run removes every folder it created, however deep
+deep=$tmp/d$(printf '/%s' $(seq 40))
+"$prog" -q -f csv -o "$deep" "$tmp/huge.yaml" 2>/dev/null
+[ ! -e "$tmp/d" ] && ok || bad "40 created folders: $(find "$tmp/d" -maxdepth 3 | head -3)"
+
 # under ulimit -v below what the libraries reserve: a prompt error, nothing left
 if [ "$sanitized" != sanitized ]; then
 	start=$(date +%s)
