@@ -234,16 +234,27 @@ enum vr_status vr_template_load(const char *name, const char *dir, struct vr_tem
 		snprintf(d->msg, sizeof d->msg,
 			 "cannot open template: %s (expected a template name such as report or paper, or a path)",
 			 strerror(ENOENT));
-	if (s || (s = vr_prescan(path, (const unsigned char *)bytes, nbytes, d))) {
+	if (s) {
 		free(bytes);
 		return s;
 	}
+	s = vr_template_parse(path, bytes, nbytes, out, d);
+	free(bytes);
+	return s;
+}
+
+enum vr_status vr_template_parse(const char *path, const char *bytes, size_t nbytes, struct vr_template **out,
+				 struct vr_diag *d)
+{
+	*out = NULL;
+	enum vr_status s = vr_prescan(path, (const unsigned char *)bytes, nbytes, d);
+	if (s)
+		return s;
 	struct vr_template *t = calloc(1, sizeof *t);
 	yaml_parser_t parser;
 	yaml_document_t doc;
 	bool have_doc = false;
 	if (!t || !yaml_parser_initialize(&parser)) {
-		free(bytes);
 		free(t);
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
@@ -268,7 +279,6 @@ done:
 	if (have_doc)
 		yaml_document_delete(&doc);
 	yaml_parser_delete(&parser);
-	free(bytes);
 	if (s) {
 		vr_template_free(t);
 		return s;

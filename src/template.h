@@ -57,6 +57,10 @@ struct vr_template {
  * name of a file in dir ("report" -> dir/report.yaml).  Errors carry the
  * template's FILE:LINE:COL (VR_E_DATA) or VR_E_NOINPUT. */
 enum vr_status vr_template_load(const char *name, const char *dir, struct vr_template **out, struct vr_diag *d);
+/* The same from the nbytes of a template's text (path names it in
+ * diagnostics): the case file's limits, then the schema. */
+enum vr_status vr_template_parse(const char *path, const char *bytes, size_t nbytes, struct vr_template **out,
+				 struct vr_diag *d);
 void vr_template_free(struct vr_template *t);
 
 /* The analyses the template's figures, tables and sections show (VR_NEED_*
