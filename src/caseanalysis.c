@@ -161,6 +161,9 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 		if (t[1] && !(c->sweep_to > c->sweep_from))
 			return at(x, t[1], "to_rpm %s is not above from_rpm (expected to_rpm > from_rpm)",
 				  vr_schema_scalar(t[1]));
+		if (t[0] && c->sweep_from == 0) /* a free body has no static answer: the run-up starts above 0 */
+			vr_warn(x->y.d, x->y.file, t[0]->start_mark.line + 1, t[0]->start_mark.column + 1,
+				"from_rpm 0: the run-up starts at 1 %% of to_rpm (a speed of 0 has no steady state)");
 		if (c->sweep_margin >= 1)
 			return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)",
 				  vr_schema_scalar(t[3]));

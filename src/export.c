@@ -711,7 +711,9 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 static bool csv_row(FILE *f, double x, const double *v, const double *w, size_t n)
 {
 	char buf[4096];
-	size_t len = vr_format_shortest(buf, x);
+	/* the grid is rpm or Hz back from rad/s: 15 digits give 12000, not
+	 * 12000.000000000002, and are exact for every grid a case can ask */
+	size_t len = vr_format_shortest(buf, isfinite(x) ? strtod((snprintf(buf, 32, "%.15g", x), buf), NULL) : x);
 	bool finite = isfinite(x);
 	for (int part = 0; part < 2; part++) {
 		const double *a = part ? w : v;

@@ -383,10 +383,9 @@ size_t vr_format_shortest(char *out, double v)
 	char *o = out, digits[24];
 	if (!isfinite(v))
 		return (size_t)snprintf(out, 32, "%g", v); /* never written: the caller flags it */
-	if (v == 0) {
-		const char *z = signbit(v) ? "-0" : "0";
-		memcpy(out, z, strlen(z) + 1);
-		return strlen(z);
+	if (v == 0) {					   /* -0 too: a sign on nothing reads as a defect */
+		memcpy(out, "0", 2);
+		return 1;
 	}
 	if (v < 0) {
 		*o++ = '-';

@@ -192,6 +192,13 @@ deep=$tmp/d$(printf '/%s' $(seq 40))
 "$prog" -q -f csv -o "$deep" "$tmp/huge.yaml" 2>/dev/null
 [ ! -e "$tmp/d" ] && ok || bad "40 created folders: $(find "$tmp/d" -maxdepth 3 | head -3)"
 
+# CSVs: the grid as asked (the run-up ends at 3000 rpm, not 3000.0000000000005),
+# no -0 (a from_rpm of 0 is said to start at 1 %)
+printf 'title: t\nmasses: [{name: a, mass: 5}]\nsprings: [{between: [a, ground], stiffness: 1.0e5}]\nexcitation: {speed_rpm: 600, forces: [{at: a, amplitude: 1}]}\nanalysis: {speed_sweep: {from_rpm: 0, to_rpm: 3000, points: 301}}\n' >"$tmp/grid.yaml"
+"$prog" -q -f csv -o "$tmp/o20" "$tmp/grid.yaml" 2>"$tmp/err" &&
+	tail -1 "$tmp/o20/speed-sweep.csv" | grep -q '^3000,' && ! grep -q '\(^\|,\)-0\(,\|$\)' "$tmp/o20"/*.csv &&
+	grep -q "from_rpm 0: the run-up starts at 1 %" "$tmp/err" && ok || bad "CSV grid: $(tail -1 "$tmp/o20/speed-sweep.csv" | cut -c1-40) $(cat "$tmp/err")"
+
 # under ulimit -v below what the libraries reserve: a prompt error, nothing left
 if [ "$sanitized" != sanitized ]; then
 	start=$(date +%s)
