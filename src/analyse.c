@@ -404,6 +404,12 @@ static void truncation(const struct vr_case *c, const struct vr_modal *modes, co
 {
 	if (modes->count == c->n)
 		return;
+	if (c->n <= VR_DIRECT_MAX) /* small enough for the exact solve it would otherwise get */
+		vr_warn(d, c->path, c->loc_modes.line, c->loc_modes.col,
+			"analysis.modes %zu of %zu: the response is the modal sum of the lowest %zu (residual %.2g "
+			"%%), "
+			"not the exact solve a model of %zu DOFs gets without it",
+			modes->count, c->n, modes->count, 100 * h->residual, c->n);
 	if (modes->omega[modes->count - 1] < 1.5 * c->omega)
 		vr_warn(d, c->path, c->loc_modes.line, c->loc_modes.col,
 			"the highest of the %zu modes solved, %.6g rad/s, is below 1.5 times the forcing at %.6g "
