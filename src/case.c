@@ -609,7 +609,7 @@ enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_
 			    "a second YAML document (expected exactly one document per case file)");
 		goto fail;
 	}
-	struct vr_casewalk x = {{&doc, path, d, &units}, c};
+	struct vr_casewalk x = {{&doc, path, d, &units, bytes, len}, c};
 	s = parse_root(&x, root);
 	vr_units_free(units);
 	units = NULL;

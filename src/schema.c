@@ -197,13 +197,28 @@ bool vr_schema_parse_number(const char *s, double *out, const char **why)
 	return true;
 }
 
+/* A number written with an explicit tag (!!str 5) is text the author
+ * marked as such: refused, as the tag would be ignored otherwise.  libyaml
+ * gives plain scalars the same tag, so the source text is looked at. */
+static enum vr_status untagged(const struct vr_schema *y, const yaml_node_t *n, const char *what)
+{
+	if (!y->bytes || n->start_mark.index >= y->len || y->bytes[n->start_mark.index] != '!')
+		return VR_OK;
+	const char *tag = (const char *)y->bytes + n->start_mark.index;
+	return vr_schema_fail(y, n, "%s carries the tag %.*s (expected an untagged number)", what,
+			      (int)strcspn(tag, " \t\r\n,]}"), tag);
+}
+
 enum vr_status vr_schema_number(const struct vr_schema *y, yaml_node_t *n, const char *what, double *out)
 {
+	enum vr_status s;
 	if (n->type != YAML_SCALAR_NODE)
 		return vr_schema_fail(y, n, "%s is %s (expected a number)", what, vr_schema_kind(n));
 	if (n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
 		return vr_schema_fail(y, n, "%s is a quoted string \"%.40s\" (expected an unquoted number)", what,
 				      vr_schema_scalar(n));
+	if ((s = untagged(y, n, what)))
+		return s;
 	const char *why = NULL;
 	if (!*vr_schema_scalar(n))
 		return vr_schema_fail(y, n, "%s is empty (expected a number)", what);
@@ -276,6 +291,9 @@ enum vr_status vr_schema_quantity_unscaled(const struct vr_schema *y, yaml_node_
 {
 	const char *t = n->type == YAML_SCALAR_NODE ? vr_schema_scalar(n) : "", *why = NULL, *given = NULL;
 	bool bare = true;
+	enum vr_status s = n->type == YAML_SCALAR_NODE ? untagged(y, n, what) : VR_OK;
+	if (s)
+		return s;
 	if (n->type == YAML_SCALAR_NODE && n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
 	    vr_schema_parse_number(t, out, &why))
 		return VR_OK;

@@ -22,7 +22,9 @@ struct vr_schema {
 	yaml_document_t *doc;
 	const char *file; /* path, for diagnostics */
 	struct vr_diag *d;
-	struct vr_units **units; /* where values with units load the unit system; NULL: bare numbers only */
+	struct vr_units **units;    /* where values with units load the unit system; NULL: bare numbers only */
+	const unsigned char *bytes; /* the text parsed (len bytes), to see an explicit tag; NULL: not known */
+	size_t len;
 };
 
 /* A key allowed in a mapping. */

@@ -271,7 +271,7 @@ enum vr_status vr_template_parse(const char *path, const char *bytes, size_t nby
 		s = vr_fail(d, VR_E_DATA, path, 1, 1, "the template is empty (expected page, fonts, sections)");
 		goto done;
 	}
-	struct tctx x = {{&doc, t->path, d, NULL}, &t->arena};
+	struct tctx x = {{&doc, t->path, d, NULL, (const unsigned char *)bytes, nbytes}, &t->arena};
 	s = parse_template(&x, root, t);
 	if (!s && t->arena.failed)
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
