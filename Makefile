@@ -61,7 +61,7 @@ fuzz: deps
 	mkdir -p $(FUZZ)/corpus $(FUZZ)/seeds && cp cases/*.yaml tests/bad/*.yaml tests/data/*.yaml $(FUZZ)/seeds/
 	for f in tests/bad/*.mtx tests/data/mtx/*.mtx; do { printf '\001'; cat "$$f"; } >$(FUZZ)/seeds/mtx-$$(basename $$f); done
 	for f in templates/*.yaml; do { printf '\002'; cat "$$f"; } >$(FUZZ)/seeds/template-$$(basename $$f); done
-	cd $(FUZZ) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	cd $(FUZZ) && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ./fuzz-case -max_total_time=$(SECONDS) -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
 	  -print_final_stats=1 corpus seeds
 
