@@ -180,11 +180,11 @@ static void mode_panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		rot += vr_case_kind(r->c, j) == VR_ROTATION;
 	const char *unit = rot == 0 ? "1/√kg" : rot == r->c->n ? "1/√(kg·m²)" : "1/√kg; 1/√(kg·m²) at rotations";
 	/* in the case's mass unit: phi^T M phi = 1 holds for phi / sqrt(s) when M is s times larger */
-	const struct vr_show *ms = r->c->shown && rot == 0 ? &r->c->shown->dim[VR_DIM_MASS] : NULL;
-	double phs = ms && !ms->prefixed && r->c->shown->custom ? 1 / sqrt(ms->scale) : 1;
+	const char *msym;
+	double phs = 1 / sqrt(vr_units_plain(rot == 0 ? r->c->shown : NULL, VR_DIM_MASS, &msym));
 	char munit[64];
 	if (phs != 1) {
-		snprintf(munit, sizeof munit, "1/√(%s)", ms->symbol);
+		snprintf(munit, sizeof munit, "1/√(%s)", msym);
 		unit = munit;
 	}
 	double lim = (L->big > 0 ? L->big * 1.1 : 1) * phs;

@@ -230,14 +230,6 @@ static const char *sweep_ytitle(bool speed, enum sweep_norm norm, size_t power)
 	return titles[norm][power < 4 ? power : 0];
 }
 
-/* A display unit's scale (display units per SI unit) and symbol; a
- * prefixed SI unit is drawn unprefixed on a log axis. */
-static double shown_scale(const struct vr_units_shown *u, enum vr_dim d, const char **sym)
-{
-	*sym = u->dim[d].prefixed ? vr_units_si(d) : u->dim[d].symbol;
-	return u->dim[d].prefixed ? 1 : u->dim[d].scale;
-}
-
 /* The case's units: block on the magnitude axis: displacements,
  * velocities and accelerations per force (or as they are, and the run-up's
  * amplitude) in its units; transmissibilities and unbalance responses stay
@@ -250,10 +242,10 @@ static void display_units(const struct vr_units_shown *u, bool speed, struct swe
 	size_t p = L->sw->power;
 	const char *num, *den;
 	if (speed) {
-		L->ref /= shown_scale(u, VR_DIM_LENGTH, &num);
+		L->ref /= vr_units_plain(u, VR_DIM_LENGTH, &num);
 		snprintf(L->ybuf, sizeof L->ybuf, "amplitude (%s, 0-to-peak)", num);
 	} else if ((L->norm == NORM_FORCE || L->norm == NORM_NONE) && p < 3 && !L->force) {
-		double g = shown_scale(u, q[p], &num), f = shown_scale(u, VR_DIM_FORCE, &den);
+		double g = vr_units_plain(u, q[p], &num), f = vr_units_plain(u, VR_DIM_FORCE, &den);
 		bool force = L->norm == NORM_FORCE;
 		L->ref /= force ? g / f : g;
 		snprintf(L->ybuf, sizeof L->ybuf, "%s (%s%s%s)", force ? per[p] : as_is[p], num, force ? "/" : "",

@@ -350,9 +350,9 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 	const struct vr_units_shown *u = c->shown;
 	if (u && u->custom && !turning && !u->dim[VR_DIM_LENGTH].prefixed) {
 		/* in the case's units: Q = Phi^T F in force/sqrt(mass), q in length sqrt(mass) */
-		double fs = u->dim[VR_DIM_FORCE].prefixed ? 1 : u->dim[VR_DIM_FORCE].scale,
-		       ms = u->dim[VR_DIM_MASS].prefixed ? 1 : u->dim[VR_DIM_MASS].scale,
-		       ls = u->dim[VR_DIM_LENGTH].scale;
+		const char *fu, *mu, *lu;
+		double fs = vr_units_plain(u, VR_DIM_FORCE, &fu), ms = vr_units_plain(u, VR_DIM_MASS, &mu),
+		       ls = vr_units_plain(u, VR_DIM_LENGTH, &lu);
 		double *Qs = vr_doc_alloc(a, 2 * (rows ? rows : 1) * sizeof *Qs), *qs = Qs ? Qs + rows : NULL;
 		if (!Qs)
 			return NULL;
@@ -362,10 +362,8 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 		}
 		Q = Qs;
 		q = qs;
-		CELL(t, 0, 2) = vr_doc_str(a, "Q<sub>i0</sub> (%s/√(%s))", u->dim[VR_DIM_FORCE].symbol,
-					   u->dim[VR_DIM_MASS].symbol);
-		CELL(t, 0, 3) = vr_doc_str(a, "q<sub>i0</sub> (%s·√(%s))", u->dim[VR_DIM_LENGTH].symbol,
-					   u->dim[VR_DIM_MASS].symbol);
+		CELL(t, 0, 2) = vr_doc_str(a, "Q<sub>i0</sub> (%s/√(%s))", fu, mu);
+		CELL(t, 0, 3) = vr_doc_str(a, "q<sub>i0</sub> (%s·√(%s))", lu, mu);
 	}
 	for (size_t k = 0; k < rows; k++) {
 		CELL(t, k + 1, 0) = vr_doc_str(a, "%zu", k + 1);
@@ -622,12 +620,10 @@ static struct vr_table *tb_sensitivity(struct vr_arena *a, const struct vr_resul
 	for (size_t i = 0; i < rows; i++) {
 		const struct vr_sensitivity *sv = &ms->sens[i];
 		CELL(t, i + 1, 0) = vr_doc_esc(a, sv->name);
-		char pu[64], lu[64];
-		double ps = vr_units_pick(r->c->shown, sv->dim, 1, pu, sizeof pu);
-		enum vr_dim ld = vr_case_dim(r->c, ms->target, VR_DIM_LENGTH);
-		const struct vr_show *ls = r->c->shown ? &r->c->shown->dim[ld] : NULL;
-		double lsc = ls && !ls->prefixed ? ls->scale : 1; /* a derivative: SI unprefixed, or the case's */
-		snprintf(lu, sizeof lu, "%s", ls && !ls->prefixed ? ls->symbol : vr_units_si(ld));
+		char pu[64];
+		const char *lu; /* a derivative: SI unprefixed, or the case's */
+		double ps = vr_units_pick(r->c->shown, sv->dim, 1, pu, sizeof pu),
+		       lsc = vr_units_plain(r->c->shown, vr_case_dim(r->c, ms->target, VR_DIM_LENGTH), &lu);
 		CELL(t, i + 1, 1) = vr_doc_str(a, "%s %s", vr_doc_num(a, sv->value * ps, -4), pu);
 		CELL(t, i + 1, 2) = vr_doc_str(a, "%s %s/(%s)", vr_doc_num(a, sv->dA_dp * lsc / ps, 3), lu, pu);
 		CELL(t, i + 1, 3) = sv->value != 0 ? vr_doc_num(a, sv->normalized, 3) : "—";

@@ -123,6 +123,13 @@ double vr_units_pick(const struct vr_units_shown *u, enum vr_dim dim, double max
 	return k;
 }
 
+double vr_units_plain(const struct vr_units_shown *u, enum vr_dim dim, const char **symbol)
+{
+	bool fixed = u && !u->dim[dim].prefixed;
+	*symbol = fixed ? u->dim[dim].symbol : dims[dim].print;
+	return fixed ? u->dim[dim].scale : 1;
+}
+
 static bool one_dim(const enum vr_dim *d, size_t k)
 {
 	for (size_t i = 1; i < k; i++)

@@ -81,6 +81,12 @@ void vr_units_shown_si(struct vr_units_shown *u);
  * SI. */
 double vr_units_pick(const struct vr_units_shown *u, enum vr_dim dim, double maxabs, char *unit, size_t size);
 
+/* dim's unit without an SI prefix, for products and quotients of units
+ * (a receptance, a derivative, a mass-normalised shape): the case's unit
+ * and its scale (display units per SI unit), or the SI unit and 1 where
+ * the default would prefix it (u NULL: SI). */
+double vr_units_plain(const struct vr_units_shown *u, enum vr_dim dim, const char **symbol);
+
 /* The same for k values of different dims sharing one scale (an axis, a
  * column): one dim as above; mixed ones (lengths and angles) in SI with
  * one prefix, every symbol named: "mm, mrad". */
