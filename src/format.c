@@ -11,6 +11,21 @@
 static const char *const subs[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
 static const char *const sups[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
 
+unsigned vr_format_control(const char *s, size_t *len)
+{
+	const unsigned char *p = (const unsigned char *)s;
+	*len = 1;
+	if (*p && (*p < 0x20 || *p == 0x7f))
+		return *p;
+	*len = 3;
+	if (p[0] == 0xe2 && p[1] == 0x80 && p[2] >= 0xaa && p[2] <= 0xae)
+		return 0x2000u + (p[2] - 0x80u);
+	if (p[0] == 0xe2 && p[1] == 0x81 && p[2] >= 0xa6 && p[2] <= 0xa9)
+		return 0x2040u + (p[2] - 0x80u);
+	*len = 0;
+	return 0;
+}
+
 size_t vr_format_utf8_len(const char *s)
 {
 	const unsigned char *p = (const unsigned char *)s;

@@ -32,6 +32,11 @@ void vr_format_pow10(char *buf, size_t size, long e);
 /* Escape text for Pango markup into buf. */
 void vr_format_escape(char *buf, size_t size, const char *s);
 
+/* What a terminal or a PDF viewer acts on, at s: a C0 control, DEL, or
+ * a bidi override or isolate (U+202A-202E, U+2066-2069).  Its code point,
+ * and its bytes into *len; 0 for anything else. */
+unsigned vr_format_control(const char *s, size_t *len);
+
 /* The bytes of the UTF-8 character at s (1 to 4), or 0 where s is not
  * valid UTF-8. */
 size_t vr_format_utf8_len(const char *s);

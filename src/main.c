@@ -28,6 +28,7 @@
 #include "diag.h"
 #include "export.h"
 #include "figures.h"
+#include "format.h"
 #include "report.h"
 #include "template.h"
 #include "modal.h"
@@ -102,18 +103,16 @@ static void usage(FILE *f)
  * as \u{NNNN}, so a case file's text cannot recolour or reorder the line. */
 static void put_safe(const char *s)
 {
-	for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-		if (*p < 0x20 || *p == 0x7f) {
-			fprintf(stderr, "\\x%02x", *p);
-		} else if (p[0] == 0xe2 && p[1] == 0x80 && p[2] >= 0xaa && p[2] <= 0xae) {
-			fprintf(stderr, "\\u{%04x}", 0x2000 + (p[2] - 0x80));
-			p += 2;
-		} else if (p[0] == 0xe2 && p[1] == 0x81 && p[2] >= 0xa6 && p[2] <= 0xa9) {
-			fprintf(stderr, "\\u{%04x}", 0x2040 + (p[2] - 0x80));
-			p += 2;
-		} else {
-			fputc(*p, stderr);
-		}
+	while (*s) {
+		size_t len;
+		unsigned cp = vr_format_control(s, &len);
+		if (!cp)
+			fputc(*s, stderr);
+		else if (cp < 0x80)
+			fprintf(stderr, "\\x%02x", cp);
+		else
+			fprintf(stderr, "\\u{%04x}", cp);
+		s += len ? len : 1;
 	}
 }
 

@@ -1,5 +1,6 @@
 /* schema — the YAML schema walker; see schema.h. */
 #include "schema.h"
+#include "format.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -398,17 +399,14 @@ enum vr_status vr_schema_text(struct vr_schema *y, yaml_node_t *n, const char *w
 	/* what a terminal or a PDF viewer would act on: C0 controls (but line
 	 * breaks and tabs), DEL, and the bidi overrides and isolates that
 	 * reorder what the reader sees */
-	for (const unsigned char *p = (const unsigned char *)vr_schema_scalar(n); *p; p++) {
-		unsigned cp = *p;
-		if (p[0] == 0xe2 && p[1] == 0x80 && p[2] >= 0xaa && p[2] <= 0xae)
-			cp = 0x2000u + (p[2] - 0x80u);
-		else if (p[0] == 0xe2 && p[1] == 0x81 && p[2] >= 0xa6 && p[2] <= 0xa9)
-			cp = 0x2040u + (p[2] - 0x80u);
-		if ((cp < 0x20 && cp != '\n' && cp != '\t') || cp == 0x7f || cp >= 0x2000)
+	for (const char *p = vr_schema_scalar(n); *p; p++) {
+		size_t len;
+		unsigned cp = vr_format_control(p, &len);
+		if (cp && cp != '\n' && cp != '\t')
 			return vr_schema_fail(y, n,
 					      "%s holds the control character U+%04X at byte %zu (expected printable "
 					      "text: no terminal controls or bidi overrides)",
-					      what, cp, (size_t)(p - (const unsigned char *)vr_schema_scalar(n)));
+					      what, cp, (size_t)(p - vr_schema_scalar(n)));
 	}
 	*out = vr_schema_strdup(y, vr_schema_scalar(n));
 	return *out ? VR_OK : y->d->status;
