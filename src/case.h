@@ -304,6 +304,17 @@ static inline size_t vr_case_spring_terms(const struct vr_spring *sp, size_t dof
 	return k;
 }
 
+/* A grounded spring's pull from the floor along its terms: the floor's
+ * motion y pushes DOF dof[i] with w[i] (k + i w c) y (signed for whichever
+ * end is the floor).  Returns how many terms. */
+static inline size_t vr_case_floor_terms(const struct vr_spring *sp, size_t dof[4], double w[4])
+{
+	size_t nt = vr_case_spring_terms(sp, dof, w);
+	for (size_t t = 0; sp->b != VR_GROUND && t < nt; t++)
+		w[t] = -w[t]; /* the floor is end a: its stretch counts against end b */
+	return nt;
+}
+
 /* DOF j's kind (a hand-built case without kinds is all translations). */
 static inline enum vr_kind vr_case_kind(const struct vr_case *c, size_t j)
 {

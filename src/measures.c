@@ -368,10 +368,9 @@ static enum vr_status variant(const struct work *k, const struct change *ch, dou
 		const struct vr_spring *sp = &c->springs[ch->spring];
 		size_t dof[4];
 		double w[4];
-		for (size_t t = 0, nt = vr_case_spring_terms(sp, dof, w); t < nt; t++) {
-			double sign = sp->b == VR_GROUND ? w[t] : -w[t];
-			fr[dof[t]] += sign * creal(push);
-			fi[dof[t]] += sign * cimag(push);
+		for (size_t t = 0, nt = vr_case_floor_terms(sp, dof, w); t < nt; t++) {
+			fr[dof[t]] += w[t] * creal(push);
+			fi[dof[t]] += w[t] * cimag(push);
 		}
 	}
 	if ((s = vr_modal_solve(N, k->M2, k->K2, &md, d)))

@@ -160,12 +160,11 @@ static void support_push(const struct vr_model *m, const struct vr_case *c, size
 		const struct vr_spring *sp = &c->springs[i];
 		size_t dof[4];
 		double w[4];
-		size_t nt = sp->support == s ? vr_case_spring_terms(sp, dof, w) : 0;
+		size_t nt = sp->support == s ? vr_case_floor_terms(sp, dof, w) : 0;
 		for (size_t t = 0; t < nt; t++)
 			if (dof[t] == j) {
-				double sign = sp->b == VR_GROUND ? 1 : -1; /* the floor is end b, or end a */
-				*k += sign * w[t] * sp->stiffness;
-				*cd += sign * w[t] * sp->damping;
+				*k += w[t] * sp->stiffness;
+				*cd += w[t] * sp->damping;
 			}
 	}
 }
