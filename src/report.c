@@ -6,6 +6,7 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <glib.h>
+#include <pango/pango.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -92,11 +93,14 @@ static enum vr_status section(struct vr_doc *d, cairo_t *cr, const struct vr_tem
 	case S_PROVENANCE:
 		vr_text_provenance(d, r, o, f);
 		break;
-	case S_VALIDATION:
-		vr_text_validation(d, r, se, f, cw, cr);
-		break;
+	case S_VALIDATION: /* these open with a heading of their own, placeholders and all */
 	case S_MEASURES:
-		vr_text_measures(d, r, se, f);
+		if ((s = vr_text_expand(se->text, r, buf, sizeof buf, t->path, se->line, se->col, dg)))
+			return s;
+		if (se->kind == S_VALIDATION)
+			vr_text_validation(d, r, buf, f, cw, cr);
+		else
+			vr_text_measures(d, r, buf, f);
 		break;
 	case S_PAGEBREAK:
 		if ((b = vr_doc_add(d)))
@@ -320,6 +324,17 @@ static void contents(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 			CELL(tb, row++, 1) = vr_doc_str(&d->a, "%zu", d->p[i].page + 1);
 }
 
+/* A heading's bookmark: its words, not its markup (a PDF viewer shows
+ * "&amp;" as it stands). Markup that does not parse is shown raw. */
+static void bookmark(cairo_t *cr, const char *markup, size_t page, double x, double y)
+{
+	char link[64], *plain = NULL;
+	snprintf(link, sizeof link, "page=%zu pos=[%g %g]", page + 1, x, y);
+	bool ok = pango_parse_markup(markup, -1, 0, NULL, &plain, NULL, NULL);
+	cairo_pdf_surface_add_outline(cairo_get_target(cr), CAIRO_PDF_OUTLINE_ROOT, ok ? plain : markup, link, 0);
+	g_free(plain);
+}
+
 static void draw_page(cairo_t *cr, struct vr_doc *d, const struct vr_template *t, const struct vr_results *r,
 		      const struct vr_report_opts *o, size_t page)
 {
@@ -336,12 +351,8 @@ static void draw_page(cairo_t *cr, struct vr_doc *d, const struct vr_template *t
 		const struct vr_block *b = &d->b[p->block];
 		cairo_set_source_rgb(cr, 0.08, 0.08, 0.08);
 		if (b->kind == B_TEXT) {
-			if (b->outline) {
-				char link[64];
-				snprintf(link, sizeof link, "page=%zu pos=[%g %g]", page + 1, t->ml, p->y);
-				cairo_pdf_surface_add_outline(cairo_get_target(cr), CAIRO_PDF_OUTLINE_ROOT, b->outline,
-							      link, 0);
-			}
+			if (b->outline)
+				bookmark(cr, b->outline, page, t->ml, p->y);
 			vr_plot_text(cr, f, b->size, b->bold, t->ml, p->y, VR_LEFT, VR_TOP, cw, b->markup);
 		} else if (b->kind == B_FIGURE) {
 			struct vr_figure_opts fo = *o->figure;

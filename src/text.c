@@ -526,14 +526,13 @@ void vr_text_provenance(struct vr_doc *d, const struct vr_results *r, const stru
 }
 
 /* "Precautionary measures": the best few changes in plain words. */
-void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,
-		      const struct vr_fonts *f)
+void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const char *heading, const struct vr_fonts *f)
 {
 	const struct vr_measures *ms = r->measures;
 	if (!ms)
 		return;
 	const struct vr_case *c = r->c;
-	vr_doc_heading(d, vr_doc_esc(&d->a, se->text), f->heading);
+	vr_doc_heading(d, heading, f->heading);
 	char base[64];
 	vr_text_length(r, ms->target, base, sizeof base, r->h->amp[ms->target]);
 	vr_doc_text(d,
@@ -704,13 +703,13 @@ bool vr_text_erratum(const struct vr_case *c, const struct vr_ref_result *rr, si
 
 /* "Validation against the source": the comparison table, its notes, and the
  * errata in plain words.  Nothing when the case gives no reference. */
-void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,
-			const struct vr_fonts *f, double cw, cairo_t *cr)
+void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const char *heading, const struct vr_fonts *f,
+			double cw, cairo_t *cr)
 {
 	const struct vr_ref_result *rr = r->ref;
 	if (!rr)
 		return;
-	vr_doc_heading(d, vr_doc_esc(&d->a, se->text), f->heading);
+	vr_doc_heading(d, heading, f->heading);
 	const struct vr_reference *ref = &r->c->ref;
 	vr_doc_text(d,
 		    vr_doc_str(&d->a,

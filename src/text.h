@@ -43,10 +43,9 @@ void vr_text_report_date(const struct vr_results *r, const struct vr_report_opts
 void vr_text_pdf_date(const struct vr_results *r, const struct vr_report_opts *o, char *buf, size_t size);
 void vr_text_provenance(struct vr_doc *d, const struct vr_results *r, const struct vr_report_opts *o,
 			const struct vr_fonts *f);
-void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,
-		      const struct vr_fonts *f);
-void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const struct vr_section *se,
-			const struct vr_fonts *f, double cw, cairo_t *cr);
+void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const char *heading, const struct vr_fonts *f);
+void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const char *heading, const struct vr_fonts *f,
+			double cw, cairo_t *cr);
 
 /* The erratum row i of a comparison gives, as one bullet of Pango markup
  * into out, worded from its reason codes; false when it gives none (a phase

@@ -179,6 +179,16 @@ cp "$case" "$odd"
 	pdftotext "$tmp/o18/report.pdf" - | grep -q "SHA-256" && ! grep -q Pango "$tmp/err" && ok ||
 	bad "a path that is not UTF-8: $(head -c 200 "$tmp/err")"
 
+# bookmarks are the headings' words: placeholders filled in every heading
+# (the measures' and validation's too), markup read, not shown
+sed 's/text: Precautionary measures/text: Measures for ${title} \& co/; s/text: Validation against the source/text: Checks of ${title}/' \
+	"$root/templates/report.yaml" >"$tmp/bm.yaml"
+"$prog" -q -f pdf -t "$tmp/bm.yaml" -o "$tmp/o24" "$case" 2>"$tmp/err" &&
+	grep -aqF "/Title (6  Measures for Lathe machine tool, assembled from the stated springs & co)" "$tmp/o24/report.pdf" &&
+	grep -aqF "/Title (8  Checks of Lathe machine tool" "$tmp/o24/report.pdf" &&
+	! grep -a "/Title" "$tmp/o24/report.pdf" | grep -q '\${\|&amp;' && ok ||
+	bad "bookmarks: $(grep -a /Title "$tmp/o24/report.pdf" | tr '\n' ' ')"
+
 # a CSV that would fill the disk is refused before a byte is written
 sed 's/samples: 400000/samples: 1000000/' "$long" >"$tmp/huge.yaml"
 start=$(date +%s)
