@@ -8,6 +8,7 @@
 
 #include <cblas.h>
 #include <lapacke.h>
+#include <float.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdlib.h>
@@ -336,6 +337,104 @@ static enum vr_status reduce(size_t n, double *M, double *K, struct inplace *w, 
 	return VR_OK;
 }
 
+/* How many of K's directions carry no stiffness: its rank, judged on K
+ * scaled to a unit diagonal so that a soft mount far below the stiffest
+ * spring still counts.  Pivoted Cholesky stops at the first pivot within
+ * roundoff of zero (100 n eps: the Schur complement of an exactly singular
+ * K assembled in floating point grows its roundoff about n-fold); a DOF
+ * without a spring is a null direction by itself. */
+static enum vr_status nullity(size_t n, const double *K, size_t *null, struct vr_diag *d)
+{
+	size_t *on = malloc(n * sizeof *on), k = 0;
+	double *S = NULL;
+	lapack_int *piv = malloc(n * sizeof *piv), rank = 0;
+	enum vr_status s = VR_OK;
+	if (!on || !piv) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	for (size_t i = 0; i < n; i++)
+		if (K[i * n + i] > 0)
+			on[k++] = i;
+	if (k && !(S = malloc(k * k * sizeof *S))) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	for (size_t b = 0; b < k; b++)
+		for (size_t a = 0; a < k; a++)
+			S[b * k + a] = K[on[b] * n + on[a]] / sqrt(K[on[a] * n + on[a]] * K[on[b] * n + on[b]]);
+	if (k && LAPACKE_dpstrf(LAPACK_COL_MAJOR, 'L', (lapack_int)k, S, (lapack_int)k, piv, &rank,
+				100.0 * (double)k * DBL_EPSILON) < 0)
+		rank = 0;
+	*null = n - (size_t)rank;
+done:
+	free(on);
+	free(S);
+	free(piv);
+	return s;
+}
+
+/* The candidates below the rigid tolerance of a positive-definite K solved
+ * again from M x = mu K x: its largest mu = 1/lambda come out to full
+ * relative precision, where K phi = lambda M phi gives them only to
+ * roundoff of the largest lambda.  x^T K x = 1, so phi = x / sqrt(mu).
+ * false: K is not positive definite after all (nothing changed). */
+static bool soft_modes(struct vr_modal *m, const double *M, const double *K, size_t c, struct vr_diag *d)
+{
+	size_t n = m->n;
+	double *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B), *mu = malloc(n * sizeof *mu);
+	double *z = malloc(n * c * sizeof *z);
+	lapack_int *fail = malloc(n * sizeof *fail), found = 0, info = -1;
+	if (A && B && mu && z && fail) {
+		memcpy(A, M, n * n * sizeof *A);
+		memcpy(B, K, n * n * sizeof *B);
+		info = LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'I', 'L', (lapack_int)n, A, (lapack_int)n, B,
+				      (lapack_int)n, 0, 0, (lapack_int)(n - c + 1), (lapack_int)n, 0, &found, mu, z,
+				      (lapack_int)n, fail);
+	}
+	bool ok = info == 0 && (size_t)found == c;
+	for (size_t k = 0; ok && k < c; k++)
+		ok = mu[k] > 0;
+	for (size_t k = 0; ok && k < c; k++) { /* the largest mu is the lowest mode */
+		m->lambda[k] = 1 / mu[c - 1 - k];
+		for (size_t i = 0; i < n; i++)
+			m->phi[k * n + i] = z[(c - 1 - k) * n + i] / sqrt(mu[c - 1 - k]);
+	}
+	free(A);
+	free(B);
+	free(mu);
+	free(z);
+	free(fail);
+	return ok;
+}
+
+/* Which of the lowest eigenvalues are rigid-body modes.  Those within
+ * roundoff of zero next to the largest are candidates; they are rigid
+ * only as far as K itself is singular.  When K is positive definite they
+ * are modes of their own (a 1e-15 N/m mount under a 1e4 N/m spring),
+ * solved again to full precision.  When K is singular and a candidate
+ * beyond its null directions is left, the solve cannot tell it from the
+ * rigid ones: all are taken as rigid, and the run says so. */
+static enum vr_status settle_small(struct vr_modal *m, const double *M, const double *K, size_t want, double top,
+				   struct vr_diag *d)
+{
+	size_t c = 0, null = 0;
+	while (c < want && (top == 0 || fabs(m->lambda[c]) <= VR_RIGID_TOL * top))
+		c++;
+	enum vr_status s = c ? nullity(m->n, K, &null, d) : VR_OK;
+	if (s || c == 0 || (null == 0 && soft_modes(m, M, K, c, d)))
+		return s;
+	if (null < c && null > 0)
+		vr_warn(d, NULL, 0, 0,
+			"modes %zu to %zu have frequencies within roundoff of the %zu rigid-body mode%s and are taken "
+			"as rigid too",
+			null + 1, c, null, null == 1 ? "" : "s");
+	for (size_t k = 0; k < c; k++)
+		m->lambda[k] = 0;
+	m->rigid = c;
+	return VR_OK;
+}
+
 enum vr_status vr_modal_solve(size_t n, double *M, double *K, struct vr_modal **out, struct vr_diag *d)
 {
 	return vr_modal_solve_lowest(n, M, K, n, out, d);
@@ -419,11 +518,10 @@ enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t coun
 			for (size_t i = 0; i < n; i++)
 				m->phi[k * n + i] *= w.scale[i];
 	inplace_free(&w, n, M, K); /* M and K are themselves again */
+	if ((s = settle_small(m, M, K, want, top, d)))
+		goto fail;
 	for (size_t k = 0; k < want; k++) {
-		if (fabs(m->lambda[k]) <= VR_RIGID_TOL * top || top == 0) {
-			m->lambda[k] = 0;
-			m->rigid++;
-		} else if (m->lambda[k] < 0) {
+		if (k >= m->rigid && m->lambda[k] < 0) {
 			s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
 				    "stiffness matrix is not positive semidefinite: eigenvalue "
 				    "omega^2 = %g (expected K >= 0)",

@@ -113,6 +113,46 @@ static void test_chains(void)
 	}
 }
 
+/* Eigenvalues far below the largest are rigid-body modes only as far as K
+ * is singular.  K = diag(9e-16, 1e4) on unit masses is positive definite:
+ * omega = 3e-8 and 100 rad/s exactly.  Masses 1e12 apart put lambda1
+ * 2e-16 below lambda2 with a well-conditioned K: the lowest root of
+ * det(K - lambda M) = 0 comes from the quadratic's product of roots,
+ * lambda1 = det K / (det M lambda2), free of cancellation.  A free pair beside the soft mount is one rigid mode that
+ * the solve cannot tell from the soft one: both rigid, and said. */
+static void test_soft_modes(void)
+{
+	struct vr_diag d = {0};
+	struct vr_modal *m;
+	double M1[4] = {1, 0, 0, 1}, K1[4] = {9e-16, 0, 0, 1e4};
+	CHECK(vr_modal_solve(2, M1, K1, &m, &d) == VR_OK, "%s", d.msg);
+	CHECK(m->rigid == 0 && d.nwarn == 0, "soft mount: %zu rigid, %zu warnings", m->rigid, d.nwarn);
+	CHECK_CLOSE(m->omega[0], 3e-8, 1e-14, 0, "soft mount omega1");
+	CHECK_CLOSE(m->omega[1], 100, 1e-14, 0, "soft mount omega2");
+	vr_modal_free(m);
+
+	/* graded masses, not a soft K: M = [1e12 1; 1 1] (consistent, so the
+	 * Cholesky path), K = [2 -1; -1 1e4]; every coefficient of det(K - l M)
+	 * is exact in binary */
+	double M2[4] = {1e12, 1, 1, 1}, K2[4] = {2, -1, -1, 1e4};
+	double a = 1e12 - 1, b = -(1e16 + 4), c = 2e4 - 1;
+	double l2 = (-b + sqrt(b * b - 4 * a * c)) / (2 * a), l1 = c / (a * l2);
+	CHECK(vr_modal_solve(2, M2, K2, &m, &d) == VR_OK, "%s", d.msg);
+	CHECK(m->rigid == 0, "graded masses: %zu rigid", m->rigid);
+	CHECK_CLOSE(m->lambda[0], l1, 1e-12, 0, "graded masses lambda1");
+	CHECK_CLOSE(m->lambda[1], l2, 1e-12, 0, "graded masses lambda2");
+	CHECK(m->orthonormality < 1e-12 && m->residual < 1e-12, "graded masses checks %g %g", m->orthonormality,
+	      m->residual);
+	vr_modal_free(m);
+
+	double M3[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, K3[9] = {1e4, -1e4, 0, -1e4, 1e4, 0, 0, 0, 9e-16};
+	CHECK(vr_modal_solve(3, M3, K3, &m, &d) == VR_OK, "%s", d.msg);
+	CHECK(m->rigid == 2 && d.nwarn == 1 && strstr(d.warn[0].msg, "modes 2 to 2 have frequencies within roundoff"),
+	      "free pair beside a soft mount: %zu rigid, %zu warnings", m->rigid, d.nwarn);
+	vr_modal_free(m);
+	vr_diag_free(&d);
+}
+
 static unsigned long long rng = 88172645463325252ull;
 static double uniform(void)
 {
@@ -358,6 +398,7 @@ int main(void)
 	test_one_dof();
 	test_two_dof();
 	test_chains();
+	test_soft_modes();
 	test_random_spd();
 	test_superposition();
 	test_paper();
