@@ -185,15 +185,15 @@ static enum vr_status floor_force_row(void *ctx, double w, const double *amp, co
 	return ff->next.row ? ff->next.row(ff->next.ctx, w, amp, lag, d) : VR_OK;
 }
 
-static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, const char *csv, const char *xhead, double xscale,
-			    size_t power, const char *what, struct vr_sweep **out)
+static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, struct vr_loc at, const char *csv,
+			    const char *xhead, double xscale, size_t power, const char *what, struct vr_sweep **out)
 {
 	struct vr_run *run = x->run;
 	const struct vr_case *c = run->c;
 	bool force = power == VR_FRF_TRANSMITTED;
 	struct stream st;
 	enum vr_status s;
-	if ((x->csv && (s = vr_export_csv_fits(c->path, csv, npts, 1 + 2 * c->n, x->d))) ||
+	if ((x->o->stream_csv && (s = vr_export_csv_fits(c->path, at, csv, npts, 1 + 2 * c->n, x->d))) ||
 	    (s = stream_open(x->csv, csv, xhead, xscale, c, true, force ? 0 : power, &st, x->d)))
 		return s;
 	struct floor_force ff = {c, force ? calloc(2 * npts + 2 * c->n, sizeof *ff.amp) : NULL, NULL, NULL, 0, st.rows};
@@ -230,8 +230,8 @@ static enum vr_status frequency_response(struct ctx *x)
 		double u = (double)i / (double)(c->frf_points - 1);
 		x->grid[i] = 2 * M_PI * (c->frf_log ? a * pow(b / a, u) : a + (b - a) * u);
 	}
-	return sweep(x, c->frf_on, c->frf_points, "frequency-response.csv", "frequency_hz", 1 / (2 * M_PI),
-		     c->frf_power, "frequency response", &x->run->frf);
+	return sweep(x, c->frf_on, c->frf_points, c->loc_frf_points, "frequency-response.csv", "frequency_hz",
+		     1 / (2 * M_PI), c->frf_power, "frequency response", &x->run->frf);
 }
 
 static enum vr_status speed_sweep(struct ctx *x)
@@ -244,8 +244,8 @@ static enum vr_status speed_sweep(struct ctx *x)
 	double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
 	for (size_t i = 0; i < c->sweep_points; i++)
 		x->grid[i] = 2 * M_PI / 60 * (a + (b - a) * (double)i / (double)(c->sweep_points - 1));
-	enum vr_status s = sweep(x, c->sweep_on, c->sweep_points, "speed-sweep.csv", "speed_rpm", 60 / (2 * M_PI), 0,
-				 "speed sweep", &x->run->speed);
+	enum vr_status s = sweep(x, c->sweep_on, c->sweep_points, c->loc_sweep_points, "speed-sweep.csv", "speed_rpm",
+				 60 / (2 * M_PI), 0, "speed sweep", &x->run->speed);
 	if (s || !x->run->speed)
 		return s;
 	double orders[VR_MAX_ORDERS + 1] = {1}; /* 1x always, then every order the case forces at */
@@ -302,7 +302,8 @@ static enum vr_status start_up(struct ctx *x)
 	    !affordable(steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c, "start-up transient", x->d))
 		return VR_OK;
 	struct stream st;
-	if ((x->csv && (s = vr_export_csv_fits(c->path, "transient.csv", c->transient_samples, 1 + c->n, x->d))) ||
+	if ((x->o->stream_csv && (s = vr_export_csv_fits(c->path, c->loc_transient_samples, "transient.csv",
+							 c->transient_samples, 1 + c->n, x->d))) ||
 	    (s = stream_open(x->csv, "transient.csv", "t", 1, c, false, 0, &st, x->d)))
 		return s;
 	struct vr_start start = {c->x0, c->v0};
@@ -345,6 +346,12 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 	if (!(x.grid = calloc(pts, sizeof *x.grid)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	enum vr_status s;
+	/* the time response is written after the analyses: refused before them */
+	if (o->stream_csv && h &&
+	    (s = vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, c->n + 1, d))) {
+		free(x.grid);
+		return s;
+	}
 	if (!c->excited) { /* a modal analysis: at most a free vibration */
 		s = start_up(&x);
 		free(x.grid);

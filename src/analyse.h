@@ -34,7 +34,8 @@ enum vr_need {
 struct vr_analyse_opts {
 	unsigned plan;		     /* VR_NEED_* bits the template shows; the case's own analyses always run */
 	const char *outdir;	     /* output folder to prepare (NULL: write nothing, as --check) */
-	bool stream_csv;	     /* write sweeps and histories as CSVs into outdir while computed */
+	bool stream_csv;	     /* write sweeps and histories as CSVs into outdir while computed (no outdir:
+				      * refuse what would not fit, as a writing run does) */
 	bool draws;		     /* the results will be drawn: prepare the source's overlay */
 	struct vr_progress progress; /* told how far a long sweep is (fn NULL: nobody asks) */
 	const char *const *sets;     /* nsets PATH=VALUE changes to the case before the run (vr_caseset_assign) */

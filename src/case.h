@@ -199,9 +199,11 @@ struct vr_case {
 	struct vr_order orders[VR_MAX_ORDERS]; /* the forces at other orders, in first-written order */
 	size_t norders;
 
-	double t_start, t_end;	 /* time-history window, s */
-	bool t_end_given;	 /* analysis.time.end (else ten forcing periods) */
-	size_t samples;		 /* >= 2, both ends included */
+	double t_start, t_end;	   /* time-history window, s */
+	bool t_end_given;	   /* analysis.time.end (else ten forcing periods) */
+	size_t samples;		   /* >= 2, both ends included */
+	struct vr_loc loc_samples; /* where each count was given, else its analysis (0:0 when neither) */
+	struct vr_loc loc_frf_points, loc_sweep_points, loc_transient_samples;
 	bool exploded_given;	 /* analysis.exploded was set */
 	struct vr_reference ref; /* reference values (nvalues = 0 when none) */
 

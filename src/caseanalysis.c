@@ -83,6 +83,7 @@ static enum vr_status parse_transient(struct vr_casewalk *x, yaml_node_t *m)
 	c->transient_on = true;
 	if ((s = fields(x, m, "analysis.transient", tab, 3, t)))
 		return s;
+	c->loc_transient_samples = loc_of(t[1] ? t[1] : m);
 	if ((t[0] &&
 	     (s = vr_schema_quantity_range(&x->y, t[0], "duration", VR_DIM_TIME, &c->transient_duration, true))) ||
 	    (t[1] && (s = vr_schema_count(&x->y, t[1], "samples", 2, VR_MAX_SAMPLES, &c->transient_samples))) ||
@@ -132,6 +133,7 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 		c->frf_on = true;
 		if ((s = fields(x, v[2], "analysis.frequency_response", ftab, 5, t)))
 			return s;
+		c->loc_frf_points = loc_of(t[2] ? t[2] : v[2]);
 		if ((t[0] && (s = frequency_in(x, t[0], "from (Hz)", 1 / (2 * M_PI), true, &c->frf_from))) ||
 		    (t[1] && (s = frequency_in(x, t[1], "to (Hz)", 1 / (2 * M_PI), true, &c->frf_to))) ||
 		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->frf_points))))
@@ -153,6 +155,7 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 		c->sweep_on = true;
 		if ((s = fields(x, v[3], "analysis.speed_sweep", stab, 4, t)))
 			return s;
+		c->loc_sweep_points = loc_of(t[2] ? t[2] : v[3]);
 		if ((t[0] && (s = frequency_in(x, t[0], "from_rpm", 60 / (2 * M_PI), false, &c->sweep_from))) ||
 		    (t[1] && (s = frequency_in(x, t[1], "to_rpm", 60 / (2 * M_PI), true, &c->sweep_to))) ||
 		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->sweep_points))) ||
@@ -183,6 +186,7 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 	if (v[0]) {
 		if ((s = fields(x, v[0], "analysis.time", ttab, 3, t)))
 			return s;
+		c->loc_samples = loc_of(t[2] ? t[2] : v[0]);
 		if (t[0] && (s = vr_schema_quantity_range(&x->y, t[0], "time start", VR_DIM_TIME, &c->t_start, false)))
 			return s;
 		if (t[1]) {

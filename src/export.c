@@ -761,12 +761,13 @@ static enum vr_status csv_study(struct vr_out *o, const struct vr_case *c, const
 	return s;
 }
 
-enum vr_status vr_export_csv_fits(const char *path, const char *name, size_t rows, size_t cols, struct vr_diag *d)
+enum vr_status vr_export_csv_fits(const char *path, struct vr_loc at, const char *name, size_t rows, size_t cols,
+				  struct vr_diag *d)
 {
 	double bytes = 25.0 * (double)rows * (double)cols;
 	if (bytes <= VR_CSV_MAX_BYTES)
 		return VR_OK;
-	return vr_fail(d, VR_E_DATA, path, 0, 0,
+	return vr_fail(d, VR_E_DATA, path, at.line, at.col,
 		       "%s would take about %.1f GB (%zu rows of %zu numbers; expected at most 4 GiB: fewer samples or "
 		       "points, or -f without csv)",
 		       name, bytes / 1e9, rows, cols);
@@ -783,7 +784,7 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
 		return s;
 	if (!r->h) /* a modal analysis has no time response; its modes are in results.json */
 		return VR_OK;
-	if ((s = vr_export_csv_fits(c->path, "time-response.csv", c->samples, n + 1, d)))
+	if ((s = vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, n + 1, d)))
 		return s;
 	s = vr_out_open(o, "time-response.csv", &f, d);
 	if (s)

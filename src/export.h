@@ -30,7 +30,8 @@ struct vr_export_rows;
  * VR_CSV_MAX_BYTES it is refused (VR_E_DATA at the case file, naming the
  * size and what makes it), not written to fill the disk. */
 #define VR_CSV_MAX_BYTES ((double)(4ULL << 30))
-enum vr_status vr_export_csv_fits(const char *path, const char *name, size_t rows, size_t cols, struct vr_diag *d);
+enum vr_status vr_export_csv_fits(const char *path, struct vr_loc at, const char *name, size_t rows, size_t cols,
+				  struct vr_diag *d);
 
 enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const char *xhead, double xscale,
 				   const struct vr_case *c, bool lags, struct vr_export_rows **out, struct vr_diag *d);

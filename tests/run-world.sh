@@ -196,6 +196,10 @@ start=$(date +%s)
 code=$?
 [ $code = 65 ] && grep -q "transient.csv would take about 7.5 GB" "$tmp/err" && [ ! -e "$tmp/o19" ] &&
 	[ $(($(date +%s) - start)) -lt 20 ] && ok || bad "a 7.5 GB CSV: exit $code, $(cat "$tmp/err")"
+"$prog" --check "$tmp/huge.yaml" 2>"$tmp/err"
+code=$?
+[ $code = 65 ] && grep -q "huge.yaml:[0-9]*:[0-9]*: error: transient.csv would take about 7.5 GB" "$tmp/err" && ok ||
+	bad "--check of a 7.5 GB CSV: exit $code, $(cat "$tmp/err")"
 
 # a failing run removes every folder it created, however deep
 deep=$tmp/d$(printf '/%s' $(seq 40))
