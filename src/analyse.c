@@ -151,9 +151,10 @@ struct ctx {
 	struct vr_run *run;
 	const struct vr_analyse_opts *o;
 	struct vr_out *csv;
-	const double *Cp; /* physical dampers, or NULL */
+	const double *Cp;      /* physical dampers, or NULL */
+	struct vr_dashpots dp; /* their directions in modal coordinates, for every sweep */
 	struct vr_forcing f;
-	double point;	 /* flops of one sweep point */
+	double point;	 /* flops of one sweep point (point_cost; -1 until then) */
 	double wlo, whi; /* lowest elastic and highest natural frequency (with the forcing), rad/s */
 	double *grid;
 	struct vr_diag *d;
@@ -202,8 +203,8 @@ static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, struct vr_lo
 	ff.lag = force ? ff.amp + npts : NULL;
 	ff.x = force ? ff.amp + 2 * npts : NULL;
 	struct vr_rows rows = force ? (struct vr_rows){floor_force_row, &ff} : st.rows;
-	s = vr_sweep_run(c->n, run->model->M, run->model->K, x->Cp, run->modes, c->zeta, &x->f, x->grid, npts, run->h,
-			 &rows, &x->o->progress, out, x->d);
+	s = vr_sweep_run(c->n, run->model->M, run->model->K, x->Cp, &x->dp, run->modes, c->zeta, &x->f, x->grid, npts,
+			 run->h, &rows, &x->o->progress, out, x->d);
 	if (!s && *out && force) { /* the held displacements stay; the figure shows the force */
 		(*out)->tf_amp = ff.amp;
 		(*out)->tf_lag = ff.lag;
@@ -216,11 +217,28 @@ static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, struct vr_lo
 	return stream_end(x->csv, &st, optional(asked, s, c, what, x->d), *out, x->d);
 }
 
+/* The cost of a sweep point, the dashpots' factor worked out first (once,
+ * and only for a sweep that may run): the correction, one complex LU of
+ * order n, or almost nothing. */
+static enum vr_status point_cost(struct ctx *x)
+{
+	const struct vr_run *run = x->run;
+	if (x->point >= 0)
+		return VR_OK;
+	enum vr_status s = vr_sweep_dashpots(run->c->n, x->Cp, run->modes, &x->dp, x->d);
+	x->point = s ? 0 : vr_sweep_point_flops(run->c->n, run->modes, x->Cp, &x->dp);
+	return s;
+}
+
 static enum vr_status frequency_response(struct ctx *x)
 {
 	const struct vr_case *c = x->run->c;
-	if (!c->frf_on && !((x->o->plan & VR_NEED_FRF) &&
-			    affordable(x->point * (double)c->frf_points, c, "frequency response", x->d)))
+	enum vr_status s;
+	if (!c->frf_on && !(x->o->plan & VR_NEED_FRF))
+		return VR_OK;
+	if ((s = point_cost(x)))
+		return s;
+	if (!c->frf_on && !affordable(x->point * (double)c->frf_points, c, "frequency response", x->d))
 		return VR_OK;
 	double a = c->frf_from > 0 ? c->frf_from : 0.25 * x->wlo / (2 * M_PI);
 	double b = c->frf_to > 0 ? c->frf_to : 2 * x->whi / (2 * M_PI);
@@ -237,15 +255,19 @@ static enum vr_status frequency_response(struct ctx *x)
 static enum vr_status speed_sweep(struct ctx *x)
 {
 	const struct vr_case *c = x->run->c;
-	if (!c->sweep_on &&
-	    !((x->o->plan & VR_NEED_SPEED) && affordable(x->point * (double)c->sweep_points, c, "speed sweep", x->d)))
+	enum vr_status s;
+	if (!c->sweep_on && !(x->o->plan & VR_NEED_SPEED))
+		return VR_OK;
+	if ((s = point_cost(x)))
+		return s;
+	if (!c->sweep_on && !affordable(x->point * (double)c->sweep_points, c, "speed sweep", x->d))
 		return VR_OK;
 	double b = c->sweep_to > 0 ? c->sweep_to : 1.5 * x->whi * 60 / (2 * M_PI);
 	double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
 	for (size_t i = 0; i < c->sweep_points; i++)
 		x->grid[i] = 2 * M_PI / 60 * (a + (b - a) * (double)i / (double)(c->sweep_points - 1));
-	enum vr_status s = sweep(x, c->sweep_on, c->sweep_points, c->loc_sweep_points, "speed-sweep.csv", "speed_rpm",
-				 60 / (2 * M_PI), 0, "speed sweep", &x->run->speed);
+	s = sweep(x, c->sweep_on, c->sweep_points, c->loc_sweep_points, "speed-sweep.csv", "speed_rpm", 60 / (2 * M_PI),
+		  0, "speed sweep", &x->run->speed);
 	if (s || !x->run->speed)
 		return s;
 	double orders[VR_MAX_ORDERS + 1] = {1}; /* 1x always, then every order the case forces at */
@@ -333,29 +355,24 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 			o,
 			o->stream_csv ? run->out : NULL,
 			Cp,
+			{0},
 			vr_model_forcing(m, c),
-			0,
+			-1,
 			modes->omega[first] > 0 || !h ? modes->omega[first] : h->omega,
 			fmax(modes->omega[nm - 1], h ? h->omega : 0),
 			NULL,
 			d};
-	/* a sweep point: one complex LU of order n, or almost nothing */
-	double nd = (double)c->n;
-	x.point = vr_response_direct(c->n, modes, Cp) ? 8.0 / 3 * nd * nd * nd : 0;
 	size_t pts = c->frf_points > c->sweep_points ? c->frf_points : c->sweep_points;
 	if (!(x.grid = calloc(pts, sizeof *x.grid)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	enum vr_status s;
 	/* the time response is written after the analyses: refused before them */
 	if (o->stream_csv && h &&
-	    (s = vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, c->n + 1, d))) {
-		free(x.grid);
-		return s;
-	}
+	    (s = vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, c->n + 1, d)))
+		goto done;
 	if (!c->excited) { /* a modal analysis: at most a free vibration */
 		s = start_up(&x);
-		free(x.grid);
-		return s;
+		goto done;
 	}
 	if (!(s = frequency_response(&x)) && !(s = speed_sweep(&x)) && !(s = start_up(&x)) &&
 	    (c->measures_on || (o->plan & VR_NEED_MEASURES))) {
@@ -367,6 +384,8 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 			"the sweeps and the what-ifs take the running speed's (1x) forcing only; the other %zu "
 			"forcing order%s in the steady state, its time histories and the start-up",
 			c->norders, c->norders > 1 ? "s are" : " is");
+done:
+	vr_sweep_dashpots_free(&x.dp);
 	free(x.grid);
 	return s;
 }

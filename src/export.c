@@ -420,7 +420,10 @@ static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr
 		num_raw(w, "sweep", sw->omega[p] * (speed ? 60 : 1) / (2 * M_PI));
 	}
 	fputc(']', f);
-	text(w, "method", sw->direct ? "direct" : "modal");
+	text(w, "method",
+	     sw->method == VR_SWEEP_DIRECT     ? "direct"
+	     : sw->method == VR_SWEEP_DASHPOTS ? "modal_dashpots"
+					       : "modal");
 	if (!speed) /* what amplitude holds: m, m/s or m/s^2 per unit of forcing */
 		text(w, "quantity",
 		     sw->power == 1   ? "velocity"
@@ -443,6 +446,9 @@ static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr
 		nums(w, NULL, sw->phase + p * sw->nkeep, sw->nkeep, 1);
 	close_(w, ']', true);
 	num(w, "modal_superposition_difference", sw->modal_difference);
+	integer(w, "direct_points", sw->checked);
+	if (sw->method == VR_SWEEP_DASHPOTS)
+		integer(w, "dashpot_rank", sw->rank);
 	num(w, "residual", sw->residual);
 	if (speed) {
 		num(w, "separation_margin", c->sweep_margin);

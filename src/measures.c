@@ -133,9 +133,9 @@ static void update(const struct zsolver *z, const double complex *X, size_t a, s
 }
 
 /* Everything one vr_measures_compute call works with; work_free owns the
- * buffers.  Up to VR_DIRECT_MAX DOF (small) every what-if is a new model in
- * M2/K2/C2 solved from scratch (new modes, new modal damping); above
- * (large), each is an exact low-rank update of the nominal dynamic
+ * buffers.  Up to VR_WHATIF_EXACT_MAX DOF (small) every what-if is a new
+ * model in M2/K2/C2 solved from scratch (new modes, new modal damping);
+ * above (large), each is an exact low-rank update of the nominal dynamic
  * stiffness, damping held, and M2/K2/C2 are not allocated. */
 struct work {
 	const struct vr_case *c;
@@ -295,7 +295,7 @@ static void sensitivities(struct work *k)
 	qsort(ms->sens, ms->nsens, sizeof *ms->sens, by_sensitivity);
 }
 
-/* Which springs get what-ifs: all of them, or on a large model the
+/* Which springs get what-ifs: all of them, or above VR_DIRECT_MAX DOF the
  * VR_WHATIF_SPRINGS whose stiffness or damper matters most (the
  * sensitivities rank every one). */
 static size_t pick_springs(struct work *k)
@@ -304,7 +304,7 @@ static size_t pick_springs(struct work *k)
 	size_t n = k->n, npick = 0;
 	for (size_t i = 0; i < ms->nsens && npick < ms->springs_total; i++) {
 		size_t p = ms->sens[i].index;
-		if (p < n || (k->large && npick >= VR_WHATIF_SPRINGS))
+		if (p < n || (n > VR_DIRECT_MAX && npick >= VR_WHATIF_SPRINGS))
 			continue;
 		size_t sp = (p - n) / 2;
 		bool seen = false;
@@ -615,7 +615,7 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 			 .n = c->n,
 			 .N1 = c->n + 1,
 			 .target = target,
-			 .large = c->n > VR_DIRECT_MAX,
+			 .large = c->n > VR_WHATIF_EXACT_MAX,
 			 .w = h->omega,
 			 .A = h->amp[target]};
 	*out = NULL;

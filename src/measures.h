@@ -23,7 +23,12 @@
 #include "response.h"
 
 #define VR_TVA_MASS_RATIO 0.05 /* absorber mass / target mass */
-#define VR_WHATIF_SPRINGS 12   /* springs given what-ifs on a large model: the most sensitive */
+#define VR_WHATIF_SPRINGS 12   /* springs given what-ifs above VR_DIRECT_MAX DOF: the most sensitive */
+/* What-ifs re-solve the changed model whole (new modes, the modal damping
+ * following them) up to this many DOF; above, each is an exact rank-one
+ * update of the nominal dynamic stiffness, O(n^2) or O(n N) instead of an
+ * eigen-solve and a complex LU (on a 300-mass chain, 15 s of 16). */
+#define VR_WHATIF_EXACT_MAX 100
 
 struct vr_sensitivity {
 	char name[96];	   /* "mass headstock", "spring k1 (headstock–bed)", "damper k1 ..." */

@@ -85,11 +85,19 @@ struct ws {
 	const double *M, *K, *C, *zeta;
 	const struct vr_modal *modes;
 	const struct vr_forcing *f;
-	bool direct;
-	double *Ct;	     /* direct: the total damping, modal part as a matrix */
-	double *cmod;	     /* nm modal damping coefficients of the modal path */
-	double *amp, *phase; /* n, one point */
-	double *pr;	     /* 8(n + nm): f_re, f_im, gk_re, gk_im, gc_re, gc_im, u_re, u_im, then their projections */
+	enum vr_sweep_method method;
+	bool check;		      /* solve the first, middle and last points directly too */
+	double *Ct;		      /* the total damping as a matrix, for a direct solve */
+	double *cmod;		      /* nm modal damping coefficients (the modal part alone with the correction) */
+	const struct vr_dashpots *dp; /* the caller's factor, or own */
+	struct vr_dashpots own;
+	size_t p;	      /* the dashpots' rank (VR_SWEEP_DASHPOTS) */
+	const double *W, *cd; /* nm x p: Phi^T U, and p: the dashpots' diag(c) */
+	double complex *S;    /* p x p + p + 2 nm: the capacitance matrix, its right side, g = 1/den, q */
+	lapack_int *ipp;      /* p */
+	bool *lu;	      /* per point of a block: a mode the correction cannot take, solved directly */
+	double *amp, *phase;  /* n, one point */
+	double *pr; /* 8(n + nm): f_re, f_im, gk_re, gk_im, gc_re, gc_im, u_re, u_im, then their projections */
 	double complex *A, *X, *F;
 	double *qb, *xb; /* a block of modal coordinates and their physical motion */
 	lapack_int *ipiv;
@@ -99,6 +107,10 @@ static void ws_free(struct ws *w)
 {
 	free(w->Ct);
 	free(w->cmod);
+	vr_sweep_dashpots_free(&w->own);
+	free(w->S);
+	free(w->ipp);
+	free(w->lu);
 	free(w->amp);
 	free(w->phase);
 	free(w->pr);
@@ -110,22 +122,99 @@ static void ws_free(struct ws *w)
 	free(w->ipiv);
 }
 
+enum vr_status vr_sweep_dashpots(size_t n, const double *C, const struct vr_modal *modes, struct vr_dashpots *out,
+				 struct vr_diag *d)
+{
+	size_t p = 0, nm = modes->basis;
+	*out = (struct vr_dashpots){0};
+	if (!C || modes->count != n)
+		return VR_OK;
+	double *V = malloc(n * n * sizeof *V), *e = malloc(n * sizeof *e), top = 0;
+	enum vr_status s = VR_OK;
+	if (!V || !e) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	memcpy(V, C, n * n * sizeof *V);
+	if (LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', (lapack_int)n, V, (lapack_int)n, e))
+		goto done; /* no factor: the direct solve */
+	for (size_t j = 0; j < n; j++)
+		top = fmax(top, fabs(e[j]));
+	for (size_t j = 0; j < n; j++)
+		if (fabs(e[j]) > 1e-12 * top) { /* kept columns packed to the front */
+			memmove(V + p * n, V + j * n, n * sizeof *V);
+			e[p++] = e[j];
+		}
+	if (p == 0 || p > n / 2)
+		goto done;
+	if (!(out->W = malloc(nm * p * sizeof *out->W)) || !(out->c = malloc(p * sizeof *out->c))) {
+		vr_sweep_dashpots_free(out);
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)nm, (int)p, (int)n, 1, modes->phi, (int)n, V, (int)n,
+		    0, out->W, (int)nm);
+	memcpy(out->c, e, p * sizeof *e);
+	out->p = p;
+	out->nm = nm;
+done:
+	free(V);
+	free(e);
+	return s;
+}
+
+void vr_sweep_dashpots_free(struct vr_dashpots *dp)
+{
+	free(dp->W);
+	free(dp->c);
+	*dp = (struct vr_dashpots){0};
+}
+
+double vr_sweep_point_flops(size_t n, const struct vr_modal *modes, const double *C, const struct vr_dashpots *dp)
+{
+	double nd = (double)n, nm = (double)modes->basis, p = dp ? (double)dp->p : 0;
+	if (!C)
+		return 0;
+	return p > 0 ? 8 * nm * p * (p + 2) + 8.0 / 3 * p * p * p : 8.0 / 3 * nd * nd * nd;
+}
+
+/* Which way the points are found (see enum vr_sweep_method), then the
+ * workspaces that way needs. */
 static enum vr_status ws_alloc(struct ws *w, struct vr_diag *d)
 {
 	size_t n = w->n, nm = w->nm;
-	w->Ct = w->direct ? calloc(n * n, sizeof *w->Ct) : NULL;
+	bool all = w->modes->count == n;
+	enum vr_status s;
+	w->method = !w->C ? VR_SWEEP_MODAL : VR_SWEEP_DIRECT;
+	if (w->C && !w->dp) {
+		if ((s = vr_sweep_dashpots(n, w->C, w->modes, &w->own, d)))
+			return s;
+		w->dp = &w->own;
+	}
+	if (w->C && all && w->dp->p) {
+		w->method = VR_SWEEP_DASHPOTS;
+		w->p = w->dp->p;
+		w->W = w->dp->W;
+		w->cd = w->dp->c;
+	}
+	w->check = w->method != VR_SWEEP_DIRECT && all && n <= VR_DIRECT_MAX;
+	bool solves = w->check || w->C; /* dashpots: a point at an undamped mode is solved directly */
+	w->Ct = solves ? calloc(n * n, sizeof *w->Ct) : NULL;
+	w->A = solves ? calloc(n * n, sizeof *w->A) : NULL;
+	w->S = w->p ? calloc(w->p * w->p + w->p + 2 * nm, sizeof *w->S) : NULL;
+	w->ipp = w->p ? calloc(w->p, sizeof *w->ipp) : NULL;
+	w->lu = calloc(VR_SWEEP_BLOCK, sizeof *w->lu);
 	w->cmod = calloc(nm, sizeof *w->cmod);
 	w->amp = calloc(n, sizeof *w->amp);
 	w->phase = calloc(n, sizeof *w->phase);
 	w->pr = calloc(8 * (n + nm), sizeof *w->pr);
-	w->A = w->direct ? calloc(n * n, sizeof *w->A) : NULL;
 	w->X = calloc(n, sizeof *w->X);
 	w->F = calloc(n, sizeof *w->F);
 	w->qb = malloc(2 * VR_SWEEP_BLOCK * nm * sizeof *w->qb);
 	w->xb = malloc(2 * VR_SWEEP_BLOCK * n * sizeof *w->xb);
 	w->ipiv = calloc(n, sizeof *w->ipiv);
-	if ((w->direct && (!w->Ct || !w->A)) || !w->cmod || !w->amp || !w->phase || !w->pr || !w->X || !w->F ||
-	    !w->qb || !w->xb || !w->ipiv)
+	if ((solves && (!w->Ct || !w->A)) || (w->p && (!w->S || !w->ipp)) || !w->lu || !w->cmod || !w->amp ||
+	    !w->phase || !w->pr || !w->X || !w->F || !w->qb || !w->xb || !w->ipiv)
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	return VR_OK;
 }
@@ -145,15 +234,17 @@ static enum vr_status sweep_alloc(struct vr_sweep **out, size_t n, size_t npts, 
 	return VR_OK;
 }
 
-/* The damping both paths use, and Phi^T F(w) = Phi^T f + (Phi^T k_g +
- * i w Phi^T c_g) y as three projections done once. */
+/* The damping the paths use (the modal sum's coefficients: with the
+ * correction, the modal damping alone; else diag(Phi^T C Phi) added), and
+ * Phi^T F(w) = Phi^T f + (Phi^T k_g + i w Phi^T c_g) y as projections done
+ * once. */
 static enum vr_status ws_prepare(struct ws *w, struct vr_diag *d)
 {
 	size_t n = w->n;
 	enum vr_status s;
-	if ((s = vr_response_modal_c(n, w->C, w->modes, w->zeta, w->cmod, d)))
+	if ((s = vr_response_modal_c(n, w->method == VR_SWEEP_DASHPOTS ? NULL : w->C, w->modes, w->zeta, w->cmod, d)))
 		return s;
-	if (w->direct && (s = vr_modal_damping_total(w->modes, w->M, w->zeta, w->C, w->Ct, d)))
+	if (w->Ct && (s = vr_modal_damping_total(w->modes, w->M, w->zeta, w->C, w->Ct, d)))
 		return s;
 	double *in = w->pr, *proj = w->pr + 8 * n;
 	const struct vr_forcing *f = w->f;
@@ -166,6 +257,40 @@ static enum vr_status ws_prepare(struct ws *w, struct vr_diag *d)
 	return VR_OK;
 }
 
+/* The dashpots' part of one point in modal coordinates, by the Woodbury
+ * identity: with D0 = diag(den), g = 1/den and q0 = g q_f,
+ *   q = q0 - g W z,  (diag(1/(i w c)) + W^T diag(g) W) z = W^T q0.
+ * At w = 0 a dashpot pushes nothing: q = q0.  false: the p x p system is
+ * singular (the point is solved directly). */
+static bool dashpots(struct ws *w, double om, double complex *q)
+{
+	size_t nm = w->nm, p = w->p;
+	double complex *S = w->S, *r = S + p * p, *g = r + p;
+	if (om == 0)
+		return true;
+	for (size_t a = 0; a < p; a++) {
+		const double *wa = w->W + a * nm;
+		for (size_t b = a; b < p; b++) {
+			const double *wb = w->W + b * nm;
+			double complex acc = a == b ? 1 / CMPLX(0, om * w->cd[a]) : 0;
+			for (size_t k = 0; k < nm; k++)
+				acc += wa[k] * g[k] * wb[k];
+			S[b * p + a] = S[a * p + b] = acc;
+		}
+		double complex acc = 0;
+		for (size_t k = 0; k < nm; k++)
+			acc += wa[k] * q[k];
+		r[a] = acc;
+	}
+	if (LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)p, 1, (lapack_complex_double *)S, (lapack_int)p, w->ipp,
+			  (lapack_complex_double *)r, (lapack_int)p))
+		return false;
+	for (size_t a = 0; a < p; a++)
+		for (size_t k = 0; k < nm; k++)
+			q[k] -= g[k] * w->W[a * nm + k] * r[a];
+	return true;
+}
+
 /* The modal coordinates of b points, then X = Phi q for all of them in one
  * matrix product (re and im as columns): the sweep streams Phi once per
  * block instead of once per point. */
@@ -173,8 +298,11 @@ static enum vr_status modal_block(struct ws *w, const double *omegas, size_t b, 
 {
 	size_t nm = w->nm;
 	const double *proj = w->pr + 8 * w->n;
+	double complex *g = w->S ? w->S + w->p * w->p + w->p : NULL, *q = g ? g + nm : NULL;
 	for (size_t i = 0; i < b; i++) {
 		double om = omegas[i];
+		double *qr = w->qb + (2 * i) * nm, *qi = w->qb + (2 * i + 1) * nm;
+		w->lu[i] = false;
 		for (size_t k = 0; k < nm; k++) {
 			double complex qf = CMPLX(proj[k], proj[nm + k]);
 			double gr, gi;
@@ -182,11 +310,23 @@ static enum vr_status modal_block(struct ws *w, const double *omegas, size_t b, 
 					 w->f->power, om, &gr, &gi);
 			qf += CMPLX(gr, gi) + CMPLX(proj[6 * nm + k], proj[7 * nm + k]) * (om * om);
 			double complex den = CMPLX(w->modes->lambda[k] - om * om, om * w->cmod[k]);
-			if (!w->direct && cabs(den) == 0)
+			if (cabs(den) == 0 && w->method == VR_SWEEP_MODAL)
 				return undamped(om, d);
-			double complex q = qf / den;
-			w->qb[(2 * i) * nm + k] = creal(q);
-			w->qb[(2 * i + 1) * nm + k] = cimag(q);
+			w->lu[i] |= cabs(den) == 0; /* undamped but for the dashpots: solved directly */
+			double complex qk = cabs(den) == 0 ? 0 : qf / den;
+			if (g) {
+				g[k] = cabs(den) == 0 ? 0 : 1 / den;
+				q[k] = qk;
+			}
+			qr[k] = creal(qk);
+			qi[k] = cimag(qk);
+		}
+		if (w->method != VR_SWEEP_DASHPOTS || w->lu[i])
+			continue;
+		w->lu[i] = !dashpots(w, om, q);
+		for (size_t k = 0; k < nm && !w->lu[i]; k++) {
+			qr[k] = creal(q[k]);
+			qi[k] = cimag(q[k]);
 		}
 	}
 	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)w->n, (int)(2 * b), (int)nm, 1, w->modes->phi,
@@ -194,53 +334,53 @@ static enum vr_status modal_block(struct ws *w, const double *omegas, size_t b, 
 	return VR_OK;
 }
 
-/* One point: the exact solve when direct (its difference from the modal
- * sum xr + i xi kept), amplitudes and lags into w->amp/phase. */
-static enum vr_status point(struct ws *w, double om, const double *xr, const double *xi, double *diff,
-			    struct vr_diag *d)
+/* (K - w^2 M + i w C) X = F by LU, into w->X. */
+static enum vr_status solve_direct(struct ws *w, double om, struct vr_diag *d)
 {
 	size_t n = w->n;
+	for (size_t j = 0; j < n * n; j++)
+		w->A[j] = CMPLX(w->K[j] - om * om * w->M[j], om * w->Ct[j]);
+	memcpy(w->X, w->F, n * sizeof *w->X);
+	lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)w->A,
+					(lapack_int)n, w->ipiv, (lapack_complex_double *)w->X, (lapack_int)n);
+	return info > 0 ? undamped(om, d) : VR_OK;
+}
+
+/* One point: the modal sum xr + i xi, or the direct solve where the
+ * method or the point asks for it (compared with the modal sum when both
+ * are there: *diff), amplitudes and lags into w->amp/phase. */
+static enum vr_status point(struct ws *w, double om, const double *xr, const double *xi, bool lu, bool check,
+			    double *diff, struct vr_diag *d)
+{
+	size_t n = w->n;
+	enum vr_status s;
 	forcing_at(w->f, n, om, w->F);
-	if (w->direct) {
-		for (size_t j = 0; j < n * n; j++)
-			w->A[j] = CMPLX(w->K[j] - om * om * w->M[j], om * w->Ct[j]);
-		memcpy(w->X, w->F, n * sizeof *w->X);
-		lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)w->A,
-						(lapack_int)n, w->ipiv, (lapack_complex_double *)w->X, (lapack_int)n);
-		if (info > 0)
-			return undamped(om, d);
-	}
+	bool direct = w->method == VR_SWEEP_DIRECT || lu;
+	if ((direct || check) && (s = solve_direct(w, om, d)))
+		return s;
 	double big = 0, dmax = 0;
 	for (size_t j = 0; j < n; j++) {
 		double complex x = CMPLX(xr[j], xi[j]);
-		if (w->direct) {
+		if (direct || check)
 			dmax = fmax(dmax, cabs(w->X[j] - x));
+		if (direct)
 			x = w->X[j];
-		} else {
-			w->X[j] = x;
-		}
+		w->X[j] = x;
 		big = fmax(big, cabs(x));
 		w->amp[j] = cabs(x);
 		w->phase[j] = w->amp[j] > 0 ? vr_wrap_pi(-carg(x)) : 0;
 	}
-	*diff = w->direct && big > 0 ? dmax / big : 0;
+	*diff = (direct && !lu) || check ? (big > 0 ? dmax / big : dmax) : 0;
 	return VR_OK;
 }
 
-enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C, const struct vr_modal *modes,
-			    const double *zeta, const struct vr_forcing *f, const double *omegas, size_t npts,
-			    const struct vr_harmonic *h, const struct vr_rows *rows, const struct vr_progress *progress,
-			    struct vr_sweep **out, struct vr_diag *d)
+enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C, const struct vr_dashpots *dp,
+			    const struct vr_modal *modes, const double *zeta, const struct vr_forcing *f,
+			    const double *omegas, size_t npts, const struct vr_harmonic *h, const struct vr_rows *rows,
+			    const struct vr_progress *progress, struct vr_sweep **out, struct vr_diag *d)
 {
-	struct ws w = {.n = n,
-		       .nm = modes->basis,
-		       .M = M,
-		       .K = K,
-		       .C = C,
-		       .zeta = zeta,
-		       .modes = modes,
-		       .f = f,
-		       .direct = vr_response_direct(n, modes, C)};
+	struct ws w = {
+		.n = n, .nm = modes->basis, .M = M, .K = K, .C = C, .zeta = zeta, .modes = modes, .f = f, .dp = dp};
 	struct vr_sweep *sw = NULL;
 	enum vr_status s;
 	*out = NULL;
@@ -250,8 +390,9 @@ enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const do
 	}
 	if ((s = ws_alloc(&w, d)) || (s = sweep_alloc(&sw, n, npts, h, d)) || (s = ws_prepare(&w, d)))
 		goto done;
-	sw->direct = w.direct;
-	size_t every = npts / 8 > 1 ? npts / 8 : 1; /* residual checks of the modal path */
+	sw->method = w.method;
+	sw->rank = w.p;
+	size_t every = npts / 8 > 1 ? npts / 8 : 1; /* residual checks */
 	for (size_t p0 = 0; p0 < npts && !s; p0 += VR_SWEEP_BLOCK) {
 		size_t b = npts - p0 < VR_SWEEP_BLOCK ? npts - p0 : VR_SWEEP_BLOCK;
 		if ((s = modal_block(&w, omegas + p0, b, d)))
@@ -259,11 +400,13 @@ enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const do
 		for (size_t i = 0; i < b && !s; i++) {
 			size_t pt = p0 + i;
 			double om = omegas[pt], diff = 0, r = 0;
+			bool check = w.check && (pt == 0 || pt == npts / 2 || pt == npts - 1);
 			sw->omega[pt] = om;
 			if (progress && progress->fn && pt % 64 == 0)
 				progress->fn(progress->ctx, "sweep", pt, npts);
-			if ((s = point(&w, om, w.xb + 2 * i * n, w.xb + (2 * i + 1) * n, &diff, d)))
+			if ((s = point(&w, om, w.xb + 2 * i * n, w.xb + (2 * i + 1) * n, w.lu[i], check, &diff, d)))
 				break;
+			sw->checked += check || w.method == VR_SWEEP_DIRECT;
 			sw->modal_difference = fmax(sw->modal_difference, diff);
 			if ((pt % every == 0 || pt == npts - 1) &&
 			    !(s = vr_response_residual(n, M, K, C, modes, zeta, om, w.X, w.F, &r, d)))

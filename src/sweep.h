@@ -43,20 +43,32 @@ size_t vr_sweep_keep(const struct vr_harmonic *h, size_t n, size_t rows, size_t 
  * be, and must be told so rather than given another DOF's values. */
 bool vr_sweep_held(const size_t *keep, size_t nkeep, size_t j, size_t *at);
 
-/* Steady state over many forcing frequencies, by the exact complex solve
- * (one workspace for all points) with modal superposition as a cross-check,
- * or by modal superposition alone (vr_response_direct). */
+/* How a sweep found its points.  Every point is a modal sum when every mode
+ * is known: exact for modal damping, and with dashpots exact too, their few
+ * directions added per point by the Woodbury identity (C_p = U diag(c) U^T
+ * of rank p: a p x p solve where the direct solve is n x n).  The direct
+ * complex solve at every point remains for dashpots of high rank or with
+ * the lowest modes only. */
+enum vr_sweep_method {
+	VR_SWEEP_MODAL,	   /* the modal sum (with the lowest modes only: the residual says how far) */
+	VR_SWEEP_DASHPOTS, /* the modal sum with the dashpots' low-rank correction */
+	VR_SWEEP_DIRECT,   /* (K - w^2 M + i w C) X = F solved at every point */
+};
+
+/* Steady state over many forcing frequencies. */
 struct vr_sweep {
 	size_t n, npts;
 	size_t nkeep, *keep; /* the DOFs held: amp[p*nkeep + i] is DOF keep[i] */
 	double *omega;	     /* npts forcing frequencies, rad/s */
 	double *amp;	     /* npts*nkeep, m */
 	double *phase;	     /* npts*nkeep lags, rad */
-	bool direct;
+	enum vr_sweep_method method;
+	size_t rank;  /* VR_SWEEP_DASHPOTS: the dashpots' rank p */
 	size_t power; /* what amp holds: displacement (0), velocity (1, m/s), acceleration (2, m/s^2) */
 	double *tf_amp,
 		*tf_lag; /* npts: the force into the floor, N, and its lag (quantity transmitted_force), or NULL */
-	double modal_difference; /* largest relative modal-vs-direct difference (direct only) */
+	size_t checked;	 /* points also solved directly (up to VR_DIRECT_MAX DOF; every one when direct) */
+	double modal_difference; /* largest relative difference between the two at those points */
 	double residual;	 /* largest |Z X - F| / |F| over 8 or more sampled points */
 };
 
@@ -66,10 +78,28 @@ struct vr_progress {
 	void *ctx;
 };
 
-enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C, const struct vr_modal *modes,
-			    const double *zeta, const struct vr_forcing *f, const double *omegas, size_t npts,
-			    const struct vr_harmonic *h, const struct vr_rows *rows, const struct vr_progress *progress,
-			    struct vr_sweep **out, struct vr_diag *d);
+/* The dashpots C_p = U diag(c) U^T as p directions in modal coordinates,
+ * W = Phi^T U (nm x p), eigenvalues of C_p within 1e-12 of the largest left
+ * out.  p = 0 when there are none, when not every mode is known, or when
+ * the rank is above n/2 (the correction would cost more than the direct
+ * solve).  One eigen-solve of C_p, O(n^3), shared by every sweep. */
+struct vr_dashpots {
+	size_t p, nm;
+	double *W, *c;
+};
+enum vr_status vr_sweep_dashpots(size_t n, const double *C, const struct vr_modal *modes, struct vr_dashpots *out,
+				 struct vr_diag *d);
+void vr_sweep_dashpots_free(struct vr_dashpots *dp);
+/* The arithmetic of one sweep point beyond the modal sum: 0 without
+ * dashpots, O(N p^2) with the correction, O(n^3) for the direct solve. */
+double vr_sweep_point_flops(size_t n, const struct vr_modal *modes, const double *C, const struct vr_dashpots *dp);
+
+/* dp: the dashpots' factor (vr_sweep_dashpots) when C is given, or NULL to
+ * have it worked out for this call. */
+enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C, const struct vr_dashpots *dp,
+			    const struct vr_modal *modes, const double *zeta, const struct vr_forcing *f,
+			    const double *omegas, size_t npts, const struct vr_harmonic *h, const struct vr_rows *rows,
+			    const struct vr_progress *progress, struct vr_sweep **out, struct vr_diag *d);
 void vr_sweep_free(struct vr_sweep *s);
 
 #endif

@@ -346,15 +346,22 @@ static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, ch
 				L->dense, pct, rest);
 		return;
 	}
-	char how[200];
-	if (sw->direct)
+	char how[320];
+	char agree[80] = "";
+	if (sw->checked && sw->method != VR_SWEEP_DIRECT)
+		snprintf(agree, sizeof agree, "; the exact solve at %zu of them agrees to %.1e", sw->checked,
+			 sw->modal_difference);
+	if (sw->method == VR_SWEEP_DIRECT)
 		snprintf(how, sizeof how,
 			 "Exact complex solve at %zu frequencies (modal superposition agrees to %.1e).", sw->npts,
 			 sw->modal_difference);
 	else
 		snprintf(how, sizeof how,
-			 "Modal superposition of %s%zu modes at %zu frequencies (residual |ZX − F|/|F| ≤ %.1e).",
-			 m->count < n ? "the lowest " : "all ", m->count, sw->npts, sw->residual);
+			 "Modal superposition of %s%zu modes%s at %zu frequencies (residual |ZX − F|/|F| ≤ "
+			 "%.1e%s).",
+			 m->count < n ? "the lowest " : "all ", m->count,
+			 sw->method == VR_SWEEP_DASHPOTS ? ", the dashpots added exactly" : "", sw->npts, sw->residual,
+			 agree);
 	snprintf(note, size, "%s %s %s; solid dark line: the operating point.%s", how,
 		 L->force ? "The force into the floor through every grounded spring and damper, per unit of what "
 			    "drives the model (the y axis says which)."

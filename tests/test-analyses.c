@@ -14,6 +14,7 @@
 #include "modal.h"
 #include "analyse.h"
 #include "results.h"
+#include "sweep.h"
 
 static double *vec(size_t n)
 {
@@ -32,7 +33,7 @@ static void test_sweep_one_dof(void)
 	struct vr_sweep *sw;
 	struct vr_forcing f = {.f_re = fr, .f_im = fi};
 	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK, "%s", d.msg);
-	CHECK(vr_sweep_run(1, M, K, C, m, zeta, &f, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_sweep_run(1, M, K, C, NULL, m, zeta, &f, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	double z = 8 / (2 * sqrt(800 * 2));
 	for (int i = 0; i < 5; i++) {
 		double r = w[i] / 20, want = 3 / 800.0 / sqrt((1 - r * r) * (1 - r * r) + (2 * z * r) * (2 * z * r));
@@ -44,7 +45,7 @@ static void test_sweep_one_dof(void)
 	/* base excitation: transmissibility |X/Y| = sqrt((1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2)) */
 	double gk[1] = {800 * 1e-3}, gc[1] = {8 * 1e-3}, zero[1] = {0}; /* (k, c) times Y = 1 mm */
 	struct vr_forcing b = {.f_re = zero, .f_im = zero, .gk_re = gk, .gk_im = zero, .gc_re = gc, .gc_im = zero};
-	CHECK(vr_sweep_run(1, M, K, C, m, zeta, &b, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_sweep_run(1, M, K, C, NULL, m, zeta, &b, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
 	for (int i = 0; i < 5; i++) {
 		double r = w[i] / 20, q = 2 * z * r;
 		CHECK_CLOSE(sw->amp[i] / 1e-3, sqrt((1 + q * q) / ((1 - r * r) * (1 - r * r) + q * q)), 1e-12, 0,
@@ -156,7 +157,7 @@ static void test_den_hartog(void)
 	struct vr_sweep *sw;
 	struct vr_forcing f = {.f_re = fr, .f_im = fi};
 	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK &&
-		      vr_sweep_run(2, M, K, C, m, zeta, &f, w, 4001, NULL, NULL, NULL, &sw, &d) == VR_OK,
+		      vr_sweep_run(2, M, K, C, NULL, m, zeta, &f, w, 4001, NULL, NULL, NULL, &sw, &d) == VR_OK,
 	      "%s", d.msg);
 	double peak = 0;
 	for (int i = 0; i <= 4000; i++)
@@ -164,6 +165,73 @@ static void test_den_hartog(void)
 	CHECK_CLOSE(peak, sqrt(1 + 2 / mu), 0.03, 0, "Den Hartog: peak amplification sqrt(1 + 2/mu)");
 	vr_sweep_free(sw);
 	vr_modal_free(m);
+}
+
+/* Dashpots added to the modal sum by the Woodbury identity against the
+ * dynamic equation solved by complex LU at every point, written here from
+ * K, M and C alone: a free-free chain of 40 masses (a rigid-body mode), no
+ * modal damping, three dashpots (one to the floor, two inside).  And a
+ * chain without dashpots: the modal sum, three points also solved directly. */
+static void test_sweep_dashpots(void)
+{
+	enum { N = 40, P = 300 };
+	double *M = calloc(N * N, sizeof *M), *K = calloc(N * N, sizeof *K), *C = calloc(N * N, sizeof *C);
+	double zeta[N] = {0}, fr[N] = {0}, fi[N] = {0}, w[P];
+	double complex *A = calloc(N * N, sizeof *A), X[N];
+	lapack_int ipiv[N];
+	for (size_t i = 0; i < N; i++)
+		M[i * N + i] = 1 + 0.5 * sin((double)i);
+	for (size_t i = 0; i + 1 < N; i++) { /* springs i--i+1 */
+		double k = 1e4 * (1 + 0.3 * cos((double)i));
+		K[i * N + i] += k, K[(i + 1) * N + i + 1] += k, K[i * N + i + 1] -= k, K[(i + 1) * N + i] -= k;
+	}
+	C[0] = 30;				   /* mass 0 to the floor */
+	size_t da[2] = {10, 25}, db[2] = {11, 31}; /* two between masses */
+	for (size_t j = 0; j < 2; j++) {
+		size_t a = da[j], b = db[j];
+		double c = 12 + 5 * (double)j;
+		C[a * N + a] += c, C[b * N + b] += c, C[a * N + b] -= c, C[b * N + a] -= c;
+	}
+	fr[N - 1] = 1, fi[N / 2] = 0.5;
+	for (size_t i = 0; i < P; i++)
+		w[i] = 0.5 + 250.0 * (double)i / (P - 1);
+	struct vr_diag d = {0};
+	struct vr_modal *m = NULL;
+	struct vr_sweep *sw = NULL;
+	struct vr_forcing f = {.f_re = fr, .f_im = fi};
+	CHECK(vr_modal_solve(N, M, K, &m, &d) == VR_OK && m->rigid == 1, "%s", d.msg);
+	CHECK(vr_sweep_run(N, M, K, C, NULL, m, zeta, &f, w, P, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(sw->method == VR_SWEEP_DASHPOTS && sw->rank == 3, "method %d, rank %zu", (int)sw->method, sw->rank);
+	double worst = 0;
+	for (size_t p = 0; p < P; p++) {
+		for (size_t i = 0; i < N * N; i++)
+			A[i] = CMPLX(K[i] - w[p] * w[p] * M[i], w[p] * C[i]);
+		for (size_t i = 0; i < N; i++)
+			X[i] = CMPLX(fr[i], fi[i]);
+		LAPACKE_zgesv(LAPACK_COL_MAJOR, N, 1, (lapack_complex_double *)A, N, ipiv, (lapack_complex_double *)X,
+			      N);
+		double big = 0, err = 0;
+		for (size_t i = 0; i < N; i++) {
+			big = fmax(big, cabs(X[i]));
+			err = fmax(err, fabs(cabs(X[i]) - sw->amp[p * N + i]));
+		}
+		worst = fmax(worst, err / big);
+	}
+	CHECK(worst < 1e-9, "dashpots by Woodbury against LU: %.3g", worst);
+	CHECK(sw->checked == 3 && sw->modal_difference < 1e-9, "%zu points checked, %.3g", sw->checked,
+	      sw->modal_difference);
+	vr_sweep_free(sw);
+	CHECK(vr_sweep_run(N, M, K, NULL, NULL, m, zeta, &f, w + 1, P - 1, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s",
+	      d.msg);
+	CHECK(sw && sw->method == VR_SWEEP_MODAL && sw->checked == 3 && sw->modal_difference < 1e-9,
+	      "without dashpots: the modal sum, checked at 3 points (%.3g)", sw ? sw->modal_difference : -1);
+	vr_sweep_free(sw);
+	vr_modal_free(m);
+	vr_diag_free(&d);
+	free(M);
+	free(K);
+	free(C);
+	free(A);
 }
 
 /* Analytic sensitivities against central finite differences of the exact solve. */
@@ -941,6 +1009,7 @@ int main(void)
 	test_transient_one_dof();
 	test_transient_mdof();
 	test_den_hartog();
+	test_sweep_dashpots();
 	test_sensitivity();
 	return check_summary("analyses");
 }
