@@ -313,15 +313,19 @@ static enum vr_status start_up(struct ctx *x)
 	if ((s = history_length(x, &dur, x->d)))
 		return s;
 	bool exact = !x->Cp || run->r.caughey < 1e-8;
-	/* Newmark: a step of at most 1/40 of the shortest period, three
-	 * passes over n x n matrices a step (counted 10x: memory-bound) */
+	if (!exact && (s = point_cost(x))) /* the dashpots' factor, shared with the sweeps */
+		return s;
+	/* Newmark: a step of at most 1/40 of the shortest period; in modal
+	 * coordinates O(N p) a step and Phi q a sample, else three passes over
+	 * n x n matrices a step (counted 10x: memory-bound) */
 	double nd = (double)c->n, dt = dur / (double)(c->transient_samples - 1),
-	       wmax = fmax(h ? h->omega : 0, modes->omega[nm - 1]);
+	       wmax = fmax(h ? h->omega : 0, modes->omega[nm - 1]), p = (double)x->dp.p;
 	for (size_t k = 0; h && k < c->norders; k++)
 		wmax = fmax(wmax, run->oh[k]->omega);
 	double steps = (double)c->transient_samples * ceil(dt / (2 * M_PI / wmax / 40));
-	if (!exact && !c->transient_on &&
-	    !affordable(steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd, c, "start-up transient", x->d))
+	double flops = p > 0 ? steps * nd * (8 * p + 20) + (double)c->transient_samples * 2 * nd * nd
+			     : steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd;
+	if (!exact && !c->transient_on && !affordable(flops, c, "start-up transient", x->d))
 		return VR_OK;
 	struct stream st;
 	if ((x->o->stream_csv && (s = vr_export_csv_fits(c->path, c->loc_transient_samples, "transient.csv",
@@ -335,8 +339,8 @@ static enum vr_status start_up(struct ctx *x)
 	struct vr_drive drive = {
 		h,  run->model->f_re, run->model->f_im, c->norders, (const struct vr_harmonic *const *)run->oh,
 		hf, run->peak};
-	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, modes, c->zeta, &drive, &start, dur,
-			     c->transient_samples, exact, &st.rows, &run->transient, x->d);
+	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, exact ? NULL : &x->dp, modes, c->zeta, &drive,
+			     &start, dur, c->transient_samples, exact, &st.rows, &run->transient, x->d);
 	return stream_end(x->csv, &st, s, run->transient, x->d);
 }
 

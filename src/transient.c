@@ -186,6 +186,162 @@ done:
 	return s;
 }
 
+/* The modal side of newmark_modal: M = I, K = diag(lambda), C = diag(cz) +
+ * W diag(c) W^T; the forces' projections per order; the state q, v, a. */
+struct mstate {
+	size_t nm, p, no;
+	const double *lambda, *W, *c;
+	double *cz, *pf;		  /* nm; 2 nm per order: Phi^T f_re, Phi^T f_im */
+	double *q, *v, *a, *r, *y, *Dinv; /* nm each */
+	double *S, *zp;			  /* p x p (LU), p */
+	lapack_int *ipiv;		  /* p */
+};
+
+/* r += C y in modal coordinates, O(N p). */
+static void modal_damp(const struct mstate *s, const double *y, double *r)
+{
+	int nm = (int)s->nm, p = (int)s->p;
+	for (size_t k = 0; k < s->nm; k++)
+		r[k] += s->cz[k] * y[k];
+	cblas_dgemv(CblasColMajor, CblasTrans, nm, p, 1, s->W, nm, y, 1, 0, s->zp, 1);
+	for (size_t j = 0; j < s->p; j++)
+		s->zp[j] *= s->c[j];
+	cblas_dgemv(CblasColMajor, CblasNoTrans, nm, p, 1, s->W, nm, s->zp, 1, 1, r, 1);
+}
+
+/* The modal force of every order at t, into r (nm). */
+static void modal_force(const struct mstate *s, const struct vr_drive *dr, size_t n, double t, double *r)
+{
+	memset(r, 0, s->nm * sizeof *r);
+	for (size_t o = 0; dr && o < s->no; o++) {
+		const double *fr, *fi, *pr = s->pf + 2 * o * s->nm, *pi = pr + s->nm;
+		double w = drive_order(dr, n, o, &fr, &fi), sn = sin(w * t), cs = cos(w * t);
+		for (size_t k = 0; k < s->nm; k++)
+			r[k] += pr[k] * sn + pi[k] * cs;
+	}
+}
+
+static void mstate_free(struct mstate *s)
+{
+	free(s->cz);
+	free(s->pf);
+	free(s->q);
+	free(s->S);
+	free(s->ipiv);
+}
+
+/* Projections, the start in modal coordinates (q = Phi^T M x), a(0), and
+ * the iteration matrix D + (2/h) W diag(c) W^T by the Woodbury identity:
+ * D^-1 kept, and diag(h / 2c) + W^T D^-1 W factored once. */
+static enum vr_status mstate_init(struct mstate *s, size_t n, const double *M, const struct vr_modal *modes,
+				  const double *zeta, const struct vr_dashpots *dp, const struct vr_drive *dr,
+				  const struct vr_start *start, double h, struct vr_diag *d)
+{
+	size_t nm = s->nm = modes->basis, p = s->p = dp->p;
+	s->no = dr ? dr->nh + 1 : 0;
+	s->lambda = modes->lambda, s->W = dp->W, s->c = dp->c;
+	s->cz = calloc(nm, sizeof *s->cz);
+	s->pf = calloc(2 * nm * (s->no ? s->no : 1) + 2 * n, sizeof *s->pf);
+	s->q = calloc(6 * nm, sizeof *s->q);
+	s->S = calloc(p * p + p, sizeof *s->S);
+	s->ipiv = calloc(p, sizeof *s->ipiv);
+	if (!s->cz || !s->pf || !s->q || !s->S || !s->ipiv)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	s->v = s->q + nm, s->a = s->v + nm, s->r = s->a + nm, s->y = s->r + nm, s->Dinv = s->y + nm;
+	s->zp = s->S + p * p;
+	enum vr_status st = vr_response_modal_c(n, NULL, modes, zeta, s->cz, d);
+	if (st)
+		return st;
+	int ni = (int)n, mi = (int)nm;
+	double *mx = s->pf + 2 * nm * (s->no ? s->no : 1), *x0 = mx + n;
+	for (size_t o = 0; o < s->no; o++) {
+		const double *fr, *fi;
+		drive_order(dr, n, o, &fr, &fi);
+		cblas_dgemv(CblasColMajor, CblasTrans, ni, mi, 1, modes->phi, ni, fr, 1, 0, s->pf + 2 * o * nm, 1);
+		cblas_dgemv(CblasColMajor, CblasTrans, ni, mi, 1, modes->phi, ni, fi, 1, 0, s->pf + (2 * o + 1) * nm,
+			    1);
+	}
+	for (int part = 0; part < 2; part++) { /* q = Phi^T M x0, v = Phi^T M v0 */
+		const double *x = part ? start->v0 : start->x0;
+		if (!x)
+			continue;
+		memcpy(x0, x, n * sizeof *x0);
+		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, M, ni, x0, 1, 0, mx, 1);
+		cblas_dgemv(CblasColMajor, CblasTrans, ni, mi, 1, modes->phi, ni, mx, 1, 0, part ? s->v : s->q, 1);
+	}
+	modal_force(s, dr, n, 0, s->a); /* a(0) = F(0) - C v(0) - K q(0) */
+	for (size_t k = 0; k < nm; k++) {
+		s->a[k] -= s->lambda[k] * s->q[k];
+		s->y[k] = -s->v[k];
+	}
+	modal_damp(s, s->y, s->a);
+	for (size_t k = 0; k < nm; k++)
+		s->Dinv[k] = 1 / (s->lambda[k] + 2 / h * s->cz[k] + 4 / (h * h));
+	for (size_t i = 0; i < p; i++)
+		for (size_t j = 0; j < p; j++) {
+			double acc = i == j ? h / (2 * s->c[i]) : 0;
+			for (size_t k = 0; k < nm; k++)
+				acc += s->W[i * nm + k] * s->Dinv[k] * s->W[j * nm + k];
+			s->S[j * p + i] = acc;
+		}
+	if (LAPACKE_dgetrf(LAPACK_COL_MAJOR, (lapack_int)p, (lapack_int)p, s->S, (lapack_int)p, s->ipiv))
+		return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "the Newmark iteration matrix is singular");
+	return VR_OK;
+}
+
+/* One average-acceleration step of h to time t1. */
+static void modal_step(struct mstate *s, const struct vr_drive *dr, size_t n, double h, double t1)
+{
+	size_t nm = s->nm;
+	int mi = (int)nm, p = (int)s->p;
+	modal_force(s, dr, n, t1, s->r); /* r = F + (4/h^2 q + 4/h v + a) + C (2/h q + v) */
+	for (size_t k = 0; k < nm; k++) {
+		s->r[k] += 4 / (h * h) * s->q[k] + 4 / h * s->v[k] + s->a[k];
+		s->y[k] = 2 / h * s->q[k] + s->v[k];
+	}
+	modal_damp(s, s->y, s->r);
+	for (size_t k = 0; k < nm; k++) /* y = D^-1 r, then the dashpots' part off it */
+		s->y[k] = s->Dinv[k] * s->r[k];
+	cblas_dgemv(CblasColMajor, CblasTrans, mi, p, 1, s->W, mi, s->y, 1, 0, s->zp, 1);
+	LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)p, 1, s->S, (lapack_int)p, s->ipiv, s->zp, (lapack_int)p);
+	cblas_dgemv(CblasColMajor, CblasNoTrans, mi, p, 1, s->W, mi, s->zp, 1, 0, s->r, 1);
+	for (size_t k = 0; k < nm; k++) {
+		double un = s->y[k] - s->Dinv[k] * s->r[k], vn = 2 / h * (un - s->q[k]) - s->v[k];
+		s->a[k] = 4 / (h * h) * (un - s->q[k]) - 4 / h * s->v[k] - s->a[k];
+		s->q[k] = un;
+		s->v[k] = vn;
+	}
+}
+
+/* Newmark's average acceleration in modal coordinates when every mode is
+ * known and the dashpots are a few directions (vr_dashpots): a step costs
+ * O(N p) where the physical one passes over three n x n matrices, and x =
+ * Phi q is formed at the samples only.  The iteration is the physical one
+ * in other coordinates, so its numbers are the same to roundoff. */
+static enum vr_status newmark_modal(size_t n, const double *M, const struct vr_modal *modes, const double *zeta,
+				    const struct vr_dashpots *dp, const struct vr_drive *dr, double dtmax,
+				    struct vr_transient *tr, const struct vr_start *start, const struct vr_rows *rows,
+				    struct vr_diag *d)
+{
+	size_t samples = tr->samples;
+	size_t sub = (size_t)ceil(tr->duration / (double)(samples - 1) / dtmax);
+	sub = sub < 1 ? 1 : sub;
+	double h = tr->duration / (double)(samples - 1) / (double)sub;
+	struct mstate ms = {0};
+	double *x = malloc(n * sizeof *x);
+	enum vr_status s = x ? mstate_init(&ms, n, M, modes, zeta, dp, dr, start, h, d)
+			     : vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	for (size_t k = 0; !s && k < samples; k++) {
+		for (size_t st = 0; k > 0 && st < sub; st++)
+			modal_step(&ms, dr, n, h, ((double)(k - 1) * (double)sub + (double)st + 1) * h);
+		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)ms.nm, 1, modes->phi, (int)n, ms.q, 1, 0, x, 1);
+		s = sample(tr, dr, k, x, rows, d);
+	}
+	mstate_free(&ms);
+	free(x);
+	return s;
+}
+
 #define VR_BLOCK 256 /* samples formed per product Phi q */
 
 /* Each mode's steady part per order, P[o*nm + k], and homogeneous part:
@@ -278,9 +434,10 @@ done:
 }
 
 enum vr_status vr_transient_run(size_t n, const double *M, const double *K, const double *C,
-				const struct vr_modal *modes, const double *zeta, const struct vr_drive *drive,
-				const struct vr_start *start, double duration, size_t samples, bool exact,
-				const struct vr_rows *rows, struct vr_transient **out, struct vr_diag *d)
+				const struct vr_dashpots *dp, const struct vr_modal *modes, const double *zeta,
+				const struct vr_drive *drive, const struct vr_start *start, double duration,
+				size_t samples, bool exact, const struct vr_rows *rows, struct vr_transient **out,
+				struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
 	static const struct vr_start rest = {NULL, NULL};
@@ -290,6 +447,7 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 	for (size_t o = 0; drive && o <= drive->nh; o++)
 		wmax = fmax(wmax, o ? drive->hs[o - 1]->omega : drive->h->omega);
 	struct vr_transient *tr = calloc(1, sizeof *tr);
+	struct vr_dashpots own = {0};
 	double *Ct = NULL;
 	*out = NULL;
 	if (!tr || !(tr->keep = calloc(n, sizeof *tr->keep)) || !(tr->peak = calloc(n, sizeof *tr->peak)) ||
@@ -308,8 +466,15 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
+	if (!exact && C && !dp && (s = vr_sweep_dashpots(n, C, modes, &own, d)))
+		goto fail;
+	dp = dp ? dp : &own;
+	tr->modal = !exact && C && dp->p > 0;
 	if (exact) {
 		if ((s = exact_run(n, M, C, modes, zeta, drive, start, tr, rows, d)))
+			goto fail;
+	} else if (tr->modal) {
+		if ((s = newmark_modal(n, M, modes, zeta, dp, drive, 2 * M_PI / wmax / 40, tr, start, rows, d)))
 			goto fail;
 	} else {
 		if (!(Ct = calloc(n * n, sizeof *Ct))) {
@@ -325,6 +490,7 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 fail:
 	vr_transient_free(tr);
 done:
+	vr_sweep_dashpots_free(&own);
 	free(Ct);
 	return s;
 }

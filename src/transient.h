@@ -23,12 +23,15 @@
  * on at t = 0.
  * With proportional damping each mode is solved exactly; otherwise the full
  * system is integrated (Newmark, average acceleration, with a step of at most
- * 1/40 of the shortest period involved), at t = k * duration / (samples - 1);
- * every sample goes to rows, the held DOFs stay in x. */
+ * 1/40 of the shortest period involved) — in modal coordinates when every
+ * mode is known and the dashpots are a few directions, O(N p) a step, else
+ * over the n x n matrices — at t = k * duration / (samples - 1); every
+ * sample goes to rows, the held DOFs stay in x. */
 struct vr_transient {
 	size_t n, samples;
 	double duration;     /* s */
 	bool exact;	     /* modal closed form (else Newmark) */
+	bool modal;	     /* Newmark in modal coordinates, the dashpots as a few directions (else physical) */
 	bool forced;	     /* a forcing drives it (else a free vibration) */
 	bool from_rest;	     /* it starts at rest (else from the given state) */
 	size_t nkeep, *keep; /* the DOFs held (vr_sweep_keep) */
@@ -61,11 +64,13 @@ struct vr_drive {
 };
 
 /* drive NULL: no forcing, a free vibration from start; start NULL: from
- * rest. */
+ * rest; dp: the dashpots' factor (vr_sweep_dashpots) when C is given, or
+ * NULL to have it worked out here. */
 enum vr_status vr_transient_run(size_t n, const double *M, const double *K, const double *C,
-				const struct vr_modal *modes, const double *zeta, const struct vr_drive *drive,
-				const struct vr_start *start, double duration, size_t samples, bool exact,
-				const struct vr_rows *rows, struct vr_transient **out, struct vr_diag *d);
+				const struct vr_dashpots *dp, const struct vr_modal *modes, const double *zeta,
+				const struct vr_drive *drive, const struct vr_start *start, double duration,
+				size_t samples, bool exact, const struct vr_rows *rows, struct vr_transient **out,
+				struct vr_diag *d);
 void vr_transient_free(struct vr_transient *t);
 
 #endif

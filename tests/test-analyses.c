@@ -66,8 +66,8 @@ static void test_transient_one_dof(void)
 	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK &&
 		      vr_response_harmonic(1, M, K, NULL, m, zeta, fr, fi, w, &h, &d) == VR_OK,
 	      "%s", d.msg);
-	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 3,
-			       3001, true, NULL, &tr, &d) == VR_OK,
+	CHECK(vr_transient_run(1, M, K, NULL, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL,
+			       3, 3001, true, NULL, &tr, &d) == VR_OK,
 	      "%s", d.msg);
 	double wn = 20, z = 0.05, wd = wn * sqrt(1 - z * z), sg = z * wn;
 	double complex P = 2 / CMPLX(wn * wn - w * w, 2 * z * wn * w);
@@ -80,8 +80,8 @@ static void test_transient_one_dof(void)
 	}
 	CHECK(worst < 1e-12 * cabs(P) + 1e-15, "1-DOF transient = closed form (%g)", worst);
 	CHECK(fabs(tr->x[0]) < 1e-15, "starts from rest");
-	CHECK(vr_transient_run(1, M, K, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 3,
-			       3001, false, NULL, &nm, &d) == VR_OK,
+	CHECK(vr_transient_run(1, M, K, NULL, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL,
+			       3, 3001, false, NULL, &nm, &d) == VR_OK,
 	      "%s", d.msg);
 	worst = 0;
 	for (size_t i = 0; i < tr->samples; i++)
@@ -111,10 +111,10 @@ static void test_transient_mdof(void)
 	      "%s", d.msg);
 	CHECK(vr_response_caughey(n, M, K, C) < 1e-12, "Rayleigh damping passes Caughey (%g)",
 	      vr_response_caughey(n, M, K, C));
-	CHECK(vr_transient_run(n, M, K, C, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 2, 2001,
-			       true, NULL, &ex, &d) == VR_OK &&
-		      vr_transient_run(n, M, K, C, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 2,
-				       2001, false, NULL, &nm, &d) == VR_OK,
+	CHECK(vr_transient_run(n, M, K, C, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 2,
+			       2001, true, NULL, &ex, &d) == VR_OK &&
+		      vr_transient_run(n, M, K, C, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi},
+				       NULL, 2, 2001, false, NULL, &nm, &d) == VR_OK,
 	      "%s", d.msg);
 	double worst = 0, big = 0;
 	for (size_t i = 0; i < ex->samples * n; i++) {
@@ -226,6 +226,34 @@ static void test_sweep_dashpots(void)
 	CHECK(sw && sw->method == VR_SWEEP_MODAL && sw->checked == 3 && sw->modal_difference < 1e-9,
 	      "without dashpots: the modal sum, checked at 3 points (%.3g)", sw ? sw->modal_difference : -1);
 	vr_sweep_free(sw);
+
+	/* the start-up from a displaced state: Newmark in modal coordinates (the
+	 * dashpots as their 3 directions) against Newmark over the n x n
+	 * matrices, which a factor of rank 0 asks for; the same iteration */
+	double z1[N], x0[N];
+	struct vr_harmonic *h = NULL;
+	struct vr_transient *tm = NULL, *tp = NULL;
+	struct vr_dashpots none = {0};
+	for (size_t i = 0; i < N; i++) {
+		z1[i] = i < m->rigid ? 0 : 0.01;
+		x0[i] = 1e-3 * cos((double)i);
+	}
+	struct vr_start st = {x0, NULL};
+	CHECK(vr_response_harmonic(N, M, K, C, m, z1, fr, fi, 40, &h, &d) == VR_OK, "%s", d.msg);
+	struct vr_drive dr = {.h = h, .f_re = fr, .f_im = fi};
+	CHECK(vr_transient_run(N, M, K, C, NULL, m, z1, &dr, &st, 1.5, 601, false, NULL, &tm, &d) == VR_OK &&
+		      vr_transient_run(N, M, K, C, &none, m, z1, &dr, &st, 1.5, 601, false, NULL, &tp, &d) == VR_OK,
+	      "%s", d.msg);
+	CHECK(tm && tp && tm->modal && !tp->modal, "modal Newmark with the factor, physical without");
+	double dx = 0, xb = 0;
+	for (size_t i = 0; tm && tp && i < tm->samples * tm->nkeep; i++) {
+		dx = fmax(dx, fabs(tm->x[i] - tp->x[i]));
+		xb = fmax(xb, fabs(tp->x[i]));
+	}
+	CHECK(dx < 1e-9 * xb, "modal against physical Newmark: %.3g of %.3g", dx, xb);
+	vr_transient_free(tm);
+	vr_transient_free(tp);
+	vr_harmonic_free(h);
 	vr_modal_free(m);
 	vr_diag_free(&d);
 	free(M);
@@ -746,8 +774,9 @@ static void test_free_three_dof(void)
 	struct vr_transient *ex = NULL, *nm = NULL;
 	struct vr_start st = {x0, v0};
 	CHECK(vr_modal_solve(n, M, K, &m, &d) == VR_OK, "%s", d.msg);
-	CHECK(vr_transient_run(n, M, K, NULL, m, zeta, NULL, &st, 1.5, 1501, true, NULL, &ex, &d) == VR_OK &&
-		      vr_transient_run(n, M, K, NULL, m, zeta, NULL, &st, 1.5, 1501, false, NULL, &nm, &d) == VR_OK,
+	CHECK(vr_transient_run(n, M, K, NULL, NULL, m, zeta, NULL, &st, 1.5, 1501, true, NULL, &ex, &d) == VR_OK &&
+		      vr_transient_run(n, M, K, NULL, NULL, m, zeta, NULL, &st, 1.5, 1501, false, NULL, &nm, &d) ==
+			      VR_OK,
 	      "%s", d.msg);
 	double A[9], B[9], w2[3];
 	memcpy(A, K, sizeof A);
@@ -948,8 +977,8 @@ static void test_orders_start_up(void)
 				hf,	 both->peak};
 			struct vr_transient *nm = NULL;
 			struct vr_diag d = {0};
-			CHECK(vr_transient_run(2, m->M, m->K, NULL, both->modes, both->c->zeta, &dr, NULL, 0.2, 1001,
-					       false, NULL, &nm, &d) == VR_OK,
+			CHECK(vr_transient_run(2, m->M, m->K, NULL, NULL, both->modes, both->c->zeta, &dr, NULL, 0.2,
+					       1001, false, NULL, &nm, &d) == VR_OK,
 			      "%s", d.msg);
 			worst = 0;
 			for (size_t i = 0; nm && i < tb->samples * 2; i++)

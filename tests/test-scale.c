@@ -222,8 +222,8 @@ static void test_modal_path(void)
 	struct vr_rows trows = {count_row, &ts};
 	struct vr_transient *tr = NULL;
 	size_t samples = 1000; /* four blocks, the last one short */
-	CHECK(vr_transient_run(n, M, K, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 40,
-			       samples, true, &trows, &tr, &d) == VR_OK,
+	CHECK(vr_transient_run(n, M, K, NULL, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL,
+			       40, samples, true, &trows, &tr, &d) == VR_OK,
 	      "%s", d.msg);
 	if (tr) {
 		CHECK(ts.rows == samples && ts.last_x == 40, "transient: every sample streamed (%zu)", ts.rows);
@@ -234,10 +234,10 @@ static void test_modal_path(void)
 	}
 	/* the blocked modal closed form against Newmark on the full system */
 	struct vr_transient *nm = NULL, *ex = NULL;
-	CHECK(vr_transient_run(n, M, K, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL, 0.3,
-			       601, true, NULL, &ex, &d) == VR_OK &&
-		      vr_transient_run(n, M, K, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL,
-				       0.3, 601, false, NULL, &nm, &d) == VR_OK,
+	CHECK(vr_transient_run(n, M, K, NULL, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi}, NULL,
+			       0.3, 601, true, NULL, &ex, &d) == VR_OK &&
+		      vr_transient_run(n, M, K, NULL, NULL, m, zeta, &(struct vr_drive){.h = h, .f_re = fr, .f_im = fi},
+				       NULL, 0.3, 601, false, NULL, &nm, &d) == VR_OK,
 	      "%s", d.msg);
 	if (ex && nm) {
 		double dev = 0, peak = 0;
