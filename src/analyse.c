@@ -758,7 +758,14 @@ static enum vr_status stages(struct vr_run *run, const char *path, const unsigne
 		return s;
 	vr_modal_threads(run->c->n);
 	lap(run, VR_ST_LOAD, &last);
-	if ((s = modes(run, d)) || (s = rayleigh(run, d)))
+	s = modes(run, d);
+	/* the eigen-solve is the one call OpenBLAS's threads speed up; between
+	 * the many small calls that follow, idle threads spin (on the 2000-DOF
+	 * FE model 1.5 s of CPU for 0.1 s of wall), so one thread from here on
+	 * (the provenance names the BLAS as the solve ran on it) */
+	snprintf(run->blas, sizeof run->blas, "%s", vr_modal_blas());
+	vr_modal_threads(0);
+	if (s || (s = rayleigh(run, d)))
 		return s;
 	lap(run, VR_ST_SOLVE, &last);
 	if ((s = steady(run, d)))
@@ -782,11 +789,7 @@ enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t l
 	if (!run)
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	enum vr_status s = stages(run, path, bytes, len, opts, d);
-	/* what follows draws and writes: OpenBLAS threads left spinning for the
-	 * next call would take the second core from the figure worker (the
-	 * provenance names the BLAS as the solve ran on it) */
-	snprintf(run->blas, sizeof run->blas, "%s", vr_modal_blas());
-	vr_modal_threads(0);
+	vr_modal_threads(0); /* a stage that failed before the solve's end */
 	if (s) {
 		vr_run_free(run);
 		return s;

@@ -23,6 +23,7 @@
 
 #include "analyse.h"
 #include "case.h"
+#include "modal.h"
 #include "schema.h"
 #include "config.h"
 #include "diag.h"
@@ -613,6 +614,7 @@ static bool fonts_usable(void)
 
 int main(int argc, char **argv)
 {
+	vr_modal_threads(0); /* OpenBLAS's pool starts with the library and spins until joined */
 	struct options opt;
 	int code = parse_options(argc, argv, &opt);
 	if (code >= 0)

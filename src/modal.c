@@ -37,19 +37,35 @@ void vr_modal_threads(size_t n)
 {
 	/* OpenBLAS wakes its threads for every call; on a small model that costs
 	 * more than the arithmetic (55 ms of 220 on the lathe), so small models
-	 * run on one thread and large ones on all. */
-	void (*set)(int) = NULL;
-	void *p = dlsym(RTLD_DEFAULT, "openblas_set_num_threads");
+	 * run on one thread and large ones on all.  Its idle threads spin on
+	 * sched_yield for about 2^28 cycles after their last job and after
+	 * the library starts (80 ms of CPU a run), so one thread also means no
+	 * pool: blas_thread_shutdown_ joins them, and a later call for all
+	 * threads builds the pool again.  With the pool down, setting one
+	 * thread would build it (OpenBLAS re-creates it on any set), so that
+	 * is left alone. */
+	void (*set)(int) = NULL, (*down)(void) = NULL;
+	int (*get)(void) = NULL;
+	void *p = dlsym(RTLD_DEFAULT, "openblas_set_num_threads"), *q = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
+	void *r = dlsym(RTLD_DEFAULT, "blas_thread_shutdown_");
+	const int *avail = dlsym(RTLD_DEFAULT, "blas_server_avail");
 	memcpy(&set, &p, sizeof p);
+	memcpy(&get, &q, sizeof q);
+	memcpy(&down, &r, sizeof r);
 	if (!set)
 		return;
 	static int all;
-	int (*get)(void) = NULL;
-	void *q = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
-	memcpy(&get, &q, sizeof q);
 	if (!all)
 		all = get ? get() : 1;
-	set(n < VR_THREADS_FROM ? 1 : all);
+	if (n >= VR_THREADS_FROM) {
+		set(all);
+		return;
+	}
+	if (avail && !*avail && (!get || get() == 1))
+		return; /* one thread, no pool already */
+	set(1);
+	if (down)
+		down();
 }
 
 void vr_modal_free(struct vr_modal *m)

@@ -76,8 +76,10 @@ const char *vr_modal_blas(void);
 
 /* Use one BLAS thread below VR_THREADS_FROM degrees of freedom and all of them
  * above (OpenBLAS only; a no-op elsewhere).  Call before solving a model,
- * and with 0 after it. */
-#define VR_THREADS_FROM 300
+ * and with 0 after it.  On the 2-core machine all threads gain nothing
+ * below 1000 DOF (chains of 300 to 1000: the same solve time) and 7-25 %
+ * on dense 1000-2000 DOF models. */
+#define VR_THREADS_FROM 1000
 void vr_modal_threads(size_t n);
 
 /* Number of modes in the degenerate group that starts at mode k (1 when k is
