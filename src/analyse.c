@@ -120,15 +120,16 @@ static void power_sweep(struct vr_sweep *sw, size_t power)
 }
 
 static enum vr_status stream_open(struct vr_out *out, const char *name, const char *xhead, double xscale,
-				  const struct vr_case *c, bool lags, size_t power, struct stream *st,
+				  const struct vr_results *r, bool lags, size_t power, struct stream *st,
 				  struct vr_diag *d)
 {
+	const struct vr_case *c = r->c;
 	*st = (struct stream){.power = power, .n = c->n};
 	if (!out)
 		return VR_OK;
 	if (power && !(st->buf = calloc(2 * c->n, sizeof *st->buf)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	enum vr_status s = vr_export_rows_open(out, name, xhead, xscale, c, lags, &st->er, d);
+	enum vr_status s = vr_export_rows_open(out, name, xhead, xscale, r, lags, &st->er, d);
 	st->rows = power ? (struct vr_rows){power_row, st} : (struct vr_rows){vr_export_row, st->er};
 	return s;
 }
@@ -194,8 +195,8 @@ static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, struct vr_lo
 	bool force = power == VR_FRF_TRANSMITTED;
 	struct stream st;
 	enum vr_status s;
-	if ((x->o->stream_csv && (s = vr_export_csv_fits(c->path, at, csv, npts, 1 + 2 * c->n, x->d))) ||
-	    (s = stream_open(x->csv, csv, xhead, xscale, c, true, force ? 0 : power, &st, x->d)))
+	if ((x->o->stream_csv && (s = vr_export_csv_fits(c->path, at, csv, npts, 1 + 2 * run->r.ncsv, x->d))) ||
+	    (s = stream_open(x->csv, csv, xhead, xscale, &run->r, true, force ? 0 : power, &st, x->d)))
 		return s;
 	struct floor_force ff = {c, force ? calloc(2 * npts + 2 * c->n, sizeof *ff.amp) : NULL, NULL, NULL, 0, st.rows};
 	if (force && !ff.amp)
@@ -329,8 +330,8 @@ static enum vr_status start_up(struct ctx *x)
 		return VR_OK;
 	struct stream st;
 	if ((x->o->stream_csv && (s = vr_export_csv_fits(c->path, c->loc_transient_samples, "transient.csv",
-							 c->transient_samples, 1 + c->n, x->d))) ||
-	    (s = stream_open(x->csv, "transient.csv", "t", 1, c, false, 0, &st, x->d)))
+							 c->transient_samples, 1 + run->r.ncsv, x->d))) ||
+	    (s = stream_open(x->csv, "transient.csv", "t", 1, &run->r, false, 0, &st, x->d)))
 		return s;
 	struct vr_start start = {c->x0, c->v0};
 	const double *hf[VR_MAX_ORDERS];
@@ -372,7 +373,7 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 	enum vr_status s;
 	/* the time response is written after the analyses: refused before them */
 	if (o->stream_csv && h &&
-	    (s = vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, c->n + 1, d)))
+	    (s = vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, run->r.ncsv + 1, d)))
 		goto done;
 	if (!c->excited) { /* a modal analysis: at most a free vibration */
 		s = start_up(&x);
@@ -610,6 +611,43 @@ static enum vr_status forced(struct vr_run *run, struct vr_diag *d)
 
 /* What the modes and, for an excited case, the steady state give: the
  * checks and the reference comparison.  A modal analysis has no h. */
+/* The DOFs the CSVs hold: every one with analysis.csv: all, up to VR_KEEP
+ * DOFs, or without a steady state; else what the report draws (the VR_KEEP
+ * largest responders at the operating point) and what the case names (the
+ * forced DOFs, the measures' target, the exploded pair, the study's
+ * tracks): a 2000-DOF model wrote 522 MB of columns no figure showed. */
+static enum vr_status csv_columns(struct vr_run *run, struct vr_diag *d)
+{
+	const struct vr_case *c = run->c;
+	const struct vr_model *m = run->model;
+	size_t n = c->n, keep[VR_KEEP], nc = 0;
+	bool *on = calloc(n, sizeof *on), all = c->csv_all || n <= VR_KEEP || !run->h;
+	if (!on || !(run->csv_cols = malloc(n * sizeof *run->csv_cols))) {
+		free(on);
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	}
+	for (size_t i = 0, nk = all ? 0 : vr_response_largest_in_order(run->h, VR_KEEP, keep); i < nk; i++)
+		on[keep[i]] = true;
+	for (size_t j = 0; j < n; j++) {
+		on[j] |= all || m->f_re[j] != 0 || m->f_im[j] != 0;
+		for (size_t k = 0; k < c->norders; k++)
+			on[j] |= run->order_force[2 * n * k + j] != 0 || run->order_force[2 * n * k + n + j] != 0;
+	}
+	if (c->measures_target_given)
+		on[c->measures_target] = true;
+	for (size_t i = 0; c->exploded_given && i < 2; i++)
+		on[c->exploded[i]] = true;
+	for (size_t k = 0; k < c->study.ntrack; k++)
+		on[c->study.track[k]] = true;
+	for (size_t j = 0; j < n; j++)
+		if (on[j])
+			run->csv_cols[nc++] = j;
+	free(on);
+	run->r.csv_cols = run->csv_cols;
+	run->r.ncsv = nc;
+	return VR_OK;
+}
+
 static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 {
 	const struct vr_case *c = run->c;
@@ -626,7 +664,7 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 				     .peak = run->peak,
 				     .elements = run->elements,
 				     .cmodes = run->cmodes};
-	if ((s = vr_reference_compare(&run->r, &run->ref, d)))
+	if ((s = vr_reference_compare(&run->r, &run->ref, d)) || (s = csv_columns(run, d)))
 		return s;
 	run->r.caughey = vr_response_caughey(c->n, m->M, m->K, Cp);
 	return VR_OK;
@@ -810,6 +848,7 @@ void vr_run_free(struct vr_run *run)
 	if (!run)
 		return;
 	free(run->overlay);
+	free(run->csv_cols);
 	vr_sweep_free(run->frf);
 	vr_sweep_free(run->speed);
 	vr_transient_free(run->transient);

@@ -64,6 +64,7 @@ struct vr_run {
 	struct vr_study_result *study;
 	struct vr_out *out;	   /* the output folder (opts.outdir), uncommitted, or NULL */
 	double *overlay;	   /* the source's printed q0, phase and modal matrix (n, n, n*n), or NULL */
+	size_t *csv_cols;	   /* the DOFs the CSVs hold (r.csv_cols) */
 	char blas[200];		   /* the BLAS as the solve ran on it, for the provenance */
 	double stage[VR_ST_COUNT]; /* wall time of each stage, s */
 	struct vr_results r;	   /* the borrowed view every renderer and exporter reads */

@@ -240,6 +240,7 @@ struct vr_case {
 	bool measures_target_given;
 	size_t measures_target; /* DOF whose amplitude the measures reduce */
 	size_t exploded[2];	/* DOF indices */
+	bool csv_all;		/* analysis.csv: all (every DOF in the CSVs; else what the report draws and names) */
 };
 
 /* Read and validate the case file at path.  On success *out owns a new case

@@ -96,26 +96,56 @@ static enum vr_status parse_transient(struct vr_casewalk *x, yaml_node_t *m)
 	return VR_OK;
 }
 
-enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
+/* analysis.frequency_response: its range, points, scale and quantity. */
+static enum vr_status parse_frf(struct vr_casewalk *x, yaml_node_t *m)
 {
-	static const struct vr_field tab[] = {
-		{"time", false},	{"exploded", false},  {"frequency_response", false},
-		{"speed_sweep", false}, {"transient", false}, {"measures", false},
-		{"modes", false}};
-	static const struct vr_field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
 	static const struct vr_field ftab[] = {
 		{"from", false}, {"to", false}, {"points", false}, {"scale", false}, {"quantity", false}};
 	static const char *const scales[] = {"log", "linear"}, *const quantities[] = {"displacement", "velocity",
 										      "acceleration",
 										      "transmitted_force"};
+	struct vr_case *c = x->c;
+	yaml_node_t *t[5];
+	size_t pick;
+	enum vr_status s;
+	c->frf_on = true;
+	if ((s = fields(x, m, "analysis.frequency_response", ftab, 5, t)))
+		return s;
+	c->loc_frf_points = loc_of(t[2] ? t[2] : m);
+	if ((t[0] && (s = frequency_in(x, t[0], "from (Hz)", 1 / (2 * M_PI), true, &c->frf_from))) ||
+	    (t[1] && (s = frequency_in(x, t[1], "to (Hz)", 1 / (2 * M_PI), true, &c->frf_to))) ||
+	    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->frf_points))))
+		return s;
+	if (t[0] && t[1] && !(c->frf_to > c->frf_from))
+		return at(x, t[1], "to %s is not above from %s (expected to > from)", vr_schema_scalar(t[1]),
+			  vr_schema_scalar(t[0]));
+	if (t[3] && (s = vr_schema_choice(&x->y, t[3], "scale", scales, 2, &pick)))
+		return s;
+	c->frf_log = t[3] ? pick == 0 : c->frf_log;
+	if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", quantities, 4, &c->frf_power)))
+		return s;
+	if (c->frf_power == VR_FRF_TRANSMITTED && c->form != VR_FORM_TOPOLOGY)
+		return at(x, t[4],
+			  "quantity transmitted_force needs springs to the ground (expected a topology case: "
+			  "the force into the floor is its grounded springs' and dampers')");
+	return VR_OK;
+}
+
+enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
+{
+	static const struct vr_field tab[] = {
+		{"time", false},	{"exploded", false},  {"frequency_response", false},
+		{"speed_sweep", false}, {"transient", false}, {"measures", false},
+		{"modes", false},	{"csv", false}};
+	static const struct vr_field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
 	size_t pick;
 	static const struct vr_field stab[] = {
 		{"from_rpm", false}, {"to_rpm", false}, {"points", false}, {"margin", false}};
 	static const struct vr_field mtab[] = {{"target", false}};
 	struct vr_case *c = x->c;
-	yaml_node_t *v[7], *t[5];
+	yaml_node_t *v[8], *t[5];
 	enum vr_status s;
-	if ((s = fields(x, map, "analysis", tab, 7, v)))
+	if ((s = fields(x, map, "analysis", tab, 8, v)))
 		return s;
 	for (size_t i = 0; i < 6 && !c->excited; i++) /* all but modes (and a free vibration) respond to a forcing */
 		if (v[i] && i != 4)
@@ -123,34 +153,20 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 				  "analysis.%s needs an excitation, and the case has none (expected an excitation: "
 				  "block, or no %s)",
 				  tab[i].key, tab[i].key);
+	if (v[7]) { /* the CSVs: every DOF, or (default) what the report draws and the case names */
+		static const char *const csvs[] = {"drawn", "all"};
+		if ((s = vr_schema_choice(&x->y, v[7], "csv", csvs, 2, &pick)))
+			return s;
+		c->csv_all = pick == 1;
+	}
 	if (v[6]) {
 		if ((s = vr_schema_count(&x->y, v[6], "modes", 1, c->n, &c->modes)))
 			return s;
 		c->loc_modes = loc_of(v[6]);
 	}
 	/* an analysis given as "key: {}" or "key: true"-like empty value is on with defaults */
-	if (v[2]) {
-		c->frf_on = true;
-		if ((s = fields(x, v[2], "analysis.frequency_response", ftab, 5, t)))
-			return s;
-		c->loc_frf_points = loc_of(t[2] ? t[2] : v[2]);
-		if ((t[0] && (s = frequency_in(x, t[0], "from (Hz)", 1 / (2 * M_PI), true, &c->frf_from))) ||
-		    (t[1] && (s = frequency_in(x, t[1], "to (Hz)", 1 / (2 * M_PI), true, &c->frf_to))) ||
-		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->frf_points))))
-			return s;
-		if (t[0] && t[1] && !(c->frf_to > c->frf_from))
-			return at(x, t[1], "to %s is not above from %s (expected to > from)", vr_schema_scalar(t[1]),
-				  vr_schema_scalar(t[0]));
-		if (t[3] && (s = vr_schema_choice(&x->y, t[3], "scale", scales, 2, &pick)))
-			return s;
-		c->frf_log = t[3] ? pick == 0 : c->frf_log;
-		if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", quantities, 4, &c->frf_power)))
-			return s;
-		if (c->frf_power == VR_FRF_TRANSMITTED && c->form != VR_FORM_TOPOLOGY)
-			return at(x, t[4],
-				  "quantity transmitted_force needs springs to the ground (expected a topology case: "
-				  "the force into the floor is its grounded springs' and dampers')");
-	}
+	if (v[2] && (s = parse_frf(x, v[2])))
+		return s;
 	if (v[3]) {
 		c->sweep_on = true;
 		if ((s = fields(x, v[3], "analysis.speed_sweep", stab, 4, t)))

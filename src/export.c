@@ -162,8 +162,21 @@ static void scaled(struct jw *w, const char *key, const double *x, size_t n, dou
 
 /* The DOFs a sweep's arrays hold (by name); beyond the memory budget only
  * the largest responders are held, and the CSV has the others. */
-static void held(struct jw *w, const struct vr_case *c, const size_t *keep, size_t nkeep, const char *csv)
+/* How many DOFs the CSVs hold: r->csv_cols, or every one when no run chose
+ * them (results put together by hand). */
+static size_t csv_ncols(const struct vr_results *r)
 {
+	return r->csv_cols ? r->ncsv : r->c->n;
+}
+
+static const char *csv_name(const struct vr_results *r, size_t i)
+{
+	return r->c->names[r->csv_cols ? r->csv_cols[i] : i];
+}
+
+static void held(struct jw *w, const struct vr_results *r, const size_t *keep, size_t nkeep, const char *csv)
+{
+	const struct vr_case *c = r->c;
 	member(w, "dofs", true);
 	fputc('[', w->f);
 	for (size_t i = 0; i < nkeep; i++) {
@@ -173,7 +186,7 @@ static void held(struct jw *w, const struct vr_case *c, const size_t *keep, size
 	}
 	fputc(']', w->f);
 	member(w, "all_dofs", true);
-	if (nkeep < c->n)
+	if (nkeep < c->n && csv_ncols(r) == c->n)
 		str(w->f, csv);
 	else
 		fputs("null", w->f);
@@ -436,7 +449,7 @@ static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr
 		nums(w, "phase_rad", sw->tf_lag, sw->npts, 1);
 		close_(w, '}', true);
 	}
-	held(w, c, sw->keep, sw->nkeep, speed ? "speed-sweep.csv" : "frequency-response.csv");
+	held(w, r, sw->keep, sw->nkeep, speed ? "speed-sweep.csv" : "frequency-response.csv");
 	open_(w, "amplitude", '[');
 	for (size_t p = 0; p < sw->npts; p++)
 		nums(w, NULL, sw->amp + p * sw->nkeep, sw->nkeep, 1);
@@ -671,6 +684,14 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	integer(&w, "dof", c->n);
 	strs(&w, "names", c->names, c->n);
 	strs(&w, "labels", c->labels, c->n);
+	member(&w, "csv_dofs", true); /* the DOFs the CSVs hold (analysis.csv) */
+	fputc('[', f);
+	for (size_t i = 0; i < csv_ncols(r); i++) {
+		if (i)
+			fputs(", ", f);
+		str(f, csv_name(r, i));
+	}
+	fputc(']', f);
 	json_units(&w, c);
 	json_modes(&w, m, c->n);
 	if (r->h)
@@ -714,7 +735,8 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 
 /* One CSV row: x, then the n values of v, then those of w (when given).
  * Returns false when a value is not finite (it is written, and flagged). */
-static bool csv_row(FILE *f, double x, const double *v, const double *w, size_t n)
+/* x, then v (and w) at the ncols DOFs cols (NULL: the first ncols). */
+static bool csv_row(FILE *f, double x, const double *v, const double *w, const size_t *cols, size_t ncols)
 {
 	char buf[4096];
 	/* the grid is rpm or Hz back from rad/s: 15 digits give 12000, not
@@ -723,7 +745,8 @@ static bool csv_row(FILE *f, double x, const double *v, const double *w, size_t 
 	bool finite = isfinite(x);
 	for (int part = 0; part < 2; part++) {
 		const double *a = part ? w : v;
-		for (size_t j = 0; a && j < n; j++) {
+		for (size_t i = 0; a && i < ncols; i++) {
+			size_t j = cols ? cols[i] : i;
 			if (len > sizeof buf - 40) {
 				fwrite(buf, 1, len, f);
 				len = 0;
@@ -758,7 +781,7 @@ static enum vr_status csv_study(struct vr_out *o, const struct vr_case *c, const
 		memcpy(row, sr->freq + i * sr->nf, sr->nf * sizeof *row);
 		if (sr->ntrack)
 			memcpy(row + sr->nf, sr->amp + i * sr->ntrack, sr->ntrack * sizeof *row);
-		bad |= !csv_row(f, sr->values[i], row, NULL, sr->nf + sr->ntrack);
+		bad |= !csv_row(f, sr->values[i], row, NULL, NULL, sr->nf + sr->ntrack);
 	}
 	s = vr_out_close(o, f, d);
 	if (!s && bad)
@@ -782,7 +805,6 @@ enum vr_status vr_export_csv_fits(const char *path, struct vr_loc at, const char
 enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
 {
 	const struct vr_case *c = r->c;
-	size_t n = c->n;
 	double x[VR_MAX_DOF];
 	FILE *f;
 	enum vr_status s;
@@ -790,20 +812,20 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
 		return s;
 	if (!r->h) /* a modal analysis has no time response; its modes are in results.json */
 		return VR_OK;
-	if ((s = vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, n + 1, d)))
+	if ((s = vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, csv_ncols(r) + 1, d)))
 		return s;
 	s = vr_out_open(o, "time-response.csv", &f, d);
 	if (s)
 		return s;
 	fputs("t", f);
-	for (size_t j = 0; j < n; j++)
-		fprintf(f, ",%s", c->names[j]);
+	for (size_t i = 0; i < csv_ncols(r); i++)
+		fprintf(f, ",%s", csv_name(r, i));
 	fputc('\n', f);
 	bool bad = false;
 	for (size_t k = 0; k < c->samples; k++) {
 		double t = c->t_start + (c->t_end - c->t_start) * (double)k / (double)(c->samples - 1);
 		vr_harmonic_sum_at(r->h, r->oh, c->norders, t, x); /* every forcing order together */
-		bad |= !csv_row(f, t, x, NULL, n);
+		bad |= !csv_row(f, t, x, NULL, r->csv_cols, csv_ncols(r));
 	}
 	s = vr_out_close(o, f, d);
 	if (!s && bad)
@@ -817,13 +839,15 @@ struct vr_export_rows {
 	FILE *f;
 	const char *name;
 	char path[4096];
-	size_t n;
+	const size_t *cols; /* the DOFs written (vr_results.csv_cols) */
+	size_t ncols;
 	double xscale;
 	bool lags, bad;
 };
 
 enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const char *xhead, double xscale,
-				   const struct vr_case *c, bool lags, struct vr_export_rows **out, struct vr_diag *d)
+				   const struct vr_results *res, bool lags, struct vr_export_rows **out,
+				   struct vr_diag *d)
 {
 	struct vr_export_rows *r = calloc(1, sizeof *r);
 	*out = NULL;
@@ -834,13 +858,18 @@ enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const cha
 		free(r);
 		return s;
 	}
-	*r = (struct vr_export_rows){.f = r->f, .name = name, .n = c->n, .xscale = xscale, .lags = lags};
+	*r = (struct vr_export_rows){.f = r->f,
+				     .name = name,
+				     .cols = res->csv_cols,
+				     .ncols = csv_ncols(res),
+				     .xscale = xscale,
+				     .lags = lags};
 	snprintf(r->path, sizeof r->path, "%s/%s", vr_out_dir(o), name);
 	fputs(xhead, r->f);
-	for (size_t j = 0; j < c->n; j++)
-		fprintf(r->f, ",%s", c->names[j]);
-	for (size_t j = 0; lags && j < c->n; j++)
-		fprintf(r->f, ",lag_%s", c->names[j]);
+	for (size_t i = 0; i < r->ncols; i++)
+		fprintf(r->f, ",%s", csv_name(res, i));
+	for (size_t i = 0; lags && i < r->ncols; i++)
+		fprintf(r->f, ",lag_%s", csv_name(res, i));
 	fputc('\n', r->f);
 	*out = r;
 	return VR_OK;
@@ -849,7 +878,7 @@ enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const cha
 enum vr_status vr_export_row(void *ctx, double x, const double *v, const double *w, struct vr_diag *d)
 {
 	struct vr_export_rows *r = ctx;
-	r->bad |= !csv_row(r->f, x * r->xscale, v, r->lags ? w : NULL, r->n);
+	r->bad |= !csv_row(r->f, x * r->xscale, v, r->lags ? w : NULL, r->cols, r->ncols);
 	/* a full disk shows up here rather than after hours of computing */
 	if (ferror(r->f))
 		return vr_fail(d, VR_E_IO, r->path, 0, 0, "write failed: %s (expected room on the disk)",

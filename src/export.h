@@ -21,7 +21,8 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
 
 /* A CSV that a sweep or a history writes while it runs: pass
  * {vr_export_row, rows} as its struct vr_rows.  Columns: the x column (x
- * times xscale), then every DOF's value, then (lags) every DOF's lag in rad.
+ * times xscale), then the value of each DOF the CSVs hold (r->csv_cols),
+ * then (lags) each one's lag in rad.
  * vr_export_rows_close finishes the file (VR_E_IO on a failed write,
  * VR_E_INTERNAL on a non-finite value) and frees rows; NULL is a no-op. */
 struct vr_export_rows;
@@ -34,7 +35,8 @@ enum vr_status vr_export_csv_fits(const char *path, struct vr_loc at, const char
 				  struct vr_diag *d);
 
 enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const char *xhead, double xscale,
-				   const struct vr_case *c, bool lags, struct vr_export_rows **out, struct vr_diag *d);
+				   const struct vr_results *r, bool lags, struct vr_export_rows **out,
+				   struct vr_diag *d);
 enum vr_status vr_export_row(void *ctx, double x, const double *v, const double *w, struct vr_diag *d);
 enum vr_status vr_export_rows_close(struct vr_out *o, struct vr_export_rows *rows, struct vr_diag *d);
 /* Drop the file (the analysis was left out) and free rows; NULL is a no-op. */

@@ -52,6 +52,8 @@ struct vr_results {
 	const struct vr_criticals *critical; /* critical speeds and the run-up's resonances (with a run-up), or NULL */
 	const struct vr_study_result *study; /* the parameter study, or NULL */
 	double caughey;			     /* damping-model check (vr_response_caughey) */
+	const size_t *csv_cols;		     /* ncsv DOFs the CSVs hold, ascending (ncsv == c->n: every one) */
+	size_t ncsv;
 };
 
 /* The DOF that vibrates most: the steady state's largest amplitude, or with

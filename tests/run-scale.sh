@@ -13,6 +13,7 @@ ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL $*"; }
 case=$(sh "$root/tests/bench/gen-case.sh" chain 60 "$tmp" 8)
 cat >>"$case" <<'YAML'
+  csv: all
   frequency_response: {points: 300}
   speed_sweep: {points: 200}
   transient: {duration: 2, samples: 500}
@@ -45,6 +46,15 @@ json=$(awk '/"frequency_response"/ {s = 1} s && /"amplitude": \[/ {a = 1; next}
 awk -v a="$csv" -v b="$json" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b != "" && d <= 1e-12 * (a < 0 ? -a : a)) }' && ok ||
 	bad "CSV last row m1 $csv, results.json $json"
 [ -n "${VERBOSE:-}" ] && echo "m1 at the last point: CSV $csv, results.json $json"
+# by default the CSVs hold what the report draws and the case names: the 12
+# largest responders and the forced m1, the columns results.json lists
+sed '/^  csv: all$/d' "$case" >"$tmp/drawn.yaml"
+"$prog" -q -f json,csv -o "$tmp/drawn" "$tmp/drawn.yaml" 2>/dev/null
+names=$(grep -o '"csv_dofs": \[[^]]*\]' "$tmp/drawn/results.json" | sed 's/.*\[//; s/\]//; s/[" ]//g')
+n=$(echo "$names" | awk -F, '{print NF}')
+head -1 "$tmp/drawn/transient.csv" | grep -qx "t,$names" && [ "$n" -ge 12 ] && [ "$n" -le 13 ] &&
+	echo ",$names," | grep -q ",m1," && ok || bad "default CSV columns: $(head -1 "$tmp/drawn/transient.csv") vs $names"
+check_csv "$tmp/drawn/frequency-response.csv" 301 $((1 + 2 * n))
 # -f json only: no streamed files
 "$prog" -q -f json -o "$tmp/json" "$case" 2>/dev/null
 [ ! -e "$tmp/json/frequency-response.csv" ] && ok || bad "CSV written without -f csv"

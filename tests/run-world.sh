@@ -28,7 +28,7 @@ long=$tmp/long.yaml
 	echo "  - {between: [m1, ground], stiffness: 1.0e4}"
 	for i in $(seq 2 300); do echo "  - {between: [m$((i - 1)), m$i], stiffness: 1.0e4}"; done
 	echo "excitation: {omega: 3, forces: [{at: m300, amplitude: 1}]}"
-	echo "analysis: {transient: {duration: 200, samples: 400000}}"
+	echo "analysis: {csv: all, transient: {duration: 200, samples: 400000}}"
 } >"$long"
 
 # a subfolder planted as a link: refused, nothing written through it
