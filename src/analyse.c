@@ -187,6 +187,27 @@ static enum vr_status floor_force_row(void *ctx, double w, const double *amp, co
 	return ff->next.row ? ff->next.row(ff->next.ctx, w, amp, lag, d) : VR_OK;
 }
 
+/* The DOFs a sweep's rows are read at: those it holds and those its CSV
+ * writes (ascending, into need; its count).  Every DOF (0) for the force
+ * into the floor, which reads the grounded springs' ends. */
+static size_t sweep_rows(const struct ctx *x, size_t npts, bool force, size_t *need)
+{
+	const struct vr_run *run = x->run;
+	size_t n = run->c->n, nk = force ? n : vr_sweep_keep(run->h, n, npts, need), a = 0, b = 0, m = 0;
+	if (nk == n)
+		return 0;
+	size_t *keep = need + n; /* merge the held (ascending) with the CSV's columns (ascending) */
+	memcpy(keep, need, nk * sizeof *keep);
+	size_t nc = x->csv ? run->r.ncsv : 0;
+	while (a < nk || b < nc) {
+		size_t ka = a < nk ? keep[a] : SIZE_MAX, cb = b < nc ? run->r.csv_cols[b] : SIZE_MAX;
+		need[m++] = ka < cb ? ka : cb;
+		a += ka <= cb;
+		b += cb <= ka;
+	}
+	return m;
+}
+
 static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, struct vr_loc at, const char *csv,
 			    const char *xhead, double xscale, size_t power, const char *what, struct vr_sweep **out)
 {
@@ -204,8 +225,10 @@ static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, struct vr_lo
 	ff.lag = force ? ff.amp + npts : NULL;
 	ff.x = force ? ff.amp + 2 * npts : NULL;
 	struct vr_rows rows = force ? (struct vr_rows){floor_force_row, &ff} : st.rows;
+	size_t *need = malloc(2 * c->n * sizeof *need), nneed = need ? sweep_rows(x, npts, force, need) : 0;
 	s = vr_sweep_run(c->n, run->model->M, run->model->K, x->Cp, &x->dp, run->modes, c->zeta, &x->f, x->grid, npts,
-			 run->h, &rows, &x->o->progress, out, x->d);
+			 run->h, nneed ? need : NULL, nneed, &rows, &x->o->progress, out, x->d);
+	free(need);
 	if (!s && *out && force) { /* the held displacements stay; the figure shows the force */
 		(*out)->tf_amp = ff.amp;
 		(*out)->tf_lag = ff.lag;

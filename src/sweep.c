@@ -99,7 +99,11 @@ struct ws {
 	double *amp, *phase;  /* n, one point */
 	double *pr; /* 8(n + nm): f_re, f_im, gk_re, gk_im, gc_re, gc_im, u_re, u_im, then their projections */
 	double complex *A, *X, *F;
-	double *qb, *xb; /* a block of modal coordinates and their physical motion */
+	double *qb, *xb;    /* a block of modal coordinates and their physical motion (at the rows) */
+	const size_t *need; /* nx rows formed at every point (NULL: all n) */
+	size_t nx;
+	double *Ps; /* nx x nm: Phi at those rows (NULL: Phi itself) */
+	double *xf; /* 2n: one point's whole motion, where a check needs it */
 	lapack_int *ipiv;
 };
 
@@ -119,6 +123,8 @@ static void ws_free(struct ws *w)
 	free(w->F);
 	free(w->qb);
 	free(w->xb);
+	free(w->Ps);
+	free(w->xf);
 	free(w->ipiv);
 }
 
@@ -211,10 +217,15 @@ static enum vr_status ws_alloc(struct ws *w, struct vr_diag *d)
 	w->X = calloc(n, sizeof *w->X);
 	w->F = calloc(n, sizeof *w->F);
 	w->qb = malloc(2 * VR_SWEEP_BLOCK * nm * sizeof *w->qb);
-	w->xb = malloc(2 * VR_SWEEP_BLOCK * n * sizeof *w->xb);
+	w->xb = malloc(2 * VR_SWEEP_BLOCK * w->nx * sizeof *w->xb);
+	w->xf = malloc(2 * n * sizeof *w->xf);
+	if (w->need && (w->Ps = malloc(w->nx * nm * sizeof *w->Ps)))
+		for (size_t k = 0; k < nm; k++)
+			for (size_t i = 0; i < w->nx; i++)
+				w->Ps[k * w->nx + i] = w->modes->phi[k * n + w->need[i]];
 	w->ipiv = calloc(n, sizeof *w->ipiv);
 	if ((solves && (!w->Ct || !w->A)) || (w->p && (!w->S || !w->ipp)) || !w->lu || !w->cmod || !w->amp ||
-	    !w->phase || !w->pr || !w->X || !w->F || !w->qb || !w->xb || !w->ipiv)
+	    !w->phase || !w->pr || !w->X || !w->F || !w->qb || !w->xb || !w->ipiv || !w->xf || (w->need && !w->Ps))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	return VR_OK;
 }
@@ -329,8 +340,9 @@ static enum vr_status modal_block(struct ws *w, const double *omegas, size_t b, 
 			qi[k] = cimag(q[k]);
 		}
 	}
-	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)w->n, (int)(2 * b), (int)nm, 1, w->modes->phi,
-		    (int)w->n, w->qb, (int)nm, 0, w->xb, (int)w->n);
+	int nx = (int)w->nx; /* only the rows asked for: 13 of 2000 on a large model */
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nx, (int)(2 * b), (int)nm, 1,
+		    w->Ps ? w->Ps : w->modes->phi, nx, w->qb, (int)nm, 0, w->xb, nx);
 	return VR_OK;
 }
 
@@ -346,11 +358,40 @@ static enum vr_status solve_direct(struct ws *w, double om, struct vr_diag *d)
 	return info > 0 ? undamped(om, d) : VR_OK;
 }
 
-/* One point: the modal sum xr + i xi, or the direct solve where the
- * method or the point asks for it (compared with the modal sum when both
- * are there: *diff), amplitudes and lags into w->amp/phase. */
-static enum vr_status point(struct ws *w, double om, const double *xr, const double *xi, bool lu, bool check,
-			    double *diff, struct vr_diag *d)
+/* Whether the rows asked for (ascending) take in every held DOF: a sweep
+ * that holds every DOF, or one asked for fewer, forms them all. */
+static bool rows_cover(const size_t *need, size_t nneed, const size_t *keep, size_t nkeep)
+{
+	size_t at;
+	for (size_t i = 0; i < nkeep; i++)
+		if (!vr_sweep_held(need, nneed, keep[i], &at))
+			return false;
+	return true;
+}
+
+/* Point i of the block as the modal sum: at the rows asked for, or (whole)
+ * at every DOF, formed from its modal coordinates for a check. */
+static void modal_point(struct ws *w, size_t i, bool whole, const double **xr, const double **xi)
+{
+	size_t n = w->n, nm = w->nm;
+	if (!whole || !w->need) {
+		*xr = w->xb + 2 * i * w->nx;
+		*xi = *xr + w->nx;
+		return;
+	}
+	for (int part = 0; part < 2; part++)
+		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)nm, 1, w->modes->phi, (int)n,
+			    w->qb + (2 * i + (size_t)part) * nm, 1, 0, w->xf + (size_t)part * n, 1);
+	*xr = w->xf;
+	*xi = w->xf + n;
+}
+
+/* One point: the modal sum, or the direct solve where the method or the
+ * point asks for it (compared with the modal sum when both are there:
+ * *diff), amplitudes and lags into w->amp/phase.  whole: every DOF (a
+ * check or the residual reads them), else the rows asked for. */
+static enum vr_status point(struct ws *w, size_t i, double om, bool whole, bool lu, bool check, double *diff,
+			    struct vr_diag *d)
 {
 	size_t n = w->n;
 	enum vr_status s;
@@ -358,9 +399,16 @@ static enum vr_status point(struct ws *w, double om, const double *xr, const dou
 	bool direct = w->method == VR_SWEEP_DIRECT || lu;
 	if ((direct || check) && (s = solve_direct(w, om, d)))
 		return s;
+	whole |= direct || check || !w->need;
+	const double *xr, *xi;
+	modal_point(w, i, whole, &xr, &xi);
+	if (!whole) /* the other DOFs are not formed: nothing reads them */
+		for (size_t j = 0; j < n; j++)
+			w->X[j] = w->amp[j] = w->phase[j] = 0;
 	double big = 0, dmax = 0;
-	for (size_t j = 0; j < n; j++) {
-		double complex x = CMPLX(xr[j], xi[j]);
+	for (size_t r = 0; r < (whole ? n : w->nx); r++) {
+		size_t j = whole ? r : w->need[r];
+		double complex x = CMPLX(xr[r], xi[r]);
 		if (direct || check)
 			dmax = fmax(dmax, cabs(w->X[j] - x));
 		if (direct)
@@ -376,11 +424,20 @@ static enum vr_status point(struct ws *w, double om, const double *xr, const dou
 
 enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C, const struct vr_dashpots *dp,
 			    const struct vr_modal *modes, const double *zeta, const struct vr_forcing *f,
-			    const double *omegas, size_t npts, const struct vr_harmonic *h, const struct vr_rows *rows,
-			    const struct vr_progress *progress, struct vr_sweep **out, struct vr_diag *d)
+			    const double *omegas, size_t npts, const struct vr_harmonic *h, const size_t *need,
+			    size_t nneed, const struct vr_rows *rows, const struct vr_progress *progress,
+			    struct vr_sweep **out, struct vr_diag *d)
 {
-	struct ws w = {
-		.n = n, .nm = modes->basis, .M = M, .K = K, .C = C, .zeta = zeta, .modes = modes, .f = f, .dp = dp};
+	struct ws w = {.n = n,
+		       .nm = modes->basis,
+		       .M = M,
+		       .K = K,
+		       .C = C,
+		       .zeta = zeta,
+		       .modes = modes,
+		       .f = f,
+		       .dp = dp,
+		       .nx = n};
 	struct vr_sweep *sw = NULL;
 	enum vr_status s;
 	*out = NULL;
@@ -388,7 +445,13 @@ enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const do
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "a sweep needs at least two points (got %zu)", npts);
 		goto done;
 	}
-	if ((s = ws_alloc(&w, d)) || (s = sweep_alloc(&sw, n, npts, h, d)) || (s = ws_prepare(&w, d)))
+	if ((s = sweep_alloc(&sw, n, npts, h, d)))
+		goto done;
+	if (need && rows_cover(need, nneed, sw->keep, sw->nkeep) && nneed < n) {
+		w.need = need;
+		w.nx = nneed;
+	}
+	if ((s = ws_alloc(&w, d)) || (s = ws_prepare(&w, d)))
 		goto done;
 	sw->method = w.method;
 	sw->rank = w.p;
@@ -404,12 +467,12 @@ enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const do
 			sw->omega[pt] = om;
 			if (progress && progress->fn && pt % 64 == 0)
 				progress->fn(progress->ctx, "sweep", pt, npts);
-			if ((s = point(&w, om, w.xb + 2 * i * n, w.xb + (2 * i + 1) * n, w.lu[i], check, &diff, d)))
+			bool residual = pt % every == 0 || pt == npts - 1;
+			if ((s = point(&w, i, om, residual, w.lu[i], check, &diff, d)))
 				break;
 			sw->checked += check || w.method == VR_SWEEP_DIRECT;
 			sw->modal_difference = fmax(sw->modal_difference, diff);
-			if ((pt % every == 0 || pt == npts - 1) &&
-			    !(s = vr_response_residual(n, M, K, C, modes, zeta, om, w.X, w.F, &r, d)))
+			if (residual && !(s = vr_response_residual(n, M, K, C, modes, zeta, om, w.X, w.F, &r, d)))
 				sw->residual = fmax(sw->residual, r);
 			if (!s)
 				s = emit(sw, pt, w.amp, w.phase, rows, om, d);

@@ -95,11 +95,15 @@ void vr_sweep_dashpots_free(struct vr_dashpots *dp);
 double vr_sweep_point_flops(size_t n, const struct vr_modal *modes, const double *C, const struct vr_dashpots *dp);
 
 /* dp: the dashpots' factor (vr_sweep_dashpots) when C is given, or NULL to
- * have it worked out for this call. */
+ * have it worked out for this call.  need (ascending, nneed of them, or
+ * NULL): the DOFs rows->row reads; the others are formed only at the
+ * points a check reads (the residual, the direct solve) and are 0 in the
+ * rows otherwise.  Ignored unless it takes in every held DOF. */
 enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C, const struct vr_dashpots *dp,
 			    const struct vr_modal *modes, const double *zeta, const struct vr_forcing *f,
-			    const double *omegas, size_t npts, const struct vr_harmonic *h, const struct vr_rows *rows,
-			    const struct vr_progress *progress, struct vr_sweep **out, struct vr_diag *d);
+			    const double *omegas, size_t npts, const struct vr_harmonic *h, const size_t *need,
+			    size_t nneed, const struct vr_rows *rows, const struct vr_progress *progress,
+			    struct vr_sweep **out, struct vr_diag *d);
 void vr_sweep_free(struct vr_sweep *s);
 
 #endif

@@ -33,7 +33,8 @@ static void test_sweep_one_dof(void)
 	struct vr_sweep *sw;
 	struct vr_forcing f = {.f_re = fr, .f_im = fi};
 	CHECK(vr_modal_solve(1, M, K, &m, &d) == VR_OK, "%s", d.msg);
-	CHECK(vr_sweep_run(1, M, K, C, NULL, m, zeta, &f, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_sweep_run(1, M, K, C, NULL, m, zeta, &f, w, 5, NULL, NULL, 0, NULL, NULL, &sw, &d) == VR_OK, "%s",
+	      d.msg);
 	double z = 8 / (2 * sqrt(800 * 2));
 	for (int i = 0; i < 5; i++) {
 		double r = w[i] / 20, want = 3 / 800.0 / sqrt((1 - r * r) * (1 - r * r) + (2 * z * r) * (2 * z * r));
@@ -45,7 +46,8 @@ static void test_sweep_one_dof(void)
 	/* base excitation: transmissibility |X/Y| = sqrt((1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2)) */
 	double gk[1] = {800 * 1e-3}, gc[1] = {8 * 1e-3}, zero[1] = {0}; /* (k, c) times Y = 1 mm */
 	struct vr_forcing b = {.f_re = zero, .f_im = zero, .gk_re = gk, .gk_im = zero, .gc_re = gc, .gc_im = zero};
-	CHECK(vr_sweep_run(1, M, K, C, NULL, m, zeta, &b, w, 5, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_sweep_run(1, M, K, C, NULL, m, zeta, &b, w, 5, NULL, NULL, 0, NULL, NULL, &sw, &d) == VR_OK, "%s",
+	      d.msg);
 	for (int i = 0; i < 5; i++) {
 		double r = w[i] / 20, q = 2 * z * r;
 		CHECK_CLOSE(sw->amp[i] / 1e-3, sqrt((1 + q * q) / ((1 - r * r) * (1 - r * r) + q * q)), 1e-12, 0,
@@ -157,7 +159,7 @@ static void test_den_hartog(void)
 	struct vr_sweep *sw;
 	struct vr_forcing f = {.f_re = fr, .f_im = fi};
 	CHECK(vr_modal_solve(2, M, K, &m, &d) == VR_OK &&
-		      vr_sweep_run(2, M, K, C, NULL, m, zeta, &f, w, 4001, NULL, NULL, NULL, &sw, &d) == VR_OK,
+		      vr_sweep_run(2, M, K, C, NULL, m, zeta, &f, w, 4001, NULL, NULL, 0, NULL, NULL, &sw, &d) == VR_OK,
 	      "%s", d.msg);
 	double peak = 0;
 	for (int i = 0; i <= 4000; i++)
@@ -200,7 +202,8 @@ static void test_sweep_dashpots(void)
 	struct vr_sweep *sw = NULL;
 	struct vr_forcing f = {.f_re = fr, .f_im = fi};
 	CHECK(vr_modal_solve(N, M, K, &m, &d) == VR_OK && m->rigid == 1, "%s", d.msg);
-	CHECK(vr_sweep_run(N, M, K, C, NULL, m, zeta, &f, w, P, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_sweep_run(N, M, K, C, NULL, m, zeta, &f, w, P, NULL, NULL, 0, NULL, NULL, &sw, &d) == VR_OK, "%s",
+	      d.msg);
 	CHECK(sw->method == VR_SWEEP_DASHPOTS && sw->rank == 3, "method %d, rank %zu", (int)sw->method, sw->rank);
 	double worst = 0;
 	for (size_t p = 0; p < P; p++) {
@@ -221,8 +224,8 @@ static void test_sweep_dashpots(void)
 	CHECK(sw->checked == 3 && sw->modal_difference < 1e-9, "%zu points checked, %.3g", sw->checked,
 	      sw->modal_difference);
 	vr_sweep_free(sw);
-	CHECK(vr_sweep_run(N, M, K, NULL, NULL, m, zeta, &f, w + 1, P - 1, NULL, NULL, NULL, &sw, &d) == VR_OK, "%s",
-	      d.msg);
+	CHECK(vr_sweep_run(N, M, K, NULL, NULL, m, zeta, &f, w + 1, P - 1, NULL, NULL, 0, NULL, NULL, &sw, &d) == VR_OK,
+	      "%s", d.msg);
 	CHECK(sw && sw->method == VR_SWEEP_MODAL && sw->checked == 3 && sw->modal_difference < 1e-9,
 	      "without dashpots: the modal sum, checked at 3 points (%.3g)", sw ? sw->modal_difference : -1);
 	vr_sweep_free(sw);

@@ -189,8 +189,8 @@ static void test_modal_path(void)
 	struct rows_seen seen = {n, 0, 0, vec(n)};
 	struct vr_rows rows = {count_row, &seen};
 	struct vr_sweep *sw = NULL;
-	CHECK(vr_sweep_run(n, M, K, NULL, NULL, m, zeta, &fc, grid, npts, h, &rows, NULL, &sw, &d) == VR_OK, "%s",
-	      d.msg);
+	CHECK(vr_sweep_run(n, M, K, NULL, NULL, m, zeta, &fc, grid, npts, h, NULL, 0, &rows, NULL, &sw, &d) == VR_OK,
+	      "%s", d.msg);
 	if (sw) {
 		CHECK(sw->nkeep == VR_KEEP, "held: %zu DOFs of %zu", sw->nkeep, n);
 		CHECK(seen.rows == npts && seen.last_x == grid[npts - 1], "every row streamed (%zu of %zu)", seen.rows,
