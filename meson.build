@@ -36,7 +36,13 @@ glib_dep = dependency('glib-2.0')   # SHA-256 of the case file; already required
 
 conf = configuration_data()
 conf.set_quoted('VR_VERSION', meson.project_version())
+# Templates: the checkout's for a binary in this build tree, else the
+# installed ones, found next to the binary (bindir/../datadir, so a moved
+# prefix or a DESTDIR still works) or at the configured datadir
 conf.set_quoted('VR_TEMPLATE_DIR', meson.project_source_root() / 'templates')
+conf.set_quoted('VR_BUILD_DIR', meson.project_build_root())
+conf.set_quoted('VR_REL_TEMPLATE_DIR', '..' / get_option('datadir') / 'vibreport' / 'templates')
+conf.set_quoted('VR_DATA_TEMPLATE_DIR', get_option('prefix') / get_option('datadir') / 'vibreport' / 'templates')
 conf.set_quoted('VR_BLAS', blas_dep.name() + ' ' + blas_dep.version())
 configure_file(output: 'config.h', configuration: conf)
 
@@ -82,6 +88,19 @@ core_dep = declare_dependency(dependencies: [pipeline_dep, render_dep])
 # fontconfig (already under Cairo and Pango): main asks it for a font before drawing
 fontconfig_dep = dependency('fontconfig')
 vibreport = executable('vibreport', 'src/main.c', dependencies: [core_dep, fontconfig_dep], install: true)
+install_subdir('templates', install_dir: get_option('datadir') / 'vibreport', strip_directory: false)
+# the shipped cases as examples (tests/run-install.sh checks that none is missing)
+install_data(files(
+  'cases/building-kip-inch.yaml',
+  'cases/frame-free.yaml',
+  'cases/half-car-body.yaml',
+  'cases/half-car.yaml',
+  'cases/lathe-floor.yaml',
+  'cases/lathe-paper.yaml',
+  'cases/lathe.yaml',
+  'cases/quarter-car.yaml',
+  'cases/torsional-shaft.yaml'),
+  install_dir: get_option('datadir') / 'doc' / 'vibreport' / 'examples')
 
 subdir('tests')
 

@@ -8,6 +8,7 @@
 #include <getopt.h>
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -612,6 +613,38 @@ static bool fonts_usable(void)
 	return false;
 }
 
+static bool is_dir(const char *path)
+{
+	struct stat st;
+	return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+/* Where the named templates are: VIBREPORT_TEMPLATES; the checkout's for
+ * a binary in its build tree; the installed ones next to the binary
+ * (bindir/../share/vibreport/templates, so a moved prefix or a DESTDIR
+ * works), then at the configured datadir; the checkout's as the last try
+ * (its error names that path). */
+static void template_dir(char *dir, size_t size)
+{
+	const char *env = getenv("VIBREPORT_TEMPLATES");
+	char exe[4096], build[4096];
+	ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+	exe[n > 0 ? n : 0] = 0;
+	char *slash = strrchr(exe, '/');
+	if (slash)
+		*slash = 0;
+	if (env && *env)
+		snprintf(dir, size, "%s", env);
+	else if (*exe && realpath(VR_BUILD_DIR, build) && !strcmp(exe, build))
+		snprintf(dir, size, "%s", VR_TEMPLATE_DIR);
+	else if (*exe && snprintf(dir, size, "%s/%s", exe, VR_REL_TEMPLATE_DIR) > 0 && is_dir(dir))
+		return;
+	else if (is_dir(VR_DATA_TEMPLATE_DIR))
+		snprintf(dir, size, "%s", VR_DATA_TEMPLATE_DIR);
+	else
+		snprintf(dir, size, "%s", VR_TEMPLATE_DIR);
+}
+
 int main(int argc, char **argv)
 {
 	vr_modal_threads(0); /* OpenBLAS's pool starts with the library and spins until joined */
@@ -647,8 +680,9 @@ int main(int argc, char **argv)
 	struct vr_template *tpl = NULL;
 	if (!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG))) {
 		struct vr_diag d = {0};
-		const char *dir = getenv("VIBREPORT_TEMPLATES");
-		if (vr_template_load(opt.template_name, dir && *dir ? dir : VR_TEMPLATE_DIR, &tpl, &d)) {
+		char dir[4096];
+		template_dir(dir, sizeof dir);
+		if (vr_template_load(opt.template_name, dir, &tpl, &d)) {
 			print_diag(&d);
 			return vr_exit_code(d.status);
 		}

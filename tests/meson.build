@@ -66,3 +66,12 @@ test('scale-cli', sh, suite: 'cli', env: test_env, timeout: 120,
 
 # not a test: tests/bench/run.sh runs it
 bench_solve = executable('bench-solve', '../tests/bench/bench-solve.c', dependencies: core_dep)
+
+# the installed program without the checkout: plain builds only (an
+# installed sanitized binary is not what users get)
+if not sanitized
+  test('install', sh, suite: 'cli', env: test_env, timeout: 120,
+    args: [files('run-install.sh'), find_program('meson').full_path(), meson.project_build_root(),
+      meson.project_source_root()],
+    depends: vibreport)
+endif

@@ -1,0 +1,41 @@
+#!/bin/sh
+# The installed program needs no checkout (issue 17): meson install into a
+# DESTDIR, the prefix moved elsewhere, then the installed binary, run from
+# another folder with the source's templates out of reach of its lookup,
+# renders an installed example with the installed templates (a marker put
+# into the installed report.yaml shows in the PDF), and every shipped case
+# is among the examples.
+# usage: run-install.sh MESON BUILD_DIR SOURCE_ROOT
+set -u
+meson=$1
+build=$2
+root=$3
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL $*"; }
+"$meson" install -C "$build" --no-rebuild --quiet --destdir "$tmp/d" >"$tmp/log" 2>&1 && ok ||
+	bad "meson install: $(tail -3 "$tmp/log")"
+prefix=$(find "$tmp/d" -path '*/bin/vibreport' | head -1)
+prefix=${prefix%/bin/vibreport}
+[ -n "$prefix" ] && mv "$prefix" "$tmp/moved" && ok || bad "no installed binary under $tmp/d"
+share=$tmp/moved/share
+[ -f "$share/vibreport/templates/report.yaml" ] && [ -f "$share/vibreport/templates/paper.yaml" ] && ok ||
+	bad "templates not installed: $(find "$tmp/moved" | head)"
+for c in "$root"/cases/*.yaml; do
+	[ -f "$share/doc/vibreport/examples/$(basename "$c")" ] || bad "example $(basename "$c") not installed"
+done
+ok
+printf '  - type: paragraph\n    text: INSTALLED-TEMPLATE-MARKER\n' >>"$share/vibreport/templates/report.yaml"
+cd "$tmp" || exit 1
+env -u VIBREPORT_TEMPLATES "$tmp/moved/bin/vibreport" -q -f pdf -o "$tmp/out" \
+	"$share/doc/vibreport/examples/quarter-car.yaml" 2>"$tmp/err" && ok || bad "installed run: $(cat "$tmp/err")"
+pdftotext "$tmp/out/report.pdf" - 2>/dev/null | grep -q INSTALLED-TEMPLATE-MARKER && ok ||
+	bad "the installed binary did not use the installed templates"
+VIBREPORT_TEMPLATES=$root/templates "$tmp/moved/bin/vibreport" -q -f pdf -o "$tmp/out2" \
+	"$share/doc/vibreport/examples/quarter-car.yaml" 2>/dev/null &&
+	! pdftotext "$tmp/out2/report.pdf" - | grep -q INSTALLED-TEMPLATE-MARKER && ok ||
+	bad "VIBREPORT_TEMPLATES is not obeyed"
+echo "install: $pass passed, $fail failed"
+[ "$fail" = 0 ]
