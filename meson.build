@@ -55,7 +55,7 @@ base_lib = static_library('vrbase', files('src/diag.c', 'src/format.c', 'src/uni
   include_directories: inc, dependencies: [m_dep, udunits_dep, threads_dep])
 base_dep = declare_dependency(link_with: base_lib, dependencies: [m_dep, udunits_dep, threads_dep], include_directories: inc)
 
-input_lib = static_library('vrinput', files('src/schema.c', 'src/quantity.c', 'src/prescan.c', 'src/mtx.c', 'src/casewalk.c', 'src/casebody.c', 'src/caseunits.c', 'src/caseexcite.c', 'src/caseanalysis.c', 'src/caseset.c', 'src/case.c'),
+input_lib = static_library('vrinput', files('src/schema.c', 'src/quantity.c', 'src/prescan.c', 'src/mtx.c', 'src/casewalk.c', 'src/casebody.c', 'src/caseunits.c', 'src/caseexcite.c', 'src/caseanalysis.c', 'src/caseset.c', 'src/case.c', 'src/starter.c'),
   include_directories: inc, dependencies: [base_dep, yaml_dep])
 input_dep = declare_dependency(link_with: input_lib, dependencies: [base_dep, yaml_dep])
 

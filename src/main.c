@@ -25,6 +25,7 @@
 #include "analyse.h"
 #include "case.h"
 #include "modal.h"
+#include "starter.h"
 #include "schema.h"
 #include "config.h"
 #include "diag.h"
@@ -89,6 +90,7 @@ static void usage(FILE *f)
 	      "                      springs.k1.stiffness=2e5 (repeatable; paths as study.parameter)\n"
 	      "  -j, --jobs N        with several cases, process N at once (default: the cores)\n"
 	      "      --check         validate and solve, write nothing\n"
+	      "      --init FILE     write a commented starting case (two masses, a force) to FILE\n"
 	      "      --timings       print the wall time of each stage on stderr\n"
 	      "  -q, --quiet         print only errors and warnings\n"
 	      "  -h, --help          show this help and exit\n"
@@ -98,6 +100,36 @@ static void usage(FILE *f)
 	      "input,\n"
 	      "70 internal error, 73 cannot create output, 74 I/O error (the worst case wins).\n",
 	      f);
+}
+
+/* --init FILE: the starting case, all or nothing: written under a
+ * temporary name beside FILE and linked to FILE, which must not exist
+ * (link() refuses an existing name, so nothing is ever overwritten). */
+static int init_case(const char *path, bool quiet)
+{
+	const char *base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
+	char stem[128], text[8192], tmp[4200];
+	snprintf(stem, sizeof stem, "%s", base);
+	char *dot = strrchr(stem, '.');
+	if (dot && (!strcmp(dot, ".yaml") || !strcmp(dot, ".yml")))
+		*dot = 0;
+	size_t len = vr_starter_case(stem, text, sizeof text);
+	snprintf(tmp, sizeof tmp, "%.*s.init-XXXXXX", (int)(base - path), path);
+	int fd = mkstemp(tmp), e = 0;
+	if (fd < 0 || write(fd, text, len) != (ssize_t)len || fsync(fd) || close(fd) || link(tmp, path))
+		e = errno;
+	if (fd >= 0)
+		unlink(tmp);
+	if (e) {
+		fprintf(stderr,
+			"%s: error: cannot write the starting case: %s (expected a new file in a folder one can "
+			"write)\n",
+			path, strerror(e));
+		return vr_exit_code(VR_E_CANTCREAT);
+	}
+	if (!quiet)
+		printf("%s: wrote a starting case; run vibreport %s\n", path, path);
+	return 0;
 }
 
 /* s on stderr with what a terminal would act on escaped: C0 controls and
@@ -472,19 +504,13 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 static int parse_options(int argc, char **argv, struct options *opt)
 {
 	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"format", required_argument, NULL, 'f'},
-		{"check", no_argument, NULL, 'c'},
-		{"quiet", no_argument, NULL, 'q'},
-		{"help", no_argument, NULL, 'h'},
-		{"version", no_argument, NULL, 'V'},
-		{"template", required_argument, NULL, 't'},
-		{"dpi", required_argument, NULL, 'd'},
-		{"strict", no_argument, NULL, 's'},
-		{"jobs", required_argument, NULL, 'j'},
-		{"timings", no_argument, NULL, 'T'},
-		{"set", required_argument, NULL, 'S'},
-		{NULL, 0, NULL, 0},
+		{"output", required_argument, NULL, 'o'},   {"format", required_argument, NULL, 'f'},
+		{"check", no_argument, NULL, 'c'},	    {"quiet", no_argument, NULL, 'q'},
+		{"help", no_argument, NULL, 'h'},	    {"version", no_argument, NULL, 'V'},
+		{"template", required_argument, NULL, 't'}, {"dpi", required_argument, NULL, 'd'},
+		{"strict", no_argument, NULL, 's'},	    {"jobs", required_argument, NULL, 'j'},
+		{"timings", no_argument, NULL, 'T'},	    {"set", required_argument, NULL, 'S'},
+		{"init", required_argument, NULL, 'I'},	    {NULL, 0, NULL, 0},
 	};
 	*opt = (struct options){.template_name = "report", .dpi = 150};
 	for (size_t i = 0; i < NFORMATS; i++)
@@ -547,6 +573,8 @@ static int parse_options(int argc, char **argv, struct options *opt)
 			}
 			break;
 		}
+		case 'I':
+			return init_case(optarg, opt->quiet);
 		case 'h':
 			usage(stdout);
 			return 0;

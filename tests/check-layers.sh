@@ -9,7 +9,7 @@ src=$1
 layer_of() {
 	case $1 in
 	diag | format | cplx | units) echo 0 ;;
-	case | casewalk | casebody | caseunits | caseexcite | caseanalysis | caseset | mtx | schema | prescan | quantity) echo 1 ;;
+	case | casewalk | casebody | caseunits | caseexcite | caseanalysis | caseset | mtx | schema | prescan | quantity | starter) echo 1 ;;
 	model | modal | response | sweep | critical | transient | measures | reference | elements | cmodes | refnote | results) echo 2 ;;
 	output | export) echo 3 ;;
 	analyse) echo 4 ;;

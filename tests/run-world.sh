@@ -189,6 +189,16 @@ sed 's/text: Precautionary measures/text: Measures for ${title} \& co/; s/text: 
 	! grep -a "/Title" "$tmp/o24/report.pdf" | grep -q '\${\|&amp;' && ok ||
 	bad "bookmarks: $(grep -a /Title "$tmp/o24/report.pdf" | tr '\n' ' ')"
 
+# --init writes a starting case that runs as written (no warning), and
+# never replaces a file: a second --init is refused, the first file kept
+"$prog" -q --init "$tmp/start.yaml" && "$prog" --check "$tmp/start.yaml" >/dev/null 2>"$tmp/err" && [ ! -s "$tmp/err" ] &&
+	grep -q "^# start: a starting case" "$tmp/start.yaml" && ok || bad "--init: $(cat "$tmp/err")"
+echo "# mine" >"$tmp/mine.yaml"
+"$prog" -q --init "$tmp/mine.yaml" 2>"$tmp/err"
+code=$?
+[ $code = 73 ] && [ "$(cat "$tmp/mine.yaml")" = "# mine" ] && ! ls -a "$tmp" | grep -q "init-" && ok ||
+	bad "--init over a file: exit $code, $(cat "$tmp/err")"
+
 # a CSV that would fill the disk is refused before a byte is written
 sed 's/samples: 400000/samples: 1000000/' "$long" >"$tmp/huge.yaml"
 start=$(date +%s)
