@@ -89,6 +89,7 @@ core_dep = declare_dependency(dependencies: [pipeline_dep, render_dep])
 fontconfig_dep = dependency('fontconfig')
 vibreport = executable('vibreport', 'src/main.c', dependencies: [core_dep, fontconfig_dep], install: true)
 install_subdir('templates', install_dir: get_option('datadir') / 'vibreport', strip_directory: false)
+install_man('docs/vibreport.1')
 # the shipped cases as examples (tests/run-install.sh checks that none is missing)
 install_data(files(
   'cases/building-kip-inch.yaml',

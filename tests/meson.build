@@ -75,3 +75,8 @@ if not sanitized
       meson.project_source_root()],
     depends: vibreport)
 endif
+
+# vibreport(1): well-formed, in step with --help
+test('man-page', sh, suite: 'cli', env: test_env,
+  args: [files('run-man.sh'), vibreport.full_path(), meson.project_source_root()],
+  depends: vibreport)

@@ -1,0 +1,31 @@
+#!/bin/sh
+# vibreport(1) is well-formed roff (groff's warnings, man's when man-db is
+# there) and in step with --help: every long option and every exit code of
+# one is in the other.
+# usage: run-man.sh VIBREPORT SOURCE_ROOT
+set -u
+prog=$1
+page=$2/docs/vibreport.1
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL $*"; }
+w=$(groff -man -ww -z "$page" 2>&1)
+[ -z "$w" ] && ok || bad "groff warns: $w"
+if command -v man >/dev/null; then
+	w=$(MANWIDTH=80 man --warnings -l -E UTF-8 "$page" 2>&1 >/dev/null)
+	[ -z "$w" ] && ok || bad "man warns: $w"
+fi
+help=$("$prog" --help)
+for o in $(echo "$help" | grep -o -- '--[a-z][a-z-]*' | sort -u); do
+	grep -q -- "$(echo "$o" | sed 's/-/\\\\-/g')" "$page" || bad "--help's $o is not in vibreport(1)"
+done
+ok
+for o in $(sed -n '/^\.SH OPTIONS/,/^\.SH /p' "$page" | grep -o '\\-\\-[a-z][a-z-]*' | sed 's/\\//g' | sort -u); do
+	echo "$help" | grep -q -- "$o" || bad "vibreport(1)'s $o is not in --help"
+done
+ok
+codes_help=$(echo "$help" | sed -n '/^Exit status/,$p' | grep -o '[0-9][0-9]* [a-zA-Z]' | cut -d' ' -f1 | sort -n | tr '\n' ' ')
+codes_man=$(sed -n '/^\.SH EXIT STATUS/,/^\.SH /p' "$page" | sed -n 's/^\.B \([0-9][0-9]*\)$/\1/p' | sort -n | tr '\n' ' ')
+[ "$codes_help" = "$codes_man" ] && ok || bad "exit codes: --help '$codes_help', vibreport(1) '$codes_man'"
+echo "man: $pass passed, $fail failed"
+[ "$fail" = 0 ]
