@@ -24,6 +24,7 @@
 
 #include "analyse.h"
 #include "case.h"
+#include "junit.h"
 #include "modal.h"
 #include "starter.h"
 #include "schema.h"
@@ -68,6 +69,8 @@ struct options {
 	unsigned plan;		       /* VR_NEED_* the template shows */
 	const char *sets[64];	       /* --set PATH=VALUE, in order */
 	size_t nsets;
+	const char *junit;     /* --junit FILE, or NULL */
+	char junit_part[4200]; /* FILE.PID: each case's suite goes to FILE.PID.INDEX first */
 };
 
 static void usage(FILE *f)
@@ -91,6 +94,7 @@ static void usage(FILE *f)
 	      "  -j, --jobs N        with several cases, process N at once (default: the cores)\n"
 	      "      --check         validate and solve, write nothing\n"
 	      "      --init FILE     write a commented starting case (two masses, a force) to FILE\n"
+	      "      --junit FILE    the reference values and numerical checks as JUnit XML\n"
 	      "      --timings       print the wall time of each stage on stderr\n"
 	      "  -q, --quiet         print only errors and warnings\n"
 	      "  -h, --help          show this help and exit\n"
@@ -326,8 +330,25 @@ static void print_summary(const struct options *opt, const char *path, const cha
 		       ref->count[VR_REF_MISMATCH], ref->count[VR_REF_NOT_COMPARABLE]);
 }
 
-static enum vr_status run_case(const struct options *opt, const char *path, bool several)
+/* Case index's JUnit suite, into FILE.PID.INDEX for run_all to gather. */
+static void junit_part(const struct options *opt, size_t index, const char *path, const struct vr_run *run,
+		       const struct vr_diag *d, double seconds)
 {
+	char part[4300];
+	snprintf(part, sizeof part, "%s.%zu", opt->junit_part, index);
+	FILE *f = fopen(part, "wx");
+	if (!f)
+		return; /* gathered as a case without a result */
+	if (run)
+		vr_junit_suite(f, &run->r, seconds);
+	else
+		vr_junit_error(f, path, d);
+	fclose(f);
+}
+
+static enum vr_status run_case(const struct options *opt, const char *path, bool several, size_t index)
+{
+	double start = vr_analyse_wall();
 	struct vr_diag d = {0};
 	struct vr_run *run = NULL;
 	char dir[4096];
@@ -348,6 +369,8 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		report = vr_analyse_wall() - t0 - data;
 	}
 	print_warnings(&d);
+	if (opt->junit)
+		junit_part(opt, index, path, s ? NULL : run, &d, vr_analyse_wall() - start);
 	if (s) {
 		print_diag(&d);
 	} else {
@@ -447,7 +470,7 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 	jobs = jobs > MAX_KIDS ? MAX_KIDS : jobs;
 	if (jobs <= 1 || ncases == 1) {
 		for (size_t i = 0; i < ncases; i++) {
-			int code = vr_exit_code(run_case(opt, cases[i], several));
+			int code = vr_exit_code(run_case(opt, cases[i], several, i));
 			worst = code > worst ? code : worst;
 		}
 		return worst;
@@ -462,13 +485,13 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 			if (pid == 0) {
 				for (int k = 0; k < MAX_KIDS; k++)
 					kids[k] = 0; /* the siblings are not this child's */
-				int code = vr_exit_code(run_case(opt, cases[i], several));
+				int code = vr_exit_code(run_case(opt, cases[i], several, i));
 				fflush(stdout); /* _exit flushes nothing: "wrote ..." would be lost in a pipe */
 				fflush(stderr);
 				_exit(code);
 			}
 			if (pid < 0) { /* no process to spare: do it here */
-				int code = vr_exit_code(run_case(opt, cases[i], several));
+				int code = vr_exit_code(run_case(opt, cases[i], several, i));
 				worst = code > worst ? code : worst;
 			} else {
 				for (int k = 0; k < MAX_KIDS; k++)
@@ -499,18 +522,62 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 	return worst;
 }
 
+/* --junit FILE: the cases' suites in case order under <testsuites>, written
+ * under a temporary name and renamed; a case that left none (killed) is a
+ * suite in error.  The parts are removed either way. */
+static int junit_gather(const struct options *opt, char **cases, size_t ncases)
+{
+	char tmp[4300], part[4300], buf[8192];
+	snprintf(tmp, sizeof tmp, "%s.tmp", opt->junit_part);
+	FILE *f = fopen(tmp, "w");
+	if (f)
+		fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"vibreport\">\n", f);
+	for (size_t i = 0; i < ncases; i++) {
+		snprintf(part, sizeof part, "%s.%zu", opt->junit_part, i);
+		FILE *p = fopen(part, "r");
+		size_t n;
+		while (f && p && (n = fread(buf, 1, sizeof buf, p)) > 0)
+			fwrite(buf, 1, n, f);
+		if (f && !p) {
+			struct vr_diag d = {.status = VR_E_INTERNAL};
+			snprintf(d.msg, sizeof d.msg, "the run ended without a result (expected it to finish)");
+			vr_junit_error(f, cases[i], &d);
+		}
+		if (p)
+			fclose(p);
+		unlink(part);
+	}
+	if (f)
+		fputs("</testsuites>\n", f);
+	if (!f || ferror(f) | fclose(f) || rename(tmp, opt->junit)) {
+		fprintf(stderr, "%s: error: cannot write the JUnit file: %s (expected a folder one can write)\n",
+			opt->junit, strerror(errno));
+		unlink(tmp);
+		return vr_exit_code(VR_E_CANTCREAT);
+	}
+	return 0;
+}
+
 /* The command line into opt: -1 to go on, else the exit code (help and
  * version print and exit 0). */
 static int parse_options(int argc, char **argv, struct options *opt)
 {
 	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},   {"format", required_argument, NULL, 'f'},
-		{"check", no_argument, NULL, 'c'},	    {"quiet", no_argument, NULL, 'q'},
-		{"help", no_argument, NULL, 'h'},	    {"version", no_argument, NULL, 'V'},
-		{"template", required_argument, NULL, 't'}, {"dpi", required_argument, NULL, 'd'},
-		{"strict", no_argument, NULL, 's'},	    {"jobs", required_argument, NULL, 'j'},
-		{"timings", no_argument, NULL, 'T'},	    {"set", required_argument, NULL, 'S'},
-		{"init", required_argument, NULL, 'I'},	    {NULL, 0, NULL, 0},
+		{"output", required_argument, NULL, 'o'},
+		{"format", required_argument, NULL, 'f'},
+		{"check", no_argument, NULL, 'c'},
+		{"quiet", no_argument, NULL, 'q'},
+		{"help", no_argument, NULL, 'h'},
+		{"version", no_argument, NULL, 'V'},
+		{"template", required_argument, NULL, 't'},
+		{"dpi", required_argument, NULL, 'd'},
+		{"strict", no_argument, NULL, 's'},
+		{"jobs", required_argument, NULL, 'j'},
+		{"timings", no_argument, NULL, 'T'},
+		{"set", required_argument, NULL, 'S'},
+		{"init", required_argument, NULL, 'I'},
+		{"junit", required_argument, NULL, 'J'},
+		{NULL, 0, NULL, 0},
 	};
 	*opt = (struct options){.template_name = "report", .dpi = 150};
 	for (size_t i = 0; i < NFORMATS; i++)
@@ -575,6 +642,10 @@ static int parse_options(int argc, char **argv, struct options *opt)
 		}
 		case 'I':
 			return init_case(optarg, opt->quiet);
+		case 'J':
+			opt->junit = optarg;
+			snprintf(opt->junit_part, sizeof opt->junit_part, "%s.%ld", optarg, (long)getpid());
+			break;
 		case 'h':
 			usage(stdout);
 			return 0;
@@ -718,6 +789,10 @@ int main(int argc, char **argv)
 	opt.tpl = tpl;
 	opt.plan = vr_template_plan(tpl);
 	int worst = run_all(&opt, argv + optind, (size_t)(argc - optind));
+	if (opt.junit) {
+		int jcode = junit_gather(&opt, argv + optind, (size_t)(argc - optind));
+		worst = jcode > worst ? jcode : worst;
+	}
 	vr_template_free(tpl);
 	return worst;
 }

@@ -80,3 +80,8 @@ endif
 test('man-page', sh, suite: 'cli', env: test_env,
   args: [files('run-man.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
+
+# --junit: the common JUnit shape, counts against reference_summary
+test('junit', sh, suite: 'cli', env: test_env,
+  args: [files('run-junit.sh'), vibreport.full_path(), meson.project_source_root()],
+  depends: vibreport)

@@ -1,0 +1,49 @@
+#!/bin/sh
+# --junit (issue 17): a batch of a case with reference values, one without
+# and a bad case, two at a time; the file has the common JUnit shape
+# (testsuites / testsuite / testcase with failure, skipped or error), one
+# suite per case in case order, counts that agree with its test cases and
+# with results.json's reference_summary, the bad case as an error with its
+# diagnostic; nothing of the parts is left.
+# usage: run-junit.sh VIBREPORT SOURCE_ROOT
+set -u
+prog=$1
+root=$2
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL $*"; }
+cp "$root/cases/lathe.yaml" "$root/cases/quarter-car.yaml" "$root/tests/bad/bad-phase.yaml" "$tmp/"
+"$prog" -q -j 2 -f json -o "$tmp/out" --junit "$tmp/ci.xml" "$tmp/lathe.yaml" "$tmp/quarter-car.yaml" \
+	"$tmp/bad-phase.yaml" 2>/dev/null
+code=$?
+[ $code = 65 ] && ok || bad "exit $code (expected 65, the bad case)"
+[ "$(ls "$tmp" | grep -c 'ci\.xml\.')" = 0 ] && ok || bad "parts left: $(ls "$tmp")"
+python3 - "$tmp" <<'PY' && ok || bad "the JUnit file"
+import json, sys, xml.etree.ElementTree as ET
+tmp = sys.argv[1]
+root = ET.parse(tmp + "/ci.xml").getroot()
+assert root.tag == "testsuites", root.tag
+suites = root.findall("testsuite")
+assert [s.get("name").split("/")[-1] for s in suites] == ["lathe.yaml", "quarter-car.yaml", "bad-phase.yaml"], suites
+for s in suites:
+    cases = s.findall("testcase")
+    assert all(c.get("name") and c.get("classname") for c in cases)
+    assert int(s.get("tests")) == len(cases), s.get("name")
+    for kind, key in (("failure", "failures"), ("skipped", "skipped"), ("error", "errors")):
+        got = sum(1 for c in cases for _ in c.findall(kind))
+        assert int(s.get(key)) == got, (s.get("name"), key, got)
+        assert all(e.get("message") for c in cases for e in c.findall(kind))
+lathe = json.load(open(tmp + "/out/lathe/results.json"))["reference_summary"]
+refs = [c for c in suites[0].findall("testcase") if c.get("classname") == "reference"]
+assert len(refs) == lathe["ok"] + lathe["mismatch"] + lathe["not_comparable"], len(refs)
+assert sum(1 for c in refs if c.find("failure") is not None) == lathe["mismatch"] == 3
+assert sum(1 for c in refs if c.find("skipped") is not None) == lathe["not_comparable"]
+checks = [c for c in suites[1].findall("testcase") if c.get("classname") == "checks"]
+assert len(checks) >= 4 and all(c.find("failure") is None for c in checks), len(checks)
+err = suites[2].find("testcase/error")
+assert err is not None and "bad-phase.yaml:11:36: error: force phase" in err.get("message"), err
+PY
+echo "junit: $pass passed, $fail failed"
+[ "$fail" = 0 ]
