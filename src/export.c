@@ -33,7 +33,7 @@ static void indent(struct jw *w)
 		fputs("  ", w->f);
 }
 
-static void str(FILE *f, const char *s)
+void vr_export_json_string(FILE *f, const char *s)
 {
 	fputc('"', f);
 	for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
@@ -52,6 +52,11 @@ static void str(FILE *f, const char *s)
 		}
 	}
 	fputc('"', f);
+}
+
+static void str(FILE *f, const char *s)
+{
+	vr_export_json_string(f, s);
 }
 
 /* Start a member (key may be NULL inside arrays). */

@@ -5,6 +5,7 @@
  * file succeeded.  This is the only file that prints or exits.
  */
 #include <errno.h>
+#include <stdarg.h>
 #include <getopt.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -24,6 +25,7 @@
 
 #include "analyse.h"
 #include "case.h"
+#include "export.h"
 #include "junit.h"
 #include "modal.h"
 #include "starter.h"
@@ -95,6 +97,7 @@ static void usage(FILE *f)
 	      "      --check         validate and solve, write nothing\n"
 	      "      --init FILE     write a commented starting case (two masses, a force) to FILE\n"
 	      "      --junit FILE    the reference values and numerical checks as JUnit XML\n"
+	      "      --diagnostics FORMAT  errors and warnings as text (default) or json, one object a line\n"
 	      "      --timings       print the wall time of each stage on stderr\n"
 	      "  -q, --quiet         print only errors and warnings\n"
 	      "  -h, --help          show this help and exit\n"
@@ -104,6 +107,21 @@ static void usage(FILE *f)
 	      "input,\n"
 	      "70 internal error, 73 cannot create output, 74 I/O error (the worst case wins).\n",
 	      f);
+}
+
+static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg);
+
+/* An error of the program itself (file NULL) or about a file, worded as
+ * printf does, said as every diagnostic is. */
+static void error_line(const char *file, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void error_line(const char *file, const char *fmt, ...)
+{
+	char msg[1024];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	put_line(file, 0, 0, "error", msg);
 }
 
 /* --init FILE: the starting case, all or nothing: written under a
@@ -125,10 +143,8 @@ static int init_case(const char *path, bool quiet)
 	if (fd >= 0)
 		unlink(tmp);
 	if (e) {
-		fprintf(stderr,
-			"%s: error: cannot write the starting case: %s (expected a new file in a folder one can "
-			"write)\n",
-			path, strerror(e));
+		error_line(path, "cannot write the starting case: %s (expected a new file in a folder one can write)",
+			   strerror(e));
 		return vr_exit_code(VR_E_CANTCREAT);
 	}
 	if (!quiet)
@@ -155,8 +171,52 @@ static void put_safe(const char *s)
 }
 
 /* One diagnostic line: FILE:LINE:COL: KIND: message, every part escaped. */
+/* --diagnostics=json: one JSON object a line, for editors and tools.  Set
+ * once from the command line before anything is said; main's own, as the
+ * signal handler's children are. */
+static bool json_diagnostics;
+
+/* A diagnostic as a JSON line: the message's last parenthesised part (the
+ * "(expected ...)" of every error) is its hint. */
+static void put_json(const char *file, size_t line, size_t col, const char *kind, const char *msg)
+{
+	char what[1024], hint[1024] = "";
+	snprintf(what, sizeof what, "%s", msg);
+	size_t n = strlen(what), depth = 0;
+	for (size_t i = n; n > 1 && what[n - 1] == ')' && i-- > 0;) {
+		depth += what[i] == ')';
+		depth -= what[i] == '(';
+		if (depth == 0 && i > 0 && what[i - 1] == ' ') {
+			snprintf(hint, sizeof hint, "%.*s", (int)(n - i - 2), what + i + 1);
+			what[i - 1] = 0;
+			break;
+		}
+	}
+	fputs("{\"file\": ", stderr);
+	if (file && *file)
+		vr_export_json_string(stderr, file);
+	else
+		fputs("null", stderr);
+	if (file && *file && line)
+		fprintf(stderr, ", \"line\": %zu, \"column\": %zu", line, col);
+	else
+		fputs(", \"line\": null, \"column\": null", stderr);
+	fprintf(stderr, ", \"severity\": \"%s\", \"message\": ", kind);
+	vr_export_json_string(stderr, what);
+	fputs(", \"hint\": ", stderr);
+	if (*hint)
+		vr_export_json_string(stderr, hint);
+	else
+		fputs("null", stderr);
+	fputs("}\n", stderr);
+}
+
 static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg)
 {
+	if (json_diagnostics) {
+		put_json(file, line, col, kind, msg);
+		return;
+	}
 	put_safe(file && *file ? file : "vibreport");
 	if (file && *file && line)
 		fprintf(stderr, ":%zu:%zu", line, col);
@@ -180,11 +240,10 @@ static bool parse_formats(const char *list, unsigned *out)
 		while (i < NFORMATS && !(strlen(formats[i].name) == len && !strncmp(formats[i].name, p, len)))
 			i++;
 		if (i == NFORMATS) {
-			fprintf(stderr, "vibreport: error: unknown format '%.*s' (expected a comma list of", (int)len,
-				p);
+			char names[64] = "";
 			for (size_t j = 0; j < NFORMATS; j++)
-				fprintf(stderr, " %s", formats[j].name);
-			fputs(")\n", stderr);
+				snprintf(names + strlen(names), sizeof names - strlen(names), " %s", formats[j].name);
+			error_line(NULL, "unknown format '%.*s' (expected a comma list of%s)", (int)len, p, names);
 			return false;
 		}
 		*out |= formats[i].bit;
@@ -193,7 +252,7 @@ static bool parse_formats(const char *list, unsigned *out)
 			p++;
 	}
 	if (!*out) {
-		fputs("vibreport: error: empty format list (expected e.g. json,csv)\n", stderr);
+		error_line(NULL, "empty format list (expected e.g. json,csv)");
 		return false;
 	}
 	return true;
@@ -379,8 +438,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		print_summary(opt, path, dir, run);
 		if (opt->strict && run->ref && run->ref->count[VR_REF_MISMATCH]) {
 			size_t bad = run->ref->count[VR_REF_MISMATCH];
-			fprintf(stderr, "%s: error: %zu reference value%s mismatched (--strict)\n", path, bad,
-				bad == 1 ? "" : "s");
+			error_line(path, "%zu reference value%s mismatched (--strict)", bad, bad == 1 ? "" : "s");
 			s = VR_E_STRICT;
 		}
 	}
@@ -434,10 +492,10 @@ static bool distinct_folders(const struct options *opt, char **cases, size_t nca
 			output_dir(opt, cases[i], true, a, sizeof a);
 			output_dir(opt, cases[j], true, b, sizeof b);
 			if (!strcmp(a, b)) {
-				fprintf(stderr,
-					"vibreport: error: %s and %s would both write %s/ (expected case files of "
-					"different names, or one run each with its own -o)\n",
-					cases[j], cases[i], a);
+				error_line(NULL,
+					   "%s and %s would both write %s/ (expected case files of different names, or "
+					   "one run each with its own -o)",
+					   cases[j], cases[i], a);
 				return false;
 			}
 		}
@@ -451,8 +509,8 @@ static int child_code(int status, const char *path)
 	if (WIFEXITED(status))
 		return WEXITSTATUS(status);
 	if (WIFSIGNALED(status))
-		fprintf(stderr, "%s: error: killed by signal %d (%s) (expected the run to finish)\n", path,
-			WTERMSIG(status), strsignal(WTERMSIG(status)));
+		error_line(path, "killed by signal %d (%s) (expected the run to finish)", WTERMSIG(status),
+			   strsignal(WTERMSIG(status)));
 	return vr_exit_code(VR_E_INTERNAL);
 }
 
@@ -550,8 +608,8 @@ static int junit_gather(const struct options *opt, char **cases, size_t ncases)
 	if (f)
 		fputs("</testsuites>\n", f);
 	if (!f || ferror(f) | fclose(f) || rename(tmp, opt->junit)) {
-		fprintf(stderr, "%s: error: cannot write the JUnit file: %s (expected a folder one can write)\n",
-			opt->junit, strerror(errno));
+		error_line(opt->junit, "cannot write the JUnit file: %s (expected a folder one can write)",
+			   strerror(errno));
 		unlink(tmp);
 		return vr_exit_code(VR_E_CANTCREAT);
 	}
@@ -577,6 +635,7 @@ static int parse_options(int argc, char **argv, struct options *opt)
 		{"set", required_argument, NULL, 'S'},
 		{"init", required_argument, NULL, 'I'},
 		{"junit", required_argument, NULL, 'J'},
+		{"diagnostics", required_argument, NULL, 'D'},
 		{NULL, 0, NULL, 0},
 	};
 	*opt = (struct options){.template_name = "report", .dpi = 150};
@@ -589,7 +648,7 @@ static int parse_options(int argc, char **argv, struct options *opt)
 		switch (ch) {
 		case 'o':
 			if (!*optarg) {
-				fprintf(stderr, "vibreport: error: -o '' names no folder (expected a folder path)\n");
+				error_line(NULL, "-o '' names no folder (expected a folder path)");
 				return vr_exit_code(VR_E_USAGE);
 			}
 			opt->output = optarg;
@@ -607,8 +666,7 @@ static int parse_options(int argc, char **argv, struct options *opt)
 		case 'd': {
 			const char *why;
 			if (!vr_schema_parse_number(optarg, &opt->dpi, &why) || opt->dpi < 36 || opt->dpi > 1200) {
-				fprintf(stderr, "vibreport: error: --dpi '%s' (expected a number from 36 to 1200)\n",
-					optarg);
+				error_line(NULL, "--dpi '%s' (expected a number from 36 to 1200)", optarg);
 				return vr_exit_code(VR_E_USAGE);
 			}
 			break;
@@ -624,7 +682,7 @@ static int parse_options(int argc, char **argv, struct options *opt)
 			break;
 		case 'S':
 			if (opt->nsets == sizeof opt->sets / sizeof opt->sets[0]) {
-				fprintf(stderr, "vibreport: error: more than 64 --set options (expected fewer)\n");
+				error_line(NULL, "more than 64 --set options (expected fewer)");
 				return vr_exit_code(VR_E_USAGE);
 			}
 			opt->sets[opt->nsets++] = optarg;
@@ -634,14 +692,19 @@ static int parse_options(int argc, char **argv, struct options *opt)
 			errno = 0;
 			opt->jobs = strtol(optarg, &end, 10);
 			if (*end || errno || opt->jobs < 1 || opt->jobs > 1024) {
-				fprintf(stderr, "vibreport: error: -j '%s' (expected a whole number from 1 to 1024)\n",
-					optarg);
+				error_line(NULL, "-j '%s' (expected a whole number from 1 to 1024)", optarg);
 				return vr_exit_code(VR_E_USAGE);
 			}
 			break;
 		}
 		case 'I':
 			return init_case(optarg, opt->quiet);
+		case 'D': /* taken before the options are read (main), so that their errors come out in it too */
+			if (strcmp(optarg, "json") && strcmp(optarg, "text")) {
+				error_line(NULL, "--diagnostics '%s' (expected text or json)", optarg);
+				return vr_exit_code(VR_E_USAGE);
+			}
+			break;
 		case 'J':
 			opt->junit = optarg;
 			snprintf(opt->junit_part, sizeof opt->junit_part, "%s.%ld", optarg, (long)getpid());
@@ -655,17 +718,15 @@ static int parse_options(int argc, char **argv, struct options *opt)
 			       vr_modal_blas(), VR_BLAS);
 			return 0;
 		case ':':
-			fprintf(stderr, "vibreport: error: option '%s' needs a value (see vibreport --help)\n",
-				argv[optind - 1]);
+			error_line(NULL, "option '%s' needs a value (see vibreport --help)", argv[optind - 1]);
 			return vr_exit_code(VR_E_USAGE);
 		default:
-			fprintf(stderr, "vibreport: error: unknown option '%s' (see vibreport --help)\n",
-				argv[optind - 1]);
+			error_line(NULL, "unknown option '%s' (see vibreport --help)", argv[optind - 1]);
 			return vr_exit_code(VR_E_USAGE);
 		}
 	}
 	if (optind == argc) {
-		fputs("vibreport: error: no case file given (expected vibreport [OPTIONS] CASE.yaml...)\n", stderr);
+		error_line(NULL, "no case file given (expected vibreport [OPTIONS] CASE.yaml...)");
 		usage(stderr);
 		return vr_exit_code(VR_E_USAGE);
 	}
@@ -682,10 +743,10 @@ static bool address_space_enough(bool draws)
 	unsigned long long need = (draws ? 560ULL : 384ULL) << 20;
 	if (getrlimit(RLIMIT_AS, &rl) || rl.rlim_cur == RLIM_INFINITY || (unsigned long long)rl.rlim_cur >= need)
 		return true;
-	fprintf(stderr,
-		"vibreport: error: address space is limited to %llu MiB (ulimit -v), below the %llu MiB a run "
-		"needs (expected a larger limit: the BLAS and the renderer reserve their buffers up front)\n",
-		(unsigned long long)rl.rlim_cur >> 20, need >> 20);
+	error_line(NULL,
+		   "address space is limited to %llu MiB (ulimit -v), below the %llu MiB a run needs (expected a "
+		   "larger limit: the BLAS and the renderer reserve their buffers up front)",
+		   (unsigned long long)rl.rlim_cur >> 20, need >> 20);
 	return false;
 }
 
@@ -706,9 +767,8 @@ static bool fonts_usable(void)
 		FcPatternDestroy(p);
 	if (n > 0)
 		return true;
-	fprintf(stderr, "vibreport: error: no font to draw with: fontconfig finds none (expected fonts-dejavu-core "
-			"installed and FONTCONFIG_FILE, if set, naming a config with fonts; -f json,csv needs no "
-			"font)\n");
+	error_line(NULL, "no font to draw with: fontconfig finds none (expected fonts-dejavu-core installed and "
+			 "FONTCONFIG_FILE, if set, naming a config with fonts; -f json,csv needs no font)");
 	return false;
 }
 
@@ -747,6 +807,11 @@ static void template_dir(char *dir, size_t size)
 int main(int argc, char **argv)
 {
 	vr_modal_threads(0); /* OpenBLAS's pool starts with the library and spins until joined */
+	for (int i = 1; i < argc && strcmp(argv[i], "--"); i++)
+		if (!strncmp(argv[i], "--diagnostics", 13))
+			json_diagnostics =
+				!strcmp(argv[i], "--diagnostics=json") ||
+				(!strcmp(argv[i], "--diagnostics") && i + 1 < argc && !strcmp(argv[i + 1], "json"));
 	struct options opt;
 	int code = parse_options(argc, argv, &opt);
 	if (code >= 0)
@@ -759,10 +824,10 @@ int main(int argc, char **argv)
 		errno = 0;
 		long long v = strtoll(sde, &end, 10);
 		if (errno || *end || v < 0 || v > 253402300799LL) { /* a PDF date has four digits of year */
-			fprintf(stderr,
-				"vibreport: error: SOURCE_DATE_EPOCH '%.40s' is not a time (expected whole seconds "
-				"since 1970-01-01 UTC, up to the end of 9999)\n",
-				sde);
+			error_line(NULL,
+				   "SOURCE_DATE_EPOCH '%.40s' is not a time (expected whole seconds since 1970-01-01 "
+				   "UTC, up to the end of 9999)",
+				   sde);
 			return vr_exit_code(VR_E_USAGE);
 		}
 		opt.when = v;

@@ -85,3 +85,8 @@ test('man-page', sh, suite: 'cli', env: test_env,
 test('junit', sh, suite: 'cli', env: test_env,
   args: [files('run-junit.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
+
+# --diagnostics=json: every bad case's error as JSON, the same text put back
+test('diagnostics-json', sh, suite: 'cli', env: test_env, timeout: 120,
+  args: [files('run-diagnostics.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad'],
+  depends: vibreport)

@@ -1,0 +1,41 @@
+#!/bin/sh
+# --diagnostics=json (issue 17): for every bad case the error is one JSON
+# line whose file, line, column, message and hint put back together are
+# the text diagnostic exactly; a warning keeps its severity; an option
+# error before any case comes out as JSON too.
+# usage: run-diagnostics.sh VIBREPORT BAD_DIR
+set -u
+prog=$1
+dir=$2
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL $*"; }
+cd "$dir" || exit 1
+for f in *.yaml; do
+	"$prog" --check "$f" >/dev/null 2>"$tmp/$f.text"
+	"$prog" --diagnostics=json --check "$f" >/dev/null 2>"$tmp/$f.json"
+done
+python3 - "$tmp" *.yaml <<'PY' && ok || bad "the JSON diagnostics"
+import json, sys
+bad = 0
+for f in sys.argv[2:]:
+    text = [l.rstrip("\n") for l in open(sys.argv[1] + "/" + f + ".text", encoding="utf-8", errors="replace")]
+    objs = [json.loads(l) for l in open(sys.argv[1] + "/" + f + ".json", encoding="utf-8")]
+    ok = len(text) == len(objs) and len(objs) > 0
+    for t, o in zip(text, objs):
+        ok &= set(o) == {"file", "line", "column", "severity", "message", "hint"}
+        where = (o["file"] or "vibreport") + (":%d:%d" % (o["line"], o["column"]) if o["line"] else "")
+        msg = o["message"] + (" (%s)" % o["hint"] if o["hint"] is not None else "")
+        ok &= "%s: %s: %s" % (where, o["severity"], msg) == t
+    if not ok:
+        bad += 1
+        print("FAIL", f, text, objs)
+sys.exit(1 if bad else 0)
+PY
+"$prog" --diagnostics=json -j x a.yaml 2>"$tmp/opt" >/dev/null
+python3 -c 'import json,sys; o=json.loads(open(sys.argv[1]).read()); assert o["severity"]=="error" and o["hint"].startswith("expected a whole number"), o' "$tmp/opt" &&
+	ok || bad "an option error: $(cat "$tmp/opt")"
+echo "diagnostics: $pass passed, $fail failed"
+[ "$fail" = 0 ]
