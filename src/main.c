@@ -72,6 +72,7 @@ struct options {
 	const char *sets[64];	       /* --set PATH=VALUE, in order */
 	size_t nsets;
 	const char *junit;     /* --junit FILE, or NULL */
+	const char *figures;   /* --figures LIST, or NULL: the template's */
 	char junit_part[4200]; /* FILE.PID: each case's suite goes to FILE.PID.INDEX first */
 };
 
@@ -98,6 +99,7 @@ static void usage(FILE *f)
 	      "      --init FILE     write a commented starting case (two masses, a force) to FILE\n"
 	      "      --junit FILE    the reference values and numerical checks as JUnit XML\n"
 	      "      --diagnostics FORMAT  errors and warnings as text (default) or json, one object a line\n"
+	      "      --figures LIST  only these figures, in the report and as files (e.g. modes,frequency_response)\n"
 	      "      --timings       print the wall time of each stage on stderr\n"
 	      "  -q, --quiet         print only errors and warnings\n"
 	      "  -h, --help          show this help and exit\n"
@@ -357,7 +359,8 @@ static enum vr_status write_outputs(const struct options *opt, struct vr_run *ru
 					    .when = opt->when,
 					    .reproducible = opt->reproducible,
 					    .warnings = d->warn,
-					    .nwarnings = d->nwarn};
+					    .nwarnings = d->nwarn,
+					    .figures = opt->figures};
 		if ((s = vr_report_write(run->out, opt->tpl, &run->r, &ro, d)))
 			return s;
 	}
@@ -636,6 +639,7 @@ static int parse_options(int argc, char **argv, struct options *opt)
 		{"init", required_argument, NULL, 'I'},
 		{"junit", required_argument, NULL, 'J'},
 		{"diagnostics", required_argument, NULL, 'D'},
+		{"figures", required_argument, NULL, 'F'},
 		{NULL, 0, NULL, 0},
 	};
 	*opt = (struct options){.template_name = "report", .dpi = 150};
@@ -704,6 +708,9 @@ static int parse_options(int argc, char **argv, struct options *opt)
 				error_line(NULL, "--diagnostics '%s' (expected text or json)", optarg);
 				return vr_exit_code(VR_E_USAGE);
 			}
+			break;
+		case 'F':
+			opt->figures = optarg;
 			break;
 		case 'J':
 			opt->junit = optarg;
@@ -846,7 +853,9 @@ int main(int argc, char **argv)
 		struct vr_diag d = {0};
 		char dir[4096];
 		template_dir(dir, sizeof dir);
-		if (vr_template_load(opt.template_name, dir, &tpl, &d)) {
+		if (vr_template_load(opt.template_name, dir, &tpl, &d) ||
+		    (opt.figures && vr_template_select(tpl, opt.figures, &d))) {
+			vr_template_free(tpl);
 			print_diag(&d);
 			return vr_exit_code(d.status);
 		}

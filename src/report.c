@@ -535,7 +535,9 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 	bool threaded = false;
 	memset(jobs, 0, sizeof jobs);
 	for (size_t i = 0; i < vr_nfigures && i < 16; i++)
-		for (int png = 0; png < 2 && (!vr_figures[i].available || vr_figures[i].available(r)); png++)
+		for (int png = 0; png < 2 && (!vr_figures[i].available || vr_figures[i].available(r)) &&
+				  vr_template_listed(opts->figures, vr_figures[i].name);
+		     png++)
 			if (png ? opts->png : opts->svg) {
 				struct figjob *j = &jobs[work.n++];
 				j->fig = &vr_figures[i];

@@ -26,8 +26,9 @@ struct vr_report_opts {
 	const struct vr_figure_opts *figure; /* overlays etc.; fonts come from the template */
 	const struct vr_warning *warnings;   /* the run's warnings, for the provenance (may be NULL) */
 	size_t nwarnings;
-	long long when;	   /* the run's date, s since 1970 (the caller reads the clock) */
-	bool reproducible; /* when is SOURCE_DATE_EPOCH: it also dates the PDF */
+	long long when;	     /* the run's date, s since 1970 (the caller reads the clock) */
+	bool reproducible;   /* when is SOURCE_DATE_EPOCH: it also dates the PDF */
+	const char *figures; /* --figures: the standalone figures written, a comma list (NULL: every one) */
 };
 
 /* Write report.pdf (pdf), figures/NAME.svg (svg) and figures/NAME.png (png). */

@@ -308,3 +308,52 @@ void vr_template_free(struct vr_template *t)
 	vr_doc_arena_free(&t->arena);
 	free(t);
 }
+
+bool vr_template_listed(const char *list, const char *name)
+{
+	size_t len = strlen(name);
+	for (const char *p = list; p;) {
+		const char *e = strchr(p, ',');
+		size_t n = e ? (size_t)(e - p) : strlen(p);
+		if (n == len && !strncmp(p, name, n))
+			return true;
+		p = e ? e + 1 : NULL;
+	}
+	return !list;
+}
+
+enum vr_status vr_template_select(struct vr_template *t, const char *list, struct vr_diag *d)
+{
+	char names[512] = "";
+	for (size_t i = 0; i < vr_nfigures; i++)
+		snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", i ? ", " : "",
+			 vr_figures[i].name);
+	size_t want = 0;
+	for (const char *p = list; p; want++) { /* every name known */
+		const char *e = strchr(p, ',');
+		char one[64];
+		snprintf(one, sizeof one, "%.*s", (int)(e ? (size_t)(e - p) : strlen(p)), p);
+		if (!vr_figure_find(one))
+			return vr_fail(d, VR_E_USAGE, NULL, 0, 0,
+				       "--figures: unknown figure '%s' (expected some of %s)", one, names);
+		p = e ? e + 1 : NULL;
+	}
+	struct vr_section *s = vr_doc_alloc(&t->arena, (t->ns + want) * sizeof *s);
+	if (!s)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	size_t n = 0;
+	for (size_t i = 0; i < t->ns; i++)
+		if (t->s[i].kind != S_FIGURE || vr_template_listed(list, t->s[i].name))
+			s[n++] = t->s[i];
+	for (size_t i = 0; i < vr_nfigures; i++) {
+		bool placed = false;
+		for (size_t k = 0; k < n; k++)
+			placed |= s[k].kind == S_FIGURE && !strcmp(s[k].name, vr_figures[i].name);
+		if (!placed && vr_template_listed(list, vr_figures[i].name))
+			s[n++] = (struct vr_section){
+				.kind = S_FIGURE, .when = VR_WHEN_ALWAYS, .name = (char *)vr_figures[i].name};
+	}
+	t->s = s;
+	t->ns = n;
+	return VR_OK;
+}

@@ -63,6 +63,14 @@ enum vr_status vr_template_parse(const char *path, const char *bytes, size_t nby
 				 struct vr_diag *d);
 void vr_template_free(struct vr_template *t);
 
+/* Keep only the figures named in the comma list (--figures): the
+ * template's other figure sections go, and a named figure the template
+ * does not place comes at its end.  An unknown name is VR_E_USAGE naming
+ * the figures there are. */
+enum vr_status vr_template_select(struct vr_template *t, const char *list, struct vr_diag *d);
+/* Whether figure name is in the comma list (NULL: every figure is). */
+bool vr_template_listed(const char *list, const char *name);
+
 /* The analyses the template's figures, tables and sections show (VR_NEED_*
  * bits), which must run even when the case did not ask for them.  0 for
  * NULL. */

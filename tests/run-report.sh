@@ -155,5 +155,15 @@ done
 "$prog" -q --check --set excitation.speed_rpm=fast "$root/cases/lathe.yaml" 2>"$tmp/err"
 [ $? = 64 ] && grep -qx "<command line>:1:22: error: --set excitation.speed_rpm: 'fast': not a number (expected a finite decimal number)" "$tmp/err" &&
 	ok || bad "--set bad number: $(cat "$tmp/err")"
+# --figures: only the figures listed, in the report and as files; one the
+# template does not place comes at the end; an unknown name is a usage error
+"$prog" -q -f pdf,svg --figures modes,frequency_response -o "$tmp/fig" "$root/cases/quarter-car.yaml" &&
+	[ "$(ls "$tmp/fig/figures" | tr '\n' ' ')" = "frequency_response.svg modes.svg " ] &&
+	[ "$(pdftotext "$tmp/fig/report.pdf" - | grep -c '^Figure [0-9]')" = 2 ] && ok || bad "--figures: $(ls "$tmp/fig/figures")"
+"$prog" -q -f pdf -t paper --figures study -o "$tmp/fig2" "$root/cases/quarter-car.yaml" &&
+	pdftotext "$tmp/fig2/report.pdf" - | grep -q '^Figure 1\. Parameter study' && ok || bad "--figures study on paper"
+"$prog" -q --figures modes,bogus -o "$tmp/fig3" "$root/cases/lathe.yaml" 2>"$tmp/err"
+[ $? = 64 ] && grep -q "^vibreport: error: --figures: unknown figure 'bogus' (expected some of schematic, modes," "$tmp/err" &&
+	[ ! -e "$tmp/fig3" ] && ok || bad "--figures bogus: $(cat "$tmp/err")"
 echo "report: $pass passed, $fail failed"
 [ "$fail" = 0 ]
