@@ -90,6 +90,10 @@ fontconfig_dep = dependency('fontconfig')
 vibreport = executable('vibreport', 'src/main.c', dependencies: [core_dep, fontconfig_dep], install: true)
 install_subdir('templates', install_dir: get_option('datadir') / 'vibreport', strip_directory: false)
 install_man('docs/vibreport.1')
+install_data('docs/completions/vibreport.bash', rename: 'vibreport',
+  install_dir: get_option('datadir') / 'bash-completion' / 'completions')
+install_data('docs/completions/_vibreport', install_dir: get_option('datadir') / 'zsh' / 'site-functions')
+install_data('docs/completions/vibreport.fish', install_dir: get_option('datadir') / 'fish' / 'vendor_completions.d')
 # the shipped cases as examples (tests/run-install.sh checks that none is missing)
 install_data(files(
   'cases/building-kip-inch.yaml',

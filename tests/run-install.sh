@@ -24,6 +24,8 @@ share=$tmp/moved/share
 [ -f "$share/vibreport/templates/report.yaml" ] && [ -f "$share/vibreport/templates/paper.yaml" ] && ok ||
 	bad "templates not installed: $(find "$tmp/moved" | head)"
 [ -f "$tmp/moved/share/man/man1/vibreport.1" ] && ok || bad "vibreport(1) not installed"
+[ -f "$share/bash-completion/completions/vibreport" ] && [ -f "$share/zsh/site-functions/_vibreport" ] &&
+	[ -f "$share/fish/vendor_completions.d/vibreport.fish" ] && ok || bad "shell completions not installed"
 for c in "$root"/cases/*.yaml; do
 	[ -f "$share/doc/vibreport/examples/$(basename "$c")" ] || bad "example $(basename "$c") not installed"
 done

@@ -1,7 +1,9 @@
 #!/bin/sh
 # vibreport(1) is well-formed roff (groff's warnings, man's when man-db is
 # there) and in step with --help: every long option and every exit code of
-# one is in the other.
+# one is in the other.  The shell completions offer every long option (bash's
+# run: what it completes after "--"), and their figure names are the
+# program's.
 # usage: run-man.sh VIBREPORT SOURCE_ROOT
 set -u
 prog=$1
@@ -27,5 +29,18 @@ ok
 codes_help=$(echo "$help" | sed -n '/^Exit status/,$p' | grep -o '[0-9][0-9]* [a-zA-Z]' | cut -d' ' -f1 | sort -n | tr '\n' ' ')
 codes_man=$(sed -n '/^\.SH EXIT STATUS/,/^\.SH /p' "$page" | sed -n 's/^\.B \([0-9][0-9]*\)$/\1/p' | sort -n | tr '\n' ' ')
 [ "$codes_help" = "$codes_man" ] && ok || bad "exit codes: --help '$codes_help', vibreport(1) '$codes_man'"
+comp=${page%/vibreport.1}/completions
+longs=$(echo "$help" | grep -o -- '--[a-z][a-z-]*' | sort -u)
+got=$(bash -c '. "$1"; COMP_WORDS=(vibreport --); COMP_CWORD=1; _vibreport; printf "%s\n" "${COMPREPLY[@]}"' _ "$comp/vibreport.bash" | sort -u)
+for o in $longs; do
+	echo "$got" | grep -qx -- "$o" || bad "bash completion lacks $o"
+	grep -q -- "$o[[}]" "$comp/_vibreport" || bad "zsh completion lacks $o"
+	grep -q -- "-l ${o#--} " "$comp/vibreport.fish" || bad "fish completion lacks $o"
+done
+ok
+figs=$("$prog" --figures '?' x.yaml 2>&1 | sed -n 's/.*expected some of \(.*\))$/\1/p' | tr -d ',')
+for f in "$comp/vibreport.bash" "$comp/_vibreport" "$comp/vibreport.fish"; do
+	grep -q -- "$figs" "$f" && ok || bad "$(basename "$f"): figures are not '$figs'"
+done
 echo "man: $pass passed, $fail failed"
 [ "$fail" = 0 ]
