@@ -254,16 +254,26 @@ static enum vr_status point_cost(struct ctx *x)
 	return s;
 }
 
+/* Whether a sweep runs (*run): asked for in the case, or shown by the
+ * template (need) and affordable at npts points; the dashpots' factor is
+ * ready when it does. */
+static enum vr_status sweep_runs(struct ctx *x, bool asked, unsigned need, size_t npts, const char *what, bool *run)
+{
+	*run = false;
+	if (!asked && !(x->o->plan & need))
+		return VR_OK;
+	enum vr_status s = point_cost(x);
+	*run = !s && (asked || affordable(x->point * (double)npts, x->run->c, what, x->d));
+	return s;
+}
+
 static enum vr_status frequency_response(struct ctx *x)
 {
 	const struct vr_case *c = x->run->c;
-	enum vr_status s;
-	if (!c->frf_on && !(x->o->plan & VR_NEED_FRF))
-		return VR_OK;
-	if ((s = point_cost(x)))
+	bool run;
+	enum vr_status s = sweep_runs(x, c->frf_on, VR_NEED_FRF, c->frf_points, "frequency response", &run);
+	if (s || !run)
 		return s;
-	if (!c->frf_on && !affordable(x->point * (double)c->frf_points, c, "frequency response", x->d))
-		return VR_OK;
 	double a = c->frf_from > 0 ? c->frf_from : 0.25 * x->wlo / (2 * M_PI);
 	double b = c->frf_to > 0 ? c->frf_to : 2 * x->whi / (2 * M_PI);
 	if (!(b > a))
@@ -279,13 +289,10 @@ static enum vr_status frequency_response(struct ctx *x)
 static enum vr_status speed_sweep(struct ctx *x)
 {
 	const struct vr_case *c = x->run->c;
-	enum vr_status s;
-	if (!c->sweep_on && !(x->o->plan & VR_NEED_SPEED))
-		return VR_OK;
-	if ((s = point_cost(x)))
+	bool run;
+	enum vr_status s = sweep_runs(x, c->sweep_on, VR_NEED_SPEED, c->sweep_points, "speed sweep", &run);
+	if (s || !run)
 		return s;
-	if (!c->sweep_on && !affordable(x->point * (double)c->sweep_points, c, "speed sweep", x->d))
-		return VR_OK;
 	double b = c->sweep_to > 0 ? c->sweep_to : 1.5 * x->whi * 60 / (2 * M_PI);
 	double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
 	for (size_t i = 0; i < c->sweep_points; i++)
