@@ -634,10 +634,11 @@ size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, con
 	cairo_rectangle(cr, a->x, a->y, a->w, a->h);
 	cairo_clip(cr);
 	vr_plot_style(cr, style, width);
-	double per = 10.0; /* columns per point: 0.1 pt, so no sample is drawn more than 0.1 pt from where it is */
+	double per = 4.0; /* columns per point: no sample is drawn more than 0.25 pt (a thin line's width) from where it
+			     is */
 	size_t columns = (size_t)ceil(a->w * per);
 	double px, py;
-	if (n <= 2 * columns) {
+	if (n <= 4 * columns) { /* the envelope keeps up to 4 a column: no saving below that */
 		for (size_t i = 0; i < n; i++) {
 			vr_plot_map(a, x[i], y[i], &px, &py);
 			poly_add(&p, px, py);

@@ -449,12 +449,41 @@ struct figjob {
 	const struct vr_figure *fig;
 	bool png;
 	FILE *f;
+	int frac;	    /* SVG: digits after the point of the number being written (-1: none) */
+	unsigned char prev; /* SVG: the last byte written */
 	char rel[128];
 	cairo_surface_t *surf;
 	double w, h, m, sc;
 	struct vr_diag d;
 	enum vr_status s;
 };
+
+/* An SVG as cairo writes it, each number cut to two decimals: cairo
+ * prints six (38.476562), where 0.01 pt is 3.5 um on paper; a third of a
+ * figure's bytes.  The digits of a fraction are counted across the calls
+ * (a number may straddle two); base64 has no '.', so embedded images pass
+ * untouched. */
+static cairo_status_t svg_write_fn(void *closure, const unsigned char *data, unsigned int len)
+{
+	struct figjob *j = closure;
+	unsigned char buf[4096];
+	size_t n = 0;
+	for (unsigned int i = 0; i < len; i++) {
+		unsigned char ch = data[i];
+		bool digit = ch >= '0' && ch <= '9';
+		if (j->frac >= 0 && digit && j->frac++ >= 2)
+			continue;
+		if (!digit)
+			j->frac = ch == '.' && j->prev >= '0' && j->prev <= '9' ? 0 : -1;
+		buf[n++] = j->prev = ch;
+		if (n == sizeof buf) {
+			if (fwrite(buf, 1, n, j->f) != n)
+				return CAIRO_STATUS_WRITE_ERROR;
+			n = 0;
+		}
+	}
+	return fwrite(buf, 1, n, j->f) == n ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+}
 
 struct figwork {
 	struct figjob *jobs;
@@ -517,7 +546,7 @@ static enum vr_status figure_open(struct vr_out *out, struct figjob *j, const st
 		j->surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil((j->w + 2 * j->m) * j->sc),
 						     (int)ceil((j->h + 2 * j->m) * j->sc));
 	else
-		j->surf = cairo_svg_surface_create_for_stream(write_fn, j->f, j->w + 2 * j->m, j->h + 2 * j->m);
+		j->surf = cairo_svg_surface_create_for_stream(svg_write_fn, j, j->w + 2 * j->m, j->h + 2 * j->m);
 	return VR_OK;
 }
 

@@ -55,6 +55,16 @@ n=$(echo "$names" | awk -F, '{print NF}')
 head -1 "$tmp/drawn/transient.csv" | grep -qx "t,$names" && [ "$n" -ge 12 ] && [ "$n" -le 13 ] &&
 	echo ",$names," | grep -q ",m1," && ok || bad "default CSV columns: $(head -1 "$tmp/drawn/transient.csv") vs $names"
 check_csv "$tmp/drawn/frequency-response.csv" 301 $((1 + 2 * n))
+# a long trace: 10^6 samples of the lathe's six masses draw as their
+# envelope, each figure's SVG under 200 KB and well-formed
+sed 's/^  time: {start: 0, end: 0.2, samples: 2000}/  time: {start: 0, end: 10, samples: 1000000}/' \
+	"$root/cases/lathe.yaml" >"$tmp/long.yaml"
+"$prog" -q -f svg -o "$tmp/long" "$tmp/long.yaml" 2>/dev/null && ok || bad "the long trace did not run"
+for f in "$tmp"/long/figures/*.svg; do
+	size=$(wc -c <"$f")
+	[ "$size" -le 204800 ] && python3 -c 'import sys, xml.dom.minidom as m; m.parse(sys.argv[1])' "$f" && ok ||
+		bad "$(basename "$f"): $size bytes"
+done
 # -f json only: no streamed files
 "$prog" -q -f json -o "$tmp/json" "$case" 2>/dev/null
 [ ! -e "$tmp/json/frequency-response.csv" ] && ok || bad "CSV written without -f csv"
