@@ -59,6 +59,36 @@ static bool forced_key(const char *key)
 	return false;
 }
 
+/* What the model is made of, in words: lumped masses each along one axis,
+ * discs each turning about one, or the mix of both (with rigid bodies). */
+static void idealisation(const struct vr_case *c, char *buf, size_t size)
+{
+	size_t rot = 0;
+	for (size_t j = 0; j < c->n; j++)
+		rot += vr_case_kind(c, j) == VR_ROTATION;
+	if (rot == 0 && c->nbodies == 0 && c->n == 1)
+		snprintf(buf, size, "a single lumped mass on springs. It moves along one axis");
+	else if (rot == 0 && c->nbodies == 0)
+		snprintf(buf, size, "%zu lumped masses joined by springs. Each mass moves along one axis", c->n);
+	else if (rot == c->n)
+		snprintf(buf, size, "%zu disc%s joined by torsional springs. Each disc turns about one axis", c->n,
+			 c->n == 1 ? "" : "s");
+	else if (c->nbodies) { /* a body is a translation and its pitch */
+		size_t masses = c->n - 2 * c->nbodies - (rot - c->nbodies);
+		char more[64] = "";
+		if (masses)
+			snprintf(more, sizeof more, " and %zu lumped mass%s", masses, masses == 1 ? "" : "es");
+		snprintf(buf, size,
+			 "%zu rigid bod%s%s on springs, %zu degrees of freedom in all. Each body moves along one axis "
+			 "and pitches about its centre of mass, its springs and forces acting at lever arms",
+			 c->nbodies, c->nbodies == 1 ? "y" : "ies", more, c->n);
+	} else
+		snprintf(buf, size,
+			 "%zu degrees of freedom joined by springs, %zu translation%s along one axis and %zu "
+			 "rotation%s about one",
+			 c->n, c->n - rot, c->n - rot == 1 ? "" : "s", rot, rot == 1 ? "" : "s");
+}
+
 static bool placeholder(const char *key, const struct vr_results *r, char *buf, size_t size)
 {
 	const struct vr_case *c = r->c;
@@ -76,6 +106,8 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 		vr_format_escape(buf, size, c->path);
 	else if (!strcmp(key, "dof"))
 		snprintf(buf, size, "%zu", c->n);
+	else if (!strcmp(key, "idealisation"))
+		idealisation(c, buf, size);
 	else if (!strcmp(key, "springs"))
 		snprintf(buf, size, "%zu", c->nsprings);
 	else if (!strcmp(key, "omega"))
@@ -156,13 +188,13 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 					       "(expected the section to say when: excited)",
 					       key);
 			if (!placeholder(key, r, val, sizeof val))
-				return vr_fail(
-					d, VR_E_DATA, file, line, col,
-					"unknown placeholder '${%s}' (expected one of title, description, "
-					"source, case, dof, springs, omega, speed, speed_rpm, frequency_hz, zeta, "
-					"largest, largest_amplitude, lowest_frequency, highest_frequency, "
-					"nearest_mode, nearest_frequency, margin, rigid_modes, method)",
-					key);
+				return vr_fail(d, VR_E_DATA, file, line, col,
+					       "unknown placeholder '${%s}' (expected one of title, description, "
+					       "source, case, dof, idealisation, springs, omega, speed, speed_rpm, "
+					       "frequency_hz, zeta, "
+					       "largest, largest_amplitude, lowest_frequency, highest_frequency, "
+					       "nearest_mode, nearest_frequency, margin, rigid_modes, method)",
+					       key);
 			size_t l = strlen(val);
 			if (o + l + 1 >= size)
 				break;

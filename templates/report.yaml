@@ -4,7 +4,7 @@
 # conclusions, measures (the precautionary measures in plain words, with its
 # text as heading), validation (the comparison with the case's reference values,
 # with its text as heading; nothing when the case has none), provenance, pagebreak.  Paragraphs and headings may use
-# ${placeholders}: title, description, source, case, dof, springs, omega,
+# ${placeholders}: title, description, source, case, dof, idealisation, springs, omega,
 # speed (rpm for a speed given in rpm, else Hz), speed_rpm, frequency_hz, zeta, largest, largest_amplitude, lowest_frequency,
 # highest_frequency, nearest_mode, nearest_frequency, margin, rigid_modes.
 # when: excited | modal (default always) keeps a section to cases with an
@@ -22,14 +22,12 @@ sections:
   - type: paragraph
     when: excited
     text: >-
-      The machine is idealised as ${dof} lumped masses joined by springs. Each mass
-      moves along one axis; damping is modal with ratio ζ = ${zeta} unless the case
+      The machine is idealised as ${idealisation}; damping is modal with ratio ζ = ${zeta} unless the case
       adds dashpots. It is driven harmonically at ${speed} (ω = ${omega} rad/s).
   - type: paragraph
     when: modal
     text: >-
-      The machine is idealised as ${dof} lumped masses joined by springs. Each mass
-      moves along one axis; damping is modal with ratio ζ = ${zeta} unless the case
+      The machine is idealised as ${idealisation}; damping is modal with ratio ζ = ${zeta} unless the case
       adds dashpots. The case gives no excitation: this is a modal analysis.
   - type: figure
     name: schematic

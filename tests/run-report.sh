@@ -155,6 +155,17 @@ done
 "$prog" -q --check --set excitation.speed_rpm=fast "$root/cases/lathe.yaml" 2>"$tmp/err"
 [ $? = 64 ] && grep -qx "<command line>:1:22: error: --set excitation.speed_rpm: 'fast': not a number (expected a finite decimal number)" "$tmp/err" &&
 	ok || bad "--set bad number: $(cat "$tmp/err")"
+# the model paragraph says what the model is made of: discs for the shaft,
+# a rigid body for the half car, masses along one axis for the lathe
+para() { pdftotext "$tmp/report-$1/report.pdf" - | tr '\n' ' ' | grep -o "idealised as [^;]*"; }
+for c in torsional-shaft half-car-body lathe; do
+	"$prog" -q -f pdf -o "$tmp/report-$c" "$root/cases/$c.yaml" 2>/dev/null || bad "$c did not run"
+done
+para torsional-shaft | grep -q "as 3 discs joined by torsional springs. Each disc turns about one axis" && ok ||
+	bad "shaft: $(para torsional-shaft)"
+para half-car-body | grep -q "as 1 rigid body on springs, 2 degrees of freedom in all" && ok ||
+	bad "half car: $(para half-car-body)"
+para lathe | grep -q "as 6 lumped masses joined by springs. Each mass moves along one axis" && ok || bad "lathe: $(para lathe)"
 # --figures: only the figures listed, in the report and as files; one the
 # template does not place comes at the end; an unknown name is a usage error
 "$prog" -q -f pdf,svg --figures modes,frequency_response -o "$tmp/fig" "$root/cases/quarter-car.yaml" &&
