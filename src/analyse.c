@@ -77,6 +77,21 @@ static bool affordable(double flops, const struct vr_case *c, const char *what, 
 	return false;
 }
 
+/* What every analysis shares: the run, where its CSVs go, the cost of one
+ * sweep point, the sweep grid (one buffer for both sweeps). */
+struct ctx {
+	struct vr_run *run;
+	const struct vr_analyse_opts *o;
+	struct vr_out *csv;
+	const double *Cp;      /* physical dampers, or NULL */
+	struct vr_dashpots dp; /* their directions in modal coordinates, for every sweep */
+	struct vr_forcing f;
+	double point;	 /* flops of one sweep point (point_cost; -1 until then) */
+	double wlo, whi; /* lowest elastic and highest natural frequency (with the forcing), rad/s */
+	double *grid;
+	struct vr_diag *d;
+};
+
 /* One streamed CSV: opened before its analysis runs (when CSV is asked for),
  * finished after it, dropped when the analysis is left out. */
 struct stream {
@@ -119,17 +134,25 @@ static void power_sweep(struct vr_sweep *sw, size_t power)
 		to_power(sw->omega[p], power, sw->amp + p * sw->nkeep, sw->phase + p * sw->nkeep, sw->nkeep);
 }
 
-static enum vr_status stream_open(struct vr_out *out, const char *name, const char *xhead, double xscale,
-				  const struct vr_results *r, bool lags, size_t power, struct stream *st,
-				  struct vr_diag *d)
+/* A CSV of rows rows streamed as an analysis runs: refused first when it
+ * would not fit (located at the count that makes it, as --check does too),
+ * then opened when CSV is asked for.  Columns: x, each DOF the CSVs hold,
+ * and (lags) each one's lag. */
+static enum vr_status stream_open(const struct ctx *x, const char *name, const char *xhead, double xscale, bool lags,
+				  size_t power, size_t rows, struct vr_loc at, struct stream *st)
 {
-	const struct vr_case *c = r->c;
-	*st = (struct stream){.power = power, .n = c->n};
-	if (!out)
+	const struct vr_results *r = &x->run->r;
+	size_t n = r->c->n;
+	enum vr_status s;
+	*st = (struct stream){.power = power, .n = n};
+	if (x->o->stream_csv &&
+	    (s = vr_export_csv_fits(r->c->path, at, name, rows, 1 + (lags ? 2 : 1) * r->ncsv, x->d)))
+		return s;
+	if (!x->csv)
 		return VR_OK;
-	if (power && !(st->buf = calloc(2 * c->n, sizeof *st->buf)))
-		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	enum vr_status s = vr_export_rows_open(out, name, xhead, xscale, r, lags, &st->er, d);
+	if (power && !(st->buf = calloc(2 * n, sizeof *st->buf)))
+		return vr_fail(x->d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	s = vr_export_rows_open(x->csv, name, xhead, xscale, r, lags, &st->er, x->d);
 	st->rows = power ? (struct vr_rows){power_row, st} : (struct vr_rows){vr_export_row, st->er};
 	return s;
 }
@@ -145,21 +168,6 @@ static enum vr_status stream_end(struct vr_out *out, struct stream *st, enum vr_
 	}
 	return vr_export_rows_close(out, st->er, d);
 }
-
-/* What every analysis shares: the run, where its CSVs go, the cost of one
- * sweep point, the sweep grid (one buffer for both sweeps). */
-struct ctx {
-	struct vr_run *run;
-	const struct vr_analyse_opts *o;
-	struct vr_out *csv;
-	const double *Cp;      /* physical dampers, or NULL */
-	struct vr_dashpots dp; /* their directions in modal coordinates, for every sweep */
-	struct vr_forcing f;
-	double point;	 /* flops of one sweep point (point_cost; -1 until then) */
-	double wlo, whi; /* lowest elastic and highest natural frequency (with the forcing), rad/s */
-	double *grid;
-	struct vr_diag *d;
-};
 
 /* The force into the floor at every sweep point, read off each whole row
  * (the sweep holds only the largest responders), then the row handed on. */
@@ -193,11 +201,11 @@ static enum vr_status floor_force_row(void *ctx, double w, const double *amp, co
 static size_t sweep_rows(const struct ctx *x, size_t npts, bool force, size_t *need)
 {
 	const struct vr_run *run = x->run;
-	size_t n = run->c->n, nk = force ? n : vr_sweep_keep(run->h, n, npts, need), a = 0, b = 0, m = 0;
+	size_t n = run->c->n, *keep = need + n, nk = force ? n : vr_sweep_keep(run->h, n, npts, keep), a = 0, b = 0,
+	       m = 0;
 	if (nk == n)
 		return 0;
-	size_t *keep = need + n; /* merge the held (ascending) with the CSV's columns (ascending) */
-	memcpy(keep, need, nk * sizeof *keep);
+	/* merge the held (ascending) with the CSV's columns (ascending) */
 	size_t nc = x->csv ? run->r.ncsv : 0;
 	while (a < nk || b < nc) {
 		size_t ka = a < nk ? keep[a] : SIZE_MAX, cb = b < nc ? run->r.csv_cols[b] : SIZE_MAX;
@@ -216,8 +224,7 @@ static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, struct vr_lo
 	bool force = power == VR_FRF_TRANSMITTED;
 	struct stream st;
 	enum vr_status s;
-	if ((x->o->stream_csv && (s = vr_export_csv_fits(c->path, at, csv, npts, 1 + 2 * run->r.ncsv, x->d))) ||
-	    (s = stream_open(x->csv, csv, xhead, xscale, &run->r, true, force ? 0 : power, &st, x->d)))
+	if ((s = stream_open(x, csv, xhead, xscale, true, force ? 0 : power, npts, at, &st)))
 		return s;
 	struct floor_force ff = {c, force ? calloc(2 * npts + 2 * c->n, sizeof *ff.amp) : NULL, NULL, NULL, 0, st.rows};
 	if (force && !ff.amp)
@@ -359,9 +366,8 @@ static enum vr_status start_up(struct ctx *x)
 	if (!exact && !c->transient_on && !affordable(flops, c, "start-up transient", x->d))
 		return VR_OK;
 	struct stream st;
-	if ((x->o->stream_csv && (s = vr_export_csv_fits(c->path, c->loc_transient_samples, "transient.csv",
-							 c->transient_samples, 1 + run->r.ncsv, x->d))) ||
-	    (s = stream_open(x->csv, "transient.csv", "t", 1, &run->r, false, 0, &st, x->d)))
+	if ((s = stream_open(x, "transient.csv", "t", 1, false, 0, c->transient_samples, c->loc_transient_samples,
+			     &st)))
 		return s;
 	struct vr_start start = {c->x0, c->v0};
 	const double *hf[VR_MAX_ORDERS];
@@ -639,8 +645,6 @@ static enum vr_status forced(struct vr_run *run, struct vr_diag *d)
 	return vr_elements_compute(c, run->h, &run->elements, d);
 }
 
-/* What the modes and, for an excited case, the steady state give: the
- * checks and the reference comparison.  A modal analysis has no h. */
 /* The DOFs the CSVs hold: every one with analysis.csv: all, up to VR_KEEP
  * DOFs, or without a steady state; else what the report draws (the VR_KEEP
  * largest responders at the operating point) and what the case names (the
@@ -678,6 +682,8 @@ static enum vr_status csv_columns(struct vr_run *run, struct vr_diag *d)
 	return VR_OK;
 }
 
+/* What the modes and, for an excited case, the steady state give: the
+ * checks and the reference comparison.  A modal analysis has no h. */
 static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 {
 	const struct vr_case *c = run->c;
