@@ -102,17 +102,23 @@ static enum vr_status sample(struct vr_transient *tr, const struct vr_drive *dr,
 	return rows && rows->row ? rows->row(rows->ctx, t, x, NULL, d) : VR_OK;
 }
 
+/* Newmark's step: the sample interval cut into *sub equal steps of at most
+ * dtmax. */
+static double newmark_step(const struct vr_transient *tr, double dtmax, size_t *sub)
+{
+	double dt = tr->duration / (double)(tr->samples - 1);
+	*sub = (size_t)ceil(dt / dtmax);
+	*sub = *sub < 1 ? 1 : *sub;
+	return dt / (double)*sub;
+}
+
 static enum vr_status newmark(size_t n, const double *M, const double *K, const double *Ct, const struct vr_drive *dr,
 			      double dtmax, struct vr_transient *tr, const struct vr_start *start,
 			      const struct vr_rows *rows, struct vr_diag *d)
 {
 	/* average acceleration: unconditionally stable, second order */
-	double duration = tr->duration;
-	size_t samples = tr->samples;
-	size_t sub = (size_t)ceil(duration / (double)(samples - 1) / dtmax);
-	if (sub < 1)
-		sub = 1;
-	double h = duration / (double)(samples - 1) / (double)sub;
+	size_t samples = tr->samples, sub;
+	double h = newmark_step(tr, dtmax, &sub);
 	enum vr_status s = VR_OK;
 	double *Keff = malloc(n * n * sizeof *Keff), *u = calloc(n, sizeof *u), *v = calloc(n, sizeof *v),
 	       *a = calloc(n, sizeof *a), *r = calloc(n, sizeof *r), *tmp = calloc(n, sizeof *tmp);
@@ -191,7 +197,7 @@ done:
 struct mstate {
 	size_t nm, p, no;
 	const double *lambda, *W, *c;
-	double *cz, *pf;		  /* nm; 2 nm per order: Phi^T f_re, Phi^T f_im */
+	double *cz, *pf;		  /* nm; 2 nm per order: Phi^T f_re, Phi^T f_im; then n of scratch */
 	double *q, *v, *a, *r, *y, *Dinv; /* nm each */
 	double *S, *zp;			  /* p x p (LU), p */
 	lapack_int *ipiv;		  /* p */
@@ -241,7 +247,7 @@ static enum vr_status mstate_init(struct mstate *s, size_t n, const double *M, c
 	s->no = dr ? dr->nh + 1 : 0;
 	s->lambda = modes->lambda, s->W = dp->W, s->c = dp->c;
 	s->cz = calloc(nm, sizeof *s->cz);
-	s->pf = calloc(2 * nm * (s->no ? s->no : 1) + 2 * n, sizeof *s->pf);
+	s->pf = calloc(2 * nm * (s->no ? s->no : 1) + n, sizeof *s->pf);
 	s->q = calloc(6 * nm, sizeof *s->q);
 	s->S = calloc(p * p + p, sizeof *s->S);
 	s->ipiv = calloc(p, sizeof *s->ipiv);
@@ -253,7 +259,7 @@ static enum vr_status mstate_init(struct mstate *s, size_t n, const double *M, c
 	if (st)
 		return st;
 	int ni = (int)n, mi = (int)nm;
-	double *mx = s->pf + 2 * nm * (s->no ? s->no : 1), *x0 = mx + n;
+	double *mx = s->pf + 2 * nm * (s->no ? s->no : 1); /* n: M x */
 	for (size_t o = 0; o < s->no; o++) {
 		const double *fr, *fi;
 		drive_order(dr, n, o, &fr, &fi);
@@ -265,8 +271,7 @@ static enum vr_status mstate_init(struct mstate *s, size_t n, const double *M, c
 		const double *x = part ? start->v0 : start->x0;
 		if (!x)
 			continue;
-		memcpy(x0, x, n * sizeof *x0);
-		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, M, ni, x0, 1, 0, mx, 1);
+		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, M, ni, x, 1, 0, mx, 1);
 		cblas_dgemv(CblasColMajor, CblasTrans, ni, mi, 1, modes->phi, ni, mx, 1, 0, part ? s->v : s->q, 1);
 	}
 	modal_force(s, dr, n, 0, s->a); /* a(0) = F(0) - C v(0) - K q(0) */
@@ -323,10 +328,8 @@ static enum vr_status newmark_modal(size_t n, const double *M, const struct vr_m
 				    struct vr_transient *tr, const struct vr_start *start, const struct vr_rows *rows,
 				    struct vr_diag *d)
 {
-	size_t samples = tr->samples;
-	size_t sub = (size_t)ceil(tr->duration / (double)(samples - 1) / dtmax);
-	sub = sub < 1 ? 1 : sub;
-	double h = tr->duration / (double)(samples - 1) / (double)sub;
+	size_t samples = tr->samples, sub;
+	double h = newmark_step(tr, dtmax, &sub);
 	struct mstate ms = {0};
 	double *x = malloc(n * sizeof *x);
 	enum vr_status s = x ? mstate_init(&ms, n, M, modes, zeta, dp, dr, start, h, d)
