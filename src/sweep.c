@@ -91,13 +91,12 @@ struct ws {
 	double *cmod;		      /* nm modal damping coefficients (the modal part alone with the correction) */
 	const struct vr_dashpots *dp; /* the caller's factor, or own */
 	struct vr_dashpots own;
-	size_t p;	      /* the dashpots' rank (VR_SWEEP_DASHPOTS) */
-	const double *W, *cd; /* nm x p: Phi^T U, and p: the dashpots' diag(c) */
-	double complex *S;    /* p x p + p + 2 nm: the capacitance matrix, its right side, g = 1/den, q */
-	lapack_int *ipp;      /* p */
-	bool *lu;	      /* per point of a block: a mode the correction cannot take, solved directly */
-	double *amp, *phase;  /* n, one point */
-	double *pr; /* 8(n + nm): f_re, f_im, gk_re, gk_im, gc_re, gc_im, u_re, u_im, then their projections */
+	size_t p;	     /* the dashpots' rank (VR_SWEEP_DASHPOTS, else 0) */
+	double complex *S;   /* p x p + p + 2 nm: the capacitance matrix, its right side, g = 1/den, q */
+	lapack_int *ipp;     /* p */
+	bool *lu;	     /* per point of a block: a mode the correction cannot take, solved directly */
+	double *amp, *phase; /* n, one point */
+	double *pr;	     /* 8(n + nm): f_re, f_im, gk_re, gk_im, gc_re, gc_im, u_re, u_im, then their projections */
 	double complex *A, *X, *F;
 	double *qb, *xb;    /* a block of modal coordinates and their physical motion (at the rows) */
 	const size_t *need; /* nx rows formed at every point (NULL: all n) */
@@ -200,8 +199,6 @@ static enum vr_status ws_alloc(struct ws *w, struct vr_diag *d)
 	if (w->C && all && w->dp->p) {
 		w->method = VR_SWEEP_DASHPOTS;
 		w->p = w->dp->p;
-		w->W = w->dp->W;
-		w->cd = w->dp->c;
 	}
 	w->check = w->method != VR_SWEEP_DIRECT && all && n <= VR_DIRECT_MAX;
 	bool solves = w->check || w->C; /* dashpots: a point at an undamped mode is solved directly */
@@ -276,14 +273,15 @@ static enum vr_status ws_prepare(struct ws *w, struct vr_diag *d)
 static bool dashpots(struct ws *w, double om, double complex *q)
 {
 	size_t nm = w->nm, p = w->p;
+	const double *W = w->dp->W, *c = w->dp->c; /* nm x p: Phi^T U; p: diag(c) */
 	double complex *S = w->S, *r = S + p * p, *g = r + p;
 	if (om == 0)
 		return true;
 	for (size_t a = 0; a < p; a++) {
-		const double *wa = w->W + a * nm;
+		const double *wa = W + a * nm;
 		for (size_t b = a; b < p; b++) {
-			const double *wb = w->W + b * nm;
-			double complex acc = a == b ? 1 / CMPLX(0, om * w->cd[a]) : 0;
+			const double *wb = W + b * nm;
+			double complex acc = a == b ? 1 / CMPLX(0, om * c[a]) : 0;
 			for (size_t k = 0; k < nm; k++)
 				acc += wa[k] * g[k] * wb[k];
 			S[b * p + a] = S[a * p + b] = acc;
@@ -298,7 +296,7 @@ static bool dashpots(struct ws *w, double om, double complex *q)
 		return false;
 	for (size_t a = 0; a < p; a++)
 		for (size_t k = 0; k < nm; k++)
-			q[k] -= g[k] * w->W[a * nm + k] * r[a];
+			q[k] -= g[k] * W[a * nm + k] * r[a];
 	return true;
 }
 
