@@ -54,11 +54,6 @@ void vr_export_json_string(FILE *f, const char *s)
 	fputc('"', f);
 }
 
-static void str(FILE *f, const char *s)
-{
-	vr_export_json_string(f, s);
-}
-
 /* Start a member (key may be NULL inside arrays). */
 static void member(struct jw *w, const char *key, bool newline)
 {
@@ -70,7 +65,7 @@ static void member(struct jw *w, const char *key, bool newline)
 	else if (!w->first[w->depth])
 		fputc(' ', w->f);
 	if (key) {
-		str(w->f, key);
+		vr_export_json_string(w->f, key);
 		fputs(": ", w->f);
 	}
 }
@@ -122,7 +117,7 @@ static void text(struct jw *w, const char *key, const char *s)
 {
 	member(w, key, true);
 	if (s)
-		str(w->f, s);
+		vr_export_json_string(w->f, s);
 	else
 		fputs("null", w->f);
 }
@@ -147,7 +142,7 @@ static void strs(struct jw *w, const char *key, char *const *s, size_t n)
 	for (size_t i = 0; i < n; i++) {
 		if (i)
 			fputs(", ", w->f);
-		str(w->f, s[i]);
+		vr_export_json_string(w->f, s[i]);
 	}
 	fputc(']', w->f);
 }
@@ -165,8 +160,6 @@ static void scaled(struct jw *w, const char *key, const double *x, size_t n, dou
 	fputc(']', w->f);
 }
 
-/* The DOFs a sweep's arrays hold (by name); beyond the memory budget only
- * the largest responders are held, and the CSV has the others. */
 /* How many DOFs the CSVs hold: r->csv_cols, or every one when no run chose
  * them (results put together by hand). */
 static size_t csv_ncols(const struct vr_results *r)
@@ -179,6 +172,9 @@ static const char *csv_name(const struct vr_results *r, size_t i)
 	return r->c->names[r->csv_cols ? r->csv_cols[i] : i];
 }
 
+/* The DOFs a sweep's arrays hold (by name); beyond the memory budget only
+ * the largest responders are held, and the CSV names the file that has
+ * every DOF when it does. */
 static void held(struct jw *w, const struct vr_results *r, const size_t *keep, size_t nkeep, const char *csv)
 {
 	const struct vr_case *c = r->c;
@@ -187,12 +183,12 @@ static void held(struct jw *w, const struct vr_results *r, const size_t *keep, s
 	for (size_t i = 0; i < nkeep; i++) {
 		if (i)
 			fputs(", ", w->f);
-		str(w->f, c->names[keep[i]]);
+		vr_export_json_string(w->f, c->names[keep[i]]);
 	}
 	fputc(']', w->f);
 	member(w, "all_dofs", true);
 	if (nkeep < c->n && csv_ncols(r) == c->n)
-		str(w->f, csv);
+		vr_export_json_string(w->f, csv);
 	else
 		fputs("null", w->f);
 }
@@ -386,9 +382,9 @@ static void json_elements(struct jw *w, const struct vr_case *c, const struct vr
 		text(w, "name", sp->name);
 		member(w, "between", true);
 		fputc('[', w->f);
-		str(w->f, vr_case_end_name(c, sp->a));
+		vr_export_json_string(w->f, vr_case_end_name(c, sp->a));
 		fputs(", ", w->f);
-		str(w->f, vr_case_end_name(c, sp->b));
+		vr_export_json_string(w->f, vr_case_end_name(c, sp->b));
 		fputc(']', w->f);
 		num(w, "relative_amplitude", hypot(e->rel_re, e->rel_im));
 		num(w, "relative_phase_rad", atan2(-e->rel_im, e->rel_re)); /* a lag, as response.phase_rad */
@@ -648,7 +644,7 @@ static void json_units(struct jw *w, const struct vr_case *c)
 	for (size_t j = 0; j < c->n; j++) {
 		if (j)
 			fputs(", ", w->f);
-		str(w->f, kind[vr_case_kind(c, j)]);
+		vr_export_json_string(w->f, kind[vr_case_kind(c, j)]);
 	}
 	fputc(']', w->f);
 	static const char *const units[][2] = {
@@ -694,7 +690,7 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	for (size_t i = 0; i < csv_ncols(r); i++) {
 		if (i)
 			fputs(", ", f);
-		str(f, csv_name(r, i));
+		vr_export_json_string(f, csv_name(r, i));
 	}
 	fputc(']', f);
 	json_units(&w, c);
@@ -738,9 +734,9 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	return s;
 }
 
-/* One CSV row: x, then the n values of v, then those of w (when given).
- * Returns false when a value is not finite (it is written, and flagged). */
-/* x, then v (and w) at the ncols DOFs cols (NULL: the first ncols). */
+/* One CSV row: x, then v at the ncols DOFs cols (NULL: the first ncols),
+ * then w likewise (when given).  Returns false when a value is not finite
+ * (it is written, and flagged). */
 static bool csv_row(FILE *f, double x, const double *v, const double *w, const size_t *cols, size_t ncols)
 {
 	char buf[4096];

@@ -62,20 +62,19 @@ static void ref_case(FILE *f, const struct vr_case *c, const struct vr_ref_row *
 
 /* One numerical check against round-off (1e-10), or the mass matrix's
  * condition against VR_ILL_CONDITIONED. */
-static int check_case(FILE *f, const char *name, double v, double limit, const char *why)
+static void check_case(FILE *f, const char *name, double v, double limit, const char *why)
 {
 	char msg[200];
 	fputs("    <testcase classname=\"checks\" name=", f);
 	vr_junit_attr(f, name);
 	if (v <= limit) {
 		fputs("/>\n", f);
-		return 0;
+		return;
 	}
 	snprintf(msg, sizeof msg, "%.3g, above %.3g: %s", v, limit, why);
 	fputs(">\n      <failure type=\"check\" message=", f);
 	vr_junit_attr(f, msg);
 	fputs("/>\n    </testcase>\n", f);
-	return 1;
 }
 
 void vr_junit_suite(FILE *f, const struct vr_results *r, double seconds)

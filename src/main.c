@@ -25,9 +25,7 @@
 
 #include "analyse.h"
 #include "case.h"
-#include "export.h"
 #include "junit.h"
-#include "modal.h"
 #include "starter.h"
 #include "schema.h"
 #include "config.h"
@@ -172,7 +170,6 @@ static void put_safe(const char *s)
 	}
 }
 
-/* One diagnostic line: FILE:LINE:COL: KIND: message, every part escaped. */
 /* --diagnostics=json: one JSON object a line, for editors and tools.  Set
  * once from the command line before anything is said; main's own, as the
  * signal handler's children are. */
@@ -213,6 +210,8 @@ static void put_json(const char *file, size_t line, size_t col, const char *kind
 	fputs("}\n", stderr);
 }
 
+/* One diagnostic line: FILE:LINE:COL: KIND: message, every part escaped
+ * (or its JSON object). */
 static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg)
 {
 	if (json_diagnostics) {

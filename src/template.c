@@ -309,15 +309,22 @@ void vr_template_free(struct vr_template *t)
 	free(t);
 }
 
+/* The comma list's item at p: its length into *n, and where the next
+ * one starts (NULL after the last). */
+static const char *list_item(const char *p, size_t *n)
+{
+	const char *e = strchr(p, ',');
+	*n = e ? (size_t)(e - p) : strlen(p);
+	return e ? e + 1 : NULL;
+}
+
 bool vr_template_listed(const char *list, const char *name)
 {
-	size_t len = strlen(name);
-	for (const char *p = list; p;) {
-		const char *e = strchr(p, ',');
-		size_t n = e ? (size_t)(e - p) : strlen(p);
+	size_t len = strlen(name), n;
+	for (const char *p = list, *next; p; p = next) {
+		next = list_item(p, &n);
 		if (n == len && !strncmp(p, name, n))
 			return true;
-		p = e ? e + 1 : NULL;
 	}
 	return !list;
 }
@@ -329,14 +336,14 @@ enum vr_status vr_template_select(struct vr_template *t, const char *list, struc
 		snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", i ? ", " : "",
 			 vr_figures[i].name);
 	size_t want = 0;
-	for (const char *p = list; p; want++) { /* every name known */
-		const char *e = strchr(p, ',');
+	for (const char *p = list, *next; p; p = next, want++) { /* every name known */
+		size_t n;
 		char one[64];
-		snprintf(one, sizeof one, "%.*s", (int)(e ? (size_t)(e - p) : strlen(p)), p);
+		next = list_item(p, &n);
+		snprintf(one, sizeof one, "%.*s", (int)n, p);
 		if (!vr_figure_find(one))
 			return vr_fail(d, VR_E_USAGE, NULL, 0, 0,
 				       "--figures: unknown figure '%s' (expected some of %s)", one, names);
-		p = e ? e + 1 : NULL;
 	}
 	struct vr_section *s = vr_doc_alloc(&t->arena, (t->ns + want) * sizeof *s);
 	if (!s)
