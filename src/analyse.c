@@ -408,8 +408,7 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	enum vr_status s;
 	/* the time response is written after the analyses: refused before them */
-	if (o->stream_csv && h &&
-	    (s = vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, run->r.ncsv + 1, d)))
+	if (o->stream_csv && h && (s = vr_export_time_fits(&run->r, d)))
 		goto done;
 	if (!c->excited) { /* a modal analysis: at most a free vibration */
 		s = start_up(&x);

@@ -803,6 +803,12 @@ enum vr_status vr_export_csv_fits(const char *path, struct vr_loc at, const char
 		       name, bytes / 1e9, rows, cols);
 }
 
+enum vr_status vr_export_time_fits(const struct vr_results *r, struct vr_diag *d)
+{
+	const struct vr_case *c = r->c;
+	return vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, csv_ncols(r) + 1, d);
+}
+
 enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
 {
 	const struct vr_case *c = r->c;
@@ -813,7 +819,7 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
 		return s;
 	if (!r->h) /* a modal analysis has no time response; its modes are in results.json */
 		return VR_OK;
-	if ((s = vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, csv_ncols(r) + 1, d)))
+	if ((s = vr_export_time_fits(r, d)))
 		return s;
 	s = vr_out_open(o, "time-response.csv", &f, d);
 	if (s)

@@ -37,6 +37,9 @@ struct vr_export_rows;
 #define VR_CSV_MAX_BYTES ((double)(4ULL << 30))
 enum vr_status vr_export_csv_fits(const char *path, struct vr_loc at, const char *name, size_t rows, size_t cols,
 				  struct vr_diag *d);
+/* The same for time-response.csv, which vr_export_csv writes after the
+ * analyses (so the pipeline asks before them). */
+enum vr_status vr_export_time_fits(const struct vr_results *r, struct vr_diag *d);
 
 enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const char *xhead, double xscale,
 				   const struct vr_results *r, bool lags, struct vr_export_rows **out,
