@@ -55,7 +55,7 @@ base_lib = static_library('vrbase', files('src/diag.c', 'src/format.c', 'src/uni
   include_directories: inc, dependencies: [m_dep, udunits_dep, threads_dep])
 base_dep = declare_dependency(link_with: base_lib, dependencies: [m_dep, udunits_dep, threads_dep], include_directories: inc)
 
-input_lib = static_library('vrinput', files('src/schema.c', 'src/quantity.c', 'src/prescan.c', 'src/mtx.c', 'src/casewalk.c', 'src/casebody.c', 'src/caseunits.c', 'src/caseexcite.c', 'src/caseanalysis.c', 'src/caseset.c', 'src/case.c', 'src/starter.c'),
+input_lib = static_library('vrinput', files('src/schema.c', 'src/quantity.c', 'src/prescan.c', 'src/mtx.c', 'src/casewalk.c', 'src/casebody.c', 'src/caseunits.c', 'src/caseexcite.c', 'src/caseanalysis.c', 'src/caseset.c', 'src/case.c', 'src/starter.c', 'src/caseschema.c'),
   include_directories: inc, dependencies: [base_dep, yaml_dep])
 input_dep = declare_dependency(link_with: input_lib, dependencies: [base_dep, yaml_dep])
 
@@ -90,6 +90,16 @@ fontconfig_dep = dependency('fontconfig')
 vibreport = executable('vibreport', 'src/main.c', dependencies: [core_dep, fontconfig_dep], install: true)
 install_subdir('templates', install_dir: get_option('datadir') / 'vibreport', strip_directory: false)
 install_man('docs/vibreport.1')
+# vibreport-case(5): the hand-written page with the key lists the parsers'
+# tables give (src/mancase.c), so it cannot fall behind them
+mancase = executable('mancase', 'src/mancase.c', dependencies: core_dep)
+case_page = custom_target('vibreport-case.5', input: 'docs/vibreport-case.5.in', output: 'vibreport-case.5',
+  command: [mancase, '@INPUT@', '@OUTPUT@'], build_by_default: true, install: true,
+  install_dir: get_option('mandir') / 'man5')
+# the case files' JSON Schema (vibreport --schema; tests/run-schema.sh keeps
+# the copy in docs/ equal to it), also beside the examples for their modelines
+install_data('docs/case.schema.json', 'docs/results.schema.json', install_dir: get_option('datadir') / 'vibreport')
+install_data('docs/case.schema.json', install_dir: get_option('datadir') / 'doc' / 'vibreport' / 'docs')
 install_data('docs/completions/vibreport.bash', rename: 'vibreport',
   install_dir: get_option('datadir') / 'bash-completion' / 'completions')
 install_data('docs/completions/_vibreport', install_dir: get_option('datadir') / 'zsh' / 'site-functions')

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/case.schema.json
 # A three-storey shear building in US customary units, as structural
 # dynamics texts (Clough & Penzien; Chopra) write it: storey masses in
 # kip s^2/in, storey stiffnesses in kip/in, a harmonic force on the roof in

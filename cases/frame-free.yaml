@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/case.schema.json
 # A two-storey shear frame (Chopra, Dynamics of Structures, example 10.4 in
 # other numbers: m1 = 2 m2, k1 = 2 k2) with no excitation: a modal analysis,
 # and the free vibration after the frame is pushed over and released.

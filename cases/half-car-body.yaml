@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/case.schema.json
 # The bounce-pitch car of cases/half-car.yaml written as a rigid body: the
 # body's centre bounces, it pitches, and each axle's spring and damper acts
 # at its lever arm (the point moves x + offset * theta, offset in m along

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/case.schema.json
 # A bounce-pitch car in matrix form on a road that reaches the rear wheel
 # later: each axle is its own support (matrices.ground), pushing bounce and
 # pitch with its own stiffness and damping vectors.  Numbers of Rao,

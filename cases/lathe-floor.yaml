@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/case.schema.json
 # The lathe of cases/lathe.yaml with the legs' forcing modelled as what the
 # paper says it is: floor vibration. The floor moves 66.7 um (20 N / k6), so
 # the legs' springs push with k6 * y = 20 N, as the 20 N leg forces of

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/case.schema.json
 # The lathe of Munde et al., "Vibration Analysis of Lathe Machine Tool", with the
 # mass and stiffness matrices exactly as the paper prints them (K x 10^5 N/m).
 # Expected: omega = 41.8694, 63.2456 (x4), 149.1541 rad/s, as printed.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/case.schema.json
 # The same lathe assembled from the parameters the paper states (m1..m6, k1..k7)
 # rather than from its printed stiffness matrix.
 #

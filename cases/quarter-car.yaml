@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/case.schema.json
 # The quarter car (Gillespie, Fundamentals of Vehicle Dynamics, ch. 5): body
 # on the suspension over the wheel on its tyre, the road given as the
 # vertical velocity the tyre sees (0.094 m/s at 1.5 Hz: 10 mm of road

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/case.schema.json
 title: Free-free torsional shaft, three discs
 description: >
   Three discs of inertia J, 2J and J on two shaft lengths of torsional

@@ -58,9 +58,126 @@ static enum vr_status check_unique_names(struct vr_casewalk *x, yaml_node_t *con
 /* masses[].kind and matrices.kinds, in enum vr_kind order */
 static const char *const kinds[] = {"translation", "rotation"};
 
+/* ---- the key tables (their types describe the case for caseschema.h) -- */
+
+static const struct vr_type t_kind = VR_T_CHOICE(kinds), t_mass = VR_T_QTY_GT0("kg"), t_stiffness = VR_T_QTY_GE0("N/m"),
+			    t_damping = VR_T_QTY_GE0("N s/m");
+static const struct vr_field mass_keys[] = {
+	{"name", true, &vr_schema_t_name, NULL, "The DOF's name, which springs, forces and the report refer to."},
+	{"label", false, &vr_schema_t_text, "the name", "The text the report shows for it."},
+	{"mass", true, &t_mass, NULL, "Its mass (kg), or for a rotation its moment of inertia (kg m2)."},
+	{"kind", false, &t_kind, "translation", "What the coordinate is: a translation (m) or a rotation (rad)."},
+};
+static const struct vr_type t_mass_entry = VR_T_MAP(mass_keys), t_masses = VR_T_LIST(&t_mass_entry, 1, VR_MAX_DOF),
+			    t_between = VR_T_LIST(&vr_casebody_end_type, 2, 2);
+static const struct vr_field spring_keys[] = {
+	{"name", false, &vr_schema_t_name, NULL, "The spring's name, for base entries and study parameters."},
+	{"between", true, &t_between, NULL,
+	 "Its two ends: mass names or labels, ground, or {body: NAME, offset: LENGTH} on a rigid body."},
+	{"stiffness", true, &t_stiffness, NULL, "Its stiffness (N/m; N m/rad between rotations)."},
+	{"damping", false, &t_damping, "0", "A dashpot beside it (N s/m; N m s/rad between rotations)."},
+};
+static const struct vr_type t_spring = VR_T_MAP(spring_keys), t_springs = VR_T_LIST(&t_spring, 0, 0);
+
+static const struct vr_field file_keys[] = {
+	{"file", true, &vr_schema_t_text, NULL, "A Matrix Market file, its path relative to the case file."},
+};
+static const struct vr_type t_file = VR_T_MAP(file_keys);
+/* Matrix entries are unbounded (off-diagonal terms are negative); each
+ * matrix is n rows of n entries or a file, a mass matrix also a diagonal. */
+static const struct vr_type t_m_entry = VR_T_QTY("kg"), t_k_entry = VR_T_QTY("N/m"), t_c_entry = VR_T_QTY("N s/m"),
+			    t_m_row = VR_T_LIST(&t_m_entry, 1, VR_MAX_DOF),
+			    t_k_row = VR_T_LIST(&t_k_entry, 1, VR_MAX_DOF),
+			    t_c_row = VR_T_LIST(&t_c_entry, 1, VR_MAX_DOF),
+			    t_m_rows = VR_T_LIST(&t_m_row, 1, VR_MAX_DOF),
+			    t_k_rows = VR_T_LIST(&t_k_row, 1, VR_MAX_DOF),
+			    t_c_rows = VR_T_LIST(&t_c_row, 1, VR_MAX_DOF);
+static const struct vr_type *const m_forms[] = {&t_m_rows, &t_m_row, &t_file}, *const k_forms[] = {&t_k_rows, &t_file},
+				   *const c_forms[] = {&t_c_rows, &t_file};
+static const struct vr_type t_m_matrix = VR_T_ANY(m_forms), t_k_matrix = VR_T_ANY(k_forms),
+			    t_c_matrix = VR_T_ANY(c_forms);
+
+static const struct vr_field label_keys[] = {
+	{"name", true, &vr_schema_t_name, NULL, "The DOF's name."},
+	{"label", false, &vr_schema_t_text, "the name", "The text the report shows for it."},
+};
+static const struct vr_type t_label_map = VR_T_MAP(label_keys);
+static const struct vr_type *const label_forms[] = {&vr_schema_t_name, &t_label_map};
+static const struct vr_type t_label = VR_T_ANY(label_forms), t_labels = VR_T_LIST(&t_label, 1, VR_MAX_DOF);
+
+static const struct vr_type t_scale = VR_T_NUM_GT0;
+static const struct vr_field scale_keys[] = {
+	{"mass", false, &t_scale, "1", "The factor every entry of the mass matrix is multiplied by."},
+	{"stiffness", false, &t_scale, "1", "The factor for the stiffness matrix."},
+	{"damping", false, &t_scale, "1", "The factor for the damping matrix."},
+};
+static const struct vr_type t_scales = VR_T_MAP(scale_keys);
+
+static const struct vr_type t_gk_entry = VR_T_QTY("N/m"), t_gc_entry = VR_T_QTY("N s/m"),
+			    t_gk = VR_T_LIST(&t_gk_entry, 1, VR_MAX_DOF), t_gc = VR_T_LIST(&t_gc_entry, 1, VR_MAX_DOF);
+static const struct vr_field ground_keys[] = {
+	{"name", false, &vr_schema_t_name, NULL, "The support's name, for base entries (only in a list of supports)."},
+	{"stiffness", true, &t_gk, NULL, "The force on each DOF per metre of this support's motion (N/m), n entries."},
+	{"damping", false, &t_gc, "0", "The force on each DOF per m/s of its motion (N s/m), n entries."},
+};
+static const char *const row_sums[] = {"row_sums"};
+static const struct vr_type t_row_sums = VR_T_CHOICE(row_sums), t_support = VR_T_MAP(ground_keys),
+			    t_supports = VR_T_LIST(&t_support, 1, VR_MAX_DOF);
+static const struct vr_type *const ground_forms[] = {&t_row_sums, &t_support, &t_supports};
+static const struct vr_type t_ground = VR_T_ANY(ground_forms), t_kinds = VR_T_LIST(&t_kind, 1, VR_MAX_DOF);
+
+static const struct vr_field matrices_keys[] = {
+	{"labels", false, &t_labels, "x1, x2, ...", "The DOFs' names, or {name, label}, in matrix order."},
+	{"mass", true, &t_m_matrix, NULL, "M (kg): n rows of n entries, n diagonal entries, or {file: PATH}."},
+	{"stiffness", true, &t_k_matrix, NULL, "K (N/m): n rows of n entries, or {file: PATH}; it sets n."},
+	{"damping", false, &t_c_matrix, "none (modal damping only)",
+	 "C (N s/m): n rows of n entries, or {file: PATH}."},
+	{"scale", false, &t_scales, NULL, "Factors the matrices are multiplied by (a unit change)."},
+	{"ground", false, &t_ground, "row_sums",
+	 "How floor motion pushes the model: row_sums of K and C, one support's vectors, or a list of named supports."},
+	{"kinds", false, &t_kinds, "all translation", "translation or rotation for each DOF, in matrix order."},
+};
+static const struct vr_type t_matrices = VR_T_MAP(matrices_keys);
+
+enum {
+	TITLE,
+	DESC,
+	SOURCE,
+	MASSES,
+	SPRINGS,
+	MATRICES,
+	DAMPING,
+	EXCITATION,
+	ANALYSIS,
+	REFERENCE,
+	REPORT,
+	STUDY,
+	BODIES,
+	UNITS,
+	NF
+};
+static const struct vr_field case_keys[NF] = {
+	[TITLE] = {"title", true, &vr_schema_t_text, NULL, "The model's name, the report's title."},
+	[DESC] = {"description", false, &vr_schema_t_text, NULL, "A paragraph on the model, for the report."},
+	[SOURCE] = {"source", false, &vr_schema_t_text, NULL, "Where the model comes from (a paper, a drawing)."},
+	[MASSES] = {"masses", false, &t_masses, NULL, "The lumped masses, one DOF each (the topology form)."},
+	[SPRINGS] = {"springs", false, &t_springs, NULL, "The springs (and dashpots) between masses and ground."},
+	[MATRICES] = {"matrices", false, &t_matrices, NULL, "M, K and C given whole (the matrix form)."},
+	[DAMPING] = {"damping", false, &vr_caseexcite_damping_type, "none", "Modal damping: ratios or Rayleigh."},
+	[EXCITATION] = {"excitation", false, &vr_caseexcite_type, "none (a modal analysis)",
+			"The forcing: its speed, forces and base motion."},
+	[ANALYSIS] = {"analysis", false, &vr_caseanalysis_type, NULL, "What to compute besides the modes."},
+	[REFERENCE] = {"reference", false, &vr_caseanalysis_reference_type, NULL,
+		       "Published values to check the results against."},
+	[REPORT] = {"report", false, &vr_caseanalysis_front_type, NULL, "The report's front matter."},
+	[STUDY] = {"study", false, &vr_caseanalysis_study_type, NULL, "A parameter study: one parameter over values."},
+	[BODIES] = {"bodies", false, &vr_casebody_type, NULL, "Rigid bodies, two DOFs each: bounce and pitch."},
+	[UNITS] = {"units", false, &vr_caseunits_type, "SI", "The units the report prints in."},
+};
+const struct vr_type vr_case_type = VR_T_MAP(case_keys);
+
 static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq, yaml_node_t *bodies)
 {
-	static const struct vr_field tab[] = {{"name", true}, {"label", false}, {"mass", true}, {"kind", false}};
 	struct vr_case *c = x->c;
 	enum vr_status s;
 	if ((seq && (s = list(x, seq, "masses"))) || (bodies && (s = list(x, bodies, "bodies"))))
@@ -85,7 +202,7 @@ static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq, yaml
 		size_t kind = VR_TRANSLATION;
 		nodes[i] = m;
 		c->dof_loc[i] = loc_of(m);
-		if ((s = fields(x, m, "a mass", tab, 4, v)) ||
+		if ((s = fields(x, m, "a mass", mass_keys, 4, v)) ||
 		    (s = vr_casewalk_name(x, v[0], "mass name", &c->names[i])) ||
 		    (s = v[1] ? text(x, v[1], "label", &c->labels[i]) : VR_OK) ||
 		    (s = v[3] ? vr_schema_choice(&x->y, v[3], "kind", kinds, 2, &kind) : VR_OK))
@@ -127,8 +244,6 @@ static enum vr_status spring_kind(struct vr_casewalk *x, const struct vr_spring 
 
 static enum vr_status parse_springs(struct vr_casewalk *x, yaml_node_t *seq)
 {
-	static const struct vr_field tab[] = {
-		{"name", false}, {"between", true}, {"stiffness", true}, {"damping", false}};
 	struct vr_case *c = x->c;
 	enum vr_status s;
 	if ((s = list(x, seq, "springs")))
@@ -142,7 +257,7 @@ static enum vr_status parse_springs(struct vr_casewalk *x, yaml_node_t *seq)
 		yaml_node_t *v[4], *m = seq_at(x, seq, i);
 		sp->loc = loc_of(m);
 		sp->support = SIZE_MAX; /* a fixed floor until a base entry moves it */
-		if ((s = fields(x, m, "a spring", tab, 4, v)))
+		if ((s = fields(x, m, "a spring", spring_keys, 4, v)))
 			return s;
 		if (v[0] && (s = vr_casewalk_name(x, v[0], "spring name", &sp->name)))
 			return s;
@@ -180,10 +295,9 @@ static enum vr_status parse_springs(struct vr_casewalk *x, yaml_node_t *seq)
 static enum vr_status mtx_load(struct vr_casewalk *x, yaml_node_t *node, const char *what, double scale, double **out)
 {
 	struct vr_case *c = x->c;
-	static const struct vr_field ftab[] = {{"file", true}};
 	yaml_node_t *v[1];
 	enum vr_status s;
-	if ((s = fields(x, node, what, ftab, 1, v)))
+	if ((s = fields(x, node, what, file_keys, 1, v)))
 		return s;
 	if (v[0]->type != YAML_SCALAR_NODE || !*vr_schema_scalar(v[0]))
 		return at(x, v[0], "%s file is %s (expected a path to a Matrix Market file)", what,
@@ -288,12 +402,11 @@ static enum vr_status matrix(struct vr_casewalk *x, yaml_node_t *m, const char *
  * own; *n becomes the name's node (for the uniqueness check). */
 static enum vr_status matrix_dof(struct vr_casewalk *x, yaml_node_t **n, size_t i)
 {
-	static const struct vr_field tab[] = {{"name", true}, {"label", false}};
 	yaml_node_t *v[2];
 	enum vr_status s;
 	if ((*n)->type != YAML_MAPPING_NODE)
 		return vr_casewalk_name(x, *n, "label", &x->c->names[i]);
-	if ((s = fields(x, *n, "a label", tab, 2, v)) ||
+	if ((s = fields(x, *n, "a label", label_keys, 2, v)) ||
 	    (s = vr_casewalk_name(x, v[0], "label name", &x->c->names[i])) ||
 	    (v[1] && (s = text(x, v[1], "label", &x->c->labels[i]))))
 		return s;
@@ -325,11 +438,10 @@ static enum vr_status ground_vector(struct vr_casewalk *x, yaml_node_t *n, const
  * when it is one of several. */
 static enum vr_status ground_support(struct vr_casewalk *x, yaml_node_t *n, bool named, struct vr_support *sup)
 {
-	static const struct vr_field tab[] = {{"name", false}, {"stiffness", true}, {"damping", false}};
 	yaml_node_t *v[3];
 	enum vr_status s;
 	sup->loc = loc_of(n);
-	if ((s = fields(x, n, named ? "a ground entry" : "matrices.ground", tab, 3, v)))
+	if ((s = fields(x, n, named ? "a ground entry" : "matrices.ground", ground_keys, 3, v)))
 		return s;
 	if (named && !v[0])
 		return at(x, n, "a ground entry has no name (expected name: ..., for base entries to name)");
@@ -401,19 +513,15 @@ static enum vr_status matrix_kinds(struct vr_casewalk *x, yaml_node_t *list_)
 
 static enum vr_status parse_matrices(struct vr_casewalk *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {{"labels", false},  {"mass", true},   {"stiffness", true},
-					      {"damping", false}, {"scale", false}, {"ground", false},
-					      {"kinds", false}};
-	static const struct vr_field stab[] = {{"mass", false}, {"stiffness", false}, {"damping", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[7], *sv[3];
 	double scale[3] = {1, 1, 1};
 	enum vr_status s;
-	if ((s = fields(x, map, "matrices", tab, 7, v)) || (v[6] && (s = matrix_kinds(x, v[6]))))
+	if ((s = fields(x, map, "matrices", matrices_keys, 7, v)) || (v[6] && (s = matrix_kinds(x, v[6]))))
 		return s;
 	c->loc_ground = loc_of(map);
 	if (v[4]) {
-		if ((s = fields(x, v[4], "matrices.scale", stab, 3, sv)))
+		if ((s = fields(x, v[4], "matrices.scale", scale_keys, 3, sv)))
 			return s;
 		for (int i = 0; i < 3; i++)
 			if (sv[i] && (s = vr_schema_number_range(&x->y, sv[i], "scale factor", &scale[i], true)))
@@ -476,36 +584,13 @@ static enum vr_status parse_matrices(struct vr_casewalk *x, yaml_node_t *map)
 
 static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 {
-	static const struct vr_field tab[] = {
-		{"title", true},     {"description", false}, {"source", false},	 {"masses", false},
-		{"springs", false},  {"matrices", false},    {"damping", false}, {"excitation", false},
-		{"analysis", false}, {"reference", false},   {"report", false},	 {"study", false},
-		{"bodies", false},   {"units", false},
-	};
-	enum {
-		TITLE,
-		DESC,
-		SOURCE,
-		MASSES,
-		SPRINGS,
-		MATRICES,
-		DAMPING,
-		EXCITATION,
-		ANALYSIS,
-		REFERENCE,
-		REPORT,
-		STUDY,
-		BODIES,
-		UNITS,
-		NF
-	};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[NF];
 	enum vr_status s;
 	if (root->type != YAML_MAPPING_NODE)
 		return at(x, root, "the case file is %s (expected a mapping with title, masses, ...)",
 			  vr_schema_kind(root));
-	if ((s = fields(x, root, "the case", tab, NF, v)))
+	if ((s = fields(x, root, "the case", case_keys, NF, v)))
 		return s;
 	if ((s = text(x, v[TITLE], "title", &c->title)) ||
 	    (v[DESC] && (s = text(x, v[DESC], "description", &c->description))) ||

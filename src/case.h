@@ -331,4 +331,9 @@ static inline enum vr_dim vr_case_dim(const struct vr_case *c, size_t j, enum vr
 	return vr_units_of_kind(dim, vr_case_kind(c, j));
 }
 
+/* The case file's keys and what their values may be, from the tables the
+ * parse walks (schema.h; caseschema.h turns them into a JSON Schema). */
+struct vr_type;
+extern const struct vr_type vr_case_type;
+
 #endif

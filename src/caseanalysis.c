@@ -13,6 +13,126 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* ---- the key tables (their types describe the case for caseschema.h) -- */
+
+static const struct vr_type t_x0 = VR_T_QTY("m"), t_v0 = VR_T_QTY("m/s"), t_x0s = VR_T_DICT(&t_x0),
+			    t_v0s = VR_T_DICT(&t_v0);
+static const struct vr_field initial_keys[] = {
+	{"displacement", false, &t_x0s, "0", "Each mass's initial displacement, {MASS: m, ...}."},
+	{"velocity", false, &t_v0s, "0", "Each mass's initial velocity, {MASS: m/s, ...}."},
+};
+static const struct vr_type t_duration = VR_T_QTY_GT0("s"), t_samples = VR_T_COUNT(2, VR_MAX_SAMPLES),
+			    t_initial = VR_T_MAP(initial_keys);
+static const struct vr_field transient_keys[] = {
+	{"duration", false, &t_duration, "a start-up long enough to settle", "How long the history runs (s)."},
+	{"samples", false, &t_samples, "4000", "How many instants it is sampled at."},
+	{"initial", false, &t_initial, "at rest", "The state it starts from."},
+};
+static const char *const frf_scales[] = {"log", "linear"}, *const frf_quantities[] = {"displacement", "velocity",
+										      "acceleration",
+										      "transmitted_force"};
+static const struct vr_type t_hz = VR_T_QTY_GT0("Hz"), t_points = VR_T_COUNT(2, 100000),
+			    t_frf_scale = VR_T_CHOICE(frf_scales), t_frf_quantity = VR_T_CHOICE(frf_quantities);
+static const struct vr_field frf_keys[] = {
+	{"from", false, &t_hz, "below the lowest mode", "The sweep's lowest frequency (Hz)."},
+	{"to", false, &t_hz, "above the highest mode", "Its highest frequency (Hz)."},
+	{"points", false, &t_points, "1000", "How many frequencies it evaluates."},
+	{"scale", false, &t_frf_scale, "log", "How they are spaced."},
+	{"quantity", false, &t_frf_quantity, "displacement",
+	 "What it plots; transmitted_force is the force into the floor (topology cases)."},
+};
+static const struct vr_type t_start = VR_T_QTY_GE0("s"), t_end = VR_T_QTY_GT0("s");
+static const struct vr_field time_keys[] = {
+	{"start", false, &t_start, "0", "The steady-state time window's start (s)."},
+	{"end", false, &t_end, "ten forcing periods after start", "Its end (s)."},
+	{"samples", false, &t_samples, "2000", "How many instants it is sampled at."},
+};
+static const struct vr_type t_rpm0 = VR_T_QTY_GE0("rpm"), t_rpm = VR_T_QTY_GT0("rpm"),
+			    t_margin = {
+				    .kind = VR_TYPE_NUMBER, .lo = 0, .hi = 1, .min = true, .open = true, .max = true};
+static const struct vr_field sweep_keys[] = {
+	{"from_rpm", false, &t_rpm0, "0", "The run-up's lowest speed (rpm)."},
+	{"to_rpm", false, &t_rpm, "above the highest mode", "Its highest speed (rpm)."},
+	{"points", false, &t_points, "1000", "How many speeds it evaluates."},
+	{"margin", false, &t_margin, "0.2",
+	 "The band around each critical speed kept clear, a fraction (0.2: +-20 %)."},
+};
+static const struct vr_field measures_keys[] = {
+	{"target", false, &vr_schema_t_ref, "the largest responder", "The mass the design measures aim to quieten."},
+};
+static const char *const csvs[] = {"drawn", "all"};
+static const struct vr_type t_time = VR_T_MAP(time_keys), t_exploded = VR_T_LIST(&vr_schema_t_ref, 2, 2),
+			    t_frf = VR_T_MAP(frf_keys), t_sweep = VR_T_MAP(sweep_keys),
+			    t_transient = VR_T_MAP(transient_keys), t_measures = VR_T_MAP(measures_keys),
+			    t_modes = VR_T_COUNT(1, VR_MAX_DOF), t_csv = VR_T_CHOICE(csvs);
+enum { A_TIME, A_EXPLODED, A_FRF, A_SWEEP, A_TRANSIENT, A_MEASURES, A_MODES, A_CSV, A_N };
+static const struct vr_field analysis_keys[A_N] = {
+	[A_TIME] = {"time", false, &t_time, NULL, "The steady-state response's time window."},
+	[A_EXPLODED] = {"exploded", false, &t_exploded, NULL, "Two masses whose relative motion a figure shows."},
+	[A_FRF] = {"frequency_response", false, &t_frf, "off",
+		   "A frequency sweep of the forced response ({} for defaults)."},
+	[A_SWEEP] = {"speed_sweep", false, &t_sweep, "off",
+		     "A run-up over speed with critical speeds ({} for defaults)."},
+	[A_TRANSIENT] = {"transient", false, &t_transient, "off", "A time history from rest or a given state."},
+	[A_MEASURES] = {"measures", false, &t_measures, "off", "Design measures: what-ifs that lower the response."},
+	[A_MODES] = {"modes", false, &t_modes, "all", "How many of the lowest modes the report shows."},
+	[A_CSV] = {"csv", false, &t_csv, "drawn", "Which DOFs the CSVs hold: drawn (and named) ones, or all."},
+};
+const struct vr_type vr_caseanalysis_type = VR_T_MAP(analysis_keys);
+
+static const struct vr_type t_quantity = {.kind = VR_TYPE_CHOICE, .words = vr_quantity_names, .n = VR_Q_COUNT},
+			    t_index = VR_T_COUNT(1, VR_MAX_DOF), t_value = {.kind = VR_TYPE_NUMBER},
+			    t_tolerance = VR_T_NUM_GT0;
+static const struct vr_field value_keys[] = {
+	{"quantity", true, &t_quantity, NULL, "What the value is."},
+	{"mode", false, &t_index, NULL, "The mode it belongs to, from 1 (for modal quantities)."},
+	{"dof", false, &vr_schema_t_ref, NULL, "The mass it is at (for shapes and responses)."},
+	{"row", false, &t_index, NULL, "The matrix row, from 1 (for mass, stiffness, damping)."},
+	{"col", false, &t_index, NULL, "The matrix column, from 1."},
+	{"value", true, &t_value, NULL, "The published value, in SI (rad/s for natural_frequency)."},
+	{"tolerance", false, &t_tolerance, "reference.tolerance", "The relative difference allowed."},
+	{"note", false, &vr_schema_t_text, NULL, "Where the value comes from (a table, a figure)."},
+};
+static const struct vr_type t_overlay = {.kind = VR_TYPE_BOOL}, t_refvalue = VR_T_MAP(value_keys),
+			    t_refvalues = VR_T_LIST(&t_refvalue, 0, 0);
+static const struct vr_field reference_keys[] = {
+	{"source", false, &vr_schema_t_text, NULL, "The publication the values come from."},
+	{"tolerance", false, &t_tolerance, "1e-3", "The relative difference allowed for every value."},
+	{"overlay", false, &t_overlay, "false", "Draw the published response over the computed one."},
+	{"values", false, &t_refvalues, NULL, "The values to check."},
+};
+const struct vr_type vr_caseanalysis_reference_type = VR_T_MAP(reference_keys);
+
+static const struct vr_field front_keys[] = {
+	{"project", false, &vr_schema_t_text, NULL, "The project, on the title page."},
+	{"client", false, &vr_schema_t_text, NULL, "Who the report is for."},
+	{"author", false, &vr_schema_t_text, NULL, "Who wrote it."},
+	{"checker", false, &vr_schema_t_text, NULL, "Who checked it."},
+	{"revision", false, &vr_schema_t_text, NULL, "Its revision."},
+	{"date", false, &vr_schema_t_date, NULL, "Its date, YYYY-MM-DD."},
+};
+const struct vr_type vr_caseanalysis_front_type = VR_T_MAP(front_keys);
+
+static const char *const study_scales[] = {"linear", "log"};
+static const struct vr_type t_study_points = VR_T_COUNT(2, 10000), t_study_scale = VR_T_CHOICE(study_scales);
+static const struct vr_field range_keys[] = {
+	{"from", true, &t_value, NULL, "The first value."},
+	{"to", true, &t_value, NULL, "The last value."},
+	{"points", false, &t_study_points, "21", "How many values, both ends included."},
+	{"scale", false, &t_study_scale, "linear", "How they are spaced."},
+};
+static const struct vr_type t_range = VR_T_MAP(range_keys), t_list = VR_T_LIST(&t_value, 1, 10000),
+			    t_track = VR_T_LIST(&vr_schema_t_ref, 1, 8);
+static const struct vr_type *const values_forms[] = {&t_list, &t_range};
+static const struct vr_type t_values = VR_T_ANY(values_forms);
+static const struct vr_field study_keys[] = {
+	{"parameter", true, &vr_schema_t_text, NULL,
+	 "What varies: masses.NAME.mass, springs.NAME.stiffness or .damping, damping.ratio, excitation.speed_rpm, ..."},
+	{"values", true, &t_values, NULL, "The values it takes: a list, or {from, to, points, scale}."},
+	{"track", false, &t_track, NULL, "Up to 8 masses whose amplitude the study follows."},
+};
+const struct vr_type vr_caseanalysis_study_type = VR_T_MAP(study_keys);
+
 /* One part of the initial state: {MASS: value, ...} into a new n-array. */
 static enum vr_status initial_part(struct vr_casewalk *x, yaml_node_t *m, const char *what, enum vr_dim dim,
 				   double **out)
@@ -57,11 +177,10 @@ static enum vr_status frequency_in(struct vr_casewalk *x, yaml_node_t *n, const 
 /* analysis.transient.initial: the state the history starts from. */
 static enum vr_status parse_initial(struct vr_casewalk *x, yaml_node_t *m)
 {
-	static const struct vr_field tab[] = {{"displacement", false}, {"velocity", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[2];
 	enum vr_status s;
-	if ((s = fields(x, m, "analysis.transient.initial", tab, 2, v)))
+	if ((s = fields(x, m, "analysis.transient.initial", initial_keys, 2, v)))
 		return s;
 	c->loc_initial = loc_of(m);
 	if (!v[0] && !v[1])
@@ -76,12 +195,11 @@ static enum vr_status parse_initial(struct vr_casewalk *x, yaml_node_t *m)
 /* analysis.transient: its length, samples and initial state. */
 static enum vr_status parse_transient(struct vr_casewalk *x, yaml_node_t *m)
 {
-	static const struct vr_field tab[] = {{"duration", false}, {"samples", false}, {"initial", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *t[3];
 	enum vr_status s;
 	c->transient_on = true;
-	if ((s = fields(x, m, "analysis.transient", tab, 3, t)))
+	if ((s = fields(x, m, "analysis.transient", transient_keys, 3, t)))
 		return s;
 	c->loc_transient_samples = loc_of(t[1] ? t[1] : m);
 	if ((t[0] &&
@@ -99,17 +217,12 @@ static enum vr_status parse_transient(struct vr_casewalk *x, yaml_node_t *m)
 /* analysis.frequency_response: its range, points, scale and quantity. */
 static enum vr_status parse_frf(struct vr_casewalk *x, yaml_node_t *m)
 {
-	static const struct vr_field ftab[] = {
-		{"from", false}, {"to", false}, {"points", false}, {"scale", false}, {"quantity", false}};
-	static const char *const scales[] = {"log", "linear"}, *const quantities[] = {"displacement", "velocity",
-										      "acceleration",
-										      "transmitted_force"};
 	struct vr_case *c = x->c;
 	yaml_node_t *t[5];
 	size_t pick;
 	enum vr_status s;
 	c->frf_on = true;
-	if ((s = fields(x, m, "analysis.frequency_response", ftab, 5, t)))
+	if ((s = fields(x, m, "analysis.frequency_response", frf_keys, 5, t)))
 		return s;
 	c->loc_frf_points = loc_of(t[2] ? t[2] : m);
 	if ((t[0] && (s = frequency_in(x, t[0], "from (Hz)", 1 / (2 * M_PI), true, &c->frf_from))) ||
@@ -119,10 +232,10 @@ static enum vr_status parse_frf(struct vr_casewalk *x, yaml_node_t *m)
 	if (t[0] && t[1] && !(c->frf_to > c->frf_from))
 		return at(x, t[1], "to %s is not above from %s (expected to > from)", vr_schema_scalar(t[1]),
 			  vr_schema_scalar(t[0]));
-	if (t[3] && (s = vr_schema_choice(&x->y, t[3], "scale", scales, 2, &pick)))
+	if (t[3] && (s = vr_schema_choice(&x->y, t[3], "scale", frf_scales, 2, &pick)))
 		return s;
 	c->frf_log = t[3] ? pick == 0 : c->frf_log;
-	if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", quantities, 4, &c->frf_power)))
+	if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", frf_quantities, 4, &c->frf_power)))
 		return s;
 	if (c->frf_power == VR_FRF_TRANSMITTED && c->form != VR_FORM_TOPOLOGY)
 		return at(x, t[4],
@@ -133,19 +246,12 @@ static enum vr_status parse_frf(struct vr_casewalk *x, yaml_node_t *m)
 
 enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {
-		{"time", false},	{"exploded", false},  {"frequency_response", false},
-		{"speed_sweep", false}, {"transient", false}, {"measures", false},
-		{"modes", false},	{"csv", false}};
-	static const struct vr_field ttab[] = {{"start", false}, {"end", false}, {"samples", false}};
+	const struct vr_field *tab = analysis_keys;
 	size_t pick;
-	static const struct vr_field stab[] = {
-		{"from_rpm", false}, {"to_rpm", false}, {"points", false}, {"margin", false}};
-	static const struct vr_field mtab[] = {{"target", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[8], *t[5];
 	enum vr_status s;
-	if ((s = fields(x, map, "analysis", tab, 8, v)))
+	if ((s = fields(x, map, "analysis", analysis_keys, A_N, v)))
 		return s;
 	for (size_t i = 0; i < 6 && !c->excited; i++) /* all but modes (and a free vibration) respond to a forcing */
 		if (v[i] && i != 4)
@@ -154,7 +260,6 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 				  "block, or no %s)",
 				  tab[i].key, tab[i].key);
 	if (v[7]) { /* the CSVs: every DOF, or (default) what the report draws and the case names */
-		static const char *const csvs[] = {"drawn", "all"};
 		if ((s = vr_schema_choice(&x->y, v[7], "csv", csvs, 2, &pick)))
 			return s;
 		c->csv_all = pick == 1;
@@ -169,7 +274,7 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 		return s;
 	if (v[3]) {
 		c->sweep_on = true;
-		if ((s = fields(x, v[3], "analysis.speed_sweep", stab, 4, t)))
+		if ((s = fields(x, v[3], "analysis.speed_sweep", sweep_keys, 4, t)))
 			return s;
 		c->loc_sweep_points = loc_of(t[2] ? t[2] : v[3]);
 		if ((t[0] && (s = frequency_in(x, t[0], "from_rpm", 60 / (2 * M_PI), false, &c->sweep_from))) ||
@@ -191,7 +296,7 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 		return s;
 	if (v[5]) {
 		c->measures_on = true;
-		if ((s = fields(x, v[5], "analysis.measures", mtab, 1, t)))
+		if ((s = fields(x, v[5], "analysis.measures", measures_keys, 1, t)))
 			return s;
 		if (t[0]) {
 			if ((s = vr_casewalk_dof_ref(x, t[0], "measures target", false, &c->measures_target)))
@@ -200,7 +305,7 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 		}
 	}
 	if (v[0]) {
-		if ((s = fields(x, v[0], "analysis.time", ttab, 3, t)))
+		if ((s = fields(x, v[0], "analysis.time", time_keys, 3, t)))
 			return s;
 		c->loc_samples = loc_of(t[2] ? t[2] : v[0]);
 		if (t[0] && (s = vr_schema_quantity_range(&x->y, t[0], "time start", VR_DIM_TIME, &c->t_start, false)))
@@ -237,16 +342,11 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 
 enum vr_status vr_caseanalysis_reference(struct vr_casewalk *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {
-		{"source", false}, {"tolerance", false}, {"overlay", false}, {"values", false}};
-	static const struct vr_field vtab[] = {{"quantity", true},   {"mode", false}, {"dof", false},
-					       {"row", false},	     {"col", false},  {"value", true},
-					       {"tolerance", false}, {"note", false}};
 	struct vr_case *c = x->c;
 	struct vr_reference *r = &c->ref;
 	yaml_node_t *v[4];
 	enum vr_status s;
-	if ((s = fields(x, map, "reference", tab, 4, v)))
+	if ((s = fields(x, map, "reference", reference_keys, 4, v)))
 		return s;
 	r->tolerance = 1e-3;
 	if (v[0] && (s = text(x, v[0], "reference source", &r->source)))
@@ -272,7 +372,7 @@ enum vr_status vr_caseanalysis_reference(struct vr_casewalk *x, yaml_node_t *map
 		yaml_node_t *f[8], *m = seq_at(x, v[3], i);
 		rv->loc = loc_of(m);
 		rv->tolerance = r->tolerance;
-		if ((s = fields(x, m, "a reference value", vtab, 8, f)))
+		if ((s = fields(x, m, "a reference value", value_keys, 8, f)))
 			return s;
 		if (f[0]->type != YAML_SCALAR_NODE)
 			return at(x, f[0], "quantity is %s (expected a quantity name)", vr_schema_kind(f[0]));
@@ -337,8 +437,7 @@ enum vr_status vr_caseanalysis_reference(struct vr_casewalk *x, yaml_node_t *map
 
 enum vr_status vr_caseanalysis_front(struct vr_casewalk *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {{"project", false}, {"client", false},   {"author", false},
-					      {"checker", false}, {"revision", false}, {"date", false}};
+	const struct vr_field *tab = front_keys;
 	struct vr_front *fr = &x->c->front;
 	char **dst[] = {&fr->project, &fr->client, &fr->author, &fr->checker, &fr->revision, &fr->date};
 	yaml_node_t *v[6];
@@ -356,8 +455,6 @@ enum vr_status vr_caseanalysis_front(struct vr_casewalk *x, yaml_node_t *map)
 /* study.values: a list, or {from, to, points (default 21), scale: linear | log}. */
 static enum vr_status study_values(struct vr_casewalk *x, yaml_node_t *n, struct vr_study *st)
 {
-	static const struct vr_field tab[] = {{"from", true}, {"to", true}, {"points", false}, {"scale", false}};
-	static const char *const scales[] = {"linear", "log"};
 	enum vr_status s;
 	st->loc_v = loc_of(n);
 	if (n->type == YAML_SEQUENCE_NODE) {
@@ -374,10 +471,11 @@ static enum vr_status study_values(struct vr_casewalk *x, yaml_node_t *n, struct
 	double a, b;
 	size_t pick = 0;
 	st->nvalues = 21;
-	if ((s = fields(x, n, "study.values", tab, 4, v)) || (s = vr_schema_number(&x->y, v[0], "study from", &a)) ||
+	if ((s = fields(x, n, "study.values", range_keys, 4, v)) ||
+	    (s = vr_schema_number(&x->y, v[0], "study from", &a)) ||
 	    (s = vr_schema_number(&x->y, v[1], "study to", &b)) ||
 	    (v[2] && (s = vr_schema_count(&x->y, v[2], "study points", 2, 10000, &st->nvalues))) ||
-	    (v[3] && (s = vr_schema_choice(&x->y, v[3], "scale", scales, 2, &pick))))
+	    (v[3] && (s = vr_schema_choice(&x->y, v[3], "scale", study_scales, 2, &pick))))
 		return s;
 	if (!(b > a))
 		return at(x, v[1], "study to %s is not above from %s (expected to > from)", vr_schema_scalar(v[1]),
@@ -395,14 +493,13 @@ static enum vr_status study_values(struct vr_casewalk *x, yaml_node_t *n, struct
 
 enum vr_status vr_caseanalysis_study(struct vr_casewalk *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {{"parameter", true}, {"values", true}, {"track", false}};
 	struct vr_case *c = x->c;
 	struct vr_study *st = &c->study;
 	yaml_node_t *v[3];
 	struct vr_param p;
 	char why[400];
 	enum vr_status s;
-	if ((s = fields(x, map, "study", tab, 3, v)) || (s = text(x, v[0], "study parameter", &st->parameter)))
+	if ((s = fields(x, map, "study", study_keys, 3, v)) || (s = text(x, v[0], "study parameter", &st->parameter)))
 		return s;
 	st->on = true;
 	st->loc = loc_of(map);

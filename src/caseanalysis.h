@@ -20,4 +20,8 @@ enum vr_status vr_caseanalysis_study(struct vr_casewalk *x, yaml_node_t *map);
 /* report: the deliverable's front matter. */
 enum vr_status vr_caseanalysis_front(struct vr_casewalk *x, yaml_node_t *map);
 
+/* The analysis:, reference:, report: and study: blocks, for the schema. */
+extern const struct vr_type vr_caseanalysis_type, vr_caseanalysis_reference_type, vr_caseanalysis_front_type,
+	vr_caseanalysis_study_type;
+
 #endif

@@ -14,6 +14,25 @@
 #include <stdlib.h>
 #include <string.h>
 
+static const struct vr_type t_mass = VR_T_QTY_GT0("kg"), t_inertia = VR_T_QTY_GT0("kg m2"), t_offset = VR_T_QTY("m");
+static const struct vr_field body_keys[] = {
+	{"name", true, &vr_schema_t_name, NULL, "The body's name: its centre's bounce; NAME_pitch is its rotation."},
+	{"label", false, &vr_schema_t_text, "the name", "The text the report shows for it."},
+	{"mass", true, &t_mass, NULL, "Its mass (kg)."},
+	{"inertia", false, &t_inertia, NULL,
+	 "Its moment of inertia about its centre (kg m2); required (a body that does not rotate is a mass)."},
+};
+static const struct vr_type t_body = VR_T_MAP(body_keys);
+const struct vr_type vr_casebody_type = VR_T_LIST(&t_body, 1, VR_MAX_DOF / 2);
+
+static const struct vr_field point_keys[] = {
+	{"body", true, &vr_schema_t_ref, NULL, "The rigid body the end is on."},
+	{"offset", true, &t_offset, NULL, "The point's distance along the body from its centre (m), signed."},
+};
+static const struct vr_type t_point = VR_T_MAP(point_keys);
+static const struct vr_type *const end_forms[] = {&vr_schema_t_ref, &t_point};
+const struct vr_type vr_casebody_end_type = VR_T_ANY(end_forms);
+
 /* The body named n (its index), or SIZE_MAX. */
 static size_t find_body(const struct vr_case *c, const char *name)
 {
@@ -25,12 +44,11 @@ static size_t find_body(const struct vr_case *c, const char *name)
 
 static enum vr_status one_body(struct vr_casewalk *x, yaml_node_t *m, size_t i, size_t dof)
 {
-	static const struct vr_field tab[] = {{"name", true}, {"label", false}, {"mass", true}, {"inertia", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[4];
 	enum vr_status s;
 	char *label = NULL;
-	if ((s = fields(x, m, "a body", tab, 4, v)))
+	if ((s = fields(x, m, "a body", body_keys, 4, v)))
 		return s;
 	if (!v[3])
 		return at(x, m,
@@ -98,7 +116,6 @@ static enum vr_status body_ref(struct vr_casewalk *x, yaml_node_t *n, const char
 
 enum vr_status vr_casebody_end(struct vr_casewalk *x, yaml_node_t *n, size_t *dof, size_t *rot, double *arm)
 {
-	static const struct vr_field tab[] = {{"body", true}, {"offset", true}};
 	*rot = VR_GROUND;
 	*arm = 0;
 	if (n->type != YAML_MAPPING_NODE)
@@ -106,7 +123,7 @@ enum vr_status vr_casebody_end(struct vr_casewalk *x, yaml_node_t *n, size_t *do
 	yaml_node_t *v[2];
 	size_t b;
 	enum vr_status s;
-	if ((s = fields(x, n, "a spring end", tab, 2, v)) || (s = body_ref(x, v[0], "spring end", &b)) ||
+	if ((s = fields(x, n, "a spring end", point_keys, 2, v)) || (s = body_ref(x, v[0], "spring end", &b)) ||
 	    (s = offset_on(x, v[1], b, rot, arm)))
 		return s;
 	*dof = x->c->bodies[b].dof;

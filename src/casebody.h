@@ -19,4 +19,8 @@ enum vr_status vr_casebody_end(struct vr_casewalk *x, yaml_node_t *n, size_t *do
 enum vr_status vr_casebody_force_point(struct vr_casewalk *x, yaml_node_t *at_node, yaml_node_t *offset, size_t *dof,
 				       size_t *rot, double *arm);
 
+/* The bodies: list and a spring end (a DOF, or a point on a body), for the
+ * schema. */
+extern const struct vr_type vr_casebody_type, vr_casebody_end_type;
+
 #endif

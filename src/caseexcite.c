@@ -13,6 +13,84 @@
 #include <stdio.h>
 #include <string.h>
 
+/* ---- the key tables (their types describe the case for caseschema.h) -- */
+
+static const struct vr_type t_alpha = {.kind = VR_TYPE_NUMBER, .unit = "1/s", .min = true},
+			    t_beta = {.kind = VR_TYPE_NUMBER, .unit = "s", .min = true},
+			    t_mode = VR_T_COUNT(1, VR_MAX_DOF),
+			    t_ratio = {.kind = VR_TYPE_NUMBER, .lo = 0, .hi = 1000, .min = true, .max = true},
+			    t_two_modes = VR_T_LIST(&t_mode, 2, 2), t_two_ratios = VR_T_LIST(&t_ratio, 2, 2),
+			    t_ratios = VR_T_LIST(&t_ratio, 1, VR_MAX_DOF);
+static const struct vr_field rayleigh_keys[] = {
+	{"alpha", false, &t_alpha, "0", "The mass-proportional coefficient: C = alpha M + beta K (1/s)."},
+	{"beta", false, &t_beta, "0", "The stiffness-proportional coefficient (s)."},
+	{"modes", false, &t_two_modes, NULL, "Two elastic modes to fit alpha and beta to, instead of giving them."},
+	{"ratios", false, &t_two_ratios, NULL, "The damping ratios those two modes get."},
+};
+static const struct vr_type t_rayleigh = VR_T_MAP(rayleigh_keys);
+static const struct vr_type *const ratio_forms[] = {&t_ratio, &t_ratios};
+static const struct vr_type t_ratio_any = VR_T_ANY(ratio_forms);
+static const struct vr_field damping_keys[] = {
+	{"ratio", false, &t_ratio_any, "0",
+	 "The ratio of critical damping of every mode (0.05 for 5 %), or one per mode."},
+	{"rayleigh", false, &t_rayleigh, NULL, "Rayleigh damping, instead of ratios."},
+};
+const struct vr_type vr_caseexcite_damping_type = VR_T_MAP(damping_keys);
+
+static const struct vr_type t_force = VR_T_QTY_GE0("N"), t_phase = VR_T_QTY("rad"), t_unbalance = VR_T_QTY_GE0("kg m"),
+			    t_order =
+				    {.kind = VR_TYPE_NUMBER, .lo = 0, .hi = 64, .min = true, .open = true, .max = true},
+			    t_offset = VR_T_QTY("m");
+static const struct vr_field force_keys[] = {
+	{"at", true, &vr_schema_t_ref, NULL, "The mass (name or label) or rigid body the force acts on."},
+	{"amplitude", false, &t_force, NULL, "A fixed amplitude (N; N m on a rotation); this or unbalance."},
+	{"phase", false, &t_phase, "0", "Its phase (rad, or an angle with its unit)."},
+	{"unbalance", false, &t_unbalance, NULL,
+	 "A rotating unbalance m e (kg m), whose force m e w^2 follows the speed."},
+	{"order", false, &t_order, "1", "The multiple of the running speed it turns at."},
+	{"offset", false, &t_offset, NULL, "On a rigid body: the point's distance from its centre (m)."},
+};
+static const struct vr_type t_disp = VR_T_QTY_GE0("m"), t_vel = VR_T_QTY_GE0("m/s"), t_acc = VR_T_QTY_GE0("m/s2"),
+			    t_springs = VR_T_LIST(&vr_schema_t_ref, 1, 0);
+/* The motion keys of every form of base entry, in the order base_motion
+ * reads them. */
+// clang-format off
+#define MOTION_KEYS \
+	{"displacement", false, &t_disp, NULL, "The floor's displacement amplitude (m); one of the three."}, \
+	{"amplitude", false, &t_disp, NULL, "The old name of displacement."}, \
+	{"velocity", false, &t_vel, NULL, "The floor's velocity amplitude (m/s)."}, \
+	{"acceleration", false, &t_acc, NULL, "The floor's acceleration amplitude (m/s2)."}, \
+	{"phase", false, &t_phase, "0", "Its phase (rad)."}
+// clang-format on
+static const struct vr_field base_topo_keys[] = {
+	{"springs", true, &t_springs, NULL, "The grounded springs whose floor end this entry moves."},
+	MOTION_KEYS,
+};
+static const struct vr_field base_matrix_keys[] = {
+	{"support", true, &vr_schema_t_ref, NULL, "The matrices.ground entry this entry moves."},
+	MOTION_KEYS,
+};
+static const struct vr_field base_keys[] = {MOTION_KEYS};
+static const struct vr_type t_base_topo = VR_T_MAP(base_topo_keys), t_base_matrix = VR_T_MAP(base_matrix_keys),
+			    t_base_one = VR_T_MAP(base_keys);
+static const struct vr_type *const entry_forms[] = {&t_base_topo, &t_base_matrix};
+static const struct vr_type t_entry = VR_T_ANY(entry_forms), t_entries = VR_T_LIST(&t_entry, 1, 0);
+static const struct vr_type *const base_forms[] = {&t_base_one, &t_entries};
+static const struct vr_type t_base = VR_T_ANY(base_forms), t_force_entry = VR_T_MAP(force_keys),
+			    t_forces = VR_T_LIST(&t_force_entry, 1, 0);
+
+static const struct vr_type t_rpm = VR_T_QTY_GT0("rpm"), t_omega = VR_T_QTY_GT0("rad/s"), t_hz = VR_T_QTY_GT0("Hz"),
+			    t_speed = VR_T_QTY_GT0(NULL);
+static const struct vr_field excitation_keys[] = {
+	{"speed_rpm", false, &t_rpm, NULL, "The running speed (rpm); exactly one of the four speed keys."},
+	{"omega", false, &t_omega, NULL, "The running speed (rad/s)."},
+	{"frequency_hz", false, &t_hz, NULL, "The running speed (Hz)."},
+	{"speed", false, &t_speed, NULL, "The running speed with its unit: '1750 rpm', '29.2 Hz', '183 rad/s'."},
+	{"forces", false, &t_forces, NULL, "Forces on masses; forces, base or both."},
+	{"base", false, &t_base, NULL, "Floor motion: one for the whole floor, or a list of entries, one per support."},
+};
+const struct vr_type vr_caseexcite_type = VR_T_MAP(excitation_keys);
+
 /* A modal damping ratio: >= 0 and at most 1000 (critical is 1; beyond,
  * the modal equations' products overflow long before it means anything). */
 static enum vr_status damping_ratio(struct vr_casewalk *x, yaml_node_t *n, double *z)
@@ -28,7 +106,7 @@ static enum vr_status damping_ratio(struct vr_casewalk *x, yaml_node_t *n, doubl
  * {modes: [i, j], ratios: [zi, zj]} to fit them to. */
 static enum vr_status parse_rayleigh(struct vr_casewalk *x, yaml_node_t *m)
 {
-	static const struct vr_field tab[] = {{"alpha", false}, {"beta", false}, {"modes", false}, {"ratios", false}};
+	const struct vr_field *tab = rayleigh_keys;
 	struct vr_case *c = x->c;
 	struct vr_rayleigh *ry = &c->rayleigh;
 	yaml_node_t *v[4];
@@ -78,11 +156,10 @@ static enum vr_status parse_rayleigh(struct vr_casewalk *x, yaml_node_t *m)
 
 enum vr_status vr_caseexcite_damping(struct vr_casewalk *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {{"ratio", false}, {"rayleigh", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[2];
 	enum vr_status s;
-	if ((s = fields(x, map, "damping", tab, 2, v)))
+	if ((s = fields(x, map, "damping", damping_keys, 2, v)))
 		return s;
 	if (v[0] && v[1])
 		return at(x, v[1], "damping gives both ratio and rayleigh (expected one of them)");
@@ -126,14 +203,15 @@ static bool order_slot(struct vr_case *c, double order)
 /* One force: a fixed amplitude (N), or a rotating unbalance m e (kg m)
  * whose force m e w^2 follows the speed; several on one mass add as
  * phasors. */
-static enum vr_status parse_force(struct vr_casewalk *x, yaml_node_t *m, const struct vr_field *ftab)
+static enum vr_status parse_force(struct vr_casewalk *x, yaml_node_t *m)
 {
 	struct vr_case *c = x->c;
 	yaml_node_t *f[6];
 	size_t j, rot;
 	double amp, ph = 0, order = 1, arm;
 	enum vr_status s;
-	if ((s = fields(x, m, "a force", ftab, 6, f)) || (s = vr_casebody_force_point(x, f[0], f[5], &j, &rot, &arm)))
+	if ((s = fields(x, m, "a force", force_keys, 6, f)) ||
+	    (s = vr_casebody_force_point(x, f[0], f[5], &j, &rot, &arm)))
 		return s;
 	if (!f[1] == !f[3])
 		return at(x, m, "%s (expected exactly one of amplitude (N) or unbalance (m e, kg m))",
@@ -243,15 +321,11 @@ static enum vr_status base_spring(struct vr_casewalk *x, yaml_node_t *n, size_t 
  * {support: NAME, motion}. */
 static enum vr_status base_entry(struct vr_casewalk *x, yaml_node_t *e, size_t i, size_t *power)
 {
-	static const struct vr_field ttab[] = {{"springs", true},   {"displacement", false}, {"amplitude", false},
-					       {"velocity", false}, {"acceleration", false}, {"phase", false}};
-	static const struct vr_field mtab[] = {{"support", true},   {"displacement", false}, {"amplitude", false},
-					       {"velocity", false}, {"acceleration", false}, {"phase", false}};
 	struct vr_case *c = x->c;
 	bool topo = c->form == VR_FORM_TOPOLOGY;
 	yaml_node_t *v[6];
 	enum vr_status s;
-	if ((s = fields(x, e, "a base entry", topo ? ttab : mtab, 6, v)))
+	if ((s = fields(x, e, "a base entry", topo ? base_topo_keys : base_matrix_keys, 6, v)))
 		return s;
 	size_t k = i;
 	if (topo) {
@@ -293,11 +367,6 @@ static enum vr_status base_entry(struct vr_casewalk *x, yaml_node_t *e, size_t i
  * move those matrices.ground made, and must have said how the floor pushes. */
 static enum vr_status parse_base(struct vr_casewalk *x, yaml_node_t *b)
 {
-	static const struct vr_field tab[] = {{"displacement", false},
-					      {"amplitude", false},
-					      {"velocity", false},
-					      {"acceleration", false},
-					      {"phase", false}};
 	struct vr_case *c = x->c;
 	bool topo = c->form == VR_FORM_TOPOLOGY, many = b->type == YAML_SEQUENCE_NODE;
 	size_t power = SIZE_MAX;
@@ -329,7 +398,8 @@ static enum vr_status parse_base(struct vr_casewalk *x, yaml_node_t *b)
 	}
 	yaml_node_t *v[5];
 	double yr, yi;
-	if ((s = fields(x, b, "excitation.base", tab, 5, v)) || (s = base_motion(x, b, v, v[4], &power, &yr, &yi)))
+	if ((s = fields(x, b, "excitation.base", base_keys, 5, v)) ||
+	    (s = base_motion(x, b, v, v[4], &power, &yr, &yi)))
 		return s;
 	for (size_t k = 0; k < c->nsupports; k++) { /* the whole floor moves as one */
 		c->supports[k].moved = true;
@@ -370,9 +440,9 @@ static enum vr_status speed_with_unit(struct vr_casewalk *x, yaml_node_t *n)
 
 /* Exactly one of speed_rpm, omega, frequency_hz (bare numbers in their
  * units, or with a unit) or speed (with its unit). */
-static enum vr_status parse_speed(struct vr_casewalk *x, yaml_node_t *map, yaml_node_t *const *v,
-				  const struct vr_field *tab)
+static enum vr_status parse_speed(struct vr_casewalk *x, yaml_node_t *map, yaml_node_t *const *v)
 {
+	const struct vr_field *tab = excitation_keys;
 	struct vr_case *c = x->c;
 	int given = -1;
 	for (int i = 0; i < 4; i++) {
@@ -403,18 +473,14 @@ static enum vr_status parse_speed(struct vr_casewalk *x, yaml_node_t *map, yaml_
 
 enum vr_status vr_caseexcite_parse(struct vr_casewalk *x, yaml_node_t *map)
 {
-	static const struct vr_field tab[] = {{"speed_rpm", false}, {"omega", false},  {"frequency_hz", false},
-					      {"speed", false},	    {"forces", false}, {"base", false}};
-	static const struct vr_field ftab[] = {{"at", true},	     {"amplitude", false}, {"phase", false},
-					       {"unbalance", false}, {"order", false},	   {"offset", false}};
 	struct vr_case *c = x->c;
 	yaml_node_t *v[6], **vf = v + 1; /* vf[3]: forces, vf[4]: base (v[3]: speed) */
 	enum vr_status s;
-	if ((s = fields(x, map, "excitation", tab, 6, v)))
+	if ((s = fields(x, map, "excitation", excitation_keys, 6, v)))
 		return s;
 	if (!vf[3] && !vf[4])
 		return at(x, map, "no forces and no base motion (expected forces: [...] or base: {displacement: ...})");
-	if ((vf[4] && (s = parse_base(x, vf[4]))) || (s = parse_speed(x, map, v, tab)))
+	if ((vf[4] && (s = parse_base(x, vf[4]))) || (s = parse_speed(x, map, v)))
 		return s;
 	if (vf[3] && (s = list(x, vf[3], "forces")))
 		return s;
@@ -423,6 +489,6 @@ enum vr_status vr_caseexcite_parse(struct vr_casewalk *x, yaml_node_t *map)
 	if (vf[3] && !ALLOC(x, c->forces, seq_len(vf[3])))
 		return x->y.d->status;
 	for (size_t i = 0; vf[3] && i < seq_len(vf[3]) && !s; i++)
-		s = parse_force(x, seq_at(x, vf[3], i), ftab);
+		s = parse_force(x, seq_at(x, vf[3], i));
 	return s ? s : vr_case_forcing(c, x->y.d);
 }

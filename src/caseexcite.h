@@ -13,4 +13,7 @@ enum vr_status vr_caseexcite_damping(struct vr_casewalk *x, yaml_node_t *map);
  * net force at the running speed. */
 enum vr_status vr_caseexcite_parse(struct vr_casewalk *x, yaml_node_t *map);
 
+/* The damping: and excitation: blocks, for the schema. */
+extern const struct vr_type vr_caseexcite_damping_type, vr_caseexcite_type;
+
 #endif

@@ -14,30 +14,50 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The keys, their quantity, and how an unnamed one is made of the others:
- * a udunits2 expression with {L}, {F}, {M}, {A} for the length, force,
- * mass and angle units (blank: SI). */
+/* The keys (in the order of keys[] below). */
+static const struct vr_field unit_keys[] = {
+	{"length", false, &vr_schema_t_unit, "m", "The unit of lengths and displacements (in, mm, ...)."},
+	{"angle", false, &vr_schema_t_unit, "rad", "The unit of rotations (degree, ...)."},
+	{"mass", false, &vr_schema_t_unit, "kg", "The unit of masses (lb, kip s2/in, ...)."},
+	{"force", false, &vr_schema_t_unit, "N", "The unit of forces (lbf, kip, ...)."},
+	{"stiffness", false, &vr_schema_t_unit, "force/length", "The unit of stiffnesses."},
+	{"damping", false, &vr_schema_t_unit, "force s/length", "The unit of damping coefficients."},
+	{"velocity", false, &vr_schema_t_unit, "length/s", "The unit of velocities."},
+	{"acceleration", false, &vr_schema_t_unit, "length/s2", "The unit of accelerations."},
+	{"torque", false, &vr_schema_t_unit, "force length", "The unit of torques."},
+	{"inertia", false, &vr_schema_t_unit, "mass length2", "The unit of moments of inertia."},
+	{"rotational_stiffness", false, &vr_schema_t_unit, "force length/angle", "The unit of torsional stiffnesses."},
+	{"rotational_damping", false, &vr_schema_t_unit, "force length s/angle", "The unit of torsional damping."},
+	{"angular_velocity", false, &vr_schema_t_unit, "angle/s", "The unit of angular velocities."},
+	{"angular_acceleration", false, &vr_schema_t_unit, "angle/s2", "The unit of angular accelerations."},
+	{"unbalance", false, &vr_schema_t_unit, "mass length", "The unit of unbalances m e."},
+};
+const struct vr_type vr_caseunits_type = VR_T_MAP(unit_keys);
+
+/* Each key's quantity, and how an unnamed one is made of the others: a
+ * udunits2 expression with {L}, {F}, {M}, {A} for the length, force, mass
+ * and angle units (blank: SI). */
 static const struct {
-	const char *key;
 	enum vr_dim dim;
 	const char *of;
 } keys[] = {
-	{"length", VR_DIM_LENGTH, ""},
-	{"angle", VR_DIM_ANGLE, ""},
-	{"mass", VR_DIM_MASS, ""},
-	{"force", VR_DIM_FORCE, ""},
-	{"stiffness", VR_DIM_STIFFNESS, "{F}/{L}"},
-	{"damping", VR_DIM_DAMPING, "{F} s/{L}"},
-	{"velocity", VR_DIM_VELOCITY, "{L}/s"},
-	{"acceleration", VR_DIM_ACCEL, "{L}/s2"},
-	{"torque", VR_DIM_TORQUE, "{F} {L}"},
-	{"inertia", VR_DIM_INERTIA, "{M} {L}2"},
-	{"rotational_stiffness", VR_DIM_RSTIFFNESS, "{F} {L}/{A}"},
-	{"rotational_damping", VR_DIM_RDAMPING, "{F} {L} s/{A}"},
-	{"angular_velocity", VR_DIM_AVELOCITY, "{A}/s"},
-	{"angular_acceleration", VR_DIM_AACCEL, "{A}/s2"},
-	{"unbalance", VR_DIM_UNBALANCE, "{M} {L}"},
+	{VR_DIM_LENGTH, ""},
+	{VR_DIM_ANGLE, ""},
+	{VR_DIM_MASS, ""},
+	{VR_DIM_FORCE, ""},
+	{VR_DIM_STIFFNESS, "{F}/{L}"},
+	{VR_DIM_DAMPING, "{F} s/{L}"},
+	{VR_DIM_VELOCITY, "{L}/s"},
+	{VR_DIM_ACCEL, "{L}/s2"},
+	{VR_DIM_TORQUE, "{F} {L}"},
+	{VR_DIM_INERTIA, "{M} {L}2"},
+	{VR_DIM_RSTIFFNESS, "{F} {L}/{A}"},
+	{VR_DIM_RDAMPING, "{F} {L} s/{A}"},
+	{VR_DIM_AVELOCITY, "{A}/s"},
+	{VR_DIM_AACCEL, "{A}/s2"},
+	{VR_DIM_UNBALANCE, "{M} {L}"},
 };
+_Static_assert(VR_COUNT_OF(keys) == VR_COUNT_OF(unit_keys), "one quantity per units: key");
 #define NKEYS (sizeof keys / sizeof keys[0])
 
 /* of with each {X} replaced by the base unit named (or its SI symbol). */
@@ -67,7 +87,7 @@ static enum vr_status one_unit(struct vr_casewalk *x, yaml_node_t *node, size_t 
 	const char *given = NULL;
 	if (node) {
 		if (node->type != YAML_SCALAR_NODE || !*vr_schema_scalar(node))
-			return at(x, node, "units.%s is %s (expected a unit name such as 'in')", keys[k].key,
+			return at(x, node, "units.%s is %s (expected a unit name such as 'in')", unit_keys[k].key,
 				  vr_schema_kind(node));
 		snprintf(text, sizeof text, "%s", vr_schema_scalar(node));
 	} else if (any_base && keys[k].of[0]) {
@@ -81,7 +101,7 @@ static enum vr_status one_unit(struct vr_casewalk *x, yaml_node_t *node, size_t 
 		return vr_fail(x->y.d, VR_E_NOINPUT, x->y.file, 0, 0,
 			       "the udunits2 unit database could not be read (expected libudunits2-data installed)");
 	if (w && node)
-		return at(x, node, "units.%s '%.40s' is %s (expected a unit of %s such as %s)", keys[k].key, text,
+		return at(x, node, "units.%s '%.40s' is %s (expected a unit of %s such as %s)", unit_keys[k].key, text,
 			  w == VR_UNITS_DIMENSION && given ? given : "not a unit udunits2 knows",
 			  vr_units_name(keys[k].dim), vr_units_si(keys[k].dim));
 	if (w)
@@ -103,12 +123,9 @@ static enum vr_status one_unit(struct vr_casewalk *x, yaml_node_t *node, size_t 
 
 enum vr_status vr_caseunits_parse(struct vr_casewalk *x, yaml_node_t *map)
 {
-	struct vr_field tab[NKEYS];
 	yaml_node_t *v[NKEYS];
-	for (size_t k = 0; k < NKEYS; k++)
-		tab[k] = (struct vr_field){keys[k].key, false};
 	enum vr_status s;
-	if ((s = fields(x, map, "units", tab, NKEYS, v)))
+	if ((s = fields(x, map, "units", unit_keys, NKEYS, v)))
 		return s;
 	struct vr_units_shown *u = calloc(1, sizeof *u);
 	if (!u)

@@ -33,27 +33,6 @@ static void indent(struct jw *w)
 		fputs("  ", w->f);
 }
 
-void vr_export_json_string(FILE *f, const char *s)
-{
-	fputc('"', f);
-	for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-		if (*p == '"' || *p == '\\')
-			fprintf(f, "\\%c", *p);
-		else if (*p < 0x20)
-			fprintf(f, "\\u%04x", *p);
-		else if (*p < 0x80)
-			fputc(*p, f);
-		else if (vr_format_utf8_len((const char *)p)) { /* JSON is UTF-8: a character whole */
-			size_t n = vr_format_utf8_len((const char *)p);
-			fwrite(p, 1, n, f);
-			p += n - 1;
-		} else {
-			fputs("\\ufffd", f); /* a byte that is not UTF-8 (a path): the replacement character */
-		}
-	}
-	fputc('"', f);
-}
-
 /* Start a member (key may be NULL inside arrays). */
 static void member(struct jw *w, const char *key, bool newline)
 {
@@ -65,7 +44,7 @@ static void member(struct jw *w, const char *key, bool newline)
 	else if (!w->first[w->depth])
 		fputc(' ', w->f);
 	if (key) {
-		vr_export_json_string(w->f, key);
+		vr_format_json_string(w->f, key);
 		fputs(": ", w->f);
 	}
 }
@@ -117,7 +96,7 @@ static void text(struct jw *w, const char *key, const char *s)
 {
 	member(w, key, true);
 	if (s)
-		vr_export_json_string(w->f, s);
+		vr_format_json_string(w->f, s);
 	else
 		fputs("null", w->f);
 }
@@ -142,7 +121,7 @@ static void strs(struct jw *w, const char *key, char *const *s, size_t n)
 	for (size_t i = 0; i < n; i++) {
 		if (i)
 			fputs(", ", w->f);
-		vr_export_json_string(w->f, s[i]);
+		vr_format_json_string(w->f, s[i]);
 	}
 	fputc(']', w->f);
 }
@@ -183,12 +162,12 @@ static void held(struct jw *w, const struct vr_results *r, const size_t *keep, s
 	for (size_t i = 0; i < nkeep; i++) {
 		if (i)
 			fputs(", ", w->f);
-		vr_export_json_string(w->f, c->names[keep[i]]);
+		vr_format_json_string(w->f, c->names[keep[i]]);
 	}
 	fputc(']', w->f);
 	member(w, "all_dofs", true);
 	if (nkeep < c->n && csv_ncols(r) == c->n)
-		vr_export_json_string(w->f, csv);
+		vr_format_json_string(w->f, csv);
 	else
 		fputs("null", w->f);
 }
@@ -382,9 +361,9 @@ static void json_elements(struct jw *w, const struct vr_case *c, const struct vr
 		text(w, "name", sp->name);
 		member(w, "between", true);
 		fputc('[', w->f);
-		vr_export_json_string(w->f, vr_case_end_name(c, sp->a));
+		vr_format_json_string(w->f, vr_case_end_name(c, sp->a));
 		fputs(", ", w->f);
-		vr_export_json_string(w->f, vr_case_end_name(c, sp->b));
+		vr_format_json_string(w->f, vr_case_end_name(c, sp->b));
 		fputc(']', w->f);
 		num(w, "relative_amplitude", hypot(e->rel_re, e->rel_im));
 		num(w, "relative_phase_rad", atan2(-e->rel_im, e->rel_re)); /* a lag, as response.phase_rad */
@@ -644,7 +623,7 @@ static void json_units(struct jw *w, const struct vr_case *c)
 	for (size_t j = 0; j < c->n; j++) {
 		if (j)
 			fputs(", ", w->f);
-		vr_export_json_string(w->f, kind[vr_case_kind(c, j)]);
+		vr_format_json_string(w->f, kind[vr_case_kind(c, j)]);
 	}
 	fputc(']', w->f);
 	static const char *const units[][2] = {
@@ -690,7 +669,7 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	for (size_t i = 0; i < csv_ncols(r); i++) {
 		if (i)
 			fputs(", ", f);
-		vr_export_json_string(f, csv_name(r, i));
+		vr_format_json_string(f, csv_name(r, i));
 	}
 	fputc(']', f);
 	json_units(&w, c);

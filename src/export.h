@@ -16,10 +16,6 @@
 
 enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, struct vr_diag *d);
 
-/* s as a JSON string, quotes included: UTF-8 kept whole, controls as
- * \u00XX, a byte that is not UTF-8 as U+FFFD. */
-void vr_export_json_string(FILE *f, const char *s);
-
 /* t, x_1..x_n over the case's analysis window, one row per sample. */
 enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struct vr_diag *d);
 

@@ -434,3 +434,24 @@ size_t vr_format_shortest(char *out, double v)
 	*o = 0;
 	return (size_t)(o - out);
 }
+
+void vr_format_json_string(FILE *f, const char *s)
+{
+	fputc('"', f);
+	for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+		if (*p == '"' || *p == '\\')
+			fprintf(f, "\\%c", *p);
+		else if (*p < 0x20)
+			fprintf(f, "\\u%04x", *p);
+		else if (*p < 0x80)
+			fputc(*p, f);
+		else if (vr_format_utf8_len((const char *)p)) { /* JSON is UTF-8: a character whole */
+			size_t n = vr_format_utf8_len((const char *)p);
+			fwrite(p, 1, n, f);
+			p += n - 1;
+		} else {
+			fputs("\\ufffd", f); /* a byte that is not UTF-8 (a path): the replacement character */
+		}
+	}
+	fputc('"', f);
+}

@@ -11,6 +11,7 @@
 #define VR_FORMAT_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 /* The display number formatter.  With step > 0: as many decimals as the step
  * needs (tick labels).  With step == 0: sig significant digits, switching to
@@ -48,5 +49,9 @@ void vr_format_subscript(char *buf, size_t size, const char *base, size_t k);
  * plain or the e-notation that JSON and CSV accept ("0.05", "1.25e-07");
  * out needs 32 bytes.  Returns the length. */
 size_t vr_format_shortest(char *out, double v);
+
+/* s as a JSON string, quotes included: UTF-8 kept whole, controls as
+ * \u00XX, a byte that is not UTF-8 as U+FFFD. */
+void vr_format_json_string(FILE *f, const char *s);
 
 #endif

@@ -32,6 +32,7 @@
 #include "diag.h"
 #include "export.h"
 #include "figures.h"
+#include "caseschema.h"
 #include "format.h"
 #include "report.h"
 #include "template.h"
@@ -95,6 +96,7 @@ static void usage(FILE *f)
 	      "  -j, --jobs N        with several cases, process N at once (default: the cores)\n"
 	      "      --check         validate and solve, write nothing\n"
 	      "      --init FILE     write a commented starting case (two masses, a force) to FILE\n"
+	      "      --schema        print the case files' JSON Schema (draft 2020-12) and exit\n"
 	      "      --junit FILE    the reference values and numerical checks as JUnit XML\n"
 	      "      --diagnostics FORMAT  errors and warnings as text (default) or json, one object a line\n"
 	      "      --figures LIST  only these figures, in the report and as files (e.g. modes,frequency_response)\n"
@@ -152,6 +154,25 @@ static int init_case(const char *path, bool quiet)
 	return 0;
 }
 
+/* --schema: the case files' JSON Schema on stdout, whole or not at all. */
+static int print_schema(void)
+{
+	char *buf = NULL;
+	size_t len = 0;
+	struct vr_diag d = {0};
+	FILE *m = open_memstream(&buf, &len);
+	enum vr_status s = m ? vr_caseschema_json(m, &vr_case_type, "vibreport case file", &d) : VR_E_NOMEM;
+	if (m && fclose(m) && !s)
+		s = VR_E_NOMEM;
+	if (!s && (fwrite(buf, 1, len, stdout) != len || fflush(stdout)))
+		s = vr_fail(&d, VR_E_IO, NULL, 0, 0, "cannot write the schema: %s", strerror(errno));
+	if (s)
+		error_line(NULL, "%s", d.msg[0] ? d.msg : "out of memory");
+	free(buf);
+	vr_diag_free(&d);
+	return s ? vr_exit_code(s) : 0;
+}
+
 /* s on stderr with what a terminal would act on escaped: C0 controls and
  * DEL as \xNN, the bidi overrides and isolates (U+202A-202E, U+2066-2069)
  * as \u{NNNN}, so a case file's text cannot recolour or reorder the line. */
@@ -193,7 +214,7 @@ static void put_json(const char *file, size_t line, size_t col, const char *kind
 	}
 	fputs("{\"file\": ", stderr);
 	if (file && *file)
-		vr_export_json_string(stderr, file);
+		vr_format_json_string(stderr, file);
 	else
 		fputs("null", stderr);
 	if (file && *file && line)
@@ -201,10 +222,10 @@ static void put_json(const char *file, size_t line, size_t col, const char *kind
 	else
 		fputs(", \"line\": null, \"column\": null", stderr);
 	fprintf(stderr, ", \"severity\": \"%s\", \"message\": ", kind);
-	vr_export_json_string(stderr, what);
+	vr_format_json_string(stderr, what);
 	fputs(", \"hint\": ", stderr);
 	if (*hint)
-		vr_export_json_string(stderr, hint);
+		vr_format_json_string(stderr, hint);
 	else
 		fputs("null", stderr);
 	fputs("}\n", stderr);
@@ -623,23 +644,15 @@ static int junit_gather(const struct options *opt, char **cases, size_t ncases)
 static int parse_options(int argc, char **argv, struct options *opt)
 {
 	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"format", required_argument, NULL, 'f'},
-		{"check", no_argument, NULL, 'c'},
-		{"quiet", no_argument, NULL, 'q'},
-		{"help", no_argument, NULL, 'h'},
-		{"version", no_argument, NULL, 'V'},
-		{"template", required_argument, NULL, 't'},
-		{"dpi", required_argument, NULL, 'd'},
-		{"strict", no_argument, NULL, 's'},
-		{"jobs", required_argument, NULL, 'j'},
-		{"timings", no_argument, NULL, 'T'},
-		{"set", required_argument, NULL, 'S'},
-		{"init", required_argument, NULL, 'I'},
-		{"junit", required_argument, NULL, 'J'},
-		{"diagnostics", required_argument, NULL, 'D'},
-		{"figures", required_argument, NULL, 'F'},
-		{NULL, 0, NULL, 0},
+		{"output", required_argument, NULL, 'o'},   {"format", required_argument, NULL, 'f'},
+		{"check", no_argument, NULL, 'c'},	    {"quiet", no_argument, NULL, 'q'},
+		{"help", no_argument, NULL, 'h'},	    {"version", no_argument, NULL, 'V'},
+		{"template", required_argument, NULL, 't'}, {"dpi", required_argument, NULL, 'd'},
+		{"strict", no_argument, NULL, 's'},	    {"jobs", required_argument, NULL, 'j'},
+		{"timings", no_argument, NULL, 'T'},	    {"set", required_argument, NULL, 'S'},
+		{"init", required_argument, NULL, 'I'},	    {"schema", no_argument, NULL, 'Y'},
+		{"junit", required_argument, NULL, 'J'},    {"diagnostics", required_argument, NULL, 'D'},
+		{"figures", required_argument, NULL, 'F'},  {NULL, 0, NULL, 0},
 	};
 	*opt = (struct options){.template_name = "report", .dpi = 150};
 	for (size_t i = 0; i < NFORMATS; i++)
@@ -702,6 +715,8 @@ static int parse_options(int argc, char **argv, struct options *opt)
 		}
 		case 'I':
 			return init_case(optarg, opt->quiet);
+		case 'Y':
+			return print_schema();
 		case 'D': /* taken before the options are read (main), so that their errors come out in it too */
 			if (strcmp(optarg, "json") && strcmp(optarg, "text")) {
 				error_line(NULL, "--diagnostics '%s' (expected text or json)", optarg);

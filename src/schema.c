@@ -11,6 +11,10 @@
 #include <string.h>
 #include <strings.h>
 
+const struct vr_type vr_schema_t_text = {.kind = VR_TYPE_TEXT}, vr_schema_t_name = {.kind = VR_TYPE_NAME},
+		     vr_schema_t_ref = {.kind = VR_TYPE_REF}, vr_schema_t_bool = {.kind = VR_TYPE_BOOL},
+		     vr_schema_t_date = {.kind = VR_TYPE_DATE}, vr_schema_t_unit = {.kind = VR_TYPE_UNIT};
+
 enum vr_status vr_schema_vfail(const struct vr_schema *y, const yaml_node_t *n, const char *fmt, va_list ap)
 {
 	char msg[700];

@@ -27,11 +27,100 @@ struct vr_schema {
 	size_t len;
 };
 
+/* What a key's value may be.  The walk checks values with the functions
+ * below; a type only describes them, for the JSON Schema and the
+ * vibreport-case(5) page generated from the very tables the walk uses
+ * (caseschema.h), so the two cannot drift apart. */
+enum vr_type_kind {
+	VR_TYPE_TEXT,	  /* non-empty text */
+	VR_TYPE_NAME,	  /* a new identifier (vr_schema_identifier), not "ground" */
+	VR_TYPE_REF,	  /* a name or label given elsewhere in the file */
+	VR_TYPE_UNIT,	  /* a udunits2 unit name */
+	VR_TYPE_DATE,	  /* YYYY-MM-DD */
+	VR_TYPE_BOOL,	  /* true or false */
+	VR_TYPE_NUMBER,	  /* a plain number from lo to hi */
+	VR_TYPE_COUNT,	  /* a whole number from lo to hi */
+	VR_TYPE_QUANTITY, /* a number in unit, or a number and a unit ("2e5 N/m") */
+	VR_TYPE_CHOICE,	  /* one of words */
+	VR_TYPE_MAP,	  /* a mapping of the keys in fields */
+	VR_TYPE_DICT,	  /* a mapping of REF keys to item values */
+	VR_TYPE_LIST,	  /* a list of lo to hi items */
+	VR_TYPE_ANY	  /* one of alts */
+};
+
+struct vr_field;
+
+struct vr_type {
+	enum vr_type_kind kind;
+	const char *unit;		   /* NUMBER, QUANTITY: a bare number's unit; NULL: none */
+	double lo, hi;			   /* the range; LIST: the number of items */
+	bool min, max;			   /* lo, hi bound it */
+	bool open;			   /* lo itself is out of range (> lo) */
+	const char *const *words;	   /* CHOICE */
+	const struct vr_field *fields;	   /* MAP */
+	const struct vr_type *item;	   /* LIST, DICT */
+	const struct vr_type *const *alts; /* ANY */
+	size_t n;			   /* words, fields or alts */
+};
+
 /* A key allowed in a mapping. */
 struct vr_field {
-	const char *key; /* YAML key */
-	bool required;	 /* missing is an error */
+	const char *key;	    /* YAML key */
+	bool required;		    /* missing is an error */
+	const struct vr_type *type; /* its value; NULL in tables no schema describes */
+	const char *dflt;	    /* what leaving it out means, for the manual; NULL: nothing */
+	const char *doc;	    /* what it is, one sentence for the manual */
 };
+
+/* Types every part of the walk shares. */
+extern const struct vr_type vr_schema_t_text, vr_schema_t_name, vr_schema_t_ref, vr_schema_t_bool, vr_schema_t_date,
+	vr_schema_t_unit;
+#define VR_COUNT_OF(a) (sizeof(a) / sizeof((a)[0]))
+/* Shorthands for the tables' types. */
+#define VR_T_QTY(u)                                                                                                    \
+	{                                                                                                              \
+		.kind = VR_TYPE_QUANTITY, .unit = u                                                                    \
+	}
+#define VR_T_QTY_GE0(u)                                                                                                \
+	{                                                                                                              \
+		.kind = VR_TYPE_QUANTITY, .unit = u, .min = true                                                       \
+	}
+#define VR_T_QTY_GT0(u)                                                                                                \
+	{                                                                                                              \
+		.kind = VR_TYPE_QUANTITY, .unit = u, .min = true, .open = true                                         \
+	}
+#define VR_T_NUM_GE0                                                                                                   \
+	{                                                                                                              \
+		.kind = VR_TYPE_NUMBER, .min = true                                                                    \
+	}
+#define VR_T_NUM_GT0                                                                                                   \
+	{                                                                                                              \
+		.kind = VR_TYPE_NUMBER, .min = true, .open = true                                                      \
+	}
+#define VR_T_COUNT(a, b)                                                                                               \
+	{                                                                                                              \
+		.kind = VR_TYPE_COUNT, .lo = a, .hi = b, .min = true, .max = true                                      \
+	}
+#define VR_T_LIST(t, a, b)                                                                                             \
+	{                                                                                                              \
+		.kind = VR_TYPE_LIST, .item = t, .lo = a, .hi = b, .min = true, .max = (b) > 0                         \
+	}
+#define VR_T_MAP(tab)                                                                                                  \
+	{                                                                                                              \
+		.kind = VR_TYPE_MAP, .fields = tab, .n = VR_COUNT_OF(tab)                                              \
+	}
+#define VR_T_DICT(t)                                                                                                   \
+	{                                                                                                              \
+		.kind = VR_TYPE_DICT, .item = t                                                                        \
+	}
+#define VR_T_CHOICE(w)                                                                                                 \
+	{                                                                                                              \
+		.kind = VR_TYPE_CHOICE, .words = w, .n = VR_COUNT_OF(w)                                                \
+	}
+#define VR_T_ANY(a)                                                                                                    \
+	{                                                                                                              \
+		.kind = VR_TYPE_ANY, .alts = a, .n = VR_COUNT_OF(a)                                                    \
+	}
 
 /* VR_E_DATA at node n (n NULL: no line and column). */
 enum vr_status vr_schema_fail(const struct vr_schema *y, const yaml_node_t *n, const char *fmt, ...)

@@ -16,24 +16,70 @@
 #include "schema.h"
 #include "tables.h"
 static const struct {
-	const char *name; /* type: in the template */
-	bool needs_text;  /* text: required */
-	bool needs_name;  /* name: required */
-	unsigned needs;	  /* VR_NEED_* the section shows */
+	bool needs_text; /* text: required */
+	bool needs_name; /* name: required */
+	unsigned needs;	 /* VR_NEED_* the section shows */
 } kinds[] = {
-	[S_TITLE] = {"title", false, false, 0},
-	[S_HEADING] = {"heading", true, false, 0},
-	[S_PARAGRAPH] = {"paragraph", true, false, 0},
-	[S_FIGURE] = {"figure", false, true, 0},
-	[S_TABLE] = {"table", false, true, 0},
-	[S_CONCLUSIONS] = {"conclusions", false, false, 0},
-	[S_PROVENANCE] = {"provenance", false, false, 0},
-	[S_PAGEBREAK] = {"pagebreak", false, false, 0},
-	[S_VALIDATION] = {"validation", true, false, 0},
-	[S_MEASURES] = {"measures", true, false, VR_NEED_MEASURES},
+	[S_TITLE] = {false, false, 0},	    [S_HEADING] = {true, false, 0},
+	[S_PARAGRAPH] = {true, false, 0},   [S_FIGURE] = {false, true, 0},
+	[S_TABLE] = {false, true, 0},	    [S_CONCLUSIONS] = {false, false, 0},
+	[S_PROVENANCE] = {false, false, 0}, [S_PAGEBREAK] = {false, false, 0},
+	[S_VALIDATION] = {true, false, 0},  [S_MEASURES] = {true, false, VR_NEED_MEASURES},
 };
 #define NKINDS		     (sizeof kinds / sizeof kinds[0])
 #define VR_TEMPLATE_SECTIONS 200 /* a template with more sections is refused */
+
+/* ---- the key tables (their types describe templates for the manual) --- */
+
+static const char *const section_types[] = {
+	[S_TITLE] = "title",	       [S_HEADING] = "heading",	    [S_PARAGRAPH] = "paragraph",
+	[S_FIGURE] = "figure",	       [S_TABLE] = "table",	    [S_CONCLUSIONS] = "conclusions",
+	[S_PROVENANCE] = "provenance", [S_PAGEBREAK] = "pagebreak", [S_VALIDATION] = "validation",
+	[S_MEASURES] = "measures",
+};
+_Static_assert(VR_COUNT_OF(section_types) == NKINDS, "one word per section kind");
+static const char *const whens[] = {"always", "excited", "modal"}, *const sizes[] = {"A4", "Letter"};
+static const struct vr_type
+	t_section_type = VR_T_CHOICE(section_types),
+	t_when = VR_T_CHOICE(whens), t_size = VR_T_CHOICE(sizes),
+	t_margin = {.kind = VR_TYPE_NUMBER, .unit = "pt", .lo = 18, .hi = 144, .min = true, .max = true},
+	t_font = {.kind = VR_TYPE_NUMBER, .unit = "pt", .lo = 6, .hi = 36, .min = true, .max = true};
+static const struct vr_field section_keys[] = {
+	{"type", true, &t_section_type, NULL, "What the section is."},
+	{"text", false, &vr_schema_t_text, NULL,
+	 "Its words, with ${...} placeholders (required for heading, paragraph, validation and measures)."},
+	{"name", false, &vr_schema_t_text, NULL, "The figure's or table's name (required for figure and table)."},
+	{"caption", false, &vr_schema_t_text, "the figure's own", "A caption of its own, with ${...} placeholders."},
+	{"when", false, &t_when, "always", "Which cases it is for: always, excited (a forcing) or modal (none)."},
+};
+static const struct vr_field margin_keys[] = {
+	{"top", false, &t_margin, "56.7", "The top margin (pt)."},
+	{"right", false, &t_margin, "56.7", "The right margin (pt)."},
+	{"bottom", false, &t_margin, "62", "The bottom margin (pt)."},
+	{"left", false, &t_margin, "56.7", "The left margin (pt)."},
+};
+static const struct vr_type t_margins = VR_T_MAP(margin_keys);
+static const struct vr_field page_keys[] = {
+	{"size", false, &t_size, "A4", "The paper size."},
+	{"margins", false, &t_margins, NULL, "The margins."},
+};
+static const struct vr_field font_keys[] = {
+	{"family", false, &vr_schema_t_text, "DejaVu Sans", "The font family every text is set in."},
+	{"small", false, &t_font, "9", "The size of axis numbers and notes (pt)."},
+	{"body", false, &t_font, "10", "The size of paragraphs and tables (pt)."},
+	{"heading", false, &t_font, "11", "The size of headings (pt)."},
+	{"title", false, &t_font, "16", "The size of the title (pt)."},
+};
+static const struct vr_type t_page = VR_T_MAP(page_keys), t_fonts = VR_T_MAP(font_keys),
+			    t_section = VR_T_MAP(section_keys),
+			    t_sections = VR_T_LIST(&t_section, 0, VR_TEMPLATE_SECTIONS);
+static const struct vr_field template_keys[] = {
+	{"name", false, &vr_schema_t_text, NULL, "The template's name."},
+	{"page", false, &t_page, NULL, "The page."},
+	{"fonts", false, &t_fonts, NULL, "The fonts."},
+	{"sections", true, &t_sections, NULL, "The report's sections, in order."},
+};
+const struct vr_type vr_template_type = VR_T_MAP(template_keys);
 
 struct tctx {
 	struct vr_schema y; /* the document, its path, the diagnostic */
@@ -61,15 +107,12 @@ static const char *sval(const yaml_node_t *n)
 	return n->type == YAML_SCALAR_NODE ? vr_schema_scalar(n) : NULL;
 }
 
-/* Walk a mapping, accepting only the keys in allowed[] (all optional), with
- * the case files' diagnostics: a likely typo gets "did you mean". */
-static enum vr_status tmap(struct tctx *x, yaml_node_t *m, const char *where, const char *const *allowed,
-			   size_t nallowed, yaml_node_t **out)
+/* Walk a mapping with the case files' diagnostics: a likely typo gets
+ * "did you mean". */
+static enum vr_status tmap(struct tctx *x, yaml_node_t *m, const char *where, const struct vr_field *table, size_t n,
+			   yaml_node_t **out)
 {
-	struct vr_field table[8];
-	for (size_t i = 0; i < nallowed && i < 8; i++)
-		table[i] = (struct vr_field){allowed[i], false};
-	return vr_schema_fields(&x->y, m, where, table, nallowed < 8 ? nallowed : 8, out);
+	return vr_schema_fields(&x->y, m, where, table, n, out);
 }
 
 static enum vr_status tnum(struct tctx *x, yaml_node_t *n, const char *what, double lo, double hi, double *out)
@@ -95,7 +138,6 @@ static enum vr_status tstr(struct tctx *x, yaml_node_t *n, const char *what, cha
  * response to show). */
 static enum vr_status section_when(struct tctx *x, yaml_node_t *n, enum vr_section_when *out)
 {
-	static const char *const whens[] = {"always", "excited", "modal"};
 	for (size_t i = 0; i < 3; i++)
 		if (sval(n) && !strcmp(sval(n), whens[i])) {
 			*out = (enum vr_section_when)i;
@@ -106,14 +148,9 @@ static enum vr_status section_when(struct tctx *x, yaml_node_t *n, enum vr_secti
 
 static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct vr_template *t)
 {
-	static const char *const top[] = {"name", "page", "fonts", "sections"};
-	static const char *const page[] = {"size", "margins"};
-	static const char *const margins[] = {"top", "right", "bottom", "left"};
-	static const char *const fonts[] = {"family", "small", "body", "heading", "title"};
-	static const char *const sec[] = {"type", "text", "name", "caption", "when"};
 	yaml_node_t *v[5], *p[2], *m[4], *f[5];
 	enum vr_status s;
-	if ((s = tmap(x, root, "the template", top, 4, v)))
+	if ((s = tmap(x, root, "the template", template_keys, 4, v)))
 		return s;
 	t->pw = 595.2756;
 	t->ph = 841.8898;
@@ -121,7 +158,7 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 	t->mb = 62;
 	t->fonts = vr_fonts_default;
 	if (v[1]) {
-		if ((s = tmap(x, v[1], "page", page, 2, p)))
+		if ((s = tmap(x, v[1], "page", page_keys, 2, p)))
 			return s;
 		if (p[0]) {
 			const char *sz = sval(p[0]);
@@ -137,7 +174,7 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 			}
 		}
 		if (p[1]) {
-			if ((s = tmap(x, p[1], "page.margins", margins, 4, m)))
+			if ((s = tmap(x, p[1], "page.margins", margin_keys, 4, m)))
 				return s;
 			double *dst[4] = {&t->mt, &t->mr, &t->mb, &t->ml};
 			for (int i = 0; i < 4; i++)
@@ -146,7 +183,7 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 		}
 	}
 	if (v[2]) {
-		if ((s = tmap(x, v[2], "fonts", fonts, 5, f)))
+		if ((s = tmap(x, v[2], "fonts", font_keys, 5, f)))
 			return s;
 		if (f[0]) {
 			if (!sval(f[0]) || strlen(sval(f[0])) >= sizeof t->fonts.family)
@@ -172,14 +209,14 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 	for (size_t i = 0; i < ns; i++) {
 		yaml_node_t *n = tget(x, v[3]->data.sequence.items.start[i]), *e[5];
 		struct vr_section *se = &t->s[i];
-		if ((s = tmap(x, n, "a section", sec, 5, e)))
+		if ((s = tmap(x, n, "a section", section_keys, 5, e)))
 			return s;
 		se->line = n->start_mark.line + 1;
 		se->col = n->start_mark.column + 1;
 		if (!e[0])
 			return terr(x, n, "a section has no type (expected type: title, heading, paragraph, ...)");
 		size_t k = 0;
-		while (k < NKINDS && !(sval(e[0]) && !strcmp(sval(e[0]), kinds[k].name)))
+		while (k < NKINDS && !(sval(e[0]) && !strcmp(sval(e[0]), section_types[k])))
 			k++;
 		if (k == NKINDS)
 			return terr(x, e[0],
@@ -188,9 +225,9 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 				    sval(e[0]) ? sval(e[0]) : "?");
 		se->kind = (enum vr_section_kind)k;
 		if (kinds[k].needs_text && !e[1])
-			return terr(x, n, "a %s section needs text (expected text: ...)", kinds[k].name);
+			return terr(x, n, "a %s section needs text (expected text: ...)", section_types[k]);
 		if (kinds[k].needs_name && !e[2])
-			return terr(x, n, "a %s section needs a name (expected name: ...)", kinds[k].name);
+			return terr(x, n, "a %s section needs a name (expected name: ...)", section_types[k]);
 		if ((e[1] && (s = tstr(x, e[1], "text", &se->text))) ||
 		    (e[2] && (s = tstr(x, e[2], "name", &se->name))) ||
 		    (e[3] && (s = tstr(x, e[3], "caption", &se->caption))))

@@ -76,4 +76,8 @@ bool vr_template_listed(const char *list, const char *name);
  * NULL. */
 unsigned vr_template_plan(const struct vr_template *t);
 
+/* A template's keys and what their values may be (schema.h), for the
+ * manual. */
+extern const struct vr_type vr_template_type;
+
 #endif

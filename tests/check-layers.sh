@@ -9,12 +9,12 @@ src=$1
 layer_of() {
 	case $1 in
 	diag | format | cplx | units) echo 0 ;;
-	case | casewalk | casebody | caseunits | caseexcite | caseanalysis | caseset | mtx | schema | prescan | quantity | starter) echo 1 ;;
+	case | casewalk | casebody | caseunits | caseexcite | caseanalysis | caseset | mtx | schema | prescan | quantity | starter | caseschema) echo 1 ;;
 	model | modal | response | sweep | critical | transient | measures | reference | elements | cmodes | refnote | results) echo 2 ;;
 	output | export | junit) echo 3 ;;
 	analyse) echo 4 ;;
 	plot | figures | modefig | schematic | schemnet | sweepfig | speedmap | studyfig | template | doc | tables | text | pages | report) echo 5 ;;
-	main) echo 6 ;;
+	main | mancase) echo 6 ;;
 	*) echo "" ;;
 	esac
 }

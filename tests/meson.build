@@ -81,6 +81,12 @@ test('man-page', sh, suite: 'cli', env: test_env,
   args: [files('run-man.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
 
+# the case files' JSON Schema: current, valid, every accepted case passes,
+# every structural bad case fails (python3-jsonschema)
+test('schema', sh, suite: 'cli', env: test_env, timeout: 120,
+  args: [files('run-schema.sh'), vibreport.full_path(), meson.project_source_root()],
+  depends: vibreport)
+
 # --junit: the common JUnit shape, counts against reference_summary
 test('junit', sh, suite: 'cli', env: test_env,
   args: [files('run-junit.sh'), vibreport.full_path(), meson.project_source_root()],

@@ -24,6 +24,19 @@ share=$tmp/moved/share
 [ -f "$share/vibreport/templates/report.yaml" ] && [ -f "$share/vibreport/templates/paper.yaml" ] && ok ||
 	bad "templates not installed: $(find "$tmp/moved" | head)"
 [ -f "$tmp/moved/share/man/man1/vibreport.1" ] && ok || bad "vibreport(1) not installed"
+if command -v man >/dev/null; then
+	for p in man1/vibreport.1 man5/vibreport-case.5; do
+		MANWIDTH=80 man -l "$tmp/moved/share/man/$p" 2>/dev/null | grep -q 'NAME' && ok || bad "man -l cannot show $p"
+	done
+fi
+# the schema --schema prints, where the installed examples' modelines point
+"$tmp/moved/bin/vibreport" --schema >"$tmp/schema.json" && cmp -s "$tmp/schema.json" "$share/vibreport/case.schema.json" &&
+	ok || bad "share/vibreport/case.schema.json is not what --schema prints"
+for c in "$share"/doc/vibreport/examples/*.yaml; do
+	rel=$(head -n 1 "$c" | sed -n 's/^# yaml-language-server: \$schema=//p')
+	cmp -s "$(dirname "$c")/$rel" "$tmp/schema.json" || bad "$(basename "$c")'s modeline does not reach the schema"
+done
+ok
 [ -f "$share/bash-completion/completions/vibreport" ] && [ -f "$share/zsh/site-functions/_vibreport" ] &&
 	[ -f "$share/fish/vendor_completions.d/vibreport.fish" ] && ok || bad "shell completions not installed"
 for c in "$root"/cases/*.yaml; do

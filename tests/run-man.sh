@@ -4,6 +4,8 @@
 # one is in the other.  The shell completions offer every long option (bash's
 # run: what it completes after "--"), and their figure names are the
 # program's.
+# vibreport-case(5), which the build makes (src/mancase.c), is well-formed
+# too and lists exactly the keys of --schema.
 # usage: run-man.sh VIBREPORT SOURCE_ROOT
 set -u
 prog=$1
@@ -42,5 +44,12 @@ figs=$("$prog" --figures '?' x.yaml 2>&1 | sed -n 's/.*expected some of \(.*\))$
 for f in "$comp/vibreport.bash" "$comp/_vibreport" "$comp/vibreport.fish"; do
 	grep -q -- "$figs" "$f" && ok || bad "$(basename "$f"): figures are not '$figs'"
 done
+page5=$(dirname "$prog")/vibreport-case.5
+w=$(groff -man -ww -z "$page5" 2>&1)
+[ -f "$page5" ] && [ -z "$w" ] && ok || bad "vibreport-case(5): missing or groff warns: $w"
+if command -v man >/dev/null; then
+	w=$(MANWIDTH=80 man --warnings -l -E UTF-8 "$page5" 2>&1 >/dev/null)
+	[ -z "$w" ] && ok || bad "man warns on vibreport-case(5): $w"
+fi
 echo "man: $pass passed, $fail failed"
 [ "$fail" = 0 ]

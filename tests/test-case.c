@@ -8,6 +8,7 @@
 
 #include "analyse.h"
 #include "case.h"
+#include "caseschema.h"
 #include "schema.h"
 #include "check.h"
 #include "export.h"
@@ -313,12 +314,50 @@ static void test_mtx_reading(void)
 	vr_diag_free(&d);
 }
 
+/* The generator refuses a table with an undescribed key (so no key of the
+ * parser can go missing from the schema or the manual), names its path,
+ * and writes the described ones' types as JSON Schema words. */
+static void test_schema_generator(void)
+{
+	static const struct vr_type t_count = VR_T_COUNT(2, 9);
+	static const struct vr_field inner[] = {{"ok", true, &t_count, NULL, "A count."},
+						{"untyped", false, NULL, NULL, NULL}};
+	static const struct vr_type t_inner = VR_T_MAP(inner);
+	static const struct vr_field outer[] = {{"block", false, &t_inner, NULL, "A block."}};
+	static const struct vr_type root = VR_T_MAP(outer);
+	char *buf = NULL;
+	size_t len = 0;
+	struct vr_diag d = {0};
+	FILE *m = open_memstream(&buf, &len);
+	CHECK(vr_caseschema_json(m, &root, "t", &d) == VR_E_INTERNAL, "an untyped key refused");
+	CHECK(!strcmp(d.msg, "key 'block.untyped' has no type in the parser's table (expected every key described)"),
+	      "message: %s", d.msg);
+	vr_diag_free(&d);
+	fclose(m);
+	free(buf);
+	m = open_memstream(&buf, &len);
+	CHECK(vr_caseschema_roff(m, &root, &d) == VR_E_INTERNAL, "the manual refuses it too");
+	vr_diag_free(&d);
+	fclose(m);
+	free(buf);
+	static const struct vr_field typed[] = {{"ok", true, &t_count, "3", "A count."}};
+	static const struct vr_type t_typed = VR_T_MAP(typed);
+	m = open_memstream(&buf, &len);
+	CHECK(vr_caseschema_json(m, &t_typed, "t", &d) == VR_OK, "%s", d.msg);
+	fclose(m);
+	CHECK(strstr(buf, "\"type\": \"integer\",\n      \"minimum\": 2,\n      \"maximum\": 9") &&
+		      strstr(buf, "\"required\": [\"ok\"]") && strstr(buf, "\"description\": \"A count. Default: 3.\""),
+	      "schema words: %s", buf);
+	free(buf);
+}
+
 int main(int argc, char **argv)
 {
 	const char *root = argc > 1 ? argv[1] : ".";
 	test_matrix_labels();
 	test_mtx_reading();
 	test_numbers();
+	test_schema_generator();
 	test_assembly(root);
 	test_results_json(root);
 	test_base_excitation(root);

@@ -14,7 +14,7 @@ _vibreport()
 	--dpi | -j | --jobs | --set) return ;;
 	esac
 	if [[ $cur == -* ]]; then
-		COMPREPLY=($(compgen -W "-o --output -f --format -t --template --dpi --strict --set -j --jobs --check --init --junit --diagnostics --figures --timings -q --quiet -h --help -V --version" -- "$cur"))
+		COMPREPLY=($(compgen -W "-o --output -f --format -t --template --dpi --strict --set -j --jobs --check --init --schema --junit --diagnostics --figures --timings -q --quiet -h --help -V --version" -- "$cur"))
 	else
 		COMPREPLY=($(compgen -f -X '!*.y*ml' -- "$cur") $(compgen -d -- "$cur"))
 	fi

@@ -1,0 +1,440 @@
+/* caseschema — the JSON Schema and key reference of the parser's tables;
+ * see caseschema.h. */
+#include "caseschema.h"
+#include "format.h"
+
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* The tables are a tree a few levels deep; deeper means a cycle. */
+#define MAX_DEPTH 24
+
+/* An indented JSON writer: one member or item per line. */
+struct jw {
+	FILE *f;
+	int depth;
+	bool first;
+};
+
+static void jw_line(struct jw *w)
+{
+	if (!w->first)
+		fputc(',', w->f);
+	fprintf(w->f, "\n%*s", 2 * w->depth, "");
+	w->first = false;
+}
+
+static void jw_key(struct jw *w, const char *key)
+{
+	jw_line(w);
+	vr_format_json_string(w->f, key);
+	fputs(": ", w->f);
+}
+
+static void jw_open(struct jw *w, const char *key, char c)
+{
+	if (key)
+		jw_key(w, key);
+	else
+		jw_line(w);
+	fputc(c, w->f);
+	w->depth++;
+	w->first = true;
+}
+
+static void jw_close(struct jw *w, char c)
+{
+	w->depth--;
+	fprintf(w->f, "\n%*s%c", 2 * w->depth, "", c);
+	w->first = false;
+}
+
+static void jw_string(struct jw *w, const char *key, const char *v)
+{
+	jw_key(w, key);
+	vr_format_json_string(w->f, v);
+}
+
+static void jw_number(struct jw *w, const char *key, double v)
+{
+	char buf[32];
+	vr_format_shortest(buf, v);
+	jw_key(w, key);
+	fputs(buf, w->f);
+}
+
+/* ["a", "b"] on one line. */
+static void jw_words(struct jw *w, const char *key, const char *const *words, size_t n)
+{
+	jw_key(w, key);
+	fputc('[', w->f);
+	for (size_t i = 0; i < n; i++) {
+		fputs(i ? ", " : "", w->f);
+		vr_format_json_string(w->f, words[i]);
+	}
+	fputc(']', w->f);
+}
+
+static void jw_bounds(struct jw *w, const struct vr_type *t)
+{
+	if (t->min)
+		jw_number(w, t->open ? "exclusiveMinimum" : "minimum", t->lo);
+	if (t->max)
+		jw_number(w, "maximum", t->hi);
+}
+
+/* A number and its unit, as written in quotes or plain: "2e5 N/m",
+ * "3000/9.81 kg", "1750 rpm".  udunits2 reads it; this keeps out a bare
+ * number in quotes, and words (.inf, .nan) where a number should be. */
+#define QUANTITY_PATTERN "^\\s*[-+]?(?:[0-9]|\\.[0-9]).*[A-Za-z%\xc2\xb0\xc2\xb5]"
+
+static enum vr_status json_type(struct jw *w, const struct vr_type *t, const char *path, int depth, struct vr_diag *d);
+
+/* A key has a type and a sentence, else the error naming its path. */
+static bool described(const struct vr_field *k, const char *path, struct vr_diag *d)
+{
+	if (k->type && k->doc)
+		return true;
+	vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "key '%s' has no %s in the parser's table (expected every key described)",
+		path, k->type ? "sentence" : "type");
+	return false;
+}
+
+static enum vr_status json_fields(struct jw *w, const struct vr_type *t, const char *path, int depth, struct vr_diag *d)
+{
+	jw_string(w, "type", "object");
+	jw_open(w, "properties", '{');
+	const char *req[64];
+	size_t nreq = 0;
+	for (size_t i = 0; i < t->n; i++) {
+		const struct vr_field *k = &t->fields[i];
+		char sub[300];
+		snprintf(sub, sizeof sub, "%s%s%s", path, *path ? "." : "", k->key);
+		if (!described(k, sub, d))
+			return d->status;
+		if (k->required && nreq < 64)
+			req[nreq++] = k->key;
+		jw_open(w, k->key, '{');
+		char text[600];
+		snprintf(text, sizeof text, "%s%s%s%s", k->doc, k->dflt ? " Default: " : "", k->dflt ? k->dflt : "",
+			 k->dflt ? "." : "");
+		jw_string(w, "description", text);
+		enum vr_status s = json_type(w, k->type, sub, depth + 1, d);
+		if (s)
+			return s;
+		jw_close(w, '}');
+	}
+	jw_close(w, '}');
+	if (nreq)
+		jw_words(w, "required", req, nreq);
+	jw_key(w, "additionalProperties");
+	fputs("false", w->f);
+	return VR_OK;
+}
+
+/* The keywords of type t into the object w is in. */
+static enum vr_status json_type(struct jw *w, const struct vr_type *t, const char *path, int depth, struct vr_diag *d)
+{
+	enum vr_status s = VR_OK;
+	if (depth > MAX_DEPTH)
+		return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
+			       "the key tables nest deeper than %d at '%s' (expected a tree)", MAX_DEPTH, path);
+	switch (t->kind) {
+	case VR_TYPE_TEXT:
+	case VR_TYPE_REF:
+	case VR_TYPE_UNIT:
+		jw_string(w, "type", "string");
+		jw_number(w, "minLength", 1);
+		break;
+	case VR_TYPE_NAME:
+		jw_string(w, "type", "string");
+		jw_string(w, "pattern", "^[A-Za-z_][A-Za-z0-9_-]{0,63}$");
+		jw_open(w, "not", '{');
+		jw_string(w, "const", "ground");
+		jw_close(w, '}');
+		break;
+	case VR_TYPE_DATE:
+		jw_string(w, "type", "string");
+		jw_string(w, "pattern", "^[0-9]{4}-[0-9]{2}-[0-9]{2}$");
+		break;
+	case VR_TYPE_BOOL:
+		jw_string(w, "type", "boolean");
+		break;
+	case VR_TYPE_NUMBER:
+	case VR_TYPE_COUNT:
+		jw_string(w, "type", t->kind == VR_TYPE_COUNT ? "integer" : "number");
+		jw_bounds(w, t);
+		break;
+	case VR_TYPE_QUANTITY:
+		if (!t->unit) { /* only with its unit */
+			jw_string(w, "type", "string");
+			jw_string(w, "pattern", QUANTITY_PATTERN);
+			break;
+		}
+		jw_open(w, "anyOf", '[');
+		jw_open(w, NULL, '{');
+		jw_string(w, "type", "number");
+		jw_bounds(w, t);
+		jw_close(w, '}');
+		jw_open(w, NULL, '{');
+		jw_string(w, "type", "string");
+		jw_string(w, "pattern", QUANTITY_PATTERN);
+		jw_close(w, '}');
+		jw_close(w, ']');
+		break;
+	case VR_TYPE_CHOICE:
+		jw_words(w, "enum", t->words, t->n);
+		break;
+	case VR_TYPE_MAP:
+		s = json_fields(w, t, path, depth, d);
+		break;
+	case VR_TYPE_DICT:
+		jw_string(w, "type", "object");
+		jw_number(w, "minProperties", 1);
+		jw_open(w, "additionalProperties", '{');
+		s = json_type(w, t->item, path, depth + 1, d);
+		jw_close(w, '}');
+		break;
+	case VR_TYPE_LIST:
+		jw_string(w, "type", "array");
+		if (t->min && t->lo > 0)
+			jw_number(w, "minItems", t->lo);
+		if (t->max)
+			jw_number(w, "maxItems", t->hi);
+		jw_open(w, "items", '{');
+		s = json_type(w, t->item, path, depth + 1, d);
+		jw_close(w, '}');
+		break;
+	case VR_TYPE_ANY:
+		jw_open(w, "anyOf", '[');
+		for (size_t i = 0; i < t->n && !s; i++) {
+			jw_open(w, NULL, '{');
+			s = json_type(w, t->alts[i], path, depth + 1, d);
+			jw_close(w, '}');
+		}
+		jw_close(w, ']');
+		break;
+	}
+	return s;
+}
+
+enum vr_status vr_caseschema_json(FILE *f, const struct vr_type *root, const char *title, struct vr_diag *d)
+{
+	struct jw w = {f, 0, true};
+	fputc('{', f);
+	w.depth = 1;
+	jw_string(&w, "$schema", "https://json-schema.org/draft/2020-12/schema");
+	jw_string(&w, "title", title);
+	enum vr_status s = json_type(&w, root, "", 0, d);
+	if (s)
+		return s;
+	jw_close(&w, '}');
+	fputc('\n', f);
+	return ferror(f) ? vr_fail(d, VR_E_IO, NULL, 0, 0, "cannot write the schema") : VR_OK;
+}
+
+/* ---- the manual's key list ------------------------------------------- */
+
+static void put(char *buf, size_t size, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void put(char *buf, size_t size, const char *fmt, ...)
+{
+	size_t len = strlen(buf);
+	if (len + 1 >= size)
+		return;
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(buf + len, size - len, fmt, ap);
+	va_end(ap);
+}
+
+static void range(char *buf, size_t size, const struct vr_type *t)
+{
+	char lo[32], hi[32];
+	vr_format_shortest(lo, t->lo);
+	vr_format_shortest(hi, t->hi);
+	if (t->min && t->max)
+		put(buf, size, " from %s%s to %s", lo, t->open ? " (not included)" : "", hi);
+	else if (t->min)
+		put(buf, size, " %s %s", t->open ? ">" : ">=", lo);
+}
+
+/* What a value of t may be, in words. */
+static void phrase(char *buf, size_t size, const struct vr_type *t, int depth)
+{
+	if (depth > MAX_DEPTH)
+		return;
+	switch (t->kind) {
+	case VR_TYPE_TEXT:
+		put(buf, size, "text");
+		break;
+	case VR_TYPE_NAME:
+		put(buf, size, "a name (up to 64 of A-Z a-z 0-9 _ -, not starting with a digit or -; not ground)");
+		break;
+	case VR_TYPE_REF:
+		put(buf, size, "a name (or label) given in the case");
+		break;
+	case VR_TYPE_UNIT:
+		put(buf, size, "a unit udunits2 knows");
+		break;
+	case VR_TYPE_DATE:
+		put(buf, size, "a date, YYYY-MM-DD");
+		break;
+	case VR_TYPE_BOOL:
+		put(buf, size, "true or false");
+		break;
+	case VR_TYPE_NUMBER:
+	case VR_TYPE_COUNT:
+		put(buf, size, "%s", t->kind == VR_TYPE_COUNT ? "a whole number" : "a number");
+		range(buf, size, t);
+		if (t->unit)
+			put(buf, size, " (%s)", t->unit);
+		break;
+	case VR_TYPE_QUANTITY:
+		put(buf, size, "a quantity");
+		range(buf, size, t);
+		if (t->unit)
+			put(buf, size, " (a number in %s, or a number and its unit)", t->unit);
+		else
+			put(buf, size, " (a number and its unit)");
+		break;
+	case VR_TYPE_CHOICE:
+		for (size_t i = 0; i < t->n; i++)
+			put(buf, size, "%s%s",
+			    i == 0	   ? (t->n > 1 ? "one of " : "the word ")
+			    : i + 1 < t->n ? ", "
+					   : " or ",
+			    t->words[i]);
+		break;
+	case VR_TYPE_MAP:
+		put(buf, size, "a mapping of the keys below");
+		break;
+	case VR_TYPE_DICT:
+		put(buf, size, "a mapping of mass names to values: ");
+		phrase(buf, size, t->item, depth + 1);
+		break;
+	case VR_TYPE_LIST:
+		if (t->min && t->max && t->lo == t->hi)
+			put(buf, size, "a list of exactly %g: ", t->lo);
+		else
+			put(buf, size, "a list, each item ");
+		phrase(buf, size, t->item, depth + 1);
+		break;
+	case VR_TYPE_ANY:
+		for (size_t i = 0; i < t->n; i++) {
+			put(buf, size, "%s", i == 0 ? "either " : "; or ");
+			phrase(buf, size, t->alts[i], depth + 1);
+		}
+		break;
+	}
+}
+
+/* Text for roff: a backslash is \e, and no line starts with a control
+ * character. */
+static void roff_text(FILE *f, const char *s)
+{
+	if (*s == '.' || *s == '\'')
+		fputs("\\&", f);
+	for (; *s; s++)
+		if (*s == '\\')
+			fputs("\\e", f);
+		else if (*s == '-')
+			fputs("\\-", f);
+		else
+			fputc(*s, f);
+}
+
+/* The roff writer; a key two alternatives share (a base entry's motion,
+ * for one support or several) is listed once. */
+struct rw {
+	FILE *f;
+	struct vr_diag *d;
+	char seen[400][96];
+	size_t nseen;
+};
+
+static bool seen_before(struct rw *r, const char *path)
+{
+	for (size_t i = 0; i < r->nseen; i++)
+		if (!strcmp(r->seen[i], path))
+			return true;
+	if (r->nseen < 400)
+		snprintf(r->seen[r->nseen++], sizeof r->seen[0], "%s", path);
+	return false;
+}
+
+static enum vr_status roff_type(struct rw *r, const struct vr_type *t, const char *path, int depth);
+
+static enum vr_status roff_fields(struct rw *r, const struct vr_type *t, const char *path, int depth)
+{
+	FILE *f = r->f;
+	struct vr_diag *d = r->d;
+	for (size_t i = 0; i < t->n; i++) {
+		const struct vr_field *k = &t->fields[i];
+		char sub[300], what[2000] = "";
+		snprintf(sub, sizeof sub, "%s%s%s", path, *path ? "." : "", k->key);
+		if (!described(k, sub, d))
+			return d->status;
+		if (seen_before(r, sub))
+			continue;
+		phrase(what, sizeof what, k->type, depth);
+		fputs(".TP\n.B ", f);
+		roff_text(f, sub);
+		fputc('\n', f);
+		roff_text(f, k->doc);
+		fputc('\n', f);
+		fputs("Value: ", f);
+		roff_text(f, what);
+		fputs(k->required ? ". Required.\n" : ".\n", f);
+		if (k->dflt) {
+			fputs("Default: ", f);
+			roff_text(f, k->dflt);
+			fputs(k->dflt[strlen(k->dflt) - 1] == '.' ? "\n" : ".\n", f);
+		}
+		enum vr_status s = roff_type(r, k->type, sub, depth + 1);
+		if (s)
+			return s;
+	}
+	return VR_OK;
+}
+
+/* The keys a value of t holds, under path. */
+static enum vr_status roff_type(struct rw *r, const struct vr_type *t, const char *path, int depth)
+{
+	if (depth > MAX_DEPTH)
+		return vr_fail(r->d, VR_E_INTERNAL, NULL, 0, 0,
+			       "the key tables nest deeper than %d at '%s' (expected a tree)", MAX_DEPTH, path);
+	char sub[300];
+	enum vr_status s = VR_OK;
+	switch (t->kind) {
+	case VR_TYPE_MAP:
+		return roff_fields(r, t, path, depth);
+	case VR_TYPE_LIST:
+		snprintf(sub, sizeof sub, "%s[]", path);
+		return roff_type(r, t->item, sub, depth + 1);
+	case VR_TYPE_DICT:
+		snprintf(sub, sizeof sub, "%s.MASS", path);
+		return roff_type(r, t->item, sub, depth + 1);
+	case VR_TYPE_ANY:
+		for (size_t i = 0; i < t->n && !s; i++)
+			s = roff_type(r, t->alts[i], path, depth + 1);
+		return s;
+	default:
+		return VR_OK;
+	}
+}
+
+enum vr_status vr_caseschema_roff(FILE *f, const struct vr_type *root, struct vr_diag *d)
+{
+	struct rw *r = calloc(1, sizeof *r);
+	if (!r)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	r->f = f;
+	r->d = d;
+	enum vr_status s = roff_type(r, root, "", 0);
+	free(r);
+	if (!s && ferror(f))
+		s = vr_fail(d, VR_E_IO, NULL, 0, 0, "cannot write the key list");
+	return s;
+}
