@@ -5,6 +5,7 @@
  * file succeeded.  This is the only file that prints or exits.
  */
 #include <errno.h>
+#include <limits.h>
 #include <stdarg.h>
 #include <getopt.h>
 #include <signal.h>
@@ -126,6 +127,8 @@ static void error_line(const char *file, const char *fmt, ...)
 	put_line(file, 0, 0, "error", msg);
 }
 
+static bool schema_file(char *path, size_t size);
+
 /* --init FILE: the starting case, all or nothing: written under a
  * temporary name beside FILE and linked to FILE, which must not exist
  * (link() refuses an existing name, so nothing is ever overwritten). */
@@ -137,7 +140,12 @@ static int init_case(const char *path, bool quiet)
 	char *dot = strrchr(stem, '.');
 	if (dot && (!strcmp(dot, ".yaml") || !strcmp(dot, ".yml")))
 		*dot = 0;
-	size_t len = vr_starter_case(stem, text, sizeof text);
+	char schema[4200];
+	size_t len = 0;
+	if (schema_file(schema, sizeof schema)) /* editors read it from the modeline */
+		len = (size_t)snprintf(text, sizeof text, "# yaml-language-server: $schema=%s\n", schema);
+	len = len < sizeof text ? len : 0;
+	len += vr_starter_case(stem, text + len, sizeof text - len);
 	snprintf(tmp, sizeof tmp, "%.*s.init-XXXXXX", (int)(base - path), path);
 	int fd = mkstemp(tmp), e = 0;
 	if (fd < 0 || write(fd, text, len) != (ssize_t)len || fsync(fd) || close(fd) || link(tmp, path))
@@ -823,6 +831,28 @@ static void template_dir(char *dir, size_t size)
 		snprintf(dir, size, "%s", VR_DATA_TEMPLATE_DIR);
 	else
 		snprintf(dir, size, "%s", VR_TEMPLATE_DIR);
+}
+
+/* The case files' JSON Schema beside the templates found: installed as
+ * share/vibreport/case.schema.json, in the checkout as docs/; false when
+ * there is none (VIBREPORT_TEMPLATES elsewhere). */
+static bool schema_file(char *path, size_t size)
+{
+	char dir[4096], parent[4200], found[PATH_MAX];
+	template_dir(dir, sizeof dir);
+	char *slash = strrchr(dir, '/');
+	if (!slash || strcmp(slash, "/templates"))
+		return false;
+	*slash = 0;
+	static const char *const where[] = {"case.schema.json", "docs/case.schema.json"};
+	for (size_t i = 0; i < 2; i++) {
+		snprintf(parent, sizeof parent, "%s/%s", dir, where[i]);
+		if (realpath(parent, found) && strlen(found) < size) {
+			snprintf(path, size, "%s", found);
+			return true;
+		}
+	}
+	return false;
 }
 
 int main(int argc, char **argv)

@@ -32,6 +32,9 @@ fi
 # the schema --schema prints, where the installed examples' modelines point
 "$tmp/moved/bin/vibreport" --schema >"$tmp/schema.json" && cmp -s "$tmp/schema.json" "$share/vibreport/case.schema.json" &&
 	ok || bad "share/vibreport/case.schema.json is not what --schema prints"
+"$tmp/moved/bin/vibreport" -q --init "$tmp/start.yaml" &&
+	[ "$(head -n 1 "$tmp/start.yaml")" = "# yaml-language-server: \$schema=$(realpath "$share/vibreport/case.schema.json")" ] &&
+	ok || bad "the installed --init's modeline is '$(head -n 1 "$tmp/start.yaml")'"
 for c in "$share"/doc/vibreport/examples/*.yaml; do
 	rel=$(head -n 1 "$c" | sed -n 's/^# yaml-language-server: \$schema=//p')
 	cmp -s "$(dirname "$c")/$rel" "$tmp/schema.json" || bad "$(basename "$c")'s modeline does not reach the schema"

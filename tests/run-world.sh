@@ -193,6 +193,10 @@ sed 's/text: Precautionary measures/text: Measures for ${title} \& co/; s/text: 
 # never replaces a file: a second --init is refused, the first file kept
 "$prog" -q --init "$tmp/start.yaml" && "$prog" --check "$tmp/start.yaml" >/dev/null 2>"$tmp/err" && [ ! -s "$tmp/err" ] &&
 	grep -q "^# start: a starting case" "$tmp/start.yaml" && ok || bad "--init: $(cat "$tmp/err")"
+# its modeline names the schema --schema prints, by an absolute path
+schema=$(head -n 1 "$tmp/start.yaml" | sed -n 's/^# yaml-language-server: \$schema=\(\/.*\)/\1/p')
+"$prog" --schema >"$tmp/schema.json" && [ -n "$schema" ] && cmp -s "$schema" "$tmp/schema.json" && ok ||
+	bad "--init's modeline '$(head -n 1 "$tmp/start.yaml")' does not reach the schema"
 echo "# mine" >"$tmp/mine.yaml"
 "$prog" -q --init "$tmp/mine.yaml" 2>"$tmp/err"
 code=$?
