@@ -8,7 +8,7 @@ PKGS   := gcc libc6-dev make meson ninja-build pkg-config \
           fonts-dejavu-core poppler-utils librsvg2-bin groff-base python3-jsonschema python3-yaml
 VIBREPORT := $(BUILD)/vibreport
 
-.PHONY: all deps build test report clean fuzz
+.PHONY: all deps build test report clean fuzz install
 all: build report
 
 deps:
@@ -34,6 +34,14 @@ build: deps $(BUILD)/build.ninja
 report: build
 	$(VIBREPORT) -o out/lathe-paper cases/lathe-paper.yaml
 
+# make install [PREFIX=/usr/local] [DESTDIR=staging]: meson install of build/
+# set to that prefix (the installed binary finds its templates from there).
+PREFIX ?= /usr/local
+install: build
+	meson configure $(BUILD) -Dprefix="$(PREFIX)" >/dev/null
+	ninja -C $(BUILD)
+	meson install -C $(BUILD) --no-rebuild $(if $(DESTDIR),--destdir "$(DESTDIR)")
+
 # The suite runs twice: on the normal build, and on a second build with
 # AddressSanitizer + UndefinedBehaviorSanitizer (leak checking on). The last
 # line is the plain "N passed, N failed" summary that CI reads.
@@ -58,7 +66,7 @@ fuzz: deps
 	@command -v clang >/dev/null || { echo "fuzzing needs clang: apt-get install clang"; exit 1; }
 	[ -f $(FUZZ)/build.ninja ] || CC=clang meson setup $(FUZZ) -Dfuzz=true -Db_sanitize=address,undefined -Db_lundef=false
 	ninja -C $(FUZZ) fuzz-case
-	mkdir -p $(FUZZ)/corpus $(FUZZ)/seeds && cp cases/*.yaml tests/bad/*.yaml tests/data/*.yaml $(FUZZ)/seeds/
+	mkdir -p $(FUZZ)/corpus $(FUZZ)/seeds && cp cases/*.yaml tests/bad/*.yaml tests/data/*.yaml tests/data/keys/*.yaml $(FUZZ)/seeds/
 	for f in tests/bad/*.mtx tests/data/mtx/*.mtx; do { printf '\001'; cat "$$f"; } >$(FUZZ)/seeds/mtx-$$(basename $$f); done
 	for f in templates/*.yaml; do { printf '\002'; cat "$$f"; } >$(FUZZ)/seeds/template-$$(basename $$f); done
 	cd $(FUZZ) && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \

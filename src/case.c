@@ -174,7 +174,15 @@ static const struct vr_field case_keys[NF] = {
 	[BODIES] = {"bodies", false, &vr_casebody_type, NULL, "Rigid bodies, two DOFs each: bounce and pitch."},
 	[UNITS] = {"units", false, &vr_caseunits_type, "SI", "The units the report prints in."},
 };
-const struct vr_type vr_case_type = VR_T_MAP(case_keys);
+static const char *const model_keys[] = {"masses", "bodies", "matrices"}, *const not_masses[] = {"matrices", "masses"},
+			 *const not_springs[] = {"matrices", "springs"}, *const not_bodies[] = {"matrices", "bodies"};
+static const struct vr_keyset case_sets[] = {
+	VR_KEYSET(VR_AT_LEAST_ONE, model_keys),
+	VR_KEYSET(VR_AT_MOST_ONE, not_masses),
+	VR_KEYSET(VR_AT_MOST_ONE, not_springs),
+	VR_KEYSET(VR_AT_MOST_ONE, not_bodies),
+};
+const struct vr_type vr_case_type = VR_T_MAP_SETS(case_keys, case_sets);
 
 static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq, yaml_node_t *bodies)
 {

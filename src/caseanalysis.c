@@ -21,8 +21,10 @@ static const struct vr_field initial_keys[] = {
 	{"displacement", false, &t_x0s, "0", "Each mass's initial displacement, {MASS: m, ...}."},
 	{"velocity", false, &t_v0s, "0", "Each mass's initial velocity, {MASS: m/s, ...}."},
 };
+static const char *const states[] = {"displacement", "velocity"};
+static const struct vr_keyset initial_sets[] = {VR_KEYSET(VR_AT_LEAST_ONE, states)};
 static const struct vr_type t_duration = VR_T_QTY_GT0("s"), t_samples = VR_T_COUNT(2, VR_MAX_SAMPLES),
-			    t_initial = VR_T_MAP(initial_keys);
+			    t_initial = VR_T_MAP_SETS(initial_keys, initial_sets);
 static const struct vr_field transient_keys[] = {
 	{"duration", false, &t_duration, "a start-up long enough to settle", "How long the history runs (s)."},
 	{"samples", false, &t_samples, "4000", "How many instants it is sampled at."},

@@ -27,7 +27,15 @@ static const struct vr_field rayleigh_keys[] = {
 	{"modes", false, &t_two_modes, NULL, "Two elastic modes to fit alpha and beta to, instead of giving them."},
 	{"ratios", false, &t_two_ratios, NULL, "The damping ratios those two modes get."},
 };
-static const struct vr_type t_rayleigh = VR_T_MAP(rayleigh_keys);
+static const char *const coefficients[] = {"alpha", "beta", "modes", "ratios"}, *const alpha_fit[] = {"alpha", "modes"},
+			 *const alpha_ratios[] = {"alpha", "ratios"}, *const beta_fit[] = {"beta", "modes"},
+			 *const beta_ratios[] = {"beta", "ratios"};
+static const struct vr_keyset rayleigh_sets[] = {
+	VR_KEYSET(VR_AT_LEAST_ONE, coefficients), VR_KEYSET(VR_AT_MOST_ONE, alpha_fit),
+	VR_KEYSET(VR_AT_MOST_ONE, alpha_ratios),  VR_KEYSET(VR_AT_MOST_ONE, beta_fit),
+	VR_KEYSET(VR_AT_MOST_ONE, beta_ratios),
+};
+static const struct vr_type t_rayleigh = VR_T_MAP_SETS(rayleigh_keys, rayleigh_sets);
 static const struct vr_type *const ratio_forms[] = {&t_ratio, &t_ratios};
 static const struct vr_type t_ratio_any = VR_T_ANY(ratio_forms);
 static const struct vr_field damping_keys[] = {
@@ -35,7 +43,9 @@ static const struct vr_field damping_keys[] = {
 	 "The ratio of critical damping of every mode (0.05 for 5 %), or one per mode."},
 	{"rayleigh", false, &t_rayleigh, NULL, "Rayleigh damping, instead of ratios."},
 };
-const struct vr_type vr_caseexcite_damping_type = VR_T_MAP(damping_keys);
+static const char *const ratio_or_rayleigh[] = {"ratio", "rayleigh"};
+static const struct vr_keyset damping_sets[] = {VR_KEYSET(VR_AT_MOST_ONE, ratio_or_rayleigh)};
+const struct vr_type vr_caseexcite_damping_type = VR_T_MAP_SETS(damping_keys, damping_sets);
 
 static const struct vr_type t_force = VR_T_QTY_GE0("N"), t_phase = VR_T_QTY("rad"), t_unbalance = VR_T_QTY_GE0("kg m"),
 			    t_order =
@@ -50,6 +60,8 @@ static const struct vr_field force_keys[] = {
 	{"order", false, &t_order, "1", "The multiple of the running speed it turns at."},
 	{"offset", false, &t_offset, NULL, "On a rigid body: the point's distance from its centre (m)."},
 };
+static const char *const amplitude_or_unbalance[] = {"amplitude", "unbalance"};
+static const struct vr_keyset force_sets[] = {VR_KEYSET(VR_EXACTLY_ONE, amplitude_or_unbalance)};
 static const struct vr_type t_disp = VR_T_QTY_GE0("m"), t_vel = VR_T_QTY_GE0("m/s"), t_acc = VR_T_QTY_GE0("m/s2"),
 			    t_springs = VR_T_LIST(&vr_schema_t_ref, 1, 0);
 /* The motion keys of every form of base entry, in the order base_motion
@@ -71,12 +83,15 @@ static const struct vr_field base_matrix_keys[] = {
 	MOTION_KEYS,
 };
 static const struct vr_field base_keys[] = {MOTION_KEYS};
-static const struct vr_type t_base_topo = VR_T_MAP(base_topo_keys), t_base_matrix = VR_T_MAP(base_matrix_keys),
-			    t_base_one = VR_T_MAP(base_keys);
+static const char *const motions[] = {"displacement", "amplitude", "velocity", "acceleration"};
+static const struct vr_keyset motion_sets[] = {VR_KEYSET(VR_EXACTLY_ONE, motions)};
+static const struct vr_type t_base_topo = VR_T_MAP_SETS(base_topo_keys, motion_sets),
+			    t_base_matrix = VR_T_MAP_SETS(base_matrix_keys, motion_sets),
+			    t_base_one = VR_T_MAP_SETS(base_keys, motion_sets);
 static const struct vr_type *const entry_forms[] = {&t_base_topo, &t_base_matrix};
 static const struct vr_type t_entry = VR_T_ANY(entry_forms), t_entries = VR_T_LIST(&t_entry, 1, 0);
 static const struct vr_type *const base_forms[] = {&t_base_one, &t_entries};
-static const struct vr_type t_base = VR_T_ANY(base_forms), t_force_entry = VR_T_MAP(force_keys),
+static const struct vr_type t_base = VR_T_ANY(base_forms), t_force_entry = VR_T_MAP_SETS(force_keys, force_sets),
 			    t_forces = VR_T_LIST(&t_force_entry, 1, 0);
 
 static const struct vr_type t_rpm = VR_T_QTY_GT0("rpm"), t_omega = VR_T_QTY_GT0("rad/s"), t_hz = VR_T_QTY_GT0("Hz"),
@@ -89,7 +104,11 @@ static const struct vr_field excitation_keys[] = {
 	{"forces", false, &t_forces, NULL, "Forces on masses; forces, base or both."},
 	{"base", false, &t_base, NULL, "Floor motion: one for the whole floor, or a list of entries, one per support."},
 };
-const struct vr_type vr_caseexcite_type = VR_T_MAP(excitation_keys);
+static const char *const speeds[] = {"speed_rpm", "omega", "frequency_hz", "speed"}, *const forcings[] = {"forces",
+													  "base"};
+static const struct vr_keyset excitation_sets[] = {VR_KEYSET(VR_EXACTLY_ONE, speeds),
+						   VR_KEYSET(VR_AT_LEAST_ONE, forcings)};
+const struct vr_type vr_caseexcite_type = VR_T_MAP_SETS(excitation_keys, excitation_sets);
 
 /* A modal damping ratio: >= 0 and at most 1000 (critical is 1; beyond,
  * the modal equations' products overflow long before it means anything). */

@@ -92,6 +92,41 @@ static void jw_bounds(struct jw *w, const struct vr_type *t)
 
 static enum vr_status json_type(struct jw *w, const struct vr_type *t, const char *path, int depth, struct vr_diag *d);
 
+/* {"required": [a]} or, with b, [a, b]. */
+static void jw_required(struct jw *w, const char *a, const char *b)
+{
+	const char *k[2] = {a, b};
+	jw_open(w, NULL, '{');
+	jw_words(w, "required", k, b ? 2 : 1);
+	jw_close(w, '}');
+}
+
+/* The rules among a mapping's keys, each a subschema of allOf. */
+static void json_sets(struct jw *w, const struct vr_type *t)
+{
+	jw_open(w, "allOf", '[');
+	for (size_t i = 0; i < t->nsets; i++) {
+		const struct vr_keyset *ks = &t->sets[i];
+		jw_open(w, NULL, '{');
+		if (ks->rule == VR_AT_MOST_ONE) { /* no two of them */
+			jw_open(w, "not", '{');
+			jw_open(w, "anyOf", '[');
+			for (size_t a = 0; a < ks->n; a++)
+				for (size_t b = a + 1; b < ks->n; b++)
+					jw_required(w, ks->keys[a], ks->keys[b]);
+			jw_close(w, ']');
+			jw_close(w, '}');
+		} else {
+			jw_open(w, ks->rule == VR_EXACTLY_ONE ? "oneOf" : "anyOf", '[');
+			for (size_t a = 0; a < ks->n; a++)
+				jw_required(w, ks->keys[a], NULL);
+			jw_close(w, ']');
+		}
+		jw_close(w, '}');
+	}
+	jw_close(w, ']');
+}
+
 /* A key has a type and a sentence, else the error naming its path. */
 static bool described(const struct vr_field *k, const char *path, struct vr_diag *d)
 {
@@ -131,6 +166,8 @@ static enum vr_status json_fields(struct jw *w, const struct vr_type *t, const c
 		jw_words(w, "required", req, nreq);
 	jw_key(w, "additionalProperties");
 	fputs("false", w->f);
+	if (t->nsets)
+		json_sets(w, t);
 	return VR_OK;
 }
 
@@ -330,6 +367,37 @@ static void phrase(char *buf, size_t size, const struct vr_type *t, int depth)
 	}
 }
 
+/* The rules among the keys of a mapping (the one t is, or holds). */
+static const struct vr_type *map_with_sets(const struct vr_type *t, int depth)
+{
+	if (!t || depth > MAX_DEPTH)
+		return NULL;
+	if (t->kind == VR_TYPE_MAP)
+		return t->nsets ? t : NULL;
+	if (t->kind == VR_TYPE_LIST || t->kind == VR_TYPE_DICT)
+		return map_with_sets(t->item, depth + 1);
+	for (size_t i = 0; t->kind == VR_TYPE_ANY && i < t->n; i++)
+		if (map_with_sets(t->alts[i], depth + 1))
+			return map_with_sets(t->alts[i], depth + 1);
+	return NULL;
+}
+
+static void sets_phrase(char *buf, size_t size, const struct vr_type *m, const char *lead)
+{
+	static const char *const rule[] = {"at most one of", "exactly one of", "at least one of"};
+	for (size_t i = 0; i < m->nsets; i++) {
+		const struct vr_keyset *ks = &m->sets[i];
+		if (ks->rule == VR_AT_MOST_ONE && ks->n == 2) {
+			put(buf, size, "%snot both %s and %s", i ? "; " : lead, ks->keys[0], ks->keys[1]);
+			continue;
+		}
+		put(buf, size, "%s%s", i ? "; " : lead, rule[ks->rule]);
+		for (size_t k = 0; k < ks->n; k++)
+			put(buf, size, "%s%s", k == 0 ? " " : k + 1 < ks->n ? ", " : " or ", ks->keys[k]);
+	}
+	put(buf, size, ".");
+}
+
 /* Text for roff: a backslash is \e, and no line starts with a control
  * character. */
 static void roff_text(FILE *f, const char *s)
@@ -387,6 +455,13 @@ static enum vr_status roff_fields(struct rw *r, const struct vr_type *t, const c
 		fputs("Value: ", f);
 		roff_text(f, what);
 		fputs(k->required ? ". Required.\n" : ".\n", f);
+		const struct vr_type *m = map_with_sets(k->type, depth);
+		if (m) {
+			char rules[600] = "";
+			sets_phrase(rules, sizeof rules, m, "Of its keys, ");
+			roff_text(f, rules);
+			fputc('\n', f);
+		}
 		if (k->dflt) {
 			fputs("Default: ", f);
 			roff_text(f, k->dflt);
@@ -432,6 +507,13 @@ enum vr_status vr_caseschema_roff(FILE *f, const struct vr_type *root, struct vr
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	r->f = f;
 	r->d = d;
+	if (root->kind == VR_TYPE_MAP && root->nsets) { /* the top's own rules, before its keys */
+		char rules[600] = "";
+		sets_phrase(rules, sizeof rules, root, "Of the top keys, ");
+		fputs(".PP\n", f);
+		roff_text(f, rules);
+		fputc('\n', f);
+	}
 	enum vr_status s = roff_type(r, root, "", 0);
 	free(r);
 	if (!s && ferror(f))

@@ -50,6 +50,19 @@ enum vr_type_kind {
 
 struct vr_field;
 
+/* Keys of one mapping that the walk takes together: at most one of them,
+ * exactly one, or at least one (speed_rpm, omega, frequency_hz, speed). */
+enum vr_keyset_rule { VR_AT_MOST_ONE, VR_EXACTLY_ONE, VR_AT_LEAST_ONE };
+struct vr_keyset {
+	enum vr_keyset_rule rule;
+	const char *const *keys;
+	size_t n;
+};
+#define VR_KEYSET(r, k)                                                                                                \
+	{                                                                                                              \
+		r, k, VR_COUNT_OF(k)                                                                                   \
+	}
+
 struct vr_type {
 	enum vr_type_kind kind;
 	const char *unit;		   /* NUMBER, QUANTITY: a bare number's unit; NULL: none */
@@ -61,6 +74,8 @@ struct vr_type {
 	const struct vr_type *item;	   /* LIST, DICT */
 	const struct vr_type *const *alts; /* ANY */
 	size_t n;			   /* words, fields or alts */
+	const struct vr_keyset *sets;	   /* MAP: the rules among its keys */
+	size_t nsets;
 };
 
 /* A key allowed in a mapping. */
@@ -77,50 +92,21 @@ extern const struct vr_type vr_schema_t_text, vr_schema_t_name, vr_schema_t_ref,
 	vr_schema_t_unit;
 #define VR_COUNT_OF(a) (sizeof(a) / sizeof((a)[0]))
 /* Shorthands for the tables' types. */
-#define VR_T_QTY(u)                                                                                                    \
-	{                                                                                                              \
-		.kind = VR_TYPE_QUANTITY, .unit = u                                                                    \
-	}
-#define VR_T_QTY_GE0(u)                                                                                                \
-	{                                                                                                              \
-		.kind = VR_TYPE_QUANTITY, .unit = u, .min = true                                                       \
-	}
-#define VR_T_QTY_GT0(u)                                                                                                \
-	{                                                                                                              \
-		.kind = VR_TYPE_QUANTITY, .unit = u, .min = true, .open = true                                         \
-	}
-#define VR_T_NUM_GE0                                                                                                   \
-	{                                                                                                              \
-		.kind = VR_TYPE_NUMBER, .min = true                                                                    \
-	}
-#define VR_T_NUM_GT0                                                                                                   \
-	{                                                                                                              \
-		.kind = VR_TYPE_NUMBER, .min = true, .open = true                                                      \
-	}
-#define VR_T_COUNT(a, b)                                                                                               \
-	{                                                                                                              \
-		.kind = VR_TYPE_COUNT, .lo = a, .hi = b, .min = true, .max = true                                      \
-	}
-#define VR_T_LIST(t, a, b)                                                                                             \
-	{                                                                                                              \
-		.kind = VR_TYPE_LIST, .item = t, .lo = a, .hi = b, .min = true, .max = (b) > 0                         \
-	}
-#define VR_T_MAP(tab)                                                                                                  \
-	{                                                                                                              \
-		.kind = VR_TYPE_MAP, .fields = tab, .n = VR_COUNT_OF(tab)                                              \
-	}
-#define VR_T_DICT(t)                                                                                                   \
-	{                                                                                                              \
-		.kind = VR_TYPE_DICT, .item = t                                                                        \
-	}
-#define VR_T_CHOICE(w)                                                                                                 \
-	{                                                                                                              \
-		.kind = VR_TYPE_CHOICE, .words = w, .n = VR_COUNT_OF(w)                                                \
-	}
-#define VR_T_ANY(a)                                                                                                    \
-	{                                                                                                              \
-		.kind = VR_TYPE_ANY, .alts = a, .n = VR_COUNT_OF(a)                                                    \
-	}
+// clang-format off
+#define VR_T_QTY(u) {.kind = VR_TYPE_QUANTITY, .unit = u}
+#define VR_T_QTY_GE0(u) {.kind = VR_TYPE_QUANTITY, .unit = u, .min = true}
+#define VR_T_QTY_GT0(u) {.kind = VR_TYPE_QUANTITY, .unit = u, .min = true, .open = true}
+#define VR_T_NUM_GE0 {.kind = VR_TYPE_NUMBER, .min = true}
+#define VR_T_NUM_GT0 {.kind = VR_TYPE_NUMBER, .min = true, .open = true}
+#define VR_T_COUNT(a, b) {.kind = VR_TYPE_COUNT, .lo = a, .hi = b, .min = true, .max = true}
+#define VR_T_LIST(t, a, b) {.kind = VR_TYPE_LIST, .item = t, .lo = a, .hi = b, .min = true, .max = (b) > 0}
+#define VR_T_MAP(tab) {.kind = VR_TYPE_MAP, .fields = tab, .n = VR_COUNT_OF(tab)}
+#define VR_T_MAP_SETS(tab, s) \
+	{.kind = VR_TYPE_MAP, .fields = tab, .n = VR_COUNT_OF(tab), .sets = s, .nsets = VR_COUNT_OF(s)}
+#define VR_T_DICT(t) {.kind = VR_TYPE_DICT, .item = t}
+#define VR_T_CHOICE(w) {.kind = VR_TYPE_CHOICE, .words = w, .n = VR_COUNT_OF(w)}
+#define VR_T_ANY(a) {.kind = VR_TYPE_ANY, .alts = a, .n = VR_COUNT_OF(a)}
+// clang-format on
 
 /* VR_E_DATA at node n (n NULL: no line and column). */
 enum vr_status vr_schema_fail(const struct vr_schema *y, const yaml_node_t *n, const char *fmt, ...)

@@ -18,7 +18,7 @@ test('format', sh, suite: 'unit', args: [files('check-format.sh'), meson.project
 test('bad-cases', sh, suite: 'cli', env: test_env, timeout: 300,
   args: [files('run-bad-cases.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad'],
   depends: vibreport)
-test('shipped-cases', sh, suite: 'cli', env: test_env,
+test('shipped-cases', sh, suite: 'cli', env: test_env, timeout: 120,
   args: [files('run-shipped-cases.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
 

@@ -13,8 +13,9 @@
 # - vibreport-case(5) lists exactly the schema's keys;
 # - the results.json of those cases validate against docs/results.schema.json;
 # - every bad case whose fault is structural (unknown or missing keys, a
-#   value of the wrong kind, out of a fixed range, not one of the words)
-#   is rejected.
+#   value of the wrong kind, out of a fixed range, not one of the words,
+#   keys that exclude or need each other: two speeds, no forcing) is
+#   rejected.
 # usage: run-schema.sh VIBREPORT SOURCE_ROOT
 set -u
 prog=$1
@@ -91,7 +92,7 @@ n=$(grep -c '^ok ' "$tmp/rvalid")
 # the bad cases: the structural faults must fail the schema too.  A base
 # entry's keys depend on the model's form (springs: for masses, support:
 # for matrices), which the schema allows either way.
-structural="^(unknown key|unknown quantity|missing key '[a-z_]+' in)|is (a scalar|a list|a mapping|empty|an empty list) \(expected|is a quoted string|\(expected a number >|\(expected a whole number from 2 |is not a valid name|is reserved|\(expected true or false\)|is above (64|1000)|lists [0-9]+ ends|exploded lists 1 |is not known \(expected row_sums|\(expected (drawn or all|translation or rotation|displacement, velocity)|has no unit|(infinity|NaN) is not"
+structural="^(unknown key|unknown quantity|missing key '[a-z_]+' in)|is (a scalar|a list|a mapping|empty|an empty list) \(expected|is a quoted string|\(expected a number >|\(expected a whole number from 2 |is not a valid name|is reserved|\(expected true or false\)|is above (64|1000)|lists [0-9]+ ends|exploded lists 1 |is not known \(expected row_sums|\(expected (drawn or all|translation or rotation|displacement, velocity)|has no unit|(infinity|NaN) is not|gives (no|both) |^no model|^a force with(out)? |given together with|^no forcing speed|are given \(expected exactly one|^rayleigh gives|lists 0 supports|is 0 \(expected a whole number from 1|is [0-9]+\.[0-9]+ \(expected a whole number"
 $check validate "$schema" "$root"/tests/bad/*.yaml >"$tmp/bad" 2>&1
 nstruct=0 nrej=0 nbad=0
 for f in "$root"/tests/bad/*.yaml; do
@@ -104,7 +105,7 @@ for f in "$root"/tests/bad/*.yaml; do
 	nstruct=$((nstruct + 1))
 	[ "$verdict" = invalid ] || bad "$(basename "$f"): a structural fault the schema accepts: $msg"
 done
-[ "$nstruct" -ge 50 ] && ok || bad "only $nstruct bad cases counted structural (expected the 60 or so there are)"
+[ "$nstruct" -ge 70 ] && ok || bad "only $nstruct bad cases counted structural (expected the 75 or so there are)"
 echo "schema: $nstruct structural bad cases rejected; $nrej of $nbad bad cases rejected in all"
 echo "schema: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
