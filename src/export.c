@@ -810,7 +810,8 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
 	bool bad = false;
 	for (size_t k = 0; k < c->samples; k++) {
 		double t = c->t_start + (c->t_end - c->t_start) * (double)k / (double)(c->samples - 1);
-		vr_harmonic_sum_at(r->h, r->oh, c->norders, t, x); /* every forcing order together */
+		/* every forcing order together, at the DOFs written only */
+		vr_harmonic_rows_at(r->h, r->oh, c->norders, t, r->csv_cols, csv_ncols(r), x);
 		bad |= !csv_row(f, t, x, NULL, r->csv_cols, csv_ncols(r));
 	}
 	s = vr_out_close(o, f, d);

@@ -118,22 +118,46 @@ void vr_harmonic_free(struct vr_harmonic *h)
 	free(h);
 }
 
+/* A sin(w t - phi) = Re X sin(w t) + Im X cos(w t) with X = A e^{-i phi}:
+ * one sine and cosine per order serve every DOF at an instant. */
+void vr_harmonic_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t, double *sc)
+{
+	for (size_t k = 0; k <= nh; k++) {
+		double wt = (k ? hs[k - 1] : h)->omega * t;
+		sc[2 * k] = sin(wt);
+		sc[2 * k + 1] = cos(wt);
+	}
+}
+
+double vr_harmonic_dof_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
+			  const double *sc)
+{
+	double x = h->re[j] * sc[0] + h->im[j] * sc[1];
+	for (size_t k = 0; k < nh; k++)
+		x += hs[k]->re[j] * sc[2 * k + 2] + hs[k]->im[j] * sc[2 * k + 3];
+	return x;
+}
+
+void vr_harmonic_rows_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
+			 const size_t *rows, size_t nrows, double *x)
+{
+	double sc[2 * (VR_MAX_ORDERS + 1)];
+	vr_harmonic_sc(h, hs, nh, t, sc);
+	for (size_t i = 0; i < nrows; i++) {
+		size_t j = rows ? rows[i] : i;
+		x[j] = vr_harmonic_dof_sc(h, hs, nh, j, sc);
+	}
+}
+
 void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x)
 {
-	double wt = h->omega * t;
-	for (size_t j = 0; j < h->n; j++)
-		x[j] = h->amp[j] * sin(wt - h->phase[j]);
+	vr_harmonic_rows_at(h, NULL, 0, t, NULL, h->n, x);
 }
 
 void vr_harmonic_sum_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
 			double *x)
 {
-	vr_harmonic_at(h, t, x);
-	for (size_t k = 0; k < nh; k++) {
-		double wt = hs[k]->omega * t;
-		for (size_t j = 0; j < h->n; j++)
-			x[j] += hs[k]->amp[j] * sin(wt - hs[k]->phase[j]);
-	}
+	vr_harmonic_rows_at(h, hs, nh, t, NULL, h->n, x);
 }
 
 double vr_harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,

@@ -78,7 +78,18 @@ void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x);
 void vr_harmonic_sum_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
 			double *x);
 
-/* DOF j of that sum at t. */
+/* The same at the rows DOFs only (x[rows[i]]; rows NULL: the first nrows;
+ * the rest of x left alone), nh at most VR_MAX_ORDERS. */
+void vr_harmonic_rows_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
+			 const size_t *rows, size_t nrows, double *x);
+
+/* sin and cos of w t for h and each of hs (2 (1 + nh) values) into sc, and
+ * DOF j's steady sum from them: many DOFs at one instant share the trig. */
+void vr_harmonic_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t, double *sc);
+double vr_harmonic_dof_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
+			  const double *sc);
+
+/* DOF j of that sum at t (one DOF alone: a sine per order). */
 double vr_harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
 			  double t);
 

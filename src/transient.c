@@ -85,7 +85,9 @@ static void force_at(const struct vr_drive *dr, size_t n, double t, double *r)
 static enum vr_status sample(struct vr_transient *tr, const struct vr_drive *dr, size_t i, const double *x,
 			     const struct vr_rows *rows, struct vr_diag *d)
 {
-	double t = tr->duration * (double)i / (double)(tr->samples - 1);
+	double t = tr->duration * (double)i / (double)(tr->samples - 1), sc[2 * (VR_MAX_ORDERS + 1)];
+	if (dr)
+		vr_harmonic_sc(dr->h, dr->hs, dr->nh, t, sc);
 	for (size_t j = 0; j < tr->n; j++) {
 		tr->peak[j] = fmax(tr->peak[j], fabs(x[j]));
 		if (!dr) { /* a free vibration settles below 5 % of its peak */
@@ -93,7 +95,7 @@ static enum vr_status sample(struct vr_transient *tr, const struct vr_drive *dr,
 				tr->settle[j] = t;
 			continue;
 		}
-		double xs = vr_harmonic_dof_at(dr->h, dr->hs, dr->nh, j, t);
+		double xs = vr_harmonic_dof_sc(dr->h, dr->hs, dr->nh, j, sc);
 		if (fabs(x[j] - xs) > 0.05 * (dr->nh ? dr->peak[j] : dr->h->amp[j]))
 			tr->settle[j] = t;
 	}
