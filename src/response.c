@@ -23,59 +23,65 @@ bool vr_response_direct(size_t n, const struct vr_modal *modes, const double *C)
 	return C || (modes->count == n && n <= VR_DIRECT_MAX);
 }
 
+/* Columns 2p and 2p + 1 of a are the real and imaginary parts of point p:
+ * every product below then reads each n x n matrix once for all points,
+ * the cost at large n being memory traffic, not arithmetic. */
+static void product(int n, int cols, const double *A, const double *x, double *y)
+{
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, cols, n, 1, A, n, x, n, 0, y, n);
+}
+
+enum vr_status vr_response_residuals(size_t n, const double *M, const double *K, const double *C,
+				     const struct vr_modal *modes, const double *zeta, size_t npts, const double *w,
+				     const double complex *X, const double complex *F, double *out, struct vr_diag *d)
+{
+	size_t nm = modes->basis, cols = 2 * npts;
+	int ni = (int)n, mi = (int)nm, ci = (int)cols;
+	double *v = malloc((5 * n + nm) * cols * sizeof *v);
+	if (!v)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	double *x = v, *kx = v + n * cols, *mx = v + 2 * n * cols, *cx = v + 3 * n * cols, *z = v + 4 * n * cols,
+	       *y = v + 5 * n * cols;
+	for (size_t p = 0; p < npts; p++)
+		for (size_t i = 0; i < n; i++) {
+			x[2 * p * n + i] = creal(X[p * n + i]);
+			x[(2 * p + 1) * n + i] = cimag(X[p * n + i]);
+		}
+	product(ni, ci, K, x, kx);
+	product(ni, ci, M, x, mx);
+	if (C)
+		product(ni, ci, C, x, cx);
+	else
+		memset(cx, 0, n * cols * sizeof *cx);
+	/* the modal damping M Phi diag(2 zeta w) Phi^T M x, as products with Phi */
+	cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, mi, ci, ni, 1, modes->phi, ni, mx, ni, 0, y, mi);
+	for (size_t c = 0; c < cols; c++)
+		for (size_t k = 0; k < nm; k++)
+			y[c * nm + k] *= 2 * zeta[k] * modes->omega[k];
+	cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ni, ci, mi, 1, modes->phi, ni, y, mi, 0, x, ni);
+	product(ni, ci, M, x, z); /* x is no longer needed: it held Phi y */
+	for (size_t p = 0; p < npts; p++) {
+		const double *kr = kx + 2 * p * n, *ki = kr + n, *mr = mx + 2 * p * n, *mim = mr + n,
+			     *cr = cx + 2 * p * n, *cim = cr + n, *zr = z + 2 * p * n, *zi = zr + n;
+		double num = 0, den = 0, wp = w[p];
+		for (size_t i = 0; i < n; i++) {
+			/* Z x = (K - w^2 M) x + i w (C + C_modal) x */
+			double complex zx = CMPLX(kr[i] - wp * wp * mr[i] - wp * (cim[i] + zi[i]),
+						  ki[i] - wp * wp * mim[i] + wp * (cr[i] + zr[i]));
+			num += pow(cabs(zx - F[p * n + i]), 2);
+			den += pow(cabs(F[p * n + i]), 2);
+		}
+		out[p] = den > 0 ? sqrt(num / den) : sqrt(num);
+	}
+	free(v);
+	return VR_OK;
+}
+
 enum vr_status vr_response_residual(size_t n, const double *M, const double *K, const double *C,
 				    const struct vr_modal *modes, const double *zeta, double w, const double complex *X,
 				    const double complex *F, double *out, struct vr_diag *d)
 {
-	size_t nm = modes->basis;
-	int ni = (int)n, mi = (int)nm;
-	double *v = malloc((8 * n + 2 * nm) * sizeof *v);
-	if (!v)
-		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	double *xr = v, *xi = v + n, *kx = v + 2 * n, *mx = v + 4 * n, *cx = v + 6 * n, *y = v + 8 * n;
-	for (size_t i = 0; i < n; i++) {
-		xr[i] = creal(X[i]);
-		xi[i] = cimag(X[i]);
-	}
-	/* K x, M x and the dashpots' C x, for the real and imaginary parts */
-	for (int part = 0; part < 2; part++) {
-		const double *x = part ? xi : xr;
-		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, K, ni, x, 1, 0, kx + part * n, 1);
-		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, M, ni, x, 1, 0, mx + part * n, 1);
-		if (C)
-			cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, C, ni, x, 1, 0, cx + part * n, 1);
-		else
-			memset(cx + part * n, 0, n * sizeof *cx);
-	}
-	/* + the modal damping M Phi diag(2 zeta w) Phi^T M x, as products with Phi */
-	for (int part = 0; part < 2; part++) {
-		cblas_dgemv(CblasColMajor, CblasTrans, ni, mi, 1, modes->phi, ni, mx + part * n, 1, 0, y + part * nm,
-			    1);
-		for (size_t k = 0; k < nm; k++)
-			y[part * nm + k] *= 2 * zeta[k] * modes->omega[k];
-	}
-	double num = 0, den = 0;
-	double *z = malloc(2 * n * sizeof *z);
-	if (!z) {
-		free(v);
-		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	}
-	for (int part = 0; part < 2; part++) { /* x itself is no longer needed: its storage holds Phi y */
-		double *t = part ? xi : xr;
-		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, mi, 1, modes->phi, ni, y + part * nm, 1, 0, t, 1);
-		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, M, ni, t, 1, 0, z + part * n, 1);
-	}
-	for (size_t i = 0; i < n; i++) {
-		/* Z x = (K - w^2 M) x + i w (C + C_modal) x */
-		double complex zx = CMPLX(kx[i] - w * w * mx[i] - w * (cx[n + i] + z[n + i]),
-					  kx[n + i] - w * w * mx[n + i] + w * (cx[i] + z[i]));
-		num += pow(cabs(zx - F[i]), 2);
-		den += pow(cabs(F[i]), 2);
-	}
-	*out = den > 0 ? sqrt(num / den) : sqrt(num);
-	free(z);
-	free(v);
-	return VR_OK;
+	return vr_response_residuals(n, M, K, C, modes, zeta, 1, &w, X, F, out, d);
 }
 
 enum vr_status vr_response_modal_c(size_t n, const double *C, const struct vr_modal *modes, const double *zeta,

@@ -61,6 +61,12 @@ enum vr_status vr_response_residual(size_t n, const double *M, const double *K, 
 				    const struct vr_modal *modes, const double *zeta, double w, const double complex *X,
 				    const double complex *F, double *out, struct vr_diag *d);
 
+/* The same at npts frequencies w[p], X and F holding n values per point
+ * one after the other, into out[p]: each matrix is read once for all. */
+enum vr_status vr_response_residuals(size_t n, const double *M, const double *K, const double *C,
+				     const struct vr_modal *modes, const double *zeta, size_t npts, const double *w,
+				     const double complex *X, const double complex *F, double *out, struct vr_diag *d);
+
 /* Compute the steady state.  C may be NULL (no physical dampers); zeta has n
  * ratios in mode order.  VR_E_DATA when the forcing meets an undamped natural
  * frequency (message names the mode; no location), VR_E_INTERNAL, VR_E_NOMEM. */

@@ -420,6 +420,54 @@ static enum vr_status point(struct ws *w, size_t i, double om, bool whole, bool 
 	return VR_OK;
 }
 
+/* The points whose residual is checked, kept until the sweep ends so that
+ * one batched product reads K, M and C once for all of them. */
+struct checks {
+	size_t n, count, cap;
+	double *w;
+	double complex *X, *F;
+};
+
+static enum vr_status checks_alloc(struct checks *k, size_t n, size_t cap, struct vr_diag *d)
+{
+	*k = (struct checks){.n = n, .cap = cap};
+	k->w = malloc(cap * sizeof *k->w);
+	k->X = malloc(cap * n * sizeof *k->X);
+	k->F = malloc(cap * n * sizeof *k->F);
+	return k->w && k->X && k->F ? VR_OK : vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+}
+
+static void checks_add(struct checks *k, double om, const double complex *X, const double complex *F)
+{
+	if (k->count == k->cap)
+		return;
+	k->w[k->count] = om;
+	memcpy(k->X + k->count * k->n, X, k->n * sizeof *X);
+	memcpy(k->F + k->count * k->n, F, k->n * sizeof *F);
+	k->count++;
+}
+
+/* The largest residual of the points kept. */
+static enum vr_status checks_run(struct checks *k, const struct ws *w, double *largest, struct vr_diag *d)
+{
+	double *r = malloc((k->count ? k->count : 1) * sizeof *r);
+	if (!r)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	enum vr_status s =
+		vr_response_residuals(k->n, w->M, w->K, w->C, w->modes, w->zeta, k->count, k->w, k->X, k->F, r, d);
+	for (size_t i = 0; !s && i < k->count; i++)
+		*largest = fmax(*largest, r[i]);
+	free(r);
+	return s;
+}
+
+static void checks_free(struct checks *k)
+{
+	free(k->w);
+	free(k->X);
+	free(k->F);
+}
+
 enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const double *C, const struct vr_dashpots *dp,
 			    const struct vr_modal *modes, const double *zeta, const struct vr_forcing *f,
 			    const double *omegas, size_t npts, const struct vr_harmonic *h, const size_t *need,
@@ -437,6 +485,7 @@ enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const do
 		       .dp = dp,
 		       .nx = n};
 	struct vr_sweep *sw = NULL;
+	struct checks chk = {0};
 	enum vr_status s;
 	*out = NULL;
 	if (npts < 2) {
@@ -454,13 +503,15 @@ enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const do
 	sw->method = w.method;
 	sw->rank = w.p;
 	size_t every = npts / 8 > 1 ? npts / 8 : 1; /* residual checks */
+	if ((s = checks_alloc(&chk, n, (npts - 1) / every + 2, d)))
+		goto done;
 	for (size_t p0 = 0; p0 < npts && !s; p0 += VR_SWEEP_BLOCK) {
 		size_t b = npts - p0 < VR_SWEEP_BLOCK ? npts - p0 : VR_SWEEP_BLOCK;
 		if ((s = modal_block(&w, omegas + p0, b, d)))
 			break;
 		for (size_t i = 0; i < b && !s; i++) {
 			size_t pt = p0 + i;
-			double om = omegas[pt], diff = 0, r = 0;
+			double om = omegas[pt], diff = 0;
 			bool check = w.check && (pt == 0 || pt == npts / 2 || pt == npts - 1);
 			sw->omega[pt] = om;
 			if (progress && progress->fn && pt % 64 == 0)
@@ -470,15 +521,17 @@ enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const do
 				break;
 			sw->checked += check || w.method == VR_SWEEP_DIRECT;
 			sw->modal_difference = fmax(sw->modal_difference, diff);
-			if (residual && !(s = vr_response_residual(n, M, K, C, modes, zeta, om, w.X, w.F, &r, d)))
-				sw->residual = fmax(sw->residual, r);
-			if (!s)
-				s = emit(sw, pt, w.amp, w.phase, rows, om, d);
+			if (residual)
+				checks_add(&chk, om, w.X, w.F);
+			s = emit(sw, pt, w.amp, w.phase, rows, om, d);
 		}
 	}
+	if (!s)
+		s = checks_run(&chk, &w, &sw->residual, d);
 	if (!s && progress && progress->fn)
 		progress->fn(progress->ctx, "sweep", npts, npts);
 done:
+	checks_free(&chk);
 	ws_free(&w);
 	if (s)
 		vr_sweep_free(sw);
