@@ -66,6 +66,9 @@ test('scale-cli', sh, suite: 'cli', env: test_env, timeout: 120,
 
 # not a test: tests/bench/run.sh runs it
 bench_solve = executable('bench-solve', '../tests/bench/bench-solve.c', dependencies: core_dep)
+# the floor of the paper case's drawing, and the shim that counts what a run draws
+executable('floor', '../tests/bench/floor.c', dependencies: [cairo_dep, pangocairo_dep, threads_dep])
+shared_module('drawcount', '../tests/bench/drawcount.c', dependencies: [cairo_dep, pangocairo_dep, dl_dep, threads_dep])
 
 # the installed program without the checkout: plain builds only (an
 # installed sanitized binary is not what users get)

@@ -1,6 +1,8 @@
 #!/bin/sh
 # Benchmark (not a test): medians over repeated runs of
-#   1. the paper case's full default run (PDF, SVG, JSON, CSV), and the
+#   1. the paper case's full default run (PDF, SVG, JSON, CSV), against the
+#      floor (tests/bench/floor.c: Pango and Cairo drawing as many texts and
+#      vertices as the run draws, counted by tests/bench/drawcount.c) and the
 #      equivalent Python/matplotlib script when python3-matplotlib is there;
 #   2. chains and FE-like models of n = 500, 2000, 5000 DOF: the solve against
 #      a bare LAPACKE_dsygvd on the same matrices and BLAS (bench-solve), and
@@ -33,10 +35,19 @@ case=cases/lathe-paper.yaml
 "$prog" -q -o "$tmp/warm" "$case" # warm the font cache
 c=$(time_ms "${RUNS:-11}" "$prog" -q -o "$tmp/c" "$case")
 echo "vibreport full default run ($case): median $c ms"
+# the floor: Pango and Cairo alone drawing as much as the run draws
+# (counted by the drawcount shim), with a layout per distinct text
+shim=$(realpath "$build/tests/libdrawcount.so")
+set -- $(LD_PRELOAD=$shim "$prog" -q -o "$tmp/count" "$case" 2>&1 | sed -n 's/^drawcount: //p')
+echo "drawn: PDF $1 texts ($2 distinct, $3 bytes on average), $4 vertices, $5 pages; SVG $6 texts ($7 distinct), $9 vertices, ${10} files"
+"$build/tests/floor" "$tmp/floor-warm" "$@"
+fl=$(time_ms "${RUNS:-11}" "$build/tests/floor" "$tmp/floor" "$@")
+echo "floor (tests/bench/floor.c, the same drawing): median $fl ms"
+echo "$c $fl" | awk '{printf "vibreport / floor: %.2fx (target <= 1.3x)\n", $1 / $2}'
 if /usr/bin/python3 -c 'import matplotlib, scipy, yaml' 2>/dev/null; then
 	p=$(time_ms 5 /usr/bin/python3 tests/bench/lathe_matplotlib.py "$case" "$tmp/py")
 	echo "python3/matplotlib equivalent: median $p ms"
-	echo "$c $p" | awk '{printf "speed-up: %.1fx\n", $2 / $1}'
+	echo "$c $p" | awk '{printf "speed-up: %.1fx (target >= 12x)\n", $2 / $1}'
 fi
 
 echo "== 2. large models"

@@ -1,0 +1,133 @@
+/* floor — the benchmark's floor (not a test): what Pango and Cairo alone
+ * take to draw as much as a vibreport run draws, with nothing else.
+ *
+ * It writes OUT/report.pdf (PAGES pages) and OUT/figures/N.svg (SURFACES
+ * files), drawing as many texts (of DISTINCT different strings of about
+ * MEAN_BYTES bytes) and path vertices into each as tests/bench/drawcount
+ * counted in the real run, in the cheapest way the libraries allow: one
+ * font map, one laid-out PangoLayout per distinct text reused for every
+ * drawing of it, polylines of 64 vertices stroked at once.  The PDF and the
+ * SVGs are drawn on two threads, as vibreport draws them.
+ * usage: floor OUT PDF_TEXTS DISTINCT MEAN_BYTES VERTICES PAGES SVG_TEXTS DISTINCT MEAN_BYTES VERTICES SURFACES
+ */
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <pango/pangocairo.h>
+#include <pthread.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+
+struct job {
+	const char *out;
+	bool pdf;
+	unsigned long texts, distinct, bytes, vertices, surfaces; /* surfaces: pages for the PDF */
+};
+
+/* Distinct text i, about bytes long: words and numbers as a report has. */
+static void text_of(unsigned long i, unsigned long bytes, char *buf, size_t size)
+{
+	static const char *const words[] = {"Mode", "frequency", "amplitude", "Hz", "mm", "phase", "of", "the"};
+	size_t len = (size_t)snprintf(buf, size, "%lu", i);
+	for (unsigned long k = i; len + 1 < bytes && len + 12 < size; k = k * 7 + 3)
+		len += (size_t)snprintf(buf + len, size - len, " %s", words[k % 8]);
+}
+
+/* texts and vertices spread over nsurf pages (or files) of cr's surface. */
+static void draw_share(cairo_t *cr, PangoLayout **lay, const struct job *j, unsigned long page)
+{
+	unsigned long texts = j->texts / j->surfaces + (page < j->texts % j->surfaces);
+	unsigned long verts = j->vertices / j->surfaces + (page < j->vertices % j->surfaces);
+	for (unsigned long t = 0; t < texts; t++) {
+		cairo_move_to(cr, 40 + (double)(t % 4) * 120, 40 + (double)(t / 4 % 60) * 12);
+		pango_cairo_show_layout(cr, lay[(page * 131 + t) % j->distinct]);
+	}
+	cairo_new_path(cr);
+	cairo_set_line_width(cr, 0.8);
+	for (unsigned long v = 0; v < verts; v++) {
+		double x = 40 + (double)(v % 64) * 8, y = 100 + (double)(v / 64 % 50) * 12 + (double)(v % 7);
+		if (v % 64 == 0)
+			cairo_move_to(cr, x, y);
+		else
+			cairo_line_to(cr, x, y);
+		if (v % 64 == 63 || v + 1 == verts)
+			cairo_stroke(cr);
+	}
+}
+
+static void *run(void *arg)
+{
+	const struct job *j = arg;
+	if (!j->texts && !j->vertices)
+		return NULL;
+	PangoFontMap *fm = pango_cairo_font_map_new();
+	PangoContext *ctx = pango_font_map_create_context(fm);
+	PangoFontDescription *fd = pango_font_description_from_string("DejaVu Sans 9");
+	unsigned long nd = j->distinct ? j->distinct : 1;
+	PangoLayout **lay = calloc(nd, sizeof *lay);
+	char buf[512], path[4096];
+	for (unsigned long i = 0; lay && i < nd; i++) {
+		lay[i] = pango_layout_new(ctx);
+		pango_layout_set_font_description(lay[i], fd);
+		text_of(i, j->bytes, buf, sizeof buf);
+		pango_layout_set_text(lay[i], buf, -1);
+	}
+	struct job share = *j;
+	share.distinct = nd;
+	share.surfaces = j->surfaces ? j->surfaces : 1;
+	cairo_surface_t *s = NULL;
+	for (unsigned long p = 0; lay && p < share.surfaces; p++) {
+		if (j->pdf && !s) {
+			snprintf(path, sizeof path, "%s/report.pdf", j->out);
+			s = cairo_pdf_surface_create(path, 595.3, 841.9);
+		} else if (!j->pdf) {
+			snprintf(path, sizeof path, "%s/figures/%lu.svg", j->out, p);
+			s = cairo_svg_surface_create(path, 500, 360);
+		}
+		cairo_t *cr = cairo_create(s);
+		pango_cairo_update_context(cr, ctx);
+		draw_share(cr, lay, &share, p);
+		if (j->pdf)
+			cairo_show_page(cr);
+		cairo_destroy(cr);
+		if (!j->pdf) {
+			cairo_surface_destroy(s);
+			s = NULL;
+		}
+	}
+	if (s)
+		cairo_surface_destroy(s);
+	for (unsigned long i = 0; lay && i < nd; i++)
+		g_object_unref(lay[i]);
+	free(lay);
+	pango_font_description_free(fd);
+	g_object_unref(ctx);
+	g_object_unref(fm);
+	return NULL;
+}
+
+int main(int argc, char **argv)
+{
+	if (argc != 12) {
+		fprintf(stderr, "usage: floor OUT PDF_TEXTS DISTINCT MEAN_BYTES VERTICES PAGES SVG_TEXTS DISTINCT "
+				"MEAN_BYTES VERTICES SURFACES\n");
+		return 64;
+	}
+	unsigned long v[10];
+	for (int i = 0; i < 10; i++)
+		v[i] = strtoul(argv[i + 2], NULL, 10);
+	char figs[4200];
+	snprintf(figs, sizeof figs, "%s/figures", argv[1]);
+	mkdir(argv[1], 0777);
+	mkdir(figs, 0777);
+	struct job pdf = {argv[1], true, v[0], v[1], v[2], v[3], v[4]};
+	struct job svg = {argv[1], false, v[5], v[6], v[7], v[8], v[9]};
+	pthread_t t;
+	if (pthread_create(&t, NULL, run, &svg))
+		return 70;
+	run(&pdf);
+	pthread_join(t, NULL);
+	return 0;
+}
