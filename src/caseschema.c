@@ -92,6 +92,26 @@ static void jw_bounds(struct jw *w, const struct vr_type *t)
 
 static enum vr_status json_type(struct jw *w, const struct vr_type *t, const char *path, int depth, struct vr_diag *d);
 
+/* Each key a rule among a mapping's keys names is one of them, else the
+ * error naming it: a rule's words cannot drift from the table either. */
+static bool sets_valid(const struct vr_type *t, const char *path, struct vr_diag *d)
+{
+	for (size_t i = 0; i < t->nsets; i++)
+		for (size_t k = 0; k < t->sets[i].n; k++) {
+			size_t f = 0;
+			while (f < t->n && strcmp(t->fields[f].key, t->sets[i].keys[k]))
+				f++;
+			if (f == t->n) {
+				vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
+					"a rule at '%s' names '%s', which is not one of its keys (expected keys of its "
+					"table)",
+					*path ? path : "the top", t->sets[i].keys[k]);
+				return false;
+			}
+		}
+	return true;
+}
+
 /* {"required": [a]} or, with b, [a, b]. */
 static void jw_required(struct jw *w, const char *a, const char *b)
 {
@@ -139,6 +159,8 @@ static bool described(const struct vr_field *k, const char *path, struct vr_diag
 
 static enum vr_status json_fields(struct jw *w, const struct vr_type *t, const char *path, int depth, struct vr_diag *d)
 {
+	if (!sets_valid(t, path, d))
+		return d->status;
 	jw_string(w, "type", "object");
 	jw_open(w, "properties", '{');
 	const char *req[64];

@@ -340,6 +340,18 @@ static void test_schema_generator(void)
 	vr_diag_free(&d);
 	fclose(m);
 	free(buf);
+	d = (struct vr_diag){0}; /* a diagnostic keeps its first error */
+	static const char *const wrong[] = {"ok", "okay"};
+	static const struct vr_keyset sets[] = {VR_KEYSET(VR_AT_MOST_ONE, wrong)};
+	static const struct vr_type t_set = VR_T_MAP_SETS(inner, sets);
+	m = open_memstream(&buf, &len);
+	CHECK(vr_caseschema_json(m, &t_set, "t", &d) == VR_E_INTERNAL &&
+		      !strcmp(d.msg, "a rule at 'the top' names 'okay', which is not one of its keys (expected keys of "
+				     "its table)"),
+	      "a rule naming no key refused: %s", d.msg);
+	vr_diag_free(&d);
+	fclose(m);
+	free(buf);
 	static const struct vr_field typed[] = {{"ok", true, &t_count, "3", "A count."}};
 	static const struct vr_type t_typed = VR_T_MAP(typed);
 	m = open_memstream(&buf, &len);
