@@ -81,6 +81,10 @@ static PangoContext *context_for(cairo_t *cr)
 		ctx = pango_cairo_create_context(cr);
 		/* 72 dpi: one Pango point is one user unit on every surface */
 		pango_cairo_context_set_resolution(ctx, 72);
+		/* glyphs where the font puts them: rounded to whole device units
+		 * (points, at 72 dpi) the spacing is uneven, and the PDF gets a
+		 * correction after every glyph */
+		pango_context_set_round_glyph_positions(ctx, FALSE);
 		cairo_font_options_t *fo = cairo_font_options_create();
 		cairo_get_font_options(cr, fo);
 		pango_cairo_context_set_font_options(ctx, fo);
