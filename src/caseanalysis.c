@@ -49,9 +49,10 @@ static const struct vr_field time_keys[] = {
 	{"end", false, &t_end, "ten forcing periods after start", "Its end (s)."},
 	{"samples", false, &t_samples, "2000", "How many instants it is sampled at."},
 };
-static const struct vr_type t_rpm0 = VR_T_QTY_GE0("rpm"), t_rpm = VR_T_QTY_GT0("rpm"),
-			    t_margin = {
-				    .kind = VR_TYPE_NUMBER, .lo = 0, .hi = 1, .min = true, .open = true, .max = true};
+static const struct vr_type
+	t_rpm0 = VR_T_QTY_GE0("rpm"),
+	t_rpm = VR_T_QTY_GT0("rpm"),
+	t_margin = {.kind = VR_TYPE_NUMBER, .lo = 0, .hi = 1, .min = true, .open = true, .max = true, .open_max = true};
 static const struct vr_field sweep_keys[] = {
 	{"from_rpm", false, &t_rpm0, "0", "The run-up's lowest speed (rpm)."},
 	{"to_rpm", false, &t_rpm, "above the highest mode", "Its highest speed (rpm)."},

@@ -20,9 +20,14 @@ static const struct vr_field body_keys[] = {
 	{"label", false, &vr_schema_t_text, "the name", "The text the report shows for it."},
 	{"mass", true, &t_mass, NULL, "Its mass (kg)."},
 	{"inertia", false, &t_inertia, NULL,
-	 "Its moment of inertia about its centre (kg m2); required (a body that does not rotate is a mass)."},
+	 "Its moment of inertia about its centre (kg m2); a body that does not rotate is a mass."},
 };
-static const struct vr_type t_body = VR_T_MAP(body_keys);
+/* inertia is required, but the walk says why in its own words (a body that
+ * does not rotate is a mass) rather than as a missing key: the schema
+ * requires it by a rule */
+static const char *const inertia[] = {"inertia"};
+static const struct vr_keyset body_sets[] = {VR_KEYSET(VR_AT_LEAST_ONE, inertia)};
+static const struct vr_type t_body = VR_T_MAP_SETS(body_keys, body_sets);
 const struct vr_type vr_casebody_type = VR_T_LIST(&t_body, 1, VR_MAX_DOF / 2);
 
 static const struct vr_field point_keys[] = {

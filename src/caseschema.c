@@ -82,7 +82,7 @@ static void jw_bounds(struct jw *w, const struct vr_type *t)
 	if (t->min)
 		jw_number(w, t->open ? "exclusiveMinimum" : "minimum", t->lo);
 	if (t->max)
-		jw_number(w, "maximum", t->hi);
+		jw_number(w, t->open_max ? "exclusiveMaximum" : "maximum", t->hi);
 }
 
 /* A number and its unit, as written in quotes or plain: "2e5 N/m",
@@ -314,7 +314,8 @@ static void range(char *buf, size_t size, const struct vr_type *t)
 	vr_format_shortest(lo, t->lo);
 	vr_format_shortest(hi, t->hi);
 	if (t->min && t->max)
-		put(buf, size, " from %s%s to %s", lo, t->open ? " (not included)" : "", hi);
+		put(buf, size, " from %s%s to %s%s", lo, t->open ? " (not included)" : "", hi,
+		    t->open_max ? " (not included)" : "");
 	else if (t->min)
 		put(buf, size, " %s %s", t->open ? ">" : ">=", lo);
 }
@@ -409,6 +410,10 @@ static void sets_phrase(char *buf, size_t size, const struct vr_type *m, const c
 	static const char *const rule[] = {"at most one of", "exactly one of", "at least one of"};
 	for (size_t i = 0; i < m->nsets; i++) {
 		const struct vr_keyset *ks = &m->sets[i];
+		if (ks->rule == VR_AT_LEAST_ONE && ks->n == 1) {
+			put(buf, size, "%s%s is required", i ? "; " : lead, ks->keys[0]);
+			continue;
+		}
 		if (ks->rule == VR_AT_MOST_ONE && ks->n == 2) {
 			put(buf, size, "%snot both %s and %s", i ? "; " : lead, ks->keys[0], ks->keys[1]);
 			continue;

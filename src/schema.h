@@ -68,7 +68,7 @@ struct vr_type {
 	const char *unit;		   /* NUMBER, QUANTITY: a bare number's unit; NULL: none */
 	double lo, hi;			   /* the range; LIST: the number of items */
 	bool min, max;			   /* lo, hi bound it */
-	bool open;			   /* lo itself is out of range (> lo) */
+	bool open, open_max;		   /* lo (hi) itself is out of range */
 	const char *const *words;	   /* CHOICE */
 	const struct vr_field *fields;	   /* MAP */
 	const struct vr_type *item;	   /* LIST, DICT */
