@@ -51,7 +51,7 @@ configure_file(output: 'config.h', configuration: conf)
 # path (an #include <cairo.h> there does not compile), and each test links
 # only the layers it tests.  tests/check-layers.sh checks the includes too.
 inc = include_directories('src', '.')
-base_lib = static_library('vrbase', files('src/diag.c', 'src/format.c', 'src/units.c'),
+base_lib = static_library('vrbase', files('src/diag.c', 'src/format.c', 'src/jsonw.c', 'src/units.c'),
   include_directories: inc, dependencies: [m_dep, udunits_dep, threads_dep])
 base_dep = declare_dependency(link_with: base_lib, dependencies: [m_dep, udunits_dep, threads_dep], include_directories: inc)
 

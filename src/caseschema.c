@@ -2,6 +2,7 @@
  * see caseschema.h. */
 #include "caseschema.h"
 #include "format.h"
+#include "jsonw.h"
 
 #include <stdarg.h>
 #include <stdbool.h>
@@ -11,78 +12,12 @@
 /* The tables are a tree a few levels deep; deeper means a cycle. */
 #define MAX_DEPTH 24
 
-/* An indented JSON writer: one member or item per line. */
-struct jw {
-	FILE *f;
-	int depth;
-	bool first;
-};
-
-static void jw_line(struct jw *w)
-{
-	if (!w->first)
-		fputc(',', w->f);
-	fprintf(w->f, "\n%*s", 2 * w->depth, "");
-	w->first = false;
-}
-
-static void jw_key(struct jw *w, const char *key)
-{
-	jw_line(w);
-	vr_format_json_string(w->f, key);
-	fputs(": ", w->f);
-}
-
-static void jw_open(struct jw *w, const char *key, char c)
-{
-	if (key)
-		jw_key(w, key);
-	else
-		jw_line(w);
-	fputc(c, w->f);
-	w->depth++;
-	w->first = true;
-}
-
-static void jw_close(struct jw *w, char c)
-{
-	w->depth--;
-	fprintf(w->f, "\n%*s%c", 2 * w->depth, "", c);
-	w->first = false;
-}
-
-static void jw_string(struct jw *w, const char *key, const char *v)
-{
-	jw_key(w, key);
-	vr_format_json_string(w->f, v);
-}
-
-static void jw_number(struct jw *w, const char *key, double v)
-{
-	char buf[32];
-	vr_format_shortest(buf, v);
-	jw_key(w, key);
-	fputs(buf, w->f);
-}
-
-/* ["a", "b"] on one line. */
-static void jw_words(struct jw *w, const char *key, const char *const *words, size_t n)
-{
-	jw_key(w, key);
-	fputc('[', w->f);
-	for (size_t i = 0; i < n; i++) {
-		fputs(i ? ", " : "", w->f);
-		vr_format_json_string(w->f, words[i]);
-	}
-	fputc(']', w->f);
-}
-
-static void jw_bounds(struct jw *w, const struct vr_type *t)
+static void json_bounds(struct vr_jsonw *w, const struct vr_type *t)
 {
 	if (t->min)
-		jw_number(w, t->open ? "exclusiveMinimum" : "minimum", t->lo);
+		vr_jsonw_num(w, t->open ? "exclusiveMinimum" : "minimum", t->lo);
 	if (t->max)
-		jw_number(w, t->open_max ? "exclusiveMaximum" : "maximum", t->hi);
+		vr_jsonw_num(w, t->open_max ? "exclusiveMaximum" : "maximum", t->hi);
 }
 
 /* A number and its unit, as written in quotes or plain: "2e5 N/m",
@@ -90,7 +25,8 @@ static void jw_bounds(struct jw *w, const struct vr_type *t)
  * number in quotes, and words (.inf, .nan) where a number should be. */
 #define QUANTITY_PATTERN "^\\s*[-+]?(?:[0-9]|\\.[0-9]).*[A-Za-z%\xc2\xb0\xc2\xb5]"
 
-static enum vr_status json_type(struct jw *w, const struct vr_type *t, const char *path, int depth, struct vr_diag *d);
+static enum vr_status json_type(struct vr_jsonw *w, const struct vr_type *t, const char *path, int depth,
+				struct vr_diag *d);
 
 /* Each key a rule among a mapping's keys names is one of them, else the
  * error naming it: a rule's words cannot drift from the table either. */
@@ -113,38 +49,38 @@ static bool sets_valid(const struct vr_type *t, const char *path, struct vr_diag
 }
 
 /* {"required": [a]} or, with b, [a, b]. */
-static void jw_required(struct jw *w, const char *a, const char *b)
+static void json_required(struct vr_jsonw *w, const char *a, const char *b)
 {
 	const char *k[2] = {a, b};
-	jw_open(w, NULL, '{');
-	jw_words(w, "required", k, b ? 2 : 1);
-	jw_close(w, '}');
+	vr_jsonw_open(w, NULL, '{');
+	vr_jsonw_strs(w, "required", k, b ? 2 : 1);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* The rules among a mapping's keys, each a subschema of allOf. */
-static void json_sets(struct jw *w, const struct vr_type *t)
+static void json_sets(struct vr_jsonw *w, const struct vr_type *t)
 {
-	jw_open(w, "allOf", '[');
+	vr_jsonw_open(w, "allOf", '[');
 	for (size_t i = 0; i < t->nsets; i++) {
 		const struct vr_keyset *ks = &t->sets[i];
-		jw_open(w, NULL, '{');
+		vr_jsonw_open(w, NULL, '{');
 		if (ks->rule == VR_AT_MOST_ONE) { /* no two of them */
-			jw_open(w, "not", '{');
-			jw_open(w, "anyOf", '[');
+			vr_jsonw_open(w, "not", '{');
+			vr_jsonw_open(w, "anyOf", '[');
 			for (size_t a = 0; a < ks->n; a++)
 				for (size_t b = a + 1; b < ks->n; b++)
-					jw_required(w, ks->keys[a], ks->keys[b]);
-			jw_close(w, ']');
-			jw_close(w, '}');
+					json_required(w, ks->keys[a], ks->keys[b]);
+			vr_jsonw_close(w, ']', true);
+			vr_jsonw_close(w, '}', true);
 		} else {
-			jw_open(w, ks->rule == VR_EXACTLY_ONE ? "oneOf" : "anyOf", '[');
+			vr_jsonw_open(w, ks->rule == VR_EXACTLY_ONE ? "oneOf" : "anyOf", '[');
 			for (size_t a = 0; a < ks->n; a++)
-				jw_required(w, ks->keys[a], NULL);
-			jw_close(w, ']');
+				json_required(w, ks->keys[a], NULL);
+			vr_jsonw_close(w, ']', true);
 		}
-		jw_close(w, '}');
+		vr_jsonw_close(w, '}', true);
 	}
-	jw_close(w, ']');
+	vr_jsonw_close(w, ']', true);
 }
 
 /* A key has a type and a sentence, else the error naming its path. */
@@ -157,12 +93,13 @@ static bool described(const struct vr_field *k, const char *path, struct vr_diag
 	return false;
 }
 
-static enum vr_status json_fields(struct jw *w, const struct vr_type *t, const char *path, int depth, struct vr_diag *d)
+static enum vr_status json_fields(struct vr_jsonw *w, const struct vr_type *t, const char *path, int depth,
+				  struct vr_diag *d)
 {
 	if (!sets_valid(t, path, d))
 		return d->status;
-	jw_string(w, "type", "object");
-	jw_open(w, "properties", '{');
+	vr_jsonw_text(w, "type", "object");
+	vr_jsonw_open(w, "properties", '{');
 	const char *req[64];
 	size_t nreq = 0;
 	for (size_t i = 0; i < t->n; i++) {
@@ -173,20 +110,20 @@ static enum vr_status json_fields(struct jw *w, const struct vr_type *t, const c
 			return d->status;
 		if (k->required && nreq < 64)
 			req[nreq++] = k->key;
-		jw_open(w, k->key, '{');
+		vr_jsonw_open(w, k->key, '{');
 		char text[600];
 		snprintf(text, sizeof text, "%s%s%s%s", k->doc, k->dflt ? " Default: " : "", k->dflt ? k->dflt : "",
 			 k->dflt ? "." : "");
-		jw_string(w, "description", text);
+		vr_jsonw_text(w, "description", text);
 		enum vr_status s = json_type(w, k->type, sub, depth + 1, d);
 		if (s)
 			return s;
-		jw_close(w, '}');
+		vr_jsonw_close(w, '}', true);
 	}
-	jw_close(w, '}');
+	vr_jsonw_close(w, '}', true);
 	if (nreq)
-		jw_words(w, "required", req, nreq);
-	jw_key(w, "additionalProperties");
+		vr_jsonw_strs(w, "required", req, nreq);
+	vr_jsonw_member(w, "additionalProperties", true);
 	fputs("false", w->f);
 	if (t->nsets)
 		json_sets(w, t);
@@ -194,7 +131,8 @@ static enum vr_status json_fields(struct jw *w, const struct vr_type *t, const c
 }
 
 /* The keywords of type t into the object w is in. */
-static enum vr_status json_type(struct jw *w, const struct vr_type *t, const char *path, int depth, struct vr_diag *d)
+static enum vr_status json_type(struct vr_jsonw *w, const struct vr_type *t, const char *path, int depth,
+				struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
 	if (depth > MAX_DEPTH)
@@ -204,76 +142,76 @@ static enum vr_status json_type(struct jw *w, const struct vr_type *t, const cha
 	case VR_TYPE_TEXT:
 	case VR_TYPE_REF:
 	case VR_TYPE_UNIT:
-		jw_string(w, "type", "string");
-		jw_number(w, "minLength", 1);
+		vr_jsonw_text(w, "type", "string");
+		vr_jsonw_num(w, "minLength", 1);
 		break;
 	case VR_TYPE_NAME:
-		jw_string(w, "type", "string");
-		jw_string(w, "pattern", "^[A-Za-z_][A-Za-z0-9_-]{0,63}$");
-		jw_open(w, "not", '{');
-		jw_string(w, "const", "ground");
-		jw_close(w, '}');
+		vr_jsonw_text(w, "type", "string");
+		vr_jsonw_text(w, "pattern", "^[A-Za-z_][A-Za-z0-9_-]{0,63}$");
+		vr_jsonw_open(w, "not", '{');
+		vr_jsonw_text(w, "const", "ground");
+		vr_jsonw_close(w, '}', true);
 		break;
 	case VR_TYPE_DATE:
-		jw_string(w, "type", "string");
-		jw_string(w, "pattern", "^[0-9]{4}-[0-9]{2}-[0-9]{2}$");
+		vr_jsonw_text(w, "type", "string");
+		vr_jsonw_text(w, "pattern", "^[0-9]{4}-[0-9]{2}-[0-9]{2}$");
 		break;
 	case VR_TYPE_BOOL:
-		jw_string(w, "type", "boolean");
+		vr_jsonw_text(w, "type", "boolean");
 		break;
 	case VR_TYPE_NUMBER:
 	case VR_TYPE_COUNT:
-		jw_string(w, "type", t->kind == VR_TYPE_COUNT ? "integer" : "number");
-		jw_bounds(w, t);
+		vr_jsonw_text(w, "type", t->kind == VR_TYPE_COUNT ? "integer" : "number");
+		json_bounds(w, t);
 		break;
 	case VR_TYPE_QUANTITY:
 		if (!t->unit) { /* only with its unit */
-			jw_string(w, "type", "string");
-			jw_string(w, "pattern", QUANTITY_PATTERN);
+			vr_jsonw_text(w, "type", "string");
+			vr_jsonw_text(w, "pattern", QUANTITY_PATTERN);
 			break;
 		}
-		jw_open(w, "anyOf", '[');
-		jw_open(w, NULL, '{');
-		jw_string(w, "type", "number");
-		jw_bounds(w, t);
-		jw_close(w, '}');
-		jw_open(w, NULL, '{');
-		jw_string(w, "type", "string");
-		jw_string(w, "pattern", QUANTITY_PATTERN);
-		jw_close(w, '}');
-		jw_close(w, ']');
+		vr_jsonw_open(w, "anyOf", '[');
+		vr_jsonw_open(w, NULL, '{');
+		vr_jsonw_text(w, "type", "number");
+		json_bounds(w, t);
+		vr_jsonw_close(w, '}', true);
+		vr_jsonw_open(w, NULL, '{');
+		vr_jsonw_text(w, "type", "string");
+		vr_jsonw_text(w, "pattern", QUANTITY_PATTERN);
+		vr_jsonw_close(w, '}', true);
+		vr_jsonw_close(w, ']', true);
 		break;
 	case VR_TYPE_CHOICE:
-		jw_words(w, "enum", t->words, t->n);
+		vr_jsonw_strs(w, "enum", t->words, t->n);
 		break;
 	case VR_TYPE_MAP:
 		s = json_fields(w, t, path, depth, d);
 		break;
 	case VR_TYPE_DICT:
-		jw_string(w, "type", "object");
-		jw_number(w, "minProperties", 1);
-		jw_open(w, "additionalProperties", '{');
+		vr_jsonw_text(w, "type", "object");
+		vr_jsonw_num(w, "minProperties", 1);
+		vr_jsonw_open(w, "additionalProperties", '{');
 		s = json_type(w, t->item, path, depth + 1, d);
-		jw_close(w, '}');
+		vr_jsonw_close(w, '}', true);
 		break;
 	case VR_TYPE_LIST:
-		jw_string(w, "type", "array");
+		vr_jsonw_text(w, "type", "array");
 		if (t->min && t->lo > 0)
-			jw_number(w, "minItems", t->lo);
+			vr_jsonw_num(w, "minItems", t->lo);
 		if (t->max)
-			jw_number(w, "maxItems", t->hi);
-		jw_open(w, "items", '{');
+			vr_jsonw_num(w, "maxItems", t->hi);
+		vr_jsonw_open(w, "items", '{');
 		s = json_type(w, t->item, path, depth + 1, d);
-		jw_close(w, '}');
+		vr_jsonw_close(w, '}', true);
 		break;
 	case VR_TYPE_ANY:
-		jw_open(w, "anyOf", '[');
+		vr_jsonw_open(w, "anyOf", '[');
 		for (size_t i = 0; i < t->n && !s; i++) {
-			jw_open(w, NULL, '{');
+			vr_jsonw_open(w, NULL, '{');
 			s = json_type(w, t->alts[i], path, depth + 1, d);
-			jw_close(w, '}');
+			vr_jsonw_close(w, '}', true);
 		}
-		jw_close(w, ']');
+		vr_jsonw_close(w, ']', true);
 		break;
 	}
 	return s;
@@ -281,16 +219,18 @@ static enum vr_status json_type(struct jw *w, const struct vr_type *t, const cha
 
 enum vr_status vr_caseschema_json(FILE *f, const struct vr_type *root, const char *title, struct vr_diag *d)
 {
-	struct jw w = {f, 0, true};
-	fputc('{', f);
-	w.depth = 1;
-	jw_string(&w, "$schema", "https://json-schema.org/draft/2020-12/schema");
-	jw_string(&w, "title", title);
+	struct vr_jsonw w = {.f = f};
+	vr_jsonw_open(&w, NULL, '{');
+	vr_jsonw_text(&w, "$schema", "https://json-schema.org/draft/2020-12/schema");
+	vr_jsonw_text(&w, "title", title);
 	enum vr_status s = json_type(&w, root, "", 0, d);
 	if (s)
 		return s;
-	jw_close(&w, '}');
+	vr_jsonw_close(&w, '}', true);
 	fputc('\n', f);
+	if (w.bad)
+		return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
+			       "the schema's '%s' is not a finite number (expected finite bounds)", w.bad);
 	return ferror(f) ? vr_fail(d, VR_E_IO, NULL, 0, 0, "cannot write the schema") : VR_OK;
 }
 

@@ -1,6 +1,7 @@
-/* export — a tiny JSON writer that refuses non-finite numbers, and the CSV. */
+/* export — results.json (through jsonw, which refuses non-finite numbers) and the CSVs. */
 #include "export.h"
 #include "format.h"
+#include "jsonw.h"
 
 #include <errno.h>
 #include <math.h>
@@ -19,122 +20,15 @@
 
 #define VR_VERSION_JSON 1
 
-struct jw {
-	FILE *f;
-	int depth;
-	bool first[16];	 /* no comma needed before the next member at depth */
-	const char *bad; /* key of the first non-finite number */
-};
-
-static void indent(struct jw *w)
-{
-	fputc('\n', w->f);
-	for (int i = 0; i < w->depth; i++)
-		fputs("  ", w->f);
-}
-
-/* Start a member (key may be NULL inside arrays). */
-static void member(struct jw *w, const char *key, bool newline)
-{
-	if (!w->first[w->depth])
-		fputc(',', w->f);
-	w->first[w->depth] = false;
-	if (newline)
-		indent(w);
-	else if (!w->first[w->depth])
-		fputc(' ', w->f);
-	if (key) {
-		vr_format_json_string(w->f, key);
-		fputs(": ", w->f);
-	}
-}
-
-static void open_(struct jw *w, const char *key, char c)
-{
-	if (w->depth > 0)
-		member(w, key, true);
-	fputc(c, w->f);
-	w->depth++;
-	w->first[w->depth] = true;
-}
-
-static void close_(struct jw *w, char c, bool newline)
-{
-	w->depth--;
-	if (newline)
-		indent(w);
-	fputc(c, w->f);
-}
-
-static void num_raw(struct jw *w, const char *key, double v)
-{
-	if (!isfinite(v)) {
-		if (!w->bad)
-			w->bad = key ? key : "(array entry)";
-		fputs("null", w->f);
-		return;
-	}
-	if (v == 0)
-		v = 0; /* no "-0" */
-	char buf[32];
-	fwrite(buf, 1, vr_format_shortest(buf, v), w->f);
-}
-
-static void num(struct jw *w, const char *key, double v)
-{
-	member(w, key, true);
-	num_raw(w, key, v);
-}
-
-static void integer(struct jw *w, const char *key, size_t v)
-{
-	member(w, key, true);
-	fprintf(w->f, "%zu", v);
-}
-
-static void text(struct jw *w, const char *key, const char *s)
-{
-	member(w, key, true);
-	if (s)
-		vr_format_json_string(w->f, s);
-	else
-		fputs("null", w->f);
-}
-
-/* A flat array on one line (x[i*stride]). */
-static void nums(struct jw *w, const char *key, const double *x, size_t n, size_t stride)
-{
-	member(w, key, true);
-	fputc('[', w->f);
-	for (size_t i = 0; i < n; i++) {
-		if (i)
-			fputs(", ", w->f);
-		num_raw(w, key, x[i * stride]);
-	}
-	fputc(']', w->f);
-}
-
-static void strs(struct jw *w, const char *key, char *const *s, size_t n)
-{
-	member(w, key, true);
-	fputc('[', w->f);
-	for (size_t i = 0; i < n; i++) {
-		if (i)
-			fputs(", ", w->f);
-		vr_format_json_string(w->f, s[i]);
-	}
-	fputc(']', w->f);
-}
-
 /* A flat array of x[i] * k on one line. */
-static void scaled(struct jw *w, const char *key, const double *x, size_t n, double k)
+static void scaled(struct vr_jsonw *w, const char *key, const double *x, size_t n, double k)
 {
-	member(w, key, true);
+	vr_jsonw_member(w, key, true);
 	fputc('[', w->f);
 	for (size_t i = 0; i < n; i++) {
 		if (i)
 			fputs(", ", w->f);
-		num_raw(w, key, x[i] * k);
+		vr_jsonw_num_raw(w, key, x[i] * k);
 	}
 	fputc(']', w->f);
 }
@@ -154,10 +48,10 @@ static const char *csv_name(const struct vr_results *r, size_t i)
 /* The DOFs a sweep's arrays hold (by name); beyond the memory budget only
  * the largest responders are held, and the CSV names the file that has
  * every DOF when it does. */
-static void held(struct jw *w, const struct vr_results *r, const size_t *keep, size_t nkeep, const char *csv)
+static void held(struct vr_jsonw *w, const struct vr_results *r, const size_t *keep, size_t nkeep, const char *csv)
 {
 	const struct vr_case *c = r->c;
-	member(w, "dofs", true);
+	vr_jsonw_member(w, "dofs", true);
 	fputc('[', w->f);
 	for (size_t i = 0; i < nkeep; i++) {
 		if (i)
@@ -165,7 +59,7 @@ static void held(struct jw *w, const struct vr_results *r, const size_t *keep, s
 		vr_format_json_string(w->f, c->names[keep[i]]);
 	}
 	fputc(']', w->f);
-	member(w, "all_dofs", true);
+	vr_jsonw_member(w, "all_dofs", true);
 	if (nkeep < c->n && csv_ncols(r) == c->n)
 		vr_format_json_string(w->f, csv);
 	else
@@ -173,23 +67,23 @@ static void held(struct jw *w, const struct vr_results *r, const size_t *keep, s
 }
 
 /* Frequencies, rigid-body count, degenerate groups and shapes. */
-static void json_modes(struct jw *w, const struct vr_modal *m, size_t n)
+static void json_modes(struct vr_jsonw *w, const struct vr_modal *m, size_t n)
 {
 	FILE *f = w->f;
-	integer(w, "modes", m->count);
-	open_(w, "natural_frequencies", '{');
-	nums(w, "rad_s", m->omega, m->count, 1);
-	member(w, "hz", true);
+	vr_jsonw_integer(w, "modes", m->count);
+	vr_jsonw_open(w, "natural_frequencies", '{');
+	vr_jsonw_nums(w, "rad_s", m->omega, m->count, 1);
+	vr_jsonw_member(w, "hz", true);
 	fputc('[', f);
 	for (size_t k = 0; k < m->count; k++) {
 		if (k)
 			fputs(", ", f);
-		num_raw(w, "hz", m->omega[k] / (2 * M_PI));
+		vr_jsonw_num_raw(w, "hz", m->omega[k] / (2 * M_PI));
 	}
 	fputc(']', f);
-	close_(w, '}', true);
-	integer(w, "rigid_body_modes", m->rigid);
-	member(w, "degenerate_groups", true);
+	vr_jsonw_close(w, '}', true);
+	vr_jsonw_integer(w, "rigid_body_modes", m->rigid);
+	vr_jsonw_member(w, "degenerate_groups", true);
 	fputc('[', f);
 	bool firstg = true;
 	for (size_t k = 0; k < m->count; k++) {
@@ -203,115 +97,115 @@ static void json_modes(struct jw *w, const struct vr_modal *m, size_t n)
 		fputc(']', f);
 	}
 	fputc(']', f);
-	open_(w, "mode_shapes", '[');
+	vr_jsonw_open(w, "mode_shapes", '[');
 	for (size_t k = 0; k < m->count; k++)
-		nums(w, NULL, m->phi + k * n, n, 1);
-	close_(w, ']', true);
+		vr_jsonw_nums(w, NULL, m->phi + k * n, n, 1);
+	vr_jsonw_close(w, ']', true);
 }
 
 /* Rayleigh damping's coefficients, fitted or given, when the case has it. */
-static void json_rayleigh(struct jw *w, const struct vr_case *c)
+static void json_rayleigh(struct vr_jsonw *w, const struct vr_case *c)
 {
 	if (!c->rayleigh.on)
 		return;
-	open_(w, "rayleigh", '{');
-	num(w, "alpha_1_s", c->rayleigh.alpha);
-	num(w, "beta_s", c->rayleigh.beta);
-	member(w, "fitted", true);
+	vr_jsonw_open(w, "rayleigh", '{');
+	vr_jsonw_num(w, "alpha_1_s", c->rayleigh.alpha);
+	vr_jsonw_num(w, "beta_s", c->rayleigh.beta);
+	vr_jsonw_member(w, "fitted", true);
 	fputs(c->rayleigh.fit ? "true" : "false", w->f);
-	close_(w, '}', true);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* The floor's motion: the quantity given, and each support's motion in it
  * and as a displacement at the running speed. */
-static void json_base(struct jw *w, const struct vr_case *c, double omega)
+static void json_base(struct vr_jsonw *w, const struct vr_case *c, double omega)
 {
 	static const char *const q[3] = {"displacement", "velocity", "acceleration"};
-	open_(w, "base", '{');
-	text(w, "quantity", q[c->base_power]);
-	open_(w, "supports", '[');
+	vr_jsonw_open(w, "base", '{');
+	vr_jsonw_text(w, "quantity", q[c->base_power]);
+	vr_jsonw_open(w, "supports", '[');
 	for (size_t s = 0; s < c->nsupports; s++) {
 		const struct vr_support *sup = &c->supports[s];
 		double yr, yi;
 		vr_case_floor_at(c, s, omega, &yr, &yi);
-		open_(w, NULL, '{');
-		text(w, "name", sup->name);
-		num(w, "amplitude", hypot(sup->y_re, sup->y_im));
-		num(w, "phase_rad", atan2(sup->y_im, sup->y_re));
-		num(w, "displacement_amplitude", hypot(yr, yi));
-		num(w, "displacement_phase_rad", atan2(yi, yr));
-		close_(w, '}', true);
+		vr_jsonw_open(w, NULL, '{');
+		vr_jsonw_text(w, "name", sup->name);
+		vr_jsonw_num(w, "amplitude", hypot(sup->y_re, sup->y_im));
+		vr_jsonw_num(w, "phase_rad", atan2(sup->y_im, sup->y_re));
+		vr_jsonw_num(w, "displacement_amplitude", hypot(yr, yi));
+		vr_jsonw_num(w, "displacement_phase_rad", atan2(yi, yr));
+		vr_jsonw_close(w, '}', true);
 	}
-	close_(w, ']', true);
-	close_(w, '}', true);
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* With several forcing orders: each order's exact steady state (the
  * running speed's is amplitude/phase_rad above), and the peak of the sum. */
-static void json_orders(struct jw *w, const struct vr_results *r)
+static void json_orders(struct vr_jsonw *w, const struct vr_results *r)
 {
 	const struct vr_case *c = r->c;
 	size_t n = c->n;
-	open_(w, "orders", '[');
+	vr_jsonw_open(w, "orders", '[');
 	for (size_t k = 0; k <= c->norders; k++) {
 		const struct vr_harmonic *h = k ? r->oh[k - 1] : r->h;
-		open_(w, NULL, '{');
-		num(w, "order", k ? c->orders[k - 1].order : 1);
-		num(w, "omega_rad_s", h->omega);
-		nums(w, "amplitude", h->amp, n, 1);
-		nums(w, "phase_rad", h->phase, n, 1);
+		vr_jsonw_open(w, NULL, '{');
+		vr_jsonw_num(w, "order", k ? c->orders[k - 1].order : 1);
+		vr_jsonw_num(w, "omega_rad_s", h->omega);
+		vr_jsonw_nums(w, "amplitude", h->amp, n, 1);
+		vr_jsonw_nums(w, "phase_rad", h->phase, n, 1);
 		scaled(w, "velocity", h->amp, n, h->omega);
 		scaled(w, "acceleration", h->amp, n, h->omega * h->omega);
-		close_(w, '}', true);
+		vr_jsonw_close(w, '}', true);
 	}
-	close_(w, ']', true);
-	nums(w, "peak", r->peak, n, 1);
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_nums(w, "peak", r->peak, n, 1);
 }
 
 /* The excitation at the operating point and the steady state it drives. */
-static void json_steady(struct jw *w, const struct vr_results *r)
+static void json_steady(struct vr_jsonw *w, const struct vr_results *r)
 {
 	const struct vr_case *c = r->c;
 	const struct vr_modal *m = r->modes;
 	const struct vr_harmonic *h = r->h;
 	size_t n = c->n;
 	FILE *f = w->f;
-	open_(w, "excitation", '{');
-	num(w, "omega_rad_s", h->omega);
-	num(w, "frequency_hz", h->omega / (2 * M_PI));
-	num(w, "speed_rpm", h->omega * 60 / (2 * M_PI));
-	nums(w, "force_amplitude", c->force_amp, n, 1);
-	nums(w, "force_phase_rad", c->force_phase, n, 1);
+	vr_jsonw_open(w, "excitation", '{');
+	vr_jsonw_num(w, "omega_rad_s", h->omega);
+	vr_jsonw_num(w, "frequency_hz", h->omega / (2 * M_PI));
+	vr_jsonw_num(w, "speed_rpm", h->omega * 60 / (2 * M_PI));
+	vr_jsonw_nums(w, "force_amplitude", c->force_amp, n, 1);
+	vr_jsonw_nums(w, "force_phase_rad", c->force_phase, n, 1);
 	if (c->unb_re) { /* m e of each rotating unbalance; the force amplitudes above include m e w^2 */
-		member(w, "unbalance_kg_m", true);
+		vr_jsonw_member(w, "unbalance_kg_m", true);
 		fputc('[', w->f);
 		for (size_t j = 0; j < n; j++) {
 			if (j)
 				fputs(", ", w->f);
-			num_raw(w, "unbalance_kg_m", hypot(c->unb_re[j], c->unb_im[j]));
+			vr_jsonw_num_raw(w, "unbalance_kg_m", hypot(c->unb_re[j], c->unb_im[j]));
 		}
 		fputc(']', w->f);
 	}
 	if (c->base_given)
 		json_base(w, c, h->omega);
-	close_(w, '}', true);
+	vr_jsonw_close(w, '}', true);
 
-	open_(w, "modal", '{');
-	nums(w, "damping_ratio", c->zeta, m->count, 1);
+	vr_jsonw_open(w, "modal", '{');
+	vr_jsonw_nums(w, "damping_ratio", c->zeta, m->count, 1);
 	json_rayleigh(w, c);
-	nums(w, "force", h->modal_force, m->count, 1);
-	nums(w, "force_phase_rad", h->modal_force_phase, m->count, 1);
-	nums(w, "amplitude", h->modal_amp, m->count, 1);
-	nums(w, "phase_rad", h->modal_phase, m->count, 1);
-	close_(w, '}', true);
+	vr_jsonw_nums(w, "force", h->modal_force, m->count, 1);
+	vr_jsonw_nums(w, "force_phase_rad", h->modal_force_phase, m->count, 1);
+	vr_jsonw_nums(w, "amplitude", h->modal_amp, m->count, 1);
+	vr_jsonw_nums(w, "phase_rad", h->modal_phase, m->count, 1);
+	vr_jsonw_close(w, '}', true);
 
-	open_(w, "response", '{');
-	text(w, "method", h->direct ? "direct" : "modal");
+	vr_jsonw_open(w, "response", '{');
+	vr_jsonw_text(w, "method", h->direct ? "direct" : "modal");
 	if (c->norders) { /* several orders: each order's amplitudes, and the peak of their sum */
 		json_orders(w, r);
 	} else {
-		nums(w, "amplitude", h->amp, n, 1);
-		nums(w, "phase_rad", h->phase, n, 1);
+		vr_jsonw_nums(w, "amplitude", h->amp, n, 1);
+		vr_jsonw_nums(w, "phase_rad", h->phase, n, 1);
 		scaled(w, "velocity", h->amp, n, h->omega);		   /* m/s: w A */
 		scaled(w, "acceleration", h->amp, n, h->omega * h->omega); /* m/s^2: w^2 A */
 	}
@@ -319,133 +213,133 @@ static void json_steady(struct jw *w, const struct vr_results *r)
 		double y = vr_case_base_peak(c) / pow(h->omega, (double)c->base_power);
 		scaled(w, "transmissibility", h->amp, n, 1 / y);
 	}
-	text(w, "largest", c->names[vr_results_largest(r)]);
-	num(w, "modal_superposition_difference", h->modal_difference);
-	num(w, "residual", h->residual);
-	member(w, "physical_damping", true);
+	vr_jsonw_text(w, "largest", c->names[vr_results_largest(r)]);
+	vr_jsonw_num(w, "modal_superposition_difference", h->modal_difference);
+	vr_jsonw_num(w, "residual", h->residual);
+	vr_jsonw_member(w, "physical_damping", true);
 	fputs(r->model->physical_damping ? "true" : "false", f);
-	close_(w, '}', true);
+	vr_jsonw_close(w, '}', true);
 
-	open_(w, "damping_check", '{');
-	member(w, "proportional", true);
+	vr_jsonw_open(w, "damping_check", '{');
+	vr_jsonw_member(w, "proportional", true);
 	fputs(!r->model->physical_damping || r->caughey < 1e-8 ? "true" : "false", f);
-	num(w, "caughey_residual", r->caughey);
-	num(w, "modal_superposition_difference", h->modal_difference);
-	close_(w, '}', true);
+	vr_jsonw_num(w, "caughey_residual", r->caughey);
+	vr_jsonw_num(w, "modal_superposition_difference", h->modal_difference);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* A modal analysis (no excitation): the damping the modes carry, and no
  * steady state. */
-static void json_modal_only(struct jw *w, const struct vr_results *r)
+static void json_modal_only(struct vr_jsonw *w, const struct vr_results *r)
 {
-	open_(w, "modal", '{');
-	nums(w, "damping_ratio", r->c->zeta, r->modes->count, 1);
+	vr_jsonw_open(w, "modal", '{');
+	vr_jsonw_nums(w, "damping_ratio", r->c->zeta, r->modes->count, 1);
 	json_rayleigh(w, r->c);
-	close_(w, '}', true);
-	open_(w, "damping_check", '{');
-	member(w, "proportional", true);
+	vr_jsonw_close(w, '}', true);
+	vr_jsonw_open(w, "damping_check", '{');
+	vr_jsonw_member(w, "proportional", true);
 	fputs(!r->model->physical_damping || r->caughey < 1e-8 ? "true" : "false", w->f);
-	num(w, "caughey_residual", r->caughey);
-	close_(w, '}', true);
+	vr_jsonw_num(w, "caughey_residual", r->caughey);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* Every spring and dashpot's relative motion and force, and what goes into
  * the floor. */
-static void json_elements(struct jw *w, const struct vr_case *c, const struct vr_elements *el)
+static void json_elements(struct vr_jsonw *w, const struct vr_case *c, const struct vr_elements *el)
 {
-	open_(w, "elements", '[');
+	vr_jsonw_open(w, "elements", '[');
 	for (size_t i = 0; i < el->n; i++) {
 		const struct vr_spring *sp = &c->springs[i];
 		const struct vr_element *e = &el->e[i];
-		open_(w, NULL, '{');
-		text(w, "name", sp->name);
-		member(w, "between", true);
+		vr_jsonw_open(w, NULL, '{');
+		vr_jsonw_text(w, "name", sp->name);
+		vr_jsonw_member(w, "between", true);
 		fputc('[', w->f);
 		vr_format_json_string(w->f, vr_case_end_name(c, sp->a));
 		fputs(", ", w->f);
 		vr_format_json_string(w->f, vr_case_end_name(c, sp->b));
 		fputc(']', w->f);
-		num(w, "relative_amplitude", hypot(e->rel_re, e->rel_im));
-		num(w, "relative_phase_rad", atan2(-e->rel_im, e->rel_re)); /* a lag, as response.phase_rad */
-		num(w, "force_amplitude", hypot(e->force_re, e->force_im));
-		num(w, "force_phase_rad", atan2(-e->force_im, e->force_re));
-		close_(w, '}', true);
+		vr_jsonw_num(w, "relative_amplitude", hypot(e->rel_re, e->rel_im));
+		vr_jsonw_num(w, "relative_phase_rad", atan2(-e->rel_im, e->rel_re)); /* a lag, as response.phase_rad */
+		vr_jsonw_num(w, "force_amplitude", hypot(e->force_re, e->force_im));
+		vr_jsonw_num(w, "force_phase_rad", atan2(-e->force_im, e->force_re));
+		vr_jsonw_close(w, '}', true);
 	}
-	close_(w, ']', true);
-	open_(w, "transmitted", '{');
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_open(w, "transmitted", '{');
 	double tr = hypot(el->tr_re, el->tr_im);
-	num(w, "amplitude", tr);
-	num(w, "phase_rad", atan2(-el->tr_im, el->tr_re));
-	num(w, "transmissibility", el->applied > 0 ? tr / el->applied : 0);
-	close_(w, '}', true);
+	vr_jsonw_num(w, "amplitude", tr);
+	vr_jsonw_num(w, "phase_rad", atan2(-el->tr_im, el->tr_re));
+	vr_jsonw_num(w, "transmissibility", el->applied > 0 ? tr / el->applied : 0);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* The damped modes, and the overdamped roots apart. */
-static void json_cmodes(struct jw *w, const struct vr_cmodes *cm)
+static void json_cmodes(struct vr_jsonw *w, const struct vr_cmodes *cm)
 {
-	open_(w, "complex_modes", '[');
+	vr_jsonw_open(w, "complex_modes", '[');
 	for (size_t k = 0; k < cm->count; k++) {
 		const struct vr_cmode *m = &cm->m[k];
-		open_(w, NULL, '{');
-		num(w, "omega_n_rad_s", m->omega_n);
-		num(w, "omega_d_rad_s", m->omega_d);
-		num(w, "zeta", m->zeta);
-		nums(w, "shape_re", m->shape_re, cm->n, 1);
-		nums(w, "shape_im", m->shape_im, cm->n, 1);
-		close_(w, '}', true);
+		vr_jsonw_open(w, NULL, '{');
+		vr_jsonw_num(w, "omega_n_rad_s", m->omega_n);
+		vr_jsonw_num(w, "omega_d_rad_s", m->omega_d);
+		vr_jsonw_num(w, "zeta", m->zeta);
+		vr_jsonw_nums(w, "shape_re", m->shape_re, cm->n, 1);
+		vr_jsonw_nums(w, "shape_im", m->shape_im, cm->n, 1);
+		vr_jsonw_close(w, '}', true);
 	}
-	close_(w, ']', true);
-	nums(w, "overdamped_roots_1_s", cm->overdamped, cm->noverdamped, 1);
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_nums(w, "overdamped_roots_1_s", cm->overdamped, cm->noverdamped, 1);
 }
 
 /* A frequency or speed sweep: the axis, the held DOFs and their curves. */
-static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr_sweep *sw, bool speed)
+static void json_sweep(struct vr_jsonw *w, const struct vr_results *r, const struct vr_sweep *sw, bool speed)
 {
 	const struct vr_case *c = r->c;
 	const struct vr_modal *m = r->modes;
 	FILE *f = w->f;
-	open_(w, speed ? "speed_sweep" : "frequency_response", '{');
-	member(w, speed ? "speed_rpm" : "frequency_hz", true);
+	vr_jsonw_open(w, speed ? "speed_sweep" : "frequency_response", '{');
+	vr_jsonw_member(w, speed ? "speed_rpm" : "frequency_hz", true);
 	fputc('[', f);
 	for (size_t p = 0; p < sw->npts; p++) {
 		if (p)
 			fputs(", ", f);
-		num_raw(w, "sweep", sw->omega[p] * (speed ? 60 : 1) / (2 * M_PI));
+		vr_jsonw_num_raw(w, "sweep", sw->omega[p] * (speed ? 60 : 1) / (2 * M_PI));
 	}
 	fputc(']', f);
-	text(w, "method",
-	     sw->method == VR_SWEEP_DIRECT     ? "direct"
-	     : sw->method == VR_SWEEP_DASHPOTS ? "modal_dashpots"
-					       : "modal");
+	vr_jsonw_text(w, "method",
+		      sw->method == VR_SWEEP_DIRECT	? "direct"
+		      : sw->method == VR_SWEEP_DASHPOTS ? "modal_dashpots"
+							: "modal");
 	if (!speed) /* what amplitude holds: m, m/s or m/s^2 per unit of forcing */
-		text(w, "quantity",
-		     sw->power == 1   ? "velocity"
-		     : sw->power == 2 ? "acceleration"
-		     : sw->tf_amp     ? "transmitted_force"
-				      : "displacement");
+		vr_jsonw_text(w, "quantity",
+			      sw->power == 1   ? "velocity"
+			      : sw->power == 2 ? "acceleration"
+			      : sw->tf_amp     ? "transmitted_force"
+					       : "displacement");
 	if (sw->tf_amp) { /* the force into the floor (amplitude below stays the held displacements) */
-		open_(w, "transmitted", '{');
-		nums(w, "amplitude", sw->tf_amp, sw->npts, 1);
-		nums(w, "phase_rad", sw->tf_lag, sw->npts, 1);
-		close_(w, '}', true);
+		vr_jsonw_open(w, "transmitted", '{');
+		vr_jsonw_nums(w, "amplitude", sw->tf_amp, sw->npts, 1);
+		vr_jsonw_nums(w, "phase_rad", sw->tf_lag, sw->npts, 1);
+		vr_jsonw_close(w, '}', true);
 	}
 	held(w, r, sw->keep, sw->nkeep, speed ? "speed-sweep.csv" : "frequency-response.csv");
-	open_(w, "amplitude", '[');
+	vr_jsonw_open(w, "amplitude", '[');
 	for (size_t p = 0; p < sw->npts; p++)
-		nums(w, NULL, sw->amp + p * sw->nkeep, sw->nkeep, 1);
-	close_(w, ']', true);
-	open_(w, "phase_rad", '[');
+		vr_jsonw_nums(w, NULL, sw->amp + p * sw->nkeep, sw->nkeep, 1);
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_open(w, "phase_rad", '[');
 	for (size_t p = 0; p < sw->npts; p++)
-		nums(w, NULL, sw->phase + p * sw->nkeep, sw->nkeep, 1);
-	close_(w, ']', true);
-	num(w, "modal_superposition_difference", sw->modal_difference);
-	integer(w, "direct_points", sw->checked);
+		vr_jsonw_nums(w, NULL, sw->phase + p * sw->nkeep, sw->nkeep, 1);
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_num(w, "modal_superposition_difference", sw->modal_difference);
+	vr_jsonw_integer(w, "direct_points", sw->checked);
 	if (sw->method == VR_SWEEP_DASHPOTS)
-		integer(w, "dashpot_rank", sw->rank);
-	num(w, "residual", sw->residual);
+		vr_jsonw_integer(w, "dashpot_rank", sw->rank);
+	vr_jsonw_num(w, "residual", sw->residual);
 	if (speed) {
-		num(w, "separation_margin", c->sweep_margin);
-		member(w, "critical_speeds_rpm", true);
+		vr_jsonw_num(w, "separation_margin", c->sweep_margin);
+		vr_jsonw_member(w, "critical_speeds_rpm", true);
 		fputc('[', f);
 		for (size_t kk = m->rigid; kk < m->count; kk++) {
 			char buf[32];
@@ -454,171 +348,172 @@ static void json_sweep(struct jw *w, const struct vr_results *r, const struct vr
 		}
 		fputc(']', f);
 	}
-	close_(w, '}', true);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* n rows of m numbers (v[i * m + k]), one row to a line. */
-static void matrix_rows(struct jw *w, const char *key, const double *v, size_t n, size_t m)
+static void matrix_rows(struct vr_jsonw *w, const char *key, const double *v, size_t n, size_t m)
 {
-	open_(w, key, '[');
+	vr_jsonw_open(w, key, '[');
 	for (size_t i = 0; i < n; i++)
-		nums(w, NULL, v + i * m, m, 1);
-	close_(w, ']', true);
+		vr_jsonw_nums(w, NULL, v + i * m, m, 1);
+	vr_jsonw_close(w, ']', true);
 }
 
 /* The parameter study: each value's frequencies and tracked amplitudes. */
-static void json_study(struct jw *w, const struct vr_case *c, const struct vr_study_result *sr)
+static void json_study(struct vr_jsonw *w, const struct vr_case *c, const struct vr_study_result *sr)
 {
-	open_(w, "study", '{');
-	text(w, "parameter", sr->parameter);
-	text(w, "unit", sr->unit);
-	nums(w, "values", sr->values, sr->n, 1);
+	vr_jsonw_open(w, "study", '{');
+	vr_jsonw_text(w, "parameter", sr->parameter);
+	vr_jsonw_text(w, "unit", sr->unit);
+	vr_jsonw_nums(w, "values", sr->values, sr->n, 1);
 	matrix_rows(w, "natural_frequencies_hz", sr->freq, sr->n, sr->nf);
 	if (sr->ntrack) {
 		const char *names[8];
 		for (size_t k = 0; k < sr->ntrack; k++)
 			names[k] = c->names[sr->track[k]];
-		strs(w, "track", (char **)names, sr->ntrack);
+		vr_jsonw_strs(w, "track", names, sr->ntrack);
 		matrix_rows(w, "amplitude", sr->amp, sr->n, sr->ntrack);
 	}
-	close_(w, '}', true);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* The critical speeds with the run-up's resonances (rpm, as the run-up). */
-static void json_critical(struct jw *w, const struct vr_case *c, const struct vr_criticals *cs)
+static void json_critical(struct vr_jsonw *w, const struct vr_case *c, const struct vr_criticals *cs)
 {
 	double rpm = 60 / (2 * M_PI);
-	open_(w, "critical_speeds", '{');
-	num(w, "margin", cs->margin);
-	num(w, "operating_rpm", cs->operating * rpm);
-	open_(w, "list", '[');
+	vr_jsonw_open(w, "critical_speeds", '{');
+	vr_jsonw_num(w, "margin", cs->margin);
+	vr_jsonw_num(w, "operating_rpm", cs->operating * rpm);
+	vr_jsonw_open(w, "list", '[');
 	for (size_t i = 0; i < cs->count; i++) {
 		const struct vr_critical *k = &cs->c[i];
-		open_(w, NULL, '{');
-		integer(w, "mode", k->mode + 1);
-		integer(w, "modes_in_group", k->group);
-		num(w, "order", k->order);
-		num(w, "critical_speed_rpm", k->speed * rpm);
-		member(w, "in_run_up", true);
+		vr_jsonw_open(w, NULL, '{');
+		vr_jsonw_integer(w, "mode", k->mode + 1);
+		vr_jsonw_integer(w, "modes_in_group", k->group);
+		vr_jsonw_num(w, "order", k->order);
+		vr_jsonw_num(w, "critical_speed_rpm", k->speed * rpm);
+		vr_jsonw_member(w, "in_run_up", true);
 		fputs(k->in_range ? "true" : "false", w->f);
 		if (k->peaked) {
-			text(w, "dof", c->names[k->dof]);
-			num(w, "peak_rpm", k->peak * rpm);
-			num(w, "half_power_low_rpm", k->n1 * rpm);
-			num(w, "half_power_high_rpm", k->n2 * rpm);
-			num(w, "amplification_factor", k->af);
+			vr_jsonw_text(w, "dof", c->names[k->dof]);
+			vr_jsonw_num(w, "peak_rpm", k->peak * rpm);
+			vr_jsonw_num(w, "half_power_low_rpm", k->n1 * rpm);
+			vr_jsonw_num(w, "half_power_high_rpm", k->n2 * rpm);
+			vr_jsonw_num(w, "amplification_factor", k->af);
 		}
-		num(w, "separation", k->separation);
-		member(w, "inside_margin", true);
+		vr_jsonw_num(w, "separation", k->separation);
+		vr_jsonw_member(w, "inside_margin", true);
 		fputs(k->inside ? "true" : "false", w->f);
-		close_(w, '}', true);
+		vr_jsonw_close(w, '}', true);
 	}
-	close_(w, ']', true);
-	close_(w, '}', true);
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_close(w, '}', true);
 }
 
-static void json_transient(struct jw *w, const struct vr_transient *tr, size_t n)
+static void json_transient(struct vr_jsonw *w, const struct vr_transient *tr, size_t n)
 {
-	open_(w, "transient", '{');
-	text(w, "method", tr->exact ? "exact modal" : "newmark");
-	num(w, "duration_s", tr->duration);
-	integer(w, "samples", tr->samples);
-	nums(w, "peak", tr->peak, n, 1);
-	nums(w, "settling_time_s", tr->settle, n, 1);
-	close_(w, '}', true);
+	vr_jsonw_open(w, "transient", '{');
+	vr_jsonw_text(w, "method", tr->exact ? "exact modal" : "newmark");
+	vr_jsonw_num(w, "duration_s", tr->duration);
+	vr_jsonw_integer(w, "samples", tr->samples);
+	vr_jsonw_nums(w, "peak", tr->peak, n, 1);
+	vr_jsonw_nums(w, "settling_time_s", tr->settle, n, 1);
+	vr_jsonw_close(w, '}', true);
 }
 
-static void json_measures(struct jw *w, const struct vr_case *c, const struct vr_measures *ms)
+static void json_measures(struct vr_jsonw *w, const struct vr_case *c, const struct vr_measures *ms)
 {
 	size_t n = c->n;
-	open_(w, "measures", '{');
-	text(w, "target", c->names[ms->target]);
-	open_(w, "sensitivity", '[');
+	vr_jsonw_open(w, "measures", '{');
+	vr_jsonw_text(w, "target", c->names[ms->target]);
+	vr_jsonw_open(w, "sensitivity", '[');
 	for (size_t i = 0; i < ms->nsens; i++) {
-		open_(w, NULL, '{');
-		text(w, "parameter", ms->sens[i].name);
-		text(w, "unit", ms->sens[i].unit);
-		num(w, "value", ms->sens[i].value);
-		num(w, "d_amplitude_d_parameter", ms->sens[i].dA_dp);
-		num(w, "normalized", ms->sens[i].normalized);
-		close_(w, '}', true);
+		vr_jsonw_open(w, NULL, '{');
+		vr_jsonw_text(w, "parameter", ms->sens[i].name);
+		vr_jsonw_text(w, "unit", ms->sens[i].unit);
+		vr_jsonw_num(w, "value", ms->sens[i].value);
+		vr_jsonw_num(w, "d_amplitude_d_parameter", ms->sens[i].dA_dp);
+		vr_jsonw_num(w, "normalized", ms->sens[i].normalized);
+		vr_jsonw_close(w, '}', true);
 	}
-	close_(w, ']', true);
-	open_(w, "changes", '[');
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_open(w, "changes", '[');
 	for (size_t i = 0; i < ms->nmeas; i++) {
-		open_(w, NULL, '{');
-		text(w, "change", ms->meas[i].what);
-		nums(w, "amplitude", ms->meas[i].amp, n, 1);
-		num(w, "target_change", ms->meas[i].target_change);
-		num(w, "worst_other_change", ms->meas[i].worst_other);
+		vr_jsonw_open(w, NULL, '{');
+		vr_jsonw_text(w, "change", ms->meas[i].what);
+		vr_jsonw_nums(w, "amplitude", ms->meas[i].amp, n, 1);
+		vr_jsonw_num(w, "target_change", ms->meas[i].target_change);
+		vr_jsonw_num(w, "worst_other_change", ms->meas[i].worst_other);
 		if (ms->meas[i].absorber_amp > 0)
-			num(w, "absorber_amplitude", ms->meas[i].absorber_amp);
-		close_(w, '}', true);
+			vr_jsonw_num(w, "absorber_amplitude", ms->meas[i].absorber_amp);
+		vr_jsonw_close(w, '}', true);
 	}
-	close_(w, ']', true);
-	open_(w, "absorber", '{');
-	num(w, "mass_kg", ms->tva_mass);
-	num(w, "stiffness_n_m", ms->tva_k);
-	num(w, "damping_n_s_m", ms->tva_c);
-	close_(w, '}', true);
-	close_(w, '}', true);
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_open(w, "absorber", '{');
+	vr_jsonw_num(w, "mass_kg", ms->tva_mass);
+	vr_jsonw_num(w, "stiffness_n_m", ms->tva_k);
+	vr_jsonw_num(w, "damping_n_s_m", ms->tva_c);
+	vr_jsonw_close(w, '}', true);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* One compared value, with its reason worded by refnote. */
-static void json_ref_row(struct jw *w, const struct vr_case *c, const struct vr_ref_row *v)
+static void json_ref_row(struct vr_jsonw *w, const struct vr_case *c, const struct vr_ref_row *v)
 {
 	FILE *f = w->f;
-	open_(w, NULL, '{');
-	text(w, "quantity", vr_quantity_name(v->quantity));
+	vr_jsonw_open(w, NULL, '{');
+	vr_jsonw_text(w, "quantity", vr_quantity_name(v->quantity));
 	if (v->group) {
-		member(w, "modes", true);
+		vr_jsonw_member(w, "modes", true);
 		fprintf(f, "[%zu, %zu]", v->first + 1, v->last + 1);
-		text(w, "invariant",
-		     v->quantity == VR_Q_MODE_SHAPE ? "sqrt(sum phi^2) over the group"
-						    : "sqrt(sum of squares) over the group");
+		vr_jsonw_text(w, "invariant",
+			      v->quantity == VR_Q_MODE_SHAPE ? "sqrt(sum phi^2) over the group"
+							     : "sqrt(sum of squares) over the group");
 	}
 	if (v->has_mode)
-		integer(w, "mode", v->mode + 1);
+		vr_jsonw_integer(w, "mode", v->mode + 1);
 	if (v->has_dof)
-		text(w, "dof", c->names[v->dof]);
+		vr_jsonw_text(w, "dof", c->names[v->dof]);
 	if (v->has_rc) {
-		integer(w, "row", v->row + 1);
-		integer(w, "col", v->col + 1);
+		vr_jsonw_integer(w, "row", v->row + 1);
+		vr_jsonw_integer(w, "col", v->col + 1);
 	}
-	num(w, "expected", v->expected);
-	num(w, "computed", v->computed);
+	vr_jsonw_num(w, "expected", v->expected);
+	vr_jsonw_num(w, "computed", v->computed);
 	if (v->status == VR_REF_NOT_COMPARABLE)
-		text(w, "relative_error", NULL);
+		vr_jsonw_text(w, "relative_error", NULL);
 	else
-		num(w, "relative_error", v->rel_error);
-	num(w, "tolerance", v->tolerance);
-	text(w, "status", v->status == VR_REF_NOT_COMPARABLE ? "not_comparable" : vr_ref_status_name(v->status));
+		vr_jsonw_num(w, "relative_error", v->rel_error);
+	vr_jsonw_num(w, "tolerance", v->tolerance);
+	vr_jsonw_text(w, "status",
+		      v->status == VR_REF_NOT_COMPARABLE ? "not_comparable" : vr_ref_status_name(v->status));
 	char note[1024];
 	vr_refnote(c, v, note, sizeof note);
-	text(w, "note", note);
-	close_(w, '}', true);
+	vr_jsonw_text(w, "note", note);
+	vr_jsonw_close(w, '}', true);
 }
 
-static void json_reference(struct jw *w, const struct vr_case *c, const struct vr_ref_result *rr)
+static void json_reference(struct vr_jsonw *w, const struct vr_case *c, const struct vr_ref_result *rr)
 {
-	open_(w, "reference", '[');
+	vr_jsonw_open(w, "reference", '[');
 	for (size_t i = 0; i < rr->nrows; i++)
 		json_ref_row(w, c, &rr->rows[i]);
-	close_(w, ']', true);
-	open_(w, "reference_summary", '{');
-	text(w, "source", c->ref.source);
-	integer(w, "ok", rr->count[VR_REF_OK]);
-	integer(w, "mismatch", rr->count[VR_REF_MISMATCH]);
-	integer(w, "not_comparable", rr->count[VR_REF_NOT_COMPARABLE]);
-	close_(w, '}', true);
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_open(w, "reference_summary", '{');
+	vr_jsonw_text(w, "source", c->ref.source);
+	vr_jsonw_integer(w, "ok", rr->count[VR_REF_OK]);
+	vr_jsonw_integer(w, "mismatch", rr->count[VR_REF_MISMATCH]);
+	vr_jsonw_integer(w, "not_comparable", rr->count[VR_REF_NOT_COMPARABLE]);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* Each DOF's kind, and the unit of every field: SI always, whatever the
  * case's units: block makes the report print. */
-static void json_units(struct jw *w, const struct vr_case *c)
+static void json_units(struct vr_jsonw *w, const struct vr_case *c)
 {
 	static const char *const kind[2] = {"translation", "rotation"};
-	member(w, "kinds", true);
+	vr_jsonw_member(w, "kinds", true);
 	fputc('[', w->f);
 	for (size_t j = 0; j < c->n; j++) {
 		if (j)
@@ -640,10 +535,10 @@ static void json_units(struct jw *w, const struct vr_case *c)
 		{"time", "s"},
 		{"phase", "rad"},
 	};
-	open_(w, "units", '{');
+	vr_jsonw_open(w, "units", '{');
 	for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
-		text(w, units[i][0], units[i][1]);
-	close_(w, '}', true);
+		vr_jsonw_text(w, units[i][0], units[i][1]);
+	vr_jsonw_close(w, '}', true);
 }
 
 enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
@@ -654,17 +549,17 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	enum vr_status s = vr_out_open(o, "results.json", &f, d);
 	if (s)
 		return s;
-	struct jw w = {.f = f};
-	open_(&w, NULL, '{');
-	text(&w, "format", "vibreport-results");
-	integer(&w, "version", VR_VERSION_JSON);
-	text(&w, "title", c->title);
-	text(&w, "case", c->path);
-	text(&w, "analysis", r->h ? "forced" : "modal"); /* modal: no excitation, no response blocks */
-	integer(&w, "dof", c->n);
-	strs(&w, "names", c->names, c->n);
-	strs(&w, "labels", c->labels, c->n);
-	member(&w, "csv_dofs", true); /* the DOFs the CSVs hold (analysis.csv) */
+	struct vr_jsonw w = {.f = f};
+	vr_jsonw_open(&w, NULL, '{');
+	vr_jsonw_text(&w, "format", "vibreport-results");
+	vr_jsonw_integer(&w, "version", VR_VERSION_JSON);
+	vr_jsonw_text(&w, "title", c->title);
+	vr_jsonw_text(&w, "case", c->path);
+	vr_jsonw_text(&w, "analysis", r->h ? "forced" : "modal"); /* modal: no excitation, no response blocks */
+	vr_jsonw_integer(&w, "dof", c->n);
+	vr_jsonw_strs(&w, "names", (const char *const *)c->names, c->n);
+	vr_jsonw_strs(&w, "labels", (const char *const *)c->labels, c->n);
+	vr_jsonw_member(&w, "csv_dofs", true); /* the DOFs the CSVs hold (analysis.csv) */
 	fputc('[', f);
 	for (size_t i = 0; i < csv_ncols(r); i++) {
 		if (i)
@@ -696,13 +591,13 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 		json_measures(&w, c, r->measures);
 	if (r->ref)
 		json_reference(&w, c, r->ref);
-	open_(&w, "checks", '{');
-	num(&w, "orthonormality", m->orthonormality);
-	num(&w, "eigen_residual", m->residual);
-	integer(&w, "checked_modes", m->checked);
-	num(&w, "symmetry", r->model->symmetry);
-	close_(&w, '}', true);
-	close_(&w, '}', true);
+	vr_jsonw_open(&w, "checks", '{');
+	vr_jsonw_num(&w, "orthonormality", m->orthonormality);
+	vr_jsonw_num(&w, "eigen_residual", m->residual);
+	vr_jsonw_integer(&w, "checked_modes", m->checked);
+	vr_jsonw_num(&w, "symmetry", r->model->symmetry);
+	vr_jsonw_close(&w, '}', true);
+	vr_jsonw_close(&w, '}', true);
 	fputc('\n', f);
 	s = vr_out_close(o, f, d);
 	if (!s && w.bad)
