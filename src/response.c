@@ -155,17 +155,6 @@ void vr_harmonic_rows_at(const struct vr_harmonic *h, const struct vr_harmonic *
 	}
 }
 
-void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x)
-{
-	vr_harmonic_rows_at(h, NULL, 0, t, NULL, h->n, x);
-}
-
-void vr_harmonic_sum_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
-			double *x)
-{
-	vr_harmonic_rows_at(h, hs, nh, t, NULL, h->n, x);
-}
-
 double vr_harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
 			  double t)
 {

@@ -76,16 +76,10 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 
 void vr_harmonic_free(struct vr_harmonic *h);
 
-/* x[j] = A_j sin(w t - phi_j) for every DOF. */
-void vr_harmonic_at(const struct vr_harmonic *h, double t, double *x);
-
-/* The same summed over h and the nh steady states of other forcing orders
- * (hs, each at its own frequency): the time history of several orders. */
-void vr_harmonic_sum_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
-			double *x);
-
-/* The same at the rows DOFs only (x[rows[i]]; rows NULL: the first nrows;
- * the rest of x left alone), nh at most VR_MAX_ORDERS. */
+/* x[j] = A_j sin(w t - phi_j) summed over h and the nh steady states of
+ * other forcing orders (hs, each at its own frequency; nh at most
+ * VR_MAX_ORDERS): the time history of several orders, at the rows DOFs only
+ * (x[rows[i]]; rows NULL: the first nrows; the rest of x left alone). */
 void vr_harmonic_rows_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
 			 const size_t *rows, size_t nrows, double *x);
 

@@ -921,9 +921,9 @@ static void test_orders(void)
 	double worst = 0, peak[2] = {0, 0};
 	for (int i = 0; i <= 4000; i++) { /* one period of 1500 rpm, finely */
 		double t = 0.04 * i / 4000, x[2], a[2], b[2];
-		vr_harmonic_sum_at(both->h, (const struct vr_harmonic *const *)both->oh, 1, t, x);
-		vr_harmonic_at(once->h, t, a);
-		vr_harmonic_at(twice->h, t, b);
+		vr_harmonic_rows_at(both->h, (const struct vr_harmonic *const *)both->oh, 1, t, NULL, 2, x);
+		vr_harmonic_rows_at(once->h, NULL, 0, t, NULL, 2, a);
+		vr_harmonic_rows_at(twice->h, NULL, 0, t, NULL, 2, b);
 		for (size_t j = 0; j < 2; j++) {
 			worst = fmax(worst, fabs(x[j] - a[j] - b[j]));
 			peak[j] = fmax(peak[j], fabs(a[j] + b[j]));

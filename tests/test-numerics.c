@@ -54,7 +54,7 @@ static void test_one_dof(void)
 	/* x(t) = Im(X e^{iwt}) at a few times */
 	for (double t = 0; t < 0.5; t += 0.07) {
 		double x;
-		vr_harmonic_at(h, t, &x);
+		vr_harmonic_rows_at(h, NULL, 0, t, NULL, 1, &x);
 		double complex X = CMPLX(h->re[0], h->im[0]) * cexp(CMPLX(0, w * t));
 		CHECK_CLOSE(x, cimag(X), 1e-12, 1e-18, "x(t) = Im(X e^{iwt})");
 	}
