@@ -249,7 +249,6 @@ static enum vr_status parse_frf(struct vr_casewalk *x, yaml_node_t *m)
 
 enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 {
-	const struct vr_field *tab = analysis_keys;
 	size_t pick;
 	struct vr_case *c = x->c;
 	yaml_node_t *v[8], *t[5];
@@ -261,7 +260,7 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 			return at(x, v[i],
 				  "analysis.%s needs an excitation, and the case has none (expected an excitation: "
 				  "block, or no %s)",
-				  tab[i].key, tab[i].key);
+				  analysis_keys[i].key, analysis_keys[i].key);
 	if (v[7]) { /* the CSVs: every DOF, or (default) what the report draws and the case names */
 		if ((s = vr_schema_choice(&x->y, v[7], "csv", csvs, 2, &pick)))
 			return s;
@@ -440,13 +439,12 @@ enum vr_status vr_caseanalysis_reference(struct vr_casewalk *x, yaml_node_t *map
 
 enum vr_status vr_caseanalysis_front(struct vr_casewalk *x, yaml_node_t *map)
 {
-	const struct vr_field *tab = front_keys;
 	struct vr_front *fr = &x->c->front;
 	char **dst[] = {&fr->project, &fr->client, &fr->author, &fr->checker, &fr->revision, &fr->date};
 	yaml_node_t *v[6];
-	enum vr_status s = fields(x, map, "report", tab, 6, v);
+	enum vr_status s = fields(x, map, "report", front_keys, 6, v);
 	for (size_t i = 0; i < 6 && !s; i++)
-		s = v[i] ? text(x, v[i], tab[i].key, dst[i]) : VR_OK;
+		s = v[i] ? text(x, v[i], front_keys[i].key, dst[i]) : VR_OK;
 	if (s)
 		return s;
 	if (fr->date && !vr_schema_date(fr->date))

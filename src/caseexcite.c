@@ -125,12 +125,11 @@ static enum vr_status damping_ratio(struct vr_casewalk *x, yaml_node_t *n, doubl
  * {modes: [i, j], ratios: [zi, zj]} to fit them to. */
 static enum vr_status parse_rayleigh(struct vr_casewalk *x, yaml_node_t *m)
 {
-	const struct vr_field *tab = rayleigh_keys;
 	struct vr_case *c = x->c;
 	struct vr_rayleigh *ry = &c->rayleigh;
 	yaml_node_t *v[4];
 	enum vr_status s;
-	if ((s = fields(x, m, "damping.rayleigh", tab, 4, v)))
+	if ((s = fields(x, m, "damping.rayleigh", rayleigh_keys, 4, v)))
 		return s;
 	ry->on = true;
 	ry->loc = loc_of(m);
@@ -151,9 +150,9 @@ static enum vr_status parse_rayleigh(struct vr_casewalk *x, yaml_node_t *m)
 		return at(x, m, "rayleigh fit needs %s (expected modes: [i, j] and ratios: [zi, zj])",
 			  v[2] ? "ratios" : "modes");
 	for (int k = 2; k < 4; k++)
-		if ((s = list(x, v[k], tab[k].key)) ||
-		    (seq_len(v[k]) != 2 &&
-		     (s = at(x, v[k], "rayleigh %s lists %zu (expected exactly two)", tab[k].key, seq_len(v[k])))))
+		if ((s = list(x, v[k], rayleigh_keys[k].key)) ||
+		    (seq_len(v[k]) != 2 && (s = at(x, v[k], "rayleigh %s lists %zu (expected exactly two)",
+						   rayleigh_keys[k].key, seq_len(v[k])))))
 			return s;
 	for (size_t i = 0; i < 2; i++)
 		if ((s = vr_schema_count(&x->y, seq_at(x, v[2], i), "rayleigh mode", 1, c->n, &ry->mode[i])) ||
@@ -461,7 +460,6 @@ static enum vr_status speed_with_unit(struct vr_casewalk *x, yaml_node_t *n)
  * units, or with a unit) or speed (with its unit). */
 static enum vr_status parse_speed(struct vr_casewalk *x, yaml_node_t *map, yaml_node_t *const *v)
 {
-	const struct vr_field *tab = excitation_keys;
 	struct vr_case *c = x->c;
 	int given = -1;
 	for (int i = 0; i < 4; i++) {
@@ -471,7 +469,7 @@ static enum vr_status parse_speed(struct vr_casewalk *x, yaml_node_t *map, yaml_
 			return at(x, v[i],
 				  "both %s and %s are given (expected exactly one of speed_rpm, omega, "
 				  "frequency_hz, speed)",
-				  tab[given].key, tab[i].key);
+				  excitation_keys[given].key, excitation_keys[i].key);
 		given = i;
 	}
 	if (given < 0)
@@ -480,13 +478,13 @@ static enum vr_status parse_speed(struct vr_casewalk *x, yaml_node_t *map, yaml_
 	if (given == 3)
 		return speed_with_unit(x, v[3]);
 	c->speed_kind = (enum vr_speed_kind)given;
-	enum vr_status s = vr_schema_quantity_in(&x->y, v[given], tab[given].key, VR_DIM_FREQUENCY, 1 / to_omega[given],
-						 &c->speed_value);
-	if (s || (s = vr_schema_sign(&x->y, v[given], tab[given].key, c->speed_value, true)))
+	enum vr_status s = vr_schema_quantity_in(&x->y, v[given], excitation_keys[given].key, VR_DIM_FREQUENCY,
+						 1 / to_omega[given], &c->speed_value);
+	if (s || (s = vr_schema_sign(&x->y, v[given], excitation_keys[given].key, c->speed_value, true)))
 		return s;
 	c->omega = c->speed_value * to_omega[given];
 	if (!isfinite(c->omega))
-		return at(x, v[given], "%s overflows (expected a finite speed)", tab[given].key);
+		return at(x, v[given], "%s overflows (expected a finite speed)", excitation_keys[given].key);
 	return VR_OK;
 }
 
