@@ -138,15 +138,23 @@ static double responses_height(cairo_t *cr, const struct vr_fonts *f, const stru
 	return L.height;
 }
 
-/* The paper's response, taken literally: x = Phi q with q_i = q_i0 cos(w t - phi_i). */
-static void overlay_at(const struct vr_results *r, const struct vr_figure_opts *o, size_t j, double t, double *x)
+/* The paper's response, taken literally: x = Phi q with q_i = q_i0 cos(w t
+ * - phi_i), at DOF j along the trace t0 + i dt.  The modes share one
+ * frequency, so the sum is one sinusoid: sum Phi q0 (sin phi sin wt + cos
+ * phi cos wt). */
+static void overlay_series(const struct vr_results *r, const struct vr_figure_opts *o, size_t j, double t0, double dt,
+			   size_t ns, double *x)
 {
 	size_t n = r->c->n;
-	double s = 0;
-	for (size_t k = 0; k < n; k++)
-		s += o->overlay_phi[k * n + j] * o->overlay_modal_amp[k] *
-		     cos(r->h->omega * t - o->overlay_modal_phase[k]);
-	*x = s;
+	double a = 0, b = 0;
+	for (size_t k = 0; k < n; k++) {
+		double q = o->overlay_phi[k * n + j] * o->overlay_modal_amp[k];
+		a += q * sin(o->overlay_modal_phase[k]);
+		b += q * cos(o->overlay_modal_phase[k]);
+	}
+	for (size_t i = 0; i < ns; i++)
+		x[i] = 0;
+	vr_sinusoid_add(r->h->omega, a, b, t0, dt, ns, x);
 }
 
 /* Returns where the legend ends. */
@@ -168,11 +176,11 @@ static double legend(cairo_t *cr, const struct vr_fonts *f, double x, double y, 
 	return x - 14;
 }
 
-/* DOF j at time t: the running speed's steady state, with every other
- * forcing order added. */
-static double dof_at(const struct vr_results *r, size_t j, double t)
+/* DOF j along the trace t0 + i dt: the running speed's steady state, with
+ * every other forcing order added. */
+static void dof_series(const struct vr_results *r, size_t j, double t0, double dt, size_t ns, double *y)
 {
-	return vr_harmonic_dof_at(r->h, r->oh, r->c->norders, j, t);
+	vr_harmonic_dof_series(r->h, r->oh, r->c->norders, j, t0, dt, ns, y);
 }
 
 /* DOF j's largest |x|: its amplitude, or the peak of several orders. */
@@ -292,13 +300,15 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	for (size_t p = 0; p < shown; p++) {
 		size_t j = idx[p];
 		double px = (double)(p % cols) * (pw + gap), py = top + (double)(p / cols) * ph;
-		bool zero = negligible(r, dof_peak(r, j));
-		for (size_t i = 0; i < ns; i++) {
-			y[i] = zero ? 0 : dof_at(r, j, t[i]);
-			if (yo) {
-				overlay_at(r, o, j, t[i], &yo[i]);
+		double dt = (c->t_end - c->t_start) / (double)(ns - 1);
+		if (negligible(r, dof_peak(r, j)))
+			memset(y, 0, ns * sizeof *y);
+		else
+			dof_series(r, j, c->t_start, dt, ns, y);
+		if (yo) {
+			overlay_series(r, o, j, c->t_start, dt, ns, yo);
+			for (size_t i = 0; i < ns; i++)
 				over = fmax(over, fabs(yo[i]) / fmax(h->amp[j], 1e-300 + 1e-12 * hmax));
-			}
 		}
 		char name[400], ytitle[64], info[160];
 		resp_texts(r, j, &S, name, info, ytitle);
@@ -372,11 +382,10 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	       *x = malloc(r->c->n * sizeof *x);
 	if (!t || !y0 || !y1 || !x)
 		goto done;
-	for (size_t i = 0; i < ns; i++) {
+	for (size_t i = 0; i < ns; i++)
 		t[i] = t0 + (t1 - t0) * (double)i / (double)(ns - 1);
-		y0[i] = dof_at(r, pair[0], t[i]);
-		y1[i] = dof_at(r, pair[1], t[i]);
-	}
+	dof_series(r, pair[0], t0, (t1 - t0) / (double)(ns - 1), ns, y0);
+	dof_series(r, pair[1], t0, (t1 - t0) / (double)(ns - 1), ns, y1);
 	double big = fmax(dof_peak(r, pair[0]), dof_peak(r, pair[1]));
 	const char *tp;
 	struct yscale S = yscale_of(r, pair, 2, big > 0 ? big : 1e-6);
@@ -632,10 +641,12 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 		double aj = h ? dof_peak(r, j) : 0;
 		char yp[64];
 		yunit(r, &S, j, yp, sizeof yp);
-		for (size_t i = 0; i < ns; i++) {
+		for (size_t i = 0; i < ns; i++)
 			y[i] = tr->x[i * tr->nkeep + at[p]];
-			ys[i] = h ? dof_at(r, j, t[i]) : 0;
-		}
+		if (h)
+			dof_series(r, j, 0, tr->duration / (double)(ns - 1), ns, ys);
+		else
+			memset(ys, 0, ns * sizeof *ys);
 		double big = fmax(tr->peak[j], aj);
 		if (!(big > 1e-12 * most))
 			big = most;

@@ -155,6 +155,31 @@ void vr_harmonic_rows_at(const struct vr_harmonic *h, const struct vr_harmonic *
 	}
 }
 
+void vr_sinusoid_add(double w, double a, double b, double t0, double dt, size_t ns, double *y)
+{
+	double ds = sin(w * dt), dc = cos(w * dt);
+	for (size_t i0 = 0; i0 < ns; i0 += 64) {
+		double wt = w * (t0 + (double)i0 * dt), s = sin(wt), c = cos(wt);
+		size_t end = ns - i0 < 64 ? ns : i0 + 64;
+		for (size_t i = i0; i < end; i++) {
+			y[i] += a * s + b * c;
+			double s1 = s * dc + c * ds;
+			c = c * dc - s * ds;
+			s = s1;
+		}
+	}
+}
+
+void vr_harmonic_dof_series(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
+			    double t0, double dt, size_t ns, double *y)
+{
+	for (size_t i = 0; i < ns; i++)
+		y[i] = 0;
+	vr_sinusoid_add(h->omega, h->re[j], h->im[j], t0, dt, ns, y);
+	for (size_t k = 0; k < nh; k++)
+		vr_sinusoid_add(hs[k]->omega, hs[k]->re[j], hs[k]->im[j], t0, dt, ns, y);
+}
+
 double vr_harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
 			  double t)
 {

@@ -89,6 +89,17 @@ void vr_harmonic_sc(const struct vr_harmonic *h, const struct vr_harmonic *const
 double vr_harmonic_dof_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
 			  const double *sc);
 
+/* y[i] += a sin(w t_i) + b cos(w t_i) at t_i = t0 + i dt, i < ns: a
+ * sinusoid along an evenly sampled trace.  The sine and cosine advance by a
+ * rotation through w dt, taken afresh from libm every 64 samples, so a
+ * long trace costs a few multiply-adds per sample (the rotation's round-off
+ * stays below 1e-14 of the amplitude). */
+void vr_sinusoid_add(double w, double a, double b, double t0, double dt, size_t ns, double *y);
+
+/* DOF j of that sum at the ns instants t0 + i dt, into y. */
+void vr_harmonic_dof_series(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
+			    double t0, double dt, size_t ns, double *y);
+
 /* DOF j of that sum at t (one DOF alone: a sine per order). */
 double vr_harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
 			  double t);

@@ -930,6 +930,18 @@ static void test_orders(void)
 		}
 	}
 	CHECK(worst < 1e-15, "two orders superpose in time (%g)", worst);
+	double series[2][4001], dev = 0;
+	for (size_t j = 0; j < 2; j++)
+		vr_harmonic_dof_series(both->h, (const struct vr_harmonic *const *)both->oh, 1, j, 0, 0.04 / 4000, 4001,
+				       series[j]);
+	for (int i = 0; i <= 4000; i++) {
+		double x[2];
+		vr_harmonic_rows_at(both->h, (const struct vr_harmonic *const *)both->oh, 1, 0.04 * i / 4000, NULL, 2,
+				    x);
+		for (size_t j = 0; j < 2; j++)
+			dev = fmax(dev, fabs(series[j][i] - x[j]) / peak[j]);
+	}
+	CHECK(dev < 1e-13, "a DOF's trace of two orders = the sum at each instant (%g of the peak)", dev);
 	for (size_t j = 0; j < 2; j++)
 		CHECK(fabs(both->peak[j] / peak[j] - 1) < 1e-6, "peak of the sum, DOF %zu (%.9g vs %.9g)", j,
 		      both->peak[j], peak[j]);

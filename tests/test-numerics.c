@@ -384,6 +384,26 @@ static void test_errors(void)
 	      "sysexits codes");
 }
 
+/* A sinusoid along a long evenly sampled trace (the response figures' 10^6
+ * samples): the rotation that advances sin and cos against libm at every
+ * instant, over 2 x 10^5 samples and about 9000 periods, with a start
+ * that is not a sample of the period and a partial last block. */
+static void test_sinusoid(void)
+{
+	size_t ns = 200001;
+	double w = 2 * M_PI * 37.3, t0 = -0.137, dt = 1.2e-6 * 1.0000001, a = 3e-4, b = -1.7e-4, worst = 0;
+	double *y = zeros(ns);
+	for (size_t i = 0; i < ns; i++)
+		y[i] = a / 2; /* it adds to what is there */
+	vr_sinusoid_add(w, a, b, t0, dt, ns, y);
+	for (size_t i = 0; i < ns; i++) {
+		double t = t0 + (double)i * dt;
+		worst = fmax(worst, fabs(y[i] - a / 2 - (a * sin(w * t) + b * cos(w * t))));
+	}
+	CHECK(worst < 1e-14 * hypot(a, b) + 1e-16, "rotation against libm: %g of the amplitude", worst / hypot(a, b));
+	free(y);
+}
+
 static void test_wrap(void)
 {
 	static const struct {
@@ -404,5 +424,6 @@ int main(void)
 	test_paper();
 	test_errors();
 	test_wrap();
+	test_sinusoid();
 	return check_summary("numerics");
 }

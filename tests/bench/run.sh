@@ -87,6 +87,16 @@ s=$(date +%s%N)
 "$prog" -q --timings -f csv,svg -o "$tmp/long-out" "$tmp/long/chain-50-long.yaml" 2>&1 | sed "s|$tmp/long/||"
 e=$(date +%s%N)
 echo "50 masses, 10^6 time samples, -f csv,svg: $(( (e - s) / 1000000 )) ms, time-response.csv $(du -m "$tmp/long-out/time-response.csv" | cut -f1) MB"
+# the paper case's 6 DOFs at 10^6 samples (6 x 10^6 values): what the long
+# trace adds to -f pdf and -f pdf,svg, and the files' sizes
+sed 's/samples: 2000}/samples: 1000000}/' "$case" >"$tmp/long-paper.yaml"
+for f in pdf pdf,svg; do
+	a=$(time_ms 3 "$prog" -q -f "$f" -o "$tmp/lp-short" "$case")
+	b=$(time_ms 3 "$prog" -q -f "$f" -o "$tmp/lp-long" "$tmp/long-paper.yaml")
+	echo "$a $b $f" | awk '{printf "paper case at 10^6 samples, -f %s: %.0f ms against %.0f ms, adds %.2f s (target <= %s s)\n", $3, $2, $1, ($2 - $1) / 1000, $3 == "pdf" ? "0.3" : "0.6"}'
+done
+svgmax=$(ls -S "$tmp/lp-long/figures" | head -1)
+echo "paper case at 10^6 samples: report.pdf $(( $(stat -c %s "$tmp/lp-long/report.pdf") / 1024 )) KB (target <= 100), largest SVG $svgmax $(( $(stat -c %s "$tmp/lp-long/figures/$svgmax") / 1024 )) KB (target <= 200)"
 sed 's/^analysis:/analysis:\n  frequency_response: {points: 10000}\n  speed_sweep: {points: 10000}/' cases/lathe.yaml >"$tmp/sweep.yaml"
 w=$(time_ms "${RUNS:-11}" "$prog" -q -f json,csv -o "$tmp/sweep-out" "$tmp/sweep.yaml")
 echo "lathe, 10^4-point frequency response + 10^4-point run-up, -f json,csv: median $w ms"
