@@ -82,8 +82,8 @@ static enum vr_status section(struct vr_doc *d, cairo_t *cr, const struct vr_tem
 		if (!strcmp(se->name, "matrices") && r->c->n > 10)
 			vr_doc_text(d,
 				    vr_doc_str(&d->a,
-					       "<i>The %zu×%zu matrices are too large to print; they are "
-					       "in the case file.</i>",
+					       "The %zu×%zu matrices are too large to print; they are "
+					       "in the case file.",
 					       r->c->n, r->c->n),
 				    f->small, false, 6);
 		break;

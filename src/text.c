@@ -252,7 +252,7 @@ void vr_text_front(struct vr_doc *d, const struct vr_results *r, const struct vr
 	if (c->description)
 		vr_doc_text(d, vr_doc_esc(a, c->description), f->body, false, 6);
 	if (c->source)
-		vr_doc_text(d, vr_doc_str(a, "<i>Source:</i> %s", vr_doc_esc(a, c->source)), f->small, false, 4);
+		vr_doc_text(d, vr_doc_str(a, "<b>Source:</b> %s", vr_doc_esc(a, c->source)), f->small, false, 4);
 	/* what the work is and for whom, then who did it, which issue, when */
 	const char *keys[] = {"Project", "Client", "Prepared by", "Checked by", "Revision", "Date"};
 	char date[16];
@@ -270,8 +270,8 @@ void vr_text_front(struct vr_doc *d, const struct vr_results *r, const struct vr
 	if (lines[1])
 		vr_doc_text(d, lines[1], f->small, false, lines[0] && *lines[0] ? 2 : 6);
 	vr_doc_text(d,
-		    vr_doc_str(a, "Case file <tt>%s</tt> · %zu degree%s of freedom · vibreport %s",
-			       vr_doc_esc(a, c->path), c->n, c->n == 1 ? "" : "s", o->version),
+		    vr_doc_str(a, "Case file %s · %zu degree%s of freedom · vibreport %s", vr_doc_esc(a, c->path), c->n,
+			       c->n == 1 ? "" : "s", o->version),
 		    f->small, false, 3);
 	vr_text_summary(d, r, f);
 }
@@ -542,7 +542,7 @@ void vr_text_provenance(struct vr_doc *d, const struct vr_results *r, const stru
 		strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", &tm);
 	char p[1200];
 	snprintf(p, sizeof p,
-		 "Case file: %s\nSHA-256: <tt>%s</tt>\nProgram: vibreport %s\nLibraries: cairo %s, Pango %s, "
+		 "Case file: %s\nSHA-256: %s\nProgram: vibreport %s\nLibraries: cairo %s, Pango %s, "
 		 "libyaml %s, LAPACK %d.%d.%d\nLinear algebra: %s%s%s",
 		 vr_doc_esc(&d->a, r->c->path), d->sha, o->version, cairo_version_string(), pango_version_string(),
 		 yaml_get_version_string(), maj, min, pat, o->blas, date[0] ? "\nDate (SOURCE_DATE_EPOCH): " : "",
