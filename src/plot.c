@@ -576,55 +576,93 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 	cairo_restore(cr);
 }
 
-/* Polyline output with collinear points dropped: a vertex is kept only when
- * leaving it out would move the line by more than SIMPLIFY_TOL points, far
- * below what print or screen shows.  This bounds the output of smooth curves
- * by their shape, not their sample count. */
-#define SIMPLIFY_TOL 0.03
+/* Polyline output with the points dropped that the eye cannot miss: from
+ * the last vertex drawn, a run of points is left out while one segment
+ * passes within SIMPLIFY_TOL of every one of them.  Each point a distance
+ * d away allows the directions within asin(tol / d) of its own; the run
+ * goes on while the next point lies in what every point before allows (the
+ * wedge) and no nearer than the farthest, so a turning point ends it.  The
+ * error is bounded over the whole run, not only each step's, and a straight
+ * line of any length is two vertices.  0.1 pt is 0.035 mm on paper, a
+ * ninth of a trace's width: at 500 dpi the peaks look as with every sample,
+ * where 0.25 pt turned narrow peaks into corners. */
+#define SIMPLIFY_TOL 0.1
+/* Vertices land on a grid of 1/8 device unit (0.044 mm in a PDF): a
+ * binary fraction survives cairo's 24.8 fixed point, so the PDF prints at
+ * most three decimals, and equal coordinates repeat, which deflate finds. */
+#define SNAP_GRID 0.125
 
 struct poly {
 	cairo_t *cr;
 	size_t emitted;
-	bool have_last, have_cand;
-	double lx, ly; /* last emitted */
-	double cx, cy; /* pending candidate */
+	bool pending, aimed; /* a point left out; the wedge has a direction */
+	double lx, ly;	     /* last vertex drawn */
+	double cx, cy;	     /* the run's end so far */
+	double dir, lo, hi;  /* the wedge: dir + [lo, hi] */
+	double far;	     /* the run's largest distance from (lx, ly) */
 };
 
 static void poly_emit(struct poly *p, double x, double y)
 {
+	cairo_user_to_device(p->cr, &x, &y);
+	x = round(x / SNAP_GRID) * SNAP_GRID;
+	y = round(y / SNAP_GRID) * SNAP_GRID;
+	cairo_device_to_user(p->cr, &x, &y);
 	if (p->emitted++)
 		cairo_line_to(p->cr, x, y);
 	else
 		cairo_move_to(p->cr, x, y);
 	p->lx = x;
 	p->ly = y;
-	p->have_last = true;
+	p->pending = p->aimed = false;
+	p->far = 0;
+}
+
+/* Whether (x, y) can end the run, narrowing the wedge if so. */
+static bool poly_extends(struct poly *p, double x, double y)
+{
+	double d = hypot(x - p->lx, y - p->ly);
+	if (d < p->far)
+		return false; /* it turns back */
+	p->far = d;
+	if (d <= SIMPLIFY_TOL)
+		return true; /* any direction passes this close */
+	double th = atan2(y - p->ly, x - p->lx), half = asin(SIMPLIFY_TOL / d);
+	if (!p->aimed) {
+		p->aimed = true;
+		p->dir = th;
+		p->lo = -half;
+		p->hi = half;
+		return true;
+	}
+	double rel = remainder(th - p->dir, 2 * M_PI);
+	if (rel < p->lo || rel > p->hi)
+		return false;
+	p->lo = fmax(p->lo, rel - half);
+	p->hi = fmin(p->hi, rel + half);
+	return true;
 }
 
 static void poly_add(struct poly *p, double x, double y)
 {
-	if (!p->have_last) {
+	if (!p->emitted) {
 		poly_emit(p, x, y);
 		return;
 	}
-	if (p->have_cand) {
-		/* distance of the candidate from the chord last -> (x, y) */
-		double dx = x - p->lx, dy = y - p->ly, len = hypot(dx, dy);
-		double dist = len > 0 ? fabs((p->cx - p->lx) * dy - (p->cy - p->ly) * dx) / len
-				      : hypot(p->cx - p->lx, p->cy - p->ly);
-		/* also keep it when it is not between the ends (a turning point) */
-		double along = len > 0 ? ((p->cx - p->lx) * dx + (p->cy - p->ly) * dy) / (len * len) : 0;
-		if (dist > SIMPLIFY_TOL || along < 0 || along > 1)
-			poly_emit(p, p->cx, p->cy);
+	if (p->pending && !poly_extends(p, x, y)) {
+		poly_emit(p, p->cx, p->cy);
+		poly_extends(p, x, y); /* a fresh run starts at it */
+	} else if (!p->pending) {
+		poly_extends(p, x, y);
 	}
 	p->cx = x;
 	p->cy = y;
-	p->have_cand = true;
+	p->pending = true;
 }
 
 static void poly_end(struct poly *p)
 {
-	if (p->have_cand)
+	if (p->pending)
 		poly_emit(p, p->cx, p->cy);
 }
 

@@ -109,6 +109,110 @@ static cairo_status_t count_bytes(void *closure, const unsigned char *data, unsi
 	return CAIRO_STATUS_SUCCESS;
 }
 
+struct svgbuf {
+	char *p;
+	size_t n, cap;
+};
+
+static cairo_status_t keep_bytes(void *closure, const unsigned char *data, unsigned int len)
+{
+	struct svgbuf *b = closure;
+	if (b->n + len + 1 > b->cap) {
+		size_t cap = 2 * (b->n + len + 1);
+		char *q = realloc(b->p, cap);
+		if (!q)
+			return CAIRO_STATUS_NO_MEMORY;
+		b->p = q;
+		b->cap = cap;
+	}
+	memcpy(b->p + b->n, data, len);
+	b->n += len;
+	b->p[b->n] = 0;
+	return CAIRO_STATUS_SUCCESS;
+}
+
+/* The vertices of path d (its "M x y L x y ..."), at most max. */
+static size_t path_vertices(const char *d, double (*v)[2], size_t max)
+{
+	size_t n = 0;
+	const char *q = d;
+	while (*q && *q != '"') {
+		while (*q == ' ' || *q == 'M' || *q == 'L')
+			q++;
+		char *e;
+		double x = strtod(q, &e), y = e > q ? strtod(e, &e) : 0;
+		if (e == q)
+			break;
+		if (v && n < max) {
+			v[n][0] = x;
+			v[n][1] = y;
+		}
+		n++;
+		q = e;
+	}
+	return n;
+}
+
+/* The vertices of the SVG's longest path (the trace; the clip is a box). */
+static size_t svg_vertices(const char *svg, double (*v)[2], size_t max)
+{
+	const char *longest = NULL;
+	size_t best = 0;
+	for (const char *d = strstr(svg, " d=\""); d; d = strstr(d + 1, " d=\"")) {
+		size_t n = path_vertices(d + 4, NULL, 0);
+		if (n > best) {
+			best = n;
+			longest = d + 4;
+		}
+	}
+	return longest ? path_vertices(longest, v, max) : 0;
+}
+
+static double seg_dist(const double p[2], const double a[2], const double b[2])
+{
+	double dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
+	double u = l2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2 : 0;
+	u = u < 0 ? 0 : u > 1 ? 1 : u;
+	return hypot(p[0] - a[0] - u * dx, p[1] - a[1] - u * dy);
+}
+
+/* A trace drawn with fewer vertices than samples stays within 0.1 pt of
+ * every sample, plus the 1/8-unit grid its vertices land on (0.09 pt
+ * diagonal): a smooth curve with a wiggle too small to see, 1500 samples
+ * (below the column envelope's threshold), checked sample by sample
+ * against the polyline in the SVG. */
+static void test_simplify_bound(void)
+{
+	enum { N = 1500 };
+	static double x[N], y[N], v[N][2];
+	for (size_t i = 0; i < N; i++) {
+		x[i] = (double)i / (N - 1);
+		y[i] = sin(2 * M_PI * 3 * x[i]) + 0.002 * sin(2 * M_PI * 400 * x[i]);
+	}
+	struct svgbuf b = {0};
+	cairo_surface_t *s = cairo_svg_surface_create_for_stream(keep_bytes, &b, 500, 300);
+	cairo_t *cr = cairo_create(s);
+	struct vr_axes a = {0};
+	vr_plot_axes(cr, &vr_fonts_default, 0, 0, 500, 300, 0, 1, -1.2, 1.2, true, 1, 1, true, true, NULL, NULL, &a);
+	size_t nv = vr_plot_series(cr, &a, x, y, N, 0, 1);
+	cairo_destroy(cr);
+	cairo_surface_finish(s);
+	cairo_surface_destroy(s);
+	size_t got = b.p ? svg_vertices(b.p, v, N) : 0;
+	CHECK(got <= nv && got + nv / 20 >= nv && nv > 10 && nv < N / 3,
+	      "%zu vertices drawn, %zu in the SVG (cairo drops a repeated point), of %d samples", nv, got, N);
+	double worst = 0;
+	for (size_t i = 0; i < N && got >= 2; i++) {
+		double px, py, best = INFINITY;
+		vr_plot_map(&a, x[i], y[i], &px, &py);
+		for (size_t k = 0; k + 1 < got; k++)
+			best = fmin(best, seg_dist((double[2]){px, py}, v[k], v[k + 1]));
+		worst = fmax(worst, best);
+	}
+	CHECK(worst <= 0.1 + 0.0884 + 1e-6, "every sample within 0.19 pt of the trace (%.4f)", worst);
+	free(b.p);
+}
+
 /* 10^6 samples draw in vertices bounded by the plot width, and the SVG stays small. */
 static void test_envelope(void)
 {
@@ -238,6 +342,7 @@ int main(int argc, char **argv)
 	test_ticks();
 	test_format();
 	test_envelope();
+	test_simplify_bound();
 	test_figures(argc > 1 ? argv[1] : ".");
 	return check_summary("plot");
 }
