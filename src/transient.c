@@ -81,24 +81,43 @@ static void force_at(const struct vr_drive *dr, size_t n, double t, double *r)
 	}
 }
 
-/* One sample of a history: peaks, settling, the held DOFs, the sink. */
-static enum vr_status sample(struct vr_transient *tr, const struct vr_drive *dr, size_t i, const double *x,
+/* Each DOF's running peak and the last time it was off its settled band:
+ * off the steady state (dev) by more than 5 % of lim, or with no forcing
+ * (dev NULL) above 5 % of its peak.  Branch-free over contiguous arrays,
+ * so it runs in vector passes: at 2000 DOFs and 4000 samples this check
+ * was most of the exact start-up's time. */
+static void watch(size_t n, double t, const double *restrict x, const double *restrict dev, const double *restrict lim,
+		  double *restrict peak, double *restrict settle)
+{
+	for (size_t j = 0; j < n; j++) { /* not fmax: a libm call each, where a select vectorizes */
+		double a = fabs(x[j]);
+		peak[j] = a > peak[j] ? a : peak[j];
+	}
+	if (dev)
+		for (size_t j = 0; j < n; j++)
+			settle[j] = fabs(dev[j]) > 0.05 * lim[j] ? t : settle[j];
+	else
+		for (size_t j = 0; j < n; j++)
+			settle[j] = fabs(x[j]) > 0.05 * peak[j] ? t : settle[j];
+}
+
+/* One sample of a history: peaks, settling, the held DOFs, the sink.  dev
+ * (n) is the caller's scratch for x less the steady state, formed order by
+ * order across the DOFs. */
+static enum vr_status sample(struct vr_transient *tr, const struct vr_drive *dr, size_t i, const double *x, double *dev,
 			     const struct vr_rows *rows, struct vr_diag *d)
 {
-	double t = tr->duration * (double)i / (double)(tr->samples - 1), sc[2 * (VR_MAX_ORDERS + 1)];
-	if (dr)
-		vr_harmonic_sc(dr->h, dr->hs, dr->nh, t, sc);
-	for (size_t j = 0; j < tr->n; j++) {
-		tr->peak[j] = fmax(tr->peak[j], fabs(x[j]));
-		if (!dr) { /* a free vibration settles below 5 % of its peak */
-			if (fabs(x[j]) > 0.05 * tr->peak[j])
-				tr->settle[j] = t;
-			continue;
+	size_t n = tr->n;
+	double t = tr->duration * (double)i / (double)(tr->samples - 1);
+	if (dr) {
+		memcpy(dev, x, n * sizeof *dev);
+		for (size_t o = 0; o <= dr->nh; o++) {
+			const struct vr_harmonic *h = o ? dr->hs[o - 1] : dr->h;
+			cblas_daxpy((int)n, -sin(h->omega * t), h->re, 1, dev, 1);
+			cblas_daxpy((int)n, -cos(h->omega * t), h->im, 1, dev, 1);
 		}
-		double xs = vr_harmonic_dof_sc(dr->h, dr->hs, dr->nh, j, sc);
-		if (fabs(x[j] - xs) > 0.05 * (dr->nh ? dr->peak[j] : dr->h->amp[j]))
-			tr->settle[j] = t;
 	}
+	watch(n, t, x, dr ? dev : NULL, dr ? (dr->nh ? dr->peak : dr->h->amp) : NULL, tr->peak, tr->settle);
 	for (size_t k = 0; k < tr->nkeep; k++)
 		tr->x[i * tr->nkeep + k] = x[tr->keep[k]];
 	return rows && rows->row ? rows->row(rows->ctx, t, x, NULL, d) : VR_OK;
@@ -158,7 +177,7 @@ static enum vr_status newmark(size_t n, const double *M, const double *K, const 
 		free(Mf);
 		free(ip2);
 	}
-	if ((s = sample(tr, dr, 0, u, rows, d)))
+	if ((s = sample(tr, dr, 0, u, tmp, rows, d)))
 		goto done;
 	for (size_t k = 1; k < samples; k++) {
 		for (size_t st = 0; st < sub; st++) {
@@ -180,7 +199,7 @@ static enum vr_status newmark(size_t n, const double *M, const double *K, const 
 				v[j] = vn;
 			}
 		}
-		if ((s = sample(tr, dr, k, u, rows, d)))
+		if ((s = sample(tr, dr, k, u, tmp, rows, d)))
 			goto done;
 	}
 done:
@@ -333,14 +352,14 @@ static enum vr_status newmark_modal(size_t n, const double *M, const struct vr_m
 	size_t samples = tr->samples, sub;
 	double h = newmark_step(tr, dtmax, &sub);
 	struct mstate ms = {0};
-	double *x = malloc(n * sizeof *x);
+	double *x = malloc(2 * n * sizeof *x); /* the sample, then sample's scratch */
 	enum vr_status s = x ? mstate_init(&ms, n, M, modes, zeta, dp, dr, start, h, d)
 			     : vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	for (size_t k = 0; !s && k < samples; k++) {
 		for (size_t st = 0; k > 0 && st < sub; st++)
 			modal_step(&ms, dr, n, h, ((double)(k - 1) * (double)sub + (double)st + 1) * h);
 		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)ms.nm, 1, modes->phi, (int)n, ms.q, 1, 0, x, 1);
-		s = sample(tr, dr, k, x, rows, d);
+		s = sample(tr, dr, k, x, x + n, rows, d);
 	}
 	mstate_free(&ms);
 	free(x);
@@ -403,7 +422,7 @@ static enum vr_status exact_run(size_t n, const double *M, const double *C, cons
 	enum vr_status s = VR_OK;
 	struct mode_free *mf = calloc(nm, sizeof *mf);
 	double complex *P = calloc((no ? no : 1) * nm, sizeof *P), *e = calloc(no ? no : 1, sizeof *e);
-	double *q = malloc(nm * VR_BLOCK * sizeof *q), *xb = malloc(n * VR_BLOCK * sizeof *xb);
+	double *q = malloc(nm * VR_BLOCK * sizeof *q), *xb = malloc(n * (VR_BLOCK + 1) * sizeof *xb);
 	if (!mf || !P || !e || !q || !xb) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto done;
@@ -426,7 +445,7 @@ static enum vr_status exact_run(size_t n, const double *M, const double *C, cons
 		cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)b, (int)nm, 1, modes->phi, (int)n,
 			    q, (int)nm, 0, xb, (int)n);
 		for (size_t i = 0; i < b; i++)
-			if ((s = sample(tr, dr, i0 + i, xb + i * n, rows, d)))
+			if ((s = sample(tr, dr, i0 + i, xb + i * n, xb + VR_BLOCK * n, rows, d)))
 				goto done;
 	}
 done:
