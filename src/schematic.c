@@ -426,8 +426,10 @@ static void draw_spy(cairo_t *cr, const struct vr_results *r, const struct vr_fo
 	if (!cnt)
 		return;
 	double big = 0;
-	for (size_t i = 0; i < n * n; i++)
-		big = fmax(big, fabs(K[i]));
+	for (size_t i = 0; i < n * n; i++) { /* plain compares: fmax is a libm call, 4 million of them at n = 2000 */
+		double a = fabs(K[i]);
+		big = a > big ? a : big;
+	}
 	for (size_t i = 0; i < n; i++) {
 		grounded += r->model->k_ground[i] > 0;
 		for (size_t j = 0; j < n; j++)
