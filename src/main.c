@@ -25,6 +25,7 @@
 #include <yaml.h>
 
 #include "analyse.h"
+#include "batch.h"
 #include "case.h"
 #include "junit.h"
 #include "starter.h"
@@ -545,8 +546,29 @@ static int child_code(int status, const char *path)
 	return vr_exit_code(VR_E_INTERNAL);
 }
 
+/* A batch's cases for vr_batch_run: run in a worker, reported here. */
+struct batch_ctx {
+	const struct options *opt;
+	char **cases;
+	bool several;
+	int worst;
+};
+
+static int batch_run(void *ctx, size_t i)
+{
+	struct batch_ctx *c = ctx;
+	return vr_exit_code(run_case(c->opt, c->cases[i], c->several, i));
+}
+
+static void batch_done(void *ctx, size_t i, int status)
+{
+	struct batch_ctx *c = ctx;
+	int code = child_code(status, c->cases[i]);
+	c->worst = code > c->worst ? code : c->worst;
+}
+
 /* Every case, each into its own folder: a pure function from case file to
- * folder, so cases run in separate processes, -j at a time, and the worst
+ * folder, so cases run in worker processes, -j at a time, and the worst
  * exit code wins. */
 static int run_all(const struct options *opt, char **cases, size_t ncases)
 {
@@ -564,51 +586,16 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 		}
 		return worst;
 	}
-	long running = 0;
-	size_t owner[MAX_KIDS] = {0}; /* which case each child runs */
-	for (size_t i = 0; i < ncases || running > 0;) {
-		if (i < ncases && running < jobs) {
-			fflush(stdout);
-			fflush(stderr);
-			pid_t pid = fork();
-			if (pid == 0) {
-				for (int k = 0; k < MAX_KIDS; k++)
-					kids[k] = 0; /* the siblings are not this child's */
-				int code = vr_exit_code(run_case(opt, cases[i], several, i));
-				fflush(stdout); /* _exit flushes nothing: "wrote ..." would be lost in a pipe */
-				fflush(stderr);
-				_exit(code);
-			}
-			if (pid < 0) { /* no process to spare: do it here */
-				int code = vr_exit_code(run_case(opt, cases[i], several, i));
-				worst = code > worst ? code : worst;
-			} else {
-				for (int k = 0; k < MAX_KIDS; k++)
-					if (!kids[k]) {
-						kids[k] = pid;
-						owner[k] = i;
-						break;
-					}
-				running++;
-			}
-			i++;
-			continue;
-		}
-		int status;
-		pid_t done = wait(&status);
-		if (done < 0)
-			break;
-		running--;
-		const char *path = "vibreport";
-		for (int k = 0; k < MAX_KIDS; k++)
-			if (kids[k] == done) {
-				kids[k] = 0;
-				path = cases[owner[k]];
-			}
-		int code = child_code(status, path);
-		worst = code > worst ? code : worst;
-	}
-	return worst;
+	struct batch_ctx bc = {opt, cases, several, 0};
+	struct vr_batch b = {.ncases = ncases,
+			     .workers = jobs,
+			     .run = batch_run,
+			     .done = batch_done,
+			     .ctx = &bc,
+			     .pids = kids,
+			     .npids = MAX_KIDS};
+	vr_batch_run(&b);
+	return bc.worst;
 }
 
 /* --junit FILE: the cases' suites in case order under <testsuites>, written

@@ -96,6 +96,25 @@ sleep 2
 [ -z "$(ls -A "$tmp/o8" 2>/dev/null)" ] && [ -z "$(pgrep -f "$tmp/long2.yaml")" ] && ok ||
 	bad "batch SIGTERM: $(ls -AR "$tmp/o8" 2>/dev/null | head -5)"
 
+# a batch's worker killed mid-case: that case is reported against its own
+# path, a new worker takes the cases left, and they are all written
+cp "$long" "$tmp/long3.yaml"
+"$prog" -q -j 2 -f json,csv -o "$tmp/o10" "$long" "$tmp/long3.yaml" "$case" "$root/cases/quarter-car.yaml" \
+	2>"$tmp/err" &
+pid=$!
+sleep 1
+victim=
+for c in $(pgrep -P $pid); do
+	ls -l "/proc/$c/fd" 2>/dev/null | grep -q "$tmp/o10/long3" && victim=$c
+done
+[ -n "$victim" ] && kill -KILL "$victim"
+wait $pid
+code=$?
+[ -n "$victim" ] && [ $code = 70 ] && grep -q "long3.yaml: error: killed by signal 9" "$tmp/err" &&
+	[ -f "$tmp/o10/long/results.json" ] && [ -f "$tmp/o10/lathe/results.json" ] &&
+	[ -f "$tmp/o10/quarter-car/results.json" ] && [ ! -e "$tmp/o10/long3/results.json" ] && ok ||
+	bad "batch worker killed: victim '$victim', exit $code, $(cat "$tmp/err"), $(ls "$tmp/o10" 2>/dev/null | tr '\n' ' ')"
+
 # two runs on one folder: the second is refused while the first writes
 "$prog" -q -o "$tmp/o9" "$long" 2>/dev/null &
 pid=$!
