@@ -17,6 +17,11 @@ ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL $*"; }
 case=$root/cases/lathe.yaml
 leftovers() { find "$1" -name '.*.tmp-*' 2>/dev/null | head -3; }
+# from /proc, as a minimal Debian has no procps: the children of a pid, and
+# the processes whose command line holds a string (the globs are expanded
+# before awk or grep starts, so neither finds itself)
+kids_of() { awk -v p="$1" '$4 == p {print $1}' /proc/[0-9]*/stat 2>/dev/null; }
+running() { for c in /proc/[0-9]*/cmdline; do tr '\0' ' ' <"$c" 2>/dev/null | grep -qF -- "$1" && echo "${c%/cmdline}"; done; }
 
 # a case that streams for a few seconds: a 300-mass chain, a long transient
 long=$tmp/long.yaml
@@ -93,7 +98,7 @@ sleep 1
 kill -TERM $pid
 wait $pid
 sleep 2
-[ -z "$(ls -A "$tmp/o8" 2>/dev/null)" ] && [ -z "$(pgrep -f "$tmp/long2.yaml")" ] && ok ||
+[ -z "$(ls -A "$tmp/o8" 2>/dev/null)" ] && [ -z "$(running "$tmp/long2.yaml")" ] && ok ||
 	bad "batch SIGTERM: $(ls -AR "$tmp/o8" 2>/dev/null | head -5)"
 
 # a batch's worker killed mid-case: that case is reported against its own
@@ -104,7 +109,7 @@ cp "$long" "$tmp/long3.yaml"
 pid=$!
 sleep 1
 victim=
-for c in $(pgrep -P $pid); do
+for c in $(kids_of $pid); do
 	ls -l "/proc/$c/fd" 2>/dev/null | grep -q "$tmp/o10/long3" && victim=$c
 done
 [ -n "$victim" ] && kill -KILL "$victim"
