@@ -393,8 +393,9 @@ static enum vr_status point(struct ws *w, size_t i, double om, bool whole, bool 
 {
 	size_t n = w->n;
 	enum vr_status s;
-	forcing_at(w->f, n, om, w->F);
 	bool direct = w->method == VR_SWEEP_DIRECT || lu;
+	if (direct || check || whole) /* the force vector: for a solve or a residual only (n values a point) */
+		forcing_at(w->f, n, om, w->F);
 	if ((direct || check) && (s = solve_direct(w, om, d)))
 		return s;
 	whole |= direct || check || !w->need;
