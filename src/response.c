@@ -125,8 +125,11 @@ void vr_harmonic_free(struct vr_harmonic *h)
 }
 
 /* A sin(w t - phi) = Re X sin(w t) + Im X cos(w t) with X = A e^{-i phi}:
- * one sine and cosine per order serve every DOF at an instant. */
-void vr_harmonic_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t, double *sc)
+ * one sine and cosine per order serve every DOF at an instant.  sc gets sin
+ * and cos of w t for h and each of hs (2 (1 + nh) values); dof_sc sums DOF
+ * j's orders from them. */
+static void harmonic_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
+			double *sc)
 {
 	for (size_t k = 0; k <= nh; k++) {
 		double wt = (k ? hs[k - 1] : h)->omega * t;
@@ -135,8 +138,8 @@ void vr_harmonic_sc(const struct vr_harmonic *h, const struct vr_harmonic *const
 	}
 }
 
-double vr_harmonic_dof_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
-			  const double *sc)
+static double harmonic_dof_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
+			      const double *sc)
 {
 	double x = h->re[j] * sc[0] + h->im[j] * sc[1];
 	for (size_t k = 0; k < nh; k++)
@@ -148,10 +151,10 @@ void vr_harmonic_rows_at(const struct vr_harmonic *h, const struct vr_harmonic *
 			 const size_t *rows, size_t nrows, double *x)
 {
 	double sc[2 * (VR_MAX_ORDERS + 1)];
-	vr_harmonic_sc(h, hs, nh, t, sc);
+	harmonic_sc(h, hs, nh, t, sc);
 	for (size_t i = 0; i < nrows; i++) {
 		size_t j = rows ? rows[i] : i;
-		x[j] = vr_harmonic_dof_sc(h, hs, nh, j, sc);
+		x[j] = harmonic_dof_sc(h, hs, nh, j, sc);
 	}
 }
 
@@ -180,8 +183,9 @@ void vr_harmonic_dof_series(const struct vr_harmonic *h, const struct vr_harmoni
 		vr_sinusoid_add(hs[k]->omega, hs[k]->re[j], hs[k]->im[j], t0, dt, ns, y);
 }
 
-double vr_harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
-			  double t)
+/* DOF j of the sum at t (one DOF alone: a sine per order). */
+static double harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
+			      double t)
 {
 	double x = h->amp[j] * sin(h->omega * t - h->phase[j]);
 	for (size_t k = 0; k < nh; k++)
@@ -208,16 +212,16 @@ void vr_harmonic_peaks(const struct vr_harmonic *h, const struct vr_harmonic *co
 	for (size_t j = 0; j < h->n; j++) {
 		double best = -1, tb = t0;
 		for (size_t i = 0; i < ns; i++) {
-			double t = t0 + (double)i * dt, v = fabs(vr_harmonic_dof_at(h, hs, nh, j, t));
+			double t = t0 + (double)i * dt, v = fabs(harmonic_dof_at(h, hs, nh, j, t));
 			if (v > best) {
 				best = v;
 				tb = t;
 			}
 		}
-		double y0 = fabs(vr_harmonic_dof_at(h, hs, nh, j, tb - dt)),
-		       y2 = fabs(vr_harmonic_dof_at(h, hs, nh, j, tb + dt));
+		double y0 = fabs(harmonic_dof_at(h, hs, nh, j, tb - dt)),
+		       y2 = fabs(harmonic_dof_at(h, hs, nh, j, tb + dt));
 		double den = y0 - 2 * best + y2, u = den < 0 ? 0.5 * (y0 - y2) / den : 0;
-		peak[j] = fmax(best, fabs(vr_harmonic_dof_at(h, hs, nh, j, tb + u * dt)));
+		peak[j] = fmax(best, fabs(harmonic_dof_at(h, hs, nh, j, tb + u * dt)));
 	}
 }
 

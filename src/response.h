@@ -83,12 +83,6 @@ void vr_harmonic_free(struct vr_harmonic *h);
 void vr_harmonic_rows_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t,
 			 const size_t *rows, size_t nrows, double *x);
 
-/* sin and cos of w t for h and each of hs (2 (1 + nh) values) into sc, and
- * DOF j's steady sum from them: many DOFs at one instant share the trig. */
-void vr_harmonic_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t, double *sc);
-double vr_harmonic_dof_sc(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
-			  const double *sc);
-
 /* y[i] += a sin(w t_i) + b cos(w t_i) at t_i = t0 + i dt, i < ns: a
  * sinusoid along an evenly sampled trace.  The sine and cosine advance by a
  * rotation through w dt, taken afresh from libm every 64 samples, so a
@@ -99,10 +93,6 @@ void vr_sinusoid_add(double w, double a, double b, double t0, double dt, size_t 
 /* DOF j of that sum at the ns instants t0 + i dt, into y. */
 void vr_harmonic_dof_series(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
 			    double t0, double dt, size_t ns, double *y);
-
-/* DOF j of that sum at t (one DOF alone: a sine per order). */
-double vr_harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
-			  double t);
 
 /* Each DOF's largest |x(t)| of that sum, into peak (n): over one period of
  * the running speed when every order is whole (the sum repeats then), else
