@@ -140,7 +140,7 @@ static void collect(const struct vr_batch *b, struct worker *ws, size_t nw, size
 
 void vr_batch_run(const struct vr_batch *b)
 {
-	size_t n = b->ncases, next = 0, nw = b->workers > 1 ? (size_t)b->workers : 0, live = 0;
+	size_t n = b->ncases, next = 0, nw = b->workers > 1 && n > 1 ? (size_t)b->workers : 0, live = 0;
 	nw = nw < n ? nw : n;
 	struct worker *ws = nw ? calloc(nw, sizeof *ws) : NULL;
 	struct pollfd *pf = nw ? calloc(nw, sizeof *pf) : NULL;

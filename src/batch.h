@@ -18,7 +18,7 @@
 
 struct vr_batch {
 	size_t ncases;
-	long workers; /* at most this many at once (1 or less: every case here, in order) */
+	long workers; /* at most this many at once (1 or less, or one case: every case here, in order) */
 	/* in a worker (or here): run case i, return its exit code (0..255) */
 	int (*run)(void *ctx, size_t i);
 	/* here: case i ended with status, as waitpid gives it (an exit code or

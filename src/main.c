@@ -574,18 +574,10 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 {
 	long jobs = opt->jobs > 0 ? opt->jobs : sysconf(_SC_NPROCESSORS_ONLN);
 	bool several = ncases > 1;
-	int worst = 0;
 	handle_signals();
 	if (several && !opt->check && !distinct_folders(opt, cases, ncases))
 		return vr_exit_code(VR_E_USAGE);
 	jobs = jobs > MAX_KIDS ? MAX_KIDS : jobs;
-	if (jobs <= 1 || ncases == 1) {
-		for (size_t i = 0; i < ncases; i++) {
-			int code = vr_exit_code(run_case(opt, cases[i], several, i));
-			worst = code > worst ? code : worst;
-		}
-		return worst;
-	}
 	struct batch_ctx bc = {opt, cases, several, 0};
 	struct vr_batch b = {.ncases = ncases,
 			     .workers = jobs,
