@@ -262,6 +262,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	}
 	double gap = 18, pw = (W - gap * (double)(cols - 1)) / (double)cols;
 	double ph = (H - 34 - top) / (double)rows;
+	double dt = (c->t_end - c->t_start) / (double)(ns - 1);
 	for (size_t i = 0; i < ns; i++)
 		t[i] = c->t_start + (c->t_end - c->t_start) * (double)i / (double)(ns - 1);
 	const char *tp;
@@ -300,7 +301,6 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	for (size_t p = 0; p < shown; p++) {
 		size_t j = idx[p];
 		double px = (double)(p % cols) * (pw + gap), py = top + (double)(p / cols) * ph;
-		double dt = (c->t_end - c->t_start) / (double)(ns - 1);
 		if (negligible(r, dof_peak(r, j)))
 			memset(y, 0, ns * sizeof *y);
 		else
@@ -384,8 +384,9 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 		goto done;
 	for (size_t i = 0; i < ns; i++)
 		t[i] = t0 + (t1 - t0) * (double)i / (double)(ns - 1);
-	dof_series(r, pair[0], t0, (t1 - t0) / (double)(ns - 1), ns, y0);
-	dof_series(r, pair[1], t0, (t1 - t0) / (double)(ns - 1), ns, y1);
+	double dt = (t1 - t0) / (double)(ns - 1);
+	dof_series(r, pair[0], t0, dt, ns, y0);
+	dof_series(r, pair[1], t0, dt, ns, y1);
 	double big = fmax(dof_peak(r, pair[0]), dof_peak(r, pair[1]));
 	const char *tp;
 	struct yscale S = yscale_of(r, pair, 2, big > 0 ? big : 1e-6);
