@@ -595,11 +595,15 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 struct poly {
 	cairo_t *cr;
 	size_t emitted;
+	bool open;	     /* a subpath is being drawn */
 	bool pending, aimed; /* a point left out; the wedge has a direction */
 	double lx, ly;	     /* last vertex drawn */
 	double cx, cy;	     /* the run's end so far */
 	double dir, lo, hi;  /* the wedge: dir + [lo, hi] */
 	double far;	     /* the run's largest distance from (lx, ly) */
+	double r[4];	     /* the clip: x0, y0, x1, y1 */
+	bool started;	     /* (qx, qy) holds the previous point */
+	double qx, qy;
 };
 
 static void poly_emit(struct poly *p, double x, double y)
@@ -608,10 +612,12 @@ static void poly_emit(struct poly *p, double x, double y)
 	x = round(x / SNAP_GRID) * SNAP_GRID;
 	y = round(y / SNAP_GRID) * SNAP_GRID;
 	cairo_device_to_user(p->cr, &x, &y);
-	if (p->emitted++)
+	if (p->open)
 		cairo_line_to(p->cr, x, y);
 	else
 		cairo_move_to(p->cr, x, y);
+	p->open = true;
+	p->emitted++;
 	p->lx = x;
 	p->ly = y;
 	p->pending = p->aimed = false;
@@ -645,7 +651,7 @@ static bool poly_extends(struct poly *p, double x, double y)
 
 static void poly_add(struct poly *p, double x, double y)
 {
-	if (!p->emitted) {
+	if (!p->open) {
 		poly_emit(p, x, y);
 		return;
 	}
@@ -664,6 +670,59 @@ static void poly_end(struct poly *p)
 {
 	if (p->pending)
 		poly_emit(p, p->cx, p->cy);
+	p->open = false;
+}
+
+/* The part of the segment (x0, y0)-(x1, y1) inside rectangle r, as the
+ * parameters t0 <= t1 along it (Liang and Barsky); false when none. */
+static bool clip_segment(const double r[4], double x0, double y0, double x1, double y1, double *t0, double *t1)
+{
+	double dx = x1 - x0, dy = y1 - y0;
+	double pe[4] = {-dx, dx, -dy, dy}, qe[4] = {x0 - r[0], r[2] - x0, y0 - r[1], r[3] - y0};
+	double a = 0, b = 1;
+	for (int i = 0; i < 4; i++) {
+		if (pe[i] == 0) {
+			if (qe[i] < 0)
+				return false; /* parallel to this edge and beyond it */
+			continue;
+		}
+		double t = qe[i] / pe[i];
+		if (pe[i] < 0)
+			a = fmax(a, t);
+		else
+			b = fmin(b, t);
+	}
+	*t0 = a;
+	*t1 = b;
+	return a <= b;
+}
+
+/* A point of the trace, clipped: where the trace leaves the rectangle (the
+ * panel widened by more than the stroke's half width, so no ink of what is
+ * left out could reach into the panel) its subpath ends, and it starts anew
+ * where the trace comes back.  A curve far off scale (the paper's printed
+ * response at 25 times the exact one) costs the file nothing. */
+static void poly_point(struct poly *p, double x, double y)
+{
+	double t0 = 0, t1 = 1, x0 = p->qx, y0 = p->qy;
+	p->qx = x;
+	p->qy = y;
+	if (!p->started) {
+		p->started = true;
+		if (clip_segment(p->r, x, y, x, y, &t0, &t1))
+			poly_add(p, x, y);
+		return;
+	}
+	if (!clip_segment(p->r, x0, y0, x, y, &t0, &t1))
+		return;
+	double dx = x - x0, dy = y - y0;
+	if (t0 > 0 || !p->open) {
+		poly_end(p);
+		poly_add(p, x0 + t0 * dx, y0 + t0 * dy);
+	}
+	poly_add(p, x0 + t1 * dx, y0 + t1 * dy);
+	if (t1 < 1)
+		poly_end(p);
 }
 
 size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, const double *y, size_t n, size_t style,
@@ -671,7 +730,8 @@ size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, con
 {
 	if (n == 0)
 		return 0;
-	struct poly p = {.cr = cr};
+	double m = width + 1;
+	struct poly p = {.cr = cr, .r = {a->x - m, a->y - m, a->x + a->w + m, a->y + a->h + m}};
 	cairo_save(cr);
 	cairo_rectangle(cr, a->x, a->y, a->w, a->h);
 	cairo_clip(cr);
@@ -683,7 +743,7 @@ size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, con
 	if (n <= 4 * columns) { /* the envelope keeps up to 4 a column: no saving below that */
 		for (size_t i = 0; i < n; i++) {
 			vr_plot_map(a, x[i], y[i], &px, &py);
-			poly_add(&p, px, py);
+			poly_point(&p, px, py);
 		}
 	} else {
 		/* per column: first, min and max in the order they occur, last */
@@ -708,7 +768,7 @@ size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, con
 				if (k && pick[k] == pick[k - 1])
 					continue;
 				vr_plot_map(a, x[pick[k]], y[pick[k]], &px, &py);
-				poly_add(&p, px, py);
+				poly_point(&p, px, py);
 			}
 		}
 	}

@@ -131,14 +131,16 @@ static cairo_status_t keep_bytes(void *closure, const unsigned char *data, unsig
 	return CAIRO_STATUS_SUCCESS;
 }
 
-/* The vertices of path d (its "M x y L x y ..."), at most max. */
-static size_t path_vertices(const char *d, double (*v)[2], size_t max)
+/* The vertices of path d (its "M x y L x y ..."), at most max; moves[k]
+ * (when given) says whether vertex k starts a subpath. */
+static size_t path_vertices(const char *d, double (*v)[2], bool *moves, size_t max)
 {
 	size_t n = 0;
 	const char *q = d;
 	while (*q && *q != '"') {
-		while (*q == ' ' || *q == 'M' || *q == 'L')
-			q++;
+		bool move = false;
+		for (; *q == ' ' || *q == 'M' || *q == 'L'; q++)
+			move = move || *q == 'M';
 		char *e;
 		double x = strtod(q, &e), y = e > q ? strtod(e, &e) : 0;
 		if (e == q)
@@ -147,6 +149,8 @@ static size_t path_vertices(const char *d, double (*v)[2], size_t max)
 			v[n][0] = x;
 			v[n][1] = y;
 		}
+		if (moves && n < max)
+			moves[n] = move;
 		n++;
 		q = e;
 	}
@@ -154,18 +158,18 @@ static size_t path_vertices(const char *d, double (*v)[2], size_t max)
 }
 
 /* The vertices of the SVG's longest path (the trace; the clip is a box). */
-static size_t svg_vertices(const char *svg, double (*v)[2], size_t max)
+static size_t svg_vertices(const char *svg, double (*v)[2], bool *moves, size_t max)
 {
 	const char *longest = NULL;
 	size_t best = 0;
 	for (const char *d = strstr(svg, " d=\""); d; d = strstr(d + 1, " d=\"")) {
-		size_t n = path_vertices(d + 4, NULL, 0);
+		size_t n = path_vertices(d + 4, NULL, NULL, 0);
 		if (n > best) {
 			best = n;
 			longest = d + 4;
 		}
 	}
-	return longest ? path_vertices(longest, v, max) : 0;
+	return longest ? path_vertices(longest, v, moves, max) : 0;
 }
 
 static double seg_dist(const double p[2], const double a[2], const double b[2])
@@ -198,7 +202,7 @@ static void test_simplify_bound(void)
 	cairo_destroy(cr);
 	cairo_surface_finish(s);
 	cairo_surface_destroy(s);
-	size_t got = b.p ? svg_vertices(b.p, v, N) : 0;
+	size_t got = b.p ? svg_vertices(b.p, v, NULL, N) : 0;
 	CHECK(got <= nv && got + nv / 20 >= nv && nv > 10 && nv < N / 3,
 	      "%zu vertices drawn, %zu in the SVG (cairo drops a repeated point), of %d samples", nv, got, N);
 	double worst = 0;
@@ -210,6 +214,56 @@ static void test_simplify_bound(void)
 		worst = fmax(worst, best);
 	}
 	CHECK(worst <= 0.1 + 0.0884 + 1e-6, "every sample within 0.19 pt of the trace (%.4f)", worst);
+	free(b.p);
+}
+
+/* A curve far off scale (the paper's printed response is 25 times the
+ * exact one, which sets the axes) is drawn only where it passes through the
+ * panel: one subpath per pass, each vertex within the panel widened by the
+ * stroke, and every sample inside the panel within the simplification's
+ * bound of the subpath drawn there. */
+static void test_offscale_clip(void)
+{
+	enum { N = 1500 };
+	static double x[N], y[N], v[N][2];
+	static bool mv[N];
+	for (size_t i = 0; i < N; i++) {
+		x[i] = (double)i / (N - 1);
+		y[i] = 25 * sin(2 * M_PI * 3 * x[i] + 0.3);
+	}
+	struct svgbuf b = {0};
+	cairo_surface_t *s = cairo_svg_surface_create_for_stream(keep_bytes, &b, 500, 300);
+	cairo_t *cr = cairo_create(s);
+	struct vr_axes a = {0};
+	vr_plot_axes(cr, &vr_fonts_default, 0, 0, 500, 300, 0, 1, -1.2, 1.2, true, 1, 1, true, true, NULL, NULL, &a);
+	size_t nv = vr_plot_series(cr, &a, x, y, N, 0, 1);
+	cairo_destroy(cr);
+	cairo_surface_finish(s);
+	cairo_surface_destroy(s);
+	size_t got = b.p ? svg_vertices(b.p, v, mv, N) : 0, passes = 0, outside = 0;
+	for (size_t k = 0; k < got; k++) {
+		passes += mv[k];
+		outside += v[k][0] < a.x - 2.1 || v[k][0] > a.x + a.w + 2.1 || v[k][1] < a.y - 2.1 ||
+			   v[k][1] > a.y + a.h + 2.1;
+	}
+	CHECK(passes == 6 && outside == 0 && nv <= 6 * 4,
+	      "3 periods at 25x the scale: %zu subpaths (6), %zu of %zu vertices outside the widened panel", passes,
+	      outside, nv);
+	double worst = 0;
+	size_t inside = 0;
+	for (size_t i = 0; i < N && got >= 2; i++) {
+		if (fabs(y[i]) > 1.2)
+			continue;
+		double px, py, best = INFINITY;
+		vr_plot_map(&a, x[i], y[i], &px, &py);
+		for (size_t k = 0; k + 1 < got; k++)
+			if (!mv[k + 1])
+				best = fmin(best, seg_dist((double[2]){px, py}, v[k], v[k + 1]));
+		worst = fmax(worst, best);
+		inside++;
+	}
+	CHECK(inside > 20 && worst <= 0.1 + 0.0884 + 1e-6, "%zu samples in the panel, each within 0.19 pt (%.4f)",
+	      inside, worst);
 	free(b.p);
 }
 
@@ -343,6 +397,7 @@ int main(int argc, char **argv)
 	test_format();
 	test_envelope();
 	test_simplify_bound();
+	test_offscale_clip();
 	test_figures(argc > 1 ? argv[1] : ".");
 	return check_summary("plot");
 }
