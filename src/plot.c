@@ -99,6 +99,93 @@ static PangoContext *context_for(cairo_t *cr)
 	return ctx;
 }
 
+/* Letters of mathematics: Greek, modifier letters (ᵀ) and subscripts;
+ * they join the letters and digits next to them into one symbol (x₁). */
+static bool math_letter(gunichar c)
+{
+	return (c >= 0x370 && c <= 0x3ff) || (c >= 0x1d00 && c <= 0x1dbf) || (c >= 0x2080 && c <= 0x209f);
+}
+
+/* Superscripts: a power of ten's (10⁵) is mathematics, a unit's (m²) is
+ * part of the unit. */
+static bool superscript(gunichar c)
+{
+	return c == 0xb2 || c == 0xb3 || c == 0xb9 || (c >= 0x2070 && c <= 0x207f);
+}
+
+/* Signs of mathematics, each a symbol of its own: ‖, arrows, operators
+ * (−, √, ≤) and technical signs. */
+static bool math_sign(gunichar c)
+{
+	return c == 0x2016 || (c >= 0x2190 && c <= 0x23ff);
+}
+
+static void regular_range(PangoAttrList *al, size_t from, size_t to)
+{
+	PangoAttribute *a = pango_attr_weight_new(PANGO_WEIGHT_NORMAL);
+	a->start_index = (guint)from;
+	a->end_index = (guint)to;
+	pango_attr_list_insert(al, a);
+}
+
+/* Whether bytes [from, to) of the text meet a raised or lowered span
+ * (markup's <sub>, <sup>): Q<sub>i0</sub> is a symbol as much as φᵢ. */
+static bool meets_rise(GSList *attrs, size_t from, size_t to)
+{
+	for (GSList *i = attrs; i; i = i->next) {
+		const PangoAttribute *a = i->data;
+		if ((a->klass->type == PANGO_ATTR_RISE || a->klass->type == PANGO_ATTR_BASELINE_SHIFT) &&
+		    a->start_index < to && a->end_index > from)
+			return true;
+	}
+	return false;
+}
+
+/* Symbols keep the regular weight inside bold text, as mathematics does in
+ * LaTeX without \boldmath (a bold x reads as a vector): a run of letters and
+ * digits with a mathematical letter or a subscript in it (x₁, ω,
+ * Q<sub>i0</sub>), a power of ten (10⁵) and each sign (√).  Units (m²) and
+ * the words around them stay bold.  It also keeps the bold face's glyphs to
+ * the PDF's one-byte (WinAnsi) subset, a font program fewer. */
+static void regular_symbols(PangoAttrList *al, const char *text)
+{
+	GSList *attrs = pango_attr_list_get_attributes(al);
+	const char *run = NULL; /* the current run of letters and digits */
+	bool math = false, number = false;
+	for (const char *p = text;; p = g_utf8_next_char(p)) {
+		gunichar c = g_utf8_get_char(p);
+		bool sup = superscript(c);
+		if (c && !math_sign(c) && (g_unichar_isalnum(c) || math_letter(c) || sup)) {
+			number = run ? number : g_unichar_isdigit(c);
+			run = run ? run : p;
+			math = math || math_letter(c) || (sup && number);
+			continue;
+		}
+		if (run && (math || meets_rise(attrs, (size_t)(run - text), (size_t)(p - text))))
+			regular_range(al, (size_t)(run - text), (size_t)(p - text));
+		run = NULL;
+		math = false;
+		if (c == 0)
+			break;
+		if (math_sign(c))
+			regular_range(al, (size_t)(p - text), (size_t)(g_utf8_next_char(p) - text));
+	}
+	g_slist_free_full(attrs, (GDestroyNotify)pango_attribute_destroy);
+}
+
+/* No ligatures: "ff" stays two letters a reader's search finds in every
+ * viewer, and the PDF needs no composite glyph for them. */
+static void settle_attributes(PangoLayout *l, bool bold, const char *markup)
+{
+	PangoAttrList *al = pango_layout_get_attributes(l);
+	al = al ? pango_attr_list_ref(al) : pango_attr_list_new();
+	pango_attr_list_insert_before(al, pango_attr_font_features_new("liga=0"));
+	if (bold || strstr(markup, "<b>"))
+		regular_symbols(al, pango_layout_get_text(l));
+	pango_layout_set_attributes(l, al);
+	pango_attr_list_unref(al);
+}
+
 static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double width,
 			   const char *markup)
 {
@@ -114,6 +201,7 @@ static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, b
 		pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
 	}
 	pango_layout_set_markup(l, markup, -1);
+	settle_attributes(l, bold, markup);
 	return l;
 }
 

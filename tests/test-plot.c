@@ -267,6 +267,59 @@ static void test_offscale_clip(void)
 	free(b.p);
 }
 
+/* Where needle first occurs in the n bytes at hay (a PDF holds NULs). */
+static const char *find(const char *hay, size_t n, const char *needle)
+{
+	size_t k = strlen(needle);
+	for (size_t i = 0; hay && i + k <= n; i++)
+		if (!memcmp(hay + i, needle, k))
+			return hay + i;
+	return NULL;
+}
+
+static size_t occurrences(const char *hay, size_t n, const char *needle)
+{
+	size_t c = 0;
+	for (const char *p = find(hay, n, needle); p; p = find(p + 1, n - (size_t)(p + 1 - hay), needle))
+		c++;
+	return c;
+}
+
+/* Text faces: no ligatures (the SVG draws "Stiffness" as nine glyphs, where
+ * DejaVu's ff ligature would make it eight), and symbols inside bold text
+ * set regular (LaTeX's mathematics in a bold heading), so a bold heading
+ * with ω, x₁, 10⁵ and Q<sub>i0</sub> puts no bold glyph in the PDF's
+ * composite (non-WinAnsi) font, while the regular face has one. */
+static void test_text_faces(void)
+{
+	struct svgbuf b = {0};
+	cairo_surface_t *s = cairo_svg_surface_create_for_stream(keep_bytes, &b, 200, 50);
+	cairo_t *cr = cairo_create(s);
+	vr_plot_text(cr, &vr_fonts_default, 10, false, 5, 5, VR_LEFT, VR_TOP, 0, "Stiffness");
+	cairo_destroy(cr);
+	cairo_surface_finish(s);
+	cairo_surface_destroy(s);
+	size_t glyphs = occurrences(b.p, b.n, "<use xlink:href=\"#glyph");
+	CHECK(glyphs == 9, "\"Stiffness\" is %zu glyphs (9: no ligature)", glyphs);
+	free(b.p);
+	b = (struct svgbuf){0};
+	s = cairo_pdf_surface_create_for_stream(keep_bytes, &b, 300, 50);
+	cr = cairo_create(s);
+	vr_plot_text(cr, &vr_fonts_default, 10, true, 5, 5, VR_LEFT, VR_TOP, 0,
+		     "Mode 1 — ω (rad/s), x₁, K (N/m × 10⁵), Q<sub>i0</sub> (N/√kg)");
+	vr_plot_text(cr, &vr_fonts_default, 10, false, 5, 25, VR_LEFT, VR_TOP, 0, "ω");
+	cairo_destroy(cr);
+	cairo_surface_finish(s);
+	cairo_surface_destroy(s);
+	const char *type0 = find(b.p, b.n, "/Subtype /Type0");
+	const char *font = type0 ? find(type0, b.n - (size_t)(type0 - b.p), "/BaseFont /") : NULL;
+	const char *plus = font ? memchr(font, '+', 20) : NULL;
+	CHECK(plus && occurrences(b.p, b.n, "/Subtype /Type0") == 1 && !strncmp(plus, "+DejaVuSans\n", 12),
+	      "one composite font, the regular face's (%.30s)", font ? font : "none");
+	CHECK(occurrences(b.p, b.n, "DejaVuSans-Bold") > 0, "the bold face is in the PDF");
+	free(b.p);
+}
+
 /* 10^6 samples draw in vertices bounded by the plot width, and the SVG stays small. */
 static void test_envelope(void)
 {
@@ -398,6 +451,7 @@ int main(int argc, char **argv)
 	test_envelope();
 	test_simplify_bound();
 	test_offscale_clip();
+	test_text_faces();
 	test_figures(argc > 1 ? argv[1] : ".");
 	return check_summary("plot");
 }
