@@ -332,8 +332,10 @@ static void show_progress(void *ctx, const char *what, size_t done, size_t total
 
 /* Wall time per stage, for --timings: where a large model's run went.  Peak
  * memory is set against the dense matrices' own size (M, K, C when there
- * are dashpots, and the modes Phi): the budget large models are held to. */
-static void print_stages(const char *path, const struct vr_run *run, double data, double report)
+ * are dashpots, and the modes Phi): the budget large models are held to.
+ * Exports that ran beside the report's figures are inside its time, so
+ * they are shown but not added. */
+static void print_stages(const char *path, const struct vr_run *run, double data, bool beside, double report)
 {
 	static const char *const names[] = {"load",	"solve", "response", "analyses (with their CSVs)",
 					    "json+csv", "report"};
@@ -345,10 +347,11 @@ static void print_stages(const char *path, const struct vr_run *run, double data
 		       report},
 	       total = 0;
 	for (int i = 0; i < 6; i++)
-		total += t[i];
+		total += i == 4 && beside ? 0 : t[i];
 	fprintf(stderr, "%s: timings:", path);
 	for (int i = 0; i < 6; i++)
-		fprintf(stderr, " %s %.3f s%s", names[i], t[i], i + 1 < 6 ? "," : "");
+		fprintf(stderr, " %s %.3f s%s%s", names[i], t[i], i == 4 && beside ? " (beside the figures)" : "",
+			i + 1 < 6 ? "," : "");
 	struct rusage ru;
 	getrusage(RUSAGE_SELF, &ru);
 	const struct vr_model *m = run->model;
@@ -358,42 +361,65 @@ static void print_stages(const char *path, const struct vr_run *run, double data
 		total, total > 0 ? 100 * t[VR_ST_SOLVE] / total : 0, peak, dense > 0 ? peak / dense : 0, dense);
 }
 
-/* Everything after the analyses: results.json and CSVs, the report and its
- * figures, then the one commit of the folder. */
-static enum vr_status write_outputs(const struct options *opt, struct vr_run *run, double *data, struct vr_diag *d)
+/* results.json and the CSVs; how long they took into *wall. */
+struct exports {
+	const struct options *opt;
+	struct vr_run *run;
+	double wall;
+};
+
+static enum vr_status export_data(void *ctx, struct vr_diag *d)
 {
+	struct exports *x = ctx;
 	double t0 = vr_analyse_wall();
+	enum vr_status s = VR_OK;
+	if (x->opt->formats & F_JSON)
+		s = vr_export_json(x->run->out, &x->run->r, d);
+	if (!s && (x->opt->formats & F_CSV))
+		s = vr_export_csv(x->run->out, &x->run->r, d);
+	x->wall = vr_analyse_wall() - t0;
+	return s;
+}
+
+/* Everything after the analyses: results.json and CSVs, the report and its
+ * figures, then the one commit of the folder.  With a report the exports
+ * run on its figure thread, beside the PDF's pages, and *data is their own
+ * time (already inside the report's); else before, and it is not. */
+static enum vr_status write_outputs(const struct options *opt, struct vr_run *run, double *data, bool *beside,
+				    struct vr_diag *d)
+{
+	struct exports x = {opt, run, 0};
 	enum vr_status s;
-	if ((opt->formats & F_JSON) && (s = vr_export_json(run->out, &run->r, d)))
-		return s;
-	if ((opt->formats & F_CSV) && (s = vr_export_csv(run->out, &run->r, d)))
-		return s;
-	*data = vr_analyse_wall() - t0;
-	if (opt->formats & (F_PDF | F_SVG | F_PNG)) {
-		size_t n = run->c->n;
-		struct vr_figure_opts fo = {0};
-		if (run->overlay) {
-			fo.overlay_modal_amp = run->overlay;
-			fo.overlay_modal_phase = run->overlay + n;
-			fo.overlay_phi = run->overlay + 2 * n;
-			fo.overlay_label = "as printed in the source (q = q₀ cos(ωt − φ), φ in rad)";
-		}
-		struct vr_report_opts ro = {.pdf = opt->formats & F_PDF,
-					    .svg = opt->formats & F_SVG,
-					    .png = opt->formats & F_PNG,
-					    .dpi = opt->dpi,
-					    .version = VR_VERSION,
-					    .blas = run->blas,
-					    .figure = &fo,
-					    .when = opt->when,
-					    .reproducible = opt->reproducible,
-					    .warnings = d->warn,
-					    .nwarnings = d->nwarn,
-					    .figures = opt->figures};
-		if ((s = vr_report_write(run->out, opt->tpl, &run->r, &ro, d)))
-			return s;
+	*beside = opt->formats & (F_PDF | F_SVG | F_PNG);
+	if (!*beside) {
+		s = export_data(&x, d);
+		*data = x.wall;
+		return s ? s : vr_out_commit(run->out, d);
 	}
-	return vr_out_commit(run->out, d);
+	size_t n = run->c->n;
+	struct vr_figure_opts fo = {0};
+	if (run->overlay) {
+		fo.overlay_modal_amp = run->overlay;
+		fo.overlay_modal_phase = run->overlay + n;
+		fo.overlay_phi = run->overlay + 2 * n;
+		fo.overlay_label = "as printed in the source (q = q₀ cos(ωt − φ), φ in rad)";
+	}
+	struct vr_report_opts ro = {.pdf = opt->formats & F_PDF,
+				    .svg = opt->formats & F_SVG,
+				    .png = opt->formats & F_PNG,
+				    .dpi = opt->dpi,
+				    .version = VR_VERSION,
+				    .blas = run->blas,
+				    .figure = &fo,
+				    .when = opt->when,
+				    .reproducible = opt->reproducible,
+				    .warnings = d->warn,
+				    .nwarnings = d->nwarn,
+				    .figures = opt->figures,
+				    .side = {export_data, &x}};
+	s = vr_report_write(run->out, opt->tpl, &run->r, &ro, d);
+	*data = x.wall;
+	return s ? s : vr_out_commit(run->out, d);
 }
 
 static void print_warnings(const struct vr_diag *d)
@@ -453,11 +479,12 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 				     .sets = opt->sets,
 				     .nsets = opt->nsets};
 	double data = 0, report = 0;
+	bool beside = false;
 	enum vr_status s = vr_analyse(path, NULL, 0, &ao, &run, &d);
 	if (!s && !opt->check) {
 		double t0 = vr_analyse_wall();
-		s = write_outputs(opt, run, &data, &d);
-		report = vr_analyse_wall() - t0 - data;
+		s = write_outputs(opt, run, &data, &beside, &d);
+		report = vr_analyse_wall() - t0 - (beside ? 0 : data);
 	}
 	print_warnings(&d);
 	if (opt->junit)
@@ -466,7 +493,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		print_diag(&d);
 	} else {
 		if (opt->timings)
-			print_stages(path, run, data, report);
+			print_stages(path, run, data, beside, report);
 		print_summary(opt, path, dir, run);
 		if (opt->strict && run->ref && run->ref->count[VR_REF_MISMATCH]) {
 			size_t bad = run->ref->count[VR_REF_MISMATCH];

@@ -4,6 +4,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/file.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -29,6 +30,9 @@ struct vr_out {
 	size_t nmade, capmade;
 	bool committed;
 	int lock; /* the folder, open and flock'ed while this run writes it (-1: none) */
+	/* open, close and discard come from two threads while the data exports
+	 * run beside the report's figures: they guard files and made */
+	pthread_mutex_t mu;
 };
 
 const char *vr_out_dir(const struct vr_out *o)
@@ -145,6 +149,7 @@ enum vr_status vr_out_new(const char *dir, struct vr_out **out, struct vr_diag *
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	}
 	o->lock = -1;
+	pthread_mutex_init(&o->mu, NULL);
 	if (!make_dirs(dir, o)) {
 		int err = errno ? errno : ENOTDIR;
 		vr_out_free(o);
@@ -176,7 +181,7 @@ enum vr_status vr_out_new(const char *dir, struct vr_out **out, struct vr_diag *
 	return VR_OK;
 }
 
-enum vr_status vr_out_open(struct vr_out *o, const char *relpath, FILE **f, struct vr_diag *d)
+static enum vr_status open_locked(struct vr_out *o, const char *relpath, FILE **f, struct vr_diag *d)
 {
 	*f = NULL;
 	if (o->nfiles == o->cap) {
@@ -238,7 +243,15 @@ enum vr_status vr_out_open(struct vr_out *o, const char *relpath, FILE **f, stru
 	return VR_OK;
 }
 
-enum vr_status vr_out_close(struct vr_out *o, FILE *f, struct vr_diag *d)
+enum vr_status vr_out_open(struct vr_out *o, const char *relpath, FILE **f, struct vr_diag *d)
+{
+	pthread_mutex_lock(&o->mu);
+	enum vr_status s = open_locked(o, relpath, f, d);
+	pthread_mutex_unlock(&o->mu);
+	return s;
+}
+
+static enum vr_status close_locked(struct vr_out *o, FILE *f, struct vr_diag *d)
 {
 	for (size_t i = 0; i < o->nfiles; i++) {
 		struct vr_file *e = &o->files[i];
@@ -263,8 +276,17 @@ enum vr_status vr_out_close(struct vr_out *o, FILE *f, struct vr_diag *d)
 	return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "closing a stream this output did not open");
 }
 
+enum vr_status vr_out_close(struct vr_out *o, FILE *f, struct vr_diag *d)
+{
+	pthread_mutex_lock(&o->mu);
+	enum vr_status s = close_locked(o, f, d);
+	pthread_mutex_unlock(&o->mu);
+	return s;
+}
+
 void vr_out_discard(struct vr_out *o, FILE *f)
 {
+	pthread_mutex_lock(&o->mu);
 	for (size_t i = 0; i < o->nfiles; i++) {
 		struct vr_file *e = &o->files[i];
 		if (e->f != f || !f)
@@ -274,6 +296,7 @@ void vr_out_discard(struct vr_out *o, FILE *f)
 		unlink(e->tmp);
 		e->done = true; /* nothing left to rename */
 	}
+	pthread_mutex_unlock(&o->mu);
 }
 
 /* Is name (in sub, "" or "figures") one of the files a run writes? */
@@ -366,5 +389,6 @@ void vr_out_free(struct vr_out *o)
 	free(o->made);
 	free(o->files);
 	free(o->dir);
+	pthread_mutex_destroy(&o->mu);
 	free(o);
 }

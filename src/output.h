@@ -5,7 +5,9 @@
  * vr_out_commit renames them, after everything succeeded; vr_out_abort (or
  * vr_out_free without a commit) removes every temporary, leaving the
  * previous report untouched.  Stages that write files (report, export) take
- * a struct vr_out and never call fopen themselves.
+ * a struct vr_out and never call fopen themselves.  vr_out_open, vr_out_close
+ * and vr_out_discard may be called from two threads at once (the data
+ * exports run beside the report's figures); the rest from one.
  */
 #ifndef VR_OUTPUT_H
 #define VR_OUTPUT_H

@@ -491,6 +491,8 @@ struct figwork {
 	const struct vr_template *t;
 	const struct vr_results *r;
 	const struct vr_report_opts *o;
+	enum vr_status side; /* what o->side.run returned */
+	struct vr_diag sd;   /* and said */
 };
 
 static void figure_render(struct figjob *j, const struct vr_template *t, const struct vr_results *r,
@@ -527,6 +529,8 @@ static void *figure_worker(void *arg)
 	struct figwork *w = arg;
 	for (size_t i = 0; i < w->n; i++)
 		figure_render(&w->jobs[i], w->t, w->r, w->o);
+	if (w->o->side.run)
+		w->side = w->o->side.run(w->o->side.ctx, &w->sd);
 	return NULL;
 }
 
@@ -550,6 +554,21 @@ static enum vr_status figure_open(struct vr_out *out, struct figjob *j, const st
 	return VR_OK;
 }
 
+/* The side work's warnings and error into dg, its error first. */
+static void side_done(struct figwork *w, enum vr_status *s, struct vr_diag *dg)
+{
+	for (size_t i = 0; i < w->sd.nwarn; i++) {
+		const struct vr_warning *x = &w->sd.warn[i];
+		vr_warn(dg, x->file, x->line, x->col, "%s", x->msg);
+	}
+	if (w->side) {
+		if (dg)
+			vr_diag_clear_error(dg);
+		*s = vr_fail(dg, w->side, w->sd.file, w->sd.line, w->sd.col, "%s", w->sd.msg);
+	}
+	vr_diag_free(&w->sd);
+}
+
 enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, const struct vr_results *r,
 			       const struct vr_report_opts *opts, struct vr_diag *dg)
 {
@@ -559,7 +578,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 	cairo_t *cr = vr_plot_measurer(); /* to measure text before anything is drawn */
 	/* standalone figures on the second core while the PDF is laid out */
 	struct figjob jobs[2 * 16];
-	struct figwork work = {jobs, 0, t, r, opts};
+	struct figwork work = {.jobs = jobs, .t = t, .r = r, .o = opts};
 	pthread_t worker;
 	bool threaded = false;
 	memset(jobs, 0, sizeof jobs);
@@ -592,6 +611,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 done:
 	if (threaded)
 		pthread_join(worker, NULL);
+	side_done(&work, &s, dg);
 	for (size_t i = 0; i < work.n; i++) {
 		struct figjob *j = &jobs[i];
 		if (j->surf) /* never drawn: an earlier step failed */

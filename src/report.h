@@ -18,6 +18,15 @@
 
 struct vr_template;
 
+/* Work for the figure thread once its figures are drawn: the data exports,
+ * which then run beside the PDF's pages (the longer part) instead of before
+ * them.  run reports into its own diag; its error is returned first, as if
+ * it had run before the report.  run may call vr_out_open and vr_out_close. */
+struct vr_report_side {
+	enum vr_status (*run)(void *ctx, struct vr_diag *d); /* NULL: none */
+	void *ctx;
+};
+
 struct vr_report_opts {
 	bool pdf, svg, png;		     /* what to write */
 	double dpi;			     /* PNG resolution */
@@ -29,6 +38,7 @@ struct vr_report_opts {
 	long long when;	     /* the run's date, s since 1970 (the caller reads the clock) */
 	bool reproducible;   /* when is SOURCE_DATE_EPOCH: it also dates the PDF */
 	const char *figures; /* --figures: the standalone figures written, a comma list (NULL: every one) */
+	struct vr_report_side side;
 };
 
 /* Write report.pdf (pdf), figures/NAME.svg (svg) and figures/NAME.png (png). */
