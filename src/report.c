@@ -9,6 +9,7 @@
 #include <pango/pango.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -485,9 +486,13 @@ static cairo_status_t svg_write_fn(void *closure, const unsigned char *data, uns
 	return fwrite(buf, 1, n, j->f) == n ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
 }
 
+/* The work beside the PDF: the side work first (job 0, the exports: for a
+ * large model the longest job), then the figures.  Both threads take the
+ * next job as they come free, the PDF's thread once its pages are done. */
 struct figwork {
 	struct figjob *jobs;
 	size_t n;
+	atomic_size_t next; /* the next job to take: 0 the side work, k the figure k - 1 */
 	const struct vr_template *t;
 	const struct vr_results *r;
 	const struct vr_report_opts *o;
@@ -527,10 +532,11 @@ static void figure_render(struct figjob *j, const struct vr_template *t, const s
 static void *figure_worker(void *arg)
 {
 	struct figwork *w = arg;
-	for (size_t i = 0; i < w->n; i++)
-		figure_render(&w->jobs[i], w->t, w->r, w->o);
-	if (w->o->side.run)
-		w->side = w->o->side.run(w->o->side.ctx, &w->sd);
+	for (size_t k; (k = atomic_fetch_add(&w->next, 1)) <= w->n;)
+		if (k > 0)
+			figure_render(&w->jobs[k - 1], w->t, w->r, w->o);
+		else if (w->o->side.run)
+			w->side = w->o->side.run(w->o->side.ctx, &w->sd);
 	return NULL;
 }
 
@@ -579,6 +585,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 	/* standalone figures on the second core while the PDF is laid out */
 	struct figjob jobs[2 * 16];
 	struct figwork work = {.jobs = jobs, .t = t, .r = r, .o = opts};
+	atomic_init(&work.next, 0);
 	pthread_t worker;
 	bool threaded = false;
 	memset(jobs, 0, sizeof jobs);
@@ -609,8 +616,11 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 			goto done;
 	}
 done:
-	if (threaded)
+	if (threaded) {
+		if (!s)
+			figure_worker(&work); /* what is left of the figures */
 		pthread_join(worker, NULL);
+	}
 	side_done(&work, &s, dg);
 	for (size_t i = 0; i < work.n; i++) {
 		struct figjob *j = &jobs[i];

@@ -18,10 +18,10 @@
 
 struct vr_template;
 
-/* Work for the figure thread once its figures are drawn: the data exports,
- * which then run beside the PDF's pages (the longer part) instead of before
- * them.  run reports into its own diag; its error is returned first, as if
- * it had run before the report.  run may call vr_out_open and vr_out_close. */
+/* Work to run beside the PDF's pages, on the figure thread before its
+ * figures: the data exports, which then leave the PDF's critical path.  run
+ * reports into its own diag; its error is returned first, as if it had run
+ * before the report.  run may call vr_out_open and vr_out_close. */
 struct vr_report_side {
 	enum vr_status (*run)(void *ctx, struct vr_diag *d); /* NULL: none */
 	void *ctx;
