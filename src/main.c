@@ -22,6 +22,7 @@
 #include <cairo.h>
 #include <pango/pango.h>
 #include <fontconfig/fontconfig.h>
+#include <pthread.h>
 #include <yaml.h>
 
 #include "analyse.h"
@@ -56,6 +57,16 @@ static const struct {
 };
 #define NFORMATS (sizeof formats / sizeof formats[0])
 
+/* fontconfig's first call reads its configuration and caches (5 ms of a
+ * 150 ms report): it runs on a thread of its own while the first case is
+ * read, solved and analysed, and is waited for before anything is drawn
+ * or forked. */
+struct font_probe {
+	pthread_t thread;
+	bool started, joined;
+	int nfonts;
+};
+
 struct options {
 	const char *output;	       /* -o, NULL = out/<stem> */
 	unsigned formats;	       /* F_* bits */
@@ -72,9 +83,10 @@ struct options {
 	unsigned plan;		       /* VR_NEED_* the template shows */
 	const char *sets[64];	       /* --set PATH=VALUE, in order */
 	size_t nsets;
-	const char *junit;     /* --junit FILE, or NULL */
-	const char *figures;   /* --figures LIST, or NULL: the template's */
-	char junit_part[4200]; /* FILE.PID: each case's suite goes to FILE.PID.INDEX first */
+	const char *junit;	  /* --junit FILE, or NULL */
+	const char *figures;	  /* --figures LIST, or NULL: the template's */
+	char junit_part[4200];	  /* FILE.PID: each case's suite goes to FILE.PID.INDEX first */
+	struct font_probe *fonts; /* whether drawing has a font, asked beside the first case */
 };
 
 static void usage(FILE *f)
@@ -463,6 +475,54 @@ static void junit_part(const struct options *opt, size_t index, const char *path
 	fclose(f);
 }
 
+/* Drawing needs a font: fontconfig without one (a FONTCONFIG_FILE
+ * pointing at a config without fonts) crashes HarfBuzz mid-report.  Asked
+ * before anything is drawn; json and csv need none. */
+static int fonts_found(void)
+{
+	FcPattern *p = FcPatternCreate();
+	FcObjectSet *os = FcObjectSetBuild(FC_FAMILY, (char *)NULL);
+	FcFontSet *fs = p && os ? FcFontList(NULL, p, os) : NULL;
+	int n = fs ? fs->nfont : 0;
+	if (fs)
+		FcFontSetDestroy(fs);
+	if (os)
+		FcObjectSetDestroy(os);
+	if (p)
+		FcPatternDestroy(p);
+	return n;
+}
+
+static void *font_probe_run(void *arg)
+{
+	struct font_probe *fp = arg;
+	fp->nfonts = fonts_found();
+	return NULL;
+}
+
+/* The probe's answer in fp->nfonts: waited for, or asked here. */
+static void font_probe_wait(struct font_probe *fp)
+{
+	if (fp->joined)
+		return;
+	if (fp->started)
+		pthread_join(fp->thread, NULL);
+	else
+		fp->nfonts = fonts_found();
+	fp->joined = true;
+}
+
+/* Whether drawing has a font; *d says why not. */
+static enum vr_status fonts_usable(struct font_probe *fp, struct vr_diag *d)
+{
+	font_probe_wait(fp);
+	return fp->nfonts > 0 ? VR_OK
+			      : vr_fail(d, VR_E_NOINPUT, NULL, 0, 0,
+					"no font to draw with: fontconfig finds none (expected fonts-dejavu-core "
+					"installed and FONTCONFIG_FILE, if set, naming a config with fonts; -f "
+					"json,csv needs no font)");
+}
+
 static enum vr_status run_case(const struct options *opt, const char *path, bool several, size_t index)
 {
 	double start = vr_analyse_wall();
@@ -481,7 +541,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	double data = 0, report = 0;
 	bool beside = false;
 	enum vr_status s = vr_analyse(path, NULL, 0, &ao, &run, &d);
-	if (!s && !opt->check) {
+	if (!s && !opt->check && !(s = fonts_usable(opt->fonts, &d))) {
 		double t0 = vr_analyse_wall();
 		s = write_outputs(opt, run, &data, &beside, &d);
 		report = vr_analyse_wall() - t0 - (beside ? 0 : data);
@@ -604,6 +664,11 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 	handle_signals();
 	if (several && !opt->check && !distinct_folders(opt, cases, ncases))
 		return vr_exit_code(VR_E_USAGE);
+	struct vr_diag fd = {0};
+	if (several && fonts_usable(opt->fonts, &fd)) { /* once for all, and before the workers fork */
+		print_diag(&fd);
+		return vr_exit_code(fd.status);
+	}
 	jobs = jobs > MAX_KIDS ? MAX_KIDS : jobs;
 	struct batch_ctx bc = {opt, cases, several, 0};
 	struct vr_batch b = {.ncases = ncases,
@@ -785,28 +850,6 @@ static bool address_space_enough(bool draws)
 	return false;
 }
 
-/* Drawing needs a font: fontconfig without one (a FONTCONFIG_FILE
- * pointing at a config without fonts) crashes HarfBuzz mid-report.  Asked
- * before anything is drawn; json and csv need none. */
-static bool fonts_usable(void)
-{
-	FcPattern *p = FcPatternCreate();
-	FcObjectSet *os = FcObjectSetBuild(FC_FAMILY, (char *)NULL);
-	FcFontSet *fs = p && os ? FcFontList(NULL, p, os) : NULL;
-	int n = fs ? fs->nfont : 0;
-	if (fs)
-		FcFontSetDestroy(fs);
-	if (os)
-		FcObjectSetDestroy(os);
-	if (p)
-		FcPatternDestroy(p);
-	if (n > 0)
-		return true;
-	error_line(NULL, "no font to draw with: fontconfig finds none (expected fonts-dejavu-core installed and "
-			 "FONTCONFIG_FILE, if set, naming a config with fonts; -f json,csv needs no font)");
-	return false;
-}
-
 static bool is_dir(const char *path)
 {
 	struct stat st;
@@ -895,8 +938,10 @@ int main(int argc, char **argv)
 	/* fontconfig picks fonts by the environment's language (LANG=he_IL
 	 * drops DejaVu Sans Mono): one language, one PDF */
 	setenv("FC_LANG", "en", 1);
-	if (!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG)) && !fonts_usable())
-		return vr_exit_code(VR_E_NOINPUT);
+	struct font_probe probe = {.joined = opt.check || !(opt.formats & (F_PDF | F_SVG | F_PNG)), .nfonts = 1};
+	if (!probe.joined)
+		probe.started = pthread_create(&probe.thread, NULL, font_probe_run, &probe) == 0;
+	opt.fonts = &probe;
 	/* the template gives the page and fonts for figures too: load it once */
 	struct vr_template *tpl = NULL;
 	if (!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG))) {
@@ -907,12 +952,14 @@ int main(int argc, char **argv)
 		    (opt.figures && vr_template_select(tpl, opt.figures, &d))) {
 			vr_template_free(tpl);
 			print_diag(&d);
+			font_probe_wait(&probe);
 			return vr_exit_code(d.status);
 		}
 	}
 	opt.tpl = tpl;
 	opt.plan = vr_template_plan(tpl);
 	int worst = run_all(&opt, argv + optind, (size_t)(argc - optind));
+	font_probe_wait(&probe); /* a case that failed before drawing left it running */
 	if (opt.junit) {
 		int jcode = junit_gather(&opt, argv + optind, (size_t)(argc - optind));
 		worst = jcode > worst ? jcode : worst;
