@@ -158,15 +158,31 @@ static enum vr_status stream_open(const struct ctx *x, const char *name, const c
 }
 
 /* Finish the stream of an analysis that returned s (and produced *done). */
-static enum vr_status stream_end(struct vr_out *out, struct stream *st, enum vr_status s, bool done, struct vr_diag *d)
+static enum vr_status stream_end(struct ctx *x, struct stream *st, enum vr_status s, bool done)
 {
 	free(st->buf);
 	st->buf = NULL;
 	if (s || !done) {
-		vr_export_rows_discard(out, st->er);
+		vr_export_rows_discard(x->csv, st->er);
 		return s;
 	}
-	return vr_export_rows_close(out, st->er, d);
+	struct vr_run *run = x->run;
+	if (st->er && run->nstreams < sizeof run->streams / sizeof run->streams[0]) {
+		run->streams[run->nstreams++] = st->er; /* its rows are written while the run goes on */
+		return VR_OK;
+	}
+	return vr_export_rows_close(x->csv, st->er, x->d);
+}
+
+enum vr_status vr_analyse_streams_close(struct vr_run *run, struct vr_diag *d)
+{
+	enum vr_status s = VR_OK;
+	for (size_t i = 0; i < run->nstreams; i++) {
+		enum vr_status s2 = vr_export_rows_close(run->out, run->streams[i], d);
+		s = s ? s : s2;
+	}
+	run->nstreams = 0;
+	return s;
 }
 
 /* The force into the floor at every sweep point, read off each whole row
@@ -228,7 +244,7 @@ static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, struct vr_lo
 		return s;
 	struct floor_force ff = {c, force ? calloc(2 * npts + 2 * c->n, sizeof *ff.amp) : NULL, NULL, NULL, 0, st.rows};
 	if (force && !ff.amp)
-		return stream_end(x->csv, &st, vr_fail(x->d, VR_E_NOMEM, NULL, 0, 0, "out of memory"), false, x->d);
+		return stream_end(x, &st, vr_fail(x->d, VR_E_NOMEM, NULL, 0, 0, "out of memory"), false);
 	ff.lag = force ? ff.amp + npts : NULL;
 	ff.x = force ? ff.amp + 2 * npts : NULL;
 	struct vr_rows rows = force ? (struct vr_rows){floor_force_row, &ff} : st.rows;
@@ -245,7 +261,7 @@ static enum vr_status sweep(struct ctx *x, bool asked, size_t npts, struct vr_lo
 		power_sweep(*out, power);
 	}
 	free(ff.amp);
-	return stream_end(x->csv, &st, optional(asked, s, c, what, x->d), *out, x->d);
+	return stream_end(x, &st, optional(asked, s, c, what, x->d), *out);
 }
 
 /* The cost of a sweep point, the dashpots' factor worked out first (once,
@@ -378,7 +394,7 @@ static enum vr_status start_up(struct ctx *x)
 		hf, run->peak};
 	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, exact ? NULL : &x->dp, modes, c->zeta, &drive,
 			     &start, dur, c->transient_samples, exact, &st.rows, &run->transient, x->d);
-	return stream_end(x->csv, &st, s, run->transient, x->d);
+	return stream_end(x, &st, s, run->transient);
 }
 
 /* The optional analyses: what the case asks for, plus what the plan shows.
@@ -898,6 +914,8 @@ void vr_run_free(struct vr_run *run)
 		free(run->study);
 	}
 	vr_ref_result_free(run->ref);
+	for (size_t i = 0; i < run->nstreams; i++)
+		vr_export_rows_discard(run->out, run->streams[i]);
 	vr_out_free(run->out);
 	vr_harmonic_free(run->h);
 	for (size_t k = 0; k < VR_MAX_ORDERS; k++)

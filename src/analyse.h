@@ -17,6 +17,7 @@
 #include <stddef.h>
 
 #include "diag.h"
+#include "export.h"
 #include "output.h"
 #include "results.h"
 #include "sweep.h"
@@ -62,7 +63,11 @@ struct vr_run {
 	struct vr_cmodes *cmodes;
 	struct vr_criticals *critical;
 	struct vr_study_result *study;
-	struct vr_out *out;	   /* the output folder (opts.outdir), uncommitted, or NULL */
+	struct vr_out *out; /* the output folder (opts.outdir), uncommitted, or NULL */
+	/* the analyses' CSVs, still being written on their own threads (their
+	 * rows come faster than they are formatted): vr_analyse_streams_close */
+	struct vr_export_rows *streams[4];
+	size_t nstreams;
 	double *overlay;	   /* the source's printed q0, phase and modal matrix (n, n, n*n), or NULL */
 	size_t *csv_cols;	   /* the DOFs the CSVs hold (r.csv_cols) */
 	char blas[200];		   /* the BLAS as the solve ran on it, for the provenance */
@@ -76,6 +81,10 @@ struct vr_run {
  * its location.  Warnings accumulate in d either way. */
 enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t len, const struct vr_analyse_opts *opts,
 			  struct vr_run **out, struct vr_diag *d);
+
+/* Wait for the analyses' CSVs to be written and close them, in the order
+ * they ran: before run->out is committed.  VR_E_IO when a write failed. */
+enum vr_status vr_analyse_streams_close(struct vr_run *run, struct vr_diag *d);
 
 /* The monotonic clock the stages are timed with, s: for timing what
  * follows the analysis in the same units. */

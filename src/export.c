@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <stdbool.h>
 #include <stdint.h>
@@ -717,6 +718,20 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
 	return s;
 }
 
+/* A streamed CSV's rows are formatted and written on a thread of their own,
+ * so the analyses go on computing meanwhile: on a small model the writing
+ * is two thirds of a sweep's time.  The rows wait raw (x, the written DOFs'
+ * values, their lags) in a queue of 32 KiB chunks, up to ROWS_QUEUED bytes,
+ * which bounds the memory a long sweep takes: beyond it the caller waits. */
+#define ROWS_CHUNK  (32 * 1024)
+#define ROWS_QUEUED (64 * 1024 * 1024)
+
+struct rows_chunk {
+	struct rows_chunk *next;
+	size_t n; /* rows in it */
+	double v[];
+};
+
 struct vr_export_rows {
 	FILE *f;
 	const char *name;
@@ -724,35 +739,159 @@ struct vr_export_rows {
 	const size_t *cols; /* the DOFs written (vr_results.csv_cols) */
 	size_t ncols;
 	double xscale;
-	bool lags, bad;
+	bool lags;
+	size_t width, cap;	/* doubles a row; rows a chunk */
+	struct rows_chunk *cur; /* the one being filled */
+	/* between the caller and the thread, under mu */
+	pthread_mutex_t mu;
+	pthread_cond_t work, room;	 /* a chunk queued; the queue shrank */
+	struct rows_chunk *head, **tail; /* the queue */
+	size_t queued;			 /* its bytes */
+	bool stop, bad;			 /* no more chunks; a non-finite value was written */
+	int err;			 /* errno of a failed write, 0 while none */
+	bool threaded;
+	pthread_t thread;
 };
+
+static void rows_write(struct vr_export_rows *r, const struct rows_chunk *c, bool *bad, int *err)
+{
+	const double *b = c->v;
+	for (size_t k = 0; k < c->n && !*err; k++, b += r->width) {
+		*bad |= !csv_row(r->f, b[0], b + 1, r->lags ? b + 1 + r->ncols : NULL, NULL, r->ncols);
+		if (ferror(r->f))
+			*err = errno ? errno : EIO;
+	}
+}
+
+static void *rows_thread(void *arg)
+{
+	struct vr_export_rows *r = arg;
+	pthread_mutex_lock(&r->mu);
+	for (;;) {
+		while (!r->head && !r->stop)
+			pthread_cond_wait(&r->work, &r->mu);
+		struct rows_chunk *c = r->head;
+		if (!c)
+			break;
+		if (!(r->head = c->next))
+			r->tail = &r->head;
+		bool bad = false;
+		int err = r->err;
+		pthread_mutex_unlock(&r->mu);
+		rows_write(r, c, &bad, &err);
+		size_t bytes = sizeof *c + c->n * r->width * sizeof(double);
+		free(c);
+		pthread_mutex_lock(&r->mu);
+		r->bad |= bad;
+		r->err = err;
+		r->queued -= bytes;
+		pthread_cond_signal(&r->room);
+	}
+	pthread_mutex_unlock(&r->mu);
+	return NULL;
+}
+
+static struct rows_chunk *rows_chunk_new(const struct vr_export_rows *r)
+{
+	struct rows_chunk *c = malloc(sizeof *c + r->cap * r->width * sizeof(double));
+	if (c)
+		*c = (struct rows_chunk){0};
+	return c;
+}
+
+/* Queue the filled chunk for the thread (or write it here without one)
+ * and start a new one; false when out of memory. */
+static bool rows_hand(struct vr_export_rows *r)
+{
+	struct rows_chunk *c = r->cur;
+	r->cur = NULL;
+	if (c && !r->threaded) {
+		rows_write(r, c, &r->bad, &r->err);
+		c->n = 0;
+		r->cur = c;
+		return true;
+	}
+	if (c) {
+		pthread_mutex_lock(&r->mu);
+		*r->tail = c;
+		r->tail = &c->next;
+		r->queued += sizeof *c + c->n * r->width * sizeof(double);
+		pthread_cond_signal(&r->work);
+		while (r->queued > ROWS_QUEUED)
+			pthread_cond_wait(&r->room, &r->mu);
+		pthread_mutex_unlock(&r->mu);
+	}
+	return (r->cur = rows_chunk_new(r)) != NULL;
+}
+
+/* Hand the last rows over and wait for the thread to end. */
+static void rows_finish(struct vr_export_rows *r)
+{
+	if (r->cur && r->cur->n)
+		rows_hand(r);
+	if (!r->threaded)
+		return;
+	pthread_mutex_lock(&r->mu);
+	r->stop = true;
+	pthread_cond_signal(&r->work);
+	pthread_mutex_unlock(&r->mu);
+	pthread_join(r->thread, NULL);
+	r->threaded = false;
+}
+
+static void rows_free(struct vr_export_rows *r)
+{
+	for (struct rows_chunk *c = r->head, *n; c; c = n) {
+		n = c->next;
+		free(c);
+	}
+	free(r->cur);
+	pthread_mutex_destroy(&r->mu);
+	pthread_cond_destroy(&r->work);
+	pthread_cond_destroy(&r->room);
+	free(r);
+}
+
+/* The header, then the thread starts (without one the rows are written as they come). */
+static void rows_head(struct vr_export_rows *r, const char *xhead, const struct vr_results *res)
+{
+	fputs(xhead, r->f);
+	for (size_t i = 0; i < r->ncols; i++)
+		fprintf(r->f, ",%s", csv_name(res, i));
+	for (size_t i = 0; r->lags && i < r->ncols; i++)
+		fprintf(r->f, ",lag_%s", csv_name(res, i));
+	fputc('\n', r->f);
+	r->threaded = pthread_create(&r->thread, NULL, rows_thread, r) == 0;
+}
 
 enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const char *xhead, double xscale,
 				   const struct vr_results *res, bool lags, struct vr_export_rows **out,
 				   struct vr_diag *d)
 {
-	struct vr_export_rows *r = calloc(1, sizeof *r);
 	*out = NULL;
+	struct vr_export_rows *r = calloc(1, sizeof *r);
 	if (!r)
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	*r = (struct vr_export_rows){
+		.name = name, .cols = res->csv_cols, .ncols = csv_ncols(res), .xscale = xscale, .lags = lags};
+	pthread_mutex_init(&r->mu, NULL);
+	pthread_cond_init(&r->work, NULL);
+	pthread_cond_init(&r->room, NULL);
+	r->tail = &r->head;
+	r->width = 1 + r->ncols * (lags ? 2 : 1);
+	r->cap = ROWS_CHUNK / (r->width * sizeof(double));
+	r->cap = r->cap ? r->cap : 1;
+	if (!(r->cur = rows_chunk_new(r))) {
+		rows_free(r);
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	}
 	enum vr_status s = vr_out_open(o, name, &r->f, d);
 	if (s) {
-		free(r);
+		rows_free(r);
 		return s;
 	}
-	*r = (struct vr_export_rows){.f = r->f,
-				     .name = name,
-				     .cols = res->csv_cols,
-				     .ncols = csv_ncols(res),
-				     .xscale = xscale,
-				     .lags = lags};
 	snprintf(r->path, sizeof r->path, "%s/%s", vr_out_dir(o), name);
-	fputs(xhead, r->f);
-	for (size_t i = 0; i < r->ncols; i++)
-		fprintf(r->f, ",%s", csv_name(res, i));
-	for (size_t i = 0; lags && i < r->ncols; i++)
-		fprintf(r->f, ",lag_%s", csv_name(res, i));
-	fputc('\n', r->f);
+	rows_head(r, xhead, res);
 	*out = r;
 	return VR_OK;
 }
@@ -760,29 +899,50 @@ enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const cha
 enum vr_status vr_export_row(void *ctx, double x, const double *v, const double *w, struct vr_diag *d)
 {
 	struct vr_export_rows *r = ctx;
-	r->bad |= !csv_row(r->f, x * r->xscale, v, r->lags ? w : NULL, r->cols, r->ncols);
-	/* a full disk shows up here rather than after hours of computing */
-	if (ferror(r->f))
+	double *b = r->cur->v + r->cur->n * r->width;
+	b[0] = x * r->xscale;
+	for (size_t i = 0; i < r->ncols; i++) {
+		size_t j = r->cols ? r->cols[i] : i;
+		b[1 + i] = v[j];
+		if (r->lags)
+			b[1 + r->ncols + i] = w[j];
+	}
+	if (++r->cur->n == r->cap && !rows_hand(r))
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	/* a full disk shows up a chunk later, rather than after hours of computing */
+	pthread_mutex_lock(&r->mu);
+	int err = r->err;
+	pthread_mutex_unlock(&r->mu);
+	if (err)
 		return vr_fail(d, VR_E_IO, r->path, 0, 0, "write failed: %s (expected room on the disk)",
-			       strerror(errno));
+			       strerror(err));
 	return VR_OK;
 }
 
 void vr_export_rows_discard(struct vr_out *o, struct vr_export_rows *r)
 {
-	if (r)
-		vr_out_discard(o, r->f);
-	free(r);
+	if (!r)
+		return;
+	if (r->cur)
+		r->cur->n = 0; /* nothing more to write */
+	rows_finish(r);
+	vr_out_discard(o, r->f);
+	rows_free(r);
 }
 
 enum vr_status vr_export_rows_close(struct vr_out *o, struct vr_export_rows *r, struct vr_diag *d)
 {
 	if (!r)
 		return VR_OK;
-	enum vr_status s = vr_out_close(o, r->f, d);
+	rows_finish(r);
+	enum vr_status s = r->err ? vr_fail(d, VR_E_IO, r->path, 0, 0, "write failed: %s (expected room on the disk)",
+					    strerror(r->err))
+				  : VR_OK;
+	enum vr_status s2 = vr_out_close(o, r->f, d);
+	s = s ? s : s2;
 	if (!s && r->bad)
 		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
 			    "%s: non-finite value (expected finite results; this is a bug)", r->name);
-	free(r);
+	rows_free(r);
 	return s;
 }

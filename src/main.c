@@ -384,8 +384,8 @@ static enum vr_status export_data(void *ctx, struct vr_diag *d)
 {
 	struct exports *x = ctx;
 	double t0 = vr_analyse_wall();
-	enum vr_status s = VR_OK;
-	if (x->opt->formats & F_JSON)
+	enum vr_status s = vr_analyse_streams_close(x->run, d);
+	if (!s && (x->opt->formats & F_JSON))
 		s = vr_export_json(x->run->out, &x->run->r, d);
 	if (!s && (x->opt->formats & F_CSV))
 		s = vr_export_csv(x->run->out, &x->run->r, d);
