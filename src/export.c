@@ -722,9 +722,9 @@ enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struc
  * so the analyses go on computing meanwhile: on a small model the writing
  * is two thirds of a sweep's time.  The rows wait raw (x, the written DOFs'
  * values, their lags) in a queue of 32 KiB chunks, up to ROWS_QUEUED bytes,
- * which bounds the memory a long sweep takes: beyond it the caller waits. */
+ * so a long sweep takes little more memory: beyond 8 MiB the caller waits. */
 #define ROWS_CHUNK  (32 * 1024)
-#define ROWS_QUEUED (64 * 1024 * 1024)
+#define ROWS_QUEUED (8 * 1024 * 1024)
 
 struct rows_chunk {
 	struct rows_chunk *next;
