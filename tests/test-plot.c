@@ -180,6 +180,42 @@ static double seg_dist(const double p[2], const double a[2], const double b[2])
 	return hypot(p[0] - a[0] - u * dx, p[1] - a[1] - u * dy);
 }
 
+/* n samples drawn as a series on a 500 x 300 pt SVG, y over [-1.2, 1.2]:
+ * the vertices vr_plot_series drew; the SVG in *b, its axes in *a. */
+static size_t series_svg(const double *x, const double *y, size_t n, struct vr_axes *a, struct svgbuf *b)
+{
+	cairo_surface_t *s = cairo_svg_surface_create_for_stream(keep_bytes, b, 500, 300);
+	cairo_t *cr = cairo_create(s);
+	vr_plot_axes(cr, &vr_fonts_default, 0, 0, 500, 300, 0, 1, -1.2, 1.2, true, 1, 1, true, true, NULL, NULL, a);
+	size_t nv = vr_plot_series(cr, a, x, y, n, 0, 1);
+	cairo_destroy(cr);
+	cairo_surface_finish(s);
+	cairo_surface_destroy(s);
+	return nv;
+}
+
+/* The largest distance of a sample with |y| <= ymax from the polyline of
+ * got vertices v (a segment into a vertex that starts a subpath, mv[k],
+ * is not drawn); how many samples counted in *counted. */
+static double worst_gap(const struct vr_axes *a, const double *x, const double *y, size_t n, double ymax,
+			double (*v)[2], const bool *mv, size_t got, size_t *counted)
+{
+	double worst = 0;
+	*counted = 0;
+	for (size_t i = 0; i < n && got >= 2; i++) {
+		if (fabs(y[i]) > ymax)
+			continue;
+		double px, py, best = INFINITY;
+		vr_plot_map(a, x[i], y[i], &px, &py);
+		for (size_t k = 0; k + 1 < got; k++)
+			if (!mv || !mv[k + 1])
+				best = fmin(best, seg_dist((double[2]){px, py}, v[k], v[k + 1]));
+		worst = fmax(worst, best);
+		++*counted;
+	}
+	return worst;
+}
+
 /* A trace drawn with fewer vertices than samples stays within 0.1 pt of
  * every sample, plus the 1/8-unit grid its vertices land on (0.09 pt
  * diagonal): a smooth curve with a wiggle too small to see, 1500 samples
@@ -194,25 +230,12 @@ static void test_simplify_bound(void)
 		y[i] = sin(2 * M_PI * 3 * x[i]) + 0.002 * sin(2 * M_PI * 400 * x[i]);
 	}
 	struct svgbuf b = {0};
-	cairo_surface_t *s = cairo_svg_surface_create_for_stream(keep_bytes, &b, 500, 300);
-	cairo_t *cr = cairo_create(s);
 	struct vr_axes a = {0};
-	vr_plot_axes(cr, &vr_fonts_default, 0, 0, 500, 300, 0, 1, -1.2, 1.2, true, 1, 1, true, true, NULL, NULL, &a);
-	size_t nv = vr_plot_series(cr, &a, x, y, N, 0, 1);
-	cairo_destroy(cr);
-	cairo_surface_finish(s);
-	cairo_surface_destroy(s);
+	size_t nv = series_svg(x, y, N, &a, &b), counted;
 	size_t got = b.p ? svg_vertices(b.p, v, NULL, N) : 0;
 	CHECK(got <= nv && got + nv / 20 >= nv && nv > 10 && nv < N / 3,
 	      "%zu vertices drawn, %zu in the SVG (cairo drops a repeated point), of %d samples", nv, got, N);
-	double worst = 0;
-	for (size_t i = 0; i < N && got >= 2; i++) {
-		double px, py, best = INFINITY;
-		vr_plot_map(&a, x[i], y[i], &px, &py);
-		for (size_t k = 0; k + 1 < got; k++)
-			best = fmin(best, seg_dist((double[2]){px, py}, v[k], v[k + 1]));
-		worst = fmax(worst, best);
-	}
+	double worst = worst_gap(&a, x, y, N, INFINITY, v, NULL, got, &counted);
 	CHECK(worst <= 0.1 + 0.0884 + 1e-6, "every sample within 0.19 pt of the trace (%.4f)", worst);
 	free(b.p);
 }
@@ -232,14 +255,8 @@ static void test_offscale_clip(void)
 		y[i] = 25 * sin(2 * M_PI * 3 * x[i] + 0.3);
 	}
 	struct svgbuf b = {0};
-	cairo_surface_t *s = cairo_svg_surface_create_for_stream(keep_bytes, &b, 500, 300);
-	cairo_t *cr = cairo_create(s);
 	struct vr_axes a = {0};
-	vr_plot_axes(cr, &vr_fonts_default, 0, 0, 500, 300, 0, 1, -1.2, 1.2, true, 1, 1, true, true, NULL, NULL, &a);
-	size_t nv = vr_plot_series(cr, &a, x, y, N, 0, 1);
-	cairo_destroy(cr);
-	cairo_surface_finish(s);
-	cairo_surface_destroy(s);
+	size_t nv = series_svg(x, y, N, &a, &b);
 	size_t got = b.p ? svg_vertices(b.p, v, mv, N) : 0, passes = 0, outside = 0;
 	for (size_t k = 0; k < got; k++) {
 		passes += mv[k];
@@ -249,19 +266,8 @@ static void test_offscale_clip(void)
 	CHECK(passes == 6 && outside == 0 && nv <= 6 * 4,
 	      "3 periods at 25x the scale: %zu subpaths (6), %zu of %zu vertices outside the widened panel", passes,
 	      outside, nv);
-	double worst = 0;
-	size_t inside = 0;
-	for (size_t i = 0; i < N && got >= 2; i++) {
-		if (fabs(y[i]) > 1.2)
-			continue;
-		double px, py, best = INFINITY;
-		vr_plot_map(&a, x[i], y[i], &px, &py);
-		for (size_t k = 0; k + 1 < got; k++)
-			if (!mv[k + 1])
-				best = fmin(best, seg_dist((double[2]){px, py}, v[k], v[k + 1]));
-		worst = fmax(worst, best);
-		inside++;
-	}
+	size_t inside;
+	double worst = worst_gap(&a, x, y, N, 1.2, v, mv, got, &inside);
 	CHECK(inside > 20 && worst <= 0.1 + 0.0884 + 1e-6, "%zu samples in the panel, each within 0.19 pt (%.4f)",
 	      inside, worst);
 	free(b.p);
