@@ -200,7 +200,11 @@ static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, b
 		pango_layout_set_width(l, (int)(width * PANGO_SCALE));
 		pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
 	}
-	pango_layout_set_markup(l, markup, -1);
+	/* most texts are plain: no markup parser for them */
+	if (strpbrk(markup, "<&"))
+		pango_layout_set_markup(l, markup, -1);
+	else
+		pango_layout_set_text(l, markup, -1);
 	settle_attributes(l, bold, markup);
 	return l;
 }
