@@ -837,10 +837,13 @@ static int parse_options(int argc, char **argv, struct options *opt)
  * spins for minutes retrying its buffers and GLib aborts mid-report, both
  * after temporaries exist: measured floors (384 MiB to compute, 560 MiB to
  * draw as well) are checked before anything starts. */
+#define NEED_COMPUTE (384ULL << 20)
+#define NEED_DRAW    (560ULL << 20)
+
 static bool address_space_enough(bool draws)
 {
 	struct rlimit rl;
-	unsigned long long need = (draws ? 560ULL : 384ULL) << 20;
+	unsigned long long need = draws ? NEED_DRAW : NEED_COMPUTE;
 	if (getrlimit(RLIMIT_AS, &rl) || rl.rlim_cur == RLIM_INFINITY || (unsigned long long)rl.rlim_cur >= need)
 		return true;
 	error_line(NULL,
@@ -904,9 +907,8 @@ static bool schema_file(char *path, size_t size)
 	return false;
 }
 
-int main(int argc, char **argv)
+static int run_main(int argc, char **argv)
 {
-	vr_modal_threads(0); /* OpenBLAS's pool starts with the library and spins until joined */
 	for (int i = 1; i < argc && strcmp(argv[i], "--"); i++)
 		if (!strncmp(argv[i], "--diagnostics", 13))
 			json_diagnostics =
@@ -935,6 +937,10 @@ int main(int argc, char **argv)
 	}
 	if (!address_space_enough(!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG))))
 		return vr_exit_code(VR_E_NOMEM);
+	/* OpenBLAS's pool starts with the library and spins until joined; not
+	 * before the limit is checked, as under a small one its threads retry
+	 * their buffer forever and the join would never return */
+	vr_modal_threads(0);
 	/* fontconfig picks fonts by the environment's language (LANG=he_IL
 	 * drops DejaVu Sans Mono): one language, one PDF */
 	setenv("FC_LANG", "en", 1);
@@ -966,4 +972,25 @@ int main(int argc, char **argv)
 	}
 	vr_template_free(tpl);
 	return worst;
+}
+
+/* Under an address-space limit below any run's (--check's), OpenBLAS's
+ * threads, started with the library, retry their 128 MiB buffer forever,
+ * and its destructor would join them at exit: such a process ends with
+ * _exit, its streams flushed, whatever it was asked (--version too). */
+static bool address_space_tight(void)
+{
+	struct rlimit rl;
+	return !getrlimit(RLIMIT_AS, &rl) && rl.rlim_cur != RLIM_INFINITY && rl.rlim_cur < NEED_COMPUTE;
+}
+
+int main(int argc, char **argv)
+{
+	bool tight = address_space_tight();
+	int code = run_main(argc, argv);
+	if (tight) {
+		fflush(NULL);
+		_exit(code);
+	}
+	return code;
 }

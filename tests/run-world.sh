@@ -261,6 +261,29 @@ if [ "$sanitized" != sanitized ]; then
 	code=$?
 	[ $code = 70 ] && grep -q "address space is limited" "$tmp/err" && [ ! -e "$tmp/o16" ] &&
 		[ $(($(date +%s) - start)) -lt 5 ] && ok || bad "ulimit -v 300000: exit $code, $(cat "$tmp/err")"
+	# below OpenBLAS's own 128 MiB buffer its threads retry the allocation
+	# forever: the limit is told before the pool is joined, not a hang
+	start=$(date +%s)
+	(
+		ulimit -v 200000
+		exec timeout 60 "$prog" -q -o "$tmp/o16" "$case"
+	) 2>"$tmp/err"
+	code=$?
+	[ $code = 70 ] && grep -q "address space is limited" "$tmp/err" && [ ! -e "$tmp/o16" ] &&
+		[ $(($(date +%s) - start)) -lt 5 ] && ok || bad "ulimit -v 200000: exit $code, $(cat "$tmp/err")"
+	# and whatever it is asked: --version, a bad option
+	(
+		ulimit -v 200000
+		exec timeout 60 "$prog" --version
+	) >"$tmp/out" 2>&1
+	code=$?
+	[ $code = 0 ] && grep -q "^vibreport " "$tmp/out" && ok || bad "ulimit -v 200000 --version: exit $code"
+	(
+		ulimit -v 200000
+		exec timeout 60 "$prog" --no-such-option
+	) >"$tmp/out" 2>&1
+	code=$?
+	[ $code = 64 ] && ok || bad "ulimit -v 200000 --no-such-option: exit $code"
 fi
 
 echo "world: $pass passed, $fail failed"
