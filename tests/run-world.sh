@@ -251,37 +251,30 @@ printf 'title: t\nmasses: [{name: a, mass: 5}]\nsprings: [{between: [a, ground],
 	tail -1 "$tmp/o20/speed-sweep.csv" | grep -q '^3000,' && ! grep -q '\(^\|,\)-0\(,\|$\)' "$tmp/o20"/*.csv &&
 	grep -q "from_rpm 0: the run-up starts at 1 %" "$tmp/err" && ok || bad "CSV grid: $(tail -1 "$tmp/o20/speed-sweep.csv" | cut -c1-40) $(cat "$tmp/err")"
 
-# under ulimit -v below what the libraries reserve: a prompt error, nothing left
+# under ulimit -v below what the libraries reserve: a prompt error, nothing
+# left; at 200000, below OpenBLAS's own 128 MiB buffer, its threads retry the
+# allocation forever, so the limit must be told before the pool is joined,
+# and whatever is asked (--version, a bad option) must end
+limited() { # KIB ARGS...: run vibreport under ulimit -v KIB, 60 s at most
+	kib=$1
+	shift
+	(
+		ulimit -v "$kib"
+		exec timeout 60 "$prog" "$@"
+	) >"$tmp/out" 2>"$tmp/err"
+}
 if [ "$sanitized" != sanitized ]; then
-	start=$(date +%s)
-	(
-		ulimit -v 300000
-		exec timeout 60 "$prog" -q -o "$tmp/o16" "$case"
-	) 2>"$tmp/err"
-	code=$?
-	[ $code = 70 ] && grep -q "address space is limited" "$tmp/err" && [ ! -e "$tmp/o16" ] &&
-		[ $(($(date +%s) - start)) -lt 5 ] && ok || bad "ulimit -v 300000: exit $code, $(cat "$tmp/err")"
-	# below OpenBLAS's own 128 MiB buffer its threads retry the allocation
-	# forever: the limit is told before the pool is joined, not a hang
-	start=$(date +%s)
-	(
-		ulimit -v 200000
-		exec timeout 60 "$prog" -q -o "$tmp/o16" "$case"
-	) 2>"$tmp/err"
-	code=$?
-	[ $code = 70 ] && grep -q "address space is limited" "$tmp/err" && [ ! -e "$tmp/o16" ] &&
-		[ $(($(date +%s) - start)) -lt 5 ] && ok || bad "ulimit -v 200000: exit $code, $(cat "$tmp/err")"
-	# and whatever it is asked: --version, a bad option
-	(
-		ulimit -v 200000
-		exec timeout 60 "$prog" --version
-	) >"$tmp/out" 2>&1
+	for kib in 300000 200000; do
+		start=$(date +%s)
+		limited $kib -q -o "$tmp/o16" "$case"
+		code=$?
+		[ $code = 70 ] && grep -q "address space is limited" "$tmp/err" && [ ! -e "$tmp/o16" ] &&
+			[ $(($(date +%s) - start)) -lt 5 ] && ok || bad "ulimit -v $kib: exit $code, $(cat "$tmp/err")"
+	done
+	limited 200000 --version
 	code=$?
 	[ $code = 0 ] && grep -q "^vibreport " "$tmp/out" && ok || bad "ulimit -v 200000 --version: exit $code"
-	(
-		ulimit -v 200000
-		exec timeout 60 "$prog" --no-such-option
-	) >"$tmp/out" 2>&1
+	limited 200000 --no-such-option
 	code=$?
 	[ $code = 64 ] && ok || bad "ulimit -v 200000 --no-such-option: exit $code"
 fi
