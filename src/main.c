@@ -840,16 +840,22 @@ static int parse_options(int argc, char **argv, struct options *opt)
 #define NEED_COMPUTE (384ULL << 20)
 #define NEED_DRAW    (560ULL << 20)
 
-static bool address_space_enough(bool draws)
+/* The address-space limit in bytes (ULLONG_MAX: none, or not known). */
+static unsigned long long address_limit(void)
 {
 	struct rlimit rl;
-	unsigned long long need = draws ? NEED_DRAW : NEED_COMPUTE;
-	if (getrlimit(RLIMIT_AS, &rl) || rl.rlim_cur == RLIM_INFINITY || (unsigned long long)rl.rlim_cur >= need)
+	return getrlimit(RLIMIT_AS, &rl) || rl.rlim_cur == RLIM_INFINITY ? ULLONG_MAX : (unsigned long long)rl.rlim_cur;
+}
+
+static bool address_space_enough(bool draws)
+{
+	unsigned long long need = draws ? NEED_DRAW : NEED_COMPUTE, have = address_limit();
+	if (have >= need)
 		return true;
 	error_line(NULL,
 		   "address space is limited to %llu MiB (ulimit -v), below the %llu MiB a run needs (expected a "
 		   "larger limit: the BLAS and the renderer reserve their buffers up front)",
-		   (unsigned long long)rl.rlim_cur >> 20, need >> 20);
+		   have >> 20, need >> 20);
 	return false;
 }
 
@@ -944,6 +950,7 @@ static int run_main(int argc, char **argv)
 	/* fontconfig picks fonts by the environment's language (LANG=he_IL
 	 * drops DejaVu Sans Mono): one language, one PDF */
 	setenv("FC_LANG", "en", 1);
+	/* nothing to ask when nothing is drawn: answered, as if a font were found */
 	struct font_probe probe = {.joined = opt.check || !(opt.formats & (F_PDF | F_SVG | F_PNG)), .nfonts = 1};
 	if (!probe.joined)
 		probe.started = pthread_create(&probe.thread, NULL, font_probe_run, &probe) == 0;
@@ -978,15 +985,9 @@ static int run_main(int argc, char **argv)
  * threads, started with the library, retry their 128 MiB buffer forever,
  * and its destructor would join them at exit: such a process ends with
  * _exit, its streams flushed, whatever it was asked (--version too). */
-static bool address_space_tight(void)
-{
-	struct rlimit rl;
-	return !getrlimit(RLIMIT_AS, &rl) && rl.rlim_cur != RLIM_INFINITY && rl.rlim_cur < NEED_COMPUTE;
-}
-
 int main(int argc, char **argv)
 {
-	bool tight = address_space_tight();
+	bool tight = address_limit() < NEED_COMPUTE;
 	int code = run_main(argc, argv);
 	if (tight) {
 		fflush(NULL);
