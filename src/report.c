@@ -248,11 +248,13 @@ static void paginate(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 		if (b->kind == B_TABLE && b->tab->rows > 10 && y + before + b->h > bottom) {
 			/* split at rows, repeating the header on the next page */
 			const struct vr_table *tb = b->tab;
-			double head = vr_doc_title_h(cr, &t->fonts);
+			double head = vr_doc_title_h(cr, &t->fonts), note = vr_doc_note_h(cr, &t->fonts, tb);
 			size_t row = 1;
 			while (row < tb->rows) {
 				double avail = bottom - (y + before) - head - 4 - tb->rowh;
-				size_t fit = avail > 0 ? (size_t)(avail / tb->rowh) : 0;
+				size_t fit = avail > 0 ? (size_t)(avail / tb->rowh) : 0, left = tb->rows - row;
+				if (fit >= left && (double)left * tb->rowh > avail - note)
+					fit = left - 1; /* the last rows fit but not their note: both go on */
 				if (fit < 3 && y > top) {
 					page++;
 					y = top;
@@ -267,7 +269,7 @@ static void paginate(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 				place(d, i, page, y + before, row, end);
 				y += before + head + vr_doc_rows_h(tb, end - row + 1);
 				if (end == tb->rows)
-					y += vr_doc_note_h(cr, &t->fonts, tb);
+					y += note;
 				row = end;
 				if (row < tb->rows) {
 					page++;

@@ -2,7 +2,8 @@
 # Issue 12's acceptance: both templates render every model of the family
 # (tests/gen-family.sh: 1 to 2000 DOF, topology and matrix form, dashpots,
 # base excitation, a rigid-body mode, a degenerate group, a cancelled DOF)
-# and the shipped cases, and no word of any PDF overprints another or
+# and the shipped cases and tests/data/layout (a split table that ends at a
+# page foot), and no word of any PDF overprints another or
 # leaves the margins (read back with pdftotext -bbox, tests/layout-check.awk).
 # usage: run-layout.sh VIBREPORT SOURCE_ROOT
 set -u
@@ -12,7 +13,7 @@ tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 pass=0 fail=0
 sh "$root/tests/gen-family.sh" "$tmp/cases" >/dev/null || { echo "FAIL gen-family"; exit 1; }
-for c in "$tmp"/cases/*.yaml "$root"/cases/*.yaml; do
+for c in "$tmp"/cases/*.yaml "$root"/cases/*.yaml "$root"/tests/data/layout/*.yaml; do
 	cn=$(basename "$c" .yaml)
 	for t in "$root"/templates/*.yaml; do
 		tn=$(basename "$t" .yaml)
