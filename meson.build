@@ -90,7 +90,7 @@ core_dep = declare_dependency(dependencies: [pipeline_dep, render_dep])
 
 # fontconfig (already under Cairo and Pango): main asks it for a font before drawing
 fontconfig_dep = dependency('fontconfig')
-vibreport = executable('vibreport', 'src/main.c', dependencies: [core_dep, fontconfig_dep], install: true)
+vibreport = executable('vibreport', 'src/main.c', 'src/printfext.c', dependencies: [core_dep, fontconfig_dep], install: true)
 install_subdir('templates', install_dir: get_option('datadir') / 'vibreport', strip_directory: false)
 install_man('docs/vibreport.1')
 # vibreport-case(5): the hand-written page with the key lists the parsers'

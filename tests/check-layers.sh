@@ -14,7 +14,7 @@ layer_of() {
 	output | export | junit | batch) echo 3 ;;
 	analyse) echo 4 ;;
 	plot | figures | modefig | schematic | schemnet | sweepfig | speedmap | studyfig | template | doc | tables | text | pages | report) echo 5 ;;
-	main | mancase) echo 6 ;;
+	main | mancase | printfext) echo 6 ;;
 	*) echo "" ;;
 	esac
 }

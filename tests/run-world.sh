@@ -279,5 +279,14 @@ if [ "$sanitized" != sanitized ]; then
 	[ $code = 64 ] && ok || bad "ulimit -v 200000 --no-such-option: exit $code"
 fi
 
+# libquadmath's printf handlers are refused (src/printfext.c): its calls bind
+# to the executable, never to glibc, whose printf then stays on its fast path
+if ldd "$prog" 2>/dev/null | grep -q libquadmath; then
+	LD_DEBUG=bindings "$prog" --version >/dev/null 2>"$tmp/bind"
+	grep -q "libquadmath.* to [^ ]*vibreport .*register_printf_type" "$tmp/bind" &&
+		! grep -q "libquadmath.* to [^ ]*libc\.so.*register_printf" "$tmp/bind" && ok ||
+		bad "libquadmath's printf handlers reach glibc: $(grep register_printf "$tmp/bind" | head -2)"
+fi
+
 echo "world: $pass passed, $fail failed"
 [ "$fail" = 0 ]
