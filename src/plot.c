@@ -2,6 +2,7 @@
 #include "plot.h"
 #include "format.h"
 
+#include <cairo-pdf.h>
 #include <glib.h>
 #include <math.h>
 #include <pango/pangocairo.h>
@@ -60,9 +61,14 @@ void vr_plot_prepare(cairo_t *cr)
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
 }
 
+/* A PDF surface that writes nothing: its font options are the report's
+ * (and the SVGs'), so Pango gives the measurer the very fonts the pages
+ * are drawn with.  An image surface's differ in one field, which made
+ * every font twice: its fontconfig substitution, its load and the sample
+ * text Pango lays out for its metrics (3 % of a -f pdf run). */
 cairo_t *vr_plot_measurer(void)
 {
-	cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+	cairo_surface_t *s = cairo_pdf_surface_create_for_stream(NULL, NULL, 1, 1);
 	cairo_t *cr = cairo_create(s);
 	cairo_surface_destroy(s); /* the context holds its own reference */
 	vr_plot_prepare(cr);
