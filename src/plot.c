@@ -693,14 +693,14 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 struct poly {
 	cairo_t *cr;
 	size_t emitted;
-	bool open;	     /* a subpath is being drawn */
-	bool pending, aimed; /* a point left out; the wedge has a direction */
-	double lx, ly;	     /* last vertex drawn */
-	double cx, cy;	     /* the run's end so far */
-	double dir, lo, hi;  /* the wedge: dir + [lo, hi] */
-	double far;	     /* the run's largest distance from (lx, ly) */
-	double r[4];	     /* the clip: x0, y0, x1, y1 */
-	bool started;	     /* (qx, qy) holds the previous point */
+	bool open;	       /* a subpath is being drawn */
+	bool pending, aimed;   /* a point left out; the wedge has a direction */
+	double lx, ly;	       /* last vertex drawn */
+	double cx, cy;	       /* the run's end so far */
+	double ax, ay, bx, by; /* the wedge's edges (poly_extends) */
+	double far;	       /* the run's largest distance from (lx, ly) */
+	double r[4];	       /* the clip: x0, y0, x1, y1 */
+	bool started;	       /* (qx, qy) holds the previous point */
 	double qx, qy;
 };
 
@@ -722,28 +722,33 @@ static void poly_emit(struct poly *p, double x, double y)
 	p->far = 0;
 }
 
-/* Whether (x, y) can end the run, narrowing the wedge if so. */
+/* Whether (x, y) can end the run, narrowing the wedge if so.  The wedge is
+ * held as its two edges' unit vectors, (ax, ay) then (bx, by) turning
+ * counterclockwise, less than a half turn apart (each point allows less
+ * than a quarter turn either side): a direction is inside when it is left
+ * of the first and right of the second, so no angle is ever computed. */
 static bool poly_extends(struct poly *p, double x, double y)
 {
-	double d = hypot(x - p->lx, y - p->ly);
+	double dx = x - p->lx, dy = y - p->ly, d = sqrt(dx * dx + dy * dy);
 	if (d < p->far)
 		return false; /* it turns back */
 	p->far = d;
 	if (d <= SIMPLIFY_TOL)
 		return true; /* any direction passes this close */
-	double th = atan2(y - p->ly, x - p->lx), half = asin(SIMPLIFY_TOL / d);
+	double ux = dx / d, uy = dy / d, sn = SIMPLIFY_TOL / d, cs = sqrt(1 - sn * sn);
+	double lx = ux * cs + uy * sn, ly = uy * cs - ux * sn; /* u turned back by asin(tol / d) */
+	double hx = ux * cs - uy * sn, hy = uy * cs + ux * sn; /* and on by as much */
 	if (!p->aimed) {
 		p->aimed = true;
-		p->dir = th;
-		p->lo = -half;
-		p->hi = half;
+		p->ax = lx, p->ay = ly, p->bx = hx, p->by = hy;
 		return true;
 	}
-	double rel = remainder(th - p->dir, 2 * M_PI);
-	if (rel < p->lo || rel > p->hi)
+	if (p->ax * uy - p->ay * ux < 0 || ux * p->by - uy * p->bx < 0)
 		return false;
-	p->lo = fmax(p->lo, rel - half);
-	p->hi = fmin(p->hi, rel + half);
+	if (p->ax * ly - p->ay * lx > 0)
+		p->ax = lx, p->ay = ly;
+	if (hx * p->by - hy * p->bx > 0)
+		p->bx = hx, p->by = hy;
 	return true;
 }
 
