@@ -780,6 +780,12 @@ static void poly_end(struct poly *p)
  * parameters t0 <= t1 along it (Liang and Barsky); false when none. */
 static bool clip_segment(const double r[4], double x0, double y0, double x1, double y1, double *t0, double *t1)
 {
+	if (x0 >= r[0] && x1 >= r[0] && x0 <= r[2] && x1 <= r[2] && y0 >= r[1] && y1 >= r[1] && y0 <= r[3] &&
+	    y1 <= r[3]) {
+		*t0 = 0; /* inside, as most of a trace is: what the loop gives, without its divisions */
+		*t1 = 1;
+		return true;
+	}
 	double dx = x1 - x0, dy = y1 - y0;
 	double pe[4] = {-dx, dx, -dy, dy}, qe[4] = {x0 - r[0], r[2] - x0, y0 - r[1], r[3] - y0};
 	double a = 0, b = 1;
