@@ -66,12 +66,15 @@ void vr_plot_prepare(cairo_t *cr)
  * are drawn with.  An image surface's differ in one field, which made
  * every font twice: its fontconfig substitution, its load and the sample
  * text Pango lays out for its metrics (3 % of a -f pdf run). */
+static void lcache_attach(cairo_t *cr);
+
 cairo_t *vr_plot_measurer(void)
 {
 	cairo_surface_t *s = cairo_pdf_surface_create_for_stream(NULL, NULL, 1, 1);
 	cairo_t *cr = cairo_create(s);
 	cairo_surface_destroy(s); /* the context holds its own reference */
 	vr_plot_prepare(cr);
+	lcache_attach(cr);
 	return cr;
 }
 
@@ -192,10 +195,9 @@ static void settle_attributes(PangoLayout *l, bool bold, const char *markup)
 	pango_attr_list_unref(al);
 }
 
-static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double width,
-			   const char *markup)
+static PangoLayout *layout_new(PangoContext *ctx, cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
+			       double width, enum vr_align ha, const char *markup)
 {
-	PangoContext *ctx = context_for(cr);
 	PangoLayout *l = ctx ? pango_layout_new(ctx) : pango_cairo_create_layout(cr);
 	PangoFontDescription *fd = pango_font_description_from_string(f->family);
 	pango_font_description_set_size(fd, (gint)lround(size * PANGO_SCALE));
@@ -205,6 +207,9 @@ static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, b
 	if (width > 0) {
 		pango_layout_set_width(l, (int)(width * PANGO_SCALE));
 		pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+		pango_layout_set_alignment(l, ha == VR_LEFT    ? PANGO_ALIGN_LEFT
+					      : ha == VR_RIGHT ? PANGO_ALIGN_RIGHT
+							       : PANGO_ALIGN_CENTER);
 	}
 	/* most texts are plain: no markup parser for them */
 	if (strpbrk(markup, "<&"))
@@ -212,6 +217,82 @@ static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, b
 	else
 		pango_layout_set_text(l, markup, -1);
 	settle_attributes(l, bold, markup);
+	return l;
+}
+
+/* Laid-out texts kept for reuse on one thread: the report's build measures
+ * every paragraph, cell and caption, and its pages draw the same texts
+ * again (headers and footers over and over); each is laid out (itemized,
+ * shaped, broken into lines) once, 16 % of a -f pdf run's instructions.
+ * The layouts belong to a Pango context of the cache's own that nothing
+ * updates: a context follows its cairo_t's matrix, and a change there (a
+ * scaled table) lays every layout of it out again, at other glyph
+ * positions.  So only a cairo_t at an unscaled matrix uses the cache, and
+ * only one whose surface gives the measurer's font options. */
+#define LCACHE_MAX 20000 /* layouts kept at most: a few KiB each */
+struct lcache {
+	int refs;
+	GHashTable *h; /* "family|size|bold|width|align|markup" -> PangoLayout */
+	PangoContext *ctx;
+};
+static const cairo_user_data_key_t lcache_key;
+
+static void lcache_unref(void *p)
+{
+	struct lcache *c = p;
+	if (--c->refs)
+		return;
+	g_hash_table_destroy(c->h);
+	g_object_unref(c->ctx);
+	free(c);
+}
+
+static void lcache_attach(cairo_t *cr)
+{
+	struct lcache *c = calloc(1, sizeof *c);
+	PangoContext *own = context_for(cr);
+	if (!c || !own) {
+		free(c);
+		return; /* texts are laid out each time: slower, the same */
+	}
+	c->refs = 1;
+	c->h = g_hash_table_new_full(g_str_hash, g_str_equal, g_free, g_object_unref);
+	c->ctx = pango_cairo_create_context(cr);
+	pango_cairo_context_set_resolution(c->ctx, 72);
+	pango_context_set_round_glyph_positions(c->ctx, FALSE);
+	pango_cairo_context_set_font_options(c->ctx, pango_cairo_context_get_font_options(own));
+	if (cairo_set_user_data(cr, &lcache_key, c, lcache_unref) != CAIRO_STATUS_SUCCESS)
+		lcache_unref(c);
+}
+
+void vr_plot_share_layouts(cairo_t *measurer, cairo_t *cr)
+{
+	struct lcache *c = cairo_get_user_data(measurer, &lcache_key);
+	if (c && cairo_set_user_data(cr, &lcache_key, c, lcache_unref) == CAIRO_STATUS_SUCCESS)
+		c->refs++;
+}
+
+/* A text laid out for cr; the caller unrefs it and changes nothing in it
+ * (it may be the cache's). */
+static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double width,
+			   enum vr_align ha, const char *markup)
+{
+	struct lcache *c = cairo_get_user_data(cr, &lcache_key);
+	cairo_matrix_t m;
+	cairo_get_matrix(cr, &m);
+	if (!c || m.xx != 1 || m.yy != 1 || m.xy != 0 || m.yx != 0)
+		return layout_new(context_for(cr), cr, f, size, bold, width, ha, markup);
+	char *key = g_strdup_printf("%s|%a|%d|%a|%d|%s", f->family, size, bold, width, width > 0 ? (int)ha : 0, markup);
+	PangoLayout *l = g_hash_table_lookup(c->h, key);
+	if (l) {
+		g_free(key);
+		return g_object_ref(l);
+	}
+	l = layout_new(c->ctx, cr, f, size, bold, width, ha, markup);
+	if (g_hash_table_size(c->h) < LCACHE_MAX)
+		g_hash_table_insert(c->h, key, g_object_ref(l));
+	else
+		g_free(key);
 	return l;
 }
 
@@ -228,7 +309,7 @@ static void extent(PangoLayout *l, double *w, double *h)
 void vr_plot_text_size(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double width, const char *markup,
 		       double *w, double *h)
 {
-	PangoLayout *l = layout(cr, f, size, bold, width, markup);
+	PangoLayout *l = layout(cr, f, size, bold, width, VR_LEFT, markup);
 	extent(l, w, h);
 	g_object_unref(l);
 }
@@ -321,13 +402,9 @@ static void place_add(struct vr_place *pl, const double b[4], const char *markup
 static PangoLayout *positioned(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double *x, double *y,
 			       enum vr_align ha, enum vr_valign va, double width, const char *markup)
 {
-	PangoLayout *l = layout(cr, f, size, bold, width, markup);
+	PangoLayout *l = layout(cr, f, size, bold, width, ha, markup);
 	double w, h;
 	extent(l, &w, &h);
-	if (width > 0)
-		pango_layout_set_alignment(l, ha == VR_LEFT    ? PANGO_ALIGN_LEFT
-					      : ha == VR_RIGHT ? PANGO_ALIGN_RIGHT
-							       : PANGO_ALIGN_CENTER);
 	double bw = width > 0 ? width : w;
 	*x += ha == VR_LEFT ? 0 : ha == VR_CENTER ? -bw / 2 : -bw;
 	*y += va == VR_TOP ? 0 : va == VR_MIDDLE ? -h / 2 : -h;

@@ -412,7 +412,8 @@ static enum vr_status surface_done(cairo_surface_t *s, cairo_t *cr, const char *
 }
 
 static enum vr_status write_pdf(struct vr_out *out, struct vr_doc *d, const struct vr_template *t,
-				const struct vr_results *r, const struct vr_report_opts *o, struct vr_diag *dg)
+				const struct vr_results *r, const struct vr_report_opts *o, cairo_t *measure,
+				struct vr_diag *dg)
 {
 	FILE *f;
 	enum vr_status s = vr_out_open(out, "report.pdf", &f, dg);
@@ -435,6 +436,7 @@ static enum vr_status write_pdf(struct vr_out *out, struct vr_doc *d, const stru
 	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATE_DATE, iso);
 	cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_MOD_DATE, iso);
 	cairo_t *cr = cairo_create(surf);
+	vr_plot_share_layouts(measure, cr); /* what the build measured, drawn as laid out */
 	for (size_t p = 0; p < d->pages; p++) {
 		draw_page(cr, d, t, r, o, p);
 		cairo_show_page(cr);
@@ -614,7 +616,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 			s = vr_fail(dg, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 			goto done;
 		}
-		if ((s = write_pdf(o, &d, t, r, opts, dg)))
+		if ((s = write_pdf(o, &d, t, r, opts, cr, dg)))
 			goto done;
 	}
 done:

@@ -326,6 +326,57 @@ static void test_text_faces(void)
 	free(b.p);
 }
 
+/* Two pages of texts as the report draws them, measured first: a wrapped
+ * paragraph, a centred one, a table's cells under a scale, the same texts
+ * again after it, a footer on each page.  share: the page draws with the
+ * measurer's laid-out texts. */
+static void shared_pages(bool share, struct svgbuf *b)
+{
+	static const char *const texts[] = {"A paragraph long enough to wrap onto a second line of the column, with "
+					    "<b>bold</b> and x₁ in it.",
+					    "Mode 2: 123.4 Hz", "page 1 of 2"};
+	cairo_t *m = vr_plot_measurer();
+	cairo_surface_t *s = cairo_pdf_surface_create_for_stream(keep_bytes, b, 300, 300);
+	cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "2026-01-01T00:00:00Z");
+	cairo_t *cr = cairo_create(s);
+	vr_plot_prepare(cr);
+	if (share)
+		vr_plot_share_layouts(m, cr);
+	double h;
+	for (size_t i = 0; i < 3; i++)
+		vr_plot_text_size(m, &vr_fonts_default, 9, false, 200, texts[i], NULL, &h);
+	for (int page = 0; page < 2; page++) {
+		vr_plot_text(cr, &vr_fonts_default, 9, false, 10, 10, VR_LEFT, VR_TOP, 200, texts[0]);
+		vr_plot_text(cr, &vr_fonts_default, 9, false, 150, 60, VR_CENTER, VR_TOP, 200, texts[0]);
+		cairo_save(cr);
+		cairo_scale(cr, 0.9, 0.9); /* a table shrunk to the column */
+		vr_plot_text(cr, &vr_fonts_default, 9, true, 10, 130, VR_LEFT, VR_TOP, 0, texts[1]);
+		cairo_restore(cr);
+		vr_plot_text(cr, &vr_fonts_default, 9, true, 10, 160, VR_LEFT, VR_TOP, 0, texts[1]);
+		vr_plot_text(cr, &vr_fonts_default, 9, false, 290, 280, VR_RIGHT, VR_TOP, 0, texts[2]);
+		cairo_show_page(cr);
+	}
+	cairo_destroy(cr);
+	cairo_surface_finish(s);
+	cairo_surface_destroy(s);
+	cairo_destroy(m);
+}
+
+/* Texts laid out once for the measurer and the pages: the same PDF, byte for
+ * byte, as each laid out where it is drawn.  A cache whose layouts follow
+ * the page's matrix lays them out again after the scaled table, and the
+ * texts after it come out at 8.999989 pt. */
+static void test_shared_layouts(void)
+{
+	struct svgbuf a = {0}, b = {0};
+	shared_pages(false, &a);
+	shared_pages(true, &b);
+	CHECK(a.n > 0 && a.n == b.n && !memcmp(a.p, b.p, a.n), "a shared layout draws as its own (%zu and %zu bytes)",
+	      a.n, b.n);
+	free(a.p);
+	free(b.p);
+}
+
 /* 10^6 samples draw in vertices bounded by the plot width, and the SVG stays small. */
 static void test_envelope(void)
 {
@@ -458,6 +509,7 @@ int main(int argc, char **argv)
 	test_simplify_bound();
 	test_offscale_clip();
 	test_text_faces();
+	test_shared_layouts();
 	test_figures(argc > 1 ? argv[1] : ".");
 	return check_summary("plot");
 }
