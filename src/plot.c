@@ -87,6 +87,13 @@ static PangoContext *context_for(cairo_t *cr)
 {
 	PangoContext *ctx = cairo_get_user_data(cr, &context_key);
 	if (!ctx) {
+		/* the thread's font map at 72 dpi too: Pango measures a font's
+		 * metrics in a context of the map's own, which at its default
+		 * 96 dpi asks for the same font at another size, a second font
+		 * (fontconfig substitution, load) for each one drawn */
+		PangoCairoFontMap *fm = PANGO_CAIRO_FONT_MAP(pango_cairo_font_map_get_default());
+		if (pango_cairo_font_map_get_resolution(fm) != 72)
+			pango_cairo_font_map_set_resolution(fm, 72);
 		ctx = pango_cairo_create_context(cr);
 		/* 72 dpi: one Pango point is one user unit on every surface */
 		pango_cairo_context_set_resolution(ctx, 72);
