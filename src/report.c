@@ -505,9 +505,11 @@ struct figwork {
 };
 
 static void figure_render(struct figjob *j, const struct vr_template *t, const struct vr_results *r,
-			  const struct vr_report_opts *o)
+			  const struct vr_report_opts *o, cairo_t *measure)
 {
 	cairo_t *cr = cairo_create(j->surf);
+	if (!j->png)
+		vr_plot_share_layouts(measure, cr); /* the tick labels and legends figures share */
 	cairo_scale(cr, j->sc, j->sc);
 	vr_plot_prepare(cr);
 	vr_plot_place_begin(cr);
@@ -533,14 +535,22 @@ static void figure_render(struct figjob *j, const struct vr_template *t, const s
 	j->surf = NULL;
 }
 
-static void *figure_worker(void *arg)
+/* Figures, on either thread: measure is that thread's measurer, whose
+ * laid-out texts the SVGs draw with. */
+static void figure_jobs(struct figwork *w, cairo_t *measure)
 {
-	struct figwork *w = arg;
 	for (size_t k; (k = atomic_fetch_add(&w->next, 1)) <= w->n;)
 		if (k > 0)
-			figure_render(&w->jobs[k - 1], w->t, w->r, w->o);
+			figure_render(&w->jobs[k - 1], w->t, w->r, w->o, measure);
 		else if (w->o->side.run)
 			w->side = w->o->side.run(w->o->side.ctx, &w->sd);
+}
+
+static void *figure_worker(void *arg)
+{
+	cairo_t *measure = vr_plot_measurer();
+	figure_jobs(arg, measure);
+	cairo_destroy(measure);
 	return NULL;
 }
 
@@ -606,7 +616,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 			}
 	threaded = pthread_create(&worker, NULL, figure_worker, &work) == 0;
 	if (!threaded)
-		figure_worker(&work);
+		figure_jobs(&work, cr);
 	if (opts->pdf) {
 		if ((s = build(&d, cr, t, r, opts, dg)))
 			goto done;
@@ -622,7 +632,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 done:
 	if (threaded) {
 		if (!s)
-			figure_worker(&work); /* what is left of the figures */
+			figure_jobs(&work, cr); /* what is left of the figures */
 		pthread_join(worker, NULL);
 	}
 	side_done(&work, &s, dg);
