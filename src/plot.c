@@ -279,6 +279,26 @@ void vr_plot_share_layouts(cairo_t *measurer, cairo_t *cr)
 		c->refs++;
 }
 
+/* The cache's key: the bits of size and width, the weight and alignment,
+ * then family and markup (printf's %a made this 1 % of a run). */
+static char *lcache_key_of(const struct vr_fonts *f, double size, bool bold, double width, enum vr_align ha,
+			   const char *markup)
+{
+	size_t nf = strlen(f->family), nm = strlen(markup);
+	char *k = g_malloc(4 * sizeof(double) + 2 + nf + 1 + nm + 1), *p = k; /* two letters a byte */
+	unsigned char bits[2 * sizeof(double)];
+	memcpy(bits, &size, sizeof size);
+	memcpy(bits + sizeof size, &width, sizeof width);
+	for (size_t i = 0; i < sizeof bits; i++)
+		*p++ = (char)('A' + (bits[i] & 15)), *p++ = (char)('A' + (bits[i] >> 4));
+	*p++ = bold ? 'b' : 'r';
+	*p++ = (char)('0' + (width > 0 ? (int)ha : 0));
+	memcpy(p, f->family, nf);
+	p[nf] = '|';
+	memcpy(p + nf + 1, markup, nm + 1);
+	return k;
+}
+
 /* A text laid out for cr; the caller unrefs it and changes nothing in it
  * (it may be the cache's). */
 static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double width,
@@ -289,7 +309,7 @@ static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, b
 	cairo_get_matrix(cr, &m);
 	if (!c || m.xx != 1 || m.yy != 1 || m.xy != 0 || m.yx != 0)
 		return layout_new(context_for(cr), cr, f, size, bold, width, ha, markup);
-	char *key = g_strdup_printf("%s|%a|%d|%a|%d|%s", f->family, size, bold, width, width > 0 ? (int)ha : 0, markup);
+	char *key = lcache_key_of(f, size, bold, width, ha, markup);
 	PangoLayout *l = g_hash_table_lookup(c->h, key);
 	if (l) {
 		g_free(key);
