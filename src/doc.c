@@ -158,7 +158,7 @@ void vr_doc_measure_table(cairo_t *cr, const struct vr_fonts *f, struct vr_table
 		}
 	}
 	if (t->width > maxw) /* then shrink it as a whole */
-		t->scale = maxw / t->width;
+		t->scale = vr_plot_shrink(maxw / t->width);
 }
 
 double vr_doc_rows_h(const struct vr_table *t, size_t rows)

@@ -49,6 +49,11 @@ void vr_plot_style(cairo_t *cr, size_t i, double width)
 	cairo_set_dash(cr, dashes[d], ndash[d], 0);
 }
 
+double vr_plot_shrink(double s)
+{
+	return s >= 1 ? 1 : fmax(1.0 / 32, floor(s * 32) / 32);
+}
+
 void vr_plot_prepare(cairo_t *cr)
 {
 	cairo_font_options_t *fo = cairo_font_options_create();

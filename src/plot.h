@@ -51,6 +51,12 @@ size_t vr_plot_place_overlaps(cairo_t *cr, char *first, size_t size);
 bool vr_plot_label(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x, double y, enum vr_align ha,
 		   enum vr_valign va, const char *markup);
 
+/* A drawing shrunk to fit (a wide table, a long schematic) at s or the
+ * next step below on a ladder of 1/32: every text size under a scale is a
+ * font of its own to find and load (0.6 ms each), and on the ladder the
+ * shrunk drawings share them.  1 when s >= 1. */
+double vr_plot_shrink(double s);
+
 /* Fixed font options so text measures the same on PDF, SVG and PNG. */
 void vr_plot_prepare(cairo_t *cr);
 

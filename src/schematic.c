@@ -351,7 +351,7 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 	blockw = sn.blockw;
 	size_t rows = ((size_t)nt->levels + sn.per_row - 1) / sn.per_row;
 	double nh = 20 + (double)rows * sn.row_h, nw = 50 + sn.blockw + (double)(sn.per_row - 1) * sn.pitch;
-	double scale = fmin(1, fmin((H - 24) / nh, W / nw));
+	double scale = vr_plot_shrink(fmin((H - 24) / nh, W / nw));
 	cairo_save(cr);
 	cairo_scale(cr, scale, scale);
 	for (size_t e = 0; e < nt->nlinks; e++) {
@@ -906,7 +906,7 @@ static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 					   pl.top + (double)(nt->levels - 1) * pitch + along[i] + (o.horiz ? 40 : 36));
 	o.vmax = pl.ground_v;
 	pl.o = o;
-	double scale = fmin(1, fmin(W / nw, (H - 24) / nh));
+	double scale = vr_plot_shrink(fmin(W / nw, (H - 24) / nh));
 	cairo_save(cr);
 	cairo_translate(cr, (W - nw * scale) / 2 + (o.horiz ? 0 : 40 * scale), (o.horiz ? 14 : 8) * scale);
 	cairo_scale(cr, scale, scale);
