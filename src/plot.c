@@ -66,12 +66,14 @@ void vr_plot_prepare(cairo_t *cr)
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
 }
 
+static void lcache_attach(cairo_t *cr);
+
 /* A PDF surface that writes nothing: its font options are the report's
  * (and the SVGs'), so Pango gives the measurer the very fonts the pages
  * are drawn with.  An image surface's differ in one field, which made
  * every font twice: its fontconfig substitution, its load and the sample
- * text Pango lays out for its metrics (3 % of a -f pdf run). */
-static void lcache_attach(cairo_t *cr);
+ * text Pango lays out for its metrics (3 % of a -f pdf run).  It keeps
+ * the texts it lays out (lcache, below). */
 
 cairo_t *vr_plot_measurer(void)
 {
@@ -241,7 +243,7 @@ static PangoLayout *layout_new(PangoContext *ctx, cairo_t *cr, const struct vr_f
  * scaled table) lays every layout of it out again, at other glyph
  * positions.  So only a cairo_t at an unscaled matrix uses the cache, and
  * only one whose surface gives the measurer's font options. */
-#define LCACHE_MAX 20000 /* layouts kept at most: a few KiB each */
+#define LCACHE_MAX 4096 /* layouts kept at most (the paper case keeps 589: 1 MiB more peak memory) */
 struct lcache {
 	int refs;
 	GHashTable *h; /* "family|size|bold|width|align|markup" -> PangoLayout */
