@@ -535,22 +535,27 @@ static void figure_render(struct figjob *j, const struct vr_template *t, const s
 	j->surf = NULL;
 }
 
-/* Figures, on either thread: measure is that thread's measurer, whose
- * laid-out texts the SVGs draw with. */
-static void figure_jobs(struct figwork *w, cairo_t *measure)
+/* Figures, on either thread: *measure is that thread's measurer, whose
+ * laid-out texts the SVGs draw with, made when the first figure comes
+ * (a -f pdf run's figure thread only writes the data). */
+static void figure_jobs(struct figwork *w, cairo_t **measure)
 {
 	for (size_t k; (k = atomic_fetch_add(&w->next, 1)) <= w->n;)
-		if (k > 0)
-			figure_render(&w->jobs[k - 1], w->t, w->r, w->o, measure);
-		else if (w->o->side.run)
+		if (k > 0) {
+			if (!*measure)
+				*measure = vr_plot_measurer();
+			figure_render(&w->jobs[k - 1], w->t, w->r, w->o, *measure);
+		} else if (w->o->side.run) {
 			w->side = w->o->side.run(w->o->side.ctx, &w->sd);
+		}
 }
 
 static void *figure_worker(void *arg)
 {
-	cairo_t *measure = vr_plot_measurer();
-	figure_jobs(arg, measure);
-	cairo_destroy(measure);
+	cairo_t *measure = NULL;
+	figure_jobs(arg, &measure);
+	if (measure)
+		cairo_destroy(measure);
 	return NULL;
 }
 
@@ -616,7 +621,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 			}
 	threaded = pthread_create(&worker, NULL, figure_worker, &work) == 0;
 	if (!threaded)
-		figure_jobs(&work, cr);
+		figure_jobs(&work, &cr);
 	if (opts->pdf) {
 		if ((s = build(&d, cr, t, r, opts, dg)))
 			goto done;
@@ -632,7 +637,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 done:
 	if (threaded) {
 		if (!s)
-			figure_jobs(&work, cr); /* what is left of the figures */
+			figure_jobs(&work, &cr); /* what is left of the figures */
 		pthread_join(worker, NULL);
 	}
 	side_done(&work, &s, dg);
