@@ -429,7 +429,14 @@ size_t vr_format_shortest(char *out, double v)
 			for (int i = 1; i < len; i++)
 				*o++ = digits[i];
 		}
-		o += sprintf(o, "e%+03d", point - 1);
+		int e = point - 1; /* as "e%+03d" writes it, without sprintf's 500 instructions */
+		*o++ = 'e';
+		*o++ = e < 0 ? '-' : '+';
+		e = e < 0 ? -e : e;
+		if (e >= 100)
+			*o++ = (char)('0' + e / 100);
+		*o++ = (char)('0' + e / 10 % 10);
+		*o++ = (char)('0' + e % 10);
 	}
 	*o = 0;
 	return (size_t)(o - out);

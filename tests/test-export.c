@@ -127,6 +127,13 @@ int main(void)
 	CHECK(!strcmp(z, "1.25e-07"), "1.25e-7 is 1.25e-07 (%s)", z);
 	vr_format_shortest(z, 20e5);
 	CHECK(!strcmp(z, "2000000"), "20e5 is 2000000 (%s)", z);
+	/* the exponent as printf's "e%+03d": a sign, at least two digits */
+	static const double ev[] = {1e20, -4.5e-300, 5e-324, 1.7976931348623157e308, 1e-6};
+	static const char *const es[] = {"1e+20", "-4.5e-300", "5e-324", "1.7976931348623157e+308", "1e-06"};
+	for (size_t i = 0; i < sizeof ev / sizeof ev[0]; i++) {
+		vr_format_shortest(z, ev[i]);
+		CHECK(!strcmp(z, es[i]), "%.17g is %s (%s)", ev[i], es[i], z);
+	}
 	CHECK(bad_round_trip == 0, "every number reads back to the same double (%d did not)", bad_round_trip);
 	CHECK(too_long == 0, "never more than 17 significant digits (%d had more)", too_long);
 	int sampled = (tried + 7) / 8;
