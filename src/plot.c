@@ -471,13 +471,12 @@ void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
 }
 
 bool vr_plot_label(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x, double y, enum vr_align ha,
-		   enum vr_valign va, const char *markup)
+		   enum vr_valign va, double air, const char *markup)
 {
 	PangoLayout *l = positioned(cr, f, size, bold, &x, &y, ha, va, 0, markup);
 	double b[4];
 	ink_box(cr, l, x, y, b);
-	/* a label wants a little air: ink boxes are tighter than glyph boxes */
-	double padded[4] = {b[0] - 2.5, b[1] - 1, b[2] + 2.5, b[3] + 1};
+	double padded[4] = {b[0] - air, b[1] - 1, b[2] + air, b[3] + 1};
 	bool free_ = !place_hits(cairo_get_user_data(cr, &place_key), padded);
 	if (free_)
 		show(cr, l, x, y, markup, b);

@@ -43,13 +43,14 @@ void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
 /* Placement by construction: between vr_plot_place_begin and the end of
  * the cairo_t, every text vr_plot_text draws is recorded with its ink box,
  * and vr_plot_label draws an optional label only where it overprints none
- * of them (returns whether it did: the caller tries another spot, or
- * leaves the label out and says so).  vr_plot_place_overlaps counts the
+ * of them and keeps air pt clear of them across (returns whether it did:
+ * the caller tries another spot, or leaves the label out and says so).  vr_plot_place_overlaps counts the
  * overprinting pairs recorded (first: the first of them, for a message). */
 void vr_plot_place_begin(cairo_t *cr);
 size_t vr_plot_place_overlaps(cairo_t *cr, char *first, size_t size);
+#define VR_LABEL_AIR 2.5 /* pt: ink boxes are tighter than glyph boxes */
 bool vr_plot_label(cairo_t *cr, const struct vr_fonts *f, double size, bool bold, double x, double y, enum vr_align ha,
-		   enum vr_valign va, const char *markup);
+		   enum vr_valign va, double air, const char *markup);
 
 /* A drawing shrunk to fit (a wide table, a long schematic) at s or the
  * next step below on a ladder of 1/32: every text size under a scale is a

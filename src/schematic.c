@@ -644,7 +644,7 @@ static void floor_motion(cairo_t *cr, const struct vr_fonts *f, const struct ori
 	double x, y;
 	pt(o, u + 25, v, &x, &y);
 	vr_plot_label(cr, f, f->small, false, x, y, o->horiz ? VR_CENTER : VR_LEFT, o->horiz ? VR_TOP : VR_MIDDLE,
-		      "y(t)");
+		      VR_LABEL_AIR, "y(t)");
 }
 
 static double vtop(const struct place *pl, size_t i)

@@ -103,7 +103,7 @@ static bool free_label(cairo_t *cr, const struct vr_fonts *f, const struct vr_ax
 	if (x0 < a->x || x0 + w > a->x + a->w || y0 < a->y || y0 + h > a->y + a->h ||
 	    !box_free(bx, x0, y0, x0 + w, y0 + h))
 		return false;
-	if (vr_plot_label(cr, f, f->small, bold, x, y, ha, va, lab))
+	if (vr_plot_label(cr, f, f->small, bold, x, y, ha, va, VR_LABEL_AIR, lab))
 		return true;
 	bx->n--; /* not drawn: not taken */
 	return false;

@@ -26,6 +26,10 @@ static size_t modes_in(const struct vr_modal *m, double lo, double hi)
 }
 
 #define MARKER_ROWS 2 /* text rows along a plot's top edge that marker labels may take */
+/* Marker labels stand in a row ("mode 7  mode 9"): with the air other
+ * labels keep (2.5 pt) two of them read as one word; 4.5 pt is about a
+ * word space and a half at their size. */
+#define MARKER_AIR 4.5
 
 /* A marker's label in the first text row where it overprints nothing
  * already on the figure (vr_plot_label knows every text placed), to the
@@ -45,7 +49,7 @@ static bool marker_label(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 		cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
 	for (int row = 0; row < MARKER_ROWS; row++)
 		if (vr_plot_label(cr, f, f->small, strong, left ? px - 2 : px + 2, a->y + 1 + 11 * row,
-				  left ? VR_RIGHT : VR_LEFT, VR_TOP, label))
+				  left ? VR_RIGHT : VR_LEFT, VR_TOP, MARKER_AIR, label))
 			return true;
 	return false;
 }
