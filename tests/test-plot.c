@@ -377,6 +377,43 @@ static void test_shared_layouts(void)
 	free(b.p);
 }
 
+/* A label keeps its air clear of the texts placed beside it (less the
+ * 1 pt the layout check allows): "mode 9" 1.5 pt after the advance of
+ * "mode 7" (inks about 2.7 pt apart) is refused with 4.5 pt of air (the
+ * marker labels'), taken with 2.5 (the schematic's), and taken with 4.5
+ * once 6 pt away; a label over a placed text is refused with any. */
+static void test_label_air(void)
+{
+	cairo_surface_t *s = cairo_svg_surface_create_for_stream(count_bytes, &(size_t){0}, 300, 60);
+	cairo_t *cr = cairo_create(s);
+	vr_plot_prepare(cr);
+	vr_plot_place_begin(cr);
+	const struct vr_fonts *f = &vr_fonts_default;
+	double w;
+	vr_plot_text_size(cr, f, f->small, false, 0, "mode 7", &w, NULL);
+	vr_plot_text(cr, f, f->small, false, 10, 10, VR_LEFT, VR_TOP, 0, "mode 7");
+	/* the ink starts a little right of the origin and ends before the advance */
+	CHECK(!vr_plot_label(cr, f, f->small, false, 10 + w + 1.5, 10, VR_LEFT, VR_TOP, 4.5, "mode 9"),
+	      "a label 1.5 pt from another is refused with 4.5 pt of air");
+	CHECK(vr_plot_label(cr, f, f->small, false, 10 + w + 1.5, 30, VR_LEFT, VR_TOP, 4.5, "mode 9"),
+	      "the same label in a free row is taken");
+	CHECK(vr_plot_label(cr, f, f->small, false, 150, 10, VR_LEFT, VR_TOP, 2.5, "mode 5"),
+	      "a label far from the rest is taken");
+	double w5;
+	vr_plot_text_size(cr, f, f->small, false, 0, "mode 5", &w5, NULL);
+	CHECK(vr_plot_label(cr, f, f->small, false, 150 + w5 + 1.5, 10, VR_LEFT, VR_TOP, 2.5, "mode 6"),
+	      "1.5 pt from another is enough with 2.5 pt of air");
+	double w6;
+	vr_plot_text_size(cr, f, f->small, false, 0, "mode 6", &w6, NULL);
+	CHECK(vr_plot_label(cr, f, f->small, false, 150 + w5 + 1.5 + w6 + 6, 10, VR_LEFT, VR_TOP, 4.5, "mode 8"),
+	      "6 pt from another is enough with 4.5 pt of air");
+	CHECK(!vr_plot_label(cr, f, f->small, false, 12, 10, VR_LEFT, VR_TOP, 0, "over"),
+	      "a label over a text is refused");
+	CHECK(vr_plot_place_overlaps(cr, NULL, 0) == 0, "nothing overprints");
+	cairo_destroy(cr);
+	cairo_surface_destroy(s);
+}
+
 /* 10^6 samples draw in vertices bounded by the plot width, and the SVG stays small. */
 static void test_envelope(void)
 {
@@ -510,6 +547,7 @@ int main(int argc, char **argv)
 	test_offscale_clip();
 	test_text_faces();
 	test_shared_layouts();
+	test_label_air();
 	test_figures(argc > 1 ? argv[1] : ".");
 	return check_summary("plot");
 }
