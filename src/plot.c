@@ -74,7 +74,6 @@ static void lcache_attach(cairo_t *cr);
  * every font twice: its fontconfig substitution, its load and the sample
  * text Pango lays out for its metrics (3 % of a -f pdf run).  It keeps
  * the texts it lays out (lcache, below). */
-
 cairo_t *vr_plot_measurer(void)
 {
 	cairo_surface_t *s = cairo_pdf_surface_create_for_stream(NULL, NULL, 1, 1);
@@ -90,28 +89,36 @@ cairo_t *vr_plot_measurer(void)
  * context dies with the cairo_t (no state outside it). */
 static const cairo_user_data_key_t context_key;
 
+/* A Pango context set up for cr's surface and font options, as every
+ * text here is laid out. */
+static PangoContext *context_new(cairo_t *cr)
+{
+	/* the thread's font map at 72 dpi too: Pango measures a font's metrics
+	 * in a context of the map's own, which at its default 96 dpi asks for
+	 * the same font at another size, a second font (fontconfig
+	 * substitution, load) for each one drawn */
+	PangoCairoFontMap *fm = PANGO_CAIRO_FONT_MAP(pango_cairo_font_map_get_default());
+	if (pango_cairo_font_map_get_resolution(fm) != 72)
+		pango_cairo_font_map_set_resolution(fm, 72);
+	PangoContext *ctx = pango_cairo_create_context(cr);
+	/* 72 dpi: one Pango point is one user unit on every surface */
+	pango_cairo_context_set_resolution(ctx, 72);
+	/* glyphs where the font puts them: rounded to whole device units
+	 * (points, at 72 dpi) the spacing is uneven, and the PDF gets a
+	 * correction after every glyph */
+	pango_context_set_round_glyph_positions(ctx, FALSE);
+	cairo_font_options_t *fo = cairo_font_options_create();
+	cairo_get_font_options(cr, fo);
+	pango_cairo_context_set_font_options(ctx, fo);
+	cairo_font_options_destroy(fo);
+	return ctx;
+}
+
 static PangoContext *context_for(cairo_t *cr)
 {
 	PangoContext *ctx = cairo_get_user_data(cr, &context_key);
 	if (!ctx) {
-		/* the thread's font map at 72 dpi too: Pango measures a font's
-		 * metrics in a context of the map's own, which at its default
-		 * 96 dpi asks for the same font at another size, a second font
-		 * (fontconfig substitution, load) for each one drawn */
-		PangoCairoFontMap *fm = PANGO_CAIRO_FONT_MAP(pango_cairo_font_map_get_default());
-		if (pango_cairo_font_map_get_resolution(fm) != 72)
-			pango_cairo_font_map_set_resolution(fm, 72);
-		ctx = pango_cairo_create_context(cr);
-		/* 72 dpi: one Pango point is one user unit on every surface */
-		pango_cairo_context_set_resolution(ctx, 72);
-		/* glyphs where the font puts them: rounded to whole device units
-		 * (points, at 72 dpi) the spacing is uneven, and the PDF gets a
-		 * correction after every glyph */
-		pango_context_set_round_glyph_positions(ctx, FALSE);
-		cairo_font_options_t *fo = cairo_font_options_create();
-		cairo_get_font_options(cr, fo);
-		pango_cairo_context_set_font_options(ctx, fo);
-		cairo_font_options_destroy(fo);
+		ctx = context_new(cr);
 		if (cairo_set_user_data(cr, &context_key, ctx, g_object_unref) != CAIRO_STATUS_SUCCESS) {
 			g_object_unref(ctx);
 			return NULL;
@@ -264,17 +271,11 @@ static void lcache_unref(void *p)
 static void lcache_attach(cairo_t *cr)
 {
 	struct lcache *c = calloc(1, sizeof *c);
-	PangoContext *own = context_for(cr);
-	if (!c || !own) {
-		free(c);
+	if (!c)
 		return; /* texts are laid out each time: slower, the same */
-	}
 	c->refs = 1;
 	c->h = g_hash_table_new_full(g_str_hash, g_str_equal, g_free, g_object_unref);
-	c->ctx = pango_cairo_create_context(cr);
-	pango_cairo_context_set_resolution(c->ctx, 72);
-	pango_context_set_round_glyph_positions(c->ctx, FALSE);
-	pango_cairo_context_set_font_options(c->ctx, pango_cairo_context_get_font_options(own));
+	c->ctx = context_new(cr);
 	if (cairo_set_user_data(cr, &lcache_key, c, lcache_unref) != CAIRO_STATUS_SUCCESS)
 		lcache_unref(c);
 }

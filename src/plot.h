@@ -44,8 +44,9 @@ void vr_plot_text(cairo_t *cr, const struct vr_fonts *f, double size, bool bold,
  * the cairo_t, every text vr_plot_text draws is recorded with its ink box,
  * and vr_plot_label draws an optional label only where it overprints none
  * of them and keeps air pt clear of them across (returns whether it did:
- * the caller tries another spot, or leaves the label out and says so).  vr_plot_place_overlaps counts the
- * overprinting pairs recorded (first: the first of them, for a message). */
+ * the caller tries another spot, or leaves the label out and says so).
+ * vr_plot_place_overlaps counts the overprinting pairs recorded (first:
+ * the first of them, for a message). */
 void vr_plot_place_begin(cairo_t *cr);
 size_t vr_plot_place_overlaps(cairo_t *cr, char *first, size_t size);
 #define VR_LABEL_AIR 2.5 /* pt: ink boxes are tighter than glyph boxes */
