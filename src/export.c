@@ -896,6 +896,11 @@ enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const cha
 	return VR_OK;
 }
 
+static enum vr_status rows_failed(const struct vr_export_rows *r, int err, struct vr_diag *d)
+{
+	return vr_fail(d, VR_E_IO, r->path, 0, 0, "write failed: %s (expected room on the disk)", strerror(err));
+}
+
 enum vr_status vr_export_row(void *ctx, double x, const double *v, const double *w, struct vr_diag *d)
 {
 	struct vr_export_rows *r = ctx;
@@ -913,10 +918,7 @@ enum vr_status vr_export_row(void *ctx, double x, const double *v, const double 
 	pthread_mutex_lock(&r->mu);
 	int err = r->err;
 	pthread_mutex_unlock(&r->mu);
-	if (err)
-		return vr_fail(d, VR_E_IO, r->path, 0, 0, "write failed: %s (expected room on the disk)",
-			       strerror(err));
-	return VR_OK;
+	return err ? rows_failed(r, err, d) : VR_OK;
 }
 
 void vr_export_rows_discard(struct vr_out *o, struct vr_export_rows *r)
@@ -935,9 +937,7 @@ enum vr_status vr_export_rows_close(struct vr_out *o, struct vr_export_rows *r, 
 	if (!r)
 		return VR_OK;
 	rows_finish(r);
-	enum vr_status s = r->err ? vr_fail(d, VR_E_IO, r->path, 0, 0, "write failed: %s (expected room on the disk)",
-					    strerror(r->err))
-				  : VR_OK;
+	enum vr_status s = r->err ? rows_failed(r, r->err, d) : VR_OK;
 	enum vr_status s2 = vr_out_close(o, r->f, d);
 	s = s ? s : s2;
 	if (!s && r->bad)
