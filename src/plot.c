@@ -247,9 +247,12 @@ static PangoLayout *layout_new(PangoContext *ctx, cairo_t *cr, const struct vr_f
  * shaped, broken into lines) once, 16 % of a -f pdf run's instructions.
  * The layouts belong to a Pango context of the cache's own that nothing
  * updates: a context follows its cairo_t's matrix, and a change there (a
- * scaled table) lays every layout of it out again, at other glyph
- * positions.  So only a cairo_t at an unscaled matrix uses the cache, and
- * only one whose surface gives the measurer's font options. */
+ * scaled table) lays every layout of it out again.  Under a scale or a
+ * rotation cairo scales the unscaled layout: unhinted and unrounded, its
+ * glyphs fall where Pango puts them at the scaled size (the snapshot
+ * cases' PDFs and SVGs are the same byte for byte), and no scaled size is
+ * a font to find and load.  Only a cairo_t whose surface gives the
+ * measurer's font options shares the cache (PDF pages, SVG figures). */
 #define LCACHE_MAX 4096 /* layouts kept at most (the paper case keeps 589: 1 MiB more peak memory) */
 struct lcache {
 	int refs;
@@ -313,9 +316,7 @@ static PangoLayout *layout(cairo_t *cr, const struct vr_fonts *f, double size, b
 			   enum vr_align ha, const char *markup)
 {
 	struct lcache *c = cairo_get_user_data(cr, &lcache_key);
-	cairo_matrix_t m;
-	cairo_get_matrix(cr, &m);
-	if (!c || m.xx != 1 || m.yy != 1 || m.xy != 0 || m.yx != 0)
+	if (!c)
 		return layout_new(context_for(cr), cr, f, size, bold, width, ha, markup);
 	char *key = lcache_key_of(f, size, bold, width, ha, markup);
 	PangoLayout *l = g_hash_table_lookup(c->h, key);

@@ -54,9 +54,9 @@ bool vr_plot_label(cairo_t *cr, const struct vr_fonts *f, double size, bool bold
 		   enum vr_valign va, double air, const char *markup);
 
 /* A drawing shrunk to fit (a wide table, a long schematic) at s or the
- * next step below on a ladder of 1/32: every text size under a scale is a
- * font of its own to find and load (0.6 ms each), and on the ladder the
- * shrunk drawings share them.  1 when s >= 1. */
+ * next step below on a ladder of 1/32: on a PNG every text size under a
+ * scale is a font of its own to find and load (0.6 ms each), and on the
+ * ladder the shrunk drawings share them.  1 when s >= 1. */
 double vr_plot_shrink(double s);
 
 /* Fixed font options so text measures the same on PDF, SVG and PNG. */

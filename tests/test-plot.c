@@ -327,8 +327,9 @@ static void test_text_faces(void)
 }
 
 /* Two pages of texts as the report draws them, measured first: a wrapped
- * paragraph, a centred one, a table's cells under a scale, the same texts
- * again after it, a footer on each page.  share: the page draws with the
+ * paragraph, a centred one, a table's cells under a scale, a label
+ * under a second scale, a rotated axis title, the same texts again after
+ * them, a footer on each page.  share: the page draws with the
  * measurer's laid-out texts. */
 static void shared_pages(bool share, struct svgbuf *b)
 {
@@ -349,8 +350,12 @@ static void shared_pages(bool share, struct svgbuf *b)
 		vr_plot_text(cr, &vr_fonts_default, 9, false, 10, 10, VR_LEFT, VR_TOP, 200, texts[0]);
 		vr_plot_text(cr, &vr_fonts_default, 9, false, 150, 60, VR_CENTER, VR_TOP, 200, texts[0]);
 		cairo_save(cr);
-		cairo_scale(cr, 0.9, 0.9); /* a table shrunk to the column */
+		cairo_scale(cr, 0.875, 0.875); /* a table shrunk to the column (vr_plot_shrink's steps) */
 		vr_plot_text(cr, &vr_fonts_default, 9, true, 10, 130, VR_LEFT, VR_TOP, 0, texts[1]);
+		cairo_scale(cr, 0.875, 0.875); /* a schematic shrunk inside it */
+		vr_plot_text(cr, &vr_fonts_default, 9, false, 10, 170, VR_LEFT, VR_TOP, 0, "m₃ = 12 kg");
+		cairo_rotate(cr, -M_PI / 2); /* an axis title */
+		vr_plot_text(cr, &vr_fonts_default, 9, false, -250, 20, VR_CENTER, VR_TOP, 0, texts[1]);
 		cairo_restore(cr);
 		vr_plot_text(cr, &vr_fonts_default, 9, true, 10, 160, VR_LEFT, VR_TOP, 0, texts[1]);
 		vr_plot_text(cr, &vr_fonts_default, 9, false, 290, 280, VR_RIGHT, VR_TOP, 0, texts[2]);
@@ -365,7 +370,11 @@ static void shared_pages(bool share, struct svgbuf *b)
 /* Texts laid out once for the measurer and the pages: the same PDF, byte for
  * byte, as each laid out where it is drawn.  A cache whose layouts follow
  * the page's matrix lays them out again after the scaled table, and the
- * texts after it come out at 8.999989 pt. */
+ * texts after it come out at 8.999989 pt.  The cache's unscaled layouts
+ * drawn under the scales and the rotation are scaled by cairo, and every
+ * glyph must fall where Pango puts it at the scaled size: at the steps of
+ * vr_plot_shrink that size is a whole number of Pango units (at 0.9 Pango
+ * rounds 8.1 pt to 8.099609). */
 static void test_shared_layouts(void)
 {
 	struct svgbuf a = {0}, b = {0};
