@@ -29,6 +29,26 @@ if get_option('blas') == 'openblas'
 else
   blas_dep = dependency('blas')     # cblas_dgemm for the residual checks, same BLAS as LAPACK
 endif
+lapack_dep = declare_dependency(dependencies: [lapacke_dep, blas_dep])
+# 'static' (the default): the program itself carries LAPACKE and the LAPACK
+# that pkg-config's lapack names (the same alternatives' choice, as an
+# archive).  Shared, OpenBLAS's 14 000 symbol relocations are looked up on
+# every start: 7 ms, a third of a --check run.  The tests link the shared
+# libraries (a 28 MB link each would double the suite's build).  What the
+# program asks OpenBLAS by name (modal.c: its configuration, its threads)
+# stays in the program's dynamic symbols, where dlsym finds it.
+if get_option('blas') == 'static'
+  openblas_syms = ['openblas_get_config', 'openblas_get_num_threads', 'openblas_set_num_threads',
+    'blas_thread_shutdown_', 'blas_server_avail']
+  # libgfortran comes as an archive where libgfortran-12-dev is installed
+  # (and then needs libquadmath's), else shared: the same speed either way
+  lapack_prog_dep = declare_dependency(dependencies: [dependency('lapacke', static: true),
+      cc.find_library('quadmath', static: true, required: false)],
+    link_args: ['-Wl,-u,' + ',-u,'.join(openblas_syms),
+      '-Wl,--export-dynamic-symbol=' + ',--export-dynamic-symbol='.join(openblas_syms)])
+else
+  lapack_prog_dep = lapack_dep
+endif
 dl_dep = cc.find_library('dl', required: false)
 yaml_dep = dependency('yaml-0.1')
 cairo_dep = dependency('cairo')
@@ -62,8 +82,11 @@ input_lib = static_library('vrinput', files('src/schema.c', 'src/quantity.c', 's
   include_directories: inc, dependencies: [base_dep, yaml_dep])
 input_dep = declare_dependency(link_with: input_lib, dependencies: [base_dep, yaml_dep])
 
-solve_deps = [base_dep, lapacke_dep, blas_dep, dl_dep]
-assert(not cc.has_header('cairo.h', dependencies: [lapacke_dep, blas_dep]), 'the solver layer must not see Cairo')
+# the layers compile against LAPACKE's headers; each program links a LAPACK
+lapack_headers = [lapacke_dep.partial_dependency(compile_args: true, includes: true),
+  blas_dep.partial_dependency(compile_args: true, includes: true)]
+solve_deps = [base_dep, lapack_headers, dl_dep]
+assert(not cc.has_header('cairo.h', dependencies: lapack_headers), 'the solver layer must not see Cairo')
 solve_lib = static_library('vrsolve', files(
     'src/model.c', 'src/modal.c', 'src/response.c', 'src/sweep.c', 'src/critical.c', 'src/transient.c',
     'src/measures.c', 'src/reference.c', 'src/elements.c', 'src/cmodes.c'),
@@ -86,11 +109,12 @@ render_lib = static_library('vrrender', files('src/plot.c', 'src/figures.c', 'sr
 render_dep = declare_dependency(link_with: render_lib, dependencies: render_deps)
 
 # everything: the program, the fuzzer and the end-to-end tests
-core_dep = declare_dependency(dependencies: [pipeline_dep, render_dep])
+core_dep = declare_dependency(dependencies: [pipeline_dep, render_dep, lapack_dep])
 
 # fontconfig (already under Cairo and Pango): main asks it for a font before drawing
 fontconfig_dep = dependency('fontconfig')
-vibreport = executable('vibreport', 'src/main.c', 'src/printfext.c', dependencies: [core_dep, fontconfig_dep], install: true)
+vibreport = executable('vibreport', 'src/main.c', 'src/printfext.c',
+  dependencies: [pipeline_dep, render_dep, lapack_prog_dep, fontconfig_dep], install: true)
 install_subdir('templates', install_dir: get_option('datadir') / 'vibreport', strip_directory: false)
 install_man('docs/vibreport.1')
 # vibreport-case(5): the hand-written page with the key lists the parsers'

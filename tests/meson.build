@@ -6,7 +6,7 @@ test_env.set('LSAN_OPTIONS', 'suppressions=' + meson.current_source_dir() / 'lsa
 test_env.set('UBSAN_OPTIONS', 'halt_on_error=1:print_stacktrace=1')
 sanitized = get_option('b_sanitize') != 'none'
 
-test_numerics = executable('test-numerics', 'test-numerics.c', dependencies: solve_dep)
+test_numerics = executable('test-numerics', 'test-numerics.c', dependencies: [solve_dep, lapack_dep])
 test('numerics', test_numerics, suite: 'unit', env: test_env)
 
 test_case = executable('test-case', 'test-case.c', dependencies: core_dep)
@@ -52,7 +52,7 @@ test('full-disk', sh, suite: 'cli', env: test_env,
 test_analyses = executable('test-analyses', 'test-analyses.c', dependencies: core_dep)
 test('analyses', test_analyses, suite: 'unit', env: test_env)
 
-test_units = executable('test-units', 'test-units.c', dependencies: pipeline_dep)
+test_units = executable('test-units', 'test-units.c', dependencies: [pipeline_dep, lapack_dep])
 test('units', test_units, suite: 'unit', env: test_env)
 
 test_export = executable('test-export', 'test-export.c', dependencies: base_dep)

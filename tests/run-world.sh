@@ -286,6 +286,11 @@ if ldd "$prog" 2>/dev/null | grep -q libquadmath; then
 	grep -q "libquadmath.* to [^ ]*vibreport .*register_printf_type" "$tmp/bind" &&
 		! grep -q "libquadmath.* to [^ ]*libc\.so.*register_printf" "$tmp/bind" && ok ||
 		bad "libquadmath's printf handlers reach glibc: $(grep register_printf "$tmp/bind" | head -2)"
+elif nm "$prog" 2>/dev/null | grep -q ' quadmath_snprintf$'; then
+	# linked in (-Dblas=static): the refusals are the program's own, and no
+	# call to register a handler is left for glibc
+	nm -D "$prog" | grep -q ' T register_printf_type$' && ! nm -D "$prog" | grep -q ' U register_printf' && ok ||
+		bad "the program imports glibc's register_printf_*: $(nm -D "$prog" | grep register_printf | head -2)"
 fi
 
 echo "world: $pass passed, $fail failed"
