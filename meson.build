@@ -37,11 +37,18 @@ lapack_dep = declare_dependency(dependencies: [lapacke_dep, blas_dep])
 # libraries (a 28 MB link each would double the suite's build).  What the
 # program asks OpenBLAS by name (modal.c: its configuration, its threads)
 # stays in the program's dynamic symbols, where dlsym finds it.
-if get_option('blas') == 'static'
+# An archived LAPACK is Fortran: without the Fortran runtime to link
+# (libgfortran-12-dev, which make installs) the shared libraries it is.
+static_lapack = get_option('blas') == 'static'
+if static_lapack and not cc.find_library('gfortran', required: false).found()
+  warning('-Dblas=static needs libgfortran to link (libgfortran-12-dev): the shared LAPACK is linked')
+  static_lapack = false
+endif
+if static_lapack
   openblas_syms = ['openblas_get_config', 'openblas_get_num_threads', 'openblas_set_num_threads',
     'blas_thread_shutdown_', 'blas_server_avail']
-  # libgfortran comes as an archive where libgfortran-12-dev is installed
-  # (and then needs libquadmath's), else shared: the same speed either way
+  # libgfortran-12-dev gives libgfortran as an archive, which then needs
+  # libquadmath's
   lapack_prog_dep = declare_dependency(dependencies: [dependency('lapacke', static: true),
       cc.find_library('quadmath', static: true, required: false)],
     link_args: ['-Wl,-u,' + ',-u,'.join(openblas_syms),
