@@ -442,6 +442,47 @@ size_t vr_format_shortest(char *out, double v)
 	return (size_t)(o - out);
 }
 
+/* The exact binary value scaled by 10^prec and rounded half to even, as
+ * glibc's printf rounds: |d| = m 2^-sh with m < 2^53, and m 10^18 < 2^113
+ * fits the 128 bits. */
+__extension__ typedef unsigned __int128 vr_u128;
+
+size_t vr_format_fixed(char *out, double d, int prec)
+{
+	if (!(fabs(d) < 0x1p53) || prec < 0 || prec > 18)
+		return 0;
+	int e;
+	uint64_t m = (uint64_t)ldexp(frexp(fabs(d), &e), 53);
+	int sh = 53 - e; /* >= 0: |d| < 2^53 */
+	uint64_t p10 = 1;
+	for (int i = 0; i < prec; i++)
+		p10 *= 10;
+	vr_u128 n = (vr_u128)m * p10, q = 0;
+	if (sh == 0) {
+		q = n; /* an integer, 2^52 <= |d| < 2^53 */
+	} else if (sh < 128) {
+		q = n >> sh;
+		vr_u128 r = n - (q << sh), half = (vr_u128)1 << (sh - 1);
+		q += r > half || (r == half && (q & 1));
+	} /* else n < 2^113 < half: 0 */
+	char digits[48], *o = out;
+	int len = 0;
+	uint64_t ip = (uint64_t)(q / p10), fp = (uint64_t)(q % p10);
+	for (int i = 0; i < prec; i++, fp /= 10)
+		digits[len++] = (char)('0' + fp % 10);
+	if (prec)
+		digits[len++] = '.';
+	do
+		digits[len++] = (char)('0' + ip % 10);
+	while (ip /= 10);
+	if (signbit(d))
+		*o++ = '-';
+	while (len)
+		*o++ = digits[--len];
+	*o = 0;
+	return (size_t)(o - out);
+}
+
 void vr_format_json_string(FILE *f, const char *s)
 {
 	fputc('"', f);

@@ -50,6 +50,11 @@ void vr_format_subscript(char *buf, size_t size, const char *base, size_t k);
  * out needs 32 bytes.  Returns the length. */
 size_t vr_format_shortest(char *out, double v);
 
+/* d with prec (0 to 18) digits after the point, byte for byte as printf's
+ * "%.*f" writes it in the C locale; out needs 48 bytes.  Returns the
+ * length, or 0 where |d| >= 2^53 or d is not finite (printf's to write). */
+size_t vr_format_fixed(char *out, double d, int prec);
+
 /* s as a JSON string, quotes included: UTF-8 kept whole, controls as
  * \u00XX, a byte that is not UTF-8 as U+FFFD. */
 void vr_format_json_string(FILE *f, const char *s);

@@ -293,5 +293,10 @@ elif nm "$prog" 2>/dev/null | grep -q ' quadmath_snprintf$'; then
 		bad "the program imports glibc's register_printf_*: $(nm -D "$prog" | grep register_printf | head -2)"
 fi
 
+# Cairo's "%f" goes to the program's __snprintf_chk (src/printfext.c)
+LD_DEBUG=bindings "$prog" --version >/dev/null 2>"$tmp/bind"
+grep -q "libcairo\.so.* to [^ ]*vibreport .*__snprintf_chk" "$tmp/bind" && ok ||
+	bad "Cairo's snprintf reaches glibc directly: $(grep 'libcairo.*__snprintf_chk' "$tmp/bind" | head -1)"
+
 echo "world: $pass passed, $fail failed"
 [ "$fail" = 0 ]

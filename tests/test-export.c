@@ -1,6 +1,9 @@
 /* The number formatter of results.json and the CSVs: every double it writes
  * reads back (strtod) to the same bits, never with more digits than %.17g
- * needs, for random bit patterns and the edge cases of the format. */
+ * needs, for random bit patterns and the edge cases of the format.  And
+ * vr_format_fixed, the "%.*f" the program gives Cairo: byte for byte what
+ * glibc's printf writes, on random bit patterns, coordinates, exact ties
+ * and the range's ends. */
 #include <float.h>
 #include <math.h>
 #include <stdbool.h>
@@ -65,8 +68,62 @@ static void one(double v)
 	}
 }
 
+static int fixed_differ, fixed_tried;
+
+static void fixed(double v, int prec)
+{
+	char ours[48], glibc[64];
+	size_t len = vr_format_fixed(ours, v, prec);
+	if (!len)
+		return; /* outside the range: glibc's own */
+	fixed_tried++;
+	int n = snprintf(glibc, sizeof glibc, "%.*f", prec, v);
+	if ((size_t)n != len || strcmp(ours, glibc)) {
+		if (fixed_differ++ < 5)
+			fprintf(stderr, "%a with %d digits: %s, printf %s\n", v, prec, ours, glibc);
+	}
+}
+
+static void test_fixed(void)
+{
+	static const double ends[] = {
+		0, 0.5, 1.5, 2.5, 0.125, 0.0625, 1e-300, 5e-324, 0.1, 841.8898, 9007199254740991.0};
+	for (size_t i = 0; i < sizeof ends / sizeof ends[0]; i++)
+		for (int p = 0; p <= 18; p++) {
+			fixed(ends[i], p);
+			fixed(-ends[i], p);
+		}
+	for (int i = 0; i < 1000000; i++) {
+		uint64_t r = next();
+		int p = i % 3 ? (int)(next() % 19) : 6;
+		double v;
+		switch (i % 4) {
+		case 0: /* any bits */
+			memcpy(&v, &r, sizeof v);
+			break;
+		case 1: /* a PDF's coordinates, in 1/256 of a point (Cairo's fixed point) */
+			v = (double)(int64_t)(r % 400000 - 200000) / 256;
+			break;
+		case 2: /* halves at the last digit: ties to round */
+			v = ldexp((double)(r % 4096), -(int)(next() % 20));
+			break;
+		default: /* any magnitude below 2^53 */
+			v = ldexp((double)(r >> 11), (int)(next() % 130) - 120);
+		}
+		fixed(r & 1 ? -v : v, p);
+	}
+	char z[48];
+	CHECK(vr_format_fixed(z, 0x1p53, 6) == 0 && vr_format_fixed(z, NAN, 6) == 0 && vr_format_fixed(z, 1, 19) == 0,
+	      "2^53, NaN and 19 digits are left to printf");
+	CHECK(vr_format_fixed(z, -0.0, 2) == 5 && !strcmp(z, "-0.00"), "-0 keeps its sign, as printf's (%s)", z);
+	CHECK(vr_format_fixed(z, 2.5, 0) == 1 && !strcmp(z, "2"), "2.5 rounds to even: 2 (%s)", z);
+	CHECK(fixed_differ == 0 && fixed_tried > 800000, "%d of %d fixed-point numbers differ from printf's",
+	      fixed_differ, fixed_tried);
+}
+
 int main(void)
 {
+	test_fixed();
 	const double edge[] = {0.05,
 			       0.1,
 			       0.3,
