@@ -69,7 +69,7 @@ void vr_plot_prepare(cairo_t *cr);
 cairo_t *vr_plot_measurer(void);
 
 /* cr draws with the measurer's laid-out texts: a text measured or drawn on
- * either at an unscaled matrix is laid out once.  cr's surface must give
+ * either, at any matrix, is laid out once.  cr's surface must give
  * the measurer's font options (a PDF's or an SVG's), and both stay on one
  * thread; the texts live until both are destroyed. */
 void vr_plot_share_layouts(cairo_t *measurer, cairo_t *cr);
