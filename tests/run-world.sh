@@ -279,10 +279,11 @@ if [ "$sanitized" != sanitized ]; then
 	[ $code = 64 ] && ok || bad "ulimit -v 200000 --no-such-option: exit $code"
 fi
 
-# libquadmath's printf handlers are refused (src/printfext.c): its calls bind
-# to the executable, never to glibc, whose printf then stays on its fast path
+# what src/printfext.c takes over from glibc, as the dynamic linker binds it
+LD_DEBUG=bindings "$prog" --version >/dev/null 2>"$tmp/bind"
+# libquadmath's printf handlers are refused: its calls bind to the
+# executable, never to glibc, whose printf then stays on its fast path
 if ldd "$prog" 2>/dev/null | grep -q libquadmath; then
-	LD_DEBUG=bindings "$prog" --version >/dev/null 2>"$tmp/bind"
 	grep -q "libquadmath.* to [^ ]*vibreport .*register_printf_type" "$tmp/bind" &&
 		! grep -q "libquadmath.* to [^ ]*libc\.so.*register_printf" "$tmp/bind" && ok ||
 		bad "libquadmath's printf handlers reach glibc: $(grep register_printf "$tmp/bind" | head -2)"
@@ -293,8 +294,7 @@ elif nm "$prog" 2>/dev/null | grep -q ' quadmath_snprintf$'; then
 		bad "the program imports glibc's register_printf_*: $(nm -D "$prog" | grep register_printf | head -2)"
 fi
 
-# Cairo's "%f" goes to the program's __snprintf_chk (src/printfext.c)
-LD_DEBUG=bindings "$prog" --version >/dev/null 2>"$tmp/bind"
+# Cairo's "%f" goes to the program's __snprintf_chk
 grep -q "libcairo\.so.* to [^ ]*vibreport .*__snprintf_chk" "$tmp/bind" && ok ||
 	bad "Cairo's snprintf reaches glibc directly: $(grep 'libcairo.*__snprintf_chk' "$tmp/bind" | head -1)"
 
