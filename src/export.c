@@ -617,7 +617,7 @@ static bool csv_row(FILE *f, double x, const double *v, const double *w, const s
 	char buf[4096];
 	/* the grid is rpm or Hz back from rad/s: 15 digits give 12000, not
 	 * 12000.000000000002, and are exact for every grid a case can ask */
-	size_t len = vr_format_shortest(buf, isfinite(x) ? strtod((snprintf(buf, 32, "%.15g", x), buf), NULL) : x);
+	size_t len = vr_format_shortest(buf, vr_format_round_digits(x, 15));
 	bool finite = isfinite(x);
 	for (int part = 0; part < 2; part++) {
 		const double *a = part ? w : v;

@@ -6,6 +6,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const char *const subs[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
@@ -183,214 +184,188 @@ void vr_format_pow10(char *buf, size_t size, long e)
 
 /* ---- numbers ----------------------------------------------------------
  * glibc's printf("%.17g") costs about half a microsecond a number: more than
- * the eigen-solve once a model's CSVs hold 10^7 of them.  Grisu2 (Loitsch,
- * "Printing floating-point numbers quickly and accurately", PLDI 2010) gives
- * digits that always read back to the same double, almost always the
- * shortest such, in integer arithmetic against a table of 10^k; no C library
- * on Debian provides it. */
+ * the eigen-solve once a model's CSVs hold 10^7 of them.  Ryu (Adams, "Ryu:
+ * fast float-to-string conversion", PLDI 2018) gives the shortest digits
+ * that read back to the same double, the nearest of them to it (ties to
+ * even), in integer arithmetic against a table of powers of 5; no C library
+ * on Debian provides it.  This is the reference implementation's d2d. */
 
-struct diyfp {
-	uint64_t f;
-	int e;
-};
+__extension__ typedef unsigned __int128 vr_u128;
 
-/* 10^k for k = -348, -340, ..., 340: 64-bit normalised significand and
- * binary exponent, rounded to nearest (computed exactly with rationals) */
-static const struct diyfp cached_pow10[87] = {
-	{0xfa8fd5a0081c0288ull, -1220}, /* 10^-348 */
-	{0xbaaee17fa23ebf76ull, -1193}, /* 10^-340 */
-	{0x8b16fb203055ac76ull, -1166}, /* 10^-332 */
-	{0xcf42894a5dce35eaull, -1140}, /* 10^-324 */
-	{0x9a6bb0aa55653b2dull, -1113}, /* 10^-316 */
-	{0xe61acf033d1a45dfull, -1087}, /* 10^-308 */
-	{0xab70fe17c79ac6caull, -1060}, /* 10^-300 */
-	{0xff77b1fcbebcdc4full, -1034}, /* 10^-292 */
-	{0xbe5691ef416bd60cull, -1007}, /* 10^-284 */
-	{0x8dd01fad907ffc3cull, -980},	/* 10^-276 */
-	{0xd3515c2831559a83ull, -954},	/* 10^-268 */
-	{0x9d71ac8fada6c9b5ull, -927},	/* 10^-260 */
-	{0xea9c227723ee8bcbull, -901},	/* 10^-252 */
-	{0xaecc49914078536dull, -874},	/* 10^-244 */
-	{0x823c12795db6ce57ull, -847},	/* 10^-236 */
-	{0xc21094364dfb5637ull, -821},	/* 10^-228 */
-	{0x9096ea6f3848984full, -794},	/* 10^-220 */
-	{0xd77485cb25823ac7ull, -768},	/* 10^-212 */
-	{0xa086cfcd97bf97f4ull, -741},	/* 10^-204 */
-	{0xef340a98172aace5ull, -715},	/* 10^-196 */
-	{0xb23867fb2a35b28eull, -688},	/* 10^-188 */
-	{0x84c8d4dfd2c63f3bull, -661},	/* 10^-180 */
-	{0xc5dd44271ad3cdbaull, -635},	/* 10^-172 */
-	{0x936b9fcebb25c996ull, -608},	/* 10^-164 */
-	{0xdbac6c247d62a584ull, -582},	/* 10^-156 */
-	{0xa3ab66580d5fdaf6ull, -555},	/* 10^-148 */
-	{0xf3e2f893dec3f126ull, -529},	/* 10^-140 */
-	{0xb5b5ada8aaff80b8ull, -502},	/* 10^-132 */
-	{0x87625f056c7c4a8bull, -475},	/* 10^-124 */
-	{0xc9bcff6034c13053ull, -449},	/* 10^-116 */
-	{0x964e858c91ba2655ull, -422},	/* 10^-108 */
-	{0xdff9772470297ebdull, -396},	/* 10^-100 */
-	{0xa6dfbd9fb8e5b88full, -369},	/* 10^-92 */
-	{0xf8a95fcf88747d94ull, -343},	/* 10^-84 */
-	{0xb94470938fa89bcfull, -316},	/* 10^-76 */
-	{0x8a08f0f8bf0f156bull, -289},	/* 10^-68 */
-	{0xcdb02555653131b6ull, -263},	/* 10^-60 */
-	{0x993fe2c6d07b7facull, -236},	/* 10^-52 */
-	{0xe45c10c42a2b3b06ull, -210},	/* 10^-44 */
-	{0xaa242499697392d3ull, -183},	/* 10^-36 */
-	{0xfd87b5f28300ca0eull, -157},	/* 10^-28 */
-	{0xbce5086492111aebull, -130},	/* 10^-20 */
-	{0x8cbccc096f5088ccull, -103},	/* 10^-12 */
-	{0xd1b71758e219652cull, -77},	/* 10^-4 */
-	{0x9c40000000000000ull, -50},	/* 10^4 */
-	{0xe8d4a51000000000ull, -24},	/* 10^12 */
-	{0xad78ebc5ac620000ull, 3},	/* 10^20 */
-	{0x813f3978f8940984ull, 30},	/* 10^28 */
-	{0xc097ce7bc90715b3ull, 56},	/* 10^36 */
-	{0x8f7e32ce7bea5c70ull, 83},	/* 10^44 */
-	{0xd5d238a4abe98068ull, 109},	/* 10^52 */
-	{0x9f4f2726179a2245ull, 136},	/* 10^60 */
-	{0xed63a231d4c4fb27ull, 162},	/* 10^68 */
-	{0xb0de65388cc8ada8ull, 189},	/* 10^76 */
-	{0x83c7088e1aab65dbull, 216},	/* 10^84 */
-	{0xc45d1df942711d9aull, 242},	/* 10^92 */
-	{0x924d692ca61be758ull, 269},	/* 10^100 */
-	{0xda01ee641a708deaull, 295},	/* 10^108 */
-	{0xa26da3999aef774aull, 322},	/* 10^116 */
-	{0xf209787bb47d6b85ull, 348},	/* 10^124 */
-	{0xb454e4a179dd1877ull, 375},	/* 10^132 */
-	{0x865b86925b9bc5c2ull, 402},	/* 10^140 */
-	{0xc83553c5c8965d3dull, 428},	/* 10^148 */
-	{0x952ab45cfa97a0b3ull, 455},	/* 10^156 */
-	{0xde469fbd99a05fe3ull, 481},	/* 10^164 */
-	{0xa59bc234db398c25ull, 508},	/* 10^172 */
-	{0xf6c69a72a3989f5cull, 534},	/* 10^180 */
-	{0xb7dcbf5354e9beceull, 561},	/* 10^188 */
-	{0x88fcf317f22241e2ull, 588},	/* 10^196 */
-	{0xcc20ce9bd35c78a5ull, 614},	/* 10^204 */
-	{0x98165af37b2153dfull, 641},	/* 10^212 */
-	{0xe2a0b5dc971f303aull, 667},	/* 10^220 */
-	{0xa8d9d1535ce3b396ull, 694},	/* 10^228 */
-	{0xfb9b7cd9a4a7443cull, 720},	/* 10^236 */
-	{0xbb764c4ca7a44410ull, 747},	/* 10^244 */
-	{0x8bab8eefb6409c1aull, 774},	/* 10^252 */
-	{0xd01fef10a657842cull, 800},	/* 10^260 */
-	{0x9b10a4e5e9913129ull, 827},	/* 10^268 */
-	{0xe7109bfba19c0c9dull, 853},	/* 10^276 */
-	{0xac2820d9623bf429ull, 880},	/* 10^284 */
-	{0x80444b5e7aa7cf85ull, 907},	/* 10^292 */
-	{0xbf21e44003acdd2dull, 933},	/* 10^300 */
-	{0x8e679c2f5e44ff8full, 960},	/* 10^308 */
-	{0xd433179d9c8cb841ull, 986},	/* 10^316 */
-	{0x9e19db92b4e31ba9ull, 1013},	/* 10^324 */
-	{0xeb96bf6ebadf77d9ull, 1039},	/* 10^332 */
-	{0xaf87023b9bf0ee6bull, 1066},	/* 10^340 */
-};
+#include "format_pow5.h"
 
-static struct diyfp diy_mul(struct diyfp a, struct diyfp b)
+/* (m x mul) >> j, mul the 128 bits {low, high}, for 64 <= j < 192. */
+static uint64_t ryu_mul_shift(uint64_t m, const uint64_t *mul, int j)
 {
-	/* the upper 64 bits of the 128-bit product, rounded, from 32-bit halves */
-	const uint64_t m32 = 0xffffffffu;
-	uint64_t ah = a.f >> 32, al = a.f & m32, bh = b.f >> 32, bl = b.f & m32;
-	uint64_t hh = ah * bh, lh = al * bh, hl = ah * bl, ll = al * bl;
-	uint64_t mid = (ll >> 32) + (hl & m32) + (lh & m32) + (1ull << 31);
-	return (struct diyfp){hh + (hl >> 32) + (lh >> 32) + (mid >> 32), a.e + b.e + 64};
+	vr_u128 b0 = (vr_u128)m * mul[0], b2 = (vr_u128)m * mul[1];
+	return (uint64_t)(((b0 >> 64) + b2) >> (j - 64));
 }
 
-static struct diyfp diy_normalize(struct diyfp x)
+static unsigned ryu_pow5_factor(uint64_t v)
 {
-	int s = __builtin_clzll(x.f);
-	return (struct diyfp){x.f << s, x.e - s};
+	unsigned n = 0;
+	for (; v % 5 == 0; v /= 5)
+		n++;
+	return n;
 }
 
-static void grisu_round(char *buf, int len, uint64_t delta, uint64_t rest, uint64_t ten_kappa, uint64_t wp_w)
+/* ceil(log2(5^e)) (1 for e = 0), floor(log10(2^e)), floor(log10(5^e)), for
+ * the exponents a double has */
+static int ryu_pow5_bits(int e)
 {
-	while (rest < wp_w && delta - rest >= ten_kappa &&
-	       (rest + ten_kappa < wp_w || wp_w - rest > rest + ten_kappa - wp_w)) {
-		buf[len - 1]--;
-		rest += ten_kappa;
+	return (int)(((uint32_t)e * 1217359) >> 19) + 1;
+}
+
+static int ryu_log10_pow2(int e)
+{
+	return (int)(((uint32_t)e * 78913) >> 18);
+}
+
+static int ryu_log10_pow5(int e)
+{
+	return (int)(((uint32_t)e * 732923) >> 20);
+}
+
+/* The interval of decimals that read back to m2 2^e2 (as 4 m2 2^(e2 - 2)):
+ * its ends vm, vp and its point vr scaled to 10^*e10, and whether the
+ * parts dropped by the scaling were all zeros. */
+struct ryu_scaled {
+	uint64_t vr, vp, vm;
+	int e10;
+	bool vm_zeros, vr_zeros;
+};
+
+static struct ryu_scaled ryu_scale(uint64_t m2, int e2, unsigned mm_shift, bool accept)
+{
+	struct ryu_scaled s = {0};
+	uint64_t mv = 4 * m2;
+	const uint64_t *mul;
+	int shift;
+	if (e2 >= 0) {
+		int q = ryu_log10_pow2(e2) - (e2 > 3);
+		s.e10 = q;
+		mul = pow5_inv[q];
+		shift = -e2 + q + 124 + ryu_pow5_bits(q);
+	} else {
+		int q = ryu_log10_pow5(-e2) - (-e2 > 1), i = -e2 - q;
+		s.e10 = q + e2;
+		mul = pow5[i];
+		shift = q - (ryu_pow5_bits(i) - 125);
 	}
+	s.vr = ryu_mul_shift(mv, mul, shift);
+	s.vp = ryu_mul_shift(mv + 2, mul, shift);
+	s.vm = ryu_mul_shift(mv - 1 - mm_shift, mul, shift);
+	if (e2 >= 0) {
+		unsigned q = (unsigned)s.e10;
+		if (q <= 21) { /* only one of mv, mp, mm can be a multiple of 5 */
+			if (mv % 5 == 0)
+				s.vr_zeros = ryu_pow5_factor(mv) >= q;
+			else if (accept)
+				s.vm_zeros = ryu_pow5_factor(mv - 1 - mm_shift) >= q;
+			else
+				s.vp -= ryu_pow5_factor(mv + 2) >= q;
+		}
+	} else {
+		unsigned q = (unsigned)(s.e10 - e2);
+		if (q <= 1) { /* mv = 4 m2 has two zero bits at least */
+			s.vr_zeros = true;
+			if (accept)
+				s.vm_zeros = mm_shift == 1;
+			else
+				s.vp--;
+		} else if (q < 63) {
+			s.vr_zeros = (mv & ((1ull << q) - 1)) == 0;
+		}
+	}
+	return s;
+}
+
+/* The shortest in the interval: digits dropped while vp and vm still differ
+ * above them, vr rounded by what was dropped.  Returns the digits, their
+ * power of 10 in *e10. */
+static uint64_t ryu_shortest(struct ryu_scaled s, bool accept, int *e10)
+{
+	int removed = 0;
+	unsigned last = 0;
+	uint64_t out;
+	if (s.vm_zeros || s.vr_zeros) { /* rare: exact ties to mind */
+		for (; s.vp / 10 > s.vm / 10; removed++) {
+			s.vm_zeros &= s.vm % 10 == 0;
+			s.vr_zeros &= last == 0;
+			last = (unsigned)(s.vr % 10);
+			s.vr /= 10, s.vp /= 10, s.vm /= 10;
+		}
+		for (; s.vm_zeros && s.vm % 10 == 0; removed++) {
+			s.vr_zeros &= last == 0;
+			last = (unsigned)(s.vr % 10);
+			s.vr /= 10, s.vp /= 10, s.vm /= 10;
+		}
+		if (s.vr_zeros && last == 5 && s.vr % 2 == 0)
+			last = 4; /* exactly ...50...0: to even */
+		out = s.vr + ((s.vr == s.vm && (!accept || !s.vm_zeros)) || last >= 5);
+	} else {
+		bool up = false;
+		if (s.vp / 100 > s.vm / 100) { /* two at once, most of the time */
+			up = s.vr % 100 >= 50;
+			s.vr /= 100, s.vp /= 100, s.vm /= 100;
+			removed += 2;
+		}
+		for (; s.vp / 10 > s.vm / 10; removed++) {
+			up = s.vr % 10 >= 5;
+			s.vr /= 10, s.vp /= 10, s.vm /= 10;
+		}
+		out = s.vr + (s.vr == s.vm || up);
+	}
+	*e10 = s.e10 + removed;
+	return out;
 }
 
 /* The digits of v > 0 (finite) into buf, v = digits x 10^*K; returns their count. */
-static int grisu2(double v, char *buf, int *K)
+static int shortest_digits(double v, char *buf, int *K)
 {
-	static const uint64_t pow10[20] = {1ull,
-					   10ull,
-					   100ull,
-					   1000ull,
-					   10000ull,
-					   100000ull,
-					   1000000ull,
-					   10000000ull,
-					   100000000ull,
-					   1000000000ull,
-					   10000000000ull,
-					   100000000000ull,
-					   1000000000000ull,
-					   10000000000000ull,
-					   100000000000000ull,
-					   1000000000000000ull,
-					   10000000000000000ull,
-					   100000000000000000ull,
-					   1000000000000000000ull,
-					   10000000000000000000ull};
 	uint64_t bits;
 	memcpy(&bits, &v, sizeof bits);
 	uint64_t frac = bits & ((1ull << 52) - 1);
-	int bexp = (int)(bits >> 52 & 0x7ff);
-	struct diyfp w = bexp ? (struct diyfp){frac | 1ull << 52, bexp - 1075} : (struct diyfp){frac, -1074};
-	/* the boundaries halfway to the neighbouring doubles */
-	struct diyfp plus = diy_normalize((struct diyfp){(w.f << 1) + 1, w.e - 1});
-	struct diyfp minus = w.f == 1ull << 52 && bexp > 1 ? (struct diyfp){(w.f << 2) - 1, w.e - 2}
-							   : (struct diyfp){(w.f << 1) - 1, w.e - 1};
-	minus.f <<= minus.e - plus.e;
-	minus.e = plus.e;
-	/* a cached power bringing the exponent into [-60, -32] */
-	double dk = (-61 - plus.e) * 0.30102999566398114 + 347;
-	int k = (int)dk;
-	if (dk - k > 0)
-		k++;
-	unsigned index = (unsigned)((k >> 3) + 1);
-	*K = -(-348 + (int)index * 8);
-	struct diyfp c = cached_pow10[index];
-	struct diyfp W = diy_mul(diy_normalize(w), c), Wp = diy_mul(plus, c), Wm = diy_mul(minus, c);
-	Wm.f++;
-	Wp.f--;
-	uint64_t delta = Wp.f - Wm.f, wp_w = Wp.f - W.f;
-	int shift = -Wp.e;
-	uint64_t one = 1ull << shift;
-	uint32_t p1 = (uint32_t)(Wp.f >> shift);
-	uint64_t p2 = Wp.f & (one - 1);
-	int kappa = 10, len = 0;
-	while (kappa > 0 && pow10[kappa - 1] > p1)
-		kappa--;
-	while (kappa > 0) {
-		uint32_t d = (uint32_t)(p1 / pow10[kappa - 1]);
-		p1 %= (uint32_t)pow10[kappa - 1];
-		if (d || len)
-			buf[len++] = (char)('0' + d);
-		kappa--;
-		uint64_t rest = ((uint64_t)p1 << shift) + p2;
-		if (rest <= delta) {
-			*K += kappa;
-			grisu_round(buf, len, delta, rest, pow10[kappa] << shift, wp_w);
-			return len;
-		}
-	}
-	for (;;) {
-		p2 *= 10;
-		delta *= 10;
-		char d = (char)(p2 >> shift);
-		if (d || len)
-			buf[len++] = (char)('0' + d);
-		p2 &= one - 1;
-		kappa--;
-		if (p2 < delta) {
-			*K += kappa;
-			grisu_round(buf, len, delta, p2, one, -kappa < 20 ? wp_w * pow10[-kappa] : 0);
-			return len;
-		}
-	}
+	unsigned bexp = (unsigned)(bits >> 52 & 0x7ff);
+	/* two more bits, for the interval's ends */
+	int e2 = bexp ? (int)bexp - 1023 - 52 - 2 : 1 - 1023 - 52 - 2;
+	uint64_t m2 = bexp ? frac | 1ull << 52 : frac;
+	bool accept = (m2 & 1) == 0; /* an even mantissa owns its ties */
+	unsigned mm_shift = frac != 0 || bexp <= 1;
+	uint64_t d = ryu_shortest(ryu_scale(m2, e2, mm_shift, accept), accept, K);
+	static const uint64_t p10[18] = {1ull,
+					 10ull,
+					 100ull,
+					 1000ull,
+					 10000ull,
+					 100000ull,
+					 1000000ull,
+					 10000000ull,
+					 100000000ull,
+					 1000000000ull,
+					 10000000000ull,
+					 100000000000ull,
+					 1000000000000ull,
+					 10000000000000ull,
+					 100000000000000ull,
+					 1000000000000000ull,
+					 10000000000000000ull,
+					 100000000000000000ull};
+	int t = (64 - __builtin_clzll(d | 1)) * 1233 >> 12; /* log10 from log2: the count or one less */
+	int len = t + (t < 18 && d >= p10[t]);
+	/* two digits a step, in two independent halves */
+	static const char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+				    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+				    "8081828384858687888990919293949596979899";
+	uint32_t lo = (uint32_t)(d % 100000000), hi = (uint32_t)(d / 100000000);
+	char tmp[24];
+	for (int i = 0; i < 4; i++, lo /= 100)
+		memcpy(tmp + 22 - 2 * i, pairs + 2 * (lo % 100), 2);
+	for (int i = 4; i < 8; i++, hi /= 100)
+		memcpy(tmp + 22 - 2 * i, pairs + 2 * (hi % 100), 2);
+	tmp[7] = (char)('0' + hi % 10); /* the 17th: d < 10^17 */
+	memcpy(buf, tmp + 24 - len, (size_t)len);
+	return len;
 }
 
 size_t vr_format_shortest(char *out, double v)
@@ -406,8 +381,8 @@ size_t vr_format_shortest(char *out, double v)
 		*o++ = '-';
 		v = -v;
 	}
-	int K, len = grisu2(v, digits, &K), point = len + K; /* value = 0.digits x 10^point */
-	if (point > 0 && point <= 17) {			     /* 1234.5, 12000 */
+	int K, len = shortest_digits(v, digits, &K), point = len + K; /* value = 0.digits x 10^point */
+	if (point > 0 && point <= 17) {				      /* 1234.5, 12000 */
 		for (int i = 0; i < point; i++)
 			*o++ = i < len ? digits[i] : '0';
 		if (len > point) {
@@ -442,11 +417,37 @@ size_t vr_format_shortest(char *out, double v)
 	return (size_t)(o - out);
 }
 
+double vr_format_round_digits(double v, int sig)
+{
+	static const double p10[23] = {1e0,  1e1,  1e2,	 1e3,  1e4,  1e5,  1e6,	 1e7,  1e8,  1e9,  1e10, 1e11,
+				       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+	if (!isfinite(v) || v == 0)
+		return v;
+	char digits[24], buf[40];
+	int K, len = sig >= 1 && sig <= 15 ? shortest_digits(fabs(v), digits, &K) : 0;
+	if (len && len <= sig)
+		return v; /* v's own digits are fewer: the nearest sig digits are they */
+	/* the first sig, rounded by the rest, where no decimal of sig + 1 digits
+	 * can lie between v and its shortest digits (it would be shorter, or
+	 * nearer), but for a tie in those digits: v's exact value decides it */
+	bool tie = len && digits[sig] == '5';
+	for (int i = sig + 1; tie && i < len; i++)
+		tie = digits[i] == '0';
+	int e = K + len - sig;
+	if (len && !tie && e >= -22 && e <= 22) {
+		uint64_t m = 0; /* at most 10^15: a double, as is 10^|e|, so one rounding */
+		for (int i = 0; i < sig; i++)
+			m = m * 10 + (uint64_t)(digits[i] - '0');
+		m += digits[sig] >= '5';
+		return copysign(e < 0 ? (double)m / p10[-e] : (double)m * p10[e], v);
+	}
+	snprintf(buf, sizeof buf, "%.*g", sig, v);
+	return strtod(buf, NULL);
+}
+
 /* The exact binary value scaled by 10^prec and rounded half to even, as
  * glibc's printf rounds: |d| = m 2^-sh with m < 2^53, and m 10^18 < 2^113
  * fits the 128 bits. */
-__extension__ typedef unsigned __int128 vr_u128;
-
 size_t vr_format_fixed(char *out, double d, int prec)
 {
 	if (!(fabs(d) < 0x1p53) || prec < 0 || prec > 18)

@@ -50,6 +50,11 @@ void vr_format_subscript(char *buf, size_t size, const char *base, size_t k);
  * out needs 32 bytes.  Returns the length. */
 size_t vr_format_shortest(char *out, double v);
 
+/* v rounded to sig significant digits, the double that strtod reads from
+ * printf's "%.{sig}g" of v, without printf for sig up to 15; v itself when
+ * not finite or 0. */
+double vr_format_round_digits(double v, int sig);
+
 /* d with prec (0 to 18) digits after the point, byte for byte as printf's
  * "%.*f" writes it in the C locale; out needs 48 bytes.  Returns the
  * length, or 0 where |d| >= 2^53 or d is not finite (printf's to write). */

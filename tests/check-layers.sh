@@ -8,7 +8,7 @@ set -u
 src=$1
 layer_of() {
 	case $1 in
-	diag | format | cplx | units | jsonw) echo 0 ;;
+	diag | format | format_pow5 | cplx | units | jsonw) echo 0 ;;
 	case | casewalk | casebody | caseunits | caseexcite | caseanalysis | caseset | mtx | schema | prescan | quantity | starter | caseschema) echo 1 ;;
 	model | modal | response | sweep | critical | transient | measures | reference | elements | cmodes | refnote | results) echo 2 ;;
 	output | export | junit | batch) echo 3 ;;

@@ -57,6 +57,9 @@ test('units', test_units, suite: 'unit', env: test_env)
 
 test_export = executable('test-export', 'test-export.c', dependencies: base_dep)
 test('export-numbers', test_export, suite: 'unit', env: test_env, timeout: 120)
+# the powers of 5 vr_format_shortest multiplies by, as their generator makes them
+test('pow5-tables', find_program('python3'), suite: 'unit',
+  args: [files('gen-pow5.py'), '--check', meson.project_source_root() / 'src' / 'format_pow5.h'])
 
 test_scale = executable('test-scale', 'test-scale.c', dependencies: core_dep)
 test('scale', test_scale, suite: 'unit', env: test_env, timeout: 120)

@@ -26,10 +26,12 @@ static uint64_t next(void) /* splitmix64 */
 	return z ^ (z >> 31);
 }
 
-static size_t significant(const char *s) /* digits before the exponent, leading zeros not counted */
+/* digits before the exponent, leading zeros not counted, nor the trailing
+ * zeros that place a whole number's point (12000 has 2) */
+static size_t significant(const char *s)
 {
-	size_t n = 0;
-	bool lead = true;
+	size_t n = 0, zeros = 0;
+	bool lead = true, whole = !strpbrk(s, ".e");
 	for (; *s && *s != 'e'; s++) {
 		if (*s < '0' || *s > '9')
 			continue;
@@ -37,8 +39,9 @@ static size_t significant(const char *s) /* digits before the exponent, leading 
 			continue;
 		lead = false;
 		n++;
+		zeros = *s == '0' ? zeros + 1 : 0;
 	}
-	return n;
+	return whole ? n - zeros : n;
 }
 
 static int bad_round_trip, too_long, shortest, tried;
@@ -59,12 +62,22 @@ static void one(double v)
 	if (tried++ % 8)
 		return;
 	char g[40];
-	for (int p = 1; p <= 17; p++) {
-		snprintf(g, sizeof g, "%.*g", p, v);
-		if (strtod(g, NULL) == v) {
-			shortest += (size_t)p == significant(buf);
-			break;
-		}
+	int p = 0;
+	do
+		snprintf(g, sizeof g, "%.*g", ++p, v);
+	while (p < 17 && strtod(g, NULL) != v);
+	/* glibc's nearest p digits are the shortest that read back, but at a
+	 * power of 2, where the gap below is half the gap above, a p - 1 digit
+	 * decimal in the wider half can read back while the nearest does not */
+	size_t ours = significant(buf);
+	bool pow2 = v == ldexp(1, ilogb(v));
+	if ((size_t)p == ours) {
+		char a[40], b[40]; /* the same digits: ours the nearest too */
+		snprintf(a, sizeof a, "%.*e", p - 1, back);
+		snprintf(b, sizeof b, "%.*e", p - 1, strtod(g, NULL));
+		shortest += !strcmp(a, b);
+	} else {
+		shortest += ours < (size_t)p && pow2;
 	}
 }
 
@@ -121,9 +134,48 @@ static void test_fixed(void)
 	      fixed_differ, fixed_tried);
 }
 
+/* vr_format_round_digits against strtod of printf's "%.{sig}g". */
+static void test_round_digits(void)
+{
+	int differ = 0, n = 0;
+	for (int i = 0; i < 1000000; i++, n++) {
+		uint64_t r = next();
+		int sig = i % 8 ? 1 + (int)(next() % 15) : 15;
+		double v;
+		switch (i % 5) {
+		case 0: /* any bits */
+			memcpy(&v, &r, sizeof v);
+			break;
+		case 1: /* a speed grid in rpm, back from rad/s */
+			v = (double)(r % 200001) * 0.5 * (2 * M_PI / 60) * 60 / (2 * M_PI);
+			break;
+		case 2: /* sample times */
+			v = 2.5 * (double)(r % 40000) / 39999;
+			break;
+		case 3: /* ties at the digit after the last kept */
+			v = ldexp((double)(2 * (r % 5000) + 1), -(int)(next() % 12));
+			sig = 1 + (int)(next() % 4);
+			break;
+		default: /* any magnitude, and 16 or 17 digits, printf's */
+			v = ldexp((double)(r >> 11), (int)(next() % 2000) - 1000);
+			sig = 1 + (int)(next() % 17);
+		}
+		char g[40];
+		snprintf(g, sizeof g, "%.*g", sig, v);
+		double want = strtod(g, NULL), got = vr_format_round_digits(v, sig);
+		if (memcmp(&want, &got, sizeof got) && !(isnan(want) && isnan(got)) && differ++ < 5)
+			fprintf(stderr, "%a to %d digits: %.17g, printf's %.17g\n", v, sig, got, want);
+	}
+	CHECK(differ == 0, "%d of %d roundings to sig digits differ from printf's", differ, n);
+	CHECK(vr_format_round_digits(12000.000000000002, 15) == 12000, "12000.000000000002 is 12000 to 15 digits");
+	CHECK(vr_format_round_digits(0.125, 2) == 0.12 && vr_format_round_digits(0.375, 2) == 0.38,
+	      "a tie rounds to even, as printf's: 0.125 to 0.12, 0.375 to 0.38");
+}
+
 int main(void)
 {
 	test_fixed();
+	test_round_digits();
 	const double edge[] = {0.05,
 			       0.1,
 			       0.3,
@@ -194,6 +246,6 @@ int main(void)
 	CHECK(bad_round_trip == 0, "every number reads back to the same double (%d did not)", bad_round_trip);
 	CHECK(too_long == 0, "never more than 17 significant digits (%d had more)", too_long);
 	int sampled = (tried + 7) / 8;
-	CHECK(shortest >= sampled * 99 / 100, "the shortest form in %d of %d sampled cases", shortest, sampled);
+	CHECK(shortest == sampled, "the shortest and nearest form in %d of %d sampled cases", shortest, sampled);
 	return check_summary("export-numbers");
 }
