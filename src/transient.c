@@ -52,11 +52,39 @@ static struct mode_free mode_start(double l, double c, double qp0, double vp0, d
 	return m;
 }
 
-static double mode_free_at(const struct mode_free *m, double t)
+/* The mode's free part at t, given e1 = e^{r1 t} and e2 = e^{r2 t}. */
+static double mode_free_at(const struct mode_free *m, double t, double complex e1, double complex e2)
 {
 	if (m->repeated)
-		return creal((m->c1 + m->c2 * t) * cexp(m->r1 * t));
-	return creal(m->c1 * cexp(m->r1 * t) + m->c2 * cexp(m->r2 * t));
+		return creal((m->c1 + m->c2 * t) * e1);
+	return creal(m->c1 * e1 + m->c2 * e2);
+}
+
+/* The exponentials e^{rate t} of a history, sample after sample: e^{rate t}
+ * times e^{rate h}, a product where cexp at every sample was most of the
+ * closed form's time, and cexp itself every EXP_ANCHOR samples, so that no
+ * more than that many roundings (a few 1e-15 together) build up. */
+#define EXP_ANCHOR 16
+
+struct exps {
+	size_t n;
+	double complex *rate, *step, *now; /* n each */
+};
+
+static void exps_advance(struct exps *x, size_t i, double t, double h)
+{
+	if (i % EXP_ANCHOR == 0) {
+		for (size_t j = 0; j < x->n; j++)
+			x->now[j] = cexp(x->rate[j] * t);
+		if (i == 0)
+			for (size_t j = 0; j < x->n; j++)
+				x->step[j] = cexp(x->rate[j] * h);
+		return;
+	}
+	for (size_t j = 0; j < x->n; j++) { /* written out: C's complex product calls __muldc3 for infinities */
+		double a = creal(x->now[j]), b = cimag(x->now[j]), c = creal(x->step[j]), d = cimag(x->step[j]);
+		x->now[j] = CMPLX(a * c - b * d, a * d + b * c);
+	}
 }
 
 /* Forcing order o of a drive (0: the running speed's): its frequency and
@@ -421,25 +449,35 @@ static enum vr_status exact_run(size_t n, const double *M, const double *C, cons
 	size_t nm = modes->basis, no = dr ? dr->nh + 1 : 0, samples = tr->samples;
 	enum vr_status s = VR_OK;
 	struct mode_free *mf = calloc(nm, sizeof *mf);
-	double complex *P = calloc((no ? no : 1) * nm, sizeof *P), *e = calloc(no ? no : 1, sizeof *e);
+	double complex *P = calloc((no ? no : 1) * nm, sizeof *P);
+	/* the exponentials: e^{r1 t}, e^{r2 t} of each mode, then each order's e^{i w t} */
+	struct exps x = {.n = 2 * nm + no};
+	x.rate = calloc(3 * x.n, sizeof *x.rate);
 	double *q = malloc(nm * VR_BLOCK * sizeof *q), *xb = malloc(n * (VR_BLOCK + 1) * sizeof *xb);
-	if (!mf || !P || !e || !q || !xb) {
+	if (!mf || !P || !x.rate || !q || !xb) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto done;
 	}
 	if ((s = modal_start(n, M, C, modes, zeta, dr, start, P, mf, d)))
 		goto done;
+	x.step = x.rate + x.n;
+	x.now = x.step + x.n;
+	for (size_t k = 0; k < nm; k++)
+		x.rate[2 * k] = mf[k].r1, x.rate[2 * k + 1] = mf[k].r2;
+	for (size_t o = 0; o < no; o++)
+		x.rate[2 * nm + o] = CMPLX(0, o ? dr->hs[o - 1]->omega : dr->h->omega);
+	const double complex *e = x.now + 2 * nm;
+	double h = samples > 1 ? tr->duration / (double)(samples - 1) : 0;
 	for (size_t i0 = 0; i0 < samples; i0 += VR_BLOCK) {
 		size_t b = samples - i0 < VR_BLOCK ? samples - i0 : VR_BLOCK;
 		for (size_t i = 0; i < b; i++) {
 			double t = tr->duration * (double)(i0 + i) / (double)(samples - 1);
-			for (size_t o = 0; o < no; o++)
-				e[o] = cexp(CMPLX(0, (o ? dr->hs[o - 1]->omega : dr->h->omega) * t));
+			exps_advance(&x, i0 + i, t, h);
 			for (size_t k = 0; k < nm; k++) {
 				double qk = no ? cimag(P[k] * e[0]) : 0;
 				for (size_t o = 1; o < no; o++)
 					qk += cimag(P[o * nm + k] * e[o]);
-				q[i * nm + k] = qk + mode_free_at(&mf[k], t);
+				q[i * nm + k] = qk + mode_free_at(&mf[k], t, x.now[2 * k], x.now[2 * k + 1]);
 			}
 		}
 		cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)b, (int)nm, 1, modes->phi, (int)n,
@@ -451,7 +489,7 @@ static enum vr_status exact_run(size_t n, const double *M, const double *C, cons
 done:
 	free(mf);
 	free(P);
-	free(e);
+	free(x.rate);
 	free(q);
 	free(xb);
 	return s;
