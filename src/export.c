@@ -788,6 +788,7 @@ static void *rows_thread(void *arg)
 		pthread_cond_signal(&r->room);
 	}
 	pthread_mutex_unlock(&r->mu);
+	vr_out_flush(r->f); /* here, not when the analyses' thread closes it */
 	return NULL;
 }
 

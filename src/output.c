@@ -1,4 +1,5 @@
 /* output — temporary files, renamed together at the end. */
+#define _GNU_SOURCE /* sync_file_range */
 #include "output.h"
 
 #include <dirent.h>
@@ -276,8 +277,17 @@ static enum vr_status close_locked(struct vr_out *o, FILE *f, struct vr_diag *d)
 	return vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "closing a stream this output did not open");
 }
 
+void vr_out_flush(FILE *f)
+{
+	int err = errno;
+	if (!ferror(f) && !fflush(f))
+		sync_file_range(fileno(f), 0, 0, SYNC_FILE_RANGE_WRITE);
+	errno = err; /* a failed flush is ferror's, for vr_out_close to tell */
+}
+
 enum vr_status vr_out_close(struct vr_out *o, FILE *f, struct vr_diag *d)
 {
+	vr_out_flush(f); /* outside the lock: the other thread may open or close meanwhile */
 	pthread_mutex_lock(&o->mu);
 	enum vr_status s = close_locked(o, f, d);
 	pthread_mutex_unlock(&o->mu);

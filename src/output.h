@@ -28,8 +28,16 @@ enum vr_status vr_out_new(const char *dir, struct vr_out **out, struct vr_diag *
 enum vr_status vr_out_open(struct vr_out *o, const char *relpath, FILE **f, struct vr_diag *d);
 
 /* Flush and close f; VR_E_IO (with the path) if any write failed, e.g. on a
- * full disk. */
+ * full disk.  It starts the file's writeback, as vr_out_flush. */
 enum vr_status vr_out_close(struct vr_out *o, FILE *f, struct vr_diag *d);
+
+/* Write f's buffer and start the writeback of what it holds, without
+ * waiting for it: on ext4 a rename over an existing file first allocates
+ * and submits the new file's unwritten data, which at the commit took
+ * 4.5 ms for a paper case's 2.5 MB, on the one thread at the end of a run.
+ * The thread that finishes a file does it instead.  Errors stay in f, for
+ * vr_out_close. */
+void vr_out_flush(FILE *f);
 
 /* Close f and remove its temporary: the file will not be part of the output
  * (an analysis that was left out after it had started writing). */
