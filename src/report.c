@@ -500,13 +500,16 @@ struct figwork {
 	const struct vr_template *t;
 	const struct vr_results *r;
 	const struct vr_report_opts *o;
+	struct vr_out *out;  /* the figures' files are closed by the thread that drew them */
 	enum vr_status side; /* what o->side.run returned */
 	struct vr_diag sd;   /* and said */
 };
 
-static void figure_render(struct figjob *j, const struct vr_template *t, const struct vr_results *r,
-			  const struct vr_report_opts *o, cairo_t *measure)
+static void figure_render(struct figjob *j, const struct figwork *w, cairo_t *measure)
 {
+	const struct vr_template *t = w->t;
+	const struct vr_results *r = w->r;
+	const struct vr_report_opts *o = w->o;
 	cairo_t *cr = cairo_create(j->surf);
 	if (!j->png)
 		vr_plot_share_layouts(measure, cr); /* the tick labels and legends figures share */
@@ -533,6 +536,10 @@ static void figure_render(struct figjob *j, const struct vr_template *t, const s
 		j->s = surface_done(j->surf, cr, j->rel, &j->d);
 	}
 	j->surf = NULL;
+	/* here, so that its writeback starts on this thread (vr_out_flush) */
+	enum vr_status s = vr_out_close(w->out, j->f, j->s ? NULL : &j->d);
+	j->s = j->s ? j->s : s;
+	j->f = NULL;
 }
 
 /* Figures, on either thread: *measure is that thread's measurer, whose
@@ -544,7 +551,7 @@ static void figure_jobs(struct figwork *w, cairo_t **measure)
 		if (k > 0) {
 			if (!*measure)
 				*measure = vr_plot_measurer();
-			figure_render(&w->jobs[k - 1], w->t, w->r, w->o, *measure);
+			figure_render(&w->jobs[k - 1], w, *measure);
 		} else if (w->o->side.run) {
 			w->side = w->o->side.run(w->o->side.ctx, &w->sd);
 		}
@@ -603,7 +610,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 	cairo_t *cr = vr_plot_measurer(); /* to measure text before anything is drawn */
 	/* standalone figures on the second core while the PDF is laid out */
 	struct figjob jobs[2 * 16];
-	struct figwork work = {.jobs = jobs, .t = t, .r = r, .o = opts};
+	struct figwork work = {.jobs = jobs, .t = t, .r = r, .o = opts, .out = o};
 	atomic_init(&work.next, 0);
 	pthread_t worker;
 	bool threaded = false;
