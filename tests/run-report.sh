@@ -72,9 +72,12 @@ done
 # determinism: same inputs, same bytes; SOURCE_DATE_EPOCH is honoured
 "$prog" -q -f pdf,svg,png -o "$tmp/d1" "$root/cases/lathe-paper.yaml"
 "$prog" -q -f pdf,svg,png -o "$tmp/d2" "$root/cases/lathe-paper.yaml"
-for f in report.pdf figures/modes.svg figures/responses.svg figures/schematic.svg figures/exploded.png; do
+# every file: Cairo numbers an SVG's page by a process-wide counter, which
+# a figure thread that made its own surfaces left to the threads' timing
+for f in $(cd "$tmp/d1" && find . -type f | sort); do
 	cmp -s "$tmp/d1/$f" "$tmp/d2/$f" && ok || bad "not deterministic: $f"
 done
+[ "$(cd "$tmp/d1" && find . -type f | wc -l)" -ge 17 ] && ok || bad "fewer than the PDF and 8 figures twice"
 SOURCE_DATE_EPOCH=1700000000 "$prog" -q -f pdf -o "$tmp/d3" "$root/cases/lathe-paper.yaml"
 pdfinfo "$tmp/d3/report.pdf" | grep -q "CreationDate:.*2023" && ok || bad "SOURCE_DATE_EPOCH not used"
 pdftotext "$tmp/d3/report.pdf" - | grep -q "2023-11-14" && ok || bad "provenance date missing"
