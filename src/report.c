@@ -456,6 +456,13 @@ struct figjob {
 	FILE *f;
 	int frac;	    /* SVG: digits after the point of the number being written (-1: none) */
 	unsigned char prev; /* SVG: the last byte written */
+	/* SVG: Cairo's "surface<N>" ids, N counted across the process, renumbered
+	 * 1, 2, ... in the file: how much of "surface" was just read, the
+	 * number after it so far, and the numbers seen */
+	unsigned char sidm;
+	bool sidd;
+	unsigned long sid, sids[8];
+	size_t nsids;
 	char rel[128];
 	cairo_surface_t *surf;
 	double w, h, m, sc;
@@ -468,6 +475,21 @@ struct figjob {
  * figure's bytes.  The digits of a fraction are counted across the calls
  * (a number may straddle two); base64 has no '.', so embedded images pass
  * untouched. */
+/* The file's own number for Cairo's surface id j->sid, written at buf. */
+static size_t svg_surface_id(struct figjob *j, unsigned char *buf)
+{
+	size_t k = 0;
+	while (k < j->nsids && j->sids[k] != j->sid)
+		k++;
+	if (k == j->nsids && k < sizeof j->sids / sizeof j->sids[0])
+		j->sids[j->nsids++] = j->sid;
+	int len = snprintf((char *)buf, 24, "%lu", k < j->nsids ? (unsigned long)k + 1 : j->sid);
+	j->prev = buf[len - 1];
+	j->sid = 0;
+	j->sidd = false;
+	return (size_t)len;
+}
+
 static cairo_status_t svg_write_fn(void *closure, const unsigned char *data, unsigned int len)
 {
 	struct figjob *j = closure;
@@ -476,12 +498,21 @@ static cairo_status_t svg_write_fn(void *closure, const unsigned char *data, uns
 	for (unsigned int i = 0; i < len; i++) {
 		unsigned char ch = data[i];
 		bool digit = ch >= '0' && ch <= '9';
+		if (j->sidm == 7 && digit) { /* a surface's number: held back */
+			j->sid = j->sid * 10 + (unsigned long)(ch - '0');
+			j->sidd = true;
+			continue;
+		}
+		if (j->sidm == 7 && j->sidd)
+			n += svg_surface_id(j, buf + n);
+		/* no 's' inside "surface": a mismatch can only start it anew */
+		j->sidm = ch == (unsigned char)"surface"[j->sidm % 7] ? (unsigned char)(j->sidm % 7 + 1) : ch == 's';
 		if (j->frac >= 0 && digit && j->frac++ >= 2)
 			continue;
 		if (!digit)
 			j->frac = ch == '.' && j->prev >= '0' && j->prev <= '9' ? 0 : -1;
 		buf[n++] = j->prev = ch;
-		if (n == sizeof buf) {
+		if (n > sizeof buf - 32) { /* room for a surface number and a byte */
 			if (fwrite(buf, 1, n, j->f) != n)
 				return CAIRO_STATUS_WRITE_ERROR;
 			n = 0;
@@ -505,11 +536,30 @@ struct figwork {
 	struct vr_diag sd;   /* and said */
 };
 
+/* The figure's size and surface, on the thread that draws it: its height
+ * is measured with that thread's fonts while the PDF's thread goes on (the
+ * SVG's surface numbers, which Cairo counts across the process, are made
+ * the file's own by svg_write_fn). */
+static void figure_surface(struct figjob *j, const struct vr_template *t, const struct vr_results *r,
+			   const struct vr_report_opts *o, cairo_t *measure)
+{
+	j->w = t->pw - t->ml - t->mr;
+	j->h = j->fig->height(measure, &t->fonts, r, j->w) + 8;
+	j->m = 8;
+	j->sc = j->png ? o->dpi / 72 : 1;
+	if (j->png)
+		j->surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil((j->w + 2 * j->m) * j->sc),
+						     (int)ceil((j->h + 2 * j->m) * j->sc));
+	else
+		j->surf = cairo_svg_surface_create_for_stream(svg_write_fn, j, j->w + 2 * j->m, j->h + 2 * j->m);
+}
+
 static void figure_render(struct figjob *j, const struct figwork *w, cairo_t *measure)
 {
 	const struct vr_template *t = w->t;
 	const struct vr_results *r = w->r;
 	const struct vr_report_opts *o = w->o;
+	figure_surface(j, t, r, o, measure);
 	cairo_t *cr = cairo_create(j->surf);
 	if (!j->png)
 		vr_plot_share_layouts(measure, cr); /* the tick labels and legends figures share */
@@ -566,24 +616,10 @@ static void *figure_worker(void *arg)
 	return NULL;
 }
 
-static enum vr_status figure_open(struct vr_out *out, struct figjob *j, const struct vr_template *t,
-				  const struct vr_results *r, const struct vr_report_opts *o, cairo_t *measure,
-				  struct vr_diag *dg)
+static enum vr_status figure_open(struct vr_out *out, struct figjob *j, struct vr_diag *dg)
 {
-	j->w = t->pw - t->ml - t->mr;
-	j->h = j->fig->height(measure, &t->fonts, r, j->w) + 8;
-	j->m = 8;
-	j->sc = j->png ? o->dpi / 72 : 1;
 	snprintf(j->rel, sizeof j->rel, "figures/%s.%s", j->fig->name, j->png ? "png" : "svg");
-	enum vr_status s = vr_out_open(out, j->rel, &j->f, dg);
-	if (s)
-		return s;
-	if (j->png)
-		j->surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil((j->w + 2 * j->m) * j->sc),
-						     (int)ceil((j->h + 2 * j->m) * j->sc));
-	else
-		j->surf = cairo_svg_surface_create_for_stream(svg_write_fn, j, j->w + 2 * j->m, j->h + 2 * j->m);
-	return VR_OK;
+	return vr_out_open(out, j->rel, &j->f, dg);
 }
 
 /* The side work's warnings and error into dg, its error first. */
@@ -623,7 +659,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 				struct figjob *j = &jobs[work.n++];
 				j->fig = &vr_figures[i];
 				j->png = png;
-				if ((s = figure_open(o, j, t, r, opts, cr, dg)))
+				if ((s = figure_open(o, j, dg)))
 					goto done;
 			}
 	threaded = pthread_create(&worker, NULL, figure_worker, &work) == 0;

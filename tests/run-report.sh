@@ -78,6 +78,9 @@ for f in $(cd "$tmp/d1" && find . -type f | sort); do
 	cmp -s "$tmp/d1/$f" "$tmp/d2/$f" && ok || bad "not deterministic: $f"
 done
 [ "$(cd "$tmp/d1" && find . -type f | wc -l)" -ge 17 ] && ok || bad "fewer than the PDF and 8 figures twice"
+# and a figure's file is the same drawn alone as beside the others
+"$prog" -q -f svg --figures modes -o "$tmp/d4" "$root/cases/lathe-paper.yaml"
+cmp -s "$tmp/d1/figures/modes.svg" "$tmp/d4/figures/modes.svg" && ok || bad "modes.svg differs drawn alone"
 SOURCE_DATE_EPOCH=1700000000 "$prog" -q -f pdf -o "$tmp/d3" "$root/cases/lathe-paper.yaml"
 pdfinfo "$tmp/d3/report.pdf" | grep -q "CreationDate:.*2023" && ok || bad "SOURCE_DATE_EPOCH not used"
 pdftotext "$tmp/d3/report.pdf" - | grep -q "2023-11-14" && ok || bad "provenance date missing"
