@@ -1,6 +1,7 @@
 /* format — display numbers, SI prefixes, markup escaping, subscripts, and
  * the shortest round-trip writer; see format.h for the contract. */
 #include "format.h"
+#include "format_pow5.h"
 
 #include <math.h>
 #include <stdbool.h>
@@ -188,11 +189,10 @@ void vr_format_pow10(char *buf, size_t size, long e)
  * fast float-to-string conversion", PLDI 2018) gives the shortest digits
  * that read back to the same double, the nearest of them to it (ties to
  * even), in integer arithmetic against a table of powers of 5; no C library
- * on Debian provides it.  This is the reference implementation's d2d. */
+ * on Debian provides it.  This follows the reference implementation's d2d
+ * (github.com/ulfjack/ryu); tests/gen-pow5.py makes its tables. */
 
 __extension__ typedef unsigned __int128 vr_u128;
-
-#include "format_pow5.h"
 
 /* (m x mul) >> j, mul the 128 bits {low, high}, for 64 <= j < 192. */
 static uint64_t ryu_mul_shift(uint64_t m, const uint64_t *mul, int j)
@@ -226,9 +226,10 @@ static int ryu_log10_pow5(int e)
 	return (int)(((uint32_t)e * 732923) >> 20);
 }
 
-/* The interval of decimals that read back to m2 2^e2 (as 4 m2 2^(e2 - 2)):
- * its ends vm, vp and its point vr scaled to 10^*e10, and whether the
- * parts dropped by the scaling were all zeros. */
+/* The interval of decimals that read back to the double mv 2^e2 (mv = 4
+ * m2: two bits more, for the halfway points to its neighbours): its ends
+ * vm, vp and the value vr as integers times 10^e10, and whether what the
+ * scaling dropped of vm and vr was all zeros. */
 struct ryu_scaled {
 	uint64_t vr, vp, vm;
 	int e10;
@@ -244,12 +245,12 @@ static struct ryu_scaled ryu_scale(uint64_t m2, int e2, unsigned mm_shift, bool 
 	if (e2 >= 0) {
 		int q = ryu_log10_pow2(e2) - (e2 > 3);
 		s.e10 = q;
-		mul = pow5_inv[q];
+		mul = pow5_inv[q]; /* 2^(bits(5^q) - 1 + 125) / 5^q */
 		shift = -e2 + q + 124 + ryu_pow5_bits(q);
 	} else {
 		int q = ryu_log10_pow5(-e2) - (-e2 > 1), i = -e2 - q;
 		s.e10 = q + e2;
-		mul = pow5[i];
+		mul = pow5[i]; /* the top 125 bits of 5^i */
 		shift = q - (ryu_pow5_bits(i) - 125);
 	}
 	s.vr = ryu_mul_shift(mv, mul, shift);
@@ -330,8 +331,8 @@ static int shortest_digits(double v, char *buf, int *K)
 	/* two more bits, for the interval's ends */
 	int e2 = bexp ? (int)bexp - 1023 - 52 - 2 : 1 - 1023 - 52 - 2;
 	uint64_t m2 = bexp ? frac | 1ull << 52 : frac;
-	bool accept = (m2 & 1) == 0; /* an even mantissa owns its ties */
-	unsigned mm_shift = frac != 0 || bexp <= 1;
+	bool accept = (m2 & 1) == 0;		    /* an even mantissa owns its ties */
+	unsigned mm_shift = frac != 0 || bexp <= 1; /* 0: a power of 2, whose gap below is half */
 	uint64_t d = ryu_shortest(ryu_scale(m2, e2, mm_shift, accept), accept, K);
 	static const uint64_t p10[18] = {1ull,
 					 10ull,

@@ -3,6 +3,8 @@
  * PLDI 2018) for doubles, as {low, high} 64-bit halves:
  *   pow5_inv[q] = floor(2^(bitlength(5^q) - 1 + 125) / 5^q) + 1,
  *   pow5[i]     = the top 125 bits of 5^i (5^i itself when shorter). */
+#include <stdint.h>
+
 static const uint64_t pow5_inv[342][2] = {
 	{0x0000000000000001ull, 0x2000000000000000ull}, {0x999999999999999aull, 0x1999999999999999ull},
 	{0x47ae147ae147ae15ull, 0x147ae147ae147ae1ull}, {0x6c8b4395810624deull, 0x10624dd2f1a9fbe7ull},

@@ -26,6 +26,8 @@ def header():
     print(" * PLDI 2018) for doubles, as {low, high} 64-bit halves:")
     print(" *   pow5_inv[q] = floor(2^(bitlength(5^q) - 1 + 125) / 5^q) + 1,")
     print(" *   pow5[i]     = the top 125 bits of 5^i (5^i itself when shorter). */")
+    print("#include <stdint.h>")
+    print("")
     table("pow5_inv", [(1 << ((5**q).bit_length() - 1 + BITS)) // 5**q + 1 for q in range(342)])
     table("pow5", [5**i >> (5**i).bit_length() - BITS if (5**i).bit_length() >= BITS
                    else 5**i << BITS - (5**i).bit_length() for i in range(326)])
