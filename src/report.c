@@ -470,11 +470,6 @@ struct figjob {
 	enum vr_status s;
 };
 
-/* An SVG as cairo writes it, each number cut to two decimals: cairo
- * prints six (38.476562), where 0.01 pt is 3.5 um on paper; a third of a
- * figure's bytes.  The digits of a fraction are counted across the calls
- * (a number may straddle two); base64 has no '.', so embedded images pass
- * untouched. */
 /* The file's own number for Cairo's surface id j->sid, written at buf. */
 static size_t svg_surface_id(struct figjob *j, unsigned char *buf)
 {
@@ -490,6 +485,11 @@ static size_t svg_surface_id(struct figjob *j, unsigned char *buf)
 	return (size_t)len;
 }
 
+/* An SVG as cairo writes it, each number cut to two decimals: cairo
+ * prints six (38.476562), where 0.01 pt is 3.5 um on paper; a third of a
+ * figure's bytes.  The digits of a fraction are counted across the calls
+ * (a number may straddle two); base64 has no '.', so embedded images pass
+ * untouched.  Its surface ids are renumbered as the file's own. */
 static cairo_status_t svg_write_fn(void *closure, const unsigned char *data, unsigned int len)
 {
 	struct figjob *j = closure;
@@ -540,13 +540,12 @@ struct figwork {
  * is measured with that thread's fonts while the PDF's thread goes on (the
  * SVG's surface numbers, which Cairo counts across the process, are made
  * the file's own by svg_write_fn). */
-static void figure_surface(struct figjob *j, const struct vr_template *t, const struct vr_results *r,
-			   const struct vr_report_opts *o, cairo_t *measure)
+static void figure_surface(struct figjob *j, const struct figwork *w, cairo_t *measure)
 {
-	j->w = t->pw - t->ml - t->mr;
-	j->h = j->fig->height(measure, &t->fonts, r, j->w) + 8;
+	j->w = w->t->pw - w->t->ml - w->t->mr;
+	j->h = j->fig->height(measure, &w->t->fonts, w->r, j->w) + 8;
 	j->m = 8;
-	j->sc = j->png ? o->dpi / 72 : 1;
+	j->sc = j->png ? w->o->dpi / 72 : 1;
 	if (j->png)
 		j->surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil((j->w + 2 * j->m) * j->sc),
 						     (int)ceil((j->h + 2 * j->m) * j->sc));
@@ -559,7 +558,7 @@ static void figure_render(struct figjob *j, const struct figwork *w, cairo_t *me
 	const struct vr_template *t = w->t;
 	const struct vr_results *r = w->r;
 	const struct vr_report_opts *o = w->o;
-	figure_surface(j, t, r, o, measure);
+	figure_surface(j, w, measure);
 	cairo_t *cr = cairo_create(j->surf);
 	if (!j->png)
 		vr_plot_share_layouts(measure, cr); /* the tick labels and legends figures share */
