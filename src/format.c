@@ -194,6 +194,27 @@ void vr_format_pow10(char *buf, size_t size, long e)
 
 __extension__ typedef unsigned __int128 vr_u128;
 
+/* 10^0 to 10^18: the shortest digits' count, vr_format_fixed's scale */
+static const uint64_t pow10_u64[19] = {1ull,
+				       10ull,
+				       100ull,
+				       1000ull,
+				       10000ull,
+				       100000ull,
+				       1000000ull,
+				       10000000ull,
+				       100000000ull,
+				       1000000000ull,
+				       10000000000ull,
+				       100000000000ull,
+				       1000000000000ull,
+				       10000000000000ull,
+				       100000000000000ull,
+				       1000000000000000ull,
+				       10000000000000000ull,
+				       100000000000000000ull,
+				       1000000000000000000ull};
+
 /* (m x mul) >> j, mul the 128 bits {low, high}, for 64 <= j < 192. */
 static uint64_t ryu_mul_shift(uint64_t m, const uint64_t *mul, int j)
 {
@@ -334,26 +355,8 @@ static int shortest_digits(double v, char *buf, int *K)
 	bool accept = (m2 & 1) == 0;		    /* an even mantissa owns its ties */
 	unsigned mm_shift = frac != 0 || bexp <= 1; /* 0: a power of 2, whose gap below is half */
 	uint64_t d = ryu_shortest(ryu_scale(m2, e2, mm_shift, accept), accept, K);
-	static const uint64_t p10[18] = {1ull,
-					 10ull,
-					 100ull,
-					 1000ull,
-					 10000ull,
-					 100000ull,
-					 1000000ull,
-					 10000000ull,
-					 100000000ull,
-					 1000000000ull,
-					 10000000000ull,
-					 100000000000ull,
-					 1000000000000ull,
-					 10000000000000ull,
-					 100000000000000ull,
-					 1000000000000000ull,
-					 10000000000000000ull,
-					 100000000000000000ull};
 	int t = (64 - __builtin_clzll(d | 1)) * 1233 >> 12; /* log10 from log2: the count or one less */
-	int len = t + (t < 18 && d >= p10[t]);
+	int len = t + (t < 18 && d >= pow10_u64[t]);
 	/* two digits a step, in two independent halves */
 	static const char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
 				    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
@@ -456,9 +459,7 @@ size_t vr_format_fixed(char *out, double d, int prec)
 	int e;
 	uint64_t m = (uint64_t)ldexp(frexp(fabs(d), &e), 53);
 	int sh = 53 - e; /* >= 0: |d| < 2^53 */
-	uint64_t p10 = 1;
-	for (int i = 0; i < prec; i++)
-		p10 *= 10;
+	uint64_t p10 = pow10_u64[prec];
 	vr_u128 n = (vr_u128)m * p10, q = 0;
 	if (sh == 0) {
 		q = n; /* an integer, 2^52 <= |d| < 2^53 */
