@@ -68,17 +68,14 @@ static double mode_free_at(const struct mode_free *m, double t, double complex e
 
 struct exps {
 	size_t n;
-	double complex *rate, *step, *now; /* n each */
+	double complex *rate, *step, *now; /* n each; step = e^{rate h} */
 };
 
-static void exps_advance(struct exps *x, size_t i, double t, double h)
+static void exps_advance(struct exps *x, size_t i, double t)
 {
 	if (i % EXP_ANCHOR == 0) {
 		for (size_t j = 0; j < x->n; j++)
 			x->now[j] = cexp(x->rate[j] * t);
-		if (i == 0)
-			for (size_t j = 0; j < x->n; j++)
-				x->step[j] = cexp(x->rate[j] * h);
 		return;
 	}
 	for (size_t j = 0; j < x->n; j++) { /* written out: C's complex product calls __muldc3 for infinities */
@@ -466,13 +463,15 @@ static enum vr_status exact_run(size_t n, const double *M, const double *C, cons
 		x.rate[2 * k] = mf[k].r1, x.rate[2 * k + 1] = mf[k].r2;
 	for (size_t o = 0; o < no; o++)
 		x.rate[2 * nm + o] = CMPLX(0, o ? dr->hs[o - 1]->omega : dr->h->omega);
-	const double complex *e = x.now + 2 * nm;
 	double h = samples > 1 ? tr->duration / (double)(samples - 1) : 0;
+	for (size_t j = 0; j < x.n; j++)
+		x.step[j] = cexp(x.rate[j] * h);
+	const double complex *e = x.now + 2 * nm;
 	for (size_t i0 = 0; i0 < samples; i0 += VR_BLOCK) {
 		size_t b = samples - i0 < VR_BLOCK ? samples - i0 : VR_BLOCK;
 		for (size_t i = 0; i < b; i++) {
 			double t = tr->duration * (double)(i0 + i) / (double)(samples - 1);
-			exps_advance(&x, i0 + i, t, h);
+			exps_advance(&x, i0 + i, t);
 			for (size_t k = 0; k < nm; k++) {
 				double qk = no ? cimag(P[k] * e[0]) : 0;
 				for (size_t o = 1; o < no; o++)
