@@ -4,6 +4,10 @@
  * prints one line to stderr, floor's arguments:
  *   drawcount: PDF_TEXTS DISTINCT MEAN_BYTES VERTICES PAGES  SVG_TEXTS DISTINCT MEAN_BYTES VERTICES SURFACES
  * A vertex is a move_to, line_to or curve_to (a rectangle is four).
+ * With DRAWCOUNT_TEXTS=FILE it also writes each distinct layout drawn, in
+ * Pango's own serialization (text, attributes, font, width, wrap,
+ * alignment), with its kind and how often it was drawn, for floor's
+ * content mode: per layout a line "KIND COUNT BYTES", the bytes, "\n".
  * usage: LD_PRELOAD=build/tests/libdrawcount.so PROGRAM ...
  */
 #define _GNU_SOURCE
@@ -26,8 +30,17 @@ struct counts {
 	size_t nseen, capseen;
 };
 
+/* The distinct layouts drawn (DRAWCOUNT_TEXTS only). */
+struct drawn {
+	int kind;
+	unsigned long n;
+	GBytes *json;
+};
+
 static int kind_of_target(cairo_surface_t *t);
 static struct counts count[NKINDS];
+static struct drawn *drawn;
+static size_t ndrawn, capdrawn;
 static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER; /* the SVGs are drawn on a worker thread */
 
 static void add(cairo_t *cr, unsigned long vertices)
@@ -74,6 +87,30 @@ static void note_text(struct counts *c, const char *text)
 	c->seen[c->nseen++] = h;
 }
 
+/* One more drawing of layout on a surface of kind k (under the lock). */
+static void note_layout(int k, PangoLayout *layout)
+{
+	GBytes *json = pango_layout_serialize(layout, PANGO_LAYOUT_SERIALIZE_DEFAULT);
+	for (size_t i = 0; json && i < ndrawn; i++)
+		if (drawn[i].kind == k && g_bytes_equal(drawn[i].json, json)) {
+			drawn[i].n++;
+			g_bytes_unref(json);
+			return;
+		}
+	if (ndrawn == capdrawn) {
+		size_t cap = capdrawn ? 2 * capdrawn : 256;
+		struct drawn *p = realloc(drawn, cap * sizeof *p);
+		if (!p) {
+			g_bytes_unref(json);
+			return;
+		}
+		drawn = p;
+		capdrawn = cap;
+	}
+	if (json)
+		drawn[ndrawn++] = (struct drawn){k, 1, json};
+}
+
 /* The library's own function, found once (dlsym gives an object pointer:
  * POSIX's way to take it as a function pointer). */
 #define REAL(name)                                                                                                     \
@@ -90,6 +127,8 @@ void pango_cairo_show_layout(cairo_t *cr, PangoLayout *layout)
 	c->texts++;
 	c->bytes += text ? strlen(text) : 0;
 	note_text(c, text);
+	if (getenv("DRAWCOUNT_TEXTS"))
+		note_layout(kind_of_target(cairo_get_target(cr)), layout);
 	pthread_mutex_unlock(&lock);
 	real_pango_cairo_show_layout(cr, layout);
 }
@@ -149,8 +188,24 @@ cairo_surface_t *cairo_svg_surface_create(const char *path, double w, double h)
 	return real_cairo_svg_surface_create(path, w, h);
 }
 
+static void write_layouts(const char *path)
+{
+	FILE *f = fopen(path, "w");
+	for (size_t i = 0; f && i < ndrawn; i++) {
+		size_t len;
+		const void *data = g_bytes_get_data(drawn[i].json, &len);
+		fprintf(f, "%d %lu %zu\n", drawn[i].kind, drawn[i].n, len);
+		fwrite(data, 1, len, f);
+		fputc('\n', f);
+	}
+	if (!f || fclose(f))
+		fprintf(stderr, "drawcount: cannot write %s\n", path);
+}
+
 __attribute__((destructor)) static void report(void)
 {
+	if (getenv("DRAWCOUNT_TEXTS"))
+		write_layouts(getenv("DRAWCOUNT_TEXTS"));
 	/* the floor's arguments, in its order */
 	fprintf(stderr, "drawcount: %lu %zu %lu %lu %lu  %lu %zu %lu %lu %lu\n", count[PDF].texts, count[PDF].nseen,
 		count[PDF].texts ? count[PDF].bytes / count[PDF].texts : 0, count[PDF].vertices, count[PDF].pages,

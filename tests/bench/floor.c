@@ -8,7 +8,13 @@
  * font map, one laid-out PangoLayout per distinct text reused for every
  * drawing of it, polylines of 64 vertices stroked at once.  The PDF and the
  * SVGs are drawn on two threads, as vibreport draws them.
- * usage: floor OUT PDF_TEXTS DISTINCT MEAN_BYTES VERTICES PAGES SVG_TEXTS DISTINCT MEAN_BYTES VERTICES SURFACES
+ *
+ * Given TEXTS (drawcount's DRAWCOUNT_TEXTS file), the texts are instead the
+ * run's own layouts, deserialized (text, markup's attributes, font, width,
+ * wrap, alignment) in a context at 72 dpi without hinted metrics, as
+ * vibreport lays them out, each drawn as often as the run drew it: the same
+ * content, with the fonts, wrapped paragraphs and markup it costs Pango.
+ * usage: floor OUT PDF_TEXTS DISTINCT MEAN_BYTES VERTICES PAGES SVG_TEXTS DISTINCT MEAN_BYTES VERTICES SURFACES [TEXTS]
  */
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -24,6 +30,8 @@ struct job {
 	const char *out;
 	bool pdf;
 	unsigned long texts, distinct, bytes, vertices, surfaces; /* surfaces: pages for the PDF */
+	const char *texts_file;					  /* NULL: synthetic texts */
+	unsigned long *order;					  /* content mode: the layout of each drawing */
 };
 
 /* Distinct text i, about bytes long: words and numbers as a report has. */
@@ -42,7 +50,8 @@ static void draw_share(cairo_t *cr, PangoLayout **lay, const struct job *j, unsi
 	unsigned long verts = j->vertices / j->surfaces + (page < j->vertices % j->surfaces);
 	for (unsigned long t = 0; t < texts; t++) {
 		cairo_move_to(cr, 40 + (double)(t % 4) * 120, 40 + (double)(t / 4 % 60) * 12);
-		pango_cairo_show_layout(cr, lay[(page * 131 + t) % j->distinct]);
+		size_t k = j->order ? j->order[page * (j->texts / j->surfaces) + t] : (page * 131 + t) % j->distinct;
+		pango_cairo_show_layout(cr, lay[k]);
 	}
 	cairo_new_path(cr);
 	cairo_set_line_width(cr, 0.8);
@@ -57,18 +66,73 @@ static void draw_share(cairo_t *cr, PangoLayout **lay, const struct job *j, unsi
 	}
 }
 
+/* The run's layouts of this job's kind from j->texts_file, j->distinct of
+ * them, and j->order: layout i as often as the run drew it, in turn, the
+ * pages taking equal shares (j->texts, cut to a multiple of the pages). */
+static PangoLayout **read_layouts(struct job *j, PangoContext *ctx)
+{
+	FILE *f = fopen(j->texts_file, "r");
+	PangoLayout **lay = NULL;
+	unsigned long *times = NULL, nl = 0, total = 0;
+	int kind;
+	unsigned long n;
+	size_t len;
+	while (f && fscanf(f, "%d %lu %zu", &kind, &n, &len) == 3 && fgetc(f) == '\n') {
+		char *json = malloc(len);
+		if (!json || fread(json, 1, len, f) != len)
+			break;
+		GBytes *b = g_bytes_new_take(json, len);
+		PangoLayout *l = kind == (j->pdf ? 0 : 1) ? pango_layout_deserialize(ctx, b, 0, NULL) : NULL;
+		g_bytes_unref(b);
+		if (!l)
+			continue;
+		PangoLayout **nlay = realloc(lay, (nl + 1) * sizeof *lay);
+		lay = nlay ? nlay : lay;
+		unsigned long *ntimes = nlay ? realloc(times, (nl + 1) * sizeof *times) : NULL;
+		times = ntimes ? ntimes : times;
+		if (!ntimes) {
+			g_object_unref(l);
+			break;
+		}
+		lay[nl] = l;
+		times[nl++] = n;
+		total += n;
+	}
+	if (f)
+		fclose(f);
+	j->texts = total - total % j->surfaces; /* whole shares: at most a page's worth fewer */
+	j->distinct = nl;
+	j->order = malloc((total ? total : 1) * sizeof *j->order);
+	for (unsigned long i = 0, at = 0; j->order && i < nl; i++)
+		for (unsigned long r = 0; r < times[i]; r++)
+			j->order[at++] = i;
+	free(times);
+	return lay;
+}
+
 static void *run(void *arg)
 {
-	const struct job *j = arg;
+	struct job *j = arg;
 	if (!j->texts && !j->vertices)
 		return NULL;
 	PangoFontMap *fm = pango_cairo_font_map_new();
 	PangoContext *ctx = pango_font_map_create_context(fm);
 	PangoFontDescription *fd = pango_font_description_from_string("DejaVu Sans 9");
+	PangoLayout **lay = NULL;
+	if (j->texts_file) { /* as vibreport's contexts are set up */
+		cairo_font_options_t *fo = cairo_font_options_create();
+		cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+		cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+		pango_cairo_context_set_font_options(ctx, fo);
+		cairo_font_options_destroy(fo);
+		pango_cairo_context_set_resolution(ctx, 72);
+		lay = read_layouts(j, ctx);
+	}
 	unsigned long nd = j->distinct ? j->distinct : 1;
-	PangoLayout **lay = calloc(nd, sizeof *lay);
 	char buf[512], path[4096];
-	for (unsigned long i = 0; lay && i < nd; i++) {
+	if (!j->texts_file)
+		lay = calloc(nd, sizeof *lay);
+	for (unsigned long i = 0; lay && !j->texts_file && i < nd; i++) {
 		lay[i] = pango_layout_new(ctx);
 		pango_layout_set_font_description(lay[i], fd);
 		text_of(i, j->bytes, buf, sizeof buf);
@@ -102,6 +166,7 @@ static void *run(void *arg)
 	for (unsigned long i = 0; lay && i < nd; i++)
 		g_object_unref(lay[i]);
 	free(lay);
+	free(j->order);
 	pango_font_description_free(fd);
 	g_object_unref(ctx);
 	g_object_unref(fm);
@@ -110,9 +175,9 @@ static void *run(void *arg)
 
 int main(int argc, char **argv)
 {
-	if (argc != 12) {
+	if (argc != 12 && argc != 13) {
 		fprintf(stderr, "usage: floor OUT PDF_TEXTS DISTINCT MEAN_BYTES VERTICES PAGES SVG_TEXTS DISTINCT "
-				"MEAN_BYTES VERTICES SURFACES\n");
+				"MEAN_BYTES VERTICES SURFACES [TEXTS]\n");
 		return 64;
 	}
 	unsigned long v[10];
@@ -122,8 +187,9 @@ int main(int argc, char **argv)
 	snprintf(figs, sizeof figs, "%s/figures", argv[1]);
 	mkdir(argv[1], 0777);
 	mkdir(figs, 0777);
-	struct job pdf = {argv[1], true, v[0], v[1], v[2], v[3], v[4]};
-	struct job svg = {argv[1], false, v[5], v[6], v[7], v[8], v[9]};
+	const char *texts = argc == 13 ? argv[12] : NULL;
+	struct job pdf = {argv[1], true, v[0], v[1], v[2], v[3], v[4], texts, NULL};
+	struct job svg = {argv[1], false, v[5], v[6], v[7], v[8], v[9], texts, NULL};
 	pthread_t t;
 	if (pthread_create(&t, NULL, run, &svg))
 		return 70;

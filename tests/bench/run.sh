@@ -2,8 +2,10 @@
 # Benchmark (not a test): medians over repeated runs of
 #   1. the paper case's full default run (PDF, SVG, JSON, CSV), against the
 #      floor (tests/bench/floor.c: Pango and Cairo drawing as many texts and
-#      vertices as the run draws, counted by tests/bench/drawcount.c) and the
-#      equivalent Python/matplotlib script when python3-matplotlib is there;
+#      vertices as the run draws, counted by tests/bench/drawcount.c: the
+#      run's own texts, and synthetic ones) and the equivalent
+#      Python/matplotlib script when python3-matplotlib is there; its CPU
+#      time against its wall time, and on one core;
 #   2. chains and FE-like models of n = 500, 2000, 5000 DOF: the solve against
 #      a bare LAPACKE_dsygvd on the same matrices and BLAS (bench-solve), and
 #      the full default run with its stage times and peak memory (--timings);
@@ -27,6 +29,15 @@ time_ms() { # runs command... -> median wall milliseconds
 		echo $(( (e - s) / 1000 ))
 	done | median | awk '{printf "%.1f", $1 / 1000}'
 }
+cpu_wall() { # runs command... -> mean CPU (user + system) and wall milliseconds a run
+	n=$1
+	shift
+	s=$(date +%s%N)
+	cpu=$( (for i in $(seq "$n"); do "$@" >/dev/null 2>&1; done; times) | tail -1 |
+		awk '{t = 0; for (i = 1; i <= 2; i++) {split($i, p, /[ms]/); t += p[1] * 60 + p[2]}; print t}')
+	e=$(date +%s%N)
+	echo "$cpu $s $e $n" | awk '{printf "%.1f %.1f", $1 * 1000 / $4, ($3 - $2) / 1e6 / $4}'
+}
 echo "machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GB", $2 / 1048576}' /proc/meminfo), $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
 "$prog" --version | head -2
 
@@ -36,14 +47,23 @@ case=cases/lathe-paper.yaml
 c=$(time_ms "${RUNS:-11}" "$prog" -q -o "$tmp/c" "$case")
 echo "vibreport full default run ($case): median $c ms"
 # the floor: Pango and Cairo alone drawing as much as the run draws
-# (counted by the drawcount shim), with a layout per distinct text
+# (counted by the drawcount shim), with a layout per distinct text: the
+# run's own layouts (drawcount writes them), and synthetic texts
 shim=$(realpath "$build/tests/libdrawcount.so")
-set -- $(LD_PRELOAD=$shim "$prog" -q -o "$tmp/count" "$case" 2>&1 | sed -n 's/^drawcount: //p')
+set -- $(DRAWCOUNT_TEXTS="$tmp/texts" LD_PRELOAD=$shim "$prog" -q -o "$tmp/count" "$case" 2>&1 | sed -n 's/^drawcount: //p')
 echo "drawn: PDF $1 texts ($2 distinct, $3 bytes on average), $4 vertices, $5 pages; SVG $6 texts ($7 distinct), $9 vertices, ${10} files"
-"$build/tests/floor" "$tmp/floor-warm" "$@"
+"$build/tests/floor" "$tmp/floor-warm" "$@" "$tmp/texts"
+fc=$(time_ms "${RUNS:-11}" "$build/tests/floor" "$tmp/floor" "$@" "$tmp/texts")
 fl=$(time_ms "${RUNS:-11}" "$build/tests/floor" "$tmp/floor" "$@")
-echo "floor (tests/bench/floor.c, the same drawing): median $fl ms"
-echo "$c $fl" | awk '{printf "vibreport / floor: %.2fx (target <= 1.3x)\n", $1 / $2}'
+echo "floor (tests/bench/floor.c), the run's own texts (their fonts, markup, wrapped paragraphs): median $fc ms"
+echo "floor, synthetic texts (as many, one font, one line of the mean length each): median $fl ms"
+echo "$c $fc $fl" | awk '{printf "vibreport / floor: %.2fx (target <= 1.3x); against the synthetic floor %.2fx\n", $1 / $2, $1 / $3}'
+# CPU against wall time, and the same run on one core: the same work, so
+# what two cores add beyond it is all there is to spin
+cw=$(cpu_wall "${RUNS:-11}" "$prog" -q -o "$tmp/c" "$case")
+c1=$(cpu_wall "${RUNS:-11}" taskset -c 0 "$prog" -q -o "$tmp/c" "$case")
+fw=$(cpu_wall "${RUNS:-11}" "$build/tests/floor" "$tmp/floor" "$@" "$tmp/texts")
+echo "$cw $c1 $fw" | awk '{printf "CPU: vibreport %.1f ms on %.1f ms wall, %.2fx (target <= 1.15x); on one core %.1f ms; the floor %.2fx\n", $1, $2, $1 / $2, $3, $5 / $6}'
 if /usr/bin/python3 -c 'import matplotlib, scipy, yaml' 2>/dev/null; then
 	p=$(time_ms 5 /usr/bin/python3 tests/bench/lathe_matplotlib.py "$case" "$tmp/py")
 	echo "python3/matplotlib equivalent: median $p ms"
