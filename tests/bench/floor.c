@@ -100,7 +100,8 @@ static PangoLayout **read_layouts(struct job *j, PangoContext *ctx)
 	}
 	if (f)
 		fclose(f);
-	j->texts = total - total % j->surfaces; /* whole shares: at most a page's worth fewer */
+	unsigned long pages = j->surfaces ? j->surfaces : 1;
+	j->texts = total - total % pages; /* whole shares: at most a page's worth fewer */
 	j->distinct = nl;
 	j->order = malloc((total ? total : 1) * sizeof *j->order);
 	for (unsigned long i = 0, at = 0; j->order && i < nl; i++)
