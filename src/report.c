@@ -446,10 +446,9 @@ static enum vr_status write_pdf(struct vr_out *out, struct vr_doc *d, const stru
 	return s ? s : s2;
 }
 
-/* A standalone figure file.  The main thread opens the file and creates the
- * surface (cairo numbers surfaces from a global counter that SVG output
- * shows, so creation order must not depend on thread timing); the worker
- * draws and finishes it. */
+/* A standalone figure file.  The main thread opens the file (every file
+ * of the output exists before any is drawn); the thread that takes the job
+ * sizes, draws, finishes and closes it. */
 struct figjob {
 	const struct vr_figure *fig;
 	bool png;
@@ -464,7 +463,6 @@ struct figjob {
 	unsigned long sid, sids[8];
 	size_t nsids;
 	char rel[128];
-	cairo_surface_t *surf;
 	double w, h, m, sc;
 	struct vr_diag d;
 	enum vr_status s;
@@ -540,17 +538,16 @@ struct figwork {
  * is measured with that thread's fonts while the PDF's thread goes on (the
  * SVG's surface numbers, which Cairo counts across the process, are made
  * the file's own by svg_write_fn). */
-static void figure_surface(struct figjob *j, const struct figwork *w, cairo_t *measure)
+static cairo_surface_t *figure_surface(struct figjob *j, const struct figwork *w, cairo_t *measure)
 {
 	j->w = w->t->pw - w->t->ml - w->t->mr;
 	j->h = j->fig->height(measure, &w->t->fonts, w->r, j->w) + 8;
 	j->m = 8;
 	j->sc = j->png ? w->o->dpi / 72 : 1;
 	if (j->png)
-		j->surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil((j->w + 2 * j->m) * j->sc),
-						     (int)ceil((j->h + 2 * j->m) * j->sc));
-	else
-		j->surf = cairo_svg_surface_create_for_stream(svg_write_fn, j, j->w + 2 * j->m, j->h + 2 * j->m);
+		return cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil((j->w + 2 * j->m) * j->sc),
+						  (int)ceil((j->h + 2 * j->m) * j->sc));
+	return cairo_svg_surface_create_for_stream(svg_write_fn, j, j->w + 2 * j->m, j->h + 2 * j->m);
 }
 
 static void figure_render(struct figjob *j, const struct figwork *w, cairo_t *measure)
@@ -558,8 +555,8 @@ static void figure_render(struct figjob *j, const struct figwork *w, cairo_t *me
 	const struct vr_template *t = w->t;
 	const struct vr_results *r = w->r;
 	const struct vr_report_opts *o = w->o;
-	figure_surface(j, w, measure);
-	cairo_t *cr = cairo_create(j->surf);
+	cairo_surface_t *surf = figure_surface(j, w, measure);
+	cairo_t *cr = cairo_create(surf);
 	if (!j->png)
 		vr_plot_share_layouts(measure, cr); /* the tick labels and legends figures share */
 	cairo_scale(cr, j->sc, j->sc);
@@ -573,18 +570,17 @@ static void figure_render(struct figjob *j, const struct figwork *w, cairo_t *me
 	j->fig->draw(cr, r, &fo, j->w, j->h);
 	cairo_status_t st = cairo_status(cr);
 	if (j->png && st == CAIRO_STATUS_SUCCESS) {
-		cairo_surface_flush(j->surf);
-		st = cairo_surface_write_to_png_stream(j->surf, write_fn, j->f);
+		cairo_surface_flush(surf);
+		st = cairo_surface_write_to_png_stream(surf, write_fn, j->f);
 	}
 	if (st != CAIRO_STATUS_SUCCESS) {
 		cairo_destroy(cr);
-		cairo_surface_destroy(j->surf);
+		cairo_surface_destroy(surf);
 		j->s = vr_fail(&j->d, st == CAIRO_STATUS_WRITE_ERROR ? VR_E_IO : VR_E_INTERNAL, j->rel, 0, 0,
 			       "cairo: %s", cairo_status_to_string(st));
 	} else {
-		j->s = surface_done(j->surf, cr, j->rel, &j->d);
+		j->s = surface_done(surf, cr, j->rel, &j->d);
 	}
-	j->surf = NULL;
 	/* here, so that its writeback starts on this thread (vr_out_flush) */
 	enum vr_status s = vr_out_close(w->out, j->f, j->s ? NULL : &j->d);
 	j->s = j->s ? j->s : s;
@@ -685,8 +681,6 @@ done:
 	side_done(&work, &s, dg);
 	for (size_t i = 0; i < work.n; i++) {
 		struct figjob *j = &jobs[i];
-		if (j->surf) /* never drawn: an earlier step failed */
-			cairo_surface_destroy(j->surf);
 		if (!s && j->s)
 			s = vr_fail(dg, j->s, j->d.file, j->d.line, j->d.col, "%s", j->d.msg);
 		if (j->f) {
