@@ -30,17 +30,13 @@ struct counts {
 	size_t nseen, capseen;
 };
 
-/* The distinct layouts drawn (DRAWCOUNT_TEXTS only). */
-struct drawn {
-	int kind;
-	unsigned long n;
-	GBytes *json;
-};
-
 static int kind_of_target(cairo_surface_t *t);
 static struct counts count[NKINDS];
-static struct drawn *drawn;
-static size_t ndrawn, capdrawn;
+/* With DRAWCOUNT_TEXTS: per kind, each distinct layout drawn (its
+ * serialization) -> how often, and the layouts in the order first drawn
+ * (the table's own keys) */
+static GHashTable *drawn[NKINDS];
+static GPtrArray *first[NKINDS];
 static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER; /* the SVGs are drawn on a worker thread */
 
 static void add(cairo_t *cr, unsigned long vertices)
@@ -91,24 +87,18 @@ static void note_text(struct counts *c, const char *text)
 static void note_layout(int k, PangoLayout *layout)
 {
 	GBytes *json = pango_layout_serialize(layout, PANGO_LAYOUT_SERIALIZE_DEFAULT);
-	for (size_t i = 0; json && i < ndrawn; i++)
-		if (drawn[i].kind == k && g_bytes_equal(drawn[i].json, json)) {
-			drawn[i].n++;
-			g_bytes_unref(json);
-			return;
-		}
-	if (ndrawn == capdrawn) {
-		size_t cap = capdrawn ? 2 * capdrawn : 256;
-		struct drawn *p = realloc(drawn, cap * sizeof *p);
-		if (!p) {
-			g_bytes_unref(json);
-			return;
-		}
-		drawn = p;
-		capdrawn = cap;
+	size_t n = GPOINTER_TO_SIZE(g_hash_table_lookup(drawn[k], json));
+	if (!n)
+		g_ptr_array_add(first[k], json);
+	g_hash_table_insert(drawn[k], json, GSIZE_TO_POINTER(n + 1)); /* a key there already stays, json is freed */
+}
+
+__attribute__((constructor)) static void start(void)
+{
+	for (int k = 0; getenv("DRAWCOUNT_TEXTS") && k < NKINDS; k++) {
+		drawn[k] = g_hash_table_new_full(g_bytes_hash, g_bytes_equal, (GDestroyNotify)g_bytes_unref, NULL);
+		first[k] = g_ptr_array_new();
 	}
-	if (json)
-		drawn[ndrawn++] = (struct drawn){k, 1, json};
 }
 
 /* The library's own function, found once (dlsym gives an object pointer:
@@ -127,7 +117,7 @@ void pango_cairo_show_layout(cairo_t *cr, PangoLayout *layout)
 	c->texts++;
 	c->bytes += text ? strlen(text) : 0;
 	note_text(c, text);
-	if (getenv("DRAWCOUNT_TEXTS"))
+	if (drawn[0])
 		note_layout(kind_of_target(cairo_get_target(cr)), layout);
 	pthread_mutex_unlock(&lock);
 	real_pango_cairo_show_layout(cr, layout);
@@ -191,12 +181,15 @@ cairo_surface_t *cairo_svg_surface_create(const char *path, double w, double h)
 static void write_layouts(const char *path)
 {
 	FILE *f = fopen(path, "w");
-	for (size_t i = 0; f && i < ndrawn; i++) {
-		size_t len;
-		const void *data = g_bytes_get_data(drawn[i].json, &len);
-		fprintf(f, "%d %lu %zu\n", drawn[i].kind, drawn[i].n, len);
-		fwrite(data, 1, len, f);
-		fputc('\n', f);
+	for (int k = 0; f && k < NKINDS; k++) {
+		for (guint i = 0; i < first[k]->len; i++) {
+			GBytes *json = first[k]->pdata[i];
+			size_t len;
+			const void *data = g_bytes_get_data(json, &len);
+			fprintf(f, "%d %zu %zu\n", k, GPOINTER_TO_SIZE(g_hash_table_lookup(drawn[k], json)), len);
+			fwrite(data, 1, len, f);
+			fputc('\n', f);
+		}
 	}
 	if (!f || fclose(f))
 		fprintf(stderr, "drawcount: cannot write %s\n", path);
@@ -204,7 +197,7 @@ static void write_layouts(const char *path)
 
 __attribute__((destructor)) static void report(void)
 {
-	if (getenv("DRAWCOUNT_TEXTS"))
+	if (drawn[0])
 		write_layouts(getenv("DRAWCOUNT_TEXTS"));
 	/* the floor's arguments, in its order */
 	fprintf(stderr, "drawcount: %lu %zu %lu %lu %lu  %lu %zu %lu %lu %lu\n", count[PDF].texts, count[PDF].nseen,

@@ -68,46 +68,59 @@ static void draw_share(cairo_t *cr, PangoLayout **lay, const struct job *j, unsi
 
 /* The run's layouts of this job's kind from j->texts_file, j->distinct of
  * them, and j->order: layout i as often as the run drew it, in turn, the
- * pages taking equal shares (j->texts, cut to a multiple of the pages). */
+ * pages taking equal shares (j->texts, cut to a multiple of the pages).
+ * The context is set up as vibreport's are. */
 static PangoLayout **read_layouts(struct job *j, PangoContext *ctx)
 {
+	cairo_font_options_t *fo = cairo_font_options_create();
+	cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+	cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+	pango_cairo_context_set_font_options(ctx, fo);
+	cairo_font_options_destroy(fo);
+	pango_cairo_context_set_resolution(ctx, 72);
 	FILE *f = fopen(j->texts_file, "r");
-	PangoLayout **lay = NULL;
-	unsigned long *times = NULL, nl = 0, total = 0;
+	GPtrArray *lay = g_ptr_array_new();
+	GArray *order = g_array_new(FALSE, FALSE, sizeof(unsigned long));
 	int kind;
 	unsigned long n;
 	size_t len;
 	while (f && fscanf(f, "%d %lu %zu", &kind, &n, &len) == 3 && fgetc(f) == '\n') {
-		char *json = malloc(len);
-		if (!json || fread(json, 1, len, f) != len)
+		char *json = g_try_malloc(len);
+		if (!json || fread(json, 1, len, f) != len) {
+			g_free(json);
 			break;
+		}
 		GBytes *b = g_bytes_new_take(json, len);
 		PangoLayout *l = kind == (j->pdf ? 0 : 1) ? pango_layout_deserialize(ctx, b, 0, NULL) : NULL;
 		g_bytes_unref(b);
-		if (!l)
-			continue;
-		PangoLayout **nlay = realloc(lay, (nl + 1) * sizeof *lay);
-		lay = nlay ? nlay : lay;
-		unsigned long *ntimes = nlay ? realloc(times, (nl + 1) * sizeof *times) : NULL;
-		times = ntimes ? ntimes : times;
-		if (!ntimes) {
-			g_object_unref(l);
-			break;
-		}
-		lay[nl] = l;
-		times[nl++] = n;
-		total += n;
+		for (unsigned long r = 0, at = lay->len; l && r < n; r++)
+			g_array_append_val(order, at);
+		if (l)
+			g_ptr_array_add(lay, l);
 	}
 	if (f)
 		fclose(f);
 	unsigned long pages = j->surfaces ? j->surfaces : 1;
-	j->texts = total - total % pages; /* whole shares: at most a page's worth fewer */
-	j->distinct = nl;
-	j->order = malloc((total ? total : 1) * sizeof *j->order);
-	for (unsigned long i = 0, at = 0; j->order && i < nl; i++)
-		for (unsigned long r = 0; r < times[i]; r++)
-			j->order[at++] = i;
-	free(times);
+	j->texts = order->len - order->len % pages; /* whole shares: at most a page's worth fewer */
+	j->distinct = lay->len;
+	j->order = (unsigned long *)(void *)g_array_free(order, FALSE);
+	return (PangoLayout **)g_ptr_array_free(lay, FALSE);
+}
+
+/* j->distinct (at least one) synthetic texts of about j->bytes each. */
+static PangoLayout **synthetic_layouts(struct job *j, PangoContext *ctx)
+{
+	j->distinct = j->distinct ? j->distinct : 1;
+	PangoLayout **lay = g_new0(PangoLayout *, j->distinct);
+	PangoFontDescription *fd = pango_font_description_from_string("DejaVu Sans 9");
+	char buf[512];
+	for (unsigned long i = 0; i < j->distinct; i++) {
+		lay[i] = pango_layout_new(ctx);
+		pango_layout_set_font_description(lay[i], fd);
+		text_of(i, j->bytes, buf, sizeof buf);
+		pango_layout_set_text(lay[i], buf, -1);
+	}
+	pango_font_description_free(fd);
 	return lay;
 }
 
@@ -118,29 +131,9 @@ static void *run(void *arg)
 		return NULL;
 	PangoFontMap *fm = pango_cairo_font_map_new();
 	PangoContext *ctx = pango_font_map_create_context(fm);
-	PangoFontDescription *fd = pango_font_description_from_string("DejaVu Sans 9");
-	PangoLayout **lay = NULL;
-	if (j->texts_file) { /* as vibreport's contexts are set up */
-		cairo_font_options_t *fo = cairo_font_options_create();
-		cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-		cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-		pango_cairo_context_set_font_options(ctx, fo);
-		cairo_font_options_destroy(fo);
-		pango_cairo_context_set_resolution(ctx, 72);
-		lay = read_layouts(j, ctx);
-	}
-	unsigned long nd = j->distinct ? j->distinct : 1;
-	char buf[512], path[4096];
-	if (!j->texts_file)
-		lay = calloc(nd, sizeof *lay);
-	for (unsigned long i = 0; lay && !j->texts_file && i < nd; i++) {
-		lay[i] = pango_layout_new(ctx);
-		pango_layout_set_font_description(lay[i], fd);
-		text_of(i, j->bytes, buf, sizeof buf);
-		pango_layout_set_text(lay[i], buf, -1);
-	}
+	PangoLayout **lay = j->texts_file ? read_layouts(j, ctx) : synthetic_layouts(j, ctx);
+	char path[4096];
 	struct job share = *j;
-	share.distinct = nd;
 	share.surfaces = j->surfaces ? j->surfaces : 1;
 	cairo_surface_t *s = NULL;
 	for (unsigned long p = 0; lay && p < share.surfaces; p++) {
@@ -164,11 +157,10 @@ static void *run(void *arg)
 	}
 	if (s)
 		cairo_surface_destroy(s);
-	for (unsigned long i = 0; lay && i < nd; i++)
+	for (unsigned long i = 0; lay && i < j->distinct; i++)
 		g_object_unref(lay[i]);
-	free(lay);
-	free(j->order);
-	pango_font_description_free(fd);
+	g_free(lay);
+	g_free(j->order);
 	g_object_unref(ctx);
 	g_object_unref(fm);
 	return NULL;
