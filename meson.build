@@ -100,7 +100,7 @@ solve_lib = static_library('vrsolve', files(
   include_directories: inc, dependencies: solve_deps)
 solve_dep = declare_dependency(link_with: solve_lib, dependencies: solve_deps)
 
-export_lib = static_library('vrexport', files('src/output.c', 'src/batch.c', 'src/refnote.c', 'src/export.c', 'src/junit.c'),
+export_lib = static_library('vrexport', files('src/output.c', 'src/batch.c', 'src/refnote.c', 'src/export.c', 'src/csv.c', 'src/junit.c'),
   include_directories: inc, dependencies: [solve_dep])
 export_dep = declare_dependency(link_with: export_lib, dependencies: [solve_dep])
 

@@ -2,7 +2,9 @@
 # The lathe of cases/lathe.yaml with the legs' forcing modelled as what the
 # paper says it is: floor vibration. The floor moves 66.7 um (20 N / k6), so
 # the legs' springs push with k6 * y = 20 N, as the 20 N leg forces of
-# cases/lathe.yaml do; the two cases must give the same response.
+# cases/lathe.yaml do.  Undamped the two cases give the same response; the
+# 5 % modal damping acts on the motion relative to the floor, so here the
+# moving floor also pushes through it and the responses differ.
 title: Lathe machine tool on a vibrating floor
 description: >
   Head stock, tool post and tail stock on the bed; the bed on two legs; the legs

@@ -95,7 +95,7 @@ struct ctx {
 /* One streamed CSV: opened before its analysis runs (when CSV is asked for),
  * finished after it, dropped when the analysis is left out. */
 struct stream {
-	struct vr_export_rows *er;
+	struct vr_csv_rows *er;
 	struct vr_rows rows;
 	size_t power, n; /* a sweep shown as velocity (1) or acceleration (2) */
 	double *buf;	 /* 2n: one row so scaled */
@@ -123,7 +123,7 @@ static enum vr_status power_row(void *ctx, double w, const double *v, const doub
 	if (lg)
 		memcpy(lg, lag, st->n * sizeof *lg);
 	to_power(w, st->power, amp, lg, st->n);
-	return vr_export_row(st->er, w, amp, lg, d);
+	return vr_csv_row(st->er, w, amp, lg, d);
 }
 
 /* The held arrays of a sweep, likewise. */
@@ -145,15 +145,14 @@ static enum vr_status stream_open(const struct ctx *x, const char *name, const c
 	size_t n = r->c->n;
 	enum vr_status s;
 	*st = (struct stream){.power = power, .n = n};
-	if (x->o->stream_csv &&
-	    (s = vr_export_csv_fits(r->c->path, at, name, rows, 1 + (lags ? 2 : 1) * r->ncsv, x->d)))
+	if (x->o->stream_csv && (s = vr_csv_fits(r->c->path, at, name, rows, 1 + (lags ? 2 : 1) * r->ncsv, x->d)))
 		return s;
 	if (!x->csv)
 		return VR_OK;
 	if (power && !(st->buf = calloc(2 * n, sizeof *st->buf)))
 		return vr_fail(x->d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	s = vr_export_rows_open(x->csv, name, xhead, xscale, r, lags, &st->er, x->d);
-	st->rows = power ? (struct vr_rows){power_row, st} : (struct vr_rows){vr_export_row, st->er};
+	s = vr_csv_rows_open(x->csv, name, xhead, xscale, r, lags, &st->er, x->d);
+	st->rows = power ? (struct vr_rows){power_row, st} : (struct vr_rows){vr_csv_row, st->er};
 	return s;
 }
 
@@ -163,7 +162,7 @@ static enum vr_status stream_end(struct ctx *x, struct stream *st, enum vr_statu
 	free(st->buf);
 	st->buf = NULL;
 	if (s || !done) {
-		vr_export_rows_discard(x->csv, st->er);
+		vr_csv_rows_discard(x->csv, st->er);
 		return s;
 	}
 	struct vr_run *run = x->run;
@@ -171,14 +170,14 @@ static enum vr_status stream_end(struct ctx *x, struct stream *st, enum vr_statu
 		run->streams[run->nstreams++] = st->er; /* its rows are written while the run goes on */
 		return VR_OK;
 	}
-	return vr_export_rows_close(x->csv, st->er, x->d);
+	return vr_csv_rows_close(x->csv, st->er, x->d);
 }
 
 enum vr_status vr_analyse_streams_close(struct vr_run *run, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
 	for (size_t i = 0; i < run->nstreams; i++) {
-		enum vr_status s2 = vr_export_rows_close(run->out, run->streams[i], d);
+		enum vr_status s2 = vr_csv_rows_close(run->out, run->streams[i], d);
 		s = s ? s : s2;
 	}
 	run->nstreams = 0;
@@ -204,7 +203,7 @@ static enum vr_status floor_force_row(void *ctx, double w, const double *amp, co
 		ff->x[n + j] = -amp[j] * sin(lag[j]);
 	}
 	double tr, ti;
-	vr_elements_floor_force(ff->c, w, ff->x, ff->x + n, &tr, &ti);
+	vr_elements_floor_force(ff->c, vr_elements_floor_kind(ff->c), w, ff->x, ff->x + n, &tr, &ti);
 	ff->amp[ff->p] = hypot(tr, ti);
 	ff->lag[ff->p] = ff->amp[ff->p] > 0 ? -atan2(ti, tr) : 0;
 	ff->p++;
@@ -327,8 +326,8 @@ static enum vr_status speed_sweep(struct ctx *x)
 	double orders[VR_MAX_ORDERS + 1] = {1}; /* 1x always, then every order the case forces at */
 	for (size_t k = 0; k < c->norders; k++)
 		orders[k + 1] = c->orders[k].order;
-	return vr_critical_find(x->run->modes, x->run->speed, c->omega, orders, c->norders + 1, c->sweep_margin,
-				&x->run->critical, x->d);
+	return vr_critical_find(x->run->modes, x->run->speed, &x->f, x->run->h->modal_c, c->omega, orders,
+				c->norders + 1, c->sweep_margin, &x->run->critical, x->d);
 }
 
 /* How long a history runs: as asked, else until the slowest free
@@ -379,7 +378,7 @@ static enum vr_status start_up(struct ctx *x)
 	double steps = (double)c->transient_samples * ceil(dt / (2 * M_PI / wmax / 40));
 	double flops = p > 0 ? steps * nd * (8 * p + 20) + (double)c->transient_samples * 2 * nd * nd
 			     : steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd;
-	if (!exact && !c->transient_on && !affordable(flops, c, "start-up transient", x->d))
+	if (!exact && !c->transient_on && !affordable(flops, c, "sudden-onset transient", x->d))
 		return VR_OK;
 	struct stream st;
 	if ((s = stream_open(x, "transient.csv", "t", 1, false, 0, c->transient_samples, c->loc_transient_samples,
@@ -424,7 +423,7 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	enum vr_status s;
 	/* the time response is written after the analyses: refused before them */
-	if (o->stream_csv && h && (s = vr_export_time_fits(&run->r, d)))
+	if (o->stream_csv && h && (s = vr_csv_time_fits(&run->r, d)))
 		goto done;
 	if (!c->excited) { /* a modal analysis: at most a free vibration */
 		s = start_up(&x);
@@ -543,6 +542,25 @@ static enum vr_status rayleigh(struct vr_run *run, struct vr_diag *d)
 			"rayleigh alpha would damp the %zu rigid-body mode%s; as modal damping it leaves %s undamped",
 			m->rigid, m->rigid > 1 ? "s" : "", m->rigid > 1 ? "them" : "it");
 	return VR_OK;
+}
+
+/* Floor motion under modal or Rayleigh damping: that damping acts on the
+ * motion relative to the supports (response.h), so the floor's push gains
+ * C_m x_s and the forces at the running speed are formed again. */
+static enum vr_status floor_relative(struct vr_run *run, struct vr_diag *d)
+{
+	const struct vr_case *c = run->c;
+	struct vr_model *m = run->model;
+	bool damped = false;
+	for (size_t k = 0; k < run->modes->basis; k++)
+		damped |= c->zeta[k] > 0;
+	if (!m->gk_re || !damped)
+		return VR_OK;
+	enum vr_status s =
+		vr_response_floor_relative(c->n, m->M, run->modes, c->zeta, m->gk_re, m->gk_im, m->gc_re, m->gc_im, d);
+	if (!s)
+		vr_model_forces_at(m, c, c->omega, m->f_re, m->f_im);
+	return s;
 }
 
 /* The modes: all, or the lowest ones with what they miss of each load's
@@ -740,7 +758,7 @@ static enum vr_status study_point(const struct vr_run *main_run, const struct vr
 	if (!s && !vr_caseset_apply(run->c, p, sr->values[i], why, sizeof why))
 		s = vr_fail(d, VR_E_DATA, NULL, 0, 0, "%s", why);
 	if (!s && !(s = vr_case_forcing(run->c, d)) && !(s = vr_model_assemble(run->c, &run->model, d)) &&
-	    !(s = modes(run, d)) && !(s = rayleigh(run, d)) && run->c->excited)
+	    !(s = modes(run, d)) && !(s = rayleigh(run, d)) && !(s = floor_relative(run, d)) && run->c->excited)
 		s = forced(run, d);
 	for (size_t k = 0; !s && k < sr->nf; k++) {
 		size_t m = run->modes->rigid + k;
@@ -854,7 +872,7 @@ static enum vr_status stages(struct vr_run *run, const char *path, const unsigne
 	 * (the provenance names the BLAS as the solve ran on it) */
 	snprintf(run->blas, sizeof run->blas, "%s", vr_modal_blas());
 	vr_modal_threads(0);
-	if (s || (s = rayleigh(run, d)))
+	if (s || (s = rayleigh(run, d)) || (s = floor_relative(run, d)))
 		return s;
 	lap(run, VR_ST_SOLVE, &last);
 	if ((s = steady(run, d)))
@@ -915,7 +933,7 @@ void vr_run_free(struct vr_run *run)
 	}
 	vr_ref_result_free(run->ref);
 	for (size_t i = 0; i < run->nstreams; i++)
-		vr_export_rows_discard(run->out, run->streams[i]);
+		vr_csv_rows_discard(run->out, run->streams[i]);
 	vr_out_free(run->out);
 	vr_harmonic_free(run->h);
 	for (size_t k = 0; k < VR_MAX_ORDERS; k++)

@@ -17,6 +17,7 @@
 #include <stddef.h>
 
 #include "diag.h"
+#include "csv.h"
 #include "export.h"
 #include "output.h"
 #include "results.h"
@@ -66,7 +67,7 @@ struct vr_run {
 	struct vr_out *out; /* the output folder (opts.outdir), uncommitted, or NULL */
 	/* the analyses' CSVs, still being written on their own threads (their
 	 * rows come faster than they are formatted): vr_analyse_streams_close */
-	struct vr_export_rows *streams[4];
+	struct vr_csv_rows *streams[4];
 	size_t nstreams;
 	double *overlay;	   /* the source's printed q0, phase and modal matrix (n, n, n*n), or NULL */
 	size_t *csv_cols;	   /* the DOFs the CSVs hold (r.csv_cols) */

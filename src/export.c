@@ -1,4 +1,4 @@
-/* export — results.json (through jsonw, which refuses non-finite numbers) and the CSVs. */
+/* export — results.json, through jsonw, which refuses non-finite numbers. */
 #include "export.h"
 #include "format.h"
 #include "jsonw.h"
@@ -34,18 +34,6 @@ static void scaled(struct vr_jsonw *w, const char *key, const double *x, size_t 
 	fputc(']', w->f);
 }
 
-/* How many DOFs the CSVs hold: r->csv_cols, or every one when no run chose
- * them (results put together by hand). */
-static size_t csv_ncols(const struct vr_results *r)
-{
-	return r->csv_cols ? r->ncsv : r->c->n;
-}
-
-static const char *csv_name(const struct vr_results *r, size_t i)
-{
-	return r->c->names[r->csv_cols ? r->csv_cols[i] : i];
-}
-
 /* The DOFs a sweep's arrays hold (by name); beyond the memory budget only
  * the largest responders are held, and the CSV names the file that has
  * every DOF when it does. */
@@ -61,7 +49,7 @@ static void held(struct vr_jsonw *w, const struct vr_results *r, const size_t *k
 	}
 	fputc(']', w->f);
 	vr_jsonw_member(w, "all_dofs", true);
-	if (nkeep < c->n && csv_ncols(r) == c->n)
+	if (nkeep < c->n && vr_results_csv_ncols(r) == c->n)
 		vr_format_json_string(w->f, csv);
 	else
 		fputs("null", w->f);
@@ -244,6 +232,61 @@ static void json_modal_only(struct vr_jsonw *w, const struct vr_results *r)
 	vr_jsonw_close(w, '}', true);
 }
 
+/* A load phasor re + i im as amplitude and lag. */
+static void json_load(struct vr_jsonw *w, const char *name, double re, double im, const char *unit)
+{
+	vr_jsonw_open(w, name, '{');
+	vr_jsonw_num(w, "amplitude", hypot(re, im));
+	vr_jsonw_num(w, "phase_rad", atan2(-im, re));
+	vr_jsonw_text(w, "unit", unit);
+	vr_jsonw_close(w, '}', true);
+}
+
+/* The floor's loads, forces and torques apart, each support's and the
+ * total, and the force transmissibility where it is defined (elements.h):
+ * null with the reason otherwise. */
+static void json_transmitted(struct vr_jsonw *w, const struct vr_case *c, const struct vr_elements *el)
+{
+	static const char *const why[] = {[VR_TR_NO_FORCE] = "no applied force at the running speed",
+					  [VR_TR_BASE] = "the floor moves: see response.transmissibility, |X_j|/|Y|",
+					  [VR_TR_KINDS] = "forces and torques are applied together",
+					  [VR_TR_PHASES] = "the applied forces are not in one phase",
+					  [VR_TR_NO_GROUND] = "nothing of the applied load's kind is grounded"};
+	vr_jsonw_open(w, "transmitted", '{');
+	const struct vr_floor_load *t = &el->total;
+	if (el->has_force || !el->has_torque)
+		json_load(w, "force", t->f_re, t->f_im, "N");
+	if (el->has_torque)
+		json_load(w, "torque", t->t_re, t->t_im, "N m");
+	vr_jsonw_open(w, "supports", '[');
+	for (size_t s = 0; s < el->nsup; s++) {
+		const struct vr_floor_load *l = &el->sup[s];
+		vr_jsonw_open(w, NULL, '{');
+		char name[32];
+		snprintf(name, sizeof name, "base %zu", s + 1); /* a topology case's supports are its base entries */
+		vr_jsonw_text(w, "support",
+			      s == c->nsupports	    ? "floor"
+			      : c->supports[s].name ? c->supports[s].name
+						    : name);
+		if (el->has_force || !el->has_torque)
+			json_load(w, "force", l->f_re, l->f_im, "N");
+		if (el->has_torque)
+			json_load(w, "torque", l->t_re, l->t_im, "N m");
+		vr_jsonw_close(w, '}', true);
+	}
+	vr_jsonw_close(w, ']', true);
+	vr_jsonw_member(w, "transmissibility", true);
+	if (el->why == VR_TR_DEFINED) {
+		vr_jsonw_num_raw(w, "transmissibility", el->ratio);
+		vr_jsonw_num(w, "applied", el->applied);
+		vr_jsonw_text(w, "applied_unit", el->kind == VR_TRANSLATION ? "N" : "N m");
+	} else {
+		fputs("null", w->f);
+		vr_jsonw_text(w, "transmissibility_reason", why[el->why]);
+	}
+	vr_jsonw_close(w, '}', true);
+}
+
 /* Every spring and dashpot's relative motion and force, and what goes into
  * the floor. */
 static void json_elements(struct vr_jsonw *w, const struct vr_case *c, const struct vr_elements *el)
@@ -267,12 +310,7 @@ static void json_elements(struct vr_jsonw *w, const struct vr_case *c, const str
 		vr_jsonw_close(w, '}', true);
 	}
 	vr_jsonw_close(w, ']', true);
-	vr_jsonw_open(w, "transmitted", '{');
-	double tr = hypot(el->tr_re, el->tr_im);
-	vr_jsonw_num(w, "amplitude", tr);
-	vr_jsonw_num(w, "phase_rad", atan2(-el->tr_im, el->tr_re));
-	vr_jsonw_num(w, "transmissibility", el->applied > 0 ? tr / el->applied : 0);
-	vr_jsonw_close(w, '}', true);
+	json_transmitted(w, c, el);
 }
 
 /* The damped modes, and the overdamped roots apart. */
@@ -386,6 +424,8 @@ static void json_critical(struct vr_jsonw *w, const struct vr_case *c, const str
 	vr_jsonw_open(w, "critical_speeds", '{');
 	vr_jsonw_num(w, "margin", cs->margin);
 	vr_jsonw_num(w, "operating_rpm", cs->operating * rpm);
+	vr_jsonw_text(w, "separation_of", "operating_speed"); /* API 684: (N_op - N_c) / N_op */
+	vr_jsonw_text(w, "forcing", cs->unbalance ? "unbalance" : "fixed_amplitude");
 	vr_jsonw_open(w, "list", '[');
 	for (size_t i = 0; i < cs->count; i++) {
 		const struct vr_critical *k = &cs->c[i];
@@ -396,9 +436,18 @@ static void json_critical(struct vr_jsonw *w, const struct vr_case *c, const str
 		vr_jsonw_num(w, "critical_speed_rpm", k->speed * rpm);
 		vr_jsonw_member(w, "in_run_up", true);
 		fputs(k->in_range ? "true" : "false", w->f);
-		if (k->peaked) {
+		if (k->in_range) { /* a peak of its own, or null and the mode whose peak hides it */
+			vr_jsonw_member(w, "peak_rpm", true);
+			if (k->peaked)
+				vr_jsonw_num_raw(w, "peak_rpm", k->peak * rpm);
+			else
+				fputs("null", w->f);
+		}
+		if (k->merged_with != SIZE_MAX)
+			vr_jsonw_integer(w, "merged_with", k->merged_with + 1);
+		if (k->peaked)
 			vr_jsonw_text(w, "dof", c->names[k->dof]);
-			vr_jsonw_num(w, "peak_rpm", k->peak * rpm);
+		if (k->banded) {
 			vr_jsonw_num(w, "half_power_low_rpm", k->n1 * rpm);
 			vr_jsonw_num(w, "half_power_high_rpm", k->n2 * rpm);
 			vr_jsonw_num(w, "amplification_factor", k->af);
@@ -562,10 +611,10 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	vr_jsonw_strs(&w, "labels", (const char *const *)c->labels, c->n);
 	vr_jsonw_member(&w, "csv_dofs", true); /* the DOFs the CSVs hold (analysis.csv) */
 	fputc('[', f);
-	for (size_t i = 0; i < csv_ncols(r); i++) {
+	for (size_t i = 0; i < vr_results_csv_ncols(r); i++) {
 		if (i)
 			fputs(", ", f);
-		vr_format_json_string(f, csv_name(r, i));
+		vr_format_json_string(f, vr_results_csv_name(r, i));
 	}
 	fputc(']', f);
 	json_units(&w, c);
@@ -606,344 +655,5 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 			    "results.json: non-finite value in '%s' (expected finite results; "
 			    "this is a bug)",
 			    w.bad);
-	return s;
-}
-
-/* One CSV row: x, then v at the ncols DOFs cols (NULL: the first ncols),
- * then w likewise (when given).  Returns false when a value is not finite
- * (it is written, and flagged). */
-static bool csv_row(FILE *f, double x, const double *v, const double *w, const size_t *cols, size_t ncols)
-{
-	char buf[4096];
-	/* the grid is rpm or Hz back from rad/s: 15 digits give 12000, not
-	 * 12000.000000000002, and are exact for every grid a case can ask */
-	size_t len = vr_format_shortest(buf, vr_format_round_digits(x, 15));
-	bool finite = isfinite(x);
-	for (int part = 0; part < 2; part++) {
-		const double *a = part ? w : v;
-		for (size_t i = 0; a && i < ncols; i++) {
-			size_t j = cols ? cols[i] : i;
-			if (len > sizeof buf - 40) {
-				fwrite(buf, 1, len, f);
-				len = 0;
-			}
-			finite &= isfinite(a[j]) != 0;
-			buf[len++] = ',';
-			len += vr_format_shortest(buf + len, a[j]);
-		}
-	}
-	buf[len++] = '\n';
-	fwrite(buf, 1, len, f);
-	return finite;
-}
-
-/* study.csv: one row per value. */
-static enum vr_status csv_study(struct vr_out *o, const struct vr_case *c, const struct vr_study_result *sr,
-				struct vr_diag *d)
-{
-	FILE *f;
-	enum vr_status s = vr_out_open(o, "study.csv", &f, d);
-	if (s)
-		return s;
-	fprintf(f, "%s", sr->parameter);
-	for (size_t k = 0; k < sr->nf; k++)
-		fprintf(f, ",f%zu_hz", k + 1);
-	for (size_t k = 0; k < sr->ntrack; k++)
-		fprintf(f, ",amplitude_%s", c->names[sr->track[k]]);
-	fputc('\n', f);
-	bool bad = false;
-	for (size_t i = 0; i < sr->n; i++) {
-		double row[VR_STUDY_FREQS + 8];
-		memcpy(row, sr->freq + i * sr->nf, sr->nf * sizeof *row);
-		if (sr->ntrack)
-			memcpy(row + sr->nf, sr->amp + i * sr->ntrack, sr->ntrack * sizeof *row);
-		bad |= !csv_row(f, sr->values[i], row, NULL, NULL, sr->nf + sr->ntrack);
-	}
-	s = vr_out_close(o, f, d);
-	if (!s && bad)
-		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
-			    "study.csv: non-finite value (expected finite results; this is a bug)");
-	return s;
-}
-
-enum vr_status vr_export_csv_fits(const char *path, struct vr_loc at, const char *name, size_t rows, size_t cols,
-				  struct vr_diag *d)
-{
-	double bytes = 25.0 * (double)rows * (double)cols;
-	if (bytes <= VR_CSV_MAX_BYTES)
-		return VR_OK;
-	return vr_fail(d, VR_E_DATA, path, at.line, at.col,
-		       "%s would take about %.1f GB (%zu rows of %zu numbers; expected at most 4 GiB: fewer samples or "
-		       "points, or -f without csv)",
-		       name, bytes / 1e9, rows, cols);
-}
-
-enum vr_status vr_export_time_fits(const struct vr_results *r, struct vr_diag *d)
-{
-	const struct vr_case *c = r->c;
-	return vr_export_csv_fits(c->path, c->loc_samples, "time-response.csv", c->samples, csv_ncols(r) + 1, d);
-}
-
-enum vr_status vr_export_csv(struct vr_out *o, const struct vr_results *r, struct vr_diag *d)
-{
-	const struct vr_case *c = r->c;
-	double x[VR_MAX_DOF];
-	FILE *f;
-	enum vr_status s;
-	if (r->study && (s = csv_study(o, c, r->study, d)))
-		return s;
-	if (!r->h) /* a modal analysis has no time response; its modes are in results.json */
-		return VR_OK;
-	if ((s = vr_export_time_fits(r, d)))
-		return s;
-	s = vr_out_open(o, "time-response.csv", &f, d);
-	if (s)
-		return s;
-	fputs("t", f);
-	for (size_t i = 0; i < csv_ncols(r); i++)
-		fprintf(f, ",%s", csv_name(r, i));
-	fputc('\n', f);
-	bool bad = false;
-	for (size_t k = 0; k < c->samples; k++) {
-		double t = c->t_start + (c->t_end - c->t_start) * (double)k / (double)(c->samples - 1);
-		/* every forcing order together, at the DOFs written only */
-		vr_harmonic_rows_at(r->h, r->oh, c->norders, t, r->csv_cols, csv_ncols(r), x);
-		bad |= !csv_row(f, t, x, NULL, r->csv_cols, csv_ncols(r));
-	}
-	s = vr_out_close(o, f, d);
-	if (!s && bad)
-		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
-			    "time-response.csv: non-finite sample (expected finite results; this is "
-			    "a bug)");
-	return s;
-}
-
-/* A streamed CSV's rows are formatted and written on a thread of their own,
- * so the analyses go on computing meanwhile: on a small model the writing
- * is two thirds of a sweep's time.  The rows wait raw (x, the written DOFs'
- * values, their lags) in a queue of 32 KiB chunks, up to ROWS_QUEUED bytes,
- * so a long sweep takes little more memory: beyond 8 MiB the caller waits. */
-#define ROWS_CHUNK  (32 * 1024)
-#define ROWS_QUEUED (8 * 1024 * 1024)
-
-struct rows_chunk {
-	struct rows_chunk *next;
-	size_t n; /* rows in it */
-	double v[];
-};
-
-struct vr_export_rows {
-	FILE *f;
-	const char *name;
-	char path[4096];
-	const size_t *cols; /* the DOFs written (vr_results.csv_cols) */
-	size_t ncols;
-	double xscale;
-	bool lags;
-	size_t width, cap;	/* doubles a row; rows a chunk */
-	struct rows_chunk *cur; /* the one being filled */
-	/* between the caller and the thread, under mu */
-	pthread_mutex_t mu;
-	pthread_cond_t work, room;	 /* a chunk queued; the queue shrank */
-	struct rows_chunk *head, **tail; /* the queue */
-	size_t queued;			 /* its bytes */
-	bool stop, bad;			 /* no more chunks; a non-finite value was written */
-	int err;			 /* errno of a failed write, 0 while none */
-	bool threaded;
-	pthread_t thread;
-};
-
-static void rows_write(struct vr_export_rows *r, const struct rows_chunk *c, bool *bad, int *err)
-{
-	const double *b = c->v;
-	for (size_t k = 0; k < c->n && !*err; k++, b += r->width) {
-		*bad |= !csv_row(r->f, b[0], b + 1, r->lags ? b + 1 + r->ncols : NULL, NULL, r->ncols);
-		if (ferror(r->f))
-			*err = errno ? errno : EIO;
-	}
-}
-
-static void *rows_thread(void *arg)
-{
-	struct vr_export_rows *r = arg;
-	pthread_mutex_lock(&r->mu);
-	for (;;) {
-		while (!r->head && !r->stop)
-			pthread_cond_wait(&r->work, &r->mu);
-		struct rows_chunk *c = r->head;
-		if (!c)
-			break;
-		if (!(r->head = c->next))
-			r->tail = &r->head;
-		bool bad = false;
-		int err = r->err;
-		pthread_mutex_unlock(&r->mu);
-		rows_write(r, c, &bad, &err);
-		size_t bytes = sizeof *c + c->n * r->width * sizeof(double);
-		free(c);
-		pthread_mutex_lock(&r->mu);
-		r->bad |= bad;
-		r->err = err;
-		r->queued -= bytes;
-		pthread_cond_signal(&r->room);
-	}
-	pthread_mutex_unlock(&r->mu);
-	vr_out_flush(r->f); /* here, not when the analyses' thread closes it */
-	return NULL;
-}
-
-static struct rows_chunk *rows_chunk_new(const struct vr_export_rows *r)
-{
-	struct rows_chunk *c = malloc(sizeof *c + r->cap * r->width * sizeof(double));
-	if (c)
-		*c = (struct rows_chunk){0};
-	return c;
-}
-
-/* Queue the filled chunk for the thread (or write it here without one)
- * and start a new one; false when out of memory. */
-static bool rows_hand(struct vr_export_rows *r)
-{
-	struct rows_chunk *c = r->cur;
-	r->cur = NULL;
-	if (c && !r->threaded) {
-		rows_write(r, c, &r->bad, &r->err);
-		c->n = 0;
-		r->cur = c;
-		return true;
-	}
-	if (c) {
-		pthread_mutex_lock(&r->mu);
-		*r->tail = c;
-		r->tail = &c->next;
-		r->queued += sizeof *c + c->n * r->width * sizeof(double);
-		pthread_cond_signal(&r->work);
-		while (r->queued > ROWS_QUEUED)
-			pthread_cond_wait(&r->room, &r->mu);
-		pthread_mutex_unlock(&r->mu);
-	}
-	return (r->cur = rows_chunk_new(r)) != NULL;
-}
-
-/* Hand the last rows over and wait for the thread to end. */
-static void rows_finish(struct vr_export_rows *r)
-{
-	if (r->cur && r->cur->n)
-		rows_hand(r);
-	if (!r->threaded)
-		return;
-	pthread_mutex_lock(&r->mu);
-	r->stop = true;
-	pthread_cond_signal(&r->work);
-	pthread_mutex_unlock(&r->mu);
-	pthread_join(r->thread, NULL);
-	r->threaded = false;
-}
-
-static void rows_free(struct vr_export_rows *r)
-{
-	for (struct rows_chunk *c = r->head, *n; c; c = n) {
-		n = c->next;
-		free(c);
-	}
-	free(r->cur);
-	pthread_mutex_destroy(&r->mu);
-	pthread_cond_destroy(&r->work);
-	pthread_cond_destroy(&r->room);
-	free(r);
-}
-
-/* The header, then the thread starts (without one the rows are written as they come). */
-static void rows_head(struct vr_export_rows *r, const char *xhead, const struct vr_results *res)
-{
-	fputs(xhead, r->f);
-	for (size_t i = 0; i < r->ncols; i++)
-		fprintf(r->f, ",%s", csv_name(res, i));
-	for (size_t i = 0; r->lags && i < r->ncols; i++)
-		fprintf(r->f, ",lag_%s", csv_name(res, i));
-	fputc('\n', r->f);
-	r->threaded = pthread_create(&r->thread, NULL, rows_thread, r) == 0;
-}
-
-enum vr_status vr_export_rows_open(struct vr_out *o, const char *name, const char *xhead, double xscale,
-				   const struct vr_results *res, bool lags, struct vr_export_rows **out,
-				   struct vr_diag *d)
-{
-	*out = NULL;
-	struct vr_export_rows *r = calloc(1, sizeof *r);
-	if (!r)
-		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	*r = (struct vr_export_rows){
-		.name = name, .cols = res->csv_cols, .ncols = csv_ncols(res), .xscale = xscale, .lags = lags};
-	pthread_mutex_init(&r->mu, NULL);
-	pthread_cond_init(&r->work, NULL);
-	pthread_cond_init(&r->room, NULL);
-	r->tail = &r->head;
-	r->width = 1 + r->ncols * (lags ? 2 : 1);
-	r->cap = ROWS_CHUNK / (r->width * sizeof(double));
-	r->cap = r->cap ? r->cap : 1;
-	if (!(r->cur = rows_chunk_new(r))) {
-		rows_free(r);
-		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	}
-	enum vr_status s = vr_out_open(o, name, &r->f, d);
-	if (s) {
-		rows_free(r);
-		return s;
-	}
-	snprintf(r->path, sizeof r->path, "%s/%s", vr_out_dir(o), name);
-	rows_head(r, xhead, res);
-	*out = r;
-	return VR_OK;
-}
-
-static enum vr_status rows_failed(const struct vr_export_rows *r, int err, struct vr_diag *d)
-{
-	return vr_fail(d, VR_E_IO, r->path, 0, 0, "write failed: %s (expected room on the disk)", strerror(err));
-}
-
-enum vr_status vr_export_row(void *ctx, double x, const double *v, const double *w, struct vr_diag *d)
-{
-	struct vr_export_rows *r = ctx;
-	double *b = r->cur->v + r->cur->n * r->width;
-	b[0] = x * r->xscale;
-	for (size_t i = 0; i < r->ncols; i++) {
-		size_t j = r->cols ? r->cols[i] : i;
-		b[1 + i] = v[j];
-		if (r->lags)
-			b[1 + r->ncols + i] = w[j];
-	}
-	if (++r->cur->n == r->cap && !rows_hand(r))
-		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	/* a full disk shows up a chunk later, rather than after hours of computing */
-	pthread_mutex_lock(&r->mu);
-	int err = r->err;
-	pthread_mutex_unlock(&r->mu);
-	return err ? rows_failed(r, err, d) : VR_OK;
-}
-
-void vr_export_rows_discard(struct vr_out *o, struct vr_export_rows *r)
-{
-	if (!r)
-		return;
-	if (r->cur)
-		r->cur->n = 0; /* nothing more to write */
-	rows_finish(r);
-	vr_out_discard(o, r->f);
-	rows_free(r);
-}
-
-enum vr_status vr_export_rows_close(struct vr_out *o, struct vr_export_rows *r, struct vr_diag *d)
-{
-	if (!r)
-		return VR_OK;
-	rows_finish(r);
-	enum vr_status s = r->err ? rows_failed(r, r->err, d) : VR_OK;
-	enum vr_status s2 = vr_out_close(o, r->f, d);
-	s = s ? s : s2;
-	if (!s && r->bad)
-		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
-			    "%s: non-finite value (expected finite results; this is a bug)", r->name);
-	rows_free(r);
 	return s;
 }

@@ -591,7 +591,7 @@ static void transient_layout(cairo_t *cr, const struct vr_fonts *f, const struct
 		 !tr->forced	 ? "its peak"
 		 : r->c->norders ? "its steady peak (the steady state of every forcing order)"
 				 : "its steady amplitude",
-		 r->c->n > L->k ? " Drawn: the masses with the largest start-up peaks; every mass's peak and settling "
+		 r->c->n > L->k ? " Drawn: the masses with the largest transient peaks; every mass's peak and settling "
 				  "time are in results.json."
 				: "");
 	L->note_h = vr_figure_footnote_room(cr, f, W, L->note);
@@ -621,7 +621,7 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 	for (size_t i = 0; i < ns; i++)
 		t[i] = tr->duration * (double)i / (double)(ns - 1);
 	const char *names[2] = {!tr->forced	? "free vibration"
-				: tr->from_rest ? "start-up from rest"
+				: tr->from_rest ? "sudden onset from rest"
 						: "start-up",
 				"steady state"};
 	size_t styles[2] = {vr_figure_dof_style(r, idx[0]) | VR_SOLID, VR_GREY};
@@ -699,12 +699,12 @@ static const char *responses_caption(const struct vr_results *r, char *buf, size
 
 static const char *transient_caption(const struct vr_results *r, char *buf, size_t size)
 {
-	const char *what = r->transient->forced ? "Start-up transient" : "Free vibration";
+	const char *what = r->transient->forced ? "Sudden-onset transient" : "Free vibration";
 	if (r->c->n <= TRANSIENT_PANELS)
 		snprintf(buf, size, "%s", what);
 	else
 		snprintf(buf, size, "%s of the %d masses with the largest %speaks", what, TRANSIENT_PANELS,
-			 r->transient->forced ? "start-up " : "");
+			 r->transient->forced ? "transient " : "");
 	return buf;
 }
 
@@ -715,12 +715,12 @@ const struct vr_figure vr_figures[] = {
 	 draw_responses},
 	{"exploded", "Exploded view of the two most excited masses", NULL, 0, 0.8, has_steady, exploded_height,
 	 draw_exploded},
-	{"frequency_response", "Frequency response", NULL, VR_NEED_FRF, 0.8, vr_sweepfig_has_frf,
+	{"frequency_response", "Frequency response", vr_sweepfig_frf_caption, VR_NEED_FRF, 0.8, vr_sweepfig_has_frf,
 	 vr_sweepfig_frf_height, vr_sweepfig_draw_frf},
 	{"speed_sweep", "Run-up: amplitude versus motor speed", NULL, VR_NEED_SPEED, 0.8, vr_sweepfig_has_speed,
 	 vr_sweepfig_speed_height, vr_sweepfig_draw_speed},
-	{"transient", "Start-up transient", transient_caption, VR_NEED_TRANSIENT, 0.8, has_transient, transient_height,
-	 draw_transient},
+	{"transient", "Sudden-onset transient", transient_caption, VR_NEED_TRANSIENT, 0.8, has_transient,
+	 transient_height, draw_transient},
 	{"study", "Parameter study: natural frequencies and amplitudes against the parameter", NULL, 0, 0.8,
 	 vr_studyfig_available, vr_studyfig_height, vr_studyfig_draw},
 	{"critical_speed_map", "Critical-speed map: natural frequencies and forcing orders against speed", NULL,

@@ -33,6 +33,7 @@
 #include "schema.h"
 #include "config.h"
 #include "diag.h"
+#include "csv.h"
 #include "export.h"
 #include "figures.h"
 #include "caseschema.h"
@@ -388,7 +389,7 @@ static enum vr_status export_data(void *ctx, struct vr_diag *d)
 	if (!s && (x->opt->formats & F_JSON))
 		s = vr_export_json(x->run->out, &x->run->r, d);
 	if (!s && (x->opt->formats & F_CSV))
-		s = vr_export_csv(x->run->out, &x->run->r, d);
+		s = vr_csv_write(x->run->out, &x->run->r, d);
 	x->wall = vr_analyse_wall() - t0;
 	return s;
 }
@@ -957,7 +958,9 @@ static int run_main(int argc, char **argv)
 	opt.fonts = &probe;
 	/* the template gives the page and fonts for figures too: load it once */
 	struct vr_template *tpl = NULL;
-	if (!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG))) {
+	/* the template's plan is what results.json holds too: the formats choose
+	 * files, not content (-f json computes what the report would show) */
+	if (!opt.check) {
 		struct vr_diag d = {0};
 		char dir[4096];
 		template_dir(dir, sizeof dir);

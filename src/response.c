@@ -410,3 +410,29 @@ double vr_response_caughey(size_t n, const double *M, const double *K, const dou
 	free(ipiv);
 	return r;
 }
+
+enum vr_status vr_response_floor_relative(size_t n, const double *M, const struct vr_modal *modes, const double *zeta,
+					  const double *gk_re, const double *gk_im, double *gc_re, double *gc_im,
+					  struct vr_diag *d)
+{
+	size_t nm = modes->basis;
+	int ni = (int)n, mi = (int)nm;
+	double *t = calloc(nm, sizeof *t), *v = calloc(n, sizeof *v);
+	if (!t || !v) {
+		free(t);
+		free(v);
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	}
+	const double *g[2] = {gk_re, gk_im};
+	double *out[2] = {gc_re, gc_im};
+	for (int part = 0; part < 2; part++) {
+		cblas_dgemv(CblasColMajor, CblasTrans, ni, mi, 1, modes->phi, ni, g[part], 1, 0, t, 1);
+		for (size_t k = 0; k < nm; k++)
+			t[k] = k < modes->rigid || !(modes->omega[k] > 0) ? 0 : t[k] * 2 * zeta[k] / modes->omega[k];
+		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, mi, 1, modes->phi, ni, t, 1, 0, v, 1);
+		cblas_dgemv(CblasColMajor, CblasNoTrans, ni, ni, 1, M, ni, v, 1, 1, out[part], 1);
+	}
+	free(t);
+	free(v);
+	return VR_OK;
+}

@@ -76,6 +76,20 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 
 void vr_harmonic_free(struct vr_harmonic *h);
 
+/* Modal and Rayleigh damping under floor motion act on the motion relative
+ * to the supports' quasi-static displacement x_s = K^-1 g_k (the relative
+ * coordinates of Chopra, Dynamics of Structures, sec. 9.4, and of the
+ * seismic codes), not on absolute velocity: the floor then also pushes with
+ * C_m x_s, added here to its damping push g_c (both complex: re, im arrays
+ * of n).  C_m x_s = M Phi diag(2 zeta_k / w_k) Phi^T g_k over the elastic
+ * basis vectors (phi_k^T K x_s = phi_k^T g_k = w_k^2 phi_k^T M x_s), so no
+ * solve with K and nothing for rigid modes, which modal damping leaves
+ * undamped.  Dashpots carry their own ends' motion and are not touched.
+ * VR_E_NOMEM only. */
+enum vr_status vr_response_floor_relative(size_t n, const double *M, const struct vr_modal *modes, const double *zeta,
+					  const double *gk_re, const double *gk_im, double *gc_re, double *gc_im,
+					  struct vr_diag *d);
+
 /* x[j] = A_j sin(w t - phi_j) summed over h and the nh steady states of
  * other forcing orders (hs, each at its own frequency; nh at most
  * VR_MAX_ORDERS): the time history of several orders, at the rows DOFs only

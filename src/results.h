@@ -58,6 +58,18 @@ struct vr_results {
 
 /* The DOF that vibrates most: the steady state's largest amplitude, or with
  * several forcing orders the largest peak of their sum. */
+/* How many DOFs the CSVs hold: r->csv_cols, or every one when no run chose
+ * them (results put together by hand), and the name of the i-th. */
+static inline size_t vr_results_csv_ncols(const struct vr_results *r)
+{
+	return r->csv_cols ? r->ncsv : r->c->n;
+}
+
+static inline const char *vr_results_csv_name(const struct vr_results *r, size_t i)
+{
+	return r->c->names[r->csv_cols ? r->csv_cols[i] : i];
+}
+
 static inline size_t vr_results_largest(const struct vr_results *r)
 {
 	size_t big = r->h->largest;

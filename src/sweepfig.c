@@ -11,6 +11,8 @@
 #include <string.h>
 
 #include "case.h"
+#include "critical.h"
+#include "elements.h"
 #include "format.h"
 #include "modal.h"
 
@@ -169,29 +171,48 @@ bool vr_sweepfig_has_speed(const struct vr_results *r)
 	return r->speed != NULL;
 }
 
-/* What a frequency response is per unit of. */
+/* What a frequency response is per unit of.  The response to the case's
+ * forcing is a transfer function only when one load drives it: with one
+ * fixed force F at DOF j, |X_k / F| is the receptance H_kj; with several
+ * it is the operating deflection response, shown as it is. */
 enum sweep_norm {
-	NORM_FORCE,	/* the largest fixed applied force: receptance */
+	NORM_FORCE,	/* the one fixed applied force: receptance */
 	NORM_FLOOR,	/* the floor displacement, for base excitation alone: transmissibility */
-	NORM_UNBALANCE, /* the largest m e, for unbalance alone (its force grows as w^2) */
-	NORM_NONE,	/* fixed forces and an unbalance together: no single normaliser */
+	NORM_UNBALANCE, /* the one m e, for unbalance alone (its force grows as w^2) */
+	NORM_NONE,	/* several loads: the operating deflection response, no normaliser */
 };
 
-static double sweep_reference(const struct vr_results *r, enum sweep_norm *norm, double *rp)
+static double sweep_reference(const struct vr_results *r, bool force, enum sweep_norm *norm, double *rp)
 {
 	const struct vr_case *c = r->c;
+	size_t nfixed = 0, nunb = 0;
 	double fmax_ = 0, umax = 0;
-	for (size_t j = 0; j < c->n; j++) {
-		fmax_ = fmax(fmax_, hypot(c->force_re[j], c->force_im[j]));
-		umax = c->unb_re ? fmax(umax, hypot(c->unb_re[j], c->unb_im[j])) : umax;
+	for (size_t i = 0; i < c->nforces; i++) {
+		const struct vr_force *f = &c->forces[i];
+		if (f->order != 1 || !(f->amp > 0))
+			continue;
+		nunb += f->unbalance;
+		nfixed += !f->unbalance;
+		*(f->unbalance ? &umax : &fmax_) = f->amp;
 	}
-	if (umax > 0) {
-		*norm = fmax_ > 0 || c->base_given ? NORM_NONE : NORM_UNBALANCE;
-		return *norm == NORM_UNBALANCE ? umax : 1;
+	*rp = 0;
+	if (force) { /* the force into the floor: a transmissibility where elements.h defines one */
+		enum vr_kind kind;
+		double applied;
+		enum vr_tr_why why = vr_elements_applied(c, c->omega, &kind, &applied);
+		*norm = why == VR_TR_DEFINED && !nunb ? NORM_FORCE : NORM_NONE;
+		return *norm == NORM_FORCE ? applied : 1;
 	}
-	*norm = fmax_ == 0 && c->base_given ? NORM_FLOOR : NORM_FORCE;
+	if (nfixed + nunb != 1 || (c->base_given && nfixed + nunb)) {
+		*norm = nfixed + nunb || !c->base_given ? NORM_NONE : NORM_FLOOR;
+	} else {
+		*norm = nunb ? NORM_UNBALANCE : NORM_FORCE;
+	}
 	*rp = *norm == NORM_FLOOR ? (double)c->base_power : 0;
-	return *norm == NORM_FLOOR ? vr_case_base_peak(c) : fmax_ > 0 ? fmax_ : 1;
+	return *norm == NORM_FLOOR	 ? vr_case_base_peak(c)
+	       : *norm == NORM_FORCE	 ? fmax_
+	       : *norm == NORM_UNBALANCE ? umax
+					 : 1;
 }
 
 /* The frequency response and the run-up are one kind of figure: held
@@ -286,7 +307,7 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 	}
 	L->dense = modes_in(r->modes, sw->omega[0], sw->omega[sw->npts - 1]);
 	if (!speed)
-		L->ref = sweep_reference(r, &L->norm, &L->ref_pow);
+		L->ref = sweep_reference(r, L->force, &L->norm, &L->ref_pow);
 	L->xtitle = speed ? "motor speed (rpm)" : "frequency (Hz)";
 	L->ytitle = sweep_ytitle(speed, L->norm, sw->power);
 	size_t rot = 0;
@@ -307,6 +328,26 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 		display_units(r->c->shown, speed, L);
 }
 
+const char *vr_sweepfig_frf_caption(const struct vr_results *r, char *buf, size_t size)
+{
+	struct sweep_fig L;
+	sweep_layout(r, false, &L);
+	if (L.force)
+		snprintf(buf, size, "%s",
+			 L.norm == NORM_FORCE ? "Force transmissibility against frequency"
+					      : "Force into the floor against frequency");
+	else if (L.norm == NORM_NONE)
+		snprintf(buf, size,
+			 "Operating deflection response: the case's loads, each at its amplitude, at every "
+			 "frequency");
+	else
+		snprintf(buf, size, "%s",
+			 L.norm == NORM_FLOOR	    ? "Frequency response to the floor's motion"
+			 : L.norm == NORM_UNBALANCE ? "Frequency response to the unbalance"
+						    : "Frequency response function of the one applied force");
+	return buf;
+}
+
 double vr_sweepfig_frf_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)
 {
 	(void)width;
@@ -323,6 +364,20 @@ double vr_sweepfig_speed_height(cairo_t *cr, const struct vr_fonts *f, const str
 	return L.height;
 }
 
+/* What a sweep over speed assumes of the loads: a fixed amplitude holds
+ * at every speed, an unbalance's m e w^2 grows with it. */
+static const char *speed_assumption(const struct vr_results *r)
+{
+	size_t fixed = 0, unb = 0;
+	for (size_t i = 0; i < r->c->nforces; i++)
+		*(r->c->forces[i].unbalance ? &unb : &fixed) += 1;
+	return fixed && unb ? "the fixed forces at their amplitude at every speed, each unbalance as m e ω²"
+	       : unb	    ? "each unbalance pushing with m e ω² at speed ω"
+	       : fixed	    ? "each force held at its amplitude at every speed (not an unbalance, whose force "
+			      "would grow as ω²)"
+			    : "the floor's motion held at its amplitude at every speed";
+}
+
 static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, char *note, size_t size)
 {
 	const struct vr_sweep *sw = L->sw;
@@ -334,20 +389,17 @@ static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, ch
 		const char *rest = n > L->k ? " The largest responders only; all masses are in speed-sweep.csv." : "";
 		if (L->dense <= MAX_MARKERS)
 			snprintf(note, size,
-				 "Steady-state amplitude at each motor speed for the case's force pattern. Shaded: ±%s "
-				 "%% "
-				 "around each critical speed (the separation margin); dashed: critical speeds; solid "
-				 "dark "
-				 "line: the operating speed.%s",
-				 pct, rest);
+				 "Steady-state amplitude at each motor speed for the case's loads, %s. Shaded: the "
+				 "operating speeds within %s %% of themselves of a critical speed (API 684's "
+				 "separation margin); dashed: critical speeds; solid dark line: the operating speed.%s",
+				 speed_assumption(r), pct, rest);
 		else
 			snprintf(
 				note, size,
-				"Steady-state amplitude at each motor speed for the case's force pattern. Ticks along "
-				"the "
+				"Steady-state amplitude at each motor speed for the case's loads, %s. Ticks along the "
 				"bottom: the %zu critical speeds in the range (too dense for ±%s %% bands); solid dark "
 				"line: the operating speed.%s",
-				L->dense, pct, rest);
+				speed_assumption(r), L->dense, pct, rest);
 		return;
 	}
 	char how[320];
@@ -367,31 +419,39 @@ static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, ch
 			 sw->method == VR_SWEEP_DASHPOTS ? ", the dashpots added exactly" : "", sw->npts, sw->residual,
 			 agree);
 	snprintf(note, size, "%s %s %s; solid dark line: the operating point.%s", how,
-		 L->force ? "The force into the floor through every grounded spring and damper, per unit of what "
-			    "drives the model (the y axis says which)."
+		 L->force ? (L->norm == NORM_FORCE ? "The force into the floor through every grounded spring and "
+						     "damper over the applied force (one kind, one phase)."
+						   : "The force into the floor through every grounded spring and "
+						     "damper, as it is: the loads have no single force to divide by.")
 		 : L->norm == NORM_FLOOR ? "Response per unit floor displacement."
 		 : L->norm == NORM_UNBALANCE
 			 ? "Response per kg m of unbalance (its force m e ω² grows with the frequency)."
 		 : L->norm == NORM_NONE
-			 ? "Response to the case's forces and unbalance as they are (no single normaliser)."
-			 : "Response per newton of the largest applied force.",
+			 ? "The operating deflection response: every load of the case at its own amplitude and "
+			   "phase, at each frequency (several loads: no transfer function)."
+			 : "Response per newton of the one applied force: the receptance from its DOF.",
 		 L->dense > MAX_MARKERS ? "Ticks along the bottom: natural frequencies" : "Dashed: natural frequencies",
 		 n > L->k ? " The largest responders only; all masses are in results.json and frequency-response.csv."
 			  : "");
 }
 
-/* Separation-margin bands around each critical speed, under everything. */
-static void margin_bands(cairo_t *cr, const struct vr_axes *a, const struct vr_modal *m, double margin)
+/* Separation-margin bands, under everything: the operating speeds whose
+ * API 684 separation |N_op - N_c| / N_op from a critical speed N_c is
+ * below the margin m, N_c / (1 + m) to N_c / (1 - m). */
+static void margin_bands(cairo_t *cr, const struct vr_axes *a, const struct vr_modal *m, const struct vr_criticals *cs,
+			 double margin)
 {
 	cairo_save(cr);
 	cairo_rectangle(cr, a->x, a->y, a->w, a->h);
 	cairo_clip(cr);
-	for (size_t kk = m->rigid; kk < m->count; kk++) {
-		if (kk > m->rigid && m->group[kk] == m->group[kk - 1])
+	size_t nb = cs ? cs->count : m->count;
+	for (size_t kk = cs ? 0 : m->rigid; kk < nb; kk++) {
+		if (cs ? cs->c[kk].order != 1 : kk > m->rigid && m->group[kk] == m->group[kk - 1])
 			continue;
-		double rpm = m->omega[kk] * 60 / (2 * M_PI), x0, x1, yy;
-		vr_plot_map(a, rpm * (1 - margin), a->yt.lo, &x0, &yy);
-		vr_plot_map(a, rpm * (1 + margin), a->yt.lo, &x1, &yy);
+		const struct vr_critical *k = cs ? &cs->c[kk] : NULL;
+		double nc = k ? k->speed : m->omega[kk], rpm = nc * 60 / (2 * M_PI), x0, x1, yy;
+		vr_plot_map(a, rpm / (1 + margin), a->yt.lo, &x0, &yy);
+		vr_plot_map(a, margin < 1 ? rpm / (1 - margin) : a->xt.hi, a->yt.lo, &x1, &yy);
 		cairo_rectangle(cr, x0, a->y, x1 - x0, a->h);
 		cairo_set_source_rgb(cr, 0.99, 0.93, 0.85);
 		cairo_fill(cr);
@@ -507,7 +567,7 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	vr_plot_axes(cr, f, 0, top, W, hmag, x[0], x[np - 1], lo, hi, true, 1, 1, true, true, speed ? L.xtitle : NULL,
 		     L.ytitle, &a);
 	if (speed && L.dense <= MAX_MARKERS)
-		margin_bands(cr, &a, m, r->c->sweep_margin);
+		margin_bands(cr, &a, m, r->critical, r->c->sweep_margin);
 	vr_plot_frame(cr, f, &a, speed, true, speed ? L.xtitle : NULL, L.ytitle);
 	operating_marker(cr, f, &a, xop);
 	mode_markers(cr, f, &a, m, L.xscale, L.xlog, speed);

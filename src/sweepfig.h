@@ -10,6 +10,8 @@
 
 bool vr_sweepfig_has_frf(const struct vr_results *r);
 bool vr_sweepfig_has_speed(const struct vr_results *r);
+/* The frequency response figure's caption: what its curves are per unit of. */
+const char *vr_sweepfig_frf_caption(const struct vr_results *r, char *buf, size_t size);
 double vr_sweepfig_frf_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width);
 double vr_sweepfig_speed_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width);
 void vr_sweepfig_draw_frf(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H);

@@ -2,6 +2,7 @@
 #include "tables.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -449,33 +450,46 @@ static struct vr_table *tb_critical_speeds(struct vr_arena *a, const struct vr_r
 	struct vr_table *t = vr_table_new(a, rows + 1, 7);
 	if (!t)
 		return NULL;
-	const char *hd[] = {"mode", "critical speed (rpm)", "f (Hz)",	 "run-up peak (rpm)",
-			    "AF",   "operating speed is",   "separation"};
+	const char *hd[] = {"mode",
+			    "critical speed (rpm)",
+			    "f (Hz)",
+			    "run-up peak (rpm)",
+			    cs->unbalance ? "AF" : "Q",
+			    "separation of N_op",
+			    "margin"};
 	vr_table_header(t, hd);
 	t->align[6] = VR_LEFT;
 	for (size_t i = 0; i < rows; i++) {
 		const struct vr_critical *k = &cs->c[from + i];
-		double sep = (cs->operating - (k->peaked ? k->peak : k->speed)) / (k->peaked ? k->peak : k->speed);
+		double sep = k->separation; /* of the operating speed, signed: critical below when > 0 */
 		CELL(t, i + 1, 0) = k->group > 1 ? vr_doc_str(a, "%zu–%zu", k->mode + 1, k->mode + k->group)
 						 : vr_doc_str(a, "%zu", k->mode + 1);
 		CELL(t, i + 1, 1) = vr_doc_num(a, k->speed * rpm, 5);
 		CELL(t, i + 1, 2) = vr_doc_num(a, k->speed * k->order / (2 * M_PI), 5);
-		CELL(t, i + 1, 3) = k->peaked ? vr_doc_num(a, k->peak * rpm, 5) : k->in_range ? "no peak" : "—";
-		CELL(t, i + 1, 4) = k->peaked ? vr_doc_num(a, k->af, 3) : "—";
+		CELL(t, i + 1, 3) = k->peaked ? vr_doc_num(a, k->peak * rpm, 5)
+				    : k->merged_with != SIZE_MAX
+					    ? vr_doc_str(a, "merged with mode %zu", k->merged_with + 1)
+				    : k->in_range ? "no peak"
+						  : "—";
+		CELL(t, i + 1, 4) = k->banded ? vr_doc_num(a, k->af, 3) : "—";
 		CELL(t, i + 1, 5) =
-			vr_doc_str(a, "%s %% %s", vr_doc_num(a, fabs(sep) * 100, 3), sep >= 0 ? "above" : "below");
+			vr_doc_str(a, "%s %% %s", vr_doc_num(a, fabs(sep) * 100, 4), sep >= 0 ? "below" : "above");
 		CELL(t, i + 1, 6) =
 			k->inside ? vr_doc_str(a, "<b>inside the ±%s %% band</b>", vr_doc_num(a, mg * 100, -3))
 				  : vr_doc_str(a, "outside ±%s %%", vr_doc_num(a, mg * 100, -3));
 	}
-	t->note = vr_doc_str(a,
-			     "%sAF: the run-up peak's speed over its half-power bandwidth (API 684); the separation is "
-			     "from the peak where the run-up shows one, else from the critical speed.",
-			     rows < cs->count ? vr_doc_str(a,
-							   "The %zu critical speeds nearest the operating speed, of "
-							   "%zu; all are in results.json. ",
-							   rows, cs->count)
-					      : "");
+	t->note = vr_doc_str(
+		a, "%s%s Separation (API 684): (N_op − N_c)/N_op of the operating speed N_op, N_c the critical speed.",
+		rows < cs->count ? vr_doc_str(a,
+					      "The %zu critical speeds nearest the operating speed, of "
+					      "%zu; all are in results.json. ",
+					      rows, cs->count)
+				 : "",
+		cs->unbalance
+			? "AF: API 684's amplification factor, the unbalance response's peak speed over its "
+			  "half-power bandwidth."
+			: "Q: the run-up peak's speed over its half-power bandwidth, for forces of fixed amplitude "
+			  "(API 684's AF is that of an unbalance response).");
 	t->title = "Critical speeds and the separation margin of the operating speed";
 	return t;
 }
@@ -566,7 +580,8 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 	}
 	length_column(a, t, 1, steady, rows, hd[1], r, order);
 	length_column(a, t, 2, peak, rows, hd[2], r, order);
-	t->title = tr->exact ? "Start-up transient (exact modal solution)" : "Start-up transient (Newmark integration)";
+	t->title = tr->exact ? "Sudden-onset transient (exact modal solution)"
+			     : "Sudden-onset transient (Newmark integration)";
 	return t;
 }
 

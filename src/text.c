@@ -13,6 +13,7 @@
 #include <time.h>
 #include <yaml.h>
 
+#include "critical.h"
 #include "format.h"
 #include "refnote.h"
 #include "tables.h"
@@ -25,6 +26,14 @@ size_t vr_text_nearest_mode(const struct vr_results *r)
 		if (fabs(m->omega[k] - r->h->omega) < fabs(m->omega[best] - r->h->omega))
 			best = k;
 	return best;
+}
+
+/* The operating speed's separation from mode k as a fraction of the
+ * operating speed (API 684, critical.h), signed: positive when the mode
+ * lies below: the critical-speed table's number. */
+static double separation_from(const struct vr_results *r, size_t k)
+{
+	return vr_critical_separation(r->h->omega, r->modes->omega[k]);
 }
 
 static void fmt_num(char *buf, size_t size, double v, int sig)
@@ -144,7 +153,7 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 	} else if (!strcmp(key, "nearest_frequency")) {
 		fmt_num(buf, size, m->omega[near], 6);
 	} else if (!strcmp(key, "margin")) {
-		fmt_num(tmp, sizeof tmp, fabs(h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100, 3);
+		fmt_num(tmp, sizeof tmp, fabs(separation_from(r, near)) * 100, 4); /* of the operating speed */
 		snprintf(buf, size, "%s %%", tmp);
 	} else if (!strcmp(key, "method")) { /* how the reported steady state was found */
 		char res[48];
@@ -304,16 +313,17 @@ static char *forced_summary(struct vr_arena *a, const struct vr_results *r)
 	const struct vr_modal *m = r->modes;
 	const struct vr_harmonic *h = r->h;
 	size_t near = vr_text_nearest_mode(r);
-	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
+	double margin = separation_from(r, near) * 100;
 	char amp[64], name[400];
 	size_t big = vr_results_largest(r);
 	vr_text_length(r, big, amp, sizeof amp, r->peak ? r->peak[big] : h->amp[big]);
 	vr_figure_dof_name(r, big, name, sizeof name);
 	return vr_doc_str(a,
-			  "<b>Summary.</b> The lowest natural frequency is %s. Driven at %s, the model "
-			  "runs %s %% %s mode %zu (%s Hz)%s; the largest steady vibration is %s (0-to-peak) at %s.",
-			  lowest_words(a, m), speed_words(a, r), vr_doc_num(a, fabs(margin), 3),
-			  margin >= 0 ? "above" : "below", near + 1, vr_doc_num(a, m->omega[near] / (2 * M_PI), 5),
+			  "<b>Summary.</b> The lowest natural frequency is %s. Driven at %s, the nearest mode lies "
+			  "%s %% of that speed %s it (mode %zu, %s Hz)%s; the largest steady vibration is %s "
+			  "(0-to-peak) at %s.",
+			  lowest_words(a, m), speed_words(a, r), vr_doc_num(a, fabs(margin), 4),
+			  margin >= 0 ? "below" : "above", near + 1, vr_doc_num(a, m->omega[near] / (2 * M_PI), 5),
 			  fabs(margin) <= VR_NEAR_RESONANCE * 100 ? ", <b>near resonance</b>"
 			  : fabs(margin) < 20			  ? ", inside the customary 20 % margin"
 								  : "",
@@ -458,13 +468,13 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 	size_t near = vr_text_nearest_mode(r), below = 0;
 	for (size_t k = m->rigid; k < nm; k++)
 		below += m->omega[k] < h->omega;
-	double margin = (h->omega - m->omega[near]) / fmax(m->omega[near], 1e-300) * 100;
+	double margin = separation_from(r, near) * 100;
 	snprintf(
 		buf, sizeof buf,
-		"• The forcing frequency %s rad/s (%s) lies %s %% %s the nearest natural frequency, "
-		"%s rad/s of mode %zu. %s",
-		vr_doc_num(&d->a, h->omega, -5), speed_words(&d->a, r), vr_doc_num(&d->a, fabs(margin), 3),
-		margin >= 0 ? "above" : "below", vr_doc_num(&d->a, m->omega[near], 6), near + 1,
+		"• The nearest natural frequency, %s rad/s of mode %zu, lies %s %% of the forcing frequency "
+		"%s rad/s (%s) %s it. %s",
+		vr_doc_num(&d->a, m->omega[near], 6), near + 1, vr_doc_num(&d->a, fabs(margin), 4),
+		vr_doc_num(&d->a, h->omega, -5), speed_words(&d->a, r), margin >= 0 ? "below" : "above",
 		below == nm - m->rigid && nm < c->n
 			? vr_doc_str(&d->a,
 				     "The machine runs above all %zu modes solved (analysis.modes): more are needed to "

@@ -84,7 +84,7 @@ sections:
     name: damping
   - type: heading
     when: excited
-    text: Start-up
+    text: Sudden-onset transient
   - type: heading
     when: modal
     text: Free vibration

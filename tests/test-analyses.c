@@ -457,15 +457,216 @@ static void test_elements(void)
 		const struct vr_elements *el = run ? run->r.elements : NULL;
 		CHECK(el && el->n == 1, "one element");
 		if (el && !k) {
-			double tr = hypot(el->tr_re, el->tr_im) / el->applied;
-			CHECK_CLOSE(tr, sqrt(1 + (2 * z * r) * (2 * z * r)) / den, 1e-12, 0, "force transmissibility");
+			CHECK(el->why == VR_TR_DEFINED, "one force: a transmissibility (%d)", (int)el->why);
+			CHECK_CLOSE(el->ratio, sqrt(1 + (2 * z * r) * (2 * z * r)) / den, 1e-12, 0,
+				    "force transmissibility");
 		}
+		if (el && k)
+			CHECK(el->why == VR_TR_BASE && isnan(el->ratio), "floor motion: no force transmissibility");
 		if (el && k)
 			CHECK_CLOSE(hypot(el->e[0].rel_re, el->e[0].rel_im) / 0.002, r * r / den, 1e-12, 0,
 				    "spring stretch under floor motion");
 		vr_run_free(run);
 		vr_diag_free(&d);
 	}
+}
+
+/* The floor's force from a rigid body on two mounts, one force at a lever
+ * (bounce and pitch, Rao, Mechanical Vibrations, sec. 5.9): with
+ * Z = K - w^2 M + i w C of the body's two DOFs (x, theta), the 2 x 2
+ * system solved here by Cramer's rule, F_T = sum_i (k_i + i w c_i)(x + a_i
+ * theta) and T = |F_T| / F.  The force's moment F e (N m, on theta) is no
+ * force and does not count in F.  Two equal forces in antiphase, and a
+ * force with a torque, have no transmissibility. */
+static void test_transmissibility_kinds(void)
+{
+	static const char body[] = "title: body on mounts\n"
+				   "bodies: [{name: b, mass: 120, inertia: 30}]\n"
+				   "springs:\n"
+				   "  - {between: [{body: b, offset: -0.5}, ground], stiffness: 4e4, damping: 300}\n"
+				   "  - {between: [{body: b, offset: 0.8}, ground], stiffness: 6e4, damping: 200}\n"
+				   "excitation: {omega: 40, forces: [{at: b, amplitude: 1000, offset: 1.2}]}\n";
+	double m = 120, J = 30, w = 40, a[2] = {-0.5, 0.8}, k[2] = {4e4, 6e4}, cd[2] = {300, 200}, F = 1000, e = 1.2;
+	double complex z11 = -w * w * m, z12 = 0, z22 = -w * w * J;
+	for (int i = 0; i < 2; i++) {
+		double complex s = CMPLX(k[i], w * cd[i]);
+		z11 += s;
+		z12 += s * a[i];
+		z22 += s * a[i] * a[i];
+	}
+	double complex det = z11 * z22 - z12 * z12, x = (F * z22 - z12 * F * e) / det,
+		       th = (z11 * F * e - z12 * F) / det;
+	double complex ft = 0;
+	for (int i = 0; i < 2; i++)
+		ft += CMPLX(k[i], w * cd[i]) * (x + a[i] * th);
+	struct vr_analyse_opts o = {0};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse("body.yaml", (const unsigned char *)body, strlen(body), &o, &run, &d) == VR_OK, "%s", d.msg);
+	const struct vr_elements *el = run ? run->r.elements : NULL;
+	CHECK(el && el->why == VR_TR_DEFINED && el->kind == VR_TRANSLATION, "a force at a lever: defined");
+	if (el)
+		CHECK_CLOSE(el->ratio, cabs(ft) / F, 1e-12, 0, "body on mounts: |F_T|/|F|");
+	vr_run_free(run);
+	vr_diag_free(&d);
+
+	static const char *const none[] = {
+		"title: antiphase\nmasses: [{name: a, mass: 1}, {name: b, mass: 1}]\n"
+		"springs: [{between: [a, ground], stiffness: 100}, {between: [b, ground], stiffness: 100},\n"
+		"  {between: [a, b], stiffness: 50}]\ndamping: {ratio: 0.05}\n"
+		"excitation: {omega: 3, forces: [{at: a, amplitude: 10}, {at: b, amplitude: 10, phase: "
+		"3.141592653589793}]}\n",
+		"title: force and torque\nbodies: [{name: b, mass: 2, inertia: 1}]\n"
+		"springs: [{between: [{body: b, offset: -1}, ground], stiffness: 100},\n"
+		"  {between: [{body: b, offset: 1}, ground], stiffness: 100}]\ndamping: {ratio: 0.05}\n"
+		"excitation: {omega: 3, forces: [{at: b, amplitude: 10}, {at: b_pitch, amplitude: 4}]}\n",
+	};
+	const enum vr_tr_why want[] = {VR_TR_PHASES, VR_TR_KINDS};
+	for (size_t i = 0; i < 2; i++) {
+		run = NULL;
+		d = (struct vr_diag){0};
+		CHECK(vr_analyse("none.yaml", (const unsigned char *)none[i], strlen(none[i]), &o, &run, &d) == VR_OK,
+		      "%s", d.msg);
+		el = run ? run->r.elements : NULL;
+		CHECK(el && el->why == want[i] && isnan(el->ratio), "case %zu: no transmissibility (%d)", i,
+		      el ? (int)el->why : -1);
+		vr_run_free(run);
+		vr_diag_free(&d);
+	}
+}
+
+/* n x n complex solve A x = b by Gaussian elimination with partial
+ * pivoting, in place (the tests' own, independent of LAPACK). */
+static void gauss(size_t n, double complex *A, double complex *b)
+{
+	for (size_t k = 0; k < n; k++) {
+		size_t p = k;
+		for (size_t i = k + 1; i < n; i++)
+			if (cabs(A[i * n + k]) > cabs(A[p * n + k]))
+				p = i;
+		for (size_t j = 0; j < n && p != k; j++) {
+			double complex t = A[k * n + j];
+			A[k * n + j] = A[p * n + j];
+			A[p * n + j] = t;
+		}
+		double complex t = b[k];
+		b[k] = b[p];
+		b[p] = t;
+		for (size_t i = k + 1; i < n; i++) {
+			double complex f = A[i * n + k] / A[k * n + k];
+			for (size_t j = k; j < n; j++)
+				A[i * n + j] -= f * A[k * n + j];
+			b[i] -= f * b[k];
+		}
+	}
+	for (size_t k = n; k-- > 0;) {
+		for (size_t j = k + 1; j < n; j++)
+			b[k] -= A[k * n + j] * b[j];
+		b[k] /= A[k * n + k];
+	}
+}
+
+/* Modal and Rayleigh damping under floor motion act on the motion relative
+ * to the floor.  The isolator with modal ratio z on a floor moving Y gives
+ * the textbook's |X/Y| = sqrt((1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2))
+ * and lag atan2(2 z r^3, 1 - r^2 + (2 z r)^2) (Rao, Mechanical
+ * Vibrations, sec. 3.6.2; r = w/w_n); a 5-storey shear building with
+ * Rayleigh damping under ground acceleration a_g gives Chopra's
+ * relative-coordinate solution (Dynamics of Structures, sec. 9.4):
+ * (K - w^2 M + i w (alpha M + beta K)) u = -M 1 a_g, x = u + 1 y with
+ * y = -a_g / w^2, solved here by Gaussian elimination. */
+static void test_base_relative_damping(void)
+{
+	static const char iso[] = "title: isolator, modal damping\n"
+				  "masses: [{name: m, mass: 1}]\n"
+				  "springs: [{name: mount, between: [m, ground], stiffness: 1600}]\n"
+				  "damping: {ratio: 0.1}\n"
+				  "excitation: {frequency_hz: 10, base: [{springs: [mount], displacement: 0.001}]}\n";
+	struct vr_analyse_opts o = {0};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse("iso.yaml", (const unsigned char *)iso, strlen(iso), &o, &run, &d) == VR_OK, "%s", d.msg);
+	double z = 0.1, r = 2 * M_PI * 10 / 40, q = 2 * z * r;
+	if (run) {
+		CHECK_CLOSE(run->h->amp[0] / 1e-3, sqrt((1 + q * q) / ((1 - r * r) * (1 - r * r) + q * q)), 1e-12, 0,
+			    "isolator |X/Y| with modal damping");
+		CHECK_CLOSE(run->h->phase[0], atan2(q * r * r, 1 - r * r + q * q), 1e-12, 0, "isolator lag");
+		CHECK(fabs(run->h->amp[0] / 1e-3 - 0.6985) < 5e-5 && fabs(run->h->phase[0] - 2.6263) < 5e-5,
+		      "isolator at r = 10 Hz / f_n: 0.6985, lag 2.6263 rad (%.6g, %.6g)", run->h->amp[0] / 1e-3,
+		      run->h->phase[0]);
+	}
+	vr_run_free(run);
+	vr_diag_free(&d);
+
+	static const char bldg[] =
+		"title: five storeys\n"
+		"masses: [{name: f1, mass: 2e4}, {name: f2, mass: 2e4}, {name: f3, mass: 2e4},\n"
+		"  {name: f4, mass: 2e4}, {name: f5, mass: 1.5e4}]\n"
+		"springs: [{name: s1, between: [f1, ground], stiffness: 3e7}, {between: [f1, f2], stiffness: 2.6e7},\n"
+		"  {between: [f2, f3], stiffness: 2.2e7}, {between: [f3, f4], stiffness: 1.8e7},\n"
+		"  {between: [f4, f5], stiffness: 1.2e7}]\n"
+		"damping: {rayleigh: {alpha: 0.45, beta: 0.0021}}\n"
+		"excitation: {frequency_hz: 2.3, base: [{springs: [s1], acceleration: 1.5}]}\n";
+	run = NULL;
+	d = (struct vr_diag){0};
+	CHECK(vr_analyse("bldg.yaml", (const unsigned char *)bldg, strlen(bldg), &o, &run, &d) == VR_OK, "%s", d.msg);
+	double m[5] = {2e4, 2e4, 2e4, 2e4, 1.5e4}, k[5] = {3e7, 2.6e7, 2.2e7, 1.8e7, 1.2e7}, w = 2 * M_PI * 2.3;
+	double complex A[25] = {0}, b[5];
+	for (size_t i = 0; i < 5; i++) {
+		double kk = k[i] + (i < 4 ? k[i + 1] : 0);
+		for (size_t j = 0; j < 5; j++) {
+			double K = i == j ? kk : (j == i + 1 || i == j + 1) ? -k[i > j ? i : j] : 0;
+			double M = i == j ? m[i] : 0;
+			A[i * 5 + j] = CMPLX(K - w * w * M, w * (0.45 * M + 0.0021 * K));
+		}
+		b[i] = -m[i] * 1.5; /* a_g = 1.5 sin(w t): phasor 1.5 */
+	}
+	gauss(5, A, b);
+	double worst = 0;
+	for (size_t i = 0; run && i < 5; i++) {
+		double complex x = b[i] + (-1.5 / (w * w));
+		worst = fmax(worst, cabs(CMPLX(run->h->re[i], run->h->im[i]) - x) / cabs(x));
+	}
+	CHECK(run && worst < 1e-12, "building under ground acceleration: Chopra's relative solution (%.2g)", worst);
+	vr_run_free(run);
+	vr_diag_free(&d);
+}
+
+/* Critical speeds (API 684 sec. 2.8.2.10, the separation margin as a
+ * percentage of the operating speed): two equal grounded masses, lightly
+ * coupled (modes sqrt(k/m) and sqrt((k + 2 k_c)/m), 2.5 % apart), with
+ * heavy damping: one run-up peak in each mass for the two modes; the peak
+ * goes to one mode, the other has none and is merged with it; and each separation is
+ * (N_op - N_c)/N_op from the natural frequencies alone. */
+static void test_critical_peaks(void)
+{
+	static const char y[] =
+		"title: two close modes\n"
+		"masses: [{name: a, mass: 1}, {name: b, mass: 1}]\n"
+		"springs: [{between: [a, ground], stiffness: 4000}, {between: [b, ground], stiffness: 4000},\n"
+		"  {between: [a, b], stiffness: 100}]\n"
+		"damping: {ratio: 0.15}\n"
+		"excitation: {speed_rpm: 1200, forces: [{at: a, amplitude: 1}]}\n"
+		"analysis: {speed_sweep: {from_rpm: 100, to_rpm: 1500, points: 1401}}\n";
+	struct vr_analyse_opts o = {0};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse("close.yaml", (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s", d.msg);
+	const struct vr_criticals *cs = run ? run->r.critical : NULL;
+	CHECK(cs && cs->count == 2, "two critical speeds");
+	if (cs && cs->count == 2) {
+		const struct vr_critical *k0 = &cs->c[0], *k1 = &cs->c[1];
+		CHECK(k0->peaked != k1->peaked, "one peak for the two modes (%d, %d)", k0->peaked, k1->peaked);
+		const struct vr_critical *own = k0->peaked ? k0 : k1, *hid = k0->peaked ? k1 : k0;
+		CHECK(hid->merged_with == own->mode, "the other mode merged with it (%zu)", hid->merged_with);
+		for (int i = 0; i < 2; i++) {
+			const struct vr_critical *k = &cs->c[i];
+			double nop = 1200, nc = run->modes->omega[k->mode] * 60 / (2 * M_PI);
+			CHECK_CLOSE(k->separation, (nop - nc) / nop, 1e-12, 0, "separation of the operating speed");
+		}
+	}
+	vr_run_free(run);
+	vr_diag_free(&d);
 }
 
 /* Damped modes of proportional dashpots (Meirovitch, Fundamentals of
@@ -838,7 +1039,8 @@ static void test_amplification_factor(void)
 	      "AF = r_p / (r2 - r1) to the sweep's resolution (%.6g vs %.6g)", k->af, rp / (r2 - r1));
 	CHECK(fabs(k->af * 2 * z - 1) < 0.01, "AF about 1/(2 zeta) (%.4g)", k->af);
 	double op = 1750 * 2 * M_PI / 60;
-	CHECK(fabs(k->separation - (op - k->peak) / k->peak) < 1e-12 && !k->inside, "separation from the peak");
+	CHECK(fabs(k->separation - (op - wn) / op) < 1e-12 && !k->inside,
+	      "separation (N_op - N_c)/N_op of the operating speed (API 684)");
 	vr_run_free(run);
 }
 
@@ -1048,6 +1250,9 @@ int main(void)
 	test_frf_quantity();
 	test_complex_modes();
 	test_elements();
+	test_transmissibility_kinds();
+	test_base_relative_damping();
+	test_critical_peaks();
 	test_unbalance();
 	test_sweep_one_dof();
 	test_transient_one_dof();

@@ -11,6 +11,7 @@
 #include "caseschema.h"
 #include "schema.h"
 #include "check.h"
+#include "csv.h"
 #include "export.h"
 #include "modal.h"
 #include "mtx.h"
@@ -126,7 +127,7 @@ static void test_results_json(const char *root)
 	      "pipeline: %s", d.msg);
 	struct vr_results r = {.c = c, .model = model, .modes = m, .h = h};
 	CHECK(vr_out_new(dir, &o, &d) == VR_OK, "%s", d.msg);
-	CHECK(vr_export_json(o, &r, &d) == VR_OK && vr_export_csv(o, &r, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_export_json(o, &r, &d) == VR_OK && vr_csv_write(o, &r, &d) == VR_OK, "%s", d.msg);
 	char path[1400];
 	snprintf(path, sizeof path, "%s/results.json", dir);
 	CHECK(access(path, F_OK) != 0, "nothing under the final name before commit");
@@ -196,13 +197,16 @@ static void test_results_json(const char *root)
  * leg forces stay as they are.  Before the floor load was one function, the
  * small what-ifs took it from the row sums of the variant's total damping,
  * modal part included, and the tuned absorber left the tool post at
- * 0.942 um against 0.333 um. */
+ * 0.942 um against 0.333 um.  Both run undamped: modal damping acts on the
+ * motion relative to the floor, so on a moving floor it pushes too (C_m
+ * x_s, response.h), which the lathe's fixed leg forces do not. */
 static void test_floor_what_ifs(const char *root)
 {
 	char pa[1024], pb[1024];
 	snprintf(pa, sizeof pa, "%s/cases/lathe.yaml", root);
 	snprintf(pb, sizeof pb, "%s/cases/lathe-floor.yaml", root);
-	struct vr_analyse_opts o = {.plan = VR_NEED_ALL};
+	static const char *const undamped[] = {"damping.ratio=0"};
+	struct vr_analyse_opts o = {.plan = VR_NEED_ALL, .sets = undamped, .nsets = 1};
 	struct vr_run *a = NULL, *b = NULL;
 	struct vr_diag d = {0};
 	CHECK(vr_analyse(pa, NULL, 0, &o, &a, &d) == VR_OK && vr_analyse(pb, NULL, 0, &o, &b, &d) == VR_OK, "%s",
