@@ -638,7 +638,7 @@ static enum vr_status other_orders(struct vr_run *run, struct vr_diag *d)
 		return VR_OK;
 	enum vr_status s = VR_OK;
 	if (!(run->order_force = calloc(2 * n * c->norders, sizeof *run->order_force)) ||
-	    !(run->peak = calloc(n, sizeof *run->peak)))
+	    !(run->peak = calloc(n, sizeof *run->peak)) || !(run->p2p = calloc(n, sizeof *run->p2p)))
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	for (size_t k = 0; !s && k < c->norders; k++) {
 		const struct vr_order *o = &c->orders[k];
@@ -655,7 +655,7 @@ static enum vr_status other_orders(struct vr_run *run, struct vr_diag *d)
 		return s;
 	}
 	vr_harmonic_peaks(run->h, (const struct vr_harmonic *const *)run->oh, c->norders, c->t_start, c->t_end,
-			  run->peak);
+			  run->peak, run->p2p);
 	return VR_OK;
 }
 
@@ -731,6 +731,7 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 				     .h = run->h,
 				     .oh = (const struct vr_harmonic *const *)run->oh,
 				     .peak = run->peak,
+				     .p2p = run->p2p,
 				     .elements = run->elements,
 				     .cmodes = run->cmodes};
 	if ((s = vr_reference_compare(&run->r, &run->ref, d)) || (s = csv_columns(run, d)))
@@ -939,6 +940,7 @@ void vr_run_free(struct vr_run *run)
 	for (size_t k = 0; k < VR_MAX_ORDERS; k++)
 		vr_harmonic_free(run->oh[k]);
 	free(run->peak);
+	free(run->p2p);
 	free(run->order_force);
 	vr_modal_free(run->modes);
 	vr_model_free(run->model);

@@ -55,6 +55,7 @@ struct vr_run {
 	struct vr_harmonic *h;
 	struct vr_harmonic *oh[VR_MAX_ORDERS]; /* the steady state of each other forcing order (c->orders) */
 	double *peak;			       /* n: largest |x(t)| of all orders together (with other orders) */
+	double *p2p;			       /* n: their peak-to-peak (with other orders) */
 	double *order_force;		       /* 2n per other order: its force phasors, real then imaginary */
 	struct vr_ref_result *ref;
 	struct vr_sweep *frf, *speed;

@@ -151,6 +151,31 @@ static void json_orders(struct vr_jsonw *w, const struct vr_results *r)
 	vr_jsonw_nums(w, "peak", r->peak, n, 1);
 }
 
+/* The RMS velocity, sqrt(sum_k (w_k A_k)^2 / 2) over every forcing order k
+ * (ISO 20816's broadband value of a steady state), and the peak-to-peak
+ * displacement, max x - min x of the orders' sum (2 A for one order). */
+static void json_rms(struct vr_jsonw *w, const struct vr_results *r)
+{
+	const struct vr_case *c = r->c;
+	size_t n = c->n;
+	vr_jsonw_member(w, "velocity_rms", true);
+	fputc('[', w->f);
+	for (size_t j = 0; j < n; j++) {
+		double s = 0;
+		for (size_t k = 0; k <= c->norders; k++) {
+			const struct vr_harmonic *h = k ? r->oh[k - 1] : r->h;
+			s += h->omega * h->amp[j] * (h->omega * h->amp[j]) / 2;
+		}
+		vr_jsonw_num_raw(w, "velocity_rms", sqrt(s));
+		fputs(j + 1 < n ? ", " : "", w->f);
+	}
+	fputc(']', w->f);
+	if (r->p2p)
+		vr_jsonw_nums(w, "peak_to_peak", r->p2p, n, 1);
+	else
+		scaled(w, "peak_to_peak", r->h->amp, n, 2);
+}
+
 /* The excitation at the operating point and the steady state it drives. */
 static void json_steady(struct vr_jsonw *w, const struct vr_results *r)
 {
@@ -198,6 +223,7 @@ static void json_steady(struct vr_jsonw *w, const struct vr_results *r)
 		scaled(w, "velocity", h->amp, n, h->omega);		   /* m/s: w A */
 		scaled(w, "acceleration", h->amp, n, h->omega * h->omega); /* m/s^2: w^2 A */
 	}
+	json_rms(w, r);
 	if (c->base_given) { /* |X_j| / |Y|, Y the largest support displacement at the running speed */
 		double y = vr_case_base_peak(c) / pow(h->omega, (double)c->base_power);
 		scaled(w, "transmissibility", h->amp, n, 1 / y);

@@ -193,8 +193,27 @@ static double harmonic_dof_at(const struct vr_harmonic *h, const struct vr_harmo
 	return x;
 }
 
+/* The sampled extreme of DOF j (sign +1: the largest x, -1: the
+ * smallest) refined by a parabola through the best sample and its
+ * neighbours. */
+static double extreme(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j, double t0,
+		      double dt, size_t ns, double sign)
+{
+	double best = -(double)INFINITY, tb = t0;
+	for (size_t i = 0; i < ns; i++) {
+		double t = t0 + (double)i * dt, v = sign * harmonic_dof_at(h, hs, nh, j, t);
+		if (v > best) {
+			best = v;
+			tb = t;
+		}
+	}
+	double y0 = sign * harmonic_dof_at(h, hs, nh, j, tb - dt), y2 = sign * harmonic_dof_at(h, hs, nh, j, tb + dt);
+	double den = y0 - 2 * best + y2, u = den < 0 ? 0.5 * (y0 - y2) / den : 0;
+	return sign * fmax(best, sign * harmonic_dof_at(h, hs, nh, j, tb + u * dt));
+}
+
 void vr_harmonic_peaks(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t0,
-		       double t1, double *peak)
+		       double t1, double *peak, double *p2p)
 {
 	double wmax = h->omega;
 	bool whole = true;
@@ -210,18 +229,10 @@ void vr_harmonic_peaks(const struct vr_harmonic *h, const struct vr_harmonic *co
 	double dt = 2 * M_PI / wmax / 64;
 	size_t ns = (size_t)fmin(ceil((t1 - t0) / dt), 1e7) + 1;
 	for (size_t j = 0; j < h->n; j++) {
-		double best = -1, tb = t0;
-		for (size_t i = 0; i < ns; i++) {
-			double t = t0 + (double)i * dt, v = fabs(harmonic_dof_at(h, hs, nh, j, t));
-			if (v > best) {
-				best = v;
-				tb = t;
-			}
-		}
-		double y0 = fabs(harmonic_dof_at(h, hs, nh, j, tb - dt)),
-		       y2 = fabs(harmonic_dof_at(h, hs, nh, j, tb + dt));
-		double den = y0 - 2 * best + y2, u = den < 0 ? 0.5 * (y0 - y2) / den : 0;
-		peak[j] = fmax(best, fabs(harmonic_dof_at(h, hs, nh, j, tb + u * dt)));
+		double hi = extreme(h, hs, nh, j, t0, dt, ns, 1), lo = extreme(h, hs, nh, j, t0, dt, ns, -1);
+		peak[j] = fmax(fabs(hi), fabs(lo));
+		if (p2p)
+			p2p[j] = hi - lo;
 	}
 }
 

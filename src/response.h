@@ -108,12 +108,13 @@ void vr_sinusoid_add(double w, double a, double b, double t0, double dt, size_t 
 void vr_harmonic_dof_series(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, size_t j,
 			    double t0, double dt, size_t ns, double *y);
 
-/* Each DOF's largest |x(t)| of that sum, into peak (n): over one period of
- * the running speed when every order is whole (the sum repeats then), else
- * over [t0, t1]; sampled at 64 points per period of the fastest order,
- * refined by a parabola through the largest sample. */
+/* Each DOF's largest |x(t)| of that sum, into peak (n), and (p2p not
+ * NULL) its peak-to-peak max x - min x: over one period of the running
+ * speed when every order is whole (the sum repeats then), else over
+ * [t0, t1]; sampled at 64 points per period of the fastest order, each
+ * extreme refined by a parabola through the best sample. */
 void vr_harmonic_peaks(const struct vr_harmonic *h, const struct vr_harmonic *const *hs, size_t nh, double t0,
-		       double t1, double *peak);
+		       double t1, double *peak, double *p2p);
 
 /* The (at most) max DOFs with the largest amplitudes, largest first, ties
  * in DOF order, into idx; returns how many. */

@@ -32,6 +32,16 @@ test('layout', sh, suite: 'cli', env: test_env, timeout: 900,
   args: [files('run-layout.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
 
+# every results.json field and CSV column against this script's own solves
+# (closed forms and a Gaussian elimination), and every shipped and test
+# case's results against tests/golden-results/ (VR_REGENERATE_RESULTS=1
+# rewrites them)
+python3 = find_program('python3')
+test('results', python3, suite: 'cli', env: test_env, timeout: 120,
+  args: [files('check-results.py'), vibreport.full_path(), meson.project_source_root()], depends: vibreport)
+test('golden-results', python3, suite: 'cli', env: test_env, timeout: 300,
+  args: [files('compare-results.py'), vibreport.full_path(), meson.project_source_root()], depends: vibreport)
+
 test_golden = executable('test-golden', 'test-golden.c', dependencies: core_dep)
 test('golden-images', test_golden, suite: 'unit', env: test_env, timeout: 300, args: [meson.project_source_root()])
 
