@@ -368,16 +368,20 @@ static enum vr_status start_up(struct ctx *x)
 	bool exact = !x->Cp || run->r.caughey < 1e-8;
 	if (!exact && (s = point_cost(x))) /* the dashpots' factor, shared with the sweeps */
 		return s;
-	/* Newmark: a step of at most 1/40 of the shortest period; in modal
+	/* Newmark: the step vr_transient_step picks for its accuracy; in modal
 	 * coordinates O(N p) a step and Phi q a sample, else three passes over
 	 * n x n matrices a step (counted 10x: memory-bound) */
-	double nd = (double)c->n, dt = dur / (double)(c->transient_samples - 1),
-	       wmax = fmax(h ? h->omega : 0, modes->omega[nm - 1]), p = (double)x->dp.p;
+	double nd = (double)c->n, wmax = fmax(h ? h->omega : 0, modes->omega[nm - 1]), p = (double)x->dp.p;
 	for (size_t k = 0; h && k < c->norders; k++)
 		wmax = fmax(wmax, run->oh[k]->omega);
-	double steps = (double)c->transient_samples * ceil(dt / (2 * M_PI / wmax / 40));
-	double flops = p > 0 ? steps * nd * (8 * p + 20) + (double)c->transient_samples * 2 * nd * nd
-			     : steps * 60 * nd * nd + 2.0 / 3 * nd * nd * nd;
+	size_t sub;
+	double err, per_step = p > 0 ? nd * (8 * p + 20) : 60 * nd * nd;
+	vr_transient_step(wmax, dur, c->transient_samples, (double)INFINITY, &sub, &err); /* what 1e-6 would cost */
+	double steps = (double)(c->transient_samples - 1) * (double)sub;
+	double flops = p > 0 ? steps * per_step + (double)c->transient_samples * 2 * nd * nd
+			     : steps * per_step + 2.0 / 3 * nd * nd * nd;
+	if (!exact && c->n <= VR_STATE_MAX && nm == c->n) /* the state-space closed form: dgeev, then V e^{Lt} c */
+		flops = 10 * 8 * nd * nd * nd + (double)c->transient_samples * 16 * nd * nd;
 	if (!exact && !c->transient_on && !affordable(flops, c, "sudden-onset transient", x->d))
 		return VR_OK;
 	struct stream st;
@@ -392,7 +396,16 @@ static enum vr_status start_up(struct ctx *x)
 		h,  run->model->f_re, run->model->f_im, c->norders, (const struct vr_harmonic *const *)run->oh,
 		hf, run->peak};
 	s = vr_transient_run(c->n, run->model->M, run->model->K, x->Cp, exact ? NULL : &x->dp, modes, c->zeta, &drive,
-			     &start, dur, c->transient_samples, exact, &st.rows, &run->transient, x->d);
+			     &start, dur, c->transient_samples, exact ? VR_TRANSIENT_MODAL : VR_TRANSIENT_STATE,
+			     &st.rows, &run->transient, x->d);
+	if (!s && run->transient->error > VR_TRANSIENT_TOL)
+		vr_warn(x->d, c->path, c->loc_transient_samples.line, c->loc_transient_samples.col,
+			"the transient's Newmark step %.3g s leaves an estimated error of %.2g of the peak (its "
+			"fastest "
+			"content, %.4g rad/s, drifts in phase over %.3g s; expected at most %g: fewer or lower modes, "
+			"a "
+			"shorter duration, or proportional damping for the exact form)",
+			run->transient->step, run->transient->error, wmax, dur, VR_TRANSIENT_TOL);
 	return stream_end(x, &st, s, run->transient);
 }
 
@@ -673,6 +686,21 @@ static enum vr_status forced(struct vr_run *run, struct vr_diag *d)
 	}
 	near_resonance(c, run->modes, d);
 	truncation(c, run->modes, run->h, d);
+	const struct vr_harmonic *h = run->h;
+	if (h->residual > VR_RESIDUAL_LIMIT && run->modes->count == c->n)
+		vr_warn(d, c->path, c->loc_speed.line, c->loc_speed.col,
+			h->backward > VR_BACKWARD_LIMIT
+				? "the steady state leaves %.2g of the force unbalanced (|ZX - F|/|F|; backward error "
+				  "%.2g, "
+				  "after iterative refinement): it is not the model's answer to the digits shown "
+				  "(expected "
+				  "a better-conditioned model: stiffnesses and masses of like scale)"
+				: "the steady state's residual |ZX - F|/|F| is %.2g, but its backward error is %.2g: "
+				  "the "
+				  "answer is exact for the data to round-off, and the residual is the round-off of "
+				  "forming "
+				  "Z X from entries of very different sizes",
+			h->residual, h->backward);
 	if ((s = other_orders(run, d)))
 		return s;
 	return vr_elements_compute(c, run->h, &run->elements, d);
@@ -946,4 +974,10 @@ void vr_run_free(struct vr_run *run)
 	vr_model_free(run->model);
 	vr_case_free(run->c);
 	free(run);
+}
+
+bool vr_analyse_unbalanced(const struct vr_run *run)
+{
+	const struct vr_harmonic *h = run->h;
+	return h && h->residual > VR_RESIDUAL_LIMIT && h->backward > VR_BACKWARD_LIMIT;
 }

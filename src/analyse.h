@@ -94,6 +94,11 @@ double vr_analyse_wall(void);
 
 /* Free a run; an uncommitted output folder is removed as vr_out_free does.
  * NULL is a no-op. */
+/* A steady state that is not the model's answer: its residual above
+ * VR_RESIDUAL_LIMIT and its backward error above VR_BACKWARD_LIMIT (the
+ * residual of a backward-stable solve can be large from forming Z X alone). */
+bool vr_analyse_unbalanced(const struct vr_run *run);
+
 void vr_run_free(struct vr_run *run);
 
 #endif

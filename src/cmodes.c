@@ -17,10 +17,8 @@ void vr_cmodes_free(struct vr_cmodes *cm)
 	free(cm);
 }
 
-/* The state matrix, column-major 2n x 2n, with M^-1 K and M^-1 C by one
- * Cholesky factorisation of M. */
-static enum vr_status state_matrix(size_t n, const double *M, const double *K, const double *C, double *A,
-				   struct vr_diag *d)
+enum vr_status vr_cmodes_state(size_t n, const double *M, const double *K, const double *C, double *A,
+			       struct vr_diag *d)
 {
 	size_t N = 2 * n;
 	double *L = malloc(n * n * sizeof *L), *B = malloc(2 * n * n * sizeof *B);
@@ -92,7 +90,7 @@ enum vr_status vr_cmodes_solve(size_t n, const double *M, const double *K, const
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto done;
 	}
-	if ((s = state_matrix(n, M, K, C, A, d)))
+	if ((s = vr_cmodes_state(n, M, K, C, A, d)))
 		goto done;
 	if (LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', (lapack_int)N, A, (lapack_int)N, wr, wi, NULL, 1, V,
 			  (lapack_int)N)) {

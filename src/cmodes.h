@@ -37,4 +37,10 @@ enum vr_status vr_cmodes_solve(size_t n, const double *M, const double *K, const
 			       struct vr_diag *d);
 void vr_cmodes_free(struct vr_cmodes *cm);
 
+/* The state matrix [0 I; -M^-1 K  -M^-1 C] of y = (x, x'), column-major
+ * 2n x 2n into A, M^-1 K and M^-1 C by one Cholesky factorisation of M.
+ * VR_E_INTERNAL when M is not positive definite, VR_E_NOMEM. */
+enum vr_status vr_cmodes_state(size_t n, const double *M, const double *K, const double *C, double *A,
+			       struct vr_diag *d);
+
 #endif

@@ -1,6 +1,7 @@
 /* diag — status names, exit codes and the single place errors are recorded.
  * Put a breakpoint on vr_fail to catch every error at its origin. */
 #include "diag.h"
+#include "format.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -102,4 +103,81 @@ void vr_diag_free(struct vr_diag *d)
 	free(d->warn);
 	d->warn = NULL;
 	d->nwarn = d->capwarn = 0;
+}
+
+/* s with what a terminal would act on escaped: C0 controls and DEL as
+ * \xNN, the bidi overrides and isolates (U+202A-202E, U+2066-2069) as
+ * \u{NNNN}, so a case file's text cannot recolour or reorder the line. */
+static void put_safe(FILE *f, const char *s)
+{
+	while (*s) {
+		size_t len;
+		unsigned cp = vr_format_control(s, &len);
+		if (!cp)
+			fputc(*s, f);
+		else if (cp < 0x80)
+			fprintf(f, "\\x%02x", cp);
+		else
+			fprintf(f, "\\u{%04x}", cp);
+		s += len ? len : 1;
+	}
+}
+
+/* A diagnostic as a JSON object: the message's last parenthesised part
+ * (the "(expected ...)" of every error) is its hint. */
+static void put_json(FILE *f, const char *file, size_t line, size_t col, const char *kind, const char *msg)
+{
+	char what[1024], hint[1024] = "";
+	snprintf(what, sizeof what, "%s", msg);
+	size_t n = strlen(what), depth = 0;
+	for (size_t i = n; n > 1 && what[n - 1] == ')' && i-- > 0;) {
+		depth += what[i] == ')';
+		depth -= what[i] == '(';
+		if (depth == 0 && i > 0 && what[i - 1] == ' ') {
+			snprintf(hint, sizeof hint, "%.*s", (int)(n - i - 2), what + i + 1);
+			what[i - 1] = 0;
+			break;
+		}
+	}
+	fputs("{\"file\": ", f);
+	if (file && *file)
+		vr_format_json_string(f, file);
+	else
+		fputs("null", f);
+	if (file && *file && line)
+		fprintf(f, ", \"line\": %zu, \"column\": %zu", line, col);
+	else
+		fputs(", \"line\": null, \"column\": null", f);
+	fprintf(f, ", \"severity\": \"%s\", \"message\": ", kind);
+	vr_format_json_string(f, what);
+	fputs(", \"hint\": ", f);
+	if (*hint)
+		vr_format_json_string(f, hint);
+	else
+		fputs("null", f);
+	fputc('}', f);
+}
+
+char *vr_diag_line(bool json, const char *file, size_t line, size_t col, const char *kind, const char *msg)
+{
+	char *buf = NULL;
+	size_t size = 0;
+	FILE *f = open_memstream(&buf, &size);
+	if (!f)
+		return NULL;
+	if (json) {
+		put_json(f, file, line, col, kind, msg);
+	} else {
+		put_safe(f, file && *file ? file : "vibreport");
+		if (file && *file && line)
+			fprintf(f, ":%zu:%zu", line, col);
+		fprintf(f, ": %s: ", kind);
+		put_safe(f, msg);
+	}
+	fputc('\n', f);
+	if (fclose(f)) {
+		free(buf);
+		return NULL;
+	}
+	return buf;
 }

@@ -68,4 +68,11 @@ void vr_diag_clear_error(struct vr_diag *d);
 /* Free the warnings; d itself belongs to the caller.  NULL is a no-op. */
 void vr_diag_free(struct vr_diag *d);
 
+/* One diagnostic as the line printed for it, newline included (malloc'd;
+ * NULL without memory): FILE:LINE:COL: KIND: message with every part's
+ * terminal controls and bidi overrides escaped, or (json) one JSON object
+ * {file, line, column, severity, message, hint}, the hint being the
+ * message's last parenthesised part. */
+char *vr_diag_line(bool json, const char *file, size_t line, size_t col, const char *kind, const char *msg);
+
 #endif

@@ -231,6 +231,7 @@ static void json_steady(struct vr_jsonw *w, const struct vr_results *r)
 	vr_jsonw_text(w, "largest", c->names[vr_results_largest(r)]);
 	vr_jsonw_num(w, "modal_superposition_difference", h->modal_difference);
 	vr_jsonw_num(w, "residual", h->residual);
+	vr_jsonw_num(w, "backward_error", h->backward);
 	vr_jsonw_member(w, "physical_damping", true);
 	fputs(r->model->physical_damping ? "true" : "false", f);
 	vr_jsonw_close(w, '}', true);
@@ -490,9 +491,13 @@ static void json_critical(struct vr_jsonw *w, const struct vr_case *c, const str
 static void json_transient(struct vr_jsonw *w, const struct vr_transient *tr, size_t n)
 {
 	vr_jsonw_open(w, "transient", '{');
-	vr_jsonw_text(w, "method", tr->exact ? "exact modal" : "newmark");
+	vr_jsonw_text(w, "method", tr->state ? "exact state-space" : tr->exact ? "exact modal" : "newmark");
 	vr_jsonw_num(w, "duration_s", tr->duration);
 	vr_jsonw_integer(w, "samples", tr->samples);
+	if (!tr->exact) { /* the step Newmark took, and its estimated error relative to the peak */
+		vr_jsonw_num(w, "step_s", tr->step);
+		vr_jsonw_num(w, "error_estimate", tr->error);
+	}
 	vr_jsonw_nums(w, "peak", tr->peak, n, 1);
 	vr_jsonw_nums(w, "settling_time_s", tr->settle, n, 1);
 	vr_jsonw_close(w, '}', true);

@@ -195,78 +195,21 @@ static int print_schema(void)
 	return s ? vr_exit_code(s) : 0;
 }
 
-/* s on stderr with what a terminal would act on escaped: C0 controls and
- * DEL as \xNN, the bidi overrides and isolates (U+202A-202E, U+2066-2069)
- * as \u{NNNN}, so a case file's text cannot recolour or reorder the line. */
-static void put_safe(const char *s)
-{
-	while (*s) {
-		size_t len;
-		unsigned cp = vr_format_control(s, &len);
-		if (!cp)
-			fputc(*s, stderr);
-		else if (cp < 0x80)
-			fprintf(stderr, "\\x%02x", cp);
-		else
-			fprintf(stderr, "\\u{%04x}", cp);
-		s += len ? len : 1;
-	}
-}
-
 /* --diagnostics=json: one JSON object a line, for editors and tools.  Set
  * once from the command line before anything is said; main's own, as the
  * signal handler's children are. */
 static bool json_diagnostics;
 
-/* A diagnostic as a JSON line: the message's last parenthesised part (the
- * "(expected ...)" of every error) is its hint. */
-static void put_json(const char *file, size_t line, size_t col, const char *kind, const char *msg)
-{
-	char what[1024], hint[1024] = "";
-	snprintf(what, sizeof what, "%s", msg);
-	size_t n = strlen(what), depth = 0;
-	for (size_t i = n; n > 1 && what[n - 1] == ')' && i-- > 0;) {
-		depth += what[i] == ')';
-		depth -= what[i] == '(';
-		if (depth == 0 && i > 0 && what[i - 1] == ' ') {
-			snprintf(hint, sizeof hint, "%.*s", (int)(n - i - 2), what + i + 1);
-			what[i - 1] = 0;
-			break;
-		}
-	}
-	fputs("{\"file\": ", stderr);
-	if (file && *file)
-		vr_format_json_string(stderr, file);
-	else
-		fputs("null", stderr);
-	if (file && *file && line)
-		fprintf(stderr, ", \"line\": %zu, \"column\": %zu", line, col);
-	else
-		fputs(", \"line\": null, \"column\": null", stderr);
-	fprintf(stderr, ", \"severity\": \"%s\", \"message\": ", kind);
-	vr_format_json_string(stderr, what);
-	fputs(", \"hint\": ", stderr);
-	if (*hint)
-		vr_format_json_string(stderr, hint);
-	else
-		fputs("null", stderr);
-	fputs("}\n", stderr);
-}
-
-/* One diagnostic line: FILE:LINE:COL: KIND: message, every part escaped
- * (or its JSON object). */
+/* One diagnostic line (vr_diag_line), written with one call: the lines of
+ * a batch's workers, which share stderr, never interleave. */
 static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg)
 {
-	if (json_diagnostics) {
-		put_json(file, line, col, kind, msg);
-		return;
+	char *text = vr_diag_line(json_diagnostics, file, line, col, kind, msg);
+	if (text) {
+		fputs(text, stderr);
+		fflush(stderr);
 	}
-	put_safe(file && *file ? file : "vibreport");
-	if (file && *file && line)
-		fprintf(stderr, ":%zu:%zu", line, col);
-	fprintf(stderr, ": %s: ", kind);
-	put_safe(msg);
-	fputc('\n', stderr);
+	free(text);
 }
 
 static void print_diag(const struct vr_diag *d)
@@ -524,6 +467,18 @@ static enum vr_status fonts_usable(struct font_probe *fp, struct vr_diag *d)
 					"json,csv needs no font)");
 }
 
+/* --strict: a mismatched reference value, or a steady state that is not
+ * the model's answer (vr_analyse_unbalanced), fails the case. */
+static enum vr_status strict(const char *path, const struct vr_run *run)
+{
+	size_t bad = run->ref ? run->ref->count[VR_REF_MISMATCH] : 0;
+	if (bad)
+		error_line(path, "%zu reference value%s mismatched (--strict)", bad, bad == 1 ? "" : "s");
+	if (vr_analyse_unbalanced(run))
+		error_line(path, "the steady state leaves %.2g of the force unbalanced (--strict)", run->h->residual);
+	return bad || vr_analyse_unbalanced(run) ? VR_E_STRICT : VR_OK;
+}
+
 static enum vr_status run_case(const struct options *opt, const char *path, bool several, size_t index)
 {
 	double start = vr_analyse_wall();
@@ -556,11 +511,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 		if (opt->timings)
 			print_stages(path, run, data, beside, report);
 		print_summary(opt, path, dir, run);
-		if (opt->strict && run->ref && run->ref->count[VR_REF_MISMATCH]) {
-			size_t bad = run->ref->count[VR_REF_MISMATCH];
-			error_line(path, "%zu reference value%s mismatched (--strict)", bad, bad == 1 ? "" : "s");
-			s = VR_E_STRICT;
-		}
+		s = opt->strict ? strict(path, run) : s;
 	}
 	vr_run_free(run);
 	vr_diag_free(&d);

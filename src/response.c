@@ -277,6 +277,88 @@ static enum vr_status modal(struct vr_harmonic *h, const struct vr_modal *m, con
 	return VR_OK;
 }
 
+/* r = F - Z X with Z = K - w^2 M + i w (Cm + C), O(n^2). */
+static void residual_vec(size_t n, const double *M, const double *K, const double *C, const double *Cm, double w,
+			 const double complex *F, const double complex *X, double complex *r)
+{
+	for (size_t i = 0; i < n; i++) {
+		double complex z = F[i];
+		for (size_t j = 0; j < n; j++)
+			z -= CMPLX(K[i * n + j] - w * w * M[i * n + j], w * (Cm[i * n + j] + (C ? C[i * n + j] : 0))) *
+			     X[j];
+		r[i] = z;
+	}
+}
+
+static double vec_norm(size_t n, const double complex *v)
+{
+	double s = 0;
+	for (size_t i = 0; i < n; i++)
+		s += creal(v[i]) * creal(v[i]) + cimag(v[i]) * cimag(v[i]);
+	return sqrt(s);
+}
+
+/* The direct solve made accurate: a few steps of iterative refinement with
+ * the LU factors (A, ipiv; factored: false when zgesv found them
+ * singular), each kept only while it lowers |F - Z X|; then, every mode
+ * known, the modal sum xm where it balances F better (a free body forced
+ * slowly: the rigid modes' -w^2 M is below the round-off of K's entries in
+ * the LU, but exact in modal coordinates).  *direct false when xm is
+ * taken. */
+static enum vr_status refine(size_t n, const double *M, const double *K, const double *C, const double *Cm, double w,
+			     const double complex *A, const lapack_int *ipiv, bool factored, const double complex *F,
+			     double complex *X, const double complex *xm, const struct vr_modal *modes,
+			     const double *zeta, bool *direct, struct vr_diag *d)
+{
+	double complex *r = malloc(2 * n * sizeof *r), *X1 = r + n;
+	if (!r)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	double fn = vec_norm(n, F), res = (double)INFINITY;
+	if (factored) {
+		residual_vec(n, M, K, C, Cm, w, F, X, r);
+		res = vec_norm(n, r);
+	}
+	for (int it = 0; factored && it < 3 && res > 1e-15 * fn; it++) {
+		LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, (const lapack_complex_double *)A, (lapack_int)n,
+			       ipiv, (lapack_complex_double *)r, (lapack_int)n);
+		for (size_t i = 0; i < n; i++)
+			X1[i] = X[i] + r[i];
+		residual_vec(n, M, K, C, Cm, w, F, X1, r);
+		double r1 = vec_norm(n, r);
+		if (!(r1 < res))
+			break;
+		res = r1;
+		memcpy(X, X1, n * sizeof *X);
+	}
+	if (modes->count == n && !(res <= 1e-12 * fn)) {
+		residual_vec(n, M, K, C, Cm, w, F, xm, r);
+		if (vec_norm(n, r) < res) {
+			memcpy(X, xm, n * sizeof *X);
+			*direct = false;
+		}
+	}
+	free(r);
+	return VR_OK;
+}
+
+/* The normwise backward error of X from its residual res = |Z X - F| / |F|:
+ * |Z| bounded by |K| + w^2 |M| + w (|C| + max_k 2 zeta_k w_k |M|) (the
+ * modal damping M Phi D Phi^T M has norm at most max D |M|). */
+static double backward_error(size_t n, const double *M, const double *K, const double *C, const struct vr_modal *modes,
+			     const double *zeta, double w, const double complex *X, const double complex *F, double res)
+{
+	double nk = 0, nm = 0, nc = 0, dmax = 0;
+	for (size_t i = 0; i < n * n; i++) {
+		nk += K[i] * K[i];
+		nm += M[i] * M[i];
+		nc += C ? C[i] * C[i] : 0;
+	}
+	for (size_t k = 0; k < modes->basis; k++)
+		dmax = fmax(dmax, 2 * zeta[k] * modes->omega[k]);
+	double z = sqrt(nk) + w * w * sqrt(nm) + w * (sqrt(nc) + dmax * sqrt(nm)), fn = vec_norm(n, F);
+	return res * fn / (z * vec_norm(n, X) + fn);
+}
+
 enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, const double *C,
 				    const struct vr_modal *modes, const double *zeta, const double *f_re,
 				    const double *f_im, double omega, struct vr_harmonic **out, struct vr_diag *d)
@@ -317,22 +399,25 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 		memcpy(X, F, n * sizeof *X);
 		lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, (lapack_complex_double *)A,
 						(lapack_int)n, ipiv, (lapack_complex_double *)X, (lapack_int)n);
-		if (info > 0) {
+		if (info < 0) {
+			s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "zgesv argument %d invalid", (int)-info);
+			goto fail;
+		}
+		if (info > 0 && modes->count < n) {
 			s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
 				    "the dynamic stiffness K - w^2 M + i w C is singular at %.6g rad/s "
 				    "(expected damping or a speed away from the natural frequencies)",
 				    omega);
 			goto fail;
 		}
-		if (info < 0) {
-			s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0, "zgesv argument %d invalid", (int)-info);
+		if ((s = refine(n, M, K, C, Cm, omega, A, ipiv, info == 0, F, X, xm, modes, zeta, &h->direct, d)))
 			goto fail;
-		}
 	} else {
 		memcpy(X, xm, n * sizeof *X); /* the modal sum is the answer */
 	}
 	if ((s = vr_response_residual(n, M, K, C, modes, zeta, omega, X, F, &h->residual, d)))
 		goto fail;
+	h->backward = backward_error(n, M, K, C, modes, zeta, omega, X, F, h->residual);
 	double big = 0, diff = 0;
 	for (size_t j = 0; j < n; j++) {
 		h->re[j] = creal(X[j]);

@@ -37,6 +37,8 @@ struct vr_harmonic {
 	double modal_difference; /* max_j |X_direct - X_modal| / max_j |X_direct| (0 when !direct) */
 	bool direct;		 /* solved directly (else modal superposition is the answer) */
 	double residual;	 /* |Z X - F| / |F| for the reported X */
+	double backward;	 /* |Z X - F| / (|Z| |X| + |F|): the relative change of the data the reported
+				  * X solves exactly (Frobenius norms; round-off ~1e-16 however large the residual) */
 	size_t count;		 /* modes in the modal quantities (the modal arrays have n slots) */
 	size_t largest;		 /* DOF with the largest amplitude (first on ties) */
 };
@@ -47,7 +49,9 @@ struct vr_harmonic {
  * an independent check of the modes, up to VR_DIRECT_MAX degrees of freedom.
  * With the lowest modes only, the modal sum leaves the others out: the
  * residual says by how much. */
-#define VR_DIRECT_MAX 400
+#define VR_DIRECT_MAX	  400
+#define VR_RESIDUAL_LIMIT 1e-6	/* a steady state whose residual exceeds it is warned about */
+#define VR_BACKWARD_LIMIT 1e-10 /* ... and, when its backward error does too, is not the model's answer */
 bool vr_response_direct(size_t n, const struct vr_modal *modes, const double *C);
 
 /* The modal sums' damping per basis vector: c_k = 2 zeta_k w_k + phi_k^T C phi_k

@@ -3,6 +3,8 @@
  * workspaces are allocated once per call, never inside the time loop. */
 #include "transient.h"
 
+#include "cmodes.h"
+
 #include <cblas.h>
 #include "cplx.h"
 #include <lapacke.h>
@@ -148,23 +150,25 @@ static enum vr_status sample(struct vr_transient *tr, const struct vr_drive *dr,
 	return rows && rows->row ? rows->row(rows->ctx, t, x, NULL, d) : VR_OK;
 }
 
-/* Newmark's step: the sample interval cut into *sub equal steps of at most
- * dtmax. */
-static double newmark_step(const struct vr_transient *tr, double dtmax, size_t *sub)
+double vr_transient_step(double w, double duration, size_t samples, double max_steps, size_t *sub, double *err)
 {
-	double dt = tr->duration / (double)(tr->samples - 1);
-	*sub = (size_t)ceil(dt / dtmax);
-	*sub = *sub < 1 ? 1 : *sub;
-	return dt / (double)*sub;
+	double dt = duration / (double)(samples - 1);
+	double h = fmin(2 * M_PI / w / 40, sqrt(12 * VR_TRANSIENT_TOL / (w * w * w * duration)));
+	double per = ceil(dt / h), cap = floor(max_steps / (double)(samples - 1));
+	per = fmax(1, fmin(per, fmax(cap, 1))); /* a whole count, far below SIZE_MAX */
+	*sub = (size_t)per;
+	h = dt / per;
+	*err = w * duration * (w * h) * (w * h) / 12;
+	return h;
 }
 
 static enum vr_status newmark(size_t n, const double *M, const double *K, const double *Ct, const struct vr_drive *dr,
-			      double dtmax, struct vr_transient *tr, const struct vr_start *start,
+			      size_t sub, struct vr_transient *tr, const struct vr_start *start,
 			      const struct vr_rows *rows, struct vr_diag *d)
 {
 	/* average acceleration: unconditionally stable, second order */
-	size_t samples = tr->samples, sub;
-	double h = newmark_step(tr, dtmax, &sub);
+	size_t samples = tr->samples;
+	double h = tr->step;
 	enum vr_status s = VR_OK;
 	double *Keff = malloc(n * n * sizeof *Keff), *u = calloc(n, sizeof *u), *v = calloc(n, sizeof *v),
 	       *a = calloc(n, sizeof *a), *r = calloc(n, sizeof *r), *tmp = calloc(n, sizeof *tmp);
@@ -370,12 +374,12 @@ static void modal_step(struct mstate *s, const struct vr_drive *dr, size_t n, do
  * Phi q is formed at the samples only.  The iteration is the physical one
  * in other coordinates, so its numbers are the same to roundoff. */
 static enum vr_status newmark_modal(size_t n, const double *M, const struct vr_modal *modes, const double *zeta,
-				    const struct vr_dashpots *dp, const struct vr_drive *dr, double dtmax,
+				    const struct vr_dashpots *dp, const struct vr_drive *dr, size_t sub,
 				    struct vr_transient *tr, const struct vr_start *start, const struct vr_rows *rows,
 				    struct vr_diag *d)
 {
-	size_t samples = tr->samples, sub;
-	double h = newmark_step(tr, dtmax, &sub);
+	size_t samples = tr->samples;
+	double h = tr->step;
 	struct mstate ms = {0};
 	double *x = malloc(2 * n * sizeof *x); /* the sample, then sample's scratch */
 	enum vr_status s = x ? mstate_init(&ms, n, M, modes, zeta, dp, dr, start, h, d)
@@ -494,13 +498,129 @@ done:
 	return s;
 }
 
+/* The state-space eigenvectors V (2n x 2n complex, column-major) and
+ * eigenvalues of [0 I; -M^-1 K  -M^-1 C] by dgeev; false when V is too
+ * ill-conditioned to expand a state in (a defective matrix: rigid-body
+ * motion, critically damped modes), where the caller integrates instead. */
+static enum vr_status state_modes(size_t n, const double *M, const double *K, const double *Ct, double complex *V,
+				  double complex *lam, bool *ok, struct vr_diag *d)
+{
+	size_t N = 2 * n;
+	double *A = malloc(N * N * sizeof *A), *VR = malloc(N * N * sizeof *VR), *wr = malloc(2 * N * sizeof *wr);
+	enum vr_status s = A && VR && wr ? vr_cmodes_state(n, M, K, Ct, A, d)
+					 : vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	*ok = false;
+	if (!s && LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', (lapack_int)N, A, (lapack_int)N, wr, wr + N, NULL, 1, VR,
+				(lapack_int)N) == 0) {
+		for (size_t j = 0; j < N; j++) {
+			lam[j] = CMPLX(wr[j], wr[N + j]);
+			bool pair = wr[N + j] != 0 && j + 1 < N;
+			for (size_t i = 0; i < N;
+			     i++) /* a pair's columns hold re, im of the first; the second is its conjugate */
+				V[j * N + i] = pair ? CMPLX(VR[j * N + i], VR[(j + 1) * N + i]) : VR[j * N + i];
+			if (pair) {
+				j++;
+				lam[j] = conj(lam[j - 1]);
+				for (size_t i = 0; i < N; i++)
+					V[j * N + i] = conj(V[(j - 1) * N + i]);
+			}
+		}
+		*ok = true;
+	}
+	free(A);
+	free(VR);
+	free(wr);
+	return s;
+}
+
+/* The exact history of a model with non-proportional dashpots: the steady
+ * state of every order plus the free motion y(t) = V e^{L t} c of the
+ * state-space modes, c = V^-1 y(0) taking the state from the steady
+ * state's at t = 0 to the start.  V^-1 by an LU whose reciprocal condition
+ * must exceed 1e-10 (else *done false and nothing is sampled). */
+static enum vr_status state_run(size_t n, const double *M, const double *K, const double *Ct, const struct vr_drive *dr,
+				const struct vr_start *start, struct vr_transient *tr, const struct vr_rows *rows,
+				bool *done, struct vr_diag *d)
+{
+	size_t N = 2 * n, no = dr ? dr->nh + 1 : 0, samples = tr->samples;
+	double complex *V = malloc(N * N * sizeof *V), *LU = malloc(N * N * sizeof *LU), *c = malloc(N * sizeof *c);
+	struct exps x = {.n = N + no};
+	x.rate = calloc(3 * x.n, sizeof *x.rate);
+	double *xb = malloc(2 * n * sizeof *xb);
+	lapack_int *ipiv = malloc(N * sizeof *ipiv);
+	bool ok = false;
+	*done = false;
+	enum vr_status s = V && LU && c && x.rate && xb && ipiv ? state_modes(n, M, K, Ct, V, x.rate, &ok, d)
+								: vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	double anorm = 0, rcond = 0;
+	for (size_t j = 0; !s && ok && j < N; j++) { /* the 1-norm, for the condition estimate */
+		double col = 0;
+		for (size_t i = 0; i < N; i++)
+			col += cabs(V[j * N + i]);
+		anorm = fmax(anorm, col);
+	}
+	if (s || !ok ||
+	    (memcpy(LU, V, N * N * sizeof *LU),
+	     LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)N, (lapack_int)N, (lapack_complex_double *)LU, (lapack_int)N,
+			    ipiv) != 0) ||
+	    LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', (lapack_int)N, (const lapack_complex_double *)LU, (lapack_int)N,
+			   anorm, &rcond) != 0 ||
+	    !(rcond > 1e-10))
+		goto out;
+	for (size_t i = 0; i < n; i++) { /* y(0) less the steady state's: x = sum Im(X e^{iwt}), v = sum w Re X */
+		double x0 = start->x0 ? start->x0[i] : 0, v0 = start->v0 ? start->v0[i] : 0;
+		for (size_t o = 0; o < no; o++) {
+			const struct vr_harmonic *h = o ? dr->hs[o - 1] : dr->h;
+			x0 -= h->im[i];
+			v0 -= h->omega * h->re[i];
+		}
+		c[i] = x0;
+		c[n + i] = v0;
+	}
+	LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)N, 1, (const lapack_complex_double *)LU, (lapack_int)N, ipiv,
+		       (lapack_complex_double *)c, (lapack_int)N);
+	x.step = x.rate + x.n;
+	x.now = x.step + x.n;
+	for (size_t o = 0; o < no; o++)
+		x.rate[N + o] = CMPLX(0, o ? dr->hs[o - 1]->omega : dr->h->omega);
+	double h = samples > 1 ? tr->duration / (double)(samples - 1) : 0;
+	for (size_t j = 0; j < x.n; j++)
+		x.step[j] = cexp(x.rate[j] * h);
+	for (size_t k = 0; !s && k < samples; k++) {
+		double t = tr->duration * (double)k / (double)(samples - 1);
+		exps_advance(&x, k, t);
+		for (size_t i = 0; i < n; i++) {
+			double complex v = 0;
+			for (size_t r = 0; r < N; r++)
+				v += V[r * N + i] * c[r] * x.now[r];
+			double xi = creal(v);
+			for (size_t o = 0; o < no; o++) {
+				const struct vr_harmonic *hh = o ? dr->hs[o - 1] : dr->h;
+				xi += cimag(CMPLX(hh->re[i], hh->im[i]) * x.now[N + o]);
+			}
+			xb[i] = xi;
+		}
+		s = sample(tr, dr, k, xb, xb + n, rows, d);
+	}
+	*done = !s;
+out:
+	free(V);
+	free(LU);
+	free(c);
+	free(x.rate);
+	free(xb);
+	free(ipiv);
+	return s;
+}
+
 enum vr_status vr_transient_run(size_t n, const double *M, const double *K, const double *C,
 				const struct vr_dashpots *dp, const struct vr_modal *modes, const double *zeta,
 				const struct vr_drive *drive, const struct vr_start *start, double duration,
-				size_t samples, bool exact, const struct vr_rows *rows, struct vr_transient **out,
-				struct vr_diag *d)
+				size_t samples, enum vr_transient_method method, const struct vr_rows *rows,
+				struct vr_transient **out, struct vr_diag *d)
 {
 	enum vr_status s = VR_OK;
+	bool exact = method == VR_TRANSIENT_MODAL;
 	static const struct vr_start rest = {NULL, NULL};
 	start = start ? start : &rest;
 	drive = drive && drive->h ? drive : NULL;
@@ -531,19 +651,41 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 		goto fail;
 	dp = dp ? dp : &own;
 	tr->modal = !exact && C && dp->p > 0;
-	if (exact) {
-		if ((s = exact_run(n, M, C, modes, zeta, drive, start, tr, rows, d)))
-			goto fail;
-	} else if (tr->modal) {
-		if ((s = newmark_modal(n, M, modes, zeta, dp, drive, 2 * M_PI / wmax / 40, tr, start, rows, d)))
-			goto fail;
-	} else {
+	size_t sub = 1; /* Newmark's steps a sample: at most VR_NEWMARK_FLOPS of work in all */
+	double per_step = tr->modal ? (double)n * (8 * (double)dp->p + 20) : 60 * (double)n * (double)n;
+	if (!exact)
+		tr->step = vr_transient_step(wmax, duration, samples, VR_NEWMARK_FLOPS / per_step, &sub, &tr->error);
+	bool state = false;
+	if (method == VR_TRANSIENT_STATE && n <= VR_STATE_MAX && modes->count == n) { /* the dashpots' exact form */
 		if (!(Ct = calloc(n * n, sizeof *Ct))) {
 			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 			goto fail;
 		}
 		if ((s = vr_modal_damping_total(modes, M, zeta, C, Ct, d)) ||
-		    (s = newmark(n, M, K, Ct, drive, 2 * M_PI / wmax / 40, tr, start, rows, d)))
+		    (s = state_run(n, M, K, Ct, drive, start, tr, rows, &state, d)))
+			goto fail;
+		if (state) {
+			tr->exact = true;
+			tr->state = true;
+			tr->step = tr->error = 0;
+			tr->modal = false;
+		}
+	}
+	if (state) {
+		/* done */
+	} else if (exact) {
+		if ((s = exact_run(n, M, C, modes, zeta, drive, start, tr, rows, d)))
+			goto fail;
+	} else if (tr->modal) {
+		if ((s = newmark_modal(n, M, modes, zeta, dp, drive, sub, tr, start, rows, d)))
+			goto fail;
+	} else {
+		if (!Ct && !(Ct = calloc(n * n, sizeof *Ct))) {
+			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+			goto fail;
+		}
+		if ((s = vr_modal_damping_total(modes, M, zeta, C, Ct, d)) ||
+		    (s = newmark(n, M, K, Ct, drive, sub, tr, start, rows, d)))
 			goto fail;
 	}
 	*out = tr;

@@ -29,17 +29,34 @@
  * sample goes to rows, the held DOFs stay in x. */
 struct vr_transient {
 	size_t n, samples;
-	double duration;     /* s */
-	bool exact;	     /* modal closed form (else Newmark) */
-	bool modal;	     /* Newmark in modal coordinates, the dashpots as a few directions (else physical) */
-	bool forced;	     /* a forcing drives it (else a free vibration) */
-	bool from_rest;	     /* it starts at rest (else from the given state) */
+	double duration; /* s */
+	bool exact;	 /* a closed form: the real modes' (proportional damping) or the state space's (else Newmark) */
+	bool state;	 /* the closed form of the state-space modes (dashpots, n <= VR_STATE_MAX) */
+	bool modal;	 /* Newmark in modal coordinates, the dashpots as a few directions (else physical) */
+	bool forced;	 /* a forcing drives it (else a free vibration) */
+	bool from_rest;	 /* it starts at rest (else from the given state) */
 	size_t nkeep, *keep; /* the DOFs held (vr_sweep_keep) */
 	double *x;	     /* samples*nkeep: x[k*nkeep + i] is DOF keep[i], m */
 	double *peak;	     /* n largest |x_j| over the run, m */
 	double *settle;	     /* n time after which |x_j - steady| stays below 5 % of the steady
 			      * peak (free: |x_j| below 5 % of its peak), s */
+	double step;	     /* Newmark's step, s (0 for the exact form) */
+	double error;	     /* its estimated error relative to the peak (vr_transient_step; 0: exact) */
 };
+
+/* Newmark's accuracy: the average-acceleration rule is exact in amplitude
+ * and lengthens each period by (w h)^2 / 12, so over a history of
+ * duration D the phase of its fastest content w drifts by
+ * e = w D (w h)^2 / 12 radians, which is the error relative to the peak.
+ * The step is chosen for e <= VR_TRANSIENT_TOL, each sample interval cut
+ * into whole steps; where that would take more than max_steps steps, the
+ * step is the largest that max_steps allows and *err says what it costs.
+ * Never fewer than 40 steps a period of w.  Returns the step, *sub the
+ * steps per sample interval. */
+#define VR_TRANSIENT_TOL 1e-6
+#define VR_STATE_MAX	 400  /* dashpots: the state-space closed form up to this many DOFs, O((2n)^3) */
+#define VR_NEWMARK_FLOPS 2e10 /* a history's Newmark work: above it, the step's error is reported instead */
+double vr_transient_step(double w, double duration, size_t samples, double max_steps, size_t *sub, double *err);
 
 /* Where a history starts: displacements (m) and velocities (m/s), n each;
  * either NULL: 0. */
@@ -66,11 +83,17 @@ struct vr_drive {
 /* drive NULL: no forcing, a free vibration from start; start NULL: from
  * rest; dp: the dashpots' factor (vr_sweep_dashpots) when C is given, or
  * NULL to have it worked out here. */
+/* How a history is found: Newmark (0: what `false` asked before), the
+ * real modes' closed form for proportional damping (1), or, with
+ * dashpots, the state-space modes' closed form up to VR_STATE_MAX DOFs
+ * with every mode known, Newmark where those modes are defective. */
+enum vr_transient_method { VR_TRANSIENT_NEWMARK, VR_TRANSIENT_MODAL, VR_TRANSIENT_STATE };
+
 enum vr_status vr_transient_run(size_t n, const double *M, const double *K, const double *C,
 				const struct vr_dashpots *dp, const struct vr_modal *modes, const double *zeta,
 				const struct vr_drive *drive, const struct vr_start *start, double duration,
-				size_t samples, bool exact, const struct vr_rows *rows, struct vr_transient **out,
-				struct vr_diag *d);
+				size_t samples, enum vr_transient_method method, const struct vr_rows *rows,
+				struct vr_transient **out, struct vr_diag *d);
 void vr_transient_free(struct vr_transient *t);
 
 #endif

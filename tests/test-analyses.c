@@ -232,7 +232,8 @@ static void test_sweep_dashpots(void)
 
 	/* the start-up from a displaced state: Newmark in modal coordinates (the
 	 * dashpots as their 3 directions) against Newmark over the n x n
-	 * matrices, which a factor of rank 0 asks for; the same iteration */
+	 * matrices, which a factor of rank 0 asks for; the same iteration (0.05 s:
+	 * short enough for both to take the step of 1e-6 within their budget) */
 	double z1[N], x0[N];
 	struct vr_harmonic *h = NULL;
 	struct vr_transient *tm = NULL, *tp = NULL;
@@ -244,16 +245,17 @@ static void test_sweep_dashpots(void)
 	struct vr_start st = {x0, NULL};
 	CHECK(vr_response_harmonic(N, M, K, C, m, z1, fr, fi, 40, &h, &d) == VR_OK, "%s", d.msg);
 	struct vr_drive dr = {.h = h, .f_re = fr, .f_im = fi};
-	CHECK(vr_transient_run(N, M, K, C, NULL, m, z1, &dr, &st, 1.5, 601, false, NULL, &tm, &d) == VR_OK &&
-		      vr_transient_run(N, M, K, C, &none, m, z1, &dr, &st, 1.5, 601, false, NULL, &tp, &d) == VR_OK,
+	CHECK(vr_transient_run(N, M, K, C, NULL, m, z1, &dr, &st, 0.05, 601, false, NULL, &tm, &d) == VR_OK &&
+		      vr_transient_run(N, M, K, C, &none, m, z1, &dr, &st, 0.05, 601, false, NULL, &tp, &d) == VR_OK,
 	      "%s", d.msg);
-	CHECK(tm && tp && tm->modal && !tp->modal, "modal Newmark with the factor, physical without");
+	CHECK(tm && tp && tm->modal && !tp->modal && tm->step == tp->step,
+	      "modal Newmark with the factor, physical without, one step");
 	double dx = 0, xb = 0;
 	for (size_t i = 0; tm && tp && i < tm->samples * tm->nkeep; i++) {
 		dx = fmax(dx, fabs(tm->x[i] - tp->x[i]));
 		xb = fmax(xb, fabs(tp->x[i]));
 	}
-	CHECK(dx < 1e-9 * xb, "modal against physical Newmark: %.3g of %.3g", dx, xb);
+	CHECK(dx < 1e-7 * xb, "modal against physical Newmark (round-off of 1.1e7 steps): %.3g of %.3g", dx, xb);
 	vr_transient_free(tm);
 	vr_transient_free(tp);
 	vr_harmonic_free(h);
@@ -802,6 +804,29 @@ static struct vr_run *analyse_text(const char *name, const char *y, unsigned pla
 	return run;
 }
 
+/* A free-free pair of 1 g masses on a 1e12 N/m link with a dashpot,
+ * forced with 1 N at 0.001 rad/s: the pair moves as a rigid body,
+ * X = F / (2 m (i w)^2) = 5e8 m in antiphase with the force (the elastic
+ * mode, 4.5e7 rad/s, adds 1e-12 m).  The direct LU loses -w^2 M (1e-9)
+ * under K's 1e12; the modal sum keeps it, and the backward error says the
+ * answer is exact for the data though |ZX - F|/|F| is the round-off of
+ * forming K X = 1e12 (X_a - X_b). */
+static void test_free_pair_slow(void)
+{
+	static const char y[] = "title: free-free pair\n"
+				"masses: [{name: a, mass: 0.001}, {name: b, mass: 0.001}]\n"
+				"springs: [{between: [a, b], stiffness: 1e12, damping: 1}]\n"
+				"excitation: {omega: 0.001, forces: [{at: a, amplitude: 1}]}\n";
+	struct vr_run *run = analyse_text("pair.yaml", y, 0);
+	CHECK(run != NULL, "the pair runs");
+	for (size_t j = 0; run && j < 2; j++) {
+		CHECK_CLOSE(run->h->amp[j], 1 / (2 * 0.001 * 1e-6), 1e-9, 0, "rigid-body amplitude F / (2 m w^2)");
+		CHECK(fabs(fabs(run->h->phase[j]) - M_PI) < 1e-9, "in antiphase with the force (%g)", run->h->phase[j]);
+	}
+	CHECK(run && run->h->backward < 1e-15, "backward error at round-off (%g)", run ? run->h->backward : -1);
+	vr_run_free(run);
+}
+
 /* The quarter car (Gillespie, Fundamentals of Vehicle Dynamics, ch. 5): body
  * ms on ks, cs over the wheel mu on the tyre kt to the road y.  Body
  * transmissibility X_s/Y = kt (ks + i w cs) / det Z with
@@ -1155,11 +1180,10 @@ done:
 
 /* The start-up of several orders from rest is the sum of each order's
  * start-up on its own (linearity; the order-2 part is the same forces at
- * twice the speed), for Newmark (the dashpot makes the damping
- * non-proportional) and for the exact modal solution (without it), whose
- * sum is checked once more against Newmark on the same drive.  1001
- * samples over 0.2 s keep one Newmark step per sample in all three runs,
- * so they step alike. */
+ * twice the speed), for the state-space closed form (the dashpot makes the
+ * damping non-proportional) and for the real modes' closed form (without
+ * it); each sum is checked once more against Newmark on the same drive,
+ * whose step vr_transient_step picks for 1e-6 of the peak. */
 static void test_orders_start_up(void)
 {
 	for (int dashpot = 1; dashpot >= 0; dashpot--) {
@@ -1174,8 +1198,9 @@ static void test_orders_start_up(void)
 		struct vr_run *both = run[0], *twice = run[1], *once = run[2];
 		const struct vr_transient *tb = both ? both->transient : NULL, *t1 = once ? once->transient : NULL,
 					  *t2 = twice ? twice->transient : NULL;
-		if (!tb || !t1 || !t2 || tb->nkeep != 2 || t1->nkeep != 2 || t2->nkeep != 2 || tb->exact != !dashpot) {
-			CHECK(false, "three start-ups of both masses, %s", dashpot ? "Newmark" : "exact");
+		if (!tb || !t1 || !t2 || tb->nkeep != 2 || t1->nkeep != 2 || t2->nkeep != 2 || !tb->exact ||
+		    tb->state != dashpot) {
+			CHECK(false, "three start-ups of both masses, %s", dashpot ? "state space" : "real modes");
 			goto next;
 		}
 		double worst = 0, big = 0;
@@ -1184,9 +1209,9 @@ static void test_orders_start_up(void)
 			big = fmax(big, fabs(tb->x[i]));
 		}
 		CHECK(worst < 1e-12 * big, "%s start-up of two orders = the sum of each alone (%.1e of %.1e)",
-		      dashpot ? "Newmark" : "exact", worst, big);
-		CHECK(fabs(tb->x[0]) + fabs(tb->x[1]) == 0, "from rest");
-		if (!dashpot) { /* the same drive through Newmark */
+		      dashpot ? "state-space" : "real modes'", worst, big);
+		CHECK(fabs(tb->x[0]) + fabs(tb->x[1]) <= 1e-12 * big, "from rest");
+		{ /* the same drive through Newmark */
 			const struct vr_model *m = both->model;
 			const double *hf[1] = {both->order_force};
 			struct vr_drive dr = {
@@ -1194,13 +1219,16 @@ static void test_orders_start_up(void)
 				hf,	 both->peak};
 			struct vr_transient *nm = NULL;
 			struct vr_diag d = {0};
-			CHECK(vr_transient_run(2, m->M, m->K, NULL, NULL, both->modes, both->c->zeta, &dr, NULL, 0.2,
-					       1001, false, NULL, &nm, &d) == VR_OK,
+			CHECK(vr_transient_run(2, m->M, m->K, m->physical_damping ? m->C : NULL, NULL, both->modes,
+					       both->c->zeta, &dr, NULL, 0.2, 1001, VR_TRANSIENT_NEWMARK, NULL, &nm,
+					       &d) == VR_OK,
 			      "%s", d.msg);
 			worst = 0;
 			for (size_t i = 0; nm && i < tb->samples * 2; i++)
 				worst = fmax(worst, fabs(tb->x[i] - nm->x[i]));
-			CHECK(nm && worst < 3e-3 * big, "two orders: exact vs Newmark (%.1e of %.1e)", worst, big);
+			CHECK(nm && nm->error <= VR_TRANSIENT_TOL && worst < 2 * VR_TRANSIENT_TOL * big,
+			      "two orders: %s closed form vs Newmark (%.1e of %.1e, estimated %.1e)",
+			      dashpot ? "state-space" : "real modes'", worst, big, nm ? nm->error : -1);
 			vr_transient_free(nm);
 			vr_diag_free(&d);
 		}
@@ -1253,6 +1281,7 @@ int main(void)
 	test_transmissibility_kinds();
 	test_base_relative_damping();
 	test_critical_peaks();
+	test_free_pair_slow();
 	test_unbalance();
 	test_sweep_one_dof();
 	test_transient_one_dof();
