@@ -444,7 +444,7 @@ static enum vr_status analyses(struct vr_run *run, const struct vr_analyse_opts 
 	}
 	if (!(s = frequency_response(&x)) && !(s = speed_sweep(&x)) && !(s = start_up(&x)) &&
 	    (c->measures_on || (o->plan & VR_NEED_MEASURES))) {
-		size_t target = c->measures_target_given ? c->measures_target : h->largest;
+		size_t target = c->measures_target_given ? c->measures_target : vr_measures_default_target(c, h);
 		s = vr_measures_compute(c, m, modes, h, target, &run->measures, d);
 	}
 	if (!s && c->norders && (run->frf || run->speed || run->measures))

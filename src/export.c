@@ -535,6 +535,10 @@ static void json_measures(struct vr_jsonw *w, const struct vr_case *c, const str
 	vr_jsonw_num(w, "mass_kg", ms->tva_mass);
 	vr_jsonw_num(w, "stiffness_n_m", ms->tva_k);
 	vr_jsonw_num(w, "damping_n_s_m", ms->tva_c);
+	vr_jsonw_integer(w, "mode", ms->tva_mode + 1);
+	vr_jsonw_num(w, "mode_effective_mass_kg", ms->tva_mode_mass);
+	vr_jsonw_num(w, "mass_ratio", ms->tva_mu);
+	vr_jsonw_num(w, "frahm_stiffness_n_m", ms->frahm_k);
 	vr_jsonw_close(w, '}', true);
 	vr_jsonw_close(w, '}', true);
 }

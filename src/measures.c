@@ -5,6 +5,7 @@
 #include "cplx.h"
 #include <lapacke.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -548,18 +549,41 @@ static enum vr_status absorber_changes(struct work *k, struct vr_diag *d)
 	struct vr_measures *ms = k->ms;
 	size_t n = k->n, t = k->target;
 	double w = k->w;
-	vr_measures_den_hartog(VR_TVA_MASS_RATIO, k->m->M[t * n + t], w, &ms->tva_mass, &ms->tva_k, &ms->tva_c);
+	const struct vr_modal *md = k->modes;
+	/* the mode to tune against: the elastic mode nearest the forcing that
+	 * moves the target (the one whose resonance the machine is near) */
+	double top = 0;
+	for (size_t q = md->rigid; q < md->count; q++)
+		top = fmax(top, fabs(md->phi[q * n + t]));
+	size_t km = SIZE_MAX;
+	for (size_t q = md->rigid; q < md->count; q++)
+		if (fabs(md->phi[q * n + t]) > 1e-3 * top &&
+		    (km == SIZE_MAX || fabs(log(md->omega[q] / w)) < fabs(log(md->omega[km] / w))))
+			km = q;
+	if (km == SIZE_MAX)
+		return VR_OK; /* the target moves in no elastic mode: no absorber can act */
+	ms->tva_mode = km;
+	ms->tva_mode_mass = 1 / (md->phi[km * n + t] * md->phi[km * n + t]);
+	/* the absorber's mass is a share of the target's own; against the mode
+	 * its ratio is mu = m_a / m_kj, which Den Hartog's tuning takes */
+	ms->tva_mu = VR_TVA_MASS_RATIO * k->m->M[t * n + t] / ms->tva_mode_mass;
+	vr_measures_den_hartog(ms->tva_mu, ms->tva_mode_mass, md->omega[km], &ms->tva_mass, &ms->tva_k, &ms->tva_c);
 	ms->frahm_k = ms->tva_mass * w * w;
-	ms->frahm_c = 2 * 0.01 * ms->tva_mass * w;
+	ms->frahm_c = 0;
 	const double tune[2][2] = {{ms->tva_k, ms->tva_c}, {ms->frahm_k, ms->frahm_c}};
 	for (int which = 0; which < 2; which++) {
 		double complex sa = CMPLX(tune[which][0], w * tune[which][1]), free_ = sa - w * w * ms->tva_mass;
+		/* the undamped absorber tuned to w makes the target's dynamic
+		 * stiffness infinite: a finite stand-in 1e15 times the target's own
+		 * holds it still to round-off in the low-rank update */
+		double zt = fabs(k->m->K[t * n + t] - w * w * k->m->M[t * n + t]) + w * w * k->m->M[t * n + t];
+		double complex delta = cabs(free_) > 1e-12 * cabs(sa) ? -w * w * ms->tva_mass * sa / free_ : 1e15 * zt;
 		struct change ch = {.kind = which ? VR_MEASURE_FRAHM : VR_MEASURE_DEN_HARTOG,
 				    .N = k->N1,
 				    .wv = w,
 				    .a = t,
 				    .b = VR_GROUND,
-				    .delta = -w * w * ms->tva_mass * sa / free_};
+				    .delta = delta};
 		if (!k->large)
 			absorber_model(k, tune[which][0], tune[which][1]);
 		char what[200], ma[48], fa[48];
@@ -567,20 +591,27 @@ static enum vr_status absorber_changes(struct work *k, struct vr_diag *d)
 		double msc = vr_units_pick(k->c->shown, vr_case_dim(k->c, t, VR_DIM_MASS), ms->tva_mass, mu, sizeof mu);
 		vr_format_num(ma, sizeof ma, ms->tva_mass * msc, 0, -3);
 		vr_format_num(fa, sizeof fa, w / (2 * M_PI), 0, -4);
+		char fk[48];
+		vr_format_num(fk, sizeof fk, md->omega[km] / (2 * M_PI) / (1 + ms->tva_mu), 0, -4);
 		if (which == 0)
-			snprintf(what, sizeof what, "absorber %s %s on %s, Den Hartog (μ = %g %%)", ma, mu,
-				 k->c->names[t], VR_TVA_MASS_RATIO * 100);
+			snprintf(what, sizeof what,
+				 "absorber %s %s on %s, Den Hartog against mode %zu (μ = %.2g %%, %s Hz)", ma, mu,
+				 k->c->names[t], km + 1, ms->tva_mu * 100, fk);
 		else
-			snprintf(what, sizeof what, "absorber %s %s on %s tuned to %s Hz (ζ = 1 %%)", ma, mu,
-				 k->c->names[t], fa);
+			snprintf(what, sizeof what, "absorber %s %s on %s, undamped, tuned to the forcing %s Hz", ma,
+				 mu, k->c->names[t], fa);
 		size_t before = ms->nmeas;
 		enum vr_status s = try_change(k, &ch, what, d);
 		if (s)
 			return s;
 		if (ms->nmeas > before) {
 			struct vr_measure *me = &ms->meas[ms->nmeas - 1];
-			if (k->large) /* the absorber follows the target: x_a = s X_t / (s - w^2 m_a) */
-				me->amp[n] = cabs(sa * k->Xn[t] / free_);
+			if (k->large) { /* the absorber follows the target: x_a = X_t' - f / s, f = delta X_t' the
+					 * absorber's force, formed as update() forms it (no cancellation when the
+					 * target is held still) */
+				double complex f = delta * k->X[t] / (1 + delta * k->g[t]);
+				me->amp[n] = cabs(k->Xn[t] - f / sa);
+			}
 			me->absorber_amp = me->amp[n];
 		}
 	}
@@ -590,11 +621,17 @@ static enum vr_status absorber_changes(struct work *k, struct vr_diag *d)
 /* Each what-if's gain at the target and its worst side effect, best first. */
 static void rank_changes(struct vr_measures *ms, const struct vr_harmonic *h, double A)
 {
+	double big = 0;
+	for (size_t j = 0; j < ms->n; j++)
+		big = fmax(big, h->amp[j]);
+	double floor_ = 1e-12 * big;
 	for (size_t i = 0; i < ms->nmeas; i++) {
 		struct vr_measure *me = &ms->meas[i];
-		me->target_change = A > 0 ? me->amp[ms->target] / A - 1 : 0;
+		for (size_t j = 0; j < ms->n; j++) /* below round-off an amplitude is 0: at rest */
+			me->amp[j] = me->amp[j] < floor_ ? 0 : me->amp[j];
+		me->target_change = A > floor_ ? me->amp[ms->target] / A - 1 : 0;
 		for (size_t j = 0; j < ms->n; j++) {
-			double ch = h->amp[j] > 0 ? me->amp[j] / h->amp[j] - 1 : 0;
+			double ch = h->amp[j] > floor_ ? me->amp[j] / h->amp[j] - 1 : 0; /* no % of a zero baseline */
 			if (j != ms->target && ch > me->worst_other) {
 				me->worst_other = ch;
 				me->worst_dof = j;
@@ -640,4 +677,35 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 done:
 	work_free(&k);
 	return s;
+}
+
+/* An absorber-like DOF: a mass on one spring alone, to a mass ten times
+ * its own. */
+static bool absorber_like(const struct vr_case *c, size_t j)
+{
+	size_t links = 0, other = VR_GROUND;
+	for (size_t i = 0; i < c->nsprings; i++) {
+		const struct vr_spring *sp = &c->springs[i];
+		if (sp->a == j || sp->b == j) {
+			links++;
+			other = sp->a == j ? sp->b : sp->a;
+		}
+	}
+	return c->mass && links == 1 && other != VR_GROUND && other < c->n && c->mass[other] >= 10 * c->mass[j];
+}
+
+size_t vr_measures_default_target(const struct vr_case *c, const struct vr_harmonic *h)
+{
+	size_t best = SIZE_MAX;
+	for (size_t j = 0; j < c->n; j++) {
+		double fr, fi;
+		vr_case_force_at(c, j, h->omega, &fr, &fi);
+		if ((fr != 0 || fi != 0) && !absorber_like(c, j) && (best == SIZE_MAX || h->amp[j] > h->amp[best]))
+			best = j;
+	}
+	for (size_t j = 0; best == SIZE_MAX && j < c->n; j++)
+		if (vr_case_kind(c, j) == VR_TRANSLATION && !absorber_like(c, j) &&
+		    (best == SIZE_MAX || h->amp[j] > h->amp[best]))
+			best = j;
+	return best == SIZE_MAX ? h->largest : best;
 }

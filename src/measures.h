@@ -17,12 +17,14 @@
 #include <stddef.h>
 
 #include "case.h"
+#include <stdbool.h>
+
 #include "diag.h"
 #include "modal.h"
 #include "model.h"
 #include "response.h"
 
-#define VR_TVA_MASS_RATIO 0.05 /* absorber mass / target mass */
+#define VR_TVA_MASS_RATIO 0.05 /* absorber mass / the target's own mass (its mu against the mode follows) */
 #define VR_WHATIF_SPRINGS 12   /* springs given what-ifs above VR_DIRECT_MAX DOF: the most sensitive */
 /* What-ifs re-solve the changed model whole (new modes, the modal damping
  * following them) up to this many DOF; above, each is an exact rank-one
@@ -45,8 +47,8 @@ enum vr_measure_kind {
 	VR_MEASURE_SPRING,     /* a spring halved or doubled */
 	VR_MEASURE_DAMPER,     /* a damper doubled, or added where there was none */
 	VR_MEASURE_SPEED,      /* the running speed -10 % or +10 % */
-	VR_MEASURE_DEN_HARTOG, /* an absorber on the target by Den Hartog's rules (tva_*) */
-	VR_MEASURE_FRAHM,      /* the same mass tuned exactly to the forcing (frahm_*) */
+	VR_MEASURE_DEN_HARTOG, /* Den Hartog's equal-peak absorber on the target against one mode (tva_*) */
+	VR_MEASURE_FRAHM,      /* the same mass undamped, tuned to the forcing: the target held still (frahm_*) */
 };
 
 struct vr_measure {
@@ -69,7 +71,10 @@ struct vr_measures {
 	struct vr_measure *meas; /* nmeas, best (most negative target_change) first */
 	size_t nmeas;
 	double tva_mass, tva_k, tva_c; /* Den Hartog's absorber: kg, N/m, N s/m */
-	double frahm_k, frahm_c;       /* the same mass tuned exactly to the forcing: N/m, N s/m */
+	size_t tva_mode;	       /* the mode it is tuned against (0-based) */
+	double tva_mode_mass;	       /* that mode's effective mass at the target, 1 / phi_jk^2, kg */
+	double tva_mu;		       /* the absorber's mass over it: Den Hartog's mass ratio */
+	double frahm_k, frahm_c;       /* the same mass tuned exactly to the forcing: N/m, N s/m (c = 0) */
 	size_t springs_tried;	       /* springs given what-ifs: all, or the most sensitive on a large model */
 	size_t springs_total;	       /* springs of the model (topology form; 0 for matrices) */
 };
@@ -79,9 +84,25 @@ enum vr_status vr_measures_compute(const struct vr_case *c, const struct vr_mode
 				   struct vr_diag *d);
 void vr_measures_free(struct vr_measures *ms);
 
-/* Den Hartog's absorber for a main mass m tuned against frequency w (rad/s)
- * with mass ratio mu: m_a = mu m, w_a = w / (1 + mu), k_a = m_a w_a^2,
- * zeta_a = sqrt(3 mu / (8 (1 + mu)^3)), c_a = 2 zeta_a m_a w_a. */
+/* The DOF the measures reduce when the case names none: the forced DOF
+ * (the running speed's applied forces) with the largest amplitude, else
+ * the largest responder among the translations (an absorber, a small
+ * mass on one spring to a mass ten times its own, is never chosen while
+ * another DOF is). */
+size_t vr_measures_default_target(const struct vr_case *c, const struct vr_harmonic *h);
+
+/* A what-if the report recommends: the target falls by more than 1 % and
+ * no other DOF rises by more than 20 %. */
+static inline bool vr_measure_accepted(const struct vr_measure *me)
+{
+	return me->target_change < -0.01 && me->worst_other <= 0.2;
+}
+
+/* Den Hartog's equal-peak absorber (Mechanical Vibrations, sec. 3.3) for a
+ * main mass m, the mode's effective mass at the attachment, against that
+ * mode's natural frequency w (rad/s), with mass ratio mu: m_a = mu m,
+ * w_a = w / (1 + mu), k_a = m_a w_a^2, zeta_a = sqrt(3 mu / (8 (1 + mu)^3)),
+ * c_a = 2 zeta_a m_a w_a. */
 void vr_measures_den_hartog(double mu, double m, double w, double *ma, double *ka, double *ca);
 
 #endif

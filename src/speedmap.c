@@ -47,10 +47,12 @@ static void note(const struct vr_results *r, char *buf, size_t size)
 	snprintf(buf, size,
 		 "Natural frequencies (dashed) against shaft speed, with the line of each forcing order (1×: the "
 		 "running speed). Circles: critical speeds, where an order line meets a natural frequency; filled: "
-		 "the operating speed is inside ±%s %% of it. Shaded: the ±%s %% band of the operating speed. The "
-		 "model has no speed-dependent (gyroscopic or bearing) terms, so the frequencies do not change "
-		 "with speed.",
-		 mg, mg);
+		 "within ±%s %% of the operating speed (API 684's separation, (N_op − N_c)/N_op). Shaded: that band "
+		 "around the operating speed. The model has no speed-dependent (gyroscopic or bearing) terms, so the "
+		 "frequencies do not change with speed; %s.",
+		 mg,
+		 r->critical->unbalance ? "the forcing is unbalance, m e (rΩ)² at order r"
+					: "forces of fixed amplitude keep it at every speed");
 }
 
 double vr_speedmap_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width)

@@ -658,6 +658,11 @@ static struct vr_table *tb_measures(struct vr_arena *a, const struct vr_results 
 		return NULL;
 	const struct vr_measures *ms = r->measures;
 	size_t rows = ms->nmeas < 14 ? ms->nmeas : 14;
+	bool fixed = false, speed = false;
+	for (size_t i = 0; i < c->nforces; i++)
+		fixed |= !c->forces[i].unbalance && c->forces[i].order == 1;
+	for (size_t i = 0; i < rows; i++)
+		speed |= ms->meas[i].kind == VR_MEASURE_SPEED;
 	t = vr_table_new(a, rows + 1, 4);
 	if (!t)
 		return NULL;
@@ -668,8 +673,10 @@ static struct vr_table *tb_measures(struct vr_arena *a, const struct vr_results 
 		const struct vr_measure *me = &ms->meas[i];
 		char len[64];
 		vr_text_length(r, ms->target, len, sizeof len, me->amp[ms->target]);
-		CELL(t, i + 1, 0) = vr_doc_esc(a, me->what);
-		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", len);
+		bool held =
+			me->kind == VR_MEASURE_SPEED && fixed; /* a fixed-amplitude force does not follow the speed */
+		CELL(t, i + 1, 0) = vr_doc_str(a, "%s%s", vr_doc_esc(a, me->what), held ? " *" : "");
+		CELL(t, i + 1, 1) = me->amp[ms->target] == 0 ? "0 (at rest)" : vr_doc_str(a, "%s", len);
 		CELL(t, i + 1, 2) = vr_doc_str(a, "%s%s %%", me->target_change >= 0 ? "+" : "",
 					       vr_doc_num(a, me->target_change * 100, 3));
 		CELL(t, i + 1, 3) = me->worst_other > 0.005
@@ -677,6 +684,9 @@ static struct vr_table *tb_measures(struct vr_arena *a, const struct vr_results 
 							 vr_doc_num(a, me->worst_other * 100, 3))
 					    : "no mass worse";
 	}
+	if (fixed && speed)
+		t->note = "* The case's fixed-amplitude forces are held at their amplitude at the other speed; a force "
+			  "that is an unbalance would grow as the speed squared (give it as unbalance: m e).";
 	t->title = vr_doc_str(a, "What-if changes, each solved exactly (target: %s)",
 			      vr_doc_esc(a, c->labels[ms->target]));
 	return t;

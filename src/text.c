@@ -342,19 +342,14 @@ void vr_text_summary(struct vr_doc *d, const struct vr_results *r, const struct 
 								       rr->count[VR_REF_MISMATCH])
 							  : "");
 	}
-	if (r->measures && r->measures->nmeas && s) {
-		const struct vr_measure *best = &r->measures->meas[0];
-		if (best->target_change < 0 && !r->peak)
-			s = vr_doc_str(a, "%s The most effective change tried, %s, lowers that vibration by %s %%.", s,
-				       vr_doc_esc(a, best->what), vr_doc_num(a, -best->target_change * 100, 2));
-		else if (best->target_change < 0) /* the what-ifs solve the running speed's forcing */
-			s = vr_doc_str(
-				a,
-				"%s The most effective change tried, %s, lowers the running-speed (1×) vibration "
-				"at %s by %s %%.",
-				s, vr_doc_esc(a, best->what), vr_doc_esc(a, r->c->labels[r->measures->target]),
-				vr_doc_num(a, -best->target_change * 100, 2));
-	}
+	const struct vr_measure *best = NULL; /* the first that section 6's rule recommends */
+	for (size_t i = 0; r->measures && !best && i < r->measures->nmeas; i++)
+		best = vr_measure_accepted(&r->measures->meas[i]) ? &r->measures->meas[i] : NULL;
+	if (best && s) /* the what-ifs solve the running speed's forcing */
+		s = vr_doc_str(a, "%s The most effective change tried, %s, lowers the %svibration at %s by %s %%.", s,
+			       vr_doc_esc(a, best->what), r->peak ? "running-speed (1×) " : "",
+			       vr_doc_esc(a, r->c->labels[r->measures->target]),
+			       vr_doc_num(a, -best->target_change * 100, 2));
 	vr_doc_text(d, s, f->body, false, 10);
 }
 
@@ -590,9 +585,12 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const char *
 		    f->body, false, 5);
 	d->b[d->nb - 1].keep_next = true;
 	size_t said = 0;
+	bool fixed = false; /* a fixed-amplitude force at the running speed: a speed what-if holds it */
+	for (size_t i = 0; i < c->nforces; i++)
+		fixed |= !c->forces[i].unbalance && c->forces[i].order == 1;
 	for (size_t i = 0; i < ms->nmeas && said < 4; i++) {
 		const struct vr_measure *me = &ms->meas[i];
-		if (me->target_change >= -0.01 || me->worst_other > 0.2)
+		if (!vr_measure_accepted(me))
 			continue;
 		char len[64];
 		vr_text_length(r, ms->target, len, sizeof len, me->amp[ms->target]);
@@ -611,15 +609,20 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const char *
 				 " The absorber (k = %s %s, c = %s %s) itself moves %s: its mounting must take that.",
 				 vr_doc_num(&d->a, kv * ks, 3), ku, vr_doc_num(&d->a, cv * cs, 3), cu, la);
 		}
-		vr_doc_text(d,
-			    vr_doc_str(&d->a, "%zu. %s: the amplitude falls to %s (%s %%)%s.%s", ++said,
-				       vr_doc_esc(&d->a, me->what), len, vr_doc_num(&d->a, me->target_change * 100, 3),
-				       me->worst_other > 0.005 ? vr_doc_str(&d->a, "; %s rises by %s %%",
-									    vr_doc_esc(&d->a, c->names[me->worst_dof]),
-									    vr_doc_num(&d->a, me->worst_other * 100, 2))
-							       : "",
-				       extra),
-			    f->body, false, 3);
+		vr_doc_text(
+			d,
+			vr_doc_str(&d->a, "%zu. %s%s: %s%s.%s", ++said, vr_doc_esc(&d->a, me->what),
+				   me->kind == VR_MEASURE_SPEED && fixed ? " (the forces held at their amplitude)" : "",
+				   me->amp[ms->target] == 0
+					   ? "the target is at rest: its vibration is cancelled"
+					   : vr_doc_str(&d->a, "the amplitude falls to %s (%s %%)", len,
+							vr_doc_num(&d->a, me->target_change * 100, 3)),
+				   me->worst_other > 0.005 ? vr_doc_str(&d->a, "; %s rises by %s %%",
+									vr_doc_esc(&d->a, c->names[me->worst_dof]),
+									vr_doc_num(&d->a, me->worst_other * 100, 2))
+							   : "",
+				   extra),
+			f->body, false, 3);
 	}
 	if (!said)
 		vr_doc_text(d, "None of the changes tried lowers it by more than 1 % without harm elsewhere.", f->body,

@@ -804,6 +804,62 @@ static struct vr_run *analyse_text(const char *name, const char *y, unsigned pla
 	return run;
 }
 
+/* The absorbers of the measures (Den Hartog, Mechanical Vibrations,
+ * sec. 3.3).  Two masses on springs, forced at the first: the target is
+ * the forced mass; Den Hartog's absorber is tuned against the mode nearest
+ * the forcing that moves it, with mu = m_a / m_kj and m_kj = 1/phi_jk^2
+ * (computed here from the 2 x 2 eigenproblem in closed form), f_a =
+ * f_k/(1 + mu), zeta_a = sqrt(3 mu / (8 (1 + mu)^3)); the undamped
+ * absorber tuned to the forcing holds the target still: 0, -100 %.  On a
+ * model that carries an absorber already (a 1 kg mass on one spring to a
+ * 100 kg one), the target is the machine, not the absorber, although the
+ * absorber moves most. */
+static void test_absorbers(void)
+{
+	static const char y[] = "title: two masses\n"
+				"masses: [{name: a, mass: 10}, {name: b, mass: 4}]\n"
+				"springs: [{between: [a, ground], stiffness: 4e4}, {between: [a, b], stiffness: 1e4}]\n"
+				"damping: {ratio: 0.02}\n"
+				"excitation: {omega: 40, forces: [{at: a, amplitude: 100}]}\n"
+				"analysis: {measures: {}}\n";
+	struct vr_run *run = analyse_text("two.yaml", y, 0);
+	const struct vr_measures *ms = run ? run->measures : NULL;
+	CHECK(ms && ms->target == 0, "the forced mass is the target");
+	if (ms) {
+		/* K = [5e4 -1e4; -1e4 1e4], M = diag(10, 4): l^2 - (5e3 + 2.5e3) l + (5e4*1e4 - 1e8)/40 = 0 */
+		double b = 5e3 + 2.5e3, cc = (5e4 * 1e4 - 1e8) / 40, l1 = (b - sqrt(b * b - 4 * cc)) / 2,
+		       l2 = (b + sqrt(b * b - 4 * cc)) / 2;
+		size_t km = fabs(log(sqrt(l1) / 40)) < fabs(log(sqrt(l2) / 40)) ? 0 : 1;
+		double l = km ? l2 : l1, ra = (5e4 - l * 10) / 1e4; /* x_b / x_a of that mode */
+		double mkj = 10 + 4 * ra * ra;			    /* phi normalised: phi_a^2 = 1 / (10 + 4 ra^2) */
+		double mu = 0.05 * 10 / mkj, wa = sqrt(l) / (1 + mu);
+		CHECK(ms->tva_mode == km, "tuned against mode %zu (%zu)", km + 1, ms->tva_mode + 1);
+		CHECK_CLOSE(ms->tva_mode_mass, mkj, 1e-10, 0, "the mode's effective mass 1/phi_jk^2");
+		CHECK_CLOSE(ms->tva_mu, mu, 1e-10, 0, "mu = m_a / m_kj");
+		CHECK_CLOSE(ms->tva_mass, 0.5, 1e-12, 0, "m_a = 5 % of the target's mass");
+		CHECK_CLOSE(ms->tva_k, 0.5 * wa * wa, 1e-10, 0, "f_a = f_k / (1 + mu)");
+		CHECK_CLOSE(ms->tva_c / (2 * 0.5 * wa), sqrt(3 * mu / (8 * pow(1 + mu, 3))), 1e-10, 0, "zeta_a");
+		CHECK_CLOSE(ms->frahm_k, 0.5 * 40 * 40, 1e-12, 0, "the fixed-frequency absorber tuned to the forcing");
+		CHECK(ms->frahm_c == 0, "undamped");
+		bool still = false;
+		for (size_t i = 0; i < ms->nmeas; i++)
+			if (ms->meas[i].kind == VR_MEASURE_FRAHM)
+				still = ms->meas[i].amp[0] == 0 && ms->meas[i].target_change == -1;
+		CHECK(still, "the tuned undamped absorber holds the target at rest (0, -100 %%)");
+	}
+	vr_run_free(run);
+	static const char z[] = "title: machine with an absorber\n"
+				"masses: [{name: machine, mass: 100}, {name: tva, mass: 1}]\n"
+				"springs: [{between: [machine, ground], stiffness: 1e6}, {between: [machine, tva], "
+				"stiffness: 9.5e3, damping: 8}]\n"
+				"excitation: {omega: 98, forces: [{at: machine, amplitude: 100}]}\n"
+				"analysis: {measures: {}}\n";
+	run = analyse_text("tva.yaml", z, 0);
+	CHECK(run && run->measures && run->h->largest == 1 && run->measures->target == 0,
+	      "the absorber moves most, the machine is the target");
+	vr_run_free(run);
+}
+
 /* A free-free pair of 1 g masses on a 1e12 N/m link with a dashpot,
  * forced with 1 N at 0.001 rad/s: the pair moves as a rigid body,
  * X = F / (2 m (i w)^2) = 5e8 m in antiphase with the force (the elastic
@@ -1282,6 +1338,7 @@ int main(void)
 	test_base_relative_damping();
 	test_critical_peaks();
 	test_free_pair_slow();
+	test_absorbers();
 	test_unbalance();
 	test_sweep_one_dof();
 	test_transient_one_dof();

@@ -420,9 +420,11 @@ static void test_large_measures(bool dashpot)
 			LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)N, 1, (lapack_complex_double *)A, (lapack_int)N, ip,
 				      (lapack_complex_double *)Fc, (lapack_int)N);
 		}
-		double e = 0;
+		double e = 0, big = 0; /* against the largest amplitude: a target held still is 0 to round-off */
+		for (size_t j = 0; j < n; j++)
+			big = fmax(big, cabs(Fc[j]));
 		for (size_t j = 0; j < N; j++)
-			e = fmax(e, fabs(cabs(Fc[j]) - me->amp[j]) / fmax(cabs(Fc[j]), 1e-300));
+			e = fmax(e, fabs(cabs(Fc[j]) - me->amp[j]) / fmax(j < n ? big : cabs(Fc[j]), 1e-300));
 		worst = fmax(worst, e);
 		checked++;
 		free(Fc);
