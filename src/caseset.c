@@ -43,7 +43,8 @@ static bool named(const struct vr_case *c, const char *path, struct vr_param *p,
 			return false;
 		}
 		*p = (struct vr_param){.kind = VR_P_MASS, .index = j};
-		snprintf(p->unit, sizeof p->unit, "kg");
+		snprintf(p->unit, sizeof p->unit, "%s",
+			 vr_units_si(vr_case_dim(c, j, VR_DIM_MASS))); /* kg·m² for a disc */
 		return true;
 	}
 	if ((rest = segment(path, "springs.", name, sizeof name))) {
@@ -52,7 +53,11 @@ static bool named(const struct vr_case *c, const char *path, struct vr_param *p,
 			    (!strcmp(rest, "stiffness") || !strcmp(rest, "damping"))) {
 				bool k = !strcmp(rest, "stiffness");
 				*p = (struct vr_param){.kind = k ? VR_P_STIFFNESS : VR_P_DAMPING, .index = i};
-				snprintf(p->unit, sizeof p->unit, "%s", k ? "N/m" : "N s/m");
+				/* a torsional spring's: that of the DOFs it joins (a lever's end is a translation) */
+				const struct vr_spring *sp = &c->springs[i];
+				size_t end = sp->a != VR_GROUND ? sp->a : sp->b;
+				snprintf(p->unit, sizeof p->unit, "%s",
+					 vr_units_si(vr_case_dim(c, end, k ? VR_DIM_STIFFNESS : VR_DIM_DAMPING)));
 				return true;
 			}
 		const char *names[64];
@@ -100,7 +105,8 @@ bool vr_caseset_resolve(const struct vr_case *c, const char *path, struct vr_par
 	if (!ok && !why[0] && sscanf(path, "forces[%zu].%31s", &i, tail) == 2 && i < c->nforces &&
 	    !strcmp(tail, c->forces[i].unbalance ? "unbalance" : "amplitude")) {
 		*p = (struct vr_param){.kind = VR_P_FORCE, .index = i};
-		snprintf(p->unit, sizeof p->unit, "%s", c->forces[i].unbalance ? "kg m" : "N");
+		snprintf(p->unit, sizeof p->unit, "%s",
+			 c->forces[i].unbalance ? "kg m" : vr_units_si(vr_case_dim(c, c->forces[i].dof, VR_DIM_FORCE)));
 		ok = true;
 	}
 	if (!ok && !why[0])

@@ -8,6 +8,8 @@
 #ifndef VR_RESULTS_H
 #define VR_RESULTS_H
 
+#include <stdint.h>
+
 #include "case.h"
 #include "cmodes.h"
 #include "critical.h"
@@ -57,8 +59,6 @@ struct vr_results {
 	size_t ncsv;
 };
 
-/* The DOF that vibrates most: the steady state's largest amplitude, or with
- * several forcing orders the largest peak of their sum. */
 /* How many DOFs the CSVs hold: r->csv_cols, or every one when no run chose
  * them (results put together by hand), and the name of the i-th. */
 static inline size_t vr_results_csv_ncols(const struct vr_results *r)
@@ -71,12 +71,21 @@ static inline const char *vr_results_csv_name(const struct vr_results *r, size_t
 	return r->c->names[r->csv_cols ? r->csv_cols[i] : i];
 }
 
+/* The DOF that vibrates most: the steady state's largest amplitude, or with
+ * several forcing orders the largest peak of their sum; among the
+ * translations (metres), a rotation only where no translation moves:
+ * radians and metres are never ranked against each other. */
 static inline size_t vr_results_largest(const struct vr_results *r)
 {
-	size_t big = r->h->largest;
-	for (size_t j = 0; r->peak && j < r->c->n; j++)
-		big = r->peak[j] > r->peak[big] ? j : big;
-	return big;
+	size_t big = SIZE_MAX;
+	for (int pass = 0; pass < 2 && big == SIZE_MAX; pass++)
+		for (size_t j = 0; j < r->c->n; j++) {
+			double a = r->peak ? r->peak[j] : r->h->amp[j];
+			bool kind = vr_case_kind(r->c, j) == (pass ? VR_ROTATION : VR_TRANSLATION);
+			if (kind && a > 0 && (big == SIZE_MAX || a > (r->peak ? r->peak[big] : r->h->amp[big])))
+				big = j;
+		}
+	return big == SIZE_MAX ? r->h->largest : big;
 }
 
 /* DOF j's quantity dim (a translation's: VR_DIM_LENGTH, ...) as printed

@@ -180,6 +180,35 @@ static char *modes_note(struct vr_arena *a, const struct vr_modal *m, size_t row
 	return vr_doc_str(a, "Modes 1–%zu of %zu; all are in results.json.", rows, m->n);
 }
 
+/* DOF i's loads at every forcing order, "A sin(ωt + p) + B sin(2ωt + q)":
+ * the running speed's (unbalance included at that speed), then each other
+ * order's (an unbalance there at its own frequency); "—" without any. */
+static char *force_cell(struct vr_arena *a, const struct vr_results *r, size_t i, bool units)
+{
+	const struct vr_case *c = r->c;
+	char *cell = NULL;
+	for (size_t k = 0; k <= c->norders; k++) {
+		const struct vr_order *o = k ? &c->orders[k - 1] : NULL;
+		double w = k ? o->order * c->omega : c->omega, amp = c->force_amp[i], ph = c->force_phase[i];
+		if (o) {
+			double re = o->f_re[i] + o->u_re[i] * w * w, im = o->f_im[i] + o->u_im[i] * w * w;
+			amp = hypot(re, im);
+			ph = atan2(im, re);
+		}
+		if (!(amp > 0))
+			continue;
+		char fu[64] = "", on[32] = "";
+		double fs = vr_results_unit(r, i, VR_DIM_FORCE, amp, fu, sizeof fu);
+		if (o)
+			vr_format_num(on, sizeof on, o->order, 0, -3);
+		char *term =
+			vr_doc_str(a, "%s%s%s sin(%sωt%s)", vr_doc_num(a, amp * fs, -4), units ? " " : "",
+				   units ? fu : "", on, ph != 0 ? vr_doc_str(a, " + %s", vr_doc_num(a, ph, 3)) : "");
+		cell = cell ? vr_doc_str(a, "%s + %s", cell, term) : term;
+	}
+	return cell ? cell : "—";
+}
+
 static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r, size_t which)
 {
 	const struct vr_case *c = r->c;
@@ -207,16 +236,7 @@ static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r
 		CELL(t, i + 1, 3) = input_cell(a, r, i, VR_DIM_MASS, r->model->M[i * n + i], mm);
 		if (!c->excited)
 			continue;
-		char fu[64] = "";
-		double fs = vr_results_unit(r, i, VR_DIM_FORCE, c->force_amp[i], fu, sizeof fu);
-		CELL(t, i + 1, 4) =
-			c->force_amp[i] > 0
-				? vr_doc_str(a, "%s%s%s sin(ωt%s)", vr_doc_num(a, c->force_amp[i] * fs, -4),
-					     fm ? " " : "", fm ? fu : "",
-					     c->force_phase[i] != 0
-						     ? vr_doc_str(a, " + %s", vr_doc_num(a, c->force_phase[i], 3))
-						     : "")
-				: "—";
+		CELL(t, i + 1, 4) = force_cell(a, r, i, fm);
 	}
 	t->title = c->excited ? "Masses and forces" : "Masses";
 	return t;
@@ -384,6 +404,42 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 	return t;
 }
 
+/* The VR_KEEP largest amplitudes, translations first and then rotations,
+ * each largest first (metres and radians are not ranked together), into
+ * order; returns how many. */
+static size_t by_kind_largest(const struct vr_results *r, size_t *order)
+{
+	size_t k = 0, n = r->c->n;
+	for (int kind = VR_TRANSLATION; kind <= VR_ROTATION; kind++) {
+		size_t from = k;
+		for (size_t j = 0; j < n; j++) {
+			if ((int)vr_case_kind(r->c, j) != kind)
+				continue;
+			/* insertion into the kept few, largest first, ties in DOF order */
+			size_t i = k < VR_KEEP ? k : VR_KEEP;
+			if (i == VR_KEEP && !(r->h->amp[j] > r->h->amp[order[VR_KEEP - 1]]))
+				continue;
+			for (; i > from && r->h->amp[j] > r->h->amp[order[i - 1]]; i--)
+				if (i < VR_KEEP)
+					order[i] = order[i - 1];
+			if (i < VR_KEEP) {
+				order[i] = j;
+				k += k < VR_KEEP;
+			}
+		}
+	}
+	return k;
+}
+
+/* The row of the first rotation in order (rows when none). */
+static size_t first_rot(const struct vr_results *r, const size_t *order, size_t rows)
+{
+	for (size_t i = 0; i < rows; i++)
+		if (vr_case_kind(r->c, order[i]) == VR_ROTATION)
+			return i;
+	return rows;
+}
+
 static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_results *r, size_t which)
 {
 	const struct vr_modal *m = r->modes;
@@ -393,8 +449,11 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 	char deg[32];
 	if (!(which == 0 && h)) /* a modal analysis has no steady state */
 		return NULL;
-	size_t order[VR_KEEP], rows = vr_response_largest(h, VR_KEEP, order);
+	size_t order[VR_KEEP], rows = by_kind_largest(r, order);
 	t = vr_table_new(a, rows + 1, r->peak ? 6 : 5); /* several orders: their peak together as well */
+	double top[2] = {0, 0}; /* the largest translation and rotation: "of largest" within a kind */
+	for (size_t j = 0; j < n; j++)
+		top[vr_case_kind(r->c, j)] = fmax(top[vr_case_kind(r->c, j)], h->amp[j]);
 	if (!t)
 		return NULL;
 	const char *hd[] = {"rank",	 "mass",       r->peak ? "amplitude A at 1×" : "amplitude A",
@@ -407,12 +466,13 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 		char nm[400];
 		amp[i] = h->amp[j];
 		vr_figure_dof_name(r, j, nm, sizeof nm);
-		CELL(t, i + 1, 0) = vr_doc_str(a, "%zu", i + 1);
+		CELL(t, i + 1, 0) = vr_doc_str(
+			a, "%zu", i + 1 - (i && vr_case_kind(r->c, j) == VR_ROTATION ? first_rot(r, order, rows) : 0));
 		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", nm);
 		CELL(t, i + 1, 3) =
 			vr_doc_str(a, "%s", (vr_format_num(deg, sizeof deg, h->phase[j] * 180 / M_PI, 0.1, 0), deg));
-		CELL(t, i + 1, 4) =
-			vr_doc_str(a, "%s %%", vr_doc_num(a, h->amp[j] / fmax(h->amp[h->largest], 1e-300) * 100, 3));
+		CELL(t, i + 1, 4) = vr_doc_str(
+			a, "%s %%", vr_doc_num(a, h->amp[j] / fmax(top[vr_case_kind(r->c, j)], 1e-300) * 100, 3));
 	}
 	length_column(a, t, 2, amp, rows, hd[2], r, order);
 	double pk[VR_KEEP] = {0};
@@ -421,6 +481,8 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 	if (r->peak)
 		length_column(a, t, 5, pk, rows, hd[5], r, order);
 	t->title = "Response amplitudes, largest first";
+	if (top[VR_TRANSLATION] > 0 && top[VR_ROTATION] > 0)
+		t->title = "Response amplitudes, largest first: translations, then rotations";
 	t->note = vr_doc_str(
 		a, "%s A is 0-to-peak, φ the lag behind sin ωt.%s",
 		h->direct ? "Exact steady state (K − ω²M + iωC)X = F;"

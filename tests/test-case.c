@@ -8,6 +8,7 @@
 
 #include "analyse.h"
 #include "case.h"
+#include "caseset.h"
 #include "caseschema.h"
 #include "schema.h"
 #include "check.h"
@@ -367,6 +368,46 @@ static void test_schema_generator(void)
 	free(buf);
 }
 
+/* Unlike kinds are never compared: a rigid body whose pitch (rad) is
+ * numerically larger than its bounce (m) vibrates most in its bounce; a
+ * torsional shaft's study parameters carry the rotation's units. */
+static void test_kinds(const char *root)
+{
+	static const char y[] = "title: body\n"
+				"bodies: [{name: b, mass: 10, inertia: 0.01}]\n"
+				"springs: [{between: [{body: b, offset: -0.5}, ground], stiffness: 1e4},\n"
+				"  {between: [{body: b, offset: 0.5}, ground], stiffness: 1e4}]\n"
+				"damping: {ratio: 0.05}\n"
+				"excitation: {omega: 10, forces: [{at: b, amplitude: 1, offset: 0.4}]}\n";
+	struct vr_analyse_opts o = {0};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse("body.yaml", (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s", d.msg);
+	if (run) {
+		CHECK(run->h->amp[1] > run->h->amp[0], "the pitch's radians outnumber the bounce's metres (%g, %g)",
+		      run->h->amp[1], run->h->amp[0]);
+		CHECK(vr_results_largest(&run->r) == 0, "the largest vibration is a translation's");
+	}
+	vr_run_free(run);
+	vr_diag_free(&d);
+	char path[1024];
+	snprintf(path, sizeof path, "%s/cases/torsional-shaft.yaml", root);
+	struct vr_case *c = NULL;
+	CHECK(vr_case_load(path, &c, &d) == VR_OK, "%s", d.msg);
+	static const char *const want[][2] = {{"springs.s1.stiffness", "N·m/rad"},
+					      {"springs.s1.damping", "N·m·s/rad"},
+					      {"masses.d1.mass", "kg·m²"},
+					      {"forces[0].amplitude", "N·m"}};
+	for (size_t i = 0; c && i < 4; i++) {
+		struct vr_param p;
+		char why[200];
+		CHECK(vr_caseset_resolve(c, want[i][0], &p, why, sizeof why) && !strcmp(p.unit, want[i][1]),
+		      "%s in %s (%s)", want[i][0], want[i][1], p.unit);
+	}
+	vr_case_free(c);
+	vr_diag_free(&d);
+}
+
 int main(int argc, char **argv)
 {
 	const char *root = argc > 1 ? argv[1] : ".";
@@ -378,5 +419,6 @@ int main(int argc, char **argv)
 	test_results_json(root);
 	test_base_excitation(root);
 	test_floor_what_ifs(root);
+	test_kinds(root);
 	return check_summary("case");
 }
