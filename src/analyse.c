@@ -289,6 +289,17 @@ static enum vr_status sweep_runs(struct ctx *x, bool asked, unsigned need, size_
 	return s;
 }
 
+/* The frequency response functions the case asks for, on the frequency
+ * response's grid. */
+static enum vr_status transfer(struct ctx *x)
+{
+	struct vr_run *run = x->run;
+	const struct vr_case *c = run->c;
+	return vr_sweep_transfer(c->n, run->model->M, run->model->K, x->Cp, &x->dp, run->modes, c->zeta,
+				 run->frf->omega, run->frf->npts, run->h, c->frf_in, c->nfrf_in, c->frf_out,
+				 c->nfrf_out, c->frf_power, &x->o->progress, &run->transfer, x->d);
+}
+
 static enum vr_status frequency_response(struct ctx *x)
 {
 	const struct vr_case *c = x->run->c;
@@ -304,8 +315,9 @@ static enum vr_status frequency_response(struct ctx *x)
 		double u = (double)i / (double)(c->frf_points - 1);
 		x->grid[i] = 2 * M_PI * (c->frf_log ? a * pow(b / a, u) : a + (b - a) * u);
 	}
-	return sweep(x, c->frf_on, c->frf_points, c->loc_frf_points, "frequency-response.csv", "frequency_hz",
-		     1 / (2 * M_PI), c->frf_power, "frequency response", &x->run->frf);
+	s = sweep(x, c->frf_on, c->frf_points, c->loc_frf_points, "frequency-response.csv", "frequency_hz",
+		  1 / (2 * M_PI), c->frf_power, "frequency response", &x->run->frf);
+	return s || !x->run->frf || !c->nfrf_in ? s : transfer(x);
 }
 
 static enum vr_status speed_sweep(struct ctx *x)
@@ -932,6 +944,7 @@ enum vr_status vr_analyse(const char *path, const unsigned char *bytes, size_t l
 	}
 	run->r.ref = run->ref;
 	run->r.frf = run->frf;
+	run->r.transfer = run->transfer;
 	run->r.speed = run->speed;
 	run->r.transient = run->transient;
 	run->r.measures = run->measures;
@@ -948,6 +961,7 @@ void vr_run_free(struct vr_run *run)
 	free(run->overlay);
 	free(run->csv_cols);
 	vr_sweep_free(run->frf);
+	vr_transfer_free(run->transfer);
 	vr_sweep_free(run->speed);
 	vr_transient_free(run->transient);
 	vr_measures_free(run->measures);

@@ -59,6 +59,7 @@ struct vr_run {
 	double *order_force;		       /* 2n per other order: its force phasors, real then imaginary */
 	struct vr_ref_result *ref;
 	struct vr_sweep *frf, *speed;
+	struct vr_transfer *transfer; /* frequency_response.inputs: H_kj, or NULL */
 	struct vr_transient *transient;
 	struct vr_measures *measures;
 	struct vr_elements *elements;

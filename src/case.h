@@ -30,6 +30,7 @@
 #define VR_MAX_SAMPLES	   1000000	      /* time-history samples */
 #define VR_GROUND	   ((size_t)-1)	      /* spring end fixed to the floor */
 #define VR_FRF_TRANSMITTED 3		      /* frequency_response.quantity: transmitted_force */
+#define VR_FRF_PAIRS	   8		      /* frequency_response.inputs and .outputs: at most this many each */
 
 struct vr_loc {
 	size_t line; /* 1-based */
@@ -224,11 +225,13 @@ struct vr_case {
 	bool frf_on;		 /* analysis.frequency_response */
 	double frf_from, frf_to; /* Hz */
 	size_t frf_points;
-	bool frf_log;		     /* log-spaced frequencies (default) */
-	size_t frf_power;	     /* the response it shows: displacement (0), velocity (1), acceleration (2),
-				      * or VR_FRF_TRANSMITTED: the force into the floor */
-	bool sweep_on;		     /* analysis.speed_sweep */
-	double sweep_from, sweep_to; /* rpm */
+	bool frf_log;	  /* log-spaced frequencies (default) */
+	size_t frf_power; /* the response it shows: displacement (0), velocity (1), acceleration (2),
+			   * or VR_FRF_TRANSMITTED: the force into the floor */
+	size_t frf_in[VR_FRF_PAIRS], nfrf_in;	/* frequency_response.inputs: unit forces, one at a time */
+	size_t frf_out[VR_FRF_PAIRS], nfrf_out; /* .outputs: where each H_kj is read (default: the inputs) */
+	bool sweep_on;				/* analysis.speed_sweep */
+	double sweep_from, sweep_to;		/* rpm */
 	size_t sweep_points;
 	double sweep_margin;	   /* separation band, fraction of each natural frequency */
 	bool transient_on;	   /* analysis.transient */

@@ -30,9 +30,13 @@ static const struct vr_field transient_keys[] = {
 	{"samples", false, &t_samples, "4000", "How many instants it is sampled at."},
 	{"initial", false, &t_initial, "at rest", "The state it starts from."},
 };
-static const char *const frf_scales[] = {"log", "linear"}, *const frf_quantities[] = {"displacement", "velocity",
-										      "acceleration",
-										      "transmitted_force"};
+/* the last three name the same powers as the first three, as transfer
+ * functions are named: receptance X/F, mobility V/F, accelerance A/F */
+static const char *const frf_scales[] = {"log", "linear"}, *const frf_quantities[] = {
+								   "displacement",	"velocity",   "acceleration",
+								   "transmitted_force", "receptance", "mobility",
+								   "accelerance"};
+static const struct vr_type t_frf_dofs = VR_T_LIST(&vr_schema_t_ref, 1, VR_FRF_PAIRS);
 static const struct vr_type t_hz = VR_T_QTY_GT0("Hz"), t_points = VR_T_COUNT(2, 100000),
 			    t_frf_scale = VR_T_CHOICE(frf_scales), t_frf_quantity = VR_T_CHOICE(frf_quantities);
 static const struct vr_field frf_keys[] = {
@@ -42,6 +46,9 @@ static const struct vr_field frf_keys[] = {
 	{"scale", false, &t_frf_scale, "log", "How they are spaced."},
 	{"quantity", false, &t_frf_quantity, "displacement",
 	 "What it plots; transmitted_force is the force into the floor (topology cases)."},
+	{"inputs", false, &t_frf_dofs, "none: the response to the case's loads",
+	 "DOFs driven by a unit force one at a time: the frequency response functions H_kj."},
+	{"outputs", false, &t_frf_dofs, "the inputs", "DOFs each H_kj is read at."},
 };
 static const struct vr_type t_start = VR_T_QTY_GE0("s"), t_end = VR_T_QTY_GT0("s");
 static const struct vr_field time_keys[] = {
@@ -217,15 +224,33 @@ static enum vr_status parse_transient(struct vr_casewalk *x, yaml_node_t *m)
 	return VR_OK;
 }
 
+/* A list of distinct DOFs, at most VR_FRF_PAIRS. */
+static enum vr_status frf_dofs(struct vr_casewalk *x, yaml_node_t *v, const char *what, size_t *dofs, size_t *n)
+{
+	enum vr_status s;
+	if ((s = list(x, v, what)))
+		return s;
+	*n = seq_len(v);
+	for (size_t i = 0; i < *n; i++) {
+		if ((s = vr_casewalk_dof_ref(x, seq_at(x, v, i), what, false, &dofs[i])))
+			return s;
+		for (size_t k = 0; k < i; k++)
+			if (dofs[k] == dofs[i])
+				return at(x, seq_at(x, v, i), "%s lists %s twice (expected each DOF once)", what,
+					  x->c->names[dofs[i]]);
+	}
+	return VR_OK;
+}
+
 /* analysis.frequency_response: its range, points, scale and quantity. */
 static enum vr_status parse_frf(struct vr_casewalk *x, yaml_node_t *m)
 {
 	struct vr_case *c = x->c;
-	yaml_node_t *t[5];
+	yaml_node_t *t[7];
 	size_t pick;
 	enum vr_status s;
 	c->frf_on = true;
-	if ((s = fields(x, m, "analysis.frequency_response", frf_keys, 5, t)))
+	if ((s = fields(x, m, "analysis.frequency_response", frf_keys, 7, t)))
 		return s;
 	c->loc_frf_points = loc_of(t[2] ? t[2] : m);
 	if ((t[0] && (s = frequency_in(x, t[0], "from (Hz)", 1 / (2 * M_PI), true, &c->frf_from))) ||
@@ -238,8 +263,21 @@ static enum vr_status parse_frf(struct vr_casewalk *x, yaml_node_t *m)
 	if (t[3] && (s = vr_schema_choice(&x->y, t[3], "scale", frf_scales, 2, &pick)))
 		return s;
 	c->frf_log = t[3] ? pick == 0 : c->frf_log;
-	if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", frf_quantities, 4, &c->frf_power)))
+	if (t[4] && (s = vr_schema_choice(&x->y, t[4], "quantity", frf_quantities, 7, &c->frf_power)))
 		return s;
+	c->frf_power = c->frf_power > VR_FRF_TRANSMITTED ? c->frf_power - 4 : c->frf_power;
+	if ((t[5] && (s = frf_dofs(x, t[5], "inputs", c->frf_in, &c->nfrf_in))) ||
+	    (t[6] && (s = frf_dofs(x, t[6], "outputs", c->frf_out, &c->nfrf_out))))
+		return s;
+	if (t[6] && !t[5])
+		return at(x, t[6], "outputs without inputs (expected inputs: the DOFs a unit force drives)");
+	if (t[5] && c->frf_power == VR_FRF_TRANSMITTED)
+		return at(x, t[5],
+			  "inputs with quantity transmitted_force (expected receptance, mobility or accelerance)");
+	if (t[5] && !t[6]) { /* the driving-point functions */
+		memcpy(c->frf_out, c->frf_in, sizeof c->frf_out);
+		c->nfrf_out = c->nfrf_in;
+	}
 	if (c->frf_power == VR_FRF_TRANSMITTED && c->form != VR_FORM_TOPOLOGY)
 		return at(x, t[4],
 			  "quantity transmitted_force needs springs to the ground (expected a topology case: "

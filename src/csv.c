@@ -72,6 +72,40 @@ static enum vr_status csv_study(struct vr_out *o, const struct vr_case *c, const
 	return s;
 }
 
+/* transfer-functions.csv: frequency_hz, then |H| of each input-output
+ * pair (H_OUTPUT_INPUT), then each one's lag (lag_OUTPUT_INPUT, rad). */
+static enum vr_status csv_transfer(struct vr_out *o, const struct vr_case *c, const struct vr_transfer *t,
+				   struct vr_diag *d)
+{
+	FILE *f;
+	size_t np = t->nin * t->nout;
+	double *row = malloc(2 * np * sizeof *row);
+	enum vr_status s = row ? vr_out_open(o, "transfer-functions.csv", &f, d)
+			       : vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	if (s) {
+		free(row);
+		return s;
+	}
+	fputs("frequency_hz", f);
+	for (int lag = 0; lag < 2; lag++)
+		for (size_t i = 0; i < t->nin; i++)
+			for (size_t k = 0; k < t->nout; k++)
+				fprintf(f, ",%s%s_%s", lag ? "lag_" : "H_", c->names[t->out[k]], c->names[t->in[i]]);
+	fputc('\n', f);
+	bool bad = false;
+	for (size_t p = 0; p < t->npts; p++) {
+		memcpy(row, t->amp + p * np, np * sizeof *row);
+		memcpy(row + np, t->lag + p * np, np * sizeof *row);
+		bad |= !csv_row(f, t->omega[p] / (2 * M_PI), row, NULL, NULL, 2 * np);
+	}
+	free(row);
+	s = vr_out_close(o, f, d);
+	if (!s && bad)
+		s = vr_fail(d, VR_E_INTERNAL, NULL, 0, 0,
+			    "transfer-functions.csv: non-finite value (expected finite results; this is a bug)");
+	return s;
+}
+
 enum vr_status vr_csv_fits(const char *path, struct vr_loc at, const char *name, size_t rows, size_t cols,
 			   struct vr_diag *d)
 {
@@ -96,7 +130,8 @@ enum vr_status vr_csv_write(struct vr_out *o, const struct vr_results *r, struct
 	double x[VR_MAX_DOF];
 	FILE *f;
 	enum vr_status s;
-	if (r->study && (s = csv_study(o, c, r->study, d)))
+	if ((r->study && (s = csv_study(o, c, r->study, d))) ||
+	    (r->transfer && (s = csv_transfer(o, c, r->transfer, d))))
 		return s;
 	if (!r->h) /* a modal analysis has no time response; its modes are in results.json */
 		return VR_OK;

@@ -358,6 +358,36 @@ static void json_cmodes(struct vr_jsonw *w, const struct vr_cmodes *cm)
 	vr_jsonw_nums(w, "overdamped_roots_1_s", cm->overdamped, cm->noverdamped, 1);
 }
 
+/* The frequency response functions H_kj of frequency_response.inputs, on
+ * the frequency response's grid: receptance, mobility or accelerance. */
+static void json_transfer(struct vr_jsonw *w, const struct vr_results *r)
+{
+	static const char *const names[3] = {"receptance", "mobility", "accelerance"};
+	const struct vr_transfer *t = r->transfer;
+	vr_jsonw_text(w, "transfer_quantity", names[t->power]);
+	vr_jsonw_open(w, "transfer", '[');
+	for (size_t i = 0; i < t->nin; i++)
+		for (size_t o = 0; o < t->nout; o++) {
+			size_t q = i * t->nout + o, np = t->nin * t->nout;
+			vr_jsonw_open(w, NULL, '{');
+			vr_jsonw_text(w, "input", r->c->names[t->in[i]]);
+			vr_jsonw_text(w, "output", r->c->names[t->out[o]]);
+			for (int part = 0; part < 2; part++) {
+				const double *v = part ? t->lag : t->amp;
+				const char *key = part ? "phase_rad" : "amplitude";
+				vr_jsonw_member(w, key, true);
+				fputc('[', w->f);
+				for (size_t p = 0; p < t->npts; p++) {
+					fputs(p ? ", " : "", w->f);
+					vr_jsonw_num_raw(w, key, v[p * np + q]);
+				}
+				fputc(']', w->f);
+			}
+			vr_jsonw_close(w, '}', true);
+		}
+	vr_jsonw_close(w, ']', true);
+}
+
 /* A frequency or speed sweep: the axis, the held DOFs and their curves. */
 static void json_sweep(struct vr_jsonw *w, const struct vr_results *r, const struct vr_sweep *sw, bool speed)
 {
@@ -414,6 +444,8 @@ static void json_sweep(struct vr_jsonw *w, const struct vr_results *r, const str
 		}
 		fputc(']', f);
 	}
+	if (!speed && r->transfer)
+		json_transfer(w, r);
 	vr_jsonw_close(w, '}', true);
 }
 

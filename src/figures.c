@@ -484,6 +484,12 @@ size_t vr_figure_series_dofs(const struct vr_results *r, const size_t *keep, siz
 	return n;
 }
 
+void vr_figure_legend(cairo_t *cr, const struct vr_fonts *f, double y, const char *const *names, const size_t *styles,
+		      size_t k)
+{
+	legend(cr, f, 0, y, names, styles, k);
+}
+
 void vr_figure_series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const size_t *idx,
 			     size_t k, double y)
 {

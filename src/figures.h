@@ -69,6 +69,9 @@ size_t vr_figure_dof_style(const struct vr_results *r, size_t j);
 /* The DOFs a multi-series plot shows (largest first) and where each is among keep (at). */
 size_t vr_figure_series_dofs(const struct vr_results *r, const size_t *keep, size_t nkeep, size_t *idx, size_t *at);
 /* The legend of those series along y. */
+/* A legend of k named series in the styles given, along the top at y. */
+void vr_figure_legend(cairo_t *cr, const struct vr_fonts *f, double y, const char *const *names, const size_t *styles,
+		      size_t k);
 void vr_figure_series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const size_t *idx,
 			     size_t k, double y);
 /* A vertical marker line at x with an optional label in text row `row` below the top edge. */

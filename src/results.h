@@ -47,7 +47,8 @@ struct vr_results {
 	const double *p2p;		 /* n: max x(t) - min x(t) of all orders together, or NULL (one order: 2 A) */
 	const struct vr_ref_result *ref; /* comparison with the case's reference, or NULL */
 	const struct vr_sweep *frf;	 /* frequency response, or NULL */
-	const struct vr_sweep *speed;	 /* run-up over motor speed, or NULL */
+	const struct vr_transfer *transfer;   /* frequency_response.inputs: H_kj, or NULL */
+	const struct vr_sweep *speed;	      /* run-up over motor speed, or NULL */
 	const struct vr_transient *transient; /* start-up from rest, or NULL */
 	const struct vr_measures *measures;   /* sensitivities and what-ifs, or NULL */
 	const struct vr_cmodes *cmodes;	    /* damped modes (dashpots, all modes solved, n <= VR_DIRECT_MAX), or NULL */

@@ -540,3 +540,73 @@ done:
 		*out = sw;
 	return s;
 }
+
+void vr_transfer_free(struct vr_transfer *t)
+{
+	if (!t)
+		return;
+	free(t->amp);
+	free(t->lag);
+	free(t);
+}
+
+/* One input's row of H: each output's amplitude and lag at point p. */
+struct transfer_row {
+	struct vr_transfer *t;
+	size_t i, p;
+};
+
+static enum vr_status transfer_row(void *ctx, double w, const double *amp, const double *lag, struct vr_diag *d)
+{
+	struct transfer_row *tr = ctx;
+	struct vr_transfer *t = tr->t;
+	for (size_t o = 0; o < t->nout; o++) {
+		size_t at = tr->p * t->nin * t->nout + tr->i * t->nout + o;
+		t->amp[at] = amp[t->out[o]] * pow(w, (double)t->power);
+		t->lag[at] = vr_wrap_pi(lag[t->out[o]] - (double)t->power * M_PI / 2); /* i w leads by a quarter */
+	}
+	tr->p++;
+	return VR_OK;
+}
+
+enum vr_status vr_sweep_transfer(size_t n, const double *M, const double *K, const double *C,
+				 const struct vr_dashpots *dp, const struct vr_modal *modes, const double *zeta,
+				 const double *omegas, size_t npts, const struct vr_harmonic *h, const size_t *in,
+				 size_t nin, const size_t *out, size_t nout, size_t power,
+				 const struct vr_progress *progress, struct vr_transfer **result, struct vr_diag *d)
+{
+	*result = NULL;
+	struct vr_transfer *t = calloc(1, sizeof *t);
+	double *unit = calloc(2 * n, sizeof *unit);
+	enum vr_status s = VR_OK;
+	if (!t || !unit || nin > 8 || nout > 8 || !(t->amp = calloc(nin * nout * npts, sizeof *t->amp)) ||
+	    !(t->lag = calloc(nin * nout * npts, sizeof *t->lag))) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto done;
+	}
+	t->nin = nin;
+	t->nout = nout;
+	t->npts = npts;
+	t->power = power;
+	t->omega = omegas;
+	memcpy(t->in, in, nin * sizeof *in);
+	memcpy(t->out, out, nout * sizeof *out);
+	for (size_t i = 0; !s && i < nin; i++) {
+		memset(unit, 0, 2 * n * sizeof *unit);
+		unit[in[i]] = 1;
+		struct vr_forcing f = {.f_re = unit, .f_im = unit + n};
+		struct transfer_row tr = {t, i, 0};
+		struct vr_rows rows = {transfer_row, &tr};
+		struct vr_sweep *sw = NULL;
+		s = vr_sweep_run(n, M, K, C, dp, modes, zeta, &f, omegas, npts, h, NULL, 0, &rows, progress, &sw, d);
+		vr_sweep_free(sw);
+	}
+	if (!s) {
+		*result = t;
+		t = NULL;
+	}
+done:
+	vr_transfer_free(t);
+	free(unit);
+	return s;
+}

@@ -106,4 +106,26 @@ enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const do
 			    struct vr_sweep **out, struct vr_diag *d);
 void vr_sweep_free(struct vr_sweep *s);
 
+/* Frequency response functions H_kj(w) = X_k / F_j: a unit force at each
+ * input j alone, read at each output k, over a sweep's frequencies, as
+ * displacement (receptance), velocity (mobility, i w H) or acceleration
+ * (accelerance, -w^2 H) per newton. */
+struct vr_transfer {
+	size_t nin, nout, npts, power;
+	size_t in[8], out[8]; /* DOFs */
+	const double *omega;  /* npts, rad/s: the sweep's (not owned) */
+	double *amp, *lag;    /* [p (nin nout) + i nout + o]: |H| (m/N, m/(N s), m/(N s^2)) and its lag, rad */
+};
+void vr_transfer_free(struct vr_transfer *t);
+
+/* H_kj at the npts frequencies omegas (kept by reference): one sweep of a
+ * unit force at each of the nin inputs (at most 8) alone, every output
+ * read off each row; power 0, 1 or 2 for receptance, mobility or
+ * accelerance.  C, dp, h as for vr_sweep_run. */
+enum vr_status vr_sweep_transfer(size_t n, const double *M, const double *K, const double *C,
+				 const struct vr_dashpots *dp, const struct vr_modal *modes, const double *zeta,
+				 const double *omegas, size_t npts, const struct vr_harmonic *h, const size_t *in,
+				 size_t nin, const size_t *out, size_t nout, size_t power,
+				 const struct vr_progress *progress, struct vr_transfer **result, struct vr_diag *d);
+
 #endif

@@ -228,6 +228,7 @@ struct sweep_fig {
 	double ref, decades;  /* amplitude normaliser, decades shown below the top */
 	double ref_pow;	      /* the normaliser falls as w^-ref_pow (floor velocity or acceleration given) */
 	bool force;	      /* the force into the floor (quantity transmitted_force), from view */
+	bool transfer;	      /* the case's frequency response functions H_kj, from view */
 	struct vr_sweep view;
 	size_t k, idx[VR_FIGURE_SERIES], at[VR_FIGURE_SERIES], style[VR_FIGURE_SERIES];
 	size_t dense; /* elastic mode groups inside the range */
@@ -305,11 +306,32 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 		L->at[0] = L->style[0] = 0;
 		L->force = true;
 	}
+	const struct vr_transfer *tf = speed ? NULL : r->transfer;
+	if (tf) { /* the frequency response functions the case asks for, each pair a series */
+		L->view = *sw;
+		L->view.nkeep = tf->nin * tf->nout;
+		L->view.amp = tf->amp;
+		L->view.phase = tf->lag;
+		L->view.power = tf->power;
+		L->sw = &L->view;
+		L->k = L->view.nkeep < VR_FIGURE_SERIES ? L->view.nkeep : VR_FIGURE_SERIES;
+		for (size_t i = 0; i < L->k; i++)
+			L->at[i] = L->style[i] = i;
+		L->transfer = true;
+	}
 	L->dense = modes_in(r->modes, sw->omega[0], sw->omega[sw->npts - 1]);
 	if (!speed)
 		L->ref = sweep_reference(r, L->force, &L->norm, &L->ref_pow);
 	L->xtitle = speed ? "motor speed (rpm)" : "frequency (Hz)";
 	L->ytitle = sweep_ytitle(speed, L->norm, sw->power);
+	if (L->transfer) {
+		static const char *const h[3] = {"receptance |H| (m/N)", "mobility |H| (m/(N·s))",
+						 "accelerance |H| (m/(N·s²))"};
+		L->norm = NORM_NONE;
+		L->ref = 1;
+		L->ytitle = h[tf->power];
+		return; /* in SI: the pairs may join unlike kinds */
+	}
 	size_t rot = 0;
 	for (size_t i = 0; !L->force && i < L->k; i++)
 		rot += vr_case_kind(r->c, L->idx[i]) == VR_ROTATION;
@@ -332,7 +354,9 @@ const char *vr_sweepfig_frf_caption(const struct vr_results *r, char *buf, size_
 {
 	struct sweep_fig L;
 	sweep_layout(r, false, &L);
-	if (L.force)
+	if (L.transfer)
+		snprintf(buf, size, "Frequency response functions H_kj: a unit force at DOF j alone, read at DOF k");
+	else if (L.force)
 		snprintf(buf, size, "%s",
 			 L.norm == NORM_FORCE ? "Force transmissibility against frequency"
 					      : "Force into the floor against frequency");
@@ -419,10 +443,13 @@ static void sweep_note(const struct vr_results *r, const struct sweep_fig *L, ch
 			 sw->method == VR_SWEEP_DASHPOTS ? ", the dashpots added exactly" : "", sw->npts, sw->residual,
 			 agree);
 	snprintf(note, size, "%s %s %s; solid dark line: the operating point.%s", how,
-		 L->force ? (L->norm == NORM_FORCE ? "The force into the floor through every grounded spring and "
-						     "damper over the applied force (one kind, one phase)."
-						   : "The force into the floor through every grounded spring and "
-						     "damper, as it is: the loads have no single force to divide by.")
+		 L->transfer
+			 ? "Each curve is one frequency response function H_kj: the response at DOF k to a unit force "
+			   "at DOF j alone (the case's own loads play no part)."
+		 : L->force ? (L->norm == NORM_FORCE ? "The force into the floor through every grounded spring and "
+						       "damper over the applied force (one kind, one phase)."
+						     : "The force into the floor through every grounded spring and "
+						       "damper, as it is: the loads have no single force to divide by.")
 		 : L->norm == NORM_FLOOR ? "Response per unit floor displacement."
 		 : L->norm == NORM_UNBALANCE
 			 ? "Response per kg m of unbalance (its force m e ω² grows with the frequency)."
@@ -540,6 +567,24 @@ static void force_legend(cairo_t *cr, const struct vr_fonts *f, double y)
 		     "force into the floor, through every grounded spring and damper");
 }
 
+/* The first k pairs of the frequency response functions, "H(b ← a)". */
+static void transfer_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, size_t k, double y)
+{
+	const struct vr_transfer *t = r->transfer;
+	char names[VR_FIGURE_SERIES][140];
+	const char *ptr[VR_FIGURE_SERIES];
+	size_t styles[VR_FIGURE_SERIES];
+	for (size_t q = 0; q < k; q++) {
+		char in[64], out[64];
+		vr_format_escape(in, sizeof in, r->c->labels[t->in[q / t->nout]]);
+		vr_format_escape(out, sizeof out, r->c->labels[t->out[q % t->nout]]);
+		snprintf(names[q], sizeof names[q], "%s ← %s", out, in);
+		ptr[q] = names[q];
+		styles[q] = q;
+	}
+	vr_figure_legend(cr, f, y, ptr, styles, k);
+}
+
 static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, bool speed, double W,
 		       double H)
 {
@@ -557,7 +602,9 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	char note[600];
 	sweep_note(r, &L, note, sizeof note);
 	log_range(L.sw, L.at, L.k, L.ref, L.ref_pow, L.decades, &lo, &hi);
-	if (L.force)
+	if (L.transfer)
+		transfer_legend(cr, f, r, L.k, 5);
+	else if (L.force)
 		force_legend(cr, f, 5);
 	else
 		vr_figure_series_legend(cr, f, r, L.idx, L.k, 5);

@@ -212,6 +212,43 @@ def sweep_csv(ch, F, out, r, name, xhead, lo, hi, npts, logx, power):
             lag_close(block["phase_rad"][i][j], -cmath.phase(V), "%s.phase_rad at %g" % (name, x))
 
 
+def transfer_functions(vib, tmp):
+    """Frequency response functions H_kj = X_k/F_j, a unit force at j
+    alone (Ewins, Modal Testing, sec. 2.3): mobility i w H, in
+    results.json's frequency_response.transfer and transfer-functions.csv,
+    against this script's own inverse of Z; and they are not the
+    operating deflection response of the case's two forces."""
+    ch = Chain([("a", 2.0), ("b", 1.5)],
+               [("k1", "a", None, 2000.0, 3.0), ("k2", "a", "b", 1000.0, 1.2), ("k3", "b", None, 500.0, 0.0)],
+               alpha=0.3, beta=2e-4)
+    r, out = run(vib, tmp, "transfer", ch.yaml("transfer functions",
+                 "excitation:\n  omega: 25\n  forces: [{at: a, amplitude: 10}, {at: b, amplitude: 4, phase: 1}]\n"
+                 "analysis:\n  frequency_response: {from: 2, to: 12, points: 21, scale: linear, "
+                 "quantity: mobility, inputs: [a, b], outputs: [b, a]}\n"))
+    fr = r["frequency_response"]
+    check(fr["transfer_quantity"] == "mobility", "transfer_quantity %r" % fr.get("transfer_quantity"))
+    pairs = [(i, o) for i in ("a", "b") for o in ("b", "a")]
+    check([(t["input"], t["output"]) for t in fr["transfer"]] == pairs, "transfer pairs in order")
+    head, rows = read_csv(os.path.join(out, "transfer-functions.csv"))
+    want_head = ["frequency_hz"] + ["H_%s_%s" % (o, i) for i, o in pairs] + ["lag_%s_%s" % (o, i) for i, o in pairs]
+    check(head == want_head, "transfer-functions.csv header %r" % head)
+    for p in range(21):
+        f = 2 + 10 * p / 20
+        w = 2 * math.pi * f
+        close(rows[p][0], f, "transfer-functions.csv frequency %d" % p, rel=1e-12)
+        for q, (i, o) in enumerate(pairs):
+            unit = [1 + 0j if n == i else 0j for n in ("a", "b")]
+            H = ch.X(w, unit)["ab".index(o)] * 1j * w
+            t = fr["transfer"][q]
+            close(t["amplitude"][p], abs(H), "transfer %s->%s |H| at %g Hz" % (i, o, f))
+            lag_close(t["phase_rad"][p], -cmath.phase(H), "transfer %s->%s lag at %g Hz" % (i, o, f))
+            close(rows[p][1 + q], abs(H), "transfer-functions.csv H_%s_%s at %g Hz" % (o, i, f))
+            lag_close(rows[p][1 + len(pairs) + q], -cmath.phase(H), "transfer-functions.csv lag at %g Hz" % f)
+    ods = fr["amplitude"][0][0]
+    H = ch.X(2 * math.pi * 2, [10 + 0j, 4 * cmath.exp(1j)])[0] * 1j * 2 * math.pi * 2
+    close(ods, abs(H), "the operating deflection response stays the loads' response")
+
+
 def one_force(vib, tmp):
     """One force on an isolator: |F_T|/|F| = sqrt(1 + (2 z r)^2) /
     sqrt((1 - r^2)^2 + (2 z r)^2) (Rao, Mechanical Vibrations, sec. 9.10)."""
@@ -273,6 +310,7 @@ def main():
     vib = sys.argv[1]
     with tempfile.TemporaryDirectory() as tmp:
         phased_forces(vib, tmp)
+        transfer_functions(vib, tmp)
         one_force(vib, tmp)
         base_motion(vib, tmp)
         orders(vib, tmp)

@@ -22,3 +22,5 @@ excitation:
 study:
   parameter: excitation.speed_rpm
   values: [100, 200, 300]
+analysis:
+  frequency_response: {from: 0.5 Hz, to: 30 Hz, points: 200, quantity: accelerance, inputs: [a], outputs: [a, b]}
