@@ -105,7 +105,7 @@ export_lib = static_library('vrexport', files('src/output.c', 'src/batch.c', 'sr
 export_dep = declare_dependency(link_with: export_lib, dependencies: [solve_dep])
 
 # the pipeline: load -> model -> modes -> steady state -> analyses -> results
-pipeline_lib = static_library('vrpipeline', files('src/analyse.c'),
+pipeline_lib = static_library('vrpipeline', files('src/stage.c', 'src/analyse.c'),
   include_directories: inc, dependencies: [input_dep, solve_dep, export_dep, threads_dep])
 pipeline_dep = declare_dependency(link_with: pipeline_lib, dependencies: [input_dep, solve_dep, export_dep, threads_dep])
 

@@ -16,6 +16,7 @@
 #include <time.h>
 
 #include "caseset.h"
+#include "stage.h"
 #include "cplx.h"
 #include "export.h"
 #include "transient.h"
@@ -24,8 +25,7 @@
  * its estimated arithmetic exceeds VR_ANALYSIS_FLOPS: a sweep that needs a
  * complex n x n solve per point (dashpots on a large model), or Newmark on
  * the full system.  Asked for in the case, it runs whatever it costs. */
-#define VR_ANALYSIS_FLOPS  1e12
-#define VR_TRUNCATION_WARN 0.05 /* a truncated modal sum leaving more of F unbalanced is warned about */
+#define VR_ANALYSIS_FLOPS 1e12
 
 double vr_analyse_wall(void)
 {
@@ -39,16 +39,6 @@ static void lap(struct vr_run *run, enum vr_stage st, double *last)
 	double now = vr_analyse_wall();
 	run->stage[st] += now - *last;
 	*last = now;
-}
-
-/* Locate a numerical error the solver could not: it only saw matrices. */
-static void locate(struct vr_diag *d, const char *file, struct vr_loc loc)
-{
-	if (d->status == VR_E_DATA && !d->line) {
-		snprintf(d->file, sizeof d->file, "%s", file);
-		d->line = loc.line;
-		d->col = loc.col;
-	}
 }
 
 /* An analysis the case did not ask for (only the template shows it) that
@@ -300,6 +290,26 @@ static enum vr_status transfer(struct ctx *x)
 				 c->nfrf_out, c->frf_power, &x->o->progress, &run->transfer, x->d);
 }
 
+/* With the lowest modes only, a sweep above the highest of them misses
+ * the resonances beyond it (and shows none that the model lacks only
+ * because the residual vectors stand in): by default it stops there, and
+ * a range asked beyond it is warned about. */
+static bool truncated(const struct ctx *x)
+{
+	return x->run->modes->count < x->run->c->n;
+}
+
+static void beyond_modes(struct ctx *x, double top, const char *what, bool asked)
+{
+	const struct vr_modal *m = x->run->modes;
+	double wn = m->omega[m->count - 1];
+	if (truncated(x) && asked && top > wn * (1 + 1e-9))
+		vr_warn(x->d, x->run->c->path, x->run->c->loc_modes.line, x->run->c->loc_modes.col,
+			"the %s, %.4g rad/s, lies above the highest of the %zu modes solved, %.4g rad/s: above it the "
+			"sweep leaves out the modes not solved (expected more modes, or a lower top)",
+			what, top, m->count, wn);
+}
+
 static enum vr_status frequency_response(struct ctx *x)
 {
 	const struct vr_case *c = x->run->c;
@@ -308,7 +318,8 @@ static enum vr_status frequency_response(struct ctx *x)
 	if (s || !run)
 		return s;
 	double a = c->frf_from > 0 ? c->frf_from : 0.25 * x->wlo / (2 * M_PI);
-	double b = c->frf_to > 0 ? c->frf_to : 2 * x->whi / (2 * M_PI);
+	double b = c->frf_to > 0 ? c->frf_to : (truncated(x) ? 1 : 2) * x->whi / (2 * M_PI);
+	beyond_modes(x, b * 2 * M_PI, "frequency response's top", c->frf_to > 0);
 	if (!(b > a))
 		b = 4 * a;
 	for (size_t i = 0; i < c->frf_points; i++) {
@@ -327,7 +338,8 @@ static enum vr_status speed_sweep(struct ctx *x)
 	enum vr_status s = sweep_runs(x, c->sweep_on, VR_NEED_SPEED, c->sweep_points, "speed sweep", &run);
 	if (s || !run)
 		return s;
-	double b = c->sweep_to > 0 ? c->sweep_to : 1.5 * x->whi * 60 / (2 * M_PI);
+	double b = c->sweep_to > 0 ? c->sweep_to : (truncated(x) ? 1 : 1.5) * x->whi * 60 / (2 * M_PI);
+	beyond_modes(x, b * 2 * M_PI / 60, "run-up's top speed", c->sweep_to > 0);
 	double a = c->sweep_from > 0 ? c->sweep_from : b / 100; /* not 0: a free body has no static answer */
 	for (size_t i = 0; i < c->sweep_points; i++)
 		x->grid[i] = 2 * M_PI / 60 * (a + (b - a) * (double)i / (double)(c->sweep_points - 1));
@@ -470,152 +482,6 @@ done:
 	return s;
 }
 
-static double gap(const struct vr_case *c, const struct vr_modal *modes, size_t k)
-{
-	return fabs(c->omega - modes->omega[k]) / modes->omega[k];
-}
-
-/* Forcing near natural frequencies: a dense spectrum can put dozens of modes
- * within 2 %, so the three nearest are named (nearest first) and the rest
- * counted. */
-static void near_resonance(const struct vr_case *c, const struct vr_modal *modes, struct vr_diag *d)
-{
-	size_t near = 0, best[3];
-	for (size_t k = modes->rigid; k < modes->count; k++) {
-		if (gap(c, modes, k) > VR_NEAR_RESONANCE)
-			continue;
-		/* insert into the three nearest; past them, k falls off the end */
-		size_t i = near < 3 ? near : 3;
-		near++;
-		for (; i > 0 && gap(c, modes, k) < gap(c, modes, best[i - 1]); i--)
-			if (i < 3)
-				best[i] = best[i - 1];
-		if (i < 3)
-			best[i] = k;
-	}
-	for (size_t i = 0; i < near && i < 3; i++)
-		vr_warn(d, c->path, c->loc_speed.line, c->loc_speed.col,
-			"forcing at %.6g rad/s is within %.2g %% of natural frequency %.6g rad/s (mode %zu): "
-			"the response is limited by damping alone",
-			c->omega, gap(c, modes, best[i]) * 100, modes->omega[best[i]], best[i] + 1);
-	if (near > 3)
-		vr_warn(d, c->path, c->loc_speed.line, c->loc_speed.col,
-			"forcing is within %.2g %% of %zu more natural frequencies", VR_NEAR_RESONANCE * 100, near - 3);
-}
-
-/* With the lowest modes only: those left out must lie well above the
- * forcing, and together carry little of the response (the residual). */
-static void truncation(const struct vr_case *c, const struct vr_modal *modes, const struct vr_harmonic *h,
-		       struct vr_diag *d)
-{
-	if (modes->count == c->n)
-		return;
-	if (c->n <= VR_DIRECT_MAX) /* small enough for the exact solve it would otherwise get */
-		vr_warn(d, c->path, c->loc_modes.line, c->loc_modes.col,
-			"analysis.modes %zu of %zu: the response is the modal sum of the lowest %zu (residual %.2g "
-			"%%), "
-			"not the exact solve a model of %zu DOFs gets without it",
-			modes->count, c->n, modes->count, 100 * h->residual, c->n);
-	if (modes->omega[modes->count - 1] < 1.5 * c->omega)
-		vr_warn(d, c->path, c->loc_modes.line, c->loc_modes.col,
-			"the highest of the %zu modes solved, %.6g rad/s, is below 1.5 times the forcing at %.6g "
-			"rad/s: "
-			"the modal response misses modes that matter (expected more modes)",
-			modes->count, modes->omega[modes->count - 1], c->omega);
-	if (h->residual > VR_TRUNCATION_WARN)
-		vr_warn(d, c->path, c->loc_modes.line, c->loc_modes.col,
-			"the lowest %zu modes leave %.2g %% of the force unbalanced (residual of (K - w^2 M + i w C)X "
-			"= F): "
-			"the modes left out carry much of the response (expected more modes)",
-			modes->count, 100 * h->residual);
-}
-
-/* Rayleigh damping as the modal ratios of the modes just solved, its
- * coefficients first fitted to two modes' ratios when the case asks. */
-static enum vr_status rayleigh(struct vr_run *run, struct vr_diag *d)
-{
-	struct vr_case *c = run->c;
-	struct vr_rayleigh *ry = &c->rayleigh;
-	const struct vr_modal *m = run->modes;
-	if (!ry->on)
-		return VR_OK;
-	if (ry->fit && ry->mode[1] >= m->count)
-		return vr_fail(d, VR_E_DATA, c->path, ry->loc.line, ry->loc.col,
-			       "rayleigh fit names mode %zu, but analysis.modes solves only the lowest %zu (expected "
-			       "modes: %zu or more)",
-			       ry->mode[1] + 1, m->count, ry->mode[1] + 1);
-	if (ry->fit && ry->mode[0] < m->rigid)
-		return vr_fail(d, VR_E_DATA, c->path, ry->loc.line, ry->loc.col,
-			       "rayleigh fit names mode %zu, a rigid-body mode (expected elastic modes, from %zu on)",
-			       ry->mode[0] + 1, m->rigid + 1);
-	if (ry->fit) {
-		size_t i = ry->mode[0], j = ry->mode[1];
-		vr_modal_rayleigh_fit(m->omega[i], m->omega[j], ry->ratio[0], ry->ratio[1], &ry->alpha, &ry->beta);
-		if (ry->alpha < 0 || ry->beta < 0 || !(m->omega[j] > m->omega[i]))
-			return vr_fail(
-				d, VR_E_DATA, c->path, ry->loc.line, ry->loc.col,
-				"ratios %g at mode %zu and %g at mode %zu need alpha = %.4g, beta = %.4g (expected "
-				"ratios a Rayleigh damping can meet: the second over the first between %.4g and "
-				"%.4g, at distinct frequencies)",
-				ry->ratio[0], i + 1, ry->ratio[1], j + 1, ry->alpha, ry->beta,
-				m->omega[i] / m->omega[j], m->omega[j] / m->omega[i]);
-	}
-	vr_modal_rayleigh(m->omega, m->basis < c->n ? m->basis : c->n, m->rigid, ry->alpha, ry->beta,
-			  c->zeta); /* the residual vectors too */
-	if (m->rigid && ry->alpha > 0)
-		vr_warn(d, c->path, ry->loc.line, ry->loc.col,
-			"rayleigh alpha would damp the %zu rigid-body mode%s; as modal damping it leaves %s undamped",
-			m->rigid, m->rigid > 1 ? "s" : "", m->rigid > 1 ? "them" : "it");
-	return VR_OK;
-}
-
-/* Floor motion under modal or Rayleigh damping: that damping acts on the
- * motion relative to the supports (response.h), so the floor's push gains
- * C_m x_s and the forces at the running speed are formed again. */
-static enum vr_status floor_relative(struct vr_run *run, struct vr_diag *d)
-{
-	const struct vr_case *c = run->c;
-	struct vr_model *m = run->model;
-	bool damped = false;
-	for (size_t k = 0; k < run->modes->basis; k++)
-		damped |= c->zeta[k] > 0;
-	if (!m->gk_re || !damped)
-		return VR_OK;
-	enum vr_status s =
-		vr_response_floor_relative(c->n, m->M, run->modes, c->zeta, m->gk_re, m->gk_im, m->gc_re, m->gc_im, d);
-	if (!s)
-		vr_model_forces_at(m, c, c->omega, m->f_re, m->f_im);
-	return s;
-}
-
-/* The modes: all, or the lowest ones with what they miss of each load's
- * static deflection (the applied forces, and the floor's push when the
- * floor moves). */
-static enum vr_status modes(struct vr_run *run, struct vr_diag *d)
-{
-	struct vr_case *c = run->c;
-	struct vr_model *m = run->model;
-	enum vr_status s = vr_modal_solve_lowest(c->n, m->M, m->K, c->modes, &run->modes, d);
-	if (s) {
-		locate(d, c->path, c->form == VR_FORM_MATRICES ? c->loc_K : c->dof_loc[0]);
-		return s;
-	}
-	if (!c->modes)
-		return VR_OK;
-	const double *cand[8] = {c->force_re, c->force_im, m->gk_re,  m->gk_im,
-				 m->gc_re,    m->gc_im,	   c->unb_re, c->unb_im},
-		     *loads[8];
-	size_t nl = 0;
-	for (size_t l = 0; l < 8; l++) {
-		bool any = false;
-		for (size_t j = 0; cand[l] && j < c->n; j++)
-			any |= cand[l][j] != 0;
-		if (any)
-			loads[nl++] = cand[l];
-	}
-	return vr_modal_augment(run->modes, m->M, m->K, loads, nl, d);
-}
-
 /* The response as the source printed it, drawn over ours when the case asks. */
 static enum vr_status overlay(struct vr_run *run, struct vr_diag *d)
 {
@@ -650,72 +516,6 @@ static enum vr_status damped_modes(struct vr_run *run, struct vr_diag *d)
 		s = vr_cmodes_solve(n, m->M, m->K, Ct, &run->cmodes, d);
 	free(Ct);
 	return s;
-}
-
-/* The steady state of each other forcing order, each exact at its own
- * frequency, and the peak of them all together. */
-static enum vr_status other_orders(struct vr_run *run, struct vr_diag *d)
-{
-	const struct vr_case *c = run->c;
-	const struct vr_model *m = run->model;
-	size_t n = c->n;
-	if (!c->norders)
-		return VR_OK;
-	enum vr_status s = VR_OK;
-	if (!(run->order_force = calloc(2 * n * c->norders, sizeof *run->order_force)) ||
-	    !(run->peak = calloc(n, sizeof *run->peak)) || !(run->p2p = calloc(n, sizeof *run->p2p)))
-		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	for (size_t k = 0; !s && k < c->norders; k++) {
-		const struct vr_order *o = &c->orders[k];
-		double w = o->order * c->omega, *fr = run->order_force + 2 * n * k;
-		for (size_t j = 0; j < n; j++) { /* an unbalance pushes with m e w^2 at its own frequency */
-			fr[j] = o->f_re[j] + o->u_re[j] * w * w;
-			fr[n + j] = o->f_im[j] + o->u_im[j] * w * w;
-		}
-		s = vr_response_harmonic(n, m->M, m->K, m->physical_damping ? m->C : NULL, run->modes, c->zeta, fr,
-					 fr + n, w, &run->oh[k], d);
-	}
-	if (s) {
-		locate(d, c->path, c->loc_speed);
-		return s;
-	}
-	vr_harmonic_peaks(run->h, (const struct vr_harmonic *const *)run->oh, c->norders, c->t_start, c->t_end,
-			  run->peak, run->p2p);
-	return VR_OK;
-}
-
-/* The steady state at the operating point and what is read from it. */
-static enum vr_status forced(struct vr_run *run, struct vr_diag *d)
-{
-	const struct vr_case *c = run->c;
-	const struct vr_model *m = run->model;
-	const double *Cp = m->physical_damping ? m->C : NULL;
-	enum vr_status s =
-		vr_response_harmonic(c->n, m->M, m->K, Cp, run->modes, c->zeta, m->f_re, m->f_im, c->omega, &run->h, d);
-	if (s) {
-		locate(d, c->path, c->loc_speed);
-		return s;
-	}
-	near_resonance(c, run->modes, d);
-	truncation(c, run->modes, run->h, d);
-	const struct vr_harmonic *h = run->h;
-	if (h->residual > VR_RESIDUAL_LIMIT && run->modes->count == c->n)
-		vr_warn(d, c->path, c->loc_speed.line, c->loc_speed.col,
-			h->backward > VR_BACKWARD_LIMIT
-				? "the steady state leaves %.2g of the force unbalanced (|ZX - F|/|F|; backward error "
-				  "%.2g, "
-				  "after iterative refinement): it is not the model's answer to the digits shown "
-				  "(expected "
-				  "a better-conditioned model: stiffnesses and masses of like scale)"
-				: "the steady state's residual |ZX - F|/|F| is %.2g, but its backward error is %.2g: "
-				  "the "
-				  "answer is exact for the data to round-off, and the residual is the round-off of "
-				  "forming "
-				  "Z X from entries of very different sizes",
-			h->residual, h->backward);
-	if ((s = other_orders(run, d)))
-		return s;
-	return vr_elements_compute(c, run->h, &run->elements, d);
 }
 
 /* The DOFs the CSVs hold: every one with analysis.csv: all, up to VR_KEEP
@@ -763,7 +563,7 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 	const struct vr_model *m = run->model;
 	const double *Cp = m->physical_damping ? m->C : NULL;
 	enum vr_status s;
-	if ((c->excited && (s = forced(run, d))) || (s = damped_modes(run, d)))
+	if ((c->excited && (s = vr_stage_forced(run, d))) || (s = damped_modes(run, d)))
 		return s;
 	run->r = (struct vr_results){.c = c,
 				     .model = m,
@@ -799,8 +599,9 @@ static enum vr_status study_point(const struct vr_run *main_run, const struct vr
 	if (!s && !vr_caseset_apply(run->c, p, sr->values[i], why, sizeof why))
 		s = vr_fail(d, VR_E_DATA, NULL, 0, 0, "%s", why);
 	if (!s && !(s = vr_case_forcing(run->c, d)) && !(s = vr_model_assemble(run->c, &run->model, d)) &&
-	    !(s = modes(run, d)) && !(s = rayleigh(run, d)) && !(s = floor_relative(run, d)) && run->c->excited)
-		s = forced(run, d);
+	    !(s = vr_stage_modes(run, d)) && !(s = vr_stage_rayleigh(run, d)) && !(s = vr_stage_floor(run, d)) &&
+	    run->c->excited)
+		s = vr_stage_forced(run, d);
 	for (size_t k = 0; !s && k < sr->nf; k++) {
 		size_t m = run->modes->rigid + k;
 		sr->freq[i * sr->nf + k] = m < run->modes->count ? run->modes->omega[m] / (2 * M_PI) : 0;
@@ -906,14 +707,14 @@ static enum vr_status stages(struct vr_run *run, const char *path, const unsigne
 		return s;
 	vr_modal_threads(run->c->n);
 	lap(run, VR_ST_LOAD, &last);
-	s = modes(run, d);
+	s = vr_stage_modes(run, d);
 	/* the eigen-solve is the one call OpenBLAS's threads speed up; between
 	 * the many small calls that follow, idle threads spin (on the 2000-DOF
 	 * FE model 1.5 s of CPU for 0.1 s of wall), so one thread from here on
 	 * (the provenance names the BLAS as the solve ran on it) */
 	snprintf(run->blas, sizeof run->blas, "%s", vr_modal_blas());
 	vr_modal_threads(0);
-	if (s || (s = rayleigh(run, d)) || (s = floor_relative(run, d)))
+	if (s || (s = vr_stage_rayleigh(run, d)) || (s = vr_stage_floor(run, d)))
 		return s;
 	lap(run, VR_ST_SOLVE, &last);
 	if ((s = steady(run, d)))

@@ -12,7 +12,7 @@ layer_of() {
 	case | casewalk | casebody | caseunits | caseexcite | caseanalysis | caseset | mtx | schema | prescan | quantity | starter | caseschema) echo 1 ;;
 	model | modal | response | sweep | critical | transient | measures | reference | elements | cmodes | refnote | results) echo 2 ;;
 	output | export | csv | junit | batch) echo 3 ;;
-	analyse) echo 4 ;;
+	analyse | stage) echo 4 ;;
 	plot | figures | modefig | schematic | schemnet | sweepfig | speedmap | studyfig | template | doc | tables | text | pages | report) echo 5 ;;
 	main | mancase | printfext) echo 6 ;;
 	*) echo "" ;;

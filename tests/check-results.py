@@ -306,6 +306,21 @@ def orders(vib, tmp):
     lag_close(o2["phase_rad"][0], -cmath.phase(X2), "response.orders[1].phase_rad")
 
 
+def truncated_sweep(vib, root, tmp):
+    """With the lowest modes only, the frequency response stops at the
+    highest mode solved (or the forcing, above it) unless asked further."""
+    out = os.path.join(tmp, "chain-modes")
+    p = subprocess.run([vib, "-q", "-f", "json", "-o", out, os.path.join(root, "tests/data/chain-modes.yaml")],
+                       capture_output=True, text=True)
+    check(p.returncode == 0, "chain-modes runs: %s" % p.stderr.strip())
+    with open(os.path.join(out, "results.json")) as f:
+        r = json.load(f)
+    top = max(r["natural_frequencies"]["hz"][-1], r["excitation"]["frequency_hz"])
+    check(r["frequency_response"]["frequency_hz"][-1] <= top * (1 + 1e-12),
+          "a truncated sweep stops at the highest mode solved (%g Hz, the sweep %g Hz)"
+          % (top, r["frequency_response"]["frequency_hz"][-1]))
+
+
 def main():
     vib = sys.argv[1]
     with tempfile.TemporaryDirectory() as tmp:
@@ -314,6 +329,7 @@ def main():
         one_force(vib, tmp)
         base_motion(vib, tmp)
         orders(vib, tmp)
+        truncated_sweep(vib, sys.argv[2], tmp)
     print("results: %d passed, %d failed" % (passed, failed))
     sys.exit(1 if failed else 0)
 
