@@ -321,6 +321,20 @@ def truncated_sweep(vib, root, tmp):
           % (top, r["frequency_response"]["frequency_hz"][-1]))
 
 
+def formats_choose_files(vib, root, tmp):
+    """-f json holds what the report would show: the template's sweeps,
+    critical speeds, transient and measures, whatever -f says."""
+    out = os.path.join(tmp, "lathe-json")
+    p = subprocess.run([vib, "-q", "-f", "json", "-o", out, os.path.join(root, "cases/lathe.yaml")],
+                       capture_output=True, text=True)
+    check(p.returncode == 0, "lathe -f json: %s" % p.stderr.strip())
+    with open(os.path.join(out, "results.json")) as f:
+        r = json.load(f)
+    for key in ("frequency_response", "speed_sweep", "critical_speeds", "transient", "measures"):
+        check(key in r, "-f json holds %s" % key)
+    check(sorted(os.listdir(out)) == ["results.json"], "-f json writes results.json alone: %s" % os.listdir(out))
+
+
 def main():
     vib = sys.argv[1]
     with tempfile.TemporaryDirectory() as tmp:
@@ -330,6 +344,7 @@ def main():
         base_motion(vib, tmp)
         orders(vib, tmp)
         truncated_sweep(vib, sys.argv[2], tmp)
+        formats_choose_files(vib, sys.argv[2], tmp)
     print("results: %d passed, %d failed" % (passed, failed))
     sys.exit(1 if failed else 0)
 

@@ -65,7 +65,8 @@ for want in 41.8694 63.2456 149.154 4.4209 "34.77 µm" "1750 rpm"; do
 	grep -q "$want" "$txt" && ok || bad "paper report lacks $want"
 done
 grep -q "29.5966" "$tmp/report-lathe/report.txt" && ok || bad "lathe report lacks 29.5966"
-for want in "Precautionary measures" "Critical speeds" "Sudden-onset transient" "Damping model" "absorber"; do
+for want in "Precautionary measures" "Critical speeds" "Sudden-onset transient" "Damping model" "absorber" \
+	"each force held at its amplitude" "Separation (API 684)"; do
 	grep -q "$want" "$tmp/report-lathe/report.txt" && ok || bad "the engineering report lacks '$want'"
 done
 
