@@ -76,60 +76,35 @@ conf.set_quoted('VR_DATA_TEMPLATE_DIR', get_option('prefix') / get_option('datad
 conf.set_quoted('VR_BLAS', blas_dep.name() + ' ' + blas_dep.version())
 configure_file(output: 'config.h', configuration: conf)
 
-# Layers, each a static library that links only what it needs, so a module
-# cannot call up: the solver builds with no Cairo, Pango or libyaml include
-# path (an #include <cairo.h> there does not compile), and each test links
-# only the layers it tests.  tests/check-layers.sh checks the includes too.
-inc = include_directories('src', '.')
-base_lib = static_library('vrbase', files('src/diag.c', 'src/format.c', 'src/jsonw.c', 'src/units.c'),
-  include_directories: inc, dependencies: [m_dep, udunits_dep, threads_dep])
-base_dep = declare_dependency(link_with: base_lib, dependencies: [m_dep, udunits_dep, threads_dep], include_directories: inc)
+# Layers, lowest first, each a folder of src/ with its own meson.build: a
+# static library whose include path is its own folder, the layers below
+# coming only through their dependencies, so a module cannot include (or
+# call) up: an #include of a higher layer's header does not compile.  The
+# solver has no Cairo, Pango or libyaml include path at all.
+subdir('src/base')
+subdir('src/casedata')
+subdir('src/input')
+subdir('src/solve')
+subdir('src/export')
+subdir('src/pipeline')
+subdir('src/render')
 
-input_lib = static_library('vrinput', files('src/schema.c', 'src/quantity.c', 'src/prescan.c', 'src/mtx.c', 'src/casewalk.c', 'src/casebody.c', 'src/caseunits.c', 'src/caseexcite.c', 'src/caseanalysis.c', 'src/caseset.c', 'src/case.c', 'src/starter.c', 'src/caseschema.c'),
-  include_directories: inc, dependencies: [base_dep, yaml_dep])
-input_dep = declare_dependency(link_with: input_lib, dependencies: [base_dep, yaml_dep])
-
-# the layers compile against LAPACKE's headers; each program links a LAPACK
-lapack_headers = [lapacke_dep.partial_dependency(compile_args: true, includes: true),
-  blas_dep.partial_dependency(compile_args: true, includes: true)]
-solve_deps = [base_dep, lapack_headers, dl_dep]
-assert(not cc.has_header('cairo.h', dependencies: lapack_headers), 'the solver layer must not see Cairo')
-solve_lib = static_library('vrsolve', files(
-    'src/model.c', 'src/modal.c', 'src/response.c', 'src/sweep.c', 'src/critical.c', 'src/transient.c',
-    'src/measures.c', 'src/reference.c', 'src/elements.c', 'src/cmodes.c'),
-  include_directories: inc, dependencies: solve_deps)
-solve_dep = declare_dependency(link_with: solve_lib, dependencies: solve_deps)
-
-export_lib = static_library('vrexport', files('src/output.c', 'src/batch.c', 'src/refnote.c', 'src/export.c', 'src/csv.c', 'src/junit.c'),
-  include_directories: inc, dependencies: [solve_dep])
-export_dep = declare_dependency(link_with: export_lib, dependencies: [solve_dep])
-
-# the pipeline: load -> model -> modes -> steady state -> analyses -> results
-pipeline_lib = static_library('vrpipeline', files('src/stage.c', 'src/analyse.c'),
-  include_directories: inc, dependencies: [input_dep, solve_dep, export_dep, threads_dep])
-pipeline_dep = declare_dependency(link_with: pipeline_lib, dependencies: [input_dep, solve_dep, export_dep, threads_dep])
-
-render_deps = [pipeline_dep, cairo_dep, pangocairo_dep, glib_dep]
-render_lib = static_library('vrrender', files('src/plot.c', 'src/figures.c', 'src/modefig.c', 'src/sweepfig.c', 'src/speedmap.c', 'src/studyfig.c', 'src/schematic.c', 'src/schemnet.c', 'src/doc.c', 'src/template.c',
-    'src/tables.c', 'src/text.c', 'src/report.c'),
-  include_directories: inc, dependencies: render_deps)
-render_dep = declare_dependency(link_with: render_lib, dependencies: render_deps)
-
-# everything: the program, the fuzzer and the end-to-end tests
-core_dep = declare_dependency(dependencies: [pipeline_dep, render_dep, lapack_dep])
-
+# cli: the program (options, running cases, printing) and the build's
+# writer of vibreport-case(5), at the build's top (build/vibreport);
+# config.h is the build root's.
+cli_inc = include_directories('src/cli', '.')
 # fontconfig (already under Cairo and Pango): main asks it for a font before drawing
 fontconfig_dep = dependency('fontconfig')
-vibreport = executable('vibreport', 'src/main.c', 'src/printfext.c',
+vibreport = executable('vibreport', 'src/cli/main.c', 'src/cli/printfext.c', include_directories: cli_inc,
   dependencies: [pipeline_dep, render_dep, lapack_prog_dep, fontconfig_dep], install: true)
-install_subdir('templates', install_dir: get_option('datadir') / 'vibreport', strip_directory: false)
-install_man('docs/vibreport.1')
 # vibreport-case(5): the hand-written page with the key lists the parsers'
-# tables give (src/mancase.c), so it cannot fall behind them
-mancase = executable('mancase', 'src/mancase.c', dependencies: core_dep)
+# tables give (src/cli/mancase.c), so it cannot fall behind them
+mancase = executable('mancase', 'src/cli/mancase.c', include_directories: cli_inc, dependencies: core_dep)
 case_page = custom_target('vibreport-case.5', input: 'docs/vibreport-case.5.in', output: 'vibreport-case.5',
   command: [mancase, '@INPUT@', '@OUTPUT@'], build_by_default: true, install: true,
   install_dir: get_option('mandir') / 'man5')
+install_subdir('templates', install_dir: get_option('datadir') / 'vibreport', strip_directory: false)
+install_man('docs/vibreport.1')
 # the case files' JSON Schema (vibreport --schema; tests/run-schema.sh keeps
 # the copy in docs/ equal to it), also beside the examples for their modelines
 install_data('docs/case.schema.json', 'docs/results.schema.json', install_dir: get_option('datadir') / 'vibreport')

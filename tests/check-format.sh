@@ -7,4 +7,4 @@ root=$1
 command -v clang-format >/dev/null 2>&1 || { echo "clang-format not installed: skipped"; exit 77; }
 clang-format --version | grep -q 'version 14\.' || { echo "clang-format is not version 14: skipped"; exit 77; }
 cd "$root" || exit 1
-clang-format --dry-run -Werror src/*.c src/*.h tests/*.c tests/*.h tests/fuzz/*.c
+clang-format --dry-run -Werror src/*/*.c src/*/*.h tests/*.c tests/*.h tests/fuzz/*.c

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""Writes src/format_pow5.h, the powers of 5 that vr_format_shortest (Ryu)
+"""Writes src/base/format_pow5.h, the powers of 5 that vr_format_shortest (Ryu)
 multiplies by, from Python's exact integers; the test suite checks the
 committed header against it.
-usage: tests/gen-pow5.py > src/format_pow5.h
-       tests/gen-pow5.py --check src/format_pow5.h   (exit 1 when it differs)"""
+usage: tests/gen-pow5.py > src/base/format_pow5.h
+       tests/gen-pow5.py --check src/base/format_pow5.h   (exit 1 when it differs)"""
 import io
 import sys
 BITS = 125

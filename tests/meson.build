@@ -13,7 +13,10 @@ test_case = executable('test-case', 'test-case.c', dependencies: core_dep)
 test('case-parser', test_case, suite: 'unit', env: test_env, args: [meson.project_source_root()])
 
 sh = find_program('sh')
-test('layers', sh, suite: 'unit', args: [files('check-layers.sh'), meson.project_source_root() / 'src'])
+# the layers' includes and no cycle between modules (the build refuses an
+# upward include outright: each layer's include path is its own folder)
+test('includes', find_program('python3'), suite: 'unit',
+  args: [files('check-includes.py'), meson.project_source_root() / 'src'])
 test('format', sh, suite: 'unit', args: [files('check-format.sh'), meson.project_source_root()])
 test('bad-cases', sh, suite: 'cli', env: test_env, timeout: 300,
   args: [files('run-bad-cases.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad'],
@@ -69,7 +72,7 @@ test_export = executable('test-export', 'test-export.c', dependencies: base_dep)
 test('export-numbers', test_export, suite: 'unit', env: test_env, timeout: 120)
 # the powers of 5 vr_format_shortest multiplies by, as their generator makes them
 test('pow5-tables', find_program('python3'), suite: 'unit',
-  args: [files('gen-pow5.py'), '--check', meson.project_source_root() / 'src' / 'format_pow5.h'])
+  args: [files('gen-pow5.py'), '--check', meson.project_source_root() / 'src' / 'base' / 'format_pow5.h'])
 
 test_scale = executable('test-scale', 'test-scale.c', dependencies: core_dep)
 test('scale', test_scale, suite: 'unit', env: test_env, timeout: 120)

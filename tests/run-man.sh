@@ -4,7 +4,7 @@
 # one is in the other.  The shell completions offer every long option (bash's
 # run: what it completes after "--"), and their figure names are the
 # program's.
-# vibreport-case(5), which the build makes (src/mancase.c), is well-formed
+# vibreport-case(5), which the build makes (src/cli/mancase.c), is well-formed
 # too and lists exactly the keys of --schema.
 # usage: run-man.sh VIBREPORT SOURCE_ROOT
 set -u

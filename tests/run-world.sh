@@ -279,7 +279,7 @@ if [ "$sanitized" != sanitized ]; then
 	[ $code = 64 ] && ok || bad "ulimit -v 200000 --no-such-option: exit $code"
 fi
 
-# what src/printfext.c takes over from glibc, as the dynamic linker binds it
+# what src/cli/printfext.c takes over from glibc, as the dynamic linker binds it
 LD_DEBUG=bindings "$prog" --version >/dev/null 2>"$tmp/bind"
 # libquadmath's printf handlers are refused: its calls bind to the
 # executable, never to glibc, whose printf then stays on its fast path

@@ -8,6 +8,7 @@
 
 #include "analyse.h"
 #include "case.h"
+#include "caseload.h"
 #include "caseset.h"
 #include "caseschema.h"
 #include "schema.h"
@@ -53,7 +54,7 @@ static struct vr_case *load(const char *root, const char *name)
 	snprintf(path, sizeof path, "%s/cases/%s", root, name);
 	struct vr_diag d = {0};
 	struct vr_case *c = NULL;
-	CHECK(vr_case_load(path, &c, &d) == VR_OK, "%s: %s", name, d.msg);
+	CHECK(vr_caseload_file(path, &c, &d) == VR_OK, "%s: %s", name, d.msg);
 	return c;
 }
 
@@ -280,7 +281,7 @@ static void test_matrix_labels(void)
 				"excitation: {frequency_hz: 2, forces: [{at: s2, amplitude: 100}]}\n";
 	struct vr_case *c = NULL;
 	struct vr_diag d = {0};
-	CHECK(vr_case_parse("labels.yaml", (const unsigned char *)y, sizeof y - 1, &c, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_caseload_bytes("labels.yaml", (const unsigned char *)y, sizeof y - 1, &c, &d) == VR_OK, "%s", d.msg);
 	if (c) {
 		CHECK(!strcmp(c->names[0], "s1") && !strcmp(c->labels[0], "First floor"), "s1 labelled '%s'",
 		      c->labels[0]);
@@ -393,7 +394,7 @@ static void test_kinds(const char *root)
 	char path[1024];
 	snprintf(path, sizeof path, "%s/cases/torsional-shaft.yaml", root);
 	struct vr_case *c = NULL;
-	CHECK(vr_case_load(path, &c, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_caseload_file(path, &c, &d) == VR_OK, "%s", d.msg);
 	static const char *const want[][2] = {{"springs.s1.stiffness", "N·m/rad"},
 					      {"springs.s1.damping", "N·m·s/rad"},
 					      {"masses.d1.mass", "kg·m²"},

@@ -14,7 +14,6 @@
 
 #include "check.h"
 #include "format.h"
-#include "export.h"
 
 static uint64_t state = 0x9e3779b97f4a7c15u;
 

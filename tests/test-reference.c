@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "caseload.h"
 #include "check.h"
 #include "pipeline.h"
 #include "reference.h"
@@ -153,7 +154,8 @@ static void test_synthetic(void)
 			   "    - {quantity: stiffness, row: 1, col: 1, value: 8000}\n";
 	struct vr_diag d = {0};
 	struct vr_case *c = NULL;
-	CHECK(vr_case_parse("synthetic.yaml", (const unsigned char *)yaml, strlen(yaml), &c, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_caseload_bytes("synthetic.yaml", (const unsigned char *)yaml, strlen(yaml), &c, &d) == VR_OK, "%s",
+	      d.msg);
 	if (!c)
 		return;
 	struct vr_model *model = NULL;

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "case.h"
+#include "caseload.h"
 #include "check.h"
 #include "measures.h"
 #include "modal.h"
@@ -334,7 +335,7 @@ static void test_large_measures(bool dashpot)
 	struct vr_modal *m = NULL;
 	struct vr_harmonic *h = NULL;
 	struct vr_measures *ms = NULL;
-	CHECK(vr_case_parse("chain.yaml", (const unsigned char *)y, strlen(y), &c, &d) == VR_OK &&
+	CHECK(vr_caseload_bytes("chain.yaml", (const unsigned char *)y, strlen(y), &c, &d) == VR_OK &&
 		      vr_model_assemble(c, &mo, &d) == VR_OK && vr_modal_solve(n, mo->M, mo->K, &m, &d) == VR_OK &&
 		      vr_response_harmonic(n, mo->M, mo->K, mo->physical_damping ? mo->C : NULL, m, c->zeta, mo->f_re,
 					   mo->f_im, c->omega, &h, &d) == VR_OK &&

@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "case.h"
+#include "caseload.h"
 #include "modal.h"
 #include "model.h"
 
@@ -44,7 +45,7 @@ int main(int argc, char **argv)
 		struct vr_diag d = {0};
 		struct vr_case *c = NULL;
 		struct vr_model *mo = NULL;
-		if (vr_case_load(argv[a], &c, &d) || vr_model_assemble(c, &mo, &d)) {
+		if (vr_caseload_file(argv[a], &c, &d) || vr_model_assemble(c, &mo, &d)) {
 			fprintf(stderr, "%s: %s\n", argv[a], d.msg);
 			return 1;
 		}

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "analyse.h"
+#include "caseload.h"
 #include "mtx.h"
 #include "template.h"
 
@@ -45,7 +46,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		vr_diag_free(&d);
 		return 0;
 	}
-	if (vr_case_parse("fuzz.yaml", data, size, &c, &d) || c->n > FUZZ_MAX_DOF)
+	if (vr_caseload_bytes("fuzz.yaml", data, size, &c, &d) || c->n > FUZZ_MAX_DOF)
 		goto done;
 	struct vr_analyse_opts o = {.plan = VR_NEED_ALL, .draws = true};
 	if (vr_analyse("fuzz.yaml", data, size, &o, &run, &d))

@@ -3,7 +3,7 @@
  *
  * The case walk checks every mapping against a fixed table of its keys
  * (schema.h), and each key there carries the type of its value, a default
- * and a sentence.  This turns such a tree of tables (vr_case_type, or a
+ * and a sentence.  This turns such a tree of tables (vr_caseload_type, or a
  * template's) into a JSON Schema (draft 2020-12), which editors read
  * through the yaml-language-server modeline, and into the roff key list
  * of vibreport-case(5).  A key without a type is an error here rather than

@@ -1,22 +1,16 @@
-/* report — pages from a template: the PDF report and the standalone figures.
- *
- * The template's sections (template.h) become blocks of a document (doc.h)
- * whose words come from text.c and tables from tables.c.  Everything is laid out and
- * paginated before the first page is drawn, so the footer can say "page k of
- * N".  Output goes through struct vr_out (report.pdf, figures/NAME.svg and
- * .png); nothing is written outside it.
+/* reportopts — what a report is asked to write and what it says of the
+ * run: the options vr_report_write takes (report.h) and the provenance
+ * and dates the report's words read (text.h).  A header alone: the data
+ * of one call, no behaviour.
  */
-#ifndef VR_REPORT_H
-#define VR_REPORT_H
+#ifndef VR_REPORTOPTS_H
+#define VR_REPORTOPTS_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "diag.h"
 #include "figures.h"
-#include "output.h"
-#include "results.h"
-
-struct vr_template;
 
 /* Work to run beside the PDF's pages, on the figure thread before its
  * figures: the data exports, which then leave the PDF's critical path.  run
@@ -40,9 +34,5 @@ struct vr_report_opts {
 	const char *figures; /* --figures: the standalone figures written, a comma list (NULL: every one) */
 	struct vr_report_side side;
 };
-
-/* Write report.pdf (pdf), figures/NAME.svg (svg) and figures/NAME.png (png). */
-enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, const struct vr_results *r,
-			       const struct vr_report_opts *opts, struct vr_diag *d);
 
 #endif

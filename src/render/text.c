@@ -17,16 +17,7 @@
 #include "format.h"
 #include "refnote.h"
 #include "tables.h"
-
-size_t vr_text_nearest_mode(const struct vr_results *r)
-{
-	const struct vr_modal *m = r->modes;
-	size_t best = m->rigid < m->count ? m->rigid : 0;
-	for (size_t k = m->rigid; r->h && k < m->count; k++)
-		if (fabs(m->omega[k] - r->h->omega) < fabs(m->omega[best] - r->h->omega))
-			best = k;
-	return best;
-}
+#include "words.h"
 
 /* The operating speed's separation from mode k as a fraction of the
  * operating speed (API 684, critical.h), signed: positive when the mode
@@ -39,12 +30,6 @@ static double separation_from(const struct vr_results *r, size_t k)
 static void fmt_num(char *buf, size_t size, double v, int sig)
 {
 	vr_format_num(buf, size, v, 0, sig);
-}
-
-/* A displacement of DOF j with its unit: "34.77 µm", "1.2 mrad", "0.0235 in". */
-void vr_text_length(const struct vr_results *r, size_t j, char *buf, size_t size, double v)
-{
-	vr_units_text(r->c->shown, vr_case_dim(r->c, j, VR_DIM_LENGTH), v, 4, buf, size);
 }
 
 /* The operating speed in the case's own terms: rpm for a machine whose
@@ -104,7 +89,7 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 	const struct vr_harmonic *h = r->h;
 	const struct vr_modal *m = r->modes;
 	char tmp[512];
-	size_t near = vr_text_nearest_mode(r);
+	size_t near = vr_words_nearest_mode(r);
 	if (!strcmp(key, "title"))
 		vr_format_escape(buf, size, c->title);
 	else if (!strcmp(key, "description"))
@@ -127,23 +112,12 @@ static bool placeholder(const char *key, const struct vr_results *r, char *buf, 
 		speed_text(r, buf, size);
 	else if (!strcmp(key, "frequency_hz"))
 		fmt_num(buf, size, h->omega / (2 * M_PI), -4);
-	else if (!strcmp(key, "zeta") && c->rayleigh.on) {
-		char al[48], be[48];
-		vr_format_num(al, sizeof al, c->rayleigh.alpha, 0, -4);
-		vr_format_num(be, sizeof be, c->rayleigh.beta, 0, -4);
-		snprintf(buf, size, "α/(2ω) + βω/2 (Rayleigh: α = %s 1/s, β = %s s)", al, be);
-	} else if (!strcmp(key, "zeta")) {
-		bool same = true;
-		for (size_t k = 1; k < c->n; k++)
-			same &= c->zeta[k] == c->zeta[0];
-		if (same)
-			fmt_num(buf, size, c->zeta[0], -3);
-		else
-			snprintf(buf, size, "per mode (see the modal table)");
+	else if (!strcmp(key, "zeta")) {
+		vr_words_zeta(r, buf, size);
 	} else if (!strcmp(key, "largest")) {
 		vr_format_escape(buf, size, c->labels[h->largest]);
 	} else if (!strcmp(key, "largest_amplitude")) {
-		vr_text_length(r, h->largest, buf, size, h->amp[h->largest]);
+		vr_words_length(r, h->largest, buf, size, h->amp[h->largest]);
 	} else if (!strcmp(key, "lowest_frequency")) {
 		fmt_num(buf, size, m->omega[m->rigid < m->count ? m->rigid : 0], 6);
 	} else if (!strcmp(key, "highest_frequency")) {
@@ -312,11 +286,11 @@ static char *forced_summary(struct vr_arena *a, const struct vr_results *r)
 {
 	const struct vr_modal *m = r->modes;
 	const struct vr_harmonic *h = r->h;
-	size_t near = vr_text_nearest_mode(r);
+	size_t near = vr_words_nearest_mode(r);
 	double margin = separation_from(r, near) * 100;
 	char amp[64], name[400];
 	size_t big = vr_results_largest(r);
-	vr_text_length(r, big, amp, sizeof amp, r->peak ? r->peak[big] : h->amp[big]);
+	vr_words_length(r, big, amp, sizeof amp, r->peak ? r->peak[big] : h->amp[big]);
 	vr_figure_dof_name(r, big, name, sizeof name);
 	return vr_doc_str(a,
 			  "<b>Summary.</b> The lowest natural frequency is %s. Driven at %s, the nearest mode lies "
@@ -374,7 +348,7 @@ static void free_conclusion(struct vr_doc *d, const struct vr_results *r, const 
 		slow = tr->settle[j] > tr->settle[slow] ? j : slow;
 	}
 	char pk[64], nb[400], ns[400];
-	vr_text_length(r, big, pk, sizeof pk, tr->peak[big]);
+	vr_words_length(r, big, pk, sizeof pk, tr->peak[big]);
 	vr_figure_dof_name(r, big, nb, sizeof nb);
 	vr_figure_dof_name(r, slow, ns, sizeof ns);
 	bool done = tr->settle[slow] < tr->duration * 0.999;
@@ -445,12 +419,12 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 	const struct vr_modal *m = r->modes;
 	size_t order[3], top = vr_response_largest(h, 3, order), nm = m->count;
 	char a0[64], buf[2000], name[400];
-	vr_text_length(r, order[0], a0, sizeof a0, h->amp[order[0]]);
+	vr_words_length(r, order[0], a0, sizeof a0, h->amp[order[0]]);
 	vr_figure_dof_name(r, order[0], name, sizeof name);
 	int o = snprintf(buf, sizeof buf, "• The largest vibration is at %s: %s (0-to-peak)", name, a0);
 	for (size_t i = 1; i < top; i++) {
 		char ai[64], ni[400];
-		vr_text_length(r, order[i], ai, sizeof ai, h->amp[order[i]]);
+		vr_words_length(r, order[i], ai, sizeof ai, h->amp[order[i]]);
 		vr_figure_dof_name(r, order[i], ni, sizeof ni);
 		o += snprintf(
 			buf + o, sizeof buf - (size_t)o, "%s %s (%s, %s of the largest)",
@@ -460,7 +434,7 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 	snprintf(buf + o, sizeof buf - (size_t)o, ".");
 	vr_doc_text(d, buf, f->body, false, 4);
 
-	size_t near = vr_text_nearest_mode(r), below = 0;
+	size_t near = vr_words_nearest_mode(r), below = 0;
 	for (size_t k = m->rigid; k < nm; k++)
 		below += m->omega[k] < h->omega;
 	double margin = separation_from(r, near) * 100;
@@ -571,7 +545,7 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const char *
 	const struct vr_case *c = r->c;
 	vr_doc_heading(d, heading, f->heading);
 	char base[64];
-	vr_text_length(r, ms->target, base, sizeof base, r->h->amp[ms->target]);
+	vr_words_length(r, ms->target, base, sizeof base, r->h->amp[ms->target]);
 	vr_doc_text(d,
 		    vr_doc_str(&d->a,
 			       "The steady-state amplitude at %s is %s. Of the changes tried (%s spring halved and "
@@ -593,12 +567,12 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const char *
 		if (!vr_measure_accepted(me))
 			continue;
 		char len[64];
-		vr_text_length(r, ms->target, len, sizeof len, me->amp[ms->target]);
+		vr_words_length(r, ms->target, len, sizeof len, me->amp[ms->target]);
 		char extra[300] = "";
 		if (me->absorber_amp > 0) {
 			char la[64];
 			bool frahm = me->kind == VR_MEASURE_FRAHM;
-			vr_text_length(r, ms->target, la, sizeof la, me->absorber_amp);
+			vr_words_length(r, ms->target, la, sizeof la, me->absorber_amp);
 			double kv = frahm ? ms->frahm_k : ms->tva_k, cv = frahm ? ms->frahm_c : ms->tva_c;
 			char ku[40], cu[40];
 			double ks = vr_units_pick(c->shown, vr_case_dim(c, ms->target, VR_DIM_STIFFNESS), kv, ku,

@@ -28,6 +28,7 @@
 #include "analyse.h"
 #include "batch.h"
 #include "case.h"
+#include "caseload.h"
 #include "junit.h"
 #include "starter.h"
 #include "schema.h"
@@ -183,7 +184,7 @@ static int print_schema(void)
 	size_t len = 0;
 	struct vr_diag d = {0};
 	FILE *m = open_memstream(&buf, &len);
-	enum vr_status s = m ? vr_caseschema_json(m, &vr_case_type, "vibreport case file", &d) : VR_E_NOMEM;
+	enum vr_status s = m ? vr_caseschema_json(m, &vr_caseload_type, "vibreport case file", &d) : VR_E_NOMEM;
 	if (m && fclose(m) && !s)
 		s = VR_E_NOMEM;
 	if (!s && (fwrite(buf, 1, len, stdout) != len || fflush(stdout)))

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "case.h"
+#include "caseload.h"
 #include "caseschema.h"
 #include "template.h"
 
@@ -40,7 +41,7 @@ int main(int argc, char **argv)
 	enum vr_status s = VR_OK;
 	while (!s && fgets(line, sizeof line, in)) {
 		if (!strcmp(line, "@CASE_KEYS@\n"))
-			s = vr_caseschema_roff(out, &vr_case_type, &d);
+			s = vr_caseschema_roff(out, &vr_caseload_type, &d);
 		else if (!strcmp(line, "@TEMPLATE_KEYS@\n"))
 			s = vr_caseschema_roff(out, &vr_template_type, &d);
 		else

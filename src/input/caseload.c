@@ -1,4 +1,4 @@
-/* case — YAML case file to struct vr_case.
+/* caseload — YAML case file to struct vr_case.
  *
  * libyaml builds the node tree (its marks give every node's line and column);
  * this file walks the tree against a fixed schema.  Each mapping is checked
@@ -10,7 +10,7 @@
  * matrices); caseexcite.c and caseanalysis.c read the other blocks, with the
  * walk's shared checks in casewalk.h.
  */
-#include "case.h"
+#include "caseload.h"
 #include "caseanalysis.h"
 #include "casebody.h"
 #include "caseexcite.h"
@@ -28,17 +28,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <yaml.h>
-
-size_t vr_case_find_dof(const struct vr_case *c, const char *s)
-{
-	for (size_t i = 0; i < c->n; i++)
-		if (!strcmp(c->names[i], s))
-			return i;
-	for (size_t i = 0; i < c->n; i++)
-		if (c->labels[i] && !strcmp(c->labels[i], s))
-			return i;
-	return SIZE_MAX;
-}
 
 static enum vr_status check_unique_names(struct vr_casewalk *x, yaml_node_t *const *nodes)
 {
@@ -182,7 +171,7 @@ static const struct vr_keyset case_sets[] = {
 	VR_KEYSET(VR_AT_MOST_ONE, not_springs),
 	VR_KEYSET(VR_AT_MOST_ONE, not_bodies),
 };
-const struct vr_type vr_case_type = VR_T_MAP_SETS(case_keys, case_sets);
+const struct vr_type vr_caseload_type = VR_T_MAP_SETS(case_keys, case_sets);
 
 static enum vr_status parse_masses(struct vr_casewalk *x, yaml_node_t *seq, yaml_node_t *bodies)
 {
@@ -666,8 +655,8 @@ static enum vr_status parse_root(struct vr_casewalk *x, yaml_node_t *root)
 	return VR_OK;
 }
 
-enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_t len, struct vr_case **out,
-			     struct vr_diag *d)
+enum vr_status vr_caseload_bytes(const char *path, const unsigned char *bytes, size_t len, struct vr_case **out,
+				 struct vr_diag *d)
 {
 	yaml_parser_t parser;
 	yaml_document_t doc, extra;
@@ -746,7 +735,7 @@ fail:
 	return s;
 }
 
-enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_diag *d)
+enum vr_status vr_caseload_file(const char *path, struct vr_case **out, struct vr_diag *d)
 {
 	*out = NULL;
 	FILE *f = fopen(path, "rb");
@@ -781,124 +770,7 @@ enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_di
 			    VR_CASE_MAX_BYTES >> 20);
 	fclose(f);
 	if (!s)
-		s = vr_case_parse(path, buf, len, out, d);
+		s = vr_caseload_bytes(path, buf, len, out, d);
 	free(buf);
 	return s;
-}
-
-enum vr_status vr_case_forcing(struct vr_case *c, struct vr_diag *d)
-{
-	size_t n = c->n;
-	bool unbalance = false;
-	for (size_t i = 0; i < c->nforces; i++)
-		unbalance |= c->forces[i].unbalance;
-	if (unbalance && !c->unb_re &&
-	    (!(c->unb_re = calloc(n, sizeof *c->unb_re)) || !(c->unb_im = calloc(n, sizeof *c->unb_im))))
-		return vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
-	for (size_t j = 0; j < n; j++) {
-		c->force_re[j] = c->force_im[j] = 0;
-		if (c->unb_re)
-			c->unb_re[j] = c->unb_im[j] = 0;
-	}
-	for (size_t k = 0; k < c->norders; k++) {
-		struct vr_order *o = &c->orders[k];
-		if (!o->f_re && !(o->f_re = calloc(4 * n, sizeof *o->f_re)))
-			return vr_fail(d, VR_E_NOMEM, c->path, 0, 0, "out of memory");
-		memset(o->f_re, 0, 4 * n * sizeof *o->f_re);
-		o->f_im = o->f_re + n;
-		o->u_re = o->f_re + 2 * n;
-		o->u_im = o->f_re + 3 * n;
-	}
-	for (size_t i = 0; i < c->nforces; i++) { /* several on one mass add as phasors */
-		const struct vr_force *f = &c->forces[i];
-		double *re = f->unbalance ? c->unb_re : c->force_re, *im = f->unbalance ? c->unb_im : c->force_im;
-		for (size_t k = 0; f->order != 1 && k < c->norders; k++)
-			if (c->orders[k].order == f->order) {
-				re = f->unbalance ? c->orders[k].u_re : c->orders[k].f_re;
-				im = f->unbalance ? c->orders[k].u_im : c->orders[k].f_im;
-			}
-		re[f->dof] += f->amp * cos(f->phase);
-		im[f->dof] += f->amp * sin(f->phase);
-		if (f->rot != VR_GROUND) { /* off a body's centre: its moment about the centre as well */
-			re[f->rot] += f->arm * f->amp * cos(f->phase);
-			im[f->rot] += f->arm * f->amp * sin(f->phase);
-		}
-	}
-	for (size_t j = 0; j < n; j++) { /* at the running speed, with m e w^2 */
-		double fr, fi;
-		vr_case_force_at(c, j, c->omega, &fr, &fi);
-		c->force_amp[j] = hypot(fr, fi);
-		c->force_phase[j] = c->force_amp[j] > 0 ? atan2(fi, fr) : 0;
-	}
-	return VR_OK;
-}
-
-double vr_case_base_peak(const struct vr_case *c)
-{
-	double p = 0;
-	for (size_t s = 0; s < c->nsupports; s++)
-		p = fmax(p, hypot(c->supports[s].y_re, c->supports[s].y_im));
-	return p;
-}
-
-static void free_strings(char **v, size_t n)
-{
-	if (!v)
-		return;
-	for (size_t i = 0; i < n; i++)
-		free(v[i]);
-	free(v);
-}
-
-void vr_case_free(struct vr_case *c)
-{
-	if (!c)
-		return;
-	free(c->bytes);
-	free(c->path);
-	free(c->title);
-	free(c->description);
-	free(c->source);
-	char *front[] = {c->front.project, c->front.client,   c->front.author,
-			 c->front.checker, c->front.revision, c->front.date};
-	for (size_t i = 0; i < 6; i++)
-		free(front[i]);
-	free_strings(c->names, c->n);
-	free_strings(c->labels, c->n);
-	free(c->dof_loc);
-	free(c->mass);
-	free(c->kind);
-	free(c->bodies);
-	free(c->shown);
-	for (size_t i = 0; i < c->nsprings && c->springs; i++)
-		free(c->springs[i].name);
-	free(c->springs);
-	for (size_t i = 0; i < c->nsupports && c->supports; i++) {
-		free(c->supports[i].name);
-		free(c->supports[i].k);
-		free(c->supports[i].c);
-	}
-	free(c->supports);
-	free(c->M);
-	free(c->K);
-	free(c->C);
-	free(c->zeta);
-	free(c->x0);
-	free(c->v0);
-	free(c->force_re);
-	free(c->unb_re);
-	free(c->unb_im);
-	free(c->force_im);
-	free(c->force_amp);
-	free(c->force_phase);
-	free(c->forces);
-	for (size_t k = 0; k < c->norders; k++)
-		free(c->orders[k].f_re); /* the four arrays are one block */
-	free(c->study.parameter);
-	free(c->study.values);
-	free(c->ref.source);
-	for (size_t i = 0; i < c->ref.nvalues && c->ref.values; i++)
-		free(c->ref.values[i].note);
-	free(c->ref.values);
-	free(c);
 }

@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "format.h"
-#include "text.h"
+#include "words.h"
 
 /* A column of numbers in one format: sig significant digits, all plain
  * decimals when every non-zero value lies in [1e-3, 1e5), else all as
@@ -663,9 +663,10 @@ static struct vr_table *tb_damping(struct vr_arena *a, const struct vr_results *
 	bool prop = !r->model->physical_damping || r->caughey < 1e-8;
 	CELL(t, 1, 0) = "physical dampers";
 	CELL(t, 1, 1) = r->model->physical_damping ? "yes" : "none";
-	CELL(t, 1, 2) = r->c->rayleigh.on
-				? vr_doc_str(a, "modal ratios ζ = %s", vr_text_placeholder(a, "zeta", r))
-				: vr_doc_str(a, "modal ratio ζ = %s on every mode", vr_text_placeholder(a, "zeta", r));
+	char zeta[200];
+	vr_words_zeta(r, zeta, sizeof zeta);
+	CELL(t, 1, 2) = r->c->rayleigh.on ? vr_doc_str(a, "modal ratios ζ = %s", vr_doc_esc(a, zeta))
+					  : vr_doc_str(a, "modal ratio ζ = %s on every mode", vr_doc_esc(a, zeta));
 	CELL(t, 2, 0) = "Caughey ‖KM⁻¹C − CM⁻¹K‖ / ‖KM⁻¹C‖";
 	CELL(t, 2, 1) = vr_doc_num(a, r->caughey, 2);
 	CELL(t, 2, 2) = prop ? "proportional: the real modes decouple the damping"
@@ -734,7 +735,7 @@ static struct vr_table *tb_measures(struct vr_arena *a, const struct vr_results 
 	for (size_t i = 0; i < rows; i++) {
 		const struct vr_measure *me = &ms->meas[i];
 		char len[64];
-		vr_text_length(r, ms->target, len, sizeof len, me->amp[ms->target]);
+		vr_words_length(r, ms->target, len, sizeof len, me->amp[ms->target]);
 		bool held =
 			me->kind == VR_MEASURE_SPEED && fixed; /* a fixed-amplitude force does not follow the speed */
 		CELL(t, i + 1, 0) = vr_doc_str(a, "%s%s", vr_doc_esc(a, me->what), held ? " *" : "");

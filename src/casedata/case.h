@@ -1,7 +1,8 @@
-/* case — read a YAML case file into a validated, location-annotated description.
+/* case — a case: the validated, location-annotated description of a model.
  *
- * Input: the bytes of one case file (read here, with a size limit) and its path
- * as given, used only for diagnostics.  Output: a struct vr_case that names
+ * The data type every layer above reads (input/caseload.h builds it from
+ * a case file; the solver and the pipeline read it, never the YAML): a
+ * struct vr_case that names
  * every degree of freedom, holds the raw masses/springs or matrices exactly as
  * written (scaled), the damping ratios, the excitation as complex force phasors
  * and the analysis settings; every value that a later stage may reject keeps
@@ -246,9 +247,6 @@ struct vr_case {
 	bool csv_all;		/* analysis.csv: all (every DOF in the CSVs; else what the report draws and names) */
 };
 
-/* Read and validate the case file at path.  On success *out owns a new case
- * (free with vr_case_free).  On failure *out is NULL and d holds the first
- * error: VR_E_NOINPUT (cannot open), VR_E_IO, VR_E_DATA or VR_E_NOMEM. */
 /* The name of an element's end: a mass, or "ground" (VR_GROUND). */
 static inline const char *vr_case_end_name(const struct vr_case *c, size_t j)
 {
@@ -281,13 +279,6 @@ enum vr_status vr_case_forcing(struct vr_case *c, struct vr_diag *d);
 
 /* The largest support motion's amplitude, in the base quantity. */
 double vr_case_base_peak(const struct vr_case *c);
-
-enum vr_status vr_case_load(const char *path, struct vr_case **out, struct vr_diag *d);
-
-/* The same from bytes already in memory (used by tests and the fuzzer);
- * path is only used in diagnostics. */
-enum vr_status vr_case_parse(const char *path, const unsigned char *bytes, size_t len, struct vr_case **out,
-			     struct vr_diag *d);
 
 void vr_case_free(struct vr_case *c);
 
@@ -333,10 +324,5 @@ static inline enum vr_dim vr_case_dim(const struct vr_case *c, size_t j, enum vr
 {
 	return vr_units_of_kind(dim, vr_case_kind(c, j));
 }
-
-/* The case file's keys and what their values may be, from the tables the
- * parse walks (schema.h; caseschema.h turns them into a JSON Schema). */
-struct vr_type;
-extern const struct vr_type vr_case_type;
 
 #endif

@@ -15,6 +15,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "caseload.h"
 #include "caseset.h"
 #include "stage.h"
 #include "cplx.h"
@@ -593,7 +594,7 @@ static enum vr_status study_point(const struct vr_run *main_run, const struct vr
 	char why[400];
 	if (!run)
 		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	enum vr_status s = vr_case_parse(c0->path, c0->bytes, c0->nbytes, &run->c, d);
+	enum vr_status s = vr_caseload_bytes(c0->path, c0->bytes, c0->nbytes, &run->c, d);
 	for (size_t k = 0; !s && k < o->nsets; k++)
 		s = vr_caseset_assign(run->c, o->sets[k], d);
 	if (!s && !vr_caseset_apply(run->c, p, sr->values[i], why, sizeof why))
@@ -700,7 +701,7 @@ static enum vr_status stages(struct vr_run *run, const char *path, const unsigne
 			     const struct vr_analyse_opts *o, struct vr_diag *d)
 {
 	double last = vr_analyse_wall();
-	enum vr_status s = bytes ? vr_case_parse(path, bytes, len, &run->c, d) : vr_case_load(path, &run->c, d);
+	enum vr_status s = bytes ? vr_caseload_bytes(path, bytes, len, &run->c, d) : vr_caseload_file(path, &run->c, d);
 	for (size_t i = 0; !s && i < o->nsets; i++)
 		s = vr_caseset_assign(run->c, o->sets[i], d);
 	if (s || (s = vr_model_assemble(run->c, &run->model, d)))

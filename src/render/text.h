@@ -13,14 +13,10 @@
 #include <stddef.h>
 
 #include "doc.h"
-#include "report.h"
+#include "plot.h"
+#include "reportopts.h"
 #include "results.h"
-#include "template.h"
 
-/* The elastic mode nearest the forcing frequency. */
-size_t vr_text_nearest_mode(const struct vr_results *r);
-/* A displacement of DOF j with its unit: "34.77 µm", "1.2 mrad". */
-void vr_text_length(const struct vr_results *r, size_t j, char *buf, size_t size, double v);
 /* The value of placeholder key in the arena ("" when unknown). */
 char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_results *r);
 

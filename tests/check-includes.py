@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""The include graph of src/: layers and cycles.
+
+Each folder of src/ is a layer (its meson.build declares the library, and
+its include path is the folder alone, the layers below coming through
+their dependencies), so an upward #include does not compile; this checks
+the same from the sources and says where, and finds what the build
+cannot: a cycle between modules (x.c includes y.h and y.c includes x.h,
+or longer), which makes two files need each other.  A module is a .c
+file and its header of the same name.  It also holds the file-size limit
+(1000 lines).
+
+usage: check-includes.py SRCDIR
+"""
+import os
+import re
+import sys
+
+LAYERS = ["base", "casedata", "input", "solve", "export", "pipeline", "render", "cli"]
+MAX_LINES = 1000
+INCLUDE = re.compile(r'^#include "([a-z_0-9]+)\.h"', re.M)
+
+
+def main():
+    src = sys.argv[1]
+    layer_of, files = {}, {}
+    for i, layer in enumerate(LAYERS):
+        folder = os.path.join(src, layer)
+        for f in sorted(os.listdir(folder)):
+            if f.endswith((".c", ".h")):
+                mod = f[:-2]
+                if mod in layer_of and layer_of[mod] != i:
+                    print("FAIL %s: module in two layers" % mod)
+                layer_of[mod] = i
+                files.setdefault(mod, []).append(os.path.join(folder, f))
+    for f in os.listdir(src):
+        if f.endswith((".c", ".h")):
+            print("FAIL src/%s: outside every layer's folder" % f)
+    bad = 0
+    deps = {m: set() for m in files}
+    for mod, paths in files.items():
+        for p in paths:
+            with open(p, encoding="utf-8") as fh:
+                text = fh.read()
+            lines = text.count("\n")
+            if lines > MAX_LINES:
+                print("FAIL %s: %d lines (at most %d: split it by job)" % (p, lines, MAX_LINES))
+                bad += 1
+            for inc in INCLUDE.findall(text):
+                if inc in ("config", "format_pow5") or inc == mod:
+                    continue
+                if inc not in layer_of:
+                    print("FAIL %s: includes %s.h, which no layer has" % (p, inc))
+                    bad += 1
+                elif layer_of[inc] > layer_of[mod]:
+                    print("FAIL %s (%s): includes %s.h of %s, a layer above" %
+                          (p, LAYERS[layer_of[mod]], inc, LAYERS[layer_of[inc]]))
+                    bad += 1
+                elif p.endswith(".c"):
+                    deps[mod].add(inc)
+    # a header's includes are its includer's too: modefig.c needs figures
+    # when modefig.h includes figures.h
+    hdr = {}
+    for mod, paths in files.items():
+        for p in paths:
+            if p.endswith(".h"):
+                with open(p, encoding="utf-8") as fh:
+                    hdr[mod] = {i for i in INCLUDE.findall(fh.read()) if i in files and i != mod}
+    for mod in deps:
+        todo = list(deps[mod])
+        while todo:
+            n = todo.pop()
+            for i in hdr.get(n, ()):
+                if i != mod and i not in deps[mod]:
+                    deps[mod].add(i)
+                    todo.append(i)
+    # cycles between modules (a .c including another module's header is an
+    # edge): each strongly connected group of more than one module
+    index, low, on, stack, groups = {}, {}, set(), [], []
+
+    def strong(m):
+        index[m] = low[m] = len(index)
+        stack.append(m)
+        on.add(m)
+        for n in sorted(deps[m]):
+            if n not in deps:
+                continue
+            if n not in index:
+                strong(n)
+                low[m] = min(low[m], low[n])
+            elif n in on:
+                low[m] = min(low[m], index[n])
+        if low[m] == index[m]:
+            g = []
+            while True:
+                n = stack.pop()
+                on.discard(n)
+                g.append(n)
+                if n == m:
+                    break
+            if len(g) > 1:
+                groups.append(sorted(g))
+
+    sys.setrecursionlimit(10000)
+    for m in sorted(deps):
+        if m not in index:
+            strong(m)
+    for g in groups:
+        print("FAIL include cycle among %s" % ", ".join(g))
+        bad += 1
+    print("includes: %d passed, %d failed" % (0 if bad else 1, bad))
+    sys.exit(1 if bad else 0)
+
+
+if __name__ == "__main__":
+    main()
