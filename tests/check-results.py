@@ -12,7 +12,7 @@ column of the frequency-response and speed-sweep CSVs, the RMS velocity
 and the peak-to-peak amplitude.  A sign, a unit factor or a dropped
 conversion anywhere between the solve and a written number fails here.
 
-Conventions (README, Definitions): a force A sin(w t + p) is the phasor
+Conventions (docs/definitions.md): a force A sin(w t + p) is the phasor
 A e^{i p}; a response x = X sin(w t - lag) has the phasor X e^{-i lag}.
 
 usage: check-results.py VIBREPORT ROOT

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Write the family of models the report must lay out cleanly (issue 12):
+# Write the family of models the report must lay out cleanly:
 # 1, 2, 3, 6, 12, 15, 30, 200 and 2000 DOF; topology and matrix form;
 # modal damping and dashpots; base excitation; a rigid-body mode; a
 # degenerate group; a DOF an absorber cancels; a coupled mass matrix;

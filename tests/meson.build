@@ -18,9 +18,15 @@ sh = find_program('sh')
 test('includes', find_program('python3'), suite: 'unit',
   args: [files('check-includes.py'), meson.project_source_root() / 'src'])
 test('format', sh, suite: 'unit', args: [files('check-format.sh'), meson.project_source_root()])
-test('bad-cases', sh, suite: 'cli', env: test_env, timeout: 300,
-  args: [files('run-bad-cases.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad'],
-  depends: vibreport)
+# one test per bad case (suite 'bad'): its exact diagnostic and exit code,
+# and no output folder left behind
+bad_cases = run_command(find_program('sh'), '-c', 'cd "$1" && for f in *.yaml; do echo "${f%.yaml}"; done', 'sh',
+  meson.current_source_dir() / 'bad', check: true).stdout().strip().split('\n')
+foreach name : bad_cases
+  test('bad/' + name, sh, suite: 'bad', env: test_env,
+    args: [files('run-bad-cases.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad', name],
+    depends: vibreport)
+endforeach
 test('shipped-cases', sh, suite: 'cli', env: test_env, timeout: 120,
   args: [files('run-shipped-cases.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
@@ -44,6 +50,9 @@ test('results', python3, suite: 'cli', env: test_env, timeout: 120,
   args: [files('check-results.py'), vibreport.full_path(), meson.project_source_root()], depends: vibreport)
 test('golden-results', python3, suite: 'cli', env: test_env, timeout: 300,
   args: [files('compare-results.py'), vibreport.full_path(), meson.project_source_root()], depends: vibreport)
+
+test('docs', sh, suite: 'cli', args: [files('run-docs.sh'), vibreport.full_path(), meson.project_source_root()],
+  depends: vibreport)
 
 test_golden = executable('test-golden', 'test-golden.c', dependencies: core_dep)
 test('golden-images', test_golden, suite: 'unit', env: test_env, timeout: 300, args: [meson.project_source_root()])

@@ -3,14 +3,16 @@
 # NAME.expect (line 1: exit code, then the exact diagnostic).  Each case is
 # run twice: with --check, and writing into a fresh output folder, which must
 # not exist afterwards (bad input never leaves output behind).
-# usage: run-bad-cases.sh VIBREPORT BAD_DIR     REGENERATE=1 rewrites the .expect files
+# usage: run-bad-cases.sh VIBREPORT BAD_DIR [NAME]   REGENERATE=1 rewrites the .expect files
+#   NAME: that case alone (meson runs one test per bad case); else every one
 set -u
 prog=$1
 cd "$2" || exit 1
+cases=${3:+$3.yaml}
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 pass=0 fail=0
-for f in *.yaml; do
+for f in ${cases:-*.yaml}; do
 	n=${f%.yaml}
 	"$prog" --check "$f" >/dev/null 2>"$tmp/err"
 	code=$?

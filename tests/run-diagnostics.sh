@@ -1,5 +1,5 @@
 #!/bin/sh
-# --diagnostics=json (issue 17): for every bad case the error is one JSON
+# --diagnostics=json: for every bad case the error is one JSON
 # line whose file, line, column, message and hint put back together are
 # the text diagnostic exactly; a warning keeps its severity; an option
 # error before any case comes out as JSON too.

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The installed program needs no checkout (issue 17): meson install into a
+# The installed program needs no checkout: meson install into a
 # DESTDIR, the prefix moved elsewhere, then the installed binary, run from
 # another folder with the source's templates out of reach of its lookup,
 # renders an installed example with the installed templates (a marker put

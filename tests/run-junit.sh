@@ -1,5 +1,5 @@
 #!/bin/sh
-# --junit (issue 17): a batch of a case with reference values, one without
+# --junit: a batch of a case with reference values, one without
 # and a bad case, two at a time; the file has the common JUnit shape
 # (testsuites / testsuite / testcase with failure, skipped or error), one
 # suite per case in case order, counts that agree with its test cases and

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Issue 12's acceptance: both templates render every model of the family
+# Both templates render every model of the family
 # (tests/gen-family.sh: 1 to 2000 DOF, topology and matrix form, dashpots,
 # base excitation, a rigid-body mode, a degenerate group, a cancelled DOF)
 # and the shipped cases and tests/data/layout (a split table that ends at a

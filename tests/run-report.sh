@@ -140,7 +140,7 @@ sed 's/{name: k1, between: \[headstock, bed\], stiffness: 2.0e5}/{name: k1, betw
 	ok || bad "--set springs.k1.stiffness=4e5 differs from the case file edited to 4e5"
 
 # a shaft of rotations prints rotational units only: no kg (but kg·m²), N/m,
-# N s/m, mm, µm or "x positive" in any template's report (issue 14)
+# N s/m, mm, µm or "x positive" in any template's report
 for t in "$root"/templates/*.yaml; do
 	txt="$tmp/$(basename "$t" .yaml)-torsional-shaft/report.txt"
 	left=$(sed 's/kg·m//g; s/N·m//g' "$txt" | grep -E '\bkg\b|N/m\b|N s/m|\bmm\b|µm|x positive|\(m\)|\bm/N' | head -3)
@@ -148,7 +148,7 @@ for t in "$root"/templates/*.yaml; do
 done
 
 # units: {length: in, force: kip, mass: kip s2/in} prints the building in
-# inches and kips, with no SI unit left in its report (issue 14)
+# inches and kips, with no SI unit left in its report
 for t in "$root"/templates/*.yaml; do
 	txt="$tmp/$(basename "$t" .yaml)-building-kip-inch/report.txt"
 	left=$(grep -E '\bkg\b|N/m\b|N s/m|\bmm\b|µm|√kg|\(m\)|\bm/N|\bN\b' "$txt" | head -3)

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The world around the case file (issue 15): links in the output folder,
+# The world around the case file: links in the output folder,
 # a commit that cannot finish, signals, ulimit -f, dead runs' temporaries,
 # batches (one folder per stem, output through a pipe, a killed batch),
 # two runs on one folder, files an earlier run left, SOURCE_DATE_EPOCH.

@@ -517,7 +517,7 @@ static void test_figures(const char *root)
 	}
 }
 
-/* One format and one unit per table column (issue 12): the 20-mass chain's
+/* One format and one unit per table column: the 20-mass chain's
  * modal amplitudes are in one form, all plain or all m×10ⁿ; its amplitudes are all in the header's unit, so no cell
  * carries one. */
 static void test_columns(const char *root)

@@ -4,7 +4,7 @@
  * Strict JSON (UTF-8, escaped strings, 17 significant digits) and CSV in SI
  * units.  A non-finite number is never written: it is an internal error
  * (VR_E_INTERNAL) because every value here should have been validated
- * upstream.  The field meanings are documented in README.md.
+ * upstream.  The field meanings are documented in docs/results.md.
  */
 #ifndef VR_EXPORT_H
 #define VR_EXPORT_H
