@@ -45,5 +45,33 @@ assert len(checks) >= 4 and all(c.find("failure") is None for c in checks), len(
 err = suites[2].find("testcase/error")
 assert err is not None and "bad-phase.yaml:11:36: error: force phase" in err.get("message"), err
 PY
+# the JUnit file is never one of the cases: refused, the case untouched
+cp "$root/tests/data/one-mass-reference.yaml" "$tmp/self.yaml"
+before=$(cksum <"$tmp/self.yaml")
+"$prog" -q -f json -o "$tmp/self" --junit "$tmp/self.yaml" "$tmp/self.yaml" 2>"$tmp/self-err"
+code=$?
+[ $code = 64 ] && [ "$(cksum <"$tmp/self.yaml")" = "$before" ] && grep -q "names the case file" "$tmp/self-err" && ok ||
+	bad "--junit over the case file: exit $code, $(cat "$tmp/self-err")"
+# no predictable name beside it: a link planted where the old temporary and
+# the first part were written is neither followed nor read
+mkdir "$tmp/plant" && echo victim >"$tmp/victim"
+python3 - "$tmp" <<'PY' # the names a FILE.PID scheme would take next, planted by one process
+import os, sys
+t = sys.argv[1]
+last = int(open("/proc/sys/kernel/ns_last_pid").read()) if os.path.exists("/proc/sys/kernel/ns_last_pid") else 1000
+for p in range(last + 1, last + 400):
+    os.symlink(t + "/victim", "%s/plant/ci.xml.%d.tmp" % (t, p))
+    open("%s/plant/ci.xml.%d.0" % (t, p), "w").write('<testsuite name="planted"/>')
+PY
+"$prog" -q -f json -o "$tmp/plant/out" --junit "$tmp/plant/ci.xml" "$root/tests/data/one-mass-reference.yaml" 2>/dev/null
+[ "$(cat "$tmp/victim")" = victim ] && ! grep -q planted "$tmp/plant/ci.xml" && [ ! -L "$tmp/plant/ci.xml" ] && ok ||
+	bad "a planted name was used: $(ls -l "$tmp/plant")"
+[ "$(ls "$tmp/plant" | grep -c '^ci\.xml\.[A-Za-z0-9]\{6\}$')" = 0 ] && ok || bad "the private folder was left: $(ls "$tmp/plant" | grep -v '[0-9]\.')"
+# a case path with U+FFFE and U+FFFF: the JUnit file is still XML
+odd=$(printf '%s/odd-\357\277\276\357\277\277.yaml' "$tmp")
+cp "$root/tests/data/one-mass-reference.yaml" "$odd"
+"$prog" -q -f json -o "$tmp/odd" --junit "$tmp/odd.xml" "$odd" 2>/dev/null
+python3 -c 'import sys, xml.dom.minidom as m; m.parse(sys.argv[1])' "$tmp/odd.xml" 2>/dev/null && ok ||
+	bad "U+FFFE in a case path makes the JUnit file malformed"
 echo "junit: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -298,5 +298,16 @@ fi
 grep -q "libcairo\.so.* to [^ ]*vibreport .*__snprintf_chk" "$tmp/bind" && ok ||
 	bad "Cairo's snprintf reaches glibc directly: $(grep 'libcairo.*__snprintf_chk' "$tmp/bind" | head -1)"
 
+# a case file whose stem names no folder of its own (".yaml", "...yaml"):
+# refused, and nothing written into the output's parent or over a user's file
+mkdir -p "$tmp/stem/OUT" && echo mine >"$tmp/stem/results.json" && cp "$root/tests/data/one-mass-reference.yaml" "$tmp/stem/one.yaml"
+for name in .yaml ...yaml; do
+	cp "$root/tests/data/one-mass-reference.yaml" "$tmp/stem/$name"
+	(cd "$tmp/stem" && "$prog" -q -o OUT "$name" one.yaml 2>"$tmp/stem-err" >/dev/null)
+	code=$?
+	[ $code = 64 ] && [ "$(cat "$tmp/stem/results.json")" = mine ] && grep -q "no folder of its own" "$tmp/stem-err" &&
+		ok || bad "case file '$name': exit $code, $(cat "$tmp/stem-err")"
+	rm -f "$tmp/stem/$name"
+done
 echo "world: $pass passed, $fail failed"
 [ "$fail" = 0 ]

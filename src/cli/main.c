@@ -85,10 +85,10 @@ struct options {
 	unsigned plan;		       /* VR_NEED_* the template shows */
 	const char *sets[64];	       /* --set PATH=VALUE, in order */
 	size_t nsets;
-	const char *junit;	  /* --junit FILE, or NULL */
-	const char *figures;	  /* --figures LIST, or NULL: the template's */
-	char junit_part[4200];	  /* FILE.PID: each case's suite goes to FILE.PID.INDEX first */
-	struct font_probe *fonts; /* whether drawing has a font, asked beside the first case */
+	const char *junit;			  /* --junit FILE, or NULL */
+	const char *figures;			  /* --figures LIST, or NULL: the template's */
+	const struct vr_junit_batch *junit_batch; /* --junit: where each case's suite goes first */
+	struct font_probe *fonts;		  /* whether drawing has a font, asked beside the first case */
 };
 
 static void usage(FILE *f)
@@ -247,19 +247,24 @@ static bool parse_formats(const char *list, unsigned *out)
 }
 
 /* out/<stem> or DIR or DIR/<stem>: the stem is the file name without .yaml/.yml. */
-static void output_dir(const struct options *opt, const char *path, bool several, char *buf, size_t size)
+/* The case's output folder; false when its file's stem (the name less
+ * .yaml or .yml) names no folder of its own: empty, "." or "..", which
+ * would write into the output's parent or itself. */
+static bool output_dir(const struct options *opt, const char *path, bool several, char *buf, size_t size)
 {
 	const char *base = strrchr(path, '/');
 	base = base ? base + 1 : path;
 	size_t len = strlen(base);
-	if (len > 5 && !strcmp(base + len - 5, ".yaml"))
+	if (len >= 5 && !strcmp(base + len - 5, ".yaml"))
 		len -= 5;
-	else if (len > 4 && !strcmp(base + len - 4, ".yml"))
+	else if (len >= 4 && !strcmp(base + len - 4, ".yml"))
 		len -= 4;
-	if (opt->output && !several)
+	if (opt->output && !several) {
 		snprintf(buf, size, "%s", opt->output);
-	else
-		snprintf(buf, size, "%s/%.*s", opt->output ? opt->output : "out", (int)len, base);
+		return true;
+	}
+	snprintf(buf, size, "%s/%.*s", opt->output ? opt->output : "out", (int)len, base);
+	return len > 0 && strncmp(base, ".", len) && strncmp(base, "..", len);
 }
 
 /* Progress on stderr for a sweep that runs longer than a second, and only
@@ -409,7 +414,7 @@ static void junit_part(const struct options *opt, size_t index, const char *path
 		       const struct vr_diag *d, double seconds)
 {
 	char part[4300];
-	snprintf(part, sizeof part, "%s.%zu", opt->junit_part, index);
+	vr_junit_part(opt->junit_batch, index, part, sizeof part);
 	FILE *f = fopen(part, "wx");
 	if (!f)
 		return; /* gathered as a case without a result */
@@ -486,7 +491,11 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	struct vr_diag d = {0};
 	struct vr_run *run = NULL;
 	char dir[4096];
-	output_dir(opt, path, several, dir, sizeof dir);
+	if (!output_dir(opt, path, several, dir, sizeof dir) && !opt->check) {
+		error_line(path, "the file's name gives no folder of its own for the output (expected a case file "
+				 "named NAME.yaml, or -o DIR)");
+		return VR_E_USAGE;
+	}
 	struct progress_state ps = {0};
 	struct vr_analyse_opts ao = {.plan = opt->check ? 0 : opt->plan,
 				     .outdir = opt->check ? NULL : dir,
@@ -635,42 +644,6 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 	return bc.worst;
 }
 
-/* --junit FILE: the cases' suites in case order under <testsuites>, written
- * under a temporary name and renamed; a case that left none (killed) is a
- * suite in error.  The parts are removed either way. */
-static int junit_gather(const struct options *opt, char **cases, size_t ncases)
-{
-	char tmp[4300], part[4300], buf[8192];
-	snprintf(tmp, sizeof tmp, "%s.tmp", opt->junit_part);
-	FILE *f = fopen(tmp, "w");
-	if (f)
-		fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"vibreport\">\n", f);
-	for (size_t i = 0; i < ncases; i++) {
-		snprintf(part, sizeof part, "%s.%zu", opt->junit_part, i);
-		FILE *p = fopen(part, "r");
-		size_t n;
-		while (f && p && (n = fread(buf, 1, sizeof buf, p)) > 0)
-			fwrite(buf, 1, n, f);
-		if (f && !p) {
-			struct vr_diag d = {.status = VR_E_INTERNAL};
-			snprintf(d.msg, sizeof d.msg, "the run ended without a result (expected it to finish)");
-			vr_junit_error(f, cases[i], &d);
-		}
-		if (p)
-			fclose(p);
-		unlink(part);
-	}
-	if (f)
-		fputs("</testsuites>\n", f);
-	if (!f || ferror(f) | fclose(f) || rename(tmp, opt->junit)) {
-		error_line(opt->junit, "cannot write the JUnit file: %s (expected a folder one can write)",
-			   strerror(errno));
-		unlink(tmp);
-		return vr_exit_code(VR_E_CANTCREAT);
-	}
-	return 0;
-}
-
 /* The command line into opt: -1 to go on, else the exit code (help and
  * version print and exit 0). */
 static int parse_options(int argc, char **argv, struct options *opt)
@@ -760,7 +733,6 @@ static int parse_options(int argc, char **argv, struct options *opt)
 			break;
 		case 'J':
 			opt->junit = optarg;
-			snprintf(opt->junit_part, sizeof opt->junit_part, "%s.%ld", optarg, (long)getpid());
 			break;
 		case 'h':
 			usage(stdout);
@@ -926,12 +898,23 @@ static int run_main(int argc, char **argv)
 	}
 	opt.tpl = tpl;
 	opt.plan = vr_template_plan(tpl);
+	struct vr_junit_batch jb;
+	struct vr_diag jd = {0};
+	opt.junit_batch = &jb;
+	if (opt.junit && vr_junit_begin(opt.junit, argv + optind, (size_t)(argc - optind), &jb, &jd)) {
+		print_diag(&jd);
+		font_probe_wait(&probe);
+		vr_template_free(tpl);
+		return vr_exit_code(jd.status);
+	}
 	int worst = run_all(&opt, argv + optind, (size_t)(argc - optind));
 	font_probe_wait(&probe); /* a case that failed before drawing left it running */
-	if (opt.junit) {
-		int jcode = junit_gather(&opt, argv + optind, (size_t)(argc - optind));
+	if (opt.junit && vr_junit_end(&jb, argv + optind, (size_t)(argc - optind), &jd)) {
+		print_diag(&jd);
+		int jcode = vr_exit_code(jd.status);
 		worst = jcode > worst ? jcode : worst;
 	}
+	vr_diag_free(&jd);
 	vr_template_free(tpl);
 	return worst;
 }

@@ -2,8 +2,12 @@
  * above round-off "larger than round-off: inspect the model". */
 #include "junit.h"
 
+#include <errno.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "format.h"
 #include "modal.h"
@@ -28,8 +32,9 @@ void vr_junit_attr(FILE *f, const char *s)
 			fputs("&quot;", f);
 		else if (*p == '\t' || *p == '\n')
 			fprintf(f, "&#%d;", *p);
-		else if ((*p < 0x20 || *p == 0x7f) || n == 0)
-			fputs("\xef\xbf\xbd", f); /* not allowed in XML 1.0, or not UTF-8 */
+		else if ((*p < 0x20 || *p == 0x7f) || n == 0 ||
+			 (n == 3 && p[0] == 0xef && p[1] == 0xbf && p[2] >= 0xbe))
+			fputs("\xef\xbf\xbd", f); /* not XML 1.0's Char (U+FFFE, U+FFFF: noncharacters), or not UTF-8 */
 		else {
 			fwrite(p, 1, n, f);
 			p += n - 1;
@@ -121,4 +126,67 @@ void vr_junit_error(FILE *f, const char *path, const struct vr_diag *d)
 	fputs(" message=", f);
 	vr_junit_attr(f, msg);
 	fputs("/>\n    </testcase>\n  </testsuite>\n", f);
+}
+
+enum vr_status vr_junit_begin(const char *file, char *const *cases, size_t ncases, struct vr_junit_batch *b,
+			      struct vr_diag *d)
+{
+	struct stat js, cs;
+	b->file = file;
+	b->dir[0] = 0;
+	for (size_t i = 0; stat(file, &js) == 0 && i < ncases; i++)
+		if (stat(cases[i], &cs) == 0 && cs.st_dev == js.st_dev && cs.st_ino == js.st_ino)
+			return vr_fail(d, VR_E_USAGE, file, 0, 0,
+				       "--junit names the case file %s (expected a file of its own for the results)",
+				       cases[i]);
+	if ((size_t)snprintf(b->dir, sizeof b->dir, "%s.XXXXXX", file) >= sizeof b->dir || !mkdtemp(b->dir)) {
+		int e = errno;
+		b->dir[0] = 0;
+		return vr_fail(d, VR_E_CANTCREAT, file, 0, 0,
+			       "cannot write the JUnit file: %s (expected a folder one "
+			       "can write)",
+			       strerror(e));
+	}
+	return VR_OK;
+}
+
+void vr_junit_part(const struct vr_junit_batch *b, size_t index, char *buf, size_t size)
+{
+	snprintf(buf, size, "%s/%zu", b->dir, index);
+}
+
+enum vr_status vr_junit_end(struct vr_junit_batch *b, char *const *cases, size_t ncases, struct vr_diag *d)
+{
+	char tmp[4300], part[4300], buf[8192];
+	snprintf(tmp, sizeof tmp, "%s/junit.XXXXXX", b->dir);
+	int fd = mkstemp(tmp);
+	FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+	if (fd >= 0 && !f)
+		close(fd);
+	if (f)
+		fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"vibreport\">\n", f);
+	for (size_t i = 0; i < ncases; i++) {
+		vr_junit_part(b, i, part, sizeof part);
+		FILE *p = fopen(part, "r");
+		size_t n;
+		while (f && p && (n = fread(buf, 1, sizeof buf, p)) > 0)
+			fwrite(buf, 1, n, f);
+		if (f && !p) {
+			struct vr_diag e = {.status = VR_E_INTERNAL};
+			snprintf(e.msg, sizeof e.msg, "the run ended without a result (expected it to finish)");
+			vr_junit_error(f, cases[i], &e);
+		}
+		if (p)
+			fclose(p);
+		unlink(part);
+	}
+	if (f)
+		fputs("</testsuites>\n", f);
+	enum vr_status s = VR_OK;
+	if (!f || ferror(f) | fclose(f) || rename(tmp, b->file))
+		s = vr_fail(d, VR_E_CANTCREAT, b->file, 0, 0,
+			    "cannot write the JUnit file: %s (expected a folder one can write)", strerror(errno));
+	unlink(tmp);
+	rmdir(b->dir);
+	return s;
 }
