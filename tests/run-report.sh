@@ -183,5 +183,25 @@ para lathe | grep -q "as 6 lumped masses joined by springs. Each mass moves alon
 "$prog" -q --figures modes,bogus -o "$tmp/fig3" "$root/cases/lathe.yaml" 2>"$tmp/err"
 [ $? = 64 ] && grep -q "^vibreport: error: --figures: unknown figure 'bogus' (expected some of schematic, modes," "$tmp/err" &&
 	[ ! -e "$tmp/fig3" ] && ok || bad "--figures bogus: $(cat "$tmp/err")"
+# composed display units are printed whole: a rotational stiffness in
+# kilogram_force·international_foot/degree (41 bytes), never cut (inside
+# its "·" a cut is no UTF-8, and Pango drops the text around it)
+cat >"$tmp/units.yaml" <<'YAML'
+title: Long composed units
+units: {force: kilogram_force, length: international_foot, angle: degree}
+masses:
+  - {name: d1, kind: rotation, mass: 0.2 kg m2}
+  - {name: d2, kind: rotation, mass: 0.4 kg m2}
+springs:
+  - {name: s1, between: [d1, d2], stiffness: 5000 N m/rad, damping: 0.5 N m s/rad}
+  - {name: s2, between: [d2, ground], stiffness: 3000 N m/rad}
+damping: {ratio: 0.02}
+excitation: {speed: 900 rpm, forces: [{at: d1, amplitude: 20 N m}]}
+YAML
+"$prog" -q -f pdf -o "$tmp/units" "$tmp/units.yaml" 2>"$tmp/units-err"
+code=$?
+[ $code = 0 ] && [ ! -s "$tmp/units-err" ] && pdftotext "$tmp/units/report.pdf" - |
+	grep -q "rotational stiffness (kilogram_force international_foot/degree)" && ok ||
+	bad "composed units cut: exit $code, $(head -c 300 "$tmp/units-err")"
 echo "report: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -109,17 +109,35 @@ void vr_units_shown_si(struct vr_units_shown *u)
 	}
 }
 
+/* A unit written into a caller's buffer that was too small ends at a
+ * whole character, never inside one (a cut "·" is no UTF-8, and Pango
+ * drops the text around it). */
+static void whole_utf8(char *s)
+{
+	size_t n = strlen(s), i = n;
+	while (i > 0 && ((unsigned char)s[i - 1] & 0xc0) == 0x80)
+		i--; /* back over continuation bytes to the last lead byte */
+	if (i == 0)
+		return;
+	unsigned char lead = (unsigned char)s[i - 1];
+	size_t want = lead < 0x80 ? 1 : lead >= 0xf0 ? 4 : lead >= 0xe0 ? 3 : lead >= 0xc0 ? 2 : 1;
+	if (n - (i - 1) < want)
+		s[i - 1] = 0;
+}
+
 double vr_units_pick(const struct vr_units_shown *u, enum vr_dim dim, double maxabs, char *unit, size_t size)
 {
 	bool prefixed = u ? u->dim[dim].prefixed : dim == VR_DIM_LENGTH || dim == VR_DIM_ANGLE;
 	const char *symbol = u ? u->dim[dim].symbol : dims[dim].print;
 	if (!prefixed) {
 		snprintf(unit, size, "%s", symbol);
+		whole_utf8(unit);
 		return u ? u->dim[dim].scale : 1;
 	}
 	const char *p;
 	double k = vr_format_si(maxabs, &p);
 	snprintf(unit, size, "%s%s", p, symbol);
+	whole_utf8(unit);
 	return k;
 }
 
@@ -155,6 +173,7 @@ double vr_units_pick_mixed(const struct vr_units_shown *u, const enum vr_dim *di
 			len += (size_t)snprintf(unit + len, size - len, "%s%s%s", len ? ", " : "", p,
 						dims[dims_[i]].print);
 	}
+	whole_utf8(unit);
 	return sc;
 }
 
@@ -168,11 +187,12 @@ void vr_units_member(const struct vr_units_shown *u, const enum vr_dim *dims_, s
 	const char *p;
 	vr_format_si(maxabs, &p);
 	snprintf(unit, size, "%s%s", p, dims[d].print);
+	whole_utf8(unit);
 }
 
 void vr_units_text(const struct vr_units_shown *u, enum vr_dim dim, double v, int sig, char *buf, size_t size)
 {
-	char unit[40], n[48];
+	char unit[VR_UNIT_NAME + 8], n[48];
 	double sc = vr_units_pick(u, dim, fabs(v), unit, sizeof unit);
 	vr_format_num(n, sizeof n, v * sc, 0, sig);
 	snprintf(buf, size, "%s %s", n, unit); /* a no-break space: a number never ends a line without its unit */

@@ -62,10 +62,12 @@ const char *vr_units_si(enum vr_dim dim);
 
 /* How one quantity is printed: SI with a prefix chosen by magnitude
  * (prefixed), or a fixed unit of the case's units: block. */
+#define VR_UNIT_NAME 200 /* bytes of a display unit's name, its terminator included */
+
 struct vr_show {
 	bool prefixed;
-	double scale;	 /* printed number = SI value * scale (not prefixed) */
-	char symbol[32]; /* as printed */
+	double scale;		   /* printed number = SI value * scale (not prefixed) */
+	char symbol[VR_UNIT_NAME]; /* as printed, never cut: longer names are refused or stay SI */
 };
 
 /* The display units of every dim; SI with prefixes for lengths and

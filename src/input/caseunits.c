@@ -61,21 +61,30 @@ _Static_assert(VR_COUNT_OF(keys) == VR_COUNT_OF(unit_keys), "one quantity per un
 #define NKEYS (sizeof keys / sizeof keys[0])
 
 /* of with each {X} replaced by the base unit named (or its SI symbol). */
-static void compose(const char *of, const char *const base[4], char *out, size_t size)
+/* The composed unit's name into out; false when it does not fit whole
+ * (the unit then stays SI rather than be printed cut). */
+static bool compose(const char *of, const char *const base[4], char *out, size_t size)
 {
 	static const char tags[4] = {'L', 'F', 'M', 'A'};
 	size_t o = 0;
-	for (const char *p = of; *p && o + 1 < size; p++) {
+	for (const char *p = of; *p; p++) {
 		if (p[0] == '{' && p[1] && p[2] == '}') {
 			for (int t = 0; t < 4; t++)
-				if (p[1] == tags[t])
-					o += (size_t)snprintf(out + o, size - o, "(%s)", base[t]);
+				if (p[1] == tags[t]) {
+					int w = snprintf(out + o, size - o, "(%s)", base[t]);
+					if (w < 0 || (size_t)w >= size - o)
+						return false;
+					o += (size_t)w;
+				}
 			p += 2;
 			continue;
 		}
+		if (o + 1 >= size)
+			return false;
 		out[o++] = *p;
 	}
-	out[o < size ? o : size - 1] = 0;
+	out[o] = 0;
+	return true;
 }
 
 /* One key's unit into u->dim[dim]: given (node), or composed of the bases
@@ -83,15 +92,19 @@ static void compose(const char *of, const char *const base[4], char *out, size_t
 static enum vr_status one_unit(struct vr_casewalk *x, yaml_node_t *node, size_t k, const char *const base[4],
 			       bool any_base, struct vr_units_shown *u)
 {
-	char text[200];
+	char text[VR_UNIT_NAME];
 	const char *given = NULL;
 	if (node) {
 		if (node->type != YAML_SCALAR_NODE || !*vr_schema_scalar(node))
 			return at(x, node, "units.%s is %s (expected a unit name such as 'in')", unit_keys[k].key,
 				  vr_schema_kind(node));
+		if (strlen(vr_schema_scalar(node)) >= sizeof text)
+			return at(x, node, "units.%s is a name of %zu bytes (expected a unit name of at most %zu)",
+				  unit_keys[k].key, strlen(vr_schema_scalar(node)), sizeof text - 1);
 		snprintf(text, sizeof text, "%s", vr_schema_scalar(node));
 	} else if (any_base && keys[k].of[0]) {
-		compose(keys[k].of, base, text, sizeof text);
+		if (!compose(keys[k].of, base, text, sizeof text))
+			return VR_OK; /* a composed name too long to print whole stays SI */
 	} else {
 		return VR_OK; /* SI, as vr_units_shown_si left it */
 	}
@@ -105,9 +118,9 @@ static enum vr_status one_unit(struct vr_casewalk *x, yaml_node_t *node, size_t 
 			  w == VR_UNITS_DIMENSION && given ? given : "not a unit udunits2 knows",
 			  vr_units_name(keys[k].dim), vr_units_si(keys[k].dim));
 	if (w)
-		return VR_OK; /* a composed unit udunits2 cannot read stays SI */
-	if (!node)	      /* a composed unit, printed plainly: "kip/in", "lbf·s/in" */
-		compose(keys[k].of, base, text, sizeof text);
+		return VR_OK;					    /* a composed unit udunits2 cannot read stays SI */
+	if (!node && !compose(keys[k].of, base, text, sizeof text)) /* printed plainly: "kip/in", "lbf·s/in" */
+		return VR_OK;
 	u->dim[keys[k].dim] = show;
 	snprintf(u->dim[keys[k].dim].symbol, sizeof u->dim[keys[k].dim].symbol, "%s", node ? text : "");
 	if (!node) { /* the composition without its parentheses */

@@ -207,7 +207,7 @@ struct yscale {
 
 static struct yscale yscale_of(const struct vr_results *r, const size_t *idx, size_t k, double top)
 {
-	char unit[64];
+	char unit[VR_UNIT_NAME + 8];
 	return (struct yscale){idx, k, vr_results_units(r, idx, k, VR_DIM_LENGTH, top, unit, sizeof unit), top};
 }
 

@@ -182,7 +182,7 @@ static void mode_panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 	/* in the case's mass unit: phi^T M phi = 1 holds for phi / sqrt(s) when M is s times larger */
 	const char *msym;
 	double phs = 1 / sqrt(vr_units_plain(rot == 0 ? r->c->shown : NULL, VR_DIM_MASS, &msym));
-	char munit[64];
+	char munit[VR_UNIT_NAME + 8];
 	if (phs != 1) {
 		snprintf(munit, sizeof munit, "1/√(%s)", msym);
 		unit = munit;

@@ -115,7 +115,7 @@ static void arrow(cairo_t *cr, const struct orient *o, double u, double v0, doub
 /* A force arrow's label: "50 N", a torque "5 N·m", in the display units. */
 static void force_text(const struct vr_results *r, size_t i, char *t, size_t size)
 {
-	char fa[48], fu[40];
+	char fa[48], fu[VR_UNIT_NAME + 8];
 	double v = r->c->force_amp[i], sc = vr_results_unit(r, i, VR_DIM_FORCE, v, fu, sizeof fu);
 	vr_format_num(fa, sizeof fa, v * sc, 0, -4);
 	snprintf(t, size, "%s %s", fa, fu);
@@ -124,7 +124,7 @@ static void force_text(const struct vr_results *r, size_t i, char *t, size_t siz
 /* DOF i's "x₁ · 50 kg". */
 static void dof_mass(const struct vr_results *r, size_t i, char *buf, size_t size)
 {
-	char m[48], xs[32], mu[40];
+	char m[48], xs[32], mu[VR_UNIT_NAME + 8];
 	double v = r->model->M[i * r->c->n + i], sc = vr_results_unit(r, i, VR_DIM_MASS, v, mu, sizeof mu);
 	vr_format_num(m, sizeof m, v * sc, 0, -4);
 	vr_format_subscript(xs, sizeof xs, vr_results_coord(r, i), i + 1);
@@ -142,7 +142,7 @@ static bool is_bar(const struct vr_results *r, size_t i)
 
 static void block_texts(const struct vr_results *r, size_t i, char *name, size_t nsize, char *sub, size_t ssize)
 {
-	char a[100], b[100] = "";
+	char a[VR_UNIT_NAME + 100], b[VR_UNIT_NAME + 100] = "";
 	bool bar = is_bar(r, i);
 	vr_format_escape(name, nsize, r->c->labels[i]);
 	dof_mass(r, i, a, sizeof a);
@@ -296,7 +296,7 @@ static void snake_geometry(double W, double blockw, size_t levels_, struct snake
 static void spring_label(cairo_t *cr, const struct vr_fonts *f, const struct vr_link *l, double x, double y,
 			 enum vr_align ha, enum vr_valign va)
 {
-	char kbuf[48], cbuf[48], text[200], ku[40], cu[40];
+	char kbuf[48], cbuf[48], text[2 * VR_UNIT_NAME + 160], ku[VR_UNIT_NAME + 8], cu[VR_UNIT_NAME + 8];
 	double ks = vr_units_pick(l->shown, l->kd, fabs(l->k), ku, sizeof ku),
 	       cs = vr_units_pick(l->shown, l->cd, fabs(l->c), cu, sizeof cu);
 	vr_format_num(kbuf, sizeof kbuf, l->k * ks, 0, -3);
@@ -396,7 +396,7 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 			vr_plot_rgb(cr, 1);
 			cairo_set_line_width(cr, 1.4);
 			arrow(cr, &turned, y - 6, blockw, 0);
-			char t[96];
+			char t[VR_UNIT_NAME + 64];
 			force_text(r, i, t, sizeof t);
 			vr_plot_text(cr, f, f->small, true, x - blockw / 2 - 3, y - 6, VR_RIGHT, VR_MIDDLE, 0, t);
 		}
@@ -763,7 +763,7 @@ static void bar_marks(cairo_t *cr, const struct vr_fonts *f, const struct vr_res
 		vr_plot_rgb(cr, 1);
 		cairo_set_line_width(cr, 1.4);
 		arrow(cr, o, u, v - 2, v - 26);
-		char t[96], fa[48], fu[40];
+		char t[VR_UNIT_NAME + 64], fa[48], fu[VR_UNIT_NAME + 8];
 		double sc = vr_results_unit(r, i, VR_DIM_FORCE, fo->amp, fu, sizeof fu);
 		vr_format_num(fa, sizeof fa, fo->amp * sc, 0, -4);
 		snprintf(t, sizeof t, fo->unbalance ? "m e %s" : "%s %s", fa, fo->unbalance ? "" : fu);
@@ -795,7 +795,7 @@ static void draw_block(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 	vr_plot_rgb(cr, 1);
 	cairo_set_line_width(cr, 1.4);
 	arrow(cr, o, au, v + pl->along[i] + 2, v - 8);
-	char t[96];
+	char t[VR_UNIT_NAME + 64];
 	force_text(r, i, t, sizeof t);
 	double x, y;
 	pt(o, au - 4, v + pl->along[i] / 2, &x, &y);

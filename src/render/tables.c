@@ -58,7 +58,7 @@ static void unit_column(struct vr_arena *a, struct vr_table *t, size_t col, cons
 		}
 		return;
 	}
-	char unit[64];
+	char unit[VR_UNIT_NAME + 8];
 	double sc = vr_results_unit(r, dof ? dof[0] : one, dim, big > 0 ? big : 1, unit, sizeof unit);
 	CELL(t, 0, col) = vr_doc_str(a, "%s (%s)", head, unit);
 	for (size_t i = 0; i < n; i++)
@@ -70,7 +70,7 @@ static void unit_column(struct vr_arena *a, struct vr_table *t, size_t col, cons
  * column's unit, or with its own unit in a mixed column. */
 static char *input_cell(struct vr_arena *a, const struct vr_results *r, size_t j, enum vr_dim dim, double v, bool mixed)
 {
-	char unit[64];
+	char unit[VR_UNIT_NAME + 8];
 	double sc = vr_results_unit(r, j, dim, fabs(v), unit, sizeof unit);
 	return mixed ? vr_doc_str(a, "%s %s", vr_doc_num(a, v * sc, -5), unit) : vr_doc_num(a, v * sc, -5);
 }
@@ -86,7 +86,7 @@ static char *input_head(struct vr_arena *a, const struct vr_results *r, const si
 	*mixed = rotations && rotations < n;
 	if (*mixed)
 		return vr_doc_str(a, "%s or %s", tr, rot);
-	char unit[64];
+	char unit[VR_UNIT_NAME + 8];
 	vr_results_unit(r, dof ? dof[0] : 0, dim, 1, unit, sizeof unit);
 	return vr_doc_str(a, "%s (%s)", rotations ? rot : tr, unit);
 }
@@ -197,7 +197,7 @@ static char *force_cell(struct vr_arena *a, const struct vr_results *r, size_t i
 		}
 		if (!(amp > 0))
 			continue;
-		char fu[64] = "", on[32] = "";
+		char fu[VR_UNIT_NAME + 8] = "", on[32] = "";
 		double fs = vr_results_unit(r, i, VR_DIM_FORCE, amp, fu, sizeof fu);
 		if (o)
 			vr_format_num(on, sizeof on, o->order, 0, -3);
@@ -298,7 +298,7 @@ static struct vr_table *tb_matrices(struct vr_arena *a, const struct vr_results 
 				  vr_units_si(vr_units_matrix_dim(base[which], VR_TRANSLATION, VR_ROTATION)),
 				  vr_units_si(vr_units_matrix_dim(base[which], VR_ROTATION, VR_ROTATION)));
 	else if (r->c->shown && r->c->shown->custom) { /* one kind: in the case's units */
-		char u[64];
+		char u[VR_UNIT_NAME + 8];
 		double sc = vr_units_pick(r->c->shown, vr_units_matrix_dim(base[which], k0, k0), 1, u, sizeof u);
 		double *B = vr_doc_alloc(a, n * n * sizeof *B);
 		if (!B)
@@ -698,7 +698,7 @@ static struct vr_table *tb_sensitivity(struct vr_arena *a, const struct vr_resul
 	for (size_t i = 0; i < rows; i++) {
 		const struct vr_sensitivity *sv = &ms->sens[i];
 		CELL(t, i + 1, 0) = vr_doc_esc(a, sv->name);
-		char pu[64];
+		char pu[VR_UNIT_NAME + 8];
 		const char *lu; /* a derivative: SI unprefixed, or the case's */
 		double ps = vr_units_pick(r->c->shown, sv->dim, 1, pu, sizeof pu),
 		       lsc = vr_units_plain(r->c->shown, vr_case_dim(r->c, ms->target, VR_DIM_LENGTH), &lu);

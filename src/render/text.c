@@ -574,7 +574,7 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const char *
 			bool frahm = me->kind == VR_MEASURE_FRAHM;
 			vr_words_length(r, ms->target, la, sizeof la, me->absorber_amp);
 			double kv = frahm ? ms->frahm_k : ms->tva_k, cv = frahm ? ms->frahm_c : ms->tva_c;
-			char ku[40], cu[40];
+			char ku[VR_UNIT_NAME + 8], cu[VR_UNIT_NAME + 8];
 			double ks = vr_units_pick(c->shown, vr_case_dim(c, ms->target, VR_DIM_STIFFNESS), kv, ku,
 						  sizeof ku),
 			       cs = vr_units_pick(c->shown, vr_case_dim(c, ms->target, VR_DIM_DAMPING), cv, cu,
