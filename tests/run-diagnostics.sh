@@ -37,5 +37,17 @@ PY
 "$prog" --diagnostics=json -j x a.yaml 2>"$tmp/opt" >/dev/null
 python3 -c 'import json,sys; o=json.loads(open(sys.argv[1]).read()); assert o["severity"]=="error" and o["hint"].startswith("expected a whole number"), o' "$tmp/opt" &&
 	ok || bad "an option error: $(cat "$tmp/opt")"
+# a batch's workers share stderr: each line of theirs is one whole JSON
+# object under -j 2 (48 bad cases, errors and warnings interleaved)
+set -- $(ls ./*.yaml | head -48)
+"$prog" --diagnostics=json -j 2 -f json -o "$tmp/batch" "$@" 2>"$tmp/batch-err" >/dev/null
+python3 - "$tmp/batch-err" <<'PY' && ok || bad "a -j 2 batch's JSON diagnostics are not one object a line"
+import json, sys
+lines = open(sys.argv[1], encoding="utf-8").read().splitlines()
+assert len(lines) >= 48, len(lines)
+for l in lines:
+    o = json.loads(l)
+    assert set(o) == {"file", "line", "column", "severity", "message", "hint"}, o
+PY
 echo "diagnostics: $pass passed, $fail failed"
 [ "$fail" = 0 ]
