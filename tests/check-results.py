@@ -122,6 +122,14 @@ def run(vib, tmp, name, text, formats="json,csv"):
         return json.load(f), out
 
 
+def run_file(vib, path, out, formats="json"):
+    """A case file as a user runs it: its results.json and output folder."""
+    p = subprocess.run([vib, "-q", "-f", formats, "-o", out, path], capture_output=True, text=True)
+    check(p.returncode == 0, "%s: exit %d: %s" % (path, p.returncode, p.stderr.strip()))
+    with open(os.path.join(out, "results.json")) as f:
+        return json.load(f), out
+
+
 def read_csv(path):
     with open(path) as f:
         rows = list(csv.reader(f))
@@ -309,12 +317,7 @@ def orders(vib, tmp):
 def truncated_sweep(vib, root, tmp):
     """With the lowest modes only, the frequency response stops at the
     highest mode solved (or the forcing, above it) unless asked further."""
-    out = os.path.join(tmp, "chain-modes")
-    p = subprocess.run([vib, "-q", "-f", "json", "-o", out, os.path.join(root, "tests/data/chain-modes.yaml")],
-                       capture_output=True, text=True)
-    check(p.returncode == 0, "chain-modes runs: %s" % p.stderr.strip())
-    with open(os.path.join(out, "results.json")) as f:
-        r = json.load(f)
+    r, _ = run_file(vib, os.path.join(root, "tests/data/chain-modes.yaml"), os.path.join(tmp, "chain-modes"))
     top = max(r["natural_frequencies"]["hz"][-1], r["excitation"]["frequency_hz"])
     check(r["frequency_response"]["frequency_hz"][-1] <= top * (1 + 1e-12),
           "a truncated sweep stops at the highest mode solved (%g Hz, the sweep %g Hz)"
@@ -324,12 +327,7 @@ def truncated_sweep(vib, root, tmp):
 def formats_choose_files(vib, root, tmp):
     """-f json holds what the report would show: the template's sweeps,
     critical speeds, transient and measures, whatever -f says."""
-    out = os.path.join(tmp, "lathe-json")
-    p = subprocess.run([vib, "-q", "-f", "json", "-o", out, os.path.join(root, "cases/lathe.yaml")],
-                       capture_output=True, text=True)
-    check(p.returncode == 0, "lathe -f json: %s" % p.stderr.strip())
-    with open(os.path.join(out, "results.json")) as f:
-        r = json.load(f)
+    r, out = run_file(vib, os.path.join(root, "cases/lathe.yaml"), os.path.join(tmp, "lathe-json"))
     for key in ("frequency_response", "speed_sweep", "critical_speeds", "transient", "measures"):
         check(key in r, "-f json holds %s" % key)
     check(sorted(os.listdir(out)) == ["results.json"], "-f json writes results.json alone: %s" % os.listdir(out))

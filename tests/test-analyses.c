@@ -10,11 +10,23 @@
 #include <string.h>
 
 #include "check.h"
+#include "refsolve.h"
 #include "measures.h"
 #include "modal.h"
 #include "analyse.h"
 #include "results.h"
 #include "sweep.h"
+
+/* A case given as text, analysed as a run would (plan: what a template shows). */
+static struct vr_run *analyse_text(const char *name, const char *y, unsigned plan)
+{
+	struct vr_analyse_opts o = {.plan = plan};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse(name, (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s: %s", name, d.msg);
+	vr_diag_free(&d);
+	return run;
+}
 
 static double *vec(size_t n)
 {
@@ -501,16 +513,12 @@ static void test_transmissibility_kinds(void)
 	double complex ft = 0;
 	for (int i = 0; i < 2; i++)
 		ft += CMPLX(k[i], w * cd[i]) * (x + a[i] * th);
-	struct vr_analyse_opts o = {0};
-	struct vr_run *run = NULL;
-	struct vr_diag d = {0};
-	CHECK(vr_analyse("body.yaml", (const unsigned char *)body, strlen(body), &o, &run, &d) == VR_OK, "%s", d.msg);
+	struct vr_run *run = analyse_text("body.yaml", body, 0);
 	const struct vr_elements *el = run ? run->r.elements : NULL;
 	CHECK(el && el->why == VR_TR_DEFINED && el->kind == VR_TRANSLATION, "a force at a lever: defined");
 	if (el)
 		CHECK_CLOSE(el->ratio, cabs(ft) / F, 1e-12, 0, "body on mounts: |F_T|/|F|");
 	vr_run_free(run);
-	vr_diag_free(&d);
 
 	static const char *const none[] = {
 		"title: antiphase\nmasses: [{name: a, mass: 1}, {name: b, mass: 1}]\n"
@@ -525,46 +533,11 @@ static void test_transmissibility_kinds(void)
 	};
 	const enum vr_tr_why want[] = {VR_TR_PHASES, VR_TR_KINDS};
 	for (size_t i = 0; i < 2; i++) {
-		run = NULL;
-		d = (struct vr_diag){0};
-		CHECK(vr_analyse("none.yaml", (const unsigned char *)none[i], strlen(none[i]), &o, &run, &d) == VR_OK,
-		      "%s", d.msg);
+		run = analyse_text("none.yaml", none[i], 0);
 		el = run ? run->r.elements : NULL;
 		CHECK(el && el->why == want[i] && isnan(el->ratio), "case %zu: no transmissibility (%d)", i,
 		      el ? (int)el->why : -1);
 		vr_run_free(run);
-		vr_diag_free(&d);
-	}
-}
-
-/* n x n complex solve A x = b by Gaussian elimination with partial
- * pivoting, in place (the tests' own, independent of LAPACK). */
-static void gauss(size_t n, double complex *A, double complex *b)
-{
-	for (size_t k = 0; k < n; k++) {
-		size_t p = k;
-		for (size_t i = k + 1; i < n; i++)
-			if (cabs(A[i * n + k]) > cabs(A[p * n + k]))
-				p = i;
-		for (size_t j = 0; j < n && p != k; j++) {
-			double complex t = A[k * n + j];
-			A[k * n + j] = A[p * n + j];
-			A[p * n + j] = t;
-		}
-		double complex t = b[k];
-		b[k] = b[p];
-		b[p] = t;
-		for (size_t i = k + 1; i < n; i++) {
-			double complex f = A[i * n + k] / A[k * n + k];
-			for (size_t j = k; j < n; j++)
-				A[i * n + j] -= f * A[k * n + j];
-			b[i] -= f * b[k];
-		}
-	}
-	for (size_t k = n; k-- > 0;) {
-		for (size_t j = k + 1; j < n; j++)
-			b[k] -= A[k * n + j] * b[j];
-		b[k] /= A[k * n + k];
 	}
 }
 
@@ -584,10 +557,7 @@ static void test_base_relative_damping(void)
 				  "springs: [{name: mount, between: [m, ground], stiffness: 1600}]\n"
 				  "damping: {ratio: 0.1}\n"
 				  "excitation: {frequency_hz: 10, base: [{springs: [mount], displacement: 0.001}]}\n";
-	struct vr_analyse_opts o = {0};
-	struct vr_run *run = NULL;
-	struct vr_diag d = {0};
-	CHECK(vr_analyse("iso.yaml", (const unsigned char *)iso, strlen(iso), &o, &run, &d) == VR_OK, "%s", d.msg);
+	struct vr_run *run = analyse_text("iso.yaml", iso, 0);
 	double z = 0.1, r = 2 * M_PI * 10 / 40, q = 2 * z * r;
 	if (run) {
 		CHECK_CLOSE(run->h->amp[0] / 1e-3, sqrt((1 + q * q) / ((1 - r * r) * (1 - r * r) + q * q)), 1e-12, 0,
@@ -598,7 +568,6 @@ static void test_base_relative_damping(void)
 		      run->h->phase[0]);
 	}
 	vr_run_free(run);
-	vr_diag_free(&d);
 
 	static const char bldg[] =
 		"title: five storeys\n"
@@ -609,9 +578,7 @@ static void test_base_relative_damping(void)
 		"  {between: [f4, f5], stiffness: 1.2e7}]\n"
 		"damping: {rayleigh: {alpha: 0.45, beta: 0.0021}}\n"
 		"excitation: {frequency_hz: 2.3, base: [{springs: [s1], acceleration: 1.5}]}\n";
-	run = NULL;
-	d = (struct vr_diag){0};
-	CHECK(vr_analyse("bldg.yaml", (const unsigned char *)bldg, strlen(bldg), &o, &run, &d) == VR_OK, "%s", d.msg);
+	run = analyse_text("bldg.yaml", bldg, 0);
 	double m[5] = {2e4, 2e4, 2e4, 2e4, 1.5e4}, k[5] = {3e7, 2.6e7, 2.2e7, 1.8e7, 1.2e7}, w = 2 * M_PI * 2.3;
 	double complex A[25] = {0}, b[5];
 	for (size_t i = 0; i < 5; i++) {
@@ -623,7 +590,7 @@ static void test_base_relative_damping(void)
 		}
 		b[i] = -m[i] * 1.5; /* a_g = 1.5 sin(w t): phasor 1.5 */
 	}
-	gauss(5, A, b);
+	ref_gauss(5, A, b);
 	double worst = 0;
 	for (size_t i = 0; run && i < 5; i++) {
 		double complex x = b[i] + (-1.5 / (w * w));
@@ -631,7 +598,6 @@ static void test_base_relative_damping(void)
 	}
 	CHECK(run && worst < 1e-12, "building under ground acceleration: Chopra's relative solution (%.2g)", worst);
 	vr_run_free(run);
-	vr_diag_free(&d);
 }
 
 /* Critical speeds (API 684 sec. 2.8.2.10, the separation margin as a
@@ -650,10 +616,7 @@ static void test_critical_peaks(void)
 		"damping: {ratio: 0.15}\n"
 		"excitation: {speed_rpm: 1200, forces: [{at: a, amplitude: 1}]}\n"
 		"analysis: {speed_sweep: {from_rpm: 100, to_rpm: 1500, points: 1401}}\n";
-	struct vr_analyse_opts o = {0};
-	struct vr_run *run = NULL;
-	struct vr_diag d = {0};
-	CHECK(vr_analyse("close.yaml", (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s", d.msg);
+	struct vr_run *run = analyse_text("close.yaml", y, 0);
 	const struct vr_criticals *cs = run ? run->r.critical : NULL;
 	CHECK(cs && cs->count == 2, "two critical speeds");
 	if (cs && cs->count == 2) {
@@ -668,7 +631,6 @@ static void test_critical_peaks(void)
 		}
 	}
 	vr_run_free(run);
-	vr_diag_free(&d);
 }
 
 /* Damped modes of proportional dashpots (Meirovitch, Fundamentals of
@@ -792,16 +754,6 @@ static void test_modal_only(void)
 	      "a modal analysis computes nothing forced");
 	vr_run_free(run);
 	vr_diag_free(&d);
-}
-
-static struct vr_run *analyse_text(const char *name, const char *y, unsigned plan)
-{
-	struct vr_analyse_opts o = {.plan = plan};
-	struct vr_run *run = NULL;
-	struct vr_diag d = {0};
-	CHECK(vr_analyse(name, (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s: %s", name, d.msg);
-	vr_diag_free(&d);
-	return run;
 }
 
 /* The absorbers of the measures (Den Hartog, Mechanical Vibrations,

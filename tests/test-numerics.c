@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "refsolve.h"
 #include "modal.h"
 #include "results.h"
 
@@ -269,18 +270,7 @@ static void test_superposition(void)
 			for (size_t j = 0; j < n; j++)
 				A[i * n + j] = CMPLX(K[i * n + j] - 6400 * M[i * n + j], 80 * C[i * n + j]);
 		}
-		for (size_t p = 0; p < n; p++)
-			for (size_t i = p + 1; i < n; i++) {
-				double complex f = A[i * n + p] / A[p * n + p];
-				for (size_t j = p; j < n; j++)
-					A[i * n + j] -= f * A[p * n + j];
-				b[i] -= f * b[p];
-			}
-		for (size_t i = n; i-- > 0;) {
-			for (size_t j = i + 1; j < n; j++)
-				b[i] -= A[i * n + j] * b[j];
-			b[i] /= A[i * n + i];
-		}
+		ref_gauss(n, A, b);
 		for (size_t i = 0; i < n; i++) {
 			CHECK_CLOSE(h->re[i], creal(b[i]), 1e-9, 1e-15, "direct solve re vs elimination");
 			CHECK_CLOSE(h->im[i], cimag(b[i]), 1e-9, 1e-15, "direct solve im vs elimination");
