@@ -409,6 +409,45 @@ static void test_kinds(const char *root)
 	vr_diag_free(&d);
 }
 
+/* One validation whatever the path a value comes by: --set and a study
+ * meet the case file's limits (masses and every physical value within
+ * 1e-30 to 1e30 in SI, damping ratios up to 1000), with the same words. */
+static void test_set_limits(const char *root)
+{
+	char path[1024];
+	snprintf(path, sizeof path, "%s/tests/data/one-mass-reference.yaml", root);
+	static const char *const sets[][2] = {
+		{"masses.m.mass=1e-310", "outside 1e-30 to 1e30 (expected a physical value"},
+		{"forces[0].amplitude=1e300", "outside 1e-30 to 1e30 (expected a physical value"},
+		{"damping.ratio=1e300", "is above 1000 (expected a ratio of critical damping"},
+		{"excitation.omega=1e31", "outside 1e-30 to 1e30 (expected a physical value"},
+	};
+	for (size_t i = 0; i < sizeof sets / sizeof sets[0]; i++) {
+		struct vr_case *c = NULL;
+		struct vr_diag d = {0};
+		CHECK(vr_caseload_file(path, &c, &d) == VR_OK, "%s", d.msg);
+		enum vr_status s = c ? vr_caseset_assign(c, sets[i][0], &d) : VR_E_INTERNAL;
+		CHECK(s == VR_E_USAGE && strstr(d.msg, sets[i][1]), "--set %s refused as the case file would (%s)",
+		      sets[i][0], d.msg);
+		vr_case_free(c);
+		vr_diag_free(&d);
+	}
+	static const char y[] = "title: study beyond the limits\n"
+				"masses: [{name: m, mass: 2}]\n"
+				"springs: [{name: k, between: [m, ground], stiffness: 800}]\n"
+				"damping: {ratio: 0.1}\n"
+				"excitation: {omega: 30, forces: [{at: m, amplitude: 3}]}\n"
+				"study: {parameter: masses.m.mass, values: [1, 1e-40]}\n";
+	struct vr_analyse_opts o = {0};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	enum vr_status s = vr_analyse("study.yaml", (const unsigned char *)y, strlen(y), &o, &run, &d);
+	CHECK(s == VR_E_DATA && d.line == 6 && strstr(d.msg, "outside 1e-30 to 1e30"),
+	      "a study value beyond the limits is refused at the study's values (%zu: %s)", d.line, d.msg);
+	vr_run_free(run);
+	vr_diag_free(&d);
+}
+
 int main(int argc, char **argv)
 {
 	const char *root = argc > 1 ? argv[1] : ".";
@@ -421,5 +460,6 @@ int main(int argc, char **argv)
 	test_base_excitation(root);
 	test_floor_what_ifs(root);
 	test_kinds(root);
+	test_set_limits(root);
 	return check_summary("case");
 }

@@ -147,6 +147,20 @@ bool vr_caseset_apply(struct vr_case *c, const struct vr_param *p, double v, cha
 			 positive ? ">" : ">=");
 		return false;
 	}
+	/* the case file's own limits, whatever the path a value comes by */
+	double si = p->kind == VR_P_SPEED ? v * p->to_si : v;
+	if (p->kind == VR_P_RATIO && v > 1000) {
+		snprintf(why, size, "%s = %g is above 1000 (expected a ratio of critical damping, 0.05 for 5 %%)",
+			 p->path, v);
+		return false;
+	}
+	if (p->kind != VR_P_RATIO && si != 0 && (si < VR_PHYSICAL_MIN || si > VR_PHYSICAL_MAX)) {
+		snprintf(why, size,
+			 "%s = %g is %.3g %s in SI, outside 1e-30 to 1e30 (expected a physical value: beyond, the "
+			 "solve's squares and products overflow or vanish)",
+			 p->path, v, si, p->kind == VR_P_SPEED ? "rad/s" : p->unit);
+		return false;
+	}
 	static const double to_omega[] = {
 		[VR_SPEED_RPM] = 2 * M_PI / 60, [VR_SPEED_OMEGA] = 1, [VR_SPEED_HZ] = 2 * M_PI};
 	switch (p->kind) {
