@@ -132,10 +132,13 @@ wait $pid 2>/dev/null
 	bad "second run on a busy folder: exit $code, $(cat "$tmp/err")"
 
 # files an earlier run left under a run's names go; the user's stay
+# (a figure of the user's, logo.png or plot.svg, is no figure of the registry)
 "$prog" -q -o "$tmp/o10" "$root/cases/lathe.yaml" && echo mine >"$tmp/o10/notes.txt"
+echo logo >"$tmp/o10/figures/logo.png" && echo plot >"$tmp/o10/figures/plot.svg"
 "$prog" -q -f json,svg -o "$tmp/o10" "$root/cases/frame-free.yaml"
 [ ! -e "$tmp/o10/time-response.csv" ] && [ ! -e "$tmp/o10/report.pdf" ] && [ ! -e "$tmp/o10/figures/exploded.svg" ] &&
-	[ -e "$tmp/o10/figures/modes.svg" ] && [ -e "$tmp/o10/notes.txt" ] && ok ||
+	[ -e "$tmp/o10/figures/modes.svg" ] && [ -e "$tmp/o10/notes.txt" ] && [ -e "$tmp/o10/figures/logo.png" ] &&
+	[ -e "$tmp/o10/figures/plot.svg" ] && ok ||
 	bad "stale files: $(ls "$tmp/o10" "$tmp/o10/figures" | tr '\n' ' ')"
 
 # SOURCE_DATE_EPOCH that is not a time, or past year 9999

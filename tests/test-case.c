@@ -133,7 +133,7 @@ static void test_results_json(const char *root)
 	char path[1400];
 	snprintf(path, sizeof path, "%s/results.json", dir);
 	CHECK(access(path, F_OK) != 0, "nothing under the final name before commit");
-	CHECK(vr_out_commit(o, &d) == VR_OK, "%s", d.msg);
+	CHECK(vr_out_commit(o, NULL, 0, &d) == VR_OK, "%s", d.msg);
 	vr_out_free(o);
 
 	FILE *f = fopen(path, "rb");

@@ -343,6 +343,17 @@ static enum vr_status export_data(void *ctx, struct vr_diag *d)
 	return s;
 }
 
+/* The one commit of a case's folder: stale files go only under the names
+ * a run writes (the figure registry's among them). */
+static enum vr_status commit(struct vr_run *run, struct vr_diag *d)
+{
+	const char *names[32];
+	size_t n = vr_nfigures < 32 ? vr_nfigures : 32;
+	for (size_t i = 0; i < n; i++)
+		names[i] = vr_figures[i].name;
+	return vr_out_commit(run->out, names, n, d);
+}
+
 /* Everything after the analyses: results.json and CSVs, the report and its
  * figures, then the one commit of the folder.  With a report the exports
  * run on its figure thread, beside the PDF's pages, and *data is their own
@@ -356,7 +367,7 @@ static enum vr_status write_outputs(const struct options *opt, struct vr_run *ru
 	if (!*beside) {
 		s = export_data(&x, d);
 		*data = x.wall;
-		return s ? s : vr_out_commit(run->out, d);
+		return s ? s : commit(run, d);
 	}
 	size_t n = run->c->n;
 	struct vr_figure_opts fo = {0};
@@ -381,7 +392,7 @@ static enum vr_status write_outputs(const struct options *opt, struct vr_run *ru
 				    .side = {export_data, &x}};
 	s = vr_report_write(run->out, opt->tpl, &run->r, &ro, d);
 	*data = x.wall;
-	return s ? s : vr_out_commit(run->out, d);
+	return s ? s : commit(run, d);
 }
 
 static void print_warnings(const struct vr_diag *d)

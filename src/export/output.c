@@ -309,15 +309,21 @@ void vr_out_discard(struct vr_out *o, FILE *f)
 	pthread_mutex_unlock(&o->mu);
 }
 
-/* Is name (in sub, "" or "figures") one of the files a run writes? */
-static bool run_file(const char *sub, const char *name)
+/* Is name (in sub, "" or "figures") one of the files a run writes: a
+ * result or CSV, or a figure of the registry as SVG or PNG? */
+static bool run_file(const char *sub, const char *name, const char *const *figures, size_t nfigures)
 {
 	static const char *const top[] = {
 		"report.pdf",	   "results.json",  "time-response.csv", "frequency-response.csv",
-		"speed-sweep.csv", "transient.csv", "study.csv"};
+		"speed-sweep.csv", "transient.csv", "study.csv",	 "transfer-functions.csv"};
 	size_t len = strlen(name);
-	if (*sub) /* figures/: every figure is an svg or a png */
-		return len > 4 && (!strcmp(name + len - 4, ".svg") || !strcmp(name + len - 4, ".png"));
+	if (*sub) {
+		bool ext = len > 4 && (!strcmp(name + len - 4, ".svg") || !strcmp(name + len - 4, ".png"));
+		for (size_t i = 0; ext && i < nfigures; i++)
+			if (strlen(figures[i]) == len - 4 && !strncmp(name, figures[i], len - 4))
+				return true;
+		return false;
+	}
 	for (size_t i = 0; i < sizeof top / sizeof top[0]; i++)
 		if (!strcmp(name, top[i]))
 			return true;
@@ -327,7 +333,7 @@ static bool run_file(const char *sub, const char *name)
 /* After a commit, what an earlier run (of another case, or with more
  * formats) left in the folder under a run's names goes: the folder then
  * holds this run's results only.  Anything else is the user's and stays. */
-static void remove_not_ours(const struct vr_out *o, const char *sub)
+static void remove_not_ours(const struct vr_out *o, const char *sub, const char *const *figures, size_t nfigures)
 {
 	char path[4096];
 	if (snprintf(path, sizeof path, "%s%s%s", o->dir, *sub ? "/" : "", sub) >= (int)sizeof path)
@@ -336,7 +342,7 @@ static void remove_not_ours(const struct vr_out *o, const char *sub)
 	if (!dp)
 		return;
 	for (struct dirent *de; (de = readdir(dp));) {
-		if (!run_file(sub, de->d_name))
+		if (!run_file(sub, de->d_name, figures, nfigures))
 			continue;
 		char full[4096];
 		bool ours = false;
@@ -350,7 +356,7 @@ static void remove_not_ours(const struct vr_out *o, const char *sub)
 	closedir(dp);
 }
 
-enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d)
+enum vr_status vr_out_commit(struct vr_out *o, const char *const *figures, size_t nfigures, struct vr_diag *d)
 {
 	for (size_t i = 0; i < o->nfiles; i++)
 		if (o->files[i].f)
@@ -370,8 +376,8 @@ enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d)
 		e->done = true;
 	}
 	o->committed = true;
-	remove_not_ours(o, "");
-	remove_not_ours(o, "figures");
+	remove_not_ours(o, "", figures, nfigures);
+	remove_not_ours(o, "figures", figures, nfigures);
 	return VR_OK;
 }
 

@@ -43,8 +43,12 @@ void vr_out_flush(FILE *f);
  * (an analysis that was left out after it had started writing). */
 void vr_out_discard(struct vr_out *o, FILE *f);
 
-/* Rename every temporary to its final name. */
-enum vr_status vr_out_commit(struct vr_out *o, struct vr_diag *d);
+/* Rename every temporary to its final name, then remove what an earlier
+ * run left under a name a run writes and this one did not: the results
+ * and CSVs, and figures/NAME.svg or .png for the nfigures names of the
+ * figure registry.  Every other file in the folder is the user's and
+ * stays. */
+enum vr_status vr_out_commit(struct vr_out *o, const char *const *figures, size_t nfigures, struct vr_diag *d);
 
 /* Remove every temporary not yet committed and free o.  NULL is a no-op. */
 void vr_out_free(struct vr_out *o);
