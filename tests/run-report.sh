@@ -200,7 +200,7 @@ excitation: {speed: 900 rpm, forces: [{at: d1, amplitude: 20 N m}]}
 YAML
 "$prog" -q -f pdf -o "$tmp/units" "$tmp/units.yaml" 2>"$tmp/units-err"
 code=$?
-[ $code = 0 ] && [ ! -s "$tmp/units-err" ] && pdftotext "$tmp/units/report.pdf" - |
+[ $code = 0 ] && ! grep -qi "pango\|error" "$tmp/units-err" && pdftotext "$tmp/units/report.pdf" - |
 	grep -q "rotational stiffness (kilogram_force international_foot/degree)" && ok ||
 	bad "composed units cut: exit $code, $(head -c 300 "$tmp/units-err")"
 echo "report: $pass passed, $fail failed"

@@ -301,6 +301,14 @@ fi
 grep -q "libcairo\.so.* to [^ ]*vibreport .*__snprintf_chk" "$tmp/bind" && ok ||
 	bad "Cairo's snprintf reaches glibc directly: $(grep 'libcairo.*__snprintf_chk' "$tmp/bind" | head -1)"
 
+# a case path's terminal controls (ESC, C1's CSI U+009B) are escaped on
+# stdout's summary lines as in diagnostics, never printed raw
+odd=$(printf '%s/esc\033[31m\302\233x.yaml' "$tmp")
+cp "$root/tests/data/one-mass-reference.yaml" "$odd"
+"$prog" -f json -o "$tmp/esc" "$odd" >"$tmp/esc-out" 2>&1
+grep -qF 'esc\x1b[31m\x9bx.yaml: wrote' "$tmp/esc-out" && ! grep -q "$(printf '\033')" "$tmp/esc-out" &&
+	! grep -q "$(printf '\302\233')" "$tmp/esc-out" && ok || bad "controls printed raw: $(od -c "$tmp/esc-out" | head -2)"
+
 # a case file whose stem names no folder of its own (".yaml", "...yaml"):
 # refused, and nothing written into the output's parent or over a user's file
 mkdir -p "$tmp/stem/OUT" && echo mine >"$tmp/stem/results.json" && cp "$root/tests/data/one-mass-reference.yaml" "$tmp/stem/one.yaml"

@@ -108,14 +108,14 @@ void vr_diag_free(struct vr_diag *d)
 /* s with what a terminal would act on escaped: C0 controls and DEL as
  * \xNN, the bidi overrides and isolates (U+202A-202E, U+2066-2069) as
  * \u{NNNN}, so a case file's text cannot recolour or reorder the line. */
-static void put_safe(FILE *f, const char *s)
+void vr_diag_put_safe(FILE *f, const char *s)
 {
 	while (*s) {
 		size_t len;
 		unsigned cp = vr_format_control(s, &len);
 		if (!cp)
 			fputc(*s, f);
-		else if (cp < 0x80)
+		else if (cp < 0xa0)
 			fprintf(f, "\\x%02x", cp);
 		else
 			fprintf(f, "\\u{%04x}", cp);
@@ -168,11 +168,11 @@ char *vr_diag_line(bool json, const char *file, size_t line, size_t col, const c
 	if (json) {
 		put_json(f, file, line, col, kind, msg);
 	} else {
-		put_safe(f, file && *file ? file : "vibreport");
+		vr_diag_put_safe(f, file && *file ? file : "vibreport");
 		if (file && *file && line)
 			fprintf(f, ":%zu:%zu", line, col);
 		fprintf(f, ": %s: ", kind);
-		put_safe(f, msg);
+		vr_diag_put_safe(f, msg);
 	}
 	fputc('\n', f);
 	if (fclose(f)) {

@@ -13,6 +13,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
 enum vr_status {
 	VR_OK = 0,
@@ -67,6 +68,12 @@ void vr_diag_clear_error(struct vr_diag *d);
 
 /* Free the warnings; d itself belongs to the caller.  NULL is a no-op. */
 void vr_diag_free(struct vr_diag *d);
+
+/* s with what a terminal would act on escaped: C0 and C1 controls and
+ * DEL as \\xNN, the bidi overrides and isolates as \\u{NNNN}, so that a
+ * case file's text cannot recolour or reorder a line (diagnostics, and
+ * the summary lines of stdout). */
+void vr_diag_put_safe(FILE *f, const char *s);
 
 /* One diagnostic as the line printed for it, newline included (malloc'd;
  * NULL without memory): FILE:LINE:COL: KIND: message with every part's

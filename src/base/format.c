@@ -19,6 +19,9 @@ unsigned vr_format_control(const char *s, size_t *len)
 	*len = 1;
 	if (*p && (*p < 0x20 || *p == 0x7f))
 		return *p;
+	*len = 2;
+	if (p[0] == 0xc2 && p[1] >= 0x80 && p[1] <= 0x9f) /* C1 controls: U+009B is a CSI as ESC [ is */
+		return p[1];
 	*len = 3;
 	if (p[0] == 0xe2 && p[1] == 0x80 && p[2] >= 0xaa && p[2] <= 0xae)
 		return 0x2000u + (p[2] - 0x80u);

@@ -409,15 +409,20 @@ static void print_summary(const struct options *opt, const char *path, const cha
 	const struct vr_modal *modes = run->modes;
 	if (opt->quiet)
 		return;
+	vr_diag_put_safe(stdout, path); /* a path's controls escaped, as in a diagnostic */
 	if (opt->check) {
-		printf("%s: ok (%zu DOF, lowest natural frequency %.6g rad/s)\n", path, run->c->n,
+		printf(": ok (%zu DOF, lowest natural frequency %.6g rad/s)\n", run->c->n,
 		       modes->omega[modes->rigid < modes->count ? modes->rigid : 0]);
 		return;
 	}
-	printf("%s: wrote %s/\n", path, dir);
-	if (ref)
-		printf("%s: reference: %zu ok, %zu mismatch, %zu not comparable\n", path, ref->count[VR_REF_OK],
+	fputs(": wrote ", stdout);
+	vr_diag_put_safe(stdout, dir);
+	fputs("/\n", stdout);
+	if (ref) {
+		vr_diag_put_safe(stdout, path);
+		printf(": reference: %zu ok, %zu mismatch, %zu not comparable\n", ref->count[VR_REF_OK],
 		       ref->count[VR_REF_MISMATCH], ref->count[VR_REF_NOT_COMPARABLE]);
+	}
 }
 
 /* Case index's JUnit suite, into FILE.PID.INDEX for run_all to gather. */
