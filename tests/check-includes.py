@@ -66,14 +66,18 @@ def main():
             if p.endswith(".h"):
                 with open(p, encoding="utf-8") as fh:
                     hdr[mod] = {i for i in INCLUDE.findall(fh.read()) if i in files and i != mod}
+    # a header alone (results.h, run.h) is data, not a module with code: the
+    # edges go through it to the modules with a .c that it includes
+    code = {m for m, paths in files.items() if any(p.endswith(".c") for p in paths)}
     for mod in deps:
-        todo = list(deps[mod])
+        reach, todo = set(), list(deps[mod] | hdr.get(mod, set()))
         while todo:
             n = todo.pop()
-            for i in hdr.get(n, ()):
-                if i != mod and i not in deps[mod]:
-                    deps[mod].add(i)
-                    todo.append(i)
+            if n == mod or n in reach:
+                continue
+            reach.add(n)
+            todo.extend(hdr.get(n, ()))
+        deps[mod] = {n for n in reach if n in code}
     # cycles between modules (a .c including another module's header is an
     # edge): each strongly connected group of more than one module
     index, low, on, stack, groups = {}, {}, set(), [], []

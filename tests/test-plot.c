@@ -7,6 +7,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "analyse.h"
 #include "check.h"
 #include "format.h"
 #include "figures.h"
@@ -510,7 +511,7 @@ static void test_figures(const char *root)
 			}
 		}
 		size_t pair[2];
-		vr_figure_exploded_pair(&p.r, pair);
+		vr_figkit_exploded_pair(&p.r, pair);
 		CHECK(pair[0] == 0 && pair[1] == 3, "%s: exploded pair is x1/x4 as in the paper (%zu, %zu)", cases[c],
 		      pair[0] + 1, pair[1] + 1);
 		pipeline_free(&p);

@@ -10,7 +10,7 @@
 #ifndef VR_STAGE_H
 #define VR_STAGE_H
 
-#include "analyse.h"
+#include "run.h"
 #include "diag.h"
 
 #define VR_TRUNCATION_WARN 0.05 /* a truncated modal sum leaving more of F unbalanced is warned about */

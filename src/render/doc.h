@@ -14,7 +14,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "figures.h"
+#include "figkit.h"
 #include "plot.h"
 
 /* A bump allocator: the report's strings and tables live and die together.

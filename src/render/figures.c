@@ -1,5 +1,6 @@
 /* figures — schematic, modes, responses and the exploded pair view. */
 #include "figures.h"
+#include "figkit.h"
 #include "modefig.h"
 #include "schematic.h"
 #include "speedmap.h"
@@ -17,54 +18,6 @@
 #include "model.h"
 #include "response.h"
 
-void vr_figure_dof_name(const struct vr_results *r, size_t j, char *buf, size_t size)
-{
-	char esc[256], sub[64];
-	vr_format_escape(esc, sizeof esc, r->c->labels[j]);
-	vr_format_subscript(sub, sizeof sub, vr_results_coord(r, j), j + 1);
-	snprintf(buf, size, "%s (%s)", esc, sub);
-}
-
-void vr_figure_exploded_pair(const struct vr_results *r, size_t pair[2])
-{
-	const struct vr_harmonic *h = r->h;
-	size_t n = r->c->n;
-	if (r->c->exploded_given) {
-		pair[0] = r->c->exploded[0];
-		pair[1] = r->c->exploded[1];
-		return;
-	}
-	size_t a = h->largest, b = a == 0 && n > 1 ? 1 : 0;
-	for (size_t j = 0; j < n; j++)
-		if (j != a && h->amp[j] > h->amp[b])
-			b = j;
-	if (n < 2)
-		b = a;
-	pair[0] = a < b ? a : b;
-	pair[1] = a < b ? b : a;
-}
-
-/* The DOFs shown when there are too many for one page: the largest responders. */
-static size_t shown_dofs(const struct vr_results *r, size_t *idx, size_t max)
-{
-	return vr_response_largest_in_order(r->h, max, idx);
-}
-
-/* The line style (colour and dash) of DOF j in every figure of a report:
- * its rank by steady amplitude (a free vibration's peak when there is no
- * steady state), so the largest responder is always the first colour and a
- * mass never changes colour between figures. */
-size_t vr_figure_dof_style(const struct vr_results *r, size_t j)
-{
-	const double *a = r->h ? r->h->amp : r->transient ? r->transient->peak : NULL;
-	size_t rank = 0;
-	if (!a)
-		return j;
-	for (size_t i = 0; i < r->c->n; i++)
-		rank += a[i] > a[j] || (a[i] == a[j] && i < j);
-	return rank;
-}
-
 /* The largest amplitude, and whether amplitude v is round-off beside it
  * (an absorber's cancelled DOF computes to 1e-17 m, not 0). */
 static double largest_amp(const struct vr_results *r)
@@ -75,20 +28,6 @@ static double largest_amp(const struct vr_results *r)
 static bool negligible(const struct vr_results *r, double v)
 {
 	return fabs(v) <= 1e-12 * largest_amp(r);
-}
-
-void vr_figure_footnote(cairo_t *cr, const struct vr_fonts *f, double w, double y, const char *text)
-{
-	cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-	vr_plot_text(cr, f, f->small, false, 0, y, VR_LEFT, VR_BOTTOM, w, text);
-}
-
-/* Height a footnote takes across width w, plus the gap above it. */
-double vr_figure_footnote_room(cairo_t *cr, const struct vr_fonts *f, double w, const char *text)
-{
-	double h;
-	vr_plot_text_size(cr, f, f->small, false, w, text, NULL, &h);
-	return h + 10;
 }
 
 static void conventions(const struct vr_results *r, char *buf, size_t size)
@@ -124,7 +63,7 @@ struct resp_layout {
 
 static void resp_layout(const struct vr_results *r, struct resp_layout *L)
 {
-	L->shown = shown_dofs(r, L->idx, RESP_PANELS);
+	L->shown = vr_figkit_shown_dofs(r, L->idx, RESP_PANELS);
 	L->cols = resp_cols(L->shown);
 	L->rows = (L->shown + L->cols - 1) / L->cols;
 	L->height = (double)L->rows * (L->shown <= 6 ? 150 : 130) + 34;
@@ -155,25 +94,6 @@ static void overlay_series(const struct vr_results *r, const struct vr_figure_op
 	for (size_t i = 0; i < ns; i++)
 		x[i] = 0;
 	vr_sinusoid_add(r->h->omega, a, b, t0, dt, ns, x);
-}
-
-/* Returns where the legend ends. */
-static double legend(cairo_t *cr, const struct vr_fonts *f, double x, double y, const char *const *names,
-		     const size_t *styles, size_t count)
-{
-	for (size_t i = 0; i < count; i++) {
-		double w;
-		vr_plot_style(cr, styles[i], 1.3);
-		cairo_move_to(cr, x, y);
-		cairo_line_to(cr, x + 18, y);
-		cairo_stroke(cr);
-		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-		vr_plot_text(cr, f, f->small, false, x + 22, y, VR_LEFT, VR_MIDDLE, 0, names[i]);
-		vr_plot_text_size(cr, f, f->small, false, 0, names[i], &w, NULL);
-		x += 22 + w + 14;
-	}
-	cairo_set_dash(cr, NULL, 0, 0);
-	return x - 14;
 }
 
 /* DOF j along the trace t0 + i dt: the running speed's steady state, with
@@ -226,7 +146,7 @@ static void resp_texts(const struct vr_results *r, size_t j, const struct yscale
 	double ysc = S->scale;
 	yunit(r, S, j, yp, sizeof yp);
 	if (name)
-		vr_figure_dof_name(r, j, name, 400);
+		vr_figkit_dof_name(r, j, name, 400);
 	vr_format_subscript(xs, sizeof xs, vr_results_coord(r, j), j + 1);
 	if (ytitle)
 		snprintf(ytitle, 64, "%s (%s)", xs, yp);
@@ -257,8 +177,8 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	double top = o->overlay_modal_amp ? 14 : 0;
 	if (o->overlay_modal_amp) {
 		const char *names[2] = {"exact steady state", o->overlay_label ? o->overlay_label : "as printed"};
-		size_t styles[2] = {vr_figure_dof_style(r, idx[0]) | VR_SOLID, VR_GREY};
-		legend(cr, f, 0, 5, names, styles, 2);
+		size_t styles[2] = {vr_figkit_dof_style(r, idx[0]) | VR_SOLID, VR_GREY};
+		vr_figkit_legend_at(cr, f, 0, 5, names, styles, 2);
 	}
 	double gap = 18, pw = (W - gap * (double)(cols - 1)) / (double)cols;
 	double ph = (H - 34 - top) / (double)rows;
@@ -326,7 +246,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 		vr_plot_frame(cr, f, &ax, bottom, true, bottom ? ttitle : NULL, ytitle);
 		if (yo)
 			vr_plot_series(cr, &ax, t, yo, ns, VR_GREY, 0.9);
-		vr_plot_series(cr, &ax, t, y, ns, vr_figure_dof_style(r, j) | VR_SOLID, 0.9);
+		vr_plot_series(cr, &ax, t, y, ns, vr_figkit_dof_style(r, j) | VR_SOLID, 0.9);
 	}
 	char note[600];
 	conventions(r, note, sizeof note);
@@ -337,7 +257,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	if (c->n > shown)
 		strncat(note, " Only the largest responders are drawn; all are in time-response.csv.",
 			sizeof note - strlen(note) - 1);
-	vr_figure_footnote(cr, f, W, H, note);
+	vr_figkit_footnote(cr, f, W, H, note);
 done:
 	free(t);
 	free(y);
@@ -376,7 +296,7 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	const struct vr_fonts *f = o->fonts;
 	const struct vr_harmonic *h = r->h;
 	size_t pair[2], ns = 600;
-	vr_figure_exploded_pair(r, pair);
+	vr_figkit_exploded_pair(r, pair);
 	double T = 2 * M_PI / h->omega, t0 = r->c->t_start, t1 = t0 + 3 * T;
 	double *t = malloc(ns * sizeof *t), *y0 = malloc(ns * sizeof *y0), *y1 = malloc(ns * sizeof *y1),
 	       *x = malloc(r->c->n * sizeof *x);
@@ -392,8 +312,8 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	struct yscale S = yscale_of(r, pair, 2, big > 0 ? big : 1e-6);
 	double ysc = S.scale, ts = vr_format_si(t1, &tp);
 	char n0[400], n1[400], ytitle[64], ttitle[32], yall[64];
-	vr_figure_dof_name(r, pair[0], n0, sizeof n0);
-	vr_figure_dof_name(r, pair[1], n1, sizeof n1);
+	vr_figkit_dof_name(r, pair[0], n0, sizeof n0);
+	vr_figkit_dof_name(r, pair[1], n1, sizeof n1);
 	vr_results_units(r, pair, 2, VR_DIM_LENGTH, S.top, yall, sizeof yall);
 	const char *c0 = vr_results_coord(r, pair[0]), *c1 = vr_results_coord(r, pair[1]);
 	snprintf(ytitle, sizeof ytitle, "%s%s%s (%s)", c0, strcmp(c0, c1) ? ", " : "", strcmp(c0, c1) ? c1 : "", yall);
@@ -409,8 +329,8 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	if (r->peak) /* several orders: no one lag between them */
 		snprintf(head, sizeof head, "%zu forcing orders together", r->c->norders + 1);
 	const char *names[2] = {n0, n1};
-	size_t styles[2] = {vr_figure_dof_style(r, pair[0]), vr_figure_dof_style(r, pair[1])};
-	double lend = legend(cr, f, 0, 5, names, styles, 2), hw;
+	size_t styles[2] = {vr_figkit_dof_style(r, pair[0]), vr_figkit_dof_style(r, pair[1])};
+	double lend = vr_figkit_legend_at(cr, f, 0, 5, names, styles, 2), hw;
 	vr_plot_text_size(cr, f, f->small, true, 0, head, &hw, NULL);
 	double top = lend + 12 + hw > W ? 30 : 16; /* the headline under the legend when both do not fit */
 	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
@@ -459,7 +379,7 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 		r->peak ? " Three periods of the running speed, every forcing order summed."
 			: " Three forcing periods; triangles mark the peaks.",
 		sizeof note - strlen(note) - 1);
-	vr_figure_footnote(cr, f, W, H, note);
+	vr_figkit_footnote(cr, f, W, H, note);
 done:
 	free(t);
 	free(y0);
@@ -471,75 +391,12 @@ done:
 
 /* A long sweep or history holds only the VR_KEEP largest responders: a
  * figure that drew more series would ask for DOFs that were not kept. */
-_Static_assert(VR_FIGURE_SERIES <= VR_KEEP, "a sweep figure may not draw more series than a sweep holds");
-
-/* The DOFs a multi-series plot shows, largest response at the operating
- * point first, and where each is among the analysis's held DOFs (at). */
-size_t vr_figure_series_dofs(const struct vr_results *r, const size_t *keep, size_t nkeep, size_t *idx, size_t *at)
-{
-	size_t cand[VR_FIGURE_SERIES], k = vr_response_largest(r->h, VR_FIGURE_SERIES, cand), n = 0;
-	for (size_t i = 0; i < k; i++)
-		if (vr_sweep_held(keep, nkeep, cand[i], &at[n]))
-			idx[n++] = cand[i];
-	return n;
-}
-
-void vr_figure_legend(cairo_t *cr, const struct vr_fonts *f, double y, const char *const *names, const size_t *styles,
-		      size_t k)
-{
-	legend(cr, f, 0, y, names, styles, k);
-}
-
-void vr_figure_series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const size_t *idx,
-			     size_t k, double y)
-{
-	char names[VR_FIGURE_SERIES][64];
-	const char *ptr[VR_FIGURE_SERIES];
-	size_t styles[VR_FIGURE_SERIES];
-	for (size_t i = 0; i < k; i++) {
-		char esc[64];
-		vr_format_escape(esc, sizeof esc, r->c->labels[idx[i]]);
-		snprintf(names[i], sizeof names[i], "%s", esc);
-		ptr[i] = names[i];
-		styles[i] = vr_figure_dof_style(r, idx[i]);
-	}
-	legend(cr, f, 0, y, ptr, styles, k);
-}
+_Static_assert(VR_FIGKIT_SERIES <= VR_KEEP, "a sweep figure may not draw more series than a sweep holds");
 
 static void marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x, const char *label,
 		   bool strong)
 {
-	vr_figure_marker(cr, f, a, x, label, strong, 0);
-}
-
-/* The same with the label in text row `row` below the top edge (0, 1, ...). */
-void vr_figure_marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x, const char *label,
-		      bool strong, int row)
-{
-	double px, py;
-	vr_plot_map(a, x, a->yt.lo, &px, &py);
-	if (px < a->x || px > a->x + a->w)
-		return;
-	cairo_save(cr);
-	if (strong) { /* the operating point: neutral, no series has this colour */
-		cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-		cairo_set_line_width(cr, 1.1);
-	} else {
-		cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
-		cairo_set_line_width(cr, 0.6);
-		cairo_set_dash(cr, (double[]){2, 2}, 2, 0);
-	}
-	cairo_move_to(cr, px, a->y);
-	cairo_line_to(cr, px, a->y + a->h);
-	cairo_stroke(cr);
-	cairo_restore(cr);
-	if (label) {
-		if (strong)
-			cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-		else
-			cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
-		vr_plot_text(cr, f, f->small, strong, px + 2, a->y + 1 + 11 * row, VR_LEFT, VR_TOP, 0, label);
-	}
+	vr_figkit_marker(cr, f, a, x, label, strong, 0);
 }
 
 /* A steady state to draw: the case has an excitation. */
@@ -556,7 +413,7 @@ static bool has_transient(const struct vr_results *r)
 #define TRANSIENT_PANELS 4
 
 struct transient_layout {
-	size_t k, idx[VR_FIGURE_SERIES], at[VR_FIGURE_SERIES]; /* the masses drawn, and where the history holds them */
+	size_t k, idx[VR_FIGKIT_SERIES], at[VR_FIGKIT_SERIES]; /* the masses drawn, and where the history holds them */
 	char note[500];
 	double note_h, height;
 };
@@ -600,7 +457,7 @@ static void transient_layout(cairo_t *cr, const struct vr_fonts *f, const struct
 		 r->c->n > L->k ? " Drawn: the masses with the largest transient peaks; every mass's peak and settling "
 				  "time are in results.json."
 				: "");
-	L->note_h = vr_figure_footnote_room(cr, f, W, L->note);
+	L->note_h = vr_figkit_footnote_room(cr, f, W, L->note);
 	L->height = 16 + (double)L->k * 105 + L->note_h;
 }
 
@@ -630,8 +487,8 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 				: tr->from_rest ? "sudden onset from rest"
 						: "start-up",
 				"steady state"};
-	size_t styles[2] = {vr_figure_dof_style(r, idx[0]) | VR_SOLID, VR_GREY};
-	legend(cr, f, 0, 5, names, styles, h ? 2 : 1);
+	size_t styles[2] = {vr_figkit_dof_style(r, idx[0]) | VR_SOLID, VR_GREY};
+	vr_figkit_legend_at(cr, f, 0, 5, names, styles, h ? 2 : 1);
 	const char *tp;
 	double ts = vr_format_si(tr->duration, &tp);
 	char ttitle[32];
@@ -658,7 +515,7 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 		if (!(big > 1e-12 * most))
 			big = most;
 		char name[400], info[200], pk[32], st[32], ratio[48] = "", yt[64], xs[32];
-		vr_figure_dof_name(r, j, name, sizeof name);
+		vr_figkit_dof_name(r, j, name, sizeof name);
 		vr_format_num(pk, sizeof pk, tr->peak[j] * ysc, 0, 4);
 		vr_format_num(st, sizeof st, tr->settle[j] * ts, 0, 3);
 		if (h) {
@@ -684,10 +541,10 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 		vr_plot_frame(cr, f, &a, bottom, true, bottom ? ttitle : NULL, yt);
 		if (h)
 			vr_plot_series(cr, &a, t, ys, ns, VR_GREY, 0.7);
-		vr_plot_series(cr, &a, t, y, ns, vr_figure_dof_style(r, j) | VR_SOLID, 0.8);
+		vr_plot_series(cr, &a, t, y, ns, vr_figkit_dof_style(r, j) | VR_SOLID, 0.8);
 		marker(cr, f, &a, tr->settle[j], NULL, false);
 	}
-	vr_figure_footnote(cr, f, W, H, L.note);
+	vr_figkit_footnote(cr, f, W, H, L.note);
 done:
 	free(t);
 	free(y);

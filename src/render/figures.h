@@ -13,17 +13,9 @@
 #include <stdbool.h>
 
 #include "analyse.h"
+#include "figkit.h"
 #include "plot.h"
 #include "results.h"
-
-/* What a figure may show besides the results themselves. */
-struct vr_figure_opts {
-	const struct vr_fonts *fonts;
-	const double *overlay_modal_amp;   /* n printed q_i0 to overlay, or NULL */
-	const double *overlay_modal_phase; /* n printed phi_i (as printed), or NULL */
-	const double *overlay_phi;	   /* n*n printed modal matrix (as modal.h's phi) */
-	const char *overlay_label;	   /* legend text of the overlay */
-};
 
 struct vr_figure {
 	const char *name;  /* file stem (figures/<name>.svg) and template name */
@@ -49,33 +41,5 @@ const char *vr_figure_title(const struct vr_figure *fig, const struct vr_results
 
 /* The figure called name, or NULL. */
 const struct vr_figure *vr_figure_find(const char *name);
-
-/* Default exploded pair: the case's, else the two largest amplitudes in DOF order. */
-void vr_figure_exploded_pair(const struct vr_results *r, size_t pair[2]);
-
-/* The height a footnote takes across width w, with the gap above it. */
-double vr_figure_footnote_room(cairo_t *cr, const struct vr_fonts *f, double w, const char *text);
-
-/* A figure's footnote: small grey text across width w, its bottom at y. */
-void vr_figure_footnote(cairo_t *cr, const struct vr_fonts *f, double w, double y, const char *text);
-
-/* The readable name of DOF j: "Head stock (x₁)". */
-void vr_figure_dof_name(const struct vr_results *r, size_t j, char *buf, size_t size);
-
-/* Shared by the figure modules (figures.c, modefig.c, sweepfig.c). */
-#define VR_FIGURE_SERIES 6 /* series in a multi-series plot: the largest responders */
-/* A mass's line style in every figure: its rank by steady amplitude. */
-size_t vr_figure_dof_style(const struct vr_results *r, size_t j);
-/* The DOFs a multi-series plot shows (largest first) and where each is among keep (at). */
-size_t vr_figure_series_dofs(const struct vr_results *r, const size_t *keep, size_t nkeep, size_t *idx, size_t *at);
-/* The legend of those series along y. */
-/* A legend of k named series in the styles given, along the top at y. */
-void vr_figure_legend(cairo_t *cr, const struct vr_fonts *f, double y, const char *const *names, const size_t *styles,
-		      size_t k);
-void vr_figure_series_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const size_t *idx,
-			     size_t k, double y);
-/* A vertical marker line at x with an optional label in text row `row` below the top edge. */
-void vr_figure_marker(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, double x, const char *label,
-		      bool strong, int row);
 
 #endif

@@ -148,7 +148,7 @@ static void modes_layout(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 			break;
 	}
 	modes_note(r, L, L->note, sizeof L->note);
-	L->note_h = vr_figure_footnote_room(cr, f, W, L->note);
+	L->note_h = vr_figkit_footnote_room(cr, f, W, L->note);
 	L->height = (double)L->rows * (L->head_h + L->box_h) + (double)(L->rows - 1) * 8 + L->note_h;
 }
 
@@ -244,5 +244,5 @@ void vr_modefig_draw(cairo_t *cr, const struct vr_results *r, const struct vr_fi
 		double px = (double)(k % L.cols) * (L.pw + L.gap), py = (double)row * (L.head_h + L.box_h + 8);
 		mode_panel(cr, f, r, &L, k, px, py, row == L.rows - 1 || k + L.cols >= L.shown);
 	}
-	vr_figure_footnote(cr, f, W, H, L.note);
+	vr_figkit_footnote(cr, f, W, H, L.note);
 }

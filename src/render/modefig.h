@@ -8,7 +8,7 @@
 #ifndef VR_MODEFIG_H
 #define VR_MODEFIG_H
 
-#include "figures.h"
+#include "figkit.h"
 
 double vr_modefig_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width);
 void vr_modefig_draw(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H);

@@ -10,7 +10,7 @@
 #include <stddef.h>
 
 #include "diag.h"
-#include "figures.h"
+#include "figkit.h"
 
 /* Work to run beside the PDF's pages, on the figure thread before its
  * figures: the data exports, which then leave the PDF's critical path.  run

@@ -478,7 +478,7 @@ static void draw_spy(cairo_t *cr, const struct vr_results *r, const struct vr_fo
 		 n, nnz, band, grounded, grounded == 1 ? "" : "s", cells,
 		 r->model->physical_damping ? " The model has dashpots too (C)." : "", forced, forced == 1 ? "" : "s",
 		 MAX_DRAWN);
-	vr_figure_footnote(cr, f, W, H, note);
+	vr_figkit_footnote(cr, f, W, H, note);
 	free(cnt);
 }
 
@@ -886,7 +886,7 @@ static void schematic_note(cairo_t *cr, const struct vr_fonts *f, const struct v
 		snprintf(note + strlen(note), sizeof note - strlen(note),
 			 " Bars: rigid bodies, with their springs and forces at their offsets to scale and the centre "
 			 "of mass circled.");
-	vr_figure_footnote(cr, f, W, H, note);
+	vr_figkit_footnote(cr, f, W, H, note);
 }
 
 /* The laid-out network, scaled to fit W x H. */

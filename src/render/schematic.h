@@ -5,7 +5,7 @@
 
 #include <cairo.h>
 
-#include "figures.h"
+#include "figkit.h"
 
 double vr_schematic_height(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double width);
 void vr_schematic_draw(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double width,

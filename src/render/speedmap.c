@@ -59,7 +59,7 @@ double vr_speedmap_height(cairo_t *cr, const struct vr_fonts *f, const struct vr
 {
 	char n[600];
 	note(r, n, sizeof n);
-	return 250 + vr_figure_footnote_room(cr, f, width, n);
+	return 250 + vr_figkit_footnote_room(cr, f, width, n);
 }
 
 /* The operating speed's band and line, under everything else. */
@@ -71,7 +71,7 @@ static void operating(cairo_t *cr, const struct vr_fonts *f, const struct vr_axe
 	cairo_rectangle(cr, x0, a->y, x1 - x0, a->h);
 	cairo_set_source_rgb(cr, 0.92, 0.92, 0.92);
 	cairo_fill(cr);
-	vr_figure_marker(cr, f, a, op, "operating", true, 0);
+	vr_figkit_marker(cr, f, a, op, "operating", true, 0);
 }
 
 /* The crossings' labels sit close along an order line: each keeps its
@@ -189,7 +189,7 @@ void vr_speedmap_draw(cairo_t *cr, const struct vr_results *r, const struct vr_f
 	note(r, n, sizeof n);
 	ranges(r, &xmax, &ymax);
 	struct vr_axes a = {0};
-	double nh = vr_figure_footnote_room(cr, f, W, n);
+	double nh = vr_figkit_footnote_room(cr, f, W, n);
 	vr_plot_axes(cr, f, 0, 4, W, H - 4 - nh, 0, xmax, 0, ymax, false, 1, 1, true, true, "shaft speed (rpm)",
 		     "frequency (Hz)", &a);
 	operating(cr, f, &a, cs->operating * rpm, cs->margin);
@@ -213,5 +213,5 @@ void vr_speedmap_draw(cairo_t *cr, const struct vr_results *r, const struct vr_f
 	for (size_t i = 0; i < cs->count; i++)
 		crossing(cr, f, &a, &cs->c[i], &bx);
 	cairo_restore(cr);
-	vr_figure_footnote(cr, f, W, H, n);
+	vr_figkit_footnote(cr, f, W, H, n);
 }

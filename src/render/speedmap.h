@@ -8,7 +8,7 @@
 #include <cairo.h>
 #include <stdbool.h>
 
-#include "figures.h"
+#include "figkit.h"
 #include "results.h"
 
 bool vr_speedmap_available(const struct vr_results *r);

@@ -34,7 +34,7 @@ double vr_studyfig_height(cairo_t *cr, const struct vr_fonts *f, const struct vr
 {
 	char n[600];
 	note(r, n, sizeof n);
-	return (r->study->ntrack ? 2 : 1) * PANEL + 20 + vr_figure_footnote_room(cr, f, width, n);
+	return (r->study->ntrack ? 2 : 1) * PANEL + 20 + vr_figkit_footnote_room(cr, f, width, n);
 }
 
 /* The parameter axis: log when the values span more than a factor of 50,
@@ -112,7 +112,7 @@ static void panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_results
 	for (size_t i = 0; i < sr->n; i++)
 		x[i] = xa->log ? log10(sr->values[i]) : sr->values[i];
 	for (size_t k = 0; k < s->m; k++) {
-		size_t style = s->dofs ? vr_figure_dof_style(r, sr->track[k]) : k;
+		size_t style = s->dofs ? vr_figkit_dof_style(r, sr->track[k]) : k;
 		for (size_t i = 0; i < sr->n; i++)
 			yy[i] = s->v[i * s->m + k];
 		vr_plot_series(cr, a, x, yy, sr->n, style | VR_SOLID, 1.1);
@@ -126,7 +126,7 @@ static void panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_results
 		cairo_fill(cr);
 		legend_line(cr, f, &lx, y + 5, style, s->names[k]);
 	}
-	vr_figure_marker(cr, f, a, xa->log ? log10(sr->nominal) : sr->nominal, NULL, false, 0);
+	vr_figkit_marker(cr, f, a, xa->log ? log10(sr->nominal) : sr->nominal, NULL, false, 0);
 done:
 	free(x);
 	free(yy);
@@ -171,5 +171,5 @@ void vr_studyfig_draw(cairo_t *cr, const struct vr_results *r, const struct vr_f
 	for (size_t p = 0; p < np; p++)
 		panel(cr, f, r, &xa, (double)p * (PANEL + 6), p + 1 == np, &s[p], &a[p]);
 	note(r, n, sizeof n);
-	vr_figure_footnote(cr, f, W, H, n);
+	vr_figkit_footnote(cr, f, W, H, n);
 }

@@ -7,7 +7,7 @@
 #include <cairo.h>
 #include <stdbool.h>
 
-#include "figures.h"
+#include "figkit.h"
 #include "results.h"
 
 bool vr_studyfig_available(const struct vr_results *r);

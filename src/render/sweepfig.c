@@ -61,7 +61,7 @@ static void operating_marker(cairo_t *cr, const struct vr_fonts *f, const struct
 {
 	double px, py;
 	vr_plot_map(a, x, a->yt.lo, &px, &py);
-	vr_figure_marker(cr, f, a, x, NULL, true, 0);
+	vr_figkit_marker(cr, f, a, x, NULL, true, 0);
 	marker_label(cr, f, a, px, "operating", true);
 }
 
@@ -109,7 +109,7 @@ static size_t mode_markers(cairo_t *cr, const struct vr_fonts *f, const struct v
 			snprintf(lab, sizeof lab, "mode %zu", k + 1);
 		else
 			vr_format_subscript(lab, sizeof lab, "f", k + 1);
-		vr_figure_marker(cr, f, a, xlog ? log10(v) : v, NULL, false, 0);
+		vr_figkit_marker(cr, f, a, xlog ? log10(v) : v, NULL, false, 0);
 		marker_label(cr, f, a, px, lab, false);
 	}
 	return inside;
@@ -230,7 +230,7 @@ struct sweep_fig {
 	bool force;	      /* the force into the floor (quantity transmitted_force), from view */
 	bool transfer;	      /* the case's frequency response functions H_kj, from view */
 	struct vr_sweep view;
-	size_t k, idx[VR_FIGURE_SERIES], at[VR_FIGURE_SERIES], style[VR_FIGURE_SERIES];
+	size_t k, idx[VR_FIGKIT_SERIES], at[VR_FIGKIT_SERIES], style[VR_FIGKIT_SERIES];
 	size_t dense; /* elastic mode groups inside the range */
 	const char *xtitle, *ytitle;
 	char ybuf[160]; /* ytitle with the rotations' units */
@@ -293,9 +293,9 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 				.decades = speed ? 6 : 8,
 				.line_w = speed ? 1.1 : 1,
 				.height = speed ? 330 : 430};
-	L->k = vr_figure_series_dofs(r, sw->keep, sw->nkeep, L->idx, L->at);
+	L->k = vr_figkit_series_dofs(r, sw->keep, sw->nkeep, L->idx, L->at);
 	for (size_t i = 0; i < L->k; i++)
-		L->style[i] = vr_figure_dof_style(r, L->idx[i]);
+		L->style[i] = vr_figkit_dof_style(r, L->idx[i]);
 	if (!speed && sw->tf_amp) { /* the force into the floor: one series, drawn from a view of it */
 		L->view = *sw;
 		L->view.nkeep = 1;
@@ -314,7 +314,7 @@ static void sweep_layout(const struct vr_results *r, bool speed, struct sweep_fi
 		L->view.phase = tf->lag;
 		L->view.power = tf->power;
 		L->sw = &L->view;
-		L->k = L->view.nkeep < VR_FIGURE_SERIES ? L->view.nkeep : VR_FIGURE_SERIES;
+		L->k = L->view.nkeep < VR_FIGKIT_SERIES ? L->view.nkeep : VR_FIGKIT_SERIES;
 		for (size_t i = 0; i < L->k; i++)
 			L->at[i] = L->style[i] = i;
 		L->transfer = true;
@@ -548,7 +548,7 @@ static void phase_panel(cairo_t *cr, const struct vr_fonts *f, const struct swee
 		     "lag φ (°)", &b);
 	b.yt = lt;
 	vr_plot_frame(cr, f, &b, true, true, L->xtitle, "lag φ (°)");
-	vr_figure_marker(cr, f, &b, xop, NULL, true, 0);
+	vr_figkit_marker(cr, f, &b, xop, NULL, true, 0);
 	for (size_t i = 0; i < L->k; i++) {
 		unwrapped_lag(sw, L->at[i], y);
 		vr_plot_series(cr, &b, x, y, np, L->style[i], 1);
@@ -571,9 +571,9 @@ static void force_legend(cairo_t *cr, const struct vr_fonts *f, double y)
 static void transfer_legend(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, size_t k, double y)
 {
 	const struct vr_transfer *t = r->transfer;
-	char names[VR_FIGURE_SERIES][140];
-	const char *ptr[VR_FIGURE_SERIES];
-	size_t styles[VR_FIGURE_SERIES];
+	char names[VR_FIGKIT_SERIES][140];
+	const char *ptr[VR_FIGKIT_SERIES];
+	size_t styles[VR_FIGKIT_SERIES];
 	for (size_t q = 0; q < k; q++) {
 		char in[64], out[64];
 		vr_format_escape(in, sizeof in, r->c->labels[t->in[q / t->nout]]);
@@ -582,7 +582,7 @@ static void transfer_legend(cairo_t *cr, const struct vr_fonts *f, const struct 
 		ptr[q] = names[q];
 		styles[q] = q;
 	}
-	vr_figure_legend(cr, f, y, ptr, styles, k);
+	vr_figkit_legend(cr, f, y, ptr, styles, k);
 }
 
 static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, bool speed, double W,
@@ -607,8 +607,8 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	else if (L.force)
 		force_legend(cr, f, 5);
 	else
-		vr_figure_series_legend(cr, f, r, L.idx, L.k, 5);
-	double top = 16, foot = vr_figure_footnote_room(cr, f, W, note);
+		vr_figkit_series_legend(cr, f, r, L.idx, L.k, 5);
+	double top = 16, foot = vr_figkit_footnote_room(cr, f, W, note);
 	double hmag = speed ? H - top - foot : (H - foot - 6 - top) * 0.62;
 	struct vr_axes a = {.xlog = L.xlog, .ylog = true};
 	vr_plot_axes(cr, f, 0, top, W, hmag, x[0], x[np - 1], lo, hi, true, 1, 1, true, true, speed ? L.xtitle : NULL,
@@ -621,7 +621,7 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	log_series(cr, &a, L.sw, L.at, L.style, L.k, L.ref, L.ref_pow, x, y, L.line_w);
 	if (!speed)
 		phase_panel(cr, f, &L, x, y, top + hmag + 8, W, H - foot - (top + hmag + 8), xop);
-	vr_figure_footnote(cr, f, W, H, note);
+	vr_figkit_footnote(cr, f, W, H, note);
 done:
 	free(x);
 	free(y);

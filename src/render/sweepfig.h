@@ -6,7 +6,7 @@
 #ifndef VR_SWEEPFIG_H
 #define VR_SWEEPFIG_H
 
-#include "figures.h"
+#include "figkit.h"
 
 bool vr_sweepfig_has_frf(const struct vr_results *r);
 bool vr_sweepfig_has_speed(const struct vr_results *r);

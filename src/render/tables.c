@@ -1,4 +1,5 @@
 /* tables — the table registry and its builders; see tables.h. */
+#include "analyse.h"
 #include "tables.h"
 
 #include <math.h>
@@ -465,7 +466,7 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 		size_t j = order[i];
 		char nm[400];
 		amp[i] = h->amp[j];
-		vr_figure_dof_name(r, j, nm, sizeof nm);
+		vr_figkit_dof_name(r, j, nm, sizeof nm);
 		CELL(t, i + 1, 0) = vr_doc_str(
 			a, "%zu", i + 1 - (i && vr_case_kind(r->c, j) == VR_ROTATION ? first_rot(r, order, rows) : 0));
 		CELL(t, i + 1, 1) = vr_doc_str(a, "%s", nm);
@@ -579,7 +580,7 @@ static struct vr_table *tb_free_vibration(struct vr_arena *a, const struct vr_re
 	for (size_t i = 0; i < rows; i++) {
 		size_t j = order[i];
 		char nm[400];
-		vr_figure_dof_name(r, j, nm, sizeof nm);
+		vr_figkit_dof_name(r, j, nm, sizeof nm);
 		x0[i] = c->x0 ? c->x0[j] : 0;
 		v0[i] = c->v0 ? c->v0[j] : 0;
 		pk[i] = tr->peak[j];
@@ -631,7 +632,7 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 	for (size_t i = 0; i < rows; i++) {
 		size_t j = order[i];
 		char nm[400];
-		vr_figure_dof_name(r, j, nm, sizeof nm);
+		vr_figkit_dof_name(r, j, nm, sizeof nm);
 		steady[i] = r->peak ? r->peak[j] : h->amp[j];
 		peak[i] = tr->peak[j];
 		CELL(t, i + 1, 0) = vr_doc_str(a, "%s", nm);

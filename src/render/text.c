@@ -291,7 +291,7 @@ static char *forced_summary(struct vr_arena *a, const struct vr_results *r)
 	char amp[64], name[400];
 	size_t big = vr_results_largest(r);
 	vr_words_length(r, big, amp, sizeof amp, r->peak ? r->peak[big] : h->amp[big]);
-	vr_figure_dof_name(r, big, name, sizeof name);
+	vr_figkit_dof_name(r, big, name, sizeof name);
 	return vr_doc_str(a,
 			  "<b>Summary.</b> The lowest natural frequency is %s. Driven at %s, the nearest mode lies "
 			  "%s %% of that speed %s it (mode %zu, %s Hz)%s; the largest steady vibration is %s "
@@ -349,8 +349,8 @@ static void free_conclusion(struct vr_doc *d, const struct vr_results *r, const 
 	}
 	char pk[64], nb[400], ns[400];
 	vr_words_length(r, big, pk, sizeof pk, tr->peak[big]);
-	vr_figure_dof_name(r, big, nb, sizeof nb);
-	vr_figure_dof_name(r, slow, ns, sizeof ns);
+	vr_figkit_dof_name(r, big, nb, sizeof nb);
+	vr_figkit_dof_name(r, slow, ns, sizeof ns);
 	bool done = tr->settle[slow] < tr->duration * 0.999;
 	vr_doc_text(d,
 		    vr_doc_str(&d->a, "• From the initial state the largest peak is %s at %s; %s.", pk, nb,
@@ -370,7 +370,7 @@ static void modal_conclusions(struct vr_doc *d, const struct vr_results *r, cons
 	char *s = "• ";
 	for (size_t k = m->rigid, said = 0; k < m->count && said < 3; k++, said++) {
 		char name[400];
-		vr_figure_dof_name(r, dominant(m, k), name, sizeof name);
+		vr_figkit_dof_name(r, dominant(m, k), name, sizeof name);
 		s = vr_doc_str(a, "%s%sode %zu at %s Hz moves %s most", s, said ? "; m" : "M", k + 1,
 			       vr_doc_num(a, m->omega[k] / (2 * M_PI), 5), name);
 	}
@@ -420,12 +420,12 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 	size_t order[3], top = vr_response_largest(h, 3, order), nm = m->count;
 	char a0[64], buf[2000], name[400];
 	vr_words_length(r, order[0], a0, sizeof a0, h->amp[order[0]]);
-	vr_figure_dof_name(r, order[0], name, sizeof name);
+	vr_figkit_dof_name(r, order[0], name, sizeof name);
 	int o = snprintf(buf, sizeof buf, "• The largest vibration is at %s: %s (0-to-peak)", name, a0);
 	for (size_t i = 1; i < top; i++) {
 		char ai[64], ni[400];
 		vr_words_length(r, order[i], ai, sizeof ai, h->amp[order[i]]);
-		vr_figure_dof_name(r, order[i], ni, sizeof ni);
+		vr_figkit_dof_name(r, order[i], ni, sizeof ni);
 		o += snprintf(
 			buf + o, sizeof buf - (size_t)o, "%s %s (%s, %s of the largest)",
 			i == 1 ? "; next come" : " and", ni, ai,
