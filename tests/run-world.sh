@@ -107,10 +107,13 @@ cp "$long" "$tmp/long3.yaml"
 "$prog" -q -j 2 -f json,csv -o "$tmp/o10" "$long" "$tmp/long3.yaml" "$case" "$root/cases/quarter-car.yaml" \
 	2>"$tmp/err" &
 pid=$!
-sleep 1
-victim=
-for c in $(kids_of $pid); do
-	ls -l "/proc/$c/fd" 2>/dev/null | grep -q "$tmp/o10/long3" && victim=$c
+victim= # the worker writing long3's folder, looked for until it is found (a loaded machine is slow to start it)
+for t in $(seq 100); do
+	for c in $(kids_of $pid); do
+		ls -l "/proc/$c/fd" 2>/dev/null | grep -q "$tmp/o10/long3" && victim=$c
+	done
+	[ -n "$victim" ] && break
+	sleep 0.1
 done
 [ -n "$victim" ] && kill -KILL "$victim"
 wait $pid
