@@ -547,11 +547,14 @@ static enum vr_status state_run(size_t n, const double *M, const double *K, cons
 	struct exps x = {.n = N + no};
 	x.rate = calloc(3 * x.n, sizeof *x.rate);
 	double *xb = malloc(2 * n * sizeof *xb);
+	double complex *E = malloc(N * VR_BLOCK * sizeof *E), *XB = malloc(n * VR_BLOCK * sizeof *XB),
+		       *eo = malloc((no ? no : 1) * VR_BLOCK * sizeof *eo);
 	lapack_int *ipiv = malloc(N * sizeof *ipiv);
 	bool ok = false;
 	*done = false;
-	enum vr_status s = V && LU && c && x.rate && xb && ipiv ? state_modes(n, M, K, Ct, V, x.rate, &ok, d)
-								: vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	enum vr_status s = V && LU && c && x.rate && xb && E && XB && eo && ipiv
+				   ? state_modes(n, M, K, Ct, V, x.rate, &ok, d)
+				   : vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	double anorm = 0, rcond = 0;
 	for (size_t j = 0; !s && ok && j < N; j++) { /* the 1-norm, for the condition estimate */
 		double col = 0;
@@ -586,21 +589,33 @@ static enum vr_status state_run(size_t n, const double *M, const double *K, cons
 	double h = samples > 1 ? tr->duration / (double)(samples - 1) : 0;
 	for (size_t j = 0; j < x.n; j++)
 		x.step[j] = cexp(x.rate[j] * h);
-	for (size_t k = 0; !s && k < samples; k++) {
-		double t = tr->duration * (double)k / (double)(samples - 1);
-		exps_advance(&x, k, t);
-		for (size_t i = 0; i < n; i++) {
-			double complex v = 0;
+	/* VR_BLOCK samples at a time: E holds c_r e^{lambda_r t} of each, and
+	 * one complex product with V's displacement rows forms their free
+	 * motion (a row at a time, it was 2n complex products per DOF) */
+	for (size_t k0 = 0; !s && k0 < samples; k0 += VR_BLOCK) {
+		size_t b = samples - k0 < VR_BLOCK ? samples - k0 : VR_BLOCK;
+		for (size_t q = 0; q < b; q++) {
+			double t = tr->duration * (double)(k0 + q) / (double)(samples - 1);
+			exps_advance(&x, k0 + q, t);
 			for (size_t r = 0; r < N; r++)
-				v += V[r * N + i] * c[r] * x.now[r];
-			double xi = creal(v);
-			for (size_t o = 0; o < no; o++) {
-				const struct vr_harmonic *hh = o ? dr->hs[o - 1] : dr->h;
-				xi += cimag(CMPLX(hh->re[i], hh->im[i]) * x.now[N + o]);
-			}
-			xb[i] = xi;
+				E[q * N + r] = c[r] * x.now[r];
+			for (size_t o = 0; o < no; o++)
+				eo[q * (no ? no : 1) + o] = x.now[N + o];
 		}
-		s = sample(tr, dr, k, xb, xb + n, rows, d);
+		const double complex one = 1, zero = 0;
+		cblas_zgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)b, (int)N, &one, V, (int)N, E,
+			    (int)N, &zero, XB, (int)n);
+		for (size_t q = 0; !s && q < b; q++) {
+			for (size_t i = 0; i < n; i++) {
+				double xi = creal(XB[q * n + i]);
+				for (size_t o = 0; o < no; o++) {
+					const struct vr_harmonic *hh = o ? dr->hs[o - 1] : dr->h;
+					xi += cimag(CMPLX(hh->re[i], hh->im[i]) * eo[q * no + o]);
+				}
+				xb[i] = xi;
+			}
+			s = sample(tr, dr, k0 + q, xb, xb + n, rows, d);
+		}
 	}
 	*done = !s;
 out:
@@ -609,6 +624,9 @@ out:
 	free(c);
 	free(x.rate);
 	free(xb);
+	free(E);
+	free(XB);
+	free(eo);
 	free(ipiv);
 	return s;
 }
