@@ -92,19 +92,6 @@ struct stream {
 	double *buf;	 /* 2n: one row so scaled */
 };
 
-/* n amplitudes and lags at w, in place, as velocity (p = 1) or acceleration
- * (p = 2): each amplitude times w^p, each lag p quarter periods less
- * (velocity leads displacement). */
-static void to_power(double w, size_t p, double *amp, double *lag, size_t n)
-{
-	double k = pow(w, (double)p);
-	for (size_t j = 0; j < n; j++) {
-		amp[j] *= k;
-		if (lag)
-			lag[j] = vr_wrap_pi(lag[j] - (double)p * M_PI / 2);
-	}
-}
-
 /* A streamed sweep row so converted on its way to the CSV. */
 static enum vr_status power_row(void *ctx, double w, const double *v, const double *lag, struct vr_diag *d)
 {
@@ -113,7 +100,7 @@ static enum vr_status power_row(void *ctx, double w, const double *v, const doub
 	memcpy(amp, v, st->n * sizeof *amp);
 	if (lg)
 		memcpy(lg, lag, st->n * sizeof *lg);
-	to_power(w, st->power, amp, lg, st->n);
+	vr_sweep_to_power(w, st->power, amp, lg, st->n);
 	return vr_csv_row(st->er, w, amp, lg, d);
 }
 
@@ -122,7 +109,7 @@ static void power_sweep(struct vr_sweep *sw, size_t power)
 {
 	sw->power = power;
 	for (size_t p = 0; power && p < sw->npts; p++)
-		to_power(sw->omega[p], power, sw->amp + p * sw->nkeep, sw->phase + p * sw->nkeep, sw->nkeep);
+		vr_sweep_to_power(sw->omega[p], power, sw->amp + p * sw->nkeep, sw->phase + p * sw->nkeep, sw->nkeep);
 }
 
 /* A CSV of rows rows streamed as an analysis runs: refused first when it

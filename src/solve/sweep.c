@@ -560,11 +560,12 @@ static enum vr_status transfer_row(void *ctx, double w, const double *amp, const
 {
 	struct transfer_row *tr = ctx;
 	struct vr_transfer *t = tr->t;
+	size_t at = tr->p * t->nin * t->nout + tr->i * t->nout;
 	for (size_t o = 0; o < t->nout; o++) {
-		size_t at = tr->p * t->nin * t->nout + tr->i * t->nout + o;
-		t->amp[at] = amp[t->out[o]] * pow(w, (double)t->power);
-		t->lag[at] = vr_wrap_pi(lag[t->out[o]] - (double)t->power * M_PI / 2); /* i w leads by a quarter */
+		t->amp[at + o] = amp[t->out[o]];
+		t->lag[at + o] = lag[t->out[o]];
 	}
+	vr_sweep_to_power(w, t->power, t->amp + at, t->lag + at, t->nout);
 	tr->p++;
 	return VR_OK;
 }
@@ -609,4 +610,17 @@ done:
 	vr_transfer_free(t);
 	free(unit);
 	return s;
+}
+
+/* n amplitudes and lags at w, in place, as velocity (p = 1) or acceleration
+ * (p = 2): each amplitude times w^p, each lag p quarter periods less
+ * (velocity leads displacement). */
+void vr_sweep_to_power(double w, size_t p, double *amp, double *lag, size_t n)
+{
+	double k = pow(w, (double)p);
+	for (size_t j = 0; j < n; j++) {
+		amp[j] *= k;
+		if (lag)
+			lag[j] = vr_wrap_pi(lag[j] - (double)p * M_PI / 2);
+	}
 }

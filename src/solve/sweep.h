@@ -106,6 +106,11 @@ enum vr_status vr_sweep_run(size_t n, const double *M, const double *K, const do
 			    struct vr_sweep **out, struct vr_diag *d);
 void vr_sweep_free(struct vr_sweep *s);
 
+/* n amplitudes and lags at w, in place, as velocity (p = 1) or
+ * acceleration (p = 2): each amplitude times w^p, each lag p quarter
+ * periods less (velocity leads displacement); lag may be NULL. */
+void vr_sweep_to_power(double w, size_t p, double *amp, double *lag, size_t n);
+
 /* Frequency response functions H_kj(w) = X_k / F_j: a unit force at each
  * input j alone, read at each output k, over a sweep's frequencies, as
  * displacement (receptance), velocity (mobility, i w H) or acceleration
