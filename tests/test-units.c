@@ -167,8 +167,27 @@ done:
 	vr_run_free(b);
 }
 
+/* A unit written into a buffer too small for it ends at a whole
+ * character: N·m ("·" is two bytes) into 3 bytes is "N", never "N" and
+ * the first byte of "·" (which is no UTF-8, and Pango drops the text
+ * around it); into 4 it is "N·". */
+static void test_unit_cut(void)
+{
+	struct vr_units_shown u;
+	vr_units_shown_si(&u);
+	char buf[3], buf4[4];
+	vr_units_pick(&u, VR_DIM_TORQUE, 1, buf, sizeof buf);
+	CHECK(!strcmp(buf, "N"), "N·m cut at a whole character ('%s')", buf);
+	vr_units_pick(&u, VR_DIM_TORQUE, 1, buf4, sizeof buf4);
+	CHECK(!strcmp(buf4, "N·"), "N·m cut after a whole character ('%s')", buf4);
+	char wide[VR_UNIT_NAME + 8];
+	vr_units_pick(&u, VR_DIM_TORQUE, 1, wide, sizeof wide);
+	CHECK(!strcmp(wide, "N·m"), "N·m whole where it fits ('%s')", wide);
+}
+
 int main(void)
 {
+	test_unit_cut();
 	test_conversions();
 	test_kip_inch();
 	test_torsional_shaft();

@@ -114,14 +114,10 @@ void vr_units_shown_si(struct vr_units_shown *u)
  * drops the text around it). */
 static void whole_utf8(char *s)
 {
-	size_t n = strlen(s), i = n;
+	size_t i = strlen(s);
 	while (i > 0 && ((unsigned char)s[i - 1] & 0xc0) == 0x80)
-		i--; /* back over continuation bytes to the last lead byte */
-	if (i == 0)
-		return;
-	unsigned char lead = (unsigned char)s[i - 1];
-	size_t want = lead < 0x80 ? 1 : lead >= 0xf0 ? 4 : lead >= 0xe0 ? 3 : lead >= 0xc0 ? 2 : 1;
-	if (n - (i - 1) < want)
+		i--;				     /* back over continuation bytes to the last lead byte */
+	if (i > 0 && !vr_format_utf8_len(s + i - 1)) /* its character is cut short */
 		s[i - 1] = 0;
 }
 
