@@ -3,7 +3,10 @@
 #ifndef VR_TEST_PIPELINE_H
 #define VR_TEST_PIPELINE_H
 
+#include <string.h>
+
 #include "analyse.h"
+#include "check.h"
 
 struct pipeline {
 	struct vr_run *run;
@@ -39,6 +42,19 @@ static inline enum vr_status pipeline_run(const char *path, struct pipeline *p, 
 static inline void pipeline_free(struct pipeline *p)
 {
 	vr_run_free(p->run);
+}
+
+/* A case given as text (name for its diagnostics), analysed as a run
+ * would; plan: the VR_NEED_* analyses a template would add.  A failure is
+ * a failed check, and NULL. */
+static inline struct vr_run *pipeline_text(const char *name, const char *y, unsigned plan)
+{
+	struct vr_analyse_opts o = {.plan = plan};
+	struct vr_run *run = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_analyse(name, (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s: %s", name, d.msg);
+	vr_diag_free(&d);
+	return run;
 }
 
 #endif

@@ -1,8 +1,8 @@
 #!/bin/sh
 # The front door and the documents: README.md stays a front door (at most
 # 200 lines) whose example case is a valid case, every document it links
-# exists, and no document or source tells the project's own history (its
-# sessions and issue numbers: that is the commit log's).
+# exists, and no document or source tells how the project was made (that
+# belongs to the commit log).
 # usage: run-docs.sh VIBREPORT ROOT
 prog=$1
 root=$2

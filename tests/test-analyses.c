@@ -10,23 +10,13 @@
 #include <string.h>
 
 #include "check.h"
+#include "pipeline.h"
 #include "refsolve.h"
 #include "measures.h"
 #include "modal.h"
 #include "analyse.h"
 #include "results.h"
 #include "sweep.h"
-
-/* A case given as text, analysed as a run would (plan: what a template shows). */
-static struct vr_run *analyse_text(const char *name, const char *y, unsigned plan)
-{
-	struct vr_analyse_opts o = {.plan = plan};
-	struct vr_run *run = NULL;
-	struct vr_diag d = {0};
-	CHECK(vr_analyse(name, (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s: %s", name, d.msg);
-	vr_diag_free(&d);
-	return run;
-}
 
 static double *vec(size_t n)
 {
@@ -513,7 +503,7 @@ static void test_transmissibility_kinds(void)
 	double complex ft = 0;
 	for (int i = 0; i < 2; i++)
 		ft += CMPLX(k[i], w * cd[i]) * (x + a[i] * th);
-	struct vr_run *run = analyse_text("body.yaml", body, 0);
+	struct vr_run *run = pipeline_text("body.yaml", body, 0);
 	const struct vr_elements *el = run ? run->r.elements : NULL;
 	CHECK(el && el->why == VR_TR_DEFINED && el->kind == VR_TRANSLATION, "a force at a lever: defined");
 	if (el)
@@ -533,7 +523,7 @@ static void test_transmissibility_kinds(void)
 	};
 	const enum vr_tr_why want[] = {VR_TR_PHASES, VR_TR_KINDS};
 	for (size_t i = 0; i < 2; i++) {
-		run = analyse_text("none.yaml", none[i], 0);
+		run = pipeline_text("none.yaml", none[i], 0);
 		el = run ? run->r.elements : NULL;
 		CHECK(el && el->why == want[i] && isnan(el->ratio), "case %zu: no transmissibility (%d)", i,
 		      el ? (int)el->why : -1);
@@ -557,7 +547,7 @@ static void test_base_relative_damping(void)
 				  "springs: [{name: mount, between: [m, ground], stiffness: 1600}]\n"
 				  "damping: {ratio: 0.1}\n"
 				  "excitation: {frequency_hz: 10, base: [{springs: [mount], displacement: 0.001}]}\n";
-	struct vr_run *run = analyse_text("iso.yaml", iso, 0);
+	struct vr_run *run = pipeline_text("iso.yaml", iso, 0);
 	double z = 0.1, r = 2 * M_PI * 10 / 40, q = 2 * z * r;
 	if (run) {
 		CHECK_CLOSE(run->h->amp[0] / 1e-3, sqrt((1 + q * q) / ((1 - r * r) * (1 - r * r) + q * q)), 1e-12, 0,
@@ -578,7 +568,7 @@ static void test_base_relative_damping(void)
 		"  {between: [f4, f5], stiffness: 1.2e7}]\n"
 		"damping: {rayleigh: {alpha: 0.45, beta: 0.0021}}\n"
 		"excitation: {frequency_hz: 2.3, base: [{springs: [s1], acceleration: 1.5}]}\n";
-	run = analyse_text("bldg.yaml", bldg, 0);
+	run = pipeline_text("bldg.yaml", bldg, 0);
 	double m[5] = {2e4, 2e4, 2e4, 2e4, 1.5e4}, k[5] = {3e7, 2.6e7, 2.2e7, 1.8e7, 1.2e7}, w = 2 * M_PI * 2.3;
 	double complex A[25] = {0}, b[5];
 	for (size_t i = 0; i < 5; i++) {
@@ -616,7 +606,7 @@ static void test_critical_peaks(void)
 		"damping: {ratio: 0.15}\n"
 		"excitation: {speed_rpm: 1200, forces: [{at: a, amplitude: 1}]}\n"
 		"analysis: {speed_sweep: {from_rpm: 100, to_rpm: 1500, points: 1401}}\n";
-	struct vr_run *run = analyse_text("close.yaml", y, 0);
+	struct vr_run *run = pipeline_text("close.yaml", y, 0);
 	const struct vr_criticals *cs = run ? run->r.critical : NULL;
 	CHECK(cs && cs->count == 2, "two critical speeds");
 	if (cs && cs->count == 2) {
@@ -774,7 +764,7 @@ static void test_absorbers(void)
 				"damping: {ratio: 0.02}\n"
 				"excitation: {omega: 40, forces: [{at: a, amplitude: 100}]}\n"
 				"analysis: {measures: {}}\n";
-	struct vr_run *run = analyse_text("two.yaml", y, 0);
+	struct vr_run *run = pipeline_text("two.yaml", y, 0);
 	const struct vr_measures *ms = run ? run->measures : NULL;
 	CHECK(ms && ms->target == 0, "the forced mass is the target");
 	if (ms) {
@@ -806,7 +796,7 @@ static void test_absorbers(void)
 				"stiffness: 9.5e3, damping: 8}]\n"
 				"excitation: {omega: 98, forces: [{at: machine, amplitude: 100}]}\n"
 				"analysis: {measures: {}}\n";
-	run = analyse_text("tva.yaml", z, 0);
+	run = pipeline_text("tva.yaml", z, 0);
 	CHECK(run && run->measures && run->h->largest == 1 && run->measures->target == 0,
 	      "the absorber moves most, the machine is the target");
 	vr_run_free(run);
@@ -825,7 +815,7 @@ static void test_free_pair_slow(void)
 				"masses: [{name: a, mass: 0.001}, {name: b, mass: 0.001}]\n"
 				"springs: [{between: [a, b], stiffness: 1e12, damping: 1}]\n"
 				"excitation: {omega: 0.001, forces: [{at: a, amplitude: 1}]}\n";
-	struct vr_run *run = analyse_text("pair.yaml", y, 0);
+	struct vr_run *run = pipeline_text("pair.yaml", y, 0);
 	CHECK(run != NULL, "the pair runs");
 	for (size_t j = 0; run && j < 2; j++) {
 		CHECK_CLOSE(run->h->amp[j], 1 / (2 * 0.001 * 1e-6), 1e-9, 0, "rigid-body amplitude F / (2 m w^2)");
@@ -863,7 +853,7 @@ static void test_quarter_car(void)
 			 "excitation: {frequency_hz: 1.5, base: %s}\n"
 			 "analysis: {frequency_response: {from: 0.2, to: 30, points: 40}}\n",
 			 ms, mu, ks, cs, kt, base);
-		struct vr_run *run = analyse_text("quarter-car.yaml", y, 0);
+		struct vr_run *run = pipeline_text("quarter-car.yaml", y, 0);
 		if (!run)
 			continue;
 		double worst = 0;
@@ -909,7 +899,7 @@ static void test_half_car(void)
 		 m, J, k1 + k2, -k1 * l1 + k2 * l2, -k1 * l1 + k2 * l2, k1 * l1 * l1 + k2 * l2 * l2, c1 + c2,
 		 -c1 * l1 + c2 * l2, -c1 * l1 + c2 * l2, c1 * l1 * l1 + c2 * l2 * l2, k1, -k1 * l1, c1, -c1 * l1, k2,
 		 k2 * l2, c2, c2 * l2);
-	struct vr_run *run = analyse_text("half-car.yaml", y, 0);
+	struct vr_run *run = pipeline_text("half-car.yaml", y, 0);
 	if (!run)
 		return;
 	double complex Z[4] = {k1 + k2 - w * w * m + CMPLX(0, w * (c1 + c2)),
@@ -941,7 +931,7 @@ static void test_rayleigh(void)
 	char y[800];
 	const double al = 0.8, be = 2e-4, M[3] = {2, 1, 3};
 	snprintf(y, sizeof y, "%sdamping: {rayleigh: {alpha: %g, beta: %g}}\n", model, al, be);
-	struct vr_run *run = analyse_text("rayleigh.yaml", y, 0);
+	struct vr_run *run = pipeline_text("rayleigh.yaml", y, 0);
 	if (run) {
 		const struct vr_modal *m = run->modes;
 		for (size_t k = 0; k < 3; k++)
@@ -960,7 +950,7 @@ static void test_rayleigh(void)
 		vr_run_free(run);
 	}
 	snprintf(y, sizeof y, "%sdamping: {rayleigh: {modes: [3, 1], ratios: [0.05, 0.02]}}\n", model);
-	if (!(run = analyse_text("rayleigh-fit.yaml", y, 0)))
+	if (!(run = pipeline_text("rayleigh-fit.yaml", y, 0)))
 		return;
 	CHECK_CLOSE(run->c->zeta[0], 0.02, 1e-13, 0, "fitted Rayleigh meets mode 1's ratio");
 	CHECK_CLOSE(run->c->zeta[2], 0.05, 1e-13, 0, "fitted Rayleigh meets mode 3's ratio");
@@ -980,7 +970,7 @@ static void test_free_one_dof(void)
 		"800}]\ndamping: {ratio: 0.05}\n"
 		"analysis: {transient: {duration: 2, samples: 2001, initial: {displacement: {m: 0.01}, "
 		"velocity: {m: -0.5}}}}\n";
-	struct vr_run *run = analyse_text("free.yaml", y, 0);
+	struct vr_run *run = pipeline_text("free.yaml", y, 0);
 	if (!run || !run->transient) {
 		CHECK(false, "a free vibration without excitation");
 		vr_run_free(run);
@@ -1057,7 +1047,7 @@ static void test_amplification_factor(void)
 		"stiffness: 10000}]\ndamping: {ratio: 0.02}\n"
 		"excitation: {speed_rpm: 1750, forces: [{at: m, amplitude: 1}]}\n"
 		"analysis: {speed_sweep: {from_rpm: 500, to_rpm: 1500, points: 20001, margin: 0.15}}\n";
-	struct vr_run *run = analyse_text("af.yaml", y, 0);
+	struct vr_run *run = pipeline_text("af.yaml", y, 0);
 	if (!run || !run->critical || run->critical->count != 1) {
 		CHECK(false, "one critical speed");
 		vr_run_free(run);
@@ -1088,7 +1078,7 @@ static void test_study(void)
 		"m2], stiffness: 2.0e6}]\ndamping: {ratio: 0.03}\n"
 		"excitation: {frequency_hz: 6, forces: [{at: m2, amplitude: 1000}]}\n"
 		"study: {parameter: springs.k1.stiffness, values: [1.0e6, 2.5e6, 8.0e6], track: [m1, m2]}\n";
-	struct vr_run *run = analyse_text("study.yaml", y, 0);
+	struct vr_run *run = pipeline_text("study.yaml", y, 0);
 	const struct vr_study_result *sr = run ? run->study : NULL;
 	CHECK(sr && sr->n == 3 && sr->nf == 2 && sr->ntrack == 2, "a study of three values, two modes, two masses");
 	for (size_t i = 0; sr && i < sr->n; i++) {
@@ -1128,7 +1118,7 @@ static void three_runs(const char *model, struct vr_run *run[3])
 	for (int i = 0; i < 3; i++) {
 		char y[1200];
 		snprintf(y, sizeof y, "%sexcitation: %s\n", model, exc[i]);
-		run[i] = analyse_text(name[i], y, 0);
+		run[i] = pipeline_text(name[i], y, 0);
 	}
 }
 
@@ -1257,7 +1247,7 @@ static void test_transmitted_force(void)
 				"stiffness: 1.0e5, damping: 400}]\nexcitation: {frequency_hz: 10, forces: [{at: m, "
 				"amplitude: 200}]}\nanalysis: {frequency_response: {from: 0.5, to: 50, points: 60, "
 				"quantity: transmitted_force}}\n";
-	struct vr_run *run = analyse_text("isolator.yaml", y, 0);
+	struct vr_run *run = pipeline_text("isolator.yaml", y, 0);
 	const struct vr_sweep *sw = run ? run->frf : NULL;
 	CHECK(sw && sw->tf_amp && sw->power == VR_FRF_TRANSMITTED, "a frequency response of the floor force");
 	double wn = sqrt(1000.0), z = 400 / (2 * sqrt(1e5 * 100)), worst = 0;

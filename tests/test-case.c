@@ -13,6 +13,7 @@
 #include "caseschema.h"
 #include "schema.h"
 #include "check.h"
+#include "pipeline.h"
 #include "csv.h"
 #include "export.h"
 #include "modal.h"
@@ -380,17 +381,14 @@ static void test_kinds(const char *root)
 				"  {between: [{body: b, offset: 0.5}, ground], stiffness: 1e4}]\n"
 				"damping: {ratio: 0.05}\n"
 				"excitation: {omega: 10, forces: [{at: b, amplitude: 1, offset: 0.4}]}\n";
-	struct vr_analyse_opts o = {0};
-	struct vr_run *run = NULL;
+	struct vr_run *run = pipeline_text("body.yaml", y, 0);
 	struct vr_diag d = {0};
-	CHECK(vr_analyse("body.yaml", (const unsigned char *)y, strlen(y), &o, &run, &d) == VR_OK, "%s", d.msg);
 	if (run) {
 		CHECK(run->h->amp[1] > run->h->amp[0], "the pitch's radians outnumber the bounce's metres (%g, %g)",
 		      run->h->amp[1], run->h->amp[0]);
 		CHECK(vr_results_largest(&run->r) == 0, "the largest vibration is a translation's");
 	}
 	vr_run_free(run);
-	vr_diag_free(&d);
 	char path[1024];
 	snprintf(path, sizeof path, "%s/cases/torsional-shaft.yaml", root);
 	struct vr_case *c = NULL;
