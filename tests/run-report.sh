@@ -73,15 +73,20 @@ done
 # determinism: same inputs, same bytes; SOURCE_DATE_EPOCH is honoured
 "$prog" -q -f pdf,svg,png -o "$tmp/d1" "$root/cases/lathe-paper.yaml"
 "$prog" -q -f pdf,svg,png -o "$tmp/d2" "$root/cases/lathe-paper.yaml"
-# every file: Cairo numbers an SVG's page by a process-wide counter, which
-# a figure thread that made its own surfaces left to the threads' timing
+# every file: Cairo names an SVG's page group by its process-wide count of
+# surfaces ("surface12"), which the SVGs' surfaces, made in order before any
+# thread starts, make the same every run
 for f in $(cd "$tmp/d1" && find . -type f | sort); do
 	cmp -s "$tmp/d1/$f" "$tmp/d2/$f" && ok || bad "not deterministic: $f"
 done
 [ "$(cd "$tmp/d1" && find . -type f | wc -l)" -ge 17 ] && ok || bad "fewer than the PDF and 8 figures twice"
-# and a figure's file is the same drawn alone as beside the others
+# and a figure's file is the same drawn alone as beside the others, but
+# for that count (Cairo's bytes are written as Cairo writes them)
 "$prog" -q -f svg --figures modes -o "$tmp/d4" "$root/cases/lathe-paper.yaml"
-cmp -s "$tmp/d1/figures/modes.svg" "$tmp/d4/figures/modes.svg" && ok || bad "modes.svg differs drawn alone"
+sed 's/id="surface[0-9]*"/id="surface"/' "$tmp/d1/figures/modes.svg" >"$tmp/d1-modes.svg"
+sed 's/id="surface[0-9]*"/id="surface"/' "$tmp/d4/figures/modes.svg" >"$tmp/d4-modes.svg"
+cmp -s "$tmp/d1-modes.svg" "$tmp/d4-modes.svg" && ok || bad "modes.svg differs drawn alone"
+[ "$(grep -c 'id="surface' "$tmp/d4/figures/modes.svg")" = 1 ] && ok || bad "modes.svg: not one page group"
 SOURCE_DATE_EPOCH=1700000000 "$prog" -q -f pdf -o "$tmp/d3" "$root/cases/lathe-paper.yaml"
 pdfinfo "$tmp/d3/report.pdf" | grep -q "CreationDate:.*2023" && ok || bad "SOURCE_DATE_EPOCH not used"
 pdftotext "$tmp/d3/report.pdf" - | grep -q "2023-11-14" && ok || bad "provenance date missing"

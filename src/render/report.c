@@ -453,70 +453,17 @@ struct figjob {
 	const struct vr_figure *fig;
 	bool png;
 	FILE *f;
-	int frac;	    /* SVG: digits after the point of the number being written (-1: none) */
-	unsigned char prev; /* SVG: the last byte written */
-	/* SVG: Cairo's "surface<N>" ids, N counted across the process, renumbered
-	 * 1, 2, ... in the file: how much of "surface" was just read, the
-	 * number after it so far, and the numbers seen */
-	unsigned char sidm;
-	bool sidd;
-	unsigned long sid, sids[8];
-	size_t nsids;
+	cairo_surface_t *surf; /* an SVG's, made before the threads start */
 	char rel[128];
 	double w, h, m, sc;
 	struct vr_diag d;
 	enum vr_status s;
 };
 
-/* The file's own number for Cairo's surface id j->sid, written at buf. */
-static size_t svg_surface_id(struct figjob *j, unsigned char *buf)
-{
-	size_t k = 0;
-	while (k < j->nsids && j->sids[k] != j->sid)
-		k++;
-	if (k == j->nsids && k < sizeof j->sids / sizeof j->sids[0])
-		j->sids[j->nsids++] = j->sid;
-	int len = snprintf((char *)buf, 24, "%lu", k < j->nsids ? (unsigned long)k + 1 : j->sid);
-	j->prev = buf[len - 1];
-	j->sid = 0;
-	j->sidd = false;
-	return (size_t)len;
-}
-
-/* An SVG as cairo writes it, each number cut to two decimals: cairo
- * prints six (38.476562), where 0.01 pt is 3.5 um on paper; a third of a
- * figure's bytes.  The digits of a fraction are counted across the calls
- * (a number may straddle two); base64 has no '.', so embedded images pass
- * untouched.  Its surface ids are renumbered as the file's own. */
 static cairo_status_t svg_write_fn(void *closure, const unsigned char *data, unsigned int len)
 {
 	struct figjob *j = closure;
-	unsigned char buf[4096];
-	size_t n = 0;
-	for (unsigned int i = 0; i < len; i++) {
-		unsigned char ch = data[i];
-		bool digit = ch >= '0' && ch <= '9';
-		if (j->sidm == 7 && digit) { /* a surface's number: held back */
-			j->sid = j->sid * 10 + (unsigned long)(ch - '0');
-			j->sidd = true;
-			continue;
-		}
-		if (j->sidm == 7 && j->sidd)
-			n += svg_surface_id(j, buf + n);
-		/* no 's' inside "surface": a mismatch can only start it anew */
-		j->sidm = ch == (unsigned char)"surface"[j->sidm % 7] ? (unsigned char)(j->sidm % 7 + 1) : ch == 's';
-		if (j->frac >= 0 && digit && j->frac++ >= 2)
-			continue;
-		if (!digit)
-			j->frac = ch == '.' && j->prev >= '0' && j->prev <= '9' ? 0 : -1;
-		buf[n++] = j->prev = ch;
-		if (n > sizeof buf - 32) { /* room for a surface number and a byte */
-			if (fwrite(buf, 1, n, j->f) != n)
-				return CAIRO_STATUS_WRITE_ERROR;
-			n = 0;
-		}
-	}
-	return fwrite(buf, 1, n, j->f) == n ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+	return fwrite(data, 1, len, j->f) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
 }
 
 /* The work beside the PDF: the side work first (job 0, the exports: for a
@@ -534,16 +481,19 @@ struct figwork {
 	struct vr_diag sd;   /* and said */
 };
 
-/* The figure's size and surface, on the thread that draws it: its height
- * is measured with that thread's fonts while the PDF's thread goes on (the
- * SVG's surface numbers, which Cairo counts across the process, are made
- * the file's own by svg_write_fn). */
-static cairo_surface_t *figure_surface(struct figjob *j, const struct figwork *w, cairo_t *measure)
+/* The figure's size and surface.  Cairo numbers every surface it makes
+ * across the process and an SVG names its page group by that number
+ * ("surface12"), so the SVGs' surfaces are made on the main thread, in the
+ * registry's order, before any other thread makes one: the same case gives
+ * the same bytes.  An image is made by the thread that draws it (its
+ * pixels are only held while it is drawn). */
+static cairo_surface_t *figure_surface(struct figjob *j, const struct vr_template *t, const struct vr_results *r,
+				       const struct vr_report_opts *o, cairo_t *measure)
 {
-	j->w = w->t->pw - w->t->ml - w->t->mr;
-	j->h = j->fig->height(measure, &w->t->fonts, w->r, j->w) + 8;
+	j->w = t->pw - t->ml - t->mr;
+	j->h = j->fig->height(measure, &t->fonts, r, j->w) + 8;
 	j->m = 8;
-	j->sc = j->png ? w->o->dpi / 72 : 1;
+	j->sc = j->png ? o->dpi / 72 : 1;
 	if (j->png)
 		return cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil((j->w + 2 * j->m) * j->sc),
 						  (int)ceil((j->h + 2 * j->m) * j->sc));
@@ -555,8 +505,9 @@ static void figure_render(struct figjob *j, const struct figwork *w, cairo_t *me
 	const struct vr_template *t = w->t;
 	const struct vr_results *r = w->r;
 	const struct vr_report_opts *o = w->o;
-	cairo_surface_t *surf = figure_surface(j, w, measure);
+	cairo_surface_t *surf = j->png ? figure_surface(j, t, r, o, measure) : j->surf;
 	cairo_t *cr = cairo_create(surf);
+	j->surf = NULL;
 	if (!j->png)
 		vr_plot_share_layouts(measure, cr); /* the tick labels and legends figures share */
 	cairo_scale(cr, j->sc, j->sc);
@@ -656,6 +607,8 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 				j->png = png;
 				if ((s = figure_open(o, j, dg)))
 					goto done;
+				if (!png)
+					j->surf = figure_surface(j, t, r, opts, cr);
 			}
 	threaded = pthread_create(&worker, NULL, figure_worker, &work) == 0;
 	if (!threaded)
@@ -683,6 +636,8 @@ done:
 		struct figjob *j = &jobs[i];
 		if (!s && j->s)
 			s = vr_fail(dg, j->s, j->d.file, j->d.line, j->d.col, "%s", j->d.msg);
+		if (j->surf) /* not drawn: an earlier error */
+			cairo_surface_destroy(j->surf);
 		if (j->f) {
 			enum vr_status s2 = vr_out_close(o, j->f, dg);
 			s = s ? s : s2;
