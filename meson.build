@@ -45,8 +45,9 @@ if static_lapack and not cc.find_library('gfortran', required: false).found()
   static_lapack = false
 endif
 if static_lapack
+  # OpenBLAS's public calls, which modal.c looks up at run time
   openblas_syms = ['openblas_get_config', 'openblas_get_num_threads', 'openblas_set_num_threads',
-    'blas_thread_shutdown_', 'blas_server_avail']
+    'openblas_get_num_procs']
   # libgfortran-12-dev gives libgfortran as an archive, which then needs
   # libquadmath's
   lapack_prog_dep = declare_dependency(dependencies: [dependency('lapacke', static: true),
@@ -95,7 +96,10 @@ subdir('src/render')
 cli_inc = include_directories('src/cli', '.')
 # fontconfig (already under Cairo and Pango): main asks it for a font before drawing
 fontconfig_dep = dependency('fontconfig')
-vibreport = executable('vibreport', 'src/cli/main.c', 'src/cli/printfext.c', include_directories: cli_inc,
+# -Dprintf_fast=true: printfext.c interposes glibc's printf for the whole
+# process (docs/performance.md says what it gains); off by default
+vibreport_src = ['src/cli/main.c'] + (get_option('printf_fast') ? ['src/cli/printfext.c'] : [])
+vibreport = executable('vibreport', vibreport_src, include_directories: cli_inc,
   dependencies: [pipeline_dep, render_dep, lapack_prog_dep, fontconfig_dep], install: true)
 # vibreport-case(5): the hand-written page with the key lists the parsers'
 # tables give (src/cli/mancase.c), so it cannot fall behind them

@@ -65,7 +65,8 @@ test('hostile-sizes', bash, suite: 'cli', env: test_env,
   args: [files('run-hostile.sh'), vibreport.full_path(), sanitized ? 'sanitized' : 'plain'],
   depends: vibreport)
 test('world', bash, suite: 'cli', env: test_env, timeout: 120,
-  args: [files('run-world.sh'), vibreport.full_path(), meson.project_source_root(), sanitized ? 'sanitized' : 'plain'],
+  args: [files('run-world.sh'), vibreport.full_path(), meson.project_source_root(), sanitized ? 'sanitized' : 'plain',
+    get_option('printf_fast') ? 'printf_fast' : 'libc_printf'],
   depends: vibreport)
 test('full-disk', sh, suite: 'cli', env: test_env,
   args: [files('run-full-disk.sh'), vibreport.full_path(), meson.project_source_root()],

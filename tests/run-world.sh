@@ -285,24 +285,34 @@ if [ "$sanitized" != sanitized ]; then
 	[ $code = 64 ] && ok || bad "ulimit -v 200000 --no-such-option: exit $code"
 fi
 
-# what src/cli/printfext.c takes over from glibc, as the dynamic linker binds it
-LD_DEBUG=bindings "$prog" --version >/dev/null 2>"$tmp/bind"
-# libquadmath's printf handlers are refused: its calls bind to the
-# executable, never to glibc, whose printf then stays on its fast path
-if ldd "$prog" 2>/dev/null | grep -q libquadmath; then
-	grep -q "libquadmath.* to [^ ]*vibreport .*register_printf_type" "$tmp/bind" &&
-		! grep -q "libquadmath.* to [^ ]*libc\.so.*register_printf" "$tmp/bind" && ok ||
-		bad "libquadmath's printf handlers reach glibc: $(grep register_printf "$tmp/bind" | head -2)"
-elif nm "$prog" 2>/dev/null | grep -q ' quadmath_snprintf$'; then
-	# linked in (-Dblas=static): the refusals are the program's own, and no
-	# call to register a handler is left for glibc
-	nm -D "$prog" | grep -q ' T register_printf_type$' && ! nm -D "$prog" | grep -q ' U register_printf' && ok ||
-		bad "the program imports glibc's register_printf_*: $(nm -D "$prog" | grep register_printf | head -2)"
+# glibc's printf and OpenBLAS: the program's own code (its libraries and
+# main) defines and calls none of their internals; with -Dprintf_fast=true,
+# src/cli/printfext.c takes glibc's __snprintf_chk and register_printf_*
+# for the process, as the dynamic linker binds them
+build_dir=$(dirname "$prog")
+own=$(find "$build_dir/src" -name 'libvr*.a'; find "$build_dir/vibreport.p" -name '*.o')
+internal='__snprintf_chk|__vsnprintf_chk|register_printf_[a-z]*|blas_thread_shutdown_|blas_server_avail'
+if [ "${4:-libc_printf}" = libc_printf ]; then
+	# shellcheck disable=SC2086
+	! nm $own 2>/dev/null | grep -Eq " [TUDBR] ($internal)\$" && ok ||
+		bad "the program's code names a library's internal: $(nm $own 2>/dev/null | grep -E " ($internal)\$" | head -2)"
+	! nm -D "$prog" | grep -Eq " T ($internal)\$" && ok || bad "the program exports a libc symbol: $(nm -D "$prog" | grep -E " T ($internal)\$")"
+else
+	LD_DEBUG=bindings "$prog" --version >/dev/null 2>"$tmp/bind"
+	# libquadmath's printf handlers are refused: its calls bind to the
+	# executable, never to glibc, whose printf then stays on its fast path
+	if ldd "$prog" 2>/dev/null | grep -q libquadmath; then
+		grep -q "libquadmath.* to [^ ]*vibreport .*register_printf_type" "$tmp/bind" &&
+			! grep -q "libquadmath.* to [^ ]*libc\.so.*register_printf" "$tmp/bind" && ok ||
+			bad "libquadmath's printf handlers reach glibc: $(grep register_printf "$tmp/bind" | head -2)"
+	elif nm "$prog" 2>/dev/null | grep -q ' quadmath_snprintf$'; then
+		nm -D "$prog" | grep -q ' T register_printf_type$' && ! nm -D "$prog" | grep -q ' U register_printf' && ok ||
+			bad "the program imports glibc's register_printf_*: $(nm -D "$prog" | grep register_printf | head -2)"
+	fi
+	# Cairo's "%f" goes to the program's __snprintf_chk
+	grep -q "libcairo\.so.* to [^ ]*vibreport .*__snprintf_chk" "$tmp/bind" && ok ||
+		bad "Cairo's snprintf reaches glibc directly: $(grep 'libcairo.*__snprintf_chk' "$tmp/bind" | head -1)"
 fi
-
-# Cairo's "%f" goes to the program's __snprintf_chk
-grep -q "libcairo\.so.* to [^ ]*vibreport .*__snprintf_chk" "$tmp/bind" && ok ||
-	bad "Cairo's snprintf reaches glibc directly: $(grep 'libcairo.*__snprintf_chk' "$tmp/bind" | head -1)"
 
 # a case path's terminal controls (ESC, C1's CSI U+009B) are escaped on
 # stdout's summary lines as in diagnostics, never printed raw

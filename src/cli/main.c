@@ -753,11 +753,14 @@ static int parse_options(int argc, char **argv, struct options *opt)
 		case 'h':
 			usage(stdout);
 			return 0;
-		case 'V':
+		case 'V': {
+			char blas[200];
+			vr_modal_blas(blas, sizeof blas);
 			printf("vibreport %s\nlibyaml %s, cairo %s, pango %s\nlinear algebra: %s (built against %s)\n",
 			       VR_VERSION, yaml_get_version_string(), cairo_version_string(), pango_version_string(),
-			       vr_modal_blas(), VR_BLAS);
+			       blas, VR_BLAS);
 			return 0;
+		}
 		case ':':
 			error_line(NULL, "option '%s' needs a value (see vibreport --help)", argv[optind - 1]);
 			return vr_exit_code(VR_E_USAGE);
@@ -884,9 +887,7 @@ static int run_main(int argc, char **argv)
 	}
 	if (!address_space_enough(!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG))))
 		return vr_exit_code(VR_E_NOMEM);
-	/* OpenBLAS's pool starts with the library and spins until joined; not
-	 * before the limit is checked, as under a small one its threads retry
-	 * their buffer forever and the join would never return */
+	/* one BLAS thread until a model large enough for more is solved */
 	vr_modal_threads(0);
 	/* fontconfig picks fonts by the environment's language (LANG=he_IL
 	 * drops DejaVu Sans Mono): one language, one PDF */

@@ -700,7 +700,7 @@ static enum vr_status stages(struct vr_run *run, const char *path, const unsigne
 	 * the many small calls that follow, idle threads spin (on the 2000-DOF
 	 * FE model 1.5 s of CPU for 0.1 s of wall), so one thread from here on
 	 * (the provenance names the BLAS as the solve ran on it) */
-	snprintf(run->blas, sizeof run->blas, "%s", vr_modal_blas());
+	vr_modal_blas(run->blas, sizeof run->blas);
 	vr_modal_threads(0);
 	if (s || (s = vr_stage_rayleigh(run, d)) || (s = vr_stage_floor(run, d)))
 		return s;

@@ -14,11 +14,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char *vr_modal_blas(void)
+void vr_modal_blas(char *name, size_t size)
 {
 	/* Debian picks the BLAS/LAPACK at run time (update-alternatives), so ask
 	 * the loaded library rather than the build */
-	static char name[160];
 	char *(*openblas)(void) = NULL;
 	int (*threads)(void) = NULL;
 	void *p = dlsym(RTLD_DEFAULT, "openblas_get_config"), *q = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
@@ -27,45 +26,24 @@ const char *vr_modal_blas(void)
 	memcpy(&threads, &q, sizeof q);
 	int t = threads ? threads() : 1;
 	if (openblas)
-		snprintf(name, sizeof name, "%s, %d thread%s", openblas(), t, t == 1 ? "" : "s");
+		snprintf(name, size, "%s, %d thread%s", openblas(), t, t == 1 ? "" : "s");
 	else
-		snprintf(name, sizeof name, "reference BLAS/LAPACK (netlib)");
-	return name;
+		snprintf(name, size, "reference BLAS/LAPACK (netlib)");
 }
 
 void vr_modal_threads(size_t n)
 {
 	/* OpenBLAS wakes its threads for every call; on a small model that costs
-	 * more than the arithmetic (55 ms of 220 on the lathe), so small models
-	 * run on one thread and large ones on all.  Its idle threads spin on
-	 * sched_yield for about 2^28 cycles after their last job and after
-	 * the library starts (80 ms of CPU a run), so one thread also means no
-	 * pool: blas_thread_shutdown_ joins them, and a later call for all
-	 * threads builds the pool again.  With the pool down, setting one
-	 * thread would build it (OpenBLAS re-creates it on any set), so that
-	 * is left alone. */
-	void (*set)(int) = NULL, (*down)(void) = NULL;
-	int (*get)(void) = NULL;
-	void *p = dlsym(RTLD_DEFAULT, "openblas_set_num_threads"), *q = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
-	void *r = dlsym(RTLD_DEFAULT, "blas_thread_shutdown_");
-	const int *avail = dlsym(RTLD_DEFAULT, "blas_server_avail");
+	 * more than the arithmetic, so small models run on one thread and large
+	 * ones on all, through its public openblas_set_num_threads.  Another
+	 * BLAS has no such call and is left as it is. */
+	void (*set)(int) = NULL;
+	int (*procs)(void) = NULL;
+	void *p = dlsym(RTLD_DEFAULT, "openblas_set_num_threads"), *q = dlsym(RTLD_DEFAULT, "openblas_get_num_procs");
 	memcpy(&set, &p, sizeof p);
-	memcpy(&get, &q, sizeof q);
-	memcpy(&down, &r, sizeof r);
-	if (!set)
-		return;
-	static int all;
-	if (!all)
-		all = get ? get() : 1;
-	if (n >= VR_THREADS_FROM) {
-		set(all);
-		return;
-	}
-	if (avail && !*avail && (!get || get() == 1))
-		return; /* one thread, no pool already */
-	set(1);
-	if (down)
-		down();
+	memcpy(&procs, &q, sizeof q);
+	if (set)
+		set(n >= VR_THREADS_FROM && procs ? procs() : 1);
 }
 
 void vr_modal_free(struct vr_modal *m)

@@ -70,9 +70,9 @@ enum vr_status vr_modal_augment(struct vr_modal *m, double *M, double *K, const 
 
 void vr_modal_free(struct vr_modal *m);
 
-/* The BLAS/LAPACK this process runs on, e.g. "OpenBLAS 0.3.21 ... , 2 threads"
- * (a static string). */
-const char *vr_modal_blas(void);
+/* The BLAS/LAPACK this process runs on, e.g. "OpenBLAS 0.3.21 ... , 2 threads",
+ * into name (size bytes, cut if longer). */
+void vr_modal_blas(char *name, size_t size);
 
 /* Use one BLAS thread below VR_THREADS_FROM degrees of freedom and all of them
  * above (OpenBLAS only; a no-op elsewhere).  Call before solving a model,

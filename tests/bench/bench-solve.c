@@ -39,7 +39,9 @@ int main(int argc, char **argv)
 	size_t lowest = getenv("LOWEST") ? (size_t)atol(getenv("LOWEST")) : 20;
 	if (runs < 1 || runs > 16)
 		runs = 3;
-	printf("%s\n%-28s %6s %12s %12s %8s %14s\n", vr_modal_blas(), "case", "n", "dsygvd (s)", "solve (s)", "ratio",
+	char blas[200];
+	vr_modal_blas(blas, sizeof blas);
+	printf("%s\n%-28s %6s %12s %12s %8s %14s\n", blas, "case", "n", "dsygvd (s)", "solve (s)", "ratio",
 	       "lowest (s)");
 	for (int a = 1; a < argc; a++) {
 		struct vr_diag d = {0};
@@ -59,7 +61,8 @@ int main(int argc, char **argv)
 			double t0 = now();
 			memcpy(A, mo->K, n * n * sizeof *A);
 			memcpy(B, mo->M, n * n * sizeof *B);
-			LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'L', (lapack_int)n, A, (lapack_int)n, B, (lapack_int)n, w);
+			LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'L', (lapack_int)n, A, (lapack_int)n, B, (lapack_int)n,
+				       w);
 			tb[r] = now() - t0;
 			struct vr_modal *m = NULL;
 			t0 = now();
@@ -73,7 +76,8 @@ int main(int argc, char **argv)
 		}
 		const char *base = strrchr(argv[a], '/');
 		double b = median(tb, runs), s = median(ts, runs), l = median(tl, runs);
-		printf("%-28s %6zu %12.3f %12.3f %8.2f %9.3f (%zu)\n", base ? base + 1 : argv[a], n, b, s, s / b, l, lowest);
+		printf("%-28s %6zu %12.3f %12.3f %8.2f %9.3f (%zu)\n", base ? base + 1 : argv[a], n, b, s, s / b, l,
+		       lowest);
 		fflush(stdout);
 		free(A);
 		free(B);
