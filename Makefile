@@ -4,7 +4,7 @@
 BUILD  ?= build
 # Build and test dependencies (Debian 12 package names).
 PKGS   := gcc libc6-dev make meson ninja-build pkg-config \
-          liblapacke-dev libblas-dev libopenblas-dev libgfortran-12-dev libyaml-dev libcairo2-dev libpango1.0-dev libudunits2-dev \
+          liblapacke-dev libblas-dev libopenblas-dev libopenblas-serial-dev libgfortran-12-dev libyaml-dev libcairo2-dev libpango1.0-dev libudunits2-dev \
           fonts-dejavu-core poppler-utils librsvg2-bin groff-base python3-jsonschema python3-yaml
 VIBREPORT := $(BUILD)/vibreport
 

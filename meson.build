@@ -5,6 +5,7 @@ project('vibreport', 'c',
   default_options: ['c_std=c11', 'warning_level=3', 'werror=true', 'buildtype=debugoptimized'])
 
 cc = meson.get_compiler('c')
+fs = import('fs')
 add_project_arguments('-D_DEFAULT_SOURCE', language: 'c')
 add_project_arguments(cc.get_supported_arguments([
   '-Wshadow', '-Wstrict-prototypes', '-Wmissing-prototypes', '-Wformat=2',
@@ -50,10 +51,29 @@ if static_lapack
     'openblas_get_num_procs']
   # libgfortran-12-dev gives libgfortran as an archive, which then needs
   # libquadmath's
-  lapack_prog_dep = declare_dependency(dependencies: [dependency('lapacke', static: true),
-      cc.find_library('quadmath', static: true, required: false)],
-    link_args: ['-Wl,-u,' + ',-u,'.join(openblas_syms),
-      '-Wl,--export-dynamic-symbol=' + ',--export-dynamic-symbol='.join(openblas_syms)])
+  link_syms = ['-Wl,-u,' + ',-u,'.join(openblas_syms),
+    '-Wl,--export-dynamic-symbol=' + ',--export-dynamic-symbol='.join(openblas_syms)]
+  quadmath_dep = cc.find_library('quadmath', static: true, required: false)
+  # OpenBLAS's serial build when it is installed (make installs it): the
+  # program's BLAS threads would pay only on models of thousands of DOF
+  # (docs/performance.md), and the pthreads build starts its pool with the
+  # library and spins it on sched_yield for about 2^28 cycles, the whole of
+  # a short run, on the second core the figures are drawn on (the paper
+  # case: 204 ms of CPU for 111 ms of wall, against 120 for 88), with
+  # nothing in its public API to stop it; its OpenMP build reserves each
+  # thread's buffers in its constructor, before main can check the address
+  # space, and hangs there under a small ulimit -v.  The tests link the
+  # shared LAPACK Debian selects.
+  multiarch = run_command(cc.cmd_array() + ['-print-multiarch'], check: false).stdout().strip()
+  serial_lapack = '/usr/lib' / multiarch / 'openblas-serial' / 'liblapack.a'
+  if multiarch != '' and fs.exists(serial_lapack)
+    lapack_prog_dep = declare_dependency(dependencies: [cc.find_library('lapacke', static: true),
+        cc.find_library('gfortran', static: true), quadmath_dep, m_dep],
+      link_args: link_syms + [serial_lapack])
+  else
+    lapack_prog_dep = declare_dependency(dependencies: [dependency('lapacke', static: true), quadmath_dep],
+      link_args: link_syms)
+  endif
 else
   lapack_prog_dep = lapack_dep
 endif
