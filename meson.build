@@ -118,7 +118,7 @@ cli_inc = include_directories('src/cli', '.')
 fontconfig_dep = dependency('fontconfig')
 # -Dprintf_fast=true: printfext.c interposes glibc's printf for the whole
 # process (docs/performance.md says what it gains); off by default
-vibreport_src = ['src/cli/main.c'] + (get_option('printf_fast') ? ['src/cli/printfext.c'] : [])
+vibreport_src = ['src/cli/main.c', 'src/cli/cliopts.c'] + (get_option('printf_fast') ? ['src/cli/printfext.c'] : [])
 vibreport = executable('vibreport', vibreport_src, include_directories: cli_inc,
   dependencies: [pipeline_dep, render_dep, lapack_prog_dep, fontconfig_dep], install: true)
 # vibreport-case(5): the hand-written page with the key lists the parsers'
@@ -128,15 +128,18 @@ case_page = custom_target('vibreport-case.5', input: 'docs/vibreport-case.5.in',
   command: [mancase, '@INPUT@', '@OUTPUT@'], build_by_default: true, install: true,
   install_dir: get_option('mandir') / 'man5')
 install_subdir('templates', install_dir: get_option('datadir') / 'vibreport', strip_directory: false)
-install_man('docs/vibreport.1')
+# vibreport(1) and the shell completions, made from the options table
+# (src/cli/cliopts.c) by genopts, as --help is
+genopts = executable('genopts', 'src/cli/genopts.c', 'src/cli/cliopts.c', include_directories: cli_inc,
+  dependencies: [render_dep, lapack_dep])
+custom_target('vibreport.1', input: 'docs/vibreport.1.in', output: 'vibreport.1',
+  command: [genopts, 'man', '@INPUT@', '@OUTPUT@'], build_by_default: true, install: true,
+  install_dir: get_option('mandir') / 'man1')
+subdir('docs/completions')
 # the case files' JSON Schema (vibreport --schema; tests/run-schema.sh keeps
 # the copy in docs/ equal to it), also beside the examples for their modelines
 install_data('docs/case.schema.json', 'docs/results.schema.json', install_dir: get_option('datadir') / 'vibreport')
 install_data('docs/case.schema.json', install_dir: get_option('datadir') / 'doc' / 'vibreport' / 'docs')
-install_data('docs/completions/vibreport.bash', rename: 'vibreport',
-  install_dir: get_option('datadir') / 'bash-completion' / 'completions')
-install_data('docs/completions/_vibreport', install_dir: get_option('datadir') / 'zsh' / 'site-functions')
-install_data('docs/completions/vibreport.fish', install_dir: get_option('datadir') / 'fish' / 'vendor_completions.d')
 # the shipped cases as examples (tests/run-install.sh checks that none is missing)
 install_data(files(
   'cases/building-kip-inch.yaml',

@@ -37,6 +37,16 @@ PY
 "$prog" --diagnostics=json -j x a.yaml 2>"$tmp/opt" >/dev/null
 python3 -c 'import json,sys; o=json.loads(open(sys.argv[1]).read()); assert o["severity"]=="error" and o["hint"].startswith("expected a whole number"), o' "$tmp/opt" &&
 	ok || bad "an option error: $(cat "$tmp/opt")"
+# --diagnostics as getopt_long takes it, abbreviated too, before a short
+# option's value that looks like one (-o --diagnostics is a folder)
+for form in "--diag json" "--diagnostics=json" "--diagn=json"; do
+	# shellcheck disable=SC2086
+	"$prog" $form -j x a.yaml 2>"$tmp/abbr" >/dev/null
+	python3 -c 'import json,sys; json.loads(open(sys.argv[1]).read())' "$tmp/abbr" 2>/dev/null && ok ||
+		bad "'$form': not JSON: $(cat "$tmp/abbr")"
+done
+"$prog" -o --diagnostics=json -j x a.yaml 2>"$tmp/abbr" >/dev/null
+grep -q '^vibreport: error: -j' "$tmp/abbr" && ok || bad "-o's value taken as --diagnostics: $(cat "$tmp/abbr")"
 # a batch's workers share stderr: each line of theirs is one whole JSON
 # object under -j 2 (48 bad cases, errors and warnings interleaved)
 set -- $(ls ./*.yaml | head -48)

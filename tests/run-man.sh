@@ -9,7 +9,8 @@
 # usage: run-man.sh VIBREPORT SOURCE_ROOT
 set -u
 prog=$1
-page=$2/docs/vibreport.1
+# vibreport(1) and the completions, as the build makes them (src/cli/genopts.c)
+page=$(dirname "$prog")/vibreport.1
 pass=0 fail=0
 ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL $*"; }
@@ -31,9 +32,9 @@ ok
 codes_help=$(echo "$help" | sed -n '/^Exit status/,$p' | grep -o '[0-9][0-9]* [a-zA-Z]' | cut -d' ' -f1 | sort -n | tr '\n' ' ')
 codes_man=$(sed -n '/^\.SH EXIT STATUS/,/^\.SH /p' "$page" | sed -n 's/^\.B \([0-9][0-9]*\)$/\1/p' | sort -n | tr '\n' ' ')
 [ "$codes_help" = "$codes_man" ] && ok || bad "exit codes: --help '$codes_help', vibreport(1) '$codes_man'"
-comp=${page%/vibreport.1}/completions
+comp=$(dirname "$prog")/docs/completions
 longs=$(echo "$help" | grep -o -- '--[a-z][a-z-]*' | sort -u)
-got=$(bash -c '. "$1"; COMP_WORDS=(vibreport --); COMP_CWORD=1; _vibreport; printf "%s\n" "${COMPREPLY[@]}"' _ "$comp/vibreport.bash" | sort -u)
+got=$(bash -c '. "$1"; COMP_WORDS=(vibreport --); COMP_CWORD=1; _vibreport; printf "%s\n" "${COMPREPLY[@]}"' _ "$comp/vibreport" | sort -u)
 for o in $longs; do
 	echo "$got" | grep -qx -- "$o" || bad "bash completion lacks $o"
 	grep -q -- "$o[[}]" "$comp/_vibreport" || bad "zsh completion lacks $o"
@@ -41,7 +42,7 @@ for o in $longs; do
 done
 ok
 figs=$("$prog" --figures '?' x.yaml 2>&1 | sed -n 's/.*expected some of \(.*\))$/\1/p' | tr -d ',')
-for f in "$comp/vibreport.bash" "$comp/_vibreport" "$comp/vibreport.fish"; do
+for f in "$comp/vibreport" "$comp/_vibreport" "$comp/vibreport.fish"; do
 	grep -q -- "$figs" "$f" && ok || bad "$(basename "$f"): figures are not '$figs'"
 done
 page5=$(dirname "$prog")/vibreport-case.5

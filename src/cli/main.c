@@ -26,6 +26,7 @@
 #include <yaml.h>
 
 #include "analyse.h"
+#include "cliopts.h"
 #include "batch.h"
 #include "case.h"
 #include "caseload.h"
@@ -47,17 +48,6 @@
 #include "measures.h"
 #include "reference.h"
 #include "response.h"
-
-/* Output formats, in the order --help lists them. */
-enum { F_PDF = 1, F_SVG = 2, F_PNG = 4, F_JSON = 8, F_CSV = 16 };
-static const struct {
-	const char *name; /* as given to --format */
-	unsigned bit;	  /* F_* */
-	bool available;	  /* in the default set (png only on request) */
-} formats[] = {
-	{"pdf", F_PDF, true}, {"svg", F_SVG, true}, {"png", F_PNG, false}, {"json", F_JSON, true}, {"csv", F_CSV, true},
-};
-#define NFORMATS (sizeof formats / sizeof formats[0])
 
 /* fontconfig's first call reads its configuration and caches (5 ms of a
  * 150 ms report): it runs on a thread of its own while the first case is
@@ -90,42 +80,6 @@ struct options {
 	const struct vr_junit_batch *junit_batch; /* --junit: where each case's suite goes first */
 	struct font_probe *fonts;		  /* whether drawing has a font, asked beside the first case */
 };
-
-static void usage(FILE *f)
-{
-	fputs("usage: vibreport [OPTIONS] CASE.yaml...\n"
-	      "Vibration analysis of a lumped-mass model: modes, steady-state response, report.\n"
-	      "\n"
-	      "  -o, --output DIR    output folder (default out/<case file stem>/; with several\n"
-	      "                      cases, DIR/<case file stem>/ for each)\n"
-	      "  -f, --format LIST   comma list of: ",
-	      f);
-	for (size_t i = 0; i < NFORMATS; i++)
-		fprintf(f, "%s%s", i ? "," : "", formats[i].name);
-	fputs("\n                      (default pdf,svg,json,csv)\n"
-	      "  -t, --template NAME report template: a name in the templates folder\n"
-	      "                      (report, paper) or a path (default report)\n"
-	      "      --dpi N         resolution of PNG figures (default 150)\n"
-	      "      --strict        exit 1 when a reference value mismatches (after writing)\n"
-	      "      --set PATH=VALUE  change one value of every case before the run, e.g.\n"
-	      "                      springs.k1.stiffness=2e5 (repeatable; paths as study.parameter)\n"
-	      "  -j, --jobs N        with several cases, process N at once (default: the cores)\n"
-	      "      --check         validate and solve, write nothing\n"
-	      "      --init FILE     write a commented starting case (two masses, a force) to FILE\n"
-	      "      --schema        print the case files' JSON Schema (draft 2020-12) and exit\n"
-	      "      --junit FILE    the reference values and numerical checks as JUnit XML\n"
-	      "      --diagnostics FORMAT  errors and warnings as text (default) or json, one object a line\n"
-	      "      --figures LIST  only these figures, in the report and as files (e.g. modes,frequency_response)\n"
-	      "      --timings       print the wall time of each stage on stderr\n"
-	      "  -q, --quiet         print only errors and warnings\n"
-	      "  -h, --help          show this help and exit\n"
-	      "  -V, --version       show the version and library versions and exit\n"
-	      "\n"
-	      "Exit status: 0 ok, 1 reference mismatch with --strict, 64 usage, 65 invalid case data, 66 cannot open "
-	      "input,\n"
-	      "70 internal error, 73 cannot create output, 74 I/O error (the worst case wins).\n",
-	      f);
-}
 
 static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg);
 
@@ -225,16 +179,18 @@ static bool parse_formats(const char *list, unsigned *out)
 	while (*p) {
 		size_t len = strcspn(p, ",");
 		size_t i = 0;
-		while (i < NFORMATS && !(strlen(formats[i].name) == len && !strncmp(formats[i].name, p, len)))
+		while (i < vr_ncliformats &&
+		       !(strlen(vr_cliformats[i].name) == len && !strncmp(vr_cliformats[i].name, p, len)))
 			i++;
-		if (i == NFORMATS) {
+		if (i == vr_ncliformats) {
 			char names[64] = "";
-			for (size_t j = 0; j < NFORMATS; j++)
-				snprintf(names + strlen(names), sizeof names - strlen(names), " %s", formats[j].name);
+			for (size_t j = 0; j < vr_ncliformats; j++)
+				snprintf(names + strlen(names), sizeof names - strlen(names), " %s",
+					 vr_cliformats[j].name);
 			error_line(NULL, "unknown format '%.*s' (expected a comma list of%s)", (int)len, p, names);
 			return false;
 		}
-		*out |= formats[i].bit;
+		*out |= vr_cliformats[i].bit;
 		p += len;
 		if (*p == ',')
 			p++;
@@ -335,9 +291,9 @@ static enum vr_status export_data(void *ctx, struct vr_diag *d)
 	struct exports *x = ctx;
 	double t0 = vr_analyse_wall();
 	enum vr_status s = vr_analyse_streams_close(x->run, d);
-	if (!s && (x->opt->formats & F_JSON))
+	if (!s && (x->opt->formats & VR_F_JSON))
 		s = vr_export_json(x->run->out, &x->run->r, d);
-	if (!s && (x->opt->formats & F_CSV))
+	if (!s && (x->opt->formats & VR_F_CSV))
 		s = vr_csv_write(x->run->out, &x->run->r, d);
 	x->wall = vr_analyse_wall() - t0;
 	return s;
@@ -363,7 +319,7 @@ static enum vr_status write_outputs(const struct options *opt, struct vr_run *ru
 {
 	struct exports x = {opt, run, 0};
 	enum vr_status s;
-	*beside = opt->formats & (F_PDF | F_SVG | F_PNG);
+	*beside = opt->formats & (VR_F_PDF | VR_F_SVG | VR_F_PNG);
 	if (!*beside) {
 		s = export_data(&x, d);
 		*data = x.wall;
@@ -377,9 +333,9 @@ static enum vr_status write_outputs(const struct options *opt, struct vr_run *ru
 		fo.overlay_phi = run->overlay + 2 * n;
 		fo.overlay_label = "as printed in the source (q = q₀ cos(ωt − φ), φ in rad)";
 	}
-	struct vr_report_opts ro = {.pdf = opt->formats & F_PDF,
-				    .svg = opt->formats & F_SVG,
-				    .png = opt->formats & F_PNG,
+	struct vr_report_opts ro = {.pdf = opt->formats & VR_F_PDF,
+				    .svg = opt->formats & VR_F_SVG,
+				    .png = opt->formats & VR_F_PNG,
 				    .dpi = opt->dpi,
 				    .version = VR_VERSION,
 				    .blas = run->blas,
@@ -515,8 +471,8 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	struct progress_state ps = {0};
 	struct vr_analyse_opts ao = {.plan = opt->check ? 0 : opt->plan,
 				     .outdir = opt->check ? NULL : dir,
-				     .stream_csv = opt->formats & F_CSV,
-				     .draws = opt->formats & (F_PDF | F_SVG | F_PNG),
+				     .stream_csv = opt->formats & VR_F_CSV,
+				     .draws = opt->formats & (VR_F_PDF | VR_F_SVG | VR_F_PNG),
 				     .progress = {isatty(2) && !opt->quiet ? show_progress : NULL, &ps},
 				     .sets = opt->sets,
 				     .nsets = opt->nsets};
@@ -664,24 +620,16 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
  * version print and exit 0). */
 static int parse_options(int argc, char **argv, struct options *opt)
 {
-	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},   {"format", required_argument, NULL, 'f'},
-		{"check", no_argument, NULL, 'c'},	    {"quiet", no_argument, NULL, 'q'},
-		{"help", no_argument, NULL, 'h'},	    {"version", no_argument, NULL, 'V'},
-		{"template", required_argument, NULL, 't'}, {"dpi", required_argument, NULL, 'd'},
-		{"strict", no_argument, NULL, 's'},	    {"jobs", required_argument, NULL, 'j'},
-		{"timings", no_argument, NULL, 'T'},	    {"set", required_argument, NULL, 'S'},
-		{"init", required_argument, NULL, 'I'},	    {"schema", no_argument, NULL, 'Y'},
-		{"junit", required_argument, NULL, 'J'},    {"diagnostics", required_argument, NULL, 'D'},
-		{"figures", required_argument, NULL, 'F'},  {NULL, 0, NULL, 0},
-	};
+	struct option longopts[VR_CLIOPTS_MAX + 1];
+	char shortopts[2 * VR_CLIOPTS_MAX + 2];
+	vr_cliopts_getopt(longopts, shortopts);
 	*opt = (struct options){.template_name = "report", .dpi = 150};
-	for (size_t i = 0; i < NFORMATS; i++)
-		if (formats[i].available)
-			opt->formats |= formats[i].bit;
+	for (size_t i = 0; i < vr_ncliformats; i++)
+		if (vr_cliformats[i].dflt)
+			opt->formats |= vr_cliformats[i].bit;
 	int ch;
 	opterr = 0;
-	while ((ch = getopt_long(argc, argv, ":o:f:t:j:qhV", longopts, NULL)) != -1) {
+	while ((ch = getopt_long(argc, argv, shortopts, longopts, NULL)) != -1) {
 		switch (ch) {
 		case 'o':
 			if (!*optarg) {
@@ -694,13 +642,13 @@ static int parse_options(int argc, char **argv, struct options *opt)
 			if (!parse_formats(optarg, &opt->formats))
 				return vr_exit_code(VR_E_USAGE);
 			break;
-		case 'c':
+		case VR_OPT_CHECK:
 			opt->check = true;
 			break;
 		case 't':
 			opt->template_name = optarg;
 			break;
-		case 'd': {
+		case VR_OPT_DPI: {
 			const char *why;
 			if (!vr_schema_parse_number(optarg, &opt->dpi, &why) || opt->dpi < 36 || opt->dpi > 1200) {
 				error_line(NULL, "--dpi '%s' (expected a number from 36 to 1200)", optarg);
@@ -711,13 +659,13 @@ static int parse_options(int argc, char **argv, struct options *opt)
 		case 'q':
 			opt->quiet = true;
 			break;
-		case 's':
+		case VR_OPT_STRICT:
 			opt->strict = true;
 			break;
-		case 'T':
+		case VR_OPT_TIMINGS:
 			opt->timings = true;
 			break;
-		case 'S':
+		case VR_OPT_SET:
 			if (opt->nsets == sizeof opt->sets / sizeof opt->sets[0]) {
 				error_line(NULL, "more than 64 --set options (expected fewer)");
 				return vr_exit_code(VR_E_USAGE);
@@ -734,24 +682,25 @@ static int parse_options(int argc, char **argv, struct options *opt)
 			}
 			break;
 		}
-		case 'I':
+		case VR_OPT_INIT:
 			return init_case(optarg, opt->quiet);
-		case 'Y':
+		case VR_OPT_SCHEMA:
 			return print_schema();
-		case 'D': /* taken before the options are read (main), so that their errors come out in it too */
+		case VR_OPT_DIAGNOSTICS: /* taken before the options are read (main), so that their errors come out in
+					    it too */
 			if (strcmp(optarg, "json") && strcmp(optarg, "text")) {
 				error_line(NULL, "--diagnostics '%s' (expected text or json)", optarg);
 				return vr_exit_code(VR_E_USAGE);
 			}
 			break;
-		case 'F':
+		case VR_OPT_FIGURES:
 			opt->figures = optarg;
 			break;
-		case 'J':
+		case VR_OPT_JUNIT:
 			opt->junit = optarg;
 			break;
 		case 'h':
-			usage(stdout);
+			vr_cliopts_usage(stdout);
 			return 0;
 		case 'V': {
 			char blas[200];
@@ -771,7 +720,7 @@ static int parse_options(int argc, char **argv, struct options *opt)
 	}
 	if (optind == argc) {
 		error_line(NULL, "no case file given (expected vibreport [OPTIONS] CASE.yaml...)");
-		usage(stderr);
+		vr_cliopts_usage(stderr);
 		return vr_exit_code(VR_E_USAGE);
 	}
 	return -1;
@@ -859,11 +808,28 @@ static bool schema_file(char *path, size_t size)
 
 static int run_main(int argc, char **argv)
 {
-	for (int i = 1; i < argc && strcmp(argv[i], "--"); i++)
-		if (!strncmp(argv[i], "--diagnostics", 13))
-			json_diagnostics =
-				!strcmp(argv[i], "--diagnostics=json") ||
-				(!strcmp(argv[i], "--diagnostics") && i + 1 < argc && !strcmp(argv[i + 1], "json"));
+	/* --diagnostics before anything else, as getopt_long will take it
+	 * (abbreviated too), so that the options' own errors come out in it */
+	for (int i = 1; i < argc && strcmp(argv[i], "--"); i++) {
+		const char *value;
+		const struct vr_cliopt *o = vr_cliopts_find(argv[i], &value);
+		if (o && o->key == VR_OPT_DIAGNOSTICS) {
+			value = value ? value : i + 1 < argc ? argv[++i] : "";
+			json_diagnostics = !strcmp(value, "json");
+		} else if (o && o->value && !value) {
+			i++; /* its value, which may look like an option */
+		} else if (!o && argv[i][0] == '-' && argv[i][1] != '-') {
+			for (const char *c = argv[i] + 1; *c; c++) { /* -qo DIR: a value after the cluster */
+				size_t k = 0;
+				while (k < vr_ncliopts && vr_cliopts[k].key != (unsigned char)*c)
+					k++;
+				if (k < vr_ncliopts && vr_cliopts[k].value) {
+					i += !c[1];
+					break;
+				}
+			}
+		}
+	}
 	struct options opt;
 	int code = parse_options(argc, argv, &opt);
 	if (code >= 0)
@@ -885,7 +851,7 @@ static int run_main(int argc, char **argv)
 		opt.when = v;
 		opt.reproducible = true;
 	}
-	if (!address_space_enough(!opt.check && (opt.formats & (F_PDF | F_SVG | F_PNG))))
+	if (!address_space_enough(!opt.check && (opt.formats & (VR_F_PDF | VR_F_SVG | VR_F_PNG))))
 		return vr_exit_code(VR_E_NOMEM);
 	/* one BLAS thread until a model large enough for more is solved */
 	vr_modal_threads(0);
@@ -893,7 +859,8 @@ static int run_main(int argc, char **argv)
 	 * drops DejaVu Sans Mono): one language, one PDF */
 	setenv("FC_LANG", "en", 1);
 	/* nothing to ask when nothing is drawn: answered, as if a font were found */
-	struct font_probe probe = {.joined = opt.check || !(opt.formats & (F_PDF | F_SVG | F_PNG)), .nfonts = 1};
+	struct font_probe probe = {.joined = opt.check || !(opt.formats & (VR_F_PDF | VR_F_SVG | VR_F_PNG)),
+				   .nfonts = 1};
 	if (!probe.joined)
 		probe.started = pthread_create(&probe.thread, NULL, font_probe_run, &probe) == 0;
 	opt.fonts = &probe;
