@@ -1,6 +1,7 @@
 /* cliopts — the options table and what is made from it (see cliopts.h). */
 #include "cliopts.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "figures.h"
@@ -11,6 +12,32 @@ const struct vr_cliformat vr_cliformats[] = {
 	{.name = "csv", .bit = VR_F_CSV, .dflt = true},
 };
 const size_t vr_ncliformats = sizeof vr_cliformats / sizeof vr_cliformats[0];
+
+bool vr_cliopts_formats(const char *list, unsigned *bits, char *why, size_t size)
+{
+	*bits = 0;
+	for (const char *p = list; *p;) {
+		size_t len = strcspn(p, ","), i = 0;
+		while (i < vr_ncliformats &&
+		       !(strlen(vr_cliformats[i].name) == len && !strncmp(vr_cliformats[i].name, p, len)))
+			i++;
+		if (i == vr_ncliformats) {
+			int n = snprintf(why, size, "unknown format '%.*s' (expected a comma list of", (int)len, p);
+			for (size_t j = 0; j < vr_ncliformats && n >= 0 && (size_t)n < size; j++)
+				n += snprintf(why + n, size - (size_t)n, " %s", vr_cliformats[j].name);
+			if (n >= 0 && (size_t)n < size)
+				snprintf(why + n, size - (size_t)n, ")");
+			return false;
+		}
+		*bits |= vr_cliformats[i].bit;
+		p += len + (p[len] == ',');
+	}
+	if (!*bits) {
+		snprintf(why, size, "empty format list (expected e.g. json,csv)");
+		return false;
+	}
+	return true;
+}
 
 /* In --help's order.  "@LIST@" in a man paragraph is the formats' or the
  * figures' names, "@DEFAULT@" the default formats. */

@@ -12,6 +12,7 @@
 
 #include <getopt.h>
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdio.h>
 
 /* Output formats, in the order --help lists them. */
@@ -23,6 +24,10 @@ struct vr_cliformat {
 };
 extern const struct vr_cliformat vr_cliformats[];
 extern const size_t vr_ncliformats;
+
+/* A --format list ("pdf,json") into VR_F_* bits; false with the one-line
+ * reason in why (size bytes) for an unknown or empty one. */
+bool vr_cliopts_formats(const char *list, unsigned *bits, char *why, size_t size);
 
 /* What a shell offers as an option's value. */
 enum vr_clicomplete {

@@ -27,6 +27,8 @@
 
 #include "analyse.h"
 #include "cliopts.h"
+#include "fontprobe.h"
+#include "places.h"
 #include "batch.h"
 #include "case.h"
 #include "caseload.h"
@@ -49,16 +51,6 @@
 #include "reference.h"
 #include "response.h"
 
-/* fontconfig's first call reads its configuration and caches (5 ms of a
- * 150 ms report): it runs on a thread of its own while the first case is
- * read, solved and analysed, and is waited for before anything is drawn
- * or forked. */
-struct font_probe {
-	pthread_t thread;
-	bool started, joined;
-	int nfonts;
-};
-
 struct options {
 	const char *output;	       /* -o, NULL = out/<stem> */
 	unsigned formats;	       /* F_* bits */
@@ -78,7 +70,7 @@ struct options {
 	const char *junit;			  /* --junit FILE, or NULL */
 	const char *figures;			  /* --figures LIST, or NULL: the template's */
 	const struct vr_junit_batch *junit_batch; /* --junit: where each case's suite goes first */
-	struct font_probe *fonts;		  /* whether drawing has a font, asked beside the first case */
+	struct vr_fontprobe *fonts;		  /* whether drawing has a font, asked beside the first case */
 };
 
 static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg);
@@ -96,8 +88,6 @@ static void error_line(const char *file, const char *fmt, ...)
 	put_line(file, 0, 0, "error", msg);
 }
 
-static bool schema_file(char *path, size_t size);
-
 /* --init FILE: the starting case, all or nothing: written under a
  * temporary name beside FILE and linked to FILE, which must not exist
  * (link() refuses an existing name, so nothing is ever overwritten). */
@@ -111,7 +101,7 @@ static int init_case(const char *path, bool quiet)
 		*dot = 0;
 	char schema[4200];
 	size_t len = 0;
-	if (schema_file(schema, sizeof schema)) /* editors read it from the modeline */
+	if (vr_places_schema(schema, sizeof schema)) /* editors read it from the modeline */
 		len = (size_t)snprintf(text, sizeof text, "# yaml-language-server: $schema=%s\n", schema);
 	len = len < sizeof text ? len : 0;
 	len += vr_starter_case(stem, text + len, sizeof text - len);
@@ -170,36 +160,6 @@ static void put_line(const char *file, size_t line, size_t col, const char *kind
 static void print_diag(const struct vr_diag *d)
 {
 	put_line(d->file, d->line, d->col, "error", d->msg);
-}
-
-static bool parse_formats(const char *list, unsigned *out)
-{
-	*out = 0;
-	const char *p = list;
-	while (*p) {
-		size_t len = strcspn(p, ",");
-		size_t i = 0;
-		while (i < vr_ncliformats &&
-		       !(strlen(vr_cliformats[i].name) == len && !strncmp(vr_cliformats[i].name, p, len)))
-			i++;
-		if (i == vr_ncliformats) {
-			char names[64] = "";
-			for (size_t j = 0; j < vr_ncliformats; j++)
-				snprintf(names + strlen(names), sizeof names - strlen(names), " %s",
-					 vr_cliformats[j].name);
-			error_line(NULL, "unknown format '%.*s' (expected a comma list of%s)", (int)len, p, names);
-			return false;
-		}
-		*out |= vr_cliformats[i].bit;
-		p += len;
-		if (*p == ',')
-			p++;
-	}
-	if (!*out) {
-		error_line(NULL, "empty format list (expected e.g. json,csv)");
-		return false;
-	}
-	return true;
 }
 
 /* out/<stem> or DIR or DIR/<stem>: the stem is the file name without .yaml/.yml. */
@@ -397,54 +357,6 @@ static void junit_part(const struct options *opt, size_t index, const char *path
 	fclose(f);
 }
 
-/* Drawing needs a font: fontconfig without one (a FONTCONFIG_FILE
- * pointing at a config without fonts) crashes HarfBuzz mid-report.  Asked
- * before anything is drawn; json and csv need none. */
-static int fonts_found(void)
-{
-	FcPattern *p = FcPatternCreate();
-	FcObjectSet *os = FcObjectSetBuild(FC_FAMILY, (char *)NULL);
-	FcFontSet *fs = p && os ? FcFontList(NULL, p, os) : NULL;
-	int n = fs ? fs->nfont : 0;
-	if (fs)
-		FcFontSetDestroy(fs);
-	if (os)
-		FcObjectSetDestroy(os);
-	if (p)
-		FcPatternDestroy(p);
-	return n;
-}
-
-static void *font_probe_run(void *arg)
-{
-	struct font_probe *fp = arg;
-	fp->nfonts = fonts_found();
-	return NULL;
-}
-
-/* The probe's answer in fp->nfonts: waited for, or asked here. */
-static void font_probe_wait(struct font_probe *fp)
-{
-	if (fp->joined)
-		return;
-	if (fp->started)
-		pthread_join(fp->thread, NULL);
-	else
-		fp->nfonts = fonts_found();
-	fp->joined = true;
-}
-
-/* Whether drawing has a font; *d says why not. */
-static enum vr_status fonts_usable(struct font_probe *fp, struct vr_diag *d)
-{
-	font_probe_wait(fp);
-	return fp->nfonts > 0 ? VR_OK
-			      : vr_fail(d, VR_E_NOINPUT, NULL, 0, 0,
-					"no font to draw with: fontconfig finds none (expected fonts-dejavu-core "
-					"installed and FONTCONFIG_FILE, if set, naming a config with fonts; -f "
-					"json,csv needs no font)");
-}
-
 /* --strict: a mismatched reference value, or a steady state that is not
  * the model's answer (vr_analyse_unbalanced), fails the case. */
 static enum vr_status strict(const char *path, const struct vr_run *run)
@@ -479,7 +391,7 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	double data = 0, report = 0;
 	bool beside = false;
 	enum vr_status s = vr_analyse(path, NULL, 0, &ao, &run, &d);
-	if (!s && !opt->check && !(s = fonts_usable(opt->fonts, &d))) {
+	if (!s && !opt->check && !(s = vr_fontprobe_usable(opt->fonts, &d))) {
 		double t0 = vr_analyse_wall();
 		s = write_outputs(opt, run, &data, &beside, &d);
 		report = vr_analyse_wall() - t0 - (beside ? 0 : data);
@@ -599,7 +511,7 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 	if (several && !opt->check && !distinct_folders(opt, cases, ncases))
 		return vr_exit_code(VR_E_USAGE);
 	struct vr_diag fd = {0};
-	if (several && fonts_usable(opt->fonts, &fd)) { /* once for all, and before the workers fork */
+	if (several && vr_fontprobe_usable(opt->fonts, &fd)) { /* once for all, and before the workers fork */
 		print_diag(&fd);
 		return vr_exit_code(fd.status);
 	}
@@ -618,6 +530,70 @@ static int run_all(const struct options *opt, char **cases, size_t ncases)
 
 /* The command line into opt: -1 to go on, else the exit code (help and
  * version print and exit 0). */
+/* An option's value into opt: -1 to go on, else the exit code. */
+static int take_value(int ch, const char *arg, struct options *opt)
+{
+	switch (ch) {
+	case 'o':
+		if (!*arg) {
+			error_line(NULL, "-o '' names no folder (expected a folder path)");
+			return vr_exit_code(VR_E_USAGE);
+		}
+		opt->output = arg;
+		break;
+	case 'f': {
+		char why[160];
+		if (!vr_cliopts_formats(arg, &opt->formats, why, sizeof why)) {
+			error_line(NULL, "%s", why);
+			return vr_exit_code(VR_E_USAGE);
+		}
+		break;
+	}
+	case 't':
+		opt->template_name = arg;
+		break;
+	case VR_OPT_DPI: {
+		const char *why;
+		if (!vr_schema_parse_number(arg, &opt->dpi, &why) || opt->dpi < 36 || opt->dpi > 1200) {
+			error_line(NULL, "--dpi '%s' (expected a number from 36 to 1200)", arg);
+			return vr_exit_code(VR_E_USAGE);
+		}
+		break;
+	}
+	case VR_OPT_SET:
+		if (opt->nsets == sizeof opt->sets / sizeof opt->sets[0]) {
+			error_line(NULL, "more than 64 --set options (expected fewer)");
+			return vr_exit_code(VR_E_USAGE);
+		}
+		opt->sets[opt->nsets++] = arg;
+		break;
+	case 'j': {
+		char *end;
+		errno = 0;
+		opt->jobs = strtol(arg, &end, 10);
+		if (*end || errno || opt->jobs < 1 || opt->jobs > 1024) {
+			error_line(NULL, "-j '%s' (expected a whole number from 1 to 1024)", arg);
+			return vr_exit_code(VR_E_USAGE);
+		}
+		break;
+	}
+	case VR_OPT_DIAGNOSTICS: /* taken before the options are read (main), so that their errors come out in
+				    it too */
+		if (strcmp(arg, "json") && strcmp(arg, "text")) {
+			error_line(NULL, "--diagnostics '%s' (expected text or json)", arg);
+			return vr_exit_code(VR_E_USAGE);
+		}
+		break;
+	case VR_OPT_FIGURES:
+		opt->figures = arg;
+		break;
+	case VR_OPT_JUNIT:
+		opt->junit = arg;
+		break;
+	}
+	return -1;
+}
+
 static int parse_options(int argc, char **argv, struct options *opt)
 {
 	struct option longopts[VR_CLIOPTS_MAX + 1];
@@ -630,32 +606,16 @@ static int parse_options(int argc, char **argv, struct options *opt)
 	int ch;
 	opterr = 0;
 	while ((ch = getopt_long(argc, argv, shortopts, longopts, NULL)) != -1) {
+		const struct vr_cliopt *o = NULL;
+		for (size_t i = 0; i < vr_ncliopts && !o; i++)
+			o = vr_cliopts[i].key == ch && vr_cliopts[i].value ? &vr_cliopts[i] : NULL;
+		int code = o ? take_value(ch, optarg, opt) : -1;
+		if (code >= 0)
+			return code;
 		switch (ch) {
-		case 'o':
-			if (!*optarg) {
-				error_line(NULL, "-o '' names no folder (expected a folder path)");
-				return vr_exit_code(VR_E_USAGE);
-			}
-			opt->output = optarg;
-			break;
-		case 'f':
-			if (!parse_formats(optarg, &opt->formats))
-				return vr_exit_code(VR_E_USAGE);
-			break;
 		case VR_OPT_CHECK:
 			opt->check = true;
 			break;
-		case 't':
-			opt->template_name = optarg;
-			break;
-		case VR_OPT_DPI: {
-			const char *why;
-			if (!vr_schema_parse_number(optarg, &opt->dpi, &why) || opt->dpi < 36 || opt->dpi > 1200) {
-				error_line(NULL, "--dpi '%s' (expected a number from 36 to 1200)", optarg);
-				return vr_exit_code(VR_E_USAGE);
-			}
-			break;
-		}
 		case 'q':
 			opt->quiet = true;
 			break;
@@ -665,40 +625,10 @@ static int parse_options(int argc, char **argv, struct options *opt)
 		case VR_OPT_TIMINGS:
 			opt->timings = true;
 			break;
-		case VR_OPT_SET:
-			if (opt->nsets == sizeof opt->sets / sizeof opt->sets[0]) {
-				error_line(NULL, "more than 64 --set options (expected fewer)");
-				return vr_exit_code(VR_E_USAGE);
-			}
-			opt->sets[opt->nsets++] = optarg;
-			break;
-		case 'j': {
-			char *end;
-			errno = 0;
-			opt->jobs = strtol(optarg, &end, 10);
-			if (*end || errno || opt->jobs < 1 || opt->jobs > 1024) {
-				error_line(NULL, "-j '%s' (expected a whole number from 1 to 1024)", optarg);
-				return vr_exit_code(VR_E_USAGE);
-			}
-			break;
-		}
 		case VR_OPT_INIT:
 			return init_case(optarg, opt->quiet);
 		case VR_OPT_SCHEMA:
 			return print_schema();
-		case VR_OPT_DIAGNOSTICS: /* taken before the options are read (main), so that their errors come out in
-					    it too */
-			if (strcmp(optarg, "json") && strcmp(optarg, "text")) {
-				error_line(NULL, "--diagnostics '%s' (expected text or json)", optarg);
-				return vr_exit_code(VR_E_USAGE);
-			}
-			break;
-		case VR_OPT_FIGURES:
-			opt->figures = optarg;
-			break;
-		case VR_OPT_JUNIT:
-			opt->junit = optarg;
-			break;
 		case 'h':
 			vr_cliopts_usage(stdout);
 			return 0;
@@ -714,6 +644,8 @@ static int parse_options(int argc, char **argv, struct options *opt)
 			error_line(NULL, "option '%s' needs a value (see vibreport --help)", argv[optind - 1]);
 			return vr_exit_code(VR_E_USAGE);
 		default:
+			if (o)
+				break;
 			error_line(NULL, "unknown option '%s' (see vibreport --help)", argv[optind - 1]);
 			return vr_exit_code(VR_E_USAGE);
 		}
@@ -726,10 +658,9 @@ static int parse_options(int argc, char **argv, struct options *opt)
 	return -1;
 }
 
-/* Under ulimit -v below what the libraries reserve up front, OpenBLAS
- * spins for minutes retrying its buffers and GLib aborts mid-report, both
- * after temporaries exist: measured floors (384 MiB to compute, 560 MiB to
- * draw as well) are checked before anything starts. */
+/* Under ulimit -v below what the libraries reserve up front, GLib aborts
+ * mid-report (and a threaded OpenBLAS retries its buffers forever), after
+ * temporaries exist: floors to compute and to draw, checked first. */
 #define NEED_COMPUTE (384ULL << 20)
 #define NEED_DRAW    (560ULL << 20)
 
@@ -752,58 +683,27 @@ static bool address_space_enough(bool draws)
 	return false;
 }
 
-static bool is_dir(const char *path)
+/* The one clock of the run into opt: SOURCE_DATE_EPOCH (reproducible
+ * builds set it), else now; -1 to go on, else the exit code. */
+static int run_clock(struct options *opt)
 {
-	struct stat st;
-	return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-/* Where the named templates are: VIBREPORT_TEMPLATES; the checkout's for
- * a binary in its build tree; the installed ones next to the binary
- * (bindir/../share/vibreport/templates, so a moved prefix or a DESTDIR
- * works), then at the configured datadir; the checkout's as the last try
- * (its error names that path). */
-static void template_dir(char *dir, size_t size)
-{
-	const char *env = getenv("VIBREPORT_TEMPLATES");
-	char exe[4096], build[4096];
-	ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-	exe[n > 0 ? n : 0] = 0;
-	char *slash = strrchr(exe, '/');
-	if (slash)
-		*slash = 0;
-	if (env && *env)
-		snprintf(dir, size, "%s", env);
-	else if (*exe && realpath(VR_BUILD_DIR, build) && !strcmp(exe, build))
-		snprintf(dir, size, "%s", VR_TEMPLATE_DIR);
-	else if (*exe && snprintf(dir, size, "%s/%s", exe, VR_REL_TEMPLATE_DIR) > 0 && is_dir(dir))
-		return;
-	else if (is_dir(VR_DATA_TEMPLATE_DIR))
-		snprintf(dir, size, "%s", VR_DATA_TEMPLATE_DIR);
-	else
-		snprintf(dir, size, "%s", VR_TEMPLATE_DIR);
-}
-
-/* The case files' JSON Schema beside the templates found: installed as
- * share/vibreport/case.schema.json, in the checkout as docs/; false when
- * there is none (VIBREPORT_TEMPLATES elsewhere). */
-static bool schema_file(char *path, size_t size)
-{
-	char dir[4096], parent[4200], found[PATH_MAX];
-	template_dir(dir, sizeof dir);
-	char *slash = strrchr(dir, '/');
-	if (!slash || strcmp(slash, "/templates"))
-		return false;
-	*slash = 0;
-	static const char *const where[] = {"case.schema.json", "docs/case.schema.json"};
-	for (size_t i = 0; i < 2; i++) {
-		snprintf(parent, sizeof parent, "%s/%s", dir, where[i]);
-		if (realpath(parent, found) && strlen(found) < size) {
-			snprintf(path, size, "%s", found);
-			return true;
+	const char *sde = getenv("SOURCE_DATE_EPOCH");
+	opt->when = (long long)time(NULL);
+	if (sde && *sde) {
+		char *end;
+		errno = 0;
+		long long v = strtoll(sde, &end, 10);
+		if (errno || *end || v < 0 || v > 253402300799LL) { /* a PDF date has four digits of year */
+			error_line(NULL,
+				   "SOURCE_DATE_EPOCH '%.40s' is not a time (expected whole seconds since 1970-01-01 "
+				   "UTC, up to the end of 9999)",
+				   sde);
+			return vr_exit_code(VR_E_USAGE);
 		}
+		opt->when = v;
+		opt->reproducible = true;
 	}
-	return false;
+	return -1;
 }
 
 static int run_main(int argc, char **argv)
@@ -834,23 +734,8 @@ static int run_main(int argc, char **argv)
 	int code = parse_options(argc, argv, &opt);
 	if (code >= 0)
 		return code;
-	/* the one clock of the run: reproducible builds set SOURCE_DATE_EPOCH */
-	const char *sde = getenv("SOURCE_DATE_EPOCH");
-	opt.when = (long long)time(NULL);
-	if (sde && *sde) {
-		char *end;
-		errno = 0;
-		long long v = strtoll(sde, &end, 10);
-		if (errno || *end || v < 0 || v > 253402300799LL) { /* a PDF date has four digits of year */
-			error_line(NULL,
-				   "SOURCE_DATE_EPOCH '%.40s' is not a time (expected whole seconds since 1970-01-01 "
-				   "UTC, up to the end of 9999)",
-				   sde);
-			return vr_exit_code(VR_E_USAGE);
-		}
-		opt.when = v;
-		opt.reproducible = true;
-	}
+	if ((code = run_clock(&opt)) >= 0)
+		return code;
 	if (!address_space_enough(!opt.check && (opt.formats & (VR_F_PDF | VR_F_SVG | VR_F_PNG))))
 		return vr_exit_code(VR_E_NOMEM);
 	/* one BLAS thread until a model large enough for more is solved */
@@ -858,11 +743,8 @@ static int run_main(int argc, char **argv)
 	/* fontconfig picks fonts by the environment's language (LANG=he_IL
 	 * drops DejaVu Sans Mono): one language, one PDF */
 	setenv("FC_LANG", "en", 1);
-	/* nothing to ask when nothing is drawn: answered, as if a font were found */
-	struct font_probe probe = {.joined = opt.check || !(opt.formats & (VR_F_PDF | VR_F_SVG | VR_F_PNG)),
-				   .nfonts = 1};
-	if (!probe.joined)
-		probe.started = pthread_create(&probe.thread, NULL, font_probe_run, &probe) == 0;
+	struct vr_fontprobe probe;
+	vr_fontprobe_start(&probe, !opt.check && (opt.formats & (VR_F_PDF | VR_F_SVG | VR_F_PNG)));
 	opt.fonts = &probe;
 	/* the template gives the page and fonts for figures too: load it once */
 	struct vr_template *tpl = NULL;
@@ -871,12 +753,12 @@ static int run_main(int argc, char **argv)
 	if (!opt.check) {
 		struct vr_diag d = {0};
 		char dir[4096];
-		template_dir(dir, sizeof dir);
+		vr_places_templates(dir, sizeof dir);
 		if (vr_template_load(opt.template_name, dir, &tpl, &d) ||
 		    (opt.figures && vr_template_select(tpl, opt.figures, &d))) {
 			vr_template_free(tpl);
 			print_diag(&d);
-			font_probe_wait(&probe);
+			vr_fontprobe_wait(&probe);
 			return vr_exit_code(d.status);
 		}
 	}
@@ -887,12 +769,12 @@ static int run_main(int argc, char **argv)
 	opt.junit_batch = &jb;
 	if (opt.junit && vr_junit_begin(opt.junit, argv + optind, (size_t)(argc - optind), &jb, &jd)) {
 		print_diag(&jd);
-		font_probe_wait(&probe);
+		vr_fontprobe_wait(&probe);
 		vr_template_free(tpl);
 		return vr_exit_code(jd.status);
 	}
 	int worst = run_all(&opt, argv + optind, (size_t)(argc - optind));
-	font_probe_wait(&probe); /* a case that failed before drawing left it running */
+	vr_fontprobe_wait(&probe); /* a case that failed before drawing left it running */
 	if (opt.junit && vr_junit_end(&jb, argv + optind, (size_t)(argc - optind), &jd)) {
 		print_diag(&jd);
 		int jcode = vr_exit_code(jd.status);
@@ -903,10 +785,9 @@ static int run_main(int argc, char **argv)
 	return worst;
 }
 
-/* Under an address-space limit below any run's (--check's), OpenBLAS's
- * threads, started with the library, retry their 128 MiB buffer forever,
- * and its destructor would join them at exit: such a process ends with
- * _exit, its streams flushed, whatever it was asked (--version too). */
+/* Under an address-space limit below any run's, a threaded OpenBLAS
+ * (-Dblas=system) retries its buffers forever and would join those threads
+ * at exit: such a process ends with _exit, its streams flushed. */
 int main(int argc, char **argv)
 {
 	bool tight = address_limit() < NEED_COMPUTE;
