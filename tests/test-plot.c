@@ -13,6 +13,7 @@
 #include "figures.h"
 #include "pipeline.h"
 #include "plot.h"
+#include "series.h"
 #include "tables.h"
 
 static void test_ticks(void)
@@ -188,7 +189,7 @@ static size_t series_svg(const double *x, const double *y, size_t n, struct vr_a
 	cairo_surface_t *s = cairo_svg_surface_create_for_stream(keep_bytes, b, 500, 300);
 	cairo_t *cr = cairo_create(s);
 	vr_plot_axes(cr, &vr_fonts_default, 0, 0, 500, 300, 0, 1, -1.2, 1.2, true, 1, 1, true, true, NULL, NULL, a);
-	size_t nv = vr_plot_series(cr, a, x, y, n, 0, 1);
+	size_t nv = vr_series_draw(cr, a, x, y, n, 0, 1);
 	cairo_destroy(cr);
 	cairo_surface_finish(s);
 	cairo_surface_destroy(s);
@@ -441,7 +442,7 @@ static void test_envelope(void)
 	struct vr_axes a = {0};
 	vr_plot_axes(cr, &vr_fonts_default, 0, 0, 500, 300, 0, 1, -1.5, 1.5, true, 1, 1, true, true, "t", "y", &a);
 	vr_plot_frame(cr, &vr_fonts_default, &a, true, true, "t", "y");
-	size_t v = vr_plot_series(cr, &a, x, y, n, 0, 1);
+	size_t v = vr_series_draw(cr, &a, x, y, n, 0, 1);
 	CHECK(v <= (size_t)ceil(a.w * 10 + 1) * 4, "envelope: %zu vertices for %g pt", v, a.w);
 	CHECK(v > 2 * (size_t)a.w, "envelope keeps every column (%zu)", v);
 	CHECK(cairo_status(cr) == CAIRO_STATUS_SUCCESS, "drawing ok");
@@ -456,14 +457,14 @@ static void test_envelope(void)
 		x[i] = (double)i / 299;
 		y[i] = i % 2 ? 1 : -1;
 	}
-	v = vr_plot_series(cr, &a, x, y, 300, 0, 1);
+	v = vr_series_draw(cr, &a, x, y, 300, 0, 1);
 	CHECK(v == 300, "sparse zig-zag exact (%zu of 300 vertices)", v);
 	/* ... and collinear points add nothing */
 	for (size_t i = 0; i < 500; i++) {
 		x[i] = (double)i / 499;
 		y[i] = -1 + 2 * x[i];
 	}
-	v = vr_plot_series(cr, &a, x, y, 500, 0, 1);
+	v = vr_series_draw(cr, &a, x, y, 500, 0, 1);
 	CHECK(v == 2, "a straight line of 500 samples is 2 vertices (%zu)", v);
 	cairo_destroy(cr);
 	cairo_surface_destroy(s);

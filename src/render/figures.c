@@ -17,6 +17,7 @@
 #include "modal.h"
 #include "model.h"
 #include "response.h"
+#include "series.h"
 
 /* The largest amplitude, and whether amplitude v is round-off beside it
  * (an absorber's cancelled DOF computes to 1e-17 m, not 0). */
@@ -245,8 +246,8 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 			     true, ts, ysc, true, true, ttitle, ytitle, &ax);
 		vr_plot_frame(cr, f, &ax, bottom, true, bottom ? ttitle : NULL, ytitle);
 		if (yo)
-			vr_plot_series(cr, &ax, t, yo, ns, VR_GREY, 0.9);
-		vr_plot_series(cr, &ax, t, y, ns, vr_figkit_dof_style(r, j) | VR_SOLID, 0.9);
+			vr_series_draw(cr, &ax, t, yo, ns, VR_GREY, 0.9);
+		vr_series_draw(cr, &ax, t, y, ns, vr_figkit_dof_style(r, j) | VR_SOLID, 0.9);
 	}
 	char note[600];
 	conventions(r, note, sizeof note);
@@ -340,8 +341,8 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	vr_plot_axes(cr, f, 0, top, W, hover, t0, t1, -big * 1.15, big * 1.15, true, ts, ysc, true, true, ttitle,
 		     ytitle, &a);
 	vr_plot_frame(cr, f, &a, true, true, ttitle, ytitle);
-	vr_plot_series(cr, &a, t, y0, ns, styles[0], 1.2);
-	vr_plot_series(cr, &a, t, y1, ns, styles[1], 1.2);
+	vr_series_draw(cr, &a, t, y0, ns, styles[0], 1.2);
+	vr_series_draw(cr, &a, t, y1, ns, styles[1], 1.2);
 	if (!r->peak) {
 		peaks(cr, &a, h, pair[0], t0, t1, styles[0]);
 		peaks(cr, &a, h, pair[1], t0, t1, styles[1]);
@@ -369,7 +370,7 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 		vr_plot_text(cr, f, f->small, false, b.x, sy + (double)k * sh, VR_LEFT, VR_TOP, 0, info);
 		vr_plot_frame(cr, f, &b, k == 1, true, k == 1 ? ttitle : NULL, yt);
-		vr_plot_series(cr, &b, t, k ? y1 : y0, ns, styles[k] | VR_SOLID, 1.2);
+		vr_series_draw(cr, &b, t, k ? y1 : y0, ns, styles[k] | VR_SOLID, 1.2);
 		if (!r->peak)
 			peaks(cr, &b, h, j, t0, t1, styles[k]);
 	}
@@ -540,8 +541,8 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 			     true, true, ttitle, yt, &a);
 		vr_plot_frame(cr, f, &a, bottom, true, bottom ? ttitle : NULL, yt);
 		if (h)
-			vr_plot_series(cr, &a, t, ys, ns, VR_GREY, 0.7);
-		vr_plot_series(cr, &a, t, y, ns, vr_figkit_dof_style(r, j) | VR_SOLID, 0.8);
+			vr_series_draw(cr, &a, t, ys, ns, VR_GREY, 0.7);
+		vr_series_draw(cr, &a, t, y, ns, vr_figkit_dof_style(r, j) | VR_SOLID, 0.8);
 		marker(cr, f, &a, tr->settle[j], NULL, false);
 	}
 	vr_figkit_footnote(cr, f, W, H, L.note);

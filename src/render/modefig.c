@@ -11,6 +11,7 @@
 #include "case.h"
 #include "format.h"
 #include "modal.h"
+#include "series.h"
 
 #define MODE_PANELS   9	 /* modes drawn (3 x 3 fills a page); all are in results.json */
 #define MODE_BARS     8	 /* up to this many masses: a named bar each */
@@ -224,7 +225,7 @@ static void mode_panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		return;
 	for (size_t j = 0; j < n; j++)
 		x[j] = (double)(j + 1);
-	vr_plot_series(cr, &a, x, phi, n, 0, 1);
+	vr_series_draw(cr, &a, x, phi, n, 0, 1);
 	for (size_t j = 0; n <= MODE_MARKED && j < n; j++) {
 		vr_plot_map(&a, x[j], phi[j] * phs, &x0, &y0);
 		cairo_arc(cr, x0, y0, 1.8, 0, 2 * M_PI);

@@ -114,12 +114,4 @@ void vr_plot_map(const struct vr_axes *a, double x, double y, double *px, double
 void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, bool xlabels, bool ylabels,
 		   const char *xtitle, const char *ytitle);
 
-/* A polyline of n samples (x ascending), clipped to the plot.  When n exceeds
- * two points per column of 0.1 pt, each column is drawn as its first, min,
- * max and last sample: the picture is the same, the size is bounded by the
- * plot width.  Vertices that move the line by less than 0.03 pt are dropped.
- * Returns the number of vertices emitted. */
-size_t vr_plot_series(cairo_t *cr, const struct vr_axes *a, const double *x, const double *y, size_t n, size_t style,
-		      double width);
-
 #endif

@@ -11,6 +11,7 @@
 
 #include "format.h"
 #include "plot.h"
+#include "series.h"
 
 #define PANEL 150 /* pt of each panel */
 
@@ -115,7 +116,7 @@ static void panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_results
 		size_t style = s->dofs ? vr_figkit_dof_style(r, sr->track[k]) : k;
 		for (size_t i = 0; i < sr->n; i++)
 			yy[i] = s->v[i * s->m + k];
-		vr_plot_series(cr, a, x, yy, sr->n, style | VR_SOLID, 1.1);
+		vr_series_draw(cr, a, x, yy, sr->n, style | VR_SOLID, 1.1);
 		vr_plot_rgb(cr, style);
 		for (size_t i = 0; i < sr->n; i++) { /* each value is a solve: mark it */
 			double px, py;

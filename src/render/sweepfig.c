@@ -15,6 +15,7 @@
 #include "elements.h"
 #include "format.h"
 #include "modal.h"
+#include "series.h"
 
 #define MAX_MARKERS 24 /* more natural frequencies than this in a plot: a rug of ticks */
 
@@ -157,7 +158,7 @@ static void log_series(cairo_t *cr, const struct vr_axes *a, const struct vr_swe
 			double v = normalised(sw, p, at[i], ref, rp);
 			y[p] = v > 0 ? fmax(log10(v), a->yt.lo - 1) : a->yt.lo - 1;
 		}
-		vr_plot_series(cr, a, x, y, sw->npts, styles[i], width);
+		vr_series_draw(cr, a, x, y, sw->npts, styles[i], width);
 	}
 }
 
@@ -551,7 +552,7 @@ static void phase_panel(cairo_t *cr, const struct vr_fonts *f, const struct swee
 	vr_figkit_marker(cr, f, &b, xop, NULL, true, 0);
 	for (size_t i = 0; i < L->k; i++) {
 		unwrapped_lag(sw, L->at[i], y);
-		vr_plot_series(cr, &b, x, y, np, L->style[i], 1);
+		vr_series_draw(cr, &b, x, y, np, L->style[i], 1);
 	}
 }
 
