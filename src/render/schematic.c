@@ -17,171 +17,17 @@
 #include "modal.h"
 #include "model.h"
 #include "response.h"
+#include "schemkit.h"
 #include "schemnet.h"
 
 #define LEVEL_H	 66.0 /* vertical layout: distance between levels */
 #define BLOCK_H	 30.0 /* a block's height on the page */
 #define MAX_TALL 6    /* more levels than this: lay the model out left to right */
 
-/* The layout is computed in a canonical frame where the ground is at the
- * bottom and levels rise upwards (u across, v along, v downwards as on a
- * page).  A tall model (a long chain) is drawn turned by 90 degrees, ground on
- * the left; pt() maps canonical points to the page, and every primitive goes
- * through it, so springs, dashpots and hatching turn while text stays upright. */
-struct orient {
-	bool horiz;  /* ground on the left, levels to the right */
-	double vmax; /* canonical v of the ground line */
-};
-
-static void pt(const struct orient *o, double u, double v, double *x, double *y)
-{
-	*x = o->horiz ? o->vmax - v + 14 : u;
-	*y = o->horiz ? u : v;
-}
-
-static void line(cairo_t *cr, const struct orient *o, double u0, double v0, double u1, double v1)
-{
-	double x, y;
-	pt(o, u0, v0, &x, &y);
-	cairo_move_to(cr, x, y);
-	pt(o, u1, v1, &x, &y);
-	cairo_line_to(cr, x, y);
-}
-
-static void zigzag(cairo_t *cr, const struct orient *o, double u0, double v0, double u1, double v1, bool dashed)
-{
-	double x0, y0, x1, y1;
-	pt(o, u0, v0, &x0, &y0);
-	pt(o, u1, v1, &x1, &y1);
-	double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
-	if (len < 1)
-		return;
-	double ux = dx / len, uy = dy / len, nx = -uy, ny = ux;
-	double lead = fmin(8, len * 0.2), body = len - 2 * lead, amp = 4.5;
-	int teeth = 6;
-	cairo_set_dash(cr, dashed ? (double[]){3, 2} : NULL, dashed ? 2 : 0, 0);
-	cairo_move_to(cr, x0, y0);
-	cairo_line_to(cr, x0 + ux * lead, y0 + uy * lead);
-	for (int t = 0; t < 2 * teeth; t++) {
-		double sp = lead + body * ((double)t + 0.5) / (2 * teeth), side = t % 2 ? -amp : amp;
-		cairo_line_to(cr, x0 + ux * sp + nx * side, y0 + uy * sp + ny * side);
-	}
-	cairo_line_to(cr, x0 + ux * (len - lead), y0 + uy * (len - lead));
-	cairo_line_to(cr, x1, y1);
-	cairo_stroke(cr);
-	cairo_set_dash(cr, NULL, 0, 0);
-}
-
-/* A dashpot along canonical v at u: a cylinder (open box) and a piston. */
-static void dashpot(cairo_t *cr, const struct orient *o, double u, double v0, double v1)
-{
-	double mid = (v0 + v1) / 2, w = 5.5, hh = fmin(9, fabs(v1 - v0) * 0.3);
-	line(cr, o, u, v0, u, mid - hh * 0.2);
-	line(cr, o, u - w * 0.75, mid - hh * 0.2, u + w * 0.75, mid - hh * 0.2);
-	line(cr, o, u - w, mid - hh, u - w, mid + hh);
-	line(cr, o, u - w, mid + hh, u + w, mid + hh);
-	line(cr, o, u + w, mid + hh, u + w, mid - hh);
-	line(cr, o, u, mid + hh, u, v1);
-	cairo_stroke(cr);
-}
-
-static void hatch(cairo_t *cr, const struct orient *o, double u, double v, double w)
-{
-	cairo_set_line_width(cr, 1.1);
-	line(cr, o, u - w / 2, v, u + w / 2, v);
-	cairo_stroke(cr);
-	cairo_set_line_width(cr, 0.6);
-	for (double sp = u - w / 2 + 2; sp < u + w / 2; sp += 4.5)
-		line(cr, o, sp, v, sp - 4, v + 5);
-	cairo_stroke(cr);
-}
-
-/* An arrow from v0 to v1 at u (the head at v1). */
-static void arrow(cairo_t *cr, const struct orient *o, double u, double v0, double v1)
-{
-	double d = v1 > v0 ? 1 : -1, x, y;
-	line(cr, o, u, v0, u, v1 - d * 5);
-	cairo_stroke(cr);
-	pt(o, u, v1, &x, &y);
-	cairo_move_to(cr, x, y);
-	pt(o, u - 3.2, v1 - d * 7, &x, &y);
-	cairo_line_to(cr, x, y);
-	pt(o, u + 3.2, v1 - d * 7, &x, &y);
-	cairo_line_to(cr, x, y);
-	cairo_close_path(cr);
-	cairo_fill(cr);
-}
-
-/* A force arrow's label: "50 N", a torque "5 N·m", in the display units. */
-static void force_text(const struct vr_results *r, size_t i, char *t, size_t size)
-{
-	char fa[48], fu[VR_UNIT_NAME + 8];
-	double v = r->c->force_amp[i], sc = vr_results_unit(r, i, VR_DIM_FORCE, v, fu, sizeof fu);
-	vr_format_num(fa, sizeof fa, v * sc, 0, -4);
-	snprintf(t, size, "%s %s", fa, fu);
-}
-
-/* DOF i's "x₁ · 50 kg". */
-static void dof_mass(const struct vr_results *r, size_t i, char *buf, size_t size)
-{
-	char m[48], xs[32], mu[VR_UNIT_NAME + 8];
-	double v = r->model->M[i * r->c->n + i], sc = vr_results_unit(r, i, VR_DIM_MASS, v, mu, sizeof mu);
-	vr_format_num(m, sizeof m, v * sc, 0, -4);
-	vr_format_subscript(xs, sizeof xs, vr_results_coord(r, i), i + 1);
-	snprintf(buf, size, "%s · %s %s", xs, m, mu);
-}
-
-/* Is DOF i a rigid body's centre (drawn as a bar, with its rotation)? */
-static bool is_bar(const struct vr_results *r, size_t i)
-{
-	for (size_t b = 0; b < r->c->nbodies; b++)
-		if (r->c->bodies[b].dof == i)
-			return true;
-	return false;
-}
-
-static void block_texts(const struct vr_results *r, size_t i, char *name, size_t nsize, char *sub, size_t ssize)
-{
-	char a[VR_UNIT_NAME + 100], b[VR_UNIT_NAME + 100] = "";
-	bool bar = is_bar(r, i);
-	vr_format_escape(name, nsize, r->c->labels[i]);
-	dof_mass(r, i, a, sizeof a);
-	if (bar)
-		dof_mass(r, i + 1, b, sizeof b);
-	snprintf(sub, ssize, "%s%s%s", a, bar ? ", " : "", b);
-}
-
-/* The width a block needs for its name and its mass line. */
-static double block_width(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, size_t i)
-{
-	char name[300], sub[320];
-	double w1, w2;
-	block_texts(r, i, name, sizeof name, sub, sizeof sub);
-	vr_plot_text_size(cr, f, f->small, true, 0, name, &w1, NULL);
-	vr_plot_text_size(cr, f, f->small, false, 0, sub, &w2, NULL);
-	return fmax(w1, w2) + 12;
-}
-
-/* Mass i as a shaded box with its name over its mass line. */
-static void mass_box(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, size_t i, double bx, double by,
-		     double bw, double bh)
-{
-	cairo_rectangle(cr, bx, by, bw, bh);
-	cairo_set_source_rgb(cr, 0.93, 0.95, 0.98);
-	cairo_fill_preserve(cr);
-	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-	cairo_set_line_width(cr, 1);
-	cairo_stroke(cr);
-	char name[300], sub[200];
-	block_texts(r, i, name, sizeof name, sub, sizeof sub);
-	vr_plot_text(cr, f, f->small, true, bx + bw / 2, by + bh / 2 + 0.5, VR_CENTER, VR_BOTTOM, 0, name);
-	vr_plot_text(cr, f, f->small, false, bx + bw / 2, by + bh / 2, VR_CENTER, VR_TOP, 0, sub);
-}
-
 /* Block sizes and canonical positions.  along[i] is a block's extent along
  * the levels, nt->bw[i] across them; pitch is the distance between levels. */
 static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, struct vr_net *nt,
-		       const struct orient *o, double *along, double *pitch, double *span)
+		       const struct vr_schemkit_orient *o, double *along, double *pitch, double *span)
 {
 	size_t n = nt->n;
 	double widest = 0;
@@ -190,7 +36,7 @@ static void layout_net(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		if (nt->role[i] == VR_ROLE_BAR && nt->reach[i] > 0)
 			nt->bar_px = fmin(nt->bar_px, 170 / nt->reach[i]);
 	for (size_t i = 0; i < n; i++) {
-		double w = nt->role[i] == VR_ROLE_HIDDEN ? 0 : block_width(cr, f, r, i);
+		double w = nt->role[i] == VR_ROLE_HIDDEN ? 0 : vr_schemkit_block_width(cr, f, r, i);
 		if (nt->role[i] == VR_ROLE_BAR)
 			w = fmax(w, 2 * nt->reach[i] * nt->bar_px + 36);
 		widest = fmax(widest, w);
@@ -313,7 +159,7 @@ static void element(cairo_t *cr, const struct vr_link *l, double x0, double y0, 
 {
 	bool horiz = fabs(y1 - y0) < 1e-9;
 	/* an orient in which the segment runs along canonical v */
-	struct orient o = {.horiz = horiz, .vmax = horiz ? fmax(x0, x1) - 14 : 0};
+	struct vr_schemkit_orient o = {.horiz = horiz, .vmax = horiz ? fmax(x0, x1) - 14 : 0};
 	double u = horiz ? y0 : x0, v0 = horiz ? o.vmax + 14 - fmin(x0, x1) : fmin(y0, y1),
 	       v1 = horiz ? o.vmax + 14 - fmax(x0, x1) : fmax(y0, y1);
 	if (horiz) { /* v runs right to left when turned: swap so v0 < v1 */
@@ -325,17 +171,17 @@ static void element(cairo_t *cr, const struct vr_link *l, double x0, double y0, 
 	cairo_set_line_width(cr, 0.9);
 	if (l->k > 0 && l->c > 0) {
 		double off = 7;
-		line(cr, &o, u - off, v0 + 4, u + off, v0 + 4);
-		line(cr, &o, u - off, v1 - 4, u + off, v1 - 4);
-		line(cr, &o, u, v0, u, v0 + 4);
-		line(cr, &o, u, v1 - 4, u, v1);
+		vr_schemkit_line(cr, &o, u - off, v0 + 4, u + off, v0 + 4);
+		vr_schemkit_line(cr, &o, u - off, v1 - 4, u + off, v1 - 4);
+		vr_schemkit_line(cr, &o, u, v0, u, v0 + 4);
+		vr_schemkit_line(cr, &o, u, v1 - 4, u, v1);
 		cairo_stroke(cr);
-		zigzag(cr, &o, u - off, v0 + 4, u - off, v1 - 4, l->coupling);
-		dashpot(cr, &o, u + off, v0 + 4, v1 - 4);
+		vr_schemkit_zigzag(cr, &o, u - off, v0 + 4, u - off, v1 - 4, l->coupling);
+		vr_schemkit_dashpot(cr, &o, u + off, v0 + 4, v1 - 4);
 	} else if (l->k != 0 || l->c == 0) {
-		zigzag(cr, &o, u, v0, u, v1, l->coupling);
+		vr_schemkit_zigzag(cr, &o, u, v0, u, v1, l->coupling);
 	} else {
-		dashpot(cr, &o, u, v0, v1);
+		vr_schemkit_dashpot(cr, &o, u, v0, v1);
 	}
 }
 
@@ -345,7 +191,7 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 	size_t n = nt->n;
 	double blockw = 0;
 	for (size_t i = 0; i < n; i++)
-		blockw = fmax(blockw, block_width(cr, f, r, i));
+		blockw = fmax(blockw, vr_schemkit_block_width(cr, f, r, i));
 	struct snake sn;
 	snake_geometry(W, blockw, (size_t)nt->levels, &sn);
 	blockw = sn.blockw;
@@ -362,9 +208,9 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 		if (b == VR_GROUND) { /* to a wall on the left of the first block */
 			double xw = 12;
 			element(cr, l, xw, ya + BLOCK_H / 2, xa - blockw / 2, ya + BLOCK_H / 2);
-			struct orient wall = {.horiz = true, .vmax = xw - 14};
+			struct vr_schemkit_orient wall = {.horiz = true, .vmax = xw - 14};
 			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-			hatch(cr, &wall, ya + BLOCK_H / 2, 0, 30);
+			vr_schemkit_hatch(cr, &wall, ya + BLOCK_H / 2, 0, 30);
 			spring_label(cr, f, l, xw, ya + BLOCK_H + 4, VR_LEFT, VR_TOP);
 			continue;
 		}
@@ -382,22 +228,22 @@ static void draw_snake(cairo_t *cr, const struct vr_results *r, const struct vr_
 				     right_edge ? VR_RIGHT : VR_LEFT, VR_MIDDLE);
 		} else { /* a spring across the fold: straight between the blocks */
 			cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-			struct orient id = {0};
-			zigzag(cr, &id, xa, ya + BLOCK_H / 2, xb, yb + BLOCK_H / 2, l->coupling);
+			struct vr_schemkit_orient id = {0};
+			vr_schemkit_zigzag(cr, &id, xa, ya + BLOCK_H / 2, xb, yb + BLOCK_H / 2, l->coupling);
 			spring_label(cr, f, l, (xa + xb) / 2, (ya + yb) / 2 + BLOCK_H / 2, VR_LEFT, VR_BOTTOM);
 		}
 	}
 	for (size_t i = 0; i < n; i++) {
 		double x, y;
 		snake_pos(&sn, nt->level[i], &x, &y);
-		mass_box(cr, f, r, i, x - blockw / 2, y, blockw, BLOCK_H);
+		vr_schemkit_mass_box(cr, f, r, i, x - blockw / 2, y, blockw, BLOCK_H);
 		if (r->c->force_amp[i] > 0) { /* above the block, pointing along +x (right) */
-			struct orient turned = {.horiz = true, .vmax = x + blockw / 2 - 14};
+			struct vr_schemkit_orient turned = {.horiz = true, .vmax = x + blockw / 2 - 14};
 			vr_plot_rgb(cr, 1);
 			cairo_set_line_width(cr, 1.4);
-			arrow(cr, &turned, y - 6, blockw, 0);
+			vr_schemkit_arrow(cr, &turned, y - 6, blockw, 0);
 			char t[VR_UNIT_NAME + 64];
-			force_text(r, i, t, sizeof t);
+			vr_schemkit_force_text(r, i, t, sizeof t);
 			vr_plot_text(cr, f, f->small, true, x - blockw / 2 - 3, y - 6, VR_RIGHT, VR_MIDDLE, 0, t);
 		}
 	}
@@ -526,7 +372,7 @@ static bool network_layout(cairo_t *cr, const struct vr_fonts *f, const struct v
 {
 	if (!(pl->along = calloc(r->c->n, sizeof *pl->along)))
 		return false;
-	struct orient o = {.horiz = pl->view == VIEW_TURNED};
+	struct vr_schemkit_orient o = {.horiz = pl->view == VIEW_TURNED};
 	layout_net(cr, f, r, &pl->nt, &o, pl->along, &pl->pitch, &pl->span);
 	schematic_size(&pl->nt, pl->span, pl->pitch, o.horiz, &pl->nw, &pl->nh);
 	return true;
@@ -588,7 +434,7 @@ struct place {
 	const struct vr_net *nt;
 	const double *along; /* each block's length along v */
 	double top, pitch, ground_v;
-	struct orient o;
+	struct vr_schemkit_orient o;
 };
 
 /* Off-diagonal mass terms (a consistent or lumped-rigid-body M): pairs
@@ -605,7 +451,7 @@ static size_t mass_couplings(const struct vr_results *r)
 
 /* A dotted line between the centres of two masses whose inertia couples. */
 static void draw_mass_couplings(cairo_t *cr, const struct vr_results *r, const struct vr_net *nt, const double *along,
-				const struct orient *o, double top, double pitch)
+				const struct vr_schemkit_orient *o, double top, double pitch)
 {
 	size_t n = r->c->n;
 	const double *M = r->model->M;
@@ -622,10 +468,10 @@ static void draw_mass_couplings(cairo_t *cr, const struct vr_results *r, const s
 				double ui = nt->x[i] - nt->bw[i] / 2, uj = nt->x[j] - nt->bw[j] / 2;
 				double uc = fmin(ui, uj) - 16 - 4 * fabs(vi - vj) / pitch, x0, y0, x1, y1, x2, y2, x3,
 				       y3;
-				pt(o, ui, vi, &x0, &y0);
-				pt(o, uc, vi, &x1, &y1);
-				pt(o, uc, vj, &x2, &y2);
-				pt(o, uj, vj, &x3, &y3);
+				vr_schemkit_pt(o, ui, vi, &x0, &y0);
+				vr_schemkit_pt(o, uc, vi, &x1, &y1);
+				vr_schemkit_pt(o, uc, vj, &x2, &y2);
+				vr_schemkit_pt(o, uj, vj, &x3, &y3);
 				cairo_move_to(cr, x0, y0);
 				cairo_curve_to(cr, x1, y1, x2, y2, x3, y3);
 			}
@@ -635,14 +481,14 @@ static void draw_mass_couplings(cairo_t *cr, const struct vr_results *r, const s
 
 /* The floor's motion at a grounded element: a double arrow along x beside
  * the hatching, with y(t) where it has room. */
-static void floor_motion(cairo_t *cr, const struct vr_fonts *f, const struct orient *o, double u, double v)
+static void floor_motion(cairo_t *cr, const struct vr_fonts *f, const struct vr_schemkit_orient *o, double u, double v)
 {
 	vr_plot_rgb(cr, 1);
 	cairo_set_line_width(cr, 1.1);
-	arrow(cr, o, u + 21, v, v - 11);
-	arrow(cr, o, u + 21, v, v + 11);
+	vr_schemkit_arrow(cr, o, u + 21, v, v - 11);
+	vr_schemkit_arrow(cr, o, u + 21, v, v + 11);
 	double x, y;
-	pt(o, u + 25, v, &x, &y);
+	vr_schemkit_pt(o, u + 25, v, &x, &y);
 	vr_plot_label(cr, f, f->small, false, x, y, o->horiz ? VR_CENTER : VR_LEFT, o->horiz ? VR_TOP : VR_MIDDLE,
 		      VR_LABEL_AIR, "y(t)");
 }
@@ -669,7 +515,7 @@ static double lever_u(const struct vr_net *nt, const struct vr_link *l, size_t u
 static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place *pl, const struct vr_link *l)
 {
 	const struct vr_net *nt = pl->nt;
-	const struct orient *o = &pl->o;
+	const struct vr_schemkit_orient *o = &pl->o;
 	size_t up = l->a, lo = l->b;
 	if ((l->a != VR_GROUND && !nt->level[l->a]) || (l->b != VR_GROUND && !nt->level[l->b]))
 		return; /* at a body's rotation, which its bar stands for */
@@ -703,37 +549,37 @@ static void draw_link(cairo_t *cr, const struct vr_fonts *f, const struct place 
 	double off = both && !across ? 7 : 0;
 	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
 	if (both && !across) {
-		line(cr, o, u0 - off, v0 + 4, u0 + off, v0 + 4);
-		line(cr, o, u1 - off, v1 - 4, u1 + off, v1 - 4);
-		line(cr, o, u0, v0, u0, v0 + 4);
-		line(cr, o, u1, v1 - 4, u1, v1);
+		vr_schemkit_line(cr, o, u0 - off, v0 + 4, u0 + off, v0 + 4);
+		vr_schemkit_line(cr, o, u1 - off, v1 - 4, u1 + off, v1 - 4);
+		vr_schemkit_line(cr, o, u0, v0, u0, v0 + 4);
+		vr_schemkit_line(cr, o, u1, v1 - 4, u1, v1);
 		cairo_stroke(cr);
-		zigzag(cr, o, u0 - off, v0 + 4, u1 - off, v1 - 4, l->coupling);
-		dashpot(cr, o, u1 + off, v0 + 4, v1 - 4);
+		vr_schemkit_zigzag(cr, o, u0 - off, v0 + 4, u1 - off, v1 - 4, l->coupling);
+		vr_schemkit_dashpot(cr, o, u1 + off, v0 + 4, v1 - 4);
 	} else if (l->k != 0 || l->c == 0) {
-		zigzag(cr, o, u0, v0, u1, v1, l->coupling);
+		vr_schemkit_zigzag(cr, o, u0, v0, u1, v1, l->coupling);
 	} else {
-		dashpot(cr, o, u0, v0, v1);
+		vr_schemkit_dashpot(cr, o, u0, v0, v1);
 	}
 	for (int e = 0; e < 2 && !across; e++) { /* the point it meets a bar at */
 		size_t end = e ? lo : up;
 		if (end == VR_GROUND || nt->role[end] != VR_ROLE_BAR)
 			continue;
 		double px, py;
-		pt(o, e ? u1 : u0, e ? v1 : v0, &px, &py);
+		vr_schemkit_pt(o, e ? u1 : u0, e ? v1 : v0, &px, &py);
 		cairo_arc(cr, px, py, 2.2, 0, 2 * M_PI);
 		cairo_fill(cr);
 	}
 	if (lo == VR_GROUND)
-		hatch(cr, o, u1, v1, 30);
+		vr_schemkit_hatch(cr, o, u1, v1, 30);
 	if (lo == VR_GROUND && l->moves)
 		floor_motion(cr, f, o, u1, v1);
 	double x, y;
 	if (across) {
-		pt(o, (u0 + u1) / 2, v0 - 6, &x, &y);
+		vr_schemkit_pt(o, (u0 + u1) / 2, v0 - 6, &x, &y);
 		spring_label(cr, f, l, x, y, o->horiz ? VR_LEFT : VR_CENTER, o->horiz ? VR_MIDDLE : VR_BOTTOM);
 	} else {
-		pt(o, fmax(u0, u1) + off + 7, (v0 + v1) / 2, &x, &y);
+		vr_schemkit_pt(o, fmax(u0, u1) + off + 7, (v0 + v1) / 2, &x, &y);
 		spring_label(cr, f, l, x, y, o->horiz ? VR_CENTER : VR_LEFT, o->horiz ? VR_TOP : VR_MIDDLE);
 	}
 }
@@ -746,9 +592,9 @@ static void bar_marks(cairo_t *cr, const struct vr_fonts *f, const struct vr_res
 		      size_t i, double v)
 {
 	const struct vr_net *nt = pl->nt;
-	const struct orient *o = &pl->o;
+	const struct vr_schemkit_orient *o = &pl->o;
 	double cx, cy; /* the centre of mass, an open circle on the bar's lower edge: offsets count from here */
-	pt(o, nt->x[i], v + pl->along[i], &cx, &cy);
+	vr_schemkit_pt(o, nt->x[i], v + pl->along[i], &cx, &cy);
 	cairo_set_source_rgb(cr, 1, 1, 1);
 	cairo_arc(cr, cx, cy, 3, 0, 2 * M_PI);
 	cairo_fill_preserve(cr);
@@ -762,12 +608,12 @@ static void bar_marks(cairo_t *cr, const struct vr_fonts *f, const struct vr_res
 		double u = nt->x[i] + fo->arm * nt->bar_px, x, y;
 		vr_plot_rgb(cr, 1);
 		cairo_set_line_width(cr, 1.4);
-		arrow(cr, o, u, v - 2, v - 26);
+		vr_schemkit_arrow(cr, o, u, v - 2, v - 26);
 		char t[VR_UNIT_NAME + 64], fa[48], fu[VR_UNIT_NAME + 8];
 		double sc = vr_results_unit(r, i, VR_DIM_FORCE, fo->amp, fu, sizeof fu);
 		vr_format_num(fa, sizeof fa, fo->amp * sc, 0, -4);
 		snprintf(t, sizeof t, fo->unbalance ? "m e %s" : "%s %s", fa, fo->unbalance ? "" : fu);
-		pt(o, u + 4, v - 18, &x, &y);
+		vr_schemkit_pt(o, u + 4, v - 18, &x, &y);
 		vr_plot_text(cr, f, f->small, true, x, y, VR_LEFT, VR_MIDDLE, 0, t);
 		cairo_set_line_width(cr, 0.9);
 	}
@@ -777,14 +623,14 @@ static void draw_block(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		       size_t i)
 {
 	const struct vr_net *nt = pl->nt;
-	const struct orient *o = &pl->o;
+	const struct vr_schemkit_orient *o = &pl->o;
 	if (nt->role[i] == VR_ROLE_HIDDEN)
 		return;
 	double xa, ya, xb, yb, v = vtop(pl, i);
-	pt(o, nt->x[i] - nt->bw[i] / 2, v, &xa, &ya);
-	pt(o, nt->x[i] + nt->bw[i] / 2, v + pl->along[i], &xb, &yb);
+	vr_schemkit_pt(o, nt->x[i] - nt->bw[i] / 2, v, &xa, &ya);
+	vr_schemkit_pt(o, nt->x[i] + nt->bw[i] / 2, v + pl->along[i], &xb, &yb);
 	double bx = fmin(xa, xb), by = fmin(ya, yb), bw = fabs(xb - xa), bh = fabs(yb - ya);
-	mass_box(cr, f, r, i, bx, by, bw, bh);
+	vr_schemkit_mass_box(cr, f, r, i, bx, by, bw, bh);
 	if (nt->role[i] == VR_ROLE_BAR) {
 		bar_marks(cr, f, r, pl, i, v);
 		return;
@@ -794,11 +640,11 @@ static void draw_block(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 	double au = nt->x[i] - nt->bw[i] / 2 - 9;
 	vr_plot_rgb(cr, 1);
 	cairo_set_line_width(cr, 1.4);
-	arrow(cr, o, au, v + pl->along[i] + 2, v - 8);
+	vr_schemkit_arrow(cr, o, au, v + pl->along[i] + 2, v - 8);
 	char t[VR_UNIT_NAME + 64];
-	force_text(r, i, t, sizeof t);
+	vr_schemkit_force_text(r, i, t, sizeof t);
 	double x, y;
-	pt(o, au - 4, v + pl->along[i] / 2, &x, &y);
+	vr_schemkit_pt(o, au - 4, v + pl->along[i] / 2, &x, &y);
 	vr_plot_text(cr, f, f->small, true, x, y, o->horiz ? VR_CENTER : VR_RIGHT, o->horiz ? VR_BOTTOM : VR_MIDDLE, 0,
 		     t);
 }
@@ -897,7 +743,7 @@ static void draw_network(cairo_t *cr, const struct vr_fonts *f, const struct vr_
 	struct vr_net *nt = &plan->nt;
 	const double *along = plan->along;
 	double pitch = plan->pitch, nw = plan->nw, nh = plan->nh;
-	struct orient o = {.horiz = plan->view == VIEW_TURNED};
+	struct vr_schemkit_orient o = {.horiz = plan->view == VIEW_TURNED};
 	struct place pl = {.nt = nt, .along = along, .top = 22, .pitch = pitch};
 	pl.ground_v = pl.top + (double)(nt->levels - 1) * pitch;
 	for (size_t i = 0; i < n; i++) /* the ground sits below the lowest block's foot */
