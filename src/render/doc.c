@@ -233,3 +233,28 @@ double vr_doc_note_h(cairo_t *cr, const struct vr_fonts *f, const struct vr_tabl
 		vr_plot_text_size(cr, f, f->small, false, fmax(t->width, 400), t->note, NULL, &h);
 	return t->note ? h + 4 : 0;
 }
+
+struct vr_table *vr_doc_table_new(struct vr_arena *a, size_t rows, size_t cols)
+{
+	struct vr_table *t = vr_doc_alloc(a, sizeof *t);
+	if (!t)
+		return NULL;
+	t->rows = rows;
+	t->cols = cols;
+	t->cell = vr_doc_alloc(a, rows * cols * sizeof *t->cell);
+	t->align = vr_doc_alloc(a, cols * sizeof *t->align);
+	t->w = vr_doc_alloc(a, cols * sizeof *t->w);
+	if (!t->cell || !t->align || !t->w)
+		return NULL;
+	for (size_t i = 0; i < rows * cols; i++)
+		t->cell[i] = "";
+	for (size_t j = 1; j < cols; j++)
+		t->align[j] = VR_RIGHT;
+	return t;
+}
+
+void vr_doc_table_header(struct vr_table *t, const char *const *titles)
+{
+	for (size_t j = 0; j < t->cols; j++)
+		CELL(t, 0, j) = (char *)titles[j];
+}

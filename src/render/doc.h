@@ -107,4 +107,10 @@ double vr_doc_note_h(cairo_t *cr, const struct vr_fonts *f, const struct vr_tabl
 void vr_doc_draw_table(cairo_t *cr, const struct vr_fonts *f, const struct vr_table *t, double x0, double y0,
 		       size_t row0, size_t row1, const char *title, bool continued);
 
+/* An empty rows x cols table (cells ""), every column but the first
+ * right-aligned; NULL when out of memory. */
+struct vr_table *vr_doc_table_new(struct vr_arena *a, size_t rows, size_t cols);
+/* The header row from a list of column titles, one per column. */
+void vr_doc_table_header(struct vr_table *t, const char *const *titles);
+
 #endif

@@ -304,11 +304,11 @@ static void contents(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 			first = i;
 	if (d->pages < TOC_PAGES || !nh)
 		return;
-	struct vr_table *tb = vr_table_new(&d->a, nh + 1, 2);
+	struct vr_table *tb = vr_doc_table_new(&d->a, nh + 1, 2);
 	if (!tb || !vr_doc_add(d))
 		return;
 	const char *hd[] = {"section", "page"};
-	vr_table_header(tb, hd);
+	vr_doc_table_header(tb, hd);
 	tb->align[0] = VR_LEFT;
 	for (size_t i = 0, row = 1; i < d->nb - 1; i++)
 		if (d->b[i].outline) {

@@ -8,167 +8,8 @@
 #include <string.h>
 
 #include "format.h"
+#include "tabkit.h"
 #include "words.h"
-
-/* A column of numbers in one format: sig significant digits, all plain
- * decimals when every non-zero value lies in [1e-3, 1e5), else all as
- * m×10ⁿ; values below 1e-12 of the column's largest are round-off and
- * read 0. */
-static void num_column(struct vr_arena *a, struct vr_table *t, size_t col, const double *v, size_t n, int sig)
-{
-	double big = 0;
-	bool sci = false;
-	for (size_t i = 0; i < n; i++)
-		big = fmax(big, fabs(v[i]));
-	for (size_t i = 0; i < n; i++)
-		if (fabs(v[i]) > 1e-12 * big)
-			sci |= fabs(v[i]) < 1e-3 || fabs(v[i]) >= 1e5;
-	for (size_t i = 0; i < n; i++) {
-		double x = fabs(v[i]) > 1e-12 * big ? v[i] : 0;
-		if (!sci || x == 0) {
-			CELL(t, i + 1, col) = x == 0 ? "0" : vr_doc_num(a, x, sig);
-			continue;
-		}
-		char b[64];
-		vr_format_sci(b, sizeof b, x, sig);
-		CELL(t, i + 1, col) = vr_doc_str(a, "%s", b);
-	}
-}
-
-/* A column of quantity dim (a translation's) whose row i belongs to DOF
- * dof[i] (dof NULL: every row to DOF one): in one unit in the header when
- * the rows' kinds agree (the SI prefix of the largest for lengths), else
- * each cell with its own unit, "0.4 mrad" under "12 µm". */
-static void unit_column(struct vr_arena *a, struct vr_table *t, size_t col, const double *v, size_t n, const char *head,
-			const struct vr_results *r, enum vr_dim dim, const size_t *dof, size_t one)
-{
-	double big = 0, *scaled = vr_doc_alloc(a, (n ? n : 1) * sizeof *scaled);
-	bool mixed = false;
-	for (size_t i = 0; i < n; i++) {
-		big = fmax(big, fabs(v[i]));
-		mixed |= vr_case_kind(r->c, dof ? dof[i] : one) != vr_case_kind(r->c, dof ? dof[0] : one);
-	}
-	if (!scaled)
-		return;
-	if (mixed) {
-		CELL(t, 0, col) = (char *)head;
-		for (size_t i = 0; i < n; i++) {
-			char b[64];
-			vr_units_text(r->c->shown, vr_case_dim(r->c, dof[i], dim), v[i], 4, b, sizeof b);
-			CELL(t, i + 1, col) = v[i] == 0 ? "0" : vr_doc_str(a, "%s", b);
-		}
-		return;
-	}
-	char unit[VR_UNIT_NAME + 8];
-	double sc = vr_results_unit(r, dof ? dof[0] : one, dim, big > 0 ? big : 1, unit, sizeof unit);
-	CELL(t, 0, col) = vr_doc_str(a, "%s (%s)", head, unit);
-	for (size_t i = 0; i < n; i++)
-		scaled[i] = v[i] * sc;
-	num_column(a, t, col, scaled, n, 4);
-}
-
-/* An input value of DOF j's kind (mass, stiffness, force): plain in the
- * column's unit, or with its own unit in a mixed column. */
-static char *input_cell(struct vr_arena *a, const struct vr_results *r, size_t j, enum vr_dim dim, double v, bool mixed)
-{
-	char unit[VR_UNIT_NAME + 8];
-	double sc = vr_results_unit(r, j, dim, fabs(v), unit, sizeof unit);
-	return mixed ? vr_doc_str(a, "%s %s", vr_doc_num(a, v * sc, -5), unit) : vr_doc_num(a, v * sc, -5);
-}
-
-/* Its column's header: "mass (kg)", "inertia (kg·m²)" or, mixed, "mass or
- * inertia"; *mixed says which. */
-static char *input_head(struct vr_arena *a, const struct vr_results *r, const size_t *dof, size_t n, enum vr_dim dim,
-			const char *tr, const char *rot, bool *mixed)
-{
-	size_t rotations = 0;
-	for (size_t i = 0; i < n; i++)
-		rotations += vr_case_kind(r->c, dof ? dof[i] : i) == VR_ROTATION;
-	*mixed = rotations && rotations < n;
-	if (*mixed)
-		return vr_doc_str(a, "%s or %s", tr, rot);
-	char unit[VR_UNIT_NAME + 8];
-	vr_results_unit(r, dof ? dof[0] : 0, dim, 1, unit, sizeof unit);
-	return vr_doc_str(a, "%s (%s)", rotations ? rot : tr, unit);
-}
-
-/* A column of displacements (lengths, or angles at rotations). */
-static void length_column(struct vr_arena *a, struct vr_table *t, size_t col, const double *v, size_t n,
-			  const char *head, const struct vr_results *r, const size_t *dof)
-{
-	unit_column(a, t, col, v, n, head, r, VR_DIM_LENGTH, dof, 0);
-}
-
-struct vr_table *vr_table_new(struct vr_arena *a, size_t rows, size_t cols)
-{
-	struct vr_table *t = vr_doc_alloc(a, sizeof *t);
-	if (!t)
-		return NULL;
-	t->rows = rows;
-	t->cols = cols;
-	t->cell = vr_doc_alloc(a, rows * cols * sizeof *t->cell);
-	t->align = vr_doc_alloc(a, cols * sizeof *t->align);
-	t->w = vr_doc_alloc(a, cols * sizeof *t->w);
-	if (!t->cell || !t->align || !t->w)
-		return NULL;
-	for (size_t i = 0; i < rows * cols; i++)
-		t->cell[i] = "";
-	for (size_t j = 1; j < cols; j++)
-		t->align[j] = VR_RIGHT;
-	return t;
-}
-
-void vr_table_header(struct vr_table *t, const char *const *titles)
-{
-	for (size_t j = 0; j < t->cols; j++)
-		CELL(t, 0, j) = (char *)titles[j];
-}
-
-/* Scale for printing a matrix: one power of ten taken out ("× 10⁵"). */
-static int matrix_exponent(const double *A, size_t n)
-{
-	double small = (double)INFINITY, big = 0;
-	for (size_t i = 0; i < n * n; i++)
-		if (A[i] != 0) {
-			small = fmin(small, fabs(A[i]));
-			big = fmax(big, fabs(A[i]));
-		}
-	if (big == 0)
-		return 0;
-	/* the smallest entry's power of ten, as the paper prints K x 10^5,
-	 * unless that would make the largest entry unwieldy */
-	int e = (int)floor(log10(small) + 1e-9);
-	return big / pow(10, e) < 1e4 ? e : (int)floor(log10(big));
-}
-
-static struct vr_table *matrix_table(struct vr_arena *a, const struct vr_results *r, const double *A,
-				     const char *symbol, const char *unit)
-{
-	size_t n = r->c->n;
-	struct vr_table *t = vr_table_new(a, n + 1, n + 1);
-	if (!t)
-		return NULL;
-	int e = matrix_exponent(A, n);
-	if (e >= -2 && e <= 3)
-		e = 0;
-	double sc = pow(10, -e);
-	char sup[80] = "";
-	if (e) {
-		char tmp[64];
-		vr_format_num(tmp, sizeof tmp, pow(10, e), 0, 1);
-		snprintf(sup, sizeof sup, " × %s", strstr(tmp, "10") ? strstr(tmp, "10") : tmp);
-	}
-	CELL(t, 0, 0) = vr_doc_str(a, "%s (%s%s)", symbol, unit, sup);
-	for (size_t j = 0; j < n; j++) {
-		char xs[32];
-		vr_format_subscript(xs, sizeof xs, vr_results_coord(r, j), j + 1);
-		CELL(t, 0, j + 1) = vr_doc_str(a, "%s", xs);
-		CELL(t, j + 1, 0) = vr_doc_str(a, "%s", xs);
-		for (size_t k = 0; k < n; k++)
-			CELL(t, j + 1, k + 1) = vr_doc_num(a, A[j * n + k] * sc, -5);
-	}
-	return t;
-}
 
 /* What a modes table leaves out, or NULL when it shows every mode of the model. */
 static char *modes_note(struct vr_arena *a, const struct vr_modal *m, size_t rows)
@@ -181,35 +22,6 @@ static char *modes_note(struct vr_arena *a, const struct vr_modal *m, size_t row
 	return vr_doc_str(a, "Modes 1–%zu of %zu; all are in results.json.", rows, m->n);
 }
 
-/* DOF i's loads at every forcing order, "A sin(ωt + p) + B sin(2ωt + q)":
- * the running speed's (unbalance included at that speed), then each other
- * order's (an unbalance there at its own frequency); "—" without any. */
-static char *force_cell(struct vr_arena *a, const struct vr_results *r, size_t i, bool units)
-{
-	const struct vr_case *c = r->c;
-	char *cell = NULL;
-	for (size_t k = 0; k <= c->norders; k++) {
-		const struct vr_order *o = k ? &c->orders[k - 1] : NULL;
-		double w = k ? o->order * c->omega : c->omega, amp = c->force_amp[i], ph = c->force_phase[i];
-		if (o) {
-			double re = o->f_re[i] + o->u_re[i] * w * w, im = o->f_im[i] + o->u_im[i] * w * w;
-			amp = hypot(re, im);
-			ph = atan2(im, re);
-		}
-		if (!(amp > 0))
-			continue;
-		char fu[VR_UNIT_NAME + 8] = "", on[32] = "";
-		double fs = vr_results_unit(r, i, VR_DIM_FORCE, amp, fu, sizeof fu);
-		if (o)
-			vr_format_num(on, sizeof on, o->order, 0, -3);
-		char *term =
-			vr_doc_str(a, "%s%s%s sin(%sωt%s)", vr_doc_num(a, amp * fs, -4), units ? " " : "",
-				   units ? fu : "", on, ph != 0 ? vr_doc_str(a, " + %s", vr_doc_num(a, ph, 3)) : "");
-		cell = cell ? vr_doc_str(a, "%s + %s", cell, term) : term;
-	}
-	return cell ? cell : "—";
-}
-
 static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r, size_t which)
 {
 	const struct vr_case *c = r->c;
@@ -218,13 +30,14 @@ static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r
 	if (!(which == 0))
 		return NULL;
 	size_t rows = n < TABLE_ROWS ? n : TABLE_ROWS;
-	t = vr_table_new(a, rows + 1, c->excited ? 5 : 4); /* a modal analysis has no forces */
+	t = vr_doc_table_new(a, rows + 1, c->excited ? 5 : 4); /* a modal analysis has no forces */
 	if (!t)
 		return NULL;
 	bool mm, fm;
-	const char *hd[] = {"DOF", "name", "label", input_head(a, r, NULL, rows, VR_DIM_MASS, "mass", "inertia", &mm),
-			    input_head(a, r, NULL, rows, VR_DIM_FORCE, "force", "torque", &fm)};
-	vr_table_header(t, hd);
+	const char *hd[] = {"DOF", "name", "label",
+			    vr_tabkit_input_head(a, r, NULL, rows, VR_DIM_MASS, "mass", "inertia", &mm),
+			    vr_tabkit_input_head(a, r, NULL, rows, VR_DIM_FORCE, "force", "torque", &fm)};
+	vr_doc_table_header(t, hd);
 	t->align[1] = t->align[2] = VR_LEFT;
 	if (rows < n)
 		t->note = vr_doc_str(a, "The first %zu of %zu masses.", rows, n);
@@ -234,10 +47,10 @@ static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r
 		CELL(t, i + 1, 0) = vr_doc_str(a, "%s", xs);
 		CELL(t, i + 1, 1) = vr_doc_esc(a, c->names[i]);
 		CELL(t, i + 1, 2) = vr_doc_esc(a, c->labels[i]);
-		CELL(t, i + 1, 3) = input_cell(a, r, i, VR_DIM_MASS, r->model->M[i * n + i], mm);
+		CELL(t, i + 1, 3) = vr_tabkit_input_cell(a, r, i, VR_DIM_MASS, r->model->M[i * n + i], mm);
 		if (!c->excited)
 			continue;
-		CELL(t, i + 1, 4) = force_cell(a, r, i, fm);
+		CELL(t, i + 1, 4) = vr_tabkit_force_cell(a, r, i, fm);
 	}
 	t->title = c->excited ? "Masses and forces" : "Masses";
 	return t;
@@ -250,17 +63,18 @@ static struct vr_table *tb_springs(struct vr_arena *a, const struct vr_results *
 	if (!(which == 1 && c->form == VR_FORM_TOPOLOGY))
 		return NULL;
 	size_t rows = c->nsprings < TABLE_ROWS ? c->nsprings : TABLE_ROWS;
-	t = vr_table_new(a, rows + 1, 5);
+	t = vr_doc_table_new(a, rows + 1, 5);
 	if (!t)
 		return NULL;
 	size_t dof[TABLE_ROWS] = {0};
 	for (size_t i = 0; i < rows; i++)
 		dof[i] = c->springs[i].a != VR_GROUND ? c->springs[i].a : c->springs[i].b;
 	bool km, cm;
-	const char *hd[] = {"spring", "from", "to",
-			    input_head(a, r, dof, rows, VR_DIM_STIFFNESS, "stiffness", "rotational stiffness", &km),
-			    input_head(a, r, dof, rows, VR_DIM_DAMPING, "damping", "rotational damping", &cm)};
-	vr_table_header(t, hd);
+	const char *hd[] = {
+		"spring", "from", "to",
+		vr_tabkit_input_head(a, r, dof, rows, VR_DIM_STIFFNESS, "stiffness", "rotational stiffness", &km),
+		vr_tabkit_input_head(a, r, dof, rows, VR_DIM_DAMPING, "damping", "rotational damping", &cm)};
+	vr_doc_table_header(t, hd);
 	t->align[1] = t->align[2] = VR_LEFT;
 	if (rows < c->nsprings)
 		t->note = vr_doc_str(a, "The first %zu of %zu springs.", rows, c->nsprings);
@@ -269,8 +83,9 @@ static struct vr_table *tb_springs(struct vr_arena *a, const struct vr_results *
 		CELL(t, i + 1, 0) = s->name ? vr_doc_esc(a, s->name) : vr_doc_str(a, "%zu", i + 1);
 		CELL(t, i + 1, 1) = vr_doc_esc(a, vr_case_end_name(c, s->a));
 		CELL(t, i + 1, 2) = vr_doc_esc(a, vr_case_end_name(c, s->b));
-		CELL(t, i + 1, 3) = input_cell(a, r, dof[i], VR_DIM_STIFFNESS, s->stiffness, km);
-		CELL(t, i + 1, 4) = s->damping > 0 ? input_cell(a, r, dof[i], VR_DIM_DAMPING, s->damping, cm) : "—";
+		CELL(t, i + 1, 3) = vr_tabkit_input_cell(a, r, dof[i], VR_DIM_STIFFNESS, s->stiffness, km);
+		CELL(t, i + 1, 4) =
+			s->damping > 0 ? vr_tabkit_input_cell(a, r, dof[i], VR_DIM_DAMPING, s->damping, cm) : "—";
 	}
 	t->title = "Springs and dampers";
 	return t;
@@ -309,7 +124,7 @@ static struct vr_table *tb_matrices(struct vr_arena *a, const struct vr_results 
 		shown = B;
 		unit = vr_doc_str(a, "%s", u);
 	}
-	t = matrix_table(a, r, shown, sym[which], unit);
+	t = vr_tabkit_matrix_table(a, r, shown, sym[which], unit);
 	if (t)
 		t->title = which == 0	? "Mass matrix"
 			   : which == 1 ? "Stiffness matrix"
@@ -324,11 +139,11 @@ static struct vr_table *tb_frequencies(struct vr_arena *a, const struct vr_resul
 	if (!(which == 0))
 		return NULL;
 	size_t rows = m->count < TABLE_ROWS ? m->count : TABLE_ROWS;
-	t = vr_table_new(a, rows + 1, 5);
+	t = vr_doc_table_new(a, rows + 1, 5);
 	if (!t)
 		return NULL;
 	const char *hd[] = {"mode", "ω (rad/s)", "f (Hz)", "speed (rpm)", "note"};
-	vr_table_header(t, hd);
+	vr_doc_table_header(t, hd);
 	t->align[4] = VR_LEFT;
 	t->note = modes_note(a, m, rows);
 	for (size_t k = 0; k < rows; k++) {
@@ -355,7 +170,7 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 	if (!(which == 0 && h)) /* a modal analysis has no steady state */
 		return NULL;
 	size_t rows = m->count < TABLE_ROWS ? m->count : TABLE_ROWS;
-	t = vr_table_new(a, rows + 1, 6);
+	t = vr_doc_table_new(a, rows + 1, 6);
 	if (!t)
 		return NULL;
 	bool turning = true; /* every DOF a rotation: the modal units in torques and inertias */
@@ -367,7 +182,7 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 			    turning ? "q<sub>i0</sub> (rad·√(kg·m²))" : "q<sub>i0</sub> (m√kg)",
 			    "φ<sub>i</sub> (rad)",
 			    "φ<sub>i</sub> (°)"};
-	vr_table_header(t, hd);
+	vr_doc_table_header(t, hd);
 	const double *Q = h->modal_force, *q = h->modal_amp;
 	const struct vr_units_shown *u = c->shown;
 	if (u && u->custom && !turning && !u->dim[VR_DIM_LENGTH].prefixed) {
@@ -394,8 +209,8 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 		CELL(t, k + 1, 5) = vr_doc_str(
 			a, "%s", (vr_format_num(deg, sizeof deg, h->modal_phase[k] * 180 / M_PI, 0.1, 0), deg));
 	}
-	num_column(a, t, 2, Q, rows, 5);
-	num_column(a, t, 3, q, rows, 5);
+	vr_tabkit_num_column(a, t, 2, Q, rows, 5);
+	vr_tabkit_num_column(a, t, 3, q, rows, 5);
 	t->title = "Modal quantities";
 	t->note = vr_doc_str(a, "%s%s", modes_note(a, m, rows) ? vr_doc_str(a, "%s ", modes_note(a, m, rows)) : "",
 			     "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
@@ -451,7 +266,7 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 	if (!(which == 0 && h)) /* a modal analysis has no steady state */
 		return NULL;
 	size_t order[VR_KEEP], rows = by_kind_largest(r, order);
-	t = vr_table_new(a, rows + 1, r->peak ? 6 : 5); /* several orders: their peak together as well */
+	t = vr_doc_table_new(a, rows + 1, r->peak ? 6 : 5); /* several orders: their peak together as well */
 	double top[2] = {0, 0}; /* the largest translation and rotation: "of largest" within a kind */
 	for (size_t j = 0; j < n; j++)
 		top[vr_case_kind(r->c, j)] = fmax(top[vr_case_kind(r->c, j)], h->amp[j]);
@@ -459,7 +274,7 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 		return NULL;
 	const char *hd[] = {"rank",	 "mass",       r->peak ? "amplitude A at 1×" : "amplitude A",
 			    "lag φ (°)", "of largest", "peak, all orders"};
-	vr_table_header(t, hd);
+	vr_doc_table_header(t, hd);
 	t->align[1] = VR_LEFT;
 	double amp[VR_KEEP] = {0};
 	for (size_t i = 0; i < rows; i++) {
@@ -475,12 +290,12 @@ static struct vr_table *tb_amplitudes(struct vr_arena *a, const struct vr_result
 		CELL(t, i + 1, 4) = vr_doc_str(
 			a, "%s %%", vr_doc_num(a, h->amp[j] / fmax(top[vr_case_kind(r->c, j)], 1e-300) * 100, 3));
 	}
-	length_column(a, t, 2, amp, rows, hd[2], r, order);
+	vr_tabkit_length_column(a, t, 2, amp, rows, hd[2], r, order);
 	double pk[VR_KEEP] = {0};
 	for (size_t i = 0; r->peak && i < rows; i++)
 		pk[i] = r->peak[order[i]];
 	if (r->peak)
-		length_column(a, t, 5, pk, rows, hd[5], r, order);
+		vr_tabkit_length_column(a, t, 5, pk, rows, hd[5], r, order);
 	t->title = "Response amplitudes, largest first";
 	if (top[VR_TRANSLATION] > 0 && top[VR_ROTATION] > 0)
 		t->title = "Response amplitudes, largest first: translations, then rotations";
@@ -510,7 +325,7 @@ static struct vr_table *tb_critical_speeds(struct vr_arena *a, const struct vr_r
 	size_t from = near > rows / 2 ? near - rows / 2 : 0;
 	if (from + rows > cs->count)
 		from = cs->count - rows;
-	struct vr_table *t = vr_table_new(a, rows + 1, 7);
+	struct vr_table *t = vr_doc_table_new(a, rows + 1, 7);
 	if (!t)
 		return NULL;
 	const char *hd[] = {"mode",
@@ -520,7 +335,7 @@ static struct vr_table *tb_critical_speeds(struct vr_arena *a, const struct vr_r
 			    cs->unbalance ? "AF" : "Q",
 			    "separation of N_op",
 			    "margin"};
-	vr_table_header(t, hd);
+	vr_doc_table_header(t, hd);
 	t->align[6] = VR_LEFT;
 	for (size_t i = 0; i < rows; i++) {
 		const struct vr_critical *k = &cs->c[from + i];
@@ -565,7 +380,7 @@ static struct vr_table *tb_free_vibration(struct vr_arena *a, const struct vr_re
 	size_t n = c->n, rows = n < TABLE_ROWS ? n : TABLE_ROWS, *order = vr_doc_alloc(a, n * sizeof *order);
 	double *x0 = vr_doc_alloc(a, 3 * rows * sizeof *x0), *v0 = x0 ? x0 + rows : NULL,
 	       *pk = x0 ? x0 + 2 * rows : NULL;
-	struct vr_table *t = vr_table_new(a, rows + 1, 5);
+	struct vr_table *t = vr_doc_table_new(a, rows + 1, 5);
 	if (!order || !x0 || !t)
 		return NULL;
 	for (size_t j = 0; j < n; j++) /* by peak, descending; ties keep DOF order */
@@ -575,7 +390,7 @@ static struct vr_table *tb_free_vibration(struct vr_arena *a, const struct vr_re
 			order[i - 1] = s;
 		}
 	const char *hd[] = {"mass", "initial x", "initial v", "peak", "below 5 % of the peak after"};
-	vr_table_header(t, hd);
+	vr_doc_table_header(t, hd);
 	t->align[0] = VR_LEFT;
 	for (size_t i = 0; i < rows; i++) {
 		size_t j = order[i];
@@ -589,9 +404,9 @@ static struct vr_table *tb_free_vibration(struct vr_arena *a, const struct vr_re
 					    ? vr_doc_str(a, "&gt; %s s", vr_doc_num(a, tr->duration, 3))
 					    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
 	}
-	length_column(a, t, 1, x0, rows, "initial x", r, order);
-	unit_column(a, t, 2, v0, rows, "initial v", r, VR_DIM_VELOCITY, order, 0);
-	length_column(a, t, 3, pk, rows, "peak", r, order);
+	vr_tabkit_length_column(a, t, 1, x0, rows, "initial x", r, order);
+	vr_tabkit_unit_column(a, t, 2, v0, rows, "initial v", r, VR_DIM_VELOCITY, order, 0);
+	vr_tabkit_length_column(a, t, 3, pk, rows, "peak", r, order);
 	if (rows < n)
 		t->note = vr_doc_str(
 			a, "The %zu largest peaks of %zu masses; all are in results.json and transient.csv.", rows, n);
@@ -613,13 +428,13 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 	if (rows == n) /* all of them, in DOF order */
 		for (size_t j = 0; j < n; j++)
 			order[j] = j;
-	t = vr_table_new(a, rows + 1, 5);
+	t = vr_doc_table_new(a, rows + 1, 5);
 	if (!t)
 		return NULL;
 	const char *hd[] = {"mass", r->peak ? "steady peak" : "steady A",
 			    tr->from_rest ? "peak from rest" : "peak from the initial state", "peak / steady",
 			    "within 5 % after"};
-	vr_table_header(t, hd);
+	vr_doc_table_header(t, hd);
 	t->align[0] = VR_LEFT;
 	if (rows < n)
 		t->note = vr_doc_str(a,
@@ -641,8 +456,8 @@ static struct vr_table *tb_transient(struct vr_arena *a, const struct vr_results
 					    ? vr_doc_str(a, "&gt; %s s", vr_doc_num(a, tr->duration, 3))
 					    : vr_doc_str(a, "%s s", vr_doc_num(a, tr->settle[j], 3));
 	}
-	length_column(a, t, 1, steady, rows, hd[1], r, order);
-	length_column(a, t, 2, peak, rows, hd[2], r, order);
+	vr_tabkit_length_column(a, t, 1, steady, rows, hd[1], r, order);
+	vr_tabkit_length_column(a, t, 2, peak, rows, hd[2], r, order);
 	t->title = tr->exact ? "Sudden-onset transient (exact modal solution)"
 			     : "Sudden-onset transient (Newmark integration)";
 	return t;
@@ -654,7 +469,7 @@ static struct vr_table *tb_damping(struct vr_arena *a, const struct vr_results *
 	struct vr_table *t = NULL;
 	if (!(which == 0))
 		return NULL;
-	t = vr_table_new(a, h ? 4 : 3, 3); /* with a steady state, how the modal sum compares */
+	t = vr_doc_table_new(a, h ? 4 : 3, 3); /* with a steady state, how the modal sum compares */
 	if (!t)
 		return NULL;
 	t->align[0] = t->align[2] = VR_LEFT;
@@ -690,11 +505,11 @@ static struct vr_table *tb_sensitivity(struct vr_arena *a, const struct vr_resul
 		return NULL;
 	const struct vr_measures *ms = r->measures;
 	size_t rows = ms->nsens < 12 ? ms->nsens : 12;
-	t = vr_table_new(a, rows + 1, 4);
+	t = vr_doc_table_new(a, rows + 1, 4);
 	if (!t)
 		return NULL;
 	const char *hd[] = {"parameter", "value", "dA/dp", "% of A per % of p"};
-	vr_table_header(t, hd);
+	vr_doc_table_header(t, hd);
 	t->align[0] = VR_LEFT;
 	for (size_t i = 0; i < rows; i++) {
 		const struct vr_sensitivity *sv = &ms->sens[i];
@@ -727,11 +542,11 @@ static struct vr_table *tb_measures(struct vr_arena *a, const struct vr_results 
 		fixed |= !c->forces[i].unbalance && c->forces[i].order == 1;
 	for (size_t i = 0; i < rows; i++)
 		speed |= ms->meas[i].kind == VR_MEASURE_SPEED;
-	t = vr_table_new(a, rows + 1, 4);
+	t = vr_doc_table_new(a, rows + 1, 4);
 	if (!t)
 		return NULL;
 	const char *hd[] = {"change", "amplitude at target", "change", "worst elsewhere"};
-	vr_table_header(t, hd);
+	vr_doc_table_header(t, hd);
 	t->align[0] = t->align[3] = VR_LEFT;
 	for (size_t i = 0; i < rows; i++) {
 		const struct vr_measure *me = &ms->meas[i];
@@ -764,7 +579,7 @@ static struct vr_table *tb_checks(struct vr_arena *a, const struct vr_results *r
 	if (!(which == 0))
 		return NULL;
 	int nv = h ? 4 : 3; /* the last check compares two ways to a steady state */
-	t = vr_table_new(a, (size_t)nv + 2, 3);
+	t = vr_doc_table_new(a, (size_t)nv + 2, 3);
 	if (!t)
 		return NULL;
 	t->align[2] = VR_LEFT;
@@ -799,7 +614,7 @@ static struct vr_table *tb_study(struct vr_arena *a, const struct vr_results *r,
 	if (!(which == 0 && sr))
 		return NULL;
 	size_t rows = sr->n < TABLE_ROWS ? sr->n : TABLE_ROWS, nf = sr->nf < 3 ? sr->nf : 3;
-	struct vr_table *t = vr_table_new(a, rows + 1, 1 + nf + sr->ntrack);
+	struct vr_table *t = vr_doc_table_new(a, rows + 1, 1 + nf + sr->ntrack);
 	double *col = vr_doc_alloc(a, (rows ? rows : 1) * sizeof *col);
 	if (!t || !col)
 		return NULL;
@@ -812,7 +627,7 @@ static struct vr_table *tb_study(struct vr_arena *a, const struct vr_results *r,
 	for (size_t k = 0; k < nf; k++) {
 		for (size_t i = 0; i < rows; i++)
 			col[i] = sr->freq[(rows > 1 ? i * (sr->n - 1) / (rows - 1) : 0) * sr->nf + k];
-		num_column(a, t, 1 + k, col, rows, 5);
+		vr_tabkit_num_column(a, t, 1 + k, col, rows, 5);
 		char fk[32];
 		vr_format_subscript(fk, sizeof fk, "f", k + 1);
 		CELL(t, 0, 1 + k) = vr_doc_str(a, "%s (Hz)", fk);
@@ -820,8 +635,8 @@ static struct vr_table *tb_study(struct vr_arena *a, const struct vr_results *r,
 	for (size_t k = 0; k < sr->ntrack; k++) {
 		for (size_t i = 0; i < rows; i++)
 			col[i] = sr->amp[(rows > 1 ? i * (sr->n - 1) / (rows - 1) : 0) * sr->ntrack + k];
-		unit_column(a, t, 1 + nf + k, col, rows, vr_doc_esc(a, r->c->labels[sr->track[k]]), r, VR_DIM_LENGTH,
-			    NULL, sr->track[k]);
+		vr_tabkit_unit_column(a, t, 1 + nf + k, col, rows, vr_doc_esc(a, r->c->labels[sr->track[k]]), r,
+				      VR_DIM_LENGTH, NULL, sr->track[k]);
 	}
 	t->title = vr_doc_str(a, "Parameter study: %s", vr_doc_esc(a, sr->parameter));
 	t->note = vr_doc_str(

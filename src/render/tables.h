@@ -27,10 +27,4 @@ void vr_table_names(char *buf, size_t size);
  * part (or no such name). */
 struct vr_table *vr_table_make(struct vr_arena *a, const char *name, const struct vr_results *r, size_t which);
 
-/* An empty rows x cols table (cells ""), every column but the first
- * right-aligned; NULL when out of memory. */
-struct vr_table *vr_table_new(struct vr_arena *a, size_t rows, size_t cols);
-/* The header row from a list of column titles, one per column. */
-void vr_table_header(struct vr_table *t, const char *const *titles);
-
 #endif

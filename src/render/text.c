@@ -741,11 +741,11 @@ void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const char
 			       vr_doc_num(&d->a, ref->tolerance, -3), rr->count[VR_REF_OK], rr->count[VR_REF_MISMATCH],
 			       rr->count[VR_REF_NOT_COMPARABLE]),
 		    f->body, false, 5);
-	struct vr_table *t = vr_table_new(&d->a, rr->nrows + 1, 6);
+	struct vr_table *t = vr_doc_table_new(&d->a, rr->nrows + 1, 6);
 	if (!t)
 		return;
 	const char *hd[] = {"quantity", "item", "printed", "computed", "rel. error", "status"};
-	vr_table_header(t, hd);
+	vr_doc_table_header(t, hd);
 	t->align[1] = t->align[5] = VR_LEFT;
 	/* notes numbered in order of first use; a repeated note keeps its number */
 	size_t *num_of = vr_doc_alloc(&d->a, rr->nrows * sizeof *num_of), nnote = 0;
