@@ -2,8 +2,9 @@
  *
  * Copies a hand-written roff page, replacing the line @CASE_KEYS@ with the
  * case file's keys and @TEMPLATE_KEYS@ with a template's, both listed by
- * caseschema from the tables the parsers walk: the manual cannot describe
- * a key the parser does not know, nor miss one.  Not installed; meson runs
+ * caseschema from the tables the parsers walk, and @PLACEHOLDERS@ with the
+ * placeholders' registry: the manual cannot describe a key the parser does
+ * not know, nor miss one.  Not installed; meson runs
  * it.  Writes OUT whole or not at all.
  * usage: mancase IN OUT
  */
@@ -14,6 +15,7 @@
 #include "case.h"
 #include "caseload.h"
 #include "caseschema.h"
+#include "placeholders.h"
 #include "template.h"
 
 static int fail(const char *what, const char *file)
@@ -44,6 +46,8 @@ int main(int argc, char **argv)
 			s = vr_caseschema_roff(out, &vr_caseload_type, &d);
 		else if (!strcmp(line, "@TEMPLATE_KEYS@\n"))
 			s = vr_caseschema_roff(out, &vr_template_type, &d);
+		else if (!strcmp(line, "@PLACEHOLDERS@\n"))
+			vr_placeholders_roff(out);
 		else
 			fputs(line, out);
 	}

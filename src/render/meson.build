@@ -3,7 +3,7 @@
 render_inc = include_directories('.')
 render_deps = [pipeline_dep, cairo_dep, pangocairo_dep, glib_dep]
 render_lib = static_library('vrrender', files('plot.c', 'series.c', 'figkit.c', 'figures.c', 'modefig.c', 'sweepfig.c', 'speedmap.c',
-    'studyfig.c', 'schematic.c', 'schemkit.c', 'schemnet.c', 'doc.c', 'template.c', 'words.c', 'tabkit.c', 'tables.c', 'text.c', 'report.c'),
+    'studyfig.c', 'schematic.c', 'schemkit.c', 'schemnet.c', 'doc.c', 'template.c', 'words.c', 'placeholders.c', 'tabkit.c', 'tables.c', 'text.c', 'report.c'),
   include_directories: render_inc, dependencies: render_deps)
 render_dep = declare_dependency(link_with: render_lib, include_directories: render_inc, dependencies: render_deps)
 

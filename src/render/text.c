@@ -15,142 +15,10 @@
 
 #include "critical.h"
 #include "format.h"
+#include "placeholders.h"
 #include "refnote.h"
 #include "tables.h"
 #include "words.h"
-
-/* The operating speed's separation from mode k as a fraction of the
- * operating speed (API 684, critical.h), signed: positive when the mode
- * lies below: the critical-speed table's number. */
-static double separation_from(const struct vr_results *r, size_t k)
-{
-	return vr_critical_separation(r->h->omega, r->modes->omega[k]);
-}
-
-static void fmt_num(char *buf, size_t size, double v, int sig)
-{
-	vr_format_num(buf, size, v, 0, sig);
-}
-
-/* The operating speed in the case's own terms: rpm for a machine whose
- * speed was given in rpm, else Hz (a building, a test rig). */
-static void speed_text(const struct vr_results *r, char *buf, size_t size)
-{
-	bool rpm = r->c->speed_kind == VR_SPEED_RPM;
-	fmt_num(buf, size, r->h->omega * (rpm ? 60 : 1) / (2 * M_PI), -5);
-	snprintf(buf + strlen(buf), size - strlen(buf), " %s", rpm ? "rpm" : "Hz");
-}
-
-/* The placeholders that read the steady state: a modal analysis has none. */
-static bool forced_key(const char *key)
-{
-	static const char *const keys[] = {
-		"omega",	"speed_rpm",	     "speed",  "frequency_hz", "largest", "largest_amplitude",
-		"nearest_mode", "nearest_frequency", "margin", "method"};
-	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
-		if (!strcmp(key, keys[i]))
-			return true;
-	return false;
-}
-
-/* What the model is made of, in words: lumped masses each along one axis,
- * discs each turning about one, or the mix of both (with rigid bodies). */
-static void idealisation(const struct vr_case *c, char *buf, size_t size)
-{
-	size_t rot = 0;
-	for (size_t j = 0; j < c->n; j++)
-		rot += vr_case_kind(c, j) == VR_ROTATION;
-	if (rot == 0 && c->nbodies == 0 && c->n == 1)
-		snprintf(buf, size, "a single lumped mass on springs. It moves along one axis");
-	else if (rot == 0 && c->nbodies == 0)
-		snprintf(buf, size, "%zu lumped masses joined by springs. Each mass moves along one axis", c->n);
-	else if (rot == c->n)
-		snprintf(buf, size, "%zu disc%s joined by torsional springs. Each disc turns about one axis", c->n,
-			 c->n == 1 ? "" : "s");
-	else if (c->nbodies) { /* a body is a translation and its pitch */
-		size_t masses = c->n - 2 * c->nbodies - (rot - c->nbodies);
-		char more[64] = "";
-		if (masses)
-			snprintf(more, sizeof more, " and %zu lumped mass%s", masses, masses == 1 ? "" : "es");
-		snprintf(buf, size,
-			 "%zu rigid bod%s%s on springs, %zu degrees of freedom in all. Each body moves along one axis "
-			 "and pitches about its centre of mass, its springs and forces acting at lever arms",
-			 c->nbodies, c->nbodies == 1 ? "y" : "ies", more, c->n);
-	} else
-		snprintf(buf, size,
-			 "%zu degrees of freedom joined by springs, %zu translation%s along one axis and %zu "
-			 "rotation%s about one",
-			 c->n, c->n - rot, c->n - rot == 1 ? "" : "s", rot, rot == 1 ? "" : "s");
-}
-
-static bool placeholder(const char *key, const struct vr_results *r, char *buf, size_t size)
-{
-	const struct vr_case *c = r->c;
-	const struct vr_harmonic *h = r->h;
-	const struct vr_modal *m = r->modes;
-	char tmp[512];
-	size_t near = vr_words_nearest_mode(r);
-	if (!strcmp(key, "title"))
-		vr_format_escape(buf, size, c->title);
-	else if (!strcmp(key, "description"))
-		vr_format_escape(buf, size, c->description ? c->description : "");
-	else if (!strcmp(key, "source"))
-		vr_format_escape(buf, size, c->source ? c->source : "");
-	else if (!strcmp(key, "case"))
-		vr_format_escape(buf, size, c->path);
-	else if (!strcmp(key, "dof"))
-		snprintf(buf, size, "%zu", c->n);
-	else if (!strcmp(key, "idealisation"))
-		idealisation(c, buf, size);
-	else if (!strcmp(key, "springs"))
-		snprintf(buf, size, "%zu", c->nsprings);
-	else if (!strcmp(key, "omega"))
-		fmt_num(buf, size, h->omega, -5);
-	else if (!strcmp(key, "speed_rpm"))
-		fmt_num(buf, size, h->omega * 60 / (2 * M_PI), -5);
-	else if (!strcmp(key, "speed"))
-		speed_text(r, buf, size);
-	else if (!strcmp(key, "frequency_hz"))
-		fmt_num(buf, size, h->omega / (2 * M_PI), -4);
-	else if (!strcmp(key, "zeta")) {
-		vr_words_zeta(r, buf, size);
-	} else if (!strcmp(key, "largest")) {
-		vr_format_escape(buf, size, c->labels[h->largest]);
-	} else if (!strcmp(key, "largest_amplitude")) {
-		vr_words_length(r, h->largest, buf, size, h->amp[h->largest]);
-	} else if (!strcmp(key, "lowest_frequency")) {
-		fmt_num(buf, size, m->omega[m->rigid < m->count ? m->rigid : 0], 6);
-	} else if (!strcmp(key, "highest_frequency")) {
-		fmt_num(buf, size, m->omega[m->count - 1], 6);
-	} else if (!strcmp(key, "nearest_mode")) {
-		snprintf(buf, size, "%zu", near + 1);
-	} else if (!strcmp(key, "nearest_frequency")) {
-		fmt_num(buf, size, m->omega[near], 6);
-	} else if (!strcmp(key, "margin")) {
-		fmt_num(tmp, sizeof tmp, fabs(separation_from(r, near)) * 100, 4); /* of the operating speed */
-		snprintf(buf, size, "%s %%", tmp);
-	} else if (!strcmp(key, "method")) { /* how the reported steady state was found */
-		char res[48];
-		fmt_num(res, sizeof res, h->residual, 2);
-		if (h->direct)
-			snprintf(buf, size, "the exact solution of (K − ω²M + iωC)X = F");
-		else if (m->count == m->n)
-			snprintf(buf, size,
-				 "the modal sum over all %zu modes, exact for modal damping (the residual of "
-				 "(K − ω²M + iωC)X = F is %s)",
-				 m->n, res);
-		else
-			snprintf(buf, size,
-				 "the modal sum over the lowest %zu of %zu modes: the others are left out, and the "
-				 "residual ‖(K − ω²M + iωC)X − F‖/‖F‖ = %s says by how much",
-				 m->count, m->n, res);
-	} else if (!strcmp(key, "rigid_modes")) {
-		snprintf(buf, size, "%zu", m->rigid);
-	} else {
-		return false;
-	}
-	return true;
-}
 
 enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char *buf, size_t size, const char *file,
 			      size_t line, size_t col, struct vr_diag *d)
@@ -165,19 +33,19 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 					       "unterminated placeholder in '%.40s' (expected ${name})", p);
 			memcpy(key, p + 2, (size_t)(e - p - 2));
 			key[e - p - 2] = 0;
-			if (!r->h && forced_key(key))
+			const struct vr_placeholder *ph = vr_placeholders_find(key);
+			if (ph && !r->h && ph->forced)
 				return vr_fail(d, VR_E_DATA, file, line, col,
 					       "placeholder '${%s}' needs an excitation, and the case has none "
 					       "(expected the section to say when: excited)",
 					       key);
-			if (!placeholder(key, r, val, sizeof val))
+			if (!ph) {
+				char names[512];
+				vr_placeholders_names(names, sizeof names);
 				return vr_fail(d, VR_E_DATA, file, line, col,
-					       "unknown placeholder '${%s}' (expected one of title, description, "
-					       "source, case, dof, idealisation, springs, omega, speed, speed_rpm, "
-					       "frequency_hz, zeta, "
-					       "largest, largest_amplitude, lowest_frequency, highest_frequency, "
-					       "nearest_mode, nearest_frequency, margin, rigid_modes, method)",
-					       key);
+					       "unknown placeholder '${%s}' (expected one of %s)", key, names);
+			}
+			ph->text(r, val, sizeof val);
 			size_t l = strlen(val);
 			if (o + l + 1 >= size)
 				break;
@@ -205,7 +73,11 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_results *r)
 {
 	char buf[256];
-	return (r->h || !forced_key(key)) && placeholder(key, r, buf, sizeof buf) ? vr_doc_str(a, "%s", buf) : "";
+	const struct vr_placeholder *ph = vr_placeholders_find(key);
+	if (!ph || (!r->h && ph->forced))
+		return "";
+	ph->text(r, buf, sizeof buf);
+	return vr_doc_str(a, "%s", buf);
 }
 
 /* How the case states its speed, in its own terms: a machine's rpm, or a
@@ -213,7 +85,7 @@ char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_r
 static const char *speed_words(struct vr_arena *a, const struct vr_results *r)
 {
 	char b[64];
-	speed_text(r, b, sizeof b);
+	vr_words_speed(r, b, sizeof b);
 	return vr_doc_str(a, "%s", b);
 }
 
@@ -287,7 +159,7 @@ static char *forced_summary(struct vr_arena *a, const struct vr_results *r)
 	const struct vr_modal *m = r->modes;
 	const struct vr_harmonic *h = r->h;
 	size_t near = vr_words_nearest_mode(r);
-	double margin = separation_from(r, near) * 100;
+	double margin = vr_critical_separation(r->h->omega, r->modes->omega[near]) * 100;
 	char amp[64], name[400];
 	size_t big = vr_results_largest(r);
 	vr_words_length(r, big, amp, sizeof amp, r->peak ? r->peak[big] : h->amp[big]);
@@ -437,7 +309,7 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 	size_t near = vr_words_nearest_mode(r), below = 0;
 	for (size_t k = m->rigid; k < nm; k++)
 		below += m->omega[k] < h->omega;
-	double margin = separation_from(r, near) * 100;
+	double margin = vr_critical_separation(r->h->omega, r->modes->omega[near]) * 100;
 	snprintf(
 		buf, sizeof buf,
 		"• The nearest natural frequency, %s rad/s of mode %zu, lies %s %% of the forcing frequency "

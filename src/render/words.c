@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "format.h"
 
@@ -41,4 +42,12 @@ void vr_words_zeta(const struct vr_results *r, char *buf, size_t size)
 		vr_format_num(buf, size, c->zeta[0], 0, -3);
 	else
 		snprintf(buf, size, "per mode (see the modal table)");
+}
+
+void vr_words_speed(const struct vr_results *r, char *buf, size_t size)
+{
+	bool rpm = r->c->speed_kind == VR_SPEED_RPM;
+	vr_format_num(buf, size, r->h->omega * (rpm ? 60 : 1) / (2 * M_PI), 0, -5);
+	size_t len = strlen(buf);
+	snprintf(buf + len, size > len ? size - len : 0, " %s", rpm ? "rpm" : "Hz");
 }

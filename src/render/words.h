@@ -21,4 +21,8 @@ void vr_words_length(const struct vr_results *r, size_t j, char *buf, size_t siz
  * it: "0.05", "per mode (see the modal table)" or Rayleigh's formula. */
 void vr_words_zeta(const struct vr_results *r, char *buf, size_t size);
 
+/* The operating speed in the case's own terms: rpm for a machine whose
+ * speed was given in rpm, else Hz (a building, a test rig): "1450 rpm". */
+void vr_words_speed(const struct vr_results *r, char *buf, size_t size);
+
 #endif
