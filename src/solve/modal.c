@@ -434,6 +434,69 @@ enum vr_status vr_modal_solve(size_t n, double *M, double *K, struct vr_modal **
 	return vr_modal_solve_lowest(n, M, K, n, out, d);
 }
 
+/* |A|_inf of a symmetric A held in its lower triangle (column-major);
+ * -1 when out of memory. */
+static double lower_inf_norm(size_t n, const double *A)
+{
+	double *rows = calloc(n, sizeof *rows), top = 0;
+	if (!rows)
+		return -1;
+	for (size_t j = 0; j < n; j++)
+		for (size_t i = j; i < n; i++) {
+			double a = fabs(A[j * n + i]);
+			rows[i] += a;
+			if (i != j)
+				rows[j] += a;
+		}
+	for (size_t i = 0; i < n; i++)
+		top = fmax(top, rows[i]);
+	free(rows);
+	return top;
+}
+
+/* The want solved modes of m made the answer: near-zero ones settled as
+ * rigid, omega and signs, degenerate groups found and given their
+ * canonical basis, the count asked for (its last group whole), checked. */
+static enum vr_status settle(struct vr_modal *m, const double *M, const double *K, size_t count, size_t want,
+			     double top, struct vr_diag *d)
+{
+	enum vr_status s;
+	size_t n = m->n;
+	if ((s = settle_small(m, M, K, want, top, d)))
+		return s;
+	for (size_t k = 0; k < want; k++) {
+		if (k >= m->rigid && m->lambda[k] < 0) {
+			s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
+				    "stiffness matrix is not positive semidefinite: eigenvalue "
+				    "omega^2 = %g (expected K >= 0)",
+				    m->lambda[k]);
+			return s;
+		}
+		m->omega[k] = sqrt(m->lambda[k]);
+		fix_sign(m->phi + k * n, n);
+	}
+	for (size_t k = 0; k < want; k++) {
+		bool same = k > 0 && fabs(m->omega[k] - m->omega[k - 1]) <= VR_DEGENERATE_TOL * m->omega[k];
+		m->group[k] = same ? m->group[k - 1] : k;
+	}
+	m->count = count;
+	while (m->count < want && m->group[m->count] != m->count)
+		m->count++; /* the group the cut falls into, whole */
+	m->basis = m->count;
+	if (m->count == want && want < n && m->group[want - 1] != want - 1)
+		vr_warn(d, NULL, 0, 0, "a degenerate group of modes extends past mode %zu: its basis is arbitrary",
+			want);
+	if (m->rigid > m->count)
+		m->rigid = m->count;
+	for (size_t k = 0; k < m->count; k++)
+		if (m->group[k] == k && vr_modal_group_size(m, k) > 1 &&
+		    (s = canonical(m, M, k, vr_modal_group_size(m, k), d)))
+			return s;
+	if ((s = checks(m, M, K, d)))
+		return s;
+	return VR_OK;
+}
+
 enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t count, struct vr_modal **out,
 				     struct vr_diag *d)
 {
@@ -464,25 +527,11 @@ enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t coun
 			    minor);
 		goto fail;
 	}
-	/* |A|_inf bounds the largest eigenvalue whether or not it is computed
-	 * (the lower triangle holds A; by symmetry it is all that is needed) */
-	double top = 0;
-	{
-		double *rows = calloc(n, sizeof *rows);
-		if (!rows) {
-			s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-			goto fail;
-		}
-		for (size_t j = 0; j < n; j++)
-			for (size_t i = j; i < n; i++) {
-				double a = fabs(w.A[j * n + i]);
-				rows[i] += a;
-				if (i != j)
-					rows[j] += a;
-			}
-		for (size_t i = 0; i < n; i++)
-			top = fmax(top, rows[i]);
-		free(rows);
+	/* |A|_inf bounds the largest eigenvalue whether or not it is computed */
+	double top = lower_inf_norm(n, w.A);
+	if (top < 0) {
+		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+		goto fail;
 	}
 	/* MRRR (dsyevr) after the reduction: O(n^2) per mode once tridiagonal,
 	 * so the lowest modes cost little more than the reduction, and the
@@ -512,37 +561,7 @@ enum vr_status vr_modal_solve_lowest(size_t n, double *M, double *K, size_t coun
 			for (size_t i = 0; i < n; i++)
 				m->phi[k * n + i] *= w.scale[i];
 	inplace_free(&w, n, M, K); /* M and K are themselves again */
-	if ((s = settle_small(m, M, K, want, top, d)))
-		goto fail;
-	for (size_t k = 0; k < want; k++) {
-		if (k >= m->rigid && m->lambda[k] < 0) {
-			s = vr_fail(d, VR_E_DATA, NULL, 0, 0,
-				    "stiffness matrix is not positive semidefinite: eigenvalue "
-				    "omega^2 = %g (expected K >= 0)",
-				    m->lambda[k]);
-			goto fail;
-		}
-		m->omega[k] = sqrt(m->lambda[k]);
-		fix_sign(m->phi + k * n, n);
-	}
-	for (size_t k = 0; k < want; k++) {
-		bool same = k > 0 && fabs(m->omega[k] - m->omega[k - 1]) <= VR_DEGENERATE_TOL * m->omega[k];
-		m->group[k] = same ? m->group[k - 1] : k;
-	}
-	m->count = count;
-	while (m->count < want && m->group[m->count] != m->count)
-		m->count++; /* the group the cut falls into, whole */
-	m->basis = m->count;
-	if (m->count == want && want < n && m->group[want - 1] != want - 1)
-		vr_warn(d, NULL, 0, 0, "a degenerate group of modes extends past mode %zu: its basis is arbitrary",
-			want);
-	if (m->rigid > m->count)
-		m->rigid = m->count;
-	for (size_t k = 0; k < m->count; k++)
-		if (m->group[k] == k && vr_modal_group_size(m, k) > 1 &&
-		    (s = canonical(m, M, k, vr_modal_group_size(m, k), d)))
-			goto fail;
-	if ((s = checks(m, M, K, d)))
+	if ((s = settle(m, M, K, count, want, top, d)))
 		goto fail;
 	free(support);
 	*out = m;
@@ -552,6 +571,37 @@ fail:
 	free(support);
 	vr_modal_free(m);
 	return s;
+}
+
+/* Each static response of U (n x nloads) less what the solved modes
+ * already carry, M-orthonormalised (twice, against the modes and the
+ * earlier ones), into phi after the modes; how many were kept.  MU (n)
+ * and y (count + nloads) are scratch. */
+static size_t residual_vectors(struct vr_modal *m, const double *M, double *U, size_t nloads, double *MU, double *y)
+{
+	size_t n = m->n, nm = m->count;
+	size_t r = 0;
+	for (size_t l = 0; l < nloads; l++) {
+		double *u = U + l * n;
+		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
+		double before = sqrt(fabs(cblas_ddot((int)n, u, 1, MU, 1)));
+		if (!(before > 0))
+			continue;
+		for (int pass = 0; pass < 2; pass++) {
+			int nb = (int)(nm + r);
+			cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
+			cblas_dgemv(CblasColMajor, CblasTrans, (int)n, nb, 1, m->phi, (int)n, MU, 1, 0, y, 1);
+			cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, nb, -1, m->phi, (int)n, y, 1, 1, u, 1);
+		}
+		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
+		double norm = sqrt(fabs(cblas_ddot((int)n, u, 1, MU, 1)));
+		if (norm <= 1e-8 * before)
+			continue; /* the solved modes carry this load already */
+		for (size_t i = 0; i < n; i++)
+			m->phi[(nm + r) * n + i] = u[i] / norm;
+		r++;
+	}
+	return r;
 }
 
 enum vr_status vr_modal_augment(struct vr_modal *m, double *M, double *K, const double *const *loads, size_t nloads,
@@ -595,29 +645,7 @@ enum vr_status vr_modal_augment(struct vr_modal *m, double *M, double *K, const 
 		restore_lower(n, K, kdiag);
 	if (info) /* K singular to working precision: no correction, the residual will show it */
 		goto done;
-	/* each static response less what the solved modes already carry,
-	 * M-orthonormalised (twice, against the modes and the earlier ones) */
-	size_t r = 0;
-	for (size_t l = 0; l < nloads; l++) {
-		double *u = U + l * n;
-		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
-		double before = sqrt(fabs(cblas_ddot((int)n, u, 1, MU, 1)));
-		if (!(before > 0))
-			continue;
-		for (int pass = 0; pass < 2; pass++) {
-			int nb = (int)(nm + r);
-			cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
-			cblas_dgemv(CblasColMajor, CblasTrans, (int)n, nb, 1, m->phi, (int)n, MU, 1, 0, y, 1);
-			cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, nb, -1, m->phi, (int)n, y, 1, 1, u, 1);
-		}
-		cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1, M, (int)n, u, 1, 0, MU, 1);
-		double norm = sqrt(fabs(cblas_ddot((int)n, u, 1, MU, 1)));
-		if (norm <= 1e-8 * before)
-			continue; /* the solved modes carry this load already */
-		for (size_t i = 0; i < n; i++)
-			m->phi[(nm + r) * n + i] = u[i] / norm;
-		r++;
-	}
+	size_t r = residual_vectors(m, M, U, nloads, MU, y);
 	if (!r)
 		goto done;
 	/* Rayleigh-Ritz among the residual vectors, so the modal sums stay

@@ -155,13 +155,82 @@ static void finish(struct vr_ref_row *w)
 		misprint(w);
 }
 
+/* A mode's shape entry, modal force or modal amplitude into w, up to the
+ * mode's sign; false when w is complete (a degenerate mode's value, which
+ * no printed basis pins down). */
+static bool modal_value(const struct vr_results *r, const struct vr_refvalue *v, struct vr_ref_row *w)
+{
+	const struct vr_modal *m = r->modes;
+	const struct vr_harmonic *h = r->h;
+	size_t n = r->c->n, k = v->mode, gs = vr_modal_group_size(m, m->group[k]);
+	w->has_mode = true;
+	w->has_dof = v->quantity == VR_Q_MODE_SHAPE;
+	if (w->has_dof)
+		snprintf(w->item, sizeof w->item, "mode %zu, %s", k + 1, r->c->names[v->dof]);
+	else
+		snprintf(w->item, sizeof w->item, "mode %zu", k + 1);
+	double our = v->quantity == VR_Q_MODE_SHAPE    ? m->phi[k * n + v->dof]
+		     : v->quantity == VR_Q_MODAL_FORCE ? h->modal_force[k]
+						       : h->modal_amp[k];
+	if (gs > 1) {
+		w->computed = our;
+		w->status = VR_REF_NOT_COMPARABLE;
+		w->rel_error = -1;
+		w->why |= VR_WHY_DEGENERATE;
+		w->first = m->group[k];
+		w->last = m->group[k] + gs - 1;
+		return false;
+	}
+	double sm = mode_sign(r, k);
+	if (v->quantity == VR_Q_MODE_SHAPE) {
+		/* one sign for the whole printed mode: a single entry of the
+		 * wrong sign is then a real mismatch */
+		double big = 0;
+		for (size_t i = 0; i < n; i++)
+			big = fmax(big, fabs(m->phi[k * n + i]));
+		w->floor = 1e-3 * big;
+		w->computed = (sm < 0 ? -1 : 1) * our;
+		if (sm < 0)
+			w->why |= VR_WHY_SIGN;
+		return true;
+	}
+	/* Q and q: up to sign, value by value; say when the printed sign
+	 * contradicts the printed mode shape */
+	double s = v->value * our < 0 ? -1 : 1;
+	w->computed = s * our;
+	if (s < 0)
+		w->why |= VR_WHY_SIGN;
+	if (sm != 0 && sm != s)
+		w->why |= VR_WHY_CONTRADICTS;
+	return true;
+}
+
+/* A diagonal stiffness that mismatches but equals the sum of all the
+ * springs: say so (the source summed every spring, not the DOF's own). */
+static void spring_sum(const struct vr_case *c, struct vr_ref_row *w)
+{
+	if (!(w->status == VR_REF_MISMATCH && w->quantity == VR_Q_STIFFNESS && w->row == w->col &&
+	      c->form == VR_FORM_TOPOLOGY && !w->why))
+		return;
+	double all = 0, own = 0;
+	for (size_t i = 0; i < c->nsprings; i++) {
+		all += c->springs[i].stiffness;
+		if (c->springs[i].a == w->row || c->springs[i].b == w->row)
+			own += c->springs[i].stiffness;
+	}
+	if (rel(w->expected, all) <= w->tolerance) {
+		w->why |= VR_WHY_SPRING_SUM;
+		w->spring_all = all;
+		w->spring_own = own;
+	}
+}
+
 static void one(const struct vr_results *r, const struct vr_refvalue *v, struct vr_ref_row *w)
 {
 	const struct vr_case *c = r->c;
 	const struct vr_modal *m = r->modes;
 	const struct vr_harmonic *h = r->h;
-	size_t n = c->n, k = v->mode, gs = vr_modal_group_size(m, m->group[k]);
-	bool degenerate = gs > 1;
+	size_t n = c->n, k = v->mode;
 	w->quantity = v->quantity;
 	w->src = v;
 	w->expected = v->value;
@@ -179,48 +248,10 @@ static void one(const struct vr_results *r, const struct vr_refvalue *v, struct 
 		break;
 	case VR_Q_MODE_SHAPE:
 	case VR_Q_MODAL_FORCE:
-	case VR_Q_MODAL_AMPLITUDE: {
-		w->has_mode = true;
-		w->has_dof = v->quantity == VR_Q_MODE_SHAPE;
-		if (w->has_dof)
-			snprintf(w->item, sizeof w->item, "mode %zu, %s", k + 1, c->names[v->dof]);
-		else
-			snprintf(w->item, sizeof w->item, "mode %zu", k + 1);
-		double our = v->quantity == VR_Q_MODE_SHAPE    ? m->phi[k * n + v->dof]
-			     : v->quantity == VR_Q_MODAL_FORCE ? h->modal_force[k]
-							       : h->modal_amp[k];
-		if (degenerate) {
-			w->computed = our;
-			w->status = VR_REF_NOT_COMPARABLE;
-			w->rel_error = -1;
-			w->why |= VR_WHY_DEGENERATE;
-			w->first = m->group[k];
-			w->last = m->group[k] + gs - 1;
+	case VR_Q_MODAL_AMPLITUDE:
+		if (!modal_value(r, v, w))
 			return;
-		}
-		double sm = mode_sign(r, k);
-		if (v->quantity == VR_Q_MODE_SHAPE) {
-			/* one sign for the whole printed mode: a single entry of the
-			 * wrong sign is then a real mismatch */
-			double big = 0;
-			for (size_t i = 0; i < n; i++)
-				big = fmax(big, fabs(m->phi[k * n + i]));
-			w->floor = 1e-3 * big;
-			w->computed = (sm < 0 ? -1 : 1) * our;
-			if (sm < 0)
-				w->why |= VR_WHY_SIGN;
-			break;
-		}
-		/* Q and q: up to sign, value by value; say when the printed sign
-		 * contradicts the printed mode shape */
-		double s = v->value * our < 0 ? -1 : 1;
-		w->computed = s * our;
-		if (s < 0)
-			w->why |= VR_WHY_SIGN;
-		if (sm != 0 && sm != s)
-			w->why |= VR_WHY_CONTRADICTS;
 		break;
-	}
 	case VR_Q_MODAL_PHASE:
 		w->has_mode = true;
 		snprintf(w->item, sizeof w->item, "mode %zu", k + 1);
@@ -261,20 +292,7 @@ static void one(const struct vr_results *r, const struct vr_refvalue *v, struct 
 		break;
 	}
 	finish(w);
-	if (w->status == VR_REF_MISMATCH && w->quantity == VR_Q_STIFFNESS && w->row == w->col &&
-	    c->form == VR_FORM_TOPOLOGY && !w->why) {
-		double all = 0, own = 0;
-		for (size_t i = 0; i < c->nsprings; i++) {
-			all += c->springs[i].stiffness;
-			if (c->springs[i].a == w->row || c->springs[i].b == w->row)
-				own += c->springs[i].stiffness;
-		}
-		if (rel(w->expected, all) <= w->tolerance) {
-			w->why |= VR_WHY_SPRING_SUM;
-			w->spring_all = all;
-			w->spring_own = own;
-		}
-	}
+	spring_sum(c, w);
 }
 
 /* A group invariant that one printed entry, read 10x larger or smaller,
