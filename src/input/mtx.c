@@ -83,15 +83,90 @@ static bool entry_value(char *text, bool coordinate, bool integer, double *val, 
 	return true;
 }
 
+/* A Matrix Market file's header and size line. */
+struct mtx_head {
+	bool coordinate, symmetric, integer;
+	size_t rows, nnz;
+};
+
+/* The banner and the size line after the comments into *h, *pos and
+ * *lineno past them; a located error otherwise. */
+static enum vr_status parse_head(const char *path, const char *buf, size_t len, size_t *pos, size_t *lineno,
+				 struct mtx_head *h, struct vr_diag *d)
+{
+	const char *line;
+	size_t llen, rows = 0, cols = 0, nnz = 0;
+	char fmt[16] = "", field[16] = "", sym[24] = "";
+#define HEAD_FAIL(col, ...) return vr_fail(d, VR_E_DATA, path, *lineno, (col), __VA_ARGS__)
+	if (!next_line(buf, len, pos, &line, &llen) ||
+	    (++*lineno, sscanf(line, "%%%%MatrixMarket matrix %15s %15s %23s", fmt, field, sym) != 3))
+		HEAD_FAIL(1, "not a Matrix Market header (expected %%%%MatrixMarket matrix coordinate|array real "
+			     "general|symmetric)");
+	bool coordinate = !strcmp(fmt, "coordinate");
+	if (!coordinate && strcmp(fmt, "array"))
+		HEAD_FAIL(23, "format '%s' (expected coordinate or array)", fmt);
+	if (strcmp(field, "real") && strcmp(field, "integer") && strcmp(field, "double"))
+		HEAD_FAIL(1, "field '%s' (expected real or integer: complex and pattern matrices have no meaning here)",
+			  field);
+	bool symmetric = !strcmp(sym, "symmetric");
+	if (!symmetric && strcmp(sym, "general"))
+		HEAD_FAIL(1, "symmetry '%s' (expected general or symmetric)", sym);
+	/* the size line after the comments */
+	line = NULL;
+	while (next_line(buf, len, pos, &line, &llen)) {
+		(*lineno)++;
+		if (llen && line[0] != '%')
+			break;
+		line = NULL;
+	}
+	if (!line)
+		HEAD_FAIL(1, "no size line (expected rows, columns%s)", coordinate ? " and entries" : "");
+	char tmp[128];
+	snprintf(tmp, sizeof tmp, "%.*s", (int)(llen < 127 ? llen : 127), line);
+	int k = coordinate ? sscanf(tmp, "%zu %zu %zu", &rows, &cols, &nnz) : sscanf(tmp, "%zu %zu", &rows, &cols);
+	if (k != (coordinate ? 3 : 2) || rows == 0 || rows != cols)
+		HEAD_FAIL(1, "size line '%s' (expected a square matrix: n n%s)", tmp, coordinate ? " entries" : "");
+	if (rows > VR_MAX_DOF)
+		HEAD_FAIL(1, "%zu rows, above the limit of %d degrees of freedom (expected a smaller model)", rows,
+			  VR_MAX_DOF);
+	*h = (struct mtx_head){.coordinate = coordinate,
+			       .symmetric = symmetric,
+			       .integer = !strcmp(field, "integer"),
+			       .rows = rows,
+			       .nnz = nnz};
+	return VR_OK;
+#undef HEAD_FAIL
+}
+
+/* An entry's scaled value v, summed into a (duplicates add up): finite
+ * and physical, or a located error. */
+static enum vr_status check_value(double a, double v, const char *path, size_t lineno, size_t at, struct vr_diag *d)
+{
+	if (!isfinite(a))
+		return vr_fail(d, VR_E_DATA, path, lineno, at,
+			       "value overflows after scaling (expected a finite product)");
+	if (v != 0 && (fabs(v) < VR_PHYSICAL_MIN || fabs(v) > VR_PHYSICAL_MAX))
+		return vr_fail(d, VR_E_DATA, path, lineno, at,
+			       "value %.3g in SI after scaling, outside 1e-30 to 1e30 (expected a physical value)", v);
+	return VR_OK;
+}
+
+static void warn_duplicates(const char *path, size_t dup, size_t dup_line, struct vr_diag *d)
+{
+	if (dup)
+		vr_warn(d, path, dup_line, 1,
+			"%zu duplicate entr%s summed, the first repeat here (as the Matrix Market readers of SciPy and "
+			"MATLAB do)",
+			dup, dup == 1 ? "y" : "ies");
+}
+
 enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const char *what, double scale, size_t *np,
 			    double **out, struct vr_diag *d)
 {
 	size_t pos = 0, lineno = 0, llen;
 	enum vr_status s;
 	const char *line;
-	char fmt[16] = "", field[16] = "", sym[24] = "";
-	bool coordinate = false, symmetric = false;
-	size_t rows = 0, cols = 0, nnz = 0, got = 0;
+	size_t got = 0;
 	double *A = NULL;
 	unsigned char *seen = NULL; /* coordinate: entries given, for duplicates */
 	char *text = NULL;	    /* the current line, whole */
@@ -100,37 +175,11 @@ enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const
 		s = vr_fail(d, VR_E_DATA, path, lineno, (col), __VA_ARGS__);                                           \
 		goto done;                                                                                             \
 	} while (0)
-	if (!next_line(buf, len, &pos, &line, &llen) ||
-	    (++lineno, sscanf(line, "%%%%MatrixMarket matrix %15s %15s %23s", fmt, field, sym) != 3))
-		MTX_FAIL(1, "not a Matrix Market header (expected %%%%MatrixMarket matrix coordinate|array real "
-			    "general|symmetric)");
-	coordinate = !strcmp(fmt, "coordinate");
-	if (!coordinate && strcmp(fmt, "array"))
-		MTX_FAIL(23, "format '%s' (expected coordinate or array)", fmt);
-	if (strcmp(field, "real") && strcmp(field, "integer") && strcmp(field, "double"))
-		MTX_FAIL(1, "field '%s' (expected real or integer: complex and pattern matrices have no meaning here)",
-			 field);
-	symmetric = !strcmp(sym, "symmetric");
-	if (!symmetric && strcmp(sym, "general"))
-		MTX_FAIL(1, "symmetry '%s' (expected general or symmetric)", sym);
-	/* the size line after the comments */
-	line = NULL;
-	while (next_line(buf, len, &pos, &line, &llen)) {
-		lineno++;
-		if (llen && line[0] != '%')
-			break;
-		line = NULL;
-	}
-	if (!line)
-		MTX_FAIL(1, "no size line (expected rows, columns%s)", coordinate ? " and entries" : "");
-	char tmp[128];
-	snprintf(tmp, sizeof tmp, "%.*s", (int)(llen < 127 ? llen : 127), line);
-	int k = coordinate ? sscanf(tmp, "%zu %zu %zu", &rows, &cols, &nnz) : sscanf(tmp, "%zu %zu", &rows, &cols);
-	if (k != (coordinate ? 3 : 2) || rows == 0 || rows != cols)
-		MTX_FAIL(1, "size line '%s' (expected a square matrix: n n%s)", tmp, coordinate ? " entries" : "");
-	if (rows > VR_MAX_DOF)
-		MTX_FAIL(1, "%zu rows, above the limit of %d degrees of freedom (expected a smaller model)", rows,
-			 VR_MAX_DOF);
+	struct mtx_head h = {0};
+	if ((s = parse_head(path, buf, len, &pos, &lineno, &h, d)))
+		goto done;
+	bool coordinate = h.coordinate, symmetric = h.symmetric;
+	size_t rows = h.rows, nnz = h.nnz;
 	if (*np == 0)
 		*np = rows;
 	if (rows != *np)
@@ -141,7 +190,7 @@ enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const
 	if (!(A = calloc(n * n, sizeof *A)))
 		MTX_FAIL(1, "out of memory for a %zu x %zu matrix", n, n);
 	size_t ai = 0, aj = 0, dup = 0, dup_line = 0; /* array format: column-major, lower triangle when symmetric */
-	bool integer = !strcmp(field, "integer");
+	bool integer = h.integer;
 	if (coordinate && !(seen = calloc(n * n, 1)))
 		MTX_FAIL(1, "out of memory for a %zu x %zu matrix", n, n);
 	while (next_line(buf, len, &pos, &line, &llen)) {
@@ -171,13 +220,8 @@ enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const
 		A[i * n + j] += val * scale;
 		if (symmetric && i != j)
 			A[j * n + i] += val * scale;
-		if (!isfinite(A[i * n + j]))
-			MTX_FAIL(at, "value overflows after scaling (expected a finite product)");
-		double v = fabs(val * scale);
-		if (v != 0 && (v < VR_PHYSICAL_MIN || v > VR_PHYSICAL_MAX))
-			MTX_FAIL(at,
-				 "value %.3g in SI after scaling, outside 1e-30 to 1e30 (expected a physical value)",
-				 val * scale);
+		if ((s = check_value(A[i * n + j], val * scale, path, lineno, at, d)))
+			goto done;
 		got++;
 		if (!coordinate && ++ai == n) { /* next position, column by column */
 			aj++;
@@ -186,11 +230,7 @@ enum vr_status vr_mtx_parse(const char *path, const char *buf, size_t len, const
 	}
 	if (got < want)
 		MTX_FAIL(1, "%zu of %zu entries (expected the file to hold them all)", got, want);
-	if (dup)
-		vr_warn(d, path, dup_line, 1,
-			"%zu duplicate entr%s summed, the first repeat here (as the Matrix Market readers of SciPy and "
-			"MATLAB do)",
-			dup, dup == 1 ? "y" : "ies");
+	warn_duplicates(path, dup, dup_line, d);
 	*out = A;
 	A = NULL;
 	s = VR_OK;
