@@ -162,6 +162,53 @@ static void resp_texts(const struct vr_results *r, size_t j, const struct yscale
 		snprintf(info, 160, "A = %s %s, φ = %s°", a, yp, ph_);
 }
 
+/* Frames aligned across the response grid: one head height for every
+ * panel (*head), and in each column the widest tick labels set where the
+ * frames start (left per panel, colmax per column). */
+static void resp_frames(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, const struct resp_layout *L,
+			const struct yscale *S, double pw, double ph, double ts, const char *ttitle, double hmax,
+			double *head, double *left, double *colmax)
+{
+	const struct vr_case *c = r->c;
+	*head = 13;
+	for (size_t p = 0; p < L->shown; p++) {
+		char name[400], info[160];
+		double nw, iw;
+		resp_texts(r, L->idx[p], S, name, info, NULL);
+		vr_plot_text_size(cr, f, f->small, true, 0, name, &nw, NULL);
+		vr_plot_text_size(cr, f, f->small, false, 0, info, &iw, NULL);
+		*head = nw + iw + 8 > pw ? 25 : *head;
+	}
+	for (size_t p = 0; p < L->shown; p++) {
+		char ytitle[64];
+		struct vr_axes ax = {0};
+		double lim = resp_lim(r, L->idx[p], hmax);
+		resp_texts(r, L->idx[p], S, NULL, NULL, ytitle);
+		vr_plot_axes(cr, f, 0, *head, pw, ph - *head - 4, c->t_start, c->t_end, -lim, lim, true, ts, S->scale,
+			     true, true, ttitle, ytitle, &ax);
+		left[p] = ax.x;
+		colmax[p % L->cols] = fmax(colmax[p % L->cols], ax.x);
+	}
+}
+
+/* The response figure's footnote: conventions, a printed response's
+ * overshoot, the responders left out. */
+static void resp_note(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r, double W, double H,
+		      double over, size_t shown)
+{
+	const struct vr_case *c = r->c;
+	char note[600];
+	conventions(r, note, sizeof note);
+	if (over > 1.5)
+		snprintf(note + strlen(note), sizeof note - strlen(note),
+			 " The printed response reaches %.3g× the exact amplitude; it is clipped at the panel's edge.",
+			 over);
+	if (c->n > shown)
+		strncat(note, " Only the largest responders are drawn; all are in time-response.csv.",
+			sizeof note - strlen(note) - 1);
+	vr_figkit_footnote(cr, f, W, H, note);
+}
+
 static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
 {
 	const struct vr_fonts *f = o->fonts;
@@ -198,27 +245,8 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 	vr_plot_ticks(-hmax * 1.05, hmax * 1.05, 5, true, &probe);
 	struct yscale S = yscale_of(r, idx, shown, probe.hi * 0.999);
 	double ysc = S.scale;
-	/* frames aligned across the grid: one head height for every panel,
-	 * and in each column the widest tick labels set where the frames start */
-	double head = 13, left[RESP_PANELS], colmax[3] = {0, 0, 0};
-	for (size_t p = 0; p < shown; p++) {
-		char name[400], info[160];
-		double nw, iw;
-		resp_texts(r, idx[p], &S, name, info, NULL);
-		vr_plot_text_size(cr, f, f->small, true, 0, name, &nw, NULL);
-		vr_plot_text_size(cr, f, f->small, false, 0, info, &iw, NULL);
-		head = nw + iw + 8 > pw ? 25 : head;
-	}
-	for (size_t p = 0; p < shown; p++) {
-		char ytitle[64];
-		struct vr_axes ax = {0};
-		double lim = resp_lim(r, idx[p], hmax);
-		resp_texts(r, idx[p], &S, NULL, NULL, ytitle);
-		vr_plot_axes(cr, f, 0, head, pw, ph - head - 4, c->t_start, c->t_end, -lim, lim, true, ts, ysc, true,
-			     true, ttitle, ytitle, &ax);
-		left[p] = ax.x;
-		colmax[p % cols] = fmax(colmax[p % cols], ax.x);
-	}
+	double head, left[RESP_PANELS], colmax[3] = {0, 0, 0};
+	resp_frames(cr, f, r, &L, &S, pw, ph, ts, ttitle, hmax, &head, left, colmax);
 	for (size_t p = 0; p < shown; p++) {
 		size_t j = idx[p];
 		double px = (double)(p % cols) * (pw + gap), py = top + (double)(p / cols) * ph;
@@ -249,16 +277,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 			vr_series_draw(cr, &ax, t, yo, ns, VR_GREY, 0.9);
 		vr_series_draw(cr, &ax, t, y, ns, vr_figkit_dof_style(r, j) | VR_SOLID, 0.9);
 	}
-	char note[600];
-	conventions(r, note, sizeof note);
-	if (over > 1.5)
-		snprintf(note + strlen(note), sizeof note - strlen(note),
-			 " The printed response reaches %.3g× the exact amplitude; it is clipped at the panel's edge.",
-			 over);
-	if (c->n > shown)
-		strncat(note, " Only the largest responders are drawn; all are in time-response.csv.",
-			sizeof note - strlen(note) - 1);
-	vr_figkit_footnote(cr, f, W, H, note);
+	resp_note(cr, f, r, W, H, over, shown);
 done:
 	free(t);
 	free(y);
@@ -290,6 +309,46 @@ static void peaks(cairo_t *cr, const struct vr_axes *a, const struct vr_harmonic
 		cairo_close_path(cr);
 		cairo_fill(cr);
 	}
+}
+
+/* What the stacked panels of the exploded view share. */
+struct exploded_panel {
+	const struct yscale *S;
+	const double *t;
+	size_t ns;
+	double t0, t1, ts, big;
+	const char *ttitle;
+};
+
+/* Panel k (0 upper, 1 lower) of the stacked pair: DOF j's own scale in the
+ * figure's one unit, its amplitude and phase (or peak) over it, at y. */
+static void exploded_panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_results *r,
+			   const struct exploded_panel *P, int k, size_t j, const char *name, const double *y,
+			   size_t style, double top, double W, double sh)
+{
+	const struct vr_harmonic *h = r->h;
+	double sc = P->S->scale;
+	char yt[64], info[128], xs[32], av[32], pv[32], pp[64];
+	yunit(r, P->S, j, pp, sizeof pp);
+	vr_format_subscript(xs, sizeof xs, vr_results_coord(r, j), j + 1);
+	snprintf(yt, sizeof yt, "%s (%s)", xs, pp);
+	vr_format_num(av, sizeof av, h->amp[j] * sc, 0, 4);
+	vr_format_num(pv, sizeof pv, h->phase[j] * 180 / M_PI, 0.1, 0);
+	snprintf(info, sizeof info, "%s: A = %s %s, φ = %s°", name, av, pp, pv);
+	if (r->peak) {
+		vr_format_num(av, sizeof av, r->peak[j] * sc, 0, 4);
+		snprintf(info, sizeof info, "%s: peak %s %s", name, av, pp);
+	}
+	struct vr_axes b = {0};
+	double lim = negligible(r, dof_peak(r, j)) ? P->big * 1.25 : dof_peak(r, j) * 1.25;
+	vr_plot_axes(cr, f, 0, top + 12, W, sh - 12, P->t0, P->t1, -lim, lim, true, P->ts, sc, true, true, P->ttitle,
+		     yt, &b);
+	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+	vr_plot_text(cr, f, f->small, false, b.x, top, VR_LEFT, VR_TOP, 0, info);
+	vr_plot_frame(cr, f, &b, k == 1, true, k == 1 ? P->ttitle : NULL, yt);
+	vr_series_draw(cr, &b, P->t, y, P->ns, style | VR_SOLID, 1.2);
+	if (!r->peak)
+		peaks(cr, &b, h, j, P->t0, P->t1, style);
 }
 
 static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct vr_figure_opts *o, double W, double H)
@@ -349,31 +408,11 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	}
 	/* stacked: each on its own scale, in the figure's one unit */
 	double sy = top + hover + 10, sh = (H - 34 - sy) / 2;
-	for (int k = 0; k < 2; k++) {
-		size_t j = pair[k];
-		double sc = ysc;
-		char yt[64], info[128], xs[32], av[32], pv[32], pp[64];
-		yunit(r, &S, j, pp, sizeof pp);
-		vr_format_subscript(xs, sizeof xs, vr_results_coord(r, j), j + 1);
-		snprintf(yt, sizeof yt, "%s (%s)", xs, pp);
-		vr_format_num(av, sizeof av, h->amp[j] * sc, 0, 4);
-		vr_format_num(pv, sizeof pv, h->phase[j] * 180 / M_PI, 0.1, 0);
-		snprintf(info, sizeof info, "%s: A = %s %s, φ = %s°", k ? n1 : n0, av, pp, pv);
-		if (r->peak) {
-			vr_format_num(av, sizeof av, r->peak[j] * sc, 0, 4);
-			snprintf(info, sizeof info, "%s: peak %s %s", k ? n1 : n0, av, pp);
-		}
-		struct vr_axes b = {0};
-		double lim = negligible(r, dof_peak(r, j)) ? big * 1.25 : dof_peak(r, j) * 1.25;
-		vr_plot_axes(cr, f, 0, sy + (double)k * sh + 12, W, sh - 12, t0, t1, -lim, lim, true, ts, sc, true,
-			     true, ttitle, yt, &b);
-		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-		vr_plot_text(cr, f, f->small, false, b.x, sy + (double)k * sh, VR_LEFT, VR_TOP, 0, info);
-		vr_plot_frame(cr, f, &b, k == 1, true, k == 1 ? ttitle : NULL, yt);
-		vr_series_draw(cr, &b, t, k ? y1 : y0, ns, styles[k] | VR_SOLID, 1.2);
-		if (!r->peak)
-			peaks(cr, &b, h, j, t0, t1, styles[k]);
-	}
+	struct exploded_panel P = {
+		.S = &S, .t = t, .ns = ns, .t0 = t0, .t1 = t1, .ts = ts, .ttitle = ttitle, .big = big};
+	for (int k = 0; k < 2; k++)
+		exploded_panel(cr, f, r, &P, k, pair[k], k ? n1 : n0, k ? y1 : y0, styles[k], sy + (double)k * sh, W,
+			       sh);
 	char note[400];
 	conventions(r, note, sizeof note);
 	strncat(note,
