@@ -146,9 +146,100 @@ static enum vr_status section_when(struct tctx *x, yaml_node_t *n, enum vr_secti
 	return terr(x, n, "when '%s' is not known (expected always, excited or modal)", sval(n) ? sval(n) : "?");
 }
 
+static enum vr_status parse_page(struct tctx *x, yaml_node_t *node, struct vr_template *t)
+{
+	yaml_node_t *p[2], *m[4];
+	enum vr_status s;
+	if ((s = tmap(x, node, "page", page_keys, 2, p)))
+		return s;
+	if (p[0]) {
+		const char *sz = sval(p[0]);
+		if (sz && !strcmp(sz, "A4")) {
+			t->pw = 595.2756;
+			t->ph = 841.8898;
+		} else if (sz && !strcmp(sz, "Letter")) {
+			t->pw = 612;
+			t->ph = 792;
+		} else {
+			return terr(x, p[0], "page size '%s' is not known (expected A4 or Letter)", sz ? sz : "?");
+		}
+	}
+	if (p[1]) {
+		if ((s = tmap(x, p[1], "page.margins", margin_keys, 4, m)))
+			return s;
+		double *dst[4] = {&t->mt, &t->mr, &t->mb, &t->ml};
+		for (int i = 0; i < 4; i++)
+			if (m[i] && (s = tnum(x, m[i], "margin (pt)", 18, 144, dst[i])))
+				return s;
+	}
+	return VR_OK;
+}
+
+static enum vr_status parse_fonts(struct tctx *x, yaml_node_t *node, struct vr_template *t)
+{
+	yaml_node_t *f[5];
+	enum vr_status s;
+	if ((s = tmap(x, node, "fonts", font_keys, 5, f)))
+		return s;
+	if (f[0]) {
+		if (!sval(f[0]) || strlen(sval(f[0])) >= sizeof t->fonts.family)
+			return terr(x, f[0], "font family is not a short name (expected e.g. DejaVu Sans)");
+		snprintf(t->fonts.family, sizeof t->fonts.family, "%s", sval(f[0]));
+	}
+	double *dst[4] = {&t->fonts.small, &t->fonts.body, &t->fonts.heading, &t->fonts.title};
+	for (int i = 0; i < 4; i++)
+		if (f[i + 1] && (s = tnum(x, f[i + 1], "font size (pt)", 6, 36, dst[i])))
+			return s;
+	return VR_OK;
+}
+
+/* One section of the list: its type, texts and condition. */
+static enum vr_status parse_section(struct tctx *x, yaml_node_t *n, struct vr_section *se)
+{
+	yaml_node_t *e[5];
+	enum vr_status s;
+	if ((s = tmap(x, n, "a section", section_keys, 5, e)))
+		return s;
+	se->line = n->start_mark.line + 1;
+	se->col = n->start_mark.column + 1;
+	if (!e[0])
+		return terr(x, n, "a section has no type (expected type: title, heading, paragraph, ...)");
+	size_t k = 0;
+	while (k < NKINDS && !(sval(e[0]) && !strcmp(sval(e[0]), section_types[k])))
+		k++;
+	if (k == NKINDS)
+		return terr(x, e[0],
+			    "unknown section type '%s' (expected title, heading, paragraph, figure, table, "
+			    "conclusions, validation, measures, provenance or pagebreak)",
+			    sval(e[0]) ? sval(e[0]) : "?");
+	se->kind = (enum vr_section_kind)k;
+	if (kinds[k].needs_text && !e[1])
+		return terr(x, n, "a %s section needs text (expected text: ...)", section_types[k]);
+	if (kinds[k].needs_name && !e[2])
+		return terr(x, n, "a %s section needs a name (expected name: ...)", section_types[k]);
+	if ((e[1] && (s = tstr(x, e[1], "text", &se->text))) || (e[2] && (s = tstr(x, e[2], "name", &se->name))) ||
+	    (e[3] && (s = tstr(x, e[3], "caption", &se->caption))))
+		return s;
+	if (e[4] && (s = section_when(x, e[4], &se->when)))
+		return s;
+	if (se->kind == S_FIGURE && !vr_figure_find(se->name)) {
+		char list[200] = "";
+		for (size_t j = 0; j < vr_nfigures; j++)
+			snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", j ? ", " : "",
+				 vr_figures[j].name);
+		return terr(x, e[2], "unknown figure '%s' (expected one of: %s)", se->name, list);
+	}
+	if (se->kind == S_TABLE && !vr_table_known(se->name)) {
+		char list[300];
+		vr_table_names(list, sizeof list);
+		return terr(x, e[2], "unknown table '%s' (expected one of: %s)", se->name, list);
+	}
+	return VR_OK;
+}
+
 static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct vr_template *t)
 {
-	yaml_node_t *v[5], *p[2], *m[4], *f[5];
+	yaml_node_t *v[5];
 	enum vr_status s;
 	if ((s = tmap(x, root, "the template", template_keys, 4, v)))
 		return s;
@@ -157,44 +248,8 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 	t->mt = t->mr = t->ml = 56.7;
 	t->mb = 62;
 	t->fonts = vr_fonts_default;
-	if (v[1]) {
-		if ((s = tmap(x, v[1], "page", page_keys, 2, p)))
-			return s;
-		if (p[0]) {
-			const char *sz = sval(p[0]);
-			if (sz && !strcmp(sz, "A4")) {
-				t->pw = 595.2756;
-				t->ph = 841.8898;
-			} else if (sz && !strcmp(sz, "Letter")) {
-				t->pw = 612;
-				t->ph = 792;
-			} else {
-				return terr(x, p[0], "page size '%s' is not known (expected A4 or Letter)",
-					    sz ? sz : "?");
-			}
-		}
-		if (p[1]) {
-			if ((s = tmap(x, p[1], "page.margins", margin_keys, 4, m)))
-				return s;
-			double *dst[4] = {&t->mt, &t->mr, &t->mb, &t->ml};
-			for (int i = 0; i < 4; i++)
-				if (m[i] && (s = tnum(x, m[i], "margin (pt)", 18, 144, dst[i])))
-					return s;
-		}
-	}
-	if (v[2]) {
-		if ((s = tmap(x, v[2], "fonts", font_keys, 5, f)))
-			return s;
-		if (f[0]) {
-			if (!sval(f[0]) || strlen(sval(f[0])) >= sizeof t->fonts.family)
-				return terr(x, f[0], "font family is not a short name (expected e.g. DejaVu Sans)");
-			snprintf(t->fonts.family, sizeof t->fonts.family, "%s", sval(f[0]));
-		}
-		double *dst[4] = {&t->fonts.small, &t->fonts.body, &t->fonts.heading, &t->fonts.title};
-		for (int i = 0; i < 4; i++)
-			if (f[i + 1] && (s = tnum(x, f[i + 1], "font size (pt)", 6, 36, dst[i])))
-				return s;
-	}
+	if ((v[1] && (s = parse_page(x, v[1], t))) || (v[2] && (s = parse_fonts(x, v[2], t))))
+		return s;
 	if (!v[3])
 		return terr(x, root, "missing key 'sections' in the template (it is required)");
 	if (v[3]->type != YAML_SEQUENCE_NODE)
@@ -207,45 +262,8 @@ static enum vr_status parse_template(struct tctx *x, yaml_node_t *root, struct v
 	if (!t->s)
 		return vr_fail(x->y.d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 	for (size_t i = 0; i < ns; i++) {
-		yaml_node_t *n = tget(x, v[3]->data.sequence.items.start[i]), *e[5];
-		struct vr_section *se = &t->s[i];
-		if ((s = tmap(x, n, "a section", section_keys, 5, e)))
+		if ((s = parse_section(x, tget(x, v[3]->data.sequence.items.start[i]), &t->s[i])))
 			return s;
-		se->line = n->start_mark.line + 1;
-		se->col = n->start_mark.column + 1;
-		if (!e[0])
-			return terr(x, n, "a section has no type (expected type: title, heading, paragraph, ...)");
-		size_t k = 0;
-		while (k < NKINDS && !(sval(e[0]) && !strcmp(sval(e[0]), section_types[k])))
-			k++;
-		if (k == NKINDS)
-			return terr(x, e[0],
-				    "unknown section type '%s' (expected title, heading, paragraph, figure, table, "
-				    "conclusions, validation, measures, provenance or pagebreak)",
-				    sval(e[0]) ? sval(e[0]) : "?");
-		se->kind = (enum vr_section_kind)k;
-		if (kinds[k].needs_text && !e[1])
-			return terr(x, n, "a %s section needs text (expected text: ...)", section_types[k]);
-		if (kinds[k].needs_name && !e[2])
-			return terr(x, n, "a %s section needs a name (expected name: ...)", section_types[k]);
-		if ((e[1] && (s = tstr(x, e[1], "text", &se->text))) ||
-		    (e[2] && (s = tstr(x, e[2], "name", &se->name))) ||
-		    (e[3] && (s = tstr(x, e[3], "caption", &se->caption))))
-			return s;
-		if (e[4] && (s = section_when(x, e[4], &se->when)))
-			return s;
-		if (se->kind == S_FIGURE && !vr_figure_find(se->name)) {
-			char list[200] = "";
-			for (size_t j = 0; j < vr_nfigures; j++)
-				snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", j ? ", " : "",
-					 vr_figures[j].name);
-			return terr(x, e[2], "unknown figure '%s' (expected one of: %s)", se->name, list);
-		}
-		if (se->kind == S_TABLE && !vr_table_known(se->name)) {
-			char list[300];
-			vr_table_names(list, sizeof list);
-			return terr(x, e[2], "unknown table '%s' (expected one of: %s)", se->name, list);
-		}
 	}
 	t->ns = ns;
 	if (t->ml + t->mr > t->pw - 200 || t->mt + t->mb > t->ph - 200)
