@@ -285,6 +285,148 @@ static enum vr_status parse_frf(struct vr_casewalk *x, yaml_node_t *m)
 	return VR_OK;
 }
 
+/* analysis.speed_sweep: the run-up's range, points and margin band. */
+static enum vr_status parse_sweep(struct vr_casewalk *x, yaml_node_t *node)
+{
+	struct vr_case *c = x->c;
+	yaml_node_t *t[4];
+	enum vr_status s;
+	c->sweep_on = true;
+	if ((s = fields(x, node, "analysis.speed_sweep", sweep_keys, 4, t)))
+		return s;
+	c->loc_sweep_points = loc_of(t[2] ? t[2] : node);
+	if ((t[0] && (s = frequency_in(x, t[0], "from_rpm", 60 / (2 * M_PI), false, &c->sweep_from))) ||
+	    (t[1] && (s = frequency_in(x, t[1], "to_rpm", 60 / (2 * M_PI), true, &c->sweep_to))) ||
+	    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->sweep_points))) ||
+	    (t[3] && (s = vr_schema_number_range(&x->y, t[3], "margin", &c->sweep_margin, true))))
+		return s;
+	if (t[1] && !(c->sweep_to > c->sweep_from))
+		return at(x, t[1], "to_rpm %s is not above from_rpm (expected to_rpm > from_rpm)",
+			  vr_schema_scalar(t[1]));
+	if (t[0] && c->sweep_from == 0) /* a free body has no static answer: the run-up starts above 0 */
+		vr_warn(x->y.d, x->y.file, t[0]->start_mark.line + 1, t[0]->start_mark.column + 1,
+			"from_rpm 0: the run-up starts at 1 %% of to_rpm (a speed of 0 has no steady state)");
+	if (c->sweep_margin >= 1)
+		return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)", vr_schema_scalar(t[3]));
+	return VR_OK;
+}
+
+/* analysis.time: the steady state's time window and samples. */
+static enum vr_status parse_time(struct vr_casewalk *x, yaml_node_t *node)
+{
+	struct vr_case *c = x->c;
+	yaml_node_t *t[3];
+	enum vr_status s;
+	if ((s = fields(x, node, "analysis.time", time_keys, 3, t)))
+		return s;
+	c->loc_samples = loc_of(t[2] ? t[2] : node);
+	if (t[0] && (s = vr_schema_quantity_range(&x->y, t[0], "time start", VR_DIM_TIME, &c->t_start, false)))
+		return s;
+	if (t[1]) {
+		if ((s = vr_schema_quantity_range(&x->y, t[1], "time end", VR_DIM_TIME, &c->t_end, true)))
+			return s;
+		c->t_end_given = true;
+		if (!(c->t_end > c->t_start))
+			return at(x, t[1], "time end %s is not after start %g (expected end > start)",
+				  vr_schema_scalar(t[1]), c->t_start);
+	} else {
+		c->t_end = c->t_start + 20 * M_PI / c->omega;
+	}
+	if (t[2] && (s = vr_schema_count(&x->y, t[2], "samples", 2, VR_MAX_SAMPLES, &c->samples)))
+		return s;
+	return VR_OK;
+}
+
+/* analysis.exploded: the two masses the exploded view compares. */
+static enum vr_status parse_exploded(struct vr_casewalk *x, yaml_node_t *node)
+{
+	struct vr_case *c = x->c;
+	enum vr_status s;
+	if ((s = list(x, node, "exploded")))
+		return s;
+	if (seq_len(node) != 2)
+		return at(x, node, "exploded lists %zu mass%s (expected exactly two)", seq_len(node),
+			  seq_len(node) == 1 ? "" : "es");
+	for (size_t i = 0; i < 2; i++)
+		if ((s = vr_casewalk_dof_ref(x, seq_at(x, node, i), "exploded mass", false, &c->exploded[i])))
+			return s;
+	if (c->exploded[0] == c->exploded[1])
+		return at(x, seq_at(x, node, 1), "exploded lists the same mass twice (expected two different masses)");
+	c->exploded_given = true;
+	return VR_OK;
+}
+
+/* One of reference.values: its quantity, the keys that quantity needs
+ * (and no other), the printed value and its tolerance. */
+static enum vr_status parse_refvalue(struct vr_casewalk *x, yaml_node_t *m, double tolerance, struct vr_refvalue *rv)
+{
+	const struct vr_case *c = x->c;
+	yaml_node_t *f[8];
+	enum vr_status s;
+	rv->loc = loc_of(m);
+	rv->tolerance = tolerance;
+	if ((s = fields(x, m, "a reference value", value_keys, 8, f)))
+		return s;
+	if (f[0]->type != YAML_SCALAR_NODE)
+		return at(x, f[0], "quantity is %s (expected a quantity name)", vr_schema_kind(f[0]));
+	size_t q = 0;
+	while (q < VR_Q_COUNT && strcmp(vr_quantity_names[q], vr_schema_scalar(f[0])))
+		q++;
+	if (q == VR_Q_COUNT) {
+		const char *near = vr_schema_nearest(vr_schema_scalar(f[0]), vr_quantity_names, VR_Q_COUNT);
+		if (near)
+			return at(x, f[0], "unknown quantity '%.40s' (did you mean '%s'?)", vr_schema_scalar(f[0]),
+				  near);
+		return at(x, f[0],
+			  "unknown quantity '%.40s' (expected natural_frequency, frequency_hz, mode_shape, "
+			  "modal_force, modal_amplitude, modal_phase, amplitude, phase, mass, stiffness or "
+			  "damping)",
+			  vr_schema_scalar(f[0]));
+	}
+	rv->quantity = (enum vr_quantity)q;
+	if (!c->excited && q >= VR_Q_MODAL_FORCE && q <= VR_Q_PHASE)
+		return at(x, f[0],
+			  "%s is a response quantity, and the case has no excitation (expected an "
+			  "excitation: block, or a modal quantity)",
+			  vr_quantity_names[q]);
+	bool need_mode, need_dof, need_rc;
+	vr_quantity_keys(rv->quantity, &need_mode, &need_dof, &need_rc);
+	static const char *const keyname[] = {"mode", "dof", "row", "col"};
+	bool need[4] = {need_mode, need_dof, need_rc, need_rc};
+	for (int k = 0; k < 4; k++) {
+		if (need[k] && !f[k + 1])
+			return at(x, m, "%s needs '%s' (expected %s: ...)", vr_quantity_names[q], keyname[k],
+				  keyname[k]);
+		if (!need[k] && f[k + 1])
+			return at(x, f[k + 1], "'%s' does not apply to %s (expected %s)", keyname[k],
+				  vr_quantity_names[q],
+				  need_rc		  ? "row and col"
+				  : need_dof && need_mode ? "mode and dof"
+				  : need_mode		  ? "mode"
+							  : "dof");
+	}
+	if (need_mode && (s = vr_schema_count(&x->y, f[1], "mode", 1, c->n, &rv->mode)))
+		return s;
+	if (need_mode)
+		rv->mode--;
+	if (need_dof && (s = vr_casewalk_dof_ref(x, f[2], "reference dof", false, &rv->dof)))
+		return s;
+	if (need_rc && ((s = vr_schema_count(&x->y, f[3], "row", 1, c->n, &rv->row)) ||
+			(s = vr_schema_count(&x->y, f[4], "col", 1, c->n, &rv->col))))
+		return s;
+	if (need_rc) {
+		rv->row--;
+		rv->col--;
+	}
+	if ((s = vr_schema_number(&x->y, f[5], "reference value", &rv->value)))
+		return s;
+	if (f[6] && (s = vr_schema_number_range(&x->y, f[6], "tolerance", &rv->tolerance, true)))
+		return s;
+	if (f[7] && (s = text(x, f[7], "note", &rv->note)))
+		return s;
+	return VR_OK;
+}
+
 enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 {
 	size_t pick;
@@ -312,26 +454,8 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 	/* an analysis given as "key: {}" or "key: true"-like empty value is on with defaults */
 	if (v[2] && (s = parse_frf(x, v[2])))
 		return s;
-	if (v[3]) {
-		c->sweep_on = true;
-		if ((s = fields(x, v[3], "analysis.speed_sweep", sweep_keys, 4, t)))
-			return s;
-		c->loc_sweep_points = loc_of(t[2] ? t[2] : v[3]);
-		if ((t[0] && (s = frequency_in(x, t[0], "from_rpm", 60 / (2 * M_PI), false, &c->sweep_from))) ||
-		    (t[1] && (s = frequency_in(x, t[1], "to_rpm", 60 / (2 * M_PI), true, &c->sweep_to))) ||
-		    (t[2] && (s = vr_schema_count(&x->y, t[2], "points", 2, 100000, &c->sweep_points))) ||
-		    (t[3] && (s = vr_schema_number_range(&x->y, t[3], "margin", &c->sweep_margin, true))))
-			return s;
-		if (t[1] && !(c->sweep_to > c->sweep_from))
-			return at(x, t[1], "to_rpm %s is not above from_rpm (expected to_rpm > from_rpm)",
-				  vr_schema_scalar(t[1]));
-		if (t[0] && c->sweep_from == 0) /* a free body has no static answer: the run-up starts above 0 */
-			vr_warn(x->y.d, x->y.file, t[0]->start_mark.line + 1, t[0]->start_mark.column + 1,
-				"from_rpm 0: the run-up starts at 1 %% of to_rpm (a speed of 0 has no steady state)");
-		if (c->sweep_margin >= 1)
-			return at(x, t[3], "margin %s is a fraction (expected e.g. 0.2 for ±20 %%)",
-				  vr_schema_scalar(t[3]));
-	}
+	if (v[3] && (s = parse_sweep(x, v[3])))
+		return s;
 	if (v[4] && (s = parse_transient(x, v[4])))
 		return s;
 	if (v[5]) {
@@ -344,39 +468,10 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 			c->measures_target_given = true;
 		}
 	}
-	if (v[0]) {
-		if ((s = fields(x, v[0], "analysis.time", time_keys, 3, t)))
-			return s;
-		c->loc_samples = loc_of(t[2] ? t[2] : v[0]);
-		if (t[0] && (s = vr_schema_quantity_range(&x->y, t[0], "time start", VR_DIM_TIME, &c->t_start, false)))
-			return s;
-		if (t[1]) {
-			if ((s = vr_schema_quantity_range(&x->y, t[1], "time end", VR_DIM_TIME, &c->t_end, true)))
-				return s;
-			c->t_end_given = true;
-			if (!(c->t_end > c->t_start))
-				return at(x, t[1], "time end %s is not after start %g (expected end > start)",
-					  vr_schema_scalar(t[1]), c->t_start);
-		} else {
-			c->t_end = c->t_start + 20 * M_PI / c->omega;
-		}
-		if (t[2] && (s = vr_schema_count(&x->y, t[2], "samples", 2, VR_MAX_SAMPLES, &c->samples)))
-			return s;
-	}
-	if (v[1]) {
-		if ((s = list(x, v[1], "exploded")))
-			return s;
-		if (seq_len(v[1]) != 2)
-			return at(x, v[1], "exploded lists %zu mass%s (expected exactly two)", seq_len(v[1]),
-				  seq_len(v[1]) == 1 ? "" : "es");
-		for (size_t i = 0; i < 2; i++)
-			if ((s = vr_casewalk_dof_ref(x, seq_at(x, v[1], i), "exploded mass", false, &c->exploded[i])))
-				return s;
-		if (c->exploded[0] == c->exploded[1])
-			return at(x, seq_at(x, v[1], 1),
-				  "exploded lists the same mass twice (expected two different masses)");
-		c->exploded_given = true;
-	}
+	if (v[0] && (s = parse_time(x, v[0])))
+		return s;
+	if (v[1] && (s = parse_exploded(x, v[1])))
+		return s;
 	return VR_OK;
 }
 
@@ -408,68 +503,7 @@ enum vr_status vr_caseanalysis_reference(struct vr_casewalk *x, yaml_node_t *map
 	if (!ALLOC(x, r->values, r->nvalues))
 		return x->y.d->status;
 	for (size_t i = 0; i < r->nvalues; i++) {
-		struct vr_refvalue *rv = &r->values[i];
-		yaml_node_t *f[8], *m = seq_at(x, v[3], i);
-		rv->loc = loc_of(m);
-		rv->tolerance = r->tolerance;
-		if ((s = fields(x, m, "a reference value", value_keys, 8, f)))
-			return s;
-		if (f[0]->type != YAML_SCALAR_NODE)
-			return at(x, f[0], "quantity is %s (expected a quantity name)", vr_schema_kind(f[0]));
-		size_t q = 0;
-		while (q < VR_Q_COUNT && strcmp(vr_quantity_names[q], vr_schema_scalar(f[0])))
-			q++;
-		if (q == VR_Q_COUNT) {
-			const char *near = vr_schema_nearest(vr_schema_scalar(f[0]), vr_quantity_names, VR_Q_COUNT);
-			if (near)
-				return at(x, f[0], "unknown quantity '%.40s' (did you mean '%s'?)",
-					  vr_schema_scalar(f[0]), near);
-			return at(x, f[0],
-				  "unknown quantity '%.40s' (expected natural_frequency, frequency_hz, mode_shape, "
-				  "modal_force, modal_amplitude, modal_phase, amplitude, phase, mass, stiffness or "
-				  "damping)",
-				  vr_schema_scalar(f[0]));
-		}
-		rv->quantity = (enum vr_quantity)q;
-		if (!c->excited && q >= VR_Q_MODAL_FORCE && q <= VR_Q_PHASE)
-			return at(x, f[0],
-				  "%s is a response quantity, and the case has no excitation (expected an "
-				  "excitation: block, or a modal quantity)",
-				  vr_quantity_names[q]);
-		bool need_mode, need_dof, need_rc;
-		vr_quantity_keys(rv->quantity, &need_mode, &need_dof, &need_rc);
-		static const char *const keyname[] = {"mode", "dof", "row", "col"};
-		bool need[4] = {need_mode, need_dof, need_rc, need_rc};
-		for (int k = 0; k < 4; k++) {
-			if (need[k] && !f[k + 1])
-				return at(x, m, "%s needs '%s' (expected %s: ...)", vr_quantity_names[q], keyname[k],
-					  keyname[k]);
-			if (!need[k] && f[k + 1])
-				return at(x, f[k + 1], "'%s' does not apply to %s (expected %s)", keyname[k],
-					  vr_quantity_names[q],
-					  need_rc		  ? "row and col"
-					  : need_dof && need_mode ? "mode and dof"
-					  : need_mode		  ? "mode"
-								  : "dof");
-		}
-		if (need_mode && (s = vr_schema_count(&x->y, f[1], "mode", 1, c->n, &rv->mode)))
-			return s;
-		if (need_mode)
-			rv->mode--;
-		if (need_dof && (s = vr_casewalk_dof_ref(x, f[2], "reference dof", false, &rv->dof)))
-			return s;
-		if (need_rc && ((s = vr_schema_count(&x->y, f[3], "row", 1, c->n, &rv->row)) ||
-				(s = vr_schema_count(&x->y, f[4], "col", 1, c->n, &rv->col))))
-			return s;
-		if (need_rc) {
-			rv->row--;
-			rv->col--;
-		}
-		if ((s = vr_schema_number(&x->y, f[5], "reference value", &rv->value)))
-			return s;
-		if (f[6] && (s = vr_schema_number_range(&x->y, f[6], "tolerance", &rv->tolerance, true)))
-			return s;
-		if (f[7] && (s = text(x, f[7], "note", &rv->note)))
+		if ((s = parse_refvalue(x, seq_at(x, v[3], i), r->tolerance, &r->values[i])))
 			return s;
 	}
 	return VR_OK;
