@@ -195,6 +195,24 @@ static enum vr_status floor_load(struct vr_model *m, const struct vr_case *c, st
 	return VR_OK;
 }
 
+/* What ties each DOF to the floor: row sums of K and C (for springs this
+ * is exactly the grounded springs), round-off of the diagonal read 0. */
+static void ground_sums(struct vr_model *m)
+{
+	size_t n = m->n;
+	for (size_t i = 0; i < n; i++) {
+		for (size_t j = 0; j < n; j++) {
+			m->k_ground[i] += m->K[i * n + j];
+			m->c_ground[i] += m->C ? m->C[i * n + j] : 0;
+		}
+		double scale = fabs(m->K[i * n + i]) * 1e-12;
+		if (fabs(m->k_ground[i]) <= scale)
+			m->k_ground[i] = 0;
+		if (!m->C || fabs(m->c_ground[i]) <= fabs(m->C[i * n + i]) * 1e-12)
+			m->c_ground[i] = 0;
+	}
+}
+
 enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out, struct vr_diag *d)
 {
 	size_t n = c->n;
@@ -258,19 +276,7 @@ enum vr_status vr_model_assemble(struct vr_case *c, struct vr_model **out, struc
 		free(m->C);
 		m->C = NULL;
 	}
-	/* what ties each DOF to the floor: row sums of K and C (for springs this
-	 * is exactly the grounded springs) */
-	for (size_t i = 0; i < n; i++) {
-		for (size_t j = 0; j < n; j++) {
-			m->k_ground[i] += m->K[i * n + j];
-			m->c_ground[i] += m->C ? m->C[i * n + j] : 0;
-		}
-		double scale = fabs(m->K[i * n + i]) * 1e-12;
-		if (fabs(m->k_ground[i]) <= scale)
-			m->k_ground[i] = 0;
-		if (!m->C || fabs(m->c_ground[i]) <= fabs(m->C[i * n + i]) * 1e-12)
-			m->c_ground[i] = 0;
-	}
+	ground_sums(m);
 	if ((s = floor_load(m, c, d)))
 		goto fail;
 	vr_model_forces_at(m, c, c->omega, m->f_re, m->f_im);
