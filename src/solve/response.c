@@ -359,6 +359,26 @@ static double backward_error(size_t n, const double *M, const double *K, const d
 	return res * fn / (z * vec_norm(n, X) + fn);
 }
 
+/* The answer X into h: parts, amplitudes, phases (lag positive), the
+ * largest, and how far an answer solved directly lies from the modal sum
+ * xm. */
+static void take_answer(struct vr_harmonic *h, const double complex *X, const double complex *xm, bool direct)
+{
+	size_t n = h->n;
+	double big = 0, diff = 0;
+	for (size_t j = 0; j < n; j++) {
+		h->re[j] = creal(X[j]);
+		h->im[j] = cimag(X[j]);
+		h->amp[j] = cabs(X[j]);
+		h->phase[j] = h->amp[j] > 0 ? vr_wrap_pi(-carg(X[j])) : 0;
+		if (h->amp[j] > h->amp[h->largest])
+			h->largest = j;
+		big = fmax(big, h->amp[j]);
+		diff = fmax(diff, cabs(X[j] - xm[j]));
+	}
+	h->modal_difference = !direct ? 0 : big > 0 ? diff / big : diff;
+}
+
 enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, const double *C,
 				    const struct vr_modal *modes, const double *zeta, const double *f_re,
 				    const double *f_im, double omega, struct vr_harmonic **out, struct vr_diag *d)
@@ -418,18 +438,7 @@ enum vr_status vr_response_harmonic(size_t n, const double *M, const double *K, 
 	if ((s = vr_response_residual(n, M, K, C, modes, zeta, omega, X, F, &h->residual, d)))
 		goto fail;
 	h->backward = backward_error(n, M, K, C, modes, zeta, omega, X, F, h->residual);
-	double big = 0, diff = 0;
-	for (size_t j = 0; j < n; j++) {
-		h->re[j] = creal(X[j]);
-		h->im[j] = cimag(X[j]);
-		h->amp[j] = cabs(X[j]);
-		h->phase[j] = h->amp[j] > 0 ? vr_wrap_pi(-carg(X[j])) : 0;
-		if (h->amp[j] > h->amp[h->largest])
-			h->largest = j;
-		big = fmax(big, h->amp[j]);
-		diff = fmax(diff, cabs(X[j] - xm[j]));
-	}
-	h->modal_difference = !direct ? 0 : big > 0 ? diff / big : diff;
+	take_answer(h, X, xm, direct);
 	*out = h;
 	goto done;
 fail:
