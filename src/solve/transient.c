@@ -538,6 +538,41 @@ static enum vr_status state_modes(size_t n, const double *M, const double *K, co
  * state-space modes, c = V^-1 y(0) taking the state from the steady
  * state's at t = 0 to the start.  V^-1 by an LU whose reciprocal condition
  * must exceed 1e-10 (else *done false and nothing is sampled). */
+/* V (N x N, the state-space modes) factored into LU and ipiv; false when
+ * it is singular or too ill-conditioned (rcond <= 1e-10) to solve with. */
+static bool state_factor(size_t N, const double complex *V, double complex *LU, lapack_int *ipiv)
+{
+	double anorm = 0, rcond = 0;
+	for (size_t j = 0; j < N; j++) { /* the 1-norm, for the condition estimate */
+		double col = 0;
+		for (size_t i = 0; i < N; i++)
+			col += cabs(V[j * N + i]);
+		anorm = fmax(anorm, col);
+	}
+	memcpy(LU, V, N * N * sizeof *LU);
+	return LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)N, (lapack_int)N, (lapack_complex_double *)LU,
+			      (lapack_int)N, ipiv) == 0 &&
+	       LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', (lapack_int)N, (const lapack_complex_double *)LU, (lapack_int)N,
+			      anorm, &rcond) == 0 &&
+	       rcond > 1e-10;
+}
+
+/* y(0) less the steady state's into c (2n): x = sum Im(X e^{iwt}),
+ * v = sum w Re X over the no forcing orders. */
+static void state_start(size_t n, const struct vr_start *start, const struct vr_drive *dr, size_t no, double complex *c)
+{
+	for (size_t i = 0; i < n; i++) {
+		double x0 = start->x0 ? start->x0[i] : 0, v0 = start->v0 ? start->v0[i] : 0;
+		for (size_t o = 0; o < no; o++) {
+			const struct vr_harmonic *h = o ? dr->hs[o - 1] : dr->h;
+			x0 -= h->im[i];
+			v0 -= h->omega * h->re[i];
+		}
+		c[i] = x0;
+		c[n + i] = v0;
+	}
+}
+
 static enum vr_status state_run(size_t n, const double *M, const double *K, const double *Ct, const struct vr_drive *dr,
 				const struct vr_start *start, struct vr_transient *tr, const struct vr_rows *rows,
 				bool *done, struct vr_diag *d)
@@ -555,31 +590,9 @@ static enum vr_status state_run(size_t n, const double *M, const double *K, cons
 	enum vr_status s = V && LU && c && x.rate && xb && E && XB && eo && ipiv
 				   ? state_modes(n, M, K, Ct, V, x.rate, &ok, d)
 				   : vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-	double anorm = 0, rcond = 0;
-	for (size_t j = 0; !s && ok && j < N; j++) { /* the 1-norm, for the condition estimate */
-		double col = 0;
-		for (size_t i = 0; i < N; i++)
-			col += cabs(V[j * N + i]);
-		anorm = fmax(anorm, col);
-	}
-	if (s || !ok ||
-	    (memcpy(LU, V, N * N * sizeof *LU),
-	     LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)N, (lapack_int)N, (lapack_complex_double *)LU, (lapack_int)N,
-			    ipiv) != 0) ||
-	    LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', (lapack_int)N, (const lapack_complex_double *)LU, (lapack_int)N,
-			   anorm, &rcond) != 0 ||
-	    !(rcond > 1e-10))
+	if (s || !ok || !state_factor(N, V, LU, ipiv))
 		goto out;
-	for (size_t i = 0; i < n; i++) { /* y(0) less the steady state's: x = sum Im(X e^{iwt}), v = sum w Re X */
-		double x0 = start->x0 ? start->x0[i] : 0, v0 = start->v0 ? start->v0[i] : 0;
-		for (size_t o = 0; o < no; o++) {
-			const struct vr_harmonic *h = o ? dr->hs[o - 1] : dr->h;
-			x0 -= h->im[i];
-			v0 -= h->omega * h->re[i];
-		}
-		c[i] = x0;
-		c[n + i] = v0;
-	}
+	state_start(n, start, dr, no, c);
 	LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)N, 1, (const lapack_complex_double *)LU, (lapack_int)N, ipiv,
 		       (lapack_complex_double *)c, (lapack_int)N);
 	x.step = x.rate + x.n;
@@ -631,6 +644,31 @@ out:
 	return s;
 }
 
+/* An empty run of samples over duration: what it keeps and how; NULL
+ * when out of memory. */
+static struct vr_transient *transient_new(size_t n, size_t samples, double duration, bool exact,
+					  const struct vr_drive *drive, const struct vr_start *start)
+{
+	struct vr_transient *tr = calloc(1, sizeof *tr);
+	if (!tr || !(tr->keep = calloc(n, sizeof *tr->keep)) || !(tr->peak = calloc(n, sizeof *tr->peak)) ||
+	    !(tr->settle = calloc(n, sizeof *tr->settle))) {
+		vr_transient_free(tr);
+		return NULL;
+	}
+	tr->n = n;
+	tr->samples = samples;
+	tr->duration = duration;
+	tr->exact = exact;
+	tr->forced = drive != NULL;
+	tr->from_rest = !start->x0 && !start->v0;
+	tr->nkeep = vr_sweep_keep(drive ? drive->h : NULL, n, samples, tr->keep);
+	if (!(tr->x = calloc(samples * tr->nkeep, sizeof *tr->x))) {
+		vr_transient_free(tr);
+		return NULL;
+	}
+	return tr;
+}
+
 enum vr_status vr_transient_run(size_t n, const double *M, const double *K, const double *C,
 				const struct vr_dashpots *dp, const struct vr_modal *modes, const double *zeta,
 				const struct vr_drive *drive, const struct vr_start *start, double duration,
@@ -645,23 +683,11 @@ enum vr_status vr_transient_run(size_t n, const double *M, const double *K, cons
 	double wmax = modes->omega[modes->basis - 1];
 	for (size_t o = 0; drive && o <= drive->nh; o++)
 		wmax = fmax(wmax, o ? drive->hs[o - 1]->omega : drive->h->omega);
-	struct vr_transient *tr = calloc(1, sizeof *tr);
 	struct vr_dashpots own = {0};
 	double *Ct = NULL;
 	*out = NULL;
-	if (!tr || !(tr->keep = calloc(n, sizeof *tr->keep)) || !(tr->peak = calloc(n, sizeof *tr->peak)) ||
-	    !(tr->settle = calloc(n, sizeof *tr->settle))) {
-		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		goto fail;
-	}
-	tr->n = n;
-	tr->samples = samples;
-	tr->duration = duration;
-	tr->exact = exact;
-	tr->forced = drive != NULL;
-	tr->from_rest = !start->x0 && !start->v0;
-	tr->nkeep = vr_sweep_keep(drive ? drive->h : NULL, n, samples, tr->keep);
-	if (!(tr->x = calloc(samples * tr->nkeep, sizeof *tr->x))) {
+	struct vr_transient *tr = transient_new(n, samples, duration, exact, drive, start);
+	if (!tr) {
 		s = vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
 		goto fail;
 	}
