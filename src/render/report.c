@@ -197,6 +197,44 @@ static bool may_float_up(const struct vr_block *b)
 	return (b->kind == B_TEXT && !b->keep_next && !b->outline) || (b->kind == B_TABLE && b->tab->rows <= 10);
 }
 
+/* Table block i from *y on *page, split at rows where it does not fit,
+ * its header repeated on each page it continues on. */
+static void split_table(struct vr_doc *d, cairo_t *cr, const struct vr_template *t, size_t i, double before,
+			size_t *page, double *y)
+{
+	double top = t->mt, bottom = t->ph - t->mb;
+	const struct vr_table *tb = d->b[i].tab;
+	double head = vr_doc_title_h(cr, &t->fonts), note = vr_doc_note_h(cr, &t->fonts, tb);
+	size_t row = 1;
+	while (row < tb->rows) {
+		double avail = bottom - (*y + before) - head - 4 - tb->rowh;
+		size_t fit = avail > 0 ? (size_t)(avail / tb->rowh) : 0, left = tb->rows - row;
+		if (fit >= left && (double)left * tb->rowh > avail - note)
+			fit = left - 1; /* the last rows fit but not their note: both go on */
+		if (fit < 3 && *y > top) {
+			(*page)++;
+			*y = top;
+			before = 0;
+			continue;
+		}
+		if (fit < 1)
+			fit = 1;
+		size_t end = row + fit < tb->rows ? row + fit : tb->rows;
+		if (end < tb->rows && tb->rows - end < 3 && end - row > 3 + (3 - (tb->rows - end)))
+			end -= 3 - (tb->rows - end); /* never carry fewer than three rows over */
+		place(d, i, *page, *y + before, row, end);
+		*y += before + head + vr_doc_rows_h(tb, end - row + 1);
+		if (end == tb->rows)
+			*y += note;
+		row = end;
+		if (row < tb->rows) {
+			(*page)++;
+			*y = top;
+			before = 0;
+		}
+	}
+}
+
 static void paginate(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 {
 	double top = t->mt, bottom = t->ph - t->mb, y = top;
@@ -246,37 +284,7 @@ static void paginate(struct vr_doc *d, cairo_t *cr, const struct vr_template *t)
 		need = fmin(need, bottom - top);
 		/* short tables move whole; long ones split at rows */
 		if (b->kind == B_TABLE && b->tab->rows > 10 && y + before + b->h > bottom) {
-			/* split at rows, repeating the header on the next page */
-			const struct vr_table *tb = b->tab;
-			double head = vr_doc_title_h(cr, &t->fonts), note = vr_doc_note_h(cr, &t->fonts, tb);
-			size_t row = 1;
-			while (row < tb->rows) {
-				double avail = bottom - (y + before) - head - 4 - tb->rowh;
-				size_t fit = avail > 0 ? (size_t)(avail / tb->rowh) : 0, left = tb->rows - row;
-				if (fit >= left && (double)left * tb->rowh > avail - note)
-					fit = left - 1; /* the last rows fit but not their note: both go on */
-				if (fit < 3 && y > top) {
-					page++;
-					y = top;
-					before = 0;
-					continue;
-				}
-				if (fit < 1)
-					fit = 1;
-				size_t end = row + fit < tb->rows ? row + fit : tb->rows;
-				if (end < tb->rows && tb->rows - end < 3 && end - row > 3 + (3 - (tb->rows - end)))
-					end -= 3 - (tb->rows - end); /* never carry fewer than three rows over */
-				place(d, i, page, y + before, row, end);
-				y += before + head + vr_doc_rows_h(tb, end - row + 1);
-				if (end == tb->rows)
-					y += note;
-				row = end;
-				if (row < tb->rows) {
-					page++;
-					y = top;
-					before = 0;
-				}
-			}
+			split_table(d, cr, t, i, before, &page, &y);
 			continue;
 		}
 		if (y + before + need > bottom && y > top) {
