@@ -692,14 +692,11 @@ void vr_plot_map(const struct vr_axes *a, double x, double y, double *px, double
 	*py = a->y + a->h - (y - a->yt.lo) / (a->yt.hi - a->yt.lo) * a->h;
 }
 
-void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, bool xlabels, bool ylabels,
-		   const char *xtitle, const char *ytitle)
+/* The grid at the ticks, the minor grid at 2..9 on logarithmic axes, and
+ * the zero line of a linear y axis that crosses it. */
+static void grid(cairo_t *cr, const struct vr_axes *a)
 {
-	char buf[64];
-	double px, py, lh;
-	cairo_save(cr);
-	cairo_set_dash(cr, NULL, 0, 0);
-	cairo_set_line_width(cr, 0.4);
+	double px, py;
 	cairo_set_source_rgb(cr, 0.86, 0.86, 0.86);
 	for (size_t i = 0; i < a->xt.n; i++) {
 		vr_plot_map(a, a->xt.v[i], a->yt.lo, &px, &py);
@@ -743,6 +740,17 @@ void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *
 		cairo_line_to(cr, a->x + a->w, py);
 		cairo_stroke(cr);
 	}
+}
+
+void vr_plot_frame(cairo_t *cr, const struct vr_fonts *f, const struct vr_axes *a, bool xlabels, bool ylabels,
+		   const char *xtitle, const char *ytitle)
+{
+	char buf[64];
+	double px, py, lh;
+	cairo_save(cr);
+	cairo_set_dash(cr, NULL, 0, 0);
+	cairo_set_line_width(cr, 0.4);
+	grid(cr, a);
 	vr_plot_rgb(cr, VR_GREY);
 	cairo_set_line_width(cr, 0.6);
 	cairo_rectangle(cr, a->x, a->y, a->w, a->h);
