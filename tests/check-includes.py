@@ -7,8 +7,9 @@ their dependencies), so an upward #include does not compile; this checks
 the same from the sources and says where, and finds what the build
 cannot: a cycle between modules (x.c includes y.h and y.c includes x.h,
 or longer), which makes two files need each other.  A module is a .c
-file and its header of the same name.  It also holds the file-size limit
-(1000 lines).
+file and its header of the same name.  It also holds the size limits: a
+source file of at most 800 lines, a function of at most 80 (from the line
+of its name to its closing brace, as clang-format lays C out).
 
 usage: check-includes.py SRCDIR
 """
@@ -17,7 +18,10 @@ import re
 import sys
 
 LAYERS = ["base", "casedata", "input", "solve", "export", "pipeline", "render", "cli"]
-MAX_LINES = 1000
+MAX_LINES = 800
+MAX_FUNCTION = 80
+# a function definition at the left margin: its name line, then "{" alone
+DEFINITION = re.compile(r"^[a-z_].*[\w*]\s*\**\w+\(")
 INCLUDE = re.compile(r'^#include "([a-z_0-9]+)\.h"', re.M)
 
 
@@ -105,6 +109,27 @@ def main():
             if len(g) > 1:
                 groups.append(sorted(g))
 
+    for mod in sorted(files):
+        for path in files[mod]:
+            if not path.endswith(".c"):
+                continue
+            lines = open(path, encoding="utf-8").read().split("\n")
+            start, body = None, False
+            for i, line in enumerate(lines):
+                if not body and DEFINITION.match(line):
+                    start = i
+                if not body and start is not None and line.rstrip().endswith(";"):
+                    start = None  # a declaration, however many lines it takes
+                elif line == "{" and not body:
+                    start = i - 1 if start is None else start
+                    body = True
+                elif line == "}" and body:
+                    body = False
+                    if i - start > MAX_FUNCTION:
+                        print("FAIL %s:%d: a function of %d lines (at most %d): %s"
+                              % (path, start + 1, i - start, MAX_FUNCTION, lines[start].strip()[:60]))
+                        bad += 1
+                    start = None
     sys.setrecursionlimit(10000)
     for m in sorted(deps):
         if m not in index:

@@ -130,6 +130,27 @@ static enum vr_status json_fields(struct vr_jsonw *w, const struct vr_type *t, c
 	return VR_OK;
 }
 
+/* A quantity: "12 kN/m" always, a bare number too where the key has a
+ * default unit. */
+static void json_quantity(struct vr_jsonw *w, const struct vr_type *t)
+{
+	if (!t->unit) { /* only with its unit */
+		vr_jsonw_text(w, "type", "string");
+		vr_jsonw_text(w, "pattern", QUANTITY_PATTERN);
+		return;
+	}
+	vr_jsonw_open(w, "anyOf", '[');
+	vr_jsonw_open(w, NULL, '{');
+	vr_jsonw_text(w, "type", "number");
+	json_bounds(w, t);
+	vr_jsonw_close(w, '}', true);
+	vr_jsonw_open(w, NULL, '{');
+	vr_jsonw_text(w, "type", "string");
+	vr_jsonw_text(w, "pattern", QUANTITY_PATTERN);
+	vr_jsonw_close(w, '}', true);
+	vr_jsonw_close(w, ']', true);
+}
+
 /* The keywords of type t into the object w is in. */
 static enum vr_status json_type(struct vr_jsonw *w, const struct vr_type *t, const char *path, int depth,
 				struct vr_diag *d)
@@ -165,21 +186,7 @@ static enum vr_status json_type(struct vr_jsonw *w, const struct vr_type *t, con
 		json_bounds(w, t);
 		break;
 	case VR_TYPE_QUANTITY:
-		if (!t->unit) { /* only with its unit */
-			vr_jsonw_text(w, "type", "string");
-			vr_jsonw_text(w, "pattern", QUANTITY_PATTERN);
-			break;
-		}
-		vr_jsonw_open(w, "anyOf", '[');
-		vr_jsonw_open(w, NULL, '{');
-		vr_jsonw_text(w, "type", "number");
-		json_bounds(w, t);
-		vr_jsonw_close(w, '}', true);
-		vr_jsonw_open(w, NULL, '{');
-		vr_jsonw_text(w, "type", "string");
-		vr_jsonw_text(w, "pattern", QUANTITY_PATTERN);
-		vr_jsonw_close(w, '}', true);
-		vr_jsonw_close(w, ']', true);
+		json_quantity(w, t);
 		break;
 	case VR_TYPE_CHOICE:
 		vr_jsonw_strs(w, "enum", t->words, t->n);

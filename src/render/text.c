@@ -594,6 +594,24 @@ bool vr_text_erratum(const struct vr_case *c, const struct vr_ref_result *rr, si
 
 /* "Validation against the source": the comparison table, its notes, and the
  * errata in plain words.  Nothing when the case gives no reference. */
+/* The errata the comparison found, in plain words. */
+static void errata(struct vr_doc *d, const struct vr_results *r, const struct vr_fonts *f)
+{
+	const struct vr_ref_result *rr = r->ref;
+	vr_doc_text(d, "<b>Errata found in the source</b>", f->body, false, 10);
+	d->b[d->nb - 1].keep_next = true;
+	size_t found = 0;
+	for (size_t i = 0; i < rr->nrows; i++) {
+		char buf[2000];
+		if (vr_text_erratum(r->c, rr, i, buf, sizeof buf)) {
+			vr_doc_text(d, buf, f->body, false, 3);
+			found++;
+		}
+	}
+	if (!found)
+		vr_doc_text(d, "None: every comparable value agrees within its tolerance.", f->body, false, 3);
+}
+
 void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const char *heading, const struct vr_fonts *f,
 			double cw, cairo_t *cr)
 {
@@ -666,17 +684,5 @@ void vr_text_validation(struct vr_doc *d, const struct vr_results *r, const char
 			i++;
 		vr_doc_text(d, vr_doc_str(&d->a, "[%zu] %s", k, vr_doc_esc(&d->a, note[i])), f->small, false, 1.5);
 	}
-	/* errata, in plain words */
-	vr_doc_text(d, "<b>Errata found in the source</b>", f->body, false, 10);
-	d->b[d->nb - 1].keep_next = true;
-	size_t found = 0;
-	for (size_t i = 0; i < rr->nrows; i++) {
-		char buf[2000];
-		if (vr_text_erratum(r->c, rr, i, buf, sizeof buf)) {
-			vr_doc_text(d, buf, f->body, false, 3);
-			found++;
-		}
-	}
-	if (!found)
-		vr_doc_text(d, "None: every comparable value agrees within its tolerance.", f->body, false, 3);
+	errata(d, r, f);
 }
