@@ -33,11 +33,11 @@ test('shipped-cases', sh, suite: 'cli', env: test_env, timeout: 120,
 
 test_plot = executable('test-plot', 'test-plot.c', dependencies: core_dep)
 test('plot', test_plot, suite: 'unit', env: test_env, args: [meson.project_source_root()])
-test('report', sh, suite: 'cli', env: test_env, timeout: 120,
+test('report', sh, suite: ['cli', 'slow'], env: test_env, timeout: 120,
   args: [files('run-report.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
 
-test('layout', sh, suite: 'cli', env: test_env, timeout: 900,
+test('layout', sh, suite: ['cli', 'slow'], env: test_env, timeout: 900,
   args: [files('run-layout.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
 
@@ -64,7 +64,7 @@ bash = find_program('bash')
 test('hostile-sizes', bash, suite: 'cli', env: test_env,
   args: [files('run-hostile.sh'), vibreport.full_path(), sanitized ? 'sanitized' : 'plain'],
   depends: vibreport)
-test('world', bash, suite: 'cli', env: test_env, timeout: 120,
+test('world', bash, suite: ['cli', 'slow'], env: test_env, timeout: 120,
   args: [files('run-world.sh'), vibreport.full_path(), meson.project_source_root(), sanitized ? 'sanitized' : 'plain',
     get_option('printf_fast') ? 'printf_fast' : 'libc_printf'],
   depends: vibreport)
@@ -72,8 +72,9 @@ test('full-disk', sh, suite: 'cli', env: test_env,
   args: [files('run-full-disk.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
 
-test_analyses = executable('test-analyses', 'test-analyses.c', dependencies: core_dep)
-test('analyses', test_analyses, suite: 'unit', env: test_env)
+foreach t : ['analyses', 'elements', 'measures']
+  test(t, executable('test-' + t, 'test-' + t + '.c', dependencies: core_dep), suite: 'unit', env: test_env)
+endforeach
 
 test_units = executable('test-units', 'test-units.c', dependencies: [pipeline_dep, lapack_dep])
 test('units', test_units, suite: 'unit', env: test_env)
@@ -112,7 +113,7 @@ test('man-page', sh, suite: 'cli', env: test_env,
 
 # the case files' JSON Schema: current, valid, every accepted case passes,
 # every structural bad case fails (python3-jsonschema)
-test('schema', sh, suite: 'cli', env: test_env, timeout: 120,
+test('schema', sh, suite: ['cli', 'slow'], env: test_env, timeout: 120,
   args: [files('run-schema.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)
 
@@ -122,6 +123,6 @@ test('junit', sh, suite: 'cli', env: test_env,
   depends: vibreport)
 
 # --diagnostics=json: every bad case's error as JSON, the same text put back
-test('diagnostics-json', sh, suite: 'cli', env: test_env, timeout: 120,
+test('diagnostics-json', sh, suite: ['cli', 'slow'], env: test_env, timeout: 120,
   args: [files('run-diagnostics.sh'), vibreport.full_path(), meson.current_source_dir() / 'bad'],
   depends: vibreport)

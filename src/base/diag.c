@@ -37,6 +37,31 @@ int vr_exit_code(enum vr_status s)
 	return status_table[s].exit_code;
 }
 
+/* A text cut to fit size bytes ends in "…", on a whole character. */
+static void mark_cut(char *buf, size_t size)
+{
+	size_t at = size - 4; /* room for the three bytes of "…" and the NUL */
+	while (at > 0 && ((unsigned char)buf[at] & 0xc0) == 0x80)
+		at--; /* not inside a character */
+	memcpy(buf + at, "\u2026", 4);
+}
+
+/* The closing parenthesised part of msg (balanced, after a space), the
+ * "(expected ...)" every error ends in, into hint without its parentheses. */
+static void hint_of(const char *msg, char *hint, size_t size)
+{
+	size_t n = strlen(msg), depth = 0;
+	hint[0] = 0;
+	for (size_t i = n; n > 1 && msg[n - 1] == ')' && i-- > 0;) {
+		depth += msg[i] == ')';
+		depth -= msg[i] == '(';
+		if (depth == 0 && i > 0 && msg[i - 1] == ' ') {
+			snprintf(hint, size, "%.*s", (int)(n - i - 2), msg + i + 1);
+			return;
+		}
+	}
+}
+
 enum vr_status vr_fail(struct vr_diag *d, enum vr_status s, const char *file, size_t line, size_t col, const char *fmt,
 		       ...)
 {
@@ -45,13 +70,18 @@ enum vr_status vr_fail(struct vr_diag *d, enum vr_status s, const char *file, si
 	if (d->status != VR_OK)
 		return d->status;
 	d->status = s;
-	snprintf(d->file, sizeof d->file, "%s", file ? file : "");
+	int n = snprintf(d->file, sizeof d->file, "%s", file ? file : "");
+	if (n >= (int)sizeof d->file)
+		mark_cut(d->file, sizeof d->file);
 	d->line = line;
 	d->col = col;
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(d->msg, sizeof d->msg, fmt, ap);
+	n = vsnprintf(d->msg, sizeof d->msg, fmt, ap);
 	va_end(ap);
+	if (n >= (int)sizeof d->msg)
+		mark_cut(d->msg, sizeof d->msg);
+	hint_of(d->msg, d->hint, sizeof d->hint);
 	return s;
 }
 
@@ -88,7 +118,7 @@ void vr_warn(struct vr_diag *d, const char *file, size_t line, size_t col, const
 void vr_diag_clear_error(struct vr_diag *d)
 {
 	d->status = VR_OK;
-	d->file[0] = d->msg[0] = 0;
+	d->file[0] = d->msg[0] = d->hint[0] = 0;
 	d->line = d->col = 0;
 }
 
@@ -123,22 +153,19 @@ void vr_diag_put_safe(FILE *f, const char *s)
 	}
 }
 
-/* A diagnostic as a JSON object: the message's last parenthesised part
- * (the "(expected ...)" of every error) is its hint. */
-static void put_json(FILE *f, const char *file, size_t line, size_t col, const char *kind, const char *msg)
+/* A diagnostic as a JSON object: the message without its closing
+ * " (hint)", and the hint. */
+static void put_json(FILE *f, const char *file, size_t line, size_t col, const char *kind, const char *msg,
+		     const char *hint)
 {
-	char what[1024], hint[1024] = "";
-	snprintf(what, sizeof what, "%s", msg);
-	size_t n = strlen(what), depth = 0;
-	for (size_t i = n; n > 1 && what[n - 1] == ')' && i-- > 0;) {
-		depth += what[i] == ')';
-		depth -= what[i] == '(';
-		if (depth == 0 && i > 0 && what[i - 1] == ' ') {
-			snprintf(hint, sizeof hint, "%.*s", (int)(n - i - 2), what + i + 1);
-			what[i - 1] = 0;
-			break;
-		}
-	}
+	hint = hint ? hint : "";
+	size_t n = strlen(msg), h = strlen(hint);
+	if (*hint && n >= h + 3 && msg[n - 1] == ')' && !strncmp(msg + n - h - 1, hint, h) &&
+	    !strncmp(msg + n - h - 3, " (", 2))
+		n -= h + 3;
+	char *what = strndup(msg, n);
+	if (!what)
+		return;
 	fputs("{\"file\": ", f);
 	if (file && *file)
 		vr_format_json_string(f, file);
@@ -150,6 +177,7 @@ static void put_json(FILE *f, const char *file, size_t line, size_t col, const c
 		fputs(", \"line\": null, \"column\": null", f);
 	fprintf(f, ", \"severity\": \"%s\", \"message\": ", kind);
 	vr_format_json_string(f, what);
+	free(what);
 	fputs(", \"hint\": ", f);
 	if (*hint)
 		vr_format_json_string(f, hint);
@@ -158,7 +186,8 @@ static void put_json(FILE *f, const char *file, size_t line, size_t col, const c
 	fputc('}', f);
 }
 
-char *vr_diag_line(bool json, const char *file, size_t line, size_t col, const char *kind, const char *msg)
+char *vr_diag_line(bool json, const char *file, size_t line, size_t col, const char *kind, const char *msg,
+		   const char *hint)
 {
 	char *buf = NULL;
 	size_t size = 0;
@@ -166,7 +195,7 @@ char *vr_diag_line(bool json, const char *file, size_t line, size_t col, const c
 	if (!f)
 		return NULL;
 	if (json) {
-		put_json(f, file, line, col, kind, msg);
+		put_json(f, file, line, col, kind, msg, hint);
 	} else {
 		vr_diag_put_safe(f, file && *file ? file : "vibreport");
 		if (file && *file && line)

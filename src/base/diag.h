@@ -36,10 +36,11 @@ struct vr_warning {
 
 struct vr_diag {
 	enum vr_status status;	 /* VR_OK until the first error */
-	char file[512];		 /* path as given, "" when not about a file */
+	char file[4096];	 /* path as given, "" when not about a file; a longer one ends in "…" */
 	size_t line;		 /* 1-based, 0 = unknown */
 	size_t col;		 /* 1-based, 0 = unknown */
-	char msg[768];		 /* "what is wrong (what was expected)" */
+	char msg[1024];		 /* "what is wrong (what was expected)"; a longer one ends in "…" */
+	char hint[1024];	 /* what was expected: msg's closing parenthesised part, "" without one */
 	struct vr_warning *warn; /* nwarn warnings in the order given, owned (vr_diag_free) */
 	size_t nwarn, capwarn;
 	bool warn_failed; /* a warning could not be kept (out of memory) */
@@ -53,7 +54,9 @@ int vr_exit_code(enum vr_status s);
 
 /* Record an error unless one is already recorded; returns the status that is
  * now recorded (so `return vr_fail(d, ...)` propagates the first error).
- * d may be NULL (the error is then only returned). file may be NULL. */
+ * d may be NULL (the error is then only returned). file may be NULL.  Every
+ * message ends in what was expected, in parentheses, as the GCC form has
+ * it: that part is also kept apart as d->hint, for the JSON diagnostics. */
 enum vr_status vr_fail(struct vr_diag *d, enum vr_status s, const char *file, size_t line, size_t col, const char *fmt,
 		       ...) __attribute__((format(printf, 6, 7)));
 
@@ -78,8 +81,9 @@ void vr_diag_put_safe(FILE *f, const char *s);
 /* One diagnostic as the line printed for it, newline included (malloc'd;
  * NULL without memory): FILE:LINE:COL: KIND: message with every part's
  * terminal controls and bidi overrides escaped, or (json) one JSON object
- * {file, line, column, severity, message, hint}, the hint being the
- * message's last parenthesised part. */
-char *vr_diag_line(bool json, const char *file, size_t line, size_t col, const char *kind, const char *msg);
+ * {file, line, column, severity, message, hint}: hint NULL or "" is none,
+ * and the message is msg less its closing " (hint)". */
+char *vr_diag_line(bool json, const char *file, size_t line, size_t col, const char *kind, const char *msg,
+		   const char *hint);
 
 #endif

@@ -28,6 +28,7 @@
 #include "analyse.h"
 #include "cliopts.h"
 #include "fontprobe.h"
+#include "rlimits.h"
 #include "places.h"
 #include "batch.h"
 #include "case.h"
@@ -73,7 +74,7 @@ struct options {
 	struct vr_fontprobe *fonts;		  /* whether drawing has a font, asked beside the first case */
 };
 
-static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg);
+static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg, const char *hint);
 
 /* An error of the program itself (file NULL) or about a file, worded as
  * printf does, said as every diagnostic is. */
@@ -85,7 +86,9 @@ static void error_line(const char *file, const char *fmt, ...)
 	va_start(ap, fmt);
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
-	put_line(file, 0, 0, "error", msg);
+	struct vr_diag d = {0};
+	vr_fail(&d, VR_E_USAGE, file, 0, 0, "%s", msg); /* for its hint */
+	put_line(file, 0, 0, "error", msg, d.hint);
 }
 
 /* --init FILE: the starting case, all or nothing: written under a
@@ -147,9 +150,9 @@ static bool json_diagnostics;
 
 /* One diagnostic line (vr_diag_line), written with one call: the lines of
  * a batch's workers, which share stderr, never interleave. */
-static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg)
+static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg, const char *hint)
 {
-	char *text = vr_diag_line(json_diagnostics, file, line, col, kind, msg);
+	char *text = vr_diag_line(json_diagnostics, file, line, col, kind, msg, hint);
 	if (text) {
 		fputs(text, stderr);
 		fflush(stderr);
@@ -159,7 +162,7 @@ static void put_line(const char *file, size_t line, size_t col, const char *kind
 
 static void print_diag(const struct vr_diag *d)
 {
-	put_line(d->file, d->line, d->col, "error", d->msg);
+	put_line(d->file, d->line, d->col, "error", d->msg, d->hint);
 }
 
 /* out/<stem> or DIR or DIR/<stem>: the stem is the file name without .yaml/.yml. */
@@ -315,7 +318,7 @@ static void print_warnings(const struct vr_diag *d)
 {
 	for (size_t i = 0; i < d->nwarn; i++) {
 		const struct vr_warning *w = &d->warn[i];
-		put_line(w->file, w->line, w->col, "warning", w->msg);
+		put_line(w->file, w->line, w->col, "warning", w->msg, NULL);
 	}
 }
 
@@ -658,22 +661,9 @@ static int parse_options(int argc, char **argv, struct options *opt)
 	return -1;
 }
 
-/* Under ulimit -v below what the libraries reserve up front, GLib aborts
- * mid-report (and a threaded OpenBLAS retries its buffers forever), after
- * temporaries exist: floors to compute and to draw, checked first. */
-#define NEED_COMPUTE (384ULL << 20)
-#define NEED_DRAW    (560ULL << 20)
-
-/* The address-space limit in bytes (ULLONG_MAX: none, or not known). */
-static unsigned long long address_limit(void)
-{
-	struct rlimit rl;
-	return getrlimit(RLIMIT_AS, &rl) || rl.rlim_cur == RLIM_INFINITY ? ULLONG_MAX : (unsigned long long)rl.rlim_cur;
-}
-
 static bool address_space_enough(bool draws)
 {
-	unsigned long long need = draws ? NEED_DRAW : NEED_COMPUTE, have = address_limit();
+	unsigned long long need = vr_rlimits_need(draws), have = vr_rlimits_address();
 	if (have >= need)
 		return true;
 	error_line(NULL,
@@ -790,7 +780,7 @@ static int run_main(int argc, char **argv)
  * at exit: such a process ends with _exit, its streams flushed. */
 int main(int argc, char **argv)
 {
-	bool tight = address_limit() < NEED_COMPUTE;
+	bool tight = vr_rlimits_address() < vr_rlimits_need(false);
 	int code = run_main(argc, argv);
 	if (tight) {
 		fflush(NULL);
