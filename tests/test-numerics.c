@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "format.h"
 #include "refsolve.h"
 #include "modal.h"
 #include "results.h"
@@ -368,6 +369,27 @@ static void test_errors(void)
 	vr_fail(&d4, VR_E_DATA, "a", 1, 2, "first");
 	vr_fail(&d4, VR_E_IO, "b", 3, 4, "second");
 	CHECK(d4.status == VR_E_DATA && !strcmp(d4.msg, "first") && d4.line == 1, "first error kept");
+	CHECK(!d4.hint[0], "no hint without a closing '(expected ...)': '%s'", d4.hint);
+	/* the hint: what was expected, the closing balanced parentheses */
+	struct vr_diag d5 = {0};
+	vr_fail(&d5, VR_E_DATA, "c", 1, 1, "mass %s is negative (expected a mass (in kg) above 0)", "-2 kg");
+	CHECK(!strcmp(d5.hint, "expected a mass (in kg) above 0"), "hint '%s'", d5.hint);
+	char *line = vr_diag_line(true, d5.file, d5.line, d5.col, "error", d5.msg, d5.hint);
+	CHECK(line && strstr(line, "\"message\": \"mass -2 kg is negative\", \"hint\": \"expected a mass (in kg) "
+				   "above 0\"}"),
+	      "JSON line: %s", line ? line : "(none)");
+	free(line);
+	/* a message longer than the diag ends in an ellipsis on a whole character */
+	struct vr_diag d6 = {0};
+	char big[3000];
+	memset(big, 'x', sizeof big - 1);
+	big[sizeof big - 1] = 0;
+	memcpy(big + sizeof d6.msg - 5, "\u00b5", 2); /* a µ where the cut falls */
+	vr_fail(&d6, VR_E_DATA, big, 1, 1, "%s", big);
+	size_t n = strlen(d6.msg);
+	CHECK(n < sizeof d6.msg && n >= 3 && !strcmp(d6.msg + n - 3, "\u2026"), "cut message ends '%s'",
+	      d6.msg + (n > 8 ? n - 8 : 0));
+	CHECK(vr_format_utf8_len(d6.msg + n - 3) == 3, "the ellipsis is whole UTF-8");
 	CHECK(vr_exit_code(VR_E_DATA) == 65 && vr_exit_code(VR_E_CANTCREAT) == 73 && vr_exit_code(VR_E_NOINPUT) == 66 &&
 		      vr_exit_code(VR_E_USAGE) == 64 && vr_exit_code(VR_E_IO) == 74 &&
 		      vr_exit_code(VR_E_INTERNAL) == 70,
