@@ -10,7 +10,6 @@ add_project_arguments('-D_DEFAULT_SOURCE', language: 'c')
 add_project_arguments(cc.get_supported_arguments([
   '-Wshadow', '-Wstrict-prototypes', '-Wmissing-prototypes', '-Wformat=2',
   '-Wnull-dereference', '-Wdouble-promotion', '-Wno-unused-parameter',
-  '-Wno-format-truncation',  # bounded snprintf into display buffers truncates by design
   # GCC 12's -O2 vectorizes only loops that need no remainder; the per-sample
   # passes over every DOF (a transient's peaks and settling) do
   '-fvect-cost-model=cheap',

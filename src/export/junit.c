@@ -112,7 +112,7 @@ void vr_junit_suite(FILE *f, const struct vr_results *r, double seconds)
 
 void vr_junit_error(FILE *f, const char *path, const struct vr_diag *d)
 {
-	char msg[1400];
+	char msg[sizeof d->file + sizeof d->msg + 64];
 	if (d->file[0] && d->line)
 		snprintf(msg, sizeof msg, "%s:%zu:%zu: error: %s", d->file, d->line, d->col, d->msg);
 	else

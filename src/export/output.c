@@ -344,9 +344,10 @@ static void remove_not_ours(const struct vr_out *o, const char *sub, const char 
 	for (struct dirent *de; (de = readdir(dp));) {
 		if (!run_file(sub, de->d_name, figures, nfigures))
 			continue;
-		char full[4096];
+		char full[4096 + 256];
 		bool ours = false;
-		snprintf(full, sizeof full, "%s/%s", path, de->d_name);
+		if (snprintf(full, sizeof full, "%s/%s", path, de->d_name) >= (int)sizeof full)
+			continue; /* no file of ours has so long a name */
 		for (size_t i = 0; i < o->nfiles && !ours; i++)
 			ours = !strcmp(o->files[i].final, full);
 		struct stat st;

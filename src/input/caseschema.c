@@ -392,7 +392,7 @@ static void roff_text(FILE *f, const char *s)
 struct rw {
 	FILE *f;
 	struct vr_diag *d;
-	char seen[400][96];
+	char seen[400][300]; /* a key path (sub[300]) */
 	size_t nseen;
 };
 

@@ -150,7 +150,7 @@ static void resp_texts(const struct vr_results *r, size_t j, const struct yscale
 		vr_figkit_dof_name(r, j, name, 400);
 	vr_format_subscript(xs, sizeof xs, vr_results_coord(r, j), j + 1);
 	if (ytitle)
-		snprintf(ytitle, 64, "%s (%s)", xs, yp);
+		snprintf(ytitle, 128, "%s (%s)", xs, yp);
 	vr_format_num(a, sizeof a, h->amp[j] * ysc, 0, 4);
 	vr_format_num(ph_, sizeof ph_, h->phase[j] * 180 / M_PI, 0.1, 0);
 	if (info && negligible(r, dof_peak(r, j)))
@@ -180,7 +180,7 @@ static void resp_frames(cairo_t *cr, const struct vr_fonts *f, const struct vr_r
 		*head = nw + iw + 8 > pw ? 25 : *head;
 	}
 	for (size_t p = 0; p < L->shown; p++) {
-		char ytitle[64];
+		char ytitle[128];
 		struct vr_axes ax = {0};
 		double lim = resp_lim(r, L->idx[p], hmax);
 		resp_texts(r, L->idx[p], S, NULL, NULL, ytitle);
@@ -259,7 +259,7 @@ static void draw_responses(cairo_t *cr, const struct vr_results *r, const struct
 			for (size_t i = 0; i < ns; i++)
 				over = fmax(over, fabs(yo[i]) / fmax(h->amp[j], 1e-300 + 1e-12 * hmax));
 		}
-		char name[400], ytitle[64], info[160];
+		char name[400], ytitle[128], info[160];
 		resp_texts(r, j, &S, name, info, ytitle);
 		bool two = head > 13; /* name and amplitude on one line where every panel's fit, else on two */
 		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
@@ -328,7 +328,7 @@ static void exploded_panel(cairo_t *cr, const struct vr_fonts *f, const struct v
 {
 	const struct vr_harmonic *h = r->h;
 	double sc = P->S->scale;
-	char yt[64], info[128], xs[32], av[32], pv[32], pp[64];
+	char yt[128], info[600], xs[32], av[32], pv[32], pp[64];
 	yunit(r, P->S, j, pp, sizeof pp);
 	vr_format_subscript(xs, sizeof xs, vr_results_coord(r, j), j + 1);
 	snprintf(yt, sizeof yt, "%s (%s)", xs, pp);
@@ -371,7 +371,7 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	const char *tp;
 	struct yscale S = yscale_of(r, pair, 2, big > 0 ? big : 1e-6);
 	double ysc = S.scale, ts = vr_format_si(t1, &tp);
-	char n0[400], n1[400], ytitle[64], ttitle[32], yall[64];
+	char n0[400], n1[400], ytitle[160], ttitle[32], yall[64];
 	vr_figkit_dof_name(r, pair[0], n0, sizeof n0);
 	vr_figkit_dof_name(r, pair[1], n1, sizeof n1);
 	vr_results_units(r, pair, 2, VR_DIM_LENGTH, S.top, yall, sizeof yall);
@@ -380,7 +380,7 @@ static void draw_exploded(cairo_t *cr, const struct vr_results *r, const struct 
 	snprintf(ttitle, sizeof ttitle, "t (%ss)", tp);
 	/* the phase lag between them, and the same as a time */
 	double d = vr_wrap_pi(h->phase[pair[0]] - h->phase[pair[1]]);
-	char lag[64], lagt[64], a0[32], a1[32], head[600];
+	char lag[64], lagt[64], a0[32], a1[32], head[1000];
 	vr_format_num(lag, sizeof lag, fabs(d) * 180 / M_PI, 0.1, 0);
 	vr_format_num(lagt, sizeof lagt, fabs(d) / h->omega * 1e3, 0.01, 0);
 	vr_format_num(a0, sizeof a0, h->amp[pair[0]] * ysc, 0, 4);
@@ -554,7 +554,7 @@ static void draw_transient(cairo_t *cr, const struct vr_results *r, const struct
 		double big = fmax(tr->peak[j], aj);
 		if (!(big > 1e-12 * most))
 			big = most;
-		char name[400], info[200], pk[32], st[32], ratio[48] = "", yt[64], xs[32];
+		char name[400], info[200], pk[32], st[32], ratio[48] = "", yt[128], xs[32];
 		vr_figkit_dof_name(r, j, name, sizeof name);
 		vr_format_num(pk, sizeof pk, tr->peak[j] * ysc, 0, 4);
 		vr_format_num(st, sizeof st, tr->settle[j] * ts, 0, 3);

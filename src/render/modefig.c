@@ -68,7 +68,10 @@ static void mode_sub(cairo_t *cr, const struct vr_fonts *f, const struct vr_moda
 			break;
 		}
 	}
-	snprintf(buf, size, "%s", forms[pick]);
+	size_t len = strlen(forms[pick]); /* forms hold 160 bytes, buf is larger */
+	len = len < size ? len : size - 1;
+	memcpy(buf, forms[pick], len);
+	buf[len] = 0;
 }
 
 /* What the modes figure shows and where: read by its height and its
@@ -189,7 +192,7 @@ static void mode_panel(cairo_t *cr, const struct vr_fonts *f, const struct vr_re
 		unit = munit;
 	}
 	double lim = (L->big > 0 ? L->big * 1.1 : 1) * phs;
-	char xt_[96];
+	char xt_[VR_UNIT_NAME + 48];
 	snprintf(xt_, sizeof xt_, "%s (%s)", L->cols > 2 || rot || phs != 1 ? "φ" : "mass-normalised amplitude", unit);
 	const char *xt = L->bars ? xt_ : "mass number";
 	struct vr_axes a = {0};

@@ -600,7 +600,7 @@ static void draw_sweep(cairo_t *cr, const struct vr_results *r, const struct vr_
 	for (size_t p = 0; p < np; p++)
 		x[p] = L.xlog ? log10(L.sw->omega[p] * L.xscale) : L.sw->omega[p] * L.xscale;
 	double lo, hi, op = r->h->omega * L.xscale, xop = L.xlog ? log10(op) : op;
-	char note[600];
+	char note[1200];
 	sweep_note(r, &L, note, sizeof note);
 	log_range(L.sw, L.at, L.k, L.ref, L.ref_pow, L.decades, &lo, &hi);
 	if (L.transfer)

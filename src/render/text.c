@@ -440,7 +440,7 @@ void vr_text_measures(struct vr_doc *d, const struct vr_results *r, const char *
 			continue;
 		char len[64];
 		vr_words_length(r, ms->target, len, sizeof len, me->amp[ms->target]);
-		char extra[300] = "";
+		char extra[2 * VR_UNIT_NAME + 200] = "";
 		if (me->absorber_amp > 0) {
 			char la[64];
 			bool frahm = me->kind == VR_MEASURE_FRAHM;

@@ -586,7 +586,7 @@ static enum vr_status absorber_changes(struct work *k, struct vr_diag *d)
 				    .delta = delta};
 		if (!k->large)
 			absorber_model(k, tune[which][0], tune[which][1]);
-		char what[200], ma[48], fa[48];
+		char what[VR_UNIT_NAME + 400], ma[48], fa[48];
 		char mu[VR_UNIT_NAME + 8];
 		double msc = vr_units_pick(k->c->shown, vr_case_dim(k->c, t, VR_DIM_MASS), ms->tva_mass, mu, sizeof mu);
 		vr_format_num(ma, sizeof ma, ms->tva_mass * msc, 0, -3);

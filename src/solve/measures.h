@@ -55,7 +55,7 @@ struct vr_measure {
 	enum vr_measure_kind kind;
 	size_t spring;	      /* spring and damper changes: its index in the case's springs */
 	double factor;	      /* spring changes: stiffness x (0.5, 2); speed changes: speed x (0.9, 1.1) */
-	char what[160];	      /* plain words, the label of its table row */
+	char what[600];	      /* plain words, the label of its table row (names and units in it) */
 	double *amp;	      /* n amplitudes after the change, m */
 	double target_change; /* relative change of the target's amplitude (-0.4 = -40 %) */
 	double worst_other;   /* largest relative increase at another mass (0 if none) */
