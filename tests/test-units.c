@@ -29,6 +29,11 @@ static void test_conversions(void)
 		{"1750 rpm", VR_DIM_FREQUENCY, 1750 * 2 * M_PI / 60},
 		{"29.2 Hz", VR_DIM_FREQUENCY, 29.2 * 2 * M_PI},
 		{"183 rad/s", VR_DIM_FREQUENCY, 183},
+		/* cycles against radians by what the unit is built of: 1/s counts
+		 * cycles as Hz does, a cycle is 2 pi rad, rad/min is radians */
+		{"4 1/s", VR_DIM_FREQUENCY, 4 * 2 * M_PI},
+		{"3 cycle/s", VR_DIM_FREQUENCY, 3 * 2 * M_PI},
+		{"120 rad/min", VR_DIM_FREQUENCY, 2},
 		{"0.5 in", VR_DIM_LENGTH, 0.5 * IN},
 		{"12 N m/rad", VR_DIM_RSTIFFNESS, 12},
 		{"5 kg m2", VR_DIM_INERTIA, 5},

@@ -231,24 +231,69 @@ static enum vr_units_why open_system(struct vr_units **out)
 	return VR_UNITS_OK;
 }
 
-/* Does the text name a unit at all (else it is a bare number,
- * "3000/9.81")?  A bare number's definition is the number and "1". */
-static bool has_unit(const ut_unit *p)
+/* What a unit is built of, walked with udunits2's visitor: whether any
+ * basic unit is in it (a bare number, "3000/9.81", is the dimensionless
+ * one scaled), and whether the radian is among them (rpm and rad/s count
+ * radians, Hz and 1/s cycles). */
+struct makeup {
+	const ut_unit *radian;
+	bool any, radians;
+};
+
+static ut_status visit_basic(const ut_unit *unit, void *arg)
 {
-	char def[256];
-	int len = ut_format(p, def, sizeof def, UT_ASCII | UT_DEFINITION);
-	if (len < 0 || (size_t)len >= sizeof def)
-		return true;
-	const char *sp = strrchr(def, ' ');
-	return strcmp(sp ? sp + 1 : def, "1") != 0;
+	struct makeup *m = arg;
+	m->any = true;
+	m->radians |= ut_compare(unit, m->radian) == 0;
+	return UT_SUCCESS;
 }
 
-/* Does its definition count radians (rpm, rad/s) rather than cycles (Hz)? */
-static bool has_radians(const ut_unit *p)
+static ut_status visit_product(const ut_unit *unit, int count, const ut_unit *const *basic, const int *powers,
+			       void *arg)
 {
-	char def[256];
-	int len = ut_format(p, def, sizeof def, UT_ASCII | UT_DEFINITION);
-	return len > 0 && (size_t)len < sizeof def && strstr(def, "rad");
+	(void)unit;
+	for (int i = 0; i < count; i++)
+		if (powers[i])
+			visit_basic(basic[i], arg);
+	return UT_SUCCESS;
+}
+
+static ut_status visit_galilean(const ut_unit *unit, double scale, const ut_unit *under, double offset, void *arg);
+
+static ut_status visit_timestamp(const ut_unit *unit, const ut_unit *time, double origin, void *arg)
+{
+	(void)unit, (void)time, (void)origin;
+	((struct makeup *)arg)->any = true;
+	return UT_SUCCESS;
+}
+
+static ut_status visit_log(const ut_unit *unit, double base, const ut_unit *reference, void *arg)
+{
+	(void)unit, (void)base, (void)reference;
+	((struct makeup *)arg)->any = true;
+	return UT_SUCCESS;
+}
+
+static const ut_visitor makeup_visitor = {
+	.visit_basic = visit_basic,
+	.visit_product = visit_product,
+	.visit_galilean = visit_galilean,
+	.visit_timestamp = visit_timestamp,
+	.visit_logarithmic = visit_log,
+};
+
+static ut_status visit_galilean(const ut_unit *unit, double scale, const ut_unit *under, double offset, void *arg)
+{
+	(void)unit, (void)scale, (void)offset;
+	return ut_accept_visitor(under, &makeup_visitor, arg);
+}
+
+static struct makeup makeup_of(const struct vr_units *u, const ut_unit *p)
+{
+	struct makeup m = {.radian = u->si[VR_DIM_ANGLE]};
+	if (ut_accept_visitor(p, &makeup_visitor, &m) != UT_SUCCESS)
+		m.any = true; /* not walked: taken as a unit, as the safer reading */
+	return m;
 }
 
 /* The SI value of one p, converted to dim; lock held. */
@@ -256,7 +301,8 @@ static enum vr_units_why convert(struct vr_units *u, const ut_unit *p, enum vr_d
 				 bool *bare)
 {
 	*given = NULL;
-	if ((*bare = !has_unit(p)))
+	struct makeup mk = makeup_of(u, p);
+	if ((*bare = !mk.any))
 		dim = VR_DIM_NONE; /* a bare expression: a number, as bare numbers are */
 	if (!ut_are_convertible(p, u->si[dim])) {
 		for (size_t i = 0; i < sizeof naming / sizeof naming[0] && !*given; i++)
@@ -271,7 +317,7 @@ static enum vr_units_why convert(struct vr_units *u, const ut_unit *p, enum vr_d
 	cv_free(cv);
 	if (zero != 0)
 		return VR_UNITS_OFFSET;
-	if (dim == VR_DIM_FREQUENCY && !*bare && !has_radians(p))
+	if (dim == VR_DIM_FREQUENCY && !*bare && !mk.radians)
 		v *= 2 * M_PI; /* Hz and 1/s count cycles */
 	if (!isfinite(v))
 		return VR_UNITS_NOT_FINITE;
