@@ -8,7 +8,7 @@
  * display units (the case's units: block) are resolved once, into a scale
  * and a symbol per quantity, so drawing never calls udunits2.  The unit
  * database is loaded on first use only: a case of bare numbers never pays
- * its 15 ms.
+ * for reading it.
  */
 #ifndef VR_UNITS_H
 #define VR_UNITS_H

@@ -5,8 +5,8 @@
  * process of its own as before (one case's crash or memory never reaches
  * the parent), but the fork, the child's first calls into 50 shared
  * libraries (lazy binding) and its exit are paid per worker, not per case:
- * forked per case, a 100-case batch of small models took 7 ms a case more
- * than the cases themselves, and -j 2 was slower than -j 1.  A worker that
+ * forked per case, those dominate a batch of small models and -j 2 runs
+ * slower than -j 1 (tests/bench/run.sh times a batch of 100).  A worker that
  * dies is reported against the case it held and replaced.  POSIX only; no
  * state outside the struct the caller passes.
  */

@@ -33,8 +33,8 @@ enum vr_status vr_out_close(struct vr_out *o, FILE *f, struct vr_diag *d);
 
 /* Write f's buffer and start the writeback of what it holds, without
  * waiting for it: on ext4 a rename over an existing file first allocates
- * and submits the new file's unwritten data, which at the commit took
- * 4.5 ms for a paper case's 2.5 MB, on the one thread at the end of a run.
+ * and submits the new file's unwritten data, which at the commit would be
+ * paid on the one thread at the end of a run.
  * The thread that finishes a file does it instead.  Errors stay in f, for
  * vr_out_close. */
 void vr_out_flush(FILE *f);

@@ -696,10 +696,10 @@ static enum vr_status stages(struct vr_run *run, const char *path, const unsigne
 	vr_modal_threads(run->c->n);
 	lap(run, VR_ST_LOAD, &last);
 	s = vr_stage_modes(run, d);
-	/* the eigen-solve is the one call OpenBLAS's threads speed up; between
-	 * the many small calls that follow, idle threads spin (on the 2000-DOF
-	 * FE model 1.5 s of CPU for 0.1 s of wall), so one thread from here on
-	 * (the provenance names the BLAS as the solve ran on it) */
+	/* the eigen-solve is the one call a threaded BLAS speeds up; between
+	 * the many small calls that follow its idle threads would spin, so one
+	 * thread from here on (the provenance names the BLAS as the solve ran
+	 * on it) */
 	vr_modal_blas(run->blas, sizeof run->blas);
 	vr_modal_threads(0);
 	if (s || (s = vr_stage_rayleigh(run, d)) || (s = vr_stage_floor(run, d)))

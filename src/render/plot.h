@@ -55,7 +55,7 @@ bool vr_plot_label(cairo_t *cr, const struct vr_fonts *f, double size, bool bold
 
 /* A drawing shrunk to fit (a wide table, a long schematic) at s or the
  * next step below on a ladder of 1/32: on a PNG every text size under a
- * scale is a font of its own to find and load (0.6 ms each), and on the
+ * scale is a font of its own to find and load, and on the
  * ladder the shrunk drawings share them.  1 when s >= 1. */
 double vr_plot_shrink(double s);
 

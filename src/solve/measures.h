@@ -29,7 +29,8 @@
 /* What-ifs re-solve the changed model whole (new modes, the modal damping
  * following them) up to this many DOF; above, each is an exact rank-one
  * update of the nominal dynamic stiffness, O(n^2) or O(n N) instead of an
- * eigen-solve and a complex LU (on a 300-mass chain, 15 s of 16). */
+ * eigen-solve and a complex LU for each (on a 300-mass chain, nearly all
+ * of the measures' time). */
 #define VR_WHATIF_EXACT_MAX 100
 
 struct vr_sensitivity {
