@@ -1,5 +1,6 @@
 /* fontprobe — whether drawing has a font (see fontprobe.h). */
 #include "fontprobe.h"
+#include "threads.h"
 
 #include <fontconfig/fontconfig.h>
 
@@ -29,7 +30,7 @@ void vr_fontprobe_start(struct vr_fontprobe *fp, bool needed)
 {
 	*fp = (struct vr_fontprobe){.joined = !needed, .nfonts = 1};
 	if (needed)
-		fp->started = pthread_create(&fp->thread, NULL, probe_run, fp) == 0;
+		fp->started = vr_threads_start(&fp->thread, probe_run, fp);
 }
 
 void vr_fontprobe_wait(struct vr_fontprobe *fp)

@@ -1,6 +1,7 @@
 /* csv — time-response.csv, the study's CSV and the CSVs of sweeps and
  * histories, written row by row while computed; see csv.h. */
 #include "csv.h"
+#include "threads.h"
 #include "format.h"
 
 #include <errno.h>
@@ -303,7 +304,7 @@ static void rows_head(struct vr_csv_rows *r, const char *xhead, const struct vr_
 	for (size_t i = 0; r->lags && i < r->ncols; i++)
 		fprintf(r->f, ",lag_%s", vr_results_csv_name(res, i));
 	fputc('\n', r->f);
-	r->threaded = pthread_create(&r->thread, NULL, rows_thread, r) == 0;
+	r->threaded = vr_threads_start(&r->thread, rows_thread, r);
 }
 
 enum vr_status vr_csv_rows_open(struct vr_out *o, const char *name, const char *xhead, double xscale,

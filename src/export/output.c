@@ -8,6 +8,7 @@
 #include <pthread.h>
 #include <sys/file.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -34,7 +35,31 @@ struct vr_out {
 	/* open, close and discard come from two threads while the data exports
 	 * run beside the report's figures: they guard files and made */
 	pthread_mutex_t mu;
+	/* arrays files and made outgrew: a signal handler may be reading one
+	 * (vr_out_on_signal takes no lock), so they are freed with o */
+	void *retired[64];
+	size_t nretired;
 };
+
+/* A larger copy of the n elements of size at *array, published only once
+ * whole, the old one kept for vr_out_free: whatever a signal handler reads
+ * is whole memory.  false without memory. */
+static bool grow(struct vr_out *o, void **array, size_t n, size_t size, size_t cap)
+{
+	if (o->nretired == sizeof o->retired / sizeof o->retired[0])
+		return false;
+	void *a = malloc(cap * size);
+	if (!a)
+		return false;
+	if (n)
+		memcpy(a, *array, n * size);
+	atomic_thread_fence(memory_order_release); /* the copy before the pointer */
+	void *old = *array;
+	*array = a;
+	if (old)
+		o->retired[o->nretired++] = old;
+	return true;
+}
 
 const char *vr_out_dir(const struct vr_out *o)
 {
@@ -105,12 +130,10 @@ static bool make_one(const char *dir, struct vr_out *o)
 		return errno == EEXIST;
 	if (o->nmade == o->capmade) { /* every one is noted, however deep the path: each is removed on failure */
 		size_t cap = o->capmade ? 2 * o->capmade : 8;
-		char **m = realloc(o->made, cap * sizeof *m);
-		if (!m) {
+		if (!grow(o, (void **)&o->made, o->nmade, sizeof *o->made, cap)) {
 			rmdir(dir);
 			return false;
 		}
-		o->made = m;
 		o->capmade = cap;
 	}
 	if (!(o->made[o->nmade] = strdup(dir))) {
@@ -187,10 +210,8 @@ static enum vr_status open_locked(struct vr_out *o, const char *relpath, FILE **
 	*f = NULL;
 	if (o->nfiles == o->cap) {
 		size_t cap = o->cap ? 2 * o->cap : 16;
-		struct vr_file *nf = realloc(o->files, cap * sizeof *nf);
-		if (!nf)
+		if (!grow(o, (void **)&o->files, o->nfiles, sizeof *o->files, cap))
 			return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
-		o->files = nf;
 		o->cap = cap;
 	}
 	size_t len = strlen(o->dir) + strlen(relpath) + 64;
@@ -405,6 +426,8 @@ void vr_out_free(struct vr_out *o)
 	}
 	free(o->made);
 	free(o->files);
+	for (size_t i = 0; i < o->nretired; i++)
+		free(o->retired[i]);
 	free(o->dir);
 	pthread_mutex_destroy(&o->mu);
 	free(o);

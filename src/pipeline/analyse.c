@@ -6,6 +6,7 @@
  * the case become a warning instead of an error.
  */
 #include "analyse.h"
+#include "threads.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -666,7 +667,7 @@ static enum vr_status study(struct vr_run *run, const struct vr_analyse_opts *o,
 	bool started[2] = {false, false};
 	for (size_t k = 0; k < nw; k++) {
 		w[k] = (struct study_work){run, o, &p, run->study, k, nw, {0}, 0};
-		started[k] = k > 0 && pthread_create(&th[k], NULL, study_worker, &w[k]) == 0;
+		started[k] = k > 0 && vr_threads_start(&th[k], study_worker, &w[k]);
 	}
 	study_worker(&w[0]);
 	for (size_t k = 1; k < nw; k++) {

@@ -2,6 +2,7 @@
  * paginated, drawn onto PDF pages; the standalone figures as SVG and PNG.
  * See report.h for the contract. */
 #include "report.h"
+#include "threads.h"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -618,7 +619,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 				if (!png)
 					j->surf = figure_surface(j, t, r, opts, cr);
 			}
-	threaded = pthread_create(&worker, NULL, figure_worker, &work) == 0;
+	threaded = vr_threads_start(&worker, figure_worker, &work);
 	if (!threaded)
 		figure_jobs(&work, &cr);
 	if (opts->pdf) {
