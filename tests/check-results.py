@@ -291,6 +291,38 @@ def base_motion(vib, tmp):
     check(r["transmitted"]["transmissibility"] is None, "floor motion: no force transmissibility")
 
 
+def participation(vib, tmp):
+    """Effective modal mass of the two-storey shear frame m1 = 2m, m2 = m,
+    k1 = 2k, k2 = k (Chopra, Dynamics of Structures, Example 13.1 and
+    sec. 13.2.5): phi_1 = [1/2, 1], phi_2 = [-1, 1], so Gamma_n = L_n / M_n
+    with L = phi' M 1 gives effective masses 8m/3 and m/3 of the total 3m.
+    Also Gamma recomputed from results.json's own mode shapes, and the
+    warning when the one mode asked for holds 8/9 < 90 %."""
+    m, k = 100.0, 1.0e4
+    frame = ("title: two-storey frame\nmasses: [{name: floor1, mass: 200}, {name: floor2, mass: 100}]\n"
+             "springs: [{name: k1, between: [floor1, ground], stiffness: 2.0e4},\n"
+             "          {name: k2, between: [floor1, floor2], stiffness: 1.0e4}]\n")
+    r, _ = run(vib, tmp, "frame2", frame, "json")
+    p = r["participation"]
+    close(p["total_mass"], 3 * m, "participation.total_mass = r'Mr")
+    close(p["effective_mass"][0], 8 * m / 3, "participation.effective_mass, mode 1 (8m/3)")
+    close(p["effective_mass"][1], m / 3, "participation.effective_mass, mode 2 (m/3)")
+    close(p["fraction"][0], 8 / 9, "participation.fraction, mode 1")
+    close(p["cumulative"][1], 1.0, "participation.cumulative over all modes")
+    masses = [2 * m, m]
+    for kk, phi in enumerate(r["mode_shapes"]):
+        g = sum(masses[i] * phi[i] for i in range(2))
+        close(p["factors"][kk], g, "participation.factors = phi' M r from mode_shapes, mode %d" % (kk + 1))
+        close(p["effective_mass"][kk], g * g, "participation.effective_mass = factor^2, mode %d" % (kk + 1))
+    path = os.path.join(tmp, "frame1.yaml")
+    with open(path, "w") as f:
+        f.write(frame + "analysis: {modes: 1}\n")
+    out = subprocess.run([vib, "-q", "-f", "json", "-o", os.path.join(tmp, "frame1"), path], capture_output=True,
+                         text=True)
+    check(out.returncode == 0 and "the lowest mode holds 88.9 % of the mass the supports move" in out.stderr,
+          "participation: the warning under 90 %%: %s" % out.stderr.strip())
+
+
 def orders(vib, tmp):
     """A fixed force at 1x and an unbalance at 2x, m e (2 w)^2: the RMS
     velocity over both orders sqrt(sum_k (w_k A_k)^2 / 2), and the
@@ -341,6 +373,7 @@ def main():
         one_force(vib, tmp)
         base_motion(vib, tmp)
         orders(vib, tmp)
+        participation(vib, tmp)
         truncated_sweep(vib, sys.argv[2], tmp)
         formats_choose_files(vib, sys.argv[2], tmp)
     print("results: %d passed, %d failed" % (passed, failed))

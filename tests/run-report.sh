@@ -65,6 +65,16 @@ for want in 41.8694 63.2456 149.154 4.4209 "34.77 µm" "1750 rpm"; do
 	grep -q "$want" "$txt" && ok || bad "paper report lacks $want"
 done
 grep -q "29.5966" "$tmp/report-lathe/report.txt" && ok || bad "lathe report lacks 29.5966"
+# the modes table's effective mass is results.json's: mode 1's share and
+# the degenerate group's sum, on the group's first row
+"$prog" -q -f json -o "$tmp/part" "$root/cases/lathe-paper.yaml"
+want=$(python3 -c 'import json, sys
+p = json.load(open(sys.argv[1]))["participation"]
+print("%#.3g %#.4g %#.3g (modes 2–5) %#.4g" % (p["fraction"][0] * 100, p["cumulative"][0] * 100,
+      sum(p["fraction"][1:5]) * 100, p["cumulative"][4] * 100))' "$tmp/part/results.json")
+set -- $want
+grep -Eq "^ *1 +41.8694 .* $1 +$2( |$)" "$txt" && grep -Eq "^ *2 +63.2456 .* $3 \\(modes 2–5\\) +$6 " "$txt" && ok ||
+	bad "modes table: effective mass not '$want': $(grep -E '^ *[12] ' "$txt" | head -2)"
 for want in "Precautionary measures" "Critical speeds" "Sudden-onset transient" "Damping model" "absorber" \
 	"each force held at its amplitude" "Separation (API 684)"; do
 	grep -q "$want" "$tmp/report-lathe/report.txt" && ok || bad "the engineering report lacks '$want'"

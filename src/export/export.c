@@ -1,5 +1,6 @@
 /* export — results.json, through jsonw, which refuses non-finite numbers. */
 #include "export.h"
+#include "participation.h"
 #include "format.h"
 #include "jsonw.h"
 
@@ -90,6 +91,27 @@ static void json_modes(struct vr_jsonw *w, const struct vr_modal *m, size_t n)
 	for (size_t k = 0; k < m->count; k++)
 		vr_jsonw_nums(w, NULL, m->phi + k * n, n, 1);
 	vr_jsonw_close(w, ']', true);
+}
+
+/* Participation factors and effective modal masses of a unit support
+ * motion along the axis (every translation 1, every rotation 0). */
+static void json_participation(struct vr_jsonw *w, const struct vr_participation *p)
+{
+	if (!p)
+		return;
+	vr_jsonw_open(w, "participation", '{');
+	vr_jsonw_text(w, "direction", "every translation 1, every rotation 0");
+	vr_jsonw_nums(w, "factors", p->factor, p->count, 1);
+	vr_jsonw_nums(w, "effective_mass", p->mass, p->count, 1);
+	if (p->total > 0) {
+		vr_jsonw_nums(w, "fraction", p->fraction, p->count, 1);
+		vr_jsonw_nums(w, "cumulative", p->cumulative, p->count, 1);
+	} else { /* no translation: no mass moves with the supports, no fraction of it */
+		vr_jsonw_text(w, "fraction", NULL);
+		vr_jsonw_text(w, "cumulative", NULL);
+	}
+	vr_jsonw_num(w, "total_mass", p->total);
+	vr_jsonw_close(w, '}', true);
 }
 
 /* Rayleigh damping's coefficients, fitted or given, when the case has it. */
@@ -648,6 +670,8 @@ static void json_units(struct vr_jsonw *w, const struct vr_case *c)
 		{"stiffness", "N/m (N m/rad)"},
 		{"damping", "N s/m (N m s/rad)"},
 		{"mode_shape", "1/sqrt(kg) (1/sqrt(kg m^2))"},
+		{"participation",
+		 "factors sqrt(kg), effective_mass and total_mass kg, fraction and cumulative of total_mass"},
 		{"frequency", "rad/s in *_rad_s and rad_s, Hz in *_hz and hz, rpm in *_rpm"},
 		{"time", "s"},
 		{"phase", "rad"},
@@ -686,6 +710,7 @@ enum vr_status vr_export_json(struct vr_out *o, const struct vr_results *r, stru
 	fputc(']', f);
 	json_units(&w, c);
 	json_modes(&w, m, c->n);
+	json_participation(&w, r->participation);
 	if (r->h)
 		json_steady(&w, r);
 	else

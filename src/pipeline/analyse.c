@@ -18,6 +18,7 @@
 
 #include "caseload.h"
 #include "caseset.h"
+#include "participation.h"
 #include "stage.h"
 #include "cplx.h"
 #include "export.h"
@@ -552,7 +553,8 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 	const struct vr_model *m = run->model;
 	const double *Cp = m->physical_damping ? m->C : NULL;
 	enum vr_status s;
-	if ((c->excited && (s = vr_stage_forced(run, d))) || (s = damped_modes(run, d)))
+	if ((c->excited && (s = vr_stage_forced(run, d))) || (s = damped_modes(run, d)) ||
+	    (s = vr_stage_participation(run, d)))
 		return s;
 	run->r = (struct vr_results){.c = c,
 				     .model = m,
@@ -562,7 +564,8 @@ static enum vr_status steady(struct vr_run *run, struct vr_diag *d)
 				     .peak = run->peak,
 				     .p2p = run->p2p,
 				     .elements = run->elements,
-				     .cmodes = run->cmodes};
+				     .cmodes = run->cmodes,
+				     .participation = run->participation};
 	if ((s = vr_reference_compare(&run->r, &run->ref, d)) || (s = csv_columns(run, d)))
 		return s;
 	run->r.caughey = vr_response_caughey(c->n, m->M, m->K, Cp);
@@ -757,6 +760,7 @@ void vr_run_free(struct vr_run *run)
 	vr_measures_free(run->measures);
 	vr_elements_free(run->elements);
 	vr_cmodes_free(run->cmodes);
+	vr_participation_free(run->participation);
 	vr_criticals_free(run->critical);
 	if (run->study) {
 		free(run->study->values);

@@ -35,6 +35,7 @@ struct vr_run {
 	struct vr_measures *measures;
 	struct vr_elements *elements;
 	struct vr_cmodes *cmodes;
+	struct vr_participation *participation; /* of the support direction: translations 1 */
 	struct vr_criticals *critical;
 	struct vr_study_result *study;
 	struct vr_out *out; /* the output folder (opts.outdir), uncommitted, or NULL */

@@ -1,6 +1,7 @@
 /* stage — the pipeline's steps up to the steady state, shared by a run and
  * by each point of a parameter study; see stage.h. */
 #include "stage.h"
+#include "participation.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -227,4 +228,32 @@ enum vr_status vr_stage_forced(struct vr_run *run, struct vr_diag *d)
 	if ((s = other_orders(run, d)))
 		return s;
 	return vr_elements_compute(c, run->h, &run->elements, d);
+}
+
+/* Participation factors and effective modal masses for a unit motion of
+ * the supports along the axis: 1 on every translation (a rigid body's by
+ * its centre's), 0 on rotations; and a warning when the modes a modal sum
+ * uses hold less than 90 % of the mass the supports move. */
+enum vr_status vr_stage_participation(struct vr_run *run, struct vr_diag *d)
+{
+	const struct vr_case *c = run->c;
+	const struct vr_modal *m = run->modes;
+	double *r = malloc(c->n * sizeof *r);
+	if (!r)
+		return vr_fail(d, VR_E_NOMEM, NULL, 0, 0, "out of memory");
+	for (size_t i = 0; i < c->n; i++)
+		r[i] = vr_case_kind(c, i) == VR_TRANSLATION;
+	enum vr_status s = vr_participation_compute(c->n, run->model->M, m->phi, m->count, r, &run->participation, d);
+	free(r);
+	const struct vr_participation *p = run->participation;
+	if (!s && m->count < c->n && p->total > 0 && p->cumulative[m->count - 1] < 0.9) {
+		char which[48] = "mode holds";
+		if (m->count > 1)
+			snprintf(which, sizeof which, "%zu modes hold", m->count);
+		vr_warn(d, c->path, c->loc_modes.line, c->loc_modes.col,
+			"the lowest %s %.1f %% of the mass the supports move: a modal sum misses the rest (ASCE 7 "
+			"sec. 12.9.1 asks for 90 %%; more modes)",
+			which, p->cumulative[m->count - 1] * 100);
+	}
+	return s;
 }

@@ -37,4 +37,10 @@ enum vr_status vr_stage_floor(struct vr_run *run, struct vr_diag *d);
  * elements' forces. */
 enum vr_status vr_stage_forced(struct vr_run *run, struct vr_diag *d);
 
+/* Participation factors and effective modal masses of the support
+ * direction (1 on every translation, 0 on rotations) into
+ * run->participation, with a warning when a truncated set of modes holds
+ * under 90 % of the mass the supports move. */
+enum vr_status vr_stage_participation(struct vr_run *run, struct vr_diag *d);
+
 #endif

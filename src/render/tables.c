@@ -8,18 +8,22 @@
 #include <string.h>
 
 #include "format.h"
+#include "participation.h"
 #include "tabkit.h"
 #include "words.h"
 
 /* What a modes table leaves out, or NULL when it shows every mode of the model. */
-static char *modes_note(struct vr_arena *a, const struct vr_modal *m, size_t rows)
+static char *modes_note(struct vr_arena *a, const struct vr_modal *m, size_t rows, bool share)
 {
+	const char *eff = share ? " Effective mass: each mode's share of the mass a unit motion of the supports "
+				  "along the axis moves (every translation; Γ² of Γ = φᵀMr)."
+				: "";
 	if (rows == m->n)
-		return NULL;
+		return *eff ? vr_doc_str(a, "%s", eff + 1) : NULL;
 	if (m->count < m->n)
-		return vr_doc_str(a, "Modes 1–%zu of the %zu solved (analysis.modes) of %zu DOF%s.", rows, m->count,
-				  m->n, rows < m->count ? "; all solved modes are in results.json" : "");
-	return vr_doc_str(a, "Modes 1–%zu of %zu; all are in results.json.", rows, m->n);
+		return vr_doc_str(a, "Modes 1–%zu of the %zu solved (analysis.modes) of %zu DOF%s.%s", rows, m->count,
+				  m->n, rows < m->count ? "; all solved modes are in results.json" : "", eff);
+	return vr_doc_str(a, "Modes 1–%zu of %zu; all are in results.json.%s", rows, m->n, eff);
 }
 
 static struct vr_table *tb_masses(struct vr_arena *a, const struct vr_results *r, size_t which)
@@ -139,20 +143,32 @@ static struct vr_table *tb_frequencies(struct vr_arena *a, const struct vr_resul
 	if (!(which == 0))
 		return NULL;
 	size_t rows = m->count < TABLE_ROWS ? m->count : TABLE_ROWS;
-	t = vr_doc_table_new(a, rows + 1, 5);
+	const struct vr_participation *p = r->participation;
+	t = vr_doc_table_new(a, rows + 1, 7);
 	if (!t)
 		return NULL;
-	const char *hd[] = {"mode", "ω (rad/s)", "f (Hz)", "speed (rpm)", "note"};
+	const char *hd[] = {"mode", "ω (rad/s)", "f (Hz)", "speed (rpm)", "eff. mass (%)", "cumulative (%)", "note"};
 	vr_doc_table_header(t, hd);
-	t->align[4] = VR_LEFT;
-	t->note = modes_note(a, m, rows);
+	t->align[6] = VR_LEFT;
+	t->note = modes_note(a, m, rows, p && p->total > 0);
 	for (size_t k = 0; k < rows; k++) {
 		size_t g = m->group[k], gs = vr_modal_group_size(m, g);
 		CELL(t, k + 1, 0) = vr_doc_str(a, "%zu", k + 1);
 		CELL(t, k + 1, 1) = vr_doc_num(a, m->omega[k], 6);
 		CELL(t, k + 1, 2) = vr_doc_num(a, m->omega[k] / (2 * M_PI), 5);
 		CELL(t, k + 1, 3) = vr_doc_num(a, m->omega[k] * 60 / (2 * M_PI), 5);
-		CELL(t, k + 1, 4) = k < m->rigid ? "rigid-body mode"
+		/* a degenerate group's modes split their mass by an arbitrary
+		 * basis: the group's sum, on its first row, is what is unique */
+		bool share = p && g + gs <= p->count && isfinite(p->fraction[k]) && k == g;
+		double part = 0;
+		for (size_t j = g; share && j < g + gs; j++)
+			part += p->fraction[j];
+		CELL(t, k + 1, 4) =
+			!share	 ? "—"
+			: gs > 1 ? vr_doc_str(a, "%s (modes %zu–%zu)", vr_doc_num(a, part * 100, 3), g + 1, g + gs)
+				 : vr_doc_num(a, part * 100, 3);
+		CELL(t, k + 1, 5) = share ? vr_doc_num(a, p->cumulative[g + gs - 1] * 100, 4) : "—";
+		CELL(t, k + 1, 6) = k < m->rigid ? "rigid-body mode"
 				    : gs > 1	 ? vr_doc_str(a, "degenerate group %zu–%zu", g + 1, g + gs)
 						 : "";
 	}
@@ -212,7 +228,8 @@ static struct vr_table *tb_modal(struct vr_arena *a, const struct vr_results *r,
 	vr_tabkit_num_column(a, t, 2, Q, rows, 5);
 	vr_tabkit_num_column(a, t, 3, q, rows, 5);
 	t->title = "Modal quantities";
-	t->note = vr_doc_str(a, "%s%s", modes_note(a, m, rows) ? vr_doc_str(a, "%s ", modes_note(a, m, rows)) : "",
+	t->note = vr_doc_str(a, "%s%s",
+			     modes_note(a, m, rows, false) ? vr_doc_str(a, "%s ", modes_note(a, m, rows, false)) : "",
 			     "Q = ΦᵀF; q<sub>i</sub>(t) = q<sub>i0</sub> sin(ωt − φ<sub>i</sub>) with "
 			     "φ<sub>i</sub> = atan2(2ζ<sub>i</sub>r<sub>i</sub>, 1 − r<sub>i</sub>²) ∈ [0, π], "
 			     "r<sub>i</sub> = ω/ω<sub>i</sub>. Signs follow the mode-shape sign convention; "

@@ -8,7 +8,7 @@ solve_deps = [casedata_dep, lapack_headers, dl_dep]
 assert(not cc.has_header('cairo.h', dependencies: lapack_headers), 'the solver layer must not see Cairo')
 assert(not cc.has_header('caseload.h', include_directories: [solve_inc, casedata_inc, base_inc]),
   'the solver layer must not see the parser')
-solve_lib = static_library('vrsolve', files('model.c', 'modal.c', 'response.c', 'sweep.c', 'critical.c',
+solve_lib = static_library('vrsolve', files('model.c', 'modal.c', 'participation.c', 'response.c', 'sweep.c', 'critical.c',
     'transient.c', 'measures.c', 'reference.c', 'elements.c', 'cmodes.c'),
   include_directories: solve_inc, dependencies: solve_deps)
 solve_dep = declare_dependency(link_with: solve_lib, include_directories: solve_inc, dependencies: solve_deps)

@@ -51,8 +51,9 @@ struct vr_results {
 	const struct vr_sweep *speed;	      /* run-up over motor speed, or NULL */
 	const struct vr_transient *transient; /* start-up from rest, or NULL */
 	const struct vr_measures *measures;   /* sensitivities and what-ifs, or NULL */
-	const struct vr_cmodes *cmodes;	    /* damped modes (dashpots, all modes solved, n <= VR_DIRECT_MAX), or NULL */
-	const struct vr_elements *elements; /* each spring's and dashpot's motion and force (topology), or NULL */
+	const struct vr_cmodes *cmodes; /* damped modes (dashpots, all modes solved, n <= VR_DIRECT_MAX), or NULL */
+	const struct vr_participation *participation; /* participation factors, effective masses */
+	const struct vr_elements *elements;  /* each spring's and dashpot's motion and force (topology), or NULL */
 	const struct vr_criticals *critical; /* critical speeds and the run-up's resonances (with a run-up), or NULL */
 	const struct vr_study_result *study; /* the parameter study, or NULL */
 	double caughey;			     /* damping-model check (vr_response_caughey) */
