@@ -679,18 +679,18 @@ static const struct {
 	unsigned needs;	  /* VR_NEED_* */
 	struct vr_table *(*build)(struct vr_arena *a, const struct vr_results *r, size_t which);
 } tables[] = {
-	{"model", 0, tb_model},
-	{"matrices", 0, tb_matrices},
-	{"frequencies", 0, tb_frequencies},
-	{"modal", 0, tb_modal},
-	{"amplitudes", 0, tb_amplitudes},
-	{"checks", 0, tb_checks},
-	{"critical_speeds", VR_NEED_SPEED, tb_critical_speeds},
-	{"transient", VR_NEED_TRANSIENT, tb_transient},
-	{"damping", 0, tb_damping},
-	{"sensitivity", VR_NEED_MEASURES, tb_sensitivity},
-	{"measures", VR_NEED_MEASURES, tb_measures},
-	{"study", 0, tb_study},
+	{.name = "model", .build = tb_model},
+	{.name = "matrices", .build = tb_matrices},
+	{.name = "frequencies", .build = tb_frequencies},
+	{.name = "modal", .build = tb_modal},
+	{.name = "amplitudes", .build = tb_amplitudes},
+	{.name = "checks", .build = tb_checks},
+	{.name = "critical_speeds", .needs = VR_NEED_SPEED, .build = tb_critical_speeds},
+	{.name = "transient", .needs = VR_NEED_TRANSIENT, .build = tb_transient},
+	{.name = "damping", .build = tb_damping},
+	{.name = "sensitivity", .needs = VR_NEED_MEASURES, .build = tb_sensitivity},
+	{.name = "measures", .needs = VR_NEED_MEASURES, .build = tb_measures},
+	{.name = "study", .build = tb_study},
 };
 #define NTABLES (sizeof tables / sizeof tables[0])
 
