@@ -40,6 +40,11 @@ static void test_conversions(void)
 		{"3 lbf", VR_DIM_FORCE, 3 * LBF},
 		{"20 ms", VR_DIM_TIME, 0.02},
 		{"90 arc_degree", VR_DIM_ANGLE, M_PI / 2},
+		/* zero of a unit (udunits2 cannot scale by 0), a power written out */
+		{"0 N s/m", VR_DIM_DAMPING, 0},
+		{"0.0 rad", VR_DIM_ANGLE, 0},
+		{"1000 N m^-1 s^0", VR_DIM_STIFFNESS, 1000},
+		{"5 kg m^2", VR_DIM_INERTIA, 5},
 	};
 	struct vr_units *u = NULL;
 	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
@@ -53,6 +58,11 @@ static void test_conversions(void)
 	double v = 0;
 	const char *given = NULL;
 	bool bare = false;
+	/* udunits2 wraps an exponent at 2^32: refused before it reads one */
+	static const char *const wrapped[] = {"1 kg m^4294967296", "1 kg m4294967296", "2 s^-100", "3 N m-0100"};
+	for (size_t i = 0; i < sizeof wrapped / sizeof wrapped[0]; i++)
+		CHECK(vr_units_value(&u, wrapped[i], VR_DIM_MASS, &v, &given, &bare) == VR_UNITS_POWER,
+		      "'%s' refused for its power", wrapped[i]);
 	CHECK(vr_units_value(&u, "3000/9.81", VR_DIM_MASS, &v, &given, &bare) == VR_UNITS_OK && bare &&
 		      v == 3000 / 9.81,
 	      "a bare expression is a number (%g)", v);

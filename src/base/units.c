@@ -325,17 +325,52 @@ static enum vr_units_why convert(struct vr_units *u, const ut_unit *p, enum vr_d
 	return VR_UNITS_OK;
 }
 
+/* A power in text beyond +-99 ("m^4294967296", "s-1000"): udunits2 reads
+ * an exponent into an int and wraps, so "kg m^4294967296" would be a mass.
+ * A power is the digits after '^', or after a letter (its sign between). */
+static bool power_too_large(const char *text)
+{
+	for (const char *p = text; *p; p++) {
+		if (!(*p >= '0' && *p <= '9'))
+			continue;
+		const char *q = p;
+		while (q > text && (q[-1] == '-' || q[-1] == '+'))
+			q--;
+		bool power =
+			q > text && (q[-1] == '^' || (q[-1] >= 'A' && q[-1] <= 'Z') || (q[-1] >= 'a' && q[-1] <= 'z'));
+		size_t len = strspn(p, "0123456789");
+		if (power && (len > 2 && strspn(p, "0") < len - 2))
+			return true;
+		p += len - 1;
+	}
+	return false;
+}
+
+/* "0 N s/m": udunits2 refuses to scale a unit by zero, so a zero is read
+ * as the unit alone, then taken as zero of it. */
+static const char *zero_of(const char *text)
+{
+	char *end;
+	double v = strtod(text, &end);
+	return end != text && v == 0 && (*end == ' ' || *end == '\t') && end[strspn(end, " \t")] ? end : NULL;
+}
+
 enum vr_units_why vr_units_value(struct vr_units **u, const char *text, enum vr_dim dim, double *out,
 				 const char **given, bool *bare)
 {
 	*given = NULL;
+	if (power_too_large(text))
+		return VR_UNITS_POWER;
+	const char *unit = zero_of(text);
 	pthread_mutex_lock(&lock);
 	enum vr_units_why w = open_system(u);
 	ut_unit *p = NULL;
-	if (!w && !(p = ut_parse((*u)->sys, text, UT_UTF8)))
+	if (!w && !(p = ut_parse((*u)->sys, unit ? unit + strspn(unit, " \t") : text, UT_UTF8)))
 		w = VR_UNITS_SYNTAX;
 	if (!w)
 		w = convert(*u, p, dim, out, given, bare);
+	if (!w && unit)
+		*out = 0;
 	ut_free(p);
 	pthread_mutex_unlock(&lock);
 	return w;

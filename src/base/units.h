@@ -116,6 +116,7 @@ enum vr_units_why {
 	VR_UNITS_DIMENSION,  /* a unit of another quantity: *given names it */
 	VR_UNITS_OFFSET,     /* an affine unit such as degC */
 	VR_UNITS_NOT_FINITE, /* the converted value overflows */
+	VR_UNITS_POWER,	     /* a power beyond +-99, which udunits2 would wrap */
 };
 
 /* text as a value of dim in SI, into *out: a number times a unit

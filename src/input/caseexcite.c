@@ -441,7 +441,12 @@ static enum vr_status speed_with_unit(struct vr_casewalk *x, yaml_node_t *n)
 	struct vr_case *c = x->c;
 	const char *t = n->type == YAML_SCALAR_NODE ? vr_schema_scalar(n) : "";
 	double v;
-	if (n->type == YAML_SCALAR_NODE && vr_schema_parse_number(t, &v, &(const char *){NULL}))
+	bool bare = false;
+	const char *given;
+	/* a bare number, or a bare expression ("3000/60"), says no unit either */
+	if (n->type == YAML_SCALAR_NODE &&
+	    (vr_schema_parse_number(t, &v, &(const char *){NULL}) ||
+	     (x->y.units && vr_units_value(x->y.units, t, VR_DIM_FREQUENCY, &v, &given, &bare) == VR_UNITS_OK && bare)))
 		return at(x, n,
 			  "speed %s has no unit (expected a speed and its unit, such as '1750 rpm', '29.2 Hz' or "
 			  "'183 rad/s', or speed_rpm: %s)",

@@ -331,6 +331,11 @@ enum vr_status vr_schema_quantity_unscaled(const struct vr_schema *y, yaml_node_
 				      what, t, name, si);
 	case VR_UNITS_NOT_FINITE:
 		return vr_schema_fail(y, n, "%s '%.40s' overflows in SI units (expected a finite value)", what, t);
+	case VR_UNITS_POWER:
+		return vr_schema_fail(
+			y, n,
+			"%s '%.40s' raises a unit to a power beyond 99 (expected %s, in %s or another unit of it)",
+			what, t, name, si);
 	default:
 		return vr_schema_fail(y, n,
 				      "%s '%.40s' is not a number with a unit udunits2 knows (expected %s: a number "
