@@ -64,10 +64,12 @@ bash = find_program('bash')
 test('hostile-sizes', bash, suite: 'cli', env: test_env,
   args: [files('run-hostile.sh'), vibreport.full_path(), sanitized ? 'sanitized' : 'plain'],
   depends: vibreport)
+# a SIGTERM between the commit's renames (run-world.sh preloads it)
+signal_rename = shared_module('signal-rename', 'signal-rename.c', dependencies: [dl_dep])
 test('world', bash, suite: ['cli', 'slow'], env: test_env, timeout: 120,
   args: [files('run-world.sh'), vibreport.full_path(), meson.project_source_root(), sanitized ? 'sanitized' : 'plain',
-    get_option('printf_fast') ? 'printf_fast' : 'libc_printf'],
-  depends: vibreport)
+    get_option('printf_fast') ? 'printf_fast' : 'libc_printf', signal_rename.full_path()],
+  depends: [vibreport, signal_rename])
 test('full-disk', sh, suite: 'cli', env: test_env,
   args: [files('run-full-disk.sh'), vibreport.full_path(), meson.project_source_root()],
   depends: vibreport)

@@ -333,5 +333,22 @@ for name in .yaml ...yaml; do
 		ok || bad "case file '$name': exit $code, $(cat "$tmp/stem-err")"
 	rm -f "$tmp/stem/$name"
 done
+# a SIGTERM that lands between the commit's renames (the shim raises it
+# after the first): the run dies of it, but only once every file is in
+# place, so the folder holds this run whole and none of the last one's
+if [ "$sanitized" != sanitized ] && [ -n "${5:-}" ]; then
+	sed 's/stiffness: 800/stiffness: 900/' "$root/tests/data/one-mass-reference.yaml" >"$tmp/stiffer.yaml"
+	cp "$root/tests/data/one-mass-reference.yaml" "$tmp/stiffer-old.yaml"
+	"$prog" -q -f json,csv -o "$tmp/torn" "$tmp/stiffer-old.yaml" >/dev/null 2>&1
+	cp -r "$tmp/torn" "$tmp/torn-old"
+	LD_PRELOAD=$5 "$prog" -q -f json,csv -o "$tmp/torn" "$tmp/stiffer.yaml" >/dev/null 2>&1
+	code=$?
+	same=0
+	for f in "$tmp/torn-old"/*; do
+		cmp -s "$f" "$tmp/torn/$(basename "$f")" && same=$((same + 1))
+	done
+	[ $code = 143 ] && [ $same = 0 ] && [ -z "$(find "$tmp/torn" -name '.*tmp-*')" ] && ok ||
+		bad "SIGTERM between the renames: exit $code, $same files of the last run left: $(ls -a "$tmp/torn")"
+fi
 echo "world: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -9,10 +9,17 @@
 #define VR_THREADS_H
 
 #include <pthread.h>
+#include <signal.h>
 #include <stdbool.h>
 
 /* pthread_create with the termination signals blocked in the new thread;
  * true when it started. */
 bool vr_threads_start(pthread_t *t, void *(*fn)(void *), void *arg);
+
+/* Hold the termination signals off the calling thread until
+ * vr_threads_release(old): what must not stop halfway (a commit's renames)
+ * runs whole, and a signal that came meanwhile is delivered after. */
+void vr_threads_hold(sigset_t *old);
+void vr_threads_release(const sigset_t *old);
 
 #endif

@@ -1,6 +1,7 @@
 /* output — temporary files, renamed together at the end. */
 #define _GNU_SOURCE /* sync_file_range */
 #include "output.h"
+#include "threads.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -389,15 +390,22 @@ enum vr_status vr_out_commit(struct vr_out *o, const char *const *figures, size_
 			return vr_fail(d, VR_E_CANTCREAT, o->files[i].final, 0, 0,
 				       "is a folder (expected a file or nothing there; nothing was replaced)");
 	}
+	/* the renames run whole: a signal between two would leave one file of
+	 * this run among the last run's; it is delivered once all are in place */
+	sigset_t old;
+	vr_threads_hold(&old);
 	for (size_t i = 0; i < o->nfiles; i++) {
 		struct vr_file *e = &o->files[i];
 		if (e->done)
 			continue;
-		if (rename(e->tmp, e->final))
+		if (rename(e->tmp, e->final)) {
+			vr_threads_release(&old);
 			return vr_fail(d, VR_E_IO, e->final, 0, 0, "cannot rename into place: %s", strerror(errno));
+		}
 		e->done = true;
 	}
 	o->committed = true;
+	vr_threads_release(&old);
 	remove_not_ours(o, "", figures, nfigures);
 	remove_not_ours(o, "figures", figures, nfigures);
 	return VR_OK;
