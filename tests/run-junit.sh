@@ -73,5 +73,17 @@ cp "$root/tests/data/one-mass-reference.yaml" "$odd"
 "$prog" -q -f json -o "$tmp/odd" --junit "$tmp/odd.xml" "$odd" 2>/dev/null
 python3 -c 'import sys, xml.dom.minidom as m; m.parse(sys.argv[1])' "$tmp/odd.xml" 2>/dev/null && ok ||
 	bad "U+FFFE in a case path makes the JUnit file malformed"
+# a SIGTERM to a --junit batch: the run dies of it and its private folder
+# of parts (FILE.XXXXXX/) goes with it; no JUnit file is left half made
+mkdir -p "$tmp/kill"
+for i in $(seq 30); do sed "s/^title: .*/title: case $i/" "$root/cases/lathe-paper.yaml" >"$tmp/kill/c$i.yaml"; done
+(cd "$tmp/kill" && exec "$prog" -q -j 2 --junit "$tmp/kill/j.xml" -o "$tmp/kill/out" c*.yaml) &
+pid=$!
+sleep 0.4
+kill -TERM $pid
+wait $pid
+code=$?
+[ $code = 143 ] && [ -z "$(find "$tmp/kill" -maxdepth 1 -name 'j.xml*')" ] && ok ||
+	bad "SIGTERM to a --junit batch: exit $code, left $(find "$tmp/kill" -maxdepth 1 -name 'j.xml*')"
 echo "junit: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -442,3 +442,29 @@ void vr_cliopts_fish(FILE *f)
 		fprintf(f, " -d '%s'\n", o->brief);
 	}
 }
+
+bool vr_cliopts_json_diagnostics(int argc, char **argv)
+{
+	bool json = false;
+	for (int i = 1; i < argc && strcmp(argv[i], "--"); i++) {
+		const char *value;
+		const struct vr_cliopt *o = vr_cliopts_find(argv[i], &value);
+		if (o && o->key == VR_OPT_DIAGNOSTICS) {
+			value = value ? value : i + 1 < argc ? argv[++i] : "";
+			json = !strcmp(value, "json");
+		} else if (o && o->value && !value) {
+			i++; /* its value, which may look like an option */
+		} else if (!o && argv[i][0] == '-' && argv[i][1] != '-') {
+			for (const char *c = argv[i] + 1; *c; c++) { /* -qo DIR: a value after the cluster */
+				size_t k = 0;
+				while (k < vr_ncliopts && vr_cliopts[k].key != (unsigned char)*c)
+					k++;
+				if (k < vr_ncliopts && vr_cliopts[k].value) {
+					i += !c[1];
+					break;
+				}
+			}
+		}
+	}
+	return json;
+}

@@ -79,6 +79,11 @@ void vr_cliopts_getopt(struct option *longopts, char *shortopts);
  * *value: after '=' (NULL without one). */
 const struct vr_cliopt *vr_cliopts_find(const char *arg, const char **value);
 
+/* Whether the command line asks for --diagnostics json, read as
+ * getopt_long will take it (abbreviated too, a short option's value
+ * skipped), before the options' own errors are said. */
+bool vr_cliopts_json_diagnostics(int argc, char **argv);
+
 /* --help, whole. */
 void vr_cliopts_usage(FILE *f);
 

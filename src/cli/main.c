@@ -421,6 +421,9 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
  * child clears its copy. */
 #define MAX_KIDS 1024
 static volatile pid_t kids[MAX_KIDS];
+/* --junit's folder of parts and its owner (the batch, never a worker) */
+static const struct vr_junit_batch *volatile junit_live;
+static volatile pid_t junit_owner;
 
 /* INT, TERM, HUP: pass it on to the batch's children and wait for them,
  * remove this process's uncommitted output, then die of the signal as the
@@ -433,6 +436,8 @@ static void on_signal(int sig)
 	for (int i = 0; i < MAX_KIDS; i++)
 		if (kids[i] > 0)
 			waitpid(kids[i], NULL, 0);
+	if (junit_live && getpid() == junit_owner)
+		vr_junit_on_signal(junit_live);
 	vr_out_on_signal();
 	signal(sig, SIG_DFL);
 	raise(sig);
@@ -698,28 +703,7 @@ static int run_clock(struct options *opt)
 
 static int run_main(int argc, char **argv)
 {
-	/* --diagnostics before anything else, as getopt_long will take it
-	 * (abbreviated too), so that the options' own errors come out in it */
-	for (int i = 1; i < argc && strcmp(argv[i], "--"); i++) {
-		const char *value;
-		const struct vr_cliopt *o = vr_cliopts_find(argv[i], &value);
-		if (o && o->key == VR_OPT_DIAGNOSTICS) {
-			value = value ? value : i + 1 < argc ? argv[++i] : "";
-			json_diagnostics = !strcmp(value, "json");
-		} else if (o && o->value && !value) {
-			i++; /* its value, which may look like an option */
-		} else if (!o && argv[i][0] == '-' && argv[i][1] != '-') {
-			for (const char *c = argv[i] + 1; *c; c++) { /* -qo DIR: a value after the cluster */
-				size_t k = 0;
-				while (k < vr_ncliopts && vr_cliopts[k].key != (unsigned char)*c)
-					k++;
-				if (k < vr_ncliopts && vr_cliopts[k].value) {
-					i += !c[1];
-					break;
-				}
-			}
-		}
-	}
+	json_diagnostics = vr_cliopts_json_diagnostics(argc, argv);
 	struct options opt;
 	int code = parse_options(argc, argv, &opt);
 	if (code >= 0)
@@ -763,6 +747,10 @@ static int run_main(int argc, char **argv)
 		vr_template_free(tpl);
 		return vr_exit_code(jd.status);
 	}
+	if (opt.junit) {
+		junit_owner = getpid();
+		junit_live = &jb;
+	}
 	int worst = run_all(&opt, argv + optind, (size_t)(argc - optind));
 	vr_fontprobe_wait(&probe); /* a case that failed before drawing left it running */
 	if (opt.junit && vr_junit_end(&jb, argv + optind, (size_t)(argc - optind), &jd)) {
@@ -770,6 +758,7 @@ static int run_main(int argc, char **argv)
 		int jcode = vr_exit_code(jd.status);
 		worst = jcode > worst ? jcode : worst;
 	}
+	junit_live = NULL;
 	vr_diag_free(&jd);
 	vr_template_free(tpl);
 	return worst;

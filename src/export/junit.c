@@ -133,7 +133,8 @@ enum vr_status vr_junit_begin(const char *file, char *const *cases, size_t ncase
 {
 	struct stat js, cs;
 	b->file = file;
-	b->dir[0] = 0;
+	b->dir[0] = b->tmp[0] = 0;
+	b->ncases = ncases;
 	for (size_t i = 0; stat(file, &js) == 0 && i < ncases; i++)
 		if (stat(cases[i], &cs) == 0 && cs.st_dev == js.st_dev && cs.st_ino == js.st_ino)
 			return vr_fail(d, VR_E_USAGE, file, 0, 0,
@@ -150,6 +151,30 @@ enum vr_status vr_junit_begin(const char *file, char *const *cases, size_t ncase
 	return VR_OK;
 }
 
+void vr_junit_on_signal(const struct vr_junit_batch *b)
+{
+	char path[sizeof b->dir + 24];
+	size_t len = strlen(b->dir);
+	if (!len || len + 23 > sizeof path)
+		return;
+	memcpy(path, b->dir, len);
+	path[len] = '/';
+	for (size_t i = 0; i < b->ncases; i++) { /* "DIR/<i>", written by hand: no snprintf in a handler */
+		char digits[21];
+		size_t n = 0, v = i;
+		do
+			digits[n++] = (char)('0' + v % 10);
+		while ((v /= 10) && n < sizeof digits);
+		for (size_t k = 0; k < n; k++)
+			path[len + 1 + k] = digits[n - 1 - k];
+		path[len + 1 + n] = 0;
+		unlink(path);
+	}
+	if (b->tmp[0])
+		unlink(b->tmp);
+	rmdir(b->dir);
+}
+
 void vr_junit_part(const struct vr_junit_batch *b, size_t index, char *buf, size_t size)
 {
 	snprintf(buf, size, "%s/%zu", b->dir, index);
@@ -157,8 +182,8 @@ void vr_junit_part(const struct vr_junit_batch *b, size_t index, char *buf, size
 
 enum vr_status vr_junit_end(struct vr_junit_batch *b, char *const *cases, size_t ncases, struct vr_diag *d)
 {
-	char tmp[4300], part[4300], buf[8192];
-	snprintf(tmp, sizeof tmp, "%s/junit.XXXXXX", b->dir);
+	char part[4300], buf[8192], *tmp = b->tmp;
+	snprintf(tmp, sizeof b->tmp, "%s/junit.XXXXXX", b->dir);
 	int fd = mkstemp(tmp);
 	FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
 	if (fd >= 0 && !f)

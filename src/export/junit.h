@@ -31,12 +31,18 @@ void vr_junit_attr(FILE *f, const char *s);
 struct vr_junit_batch {
 	const char *file; /* the JUnit file asked for */
 	char dir[4200];	  /* FILE.XXXXXX/: the private folder of the parts */
+	size_t ncases;	  /* the parts it may hold, 0..ncases-1 */
+	char tmp[4300];	  /* the JUnit file being put together in it, "" before */
 };
 
 /* Before the cases run: refuse a JUnit file that is one of the cases
  * (VR_E_USAGE), make the private folder (VR_E_CANTCREAT). */
 enum vr_status vr_junit_begin(const char *file, char *const *cases, size_t ncases, struct vr_junit_batch *b,
 			      struct vr_diag *d);
+/* From a signal handler: the private folder and what is in it removed,
+ * with async-signal-safe calls only. */
+void vr_junit_on_signal(const struct vr_junit_batch *b);
+
 /* Where case index's suite goes (a worker opens it with "wx"). */
 void vr_junit_part(const struct vr_junit_batch *b, size_t index, char *buf, size_t size);
 /* After them: the suites in case order (a case that left none is a suite
