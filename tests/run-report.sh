@@ -117,6 +117,12 @@ for t in "$root"/tests/bad-templates/*.yaml; do
 	[ $code = 65 ] && grep -Eq "^$t:[0-9]+:[0-9]+: error: " "$tmp/err" && ok || bad "$(basename "$t"): exit $code: $(cat "$tmp/err")"
 	[ ! -e "$tmp/x/report.pdf" ] && ok || bad "$(basename "$t") left a report"
 done
+# a paragraph longer than a block holds is said at its line, never cut
+{ printf 'sections:\n  - type: title\n  - type: paragraph\n    text: "'; head -c 9000 /dev/zero | tr '\0' 'x'; printf '"\n'; } >"$tmp/long.yaml"
+"$prog" -q -t "$tmp/long.yaml" -o "$tmp/long" "$root/cases/lathe.yaml" 2>"$tmp/err"
+code=$?
+[ $code = 65 ] && grep -q "^$tmp/long.yaml:3:5: error: the text, its placeholders filled in and its markup escaped, is over 8191 bytes" "$tmp/err" &&
+	[ ! -e "$tmp/long/report.pdf" ] && ok || bad "a 9000-byte paragraph: exit $code: $(cat "$tmp/err")"
 # the footer's checksum is of the bytes parsed, also when they came down a pipe
 want=$(sha256sum "$root/cases/lathe.yaml" | cut -c1-12)
 "$prog" -q -f pdf -o "$tmp/pipe" /dev/stdin <"$root/cases/lathe.yaml"

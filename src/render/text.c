@@ -20,6 +20,15 @@
 #include "tables.h"
 #include "words.h"
 
+/* A section's text that does not fit its block, said rather than cut. */
+static enum vr_status too_long(const char *file, size_t line, size_t col, size_t size, struct vr_diag *d)
+{
+	return vr_fail(d, VR_E_DATA, file, line, col,
+		       "the text, its placeholders filled in and its markup escaped, is over %zu bytes (expected a "
+		       "shorter text: split it into several paragraphs)",
+		       size - 1);
+}
+
 enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char *buf, size_t size, const char *file,
 			      size_t line, size_t col, struct vr_diag *d)
 {
@@ -27,7 +36,7 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 	for (const char *p = text; *p;) {
 		if (p[0] == '$' && p[1] == '{') {
 			const char *e = strchr(p, '}');
-			char key[64], val[1024];
+			char key[64], val[8192];
 			if (!e || (size_t)(e - p - 2) >= sizeof key)
 				return vr_fail(d, VR_E_DATA, file, line, col,
 					       "unterminated placeholder in '%.40s' (expected ${name})", p);
@@ -47,8 +56,8 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 			}
 			ph->text(r, val, sizeof val);
 			size_t l = strlen(val);
-			if (o + l + 1 >= size)
-				break;
+			if (l + 1 >= sizeof val || o + l + 1 >= size)
+				return too_long(file, line, col, size, d);
 			memcpy(buf + o, val, l);
 			o += l;
 			p = e + 1;
@@ -60,7 +69,7 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 			vr_format_escape(one, sizeof one, c1);
 			size_t l = strlen(one);
 			if (o + l + 1 >= size)
-				break;
+				return too_long(file, line, col, size, d);
 			memcpy(buf + o, one, l);
 			o += l;
 			p += n ? n : 1;
