@@ -117,6 +117,18 @@ for t in "$root"/tests/bad-templates/*.yaml; do
 	[ $code = 65 ] && grep -Eq "^$t:[0-9]+:[0-9]+: error: " "$tmp/err" && ok || bad "$(basename "$t"): exit $code: $(cat "$tmp/err")"
 	[ ! -e "$tmp/x/report.pdf" ] && ok || bad "$(basename "$t") left a report"
 done
+# a caption is the template's text: its placeholders are filled in, its
+# ampersand escaped
+printf 'sections:\n  - type: title\n  - {type: figure, name: modes, caption: "Modes of ${dof} DOF & more"}\n  - {type: table, name: frequencies, caption: "Frequencies, ${dof} DOF"}\n' >"$tmp/capt.yaml"
+"$prog" -q -f pdf -t "$tmp/capt.yaml" -o "$tmp/capt" "$root/cases/lathe-paper.yaml" &&
+	pdftotext "$tmp/capt/report.pdf" - | grep -q "Figure 1. Modes of 6 DOF & more" &&
+	pdftotext "$tmp/capt/report.pdf" - | grep -q "Table 1. Frequencies, 6 DOF" && ok ||
+	bad "captions: $(pdftotext "$tmp/capt/report.pdf" - 2>&1 | grep -E 'Figure 1|Table 1')"
+# fonts.family is a family's name: Pango's style words in it do nothing
+# ("Rotated-Left" turned every glyph, and the text read nothing)
+printf 'fonts: {family: "DejaVu Sans Rotated-Left"}\nsections:\n  - type: title\n  - {type: table, name: frequencies}\n' >"$tmp/rot.yaml"
+"$prog" -q -f pdf -t "$tmp/rot.yaml" -o "$tmp/rot" "$root/cases/lathe-paper.yaml" &&
+	pdftotext -layout "$tmp/rot/report.pdf" - | grep -q "Natural frequencies" && ok || bad "fonts.family took style words"
 # a paragraph longer than a block holds is said at its line, never cut
 { printf 'sections:\n  - type: title\n  - type: paragraph\n    text: "'; head -c 9000 /dev/zero | tr '\0' 'x'; printf '"\n'; } >"$tmp/long.yaml"
 "$prog" -q -t "$tmp/long.yaml" -o "$tmp/long" "$root/cases/lathe.yaml" 2>"$tmp/err"

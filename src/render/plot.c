@@ -220,7 +220,10 @@ static PangoLayout *layout_new(PangoContext *ctx, cairo_t *cr, const struct vr_f
 			       double width, enum vr_align ha, const char *markup)
 {
 	PangoLayout *l = ctx ? pango_layout_new(ctx) : pango_cairo_create_layout(cr);
-	PangoFontDescription *fd = pango_font_description_from_string(f->family);
+	/* the family as a name: from_string would read style words in it
+	 * ("Rotated-Left" turns every glyph, "Bold" emboldens every text) */
+	PangoFontDescription *fd = pango_font_description_new();
+	pango_font_description_set_family(fd, f->family);
 	pango_font_description_set_size(fd, (gint)lround(size * PANGO_SCALE));
 	pango_font_description_set_weight(fd, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
 	pango_layout_set_font_description(l, fd);

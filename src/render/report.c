@@ -31,14 +31,39 @@ static void sha256_case(const struct vr_case *c, char out[65])
 	g_free(hex);
 }
 
+/* A figure section's block, sized for the page; none when its analysis
+ * did not run.  A caption is text of the template's: its placeholders
+ * filled in. */
+static enum vr_status figure_block(struct vr_doc *d, cairo_t *cr, const struct vr_template *t,
+				   const struct vr_section *se, const struct vr_results *r, struct vr_diag *dg)
+{
+	const struct vr_figure *fig = vr_figure_find(se->name);
+	char buf[8192], title[200];
+	enum vr_status s;
+	if (fig->available && !fig->available(r))
+		return VR_OK; /* that analysis did not run: nothing to show */
+	if (se->caption && (s = vr_text_expand(se->caption, r, buf, sizeof buf, t->path, se->line, se->col, dg)))
+		return s;
+	struct vr_block *b = vr_doc_add(d);
+	if (!b)
+		return VR_OK; /* the arena's failure is said once, at the end */
+	b->kind = B_FIGURE;
+	b->fig = fig;
+	b->fig_h = fmin(fig->height(cr, &t->fonts, r, t->pw - t->ml - t->mr), t->ph - t->mt - t->mb - 40);
+	b->caption = vr_doc_str(&d->a, "<b>Figure %d.</b> %s", ++d->nfig,
+				se->caption ? buf : vr_figure_title(fig, r, title, sizeof title));
+	b->before = 8;
+	return VR_OK;
+}
+
 /* What one section adds to the document: nothing at all when what it
  * shows was not computed (a figure or table of an analysis left out). */
 static enum vr_status section(struct vr_doc *d, cairo_t *cr, const struct vr_template *t, const struct vr_section *se,
 			      const struct vr_results *r, const struct vr_report_opts *o, struct vr_diag *dg)
 {
 	const struct vr_fonts *f = &t->fonts;
-	double cw = t->pw - t->ml - t->mr, ch = t->ph - t->mt - t->mb;
-	char buf[8192], title[200];
+	double cw = t->pw - t->ml - t->mr;
+	char buf[8192];
 	enum vr_status s;
 	struct vr_block *b;
 	switch (se->kind) {
@@ -53,21 +78,11 @@ static enum vr_status section(struct vr_doc *d, cairo_t *cr, const struct vr_tem
 		vr_doc_text(d, buf, f->body, false, 5);
 		break;
 	case S_FIGURE:
-		if (!(b = vr_doc_add(d)))
-			break;
-		if (vr_figure_find(se->name)->available && !vr_figure_find(se->name)->available(r)) {
-			d->nb--; /* that analysis did not run: nothing to show */
-			break;
-		}
-		b->kind = B_FIGURE;
-		b->fig = vr_figure_find(se->name);
-		b->fig_h = fmin(b->fig->height(cr, f, r, cw), ch - 40);
-		b->caption = vr_doc_str(&d->a, "<b>Figure %d.</b> %s", ++d->nfig,
-					se->caption ? vr_doc_esc(&d->a, se->caption)
-						    : vr_figure_title(b->fig, r, title, sizeof title));
-		b->before = 8;
-		break;
+		return figure_block(d, cr, t, se, r, dg);
 	case S_TABLE:
+		if (se->caption &&
+		    (s = vr_text_expand(se->caption, r, buf, sizeof buf, t->path, se->line, se->col, dg)))
+			return s;
 		for (size_t which = 0; which < 3; which++) {
 			struct vr_table *tb = vr_table_make(&d->a, se->name, r, which);
 			if (!tb)
@@ -77,7 +92,7 @@ static enum vr_status section(struct vr_doc *d, cairo_t *cr, const struct vr_tem
 			b->kind = B_TABLE;
 			b->tab = tb;
 			b->caption = vr_doc_str(&d->a, "Table %d. %s", ++d->ntab,
-						se->caption && which == 0 ? vr_doc_esc(&d->a, se->caption) : tb->title);
+						se->caption && which == 0 ? vr_doc_str(&d->a, "%s", buf) : tb->title);
 			b->before = 8;
 			vr_doc_measure_table(cr, f, tb, cw);
 		}
