@@ -124,6 +124,10 @@ printf 'sections:\n  - type: title\n  - {type: figure, name: modes, caption: "Mo
 	pdftotext "$tmp/capt/report.pdf" - | grep -q "Figure 1. Modes of 6 DOF & more" &&
 	pdftotext "$tmp/capt/report.pdf" - | grep -q "Table 1. Frequencies, 6 DOF" && ok ||
 	bad "captions: $(pdftotext "$tmp/capt/report.pdf" - 2>&1 | grep -E 'Figure 1|Table 1')"
+# --figures naming a figure the case has nothing for says so
+"$prog" -q -f svg --figures study -o "$tmp/nostudy" "$root/cases/lathe-paper.yaml" 2>"$tmp/err"
+grep -q "warning: --figures study: the case has nothing for it to draw" "$tmp/err" && ok ||
+	bad "--figures study on a case without a study: $(cat "$tmp/err")"
 # fonts.family is a family's name: Pango's style words in it do nothing
 # ("Rotated-Left" turned every glyph, and the text read nothing)
 printf 'fonts: {family: "DejaVu Sans Rotated-Left"}\nsections:\n  - type: title\n  - {type: table, name: frequencies}\n' >"$tmp/rot.yaml"

@@ -149,7 +149,9 @@ static void test_soft_modes(void)
 
 	double M3[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, K3[9] = {1e4, -1e4, 0, -1e4, 1e4, 0, 0, 0, 9e-16};
 	CHECK(vr_modal_solve(3, M3, K3, &m, &d) == VR_OK, "%s", d.msg);
-	CHECK(m->rigid == 2 && d.nwarn == 1 && strstr(d.warn[0].msg, "modes 2 to 2 have frequencies within roundoff"),
+	CHECK(m->rigid == 2 && d.nwarn == 1 &&
+		      strstr(d.warn[0].msg, "mode 2 has a frequency within roundoff of the 1 rigid-body mode and is "
+					    "taken as rigid too"),
 	      "free pair beside a soft mount: %zu rigid, %zu warnings", m->rigid, d.nwarn);
 	vr_modal_free(m);
 	vr_diag_free(&d);

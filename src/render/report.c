@@ -621,10 +621,13 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 	pthread_t worker;
 	bool threaded = false;
 	memset(jobs, 0, sizeof jobs);
-	for (size_t i = 0; i < vr_nfigures && i < 16; i++)
-		for (int png = 0; png < 2 && (!vr_figures[i].available || vr_figures[i].available(r)) &&
-				  vr_template_listed(opts->figures, vr_figures[i].name);
-		     png++)
+	for (size_t i = 0; i < vr_nfigures && i < 16; i++) {
+		bool drawable = !vr_figures[i].available || vr_figures[i].available(r);
+		if (!drawable && opts->figures && vr_template_listed(opts->figures, vr_figures[i].name))
+			vr_warn(dg, NULL, 0, 0,
+				"--figures %s: the case has nothing for it to draw (its analysis did not run)",
+				vr_figures[i].name);
+		for (int png = 0; png < 2 && drawable && vr_template_listed(opts->figures, vr_figures[i].name); png++)
 			if (png ? opts->png : opts->svg) {
 				struct figjob *j = &jobs[work.n++];
 				j->fig = &vr_figures[i];
@@ -634,6 +637,7 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 				if (!png)
 					j->surf = figure_surface(j, t, r, opts, cr);
 			}
+	}
 	threaded = vr_threads_start(&worker, figure_worker, &work);
 	if (!threaded)
 		figure_jobs(&work, &cr);

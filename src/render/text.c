@@ -303,7 +303,9 @@ void vr_text_conclusions(struct vr_doc *d, const struct vr_results *r, const str
 	vr_words_length(r, order[0], a0, sizeof a0, h->amp[order[0]]);
 	vr_figkit_dof_name(r, order[0], name, sizeof name);
 	int o = snprintf(buf, sizeof buf, "• The largest vibration is at %s: %s (0-to-peak)", name, a0);
-	for (size_t i = 1; i < top; i++) {
+	if (!(h->amp[order[0]] > 0)) /* no share of a zero to give */
+		o = snprintf(buf, sizeof buf, "• Nothing vibrates at the operating point: the loads there are zero");
+	for (size_t i = 1; i < top && h->amp[order[0]] > 0; i++) {
 		char ai[64], ni[400];
 		vr_words_length(r, order[i], ai, sizeof ai, h->amp[order[i]]);
 		vr_figkit_dof_name(r, order[i], ni, sizeof ni);

@@ -418,7 +418,12 @@ static enum vr_status settle_small(struct vr_modal *m, const double *M, const do
 	enum vr_status s = c ? nullity(m->n, K, &null, d) : VR_OK;
 	if (s || c == 0 || (null == 0 && soft_modes(m, M, K, c, d)))
 		return s;
-	if (null < c && null > 0)
+	if (null < c && null > 0 && null + 1 == c)
+		vr_warn(d, NULL, 0, 0,
+			"mode %zu has a frequency within roundoff of the %zu rigid-body mode%s and is taken as rigid "
+			"too",
+			c, null, null == 1 ? "" : "s");
+	else if (null < c && null > 0)
 		vr_warn(d, NULL, 0, 0,
 			"modes %zu to %zu have frequencies within roundoff of the %zu rigid-body mode%s and are taken "
 			"as rigid too",
