@@ -124,6 +124,11 @@ printf 'sections:\n  - type: title\n  - {type: figure, name: modes, caption: "Mo
 	pdftotext "$tmp/capt/report.pdf" - | grep -q "Figure 1. Modes of 6 DOF & more" &&
 	pdftotext "$tmp/capt/report.pdf" - | grep -q "Table 1. Frequencies, 6 DOF" && ok ||
 	bad "captions: $(pdftotext "$tmp/capt/report.pdf" - 2>&1 | grep -E 'Figure 1|Table 1')"
+# loads that are all zero: nothing vibrates, and no share of a zero is printed
+printf 'title: zero loads\nmasses: [{name: a, mass: 1}, {name: b, mass: 1}, {name: c, mass: 1}]\nsprings: [{between: [a, ground], stiffness: 1000}, {between: [a, b], stiffness: 1000}, {between: [b, c], stiffness: 1000}]\ndamping: {ratio: 0.02}\nexcitation: {omega: 10, forces: [{at: a, amplitude: 0}]}\n' >"$tmp/zero.yaml"
+"$prog" -q -f pdf -o "$tmp/zero" "$tmp/zero.yaml" 2>/dev/null && pdftotext "$tmp/zero/report.pdf" "$tmp/zero.txt" &&
+	grep -q "Nothing vibrates at the operating point" "$tmp/zero.txt" && ! grep -q "n/a" "$tmp/zero.txt" && ok ||
+	bad "all-zero loads: $(grep -n 'n/a\|largest vibration' "$tmp/zero.txt" | head -2)"
 # --figures naming a figure the case has nothing for says so
 "$prog" -q -f svg --figures study -o "$tmp/nostudy" "$root/cases/lathe-paper.yaml" 2>"$tmp/err"
 grep -q "warning: --figures study: the case has nothing for it to draw" "$tmp/err" && ok ||
