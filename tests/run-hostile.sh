@@ -59,5 +59,25 @@ expect "1 GB file" "$tmp/huge.yaml" 65 "huge.yaml: error: file is 1073741824 byt
 expect "/dev/zero" /dev/zero 65 "/dev/zero: error: file is larger than 16 MiB"
 # a folder
 expect "a folder" "$tmp" 66 "error: is a directory"
+# a case that asks for more than a run takes on unasked: a 10^4-value
+# study of a 500-mass chain (about 2.6e13 operations, an hour and more),
+# refused at its values with the estimate; allowed, it is parsed as any
+chain() { # N VALUES [ANALYSIS]
+	awk -v n="$1" -v v="$2" -v a="${3:-}" 'BEGIN {
+		print "title: a chain studied"; print "masses:"
+		for (i = 0; i < n; i++) printf "  - {name: m%d, mass: 1}\n", i
+		print "springs:"; print "  - {name: k0, between: [m0, ground], stiffness: 1000}"
+		for (i = 1; i < n; i++) printf "  - {between: [m%d, m%d], stiffness: 1000}\n", i - 1, i
+		print "excitation: {omega: 10, forces: [{at: m0, amplitude: 1}]}"
+		if (a != "") print a
+		printf "study: {parameter: springs.k0.stiffness, values: ["
+		for (i = 0; i < v; i++) printf "%s%d", i ? ", " : "", 1000 + i
+		print "]}" }'
+}
+chain 500 10000 >"$tmp/costly.yaml"
+expect "a 10^4-value study of 500 DOF" "$tmp/costly.yaml" 65 \
+	"costly.yaml:1005:50: error: the case asks for about 2.6e\\+13 floating-point operations, 2.6e\\+13 of them for the study's values"
+chain 3 2 "analysis: {allow_cost: maybe}" >"$tmp/maybe.yaml"
+expect "allow_cost: maybe" "$tmp/maybe.yaml" 65 "maybe.yaml:[0-9]+:[0-9]+: error: allow_cost is maybe \\(expected true or false\\)"
 echo "hostile: $pass passed, $fail failed"
 [ "$fail" = 0 ]

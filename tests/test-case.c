@@ -11,6 +11,7 @@
 #include "caseload.h"
 #include "caseset.h"
 #include "caseschema.h"
+#include "cost.h"
 #include "schema.h"
 #include "check.h"
 #include "pipeline.h"
@@ -446,8 +447,50 @@ static void test_set_limits(const char *root)
 	vr_diag_free(&d);
 }
 
+/* The cost estimate (cost.h) against its formula: a 10^4-value study of a
+ * 500-mass chain is 10^4 x (10 n^3 + 11 n^3 + 8 n^2) operations beside the
+ * run's own, refused above the ceiling unless analysis.allow_cost is true. */
+static void test_cost(void)
+{
+	size_t cap = 200000, o = 0;
+	char *y = malloc(cap);
+	if (!y)
+		abort();
+	o += (size_t)snprintf(y + o, cap - o, "title: costly\nmasses:\n");
+	for (int i = 0; i < 500; i++)
+		o += (size_t)snprintf(y + o, cap - o, "  - {name: m%d, mass: 1}\n", i);
+	o += (size_t)snprintf(y + o, cap - o, "springs:\n  - {name: k0, between: [m0, ground], stiffness: 1000}\n");
+	for (int i = 1; i < 500; i++)
+		o += (size_t)snprintf(y + o, cap - o, "  - {between: [m%d, m%d], stiffness: 1000}\n", i - 1, i);
+	o += (size_t)snprintf(
+		y + o, cap - o,
+		"excitation: {omega: 10, forces: [{at: m0, amplitude: 1}]}\nanalysis: {allow_cost: true}\n"
+		"study: {parameter: springs.k0.stiffness, values: [");
+	for (int i = 0; i < 10000; i++)
+		o += (size_t)snprintf(y + o, cap - o, "%s%d", i ? ", " : "", 1000 + i);
+	o += (size_t)snprintf(y + o, cap - o, "]}\n");
+	struct vr_case *c = NULL;
+	struct vr_diag d = {0};
+	CHECK(vr_caseload_bytes("costly.yaml", (const unsigned char *)y, o, &c, &d) == VR_OK, "%s", d.msg);
+	if (c) {
+		struct vr_cost k;
+		vr_cost_estimate(c, 0, &k);
+		double n = 500, run = 10 * n * n * n + 11 * n * n * n + 8 * n * n;
+		CHECK_CLOSE(k.study, 1e4 * run, 1e-12, 0, "the study's operations");
+		CHECK_CLOSE(k.total, 1e4 * run + run, 1e-12, 0, "the case's operations");
+		CHECK(c->allow_cost && vr_cost_check(c, 0, &d) == VR_OK, "allow_cost: true lets it run");
+		c->allow_cost = false;
+		CHECK(vr_cost_check(c, 0, &d) == VR_E_DATA && strstr(d.msg, "for the study's values"), "refused: %s",
+		      d.msg);
+	}
+	vr_case_free(c);
+	vr_diag_free(&d);
+	free(y);
+}
+
 int main(int argc, char **argv)
 {
+	test_cost();
 	const char *root = argc > 1 ? argv[1] : ".";
 	test_matrix_labels();
 	test_mtx_reading();

@@ -245,6 +245,7 @@ struct vr_case {
 	size_t measures_target; /* DOF whose amplitude the measures reduce */
 	size_t exploded[2];	/* DOF indices */
 	bool csv_all;		/* analysis.csv: all (every DOF in the CSVs; else what the report draws and names) */
+	bool allow_cost;	/* analysis.allow_cost: run above the cost ceiling (cost.h) */
 };
 
 /* The name of an element's end: a mass, or "ground" (VR_GROUND). */

@@ -75,7 +75,7 @@ static const struct vr_type t_time = VR_T_MAP(time_keys), t_exploded = VR_T_LIST
 			    t_frf = VR_T_MAP(frf_keys), t_sweep = VR_T_MAP(sweep_keys),
 			    t_transient = VR_T_MAP(transient_keys), t_measures = VR_T_MAP(measures_keys),
 			    t_modes = VR_T_COUNT(1, VR_MAX_DOF), t_csv = VR_T_CHOICE(csvs);
-enum { A_TIME, A_EXPLODED, A_FRF, A_SWEEP, A_TRANSIENT, A_MEASURES, A_MODES, A_CSV, A_N };
+enum { A_TIME, A_EXPLODED, A_FRF, A_SWEEP, A_TRANSIENT, A_MEASURES, A_MODES, A_CSV, A_COST, A_N };
 static const struct vr_field analysis_keys[A_N] = {
 	[A_TIME] = {"time", false, &t_time, NULL, "The steady-state response's time window."},
 	[A_EXPLODED] = {"exploded", false, &t_exploded, NULL, "Two masses whose relative motion a figure shows."},
@@ -87,6 +87,8 @@ static const struct vr_field analysis_keys[A_N] = {
 	[A_MEASURES] = {"measures", false, &t_measures, "off", "Design measures: what-ifs that lower the response."},
 	[A_MODES] = {"modes", false, &t_modes, "all", "How many of the lowest modes the report shows."},
 	[A_CSV] = {"csv", false, &t_csv, "drawn", "Which DOFs the CSVs hold: drawn (and named) ones, or all."},
+	[A_COST] = {"allow_cost", false, &vr_schema_t_bool, "false",
+		    "Run a case whose estimated operations exceed the ceiling (1e13) instead of refusing it."},
 };
 const struct vr_type vr_caseanalysis_type = VR_T_MAP(analysis_keys);
 
@@ -431,7 +433,7 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 {
 	size_t pick;
 	struct vr_case *c = x->c;
-	yaml_node_t *v[8], *t[5];
+	yaml_node_t *v[A_N], *t[5];
 	enum vr_status s;
 	if ((s = fields(x, map, "analysis", analysis_keys, A_N, v)))
 		return s;
@@ -441,6 +443,13 @@ enum vr_status vr_caseanalysis_parse(struct vr_casewalk *x, yaml_node_t *map)
 				  "analysis.%s needs an excitation, and the case has none (expected an excitation: "
 				  "block, or no %s)",
 				  analysis_keys[i].key, analysis_keys[i].key);
+	if (v[A_COST]) {
+		const char *b = v[A_COST]->type == YAML_SCALAR_NODE ? vr_schema_scalar(v[A_COST]) : "";
+		if (strcmp(b, "true") && strcmp(b, "false"))
+			return at(x, v[A_COST], "allow_cost is %s (expected true or false)",
+				  v[A_COST]->type == YAML_SCALAR_NODE ? b : vr_schema_kind(v[A_COST]));
+		c->allow_cost = !strcmp(b, "true");
+	}
 	if (v[7]) { /* the CSVs: every DOF, or (default) what the report draws and the case names */
 		if ((s = vr_schema_choice(&x->y, v[7], "csv", csvs, 2, &pick)))
 			return s;

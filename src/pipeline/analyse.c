@@ -18,6 +18,7 @@
 
 #include "caseload.h"
 #include "caseset.h"
+#include "cost.h"
 #include "participation.h"
 #include "stage.h"
 #include "cplx.h"
@@ -695,7 +696,7 @@ static enum vr_status stages(struct vr_run *run, const char *path, const unsigne
 	enum vr_status s = bytes ? vr_caseload_bytes(path, bytes, len, &run->c, d) : vr_caseload_file(path, &run->c, d);
 	for (size_t i = 0; !s && i < o->nsets; i++)
 		s = vr_caseset_assign(run->c, o->sets[i], d);
-	if (s || (s = vr_model_assemble(run->c, &run->model, d)))
+	if (s || (s = vr_cost_check(run->c, o->plan, d)) || (s = vr_model_assemble(run->c, &run->model, d)))
 		return s;
 	vr_modal_threads(run->c->n);
 	lap(run, VR_ST_LOAD, &last);

@@ -24,16 +24,6 @@
 #include "run.h"
 #include "sweep.h"
 
-/* What a template shows that needs an analysis beyond the steady state
- * (registries in the render layer say which entry needs which). */
-enum vr_need {
-	VR_NEED_FRF = 1u << 0,	     /* frequency response sweep */
-	VR_NEED_SPEED = 1u << 1,     /* run-up over motor speed */
-	VR_NEED_TRANSIENT = 1u << 2, /* start-up from rest */
-	VR_NEED_MEASURES = 1u << 3,  /* sensitivities and what-ifs */
-	VR_NEED_ALL = (1u << 4) - 1,
-};
-
 struct vr_analyse_opts {
 	unsigned plan;		     /* VR_NEED_* bits the template shows; the case's own analyses always run */
 	const char *outdir;	     /* output folder to prepare (NULL: write nothing, as --check) */

@@ -19,6 +19,16 @@
 enum vr_stage { VR_ST_LOAD, VR_ST_SOLVE, VR_ST_RESPONSE, VR_ST_ANALYSES, VR_ST_COUNT };
 
 /* One analysed case: owns every piece that r points at. */
+/* What a template shows that needs an analysis beyond the steady state
+ * (registries in the render layer say which entry needs which). */
+enum vr_need {
+	VR_NEED_FRF = 1u << 0,	     /* frequency response sweep */
+	VR_NEED_SPEED = 1u << 1,     /* run-up over motor speed */
+	VR_NEED_TRANSIENT = 1u << 2, /* start-up from rest */
+	VR_NEED_MEASURES = 1u << 3,  /* sensitivities and what-ifs */
+	VR_NEED_ALL = (1u << 4) - 1,
+};
+
 struct vr_run {
 	struct vr_case *c;
 	struct vr_model *model;

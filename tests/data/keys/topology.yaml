@@ -59,6 +59,7 @@ analysis:
   measures: {target: seat}
   modes: 5
   csv: all
+  allow_cost: false
 reference:
   source: closed forms of tests/run-schema.sh
   tolerance: 0.5
