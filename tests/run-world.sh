@@ -53,6 +53,11 @@ ln -s "$tmp/target" "$tmp/o2/results.json"
 # a commit that cannot finish replaces nothing
 mkdir -p "$tmp/o3" && "$prog" -q -f json,csv -o "$tmp/o3" "$case" && cp "$tmp/o3/time-response.csv" "$tmp/before.csv"
 rm "$tmp/o3/results.json" && mkdir "$tmp/o3/results.json"
+# a --set path is one word: what follows a space was ignored
+"$prog" --check --set 'forces[ 0].amplitude junk=5' "$case" >/dev/null 2>"$tmp/err"
+code=$?
+[ $code = 64 ] && grep -q "^<command line>:1:8: error: --set 'forces\[ 0\].amplitude junk': the path holds a space" "$tmp/err" &&
+	ok || bad "--set with a space in its path: exit $code: $(cat "$tmp/err")"
 "$prog" -q -f json,csv --set springs.k1.stiffness=4e5 -o "$tmp/o3" "$case" 2>"$tmp/err"
 code=$?
 [ $code = 73 ] && grep -q "is a folder" "$tmp/err" && cmp -s "$tmp/before.csv" "$tmp/o3/time-response.csv" &&

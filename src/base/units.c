@@ -330,6 +330,9 @@ static enum vr_units_why convert(struct vr_units *u, const ut_unit *p, enum vr_d
  * A power is the digits after '^', or after a letter (its sign between). */
 static bool power_too_large(const char *text)
 {
+	char *unit;
+	strtod(text, &unit); /* the number's own exponent ("1e300") is not a power */
+	text = unit;
 	for (const char *p = text; *p; p++) {
 		if (!(*p >= '0' && *p <= '9'))
 			continue;

@@ -203,6 +203,12 @@ enum vr_status vr_caseset_assign(struct vr_case *c, const char *assignment, stru
 			       assignment);
 	memcpy(path, assignment, (size_t)(eq - assignment));
 	path[eq - assignment] = 0;
+	size_t sp = strcspn(path, " \t\n\r\v\f"); /* a path is one word: scanf would stop at a space */
+	if (path[sp])
+		return vr_fail(d, VR_E_USAGE, "<command line>", 1, sp + 1,
+			       "--set '%.80s': the path holds a space (expected a path such as forces[0].amplitude, "
+			       "without spaces)",
+			       path);
 	if (!vr_caseset_resolve(c, path, &p, why, sizeof why))
 		return vr_fail(d, VR_E_USAGE, "<command line>", 1, 1, "--set %s", why);
 	if (!vr_schema_parse_number(eq + 1, &v, &bad))
