@@ -117,7 +117,7 @@ cli_inc = include_directories('src/cli', '.')
 fontconfig_dep = dependency('fontconfig')
 # -Dprintf_fast=true: printfext.c interposes glibc's printf for the whole
 # process (docs/performance.md says what it gains); off by default
-vibreport_src = ['src/cli/main.c', 'src/cli/cliopts.c', 'src/cli/fontprobe.c', 'src/cli/places.c', 'src/cli/rlimits.c'] + (get_option('printf_fast') ? ['src/cli/printfext.c'] : [])
+vibreport_src = ['src/cli/main.c', 'src/cli/cliopts.c', 'src/cli/fontprobe.c', 'src/cli/places.c', 'src/cli/rlimits.c', 'src/cli/timings.c'] + (get_option('printf_fast') ? ['src/cli/printfext.c'] : [])
 vibreport = executable('vibreport', vibreport_src, include_directories: cli_inc,
   dependencies: [pipeline_dep, render_dep, lapack_prog_dep, fontconfig_dep], install: true)
 # vibreport-case(5): the hand-written page with the key lists the parsers'

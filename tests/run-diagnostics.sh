@@ -2,7 +2,7 @@
 # --diagnostics=json: for every bad case the error is one JSON
 # line whose file, line, column, message and hint put back together are
 # the text diagnostic exactly; a warning keeps its severity; an option
-# error before any case comes out as JSON too.
+# error before any case comes out as JSON too, and so does --timings.
 # usage: run-diagnostics.sh VIBREPORT BAD_DIR
 set -u
 prog=$1
@@ -47,6 +47,12 @@ for form in "--diag json" "--diagnostics=json" "--diagn=json"; do
 done
 "$prog" -o --diagnostics=json -j x a.yaml 2>"$tmp/abbr" >/dev/null
 grep -q '^vibreport: error: -j' "$tmp/abbr" && ok || bad "-o's value taken as --diagnostics: $(cat "$tmp/abbr")"
+# --timings under --diagnostics json is a JSON object too, as every line is
+"$prog" -q --diagnostics json --timings -f json -o "$tmp/tim" "$dir/../../cases/lathe-paper.yaml" 2>"$tmp/tim.err" >/dev/null
+python3 -c 'import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1])]
+assert any("timings_s" in o and o["timings_s"]["total"] >= 0 for o in lines), lines' "$tmp/tim.err" 2>/dev/null && ok ||
+	bad "--timings under --diagnostics json: $(cat "$tmp/tim.err")"
 # a batch's workers share stderr: each line of theirs is one whole JSON
 # object under -j 2 (48 bad cases, errors and warnings interleaved)
 set -- $(ls ./*.yaml | head -48)

@@ -29,6 +29,7 @@
 #include "cliopts.h"
 #include "fontprobe.h"
 #include "rlimits.h"
+#include "timings.h"
 #include "places.h"
 #include "batch.h"
 #include "case.h"
@@ -211,37 +212,6 @@ static void show_progress(void *ctx, const char *what, size_t done, size_t total
 	fflush(stderr);
 }
 
-/* Wall time per stage, for --timings: where a large model's run went.  Peak
- * memory is set against the dense matrices' own size (M, K, C when there
- * are dashpots, and the modes Phi): the budget large models are held to.
- * Exports that ran beside the report's figures are inside its time, so
- * they are shown but not added. */
-static void print_stages(const char *path, const struct vr_run *run, double data, bool beside, double report)
-{
-	static const char *const names[] = {"load",	"solve", "response", "analyses (with their CSVs)",
-					    "json+csv", "report"};
-	double t[6] = {run->stage[VR_ST_LOAD],
-		       run->stage[VR_ST_SOLVE],
-		       run->stage[VR_ST_RESPONSE],
-		       run->stage[VR_ST_ANALYSES],
-		       data,
-		       report},
-	       total = 0;
-	for (int i = 0; i < 6; i++)
-		total += i == 4 && beside ? 0 : t[i];
-	fprintf(stderr, "%s: timings:", path);
-	for (int i = 0; i < 6; i++)
-		fprintf(stderr, " %s %.3f s%s%s", names[i], t[i], i == 4 && beside ? " (beside the figures)" : "",
-			i + 1 < 6 ? "," : "");
-	struct rusage ru;
-	getrusage(RUSAGE_SELF, &ru);
-	const struct vr_model *m = run->model;
-	double n = (double)m->n, dense = 8 * n * (n * (m->C ? 3 : 2) + (double)run->modes->count) / 1048576,
-	       peak = (double)ru.ru_maxrss / 1024;
-	fprintf(stderr, "; total %.3f s, solve %.1f %%; peak memory %.0f MiB, %.2f x the dense matrices (%.0f MiB)\n",
-		total, total > 0 ? 100 * t[VR_ST_SOLVE] / total : 0, peak, dense > 0 ? peak / dense : 0, dense);
-}
-
 /* results.json and the CSVs; how long they took into *wall. */
 struct exports {
 	const struct options *opt;
@@ -405,8 +375,12 @@ static enum vr_status run_case(const struct options *opt, const char *path, bool
 	if (s) {
 		print_diag(&d);
 	} else {
-		if (opt->timings)
-			print_stages(path, run, data, beside, report);
+		char *line = opt->timings ? vr_timings_line(json_diagnostics, path, run, data, beside, report) : NULL;
+		if (line) { /* one write: a batch's workers share stderr */
+			fputs(line, stderr);
+			fflush(stderr);
+		}
+		free(line);
 		print_summary(opt, path, dir, run);
 		s = opt->strict ? strict(path, run) : s;
 	}
