@@ -376,7 +376,8 @@ static enum vr_status matrix(struct vr_casewalk *x, yaml_node_t *m, const char *
 			return at(x, row, "row %zu of %s is %s (expected a list of %zu numbers)", i + 1, what,
 				  vr_schema_kind(row), n);
 		if (seq_len(row) != n)
-			return at(x, row, "row %zu of %s has %zu entries (expected %zu)", i + 1, what, seq_len(row), n);
+			return at(x, row, "row %zu of %s has %zu entr%s (expected %zu)", i + 1, what, seq_len(row),
+				  seq_len(row) == 1 ? "y" : "ies", n);
 		for (size_t j = 0; j < n; j++) {
 			char w[64];
 			snprintf(w, sizeof w, "%s[%zu][%zu]", what, i + 1, j + 1);
@@ -496,7 +497,8 @@ static enum vr_status matrix_kinds(struct vr_casewalk *x, yaml_node_t *list_)
 		return s;
 	c->nkinds = seq_len(list_);
 	if (c->nkinds == 0 || c->nkinds > VR_MAX_DOF)
-		return at(x, list_, "kinds has %zu entries (expected one per DOF: translation or rotation)", c->nkinds);
+		return at(x, list_, "kinds has %zu entr%s (expected one per DOF: translation or rotation)", c->nkinds,
+			  c->nkinds == 1 ? "y" : "ies");
 	if (!ALLOC(x, c->kind, c->nkinds))
 		return x->y.d->status;
 	for (size_t i = 0; i < c->nkinds; i++) {
@@ -536,7 +538,8 @@ static enum vr_status parse_matrices(struct vr_casewalk *x, yaml_node_t *map)
 	}
 	size_t n = c->n;
 	if (v[6] && c->nkinds != n)
-		return at(x, v[6], "kinds has %zu entries (expected %zu, the size of stiffness)", c->nkinds, n);
+		return at(x, v[6], "kinds has %zu entr%s (expected %zu, the size of stiffness)", c->nkinds,
+			  c->nkinds == 1 ? "y" : "ies", n);
 	if (!v[6] && !ALLOC(x, c->kind, n))
 		return x->y.d->status; /* all translations */
 	if (!ALLOC(x, c->names, n) || !ALLOC(x, c->labels, n) || !ALLOC(x, c->dof_loc, n))
@@ -546,8 +549,8 @@ static enum vr_status parse_matrices(struct vr_casewalk *x, yaml_node_t *map)
 		if ((s = list(x, v[0], "labels")))
 			return s;
 		if (seq_len(v[0]) != n)
-			return at(x, v[0], "labels has %zu entries (expected %zu, the size of stiffness)",
-				  seq_len(v[0]), n);
+			return at(x, v[0], "labels has %zu entr%s (expected %zu, the size of stiffness)", seq_len(v[0]),
+				  seq_len(v[0]) == 1 ? "y" : "ies", n);
 		if (!ALLOC(x, nodes, n))
 			return x->y.d->status;
 	}
