@@ -29,5 +29,13 @@ grep -q "$mnt/out/.*write failed" "$tmp/err" && ok || bad "message: $(cat "$tmp/
 left=$(find "$mnt/out" -type f ! -name results.json | wc -l)
 [ "$left" = 0 ] && ok || bad "$left files left behind: $(find "$mnt/out" -type f)"
 cmp -s "$mnt/out/results.json" "$tmp/before.json" && ok || bad "the previous results.json changed"
+# --init on a full disk: an I/O error (74), not a file that could not be
+# made (73), and nothing left
+head -c 400k /dev/zero >"$mnt/fill" 2>/dev/null
+"$prog" --init "$mnt/new.yaml" 2>"$tmp/err" >/dev/null
+code=$?
+[ "$code" = 74 ] && [ ! -e "$mnt/new.yaml" ] && [ -z "$(find "$mnt" -name '*.init-*')" ] && ok ||
+	bad "--init on a full disk: exit $code ($(cat "$tmp/err"))"
+rm -f "$mnt/fill"
 echo "full-disk: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -111,14 +111,15 @@ static int init_case(const char *path, bool quiet)
 	len += vr_starter_case(stem, text + len, sizeof text - len);
 	snprintf(tmp, sizeof tmp, "%.*s.init-XXXXXX", (int)(base - path), path);
 	int fd = mkstemp(tmp), e = 0;
-	if (fd < 0 || write(fd, text, len) != (ssize_t)len || fsync(fd) || close(fd) || link(tmp, path))
+	bool written = fd >= 0 && write(fd, text, len) == (ssize_t)len && !fsync(fd);
+	if (fd < 0 || !written || close(fd) || link(tmp, path))
 		e = errno;
 	if (fd >= 0)
 		unlink(tmp);
-	if (e) {
+	if (e) { /* a write that failed midway (a full disk) is I/O, not a file that could not be made */
 		error_line(path, "cannot write the starting case: %s (expected a new file in a folder one can write)",
 			   strerror(e));
-		return vr_exit_code(VR_E_CANTCREAT);
+		return vr_exit_code(fd >= 0 && !written ? VR_E_IO : VR_E_CANTCREAT);
 	}
 	if (!quiet)
 		printf("%s: wrote a starting case; run vibreport %s\n", path, path);

@@ -208,8 +208,9 @@ enum vr_status vr_junit_end(struct vr_junit_batch *b, char *const *cases, size_t
 	if (f)
 		fputs("</testsuites>\n", f);
 	enum vr_status s = VR_OK;
-	if (!f || ferror(f) | fclose(f) || rename(tmp, b->file))
-		s = vr_fail(d, VR_E_CANTCREAT, b->file, 0, 0,
+	bool made = f != NULL, written = made && !(ferror(f) | fclose(f));
+	if (!written || rename(tmp, b->file)) /* a write that failed midway (a full disk) is I/O */
+		s = vr_fail(d, made && !written ? VR_E_IO : VR_E_CANTCREAT, b->file, 0, 0,
 			    "cannot write the JUnit file: %s (expected a folder one can write)", strerror(errno));
 	unlink(tmp);
 	rmdir(b->dir);
