@@ -27,7 +27,13 @@ lapacke_dep = dependency('lapacke')
 if get_option('blas') == 'openblas'
   blas_dep = dependency('openblas')
 else
-  blas_dep = dependency('blas')     # cblas_dgemm for the residual checks, same BLAS as LAPACK
+  # cblas_dgemm for the residual checks, the same BLAS as LAPACK: the
+  # libblas.so.3 Debian's alternatives select at run time, found by name.
+  # Not pkg-config's blas, whose -L names one OpenBLAS variant's folder
+  # (meson makes it a RUNPATH): with the serial variant installed beside
+  # the pthreads one, that mixed the serial libopenblas with the pthreads
+  # liblapack and nothing linked shared could start.
+  blas_dep = cc.find_library('blas')
 endif
 lapack_dep = declare_dependency(dependencies: [lapacke_dep, blas_dep])
 # 'static' (the default): the program itself carries LAPACKE and the LAPACK
@@ -93,7 +99,9 @@ conf.set_quoted('VR_TEMPLATE_DIR', meson.project_source_root() / 'templates')
 conf.set_quoted('VR_BUILD_DIR', meson.project_build_root())
 conf.set_quoted('VR_REL_TEMPLATE_DIR', '..' / get_option('datadir') / 'vibreport' / 'templates')
 conf.set_quoted('VR_DATA_TEMPLATE_DIR', get_option('prefix') / get_option('datadir') / 'vibreport' / 'templates')
-conf.set_quoted('VR_BLAS', blas_dep.name() + ' ' + blas_dep.version())
+# what the BLAS was built against, for --version: pkg-config's word on it
+blas_pc = dependency('blas', required: false)
+conf.set_quoted('VR_BLAS', blas_pc.found() ? 'blas ' + blas_pc.version() : 'blas')
 configure_file(output: 'config.h', configuration: conf)
 
 # Layers, lowest first, each a folder of src/ with its own meson.build: a
