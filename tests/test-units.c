@@ -63,6 +63,8 @@ static void test_conversions(void)
 	for (size_t i = 0; i < sizeof wrapped / sizeof wrapped[0]; i++)
 		CHECK(vr_units_value(&u, wrapped[i], VR_DIM_MASS, &v, &given, &bare) == VR_UNITS_POWER,
 		      "'%s' refused for its power", wrapped[i]);
+	CHECK(vr_units_value(&u, "1e308 Gg", VR_DIM_MASS, &v, &given, &bare) == VR_UNITS_NOT_FINITE,
+	      "a value overflowing in SI is not finite, not a unit with an offset");
 	CHECK(vr_units_value(&u, "1e300 g", VR_DIM_MASS, &v, &given, &bare) == VR_UNITS_OK && v == 1e297,
 	      "a number's own exponent is not a unit's power (%g)", v);
 	CHECK(vr_units_value(&u, "3000/9.81", VR_DIM_MASS, &v, &given, &bare) == VR_UNITS_OK && bare &&

@@ -315,6 +315,8 @@ static enum vr_units_why convert(struct vr_units *u, const ut_unit *p, enum vr_d
 		return VR_UNITS_DIMENSION;
 	double v = cv_convert_double(cv, 1.0), zero = cv_convert_double(cv, 0.0);
 	cv_free(cv);
+	if (!isfinite(v)) /* before the offset: an infinite scale makes 0 x inf = NaN at zero */
+		return VR_UNITS_NOT_FINITE;
 	if (zero != 0)
 		return VR_UNITS_OFFSET;
 	if (dim == VR_DIM_FREQUENCY && !*bare && !mk.radians)
