@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <sys/resource.h>
 
+#include "diag.h"
 #include "format.h"
 #include "model.h"
 #include "modal.h"
@@ -44,7 +45,8 @@ char *vr_timings_line(bool json, const char *path, const struct vr_run *run, dou
 			"\"dense_matrices_mib\": %.3f}\n",
 			total, beside ? "true" : "false", peak, dense);
 	} else {
-		fprintf(f, "%s: timings:", path);
+		vr_diag_put_safe(f, path); /* a path's terminal controls escaped, as in diagnostics */
+		fputs(": timings:", f);
 		for (int i = 0; i < 6; i++)
 			fprintf(f, " %s %.3f s%s%s", names[i], t[i], i == 4 && beside ? " (beside the figures)" : "",
 				i + 1 < 6 ? "," : "");
