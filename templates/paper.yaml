@@ -12,7 +12,7 @@ sections:
     text: Discretised model
   - type: figure
     name: schematic
-    caption: Discretised lathe model.
+    caption: Discretised model of the ${dof} degrees of freedom.
   - type: table
     name: matrices
   - type: heading
@@ -40,5 +40,5 @@ sections:
     text: Results and conclusions
   - type: conclusions
   - type: validation
-    text: Validation against the paper
+    text: Validation against the source
   - type: provenance

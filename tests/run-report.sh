@@ -133,6 +133,11 @@ printf 'title: zero loads\nmasses: [{name: a, mass: 1}, {name: b, mass: 1}, {nam
 "$prog" -q -f svg --figures study -o "$tmp/nostudy" "$root/cases/lathe-paper.yaml" 2>"$tmp/err"
 grep -q "warning: --figures study: the case has nothing for it to draw" "$tmp/err" && ok ||
 	bad "--figures study on a case without a study: $(cat "$tmp/err")"
+# the paper template names no lathe for another model
+"$prog" -q -t paper -f pdf -o "$tmp/paper-shaft" "$root/cases/torsional-shaft.yaml" 2>/dev/null &&
+	pdftotext "$tmp/paper-shaft/report.pdf" - | grep -q "Figure 1. Discretised model of the 3 degrees of freedom." &&
+	! pdftotext "$tmp/paper-shaft/report.pdf" - | grep -qi "lathe\|against the paper" && ok ||
+	bad "the paper template on a shaft: $(pdftotext "$tmp/paper-shaft/report.pdf" - | grep -i 'lathe\|Figure 1' | head -2)"
 # fonts.family is a family's name: Pango's style words in it do nothing
 # ("Rotated-Left" turned every glyph, and the text read nothing)
 printf 'fonts: {family: "DejaVu Sans Rotated-Left"}\nsections:\n  - type: title\n  - {type: table, name: frequencies}\n' >"$tmp/rot.yaml"
