@@ -75,7 +75,7 @@ struct options {
 	struct vr_fontprobe *fonts;		  /* whether drawing has a font, asked beside the first case */
 };
 
-static void put_line(const char *file, size_t line, size_t col, const char *kind, const char *msg, const char *hint);
+static void print_diag(const struct vr_diag *d);
 
 /* An error of the program itself (file NULL) or about a file, worded as
  * printf does, said as every diagnostic is. */
@@ -88,8 +88,8 @@ static void error_line(const char *file, const char *fmt, ...)
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
 	struct vr_diag d = {0};
-	vr_fail(&d, VR_E_USAGE, file, 0, 0, "%s", msg); /* for its hint */
-	put_line(file, 0, 0, "error", msg, d.hint);
+	vr_fail(&d, VR_E_USAGE, file, 0, 0, "%s", msg); /* a diagnostic as any other, its hint kept apart */
+	print_diag(&d);
 }
 
 /* --init FILE: the starting case, all or nothing: written under a

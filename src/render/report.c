@@ -622,12 +622,13 @@ enum vr_status vr_report_write(struct vr_out *o, const struct vr_template *t, co
 	bool threaded = false;
 	memset(jobs, 0, sizeof jobs);
 	for (size_t i = 0; i < vr_nfigures && i < 16; i++) {
-		bool drawable = !vr_figures[i].available || vr_figures[i].available(r);
-		if (!drawable && opts->figures && vr_template_listed(opts->figures, vr_figures[i].name))
+		bool drawable = !vr_figures[i].available || vr_figures[i].available(r),
+		     listed = vr_template_listed(opts->figures, vr_figures[i].name);
+		if (!drawable && listed && opts->figures)
 			vr_warn(dg, NULL, 0, 0,
 				"--figures %s: the case has nothing for it to draw (its analysis did not run)",
 				vr_figures[i].name);
-		for (int png = 0; png < 2 && drawable && vr_template_listed(opts->figures, vr_figures[i].name); png++)
+		for (int png = 0; png < 2 && drawable && listed; png++)
 			if (png ? opts->png : opts->svg) {
 				struct figjob *j = &jobs[work.n++];
 				j->fig = &vr_figures[i];

@@ -79,16 +79,6 @@ enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char
 	return VR_OK;
 }
 
-char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_results *r)
-{
-	char buf[256];
-	const struct vr_placeholder *ph = vr_placeholders_find(key);
-	if (!ph || (!r->h && ph->forced))
-		return "";
-	ph->text(r, buf, sizeof buf);
-	return vr_doc_str(a, "%s", buf);
-}
-
 /* How the case states its speed, in its own terms: a machine's rpm, or a
  * frequency for a structure driven at one. */
 static const char *speed_words(struct vr_arena *a, const struct vr_results *r)

@@ -17,9 +17,6 @@
 #include "reportopts.h"
 #include "results.h"
 
-/* The value of placeholder key in the arena ("" when unknown). */
-char *vr_text_placeholder(struct vr_arena *a, const char *key, const struct vr_results *r);
-
 /* Expand ${name} placeholders of text for results r into buf (Pango markup,
  * values escaped).  Unknown names are an error at (file, line, col). */
 enum vr_status vr_text_expand(const char *text, const struct vr_results *r, char *buf, size_t size, const char *file,
